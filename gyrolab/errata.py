@@ -1,0 +1,159 @@
+"""Errata as data: where the book's printed values or text are wrong, and why.
+
+Two kinds, both in ``gyrolab/data``:
+
+* ``errata_answers.csv`` — a printed answer that disagrees with ours beyond its
+  printed precision: task, variant, quantity, the printed value, ours (at the
+  printed precision), the cause, the evidence, and a *hypothesis* that the
+  checker recomputes: ``factor X`` (the book's number is ours times X) or
+  ``round_twice`` (the book rounded twice, first to one digit more),
+  ``override SYMBOL=VALUE UNIT`` (solving with that given datum changed gives
+  the book's number), or ``typo`` (no arithmetic explains it; the evidence
+  says how the book's own numbers show the slip, and a test checks that).
+* ``errata_text.csv`` — a formula or claim in the theory text, or a datum of
+  a planet table, that is wrong; each has a check function (registered by the
+  chapter module) that proves it by computation.
+
+An erratum must keep reproducing: if our value changes, or the hypothesis no
+longer yields the printed value, the checker fails.
+
+Examples
+--------
+>>> e = next(e for e in answer_errata() if e.id == "A-1.1-earth-T_m")
+>>> e.printed, e.ours, e.hypothesis
+('2.007', '2.006', 'round_twice')
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from decimal import ROUND_HALF_UP, Decimal
+from functools import lru_cache
+from typing import Callable
+
+from .tables import read_table
+from .units import as_quantity, magnitude_in
+
+__all__ = ["Erratum", "TextErratum", "answer_errata", "text_errata", "register_text_check", "text_checks"]
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """A printed answer that is wrong, with its cause and a recomputable hypothesis."""
+
+    id: str
+    task: str
+    variant: str
+    quantity: str
+    printed: str
+    ours: str
+    cause: str
+    evidence: str
+    hypothesis: str
+
+    @property
+    def chapter(self) -> int:
+        return int(self.task.split(".")[0])
+
+    def hypothesis_value(self, task, unit: str) -> float:
+        """The number the hypothesis predicts the book printed, in the printed ``unit``."""
+        kind, _, arg = self.hypothesis.partition(" ")
+        ours = magnitude_in(task.solve(self.variant).result(self.quantity), unit)
+        if kind == "factor":
+            return ours * float(arg)
+        if kind == "round_twice":
+            printed = task.printed_answers()[self.variant][self.quantity][0]
+            return _round_twice(ours, printed)
+        if kind == "override":
+            symbol, _, value = arg.partition("=")
+            solution = task.solve(self.variant, overrides={symbol.strip(): as_quantity(value.strip(), name=symbol)})
+            return magnitude_in(solution.result(self.quantity), unit)
+        if kind == "typo":
+            return None
+        raise ValueError(
+            f"erratum {self.id}: unknown hypothesis {self.hypothesis!r}; "
+            "use 'factor X', 'round_twice', 'override SYMBOL=VALUE UNIT' or 'typo'"
+        )
+
+    def problem(self, task, printed, ours: float) -> str | None:
+        """Why this erratum no longer reproduces, or ``None`` when it does."""
+        if printed.text != self.printed:
+            return f"the answer table prints {printed.text}, the erratum says {self.printed}"
+        if printed.agrees(ours):
+            return f"our value {printed.format_like(ours)} now agrees with the book"
+        if printed.format_like(ours) != self.ours:
+            return f"our value is now {printed.format_like(ours)}, the erratum records {self.ours}"
+        predicted = self.hypothesis_value(task, _unit_of(task, self.variant, self.quantity))
+        if predicted is not None and not printed.agrees(predicted):
+            return f"hypothesis '{self.hypothesis}' gives {printed.format_like(predicted)}, not the printed {printed.text}"
+        return None
+
+
+def _round_twice(x: float, printed) -> float:
+    """Round ``x`` half-up to one digit more than printed, then again to the printed digits.
+
+    This is what a hand calculation does when an intermediate result is written
+    down with one extra digit: 2.00645 → 2.0065 → 2.007 (a single rounding gives 2.006).
+
+    >>> from gyrolab.printed import PrintedNumber
+    >>> _round_twice(2.0064553, PrintedNumber.parse("2.007"))
+    2.007
+    """
+    scale = Decimal(10) ** printed.exponent
+    mantissa = Decimal(repr(x)) / scale
+    once = mantissa.quantize(Decimal(1).scaleb(-(printed.decimals + 1)), rounding=ROUND_HALF_UP)
+    twice = once.quantize(Decimal(1).scaleb(-printed.decimals), rounding=ROUND_HALF_UP)
+    return float(twice * scale)
+
+
+def _unit_of(task, variant, quantity) -> str:
+    return task.printed_answers()[variant][quantity][1]
+
+
+@dataclass(frozen=True)
+class TextErratum:
+    """A wrong formula or claim in the theory text of a seed."""
+
+    id: str
+    chapter: str
+    where: str
+    printed: str
+    corrected: str
+    cause: str
+    evidence: str
+
+
+@lru_cache(maxsize=None)
+def answer_errata() -> tuple[Erratum, ...]:
+    """All errata of printed answers."""
+    table = read_table("errata_answers.csv")
+    return tuple(Erratum(**row) for row in table.rows)
+
+
+@lru_cache(maxsize=None)
+def text_errata() -> tuple[TextErratum, ...]:
+    """All errata of the theory text."""
+    table = read_table("errata_text.csv")
+    return tuple(TextErratum(**row) for row in table.rows)
+
+
+_TEXT_CHECKS: dict[str, Callable[[], str]] = {}
+
+
+def register_text_check(erratum_id: str):
+    """Decorator: register the function that proves a text erratum; it returns the computed evidence."""
+
+    def deco(fn):
+        if erratum_id in _TEXT_CHECKS:
+            raise ValueError(f"a check for text erratum {erratum_id} is already registered")
+        _TEXT_CHECKS[erratum_id] = fn
+        return fn
+
+    return deco
+
+
+def text_checks() -> dict[str, Callable[[], str]]:
+    """Registered checks by erratum id (importing the chapter modules registers them)."""
+    from . import tasks  # noqa: F401  (imports every chapter)
+
+    tasks.all_tasks()
+    return dict(_TEXT_CHECKS)

@@ -1,0 +1,151 @@
+"""Formulas: one sympy expression each, evaluated on pint quantities.
+
+A :class:`Formula` is the single source of a relation of the book: the same
+expression is typeset in the notebook, substituted with the given numbers, and
+evaluated.  Evaluation goes through ``sympy.lambdify`` on pint quantities, so
+the unit of the result is *computed*; a formula whose result does not have the
+dimension it claims raises :class:`FormulaDimensionError`.
+
+Examples
+--------
+>>> import sympy as sp
+>>> from gyrolab.units import Q_
+>>> L, g = sp.symbols("L g", positive=True)
+>>> period = Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), unit="s", ref="1.3.1")
+>>> period.evaluate(L=Q_(1, "m"), g=Q_(9.8062, "m/s^2")).to("s")
+<Quantity(2.00645..., 'second')>
+>>> period.evaluate(L=Q_(1, "m"))
+Traceback (most recent call last):
+...
+ValueError: formula T_m (1.3.1) needs g; given: L
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+import pint
+import sympy as sp
+
+from .units import ureg, unit_latex
+
+__all__ = ["Formula", "FormulaDimensionError", "quantity_latex"]
+
+
+class FormulaDimensionError(ValueError):
+    """A formula's result does not have the dimension the formula declares."""
+
+
+def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4) -> str:
+    r"""LaTeX of a quantity with ``digits`` significant digits, e.g. ``5.787\cdot 10^{33}\ \text{кг}…``.
+
+    Examples
+    --------
+    >>> from gyrolab.units import Q_
+    >>> quantity_latex(Q_(5.7867e33, "kg*m^2/s"))
+    '5.787 \\cdot 10^{33}\\ \\text{кг}\\cdot\\text{м}^{2}\\cdot\\text{с}^{-1}'
+    >>> quantity_latex(Q_(84.45, "min"))
+    '84.45\\ \\text{хв}'
+    """
+    if unit is not None:
+        q = q.to(unit)
+    x = float(q.magnitude)
+    return number_latex(x, digits) + (r"\ " + unit_latex(q.units) if not q.dimensionless else "")
+
+
+def number_latex(x: float, digits: int = 4) -> str:
+    r"""A number with ``digits`` significant digits; powers of ten as ``\cdot 10^{n}`` outside [1e-3, 1e5)."""
+    if x == 0:
+        return "0"
+    exp = int(np.floor(np.log10(abs(x))))
+    if -3 <= exp < 5:
+        decimals = max(digits - 1 - exp, 0)
+        return f"{x:.{decimals}f}"
+    mantissa = x / 10.0**exp
+    if round(abs(mantissa), digits - 1) >= 10:
+        mantissa /= 10
+        exp += 1
+    return f"{mantissa:.{digits - 1}f} \\cdot 10^{{{exp}}}"
+
+
+@dataclass(frozen=True)
+class Formula:
+    """A named relation ``symbol = expr`` with the unit of its result.
+
+    Parameters
+    ----------
+    symbol : str
+        Name of the result (LaTeX-friendly, e.g. ``"T_m"``).
+    expr : sympy.Expr
+        The right-hand side; its free symbols are the parameters.
+    unit : str
+        The unit the result is expressed in (its dimension is checked).
+    ref : str
+        Where the book states it (equation number or section).
+    """
+
+    symbol: str
+    expr: sp.Expr
+    unit: str
+    ref: str = ""
+    description_uk: str = ""
+    positive: tuple = field(default=(), compare=False)
+
+    @cached_property
+    def parameters(self) -> tuple[sp.Symbol, ...]:
+        """Free symbols of the expression, sorted by name."""
+        return tuple(sorted(self.expr.free_symbols, key=lambda s: s.name))
+
+    @cached_property
+    def _numeric(self):
+        return sp.lambdify(self.parameters, self.expr, modules="numpy")
+
+    @property
+    def lhs(self) -> sp.Symbol:
+        return sp.Symbol(self.symbol)
+
+    def latex(self) -> str:
+        """``symbol = expr`` in LaTeX."""
+        return f"{sp.latex(self.lhs)} = {sp.latex(self.expr)}"
+
+    def _label(self) -> str:
+        return f"formula {self.symbol}" + (f" ({self.ref})" if self.ref else "")
+
+    def evaluate(self, **values: pint.Quantity) -> pint.Quantity:
+        """Evaluate on quantities given by parameter name; returns a quantity in :attr:`unit`.
+
+        Raises
+        ------
+        ValueError
+            If a parameter is missing.
+        TypeError
+            If a value is not a pint quantity.
+        FormulaDimensionError
+            If the result's dimension differs from :attr:`unit`'s.
+        """
+        names = [s.name for s in self.parameters]
+        missing = [n for n in names if n not in values]
+        if missing:
+            raise ValueError(f"{self._label()} needs {', '.join(missing)}; given: {', '.join(sorted(values)) or 'nothing'}")
+        args = []
+        for n in names:
+            v = values[n]
+            if not isinstance(v, pint.Quantity):
+                raise TypeError(f"{self._label()}: {n} must be a pint Quantity, got {type(v).__name__} {v!r}")
+            args.append(v)
+        result = self._numeric(*args)
+        if not isinstance(result, pint.Quantity):
+            result = ureg.Quantity(result, "dimensionless")
+        if not result.is_compatible_with(self.unit):
+            raise FormulaDimensionError(
+                f"{self._label()}: the result has dimension {result.dimensionality}, "
+                f"but the formula claims {self.unit} ({ureg.Quantity(1, self.unit).dimensionality})"
+            )
+        return result.to(self.unit)
+
+    def substitution_latex(self, values: dict, units: dict | None = None) -> str:
+        """The right-hand side with every parameter replaced by its value and unit."""
+        units = units or {}
+        names = {s: r"\left(" + quantity_latex(values[s.name], units.get(s.name)) + r"\right)" for s in self.parameters}
+        return sp.latex(self.expr, symbol_names=names)

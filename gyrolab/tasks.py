@@ -1,0 +1,36 @@
+"""The registry of tasks: every chapter module registers its tasks here.
+
+Examples
+--------
+>>> [t.id for t in all_tasks()]
+['1.1', '1.2', '1.3', '1.4', '1.5']
+>>> get_task("9.9")
+Traceback (most recent call last):
+...
+ValueError: unknown task '9.9'; known: 1.1, 1.2, 1.3, 1.4, 1.5
+"""
+from __future__ import annotations
+
+from .task import Task
+
+__all__ = ["get_task", "all_tasks"]
+
+
+def _registry() -> dict[str, Task]:
+    from . import chapter1
+
+    return {t.id: t for t in chapter1.TASKS}
+
+
+def all_tasks() -> list[Task]:
+    """All tasks in the book's order."""
+    return list(_registry().values())
+
+
+def get_task(task_id) -> Task:
+    """The task with the book's number ``task_id`` (``"1.1"``)."""
+    registry = _registry()
+    key = str(task_id).strip()
+    if key not in registry:
+        raise ValueError(f"unknown task {task_id!r}; known: {', '.join(registry)}")
+    return registry[key]
