@@ -43,6 +43,7 @@ __all__ = [
     "RADIUS_OF_GYRATION_FRACTION",
     "ROLLING_BODIES",
     "solve_rolling",
+    "derive_low_orbit_period",
     "TASKS",
 ]
 
@@ -342,3 +343,25 @@ def _check_orbital_energy_dimension() -> str:
     except FormulaDimensionError as exc:
         return f"система одиниць відкидає надруковану формулу: {exc}"
     raise AssertionError("½Mω² passed the dimension check")
+
+
+def derive_low_orbit_period():
+    """1.3.4: from the balance of gravity and the centripetal force to T_c = 2π√(R/g) and T_c = √(3π/(γρ))."""
+    from .derivation import Derivation
+
+    ms, Vs, Rs, gs, ws, Ts, Ms, rhos, gams = sp.symbols("m V_c R g omega_c T_c M rho gamma", positive=True)
+    d = Derivation("Період низького супутника (1.3.4)")
+    balance = sp.Eq(ms * gs, ms * Vs**2 / Rs)
+    d.step("сила тяжіння врівноважує відцентрову силу на коловій орбіті радіуса R", balance)
+    with_T = balance.subs(Vs, ws * Rs).subs(ws, 2 * sp.pi / Ts)
+    d.step("V_c = ω_c R, ω_c = 2π/T_c", with_T)
+    (T_solution,) = sp.solve(with_T, Ts)
+    d.step("розв'язуємо відносно T_c", sp.Eq(Ts, T_solution))
+    d.step("це формула низької орбіти gyrolab", sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False), check=True)
+    via_density = sp.simplify(T_solution.subs(gs, gams * Ms / Rs**2).subs(Ms, rhos * sp.Rational(4, 3) * sp.pi * Rs**3))
+    d.step("g = γM/R², M = (4/3)πρR³: радіус скорочується", sp.Eq(Ts, via_density))
+    d.step("і це формула через густину", sp.Eq(via_density, low_orbit_period_from_density.expr.subs({rho: rhos, gamma: gams}), evaluate=False), check=True)
+    Ls = sp.Symbol("L_c", positive=True)
+    (L_solution,) = sp.solve(sp.Eq(2 * sp.pi * sp.sqrt(Ls / gs), T_solution), Ls)
+    d.step("маятник з тим самим періодом: 2π√(L_c/g) = T_c дає L_c = R", sp.Eq(Ls, L_solution))
+    return d

@@ -32,6 +32,10 @@ __all__ = [
     "angular_momentum_about_pole",
     "rotational_angular_momentum",
     "kinetic_energy",
+    "derive_momentum",
+    "derive_inertia_matrix",
+    "derive_kinetic_energy",
+    "compare_with_definitions",
 ]
 
 
@@ -125,3 +129,103 @@ def angular_momentum_about(r_pole, Q, K_pole) -> np.ndarray:
 def kinetic_energy(v_pole, Q, omega, K_pole) -> float:
     """T = ½ (v_O·Q + ω·K_O), eq. (1.10)."""
     return 0.5 * (_vec(v_pole, "v_pole") @ _vec(Q, "Q") + _vec(omega, "omega") @ _vec(K_pole, "K_pole"))
+
+
+# --- symbolic derivations of section 1.1 ------------------------------------------------------
+def _symbolic_points(n: int):
+    import sympy as sp
+
+    masses = sp.symbols(f"m_1:{n + 1}", positive=True)
+    rhos = [sp.Matrix(sp.symbols(f"x_{i} y_{i} z_{i}")) for i in range(1, n + 1)]
+    v_o = sp.Matrix(sp.symbols("v_Ox v_Oy v_Oz"))
+    w = sp.Matrix(sp.symbols("omega_x omega_y omega_z"))
+    return masses, rhos, v_o, w
+
+
+def derive_momentum(n: int = 3):
+    """(1.1)–(1.2): the momentum of n points of a rigid body equals m·(v_O + ω × ρ_C), checked by sympy."""
+    import sympy as sp
+
+    from .derivation import Derivation
+
+    masses, rhos, v_o, w = _symbolic_points(n)
+    m = sum(masses)
+    rho_c = sum((mi * r for mi, r in zip(masses, rhos)), sp.zeros(3, 1)) / m
+    d = Derivation(f"Імпульс тіла з {n} точок (1.1)–(1.2)")
+    q_sum = sum((mi * (v_o + w.cross(r)) for mi, r in zip(masses, rhos)), sp.zeros(3, 1))
+    d.step("сума імпульсів точок, швидкість кожної v_i = v_O + ω × ρ_i", sp.Eq(sp.Symbol(r"\mathbf{Q}"), sp.Symbol(r"\sum_i m_i (\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i)")))
+    d.step(
+        "та сама сума дорівнює m (v_O + ω × ρ_C), де ρ_C = Σ m_i ρ_i / m (перевірено покомпонентно)",
+        sp.Eq(sp.Symbol(r"\mathbf{Q}"), sp.Symbol(r"m(\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_C)")),
+        check=sp.Eq(q_sum, m * (v_o + w.cross(rho_c))),
+    )
+    return d
+
+
+def derive_inertia_matrix():
+    """(1.5)–(1.9): ρ × (ω × ρ) = (ρ²E − ρρᵀ)ω, whence the axial moments (1.6) and products of inertia (1.7)."""
+    import sympy as sp
+
+    from .derivation import Derivation
+
+    x, y, z = sp.symbols("x y z")
+    rho = sp.Matrix([x, y, z])
+    w = sp.Matrix(sp.symbols("omega_x omega_y omega_z"))
+    inertia_density = (rho.dot(rho)) * sp.eye(3) - rho * rho.T
+    d = Derivation("Обертальна частина моменту імпульсу (1.5)–(1.9)")
+    d.step("подвійний векторний добуток для одного елемента маси dm", sp.Eq(rho.cross(w.cross(rho)), inertia_density * w), check=True)
+    d.step("матриця під інтегралом: на діагоналі — (1.6), поза нею — відцентрові моменти (1.7) зі знаком «мінус»", inertia_density)
+    d.step(
+        "матриця симетрична, тож I_OP = I_OPᵀ для будь-якого тіла",
+        sp.Eq(sp.Symbol("I_{OP}"), sp.Symbol("I_{OP}^{T}")),
+        check=sp.Eq(inertia_density, inertia_density.T, evaluate=False),
+    )
+    return d
+
+
+def derive_kinetic_energy(n: int = 2):
+    """(1.10): ½ Σ m_i v_i² = ½ (v_O·Q + ω·K_O) for a rigid body, checked by sympy for n points."""
+    import sympy as sp
+
+    from .derivation import Derivation
+
+    masses, rhos, v_o, w = _symbolic_points(n)
+    vs = [v_o + w.cross(r) for r in rhos]
+    T_direct = sum(mi * v.dot(v) for mi, v in zip(masses, vs)) / 2
+    Q = sum((mi * v for mi, v in zip(masses, vs)), sp.zeros(3, 1))
+    K = sum((mi * r.cross(v) for mi, r, v in zip(masses, rhos, vs)), sp.zeros(3, 1))
+    d = Derivation(f"Кінетична енергія тіла з {n} точок (1.10)")
+    d.step("означення: половина суми m_i v_i², v_i = v_O + ω × ρ_i", sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\sum_i m_i \mathbf{v}_i\cdot\mathbf{v}_i")))
+    d.step(
+        "v_i·v_i = v_i·v_O + v_i·(ω × ρ_i), а v_i·(ω × ρ_i) = ω·(ρ_i × v_i); підсумовуючи, дістаємо (1.10) (перевірено в координатах)",
+        sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\left(\mathbf{v}_O\cdot\mathbf{Q} + \boldsymbol{\omega}\cdot\mathbf{K}_O\right)")),
+        check=sp.Eq(T_direct, (v_o.dot(Q) + w.dot(K)) / 2),
+    )
+    return d
+
+
+def compare_with_definitions(body: PointMasses, v_pole, omega, r_pole) -> list[tuple[str, np.ndarray, np.ndarray]]:
+    """Each formula of section 1.1 beside the sum over the body's points that defines the quantity.
+
+    Returns ``(name, by formula, by definition)`` triples for Q (1.1), K_O (1.4), K_S (1.3) and T (1.10).
+
+    Examples
+    --------
+    >>> body = PointMasses([1.0, 2.0], [[0, 0, 1], [1, 0, 0]])
+    >>> rows = compare_with_definitions(body, [1, 0, 0], [0, 0, 2], [0, 3, 0])
+    >>> all(np.allclose(a, b) for _, a, b in rows)
+    True
+    """
+    v_pole, omega, r_pole = _vec(v_pole, "v_pole"), _vec(omega, "omega"), _vec(r_pole, "r_pole")
+    v = body.point_velocities(v_pole, omega)
+    m, rho = body.masses, body.positions
+    Q = momentum(body.mass, v_pole, omega, body.center_of_mass)
+    K_O = angular_momentum_about_pole(body.mass, body.center_of_mass, v_pole, body.inertia_matrix(), omega)
+    K_S = angular_momentum_about(r_pole, Q, K_O)
+    T = kinetic_energy(v_pole, Q, omega, K_O)
+    return [
+        ("Q (1.1)", Q, m @ v),
+        ("K_O (1.4)", K_O, np.sum(m[:, None] * np.cross(rho, v), axis=0)),
+        ("K_S (1.3)", K_S, np.sum(m[:, None] * np.cross(r_pole + rho, v), axis=0)),
+        ("T (1.10)", np.array([T]), np.array([0.5 * np.sum(m * np.einsum("ij,ij->i", v, v))])),
+    ]

@@ -144,8 +144,16 @@ class Formula:
             )
         return result.to(self.unit)
 
-    def substitution_latex(self, values: dict, units: dict | None = None) -> str:
-        """The right-hand side with every parameter replaced by its value and unit."""
-        units = units or {}
-        names = {s: r"\left(" + quantity_latex(values[s.name], units.get(s.name)) + r"\right)" for s in self.parameters}
-        return sp.latex(self.expr, symbol_names=names)
+    def substitution_latex(self, values: dict) -> str:
+        """The right-hand side with every parameter replaced by its value in SI units.
+
+        SI throughout, so that the arithmetic of the substitution can be followed by hand.
+        """
+        names = {}
+        for s in self.parameters:
+            q = values[s.name].to_base_units()
+            text = quantity_latex(q)
+            names[s] = rf"\left({text}\right)" if (not q.dimensionless or r"\cdot" in text) else text
+        out = sp.latex(self.expr, symbol_names=names)
+        # sympy parenthesises a power's base that contains "^"; do not double our own parentheses
+        return out.replace(r"\left(\left(", r"\left(").replace(r"\right)\right)", r"\right)")

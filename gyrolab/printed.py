@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import re
+import sys
 from dataclasses import dataclass
 
 __all__ = ["PrintedNumber", "parse_printed"]
@@ -79,7 +80,8 @@ class PrintedNumber:
         """True when ``x`` rounds to this printed number (within half a unit of the last digit)."""
         if not math.isfinite(x):
             return False
-        return abs(x - self.value) <= 0.5 * self.ulp * (1 + _EDGE)
+        slack = 0.5 * self.ulp * (1 + _EDGE) + 4 * sys.float_info.epsilon * max(abs(x), abs(self.value))
+        return abs(x - self.value) <= slack
 
     @property
     def significant(self) -> int:

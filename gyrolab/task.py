@@ -19,7 +19,7 @@ ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, eart
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Mapping
 
 import pint
@@ -28,7 +28,6 @@ import sympy as sp
 from .formula import Formula, quantity_latex
 from .printed import PrintedNumber
 from .tables import read_table
-from .units import ureg
 
 __all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable"]
 
@@ -54,14 +53,13 @@ class Step:
     values: Mapping[str, pint.Quantity]
     result: pint.Quantity
     display_unit: str | None = None
-    units: Mapping[str, str] = field(default_factory=dict)
 
     def latex(self) -> str:
         """``T_m = 2π√(L/g) = 2π√(1 м / 9.806 м/с²) = 2.006 с``."""
         f = self.formula
         return (
             f"{sp.latex(f.lhs)} = {sp.latex(f.expr)} = "
-            f"{f.substitution_latex(self.values, self.units)} = {quantity_latex(self.result, self.display_unit)}"
+            f"{f.substitution_latex(self.values)} = {quantity_latex(self.result, self.display_unit)}"
         )
 
 
@@ -102,7 +100,6 @@ class Calculation:
         self._given: list[Given] = []
         self._steps: list[Step] = []
         self._values: dict[str, pint.Quantity] = {}
-        self._units: dict[str, str] = {}
 
     def give(self, symbol: str, description_uk: str, value: pint.Quantity, display_unit: str | None = None) -> None:
         """Record a given datum (an override of the same name replaces it)."""
@@ -112,15 +109,13 @@ class Calculation:
             display_unit = str(value.units)
         self._given.append(Given(symbol, description_uk, value, display_unit))
         self._values[symbol] = value
-        self._units[symbol] = display_unit
 
     def apply(self, formula: Formula, display_unit: str | None = None) -> pint.Quantity:
         """Evaluate ``formula`` on the values known so far, record the step, return the result."""
         needed = {s.name: self._values[s.name] for s in formula.parameters if s.name in self._values}
         result = formula.evaluate(**needed)
-        self._steps.append(Step(formula, needed, result, display_unit, dict(self._units)))
+        self._steps.append(Step(formula, needed, result, display_unit))
         self._values[formula.symbol] = result
-        self._units[formula.symbol] = display_unit or formula.unit
         return result
 
     def solution(self, task_id: str, variant: str) -> Solution:

@@ -1,0 +1,47 @@
+# Jupyter Book 1 configuration. The book root is the repository root; the pages live in book/.
+title: "Гіроскопічні чутливі елементи: робочий зошит"
+author: "gyrolab — за методичними вказівками Ю.Ф. Лазарєва «Основи теорії чутливих елементів систем орієнтації» (НТУУ «КПІ», 2015)"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns:
+  - _build
+  - .venv
+  - "**.ipynb_checkpoints"
+  - gyrolab
+  - tests
+  - benchmarks
+  - .ci
+  - README.md
+  - "*.egg-info"
+  - .pytest_cache
+  - .jupyter_cache
+
+execute:
+  execute_notebooks: force   # every build runs every notebook
+  allow_errors: false
+  raise_on_error: true       # an exception in a cell fails the build
+  timeout: 120               # seconds per cell; chapter notebooks run in seconds
+  stderr_output: error       # a warning printed by a notebook fails the build too
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+  myst_dmath_double_inline: true
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  home_page_in_navbar: true
+  extra_footer: "Числа й формули обчислює бібліотека gyrolab; надруковані відповіді книги — лише для порівняння."
+
+launch_buttons:
+  notebook_interface: jupyterlab
+
+sphinx:
+  config:
+    language: uk
+    html_show_copyright: true
+    nb_merge_streams: true

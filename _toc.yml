@@ -1,0 +1,7 @@
+# Table of contents: only pages that exist.
+format: jb-book
+root: book/index
+chapters:
+  - file: book/chapter1
+  - file: book/appendix_planets
+  - file: book/errata

@@ -1,0 +1,76 @@
+"""Symbolic derivations shown step by step: each step is a sentence and a sympy relation.
+
+A :class:`Derivation` is built by gyrolab (never typed into a notebook) and
+*verified* when built: a step marked ``check=True`` must simplify to an identity,
+otherwise :class:`DerivationError` is raised.
+
+Examples
+--------
+>>> import sympy as sp
+>>> x = sp.Symbol("x")
+>>> d = Derivation("demo")
+>>> d.step("розкриваємо дужки", sp.Eq((x + 1) ** 2, x**2 + 2 * x + 1), check=True)
+>>> print(repr(d))
+demo
+  розкриваємо дужки: Eq((x + 1)**2, x**2 + 2*x + 1)  [перевірено]
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+__all__ = ["Derivation", "DerivationError"]
+
+
+class DerivationError(AssertionError):
+    """A step that claims an identity does not simplify to one."""
+
+
+class Derivation:
+    """A titled sequence of steps (text, sympy expression or relation)."""
+
+    def __init__(self, title: str):
+        self.title = title
+        self.steps: list[tuple[str, object, bool]] = []
+
+    def step(self, text: str, expr, check=False) -> None:
+        """Add a step.
+
+        ``check=True`` verifies ``expr`` itself (an ``Eq``); ``check=<Eq>`` verifies that
+        relation instead (e.g. the component form behind a compact vector formula that is shown).
+        """
+        relation = expr if check is True else (check if check is not False else None)
+        if relation is not None:
+            if relation is sp.true:
+                relation = None
+            elif not isinstance(relation, sp.Equality):
+                raise TypeError(f"step {text!r}: only an Eq can be checked, got {type(relation).__name__}")
+        if relation is not None:
+            diff = sp.simplify(sp.expand(relation.lhs - relation.rhs))
+            if isinstance(diff, sp.MatrixBase):
+                ok = diff.is_zero_matrix
+            else:
+                ok = diff == 0
+            if not ok:
+                raise DerivationError(f"{self.title}: step {text!r} is not an identity; difference {diff}")
+        self.steps.append((text, expr, check is not False))
+
+    def _latex(self, expr) -> str:
+        if isinstance(expr, str):
+            return expr
+        if isinstance(expr, sp.Equality):
+            return f"{sp.latex(expr.lhs)} = {sp.latex(expr.rhs)}"
+        return sp.latex(expr)
+
+    def _repr_markdown_(self) -> str:
+        lines = [f"**{self.title}**", ""]
+        for text, expr, check in self.steps:
+            mark = " ✓" if check else ""
+            lines += [f"{text}{mark}", "", f"$$ {self._latex(expr)} $$", ""]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        lines = [self.title]
+        for text, expr, check in self.steps:
+            shown = expr if isinstance(expr, str) else sp.sstr(expr)
+            lines.append(f"  {text}: {shown}" + ("  [перевірено]" if check else ""))
+        return "\n".join(lines)

@@ -1,0 +1,201 @@
+"""Rendering for the notebooks and the CLI: worked solutions and answer-comparison tables.
+
+Objects here have a rich representation (Markdown with LaTeX, or HTML) for
+Jupyter and the built book, and a plain-text one that nbval compares and the
+command line prints.
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> view = SolutionView(get_task("1.3"), get_task("1.3").solve("solid_ball"))
+>>> print(repr(view).splitlines()[0])
+Задача 1.3 — суцільна куля
+>>> table = ComparisonTable(get_task("1.3"))
+>>> print(repr(table))
+Задача 1.3: порівняння з відповідями книги
+варіант        величина  книга  наше   стан
+суцільна куля  K_C       2e-3   2e-3   збігається
+суцільна куля  T         7e-2   7e-2   збігається
+"""
+from __future__ import annotations
+
+import html
+import re
+
+import sympy as sp
+
+from .check import Comparison, compare_task, verify_task
+from .formula import quantity_latex
+from .task import Solution, Task
+from .units import magnitude_in, ureg, unit_text
+
+__all__ = ["SolutionView", "ComparisonTable", "printed_unit_text", "STATUS_UK", "erratum_anchor"]
+
+#: Ukrainian names of the checker's statuses.
+STATUS_UK = {
+    "agrees": "збігається",
+    "erratum": "похибка книги",
+    "MISMATCH": "НЕ ЗБІГАЄТЬСЯ",
+    "STALE ERRATUM": "ЗАСТАРІЛА ПОХИБКА",
+}
+
+_SUP = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def printed_unit_text(unit: str) -> str:
+    """A printed column unit in the book's style: ``"1e37 kg*m^2"`` → ``"10³⁷ кг·м²"``.
+
+    >>> printed_unit_text("1e37 kg*m^2"), printed_unit_text("min")
+    ('10³⁷ кг·м²', 'хв')
+    """
+    m = re.match(r"^\s*1e(?P<exp>[-+]?\d+)\s+(?P<unit>.+)$", unit)
+    if m:
+        return f"10{m.group('exp').lstrip('+').translate(_SUP)} {unit_text(m.group('unit'))}"
+    return unit_text(unit)
+
+
+def erratum_anchor(erratum_id: str) -> str:
+    """HTML id of an erratum on the errata page."""
+    return "erratum-" + re.sub(r"[^a-z0-9]+", "-", erratum_id.lower()).strip("-")
+
+
+def _variant_label(task: Task, variant: str) -> str:
+    return task.variant_labels.get(variant, variant)
+
+
+class SolutionView:
+    """A worked solution: given data, steps (formula = substitution = result), results vs the book."""
+
+    def __init__(self, task: Task, solution: Solution):
+        self.task = task
+        self.solution = solution
+        answers = task.printed_answers().get(solution.variant, {})
+        self.comparisons = {c.quantity: c for c in compare_task_variant(task, solution, answers)}
+
+    def _title(self) -> str:
+        return f"Задача {self.task.id} — {_variant_label(self.task, self.solution.variant)}"
+
+    def _repr_markdown_(self) -> str:
+        s = self.solution
+        lines = [f"**{self._title()}**", "", "*Дано:*", ""]
+        for g in s.given:
+            lines.append(f"- {g.description_uk}: ${g.latex()}$")
+        lines += ["", "*Розв'язання:*", ""]
+        for step in s.steps:
+            desc = step.formula.description_uk
+            ref = f" ({step.formula.ref})" if step.formula.ref else ""
+            lines += [f"{desc}{ref}:", "", f"$$ {step.latex()} $$", ""]
+        if self.comparisons:
+            lines += ["*Порівняння з відповіддю книги:*", "", "| величина | наше | книга | стан |", "|---|---|---|---|"]
+            for q in self.task.quantities:
+                c = self.comparisons.get(q.name)
+                if c is None:
+                    continue
+                unit = printed_unit_text(c.unit)
+                lines.append(f"| {q.label_uk} | {c.ours_text} {unit} | {c.printed.text} {unit} | {_status_md(c)} |")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        s = self.solution
+        lines = [self._title(), "Дано:"]
+        for g in s.given:
+            lines.append(f"  {g.symbol} = {_plain(g.value, g.display_unit)}  ({g.description_uk})")
+        lines.append("Розв'язання:")
+        for step in s.steps:
+            lines.append(f"  {step.formula.symbol} = {sp.sstr(step.formula.expr)} = {_plain(step.result, step.display_unit)}")
+        for q in self.task.quantities:
+            c = self.comparisons.get(q.name)
+            if c is not None:
+                lines.append(f"  {q.name}: наше {c.ours_text}, книга {c.printed.text} [{printed_unit_text(c.unit)}] — {STATUS_UK[c.status]}")
+        return "\n".join(lines)
+
+
+def _plain(q, unit=None) -> str:
+    if unit:
+        q = q.to(unit)
+    return f"{float(q.magnitude):.5g} {unit_text(q.units)}".strip()
+
+
+def compare_task_variant(task: Task, solution: Solution, answers: dict) -> list[Comparison]:
+    """Comparisons for one solved variant (the checker's rows for that variant)."""
+    if not answers:
+        return []
+    return [c for c in compare_task(task) if c.variant == solution.variant]
+
+
+def _status_md(c: Comparison) -> str:
+    text = STATUS_UK[c.status]
+    if c.erratum is not None:
+        return f'<a href="errata.html#{erratum_anchor(c.erratum.id)}">{text}: {html.escape(c.erratum.cause)}</a>'
+    return text
+
+
+class ComparisonTable:
+    """Every variant of a task beside the book's printed answers; raises if a mismatch is unexplained.
+
+    Parameters
+    ----------
+    task : Task
+    strict : bool
+        When true (the default), construction runs the checker and raises
+        :class:`~gyrolab.check.AnswerMismatch` on an unexplained mismatch or a stale erratum.
+    """
+
+    def __init__(self, task: Task, strict: bool = True):
+        self.task = task
+        self.rows = verify_task(task) if strict else compare_task(task)
+
+    def _columns(self):
+        return ["варіант", "величина", "книга", "наше", "стан"]
+
+    def _cells(self, c: Comparison):
+        return [_variant_label(self.task, c.variant), c.quantity, c.printed.text, c.ours_text, STATUS_UK[c.status]]
+
+    def __repr__(self) -> str:
+        table = [self._columns()] + [self._cells(c) for c in self.rows]
+        widths = [max(len(r[i]) for r in table) for i in range(len(table[0]))]
+        lines = [f"Задача {self.task.id}: порівняння з відповідями книги"]
+        for r in table:
+            lines.append("  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip())
+        return "\n".join(lines)
+
+    def _repr_html_(self) -> str:
+        units = {c.quantity: printed_unit_text(c.unit) for c in self.rows}
+        names = {q.name: q.label_uk for q in self.task.quantities}
+        variants = list(dict.fromkeys(c.variant for c in self.rows))
+        quantities = list(dict.fromkeys(c.quantity for c in self.rows))
+        by = {(c.variant, c.quantity): c for c in self.rows}
+        head = "".join(
+            f'<th colspan="2">{html.escape(names[q])}<br><small>{html.escape(q)}, {html.escape(units[q])}</small></th>'
+            for q in quantities
+        )
+        sub = "".join("<th>книга</th><th>наше</th>" for _ in quantities)
+        body = []
+        for v in variants:
+            cells = []
+            for q in quantities:
+                c = by.get((v, q))
+                if c is None:
+                    cells.append("<td></td><td></td>")
+                    continue
+                ours = html.escape(c.ours_text)
+                if c.status == "erratum":
+                    ours = (
+                        f'<a href="errata.html#{erratum_anchor(c.erratum.id)}" title="{html.escape(c.erratum.cause)}">'
+                        f"<b>{ours}</b>&nbsp;†</a>"
+                    )
+                elif c.status != "agrees":
+                    ours = f"<b>{ours} ({STATUS_UK[c.status]})</b>"
+                cls = {"agrees": "gl-agree", "erratum": "gl-erratum"}.get(c.status, "gl-bad")
+                cells.append(f"<td>{html.escape(c.printed.text)}</td><td class='{cls}'>{ours}</td>")
+            body.append(f"<tr><th>{html.escape(_variant_label(self.task, v))}</th>{''.join(cells)}</tr>")
+        n_err = sum(c.status == "erratum" for c in self.rows)
+        caption = (
+            f"Задача {self.task.id}: {len(self.rows)} надрукованих відповідей, "
+            f"{len(self.rows) - n_err} збігаються з нашими, {n_err} — похибки книги (†, посилання на сторінку похибок)"
+        )
+        return (
+            f'<table class="gl-compare"><caption>{html.escape(caption)}</caption>'
+            f'<thead><tr><th rowspan="2">варіант</th>{head}</tr><tr>{sub}</tr></thead>'
+            f"<tbody>{''.join(body)}</tbody></table>"
+        )

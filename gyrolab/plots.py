@@ -1,0 +1,95 @@
+"""Figures of the book (matplotlib); every number plotted comes from gyrolab.
+
+Each function returns a :class:`matplotlib.figure.Figure` and does not call
+``plt.show()``, so notebooks display it and tests can inspect it.
+
+Examples
+--------
+>>> fig = low_orbit_period_vs_density()
+>>> len(fig.axes[0].collections) >= 1
+True
+"""
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from .chapter1 import low_orbit_period, low_orbit_period_from_density, solve_rolling
+from .planets import all_planets, gravitational_constant
+from .units import Q_
+
+__all__ = ["low_orbit_period_vs_density", "rolling_energy_split", "planet_on_density_plot"]
+
+
+#: Label offsets (points) that keep the crowded planet names apart.
+_LABEL_OFFSETS = {"uranus": (-4, 6), "jupiter": (5, -10), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -11)}
+
+
+def low_orbit_period_vs_density(highlight: str | None = None, source: str = "practicum") -> Figure:
+    """Low-orbit period of every planet against its mean density, with the law T_c = √(3π/(γρ)).
+
+    Parameters
+    ----------
+    highlight : str, optional
+        Planet id to mark (the reader's variant).
+    source : {"practicum", "formula_sheet"}
+        Which planet table to plot.
+    """
+    planets = all_planets(source)
+    gamma = gravitational_constant()
+    rho = np.array([p.mean_density.to("kg/m^3").magnitude for p in planets])
+    period = np.array(
+        [low_orbit_period.evaluate(R=p.radius, g=p.gravity).to("min").magnitude for p in planets]
+    )
+    grid = np.geomspace(rho.min() * 0.8, rho.max() * 1.2, 100)
+    law = low_orbit_period_from_density.evaluate(rho=Q_(grid, "kg/m^3"), gamma=gamma).to("min").magnitude
+
+    fig = Figure(figsize=(6.4, 4.2), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot(grid, law, color="0.4", lw=1.5, label=r"закон $T_c=\sqrt{3\pi/(\gamma\rho)}$")
+    ax.scatter(rho, period, color="C0", zorder=3, label=r"$T_c = 2\pi\sqrt{R/g}$ з таблиці")
+    for p, x, y in zip(planets, rho, period):
+        offset = _LABEL_OFFSETS.get(p.id, (4, 4))
+        ax.annotate(p.name_uk, (x, y), textcoords="offset points", xytext=offset, fontsize=8, ha="left" if offset[0] >= 0 else "right")
+        if p.id == highlight:
+            ax.scatter([x], [y], s=160, facecolors="none", edgecolors="C3", lw=2, zorder=4, label=p.name_uk)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("середня густина ρ, кг/м³")
+    ax.set_ylabel("період низького супутника $T_c$, хв")
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    return fig
+
+
+def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
+    """Kinetic energy of tasks 1.3–1.5 split into translation and rotation, as fractions of the total."""
+    from .chapter1 import _rolling_data
+
+    fig = Figure(figsize=(6.4, 3.2), layout="constrained")
+    ax = fig.add_subplot()
+    labels, trans, rot = [], [], []
+    for task_id in ("1.3", "1.4", "1.5"):
+        data = _rolling_data(task_id)
+        data["speed"] = speed
+        s = solve_rolling(task_id, **data)
+        total = s.results["T"].to("J").magnitude
+        labels.append(f"{task_id}")
+        trans.append(s.results["T_1"].to("J").magnitude / total)
+        rot.append(s.results["T_2"].to("J").magnitude / total)
+    y = np.arange(len(labels))
+    ax.barh(y, trans, color="C0", label="поступальний рух $T_1$")
+    ax.barh(y, rot, left=trans, color="C1", label="обертання $T_2$")
+    for yi, a, b in zip(y, trans, rot):
+        ax.text(a / 2, yi, f"{a:.0%}", ha="center", va="center", color="white")
+        ax.text(a + b / 2, yi, f"{b:.0%}", ha="center", va="center", color="white")
+    ax.set_yticks(y, ["1.3 суцільна куля", "1.4 порожня куля", "1.5 велосипед"])
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("частка повної кінетичної енергії")
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=2, fontsize=8, frameon=False)
+    return fig
+
+
+def planet_on_density_plot(task, solution) -> Figure:
+    """Renderer for a planet picker: the low-orbit plot with the chosen planet marked."""
+    return low_orbit_period_vs_density(highlight=solution.variant)

@@ -1,0 +1,188 @@
+"""Book pages generated from data: the planet tables side by side, their self-consistency, the errata.
+
+Each report has an HTML representation for the book and a plain-text one that
+nbval compares.
+
+Examples
+--------
+>>> print(repr(PlanetSourcesTable()).splitlines()[0])
+Параметри планет: додаток практикуму (П) і опорний конспект (К); * — значення різняться
+>>> len(ErrataReport().answer_rows) > 0
+True
+"""
+from __future__ import annotations
+
+import html
+
+from .check import compare_task
+from .display import STATUS_UK, erratum_anchor, printed_unit_text
+from .errata import answer_errata, text_checks, text_errata
+from .planets import _FIELDS, all_planets, compare_sources, density_from_mass, get_planet, surface_gravity_from_mass
+from .tables import read_table
+from .tasks import get_task
+
+__all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "ErrataReport"]
+
+_FIELD_UK = {
+    "radius": "радіус поверхні",
+    "mean_density": "середня густина",
+    "mass": "маса",
+    "gravity": "прискорення вільного падіння",
+    "rotation_period_days": "період власного обертання",
+    "rotation_period": "період власного обертання",
+    "orbit_radius": "радіус орбіти",
+    "orbital_period_days": "період обігу",
+    "orbital_period": "період обігу",
+}
+
+
+def _text_table(rows) -> str:
+    widths = [max(len(str(r[i])) for r in rows) for i in range(len(rows[0]))]
+    return "\n".join("  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows)
+
+
+def _html_table(header, rows, marks=None, caption="") -> str:
+    marks = marks or set()
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
+    body = []
+    for i, r in enumerate(rows):
+        cells = "".join(
+            f"<td class='gl-diff'><b>{html.escape(str(c))}</b></td>" if (i, j) in marks else f"<td>{html.escape(str(c))}</td>"
+            for j, c in enumerate(r)
+        )
+        body.append(f"<tr>{cells}</tr>")
+    cap = f"<caption>{html.escape(caption)}</caption>" if caption else ""
+    return f"<table class='gl-table'>{cap}<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+
+
+class PlanetSourcesTable:
+    """Every planet parameter as the practicum's appendix (П) and the formula sheet (К) print it."""
+
+    def __init__(self):
+        self.differences = {(d.planet, d.field) for d in compare_sources()}
+        self.header = ["планета", "параметр", "одиниця П", "П", "одиниця К", "К", ""]
+        self.rows, self.marks = [], set()
+        pr, fs = read_table("planets_practicum.csv"), read_table("planets_formula_sheet.csv")
+        for p in all_planets("practicum"):
+            q = get_planet(p.id, "formula_sheet")
+            for f in _FIELDS:
+                differs = (p.id, f) in self.differences
+                self.rows.append(
+                    [p.name_uk, _FIELD_UK[f], printed_unit_text(pr.unit(f)), p.printed[f], printed_unit_text(fs.unit(f)), q.printed[f], "*" if differs else ""]
+                )
+                if differs:
+                    i = len(self.rows) - 1
+                    self.marks |= {(i, 3), (i, 5), (i, 6)}
+
+    def __repr__(self):
+        title = "Параметри планет: додаток практикуму (П) і опорний конспект (К); * — значення різняться"
+        return title + "\n" + _text_table([self.header] + self.rows)
+
+    def _repr_html_(self):
+        n = len(self.differences)
+        return _html_table(self.header, self.rows, self.marks, f"Значення, що різняться ({n}), виділено")
+
+
+class PlanetConsistencyTable:
+    """Each table checked against itself: γM/R² vs the printed g, M/(4/3πR³) vs the printed ρ, days vs seconds."""
+
+    def __init__(self, source: str = "practicum"):
+        self.source = source
+        self.header = ["планета", "g надр., м/с²", "γM/R², м/с²", "ρ надр., кг/м³", "M/(4/3πR³), кг/м³", "період обігу: доби/секунди"]
+        self.rows = []
+        for p in all_planets(source):
+            ratio = float((p.orbital_period_days / p.orbital_period).to(""))
+            self.rows.append(
+                [
+                    p.name_uk,
+                    p.printed["gravity"],
+                    f"{surface_gravity_from_mass(p).magnitude:.3f}",
+                    p.printed["mean_density"],
+                    f"{density_from_mass(p).magnitude:.0f}",
+                    f"{ratio:.4f}",
+                ]
+            )
+
+    def __repr__(self):
+        return f"Самоузгодженість таблиці ({self.source})\n" + _text_table([self.header] + self.rows)
+
+    def _repr_html_(self):
+        return _html_table(self.header, self.rows, caption=f"Таблиця «{self.source}», перевірена сама собою")
+
+
+class ErrataReport:
+    """The errata page: printed answers that are wrong, and wrong formulas, claims and data of the seeds.
+
+    Every answer erratum is re-verified by the checker while the report is built,
+    every text erratum by its check function, whose computed evidence the report shows.
+    """
+
+    def __init__(self, chapter: str | None = None):
+        self.chapter = chapter
+        errata = [e for e in answer_errata() if chapter is None or str(e.chapter) == chapter]
+        compared = {}
+        for task_id in dict.fromkeys(e.task for e in errata):
+            for c in compare_task(get_task(task_id)):
+                compared[(c.task, c.variant, c.quantity)] = c
+        self.answer_rows = []
+        for e in errata:
+            c = compared[(e.task, e.variant, e.quantity)]
+            if c.status != "erratum":
+                raise AssertionError(f"erratum {e.id} does not reproduce: {c.erratum_problem or c.status}")
+            task = get_task(e.task)
+            self.answer_rows.append((e, c, task.variant_labels.get(e.variant, e.variant), task.quantity(e.quantity).label_uk))
+        checks = text_checks()
+        self.text_rows = []
+        for t in text_errata():
+            if chapter is not None and t.chapter != chapter:
+                continue
+            if t.id not in checks:
+                raise AssertionError(f"text erratum {t.id} has no check function")
+            self.text_rows.append((t, checks[t.id]()))
+
+    def __repr__(self):
+        lines = ["Похибки у надрукованих відповідях:"]
+        for e, c, variant, label in self.answer_rows:
+            lines.append(f"  {e.id}: задача {e.task}, {variant}, {e.quantity}: книга {e.printed}, наше {c.ours_text} — {e.cause}")
+        lines.append("Похибки в тексті й даних:")
+        for t, evidence in self.text_rows:
+            lines.append(f"  {t.id} ({t.where}): {t.cause}")
+        return "\n".join(lines)
+
+    def _repr_html_(self):
+        out = []
+        by_chapter: dict = {}
+        for row in self.answer_rows:
+            by_chapter.setdefault(str(row[0].chapter), []).append(row)
+        for chapter, rows in by_chapter.items():
+            out.append(f"<h3>Розділ {html.escape(chapter)}: надруковані відповіді</h3>")
+            out.append(
+                "<table class='gl-table'><thead><tr><th>№</th><th>задача, варіант</th><th>величина</th>"
+                "<th>книга</th><th>наше</th><th>причина</th><th>доказ</th></tr></thead><tbody>"
+            )
+            for e, c, variant, label in rows:
+                unit = html.escape(printed_unit_text(c.unit))
+                out.append(
+                    f"<tr id='{erratum_anchor(e.id)}'><td>{html.escape(e.id)}</td><td>{html.escape(e.task)}, {html.escape(variant)}</td>"
+                    f"<td>{html.escape(label)} ({html.escape(e.quantity)})</td><td>{html.escape(e.printed)} {unit}</td>"
+                    f"<td><b>{html.escape(c.ours_text)}</b> {unit}</td><td>{html.escape(e.cause)}</td><td>{html.escape(e.evidence)}</td></tr>"
+                )
+            out.append("</tbody></table>")
+        groups: dict = {}
+        for t, evidence in self.text_rows:
+            groups.setdefault(t.chapter, []).append((t, evidence))
+        for chapter, rows in groups.items():
+            title = "Додаток: дані планет" if chapter == "appendix" else f"Розділ {chapter}: теорія"
+            out.append(f"<h3>{html.escape(title)}</h3>")
+            out.append(
+                "<table class='gl-table'><thead><tr><th>№</th><th>де</th><th>надруковано</th><th>правильно</th>"
+                "<th>причина</th><th>доказ</th><th>обчислено gyrolab</th></tr></thead><tbody>"
+            )
+            for t, evidence in rows:
+                out.append(
+                    f"<tr id='{erratum_anchor(t.id)}'><td>{html.escape(t.id)}</td><td>{html.escape(t.where)}</td><td>{html.escape(t.printed)}</td>"
+                    f"<td>{html.escape(t.corrected)}</td><td>{html.escape(t.cause)}</td><td>{html.escape(t.evidence)}</td>"
+                    f"<td>{html.escape(evidence)}</td></tr>"
+                )
+            out.append("</tbody></table>")
+        return "\n".join(out)

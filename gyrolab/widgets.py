@@ -1,0 +1,110 @@
+"""A variant picker for any task: a dropdown of variants above the rendered solution.
+
+The picker's logic does not need a browser: :meth:`VariantPicker.show` is what
+the dropdown's callback calls, and tests call it (or set ``dropdown.value``)
+directly.  An exception while solving or rendering is shown in the output area
+*and re-raised*; it is never swallowed (ipywidgets' ``Output`` context manager
+would swallow it, so the picker does not render inside one).
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> picker = VariantPicker(get_task("1.1"), initial="moon")
+>>> picker.variant
+'moon'
+>>> picker.dropdown.value = "mars"
+>>> picker.variant, len(picker.output.outputs)
+('mars', 1)
+"""
+from __future__ import annotations
+
+import html
+import io
+import time
+from typing import Callable
+
+import ipywidgets as widgets
+from IPython.display import HTML, Image
+
+from .display import SolutionView
+from .task import Solution, Task
+
+__all__ = ["VariantPicker", "picker"]
+
+
+class VariantPicker:
+    """Dropdown of a task's variants; choosing one renders its worked solution.
+
+    Parameters
+    ----------
+    task : Task
+    render : callable, optional
+        ``render(task, solution) -> displayable``; :class:`~gyrolab.display.SolutionView` by default.
+        A renderer may return a matplotlib figure; it is shown as an image.
+    initial : str, optional
+        The variant shown first (the task's first by default).
+    """
+
+    def __init__(self, task: Task, render: Callable[[Task, Solution], object] | None = None, initial=None):
+        self.task = task
+        self.render = render or SolutionView
+        self.error: BaseException | None = None
+        self.last_latency: float | None = None
+        first = task.check_variant(initial if initial is not None else task.variants[0])
+        self.dropdown = widgets.Dropdown(
+            options=[(task.variant_labels.get(v, v), v) for v in task.variants],
+            value=first,
+            description="Варіант:",
+        )
+        self.output = widgets.Output()
+        self.widget = widgets.VBox([self.dropdown, self.output])
+        self.show(first)
+        self.dropdown.observe(self._on_change, names="value")
+
+    @property
+    def variant(self) -> str:
+        return self.dropdown.value
+
+    def _on_change(self, change) -> None:
+        self.show(change["new"])
+
+    def show(self, variant) -> None:
+        """Solve and render ``variant`` into the output area; errors are displayed and re-raised."""
+        start = time.perf_counter()
+        try:
+            content = self.render(self.task, self.task.solve(variant))
+        except Exception as exc:
+            self.error = exc
+            self.output.outputs = ()
+            self.output.append_display_data(
+                HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {html.escape(f"{type(exc).__name__}: {exc}")}</div>')
+            )
+            raise
+        self.error = None
+        self.output.outputs = ()
+        self.output.append_display_data(_displayable(content))
+        self.last_latency = time.perf_counter() - start
+
+    def _ipython_display_(self):
+        from IPython.display import display
+
+        display(self.widget)
+
+
+def _displayable(content):
+    """A matplotlib figure becomes a PNG image (the same in a kernel, in tests and in saved widget state)."""
+    from matplotlib.figure import Figure
+
+    if isinstance(content, Figure):
+        buffer = io.BytesIO()
+        content.savefig(buffer, format="png", dpi=90)
+        return Image(data=buffer.getvalue(), format="png")
+    return content
+
+
+def picker(task_or_id, **kwargs) -> VariantPicker:
+    """A :class:`VariantPicker` for a task object or a task number (``picker("1.1")``)."""
+    from .tasks import get_task
+
+    task = get_task(task_or_id) if isinstance(task_or_id, str) else task_or_id
+    return VariantPicker(task, **kwargs)

@@ -1,0 +1,4 @@
+"""Shared test setup."""
+import matplotlib
+
+matplotlib.use("Agg")

@@ -1,0 +1,47 @@
+import pytest
+
+from gyrolab import get_task
+from gyrolab.errata import answer_errata, text_checks, text_errata
+from gyrolab.reports import ErrataReport
+from gyrolab.units import magnitude_in
+
+
+def test_every_text_erratum_has_a_check_and_it_passes():
+    checks = text_checks()
+    ids = {e.id for e in text_errata()}
+    assert ids == set(checks), "every text erratum needs exactly one check function"
+    for erratum_id, check in checks.items():
+        evidence = check()
+        assert isinstance(evidence, str) and evidence, erratum_id
+
+
+def test_errata_ids_unique_and_fields_filled():
+    ids = [e.id for e in answer_errata()] + [e.id for e in text_errata()]
+    assert len(ids) == len(set(ids))
+    for e in answer_errata():
+        assert e.cause and e.evidence and e.hypothesis, e.id
+
+
+@pytest.mark.parametrize("erratum_id", [e.id for e in answer_errata() if e.hypothesis == "typo"])
+def test_typo_errata_are_contradicted_by_the_books_own_row(erratum_id):
+    """A 'typo' J_o is refuted by the book's own H_o of the same row: printed H_o / ω_o agrees with our J_o."""
+    e = next(x for x in answer_errata() if x.id == erratum_id)
+    task = get_task(e.task)
+    assert e.quantity == "J_o"
+    answers = task.printed_answers()[e.variant]
+    sol = task.solve(e.variant)
+    H_printed, H_unit = answers["H_o"]
+    J_from_book = H_printed.value * magnitude_in(sol.result("H_o"), "kg*m^2/s") / magnitude_in(sol.result("H_o"), H_unit)
+    J_from_book /= sol.result("omega_o").to("rad/s").magnitude
+    J_printed, J_unit = answers["J_o"]
+    ours = magnitude_in(sol.result("J_o"), J_unit)
+    from_book = J_from_book / magnitude_in(sol.result("J_o"), "kg*m^2") * ours
+    assert J_printed.format_like(from_book) == e.ours
+
+
+def test_errata_report_renders_every_erratum_with_an_anchor():
+    report = ErrataReport()
+    html = report._repr_html_()
+    for e in answer_errata():
+        assert f"id='erratum-{e.id.lower().replace('.', '-').replace('_', '-')}'" in html
+    assert len(report.text_rows) == len(text_errata())

@@ -1,0 +1,51 @@
+import pytest
+
+from gyrolab import get_task
+from gyrolab.plots import planet_on_density_plot
+from gyrolab.widgets import VariantPicker, picker
+
+
+def _data(picker):
+    return picker.output.outputs[0]["data"]
+
+
+def test_switching_variant_rerenders():
+    p = picker("1.1")
+    assert p.variant == "mercury" and "Меркурій" in _data(p)["text/plain"]
+    p.dropdown.value = "neptune"
+    assert "Нептун" in _data(p)["text/plain"] and "Меркурій" not in _data(p)["text/plain"]
+    assert "text/markdown" in _data(p)
+    assert p.error is None and p.last_latency is not None
+
+
+def test_options_are_every_variant_with_ukrainian_labels():
+    p = picker(get_task("1.2"))
+    assert [v for _, v in p.dropdown.options] == list(get_task("1.2").variants)
+    assert ("Місяць", "moon") in p.dropdown.options
+
+
+def test_exception_in_callback_surfaces_and_is_shown():
+    def broken(task, solution):
+        if solution.variant == "mars":
+            raise RuntimeError("renderer broke on mars")
+        return "ok"
+
+    p = VariantPicker(get_task("1.1"), render=broken)
+    with pytest.raises(RuntimeError, match="renderer broke on mars"):
+        p.dropdown.value = "mars"
+    assert isinstance(p.error, RuntimeError)
+    assert "renderer broke on mars" in _data(p)["text/html"]
+    p.dropdown.value = "earth"  # recovers
+    assert p.error is None and _data(p)["text/plain"] == "'ok'"
+
+
+def test_bad_initial_variant():
+    with pytest.raises(ValueError, match="task 1.1 has no variant 'ceres'"):
+        picker("1.1", initial="ceres")
+
+
+def test_plot_picker_redraws_an_image():
+    p = picker("1.1", render=planet_on_density_plot, initial="earth")
+    first = _data(p)["image/png"]
+    p.dropdown.value = "saturn"
+    assert _data(p)["image/png"] != first
