@@ -215,13 +215,24 @@ def _planet_labels():
 
 
 
-TASK_1_1 = Task(
-    id="1.1",
-    title_uk="Маятник, момент інерції та власне обертання планети, низький супутник",
-    variants=PLANET_IDS,
-    variant_labels=_planet_labels(),
-    solver=solve_planet_spin,
-    quantities=(
+def _planet_task(task_id: str, title_uk: str, solver, quantities) -> Task:
+    """A task whose variants are the planets and whose answers are in answers_<id>.csv."""
+    return Task(
+        id=task_id,
+        title_uk=title_uk,
+        variants=PLANET_IDS,
+        variant_labels=_planet_labels(),
+        solver=solver,
+        quantities=quantities,
+        answers=AnswerTable(f"answers_{task_id.replace('.', '_')}.csv", key_column="planet"),
+    )
+
+
+TASK_1_1 = _planet_task(
+    "1.1",
+    "Маятник, момент інерції та власне обертання планети, низький супутник",
+    solve_planet_spin,
+    (
         Quantity("T_m", "період маятника L = 1 м", "s"),
         Quantity("J", "момент інерції планети", "kg*m^2"),
         Quantity("H", "власний кінетичний момент", "kg*m^2/s"),
@@ -229,21 +240,17 @@ TASK_1_1 = Task(
         Quantity("T_c", "період низького супутника", "min"),
         Quantity("L_c", "довжина маятника з періодом T_c", "km"),
     ),
-    answers=AnswerTable("answers_1_1.csv", key_column="planet"),
 )
 
-TASK_1_2 = Task(
-    id="1.2",
-    title_uk="Орбітальний рух планети",
-    variants=PLANET_IDS,
-    variant_labels=_planet_labels(),
-    solver=solve_planet_orbit,
-    quantities=(
+TASK_1_2 = _planet_task(
+    "1.2",
+    "Орбітальний рух планети",
+    solve_planet_orbit,
+    (
         Quantity("J_o", "орбітальний момент інерції", "kg*m^2"),
         Quantity("H_o", "орбітальний кінетичний момент", "kg*m^2/s"),
         Quantity("T_o", "кінетична енергія орбітального руху", "J"),
     ),
-    answers=AnswerTable("answers_1_2.csv", key_column="planet"),
 )
 
 _ROLLING_QUANTITIES = (
@@ -355,13 +362,16 @@ def derive_low_orbit_period():
     d.step("сила тяжіння врівноважує відцентрову силу на коловій орбіті радіуса R", balance)
     with_T = balance.subs(Vs, ws * Rs).subs(ws, 2 * sp.pi / Ts)
     d.step("V_c = ω_c R, ω_c = 2π/T_c", with_T)
-    (T_solution,) = sp.solve(with_T, Ts)
-    d.step("розв'язуємо відносно T_c", sp.Eq(Ts, T_solution))
+    T_squared = sp.cancel(with_T.rhs * Ts**2 / with_T.lhs)
+    T_solution = sp.sqrt(T_squared)
+    d.step("множимо обидві частини на T_c²/(mg) і добуваємо корінь", sp.Eq(Ts, T_solution))
+    d.step("перевірка: цей T_c задовольняє рівняння рівноваги", sp.Eq(with_T.lhs, with_T.rhs.subs(Ts, T_solution), evaluate=False), check=True)
     d.step("це формула низької орбіти gyrolab", sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False), check=True)
     via_density = sp.simplify(T_solution.subs(gs, gams * Ms / Rs**2).subs(Ms, rhos * sp.Rational(4, 3) * sp.pi * Rs**3))
     d.step("g = γM/R², M = (4/3)πρR³: радіус скорочується", sp.Eq(Ts, via_density))
     d.step("і це формула через густину", sp.Eq(via_density, low_orbit_period_from_density.expr.subs({rho: rhos, gamma: gams}), evaluate=False), check=True)
     Ls = sp.Symbol("L_c", positive=True)
-    (L_solution,) = sp.solve(sp.Eq(2 * sp.pi * sp.sqrt(Ls / gs), T_solution), Ls)
-    d.step("маятник з тим самим періодом: 2π√(L_c/g) = T_c дає L_c = R", sp.Eq(Ls, L_solution))
+    L_solution = sp.simplify(gs * (T_solution / (2 * sp.pi)) ** 2)
+    d.step("маятник з тим самим періодом: з 2π√(L_c/g) = T_c маємо L_c = g·(T_c/2π)², тобто L_c = R", sp.Eq(Ls, L_solution))
+    d.step("перевірка: маятник довжиною L_c має період T_c", sp.Eq(2 * sp.pi * sp.sqrt(L_solution / gs), T_solution, evaluate=False), check=True)
     return d

@@ -65,11 +65,17 @@ class Comparison:
         return self.status in ("agrees", "erratum")
 
 
-def compare_task(task: Task) -> list[Comparison]:
-    """Compare every printed answer of ``task`` with our solution (no exception on mismatch)."""
+def compare_task(task: Task, variants=None) -> list[Comparison]:
+    """Compare the printed answers of ``task`` (all variants, or only ``variants``) with our solutions.
+
+    No exception on a mismatch: see :func:`verify_task`.
+    """
     errata = {(e.variant, e.quantity): e for e in answer_errata() if e.task == task.id}
     rows = []
     for variant, answers in task.printed_answers().items():
+        if variants is not None and variant not in variants:
+            errata = {k: e for k, e in errata.items() if k[0] != variant}
+            continue
         solution = task.solve(variant)
         for q in task.quantities:
             if q.name not in answers:

@@ -25,6 +25,20 @@ class DerivationError(AssertionError):
     """A step that claims an identity does not simplify to one."""
 
 
+def _is_zero(expr) -> bool:
+    if isinstance(expr, sp.MatrixBase):
+        return all(e == 0 for e in expr)
+    return expr == 0
+
+
+def _reduce(diff):
+    """Zero test: rational functions by ``cancel`` (exact and fast), anything else by ``simplify``."""
+    cancel = diff.applyfunc(sp.cancel) if isinstance(diff, sp.MatrixBase) else sp.cancel(diff)
+    if _is_zero(cancel):
+        return cancel
+    return diff.applyfunc(sp.simplify) if isinstance(diff, sp.MatrixBase) else sp.simplify(diff)
+
+
 class Derivation:
     """A titled sequence of steps (text, sympy expression or relation)."""
 
@@ -45,12 +59,8 @@ class Derivation:
             elif not isinstance(relation, sp.Equality):
                 raise TypeError(f"step {text!r}: only an Eq can be checked, got {type(relation).__name__}")
         if relation is not None:
-            diff = sp.simplify(sp.expand(relation.lhs - relation.rhs))
-            if isinstance(diff, sp.MatrixBase):
-                ok = diff.is_zero_matrix
-            else:
-                ok = diff == 0
-            if not ok:
+            diff = _reduce(relation.lhs - relation.rhs)
+            if not _is_zero(diff):
                 raise DerivationError(f"{self.title}: step {text!r} is not an identity; difference {diff}")
         self.steps.append((text, expr, check is not False))
 

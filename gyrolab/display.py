@@ -120,7 +120,7 @@ def compare_task_variant(task: Task, solution: Solution, answers: dict) -> list[
     """Comparisons for one solved variant (the checker's rows for that variant)."""
     if not answers:
         return []
-    return [c for c in compare_task(task) if c.variant == solution.variant]
+    return compare_task(task, variants=(solution.variant,))
 
 
 def _status_md(c: Comparison) -> str:

@@ -105,10 +105,6 @@ class Formula:
     def lhs(self) -> sp.Symbol:
         return sp.Symbol(self.symbol)
 
-    def latex(self) -> str:
-        """``symbol = expr`` in LaTeX."""
-        return f"{sp.latex(self.lhs)} = {sp.latex(self.expr)}"
-
     def _label(self) -> str:
         return f"formula {self.symbol}" + (f" ({self.ref})" if self.ref else "")
 
@@ -144,16 +140,28 @@ class Formula:
             )
         return result.to(self.unit)
 
+    @cached_property
+    def _latex_template(self) -> str:
+        """The expression's LaTeX with each parameter as a placeholder token (typeset once, filled per call)."""
+        names = {s: f"\\gyrolabslot{{{i}}}" for i, s in enumerate(self.parameters)}
+        return sp.latex(self.expr, symbol_names=names)
+
+    @cached_property
+    def _expr_latex(self) -> str:
+        return sp.latex(self.expr)
+
+    def latex(self) -> str:
+        """``symbol = expr`` in LaTeX."""
+        return f"{sp.latex(self.lhs)} = {self._expr_latex}"
+
     def substitution_latex(self, values: dict) -> str:
         """The right-hand side with every parameter replaced by its value in SI units.
 
         SI throughout, so that the arithmetic of the substitution can be followed by hand.
         """
-        names = {}
-        for s in self.parameters:
+        out = self._latex_template
+        for i, s in enumerate(self.parameters):
             q = values[s.name].to_base_units()
-            text = quantity_latex(q)
-            names[s] = rf"\left({text}\right)" if (not q.dimensionless or r"\cdot" in text) else text
-        out = sp.latex(self.expr, symbol_names=names)
-        # sympy parenthesises a power's base that contains "^"; do not double our own parentheses
-        return out.replace(r"\left(\left(", r"\left(").replace(r"\right)\right)", r"\right)")
+            text = rf"\left({quantity_latex(q)}\right)"
+            out = out.replace(f"\\gyrolabslot{{{i}}}", text)
+        return out

@@ -44,7 +44,9 @@ def low_orbit_period_vs_density(highlight: str | None = None, source: str = "pra
     grid = np.geomspace(rho.min() * 0.8, rho.max() * 1.2, 100)
     law = low_orbit_period_from_density.evaluate(rho=Q_(grid, "kg/m^3"), gamma=gamma).to("min").magnitude
 
-    fig = Figure(figsize=(6.4, 4.2), layout="constrained")
+    # fixed margins: a layout engine would double the drawing time of every redraw in a picker
+    fig = Figure(figsize=(6.4, 4.2))
+    fig.subplots_adjust(left=0.13, right=0.97, bottom=0.13, top=0.97)
     ax = fig.add_subplot()
     ax.plot(grid, law, color="0.4", lw=1.5, label=r"закон $T_c=\sqrt{3\pi/(\gamma\rho)}$")
     ax.scatter(rho, period, color="C0", zorder=3, label=r"$T_c = 2\pi\sqrt{R/g}$ з таблиці")
@@ -55,6 +57,11 @@ def low_orbit_period_vs_density(highlight: str | None = None, source: str = "pra
             ax.scatter([x], [y], s=160, facecolors="none", edgecolors="C3", lw=2, zorder=4, label=p.name_uk)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    ax.minorticks_off()  # a few plain labels read better, and draw much faster, than log minor labels
+    xticks = [t for t in (500, 700, 1000, 1500, 2000, 3000, 5000, 7000) if grid[0] <= t <= grid[-1]]
+    yticks = [t for t in (60, 80, 100, 120, 150, 200, 250, 300) if law.min() * 0.9 <= t <= law.max() * 1.1]
+    ax.set_xticks(xticks, [str(t) for t in xticks])
+    ax.set_yticks(yticks, [str(t) for t in yticks])
     ax.set_xlabel("середня густина ρ, кг/м³")
     ax.set_ylabel("період низького супутника $T_c$, хв")
     ax.legend(fontsize=8)
@@ -66,7 +73,8 @@ def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
     """Kinetic energy of tasks 1.3–1.5 split into translation and rotation, as fractions of the total."""
     from .chapter1 import _rolling_data
 
-    fig = Figure(figsize=(6.4, 3.2), layout="constrained")
+    fig = Figure(figsize=(6.4, 3.2))
+    fig.subplots_adjust(left=0.25, right=0.97, bottom=0.17, top=0.85)
     ax = fig.add_subplot()
     labels, trans, rot = [], [], []
     for task_id in ("1.3", "1.4", "1.5"):

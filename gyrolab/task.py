@@ -20,6 +20,7 @@ ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, eart
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Callable, Mapping
 
 import pint
@@ -58,7 +59,7 @@ class Step:
         """``T_m = 2π√(L/g) = 2π√(1 м / 9.806 м/с²) = 2.006 с``."""
         f = self.formula
         return (
-            f"{sp.latex(f.lhs)} = {sp.latex(f.expr)} = "
+            f"{f.latex()} = "
             f"{f.substitution_latex(self.values)} = {quantity_latex(self.result, self.display_unit)}"
         )
 
@@ -160,6 +161,11 @@ class AnswerTable:
         return answers
 
 
+@lru_cache(maxsize=None)
+def _read_answers(answers: AnswerTable, quantities: tuple) -> dict:
+    return answers.read(quantities)
+
+
 @dataclass(frozen=True)
 class Task:
     """A numbered task of the practicum.
@@ -217,7 +223,10 @@ class Task:
         raise KeyError(f"task {self.id} has no quantity {name!r}; quantities: {', '.join(q.name for q in self.quantities)}")
 
     def printed_answers(self) -> dict:
-        """``{variant: {quantity: (PrintedNumber, printed unit)}}``; empty when the book prints none."""
+        """``{variant: {quantity: (PrintedNumber, printed unit)}}``; empty when the book prints none.
+
+        A fresh dictionary each call (the parsed table is cached), so callers may modify it.
+        """
         if self.answers is None:
             return {}
-        return self.answers.read([q.name for q in self.quantities])
+        return {v: dict(a) for v, a in _read_answers(self.answers, tuple(q.name for q in self.quantities)).items()}

@@ -1,0 +1,84 @@
+"""Benchmarks, run by hand (not a timed test): python benchmarks/run.py [--repeat N] [--skip-tests]
+
+* per notebook: execution time against the floor of a notebook that only imports the same
+  libraries (ratio; the kernel start-up is part of both);
+* per picker: median variant-switch latency over all variants (with and without a plot);
+* the whole test suite's wall time.
+
+Machines differ and are noisy: compare ratios, not seconds.
+"""
+from __future__ import annotations
+
+import argparse
+import pathlib
+import statistics
+import subprocess
+import sys
+import time
+
+import nbformat
+from nbclient import NotebookClient
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+FLOOR_SOURCE = """%matplotlib inline
+%config InlineBackend.print_figure_kwargs = {"bbox_inches": None}
+import numpy, sympy, pint, matplotlib.pyplot, ipywidgets
+import gyrolab, gyrolab.chapter1, gyrolab.display, gyrolab.plots, gyrolab.reports, gyrolab.widgets
+"""
+
+
+def run_notebook(nb) -> float:
+    start = time.perf_counter()
+    NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ROOT / "book")}}).execute()
+    return time.perf_counter() - start
+
+
+def notebook_ratios(repeat: int) -> None:
+    floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(FLOOR_SOURCE)])
+    floor = min(run_notebook(nbformat.from_dict(floor_nb)) for _ in range(repeat))
+    print(f"floor (imports only): {floor:.2f} s")
+    for path in sorted((ROOT / "book").glob("*.ipynb")):
+        t = min(run_notebook(nbformat.read(path, as_version=4)) for _ in range(repeat))
+        print(f"{path.name:28s} {t:6.2f} s   ratio to floor {t / floor:4.2f}   (target ≤ 1.5)")
+
+
+def picker_latencies(repeat: int) -> None:
+    from gyrolab import all_tasks
+    from gyrolab.plots import planet_on_density_plot
+    from gyrolab.widgets import VariantPicker
+
+    cases = [(t, None, 50) for t in all_tasks() if len(t.variants) > 1]
+    cases.append((next(t for t in all_tasks() if t.id == "1.1"), planet_on_density_plot, 250))
+    for task, render, target in cases:
+        picker = VariantPicker(task, render=render)
+        samples = []
+        for _ in range(repeat):
+            for v in task.variants[1:] + task.variants[:1]:
+                start = time.perf_counter()
+                picker.dropdown.value = v
+                samples.append(time.perf_counter() - start)
+        kind = "plot" if render else "solution"
+        print(f"picker {task.id} ({kind}): median {1000 * statistics.median(samples):6.1f} ms over {len(samples)} switches (target ≤ {target} ms)")
+
+
+def test_suite() -> None:
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "pytest", "-q"], cwd=ROOT, check=True, capture_output=True)
+    print(f"test suite: {time.perf_counter() - start:.1f} s")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--repeat", type=int, default=3, help="repetitions; the best (notebooks) or median (pickers) is reported")
+    parser.add_argument("--skip-tests", action="store_true", help="do not time the test suite")
+    args = parser.parse_args()
+    if args.repeat < 1:
+        parser.error(f"--repeat must be at least 1, got {args.repeat}")
+    notebook_ratios(args.repeat)
+    picker_latencies(args.repeat)
+    if not args.skip_tests:
+        test_suite()
+
+
+if __name__ == "__main__":
+    main()
