@@ -16,6 +16,7 @@ exclude_patterns:
   - "*.egg-info"
   - .pytest_cache
   - .jupyter_cache
+  - book/_static
 
 execute:
   execute_notebooks: force   # every build runs every notebook
@@ -41,7 +42,15 @@ launch_buttons:
   notebook_interface: jupyterlab
 
 sphinx:
+  extra_extensions:
+    - sphinx-mathjax-offline   # MathJax from the build's _static, not a CDN
   config:
     language: uk
+    html_static_path: [book/_static]
+    html_css_files: [gyrolab.css]
     html_show_copyright: true
     nb_merge_streams: true
+    nb_render_markdown_format: myst   # markdown outputs (worked solutions) with tables and dollar math
+    # The built book has no kernel: show a picker's static rendering (Markdown, image) rather than a dead widget
+    nb_mime_priority_overrides:
+      - [html, application/vnd.jupyter.widget-view+json, 85]

@@ -62,7 +62,7 @@ spin_angular_momentum = Formula("H", J * omega, "kg*m^2/s", "1.3.3", "власн
 spin_kinetic_energy = Formula("T", J * omega**2 / 2, "J", "1.3.3", "кінетична енергія власного обертання")
 low_orbit_period = Formula("T_c", 2 * sp.pi * sp.sqrt(R / g), "s", "1.3.4", "період обертання низького супутника")
 low_orbit_period_from_density = Formula(
-    "T_c", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", "1.3.4", "той самий період лише через середню густину"
+    "T_rho", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", "1.3.4, виправлено", "той самий період лише через середню густину (перевірка)"
 )
 equivalent_pendulum_length = Formula(
     "L_c", g * (T_c / (2 * sp.pi)) ** 2, "m", "1.1 е)", "довжина маятника з періодом T_c"
@@ -112,12 +112,15 @@ def solve_planet_spin(variant: str, overrides=None):
     _planet_task_given(calc, planet)
     calc.give("k", "частка радіуса інерції, r_in = kR (умова задачі)", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "")
     calc.give("T_rot", "період власного обертання", planet.rotation_period, "s")
+    calc.give("rho", "середня густина", planet.mean_density, "kg/m^3")
+    calc.give("gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)")
     calc.apply(pendulum_period, "s")
     calc.apply(planet_moment_of_inertia, "kg*m^2")
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_angular_momentum, "kg*m^2/s")
     calc.apply(spin_kinetic_energy, "J")
     calc.apply(low_orbit_period, "min")
+    calc.apply(low_orbit_period_from_density, "min")
     calc.apply(equivalent_pendulum_length, "km")
     return calc.solution("1.1", variant)
 
@@ -359,19 +362,19 @@ def derive_low_orbit_period():
     ms, Vs, Rs, gs, ws, Ts, Ms, rhos, gams = sp.symbols("m V_c R g omega_c T_c M rho gamma", positive=True)
     d = Derivation("Період низького супутника (1.3.4)")
     balance = sp.Eq(ms * gs, ms * Vs**2 / Rs)
-    d.step("сила тяжіння врівноважує відцентрову силу на коловій орбіті радіуса R", balance)
+    d.step(r"сила тяжіння врівноважує відцентрову силу на коловій орбіті радіуса $R$", balance)
     with_T = balance.subs(Vs, ws * Rs).subs(ws, 2 * sp.pi / Ts)
-    d.step("V_c = ω_c R, ω_c = 2π/T_c", with_T)
+    d.step(r"$V_c = \omega_c R$, $\omega_c = 2\pi/T_c$", with_T)
     T_squared = sp.cancel(with_T.rhs * Ts**2 / with_T.lhs)
     T_solution = sp.sqrt(T_squared)
-    d.step("множимо обидві частини на T_c²/(mg) і добуваємо корінь", sp.Eq(Ts, T_solution))
-    d.step("перевірка: цей T_c задовольняє рівняння рівноваги", sp.Eq(with_T.lhs, with_T.rhs.subs(Ts, T_solution), evaluate=False), check=True)
+    d.step(r"множимо обидві частини на $T_c^2/(mg)$ і добуваємо корінь", sp.Eq(Ts, T_solution))
+    d.step(r"перевірка: цей $T_c$ задовольняє рівняння рівноваги", sp.Eq(with_T.lhs, with_T.rhs.subs(Ts, T_solution), evaluate=False), check=True)
     d.step("це формула низької орбіти gyrolab", sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False), check=True)
     via_density = sp.simplify(T_solution.subs(gs, gams * Ms / Rs**2).subs(Ms, rhos * sp.Rational(4, 3) * sp.pi * Rs**3))
-    d.step("g = γM/R², M = (4/3)πρR³: радіус скорочується", sp.Eq(Ts, via_density))
+    d.step(r"$g = \gamma M/R^2$, $M = \tfrac43\pi\rho R^3$: радіус скорочується", sp.Eq(Ts, via_density))
     d.step("і це формула через густину", sp.Eq(via_density, low_orbit_period_from_density.expr.subs({rho: rhos, gamma: gams}), evaluate=False), check=True)
     Ls = sp.Symbol("L_c", positive=True)
     L_solution = sp.simplify(gs * (T_solution / (2 * sp.pi)) ** 2)
-    d.step("маятник з тим самим періодом: з 2π√(L_c/g) = T_c маємо L_c = g·(T_c/2π)², тобто L_c = R", sp.Eq(Ls, L_solution))
-    d.step("перевірка: маятник довжиною L_c має період T_c", sp.Eq(2 * sp.pi * sp.sqrt(L_solution / gs), T_solution, evaluate=False), check=True)
+    d.step(r"маятник з тим самим періодом: з $2\pi\sqrt{L_c/g} = T_c$ маємо $L_c = g\,(T_c/2\pi)^2$, тобто $L_c = R$", sp.Eq(Ls, L_solution))
+    d.step(r"перевірка: маятник довжиною $L_c$ має період $T_c$", sp.Eq(2 * sp.pi * sp.sqrt(L_solution / gs), T_solution, evaluate=False), check=True)
     return d

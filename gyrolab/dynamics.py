@@ -153,9 +153,9 @@ def derive_momentum(n: int = 3):
     rho_c = sum((mi * r for mi, r in zip(masses, rhos)), sp.zeros(3, 1)) / m
     d = Derivation(f"Імпульс тіла з {n} точок (1.1)–(1.2)")
     q_sum = sum((mi * (v_o + w.cross(r)) for mi, r in zip(masses, rhos)), sp.zeros(3, 1))
-    d.step("сума імпульсів точок, швидкість кожної v_i = v_O + ω × ρ_i", sp.Eq(sp.Symbol(r"\mathbf{Q}"), sp.Symbol(r"\sum_i m_i (\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i)")))
+    d.step(r"сума імпульсів точок; швидкість кожної $\mathbf{v}_i = \mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i$", sp.Eq(sp.Symbol(r"\mathbf{Q}"), sp.Symbol(r"\sum_i m_i (\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i)")))
     d.step(
-        "та сама сума дорівнює m (v_O + ω × ρ_C), де ρ_C = Σ m_i ρ_i / m (перевірено покомпонентно)",
+        r"та сама сума дорівнює $m(\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_C)$, де $\boldsymbol{\rho}_C = \sum_i m_i\boldsymbol{\rho}_i / m$ (перевірено покомпонентно)",
         sp.Eq(sp.Symbol(r"\mathbf{Q}"), sp.Symbol(r"m(\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_C)")),
         check=sp.Eq(q_sum, m * (v_o + w.cross(rho_c))),
     )
@@ -173,10 +173,10 @@ def derive_inertia_matrix():
     w = sp.Matrix(sp.symbols("omega_x omega_y omega_z"))
     inertia_density = (rho.dot(rho)) * sp.eye(3) - rho * rho.T
     d = Derivation("Обертальна частина моменту імпульсу (1.5)–(1.9)")
-    d.step("подвійний векторний добуток для одного елемента маси dm", sp.Eq(rho.cross(w.cross(rho)), inertia_density * w), check=True)
-    d.step("матриця під інтегралом: на діагоналі — (1.6), поза нею — відцентрові моменти (1.7) зі знаком «мінус»", inertia_density)
+    d.step(r"подвійний векторний добуток $\boldsymbol{\rho}\times(\boldsymbol{\omega}\times\boldsymbol{\rho})$ для одного елемента маси $dm$", sp.Eq(rho.cross(w.cross(rho)), inertia_density * w), check=True)
+    d.step("матриця під інтегралом: на діагоналі — осьові моменти (1.6), поза нею — відцентрові моменти (1.7) зі знаком «мінус»", inertia_density)
     d.step(
-        "матриця симетрична, тож I_OP = I_OPᵀ для будь-якого тіла",
+        r"матриця симетрична, тож $I_{OP} = I_{OP}^{T}$ для будь-якого тіла",
         sp.Eq(sp.Symbol("I_{OP}"), sp.Symbol("I_{OP}^{T}")),
         check=sp.Eq(inertia_density, inertia_density.T, evaluate=False),
     )
@@ -195,9 +195,9 @@ def derive_kinetic_energy(n: int = 2):
     Q = sum((mi * v for mi, v in zip(masses, vs)), sp.zeros(3, 1))
     K = sum((mi * r.cross(v) for mi, r, v in zip(masses, rhos, vs)), sp.zeros(3, 1))
     d = Derivation(f"Кінетична енергія тіла з {n} точок (1.10)")
-    d.step("означення: половина суми m_i v_i², v_i = v_O + ω × ρ_i", sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\sum_i m_i \mathbf{v}_i\cdot\mathbf{v}_i")))
+    d.step(r"означення: половина суми $m_i v_i^2$, де $\mathbf{v}_i = \mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i$", sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\sum_i m_i \mathbf{v}_i\cdot\mathbf{v}_i")))
     d.step(
-        "v_i·v_i = v_i·v_O + v_i·(ω × ρ_i), а v_i·(ω × ρ_i) = ω·(ρ_i × v_i); підсумовуючи, дістаємо (1.10) (перевірено в координатах)",
+        r"$\mathbf{v}_i\cdot\mathbf{v}_i = \mathbf{v}_i\cdot\mathbf{v}_O + \mathbf{v}_i\cdot(\boldsymbol{\omega}\times\boldsymbol{\rho}_i)$, а $\mathbf{v}_i\cdot(\boldsymbol{\omega}\times\boldsymbol{\rho}_i) = \boldsymbol{\omega}\cdot(\boldsymbol{\rho}_i\times\mathbf{v}_i)$; підсумовуючи, дістаємо (1.10) (перевірено в координатах)",
         sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\left(\mathbf{v}_O\cdot\mathbf{Q} + \boldsymbol{\omega}\cdot\mathbf{K}_O\right)")),
         check=sp.Eq(T_direct, (v_o.dot(Q) + w.dot(K)) / 2),
     )

@@ -156,33 +156,49 @@ class ErrataReport:
             by_chapter.setdefault(str(row[0].chapter), []).append(row)
         for chapter, rows in by_chapter.items():
             out.append(f"<h3>Розділ {html.escape(chapter)}: надруковані відповіді</h3>")
-            out.append(
-                "<table class='gl-table'><thead><tr><th>№</th><th>задача, варіант</th><th>величина</th>"
-                "<th>книга</th><th>наше</th><th>причина</th><th>доказ</th></tr></thead><tbody>"
-            )
             for e, c, variant, label in rows:
                 unit = html.escape(printed_unit_text(c.unit))
                 out.append(
-                    f"<tr id='{erratum_anchor(e.id)}'><td>{html.escape(e.id)}</td><td>{html.escape(e.task)}, {html.escape(variant)}</td>"
-                    f"<td>{html.escape(label)} ({html.escape(e.quantity)})</td><td>{html.escape(e.printed)} {unit}</td>"
-                    f"<td><b>{html.escape(c.ours_text)}</b> {unit}</td><td>{html.escape(e.cause)}</td><td>{html.escape(e.evidence)}</td></tr>"
+                    _card(
+                        e.id,
+                        f"задача {e.task}, {variant}: {label} ({e.quantity})",
+                        [
+                            ("книга", f"{html.escape(e.printed)} {unit}"),
+                            ("наше", f"<b>{html.escape(c.ours_text)}</b> {unit}"),
+                            ("причина", html.escape(e.cause)),
+                            ("гіпотеза, перевірена обчисленням", html.escape(e.hypothesis)),
+                        ],
+                        html.escape(e.evidence),
+                    )
                 )
-            out.append("</tbody></table>")
         groups: dict = {}
         for t, evidence in self.text_rows:
             groups.setdefault(t.chapter, []).append((t, evidence))
         for chapter, rows in groups.items():
             title = "Додаток: дані планет" if chapter == "appendix" else f"Розділ {chapter}: теорія"
             out.append(f"<h3>{html.escape(title)}</h3>")
-            out.append(
-                "<table class='gl-table'><thead><tr><th>№</th><th>де</th><th>надруковано</th><th>правильно</th>"
-                "<th>причина</th><th>доказ</th><th>обчислено gyrolab</th></tr></thead><tbody>"
-            )
             for t, evidence in rows:
                 out.append(
-                    f"<tr id='{erratum_anchor(t.id)}'><td>{html.escape(t.id)}</td><td>{html.escape(t.where)}</td><td>{html.escape(t.printed)}</td>"
-                    f"<td>{html.escape(t.corrected)}</td><td>{html.escape(t.cause)}</td><td>{html.escape(t.evidence)}</td>"
-                    f"<td>{html.escape(evidence)}</td></tr>"
+                    _card(
+                        t.id,
+                        t.where,
+                        [
+                            ("надруковано", html.escape(t.printed)),
+                            ("правильно", html.escape(t.corrected)),
+                            ("причина", html.escape(t.cause)),
+                            ("обчислено під час побудови", html.escape(evidence)),
+                        ],
+                        html.escape(t.evidence),
+                    )
                 )
-            out.append("</tbody></table>")
         return "\n".join(out)
+
+
+def _card(erratum_id: str, title: str, fields, evidence_html: str) -> str:
+    """One erratum as a block: id and where, a short field list, the evidence paragraph."""
+    items = "".join(f"<dt>{html.escape(k)}</dt><dd>{v}</dd>" for k, v in fields)
+    return (
+        f"<div class='gl-erratum-card' id='{erratum_anchor(erratum_id)}'>"
+        f"<p><b>{html.escape(erratum_id)}</b> — {html.escape(title)}</p>"
+        f"<dl class='gl-fields'>{items}</dl><p>{evidence_html}</p></div>"
+    )

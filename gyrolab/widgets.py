@@ -85,10 +85,34 @@ class VariantPicker:
         self.output.append_display_data(_displayable(content))
         self.last_latency = time.perf_counter() - start
 
-    def _ipython_display_(self):
-        from IPython.display import display
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        """The live widget for Jupyter, plus a static rendering of the shown variant.
 
-        display(self.widget)
+        JupyterLab shows the widget.  The built book has no kernel; it is configured
+        (``nb_mime_priority_overrides`` in ``_config.yml``) to prefer the static
+        Markdown or image, so the reader sees the shown variant's solution.
+        """
+        bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
+        bundle.update(self._static_bundle())
+        return bundle
+
+    def _static_bundle(self) -> dict:
+        from IPython.core.formatters import format_display_data
+
+        content = self.output.outputs[0]["data"] if self.output.outputs else {}
+        label = self.task.variant_labels.get(self.variant, self.variant)
+        note = (
+            f"*Варіант: **{label}**. Щоб обрати інший, виконайте ноутбук у JupyterLab; "
+            "таблиця всіх варіантів — нижче.*"
+        )
+        static = {}
+        if "text/markdown" in content:
+            static["text/markdown"] = note + "\n\n" + content["text/markdown"]
+        elif "image/png" in content:
+            static["image/png"] = content["image/png"]
+        elif content:
+            static.update({k: v for k, v in format_display_data(content)[0].items() if k != "text/plain"})
+        return static
 
 
 def _displayable(content):

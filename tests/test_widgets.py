@@ -49,3 +49,14 @@ def test_plot_picker_redraws_an_image():
     first = _data(p)["image/png"]
     p.dropdown.value = "saturn"
     assert _data(p)["image/png"] != first
+
+
+def test_mimebundle_has_the_live_widget_and_a_static_rendering():
+    p = picker("1.1", initial="moon")
+    bundle = p._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    assert "Місяць" in bundle["text/markdown"] and "$$" in bundle["text/markdown"]
+    p.dropdown.value = "mars"
+    assert "Марс" in p._repr_mimebundle_()["text/markdown"]
+    plot = picker("1.1", render=planet_on_density_plot)
+    assert "image/png" in plot._repr_mimebundle_()
