@@ -54,6 +54,17 @@ class Erratum:
     def chapter(self) -> int:
         return int(self.task.split(".")[0])
 
+    @property
+    def hypothesis_uk(self) -> str:
+        """The hypothesis in words, for the errata page."""
+        kind, _, arg = self.hypothesis.partition(" ")
+        return {
+            "factor": f"надруковане = наше × {arg}",
+            "round_twice": "подвійне округлення нашого значення дає надруковане",
+            "override": f"розв'язок з {arg} дає надруковане",
+            "typo": "описка: арифметика її не пояснює; власні числа книги в тому самому рядку її спростовують",
+        }.get(kind, self.hypothesis)
+
     def hypothesis_value(self, task, unit: str) -> float:
         """The number the hypothesis predicts the book printed, in the printed ``unit``."""
         kind, _, arg = self.hypothesis.partition(" ")

@@ -6,7 +6,7 @@ nbval compares.
 Examples
 --------
 >>> print(repr(PlanetSourcesTable()).splitlines()[0])
-Параметри планет: додаток практикуму (П) і опорний конспект (К); * — значення різняться
+Параметри планет: додаток практикуму (П); * — опорний конспект (К) подає інше значення
 >>> len(ErrataReport().answer_rows) > 0
 True
 """
@@ -56,31 +56,55 @@ def _html_table(header, rows, marks=None, caption="") -> str:
 
 
 class PlanetSourcesTable:
-    """Every planet parameter as the practicum's appendix (П) and the formula sheet (К) print it."""
+    """The planet parameters laid out as in the seeds (parameters × planets), both sources in one table.
+
+    A cell shows the practicum's printed value; where the formula sheet's value differs (not only
+    in how it is written), the cell shows both, «П … / К …», and is highlighted.
+    """
+
+    #: The seeds' two groups of bodies.
+    GROUPS = {"планети земної групи": ("mercury", "venus", "earth", "moon", "mars"), "планети-гіганти": ("jupiter", "saturn", "uranus", "neptune")}
 
     def __init__(self):
         self.differences = {(d.planet, d.field) for d in compare_sources()}
-        self.header = ["планета", "параметр", "одиниця П", "П", "одиниця К", "К", ""]
-        self.rows, self.marks = [], set()
-        pr, fs = read_table("planets_practicum.csv"), read_table("planets_formula_sheet.csv")
-        for p in all_planets("practicum"):
-            q = get_planet(p.id, "formula_sheet")
-            for f in _FIELDS:
-                differs = (p.id, f) in self.differences
-                self.rows.append(
-                    [p.name_uk, _FIELD_UK[f], printed_unit_text(pr.unit(f)), p.printed[f], printed_unit_text(fs.unit(f)), q.printed[f], "*" if differs else ""]
-                )
+        self._practicum = read_table("planets_practicum.csv")
+        self._sheet = read_table("planets_formula_sheet.csv")
+
+    def _cell(self, planet_id: str, field: str) -> tuple[str, bool]:
+        p, q = get_planet(planet_id), get_planet(planet_id, "formula_sheet")
+        if (planet_id, field) in self.differences:
+            sheet_unit = printed_unit_text(self._sheet.unit(field))
+            return f"П {p.printed[field]} / К {q.printed[field]} {sheet_unit}", True
+        return p.printed[field], False
+
+    def _rows(self, planets):
+        rows, marks = [], set()
+        for i, field in enumerate(_FIELDS):
+            row = [f"{_FIELD_UK[field]}, {printed_unit_text(self._practicum.unit(field))}"]
+            for j, pid in enumerate(planets, start=1):
+                text, differs = self._cell(pid, field)
+                row.append(text + (" *" if differs else ""))
                 if differs:
-                    i = len(self.rows) - 1
-                    self.marks |= {(i, 3), (i, 5), (i, 6)}
+                    marks.add((i, j))
+            rows.append(row)
+        return rows, marks
 
     def __repr__(self):
-        title = "Параметри планет: додаток практикуму (П) і опорний конспект (К); * — значення різняться"
-        return title + "\n" + _text_table([self.header] + self.rows)
+        out = ["Параметри планет: додаток практикуму (П); * — опорний конспект (К) подає інше значення"]
+        for title, planets in self.GROUPS.items():
+            rows, _ = self._rows(planets)
+            header = ["параметр"] + [get_planet(p).name_uk for p in planets]
+            out += ["", title, _text_table([header] + rows)]
+        return "\n".join(out)
 
     def _repr_html_(self):
-        n = len(self.differences)
-        return _html_table(self.header, self.rows, self.marks, f"Значення, що різняться ({n}), виділено")
+        out = []
+        for title, planets in self.GROUPS.items():
+            rows, marks = self._rows(planets)
+            header = ["параметр"] + [get_planet(p).name_uk for p in planets]
+            n = len(marks)
+            out.append(_html_table(header, rows, marks, f"{title.capitalize()}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})"))
+        return "\n".join(out)
 
 
 class PlanetConsistencyTable:
@@ -166,7 +190,7 @@ class ErrataReport:
                             ("книга", f"{html.escape(e.printed)} {unit}"),
                             ("наше", f"<b>{html.escape(c.ours_text)}</b> {unit}"),
                             ("причина", html.escape(e.cause)),
-                            ("гіпотеза, перевірена обчисленням", html.escape(e.hypothesis)),
+                            ("гіпотеза, перевірена обчисленням", html.escape(e.hypothesis_uk)),
                         ],
                         html.escape(e.evidence),
                     )
