@@ -34,12 +34,18 @@ def run_notebook(nb) -> float:
 
 
 def notebook_ratios(repeat: int) -> None:
+    """Each notebook run alternately with the floor; the median of the paired ratios is reported."""
     floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(FLOOR_SOURCE)])
-    floor = min(run_notebook(nbformat.from_dict(floor_nb)) for _ in range(repeat))
-    print(f"floor (imports only): {floor:.2f} s")
     for path in sorted((ROOT / "book").glob("*.ipynb")):
-        t = min(run_notebook(nbformat.read(path, as_version=4)) for _ in range(repeat))
-        print(f"{path.name:28s} {t:6.2f} s   ratio to floor {t / floor:4.2f}   (target ≤ 1.5)")
+        pairs = []
+        for _ in range(repeat):
+            floor = run_notebook(nbformat.from_dict(floor_nb))
+            t = run_notebook(nbformat.read(path, as_version=4))
+            pairs.append((t, floor))
+        ratio = statistics.median(t / f for t, f in pairs)
+        t_med = statistics.median(t for t, _ in pairs)
+        f_med = statistics.median(f for _, f in pairs)
+        print(f"{path.name:28s} {t_med:5.2f} s vs floor {f_med:5.2f} s   ratio {ratio:4.2f} (median of {repeat} pairs; target ≤ 1.5)")
 
 
 def picker_latencies(repeat: int) -> None:

@@ -56,7 +56,7 @@ RADIUS_OF_GYRATION_FRACTION = sp.Rational(4, 7)
 
 # --- 1.3.1 – 1.3.4: a planet's own rotation and its low orbit ---------------------------------
 pendulum_period = Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", "1.3.1", "період математичного маятника")
-planet_moment_of_inertia = Formula("J", M * (k * R) ** 2, "kg*m^2", "1.3.2", "момент інерції планети, J = M r_in², r_in = kR")
+planet_moment_of_inertia = Formula("J", M * (k * R) ** 2, "kg*m^2", "1.3.2", r"момент інерції планети, $J = M r_{in}^2$, $r_{in} = kR$")
 spin_rate = Formula("omega", 2 * sp.pi / T_rot, "rad/s", "1.3.3", "кутова швидкість власного обертання")
 spin_angular_momentum = Formula("H", J * omega, "kg*m^2/s", "1.3.3", "власний кінетичний момент")
 spin_kinetic_energy = Formula("T", J * omega**2 / 2, "J", "1.3.3", "кінетична енергія власного обертання")
@@ -65,7 +65,7 @@ low_orbit_period_from_density = Formula(
     "T_rho", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", "1.3.4, виправлено", "той самий період лише через середню густину (перевірка)"
 )
 equivalent_pendulum_length = Formula(
-    "L_c", g * (T_c / (2 * sp.pi)) ** 2, "m", "1.1 е)", "довжина маятника з періодом T_c"
+    "L_c", g * (T_c / (2 * sp.pi)) ** 2, "m", "1.1 е)", r"довжина маятника з періодом $T_c$"
 )
 
 # --- 1.3.5 – 1.3.6: orbital motion ----------------------------------------------------------------
@@ -91,11 +91,11 @@ ROLLING_BODIES = {
 }
 rolling_rate = Formula("omega", V / R, "rad/s", "1.3.7", "кутова швидкість кочення без ковзання")
 central_moment_of_inertia = Formula("J_C", kappa * m * R**2, "kg*m^2", "1.3.7", "момент інерції відносно центру")
-rolling_angular_momentum = Formula("K_C", n * J_C * omega, "kg*m^2/s", "(1.4)", "кінетичний момент відносно центру мас")
-translational_energy = Formula("T_1", m_total * V**2 / 2, "J", "(1.10)", "енергія поступального руху")
-rotational_energy = Formula("T_2", n * J_C * omega**2 / 2, "J", "(1.10)", "енергія обертального руху")
+rolling_angular_momentum = Formula("K_C", n * J_C * omega, "kg*m^2/s", "1.4", "кінетичний момент відносно центру мас")
+translational_energy = Formula("T_1", m_total * V**2 / 2, "J", "1.10", "енергія поступального руху")
+rotational_energy = Formula("T_2", n * J_C * omega**2 / 2, "J", "1.10", "енергія обертального руху")
 T_1, T_2 = sp.symbols("T_1 T_2")
-rolling_total_energy = Formula("T", T_1 + T_2, "J", "(1.10)", "повна кінетична енергія")
+rolling_total_energy = Formula("T", T_1 + T_2, "J", "1.10", "повна кінетична енергія")
 
 
 def _planet_task_given(calc: Calculation, planet) -> None:
@@ -110,7 +110,7 @@ def solve_planet_spin(variant: str, overrides=None):
     calc = Calculation(overrides)
     calc.give("L", "довжина маятника", Q_(1, "m"), "m")
     _planet_task_given(calc, planet)
-    calc.give("k", "частка радіуса інерції, r_in = kR (умова задачі)", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "")
+    calc.give("k", r"частка радіуса інерції, $r_{in} = kR$ (умова задачі)", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "")
     calc.give("T_rot", "період власного обертання", planet.rotation_period, "s")
     calc.give("rho", "середня густина", planet.mean_density, "kg/m^3")
     calc.give("gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)")
@@ -194,7 +194,7 @@ def solve_rolling(task_id: str, body: str, diameter, mass, speed, total_mass=Non
     calc.give("m", "маса кулі (одного колеса)", mass.to("kg"), "kg")
     calc.give("m_bc", "маса всього тіла, що рухається", total_mass.to("kg"), "kg")
     calc.give("V", "швидкість центра мас", speed.to("m/s"), "m/s")
-    calc.give("kappa", "J_C = κ m R²", Q_(float(spec["kappa"]), ""), "")
+    calc.give("kappa", r"частка в $J_C = \kappa m R^2$", Q_(float(spec["kappa"]), ""), "")
     calc.give("n", "кількість тіл, що обертаються", Q_(spec["count"], ""), "")
     calc.apply(rolling_rate, "rad/s")
     calc.apply(central_moment_of_inertia, "kg*m^2")
@@ -241,7 +241,7 @@ TASK_1_1 = _planet_task(
         Quantity("H", "власний кінетичний момент", "kg*m^2/s"),
         Quantity("T", "кінетична енергія власного обертання", "J"),
         Quantity("T_c", "період низького супутника", "min"),
-        Quantity("L_c", "довжина маятника з періодом T_c", "km"),
+        Quantity("L_c", r"довжина маятника з періодом $T_c$", "km"),
     ),
 )
 
@@ -311,13 +311,13 @@ def _check_double_kinetic_energy() -> str:
 
 @register_text_check("T-1.3.2")
 def _check_homogeneous_ball_gyration() -> str:
-    r, th, ph, R_, rho_ = sp.symbols("r theta phi R rho", positive=True)
-    dV = r**2 * sp.sin(th)
-    J_axis = sp.integrate(rho_ * (r * sp.sin(th)) ** 2 * dV, (r, 0, R_), (th, 0, sp.pi), (ph, 0, 2 * sp.pi))
-    mass = sp.integrate(rho_ * dV, (r, 0, R_), (th, 0, sp.pi), (ph, 0, 2 * sp.pi))
+    r, th, R_, rho_ = sp.symbols("r theta R rho", positive=True)
+    # spherical coordinates, the integrand separates: ∫ρ(x²+y²)dV = ρ·∫r⁴dr·∫sin³θ dθ·2π
+    J_axis = rho_ * sp.integrate(r**4, (r, 0, R_)) * sp.integrate(sp.sin(th) ** 3, (th, 0, sp.pi)) * 2 * sp.pi
+    mass = rho_ * sp.integrate(r**2, (r, 0, R_)) * sp.integrate(sp.sin(th), (th, 0, sp.pi)) * 2 * sp.pi
     k_axis = sp.sqrt(sp.simplify(J_axis / (mass * R_**2)))
     assert k_axis == sp.sqrt(sp.Rational(2, 5)) and k_axis != RADIUS_OF_GYRATION_FRACTION
-    return f"r_in/R = {sp.latex(k_axis)} ≈ {float(k_axis):.4f}; 4/7 ≈ {4 / 7:.4f}"
+    return f"r_in/R = {k_axis} ≈ {float(k_axis):.4f}; 4/7 ≈ {4 / 7:.4f}"
 
 
 @register_text_check("T-1.3.4")

@@ -22,7 +22,7 @@ from .printed import PrintedNumber
 from .task import Task
 from .units import magnitude_in
 
-__all__ = ["Comparison", "AnswerMismatch", "compare_task", "verify_task", "verify_all"]
+__all__ = ["Comparison", "AnswerMismatch", "compare_solution", "compare_task", "verify_task", "verify_all"]
 
 
 class AnswerMismatch(AssertionError):
@@ -65,29 +65,33 @@ class Comparison:
         return self.status in ("agrees", "erratum")
 
 
-def compare_task(task: Task, variants=None) -> list[Comparison]:
-    """Compare the printed answers of ``task`` (all variants, or only ``variants``) with our solutions.
-
-    No exception on a mismatch: see :func:`verify_task`.
-    """
-    errata = {(e.variant, e.quantity): e for e in answer_errata() if e.task == task.id}
+def compare_solution(task: Task, solution) -> list[Comparison]:
+    """Compare one solved variant with the book's printed answers for it (empty if none are printed)."""
+    answers = task.printed_answers().get(solution.variant, {})
+    errata = {e.quantity: e for e in answer_errata() if e.task == task.id and e.variant == solution.variant}
     rows = []
-    for variant, answers in task.printed_answers().items():
-        if variants is not None and variant not in variants:
-            errata = {k: e for k, e in errata.items() if k[0] != variant}
+    for q in task.quantities:
+        if q.name not in answers:
             continue
-        solution = task.solve(variant)
-        for q in task.quantities:
-            if q.name not in answers:
-                continue
-            printed, unit = answers[q.name]
-            ours = magnitude_in(solution.result(q.name), unit)
-            erratum = errata.pop((variant, q.name), None)
-            problem = erratum.problem(task, printed, ours) if erratum is not None else None
-            rows.append(Comparison(task.id, variant, q.name, unit, printed, ours, erratum, problem))
-    for (variant, quantity), e in errata.items():
-        raise AnswerMismatch(f"erratum {e.id} names task {task.id} variant {variant!r} quantity {quantity!r}, which has no printed answer")
+        printed, unit = answers[q.name]
+        ours = magnitude_in(solution.result(q.name), unit)
+        erratum = errata.pop(q.name, None)
+        problem = erratum.problem(task, printed, ours) if erratum is not None else None
+        rows.append(Comparison(task.id, solution.variant, q.name, unit, printed, ours, erratum, problem))
+    for quantity, e in errata.items():
+        raise AnswerMismatch(
+            f"erratum {e.id} names task {task.id} variant {solution.variant!r} quantity {quantity!r}, which has no printed answer"
+        )
     return rows
+
+
+def compare_task(task: Task) -> list[Comparison]:
+    """Compare every printed answer of ``task`` with our solutions (no exception on a mismatch: see :func:`verify_task`)."""
+    answered = task.printed_answers()
+    for e in answer_errata():
+        if e.task == task.id and e.variant not in answered:
+            raise AnswerMismatch(f"erratum {e.id} names task {task.id} variant {e.variant!r}, which has no printed answers")
+    return [row for variant in answered for row in compare_solution(task, task.solve(variant))]
 
 
 def verify_task(task: Task) -> list[Comparison]:

@@ -24,7 +24,7 @@ import re
 
 import sympy as sp
 
-from .check import Comparison, compare_task, verify_task
+from .check import Comparison, compare_solution, compare_task, verify_task
 from .formula import quantity_latex
 from .task import Solution, Task
 from .units import magnitude_in, ureg, unit_text
@@ -69,8 +69,7 @@ class SolutionView:
     def __init__(self, task: Task, solution: Solution):
         self.task = task
         self.solution = solution
-        answers = task.printed_answers().get(solution.variant, {})
-        self.comparisons = {c.quantity: c for c in compare_task_variant(task, solution, answers)}
+        self.comparisons = {c.quantity: c for c in compare_solution(task, solution)}
 
     def _title(self) -> str:
         return f"Задача {self.task.id} — {_variant_label(self.task, self.solution.variant)}"
@@ -114,13 +113,6 @@ def _plain(q, unit=None) -> str:
     if unit:
         q = q.to(unit)
     return f"{float(q.magnitude):.5g} {unit_text(q.units)}".strip()
-
-
-def compare_task_variant(task: Task, solution: Solution, answers: dict) -> list[Comparison]:
-    """Comparisons for one solved variant (the checker's rows for that variant)."""
-    if not answers:
-        return []
-    return compare_task(task, variants=(solution.variant,))
 
 
 def _status_md(c: Comparison) -> str:

@@ -55,11 +55,16 @@ def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4) -
 
 
 def number_latex(x: float, digits: int = 4) -> str:
-    r"""A number with ``digits`` significant digits; powers of ten as ``\cdot 10^{n}`` outside [1e-3, 1e5)."""
+    r"""A number with ``digits`` significant digits; powers of ten as ``\cdot 10^{n}`` outside [0.01, 1e5).
+
+    Whole numbers below 10⁵ are written without decimals (``1``, ``6378``).
+    """
     if x == 0:
         return "0"
+    if float(x).is_integer() and abs(x) < 1e5:
+        return str(int(x))
     exp = int(np.floor(np.log10(abs(x))))
-    if -3 <= exp < 5:
+    if -2 <= exp < 5:
         decimals = max(digits - 1 - exp, 0)
         return f"{x:.{decimals}f}"
     mantissa = x / 10.0**exp

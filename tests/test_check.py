@@ -73,6 +73,10 @@ def test_erratum_for_a_nonexistent_answer_fails(monkeypatch):
     _replace_errata(monkeypatch, list(answer_errata()) + [extra])
     with pytest.raises(AnswerMismatch, match="has no printed answer"):
         compare_task(get_task("1.3"))
+    other = Erratum("Y", "1.3", "hollow_ball", "T", "1", "2", "c", "e", "typo")
+    _replace_errata(monkeypatch, list(answer_errata()) + [other])
+    with pytest.raises(AnswerMismatch, match="which has no printed answers"):
+        compare_task(get_task("1.3"))
 
 
 def test_unknown_hypothesis_kind_is_an_error(monkeypatch):

@@ -32,7 +32,9 @@ def test_latex_formatting():
     assert number_latex(5.7866e33) == r"5.787 \cdot 10^{33}"
     assert number_latex(9.9996e-6) == r"1.000 \cdot 10^{-5}"
     assert number_latex(84.45) == "84.45"
-    assert quantity_latex(Q_(2, "m/s")) == r"2.000\ \text{м}\cdot\text{с}^{-1}"
+    assert quantity_latex(Q_(2, "m/s")) == r"2\ \text{м}\cdot\text{с}^{-1}"
+    assert quantity_latex(Q_(2.5, "m/s")) == r"2.500\ \text{м}\cdot\text{с}^{-1}"
+    assert number_latex(0.002) == r"2.000 \cdot 10^{-3}"
 
 
 def test_as_quantity_errors():
