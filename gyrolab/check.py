@@ -18,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .errata import Erratum, answer_errata
-from .printed import PrintedNumber
+from .printed import PrintedNumber, PrintedText
 from .task import Task
 from .units import magnitude_in
 
@@ -37,8 +37,8 @@ class Comparison:
     variant: str
     quantity: str
     unit: str
-    printed: PrintedNumber
-    ours: float
+    printed: PrintedNumber | PrintedText
+    ours: float | str
     erratum: Erratum | None
     erratum_problem: str | None = None
 
@@ -74,7 +74,8 @@ def compare_solution(task: Task, solution) -> list[Comparison]:
         if q.name not in answers:
             continue
         printed, unit = answers[q.name]
-        ours = magnitude_in(solution.result(q.name), unit)
+        result = solution.result(q.name)
+        ours = result if isinstance(printed, PrintedText) else magnitude_in(result, unit)
         erratum = errata.pop(q.name, None)
         problem = erratum.problem(task, printed, ours) if erratum is not None else None
         rows.append(Comparison(task.id, solution.variant, q.name, unit, printed, ours, erratum, problem))

@@ -48,6 +48,8 @@ def printed_unit_text(unit: str) -> str:
     >>> printed_unit_text("1e37 kg*m^2"), printed_unit_text("min")
     ('10³⁷ кг·м²', 'хв')
     """
+    if not unit:
+        return ""
     m = re.match(r"^\s*1e(?P<exp>[-+]?\d+)\s+(?P<unit>.+)$", unit)
     if m:
         return f"10{m.group('exp').lstrip('+').translate(_SUP)} {unit_text(m.group('unit'))}"

@@ -7,6 +7,7 @@ Two kinds, both in ``gyrolab/data``:
   printed precision), the cause, the evidence, and a *hypothesis* that the
   checker recomputes: ``factor X`` (the book's number is ours times X) or
   ``round_twice`` (the book rounded twice, first to one digit more),
+  ``truncated`` (the book dropped the digits instead of rounding),
   ``override SYMBOL=VALUE UNIT`` (solving with that given datum changed gives
   the book's number), or ``typo`` (no arithmetic explains it; the evidence
   says how the book's own numbers show the slip, and a test checks that).
@@ -26,7 +27,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass
-from decimal import ROUND_HALF_UP, Decimal
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 from functools import lru_cache
 from typing import Callable
 
@@ -61,6 +62,7 @@ class Erratum:
         return {
             "factor": f"надруковане = наше × {arg}",
             "round_twice": "подвійне округлення нашого значення дає надруковане",
+            "truncated": "відкидання зайвих цифр (без округлення) дає надруковане",
             "override": f"розв'язок з {arg} дає надруковане",
             "typo": "описка: арифметика її не пояснює; власні числа книги в тому самому рядку її спростовують",
         }.get(kind, self.hypothesis)
@@ -68,12 +70,15 @@ class Erratum:
     def hypothesis_value(self, task, unit: str) -> float:
         """The number the hypothesis predicts the book printed, in the printed ``unit``."""
         kind, _, arg = self.hypothesis.partition(" ")
-        ours = magnitude_in(task.solve(self.variant).result(self.quantity), unit)
+        ours = magnitude_in(task.solve(self.variant).result(self.quantity), unit) if unit else None
         if kind == "factor":
             return ours * float(arg)
         if kind == "round_twice":
             printed = task.printed_answers()[self.variant][self.quantity][0]
             return _round_twice(ours, printed)
+        if kind == "truncated":
+            printed = task.printed_answers()[self.variant][self.quantity][0]
+            return _truncate(ours, printed)
         if kind == "override":
             symbol, _, value = arg.partition("=")
             solution = task.solve(self.variant, overrides={symbol.strip(): as_quantity(value.strip(), name=symbol)})
@@ -82,7 +87,7 @@ class Erratum:
             return None
         raise ValueError(
             f"erratum {self.id}: unknown hypothesis {self.hypothesis!r}; "
-            "use 'factor X', 'round_twice', 'override SYMBOL=VALUE UNIT' or 'typo'"
+            "use 'factor X', 'round_twice', 'truncated', 'override SYMBOL=VALUE UNIT' or 'typo'"
         )
 
     def problem(self, task, printed, ours: float) -> str | None:
@@ -114,6 +119,18 @@ def _round_twice(x: float, printed) -> float:
     once = mantissa.quantize(Decimal(1).scaleb(-(printed.decimals + 1)), rounding=ROUND_HALF_UP)
     twice = once.quantize(Decimal(1).scaleb(-printed.decimals), rounding=ROUND_HALF_UP)
     return float(twice * scale)
+
+
+def _truncate(x: float, printed) -> float:
+    """Drop the digits after the printed ones instead of rounding: 262.62 → 262.
+
+    >>> from gyrolab.printed import PrintedNumber
+    >>> _truncate(262.62, PrintedNumber.parse("262"))
+    262.0
+    """
+    scale = Decimal(10) ** printed.exponent
+    mantissa = Decimal(repr(x)) / scale
+    return float(mantissa.quantize(Decimal(1).scaleb(-printed.decimals), rounding=ROUND_DOWN) * scale)
 
 
 def _unit_of(task, variant, quantity) -> str:

@@ -24,7 +24,7 @@ import re
 import sys
 from dataclasses import dataclass
 
-__all__ = ["PrintedNumber", "parse_printed"]
+__all__ = ["PrintedNumber", "PrintedText", "parse_answer", "parse_printed"]
 
 _NUMBER = re.compile(r"^(?P<sign>[-+]?)(?P<int>\d+)(?:\.(?P<frac>\d*))?(?:[eE](?P<exp>[-+]?\d+))?$")
 #: Relative slack for binary floating point when a value sits exactly on a rounding edge.
@@ -104,6 +104,35 @@ class PrintedNumber:
             exp = int(math.floor(math.log10(abs(x))))
             return f"{x / 10.0**exp:.{self.significant - 1}f}e{exp}"
         return body
+
+
+@dataclass(frozen=True)
+class PrintedText:
+    """A printed answer that is a word, not a number (e.g. a direction, «Гориз.»): agreement is equality.
+
+    >>> PrintedText("Гориз.").agrees("Гориз."), PrintedText("Гориз.").agrees("Верт.")
+    (True, False)
+    """
+
+    text: str
+
+    def agrees(self, x) -> bool:
+        return isinstance(x, str) and x.strip() == self.text.strip()
+
+    def format_like(self, x) -> str:
+        return str(x)
+
+
+def parse_answer(text: str):
+    """A printed answer: a :class:`PrintedNumber` if it reads as one, else a :class:`PrintedText`.
+
+    >>> parse_answer("7,29"), parse_answer("Гориз.")
+    (PrintedNumber(text='7.29', value=7.29, decimals=2, exponent=0), PrintedText(text='Гориз.'))
+    """
+    try:
+        return PrintedNumber.parse(text)
+    except ValueError:
+        return PrintedText(text)
 
 
 def _significant(text: str) -> int:

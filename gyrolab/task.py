@@ -27,7 +27,7 @@ import pint
 import sympy as sp
 
 from .formula import Formula, quantity_latex
-from .printed import PrintedNumber
+from .printed import parse_answer
 from .tables import read_table
 
 __all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable"]
@@ -73,11 +73,19 @@ class Solution:
     given: tuple[Given, ...]
     steps: tuple[Step, ...]
     results: Mapping[str, pint.Quantity]
+    labels: Mapping[str, str] = None
 
-    def result(self, name: str) -> pint.Quantity:
-        if name not in self.results:
-            raise KeyError(f"task {self.task_id} has no result {name!r}; results: {', '.join(self.results)}")
-        return self.results[name]
+    def __post_init__(self):
+        if self.labels is None:
+            object.__setattr__(self, "labels", {})
+
+    def result(self, name: str):
+        """A result by name: a quantity, or a word for a qualitative result (a direction)."""
+        if name in self.results:
+            return self.results[name]
+        if name in self.labels:
+            return self.labels[name]
+        raise KeyError(f"task {self.task_id} has no result {name!r}; results: {', '.join([*self.results, *self.labels])}")
 
 
 class Calculation:
@@ -101,6 +109,7 @@ class Calculation:
         self._given: list[Given] = []
         self._steps: list[Step] = []
         self._values: dict[str, pint.Quantity] = {}
+        self._labels: dict[str, str] = {}
 
     def give(self, symbol: str, description_uk: str, value: pint.Quantity, display_unit: str | None = None) -> None:
         """Record a given datum (an override of the same name replaces it)."""
@@ -119,11 +128,19 @@ class Calculation:
         self._values[formula.symbol] = result
         return result
 
+    def value(self, symbol: str) -> pint.Quantity:
+        """A given datum or an intermediate result by symbol."""
+        return self._values[symbol]
+
+    def label(self, name: str, text: str) -> None:
+        """Record a qualitative result (a word, e.g. the direction of a moment)."""
+        self._labels[name] = text
+
     def solution(self, task_id: str, variant: str) -> Solution:
         if self._overrides:
             raise ValueError(f"overrides for unknown given data: {', '.join(self._overrides)}")
         results = {s.formula.symbol: s.result for s in self._steps}
-        return Solution(task_id, variant, tuple(self._given), tuple(self._steps), results)
+        return Solution(task_id, variant, tuple(self._given), tuple(self._steps), results, dict(self._labels))
 
 
 @dataclass(frozen=True)
@@ -156,7 +173,7 @@ class AnswerTable:
                 continue
             variant = self.variant_of_key(row[self.key_column])
             answers[variant] = {
-                q: (PrintedNumber.parse(row[q]), table.unit(q)) for q in quantities if q in table.units and row[q]
+                q: (parse_answer(row[q]), table.unit(q)) for q in quantities if q in table.units and row[q]
             }
         return answers
 

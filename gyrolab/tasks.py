@@ -2,12 +2,12 @@
 
 Examples
 --------
->>> [t.id for t in all_tasks()]
-['1.1', '1.2', '1.3', '1.4', '1.5']
+>>> [t.id for t in all_tasks()][:6]
+['1.1', '1.2', '1.3', '1.4', '1.5', '2.8']
 >>> get_task("9.9")
 Traceback (most recent call last):
 ...
-ValueError: unknown task '9.9'; known: 1.1, 1.2, 1.3, 1.4, 1.5
+ValueError: unknown task '9.9'; known: 1.1, 1.2, 1.3, 1.4, 1.5, 2.8, 2.9, 2.10, 2.11, 2.12, 2.13
 """
 from __future__ import annotations
 
@@ -17,9 +17,9 @@ __all__ = ["get_task", "all_tasks"]
 
 
 def _registry() -> dict[str, Task]:
-    from . import chapter1
+    from . import chapter1, chapter2
 
-    return {t.id: t for t in chapter1.TASKS}
+    return {t.id: t for t in (*chapter1.TASKS, *chapter2.TASKS)}
 
 
 def all_tasks() -> list[Task]:

@@ -11,9 +11,14 @@ from gyrolab.errata import Erratum, answer_errata
 from gyrolab.tasks import all_tasks
 
 
-def test_all_tasks_verify():
+def test_all_tasks_verify_every_printed_answer():
+    """Every printed cell of every answer table is compared (the counts are those of the seed's tables)."""
     results = verify_all(all_tasks())
-    assert sum(len(v) for v in results.values()) == 9 * 6 + 9 * 3 + 3 * 2
+    counts = {task_id: len(rows) for task_id, rows in results.items()}
+    assert counts == {
+        "1.1": 54, "1.2": 27, "1.3": 2, "1.4": 2, "1.5": 2,
+        "2.8": 9, "2.9": 9, "2.10": 18, "2.11": 18, "2.12": 18, "2.13": 27,
+    }
 
 
 def _with_printed(task, variant, quantity, text, monkeypatch):

@@ -22,7 +22,7 @@ def test_errata_ids_unique_and_fields_filled():
         assert e.cause and e.evidence and e.hypothesis, e.id
 
 
-@pytest.mark.parametrize("erratum_id", [e.id for e in answer_errata() if e.hypothesis == "typo"])
+@pytest.mark.parametrize("erratum_id", [e.id for e in answer_errata() if e.hypothesis == "typo" and e.quantity == "J_o"])
 def test_typo_errata_are_contradicted_by_the_books_own_row(erratum_id):
     """A 'typo' J_o is refuted by the book's own H_o of the same row: printed H_o / ω_o agrees with our J_o."""
     e = next(x for x in answer_errata() if x.id == erratum_id)
@@ -45,3 +45,11 @@ def test_errata_report_renders_every_erratum_with_an_anchor():
     for e in answer_errata():
         assert f"id='erratum-{e.id.lower().replace('.', '-').replace('_', '-')}'" in html
     assert len(report.text_rows) == len(text_errata())
+
+
+def test_transposed_digits_in_2_13_variant_4():
+    """2.13 v4 and 2.12 v4 have the same J_e and n; the book prints 571 Hz for 2.12 and 517 for 2.13."""
+    a, b = get_task("2.12"), get_task("2.13")
+    assert a.solve("4").results["f"] == b.solve("4").results["f"]
+    assert a.printed_answers()["4"]["f"][0].text == "571"
+    assert b.printed_answers()["4"]["f"][0].text == "517"

@@ -1,0 +1,46 @@
+import math
+
+import pytest
+
+from gyrolab import get_planet, get_task
+
+
+def test_2_8_variant_1_by_hand():
+    H = 2500 * 0.6**2 * 3000 * 2 * math.pi / 60
+    omega = math.radians(6) * 2 * math.pi / 6
+    assert get_task("2.8").solve("1").results["F"].to("N").m == pytest.approx(H * omega / 2, rel=1e-12)
+
+
+@pytest.mark.parametrize("variant", [str(v) for v in range(1, 10)])
+def test_2_13_amplitude_is_precession_rate_over_nutation_frequency(variant):
+    """ϑ_m = M J_e / H² = (M/H) / (H/J_e): the step response's amplitude is ω_pr/λ (2.20), (2.21), (2.18)."""
+    r = get_task("2.13").solve(variant).results
+    ratio = (r["omega_pr"] / r["lambda"]).to("arcsec").m
+    assert r["theta_m"].to("arcsec").m == pytest.approx(ratio, rel=1e-12)
+
+
+@pytest.mark.parametrize("task_id", ["2.10", "2.11"])
+def test_holding_moment_never_exceeds_H_times_planet_rate(task_id):
+    task = get_task(task_id)
+    for v in task.variants:
+        s = task.solve(v)
+        H, U = next(g.value for g in s.given if g.symbol == "H"), s.results["U"]
+        assert s.labels["direction"] == "Гориз."
+        assert s.results["M"].to("N*m").m <= (H * U).to("N*m").m * (1 + 1e-12)
+
+
+def test_2_10_uses_the_planets_rotation():
+    s = get_task("2.10").solve("2")
+    moon = get_planet("moon")
+    assert s.results["U"].to("rad/s").m == pytest.approx(2 * math.pi / moon.rotation_period.to("s").m)
+
+
+def test_nutation_frequency_in_hertz_divides_by_two_pi():
+    r = get_task("2.12").solve("1").results
+    assert r["f"].to("Hz").m == pytest.approx(r["lambda"].to("rad/s").m / (2 * math.pi))
+
+
+@pytest.mark.parametrize("task_id, bad", [("2.8", "10"), ("2.12", "0"), ("2.13", 12)])
+def test_variant_out_of_range(task_id, bad):
+    with pytest.raises(ValueError, match=f"task {task_id} has no variant {bad!r}; choose one of: 1, 2, 3"):
+        get_task(task_id).solve(bad)
