@@ -3,5 +3,6 @@ format: jb-book
 root: book/index
 chapters:
   - file: book/chapter1
+  - file: book/chapter2
   - file: book/appendix_planets
   - file: book/errata

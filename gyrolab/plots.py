@@ -18,7 +18,15 @@ from .chapter1 import low_orbit_period, low_orbit_period_from_density, solve_rol
 from .planets import all_planets, gravitational_constant
 from .units import Q_
 
-__all__ = ["low_orbit_period_vs_density", "rolling_energy_split", "planet_on_density_plot"]
+__all__ = [
+    "low_orbit_period_vs_density",
+    "rolling_energy_split",
+    "planet_on_density_plot",
+    "rotation_picture",
+    "rotation_picture_for",
+    "nutation_trace",
+    "step_nutation_plot",
+]
 
 
 #: Label offsets (points) that keep the crowded planet names apart.
@@ -101,3 +109,90 @@ def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
 def planet_on_density_plot(task, solution) -> Figure:
     """Renderer for a planet picker: the low-orbit plot with the chosen planet marked."""
     return low_orbit_period_vs_density(highlight=solution.variant)
+
+
+# --- chapter 2 ---------------------------------------------------------------------------------------
+#: Table 2.1: which axis of the initial frame is drawn vertical (variant 1: ξ, 2: η, 3: ζ).
+VERTICAL_AXIS_OPTIONS = {1: "ξ", 2: "η", 3: "ζ"}
+
+
+def rotation_picture(sequence, vertical: int = 3, angles_deg=(35.0, 25.0, 30.0)) -> Figure:
+    """The frames of a rotation sequence in 3D: S (black), T and K (thin), P (red).
+
+    Parameters
+    ----------
+    sequence : RotationSequence
+    vertical : {1, 2, 3}
+        Table 2.1: the axis of S drawn vertical.
+    angles_deg : three angles used for the picture (the DCM itself is symbolic).
+    """
+    import numpy as np
+    import sympy as sp
+
+    from .rotations import AXIS_NAMES, RotationSequence
+
+    if vertical not in VERTICAL_AXIS_OPTIONS:
+        raise ValueError(f"vertical axis option must be 1 (ξ), 2 (η) or 3 (ζ), got {vertical!r}")
+    # a cyclic permutation of (ξ, η, ζ) that puts the chosen axis up (right-handed picture)
+    order = {3: (0, 1, 2), 2: (2, 0, 1), 1: (1, 2, 0)}[vertical]
+    values = dict(zip(sequence.angles, np.radians(angles_deg)))
+    numeric = RotationSequence(sequence.axes, tuple(sp.Float(v) for v in np.radians(angles_deg)))
+    frames = [np.eye(3)] + [np.array(numeric.dcm_between(0, k), dtype=float) for k in (1, 2, 3)]
+    styles = [("black", 2.0, "-"), ("tab:blue", 1.0, "--"), ("tab:green", 1.0, "--"), ("tab:red", 2.0, "-")]
+    fig = Figure(figsize=(5.5, 5.0))
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.93)
+    ax = fig.add_subplot(projection="3d")
+    for k, (A, (color, width, ls)) in enumerate(zip(frames, styles)):
+        for j in range(3):
+            v = A[:, j][list(order)]
+            ax.plot([0, v[0]], [0, v[1]], [0, v[2]], color=color, lw=width, ls=ls)
+            name = AXIS_NAMES[k][j].replace("\\\\", "\\")
+            ax.text(*(1.08 * v), f"${name}$", color=color, fontsize=9)
+    ax.set_xlim(-1, 1)
+    ax.set_ylim(-1, 1)
+    ax.set_zlim(-1, 1)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_axis_off()
+    ax.view_init(elev=20, azim=30)
+    seq_names = ", ".join(f"{sp.latex(a)} = {d:.0f}°" for a, d in zip(sequence.angles, angles_deg))
+    fig.suptitle(f"послідовність {sequence.label}; вертикаль — {VERTICAL_AXIS_OPTIONS[vertical]}; ${seq_names}$", fontsize=9)
+    _ = values
+    return fig
+
+
+def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, periods: float = 3.0) -> Figure:
+    """Apex of the main axis from the approximate theory (2.18)–(2.21), angles in arcseconds.
+
+    A step moment gives the cycloid α = ω_pr(t − sin λt/λ), β = ω_pr(1 − cos λt)/λ; an impulse
+    (``theta_impulse`` = ϑ_m of (2.19)) adds a circle of that radius about the new angular momentum.
+    """
+    import numpy as np
+
+    if lam <= 0:
+        raise ValueError(f"nutation frequency must be positive, got {lam!r}")
+    t = np.linspace(0, periods * 2 * np.pi / lam, 600)
+    arcsec = 180 / np.pi * 3600
+    alpha = omega_pr * (t - np.sin(lam * t) / lam) + theta_impulse * np.sin(lam * t)
+    beta = omega_pr * (1 - np.cos(lam * t)) / lam + theta_impulse * (1 - np.cos(lam * t))
+    fig = Figure(figsize=(6.4, 3.0))
+    fig.subplots_adjust(left=0.12, right=0.97, bottom=0.18, top=0.9)
+    ax = fig.add_subplot()
+    ax.plot(alpha * arcsec, beta * arcsec, color="C0")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("α, кут. с")
+    ax.set_ylabel("β, кут. с")
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def step_nutation_plot(task, solution) -> Figure:
+    """Renderer for the 2.13 picker: the apex trace for the chosen variant."""
+    r = solution.results
+    fig = nutation_trace(r["omega_pr"].to("rad/s").magnitude, r["lambda"].to("rad/s").magnitude)
+    fig.axes[0].set_title(f"задача 2.13, варіант {solution.variant}: прецесія з нутацією (циклоїда)", fontsize=9)
+    return fig
+
+
+def rotation_picture_for(task, solution, vertical: int = 3) -> Figure:
+    """Renderer for the 2.1 picker: the picture of the chosen sequence."""
+    return rotation_picture(solution.symbolic["sequence"], vertical)

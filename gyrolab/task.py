@@ -74,10 +74,13 @@ class Solution:
     steps: tuple[Step, ...]
     results: Mapping[str, pint.Quantity]
     labels: Mapping[str, str] = None
+    symbolic: Mapping[str, object] = None
 
     def __post_init__(self):
         if self.labels is None:
             object.__setattr__(self, "labels", {})
+        if self.symbolic is None:
+            object.__setattr__(self, "symbolic", {})
 
     def result(self, name: str):
         """A result by name: a quantity, or a word for a qualitative result (a direction)."""

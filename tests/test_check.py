@@ -14,7 +14,7 @@ from gyrolab.tasks import all_tasks
 def test_all_tasks_verify_every_printed_answer():
     """Every printed cell of every answer table is compared (the counts are those of the seed's tables)."""
     results = verify_all(all_tasks())
-    counts = {task_id: len(rows) for task_id, rows in results.items()}
+    counts = {task_id: len(rows) for task_id, rows in results.items() if rows}
     assert counts == {
         "1.1": 54, "1.2": 27, "1.3": 2, "1.4": 2, "1.5": 2,
         "2.8": 9, "2.9": 9, "2.10": 18, "2.11": 18, "2.12": 18, "2.13": 27,

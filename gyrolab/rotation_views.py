@@ -1,0 +1,186 @@
+"""Tasks 2.1–2.2 (rotation kinematics) as tasks of the spine, and their renderings.
+
+A variant is a row of Table 2.2 (the three rotation axes).  The solution carries
+symbolic results (``Solution.symbolic``): the DCM by both methods and the angular
+velocity projections; the views typeset them.
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> s = get_task("2.1").solve("3")
+>>> s.symbolic["sequence"].label
+'1-2-1'
+>>> s.labels["methods_agree"], s.labels["orthogonal"]
+('так', 'так')
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from .rotations import AXIS_NAMES, FRAME_NAMES, SEQUENCES_TABLE_2_2, RotationSequence, SphericalPicture, is_orthogonal, matrix_trig_zero
+from .task import Quantity, Solution, Task
+
+__all__ = ["TASKS", "DcmView", "AngularVelocityView", "MatrixComparison", "sequence_latex", "dcm_table_latex"]
+
+_VERTICAL = {"1": "ξ", "2": "η", "3": "ζ"}
+
+
+@lru_cache(maxsize=None)
+def _sequence(variant: str) -> RotationSequence:
+    return RotationSequence.from_names(*SEQUENCES_TABLE_2_2[int(variant)])
+
+
+def sequence_latex(seq: RotationSequence) -> str:
+    """The book's arrow notation: S →(α, ξ) T →(β, ζ₁) K →(γ, η₂) P."""
+    parts = ["S"]
+    for k, (axis, angle) in enumerate(zip(seq.axes, seq.angles)):
+        parts.append(rf"\xrightarrow[{AXIS_NAMES[k][axis - 1]}]{{{sp.latex(angle)}}} {FRAME_NAMES[k + 1]}")
+    return " ".join(parts)
+
+
+def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3) -> str:
+    """A DCM as the book's table: the rows labelled by the axes of frame ``rows``, the columns by ``cols``."""
+    head = " & ".join(AXIS_NAMES[cols])
+    body = r" \\ ".join(AXIS_NAMES[rows][i] + " & " + " & ".join(sp.latex(A[i, j]) for j in range(3)) for i in range(3))
+    return rf"\begin{{array}}{{c|ccc}} A^{{{FRAME_NAMES[rows]}{FRAME_NAMES[cols]}}} & {head} \\ \hline {body} \end{{array}}"
+
+
+@lru_cache(maxsize=None)
+def _solve_dcm(variant: str, overrides=None) -> Solution:
+    if overrides:
+        raise ValueError("task 2.1 has no given data to override")
+    seq = _sequence(variant)
+    agree = matrix_trig_zero(seq.dcm - seq.dcm_spherical)
+    orthogonal = is_orthogonal(seq.dcm)
+    return Solution(
+        "2.1", variant, (), (), {},
+        {"methods_agree": "так" if agree else "ні", "orthogonal": "так" if orthogonal else "ні"},
+        {"sequence": seq, "dcm": seq.dcm, "dcm_spherical": seq.dcm_spherical, "picture": SphericalPicture(seq)},
+    )
+
+
+@lru_cache(maxsize=None)
+def _solve_angular_velocity(variant: str, overrides=None) -> Solution:
+    if overrides:
+        raise ValueError("task 2.2 has no given data to override")
+    seq = _sequence(variant)
+    return Solution(
+        "2.2", variant, (), (), {}, {},
+        {"sequence": seq, "omega": {frame: seq.angular_velocity(frame) for frame in (0, 2, 3)}},
+    )
+
+
+def _labels() -> dict:
+    return {str(v): f"{v}: {a} → {b} → {c}" for v, (a, b, c) in SEQUENCES_TABLE_2_2.items()}
+
+
+class DcmView:
+    """Task 2.1 for one sequence: the elementary matrices, their product, and the spherical method element by element."""
+
+    def __init__(self, task, solution):
+        self.task, self.solution = task, solution
+
+    def _repr_markdown_(self) -> str:
+        seq = self.solution.symbolic["sequence"]
+        picture = self.solution.symbolic["picture"]
+        A = self.solution.symbolic["dcm"]
+        lines = [f"**Задача 2.1, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
+        lines += ["*Матричний спосіб* (2.9): матриці окремих поворотів і їх добуток", ""]
+        for k, E in enumerate(seq.frame_dcms()):
+            lines.append(f"$$ {dcm_table_latex(E, k, k + 1)} $$")
+        lines += ["", f"$$ {dcm_table_latex(A)} $$", ""]
+        lines += ["*Спосіб сферичного трикутника* (2.10): кожен косинус окремо", ""]
+        for i in range(3):
+            for j in range(3):
+                lines.append(f"- ${picture.explain_text((0, i + 1), (3, j + 1))}$")
+        lines += [
+            "",
+            f"Обидва способи дають ту саму матрицю: **{self.solution.labels['methods_agree']}**. "
+            f"Умови ортогональності (2.6)–(2.8) $A A^T = E$, $\\det A = 1$ виконуються: **{self.solution.labels['orthogonal']}**.",
+        ]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        seq = self.solution.symbolic["sequence"]
+        return f"Задача 2.1, варіант {self.solution.variant} ({seq.label}): A_SP = {sp.sstr(self.solution.symbolic['dcm'].tolist())}"
+
+
+def _dotted(expr):
+    """α(t) → α and dα/dt → α̇, for display."""
+    derivs = {d: sp.Symbol(rf"\dot{{{sp.latex(sp.Symbol(d.expr.func.__name__))}}}") for d in expr.atoms(sp.Derivative)}
+    expr = expr.xreplace(derivs)
+    funcs = {f: sp.Symbol(f.func.__name__) for f in expr.atoms(sp.core.function.AppliedUndef)}
+    return expr.xreplace(funcs)
+
+
+class AngularVelocityView:
+    """Task 2.2 for one sequence: ω projected on S, on the second intermediate frame K and on P."""
+
+    def __init__(self, task, solution):
+        self.task, self.solution = task, solution
+
+    def _repr_markdown_(self) -> str:
+        seq = self.solution.symbolic["sequence"]
+        lines = [f"**Задача 2.2, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
+        for frame, omega in self.solution.symbolic["omega"].items():
+            names = AXIS_NAMES[frame]
+            comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {sp.latex(_dotted(omega[i]))}" for i in range(3))
+            lines += [f"На осі системи {FRAME_NAMES[frame]}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        om = self.solution.symbolic["omega"]
+        return f"Задача 2.2, варіант {self.solution.variant}: ω_P = {sp.sstr(list(om[3]))}"
+
+
+TASKS = (
+    Task(
+        id="2.1",
+        title_uk="Матриця напрямних косинусів двома способами",
+        variants=tuple(str(v) for v in SEQUENCES_TABLE_2_2),
+        variant_labels=_labels(),
+        solver=_solve_dcm,
+        quantities=(Quantity("methods_agree", "два способи збігаються", ""), Quantity("orthogonal", "ортогональність", "")),
+    ),
+    Task(
+        id="2.2",
+        title_uk="Проєкції кутової швидкості",
+        variants=tuple(str(v) for v in SEQUENCES_TABLE_2_2),
+        variant_labels=_labels(),
+        solver=_solve_angular_velocity,
+        quantities=(),
+    ),
+)
+
+
+class MatrixComparison:
+    """Our DCM beside a printed one, with the elements that differ marked.
+
+    >>> from gyrolab.rotations import KRYLOV
+    >>> from gyrolab.chapter2 import book_krylov_matrix
+    >>> MatrixComparison("Крилов", KRYLOV.dcm, book_krylov_matrix(), "(2.20)").differing
+    [(1, 2), (2, 1), (2, 2), (3, 1), (3, 2)]
+    """
+
+    def __init__(self, title: str, ours: sp.Matrix, printed: sp.Matrix, printed_label: str):
+        self.title, self.ours, self.printed, self.printed_label = title, ours, printed, printed_label
+        self.differing = [
+            (i + 1, j + 1) for i in range(3) for j in range(3) if not matrix_trig_zero(sp.Matrix([ours[i, j] - printed[i, j]]))
+        ]
+
+    def _repr_markdown_(self) -> str:
+        verdict = (
+            "збігаються" if not self.differing else "різняться в елементах " + ", ".join(f"$a_{{{i}{j}}}$" for i, j in self.differing)
+        )
+        return "\n".join(
+            [
+                f"**{self.title}**: наша матриця і надрукована {self.printed_label} {verdict}.",
+                "",
+                f"$$ {dcm_table_latex(self.ours)} \\qquad {dcm_table_latex(self.printed).replace('A^{SP}', 'A^{SP}_{' + self.printed_label + '}')} $$",
+            ]
+        )
+
+    def __repr__(self) -> str:
+        return f"{self.title}: differing elements {self.differing}"
