@@ -51,7 +51,8 @@ def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4) -
     if unit is not None:
         q = q.to(unit)
     x = float(q.magnitude)
-    return number_latex(x, digits) + (r"\ " + unit_latex(q.units) if not q.dimensionless else "")
+    unit_tex = unit_latex(q.units)  # angles are dimensionless for pint but still have a unit to show
+    return number_latex(x, digits) + (r"\ " + unit_tex if unit_tex else "")
 
 
 def number_latex(x: float, digits: int = 4) -> str:

@@ -178,7 +178,9 @@ class MatrixComparison:
             [
                 f"**{self.title}**: наша матриця і надрукована {self.printed_label} {verdict}.",
                 "",
-                f"$$ {dcm_table_latex(self.ours)} \\qquad {dcm_table_latex(self.printed).replace('A^{SP}', 'A^{SP}_{' + self.printed_label + '}')} $$",
+                f"$$ {dcm_table_latex(self.ours)} $$",
+                "",
+                f"$$ {dcm_table_latex(self.printed).replace('A^{SP}', 'A^{SP}_{' + self.printed_label + '}')} $$",
             ]
         )
 

@@ -38,6 +38,12 @@ _UK_NAMES = {
     "degree": "°",
     "newton": "Н",
     "joule": "Дж",
+    "metric_ton": "т",
+    "revolutions_per_minute": "об/хв",
+    "arcsecond": "″",
+    "arcminute": "′",
+    "hertz": "Гц",
+    "watt": "Вт",
 }
 
 
