@@ -15,11 +15,20 @@ Examples
 """
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import sympy as sp
 
-from .rotations import AXIS_NAMES, FRAME_NAMES, SEQUENCES_TABLE_2_2, RotationSequence, SphericalPicture, is_orthogonal, matrix_trig_zero
+from .rotations import (
+    AXIS_NAMES,
+    FRAME_NAMES,
+    SEQUENCES_TABLE_2_2,
+    SEQUENCES_TABLE_2_3,
+    RotationSequence,
+    SphericalPicture,
+    is_orthogonal,
+    matrix_trig_zero,
+)
 from .task import Quantity, Solution, Task
 
 __all__ = ["TASKS", "DcmView", "AngularVelocityView", "MatrixComparison", "sequence_latex", "dcm_table_latex"]
@@ -27,9 +36,15 @@ __all__ = ["TASKS", "DcmView", "AngularVelocityView", "MatrixComparison", "seque
 _VERTICAL = {"1": "ξ", "2": "η", "3": "ζ"}
 
 
+#: Task 2.3 names the vehicle's angles ψ, ϑ, φ (heading, pitch, roll in the book's order).
+VEHICLE_ANGLES = tuple(sp.symbols("psi vartheta varphi"))
+_TABLES = {"2.1": SEQUENCES_TABLE_2_2, "2.2": SEQUENCES_TABLE_2_2, "2.3": SEQUENCES_TABLE_2_3, "2.4": SEQUENCES_TABLE_2_3}
+
+
 @lru_cache(maxsize=None)
-def _sequence(variant: str) -> RotationSequence:
-    return RotationSequence.from_names(*SEQUENCES_TABLE_2_2[int(variant)])
+def _sequence(variant: str, task_id: str = "2.1") -> RotationSequence:
+    angles = VEHICLE_ANGLES if task_id in ("2.3", "2.4") else None
+    return RotationSequence.from_names(*_TABLES[task_id][int(variant)], angles=angles)
 
 
 def sequence_latex(seq: RotationSequence) -> str:
@@ -48,32 +63,33 @@ def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3) -> str:
 
 
 @lru_cache(maxsize=None)
-def _solve_dcm(variant: str, overrides=None) -> Solution:
+def _solve_dcm(task_id: str, variant: str, overrides=None) -> Solution:
     if overrides:
-        raise ValueError("task 2.1 has no given data to override")
-    seq = _sequence(variant)
+        raise ValueError(f"task {task_id} has no given data to override")
+    seq = _sequence(variant, task_id)
     agree = matrix_trig_zero(seq.dcm - seq.dcm_spherical)
     orthogonal = is_orthogonal(seq.dcm)
     return Solution(
-        "2.1", variant, (), (), {},
+        task_id, variant, (), (), {},
         {"methods_agree": "так" if agree else "ні", "orthogonal": "так" if orthogonal else "ні"},
         {"sequence": seq, "dcm": seq.dcm, "dcm_spherical": seq.dcm_spherical, "picture": SphericalPicture(seq)},
     )
 
 
 @lru_cache(maxsize=None)
-def _solve_angular_velocity(variant: str, overrides=None) -> Solution:
+def _solve_angular_velocity(task_id: str, variant: str, overrides=None) -> Solution:
     if overrides:
-        raise ValueError("task 2.2 has no given data to override")
-    seq = _sequence(variant)
+        raise ValueError(f"task {task_id} has no given data to override")
+    seq = _sequence(variant, task_id)
+    frames = (0, 2, 3) if task_id == "2.2" else (0, 3)
     return Solution(
-        "2.2", variant, (), (), {}, {},
-        {"sequence": seq, "omega": {frame: seq.angular_velocity(frame) for frame in (0, 2, 3)}},
+        task_id, variant, (), (), {}, {},
+        {"sequence": seq, "omega": {frame: seq.angular_velocity(frame) for frame in frames}},
     )
 
 
-def _labels() -> dict:
-    return {str(v): f"{v}: {a} → {b} → {c}" for v, (a, b, c) in SEQUENCES_TABLE_2_2.items()}
+def _labels(table) -> dict:
+    return {str(v): f"{v}: {a} → {b} → {c}" for v, (a, b, c) in table.items()}
 
 
 class DcmView:
@@ -86,7 +102,7 @@ class DcmView:
         seq = self.solution.symbolic["sequence"]
         picture = self.solution.symbolic["picture"]
         A = self.solution.symbolic["dcm"]
-        lines = [f"**Задача 2.1, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
+        lines = [f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
         lines += ["*Матричний спосіб* (2.9): матриці окремих поворотів і їх добуток", ""]
         for k, E in enumerate(seq.frame_dcms()):
             lines.append(f"$$ {dcm_table_latex(E, k, k + 1)} $$")
@@ -104,7 +120,7 @@ class DcmView:
 
     def __repr__(self) -> str:
         seq = self.solution.symbolic["sequence"]
-        return f"Задача 2.1, варіант {self.solution.variant} ({seq.label}): A_SP = {sp.sstr(self.solution.symbolic['dcm'].tolist())}"
+        return f"Задача {self.solution.task_id}, варіант {self.solution.variant} ({seq.label}): A_SP = {sp.sstr(self.solution.symbolic['dcm'].tolist())}"
 
 
 def _dotted(expr):
@@ -123,7 +139,7 @@ class AngularVelocityView:
 
     def _repr_markdown_(self) -> str:
         seq = self.solution.symbolic["sequence"]
-        lines = [f"**Задача 2.2, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
+        lines = [f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
         for frame, omega in self.solution.symbolic["omega"].items():
             names = AXIS_NAMES[frame]
             comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {sp.latex(_dotted(omega[i]))}" for i in range(3))
@@ -132,26 +148,28 @@ class AngularVelocityView:
 
     def __repr__(self) -> str:
         om = self.solution.symbolic["omega"]
-        return f"Задача 2.2, варіант {self.solution.variant}: ω_P = {sp.sstr(list(om[3]))}"
+        return f"Задача {self.solution.task_id}, варіант {self.solution.variant}: ω_P = {sp.sstr(list(om[3]))}"
 
+
+def _kinematics_task(task_id: str, title_uk: str, solver, quantities) -> Task:
+    table = _TABLES[task_id]
+    return Task(
+        id=task_id,
+        title_uk=title_uk,
+        variants=tuple(str(v) for v in table),
+        variant_labels=_labels(table),
+        solver=partial(solver, task_id),
+        quantities=quantities,
+    )
+
+
+_DCM_CHECKS = (Quantity("methods_agree", "два способи збігаються", ""), Quantity("orthogonal", "ортогональність", ""))
 
 TASKS = (
-    Task(
-        id="2.1",
-        title_uk="Матриця напрямних косинусів двома способами",
-        variants=tuple(str(v) for v in SEQUENCES_TABLE_2_2),
-        variant_labels=_labels(),
-        solver=_solve_dcm,
-        quantities=(Quantity("methods_agree", "два способи збігаються", ""), Quantity("orthogonal", "ортогональність", "")),
-    ),
-    Task(
-        id="2.2",
-        title_uk="Проєкції кутової швидкості",
-        variants=tuple(str(v) for v in SEQUENCES_TABLE_2_2),
-        variant_labels=_labels(),
-        solver=_solve_angular_velocity,
-        quantities=(),
-    ),
+    _kinematics_task("2.1", "Матриця напрямних косинусів двома способами", _solve_dcm, _DCM_CHECKS),
+    _kinematics_task("2.2", "Проєкції кутової швидкості", _solve_angular_velocity, ()),
+    _kinematics_task("2.3", "Орієнтація рухомого об'єкта", _solve_dcm, _DCM_CHECKS),
+    _kinematics_task("2.4", "Кутова швидкість рухомого об'єкта", _solve_angular_velocity, ()),
 )
 
 
