@@ -51,6 +51,8 @@ sphinx:
     html_show_copyright: true
     nb_merge_streams: true
     nb_render_markdown_format: myst   # markdown outputs (worked solutions) with tables and dollar math
+    nb_code_prompt_show: "Показати результат"
+    nb_code_prompt_hide: "Сховати результат"
     # The built book has no kernel: show a picker's static rendering (Markdown, image) rather than a dead widget
     nb_mime_priority_overrides:
       - [html, application/vnd.jupyter.widget-view+json, 85]

@@ -26,6 +26,9 @@ __all__ = [
     "impulse_nutation_amplitude",
     "step_nutation_amplitude",
     "precession_rate",
+    "derive_node_regression",
+    "solve_starred",
+    "observed",
 ]
 
 m, r, n, J, J_e, H, Omega, omega, theta_m, T, M, l, F, dt, U, phi, lam = sp.symbols(
@@ -258,3 +261,113 @@ def _check_holding_moment_unit() -> str:
     except FormulaDimensionError:
         return f"HU sin φ = {value:~P}; як сила (Н) формулу відкинуто системою одиниць"
     raise AssertionError("a moment passed as a force")
+
+
+# --- starred tasks 2.14*–2.16*: stated assumptions, compared with observed values ---------------------
+def observed(quantity: str):
+    """An observed value (with its source) from ``data/observed_values.csv``."""
+    from .printed import parse_printed
+
+    table = read_table("observed_values.csv")
+    row = table.row("quantity", quantity)
+    unit = table.unit("value")
+    value = parse_printed(row["value"])
+    return (Q_(value, row["unit"]) if row["unit"] else Q_(value, "")), row["source"]
+
+
+T_pr, eps, J_ax, J_eq, T_day, T_s, T_m, inc = sp.symbols("T_pr epsilon J_ax J_eq T_day T_s T_m i")
+precession_rate_from_period = Formula("omega_pr", 2 * sp.pi / T_pr, "rad/s", "2.16", "кутова швидкість прецесії")
+earth_spin_momentum = Formula("H", J_ax * 2 * sp.pi / T_day, "N*m*s", "2.14", "власний кінетичний момент Землі")
+omega_pr_sym = sp.Symbol("omega_pr")
+precession_moment = Formula("M", omega_pr_sym * H * sp.sin(eps), "N*m", "2.16", r"$|\boldsymbol\omega_{pr}\times\mathbf H| = \omega_{pr}H\sin\varepsilon$")
+node_regression_period = Formula(
+    "T_node", sp.Rational(4, 3) * T_s**2 / (T_m * sp.cos(inc)), "year", "2.15*", r"період регресії вузлів, $T = \tfrac43 T_\odot^2/(T_☾\cos i)$"
+)
+free_nutation_period = Formula("T_nut", T_day * J_eq / (J_ax - J_eq), "day", "2.16*", r"період вільної нутації відносно тіла, $T = T_{доби}\,J_e/(J - J_e)$")
+
+
+H_dyn = sp.Symbol("H_dyn")
+euler_period_from_flattening = Formula(
+    "T_Euler", T_day * (1 - H_dyn) / H_dyn, "day", "2.16*", r"той самий період зі спостережуваним стисненням $H = (J - J_e)/J$"
+)
+
+
+def derive_node_regression():
+    """2.15*: the Sun's tidal torque on the Moon's orbit, taken as a ring, averaged over the orbit and the year.
+
+    Returns the derivation; its last step is the regression rate (3/4)·n_S²/n_M·cos i, checked by sympy.
+    """
+    from .derivation import Derivation
+
+    u, lon, i_, r_, m_, nS, nM = sp.symbols("u lambda i r m n_S n_M", positive=True)
+    # ecliptic frame; the Moon's orbit plane is tilted by i about the line of nodes (the ecliptic x axis)
+    rho = r_ * sp.Matrix([sp.cos(u), sp.sin(u) * sp.cos(i_), sp.sin(u) * sp.sin(i_)])
+    s_hat = sp.Matrix([sp.cos(lon), sp.sin(lon), 0])
+    tidal = nS**2 * (3 * rho.dot(s_hat) * s_hat - rho)  # G M_S / R³ = n_S² (Kepler's third law)
+    torque = m_ * rho.cross(tidal)
+    averaged = torque.applyfunc(lambda e: sp.integrate(sp.integrate(sp.expand(e), (u, 0, 2 * sp.pi)), (lon, 0, 2 * sp.pi)) / (4 * sp.pi**2))
+    averaged = averaged.applyfunc(sp.simplify)
+    H_ring = m_ * r_**2 * nM
+    # the averaged torque lies along the line of nodes (x) and turns the orbit's normal about the ecliptic normal
+    assert averaged[1] == 0 and averaged[2] == 0, averaged
+    rate = sp.simplify(-averaged[0] / (H_ring * sp.sin(i_)))
+    d = Derivation("Прецесія площини місячної орбіти (2.15*)")
+    d.step(r"Місяць на орбіті — кільце радіуса $r$; припливна сила Сонця на одиницю маси, $GM_\odot/R^3 = n_\odot^2$", sp.Eq(sp.Symbol(r"\mathbf f"), sp.Symbol(r"n_\odot^2\,(3(\boldsymbol\rho\cdot\hat{\mathbf s})\hat{\mathbf s} - \boldsymbol\rho)")))
+    d.step(r"момент $\overline{\mathbf M}$, усереднений за обертом Місяця ($u$) і за роком ($\lambda$), в осях екліптики (вісь $x$ — лінія вузлів)", averaged)
+    d.step(r"кінетичний момент кільця $H = m r^2 n_☾$; з закону прецесії $\omega_{pr} = \overline M/(H\sin i)$", sp.Eq(sp.Symbol(r"\omega_{pr}"), rate))
+    d.step("збігається з формулою періоду регресії вузлів", sp.Eq(rate, sp.Rational(3, 4) * nS**2 / nM * sp.cos(i_), evaluate=False), check=True)
+    return d
+
+
+def solve_starred(task_id: str):
+    """2.14*, 2.15*, 2.16*: a worked solution with stated assumptions and the observed value beside it."""
+    from .planets import get_planet
+
+    earth, moon = get_planet("earth"), get_planet("moon")
+    calc = Calculation()
+    if task_id == "2.14":
+        obliquity, source = observed("earth_obliquity")
+        calc.give("T_pr", "період прецесії (умова задачі)", Q_(25776, "year"), "year")
+        calc.give("J_ax", "осьовий момент інерції Землі (з умови задачі 2.16)", Q_(8.02e37, "kg*m^2"), "kg*m^2")
+        calc.give("T_day", "зоряна доба", earth.rotation_period, "s")
+        calc.give("epsilon", f"нахил осі до нормалі екліптики ({source})", obliquity, "deg")
+        calc.apply(precession_rate_from_period, "rad/s")
+        calc.apply(earth_spin_momentum, "N*m*s")
+        calc.apply(precession_moment, "N*m")
+        period, psource = observed("earth_precession_period")
+        calc.label("direction", "уздовж лінії рівнодення (перпендикулярно до осі Землі й до нормалі екліптики); момент прагне повернути площину екватора до площини екліптики")
+        calc.label("observed", f"спостережуваний період прецесії {period.magnitude:g} років ({psource})")
+    elif task_id == "2.15":
+        calc.give("T_s", "період обігу Землі навколо Сонця", earth.orbital_period, "day")
+        calc.give("T_m", "період обігу Місяця (сидеричний, у секундах з додатка)", moon.orbital_period, "day")
+        calc.give("i", "нахил орбіти Місяця до екліптики (умова задачі)", Q_(5 + 9 / 60, "deg"), "deg")
+        calc.apply(node_regression_period, "year")
+        period, psource = observed("moon_node_period")
+        calc.label("observed", f"спостережуваний період {period.magnitude:g} років ({psource})")
+    elif task_id == "2.16":
+        calc.give("J_ax", "осьовий момент інерції Землі (умова задачі)", Q_(8.02e37, "kg*m^2"), "kg*m^2")
+        calc.give("J_eq", "екваторіальний момент інерції Землі (умова задачі)", Q_(7.97e37, "kg*m^2"), "kg*m^2")
+        calc.give("T_day", "зоряна доба", earth.rotation_period, "s")
+        calc.apply(free_nutation_period, "day")
+        flattening, fsource = observed("earth_dynamical_flattening")
+        calc.give("H_dyn", f"динамічне стиснення Землі (C − A)/C за спостереженнями ({fsource})", flattening, "")
+        calc.apply(euler_period_from_flattening, "day")
+        period, psource = observed("chandler_period")
+        calc.label("observed", f"спостережуваний період (чандлерівське коливання полюса) {period.magnitude:g} діб ({psource})")
+    else:
+        raise ValueError(f"starred tasks are 2.14, 2.15, 2.16; got {task_id!r}")
+    return calc.solution(task_id, "1")
+
+
+def _starred_task(task_id: str, title_uk: str, quantities) -> Task:
+    return Task(
+        id=task_id, title_uk=title_uk, variants=("1",), variant_labels={"1": "єдиний варіант"},
+        solver=lambda variant, overrides=None, _id=task_id: solve_starred(_id), quantities=quantities,
+    )
+
+
+STARRED_TASKS = (
+    _starred_task("2.14", "Момент, що спричиняє прецесію Землі", (Quantity("M", "момент сил", "N*m"), Quantity("direction", "напрямок", ""))),
+    _starred_task("2.15", "Період прецесії площини місячної орбіти", (Quantity("T_node", "період прецесії", "year"),)),
+    _starred_task("2.16", "Період вільної нутації Землі", (Quantity("T_nut", "період нутації", "day"),)),
+)

@@ -73,6 +73,15 @@ class SolutionView:
         self.solution = solution
         self.comparisons = {c.quantity: c for c in compare_solution(task, solution)}
 
+    #: Captions of qualitative results that are not quantities of the task.
+    LABEL_CAPTIONS = {"observed": "спостереження", "motion": "рух", "direction": "напрямок"}
+
+    def _label_caption(self, key: str) -> str:
+        for q in self.task.quantities:
+            if q.name == key:
+                return q.label_uk
+        return self.LABEL_CAPTIONS.get(key, key)
+
     def _title(self) -> str:
         return f"Задача {self.task.id} — {_variant_label(self.task, self.solution.variant)}"
 
@@ -86,6 +95,10 @@ class SolutionView:
             desc = step.formula.description_uk
             ref = f" ({step.formula.ref})" if step.formula.ref else ""
             lines += [f"{desc}{ref}:", "", f"$$ {step.latex()} $$", ""]
+        if s.labels:
+            lines += ["*Висновки:*", ""]
+            lines += [f"- {self._label_caption(k)}: {v}" for k, v in s.labels.items()]
+            lines.append("")
         if self.comparisons:
             lines += ["*Порівняння з відповіддю книги:*", "", "| величина | наше | книга | стан |", "|---|---|---|---|"]
             for q in self.task.quantities:
@@ -104,6 +117,8 @@ class SolutionView:
         lines.append("Розв'язання:")
         for step in s.steps:
             lines.append(f"  {step.formula.symbol} = {sp.sstr(step.formula.expr)} = {_plain(step.result, step.display_unit)}")
+        for k, v in s.labels.items():
+            lines.append(f"  {self._label_caption(k)}: {v}")
         for q in self.task.quantities:
             c = self.comparisons.get(q.name)
             if c is not None:

@@ -7,7 +7,7 @@ Examples
 >>> get_task("9.9")
 Traceback (most recent call last):
 ...
-ValueError: unknown task '9.9'; known: 1.1, 1.2, 1.3, 1.4, 1.5, 2.1, 2.2, 2.3, 2.4, 2.7, 2.8, 2.9, 2.10, 2.11, 2.12, 2.13
+ValueError: unknown task '9.9'; known: 1.1, 1.2, 1.3, 1.4, 1.5, 2.1, 2.2, 2.3, 2.4, 2.7, 2.8, 2.9, 2.10, 2.11, 2.12, 2.13, 2.14, 2.15, 2.16
 """
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ __all__ = ["get_task", "all_tasks"]
 def _registry() -> dict[str, Task]:
     from . import chapter1, chapter2, point_kinematics, rotation_views
 
-    tasks = (*chapter1.TASKS, *rotation_views.TASKS, *point_kinematics.TASKS, *chapter2.TASKS)
+    tasks = (*chapter1.TASKS, *rotation_views.TASKS, *point_kinematics.TASKS, *chapter2.TASKS, *chapter2.STARRED_TASKS)
     return {t.id: t for t in tasks}
 
 

@@ -43,6 +43,7 @@ _UK_NAMES = {
     "arcsecond": "″",
     "arcminute": "′",
     "hertz": "Гц",
+    "year": "р.",
     "watt": "Вт",
 }
 

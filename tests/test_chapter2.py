@@ -44,3 +44,17 @@ def test_nutation_frequency_in_hertz_divides_by_two_pi():
 def test_variant_out_of_range(task_id, bad):
     with pytest.raises(ValueError, match=f"task {task_id} has no variant {bad!r}; choose one of: 1, 2, 3"):
         get_task(task_id).solve(bad)
+
+
+def test_starred_tasks_with_stated_assumptions():
+    from gyrolab.chapter2 import derive_node_regression, observed
+
+    assert get_task("2.14").solve("1").results["M"].to("N*m").m == pytest.approx(1.797e22, rel=1e-3)
+    node = get_task("2.15").solve("1").results["T_node"].to("year").m
+    observed_node = observed("moon_node_period")[0].to("year").m
+    assert node == pytest.approx(17.90, abs=0.01) and 0.9 < node / observed_node < 1.0
+    s = get_task("2.16").solve("1").results
+    # the given J − J_e is about twice the real flattening: the period is about half Euler's rigid-Earth value
+    assert s["T_nut"].to("day").m == pytest.approx(158.96, abs=0.01)
+    assert s["T_Euler"].to("day").m == pytest.approx(303.6, abs=0.1)
+    assert any(checked for _, _, checked in derive_node_regression().steps)
