@@ -26,6 +26,7 @@ __all__ = [
     "rotation_picture_for",
     "nutation_trace",
     "step_nutation_plot",
+    "impulse_nutation_plot",
 ]
 
 
@@ -116,16 +117,7 @@ def planet_on_density_plot(task, solution) -> Figure:
 VERTICAL_AXIS_OPTIONS = {1: "ξ", 2: "η", 3: "ζ"}
 
 
-def rotation_picture(sequence, vertical: int = 3, angles_deg=(35.0, 25.0, 30.0)) -> Figure:
-    """The frames of a rotation sequence in 3D: S (black), T and K (thin), P (red).
-
-    Parameters
-    ----------
-    sequence : RotationSequence
-    vertical : {1, 2, 3}
-        Table 2.1: the axis of S drawn vertical.
-    angles_deg : three angles used for the picture (the DCM itself is symbolic).
-    """
+def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg) -> None:
     import numpy as np
     import sympy as sp
 
@@ -133,30 +125,43 @@ def rotation_picture(sequence, vertical: int = 3, angles_deg=(35.0, 25.0, 30.0))
 
     if vertical not in VERTICAL_AXIS_OPTIONS:
         raise ValueError(f"vertical axis option must be 1 (ξ), 2 (η) or 3 (ζ), got {vertical!r}")
-    # a cyclic permutation of (ξ, η, ζ) that puts the chosen axis up (right-handed picture)
+    # a cyclic permutation of (ξ, η, ζ) that puts the chosen axis up (keeps the picture right-handed)
     order = {3: (0, 1, 2), 2: (2, 0, 1), 1: (1, 2, 0)}[vertical]
-    values = dict(zip(sequence.angles, np.radians(angles_deg)))
     numeric = RotationSequence(sequence.axes, tuple(sp.Float(v) for v in np.radians(angles_deg)))
     frames = [np.eye(3)] + [np.array(numeric.dcm_between(0, k), dtype=float) for k in (1, 2, 3)]
     styles = [("black", 2.0, "-"), ("tab:blue", 1.0, "--"), ("tab:green", 1.0, "--"), ("tab:red", 2.0, "-")]
-    fig = Figure(figsize=(5.5, 5.0))
-    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.93)
-    ax = fig.add_subplot(projection="3d")
     for k, (A, (color, width, ls)) in enumerate(zip(frames, styles)):
         for j in range(3):
             v = A[:, j][list(order)]
             ax.plot([0, v[0]], [0, v[1]], [0, v[2]], color=color, lw=width, ls=ls)
-            name = AXIS_NAMES[k][j].replace("\\\\", "\\")
-            ax.text(*(1.08 * v), f"${name}$", color=color, fontsize=9)
-    ax.set_xlim(-1, 1)
-    ax.set_ylim(-1, 1)
-    ax.set_zlim(-1, 1)
+            ax.text(*(1.08 * v), f"${AXIS_NAMES[k][j]}$", color=color, fontsize=8)
+    for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
+        setter(-1, 1)
     ax.set_box_aspect((1, 1, 1))
     ax.set_axis_off()
     ax.view_init(elev=20, azim=30)
-    seq_names = ", ".join(f"{sp.latex(a)} = {d:.0f}°" for a, d in zip(sequence.angles, angles_deg))
-    fig.suptitle(f"послідовність {sequence.label}; вертикаль — {VERTICAL_AXIS_OPTIONS[vertical]}; ${seq_names}$", fontsize=9)
-    _ = values
+    ax.set_title(f"вертикаль — {VERTICAL_AXIS_OPTIONS[vertical]}", fontsize=9)
+
+
+def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0)) -> Figure:
+    """The frames of a rotation sequence in 3D — S (black), T and K (dashed), P (red) — one panel per
+    vertical-axis option of Table 2.1 (ξ, η or ζ up).
+
+    Parameters
+    ----------
+    sequence : RotationSequence
+    verticals : options of Table 2.1 to draw (1: ξ, 2: η, 3: ζ vertical).
+    angles_deg : three angles used for the picture (the DCM itself is symbolic).
+    """
+    import numpy as np
+    import sympy as sp
+
+    fig = Figure(figsize=(3.2 * len(verticals), 3.4))
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.86, wspace=0.0)
+    for n, vertical in enumerate(verticals, start=1):
+        _draw_rotation_frames(fig.add_subplot(1, len(verticals), n, projection="3d"), sequence, vertical, angles_deg)
+    angles = ", ".join(f"{sp.latex(a)} = {d:.0f}°" for a, d in zip(sequence.angles, np.asarray(angles_deg)))
+    fig.suptitle(f"послідовність {sequence.label}; ${angles}$", fontsize=9)
     return fig
 
 
@@ -175,7 +180,7 @@ def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, peri
     alpha = omega_pr * (t - np.sin(lam * t) / lam) + theta_impulse * np.sin(lam * t)
     beta = omega_pr * (1 - np.cos(lam * t)) / lam + theta_impulse * (1 - np.cos(lam * t))
     fig = Figure(figsize=(6.4, 3.0))
-    fig.subplots_adjust(left=0.12, right=0.97, bottom=0.18, top=0.9)
+    fig.subplots_adjust(left=0.17, right=0.97, bottom=0.18, top=0.9)
     ax = fig.add_subplot()
     ax.plot(alpha * arcsec, beta * arcsec, color="C0")
     ax.set_aspect("equal", adjustable="datalim")
@@ -193,6 +198,14 @@ def step_nutation_plot(task, solution) -> Figure:
     return fig
 
 
-def rotation_picture_for(task, solution, vertical: int = 3) -> Figure:
-    """Renderer for the 2.1 picker: the picture of the chosen sequence."""
-    return rotation_picture(solution.symbolic["sequence"], vertical)
+def rotation_picture_for(task, solution) -> Figure:
+    """Renderer for the 2.1/2.3 pickers: the chosen sequence with each vertical-axis option of Table 2.1."""
+    return rotation_picture(solution.symbolic["sequence"])
+
+
+def impulse_nutation_plot(task, solution) -> Figure:
+    """Renderer for the 2.12 picker: after an impulse the apex circles the new angular momentum (2.18)–(2.19)."""
+    r = solution.results
+    fig = nutation_trace(0.0, r["lambda"].to("rad/s").magnitude, theta_impulse=r["theta_m"].to("rad").magnitude, periods=1.0)
+    fig.axes[0].set_title(f"задача 2.12, варіант {solution.variant}: нутаційний конус після удару", fontsize=9)
+    return fig
