@@ -60,3 +60,28 @@ def test_mimebundle_has_the_live_widget_and_a_static_rendering():
     assert "Марс" in p._repr_mimebundle_()["text/markdown"]
     plot = picker("1.1", render=planet_on_density_plot)
     assert "image/png" in plot._repr_mimebundle_()
+
+
+RENDERERS = {
+    "2.1": ["DcmView", "rotation_picture_for"],
+    "2.2": ["AngularVelocityView"],
+    "2.3": ["DcmView", "rotation_picture_for"],
+    "2.4": ["AngularVelocityView"],
+    "2.7": ["PointKinematicsView"],
+    "2.12": ["impulse_nutation_plot"],
+    "2.13": ["step_nutation_plot"],
+}
+
+
+@pytest.mark.parametrize("task_id, renderer", [(t, r) for t, rs in RENDERERS.items() for r in rs])
+def test_every_option_of_every_notebook_picker_executes(task_id, renderer):
+    """Each picker of the chapter notebooks, switched through all its variants, renders without error."""
+    from gyrolab import plots, point_kinematics, rotation_views
+
+    render = next(getattr(m, renderer) for m in (rotation_views, point_kinematics, plots) if hasattr(m, renderer))
+    p = picker(task_id, render=render)
+    for v in p.task.variants:
+        p.dropdown.value = v
+        assert p.error is None
+        data = _data(p)
+        assert "image/png" in data or "text/markdown" in data
