@@ -48,23 +48,39 @@ def notebook_ratios(repeat: int) -> None:
         print(f"{path.name:28s} {t_med:5.2f} s vs floor {f_med:5.2f} s   ratio {ratio:4.2f} (median of {repeat} pairs; target ≤ 1.5)")
 
 
+#: The pickers of the chapter notebooks: task, renderer (module, name; None = the worked solution), target in ms.
+PICKERS = [
+    ("1.1", None, 50), ("1.2", None, 50), ("2.8", None, 50), ("2.10", None, 50), ("2.12", None, 50), ("2.13", None, 50),
+    ("2.1", ("rotation_views", "DcmView"), 50), ("2.2", ("rotation_views", "AngularVelocityView"), 50),
+    ("2.3", ("rotation_views", "DcmView"), 50), ("2.7", ("point_kinematics", "PointKinematicsView"), 50),
+    ("1.1", ("plots", "planet_on_density_plot"), 250), ("2.1", ("plots", "rotation_picture_for"), 250),
+    ("2.12", ("plots", "impulse_nutation_plot"), 250), ("2.13", ("plots", "step_nutation_plot"), 250),
+]
+
+
 def picker_latencies(repeat: int) -> None:
-    from gyrolab import all_tasks
-    from gyrolab.plots import planet_on_density_plot
+    """Median variant-switch latency of each notebook picker; the first pass over the variants (cold:
+    solving and deriving for the first time in the kernel) is reported separately from the rest."""
+    import importlib
+
+    from gyrolab import get_task
     from gyrolab.widgets import VariantPicker
 
-    cases = [(t, None, 50) for t in all_tasks() if len(t.variants) > 1]
-    cases.append((next(t for t in all_tasks() if t.id == "1.1"), planet_on_density_plot, 250))
-    for task, render, target in cases:
+    for task_id, renderer, target in PICKERS:
+        render = getattr(importlib.import_module(f"gyrolab.{renderer[0]}"), renderer[1]) if renderer else None
+        task = get_task(task_id)
         picker = VariantPicker(task, render=render)
-        samples = []
-        for _ in range(repeat):
+        cold, warm = [], []
+        for k in range(repeat + 1):
             for v in task.variants[1:] + task.variants[:1]:
                 start = time.perf_counter()
                 picker.dropdown.value = v
-                samples.append(time.perf_counter() - start)
-        kind = "plot" if render else "solution"
-        print(f"picker {task.id} ({kind}): median {1000 * statistics.median(samples):6.1f} ms over {len(samples)} switches (target ≤ {target} ms)")
+                (cold if k == 0 else warm).append(time.perf_counter() - start)
+        name = renderer[1] if renderer else "SolutionView"
+        print(
+            f"picker {task_id:5s} {name:22s} median {1000 * statistics.median(warm):6.1f} ms "
+            f"(first pass {1000 * statistics.median(cold):6.1f} ms) over {len(task.variants)} variants (target ≤ {target} ms)"
+        )
 
 
 def test_suite() -> None:
