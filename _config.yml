@@ -17,6 +17,7 @@ exclude_patterns:
   - .pytest_cache
   - .jupyter_cache
   - book/_static
+  - book/_ext
 
 execute:
   execute_notebooks: force   # every build runs every notebook
@@ -44,7 +45,11 @@ launch_buttons:
 sphinx:
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax from the build's _static, not a CDN
+  local_extensions:
+    gyrolab_sphinx: book/_ext  # drops a duplicated theme script that errors in the browser console
   config:
+    html_context:
+      default_mode: light      # the theme logs a console error when no colour mode is set
     language: uk
     html_static_path: [book/_static]
     html_css_files: [gyrolab.css]
@@ -56,3 +61,5 @@ sphinx:
     # The built book has no kernel: show a picker's static rendering (Markdown, image) rather than a dead widget
     nb_mime_priority_overrides:
       - [html, application/vnd.jupyter.widget-view+json, 85]
+    # ...so the widget manager is not needed, and it would come from a CDN: the book must work offline
+    nb_ipywidgets_js: {}

@@ -1,0 +1,101 @@
+"""What a reader's browser sees on a page of the built book, as data that tests can judge.
+
+Used by tests/browser/test_built_book.py on every page of _toc.yml, and on fixture pages that
+prove each check catches what it should.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from urllib.parse import urlparse
+
+#: Chromium flags for this closed network (see the machine notes): no background traffic, no sandbox as root.
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
+
+#: TeX that MathJax should have replaced: any of these left in the visible text is a raw formula.
+RAW_TEX = re.compile(r"\$\$|\\frac|\\begin\{|\\left\(|\\mathbf\{|\\omega|\\cdot")
+
+
+@dataclass
+class PageReport:
+    url: str
+    console_errors: list = field(default_factory=list)
+    external_requests: list = field(default_factory=list)
+    raw_tex: list = field(default_factory=list)
+    broken_images: list = field(default_factory=list)
+    images: int = 0
+    tables: int = 0
+    math: int = 0
+    lang: str = ""
+    text: str = ""
+    page_text: str = ""
+
+    def problems(self) -> list[str]:
+        out = []
+        if self.console_errors:
+            out.append(f"console errors: {self.console_errors}")
+        if self.external_requests:
+            out.append(f"requests leaving localhost: {self.external_requests}")
+        if self.raw_tex:
+            out.append(f"raw TeX in the page text: {self.raw_tex[:5]}")
+        if self.broken_images:
+            out.append(f"missing or empty images: {self.broken_images}")
+        if self.lang != "uk":
+            out.append(f'<html lang="{self.lang}">, expected "uk"')
+        return out
+
+
+def _is_local(url: str) -> bool:
+    parsed = urlparse(url)
+    return parsed.scheme in ("data", "blob", "about") or parsed.hostname in ("127.0.0.1", "localhost", "::1")
+
+
+def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 20000) -> PageReport:
+    """Load ``url`` in a new page of ``context``, let MathJax finish, and report what the reader gets.
+
+    Every request to a host other than localhost is recorded and aborted before it leaves.
+    """
+    report = PageReport(url)
+    page = context.new_page()
+
+    def route(r):
+        if _is_local(r.request.url):
+            r.continue_()
+        else:
+            report.external_requests.append(r.request.url)
+            r.abort()
+
+    page.route("**/*", route)
+    page.on("console", lambda m: report.console_errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: report.console_errors.append(str(e)))
+    page.goto(url, wait_until="load", timeout=timeout_ms)
+    page.evaluate(
+        """async () => {
+            if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
+            await Promise.all([...document.images].map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
+        }"""
+    )
+    report.lang = page.evaluate("document.documentElement.lang")
+    report.text = page.evaluate(
+        """() => { const main = (document.querySelector('main') || document.body).cloneNode(true);
+                   main.querySelectorAll('pre, code, script, style, mjx-container, .MathJax').forEach(e => e.remove());
+                   return main.innerText; }"""
+    )
+    report.raw_tex = RAW_TEX.findall(report.text)
+    report.page_text = page.evaluate("document.body.innerText")
+    report.broken_images = page.evaluate("[...document.images].filter(i => !i.complete || i.naturalWidth === 0).map(i => i.src)")
+    report.images = page.evaluate("document.images.length")
+    report.tables = page.evaluate("document.querySelectorAll('main table').length")
+    report.math = page.evaluate("document.querySelectorAll('mjx-container').length")
+    if screenshot:
+        page.screenshot(path=screenshot, full_page=True)
+    page.close()
+    return report

@@ -1,0 +1,122 @@
+"""The built book in a real browser (Debian's Chromium driven by Playwright), served on localhost.
+
+Run after `jupyter-book build`: python -m pytest tests/browser --built-book _build/html
+Screenshots go to tests/output/screenshots/.
+"""
+from __future__ import annotations
+
+import functools
+import http.server
+import os
+import pathlib
+import threading
+
+import pytest
+import yaml
+
+from pagecheck import CHROMIUM_ARGS, inspect
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SHOTS = ROOT / "tests" / "output" / "screenshots"
+
+
+def _toc_pages() -> list[str]:
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text(encoding="utf-8"))
+
+    def walk(entry):
+        if "file" in entry:
+            yield entry["file"]
+        for key in ("chapters", "sections", "parts"):
+            for child in entry.get(key, []):
+                yield from walk(child)
+
+    return [toc["root"], *walk(toc)]
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):  # keep the test output readable
+        pass
+
+
+def _serve(directory: pathlib.Path):
+    handler = functools.partial(_QuietHandler, directory=str(directory))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+@pytest.fixture(scope="session")
+def book_url(pytestconfig):
+    built = pathlib.Path(pytestconfig.getoption("--built-book")).resolve()
+    if not (built / "index.html").is_file():
+        raise FileNotFoundError(f"--built-book {built} has no index.html: build the book first")
+    server = _serve(built)
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+@pytest.fixture(scope="session")
+def browser_context():
+    from playwright.sync_api import sync_playwright
+
+    executable = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+    if not pathlib.Path(executable).exists():
+        raise FileNotFoundError(f"no Chromium at {executable}: apt-get install chromium (or set CHROMIUM)")
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
+        context = browser.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA")
+        yield context
+        browser.close()
+
+
+@pytest.mark.parametrize("page_name", _toc_pages())
+def test_page_renders_offline_in_ukrainian(browser_context, book_url, page_name):
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    report = inspect(browser_context, f"{book_url}/{page_name}.html", screenshot=str(SHOTS / f"{page_name.replace('/', '_')}.png"))
+    assert report.problems() == []
+    if "chapter" in page_name or "appendix" in page_name:
+        assert report.math > 0, "MathJax rendered no formula"
+    if "chapter" in page_name:
+        assert report.images > 0 and report.tables > 0
+        assert "Показати результат" in report.text  # the collapsed all-variant solutions, labelled in Ukrainian
+
+
+def test_interface_strings_are_ukrainian(browser_context, book_url):
+    """The theme's visible strings: search, the page contents, the show/hide toggles."""
+    report = inspect(browser_context, f"{book_url}/book/chapter1.html")
+    for word in ("Пошук", "Зміст", "Показати результат"):
+        assert word in report.page_text, word
+    assert "Search" not in report.page_text and "Contents" not in report.page_text
+
+
+# --- the checks fail when they should: fixture pages ----------------------------------------------------
+FIXTURES = {
+    "raw_formula.html": '<html lang="uk"><body><main><p>Формула $$\\frac{a}{b}$$ без MathJax.</p></main></body></html>',
+    "missing_image.html": '<html lang="uk"><body><main><img src="no-such-figure.png"></main></body></html>',
+    "external_request.html": '<html lang="uk"><body><main><script src="https://cdn.example.invalid/x.js"></script></main></body></html>',
+    "english.html": '<html lang="en"><body><main><p>text</p></main></body></html>',
+}
+
+
+@pytest.fixture(scope="module")
+def fixture_url(tmp_path_factory):
+    directory = tmp_path_factory.mktemp("fixtures")
+    for name, html in FIXTURES.items():
+        (directory / name).write_text(html, encoding="utf-8")
+    server = _serve(directory)
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+@pytest.mark.parametrize(
+    "name, expected",
+    [
+        ("raw_formula.html", "raw TeX"),
+        ("missing_image.html", "missing or empty images"),
+        ("external_request.html", "requests leaving localhost"),
+        ("english.html", 'lang="en"'),
+    ],
+)
+def test_checks_catch_bad_pages(browser_context, fixture_url, name, expected):
+    problems = inspect(browser_context, f"{fixture_url}/{name}").problems()
+    assert any(expected in p for p in problems), problems
