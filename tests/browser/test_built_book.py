@@ -12,25 +12,17 @@ import pathlib
 import threading
 
 import pytest
-import yaml
 
 from pagecheck import CHROMIUM_ARGS, inspect
+
+from gyrolab.booktoc import toc_pages
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SHOTS = ROOT / "tests" / "output" / "screenshots"
 
 
 def _toc_pages() -> list[str]:
-    toc = yaml.safe_load((ROOT / "_toc.yml").read_text(encoding="utf-8"))
-
-    def walk(entry):
-        if "file" in entry:
-            yield entry["file"]
-        for key in ("chapters", "sections", "parts"):
-            for child in entry.get(key, []):
-                yield from walk(child)
-
-    return [toc["root"], *walk(toc)]
+    return toc_pages(ROOT)
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
