@@ -7,13 +7,12 @@ from __future__ import annotations
 
 import functools
 import http.server
-import os
 import pathlib
 import threading
 
 import pytest
 
-from pagecheck import CHROMIUM_ARGS, inspect
+from pagecheck import inspect
 
 from gyrolab.booktoc import toc_pages
 
@@ -48,17 +47,10 @@ def book_url(pytestconfig):
 
 
 @pytest.fixture(scope="session")
-def browser_context():
-    from playwright.sync_api import sync_playwright
-
-    executable = os.environ.get("CHROMIUM", "/usr/bin/chromium")
-    if not pathlib.Path(executable).exists():
-        raise FileNotFoundError(f"no Chromium at {executable}: apt-get install chromium (or set CHROMIUM)")
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
-        context = browser.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA")
-        yield context
-        browser.close()
+def browser_context(chromium):
+    context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA")
+    yield context
+    context.close()
 
 
 @pytest.mark.parametrize("page_name", _toc_pages())

@@ -1,0 +1,139 @@
+"""The chapter notebooks in JupyterLab, as a student uses them: run all cells, switch a variant, see the change.
+
+Starts JupyterLab (from requirements.txt) on 127.0.0.1 with a random token in a private
+configuration directory, opens a copy of the chapter 1 notebook in headless Chromium and drives
+the UI: clears the saved outputs, runs all cells, switches the planet of a solution picker and of
+a plot picker, and checks that the solution and the figure change.
+"""
+from __future__ import annotations
+
+import os
+import pathlib
+import secrets
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SHOTS = ROOT / "tests" / "output" / "screenshots"
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    port, token = _free_port(), secrets.token_hex(16)
+    home = tmp_path_factory.mktemp("jupyter")
+    # a copy of the notebook, so that JupyterLab's autosave can never touch the repository
+    work = home / "work"
+    (work / "book").mkdir(parents=True)
+    shutil.copy(ROOT / "book" / "chapter1.ipynb", work / "book" / "chapter1.ipynb")
+    env = dict(
+        os.environ,
+        JUPYTER_CONFIG_DIR=str(home / "config"),
+        JUPYTER_DATA_DIR=str(home / "data"),
+        JUPYTER_RUNTIME_DIR=str(home / "runtime"),
+        JUPYTERLAB_WORKSPACES_DIR=str(home / "workspaces"),
+        JUPYTERLAB_SETTINGS_DIR=str(home / "settings"),
+    )
+    env.pop("MPLBACKEND", None)  # the kernel uses the inline backend only if MPLBACKEND is unset
+    # render every cell (JupyterLab 4 otherwise renders only the cells in view) and skip the news prompt
+    settings = home / "settings"
+    (settings / "@jupyterlab" / "notebook-extension").mkdir(parents=True)
+    (settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings").write_text('{"windowingMode": "none"}')
+    (settings / "@jupyterlab" / "apputils-extension").mkdir(parents=True)
+    (settings / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings").write_text('{"fetchNews": "false"}')
+    log = open(home / "jupyterlab.log", "w")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "jupyterlab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
+         f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={work}", "--allow-root",
+         "--ServerApp.allow_remote_access=False"],
+        env=env, stdout=log, stderr=subprocess.STDOUT,
+    )
+    base = f"http://127.0.0.1:{port}"
+    deadline = time.monotonic() + 60
+    while True:
+        try:
+            urllib.request.urlopen(f"{base}/api/status?token={token}", timeout=2)
+            break
+        except OSError:
+            if proc.poll() is not None or time.monotonic() > deadline:
+                proc.kill()
+                raise RuntimeError("JupyterLab did not start within 60 s:\n" + (home / "jupyterlab.log").read_text()[-3000:])
+            time.sleep(0.5)
+    yield base, token
+    proc.terminate()
+    try:
+        proc.wait(timeout=15)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+    log.close()
+
+
+@pytest.fixture(scope="module")
+def lab_page(lab, chromium):
+    base, token = lab
+    context = chromium.new_context(viewport={"width": 1400, "height": 1000})
+    page = context.new_page()
+    external = []
+
+    def route(r):
+        if "127.0.0.1" in r.request.url or r.request.url.startswith("data:"):
+            r.continue_()
+        else:
+            external.append(r.request.url)
+            r.abort()
+
+    page.route("**/*", route)
+    page.goto(f"{base}/lab/tree/book/chapter1.ipynb?token={token}", timeout=60000)
+    page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60000)
+    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle'], .jp-Toolbar-kernelStatus", timeout=60000)
+    yield page, external
+    context.close()
+
+
+def _menu(page, menu: str, item: str):
+    page.click(f".lm-MenuBar-itemLabel:text-is('{menu}')")
+    page.click(f".lm-Menu-itemLabel:text-is('{item}')")
+
+
+def _run_all_fresh(page):
+    """Clear the saved outputs first, so that what appears afterwards comes from this run."""
+    _menu(page, "Edit", "Clear Outputs of All Cells")
+    page.wait_for_function("document.querySelectorAll('.jp-OutputArea-output').length === 0", timeout=30000)
+    _menu(page, "Run", "Run All Cells")
+
+
+def test_run_all_switch_variant_and_plot(lab_page):
+    page, external = lab_page
+    _run_all_fresh(page)
+    # the last cell's output (the errata list) appears when the whole notebook has run
+    try:
+        page.wait_for_selector(".jp-OutputArea-output :text('Розділ 1: надруковані відповіді')", timeout=120000)
+    finally:
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        page.screenshot(path=str(SHOTS / "jupyterlab_after_run_all.png"))
+    page.wait_for_selector(".widget-output :text('Задача 1.1 — Земля')", timeout=30000)
+    dropdowns = page.locator(".widget-dropdown select")
+    assert dropdowns.count() >= 3
+    dropdowns.nth(0).select_option(label="Марс")
+    page.wait_for_selector(".widget-output :text('Задача 1.1 — Марс')", timeout=30000)
+    # the plot picker (second dropdown): the figure changes when another planet is chosen
+    images = page.locator(".widget-output img")
+    first = images.first.get_attribute("src")
+    dropdowns.nth(1).select_option(label="Сатурн")
+    page.wait_for_function("src => { const i = document.querySelector('.widget-output img'); return i && i.src !== src; }", arg=first, timeout=30000)
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SHOTS / "jupyterlab_chapter1.png"))
+    errors = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']")
+    assert errors.count() == 0
+    assert external == [], f"JupyterLab requested outside hosts: {external}"
