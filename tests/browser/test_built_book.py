@@ -104,3 +104,25 @@ def fixture_url(tmp_path_factory):
 def test_checks_catch_bad_pages(browser_context, fixture_url, name, expected):
     problems = inspect(browser_context, f"{fixture_url}/{name}").problems()
     assert any(expected in p for p in problems), problems
+
+
+def test_every_chapter_offers_its_notebook_for_download(browser_context, book_url):
+    """The page's download button links to the source notebook, which the server returns intact."""
+    import json
+    import urllib.request
+
+    import nbformat
+
+    for page_name in _toc_pages():
+        if not page_name.startswith("book/chapter"):
+            continue
+        page = browser_context.new_page()
+        page.goto(f"{book_url}/{page_name}.html")
+        links = page.eval_on_selector_all("a[href$='.ipynb']", "els => els.map(e => e.href)")
+        page.close()
+        source = [href for href in links if "_sources" in href]
+        assert source, f"{page_name}: no download link to the .ipynb"
+        with urllib.request.urlopen(source[0]) as response:
+            notebook = nbformat.reads(json.dumps(json.load(response)), as_version=4)
+        nbformat.validate(notebook)
+        assert any(c.cell_type == "code" and "gyrolab" in c.source for c in notebook.cells)
