@@ -27,6 +27,7 @@ __all__ = [
     "nutation_trace",
     "step_nutation_plot",
     "impulse_nutation_plot",
+    "gimbal_picture",
 ]
 
 
@@ -117,14 +118,15 @@ def planet_on_density_plot(task, solution) -> Figure:
 VERTICAL_AXIS_OPTIONS = {1: "ξ", 2: "η", 3: "ζ"}
 
 
-def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg) -> None:
+def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -> None:
     import numpy as np
     import sympy as sp
 
     from .rotations import AXIS_NAMES, RotationSequence
 
+    names = names or AXIS_NAMES
     if vertical not in VERTICAL_AXIS_OPTIONS:
-        raise ValueError(f"vertical axis option must be 1 (ξ), 2 (η) or 3 (ζ), got {vertical!r}")
+        raise ValueError(f"vertical axis option must be 1, 2 or 3 (the axis of the initial frame drawn up), got {vertical!r}")
     # a cyclic permutation of (ξ, η, ζ) that puts the chosen axis up (keeps the picture right-handed)
     order = {3: (0, 1, 2), 2: (2, 0, 1), 1: (1, 2, 0)}[vertical]
     numeric = RotationSequence(sequence.axes, tuple(sp.Float(v) for v in np.radians(angles_deg)))
@@ -134,16 +136,16 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg) -> None:
         for j in range(3):
             v = A[:, j][list(order)]
             ax.plot([0, v[0]], [0, v[1]], [0, v[2]], color=color, lw=width, ls=ls)
-            ax.text(*(1.08 * v), f"${AXIS_NAMES[k][j]}$", color=color, fontsize=8)
+            ax.text(*(1.08 * v), f"${names[k][j]}$", color=color, fontsize=8)
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-1, 1)
     ax.set_box_aspect((1, 1, 1))
     ax.set_axis_off()
     ax.view_init(elev=20, azim=30)
-    ax.set_title(f"вертикаль — {VERTICAL_AXIS_OPTIONS[vertical]}", fontsize=9)
+    ax.set_title(f"вертикаль — ${names[0][vertical - 1]}$", fontsize=9)
 
 
-def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0)) -> Figure:
+def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0), names=None) -> Figure:
     """The frames of a rotation sequence in 3D — S (black), T and K (dashed), P (red) — one panel per
     vertical-axis option of Table 2.1 (ξ, η or ζ up).
 
@@ -159,7 +161,7 @@ def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0
     fig = Figure(figsize=(3.2 * len(verticals), 3.4))
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.86, wspace=0.0)
     for n, vertical in enumerate(verticals, start=1):
-        _draw_rotation_frames(fig.add_subplot(1, len(verticals), n, projection="3d"), sequence, vertical, angles_deg)
+        _draw_rotation_frames(fig.add_subplot(1, len(verticals), n, projection="3d"), sequence, vertical, angles_deg, names)
     angles = ", ".join(f"{sp.latex(a)} = {d:.0f}°" for a, d in zip(sequence.angles, np.asarray(angles_deg)))
     fig.suptitle(f"послідовність {sequence.label}; ${angles}$", fontsize=9)
     return fig
@@ -201,6 +203,13 @@ def step_nutation_plot(task, solution) -> Figure:
 def rotation_picture_for(task, solution) -> Figure:
     """Renderer for the 2.1/2.3 pickers: the chosen sequence with each vertical-axis option of Table 2.1."""
     return rotation_picture(solution.symbolic["sequence"])
+
+
+def gimbal_picture(task, solution) -> Figure:
+    """Renderer for the 2.5 picker: the gimbal chain with the base axis of the chosen variant (Table 2.4) up."""
+    from .rotations import GIMBAL_AXIS_NAMES
+
+    return rotation_picture(solution.symbolic["sequence"], verticals=(solution.symbolic["vertical"],), names=GIMBAL_AXIS_NAMES)
 
 
 def impulse_nutation_plot(task, solution) -> Figure:

@@ -22,6 +22,8 @@ import sympy as sp
 from .rotations import (
     AXIS_NAMES,
     FRAME_NAMES,
+    GIMBAL,
+    GIMBAL_AXIS_NAMES,
     SEQUENCES_TABLE_2_2,
     SEQUENCES_TABLE_2_3,
     RotationSequence,
@@ -31,7 +33,7 @@ from .rotations import (
 )
 from .task import Quantity, Solution, Task
 
-__all__ = ["TASKS", "DcmView", "AngularVelocityView", "MatrixComparison", "sequence_latex", "dcm_table_latex"]
+__all__ = ["TASKS", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison", "sequence_latex", "dcm_table_latex"]
 
 _VERTICAL = {"1": "ξ", "2": "η", "3": "ζ"}
 
@@ -47,19 +49,23 @@ def _sequence(variant: str, task_id: str = "2.1") -> RotationSequence:
     return RotationSequence.from_names(*_TABLES[task_id][int(variant)], angles=angles)
 
 
-def sequence_latex(seq: RotationSequence) -> str:
+#: Frame letters of the gimbal chain: base (c), outer gimbal (2), inner gimbal (1), rotor (r).
+GIMBAL_FRAMES = ("c", "2", "1", "r")
+
+
+def sequence_latex(seq: RotationSequence, names=AXIS_NAMES, frames=FRAME_NAMES) -> str:
     """The book's arrow notation: S →(α, ξ) T →(β, ζ₁) K →(γ, η₂) P."""
-    parts = ["S"]
+    parts = [frames[0]]
     for k, (axis, angle) in enumerate(zip(seq.axes, seq.angles)):
-        parts.append(rf"\xrightarrow[{AXIS_NAMES[k][axis - 1]}]{{{sp.latex(angle)}}} {FRAME_NAMES[k + 1]}")
+        parts.append(rf"\xrightarrow[{names[k][axis - 1]}]{{{sp.latex(angle)}}} {frames[k + 1]}")
     return " ".join(parts)
 
 
-def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3) -> str:
+def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES, frames=FRAME_NAMES) -> str:
     """A DCM as the book's table: the rows labelled by the axes of frame ``rows``, the columns by ``cols``."""
-    head = " & ".join(AXIS_NAMES[cols])
-    body = r" \\ ".join(AXIS_NAMES[rows][i] + " & " + " & ".join(sp.latex(A[i, j]) for j in range(3)) for i in range(3))
-    return rf"\begin{{array}}{{c|ccc}} A^{{{FRAME_NAMES[rows]}{FRAME_NAMES[cols]}}} & {head} \\ \hline {body} \end{{array}}"
+    head = " & ".join(names[cols])
+    body = r" \\ ".join(names[rows][i] + " & " + " & ".join(sp.latex(A[i, j]) for j in range(3)) for i in range(3))
+    return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
 
 
 @lru_cache(maxsize=None)
@@ -102,11 +108,18 @@ class DcmView:
         seq = self.solution.symbolic["sequence"]
         picture = self.solution.symbolic["picture"]
         A = self.solution.symbolic["dcm"]
-        lines = [f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
+        names = self.solution.symbolic.get("names", AXIS_NAMES)
+        frames = self.solution.symbolic.get("frames", FRAME_NAMES)
+        lines = [
+            f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**",
+            "",
+            f"$$ {sequence_latex(seq, names, frames)} $$",
+            "",
+        ]
         lines += ["*Матричний спосіб* (2.9): матриці окремих поворотів і їх добуток", ""]
         for k, E in enumerate(seq.frame_dcms()):
-            lines.append(f"$$ {dcm_table_latex(E, k, k + 1)} $$")
-        lines += ["", f"$$ {dcm_table_latex(A)} $$", ""]
+            lines.append(f"$$ {dcm_table_latex(E, k, k + 1, names, frames)} $$")
+        lines += ["", f"$$ {dcm_table_latex(A, names=names, frames=frames)} $$", ""]
         lines += ["*Спосіб сферичного трикутника* (2.10): кожен косинус окремо", ""]
         for i in range(3):
             for j in range(3):
@@ -151,6 +164,77 @@ class AngularVelocityView:
         return f"Задача {self.solution.task_id}, варіант {self.solution.variant}: ω_P = {sp.sstr(list(om[3]))}"
 
 
+_VERTICAL_C = {"1": "x_c", "2": "y_c", "3": "z_c"}
+
+
+@lru_cache(maxsize=None)
+def _solve_gimbal_dcm(variant: str, overrides=None) -> Solution:
+    if overrides:
+        raise ValueError("task 2.5 has no given data to override")
+    if variant not in _VERTICAL_C:
+        raise ValueError(f"task 2.5 has no variant {variant!r}; choose one of: 1, 2, 3")
+    seq = GIMBAL
+    return Solution(
+        "2.5", variant, (), (), {},
+        {
+            "methods_agree": "так" if matrix_trig_zero(seq.dcm - seq.dcm_spherical) else "ні",
+            "orthogonal": "так" if is_orthogonal(seq.dcm) else "ні",
+            "vertical": _VERTICAL_C[variant],
+        },
+        {
+            "sequence": seq, "dcm": seq.dcm, "dcm_spherical": seq.dcm_spherical,
+            "picture": SphericalPicture(seq, GIMBAL_AXIS_NAMES), "names": GIMBAL_AXIS_NAMES, "frames": GIMBAL_FRAMES,
+            "vertical": int(variant),
+        },
+    )
+
+
+@lru_cache(maxsize=None)
+def _solve_gimbal_rates(variant: str, overrides=None) -> Solution:
+    if overrides:
+        raise ValueError("task 2.6 has no given data to override")
+    if variant not in _VERTICAL_C:
+        raise ValueError(f"task 2.6 has no variant {variant!r}; choose one of: 1, 2, 3")
+    seq = GIMBAL
+    rates = {
+        "зовнішньої рамки на її осі": (seq.angular_velocity(1, of=1), 1),
+        "внутрішньої рамки на її осі": (seq.angular_velocity(2, of=2), 2),
+        "ротора на осі внутрішньої рамки": (seq.angular_velocity(2, of=3), 2),
+    }
+    return Solution("2.6", variant, (), (), {}, {}, {"sequence": seq, "rates": rates})
+
+
+class GimbalRatesView:
+    """Task 2.6: the angular velocities of the outer gimbal, the inner gimbal and the rotor."""
+
+    def __init__(self, task, solution):
+        self.task, self.solution = task, solution
+
+    def _repr_markdown_(self) -> str:
+        lines = [
+            "**Задача 2.6: кутові швидкості в кардановому підвісі** (основа нерухома)",
+            "",
+            f"$$ {sequence_latex(GIMBAL, GIMBAL_AXIS_NAMES, GIMBAL_FRAMES)} $$",
+            "",
+        ]
+        for title, (omega, frame) in self.solution.symbolic["rates"].items():
+            names = GIMBAL_AXIS_NAMES[frame]
+            comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {sp.latex(_dotted(omega[i]))}" for i in range(3))
+            lines += [f"Кутова швидкість {title}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        return "; ".join(f"{t}: {sp.sstr(list(w))}" for t, (w, _) in self.solution.symbolic["rates"].items())
+
+
+def _gimbal_task(task_id: str, title_uk: str, solver, quantities) -> Task:
+    """Tasks 2.5–2.6: the variants are the vertical axis of the base (the table after task 2.5)."""
+    return Task(
+        id=task_id, title_uk=title_uk, variants=tuple(_VERTICAL_C),
+        variant_labels={v: f"{v}: вертикально {n}" for v, n in _VERTICAL_C.items()}, solver=solver, quantities=quantities,
+    )
+
+
 def _kinematics_task(task_id: str, title_uk: str, solver, quantities) -> Task:
     table = _TABLES[task_id]
     return Task(
@@ -170,6 +254,8 @@ TASKS = (
     _kinematics_task("2.2", "Проєкції кутової швидкості", _solve_angular_velocity, ()),
     _kinematics_task("2.3", "Орієнтація рухомого об'єкта", _solve_dcm, _DCM_CHECKS),
     _kinematics_task("2.4", "Кутова швидкість рухомого об'єкта", _solve_angular_velocity, ()),
+    _gimbal_task("2.5", "Гіроскоп у кардановому підвісі: матриця ротор–основа", _solve_gimbal_dcm, _DCM_CHECKS),
+    _gimbal_task("2.6", "Гіроскоп у кардановому підвісі: кутові швидкості рамок і ротора", _solve_gimbal_rates, ()),
 )
 
 

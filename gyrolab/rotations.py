@@ -45,12 +45,14 @@ __all__ = [
     "KRYLOV",
     "SEQUENCES_TABLE_2_2",
     "SEQUENCES_TABLE_2_3",
+    "GIMBAL",
     "parse_axis",
     "is_orthogonal",
     "trig_zero",
     "matrix_trig_zero",
     "SphericalPicture",
     "AXIS_NAMES",
+    "GIMBAL_AXIS_NAMES",
 ]
 
 #: Axis names of the initial frame (ξ η ζ) and the numbers they stand for.
@@ -225,8 +227,9 @@ class RotationSequence:
         picture = SphericalPicture(self)
         return sp.Matrix(3, 3, lambda i, j: sp.expand(picture.cosine((0, i + 1), (3, j + 1))))
 
-    def angular_velocity(self, frame: int = 3, t=None) -> sp.Matrix:
-        """Projections on the axes of frame ``frame`` (0 = S … 3 = P) of the angular velocity of P relative to S.
+    def angular_velocity(self, frame: int = 3, t=None, of: int = 3) -> sp.Matrix:
+        """Projections on the axes of frame ``frame`` (0 = S … 3 = P) of the angular velocity of frame ``of``
+        (3 = P by default; 1 = T, 2 = K for an intermediate frame, e.g. a gimbal) relative to S.
 
         ω = α̇·n₁ + β̇·n₂ + γ̇·n₃ where n_k is the k-th rotation axis; each term is known in its own
         frame and carried to ``frame`` by the direction cosine matrices.  The angles become functions
@@ -234,11 +237,13 @@ class RotationSequence:
         """
         if frame not in (0, 1, 2, 3):
             raise ValueError(f"frame must be 0 (S), 1 (T), 2 (K) or 3 (P), got {frame!r}")
+        if of not in (1, 2, 3):
+            raise ValueError(f"the moving frame must be 1 (T), 2 (K) or 3 (P), got {of!r}")
         t = t if t is not None else sp.Symbol("t")
         q = [sp.Function(str(a))(t) for a in self.angles]
         seq = RotationSequence(self.axes, tuple(q))
         omega = sp.zeros(3, 1)
-        for k, (axis, angle) in enumerate(zip(self.axes, q)):
+        for k, (axis, angle) in enumerate(zip(self.axes[:of], q[:of])):
             # n_k is axis `axis` of frame k+1 (and of frame k); carry it directly to `frame`
             e = sp.zeros(3, 1)
             e[axis - 1] = sp.diff(angle, t)
@@ -263,8 +268,9 @@ class SphericalPicture:
     formula hold in every quadrant.  No direction cosine matrix is multiplied.
     """
 
-    def __init__(self, sequence: RotationSequence):
+    def __init__(self, sequence: RotationSequence, names=None):
         self.sequence = sequence
+        self.names = names or AXIS_NAMES
         # points: frozenset of (frame, axis) labels that are the same direction
         self._label_to_point: dict = {}
         for frame in range(4):
@@ -299,7 +305,7 @@ class SphericalPicture:
     def name(self, point) -> str:
         """The book's name of an axis point: the name in the earliest frame that has it (ξ, η₁, z …)."""
         frame, axis = min(point)
-        return AXIS_NAMES[frame][axis - 1]
+        return self.names[frame][axis - 1]
 
     def cosine(self, a, b) -> sp.Expr:
         """cos of the arc between two axes, each given as ``(frame, axis)`` or a point."""
@@ -340,8 +346,8 @@ class SphericalPicture:
     def explain_text(self, a, b) -> str:
         """One line of LaTeX: the triangle, its sides and angle, and the cosine (for the notebook)."""
         e = self.explain(a, b)
-        P = AXIS_NAMES[a[0]][a[1] - 1] if isinstance(a, tuple) else self.name(e["p"])
-        Q = AXIS_NAMES[b[0]][b[1] - 1] if isinstance(b, tuple) else self.name(e["q"])
+        P = self.names[a[0]][a[1] - 1] if isinstance(a, tuple) else self.name(e["p"])
+        Q = self.names[b[0]][b[1] - 1] if isinstance(b, tuple) else self.name(e["q"])
         head = rf"\cos({P},{Q})"
         if e["kind"] == "same":
             return rf"{head} = 1 \quad\text{{(та сама вісь)}}"
@@ -356,6 +362,8 @@ class SphericalPicture:
         )
 
 
+#: Axis names of the gimbal chain of task 2.5: base x_c y_c z_c, outer gimbal x₂y₂z₂, inner gimbal x₁y₁z₁, rotor xyz.
+GIMBAL_AXIS_NAMES = (("x_c", "y_c", "z_c"), ("x_2", "y_2", "z_2"), ("x_1", "y_1", "z_1"), ("x", "y", "z"))
 #: Axis names per frame: S = ξηζ, T = ξ₁η₁ζ₁, K = ξ₂η₂ζ₂, P = xyz.
 AXIS_NAMES = (("\\xi", "\\eta", "\\zeta"), ("\\xi_1", "\\eta_1", "\\zeta_1"), ("\\xi_2", "\\eta_2", "\\zeta_2"), ("x", "y", "z"))
 
@@ -371,6 +379,13 @@ SEQUENCES_TABLE_2_2 = {
     5: ("η", "ξ1", "ζ2"), 6: ("η", "ζ1", "ξ2"), 7: ("η", "ξ1", "η2"), 8: ("η", "ζ1", "η2"),
     9: ("ζ", "η1", "ξ2"), 10: ("ζ", "ξ1", "η2"), 11: ("ζ", "η1", "ζ2"), 12: ("ζ", "ξ1", "ζ2"),
 }
+#: Task 2.5: the gimbal gyroscope. Outer gimbal (x₂y₂z₂) turns by α about the outer axis, inner gimbal
+#: (x₁y₁z₁) by β about the inner axis, rotor (xyz) by γ about the main axis. Figure 2.5 is not in the
+#: seed's text; the axes follow the notation of (4.4): J_2X is the outer gimbal's moment about the outer
+#: axis X, J_1Y the inner gimbal's about the inner axis Y, J_1Z about the main axis Z — so the chain is
+#: X of the base, Y of the outer gimbal, Z of the inner gimbal.
+GIMBAL = RotationSequence((1, 2, 3), sp.symbols("alpha beta gamma"))
+
 #: Table 2.3 (task 2.3): the vehicle's sequences (all three axes different).
 SEQUENCES_TABLE_2_3 = {
     1: ("ξ", "ζ1", "η2"), 2: ("ξ", "η1", "ζ2"), 3: ("η", "ξ1", "ζ2"),

@@ -133,3 +133,20 @@ def test_trig_zero_is_exact():
     assert trig_zero(sp.cos(a + b) - sp.cos(a) * sp.cos(b) + sp.sin(a) * sp.sin(b))
     assert not trig_zero(sp.cos(a + b) - sp.cos(a) * sp.cos(b))
     assert not trig_zero(sp.sin(a) ** 2 + sp.cos(a) ** 2)
+
+
+def test_gimbal_frames_angular_velocities_match_sympy_mechanics():
+    """Task 2.6: outer gimbal (about x_c), inner gimbal (about y_2), rotor (about z_1), against sympy's frames."""
+    from gyrolab.rotations import GIMBAL
+
+    t = sp.Symbol("t")
+    a, b, c = (sp.Function(n)(t) for n in ("alpha", "beta", "gamma"))
+    base, outer, inner, rotor = (ReferenceFrame(n) for n in ("C", "O", "I", "R"))
+    outer.orient_axis(base, base.x, a)
+    inner.orient_axis(outer, outer.y, b)
+    rotor.orient_axis(inner, inner.z, c)
+    comps = lambda w, F: sp.Matrix([w.dot(F.x), w.dot(F.y), w.dot(F.z)])  # noqa: E731
+    assert _zero(GIMBAL.angular_velocity(1, t, of=1) - comps(outer.ang_vel_in(base), outer))
+    assert _zero(GIMBAL.angular_velocity(2, t, of=2) - comps(inner.ang_vel_in(base), inner))
+    assert _zero(GIMBAL.angular_velocity(2, t, of=3) - comps(rotor.ang_vel_in(base), inner))
+    assert _zero(RotationSequence(GIMBAL.axes, (a, b, c)).dcm - rotor.dcm(base).T)

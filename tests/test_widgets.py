@@ -67,6 +67,8 @@ RENDERERS = {
     "2.2": ["AngularVelocityView"],
     "2.3": ["DcmView", "rotation_picture_for"],
     "2.4": ["AngularVelocityView"],
+    "2.5": ["DcmView", "gimbal_picture"],
+    "2.6": ["GimbalRatesView"],
     "2.7": ["PointKinematicsView"],
     "2.12": ["impulse_nutation_plot"],
     "2.13": ["step_nutation_plot"],
