@@ -68,10 +68,15 @@ def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES
     return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
 
 
+def _no_overrides(task_id: str, overrides) -> None:
+    """Symbolic tasks have no numeric given data that an erratum could override."""
+    if overrides:
+        raise ValueError(f"task {task_id} has no given data to override; got {', '.join(overrides)}")
+
+
 @lru_cache(maxsize=None)
 def _solve_dcm(task_id: str, variant: str, overrides=None) -> Solution:
-    if overrides:
-        raise ValueError(f"task {task_id} has no given data to override")
+    _no_overrides(task_id, overrides)
     seq = _sequence(variant, task_id)
     agree = matrix_trig_zero(seq.dcm - seq.dcm_spherical)
     orthogonal = is_orthogonal(seq.dcm)
@@ -84,8 +89,7 @@ def _solve_dcm(task_id: str, variant: str, overrides=None) -> Solution:
 
 @lru_cache(maxsize=None)
 def _solve_angular_velocity(task_id: str, variant: str, overrides=None) -> Solution:
-    if overrides:
-        raise ValueError(f"task {task_id} has no given data to override")
+    _no_overrides(task_id, overrides)
     seq = _sequence(variant, task_id)
     frames = (0, 2, 3) if task_id == "2.2" else (0, 3)
     return Solution(
@@ -169,10 +173,7 @@ _VERTICAL_C = {"1": "x_c", "2": "y_c", "3": "z_c"}
 
 @lru_cache(maxsize=None)
 def _solve_gimbal_dcm(variant: str, overrides=None) -> Solution:
-    if overrides:
-        raise ValueError("task 2.5 has no given data to override")
-    if variant not in _VERTICAL_C:
-        raise ValueError(f"task 2.5 has no variant {variant!r}; choose one of: 1, 2, 3")
+    _no_overrides("2.5", overrides)
     seq = GIMBAL
     return Solution(
         "2.5", variant, (), (), {},
@@ -191,10 +192,7 @@ def _solve_gimbal_dcm(variant: str, overrides=None) -> Solution:
 
 @lru_cache(maxsize=None)
 def _solve_gimbal_rates(variant: str, overrides=None) -> Solution:
-    if overrides:
-        raise ValueError("task 2.6 has no given data to override")
-    if variant not in _VERTICAL_C:
-        raise ValueError(f"task 2.6 has no variant {variant!r}; choose one of: 1, 2, 3")
+    _no_overrides("2.6", overrides)
     seq = GIMBAL
     rates = {
         "зовнішньої рамки на її осі": (seq.angular_velocity(1, of=1), 1),
