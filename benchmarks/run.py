@@ -1,8 +1,9 @@
 """Benchmarks, run by hand (not a timed test): python benchmarks/run.py [--repeat N] [--skip-tests]
 
 * per notebook: execution time against the floor of a notebook that only imports the same
-  libraries (ratio; the kernel start-up is part of both);
+  libraries — its own first (import) cell (ratio; the kernel start-up is part of both);
 * per picker: median variant-switch latency over all variants (with and without a plot);
+* chapter 2's symbolic derivations (all DCMs by both methods, all angular velocities), cold;
 * the whole test suite's wall time.
 
 Machines differ and are noisy: compare ratios, not seconds.
@@ -20,11 +21,6 @@ import nbformat
 from nbclient import NotebookClient
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-FLOOR_SOURCE = """%matplotlib inline
-%config InlineBackend.print_figure_kwargs = {"bbox_inches": None}
-import numpy, sympy, pint, matplotlib.pyplot, ipywidgets
-import gyrolab, gyrolab.chapter1, gyrolab.display, gyrolab.plots, gyrolab.reports, gyrolab.widgets
-"""
 
 
 def run_notebook(nb) -> float:
@@ -34,9 +30,12 @@ def run_notebook(nb) -> float:
 
 
 def notebook_ratios(repeat: int) -> None:
-    """Each notebook run alternately with the floor; the median of the paired ratios is reported."""
-    floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(FLOOR_SOURCE)])
+    """Each notebook run alternately with its floor — a notebook holding only its first code cell, the
+    imports — so the ratio measures the notebook's own work; the median of the paired ratios is reported."""
     for path in sorted((ROOT / "book").glob("*.ipynb")):
+        notebook = nbformat.read(path, as_version=4)
+        imports = next(c.source for c in notebook.cells if c.cell_type == "code")
+        floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(imports)])
         pairs = []
         for _ in range(repeat):
             floor = run_notebook(nbformat.from_dict(floor_nb))
@@ -83,6 +82,25 @@ def picker_latencies(repeat: int) -> None:
         )
 
 
+DERIVE_ALL = """
+import time
+t = time.perf_counter()
+from gyrolab.rotations import GIMBAL, SEQUENCES_TABLE_2_2, SEQUENCES_TABLE_2_3, RotationSequence, matrix_trig_zero
+sequences = [RotationSequence.from_names(*n) for n in (*SEQUENCES_TABLE_2_2.values(), *SEQUENCES_TABLE_2_3.values())] + [GIMBAL]
+for s in sequences:
+    assert matrix_trig_zero(s.dcm - s.dcm_spherical)
+    for frame in (0, 1, 2, 3):
+        s.angular_velocity(frame)
+print(f"{time.perf_counter() - t:.2f} {len(sequences)}")
+"""
+
+
+def derivations() -> None:
+    """All DCMs of chapter 2 by both methods, compared, and all angular velocities, in a fresh process."""
+    out = subprocess.run([sys.executable, "-c", DERIVE_ALL], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()
+    print(f"chapter 2 derivations: {out[1]} sequences, both DCM methods compared, ω on 4 frames each: {float(out[0]):.2f} s (target ≤ 5 s)")
+
+
 def test_suite() -> None:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "pytest", "-q"], cwd=ROOT, check=True, capture_output=True)
@@ -98,6 +116,7 @@ def main() -> None:
         parser.error(f"--repeat must be at least 1, got {args.repeat}")
     notebook_ratios(args.repeat)
     picker_latencies(args.repeat)
+    derivations()
     if not args.skip_tests:
         test_suite()
 

@@ -99,7 +99,7 @@ def trig_zero(expr) -> bool:
     """Exact test that a polynomial in sines and cosines of some angles is identically zero.
 
     Each sin θ, cos θ becomes a variable s, c; the expanded polynomial is reduced modulo
-    s² + c² − 1 (these relations form a Gröbner basis), and the remainder must vanish.
+    s² + c² − 1 for every angle, and the remainder must vanish.
     Much faster than ``simplify`` and never wrong for such expressions.
 
     >>> a = sp.Symbol("a")
@@ -121,14 +121,15 @@ def trig_zero(expr) -> bool:
         return True
     if poly.atoms(sp.sin, sp.cos):
         return sp.simplify(expr) == 0
-    relations = [s**2 + c**2 - 1 for s, c in zip(s_vars, c_vars)]
-    others = sorted(poly.free_symbols - set(s_vars) - set(c_vars), key=sp.default_sort_key)
-    others += sorted(poly.atoms(sp.Derivative, sp.Function) - set(), key=sp.default_sort_key)
-    gens = [*s_vars, *c_vars, *[o for o in others if not o.has(*s_vars, *c_vars)]]
-    if not relations:
+    if not s_vars:
         return False
-    _, remainder = sp.reduced(poly, relations, *gens, order="lex")
-    return sp.expand(remainder) == 0
+    # reduce every sᵢ² to 1 − cᵢ² (division by sᵢ² + cᵢ² − 1 in sᵢ); the relations involve disjoint
+    # variables, so the remainder is unique and vanishes exactly for an identity
+    for s, c in zip(s_vars, c_vars):
+        poly = sp.expand(sp.rem(poly, s**2 + c**2 - 1, s))
+        if poly == 0:
+            return True
+    return poly == 0
 
 
 def matrix_trig_zero(matrix) -> bool:
