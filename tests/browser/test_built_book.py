@@ -63,6 +63,8 @@ def test_page_renders_offline_in_ukrainian(browser_context, book_url, page_name)
     if "chapter" in page_name:
         assert report.images > 0 and report.tables > 0
         assert "Показати результат" in report.text  # the collapsed all-variant solutions, labelled in Ukrainian
+        # each picker shows its variant statically and says that choosing another needs a running kernel
+        assert "виконайте ноутбук у JupyterLab" in report.text
 
 
 def test_interface_strings_are_ukrainian(browser_context, book_url):
