@@ -211,7 +211,7 @@ TASKS = (
 
 # --- the practicum's printed matrices and the text errata of chapter 2 -------------------------------
 from .errata import register_text_check  # noqa: E402
-from .rotations import EULER, KRYLOV, RotationSequence, is_orthogonal, matrix_trig_zero  # noqa: E402
+from .rotations import EULER, KRYLOV, RotationSequence, is_orthogonal, matrix_trig_zero, trig_zeros  # noqa: E402
 
 
 def book_krylov_matrix() -> sp.Matrix:
@@ -245,7 +245,7 @@ def _check_krylov_sign() -> str:
     printed = book_krylov_matrix()
     psi, th, ph = KRYLOV.angles
     mirrored = RotationSequence(KRYLOV.axes, (psi, th, -ph)).dcm
-    differs = [(i + 1, j + 1) for i in range(3) for j in range(3) if not matrix_trig_zero(sp.Matrix([printed[i, j] - KRYLOV.dcm[i, j]]))]
+    differs = [(i // 3 + 1, i % 3 + 1) for i, zero in enumerate(trig_zeros(printed - KRYLOV.dcm)) if not zero]
     assert is_orthogonal(printed) and matrix_trig_zero(printed - mirrored) and differs
     assert matrix_trig_zero(book_euler_matrix() - EULER.dcm)
     return f"(2.20) = A₁(ψ)A₂(ϑ)A₃(−φ); відрізняється від A₁(ψ)A₂(ϑ)A₃(φ) в елементах {', '.join(f'a{i}{j}' for i, j in differs)}; (2.19) збігається"

@@ -30,6 +30,7 @@ from .rotations import (
     SphericalPicture,
     is_orthogonal,
     matrix_trig_zero,
+    trig_zeros,
 )
 from .task import Quantity, Solution, Task
 
@@ -268,9 +269,7 @@ class MatrixComparison:
 
     def __init__(self, title: str, ours: sp.Matrix, printed: sp.Matrix, printed_label: str):
         self.title, self.ours, self.printed, self.printed_label = title, ours, printed, printed_label
-        self.differing = [
-            (i + 1, j + 1) for i in range(3) for j in range(3) if not matrix_trig_zero(sp.Matrix([ours[i, j] - printed[i, j]]))
-        ]
+        self.differing = [(i // 3 + 1, i % 3 + 1) for i, zero in enumerate(trig_zeros(ours - printed)) if not zero]
 
     def _repr_markdown_(self) -> str:
         verdict = (

@@ -50,6 +50,7 @@ __all__ = [
     "is_orthogonal",
     "trig_zero",
     "matrix_trig_zero",
+    "trig_zeros",
     "SphericalPicture",
     "AXIS_NAMES",
     "GIMBAL_AXIS_NAMES",
@@ -95,51 +96,100 @@ def elementary_dcm(axis: int, angle) -> sp.Matrix:
     return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
+def _trig_ring(exprs):
+    """Map expressions in sines and cosines to elements of one polynomial ring over QQ.
+
+    Each sin θ, cos θ becomes a generator s, c; every other atom (symbols, derivatives) a generator too.
+    Returns the ring elements, the relations s² + c² − 1 (a Gröbner basis under lex order with the
+    s's first: their leading monomials s² are pairwise coprime), or ``None`` when an expression is not
+    polynomial in those generators.
+    """
+    from sympy.polys.domains import QQ
+    from sympy.polys.rings import ring
+
+    exprs = [sp.expand(sp.expand_trig(sp.sympify(e))) for e in exprs]
+    args = sorted({f.args[0] for e in exprs for f in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
+    s_vars = sp.symbols(f"_s0:{len(args)}")
+    c_vars = sp.symbols(f"_c0:{len(args)}")
+    mapping = {}
+    for a, s_, c_ in zip(args, s_vars, c_vars):
+        mapping[sp.sin(a)] = s_
+        mapping[sp.cos(a)] = c_
+    exprs = [e.xreplace(mapping) for e in exprs]
+    # every other atom becomes a generator too: symbols, angle functions α(t) and their derivatives
+    others = set()
+    for e in exprs:
+        others |= e.free_symbols | e.atoms(sp.Derivative) | e.atoms(sp.core.function.AppliedUndef)
+    others -= {*s_vars, *c_vars}
+    gens = [*s_vars, *c_vars, *sorted(others, key=sp.default_sort_key)]
+    if not gens:
+        return [sp.nsimplify(e) for e in exprs], None, []
+    R, *g = ring(gens, QQ, order="lex")
+    try:
+        elements = [R(e) for e in exprs]
+    except Exception:  # not a polynomial in these generators (e.g. a division by an angle's sine)
+        return None, None, []
+    relations = [g[i] ** 2 + g[len(args) + i] ** 2 - 1 for i in range(len(args))]
+    return elements, R, relations
+
+
+def _ring_is_zero(p, relations) -> bool:
+    if not relations:
+        return p == 0
+    return p.rem(relations) == 0
+
+
 def trig_zero(expr) -> bool:
     """Exact test that a polynomial in sines and cosines of some angles is identically zero.
 
-    Each sin θ, cos θ becomes a variable s, c; the expanded polynomial is reduced modulo
-    s² + c² − 1 for every angle, and the remainder must vanish.
-    Much faster than ``simplify`` and never wrong for such expressions.
+    Each sin θ, cos θ becomes a variable s, c of a polynomial ring; the polynomial is reduced modulo
+    s² + c² − 1 for every angle (a Gröbner basis), and the remainder must vanish. Much faster than
+    ``simplify`` and never wrong for such expressions; anything else falls back to ``simplify``.
 
     >>> a = sp.Symbol("a")
     >>> trig_zero(sp.sin(a) ** 2 + sp.cos(a) ** 2 - 1), trig_zero(sp.sin(a) - sp.cos(a))
     (True, False)
     """
-    expr = sp.expand(sp.expand_trig(sp.sympify(expr)))
-    if expr == 0:
-        return True
-    args = sorted({f.args[0] for f in expr.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
-    s_vars = sp.symbols(f"_s0:{len(args)}")
-    c_vars = sp.symbols(f"_c0:{len(args)}")
-    mapping = {}
-    for a, s, c in zip(args, s_vars, c_vars):
-        mapping[sp.sin(a)] = s
-        mapping[sp.cos(a)] = c
-    poly = sp.expand(expr.xreplace(mapping))
-    if poly == 0:
-        return True
-    if poly.atoms(sp.sin, sp.cos):
-        return sp.simplify(expr) == 0
-    if not s_vars:
-        return False
-    # reduce every sᵢ² to 1 − cᵢ² (division by sᵢ² + cᵢ² − 1 in sᵢ); the relations involve disjoint
-    # variables, so the remainder is unique and vanishes exactly for an identity
-    for s, c in zip(s_vars, c_vars):
-        poly = sp.expand(sp.rem(poly, s**2 + c**2 - 1, s))
-        if poly == 0:
-            return True
-    return poly == 0
+    return matrix_trig_zero(sp.Matrix([expr]))
+
+
+def trig_zeros(matrix) -> list[bool]:
+    """For every element of a matrix (row by row), whether it is identically zero (one ring for all)."""
+    elements = list(sp.Matrix(matrix))
+    ring_elements, R, relations = _trig_ring(elements)
+    if ring_elements is None:
+        return [sp.simplify(e) == 0 for e in elements]
+    if R is None:
+        return [e == 0 for e in ring_elements]
+    return [_ring_is_zero(p, relations) for p in ring_elements]
 
 
 def matrix_trig_zero(matrix) -> bool:
-    """:func:`trig_zero` for every element."""
-    return all(trig_zero(e) for e in sp.Matrix(matrix))
+    """:func:`trig_zero` for every element of a matrix."""
+    return all(trig_zeros(matrix))
 
 
 def is_orthogonal(A: sp.Matrix) -> bool:
-    """(2.6)–(2.8): A·Aᵀ = E and det A = +1, checked symbolically."""
-    return matrix_trig_zero(A * A.T - sp.eye(3)) and trig_zero(A.det() - 1)
+    """(2.6)–(2.8): A·Aᵀ = E and det A = +1, checked exactly.
+
+    The products are formed in a polynomial ring (fast), not by expanding sympy expressions.
+    """
+    ring_elements, R, relations = _trig_ring(list(A))
+    if ring_elements is None or R is None:
+        return sp.simplify(A * A.T - sp.eye(3)).is_zero_matrix and sp.simplify(A.det() - 1) == 0
+    a = [ring_elements[3 * i: 3 * i + 3] for i in range(3)]
+    one = R(1)
+    for i in range(3):
+        for j in range(3):
+            gram = sum((a[i][k] * a[j][k] for k in range(3)), R(0)) - (one if i == j else R(0))
+            if not _ring_is_zero(gram, relations):
+                return False
+    det = (
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+        - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+        + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
+    )
+    return _ring_is_zero(det - one, relations)
 
 
 def _in_plane(n: int) -> tuple[int, int]:
