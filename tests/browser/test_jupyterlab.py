@@ -96,9 +96,18 @@ def lab_page(lab, chromium):
     page.route("**/*", route)
     page.goto(f"{base}/lab/tree/book/chapter1.ipynb?token={token}", timeout=60000)
     page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60000)
-    page.wait_for_selector(".jp-Notebook-ExecutionIndicator[data-status='idle'], .jp-Toolbar-kernelStatus", timeout=60000)
+    _wait_kernel_idle(page)
     yield page, external
     context.close()
+
+
+def _wait_kernel_idle(page, timeout_ms: int = 90000) -> None:
+    """Wait until the status bar says the kernel is idle (it has started and connected)."""
+    page.wait_for_function(
+        "() => [...document.querySelectorAll('.jp-StatusBar-Item, .jp-StatusBar-TextItem')]"
+        ".some(e => /ipykernel\\)?\\s*\\|\\s*Idle/.test(e.textContent))",
+        timeout=timeout_ms,
+    )
 
 
 def _menu(page, menu: str, item: str):
@@ -108,9 +117,19 @@ def _menu(page, menu: str, item: str):
 
 def _run_all_fresh(page):
     """Clear the saved outputs first, so that what appears afterwards comes from this run."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
     _menu(page, "Edit", "Clear Outputs of All Cells")
     page.wait_for_function("document.querySelectorAll('.jp-OutputArea-output').length === 0", timeout=30000)
-    _menu(page, "Run", "Run All Cells")
+    for attempt in range(3):
+        _wait_kernel_idle(page)
+        _menu(page, "Run", "Run All Cells")
+        try:  # the first cell has run: execution really started
+            page.wait_for_selector(".jp-InputPrompt:text-matches('\\[1\\]')", timeout=30000)
+            return
+        except PlaywrightTimeout:
+            if attempt == 2:
+                raise
 
 
 def test_run_all_switch_variant_and_plot(lab_page):
