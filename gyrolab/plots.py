@@ -137,6 +137,17 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -
             v = A[:, j][list(order)]
             ax.plot([0, v[0]], [0, v[1]], [0, v[2]], color=color, lw=width, ls=ls)
             ax.text(*(1.08 * v), f"${names[k][j]}$", color=color, fontsize=8)
+    # the angle of each rotation: an arc in its rotation plane from an old axis to its new position
+    in_plane = {1: (1, 2), 2: (2, 0), 3: (0, 1)}  # (p, q) indices with (n, p, q) right-handed
+    for k, (axis, angle) in enumerate(zip(sequence.axes, np.radians(angles_deg))):
+        p_idx, q_idx = in_plane[axis]
+        p, q = frames[k][:, p_idx], frames[k][:, q_idx]
+        t = np.linspace(0, angle, 20)
+        radius = 0.35 + 0.12 * k
+        arc = radius * (np.outer(np.cos(t), p) + np.outer(np.sin(t), q))[:, list(order)]
+        ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color="tab:purple", lw=1.2)
+        mid = arc[len(t) // 2] * 1.15
+        ax.text(*mid, f"${sp.latex(sequence.angles[k])}$", color="tab:purple", fontsize=9)
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-1, 1)
     ax.set_box_aspect((1, 1, 1))
