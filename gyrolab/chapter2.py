@@ -10,6 +10,7 @@ Examples
 """
 from __future__ import annotations
 
+import numpy as np
 import sympy as sp
 
 from .formula import Formula
@@ -105,21 +106,25 @@ def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: 
     calc.apply(vertical_holding_moment if vertical else horizontal_holding_moment, "N*m")
     # direction: M = U × H; U = U(cos φ·N + sin φ·Up); H along the meridian (N) or the vertical (Up)
     phi_rad = calc.value("varphi").to("rad").magnitude
-    import numpy as np
-
     u = np.array([0.0, np.cos(phi_rad), np.sin(phi_rad)])  # (E, N, Up)
     h = np.array([0.0, 0.0, 1.0]) if vertical else np.array([0.0, 1.0, 0.0])
     moment = np.cross(u, h)
-    calc.label("direction", "Гориз." if abs(moment[2]) < 1e-12 * max(np.linalg.norm(moment), 1e-300) or np.linalg.norm(moment) == 0 else "не горизонтальний")
+    horizontal = abs(moment[2]) <= 1e-12 * np.linalg.norm(moment)
+    calc.label("direction", "Гориз." if horizontal else "не горизонтальний")
     return calc.solution(task_id, variant)
+
+
+def _give_rotor(calc: Calculation, table, row) -> None:
+    """The rotor of tasks 2.12–2.13: axial and equatorial moments of inertia and the spin rate."""
+    _given(calc, table, row, "J", "J", "осьовий момент інерції", "kg*m^2")
+    _given(calc, table, row, "J_e", "J_e", "екваторіальний момент інерції", "kg*m^2")
+    _given(calc, table, row, "n", "n", "частота обертання ротора", "rpm")
 
 
 def _solve_impulse_nutation(variant: str, overrides=None):
     row, table = _row("tasks_2_12.csv", variant)
     calc = Calculation(overrides)
-    _given(calc, table, row, "J", "J", "осьовий момент інерції", "kg*m^2")
-    _given(calc, table, row, "J_e", "J_e", "екваторіальний момент інерції", "kg*m^2")
-    _given(calc, table, row, "n", "n", "частота обертання ротора", "rpm")
+    _give_rotor(calc, table, row)
     _given(calc, table, row, "F", "F", "сила удару", "N")
     _given(calc, table, row, "dt", "Delta_t", "тривалість удару", "s")
     _given(calc, table, row, "l", "l", "плече сили від точки підвісу", "m")
@@ -135,9 +140,7 @@ def _solve_impulse_nutation(variant: str, overrides=None):
 def _solve_step_nutation(variant: str, overrides=None):
     row, table = _row("tasks_2_13.csv", variant)
     calc = Calculation(overrides)
-    _given(calc, table, row, "J", "J", "осьовий момент інерції", "kg*m^2")
-    _given(calc, table, row, "J_e", "J_e", "екваторіальний момент інерції", "kg*m^2")
-    _given(calc, table, row, "n", "n", "частота обертання ротора", "rpm")
+    _give_rotor(calc, table, row)
     _given(calc, table, row, "M", "M", "раптово прикладений момент", "N*m")
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_momentum, "N*m*s")
@@ -270,7 +273,6 @@ def observed(quantity: str):
 
     table = read_table("observed_values.csv")
     row = table.row("quantity", quantity)
-    unit = table.unit("value")
     value = parse_printed(row["value"])
     return (Q_(value, row["unit"]) if row["unit"] else Q_(value, "")), row["source"]
 

@@ -77,7 +77,7 @@ def compare_solution(task: Task, solution) -> list[Comparison]:
         result = solution.result(q.name)
         ours = result if isinstance(printed, PrintedText) else magnitude_in(result, unit)
         erratum = errata.pop(q.name, None)
-        problem = erratum.problem(task, printed, ours) if erratum is not None else None
+        problem = erratum.problem(task, printed, unit, ours) if erratum is not None else None
         rows.append(Comparison(task.id, solution.variant, q.name, unit, printed, ours, erratum, problem))
     for quantity, e in errata.items():
         raise AnswerMismatch(

@@ -67,17 +67,17 @@ class Erratum:
             "typo": "описка: арифметика її не пояснює; власні числа книги в тому самому рядку її спростовують",
         }.get(kind, self.hypothesis)
 
-    def hypothesis_value(self, task, unit: str) -> float:
-        """The number the hypothesis predicts the book printed, in the printed ``unit``."""
+    def hypothesis_value(self, task, printed, unit: str, ours: float) -> float | None:
+        """The number the hypothesis predicts the book printed, in the printed ``unit``.
+
+        ``ours`` is our value in that unit; only ``override`` needs to solve the task again.
+        """
         kind, _, arg = self.hypothesis.partition(" ")
-        ours = magnitude_in(task.solve(self.variant).result(self.quantity), unit) if unit else None
         if kind == "factor":
             return ours * float(arg)
         if kind == "round_twice":
-            printed = task.printed_answers()[self.variant][self.quantity][0]
             return _round_twice(ours, printed)
         if kind == "truncated":
-            printed = task.printed_answers()[self.variant][self.quantity][0]
             return _truncate(ours, printed)
         if kind == "override":
             symbol, _, value = arg.partition("=")
@@ -90,15 +90,15 @@ class Erratum:
             "use 'factor X', 'round_twice', 'truncated', 'override SYMBOL=VALUE UNIT' or 'typo'"
         )
 
-    def problem(self, task, printed, ours: float) -> str | None:
-        """Why this erratum no longer reproduces, or ``None`` when it does."""
+    def problem(self, task, printed, unit: str, ours: float) -> str | None:
+        """Why this erratum no longer reproduces, or ``None`` when it does (``ours`` in the printed ``unit``)."""
         if printed.text != self.printed:
             return f"the answer table prints {printed.text}, the erratum says {self.printed}"
         if printed.agrees(ours):
             return f"our value {printed.format_like(ours)} now agrees with the book"
         if printed.format_like(ours) != self.ours:
             return f"our value is now {printed.format_like(ours)}, the erratum records {self.ours}"
-        predicted = self.hypothesis_value(task, _unit_of(task, self.variant, self.quantity))
+        predicted = self.hypothesis_value(task, printed, unit, ours)
         if predicted is not None and not printed.agrees(predicted):
             return f"hypothesis '{self.hypothesis}' gives {printed.format_like(predicted)}, not the printed {printed.text}"
         return None
@@ -131,10 +131,6 @@ def _truncate(x: float, printed) -> float:
     scale = Decimal(10) ** printed.exponent
     mantissa = Decimal(repr(x)) / scale
     return float(mantissa.quantize(Decimal(1).scaleb(-printed.decimals), rounding=ROUND_DOWN) * scale)
-
-
-def _unit_of(task, variant, quantity) -> str:
-    return task.printed_answers()[variant][quantity][1]
 
 
 @dataclass(frozen=True)
