@@ -4,5 +4,6 @@ root: book/index
 chapters:
   - file: book/chapter1
   - file: book/chapter2
+  - file: book/chapter4
   - file: book/appendix_planets
   - file: book/errata

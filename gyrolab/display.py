@@ -27,9 +27,9 @@ import sympy as sp
 from .check import Comparison, compare_solution, compare_task, verify_task
 from .formula import quantity_latex
 from .task import Solution, Task
-from .units import magnitude_in, ureg, unit_text
+from .units import magnitude_in, unit_latex, unit_text, ureg
 
-__all__ = ["SolutionView", "ComparisonTable", "printed_unit_text", "STATUS_UK", "erratum_anchor"]
+__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "printed_unit_text", "STATUS_UK", "erratum_anchor"]
 
 #: Ukrainian names of the checker's statuses.
 STATUS_UK = {
@@ -74,7 +74,7 @@ class SolutionView:
         self.comparisons = {c.quantity: c for c in compare_solution(task, solution)}
 
     #: Captions of qualitative results that are not quantities of the task.
-    LABEL_CAPTIONS = {"observed": "спостереження", "motion": "рух", "direction": "напрямок"}
+    LABEL_CAPTIONS = {"observed": "спостереження", "motion": "рух", "direction": "напрямок", "exact": "точно", "scenario": "що змінюється", "planet": "планета"}
 
     def _label_caption(self, key: str) -> str:
         for q in self.task.quantities:
@@ -208,3 +208,66 @@ class ComparisonTable:
             f'<thead><tr><th rowspan="2">варіант</th>{head}</tr><tr>{sub}</tr></thead>'
             f"<tbody>{''.join(body)}</tbody></table>"
         )
+
+
+class FormulaList:
+    """Formulas of the book as a list: number, relation, what it gives, its unit and when it holds.
+
+    >>> from gyrolab import sensing
+    >>> print(repr(FormulaList([sensing.schuler_frequency])))
+    (4.21) omega_Sh = sqrt(g_pl/R_pl)  [рад·с⁻¹]  частота Шулера
+    """
+
+    def __init__(self, formulas, title: str = ""):
+        self.formulas = tuple(formulas)
+        self.title = title
+
+    def _repr_markdown_(self) -> str:
+        lines = [f"**{self.title}**", ""] if self.title else []
+        for f in self.formulas:
+            unit = unit_latex(f.unit)
+            cond = f" *Умова:* {f.condition_uk}." if f.condition_uk else ""
+            lines.append(f"- ({f.ref}) {f.description_uk}: $\\displaystyle {f.latex()}$" + (f", $[{unit}]$" if unit else "") + f".{cond}")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        return "\n".join(
+            f"({f.ref}) {f.symbol} = {sp.sstr(f.expr)}  [{unit_text(f.unit)}]  {f.description_uk}".replace("  []", "") for f in self.formulas
+        )
+
+
+class ResultsTable:
+    """Every variant of a task with our results (for tasks whose answers the book does not print).
+
+    ``columns`` maps a result name to its display unit (default: every quantity of the task in its unit).
+    """
+
+    def __init__(self, task: Task, columns: dict | None = None, digits: int = 4):
+        self.task = task
+        self.columns = columns or {q.name: q.unit for q in task.quantities}
+        self.digits = digits
+        self.rows = [(v, task.solve(v)) for v in task.variants]
+
+    def _cell(self, solution, name: str) -> str:
+        value = solution.result(name)
+        if isinstance(value, str):
+            return value
+        return f"{float(value.to(self.columns[name]).magnitude):.{self.digits}g}"
+
+    def _header(self) -> list[str]:
+        labels = {q.name: q.label_uk for q in self.task.quantities}
+        return [f"{labels.get(n, n)}, {unit_text(u)}" if unit_text(u) else labels.get(n, n) for n, u in self.columns.items()]
+
+    def __repr__(self) -> str:
+        lines = [f"Задача {self.task.id}: " + " | ".join(["варіант", *self._header()])]
+        for v, s in self.rows:
+            lines.append(" | ".join([_variant_label(self.task, v), *(self._cell(s, n) for n in self.columns)]))
+        return "\n".join(lines)
+
+    def _repr_html_(self) -> str:
+        head = "".join(f"<th>{html.escape(h)}</th>" for h in ["варіант", *self._header()])
+        body = "".join(
+            f"<tr><th>{html.escape(_variant_label(self.task, v))}</th>" + "".join(f"<td>{html.escape(self._cell(s, n))}</td>" for n in self.columns) + "</tr>"
+            for v, s in self.rows
+        )
+        return f'<table class="gl-compare"><caption>Задача {html.escape(self.task.id)}: усі варіанти</caption><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'

@@ -5,7 +5,7 @@ Two kinds, both in ``gyrolab/data``:
 * ``errata_answers.csv`` — a printed answer that disagrees with ours beyond its
   printed precision: task, variant, quantity, the printed value, ours (at the
   printed precision), the cause, the evidence, and a *hypothesis* that the
-  checker recomputes: ``factor X`` (the book's number is ours times X) or
+  checker recomputes: ``factor X`` (the book's number is ours times X; X may use ``pi``) or
   ``round_twice`` (the book rounded twice, first to one digit more),
   ``truncated`` (the book dropped the digits instead of rounding),
   ``override SYMBOL=VALUE UNIT`` (solving with that given datum changed gives
@@ -60,7 +60,7 @@ class Erratum:
         """The hypothesis in words, for the errata page."""
         kind, _, arg = self.hypothesis.partition(" ")
         return {
-            "factor": f"надруковане = наше × {arg}",
+            "factor": f"надруковане = наше × {arg.replace('pi', 'π')}",
             "round_twice": "подвійне округлення нашого значення дає надруковане",
             "truncated": "відкидання зайвих цифр (без округлення) дає надруковане",
             "override": f"розв'язок з {arg} дає надруковане",
@@ -74,7 +74,7 @@ class Erratum:
         """
         kind, _, arg = self.hypothesis.partition(" ")
         if kind == "factor":
-            return ours * float(arg)
+            return ours * _factor(arg)
         if kind == "round_twice":
             return _round_twice(ours, printed)
         if kind == "truncated":
@@ -102,6 +102,25 @@ class Erratum:
         if predicted is not None and not printed.agrees(predicted):
             return f"hypothesis '{self.hypothesis}' gives {printed.format_like(predicted)}, not the printed {printed.text}"
         return None
+
+
+def _factor(text: str) -> float:
+    """The number of a ``factor`` hypothesis: ``"2"``, ``"1e4"``, ``"pi"``, ``"1/pi"``.
+
+    >>> _factor("1e4"), round(_factor("1/pi"), 6)
+    (10000.0, 0.31831)
+    >>> _factor("x")
+    Traceback (most recent call last):
+    ...
+    ValueError: factor 'x' is not a number (use digits, 'pi', '*' and '/')
+    """
+    import sympy as sp
+
+    try:
+        value = sp.parse_expr(text, local_dict={"pi": sp.pi}, global_dict={"Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational})
+        return float(value)
+    except (TypeError, ValueError, SyntaxError, NameError):
+        raise ValueError(f"factor {text!r} is not a number (use digits, 'pi', '*' and '/')") from None
 
 
 def _round_twice(x: float, printed) -> float:

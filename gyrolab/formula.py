@@ -18,6 +18,10 @@ Examples
 Traceback (most recent call last):
 ...
 ValueError: formula T_m (1.3.1) needs g; given: L
+>>> Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", "1.3.1", domain=(("g", "positive"),)).evaluate(L=Q_(1, "m"), g=Q_(-1, "m/s^2"))
+Traceback (most recent call last):
+...
+ValueError: formula T_m (1.3.1): g = -1 m/s² is not allowed; it needs a positive value
 """
 from __future__ import annotations
 
@@ -30,7 +34,7 @@ import sympy as sp
 
 from .units import ureg, unit_latex
 
-__all__ = ["Formula", "FormulaDimensionError", "quantity_latex"]
+__all__ = ["Formula", "FormulaDimensionError", "DOMAIN_RULES", "quantity_latex"]
 
 
 class FormulaDimensionError(ValueError):
@@ -75,9 +79,25 @@ def number_latex(x: float, digits: int = 4) -> str:
     return f"{mantissa:.{digits - 1}f} \\cdot 10^{{{exp}}}"
 
 
+def _latitude_deg(q) -> np.ndarray:
+    return np.asarray(q.to("deg").magnitude)
+
+
+#: Rules a formula may impose on a parameter: name → (test on the quantity, what is allowed).
+DOMAIN_RULES = {
+    "positive": (lambda q: np.all(np.asarray(q.magnitude) > 0), "a positive value"),
+    "nonzero": (lambda q: np.all(np.asarray(q.magnitude) != 0), "a nonzero value"),
+    "latitude": (lambda q: np.all(np.abs(_latitude_deg(q)) <= 90), "a latitude in [−90°, 90°]"),
+    "off_pole": (
+        lambda q: np.all(np.abs(_latitude_deg(q)) < 90),
+        "a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)",
+    ),
+}
+
+
 @dataclass(frozen=True)
 class Formula:
-    """A named relation ``symbol = expr`` with the unit of its result.
+    r"""A named relation ``symbol = expr`` with the unit of its result.
 
     Parameters
     ----------
@@ -89,6 +109,16 @@ class Formula:
         The unit the result is expressed in (its dimension is checked).
     ref : str
         Where the book states it (equation number or section).
+    description_uk : str
+        What the result is, in Ukrainian.
+    domain : tuple of (parameter, rule) pairs
+        Values a parameter may take, checked before evaluating; rules are the keys of
+        :data:`DOMAIN_RULES` (``("H", "positive")``, ``("varphi", "off_pole")``).
+    condition_uk : str
+        When the formula holds (the approximation it rests on), in Ukrainian.
+    lhs_latex : str
+        How to typeset the left-hand side when the symbol's own LaTeX would mislead
+        (a ratio ``\omega_1'/\omega_1`` stored under the result name ``omega_1``).
     """
 
     symbol: str
@@ -96,7 +126,9 @@ class Formula:
     unit: str
     ref: str = ""
     description_uk: str = ""
-    positive: tuple = field(default=(), compare=False)
+    domain: tuple = field(default=(), compare=False)
+    condition_uk: str = field(default="", compare=False)
+    lhs_latex: str = field(default="", compare=False)
 
     @cached_property
     def parameters(self) -> tuple[sp.Symbol, ...]:
@@ -136,6 +168,7 @@ class Formula:
             if not isinstance(v, pint.Quantity):
                 raise TypeError(f"{self._label()}: {n} must be a pint Quantity, got {type(v).__name__} {v!r}")
             args.append(v)
+        self._check_domain(values)
         result = self._numeric(*args)
         if not isinstance(result, pint.Quantity):
             result = ureg.Quantity(result, "dimensionless")
@@ -145,6 +178,12 @@ class Formula:
                 f"but the formula claims {self.unit} ({ureg.Quantity(1, self.unit).dimensionality})"
             )
         return result.to(self.unit)
+
+    def _check_domain(self, values) -> None:
+        for name, rule in self.domain:
+            test, allowed = DOMAIN_RULES[rule]
+            if name in values and not test(values[name]):
+                raise ValueError(f"{self._label()}: {name} = {values[name]:~P} is not allowed; it needs {allowed}")
 
     @cached_property
     def _latex_template(self) -> str:
@@ -158,7 +197,7 @@ class Formula:
 
     def latex(self) -> str:
         """``symbol = expr`` in LaTeX."""
-        return f"{sp.latex(self.lhs)} = {self._expr_latex}"
+        return f"{self.lhs_latex or sp.latex(self.lhs)} = {self._expr_latex}"
 
     def substitution_latex(self, values: dict) -> str:
         """The right-hand side with every parameter replaced by its value in SI units.

@@ -32,7 +32,21 @@ __all__ = [
 
 
 #: Label offsets (points) that keep the crowded planet names apart.
-_LABEL_OFFSETS = {"uranus": (-4, 6), "jupiter": (5, -10), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -11)}
+PLANET_LABEL_OFFSETS = {"uranus": (-4, 6), "jupiter": (5, -10), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -11)}
+
+
+def label_planets_on_density_axis(ax, planets, rho, values, grid, highlight: str | None = None, fontsize: int = 7) -> None:
+    """Name each planet's point, ring the highlighted one, and give the log density axis plain labels."""
+    for p, x, y in zip(planets, rho, values):
+        offset = PLANET_LABEL_OFFSETS.get(p.id, (4, 4))
+        ax.annotate(p.name_uk, (x, y), textcoords="offset points", xytext=offset, fontsize=fontsize, ha="left" if offset[0] >= 0 else "right")
+        if p.id == highlight:
+            ax.scatter([x], [y], s=160, facecolors="none", edgecolors="C3", lw=2, zorder=4, label=p.name_uk)
+    ax.set_xscale("log")
+    ax.minorticks_off()  # a few plain labels read better, and draw much faster, than log minor labels
+    xticks = [t for t in (500, 700, 1000, 1500, 2000, 3000, 5000, 7000) if grid[0] <= t <= grid[-1]]
+    ax.set_xticks(xticks, [str(t) for t in xticks])
+    ax.set_xlabel("середня густина ρ, кг/м³")
 
 
 def low_orbit_period_vs_density(highlight: str | None = None, source: str = "practicum") -> Figure:
@@ -60,19 +74,10 @@ def low_orbit_period_vs_density(highlight: str | None = None, source: str = "pra
     ax = fig.add_subplot()
     ax.plot(grid, law, color="0.4", lw=1.5, label=r"закон $T_c=\sqrt{3\pi/(\gamma\rho)}$")
     ax.scatter(rho, period, color="C0", zorder=3, label=r"$T_c = 2\pi\sqrt{R/g}$ з таблиці")
-    for p, x, y in zip(planets, rho, period):
-        offset = _LABEL_OFFSETS.get(p.id, (4, 4))
-        ax.annotate(p.name_uk, (x, y), textcoords="offset points", xytext=offset, fontsize=8, ha="left" if offset[0] >= 0 else "right")
-        if p.id == highlight:
-            ax.scatter([x], [y], s=160, facecolors="none", edgecolors="C3", lw=2, zorder=4, label=p.name_uk)
-    ax.set_xscale("log")
+    label_planets_on_density_axis(ax, planets, rho, period, grid, highlight, fontsize=8)
     ax.set_yscale("log")
-    ax.minorticks_off()  # a few plain labels read better, and draw much faster, than log minor labels
-    xticks = [t for t in (500, 700, 1000, 1500, 2000, 3000, 5000, 7000) if grid[0] <= t <= grid[-1]]
     yticks = [t for t in (60, 80, 100, 120, 150, 200, 250, 300) if law.min() * 0.9 <= t <= law.max() * 1.1]
-    ax.set_xticks(xticks, [str(t) for t in xticks])
     ax.set_yticks(yticks, [str(t) for t in yticks])
-    ax.set_xlabel("середня густина ρ, кг/м³")
     ax.set_ylabel("період низького супутника $T_c$, хв")
     ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)

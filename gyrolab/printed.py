@@ -24,7 +24,7 @@ import re
 import sys
 from dataclasses import dataclass
 
-__all__ = ["PrintedNumber", "PrintedText", "parse_answer", "parse_printed"]
+__all__ = ["PrintedNumber", "PrintedText", "PrintedChange", "change_text", "parse_answer", "parse_printed"]
 
 _NUMBER = re.compile(r"^(?P<sign>[-+]?)(?P<int>\d+)(?:\.(?P<frac>\d*))?(?:[eE](?P<exp>[-+]?\d+))?$")
 #: Relative slack for binary floating point when a value sits exactly on a rounding edge.
@@ -123,16 +123,97 @@ class PrintedText:
         return str(x)
 
 
+_CHANGE = re.compile(r"^(?P<word>збільшиться|зменшиться)\s+у\s+(?P<factor>\d[\d\s,.]*?)\s+раз(?:и|ів|а)?$", re.IGNORECASE)
+
+
+def _times_word(factor_text: str) -> str:
+    """«раз», «рази» or «разів» after a number, as Ukrainian (and the book) writes it.
+
+    >>> [_times_word(t) for t in ("21", "2", "5", "13", "1,6")]
+    ['раз', 'рази', 'разів', 'разів', 'рази']
+    """
+    if "," in factor_text or "." in factor_text:
+        return "рази"  # the book's usage for fractions («у 1,6 рази»)
+    n = int(factor_text.replace(" ", ""))
+    if n % 10 == 1 and n % 100 != 11:
+        return "раз"
+    if 2 <= n % 10 <= 4 and not 12 <= n % 100 <= 14:
+        return "рази"
+    return "разів"
+
+
+def change_text(ratio: float, decimals: int | None = None, significant: int = 3) -> str:
+    """A ratio new/old in words: «Збільшиться у 5,88 рази», «Зменшиться у 2 рази», «Не зміниться».
+
+    The factor is written with ``decimals`` digits after the comma, or else with
+    ``significant`` significant digits (trailing zeros dropped).
+
+    >>> change_text(0.5), change_text(5.8826), change_text(1.6, decimals=1), change_text(1.0)
+    ('Зменшиться у 2 рази', 'Збільшиться у 5,88 рази', 'Збільшиться у 1,6 рази', 'Не зміниться')
+    """
+    if not (math.isfinite(ratio) and ratio > 0):
+        raise ValueError(f"a ratio new/old must be a positive number, got {ratio!r}")
+    if abs(ratio - 1) <= 1e-12:
+        return "Не зміниться"
+    word = "Збільшиться" if ratio > 1 else "Зменшиться"
+    factor = ratio if ratio > 1 else 1 / ratio
+    if decimals is None:
+        digits = max(significant - 1 - int(math.floor(math.log10(factor))), 0)
+        text = f"{factor:.{digits}f}"
+        text = text.rstrip("0").rstrip(".") if "." in text else text
+    else:
+        text = f"{factor:.{decimals}f}"
+    text = text.replace(".", ",")
+    return f"{word} у {text} {_times_word(text)}"
+
+
+@dataclass(frozen=True)
+class PrintedChange:
+    """A printed answer «Збільшиться у 1,6 рази»: a ratio new/old, its direction and its factor as printed.
+
+    Our ratio agrees when it goes the same way and its factor (≥ 1) rounds to the printed one.
+
+    >>> p = PrintedChange.parse("Збільшиться у 1,3846 рази")
+    >>> p.agrees(18 / 13), p.agrees(13 / 18), p.format_like(1.384615)
+    (True, False, 'Збільшиться у 1,3846 рази')
+    """
+
+    text: str
+    increases: bool
+    factor: PrintedNumber
+
+    @classmethod
+    def parse(cls, text: str) -> "PrintedChange":
+        m = _CHANGE.match(text.strip()) if isinstance(text, str) else None
+        if not m:
+            raise ValueError(f"not a printed change («Збільшиться у N разів»): {text!r}")
+        return cls(text.strip(), m.group("word").lower() == "збільшиться", PrintedNumber.parse(m.group("factor")))
+
+    def agrees(self, ratio) -> bool:
+        if not isinstance(ratio, (int, float)) or not math.isfinite(ratio) or ratio <= 0 or ratio == 1:
+            return False
+        factor = ratio if ratio > 1 else 1 / ratio
+        return (ratio > 1) == self.increases and self.factor.agrees(factor)
+
+    def format_like(self, ratio) -> str:
+        return change_text(ratio, decimals=self.factor.decimals)
+
+
 def parse_answer(text: str):
-    """A printed answer: a :class:`PrintedNumber` if it reads as one, else a :class:`PrintedText`.
+    """A printed answer: a :class:`PrintedNumber` if it reads as one, a :class:`PrintedChange`
+    («Зменшиться у 2 рази»), else a :class:`PrintedText`.
 
     >>> parse_answer("7,29"), parse_answer("Гориз.")
     (PrintedNumber(text='7.29', value=7.29, decimals=2, exponent=0), PrintedText(text='Гориз.'))
+    >>> parse_answer("Зменшиться у 5 разів").factor.value
+    5.0
     """
-    try:
-        return PrintedNumber.parse(text)
-    except ValueError:
-        return PrintedText(text)
+    for kind in (PrintedNumber, PrintedChange):
+        try:
+            return kind.parse(text)
+        except ValueError:
+            pass
+    return PrintedText(text)
 
 
 def _significant(text: str) -> int:

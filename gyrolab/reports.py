@@ -21,7 +21,7 @@ from .planets import _FIELDS, all_planets, compare_sources, density_from_mass, g
 from .tables import read_table
 from .tasks import get_task
 
-__all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "ErrataReport"]
+__all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "ErrataReport"]
 
 _FIELD_UK = {
     "radius": "радіус поверхні",
@@ -226,3 +226,36 @@ def _card(erratum_id: str, title: str, fields, evidence_html: str) -> str:
         f"<p><b>{html.escape(erratum_id)}</b> — {html.escape(title)}</p>"
         f"<dl class='gl-fields'>{items}</dl><p>{evidence_html}</p></div>"
     )
+
+
+class PlanetPeriodsTable:
+    """Per planet: the Schuler period and the reference instrument's natural periods (chapter 4)."""
+
+    #: column → (heading, display unit)
+    COLUMNS = {
+        "schuler": ("період Шулера", "min"),
+        "pendulous_compass": ("маятниковий гірокомпас (4.8)", "min"),
+        "two_degree_compass": ("двоступеневий гірокомпас (4.7)", "s"),
+        "gyropendulum_slow": ("гіромаятник, повільні (4.2)", "s"),
+        "gyropendulum_fast": ("гіромаятник, нутація (4.3)", "ms"),
+    }
+
+    def __init__(self):
+        from .chapter4 import planet_periods
+
+        self.rows = [(p, planet_periods(p.id)) for p in all_planets()]
+
+    def _table(self):
+        from .units import unit_text
+
+        header = ["планета", *(f"{h}, {unit_text(u)}" for h, u in self.COLUMNS.values())]
+        rows = [[p.name_uk, *(f"{periods[k].to(u).magnitude:.4g}" for k, (_, u) in self.COLUMNS.items())] for p, periods in self.rows]
+        return header, rows
+
+    def __repr__(self):
+        header, rows = self._table()
+        return "Періоди на планетах (еталонний прилад)\n" + _text_table([header, *rows])
+
+    def _repr_html_(self):
+        header, rows = self._table()
+        return _html_table(header, rows, caption="Періоди на планетах для еталонного приладу (data/reference_instrument.csv)")

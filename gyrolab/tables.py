@@ -85,6 +85,8 @@ def read_table(filename: str) -> Table:
     columns, units = [], {}
     for cell in header:
         m = _HEADER.match(cell.strip())
+        if m is None:
+            raise ValueError(f"{filename}: header cell {cell!r} is not 'name' or 'name [unit]' (use [dimensionless] for a ratio)")
         name = m.group("name").strip()
         if name in units:
             raise ValueError(f"{filename}: column {name!r} appears twice in the header")

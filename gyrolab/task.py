@@ -58,6 +58,8 @@ class Step:
     def latex(self) -> str:
         """``T_m = 2π√(L/g) = 2π√(1 м / 9.806 м/с²) = 2.006 с``."""
         f = self.formula
+        if not f.parameters:  # a number: nothing to substitute
+            return f"{f.latex()}"
         return (
             f"{f.latex()} = "
             f"{f.substitution_latex(self.values)} = {quantity_latex(self.result, self.display_unit)}"

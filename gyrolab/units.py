@@ -29,6 +29,7 @@ _UK_NAMES = {
     "kilometer": "км",
     "centimeter": "см",
     "second": "с",
+    "millisecond": "мс",
     "minute": "хв",
     "hour": "год",
     "day": "діб",

@@ -17,7 +17,7 @@ def test_all_tasks_verify_every_printed_answer():
     counts = {task_id: len(rows) for task_id, rows in results.items() if rows}
     assert counts == {
         "1.1": 54, "1.2": 27, "1.3": 2, "1.4": 2, "1.5": 2,
-        "2.8": 9, "2.9": 9, "2.10": 18, "2.11": 18, "2.12": 18, "2.13": 27,
+        "2.8": 9, "2.9": 9, "2.10": 18, "2.11": 18, "2.12": 18, "2.13": 27, "4.1": 18, "4.2": 18,
     }
 
 

@@ -72,15 +72,19 @@ RENDERERS = {
     "2.7": ["PointKinematicsView"],
     "2.12": ["impulse_nutation_plot"],
     "2.13": ["step_nutation_plot"],
+    "4.1": ["SolutionView", "gyropendulum_frequencies_plot"],
+    "4.2": ["SolutionView"],
+    "4.9": ["SolutionView"],
 }
 
 
 @pytest.mark.parametrize("task_id, renderer", [(t, r) for t, rs in RENDERERS.items() for r in rs])
 def test_every_option_of_every_notebook_picker_executes(task_id, renderer):
     """Each picker of the chapter notebooks, switched through all its variants, renders without error."""
-    from gyrolab import plots, point_kinematics, rotation_views
+    from gyrolab import display, plots, point_kinematics, rotation_views, sensing_plots
 
-    render = next(getattr(m, renderer) for m in (rotation_views, point_kinematics, plots) if hasattr(m, renderer))
+    modules = (rotation_views, point_kinematics, plots, sensing_plots, display)
+    render = next(getattr(m, renderer) for m in modules if hasattr(m, renderer))
     p = picker(task_id, render=render)
     for v in p.task.variants:
         p.dropdown.value = v
