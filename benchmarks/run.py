@@ -4,6 +4,8 @@
   libraries — its own first (import) cell (ratio; the kernel start-up is part of both);
 * per picker: median variant-switch latency over all variants (with and without a plot);
 * chapter 2's symbolic derivations (all DCMs by both methods, all angular velocities), cold;
+* chapter 3: the gimbal gyroscope's equations against sympy.physics.mechanics.LagrangesMethod (ratio);
+* teacher tools: assigning 30 students × 5 tasks with sheets and key;
 * the whole test suite's wall time.
 
 Machines differ and are noisy: compare ratios, not seconds.
@@ -54,6 +56,8 @@ PICKERS = [
     ("2.3", ("rotation_views", "DcmView"), 50), ("2.7", ("point_kinematics", "PointKinematicsView"), 50),
     ("1.1", ("plots", "planet_on_density_plot"), 250), ("2.1", ("plots", "rotation_picture_for"), 250),
     ("2.12", ("plots", "impulse_nutation_plot"), 250), ("2.13", ("plots", "step_nutation_plot"), 250),
+    ("3.1", ("chapter3", "BodyQuantitiesView"), 250), ("3.4", ("chapter3", "EquationsView"), 500),
+    ("4.1", None, 50), ("4.2", None, 50), ("4.9", None, 50), ("4.1", ("sensing_plots", "gyropendulum_frequencies_plot"), 250),
 ]
 
 
@@ -101,6 +105,20 @@ def derivations() -> None:
     print(f"chapter 2 derivations: {out[1]} sequences, both DCM methods compared, ω on 4 frames each: {float(out[0]):.2f} s (target ≤ 5 s)")
 
 
+def gimbal_equations() -> None:
+    """Chapter 3: the gimbal gyroscope's equations, ours (with every check) against LagrangesMethod, in a fresh process."""
+    code = "from gyrolab.lagrange import benchmark_gimbal; r = benchmark_gimbal(3); print(r['ours_s'], r['lagranges_method_s'], r['ratio'])"
+    ours, theirs, ratio = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()
+    print(f"gimbal gyroscope equations: ours {float(ours):.2f} s (target ≤ 3 s), LagrangesMethod {float(theirs):.2f} s, ratio {float(ratio):.2f}")
+
+
+def teacher_tools() -> None:
+    """Assigning 30 students × 5 tasks and writing the sheets and the key (target ≤ 5 s)."""
+    code = "from gyrolab.assign import benchmark_assign; print(benchmark_assign())"
+    seconds = float(subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()[-1])
+    print(f"assign 30 students × 5 tasks with sheets and key, cold: {seconds:.2f} s (target ≤ 5 s)")
+
+
 def test_suite() -> None:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "pytest", "-q"], cwd=ROOT, check=True, capture_output=True)
@@ -117,6 +135,8 @@ def main() -> None:
     notebook_ratios(args.repeat)
     picker_latencies(args.repeat)
     derivations()
+    gimbal_equations()
+    teacher_tools()
     if not args.skip_tests:
         test_suite()
 

@@ -521,12 +521,18 @@ def gimbal_massless_limit(J2: Formula) -> sp.Expr:
 
 @register_text_check("T-4.4-J2")
 def _check_gimbal_J2() -> str:
+    from .lagrange import j2_erratum_text, j2_evidence
+
     printed, ours = gimbal_massless_limit(S.gimbal_J2_printed), gimbal_massless_limit(S.gimbal_J2)
     assert sp.simplify(ours - S.H / S.J_e) == 0, ours
     assert printed.has(sp.I) or sp.simplify(printed - S.H / S.J_e) != 0, printed
+    # the same J₂ comes out of the gimbal gyroscope's kinetic energy (chapter 3)
+    derived = j2_evidence()["J2"]
+    by_name = {sym.name: sym for sym in derived.free_symbols}  # the same names, maybe other assumptions
+    assert sp.expand(derived - S.gimbal_J2.expr.xreplace({sym: by_name.get(sym.name, sym) for sym in S.gimbal_J2.expr.free_symbols})) == 0
     return (
         f"рамки без інерції, β* = 0: з надрукованим J₂ виходить λ = {sp.sstr(printed)} (уявна частота, A = −Jₑ < 0); "
-        f"з J₂ = J₁X + Jₑ − J₁Z — λ = {sp.sstr(ours)}, тобто (4.1)"
+        f"з J₂ = J₁X + Jₑ − J₁Z — λ = {sp.sstr(ours)}, тобто (4.1). Кінетична енергія (розділ 3): {j2_erratum_text()}"
     )
 
 

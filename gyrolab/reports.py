@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import html
 
+import sympy as sp
+
 from .check import compare_task
 from .display import STATUS_UK, erratum_anchor, printed_unit_text
 from .errata import answer_errata, text_checks, text_errata
@@ -21,7 +23,7 @@ from .planets import _FIELDS, all_planets, compare_sources, density_from_mass, g
 from .tables import read_table
 from .tasks import get_task
 
-__all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "ErrataReport"]
+__all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport"]
 
 _FIELD_UK = {
     "radius": "радіус поверхні",
@@ -259,3 +261,50 @@ class PlanetPeriodsTable:
     def _repr_html_(self):
         header, rows = self._table()
         return _html_table(header, rows, caption="Періоди на планетах для еталонного приладу (data/reference_instrument.csv)")
+
+
+class FormulaSheetReport:
+    """Every equation of the lecture formula sheet, typeset, with how our derivation compares (chapter 3)."""
+
+    VERDICT_UK = {"reproduced": "відтворено нашим виведенням", "differs": "розходиться з нашим виведенням", "not derivable": "поза моделями курсу"}
+    #: where the workbook derives (or uses) each entry
+    WHERE = {
+        "диференціювання": "розділ 2, правило (2.11)/(2.12); задача 2.7",
+        "прецесія": "розділ 2, закон прецесії (2.15)/(2.16)",
+        "СЗГ": "розділ 3, задача 3.4",
+        "Булгаков": "розділ 3, закон моментів для K = K·z_K",
+        "РПР, РНР, РВР": "—",
+        "ГМ, кути осциляції": "розділ 3, задача 3.5 (варіант 1)",
+        "ГМ, кути Ейлера": "розділ 3, задача 3.5 (варіант 2)",
+        "ГКП": "розділ 3, задача 3.6",
+        "ГКП, прецесійні (опорні)": "—",
+        "ГКП, прецесійні (відносні)": "граничний випадок — задача 3.6",
+        "ГМ, прецесійні (рухома основа)": "—",
+        "МГК": "—",
+        "ДГ": "граничний випадок — задача 3.6",
+    }
+
+    def __init__(self):
+        from .formula_sheet import compare_all
+
+        self.comparisons = compare_all()
+
+    def _equations_latex(self, c) -> str:
+        from .bodies import dotted
+
+        rows = r" \\ ".join(f"{sp.latex(dotted(e.lhs))} &= {sp.latex(dotted(e.rhs))}" for e in c.sheet)
+        return rf"\begin{{aligned}} {rows} \end{{aligned}}"
+
+    def _repr_markdown_(self) -> str:
+        lines = []
+        for c in self.comparisons:
+            mark = {"reproduced": "✓", "differs": "✗", "not derivable": "—"}[c.verdict]
+            lines += [
+                f"### {c.title_uk}", "", f"$$ {self._equations_latex(c)} $$", "",
+                f"**{mark} {self.VERDICT_UK[c.verdict]}.** Де в зошиті: {self.WHERE.get(c.key, '—')}.", "",
+                c.detail.replace("*", r"\*").replace("_", r"\_") + ".", "",
+            ]
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        return "\n".join(f"{c.key}: {c.verdict}" for c in self.comparisons)

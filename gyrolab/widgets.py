@@ -32,6 +32,14 @@ from .task import Solution, Task
 __all__ = ["VariantPicker", "picker"]
 
 
+def show_error(output, exc: Exception) -> None:
+    """Replace what ``output`` (an ipywidgets Output) shows with the error, in red; the caller re-raises."""
+    output.outputs = ()
+    output.append_display_data(
+        HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {html.escape(f"{type(exc).__name__}: {exc}")}</div>')
+    )
+
+
 class VariantPicker:
     """Dropdown of a task's variants; choosing one renders its worked solution.
 
@@ -75,10 +83,7 @@ class VariantPicker:
             content = self.render(self.task, self.task.solve(variant))
         except Exception as exc:
             self.error = exc
-            self.output.outputs = ()
-            self.output.append_display_data(
-                HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {html.escape(f"{type(exc).__name__}: {exc}")}</div>')
-            )
+            show_error(self.output, exc)
             raise
         self.error = None
         self.output.outputs = ()

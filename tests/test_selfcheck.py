@@ -1,0 +1,350 @@
+"""The students' self-check (gyrolab.selfcheck): numbers with units, words, symbolic expressions, the widget."""
+import pytest
+import sympy as sp
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from gyrolab import all_tasks, get_task
+from gyrolab.answers import plain_symbols
+from gyrolab.printed import PrintedNumber
+from gyrolab.selfcheck import (
+    AnswerFormatError,
+    SelfCheck,
+    check_answer,
+    checkable_answers,
+    find_answer,
+    parse_student_expression,
+    parse_student_number,
+)
+from gyrolab.units import magnitude_in, ureg
+
+
+def status(*args):
+    return check_answer(*args).status
+
+
+# --------------------------------------------------------------------- numbers
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["833 Гц", "833Гц", "833 Hz", "833 1/с", "833 с⁻¹", "833 c^-1", "0,833 кГц", "0.833 kHz", "8,33·10^2 Гц", "8.33×10² Гц",
+     "8.33e2 Гц", "8,33Е2 Гц", "833.3 Гц", "833,33 Гц", "  833   Гц  "],
+)
+def test_right_value_in_any_unit_and_spelling(text):
+    assert check_answer("2.12", "1", "f", text).ok, check_answer("2.12", "1", "f", text)
+
+
+@pytest.mark.parametrize(
+    "task, variant, quantity, text",
+    [
+        ("2.8", "1", "F", "15503 Н"),
+        ("2.8", "1", "F", "15 503 Н"),
+        ("2.8", "1", "F", "15,503 кН"),
+        ("2.8", "1", "F", "0,015503 МН"),
+        ("2.10", "1", "M", "7,29·10^-5 Н·м"),
+        ("2.10", "1", "M", "7.29e-5 Дж"),  # the same dimension
+        ("2.10", "1", "M", "7,29 10⁻⁵ Н·м"),  # the book's scaled unit
+        ("2.10", "1", "M", "72,9 мкН·м"),
+        ("1.1", "earth", "J", "7,935·10^37 кг·м²"),
+        ("1.1", "earth", "J", "7.935e37 kg*m^2"),
+        ("1.1", "earth", "T_c", "84,5 хв"),
+        ("1.1", "earth", "T_c", "5070 с"),
+        ("2.13", "1", "omega_pr", "263 °/год"),
+        ("2.13", "1", "omega_pr", "1.2732e-3 рад/с"),
+        ("2.16", "1", "T_nut", "159 діб"),  # no printed answer: 3 significant digits
+        ("2.16", "1", "T_nut", "0,435 р."),
+    ],
+)
+def test_right_answers(task, variant, quantity, text):
+    r = check_answer(task, variant, quantity, text)
+    assert r.ok and r.status == "right" and r.message.startswith("Правильно"), r
+
+
+@pytest.mark.parametrize(
+    "task, variant, quantity, text, expected",
+    [
+        ("2.12", "1", "f", "834 Гц", "wrong"),
+        ("2.12", "1", "f", "-833 Гц", "wrong"),
+        ("2.12", "1", "f", "8330 Гц", "wrong"),
+        ("2.12", "1", "f", "833 м", "wrong_unit"),
+        ("2.12", "1", "f", "833 с", "wrong_unit"),
+        ("2.12", "1", "f", "833 рад/с", "wrong_unit"),  # a frequency is not an angular velocity
+        ("2.12", "1", "f", "833", "no_unit"),
+        ("2.12", "1", "f", "вісімсот", "unreadable"),
+        ("2.12", "1", "f", "833 фунтів", "unreadable"),
+        ("2.12", "1", "f", "", "unreadable"),
+        ("2.12", "1", "f", "0,8 кГц", "imprecise"),
+        ("2.8", "1", "F", "15,5 кН", "imprecise"),
+        ("2.10", "1", "M", "7,29·10^-5 Н", "wrong_unit"),
+        ("2.10", "1", "M", "7,29·10^-4 Н·м", "wrong"),
+        ("2.16", "1", "T_nut", "160 діб", "wrong"),
+        ("2.16", "1", "T_nut", "0,4 р.", "imprecise"),
+    ],
+)
+def test_wrong_answers(task, variant, quantity, text, expected):
+    r = check_answer(task, variant, quantity, text)
+    assert not r.ok and r.status == expected, r
+    assert r.message and not r.message.startswith("Правильно")
+
+
+def test_messages_say_why():
+    assert "одиницю" in check_answer("2.12", "1", "f", "833").message
+    assert "«м»" in check_answer("2.12", "1", "f", "833 м").message
+    assert "10^1" in check_answer("2.12", "1", "f", "8330 Гц").message
+    assert "знак" in check_answer("2.12", "1", "f", "-833 Гц").message
+    assert "2π" in check_answer("2.12", "1", "f", "5236 Гц").message
+    assert "5 значущих цифр" in check_answer("2.8", "1", "F", "15,5 кН").message
+    assert "3 значущі цифри" in check_answer("2.16", "1", "T_nut", "0,4 р.").message
+
+
+def test_book_erratum_is_not_accepted_and_is_named():
+    """1.1 earth T_m: the book prints 2.007 (double rounding); ours is 2.006."""
+    assert check_answer("1.1", "earth", "T_m", "2.006 с").ok
+    r = check_answer("1.1", "earth", "T_m", "2.007 с")
+    assert r.status == "book_erratum" and "A-1.1-earth-T_m" in r.message
+    r = check_answer("2.12", "1", "theta_m", "1,31 ″")  # a factor 10⁴ in the book
+    assert r.status == "book_erratum"
+    assert check_answer("2.12", "1", "theta_m", "1,31e-4 ″").ok
+
+
+def test_exact_value_needs_no_extra_digits():
+    assert check_answer("1.5", "bicycle", "K_C", "1 кг·м²/с").ok
+
+
+def every_numeric_answer():
+    for task in all_tasks():
+        for variant in task.variants:
+            for a in checkable_answers(task, variant):
+                if a.kind == "number":
+                    yield task.id, variant, a
+
+
+NUMERIC = list(every_numeric_answer())
+
+
+@pytest.mark.parametrize("task_id, variant, answer", NUMERIC, ids=[f"{t}-{v}-{a.name}" for t, v, a in NUMERIC])
+def test_our_answer_typed_back_is_right(task_id, variant, answer):
+    """Every numeric answer of every variant: ours as the key shows it, and ours in SI base units."""
+    shown = f"{answer.ours_text} {answer.unit_text}".strip()
+    assert check_answer(task_id, variant, answer.name, shown).ok, shown
+    base = answer.ours.to_base_units()
+    si = f"{base.magnitude:.12e} {base.units:~}".replace(" ** ", "^").strip()
+    assert check_answer(task_id, variant, answer.name, si).ok, si
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    i=st.integers(min_value=0, max_value=len(NUMERIC) - 1),
+    factor=st.floats(min_value=1.0005, max_value=50),
+    smaller=st.booleans(),
+)
+def test_a_value_beyond_the_precision_is_wrong(i, factor, smaller):
+    """Off by more than the last digit of the reference (the key's text, at 4 digits where nothing is printed): wrong."""
+    task_id, variant, answer = NUMERIC[i]
+    reference = PrintedNumber.parse(answer.ours_text)
+    value = magnitude_in(answer.ours, answer.unit) * (1 / factor if smaller else factor)
+    assume(abs(value - reference.value) > 0.6 * reference.ulp)
+    text = f"{value:.8e} {answer.unit_text}"
+    r = check_answer(task_id, variant, answer.name, text, significant=4)
+    assert r.status in ("wrong", "book_erratum"), (text, r)
+
+
+def test_parse_student_number_keeps_the_precision():
+    s = parse_student_number("4 334,6 Н")
+    assert s.number == PrintedNumber.parse("4334.6") and s.unit == ureg.Quantity(1, "newton")
+    assert parse_student_number("1,31е-4 ″").number.ulp == pytest.approx(1e-6)
+    with pytest.raises(AnswerFormatError):
+        parse_student_number("Н")
+
+
+# --------------------------------------------------------------------- words
+
+
+def test_direction_words():
+    assert check_answer("2.10", "1", "direction", "Гориз.").ok
+    assert check_answer("2.10", "1", "direction", "гориз.").ok
+    assert check_answer("2.10", "1", "direction", "горизонтально").ok
+    assert check_answer("2.10", "1", "direction", "горизонт.").ok
+    assert check_answer("2.10", "1", "direction", "вертикально").status == "wrong"
+    assert check_answer("2.10", "1", "direction", "  ").status == "unreadable"
+
+
+def test_free_text_and_unknown_answers_raise():
+    with pytest.raises(ValueError, match="free text"):
+        check_answer("2.14", "1", "direction", "уздовж лінії рівнодення")
+    with pytest.raises(ValueError, match="task 2.12 has no answer 'g'; answers: f, theta_m"):
+        check_answer("2.12", "1", "g", "1")
+    with pytest.raises(ValueError, match="unknown task"):
+        check_answer("9.9", "1", "f", "1")
+    with pytest.raises(ValueError, match="has no variant"):
+        check_answer("2.12", "99", "f", "1")
+    with pytest.raises(TypeError):
+        check_answer("2.12", "1", "f", 833)
+
+
+# --------------------------------------------------------------------- expressions
+
+
+@pytest.mark.parametrize(
+    "task, variant, quantity, text",
+    [
+        ("2.1", "1", "dcm[1,2]", "-sin(beta)"),
+        ("2.1", "1", "dcm[1,2]", "-sin(β)"),
+        ("2.1", "1", "dcm[1, 2]", "- sin( β )"),
+        ("2.1", "1", "dcm[2,2]", "cos(alpha)*cos(beta)*(sin(gamma)^2 + cos(gamma)^2)"),
+        ("2.1", "1", "dcm[2,2]", "(cos(alpha+beta) + cos(alpha-beta))/2"),
+        ("2.1", "1", "dcm[1,1]", "cos β cos(γ)".replace("cos β", "cos(β)")),
+        ("2.1", "1", "dcm[1,1]", "2cos(β)cos(γ)/2"),
+        ("2.1", "1", "dcm[1,1]", "0.5*(cos(beta-gamma)+cos(beta+gamma))"),
+        ("2.2", "1", "omega[3][2]", "γ̇ - α̇·sin(β)"),
+        ("2.2", "1", "omega[3][2]", "gamma_dot - alpha_dot*sin(beta)"),
+        ("2.3", "1", "dcm[1,1]", "cos(φ)·cos(ϑ)"),
+        ("2.3", "1", "dcm[1,1]", "cos(phi)*cos(theta)"),
+        ("2.3", "1", "dcm[1,1]", "cos(varphi)*cos(vartheta)"),
+        ("2.7", "2", "r[1]", "b*sin(λ*t)"),
+        ("2.7", "2", "r[1]", "b*sin(lambda*t)"),
+        ("2.7", "2", "r[1]", "b*sin(lam*t)"),
+        ("2.7", "1", "velocity[2]", "0"),
+    ],
+)
+def test_equivalent_expressions_are_right(task, variant, quantity, text):
+    r = check_answer(task, variant, quantity, text)
+    assert r.ok, r
+
+
+@pytest.mark.parametrize(
+    "task, variant, quantity, text, expected",
+    [
+        ("2.1", "1", "dcm[1,2]", "sin(beta)", "wrong"),
+        ("2.1", "1", "dcm[1,2]", "-cos(beta)", "wrong"),
+        ("2.1", "1", "dcm[1,2]", "-sin(beta) + sin(alpha)^2 + cos(alpha)^2", "wrong"),
+        ("2.1", "1", "dcm[1,2]", "-sin(x)", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "-sin(beta", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "-sin beta", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "-0,5*sin(beta)", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "__import__('os').system('echo pwned')", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "sin.__globals__", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "(lambda: 1)()", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "beta == beta", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "[beta]", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "1j", "unreadable"),
+        ("2.2", "1", "omega[3][2]", "gamma_dot - alpha_dot*cos(beta)", "wrong"),
+    ],
+)
+def test_wrong_or_unreadable_expressions(task, variant, quantity, text, expected):
+    r = check_answer(task, variant, quantity, text)
+    assert not r.ok and r.status == expected, r
+
+
+def test_opposite_sign_is_named():
+    assert "знак" in check_answer("2.1", "1", "dcm[1,2]", "sin(beta)").message
+
+
+def test_no_name_outside_the_vocabulary_reaches_eval(monkeypatch):
+    """Unknown names are refused before sympy sees the text; the message lists the task's symbols."""
+    import gyrolab.selfcheck as sc
+
+    calls = []
+    monkeypatch.setattr(sc, "parse_expr", lambda *a, **k: calls.append(a) or sp.Integer(0))
+    with pytest.raises(AnswerFormatError, match="невідоме ім'я «os»; у цій задачі є: alpha, beta, gamma"):
+        parse_student_expression("os", sp.symbols("alpha beta gamma"))
+    assert calls == []
+
+
+SYMBOLIC = [
+    (t.id, v, a) for t in all_tasks() if t.id in ("2.1", "2.2", "2.3", "2.4", "2.5", "2.6", "2.7")
+    for v in t.variants[:3] for a in checkable_answers(t, v) if a.kind == "expression"
+]
+
+
+@pytest.mark.parametrize("task_id, variant, answer", SYMBOLIC, ids=[f"{t}-{v}-{a.name}" for t, v, a in SYMBOLIC])
+def test_every_symbolic_answer_round_trips(task_id, variant, answer):
+    """Ours typed back is right; ours times sin²+cos² is right; minus ours (when not zero) is wrong."""
+    text = answer.ours_text
+    assert check_answer(task_id, variant, answer.name, text).ok, text
+    symbols = sorted(s.name for a in checkable_answers(task_id, variant) if a.kind == "expression" for s in a.ours.free_symbols)
+    x = symbols[0]
+    assert check_answer(task_id, variant, answer.name, f"({text})*(sin({x})^2 + cos({x})^2)").ok
+    if answer.ours != 0:
+        assert check_answer(task_id, variant, answer.name, f"-({text})").status == "wrong"
+
+
+def test_symbolic_names_follow_the_solution():
+    """dcm[i,j] is the book's a_ij: row i, column j of Solution.symbolic['dcm'] (numbered from 1)."""
+    s = get_task("2.5").solve("2")
+    a = find_answer("2.5", "2", "dcm[2,3]")
+    assert a.ours == s.symbolic["dcm"][1, 2]
+    w = find_answer("2.4", "1", "omega[3][1]")
+    assert w.ours == plain_symbols(get_task("2.4").solve("1").symbolic["omega"][3][0])
+
+
+# --------------------------------------------------------------------- the widget
+
+
+def shown(box):
+    return box.output.outputs[0]["data"]["text/html"]
+
+
+def test_widget_button_and_enter():
+    box = SelfCheck("2.12", variant="1", quantity="f")
+    assert [v for _, v in box.quantity_box.options] == ["f", "theta_m"]
+    box.text.value = "834 Гц"  # Enter (continuous_update=False) checks
+    assert box.result.status == "wrong" and "Неправильно" in shown(box) and "✘" in shown(box)
+    box.text.value = "833 Гц"
+    box.button.click()
+    assert box.result.ok and "Правильно" in shown(box) and "✔" in shown(box)
+    assert "Гц" in box.text.placeholder
+
+
+def test_widget_changing_variant_or_answer_clears_the_verdict():
+    box = SelfCheck(get_task("2.1"), variant="1", quantity="dcm[1,2]")
+    box.text.value = "-sin(beta)"
+    assert box.result.ok
+    box.variant_box.value = "2"
+    assert box.result is None and box.output.outputs == () and box.quantity_box.value == "dcm[1,2]"
+    box.quantity_box.value = "dcm[3,3]"
+    assert box.result is None
+    assert [v for _, v in box.variant_box.options] == list(get_task("2.1").variants)
+
+
+def test_widget_shows_and_reraises_exceptions(monkeypatch):
+    import gyrolab.selfcheck as sc
+
+    box = SelfCheck("2.12", variant="1")
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("checker broke")
+
+    monkeypatch.setattr(sc, "check_answer", broken)
+    with pytest.raises(RuntimeError, match="checker broke"):
+        box.text.value = "x"  # Enter
+    assert isinstance(box.error, RuntimeError) and "checker broke" in shown(box) and "Помилка" in shown(box)
+    box.output.outputs = ()
+    box.error = None
+    # the button's handler re-raises too; ipywidgets' dispatcher then reports it (a traceback in a kernel, a log record here)
+    box.button.click()
+    assert isinstance(box.error, RuntimeError) and "checker broke" in shown(box)
+    (handler,) = box.button._click_handlers.callbacks
+    with pytest.raises(RuntimeError, match="checker broke"):
+        handler(box.button)
+    with pytest.raises(RuntimeError, match="checker broke"):
+        box.check()
+    assert isinstance(box.error, RuntimeError) and "checker broke" in shown(box) and "Помилка" in shown(box)
+    monkeypatch.undo()
+    box.text.value = "833 Гц"
+    box.check()
+    assert box.error is None and box.result.ok
+
+
+def test_widget_rejects_a_bad_start():
+    with pytest.raises(ValueError, match="has no variant"):
+        SelfCheck("2.12", variant="99")
+    with pytest.raises(ValueError, match="no answer 'g'"):
+        SelfCheck("2.12", variant="1", quantity="g")
+
+
+def test_widget_mimebundle_has_the_widget_and_a_static_note():
+    bundle = SelfCheck("2.12")._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    assert "JupyterLab" in bundle["text/markdown"] and "2.12" in bundle["text/markdown"]
