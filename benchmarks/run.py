@@ -6,6 +6,7 @@
 * chapter 2's symbolic derivations (all DCMs by both methods, all angular velocities), cold;
 * chapter 3: the gimbal gyroscope's equations against sympy.physics.mechanics.LagrangesMethod (ratio);
 * teacher tools: assigning 30 students × 5 tasks with sheets and key;
+* the simulation: one run over 10 nutation periods, and a slider redraw;
 * the whole test suite's wall time.
 
 Machines differ and are noisy: compare ratios, not seconds.
@@ -119,6 +120,13 @@ def teacher_tools() -> None:
     print(f"assign 30 students × 5 tasks with sheets and key, cold: {seconds:.2f} s (target ≤ 5 s)")
 
 
+def simulation() -> None:
+    """Issue 6: one simulation over 10 nutation periods (target ≤ 0.5 s) and a slider redraw (target ≤ 300 ms median)."""
+    code = "from gyrolab.simulation import benchmark; r = benchmark(); print(r['simulation_10_periods_s'], r['redraw_s'])"
+    run, redraw = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()[-2:]
+    print(f"simulation over 10 nutation periods: {1000 * float(run):.0f} ms (target ≤ 500 ms); slider redraw {1000 * float(redraw):.0f} ms (target ≤ 300 ms)")
+
+
 def test_suite() -> None:
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "pytest", "-q"], cwd=ROOT, check=True, capture_output=True)
@@ -137,6 +145,7 @@ def main() -> None:
     derivations()
     gimbal_equations()
     teacher_tools()
+    simulation()
     if not args.skip_tests:
         test_suite()
 

@@ -23,7 +23,7 @@ import sympy as sp
 
 from .rotation_views import sequence_latex
 from .rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
-from .task import Quantity, Solution, Task
+from .task import Solution, Task
 
 __all__ = ["TASKS", "BodyQuantitiesView", "EquationsView"]
 
@@ -207,7 +207,7 @@ def _tasks() -> tuple[Task, ...]:
     single = {"1": "карданів підвіс задачі 2.5"}
     pendulum = {v: f"{name} (послідовність {labels[str(seq)].split(': ')[1]}), вертикаль ξ" for v, (seq, _, name) in _GYROPENDULUM_VARIANTS.items()}
     bodies_q = ()  # symbolic results only: Solution.symbolic holds K, Q, T (and Π)
-    eq_q = (Quantity("agree", "способи дають ті самі рівняння", ""),)
+    eq_q = ()  # the equations are symbolic results; labels["agree"] records our own cross-check
     return (
         _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", _TWELVE, labels, _bodies_solver("3.1"), bodies_q),
         _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", _TWELVE, labels, _bodies_solver("3.2"), bodies_q),

@@ -1,10 +1,12 @@
-"""The command line: ``python -m gyrolab list | solve | assign``.
+"""The command line: ``python -m gyrolab list | solve | assign | student-edition``.
 
 * ``list`` — every task with its variants;
 * ``solve TASK [--variant V]`` — the worked solution of one variant as text (symbolic
   results element by element);
 * ``assign GROUP.csv --tasks 1.1,2.12 --seed 7 --out DIR [--overwrite]`` — variants for
-  a group, the students' sheets and the answer key (:mod:`gyrolab.assign`).
+  a group, the students' sheets and the answer key (:mod:`gyrolab.assign`);
+* ``student-edition --out DIR [--overwrite]`` — the chapter notebooks without worked
+  solutions, with self-checks (:mod:`gyrolab.student_edition`).
 
 Exit status: 0 on success, 2 for a usage error (argparse's convention), 1 for a data
 error (unknown task or variant, malformed group list, existing output folder…), with a
@@ -73,6 +75,14 @@ def build_parser() -> argparse.ArgumentParser:
     assign.add_argument("--seed", "-s", required=True, type=int, help="integer seed: the same seed gives the same variants")
     assign.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder (must not exist unless --overwrite)")
     assign.add_argument("--overwrite", action="store_true", help="replace the sheets and key of an existing output folder")
+
+    student = commands.add_parser(
+        "student-edition", help="write the chapter notebooks without worked solutions, with self-checks",
+        description="Write the student edition of the chapter notebooks: the cells tagged 'solution' removed, a "
+        "self-check widget in their place, no outputs; refused if any answer would still show.",
+    )
+    student.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder (must not exist unless --overwrite)")
+    student.add_argument("--overwrite", action="store_true", help="replace the notebooks of an existing output folder")
     return parser
 
 
@@ -125,7 +135,14 @@ def _assign(args, out) -> None:
     )
 
 
-_COMMANDS = {"list": _list, "solve": _solve, "assign": _assign}
+def _student_edition(args, out) -> None:
+    from .student_edition import write_student_edition
+
+    written = write_student_edition(args.out, overwrite=args.overwrite)
+    print(f"wrote {len(written)} student notebooks to {args.out}: {', '.join(p.name for p in written)}", file=out)
+
+
+_COMMANDS = {"list": _list, "solve": _solve, "assign": _assign, "student-edition": _student_edition}
 
 
 def main(argv=None) -> int:

@@ -66,7 +66,7 @@ from .answers import Answer, format_significant, solution_answers
 from .printed import PrintedNumber, PrintedText
 from .rotations import trig_zero
 from .task import Task
-from .units import _UK_NAMES, magnitude_in, ureg, unit_text
+from .units import UK_UNIT_NAMES, magnitude_in, ureg, unit_text
 from .widgets import show_error
 
 __all__ = [
@@ -174,7 +174,7 @@ _POWER = (
 _NUMBER = re.compile(rf"^\s*(?P<mantissa>{_MANTISSA})(?:{_POWER})?(?P<rest>.*)$", re.S)
 
 #: Ukrainian unit names (the book's, from :mod:`gyrolab.units`) and a few more a student may type.
-_UK_UNITS = {uk.rstrip("."): name for name, uk in _UK_NAMES.items() if uk.isalpha() or uk.endswith(".")}
+_UK_UNITS = {uk.rstrip("."): name for name, uk in UK_UNIT_NAMES.items() if uk.isalpha() or uk.endswith(".")}
 _UK_UNITS.update(
     {"доба": "day", "доби": "day", "діб": "day", "д": "day", "рік": "year", "роки": "year", "років": "year",
      "р": "year", "об": "revolution", "град": "degree", "хв": "minute", "год": "hour", "т": "metric_ton",

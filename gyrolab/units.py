@@ -17,14 +17,14 @@ from __future__ import annotations
 
 import pint
 
-__all__ = ["ureg", "Q_", "as_quantity", "unit_latex", "unit_text", "magnitude_in"]
+__all__ = ["ureg", "Q_", "as_quantity", "unit_latex", "unit_text", "magnitude_in", "UK_UNIT_NAMES"]
 
 ureg = pint.UnitRegistry()
 ureg.formatter.default_format = "~P"
 Q_ = ureg.Quantity
 
 #: Ukrainian abbreviations of the base and derived units used in the book.
-_UK_NAMES = {
+UK_UNIT_NAMES = {
     "meter": "м",
     "kilometer": "км",
     "centimeter": "см",
@@ -125,7 +125,7 @@ def unit_latex(unit) -> str:
     """
     parts = []
     for name, power in _unit_parts(unit):
-        text = _UK_NAMES.get(name, name)
+        text = UK_UNIT_NAMES.get(name, name)
         parts.append(rf"\text{{{text}}}" + ("" if power == 1 else f"^{{{power}}}"))
     return r"\cdot".join(parts)
 
@@ -143,6 +143,6 @@ def unit_text(unit) -> str:
     """
     parts = []
     for name, power in _unit_parts(unit):
-        text = _UK_NAMES.get(name, name)
+        text = UK_UNIT_NAMES.get(name, name)
         parts.append(text + ("" if power == 1 else str(power).translate(_SUPERSCRIPT)))
     return "·".join(parts)

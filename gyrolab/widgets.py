@@ -29,7 +29,7 @@ from IPython.display import HTML, Image
 from .display import SolutionView
 from .task import Solution, Task
 
-__all__ = ["VariantPicker", "picker"]
+__all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
 
 
 def show_error(output, exc: Exception) -> None:
@@ -38,6 +38,21 @@ def show_error(output, exc: Exception) -> None:
     output.append_display_data(
         HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {html.escape(f"{type(exc).__name__}: {exc}")}</div>')
     )
+
+
+def _render_into(owner, make: Callable) -> None:
+    """Show ``make()`` in ``owner.output`` and time it; on an exception record it, show it and re-raise."""
+    start = time.perf_counter()
+    try:
+        content = _displayable(make())
+    except Exception as exc:
+        owner.error = exc
+        show_error(owner.output, exc)
+        raise
+    owner.error = None
+    owner.output.outputs = ()
+    owner.output.append_display_data(content)
+    owner.last_latency = time.perf_counter() - start
 
 
 class VariantPicker:
@@ -78,17 +93,7 @@ class VariantPicker:
 
     def show(self, variant) -> None:
         """Solve and render ``variant`` into the output area; errors are displayed and re-raised."""
-        start = time.perf_counter()
-        try:
-            content = self.render(self.task, self.task.solve(variant))
-        except Exception as exc:
-            self.error = exc
-            show_error(self.output, exc)
-            raise
-        self.error = None
-        self.output.outputs = ()
-        self.output.append_display_data(_displayable(content))
-        self.last_latency = time.perf_counter() - start
+        _render_into(self, lambda: self.render(self.task, self.task.solve(variant)))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         """The live widget for Jupyter, plus a static rendering of the shown variant.
@@ -137,3 +142,61 @@ def picker(task_or_id, **kwargs) -> VariantPicker:
 
     task = get_task(task_or_id) if isinstance(task_or_id, str) else task_or_id
     return VariantPicker(task, **kwargs)
+
+
+class SliderFigure:
+    """Sliders above a figure: moving a slider redraws ``draw(**values)`` (a matplotlib Figure) as a PNG.
+
+    Parameters
+    ----------
+    draw : callable
+        ``draw(**values) -> Figure``.
+    sliders : mapping
+        ``name -> (description, min, max, step, initial)``; a float slider per parameter.
+
+    An exception while drawing is shown in the output area and re-raised, never swallowed.
+    The built book shows the figure drawn for the initial values, with a note.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> def draw(a):
+    ...     fig = Figure(); fig.add_subplot().plot([0, 1], [0, a]); return fig
+    >>> s = SliderFigure(draw, {"a": ("нахил", 0.0, 2.0, 0.1, 1.0)})
+    >>> s.sliders["a"].value = 1.5
+    >>> s.values, len(s.output.outputs)
+    ({'a': 1.5}, 1)
+    """
+
+    def __init__(self, draw: Callable, sliders: dict):
+        self.draw = draw
+        self.sliders = {}
+        for name, (description, low, high, step, initial) in sliders.items():
+            if not low <= initial <= high:
+                raise ValueError(f"slider {name!r}: initial value {initial} is outside [{low}, {high}]")
+            self.sliders[name] = widgets.FloatSlider(
+                value=initial, min=low, max=high, step=step, description=description,
+                continuous_update=False, style={"description_width": "initial"}, layout=widgets.Layout(width="32em"),
+            )
+        self.output = widgets.Output()
+        self.error = None
+        self.last_latency = None
+        for slider in self.sliders.values():
+            slider.observe(lambda change: self.redraw(), names="value")
+        self.widget = widgets.VBox([*self.sliders.values(), self.output])
+        self.redraw()
+
+    @property
+    def values(self) -> dict:
+        return {name: slider.value for name, slider in self.sliders.items()}
+
+    def redraw(self) -> None:
+        """Draw for the current slider values into the output area; errors are displayed and re-raised."""
+        _render_into(self, lambda: self.draw(**self.values))
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
+        content = self.output.outputs[0]["data"] if self.output.outputs else {}
+        if "image/png" in content:
+            bundle["image/png"] = content["image/png"]
+        return bundle

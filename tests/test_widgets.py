@@ -70,9 +70,11 @@ RENDERERS = {
     "2.5": ["DcmView", "gimbal_picture"],
     "2.6": ["GimbalRatesView"],
     "2.7": ["PointKinematicsView"],
-    "2.12": ["impulse_nutation_plot"],
-    "2.13": ["step_nutation_plot"],
-    "4.1": ["SolutionView", "gyropendulum_frequencies_plot"],
+    "2.12": ["impulse_nutation_plot", "nutation_comparison_plot", "textbook_comparison_view"],
+    "2.13": ["step_nutation_plot", "nutation_comparison_plot", "textbook_comparison_view"],
+    "3.1": ["BodyQuantitiesView", "rotation_picture_for"],
+    "3.2": ["BodyQuantitiesView"],
+    "4.1": ["SolutionView", "gyropendulum_frequencies_plot", "textbook_comparison_view"],
     "4.2": ["SolutionView"],
     "4.9": ["SolutionView"],
 }
@@ -81,9 +83,9 @@ RENDERERS = {
 @pytest.mark.parametrize("task_id, renderer", [(t, r) for t, rs in RENDERERS.items() for r in rs])
 def test_every_option_of_every_notebook_picker_executes(task_id, renderer):
     """Each picker of the chapter notebooks, switched through all its variants, renders without error."""
-    from gyrolab import display, plots, point_kinematics, rotation_views, sensing_plots
+    from gyrolab import chapter3, display, plots, point_kinematics, rotation_views, sensing_plots, simulation, simulation_plots
 
-    modules = (rotation_views, point_kinematics, plots, sensing_plots, display)
+    modules = (rotation_views, point_kinematics, plots, sensing_plots, simulation_plots, simulation, chapter3, display)
     render = next(getattr(m, renderer) for m in modules if hasattr(m, renderer))
     p = picker(task_id, render=render)
     for v in p.task.variants:
@@ -91,3 +93,24 @@ def test_every_option_of_every_notebook_picker_executes(task_id, renderer):
         assert p.error is None
         data = _data(p)
         assert "image/png" in data or "text/markdown" in data
+
+
+def test_slider_figure_redraws_and_surfaces_errors():
+    from gyrolab import simulation_plots
+    from gyrolab.widgets import SliderFigure
+
+    s = SliderFigure(simulation_plots.apex_trace_figure, {
+        "spin_rpm": ("n", 200, 30000, 100, 3000), "impulse": ("S", 0.001, 0.1, 0.001, 0.01), "moment": ("M", 0.05, 5.0, 0.05, 0.5),
+    })
+    first = s.output.outputs[0]["data"]["image/png"]
+    s.sliders["spin_rpm"].value = 12000
+    assert s.error is None and s.output.outputs[0]["data"]["image/png"] != first
+    assert "image/png" in s._repr_mimebundle_()
+
+    def broken(a):
+        raise ValueError(f"bad a={a}")
+
+    with pytest.raises(ValueError, match="bad a=1"):
+        SliderFigure(broken, {"a": ("a", 0.0, 2.0, 0.5, 1.0)})
+    with pytest.raises(ValueError, match="outside"):
+        SliderFigure(broken, {"a": ("a", 0.0, 2.0, 0.5, 3.0)})

@@ -1,0 +1,77 @@
+"""The student edition: solutions removed, self-checks in their place, and a leak guard that can fail."""
+import pathlib
+
+import nbformat
+import pytest
+
+from gyrolab.cli import main
+from gyrolab.student_edition import SOLUTION_TAG, leaks, student_notebook, tasks_in, write_student_edition
+
+BOOK = pathlib.Path(__file__).resolve().parent.parent / "book"
+CHAPTERS = sorted(BOOK.glob("chapter*.ipynb"))
+
+
+def _chapter(path):
+    nb = nbformat.read(path, as_version=4)
+    return nb, list(dict.fromkeys(t for c in nb.cells for t in tasks_in(c.source)))
+
+
+@pytest.mark.parametrize("path", CHAPTERS, ids=lambda p: p.stem)
+def test_no_answer_survives_in_the_student_edition(path):
+    nb, task_ids = _chapter(path)
+    student = student_notebook(nb)
+    assert leaks(student, task_ids) == []
+    assert not any(c.get("outputs") for c in student.cells if c.cell_type == "code")
+    assert not any(SOLUTION_TAG in c.metadata.get("tags", []) for c in student.cells)
+
+
+@pytest.mark.parametrize("path", [p for p in CHAPTERS if p.stem != "chapter3"], ids=lambda p: p.stem)
+def test_the_guard_sees_the_answers_of_the_full_notebook(path):
+    """Not a vacuous guard: the source notebook (with its worked solutions) does show answers.
+
+    Chapter 3's answers are equations only: there the guarantee is that every output is cleared and
+    every solution cell removed (the test above).
+    """
+    nb, task_ids = _chapter(path)
+    assert len(leaks(nb, task_ids)) > 5
+
+
+def test_a_planted_answer_is_caught():
+    nb, task_ids = _chapter(BOOK / "chapter4.ipynb")
+    student = student_notebook(nb)
+    student.cells.append(nbformat.v4.new_markdown_cell("Відповідь: ω₂ = 2618 с⁻¹."))
+    found = leaks(student, task_ids)
+    assert found and found[0][0] == len(student.cells) - 1 and "2618" in found[0][1]
+
+
+def test_a_planted_printed_answer_in_an_output_is_caught():
+    nb, task_ids = _chapter(BOOK / "chapter2.ipynb")
+    student = student_notebook(nb)
+    cell = nbformat.v4.new_code_cell("1 + 1")
+    cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text="F = 15503 N\n")]
+    student.cells.append(cell)
+    assert any(s == "15503" for _, s in leaks(student, task_ids))
+
+
+def test_every_task_with_a_checkable_answer_gets_a_self_check():
+    nb, task_ids = _chapter(BOOK / "chapter4.ipynb")
+    student = student_notebook(nb)
+    checks = [c.source for c in student.cells if c.source.startswith("self_check(")]
+    assert checks == [f'self_check("{t}")' for t in task_ids]
+    assert student.cells[[c.source for c in student.cells].index(checks[0]) - 1].source.startswith("from gyrolab.selfcheck")
+
+
+def test_write_refuses_an_existing_folder_and_overwrites_when_told(tmp_path):
+    out = tmp_path / "students"
+    written = write_student_edition(out)
+    assert sorted(p.name for p in written) == [p.name for p in CHAPTERS]
+    with pytest.raises(FileExistsError, match="exists"):
+        write_student_edition(out)
+    assert len(write_student_edition(out, overwrite=True)) == len(CHAPTERS)
+
+
+def test_cli_student_edition(tmp_path, capsys):
+    assert main(["student-edition", "--out", str(tmp_path / "s")]) == 0
+    assert "student notebooks" in capsys.readouterr().out
+    assert main(["student-edition", "--out", str(tmp_path / "s")]) == 1
+    assert "exists" in capsys.readouterr().err
