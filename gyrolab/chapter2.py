@@ -294,14 +294,14 @@ euler_period_from_flattening = Formula(
 )
 
 
-def _period_average(expr, angles) -> sp.Expr:
+def period_average(expr, angles) -> sp.Expr:
     """Mean of a trigonometric polynomial over full periods of ``angles``: its constant harmonic.
 
     With z = e^{iθ} every cos θ, sin θ becomes a Laurent polynomial in z; after expanding, the
     terms free of every z are the mean (all others average to zero over a period).  Exact.
 
     >>> x = sp.Symbol("x")
-    >>> _period_average(sp.sin(x) ** 2 + 3 * sp.cos(x), (x,))
+    >>> period_average(sp.sin(x) ** 2 + 3 * sp.cos(x), (x,))
     1/2
     """
     zs = sp.symbols(f"_z0:{len(angles)}")
@@ -327,7 +327,7 @@ def derive_node_regression():
     s_hat = sp.Matrix([sp.cos(lon), sp.sin(lon), 0])
     tidal = nS**2 * (3 * rho.dot(s_hat) * s_hat - rho)  # G M_S / R³ = n_S² (Kepler's third law)
     torque = m_ * rho.cross(tidal)
-    averaged = torque.applyfunc(lambda e: _period_average(e, (u, lon)))
+    averaged = torque.applyfunc(lambda e: period_average(e, (u, lon)))
     H_ring = m_ * r_**2 * nM
     # the averaged torque lies along the line of nodes (x) and turns the orbit's normal about the ecliptic normal
     assert averaged[1] == 0 and averaged[2] == 0, averaged

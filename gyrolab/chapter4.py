@@ -43,6 +43,7 @@ __all__ = [
     "planet_periods",
     "derive_thin_rim_impact",
     "derive_gimbal_impacts",
+    "derive_rate_gyro_vibration_error",
     "gimbal_massless_limit",
 ]
 
@@ -301,7 +302,7 @@ CHANGE_TASKS = (
         (
             Change("T_Sh", "період Шулера (через g і R)", S.schuler_frequency, period=True, reason_uk="T = 2π√(R/g)."),
             Change("T_Sh_rho", "період Шулера (через густину)", S.schuler_frequency_from_density, period=True,
-                   reason_uk="T = π√(3/(γρ)) залежить лише від середньої густини планети."),
+                   reason_uk="T = √(3π/(γρ)) залежить лише від середньої густини планети."),
         ),
         planets=_EARTH_MOON,
     ),
@@ -327,7 +328,7 @@ CHANGE_TASKS = (
         "4.12", "Гіромаятник, що швидко рухається на північ по екватору: Земля → Місяць", "та сама швидкість V_N на екваторі Місяця",
         (
             Change("alpha^*", "відхилення на схід (від руху)", S.gyropendulum_east_error,
-                   reason_uk="α* = −HV_N/(mg_пл l R_пл): на Місяці менші і g, і R."),
+                   reason_uk="α* = −HV_N/(mg_пл l R_пл): на Місяці менші і g, і R (поки кут α* малий)."),
             Change("beta^*", "відхилення на південь (від обертання планети)", S.gyropendulum_south_error, fixed={"V_E": 0, "varphi_g": 0},
                    reason_uk="як у задачі 4.11: рух на північ цієї складової не змінює."),
         ),
@@ -341,7 +342,9 @@ CHANGE_TASKS = (
     ChangeTask(
         "4.15", "Швидкісна похибка гірокомпаса при русі на північ: Земля → Місяць", "та сама швидкість V_N і широта на Місяці",
         (Change("beta^*", "швидкісна похибка", S.compass_velocity_error,
-                reason_uk="β* = −V_N/(R_пл ω_пл cos φ): колова швидкість точки поверхні R_пл ω_пл на Місяці в сотню разів менша."),),
+                reason_uk="β* = −V_N/(R_пл ω_пл cos φ): швидкість точки поверхні від обертання планети, R_пл ω_пл, на Місяці в сотню "
+                          "разів менша. Формула (4.16) правильна, лише поки V_N ≪ R_пл ω_пл cos φ, а на Місяці ця швидкість — кілька метрів "
+                          "за секунду: для корабельних швидкостей похибка там уже не мала, і відношення лише оцінка."),),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
@@ -452,14 +455,14 @@ def derive_thin_rim_impact():
     lam_ratio = sp.simplify(lam.subs(b, b / 2) / lam)
     theta_ratio = sp.simplify(theta.subs(b, b / 2) / theta)
     x = sp.Symbol("x", positive=True)  # b/r
-    d = Derivation("Задача 4.19*: тонкий обід удвічі вужчий")
+    d = Derivation("Задача 4.19*: ротор-обід удвічі вужчий")
     d.step(r"обід радіуса $r$, ширини $b$, товщини $\delta$: маса і моменти інерції", sp.Eq(sp.Tuple(sp.Symbol("m"), sp.Symbol("J"), sp.Symbol("J_e")), sp.Tuple(mass, J, J_e)))
-    d.step(r"частота нутації (4.1) $\lambda = J\Omega/J_e$ і амплітуда після удару (2.19) $\vartheta_m = S/H$", sp.Eq(sp.Tuple(sp.Symbol("lambda"), sp.Symbol("vartheta_m")), sp.Tuple(sp.simplify(lam), theta)))
+    d.step(r"частота нутації (4.1) $\lambda = J\Omega/J_e$ і амплітуда після удару (2.19) $\vartheta_m = S/H$ (на стільки ж зсувається й середнє положення осі)", sp.Eq(sp.Tuple(sp.Symbol("lambda"), sp.Symbol("vartheta_m")), sp.Tuple(sp.simplify(lam), theta)))
     d.step(r"відношення частот після і до ($b \to b/2$)", sp.Eq(sp.Symbol(r"\lambda'/\lambda"), lam_ratio))
     in_x = sp.cancel(lam_ratio.subs(b, x * r))  # a rational function of x = b/r, regular at 0
     series = in_x.subs(x, 0) + sp.cancel(in_x.diff(x, 2)).subs(x, 0) / 2 * x**2
     d.step(
-        r"для тонкого обода ($x = b/r \ll 1$) частота майже не змінюється: $\lambda'/\lambda \approx$",
+        r"для вузького обода ($x = b/r \ll 1$) частота майже не змінюється (для довгої труби, $b \gg r$, відношення прямує до 4): $\lambda'/\lambda \approx$",
         sp.Eq(sp.Symbol(r"\lambda'/\lambda"), series), check=sp.Eq(in_x.subs(x, 0), 1),
     )
     d.step(r"відношення амплітуд: маса, а з нею $H$, удвічі менші", sp.Eq(sp.Symbol(r"\vartheta_m'/\vartheta_m"), theta_ratio), check=sp.Eq(theta_ratio, 2))
@@ -533,6 +536,45 @@ def _check_gimbal_J2() -> str:
     return (
         f"рамки без інерції, β* = 0: з надрукованим J₂ виходить λ = {sp.sstr(printed)} (уявна частота, A = −Jₑ < 0); "
         f"з J₂ = J₁X + Jₑ − J₁Z — λ = {sp.sstr(ours)}, тобто (4.1). Кінетична енергія (розділ 3): {j2_erratum_text()}"
+    )
+
+
+def derive_rate_gyro_vibration_error():
+    """(4.13) from the rate gyro's output equation, quasi-static: the mean error under angular vibration about the 45° axis.
+
+    The output angle β obeys c·β = −H(u_x cos β + u_z sin β) when the vibration is slow compared with the natural
+    frequency; u_x (input axis) and u_z (spin axis) are the components of u = u_m sin νt along the 45° axis.
+    To second order in u_m, the indicated rate −cβ/H differs from u_x by −H·u_x·u_z/c; its mean over a period is
+    the error.  Returns ``(derivation, mean error)``.
+    """
+    from .chapter2 import period_average
+    from .derivation import Derivation
+
+    H, c, u_m, theta = sp.symbols("H c u_m theta", positive=True)
+    u_x = u_z = u_m * sp.sin(theta) / sp.sqrt(2)
+    beta_1 = -H * u_x / c
+    beta_2 = beta_1 - H * u_z * beta_1 / c  # u_x cos β + u_z sin β ≈ u_x + u_z β to second order
+    error = sp.expand(-c * beta_2 / H - u_x)
+    mean = period_average(error, (theta,))
+    d = Derivation("Похибка гіротахометра від кутової вібрації (4.13)")
+    d.step(r"складові кутової швидкості вздовж вхідної осі й осі обертання, $u = u_m\sin\nu t$ під 45°", sp.Eq(sp.Symbol("u_x"), u_x))
+    d.step(r"квазістатичний вихід: $c\beta = -H(u_x + u_z\beta)$, до другого порядку", sp.Eq(sp.Symbol(r"\beta"), sp.expand(beta_2)))
+    d.step(r"похибка показу $-c\beta/H - u_x$", sp.Eq(sp.Symbol(r"\Delta u"), error))
+    d.step("середнє за період", sp.Eq(sp.Symbol(r"\langle\Delta u\rangle"), mean), check=sp.Eq(sp.Abs(mean), H * u_m**2 / (4 * c)))
+    return d, mean
+
+
+@register_text_check("T-4.13")
+def _check_rate_gyro_vibration() -> str:
+    _, mean = derive_rate_gyro_vibration_error()
+    H, c, u_m = (sp.Symbol(n, positive=True) for n in ("H", "c", "u_m"))
+    printed = S.rate_gyro_vibration_error_printed.expr.subs({S.H: H, S.c: c, S.u_m: u_m})
+    assert sp.simplify(sp.Abs(mean) - printed / 2) == 0, mean
+    per_component = sp.simplify(sp.Abs(mean).subs(u_m, sp.sqrt(2) * u_m))  # u_m as each component's amplitude
+    assert sp.simplify(per_component - printed) == 0
+    return (
+        f"середнє квазістатичної похибки: |⟨Δu⟩| = {sp.sstr(sp.Abs(mean))}, удвічі менше за надруковане {sp.sstr(printed)}; "
+        f"надруковане виходить, якщо u_m — амплітуда кожної складової (u_x і u_z), а не вібрації навколо осі під 45°"
     )
 
 

@@ -88,6 +88,7 @@ DOMAIN_RULES = {
     "positive": (lambda q: np.all(np.asarray(q.magnitude) > 0), "a positive value"),
     "nonzero": (lambda q: np.all(np.asarray(q.magnitude) != 0), "a nonzero value"),
     "latitude": (lambda q: np.all(np.abs(_latitude_deg(q)) <= 90), "a latitude in [−90°, 90°]"),
+    "acute": (lambda q: np.all(np.abs(_latitude_deg(q)) < 90), "an angle strictly between −90° and 90°"),
     "off_pole": (
         lambda q: np.all(np.abs(_latitude_deg(q)) < 90),
         "a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)",

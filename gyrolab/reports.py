@@ -182,21 +182,12 @@ class ErrataReport:
             by_chapter.setdefault(str(row[0].chapter), []).append(row)
         for chapter, rows in by_chapter.items():
             out.append(f"<h3>Розділ {html.escape(chapter)}: надруковані відповіді</h3>")
-            for e, c, variant, label in rows:
-                unit = html.escape(printed_unit_text(c.unit))
-                out.append(
-                    _card(
-                        e.id,
-                        f"задача {e.task}, {variant}: {label} ({e.quantity})",
-                        [
-                            ("книга", f"{html.escape(e.printed)} {unit}"),
-                            ("наше", f"<b>{html.escape(c.ours_text)}</b> {unit}"),
-                            ("причина", html.escape(e.cause)),
-                            ("гіпотеза, перевірена обчисленням", html.escape(e.hypothesis_uk)),
-                        ],
-                        html.escape(e.evidence),
-                    )
-                )
+            groups_of_rows: dict = {}
+            for row in rows:  # one card per (task, quantity, cause, hypothesis): a cause repeated in every row is one finding
+                e = row[0]
+                groups_of_rows.setdefault((e.task, e.quantity, e.cause, e.hypothesis), []).append(row)
+            for group in groups_of_rows.values():
+                out.append(_answer_card(group[0]) if len(group) == 1 else _answer_group_card(group))
         groups: dict = {}
         for t, evidence in self.text_rows:
             groups.setdefault(t.chapter, []).append((t, evidence))
@@ -220,6 +211,49 @@ class ErrataReport:
         return "\n".join(out)
 
 
+def _answer_card(row) -> str:
+    e, c, variant, label = row
+    unit = html.escape(printed_unit_text(c.unit))
+    return _card(
+        e.id,
+        f"задача {e.task}, {variant}: {label} ({e.quantity})",
+        [
+            ("книга", f"{html.escape(e.printed)} {unit}"),
+            ("наше", f"<b>{html.escape(c.ours_text)}</b> {unit}"),
+            ("причина", html.escape(e.cause)),
+            ("гіпотеза, перевірена обчисленням", html.escape(e.hypothesis_uk)),
+        ],
+        html.escape(e.evidence),
+    )
+
+
+def _answer_group_card(rows) -> str:
+    """Errata of one quantity of one task with the same cause and hypothesis: one card, a row per variant.
+
+    Every erratum keeps its anchor (on its table row), so links from the comparison tables still land on it.
+    """
+    e0, c0, _, label = rows[0]
+    unit = html.escape(printed_unit_text(c0.unit))
+    body = "".join(
+        f"<tr id='{erratum_anchor(e.id)}'><td>{html.escape(variant)}</td><td>{html.escape(e.printed)}</td>"
+        f"<td><b>{html.escape(c.ours_text)}</b></td></tr>"
+        for e, c, variant, _ in rows
+    )
+    table = f"<table class='gl-table'><thead><tr><th>варіант</th><th>книга, {unit}</th><th>наше, {unit}</th></tr></thead><tbody>{body}</tbody></table>"
+    evidences = list(dict.fromkeys(e.evidence for e, _, _, _ in rows))
+    items = "".join(
+        f"<dt>{html.escape(k)}</dt><dd>{v}</dd>"
+        for k, v in (("причина", html.escape(e0.cause)), ("гіпотеза, перевірена обчисленням", html.escape(e0.hypothesis_uk)))
+    )
+    ids = f"{rows[0][0].id} … {rows[-1][0].id}"
+    return (
+        f"<div class='gl-erratum-card'><p><b>{html.escape(ids)}</b> — задача {html.escape(e0.task)}: {html.escape(label)} "
+        f"({html.escape(e0.quantity)}), {len(rows)} варіантів</p>{table}<dl class='gl-fields'>{items}</dl>"
+        + "".join(f"<p>{html.escape(text)}</p>" for text in evidences)
+        + "</div>"
+    )
+
+
 def _card(erratum_id: str, title: str, fields, evidence_html: str) -> str:
     """One erratum as a block: id and where, a short field list, the evidence paragraph."""
     items = "".join(f"<dt>{html.escape(k)}</dt><dd>{v}</dd>" for k, v in fields)
@@ -238,8 +272,8 @@ class PlanetPeriodsTable:
         "schuler": ("період Шулера", "min"),
         "pendulous_compass": ("маятниковий гірокомпас (4.8)", "min"),
         "two_degree_compass": ("двоступеневий гірокомпас (4.7)", "s"),
-        "gyropendulum_slow": ("гіромаятник, повільні (4.2)", "s"),
-        "gyropendulum_fast": ("гіромаятник, нутація (4.3)", "ms"),
+        "gyropendulum_slow": ("гіромаятник, повільні (прецесійні) коливання (4.2)", "s"),
+        "gyropendulum_fast": ("гіромаятник, нутаційні коливання (4.3)", "ms"),
     }
 
     def __init__(self):

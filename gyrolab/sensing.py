@@ -67,11 +67,11 @@ gimbal_J3 = Formula("J_3", J_1Y + J_e, "kg*m^2", "4.4", "момент інерц
 gimbal_A = Formula("A", J_1 + J_2 * sp.cos(beta_s) ** 2, "kg*m^2", "4.4", "момент інерції навколо зовнішньої осі при куті β*")
 gimbal_nutation_frequency = Formula(
     "lambda", H * sp.cos(beta_s) / sp.sqrt(A * J_3), "rad/s", "4.4", "частота нутації гіроскопа в кардановому підвісі",
-    (("A", "positive"), ("J_3", "positive")), r"малі нутаційні коливання біля середнього кута $\beta^*$",
+    (("A", "positive"), ("J_3", "positive"), ("beta^*", "acute")), r"малі нутаційні коливання біля середнього кута $\beta^*$",
 )
 two_degree_frequency = Formula(
     "omega_0", sp.sqrt(H * u * sp.cos(eps) / J_1), "rad/s", "4.5", "частота власних коливань двоступеневого гіроскопа",
-    (("J_1", "positive"),), "рухома частина повертається на малий кут навколо вимірювальної осі",
+    (("J_1", "positive"), ("varepsilon", "acute")), "рухома частина повертається на малий кут навколо вимірювальної осі",
 )
 rate_gyro_frequency = Formula(
     "omega_0", sp.sqrt(c / J_1), "rad/s", "4.6", "частота власних коливань гіротахометра", (("J_1", "positive"), ("c", "positive")),
@@ -83,13 +83,14 @@ two_degree_compass_frequency = Formula(
 )
 pendulous_compass_frequency = Formula(
     "omega_0", sp.sqrt(m * g_pl * l * omega_pl * sp.cos(varphi) / H), "rad/s", "4.8", "частота власних коливань маятникового гірокомпаса",
-    (("H", "positive"), ("varphi", "off_pole")), r"прецесійна теорія: $mgl \ll H^2/J_e$, малі відхилення",
+    (("H", "positive"), ("varphi", "off_pole")),
+    r"прецесійна теорія ($mgl \ll H^2/J'_e$), маятниковий момент переважає гіроскопічний від обертання планети ($mgl/H \gg \omega_{pl}\cos\varphi$), малі відхилення",
 )
 
 # --- 4.1.2 motion parameters ----------------------------------------------------------------------
 magnus_drift = Formula(
     "alpha_dot", -J_1 * sp.tan(beta_s) * a**2 / (2 * H * sp.cos(beta_s)), "rad/s", "4.9", "дрейф Магнуса (середня швидкість навколо зовнішньої осі)",
-    _H_POSITIVE, r"мала нутація з амплітудою кутової швидкості $a$ біля кута $\beta^*$",
+    (*_H_POSITIVE, ("beta^*", "acute")), r"мала нутація з амплітудою кутової швидкості $a$ біля кута $\beta^*$",
 )
 unbalance_drift = Formula(
     "alpha_dot",
@@ -111,9 +112,11 @@ elastic_drift_overload = Formula(
     "частота вібрації набагато менша за власну частоту пружних коливань підвісу",
 )
 rate_gyro_vibration_error = Formula(
-    "Delta_u", H * u_m**2 / (2 * c), "rad/s", "4.13", "похибка гіротахометра від кутової вібрації основи", (("c", "positive"),),
-    "вісь вібрації під 45° до головної осі, частота вібрації мала порівняно з власною",
+    "Delta_u", H * u_m**2 / (4 * c), "rad/s", "4.13",
+    r"похибка гіротахометра від кутової вібрації основи ($u_m$ — амплітуда навколо осі під 45°; надруковано з $2c$ — див. похибку T-4.13)",
+    (("c", "positive"),), "вісь вібрації під 45° до головної осі, частота вібрації мала порівняно з власною",
 )
+rate_gyro_vibration_error_printed = Formula("Delta_u", H * u_m**2 / (2 * c), "rad/s", "4.13", "як надруковано в (4.13)")
 correction_rate = Formula("varepsilon_k", k / H, "rad/s", "4.15", "питома швидкість міжрамкової корекції", _H_POSITIVE)
 turn_drift = Formula(
     "alpha_dot^o", -omega_g * eps_k**2 / (2 * (omega_g**2 + eps_k**2)) * Phi_0**2, "rad/s", "4.14", "азимутальний дрейф гіроскопа напрямку на віражі",
@@ -133,11 +136,12 @@ compass_rolling_error = Formula(
 )
 gyropendulum_east_error = Formula(
     "alpha^*", -H * V_N / (m * g_pl * l * R_pl), "deg", "4.19", "швидкісна похибка гіромаятника на схід",
-    (("m", "positive"), ("l", "positive")), "усталений режим, малі кути",
+    (("m", "positive"), ("l", "positive")), "усталений режим, стала швидкість основи, малі кути",
 )
 gyropendulum_south_error = Formula(
     "beta^*", -H * (V_E + R_pl * omega_pl * sp.cos(varphi_g)) / (m * g_pl * l * R_pl), "deg", "4.20",
-    "швидкісна похибка гіромаятника на південь", (("m", "positive"), ("l", "positive"), ("varphi_g", "latitude")), "усталений режим, малі кути",
+    "швидкісна похибка гіромаятника на південь", (("m", "positive"), ("l", "positive"), ("varphi_g", "latitude")),
+    "усталений режим, стала швидкість основи, малі кути",
 )
 schuler_frequency = Formula("omega_Sh", sp.sqrt(g_pl / R_pl), "rad/s", "4.21", "частота Шулера", (("R_pl", "positive"),))
 schuler_frequency_from_density = Formula(

@@ -1,5 +1,6 @@
 """The formulas of section 4.1: dimensions, domains, limit cases and exact-vs-approximate frequencies."""
 import math
+import re
 
 import pytest
 import sympy as sp
@@ -142,3 +143,19 @@ def test_two_degree_compass_is_the_two_degree_gyroscope_on_a_rotating_planet():
     """(4.7) is (4.5) with u = ω_pl and ε = φ (the planet's axis makes the angle φ with the horizontal plane)."""
     five = S.two_degree_frequency.expr.subs({S.u: S.omega_pl, S.eps: S.varphi})
     assert sp.simplify(five - S.two_degree_compass_frequency.expr) == 0
+
+
+@pytest.mark.parametrize("formula, name", [(S.gimbal_nutation_frequency, "beta^*"), (S.magnus_drift, "beta^*"), (S.two_degree_frequency, "varepsilon")])
+def test_an_angle_at_or_beyond_a_right_angle_is_rejected(formula, name):
+    values = _sample(formula) | {name: Q_(90, "deg")}
+    with pytest.raises(ValueError, match=rf"{re.escape(name)} = 90 deg is not allowed.*strictly between −90° and 90°"):
+        formula.evaluate(**values)
+
+
+def test_rate_gyro_vibration_error_derived_is_half_the_printed():
+    from gyrolab.chapter4 import derive_rate_gyro_vibration_error
+
+    _, mean = derive_rate_gyro_vibration_error()
+    values = {"H": Q_(1.0, "N*m*s"), "u_m": Q_(0.1, "rad/s"), "c": Q_(2.0, "N*m/rad")}
+    ours, printed = S.rate_gyro_vibration_error.evaluate(**values), S.rate_gyro_vibration_error_printed.evaluate(**values)
+    assert ours.m == pytest.approx(printed.m / 2) == pytest.approx(abs(float(mean.subs({sp.Symbol(k, positive=True): v.m for k, v in values.items()}))))
