@@ -113,7 +113,7 @@ class SolutionView:
         s = self.solution
         lines = [self._title(), "Дано:"]
         for g in s.given:
-            lines.append(f"  {g.symbol} = {_plain(g.value, g.display_unit)}  ({g.description_uk})")
+            lines.append(f"  {plain_symbol(g.symbol)} = {_plain(g.value, g.display_unit)}  ({g.description_uk})")
         lines.append("Розв'язання:")
         for step in s.steps:
             lines.append(f"  {step.formula.symbol} = {sp.sstr(step.formula.expr)} = {_plain(step.result, step.display_unit)}")
@@ -124,6 +124,20 @@ class SolutionView:
             if c is not None:
                 lines.append(f"  {q.name}: наше {c.ours_text}, книга {c.printed.text} [{printed_unit_text(c.unit)}] — {STATUS_UK[c.status]}")
         return "\n".join(lines)
+
+
+_GREEK = {"omega": "ω", "rho": "ρ", "varphi": "φ", "vartheta": "ϑ", "gamma": "γ", "lambda": "λ", "beta": "β", "alpha": "α", "Omega": "Ω"}
+
+
+def plain_symbol(name: str) -> str:
+    r"""A symbol's name for plain text: ``\omega_{\text{Земля}}`` → ``ω_Земля``, ``J'_e`` and ``T_m`` unchanged.
+
+    >>> plain_symbol(r"\omega_{\text{Земля}}"), plain_symbol("T_m")
+    ('ω_Земля', 'T_m')
+    """
+    text = re.sub(r"\\text\{([^}]*)\}", r"\1", name)
+    text = re.sub(r"\\([A-Za-z]+)", lambda m: _GREEK.get(m.group(1), m.group(1)), text)
+    return text.replace("{", "").replace("}", "")
 
 
 def _plain(q, unit=None) -> str:
