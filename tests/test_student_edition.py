@@ -75,3 +75,16 @@ def test_cli_student_edition(tmp_path, capsys):
     assert "student notebooks" in capsys.readouterr().out
     assert main(["student-edition", "--out", str(tmp_path / "s")]) == 1
     assert "exists" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", [p.stem for p in CHAPTERS])
+def test_a_student_notebook_runs_top_to_bottom(tmp_path, name):
+    """The student edition is not only clean but usable: every cell, self-checks included, executes."""
+    from nbclient import NotebookClient
+
+    nb, _ = _chapter(BOOK / f"{name}.ipynb")
+    student = student_notebook(nb)
+    NotebookClient(student, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    errors = [o for c in student.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
+    assert errors == []
+    assert any("self_check(" in c.source and c.outputs for c in student.cells)
