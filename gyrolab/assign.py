@@ -68,7 +68,7 @@ from .answers import Answer, solution_answers
 from .display import printed_unit_text
 from .formula import number_latex
 from .task import Given, Solution, Task
-from .units import unit_text
+from .units import superscript, unit_text
 
 __all__ = [
     "Student",
@@ -400,7 +400,6 @@ def _no_latex(text: str) -> str:
     return re.sub(r"\$([^$]*)\$", plain, text)
 
 
-_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 _PRETTY = {"varphi": "φ", "vartheta": "ϑ"}
 
 
@@ -412,7 +411,7 @@ def given_text(g: Given) -> str:
     'γ = 6.674·10⁻¹¹ м³·кг⁻¹·с⁻²'
     """
     q = g.value.to(g.display_unit) if g.display_unit else g.value
-    number = re.sub(r" \\cdot 10\^\{(-?\d+)\}", lambda m: "·10" + m.group(1).translate(_SUPERSCRIPT), number_latex(float(q.magnitude)))
+    number = re.sub(r" \\cdot 10\^\{(-?\d+)\}", lambda m: "·10" + superscript(m.group(1)), number_latex(float(q.magnitude)))
     symbol = _PRETTY.get(g.symbol) or sp.pretty(sp.Symbol(g.symbol), use_unicode=True)
     unit = unit_text(q.units)
     return f"{symbol} = {number} {unit}".rstrip()

@@ -17,7 +17,7 @@ from .formula import Formula
 from .planets import get_planet
 from .tables import read_table
 from .task import AnswerTable, Calculation, Quantity, Task
-from .units import Q_, ureg
+from .units import Q_
 
 __all__ = [
     "TASKS",
@@ -62,28 +62,21 @@ def _row(filename: str, variant: str) -> tuple[dict, object]:
     return table.row("variant", variant), table
 
 
-def _given(calc: Calculation, table, row, column: str, symbol: str, description: str, unit: str | None = None):
-    from .printed import parse_printed
-
-    value = parse_printed(row[column]) * ureg.parse_expression(table.unit(column))
-    calc.give(symbol, description, value, unit or str(value.units))
-
-
 def _solve_bearing_force(filename: str, task_id: str, oscillation: str, variant: str, overrides=None):
     row, table = _row(filename, variant)
     calc = Calculation(overrides)
-    _given(calc, table, row, "m", "m", "маса ротора (коліс)", "t")
-    _given(calc, table, row, "r", "r", "радіус інерції", "m")
-    _given(calc, table, row, "n", "n", "частота обертання", "rpm")
-    _given(calc, table, row, "l", "l", "відстань між підшипниками", "m")
+    calc.give_cell(table, row, "m", "m", "маса ротора (коліс)", "t")
+    calc.give_cell(table, row, "r", "r", "радіус інерції", "m")
+    calc.give_cell(table, row, "n", "n", "частота обертання", "rpm")
+    calc.give_cell(table, row, "l", "l", "відстань між підшипниками", "m")
     period_column = f"T_{oscillation}"
     if row[period_column] != "—":
-        _given(calc, table, row, period_column, "T", "період хитавиці", "s")
-        _given(calc, table, row, "theta_m", "theta_m", "амплітуда хитавиці", "deg")
+        calc.give_cell(table, row, period_column, "T", "період хитавиці", "s")
+        calc.give_cell(table, row, "theta_m", "theta_m", "амплітуда хитавиці", "deg")
         rate = harmonic_rate_max
         calc.label("motion", "хитавиця")
     else:
-        _given(calc, table, row, "T_turn", "T", "період циркуляції", "min")
+        calc.give_cell(table, row, "T_turn", "T", "період циркуляції", "min")
         rate = turning_rate
         calc.label("motion", "циркуляція")
     calc.apply(rotor_inertia, "kg*m^2")
@@ -100,8 +93,8 @@ def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: 
     planet = get_planet(row["planet"])
     calc = Calculation(overrides)
     calc.give("T", f"період власного обертання ({planet.name_uk})", planet.rotation_period, "s")
-    _given(calc, table, row, "latitude", "varphi", "широта", "deg")
-    _given(calc, table, row, "H", "H", "кінетичний момент гіроскопа", "N*m*s")
+    calc.give_cell(table, row, "latitude", "varphi", "широта", "deg")
+    calc.give_cell(table, row, "H", "H", "кінетичний момент гіроскопа", "N*m*s")
     calc.apply(planet_rate, "rad/s")
     calc.apply(vertical_holding_moment if vertical else horizontal_holding_moment, "N*m")
     # direction: M = U × H; U = U(cos φ·N + sin φ·Up); H along the meridian (N) or the vertical (Up)
@@ -116,18 +109,18 @@ def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: 
 
 def _give_rotor(calc: Calculation, table, row) -> None:
     """The rotor of tasks 2.12–2.13: axial and equatorial moments of inertia and the spin rate."""
-    _given(calc, table, row, "J", "J", "осьовий момент інерції", "kg*m^2")
-    _given(calc, table, row, "J_e", "J_e", "екваторіальний момент інерції", "kg*m^2")
-    _given(calc, table, row, "n", "n", "частота обертання ротора", "rpm")
+    calc.give_cell(table, row, "J", "J", "осьовий момент інерції", "kg*m^2")
+    calc.give_cell(table, row, "J_e", "J_e", "екваторіальний момент інерції", "kg*m^2")
+    calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
 
 
 def _solve_impulse_nutation(variant: str, overrides=None):
     row, table = _row("tasks_2_12.csv", variant)
     calc = Calculation(overrides)
     _give_rotor(calc, table, row)
-    _given(calc, table, row, "F", "F", "сила удару", "N")
-    _given(calc, table, row, "dt", "Delta_t", "тривалість удару", "s")
-    _given(calc, table, row, "l", "l", "плече сили від точки підвісу", "m")
+    calc.give_cell(table, row, "F", "F", "сила удару", "N")
+    calc.give_cell(table, row, "dt", "Delta_t", "тривалість удару", "s")
+    calc.give_cell(table, row, "l", "l", "плече сили від точки підвісу", "m")
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_momentum, "N*m*s")
     calc.apply(nutation_frequency, "rad/s")
@@ -141,7 +134,7 @@ def _solve_step_nutation(variant: str, overrides=None):
     row, table = _row("tasks_2_13.csv", variant)
     calc = Calculation(overrides)
     _give_rotor(calc, table, row)
-    _given(calc, table, row, "M", "M", "раптово прикладений момент", "N*m")
+    calc.give_cell(table, row, "M", "M", "раптово прикладений момент", "N*m")
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_momentum, "N*m*s")
     calc.apply(precession_rate, "deg/h")
@@ -151,20 +144,12 @@ def _solve_step_nutation(variant: str, overrides=None):
     return calc.solution("2.13", variant)
 
 
-def _variants(filename: str) -> tuple[str, ...]:
-    return tuple(read_table(filename).column("variant"))
-
-
-def _labels(filename: str, fmt) -> dict:
-    return {row["variant"]: fmt(row) for row in read_table(filename).rows}
-
-
 def _numeric_task(task_id, title_uk, filename, solver, quantities, label) -> Task:
     return Task(
         id=task_id,
         title_uk=title_uk,
-        variants=_variants(filename),
-        variant_labels=_labels(filename, label),
+        variants=read_table(filename).variants(),
+        variant_labels=read_table(filename).variant_labels(label),
         solver=solver,
         quantities=quantities,
         answers=AnswerTable(f"answers_{task_id.replace('.', '_')}.csv", key_column="variant"),

@@ -183,18 +183,12 @@ def _task(task_id, title_uk, variants, labels, solver, quantities) -> Task:
     return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=quantities)
 
 
-def _bodies_solver(task_id):
+def _solver(task_id: str, cached):
+    """The spine's ``solver(variant, overrides)`` for a symbolic task solved by ``cached(task_id, variant)``."""
+
     def solve(variant, overrides=None):
         _no_overrides(task_id, overrides)
-        return _solve_bodies(task_id, variant)
-
-    return solve
-
-
-def _equations_solver(task_id):
-    def solve(variant, overrides=None):
-        _no_overrides(task_id, overrides)
-        return _solve_equations(task_id, variant)
+        return cached(task_id, variant)
 
     return solve
 
@@ -209,12 +203,12 @@ def _tasks() -> tuple[Task, ...]:
     bodies_q = ()  # symbolic results only: Solution.symbolic holds K, Q, T (and Π)
     eq_q = ()  # the equations are symbolic results; labels["agree"] records our own cross-check
     return (
-        _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", _TWELVE, labels, _bodies_solver("3.1"), bodies_q),
-        _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", _TWELVE, labels, _bodies_solver("3.2"), bodies_q),
-        _task("3.3", "Гіроскоп у кардановому підвісі: кінетичні моменти і T", ("1",), single, _bodies_solver("3.3"), bodies_q),
-        _task("3.4", "Рівняння зрівноваженого симетричного гіроскопа чотирма способами", _TWELVE, labels, _equations_solver("3.4"), eq_q),
-        _task("3.5", "Рівняння гіромаятника: Жильбер і закон моментів", tuple(_GYROPENDULUM_VARIANTS), pendulum, _equations_solver("3.5"), eq_q),
-        _task("3.6", "Рівняння гіроскопа в кардановому підвісі трьома способами", ("1",), single, _equations_solver("3.6"), eq_q),
+        _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", _TWELVE, labels, _solver("3.1", _solve_bodies), bodies_q),
+        _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", _TWELVE, labels, _solver("3.2", _solve_bodies), bodies_q),
+        _task("3.3", "Гіроскоп у кардановому підвісі: кінетичні моменти і T", ("1",), single, _solver("3.3", _solve_bodies), bodies_q),
+        _task("3.4", "Рівняння зрівноваженого симетричного гіроскопа чотирма способами", _TWELVE, labels, _solver("3.4", _solve_equations), eq_q),
+        _task("3.5", "Рівняння гіромаятника: Жильбер і закон моментів", tuple(_GYROPENDULUM_VARIANTS), pendulum, _solver("3.5", _solve_equations), eq_q),
+        _task("3.6", "Рівняння гіроскопа в кардановому підвісі трьома способами", ("1",), single, _solver("3.6", _solve_equations), eq_q),
     )
 
 

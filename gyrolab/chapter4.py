@@ -25,7 +25,7 @@ from typing import Mapping
 import sympy as sp
 
 from . import sensing as S
-from .chapter2 import spin_momentum, spin_rate
+from .chapter2 import planet_rate, spin_momentum, spin_rate
 from .errata import register_text_check
 from .formula import Formula
 from .planets import all_planets, get_planet, gravitational_constant
@@ -38,6 +38,7 @@ __all__ = [
     "TASKS",
     "Change",
     "planet_symbol_values",
+    "planet_angular_rate",
     "change_ratio",
     "reference_instrument",
     "planet_periods",
@@ -48,26 +49,17 @@ __all__ = [
 ]
 
 
-def _given(calc: Calculation, table, row, column: str, symbol: str, description: str, unit: str | None = None) -> None:
-    value = parse_printed(row[column]) * ureg.parse_expression(table.unit(column))
-    calc.give(symbol, description, value, unit or str(value.units))
-
-
-def _variants(filename: str) -> tuple[str, ...]:
-    return tuple(read_table(filename).column("variant"))
-
-
 # --- 4.1: the gyropendulum's two frequencies ------------------------------------------------------
 def give_gyropendulum(calc: Calculation, variant: str) -> None:
     """The given data of table 4.1, variant ``variant``, and the planet's gravity."""
     table = read_table("tasks_4_1.csv")
     row = table.row("variant", variant)
     planet = get_planet(row["planet"])
-    _given(calc, table, row, "J", "J", "осьовий момент інерції ротора", "kg*m^2")
-    _given(calc, table, row, "J_e", "J_e", "центральний екваторіальний момент інерції", "kg*m^2")
-    _given(calc, table, row, "m", "m", "маса гіромаятника", "kg")
-    _given(calc, table, row, "n", "n", "частота обертання ротора", "rpm")
-    _given(calc, table, row, "l", "l", "зміщення центра мас від точки підвісу", "cm")
+    calc.give_cell(table, row, "J", "J", "осьовий момент інерції ротора", "kg*m^2")
+    calc.give_cell(table, row, "J_e", "J_e", "центральний екваторіальний момент інерції", "kg*m^2")
+    calc.give_cell(table, row, "m", "m", "маса гіромаятника", "kg")
+    calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
+    calc.give_cell(table, row, "l", "l", "зміщення центра мас від точки підвісу", "cm")
     calc.give("g_pl", f"прискорення сили тяжіння ({planet.name_uk})", planet.gravity, "m/s^2")
 
 
@@ -125,10 +117,15 @@ def _solve_top_scaling(variant: str, overrides=None):
 
 
 # --- the "how does it change" tasks -----------------------------------------------------------------
+def planet_angular_rate(planet):
+    """ω_pl = 2π/T of a planet's rotation, by the same formula as chapter 2's holding moment (2.10–2.11)."""
+    return planet_rate.evaluate(T=planet.rotation_period)
+
+
 #: Planet data a formula may use: symbol → (what, how to get it from a Planet).
 PLANET_SYMBOLS = {
     "g_pl": ("прискорення сили тяжіння", lambda p: p.gravity, "m/s^2"),
-    "omega_pl": ("кутова швидкість обертання, 2π/T", lambda p: (2 * math.pi / p.rotation_period).to("1/s") * ureg.rad, "rad/s"),
+    "omega_pl": ("кутова швидкість обертання, 2π/T", planet_angular_rate, "rad/s"),
     "R_pl": ("радіус", lambda p: p.radius, "km"),
     "rho_pl": ("середня густина", lambda p: p.mean_density, "kg/m^3"),
 }
@@ -381,11 +378,11 @@ def _solve_elastic_drift(variant: str, overrides=None):
     row = table.row("variant", variant)
     earth = get_planet("earth")
     calc = Calculation(overrides)
-    _given(calc, table, row, "J", "J", "осьовий момент інерції ротора", "kg*m^2")
-    _given(calc, table, row, "m", "m", "маса рухомої частини", "kg")
-    _given(calc, table, row, "n", "n", "частота обертання ротора", "rpm")
-    _given(calc, table, row, "c_X", "c_X", "жорсткість уздовж X", "N/m")
-    _given(calc, table, row, "c_Z", "c_Z", "жорсткість уздовж Z", "N/m")
+    calc.give_cell(table, row, "J", "J", "осьовий момент інерції ротора", "kg*m^2")
+    calc.give_cell(table, row, "m", "m", "маса рухомої частини", "kg")
+    calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
+    calc.give_cell(table, row, "c_X", "c_X", "жорсткість уздовж X", "N/m")
+    calc.give_cell(table, row, "c_Z", "c_Z", "жорсткість уздовж Z", "N/m")
     calc.give("g", "прискорення g, у якому виміряно перевантаження (земне — за означенням)", earth.gravity, "m/s^2")
     calc.give("n_m", "амплітуда перевантаження (у таблиці її немає: беремо 1, дрейф ∝ n_m²)", Q_(1, "dimensionless"), "dimensionless")
     calc.apply(spin_rate, "rad/s")
@@ -405,7 +402,7 @@ def _solve_velocity_error(task_id: str, variant: str, overrides=None):
     calc.give("V_N", "швидкість корабля, курс точно на північ (тоді V_N найбільша)", Q_(60, "km/h"), "km/h")
     calc.give("varphi_g", "широта", Q_(60, "deg"), "deg")
     calc.give("R_pl", "радіус Землі", earth.radius, "km")
-    calc.give("omega_pl", "кутова швидкість обертання Землі, 2π/T", PLANET_SYMBOLS["omega_pl"][1](earth), "rad/s")
+    calc.give("omega_pl", "кутова швидкість обертання Землі, 2π/T", planet_angular_rate(earth), "rad/s")
     calc.apply(S.compass_velocity_error, "deg")
     return calc.solution(task_id, variant)
 
@@ -424,7 +421,7 @@ def planet_periods(planet_id: str) -> dict:
     ref = {k: v for k, (v, _) in reference_instrument().items()}
     H = spin_momentum.evaluate(J=ref["J"], Omega=spin_rate.evaluate(n=ref["n"]))
     J_ep = S.suspension_inertia.evaluate(J_e=ref["J_e"], m=ref["m"], l=ref["l"])
-    omega_pl = PLANET_SYMBOLS["omega_pl"][1](planet)
+    omega_pl = planet_angular_rate(planet)
     frequencies = {
         "schuler": S.schuler_frequency.evaluate(g_pl=planet.gravity, R_pl=planet.radius),
         "pendulous_compass": S.pendulous_compass_frequency.evaluate(
@@ -611,26 +608,22 @@ def _task(task_id, title_uk, variants, labels, solver, quantities, answers=None)
     return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=quantities, answers=answers)
 
 
-def _table_labels(filename: str, fmt) -> dict:
-    return {row["variant"]: fmt(row) for row in read_table(filename).rows}
-
-
 TASKS = (
     _task(
-        "4.1", "Частоти власних коливань гіромаятника", _variants("tasks_4_1.csv"),
-        _table_labels("tasks_4_1.csv", lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
+        "4.1", "Частоти власних коливань гіромаятника", read_table("tasks_4_1.csv").variants(),
+        read_table("tasks_4_1.csv").variant_labels(lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
         _solve_gyropendulum, _FREQUENCIES, AnswerTable("answers_4_1.csv", key_column="variant"),
     ),
     _task(
-        "4.2", "Дзига з ml² = Jₑ: відстань центра мас змінено", _variants("tasks_4_2.csv"),
-        _table_labels("tasks_4_2.csv", lambda r: f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}"),
+        "4.2", "Дзига з ml² = Jₑ: відстань центра мас змінено", read_table("tasks_4_2.csv").variants(),
+        read_table("tasks_4_2.csv").variant_labels(lambda r: f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}"),
         _solve_top_scaling, (Quantity("omega_1", "менша частота ω₁", ""), Quantity("omega_2", "більша частота ω₂", "")),
         AnswerTable("answers_4_2.csv", key_column="variant"),
     ),
     *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.3", "4.4", "4.5", "4.6", "4.7", "4.8")),
     _task(
-        "4.9", "Найбільший дрейф від моменту пружного дисбалансу", _variants("tasks_4_9.csv"),
-        _table_labels("tasks_4_9.csv", lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
+        "4.9", "Найбільший дрейф від моменту пружного дисбалансу", read_table("tasks_4_9.csv").variants(),
+        read_table("tasks_4_9.csv").variant_labels(lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
         _solve_elastic_drift, (Quantity("omega_dr", "найбільша швидкість дрейфу при n_m = 1", "deg/h"),),
     ),
     _task("4.10", "Найбільша швидкісна похибка гірокомпаса", ("1",), {"1": "60 км/год, φ = 60°"}, partial(_solve_velocity_error, "4.10"),

@@ -29,9 +29,8 @@ from functools import lru_cache
 
 import pint
 
-from .printed import parse_printed
 from .tables import read_table
-from .units import Q_, ureg
+from .units import Q_
 
 __all__ = [
     "Planet",
@@ -84,16 +83,12 @@ class Planet:
         return f"Planet({self.id!r}, source={self.source!r})"
 
 
-def _quantity(table, row, field) -> pint.Quantity:
-    return parse_printed(row[field]) * ureg.parse_expression(table.unit(field))
-
-
 @lru_cache(maxsize=None)
 def _load(source: str) -> dict:
     table = read_table(SOURCES[source])
     planets = {}
     for row in table.rows:
-        values = {f: _quantity(table, row, f) for f in _FIELDS}
+        values = {f: table.quantity(row, f) for f in _FIELDS}
         planets[row["planet"]] = Planet(
             id=row["planet"],
             name_uk=row["name_uk"],
@@ -158,7 +153,7 @@ def gravitational_constant(source: str = "practicum_appendix") -> pint.Quantity:
     row = table.row("source", source) if source in table.column("source") else None
     if row is None:
         raise ValueError(f"unknown source {source!r} of the gravitational constant; known: {', '.join(table.column('source'))}")
-    return parse_printed(row["gamma"]) * ureg.parse_expression(table.unit("gamma"))
+    return table.quantity(row, "gamma")
 
 
 @dataclass(frozen=True)

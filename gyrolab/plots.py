@@ -16,7 +16,7 @@ from matplotlib.figure import Figure
 
 from .chapter1 import low_orbit_period, low_orbit_period_from_density, solve_rolling
 from .planets import all_planets, gravitational_constant
-from .units import Q_
+from .units import Q_, superscript
 
 __all__ = [
     "low_orbit_period_vs_density",
@@ -33,6 +33,15 @@ __all__ = [
 
 #: Label offsets (points) that keep the crowded planet names apart.
 PLANET_LABEL_OFFSETS = {"uranus": (-4, 6), "jupiter": (5, -10), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -11)}
+
+
+def decade_label(k: int) -> str:
+    """Plain-text label of the tick 10**k (no mathtext to parse): ``1``, ``10``, ``10³``, ``10⁻²``.
+
+    >>> [decade_label(k) for k in (-2, 0, 1, 3)]
+    ['10⁻²', '1', '10', '10³']
+    """
+    return {0: "1", 1: "10"}.get(k, "10" + superscript(k))
 
 
 def label_planets_on_density_axis(ax, planets, rho, values, grid, highlight: str | None = None, fontsize: int = 7) -> None:

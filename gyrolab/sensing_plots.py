@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 
 from . import sensing as S
 from .planets import all_planets, gravitational_constant
-from .plots import label_planets_on_density_axis
+from .plots import decade_label, label_planets_on_density_axis
 from .units import Q_
 
 __all__ = ["gyropendulum_frequencies_vs_spin", "gyropendulum_frequencies_plot", "compass_velocity_error_plot", "schuler_period_vs_density", "gimbal_impact_plot"]
@@ -28,15 +28,12 @@ def _figure(height: float = 3.8) -> tuple[Figure, object]:
     return fig, fig.add_subplot()
 
 
-_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-
-
 def _decade_ticks(ax, which: str, values) -> None:
     """Plain decade labels (10⁻², 10³): no mathtext to parse, which is most of a log plot's drawing time."""
     values = np.asarray(values, dtype=float)
     lo, hi = np.floor(np.log10(values[values > 0].min())), np.ceil(np.log10(values.max()))
     exps = np.arange(int(lo), int(hi) + 1)
-    labels = [{0: "1", 1: "10"}.get(e, "10" + str(e).translate(_SUPERSCRIPT)) for e in exps]
+    labels = [decade_label(int(e)) for e in exps]
     (ax.set_xticks if which == "x" else ax.set_yticks)(10.0**exps, labels)
 
 
@@ -92,7 +89,7 @@ def gyropendulum_frequencies_plot(task, solution) -> Figure:
 
 def compass_velocity_error_plot(planet_id: str = "earth", speeds_kmh=(10, 20, 40, 60)) -> Figure:
     """The gyrocompass's velocity error (4.16) against latitude, for several northward speeds."""
-    from .chapter4 import PLANET_SYMBOLS
+    from .chapter4 import planet_angular_rate
     from .planets import get_planet
 
     planet = get_planet(planet_id)
@@ -100,7 +97,7 @@ def compass_velocity_error_plot(planet_id: str = "earth", speeds_kmh=(10, 20, 40
     fig, ax = _figure()
     for k, v in enumerate(speeds_kmh):
         beta = S.compass_velocity_error.evaluate(
-            V_N=Q_(v, "km/h"), R_pl=planet.radius, omega_pl=PLANET_SYMBOLS["omega_pl"][1](planet), varphi_g=Q_(latitude, "deg")
+            V_N=Q_(v, "km/h"), R_pl=planet.radius, omega_pl=planet_angular_rate(planet), varphi_g=Q_(latitude, "deg")
         ).to("deg").magnitude
         ax.plot(latitude, -beta, color=f"C{k}", label=f"{v} км/год")
     ax.set_yscale("log")

@@ -30,7 +30,7 @@ from matplotlib.figure import Figure
 
 from . import simulation as sim
 from .chapter2 import impulse_nutation_amplitude, nutation_frequency, precession_rate
-from .plots import nutation_trace
+from .plots import decade_label, nutation_trace
 from .units import Q_
 
 __all__ = [
@@ -268,13 +268,6 @@ def _mark_condition(ax, x, ratio, condition: str) -> None:
                     rotation=90, color="C2")
 
 
-_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-
-
-def _decade_label(k: int) -> str:
-    return "1" if k == 0 else ("10" if k == 1 else "10" + str(k).translate(_SUPERSCRIPT))
-
-
 def _plain_log_ticks(ax) -> None:
     """Decade ticks (1, 2, 5 × decades on a short x range) labelled in plain text: no mathtext, quick to draw."""
     ax.relim()
@@ -288,7 +281,7 @@ def _plain_log_ticks(ax) -> None:
         else:
             step = max(1, round((hi - lo) / 6))
             ticks = [10.0**k for k in decades if lo <= k <= hi and k % step == 0]
-            labels = [_decade_label(int(round(math.log10(t)))) for t in ticks]
+            labels = [decade_label(int(round(math.log10(t)))) for t in ticks]
         setter(ticks, labels)
         limiter(lim)
 

@@ -49,6 +49,26 @@ class Table:
         self.unit(column)
         return [row[column] for row in self.rows]
 
+    def quantity(self, row: dict, column: str):
+        """The printed cell ``row[column]`` times the column's unit, as a pint quantity.
+
+        >>> t = read_table("planets_practicum.csv")
+        >>> t.quantity(t.row("planet", "earth"), "radius")
+        <Quantity(6378.0, 'kilometer')>
+        """
+        from .printed import parse_printed
+        from .units import ureg
+
+        return parse_printed(row[column]) * ureg.parse_expression(self.unit(column))
+
+    def variants(self) -> tuple[str, ...]:
+        """The ``variant`` column: a task's variant ids, in the table's order."""
+        return tuple(self.column("variant"))
+
+    def variant_labels(self, fmt) -> dict:
+        """``{variant: fmt(row)}`` over the rows: the Ukrainian labels of a task's variants."""
+        return {row["variant"]: fmt(row) for row in self.rows}
+
     def row(self, key_column: str, key: str) -> dict:
         """The row whose ``key_column`` equals ``key``."""
         for row in self.rows:

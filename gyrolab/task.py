@@ -125,6 +125,11 @@ class Calculation:
         self._given.append(Given(symbol, description_uk, value, display_unit))
         self._values[symbol] = value
 
+    def give_cell(self, table, row: dict, column: str, symbol: str, description_uk: str, display_unit: str | None = None) -> None:
+        """Record a given datum read from a data table's cell (printed number × the column's unit)."""
+        value = table.quantity(row, column)
+        self.give(symbol, description_uk, value, display_unit or str(value.units))
+
     def apply(self, formula: Formula, display_unit: str | None = None) -> pint.Quantity:
         """Evaluate ``formula`` on the values known so far, record the step, return the result."""
         needed = {s.name: self._values[s.name] for s in formula.parameters if s.name in self._values}

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import pint
 
-__all__ = ["ureg", "Q_", "as_quantity", "unit_latex", "unit_text", "magnitude_in", "UK_UNIT_NAMES"]
+__all__ = ["ureg", "Q_", "as_quantity", "unit_latex", "unit_text", "magnitude_in", "superscript", "UK_UNIT_NAMES"]
 
 ureg = pint.UnitRegistry()
 ureg.formatter.default_format = "~P"
@@ -133,6 +133,15 @@ def unit_latex(unit) -> str:
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
+def superscript(text) -> str:
+    """Digits and minus signs as superscripts, for plain-text powers: ``superscript(-11)`` → ``'⁻¹¹'``.
+
+    >>> "10" + superscript(-11)
+    '10⁻¹¹'
+    """
+    return str(text).translate(_SUPERSCRIPT)
+
+
 def unit_text(unit) -> str:
     """Plain-text unit with Ukrainian abbreviations, e.g. ``кг·м²/с``.
 
@@ -144,5 +153,5 @@ def unit_text(unit) -> str:
     parts = []
     for name, power in _unit_parts(unit):
         text = UK_UNIT_NAMES.get(name, name)
-        parts.append(text + ("" if power == 1 else str(power).translate(_SUPERSCRIPT)))
+        parts.append(text + ("" if power == 1 else superscript(power)))
     return "·".join(parts)

@@ -56,7 +56,7 @@ def test_moon_ratios_equal_direct_evaluation_for_any_instrument(m, l, H, J1, phi
     earth, moon = get_planet("earth"), get_planet("moon")
     for formula in (S.pendulous_compass_frequency, S.two_degree_compass_frequency):
         def period(p):
-            values = {"g_pl": p.gravity, "omega_pl": chapter4.PLANET_SYMBOLS["omega_pl"][1](p)} | inst
+            values = {"g_pl": p.gravity, "omega_pl": chapter4.planet_angular_rate(p)} | inst
             return 1 / formula.evaluate(**{s.name: values[s.name] for s in formula.parameters}).m
         ratio = change_ratio(Change("T", "період", formula, period=True), planets=("earth", "moon"))
         values = {s: q for s, (_, q, _) in (chapter4.planet_symbol_values(earth) | chapter4.planet_symbol_values(moon)).items()}
