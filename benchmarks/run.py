@@ -32,10 +32,12 @@ def run_notebook(nb) -> float:
     return time.perf_counter() - start
 
 
-def notebook_ratios(repeat: int) -> None:
+def notebook_ratios(repeat: int, names: list[str] | None = None) -> None:
     """Each notebook run alternately with its floor — a notebook holding only its first code cell, the
     imports — so the ratio measures the notebook's own work; the median of the paired ratios is reported."""
     for path in sorted((ROOT / "book").glob("*.ipynb")):
+        if names and path.stem not in names:
+            continue
         notebook = nbformat.read(path, as_version=4)
         imports = next(c.source for c in notebook.cells if c.cell_type == "code")
         floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(imports)])
@@ -133,21 +135,40 @@ def test_suite() -> None:
     print(f"test suite: {time.perf_counter() - start:.1f} s")
 
 
+SECTIONS = {
+    "notebooks": None,  # takes the repeat count and the --notebook filter; see main
+    "pickers": picker_latencies,
+    "derivations": derivations,
+    "gimbal": gimbal_equations,
+    "teacher": teacher_tools,
+    "simulation": simulation,
+    "tests": test_suite,
+}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeat", type=int, default=3, help="repetitions; the best (notebooks) or median (pickers) is reported")
     parser.add_argument("--skip-tests", action="store_true", help="do not time the test suite")
+    parser.add_argument("--only", nargs="+", choices=sorted(SECTIONS), help="run only these sections")
+    parser.add_argument("--notebook", nargs="+", metavar="NAME", help="only these notebooks (stem, e.g. chapter3)")
     args = parser.parse_args()
     if args.repeat < 1:
         parser.error(f"--repeat must be at least 1, got {args.repeat}")
-    notebook_ratios(args.repeat)
-    picker_latencies(args.repeat)
-    derivations()
-    gimbal_equations()
-    teacher_tools()
-    simulation()
-    if not args.skip_tests:
-        test_suite()
+    known = sorted(p.stem for p in (ROOT / "book").glob("*.ipynb"))
+    unknown = sorted(set(args.notebook or ()) - set(known))
+    if unknown:
+        parser.error(f"unknown notebook(s) {', '.join(unknown)}; the book has {', '.join(known)}")
+    sections = args.only or [s for s in SECTIONS if not (s == "tests" and args.skip_tests)]
+    for section in SECTIONS:
+        if section not in sections:
+            continue
+        if section == "notebooks":
+            notebook_ratios(args.repeat, args.notebook)
+        elif section == "pickers":
+            picker_latencies(args.repeat)
+        else:
+            SECTIONS[section]()
 
 
 if __name__ == "__main__":

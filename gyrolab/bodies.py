@@ -107,13 +107,37 @@ def _trig_reduced(expr, drop, keep):
         expr = sp.expand(expr.xreplace({p: (1 - keep(p.base.args[0]) ** 2) * drop(p.base.args[0]) ** (p.exp - 2) for p in powers}))
 
 
+def _collect_by_first_atom(expr, atoms, func):
+    """``sympy.collect(expr, atoms, func)`` for an expanded sum of products, without its pattern matching.
+
+    Each term is filed under the first of ``atoms`` (in the given order) that it contains as a factor, at the
+    power it has; the remaining factors go to the coefficient, and ``func`` is applied to each coefficient sum.
+    This is what ``collect`` does with such input (tests compare the two), about five times faster.
+
+    >>> x, y, a, b = sp.symbols("x y a b")
+    >>> _collect_by_first_atom(a * x + b * x + a * x**2 * y + b, [x, y], sp.factor_terms)
+    a*x**2*y + b + x*(a + b)
+    """
+    groups = {}
+    for term in sp.Add.make_args(expr):
+        factors = sp.Mul.make_args(term)
+        key, rest = sp.S.One, term
+        for atom in atoms:
+            hit = next((i for i, f in enumerate(factors) if f == atom or (f.is_Pow and f.base == atom)), None)
+            if hit is not None:
+                key, rest = factors[hit], sp.Mul(*(factors[:hit] + factors[hit + 1 :]))
+                break
+        groups.setdefault(key, []).append(rest)
+    return sp.Add(*[key * func(sp.Add(*rests)) for key, rests in groups.items()])
+
+
 def _tidy_coefficient(expr):
     """The shorter of the two normal forms modulo sin² + cos² = 1 (no sin² / no cos²), collected in the trig atoms."""
     candidates = []
     for drop, keep in ((sp.sin, sp.cos), (sp.cos, sp.sin)):
         reduced = _trig_reduced(expr, drop, keep)
         atoms = sorted(reduced.atoms(sp.sin, sp.cos), key=sp.default_sort_key)
-        candidates.append(sp.collect(reduced, atoms, sp.factor_terms) if atoms else sp.factor_terms(reduced))
+        candidates.append(_collect_by_first_atom(reduced, atoms, sp.factor_terms) if atoms else sp.factor_terms(reduced))
     return min(candidates, key=sp.count_ops)  # min keeps the first (cos-form) on a tie, as the book writes A = J1 + J2 cos²β
 
 
@@ -133,12 +157,32 @@ def tidy(expr):
     gens = sorted(expr.atoms(sp.Derivative), key=sp.default_sort_key)
     if not gens:
         return _tidy_coefficient(expr)
-    poly = sp.Poly(expr, *gens)
-    terms = []
-    for monom, coeff in poly.terms():
-        c = _tidy_coefficient(coeff.as_expr() if hasattr(coeff, "as_expr") else coeff)
-        terms.append(c * sp.Mul(*(g**k for g, k in zip(gens, monom))))
-    return sp.Add(*terms)
+    return sp.Add(*[_tidy_coefficient(coeff) * monomial for monomial, coeff in _by_monomial(expr, gens).items()])
+
+
+def _by_monomial(expr, gens) -> dict:
+    """An expanded sum as {monomial in ``gens``: its coefficient} (what ``Poly(expr, *gens)`` gives, without
+    building a polynomial domain over the coefficients' functions).
+
+    Raises
+    ------
+    ValueError
+        If a generator occurs other than as a factor with a positive integer power (e.g. inside sin).
+    """
+    gen_set = set(gens)
+    groups: dict = {}
+    for term in sp.Add.make_args(expr):
+        monomial, rest = [], []
+        for factor in sp.Mul.make_args(term):
+            base, exp = factor.as_base_exp()
+            if base in gen_set and exp.is_Integer and exp > 0:
+                monomial.append(factor)
+            elif factor.has(*gens):
+                raise ValueError(f"{factor} is not a polynomial factor in {', '.join(map(str, gens))}")
+            else:
+                rest.append(factor)
+        groups.setdefault(sp.Mul(*monomial), []).append(sp.Mul(*rest))
+    return {monomial: sp.Add(*rests) for monomial, rests in groups.items()}
 
 
 def dotted(expr):
@@ -327,10 +371,15 @@ class BodySystem:
         return b.frame - 1 if symmetric else b.frame
 
     def _pieces(self, b):
-        """ω, ρ_C, v_O and I_O of one body on its natural frame."""
-        home = self.natural_frame(b)
-        rho = self.to_frame(b.center_of_mass, b.frame, home)
-        return self.omega(b, home), rho, self.to_frame(self.pole_velocity, 0, home), b.inertia_about_pole, home
+        """ω, ρ_C, v_O and I_O of one body on its natural frame (formed once per body, handed out as copies)."""
+        memo = self.__dict__.setdefault("_pieces_memo", {})
+        if b.name not in memo:
+            home = self.natural_frame(b)
+            rho = self.to_frame(b.center_of_mass, b.frame, home)
+            v_o = self.to_frame(self.pole_velocity, 0, home)
+            memo[b.name] = (*map(sp.ImmutableMatrix, (self.omega(b, home), rho, v_o, b.inertia_about_pole)), home)
+        *matrices, home = memo[b.name]
+        return (*(m.as_mutable() for m in matrices), home)
 
     def momentum(self, body=None, frame=0) -> sp.Matrix:
         """Q = m (v_O + ω × ρ_C), on ``frame``."""

@@ -267,10 +267,7 @@ class RotationSequence:
         """``A^{F_i F_j}`` for frames numbered 0 (S) … 3 (P), ``i < j``."""
         if not 0 <= i <= j <= 3:
             raise ValueError(f"frames are numbered 0 (S) to 3 (P) with i ≤ j, got {i}, {j}")
-        m = sp.eye(3)
-        for A in self.frame_dcms()[i:j]:
-            m = m * A
-        return m
+        return _dcm_between(self.axes, self.angles, i, j).as_mutable()
 
     @cached_property
     def dcm_spherical(self) -> sp.Matrix:
@@ -291,16 +288,31 @@ class RotationSequence:
         if of not in (1, 2, 3):
             raise ValueError(f"the moving frame must be 1 (T), 2 (K) or 3 (P), got {of!r}")
         t = t if t is not None else sp.Symbol("t")
-        q = [sp.Function(str(a))(t) for a in self.angles]
-        seq = RotationSequence(self.axes, tuple(q))
-        omega = sp.zeros(3, 1)
-        for k, (axis, angle) in enumerate(zip(self.axes[:of], q[:of])):
-            # n_k is axis `axis` of frame k+1 (and of frame k); carry it directly to `frame`
-            e = sp.zeros(3, 1)
-            e[axis - 1] = sp.diff(angle, t)
-            home = k + 1
-            omega += seq.dcm_between(frame, home) * e if frame <= home else seq.dcm_between(home, frame).T * e
-        return omega.applyfunc(sp.expand)
+        return _angular_velocity(self.axes, self.angles, frame, t, of).as_mutable()
+
+
+# Derivations shared by every caller of a sequence: computed once per (axes, angles, …) and handed out as
+# mutable copies, so a caller that edits its matrix cannot change anyone else's.
+@lru_cache(maxsize=None)
+def _dcm_between(axes: tuple, angles: tuple, i: int, j: int) -> sp.ImmutableMatrix:
+    m = sp.eye(3)
+    for axis, angle in zip(axes[i:j], angles[i:j]):
+        m = m * elementary_dcm(axis, angle)
+    return sp.ImmutableMatrix(m)
+
+
+@lru_cache(maxsize=None)
+def _angular_velocity(axes: tuple, angles: tuple, frame: int, t, of: int) -> sp.ImmutableMatrix:
+    q = tuple(sp.Function(str(a))(t) for a in angles)
+    omega = sp.zeros(3, 1)
+    for k, (axis, angle) in enumerate(zip(axes[:of], q[:of])):
+        # n_k is axis `axis` of frame k+1 (and of frame k); carry it directly to `frame`
+        e = sp.zeros(3, 1)
+        e[axis - 1] = sp.diff(angle, t)
+        home = k + 1
+        carried = _dcm_between(axes, q, frame, home) * e if frame <= home else _dcm_between(axes, q, home, frame).T * e
+        omega += carried
+    return sp.ImmutableMatrix(omega.applyfunc(sp.expand))
 
 
 class SphericalPicture:

@@ -806,9 +806,13 @@ def _modal_state(y_eq, vector, coordinates: int, amplitude: float) -> np.ndarray
 
 
 # --- the gyropendulum's two frequencies -------------------------------------------------------------------
+#: Tolerance of the frequency measurements: below the ~1e-7 to which a finite-amplitude run defines a linear frequency.
+FREQUENCY_RTOL = 1e-8
+
+
 def gyropendulum_frequencies(J: float, J_e: float, m: float, l: float, g: float, spin: float, *, amplitude: float = 1e-3,
                              fast_periods: float = 10.0, slow_periods: float = 3.0, samples_per_period: int = 64,
-                             rtol: float = DEFAULT_RTOL) -> dict:
+                             rtol: float = FREQUENCY_RTOL) -> dict:
     """Both natural frequencies of a gyropendulum, simulated, beside the exact linear roots and (4.2)/(4.3).
 
     The equilibrium — the figure axis down the vertical, spinning at ``spin`` — is linearised numerically
@@ -817,6 +821,10 @@ def gyropendulum_frequencies(J: float, J_e: float, m: float, l: float, g: float,
     over ``fast_periods``, the slow (precession) mode with Radau over ``slow_periods`` — its step is not bound
     by the fast period (L-stable), and the modal start leaves the fast mode unexcited.  Each frequency is measured
     from the zero crossings of δ₁.
+
+    ``rtol`` is :data:`FREQUENCY_RTOL` by default: a frequency read from zero crossings of a finite-amplitude run
+    agrees with the exact linear root only to ~1e-7 (the amplitude's own effect), and 1e-8 gives the same
+    frequencies as 1e-10 to that level at a quarter of the cost (the slow mode's Radau steps dominate).
 
     Returns ``omega_1``, ``omega_2`` (simulated), ``omega_1_exact``, ``omega_2_exact`` (the exact roots of the
     linearised equations, :func:`~gyrolab.sensing.exact_gyropendulum_frequencies`), ``omega_1_formula``,

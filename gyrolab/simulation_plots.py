@@ -193,9 +193,16 @@ def nutation_comparison_plot(task, solution) -> Figure:
 
 
 # --- relative error of each formula across a parameter range ------------------------------------------------------
-def _sweep_impulse(points=6, J=5e-4, J_e=3e-4, impulse=0.01):
+#: Integration tolerance of each sweep.  A sweep plots formula errors of 1e-3 … 1, so it needs far less than the
+#: simulation's default 1e-10; each value here is the loosest that moves no plotted error by more than 1e-3 of
+#: itself against the default (tests/test_simulation.py checks this), and makes the plot 3–4× quicker to draw.
+#: The step family keeps the default: its errors fall faster than 1/H² and reach the integration's own level.
+SWEEP_RTOL = {"impulse": 1e-9, "step": sim.DEFAULT_RTOL, "gyropendulum": sim.FREQUENCY_RTOL, "gimbal": 1e-9, "gyrocompass": 1e-8}
+
+
+def _sweep_impulse(points=6, J=5e-4, J_e=3e-4, impulse=0.01, rtol=None):
     spins = np.geomspace(100.0, 3000.0, points)
-    rows = [sim.impulse_nutation(J, J_e, w, impulse) for w in spins]
+    rows = [sim.impulse_nutation(J, J_e, w, impulse, rtol=rtol or SWEEP_RTOL["impulse"]) for w in spins]
     return {
         "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
         "errors": {"λ = H/Jₑ (2.18)": [r["lambda_error"] for r in rows], "ϑ_m = S/H (2.19)": [r["theta_m_error"] for r in rows]},
@@ -204,9 +211,9 @@ def _sweep_impulse(points=6, J=5e-4, J_e=3e-4, impulse=0.01):
     }
 
 
-def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0):
+def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0, rtol=None):
     spins = np.geomspace(100.0, 1500.0, points)
-    rows = [sim.step_nutation(J, J_e, w, moment) for w in spins]
+    rows = [sim.step_nutation(J, J_e, w, moment, rtol=rtol or SWEEP_RTOL["step"]) for w in spins]
     return {
         "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
         "errors": {"ω_пр = M/H (2.20)": [r["omega_pr_error"] for r in rows], "λ = H/Jₑ (2.18)": [r["lambda_error"] for r in rows],
@@ -216,9 +223,10 @@ def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0):
     }
 
 
-def _sweep_gyropendulum(points=5, J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062):
+def _sweep_gyropendulum(points=5, J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062, rtol=None):
     spins = np.geomspace(8.0, 300.0, points)
-    rows = [sim.gyropendulum_frequencies(J, J_e, m, l, g, w, slow_periods=3.0, fast_periods=4.0) for w in spins]
+    rows = [sim.gyropendulum_frequencies(J, J_e, m, l, g, w, slow_periods=3.0, fast_periods=4.0, rtol=rtol or SWEEP_RTOL["gyropendulum"])
+            for w in spins]
     return {
         "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
         "errors": {"ω₁ = mgl/H (4.2)": [r["omega_1_error"] for r in rows], "ω₂ = H/J′ₑ (4.3)": [r["omega_2_error"] for r in rows]},
@@ -227,11 +235,11 @@ def _sweep_gyropendulum(points=5, J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062):
     }
 
 
-def _sweep_gimbal(points=5, spin=2000.0):
+def _sweep_gimbal(points=5, spin=2000.0, rtol=None):
     inertias = dict(J_2X=4e-5, J_1X=2e-5, J_1Y=3e-5, J_1Z=1.5e-5)
     J, J_e = 1e-4, 6e-5
     kicks = np.geomspace(5.0, 200.0, points)
-    rows = [sim.gimbal_nutation(inertias, J, J_e, spin, 0.5, a, periods=12) for a in kicks]
+    rows = [sim.gimbal_nutation(inertias, J, J_e, spin, 0.5, a, periods=12, rtol=rtol or SWEEP_RTOL["gimbal"]) for a in kicks]
     return {
         "x": kicks, "xlabel": "початкова кутова швидкість навколо зовнішньої осі, рад/с",
         "errors": {"λ (4.4)": [r["lambda_error"] for r in rows], "дрейф Магнуса (4.9)": [r["drift_error"] for r in rows]},
@@ -240,9 +248,9 @@ def _sweep_gimbal(points=5, spin=2000.0):
     }
 
 
-def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=math.radians(45), R=6.378e6):
+def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=math.radians(45), R=6.378e6, rtol=None):
     Hs = np.geomspace(0.5, 500.0, points)
-    rows = [sim.gyrocompass_motion(H, m, l, g, omega, latitude, R, V_N=10.0, periods=3) for H in Hs]
+    rows = [sim.gyrocompass_motion(H, m, l, g, omega, latitude, R, V_N=10.0, periods=3, rtol=rtol or SWEEP_RTOL["gyrocompass"]) for H in Hs]
     return {
         "x": Hs, "xlabel": "кінетичний момент H, Н·м·с",
         "errors": {"ω₀ (4.8)": [r["omega_0_error"] for r in rows], "швидкісна похибка (4.16)": [r["heading_error"] for r in rows]},

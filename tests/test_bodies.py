@@ -181,3 +181,47 @@ def test_other_bad_bodies():
         gimbal_gyroscope().body("stator")
     with pytest.raises(ValueError, match="table 2.2 has variants 1–12"):
         table_sequence(13)
+
+
+# --- the fast helpers of tidy against the sympy functions they replace ---------------------------------------
+from hypothesis import assume, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from gyrolab.bodies import _by_monomial, _collect_by_first_atom  # noqa: E402
+
+_t = sp.Symbol("t")
+_a, _b = sp.Function("alpha")(_t), sp.Function("beta")(_t)
+_FACTORS = [sp.sin(_a), sp.cos(_a), sp.sin(_b), sp.cos(_b), sp.Symbol("J"), sp.Symbol("J_e"), _a.diff(_t), _b.diff(_t),
+            _a.diff(_t, 2), sp.Symbol("m")]
+_terms = st.lists(st.tuples(st.integers(-3, 3).filter(bool), st.lists(st.sampled_from(_FACTORS), max_size=4)),
+                  min_size=1, max_size=6)
+
+
+def _expanded(terms):
+    return sp.expand(sp.Add(*[c * sp.Mul(*fs) for c, fs in terms]))
+
+
+@settings(max_examples=60, deadline=None)
+@given(_terms)
+def test_collect_by_first_atom_is_sympy_collect(terms):
+    expr = _expanded(terms)
+    atoms = sorted(expr.atoms(sp.sin, sp.cos), key=sp.default_sort_key)
+    assert _collect_by_first_atom(expr, atoms, sp.factor_terms) == sp.collect(expr, atoms, sp.factor_terms)
+
+
+@settings(max_examples=60, deadline=None)
+@given(_terms)
+def test_by_monomial_is_poly_terms(terms):
+    expr = _expanded(terms)
+    gens = sorted(expr.atoms(sp.Derivative), key=sp.default_sort_key)
+    assume(gens)
+    ours = {m: sp.expand(c) for m, c in _by_monomial(expr, gens).items()}
+    poly = {sp.Mul(*(g**k for g, k in zip(gens, monom))): sp.expand(c.as_expr() if hasattr(c, "as_expr") else c)
+            for monom, c in sp.Poly(expr, *gens).terms()}
+    assert ours == poly
+
+
+def test_by_monomial_refuses_a_generator_inside_a_function():
+    d = _a.diff(_t)
+    with pytest.raises(ValueError, match="not a polynomial factor"):
+        _by_monomial(sp.sin(d) + d, [d])
