@@ -1,7 +1,8 @@
 """Benchmarks, run by hand (not a timed test): python benchmarks/run.py [--repeat N] [--skip-tests]
 
 * per notebook: execution time against the floor of a notebook that only imports the same
-  libraries — its own first (import) cell (ratio; the kernel start-up is part of both);
+  libraries — its own first (import) cell (ratio; the kernel start-up is part of both), with an empty
+  derivation cache (cold) and with a filled one (warm);
 * per picker: median variant-switch latency over all variants (with and without a plot);
 * chapter 2's symbolic derivations (all DCMs by both methods, all angular velocities), cold;
 * chapter 3: the gimbal gyroscope's equations against sympy.physics.mechanics.LagrangesMethod (ratio);
@@ -34,22 +35,48 @@ def run_notebook(nb) -> float:
 
 def notebook_ratios(repeat: int, names: list[str] | None = None) -> None:
     """Each notebook run alternately with its floor — a notebook holding only its first code cell, the
-    imports — so the ratio measures the notebook's own work; the median of the paired ratios is reported."""
-    for path in sorted((ROOT / "book").glob("*.ipynb")):
-        if names and path.stem not in names:
-            continue
-        notebook = nbformat.read(path, as_version=4)
-        imports = next(c.source for c in notebook.cells if c.cell_type == "code")
-        floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(imports)])
-        pairs = []
-        for _ in range(repeat):
-            floor = run_notebook(nbformat.from_dict(floor_nb))
-            t = run_notebook(nbformat.read(path, as_version=4))
-            pairs.append((t, floor))
-        ratio = statistics.median(t / f for t, f in pairs)
-        t_med = statistics.median(t for t, _ in pairs)
-        f_med = statistics.median(f for _, f in pairs)
-        print(f"{path.name:28s} {t_med:5.2f} s vs floor {f_med:5.2f} s   ratio {ratio:4.2f} (median of {repeat} pairs; target ≤ 1.5)")
+    imports — so the ratio measures the notebook's own work; the median of the paired ratios is reported.
+
+    Twice: *cold* — every run with an empty derivation cache (gyrolab.cache), as the first run on a new
+    machine — and *warm* — the cache filled by one untimed run, as every later run (the book build after the
+    tests, a student's second Run All)."""
+    import os
+    import tempfile
+
+    saved = {k: os.environ.get(k) for k in ("GYROLAB_CACHE", "GYROLAB_CACHE_DIR")}
+    os.environ["GYROLAB_CACHE"] = "on"
+    try:
+        with tempfile.TemporaryDirectory() as scratch:
+            for path in sorted((ROOT / "book").glob("*.ipynb")):
+                if names and path.stem not in names:
+                    continue
+                notebook = nbformat.read(path, as_version=4)
+                imports = next(c.source for c in notebook.cells if c.cell_type == "code")
+                floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(imports)])
+                cells = []
+                for mode in ("cold", "warm"):
+                    warm_dir = tempfile.mkdtemp(dir=scratch)
+                    if mode == "warm":
+                        os.environ["GYROLAB_CACHE_DIR"] = warm_dir
+                        run_notebook(nbformat.read(path, as_version=4))  # fills the cache, untimed
+                    pairs = []
+                    for _ in range(repeat):
+                        if mode == "cold":
+                            os.environ["GYROLAB_CACHE_DIR"] = tempfile.mkdtemp(dir=scratch)
+                        floor = run_notebook(nbformat.from_dict(floor_nb))
+                        if mode == "cold":
+                            os.environ["GYROLAB_CACHE_DIR"] = tempfile.mkdtemp(dir=scratch)
+                        pairs.append((run_notebook(nbformat.read(path, as_version=4)), floor))
+                    ratio = statistics.median(t / f for t, f in pairs)
+                    t_med, f_med = statistics.median(t for t, _ in pairs), statistics.median(f for _, f in pairs)
+                    cells.append(f"{mode} {t_med:5.2f} s / {f_med:5.2f} s = {ratio:4.2f}")
+                print(f"{path.name:24s} " + "   ".join(cells) + f"   (medians of {repeat} pairs; target ≤ 1.5)")
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
 
 
 #: The pickers of the chapter notebooks: task, renderer (module, name; None = the worked solution), target in ms.

@@ -19,6 +19,7 @@ from functools import partial
 
 import sympy as sp
 
+from .cache import disk_cached
 from .formula import Formula
 from .planets import PLANET_IDS, get_planet, gravitational_constant
 from .tables import read_table
@@ -355,6 +356,7 @@ def _check_orbital_energy_dimension() -> str:
     raise AssertionError("½Mω² passed the dimension check")
 
 
+@disk_cached
 def derive_low_orbit_period():
     """1.3.4: from the balance of gravity and the centripetal force to T_c = 2π√(R/g) and T_c = √(3π/(γρ))."""
     from .derivation import Derivation

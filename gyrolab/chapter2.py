@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from .cache import disk_cached
 from .formula import Formula
 from .planets import get_planet
 from .tables import read_table
@@ -299,6 +300,7 @@ def period_average(expr, angles) -> sp.Expr:
     return sp.factor(sp.expand(mean))
 
 
+@disk_cached
 def derive_node_regression():
     """2.15*: the Sun's tidal torque on the Moon's orbit, taken as a ring, averaged over the orbit and the year.
 

@@ -4,7 +4,8 @@ The mechanics is in :mod:`gyrolab.bodies` (dynamic quantities of bodies on a fra
 :mod:`gyrolab.lagrange` (Lagrange, Gilbert, the moment law, Euler–Ishlinsky, dimension checks);
 this module gives each task its variants, a solver returning a :class:`~gyrolab.task.Solution`
 with symbolic results, and a Markdown view for the notebook.  Solutions are cached: a
-derivation is done once per variant, not on every redraw.
+derivation is done once per variant, not on every redraw, and kept on disk between sessions
+(:mod:`gyrolab.cache`).
 
 Examples
 --------
@@ -21,6 +22,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from .cache import disk_cached
 from .rotation_views import sequence_latex
 from .rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
 from .task import Solution, Task
@@ -43,6 +45,7 @@ def _sequence_labels() -> dict:
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def _solve_bodies(task_id: str, variant: str) -> Solution:
     from . import bodies
 
@@ -65,6 +68,7 @@ def _solve_bodies(task_id: str, variant: str) -> Solution:
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def _solve_equations(task_id: str, variant: str) -> Solution:
     from . import lagrange
 

@@ -24,6 +24,7 @@ from typing import Mapping
 
 import sympy as sp
 
+from .cache import disk_cached
 from . import sensing as S
 from .chapter2 import planet_rate, spin_momentum, spin_rate
 from .errata import register_text_check
@@ -89,9 +90,10 @@ _scale = sp.Symbol("s", positive=True)
 
 @lru_cache(maxsize=None)
 def _top_ratio(formula: Formula) -> sp.Expr:
-    """Frequency after l → s·l over the frequency before, for a top with m·l² = J_e."""
+    """Frequency after l → s·l over the frequency before, for a top with m·l² = J_e (a rational function of s:
+    cancel and factor give its lowest terms, as simplify would, without simplify's search)."""
     f = formula.expr.subs(S.J_ep, S.suspension_inertia.expr)
-    ratio = sp.simplify((f.subs(S.l, _scale * S.l) / f).subs(S.m, S.J_e / S.l**2))
+    ratio = sp.factor(sp.cancel((f.subs(S.l, _scale * S.l) / f).subs(S.m, S.J_e / S.l**2)))
     if ratio.free_symbols - {_scale}:
         raise AssertionError(f"the ratio {ratio} depends on more than the scale factor")
     return ratio
@@ -235,8 +237,8 @@ class ChangeTask:
             for p in self.planets:
                 values.update(planet_symbol_values(get_planet(p)))
         given = set()
-        for ch in self.changes:
-            ratio = change_ratio(ch, self.scale, self.planets)
+        for index, ch in enumerate(self.changes):
+            ratio = _task_change_ratio(self.id, index)
             for s in sorted(ratio.free_symbols, key=str):
                 if s.name not in given:
                     what, q, unit = values[s]
@@ -257,6 +259,13 @@ class ChangeTask:
             id=self.id, title_uk=self.title_uk, variants=("1",), variant_labels={"1": "єдиний варіант"},
             solver=lambda variant, overrides=None: self.solve(variant, overrides), quantities=tuple(quantities),
         )
+
+
+@disk_cached
+def _task_change_ratio(task_id: str, index: int) -> sp.Expr:
+    """:func:`change_ratio` of change ``index`` of the qualitative task ``task_id`` (kept on disk: simplify is slow)."""
+    task = next(t for t in CHANGE_TASKS if t.id == task_id)
+    return change_ratio(task.changes[index], task.scale, task.planets)
 
 
 _EARTH_MOON = ("earth", "moon")
@@ -436,6 +445,7 @@ def planet_periods(planet_id: str) -> dict:
 
 # --- 4.19* and 4.20* ----------------------------------------------------------------------------------
 @lru_cache(maxsize=None)
+@disk_cached
 def derive_thin_rim_impact():
     """4.19*: a thin-rim rotor whose width b is halved; how nutation after an impact changes.
 
@@ -467,6 +477,7 @@ def derive_thin_rim_impact():
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def derive_gimbal_impacts():
     """4.20*: an impact about the inner axis vs the same impact about the outer axis (frames perpendicular, β = 0).
 
@@ -536,6 +547,7 @@ def _check_gimbal_J2() -> str:
     )
 
 
+@disk_cached
 def derive_rate_gyro_vibration_error():
     """(4.13) from the rate gyro's output equation, quasi-static: the mean error under angular vibration about the 45° axis.
 

@@ -13,6 +13,13 @@ Examples
 >>> print(repr(d))
 demo
   розкриваємо дужки: Eq((x + 1)**2, x**2 + 2*x + 1)  [перевірено]
+
+A derivation survives pickling (the derivation cache) with its relations unevaluated:
+
+>>> import pickle
+>>> d.step("і тотожність", sp.Eq(x, x, evaluate=False))
+>>> pickle.loads(pickle.dumps(d)).steps[-1][1]
+Eq(x, x)
 """
 from __future__ import annotations
 
@@ -63,6 +70,19 @@ class Derivation:
             if not _is_zero(diff):
                 raise DerivationError(f"{self.title}: step {text!r} is not an identity; difference {diff}")
         self.steps.append((text, expr, check is not False))
+
+    # Pickling (the derivation cache): an unevaluated Eq(a, a) would come back evaluated, as True, so each
+    # relation is stored as its two sides and rebuilt unevaluated.
+    def __getstate__(self):
+        steps = [(text, ("Eq", expr.lhs, expr.rhs) if isinstance(expr, sp.Equality) else expr, check) for text, expr, check in self.steps]
+        return {"title": self.title, "steps": steps}
+
+    def __setstate__(self, state):
+        self.title = state["title"]
+        self.steps = [
+            (text, sp.Eq(expr[1], expr[2], evaluate=False) if isinstance(expr, tuple) and expr[:1] == ("Eq",) else expr, check)
+            for text, expr, check in state["steps"]
+        ]
 
     def _latex(self, expr) -> str:
         if isinstance(expr, str):

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .cache import disk_cached
+
 __all__ = [
     "PointMasses",
     "center_of_mass_velocity",
@@ -142,6 +144,7 @@ def _symbolic_points(n: int):
     return masses, rhos, v_o, w
 
 
+@disk_cached
 def derive_momentum(n: int = 3):
     """(1.1)–(1.2): the momentum of n points of a rigid body equals m·(v_O + ω × ρ_C), checked by sympy."""
     import sympy as sp
@@ -162,6 +165,7 @@ def derive_momentum(n: int = 3):
     return d
 
 
+@disk_cached
 def derive_inertia_matrix():
     """(1.5)–(1.9): ρ × (ω × ρ) = (ρ²E − ρρᵀ)ω, whence the axial moments (1.6) and products of inertia (1.7)."""
     import sympy as sp
@@ -183,6 +187,7 @@ def derive_inertia_matrix():
     return d
 
 
+@disk_cached
 def derive_kinetic_energy(n: int = 2):
     """(1.10): ½ Σ m_i v_i² = ½ (v_O·Q + ω·K_O) for a rigid body, checked by sympy for n points."""
     import sympy as sp

@@ -31,6 +31,7 @@ from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 from functools import lru_cache
 from typing import Callable
 
+from .cache import disk_cached
 from .tables import read_table
 from .units import as_quantity, magnitude_in
 
@@ -183,12 +184,15 @@ _TEXT_CHECKS: dict[str, Callable[[], str]] = {}
 
 
 def register_text_check(erratum_id: str):
-    """Decorator: register the function that proves a text erratum; it returns the computed evidence."""
+    """Decorator: register the function that proves a text erratum; it returns the computed evidence.
+
+    The evidence is kept on disk between sessions (:mod:`gyrolab.cache`: recomputed whenever gyrolab's code or
+    data change, and always with ``GYROLAB_CACHE=off``, as in the tests)."""
 
     def deco(fn):
         if erratum_id in _TEXT_CHECKS:
             raise ValueError(f"a check for text erratum {erratum_id} is already registered")
-        _TEXT_CHECKS[erratum_id] = fn
+        _TEXT_CHECKS[erratum_id] = disk_cached(fn)
         return fn
 
     return deco

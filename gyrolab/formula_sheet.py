@@ -24,6 +24,7 @@ from functools import lru_cache
 import sympy as sp
 
 from .bodies import J_AXIAL, J_E, MASS, OFFSET, BodySystem, cross, symmetric_body, symmetric_top, table_sequence, tidy
+from .cache import disk_cached
 from .lagrange import (
     GIMBAL_MOMENTS,
     H,
@@ -432,8 +433,10 @@ _ENTRIES = {
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def comparison(key: str) -> SheetComparison:
-    """One entry by its key (see :func:`compare_all`), computed once per session."""
+    """One entry by its key (see :func:`compare_all`), computed once per session and kept on disk
+    (:mod:`gyrolab.cache`)."""
     if key not in _ENTRIES:
         raise KeyError(f"no formula-sheet entry {key!r}; entries: {', '.join(_ENTRIES)}")
     entry = _ENTRIES[key]()

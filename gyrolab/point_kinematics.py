@@ -22,6 +22,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from .cache import disk_cached
 from .rotations import elementary_dcm, matrix_trig_zero, parse_axis
 from .tables import read_table
 from .task import Solution, Task
@@ -70,6 +71,7 @@ def _position(row) -> sp.Matrix:
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def _solve(variant: str, overrides=None) -> Solution:
     if overrides:
         raise ValueError("task 2.7 has no numeric data to override")
@@ -81,6 +83,7 @@ def _solve(variant: str, overrides=None) -> Solution:
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def methods_agree(variant: str) -> bool:
     """The second method (fixed frame, 2.3.2) gives the same velocity and acceleration as the rule (2.11).
 

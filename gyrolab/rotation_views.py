@@ -19,6 +19,7 @@ from functools import lru_cache, partial
 
 import sympy as sp
 
+from .cache import disk_cached
 from .rotations import (
     AXIS_NAMES,
     FRAME_NAMES,
@@ -76,6 +77,7 @@ def _no_overrides(task_id: str, overrides) -> None:
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def _solve_dcm(task_id: str, variant: str, overrides=None) -> Solution:
     _no_overrides(task_id, overrides)
     seq = _sequence(variant, task_id)
@@ -89,6 +91,7 @@ def _solve_dcm(task_id: str, variant: str, overrides=None) -> Solution:
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def _solve_angular_velocity(task_id: str, variant: str, overrides=None) -> Solution:
     _no_overrides(task_id, overrides)
     seq = _sequence(variant, task_id)
@@ -173,6 +176,7 @@ _VERTICAL_C = {"1": "x_c", "2": "y_c", "3": "z_c"}
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def _solve_gimbal_dcm(variant: str, overrides=None) -> Solution:
     _no_overrides("2.5", overrides)
     seq = GIMBAL
@@ -192,6 +196,7 @@ def _solve_gimbal_dcm(variant: str, overrides=None) -> Solution:
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def _solve_gimbal_rates(variant: str, overrides=None) -> Solution:
     _no_overrides("2.6", overrides)
     seq = GIMBAL

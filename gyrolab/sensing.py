@@ -26,6 +26,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from .cache import disk_cached
 from .chapter2 import nutation_frequency, spin_momentum, spin_rate
 from .formula import Formula
 
@@ -181,6 +182,7 @@ SYMBOL_UNITS = {
 
 
 @lru_cache(maxsize=None)
+@disk_cached
 def derive_gyropendulum_frequencies(centre_below: bool = True):
     """Both natural frequencies of a gyropendulum (centre of mass below the support) or a top (above), exactly.
 

@@ -54,6 +54,7 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
+from .cache import disk_cached
 from . import measure
 from .bodies import OFFSET, BodySystem, cross, gimbal_gyroscope, symmetric_top, tidy
 from .chapter2 import impulse_nutation_amplitude, nutation_frequency, precession_rate, step_nutation_amplitude
@@ -559,6 +560,14 @@ def balanced_gyroscope() -> CompiledSystem:
     fixed axis ξ = ∂T/∂α̇ (M_y is perpendicular to ξ).  With M_y = 0, ``K_eta`` and ``K_zeta`` are conserved
     too (outputs, not listed as invariants).
     """
+    eom, outputs = _balanced_gyroscope_equations()
+    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_xi"), defaults={"M_y": 0.0},
+                             checks=(_rotor_check(),), name="balanced gyroscope")
+
+
+@disk_cached
+def _balanced_gyroscope_equations():
+    """The derivation behind :func:`balanced_gyroscope`: its equations of motion and outputs (kept on disk)."""
     system = symmetric_top(GIMBAL)
     M_y = sp.Symbol("M_y")
     loads = [Load("тіло", (0, M_y, 0), 2)]
@@ -570,9 +579,7 @@ def balanced_gyroscope() -> CompiledSystem:
     T = system.kinetic_energy()
     p = _momenta(system, T)
     K = system.angular_momentum(frame=0)
-    outputs = {"energy": T - M_y * beta, "H": p[gamma], "K_xi": K[0], "K_eta": K[1], "K_zeta": K[2], **_main_axis(system, 3)}
-    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_xi"), defaults={"M_y": 0.0},
-                             checks=(_rotor_check(),), name="balanced gyroscope")
+    return eom, {"energy": T - M_y * beta, "H": p[gamma], "K_xi": K[0], "K_eta": K[1], "K_zeta": K[2], **_main_axis(system, 3)}
 
 
 @lru_cache(maxsize=None)
@@ -592,16 +599,22 @@ def gyropendulum(centre_below: bool = True, angles: str = "oscillation") -> Comp
     """
     if angles not in ("oscillation", "euler"):
         raise ValueError(f"angles must be 'oscillation' or 'euler', got {angles!r}")
+    eom, outputs = _gyropendulum_equations(bool(centre_below), angles)
+    kind = "gyropendulum" if centre_below else "heavy top"
+    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_vertical"), checks=(_rotor_check(),),
+                             name=f"{kind} ({angles} angles)")
+
+
+@disk_cached
+def _gyropendulum_equations(centre_below: bool, angles: str):
+    """The derivation behind :func:`gyropendulum`: its equations of motion and outputs (kept on disk)."""
     chain = OSCILLATION_ANGLES if angles == "oscillation" else EULER
     system = symmetric_top(chain, offset=OFFSET, vertical=1, up=not centre_below)
     eom = lagrange_equations(LagrangeModel.from_system(system, {q: 0 for q in system.coordinates}))
     T, Pi = system.kinetic_energy(), system.potential_energy()
     p = _momenta(system, T)
     K = system.angular_momentum(frame=0)
-    outputs = {"energy": T + Pi, "H": p[system.coordinates[2]], "K_vertical": K[0], **_main_axis(system, 1)}
-    kind = "gyropendulum" if centre_below else "heavy top"
-    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_vertical"), checks=(_rotor_check(),),
-                             name=f"{kind} ({angles} angles)")
+    return eom, {"energy": T + Pi, "H": p[system.coordinates[2]], "K_vertical": K[0], **_main_axis(system, 1)}
 
 
 @lru_cache(maxsize=None)
@@ -612,15 +625,21 @@ def gimbal_model() -> CompiledSystem:
     :func:`~gyrolab.lagrange.gimbal_loads` (default 0).  Invariants (all moments zero): ``energy`` = T,
     ``H`` = ∂T/∂γ̇ = J(γ̇ + α̇ sin β), ``K_outer`` = ∂T/∂α̇ (the angular momentum about the outer axis).
     """
+    eom, outputs = _gimbal_equations()
+    defaults = {"N": 0.0, "L": 0.0, "R": 0.0, "M_st": 0.0}
+    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_outer"), defaults=defaults,
+                             checks=(_rotor_check(),), name="gimbal gyroscope")
+
+
+@disk_cached
+def _gimbal_equations():
+    """The derivation behind :func:`gimbal_model`: its equations of motion and outputs (kept on disk)."""
     system = gimbal_gyroscope()
     eom = lagrange_equations(LagrangeModel.from_system(system, loads=gimbal_loads()))
     T = system.kinetic_energy()
     p = _momenta(system, T)
     alpha, beta, gamma = system.coordinates
-    outputs = {"energy": T, "H": p[gamma], "K_outer": p[alpha], **_main_axis(system, 3)}
-    defaults = {"N": 0.0, "L": 0.0, "R": 0.0, "M_st": 0.0}
-    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_outer"), defaults=defaults,
-                             checks=(_rotor_check(),), name="gimbal gyroscope")
+    return eom, {"energy": T, "H": p[gamma], "K_outer": p[alpha], **_main_axis(system, 3)}
 
 
 @lru_cache(maxsize=None)
@@ -636,6 +655,14 @@ def pendulous_gyrocompass() -> CompiledSystem:
 
     Parameters: H, m, g_pl, l, omega_pl, R_pl (positive), varphi, V_N, V_E (V default 0).
     """
+    equations, coordinates, outputs = _gyrocompass_equations()
+    return compile_equations(equations, coordinates, outputs=outputs, defaults={"V_N": 0.0, "V_E": 0.0},
+                             name="pendulous gyrocompass (precession equations)")
+
+
+@disk_cached
+def _gyrocompass_equations():
+    """The derivation behind :func:`pendulous_gyrocompass`: the two precession equations (kept on disk)."""
     t = sp.Symbol("t")
     alpha, beta = sp.Function("alpha")(t), sp.Function("beta")(t)
     H, m, g, l, w, R = sp.symbols("H m g_pl l omega_pl R_pl", positive=True)
@@ -648,9 +675,7 @@ def pendulous_gyrocompass() -> CompiledSystem:
     e_alpha, e_beta = e.diff(alpha), e.diff(beta)
     residual = H * (e_alpha * alpha.diff(t) + e_beta * beta.diff(t) + cross(omega, e)) - moment
     equations = sp.Matrix([tidy(sp.expand((e_alpha.T * residual)[0] / sp.cos(beta))), tidy(sp.expand((e_beta.T * residual)[0]))])
-    outputs = {"e_east": e[0], "e_north": e[1], "e_up": e[2]}
-    return compile_equations(equations, [alpha, beta], outputs=outputs, defaults={"V_N": 0.0, "V_E": 0.0},
-                             name="pendulous gyrocompass (precession equations)")
+    return equations, (alpha, beta), {"e_east": e[0], "e_north": e[1], "e_up": e[2]}
 
 
 # --- scenarios: simulate, measure, and set beside the formula ---------------------------------------
@@ -1006,6 +1031,7 @@ def _si(q, unit: str) -> float:
     return float(q.to(unit).magnitude)
 
 
+@disk_cached
 def textbook_comparison(task_id: str, variant) -> Comparison:
     """Simulate a variant of task 2.12, 2.13 or 4.1 and set the measured values beside the formulas and the book.
 

@@ -29,6 +29,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from . import simulation as sim
+from .cache import disk_cached
 from .chapter2 import impulse_nutation_amplitude, nutation_frequency, precession_rate
 from .plots import decade_label, nutation_trace
 from .units import Q_
@@ -200,6 +201,7 @@ def nutation_comparison_plot(task, solution) -> Figure:
 SWEEP_RTOL = {"impulse": 1e-9, "step": sim.DEFAULT_RTOL, "gyropendulum": sim.FREQUENCY_RTOL, "gimbal": 1e-9, "gyrocompass": 1e-8}
 
 
+@disk_cached
 def _sweep_impulse(points=6, J=5e-4, J_e=3e-4, impulse=0.01, rtol=None):
     spins = np.geomspace(100.0, 3000.0, points)
     rows = [sim.impulse_nutation(J, J_e, w, impulse, rtol=rtol or SWEEP_RTOL["impulse"]) for w in spins]
@@ -211,6 +213,7 @@ def _sweep_impulse(points=6, J=5e-4, J_e=3e-4, impulse=0.01, rtol=None):
     }
 
 
+@disk_cached
 def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0, rtol=None):
     spins = np.geomspace(100.0, 1500.0, points)
     rows = [sim.step_nutation(J, J_e, w, moment, rtol=rtol or SWEEP_RTOL["step"]) for w in spins]
@@ -223,6 +226,7 @@ def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0, rtol=None):
     }
 
 
+@disk_cached
 def _sweep_gyropendulum(points=5, J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062, rtol=None):
     spins = np.geomspace(8.0, 300.0, points)
     rows = [sim.gyropendulum_frequencies(J, J_e, m, l, g, w, slow_periods=3.0, fast_periods=4.0, rtol=rtol or SWEEP_RTOL["gyropendulum"])
@@ -235,6 +239,7 @@ def _sweep_gyropendulum(points=5, J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062, rto
     }
 
 
+@disk_cached
 def _sweep_gimbal(points=5, spin=2000.0, rtol=None):
     inertias = dict(J_2X=4e-5, J_1X=2e-5, J_1Y=3e-5, J_1Z=1.5e-5)
     J, J_e = 1e-4, 6e-5
@@ -248,6 +253,7 @@ def _sweep_gimbal(points=5, spin=2000.0, rtol=None):
     }
 
 
+@disk_cached
 def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=math.radians(45), R=6.378e6, rtol=None):
     Hs = np.geomspace(0.5, 500.0, points)
     rows = [sim.gyrocompass_motion(H, m, l, g, omega, latitude, R, V_N=10.0, periods=3, rtol=rtol or SWEEP_RTOL["gyrocompass"]) for H in Hs]

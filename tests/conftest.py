@@ -1,7 +1,14 @@
 """Shared test setup."""
+import os
+
 import matplotlib
 
 matplotlib.use("Agg")
+
+# Every test, doctest and notebook under test derives afresh: nothing is read from the derivation cache of an
+# earlier run (gyrolab.cache).  The kernels nbval starts inherit this.  tests/test_cache.py turns it on in a
+# temporary directory to test the cache itself.
+os.environ["GYROLAB_CACHE"] = "off"
 
 
 def pytest_addoption(parser):

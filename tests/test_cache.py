@@ -1,0 +1,188 @@
+"""The derivation cache: hits, misses, invalidation by code, the off switch, refused keys, torn entries — and that
+each cached derivation gives back exactly what it computes."""
+import pickle
+
+import pytest
+import sympy as sp
+
+from gyrolab import cache
+
+
+@pytest.fixture
+def cache_on(tmp_path, monkeypatch):
+    monkeypatch.setenv("GYROLAB_CACHE", "on")
+    monkeypatch.setenv("GYROLAB_CACHE_DIR", str(tmp_path))
+    return tmp_path
+
+
+def _counting():
+    calls = []
+
+    @cache.disk_cached
+    def derive(n, label="x"):
+        calls.append((n, label))
+        return sp.Symbol(label) ** n
+
+    return derive, calls
+
+
+def test_second_call_reads_the_disk_and_gives_the_same_value(cache_on):
+    derive, calls = _counting()
+    assert derive(3) == derive(3) == sp.Symbol("x") ** 3
+    assert calls == [(3, "x")]
+    assert derive(3, label="y") == sp.Symbol("y") ** 3 and len(calls) == 2  # other arguments, other entry
+    assert len(list(cache_on.rglob("*.pickle"))) == 2
+
+
+def test_a_new_process_reads_what_an_earlier_one_wrote(cache_on):
+    derive, calls = _counting()
+    derive(2)
+    fresh, fresh_calls = _counting()  # same qualified name, as in a new session
+    assert fresh(2) == sp.Symbol("x") ** 2 and fresh_calls == []
+
+
+def test_changed_code_is_a_new_namespace(cache_on, monkeypatch):
+    derive, calls = _counting()
+    derive(2)
+    monkeypatch.setattr(cache, "code_digest", lambda: "0" * 64)
+    derive(2)
+    assert len(calls) == 2
+    assert len([p for p in cache_on.iterdir() if p.is_dir()]) == 2
+
+
+def test_old_namespaces_are_pruned(cache_on, monkeypatch):
+    derive, _ = _counting()
+    for k in range(cache.KEPT_NAMESPACES + 2):
+        monkeypatch.setattr(cache, "code_digest", lambda k=k: f"{k:02d}" * 32)
+        monkeypatch.setattr(cache, "_pruned", set())
+        derive(k)
+    assert len([p for p in cache_on.iterdir() if p.is_dir()]) == cache.KEPT_NAMESPACES
+
+
+def test_off_switch_computes_every_time_and_writes_nothing(tmp_path, monkeypatch):
+    monkeypatch.setenv("GYROLAB_CACHE", "off")
+    monkeypatch.setenv("GYROLAB_CACHE_DIR", str(tmp_path))
+    derive, calls = _counting()
+    derive(1), derive(1)
+    assert len(calls) == 2 and not list(tmp_path.iterdir())
+
+
+def test_bad_switch_value(monkeypatch):
+    monkeypatch.setenv("GYROLAB_CACHE", "maybe")
+    with pytest.raises(ValueError, match="GYROLAB_CACHE must be 'on' or 'off', got 'maybe'"):
+        cache.cache_dir()
+
+
+def test_default_location_follows_xdg(monkeypatch, tmp_path):
+    monkeypatch.setenv("GYROLAB_CACHE", "on")
+    monkeypatch.delenv("GYROLAB_CACHE_DIR", raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert cache.cache_dir() == tmp_path / "gyrolab"
+
+
+@pytest.mark.parametrize("arg", [sp.Symbol("x"), [1, 2], {"a": 1}, object()])
+def test_arguments_without_a_stable_key_are_refused(cache_on, arg):
+    derive, calls = _counting()
+    with pytest.raises(TypeError, match="disk-cached argument must be str, int, float, bool, None or a tuple"):
+        derive(arg)
+    assert calls == []
+
+
+def test_a_result_that_cannot_be_stored_is_an_error(cache_on):
+    @cache.disk_cached
+    def closure():
+        return lambda: 1
+
+    with pytest.raises(TypeError, match="cannot be stored on disk"):
+        closure()
+
+
+def test_a_torn_entry_is_recomputed_and_rewritten(cache_on):
+    derive, calls = _counting()
+    derive(4)
+    (entry,) = cache_on.rglob("*.pickle")
+    entry.write_bytes(b"\x80\x05 torn")
+    assert derive(4) == sp.Symbol("x") ** 4 and len(calls) == 2
+    key, value = pickle.loads(entry.read_bytes())
+    assert value == sp.Symbol("x") ** 4
+
+
+def test_an_exception_is_not_stored(cache_on):
+    @cache.disk_cached
+    def fails(x):
+        raise ValueError(f"bad {x}")
+
+    for _ in range(2):
+        with pytest.raises(ValueError, match="bad 1"):
+            fails(1)
+    assert not list(cache_on.rglob("*.pickle"))
+
+
+# --- every cached derivation of gyrolab: what comes back from the disk equals what was computed --------------
+#: Arguments to try for each disk-cached function of gyrolab (text checks take none).
+ARGUMENTS = {
+    "chapter3._solve_bodies": ("3.2", "4"), "chapter3._solve_equations": ("3.6", "1"),
+    "formula_sheet.comparison": ("ГМ, кути осциляції",),
+    "rotation_views._solve_dcm": ("2.1", "5"), "rotation_views._solve_angular_velocity": ("2.2", "5"),
+    "rotation_views._solve_gimbal_dcm": ("2",), "rotation_views._solve_gimbal_rates": ("2",),
+    "point_kinematics._solve": ("7",), "point_kinematics.methods_agree": ("7",),
+    "chapter4._task_change_ratio": ("4.5", 0),
+    "simulation._gyropendulum_equations": (True, "oscillation"),
+    "simulation.textbook_comparison": ("4.1", "2"),
+}
+
+
+def _all_cached():
+    import gyrolab.dynamics  # noqa: F401  (modules the task registry does not import)
+    import gyrolab.formula_sheet  # noqa: F401
+    import gyrolab.simulation_plots  # noqa: F401
+    from gyrolab import errata, tasks
+
+    tasks.all_tasks()
+    errata.text_checks()
+    return {name.removeprefix("gyrolab."): f for name, f in cache.CACHED_FUNCTIONS.items() if name.startswith("gyrolab.") and "<locals>" not in name
+            and name != "gyrolab.cache.square"}
+
+
+def _first_difference(a, b, path="result"):
+    """Where two results differ (None if nowhere): sympy objects by srepr, so an unevaluated Eq(a, a) that came
+    back as True is a difference; objects without __eq__ by their attributes."""
+    import numpy as np
+
+    if type(a) is not type(b):
+        return f"{path}: {type(a).__name__} {a!r:.80} became {type(b).__name__} {b!r:.80}"
+    if isinstance(a, (sp.Basic, sp.MatrixBase)):
+        return None if sp.srepr(a) == sp.srepr(b) else f"{path}: {sp.srepr(a):.120} became {sp.srepr(b):.120}"
+    if isinstance(a, dict):
+        if list(a) != list(b):
+            return f"{path}: keys {list(a)} became {list(b)}"
+        return next((d for k in a if (d := _first_difference(a[k], b[k], f"{path}[{k!r}]"))), None)
+    if isinstance(a, (list, tuple)):
+        if len(a) != len(b):
+            return f"{path}: {len(a)} items became {len(b)}"
+        return next((d for i, (x, y) in enumerate(zip(a, b)) if (d := _first_difference(x, y, f"{path}[{i}]"))), None)
+    if isinstance(a, np.ndarray):
+        return None if np.array_equal(a, b) else f"{path}: array changed"
+    if hasattr(a, "__dataclass_fields__"):
+        return _first_difference({f: getattr(a, f) for f in a.__dataclass_fields__}, {f: getattr(b, f) for f in b.__dataclass_fields__}, path)
+    if hasattr(a, "__dict__"):
+        return _first_difference(vars(a), vars(b), path)
+    return None if a == b else f"{path}: {a!r:.80} became {b!r:.80}"
+
+
+def test_every_cached_function_has_a_round_trip_test():
+    assert len(_all_cached()) > 30
+    for name, args in ARGUMENTS.items():
+        assert name in _all_cached(), name
+
+
+@pytest.mark.parametrize("name", sorted(_all_cached()))
+def test_a_cached_derivation_comes_back_unchanged(cache_on, name):
+    func = _all_cached()[name]
+    args = ARGUMENTS.get(name, ())
+    fresh = func.uncached(*args)
+    func(*args)  # computes and stores (a derivation that calls other cached ones stores those too)
+    (entry,) = cache_on.glob(f"*/gyrolab.{name}/*.pickle")
+    _, stored = pickle.loads(entry.read_bytes())
+    assert _first_difference(fresh, stored) is None, _first_difference(fresh, stored)
+    assert _first_difference(fresh, func(*args)) is None  # and the call that reads it
