@@ -15,7 +15,11 @@ chapter that needs the same equations, the book build after the tests.
 * **Only simple keys.**  Arguments must be str, int, float, bool, None or tuples of them (their ``repr`` is the
   key); anything else is refused with a ``TypeError`` rather than keyed by an address that changes per session.
 * An entry that cannot be read (a crash half-way through writing, another pickle protocol) is recomputed and
-  rewritten: a cache miss, never a different answer.
+  rewritten: a cache miss, never a different answer.  A cache that cannot be written (read-only, disk full)
+  only means the result is not kept.
+* ``python -m gyrolab cache`` shows where the cache is and what it holds; ``--clear`` empties it.
+* Entries are pickles, and loading a pickle can run code: the directory must be writable only by people
+  whose code you would run anyway (your own home by default).
 
 Examples
 --------
@@ -49,7 +53,7 @@ import tempfile
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["disk_cached", "cache_dir", "code_digest", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
+__all__ = ["disk_cached", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
 
 log = logging.getLogger(__name__)
 
@@ -109,7 +113,10 @@ def _prune(root: Path, keep: str) -> None:
     if root in _pruned:
         return
     _pruned.add(root)
-    others = sorted((p for p in root.iterdir() if p.is_dir() and p.name != keep), key=lambda p: p.stat().st_mtime, reverse=True)
+    try:
+        others = sorted((p for p in root.iterdir() if p.is_dir() and p.name != keep), key=lambda p: p.stat().st_mtime, reverse=True)
+    except OSError:  # the root is not a readable directory: nothing of ours to prune
+        return
     for old in others[KEPT_NAMESPACES - 1:]:
         shutil.rmtree(old, ignore_errors=True)
 
@@ -132,11 +139,43 @@ def _store(path: Path, key: str, value, name: str) -> None:
         payload = pickle.dumps((key, value), protocol=pickle.HIGHEST_PROTOCOL)
     except Exception as exc:
         raise TypeError(f"{name}: its result cannot be stored on disk ({exc}); do not mark it @disk_cached") from exc
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-    with os.fdopen(fd, "wb") as f:
-        f.write(payload)
-    os.replace(tmp, path)  # atomic: a reader sees the whole entry or none
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+        with os.fdopen(fd, "wb") as f:
+            f.write(payload)
+        os.replace(tmp, path)  # atomic: a reader sees the whole entry or none
+    except OSError as exc:  # a read-only shared cache, a full disk: the result stands, it is just not kept
+        log.info("cannot write cache entry %s (%s)", path, exc)
+
+
+def summary() -> dict:
+    """What is on disk: the root, whether the cache is on, the current namespace, and per namespace the number
+    of entries and their size in bytes."""
+    root = cache_dir()
+    out = {"root": root, "on": root is not None, "current": code_digest()[:20], "namespaces": {}}
+    if root is not None and root.is_dir():
+        for ns in sorted(p for p in root.iterdir() if p.is_dir()):
+            files = list(ns.rglob("*.pickle"))
+            out["namespaces"][ns.name] = (len(files), sum(f.stat().st_size for f in files))
+    return out
+
+
+def clear() -> int:
+    """Remove every stored entry (all namespaces); returns how many there were.
+
+    Raises
+    ------
+    ValueError
+        If the cache is off (there is nothing it would own).
+    """
+    root = cache_dir()
+    if root is None:
+        raise ValueError("the derivation cache is off (GYROLAB_CACHE=off): nothing to clear")
+    n = sum(count for count, _ in summary()["namespaces"].values())
+    if root.is_dir():
+        shutil.rmtree(root)
+    return n
 
 
 def disk_cached(func):

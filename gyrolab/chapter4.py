@@ -24,8 +24,8 @@ from typing import Mapping
 
 import sympy as sp
 
-from .cache import disk_cached
 from . import sensing as S
+from .cache import disk_cached
 from .chapter2 import planet_rate, spin_momentum, spin_rate
 from .errata import register_text_check
 from .formula import Formula

@@ -1,4 +1,4 @@
-"""The command line: ``python -m gyrolab list | solve | assign | student-edition``.
+"""The command line: ``python -m gyrolab list | solve | assign | student-edition | cache``.
 
 * ``list`` — every task with its variants;
 * ``solve TASK [--variant V]`` — the worked solution of one variant as text (symbolic
@@ -6,7 +6,9 @@
 * ``assign GROUP.csv --tasks 1.1,2.12 --seed 7 --out DIR [--overwrite]`` — variants for
   a group, the students' sheets and the answer key (:mod:`gyrolab.assign`);
 * ``student-edition --out DIR [--overwrite]`` — the chapter notebooks without worked
-  solutions, with self-checks (:mod:`gyrolab.student_edition`).
+  solutions, with self-checks (:mod:`gyrolab.student_edition`);
+* ``cache [--clear]`` — where the derivation cache is and what it holds, or empty it
+  (:mod:`gyrolab.cache`).
 
 Exit status: 0 on success, 2 for a usage error (argparse's convention), 1 for a data
 error (unknown task or variant, malformed group list, existing output folder…), with a
@@ -83,6 +85,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     student.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder (must not exist unless --overwrite)")
     student.add_argument("--overwrite", action="store_true", help="replace the notebooks of an existing output folder")
+
+    cache = commands.add_parser(
+        "cache", help="show or clear the derivation cache",
+        description="Show where the derivation cache is (GYROLAB_CACHE_DIR, GYROLAB_CACHE=off) and what it holds; "
+        "--clear removes every stored derivation.",
+    )
+    cache.add_argument("--clear", action="store_true", help="remove every stored derivation")
     return parser
 
 
@@ -142,7 +151,25 @@ def _student_edition(args, out) -> None:
     print(f"wrote {len(written)} student notebooks to {args.out}: {', '.join(p.name for p in written)}", file=out)
 
 
-_COMMANDS = {"list": _list, "solve": _solve, "assign": _assign, "student-edition": _student_edition}
+def _cache(args, out) -> None:
+    from . import cache
+
+    if args.clear:
+        print(f"removed {cache.clear()} stored derivations from {cache.cache_dir()}", file=out)
+        return
+    info = cache.summary()
+    if not info["on"]:
+        print("derivation cache: off (GYROLAB_CACHE=off); every derivation is computed afresh", file=out)
+        return
+    print(f"derivation cache: {info['root']} (this code: namespace {info['current']})", file=out)
+    if not info["namespaces"]:
+        print("  empty", file=out)
+    for name, (count, size) in info["namespaces"].items():
+        mark = "  ← this code" if name == info["current"] else ""
+        print(f"  {name}: {count} entries, {size / 1024:.0f} KiB{mark}", file=out)
+
+
+_COMMANDS = {"list": _list, "solve": _solve, "assign": _assign, "student-edition": _student_edition, "cache": _cache}
 
 
 def main(argv=None) -> int:

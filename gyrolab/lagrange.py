@@ -47,6 +47,7 @@ from .bodies import (
     table_sequence,
     tidy,
 )
+from .cache import disk_cached
 from .derivation import Derivation, DerivationError
 from .formula import FormulaDimensionError
 from .rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES, RotationSequence, matrix_trig_zero, trig_zero
@@ -543,6 +544,7 @@ def _axis_matrix(system: BodySystem, frame: int) -> sp.Matrix:
 MOMENTS_K = sp.symbols("M_x M_y M_z")
 
 
+@disk_cached
 def task_3_4(variant) -> dict:
     """Task 3.4: the balanced symmetric gyroscope of task 3.1 by the moment law on the fixed (S), companion (K)
     and rotor (P) axes and by Lagrange, and the proof that these are the same equations.
@@ -746,6 +748,7 @@ def _in_reduced_inertias(expr):
     return tidy(sp.expand(sp.sympify(expr).subs({J2X: J1 - J1Z, J1X: J2 - J_E + J1Z, J1Y: J3 - J_E})))
 
 
+@disk_cached
 def task_3_6() -> dict:
     """Task 3.6: the gimbal gyroscope by Euler–Ishlinsky, by the moment law and by Lagrange; all three are the same
     equations, and through H and J1, J2, J3 they are the formula sheet's system.

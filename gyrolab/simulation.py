@@ -54,8 +54,8 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import solve_ivp
 
-from .cache import disk_cached
 from . import measure
+from .cache import disk_cached
 from .bodies import OFFSET, BodySystem, cross, gimbal_gyroscope, symmetric_top, tidy
 from .chapter2 import impulse_nutation_amplitude, nutation_frequency, precession_rate, step_nutation_amplitude
 from .lagrange import Load, LagrangeModel, generalized_forces, gimbal_loads, lagrange_equations

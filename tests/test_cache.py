@@ -126,7 +126,7 @@ ARGUMENTS = {
     "rotation_views._solve_dcm": ("2.1", "5"), "rotation_views._solve_angular_velocity": ("2.2", "5"),
     "rotation_views._solve_gimbal_dcm": ("2",), "rotation_views._solve_gimbal_rates": ("2",),
     "point_kinematics._solve": ("7",), "point_kinematics.methods_agree": ("7",),
-    "chapter4._task_change_ratio": ("4.5", 0),
+    "chapter4._task_change_ratio": ("4.5", 0), "lagrange.task_3_4": (3,),
     "simulation._gyropendulum_equations": (True, "oscillation"),
     "simulation.textbook_comparison": ("4.1", "2"),
 }

@@ -161,3 +161,32 @@ def test_python_m_gyrolab_help():
     assert proc.stdout.startswith("usage: python -m gyrolab")
     for command in ("list", "solve", "assign"):
         assert command in proc.stdout
+
+
+def test_cache_shows_clears_and_reports_off(capsys, tmp_path, monkeypatch):
+    monkeypatch.setenv("GYROLAB_CACHE", "on")
+    monkeypatch.setenv("GYROLAB_CACHE_DIR", str(tmp_path / "c"))
+    code, out, _ = run(capsys, "cache")
+    assert code == 0 and str(tmp_path / "c") in out and "empty" in out
+    from gyrolab.chapter4 import _task_change_ratio
+
+    _task_change_ratio("4.5", 0)
+    code, out, _ = run(capsys, "cache")
+    assert code == 0 and "1 entries" in out and "← this code" in out
+    code, out, _ = run(capsys, "cache", "--clear")
+    assert code == 0 and out.startswith("removed 1 stored derivations")
+    assert not (tmp_path / "c").exists()
+    monkeypatch.setenv("GYROLAB_CACHE", "off")
+    code, out, _ = run(capsys, "cache")
+    assert code == 0 and "off" in out
+    assert "nothing to clear" in data_error(capsys, "cache", "--clear")
+
+
+def test_unwritable_cache_keeps_the_result(tmp_path, monkeypatch):
+    from gyrolab.chapter4 import _task_change_ratio
+
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    monkeypatch.setenv("GYROLAB_CACHE", "on")
+    monkeypatch.setenv("GYROLAB_CACHE_DIR", str(blocker))  # mkdir under a file fails
+    assert _task_change_ratio("4.5", 0) == _task_change_ratio.uncached("4.5", 0)
