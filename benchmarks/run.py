@@ -10,11 +10,13 @@
 * the simulation: one run over 10 nutation periods, and a slider redraw;
 * the whole test suite's wall time.
 
-Machines differ and are noisy: compare ratios, not seconds.
+Every section but the notebooks' runs with GYROLAB_CACHE=off: its figures are derivations, not reads of the
+derivation cache.  Machines differ and are noisy: compare ratios, not seconds.
 """
 from __future__ import annotations
 
 import argparse
+import os
 import pathlib
 import statistics
 import subprocess
@@ -40,7 +42,6 @@ def notebook_ratios(repeat: int, names: list[str] | None = None) -> None:
     Twice: *cold* — every run with an empty derivation cache (gyrolab.cache), as the first run on a new
     machine — and *warm* — the cache filled by one untimed run, as every later run (the book build after the
     tests, a student's second Run All)."""
-    import os
     import tempfile
 
     saved = {k: os.environ.get(k) for k in ("GYROLAB_CACHE", "GYROLAB_CACHE_DIR")}
@@ -187,11 +188,16 @@ def main() -> None:
     if unknown:
         parser.error(f"unknown notebook(s) {', '.join(unknown)}; the book has {', '.join(known)}")
     sections = args.only or [s for s in SECTIONS if not (s == "tests" and args.skip_tests)]
+    # Everything but the notebook section (which measures cold and warm itself) derives afresh: a "cold" figure
+    # must not be a read of the disk cache (subprocesses inherit this).
+    os.environ["GYROLAB_CACHE"] = "off"
     for section in SECTIONS:
         if section not in sections:
             continue
         if section == "notebooks":
+            os.environ.pop("GYROLAB_CACHE")
             notebook_ratios(args.repeat, args.notebook)
+            os.environ["GYROLAB_CACHE"] = "off"
         elif section == "pickers":
             picker_latencies(args.repeat)
         else:

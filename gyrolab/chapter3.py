@@ -18,23 +18,19 @@ Examples
 """
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import sympy as sp
 
 from .cache import disk_cached
+from .display import CachedMarkdownView
 from .rotation_views import sequence_latex
 from .rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
-from .task import Solution, Task
+from .task import Solution, Task, symbolic_solver
 
 __all__ = ["TASKS", "BodyQuantitiesView", "EquationsView"]
 
 _FRAME_TITLES = {0: "нерухомі осі", 1: "осі першої проміжної системи", 2: "супутні осі", 3: "осі тіла"}
-
-
-def _no_overrides(task_id: str, overrides) -> None:
-    if overrides:
-        raise ValueError(f"task {task_id} is symbolic: it has no given data to override (got {', '.join(overrides)})")
 
 
 def _sequence_labels() -> dict:
@@ -113,13 +109,10 @@ def _vector_latex(vector, names) -> str:
     return rf"\begin{{aligned}} {rows} \end{{aligned}}"
 
 
-class BodyQuantitiesView:
+class BodyQuantitiesView(CachedMarkdownView):
     """Tasks 3.1–3.3: momentum and angular momentum projections, kinetic (and potential) energy."""
 
-    def __init__(self, task: Task, solution: Solution):
-        self.task, self.solution = task, solution
-
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         from .bodies import dotted
 
         s = self.solution.symbolic
@@ -154,13 +147,17 @@ class BodyQuantitiesView:
         return f"Задача {self.task.id}, варіант {self.solution.variant}: T = {sp.sstr(dotted(s['T']))}"
 
 
-class EquationsView:
+class EquationsView(CachedMarkdownView):
     """Tasks 3.4–3.6: the equations by each method (derivations collapsed except the first), and whether they agree."""
 
     def __init__(self, task: Task, solution: Solution, derivations: bool = True):
-        self.task, self.solution, self.derivations = task, solution, derivations
+        super().__init__(task, solution)
+        self.derivations = derivations
 
-    def _repr_markdown_(self) -> str:
+    def _options(self) -> tuple:
+        return (self.derivations,)
+
+    def _markdown(self) -> str:
         s = self.solution.symbolic
         gimbal = self.task.id == "3.6"
         names, frames = (GIMBAL_AXIS_NAMES, ("c", "2", "1", "r")) if gimbal else (AXIS_NAMES, FRAME_NAMES)
@@ -187,16 +184,6 @@ def _task(task_id, title_uk, variants, labels, solver, quantities) -> Task:
     return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=quantities)
 
 
-def _solver(task_id: str, cached):
-    """The spine's ``solver(variant, overrides)`` for a symbolic task solved by ``cached(task_id, variant)``."""
-
-    def solve(variant, overrides=None):
-        _no_overrides(task_id, overrides)
-        return cached(task_id, variant)
-
-    return solve
-
-
 _TWELVE = tuple(str(v) for v in range(1, 13))
 
 
@@ -207,12 +194,12 @@ def _tasks() -> tuple[Task, ...]:
     bodies_q = ()  # symbolic results only: Solution.symbolic holds K, Q, T (and Π)
     eq_q = ()  # the equations are symbolic results; labels["agree"] records our own cross-check
     return (
-        _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", _TWELVE, labels, _solver("3.1", _solve_bodies), bodies_q),
-        _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", _TWELVE, labels, _solver("3.2", _solve_bodies), bodies_q),
-        _task("3.3", "Гіроскоп у кардановому підвісі: кінетичні моменти і T", ("1",), single, _solver("3.3", _solve_bodies), bodies_q),
-        _task("3.4", "Рівняння зрівноваженого симетричного гіроскопа чотирма способами", _TWELVE, labels, _solver("3.4", _solve_equations), eq_q),
-        _task("3.5", "Рівняння гіромаятника: Жильбер і закон моментів", tuple(_GYROPENDULUM_VARIANTS), pendulum, _solver("3.5", _solve_equations), eq_q),
-        _task("3.6", "Рівняння гіроскопа в кардановому підвісі трьома способами", ("1",), single, _solver("3.6", _solve_equations), eq_q),
+        _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", _TWELVE, labels, symbolic_solver("3.1", partial(_solve_bodies, "3.1")), bodies_q),
+        _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", _TWELVE, labels, symbolic_solver("3.2", partial(_solve_bodies, "3.2")), bodies_q),
+        _task("3.3", "Гіроскоп у кардановому підвісі: кінетичні моменти і T", ("1",), single, symbolic_solver("3.3", partial(_solve_bodies, "3.3")), bodies_q),
+        _task("3.4", "Рівняння зрівноваженого симетричного гіроскопа чотирма способами", _TWELVE, labels, symbolic_solver("3.4", partial(_solve_equations, "3.4")), eq_q),
+        _task("3.5", "Рівняння гіромаятника: Жильбер і закон моментів", tuple(_GYROPENDULUM_VARIANTS), pendulum, symbolic_solver("3.5", partial(_solve_equations, "3.5")), eq_q),
+        _task("3.6", "Рівняння гіроскопа в кардановому підвісі трьома способами", ("1",), single, symbolic_solver("3.6", partial(_solve_equations, "3.6")), eq_q),
     )
 
 

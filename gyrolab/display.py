@@ -21,9 +21,11 @@ from __future__ import annotations
 
 import html
 import re
+from functools import lru_cache
 
 import sympy as sp
 
+from .cache import disk_cached
 from .check import Comparison, compare_solution, compare_task, verify_task
 from .formula import quantity_latex
 from .task import Solution, Task
@@ -126,7 +128,8 @@ class SolutionView:
         return "\n".join(lines)
 
 
-_GREEK = {"omega": "ω", "rho": "ρ", "varphi": "φ", "vartheta": "ϑ", "gamma": "γ", "lambda": "λ", "beta": "β", "alpha": "α", "Omega": "Ω"}
+_GREEK = {"omega": "ω", "rho": "ρ", "varphi": "φ", "vartheta": "ϑ", "gamma": "γ", "lambda": "λ", "beta": "β", "alpha": "α", "Omega": "Ω",
+          "xi": "ξ", "eta": "η", "zeta": "ζ", "psi": "ψ", "delta": "δ", "theta": "θ", "phi": "ϕ", "mu": "μ", "nu": "ν"}
 
 
 def plain_symbol(name: str) -> str:
@@ -285,3 +288,43 @@ class ResultsTable:
             for v, s in self.rows
         )
         return f'<table class="gl-compare"><caption>Задача {html.escape(self.task.id)}: усі варіанти</caption><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+
+# --- views whose typesetting is kept on disk -----------------------------------------------------------------
+_CACHED_VIEWS: dict = {}
+
+
+class CachedMarkdownView:
+    """Base of a view of a task's own (cached) solution whose Markdown — hundreds of typeset elements in a
+    listing of every variant — is kept on disk too (:mod:`gyrolab.cache`).  A subclass writes ``_markdown()``
+    and, if it takes more than (task, solution), returns those extra simple arguments from ``_options()``.
+    A solution the task did not produce itself is typeset afresh.
+    """
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        _CACHED_VIEWS[f"{cls.__module__}.{cls.__qualname__}"] = cls
+
+    def __init__(self, task, solution):
+        self.task, self.solution = task, solution
+
+    def _options(self) -> tuple:
+        return ()
+
+    def _markdown(self) -> str:
+        raise NotImplementedError
+
+    def _repr_markdown_(self) -> str:
+        if self.solution is self.task.solve(self.solution.variant):
+            name = f"{type(self).__module__}.{type(self).__qualname__}"
+            return _view_markdown(name, self.task.id, self.solution.variant, self._options())
+        return self._markdown()
+
+
+@lru_cache(maxsize=None)
+@disk_cached
+def _view_markdown(view: str, task_id: str, variant: str, options: tuple = ()) -> str:
+    from .tasks import get_task
+
+    task = get_task(task_id)
+    return _CACHED_VIEWS[view](task, task.solve(variant), *options)._markdown()

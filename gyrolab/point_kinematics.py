@@ -25,7 +25,7 @@ import sympy as sp
 from .cache import disk_cached
 from .rotations import elementary_dcm, matrix_trig_zero, parse_axis
 from .tables import read_table
-from .task import Solution, Task
+from .task import Solution, Task, symbolic_solver
 
 __all__ = ["by_differentiation_rule", "by_fixed_frame", "methods_agree", "TASKS", "PointKinematicsView", "PointKinematicsTable", "SYMBOLS"]
 
@@ -72,9 +72,7 @@ def _position(row) -> sp.Matrix:
 
 @lru_cache(maxsize=None)
 @disk_cached
-def _solve(variant: str, overrides=None) -> Solution:
-    if overrides:
-        raise ValueError("task 2.7 has no numeric data to override")
+def _solve(variant: str) -> Solution:
     row = read_table("tasks_2_7.csv").row("variant", variant)
     r = _position(row)
     rule = by_differentiation_rule(r, row["omega_axis"])
@@ -152,7 +150,7 @@ TASKS = (
         title_uk="Швидкість і прискорення точки в обертовому тілі",
         variants=tuple(read_table("tasks_2_7.csv").column("variant")),
         variant_labels={r["variant"]: f"варіант {r['variant']}" for r in read_table("tasks_2_7.csv").rows},
-        solver=_solve,
+        solver=symbolic_solver("2.7", _solve),
         quantities=(),
     ),
 )

@@ -33,7 +33,8 @@ from .rotations import (
     matrix_trig_zero,
     trig_zeros,
 )
-from .task import Quantity, Solution, Task
+from .display import CachedMarkdownView
+from .task import Quantity, Solution, Task, symbolic_solver
 
 __all__ = ["TASKS", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison", "sequence_latex", "dcm_table_latex"]
 
@@ -70,16 +71,9 @@ def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES
     return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
 
 
-def _no_overrides(task_id: str, overrides) -> None:
-    """Symbolic tasks have no numeric given data that an erratum could override."""
-    if overrides:
-        raise ValueError(f"task {task_id} has no given data to override; got {', '.join(overrides)}")
-
-
 @lru_cache(maxsize=None)
 @disk_cached
-def _solve_dcm(task_id: str, variant: str, overrides=None) -> Solution:
-    _no_overrides(task_id, overrides)
+def _solve_dcm(task_id: str, variant: str) -> Solution:
     seq = _sequence(variant, task_id)
     agree = matrix_trig_zero(seq.dcm - seq.dcm_spherical)
     orthogonal = is_orthogonal(seq.dcm)
@@ -92,8 +86,7 @@ def _solve_dcm(task_id: str, variant: str, overrides=None) -> Solution:
 
 @lru_cache(maxsize=None)
 @disk_cached
-def _solve_angular_velocity(task_id: str, variant: str, overrides=None) -> Solution:
-    _no_overrides(task_id, overrides)
+def _solve_angular_velocity(task_id: str, variant: str) -> Solution:
     seq = _sequence(variant, task_id)
     frames = (0, 2, 3) if task_id == "2.2" else (0, 3)
     return Solution(
@@ -106,13 +99,10 @@ def _labels(table) -> dict:
     return {str(v): f"{v}: {a} → {b} → {c}" for v, (a, b, c) in table.items()}
 
 
-class DcmView:
+class DcmView(CachedMarkdownView):
     """Task 2.1 for one sequence: the elementary matrices, their product, and the spherical method element by element."""
 
-    def __init__(self, task, solution):
-        self.task, self.solution = task, solution
-
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         seq = self.solution.symbolic["sequence"]
         picture = self.solution.symbolic["picture"]
         A = self.solution.symbolic["dcm"]
@@ -152,13 +142,10 @@ def _dotted(expr):
     return expr.xreplace(funcs)
 
 
-class AngularVelocityView:
+class AngularVelocityView(CachedMarkdownView):
     """Task 2.2 for one sequence: ω projected on S, on the second intermediate frame K and on P."""
 
-    def __init__(self, task, solution):
-        self.task, self.solution = task, solution
-
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         seq = self.solution.symbolic["sequence"]
         lines = [f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
         for frame, omega in self.solution.symbolic["omega"].items():
@@ -177,8 +164,7 @@ _VERTICAL_C = {"1": "x_c", "2": "y_c", "3": "z_c"}
 
 @lru_cache(maxsize=None)
 @disk_cached
-def _solve_gimbal_dcm(variant: str, overrides=None) -> Solution:
-    _no_overrides("2.5", overrides)
+def _solve_gimbal_dcm(variant: str) -> Solution:
     seq = GIMBAL
     return Solution(
         "2.5", variant, (), (), {},
@@ -197,8 +183,7 @@ def _solve_gimbal_dcm(variant: str, overrides=None) -> Solution:
 
 @lru_cache(maxsize=None)
 @disk_cached
-def _solve_gimbal_rates(variant: str, overrides=None) -> Solution:
-    _no_overrides("2.6", overrides)
+def _solve_gimbal_rates(variant: str) -> Solution:
     seq = GIMBAL
     rates = {
         "зовнішньої рамки на її осі": (seq.angular_velocity(1, of=1), 1),
@@ -208,13 +193,10 @@ def _solve_gimbal_rates(variant: str, overrides=None) -> Solution:
     return Solution("2.6", variant, (), (), {}, {}, {"sequence": seq, "rates": rates})
 
 
-class GimbalRatesView:
+class GimbalRatesView(CachedMarkdownView):
     """Task 2.6: the angular velocities of the outer gimbal, the inner gimbal and the rotor."""
 
-    def __init__(self, task, solution):
-        self.task, self.solution = task, solution
-
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         lines = [
             "**Задача 2.6: кутові швидкості в кардановому підвісі** (основа нерухома)",
             "",
@@ -235,7 +217,8 @@ def _gimbal_task(task_id: str, title_uk: str, solver, quantities) -> Task:
     """Tasks 2.5–2.6: the variants are the vertical axis of the base (the table after task 2.5)."""
     return Task(
         id=task_id, title_uk=title_uk, variants=tuple(_VERTICAL_C),
-        variant_labels={v: f"{v}: вертикально {n}" for v, n in _VERTICAL_C.items()}, solver=solver, quantities=quantities,
+        variant_labels={v: f"{v}: вертикально {n}" for v, n in _VERTICAL_C.items()}, solver=symbolic_solver(task_id, solver),
+        quantities=quantities,
     )
 
 
@@ -246,7 +229,7 @@ def _kinematics_task(task_id: str, title_uk: str, solver, quantities) -> Task:
         title_uk=title_uk,
         variants=tuple(str(v) for v in table),
         variant_labels=_labels(table),
-        solver=partial(solver, task_id),
+        solver=symbolic_solver(task_id, partial(solver, task_id)),
         quantities=quantities,
     )
 

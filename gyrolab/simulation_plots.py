@@ -106,14 +106,30 @@ def _draw_impulse(ax, J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
     theta = impulse_nutation_amplitude.evaluate(M_e_dt=Q_(impulse, "N*m*s"), H=Q_(H, "N*m*s")).to("rad").magnitude
     x, y = approximate_apex(0.0, lam, theta_impulse=theta, periods=periods)
     ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія (2.18), (2.19)")
-    kick = sim.impulse_nutation(J, J_e, spin, impulse, periods=periods, samples_per_period=240)
-    ax.plot(*_apex(kick["run"], *_IMPULSE_AXES), color="C0", lw=1.0, label="повні рівняння, миттєвий удар")
+    kick = _impulse_trace(J, J_e, spin, impulse, 0.0, periods)
+    ax.plot(*kick["apex"], color="C0", lw=1.0, label="повні рівняння, миттєвий удар")
     out = {"kick": kick}
     if duration > 0:
-        pulse = sim.impulse_nutation(J, J_e, spin, impulse, duration=duration, periods=periods, samples_per_period=240)
-        ax.plot(*_apex(pulse["run"], *_IMPULSE_AXES), color="C3", lw=1.0, label=f"повні рівняння, удар тривалістю {duration:g} с")
+        pulse = _impulse_trace(J, J_e, spin, impulse, duration, periods)
+        ax.plot(*pulse["apex"], color="C3", lw=1.0, label=f"повні рівняння, удар тривалістю {duration:g} с")
         out["pulse"] = pulse
     return out
+
+
+def _trace(result: dict, axes) -> dict:
+    """A scenario's measured values with the apex path (arcsec) instead of the whole trajectory: what a figure needs,
+    small enough to keep on disk."""
+    return {**{k: v for k, v in result.items() if k != "run"}, "apex": _apex(result["run"], *axes)}
+
+
+@disk_cached
+def _impulse_trace(J: float, J_e: float, spin: float, impulse: float, duration: float, periods: float) -> dict:
+    return _trace(sim.impulse_nutation(J, J_e, spin, impulse, duration=duration, periods=periods, samples_per_period=240), _IMPULSE_AXES)
+
+
+@disk_cached
+def _step_trace(J: float, J_e: float, spin: float, moment: float, periods: float) -> dict:
+    return _trace(sim.step_nutation(J, J_e, spin, moment, periods=periods, samples_per_period=200), _STEP_AXES)
 
 
 def _draw_step(ax, J, J_e, spin, moment, periods=3.0) -> dict:
@@ -122,8 +138,8 @@ def _draw_step(ax, J, J_e, spin, moment, periods=3.0) -> dict:
     lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
     x, y = approximate_apex(w, lam, periods=periods)
     ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія (2.20), (2.21)")
-    run = sim.step_nutation(J, J_e, spin, moment, periods=periods, samples_per_period=200)
-    ax.plot(*_apex(run["run"], *_STEP_AXES), color="C0", lw=1.0, label="повні рівняння")
+    run = _step_trace(J, J_e, spin, moment, periods)
+    ax.plot(*run["apex"], color="C0", lw=1.0, label="повні рівняння")
     return {"step": run}
 
 

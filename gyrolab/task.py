@@ -30,7 +30,7 @@ from .formula import Formula, quantity_latex
 from .printed import parse_answer
 from .tables import read_table
 
-__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable"]
+__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "symbolic_solver"]
 
 
 @dataclass(frozen=True)
@@ -151,6 +151,27 @@ class Calculation:
             raise ValueError(f"overrides for unknown given data: {', '.join(self._overrides)}")
         results = {s.formula.symbol: s.result for s in self._steps}
         return Solution(task_id, variant, tuple(self._given), tuple(self._steps), results, dict(self._labels))
+
+
+def symbolic_solver(task_id: str, solve: Callable[[str], "Solution"]) -> Callable:
+    """The spine's ``solver(variant, overrides)`` for a symbolic task: ``solve(variant)`` (usually cached), after
+    refusing overrides — a symbolic task has no given data that an erratum could replace.
+
+    >>> solver = symbolic_solver("2.1", lambda v: v)
+    >>> solver("3")
+    '3'
+    >>> solver("3", {"J": 1})
+    Traceback (most recent call last):
+    ...
+    ValueError: task 2.1 is symbolic: it has no given data to override (got J)
+    """
+
+    def solver(variant, overrides=None):
+        if overrides:
+            raise ValueError(f"task {task_id} is symbolic: it has no given data to override (got {', '.join(overrides)})")
+        return solve(variant)
+
+    return solver
 
 
 @dataclass(frozen=True)

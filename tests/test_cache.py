@@ -128,7 +128,8 @@ ARGUMENTS = {
     "point_kinematics._solve": ("7",), "point_kinematics.methods_agree": ("7",),
     "chapter4._task_change_ratio": ("4.5", 0), "lagrange.task_3_4": (3,),
     "simulation._gyropendulum_equations": (True, "oscillation"),
-    "simulation.textbook_comparison": ("4.1", "2"),
+    "simulation.textbook_comparison": ("4.1", "2"), "display._view_markdown": ("gyrolab.rotation_views.DcmView", "2.1", "3"),
+    "simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
 }
 
 

@@ -58,3 +58,27 @@ def test_starred_tasks_with_stated_assumptions():
     assert s["T_nut"].to("day").m == pytest.approx(158.96, abs=0.01)
     assert s["T_Euler"].to("day").m == pytest.approx(303.6, abs=0.1)
     assert any(checked for _, _, checked in derive_node_regression().steps)
+
+
+@pytest.mark.parametrize("task_id", ["2.1", "2.2", "2.3", "2.4", "2.5", "2.6", "2.7", "3.1", "3.2", "3.3", "3.4", "3.5", "3.6"])
+def test_symbolic_tasks_refuse_overrides_by_name(task_id):
+    task = get_task(task_id)
+    with pytest.raises(ValueError, match=rf"task {task_id} is symbolic: it has no given data to override \(got J\)"):
+        task.solve(task.variants[0], {"J": 1})
+
+
+@pytest.mark.parametrize("view,task_id,variant", [("DcmView", "2.1", "3"), ("AngularVelocityView", "2.2", "7"), ("GimbalRatesView", "2.6", "1")])
+def test_view_markdown_of_the_tasks_solution_and_of_another(view, task_id, variant):
+    import dataclasses
+
+    from gyrolab import rotation_views
+
+    task = get_task(task_id)
+    solution = task.solve(variant)
+    cls = getattr(rotation_views, view)
+    assert cls(task, solution)._repr_markdown_() == cls(task, solution)._markdown()
+    other = dataclasses.replace(solution, variant="1")  # not the task's own solution of variant 1: typeset afresh
+    shown = cls(task, other)._repr_markdown_()
+    assert shown == cls(task, other)._markdown()
+    if view != "GimbalRatesView":  # 2.6's view does not name the variant
+        assert "варіант 1" in shown
