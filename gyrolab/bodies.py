@@ -529,8 +529,12 @@ def task_3_1(variant) -> dict:
 
 
 def _factored(vector: sp.Matrix) -> sp.Matrix:
-    """Each projection with its inertia factored out where that shortens it (J_e(…) instead of J_e… + J_e…)."""
-    return vector.applyfunc(lambda e: sp.collect(e, [J_E, J_AXIAL, MASS]) if e != 0 else e)
+    """Each projection with its inertia factored out where that shortens it (J_e(…) instead of J_e… + J_e…).
+
+    ``sympy.collect(e, [J_e, J, m])`` on the terms of a tidied projection, without its pattern matching (tests
+    compare the two for every variant of tasks 3.1–3.3): sums inside a term are left as they are, as collect
+    leaves them here — tidy has already taken their common factors out."""
+    return vector.applyfunc(lambda e: _collect_by_first_atom(e, [J_E, J_AXIAL, MASS], lambda c: c) if e != 0 else e)
 
 
 def task_3_2(variant, vertical=1, up=True) -> dict:

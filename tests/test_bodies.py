@@ -225,3 +225,20 @@ def test_by_monomial_refuses_a_generator_inside_a_function():
     d = _a.diff(_t)
     with pytest.raises(ValueError, match="not a polynomial factor"):
         _by_monomial(sp.sin(d) + d, [d])
+
+
+def test_factored_is_sympy_collect_for_every_variant(monkeypatch):
+    """The fast _factored gives exactly sympy.collect's form for every projection of tasks 3.1–3.3."""
+    import gyrolab.bodies as B
+
+    seen = []
+    monkeypatch.setattr(B, "_factored", lambda v: seen.append(v) or v)
+    for v in range(1, 13):
+        B.task_3_1(v), B.task_3_2(v)
+    B.task_3_3()
+    assert len(seen) > 50
+    for vector in seen:
+        for e in vector:
+            if e != 0:
+                ours = B._collect_by_first_atom(e, [B.J_E, B.J_AXIAL, B.MASS], lambda c: c)
+                assert sp.srepr(ours) == sp.srepr(sp.collect(e, [B.J_E, B.J_AXIAL, B.MASS]))
