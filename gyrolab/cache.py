@@ -6,9 +6,10 @@ their results depend only on their arguments and on gyrolab itself.  :func:`disk
 chapter that needs the same equations, the book build after the tests.
 
 * **Invalidation by content.**  Entries live under a *namespace*: the SHA-256 of every file of the gyrolab
-  package (code and data) and of the versions of Python, sympy, numpy, scipy and pint.  Any change to any of
-  them starts a new, empty namespace; nothing is ever read that an older code computed.  Only the three most
-  recent namespaces are kept.
+  package (code and data) as imported, and of the versions of Python, sympy, numpy, scipy and pint.  Any
+  change to any of them starts a new, empty namespace; nothing is ever read that an older code computed.  If
+  the files change while a process runs, the cache stands aside in that process.  Only the three most recent
+  namespaces are kept; nothing but namespace directories (20 hex digits) is ever removed.
 * **Where.**  ``$GYROLAB_CACHE_DIR``, else ``$XDG_CACHE_HOME/gyrolab``, else ``~/.cache/gyrolab``.
 * **Off switch.**  ``GYROLAB_CACHE=off`` computes everything afresh and writes nothing; the test suite runs
   that way, so every test and every notebook under test exercises the derivations themselves.
@@ -47,9 +48,11 @@ import hashlib
 import logging
 import os
 import pickle
+import re
 import shutil
 import sys
 import tempfile
+import time
 from importlib import metadata
 from pathlib import Path
 
@@ -67,36 +70,83 @@ _SIMPLE = (str, int, float, bool, type(None))
 _pruned: set = set()
 
 
+_ON, _OFF = ("", "on", "1", "true", "yes"), ("off", "0", "false", "no")
+
+
 def cache_dir() -> Path | None:
-    """The cache's root directory, or ``None`` when ``GYROLAB_CACHE=off``.
+    """The cache's root directory, or ``None`` when ``GYROLAB_CACHE=off`` (also ``0``, ``false``, ``no``).
 
     Raises
     ------
     ValueError
-        If ``GYROLAB_CACHE`` is set to anything but ``on`` or ``off``.
+        If ``GYROLAB_CACHE`` is set to something else than on/off (or 1/0, true/false, yes/no).
     """
     switch = os.environ.get("GYROLAB_CACHE", "on").strip().lower()
-    if switch not in ("on", "off"):
-        raise ValueError(f"GYROLAB_CACHE must be 'on' or 'off', got {os.environ['GYROLAB_CACHE']!r}")
-    if switch == "off":
+    if switch not in _ON + _OFF:
+        raise ValueError(f"GYROLAB_CACHE must be 'on' or 'off' (or 1/0, true/false, yes/no), got {os.environ['GYROLAB_CACHE']!r}")
+    if switch in _OFF:
         return None
     if os.environ.get("GYROLAB_CACHE_DIR"):
-        return Path(os.environ["GYROLAB_CACHE_DIR"])
+        return Path(os.environ["GYROLAB_CACHE_DIR"]).expanduser()
     base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "gyrolab"
+    return Path(base).expanduser() / "gyrolab"
 
 
-@functools.lru_cache(maxsize=None)
-def code_digest() -> str:
-    """SHA-256 of the gyrolab package's files (paths and contents) and of the versions the results depend on."""
+def _package_files() -> list:
+    return sorted(p for p in _PACKAGE.rglob("*") if p.is_file() and "__pycache__" not in p.parts)
+
+
+def _stamp() -> tuple:
+    """(path, mtime, size) of every file of the package: cheap to compare, to notice an edit after import."""
+    out = []
+    for p in _package_files():
+        try:
+            st = p.stat()
+        except OSError:
+            continue
+        out.append((str(p), st.st_mtime_ns, st.st_size))
+    return tuple(out)
+
+
+def _digest() -> str:
     h = hashlib.sha256()
-    for path in sorted(p for p in _PACKAGE.rglob("*") if p.is_file() and "__pycache__" not in p.parts):
+    for path in _package_files():
         h.update(str(path.relative_to(_PACKAGE)).encode())
         h.update(path.read_bytes())
     h.update(sys.version.encode())
     for dist in ("sympy", "numpy", "scipy", "pint"):
         h.update(f"{dist}={metadata.version(dist)}".encode())
     return h.hexdigest()
+
+
+# Taken when gyrolab is imported, so the namespace names the code this process runs.  If the package's files
+# change afterwards (a pull, an edit), a module imported later would run code the digest does not name: the
+# cache then stands aside for the rest of the process (see _code_unchanged).
+_STAMP_AT_IMPORT = _stamp()
+_DIGEST_AT_IMPORT = _digest()
+_changed_since_import = False
+
+
+def code_digest() -> str:
+    """SHA-256 of the gyrolab package's files (paths and contents) when it was imported, and of the versions of
+    Python, sympy, numpy, scipy and pint."""
+    return _DIGEST_AT_IMPORT
+
+
+_last_check = [0.0]
+
+
+def _code_unchanged(every: float = 1.0) -> bool:
+    """False (for good) once any file of the package differs from what was imported; the files are looked at
+    (≈ 1 ms) at most once per ``every`` seconds, and always with ``every=0`` (before an entry is stored)."""
+    global _changed_since_import
+    now = time.monotonic()
+    if not _changed_since_import and now - _last_check[0] >= every:
+        _last_check[0] = now
+        if _stamp() != _STAMP_AT_IMPORT:
+            _changed_since_import = True
+            log.warning("gyrolab's files changed after it was imported: the derivation cache is off for this process")
+    return not _changed_since_import
 
 
 def _check_key_part(value, where: str) -> None:
@@ -108,15 +158,31 @@ def _check_key_part(value, where: str) -> None:
                         f"got {type(value).__name__} {value!r}")
 
 
+_NAMESPACE = re.compile(r"[0-9a-f]{20}")
+
+
+def _namespaces(root: Path) -> list:
+    """The namespace directories under ``root`` — only directories named like one (20 hex digits), so that a
+    cache directory shared with other files never loses them."""
+    try:
+        return [p for p in root.iterdir() if p.is_dir() and _NAMESPACE.fullmatch(p.name)]
+    except OSError:  # not a readable directory: nothing of ours there
+        return []
+
+
 def _prune(root: Path, keep: str) -> None:
     """Remove all but the :data:`KEPT_NAMESPACES` most recently written namespaces (``keep`` always stays)."""
     if root in _pruned:
         return
     _pruned.add(root)
-    try:
-        others = sorted((p for p in root.iterdir() if p.is_dir() and p.name != keep), key=lambda p: p.stat().st_mtime, reverse=True)
-    except OSError:  # the root is not a readable directory: nothing of ours to prune
-        return
+
+    def written(p):
+        try:
+            return p.stat().st_mtime
+        except OSError:
+            return 0.0
+
+    others = sorted((p for p in _namespaces(root) if p.name != keep), key=written, reverse=True)
     for old in others[KEPT_NAMESPACES - 1:]:
         shutil.rmtree(old, ignore_errors=True)
 
@@ -139,6 +205,7 @@ def _store(path: Path, key: str, value, name: str) -> None:
         payload = pickle.dumps((key, value), protocol=pickle.HIGHEST_PROTOCOL)
     except Exception as exc:
         raise TypeError(f"{name}: its result cannot be stored on disk ({exc}); do not mark it @disk_cached") from exc
+    tmp = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
@@ -147,6 +214,8 @@ def _store(path: Path, key: str, value, name: str) -> None:
         os.replace(tmp, path)  # atomic: a reader sees the whole entry or none
     except OSError as exc:  # a read-only shared cache, a full disk: the result stands, it is just not kept
         log.info("cannot write cache entry %s (%s)", path, exc)
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
 
 
 def summary() -> dict:
@@ -154,15 +223,21 @@ def summary() -> dict:
     of entries and their size in bytes."""
     root = cache_dir()
     out = {"root": root, "on": root is not None, "current": code_digest()[:20], "namespaces": {}}
-    if root is not None and root.is_dir():
-        for ns in sorted(p for p in root.iterdir() if p.is_dir()):
-            files = list(ns.rglob("*.pickle"))
-            out["namespaces"][ns.name] = (len(files), sum(f.stat().st_size for f in files))
+    if root is not None:
+        for ns in sorted(_namespaces(root)):
+            count = size = 0
+            for f in ns.rglob("*.pickle"):
+                try:
+                    size += f.stat().st_size
+                    count += 1
+                except OSError:  # removed meanwhile
+                    pass
+            out["namespaces"][ns.name] = (count, size)
     return out
 
 
 def clear() -> int:
-    """Remove every stored entry (all namespaces); returns how many there were.
+    """Remove every stored entry (all namespaces; nothing else in the directory); returns how many there were.
 
     Raises
     ------
@@ -173,8 +248,8 @@ def clear() -> int:
     if root is None:
         raise ValueError("the derivation cache is off (GYROLAB_CACHE=off): nothing to clear")
     n = sum(count for count, _ in summary()["namespaces"].values())
-    if root.is_dir():
-        shutil.rmtree(root)
+    for ns in _namespaces(root):
+        shutil.rmtree(ns, ignore_errors=True)
     return n
 
 
@@ -192,11 +267,11 @@ def disk_cached(func):
 
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
-        root = cache_dir()
-        if root is None:
-            return func(*args, **kwargs)
-        for value in (*args, *kwargs.values()):
+        for value in (*args, *kwargs.values()):  # also with the cache off: the tests run that way
             _check_key_part(value, name)
+        root = cache_dir()
+        if root is None or not _code_unchanged():
+            return func(*args, **kwargs)
         key = repr((args, sorted(kwargs.items())))
         namespace = code_digest()[:20]
         path = root / namespace / name / (hashlib.sha256(key.encode()).hexdigest()[:32] + ".pickle")
@@ -204,8 +279,9 @@ def disk_cached(func):
         if found:
             return value
         value = func(*args, **kwargs)
-        _store(path, key, value, name)
-        _prune(root, namespace)
+        if _code_unchanged(every=0.0):  # never file a result under a namespace that does not name its code
+            _store(path, key, value, name)
+            _prune(root, namespace)
         return value
 
     wrapper.uncached = func

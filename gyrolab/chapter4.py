@@ -237,8 +237,9 @@ class ChangeTask:
             for p in self.planets:
                 values.update(planet_symbol_values(get_planet(p)))
         given = set()
+        registered = any(t is self for t in CHANGE_TASKS)  # the book's own task: its ratios are kept on disk
         for index, ch in enumerate(self.changes):
-            ratio = _task_change_ratio(self.id, index)
+            ratio = _task_change_ratio(self.id, index) if registered else change_ratio(ch, self.scale, self.planets)
             for s in sorted(ratio.free_symbols, key=str):
                 if s.name not in given:
                     what, q, unit = values[s]
@@ -263,8 +264,17 @@ class ChangeTask:
 
 @disk_cached
 def _task_change_ratio(task_id: str, index: int) -> sp.Expr:
-    """:func:`change_ratio` of change ``index`` of the qualitative task ``task_id`` (kept on disk: simplify is slow)."""
-    task = next(t for t in CHANGE_TASKS if t.id == task_id)
+    """:func:`change_ratio` of change ``index`` of the book's qualitative task ``task_id`` (kept on disk: simplify is slow).
+
+    Raises
+    ------
+    KeyError
+        If no qualitative task has that id, or it has no change ``index``.
+    """
+    tasks = {t.id: t for t in CHANGE_TASKS}
+    if task_id not in tasks or not 0 <= index < len(tasks[task_id].changes):
+        raise KeyError(f"no change {index!r} of a qualitative task {task_id!r}; tasks: {', '.join(tasks)}")
+    task = tasks[task_id]
     return change_ratio(task.changes[index], task.scale, task.planets)
 
 

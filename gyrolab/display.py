@@ -298,7 +298,8 @@ class CachedMarkdownView:
     """Base of a view of a task's own (cached) solution whose Markdown — hundreds of typeset elements in a
     listing of every variant — is kept on disk too (:mod:`gyrolab.cache`).  A subclass writes ``_markdown()``
     and, if it takes more than (task, solution), returns those extra simple arguments from ``_options()``.
-    A solution the task did not produce itself is typeset afresh.
+    Anything else — a solution the registered task did not produce itself, a modified copy of a task, a view
+    class defined outside gyrolab — is typeset afresh.
     """
 
     def __init_subclass__(cls, **kwargs):
@@ -315,10 +316,22 @@ class CachedMarkdownView:
         raise NotImplementedError
 
     def _repr_markdown_(self) -> str:
-        if self.solution is self.task.solve(self.solution.variant):
+        if self._is_the_books_own():
             name = f"{type(self).__module__}.{type(self).__qualname__}"
             return _view_markdown(name, self.task.id, self.solution.variant, self._options())
         return self._markdown()
+
+    def _is_the_books_own(self) -> bool:
+        """A gyrolab view (whose code the cache's key covers) of the registered task's own cached solution."""
+        from .tasks import get_task
+
+        if not type(self).__module__.startswith("gyrolab.") or self.solution.task_id != self.task.id:
+            return False
+        try:
+            task = get_task(self.task.id)
+        except ValueError:
+            return False
+        return task is self.task and self.solution.variant in task.variants and self.solution is task.solve(self.solution.variant)
 
 
 @lru_cache(maxsize=None)

@@ -293,7 +293,7 @@ class RotationSequence:
 
 # Derivations shared by every caller of a sequence: computed once per (axes, angles, …) and handed out as
 # mutable copies, so a caller that edits its matrix cannot change anyone else's.
-@lru_cache(maxsize=None)
+@lru_cache(maxsize=4096)  # bounded: pictures pass numeric angles, a new key per redraw
 def _dcm_between(axes: tuple, angles: tuple, i: int, j: int) -> sp.ImmutableMatrix:
     m = sp.eye(3)
     for axis, angle in zip(axes[i:j], angles[i:j]):
@@ -301,7 +301,7 @@ def _dcm_between(axes: tuple, angles: tuple, i: int, j: int) -> sp.ImmutableMatr
     return sp.ImmutableMatrix(m)
 
 
-@lru_cache(maxsize=None)
+@lru_cache(maxsize=1024)
 def _angular_velocity(axes: tuple, angles: tuple, frame: int, t, of: int) -> sp.ImmutableMatrix:
     q = tuple(sp.Function(str(a))(t) for a in angles)
     omega = sp.zeros(3, 1)

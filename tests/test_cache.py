@@ -69,7 +69,7 @@ def test_off_switch_computes_every_time_and_writes_nothing(tmp_path, monkeypatch
 
 def test_bad_switch_value(monkeypatch):
     monkeypatch.setenv("GYROLAB_CACHE", "maybe")
-    with pytest.raises(ValueError, match="GYROLAB_CACHE must be 'on' or 'off', got 'maybe'"):
+    with pytest.raises(ValueError, match=r"GYROLAB_CACHE must be 'on' or 'off' \(or 1/0, true/false, yes/no\), got 'maybe'"):
         cache.cache_dir()
 
 
@@ -187,3 +187,77 @@ def test_a_cached_derivation_comes_back_unchanged(cache_on, name):
     _, stored = pickle.loads(entry.read_bytes())
     assert _first_difference(fresh, stored) is None, _first_difference(fresh, stored)
     assert _first_difference(fresh, func(*args)) is None  # and the call that reads it
+
+
+# --- found in review ------------------------------------------------------------------------------------------
+def test_prune_and_clear_touch_only_namespaces(cache_on, monkeypatch):
+    for other in ("notebooks", "homework", "old"):
+        (cache_on / other).mkdir()
+        (cache_on / other / "keep.txt").write_text("not ours")
+    derive, _ = _counting()
+    for k in range(cache.KEPT_NAMESPACES + 2):
+        monkeypatch.setattr(cache, "code_digest", lambda k=k: f"{k:02d}" * 32)
+        monkeypatch.setattr(cache, "_pruned", set())
+        derive(k)
+    assert cache.clear() == cache.KEPT_NAMESPACES
+    assert sorted(p.name for p in cache_on.iterdir()) == ["homework", "notebooks", "old"]
+    assert all((cache_on / d / "keep.txt").exists() for d in ("homework", "notebooks", "old"))
+
+
+def test_files_changed_after_import_turn_the_cache_off_for_the_process(cache_on, monkeypatch):
+    monkeypatch.setattr(cache, "_STAMP_AT_IMPORT", (("edited", 0, 0),))
+    monkeypatch.setattr(cache, "_changed_since_import", False)
+    monkeypatch.setattr(cache, "_last_check", [0.0])
+    derive, calls = _counting()
+    derive(5), derive(5)
+    assert len(calls) == 2 and not list(cache_on.rglob("*.pickle"))
+
+
+@pytest.mark.parametrize("value,on", [("off", False), ("0", False), ("False", False), ("no", False), ("on", True), ("1", True), ("", True)])
+def test_switch_spellings(monkeypatch, value, on):
+    monkeypatch.setenv("GYROLAB_CACHE", value)
+    assert (cache.cache_dir() is not None) is on
+
+
+def test_home_in_the_cache_directory_is_expanded(monkeypatch, tmp_path):
+    monkeypatch.setenv("GYROLAB_CACHE", "on")
+    monkeypatch.setenv("HOME", str(tmp_path))
+    monkeypatch.setenv("GYROLAB_CACHE_DIR", "~/gl-cache")
+    assert cache.cache_dir() == tmp_path / "gl-cache"
+
+
+def test_unstable_arguments_are_refused_with_the_cache_off_too(monkeypatch):
+    import numpy as np
+
+    monkeypatch.setenv("GYROLAB_CACHE", "off")
+    derive, calls = _counting()
+    with pytest.raises(TypeError, match="got int64"):
+        derive(np.int64(3))
+    assert calls == []
+
+
+def test_a_modified_copy_of_a_qualitative_task_uses_its_own_data():
+    import dataclasses
+
+    from gyrolab.chapter4 import CHANGE_TASKS, _task_change_ratio, change_ratio
+
+    task = next(t for t in CHANGE_TASKS if t.scale)
+    copy = dataclasses.replace(task, scale={k: 3 * v for k, v in task.scale.items()})
+    solution = copy.solve()
+    for ch in copy.changes:
+        expected = float(change_ratio(ch, copy.scale, copy.planets).evalf())
+        assert float(solution.results[ch.result].magnitude) == pytest.approx(expected)
+    with pytest.raises(KeyError, match="no change 99 of a qualitative task"):
+        _task_change_ratio.uncached(task.id, 99)
+
+
+def test_a_view_class_outside_gyrolab_is_typeset_afresh():
+    from gyrolab import get_task
+    from gyrolab.rotation_views import DcmView
+
+    class Mine(DcmView):
+        def _markdown(self):
+            return "mine: " + super()._markdown()[:10]
+
+    task = get_task("2.1")
+    assert Mine(task, task.solve("2"))._repr_markdown_().startswith("mine: ")

@@ -175,7 +175,7 @@ def test_cache_shows_clears_and_reports_off(capsys, tmp_path, monkeypatch):
     assert code == 0 and "1 entries" in out and "← this code" in out
     code, out, _ = run(capsys, "cache", "--clear")
     assert code == 0 and out.startswith("removed 1 stored derivations")
-    assert not (tmp_path / "c").exists()
+    assert not list((tmp_path / "c").rglob("*.pickle"))
     monkeypatch.setenv("GYROLAB_CACHE", "off")
     code, out, _ = run(capsys, "cache")
     assert code == 0 and "off" in out
