@@ -54,19 +54,20 @@ def notebook_ratios(repeat: int, names: list[str] | None = None) -> None:
                 notebook = nbformat.read(path, as_version=4)
                 imports = next(c.source for c in notebook.cells if c.cell_type == "code")
                 floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(imports)])
+                def empty_cache():
+                    os.environ["GYROLAB_CACHE_DIR"] = tempfile.mkdtemp(dir=scratch)
+
                 cells = []
                 for mode in ("cold", "warm"):
-                    warm_dir = tempfile.mkdtemp(dir=scratch)
+                    before_each_run = empty_cache if mode == "cold" else (lambda: None)
                     if mode == "warm":
-                        os.environ["GYROLAB_CACHE_DIR"] = warm_dir
+                        empty_cache()
                         run_notebook(nbformat.read(path, as_version=4))  # fills the cache, untimed
                     pairs = []
                     for _ in range(repeat):
-                        if mode == "cold":
-                            os.environ["GYROLAB_CACHE_DIR"] = tempfile.mkdtemp(dir=scratch)
+                        before_each_run()
                         floor = run_notebook(nbformat.from_dict(floor_nb))
-                        if mode == "cold":
-                            os.environ["GYROLAB_CACHE_DIR"] = tempfile.mkdtemp(dir=scratch)
+                        before_each_run()
                         pairs.append((run_notebook(nbformat.read(path, as_version=4)), floor))
                     ratio = statistics.median(t / f for t, f in pairs)
                     t_med, f_med = statistics.median(t for t, _ in pairs), statistics.median(f for _, f in pairs)

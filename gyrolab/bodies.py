@@ -306,6 +306,7 @@ class BodySystem:
         zero = sp.zeros(3, 1)
         self.pole_velocity = sp.Matrix(pole_velocity) if pole_velocity is not None else zero
         self.pole_acceleration = sp.Matrix(pole_acceleration) if pole_acceleration is not None else zero
+        self._pieces_memo: dict = {}  # body name → its ω, ρ_C, v_O, I_O (see _pieces)
         names = [b.name for b in self.bodies]
         if len(set(names)) != len(names):
             raise ValueError(f"body names must be distinct, got {names}")
@@ -372,7 +373,7 @@ class BodySystem:
 
     def _pieces(self, b):
         """ω, ρ_C, v_O and I_O of one body on its natural frame (formed once per body, handed out as copies)."""
-        memo = self.__dict__.setdefault("_pieces_memo", {})
+        memo = self._pieces_memo
         if b.name not in memo:
             home = self.natural_frame(b)
             rho = self.to_frame(b.center_of_mass, b.frame, home)

@@ -11,6 +11,8 @@ True
 """
 from __future__ import annotations
 
+import re
+
 import numpy as np
 from matplotlib.figure import Figure
 
@@ -143,8 +145,6 @@ def text_label(latex_name: str) -> str:
     >>> text_label(r"\xi_1"), text_label(r"\vartheta"), text_label("x_c")
     ('ξ₁', 'ϑ', '$x_c$')
     """
-    import re
-
     from .display import plain_symbol
 
     plain = re.sub(r"_\{?(\d+)\}?", lambda m: m.group(1).translate(_SUBSCRIPT), plain_symbol(latex_name))
