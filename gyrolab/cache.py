@@ -1,15 +1,17 @@
 """Derivations remembered on disk between sessions, addressed by gyrolab's own code.
 
-The symbolic derivations of chapters 3 and 4 and the formula sheet, and the simulation sweeps, take seconds;
+The symbolic derivations of chapters 3 and 4 and the formula sheet, the simulation sweeps and the book's
+figures take seconds;
 their results depend only on their arguments and on gyrolab itself.  :func:`disk_cached` stores such a result
 (pickled) the first time it is computed and reads it back in later sessions — a notebook run again, the next
 chapter that needs the same equations, the book build after the tests.
 
 * **Invalidation by content.**  Entries live under a *namespace*: the SHA-256 of every file of the gyrolab
-  package (code and data) as imported, and of the versions of Python, sympy, numpy, scipy and pint.  Any
-  change to any of them starts a new, empty namespace; nothing is ever read that an older code computed.  If
-  the files change while a process runs, the cache stands aside in that process.  Only the three most recent
-  namespaces are kept; nothing but namespace directories (20 hex digits) is ever removed.
+  package (code and data) as imported, and of the versions of Python, sympy, numpy, scipy, pint, matplotlib
+  and Pillow (figures are kept as PNGs, :mod:`gyrolab.figures`).  Any change to any of them starts a new,
+  empty namespace; nothing is ever read that an older code computed.  If the files change while a process
+  runs, the cache stands aside in that process.  Only the three most recent namespaces are kept; nothing but
+  namespace directories (20 hex digits) is ever removed.
 * **Where.**  ``$GYROLAB_CACHE_DIR``, else ``$XDG_CACHE_HOME/gyrolab``, else ``~/.cache/gyrolab``.
 * **Off switch.**  ``GYROLAB_CACHE=off`` computes everything afresh and writes nothing; the test suite runs
   that way, so every test and every notebook under test exercises the derivations themselves.
@@ -56,7 +58,7 @@ import time
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["disk_cached", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
+__all__ = ["disk_cached", "is_simple_key", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
 
 log = logging.getLogger(__name__)
 
@@ -114,7 +116,7 @@ def _digest() -> str:
         h.update(str(path.relative_to(_PACKAGE)).encode())
         h.update(path.read_bytes())
     h.update(sys.version.encode())
-    for dist in ("sympy", "numpy", "scipy", "pint"):
+    for dist in ("sympy", "numpy", "scipy", "pint", "matplotlib", "pillow"):
         h.update(f"{dist}={metadata.version(dist)}".encode())
     return h.hexdigest()
 
@@ -129,7 +131,7 @@ _changed_since_import = False
 
 def code_digest() -> str:
     """SHA-256 of the gyrolab package's files (paths and contents) when it was imported, and of the versions of
-    Python, sympy, numpy, scipy and pint."""
+    Python, sympy, numpy, scipy, pint, matplotlib and Pillow."""
     return _DIGEST_AT_IMPORT
 
 
@@ -149,11 +151,15 @@ def _code_unchanged(every: float = 1.0) -> bool:
     return not _changed_since_import
 
 
-def _check_key_part(value, where: str) -> None:
+def is_simple_key(value) -> bool:
+    """Whether ``value`` may be part of a cache key: str, int, float, bool, None or a tuple of them."""
     if isinstance(value, tuple):
-        for item in value:
-            _check_key_part(item, where)
-    elif not isinstance(value, _SIMPLE):
+        return all(is_simple_key(item) for item in value)
+    return isinstance(value, _SIMPLE)
+
+
+def _check_key_part(value, where: str) -> None:
+    if not is_simple_key(value):
         raise TypeError(f"{where}: a disk-cached argument must be str, int, float, bool, None or a tuple of them, "
                         f"got {type(value).__name__} {value!r}")
 

@@ -23,7 +23,7 @@ from functools import lru_cache, partial
 import sympy as sp
 
 from .cache import disk_cached
-from .display import CachedMarkdownView
+from .display import CachedView
 from .rotation_views import sequence_latex
 from .rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
 from .task import Solution, Task, symbolic_solver
@@ -109,7 +109,7 @@ def _vector_latex(vector, names) -> str:
     return rf"\begin{{aligned}} {rows} \end{{aligned}}"
 
 
-class BodyQuantitiesView(CachedMarkdownView):
+class BodyQuantitiesView(CachedView):
     """Tasks 3.1–3.3: momentum and angular momentum projections, kinetic (and potential) energy."""
 
     def _markdown(self) -> str:
@@ -140,14 +140,14 @@ class BodyQuantitiesView(CachedMarkdownView):
             lines.append("")
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         from .bodies import dotted
 
         s = self.solution.symbolic
         return f"Задача {self.task.id}, варіант {self.solution.variant}: T = {sp.sstr(dotted(s['T']))}"
 
 
-class EquationsView(CachedMarkdownView):
+class EquationsView(CachedView):
     """Tasks 3.4–3.6: the equations by each method (derivations collapsed except the first), and whether they agree."""
 
     def __init__(self, task: Task, solution: Solution, derivations: bool = True):
@@ -175,7 +175,7 @@ class EquationsView(CachedMarkdownView):
         lines.append("- розмірність кожного члена кожного рівняння перевірено системою одиниць: Н·м")
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         s = self.solution.symbolic
         return f"Задача {self.task.id}, варіант {self.solution.variant}: " + ", ".join(f"{k}: {v}" for k, v in s["agree"].items())
 

@@ -294,12 +294,15 @@ class ResultsTable:
 _CACHED_VIEWS: dict = {}
 
 
-class CachedMarkdownView:
-    """Base of a view of a task's own (cached) solution whose Markdown — hundreds of typeset elements in a
-    listing of every variant — is kept on disk too (:mod:`gyrolab.cache`).  A subclass writes ``_markdown()``
-    and, if it takes more than (task, solution), returns those extra simple arguments from ``_options()``.
-    Anything else — a solution the registered task did not produce itself, a modified copy of a task, a view
-    class defined outside gyrolab — is typeset afresh.
+class CachedView:
+    """Base of a view whose typesetting — hundreds of typeset elements in a listing of every variant — is kept on
+    disk (:mod:`gyrolab.cache`): its Markdown and its plain text alike.
+
+    A subclass writes ``_markdown()`` and ``_text()`` (its ``repr``) and, if it takes more than
+    (task, solution), returns those extra simple arguments from ``_options()``.  A view of a whole task (every
+    variant at once) takes (task) and sets ``solution`` to ``None``.  Only a gyrolab view of the registered task
+    — and of that task's own solution — is kept; anything else (a solution built by hand, a modified copy of a
+    task, a view class defined outside gyrolab) is typeset afresh.
     """
 
     def __init_subclass__(cls, **kwargs):
@@ -315,29 +318,38 @@ class CachedMarkdownView:
     def _markdown(self) -> str:
         raise NotImplementedError
 
+    def _text(self) -> str:
+        raise NotImplementedError
+
     def _repr_markdown_(self) -> str:
+        return self._rendered("markdown")
+
+    def __repr__(self) -> str:
+        return self._rendered("text")
+
+    def _rendered(self, kind: str) -> str:
         if self._is_the_books_own():
             name = f"{type(self).__module__}.{type(self).__qualname__}"
-            return _view_markdown(name, self.task.id, self.solution.variant, self._options())
-        return self._markdown()
+            variant = None if self.solution is None else self.solution.variant
+            return _view_rendering(name, self.task.id, variant, self._options(), kind)
+        return self._markdown() if kind == "markdown" else self._text()
 
     def _is_the_books_own(self) -> bool:
-        """A gyrolab view (whose code the cache's key covers) of the registered task's own cached solution."""
-        from .tasks import get_task
+        """A gyrolab view (whose code the cache's key covers) of the registered task or its own solution."""
+        from .tasks import is_registered_solution, is_registered_task
 
-        if not type(self).__module__.startswith("gyrolab.") or self.solution.task_id != self.task.id:
+        if not type(self).__module__.startswith("gyrolab."):
             return False
-        try:
-            task = get_task(self.task.id)
-        except ValueError:
-            return False
-        return task is self.task and self.solution.variant in task.variants and self.solution is task.solve(self.solution.variant)
+        return is_registered_task(self.task) if self.solution is None else is_registered_solution(self.task, self.solution)
 
 
 @lru_cache(maxsize=None)
 @disk_cached
-def _view_markdown(view: str, task_id: str, variant: str, options: tuple = ()) -> str:
+def _view_rendering(view: str, task_id: str, variant: str | None, options: tuple, kind: str) -> str:
+    """``kind`` ("markdown" or "text") of the view class named ``view`` for the task's variant (None: the task)."""
     from .tasks import get_task
 
     task = get_task(task_id)
-    return _CACHED_VIEWS[view](task, task.solve(variant), *options)._markdown()
+    cls = _CACHED_VIEWS[view]
+    shown = cls(task, *options) if variant is None else cls(task, task.solve(variant), *options)
+    return shown._markdown() if kind == "markdown" else shown._text()

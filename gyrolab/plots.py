@@ -17,6 +17,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .chapter1 import low_orbit_period, low_orbit_period_from_density, solve_rolling
+from .figures import figure_function
 from .planets import all_planets, gravitational_constant
 from .units import Q_, superscript
 
@@ -60,6 +61,7 @@ def label_planets_on_density_axis(ax, planets, rho, values, grid, highlight: str
     ax.set_xlabel("середня густина ρ, кг/м³")
 
 
+@figure_function
 def low_orbit_period_vs_density(highlight: str | None = None, source: str = "practicum") -> Figure:
     """Low-orbit period of every planet against its mean density, with the law T_c = √(3π/(γρ)).
 
@@ -95,6 +97,7 @@ def low_orbit_period_vs_density(highlight: str | None = None, source: str = "pra
     return fig
 
 
+@figure_function
 def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
     """Kinetic energy of tasks 1.3–1.5 split into translation and rotation, as fractions of the total."""
     from .chapter1 import _rolling_data
@@ -124,6 +127,7 @@ def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
     return fig
 
 
+@figure_function
 def planet_on_density_plot(task, solution) -> Figure:
     """Renderer for a planet picker: the low-orbit plot with the chosen planet marked."""
     return low_orbit_period_vs_density(highlight=solution.variant)
@@ -189,6 +193,7 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -
     ax.set_title(f"вертикаль — {text_label(names[0][vertical - 1])}", fontsize=9)
 
 
+@figure_function
 def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0), names=None) -> Figure:
     """The frames of a rotation sequence in 3D — S (black), T and K (dashed), P (red) — one panel per
     vertical-axis option of Table 2.1 (ξ, η or ζ up).
@@ -211,6 +216,7 @@ def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0
     return fig
 
 
+@figure_function
 def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, periods: float = 3.0) -> Figure:
     """Apex of the main axis from the approximate theory (2.18)–(2.21), angles in arcseconds.
 
@@ -236,6 +242,7 @@ def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, peri
     return fig
 
 
+@figure_function
 def step_nutation_plot(task, solution) -> Figure:
     """Renderer for the 2.13 picker: the apex trace for the chosen variant."""
     r = solution.results
@@ -244,11 +251,13 @@ def step_nutation_plot(task, solution) -> Figure:
     return fig
 
 
+@figure_function
 def rotation_picture_for(task, solution) -> Figure:
     """Renderer for the 2.1/2.3 pickers: the chosen sequence with each vertical-axis option of Table 2.1."""
     return rotation_picture(solution.symbolic["sequence"])
 
 
+@figure_function
 def gimbal_picture(task, solution) -> Figure:
     """Renderer for the 2.5 picker: the gimbal chain with the base axis of the chosen variant (Table 2.4) up."""
     from .rotations import GIMBAL_AXIS_NAMES
@@ -256,6 +265,7 @@ def gimbal_picture(task, solution) -> Figure:
     return rotation_picture(solution.symbolic["sequence"], verticals=(solution.symbolic["vertical"],), names=GIMBAL_AXIS_NAMES)
 
 
+@figure_function
 def impulse_nutation_plot(task, solution) -> Figure:
     """Renderer for the 2.12 picker: after an impulse the apex circles the new angular momentum (2.18)–(2.19)."""
     r = solution.results

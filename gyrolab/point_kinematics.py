@@ -23,6 +23,7 @@ from functools import lru_cache
 import sympy as sp
 
 from .cache import disk_cached
+from .display import CachedView
 from .rotations import elementary_dcm, matrix_trig_zero, parse_axis
 from .tables import read_table
 from .task import Solution, Task, symbolic_solver
@@ -94,14 +95,17 @@ def methods_agree(variant: str) -> bool:
     )
 
 
-class PointKinematicsTable:
+class PointKinematicsTable(CachedView):
     """All variants of task 2.7: r, v and w in the body axes (the rule (2.11)); the static book's listing."""
 
     def __init__(self, task):
-        self.task = task
-        self.solutions = [task.solve(v) for v in task.variants]
+        super().__init__(task, None)
 
-    def _repr_markdown_(self) -> str:
+    @property
+    def solutions(self) -> list:
+        return [self.task.solve(v) for v in self.task.variants]
+
+    def _markdown(self) -> str:
         vec = lambda m: ",\\ ".join(sp.latex(e) for e in m)  # noqa: E731
         lines = ["| варіант | $\\boldsymbol\\omega$ | $\\mathbf r$ | $\\mathbf v$ | $\\mathbf w$ |", "|---|---|---|---|---|"]
         for s in self.solutions:
@@ -111,17 +115,14 @@ class PointKinematicsTable:
             )
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         return "\n".join(f"{s.variant}: v = {sp.sstr(list(s.symbolic['velocity']))}" for s in self.solutions)
 
 
-class PointKinematicsView:
+class PointKinematicsView(CachedView):
     """Task 2.7 for one variant: the point's motion, the formulas, and the projections with their parts."""
 
-    def __init__(self, task, solution):
-        self.task, self.solution = task, solution
-
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         s = self.solution.symbolic
         vec = lambda m: r"\begin{pmatrix}" + r" \\ ".join(sp.latex(sp.factor(e)) for e in m) + r"\end{pmatrix}"  # noqa: E731
         lines = [
@@ -139,7 +140,7 @@ class PointKinematicsView:
         ]
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         s = self.solution.symbolic
         return f"Задача 2.7, варіант {self.solution.variant}: v = {sp.sstr(list(s['velocity']))}, w = {sp.sstr(list(s['acceleration']))}"
 

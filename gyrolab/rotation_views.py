@@ -33,7 +33,7 @@ from .rotations import (
     matrix_trig_zero,
     trig_zeros,
 )
-from .display import CachedMarkdownView
+from .display import CachedView
 from .task import Quantity, Solution, Task, symbolic_solver
 
 __all__ = ["TASKS", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison", "sequence_latex", "dcm_table_latex"]
@@ -99,7 +99,7 @@ def _labels(table) -> dict:
     return {str(v): f"{v}: {a} → {b} → {c}" for v, (a, b, c) in table.items()}
 
 
-class DcmView(CachedMarkdownView):
+class DcmView(CachedView):
     """Task 2.1 for one sequence: the elementary matrices, their product, and the spherical method element by element."""
 
     def _markdown(self) -> str:
@@ -129,7 +129,7 @@ class DcmView(CachedMarkdownView):
         ]
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         seq = self.solution.symbolic["sequence"]
         return f"Задача {self.solution.task_id}, варіант {self.solution.variant} ({seq.label}): A_SP = {sp.sstr(self.solution.symbolic['dcm'].tolist())}"
 
@@ -142,7 +142,7 @@ def _dotted(expr):
     return expr.xreplace(funcs)
 
 
-class AngularVelocityView(CachedMarkdownView):
+class AngularVelocityView(CachedView):
     """Task 2.2 for one sequence: ω projected on S, on the second intermediate frame K and on P."""
 
     def _markdown(self) -> str:
@@ -154,7 +154,7 @@ class AngularVelocityView(CachedMarkdownView):
             lines += [f"На осі системи {FRAME_NAMES[frame]}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         om = self.solution.symbolic["omega"]
         return f"Задача {self.solution.task_id}, варіант {self.solution.variant}: ω_P = {sp.sstr(list(om[3]))}"
 
@@ -193,7 +193,7 @@ def _solve_gimbal_rates(variant: str) -> Solution:
     return Solution("2.6", variant, (), (), {}, {}, {"sequence": seq, "rates": rates})
 
 
-class GimbalRatesView(CachedMarkdownView):
+class GimbalRatesView(CachedView):
     """Task 2.6: the angular velocities of the outer gimbal, the inner gimbal and the rotor."""
 
     def _markdown(self) -> str:
@@ -209,7 +209,7 @@ class GimbalRatesView(CachedMarkdownView):
             lines += [f"Кутова швидкість {title}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         return "; ".join(f"{t}: {sp.sstr(list(w))}" for t, (w, _) in self.solution.symbolic["rates"].items())
 
 

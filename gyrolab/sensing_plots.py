@@ -14,6 +14,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from . import sensing as S
+from .figures import figure_function
 from .planets import all_planets, gravitational_constant
 from .plots import decade_label, label_planets_on_density_axis
 from .units import Q_
@@ -37,6 +38,7 @@ def _decade_ticks(ax, which: str, values) -> None:
     (ax.set_xticks if which == "x" else ax.set_yticks)(10.0**exps, labels)
 
 
+@figure_function
 def gyropendulum_frequencies_vs_spin(J, J_e, m, l, g_pl, n_mark=None, title: str = "") -> Figure:
     """Both frequencies of a gyropendulum against the spin rate: exact (solid) and (4.2)/(4.3) (dashed).
 
@@ -79,6 +81,7 @@ def gyropendulum_frequencies_vs_spin(J, J_e, m, l, g_pl, n_mark=None, title: str
     return fig
 
 
+@figure_function
 def gyropendulum_frequencies_plot(task, solution) -> Figure:
     """Renderer for the 4.1 picker: the variant's gyropendulum across spin rates."""
     v = {g.symbol: g.value for g in solution.given}
@@ -87,6 +90,7 @@ def gyropendulum_frequencies_plot(task, solution) -> Figure:
     )
 
 
+@figure_function
 def compass_velocity_error_plot(planet_id: str = "earth", speeds_kmh=(10, 20, 40, 60)) -> Figure:
     """The gyrocompass's velocity error (4.16) against latitude, for several northward speeds."""
     from .chapter4 import planet_angular_rate
@@ -111,6 +115,7 @@ def compass_velocity_error_plot(planet_id: str = "earth", speeds_kmh=(10, 20, 40
     return fig
 
 
+@figure_function
 def schuler_period_vs_density() -> Figure:
     """Schuler period of every planet from its g and R, against its mean density, with (4.21) as printed and corrected."""
     planets = all_planets()
@@ -133,6 +138,7 @@ def schuler_period_vs_density() -> Figure:
     return fig
 
 
+@figure_function
 def gimbal_impact_plot(A: float = 3.0, J3: float = 1.0) -> Figure:
     """4.20*: the apex trace (α, β) in units of S/H after the same impulse about the outer and the inner axis.
 

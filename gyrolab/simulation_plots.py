@@ -31,6 +31,7 @@ from matplotlib.figure import Figure
 from . import simulation as sim
 from .cache import disk_cached
 from .chapter2 import impulse_nutation_amplitude, nutation_frequency, precession_rate
+from .figures import figure_function
 from .plots import decade_label, nutation_trace
 from .units import Q_
 
@@ -143,6 +144,7 @@ def _draw_step(ax, J, J_e, spin, moment, periods=3.0) -> dict:
     return {"step": run}
 
 
+@figure_function
 def impulse_apex_figure(J: float, J_e: float, spin: float, impulse: float, *, duration: float = 0.0, periods: float = 2.0) -> Figure:
     """The apex after an impulse S (N·m·s): approximate circle, the simulated kick and (``duration`` > 0) the pulse.
 
@@ -156,6 +158,7 @@ def impulse_apex_figure(J: float, J_e: float, spin: float, impulse: float, *, du
     return fig
 
 
+@figure_function
 def step_apex_figure(J: float, J_e: float, spin: float, moment: float, *, periods: float = 3.0) -> Figure:
     """The apex under a suddenly applied moment M (N·m): approximate cycloid and the simulation."""
     fig, (ax,) = _axes()
@@ -165,6 +168,7 @@ def step_apex_figure(J: float, J_e: float, spin: float, moment: float, *, period
     return fig
 
 
+@figure_function
 def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: float = DEFAULT_ROTOR[0], J_e: float = DEFAULT_ROTOR[1]) -> Figure:
     """For sliders: the apex after an impulse (left) and under a step moment (right), simulated and approximate.
 
@@ -187,6 +191,7 @@ def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: floa
     return fig
 
 
+@figure_function
 def nutation_comparison_plot(task, solution) -> Figure:
     """Renderer for the 2.12 / 2.13 pickers: the variant's apex, simulated over the approximate trace."""
     res = solution.results
@@ -316,6 +321,7 @@ def _plain_log_ticks(ax) -> None:
         limiter(lim)
 
 
+@figure_function
 def formula_error_plot(kind: str, **options) -> Figure:
     """|simulated / formula − 1| across a parameter range for one family of formulas, with the validity condition.
 

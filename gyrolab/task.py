@@ -19,7 +19,7 @@ ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, eart
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Callable, Mapping
 
@@ -243,6 +243,7 @@ class Task:
     solver: Callable[..., Solution]
     quantities: tuple[Quantity, ...]
     answers: AnswerTable | None = None
+    _solutions: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @property
     def chapter(self) -> int:
@@ -261,8 +262,17 @@ class Task:
         raise ValueError(f"task {self.id} has no variant {variant!r}; choose one of: {', '.join(self.variants)}")
 
     def solve(self, variant, overrides: Mapping[str, pint.Quantity] | None = None) -> Solution:
-        """Worked solution of one variant; ``overrides`` replace given data by symbol (used by errata)."""
-        return self.solver(self.check_variant(variant), overrides)
+        """Worked solution of one variant; ``overrides`` replace given data by symbol (used by errata).
+
+        A variant's own solution (no overrides) is solved once per task object and the same object returned
+        afterwards: views and figures of it may then be kept on disk (:func:`gyrolab.tasks.is_registered_solution`).
+        """
+        key = self.check_variant(variant)
+        if overrides:
+            return self.solver(key, overrides)
+        if key not in self._solutions:
+            self._solutions[key] = self.solver(key, None)
+        return self._solutions[key]
 
     def quantity(self, name: str) -> Quantity:
         for q in self.quantities:

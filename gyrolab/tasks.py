@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from .task import Task
 
-__all__ = ["get_task", "all_tasks"]
+__all__ = ["get_task", "all_tasks", "is_registered_task", "is_registered_solution"]
 
 
 def _registry() -> dict[str, Task]:
@@ -35,3 +35,25 @@ def get_task(task_id) -> Task:
     if key not in registry:
         raise ValueError(f"unknown task {task_id!r}; known: {', '.join(registry)}")
     return registry[key]
+
+
+def is_registered_solution(task: Task, solution) -> bool:
+    """Whether ``solution`` is what the registered task ``task`` itself returns for its variant — the only
+    solutions whose renderings may be kept on disk under (task id, variant) (a modified copy of a task, or a
+    solution built by hand, is rendered afresh).
+
+    >>> task = get_task("2.5")
+    >>> is_registered_solution(task, task.solve("3")), is_registered_solution(task, get_task("2.6").solve("3"))
+    (True, False)
+    """
+    if solution.task_id != task.id or not is_registered_task(task):
+        return False
+    return solution.variant in task.variants and solution is task.solve(solution.variant)
+
+
+def is_registered_task(task: Task) -> bool:
+    """Whether ``task`` is the registry's own task object (not a modified copy of it, nor a task made by hand)."""
+    try:
+        return get_task(task.id) is task
+    except ValueError:
+        return False

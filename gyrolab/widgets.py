@@ -19,7 +19,6 @@ Examples
 from __future__ import annotations
 
 import html
-import io
 import time
 from typing import Callable
 
@@ -27,6 +26,7 @@ import ipywidgets as widgets
 from IPython.display import HTML, Image
 
 from .display import SolutionView
+from .figures import figure_image, is_figure_function, png_of, task_figure_image
 from .task import Solution, Task
 
 __all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
@@ -41,10 +41,10 @@ def show_error(output, exc: Exception) -> None:
 
 
 def _render_into(owner, make: Callable) -> None:
-    """Show ``make()`` in ``owner.output`` and time it; on an exception record it, show it and re-raise."""
+    """Show ``make()`` (a displayable) in ``owner.output`` and time it; on an exception record it, show it and re-raise."""
     start = time.perf_counter()
     try:
-        content = _displayable(make())
+        content = make()
     except Exception as exc:
         owner.error = exc
         show_error(owner.output, exc)
@@ -93,7 +93,13 @@ class VariantPicker:
 
     def show(self, variant) -> None:
         """Solve and render ``variant`` into the output area; errors are displayed and re-raised."""
-        _render_into(self, lambda: self.render(self.task, self.task.solve(variant)))
+        _render_into(self, lambda: self._rendered(variant))
+
+    def _rendered(self, variant):
+        solution = self.task.solve(variant)
+        if is_figure_function(self.render):  # the book's own figures may come from the cache as PNGs
+            return task_figure_image(self.render, self.task, solution)
+        return _displayable(self.render(self.task, solution))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         """The live widget for Jupyter, plus a static rendering of the shown variant.
@@ -130,9 +136,7 @@ def _displayable(content):
     from matplotlib.figure import Figure
 
     if isinstance(content, Figure):
-        buffer = io.BytesIO()
-        content.savefig(buffer, format="png", dpi=90)
-        return Image(data=buffer.getvalue(), format="png")
+        return Image(data=png_of(content), format="png")
     return content
 
 
@@ -192,7 +196,7 @@ class SliderFigure:
 
     def redraw(self) -> None:
         """Draw for the current slider values into the output area; errors are displayed and re-raised."""
-        _render_into(self, lambda: self.draw(**self.values))
+        _render_into(self, lambda: figure_image(self.draw, **self.values))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})

@@ -2,6 +2,7 @@
 import os
 
 import matplotlib
+import pytest
 
 matplotlib.use("Agg")
 
@@ -9,6 +10,14 @@ matplotlib.use("Agg")
 # earlier run (gyrolab.cache).  The kernels nbval starts inherit this.  tests/test_cache.py turns it on in a
 # temporary directory to test the cache itself.
 os.environ["GYROLAB_CACHE"] = "off"
+
+
+@pytest.fixture
+def cache_on(tmp_path, monkeypatch):
+    """The derivation cache switched on, in a temporary directory (returned)."""
+    monkeypatch.setenv("GYROLAB_CACHE", "on")
+    monkeypatch.setenv("GYROLAB_CACHE_DIR", str(tmp_path))
+    return tmp_path
 
 
 def pytest_addoption(parser):

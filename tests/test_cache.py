@@ -8,13 +8,6 @@ import sympy as sp
 from gyrolab import cache
 
 
-@pytest.fixture
-def cache_on(tmp_path, monkeypatch):
-    monkeypatch.setenv("GYROLAB_CACHE", "on")
-    monkeypatch.setenv("GYROLAB_CACHE_DIR", str(tmp_path))
-    return tmp_path
-
-
 def _counting():
     calls = []
 
@@ -128,7 +121,9 @@ ARGUMENTS = {
     "point_kinematics._solve": ("7",), "point_kinematics.methods_agree": ("7",),
     "chapter4._task_change_ratio": ("4.5", 0), "lagrange.task_3_4": (3,),
     "simulation._gyropendulum_equations": (True, "oscillation"),
-    "simulation.textbook_comparison": ("4.1", "2"), "display._view_markdown": ("gyrolab.rotation_views.DcmView", "2.1", "3"),
+    "simulation.textbook_comparison": ("4.1", "2"), "display._view_rendering": ("gyrolab.rotation_views.DcmView", "2.1", "3", (), "markdown"),
+    "figures._figure_png": ("gyrolab.plots.rolling_energy_split", (), (), "any style"),
+    "figures._task_figure_png": ("gyrolab.plots.gimbal_picture", "2.5", "3", "any style"),
     "simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
 }
 
@@ -261,3 +256,12 @@ def test_a_view_class_outside_gyrolab_is_typeset_afresh():
 
     task = get_task("2.1")
     assert Mine(task, task.solve("2"))._repr_markdown_().startswith("mine: ")
+
+
+def test_every_cached_view_writes_its_markdown_and_its_text():
+    from gyrolab import display
+
+    _all_cached()  # imports every module that defines a view
+    assert len(display._CACHED_VIEWS) >= 7
+    for name, cls in display._CACHED_VIEWS.items():
+        assert cls._markdown is not display.CachedView._markdown and cls._text is not display.CachedView._text, name

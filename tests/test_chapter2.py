@@ -67,18 +67,33 @@ def test_symbolic_tasks_refuse_overrides_by_name(task_id):
         task.solve(task.variants[0], {"J": 1})
 
 
-@pytest.mark.parametrize("view,task_id,variant", [("DcmView", "2.1", "3"), ("AngularVelocityView", "2.2", "7"), ("GimbalRatesView", "2.6", "1")])
+@pytest.mark.parametrize("view,task_id,variant", [("DcmView", "2.1", "3"), ("AngularVelocityView", "2.2", "7"), ("GimbalRatesView", "2.6", "1"),
+                                               ("PointKinematicsView", "2.7", "5")])
 def test_view_markdown_of_the_tasks_solution_and_of_another(view, task_id, variant):
     import dataclasses
 
-    from gyrolab import rotation_views
+    from gyrolab import point_kinematics, rotation_views
 
     task = get_task(task_id)
     solution = task.solve(variant)
-    cls = getattr(rotation_views, view)
+    cls = getattr(rotation_views, view, None) or getattr(point_kinematics, view)
     assert cls(task, solution)._repr_markdown_() == cls(task, solution)._markdown()
+    assert repr(cls(task, solution)) == cls(task, solution)._text()
     other = dataclasses.replace(solution, variant="1")  # not the task's own solution of variant 1: typeset afresh
     shown = cls(task, other)._repr_markdown_()
     assert shown == cls(task, other)._markdown()
     if view != "GimbalRatesView":  # 2.6's view does not name the variant
         assert "варіант 1" in shown
+
+
+def test_the_listing_of_2_7_is_typeset_from_every_variant():
+    import dataclasses
+
+    from gyrolab.point_kinematics import PointKinematicsTable
+
+    task = get_task("2.7")
+    table = PointKinematicsTable(task)
+    assert table._repr_markdown_() == table._markdown() and repr(table) == table._text()
+    assert table._markdown().count("\n") == len(task.variants) + 1  # the header, its rule and a row per variant
+    copy = dataclasses.replace(task, variants=task.variants[:2])  # a copy is typeset afresh, from its own variants
+    assert PointKinematicsTable(copy)._repr_markdown_().count("\n") == 3
