@@ -58,7 +58,7 @@ import time
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["disk_cached", "is_simple_key", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
+__all__ = ["disk_cached", "is_simple_key", "dotted_name", "is_gyrolab_code", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
 
 log = logging.getLogger(__name__)
 
@@ -149,6 +149,22 @@ def _code_unchanged(every: float = 1.0) -> bool:
             _changed_since_import = True
             log.warning("gyrolab's files changed after it was imported: the derivation cache is off for this process")
     return not _changed_since_import
+
+
+def dotted_name(obj) -> str:
+    """``module.qualname`` of a function or class (``None.None`` for an object that has neither, a partial's
+    ``functools.None``): how cached functions, views and figures are named on disk."""
+    return f"{getattr(obj, '__module__', None)}.{getattr(obj, '__qualname__', None)}"
+
+
+def is_gyrolab_code(obj) -> bool:
+    """Whether ``obj`` (a function or class) is defined in gyrolab, whose files the cache's namespace covers.
+
+    >>> from gyrolab import plots
+    >>> is_gyrolab_code(plots.rotation_picture), is_gyrolab_code(print)
+    (True, False)
+    """
+    return dotted_name(obj).startswith("gyrolab.")
 
 
 def is_simple_key(value) -> bool:
@@ -269,7 +285,7 @@ def disk_cached(func):
     TypeError
         At call time, for an argument that is not a simple value, or a result that cannot be pickled.
     """
-    name = f"{func.__module__}.{func.__qualname__}"
+    name = dotted_name(func)
 
     @functools.wraps(func)
     def wrapper(*args, **kwargs):

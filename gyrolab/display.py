@@ -25,7 +25,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from .cache import disk_cached
+from .cache import disk_cached, dotted_name, is_gyrolab_code
 from .check import Comparison, compare_solution, compare_task, verify_task
 from .formula import quantity_latex
 from .task import Solution, Task
@@ -307,7 +307,7 @@ class CachedView:
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
-        _CACHED_VIEWS[f"{cls.__module__}.{cls.__qualname__}"] = cls
+        _CACHED_VIEWS[dotted_name(cls)] = cls
 
     def __init__(self, task, solution):
         self.task, self.solution = task, solution
@@ -329,16 +329,15 @@ class CachedView:
 
     def _rendered(self, kind: str) -> str:
         if self._is_the_books_own():
-            name = f"{type(self).__module__}.{type(self).__qualname__}"
             variant = None if self.solution is None else self.solution.variant
-            return _view_rendering(name, self.task.id, variant, self._options(), kind)
+            return _view_rendering(dotted_name(type(self)), self.task.id, variant, self._options(), kind)
         return self._markdown() if kind == "markdown" else self._text()
 
     def _is_the_books_own(self) -> bool:
         """A gyrolab view (whose code the cache's key covers) of the registered task or its own solution."""
         from .tasks import is_registered_solution, is_registered_task
 
-        if not type(self).__module__.startswith("gyrolab."):
+        if not is_gyrolab_code(type(self)):
             return False
         return is_registered_task(self.task) if self.solution is None else is_registered_solution(self.task, self.solution)
 

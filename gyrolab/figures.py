@@ -1,13 +1,18 @@
 """Figures as PNG images, and the book's own figures kept on disk as PNGs.
 
 Drawing one of the book's figures and rasterising it takes 0.1–0.5 s (a three-panel 3D picture of rotations
-the most); a chapter shows a dozen.  A gyrolab function that draws a figure from nothing but its arguments is
-marked with :func:`figure_function`.  When such a function is drawn through :func:`figure_image` with simple
-arguments, or through :func:`task_figure_image` for a registered task's own solution, its PNG is kept by
-:mod:`gyrolab.cache` — keyed by the function, its arguments and matplotlib's current rc settings (a style
-change draws afresh), under the namespace of gyrolab's code and of matplotlib's version.  Anything else (a
-function defined elsewhere, an argument that is an object, a modified copy of a task) is drawn every time.
-With ``GYROLAB_CACHE=off`` — the test suite — every figure is drawn.
+the most); a chapter shows a dozen.  A gyrolab function that draws a figure from nothing but its arguments
+(and gyrolab's own code and data) is marked with :func:`figure_function`.  Drawn through :func:`figure_image`
+with simple arguments, or through :func:`task_figure_image` for a registered task's own solution, its PNG is
+kept by :mod:`gyrolab.cache`: keyed by the function, its arguments and the matplotlib rc settings that shape
+a PNG (:func:`style_digest`; another style draws afresh), under the cache's namespace (gyrolab's files, the
+versions of matplotlib, Pillow and the rest).  Anything else — a function defined elsewhere, an argument
+that is an object, a modified copy of a task — is drawn every time.  With ``GYROLAB_CACHE=off`` (the test
+suite) every figure is drawn.
+
+What the key does not see: fonts installed or registered after a figure was kept (matplotlib falls back to
+DejaVu Sans, which it ships), and a TeX installation for ``text.usetex`` (the book's figures use neither).
+``python -m gyrolab cache --clear`` draws everything afresh.
 
 Examples
 --------
@@ -27,28 +32,34 @@ from typing import Callable
 
 from IPython.display import Image
 
-from .cache import disk_cached, is_simple_key
+from .cache import disk_cached, dotted_name, is_gyrolab_code, is_simple_key
 
-__all__ = ["DPI", "figure_function", "is_figure_function", "figure_image", "task_figure_image", "png_of", "FIGURE_FUNCTIONS"]
+__all__ = ["DPI", "figure_function", "is_figure_function", "figure_image", "task_figure_image", "image_of", "png_of",
+           "style_digest", "FIGURE_FUNCTIONS"]
 
 #: Resolution of every figure's PNG (pickers, sliders and figures shown by a cell alike).
 DPI = 90
 #: The functions marked with :func:`figure_function`, by dotted name.
 FIGURE_FUNCTIONS: dict = {}
+#: rc settings that do not change a PNG drawn by ``Figure.savefig``: the backend and interactive behaviour,
+#: key bindings, other output formats.  Left out of :func:`style_digest` (before a backend is chosen,
+#: ``backend`` holds a sentinel object whose repr changes with every process).
+_NOT_SHAPING_A_PNG = ("backend", "interactive", "keymap.", "toolbar", "webagg.", "tk.", "macosx.", "figure.raise_window",
+                      "savefig.directory", "savefig.format", "pdf.", "ps.", "svg.", "pgf.", "animation.")
 
 
 def figure_function(func: Callable) -> Callable:
     """Decorator: ``func`` returns a matplotlib Figure drawn from its arguments alone, so its PNG may be kept.
 
-    The function itself is returned unchanged (tests and callers still get the Figure).
+    The function itself is returned unchanged: tests and callers still get the Figure.
     """
-    FIGURE_FUNCTIONS[_name(func)] = func
+    FIGURE_FUNCTIONS[dotted_name(func)] = func
     return func
 
 
 def is_figure_function(func) -> bool:
     """Whether ``func`` is a gyrolab function marked with :func:`figure_function`."""
-    return FIGURE_FUNCTIONS.get(_name(func)) is func and func.__module__.startswith("gyrolab.")
+    return FIGURE_FUNCTIONS.get(dotted_name(func)) is func and is_gyrolab_code(func)
 
 
 def png_of(fig) -> bytes:
@@ -58,33 +69,62 @@ def png_of(fig) -> bytes:
     return buffer.getvalue()
 
 
+def image_of(fig) -> Image:
+    """A matplotlib Figure as an IPython PNG image (what a picker, a slider or a cell shows)."""
+    return _image(png_of(fig))
+
+
 def figure_image(draw: Callable, *args, **kwargs) -> Image:
-    """``draw(*args, **kwargs)`` as a PNG image; kept on disk if ``draw`` is a figure function and the
-    arguments are simple values (str, int, float, bool, None, tuples of them)."""
+    """A figure drawn by ``draw(*args, **kwargs)``, as a PNG image.
+
+    Parameters
+    ----------
+    draw : callable
+        Returns a matplotlib Figure.
+    *args, **kwargs
+        Its arguments.
+
+    Returns
+    -------
+    IPython.display.Image
+        Read from the cache when ``draw`` is a figure function, the arguments are simple values (str, int,
+        float, bool, None, tuples of them) and it was drawn before in this style; drawn otherwise.
+    """
     if is_figure_function(draw) and all(is_simple_key(v) for v in (*args, *kwargs.values())):
-        return _image(_figure_png(_name(draw), args, tuple(sorted(kwargs.items())), _style()))
-    return _image(png_of(draw(*args, **kwargs)))
+        return _image(_figure_png(dotted_name(draw), args, tuple(sorted(kwargs.items())), style_digest()))
+    return image_of(draw(*args, **kwargs))
 
 
 def task_figure_image(render: Callable, task, solution) -> Image:
-    """``render(task, solution)`` as a PNG image; kept on disk if ``render`` is a figure function and the
-    solution is the registered task's own (see :func:`gyrolab.tasks.is_registered_solution`)."""
+    """A figure of a task's solution drawn by ``render(task, solution)``, as a PNG image.
+
+    Parameters
+    ----------
+    render : callable
+        ``render(task, solution) -> Figure``, e.g. a picker's renderer.
+    task : Task
+    solution : Solution
+
+    Returns
+    -------
+    IPython.display.Image
+        Read from the cache when ``render`` is a figure function and ``solution`` is the registered task's
+        own (:func:`gyrolab.tasks.is_registered_solution`); drawn otherwise.
+    """
     from .tasks import is_registered_solution
 
     if is_figure_function(render) and is_registered_solution(task, solution):
-        return _image(_task_figure_png(_name(render), task.id, solution.variant, _style()))
-    return _image(png_of(render(task, solution)))
+        return _image(_task_figure_png(dotted_name(render), task.id, solution.variant, style_digest()))
+    return image_of(render(task, solution))
 
 
-def _name(func) -> str:
-    return f"{func.__module__}.{func.__qualname__}"
-
-
-def _style() -> str:
-    """A digest of matplotlib's rc settings: the same function and arguments look different in another style."""
+def style_digest() -> str:
+    """A digest of the matplotlib rc settings that shape a PNG: the same figure looks different in another
+    style, so it is kept apart.  Stable across processes; settings such as the backend are left out."""
     import matplotlib
 
-    return hashlib.sha256(repr(sorted(dict.items(matplotlib.rcParams))).encode()).hexdigest()[:16]
+    shaping = sorted((k, v) for k, v in dict.items(matplotlib.rcParams) if not k.startswith(_NOT_SHAPING_A_PNG))
+    return hashlib.sha256(repr(shaping).encode()).hexdigest()[:16]
 
 
 def _image(png: bytes) -> Image:
@@ -93,11 +133,14 @@ def _image(png: bytes) -> Image:
 
 @disk_cached
 def _figure_png(name: str, args: tuple, kwargs: tuple, style: str) -> bytes:
+    """The figure function ``name`` drawn with ``args`` and ``kwargs``; ``style`` (:func:`style_digest`) is
+    only a part of the key."""
     return png_of(FIGURE_FUNCTIONS[name](*args, **dict(kwargs)))
 
 
 @disk_cached
 def _task_figure_png(name: str, task_id: str, variant: str, style: str) -> bytes:
+    """The figure function ``name`` drawn for the registered task's variant; ``style`` is only a part of the key."""
     from .tasks import get_task
 
     task = get_task(task_id)

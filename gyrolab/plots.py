@@ -12,6 +12,7 @@ True
 from __future__ import annotations
 
 import re
+from types import MappingProxyType
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -31,11 +32,12 @@ __all__ = [
     "step_nutation_plot",
     "impulse_nutation_plot",
     "gimbal_picture",
+    "gimbal_chain_picture",
 ]
 
 
 #: Label offsets (points) that keep the crowded planet names apart.
-PLANET_LABEL_OFFSETS = {"uranus": (-4, 6), "jupiter": (5, -10), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -11)}
+PLANET_LABEL_OFFSETS = MappingProxyType({"uranus": (-4, 6), "jupiter": (5, -10), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -11)})
 
 
 def decade_label(k: int) -> str:
@@ -263,6 +265,14 @@ def gimbal_picture(task, solution) -> Figure:
     from .rotations import GIMBAL_AXIS_NAMES
 
     return rotation_picture(solution.symbolic["sequence"], verticals=(solution.symbolic["vertical"],), names=GIMBAL_AXIS_NAMES)
+
+
+@figure_function
+def gimbal_chain_picture(task, solution) -> Figure:
+    """Renderer for task 3.3: the gimbal chain of task 2.5 on a fixed base, the base's axis Z up."""
+    from .rotations import GIMBAL_AXIS_NAMES
+
+    return rotation_picture(solution.symbolic["sequence"], verticals=(3,), names=GIMBAL_AXIS_NAMES)
 
 
 @figure_function

@@ -1097,9 +1097,9 @@ def benchmark(repeat: int = 5) -> dict:
     """Timings in seconds: compiling the balanced gyroscope (first call, from the derivation), one simulation over
     10 nutation periods (target ≤ 0.5 s), and a redraw of :func:`gyrolab.simulation_plots.apex_trace_figure` with
     rendering to PNG (target ≤ 0.3 s, the median).  Medians of ``repeat`` runs."""
-    import io
     import statistics
 
+    from .figures import png_of
     from .simulation_plots import apex_trace_figure
 
     balanced_gyroscope.cache_clear()
@@ -1113,8 +1113,7 @@ def benchmark(repeat: int = 5) -> dict:
         sims.append(time.perf_counter() - start)
     for k in range(repeat):
         start = time.perf_counter()
-        fig = apex_trace_figure(3000 + 500 * k, 0.01, 0.5)
-        fig.savefig(io.BytesIO(), format="png")
+        png_of(apex_trace_figure(3000 + 500 * k, 0.01, 0.5))  # as the slider draws it
         draws.append(time.perf_counter() - start)
     return {"compile_s": compile_s, "simulation_10_periods_s": statistics.median(sims), "redraw_s": statistics.median(draws),
             "targets": {"simulation_10_periods_s": 0.5, "redraw_s": 0.3}}

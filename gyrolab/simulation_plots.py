@@ -24,6 +24,7 @@ Examples
 from __future__ import annotations
 
 import math
+from types import MappingProxyType
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -194,6 +195,8 @@ def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: floa
 @figure_function
 def nutation_comparison_plot(task, solution) -> Figure:
     """Renderer for the 2.12 / 2.13 pickers: the variant's apex, simulated over the approximate trace."""
+    if solution.task_id not in ("2.12", "2.13"):
+        raise ValueError(f"nutation_comparison_plot draws tasks 2.12 and 2.13, got {solution.task_id!r}")
     res = solution.results
     given = {g.symbol: g.value for g in solution.given}
     J, J_e = (given[s].to("kg*m^2").magnitude for s in ("J", "J_e"))
@@ -205,13 +208,11 @@ def nutation_comparison_plot(task, solution) -> Figure:
         _style_apex(ax, f"задача 2.12, варіант {solution.variant}: ϑ_m = {k['theta_m'] * ARCSEC:.3g}″ (миттєвий удар; формула "
                         f"{k['theta_m_formula'] * ARCSEC:.3g}″),\n{p['theta_m'] * ARCSEC:.3g}″ (удар тривалістю Δt = {given['Delta_t'].to('s').magnitude:g} с)")
         return fig
-    if solution.task_id == "2.13":
-        fig, (ax,) = _axes()
-        s = _draw_step(ax, J, J_e, spin, given["M"].to("N*m").magnitude)["step"]
-        _style_apex(ax, f"задача 2.13, варіант {solution.variant}: відносна різниця моделювання і формул\n"
-                        f"ω_пр {s['omega_pr_error']:+.1e}, λ {s['lambda_error']:+.1e}, ϑ_m {s['theta_m_error']:+.1e}")
-        return fig
-    raise ValueError(f"nutation_comparison_plot draws tasks 2.12 and 2.13, got {solution.task_id!r}")
+    fig, (ax,) = _axes()
+    s = _draw_step(ax, J, J_e, spin, given["M"].to("N*m").magnitude)["step"]
+    _style_apex(ax, f"задача 2.13, варіант {solution.variant}: відносна різниця моделювання і формул\n"
+                    f"ω_пр {s['omega_pr_error']:+.1e}, λ {s['lambda_error']:+.1e}, ϑ_m {s['theta_m_error']:+.1e}")
+    return fig
 
 
 # --- relative error of each formula across a parameter range ------------------------------------------------------
@@ -219,7 +220,7 @@ def nutation_comparison_plot(task, solution) -> Figure:
 #: simulation's default 1e-10; each value here is the loosest that moves no plotted error by more than 1e-3 of
 #: itself against the default (tests/test_simulation.py checks this), and makes the plot 3–4× quicker to draw.
 #: The step family keeps the default: its errors fall faster than 1/H² and reach the integration's own level.
-SWEEP_RTOL = {"impulse": 1e-9, "step": sim.DEFAULT_RTOL, "gyropendulum": sim.FREQUENCY_RTOL, "gimbal": 1e-9, "gyrocompass": 1e-8}
+SWEEP_RTOL = MappingProxyType({"impulse": 1e-9, "step": sim.DEFAULT_RTOL, "gyropendulum": sim.FREQUENCY_RTOL, "gimbal": 1e-9, "gyrocompass": 1e-8})
 
 
 @disk_cached
@@ -286,9 +287,9 @@ def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=m
     }
 
 
-#: The families of :func:`formula_error_plot`.
-ERROR_PLOTS = {"impulse": _sweep_impulse, "step": _sweep_step, "gyropendulum": _sweep_gyropendulum,
-               "gimbal": _sweep_gimbal, "gyrocompass": _sweep_compass}
+#: The families of :func:`formula_error_plot` (read-only: the figures are kept on disk by family name).
+ERROR_PLOTS = MappingProxyType({"impulse": _sweep_impulse, "step": _sweep_step, "gyropendulum": _sweep_gyropendulum,
+                                "gimbal": _sweep_gimbal, "gyrocompass": _sweep_compass})
 
 
 def _mark_condition(ax, x, ratio, condition: str) -> None:

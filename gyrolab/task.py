@@ -30,7 +30,38 @@ from .formula import Formula, quantity_latex
 from .printed import parse_answer
 from .tables import read_table
 
-__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "symbolic_solver"]
+__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "symbolic_solver", "ReadOnlyDict"]
+
+
+class ReadOnlyDict(dict):
+    """A dict that refuses changes.  A task's solution is shared by every caller (and its renderings are kept
+    on disk), so its results, labels and symbolic parts are read-only; ``dict(...)`` gives a copy to change.
+
+    >>> d = ReadOnlyDict(a=1)
+    >>> d["a"] = 2
+    Traceback (most recent call last):
+    ...
+    TypeError: a solution is shared and read-only: change a copy, dict(...)
+    >>> import pickle; pickle.loads(pickle.dumps(d)) == {"a": 1}
+    True
+    """
+
+    def _refuse(self, *args, **kwargs):
+        raise TypeError("a solution is shared and read-only: change a copy, dict(...)")
+
+    __setitem__ = __delitem__ = __ior__ = clear = pop = popitem = setdefault = update = _refuse
+
+    def __reduce__(self):
+        return (ReadOnlyDict, (dict(self),))
+
+
+def _read_only(value):
+    """Dicts (nested too) become :class:`ReadOnlyDict`, sympy's mutable matrices immutable ones."""
+    if isinstance(value, dict):
+        return ReadOnlyDict({k: _read_only(v) for k, v in value.items()})
+    if isinstance(value, sp.MutableDenseMatrix):
+        return sp.ImmutableMatrix(value)
+    return value
 
 
 @dataclass(frozen=True)
@@ -79,10 +110,8 @@ class Solution:
     symbolic: Mapping[str, object] = None
 
     def __post_init__(self):
-        if self.labels is None:
-            object.__setattr__(self, "labels", {})
-        if self.symbolic is None:
-            object.__setattr__(self, "symbolic", {})
+        for name in ("results", "labels", "symbolic"):  # shared by every caller: read-only (see Task.solve)
+            object.__setattr__(self, name, _read_only(getattr(self, name) or {}))
 
     def result(self, name: str):
         """A result by name: a quantity, or a word for a qualitative result (a direction)."""
@@ -266,6 +295,8 @@ class Task:
 
         A variant's own solution (no overrides) is solved once per task object and the same object returned
         afterwards: views and figures of it may then be kept on disk (:func:`gyrolab.tasks.is_registered_solution`).
+        Its dictionaries and matrices are read-only for that reason; copy one (``dict(solution.results)``) to
+        experiment with it.
         """
         key = self.check_variant(variant)
         if overrides:

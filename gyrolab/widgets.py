@@ -23,10 +23,10 @@ import time
 from typing import Callable
 
 import ipywidgets as widgets
-from IPython.display import HTML, Image
+from IPython.display import HTML
 
 from .display import SolutionView
-from .figures import figure_image, is_figure_function, png_of, task_figure_image
+from .figures import figure_image, image_of, is_figure_function, task_figure_image
 from .task import Solution, Task
 
 __all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
@@ -135,9 +135,7 @@ def _displayable(content):
     """A matplotlib figure becomes a PNG image (the same in a kernel, in tests and in saved widget state)."""
     from matplotlib.figure import Figure
 
-    if isinstance(content, Figure):
-        return Image(data=png_of(content), format="png")
-    return content
+    return image_of(content) if isinstance(content, Figure) else content
 
 
 def picker(task_or_id, **kwargs) -> VariantPicker:
@@ -188,6 +186,7 @@ class SliderFigure:
         for slider in self.sliders.values():
             slider.observe(lambda change: self.redraw(), names="value")
         self.widget = widgets.VBox([*self.sliders.values(), self.output])
+        self._initial = self.values
         self.redraw()
 
     @property
@@ -195,8 +194,16 @@ class SliderFigure:
         return {name: slider.value for name, slider in self.sliders.items()}
 
     def redraw(self) -> None:
-        """Draw for the current slider values into the output area; errors are displayed and re-raised."""
-        _render_into(self, lambda: figure_image(self.draw, **self.values))
+        """Draw for the current slider values into the output area; errors are displayed and re-raised.
+
+        The figure of the initial values (the one the book shows) may come from the cache; every other position
+        is drawn, so that moving a slider does not leave a PNG on disk per position.
+        """
+        values = self.values
+        if values == self._initial:
+            _render_into(self, lambda: figure_image(self.draw, **values))
+        else:
+            _render_into(self, lambda: image_of(self.draw(**values)))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})

@@ -1,15 +1,5 @@
-"""Shared test setup."""
-import os
-
-import matplotlib
+"""Fixtures and options of tests/ (the cache switched off and the Agg backend: ../conftest.py)."""
 import pytest
-
-matplotlib.use("Agg")
-
-# Every test, doctest and notebook under test derives afresh: nothing is read from the derivation cache of an
-# earlier run (gyrolab.cache).  The kernels nbval starts inherit this.  tests/test_cache.py turns it on in a
-# temporary directory to test the cache itself.
-os.environ["GYROLAB_CACHE"] = "off"
 
 
 @pytest.fixture

@@ -1,5 +1,6 @@
 """The book's figures as PNGs: what the cache gives back is what drawing gives, and only what is safe is kept."""
 import dataclasses
+import functools
 import inspect
 
 import matplotlib
@@ -62,6 +63,7 @@ def test_what_the_key_cannot_name_is_drawn_every_time(cache_on):
     task = get_task("2.5")
     sequence = task.solve("3").symbolic["sequence"]
     figures.figure_image(plots.rotation_picture, sequence)  # an object argument
+    figures.figure_image(functools.partial(plots.nutation_trace, 0.0), 2.0)  # not a function with a name
     copy = dataclasses.replace(task)  # equal data, but not the registered task
     figures.task_figure_image(plots.gimbal_picture, copy, copy.solve("3"))
     assert _entries(cache_on) == []
@@ -80,12 +82,40 @@ def test_pickers_and_sliders_show_kept_figures(cache_on):
     sliders = {"spin_rpm": ("n", 200, 30000, 100, 3000), "impulse": ("S", 0.001, 0.1, 0.001, 0.01),
                "moment": ("M", 0.05, 5.0, 0.05, 0.5)}
     s = SliderFigure(simulation_plots.apex_trace_figure, sliders)
-    s.sliders["spin_rpm"].value = 12000
-    s.sliders["spin_rpm"].value = 3000
-    assert s.error is None and len(_entries(cache_on)) == 3
+    s.sliders["spin_rpm"].value = 12000  # drawn, not kept: a slider has endless positions
+    s.sliders["spin_rpm"].value = 3000  # back where the book shows it: read
+    assert s.error is None and len(_entries(cache_on)) == 2
 
 
 def test_a_failing_figure_is_not_kept(cache_on):
     with pytest.raises(ValueError, match="unknown"):
         figures.figure_image(simulation_plots.formula_error_plot, "no such family")
     assert _entries(cache_on) == []
+
+
+def test_the_style_digest_is_the_same_in_every_process_whatever_the_backend():
+    """Before a backend is chosen, rcParams['backend'] is a sentinel whose repr differs per process."""
+    import os
+    import subprocess
+    import sys
+
+    code = "from gyrolab.figures import style_digest; print(style_digest())"
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    unset = {subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout for _ in range(2)}
+    agg = subprocess.run([sys.executable, "-c", code], env={**env, "MPLBACKEND": "agg"}, capture_output=True, text=True, check=True).stdout
+    assert len(unset) == 1 and unset == {agg} and len(agg.strip()) == 16
+
+
+def test_a_renderer_given_another_task_says_which_it_draws():
+    task = get_task("2.8")
+    with pytest.raises(ValueError, match="draws tasks 2.12 and 2.13, got '2.8'"):
+        simulation_plots.nutation_comparison_plot(task, task.solve("1"))
+
+
+def test_the_tables_a_kept_figure_reads_cannot_be_changed():
+    with pytest.raises(TypeError):
+        simulation_plots.ERROR_PLOTS["mine"] = simulation_plots.ERROR_PLOTS["step"]
+    with pytest.raises(TypeError):
+        simulation_plots.SWEEP_RTOL["step"] = 1e-3
+    with pytest.raises(TypeError):
+        plots.PLANET_LABEL_OFFSETS["earth"] = (0, 0)
