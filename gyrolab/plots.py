@@ -223,15 +223,21 @@ def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, peri
     """Apex of the main axis from the approximate theory (2.18)–(2.21), angles in arcseconds.
 
     A step moment gives the cycloid α = ω_pr(t − sin λt/λ), β = ω_pr(1 − cos λt)/λ; an impulse
-    (``theta_impulse`` = ϑ_m of (2.19)) adds a circle of that radius about the new angular momentum.
+    (``theta_impulse`` = ϑ_m of (2.19)) gives a circle of that radius about the new angular momentum.
+    One or the other: each is drawn in the axes of its own figure of the book, and those two pairs of axes
+    are mirror images (the simulations check each in its own axes, ``simulation_plots._IMPULSE_AXES`` and
+    ``_STEP_AXES``), so a sum of the two would circle the wrong way for one of them.
     """
     import numpy as np
 
     if lam <= 0:
         raise ValueError(f"nutation frequency must be positive, got {lam!r}")
+    if omega_pr != 0 and theta_impulse != 0:
+        raise ValueError(f"nutation_trace draws a step moment (omega_pr={omega_pr!r}) or an impulse "
+                         f"(theta_impulse={theta_impulse!r}), not both: their axes are mirror images")
     t = np.linspace(0, periods * 2 * np.pi / lam, 600)
     arcsec = 180 / np.pi * 3600
-    alpha = omega_pr * (t - np.sin(lam * t) / lam) + theta_impulse * np.sin(lam * t)
+    alpha = omega_pr * (t - np.sin(lam * t) / lam) + theta_impulse * np.sin(lam * t)  # one term is zero
     beta = omega_pr * (1 - np.cos(lam * t)) / lam + theta_impulse * (1 - np.cos(lam * t))
     fig = Figure(figsize=(6.4, 3.0))
     fig.subplots_adjust(left=0.17, right=0.97, bottom=0.18, top=0.9)

@@ -97,3 +97,14 @@ def test_the_listing_of_2_7_is_typeset_from_every_variant():
     assert table._markdown().count("\n") == len(task.variants) + 1  # the header, its rule and a row per variant
     copy = dataclasses.replace(task, variants=task.variants[:2])  # a copy is typeset afresh, from its own variants
     assert PointKinematicsTable(copy)._repr_markdown_().count("\n") == 3
+
+
+def test_a_nutation_trace_is_a_step_or_an_impulse_not_both():
+    """The book draws the two in mirror-image axes: a sum would circle the wrong way for one of them."""
+    from gyrolab import plots
+
+    assert len(plots.nutation_trace(1e-3, 50.0).axes) == len(plots.nutation_trace(0.0, 50.0, theta_impulse=1e-4).axes) == 1
+    with pytest.raises(ValueError, match=r"omega_pr=0.001.*theta_impulse=0.0001.*not both"):
+        plots.nutation_trace(1e-3, 50.0, theta_impulse=1e-4)
+    with pytest.raises(ValueError, match="nutation frequency must be positive, got -1"):
+        plots.nutation_trace(1e-3, -1.0)
