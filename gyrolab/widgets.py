@@ -63,7 +63,8 @@ class VariantPicker:
     task : Task
     render : callable, optional
         ``render(task, solution) -> displayable``; :class:`~gyrolab.display.SolutionView` by default.
-        A renderer may return a matplotlib figure; it is shown as an image.
+        A renderer may return a matplotlib figure; it is shown as an image (the PNG of a gyrolab figure
+        function for the registered task's own solution may come from the cache: :mod:`gyrolab.figures`).
     initial : str, optional
         The variant shown first (the task's first by default).
     """
