@@ -18,7 +18,7 @@ Examples
 """
 from __future__ import annotations
 
-from functools import lru_cache, partial
+from functools import partial
 
 import sympy as sp
 
@@ -40,8 +40,7 @@ def _sequence_labels() -> dict:
     return dict(next(t for t in rotation_tasks if t.id == "2.1").variant_labels)
 
 
-@lru_cache(maxsize=None)
-@disk_cached
+@disk_cached  # in memory, Task.solve keeps each variant's solution
 def _solve_bodies(task_id: str, variant: str) -> Solution:
     from . import bodies
 
@@ -63,8 +62,7 @@ def _solve_bodies(task_id: str, variant: str) -> Solution:
     return Solution(task_id, variant, (), (), {}, {}, symbolic)
 
 
-@lru_cache(maxsize=None)
-@disk_cached
+@disk_cached  # in memory, Task.solve keeps each variant's solution
 def _solve_equations(task_id: str, variant: str) -> Solution:
     from . import lagrange
 

@@ -71,8 +71,7 @@ def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES
     return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
 
 
-@lru_cache(maxsize=None)
-@disk_cached
+@disk_cached  # in memory, Task.solve keeps each variant's solution
 def _solve_dcm(task_id: str, variant: str) -> Solution:
     seq = _sequence(variant, task_id)
     agree = matrix_trig_zero(seq.dcm - seq.dcm_spherical)
@@ -84,8 +83,7 @@ def _solve_dcm(task_id: str, variant: str) -> Solution:
     )
 
 
-@lru_cache(maxsize=None)
-@disk_cached
+@disk_cached  # in memory, Task.solve keeps each variant's solution
 def _solve_angular_velocity(task_id: str, variant: str) -> Solution:
     seq = _sequence(variant, task_id)
     frames = (0, 2, 3) if task_id == "2.2" else (0, 3)
@@ -162,8 +160,7 @@ class AngularVelocityView(CachedView):
 _VERTICAL_C = {"1": "x_c", "2": "y_c", "3": "z_c"}
 
 
-@lru_cache(maxsize=None)
-@disk_cached
+@disk_cached  # in memory, Task.solve keeps each variant's solution
 def _solve_gimbal_dcm(variant: str) -> Solution:
     seq = GIMBAL
     return Solution(
@@ -181,8 +178,7 @@ def _solve_gimbal_dcm(variant: str) -> Solution:
     )
 
 
-@lru_cache(maxsize=None)
-@disk_cached
+@disk_cached  # in memory, Task.solve keeps each variant's solution
 def _solve_gimbal_rates(variant: str) -> Solution:
     seq = GIMBAL
     rates = {
