@@ -164,20 +164,21 @@ def test_suite() -> None:
     print(f"test suite: {time.perf_counter() - start:.1f} s")
 
 
+#: Each section, called with the parsed arguments.
 SECTIONS = {
-    "notebooks": None,  # takes the repeat count and the --notebook filter; see main
-    "pickers": picker_latencies,
-    "derivations": derivations,
-    "gimbal": gimbal_equations,
-    "teacher": teacher_tools,
-    "simulation": simulation,
-    "tests": test_suite,
+    "notebooks": lambda args: notebook_ratios(args.repeat, args.notebook),  # turns the cache on for its own runs
+    "pickers": lambda args: picker_latencies(args.repeat),
+    "derivations": lambda args: derivations(),
+    "gimbal": lambda args: gimbal_equations(),
+    "teacher": lambda args: teacher_tools(),
+    "simulation": lambda args: simulation(),
+    "tests": lambda args: test_suite(),
 }
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--repeat", type=int, default=3, help="repetitions; the best (notebooks) or median (pickers) is reported")
+    parser.add_argument("--repeat", type=int, default=3, help="repetitions; the median is reported")
     parser.add_argument("--skip-tests", action="store_true", help="do not time the test suite")
     parser.add_argument("--only", nargs="+", choices=sorted(SECTIONS), help="run only these sections")
     parser.add_argument("--notebook", nargs="+", metavar="NAME", help="only these notebooks (stem, e.g. chapter3)")
@@ -192,17 +193,9 @@ def main() -> None:
     # Everything but the notebook section (which measures cold and warm itself) derives afresh: a "cold" figure
     # must not be a read of the disk cache (subprocesses inherit this).
     os.environ["GYROLAB_CACHE"] = "off"
-    for section in SECTIONS:
-        if section not in sections:
-            continue
-        if section == "notebooks":
-            os.environ.pop("GYROLAB_CACHE")
-            notebook_ratios(args.repeat, args.notebook)
-            os.environ["GYROLAB_CACHE"] = "off"
-        elif section == "pickers":
-            picker_latencies(args.repeat)
-        else:
-            SECTIONS[section]()
+    for section, run in SECTIONS.items():
+        if section in sections:
+            run(args)
 
 
 if __name__ == "__main__":
