@@ -2,7 +2,7 @@
 import pathlib
 import sys
 
-from gyrolab.booktoc import toc_pages
+from gyrolab.present.booktoc import toc_pages
 
 root = pathlib.Path(__file__).resolve().parent.parent
 pages = toc_pages(root)

@@ -39,7 +39,7 @@ def notebook_ratios(repeat: int, names: list[str] | None = None) -> None:
     """Each notebook run alternately with its floor — a notebook holding only its first code cell, the
     imports — so the ratio measures the notebook's own work; the median of the paired ratios is reported.
 
-    Twice: *cold* — every run with an empty derivation cache (gyrolab.cache), as the first run on a new
+    Twice: *cold* — every run with an empty derivation cache (gyrolab.core.cache), as the first run on a new
     machine — and *warm* — the cache filled by one untimed run, as every later run (the book build after the
     tests, a student's second Run All)."""
     import tempfile
@@ -84,11 +84,11 @@ def notebook_ratios(repeat: int, names: list[str] | None = None) -> None:
 #: The pickers of the chapter notebooks: task, renderer (module, name; None = the worked solution), target in ms.
 PICKERS = [
     ("1.1", None, 50), ("1.2", None, 50), ("2.8", None, 50), ("2.10", None, 50), ("2.12", None, 50), ("2.13", None, 50),
-    ("2.1", ("rotation_views", "DcmView"), 50), ("2.2", ("rotation_views", "AngularVelocityView"), 50),
-    ("2.3", ("rotation_views", "DcmView"), 50), ("2.7", ("point_kinematics", "PointKinematicsView"), 50),
+    ("2.1", ("kinematics_views", "DcmView"), 50), ("2.2", ("kinematics_views", "AngularVelocityView"), 50),
+    ("2.3", ("kinematics_views", "DcmView"), 50), ("2.7", ("kinematics_views", "PointKinematicsView"), 50),
     ("1.1", ("plots", "planet_on_density_plot"), 250), ("2.1", ("plots", "rotation_picture_for"), 250),
     ("2.12", ("plots", "impulse_nutation_plot"), 250), ("2.13", ("plots", "step_nutation_plot"), 250),
-    ("3.1", ("chapter3", "BodyQuantitiesView"), 250), ("3.4", ("chapter3", "EquationsView"), 500),
+    ("3.1", ("equations_views", "BodyQuantitiesView"), 250), ("3.4", ("equations_views", "EquationsView"), 500),
     ("4.1", None, 50), ("4.2", None, 50), ("4.9", None, 50), ("4.1", ("sensing_plots", "gyropendulum_frequencies_plot"), 250),
 ]
 
@@ -99,10 +99,10 @@ def picker_latencies(repeat: int) -> None:
     import importlib
 
     from gyrolab import get_task
-    from gyrolab.widgets import VariantPicker
+    from gyrolab.present.widgets import VariantPicker
 
     for task_id, renderer, target in PICKERS:
-        render = getattr(importlib.import_module(f"gyrolab.{renderer[0]}"), renderer[1]) if renderer else None
+        render = getattr(importlib.import_module(f"gyrolab.present.{renderer[0]}"), renderer[1]) if renderer else None
         task = get_task(task_id)
         picker = VariantPicker(task, render=render)
         cold, warm = [], []
@@ -121,7 +121,8 @@ def picker_latencies(repeat: int) -> None:
 DERIVE_ALL = """
 import time
 t = time.perf_counter()
-from gyrolab.rotations import GIMBAL, SEQUENCES_TABLE_2_2, SEQUENCES_TABLE_2_3, RotationSequence, matrix_trig_zero
+from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, SEQUENCES_TABLE_2_3
+from gyrolab.mechanics.rotations import GIMBAL, RotationSequence, matrix_trig_zero
 sequences = [RotationSequence.from_names(*n) for n in (*SEQUENCES_TABLE_2_2.values(), *SEQUENCES_TABLE_2_3.values())] + [GIMBAL]
 for s in sequences:
     assert matrix_trig_zero(s.dcm - s.dcm_spherical)
@@ -139,22 +140,22 @@ def derivations() -> None:
 
 def gimbal_equations() -> None:
     """Chapter 3: the gimbal gyroscope's equations, ours (with every check) against LagrangesMethod, in a fresh process."""
-    code = "from gyrolab.lagrange import benchmark_gimbal; r = benchmark_gimbal(3); print(r['ours_s'], r['lagranges_method_s'], r['ratio'])"
-    ours, theirs, ratio = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()
+    code = "from timings import benchmark_gimbal; r = benchmark_gimbal(3); print(r['ours_s'], r['lagranges_method_s'], r['ratio'])"
+    ours, theirs, ratio = subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()
     print(f"gimbal gyroscope equations: ours {float(ours):.2f} s (target ≤ 3 s), LagrangesMethod {float(theirs):.2f} s, ratio {float(ratio):.2f}")
 
 
 def teacher_tools() -> None:
     """Assigning 30 students × 5 tasks and writing the sheets and the key (target ≤ 5 s)."""
-    code = "from gyrolab.assign import benchmark_assign; print(benchmark_assign())"
-    seconds = float(subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()[-1])
+    code = "from timings import benchmark_assign; print(benchmark_assign())"
+    seconds = float(subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()[-1])
     print(f"assign 30 students × 5 tasks with sheets and key, cold: {seconds:.2f} s (target ≤ 5 s)")
 
 
 def simulation() -> None:
     """Issue 6: one simulation over 10 nutation periods (target ≤ 0.5 s) and a slider redraw (target ≤ 300 ms median)."""
-    code = "from gyrolab.simulation import benchmark; r = benchmark(); print(r['simulation_10_periods_s'], r['redraw_s'])"
-    run, redraw = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()[-2:]
+    code = "from timings import benchmark_simulation; r = benchmark_simulation(); print(r['simulation_10_periods_s'], r['redraw_s'])"
+    run, redraw = subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()[-2:]
     print(f"simulation over 10 nutation periods: {1000 * float(run):.0f} ms (target ≤ 500 ms); slider redraw {1000 * float(redraw):.0f} ms (target ≤ 300 ms)")
 
 

@@ -8,8 +8,8 @@ Examples
 >>> gyrolab.get_task("1.1").variants[:3]
 ('mercury', 'venus', 'earth')
 """
-from .planets import get_planet, all_planets, gravitational_constant
-from .tasks import get_task, all_tasks
+from gyrolab.course.planets import all_planets, get_planet, gravitational_constant
+from gyrolab.course.registry import all_tasks, get_task
 
 __all__ = ["get_planet", "all_planets", "gravitational_constant", "get_task", "all_tasks"]
 __version__ = "0.1.0"

@@ -1,7 +1,7 @@
-"""``python -m gyrolab``: see :mod:`gyrolab.cli`."""
+"""``python -m gyrolab``: see :mod:`gyrolab.teach.cli`."""
 import sys
 
-from .cli import main
+from gyrolab.teach.cli import main
 
 if __name__ == "__main__":
     sys.exit(main())

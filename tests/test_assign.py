@@ -1,4 +1,4 @@
-"""Assignment of variants, the group list, the sheets and the answer key (gyrolab.assign)."""
+"""Assignment of variants, the group list, the sheets and the answer key (gyrolab.teach.assign)."""
 import csv
 import io
 import re
@@ -10,7 +10,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from gyrolab import all_tasks, get_task
-from gyrolab.assign import (
+from gyrolab.core.check import compare_solution
+from gyrolab.core.printed import PrintedNumber
+from gyrolab.core.units import magnitude_in
+from gyrolab.teach.assign import (
     EmptyGroupError,
     GroupFileError,
     Student,
@@ -22,9 +25,6 @@ from gyrolab.assign import (
     variant_column,
     write_assignment,
 )
-from gyrolab.check import compare_solution
-from gyrolab.printed import PrintedNumber
-from gyrolab.units import magnitude_in
 
 
 def group(n: int) -> tuple[Student, ...]:

@@ -1,27 +1,16 @@
-"""Dynamic quantities of gyrolab.bodies against sympy.physics.mechanics on the same models."""
+"""Dynamic quantities of gyrolab.mechanics.bodies against sympy.physics.mechanics on the same models."""
 import pytest
 import sympy as sp
 from sympy.physics.mechanics import Point, ReferenceFrame, RigidBody, inertia
 
-from gyrolab.bodies import (
-    GIMBAL_INERTIAS,
-    J_AXIAL,
-    J_E,
-    MASS,
-    OFFSET,
-    BodySystem,
-    FrameChainError,
-    RigidBody as Body,
-    gimbal_gyroscope,
-    symmetric_body,
-    symmetric_top,
-    table_sequence,
-    task_3_1,
-    task_3_2,
-    task_3_3,
-    tidy,
-)
-from gyrolab.rotations import EULER, GIMBAL, SEQUENCES_TABLE_2_2, matrix_trig_zero, trig_zero
+from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, table_sequence
+from gyrolab.course.chapter3 import quantities as Q3
+from gyrolab.course.chapter3.quantities import task_3_1, task_3_2, task_3_3
+from gyrolab.mechanics import models as MODELS
+from gyrolab.mechanics.bodies import BodySystem, FrameChainError, symmetric_body, tidy
+from gyrolab.mechanics.bodies import RigidBody as Body
+from gyrolab.mechanics.models import GIMBAL_INERTIAS, J_AXIAL, J_E, MASS, OFFSET, gimbal_gyroscope, symmetric_top
+from gyrolab.mechanics.rotations import EULER, GIMBAL, matrix_trig_zero, trig_zero
 
 VARIANTS = list(SEQUENCES_TABLE_2_2)
 
@@ -187,7 +176,8 @@ def test_other_bad_bodies():
 from hypothesis import assume, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from gyrolab.bodies import _by_monomial, _collect_by_first_atom  # noqa: E402
+from gyrolab.mechanics.bodies import _by_monomial
+from gyrolab.mechanics.bodies import collect_by_first_atom as _collect_by_first_atom
 
 _t = sp.Symbol("t")
 _a, _b = sp.Function("alpha")(_t), sp.Function("beta")(_t)
@@ -229,16 +219,16 @@ def test_by_monomial_refuses_a_generator_inside_a_function():
 
 def test_factored_is_sympy_collect_for_every_variant(monkeypatch):
     """The fast _factored gives exactly sympy.collect's form for every projection of tasks 3.1–3.3."""
-    import gyrolab.bodies as B
+    import gyrolab.mechanics.bodies as B
 
     seen = []
-    monkeypatch.setattr(B, "_factored", lambda v: seen.append(v) or v)
+    monkeypatch.setattr(Q3, "_factored", lambda v: seen.append(v) or v)
     for v in range(1, 13):
-        B.task_3_1(v), B.task_3_2(v)
-    B.task_3_3()
+        Q3.task_3_1(v), Q3.task_3_2(v)
+    Q3.task_3_3()
     assert len(seen) > 50
     for vector in seen:
         for e in vector:
             if e != 0:
-                ours = B._collect_by_first_atom(e, [B.J_E, B.J_AXIAL, B.MASS], lambda c: c)
-                assert sp.srepr(ours) == sp.srepr(sp.collect(e, [B.J_E, B.J_AXIAL, B.MASS]))
+                ours = B.collect_by_first_atom(e, [MODELS.J_E, MODELS.J_AXIAL, MODELS.MASS], lambda c: c)
+                assert sp.srepr(ours) == sp.srepr(sp.collect(e, [MODELS.J_E, MODELS.J_AXIAL, MODELS.MASS]))

@@ -5,7 +5,7 @@ import pickle
 import pytest
 import sympy as sp
 
-from gyrolab import cache
+from gyrolab.core import cache
 
 
 def _counting():
@@ -114,30 +114,31 @@ def test_an_exception_is_not_stored(cache_on):
 # --- every cached derivation of gyrolab: what comes back from the disk equals what was computed --------------
 #: Arguments to try for each disk-cached function of gyrolab (text checks take none).
 ARGUMENTS = {
-    "chapter3._solve_bodies": ("3.2", "4"), "chapter3._solve_equations": ("3.6", "1"),
-    "formula_sheet.comparison": ("ГМ, кути осциляції",),
-    "rotation_views._solve_dcm": ("2.1", "5"), "rotation_views._solve_angular_velocity": ("2.2", "5"),
-    "rotation_views._solve_gimbal_dcm": ("2",), "rotation_views._solve_gimbal_rates": ("2",),
-    "point_kinematics._solve": ("7",), "point_kinematics.methods_agree": ("7",),
-    "chapter4._task_change_ratio": ("4.5", 0), "lagrange.task_3_4": (3,),
-    "simulation._gyropendulum_equations": (True, "oscillation"),
-    "simulation.textbook_comparison": ("4.1", "2"), "display._view_rendering": ("gyrolab.rotation_views.DcmView", "2.1", "3", (), "markdown"),
-    "figures._figure_png": ("gyrolab.plots.rolling_energy_split", (), (), "any style"),
-    "figures._task_figure_png": ("gyrolab.plots.gimbal_picture", "2.5", "3", "any style"),
-    "simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
+    "course.chapter3.quantities.solve_bodies": ("3.2", "4"), "course.chapter3.equations.solve_equations": ("3.6", "1"),
+    "course.formula_sheet.comparison": ("ГМ, кути осциляції",),
+    "course.chapter2.rotations._solve_dcm": ("2.1", "5"), "course.chapter2.rotations._solve_angular_velocity": ("2.2", "5"),
+    "course.chapter2.rotations._solve_gimbal_dcm": ("2",), "course.chapter2.rotations._solve_gimbal_rates": ("2",),
+    "course.chapter2.point._solve": ("7",), "course.chapter2.point.methods_agree": ("7",),
+    "course.chapter4.tasks._task_change_ratio": ("4.5", 0), "course.chapter3.equations.task_3_4": (3,),
+    "mechanics.models._gyropendulum_equations": (True, "oscillation"),
+    "course.experiments.textbook_comparison": ("4.1", "2"),
+    "present.views._view_rendering": ("gyrolab.present.kinematics_views.DcmView", "2.1", "3", (), "markdown"),
+    "present.figures._figure_png": ("gyrolab.present.plots.rolling_energy_split", (), (), "any style"),
+    "present.figures._task_figure_png": ("gyrolab.present.plots.gimbal_picture", "2.5", "3", "any style"),
+    "present.simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "present.simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
 }
 
 
 def _all_cached():
-    import gyrolab.dynamics  # noqa: F401  (modules the task registry does not import)
-    import gyrolab.formula_sheet  # noqa: F401
-    import gyrolab.simulation_plots  # noqa: F401
-    from gyrolab import errata, tasks
+    import gyrolab.course.errata  # noqa: F401  (every proof of a text erratum)
+    import gyrolab.course.experiments  # noqa: F401
+    import gyrolab.present.equations_views  # noqa: F401
+    import gyrolab.present.figures  # noqa: F401
+    import gyrolab.present.kinematics_views  # noqa: F401
+    import gyrolab.present.simulation_plots  # noqa: F401
 
-    tasks.all_tasks()
-    errata.text_checks()
     return {name.removeprefix("gyrolab."): f for name, f in cache.CACHED_FUNCTIONS.items() if name.startswith("gyrolab.") and "<locals>" not in name
-            and name != "gyrolab.cache.square"}
+            and name != "gyrolab.core.cache.square"}
 
 
 def _first_difference(a, b, path="result"):
@@ -234,7 +235,7 @@ def test_unstable_arguments_are_refused_with_the_cache_off_too(monkeypatch):
 def test_a_modified_copy_of_a_qualitative_task_uses_its_own_data():
     import dataclasses
 
-    from gyrolab.chapter4 import CHANGE_TASKS, _task_change_ratio, change_ratio
+    from gyrolab.course.chapter4.tasks import CHANGE_TASKS, _task_change_ratio, change_ratio
 
     task = next(t for t in CHANGE_TASKS if t.scale)
     copy = dataclasses.replace(task, scale={k: 3 * v for k, v in task.scale.items()})
@@ -248,7 +249,7 @@ def test_a_modified_copy_of_a_qualitative_task_uses_its_own_data():
 
 def test_a_view_class_outside_gyrolab_is_typeset_afresh():
     from gyrolab import get_task
-    from gyrolab.rotation_views import DcmView
+    from gyrolab.present.kinematics_views import DcmView
 
     class Mine(DcmView):
         def _markdown(self):
@@ -259,7 +260,7 @@ def test_a_view_class_outside_gyrolab_is_typeset_afresh():
 
 
 def test_every_cached_view_writes_its_markdown_and_its_text():
-    from gyrolab import display
+    from gyrolab.present import views as display
 
     _all_cached()  # imports every module that defines a view
     assert len(display._CACHED_VIEWS) >= 7

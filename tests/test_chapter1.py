@@ -2,10 +2,10 @@ import math
 
 import pytest
 
-from gyrolab import get_planet, get_task, all_tasks
-from gyrolab.chapter1 import ROLLING_BODIES, low_orbit_period_from_density, solve_rolling
-from gyrolab.planets import PLANET_IDS, gravitational_constant
-from gyrolab.units import Q_
+from gyrolab import all_tasks, get_planet, get_task
+from gyrolab.core.units import Q_
+from gyrolab.course.chapter1 import ROLLING_BODIES, low_orbit_period_from_density, solve_rolling
+from gyrolab.course.planets import PLANET_IDS, gravitational_constant
 
 
 @pytest.mark.parametrize("planet", PLANET_IDS)
@@ -41,8 +41,8 @@ def test_task_1_2_against_plain_arithmetic(planet):
 @pytest.mark.parametrize("planet", PLANET_IDS)
 def test_low_orbit_period_two_methods_are_the_same_law(planet):
     """With g = γM/R² and ρ = M/(4/3πR³) from one planet's M and R, both formulas give the same period."""
-    from gyrolab.chapter1 import low_orbit_period
-    from gyrolab.planets import density_from_mass, surface_gravity_from_mass
+    from gyrolab.course.chapter1 import low_orbit_period
+    from gyrolab.course.planets import density_from_mass, surface_gravity_from_mass
 
     p = get_planet(planet)
     by_rg = low_orbit_period.evaluate(R=p.radius, g=surface_gravity_from_mass(p))
@@ -105,7 +105,7 @@ def test_override_must_name_a_given_datum():
 
 
 def test_every_task_solves_every_variant_and_renders():
-    from gyrolab.display import SolutionView
+    from gyrolab.present.views import SolutionView
 
     for task in all_tasks():
         for v in task.variants:

@@ -47,7 +47,7 @@ def test_variant_out_of_range(task_id, bad):
 
 
 def test_starred_tasks_with_stated_assumptions():
-    from gyrolab.chapter2 import derive_node_regression, observed
+    from gyrolab.course.chapter2.gyroscopes import derive_node_regression, observed
 
     assert get_task("2.14").solve("1").results["M"].to("N*m").m == pytest.approx(1.797e22, rel=1e-3)
     node = get_task("2.15").solve("1").results["T_node"].to("year").m
@@ -72,11 +72,11 @@ def test_symbolic_tasks_refuse_overrides_by_name(task_id):
 def test_view_markdown_of_the_tasks_solution_and_of_another(view, task_id, variant):
     import dataclasses
 
-    from gyrolab import point_kinematics, rotation_views
+    from gyrolab.present import kinematics_views
 
     task = get_task(task_id)
     solution = task.solve(variant)
-    cls = getattr(rotation_views, view, None) or getattr(point_kinematics, view)
+    cls = getattr(kinematics_views, view)
     assert cls(task, solution)._repr_markdown_() == cls(task, solution)._markdown()
     assert repr(cls(task, solution)) == cls(task, solution)._text()
     other = dataclasses.replace(solution, variant="1")  # not the task's own solution of variant 1: typeset afresh
@@ -89,7 +89,7 @@ def test_view_markdown_of_the_tasks_solution_and_of_another(view, task_id, varia
 def test_the_listing_of_2_7_is_typeset_from_every_variant():
     import dataclasses
 
-    from gyrolab.point_kinematics import PointKinematicsTable
+    from gyrolab.present.kinematics_views import PointKinematicsTable
 
     task = get_task("2.7")
     table = PointKinematicsTable(task)
@@ -101,7 +101,7 @@ def test_the_listing_of_2_7_is_typeset_from_every_variant():
 
 def test_a_nutation_trace_is_a_step_or_an_impulse_not_both():
     """The book draws the two in mirror-image axes: a sum would circle the wrong way for one of them."""
-    from gyrolab import plots
+    from gyrolab.present import plots
 
     assert len(plots.nutation_trace(1e-3, 50.0).axes) == len(plots.nutation_trace(0.0, 50.0, theta_impulse=1e-4).axes) == 1
     with pytest.raises(ValueError, match=r"omega_pr=0.001.*theta_impulse=0.0001.*not both"):

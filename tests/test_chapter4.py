@@ -6,10 +6,12 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gyrolab import chapter4, get_planet, get_task
-from gyrolab import sensing as S
-from gyrolab.chapter4 import CHANGE_TASKS, Change, change_ratio
-from gyrolab.units import Q_
+from gyrolab import get_planet, get_task
+from gyrolab.core.units import Q_
+from gyrolab.course.chapter4 import derivations
+from gyrolab.course.chapter4 import formulas as S
+from gyrolab.course.chapter4 import tasks as chapter4
+from gyrolab.course.chapter4.tasks import CHANGE_TASKS, Change, change_ratio
 
 
 def test_4_1_variant_1_by_hand():
@@ -22,8 +24,8 @@ def test_4_1_variant_1_by_hand():
 @pytest.mark.parametrize("variant", [str(v) for v in range(1, 10)])
 def test_4_1_printed_numbers_are_ours_with_pi_dropped(variant):
     """The cause of the 4.1 errata, checked on every row: Ω = n/30 instead of πn/30 gives both printed columns."""
-    from gyrolab.printed import PrintedNumber
-    from gyrolab.tables import read_table
+    from gyrolab.core.printed import PrintedNumber
+    from gyrolab.core.tables import read_table
 
     printed = read_table("answers_4_1.csv").row("variant", variant)
     r = get_task("4.1").solve(variant).results
@@ -70,7 +72,7 @@ def test_a_ratio_that_depends_on_an_unchanged_parameter_is_refused():
 
 
 def Formula_sum():
-    from gyrolab.formula import Formula
+    from gyrolab.core.formula import Formula
 
     return Formula("w", S.H / S.J_ep + S.m * S.g_pl * S.l / S.H, "rad/s")
 
@@ -112,14 +114,14 @@ def test_4_10_by_hand_and_4_14_is_the_same_task():
 
 
 def test_4_19_thin_rim():
-    _, lam_ratio, theta_ratio = chapter4.derive_thin_rim_impact()
+    _, lam_ratio, theta_ratio = derivations.derive_thin_rim_impact()
     assert theta_ratio == 2
     b, r = sp.symbols("b r", positive=True)
     assert float(lam_ratio.subs({b: 0.01, r: 1})) == pytest.approx(1, abs=1e-4)
 
 
 def test_4_20_motions_satisfy_the_equations_and_the_initial_rates():
-    _, motions = chapter4.derive_gimbal_impacts()
+    _, motions = derivations.derive_gimbal_impacts()
     t = sp.Symbol("t", nonnegative=True)
     A, J3, H, impulse = sp.symbols("A J_3 H S", positive=True)
     for axis, (a, b) in motions.items():
@@ -130,8 +132,8 @@ def test_4_20_motions_satisfy_the_equations_and_the_initial_rates():
 
 
 def test_gimbal_massless_limit_distinguishes_the_printed_J2():
-    assert sp.simplify(chapter4.gimbal_massless_limit(S.gimbal_J2) - S.H / S.J_e) == 0
-    assert chapter4.gimbal_massless_limit(S.gimbal_J2_printed).has(sp.I)
+    assert sp.simplify(derivations.gimbal_massless_limit(S.gimbal_J2) - S.H / S.J_e) == 0
+    assert derivations.gimbal_massless_limit(S.gimbal_J2_printed).has(sp.I)
 
 
 def test_planet_periods_table():

@@ -3,12 +3,12 @@ import dataclasses
 
 import pytest
 
-from gyrolab import errata as errata_mod
 from gyrolab import get_task
-from gyrolab.check import AnswerMismatch, compare_task, verify_all, verify_task
-from gyrolab.display import ComparisonTable
-from gyrolab.errata import Erratum, answer_errata
-from gyrolab.tasks import all_tasks
+from gyrolab.core import errata as errata_mod
+from gyrolab.core.check import AnswerMismatch, compare_task, verify_all, verify_task
+from gyrolab.core.errata import Erratum, answer_errata
+from gyrolab.course.registry import all_tasks
+from gyrolab.present.views import ComparisonTable
 
 
 def test_all_tasks_verify_every_printed_answer():
@@ -39,7 +39,7 @@ def test_planted_mismatch_fails(monkeypatch):
 
 def _replace_errata(monkeypatch, new):
     monkeypatch.setattr(errata_mod, "answer_errata", lambda: tuple(new))
-    import gyrolab.check as check_mod
+    import gyrolab.core.check as check_mod
 
     monkeypatch.setattr(check_mod, "answer_errata", lambda: tuple(new))
 

@@ -1,4 +1,4 @@
-"""The command line (gyrolab.cli), run in-process through main(argv); one real subprocess."""
+"""The command line (gyrolab.teach.cli), run in-process through main(argv); one real subprocess."""
 import csv
 import subprocess
 import sys
@@ -6,7 +6,7 @@ import sys
 import pytest
 
 from gyrolab import all_tasks, get_task
-from gyrolab.cli import main
+from gyrolab.teach.cli import main
 
 GROUP = "ПІБ;№\nКоваль Анна;1\nМельник Петро;2\nШевчук Ірина;3\n"
 
@@ -168,7 +168,7 @@ def test_cache_shows_clears_and_reports_off(capsys, tmp_path, monkeypatch):
     monkeypatch.setenv("GYROLAB_CACHE_DIR", str(tmp_path / "c"))
     code, out, _ = run(capsys, "cache")
     assert code == 0 and str(tmp_path / "c") in out and "empty" in out
-    from gyrolab.chapter4 import _task_change_ratio
+    from gyrolab.course.chapter4.tasks import _task_change_ratio
 
     _task_change_ratio("4.5", 0)
     code, out, _ = run(capsys, "cache")
@@ -183,7 +183,7 @@ def test_cache_shows_clears_and_reports_off(capsys, tmp_path, monkeypatch):
 
 
 def test_unwritable_cache_keeps_the_result(tmp_path, monkeypatch):
-    from gyrolab.chapter4 import _task_change_ratio
+    from gyrolab.course.chapter4.tasks import _task_change_ratio
 
     blocker = tmp_path / "file"
     blocker.write_text("not a directory")

@@ -1,18 +1,24 @@
 import pytest
 
 from gyrolab import get_task
-from gyrolab.errata import answer_errata, text_checks, text_errata
-from gyrolab.reports import ErrataReport
-from gyrolab.units import magnitude_in
+from gyrolab.core.errata import answer_errata, text_errata
+from gyrolab.core.units import magnitude_in
+from gyrolab.course.errata import PROOFS, proof
+from gyrolab.present.reports import ErrataReport
 
 
-def test_every_text_erratum_has_a_check_and_it_passes():
-    checks = text_checks()
+def test_every_text_erratum_has_a_proof_and_it_passes():
     ids = {e.id for e in text_errata()}
-    assert ids == set(checks), "every text erratum needs exactly one check function"
-    for erratum_id, check in checks.items():
-        evidence = check()
+    assert ids == set(PROOFS), "every text erratum needs exactly one proof"
+    for erratum_id, prove in PROOFS.items():
+        evidence = prove()
         assert isinstance(evidence, str) and evidence, erratum_id
+        assert proof(erratum_id) == evidence
+
+
+def test_a_proof_of_an_unknown_erratum_is_refused():
+    with pytest.raises(ValueError, match="no proof of a text erratum 'T-9.9'; proved: D-sheet-moon-mass"):
+        proof("T-9.9")
 
 
 def test_errata_ids_unique_and_fields_filled():

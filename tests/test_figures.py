@@ -7,12 +7,13 @@ import matplotlib
 import pytest
 from matplotlib.figure import Figure
 
-from gyrolab import figures, get_task, plots, sensing_plots, simulation_plots
-from gyrolab.widgets import SliderFigure, picker
+from gyrolab import get_task
+from gyrolab.present import figures, plots, sensing_plots, simulation_plots
+from gyrolab.present.widgets import SliderFigure, picker
 
 
 def _entries(root):
-    return sorted(p for p in root.rglob("*.pickle") if "gyrolab.figures." in str(p))
+    return sorted(p for p in root.rglob("*.pickle") if "gyrolab.present.figures." in str(p))
 
 
 @pytest.mark.parametrize("module", [plots, simulation_plots, sensing_plots])
@@ -99,7 +100,7 @@ def test_the_style_digest_is_the_same_in_every_process_whatever_the_backend():
     import subprocess
     import sys
 
-    code = "from gyrolab.figures import style_digest; print(style_digest())"
+    code = "from gyrolab.present.figures import style_digest; print(style_digest())"
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     unset = {subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout for _ in range(2)}
     agg = subprocess.run([sys.executable, "-c", code], env={**env, "MPLBACKEND": "agg"}, capture_output=True, text=True, check=True).stdout

@@ -1,8 +1,8 @@
 import pytest
 import sympy as sp
 
-from gyrolab.formula import Formula, FormulaDimensionError, number_latex, quantity_latex
-from gyrolab.units import Q_, as_quantity
+from gyrolab.core.formula import Formula, FormulaDimensionError, number_latex, quantity_latex
+from gyrolab.core.units import Q_, as_quantity
 
 m, v = sp.symbols("m v")
 

@@ -2,9 +2,12 @@
 import pytest
 import sympy as sp
 
-from gyrolab import formula_sheet as fs
-from gyrolab.lagrange import H, TermDimensionError, check_dimensions, j2_evidence, task_3_6
-from gyrolab.rotations import trig_zero
+from gyrolab.course import formula_sheet as fs
+from gyrolab.course.chapter3.equations import task_3_6
+from gyrolab.course.chapter4.errata import j2_evidence
+from gyrolab.mechanics.dimensions import TermDimensionError
+from gyrolab.mechanics.lagrange import H, check_dimensions
+from gyrolab.mechanics.rotations import trig_zero
 
 t = sp.Symbol("t")
 

@@ -1,32 +1,27 @@
-"""Equations of motion of gyrolab.lagrange against sympy.physics.mechanics.LagrangesMethod, and their checks."""
+"""Equations of motion of gyrolab.mechanics.lagrange against sympy.physics.mechanics.LagrangesMethod, and their checks."""
 import pytest
 import sympy as sp
 from sympy.physics.mechanics import LagrangesMethod, Lagrangian, Point
+from test_bodies import _fixed_pole, chain_frames, mechanics_body
 
-from gyrolab.bodies import J_E, MASS, OFFSET, BodySystem, dotted, gimbal_gyroscope, symmetric_body, symmetric_top, table_sequence
-from gyrolab.derivation import DerivationError
-from gyrolab.lagrange import (
-    MOMENTS_K,
+from gyrolab.core.derivation import DerivationError
+from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, table_sequence
+from gyrolab.course.chapter3.equations import MOMENTS_K, task_3_4, task_3_5, task_3_6
+from gyrolab.course.chapter4.errata import j2_erratum_text, j2_evidence
+from gyrolab.mechanics.bodies import BodySystem, dotted, symmetric_body
+from gyrolab.mechanics.dimensions import MissingUnitError, TermDimensionError
+from gyrolab.mechanics.lagrange import (
     EnergyDimensionError,
     LagrangeModel,
     Load,
-    MissingUnitError,
-    TermDimensionError,
     UnknownCoordinateError,
-    _mechanics_gimbal,
-    benchmark_gimbal,
     check_dimensions,
+    checked_step,
     gilbert_equations,
-    gimbal_loads,
-    j2_erratum_text,
-    j2_evidence,
     lagrange_equations,
-    task_3_4,
-    task_3_5,
-    task_3_6,
 )
-from gyrolab.rotations import SEQUENCES_TABLE_2_2, matrix_trig_zero
-from test_bodies import _fixed_pole, chain_frames, mechanics_body
+from gyrolab.mechanics.models import J_E, MASS, OFFSET, gimbal_gyroscope, gimbal_loads, symmetric_top
+from gyrolab.mechanics.rotations import matrix_trig_zero
 
 VARIANTS = list(SEQUENCES_TABLE_2_2)
 
@@ -73,7 +68,6 @@ def test_lagrange_equals_lagranges_method_gimbal():
     system = gimbal_gyroscope()
     ours = lagrange_equations(LagrangeModel.from_system(system, loads=gimbal_loads()))
     assert matrix_trig_zero(ours.residuals - mechanics_eom(system, chain_frames(system), gimbal_loads()))
-    assert matrix_trig_zero(ours.residuals - _mechanics_gimbal().form_lagranges_equations())
 
 
 def test_gilbert_with_accelerated_pole_equals_lagrange_with_the_moving_pole():
@@ -103,7 +97,7 @@ def test_task_3_4_three_moment_law_forms_and_lagrange_agree(variant):
 
 def test_task_3_4_detects_a_wrong_form():
     """The equivalence test can fail: a companion-frame system with the transport term dropped is not equivalent."""
-    from gyrolab.lagrange import equations_equivalent
+    from gyrolab.mechanics.lagrange import equations_equivalent
 
     r = task_3_4(2)
     A = r["system"].chain_t.dcm_between(0, 2)
@@ -184,12 +178,11 @@ def test_missing_unit_is_named():
 
 
 def test_a_wrong_compact_form_is_refused():
-    from gyrolab.derivation import Derivation
-    from gyrolab.lagrange import _checked
+    from gyrolab.core.derivation import Derivation
 
     b = sp.Symbol("b")
     with pytest.raises(DerivationError, match="compact form differs"):
-        _checked(Derivation("x"), "крок", b, sp.sin(b) ** 2, 1 - sp.cos(b))
+        checked_step(Derivation("x"), "крок", b, sp.sin(b) ** 2, 1 - sp.cos(b))
 
 
 def test_j2_evidence():
@@ -200,12 +193,6 @@ def test_j2_evidence():
     assert e["J1"] == J2X + J1Z and e["J3"] == J1Y + J_E
     assert e["A_at_beta_0"] == J2X + J1X + J_E
     assert "J₂" in j2_erratum_text()
-
-
-def test_gimbal_derives_fast_enough():
-    result = benchmark_gimbal(repeat=1)
-    assert result["ours_s"] < 3.0, result
-    assert result["ratio"] > 0
 
 
 def test_display_form_has_dots():

@@ -1,9 +1,10 @@
-"""Measurement functions on synthetic signals with known answers (gyrolab.measure)."""
+"""Measurement functions on synthetic signals with known answers (gyrolab.mechanics.measure)."""
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from gyrolab import measure as M
+from gyrolab.mechanics import measure as M
 
 
 def _grid(omega, periods, per_period=64, t0=0.0):

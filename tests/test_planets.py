@@ -1,7 +1,7 @@
 import pytest
 
 from gyrolab import get_planet
-from gyrolab.planets import PLANET_IDS, all_planets, compare_sources, gravitational_constant
+from gyrolab.course.planets import PLANET_IDS, all_planets, compare_sources, gravitational_constant
 
 
 def test_nine_bodies_in_both_tables_in_the_same_order():
@@ -49,7 +49,7 @@ def test_the_two_tables_differ_exactly_where_the_seeds_do():
 
 def test_printed_gravity_is_consistent_with_mass_and_radius_to_three_percent():
     """γM/R² from the practicum's own table stays within 3 % of the printed g for every body."""
-    from gyrolab.planets import surface_gravity_from_mass
+    from gyrolab.course.planets import surface_gravity_from_mass
 
     for p in all_planets():
         assert float(surface_gravity_from_mass(p) / p.gravity) == pytest.approx(1, abs=0.03), p.id

@@ -2,8 +2,8 @@ import pytest
 import sympy as sp
 
 from gyrolab import get_task
-from gyrolab.point_kinematics import by_differentiation_rule, by_fixed_frame, methods_agree, omega, t
-from gyrolab.rotations import matrix_trig_zero
+from gyrolab.course.chapter2.point import by_differentiation_rule, by_fixed_frame, methods_agree, omega, t
+from gyrolab.mechanics.rotations import matrix_trig_zero
 
 
 @pytest.mark.parametrize("variant", [str(v) for v in range(1, 25)])

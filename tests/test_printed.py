@@ -1,7 +1,8 @@
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
-from gyrolab.printed import PrintedNumber, parse_printed
+from gyrolab.core.printed import PrintedNumber, parse_printed
 
 
 @pytest.mark.parametrize(

@@ -2,19 +2,18 @@ import itertools
 
 import pytest
 import sympy as sp
-from sympy.physics.mechanics import ReferenceFrame, dynamicsymbols
+from sympy.physics.mechanics import ReferenceFrame
 
-from gyrolab.rotations import (
+from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2
+from gyrolab.mechanics.rotations import (
     EULER,
-    KRYLOV,
-    SEQUENCES_TABLE_2_2,
     RotationSequence,
     SphericalPicture,
     elementary_dcm,
     is_orthogonal,
     matrix_trig_zero,
-    trig_zero,
     parse_axis,
+    trig_zero,
 )
 
 ALL = [RotationSequence.from_names(*names) for names in SEQUENCES_TABLE_2_2.values()]
@@ -137,7 +136,7 @@ def test_trig_zero_is_exact():
 
 def test_gimbal_frames_angular_velocities_match_sympy_mechanics():
     """Task 2.6: outer gimbal (about x_c), inner gimbal (about y_2), rotor (about z_1), against sympy's frames."""
-    from gyrolab.rotations import GIMBAL
+    from gyrolab.mechanics.rotations import GIMBAL
 
     t = sp.Symbol("t")
     a, b, c = (sp.Function(n)(t) for n in ("alpha", "beta", "gamma"))

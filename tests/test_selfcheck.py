@@ -1,13 +1,14 @@
-"""The students' self-check (gyrolab.selfcheck): numbers with units, words, symbolic expressions, the widget."""
+"""The students' self-check (gyrolab.teach.selfcheck): numbers with units, words, symbolic expressions, the widget."""
 import pytest
 import sympy as sp
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from gyrolab import all_tasks, get_task
-from gyrolab.answers import plain_symbols
-from gyrolab.printed import PrintedNumber
-from gyrolab.selfcheck import (
+from gyrolab.core.printed import PrintedNumber
+from gyrolab.core.units import magnitude_in, ureg
+from gyrolab.teach.answers import plain_symbols
+from gyrolab.teach.selfcheck import (
     AnswerFormatError,
     SelfCheck,
     check_answer,
@@ -16,7 +17,6 @@ from gyrolab.selfcheck import (
     parse_student_expression,
     parse_student_number,
 )
-from gyrolab.units import magnitude_in, ureg
 
 
 def status(*args):
@@ -243,7 +243,7 @@ def test_opposite_sign_is_named():
 
 def test_no_name_outside_the_vocabulary_reaches_eval(monkeypatch):
     """Unknown names are refused before sympy sees the text; the message lists the task's symbols."""
-    import gyrolab.selfcheck as sc
+    import gyrolab.teach.selfcheck as sc
 
     calls = []
     monkeypatch.setattr(sc, "parse_expr", lambda *a, **k: calls.append(a) or sp.Integer(0))
@@ -309,7 +309,7 @@ def test_widget_changing_variant_or_answer_clears_the_verdict():
 
 
 def test_widget_shows_and_reraises_exceptions(monkeypatch):
-    import gyrolab.selfcheck as sc
+    import gyrolab.teach.selfcheck as sc
 
     box = SelfCheck("2.12", variant="1")
 

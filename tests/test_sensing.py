@@ -8,9 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from gyrolab import get_planet, get_task
-from gyrolab import sensing as S
-from gyrolab.formula import Formula, FormulaDimensionError
-from gyrolab.units import Q_
+from gyrolab.core.formula import Formula, FormulaDimensionError
+from gyrolab.core.units import Q_
+from gyrolab.course.chapter4 import derivations as D
+from gyrolab.course.chapter4 import formulas as S
 
 
 def _sample(formula: Formula) -> dict:
@@ -56,14 +57,14 @@ def test_zero_spin_is_rejected_where_the_formula_divides_by_H():
 
 
 def test_unknown_planet_is_a_clear_error():
-    from gyrolab.chapter4 import Change, change_ratio
+    from gyrolab.course.chapter4.tasks import Change, change_ratio
 
     with pytest.raises(ValueError, match="pluto"):
         change_ratio(Change("T", "період", S.schuler_frequency, period=True), planets=("earth", "pluto"))
 
 
 # --- exact gyropendulum frequencies -------------------------------------------------------------------
-_exact = {below: tuple(f.evaluate for f in S.exact_gyropendulum_frequencies(below)) for below in (True, False)}
+_exact = {below: tuple(f.evaluate for f in D.exact_gyropendulum_frequencies(below)) for below in (True, False)}
 
 
 @settings(max_examples=40, deadline=None)
@@ -93,7 +94,7 @@ def test_approximations_improve_as_the_spin_grows(below):
 
 def test_top_is_unstable_below_the_critical_spin():
     """For the top the roots are real only while H² > 4J′ₑmgl."""
-    w1, _ = S.exact_gyropendulum_frequencies(False)
+    w1, _ = D.exact_gyropendulum_frequencies(False)
     values = {"H": Q_(0.01, "N*m*s"), S.J_ep.name: Q_(1e-3, "kg*m^2"), "m": Q_(0.5, "kg"), "g_pl": Q_(9.8, "m/s^2"), "l": Q_(0.02, "m")}
     assert 0.01**2 < 4 * 1e-3 * 0.5 * 9.8 * 0.02
     with pytest.warns(RuntimeWarning, match="invalid value"):
@@ -101,7 +102,7 @@ def test_top_is_unstable_below_the_critical_spin():
 
 
 def test_derivation_steps_are_checked():
-    d, _ = S.derive_gyropendulum_frequencies()
+    d, _ = D.derive_gyropendulum_frequencies()
     assert sum(1 for _, _, checked in d.steps if checked) >= 4
 
 
@@ -153,7 +154,7 @@ def test_an_angle_at_or_beyond_a_right_angle_is_rejected(formula, name):
 
 
 def test_rate_gyro_vibration_error_derived_is_half_the_printed():
-    from gyrolab.chapter4 import derive_rate_gyro_vibration_error
+    from gyrolab.course.chapter4.derivations import derive_rate_gyro_vibration_error
 
     _, mean = derive_rate_gyro_vibration_error()
     values = {"H": Q_(1.0, "N*m*s"), "u_m": Q_(0.1, "rad/s"), "c": Q_(2.0, "N*m/rad")}

@@ -1,4 +1,4 @@
-"""The full nonlinear motion against the approximate formulas (gyrolab.simulation, issue #6)."""
+"""The full nonlinear motion against the approximate formulas (gyrolab.mechanics.seam, issue #6)."""
 import math
 
 import numpy as np
@@ -6,8 +6,12 @@ import pytest
 import sympy as sp
 
 import gyrolab
-from gyrolab import simulation as S
-from gyrolab import simulation_plots as P
+from gyrolab import get_task
+from gyrolab.course import experiments as E
+from gyrolab.mechanics import models as M
+from gyrolab.mechanics import seam as S
+from gyrolab.present import simulation_plots as P
+from gyrolab.present.simulation_views import SimulationComparisonView
 
 ROTOR = dict(J=5e-4, J_e=3e-4)
 GIMBALS = dict(J_2X=4e-5, J_1X=2e-5, J_1Y=3e-5, J_1Z=1.5e-5)
@@ -17,13 +21,13 @@ INVARIANT_TOL = 1e-8
 
 # --- the seam --------------------------------------------------------------------------------------
 def test_state_and_parameter_order_are_documented():
-    bg = S.balanced_gyroscope()
+    bg = M.balanced_gyroscope()
     assert bg.state_names == ("alpha", "beta", "gamma", "alpha_dot", "beta_dot", "gamma_dot")
     assert bg.parameter_names == ("J", "J_e", "M_y")
-    assert S.gyropendulum().state_names[:3] == ("delta_1", "delta_2", "varphi")
-    assert S.gyropendulum(angles="euler").state_names[:3] == ("psi", "vartheta", "varphi")
-    assert S.gimbal_model().parameter_names == ("J", "J_1X", "J_1Y", "J_1Z", "J_2X", "J_e", "L", "M_st", "N", "R")
-    gc = S.pendulous_gyrocompass()
+    assert M.gyropendulum().state_names[:3] == ("delta_1", "delta_2", "varphi")
+    assert M.gyropendulum(angles="euler").state_names[:3] == ("psi", "vartheta", "varphi")
+    assert M.gimbal_model().parameter_names == ("J", "J_1X", "J_1Y", "J_1Z", "J_2X", "J_e", "L", "M_st", "N", "R")
+    gc = M.pendulous_gyrocompass()
     assert gc.state_names == ("alpha", "beta") and gc.orders == (1, 1)
 
 
@@ -61,18 +65,18 @@ def test_equations_the_seam_rejects(build, match):
 ])
 def test_bad_parameters(values, error, match):
     with pytest.raises(error, match=match):
-        S.balanced_gyroscope().bind(**values)
+        M.balanced_gyroscope().bind(**values)
 
 
 @pytest.mark.parametrize("rtol, match", [(0.0, "rtol = 0 cannot be met"), (-1e-6, "rtol = -1e-06"), (1e-20, "rtol = 1e-20")])
 def test_tolerance_that_cannot_be_met(rtol, match):
-    model = S.balanced_gyroscope().bind(**ROTOR)
+    model = M.balanced_gyroscope().bind(**ROTOR)
     with pytest.raises(S.ToleranceError, match=match):
         S.simulate(model, model.initial_state(gamma_dot=10.0), (0.0, 1.0), rtol=rtol)
 
 
 def test_bad_atol_span_and_state():
-    model = S.balanced_gyroscope().bind(**ROTOR)
+    model = M.balanced_gyroscope().bind(**ROTOR)
     y0 = model.initial_state(gamma_dot=10.0)
     with pytest.raises(S.ToleranceError, match="atol"):
         S.simulate(model, y0, (0.0, 1.0), atol=-1e-12)
@@ -95,7 +99,7 @@ def _check_invariants(run, tol=INVARIANT_TOL):
 
 
 def test_invariants_of_the_balanced_gyroscope():
-    free = S.balanced_gyroscope().bind(**ROTOR)
+    free = M.balanced_gyroscope().bind(**ROTOR)
     run = S.simulate(free, free.initial_state(alpha_dot=5.0, beta_dot=-3.0, gamma_dot=200.0), (0.0, 0.2))
     _check_invariants(run)
     for k in ("K_eta", "K_zeta"):  # free: every component of K is conserved
@@ -109,12 +113,12 @@ def test_invariants_of_the_balanced_gyroscope():
 def test_invariants_of_the_heavy_top_and_gyropendulum():
     for angles, below, y in (("oscillation", True, dict(delta_1=0.3, delta_2=-0.2, delta_1_dot=1.0, varphi_dot=150.0)),
                              ("euler", False, dict(vartheta=0.6, psi_dot=0.5, varphi_dot=150.0))):
-        model = S.gyropendulum(below, angles).bind(**ROTOR, m=0.5, l=0.02, g=9.8062)
+        model = M.gyropendulum(below, angles).bind(**ROTOR, m=0.5, l=0.02, g=9.8062)
         _check_invariants(S.simulate(model, model.initial_state(**y), (0.0, 2.0)))
 
 
 def test_invariants_of_the_gimbal_gyroscope():
-    model = S.gimbal_model().bind(J=1e-4, J_e=6e-5, **GIMBALS)
+    model = M.gimbal_model().bind(J=1e-4, J_e=6e-5, **GIMBALS)
     run = S.simulate(model, model.initial_state(beta=0.5, alpha_dot=20.0, beta_dot=-10.0, gamma_dot=2000.0), (0.0, 0.05))
     _check_invariants(run)
 
@@ -124,7 +128,7 @@ def test_impulse_nutation_against_the_exact_solution():
     """Kick S: the axis cones about K = √(H² + S²) at K/J_e with half-angle arctg(S/H) — exact for the free top."""
     errors = []
     for spin in (100.0, 200.0, 400.0):
-        r = S.impulse_nutation(**ROTOR, spin=spin, impulse=0.01)
+        r = E.impulse_nutation(**ROTOR, spin=spin, impulse=0.01)
         theta = 0.01 / (ROTOR["J"] * spin)
         assert r["lambda_error"] == pytest.approx(math.sqrt(1 + theta**2) - 1, rel=1e-5)
         assert r["theta_m_error"] == pytest.approx(math.atan(theta) / theta - 1, rel=1e-2)
@@ -135,7 +139,7 @@ def test_impulse_nutation_against_the_exact_solution():
 
 
 def test_step_moment_precession_and_nutation():
-    rows = [S.step_nutation(**ROTOR, spin=spin, moment=1.0) for spin in (100.0, 200.0, 400.0)]
+    rows = [E.step_nutation(**ROTOR, spin=spin, moment=1.0) for spin in (100.0, 200.0, 400.0)]
     for key in ("omega_pr_error", "lambda_error", "theta_m_error"):
         e = [abs(r[key]) for r in rows]
         assert e[0] > 8 * e[1] > 64 * e[2], (key, e)   # ∝ ϑ_m² ∝ 1/H⁴
@@ -150,7 +154,7 @@ def test_finite_impulse_reduces_the_amplitude_by_sinc():
     spin, S_ = 3000.0, 1e-4
     lam = ROTOR["J"] * spin / ROTOR["J_e"]
     for dt in (0.2 / lam, 2.0 / lam, 5.0 / lam):
-        r = S.impulse_nutation(**ROTOR, spin=spin, impulse=S_, duration=dt)
+        r = E.impulse_nutation(**ROTOR, spin=spin, impulse=S_, duration=dt)
         x = lam * dt / 2
         assert r["theta_m"] / r["theta_m_formula"] == pytest.approx(abs(math.sin(x) / x), rel=1e-3)
 
@@ -159,7 +163,7 @@ def test_finite_impulse_reduces_the_amplitude_by_sinc():
 def test_gyropendulum_frequencies():
     errs = []
     for spin in (40.0, 80.0, 160.0):
-        r = S.gyropendulum_frequencies(**ROTOR, m=0.5, l=0.02, g=9.8062, spin=spin)
+        r = E.gyropendulum_frequencies(**ROTOR, m=0.5, l=0.02, g=9.8062, spin=spin)
         assert r["omega_1"] == pytest.approx(r["omega_1_exact"], rel=1e-6)   # linear theory: tight
         assert r["omega_2"] == pytest.approx(r["omega_2_exact"], rel=1e-6)
         assert r["omega_1_linear"] == pytest.approx(r["omega_1_exact"], rel=1e-8)
@@ -169,7 +173,7 @@ def test_gyropendulum_frequencies():
 
 
 def test_textbook_4_1_printed_answers_drop_pi():
-    c = S.textbook_comparison("4.1", "1")
+    c = E.textbook_comparison("4.1", "1")
     for q in ("omega_1", "omega_2"):
         row = c.row(q)
         assert row.simulated == pytest.approx(row.other["точний корінь лінійних рівнянь"], rel=1e-6)
@@ -181,7 +185,7 @@ def test_textbook_4_1_printed_answers_drop_pi():
 
 # --- gimbal gyroscope: (4.4), (4.9) -----------------------------------------------------------------
 def test_gimbal_nutation_confirms_the_corrected_J2_and_magnus_drift():
-    rows = [S.gimbal_nutation(GIMBALS, 1e-4, 6e-5, 2000.0, 0.5, a, periods=12) for a in (40.0, 20.0, 10.0)]
+    rows = [E.gimbal_nutation(GIMBALS, 1e-4, 6e-5, 2000.0, 0.5, a, periods=12) for a in (40.0, 20.0, 10.0)]
     for r in rows:
         assert abs(r["lambda_error"]) < 1e-4
         assert abs(r["lambda_printed_J2_error"]) > 0.2    # the printed J₂ of (4.4) gives a wrong frequency
@@ -194,31 +198,31 @@ def test_gimbal_nutation_confirms_the_corrected_J2_and_magnus_drift():
 # --- gyrocompass: (4.8), (4.16) ---------------------------------------------------------------------------
 def test_gyrocompass_period_and_velocity_error():
     args = dict(m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=math.radians(45), R=6.378e6)
-    rows = [S.gyrocompass_motion(H, **args, periods=3) for H in (1.0, 10.0, 100.0)]
+    rows = [E.gyrocompass_motion(H, **args, periods=3) for H in (1.0, 10.0, 100.0)]
     for r in rows:
         assert r["omega_0"] == pytest.approx(r["omega_0_linear"], rel=1e-4)
     e = [r["omega_0_error"] for r in rows]
     assert 0 < e[0] < e[1] < e[2]   # (4.8) drops ω cos φ beside mgl/H: worse for a larger H
-    moving = S.gyrocompass_motion(1.0, **args, V_N=10.0, periods=3)
+    moving = E.gyrocompass_motion(1.0, **args, V_N=10.0, periods=3)
     assert moving["heading"] == pytest.approx(moving["heading_formula"], rel=1e-3)
     assert moving["heading"] == pytest.approx(moving["heading_equilibrium"], rel=1e-6)
 
 
 # --- textbook variants 2.12, 2.13 --------------------------------------------------------------------------
 def test_textbook_2_13_agrees_with_formulas_and_print():
-    c = S.textbook_comparison("2.13", "1")
+    c = E.textbook_comparison("2.13", "1")
     for q in ("f", "theta_m", "omega_pr"):
         assert abs(c.row(q).relative_error) < 1e-6
     assert c.row("omega_pr").printed == 262.0
 
 
 def test_textbook_2_12_finite_impulse():
-    c = S.textbook_comparison("2.12", "1")
+    c = E.textbook_comparison("2.12", "1")
     row = c.row("theta_m")
     assert abs(row.relative_error) < 1e-6              # the kick: (2.19) holds
     ratio = row.other["імпульс тривалістю Δt"] / row.formula
     assert 0.1 < ratio < 0.3                            # Δt = 1 ms ≈ a nutation period: (2.19) does not apply
-    assert "λΔt" in c._repr_markdown_()
+    assert "λΔt" in SimulationComparisonView(get_task("2.12"), get_task("2.12").solve("1"))._repr_markdown_()
 
 
 # --- plots and timing --------------------------------------------------------------------------------------
@@ -236,12 +240,6 @@ def test_picker_renderers():
         task = gyrolab.get_task(task_id)
         fig = P.nutation_comparison_plot(task, task.solve("2"))
         assert fig.axes[0].get_title().startswith(f"задача {task_id}")
-
-
-def test_benchmark_reports_timings():
-    b = S.benchmark(repeat=1)
-    assert set(b) >= {"simulation_10_periods_s", "redraw_s", "compile_s"}
-    assert all(b[k] > 0 for k in ("simulation_10_periods_s", "redraw_s", "compile_s"))  # figures, not a timed test
 
 
 @pytest.mark.parametrize("kind", [k for k, rtol in P.SWEEP_RTOL.items() if rtol != S.DEFAULT_RTOL])

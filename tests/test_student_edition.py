@@ -4,8 +4,8 @@ import pathlib
 import nbformat
 import pytest
 
-from gyrolab.cli import main
-from gyrolab.student_edition import SOLUTION_TAG, leaks, student_notebook, tasks_in, write_student_edition
+from gyrolab.teach.cli import main
+from gyrolab.teach.student_edition import SOLUTION_TAG, leaks, student_notebook, tasks_in, write_student_edition
 
 BOOK = pathlib.Path(__file__).resolve().parent.parent / "book"
 CHAPTERS = sorted(BOOK.glob("chapter*.ipynb"))
@@ -58,7 +58,7 @@ def test_every_task_with_a_checkable_answer_gets_a_self_check():
     student = student_notebook(nb)
     checks = [c.source for c in student.cells if c.source.startswith("self_check(")]
     assert checks == [f'self_check("{t}")' for t in task_ids]
-    assert student.cells[[c.source for c in student.cells].index(checks[0]) - 1].source.startswith("from gyrolab.selfcheck")
+    assert student.cells[[c.source for c in student.cells].index(checks[0]) - 1].source.startswith("from gyrolab.teach.selfcheck")
 
 
 def test_write_refuses_an_existing_folder_and_overwrites_when_told(tmp_path):

@@ -5,7 +5,7 @@ import pytest
 import sympy as sp
 
 from gyrolab import get_task
-from gyrolab.units import Q_
+from gyrolab.core.units import Q_
 
 
 def test_a_variant_is_solved_once_and_a_copy_of_the_task_solves_afresh():

@@ -1,8 +1,8 @@
 import pytest
 
 from gyrolab import get_task
-from gyrolab.plots import planet_on_density_plot
-from gyrolab.widgets import VariantPicker, picker
+from gyrolab.present.plots import planet_on_density_plot
+from gyrolab.present.widgets import VariantPicker, picker
 
 
 def _data(picker):
@@ -70,11 +70,11 @@ RENDERERS = {
     "2.5": ["DcmView", "gimbal_picture"],
     "2.6": ["GimbalRatesView"],
     "2.7": ["PointKinematicsView"],
-    "2.12": ["impulse_nutation_plot", "nutation_comparison_plot", "textbook_comparison_view"],
-    "2.13": ["step_nutation_plot", "nutation_comparison_plot", "textbook_comparison_view"],
+    "2.12": ["impulse_nutation_plot", "nutation_comparison_plot", "SimulationComparisonView"],
+    "2.13": ["step_nutation_plot", "nutation_comparison_plot", "SimulationComparisonView"],
     "3.1": ["BodyQuantitiesView", "rotation_picture_for"],
     "3.2": ["BodyQuantitiesView"],
-    "4.1": ["SolutionView", "gyropendulum_frequencies_plot", "textbook_comparison_view"],
+    "4.1": ["SolutionView", "gyropendulum_frequencies_plot", "SimulationComparisonView"],
     "4.2": ["SolutionView"],
     "4.9": ["SolutionView"],
 }
@@ -83,9 +83,9 @@ RENDERERS = {
 @pytest.mark.parametrize("task_id, renderer", [(t, r) for t, rs in RENDERERS.items() for r in rs])
 def test_every_option_of_every_notebook_picker_executes(task_id, renderer):
     """Each picker of the chapter notebooks, switched through all its variants, renders without error."""
-    from gyrolab import chapter3, display, plots, point_kinematics, rotation_views, sensing_plots, simulation, simulation_plots
+    from gyrolab.present import equations_views, kinematics_views, plots, sensing_plots, simulation_plots, simulation_views, views
 
-    modules = (rotation_views, point_kinematics, plots, sensing_plots, simulation_plots, simulation, chapter3, display)
+    modules = (kinematics_views, equations_views, plots, sensing_plots, simulation_plots, simulation_views, views)
     render = next(getattr(m, renderer) for m in modules if hasattr(m, renderer))
     p = picker(task_id, render=render)
     for v in p.task.variants:
@@ -96,8 +96,8 @@ def test_every_option_of_every_notebook_picker_executes(task_id, renderer):
 
 
 def test_slider_figure_redraws_and_surfaces_errors():
-    from gyrolab import simulation_plots
-    from gyrolab.widgets import SliderFigure
+    from gyrolab.present import simulation_plots
+    from gyrolab.present.widgets import SliderFigure
 
     s = SliderFigure(simulation_plots.apex_trace_figure, {
         "spin_rpm": ("n", 200, 30000, 100, 3000), "impulse": ("S", 0.001, 0.1, 0.001, 0.01), "moment": ("M", 0.05, 5.0, 0.05, 0.5),

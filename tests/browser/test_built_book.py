@@ -11,10 +11,9 @@ import pathlib
 import threading
 
 import pytest
-
 from pagecheck import inspect
 
-from gyrolab.booktoc import toc_pages
+from gyrolab.present.booktoc import toc_pages
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SHOTS = ROOT / "tests" / "output" / "screenshots"

@@ -1,0 +1,100 @@
+"""Timings of gyrolab's parts, each run in a fresh process by ``benchmarks/run.py`` (never a timed test).
+
+Examples
+--------
+>>> sorted(benchmark_gimbal(repeat=1)) == ["lagranges_method_s", "ours_s", "ratio"]
+True
+"""
+from __future__ import annotations
+
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+from sympy.physics.mechanics import LagrangesMethod, Lagrangian, Point, ReferenceFrame, RigidBody, dynamicsymbols, inertia
+
+from gyrolab.course.experiments import impulse_nutation
+from gyrolab.mechanics.lagrange import LagrangeModel, lagrange_equations
+from gyrolab.mechanics.models import GIMBAL_INERTIAS, GIMBAL_MOMENTS, J_AXIAL, J_E, balanced_gyroscope, gimbal_gyroscope, gimbal_loads
+from gyrolab.present.figures import png_of
+from gyrolab.present.simulation_plots import apex_trace_figure
+from gyrolab.teach.assign import assign_variants, parse_group, write_assignment
+
+__all__ = ["benchmark_gimbal", "benchmark_assign", "benchmark_simulation"]
+
+#: The tasks of the teacher-tools timing: a numeric, a symbolic and a table-driven task of each chapter 1–2.
+BENCHMARK_TASKS = ("1.1", "2.2", "2.7", "2.8", "2.12")
+
+
+def benchmark_assign(n_students: int = 30, tasks=BENCHMARK_TASKS, seed: int = 0) -> float:
+    """Seconds to assign ``tasks`` to ``n_students`` and write the sheets and the key into a temporary folder.
+
+    Symbolic solutions are kept by the tasks: the first call in a process is the cold one.
+    """
+    group = "id,name\n" + "".join(f"S{i:03d},Студент {i}\n" for i in range(1, n_students + 1))
+    start = time.perf_counter()
+    with tempfile.TemporaryDirectory() as tmp:
+        assignment = assign_variants(parse_group(group), tasks, seed)
+        write_assignment(assignment, Path(tmp) / "out")
+    return time.perf_counter() - start
+
+
+def _mechanics_gimbal():
+    """The gimbal gyroscope in sympy.physics.mechanics, and its LagrangesMethod."""
+    a, b, c = dynamicsymbols("alpha beta gamma")
+    J2X, J2Y, J2Z, J1X, J1Y, J1Z = GIMBAL_INERTIAS
+    base, outer, inner, rotor = (ReferenceFrame(n) for n in ("C", "F2", "F1", "R"))
+    outer.orient_axis(base, base.x, a)
+    inner.orient_axis(outer, outer.y, b)
+    rotor.orient_axis(inner, inner.z, c)
+    O = Point("O")
+    O.set_vel(base, 0)
+    bodies = [
+        RigidBody("outer", O, outer, 0, (inertia(outer, J2X, J2Y, J2Z), O)),
+        RigidBody("inner", O, inner, 0, (inertia(inner, J1X, J1Y, J1Z), O)),
+        RigidBody("rotor", O, rotor, 0, (inertia(rotor, J_E, J_E, J_AXIAL), O)),
+    ]
+    N, L, R, M_st = GIMBAL_MOMENTS
+    loads = [(outer, N * base.x - L * outer.y), (inner, L * outer.y - R * inner.z), (rotor, (R + M_st) * inner.z)]
+    lm = LagrangesMethod(Lagrangian(base, *bodies), [a, b, c], forcelist=loads, frame=base)
+    return lm
+
+
+def benchmark_gimbal(repeat: int = 3) -> dict:
+    """Time our derivation of the gimbal gyroscope's equations (with every check) against LagrangesMethod.
+
+    Returns the best of ``repeat`` runs in seconds for each, and ``ratio`` = ours / LagrangesMethod.
+    The target is ours ≤ 3 s.
+    """
+    ours, theirs = [], []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        eom = lagrange_equations(LagrangeModel.from_system(gimbal_gyroscope(), loads=gimbal_loads()))
+        eom.check_dimensions()
+        ours.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        _mechanics_gimbal().form_lagranges_equations()
+        theirs.append(time.perf_counter() - start)
+    return {"ours_s": min(ours), "lagranges_method_s": min(theirs), "ratio": min(ours) / min(theirs)}
+
+
+def benchmark_simulation(repeat: int = 5) -> dict:
+    """Timings in seconds: compiling the balanced gyroscope (first call, from the derivation), one simulation over
+    10 nutation periods (target ≤ 0.5 s), and a redraw of :func:`gyrolab.present.simulation_plots.apex_trace_figure` with
+    rendering to PNG (target ≤ 0.3 s, the median).  Medians of ``repeat`` runs."""
+    balanced_gyroscope.cache_clear()
+    start = time.perf_counter()
+    balanced_gyroscope()
+    compile_s = time.perf_counter() - start
+    sims, draws = [], []
+    for k in range(repeat):
+        start = time.perf_counter()
+        impulse_nutation(5e-4, 3e-4, 3141.6 * (1 + 0.01 * k), 1e-4, periods=10)
+        sims.append(time.perf_counter() - start)
+    for k in range(repeat):
+        start = time.perf_counter()
+        png_of(apex_trace_figure(3000 + 500 * k, 0.01, 0.5))  # as the slider draws it
+        draws.append(time.perf_counter() - start)
+    return {"compile_s": compile_s, "simulation_10_periods_s": statistics.median(sims), "redraw_s": statistics.median(draws),
+            "targets": {"simulation_10_periods_s": 0.5, "redraw_s": 0.3}}

@@ -1,0 +1,13 @@
+"""The spine of the workbook: what every task, answer and erratum is made of — no physics, no practicum.
+
+* :mod:`.units` — the one pint registry and the Ukrainian spelling of units;
+* :mod:`.printed` — numbers as the book prints them, with their printed precision;
+* :mod:`.tables` — the book's tables (``gyrolab/data/*.csv``, units in the headers);
+* :mod:`.formula` — :class:`~.formula.Formula`: a relation typeset, substituted and evaluated on quantities;
+* :mod:`.derivation` — step-by-step symbolic derivations whose identities are checked;
+* :mod:`.task` — :class:`~.task.Task`, :class:`~.task.Solution`, :class:`~.task.Calculation`;
+* :mod:`.check` — every printed answer against ours; :mod:`.errata` — errata as data;
+* :mod:`.cache` — the derivation cache on disk; :mod:`.invariants` — what gyrolab raises when its own invariant fails.
+
+May import: nothing else of gyrolab (numpy, sympy, pint only).
+"""

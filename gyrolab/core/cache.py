@@ -1,0 +1,310 @@
+"""Derivations remembered on disk between sessions, addressed by gyrolab's own code.
+
+The symbolic derivations of chapters 3 and 4 and the formula sheet, the simulation sweeps and the book's
+figures take seconds;
+their results depend only on their arguments and on gyrolab itself.  :func:`disk_cached` stores such a result
+(pickled) the first time it is computed and reads it back in later sessions — a notebook run again, the next
+chapter that needs the same equations, the book build after the tests.
+
+* **Invalidation by content.**  Entries live under a *namespace*: the SHA-256 of every file of the gyrolab
+  package (code and data) as imported, and of the versions of Python, sympy, numpy, scipy, pint, matplotlib
+  and Pillow (figures are kept as PNGs, :mod:`gyrolab.present.figures`).  Any change to any of them starts a new,
+  empty namespace; nothing is ever read that an older code computed.  If the files change while a process
+  runs, the cache stands aside in that process.  Only the three most recent namespaces are kept; nothing but
+  namespace directories (20 hex digits) is ever removed.
+* **Where.**  ``$GYROLAB_CACHE_DIR``, else ``$XDG_CACHE_HOME/gyrolab``, else ``~/.cache/gyrolab``.
+* **Off switch.**  ``GYROLAB_CACHE=off`` computes everything afresh and writes nothing; the test suite runs
+  that way, so every test and every notebook under test exercises the derivations themselves.
+* **Only simple keys.**  Arguments must be str, int, float, bool, None or tuples of them (their ``repr`` is the
+  key); anything else is refused with a ``TypeError`` rather than keyed by an address that changes per session.
+* An entry that cannot be read (a crash half-way through writing, another pickle protocol) is recomputed and
+  rewritten: a cache miss, never a different answer.  A cache that cannot be written (read-only, disk full)
+  only means the result is not kept.
+* ``python -m gyrolab cache`` shows where the cache is and what it holds; ``--clear`` empties it.
+* Entries are pickles, and loading a pickle can run code: the directory must be writable only by people
+  whose code you would run anyway (your own home by default).
+
+Examples
+--------
+>>> import os, tempfile
+>>> calls = []
+>>> @disk_cached
+... def square(x):
+...     calls.append(x)
+...     return x * x
+>>> with tempfile.TemporaryDirectory() as d:
+...     os.environ["GYROLAB_CACHE_DIR"], saved = d, os.environ.pop("GYROLAB_CACHE", None)
+...     try:
+...         first, again = square(12), square(12)
+...     finally:
+...         del os.environ["GYROLAB_CACHE_DIR"]
+...         if saved is not None:
+...             os.environ["GYROLAB_CACHE"] = saved
+>>> first, again, calls
+(144, 144, [12])
+"""
+from __future__ import annotations
+
+import functools
+import hashlib
+import logging
+import os
+import pickle
+import re
+import shutil
+import sys
+import tempfile
+import time
+from importlib import metadata
+from pathlib import Path
+
+__all__ = ["disk_cached", "is_simple_key", "dotted_name", "is_gyrolab_code", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
+
+log = logging.getLogger(__name__)
+
+#: How many namespaces (code versions) stay on disk; older ones are removed when a new one is first written.
+KEPT_NAMESPACES = 3
+#: Every function wrapped by :func:`disk_cached`, by its dotted name (for tests and maintenance).
+CACHED_FUNCTIONS: dict = {}
+
+_PACKAGE = Path(__file__).resolve().parents[1]  # the gyrolab package: core/ is one of its folders
+_SIMPLE = (str, int, float, bool, type(None))
+_pruned: set = set()
+
+
+_ON, _OFF = ("", "on", "1", "true", "yes"), ("off", "0", "false", "no")
+
+
+def cache_dir() -> Path | None:
+    """The cache's root directory, or ``None`` when ``GYROLAB_CACHE=off`` (also ``0``, ``false``, ``no``).
+
+    Raises
+    ------
+    ValueError
+        If ``GYROLAB_CACHE`` is set to something else than on/off (or 1/0, true/false, yes/no).
+    """
+    switch = os.environ.get("GYROLAB_CACHE", "on").strip().lower()
+    if switch not in _ON + _OFF:
+        raise ValueError(f"GYROLAB_CACHE must be 'on' or 'off' (or 1/0, true/false, yes/no), got {os.environ['GYROLAB_CACHE']!r}")
+    if switch in _OFF:
+        return None
+    if os.environ.get("GYROLAB_CACHE_DIR"):
+        return Path(os.environ["GYROLAB_CACHE_DIR"]).expanduser()
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base).expanduser() / "gyrolab"
+
+
+def _package_files() -> list:
+    return sorted(p for p in _PACKAGE.rglob("*") if p.is_file() and "__pycache__" not in p.parts)
+
+
+def _stamp() -> tuple:
+    """(path, mtime, size) of every file of the package: cheap to compare, to notice an edit after import."""
+    out = []
+    for p in _package_files():
+        try:
+            st = p.stat()
+        except OSError:
+            continue
+        out.append((str(p), st.st_mtime_ns, st.st_size))
+    return tuple(out)
+
+
+def _digest() -> str:
+    h = hashlib.sha256()
+    for path in _package_files():
+        h.update(str(path.relative_to(_PACKAGE)).encode())
+        h.update(path.read_bytes())
+    h.update(sys.version.encode())
+    for dist in ("sympy", "numpy", "scipy", "pint", "matplotlib", "pillow"):
+        h.update(f"{dist}={metadata.version(dist)}".encode())
+    return h.hexdigest()
+
+
+# Taken when gyrolab is imported, so the namespace names the code this process runs.  If the package's files
+# change afterwards (a pull, an edit), a module imported later would run code the digest does not name: the
+# cache then stands aside for the rest of the process (see _code_unchanged).
+_STAMP_AT_IMPORT = _stamp()
+_DIGEST_AT_IMPORT = _digest()
+_changed_since_import = False
+
+
+def code_digest() -> str:
+    """SHA-256 of the gyrolab package's files (paths and contents) when it was imported, and of the versions of
+    Python, sympy, numpy, scipy, pint, matplotlib and Pillow."""
+    return _DIGEST_AT_IMPORT
+
+
+_last_check = [0.0]
+
+
+def _code_unchanged(every: float = 1.0) -> bool:
+    """False (for good) once any file of the package differs from what was imported; the files are looked at
+    (≈ 1 ms) at most once per ``every`` seconds, and always with ``every=0`` (before an entry is stored)."""
+    global _changed_since_import
+    now = time.monotonic()
+    if not _changed_since_import and now - _last_check[0] >= every:
+        _last_check[0] = now
+        if _stamp() != _STAMP_AT_IMPORT:
+            _changed_since_import = True
+            log.warning("gyrolab's files changed after it was imported: the derivation cache is off for this process")
+    return not _changed_since_import
+
+
+def dotted_name(obj) -> str:
+    """``module.qualname`` of a function or class (``None.None`` for an object that has neither, a partial's
+    ``functools.None``): how cached functions, views and figures are named on disk."""
+    return f"{getattr(obj, '__module__', None)}.{getattr(obj, '__qualname__', None)}"
+
+
+def is_gyrolab_code(obj) -> bool:
+    """Whether ``obj`` (a function or class) is defined in gyrolab, whose files the cache's namespace covers.
+
+    >>> is_gyrolab_code(disk_cached), is_gyrolab_code(print)
+    (True, False)
+    """
+    return dotted_name(obj).startswith("gyrolab.")
+
+
+def is_simple_key(value) -> bool:
+    """Whether ``value`` may be part of a cache key: str, int, float, bool, None or a tuple of them."""
+    if isinstance(value, tuple):
+        return all(is_simple_key(item) for item in value)
+    return isinstance(value, _SIMPLE)
+
+
+def _check_key_part(value, where: str) -> None:
+    if not is_simple_key(value):
+        raise TypeError(f"{where}: a disk-cached argument must be str, int, float, bool, None or a tuple of them, "
+                        f"got {type(value).__name__} {value!r}")
+
+
+_NAMESPACE = re.compile(r"[0-9a-f]{20}")
+
+
+def _namespaces(root: Path) -> list:
+    """The namespace directories under ``root`` — only directories named like one (20 hex digits), so that a
+    cache directory shared with other files never loses them."""
+    try:
+        return [p for p in root.iterdir() if p.is_dir() and _NAMESPACE.fullmatch(p.name)]
+    except OSError:  # not a readable directory: nothing of ours there
+        return []
+
+
+def _prune(root: Path, keep: str) -> None:
+    """Remove all but the :data:`KEPT_NAMESPACES` most recently written namespaces (``keep`` always stays)."""
+    if root in _pruned:
+        return
+    _pruned.add(root)
+
+    def written(p):
+        try:
+            return p.stat().st_mtime
+        except OSError:
+            return 0.0
+
+    others = sorted((p for p in _namespaces(root) if p.name != keep), key=written, reverse=True)
+    for old in others[KEPT_NAMESPACES - 1:]:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def _load(path: Path, key: str):
+    """(True, value) for a readable entry stored under ``key``; (False, None) for a miss."""
+    try:
+        with path.open("rb") as f:
+            stored_key, value = pickle.load(f)
+    except FileNotFoundError:
+        return False, None
+    except Exception as exc:  # a torn or foreign file: recompute and overwrite it
+        log.info("unreadable cache entry %s (%s); recomputing", path, exc)
+        return False, None
+    return (True, value) if stored_key == key else (False, None)
+
+
+def _store(path: Path, key: str, value, name: str) -> None:
+    try:
+        payload = pickle.dumps((key, value), protocol=pickle.HIGHEST_PROTOCOL)
+    except Exception as exc:
+        raise TypeError(f"{name}: its result cannot be stored on disk ({exc}); do not mark it @disk_cached") from exc
+    tmp = None
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
+        with os.fdopen(fd, "wb") as f:
+            f.write(payload)
+        os.replace(tmp, path)  # atomic: a reader sees the whole entry or none
+    except OSError as exc:  # a read-only shared cache, a full disk: the result stands, it is just not kept
+        log.info("cannot write cache entry %s (%s)", path, exc)
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+
+
+def summary() -> dict:
+    """What is on disk: the root, whether the cache is on, the current namespace, and per namespace the number
+    of entries and their size in bytes."""
+    root = cache_dir()
+    out = {"root": root, "on": root is not None, "current": code_digest()[:20], "namespaces": {}}
+    if root is not None:
+        for ns in sorted(_namespaces(root)):
+            count = size = 0
+            for f in ns.rglob("*.pickle"):
+                try:
+                    size += f.stat().st_size
+                    count += 1
+                except OSError:  # removed meanwhile
+                    pass
+            out["namespaces"][ns.name] = (count, size)
+    return out
+
+
+def clear() -> int:
+    """Remove every stored entry (all namespaces; nothing else in the directory); returns how many there were.
+
+    Raises
+    ------
+    ValueError
+        If the cache is off (there is nothing it would own).
+    """
+    root = cache_dir()
+    if root is None:
+        raise ValueError("the derivation cache is off (GYROLAB_CACHE=off): nothing to clear")
+    n = sum(count for count, _ in summary()["namespaces"].values())
+    for ns in _namespaces(root):
+        shutil.rmtree(ns, ignore_errors=True)
+    return n
+
+
+def disk_cached(func):
+    """Decorator: remember ``func``'s result on disk, keyed by its arguments and gyrolab's code (see the module).
+
+    The wrapper has ``uncached``, the original function, for tests that must compute afresh.
+
+    Raises
+    ------
+    TypeError
+        At call time, for an argument that is not a simple value, or a result that cannot be pickled.
+    """
+    name = dotted_name(func)
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        for value in (*args, *kwargs.values()):  # also with the cache off: the tests run that way
+            _check_key_part(value, name)
+        root = cache_dir()
+        if root is None or not _code_unchanged():
+            return func(*args, **kwargs)
+        key = repr((args, sorted(kwargs.items())))
+        namespace = code_digest()[:20]
+        path = root / namespace / name / (hashlib.sha256(key.encode()).hexdigest()[:32] + ".pickle")
+        found, value = _load(path, key)
+        if found:
+            return value
+        value = func(*args, **kwargs)
+        if _code_unchanged(every=0.0):  # never file a result under a namespace that does not name its code
+            _store(path, key, value, name)
+            _prune(root, namespace)
+        return value
+
+    wrapper.uncached = func
+    CACHED_FUNCTIONS[name] = wrapper
+    return wrapper

@@ -1,0 +1,12 @@
+"""The practicum: each chapter's tasks, numbered formulas and errata proofs; the formula sheet; the planet data.
+
+* :mod:`.planets` — the planet tables of both seeds, their differences and self-consistency;
+* :mod:`.chapter1` … :mod:`.chapter4` — one module or package per chapter: its tasks (``TASKS``), its
+  formulas, its derivations and the proofs of its text errata (``PROOFS``);
+* :mod:`.formula_sheet` — the lecture formula sheet transcribed and compared with our derivations;
+* :mod:`.experiments` — the full motion simulated beside the approximate formulas of chapters 2 and 4;
+* :mod:`.registry` — every task in the book's order (an explicit list, never an import side effect);
+* :mod:`.errata` — every text erratum's proof (an explicit list).
+
+May import: gyrolab.mechanics and gyrolab.core.
+"""

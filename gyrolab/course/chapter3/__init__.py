@@ -1,0 +1,55 @@
+"""Chapter 3: composing the equations of motion — tasks 3.1–3.6.
+
+* :mod:`.quantities` — tasks 3.1–3.3: momentum, angular momentum, kinetic and potential energy of the bodies;
+* :mod:`.equations` — tasks 3.4–3.6: the equations of motion, each by several methods, proved the same.
+
+The mechanics is in :mod:`gyrolab.mechanics` (bodies on frame chains, Lagrange, Gilbert, the moment law);
+this package gives each task its variants and a solver returning a :class:`~gyrolab.core.task.Solution` with
+symbolic results (derived once per variant and kept on disk, :mod:`gyrolab.core.cache`).  The chapter has no
+text errata of its own: what its derivations found in the formula sheet is proved in
+:mod:`gyrolab.course.formula_sheet`, the erratum of (4.4) in :mod:`gyrolab.course.chapter4.errata`.
+
+Examples
+--------
+>>> [t.id for t in TASKS]
+['3.1', '3.2', '3.3', '3.4', '3.5', '3.6']
+>>> TASKS[4].variant_labels["2"]
+'кути Ейлера ψ, ϑ, φ (послідовність ξ → η1 → ξ2), вертикаль ξ'
+"""
+from __future__ import annotations
+
+from functools import partial
+
+from gyrolab.core.task import Task, symbolic_solver
+from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, sequence_labels
+from gyrolab.course.chapter3.equations import GYROPENDULUM_VARIANTS, solve_equations
+from gyrolab.course.chapter3.quantities import solve_bodies
+
+__all__ = ["TASKS", "PROOFS"]
+
+#: Text errata proved by this chapter (none: see the module docstring).
+PROOFS: dict = {}
+
+
+def _task(task_id, title_uk, variants, labels, solver) -> Task:
+    # symbolic results only: Solution.symbolic holds K, Q, T (and Π), or the equations; labels["agree"] our cross-check
+    return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=())
+
+
+def _tasks() -> tuple[Task, ...]:
+    labels = sequence_labels(SEQUENCES_TABLE_2_2)  # tasks 3.1, 3.2 and 3.4 take the sequences of task 2.1
+    twelve = tuple(labels)
+    single = {"1": "карданів підвіс задачі 2.5"}
+    pendulum = {v: f"{name} (послідовність {labels[str(seq)].split(': ')[1]}), вертикаль ξ" for v, (seq, _, name) in GYROPENDULUM_VARIANTS.items()}
+    return (
+        _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", twelve, labels, symbolic_solver("3.1", partial(solve_bodies, "3.1"))),
+        _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", twelve, labels, symbolic_solver("3.2", partial(solve_bodies, "3.2"))),
+        _task("3.3", "Гіроскоп у кардановому підвісі: кінетичні моменти і T", ("1",), single, symbolic_solver("3.3", partial(solve_bodies, "3.3"))),
+        _task("3.4", "Рівняння зрівноваженого симетричного гіроскопа чотирма способами", twelve, labels, symbolic_solver("3.4", partial(solve_equations, "3.4"))),
+        _task("3.5", "Рівняння гіромаятника: Жильбер і закон моментів", tuple(GYROPENDULUM_VARIANTS), pendulum, symbolic_solver("3.5", partial(solve_equations, "3.5"))),
+        _task("3.6", "Рівняння гіроскопа в кардановому підвісі трьома способами", ("1",), single, symbolic_solver("3.6", partial(solve_equations, "3.6"))),
+    )
+
+
+#: The chapter's tasks in the book's order.
+TASKS = _tasks()

@@ -1,0 +1,488 @@
+"""Tasks 4.1–4.18 of chapter 4: behaviour of gyroscopic sensing elements (practicum, section 4).
+
+The formulas are in :mod:`gyrolab.course.chapter4.formulas`.  Numeric tasks (4.1, 4.9, 4.10, 4.14)
+solve their variant tables; the "how does it change" tasks (4.2–4.8, 4.11–4.18)
+are answered by a *symbolic ratio*: the formula after the change divided by the
+formula before it, in which every unchanged parameter must cancel (that is
+checked), then evaluated from the planet data.  The starred tasks 4.19*–4.20*
+are derivations (:mod:`.derivations`).
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> get_task("4.7").solve("1").labels["T_0"]
+'Збільшиться у 12,7 рази'
+>>> get_task("4.2").solve("3").labels["omega_2"]
+'Зменшиться у 2,5 рази'
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import lru_cache, partial
+from typing import Mapping
+
+import sympy as sp
+
+from gyrolab.core.cache import disk_cached
+from gyrolab.core.formula import Formula
+from gyrolab.core.invariants import InvariantError
+from gyrolab.core.printed import change_text, parse_printed
+from gyrolab.core.tables import read_table
+from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
+from gyrolab.core.units import Q_, ureg
+from gyrolab.course.chapter2.gyroscopes import planet_rate, spin_momentum, spin_rate
+from gyrolab.course.chapter4 import formulas as S
+from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies
+from gyrolab.course.planets import get_planet
+
+__all__ = [
+    "TASKS",
+    "Change",
+    "planet_symbol_values",
+    "planet_angular_rate",
+    "change_ratio",
+    "reference_instrument",
+    "planet_periods",
+]
+
+
+# --- 4.1: the gyropendulum's two frequencies ------------------------------------------------------
+def give_gyropendulum(calc: Calculation, variant: str) -> None:
+    """The given data of table 4.1, variant ``variant``, and the planet's gravity."""
+    table = read_table("tasks_4_1.csv")
+    row = table.row("variant", variant)
+    planet = get_planet(row["planet"])
+    calc.give_cell(table, row, "J", "J", "осьовий момент інерції ротора", "kg*m^2")
+    calc.give_cell(table, row, "J_e", "J_e", "центральний екваторіальний момент інерції", "kg*m^2")
+    calc.give_cell(table, row, "m", "m", "маса гіромаятника", "kg")
+    calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
+    calc.give_cell(table, row, "l", "l", "зміщення центра мас від точки підвісу", "cm")
+    calc.give("g_pl", f"прискорення сили тяжіння ({planet.name_uk})", planet.gravity, "m/s^2")
+
+
+def _solve_gyropendulum(variant: str, overrides=None):
+    calc = Calculation(overrides)
+    give_gyropendulum(calc, variant)
+    calc.apply(spin_rate, "rad/s")
+    calc.apply(spin_momentum, "N*m*s")
+    calc.apply(S.suspension_inertia, "kg*m^2")
+    calc.apply(S.gyropendulum_slow_frequency, "rad/s")
+    fast = calc.apply(S.gyropendulum_fast_frequency, "rad/s")
+    slow = calc.value("omega_1")
+    known = {k: calc.value(k) for k in ("H", "m", "g_pl", "l", S.J_ep.name)}
+    exact = [f.evaluate(**{p.name: known[p.name] for p in f.parameters}) for f in exact_gyropendulum_frequencies()]
+    worst = max(abs(float(a / e) - 1) for a, e in zip((slow, fast), exact))
+    calc.label(
+        "exact",
+        f"точні корені (4.2*), (4.3*): ω₁ = {exact[0].to('rad/s').magnitude:.6g} с⁻¹, ω₂ = {exact[1].to('rad/s').magnitude:.6g} с⁻¹; "
+        f"наближення відрізняються від них щонайбільше на {worst:.1e} (відносно)",
+    )
+    return calc.solution("4.1", variant)
+
+
+# --- 4.2: the top with m·l² = J_e, l scaled ---------------------------------------------------------
+_scale = sp.Symbol("s", positive=True)
+
+
+@lru_cache(maxsize=None)
+def _top_ratio(formula: Formula) -> sp.Expr:
+    """Frequency after l → s·l over the frequency before, for a top with m·l² = J_e (a rational function of s:
+    cancel and factor give its lowest terms, as simplify would, without simplify's search)."""
+    f = formula.expr.subs(S.J_ep, S.suspension_inertia.expr)
+    ratio = sp.factor(sp.cancel((f.subs(S.l, _scale * S.l) / f).subs(S.m, S.J_e / S.l**2)))
+    if ratio.free_symbols - {_scale}:
+        raise InvariantError(f"the ratio {ratio} depends on more than the scale factor")
+    return ratio
+
+
+def _solve_top_scaling(variant: str, overrides=None):
+    table = read_table("tasks_4_2.csv")
+    row = table.row("variant", variant)
+    factor = parse_printed(row["factor"])
+    if row["change"] not in ("increase", "decrease"):
+        raise ValueError(f"tasks_4_2.csv variant {variant}: change must be 'increase' or 'decrease', got {row['change']!r}")
+    scale = factor if row["change"] == "increase" else 1 / factor
+    words = "збільшено" if row["change"] == "increase" else "зменшено"
+    calc = Calculation(overrides)
+    calc.give("s", f"у скільки разів змінено l ({words} у {row['factor']} рази)", Q_(scale, "dimensionless"), "dimensionless")
+    for name, formula, what in (("omega_1", S.gyropendulum_slow_frequency, "менша"), ("omega_2", S.gyropendulum_fast_frequency, "більша")):
+        ratio = Formula(
+            name, _top_ratio(formula), "dimensionless", formula.ref, f"{what} частота після зміни / до зміни ($ml^2 = J_e$)",
+            lhs_latex=f"{{{sp.latex(sp.Symbol(name))}}}'/{{{sp.latex(sp.Symbol(name))}}}",
+        )
+        calc.label(name, change_text(calc.apply(ratio).magnitude))
+    return calc.solution("4.2", variant)
+
+
+# --- the "how does it change" tasks -----------------------------------------------------------------
+def planet_angular_rate(planet):
+    """ω_pl = 2π/T of a planet's rotation, by the same formula as chapter 2's holding moment (2.10–2.11)."""
+    return planet_rate.evaluate(T=planet.rotation_period)
+
+
+#: Planet data a formula may use: symbol → (what, how to get it from a Planet).
+PLANET_SYMBOLS = {
+    "g_pl": ("прискорення сили тяжіння", lambda p: p.gravity, "m/s^2"),
+    "omega_pl": ("кутова швидкість обертання, 2π/T", planet_angular_rate, "rad/s"),
+    "R_pl": ("радіус", lambda p: p.radius, "km"),
+    "rho_pl": ("середня густина", lambda p: p.mean_density, "kg/m^3"),
+}
+
+
+def _planet_symbol(name: str, planet) -> sp.Symbol:
+    base = sp.latex(sp.Symbol(name)).split("_")[0]
+    return sp.Symbol(rf"{base}_{{\text{{{planet.name_uk}}}}}")
+
+
+def planet_symbol_values(planet) -> dict:
+    """``{planet-specific symbol: (description, quantity, display unit)}`` for one planet."""
+    return {
+        _planet_symbol(name, planet): (f"{what} ({planet.name_uk})", get(planet), unit)
+        for name, (what, get, unit) in PLANET_SYMBOLS.items()
+    }
+
+
+@dataclass(frozen=True)
+class Change:
+    """One answer of a "how does it change" task: a quantity given by a formula, before and after a change.
+
+    Parameters
+    ----------
+    result : str
+        Name of the result (the ratio new/old).
+    label_uk : str
+        What it is, e.g. «період власних коливань».
+    formula : Formula
+        The formula of the quantity (a frequency for ``period=True``).
+    period : bool
+        The task asks about the period ``2π/ω`` rather than the frequency ω.
+    fixed : mapping
+        Substitutions that state the task's conditions (``{"V_E": 0}``: a fixed base).
+    reason_uk : str
+        One sentence: why it changes this way.
+    """
+
+    result: str
+    label_uk: str
+    formula: Formula
+    period: bool = False
+    fixed: Mapping[str, object] = field(default_factory=dict)
+    reason_uk: str = ""
+
+
+def change_ratio(change: Change, scale: Mapping[str, object] | None = None, planets: tuple[str, str] | None = None) -> sp.Expr:
+    """The symbolic ratio new/old of ``change``'s quantity.
+
+    ``scale`` multiplies parameters (``{"H": 1/2}``); ``planets`` = (from, to) moves
+    the instrument: every planet datum of the formula is replaced by that
+    planet's.  Every other parameter must cancel, otherwise the answer would
+    depend on data the task does not give.
+
+    Examples
+    --------
+    >>> change_ratio(Change("T", "період", S.two_degree_compass_frequency, period=True), planets=("earth", "moon"))
+    sqrt(\\omega_{\\text{Земля}})/sqrt(\\omega_{\\text{Місяць}})
+    """
+    expr = change.formula.expr.subs({sp.Symbol(k): v for k, v in change.fixed.items()})
+    before, after = expr, expr
+    allowed = set()
+    if planets is not None:
+        old, new = (get_planet(p) for p in planets)
+        for name in PLANET_SYMBOLS:
+            s = sp.Symbol(name)
+            before, after = before.subs(s, _planet_symbol(name, old)), after.subs(s, _planet_symbol(name, new))
+            allowed |= {_planet_symbol(name, old), _planet_symbol(name, new)}
+    if scale:
+        after = after.subs({sp.Symbol(k): v * sp.Symbol(k) for k, v in scale.items()}, simultaneous=True)
+    # physical parameters are positive: that lets sqrt(γρ₁)/sqrt(γρ₂) cancel γ
+    positive = {s: sp.Symbol(s.name, positive=True) for s in (before.free_symbols | after.free_symbols)}
+    ratio = sp.simplify((after / before).xreplace(positive))
+    ratio = sp.powsimp(sp.simplify(1 / ratio) if change.period else ratio, force=True)
+    ratio = ratio.xreplace({v: k for k, v in positive.items()})
+    leftover = ratio.free_symbols - allowed
+    if leftover:
+        raise ValueError(
+            f"the ratio for {change.result} still depends on {', '.join(sorted(map(str, leftover)))}: "
+            "the task does not fix them, so say how they change (scale) or hold them (fixed)"
+        )
+    return ratio
+
+
+def _ratio_latex(change: Change) -> str:
+    r"""``T'/T`` or ``\omega_1'/\omega_1``: the left-hand side of a ratio new/old."""
+    base = "T" if change.period else sp.latex(sp.Symbol(change.result))
+    return f"{{{base}}}'/{{{base}}}"
+
+
+@dataclass(frozen=True)
+class ChangeTask:
+    """A qualitative task: one scenario (a scale of parameters and/or a move between planets) and its answers."""
+
+    id: str
+    title_uk: str
+    scenario_uk: str
+    changes: tuple[Change, ...]
+    scale: Mapping[str, object] = field(default_factory=dict)
+    planets: tuple[str, str] | None = None
+
+    def solve(self, variant: str = "1", overrides=None):
+        calc = Calculation(overrides)
+        calc.label("scenario", self.scenario_uk)
+        values = {}
+        if self.planets is not None:
+            for p in self.planets:
+                values.update(planet_symbol_values(get_planet(p)))
+        given = set()
+        registered = any(t is self for t in CHANGE_TASKS)  # the book's own task: its ratios are kept on disk
+        for index, ch in enumerate(self.changes):
+            ratio = _task_change_ratio(self.id, index) if registered else change_ratio(ch, self.scale, self.planets)
+            for s in sorted(ratio.free_symbols, key=str):
+                if s.name not in given:
+                    what, q, unit = values[s]
+                    calc.give(s.name, what, q, unit)
+                    given.add(s.name)
+            what = "період" if ch.period else "значення"
+            value = calc.apply(Formula(ch.result, ratio, "dimensionless", ch.formula.ref, f"{ch.label_uk}: {what} після / до", lhs_latex=_ratio_latex(ch)))
+            calc.label(ch.result, change_text(float(value.magnitude)))
+            if ch.reason_uk:
+                calc.label(f"{ch.result}_reason", ch.reason_uk)
+        return calc.solution(self.id, variant)
+
+    def task(self) -> Task:
+        quantities = []
+        for ch in self.changes:
+            quantities += [Quantity(ch.result, ch.label_uk, ""), Quantity(f"{ch.result}_reason", "чому", "")]
+        return Task(
+            id=self.id, title_uk=self.title_uk, variants=("1",), variant_labels={"1": "єдиний варіант"},
+            solver=lambda variant, overrides=None: self.solve(variant, overrides), quantities=tuple(quantities),
+        )
+
+
+@disk_cached
+def _task_change_ratio(task_id: str, index: int) -> sp.Expr:
+    """:func:`change_ratio` of change ``index`` of the book's qualitative task ``task_id`` (kept on disk: simplify is slow).
+
+    Raises
+    ------
+    KeyError
+        If no qualitative task has that id, or it has no change ``index``.
+    """
+    tasks = {t.id: t for t in CHANGE_TASKS}
+    if task_id not in tasks or not 0 <= index < len(tasks[task_id].changes):
+        raise KeyError(f"no change {index!r} of a qualitative task {task_id!r}; tasks: {', '.join(tasks)}")
+    task = tasks[task_id]
+    return change_ratio(task.changes[index], task.scale, task.planets)
+
+
+_EARTH_MOON = ("earth", "moon")
+_HALF = sp.Rational(1, 2)
+_DRY_FRICTION_ERROR = Formula(
+    "delta", sp.Symbol("M_f") / (S.m * S.g_pl * S.l), "rad", "4.2.2",
+    r"застійна зона від моменту сухого тертя $M_f$: маятниковий момент $mgl\,\delta$ має його переважити",
+)
+_COULOMB_FRICTION_ERROR = Formula(
+    "delta", sp.Symbol("f_r") * S.m * S.g_pl / (S.m * S.g_pl * S.l), "rad", "4.2.2",
+    r"те саме, якщо тертя кулонове: $M_f = f\,r\,mg$ пропорційний навантаженню на опори",
+)
+_ELASTIC_DRIFT_FOR_H = Formula("alpha_dot", S.elastic_drift_overload.expr, "rad/s", "4.12", "дрейф від пружного дисбалансу")
+
+CHANGE_TASKS = (
+    ChangeTask(
+        "4.3", "Гіромаятник: кутову швидкість власного обертання зменшено вдвічі", "Ω → Ω/2, отже H = JΩ → H/2",
+        (
+            Change("omega_1", "менша частота ω₁", S.gyropendulum_slow_frequency, reason_uk="ω₁ = mgl/H обернено пропорційна H."),
+            Change("omega_2", "більша частота ω₂", S.gyropendulum_fast_frequency, reason_uk="ω₂ = H/J′ₑ пропорційна H."),
+        ),
+        scale={"H": _HALF},
+    ),
+    ChangeTask(
+        "4.4", "Гіротахометр перенесено із Землі на Місяць", "той самий прилад на Місяці",
+        (Change("T_0", "період власних коливань", S.rate_gyro_frequency, period=True,
+                reason_uk="ω₀ = √(c/J₁) залежить лише від жорсткості пружини й моменту інерції, а не від планети."),),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.5", "Гіромаятник перенесено на Місяць", "той самий прилад на Місяці",
+        (
+            Change("omega_1", "менша частота ω₁", S.gyropendulum_slow_frequency, reason_uk="маятниковий момент mgl пропорційний прискоренню сили тяжіння."),
+            Change("omega_2", "більша частота ω₂", S.gyropendulum_fast_frequency, reason_uk="нутаційна частота H/J′ₑ від сили тяжіння не залежить."),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.6", "Період Шулера на Місяці і на Землі", "гірокомпас на Місяці замість Землі",
+        (
+            Change("T_Sh", "період Шулера (через g і R)", S.schuler_frequency, period=True, reason_uk="T = 2π√(R/g)."),
+            Change("T_Sh_rho", "період Шулера (через густину)", S.schuler_frequency_from_density, period=True,
+                   reason_uk="T = √(3π/(γρ)) залежить лише від середньої густини планети."),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.7", "Маятниковий гірокомпас перенесено на Місяць", "той самий прилад на тій самій широті Місяця",
+        (Change("T_0", "період власних коливань", S.pendulous_compass_frequency, period=True,
+                reason_uk="ω₀² ∝ g·ω_пл: на Місяці менші і сила тяжіння, і кутова швидкість обертання."),),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.8", "Двоступеневий гірокомпас перенесено на Місяць", "той самий прилад на тій самій широті Місяця",
+        (Change("T_0", "період власних коливань", S.two_degree_compass_frequency, period=True,
+                reason_uk="ω₀² ∝ ω_пл: напрямний момент дає лише обертання планети."),),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.11", "Гіромаятник на нерухомій основі на екваторі: Земля → Місяць", "нерухома основа (V = 0) на екваторі Місяця",
+        (Change("beta^*", "відхилення на південь", S.gyropendulum_south_error, fixed={"V_E": 0, "V_N": 0, "varphi_g": 0},
+                reason_uk="β* = −Hω_пл/(mg_пл l): відношення ω_пл/g на Місяці менше, ніж на Землі."),),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.12", "Гіромаятник, що швидко рухається на північ по екватору: Земля → Місяць", "та сама швидкість V_N на екваторі Місяця",
+        (
+            Change("alpha^*", "відхилення на схід (від руху)", S.gyropendulum_east_error,
+                   reason_uk="α* = −HV_N/(mg_пл l R_пл): на Місяці менші і g, і R (поки кут α* малий)."),
+            Change("beta^*", "відхилення на південь (від обертання планети)", S.gyropendulum_south_error, fixed={"V_E": 0, "varphi_g": 0},
+                   reason_uk="як у задачі 4.11: рух на північ цієї складової не змінює."),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.13", "Дрейф від пружного дисбалансу при вдвічі меншій швидкості ротора", "Ω → Ω/2, отже H → H/2",
+        (Change("alpha_dot", "швидкість дрейфу", _ELASTIC_DRIFT_FOR_H, reason_uk="дрейф (4.12) обернено пропорційний H."),),
+        scale={"H": _HALF},
+    ),
+    ChangeTask(
+        "4.15", "Швидкісна похибка гірокомпаса при русі на північ: Земля → Місяць", "та сама швидкість V_N і широта на Місяці",
+        (Change("beta^*", "швидкісна похибка", S.compass_velocity_error,
+                reason_uk="β* = −V_N/(R_пл ω_пл cos φ): швидкість точки поверхні від обертання планети, R_пл ω_пл, на Місяці в сотню "
+                          "разів менша. Формула (4.16) правильна, лише поки V_N ≪ R_пл ω_пл cos φ, а на Місяці ця швидкість — кілька метрів "
+                          "за секунду: для корабельних швидкостей похибка там уже не мала, і відношення лише оцінка."),),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.16", "Похибка двоступеневого гірокомпаса від хитавиці: Земля → Місяць", "та сама хитавиця і широта на Місяці",
+        (Change("beta_mean", "похибка від хитавиці", S.compass_rolling_error, reason_uk="похибка (4.18) обернено пропорційна ω_пл."),),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.17", "Похибка гіромаятника від сухого тертя: Земля → Місяць", "той самий прилад на Місяці",
+        (
+            Change("delta", "застійна зона (тертя не залежить від навантаження)", _DRY_FRICTION_ERROR,
+                   reason_uk="момент тертя той самий, а маятниковий момент mgl, що йому протидіє, на Місяці менший."),
+            Change("delta_coulomb", "застійна зона (кулонове тертя)", _COULOMB_FRICTION_ERROR,
+                   reason_uk="якщо тертя пропорційне вазі, обидва моменти зменшуються однаково."),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.18", "Похибка двоступеневого гірокомпаса від вертикального моменту: Земля → Місяць", "той самий момент і широта на Місяці",
+        (Change("beta^*", "похибка від моменту", S.compass_moment_error, reason_uk="похибка (4.17) обернено пропорційна ω_пл."),),
+        planets=_EARTH_MOON,
+    ),
+)
+
+
+# --- 4.9: maximum drift from elastic unbalance ------------------------------------------------------
+overload_x = Formula("n_Xm", S.n_m * sp.cos(sp.pi / 4), "dimensionless", "4.12", r"складова перевантаження вздовж $X$ при вібрації під 45°")
+overload_z = Formula("n_Zm", S.n_m * sp.sin(sp.pi / 4), "dimensionless", "4.12", r"складова вздовж $Z$")
+drift_rate_magnitude = Formula("omega_dr", sp.Abs(sp.Symbol("alpha_dot")), "deg/h", "4.12", "найбільша швидкість дрейфу (модуль)")
+
+
+def _solve_elastic_drift(variant: str, overrides=None):
+    table = read_table("tasks_4_9.csv")
+    row = table.row("variant", variant)
+    earth = get_planet("earth")
+    calc = Calculation(overrides)
+    calc.give_cell(table, row, "J", "J", "осьовий момент інерції ротора", "kg*m^2")
+    calc.give_cell(table, row, "m", "m", "маса рухомої частини", "kg")
+    calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
+    calc.give_cell(table, row, "c_X", "c_X", "жорсткість уздовж X", "N/m")
+    calc.give_cell(table, row, "c_Z", "c_Z", "жорсткість уздовж Z", "N/m")
+    calc.give("g", "прискорення g, у якому виміряно перевантаження (земне — за означенням)", earth.gravity, "m/s^2")
+    calc.give("n_m", "амплітуда перевантаження (у таблиці її немає: беремо 1, дрейф ∝ n_m²)", Q_(1, "dimensionless"), "dimensionless")
+    calc.apply(spin_rate, "rad/s")
+    calc.apply(spin_momentum, "N*m*s")
+    calc.apply(overload_x)
+    calc.apply(overload_z)
+    calc.apply(S.elastic_drift_overload, "deg/h")
+    calc.apply(drift_rate_magnitude, "deg/h")
+    calc.label("planet", f"не залежить від планети ({row['planet']}): перевантаження відраховують від земного g")
+    return calc.solution("4.9", variant)
+
+
+# --- 4.10 and 4.14: the gyrocompass's velocity error --------------------------------------------------
+def _solve_velocity_error(task_id: str, variant: str, overrides=None):
+    earth = get_planet("earth")
+    calc = Calculation(overrides)
+    calc.give("V_N", "швидкість корабля, курс точно на північ (тоді V_N найбільша)", Q_(60, "km/h"), "km/h")
+    calc.give("varphi_g", "широта", Q_(60, "deg"), "deg")
+    calc.give("R_pl", "радіус Землі", earth.radius, "km")
+    calc.give("omega_pl", "кутова швидкість обертання Землі, 2π/T", planet_angular_rate(earth), "rad/s")
+    calc.apply(S.compass_velocity_error, "deg")
+    return calc.solution(task_id, variant)
+
+
+# --- reference instrument and the periods that matter, per planet -----------------------------------
+@lru_cache(maxsize=None)
+def reference_instrument() -> dict:
+    """The reference instrument of ``data/reference_instrument.csv`` as quantities by symbol."""
+    table = read_table("reference_instrument.csv")
+    return {row["symbol"]: (parse_printed(row["value"]) * ureg.parse_expression(row["unit"]), row["what"]) for row in table.rows}
+
+
+def planet_periods(planet_id: str) -> dict:
+    """Schuler period and the reference instrument's natural periods on one planet (quantities of time)."""
+    planet = get_planet(planet_id)
+    ref = {k: v for k, (v, _) in reference_instrument().items()}
+    H = spin_momentum.evaluate(J=ref["J"], Omega=spin_rate.evaluate(n=ref["n"]))
+    J_ep = S.suspension_inertia.evaluate(J_e=ref["J_e"], m=ref["m"], l=ref["l"])
+    omega_pl = planet_angular_rate(planet)
+    frequencies = {
+        "schuler": S.schuler_frequency.evaluate(g_pl=planet.gravity, R_pl=planet.radius),
+        "pendulous_compass": S.pendulous_compass_frequency.evaluate(
+            m=ref["m"], g_pl=planet.gravity, l=ref["l"], omega_pl=omega_pl, varphi=ref["varphi"], H=H
+        ),
+        "two_degree_compass": S.two_degree_compass_frequency.evaluate(H=H, omega_pl=omega_pl, varphi=ref["varphi"], J_1=ref["J_1"]),
+        "gyropendulum_slow": S.gyropendulum_slow_frequency.evaluate(m=ref["m"], g_pl=planet.gravity, l=ref["l"], H=H),
+        "gyropendulum_fast": S.gyropendulum_fast_frequency.evaluate(H=H, **{S.J_ep.name: J_ep}),
+    }
+    return {k: 2 * math.pi * ureg.rad / w for k, w in frequencies.items()}
+
+
+# --- the registry -------------------------------------------------------------------------------------
+_FREQUENCIES = (
+    Quantity("omega_1", "менша частота ω₁ (4.2)", "1/s"),
+    Quantity("omega_2", "більша частота ω₂ (4.3)", "1/s"),
+)
+
+
+def _task(task_id, title_uk, variants, labels, solver, quantities, answers=None) -> Task:
+    return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=quantities, answers=answers)
+
+
+TASKS = (
+    _task(
+        "4.1", "Частоти власних коливань гіромаятника", read_table("tasks_4_1.csv").variants(),
+        read_table("tasks_4_1.csv").variant_labels(lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
+        _solve_gyropendulum, _FREQUENCIES, AnswerTable("answers_4_1.csv", key_column="variant"),
+    ),
+    _task(
+        "4.2", "Дзига з ml² = Jₑ: відстань центра мас змінено", read_table("tasks_4_2.csv").variants(),
+        read_table("tasks_4_2.csv").variant_labels(lambda r: f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}"),
+        _solve_top_scaling, (Quantity("omega_1", "менша частота ω₁", ""), Quantity("omega_2", "більша частота ω₂", "")),
+        AnswerTable("answers_4_2.csv", key_column="variant"),
+    ),
+    *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.3", "4.4", "4.5", "4.6", "4.7", "4.8")),
+    _task(
+        "4.9", "Найбільший дрейф від моменту пружного дисбалансу", read_table("tasks_4_9.csv").variants(),
+        read_table("tasks_4_9.csv").variant_labels(lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
+        _solve_elastic_drift, (Quantity("omega_dr", "найбільша швидкість дрейфу при n_m = 1", "deg/h"),),
+    ),
+    _task("4.10", "Найбільша швидкісна похибка гірокомпаса", ("1",), {"1": "60 км/год, φ = 60°"}, partial(_solve_velocity_error, "4.10"),
+          (Quantity("beta^*", "швидкісна похибка", "deg"),)),
+    *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.11", "4.12", "4.13")),
+    _task("4.14", "Найбільша швидкісна похибка гірокомпаса (повторює 4.10)", ("1",), {"1": "60 км/год, φ = 60°"},
+          partial(_solve_velocity_error, "4.14"), (Quantity("beta^*", "швидкісна похибка", "deg"),)),
+    *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.15", "4.16", "4.17", "4.18")),
+)

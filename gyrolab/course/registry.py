@@ -1,0 +1,97 @@
+"""The practicum's tasks: one explicit list, built from each chapter's ``TASKS`` in the book's order.
+
+A maintainer adds a task to its chapter's ``TASKS`` (CONTRIBUTING.md); :func:`register` adds one at run time
+without editing gyrolab — a teacher's own task, a draft, a test's toy task — and hands back a function that
+removes it again.
+
+Examples
+--------
+>>> [t.id for t in all_tasks()][:6]
+['1.1', '1.2', '1.3', '1.4', '1.5', '2.1']
+>>> get_task("9.9")
+Traceback (most recent call last):
+...
+ValueError: unknown task '9.9'; known: 1.1, 1.2, 1.3, 1.4, 1.5, 2.1, 2.2, 2.3, 2.4, 2.5, 2.6, 2.7, 2.8, 2.9, 2.10, 2.11, 2.12, 2.13, 2.14, 2.15, 2.16, 3.1, 3.2, 3.3, 3.4, 3.5, 3.6, 4.1, 4.2, 4.3, 4.4, 4.5, 4.6, 4.7, 4.8, 4.9, 4.10, 4.11, 4.12, 4.13, 4.14, 4.15, 4.16, 4.17, 4.18
+"""
+from __future__ import annotations
+
+from typing import Callable
+
+from gyrolab.core.task import Task
+from gyrolab.course import chapter1, chapter2, chapter3, chapter4
+
+__all__ = ["BOOK_TASKS", "get_task", "all_tasks", "register", "is_registered_task", "is_registered_solution"]
+
+#: The tasks of the practicum, in the book's order.
+BOOK_TASKS: tuple[Task, ...] = (*chapter1.TASKS, *chapter2.TASKS, *chapter3.TASKS, *chapter4.TASKS)
+
+_TASKS: dict[str, Task] = {}
+
+
+def _add(task: Task) -> None:
+    if not isinstance(task, Task):
+        raise TypeError(f"only a Task can be registered, got {type(task).__name__} {task!r}")
+    if task.id in _TASKS:
+        raise ValueError(f"a task {task.id} is registered already ({_TASKS[task.id].title_uk})")
+    _TASKS[task.id] = task
+
+
+for _task in BOOK_TASKS:
+    _add(_task)
+
+
+def register(task: Task) -> Callable[[], None]:
+    """Add a task that is not the book's; returns a function that removes it again.
+
+    The task then appears wherever the book's do: ``python -m gyrolab list`` and ``solve``, the checker,
+    ``assign``, the self-check and the student edition.
+
+    Raises
+    ------
+    TypeError
+        If ``task`` is not a :class:`~gyrolab.core.task.Task`.
+    ValueError
+        If a task with its number is registered already.
+    """
+    _add(task)
+
+    def unregister() -> None:
+        if _TASKS.get(task.id) is task:
+            del _TASKS[task.id]
+
+    return unregister
+
+
+def all_tasks() -> list[Task]:
+    """All tasks in the book's order."""
+    return list(_TASKS.values())
+
+
+def get_task(task_id) -> Task:
+    """The task with the book's number ``task_id`` (``"1.1"``)."""
+    key = str(task_id).strip()
+    if key not in _TASKS:
+        raise ValueError(f"unknown task {task_id!r}; known: {', '.join(_TASKS)}")
+    return _TASKS[key]
+
+
+def is_registered_solution(task: Task, solution) -> bool:
+    """Whether ``solution`` is what the registered task ``task`` itself returns for its variant — the only
+    solutions whose renderings may be kept on disk under (task id, variant) (a modified copy of a task, or a
+    solution built by hand, is rendered afresh).
+
+    >>> task = get_task("2.5")
+    >>> is_registered_solution(task, task.solve("3")), is_registered_solution(task, get_task("2.6").solve("3"))
+    (True, False)
+    """
+    if solution.task_id != task.id or not is_registered_task(task):
+        return False
+    return solution.variant in task.variants and solution is task.solve(solution.variant)
+
+
+def is_registered_task(task: Task) -> bool:
+    """Whether ``task`` is the registry's own task object (not a modified copy of it, nor a task made by hand)."""
+    try:
+        return get_task(task.id) is task
+    except ValueError:
+        return False

@@ -1,0 +1,11 @@
+"""What the reader sees: views of solutions (Markdown with LaTeX, and plain text), figures, widgets, reports.
+
+* :mod:`.views` — worked solutions, comparison tables, formula lists; :mod:`.kinematics_views`,
+  :mod:`.equations_views`, :mod:`.simulation_views` — the views of chapters 2 and 3 and of the simulations;
+* :mod:`.figures` — figures as PNG images; :mod:`.plots`, :mod:`.sensing_plots`, :mod:`.simulation_plots` —
+  the book's figures;
+* :mod:`.widgets` — the variant picker and the sliders; :mod:`.reports` — the errata page, the planet tables,
+  the formula-sheet page; :mod:`.booktoc` — the book's table of contents.
+
+May import: gyrolab.course, gyrolab.mechanics and gyrolab.core.
+"""

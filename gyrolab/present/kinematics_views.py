@@ -1,0 +1,195 @@
+"""Views of chapter 2's kinematics: the DCM two ways, angular velocities, the gimbal chain, a moving point.
+
+Each view takes a task and one variant's solution (:mod:`gyrolab.course.chapter2`) and typesets it as Markdown
+with LaTeX for the notebook and the built book, and as plain text (its ``repr``) for nbval and the CLI.
+
+Examples
+--------
+>>> from gyrolab.mechanics.rotations import KRYLOV
+>>> from gyrolab.course.chapter2.rotations import book_krylov_matrix
+>>> MatrixComparison("Крилов", KRYLOV.dcm, book_krylov_matrix(), "(2.20)").differing
+[(1, 2), (2, 1), (2, 2), (3, 1), (3, 2)]
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from gyrolab.course.chapter2.point import methods_agree
+from gyrolab.course.chapter2.rotations import GIMBAL_FRAMES
+from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, trig_zeros
+from gyrolab.present.views import CachedView
+
+__all__ = ["sequence_latex", "dcm_table_latex", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison",
+           "PointKinematicsView", "PointKinematicsTable"]
+
+
+def sequence_latex(seq: RotationSequence, names=AXIS_NAMES, frames=FRAME_NAMES) -> str:
+    """The book's arrow notation: S →(α, ξ) T →(β, ζ₁) K →(γ, η₂) P."""
+    parts = [frames[0]]
+    for k, (axis, angle) in enumerate(zip(seq.axes, seq.angles)):
+        parts.append(rf"\xrightarrow[{names[k][axis - 1]}]{{{sp.latex(angle)}}} {frames[k + 1]}")
+    return " ".join(parts)
+
+
+def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES, frames=FRAME_NAMES) -> str:
+    """A DCM as the book's table: the rows labelled by the axes of frame ``rows``, the columns by ``cols``."""
+    head = " & ".join(names[cols])
+    body = r" \\ ".join(names[rows][i] + " & " + " & ".join(sp.latex(A[i, j]) for j in range(3)) for i in range(3))
+    return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
+
+
+class DcmView(CachedView):
+    """Task 2.1 for one sequence: the elementary matrices, their product, and the spherical method element by element."""
+
+    def _markdown(self) -> str:
+        seq = self.solution.symbolic["sequence"]
+        picture = self.solution.symbolic["picture"]
+        A = self.solution.symbolic["dcm"]
+        names = self.solution.symbolic.get("names", AXIS_NAMES)
+        frames = self.solution.symbolic.get("frames", FRAME_NAMES)
+        lines = [
+            f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**",
+            "",
+            f"$$ {sequence_latex(seq, names, frames)} $$",
+            "",
+        ]
+        lines += ["*Матричний спосіб* (2.9): матриці окремих поворотів і їх добуток", ""]
+        for k, E in enumerate(seq.frame_dcms()):
+            lines.append(f"$$ {dcm_table_latex(E, k, k + 1, names, frames)} $$")
+        lines += ["", f"$$ {dcm_table_latex(A, names=names, frames=frames)} $$", ""]
+        lines += ["*Спосіб сферичного трикутника* (2.10): кожен косинус окремо", ""]
+        for i in range(3):
+            for j in range(3):
+                lines.append(f"- ${picture.explain_text((0, i + 1), (3, j + 1))}$")
+        lines += [
+            "",
+            f"Обидва способи дають ту саму матрицю: **{self.solution.labels['methods_agree']}**. "
+            f"Умови ортогональності (2.6)–(2.8) $A A^T = E$, $\\det A = 1$ виконуються: **{self.solution.labels['orthogonal']}**.",
+        ]
+        return "\n".join(lines)
+
+    def _text(self) -> str:
+        seq = self.solution.symbolic["sequence"]
+        return f"Задача {self.solution.task_id}, варіант {self.solution.variant} ({seq.label}): A_SP = {sp.sstr(self.solution.symbolic['dcm'].tolist())}"
+
+
+def _dotted(expr):
+    """α(t) → α and dα/dt → α̇, for display."""
+    derivs = {d: sp.Symbol(rf"\dot{{{sp.latex(sp.Symbol(d.expr.func.__name__))}}}") for d in expr.atoms(sp.Derivative)}
+    expr = expr.xreplace(derivs)
+    funcs = {f: sp.Symbol(f.func.__name__) for f in expr.atoms(sp.core.function.AppliedUndef)}
+    return expr.xreplace(funcs)
+
+
+class AngularVelocityView(CachedView):
+    """Task 2.2 for one sequence: ω projected on S, on the second intermediate frame K and on P."""
+
+    def _markdown(self) -> str:
+        seq = self.solution.symbolic["sequence"]
+        lines = [f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
+        for frame, omega in self.solution.symbolic["omega"].items():
+            names = AXIS_NAMES[frame]
+            comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {sp.latex(_dotted(omega[i]))}" for i in range(3))
+            lines += [f"На осі системи {FRAME_NAMES[frame]}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
+        return "\n".join(lines)
+
+    def _text(self) -> str:
+        om = self.solution.symbolic["omega"]
+        return f"Задача {self.solution.task_id}, варіант {self.solution.variant}: ω_P = {sp.sstr(list(om[3]))}"
+
+
+class GimbalRatesView(CachedView):
+    """Task 2.6: the angular velocities of the outer gimbal, the inner gimbal and the rotor."""
+
+    def _markdown(self) -> str:
+        lines = [
+            "**Задача 2.6: кутові швидкості в кардановому підвісі** (основа нерухома)",
+            "",
+            f"$$ {sequence_latex(GIMBAL, GIMBAL_AXIS_NAMES, GIMBAL_FRAMES)} $$",
+            "",
+        ]
+        for title, (omega, frame) in self.solution.symbolic["rates"].items():
+            names = GIMBAL_AXIS_NAMES[frame]
+            comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {sp.latex(_dotted(omega[i]))}" for i in range(3))
+            lines += [f"Кутова швидкість {title}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
+        return "\n".join(lines)
+
+    def _text(self) -> str:
+        return "; ".join(f"{t}: {sp.sstr(list(w))}" for t, (w, _) in self.solution.symbolic["rates"].items())
+
+
+class MatrixComparison:
+    """Our DCM beside a printed one, with the elements that differ marked.
+
+    """
+
+    def __init__(self, title: str, ours: sp.Matrix, printed: sp.Matrix, printed_label: str):
+        self.title, self.ours, self.printed, self.printed_label = title, ours, printed, printed_label
+        self.differing = [(i // 3 + 1, i % 3 + 1) for i, zero in enumerate(trig_zeros(ours - printed)) if not zero]
+
+    def _repr_markdown_(self) -> str:
+        verdict = (
+            "збігаються" if not self.differing else "різняться в елементах " + ", ".join(f"$a_{{{i}{j}}}$" for i, j in self.differing)
+        )
+        return "\n".join(
+            [
+                f"**{self.title}**: наша матриця і надрукована {self.printed_label} {verdict}.",
+                "",
+                f"$$ {dcm_table_latex(self.ours)} $$",
+                "",
+                f"$$ {dcm_table_latex(self.printed).replace('A^{SP}', 'A^{SP}_{' + self.printed_label + '}')} $$",
+            ]
+        )
+
+    def __repr__(self) -> str:
+        return f"{self.title}: differing elements {self.differing}"
+
+
+class PointKinematicsTable(CachedView):
+    """All variants of task 2.7: r, v and w in the body axes (the rule (2.11)); the static book's listing."""
+
+    def __init__(self, task):
+        super().__init__(task, None)
+
+    @property
+    def solutions(self) -> list:
+        return [self.task.solve(v) for v in self.task.variants]
+
+    def _markdown(self) -> str:
+        vec = lambda m: ",\\ ".join(sp.latex(e) for e in m)  # noqa: E731
+        lines = ["| варіант | $\\boldsymbol\\omega$ | $\\mathbf r$ | $\\mathbf v$ | $\\mathbf w$ |", "|---|---|---|---|---|"]
+        for s in self.solutions:
+            sym = s.symbolic
+            lines.append(
+                f"| {s.variant} | $\\omega\\,\\mathbf{{{sym['axis']}}}^0$ | $({vec(sym['r'])})$ | $({vec(sym['velocity'])})$ | $({vec(sym['acceleration'])})$ |"
+            )
+        return "\n".join(lines)
+
+    def _text(self) -> str:
+        return "\n".join(f"{s.variant}: v = {sp.sstr(list(s.symbolic['velocity']))}" for s in self.solutions)
+
+
+class PointKinematicsView(CachedView):
+    """Task 2.7 for one variant: the point's motion, the formulas, and the projections with their parts."""
+
+    def _markdown(self) -> str:
+        s = self.solution.symbolic
+        vec = lambda m: r"\begin{pmatrix}" + r" \\ ".join(sp.latex(sp.factor(e)) for e in m) + r"\end{pmatrix}"  # noqa: E731
+        lines = [
+            f"**Задача 2.7, варіант {self.solution.variant}**: "
+            f"$\\mathbf r = {vec(s['r'])}$, $\\boldsymbol\\omega = \\omega\\,\\mathbf{{{s['axis']}}}^0$ (стала)",
+            "",
+            r"$$ \mathbf v = \underbrace{\tfrac{\tilde d\mathbf r}{dt}}_{\text{відносна}} + \underbrace{\boldsymbol\omega\times\mathbf r}_{\text{переносна}} = "
+            + vec(s["v_rel"]) + " + " + vec(s["v_tr"]) + " = " + vec(s["velocity"]) + " $$",
+            "",
+            r"$$ \mathbf w = \underbrace{\tfrac{\tilde d^2\mathbf r}{dt^2}}_{\text{відносне}} + \underbrace{\boldsymbol\omega\times(\boldsymbol\omega\times\mathbf r)}_{\text{переносне}} + \underbrace{2\boldsymbol\omega\times\tfrac{\tilde d\mathbf r}{dt}}_{\text{коріолісове}} = "
+            + vec(s["acceleration"]) + " $$",
+            "",
+            f"Той самий результат прямим диференціюванням у нерухомій системі (п. 2.3.2): **{'так' if methods_agree(self.solution.variant) else 'ні'}**; "
+            f"три частини прискорення в сумі дають повне: **{self.solution.labels['parts_add_up']}**.",
+        ]
+        return "\n".join(lines)
+
+    def _text(self) -> str:
+        s = self.solution.symbolic
+        return f"Задача 2.7, варіант {self.solution.variant}: v = {sp.sstr(list(s['velocity']))}, w = {sp.sstr(list(s['acceleration']))}"

@@ -1,0 +1,276 @@
+"""Figures of the book (matplotlib); every number plotted comes from gyrolab.
+
+Each function returns a :class:`matplotlib.figure.Figure` and does not call
+``plt.show()``, so notebooks display it and tests can inspect it.
+
+Examples
+--------
+>>> fig = low_orbit_period_vs_density()
+>>> len(fig.axes[0].collections) >= 1
+True
+"""
+from __future__ import annotations
+
+import re
+from types import MappingProxyType
+
+import numpy as np
+import sympy as sp
+from matplotlib.figure import Figure
+
+from gyrolab.core.units import Q_, superscript
+from gyrolab.course.chapter1 import low_orbit_period, low_orbit_period_from_density, rolling_data, solve_rolling
+from gyrolab.course.planets import all_planets, gravitational_constant
+from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES, RotationSequence
+from gyrolab.present.figures import figure_function
+from gyrolab.present.views import plain_symbol
+
+__all__ = [
+    "low_orbit_period_vs_density",
+    "rolling_energy_split",
+    "planet_on_density_plot",
+    "rotation_picture",
+    "rotation_picture_for",
+    "nutation_trace",
+    "step_nutation_plot",
+    "impulse_nutation_plot",
+    "gimbal_picture",
+    "gimbal_chain_picture",
+]
+
+
+#: Label offsets (points) that keep the crowded planet names apart.
+PLANET_LABEL_OFFSETS = MappingProxyType({"uranus": (-4, 6), "jupiter": (5, -10), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -11)})
+
+
+def decade_label(k: int) -> str:
+    """Plain-text label of the tick 10**k (no mathtext to parse): ``1``, ``10``, ``10³``, ``10⁻²``.
+
+    >>> [decade_label(k) for k in (-2, 0, 1, 3)]
+    ['10⁻²', '1', '10', '10³']
+    """
+    return {0: "1", 1: "10"}.get(k, "10" + superscript(k))
+
+
+def label_planets_on_density_axis(ax, planets, rho, values, grid, highlight: str | None = None, fontsize: int = 7) -> None:
+    """Name each planet's point, ring the highlighted one, and give the log density axis plain labels."""
+    for p, x, y in zip(planets, rho, values):
+        offset = PLANET_LABEL_OFFSETS.get(p.id, (4, 4))
+        ax.annotate(p.name_uk, (x, y), textcoords="offset points", xytext=offset, fontsize=fontsize, ha="left" if offset[0] >= 0 else "right")
+        if p.id == highlight:
+            ax.scatter([x], [y], s=160, facecolors="none", edgecolors="C3", lw=2, zorder=4, label=p.name_uk)
+    ax.set_xscale("log")
+    ax.minorticks_off()  # a few plain labels read better, and draw much faster, than log minor labels
+    xticks = [t for t in (500, 700, 1000, 1500, 2000, 3000, 5000, 7000) if grid[0] <= t <= grid[-1]]
+    ax.set_xticks(xticks, [str(t) for t in xticks])
+    ax.set_xlabel("середня густина ρ, кг/м³")
+
+
+@figure_function
+def low_orbit_period_vs_density(highlight: str | None = None, source: str = "practicum") -> Figure:
+    """Low-orbit period of every planet against its mean density, with the law T_c = √(3π/(γρ)).
+
+    Parameters
+    ----------
+    highlight : str, optional
+        Planet id to mark (the reader's variant).
+    source : {"practicum", "formula_sheet"}
+        Which planet table to plot.
+    """
+    planets = all_planets(source)
+    gamma = gravitational_constant()
+    rho = np.array([p.mean_density.to("kg/m^3").magnitude for p in planets])
+    period = np.array(
+        [low_orbit_period.evaluate(R=p.radius, g=p.gravity).to("min").magnitude for p in planets]
+    )
+    grid = np.geomspace(rho.min() * 0.8, rho.max() * 1.2, 100)
+    law = low_orbit_period_from_density.evaluate(rho=Q_(grid, "kg/m^3"), gamma=gamma).to("min").magnitude
+
+    # fixed margins: a layout engine would double the drawing time of every redraw in a picker
+    fig = Figure(figsize=(6.4, 4.2))
+    fig.subplots_adjust(left=0.13, right=0.97, bottom=0.13, top=0.97)
+    ax = fig.add_subplot()
+    ax.plot(grid, law, color="0.4", lw=1.5, label=r"закон $T_c=\sqrt{3\pi/(\gamma\rho)}$")
+    ax.scatter(rho, period, color="C0", zorder=3, label=r"$T_c = 2\pi\sqrt{R/g}$ з таблиці")
+    label_planets_on_density_axis(ax, planets, rho, period, grid, highlight, fontsize=8)
+    ax.set_yscale("log")
+    yticks = [t for t in (60, 80, 100, 120, 150, 200, 250, 300) if law.min() * 0.9 <= t <= law.max() * 1.1]
+    ax.set_yticks(yticks, [str(t) for t in yticks])
+    ax.set_ylabel("період низького супутника $T_c$, хв")
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    return fig
+
+
+@figure_function
+def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
+    """Kinetic energy of tasks 1.3–1.5 split into translation and rotation, as fractions of the total."""
+    fig = Figure(figsize=(6.4, 3.2))
+    fig.subplots_adjust(left=0.25, right=0.97, bottom=0.17, top=0.85)
+    ax = fig.add_subplot()
+    labels, trans, rot = [], [], []
+    for task_id in ("1.3", "1.4", "1.5"):
+        data = rolling_data(task_id)
+        data["speed"] = speed
+        s = solve_rolling(task_id, **data)
+        total = s.results["T"].to("J").magnitude
+        labels.append(f"{task_id}")
+        trans.append(s.results["T_1"].to("J").magnitude / total)
+        rot.append(s.results["T_2"].to("J").magnitude / total)
+    y = np.arange(len(labels))
+    ax.barh(y, trans, color="C0", label="поступальний рух $T_1$")
+    ax.barh(y, rot, left=trans, color="C1", label="обертання $T_2$")
+    for yi, a, b in zip(y, trans, rot):
+        ax.text(a / 2, yi, f"{a:.0%}", ha="center", va="center", color="white")
+        ax.text(a + b / 2, yi, f"{b:.0%}", ha="center", va="center", color="white")
+    ax.set_yticks(y, ["1.3 суцільна куля", "1.4 порожня куля", "1.5 велосипед"])
+    ax.set_xlim(0, 1)
+    ax.set_xlabel("частка повної кінетичної енергії")
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=2, fontsize=8, frameon=False)
+    return fig
+
+
+@figure_function
+def planet_on_density_plot(task, solution) -> Figure:
+    """Renderer for a planet picker: the low-orbit plot with the chosen planet marked."""
+    return low_orbit_period_vs_density(highlight=solution.variant)
+
+
+# --- chapter 2 ---------------------------------------------------------------------------------------
+#: Table 2.1: which axis of the initial frame is drawn vertical (variant 1: ξ, 2: η, 3: ζ).
+VERTICAL_AXIS_OPTIONS = {1: "ξ", 2: "η", 3: "ζ"}
+
+
+_SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
+
+
+def text_label(latex_name: str) -> str:
+    r"""A LaTeX symbol name as plain Unicode where it can be (``\xi_1`` → ``ξ₁``), else as mathtext (``$x_c$``).
+
+    Plain text draws without matplotlib's mathtext parser: a third quicker for the 3D rotation pictures.
+
+    >>> text_label(r"\xi_1"), text_label(r"\vartheta"), text_label("x_c")
+    ('ξ₁', 'ϑ', '$x_c$')
+    """
+    plain = re.sub(r"_\{?(\d+)\}?", lambda m: m.group(1).translate(_SUBSCRIPT), plain_symbol(latex_name))
+    return plain if "_" not in plain and "^" not in plain else f"${latex_name}$"
+
+
+def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -> None:
+
+    names = names or AXIS_NAMES
+    if vertical not in VERTICAL_AXIS_OPTIONS:
+        raise ValueError(f"vertical axis option must be 1, 2 or 3 (the axis of the initial frame drawn up), got {vertical!r}")
+    # a cyclic permutation of (ξ, η, ζ) that puts the chosen axis up (keeps the picture right-handed)
+    order = {3: (0, 1, 2), 2: (2, 0, 1), 1: (1, 2, 0)}[vertical]
+    numeric = RotationSequence(sequence.axes, tuple(sp.Float(v) for v in np.radians(angles_deg)))
+    frames = [np.eye(3)] + [np.array(numeric.dcm_between(0, k), dtype=float) for k in (1, 2, 3)]
+    styles = [("black", 2.0, "-"), ("tab:blue", 1.0, "--"), ("tab:green", 1.0, "--"), ("tab:red", 2.0, "-")]
+    for k, (A, (color, width, ls)) in enumerate(zip(frames, styles)):
+        for j in range(3):
+            v = A[:, j][list(order)]
+            ax.plot([0, v[0]], [0, v[1]], [0, v[2]], color=color, lw=width, ls=ls)
+            ax.text(*(1.08 * v), text_label(names[k][j]), color=color, fontsize=8)
+    # the angle of each rotation: an arc in its rotation plane from an old axis to its new position
+    in_plane = {1: (1, 2), 2: (2, 0), 3: (0, 1)}  # (p, q) indices with (n, p, q) right-handed
+    for k, (axis, angle) in enumerate(zip(sequence.axes, np.radians(angles_deg))):
+        p_idx, q_idx = in_plane[axis]
+        p, q = frames[k][:, p_idx], frames[k][:, q_idx]
+        t = np.linspace(0, angle, 20)
+        radius = 0.35 + 0.12 * k
+        arc = radius * (np.outer(np.cos(t), p) + np.outer(np.sin(t), q))[:, list(order)]
+        ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color="tab:purple", lw=1.2)
+        mid = arc[len(t) // 2] * 1.15
+        ax.text(*mid, text_label(sp.latex(sequence.angles[k])), color="tab:purple", fontsize=9)
+    for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
+        setter(-1, 1)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_axis_off()
+    ax.view_init(elev=20, azim=30)
+    ax.set_title(f"вертикаль — {text_label(names[0][vertical - 1])}", fontsize=9)
+
+
+@figure_function
+def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0), names=None) -> Figure:
+    """The frames of a rotation sequence in 3D — S (black), T and K (dashed), P (red) — one panel per
+    vertical-axis option of Table 2.1 (ξ, η or ζ up).
+
+    Parameters
+    ----------
+    sequence : RotationSequence
+    verticals : options of Table 2.1 to draw (1: ξ, 2: η, 3: ζ vertical).
+    angles_deg : three angles used for the picture (the DCM itself is symbolic).
+    """
+    fig = Figure(figsize=(3.2 * len(verticals), 3.4))
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.86, wspace=0.0)
+    for n, vertical in enumerate(verticals, start=1):
+        _draw_rotation_frames(fig.add_subplot(1, len(verticals), n, projection="3d"), sequence, vertical, angles_deg, names)
+    angles = ", ".join(f"{text_label(sp.latex(a))} = {d:.0f}°" for a, d in zip(sequence.angles, np.asarray(angles_deg)))
+    fig.suptitle(f"послідовність {sequence.label}; {angles}", fontsize=9)
+    return fig
+
+
+@figure_function
+def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, periods: float = 3.0) -> Figure:
+    """Apex of the main axis from the approximate theory (2.18)–(2.21), angles in arcseconds.
+
+    A step moment gives the cycloid α = ω_pr(t − sin λt/λ), β = ω_pr(1 − cos λt)/λ; an impulse
+    (``theta_impulse`` = ϑ_m of (2.19)) gives a circle of that radius about the new angular momentum.
+    One or the other: each is drawn in the axes of its own figure of the book, and those two pairs of axes
+    are mirror images (the simulations check each in its own axes, ``simulation_plots._IMPULSE_AXES`` and
+    ``_STEP_AXES``), so a sum of the two would circle the wrong way for one of them.
+    """
+    if lam <= 0:
+        raise ValueError(f"nutation frequency must be positive, got {lam!r}")
+    if omega_pr != 0 and theta_impulse != 0:
+        raise ValueError(f"nutation_trace draws a step moment (omega_pr={omega_pr!r}) or an impulse "
+                         f"(theta_impulse={theta_impulse!r}), not both: their axes are mirror images")
+    t = np.linspace(0, periods * 2 * np.pi / lam, 600)
+    arcsec = 180 / np.pi * 3600
+    alpha = omega_pr * (t - np.sin(lam * t) / lam) + theta_impulse * np.sin(lam * t)  # one term is zero
+    beta = omega_pr * (1 - np.cos(lam * t)) / lam + theta_impulse * (1 - np.cos(lam * t))
+    fig = Figure(figsize=(6.4, 3.0))
+    fig.subplots_adjust(left=0.17, right=0.97, bottom=0.18, top=0.9)
+    ax = fig.add_subplot()
+    ax.plot(alpha * arcsec, beta * arcsec, color="C0")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("α, кут. с")
+    ax.set_ylabel("β, кут. с")
+    ax.grid(alpha=0.3)
+    return fig
+
+
+@figure_function
+def step_nutation_plot(task, solution) -> Figure:
+    """Renderer for the 2.13 picker: the apex trace for the chosen variant."""
+    r = solution.results
+    fig = nutation_trace(r["omega_pr"].to("rad/s").magnitude, r["lambda"].to("rad/s").magnitude)
+    fig.axes[0].set_title(f"задача 2.13, варіант {solution.variant}: прецесія з нутацією (циклоїда)", fontsize=9)
+    return fig
+
+
+@figure_function
+def rotation_picture_for(task, solution) -> Figure:
+    """Renderer for the 2.1/2.3 pickers: the chosen sequence with each vertical-axis option of Table 2.1."""
+    return rotation_picture(solution.symbolic["sequence"])
+
+
+@figure_function
+def gimbal_picture(task, solution) -> Figure:
+    """Renderer for the 2.5 picker: the gimbal chain with the base axis of the chosen variant (Table 2.4) up."""
+    return rotation_picture(solution.symbolic["sequence"], verticals=(solution.symbolic["vertical"],), names=GIMBAL_AXIS_NAMES)
+
+
+@figure_function
+def gimbal_chain_picture(task, solution) -> Figure:
+    """Renderer for task 3.3: the gimbal chain of task 2.5 on a fixed base, the base's axis Z up."""
+    return rotation_picture(solution.symbolic["sequence"], verticals=(3,), names=GIMBAL_AXIS_NAMES)
+
+
+@figure_function
+def impulse_nutation_plot(task, solution) -> Figure:
+    """Renderer for the 2.12 picker: after an impulse the apex circles the new angular momentum (2.18)–(2.19)."""
+    r = solution.results
+    fig = nutation_trace(0.0, r["lambda"].to("rad/s").magnitude, theta_impulse=r["theta_m"].to("rad").magnitude, periods=1.0)
+    fig.axes[0].set_title(f"задача 2.12, варіант {solution.variant}: нутаційний конус після удару", fontsize=9)
+    return fig

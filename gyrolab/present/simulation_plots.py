@@ -1,0 +1,351 @@
+"""Figures for issue #6: the full nonlinear motion against the approximate theory.
+
+* :func:`impulse_apex_figure`, :func:`step_apex_figure` — the apex of the main axis from the full simulation on
+  top of the approximate trace of :func:`gyrolab.present.plots.nutation_trace` (whose curves are reused, not retyped:
+  the figure it returns is read back);
+* :func:`apex_trace_figure` — both cases side by side, for ipywidgets sliders (spin, impulse, moment);
+* :func:`nutation_comparison_plot` — the renderer for the 2.12 / 2.13 variant pickers;
+* :func:`formula_error_plot` — for one family of formulas, the simulated value against the formula across a
+  parameter range: the relative error on log axes, with the validity condition marked.
+
+The apex is drawn as the projections of the main axis e on two fixed unit vectors, in arcseconds, chosen as
+:func:`~gyrolab.present.plots.nutation_trace` draws each case: after an impulse of moment S, along S × e₀ and S (the
+apex starts along the first and circles the new angular momentum); under a step moment M, along M and M × e₀
+(the apex precesses along the first and falls along the second).  These two pictures are seen from opposite
+sides of the apex — that is how ``nutation_trace`` draws them (its two formulas correspond to opposite senses of
+the nutation); in each panel the simulated and the approximate traces are drawn the same way.
+
+Examples
+--------
+>>> fig = apex_trace_figure(3000, 0.01, 0.5)
+>>> [len(ax.lines) for ax in fig.axes]
+[2, 2]
+"""
+from __future__ import annotations
+
+import math
+from types import MappingProxyType
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from gyrolab.core.cache import disk_cached
+from gyrolab.core.units import Q_
+from gyrolab.course import experiments as sim
+from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate
+from gyrolab.mechanics.seam import DEFAULT_RTOL
+from gyrolab.present.figures import figure_function
+from gyrolab.present.plots import decade_label, nutation_trace
+
+__all__ = [
+    "approximate_apex",
+    "impulse_apex_figure",
+    "step_apex_figure",
+    "apex_trace_figure",
+    "nutation_comparison_plot",
+    "formula_error_plot",
+    "ERROR_PLOTS",
+]
+
+ARCSEC = 180 / math.pi * 3600
+#: The rotor of task 2.12, variant 1 (J, J_e in kg·m²): the sliders' default.
+DEFAULT_ROTOR = (5e-4, 3e-4)
+
+
+def approximate_apex(omega_pr: float, lam: float, theta_impulse: float = 0.0, periods: float = 3.0):
+    """The approximate apex trace (arcsec) exactly as :func:`~gyrolab.present.plots.nutation_trace` computes it.
+
+    ``nutation_trace`` returns only a figure; its line is read back so that the formulas (2.18)–(2.21) are not
+    written twice.
+    """
+    fig = nutation_trace(omega_pr, lam, theta_impulse=theta_impulse, periods=periods)
+    x, y = fig.axes[0].lines[0].get_data()
+    return np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+
+
+def _apex(run, u, v):
+    """Projections (arcsec) of the main axis on the fixed unit vectors u, v (given on ξ, η, ζ)."""
+    e = np.vstack([run["e_xi"], run["e_eta"], run["e_zeta"]])
+    return np.asarray(u) @ e * ARCSEC, np.asarray(v) @ e * ARCSEC
+
+
+# the balanced gyroscope's impulse and moment act about the inner Résal axis y₂ (= η at the start; e₀ = ζ)
+_IMPULSE_AXES = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0))   # S × e₀ = ξ, S = η
+_STEP_AXES = ((0.0, -1.0, 0.0), (-1.0, 0.0, 0.0))    # M = −η (M_y = −M), M × e₀ = −ξ
+
+
+def _axes(figsize=(6.4, 3.4), panels: int = 1):
+    fig = Figure(figsize=figsize)
+    fig.subplots_adjust(left=0.13 if panels == 1 else 0.09, right=0.97, bottom=0.15, top=0.82 if panels == 1 else 0.78, wspace=0.32)
+    return fig, [fig.add_subplot(1, panels, k + 1) for k in range(panels)]
+
+
+#: Angle units for the apex axes: (arcseconds per unit, label).
+_ANGLE_UNITS = ((3600.0, "°"), (60.0, "′"), (1.0, "″"))
+
+
+def _style_apex(ax, title: str) -> None:
+    """Equal axes in the largest of °, ′, ″ that keeps the numbers ≥ 1, plain tick labels, the legend, the title."""
+    extent = max((float(np.max(np.abs(line.get_xydata()))) for line in ax.lines), default=1.0)
+    factor, label = next(((f, u) for f, u in _ANGLE_UNITS if extent >= 2 * f), _ANGLE_UNITS[-1])
+    if factor != 1.0:
+        for line in ax.lines:
+            x, y = line.get_data()
+            line.set_data(np.asarray(x) / factor, np.asarray(y) / factor)
+        ax.relim()
+        ax.autoscale_view()
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.locator_params(nbins=5)
+    ax.set_xlabel(f"вздовж першого напрямку, {label}")
+    ax.set_ylabel(f"вздовж другого, {label}")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    ax.set_title(title, fontsize=8)
+
+
+def _draw_impulse(ax, J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
+    H = J * spin
+    lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
+    theta = impulse_nutation_amplitude.evaluate(M_e_dt=Q_(impulse, "N*m*s"), H=Q_(H, "N*m*s")).to("rad").magnitude
+    x, y = approximate_apex(0.0, lam, theta_impulse=theta, periods=periods)
+    ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія (2.18), (2.19)")
+    kick = _impulse_trace(J, J_e, spin, impulse, 0.0, periods)
+    ax.plot(*kick["apex"], color="C0", lw=1.0, label="повні рівняння, миттєвий удар")
+    out = {"kick": kick}
+    if duration > 0:
+        pulse = _impulse_trace(J, J_e, spin, impulse, duration, periods)
+        ax.plot(*pulse["apex"], color="C3", lw=1.0, label=f"повні рівняння, удар тривалістю {duration:g} с")
+        out["pulse"] = pulse
+    return out
+
+
+def _trace(result: dict, axes) -> dict:
+    """A scenario's measured values with the apex path (arcsec) instead of the whole trajectory: what a figure needs,
+    small enough to keep on disk."""
+    return {**{k: v for k, v in result.items() if k != "run"}, "apex": _apex(result["run"], *axes)}
+
+
+@disk_cached
+def _impulse_trace(J: float, J_e: float, spin: float, impulse: float, duration: float, periods: float) -> dict:
+    return _trace(sim.impulse_nutation(J, J_e, spin, impulse, duration=duration, periods=periods, samples_per_period=240), _IMPULSE_AXES)
+
+
+@disk_cached
+def _step_trace(J: float, J_e: float, spin: float, moment: float, periods: float) -> dict:
+    return _trace(sim.step_nutation(J, J_e, spin, moment, periods=periods, samples_per_period=200), _STEP_AXES)
+
+
+def _draw_step(ax, J, J_e, spin, moment, periods=3.0) -> dict:
+    H = J * spin
+    w = precession_rate.evaluate(M=Q_(moment, "N*m"), H=Q_(H, "N*m*s")).to("rad/s").magnitude
+    lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
+    x, y = approximate_apex(w, lam, periods=periods)
+    ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія (2.20), (2.21)")
+    run = _step_trace(J, J_e, spin, moment, periods)
+    ax.plot(*run["apex"], color="C0", lw=1.0, label="повні рівняння")
+    return {"step": run}
+
+
+@figure_function
+def impulse_apex_figure(J: float, J_e: float, spin: float, impulse: float, *, duration: float = 0.0, periods: float = 2.0) -> Figure:
+    """The apex after an impulse S (N·m·s): approximate circle, the simulated kick and (``duration`` > 0) the pulse.
+
+    ``spin`` in rad/s, inertias in kg·m².
+    """
+    fig, (ax,) = _axes()
+    r = _draw_impulse(ax, J, J_e, spin, impulse, duration, periods)
+    k = r["kick"]
+    _style_apex(ax, f"після удару: λ = {k['lambda']:.5g} рад/с (формула {k['lambda_formula']:.5g}),\n"
+                    f"ϑ_m = {k['theta_m'] * ARCSEC:.4g}″ (формула {k['theta_m_formula'] * ARCSEC:.4g}″)")
+    return fig
+
+
+@figure_function
+def step_apex_figure(J: float, J_e: float, spin: float, moment: float, *, periods: float = 3.0) -> Figure:
+    """The apex under a suddenly applied moment M (N·m): approximate cycloid and the simulation."""
+    fig, (ax,) = _axes()
+    s = _draw_step(ax, J, J_e, spin, moment, periods)["step"]
+    _style_apex(ax, f"раптовий момент: ω_пр = {s['omega_pr']:.5g} рад/с (формула {s['omega_pr_formula']:.5g}),\n"
+                    f"ϑ_m = {s['theta_m'] * ARCSEC:.4g}″ (формула {s['theta_m_formula'] * ARCSEC:.4g}″)")
+    return fig
+
+
+@figure_function
+def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: float = DEFAULT_ROTOR[0], J_e: float = DEFAULT_ROTOR[1]) -> Figure:
+    """For sliders: the apex after an impulse (left) and under a step moment (right), simulated and approximate.
+
+    Parameters
+    ----------
+    spin_rpm : rotor speed, rev/min
+    impulse : impulse of moment S, N·m·s
+    moment : the suddenly applied moment M, N·m
+    J, J_e : the rotor's axial and equatorial moments of inertia, kg·m² (task 2.12, variant 1 by default)
+    """
+    spin = Q_(spin_rpm, "rpm").to("rad/s").magnitude
+    if spin <= 0:
+        raise ValueError(f"the spin must be positive, got {spin_rpm!r} rpm")
+    fig, (left, right) = _axes(figsize=(9.0, 3.6), panels=2)
+    k = _draw_impulse(left, J, J_e, spin, impulse)["kick"]
+    _style_apex(left, f"удар S = {impulse:g} Н·м·с\nвідносна різниця: λ {k['lambda_error']:+.1e}, ϑ_m {k['theta_m_error']:+.1e}")
+    s = _draw_step(right, J, J_e, spin, moment)["step"]
+    _style_apex(right, f"раптовий момент M = {moment:g} Н·м\nвідносна різниця: ω_пр {s['omega_pr_error']:+.1e}, ϑ_m {s['theta_m_error']:+.1e}")
+    fig.suptitle(f"n = {spin_rpm:g} об/хв, H = {J * spin:.4g} Н·м·с", fontsize=9)
+    return fig
+
+
+@figure_function
+def nutation_comparison_plot(task, solution) -> Figure:
+    """Renderer for the 2.12 / 2.13 pickers: the variant's apex, simulated over the approximate trace."""
+    if solution.task_id not in ("2.12", "2.13"):
+        raise ValueError(f"nutation_comparison_plot draws tasks 2.12 and 2.13, got {solution.task_id!r}")
+    res = solution.results
+    given = {g.symbol: g.value for g in solution.given}
+    J, J_e = (given[s].to("kg*m^2").magnitude for s in ("J", "J_e"))
+    spin = res["Omega"].to("rad/s").magnitude
+    if solution.task_id == "2.12":
+        fig, (ax,) = _axes()
+        r = _draw_impulse(ax, J, J_e, spin, res["M_e_dt"].to("N*m*s").magnitude, duration=given["Delta_t"].to("s").magnitude)
+        k, p = r["kick"], r["pulse"]
+        _style_apex(ax, f"задача 2.12, варіант {solution.variant}: ϑ_m = {k['theta_m'] * ARCSEC:.3g}″ (миттєвий удар; формула "
+                        f"{k['theta_m_formula'] * ARCSEC:.3g}″),\n{p['theta_m'] * ARCSEC:.3g}″ (удар тривалістю Δt = {given['Delta_t'].to('s').magnitude:g} с)")
+        return fig
+    fig, (ax,) = _axes()
+    s = _draw_step(ax, J, J_e, spin, given["M"].to("N*m").magnitude)["step"]
+    _style_apex(ax, f"задача 2.13, варіант {solution.variant}: відносна різниця моделювання і формул\n"
+                    f"ω_пр {s['omega_pr_error']:+.1e}, λ {s['lambda_error']:+.1e}, ϑ_m {s['theta_m_error']:+.1e}")
+    return fig
+
+
+# --- relative error of each formula across a parameter range ------------------------------------------------------
+#: Integration tolerance of each sweep.  A sweep plots formula errors of 1e-3 … 1, so it needs far less than the
+#: simulation's default 1e-10; each value here is the loosest that moves no plotted error by more than 1e-3 of
+#: itself against the default (tests/test_simulation.py checks this), and makes the plot 3–4× quicker to draw.
+#: The step family keeps the default: its errors fall faster than 1/H² and reach the integration's own level.
+SWEEP_RTOL = MappingProxyType({"impulse": 1e-9, "step": DEFAULT_RTOL, "gyropendulum": sim.FREQUENCY_RTOL, "gimbal": 1e-9, "gyrocompass": 1e-8})
+
+
+@disk_cached
+def _sweep_impulse(points=6, J=5e-4, J_e=3e-4, impulse=0.01, rtol=None):
+    spins = np.geomspace(100.0, 3000.0, points)
+    rows = [sim.impulse_nutation(J, J_e, w, impulse, rtol=rtol or SWEEP_RTOL["impulse"]) for w in spins]
+    return {
+        "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
+        "errors": {"λ = H/Jₑ (2.18)": [r["lambda_error"] for r in rows], "ϑ_m = S/H (2.19)": [r["theta_m_error"] for r in rows]},
+        "ratio": J * spins / impulse, "condition": "H/S = 1/ϑ_m",
+        "title": f"удар S = {impulse:g} Н·м·с; J = {J:g}, Jₑ = {J_e:g} кг·м²",
+    }
+
+
+@disk_cached
+def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0, rtol=None):
+    spins = np.geomspace(100.0, 1500.0, points)
+    rows = [sim.step_nutation(J, J_e, w, moment, rtol=rtol or SWEEP_RTOL["step"]) for w in spins]
+    return {
+        "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
+        "errors": {"ω_пр = M/H (2.20)": [r["omega_pr_error"] for r in rows], "λ = H/Jₑ (2.18)": [r["lambda_error"] for r in rows],
+                   "ϑ_m = MJₑ/H² (2.21)": [r["theta_m_error"] for r in rows]},
+        "ratio": (J * spins) ** 2 / (moment * J_e), "condition": "H²/(M·Jₑ) = 1/ϑ_m",
+        "title": f"раптовий момент M = {moment:g} Н·м; J = {J:g}, Jₑ = {J_e:g} кг·м²",
+    }
+
+
+@disk_cached
+def _sweep_gyropendulum(points=5, J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062, rtol=None):
+    spins = np.geomspace(8.0, 300.0, points)
+    rows = [sim.gyropendulum_frequencies(J, J_e, m, l, g, w, slow_periods=3.0, fast_periods=4.0, rtol=rtol or SWEEP_RTOL["gyropendulum"])
+            for w in spins]
+    return {
+        "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
+        "errors": {"ω₁ = mgl/H (4.2)": [r["omega_1_error"] for r in rows], "ω₂ = H/J′ₑ (4.3)": [r["omega_2_error"] for r in rows]},
+        "ratio": (J * spins) ** 2 / (4 * (J_e + m * l * l) * m * g * l), "condition": "H²/(4J′ₑmgl)",
+        "title": f"гіромаятник: J = {J:g}, Jₑ = {J_e:g} кг·м², m = {m:g} кг, l = {l:g} м",
+    }
+
+
+@disk_cached
+def _sweep_gimbal(points=5, spin=2000.0, rtol=None):
+    inertias = dict(J_2X=4e-5, J_1X=2e-5, J_1Y=3e-5, J_1Z=1.5e-5)
+    J, J_e = 1e-4, 6e-5
+    kicks = np.geomspace(5.0, 200.0, points)
+    rows = [sim.gimbal_nutation(inertias, J, J_e, spin, 0.5, a, periods=12, rtol=rtol or SWEEP_RTOL["gimbal"]) for a in kicks]
+    return {
+        "x": kicks, "xlabel": "початкова кутова швидкість навколо зовнішньої осі, рад/с",
+        "errors": {"λ (4.4)": [r["lambda_error"] for r in rows], "дрейф Магнуса (4.9)": [r["drift_error"] for r in rows]},
+        "ratio": np.array([r["lambda"] / r["a"] for r in rows]), "condition": "λ/a (мала нутація)",
+        "title": f"гіроскоп у кардановому підвісі, Ω = {spin:g} рад/с, β* ≈ 0,5 рад", "reverse": True,
+    }
+
+
+@disk_cached
+def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=math.radians(45), R=6.378e6, rtol=None):
+    Hs = np.geomspace(0.5, 500.0, points)
+    rows = [sim.gyrocompass_motion(H, m, l, g, omega, latitude, R, V_N=10.0, periods=3, rtol=rtol or SWEEP_RTOL["gyrocompass"]) for H in Hs]
+    return {
+        "x": Hs, "xlabel": "кінетичний момент H, Н·м·с",
+        "errors": {"ω₀ (4.8)": [r["omega_0_error"] for r in rows], "швидкісна похибка (4.16)": [r["heading_error"] for r in rows]},
+        "ratio": m * g * l / (Hs * omega * math.cos(latitude)), "condition": "mgl/(Hω cos φ)",
+        "title": f"маятниковий гірокомпас, φ = {math.degrees(latitude):g}°, V_N = 10 м/с", "reverse": True,
+    }
+
+
+#: The families of :func:`formula_error_plot` (read-only: the figures are kept on disk by family name).
+ERROR_PLOTS = MappingProxyType({"impulse": _sweep_impulse, "step": _sweep_step, "gyropendulum": _sweep_gyropendulum,
+                                "gimbal": _sweep_gimbal, "gyrocompass": _sweep_compass})
+
+
+def _mark_condition(ax, x, ratio, condition: str) -> None:
+    """Vertical lines where the validity ratio equals 1 and 10 (interpolated on log scales)."""
+    order = np.argsort(ratio)
+    lr, lx = np.log(np.asarray(ratio)[order]), np.log(np.asarray(x)[order])
+    for level, style in ((1.0, ":"), (10.0, "--")):
+        if lr[0] <= math.log(level) <= lr[-1]:
+            xv = math.exp(np.interp(math.log(level), lr, lx))
+            ax.axvline(xv, color="C2", ls=style, lw=1)
+            ax.text(xv, 0.03, f" {condition} = {level:g}", transform=ax.get_xaxis_transform(), fontsize=7, va="bottom", ha="right",
+                    rotation=90, color="C2")
+
+
+def _plain_log_ticks(ax) -> None:
+    """Decade ticks (1, 2, 5 × decades on a short x range) labelled in plain text: no mathtext, quick to draw."""
+    ax.relim()
+    ax.autoscale_view()
+    for lim, setter, limiter in ((ax.get_xlim(), ax.set_xticks, ax.set_xlim), (ax.get_ylim(), ax.set_yticks, ax.set_ylim)):
+        lo, hi = (math.log10(v) for v in lim)
+        decades = range(math.floor(lo), math.ceil(hi) + 1)
+        if hi - lo < 2.5:
+            ticks = [m * 10.0**k for k in decades for m in (1, 2, 5) if lo <= math.log10(m * 10.0**k) <= hi]
+            labels = [f"{t:g}" for t in ticks]
+        else:
+            step = max(1, round((hi - lo) / 6))
+            ticks = [10.0**k for k in decades if lo <= k <= hi and k % step == 0]
+            labels = [decade_label(int(round(math.log10(t)))) for t in ticks]
+        setter(ticks, labels)
+        limiter(lim)
+
+
+@figure_function
+def formula_error_plot(kind: str, **options) -> Figure:
+    """|simulated / formula − 1| across a parameter range for one family of formulas, with the validity condition.
+
+    ``kind``: one of :data:`ERROR_PLOTS` — ``"impulse"`` (2.18, 2.19 against the spin), ``"step"`` (2.18, 2.20,
+    2.21), ``"gyropendulum"`` (4.2, 4.3), ``"gimbal"`` (4.4, 4.9 against the nutation's size), ``"gyrocompass"``
+    (4.8, 4.16 against H).  ``options`` go to the sweep (``points``, the fixed parameters).  The condition of the
+    approximation is the ratio named in the legend: ≫ 1 where the formula holds; lines mark 1 and 10.
+    """
+    if kind not in ERROR_PLOTS:
+        raise ValueError(f"unknown family {kind!r}; known: {', '.join(ERROR_PLOTS)}")
+    data = ERROR_PLOTS[kind](**options)
+    fig, (ax,) = _axes(figsize=(6.4, 3.6))
+    for k, (label, errors) in enumerate(data["errors"].items()):
+        ax.plot(data["x"], np.maximum(np.abs(errors), 1e-16), marker="o", ms=3, lw=1.2, color=f"C{k}", label=label)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.minorticks_off()
+    _plain_log_ticks(ax)
+    _mark_condition(ax, data["x"], data["ratio"], data["condition"])
+    ax.set_xlabel(data["xlabel"])
+    ax.set_ylabel("|моделювання / формула − 1|")
+    ax.set_title(data["title"], fontsize=8)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    return fig

@@ -1,0 +1,36 @@
+"""The simulated motion beside the book's formulas and printed answers, as a table for the notebooks.
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> view = SimulationComparisonView(get_task("2.13"), get_task("2.13").solve("1"))
+>>> print(view._repr_markdown_().splitlines()[0])
+**Задача 2.13, варіант 1: повні рівняння проти наближених формул**
+"""
+from __future__ import annotations
+
+from gyrolab.core.task import Solution, Task
+from gyrolab.core.units import unit_text
+from gyrolab.course.experiments import textbook_comparison
+
+__all__ = ["SimulationComparisonView"]
+
+
+class SimulationComparisonView:
+    """A variant of task 2.12, 2.13 or 4.1 simulated: each quantity by the full equations, by the formula and as printed.
+
+    A renderer for a variant picker: ``picker("2.12", render=SimulationComparisonView)``.
+    """
+
+    def __init__(self, task: Task, solution: Solution):
+        self.comparison = textbook_comparison(task.id, solution.variant)
+
+    def _repr_markdown_(self) -> str:
+        c = self.comparison
+        head = "| величина | моделювання | формула | відносна різниця | у книзі | інше | примітка |\n|---|---|---|---|---|---|---|\n"
+        lines = []
+        for r in c.rows:
+            printed = "—" if r.printed is None else f"{r.printed:.4g}"
+            other = "; ".join(f"{k}: {v:.6g}" for k, v in r.other.items()) or "—"
+            lines.append(f"| {r.label_uk}, {unit_text(r.unit)} | {r.simulated:.6g} | {r.formula:.6g} | {r.relative_error:.2e} | {printed} | {other} | {r.note_uk} |")
+        return f"**Задача {c.task_id}, варіант {c.variant}: повні рівняння проти наближених формул**\n\n" + head + "\n".join(lines)

@@ -1,0 +1,350 @@
+"""Rendering for the notebooks and the CLI: worked solutions and answer-comparison tables.
+
+Objects here have a rich representation (Markdown with LaTeX, or HTML) for
+Jupyter and the built book, and a plain-text one that nbval compares and the
+command line prints.
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> view = SolutionView(get_task("1.3"), get_task("1.3").solve("solid_ball"))
+>>> print(repr(view).splitlines()[0])
+Задача 1.3 — суцільна куля
+>>> table = ComparisonTable(get_task("1.3"))
+>>> print(repr(table))
+Задача 1.3: порівняння з відповідями книги
+варіант        величина  книга  наше   стан
+суцільна куля  K_C       2e-3   2e-3   збігається
+суцільна куля  T         7e-2   7e-2   збігається
+"""
+from __future__ import annotations
+
+import html
+import re
+from functools import lru_cache
+
+import sympy as sp
+
+from gyrolab.core.cache import disk_cached, dotted_name, is_gyrolab_code
+from gyrolab.core.check import Comparison, compare_solution, compare_task, verify_task
+from gyrolab.core.task import Solution, Task
+from gyrolab.core.units import unit_latex, unit_text
+from gyrolab.course.registry import get_task, is_registered_solution, is_registered_task
+
+__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "printed_unit_text", "STATUS_UK", "erratum_anchor"]
+
+#: Ukrainian names of the checker's statuses.
+STATUS_UK = {
+    "agrees": "збігається",
+    "erratum": "похибка книги",
+    "MISMATCH": "НЕ ЗБІГАЄТЬСЯ",
+    "STALE ERRATUM": "ЗАСТАРІЛА ПОХИБКА",
+}
+
+_SUP = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def printed_unit_text(unit: str) -> str:
+    """A printed column unit in the book's style: ``"1e37 kg*m^2"`` → ``"10³⁷ кг·м²"``.
+
+    >>> printed_unit_text("1e37 kg*m^2"), printed_unit_text("min")
+    ('10³⁷ кг·м²', 'хв')
+    """
+    if not unit:
+        return ""
+    m = re.match(r"^\s*1e(?P<exp>[-+]?\d+)\s+(?P<unit>.+)$", unit)
+    if m:
+        return f"10{m.group('exp').lstrip('+').translate(_SUP)} {unit_text(m.group('unit'))}"
+    return unit_text(unit)
+
+
+def erratum_anchor(erratum_id: str) -> str:
+    """HTML id of an erratum on the errata page."""
+    return "erratum-" + re.sub(r"[^a-z0-9]+", "-", erratum_id.lower()).strip("-")
+
+
+def _variant_label(task: Task, variant: str) -> str:
+    return task.variant_labels.get(variant, variant)
+
+
+class SolutionView:
+    """A worked solution: given data, steps (formula = substitution = result), results vs the book."""
+
+    def __init__(self, task: Task, solution: Solution):
+        self.task = task
+        self.solution = solution
+        self.comparisons = {c.quantity: c for c in compare_solution(task, solution)}
+
+    #: Captions of qualitative results that are not quantities of the task.
+    LABEL_CAPTIONS = {"observed": "спостереження", "motion": "рух", "direction": "напрямок", "exact": "точно", "scenario": "що змінюється", "planet": "планета"}
+
+    def _label_caption(self, key: str) -> str:
+        for q in self.task.quantities:
+            if q.name == key:
+                return q.label_uk
+        return self.LABEL_CAPTIONS.get(key, key)
+
+    def _title(self) -> str:
+        return f"Задача {self.task.id} — {_variant_label(self.task, self.solution.variant)}"
+
+    def _repr_markdown_(self) -> str:
+        s = self.solution
+        lines = [f"**{self._title()}**", "", "*Дано:*", ""]
+        for g in s.given:
+            lines.append(f"- {g.description_uk}: ${g.latex()}$")
+        lines += ["", "*Розв'язання:*", ""]
+        for step in s.steps:
+            desc = step.formula.description_uk
+            ref = f" ({step.formula.ref})" if step.formula.ref else ""
+            lines += [f"{desc}{ref}:", "", f"$$ {step.latex()} $$", ""]
+        if s.labels:
+            lines += ["*Висновки:*", ""]
+            lines += [f"- {self._label_caption(k)}: {v}" for k, v in s.labels.items()]
+            lines.append("")
+        if self.comparisons:
+            lines += ["*Порівняння з відповіддю книги:*", "", "| величина | наше | книга | стан |", "|---|---|---|---|"]
+            for q in self.task.quantities:
+                c = self.comparisons.get(q.name)
+                if c is None:
+                    continue
+                unit = printed_unit_text(c.unit)
+                lines.append(f"| {q.label_uk} | {c.ours_text} {unit} | {c.printed.text} {unit} | {_status_md(c)} |")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        s = self.solution
+        lines = [self._title(), "Дано:"]
+        for g in s.given:
+            lines.append(f"  {plain_symbol(g.symbol)} = {_plain(g.value, g.display_unit)}  ({g.description_uk})")
+        lines.append("Розв'язання:")
+        for step in s.steps:
+            lines.append(f"  {step.formula.symbol} = {sp.sstr(step.formula.expr)} = {_plain(step.result, step.display_unit)}")
+        for k, v in s.labels.items():
+            lines.append(f"  {self._label_caption(k)}: {v}")
+        for q in self.task.quantities:
+            c = self.comparisons.get(q.name)
+            if c is not None:
+                lines.append(f"  {q.name}: наше {c.ours_text}, книга {c.printed.text} [{printed_unit_text(c.unit)}] — {STATUS_UK[c.status]}")
+        return "\n".join(lines)
+
+
+_GREEK = {"omega": "ω", "rho": "ρ", "varphi": "φ", "vartheta": "ϑ", "gamma": "γ", "lambda": "λ", "beta": "β", "alpha": "α", "Omega": "Ω",
+          "xi": "ξ", "eta": "η", "zeta": "ζ", "psi": "ψ", "delta": "δ", "theta": "θ", "phi": "ϕ", "mu": "μ", "nu": "ν"}
+
+
+def plain_symbol(name: str) -> str:
+    r"""A symbol's name for plain text: ``\omega_{\text{Земля}}`` → ``ω_Земля``, ``J'_e`` and ``T_m`` unchanged.
+
+    >>> plain_symbol(r"\omega_{\text{Земля}}"), plain_symbol("T_m")
+    ('ω_Земля', 'T_m')
+    """
+    text = re.sub(r"\\text\{([^}]*)\}", r"\1", name)
+    text = re.sub(r"\\([A-Za-z]+)", lambda m: _GREEK.get(m.group(1), m.group(1)), text)
+    return text.replace("{", "").replace("}", "")
+
+
+def _plain(q, unit=None) -> str:
+    if unit:
+        q = q.to(unit)
+    return f"{float(q.magnitude):.5g} {unit_text(q.units)}".strip()
+
+
+def _status_md(c: Comparison) -> str:
+    text = STATUS_UK[c.status]
+    if c.erratum is not None:
+        return f'<a href="errata.html#{erratum_anchor(c.erratum.id)}">{text}: {html.escape(c.erratum.cause)}</a>'
+    return text
+
+
+class ComparisonTable:
+    """Every variant of a task beside the book's printed answers; raises if a mismatch is unexplained.
+
+    Parameters
+    ----------
+    task : Task
+    strict : bool
+        When true (the default), construction runs the checker and raises
+        :class:`~gyrolab.core.check.AnswerMismatch` on an unexplained mismatch or a stale erratum.
+    """
+
+    def __init__(self, task: Task, strict: bool = True):
+        self.task = task
+        self.rows = verify_task(task) if strict else compare_task(task)
+
+    def _columns(self):
+        return ["варіант", "величина", "книга", "наше", "стан"]
+
+    def _cells(self, c: Comparison):
+        return [_variant_label(self.task, c.variant), c.quantity, c.printed.text, c.ours_text, STATUS_UK[c.status]]
+
+    def __repr__(self) -> str:
+        table = [self._columns()] + [self._cells(c) for c in self.rows]
+        widths = [max(len(r[i]) for r in table) for i in range(len(table[0]))]
+        lines = [f"Задача {self.task.id}: порівняння з відповідями книги"]
+        for r in table:
+            lines.append("  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip())
+        return "\n".join(lines)
+
+    def _repr_html_(self) -> str:
+        units = {c.quantity: printed_unit_text(c.unit) for c in self.rows}
+        names = {q.name: q.label_uk for q in self.task.quantities}
+        variants = list(dict.fromkeys(c.variant for c in self.rows))
+        quantities = list(dict.fromkeys(c.quantity for c in self.rows))
+        by = {(c.variant, c.quantity): c for c in self.rows}
+        head = "".join(
+            f'<th colspan="2">{html.escape(names[q])}<br><small>{html.escape(q)}, {html.escape(units[q])}</small></th>'
+            for q in quantities
+        )
+        sub = "".join("<th>книга</th><th>наше</th>" for _ in quantities)
+        body = []
+        for v in variants:
+            cells = []
+            for q in quantities:
+                c = by.get((v, q))
+                if c is None:
+                    cells.append("<td></td><td></td>")
+                    continue
+                ours = html.escape(c.ours_text)
+                if c.status == "erratum":
+                    ours = (
+                        f'<a href="errata.html#{erratum_anchor(c.erratum.id)}" title="{html.escape(c.erratum.cause)}">'
+                        f"<b>{ours}</b>&nbsp;†</a>"
+                    )
+                elif c.status != "agrees":
+                    ours = f"<b>{ours} ({STATUS_UK[c.status]})</b>"
+                cls = {"agrees": "gl-agree", "erratum": "gl-erratum"}.get(c.status, "gl-bad")
+                cells.append(f"<td>{html.escape(c.printed.text)}</td><td class='{cls}'>{ours}</td>")
+            body.append(f"<tr><th>{html.escape(_variant_label(self.task, v))}</th>{''.join(cells)}</tr>")
+        n_err = sum(c.status == "erratum" for c in self.rows)
+        caption = (
+            f"Задача {self.task.id}: {len(self.rows)} надрукованих відповідей, "
+            f"{len(self.rows) - n_err} збігаються з нашими, {n_err} — похибки книги (†, посилання на сторінку похибок)"
+        )
+        return (
+            f'<table class="gl-compare"><caption>{html.escape(caption)}</caption>'
+            f'<thead><tr><th rowspan="2">варіант</th>{head}</tr><tr>{sub}</tr></thead>'
+            f"<tbody>{''.join(body)}</tbody></table>"
+        )
+
+
+class FormulaList:
+    """Formulas of the book as a list: number, relation, what it gives, its unit and when it holds.
+
+    >>> from gyrolab.course.chapter4 import formulas
+    >>> print(repr(FormulaList([formulas.schuler_frequency])))
+    (4.21) omega_Sh = sqrt(g_pl/R_pl)  [рад·с⁻¹]  частота Шулера
+    """
+
+    def __init__(self, formulas, title: str = ""):
+        self.formulas = tuple(formulas)
+        self.title = title
+
+    def _repr_markdown_(self) -> str:
+        lines = [f"**{self.title}**", ""] if self.title else []
+        for f in self.formulas:
+            unit = unit_latex(f.unit)
+            cond = f" *Умова:* {f.condition_uk}." if f.condition_uk else ""
+            lines.append(f"- ({f.ref}) {f.description_uk}: $\\displaystyle {f.latex()}$" + (f", $[{unit}]$" if unit else "") + f".{cond}")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        return "\n".join(
+            f"({f.ref}) {f.symbol} = {sp.sstr(f.expr)}  [{unit_text(f.unit)}]  {f.description_uk}".replace("  []", "") for f in self.formulas
+        )
+
+
+class ResultsTable:
+    """Every variant of a task with our results (for tasks whose answers the book does not print).
+
+    ``columns`` maps a result name to its display unit (default: every quantity of the task in its unit).
+    """
+
+    def __init__(self, task: Task, columns: dict | None = None, digits: int = 4):
+        self.task = task
+        self.columns = columns or {q.name: q.unit for q in task.quantities}
+        self.digits = digits
+        self.rows = [(v, task.solve(v)) for v in task.variants]
+
+    def _cell(self, solution, name: str) -> str:
+        value = solution.result(name)
+        if isinstance(value, str):
+            return value
+        return f"{float(value.to(self.columns[name]).magnitude):.{self.digits}g}"
+
+    def _header(self) -> list[str]:
+        labels = {q.name: q.label_uk for q in self.task.quantities}
+        return [f"{labels.get(n, n)}, {unit_text(u)}" if unit_text(u) else labels.get(n, n) for n, u in self.columns.items()]
+
+    def __repr__(self) -> str:
+        lines = [f"Задача {self.task.id}: " + " | ".join(["варіант", *self._header()])]
+        for v, s in self.rows:
+            lines.append(" | ".join([_variant_label(self.task, v), *(self._cell(s, n) for n in self.columns)]))
+        return "\n".join(lines)
+
+    def _repr_html_(self) -> str:
+        head = "".join(f"<th>{html.escape(h)}</th>" for h in ["варіант", *self._header()])
+        body = "".join(
+            f"<tr><th>{html.escape(_variant_label(self.task, v))}</th>" + "".join(f"<td>{html.escape(self._cell(s, n))}</td>" for n in self.columns) + "</tr>"
+            for v, s in self.rows
+        )
+        return f'<table class="gl-compare"><caption>Задача {html.escape(self.task.id)}: усі варіанти</caption><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+
+# --- views whose typesetting is kept on disk -----------------------------------------------------------------
+_CACHED_VIEWS: dict = {}
+
+
+class CachedView:
+    """Base of a view whose typesetting — hundreds of typeset elements in a listing of every variant — is kept on
+    disk (:mod:`gyrolab.core.cache`): its Markdown and its plain text alike.
+
+    A subclass writes ``_markdown()`` and ``_text()`` (its ``repr``) and, if it takes more than
+    (task, solution), returns those extra simple arguments from ``_options()``.  A view of a whole task (every
+    variant at once) takes (task) and sets ``solution`` to ``None``.  Only a gyrolab view of the registered task
+    — and of that task's own solution — is kept; anything else (a solution built by hand, a modified copy of a
+    task, a view class defined outside gyrolab) is typeset afresh.
+    """
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        _CACHED_VIEWS[dotted_name(cls)] = cls
+
+    def __init__(self, task, solution):
+        self.task, self.solution = task, solution
+
+    def _options(self) -> tuple:
+        return ()
+
+    def _markdown(self) -> str:
+        raise NotImplementedError
+
+    def _text(self) -> str:
+        raise NotImplementedError
+
+    def _repr_markdown_(self) -> str:
+        return self._rendered("markdown")
+
+    def __repr__(self) -> str:
+        return self._rendered("text")
+
+    def _rendered(self, kind: str) -> str:
+        if self._is_the_books_own():
+            variant = None if self.solution is None else self.solution.variant
+            return _view_rendering(dotted_name(type(self)), self.task.id, variant, self._options(), kind)
+        return self._markdown() if kind == "markdown" else self._text()
+
+    def _is_the_books_own(self) -> bool:
+        """A gyrolab view (whose code the cache's key covers) of the registered task or its own solution."""
+        if not is_gyrolab_code(type(self)):
+            return False
+        return is_registered_task(self.task) if self.solution is None else is_registered_solution(self.task, self.solution)
+
+
+@lru_cache(maxsize=None)
+@disk_cached
+def _view_rendering(view: str, task_id: str, variant: str | None, options: tuple, kind: str) -> str:
+    """``kind`` ("markdown" or "text") of the view class named ``view`` for the task's variant (None: the task)."""
+    task = get_task(task_id)
+    cls = _CACHED_VIEWS[view]
+    shown = cls(task, *options) if variant is None else cls(task, task.solve(variant), *options)
+    return shown._markdown() if kind == "markdown" else shown._text()

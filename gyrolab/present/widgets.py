@@ -1,0 +1,213 @@
+"""A variant picker for any task: a dropdown of variants above the rendered solution.
+
+The picker's logic does not need a browser: :meth:`VariantPicker.show` is what
+the dropdown's callback calls, and tests call it (or set ``dropdown.value``)
+directly.  An exception while solving or rendering is shown in the output area
+*and re-raised*; it is never swallowed (ipywidgets' ``Output`` context manager
+would swallow it, so the picker does not render inside one).
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> picker = VariantPicker(get_task("1.1"), initial="moon")
+>>> picker.variant
+'moon'
+>>> picker.dropdown.value = "mars"
+>>> picker.variant, len(picker.output.outputs)
+('mars', 1)
+"""
+from __future__ import annotations
+
+import html
+import time
+from typing import Callable
+
+import ipywidgets as widgets
+from IPython.display import HTML
+
+from gyrolab.core.task import Solution, Task
+from gyrolab.course.registry import get_task
+from gyrolab.present.figures import figure_image, image_of, is_figure_function, task_figure_image
+from gyrolab.present.views import SolutionView
+
+__all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
+
+
+def show_error(output, exc: Exception) -> None:
+    """Replace what ``output`` (an ipywidgets Output) shows with the error, in red; the caller re-raises."""
+    output.outputs = ()
+    output.append_display_data(
+        HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {html.escape(f"{type(exc).__name__}: {exc}")}</div>')
+    )
+
+
+def _render_into(owner, make: Callable) -> None:
+    """Show ``make()`` (a displayable) in ``owner.output`` and time it; on an exception record it, show it and re-raise."""
+    start = time.perf_counter()
+    try:
+        content = make()
+    except Exception as exc:
+        owner.error = exc
+        show_error(owner.output, exc)
+        raise
+    owner.error = None
+    owner.output.outputs = ()
+    owner.output.append_display_data(content)
+    owner.last_latency = time.perf_counter() - start
+
+
+class VariantPicker:
+    """Dropdown of a task's variants; choosing one renders its worked solution.
+
+    Parameters
+    ----------
+    task : Task
+    render : callable, optional
+        ``render(task, solution) -> displayable``; :class:`~gyrolab.present.views.SolutionView` by default.
+        A renderer may return a matplotlib figure; it is shown as an image (the PNG of a gyrolab figure
+        function for the registered task's own solution may come from the cache: :mod:`gyrolab.present.figures`).
+    initial : str, optional
+        The variant shown first (the task's first by default).
+    """
+
+    def __init__(self, task: Task, render: Callable[[Task, Solution], object] | None = None, initial=None):
+        self.task = task
+        self.render = render or SolutionView
+        self.error: BaseException | None = None
+        self.last_latency: float | None = None
+        first = task.check_variant(initial if initial is not None else task.variants[0])
+        self.dropdown = widgets.Dropdown(
+            options=[(task.variant_labels.get(v, v), v) for v in task.variants],
+            value=first,
+            description="Варіант:",
+        )
+        self.output = widgets.Output()
+        self.widget = widgets.VBox([self.dropdown, self.output])
+        self.show(first)
+        self.dropdown.observe(self._on_change, names="value")
+
+    @property
+    def variant(self) -> str:
+        return self.dropdown.value
+
+    def _on_change(self, change) -> None:
+        self.show(change["new"])
+
+    def show(self, variant) -> None:
+        """Solve and render ``variant`` into the output area; errors are displayed and re-raised."""
+        _render_into(self, lambda: self._rendered(variant))
+
+    def _rendered(self, variant):
+        solution = self.task.solve(variant)
+        if is_figure_function(self.render):  # the book's own figures may come from the cache as PNGs
+            return task_figure_image(self.render, self.task, solution)
+        return _displayable(self.render(self.task, solution))
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        """The live widget for Jupyter, plus a static rendering of the shown variant.
+
+        JupyterLab shows the widget.  The built book has no kernel; it is configured
+        (``nb_mime_priority_overrides`` in ``_config.yml``) to prefer the static
+        Markdown or image, so the reader sees the shown variant's solution.
+        """
+        bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
+        bundle.update(self._static_bundle())
+        return bundle
+
+    def _static_bundle(self) -> dict:
+        from IPython.core.formatters import format_display_data  # deferred: only the built book's static rendering needs it
+
+        content = self.output.outputs[0]["data"] if self.output.outputs else {}
+        label = self.task.variant_labels.get(self.variant, self.variant)
+        note = (
+            f"*Варіант: **{label}**. Щоб обрати інший, виконайте ноутбук у JupyterLab; "
+            "таблиця всіх варіантів — нижче.*"
+        )
+        static = {}
+        if "text/markdown" in content:
+            static["text/markdown"] = note + "\n\n" + content["text/markdown"]
+        elif "image/png" in content:
+            static["image/png"] = content["image/png"]
+        elif content:
+            static.update({k: v for k, v in format_display_data(content)[0].items() if k != "text/plain"})
+        return static
+
+
+def _displayable(content):
+    """A matplotlib figure becomes a PNG image (the same in a kernel, in tests and in saved widget state)."""
+    from matplotlib.figure import Figure  # deferred: a picker of worked solutions alone draws nothing
+
+    return image_of(content) if isinstance(content, Figure) else content
+
+
+def picker(task_or_id, **kwargs) -> VariantPicker:
+    """A :class:`VariantPicker` for a task object or a task number (``picker("1.1")``)."""
+    task = get_task(task_or_id) if isinstance(task_or_id, str) else task_or_id
+    return VariantPicker(task, **kwargs)
+
+
+class SliderFigure:
+    """Sliders above a figure: moving a slider redraws ``draw(**values)`` (a matplotlib Figure) as a PNG.
+
+    Parameters
+    ----------
+    draw : callable
+        ``draw(**values) -> Figure``.
+    sliders : mapping
+        ``name -> (description, min, max, step, initial)``; a float slider per parameter.
+
+    An exception while drawing is shown in the output area and re-raised, never swallowed.
+    The built book shows the figure drawn for the initial values, with a note.
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> def draw(a):
+    ...     fig = Figure(); fig.add_subplot().plot([0, 1], [0, a]); return fig
+    >>> s = SliderFigure(draw, {"a": ("нахил", 0.0, 2.0, 0.1, 1.0)})
+    >>> s.sliders["a"].value = 1.5
+    >>> s.values, len(s.output.outputs)
+    ({'a': 1.5}, 1)
+    """
+
+    def __init__(self, draw: Callable, sliders: dict):
+        self.draw = draw
+        self.sliders = {}
+        for name, (description, low, high, step, initial) in sliders.items():
+            if not low <= initial <= high:
+                raise ValueError(f"slider {name!r}: initial value {initial} is outside [{low}, {high}]")
+            self.sliders[name] = widgets.FloatSlider(
+                value=initial, min=low, max=high, step=step, description=description,
+                continuous_update=False, style={"description_width": "initial"}, layout=widgets.Layout(width="32em"),
+            )
+        self.output = widgets.Output()
+        self.error = None
+        self.last_latency = None
+        for slider in self.sliders.values():
+            slider.observe(lambda change: self.redraw(), names="value")
+        self.widget = widgets.VBox([*self.sliders.values(), self.output])
+        self._initial = self.values
+        self.redraw()
+
+    @property
+    def values(self) -> dict:
+        return {name: slider.value for name, slider in self.sliders.items()}
+
+    def redraw(self) -> None:
+        """Draw for the current slider values into the output area; errors are displayed and re-raised.
+
+        The figure of the initial values (the one the book shows) may come from the cache; every other position
+        is drawn, so that moving a slider does not leave a PNG on disk per position.
+        """
+        values = self.values
+        if values == self._initial:
+            _render_into(self, lambda: figure_image(self.draw, **values))
+        else:
+            _render_into(self, lambda: image_of(self.draw(**values)))
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
+        content = self.output.outputs[0]["data"] if self.output.outputs else {}
+        if "image/png" in content:
+            bundle["image/png"] = content["image/png"]
+        return bundle

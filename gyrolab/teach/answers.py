@@ -1,0 +1,229 @@
+"""The answers of a solved variant, in one list: numbers, words and symbolic expressions.
+
+The answer key (:mod:`gyrolab.teach.assign`), the self-check (:mod:`gyrolab.teach.selfcheck`) and
+``python -m gyrolab solve`` all need the same thing: every answer of a solution with its
+name, our value, the unit it is shown in, the book's printed value (where the book prints
+one) and the erratum that explains a disagreement.  :func:`solution_answers` builds that
+list from the task spine only:
+
+* each quantity of ``task.quantities`` (a number or a word); where the book prints it, the
+  checker's :class:`~gyrolab.core.check.Comparison` gives the printed value, the unit and the
+  erratum, and our value is formatted like the printed one;
+* each sympy expression of ``Solution.symbolic``, flattened to one answer per element:
+  ``dcm[1,2]`` is the element in row 1, column 2 of the matrix ``dcm`` (numbered from 1,
+  like the book's a₁₂), ``velocity[3]`` the third component of a vector, ``omega[3][1]``
+  the first component of entry ``3`` of a dictionary of vectors.  Angles that are
+  functions of time are written as plain symbols: α(t) → ``alpha``, dα/dt →
+  ``alpha_dot``, d²α/dt² → ``alpha_ddot`` (what a student types).  An entry equal to an
+  earlier one (the DCM by the second method) is not repeated.
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> task = get_task("2.12")
+>>> [(a.name, a.ours_text, a.unit_text, a.printed_text, a.erratum_id) for a in solution_answers(task, task.solve("2"))]
+[('f', '1333', 'Гц', '1333', ''), ('theta_m', '8.2e-3', '″', '0.82', 'A-2.12-2-theta_m')]
+>>> sym = {a.name: a.ours_text for a in solution_answers(get_task("2.2"), get_task("2.2").solve("1"))}
+>>> sym["omega[3][1]"]
+'alpha_dot*cos(beta)*cos(gamma) - beta_dot*sin(gamma)'
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import pint
+import sympy as sp
+
+from gyrolab.core.check import compare_solution
+from gyrolab.core.errata import Erratum
+from gyrolab.core.printed import PrintedNumber, PrintedText
+from gyrolab.core.task import Solution, Task
+from gyrolab.core.units import magnitude_in
+from gyrolab.present.views import printed_unit_text
+
+__all__ = ["Answer", "solution_answers", "symbolic_answers", "plain_symbols", "format_significant", "KEY_DIGITS"]
+
+#: Significant digits of our value where the book prints no answer to format it like.
+KEY_DIGITS = 4
+
+
+@dataclass(frozen=True)
+class Answer:
+    """One answer of one solved variant.
+
+    Attributes
+    ----------
+    name : str
+        The quantity's name (``"f"``) or the path of a symbolic element (``"dcm[1,2]"``).
+    label_uk : str
+        Ukrainian caption (the quantity's label; the path for a symbolic element).
+    kind : str
+        ``"number"``, ``"text"`` (a word, e.g. a direction) or ``"expression"`` (sympy).
+    ours : pint.Quantity, str or sympy.Expr
+        Our result.
+    unit : str
+        The unit our value is shown in: the printed column's unit (may carry a scale,
+        ``"1e-5 N*m"``) where the book prints the answer, else the quantity's unit;
+        empty for words and expressions.
+    printed : PrintedNumber, PrintedText or None
+        The book's printed answer, if any.
+    erratum : Erratum or None
+        The erratum that explains why the printed answer disagrees with ours.
+    """
+
+    task: str
+    variant: str
+    name: str
+    label_uk: str
+    kind: str
+    ours: object
+    unit: str = ""
+    printed: PrintedNumber | PrintedText | None = None
+    erratum: Erratum | None = None
+
+    @cached_property
+    def ours_text(self) -> str:
+        """Our value as text: like the printed number where there is one, else to :data:`KEY_DIGITS` digits."""
+        if self.kind == "expression":
+            return sp.sstr(self.ours)
+        if self.kind == "text":
+            return str(self.ours)
+        value = magnitude_in(self.ours, self.unit)
+        if isinstance(self.printed, PrintedNumber):
+            return self.printed.format_like(value)
+        return format_significant(value, KEY_DIGITS)
+
+    @property
+    def unit_text(self) -> str:
+        """The unit in the book's Ukrainian style (``"10⁻⁵ Н·м"``)."""
+        return printed_unit_text(self.unit) if self.unit else ""
+
+    @property
+    def printed_text(self) -> str:
+        return self.printed.text if self.printed is not None else ""
+
+    @property
+    def erratum_id(self) -> str:
+        return self.erratum.id if self.erratum is not None else ""
+
+
+def format_significant(x: float, digits: int) -> str:
+    """``x`` rounded to ``digits`` significant digits, in the book's style of writing numbers.
+
+    Plain notation for moderate magnitudes, e-notation otherwise; trailing zeros are kept,
+    because they are significant.
+
+    >>> format_significant(714.2857, 4), format_significant(4.9242e-3, 3), format_significant(2.2e36, 3)
+    ('714.3', '4.92e-3', '2.20e36')
+    >>> format_significant(0.0, 3)
+    '0.00'
+    """
+    if digits < 1:
+        raise ValueError(f"digits must be at least 1, got {digits}")
+    mantissa, _, exp = f"{x:.{digits - 1}e}".partition("e")
+    exponent = int(exp)
+    if -2 <= exponent < digits:
+        return f"{x:.{max(digits - 1 - exponent, 0)}f}"
+    return f"{mantissa}e{exponent}"
+
+
+def _quantity_answers(task: Task, solution: Solution) -> list[Answer]:
+    compared = {c.quantity: c for c in compare_solution(task, solution)}
+    answers = []
+    for q in task.quantities:
+        ours = solution.result(q.name)
+        c = compared.get(q.name)
+        kind = "number" if isinstance(ours, pint.Quantity) else "text"
+        unit = (c.unit or "") if c is not None else q.unit
+        answers.append(
+            Answer(
+                task.id, solution.variant, q.name, q.label_uk, kind, ours,
+                unit if kind == "number" else "",
+                c.printed if c is not None else None,
+                c.erratum if c is not None and not c.agrees else None,
+            )
+        )
+    return answers
+
+
+def plain_symbols(expr):
+    """Angles as functions of time become plain symbols: α(t) → alpha, α̇ → alpha_dot, α̈ → alpha_ddot.
+
+    >>> t = sp.Symbol("t"); a = sp.Function("alpha")(t)
+    >>> plain_symbols(sp.sin(a) * a.diff(t) + a.diff(t, 2))
+    alpha_ddot + alpha_dot*sin(alpha)
+    """
+    expr = sp.sympify(expr)
+    derivs = {}
+    for d in expr.atoms(sp.Derivative):
+        if isinstance(d.expr, sp.core.function.AppliedUndef) and len(d.variables) <= 2 and len(set(d.variables)) == 1:
+            derivs[d] = sp.Symbol(f"{d.expr.func.__name__}_{'d' * (len(d.variables) - 1)}dot")
+    expr = expr.xreplace(derivs)
+    funcs = {f: sp.Symbol(f.func.__name__) for f in expr.atoms(sp.core.function.AppliedUndef) if len(f.args) == 1}
+    return expr.xreplace(funcs)
+
+
+def _flatten(path: str, value, out: dict) -> None:
+    if isinstance(value, sp.MatrixBase):
+        rows, cols = value.shape
+        for i in range(rows):
+            for j in range(cols):
+                if cols == 1 or rows == 1:
+                    key = f"{path}[{max(i, j) + 1}]"
+                else:
+                    key = f"{path}[{i + 1},{j + 1}]"
+                out[key] = plain_symbols(value[i, j])
+    elif isinstance(value, sp.Basic):
+        out[path] = plain_symbols(value)
+    elif isinstance(value, dict):
+        for k, v in value.items():
+            _flatten(f"{path}[{k}]", v, out)
+    elif isinstance(value, (tuple, list)):
+        symbolic = [v for v in value if _has_sympy(v)]
+        if len(symbolic) == 1:
+            _flatten(path, symbolic[0], out)
+        else:
+            for k, v in enumerate(value, start=1):
+                _flatten(f"{path}[{k}]", v, out)
+
+
+def _has_sympy(value) -> bool:
+    if isinstance(value, (sp.Basic, sp.MatrixBase)):
+        return True
+    if isinstance(value, dict):
+        return any(_has_sympy(v) for v in value.values())
+    if isinstance(value, (tuple, list)):
+        return any(_has_sympy(v) for v in value)
+    return False
+
+
+def symbolic_answers(solution: Solution) -> dict[str, sp.Expr]:
+    """Every sympy element of ``solution.symbolic`` by its path (see the module docstring).
+
+    >>> from gyrolab import get_task
+    >>> dcm = symbolic_answers(get_task("2.1").solve("1"))
+    >>> len(dcm), dcm["dcm[1,2]"]
+    (9, -sin(beta))
+    """
+    out: dict[str, sp.Expr] = {}
+    seen: list = []
+    for key, value in solution.symbolic.items():
+        if not _has_sympy(value):
+            continue
+        entry: dict[str, sp.Expr] = {}
+        _flatten(key, value, entry)
+        values = list(entry.values())
+        if values in seen:
+            continue
+        seen.append(values)
+        out.update(entry)
+    return out
+
+
+def solution_answers(task: Task, solution: Solution) -> list[Answer]:
+    """All answers of a solved variant: the task's quantities, then the symbolic elements."""
+    answers = _quantity_answers(task, solution)
+    for name, expr in symbolic_answers(solution).items():
+        answers.append(Answer(task.id, solution.variant, name, name, "expression", expr))
+    return answers

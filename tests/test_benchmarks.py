@@ -1,0 +1,29 @@
+"""The benchmarks' own code runs (it is not a timed test: benchmarks/run.py reports the figures as ratios)."""
+import importlib.util
+import pathlib
+
+import pytest
+
+_PATH = pathlib.Path(__file__).resolve().parent.parent / "benchmarks" / "timings.py"
+
+
+@pytest.fixture(scope="module")
+def timings():
+    spec = importlib.util.spec_from_file_location("timings", _PATH)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_gimbal_timing_reports_both_derivations(timings):
+    r = timings.benchmark_gimbal(repeat=1)
+    assert set(r) == {"ours_s", "lagranges_method_s", "ratio"} and r["ours_s"] > 0 and r["ratio"] > 0
+
+
+def test_simulation_timing_reports_each_figure(timings):
+    r = timings.benchmark_simulation(repeat=1)
+    assert {"simulation_10_periods_s", "redraw_s", "compile_s"} <= set(r) and all(r[k] > 0 for k in ("simulation_10_periods_s", "redraw_s", "compile_s"))
+
+
+def test_assign_timing_runs(timings):
+    assert timings.benchmark_assign(3, ("1.3",)) > 0
