@@ -6,7 +6,7 @@
 * per picker: median variant-switch latency over all variants (with and without a plot);
 * chapter 2's symbolic derivations (all DCMs by both methods, all angular velocities), cold;
 * chapter 3: the gimbal gyroscope's equations against sympy.physics.mechanics.LagrangesMethod (ratio);
-* teacher tools: assigning 30 students × 5 tasks with sheets and key;
+* teacher tools: assigning 30 students × 5 tasks with sheets and key, and 10,000 students (time and peak memory);
 * the simulation: one run over 10 nutation periods, and a slider redraw;
 * the whole test suite's wall time.
 
@@ -146,10 +146,17 @@ def gimbal_equations() -> None:
 
 
 def teacher_tools() -> None:
-    """Assigning 30 students × 5 tasks and writing the sheets and the key (target ≤ 5 s)."""
+    """Assigning 30 students × 5 tasks and writing the sheets and the key (target ≤ 5 s), and 10,000 students
+    (target ≤ 10 s, peak memory ≤ 500 MB), each in a fresh process."""
     code = "from timings import benchmark_assign; print(benchmark_assign())"
     seconds = float(subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()[-1])
     print(f"assign 30 students × 5 tasks with sheets and key, cold: {seconds:.2f} s (target ≤ 5 s)")
+    code = ("from timings import benchmark_assign_group; r = benchmark_assign_group(10_000); "
+            "print(r['seconds'], r['overwrite_s'], r['warm_s'], r['peak_rss_mb'], r['files'], r['size_mb'])")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()[-6:]
+    seconds, overwrite_s, warm_s, peak, files, size = (float(x) for x in out)
+    print(f"assign 10,000 students × 5 tasks: {seconds:.2f} s (target ≤ 10 s; every variant solved beforehand in {warm_s:.2f} s), "
+          f"again with --overwrite {overwrite_s:.2f} s; peak memory {peak:.0f} MB (target ≤ 500 MB); {files:.0f} files, {size:.0f} MB")
 
 
 def simulation() -> None:

@@ -7,7 +7,9 @@ True
 """
 from __future__ import annotations
 
+import resource
 import statistics
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -19,9 +21,11 @@ from gyrolab.mechanics.lagrange import LagrangeModel, lagrange_equations
 from gyrolab.mechanics.models import GIMBAL_INERTIAS, GIMBAL_MOMENTS, J_AXIAL, J_E, balanced_gyroscope, gimbal_gyroscope, gimbal_loads
 from gyrolab.present.figures import png_of
 from gyrolab.present.simulation_plots import apex_trace_figure
-from gyrolab.teach.assign import assign_variants, parse_group, write_assignment
+from gyrolab.teach.assign import assign_variants
+from gyrolab.teach.assignment_folder import write_assignment
+from gyrolab.teach.group import parse_group
 
-__all__ = ["benchmark_gimbal", "benchmark_assign", "benchmark_simulation"]
+__all__ = ["benchmark_gimbal", "benchmark_assign", "benchmark_assign_group", "benchmark_simulation"]
 
 #: The tasks of the teacher-tools timing: a numeric, a symbolic and a table-driven task of each chapter 1–2.
 BENCHMARK_TASKS = ("1.1", "2.2", "2.7", "2.8", "2.12")
@@ -32,12 +36,50 @@ def benchmark_assign(n_students: int = 30, tasks=BENCHMARK_TASKS, seed: int = 0)
 
     Symbolic solutions are kept by the tasks: the first call in a process is the cold one.
     """
-    group = "id,name\n" + "".join(f"S{i:03d},Студент {i}\n" for i in range(1, n_students + 1))
     start = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
-        assignment = assign_variants(parse_group(group), tasks, seed)
+        assignment = assign_variants(parse_group(_group_text(n_students)), tasks, seed)
         write_assignment(assignment, Path(tmp) / "out")
     return time.perf_counter() - start
+
+
+def _group_text(n_students: int) -> str:
+    return "id,name\n" + "".join(f"S{i:05d},Студентка-{i} Прізвище Ім'я По-батькові\n" for i in range(1, n_students + 1))
+
+
+def _peak_rss_mb() -> float:
+    """The process's peak resident memory so far (ru_maxrss: KiB on Linux, bytes on macOS)."""
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak / (1 << 20) if sys.platform == "darwin" else peak / 1024
+
+
+def benchmark_assign_group(n_students: int = 10_000, tasks=BENCHMARK_TASKS, seed: int = 0) -> dict:
+    """A large group: parse the list, assign, write every sheet and the key (``seconds``, target ≤ 10 s), then the
+    same again with ``overwrite`` over that output (``overwrite_s``: the check of the old files and the swap).
+
+    Memory is the process's peak resident set (``peak_rss_mb``, target ≤ 500 MB, the libraries included) and its
+    growth over the run (``growth_mb``).  Every variant is solved once before (``warm_s``, reported apart): the
+    writer solves each (task, variant) once whatever the group's size, so ``seconds`` is the group's part of the work.
+    """
+    start = time.perf_counter()
+    for task in assign_variants(parse_group("id\nS\n"), tasks, seed).tasks:
+        for variant in task.variants:
+            task.solve(variant)
+    warm_s = time.perf_counter() - start
+    before = _peak_rss_mb()
+    text = _group_text(n_students)
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        assignment = assign_variants(parse_group(text), tasks, seed)
+        written = write_assignment(assignment, Path(tmp) / "out")
+        seconds = time.perf_counter() - start
+        start = time.perf_counter()
+        write_assignment(assignment, Path(tmp) / "out", overwrite=True)
+        overwrite_s = time.perf_counter() - start
+        size_mb = sum(p.stat().st_size for p in written) / 1e6
+    peak = _peak_rss_mb()
+    return {"students": n_students, "seconds": seconds, "overwrite_s": overwrite_s, "warm_s": warm_s, "files": len(written),
+            "size_mb": size_mb, "peak_rss_mb": peak, "growth_mb": peak - before, "targets": {"seconds": 10, "peak_rss_mb": 500}}
 
 
 def _mechanics_gimbal():

@@ -1,30 +1,30 @@
-"""Assignment of variants, the group list, the sheets and the answer key (gyrolab.teach.assign)."""
+"""Assignment of variants (gyrolab.teach.assign), the group list (.group), the sheets (.sheets), the answer key (.key)
+and the two folders assign writes (.assignment_folder)."""
 import csv
+import html.parser
 import io
+import json
+import pathlib
 import re
+import unicodedata
 from collections import Counter
 
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
 from gyrolab import all_tasks, get_task
 from gyrolab.core.check import compare_solution
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in
-from gyrolab.teach.assign import (
-    EmptyGroupError,
-    GroupFileError,
-    Student,
-    assign_variants,
-    key_rows,
-    parse_group,
-    read_group,
-    sheet_markdown,
-    variant_column,
-    write_assignment,
-)
+from gyrolab.teach import group as group_module
+from gyrolab.teach.assign import Solved, assign_variants, variant_column
+from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
+from gyrolab.teach.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
+from gyrolab.teach.key import key_rows, spreadsheet_value
+from gyrolab.teach.output import MANIFEST
+from gyrolab.teach.sheets import given_text, sheet_markdown
 
 
 def group(n: int) -> tuple[Student, ...]:
@@ -171,19 +171,41 @@ def written(tmp_path_factory):
     return a, out
 
 
+def read_csv(path):
+    """A CSV file of ours as a spreadsheet-free program reads it: the guarding apostrophes taken off."""
+    with open(path, encoding="utf-8-sig", newline="") as f:
+        return [{k: spreadsheet_value(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
 def read_key(out):
-    with open(out / "key.csv", encoding="utf-8-sig", newline="") as f:
-        return list(csv.DictReader(f))
+    return read_csv(out / TEACHER_FOLDER / "key.csv")
 
 
 def test_files_written(written):
     a, out = written
-    sheets = sorted(p.name for p in (out / "sheets").iterdir())
-    assert len(sheets) == 2 * 12
+    sheets = sorted(p.name for p in (out / STUDENTS_FOLDER).iterdir())
+    assert len(sheets) == 2 * 12 + 1 and "sheets.html" in sheets
     assert sheets[0] == "01_S00.html" and sheets[1] == "01_S00.md"
-    for name in ("sheets.html", "key.csv", "key.html", "variants.csv"):
-        assert (out / name).stat().st_size > 0
-    assert (out / "sheets.html").read_text(encoding="utf-8").count('<section class="sheet">') == 12
+    assert sorted(p.name for p in (out / TEACHER_FOLDER).iterdir()) == ["key.csv", "key.html", "variants.csv"]
+    assert sorted(p.name for p in out.iterdir()) == [MANIFEST, TEACHER_FOLDER, STUDENTS_FOLDER]
+    for path in out.rglob("*"):
+        assert path.is_dir() or path.stat().st_size > 0
+    assert (out / STUDENTS_FOLDER / "sheets.html").read_text(encoding="utf-8").count('<section class="sheet">') == 12
+
+
+def test_the_key_never_travels_with_the_sheets(written):
+    """Issue: `--out sheets/` wrote sheets/key.csv beside sheets/sheets/, so the folder sent to the group held the key."""
+    a, out = written
+    students = out / STUDENTS_FOLDER
+    assert {p.suffix for p in students.iterdir()} == {".html", ".md"}
+    assert not [p for p in students.iterdir() if p.name.startswith(("key", "variants"))]
+    text = (students / "sheets.html").read_text(encoding="utf-8")
+    assert "Ключ" not in text and "книга" not in text and "†" not in text
+    given = "".join(given_text(g) for i in range(len(a.students)) for task, variant in a.pairs(i) for g in task.solve(variant).given)
+    for r in key_rows(a):
+        ours = r.answer.ours_text
+        if r.answer.kind == "number" and PrintedNumber.parse(ours).significant >= 3:
+            assert ours not in text or ours in given, (r.task.id, r.answer.name)
 
 
 def test_key_agrees_with_solve(written):
@@ -238,7 +260,7 @@ def test_key_marks_errata(written):
     assert marked, "the chosen tasks have errata (2.12 θ_m of every variant)"
     assert all(r["printed"] and r["printed"] != r["ours"] for r in marked)
     assert any(r["task"] == "2.12" and r["answer"] == "theta_m" for r in marked)
-    html = (out / "key.html").read_text(encoding="utf-8")
+    html = (out / TEACHER_FOLDER / "key.html").read_text(encoding="utf-8")
     assert marked[0]["erratum"] in html and "†" in html
 
 
@@ -253,8 +275,8 @@ def test_every_answer_of_every_student_is_in_the_key(written):
 def test_sheets_have_given_data_and_no_answers(written):
     a, out = written
     for i, s in enumerate(a.students):
-        md = (out / "sheets" / f"{i + 1:02d}_{s.id}.md").read_text(encoding="utf-8")
-        html = (out / "sheets" / f"{i + 1:02d}_{s.id}.html").read_text(encoding="utf-8")
+        md = (out / STUDENTS_FOLDER / f"{i + 1:02d}_{s.id}.md").read_text(encoding="utf-8")
+        html = (out / STUDENTS_FOLDER / f"{i + 1:02d}_{s.id}.html").read_text(encoding="utf-8")
         assert s.label in md and s.label in html
         for task, variant in a.pairs(i):
             assert f"Задача {task.id}. {task.title_uk}" in md
@@ -279,7 +301,7 @@ def test_sheet_of_a_symbolic_task_names_the_variant():
 
 def test_variants_csv(written):
     a, out = written
-    rows = list(csv.reader(io.StringIO((out / "variants.csv").read_text(encoding="utf-8-sig"))))
+    rows = list(csv.reader(io.StringIO((out / TEACHER_FOLDER / "variants.csv").read_text(encoding="utf-8-sig"))))
     assert rows[0] == ["no", "name", "id", *(t.id for t in a.tasks)]
     assert [tuple(r[3:]) for r in rows[1:]] == list(a.table)
 
@@ -291,8 +313,249 @@ def test_existing_folder_is_refused_then_overwritten(tmp_path):
     with pytest.raises(FileExistsError, match="already exists"):
         write_assignment(assign_variants(group(3), ["1.3"], 1), out)
     write_assignment(assign_variants(group(3), ["1.3"], 1), out, overwrite=True)
-    assert len(list((out / "sheets").iterdir())) == 2 * 3  # no stale sheets of the 5-student run
+    assert len(list((out / STUDENTS_FOLDER).iterdir())) == 2 * 3 + 1  # no stale sheets of the 5-student run
     assert (out / "notes.txt").read_text() == "mine"  # not ours: left alone
     (tmp_path / "file").write_text("x")
     with pytest.raises(NotADirectoryError):
         write_assignment(assign_variants(group(1), ["1.3"], 1), tmp_path / "file", overwrite=True)
+
+
+# --------------------------------------------------------------------- every file valid, any group list
+
+
+class _StrictHTML(html.parser.HTMLParser):
+    """html.parser with the checks it leaves out: every element closed in order, no stray control character."""
+
+    VOID = {"meta", "br", "hr", "img", "input", "link"}
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.stack, self.text, self.problems, self.doctype = [], [], [], False
+
+    def handle_decl(self, decl):
+        self.doctype = decl.lower() == "doctype html"
+
+    def handle_starttag(self, tag, attrs):
+        if tag not in self.VOID:
+            self.stack.append(tag)
+
+    def handle_endtag(self, tag):
+        if not self.stack or self.stack.pop() != tag:
+            self.problems.append(f"</{tag}> closes nothing open")
+
+    def handle_data(self, data):
+        self.text.append(data)
+        bad = [c for c in data if unicodedata.category(c) == "Cc" and c not in "\t\n\r"]
+        if bad:
+            self.problems.append(f"control characters {bad!r}")
+
+
+def check_html(path) -> str:
+    """The text of a valid HTML page (or the test fails); the page's text content is returned."""
+    parser = _StrictHTML()
+    parser.feed(path.read_text(encoding="utf-8"))
+    parser.close()
+    assert parser.doctype and not parser.stack and not parser.problems, (path.name, parser.stack, parser.problems[:3])
+    return "".join(parser.text)
+
+
+def check_folder(a, out):
+    """Every file assign wrote is valid: the CSV files parse back to the students, the HTML pages are well formed and
+    name their student, the Markdown sheets name them (escaped), the manifest lists exactly the files."""
+    n = len(a.students)
+    students, teacher = out / STUDENTS_FOLDER, out / TEACHER_FOLDER
+    assert len(list(students.iterdir())) == 2 * n + 1
+    variants = read_csv(teacher / "variants.csv")
+    assert [(r["name"], r["id"]) for r in variants] == [(s.name, s.id) for s in a.students]
+    key = read_csv(teacher / "key.csv")
+    assert [(r["no"], r["name"], r["id"]) for r in key] == [(str(r.no), r.student.name, r.student.id) for r in key_rows(a)]
+    for i, s in enumerate(a.students):
+        stem = students / f"{i + 1:0{max(2, len(str(n)))}d}_{s.slug()}"
+        assert s.label in check_html(stem.with_suffix(".html"))
+        md = stem.with_suffix(".md").read_text(encoding="utf-8")
+        line = next(x for x in md.splitlines() if x.startswith("**Студент:**"))
+        assert re.sub(r"\\(.)", r"\1", line.removeprefix("**Студент:** ").removesuffix("  ")) == s.label
+    all_sheets = check_html(students / "sheets.html")
+    assert all(s.label in all_sheets for s in a.students)
+    check_html(teacher / "key.html")
+    manifest = json.loads((out / MANIFEST).read_text(encoding="utf-8"))
+    assert set(manifest["files"]) == {str(p.relative_to(out).as_posix()) for p in out.rglob("*") if p.is_file() and p.name != MANIFEST}
+
+
+def _norm(cell: str) -> str:
+    return " ".join(unicodedata.normalize("NFC", cell.strip()).split())
+
+
+def _acceptable(cell: str) -> bool:
+    return bool(cell) and not any(
+        unicodedata.category(c) in ("Cc", "Cs") or 0xFDD0 <= ord(c) <= 0xFDEF or (ord(c) & 0xFFFE) == 0xFFFE for c in cell
+    )
+
+
+HEADERS = {"name": ["name", "ПІБ", "Ім'я", "ім’я", "СТУДЕНТ"], "id": ["id", "ID", "Номер", "№"], "group": ["група", "group"]}
+
+
+SPECIAL_CELLS = ["Коваль Анна", "=HYPERLINK(\"x\")", "+1", "-2", "@A1", " #3", "'4", "Σωκράτης", "李小龙", "عمر",
+                 "Мельник  Петро", "Й", "Й", "x\ny", "tab\there", "Ann, B", 'say "hi"', "  ", ""]
+
+
+def _encodes(text: str, encoding: str) -> bool:
+    try:
+        text.encode(encoding)
+    except UnicodeEncodeError:
+        return False
+    return True
+
+
+@st.composite
+def group_lists(draw):
+    """A group list as a teacher's spreadsheet might save it, and what each data row holds."""
+    encoding = draw(st.sampled_from(["utf-8", "utf-8-sig", "cp1251"]))
+    codec = "cp1251" if encoding == "cp1251" else "utf-8"
+    any_char = st.characters(codec=codec)
+    letters = st.characters(codec=codec, categories=("L", "M", "N", "P", "S", "Zs"))  # names in any script
+    columns = draw(st.sampled_from([("name",), ("id",), ("name", "id"), ("id", "name"), ("name", "group", "id")]))
+    # One column has no separator to detect (the header has none): the file is then read as comma-separated.
+    delimiter = "," if len(columns) == 1 else draw(st.sampled_from([",", ";", "\t"]))
+    quoting = draw(st.sampled_from([csv.QUOTE_MINIMAL, csv.QUOTE_ALL]))
+    nice = st.text(letters, min_size=1, max_size=12)
+    special = st.sampled_from([c for c in SPECIAL_CELLS if _encodes(c, encoding)])
+    cell = nice if draw(st.booleans()) else st.one_of(nice, nice, st.text(any_char, max_size=12), special)
+    rows = draw(st.lists(st.fixed_dictionaries({c: cell for c in columns}), min_size=1, max_size=8))
+    if draw(st.integers(0, 3)) == 0:
+        rows.append(dict(draw(st.sampled_from(rows))))  # a duplicate
+    end = draw(st.sampled_from(["\n", "\r\n"]))
+
+    def line(cells) -> str:
+        buffer = io.StringIO()
+        csv.writer(buffer, delimiter=delimiter, quoting=quoting, lineterminator="\r\n").writerow(cells)  # quotes CR and LF
+        return buffer.getvalue().removesuffix("\r\n")
+
+    lines = [line([draw(st.sampled_from(HEADERS[c])) for c in columns])]
+    data = []
+    for row in rows:
+        if draw(st.integers(0, 5)) == 0:
+            lines.append(draw(st.sampled_from(["", "# коментар", "   ", "#"])))
+        text = line([row[c] for c in columns])
+        lines.append(text)
+        data.append((text, row))
+    return encoding, end.join(lines) + end, data
+
+
+@settings(max_examples=150, deadline=None)
+@given(group_lists())
+def test_any_group_list_gives_a_correct_assignment_or_one_error_line(tmp_path_factory, sample):
+    import tempfile
+
+    encoding, text, data = sample
+    raw = text.encode(encoding)
+    with tempfile.TemporaryDirectory(dir=tmp_path_factory.getbasetemp()) as tmp:
+        path = pathlib.Path(tmp) / "group.csv"
+        path.write_bytes(raw)
+        try:
+            students = read_group(path)
+        except GroupFileError as exc:
+            message = str(exc)
+            assert len(message.splitlines()) == 1 and message.startswith(str(path)), message
+            students = None
+        try:
+            decoded = raw.decode("utf-8-sig")
+        except UnicodeDecodeError:
+            decoded = None
+        if decoded != text.removeprefix("\ufeff"):  # a cp1251 file: refused, or (rarely) valid UTF-8 of other letters
+            assert students is None or decoded is not None
+            return
+        kept = [row for line, row in data if line.strip() and not line.lstrip().startswith("#")]
+        expected = [{c: _norm(v) for c, v in row.items()} for row in kept]
+        key = "id" if "id" in data[0][1] else "name"
+        valid = (
+            bool(expected)
+            and not any("\n" in v or "\r" in v for row in kept for v in row.values())
+            and all(_acceptable(row[c]) for row in expected for c in row if c != "group")
+            and len({row[key].casefold() for row in expected}) == len(expected)
+        )
+        assert (students is not None) == valid, (students, expected)
+        event("read" if valid else "refused")
+        if students is None:
+            return
+        assert [(s.name, s.id) for s in students] == [(row.get("name", ""), row.get("id", "")) for row in expected]
+        a = assign_variants(students, ["1.3", "2.12"], 5)
+        column = [row[1] for row in a.table]
+        counts = Counter(column)
+        assert all(x != y for x, y in zip(column, column[1:]))
+        assert max(counts.values()) - min(counts.get(v, 0) for v in get_task("2.12").variants) <= 1
+        out = pathlib.Path(tmp) / "out"
+        write_assignment(a, out)
+        check_folder(a, out)
+
+
+def test_check_folder_sees_a_broken_page(written, tmp_path):
+    """The validity check is not vacuous: an unclosed element and a control character are caught."""
+    bad = tmp_path / "bad.html"
+    bad.write_text("<!DOCTYPE html><html><body><p>x\x07</body></html>", encoding="utf-8")
+    with pytest.raises(AssertionError):
+        check_html(bad)
+    a, out = written
+    check_folder(a, out)
+
+
+def test_names_in_any_script_and_spreadsheet_formulas(tmp_path):
+    names = ["=HYPERLINK(\"http://x\")", "+1", "@SUM(A1)", "-2+3", "'quoted", "<script>alert(1)</script>", "李小龙",
+             "عمر الخيام", "Ольга *Шевчук* [КВ]", "Σωκράτης & Co", "$x$ \\ `y`"]
+    text = io.StringIO()
+    csv.writer(text, delimiter=";", lineterminator="\n").writerows([["ПІБ"], *([n] for n in names)])
+    a = assign_variants(parse_group(text.getvalue()), ["1.3", "2.12"], 3)
+    assert [s.name for s in a.students] == names
+    write_assignment(a, tmp_path / "out")
+    check_folder(a, tmp_path / "out")
+    raw = (tmp_path / "out" / TEACHER_FOLDER / "variants.csv").read_text(encoding="utf-8-sig")
+    assert "\n1,\"'=HYPERLINK" in raw and "\n3,'@SUM(A1)," in raw and "\n4,'-2+3," in raw and "\n5,''quoted," in raw
+    assert "\n2,+1," in raw  # a plain number is no formula
+    assert "<script>" not in (tmp_path / "out" / STUDENTS_FOLDER / "sheets.html").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("name\nА\x07Б\n", r"line 2: the name holds the control character U\+0007"),
+        ("name,id\nА,\x00\n", r"line 2: the ID holds the control character U\+0000"),
+        ("name\nКоваль Анна\nковаль  анна\n", "line 3: duplicate name 'коваль анна', first on line 2"),
+        ("id\nKV-01\nkv-01\n", "line 3: duplicate ID 'kv-01'"),
+        ("name\n\u0419\nИ\u0306\n", "line 3: duplicate name"),  # Й composed and decomposed: one name
+    ],
+)
+def test_what_a_group_list_may_not_hold(text, message):
+    with pytest.raises(GroupFileError, match=message):
+        parse_group(text, "group.csv")
+
+
+def test_a_name_with_a_line_break_of_another_kind_stays_one_name():
+    """Only LF, CR LF and CR end a line: U+2028 or NEL inside a cell is white space in the name, not a new student."""
+    assert [s.name for s in parse_group("name\nКоваль\u2028Анна\nМельник\x85Петро\n")] == ["Коваль Анна", "Мельник Петро"]
+
+
+# --------------------------------------------------------------------- scale
+
+
+def test_each_variant_is_solved_and_rendered_once_whatever_the_group(tmp_path, monkeypatch):
+    """No step grows with the group beyond writing its own lines: 20 and 400 students cost the same solving and
+    rendering (before the fix every sheet rendered its tasks' data afresh, twice)."""
+    from gyrolab.core.task import Given
+    from gyrolab.teach import assign as assign_module
+
+    calls = Counter()
+    latex, answers = Given.latex, assign_module.solution_answers
+    monkeypatch.setattr(Given, "latex", lambda self: calls.update(["latex"]) or latex(self))
+    monkeypatch.setattr(assign_module, "solution_answers", lambda *args: calls.update(["answers"]) or answers(*args))
+    seen = {}
+    for n in (20, 400):
+        calls.clear()
+        write_assignment(assign_variants(group(n), ["1.1", "2.12"], 1), tmp_path / str(n))
+        seen[n] = dict(calls)
+    assert seen[20] == seen[400] and seen[20]["answers"] == 9 + 9
+
+
+def test_progress_is_reported_per_sheet(tmp_path):
+    reports = []
+    write_assignment(assign_variants(group(4), ["1.3"], 1), tmp_path / "out", progress=lambda done, total: reports.append((done, total)))
+    assert reports == [(1, 4), (2, 4), (3, 4), (4, 4)]

@@ -27,3 +27,8 @@ def test_simulation_timing_reports_each_figure(timings):
 
 def test_assign_timing_runs(timings):
     assert timings.benchmark_assign(3, ("1.3",)) > 0
+
+
+def test_large_group_timing_reports_time_and_memory(timings):
+    r = timings.benchmark_assign_group(50, ("1.3",))
+    assert r["files"] == 2 * 50 + 4 and r["seconds"] > 0 and r["overwrite_s"] > 0 and r["peak_rss_mb"] > 0

@@ -122,9 +122,8 @@ ARGUMENTS = {
     "course.chapter4.tasks._task_change_ratio": ("4.5", 0), "course.chapter3.equations.task_3_4": (3,),
     "mechanics.models._gyropendulum_equations": (True, "oscillation"),
     "course.experiments.textbook_comparison": ("4.1", "2"),
-    "present.views._view_rendering": ("gyrolab.present.kinematics_views.DcmView", "2.1", "3", (), "markdown"),
-    "present.figures._figure_png": ("gyrolab.present.plots.rolling_energy_split", (), (), "any style"),
-    "present.figures._task_figure_png": ("gyrolab.present.plots.gimbal_picture", "2.5", "3", "any style"),
+    "present.views._kept_bundle": ("gyrolab.present.kinematics_views:DcmView", "2.1", "3", ()),
+    "present.figures._kept_png": ("gyrolab.present.plots:rolling_energy_split", (), ()),
     "present.simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "present.simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
 }
 
@@ -132,10 +131,8 @@ ARGUMENTS = {
 def _all_cached():
     import gyrolab.course.errata  # noqa: F401  (every proof of a text erratum)
     import gyrolab.course.experiments  # noqa: F401
-    import gyrolab.present.equations_views  # noqa: F401
-    import gyrolab.present.figures  # noqa: F401
-    import gyrolab.present.kinematics_views  # noqa: F401
     import gyrolab.present.simulation_plots  # noqa: F401
+    import gyrolab.present.views  # noqa: F401
 
     return {name.removeprefix("gyrolab."): f for name, f in cache.CACHED_FUNCTIONS.items() if name.startswith("gyrolab.") and "<locals>" not in name
             and name != "gyrolab.core.cache.square"}
@@ -247,22 +244,35 @@ def test_a_modified_copy_of_a_qualitative_task_uses_its_own_data():
         _task_change_ratio.uncached(task.id, 99)
 
 
-def test_a_view_class_outside_gyrolab_is_typeset_afresh():
-    from gyrolab import get_task
+def test_a_view_class_outside_gyrolab_is_typeset_afresh(cache_on):
     from gyrolab.present.kinematics_views import DcmView
+    from gyrolab.present.views import view
 
     class Mine(DcmView):
         def _markdown(self):
             return "mine: " + super()._markdown()[:10]
 
-    task = get_task("2.1")
-    assert Mine(task, task.solve("2"))._repr_markdown_().startswith("mine: ")
+    assert view(Mine, "2.1", "2").bundle["text/markdown"].startswith("mine: ")
+    assert not list(cache_on.glob("*/gyrolab.present.views._kept_bundle/*.pickle"))  # (the solution's derivation is kept)
 
 
-def test_every_cached_view_writes_its_markdown_and_its_text():
-    from gyrolab.present import views as display
+VIEWS = [("kinematics_views", "DcmView", "2.1", "3"), ("kinematics_views", "AngularVelocityView", "2.2", "7"),
+         ("kinematics_views", "GimbalRatesView", "2.6", "1"), ("kinematics_views", "PointKinematicsView", "2.7", "5"),
+         ("kinematics_views", "PointKinematicsTable", "2.7", None), ("equations_views", "BodyQuantitiesView", "3.2", "4"),
+         ("equations_views", "EquationsView", "3.5", "2"), ("views", "SolutionView", "4.1", "3"),
+         ("simulation_views", "SimulationComparisonView", "2.13", "2"), ("plots", "rotation_picture_for", "2.3", "4")]
 
-    _all_cached()  # imports every module that defines a view
-    assert len(display._CACHED_VIEWS) >= 7
-    for name, cls in display._CACHED_VIEWS.items():
-        assert cls._markdown is not display.CachedView._markdown and cls._text is not display.CachedView._text, name
+
+@pytest.mark.parametrize("module,name,task_id,variant", VIEWS)
+def test_what_a_view_keeps_is_what_it_shows_afresh(cache_on, module, name, task_id, variant):
+    """A view of a book task by its number is kept; the same view of the task object is rendered afresh: equal."""
+    import importlib
+
+    from gyrolab import get_task
+    from gyrolab.present.views import view
+
+    render = getattr(importlib.import_module(f"gyrolab.present.{module}"), name)
+    kept = view(render, task_id, variant).bundle
+    assert len(list(cache_on.glob("*/gyrolab.present.views._kept_bundle/*.pickle"))) == 1
+    assert view(render, task_id, variant).bundle == kept == view(render, get_task(task_id), variant).bundle
+    assert "text/plain" in kept and ("text/markdown" in kept or "image/png" in kept)

@@ -1,14 +1,20 @@
 """The command line (gyrolab.teach.cli), run in-process through main(argv); one real subprocess."""
 import csv
+import pathlib
 import subprocess
 import sys
 
 import pytest
 
 from gyrolab import all_tasks, get_task
+from gyrolab.core.task import Task
+from gyrolab.teach import cli
+from gyrolab.teach import group as group_module
 from gyrolab.teach.cli import main
 
 GROUP = "ПІБ;№\nКоваль Анна;1\nМельник Петро;2\nШевчук Ірина;3\n"
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+STUDENTS, TEACHER = "для_студентів", "для_викладача"
 
 
 @pytest.fixture
@@ -81,9 +87,10 @@ def test_assign_writes_the_folder(capsys, group_file, tmp_path):
     out_dir = tmp_path / "out"
     code, out, err = run(capsys, "assign", str(group_file), "--tasks", "1.1, 2.12,2.8", "--seed", "7", "--out", str(out_dir))
     assert code == 0 and err == ""
-    assert out == f"wrote 3 sheets and the answer key to {out_dir} (tasks 1.1, 2.12, 2.8; seed 7)\n"
-    assert len(list((out_dir / "sheets").glob("*.md"))) == 3
-    with open(out_dir / "key.csv", encoding="utf-8-sig", newline="") as f:
+    assert out == (f"wrote 3 sheets to {out_dir / STUDENTS} (to hand out) and the answer key to {out_dir / TEACHER} (keep it) "
+                   "(tasks 1.1, 2.12, 2.8; seed 7)\n")
+    assert len(list((out_dir / STUDENTS).glob("*.md"))) == 3
+    with open(out_dir / TEACHER / "key.csv", encoding="utf-8-sig", newline="") as f:
         rows = list(csv.DictReader(f))
     assert {r["task"] for r in rows} == {"1.1", "2.12", "2.8"}
     assert {r["name"] for r in rows} == {"Коваль Анна", "Мельник Петро", "Шевчук Ірина"}
@@ -94,8 +101,7 @@ def test_assign_writes_the_folder(capsys, group_file, tmp_path):
 def test_assign_is_reproducible(capsys, group_file, tmp_path):
     for name in ("a", "b"):
         assert run(capsys, "assign", str(group_file), "-t", "2.12,2.1", "-s", "11", "-o", str(tmp_path / name))[0] == 0
-    assert (tmp_path / "a" / "key.csv").read_bytes() == (tmp_path / "b" / "key.csv").read_bytes()
-    assert (tmp_path / "a" / "sheets.html").read_bytes() == (tmp_path / "b" / "sheets.html").read_bytes()
+    assert snapshot(tmp_path / "a") == snapshot(tmp_path / "b")  # every file, the manifest too
 
 
 def test_assign_existing_folder(capsys, group_file, tmp_path):
@@ -104,7 +110,7 @@ def test_assign_existing_folder(capsys, group_file, tmp_path):
     err = data_error(capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", str(out_dir))
     assert f"output folder {out_dir} already exists" in err and "--overwrite" in err
     code, _, _ = run(capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", str(out_dir), "--overwrite")
-    assert code == 0 and (out_dir / "key.csv").exists()
+    assert code == 0 and (out_dir / TEACHER / "key.csv").exists()
 
 
 @pytest.mark.parametrize(
@@ -131,6 +137,157 @@ def test_assign_data_errors(capsys, group_file, tmp_path):
     assert "task 1.1 is listed twice" in data_error(capsys, "assign", str(group_file), "--tasks", "1.1,1.1", "--seed", "1", "--out", out)
     err = data_error(capsys, "assign", str(tmp_path / "missing.csv"), "--tasks", "1.1", "--seed", "1", "--out", out)
     assert "missing.csv: No such file or directory" in err
+
+
+# --------------------------------------------------------------------- assign: nothing the user made is lost
+
+
+def snapshot(folder: pathlib.Path) -> dict:
+    """Every file and folder under ``folder`` (hidden ones too): path → bytes (None for a folder)."""
+    return {str(p.relative_to(folder)): (None if p.is_dir() else p.read_bytes()) for p in sorted(folder.rglob("*"))}
+
+
+def assign(capsys, group, out, *more, seed="7"):
+    return run(capsys, "assign", str(group), "--tasks", "1.1,2.12", "--seed", seed, "--out", str(out), *more)
+
+
+def test_assign_overwrite_failing_later_keeps_the_previous_output(capsys, group_file, tmp_path, monkeypatch):
+    """Issue: `assign --overwrite` deleted the old key first, so a later failure left neither the old key nor a new one."""
+    out_dir = tmp_path / "out"
+    assert assign(capsys, group_file, out_dir)[0] == 0
+    before = snapshot(out_dir)
+    from gyrolab.teach.assign import assign_variants
+    from gyrolab.teach.group import read_group
+
+    third = assign_variants(read_group(group_file), ["1.1", "2.12"], 8).variant(2, "2.12")  # the last student's
+    real = Task.solve
+
+    def failing(self, variant, overrides=None):
+        if self.id == "2.12" and variant == third:
+            raise ValueError("planted failure while solving the third sheet")
+        return real(self, variant, overrides)
+
+    monkeypatch.setattr(Task, "solve", failing)
+    assert "planted failure" in data_error(capsys, "assign", str(group_file), "-t", "1.1,2.12", "-s", "8", "-o", str(out_dir), "--overwrite")
+    assert snapshot(out_dir) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["group.csv", "out"]  # no staging folder left
+
+
+def group_file_text(folder: pathlib.Path, text: str, name: str = "group.csv") -> pathlib.Path:
+    path = folder / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_assign_overwrite_with_a_file_name_too_long_keeps_the_previous_output(capsys, group_file, tmp_path, monkeypatch):
+    """The issue's own example: a file name too long for the file system (here on the third sheet)."""
+    out_dir = tmp_path / "out"
+    assert assign(capsys, group_file, out_dir)[0] == 0
+    before = snapshot(out_dir)
+    monkeypatch.setattr(group_module, "SLUG_BYTES", 10_000)  # as before the fix: the whole name in the file name
+    long_names = group_file_text(tmp_path, "name\nКоваль Анна\nМельник Петро\n" + "Я" * 200 + "\n", "long.csv")
+    err = data_error(capsys, "assign", str(long_names), "-t", "1.1,2.12", "-s", "7", "-o", str(out_dir), "--overwrite")
+    assert "File name too long" in err
+    assert snapshot(out_dir) == before
+
+
+def test_assign_a_200_character_name_gets_its_sheet(capsys, tmp_path):
+    long = "Я" * 100 + " " + "Ґ" * 99
+    out_dir = tmp_path / "out"
+    code, _, err = assign(capsys, group_file_text(tmp_path, f"name\n{long}\nКоваль Анна\n"), out_dir)
+    assert code == 0, err
+    sheets = sorted((out_dir / STUDENTS).glob("01_*.md"))
+    assert len(sheets) == 1 and len(sheets[0].name.encode()) <= 255
+    assert long in (out_dir / STUDENTS / sheets[0].with_suffix(".html").name).read_text(encoding="utf-8")
+
+
+def test_assign_overwrite_keeps_the_teachers_own_files(capsys, group_file, tmp_path):
+    """Issue: `assign --overwrite` deleted a teacher's own *.md/*.html in the folder."""
+    out_dir = tmp_path / "out"
+    assert assign(capsys, group_file, out_dir)[0] == 0
+    mine = {}
+    for folder in [out_dir, *(p for p in out_dir.rglob("*") if p.is_dir())]:
+        for name in ("моє.md", "моє.html", "notes.csv"):
+            (folder / name).write_text(f"the teacher's {name} in {folder.name}", encoding="utf-8")
+            mine[folder / name] = (folder / name).read_bytes()
+    assert assign(capsys, group_file, out_dir, "--overwrite", seed="8")[0] == 0
+    assert {p: p.read_bytes() for p in mine} == mine
+
+
+def test_assign_refuses_an_existing_folder_it_did_not_write(capsys, group_file, tmp_path):
+    out_dir = tmp_path / "theirs"
+    out_dir.mkdir()
+    (out_dir / "key.csv").write_text("someone's own key")
+    err = data_error(capsys, "assign", str(group_file), "-t", "1.3", "-s", "1", "-o", str(out_dir), "--overwrite")
+    assert "holds files gyrolab did not write" in err
+    assert snapshot(out_dir) == {"key.csv": b"someone's own key"}
+
+
+def project_state():
+    """What a refused run must not change: the project's top level, book/ and gyrolab/data (names and contents)."""
+    return ({p.name for p in ROOT.iterdir()},
+            {p.name: p.read_bytes() for p in (ROOT / "book").iterdir() if p.is_file()},
+            sorted(p.name for p in (ROOT / "gyrolab" / "data").iterdir()))
+
+
+@pytest.mark.parametrize("out", ["", "book", ".", "gyrolab/data", "book/sheets", "tests", str(ROOT / "book"), ".."])
+def test_assign_refuses_the_projects_folders(capsys, group_file, monkeypatch, out):
+    """Issue: `--out ""` meant the current directory; and nothing guarded the project's own folders."""
+    monkeypatch.chdir(ROOT)
+    before = project_state()
+    err = data_error(capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", out, "--overwrite")
+    assert "empty path" in err if out == "" else "the project" in err
+    assert project_state() == before
+
+
+def test_assign_out_empty_is_not_the_current_folder(capsys, group_file, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    before = snapshot(tmp_path)
+    assert "empty path" in data_error(capsys, "assign", str(group_file), "-t", "1.3", "-s", "1", "-o", "", "--overwrite")
+    assert snapshot(tmp_path) == before
+
+
+NASTY = ['=HYPERLINK("http://example.com/?leak","натисни")', "+1+2", "-3+4", "@SUM(A1:A9)", "=cmd|' /C calc'!A0",
+         "'=1+1", "Коваль;Анна", 'Шевчук "Ірина"']
+
+
+def test_assign_exports_are_safe_in_a_spreadsheet(capsys, tmp_path):
+    """Issue: a name such as =HYPERLINK(...) ran as a formula when a spreadsheet opened key.csv or variants.csv."""
+    import io
+
+    text = io.StringIO()
+    writer = csv.writer(text, delimiter=";", lineterminator="\n")
+    writer.writerow(["ПІБ", "№"])
+    writer.writerows([name, f"=1+{k}" if k % 2 else str(k)] for k, name in enumerate(NASTY))
+    out_dir = tmp_path / "out"
+    assert assign(capsys, group_file_text(tmp_path, text.getvalue()), out_dir)[0] == 0
+    from gyrolab.teach.key import spreadsheet_value
+
+    csv_files = sorted(out_dir.rglob("*.csv"))
+    assert [p.name for p in csv_files] == ["key.csv", "variants.csv"]
+    for path in csv_files:
+        with open(path, encoding="utf-8-sig", newline="") as f:
+            rows = list(csv.DictReader(f))
+        for row in rows:
+            for cell in row.values():
+                assert not cell.startswith(("=", "+", "-", "@", "\t", "\r")) or cell.lstrip("+-").replace(".", "", 1).isdigit(), cell
+        assert set(NASTY) <= {spreadsheet_value(r["name"]) for r in rows}  # the apostrophe is all that was added
+
+
+def test_assign_reports_progress_on_long_runs(capsys, group_file, tmp_path, monkeypatch):
+    monkeypatch.setattr(cli, "_PROGRESS_FROM", 3)  # 1000 students by default
+    code, out, err = assign(capsys, group_file, tmp_path / "out")
+    lines = err.splitlines()
+    assert code == 0 and 1 <= len(lines) <= 4, err
+    assert lines[-1] == "python -m gyrolab: assign: 3 of 3 sheets written; writing the answer key…"
+
+
+def test_readme_shows_the_two_folders():
+    """The README's teacher section shows where the key goes, apart from the sheets."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = text[text.index("## For teachers"):]
+    section = section[: section.index("\n## ", 3)]
+    assert "--out" in section and STUDENTS in section and TEACHER in section
 
 
 @pytest.mark.parametrize(

@@ -10,8 +10,8 @@ m, v = sp.symbols("m v")
 def test_result_unit_is_computed_and_checked():
     f = Formula("E", m * v**2 / 2, "J")
     assert f.evaluate(m=Q_(2, "kg"), v=Q_(3, "m/s")).to("J").magnitude == pytest.approx(9)
-    wrong = Formula("E", m * v / 2, "J", ref="test")
-    with pytest.raises(FormulaDimensionError, match=r"formula E \(test\).*\[mass\] \* \[length\] / \[time\]"):
+    wrong = Formula("E", m * v / 2, "J", section="1.1.3")
+    with pytest.raises(FormulaDimensionError, match=r"formula E \(1\.1\.3\).*\[mass\] \* \[length\] / \[time\]"):
         wrong.evaluate(m=Q_(2, "kg"), v=Q_(3, "m/s"))
 
 

@@ -93,12 +93,12 @@ def test_approximations_improve_as_the_spin_grows(below):
 
 
 def test_top_is_unstable_below_the_critical_spin():
-    """For the top the roots are real only while H² > 4J′ₑmgl."""
+    """For the top the roots are real only while H² > 4J′ₑmgl: below it the formula refuses (it gave NaN)."""
     w1, _ = D.exact_gyropendulum_frequencies(False)
     values = {"H": Q_(0.01, "N*m*s"), S.J_ep.name: Q_(1e-3, "kg*m^2"), "m": Q_(0.5, "kg"), "g_pl": Q_(9.8, "m/s^2"), "l": Q_(0.02, "m")}
     assert 0.01**2 < 4 * 1e-3 * 0.5 * 9.8 * 0.02
-    with pytest.warns(RuntimeWarning, match="invalid value"):
-        assert math.isnan(w1.evaluate(**values).m)
+    with pytest.raises(ValueError, match=re.escape("formula omega_1 (4.2*): H**2 - 4*g_pl*l*m*{J'_e} = ") + r".* is not allowed; it needs a positive value"):
+        w1.evaluate(**values)
 
 
 def test_derivation_steps_are_checked():

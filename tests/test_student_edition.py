@@ -77,6 +77,54 @@ def test_cli_student_edition(tmp_path, capsys):
     assert "exists" in capsys.readouterr().err
 
 
+def _state(folder):
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir()) if p.is_file()}
+
+
+@pytest.mark.parametrize("out", ["book", "book/students", ".", str(BOOK)])
+def test_the_teachers_notebooks_cannot_be_replaced(tmp_path, capsys, monkeypatch, out):
+    """Issue: `student-edition --out book --overwrite` replaced the solution notebooks with the stripped ones."""
+    monkeypatch.chdir(BOOK.parent)
+    before = _state(BOOK)
+    assert main(["student-edition", "--out", out, "--overwrite"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "the project" in err
+    assert _state(BOOK) == before and not (BOOK / "students").exists()
+
+
+def test_a_failing_chapter_leaves_the_previous_edition(tmp_path, monkeypatch):
+    """The leak guard refusing the third chapter: nothing written, the earlier edition (and a teacher's file) intact."""
+    from gyrolab.teach import student_edition
+
+    earlier = tmp_path / "book-last-year"  # last year's notebooks: the edition to keep differs from the new one
+    earlier.mkdir()
+    for path in CHAPTERS:
+        nb = nbformat.read(path, as_version=4)
+        nb.cells.insert(0, nbformat.v4.new_markdown_cell("Видання минулого року."))
+        nbformat.write(nb, earlier / path.name)
+    out = tmp_path / "students"
+    write_student_edition(out, book_dir=earlier)
+    (out / "README-для-групи.md").write_text("моє", encoding="utf-8")
+    before = {p.name: p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    calls = []
+    real = student_edition.leaks
+
+    def leaking(nb, task_ids):
+        calls.append(1)
+        return [(0, "planted")] if len(calls) == 3 else real(nb, task_ids)
+
+    monkeypatch.setattr(student_edition, "leaks", leaking)
+    with pytest.raises(ValueError, match="would still show answers"):
+        write_student_edition(out, overwrite=True)
+    assert {p.name: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["book-last-year", "students"]
+    monkeypatch.undo()
+    write_student_edition(out, overwrite=True)
+    assert (out / "README-для-групи.md").read_text(encoding="utf-8") == "моє"  # not ours: kept
+    for path in CHAPTERS:
+        nbformat.validate(nbformat.read(out / path.name, as_version=4))
+
+
 @pytest.mark.parametrize("name", [p.stem for p in CHAPTERS])
 def test_a_student_notebook_runs_top_to_bottom(tmp_path, name):
     """The student edition is not only clean but usable: every cell, self-checks included, executes."""

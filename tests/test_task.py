@@ -1,41 +1,30 @@
-"""The task spine's shared solutions: solved once per variant, and read-only because they are shared."""
-import dataclasses
-
+"""The task spine: every call solves afresh, so a solution is its caller's own; overrides replace given data."""
 import pytest
-import sympy as sp
 
 from gyrolab import get_task
 from gyrolab.core.units import Q_
 
 
-def test_a_variant_is_solved_once_and_a_copy_of_the_task_solves_afresh():
-    task = get_task("2.12")
-    assert task.solve("1") is task.solve("1") is task.solve(1)
-    copy = dataclasses.replace(task)
-    assert copy.solve("1") is not task.solve("1") and copy.solve("1") == task.solve("1")
+@pytest.mark.parametrize("task_id, variant", [("1.1", "earth"), ("2.12", "1"), ("2.1", "3"), ("3.4", "1")])
+def test_each_solve_is_the_callers_own(task_id, variant):
+    task = get_task(task_id)
+    first = task.solve(variant)
+    first.results["x"] = 1  # a student's experiment changes only their own copy
+    first.symbolic["x"] = 1
+    again = task.solve(variant)
+    assert again is not first and "x" not in again.results and "x" not in again.symbolic
+    assert again.labels == first.labels and set(again.symbolic) == set(first.symbolic) - {"x"}
 
 
-def test_solving_with_overrides_is_not_remembered():
+def test_solving_with_overrides_changes_only_that_solution():
     task = get_task("1.1")
     own = task.solve("earth")
     changed = task.solve("earth", {"L": Q_(4, "m")})  # four times the pendulum: twice the period
-    assert changed is not own and task.solve("earth") is own
     assert changed.results["T_m"].to("s").m == pytest.approx(2 * own.results["T_m"].to("s").m)
+    assert task.solve("earth").results["T_m"] == own.results["T_m"]
 
 
-@pytest.mark.parametrize("task_id, variant", [("1.1", "earth"), ("2.12", "1"), ("2.1", "3"), ("3.4", "1")])
-def test_a_shared_solution_cannot_be_changed_in_place_but_a_copy_can(task_id, variant):
-    s = get_task(task_id).solve(variant)
-    for part in (s.results, s.labels, s.symbolic):
-        with pytest.raises(TypeError, match="shared and read-only"):
-            part["x"] = 1
-        with pytest.raises(TypeError, match="shared and read-only"):
-            part.update(x=1)
-    mine = dict(s.symbolic)
-    mine["x"] = 1  # a copy is the student's own
-    assert "x" not in s.symbolic
-    for value in s.symbolic.values():
-        assert not isinstance(value, sp.MutableDenseMatrix)
-        if isinstance(value, dict):
-            with pytest.raises(TypeError, match="shared and read-only"):
-                value["x"] = 1
+def test_a_variant_may_be_named_by_its_label_or_number():
+    task = get_task("2.12")
+    assert task.solve(1).variant == task.solve("1").variant == "1"
+    assert get_task("1.1").solve("Земля").variant == "earth"

@@ -1,14 +1,15 @@
-"""Derivations remembered on disk between sessions, addressed by gyrolab's own code.
+"""The one cache of gyrolab: results of pure functions remembered on disk between sessions.
 
-The symbolic derivations of chapters 3 and 4 and the formula sheet, the simulation sweeps and the book's
-figures take seconds;
-their results depend only on their arguments and on gyrolab itself.  :func:`disk_cached` stores such a result
+The symbolic derivations of chapters 2–4 and the formula sheet, the simulations and the book's renderings of
+its own tasks (typeset views and figures, :mod:`gyrolab.present.views`, :mod:`gyrolab.present.figures`) take
+seconds; each depends only on its arguments and on gyrolab itself.  :func:`disk_cached` stores such a result
 (pickled) the first time it is computed and reads it back in later sessions — a notebook run again, the next
-chapter that needs the same equations, the book build after the tests.
+chapter that needs the same equations, the book build after the tests.  Nothing is kept in memory: a caller
+gets a fresh copy from disk and may change it.
 
 * **Invalidation by content.**  Entries live under a *namespace*: the SHA-256 of every file of the gyrolab
   package (code and data) as imported, and of the versions of Python, sympy, numpy, scipy, pint, matplotlib
-  and Pillow (figures are kept as PNGs, :mod:`gyrolab.present.figures`).  Any change to any of them starts a new,
+  and Pillow (figures are kept as PNGs).  Any change to any of them starts a new,
   empty namespace; nothing is ever read that an older code computed.  If the files change while a process
   runs, the cache stands aside in that process.  Only the three most recent namespaces are kept; nothing but
   namespace directories (20 hex digits) is ever removed.
@@ -58,7 +59,7 @@ import time
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["disk_cached", "is_simple_key", "dotted_name", "is_gyrolab_code", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
+__all__ = ["disk_cached", "is_simple_key", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
 
 log = logging.getLogger(__name__)
 
@@ -149,21 +150,6 @@ def _code_unchanged(every: float = 1.0) -> bool:
             _changed_since_import = True
             log.warning("gyrolab's files changed after it was imported: the derivation cache is off for this process")
     return not _changed_since_import
-
-
-def dotted_name(obj) -> str:
-    """``module.qualname`` of a function or class (``None.None`` for an object that has neither, a partial's
-    ``functools.None``): how cached functions, views and figures are named on disk."""
-    return f"{getattr(obj, '__module__', None)}.{getattr(obj, '__qualname__', None)}"
-
-
-def is_gyrolab_code(obj) -> bool:
-    """Whether ``obj`` (a function or class) is defined in gyrolab, whose files the cache's namespace covers.
-
-    >>> is_gyrolab_code(disk_cached), is_gyrolab_code(print)
-    (True, False)
-    """
-    return dotted_name(obj).startswith("gyrolab.")
 
 
 def is_simple_key(value) -> bool:
@@ -284,7 +270,7 @@ def disk_cached(func):
     TypeError
         At call time, for an argument that is not a simple value, or a result that cannot be pickled.
     """
-    name = dotted_name(func)
+    name = f"{func.__module__}.{func.__qualname__}"
 
     @functools.wraps(func)
     def wrapper(*args, **kwargs):

@@ -11,20 +11,51 @@ Examples
 >>> import sympy as sp
 >>> from gyrolab.core.units import Q_
 >>> L, g = sp.symbols("L g", positive=True)
->>> period = Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), unit="s", ref="1.3.1")
+>>> period = Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), unit="s", section="1.3.1")
 >>> period.evaluate(L=Q_(1, "m"), g=Q_(9.8062, "m/s^2")).to("s")
 <Quantity(2.00645..., 'second')>
 >>> period.evaluate(L=Q_(1, "m"))
 Traceback (most recent call last):
 ...
 ValueError: formula T_m (1.3.1) needs g; given: L
->>> Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", "1.3.1", domain=(("g", "positive"),)).evaluate(L=Q_(1, "m"), g=Q_(-1, "m/s^2"))
+>>> Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", section="1.3.1", domain=(("g", "positive"),)).evaluate(L=Q_(1, "m"), g=Q_(-1, "m/s^2"))
 Traceback (most recent call last):
 ...
 ValueError: formula T_m (1.3.1): g = -1 m/s² is not allowed; it needs a positive value
+
+A value that is not a finite number — NaN or infinite, in any unit — is refused wherever it enters, and so is a
+result that comes out non-finite (an overflow); a ``domain`` entry may also constrain an expression of several
+parameters:
+
+>>> period.evaluate(L=Q_(float("nan"), "m"), g=Q_(9.8062, "m/s^2"))
+Traceback (most recent call last):
+...
+ValueError: formula T_m (1.3.1): L = nan m is not allowed; it needs a finite value (not NaN or infinite)
+>>> a, b = sp.symbols("a b")
+>>> Formula("x", L / (a - b), "m", domain=((a - b, "nonzero"),)).evaluate(L=Q_(1, "m"), a=Q_(2, ""), b=Q_(2, ""))
+Traceback (most recent call last):
+...
+ValueError: formula x: a - b = 0 is not allowed; it needs a nonzero value
+
+Where the book has a formula is kept in separate fields — the equation ``number`` as printed, the
+``section``, the ``task`` whose solution states it, a ``note`` from :data:`NOTES` — and :attr:`Formula.ref`
+composes the short citation the views print from them:
+
+>>> exact = Formula("omega_1", L / g, "s", "4.2", section="4.1.1", note="точно")
+>>> exact.number, exact.section, exact.note, exact.ref
+('4.2', '4.1.1', 'точно', '4.2*')
+>>> Formula("T_c", L / g, "s", section="1.3.4", note="як надруковано").ref
+'1.3.4 (як надруковано)'
+>>> Formula("r", g / L, "1/s", description_uk="відношення", **exact.citation).ref
+'4.2*'
+>>> Formula("T_m", L / g, "s", "4,9")
+Traceback (most recent call last):
+...
+ValueError: formula T_m: number '4,9' is not an equation number; the allowed form is N.M as printed (digits and one dot, e.g. '4.9'), or '' for a formula the book does not number
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -34,7 +65,10 @@ import sympy as sp
 
 from gyrolab.core.units import unit_latex, ureg
 
-__all__ = ["Formula", "FormulaDimensionError", "DOMAIN_RULES", "quantity_latex"]
+__all__ = [
+    "Formula", "FormulaDimensionError", "DOMAIN_RULES", "NOTES", "EQUATION_NUMBER", "SECTION_NUMBER", "TASK_REFERENCE", "quantity_latex",
+    "all_finite",
+]
 
 
 class FormulaDimensionError(ValueError):
@@ -79,13 +113,46 @@ def number_latex(x: float, digits: int = 4) -> str:
     return f"{mantissa:.{digits - 1}f} \\cdot 10^{{{exp}}}"
 
 
+def _check_citation(symbol: str, name: str, value: str, form: re.Pattern, allowed: str) -> None:
+    if not isinstance(value, str):
+        raise ValueError(f"formula {symbol}: {name} must be a string, got {type(value).__name__} {value!r}")
+    if value and not form.fullmatch(value):
+        hint = ""
+        if name == "number" and SECTION_NUMBER.fullmatch(value):
+            hint = f" (it looks like a section: pass section={value!r})"
+        elif name == "number" and TASK_REFERENCE.fullmatch(value):
+            hint = f" (it looks like a task: pass task={value!r}, or note='точно' for an exact form of ({value.rstrip('*')}))"
+        raise ValueError(f"formula {symbol}: {name} {value!r} is not {_ARTICLE[name]}; the allowed form is {allowed}{hint}")
+
+
+_ARTICLE = {"number": "an equation number", "section": "a section number", "task": "a task reference"}
+
+
 def _latitude_deg(q) -> np.ndarray:
     return np.asarray(q.to("deg").magnitude)
 
 
-#: Rules a formula may impose on a parameter: name → (test on the quantity, what is allowed).
+def all_finite(q) -> bool:
+    """Whether every value of a quantity (or number, or array) is a finite real number: not NaN, not ±inf, not complex.
+
+    >>> from gyrolab.core.units import Q_
+    >>> all_finite(Q_(3, "km")), all_finite(Q_(float("inf"), "s")), all_finite(Q_(np.array([1.0, np.nan]), "m"))
+    (True, False, False)
+    """
+    m = np.asarray(getattr(q, "magnitude", q))
+    if np.iscomplexobj(m):
+        return False
+    try:
+        return bool(np.all(np.isfinite(m.astype(float))))
+    except (TypeError, ValueError):  # not a number at all
+        return False
+
+
+#: Rules a formula may impose on a parameter (or on an expression of its parameters): name → (test on the
+#: quantity, what is allowed).  Finiteness is not a rule: every value must be finite, whatever its rule.
 DOMAIN_RULES = {
     "positive": (lambda q: np.all(np.asarray(q.magnitude) > 0), "a positive value"),
+    "nonnegative": (lambda q: np.all(np.asarray(q.magnitude) >= 0), "a non-negative value"),
     "nonzero": (lambda q: np.all(np.asarray(q.magnitude) != 0), "a nonzero value"),
     "latitude": (lambda q: np.all(np.abs(_latitude_deg(q)) <= 90), "a latitude in [−90°, 90°]"),
     "acute": (lambda q: np.all(np.abs(_latitude_deg(q)) < 90), "an angle strictly between −90° and 90°"),
@@ -93,6 +160,27 @@ DOMAIN_RULES = {
         lambda q: np.all(np.abs(_latitude_deg(q)) < 90),
         "a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)",
     ),
+    "axis_angle": (
+        lambda q: np.all((_latitude_deg(q) >= 0) & (_latitude_deg(q) <= 180)),
+        "an angle between two axes, in [0°, 180°]",
+    ),
+}
+
+
+#: An equation number as printed: chapter, a dot, the number within the chapter (``"4.9"``, ``"2.19"``).
+EQUATION_NUMBER = re.compile(r"[1-9][0-9]*\.[1-9][0-9]*")
+#: A section of the book: two or three numbers (``"4.1"``, ``"1.3.4"``).
+SECTION_NUMBER = re.compile(r"[1-9][0-9]*(?:\.[1-9][0-9]*){1,2}")
+#: A task, starred or not, and optionally its lettered part (``"2.15*"``, ``"1.1 е)"``).
+TASK_REFERENCE = re.compile(r"[1-9][0-9]*\.[1-9][0-9]*\*?(?: [а-яєіїґ]\))?")
+
+#: The notes a formula may carry about how it stands to the printed one: note → (what it means, in Ukrainian;
+#: how :attr:`Formula.ref` shows it after a section or task; how it shows it after an equation number).
+#: The two renderings keep ``ref`` the short citation the views have always printed.
+NOTES = {
+    "виправлено": ("виправлено проти надрукованого", ", виправлено", ""),
+    "як надруковано": ("як надруковано (з помилкою, див. похибки)", " (як надруковано)", ""),
+    "точно": ("точна форма, виведена gyrolab (у книзі — наближена)", "*", "*"),
 }
 
 
@@ -108,28 +196,89 @@ class Formula:
         The right-hand side; its free symbols are the parameters.
     unit : str
         The unit the result is expressed in (its dimension is checked).
-    ref : str
-        Where the book states it (equation number or section).
+    number : str
+        The book's equation number as printed (``"4.9"``), or ``""`` when the book does not number it;
+        see :data:`EQUATION_NUMBER`.
     description_uk : str
         What the result is, in Ukrainian.
     domain : tuple of (parameter, rule) pairs
         Values a parameter may take, checked before evaluating; rules are the keys of
-        :data:`DOMAIN_RULES` (``("H", "positive")``, ``("varphi", "off_pole")``).
+        :data:`DOMAIN_RULES` (``("H", "positive")``, ``("varphi", "off_pole")``).  The parameter may also be a
+        sympy expression of the parameters, for a condition on several at once (``(J_ax - J_eq, "positive")``).
+        Every value must be finite in any case.
     condition_uk : str
         When the formula holds (the approximation it rests on), in Ukrainian.
     lhs_latex : str
         How to typeset the left-hand side when the symbol's own LaTeX would mislead
         (a ratio ``\omega_1'/\omega_1`` stored under the result name ``omega_1``).
+    section : str
+        The section where the book states this form (``"4.1.2"``), or ``""``; see :data:`SECTION_NUMBER`.
+    note : str
+        How it stands to the printed formula: ``""`` (as printed) or a key of :data:`NOTES`
+        (``"виправлено"``, ``"як надруковано"``, ``"точно"``).
+    task : str
+        The task whose solution states it, when the book prints it nowhere else (``"1.1 е)"``, ``"2.15*"``);
+        see :data:`TASK_REFERENCE`.
+
+    Raises
+    ------
+    ValueError
+        If ``number``, ``section``, ``task`` or ``note`` is not of its allowed form (the message names both),
+        or a ``domain`` entry names no parameter of the formula or a rule not in :data:`DOMAIN_RULES`.
     """
 
     symbol: str
     expr: sp.Expr
     unit: str
-    ref: str = ""
+    number: str = ""
     description_uk: str = ""
     domain: tuple = field(default=(), compare=False)
     condition_uk: str = field(default="", compare=False)
     lhs_latex: str = field(default="", compare=False)
+    section: str = ""
+    note: str = ""
+    task: str = ""
+
+    def __post_init__(self):
+        _check_citation(self.symbol, "number", self.number, EQUATION_NUMBER,
+                        "N.M as printed (digits and one dot, e.g. '4.9'), or '' for a formula the book does not number")
+        _check_citation(self.symbol, "section", self.section, SECTION_NUMBER, "two or three numbers with dots (e.g. '4.1.2'), or ''")
+        _check_citation(self.symbol, "task", self.task, TASK_REFERENCE,
+                        "a task number, starred or not, with its lettered part if any (e.g. '2.15*', '1.1 е)'), or ''")
+        if self.note and self.note not in NOTES:
+            raise ValueError(f"formula {self.symbol}: note {self.note!r} is not one of {', '.join(map(repr, NOTES))} (or '')")
+        if self.domain:
+            self._check_domain_entries()
+
+    def _check_domain_entries(self) -> None:
+        names = {s.name for s in getattr(self.expr, "free_symbols", ())}
+        for entry in self.domain:
+            if not (isinstance(entry, tuple) and len(entry) == 2):
+                raise ValueError(f"formula {self.symbol}: a domain entry is a pair (parameter, rule), got {entry!r}")
+            target, rule = entry
+            if rule not in DOMAIN_RULES:
+                raise ValueError(f"formula {self.symbol}: the domain rule {rule!r} of {target} is not one of {', '.join(DOMAIN_RULES)}")
+            used = {target} if isinstance(target, str) else {s.name for s in getattr(target, "free_symbols", ())}
+            if not isinstance(target, (str, sp.Expr)) or not used or not used <= names:
+                raise ValueError(
+                    f"formula {self.symbol}: a domain entry must name a parameter or an expression of them; got {target!r} "
+                    f"(parameters: {', '.join(sorted(names)) or 'none'})"
+                )
+
+    @property
+    def citation(self) -> dict:
+        """Where the book has it — ``number``, ``section``, ``note``, ``task`` — as keywords for another formula that
+        cites the same place (a ratio built from this formula)."""
+        return {"number": self.number, "section": self.section, "note": self.note, "task": self.task}
+
+    @property
+    def ref(self) -> str:
+        """The short citation the views print: the equation number (``"4.9"``, ``"4.2*"`` for an exact form),
+        else the task or the section with the note (``"1.3.4, виправлено"``), or ``""``."""
+        if self.number:
+            return self.number + (NOTES[self.note][2] if self.note else "")
+        where = self.task or self.section
+        return where + (NOTES[self.note][1] if where and self.note else "")
 
     @cached_property
     def parameters(self) -> tuple[sp.Symbol, ...]:
@@ -153,7 +302,8 @@ class Formula:
         Raises
         ------
         ValueError
-            If a parameter is missing.
+            If a parameter is missing, a value is not finite (NaN, ±inf) or outside the formula's :attr:`domain`,
+            or the result is not a finite real number (an overflow); the message names the value.
         TypeError
             If a value is not a pint quantity.
         FormulaDimensionError
@@ -168,9 +318,15 @@ class Formula:
             v = values[n]
             if not isinstance(v, pint.Quantity):
                 raise TypeError(f"{self._label()}: {n} must be a pint Quantity, got {type(v).__name__} {v!r}")
+            if not all_finite(v):
+                raise ValueError(f"{self._label()}: {n} = {v:~P} is not allowed; it needs a finite value (not NaN or infinite)")
             args.append(v)
         self._check_domain(values)
-        result = self._numeric(*args)
+        try:
+            with np.errstate(all="ignore"):  # a non-finite result is refused below, with the values that gave it
+                result = self._numeric(*args)
+        except (ZeroDivisionError, OverflowError) as exc:
+            raise ValueError(f"{self._label()}: cannot be evaluated at {self._values_text(values)} ({exc})") from exc
         if not isinstance(result, pint.Quantity):
             result = ureg.Quantity(result, "dimensionless")
         if not result.is_compatible_with(self.unit):
@@ -178,13 +334,43 @@ class Formula:
                 f"{self._label()}: the result has dimension {result.dimensionality}, "
                 f"but the formula claims {self.unit} ({ureg.Quantity(1, self.unit).dimensionality})"
             )
-        return result.to(self.unit)
+        with np.errstate(all="ignore"):
+            result = result.to(self.unit)
+        if not all_finite(result):
+            raise ValueError(
+                f"{self._label()}: the result {self.symbol} = {result:~P} is not a finite real number at {self._values_text(values)}; "
+                "the values overflow or lie outside where the formula holds"
+            )
+        return result
+
+    def _values_text(self, values) -> str:
+        return ", ".join(f"{s.name} = {values[s.name]:~P}" for s in self.parameters) or "no parameters"
+
+    @cached_property
+    def _domain_tests(self) -> tuple:
+        """``(name shown, how to compute the constrained value from the values, rule)`` for each domain entry."""
+        tests = []
+        for target, rule in self.domain:
+            if isinstance(target, str):
+                tests.append((target, None, rule))
+            else:
+                symbols = tuple(sorted(target.free_symbols, key=lambda s: s.name))
+                tests.append((str(target), (tuple(s.name for s in symbols), sp.lambdify(symbols, target, modules="numpy")), rule))
+        return tuple(tests)
 
     def _check_domain(self, values) -> None:
-        for name, rule in self.domain:
+        for name, compute, rule in self._domain_tests:
             test, allowed = DOMAIN_RULES[rule]
-            if name in values and not test(values[name]):
-                raise ValueError(f"{self._label()}: {name} = {values[name]:~P} is not allowed; it needs {allowed}")
+            if compute is None:
+                q = values[name]
+            else:
+                needed, numeric = compute
+                with np.errstate(all="ignore"):
+                    q = numeric(*(values[n] for n in needed))
+                if not isinstance(q, pint.Quantity):
+                    q = ureg.Quantity(q, "dimensionless")
+            if not all_finite(q) or not test(q):
+                raise ValueError(f"{self._label()}: {name} = {q:~P} is not allowed; it needs {allowed}")
 
     @cached_property
     def _latex_template(self) -> str:

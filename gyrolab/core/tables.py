@@ -18,10 +18,12 @@ from __future__ import annotations
 
 import csv
 import io
+import os
 import re
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
+from pathlib import Path
 
 from gyrolab.core.printed import parse_printed
 from gyrolab.core.units import ureg
@@ -83,19 +85,38 @@ def list_tables() -> list[str]:
     return sorted(p.name for p in resources.files("gyrolab.data").iterdir() if p.name.endswith(".csv"))
 
 
-@lru_cache(maxsize=None)
-def read_table(filename: str) -> Table:
-    """Read ``gyrolab/data/<filename>``; ``#`` lines at the top are the source note.
+def read_table(source) -> Table:
+    """Read a table: ``gyrolab/data/<source>`` for a name (``"tasks_4_1.csv"``), or the file at a path.
+
+    ``#`` lines at the top are the source note.  The package's own tables are read once per process; a file
+    given by its path (a new task's table while it is being written, a test's) is read on every call.
 
     Raises
     ------
     FileNotFoundError
-        If no such table is shipped (the message lists the ones that are).
+        If no such table is shipped (the message lists the ones that are), or no file is at the path.
+    ValueError
+        For a malformed header or a row with the wrong number of cells (the message names file and line).
     """
+    if isinstance(source, os.PathLike):
+        path = Path(source)
+        if not path.is_file():
+            raise FileNotFoundError(f"no table file {str(path)!r}")
+        return _parse(path.read_text(encoding="utf-8"), str(path))
+    if not isinstance(source, str):
+        raise TypeError(f"a table is named by its file name in gyrolab/data or given as a path, got {type(source).__name__} {source!r}")
+    return _package_table(source)
+
+
+@lru_cache(maxsize=None)
+def _package_table(filename: str) -> Table:
     path = resources.files("gyrolab.data") / filename
     if not path.is_file():
         raise FileNotFoundError(f"no data table {filename!r}; available: {', '.join(list_tables())}")
-    text = path.read_text(encoding="utf-8")
+    return _parse(path.read_text(encoding="utf-8"), filename)
+
+
+def _parse(text: str, filename: str) -> Table:
     lines = text.splitlines()
     note = []
     while lines and lines[0].startswith("#"):

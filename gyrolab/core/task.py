@@ -19,49 +19,20 @@ ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, eart
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import os
+from dataclasses import dataclass
 from functools import lru_cache
 from typing import Callable, Mapping
 
 import pint
 import sympy as sp
 
-from gyrolab.core.formula import Formula, quantity_latex
+from gyrolab.core.formula import DOMAIN_RULES, Formula, all_finite, quantity_latex
 from gyrolab.core.printed import parse_answer
 from gyrolab.core.tables import read_table
+from gyrolab.core.units import ureg
 
-__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "symbolic_solver", "ReadOnlyDict"]
-
-
-class ReadOnlyDict(dict):
-    """A dict that refuses changes.  A task's solution is shared by every caller (and its renderings are kept
-    on disk), so its results, labels and symbolic parts are read-only; ``dict(...)`` gives a copy to change.
-
-    >>> d = ReadOnlyDict(a=1)
-    >>> d["a"] = 2
-    Traceback (most recent call last):
-    ...
-    TypeError: a solution is shared and read-only: change a copy, dict(...)
-    >>> import pickle; pickle.loads(pickle.dumps(d)) == {"a": 1}
-    True
-    """
-
-    def _refuse(self, *args, **kwargs):
-        raise TypeError("a solution is shared and read-only: change a copy, dict(...)")
-
-    __setitem__ = __delitem__ = __ior__ = clear = pop = popitem = setdefault = update = _refuse
-
-    def __reduce__(self):
-        return (ReadOnlyDict, (dict(self),))
-
-
-def _read_only(value):
-    """Dicts (nested too) become :class:`ReadOnlyDict`, sympy's mutable matrices immutable ones."""
-    if isinstance(value, dict):
-        return ReadOnlyDict({k: _read_only(v) for k, v in value.items()})
-    if isinstance(value, sp.MutableDenseMatrix):
-        return sp.ImmutableMatrix(value)
-    return value
+__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "symbolic_solver", "GIVEN_KINDS", "ANY_FINITE"]
 
 
 @dataclass(frozen=True)
@@ -110,8 +81,9 @@ class Solution:
     symbolic: Mapping[str, object] = None
 
     def __post_init__(self):
-        for name in ("results", "labels", "symbolic"):  # shared by every caller: read-only (see Task.solve)
-            object.__setattr__(self, name, _read_only(getattr(self, name) or {}))
+        for name in ("labels", "symbolic"):  # optional: an empty mapping when not given
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, {})
 
     def result(self, name: str):
         """A result by name: a quantity, or a word for a qualitative result (a direction)."""
@@ -122,8 +94,49 @@ class Solution:
         raise KeyError(f"task {self.task_id} has no result {name!r}; results: {', '.join([*self.results, *self.labels])}")
 
 
+#: The domain a given datum has by default, by its physical kind (its dimension): (unit, rule of
+#: :data:`~gyrolab.core.formula.DOMAIN_RULES`, what it is — for the message).  A kind whose rule is ``None`` — a
+#: velocity, a force, a moment, an angular momentum — may be zero or signed in one task and not in another, so its
+#: :meth:`Calculation.give` must say which values it may take (``domain=``); so must a datum of no dimension (an angle,
+#: a ratio, a count), which matches no kind.
+GIVEN_KINDS = (
+    ("kg", "positive", "a mass"),
+    ("m", "positive", "a length"),
+    ("kg*m^2", "positive", "a moment of inertia"),
+    ("kg/m^3", "positive", "a density"),
+    ("s", "positive", "a period or a duration"),
+    ("1/s", "positive", "a rate of rotation"),
+    ("m/s^2", "positive", "an acceleration of gravity"),
+    ("m^3/(kg*s^2)", "positive", "the gravitational constant"),
+    ("N/m", "positive", "a stiffness"),
+    ("m/s", None, "a velocity"),
+    ("N", None, "a force"),
+    ("N*m", None, "a moment of force"),
+    ("N*m*s", None, "an angular momentum"),
+)
+
+#: ``Calculation.give(..., domain=ANY_FINITE)``: any finite value — the widest domain a given datum may have.
+ANY_FINITE = "finite"
+
+
+@lru_cache(maxsize=None)
+def _kind(units) -> tuple:
+    """``(default rule, what it is)`` of a datum in ``units`` by :data:`GIVEN_KINDS`; ``(None, "")`` for no kind."""
+    one = ureg.Quantity(1, units)
+    for unit, rule, what in GIVEN_KINDS:
+        if one.is_compatible_with(unit):
+            return rule, what
+    return None, ""
+
+
 class Calculation:
     """Builds a :class:`Solution` step by step: each formula's result becomes a value for later ones.
+
+    Every given datum is checked where it enters (:meth:`give`): it must be a finite quantity of the datum's
+    dimension, within the datum's domain — declared by the give, or the default of its physical kind
+    (:data:`GIVEN_KINDS`: masses, lengths, moments of inertia, densities, periods, rates of rotation, g, γ and
+    stiffnesses are positive).  An override (an erratum's hypothesis, a student's "what if") is checked the same
+    way, and the error names the task (``task_id``), the symbol, the value and what is allowed.
 
     Examples
     --------
@@ -131,33 +144,87 @@ class Calculation:
     >>> from gyrolab.core.units import Q_
     >>> m, v = sp.symbols("m v", positive=True)
     >>> calc = Calculation()
-    >>> calc.give("m", "маса", Q_(2, "kg")); calc.give("v", "швидкість", Q_(3, "m/s"))
+    >>> calc.give("m", "маса", Q_(2, "kg")); calc.give("v", "швидкість", Q_(3, "m/s"), domain="nonnegative")
     >>> calc.apply(Formula("Q", m * v, unit="kg*m/s"))
     <Quantity(6, 'kilogram * meter / second')>
     >>> calc.solution("demo", "1").results["Q"]
     <Quantity(6, 'kilogram * meter / second')>
+    >>> Calculation({"m": Q_(-2, "kg")}, task_id="demo").give("m", "маса", Q_(2, "kg"))
+    Traceback (most recent call last):
+    ...
+    ValueError: task demo, m = -2 kg is not allowed: it needs a positive value (a mass)
     """
 
-    def __init__(self, overrides: Mapping[str, pint.Quantity] | None = None):
+    def __init__(self, overrides: Mapping[str, pint.Quantity] | None = None, task_id: str | None = None):
         self._overrides = dict(overrides or {})
+        self._task_id = task_id
         self._given: list[Given] = []
         self._steps: list[Step] = []
         self._values: dict[str, pint.Quantity] = {}
         self._labels: dict[str, str] = {}
 
-    def give(self, symbol: str, description_uk: str, value: pint.Quantity, display_unit: str | None = None) -> None:
-        """Record a given datum (an override of the same name replaces it)."""
+    def _where(self) -> str:
+        return f"task {self._task_id}, " if self._task_id else ""
+
+    def give(self, symbol: str, description_uk: str, value: pint.Quantity, display_unit: str | None = None,
+             domain: str | None = None) -> None:
+        """Record a given datum (an override of the same name replaces it), checked against its domain.
+
+        Parameters
+        ----------
+        symbol, description_uk : str
+            The datum's symbol and what it is, in Ukrainian.
+        value : pint.Quantity
+            The task's value (an override of ``symbol`` replaces it, and must have its dimension).
+        display_unit : str, optional
+            The unit to show it in (the value's own by default).
+        domain : str, optional
+            The values the datum may take: a rule of :data:`~gyrolab.core.formula.DOMAIN_RULES`, or
+            :data:`ANY_FINITE`; by default that of its kind (:data:`GIVEN_KINDS`).
+
+        Raises
+        ------
+        TypeError
+            If the value (or its override) is not a pint quantity.
+        ValueError
+            If an override has another dimension; if the value is not finite or not in the domain (the message
+            names the task, the symbol, the value and what is allowed); if the datum has no kind and no ``domain``.
+        """
+        where = self._where()
+        own = value
         if symbol in self._overrides:
             value = self._overrides.pop(symbol)
+        for q in (own, value):
+            if not isinstance(q, pint.Quantity):
+                raise TypeError(f"{where}{symbol} must be a pint Quantity, got {type(q).__name__} {q!r}")
+        default, what = _kind(own.units)
+        kind = f" ({what})" if what else ""
+        if value is not own and not value.is_compatible_with(own):
+            raise ValueError(f"{where}{symbol} = {value:~P} has the wrong dimension: it needs {what or 'a quantity'} in units like {own.units:~P}")
+        rule = default if domain is None else domain
+        if rule is None:
+            raise ValueError(
+                f"{where}given datum {symbol} ({what or 'a dimensionless number'}) has no default domain: say which values it may take, "
+                f"domain= one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}"
+            )
+        if rule != ANY_FINITE and rule not in DOMAIN_RULES:
+            raise ValueError(f"{where}{symbol}: domain {rule!r} is not one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}")
+        if not all_finite(value):
+            raise ValueError(f"{where}{symbol} = {value:~P} is not allowed: it needs a finite value{kind}")
+        if rule != ANY_FINITE:
+            test, allowed = DOMAIN_RULES[rule]
+            if not test(value):
+                raise ValueError(f"{where}{symbol} = {value:~P} is not allowed: it needs {allowed}{kind}")
         if display_unit is None:
             display_unit = str(value.units)
         self._given.append(Given(symbol, description_uk, value, display_unit))
         self._values[symbol] = value
 
-    def give_cell(self, table, row: dict, column: str, symbol: str, description_uk: str, display_unit: str | None = None) -> None:
-        """Record a given datum read from a data table's cell (printed number × the column's unit)."""
+    def give_cell(self, table, row: dict, column: str, symbol: str, description_uk: str, display_unit: str | None = None,
+                  domain: str | None = None) -> None:
+        """Record a given datum read from a data table's cell (printed number × the column's unit); see :meth:`give`."""
         value = table.quantity(row, column)
-        self.give(symbol, description_uk, value, display_unit or str(value.units))
+        self.give(symbol, description_uk, value, display_unit or str(value.units), domain)
 
     def apply(self, formula: Formula, display_unit: str | None = None) -> pint.Quantity:
         """Evaluate ``formula`` on the values known so far, record the step, return the result."""
@@ -177,7 +244,8 @@ class Calculation:
 
     def solution(self, task_id: str, variant: str) -> Solution:
         if self._overrides:
-            raise ValueError(f"overrides for unknown given data: {', '.join(self._overrides)}")
+            given = ", ".join(g.symbol for g in self._given) or "none"
+            raise ValueError(f"{self._where()}overrides for unknown given data: {', '.join(self._overrides)} (the given data: {given})")
         results = {s.formula.symbol: s.result for s in self._steps}
         return Solution(task_id, variant, tuple(self._given), tuple(self._steps), results, dict(self._labels))
 
@@ -216,11 +284,12 @@ class Quantity:
 class AnswerTable:
     """Where a task's printed answers are: a data file, its key column, and the columns used.
 
-    ``variant_of_key`` maps the file's key to the task's variant id; ``row_key``
-    selects the rows for tasks that share one file.
+    ``filename`` names a table of ``gyrolab/data`` or is a path (:func:`~gyrolab.core.tables.read_table`);
+    ``variant_of_key`` maps the file's key to the task's variant id; ``row_key`` selects the rows for tasks
+    that share one file.
     """
 
-    filename: str
+    filename: object
     key_column: str
     row_key: tuple | None = None
     variant_of_key: Callable[[str], str] = staticmethod(lambda k: k)
@@ -272,7 +341,6 @@ class Task:
     solver: Callable[..., Solution]
     quantities: tuple[Quantity, ...]
     answers: AnswerTable | None = None
-    _solutions: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @property
     def chapter(self) -> int:
@@ -293,17 +361,14 @@ class Task:
     def solve(self, variant, overrides: Mapping[str, pint.Quantity] | None = None) -> Solution:
         """Worked solution of one variant; ``overrides`` replace given data by symbol (used by errata).
 
-        A variant's own solution (no overrides) is solved once per task object and the same object returned
-        afterwards: views and figures of it may then be kept on disk (:func:`gyrolab.course.registry.is_registered_solution`).
-        Its dictionaries and matrices are read-only for that reason; copy one (``dict(solution.results)``) to
-        experiment with it.
+        Each override is checked where its datum enters, as the datum itself is (:meth:`Calculation.give`): a finite
+        quantity of the datum's dimension within its domain, else a ``ValueError`` naming the task, the symbol, the value
+        and what is allowed.
+
+        Each call solves afresh (a numeric variant in milliseconds; a symbolic task's solver keeps its derivation
+        on disk, :mod:`gyrolab.core.cache`), so the solution is the caller's own to change.
         """
-        key = self.check_variant(variant)
-        if overrides:
-            return self.solver(key, overrides)
-        if key not in self._solutions:
-            self._solutions[key] = self.solver(key, None)
-        return self._solutions[key]
+        return self.solver(self.check_variant(variant), overrides or None)
 
     def quantity(self, name: str) -> Quantity:
         for q in self.quantities:
@@ -318,4 +383,7 @@ class Task:
         """
         if self.answers is None:
             return {}
-        return {v: dict(a) for v, a in _read_answers(self.answers, tuple(q.name for q in self.quantities)).items()}
+        names = tuple(q.name for q in self.quantities)
+        # the package's tables are parsed once per process; a table given by its path, on every call
+        parsed = self.answers.read(names) if isinstance(self.answers.filename, os.PathLike) else _read_answers(self.answers, names)
+        return {v: dict(a) for v, a in parsed.items()}

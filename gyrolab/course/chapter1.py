@@ -64,31 +64,44 @@ m, V, n, kappa, J_C, m_total = sp.symbols("m V n kappa J_C m_bc")
 RADIUS_OF_GYRATION_FRACTION = sp.Rational(4, 7)
 
 # --- 1.3.1 – 1.3.4: a planet's own rotation and its low orbit ---------------------------------
-pendulum_period = Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", "1.3.1", "період математичного маятника")
-planet_moment_of_inertia = Formula("J", M * (k * R) ** 2, "kg*m^2", "1.3.2", r"момент інерції планети, $J = M r_{in}^2$, $r_{in} = kR$")
-spin_rate = Formula("omega", 2 * sp.pi / T_rot, "rad/s", "1.3.3", "кутова швидкість власного обертання")
-spin_angular_momentum = Formula("H", J * omega, "kg*m^2/s", "1.3.3", "власний кінетичний момент")
-spin_kinetic_energy = Formula("T", J * omega**2 / 2, "J", "1.3.3", "кінетична енергія власного обертання")
-low_orbit_period = Formula("T_c", 2 * sp.pi * sp.sqrt(R / g), "s", "1.3.4", "період обертання низького супутника")
+def _positive(*names: str) -> tuple:
+    """The domain ``((name, "positive"), ...)``: masses, lengths, moments of inertia, periods, g, γ, ρ."""
+    return tuple((name, "positive") for name in names)
+
+
+pendulum_period = Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", description_uk="період математичного маятника", section="1.3.1",
+                          domain=_positive("L", "g"))
+planet_moment_of_inertia = Formula("J", M * (k * R) ** 2, "kg*m^2", description_uk=r"момент інерції планети, $J = M r_{in}^2$, $r_{in} = kR$", section="1.3.2",
+                                   domain=_positive("M", "k", "R"))
+spin_rate = Formula("omega", 2 * sp.pi / T_rot, "rad/s", description_uk="кутова швидкість власного обертання", section="1.3.3", domain=_positive("T_rot"))
+spin_angular_momentum = Formula("H", J * omega, "kg*m^2/s", description_uk="власний кінетичний момент", section="1.3.3", domain=_positive("J"))
+spin_kinetic_energy = Formula("T", J * omega**2 / 2, "J", description_uk="кінетична енергія власного обертання", section="1.3.3", domain=_positive("J"))
+low_orbit_period = Formula("T_c", 2 * sp.pi * sp.sqrt(R / g), "s", description_uk="період обертання низького супутника", section="1.3.4",
+                           domain=_positive("R", "g"))
 low_orbit_period_from_density = Formula(
-    "T_rho", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", "1.3.4, виправлено", "той самий період лише через середню густину (перевірка)"
+    "T_rho", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", description_uk="той самий період лише через середню густину (перевірка)",
+    section="1.3.4", note="виправлено", domain=_positive("gamma", "rho"),
 )
 equivalent_pendulum_length = Formula(
-    "L_c", g * (T_c / (2 * sp.pi)) ** 2, "m", "1.1 е)", r"довжина маятника з періодом $T_c$"
+    "L_c", g * (T_c / (2 * sp.pi)) ** 2, "m", description_uk=r"довжина маятника з періодом $T_c$", section="1.2", task="1.1 е)",
+    domain=_positive("g", "T_c"),
 )
 
 # --- 1.3.5 – 1.3.6: orbital motion ----------------------------------------------------------------
-orbital_moment_of_inertia = Formula("J_o", M * R_o**2, "kg*m^2", "1.3.6", "орбітальний момент інерції")
-orbital_rate = Formula("omega_o", 2 * sp.pi / T_o, "rad/s", "1.3.5", "орбітальна кутова швидкість")
-orbital_angular_momentum = Formula("H_o", J_o * omega_o, "kg*m^2/s", "1.3.5", "орбітальний кінетичний момент")
-orbital_kinetic_energy = Formula("T_o", J_o * omega_o**2 / 2, "J", "1.3.5", "кінетична енергія орбітального руху")
+orbital_moment_of_inertia = Formula("J_o", M * R_o**2, "kg*m^2", description_uk="орбітальний момент інерції", section="1.3.6",
+                                    domain=_positive("M", "R_o"))
+orbital_rate = Formula("omega_o", 2 * sp.pi / T_o, "rad/s", description_uk="орбітальна кутова швидкість", section="1.3.5", domain=_positive("T_o"))
+orbital_angular_momentum = Formula("H_o", J_o * omega_o, "kg*m^2/s", description_uk="орбітальний кінетичний момент", section="1.3.5",
+                                   domain=_positive("J_o"))
+orbital_kinetic_energy = Formula("T_o", J_o * omega_o**2 / 2, "J", description_uk="кінетична енергія орбітального руху", section="1.3.5",
+                                 domain=_positive("J_o"))
 
 # --- formulas as the practicum's text prints them, where they are wrong (see the errata) --------
 #: 1.3.5 prints T_o = ½ M ω_o², which is not an energy (kg/s²): see erratum T-1.3.5.
-BOOK_orbital_kinetic_energy = Formula("T_o", M * omega_o**2 / 2, "J", "1.3.5 (як надруковано)")
+BOOK_orbital_kinetic_energy = Formula("T_o", M * omega_o**2 / 2, "J", section="1.3.5", note="як надруковано", domain=_positive("M"))
 #: 1.3.4 prints T_c = π√(3/γ)/√ρ, which is √π times too large: see erratum T-1.3.4.
 BOOK_low_orbit_period_from_density = Formula(
-    "T_c", sp.pi * sp.sqrt(3 / gamma) / sp.sqrt(rho), "s", "1.3.4 (як надруковано)"
+    "T_c", sp.pi * sp.sqrt(3 / gamma) / sp.sqrt(rho), "s", section="1.3.4", note="як надруковано", domain=_positive("gamma", "rho")
 )
 
 # --- 1.3.7: rolling bodies --------------------------------------------------------------------------
@@ -98,13 +111,16 @@ ROLLING_BODIES = {
     "hollow_ball": {"kappa": sp.Rational(2, 3), "count": 1, "label_uk": "порожня куля (тонка сфера)"},
     "bicycle": {"kappa": sp.Integer(1), "count": 2, "label_uk": "велосипед (два колеса, маса в ободах)"},
 }
-rolling_rate = Formula("omega", V / R, "rad/s", "1.3.7", "кутова швидкість кочення без ковзання")
-central_moment_of_inertia = Formula("J_C", kappa * m * R**2, "kg*m^2", "1.3.7", "момент інерції відносно центру")
-rolling_angular_momentum = Formula("K_C", n * J_C * omega, "kg*m^2/s", "1.4", "кінетичний момент відносно центру мас")
-translational_energy = Formula("T_1", m_total * V**2 / 2, "J", "1.10", "енергія поступального руху")
-rotational_energy = Formula("T_2", n * J_C * omega**2 / 2, "J", "1.10", "енергія обертального руху")
+rolling_rate = Formula("omega", V / R, "rad/s", description_uk="кутова швидкість кочення без ковзання", section="1.3.7", domain=_positive("R"))
+central_moment_of_inertia = Formula("J_C", kappa * m * R**2, "kg*m^2", description_uk="момент інерції відносно центру", section="1.3.7",
+                                    domain=_positive("kappa", "m", "R"))
+rolling_angular_momentum = Formula("K_C", n * J_C * omega, "kg*m^2/s", "1.4", "кінетичний момент відносно центру мас", _positive("n", "J_C"),
+                                   section="1.3.7")
+translational_energy = Formula("T_1", m_total * V**2 / 2, "J", "1.10", "енергія поступального руху", _positive(m_total.name), section="1.3.7")
+rotational_energy = Formula("T_2", n * J_C * omega**2 / 2, "J", "1.10", "енергія обертального руху", _positive("n", "J_C"), section="1.3.7")
 T_1, T_2 = sp.symbols("T_1 T_2")
-rolling_total_energy = Formula("T", T_1 + T_2, "J", "1.10", "повна кінетична енергія")
+rolling_total_energy = Formula("T", T_1 + T_2, "J", "1.10", "повна кінетична енергія", (("T_1", "nonnegative"), ("T_2", "nonnegative")),
+                               section="1.3.7")
 
 
 def _planet_task_given(calc: Calculation, planet) -> None:
@@ -116,10 +132,10 @@ def _planet_task_given(calc: Calculation, planet) -> None:
 def solve_planet_spin(variant: str, overrides=None):
     """Task 1.1 for one planet: pendulum, moment of inertia, spin, low orbit, equivalent pendulum."""
     planet = get_planet(variant)
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id="1.1")
     calc.give("L", "довжина маятника", Q_(1, "m"), "m")
     _planet_task_given(calc, planet)
-    calc.give("k", r"частка радіуса інерції, $r_{in} = kR$ (умова задачі)", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "")
+    calc.give("k", r"частка радіуса інерції, $r_{in} = kR$ (умова задачі)", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "", domain="positive")
     calc.give("T_rot", "період власного обертання", planet.rotation_period, "s")
     calc.give("rho", "середня густина", planet.mean_density, "kg/m^3")
     calc.give("gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)")
@@ -137,7 +153,7 @@ def solve_planet_spin(variant: str, overrides=None):
 def solve_planet_orbit(variant: str, overrides=None):
     """Task 1.2 for one planet: orbital moment of inertia, angular momentum and kinetic energy."""
     planet = get_planet(variant)
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id="1.2")
     calc.give("M", "маса планети", planet.mass, "kg")
     calc.give("R_o", "радіус орбіти", planet.orbit_radius, "km")
     calc.give("T_o", "період обігу орбіти", planet.orbital_period, "s")
@@ -198,13 +214,13 @@ def solve_rolling(task_id: str, body: str, diameter, mass, speed, total_mass=Non
         if not q.magnitude > 0:
             raise ValueError(f"{name} must be positive, got {q:~P}")
     spec = ROLLING_BODIES[body]
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id=task_id)
     calc.give("R", "радіус кулі (колеса)", (diameter / 2).to("m"), "m")
     calc.give("m", "маса кулі (одного колеса)", mass.to("kg"), "kg")
     calc.give("m_bc", "маса всього тіла, що рухається", total_mass.to("kg"), "kg")
-    calc.give("V", "швидкість центра мас", speed.to("m/s"), "m/s")
-    calc.give("kappa", r"частка в $J_C = \kappa m R^2$", Q_(float(spec["kappa"]), ""), "")
-    calc.give("n", "кількість тіл, що обертаються", Q_(spec["count"], ""), "")
+    calc.give("V", "швидкість центра мас", speed.to("m/s"), "m/s", domain="positive")  # as the speed argument above
+    calc.give("kappa", r"частка в $J_C = \kappa m R^2$", Q_(float(spec["kappa"]), ""), "", domain="positive")
+    calc.give("n", "кількість тіл, що обертаються", Q_(spec["count"], ""), "", domain="positive")
     calc.apply(rolling_rate, "rad/s")
     calc.apply(central_moment_of_inertia, "kg*m^2")
     calc.apply(rolling_angular_momentum, "kg*m^2/s")

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass, field
-from functools import lru_cache
 
 import sympy as sp
 
@@ -399,11 +398,6 @@ def _free_top_limits() -> SheetComparison:
                            {"terms_dimensioned": n, "limits": limits})
 
 
-@lru_cache(maxsize=None)
-def _gimbal_result() -> dict:
-    return task_3_6()
-
-
 #: The sheet's entries in its order: key → the function that transcribes and compares it.
 _ENTRIES = {
     "диференціювання": _differentiation_rule,
@@ -413,20 +407,18 @@ _ENTRIES = {
     "РПР, РНР, РВР": _free_top_limits,
     "ГМ, кути осциляції": _gm_oscillation,
     "ГМ, кути Ейлера": _gm_euler,
-    "ГКП": lambda: _gkp(_gimbal_result()),
+    "ГКП": lambda: _gkp(task_3_6()),
     "ГКП, прецесійні (опорні)": _gkp_precession_reference,
-    "ГКП, прецесійні (відносні)": lambda: _gkp_precession_relative(_gimbal_result()),
+    "ГКП, прецесійні (відносні)": lambda: _gkp_precession_relative(task_3_6()),
     "ГМ, прецесійні (рухома основа)": _gm_precession_moving,
     "МГК": _mgk,
     "ДГ": _dg,
 }
 
 
-@lru_cache(maxsize=None)
 @disk_cached
 def comparison(key: str) -> SheetComparison:
-    """One entry by its key (see :func:`compare_all`), computed once per session and kept on disk
-    (:mod:`gyrolab.core.cache`)."""
+    """One entry by its key (see :func:`compare_all`), kept on disk (:mod:`gyrolab.core.cache`)."""
     if key not in _ENTRIES:
         raise KeyError(f"no formula-sheet entry {key!r}; entries: {', '.join(_ENTRIES)}")
     entry = _ENTRIES[key]()
@@ -436,7 +428,7 @@ def comparison(key: str) -> SheetComparison:
 
 
 def compare_all() -> list:
-    """Every transcribed entry of the sheet with its verdict, in the sheet's order (each computed once per session)."""
+    """Every transcribed entry of the sheet with its verdict, in the sheet's order."""
     return [comparison(key) for key in _ENTRIES]
 
 

@@ -20,7 +20,7 @@ from typing import Callable
 from gyrolab.core.task import Task
 from gyrolab.course import chapter1, chapter2, chapter3, chapter4
 
-__all__ = ["BOOK_TASKS", "get_task", "all_tasks", "register", "is_registered_task", "is_registered_solution"]
+__all__ = ["BOOK_TASKS", "get_task", "all_tasks", "register", "is_book_task"]
 
 #: The tasks of the practicum, in the book's order.
 BOOK_TASKS: tuple[Task, ...] = (*chapter1.TASKS, *chapter2.TASKS, *chapter3.TASKS, *chapter4.TASKS)
@@ -38,6 +38,7 @@ def _add(task: Task) -> None:
 
 for _task in BOOK_TASKS:
     _add(_task)
+_BOOK_IDS = frozenset(_TASKS)
 
 
 def register(task: Task) -> Callable[[], None]:
@@ -75,23 +76,10 @@ def get_task(task_id) -> Task:
     return _TASKS[key]
 
 
-def is_registered_solution(task: Task, solution) -> bool:
-    """Whether ``solution`` is what the registered task ``task`` itself returns for its variant — the only
-    solutions whose renderings may be kept on disk under (task id, variant) (a modified copy of a task, or a
-    solution built by hand, is rendered afresh).
+def is_book_task(task_id) -> bool:
+    """Whether ``task_id`` is the number of one of the practicum's own tasks (not one registered at run time).
 
-    >>> task = get_task("2.5")
-    >>> is_registered_solution(task, task.solve("3")), is_registered_solution(task, get_task("2.6").solve("3"))
+    >>> is_book_task("2.5"), is_book_task("9.1")
     (True, False)
     """
-    if solution.task_id != task.id or not is_registered_task(task):
-        return False
-    return solution.variant in task.variants and solution is task.solve(solution.variant)
-
-
-def is_registered_task(task: Task) -> bool:
-    """Whether ``task`` is the registry's own task object (not a modified copy of it, nor a task made by hand)."""
-    try:
-        return get_task(task.id) is task
-    except ValueError:
-        return False
+    return str(task_id).strip() in _BOOK_IDS

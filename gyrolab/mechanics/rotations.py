@@ -403,23 +403,6 @@ class SphericalPicture:
                         }
         raise LookupError(f"no spherical triangle found for {self.name(p)} and {self.name(q)}")
 
-    def explain_text(self, a, b) -> str:
-        """One line of LaTeX: the triangle, its sides and angle, and the cosine (for the notebook)."""
-        e = self.explain(a, b)
-        P = self.names[a[0]][a[1] - 1] if isinstance(a, tuple) else self.name(e["p"])
-        Q = self.names[b[0]][b[1] - 1] if isinstance(b, tuple) else self.name(e["q"])
-        head = rf"\cos({P},{Q})"
-        if e["kind"] == "same":
-            return rf"{head} = 1 \quad\text{{(та сама вісь)}}"
-        if e["kind"] == "frame":
-            return rf"{head} = 0 \quad\text{{(дві осі однієї системи)}}"
-        if e["kind"] == "plane":
-            return rf"{head} = \cos\left({sp.latex(e['arc'])}\right) = {sp.latex(sp.expand(e['cos']))} \quad\text{{(обидві в площині повороту {e['plane']})}}"
-        X = self.name(e["x"])
-        return (
-            rf"{head}:\ \triangle\, {P}\!-\!{X}\!-\!{Q},\ b = {sp.latex(e['b'])},\ c = {sp.latex(e['c'])},\ "
-            rf"\cos A = {sp.latex(e['cos_A'])};\ \cos b\cos c + \sin b \sin c \cos A = {sp.latex(sp.expand(e['cos']))}"
-        )
 
 
 #: Axis names of the gimbal chain of task 2.5: base x_c y_c z_c, outer gimbal x₂y₂z₂, inner gimbal x₁y₁z₁, rotor xyz.

@@ -14,7 +14,7 @@ from gyrolab.core.task import Solution, Task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
 from gyrolab.present.kinematics_views import sequence_latex
-from gyrolab.present.views import CachedView
+from gyrolab.present.views import View
 
 __all__ = ["BodyQuantitiesView", "EquationsView"]
 
@@ -35,7 +35,7 @@ def _vector_latex(vector, names) -> str:
     return rf"\begin{{aligned}} {rows} \end{{aligned}}"
 
 
-class BodyQuantitiesView(CachedView):
+class BodyQuantitiesView(View):
     """Tasks 3.1–3.3: momentum and angular momentum projections, kinetic (and potential) energy."""
 
     def _markdown(self) -> str:
@@ -69,15 +69,12 @@ class BodyQuantitiesView(CachedView):
         return f"Задача {self.task.id}, варіант {self.solution.variant}: T = {sp.sstr(dotted(s['T']))}"
 
 
-class EquationsView(CachedView):
+class EquationsView(View):
     """Tasks 3.4–3.6: the equations by each method (derivations collapsed except the first), and whether they agree."""
 
     def __init__(self, task: Task, solution: Solution, derivations: bool = True):
         super().__init__(task, solution)
         self.derivations = derivations
-
-    def _options(self) -> tuple:
-        return (self.derivations,)
 
     def _markdown(self) -> str:
         s = self.solution.symbolic

@@ -1,67 +1,42 @@
-"""Figures as PNG images, and the book's own figures kept on disk as PNGs.
+"""Figures as PNG images, drawn in one fixed style; the book's own figures kept on disk.
 
-Drawing one of the book's figures and rasterising it takes 0.1–0.5 s (a three-panel 3D picture of rotations
-the most); a chapter shows a dozen.  A gyrolab function that draws a figure from nothing but its arguments
-(and gyrolab's own code and data) is marked with :func:`figure_function`.  Drawn through :func:`figure_image`
-with simple arguments, or through :func:`task_figure_image` for a registered task's own solution, its PNG is
-kept by :mod:`gyrolab.core.cache`: keyed by the function, its arguments and the matplotlib rc settings that shape
-a PNG (:func:`style_digest`; another style draws afresh), under the cache's namespace (gyrolab's files, the
-versions of matplotlib, Pillow and the rest).  Anything else — a function defined elsewhere, an argument
-that is an object, a modified copy of a task — is drawn every time.  With ``GYROLAB_CACHE=off`` (the test
-suite) every figure is drawn.
+Every figure of the book is a matplotlib ``Figure`` drawn by a function of gyrolab (:mod:`.plots`,
+:mod:`.sensing_plots`, :mod:`.simulation_plots`).  :func:`png` draws one and rasterises it under matplotlib's
+default style — never the reader's own matplotlib settings — so the same call gives the same PNG on every
+machine: a figure is a pure function of its arguments and of gyrolab's code.  :func:`image` therefore keeps it
+on disk like a derivation (:mod:`gyrolab.core.cache`, the one cache of gyrolab) when the drawing function is
+gyrolab's own and its arguments are simple values (str, int, float, bool, None, tuples of them); anything
+else is drawn every time.  :func:`task_image` does the same for a figure of one variant of one of the book's
+tasks, named by its number (a task registered at run time is drawn every time).  With ``GYROLAB_CACHE=off``
+(the test suite) every figure is drawn.
 
-What the key does not see: fonts installed or registered after a figure was kept (matplotlib falls back to
-DejaVu Sans, which it ships), and a TeX installation for ``text.usetex`` (the book's figures use neither).
-``python -m gyrolab cache --clear`` draws everything afresh.
+The one thing the cache cannot see is a font installed after a figure was kept (matplotlib falls back to
+DejaVu Sans, which it ships); ``python -m gyrolab cache --clear`` draws everything afresh.
 
 Examples
 --------
->>> from gyrolab import get_task
 >>> from gyrolab.present import plots
->>> task = get_task("2.5")
->>> image = task_figure_image(plots.gimbal_picture, task, task.solve("3"))
->>> image.data[:8] == b"\\x89PNG\\r\\n\\x1a\\n"
+>>> image(plots.rolling_energy_split).data[:8] == b"\\x89PNG\\r\\n\\x1a\\n"
 True
->>> figure_image(plots.rolling_energy_split).format
+>>> task_image(plots.gimbal_picture, "2.5", "3").format
 'png'
 """
 from __future__ import annotations
 
-import hashlib
+import importlib
 import io
 from typing import Callable
 
+import matplotlib.style
 from IPython.display import Image
 
-from gyrolab.core.cache import disk_cached, dotted_name, is_gyrolab_code, is_simple_key
-from gyrolab.course.registry import get_task, is_registered_solution
+from gyrolab.core.cache import disk_cached, is_simple_key
+from gyrolab.course.registry import get_task, is_book_task
 
-__all__ = ["DPI", "figure_function", "is_figure_function", "figure_image", "task_figure_image", "image_of", "png_of",
-           "style_digest", "FIGURE_FUNCTIONS"]
+__all__ = ["DPI", "png", "png_of", "image", "task_image", "image_of_png", "name_of", "resolve"]
 
 #: Resolution of every figure's PNG (pickers, sliders and figures shown by a cell alike).
 DPI = 90
-#: The functions marked with :func:`figure_function`, by dotted name.
-FIGURE_FUNCTIONS: dict = {}
-#: rc settings that do not change a PNG drawn by ``Figure.savefig``: the backend and interactive behaviour,
-#: key bindings, other output formats.  Left out of :func:`style_digest` (before a backend is chosen,
-#: ``backend`` holds a sentinel object whose repr changes with every process).
-_NOT_SHAPING_A_PNG = ("backend", "interactive", "keymap.", "toolbar", "webagg.", "tk.", "macosx.", "figure.raise_window",
-                      "savefig.directory", "savefig.format", "pdf.", "ps.", "svg.", "pgf.", "animation.")
-
-
-def figure_function(func: Callable) -> Callable:
-    """Decorator: ``func`` returns a matplotlib Figure drawn from its arguments alone, so its PNG may be kept.
-
-    The function itself is returned unchanged: tests and callers still get the Figure.
-    """
-    FIGURE_FUNCTIONS[dotted_name(func)] = func
-    return func
-
-
-def is_figure_function(func) -> bool:
-    """Whether ``func`` is a gyrolab function marked with :func:`figure_function`."""
-    return FIGURE_FUNCTIONS.get(dotted_name(func)) is func and is_gyrolab_code(func)
 
 
 def png_of(fig) -> bytes:
@@ -71,75 +46,75 @@ def png_of(fig) -> bytes:
     return buffer.getvalue()
 
 
-def image_of(fig) -> Image:
-    """A matplotlib Figure as an IPython PNG image (what a picker, a slider or a cell shows)."""
-    return _image(png_of(fig))
+def png(draw: Callable, *args, **kwargs) -> bytes:
+    """``draw(*args, **kwargs)`` drawn and rasterised under matplotlib's default style, as PNG bytes."""
+    with matplotlib.style.context("default"):
+        return png_of(draw(*args, **kwargs))
 
 
-def figure_image(draw: Callable, *args, **kwargs) -> Image:
-    """A figure drawn by ``draw(*args, **kwargs)``, as a PNG image.
+def image_of_png(data: bytes) -> Image:
+    """PNG bytes as an IPython image (what a picker, a slider or a cell shows)."""
+    return Image(data=data, format="png")
 
-    Parameters
-    ----------
-    draw : callable
-        Returns a matplotlib Figure.
-    *args, **kwargs
-        Its arguments.
 
-    Returns
-    -------
-    IPython.display.Image
-        Read from the cache when ``draw`` is a figure function, the arguments are simple values (str, int,
-        float, bool, None, tuples of them) and it was drawn before in this style; drawn otherwise.
+def name_of(func) -> str | None:
+    """``"module:qualname"`` of a function or class defined in gyrolab (whose code the cache's key covers), else None.
+
+    >>> from gyrolab.present import plots
+    >>> name_of(plots.rotation_picture), name_of(print)
+    ('gyrolab.present.plots:rotation_picture', None)
     """
-    if is_figure_function(draw) and all(is_simple_key(v) for v in (*args, *kwargs.values())):
-        return _image(_figure_png(dotted_name(draw), args, tuple(sorted(kwargs.items())), style_digest()))
-    return image_of(draw(*args, **kwargs))
+    module, qualname = getattr(func, "__module__", None), getattr(func, "__qualname__", None)
+    if not (isinstance(module, str) and isinstance(qualname, str)) or not module.startswith("gyrolab.") or "<" in qualname:
+        return None
+    name = f"{module}:{qualname}"
+    try:  # a function made elsewhere under a gyrolab module's name (a doctest's) is not reachable by it
+        return name if resolve(name) is func else None
+    except (ImportError, AttributeError):
+        return None
 
 
-def task_figure_image(render: Callable, task, solution) -> Image:
-    """A figure of a task's solution drawn by ``render(task, solution)``, as a PNG image.
+def resolve(name: str):
+    """The gyrolab function or class that :func:`name_of` named."""
+    module, _, qualname = name.partition(":")
+    obj = importlib.import_module(module)
+    for part in qualname.split("."):
+        obj = getattr(obj, part)
+    return obj
 
-    Parameters
-    ----------
-    render : callable
-        ``render(task, solution) -> Figure``, e.g. a picker's renderer.
-    task : Task
-    solution : Solution
 
-    Returns
-    -------
-    IPython.display.Image
-        Read from the cache when ``render`` is a figure function and ``solution`` is the registered task's
-        own (:func:`gyrolab.course.registry.is_registered_solution`); drawn otherwise.
+def image(draw: Callable, *args, **kwargs) -> Image:
+    """The figure ``draw(*args, **kwargs)`` as a PNG image: kept on disk when ``draw`` is gyrolab's and the arguments
+    are simple values, drawn every time otherwise.
+
+    Raises whatever ``draw`` raises for bad arguments (the cache keeps only results).
     """
-    if is_figure_function(render) and is_registered_solution(task, solution):
-        return _image(_task_figure_png(dotted_name(render), task.id, solution.variant, style_digest()))
-    return image_of(render(task, solution))
+    name = name_of(draw)
+    if name is not None and all(is_simple_key(v) for v in (*args, *kwargs.values())):
+        return image_of_png(_kept_png(name, args, tuple(sorted(kwargs.items()))))
+    return image_of_png(png(draw, *args, **kwargs))
 
 
-def style_digest() -> str:
-    """A digest of the matplotlib rc settings that shape a PNG: the same figure looks different in another
-    style, so it is kept apart.  Stable across processes; settings such as the backend are left out."""
-    import matplotlib  # deferred: a picker of worked solutions alone draws nothing
+def task_image(render: Callable, task_id: str, variant: str) -> Image:
+    """The figure ``render(task, solution)`` of one variant of the task numbered ``task_id``, as a PNG image.
 
-    shaping = sorted((k, v) for k, v in dict.items(matplotlib.rcParams) if not k.startswith(_NOT_SHAPING_A_PNG))
-    return hashlib.sha256(repr(shaping).encode()).hexdigest()[:16]
-
-
-def _image(png: bytes) -> Image:
-    return Image(data=png, format="png")
-
-
-@disk_cached
-def _figure_png(name: str, args: tuple, kwargs: tuple, style: str) -> bytes:
-    """The figure function ``name`` drawn with ``args`` and ``kwargs``; ``style`` (:func:`style_digest`) is
-    only a part of the key."""
-    return png_of(FIGURE_FUNCTIONS[name](*args, **dict(kwargs)))
-
-
-@disk_cached
-def _task_figure_png(name: str, task_id: str, variant: str, style: str) -> bytes:
-    """The figure function ``name`` drawn for the registered task's variant; ``style`` is only a part of the key."""
+    Kept on disk for the book's own tasks and a gyrolab renderer; drawn every time for a task registered at run
+    time (its code is not gyrolab's, so the cache could not tell two of them apart).
+    """
     task = get_task(task_id)
-    return png_of(FIGURE_FUNCTIONS[name](task, task.solve(variant)))
+    variant = task.check_variant(variant)
+    if is_book_task(task.id) and name_of(render) is not None:
+        return image(_task_figure, name_of(render), task.id, variant)
+    return image_of_png(png(render, task, task.solve(variant)))
+
+
+def _task_figure(render: str, task_id: str, variant: str):
+    """The renderer named ``render`` drawn for the variant of the task (a figure function of simple arguments)."""
+    task = get_task(task_id)
+    return resolve(render)(task, task.solve(variant))
+
+
+@disk_cached
+def _kept_png(name: str, args: tuple, kwargs: tuple) -> bytes:
+    """The figure of the gyrolab function ``name`` for ``args`` and ``kwargs``, as PNG bytes."""
+    return png(resolve(name), *args, **dict(kwargs))

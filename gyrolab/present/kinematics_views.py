@@ -16,10 +16,11 @@ import sympy as sp
 
 from gyrolab.course.chapter2.point import methods_agree
 from gyrolab.course.chapter2.rotations import GIMBAL_FRAMES
-from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, trig_zeros
-from gyrolab.present.views import CachedView
+from gyrolab.course.registry import get_task
+from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, trig_zeros
+from gyrolab.present.views import View
 
-__all__ = ["sequence_latex", "dcm_table_latex", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison",
+__all__ = ["sequence_latex", "dcm_table_latex", "spherical_explanation", "dcm_checks_table", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison",
            "PointKinematicsView", "PointKinematicsTable"]
 
 
@@ -38,7 +39,7 @@ def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES
     return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
 
 
-class DcmView(CachedView):
+class DcmView(View):
     """Task 2.1 for one sequence: the elementary matrices, their product, and the spherical method element by element."""
 
     def _markdown(self) -> str:
@@ -60,7 +61,7 @@ class DcmView(CachedView):
         lines += ["*Спосіб сферичного трикутника* (2.10): кожен косинус окремо", ""]
         for i in range(3):
             for j in range(3):
-                lines.append(f"- ${picture.explain_text((0, i + 1), (3, j + 1))}$")
+                lines.append(f"- ${spherical_explanation(picture, (0, i + 1), (3, j + 1))}$")
         lines += [
             "",
             f"Обидва способи дають ту саму матрицю: **{self.solution.labels['methods_agree']}**. "
@@ -81,7 +82,7 @@ def _dotted(expr):
     return expr.xreplace(funcs)
 
 
-class AngularVelocityView(CachedView):
+class AngularVelocityView(View):
     """Task 2.2 for one sequence: ω projected on S, on the second intermediate frame K and on P."""
 
     def _markdown(self) -> str:
@@ -98,7 +99,7 @@ class AngularVelocityView(CachedView):
         return f"Задача {self.solution.task_id}, варіант {self.solution.variant}: ω_P = {sp.sstr(list(om[3]))}"
 
 
-class GimbalRatesView(CachedView):
+class GimbalRatesView(View):
     """Task 2.6: the angular velocities of the outer gimbal, the inner gimbal and the rotor."""
 
     def _markdown(self) -> str:
@@ -145,7 +146,7 @@ class MatrixComparison:
         return f"{self.title}: differing elements {self.differing}"
 
 
-class PointKinematicsTable(CachedView):
+class PointKinematicsTable(View):
     """All variants of task 2.7: r, v and w in the body axes (the rule (2.11)); the static book's listing."""
 
     def __init__(self, task):
@@ -169,7 +170,7 @@ class PointKinematicsTable(CachedView):
         return "\n".join(f"{s.variant}: v = {sp.sstr(list(s.symbolic['velocity']))}" for s in self.solutions)
 
 
-class PointKinematicsView(CachedView):
+class PointKinematicsView(View):
     """Task 2.7 for one variant: the point's motion, the formulas, and the projections with their parts."""
 
     def _markdown(self) -> str:
@@ -193,3 +194,37 @@ class PointKinematicsView(CachedView):
     def _text(self) -> str:
         s = self.solution.symbolic
         return f"Задача 2.7, варіант {self.solution.variant}: v = {sp.sstr(list(s['velocity']))}, w = {sp.sstr(list(s['acceleration']))}"
+
+
+def spherical_explanation(picture: SphericalPicture, a, b) -> str:
+    """How the spherical method finds cos(a, b), in one line of LaTeX with Ukrainian words: the triangle, its sides
+    and angle, and the cosine (:meth:`~gyrolab.mechanics.rotations.SphericalPicture.explain` gives the parts)."""
+    e = picture.explain(a, b)
+    P = picture.names[a[0]][a[1] - 1] if isinstance(a, tuple) else picture.name(e["p"])
+    Q = picture.names[b[0]][b[1] - 1] if isinstance(b, tuple) else picture.name(e["q"])
+    head = rf"\cos({P},{Q})"
+    if e["kind"] == "same":
+        return rf"{head} = 1 \quad\text{{(та сама вісь)}}"
+    if e["kind"] == "frame":
+        return rf"{head} = 0 \quad\text{{(дві осі однієї системи)}}"
+    if e["kind"] == "plane":
+        return rf"{head} = \cos\left({sp.latex(e['arc'])}\right) = {sp.latex(sp.expand(e['cos']))} \quad\text{{(обидві в площині повороту {e['plane']})}}"
+    X = picture.name(e["x"])
+    return (
+        rf"{head}:\ \triangle\, {P}\!-\!{X}\!-\!{Q},\ b = {sp.latex(e['b'])},\ c = {sp.latex(e['c'])},\ "
+        rf"\cos A = {sp.latex(e['cos_A'])};\ \cos b\cos c + \sin b \sin c \cos A = {sp.latex(sp.expand(e['cos']))}"
+    )
+
+
+def dcm_checks_table(task_id: str) -> str:
+    """Tasks 2.1 and 2.3: each variant's sequence and whether the two methods agree and the matrix is orthogonal.
+
+    >>> print(dcm_checks_table("2.3").splitlines()[1])
+          1          1-3-2                 так           так
+    """
+    task = get_task(task_id)
+    lines = ["варіант  послідовність  способи збігаються  ортогональна"]
+    for v in task.variants:
+        s = task.solve(v)
+        lines.append(f"{v:>7}  {s.symbolic['sequence'].label:>13}  {s.labels['methods_agree']:>18}  {s.labels['orthogonal']:>12}")
+    return "\n".join(lines)

@@ -22,8 +22,8 @@ from gyrolab.core.units import Q_, superscript
 from gyrolab.course.chapter1 import low_orbit_period, low_orbit_period_from_density, rolling_data, solve_rolling
 from gyrolab.course.planets import all_planets, gravitational_constant
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES, RotationSequence
-from gyrolab.present.figures import figure_function
-from gyrolab.present.views import plain_symbol
+from gyrolab.present.figures import image
+from gyrolab.present.views import plain_symbol, view
 
 __all__ = [
     "low_orbit_period_vs_density",
@@ -36,6 +36,8 @@ __all__ = [
     "impulse_nutation_plot",
     "gimbal_picture",
     "gimbal_chain_picture",
+    "rolling_energy",
+    "gimbal_chain",
 ]
 
 
@@ -66,7 +68,6 @@ def label_planets_on_density_axis(ax, planets, rho, values, grid, highlight: str
     ax.set_xlabel("середня густина ρ, кг/м³")
 
 
-@figure_function
 def low_orbit_period_vs_density(highlight: str | None = None, source: str = "practicum") -> Figure:
     """Low-orbit period of every planet against its mean density, with the law T_c = √(3π/(γρ)).
 
@@ -102,7 +103,6 @@ def low_orbit_period_vs_density(highlight: str | None = None, source: str = "pra
     return fig
 
 
-@figure_function
 def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
     """Kinetic energy of tasks 1.3–1.5 split into translation and rotation, as fractions of the total."""
     fig = Figure(figsize=(6.4, 3.2))
@@ -130,7 +130,6 @@ def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
     return fig
 
 
-@figure_function
 def planet_on_density_plot(task, solution) -> Figure:
     """Renderer for a planet picker: the low-orbit plot with the chosen planet marked."""
     return low_orbit_period_vs_density(highlight=solution.variant)
@@ -190,7 +189,6 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -
     ax.set_title(f"вертикаль — {text_label(names[0][vertical - 1])}", fontsize=9)
 
 
-@figure_function
 def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0), names=None) -> Figure:
     """The frames of a rotation sequence in 3D — S (black), T and K (dashed), P (red) — one panel per
     vertical-axis option of Table 2.1 (ξ, η or ζ up).
@@ -210,7 +208,6 @@ def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0
     return fig
 
 
-@figure_function
 def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, periods: float = 3.0) -> Figure:
     """Apex of the main axis from the approximate theory (2.18)–(2.21), angles in arcseconds.
 
@@ -240,7 +237,6 @@ def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, peri
     return fig
 
 
-@figure_function
 def step_nutation_plot(task, solution) -> Figure:
     """Renderer for the 2.13 picker: the apex trace for the chosen variant."""
     r = solution.results
@@ -249,28 +245,35 @@ def step_nutation_plot(task, solution) -> Figure:
     return fig
 
 
-@figure_function
 def rotation_picture_for(task, solution) -> Figure:
     """Renderer for the 2.1/2.3 pickers: the chosen sequence with each vertical-axis option of Table 2.1."""
     return rotation_picture(solution.symbolic["sequence"])
 
 
-@figure_function
 def gimbal_picture(task, solution) -> Figure:
     """Renderer for the 2.5 picker: the gimbal chain with the base axis of the chosen variant (Table 2.4) up."""
     return rotation_picture(solution.symbolic["sequence"], verticals=(solution.symbolic["vertical"],), names=GIMBAL_AXIS_NAMES)
 
 
-@figure_function
 def gimbal_chain_picture(task, solution) -> Figure:
     """Renderer for task 3.3: the gimbal chain of task 2.5 on a fixed base, the base's axis Z up."""
     return rotation_picture(solution.symbolic["sequence"], verticals=(3,), names=GIMBAL_AXIS_NAMES)
 
 
-@figure_function
 def impulse_nutation_plot(task, solution) -> Figure:
     """Renderer for the 2.12 picker: after an impulse the apex circles the new angular momentum (2.18)–(2.19)."""
     r = solution.results
     fig = nutation_trace(0.0, r["lambda"].to("rad/s").magnitude, theta_impulse=r["theta_m"].to("rad").magnitude, periods=1.0)
     fig.axes[0].set_title(f"задача 2.12, варіант {solution.variant}: нутаційний конус після удару", fontsize=9)
     return fig
+
+
+# --- the figures as the chapters show them (kept on disk: gyrolab.present.figures) ------------------------------
+def rolling_energy():
+    """Chapter 1's figure: the kinetic energy of the rolling bodies of tasks 1.3–1.5, translation against rotation."""
+    return image(rolling_energy_split)
+
+
+def gimbal_chain(task_id: str = "3.3", variant: str = "1"):
+    """Chapter 3's picture of the gimbal gyroscope of task 3.3: the chain of task 2.5 on a fixed base, Z up."""
+    return view(gimbal_chain_picture, task_id, variant)

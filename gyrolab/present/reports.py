@@ -24,12 +24,13 @@ from gyrolab.core.units import unit_text
 from gyrolab.course.chapter4.tasks import planet_periods
 from gyrolab.course.errata import PROOFS
 from gyrolab.course.formula_sheet import compare_all
-from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density_from_mass, get_planet, surface_gravity_from_mass
+from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density_from_mass, get_planet, gravitational_constant, surface_gravity_from_mass
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.present.views import erratum_anchor, printed_unit_text
 
-__all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport"]
+__all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport",
+           "gravitational_constants", "source_differences"]
 
 _FIELD_UK = {
     "radius": "радіус поверхні",
@@ -343,3 +344,16 @@ class FormulaSheetReport:
 
     def __repr__(self) -> str:
         return "\n".join(f"{c.key}: {c.verdict}" for c in self.comparisons)
+
+
+def gravitational_constants() -> str:
+    """The gravitational constant γ as each place of the seeds prints it, one line each."""
+    return "\n".join(f"{source:20s} γ = {gravitational_constant(source):~P}" for source in ("practicum_text", "practicum_appendix", "formula_sheet"))
+
+
+def source_differences() -> str:
+    """Every datum on which the two planet tables differ: both printed values and the relative difference."""
+    return "\n".join(
+        f"{d.planet:8s} {d.field:13s} практикум: {d.printed_practicum:>8s}   конспект: {d.printed_formula_sheet:>8s}   різниця {100 * d.relative:+.1f} %"
+        for d in compare_sources()
+    )

@@ -19,10 +19,11 @@ from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import derive_gimbal_impacts, exact_gyropendulum_frequencies
 from gyrolab.course.chapter4.tasks import planet_angular_rate
 from gyrolab.course.planets import all_planets, get_planet, gravitational_constant
-from gyrolab.present.figures import figure_function
+from gyrolab.present.figures import image
 from gyrolab.present.plots import decade_label, label_planets_on_density_axis
 
-__all__ = ["gyropendulum_frequencies_vs_spin", "gyropendulum_frequencies_plot", "compass_velocity_error_plot", "schuler_period_vs_density", "gimbal_impact_plot"]
+__all__ = ["gyropendulum_frequencies_vs_spin", "gyropendulum_frequencies_plot", "compass_velocity_error_plot", "schuler_period_vs_density", "gimbal_impact_plot",
+           "compass_velocity_error", "schuler_period", "gimbal_impact"]
 
 
 def _figure(height: float = 3.8) -> tuple[Figure, object]:
@@ -41,7 +42,6 @@ def _decade_ticks(ax, which: str, values) -> None:
     (ax.set_xticks if which == "x" else ax.set_yticks)(10.0**exps, labels)
 
 
-@figure_function
 def gyropendulum_frequencies_vs_spin(J, J_e, m, l, g_pl, n_mark=None, title: str = "") -> Figure:
     """Both frequencies of a gyropendulum against the spin rate: exact (solid) and (4.2)/(4.3) (dashed).
 
@@ -84,7 +84,6 @@ def gyropendulum_frequencies_vs_spin(J, J_e, m, l, g_pl, n_mark=None, title: str
     return fig
 
 
-@figure_function
 def gyropendulum_frequencies_plot(task, solution) -> Figure:
     """Renderer for the 4.1 picker: the variant's gyropendulum across spin rates."""
     v = {g.symbol: g.value for g in solution.given}
@@ -93,7 +92,6 @@ def gyropendulum_frequencies_plot(task, solution) -> Figure:
     )
 
 
-@figure_function
 def compass_velocity_error_plot(planet_id: str = "earth", speeds_kmh=(10, 20, 40, 60)) -> Figure:
     """The gyrocompass's velocity error (4.16) against latitude, for several northward speeds."""
 
@@ -116,7 +114,6 @@ def compass_velocity_error_plot(planet_id: str = "earth", speeds_kmh=(10, 20, 40
     return fig
 
 
-@figure_function
 def schuler_period_vs_density() -> Figure:
     """Schuler period of every planet from its g and R, against its mean density, with (4.21) as printed and corrected."""
     planets = all_planets()
@@ -139,7 +136,6 @@ def schuler_period_vs_density() -> Figure:
     return fig
 
 
-@figure_function
 def gimbal_impact_plot(A: float = 3.0, J3: float = 1.0) -> Figure:
     """4.20*: the apex trace (α, β) in units of S/H after the same impulse about the outer and the inner axis.
 
@@ -166,3 +162,19 @@ def gimbal_impact_plot(A: float = 3.0, J3: float = 1.0) -> Figure:
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return fig
+
+
+# --- the figures as chapter 4 shows them (kept on disk: gyrolab.present.figures) -------------------------------
+def compass_velocity_error():
+    """The gyrocompass's velocity error (4.16) against latitude, for a few ship speeds, on the Earth."""
+    return image(compass_velocity_error_plot)
+
+
+def schuler_period():
+    """The Schuler period of every planet against its mean density."""
+    return image(schuler_period_vs_density)
+
+
+def gimbal_impact(A: float = 3.0, J3: float = 1.0):
+    """Task 4.20*: the motion after an impact about the inner and about the outer axis."""
+    return image(gimbal_impact_plot, A=A, J3=J3)

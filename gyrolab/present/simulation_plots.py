@@ -34,7 +34,7 @@ from gyrolab.core.units import Q_
 from gyrolab.course import experiments as sim
 from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate
 from gyrolab.mechanics.seam import DEFAULT_RTOL
-from gyrolab.present.figures import figure_function
+from gyrolab.present.figures import image
 from gyrolab.present.plots import decade_label, nutation_trace
 
 __all__ = [
@@ -45,6 +45,7 @@ __all__ = [
     "nutation_comparison_plot",
     "formula_error_plot",
     "ERROR_PLOTS",
+    "formula_error",
 ]
 
 ARCSEC = 180 / math.pi * 3600
@@ -146,7 +147,6 @@ def _draw_step(ax, J, J_e, spin, moment, periods=3.0) -> dict:
     return {"step": run}
 
 
-@figure_function
 def impulse_apex_figure(J: float, J_e: float, spin: float, impulse: float, *, duration: float = 0.0, periods: float = 2.0) -> Figure:
     """The apex after an impulse S (N·m·s): approximate circle, the simulated kick and (``duration`` > 0) the pulse.
 
@@ -160,7 +160,6 @@ def impulse_apex_figure(J: float, J_e: float, spin: float, impulse: float, *, du
     return fig
 
 
-@figure_function
 def step_apex_figure(J: float, J_e: float, spin: float, moment: float, *, periods: float = 3.0) -> Figure:
     """The apex under a suddenly applied moment M (N·m): approximate cycloid and the simulation."""
     fig, (ax,) = _axes()
@@ -170,7 +169,6 @@ def step_apex_figure(J: float, J_e: float, spin: float, moment: float, *, period
     return fig
 
 
-@figure_function
 def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: float = DEFAULT_ROTOR[0], J_e: float = DEFAULT_ROTOR[1]) -> Figure:
     """For sliders: the apex after an impulse (left) and under a step moment (right), simulated and approximate.
 
@@ -193,7 +191,6 @@ def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: floa
     return fig
 
 
-@figure_function
 def nutation_comparison_plot(task, solution) -> Figure:
     """Renderer for the 2.12 / 2.13 pickers: the variant's apex, simulated over the approximate trace."""
     if solution.task_id not in ("2.12", "2.13"):
@@ -323,7 +320,6 @@ def _plain_log_ticks(ax) -> None:
         limiter(lim)
 
 
-@figure_function
 def formula_error_plot(kind: str, **options) -> Figure:
     """|simulated / formula − 1| across a parameter range for one family of formulas, with the validity condition.
 
@@ -349,3 +345,8 @@ def formula_error_plot(kind: str, **options) -> Figure:
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="best")
     return fig
+
+
+def formula_error(kind: str):
+    """The relative error of a family of formulas against the full motion, across the spin rate (kept on disk)."""
+    return image(formula_error_plot, kind)

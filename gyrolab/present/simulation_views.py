@@ -25,6 +25,14 @@ class SimulationComparisonView:
     def __init__(self, task: Task, solution: Solution):
         self.comparison = textbook_comparison(task.id, solution.variant)
 
+    def __repr__(self) -> str:
+        c = self.comparison
+        lines = [f"Задача {c.task_id}, варіант {c.variant}: моделювання | формула | відносна різниця | у книзі"]
+        for r in c.rows:
+            printed = "—" if r.printed is None else f"{r.printed:.4g}"
+            lines.append(f"  {r.quantity} [{unit_text(r.unit)}]: {r.simulated:.6g} | {r.formula:.6g} | {r.relative_error:.2e} | {printed}")
+        return "\n".join(lines)
+
     def _repr_markdown_(self) -> str:
         c = self.comparison
         head = "| величина | моделювання | формула | відносна різниця | у книзі | інше | примітка |\n|---|---|---|---|---|---|---|\n"

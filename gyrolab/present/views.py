@@ -1,8 +1,9 @@
-"""Rendering for the notebooks and the CLI: worked solutions and answer-comparison tables.
+"""Views for the notebooks and the CLI: worked solutions, answer-comparison tables, formula lists.
 
 Objects here have a rich representation (Markdown with LaTeX, or HTML) for
 Jupyter and the built book, and a plain-text one that nbval compares and the
-command line prints.
+command line prints.  :func:`view` shows one of them (or a figure) for a variant of a
+task, and keeps what the book's own tasks show on disk.
 
 Examples
 --------
@@ -21,17 +22,21 @@ from __future__ import annotations
 
 import html
 import re
-from functools import lru_cache
 
+import matplotlib.style
 import sympy as sp
+from IPython.core.formatters import format_display_data
+from matplotlib.figure import Figure
 
-from gyrolab.core.cache import disk_cached, dotted_name, is_gyrolab_code
+from gyrolab.core.cache import disk_cached, is_simple_key
 from gyrolab.core.check import Comparison, compare_solution, compare_task, verify_task
 from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import unit_latex, unit_text
-from gyrolab.course.registry import get_task, is_registered_solution, is_registered_task
+from gyrolab.course.registry import get_task, is_book_task
+from gyrolab.present.figures import image_of_png, name_of, png_of, resolve
 
-__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "printed_unit_text", "STATUS_UK", "erratum_anchor"]
+__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "View", "Rendering", "view", "bundle_of",
+           "printed_unit_text", "STATUS_UK", "erratum_anchor"]
 
 #: Ukrainian names of the checker's statuses.
 STATUS_UK = {
@@ -290,30 +295,13 @@ class ResultsTable:
         return f'<table class="gl-compare"><caption>Задача {html.escape(self.task.id)}: усі варіанти</caption><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
 
 
-# --- views whose typesetting is kept on disk -----------------------------------------------------------------
-_CACHED_VIEWS: dict = {}
+# --- views of one variant, and how a notebook shows them ---------------------------------------------------
+class View:
+    """A view of one variant of a task (or, with ``solution`` None, of the whole task): Markdown with LaTeX for
+    Jupyter and the built book (``_markdown``), plain text for nbval and the command line (``_text``)."""
 
-
-class CachedView:
-    """Base of a view whose typesetting — hundreds of typeset elements in a listing of every variant — is kept on
-    disk (:mod:`gyrolab.core.cache`): its Markdown and its plain text alike.
-
-    A subclass writes ``_markdown()`` and ``_text()`` (its ``repr``) and, if it takes more than
-    (task, solution), returns those extra simple arguments from ``_options()``.  A view of a whole task (every
-    variant at once) takes (task) and sets ``solution`` to ``None``.  Only a gyrolab view of the registered task
-    — and of that task's own solution — is kept; anything else (a solution built by hand, a modified copy of a
-    task, a view class defined outside gyrolab) is typeset afresh.
-    """
-
-    def __init_subclass__(cls, **kwargs):
-        super().__init_subclass__(**kwargs)
-        _CACHED_VIEWS[dotted_name(cls)] = cls
-
-    def __init__(self, task, solution):
+    def __init__(self, task: Task, solution: Solution | None):
         self.task, self.solution = task, solution
-
-    def _options(self) -> tuple:
-        return ()
 
     def _markdown(self) -> str:
         raise NotImplementedError
@@ -322,29 +310,59 @@ class CachedView:
         raise NotImplementedError
 
     def _repr_markdown_(self) -> str:
-        return self._rendered("markdown")
+        return self._markdown()
 
     def __repr__(self) -> str:
-        return self._rendered("text")
-
-    def _rendered(self, kind: str) -> str:
-        if self._is_the_books_own():
-            variant = None if self.solution is None else self.solution.variant
-            return _view_rendering(dotted_name(type(self)), self.task.id, variant, self._options(), kind)
-        return self._markdown() if kind == "markdown" else self._text()
-
-    def _is_the_books_own(self) -> bool:
-        """A gyrolab view (whose code the cache's key covers) of the registered task or its own solution."""
-        if not is_gyrolab_code(type(self)):
-            return False
-        return is_registered_task(self.task) if self.solution is None else is_registered_solution(self.task, self.solution)
+        return self._text()
 
 
-@lru_cache(maxsize=None)
+class Rendering:
+    """What one view shows, as IPython shows it: its MIME bundle (Markdown and plain text, HTML, or a PNG)."""
+
+    def __init__(self, bundle: dict):
+        self.bundle = dict(bundle)
+
+    def _repr_mimebundle_(self, include=None, exclude=None) -> dict:
+        return dict(self.bundle)
+
+    def __repr__(self) -> str:
+        return self.bundle.get("text/plain", "")
+
+
+def bundle_of(shown) -> dict:
+    """The MIME bundle IPython would show for ``shown``; a matplotlib Figure becomes a PNG image."""
+    return format_display_data(image_of_png(png_of(shown)) if isinstance(shown, Figure) else shown)[0]
+
+
+def view(render, task, variant=None, **options) -> Rendering:
+    """What ``render(task, solution, **options)`` shows for one variant of a task — ``render(task, **options)``
+    with ``variant`` None, a view of the whole task.
+
+    ``render`` is a view class (:class:`SolutionView`, :class:`~gyrolab.present.kinematics_views.DcmView` …) or a
+    figure function (:mod:`gyrolab.present.plots` …).  With ``task`` given by its number, a view of one of the
+    book's tasks by a gyrolab renderer (and simple options) is kept on disk like a derivation: it depends on
+    nothing but gyrolab's code and data (:mod:`gyrolab.core.cache`).  With a :class:`~gyrolab.core.task.Task`
+    object — a modified copy, a task of your own — it is rendered every time.
+
+    >>> print(repr(view(SolutionView, "1.3", "solid_ball")).splitlines()[0])
+    Задача 1.3 — суцільна куля
+    >>> sorted(view(ComparisonTable, "1.3").bundle)
+    ['text/html', 'text/plain']
+    """
+    if isinstance(task, str) and is_book_task(task) and name_of(render) is not None and all(is_simple_key(v) for v in options.values()):
+        book_task = get_task(task)
+        key = None if variant is None else book_task.check_variant(variant)
+        return Rendering(_kept_bundle(name_of(render), book_task.id, key, tuple(sorted(options.items()))))
+    return Rendering(_bundle(render, get_task(task) if isinstance(task, str) else task, variant, options))
+
+
+def _bundle(render, task: Task, variant, options: dict) -> dict:
+    with matplotlib.style.context("default"):  # a figure looks the same whatever the reader's matplotlib settings
+        shown = render(task, **options) if variant is None else render(task, task.solve(variant), **options)
+        return bundle_of(shown)
+
+
 @disk_cached
-def _view_rendering(view: str, task_id: str, variant: str | None, options: tuple, kind: str) -> str:
-    """``kind`` ("markdown" or "text") of the view class named ``view`` for the task's variant (None: the task)."""
-    task = get_task(task_id)
-    cls = _CACHED_VIEWS[view]
-    shown = cls(task, *options) if variant is None else cls(task, task.solve(variant), *options)
-    return shown._markdown() if kind == "markdown" else shown._text()
+def _kept_bundle(render: str, task_id: str, variant: str | None, options: tuple) -> dict:
+    """The bundle of the gyrolab renderer named ``render`` for the book's task's variant (None: the whole task)."""
+    return _bundle(resolve(render), get_task(task_id), variant, dict(options))

@@ -27,8 +27,8 @@ from IPython.display import HTML
 
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
-from gyrolab.present.figures import figure_image, image_of, is_figure_function, task_figure_image
-from gyrolab.present.views import SolutionView
+from gyrolab.present.figures import image, image_of_png, png
+from gyrolab.present.views import SolutionView, view
 
 __all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
 
@@ -61,23 +61,26 @@ class VariantPicker:
 
     Parameters
     ----------
-    task : Task
+    task : str or Task
+        The task's number (``"2.1"``) or a task object.  Given by number, what the book's tasks show is kept on
+        disk (:func:`gyrolab.present.views.view`); a task object (a modified copy, a task of your own) is
+        rendered every time.
     render : callable, optional
         ``render(task, solution) -> displayable``; :class:`~gyrolab.present.views.SolutionView` by default.
-        A renderer may return a matplotlib figure; it is shown as an image (the PNG of a gyrolab figure
-        function for the registered task's own solution may come from the cache: :mod:`gyrolab.present.figures`).
+        A renderer may return a matplotlib figure; it is shown as an image.
     initial : str, optional
         The variant shown first (the task's first by default).
     """
 
-    def __init__(self, task: Task, render: Callable[[Task, Solution], object] | None = None, initial=None):
-        self.task = task
+    def __init__(self, task: str | Task, render: Callable[[Task, Solution], object] | None = None, initial=None):
+        self._source = task
+        self.task = get_task(task) if isinstance(task, str) else task
         self.render = render or SolutionView
         self.error: BaseException | None = None
         self.last_latency: float | None = None
-        first = task.check_variant(initial if initial is not None else task.variants[0])
+        first = self.task.check_variant(initial if initial is not None else self.task.variants[0])
         self.dropdown = widgets.Dropdown(
-            options=[(task.variant_labels.get(v, v), v) for v in task.variants],
+            options=[(self.task.variant_labels.get(v, v), v) for v in self.task.variants],
             value=first,
             description="Варіант:",
         )
@@ -95,13 +98,7 @@ class VariantPicker:
 
     def show(self, variant) -> None:
         """Solve and render ``variant`` into the output area; errors are displayed and re-raised."""
-        _render_into(self, lambda: self._rendered(variant))
-
-    def _rendered(self, variant):
-        solution = self.task.solve(variant)
-        if is_figure_function(self.render):  # the book's own figures may come from the cache as PNGs
-            return task_figure_image(self.render, self.task, solution)
-        return _displayable(self.render(self.task, solution))
+        _render_into(self, lambda: view(self.render, self._source, variant))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         """The live widget for Jupyter, plus a static rendering of the shown variant.
@@ -115,35 +112,22 @@ class VariantPicker:
         return bundle
 
     def _static_bundle(self) -> dict:
-        from IPython.core.formatters import format_display_data  # deferred: only the built book's static rendering needs it
-
         content = self.output.outputs[0]["data"] if self.output.outputs else {}
         label = self.task.variant_labels.get(self.variant, self.variant)
         note = (
             f"*Варіант: **{label}**. Щоб обрати інший, виконайте ноутбук у JupyterLab; "
             "таблиця всіх варіантів — нижче.*"
         )
-        static = {}
         if "text/markdown" in content:
-            static["text/markdown"] = note + "\n\n" + content["text/markdown"]
-        elif "image/png" in content:
-            static["image/png"] = content["image/png"]
-        elif content:
-            static.update({k: v for k, v in format_display_data(content)[0].items() if k != "text/plain"})
-        return static
-
-
-def _displayable(content):
-    """A matplotlib figure becomes a PNG image (the same in a kernel, in tests and in saved widget state)."""
-    from matplotlib.figure import Figure  # deferred: a picker of worked solutions alone draws nothing
-
-    return image_of(content) if isinstance(content, Figure) else content
+            return {"text/markdown": note + "\n\n" + content["text/markdown"]}
+        if "image/png" in content:
+            return {"image/png": content["image/png"]}
+        return {k: v for k, v in content.items() if k != "text/plain"}
 
 
 def picker(task_or_id, **kwargs) -> VariantPicker:
-    """A :class:`VariantPicker` for a task object or a task number (``picker("1.1")``)."""
-    task = get_task(task_or_id) if isinstance(task_or_id, str) else task_or_id
-    return VariantPicker(task, **kwargs)
+    """A :class:`VariantPicker` for a task number (``picker("1.1")``) or a task object."""
+    return VariantPicker(task_or_id, **kwargs)
 
 
 class SliderFigure:
@@ -201,9 +185,9 @@ class SliderFigure:
         """
         values = self.values
         if values == self._initial:
-            _render_into(self, lambda: figure_image(self.draw, **values))
+            _render_into(self, lambda: image(self.draw, **values))
         else:
-            _render_into(self, lambda: image_of(self.draw(**values)))
+            _render_into(self, lambda: image_of_png(png(self.draw, **values)))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})

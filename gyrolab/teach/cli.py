@@ -1,10 +1,14 @@
-"""The command line: ``python -m gyrolab list | solve | assign | student-edition | cache``.
+"""The command line: ``python -m gyrolab list | solve | formula | assign | student-edition | cache``.
 
 * ``list`` — every task with its variants;
 * ``solve TASK [--variant V]`` — the worked solution of one variant as text (symbolic
   results element by element);
+* ``formula NUMBER [--section S]`` or ``formula --list`` — one numbered equation of the practicum
+  (``4.9``) or formula-sheet entry (``СЗГ``): the relation, its unit, domain and condition, where the
+  book has it and which tasks use it; or the whole index (:mod:`gyrolab.course.formulas`);
 * ``assign GROUP.csv --tasks 1.1,2.12 --seed 7 --out DIR [--overwrite]`` — variants for
-  a group, the students' sheets and the answer key (:mod:`gyrolab.teach.assign`);
+  a group (:mod:`gyrolab.teach.assign`): the students' sheets in ``DIR/для_студентів`` and the
+  answer key in ``DIR/для_викладача`` (:mod:`gyrolab.teach.assignment_folder`);
 * ``student-edition --out DIR [--overwrite]`` — the chapter notebooks without worked
   solutions, with self-checks (:mod:`gyrolab.teach.student_edition`);
 * ``cache [--clear]`` — where the derivation cache is and what it holds, or empty it
@@ -29,12 +33,18 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 import textwrap
 
+import sympy as sp
+
 from gyrolab.core import cache
+from gyrolab.core.formula import NOTES
+from gyrolab.core.units import unit_text
+from gyrolab.course import formulas as index
 from gyrolab.course.registry import all_tasks, get_task
-from gyrolab.present.views import SolutionView
+from gyrolab.present.views import SolutionView, plain_symbol
 from gyrolab.teach.answers import symbolic_answers
 
 __all__ = ["main", "build_parser"]
@@ -69,27 +79,48 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("task", metavar="TASK", help="task number, e.g. 2.12")
     solve.add_argument("--variant", "-v", metavar="V", help="variant id or label (see 'list'); optional for a task with one variant")
 
+    formula = commands.add_parser(
+        "formula", help="look up a numbered formula of the practicum or an entry of the formula sheet",
+        description="Print one numbered equation of the practicum (e.g. 4.9) or one entry of the formula sheet (by its key, "
+        "e.g. СЗГ): the relation, its unit, domain and condition, where the book has it and which tasks use it; "
+        "or, with --list, the whole index.",
+        epilog="The practicum prints (1.4), (2.19) and (2.20) in two sections each: both are shown unless --section picks one.",
+    )
+    which = formula.add_mutually_exclusive_group(required=True)
+    which.add_argument("number", nargs="?", metavar="NUMBER", help="equation number as printed (4.9) or formula-sheet key (СЗГ)")
+    which.add_argument("--list", action="store_true", help="list every numbered equation, sheet entry and unnumbered formula")
+    formula.add_argument("--section", metavar="S", help="the section, for a number the book prints twice (e.g. 2.3.1)")
+
     assign = commands.add_parser(
         "assign", help="assign variants to a group; write sheets and the answer key",
         description="Give each student of a group list one variant of each task (balanced, neighbours differ, "
-        "reproducible with the seed) and write a sheet per student (HTML and Markdown) and the teacher's "
-        "answer key (CSV and HTML) into a new folder.",
+        "reproducible with the seed) and write two folders into DIR: DIR/для_студентів, a sheet per student "
+        "(HTML and Markdown, no answers) and all sheets in one printable sheets.html, to hand out; and "
+        "DIR/для_викладача, the answer key (key.csv, key.html) and the variant table (variants.csv), to keep.",
         epilog="GROUP is a CSV file with a header line naming a name column (name, ПІБ, ім'я, студент) "
-        "and/or an ID column (id, номер, №), separated by commas, semicolons or tabs; one student per line.",
+        "and/or an ID column (id, номер, №), separated by commas, semicolons or tabs; one student per line. "
+        "DIR may not be, hold or lie inside a folder of the project (book/, gyrolab/, tests/...). Everything is "
+        "written aside and moved in at the end: on an error DIR stays as it was.",
     )
     assign.add_argument("group", metavar="GROUP", help="the group list (CSV)")
     assign.add_argument("--tasks", "-t", required=True, type=_task_list, metavar="T1,T2,...", help="task numbers, comma-separated")
     assign.add_argument("--seed", "-s", required=True, type=int, help="integer seed: the same seed gives the same variants")
-    assign.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder (must not exist unless --overwrite)")
-    assign.add_argument("--overwrite", action="store_true", help="replace the sheets and key of an existing output folder")
+    assign.add_argument("--out", "-o", required=True, metavar="DIR",
+                        help="output folder for для_студентів/ and для_викладача/ (must not exist unless --overwrite)")
+    assign.add_argument("--overwrite", action="store_true",
+                        help="replace what an earlier 'assign' wrote into DIR (the files its manifest lists, if unchanged); "
+                        "your own files in DIR are kept")
 
     student = commands.add_parser(
         "student-edition", help="write the chapter notebooks without worked solutions, with self-checks",
         description="Write the student edition of the chapter notebooks: the cells tagged 'solution' removed, a "
-        "self-check widget in their place, no outputs; refused if any answer would still show.",
+        "self-check widget in their place, no outputs; refused if any answer would still show. DIR may not be, hold "
+        "or lie inside a folder of the project (book/ holds the teacher's notebooks).",
     )
     student.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder (must not exist unless --overwrite)")
-    student.add_argument("--overwrite", action="store_true", help="replace the notebooks of an existing output folder")
+    student.add_argument("--overwrite", action="store_true",
+                         help="replace the notebooks an earlier 'student-edition' wrote into DIR (if unchanged); "
+                         "your own files in DIR are kept")
 
     cache_command = commands.add_parser(
         "cache", help="show or clear the derivation cache",
@@ -130,15 +161,116 @@ def _solve(args, out) -> None:
             print(f"  {name} = {expr}", file=out)
 
 
+_LATEX_WORDS = {"gg": "≫", "ll": "≪", "times": "×", "perp": "⊥", "cos": " cos ", "sin": " sin ", "odot": "☉", "pi": "π", "Phi": "Φ",
+                "varepsilon": "ε"}
+
+
+def _plain_text(text: str) -> str:
+    r"""Inline LaTeX of a description or condition as plain text: ``$H^2 \gg 4J'_e m g l$`` → ``H^2 ≫ 4J'_e m g l``."""
+    text = re.sub(r"\\text\{([^}]*)\}", r"\1", text.replace("$", "").replace(r"\,", " "))
+    text = re.sub(r"\\(?:mathbf|boldsymbol)\s*", "{}", re.sub(r"\\tfrac(\d)(\d)", r"\1/\2", text))
+    text = re.sub(r"\\([A-Za-z]+)", lambda m: _LATEX_WORDS.get(m.group(1), plain_symbol(m.group(0))), text)
+    text = text.replace("{", "").replace("}", "")
+    return re.sub(r" {2,}", " ", text.replace("( ", "(")).strip()
+
+
+def _tasks_text(item) -> str:
+    used = index.tasks_using(item)
+    return ", ".join(used) if used else "жодна (у покрокових розв'язках не застосовано)"
+
+
+def _where(f) -> str:
+    """Where the book has a formula: ``"(4.2), §4.1.1, точна форма…"``; ``""`` for gyrolab's own helper."""
+    return ", ".join(part for part in (
+        f"({f.number})" if f.number else "", f"§{f.section}" if f.section else "", f"задача {f.task}" if f.task else "",
+        NOTES[f.note][0] if f.note else "",
+    ) if part)
+
+
+def _formula_lines(f) -> list[str]:
+    return [
+        f"  {f.symbol} = {sp.sstr(f.expr)}",
+        f"    що це: {_plain_text(f.description_uk) or 'не описано'}",
+        f"    одиниця: {unit_text(f.unit) or 'безрозмірна'}",
+        f"    область: {index.domain_uk(f) or 'без обмежень'}",
+        f"    умова: {_plain_text(f.condition_uk) or 'не вказано'}",
+        f"    у книзі: {_where(f) or 'не наведено (допоміжна формула gyrolab)'}",
+        f"    задачі: {_tasks_text(f)}",
+    ]
+
+
+def _entry_lines(entry) -> list[str]:
+    title = f"«{entry.key}»" if entry.key else f"({entry.number})"
+    lines = [f"{title} — {entry.description_uk}", f"  у книзі: {entry.where_uk}"]
+    for f in entry.formulas:
+        lines += _formula_lines(f)
+    if entry.implemented_by:
+        lines.append(f"  реалізація й перевірка: {', '.join(entry.implemented_by)}")
+    if not entry.formulas and not entry.implemented_by:
+        lines.append("  реалізація: немає")
+    if entry.note_uk:
+        lines.append(f"  примітка: {entry.note_uk}")
+    lines.append(f"  задачі: {_tasks_text(entry)}")
+    return lines
+
+
+def _formula(args, out) -> None:
+    if args.list:
+        _formula_list(out)
+        return
+    found = (index.formula(args.number, section=args.section),) if args.section is not None else index.entries(args.number)
+    if len(found) > 1:
+        times = "двічі" if len(found) == 2 else f"{len(found)} рази"
+        print(f"Номер ({found[0].number}) у практикумі надруковано {times}: §{', §'.join(e.section for e in found)}.", file=out)
+    for k, entry in enumerate(found):
+        if k:
+            print(file=out)
+        print("\n".join(_entry_lines(entry)), file=out)
+
+
+def _formula_list(out) -> None:
+    practicum = [e for e in index.all_entries() if not e.key]
+    sheet = [e for e in index.all_entries() if e.key]
+    print(f"Практикум: пронумеровані рівняння (записів: {len(practicum)}, різних номерів: {len({e.number for e in practicum})})", file=out)
+    for e in practicum:
+        symbols = (f.symbol + (f" ({f.note})" if f.note else "") for f in e.formulas)
+        what = f"формули: {', '.join(symbols)}" if e.formulas else (
+            f"реалізація: {', '.join(e.implemented_by)}" if e.implemented_by else "реалізації немає")
+        again = f"; номер також у §{', §'.join(e.reused_in)}" if e.reused_in else ""
+        print(f"({e.number}) §{e.section} — {e.description_uk}; {what}{again}; задачі: {', '.join(index.tasks_using(e)) or '—'}", file=out)
+    print(f"Аркуш формул: без номерів, за ключами ({len(sheet)})", file=out)
+    for e in sheet:
+        print(f"«{e.key}» — {e.description_uk}; реалізація: {', '.join(e.implemented_by)}", file=out)
+    loose = index.unnumbered_formulas()
+    print(f"Формули без номера рівняння ({len(loose)})", file=out)
+    for f in loose:
+        what = _plain_text(f.description_uk) or "не описано"
+        print(f"{f.symbol} = {sp.sstr(f.expr)} [{unit_text(f.unit) or 'безрозмірна'}] — {what} ({_where(f) or 'допоміжна формула gyrolab'}); "
+              f"задачі: {', '.join(index.tasks_using(f)) or '—'}", file=out)
+
+
+#: From this many students on, ``assign`` reports its progress on stderr (a line per quarter of the sheets).
+_PROGRESS_FROM = 1000
+
+
+def _progress_line(done: int, total: int) -> None:
+    if done * 4 // total != (done - 1) * 4 // total:
+        then = "; writing the answer key" if done == total else ""
+        print(f"{PROG}: assign: {done} of {total} sheets written{then}…", file=sys.stderr, flush=True)
+
+
 def _assign(args, out) -> None:
-    from gyrolab.teach.assign import assign_variants, read_group, write_assignment  # deferred: `list` and `solve` need none of it
+    from gyrolab.teach.assign import assign_variants  # deferred: `list` and `solve` need none of it
+    from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment  # deferred: as above
+    from gyrolab.teach.group import read_group  # deferred: as above
 
     students = read_group(args.group)
     assignment = assign_variants(students, args.tasks, args.seed)
-    write_assignment(assignment, args.out, overwrite=args.overwrite)
+    progress = _progress_line if len(students) >= _PROGRESS_FROM else None
+    write_assignment(assignment, args.out, overwrite=args.overwrite, progress=progress)
     print(
-        f"wrote {len(students)} sheets and the answer key to {args.out} "
-        f"(tasks {', '.join(t.id for t in assignment.tasks)}; seed {args.seed})",
+        f"wrote {len(students)} sheets to {os.path.join(args.out, STUDENTS_FOLDER)} (to hand out) and the answer key to "
+        f"{os.path.join(args.out, TEACHER_FOLDER)} (keep it) (tasks {', '.join(t.id for t in assignment.tasks)}; seed {args.seed})",
         file=out,
     )
 
@@ -166,7 +298,7 @@ def _cache(args, out) -> None:
         print(f"  {name}: {count} entries, {size / 1024:.0f} KiB{mark}", file=out)
 
 
-_COMMANDS = {"list": _list, "solve": _solve, "assign": _assign, "student-edition": _student_edition, "cache": _cache}
+_COMMANDS = {"list": _list, "solve": _solve, "formula": _formula, "assign": _assign, "student-edition": _student_edition, "cache": _cache}
 
 
 def main(argv=None) -> int:

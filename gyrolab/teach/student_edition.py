@@ -31,12 +31,13 @@ import nbformat
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answers import solution_answers
+from gyrolab.teach.output import output_folder
 from gyrolab.teach.selfcheck import checkable_answers
 
-__all__ = ["SOLUTION_TAG", "student_notebook", "tasks_in", "answer_strings", "leaks", "write_student_edition"]
+__all__ = ["SOLUTION_TAG", "student_notebook", "tasks_in", "answer_strings", "leaks", "write_student_edition", "chapter_notebooks"]
 
 SOLUTION_TAG = "solution"
-_TASK_CALL = re.compile(r"""(?:get_task|picker|self_check)\(\s*["'](\d+\.\d+)["']""")
+_TASK_CALL = re.compile(r"""(?:(?:get_task|picker|self_check)\(|view\(\s*[\w.]+\s*,)\s*["'](\d+\.\d+)["']""")
 _TASK_LOOP = re.compile(r"""for\s+task_id\s+in\s+\(([^)]*)\)""")
 _IMPORT = "from gyrolab.teach.selfcheck import self_check"
 
@@ -156,32 +157,45 @@ def chapter_notebooks(book: pathlib.Path) -> list[pathlib.Path]:
 
 
 def write_student_edition(out_dir, book_dir=None, overwrite: bool = False) -> list[pathlib.Path]:
-    """Write the student edition of every chapter notebook into ``out_dir``; refuse an existing folder unless ``overwrite``.
+    """Write the student edition of every chapter notebook into ``out_dir``.
+
+    Through :func:`gyrolab.teach.output.output_folder`: ``out_dir`` may not be, contain or lie
+    inside the notebooks' folder or any other folder of the project (so ``--out book`` can no
+    longer replace the teacher's notebooks); every notebook is written and checked first, and
+    the folder appears (or replaces an earlier student edition) only when all passed.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        A new folder, or (with ``overwrite``) an earlier student edition or an empty folder.
+    book_dir : str or Path, optional
+        The source notebooks (``book/`` of the project by default); protected like the project.
+    overwrite : bool
+        Replace the notebooks an earlier run wrote (listed in its manifest, each only if
+        unchanged since); other files in ``out_dir`` are kept.
 
     Raises
     ------
     FileExistsError
         If ``out_dir`` exists and ``overwrite`` is false.
+    gyrolab.teach.output.OutputRefused
+        For a folder of the project or of the notebooks, or a folder gyrolab did not write.
     ValueError
-        If a student notebook would still contain an answer (the leak guard).
+        If a student notebook would still contain an answer (the leak guard); nothing is written.
     """
     book = pathlib.Path(book_dir) if book_dir is not None else pathlib.Path(__file__).resolve().parents[2] / "book"
-    out = pathlib.Path(out_dir)
-    if out.exists() and not overwrite:
-        raise FileExistsError(f"{out} exists; choose a new folder or pass overwrite=True (--overwrite)")
     sources = chapter_notebooks(book)
     if not sources:
         raise FileNotFoundError(f"no chapter notebooks (chapter*.ipynb) in {book}")
-    written = []
-    out.mkdir(parents=True, exist_ok=True)
-    for path in sources:
-        nb = nbformat.read(path, as_version=4)
-        student = student_notebook(nb)
-        task_ids = [t for c in nb.cells for t in tasks_in(c.source)]
-        found = leaks(student, dict.fromkeys(task_ids))
-        if found:
-            raise ValueError(f"{path.name}: the student edition would still show answers: {found[:5]}")
-        target = out / path.name
-        nbformat.write(student, target)
-        written.append(target)
-    return written
+    with output_folder(out_dir, overwrite=overwrite, protect=[book], what="student-edition") as folder:
+        for path in sources:
+            nb = nbformat.read(path, as_version=4)
+            student = student_notebook(nb)
+            task_ids = [t for c in nb.cells for t in tasks_in(c.source)]
+            found = leaks(student, dict.fromkeys(task_ids))
+            if found:
+                raise ValueError(f"{path.name}: the student edition would still show answers: {found[:5]}")
+            nbformat.validate(student)
+            text = nbformat.writes(student)
+            folder.write(path.name, text if text.endswith("\n") else text + "\n")
+    return folder.written

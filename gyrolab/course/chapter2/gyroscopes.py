@@ -49,24 +49,39 @@ m, r, n, J, J_e, H, Omega, omega, theta_m, T, M, l, F, dt, U, phi, lam = sp.symb
 )
 
 # --- 2.1.5–2.1.6 and 2.3.3–2.3.4 --------------------------------------------------------------------
-rotor_inertia = Formula("J", m * r**2, "kg*m^2", "1.3.2", "момент інерції ротора через радіус інерції")
-spin_rate = Formula("Omega", n, "rad/s", "", "кутова швидкість власного обертання (n об/хв)")
-spin_momentum = Formula("H", J * Omega, "N*m*s", "2.14", "власний кінетичний момент")
-harmonic_rate_max = Formula("omega", 2 * sp.pi * theta_m / T, "rad/s", "", r"найбільша кутова швидкість хитавиці $\vartheta = \vartheta_m\sin(2\pi t/T)$")
-turning_rate = Formula("omega", 2 * sp.pi / T, "rad/s", "", "кутова швидкість циркуляції")
-gyroscopic_moment = Formula("M_gyr", H * omega, "N*m", "2.17", r"гіроскопічний момент $|\mathbf{H}\times\boldsymbol{\omega}|$, $\mathbf{H}\perp\boldsymbol{\omega}$")
+# Domains: masses, lengths, moments of inertia, periods and the rotor's H are positive (the formulas give magnitudes,
+# and divide by l, T, J_e, H); amplitudes, the gyroscopic moment and the impact are magnitudes (≥ 0); a spin rate
+# and a moment M of (2.20) may have either sign.
+_POS = "positive"
+_NONNEG = "nonnegative"
+rotor_inertia = Formula("J", m * r**2, "kg*m^2", description_uk="момент інерції ротора через радіус інерції", section="1.3.2",
+                        domain=(("m", _POS), ("r", _POS)))
+spin_rate = Formula("Omega", n, "rad/s", description_uk="кутова швидкість власного обертання (n об/хв)")
+spin_momentum = Formula("H", J * Omega, "N*m*s", "2.14", "власний кінетичний момент", (("J", _POS),), section="2.1.5")
+harmonic_rate_max = Formula("omega", 2 * sp.pi * theta_m / T, "rad/s", description_uk=r"найбільша кутова швидкість хитавиці $\vartheta = \vartheta_m\sin(2\pi t/T)$",
+                            domain=(("theta_m", _NONNEG), ("T", _POS)))
+turning_rate = Formula("omega", 2 * sp.pi / T, "rad/s", description_uk="кутова швидкість циркуляції", domain=(("T", _POS),))
+gyroscopic_moment = Formula("M_gyr", H * omega, "N*m", "2.17", r"гіроскопічний момент $|\mathbf{H}\times\boldsymbol{\omega}|$, $\mathbf{H}\perp\boldsymbol{\omega}$",
+                            (("H", _POS), ("omega", _NONNEG)), section="2.1.5")
 M_gyr = sp.Symbol("M_gyr")
-bearing_force = Formula("F", M_gyr / l, "N", "2.3.3", "додаткова сила в кожному підшипнику: пара сил на плечі l")
-planet_rate = Formula("U", 2 * sp.pi / T, "rad/s", "", "кутова швидкість власного обертання планети")
-horizontal_holding_moment = Formula("M", H * U * sp.sin(phi), "N*m", "2.16", r"момент, що утримує горизонтальний $\mathbf{H}$ (уздовж меридіана): $|\mathbf{U}\times\mathbf{H}| = HU\sin\varphi$")
-vertical_holding_moment = Formula("M", H * U * sp.cos(phi), "N*m", "2.16", r"момент, що утримує вертикальний $\mathbf{H}$: $|\mathbf{U}\times\mathbf{H}| = HU\cos\varphi$")
-nutation_frequency = Formula("lambda", H / J_e, "rad/s", "2.18", "кутова частота нутації")
-nutation_frequency_hz = Formula("f", lam / (2 * sp.pi), "Hz", "2.18", r"частота нутації в герцах, $f = \lambda/2\pi$")
-impulse_moment = Formula("M_e_dt", F * l * dt, "N*m*s", "2.3.4", "ударний імпульс моменту сил")
+bearing_force = Formula("F", M_gyr / l, "N", description_uk="додаткова сила в кожному підшипнику: пара сил на плечі l", section="2.3.3",
+                        domain=(("M_gyr", _NONNEG), ("l", _POS)))
+planet_rate = Formula("U", 2 * sp.pi / T, "rad/s", description_uk="кутова швидкість власного обертання планети", domain=(("T", _POS),))
+horizontal_holding_moment = Formula("M", H * U * sp.sin(phi), "N*m", "2.16", r"момент, що утримує горизонтальний $\mathbf{H}$ (уздовж меридіана): $|\mathbf{U}\times\mathbf{H}| = HU\sin\varphi$",
+                                    (("H", _POS), ("U", _POS), ("varphi", "latitude")), section="2.1.5")
+vertical_holding_moment = Formula("M", H * U * sp.cos(phi), "N*m", "2.16", r"момент, що утримує вертикальний $\mathbf{H}$: $|\mathbf{U}\times\mathbf{H}| = HU\cos\varphi$",
+                                  (("H", _POS), ("U", _POS), ("varphi", "latitude")), section="2.1.5")
+nutation_frequency = Formula("lambda", H / J_e, "rad/s", "2.18", "кутова частота нутації", (("H", _POS), ("J_e", _POS)), section="2.1.6")
+nutation_frequency_hz = Formula("f", lam / (2 * sp.pi), "Hz", "2.18", r"частота нутації в герцах, $f = \lambda/2\pi$", (("lambda", _NONNEG),),
+                                section="2.1.6")
+impulse_moment = Formula("M_e_dt", F * l * dt, "N*m*s", description_uk="ударний імпульс моменту сил", section="2.3.4",
+                         domain=(("F", _NONNEG), ("l", _POS), ("Delta_t", _POS)))
 M_e_dt = sp.Symbol("M_e_dt")
-impulse_nutation_amplitude = Formula("theta_m", M_e_dt / H, "arcsec", "2.19", "амплітуда нутації після удару")
-precession_rate = Formula("omega_pr", M / H, "deg/h", "2.20", "кутова швидкість вимушеної прецесії")
-step_nutation_amplitude = Formula("theta_m", M * J_e / H**2, "arcsec", "2.21", "амплітуда нутації після раптово прикладеного моменту")
+impulse_nutation_amplitude = Formula("theta_m", M_e_dt / H, "arcsec", "2.19", "амплітуда нутації після удару", (("M_e_dt", _NONNEG), ("H", _POS)),
+                                     section="2.1.6")
+precession_rate = Formula("omega_pr", M / H, "deg/h", "2.20", "кутова швидкість вимушеної прецесії", (("H", _POS),), section="2.1.6")
+step_nutation_amplitude = Formula("theta_m", M * J_e / H**2, "arcsec", "2.21", "амплітуда нутації після раптово прикладеного моменту",
+                                  (("M", _NONNEG), ("J_e", _POS), ("H", _POS)), section="2.1.6")
 
 
 def _row(filename: str, variant: str) -> tuple[dict, object]:
@@ -76,7 +91,7 @@ def _row(filename: str, variant: str) -> tuple[dict, object]:
 
 def _solve_bearing_force(filename: str, task_id: str, oscillation: str, variant: str, overrides=None):
     row, table = _row(filename, variant)
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id=task_id)
     calc.give_cell(table, row, "m", "m", "маса ротора (коліс)", "t")
     calc.give_cell(table, row, "r", "r", "радіус інерції", "m")
     calc.give_cell(table, row, "n", "n", "частота обертання", "rpm")
@@ -84,7 +99,7 @@ def _solve_bearing_force(filename: str, task_id: str, oscillation: str, variant:
     period_column = f"T_{oscillation}"
     if row[period_column] != "—":
         calc.give_cell(table, row, period_column, "T", "період хитавиці", "s")
-        calc.give_cell(table, row, "theta_m", "theta_m", "амплітуда хитавиці", "deg")
+        calc.give_cell(table, row, "theta_m", "theta_m", "амплітуда хитавиці", "deg", domain=_NONNEG)
         rate = harmonic_rate_max
         calc.label("motion", "хитавиця")
     else:
@@ -103,10 +118,10 @@ def _solve_bearing_force(filename: str, task_id: str, oscillation: str, variant:
 def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: str, overrides=None):
     row, table = _row(filename, variant)
     planet = get_planet(row["planet"])
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id=task_id)
     calc.give("T", f"період власного обертання ({planet.name_uk})", planet.rotation_period, "s")
-    calc.give_cell(table, row, "latitude", "varphi", "широта", "deg")
-    calc.give_cell(table, row, "H", "H", "кінетичний момент гіроскопа", "N*m*s")
+    calc.give_cell(table, row, "latitude", "varphi", "широта", "deg", domain="latitude")
+    calc.give_cell(table, row, "H", "H", "кінетичний момент гіроскопа", "N*m*s", domain=_POS)
     calc.apply(planet_rate, "rad/s")
     calc.apply(vertical_holding_moment if vertical else horizontal_holding_moment, "N*m")
     # direction: M = U × H; U = U(cos φ·N + sin φ·Up); H along the meridian (N) or the vertical (Up)
@@ -128,9 +143,9 @@ def _give_rotor(calc: Calculation, table, row) -> None:
 
 def _solve_impulse_nutation(variant: str, overrides=None):
     row, table = _row("tasks_2_12.csv", variant)
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id="2.12")
     _give_rotor(calc, table, row)
-    calc.give_cell(table, row, "F", "F", "сила удару", "N")
+    calc.give_cell(table, row, "F", "F", "сила удару", "N", domain=_NONNEG)
     calc.give_cell(table, row, "dt", "Delta_t", "тривалість удару", "s")
     calc.give_cell(table, row, "l", "l", "плече сили від точки підвісу", "m")
     calc.apply(spin_rate, "rad/s")
@@ -144,9 +159,9 @@ def _solve_impulse_nutation(variant: str, overrides=None):
 
 def _solve_step_nutation(variant: str, overrides=None):
     row, table = _row("tasks_2_13.csv", variant)
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id="2.13")
     _give_rotor(calc, table, row)
-    calc.give_cell(table, row, "M", "M", "раптово прикладений момент", "N*m")
+    calc.give_cell(table, row, "M", "M", "раптово прикладений момент", "N*m", domain=_NONNEG)  # (2.21) is an amplitude
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_momentum, "N*m*s")
     calc.apply(precession_rate, "deg/h")
@@ -217,19 +232,26 @@ def observed(quantity: str):
 
 
 T_pr, eps, J_ax, J_eq, T_day, T_s, T_m, inc = sp.symbols("T_pr epsilon J_ax J_eq T_day T_s T_m i")
-precession_rate_from_period = Formula("omega_pr", 2 * sp.pi / T_pr, "rad/s", "2.16", "кутова швидкість прецесії")
-earth_spin_momentum = Formula("H", J_ax * 2 * sp.pi / T_day, "N*m*s", "2.14", "власний кінетичний момент Землі")
+precession_rate_from_period = Formula("omega_pr", 2 * sp.pi / T_pr, "rad/s", "2.16", "кутова швидкість прецесії", (("T_pr", _POS),), section="2.1.5")
+earth_spin_momentum = Formula("H", J_ax * 2 * sp.pi / T_day, "N*m*s", "2.14", "власний кінетичний момент Землі", (("J_ax", _POS), ("T_day", _POS)),
+                              section="2.1.5")
 omega_pr_sym = sp.Symbol("omega_pr")
-precession_moment = Formula("M", omega_pr_sym * H * sp.sin(eps), "N*m", "2.16", r"$|\boldsymbol\omega_{pr}\times\mathbf H| = \omega_{pr}H\sin\varepsilon$")
+precession_moment = Formula("M", omega_pr_sym * H * sp.sin(eps), "N*m", "2.16", r"$|\boldsymbol\omega_{pr}\times\mathbf H| = \omega_{pr}H\sin\varepsilon$",
+                            (("omega_pr", _NONNEG), ("H", _POS), ("epsilon", "axis_angle")), section="2.1.5")
 node_regression_period = Formula(
-    "T_node", sp.Rational(4, 3) * T_s**2 / (T_m * sp.cos(inc)), "year", "2.15*", r"період регресії вузлів, $T = \tfrac43 T_\odot^2/(T_☾\cos i)$"
+    "T_node", sp.Rational(4, 3) * T_s**2 / (T_m * sp.cos(inc)), "year", description_uk=r"період регресії вузлів, $T = \tfrac43 T_\odot^2/(T_☾\cos i)$",
+    section="2.2.4", task="2.15*", domain=(("T_s", _POS), ("T_m", _POS), ("i", "acute")),
 )
-free_nutation_period = Formula("T_nut", T_day * J_eq / (J_ax - J_eq), "day", "2.16*", r"період вільної нутації відносно тіла, $T = T_{доби}\,J_e/(J - J_e)$")
+free_nutation_period = Formula(
+    "T_nut", T_day * J_eq / (J_ax - J_eq), "day", description_uk=r"період вільної нутації відносно тіла, $T = T_{доби}\,J_e/(J - J_e)$",
+    section="2.2.4", task="2.16*", domain=(("T_day", _POS), ("J_ax", _POS), ("J_eq", _POS), (J_ax - J_eq, _POS)),  # an oblate body
+)
 
 
 H_dyn = sp.Symbol("H_dyn")
 euler_period_from_flattening = Formula(
-    "T_Euler", T_day * (1 - H_dyn) / H_dyn, "day", "2.16*", r"той самий період зі спостережуваним стисненням $H = (J - J_e)/J$"
+    "T_Euler", T_day * (1 - H_dyn) / H_dyn, "day", description_uk=r"той самий період зі спостережуваним стисненням $H = (J - J_e)/J$",
+    section="2.2.4", task="2.16*", domain=(("T_day", _POS), ("H_dyn", _POS), (1 - H_dyn, _POS)),  # 0 < (J − J_e)/J < 1
 )
 
 
@@ -278,16 +300,19 @@ def derive_node_regression():
     return d
 
 
-def solve_starred(task_id: str):
-    """2.14*, 2.15*, 2.16*: a worked solution with stated assumptions and the observed value beside it."""
+def solve_starred(task_id: str, overrides=None):
+    """2.14*, 2.15*, 2.16*: a worked solution with stated assumptions and the observed value beside it.
+
+    ``overrides`` replace given data by symbol, as for every task (checked against their domains).
+    """
     earth, moon = get_planet("earth"), get_planet("moon")
-    calc = Calculation()
+    calc = Calculation(overrides, task_id=task_id)
     if task_id == "2.14":
         obliquity, source = observed("earth_obliquity")
         calc.give("T_pr", "період прецесії (умова задачі)", Q_(25776, "year"), "year")
         calc.give("J_ax", "осьовий момент інерції Землі (з умови задачі 2.16)", Q_(8.02e37, "kg*m^2"), "kg*m^2")
         calc.give("T_day", "зоряна доба", earth.rotation_period, "s")
-        calc.give("epsilon", f"нахил осі до нормалі екліптики ({source})", obliquity, "deg")
+        calc.give("epsilon", f"нахил осі до нормалі екліптики ({source})", obliquity, "deg", domain="axis_angle")
         calc.apply(precession_rate_from_period, "rad/s")
         calc.apply(earth_spin_momentum, "N*m*s")
         calc.apply(precession_moment, "N*m")
@@ -297,7 +322,7 @@ def solve_starred(task_id: str):
     elif task_id == "2.15":
         calc.give("T_s", "період обігу Землі навколо Сонця", earth.orbital_period, "day")
         calc.give("T_m", "період обігу Місяця (сидеричний, у секундах з додатка)", moon.orbital_period, "day")
-        calc.give("i", "нахил орбіти Місяця до екліптики (умова задачі)", Q_(5 + 9 / 60, "deg"), "deg")
+        calc.give("i", "нахил орбіти Місяця до екліптики (умова задачі)", Q_(5 + 9 / 60, "deg"), "deg", domain="acute")
         calc.apply(node_regression_period, "year")
         period, psource = observed("moon_node_period")
         calc.label("observed", f"спостережуваний період {period.magnitude:g} років ({psource})")
@@ -307,7 +332,7 @@ def solve_starred(task_id: str):
         calc.give("T_day", "зоряна доба", earth.rotation_period, "s")
         calc.apply(free_nutation_period, "day")
         flattening, fsource = observed("earth_dynamical_flattening")
-        calc.give("H_dyn", f"динамічне стиснення Землі (C − A)/C за спостереженнями ({fsource})", flattening, "")
+        calc.give("H_dyn", f"динамічне стиснення Землі (C − A)/C за спостереженнями ({fsource})", flattening, "", domain=_POS)
         calc.apply(euler_period_from_flattening, "day")
         period, psource = observed("chandler_period")
         calc.label("observed", f"спостережуваний період (чандлерівське коливання полюса) {period.magnitude:g} діб ({psource})")
@@ -319,7 +344,7 @@ def solve_starred(task_id: str):
 def _starred_task(task_id: str, title_uk: str, quantities) -> Task:
     return Task(
         id=task_id, title_uk=title_uk, variants=("1",), variant_labels={"1": "єдиний варіант"},
-        solver=lambda variant, overrides=None, _id=task_id: solve_starred(_id), quantities=quantities,
+        solver=lambda variant, overrides=None, _id=task_id: solve_starred(_id, overrides), quantities=quantities,
     )
 
 

@@ -16,8 +16,6 @@ Matrix([[2*a*t + v, 0, -a*omega*t**2 - omega*t*v]])
 """
 from __future__ import annotations
 
-from functools import lru_cache
-
 import sympy as sp
 
 from gyrolab.core.cache import disk_cached
@@ -37,7 +35,6 @@ def _position(row) -> sp.Matrix:
     return sp.Matrix([sp.sympify(row[c], locals=SYMBOLS) for c in ("x", "y", "z")])
 
 
-@lru_cache(maxsize=None)
 @disk_cached
 def _solve(variant: str) -> Solution:
     row = read_table("tasks_2_7.csv").row("variant", variant)
@@ -47,7 +44,6 @@ def _solve(variant: str) -> Solution:
     return Solution("2.7", variant, (), (), {}, {"parts_add_up": "так" if split else "ні"}, {"r": r, "axis": row["omega_axis"], **rule})
 
 
-@lru_cache(maxsize=None)
 @disk_cached
 def methods_agree(variant: str) -> bool:
     """The second method (fixed frame, 2.3.2) gives the same velocity and acceleration as the rule (2.11).

@@ -33,7 +33,6 @@ __all__ = [
 ]
 
 
-@lru_cache(maxsize=None)
 @disk_cached
 def derive_gyropendulum_frequencies(centre_below: bool = True):
     """Both natural frequencies of a gyropendulum (centre of mass below the support) or a top (above), exactly.
@@ -90,17 +89,20 @@ def exact_gyropendulum_frequencies(centre_below: bool = True) -> tuple[Formula, 
     return _exact_formulas(centre_below)
 
 
-@lru_cache(maxsize=None)
+@lru_cache(maxsize=None)  # in memory: a Formula compiles its numeric function once; disk keeps the derivation
 def _exact_formulas(centre_below: bool) -> tuple[Formula, Formula]:
     _, (w1, w2) = derive_gyropendulum_frequencies(centre_below)
     condition = "точно для лінеаризованих рівнянь" + ("" if centre_below else r"; коливання стійкі, якщо $H^2 > 4J'_e mgl$")
+    # H, J'_e and mgl are positive (the derivation's assumptions); the top's roots are real only while it is stable
+    domain = tuple((name, "positive") for name in ("H", J_ep.name, "m", "g_pl", "l"))
+    if not centre_below:
+        domain += ((H**2 - 4 * J_ep * m * g_pl * l, "positive"),)
     return (
-        Formula("omega_1", w1, "rad/s", "4.2*", "менша частота (точно)", condition_uk=condition),
-        Formula("omega_2", w2, "rad/s", "4.3*", "більша частота (точно)", condition_uk=condition),
+        Formula("omega_1", w1, "rad/s", "4.2", "менша частота (точно)", domain, condition_uk=condition, section="4.1.1", note="точно"),
+        Formula("omega_2", w2, "rad/s", "4.3", "більша частота (точно)", domain, condition_uk=condition, section="4.1.1", note="точно"),
     )
 
 
-@lru_cache(maxsize=None)
 @disk_cached
 def derive_thin_rim_impact():
     """4.19*: a thin-rim rotor whose width b is halved; how nutation after an impact changes.
@@ -130,7 +132,6 @@ def derive_thin_rim_impact():
     return d, lam_ratio, theta_ratio
 
 
-@lru_cache(maxsize=None)
 @disk_cached
 def derive_gimbal_impacts():
     """4.20*: an impact about the inner axis vs the same impact about the outer axis (frames perpendicular, β = 0).

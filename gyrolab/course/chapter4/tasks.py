@@ -29,7 +29,7 @@ from gyrolab.core.formula import Formula
 from gyrolab.core.invariants import InvariantError
 from gyrolab.core.printed import change_text, parse_printed
 from gyrolab.core.tables import read_table
-from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
+from gyrolab.core.task import ANY_FINITE, AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, ureg
 from gyrolab.course.chapter2.gyroscopes import planet_rate, spin_momentum, spin_rate
 from gyrolab.course.chapter4 import formulas as S
@@ -62,7 +62,7 @@ def give_gyropendulum(calc: Calculation, variant: str) -> None:
 
 
 def _solve_gyropendulum(variant: str, overrides=None):
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id="4.1")
     give_gyropendulum(calc, variant)
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_momentum, "N*m*s")
@@ -104,12 +104,12 @@ def _solve_top_scaling(variant: str, overrides=None):
         raise ValueError(f"tasks_4_2.csv variant {variant}: change must be 'increase' or 'decrease', got {row['change']!r}")
     scale = factor if row["change"] == "increase" else 1 / factor
     words = "збільшено" if row["change"] == "increase" else "зменшено"
-    calc = Calculation(overrides)
-    calc.give("s", f"у скільки разів змінено l ({words} у {row['factor']} рази)", Q_(scale, "dimensionless"), "dimensionless")
+    calc = Calculation(overrides, task_id="4.2")
+    calc.give("s", f"у скільки разів змінено l ({words} у {row['factor']} рази)", Q_(scale, "dimensionless"), "dimensionless", domain="positive")
     for name, formula, what in (("omega_1", S.gyropendulum_slow_frequency, "менша"), ("omega_2", S.gyropendulum_fast_frequency, "більша")):
         ratio = Formula(
-            name, _top_ratio(formula), "dimensionless", formula.ref, f"{what} частота після зміни / до зміни ($ml^2 = J_e$)",
-            lhs_latex=f"{{{sp.latex(sp.Symbol(name))}}}'/{{{sp.latex(sp.Symbol(name))}}}",
+            name, _top_ratio(formula), "dimensionless", description_uk=f"{what} частота після зміни / до зміни ($ml^2 = J_e$)",
+            lhs_latex=f"{{{sp.latex(sp.Symbol(name))}}}'/{{{sp.latex(sp.Symbol(name))}}}", **formula.citation,
         )
         calc.label(name, change_text(calc.apply(ratio).magnitude))
     return calc.solution("4.2", variant)
@@ -227,7 +227,7 @@ class ChangeTask:
     planets: tuple[str, str] | None = None
 
     def solve(self, variant: str = "1", overrides=None):
-        calc = Calculation(overrides)
+        calc = Calculation(overrides, task_id=self.id)
         calc.label("scenario", self.scenario_uk)
         values = {}
         if self.planets is not None:
@@ -240,10 +240,13 @@ class ChangeTask:
             for s in sorted(ratio.free_symbols, key=str):
                 if s.name not in given:
                     what, q, unit = values[s]
-                    calc.give(s.name, what, q, unit)
+                    calc.give(s.name, what, q, unit)  # planet data: g, R, ρ, ω_пл — positive by their kind
                     given.add(s.name)
             what = "період" if ch.period else "значення"
-            value = calc.apply(Formula(ch.result, ratio, "dimensionless", ch.formula.ref, f"{ch.label_uk}: {what} після / до", lhs_latex=_ratio_latex(ch)))
+            value = calc.apply(Formula(
+                ch.result, ratio, "dimensionless", description_uk=f"{ch.label_uk}: {what} після / до", lhs_latex=_ratio_latex(ch),
+                **ch.formula.citation,
+            ))
             calc.label(ch.result, change_text(float(value.magnitude)))
             if ch.reason_uk:
                 calc.label(f"{ch.result}_reason", ch.reason_uk)
@@ -277,15 +280,19 @@ def _task_change_ratio(task_id: str, index: int) -> sp.Expr:
 
 _EARTH_MOON = ("earth", "moon")
 _HALF = sp.Rational(1, 2)
+_PENDULUM_POSITIVE = (("m", "positive"), ("g_pl", "positive"), ("l", "positive"))
 _DRY_FRICTION_ERROR = Formula(
-    "delta", sp.Symbol("M_f") / (S.m * S.g_pl * S.l), "rad", "4.2.2",
-    r"застійна зона від моменту сухого тертя $M_f$: маятниковий момент $mgl\,\delta$ має його переважити",
+    "delta", sp.Symbol("M_f") / (S.m * S.g_pl * S.l), "rad",
+    description_uk=r"застійна зона від моменту сухого тертя $M_f$: маятниковий момент $mgl\,\delta$ має його переважити", section="4.2.2",
+    domain=(*_PENDULUM_POSITIVE, ("M_f", "nonnegative")),
 )
 _COULOMB_FRICTION_ERROR = Formula(
-    "delta", sp.Symbol("f_r") * S.m * S.g_pl / (S.m * S.g_pl * S.l), "rad", "4.2.2",
-    r"те саме, якщо тертя кулонове: $M_f = f\,r\,mg$ пропорційний навантаженню на опори",
+    "delta", sp.Symbol("f_r") * S.m * S.g_pl / (S.m * S.g_pl * S.l), "rad",
+    description_uk=r"те саме, якщо тертя кулонове: $M_f = f\,r\,mg$ пропорційний навантаженню на опори", section="4.2.2",
+    domain=(("l", "positive"), ("f_r", "nonnegative")),  # m·g cancels
 )
-_ELASTIC_DRIFT_FOR_H = Formula("alpha_dot", S.elastic_drift_overload.expr, "rad/s", "4.12", "дрейф від пружного дисбалансу")
+_ELASTIC_DRIFT_FOR_H = Formula("alpha_dot", S.elastic_drift_overload.expr, "rad/s", "4.12", "дрейф від пружного дисбалансу", S.elastic_drift_overload.domain,
+                               section="4.1.2")
 
 CHANGE_TASKS = (
     ChangeTask(
@@ -384,23 +391,25 @@ CHANGE_TASKS = (
 
 
 # --- 4.9: maximum drift from elastic unbalance ------------------------------------------------------
-overload_x = Formula("n_Xm", S.n_m * sp.cos(sp.pi / 4), "dimensionless", "4.12", r"складова перевантаження вздовж $X$ при вібрації під 45°")
-overload_z = Formula("n_Zm", S.n_m * sp.sin(sp.pi / 4), "dimensionless", "4.12", r"складова вздовж $Z$")
-drift_rate_magnitude = Formula("omega_dr", sp.Abs(sp.Symbol("alpha_dot")), "deg/h", "4.12", "найбільша швидкість дрейфу (модуль)")
+overload_x = Formula("n_Xm", S.n_m * sp.cos(sp.pi / 4), "dimensionless", "4.12", r"складова перевантаження вздовж $X$ при вібрації під 45°",
+                     (("n_m", "nonnegative"),), section="4.1.2")
+overload_z = Formula("n_Zm", S.n_m * sp.sin(sp.pi / 4), "dimensionless", "4.12", r"складова вздовж $Z$", (("n_m", "nonnegative"),), section="4.1.2")
+drift_rate_magnitude = Formula("omega_dr", sp.Abs(sp.Symbol("alpha_dot")), "deg/h", "4.12", "найбільша швидкість дрейфу (модуль)", section="4.1.2")
 
 
 def _solve_elastic_drift(variant: str, overrides=None):
     table = read_table("tasks_4_9.csv")
     row = table.row("variant", variant)
     earth = get_planet("earth")
-    calc = Calculation(overrides)
+    calc = Calculation(overrides, task_id="4.9")
     calc.give_cell(table, row, "J", "J", "осьовий момент інерції ротора", "kg*m^2")
     calc.give_cell(table, row, "m", "m", "маса рухомої частини", "kg")
     calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
     calc.give_cell(table, row, "c_X", "c_X", "жорсткість уздовж X", "N/m")
     calc.give_cell(table, row, "c_Z", "c_Z", "жорсткість уздовж Z", "N/m")
     calc.give("g", "прискорення g, у якому виміряно перевантаження (земне — за означенням)", earth.gravity, "m/s^2")
-    calc.give("n_m", "амплітуда перевантаження (у таблиці її немає: беремо 1, дрейф ∝ n_m²)", Q_(1, "dimensionless"), "dimensionless")
+    calc.give("n_m", "амплітуда перевантаження (у таблиці її немає: беремо 1, дрейф ∝ n_m²)", Q_(1, "dimensionless"), "dimensionless",
+              domain="nonnegative")
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_momentum, "N*m*s")
     calc.apply(overload_x)
@@ -414,9 +423,10 @@ def _solve_elastic_drift(variant: str, overrides=None):
 # --- 4.10 and 4.14: the gyrocompass's velocity error --------------------------------------------------
 def _solve_velocity_error(task_id: str, variant: str, overrides=None):
     earth = get_planet("earth")
-    calc = Calculation(overrides)
-    calc.give("V_N", "швидкість корабля, курс точно на північ (тоді V_N найбільша)", Q_(60, "km/h"), "km/h")
-    calc.give("varphi_g", "широта", Q_(60, "deg"), "deg")
+    calc = Calculation(overrides, task_id=task_id)
+    # V_N may be zero (at rest) or negative (a course to the south); the latitude must be off the poles, (4.16) divides by cos φ
+    calc.give("V_N", "швидкість корабля, курс точно на північ (тоді V_N найбільша)", Q_(60, "km/h"), "km/h", domain=ANY_FINITE)
+    calc.give("varphi_g", "широта", Q_(60, "deg"), "deg", domain="off_pole")
     calc.give("R_pl", "радіус Землі", earth.radius, "km")
     calc.give("omega_pl", "кутова швидкість обертання Землі, 2π/T", planet_angular_rate(earth), "rad/s")
     calc.apply(S.compass_velocity_error, "deg")

@@ -1,0 +1,116 @@
+"""What ``assign`` writes: one folder, split into what goes to the students and what stays with the teacher.
+
+``OUT/`` (through :func:`gyrolab.teach.output.output_folder`: refused inside the project's
+folders, written into a staging folder, swapped in at the end, a manifest of its files):
+
+* ``OUT/для_студентів/`` (:data:`STUDENTS_FOLDER`) — to hand out, no answers in it:
+  ``NN_<student>.md`` and ``.html``, a sheet per student (:mod:`gyrolab.teach.sheets`),
+  and ``sheets.html``, all the sheets in one file, one per printed page;
+* ``OUT/для_викладача/`` (:data:`TEACHER_FOLDER`) — the teacher's, never to be sent:
+  ``key.csv`` and ``key.html``, the answer key, and ``variants.csv``, the variant table
+  (:mod:`gyrolab.teach.key`).
+
+The CSV files are UTF-8 with a byte-order mark (what a spreadsheet needs to read the
+letters right).  Everything is written in one pass over the group and each (task,
+variant) solved once, so the time is linear in the group's size and the memory does not
+grow with it.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> from gyrolab.teach.assign import assign_variants
+>>> from gyrolab.teach.group import parse_group
+>>> out = pathlib.Path(tempfile.mkdtemp()) / "ЛА-31"
+>>> a = assign_variants(parse_group("name\\nКоваль Анна\\nМельник Петро\\n"), ["1.3"], seed=1)
+>>> for p in sorted(write_assignment(a, out)):
+...     print(p.relative_to(out))
+для_викладача/key.csv
+для_викладача/key.html
+для_викладача/variants.csv
+для_студентів/01_Коваль_Анна.html
+для_студентів/01_Коваль_Анна.md
+для_студентів/02_Мельник_Петро.html
+для_студентів/02_Мельник_Петро.md
+для_студентів/sheets.html
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+from gyrolab.teach.assign import Assignment, Solved
+from gyrolab.teach.key import key_csv, key_html, variants_csv
+from gyrolab.teach.output import output_folder
+from gyrolab.teach.sheets import Sheets, html_page_halves
+
+__all__ = ["STUDENTS_FOLDER", "TEACHER_FOLDER", "sheet_file_stem", "write_assignment"]
+
+#: What goes to the students: the sheets.
+STUDENTS_FOLDER = "для_студентів"
+#: What stays with the teacher: the answer key and the variant table.
+TEACHER_FOLDER = "для_викладача"
+
+
+def sheet_file_stem(assignment: Assignment, student: int) -> str:
+    """``"07_KV-07"``: the number in the list (as many digits as the group needs) and the student's slug.
+
+    The number keeps the names unique (also on a file system that ignores letter case).
+    """
+    width = max(2, len(str(len(assignment.students))))
+    return f"{student + 1:0{width}d}_{assignment.students[student].slug()}"
+
+
+def write_assignment(assignment: Assignment, out, overwrite: bool = False,
+                     progress: Callable[[int, int], None] | None = None) -> list[Path]:
+    """Write the sheets into ``out/для_студентів`` and the key into ``out/для_викладача``.
+
+    Parameters
+    ----------
+    assignment : Assignment
+    out : str or Path
+        A folder that does not exist yet, or (with ``overwrite``) an earlier output of
+        ``assign`` or an empty folder.  Not a folder of the project (see
+        :func:`gyrolab.teach.output.check_target`).
+    overwrite : bool
+        Replace the files an earlier run wrote (listed in its manifest, each only if
+        unchanged since); every other file in ``out`` is kept.
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each student's sheets (``total`` is the
+        group's size), for a progress line; the key follows the last sheet.
+
+    Returns
+    -------
+    list of Path
+        The files written.
+
+    Raises
+    ------
+    FileExistsError
+        If ``out`` exists and ``overwrite`` is false.
+    gyrolab.teach.output.OutputRefused
+        For a folder of the project, or an existing folder gyrolab did not write.
+    NotADirectoryError
+        If ``out`` is a file.
+    OSError
+        If a file cannot be written; ``out`` is then exactly as it was.
+    """
+    solved = Solved()
+    sheets = Sheets(assignment, solved)
+    n = len(assignment.students)
+    with output_folder(out, overwrite=overwrite, what="assign") as folder:
+        head, tail = html_page_halves("Індивідуальні завдання")
+        with folder.open(f"{STUDENTS_FOLDER}/sheets.html") as all_sheets:
+            all_sheets.write(head)
+            for i in range(n):
+                stem = f"{STUDENTS_FOLDER}/{sheet_file_stem(assignment, i)}"
+                section = sheets.html_section(i)
+                folder.write(f"{stem}.md", sheets.markdown(i))
+                folder.write(f"{stem}.html", sheets.html(i, section))
+                all_sheets.write(section + "\n")
+                if progress is not None:
+                    progress(i + 1, n)
+            all_sheets.write(tail)
+        folder.write(f"{TEACHER_FOLDER}/key.csv", key_csv(assignment, solved), encoding="utf-8-sig")
+        folder.write(f"{TEACHER_FOLDER}/variants.csv", variants_csv(assignment), encoding="utf-8-sig")
+        folder.write(f"{TEACHER_FOLDER}/key.html", key_html(assignment, solved))
+    return folder.written

@@ -1,0 +1,189 @@
+"""The teacher's answer key and the variant table, as CSV and HTML.
+
+* :func:`key_csv` — a row per answer of every student's variants (columns :data:`KEY_COLUMNS`):
+  our answer with its unit, the book's printed value beside it where the book prints one,
+  and the erratum's id where the printed value is wrong;
+* :func:`key_html` — the same as a page: a table per task, a block of rows per student;
+* :func:`variants_csv` — a row per student, a column per task.
+
+The files are produced piece by piece (each function yields text; ``"".join(...)`` is the
+file), so a group of any size is written in constant memory, and each (task, variant)'s
+cells are formatted once.  Every CSV cell goes through :func:`spreadsheet_safe`: a name
+such as ``=HYPERLINK(…)`` is shown by a spreadsheet as text, never run as a formula (a program
+reading the files takes the apostrophe off with :func:`spreadsheet_value`).
+
+Examples
+--------
+>>> from gyrolab.teach.assign import assign_variants
+>>> from gyrolab.teach.group import parse_group
+>>> a = assign_variants(parse_group("name,id\\n=1+1,KV-01\\n"), ["2.12"], seed=1)
+>>> print("".join(key_csv(a)))  # doctest: +ELLIPSIS
+no,name,id,task,variant,variant_label,answer,label,ours,unit,printed,erratum
+1,'=1+1,KV-01,2.12,...,f,...
+1,'=1+1,KV-01,2.12,...,theta_m,...
+"""
+from __future__ import annotations
+
+import csv
+import html
+import io
+import re
+from dataclasses import dataclass
+from typing import Iterator
+
+from gyrolab.core.task import Task
+from gyrolab.teach.answers import Answer
+from gyrolab.teach.assign import Assignment, Solved
+from gyrolab.teach.group import Student
+from gyrolab.teach.sheets import html_page_halves, plain_caption, variant_label
+
+__all__ = ["KEY_COLUMNS", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
+
+KEY_COLUMNS = ("no", "name", "id", "task", "variant", "variant_label", "answer", "label", "ours", "unit", "printed", "erratum")
+
+_FORMULA_START = ("=", "+", "-", "@", "\t", "\r", "\n", "\uff1d", "\uff0b", "\uff0d", "\uff20")
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+
+
+def spreadsheet_safe(cell: str) -> str:
+    """A CSV cell no spreadsheet runs as a formula: text starting with ``= + - @``, a tab or a line break
+    (or their full-width forms) gets a leading apostrophe (OWASP's advice); a plain number is left alone.
+    So does text that starts with an apostrophe, so that :func:`spreadsheet_value` can undo it.
+
+    >>> [spreadsheet_safe(c) for c in ("=HYPERLINK(\\"x\\")", "@SUM(A1)", "-sin(beta)", "-0.5", "+1e-3", "Коваль", "'a")]
+    ['\\'=HYPERLINK("x")', "'@SUM(A1)", "'-sin(beta)", '-0.5', '+1e-3', 'Коваль', "''a"]
+    """
+    if cell.startswith("'") or (cell.startswith(_FORMULA_START) and not _NUMBER.fullmatch(cell)):
+        return "'" + cell
+    return cell
+
+
+def spreadsheet_value(cell: str) -> str:
+    """A cell of our CSV files as it was before :func:`spreadsheet_safe` (for a program reading them).
+
+    >>> spreadsheet_value("'=1+1"), spreadsheet_value("''a"), spreadsheet_value("-0.5")
+    ('=1+1', "'a", '-0.5')
+    """
+    return cell[1:] if cell.startswith("'") else cell
+
+
+@dataclass(frozen=True)
+class KeyRow:
+    """One answer of one student's variant of one task."""
+
+    no: int
+    student: Student
+    task: Task
+    variant: str
+    answer: Answer
+
+    def cells(self) -> tuple[str, ...]:
+        return (str(self.no), self.student.name, self.student.id, *_answer_cells(self.task, self.variant, self.answer))
+
+
+def _answer_cells(task: Task, variant: str, a: Answer) -> tuple[str, ...]:
+    return (
+        task.id, variant, variant_label(task, variant),
+        a.name, plain_caption(a.label_uk), a.ours_text, a.unit_text, a.printed_text, a.erratum_id,
+    )
+
+
+def key_rows(assignment: Assignment, solved: Solved | None = None) -> list[KeyRow]:
+    """Every answer of every student's variants, students in list order, tasks in the given order.
+
+    >>> from gyrolab.teach.assign import assign_variants
+    >>> from gyrolab.teach.group import parse_group
+    >>> a = assign_variants(parse_group("id\\nKV-01\\n"), ["2.12"], seed=1)
+    >>> [(r.answer.name, r.answer.printed_text) for r in key_rows(a)]  # doctest: +ELLIPSIS
+    [('f', ...), ('theta_m', ...)]
+    """
+    solved = solved or Solved()
+    rows = []
+    for i, student in enumerate(assignment.students):
+        for task, variant in assignment.pairs(i):
+            _, answers = solved(task, variant)
+            rows += [KeyRow(i + 1, student, task, variant, a) for a in answers]
+    return rows
+
+
+def _csv_text(rows) -> str:
+    """CSV lines of ``rows``, every cell made :func:`spreadsheet_safe`."""
+    buffer = io.StringIO()
+    csv.writer(buffer, lineterminator="\n").writerows([spreadsheet_safe(c) for c in row] for row in rows)
+    return buffer.getvalue()
+
+
+def key_csv(assignment: Assignment, solved: Solved | None = None) -> Iterator[str]:
+    """The key as CSV text, a row per answer (columns :data:`KEY_COLUMNS`), a piece per student.
+
+    A row is the student's cells and the answer's, each part formatted once: the answer's for
+    each (task, variant), the student's for each student.
+    """
+    solved = solved or Solved()
+    tails: dict[tuple[str, str], list[str]] = {}
+    yield _csv_text([KEY_COLUMNS])
+    for i, student in enumerate(assignment.students):
+        head = _csv_text([(str(i + 1), student.name, student.id)])[:-1]
+        lines = []
+        for task, variant in zip(assignment.tasks, assignment.table[i]):
+            key = (task.id, variant)
+            if key not in tails:
+                tails[key] = [_csv_text([_answer_cells(task, variant, a)]) for a in solved(task, variant)[1]]
+            lines += [f"{head},{tail}" for tail in tails[key]]
+        yield "".join(lines)
+
+
+def variants_csv(assignment: Assignment) -> Iterator[str]:
+    """The variant table: a row per student, a column per task; a piece per 1000 students."""
+    yield _csv_text([["no", "name", "id", *(t.id for t in assignment.tasks)]])
+    students = assignment.students
+    for start in range(0, len(students), 1000):
+        yield _csv_text(
+            [str(i + 1), students[i].name, students[i].id, *assignment.table[i]]
+            for i in range(start, min(start + 1000, len(students)))
+        )
+
+
+def _key_cells(a: Answer) -> str:
+    ours = html.escape(a.ours_text) + (f" {html.escape(a.unit_text)}" if a.unit_text else "")
+    if a.kind == "expression":
+        ours = f"<code>{html.escape(a.ours_text)}</code>"
+    printed = html.escape(a.printed_text)
+    if a.erratum is not None:
+        printed = f'<span class="erratum" title="{html.escape(a.erratum.cause)}">{printed} † {html.escape(a.erratum.id)}</span>'
+    return f"<td>{html.escape(plain_caption(a.label_uk))}</td><td>{ours}</td><td>{printed}</td>"
+
+
+def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[str]:
+    """The key as an HTML page: a table per task, a block of rows per student (a piece per block)."""
+    solved = solved or Solved()
+    head, tail = html_page_halves("Ключ відповідей")
+    tasks = ", ".join(t.id for t in assignment.tasks)
+    yield head
+    yield (
+        "<h1>Ключ відповідей (для викладача)</h1>\n"
+        f"<p>Задачі: {html.escape(tasks)}; seed: {html.escape(str(assignment.seed))}; студентів: {len(assignment.students)}. "
+        "«Книга» — надрукована відповідь практикуму; † — похибка книги (ідентифікатор у переліку похибок), правильна — наша.</p>\n"
+    )
+    for j, task in enumerate(assignment.tasks):
+        yield (
+            f"<h2>Задача {html.escape(task.id)}. {html.escape(task.title_uk)}</h2>\n"
+            "<table><thead><tr><th>№</th><th>студент</th><th>варіант</th><th>величина</th><th>наше</th><th>книга</th></tr></thead><tbody>\n"
+        )
+        blocks: dict[str, tuple[int, str, str, str]] = {}
+        for i, student in enumerate(assignment.students):
+            variant = assignment.table[i][j]
+            if variant not in blocks:
+                answers = solved(task, variant)[1]
+                rest = "".join(f"<tr>{_key_cells(a)}</tr>\n" for a in answers[1:])
+                first = _key_cells(answers[0]) if answers else ""
+                blocks[variant] = (len(answers), html.escape(variant_label(task, variant)), first, rest)
+            n, label, first, rest = blocks[variant]
+            if n:
+                span = f' rowspan="{n}"'
+                yield (
+                    f"<tr><td{span}>{i + 1}</td><td{span}>{html.escape(student.label)}</td>"
+                    f"<td{span}>{label}</td>{first}</tr>\n{rest}"
+                )
+        yield "</tbody></table>\n"
+    yield tail.lstrip("\n")

@@ -1,0 +1,459 @@
+"""Safe output folders: the teacher's writers never destroy a file the user made.
+
+:func:`output_folder` is what ``assign`` and ``student-edition`` write through:
+
+* **The target is checked first.**  An empty path is refused, and so is a folder that is,
+  contains or lies inside one of the project's own folders (:func:`protected_folders`: the
+  package, and in a source checkout ``book/``, ``gyrolab/``, ``tests/``, ``benchmarks/``, ``.ci/``,
+  ``.git/``, ``.venv/`` and ``_build/``), or that is or contains the checkout's root.  A new
+  folder elsewhere in the checkout (``sheets/``) is fine.
+* **Everything is written into a staging folder**, never into the target: beside it for
+  a new target (``.NAME.gyrolab-new-…``), inside it for an existing one (so that the final
+  moves stay on one file system).  A failure while writing — a file name the file
+  system refuses, a full disk, an unwritable folder, an error of the caller — removes
+  the staging folder and leaves the target exactly as it was.
+* **A manifest** (:data:`MANIFEST`, JSON) lists every file written, with its size and
+  SHA-256.  An existing target is replaced only if it carries one (or is empty), and
+  with ``overwrite``: then only the files its manifest lists are replaced, each only if
+  it is unchanged since it was written (a key annotated by hand is never overwritten),
+  and a new file never replaces one the manifest does not list.  The teacher's own files
+  in the folder stay where they are.
+* **The swap.**  A new target is the staging folder renamed (one atomic rename).  An
+  existing one: its listed files are moved into a backup folder inside it, the new files
+  moved in, and only then the backup is deleted; if any move fails, the moves done so far
+  are undone in reverse, so the previous output is back byte for byte.
+
+What it cannot promise: the swap of an existing target is a sequence of renames, not one,
+so a reader during that fraction of a second, or a power cut or ``kill -9`` in it, may see
+a mixture (the old files then sit in ``.gyrolab-old-…`` inside the target); nothing is
+``fsync``-ed; on Windows a file held open by another program (a spreadsheet showing
+``key.csv``) cannot be replaced — the swap is then undone and the error reported.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> tmp = pathlib.Path(tempfile.mkdtemp())
+>>> with output_folder(tmp / "out", what="example") as folder:
+...     _ = folder.write("a/hello.txt", "привіт\\n")
+>>> sorted(p.name for p in (tmp / "out").rglob("*"))
+['.gyrolab-manifest.json', 'a', 'hello.txt']
+>>> with output_folder(tmp / "out", what="example") as folder:
+...     pass
+Traceback (most recent call last):
+...
+FileExistsError: output folder ... already exists; choose another or overwrite it (--overwrite)
+>>> check_target("")
+Traceback (most recent call last):
+...
+gyrolab.teach.output.OutputRefused: the output folder is an empty path; name a folder (e.g. --out group-LA-31)
+"""
+from __future__ import annotations
+
+import codecs
+import hashlib
+import json
+import os
+import secrets
+import shutil
+import stat
+from contextlib import contextmanager
+from pathlib import Path, PurePosixPath
+
+__all__ = ["MANIFEST", "PROJECT_FOLDERS", "OutputRefused", "OutputFolder", "output_folder", "check_target", "protected_folders", "project_root"]
+
+#: The manifest's file name, at the top of every folder gyrolab writes.
+MANIFEST = ".gyrolab-manifest.json"
+#: The folders of a source checkout that nothing is written into (or over).
+PROJECT_FOLDERS = (".ci", ".git", ".venv", "_build", "benchmarks", "book", "gyrolab", "tests")
+
+_STAGING = ".gyrolab-new-"
+_BACKUP = ".gyrolab-old-"
+_FORMAT = 1
+
+
+class OutputRefused(ValueError):
+    """The output folder is refused, or the swap would lose a file; the one-line message says why and what to do."""
+
+
+# --------------------------------------------------------------------- the target
+
+
+def _package_folder() -> Path:
+    return Path(__file__).resolve().parents[1]
+
+
+def project_root() -> Path | None:
+    """The source checkout the package runs from (the folder holding ``pyproject.toml`` beside ``gyrolab/``), if any."""
+    root = _package_folder().parent
+    return root if (root / "pyproject.toml").is_file() else None
+
+
+def protected_folders(extra=()) -> list[Path]:
+    """The folders nothing is written into or over: the package, the checkout's :data:`PROJECT_FOLDERS`, ``extra``."""
+    folders = [_package_folder()]
+    root = project_root()
+    if root is not None:
+        folders += [root / name for name in PROJECT_FOLDERS if (root / name).is_dir()]
+    folders += [Path(p).resolve() for p in extra]
+    return list(dict.fromkeys(folders))
+
+
+def _same(a: Path, b: Path) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return os.path.normcase(os.path.abspath(a)) == os.path.normcase(os.path.abspath(b))
+
+
+def _is_or_inside(path: Path, folder: Path) -> bool:
+    """Whether ``path`` is ``folder`` or lies inside it (by identity of the existing ancestors: symbolic links,
+    letter case on a case-insensitive file system and bind mounts do not fool it)."""
+    return any(_same(p, folder) for p in (path, *path.parents))
+
+
+def check_target(target, protect=()) -> Path:
+    """The target folder, resolved, or :class:`OutputRefused` (see the module docstring).
+
+    Raises
+    ------
+    OutputRefused
+        For an empty path, or a folder that is, contains or lies inside a protected folder.
+    NotADirectoryError
+        If the target is an existing file.
+    """
+    if target is None or not os.fspath(target).strip():
+        raise OutputRefused("the output folder is an empty path; name a folder (e.g. --out group-LA-31)")
+    path = Path(os.fspath(target)).expanduser().resolve()
+    root = project_root()
+    if root is not None and path.exists() and _is_or_inside(root, path):
+        how = "is" if _same(path, root) else "holds"
+        raise OutputRefused(f"refusing to write into {target}: it {how} the project {root}; choose a new folder, e.g. {root / 'sheets'}")
+    for folder in protected_folders(protect):
+        if _is_or_inside(path, folder):
+            how = "is" if _same(path, folder) else "lies inside"
+            raise OutputRefused(f"refusing to write into {target}: it {how} {folder}, a folder of the project; choose a folder outside it")
+        if path.exists() and _is_or_inside(folder, path):
+            raise OutputRefused(f"refusing to write into {target}: it contains {folder}, a folder of the project; choose a new folder")
+    if path.exists() and not path.is_dir():
+        raise NotADirectoryError(f"output {target} exists and is not a folder")
+    return path
+
+
+# --------------------------------------------------------------------- the manifest
+
+
+def _read_manifest(folder: Path) -> dict[str, dict] | None:
+    """The files a manifest lists (relative POSIX path → size and SHA-256), or None without a manifest."""
+    path = folder / MANIFEST
+    if not path.is_file():
+        return None
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        files = data["files"]
+        if data.get("format") != _FORMAT or not isinstance(files, dict):
+            raise ValueError("unknown format")
+        for rel, meta in files.items():
+            _check_relative(rel)
+            if not (isinstance(meta, dict) and isinstance(meta.get("sha256"), str) and isinstance(meta.get("bytes"), int)):
+                raise ValueError(f"bad entry {rel!r}")
+    except (ValueError, KeyError, TypeError, OSError) as exc:
+        raise OutputRefused(f"{path} is damaged ({' '.join(str(exc).split())}); gyrolab cannot tell its files from yours: choose a new folder") from None
+    return files
+
+
+def _check_relative(rel: str) -> str:
+    parts = PurePosixPath(rel).parts
+    if (not isinstance(rel, str) or not parts or rel.startswith("/") or "\\" in rel or ":" in parts[0]
+            or any(p in ("", ".", "..") for p in parts) or rel == MANIFEST or parts[0].startswith((_STAGING, _BACKUP))):
+        raise ValueError(f"not a file name inside the folder: {rel!r}")
+    return rel
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _enclosing_output(path: Path) -> Path | None:
+    """The nearest folder above ``path`` that carries a manifest (``path`` is then a part of that output)."""
+    return next((p for p in path.parents if (p / MANIFEST).is_file()), None)
+
+
+# --------------------------------------------------------------------- writing
+
+
+class _Writer:
+    """A file being written into the staging folder: text encoded as asked, bytes counted and hashed."""
+
+    def __init__(self, path: str, encoding: str, done):
+        self._file = open(path, "xb")
+        self._encoder = codecs.getincrementalencoder(encoding)()
+        self._hash = hashlib.sha256()
+        self._bytes = 0
+        self._done = done
+
+    def write(self, text: str) -> None:
+        self._put(self._encoder.encode(text))
+
+    def _put(self, data: bytes) -> None:
+        self._hash.update(data)
+        self._bytes += len(data)
+        self._file.write(data)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, value, traceback):
+        try:
+            if kind is None:
+                self._put(self._encoder.encode("", final=True))
+        finally:
+            self._file.close()
+        if kind is None:
+            self._done({"bytes": self._bytes, "sha256": self._hash.hexdigest()})
+
+
+class OutputFolder:
+    """The files of one run, written into a staging folder and swapped into the target by :meth:`commit`.
+
+    Use :func:`output_folder`, which commits on success and discards on any error.
+    """
+
+    def __init__(self, target, *, overwrite: bool = False, protect=(), what: str = "gyrolab"):
+        self.target = check_target(target, protect)
+        self.what = what
+        self._old = self._previous(target, overwrite)
+        self._files: dict[str, dict] = {}
+        self._dirs: set[str] = set()
+        self._made_parents: list[Path] = []
+        if self._old is None:
+            self._made_parents = [p for p in reversed(self.target.parents) if not p.exists()]
+            where, prefix = self.target.parent, f".{self.target.name}{_STAGING}"
+        else:
+            where, prefix = self.target, _STAGING
+        try:
+            where.mkdir(parents=True, exist_ok=True)
+            self.staging = self._new_folder(where, prefix)
+        except BaseException:
+            self._remove_made_parents()
+            raise
+
+    def _previous(self, target, overwrite: bool) -> dict[str, dict] | None:
+        """None for a new target, {} for an empty folder, else the files its manifest lists."""
+        if not self.target.exists():
+            return None
+        files = _read_manifest(self.target)
+        with os.scandir(self.target) as entries:
+            empty = not any(entries)
+        if files is None and not empty:
+            outer = _enclosing_output(self.target)
+            hint = f"it is a part of the output {outer}: overwrite that folder" if outer else "choose a new folder, or empty this one"
+            raise OutputRefused(f"output folder {target} holds files gyrolab did not write (it has no {MANIFEST}); {hint}")
+        if not overwrite:
+            raise FileExistsError(f"output folder {target} already exists; choose another or overwrite it (--overwrite)")
+        files = files or {}
+        self._check_unchanged(files, deep=False)
+        return files
+
+    @staticmethod
+    def _new_folder(where: Path, prefix: str) -> Path:
+        for _ in range(100):
+            path = where / f"{prefix}{secrets.token_hex(4)}"
+            try:
+                path.mkdir()
+                return path
+            except FileExistsError:
+                continue
+        raise FileExistsError(f"cannot create a staging folder in {where}")
+
+    # ------------------------------------------------------------ writing
+
+    def open(self, rel: str, encoding: str = "utf-8") -> _Writer:
+        """A new file ``rel`` (a POSIX path inside the target) to write text into; use it in a ``with`` block."""
+        _check_relative(rel)
+        if rel in self._files:
+            raise ValueError(f"{rel} is written twice")
+        self._files[rel] = {}
+        path = os.path.join(self.staging, rel)
+        parent = os.path.dirname(path)
+        if parent not in self._dirs:
+            os.makedirs(parent, exist_ok=True)
+            self._dirs.add(parent)
+        return _Writer(path, encoding, lambda meta: self._files.__setitem__(rel, meta))
+
+    def write(self, rel: str, text, encoding: str = "utf-8") -> Path:
+        """Write ``text`` (a string, or an iterable of strings written one after another) into ``rel``."""
+        with self.open(rel, encoding) as f:
+            for piece in [text] if isinstance(text, str) else text:
+                f.write(piece)
+        return self.target / rel
+
+    @property
+    def written(self) -> list[Path]:
+        """The files of this run, where they are once committed."""
+        return [self.target / rel for rel in self._files]
+
+    # ------------------------------------------------------------ checks
+
+    def _check_unchanged(self, files: dict[str, dict], deep: bool) -> None:
+        """Every listed file still there is the one gyrolab wrote (by size; with ``deep``, by SHA-256 too), a plain
+        file in a folder of the target (not reached through a symbolic link)."""
+        top = os.path.join(os.path.realpath(self.target), "")
+        inside: dict[str, bool] = {}
+        for rel, meta in files.items():
+            path = os.path.join(self.target, rel)
+            try:
+                st = os.lstat(path)
+            except (FileNotFoundError, NotADirectoryError):
+                continue
+            parent = os.path.dirname(path)
+            if parent not in inside:
+                inside[parent] = os.path.join(os.path.realpath(parent), "").startswith(top)
+            if not stat.S_ISREG(st.st_mode) or not inside[parent]:
+                raise OutputRefused(f"{path} is no longer the file gyrolab wrote; move it away and run again")
+            if st.st_size != meta["bytes"] or (deep and _sha256(path) != meta["sha256"]):
+                raise OutputRefused(f"{path} was changed after gyrolab wrote it; to keep your changes, move it away (or delete it) and run again")
+
+    def _check_room(self, old: dict[str, dict]) -> None:
+        """No new file (or its folder) would replace anything the old manifest does not list."""
+        folders_seen: set[str] = set()
+        for rel in self._files:
+            parts = PurePosixPath(rel).parts
+            for k in range(1, len(parts) + 1):
+                sub = "/".join(parts[:k])
+                if sub in folders_seen:
+                    continue
+                path = self.target / sub
+                if not os.path.lexists(path) or sub in old:
+                    continue
+                if k < len(parts) and path.is_dir() and not path.is_symlink():
+                    folders_seen.add(sub)
+                    continue
+                raise OutputRefused(f"{path} is in the way: gyrolab did not write it; move it away and run again")
+
+    # ------------------------------------------------------------ the swap
+
+    def commit(self) -> list[Path]:
+        """Swap the staging folder in (see the module docstring); on any failure the target is as it was."""
+        if any(not meta for meta in self._files.values()):
+            raise RuntimeError("a file is still being written")
+        manifest = {
+            "written_by": "gyrolab", "format": _FORMAT, "what": self.what,
+            "note": "The files gyrolab wrote here. --overwrite replaces only these, only if unchanged, and keeps every other file.",
+            "files": self._files,
+        }
+        try:
+            (self.staging / MANIFEST).write_text(json.dumps(manifest, ensure_ascii=False, indent=1) + "\n", encoding="utf-8")
+            if self._old is None:
+                os.rename(self.staging, self.target)
+            else:
+                self._swap(self._old)
+        except BaseException:
+            self.discard()
+            raise
+        return self.written
+
+    def _swap(self, old: dict[str, dict]) -> None:
+        self._check_unchanged(old, deep=True)
+        self._check_room(old)
+        target, staging = str(self.target), str(self.staging)
+        backup = str(self._new_folder(self.target, _BACKUP))
+        present = [rel for rel in old if os.path.lexists(os.path.join(target, rel))]
+        if os.path.exists(os.path.join(target, MANIFEST)):
+            present.append(MANIFEST)
+        moves: list[tuple[str, str]] = []
+        made: list[str] = []
+        known: set[str] = set()
+
+        def move(src: str, dst: str) -> None:
+            parent = os.path.dirname(dst)
+            if parent not in known:
+                missing, p = [], parent
+                while not os.path.exists(p):
+                    missing.append(p)
+                    p = os.path.dirname(p)
+                os.makedirs(parent, exist_ok=True)
+                made.extend(reversed(missing))
+                known.add(parent)
+            os.replace(src, dst)
+            moves.append((src, dst))
+
+        try:
+            for rel in present:
+                move(os.path.join(target, rel), os.path.join(backup, rel))
+            for rel in [*self._files, MANIFEST]:
+                move(os.path.join(staging, rel), os.path.join(target, rel))
+        except BaseException as exc:
+            failed = []
+            for src, dst in reversed(moves):
+                try:
+                    os.replace(dst, src)
+                except OSError:
+                    failed.append(src)
+            for d in reversed(made):
+                if not d.startswith(backup):
+                    _rmdir_quietly(d)
+            if failed:
+                raise OSError(f"the swap into {target} failed ({exc}) and could not be fully undone: "
+                              f"the previous files are in {backup}") from exc
+            shutil.rmtree(backup, ignore_errors=True)
+            raise
+        emptied = set()  # the folders of the old files (and theirs): removed if nothing is left in them
+        for rel in old:
+            d = os.path.dirname(rel)
+            while d:
+                emptied.add(os.path.join(target, d))
+                d = os.path.dirname(d)
+        for d in sorted(emptied, key=len, reverse=True):
+            _rmdir_quietly(d)
+        shutil.rmtree(backup, ignore_errors=True)
+        shutil.rmtree(staging, ignore_errors=True)
+
+    def discard(self) -> None:
+        """Remove the staging folder (and any parent folder this run created); the target is untouched."""
+        shutil.rmtree(self.staging, ignore_errors=True)
+        self._remove_made_parents()
+
+    def _remove_made_parents(self) -> None:
+        for p in reversed(self._made_parents):
+            _rmdir_quietly(p)
+
+
+def _rmdir_quietly(path) -> None:
+    try:
+        os.rmdir(path)
+    except OSError:
+        pass
+
+
+@contextmanager
+def output_folder(target, *, overwrite: bool = False, protect=(), what: str = "gyrolab"):
+    """An :class:`OutputFolder` for ``target``: committed when the block ends, discarded if it raises.
+
+    Parameters
+    ----------
+    target : str or Path
+        The output folder.
+    overwrite : bool
+        Allow replacing an earlier output of gyrolab (one with a manifest) or an empty folder.
+    protect : iterable of Path
+        More folders to refuse, besides :func:`protected_folders` (e.g. the notebooks' source).
+    what : str
+        Named in the manifest (``"assign"``).
+
+    Raises
+    ------
+    OutputRefused, FileExistsError, NotADirectoryError
+        Before anything is written: see :func:`check_target`; an existing folder without ``overwrite``;
+        an existing folder gyrolab did not write.  At the end: a listed file changed since, or a file in the way.
+    """
+    folder = OutputFolder(target, overwrite=overwrite, protect=protect, what=what)
+    try:
+        yield folder
+    except BaseException:
+        folder.discard()
+        raise
+    folder.commit()

@@ -1,0 +1,319 @@
+"""The students' sheets: one template, rendered to Markdown and to HTML.
+
+A sheet says, for one student: who it is for, and for each task its number and title,
+the student's variant, the given data and what to find — never an answer.  What it says
+is written once, as blocks (a heading, a paragraph, a list) of spans (:func:`_header` and
+:func:`_section` below); :func:`render_markdown` and :func:`render_html` render any blocks, so the two
+formats cannot drift apart.  In Markdown the formulas are LaTeX (``$R = 0.05\\ \\text{м}$``),
+in HTML plain text with the book's digits and Ukrainian units (``R = 0.05000 м``).
+A student's name is text from the teacher's list: it is escaped in both formats.
+
+A task's section is the same for every student with that variant, so :class:`Sheets`
+renders it once per (task, variant): a group of 10,000 costs a few dozen sections and
+one header per student.
+
+Examples
+--------
+>>> from gyrolab.teach.assign import assign_variants
+>>> from gyrolab.teach.group import parse_group
+>>> a = assign_variants(parse_group("id\\nKV-01\\n"), ["1.3"], seed=1)
+>>> print(Sheets(a).markdown(0))  # doctest: +ELLIPSIS
+# Індивідуальне завдання
+<BLANKLINE>
+**Студент:** KV-01  
+Практикум «Основи теорії чутливих елементів систем орієнтації»
+<BLANKLINE>
+## Задача 1.3. Суцільна куля котиться площиною
+<BLANKLINE>
+**Варіант:** суцільна куля
+<BLANKLINE>
+**Дано:**
+<BLANKLINE>
+- радіус кулі (колеса): $R = 0.05000\\ \\text{м}$
+...
+**Знайти:** повний кінетичний момент відносно центру мас, кг·м²·с⁻¹; кінетична енергія, Дж.
+>>> print(Sheets(a).html_section(0).splitlines()[2])
+<p><b>Студент:</b> KV-01<br>Практикум «Основи теорії чутливих елементів систем орієнтації»</p>
+"""
+from __future__ import annotations
+
+import html as _html
+import re
+from dataclasses import dataclass
+
+import sympy as sp
+
+from gyrolab.core.formula import number_latex
+from gyrolab.core.task import Given, Task
+from gyrolab.core.units import superscript, unit_text
+from gyrolab.present.views import printed_unit_text
+from gyrolab.teach.answers import Answer
+from gyrolab.teach.assign import Assignment, Solved
+
+__all__ = [
+    "COURSE_UK",
+    "Sheets",
+    "sheet_markdown",
+    "sheet_html",
+    "html_page",
+    "markdown_escape",
+    "plain_caption",
+    "given_text",
+    "variant_label",
+    "html_page_halves",
+    "render_markdown",
+    "render_html",
+]
+
+COURSE_UK = "Основи теорії чутливих елементів систем орієнтації"
+
+
+# --------------------------------------------------------------------- spans and blocks
+
+
+@dataclass(frozen=True)
+class Text:
+    """Our own words: as written in Markdown (they may hold inline ``$…$`` LaTeX), ``plain`` escaped in HTML."""
+
+    md: str
+    plain: str | None = None
+
+    def markdown(self) -> str:
+        return self.md
+
+    def html(self) -> str:
+        return _html.escape(self.md if self.plain is None else self.plain)
+
+
+@dataclass(frozen=True)
+class Name:
+    """Text from the teacher's list (a student's name or ID): escaped in both formats."""
+
+    text: str
+
+    def markdown(self) -> str:
+        return markdown_escape(self.text)
+
+    def html(self) -> str:
+        return _html.escape(self.text)
+
+
+@dataclass(frozen=True)
+class Bold:
+    text: str
+
+    def markdown(self) -> str:
+        return f"**{self.text}**"
+
+    def html(self) -> str:
+        return f"<b>{_html.escape(self.text)}</b>"
+
+
+@dataclass(frozen=True)
+class Break:
+    """A line break inside a paragraph."""
+
+    def markdown(self) -> str:
+        return "  \n"
+
+    def html(self) -> str:
+        return "<br>"
+
+
+# A block: ("h1" | "h2" | "p", spans) or ("ul", [spans, ...]).
+
+
+def render_markdown(blocks) -> str:
+    """Blocks as Markdown: each block a paragraph, a list item per line."""
+    out = []
+    for kind, content in blocks:
+        if kind == "ul":
+            out.append("\n".join("- " + "".join(s.markdown() for s in item) for item in content))
+        else:
+            prefix = {"h1": "# ", "h2": "## ", "p": ""}[kind]
+            out.append(prefix + "".join(s.markdown() for s in content))
+    return "\n\n".join(out)
+
+
+def render_html(blocks) -> str:
+    """Blocks as HTML elements, one per line."""
+    out = []
+    for kind, content in blocks:
+        if kind == "ul":
+            out.append("<ul>" + "".join("<li>" + "".join(s.html() for s in item) + "</li>" for item in content) + "</ul>")
+        else:
+            out.append(f"<{kind}>" + "".join(s.html() for s in content) + f"</{kind}>")
+    return "\n".join(out)
+
+
+_MD_SPECIAL = re.compile(r"([\\`*_\[\]<>$|~&#])")
+
+
+def markdown_escape(text: str) -> str:
+    r"""``text`` with Markdown's (and Jupyter's ``$``) special characters backslash-escaped.
+
+    >>> markdown_escape("<b>*Ann*</b> $x$")
+    '\\<b\\>\\*Ann\\*\\</b\\> \\$x\\$'
+    """
+    return _MD_SPECIAL.sub(r"\\\1", text)
+
+
+# --------------------------------------------------------------------- the sheet's words
+
+
+def variant_label(task: Task, variant: str) -> str:
+    return task.variant_labels.get(variant, variant)
+
+
+_PRETTY = {"varphi": "φ", "vartheta": "ϑ"}
+
+
+def plain_caption(text: str) -> str:
+    r"""Inline LaTeX of a caption as plain text: ``$J_C = \kappa m R^2$`` → ``J_C = κ m R^2``.
+
+    >>> plain_caption("частка в $J_C = \\kappa m R^2$, $r_{in} = kR$")
+    'частка в J_C = κ m R^2, r_in = kR'
+    """
+    def plain(m):
+        body = m.group(1).replace("\\cdot", "·")
+        body = re.sub(r"\\([A-Za-z]+)\s*", lambda c: _PRETTY.get(c.group(1)) or sp.pretty(sp.Symbol(c.group(1))) + " ", body)
+        return re.sub(r"[{}]", "", body).replace("  ", " ")
+
+    return re.sub(r"\$([^$]*)\$", plain, text)
+
+
+def given_text(g: Given) -> str:
+    """A given datum as plain text, with the book's digits and Ukrainian units: ``ρ = 769 кг·м⁻³``.
+
+    >>> from gyrolab.core.units import Q_
+    >>> given_text(Given("gamma", "гравітаційна стала", Q_(6.6738e-11, "m^3/(kg*s^2)")))
+    'γ = 6.674·10⁻¹¹ м³·кг⁻¹·с⁻²'
+    """
+    q = g.value.to(g.display_unit) if g.display_unit else g.value
+    number = re.sub(r" \\cdot 10\^\{(-?\d+)\}", lambda m: "·10" + superscript(m.group(1)), number_latex(float(q.magnitude)))
+    symbol = _PRETTY.get(g.symbol) or sp.pretty(sp.Symbol(g.symbol), use_unicode=True)
+    unit = unit_text(q.units)
+    return f"{symbol} = {number} {unit}".rstrip()
+
+
+def _to_find(task: Task, answers: list[Answer]) -> str:
+    """What a sheet names under «Знайти»: the numbers, and the words the book prints, with the task's own unit
+    (``Дж``, not the printed column's ``10²⁹ кг·м²·с⁻²``)."""
+    items = [
+        (plain_caption(a.label_uk), printed_unit_text(task.quantity(a.name).unit) if a.kind == "number" else "")
+        for a in answers
+        if a.kind == "number" or (a.kind == "text" and a.printed is not None)
+    ]
+    return "; ".join(caption + (f", {unit}" if unit else "") for caption, unit in items)
+
+
+# --------------------------------------------------------------------- the template
+
+
+def _header(label: str) -> list:
+    return [
+        ("h1", [Text("Індивідуальне завдання")]),
+        ("p", [Bold("Студент:"), Text(" "), Name(label), Break(), Text(f"Практикум «{COURSE_UK}»")]),
+    ]
+
+
+def _section(task: Task, variant: str, solved: Solved) -> list:
+    solution, answers = solved(task, variant)
+    blocks = [
+        ("h2", [Text(f"Задача {task.id}. {task.title_uk}")]),
+        ("p", [Bold("Варіант:"), Text(" " + variant_label(task, variant))]),
+    ]
+    if solution.given:
+        blocks.append(("p", [Bold("Дано:")]))
+        blocks.append(("ul", [
+            [Text(g.description_uk, plain_caption(g.description_uk)), Text(": "), Text(f"${g.latex()}$", given_text(g))]
+            for g in solution.given
+        ]))
+    else:
+        blocks.append(("p", [Bold("Дано:"), Text(" умова й таблиця варіантів задачі в практикумі.")]))
+    find = _to_find(task, answers)
+    if find:
+        blocks.append(("p", [Bold("Знайти:"), Text(f" {find}.")]))
+    return blocks
+
+
+class Sheets:
+    """The sheets of an assignment; each task's section is rendered once per variant and format.
+
+    Parameters
+    ----------
+    assignment : Assignment
+    solved : Solved, optional
+        Shared with the answer key, so that each variant is solved once for both.
+    """
+
+    def __init__(self, assignment: Assignment, solved: Solved | None = None):
+        self.assignment = assignment
+        self.solved = solved or Solved()
+        self._sections: dict[tuple[str, str], tuple[str, str]] = {}
+
+    def _rendered(self, task: Task, variant: str) -> tuple[str, str]:
+        key = (task.id, variant)
+        if key not in self._sections:
+            blocks = _section(task, variant, self.solved)
+            self._sections[key] = (render_markdown(blocks), render_html(blocks))
+        return self._sections[key]
+
+    def markdown(self, student: int) -> str:
+        """The sheet of student number ``student`` (0-based) in Markdown, formulas in LaTeX."""
+        parts = [render_markdown(_header(self.assignment.students[student].label))]
+        parts += [self._rendered(task, variant)[0] for task, variant in self.assignment.pairs(student)]
+        return "\n\n".join(parts) + "\n"
+
+    def html_section(self, student: int) -> str:
+        """The sheet as an HTML ``<section>`` (a printed page of :meth:`all_html`)."""
+        parts = ['<section class="sheet">', render_html(_header(self.assignment.students[student].label))]
+        parts += [self._rendered(task, variant)[1] for task, variant in self.assignment.pairs(student)]
+        parts.append("</section>")
+        return "\n".join(parts)
+
+    def html(self, student: int, section: str | None = None) -> str:
+        """The sheet as a standalone HTML page (around ``section``, if :meth:`html_section` is at hand)."""
+        section = self.html_section(student) if section is None else section
+        return html_page(f"Завдання: {self.assignment.students[student].label}", section)
+
+
+def sheet_markdown(assignment: Assignment, student: int, solved: Solved | None = None) -> str:
+    """The sheet of student number ``student`` (0-based) in Markdown (see :class:`Sheets`)."""
+    return Sheets(assignment, solved).markdown(student)
+
+
+def sheet_html(assignment: Assignment, student: int, solved: Solved | None = None) -> str:
+    """The sheet of student number ``student`` (0-based) as a standalone HTML page (plain-text formulas)."""
+    return Sheets(assignment, solved).html(student)
+
+
+# --------------------------------------------------------------------- the page
+
+_CSS = """
+body { font-family: "DejaVu Sans", Arial, sans-serif; max-width: 52em; margin: 2em auto; line-height: 1.4; }
+h1 { font-size: 1.4em; } h2 { font-size: 1.15em; margin-top: 1.4em; }
+table { border-collapse: collapse; } td, th { border: 1px solid #999; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }
+.sheet { page-break-after: always; } .sheet:last-child { page-break-after: auto; }
+.erratum { color: #a00; } code { white-space: pre-wrap; }
+"""
+
+
+def html_page(title: str, body: str = "") -> str:
+    """A standalone HTML page (UTF-8, Ukrainian) around ``body``, with the sheets' and the key's style."""
+    return (
+        '<!DOCTYPE html>\n<html lang="uk">\n<head>\n<meta charset="utf-8">\n'
+        f"<title>{_html.escape(title)}</title>\n<style>{_CSS}</style>\n</head>\n<body>\n{body}\n</body>\n</html>\n"
+    )
+
+
+def html_page_halves(title: str) -> tuple[str, str]:
+    """The page before and after its body, for a page written piece by piece.
+
+    >>> head, tail = html_page_halves("T")
+    >>> head + "<p>x</p>" + tail == html_page("T", "<p>x</p>")
+    True
+    """
+    page = html_page(title, "\0")
+    head, tail = page.split("\0")
+    return head, tail
