@@ -18,8 +18,7 @@ from gyrolab import all_tasks, get_task
 from gyrolab.core.check import compare_solution
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in
-from gyrolab.teach import group as group_module
-from gyrolab.teach.assign import Solved, assign_variants, variant_column
+from gyrolab.teach.assign import assign_variants, variant_column
 from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
 from gyrolab.teach.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
 from gyrolab.teach.key import key_rows, spreadsheet_value

@@ -392,3 +392,11 @@ def test_units_of_the_kinds_are_pint_units():
         ureg.Quantity(1, unit)
         assert rule is None or rule in DOMAIN_RULES
         assert what.startswith(("a ", "an ", "the "))
+
+
+def test_a_domain_expression_that_overflows_is_a_value_error():
+    """Found by the property test above: (4.14)'s domain ω_g² + ε_k² overflowed in pint before any check."""
+    from gyrolab.course.chapter4 import formulas as S
+
+    with pytest.raises(ValueError, match=r"formula alpha_dot\^o \(4.14\): omega_g\*\*2 \+ varepsilon_k\*\*2 cannot be evaluated"):
+        S.turn_drift.evaluate(omega_g=Q_(1e200, "rad/s"), varepsilon_k=Q_(1, "rad/s"), Phi_0=Q_(0.1, "rad"))

@@ -1,4 +1,5 @@
-"""The students' self-check (gyrolab.teach.selfcheck): numbers with units, words, symbolic expressions, the widget."""
+"""The students' self-check: numbers with units, words, symbolic expressions (gyrolab.teach.answer_check), the widget
+(gyrolab.teach.selfcheck).  Hostile input (too long, too large, too costly) is in test_selfcheck_hostile.py."""
 import pytest
 import sympy as sp
 from hypothesis import assume, given, settings
@@ -7,16 +8,16 @@ from hypothesis import strategies as st
 from gyrolab import all_tasks, get_task
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in, ureg
-from gyrolab.teach.answers import plain_symbols
-from gyrolab.teach.selfcheck import (
+from gyrolab.teach.answer_check import (
     AnswerFormatError,
-    SelfCheck,
     check_answer,
     checkable_answers,
     find_answer,
     parse_student_expression,
     parse_student_number,
 )
+from gyrolab.teach.answers import plain_symbols
+from gyrolab.teach.selfcheck import SelfCheck
 
 
 def status(*args):
@@ -241,15 +242,103 @@ def test_opposite_sign_is_named():
     assert "знак" in check_answer("2.1", "1", "dcm[1,2]", "sin(beta)").message
 
 
-def test_no_name_outside_the_vocabulary_reaches_eval(monkeypatch):
-    """Unknown names are refused before sympy sees the text; the message lists the task's symbols."""
-    import gyrolab.teach.selfcheck as sc
+def test_no_name_outside_the_vocabulary_reaches_the_parser(monkeypatch):
+    """Unknown names are refused before anything is built from the text; the message lists the task's symbols."""
+    import gyrolab.teach.typed_expressions as te
 
     calls = []
-    monkeypatch.setattr(sc, "parse_expr", lambda *a, **k: calls.append(a) or sp.Integer(0))
+    monkeypatch.setattr(te, "_ExpressionParser", lambda *a, **k: calls.append(a))
     with pytest.raises(AnswerFormatError, match="невідоме ім'я «os»; у цій задачі є: alpha, beta, gamma"):
         parse_student_expression("os", sp.symbols("alpha beta gamma"))
     assert calls == []
+
+
+def test_the_selfcheck_module_still_offers_what_notebooks_import():
+    """The student edition writes ``from gyrolab.teach.selfcheck import self_check``; check_answer is there too."""
+    import gyrolab.teach.answer_check as ac
+    import gyrolab.teach.selfcheck as sc
+
+    assert sc.check_answer is ac.check_answer and sc.checkable_answers is ac.checkable_answers
+    assert callable(sc.self_check) and sc.SelfCheck is SelfCheck
+
+
+def test_the_answer_module_does_not_need_ipywidgets():
+    """Reading and judging a typed answer works without a widget library (a script, a grader)."""
+    import pathlib
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; sys.modules['ipywidgets'] = None\n"
+        "from gyrolab.teach.answer_check import check_answer\n"
+        "assert check_answer('2.12', '1', 'f', '833 Гц').ok\n"
+        "assert 'ipywidgets' not in [m for m in sys.modules if sys.modules[m] is not None]\n"
+    )
+    root = pathlib.Path(__file__).resolve().parent.parent
+    proc = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, check=False)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+
+
+def _read_as_sympy_did(text, symbols):
+    """What the self-check read before it had a parser of its own: sympy's parse_expr with implicit multiplication."""
+    from sympy.parsing.sympy_parser import (
+        convert_xor,
+        implicit_multiplication,
+        parse_expr,
+        standard_transformations,
+    )
+
+    from gyrolab.teach import typed_expressions as te
+    from gyrolab.teach.typed_numbers import tokens_of
+
+    vocabulary = te._vocabulary(symbols)
+    source = te._spell_out(text).strip()
+    te._check_tokens(tokens_of(source), vocabulary)
+    glob = {"__builtins__": {}, "Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol}
+    transformations = standard_transformations + (implicit_multiplication, convert_xor)
+    return sp.nsimplify(parse_expr(source, local_dict=dict(vocabulary), global_dict=glob, transformations=transformations), rational=True)
+
+
+def _small_expressions():
+    # sympy's parser is unbounded: no towers here, and exponents up to 3 (nested powers of numbers stay small).
+    # No decimals: sympy evaluated sin(0.5) or 2**0.5 in floating point (and nsimplify guessed a fraction); we are exact.
+    leaves = st.sampled_from(["alpha", "β", "gamma", "2", "3", "12", "pi", "(β)", "1/2"])
+    exponents = st.sampled_from(["2", "3", "-1", "(1/2)", "(-2)", "+2", "(2/3)"])
+
+    def extend(inner):
+        return st.one_of(
+            st.tuples(inner, st.sampled_from(["+", "-", "*", "/", " ", "", "·"]), inner).map("".join),
+            st.tuples(st.sampled_from(["-", "+", "--"]), inner).map("".join),
+            st.tuples(inner, st.sampled_from(["^", "**"]), exponents).map(lambda t: f"({t[0]}){t[1]}{t[2]}"),
+            st.tuples(st.sampled_from(["sin", "cos", "tan", "tg", "ctg", "sqrt", "exp", "ln", ""]), inner).map(lambda t: f"{t[0]}({t[1]})"),
+        )
+
+    return st.recursive(leaves, extend, max_leaves=7)
+
+
+@settings(max_examples=150, deadline=None)
+@given(text=_small_expressions())
+def test_the_parser_reads_what_sympy_read(text):
+    """The bounded parser has sympy's precedence and implicit multiplication: same expression, or both refuse.
+
+    Differences by design: a division by zero is refused (sympy gave zoo), and what is beyond the limits."""
+    from gyrolab.teach.answer_check import AnswerLimitError
+
+    symbols = sp.symbols("alpha beta gamma")
+    try:
+        before = _read_as_sympy_did(text, symbols)
+    except Exception:  # sympy's parser refused it: unreadable then
+        before = None
+    try:
+        now = parse_student_expression(text, symbols)
+    except AnswerLimitError:
+        return
+    except AnswerFormatError:
+        now = None
+    if before is None or not isinstance(before, sp.Expr) or before.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+        assert now is None, (text, before, now)
+    else:
+        assert now is not None and (now == before or sp.simplify(now - before) == 0), (text, before, now)
 
 
 SYMBOLIC = [

@@ -365,8 +365,11 @@ class Formula:
                 q = values[name]
             else:
                 needed, numeric = compute
-                with np.errstate(all="ignore"):
-                    q = numeric(*(values[n] for n in needed))
+                try:
+                    with np.errstate(all="ignore"):
+                        q = numeric(*(values[n] for n in needed))
+                except (ZeroDivisionError, OverflowError) as exc:  # pint's power of a float overflows in Python
+                    raise ValueError(f"{self._label()}: {name} cannot be evaluated at {self._values_text(values)} ({exc})") from exc
                 if not isinstance(q, pint.Quantity):
                     q = ureg.Quantity(q, "dimensionless")
             if not all_finite(q) or not test(q):

@@ -7,7 +7,10 @@
 * :mod:`.key` — the teacher's answer key and the variant table (CSV safe for spreadsheets, HTML);
 * :mod:`.assignment_folder` — what ``assign`` writes: ``для_студентів/`` and ``для_викладача/``;
 * :mod:`.output` — safe output folders: project folders refused, a manifest, written aside and swapped in;
-* :mod:`.selfcheck` — a typed answer judged (number with unit, word, or expression) and its widget;
+* :mod:`.typed_numbers`, :mod:`.typed_expressions` — what a student types read with bounded cost: a number with its
+  unit, a symbolic expression (every size and cost limited before sympy or pint evaluates anything);
+* :mod:`.answer_check` — a typed answer judged against ours (right, imprecise, wrong unit, the book's erratum …);
+* :mod:`.selfcheck` — the self-check widget;
 * :mod:`.student_edition` — the chapter notebooks without solutions, with self-checks, and the leak guard;
 * :mod:`.cli` — ``python -m gyrolab``.
 

@@ -1,0 +1,377 @@
+"""A typed answer judged: is what the student typed right?
+
+:func:`check_answer` reads what a student typed for one answer of one variant
+(the names are those of :func:`gyrolab.teach.answers.solution_answers`) and judges it:
+
+* **a number with its unit** — ``"0,196 1/с"``, ``"833 Гц"``, ``"4.2 кН"``,
+  ``"7,29·10^-5 Н·м"`` (read by :mod:`gyrolab.teach.typed_numbers`).  The value is converted
+  to the unit of the book's answer, so a right value in another unit is right; a unit of
+  another dimension is wrong.  Where the book prints the answer, the value must round to
+  ours at the book's printed precision (to the last printed digit); otherwise it must agree
+  with ours to ``significant`` significant digits (3 by default).  A value given with fewer
+  digits than that is "almost": right as far as it goes, but too coarse.  Where the book's
+  printed answer is an erratum, ours is the standard, and a student who reproduces the
+  book's number is told so.
+* **a word** (a direction printed as «Гориз.») — compared with the printed word,
+  abbreviations allowed.
+* **a symbolic expression** (an element of a DCM, a component of an angular velocity, tasks
+  2.1–2.7) — read from a fixed dictionary of the task's symbols and a few functions and
+  compared with ours by proving the difference identically zero, never by comparing strings
+  (:mod:`gyrolab.teach.typed_expressions`).
+
+Whatever is typed, the verdict comes within a fraction of a second: the readers bound the
+size and the cost of what they read (the limits are in their docstrings), and what is out of
+proportion is ``unreadable``, with a Ukrainian message that names the value and the limit.
+The readers and their errors are re-exported here.
+
+Examples
+--------
+>>> check_answer("2.12", "1", "f", "833 Гц").ok
+True
+>>> print(check_answer("2.12", "1", "f", "0,833 кГц").message)
+Правильно (з точністю відповіді книги: до 1 Гц).
+>>> r = check_answer("2.12", "1", "f", "833 м")
+>>> r.status, r.ok
+('wrong_unit', False)
+>>> check_answer("2.1", "1", "dcm[1,2]", "-sin(β)").ok
+True
+>>> check_answer("2.1", "1", "dcm[1,2]", "sin(beta)").status
+'wrong'
+>>> print(check_answer("2.1", "1", "dcm[1,2]", "10^10^10").message)
+Не вдалося прочитати вираз: степінь у показнику степеня не дозволено: «10^10^10» (показник — число, наприклад «cos(β)^2»).
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+import pint
+
+from gyrolab.core.printed import PrintedNumber, PrintedText
+from gyrolab.core.task import Task
+from gyrolab.core.units import magnitude_in, unit_text
+from gyrolab.course.registry import get_task
+from gyrolab.teach.answers import Answer, format_significant, solution_answers
+from gyrolab.teach.typed_expressions import (
+    compare_expressions,
+    parse_student_expression,
+)
+from gyrolab.teach.typed_numbers import (
+    MAX_ANSWER_LENGTH,
+    MAX_DECIMAL_EXPONENT,
+    AnswerFormatError,
+    AnswerLimitError,
+    parse_student_number,
+    parse_student_unit,
+    too_long,
+    unit_quantity,
+)
+
+__all__ = [
+    "CheckResult",
+    "check_answer",
+    "checkable_answers",
+    "find_answer",
+    "DEFAULT_SIGNIFICANT",
+    # the readers, re-exported
+    "AnswerFormatError",
+    "AnswerLimitError",
+    "parse_student_number",
+    "parse_student_unit",
+    "parse_student_expression",
+]
+
+#: Significant digits a value must have where the book prints no answer.
+DEFAULT_SIGNIFICANT = 3
+#: The most significant digits a check may require (a double carries 15–17).
+MAX_SIGNIFICANT = 15
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """The verdict on one typed answer.
+
+    Attributes
+    ----------
+    ok : bool
+        True only when the answer is right.
+    status : str
+        ``right``, ``imprecise`` (right as far as it goes, too few digits), ``wrong``,
+        ``book_erratum`` (the book's wrong printed value), ``wrong_unit``, ``no_unit``
+        or ``unreadable``.
+    message : str
+        A Ukrainian sentence for the student.
+    """
+
+    ok: bool
+    status: str
+    message: str
+
+
+# --------------------------------------------------------------------- which answers
+
+
+def _task(task_or_id) -> Task:
+    return task_or_id if isinstance(task_or_id, Task) else get_task(task_or_id)
+
+
+def _checkable(answer: Answer) -> bool:
+    """Numbers and expressions always; a word only where the book prints it (free text cannot be judged)."""
+    return answer.kind != "text" or isinstance(answer.printed, PrintedText)
+
+
+def checkable_answers(task, variant) -> list[Answer]:
+    """The answers of one variant that the self-check can judge.
+
+    >>> [a.name for a in checkable_answers("2.10", "1")]
+    ['direction', 'M']
+    """
+    task = _task(task)
+    return [a for a in solution_answers(task, task.solve(variant)) if _checkable(a)]
+
+
+def find_answer(task, variant, quantity: str) -> Answer:
+    """The checkable answer ``quantity`` of one variant.
+
+    Raises
+    ------
+    ValueError
+        If there is no such answer, or it is a free-text answer the self-check cannot judge.
+
+    >>> find_answer("2.1", "1", "dcm[4,1]")
+    Traceback (most recent call last):
+    ...
+    ValueError: task 2.1 has no answer 'dcm[4,1]'; answers: dcm[1,1], dcm[1,2], dcm[1,3], dcm[2,1], dcm[2,2], dcm[2,3], dcm[3,1], dcm[3,2], dcm[3,3]
+    """
+    task = _task(task)
+    answers = solution_answers(task, task.solve(variant))
+    key = re.sub(r"\s+", "", str(quantity))  # «dcm[1, 2]» is dcm[1,2]
+    for a in answers:
+        if a.name == quantity or re.sub(r"\s+", "", a.name) == key:
+            if not _checkable(a):
+                raise ValueError(
+                    f"answer {a.name!r} of task {task.id} is free text; the self-check cannot judge it (compare with the worked solution)"
+                )
+            return a
+    names = ", ".join(a.name for a in answers if _checkable(a))
+    raise ValueError(f"task {task.id} has no answer {str(quantity)[:80]!r}; answers: {names}")
+
+
+# --------------------------------------------------------------------- numbers
+
+_ANGLES = {"radian", "degree", "arcminute", "arcsecond", "turn", "revolution", "revolutions_per_minute", "milliradian", "microradian"}
+
+
+def _angle_kind(q: pint.Quantity) -> str | None:
+    names = {str(n) for n in q.units._units}
+    if "hertz" in names:
+        return "frequency"
+    if names & _ANGLES:
+        return "angular"
+    return None
+
+
+def _reference(answer: Answer, ours: float, significant: int) -> PrintedNumber:
+    """Our value written at the precision it must be matched to."""
+    if isinstance(answer.printed, PrintedNumber):
+        return PrintedNumber.parse(answer.printed.format_like(ours))
+    return PrintedNumber.parse(format_significant(ours, significant))
+
+
+def _precision_text(answer: Answer, reference: PrintedNumber, significant: int) -> str:
+    if not isinstance(answer.printed, PrintedNumber):
+        return f"з точністю до {_digits(significant, genitive=True)}"
+    step = reference.ulp * unit_quantity(answer.unit)
+    unit = unit_text(step.units)
+    return f"з точністю відповіді книги: до {format_significant(float(step.magnitude), 1).replace('.', ',')} {unit}".rstrip()
+
+
+def _digits(n: int, genitive: bool = False) -> str:
+    """«3 значущі цифри», «5 значущих цифр»; after «до» (``genitive``): «1 значущої цифри», «3 значущих цифр».
+
+    >>> _digits(1), _digits(3), _digits(5), _digits(12), _digits(1, genitive=True), _digits(3, genitive=True)
+    ('1 значущу цифру', '3 значущі цифри', '5 значущих цифр', '12 значущих цифр', '1 значущої цифри', '3 значущих цифр')
+    """
+    one, few = n % 10 == 1 and n % 100 != 11, n % 10 in (2, 3, 4) and n % 100 not in (12, 13, 14)
+    if genitive:
+        return f"{n} значущої цифри" if one else f"{n} значущих цифр"
+    return f"{n} значущу цифру" if one else f"{n} значущі цифри" if few else f"{n} значущих цифр"
+
+
+def _hint(ratio: float) -> str:
+    """A hint from the ratio of the student's value to ours: a power of ten, 2π, a factor 2, the sign."""
+    if ratio == 0 or not math.isfinite(ratio):
+        return ""
+    if ratio < 0:
+        return " Перевірте знак."
+    log = math.log10(ratio)
+    if abs(log - round(log)) < 0.004 and round(log) != 0:
+        return f" Схоже на помилку в порядку величини (множник 10^{round(log)}): перевірте переведення одиниць."
+    for factor, what in ((2 * math.pi, "2π"), (2.0, "2")):
+        if abs(ratio / factor - 1) < 0.01 or abs(ratio * factor - 1) < 0.01:
+            return f" Схоже, загублено або зайвий множник {what}."
+    return ""
+
+
+def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
+    try:
+        student = parse_student_number(text)
+    except AnswerLimitError as exc:
+        return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {exc}.")
+    except AnswerFormatError as exc:
+        return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {exc}. Приклади: «0,196 1/с», «833 Гц», «4.2 кН».")
+    expected = unit_quantity(answer.unit)
+    want = answer.unit_text or "безрозмірна"
+    if not student.unit.is_compatible_with(expected):
+        if student.unit.dimensionless and not student.unit_typed:
+            return CheckResult(False, "no_unit", f"Вкажіть одиницю вимірювання, наприклад: {want}.")
+        return CheckResult(
+            False, "wrong_unit", f"Неправильна одиниця: «{student.unit_typed}» не є одиницею цієї величини (потрібна, наприклад, {want})."
+        )
+    if {_angle_kind(student.unit), _angle_kind(expected)} == {"frequency", "angular"}:
+        return CheckResult(
+            False, "wrong_unit", f"Частота (Гц) і кутова швидкість (рад/с, об/хв) — різні величини: ω = 2πf. Потрібна одиниця, наприклад, {want}."
+        )
+    ours = magnitude_in(answer.ours, answer.unit)
+    try:  # a unit of the right dimension that pint cannot scale (an offset or logarithmic one, such as degC or dB)
+        value = magnitude_in(student.quantity, answer.unit)
+        student_ulp = student.number.ulp * abs(magnitude_in(student.unit, answer.unit))
+    except (pint.errors.PintError, ArithmeticError, TypeError, ValueError):
+        return CheckResult(False, "wrong_unit", f"Одиницю «{student.unit_typed}» не вдалося перевести в {want}; вкажіть, наприклад, {want}.")
+    if not math.isfinite(value):
+        return CheckResult(
+            False, "unreadable",
+            f"Не вдалося прочитати відповідь: значення поза межами (від 10^-{MAX_DECIMAL_EXPONENT} до 10^{MAX_DECIMAL_EXPONENT} в одиницях {want}).",
+        )
+    reference = _reference(answer, ours, significant)
+    precise = student_ulp <= reference.ulp * (1 + 1e-9)
+    precision = _precision_text(answer, reference, significant)
+    if math.isclose(value, ours, rel_tol=1e-12) or reference.agrees(value):
+        if precise or math.isclose(value, ours, rel_tol=1e-12):  # an exact value needs no more digits: «0,5»
+            return CheckResult(True, "right", f"Правильно ({precision}).")
+        return _imprecise(reference)
+    if not precise and abs(value - ours) <= 0.5 * student_ulp * (1 + 1e-9):
+        return _imprecise(reference)
+    if answer.erratum is not None and isinstance(answer.printed, PrintedNumber) and answer.printed.agrees(value):
+        return CheckResult(
+            False, "book_erratum",
+            f"Так надруковано в книзі, але там похибка ({answer.erratum.id}: {answer.erratum.cause}). Перерахуйте уважно.",
+        )
+    return CheckResult(False, "wrong", "Неправильно." + _hint(value / ours if ours else math.nan))
+
+
+def _imprecise(reference: PrintedNumber) -> CheckResult:
+    return CheckResult(
+        False, "imprecise",
+        f"Майже: значення правильне, але округлене надто грубо — потрібно щонайменше {_digits(reference.significant)}.",
+    )
+
+
+# --------------------------------------------------------------------- words
+
+
+def _norm_word(text: str) -> str:
+    return " ".join(str(text).casefold().split())
+
+
+def _judge_text(answer: Answer, text: str) -> CheckResult:
+    if len(text.strip()) > MAX_ANSWER_LENGTH:
+        return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {too_long('запис', len(text.strip()), MAX_ANSWER_LENGTH)}.")
+    typed = _norm_word(text)
+    if not typed:
+        return CheckResult(False, "unreadable", "Введіть відповідь.")
+    for expected in {_norm_word(answer.printed.text), _norm_word(answer.ours)}:
+        bare, typed_bare = expected.rstrip("."), typed.rstrip(".")
+        if typed_bare == bare:
+            return CheckResult(True, "right", "Правильно.")
+        if expected.endswith(".") and typed.startswith(bare):  # the book abbreviates: «Гориз.»
+            return CheckResult(True, "right", "Правильно.")
+        if typed.endswith(".") and len(typed_bare) >= 3 and bare.startswith(typed_bare):  # the student abbreviates
+            return CheckResult(True, "right", "Правильно.")
+    return CheckResult(False, "wrong", "Неправильно.")
+
+
+# --------------------------------------------------------------------- expressions
+
+
+def _task_symbols(task: Task, variant) -> set:
+    symbols = set()
+    for a in solution_answers(task, task.solve(variant)):
+        if a.kind == "expression":
+            symbols |= a.ours.free_symbols
+    return symbols
+
+
+def _judge_expression(answer: Answer, text: str, symbols) -> CheckResult:
+    try:
+        verdict = compare_expressions(answer.ours, parse_student_expression(text, symbols))
+    except AnswerLimitError as exc:
+        return CheckResult(False, "unreadable", f"Не вдалося прочитати вираз: {exc}.")
+    except AnswerFormatError as exc:
+        return CheckResult(
+            False, "unreadable",
+            f"Не вдалося прочитати вираз: {exc}. Аргументи функцій — у дужках; приклади: «-sin(beta)*cos(gamma)», «α̇·cos(β)».",
+        )
+    if verdict == "right":
+        return CheckResult(True, "right", "Правильно: ваш вираз тотожно дорівнює нашому.")
+    if verdict == "opposite":
+        return CheckResult(False, "wrong", "Неправильно: знак протилежний.")
+    return CheckResult(False, "wrong", "Неправильно: вираз не дорівнює правильному.")
+
+
+# --------------------------------------------------------------------- the check
+
+
+def check_answer(task_id, variant, quantity: str, text: str, *, significant: int = DEFAULT_SIGNIFICANT) -> CheckResult:
+    """Judge what a student typed for one answer of one variant.
+
+    Parameters
+    ----------
+    task_id : str or Task
+        The book's task number (``"2.12"``).
+    variant : str or int
+        The variant (id or label, as :meth:`Task.check_variant` accepts).
+    quantity : str
+        The answer's name: a quantity (``"f"``) or a symbolic element (``"dcm[1,2]"``);
+        :func:`checkable_answers` lists them.
+    text : str
+        What the student typed.
+    significant : int
+        Significant digits required where the book prints no answer.
+
+    Returns
+    -------
+    CheckResult
+        Whatever the text, within a fraction of a second: what is too long or too costly
+        to judge is ``unreadable``, with the limit named.
+
+    Raises
+    ------
+    ValueError
+        For an unknown task, variant or answer (what the student typed never raises).
+
+    Examples
+    --------
+    >>> check_answer("2.13", "1", "omega_pr", "263 °/год").ok
+    True
+    >>> check_answer("2.13", "1", "omega_pr", "262 °/год").status
+    'book_erratum'
+    >>> print(check_answer("2.16", "1", "T_nut", "159 діб").message)
+    Правильно (з точністю до 3 значущих цифр).
+    >>> check_answer("2.16", "1", "T_nut", "160 діб").status, check_answer("2.16", "1", "T_nut", "0,4 р.").status
+    ('wrong', 'imprecise')
+    >>> print(check_answer("2.12", "1", "f", "833 Гц**9**9**9").message)
+    Не вдалося прочитати відповідь: степінь у показнику степеня не дозволено: «Гц**9**9**9».
+    """
+    if isinstance(significant, bool) or not isinstance(significant, int) or not 1 <= significant <= MAX_SIGNIFICANT:
+        raise ValueError(f"significant must be a whole number from 1 to {MAX_SIGNIFICANT}, got {significant!r}")
+    task = _task(task_id)
+    answer = find_answer(task, variant, quantity)
+    if not isinstance(text, str):
+        raise TypeError(f"the typed answer must be a string, got {type(text).__name__} {text!r:.80}")
+    if answer.kind == "number":
+        return _judge_number(answer, text, significant)
+    if answer.kind == "text":
+        return _judge_text(answer, text)
+    return _judge_expression(answer, text, _task_symbols(task, answer.variant))
