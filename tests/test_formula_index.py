@@ -178,13 +178,11 @@ def test_the_explicit_list_holds_every_formula_of_the_course_modules():
 def test_every_numbered_step_of_every_solution_cites_an_entry():
     places = {(e.number, e.section) for e in index.all_entries() if not e.key}
     numbers = {n for n, _ in places}
-    for task in BOOK_TASKS:
-        for variant in task.variants:
-            for step in task.solve(variant).steps:
-                f = step.formula
-                if f.number:
-                    assert f.number in numbers, (task.id, f)
-                    assert f.number not in ("1.4", "2.19", "2.20") or (f.number, f.section) in places, (task.id, f)
+    for _, f in index._steps():
+        if f.number:
+            assert f.number in numbers, f
+            assert f.number not in ("1.4", "2.19", "2.20") or (f.number, f.section) in places, f
+    assert len(index._steps()) > 100
 
 
 def test_sheet_entries_are_reached_by_the_keys_of_the_formula_sheet():

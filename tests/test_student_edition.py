@@ -61,13 +61,25 @@ def test_every_task_with_a_checkable_answer_gets_a_self_check():
     assert student.cells[[c.source for c in student.cells].index(checks[0]) - 1].source.startswith("from gyrolab.teach.selfcheck")
 
 
+def _small_book(folder, chapters=3, note=""):
+    """A book of copies of chapter 1 (cheap to guard: numeric answers only), for the writer's own tests."""
+    folder.mkdir()
+    for k in range(1, chapters + 1):
+        nb = nbformat.read(BOOK / "chapter1.ipynb", as_version=4)
+        if note:
+            nb.cells.insert(0, nbformat.v4.new_markdown_cell(note))
+        nbformat.write(nb, folder / f"chapter{k}.ipynb")
+    return folder
+
+
 def test_write_refuses_an_existing_folder_and_overwrites_when_told(tmp_path):
+    book = _small_book(tmp_path / "book")
     out = tmp_path / "students"
-    written = write_student_edition(out)
-    assert sorted(p.name for p in written) == [p.name for p in CHAPTERS]
+    written = write_student_edition(out, book_dir=book)
+    assert sorted(p.name for p in written) == ["chapter1.ipynb", "chapter2.ipynb", "chapter3.ipynb"]
     with pytest.raises(FileExistsError, match="exists"):
-        write_student_edition(out)
-    assert len(write_student_edition(out, overwrite=True)) == len(CHAPTERS)
+        write_student_edition(out, book_dir=book)
+    assert len(write_student_edition(out, book_dir=book, overwrite=True)) == 3
 
 
 def test_cli_student_edition(tmp_path, capsys):
@@ -96,12 +108,8 @@ def test_a_failing_chapter_leaves_the_previous_edition(tmp_path, monkeypatch):
     """The leak guard refusing the third chapter: nothing written, the earlier edition (and a teacher's file) intact."""
     from gyrolab.teach import student_edition
 
-    earlier = tmp_path / "book-last-year"  # last year's notebooks: the edition to keep differs from the new one
-    earlier.mkdir()
-    for path in CHAPTERS:
-        nb = nbformat.read(path, as_version=4)
-        nb.cells.insert(0, nbformat.v4.new_markdown_cell("Видання минулого року."))
-        nbformat.write(nb, earlier / path.name)
+    earlier = _small_book(tmp_path / "book-last-year", note="Видання минулого року.")  # the edition to keep differs from the new one
+    book = _small_book(tmp_path / "book")
     out = tmp_path / "students"
     write_student_edition(out, book_dir=earlier)
     (out / "README-для-групи.md").write_text("моє", encoding="utf-8")
@@ -115,14 +123,15 @@ def test_a_failing_chapter_leaves_the_previous_edition(tmp_path, monkeypatch):
 
     monkeypatch.setattr(student_edition, "leaks", leaking)
     with pytest.raises(ValueError, match="would still show answers"):
-        write_student_edition(out, overwrite=True)
+        write_student_edition(out, book_dir=book, overwrite=True)
     assert {p.name: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["book-last-year", "students"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["book", "book-last-year", "students"]
     monkeypatch.undo()
-    write_student_edition(out, overwrite=True)
+    write_student_edition(out, book_dir=book, overwrite=True)
     assert (out / "README-для-групи.md").read_text(encoding="utf-8") == "моє"  # not ours: kept
-    for path in CHAPTERS:
-        nbformat.validate(nbformat.read(out / path.name, as_version=4))
+    for k in (1, 2, 3):
+        nbformat.validate(nbformat.read(out / f"chapter{k}.ipynb", as_version=4))
+    assert "Видання минулого року." not in (out / "chapter1.ipynb").read_text(encoding="utf-8")
 
 
 @pytest.mark.parametrize("name", [p.stem for p in CHAPTERS])

@@ -16,6 +16,9 @@ gets a fresh copy from disk and may change it.
 * **Where.**  ``$GYROLAB_CACHE_DIR``, else ``$XDG_CACHE_HOME/gyrolab``, else ``~/.cache/gyrolab``.
 * **Off switch.**  ``GYROLAB_CACHE=off`` computes everything afresh and writes nothing; the test suite runs
   that way, so every test and every notebook under test exercises the derivations themselves.
+* **A misconfigured cache is not used.**  A switch of another value, or a folder naming the home of no user
+  (``~nobody-here/cache``), is an error of :func:`cache_dir` and of ``python -m gyrolab cache``; a derivation is
+  then computed afresh and not kept, with one warning (logged) per process.
 * **Only simple keys.**  Arguments must be str, int, float, bool, None or tuples of them (their ``repr`` is the
   key); anything else is refused with a ``TypeError`` rather than keyed by an address that changes per session.
 * An entry that cannot be read (a crash half-way through writing, another pickle protocol) is recomputed and
@@ -74,6 +77,7 @@ _pruned: set = set()
 
 
 _ON, _OFF = ("", "on", "1", "true", "yes"), ("off", "0", "false", "no")
+_warned: set = set()  # the misconfigurations warned about in this process (once each)
 
 
 def cache_dir() -> Path | None:
@@ -82,17 +86,30 @@ def cache_dir() -> Path | None:
     Raises
     ------
     ValueError
-        If ``GYROLAB_CACHE`` is set to something else than on/off (or 1/0, true/false, yes/no).
+        If ``GYROLAB_CACHE`` is set to something else than on/off (or 1/0, true/false, yes/no); if the folder
+        starts with the ``~`` of a user who does not exist (or there is no home folder at all).
     """
     switch = os.environ.get("GYROLAB_CACHE", "on").strip().lower()
     if switch not in _ON + _OFF:
-        raise ValueError(f"GYROLAB_CACHE must be 'on' or 'off' (or 1/0, true/false, yes/no), got {os.environ['GYROLAB_CACHE']!r}")
+        raise ValueError(f"GYROLAB_CACHE must be 'on' or 'off' (or 1/0, true/false, yes/no), got {os.environ['GYROLAB_CACHE']!r:.80}")
     if switch in _OFF:
         return None
     if os.environ.get("GYROLAB_CACHE_DIR"):
-        return Path(os.environ["GYROLAB_CACHE_DIR"]).expanduser()
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base).expanduser() / "gyrolab"
+        return _expanded("GYROLAB_CACHE_DIR", os.environ["GYROLAB_CACHE_DIR"])
+    if os.environ.get("XDG_CACHE_HOME"):
+        return _expanded("XDG_CACHE_HOME", os.environ["XDG_CACHE_HOME"]) / "gyrolab"
+    return _expanded("the default folder", "~/.cache") / "gyrolab"
+
+
+def _expanded(where: str, folder: str) -> Path:
+    """``folder`` with a leading ``~`` or ``~user`` expanded; a ValueError naming ``where`` when there is no such home."""
+    try:
+        return Path(folder).expanduser()
+    except RuntimeError:  # pathlib: "Could not determine home directory."
+        user = folder[1:].split("/")[0]
+        whose = f"of user {user!r}" if user else "(HOME is not set)"
+        raise ValueError(f"{where} {folder!r:.80}: there is no home folder {whose}; name the cache's folder without ~, "
+                         f"or set GYROLAB_CACHE=off") from None
 
 
 def _package_files() -> list:
@@ -276,7 +293,13 @@ def disk_cached(func):
     def wrapper(*args, **kwargs):
         for value in (*args, *kwargs.values()):  # also with the cache off: the tests run that way
             _check_key_part(value, name)
-        root = cache_dir()
+        try:
+            root = cache_dir()
+        except ValueError as exc:  # a misspelt switch, a folder that cannot be named: computed afresh, not kept
+            if str(exc) not in _warned:
+                _warned.add(str(exc))
+                log.warning("the derivation cache is not used: %s", exc)
+            root = None
         if root is None or not _code_unchanged():
             return func(*args, **kwargs)
         key = repr((args, sorted(kwargs.items())))

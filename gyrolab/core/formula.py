@@ -144,7 +144,7 @@ def all_finite(q) -> bool:
         return False
     try:
         return bool(np.all(np.isfinite(m.astype(float))))
-    except (TypeError, ValueError):  # not a number at all
+    except (TypeError, ValueError, OverflowError):  # not a number at all, or an integer beyond any float
         return False
 
 

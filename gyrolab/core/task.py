@@ -119,6 +119,23 @@ GIVEN_KINDS = (
 ANY_FINITE = "finite"
 
 
+def _shown(q: pint.Quantity) -> str:
+    """A value as an error message repeats it: at most 80 characters (an integer of 400 digits is cut short)."""
+    try:
+        text = f"{q:~P}"
+    except ValueError:  # an integer too long for str() (more than sys.get_int_max_str_digits() digits)
+        text = f"an integer of thousands of digits {q.units:~P}"
+    return text if len(text) <= 80 else text[:79] + "…"
+
+
+def _names(symbols) -> str:
+    """Symbols as an error message lists them: each as it is, or quoted when it holds a line break or is long; at most
+    five."""
+    symbols = list(symbols)
+    shown = [s if isinstance(s, str) and s.isprintable() and len(s) <= 60 else f"{s!r:.60}" for s in symbols[:5]]
+    return ", ".join(shown + (["…"] if len(symbols) > 5 else []))
+
+
 @lru_cache(maxsize=None)
 def _kind(units) -> tuple:
     """``(default rule, what it is)`` of a datum in ``units`` by :data:`GIVEN_KINDS`; ``(None, "")`` for no kind."""
@@ -196,11 +213,11 @@ class Calculation:
             value = self._overrides.pop(symbol)
         for q in (own, value):
             if not isinstance(q, pint.Quantity):
-                raise TypeError(f"{where}{symbol} must be a pint Quantity, got {type(q).__name__} {q!r}")
+                raise TypeError(f"{where}{symbol} must be a pint Quantity, got {type(q).__name__} {q!r:.80}")
         default, what = _kind(own.units)
         kind = f" ({what})" if what else ""
         if value is not own and not value.is_compatible_with(own):
-            raise ValueError(f"{where}{symbol} = {value:~P} has the wrong dimension: it needs {what or 'a quantity'} in units like {own.units:~P}")
+            raise ValueError(f"{where}{symbol} = {_shown(value)} has the wrong dimension: it needs {what or 'a quantity'} in units like {own.units:~P}")
         rule = default if domain is None else domain
         if rule is None:
             raise ValueError(
@@ -210,11 +227,11 @@ class Calculation:
         if rule != ANY_FINITE and rule not in DOMAIN_RULES:
             raise ValueError(f"{where}{symbol}: domain {rule!r} is not one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}")
         if not all_finite(value):
-            raise ValueError(f"{where}{symbol} = {value:~P} is not allowed: it needs a finite value{kind}")
+            raise ValueError(f"{where}{symbol} = {_shown(value)} is not allowed: it needs a finite value{kind}")
         if rule != ANY_FINITE:
             test, allowed = DOMAIN_RULES[rule]
             if not test(value):
-                raise ValueError(f"{where}{symbol} = {value:~P} is not allowed: it needs {allowed}{kind}")
+                raise ValueError(f"{where}{symbol} = {_shown(value)} is not allowed: it needs {allowed}{kind}")
         if display_unit is None:
             display_unit = str(value.units)
         self._given.append(Given(symbol, description_uk, value, display_unit))
@@ -245,7 +262,7 @@ class Calculation:
     def solution(self, task_id: str, variant: str) -> Solution:
         if self._overrides:
             given = ", ".join(g.symbol for g in self._given) or "none"
-            raise ValueError(f"{self._where()}overrides for unknown given data: {', '.join(self._overrides)} (the given data: {given})")
+            raise ValueError(f"{self._where()}overrides for unknown given data: {_names(self._overrides)} (the given data: {given})")
         results = {s.formula.symbol: s.result for s in self._steps}
         return Solution(task_id, variant, tuple(self._given), tuple(self._steps), results, dict(self._labels))
 
@@ -265,7 +282,7 @@ def symbolic_solver(task_id: str, solve: Callable[[str], "Solution"]) -> Callabl
 
     def solver(variant, overrides=None):
         if overrides:
-            raise ValueError(f"task {task_id} is symbolic: it has no given data to override (got {', '.join(overrides)})")
+            raise ValueError(f"task {task_id} is symbolic: it has no given data to override (got {_names(overrides)})")
         return solve(variant)
 
     return solver
@@ -349,14 +366,14 @@ class Task:
     def check_variant(self, variant) -> str:
         """Return the variant id, or raise a clear error naming the allowed ones."""
         if isinstance(variant, bool) or not isinstance(variant, (str, int)):
-            raise TypeError(f"variant of task {self.id} must be a string or an integer, got {type(variant).__name__} {variant!r}")
+            raise TypeError(f"variant of task {self.id} must be a string or an integer, got {type(variant).__name__} {variant!r:.80}")
         key = str(variant).strip()
         if key in self.variants:
             return key
         for v, label in self.variant_labels.items():
             if key.lower() == label.lower():
                 return v
-        raise ValueError(f"task {self.id} has no variant {variant!r}; choose one of: {', '.join(self.variants)}")
+        raise ValueError(f"task {self.id} has no variant {variant!r:.80}; choose one of: {', '.join(self.variants)}")
 
     def solve(self, variant, overrides: Mapping[str, pint.Quantity] | None = None) -> Solution:
         """Worked solution of one variant; ``overrides`` replace given data by symbol (used by errata).
@@ -367,8 +384,22 @@ class Task:
 
         Each call solves afresh (a numeric variant in milliseconds; a symbolic task's solver keeps its derivation
         on disk, :mod:`gyrolab.core.cache`), so the solution is the caller's own to change.
+
+        Raises
+        ------
+        TypeError
+            If ``overrides`` is not a mapping, or one of its keys is not a string.
         """
-        return self.solver(self.check_variant(variant), overrides or None)
+        variant = self.check_variant(variant)
+        if overrides is not None:
+            if not isinstance(overrides, Mapping):
+                raise TypeError(f"overrides of task {self.id} must be a mapping of given data's symbols to pint quantities "
+                                f"(e.g. {{'L': Q_(2, 'm')}}), got {type(overrides).__name__} {overrides!r:.80}")
+            for key in overrides:
+                if not isinstance(key, str):
+                    raise TypeError(f"task {self.id}: an override's key must be the symbol of a given datum (a string), "
+                                    f"got {type(key).__name__} {key!r:.80}")
+        return self.solver(variant, overrides or None)
 
     def quantity(self, name: str) -> Quantity:
         for q in self.quantities:

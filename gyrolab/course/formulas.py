@@ -414,12 +414,12 @@ def entries(number) -> tuple[Entry, ...]:
         return found
     keys = ", ".join(f"«{e.key}»" for e in all_entries() if e.key)
     if not EQUATION_NUMBER.fullmatch(text):
-        raise ValueError(f"{number!r} is not an equation number of the form N.M (e.g. 4.9) nor a formula-sheet key; keys: {keys}")
+        raise ValueError(f"{number!r:.80} is not an equation number of the form N.M (e.g. 4.9) nor a formula-sheet key; keys: {keys}")
     ranges = []
     for chapter in sorted({e.number.split(".")[0] for e in all_entries() if e.number}):
         last = max(int(e.number.split(".")[1]) for e in all_entries() if e.number.startswith(f"{chapter}."))
         ranges.append(f"({chapter}.1)–({chapter}.{last})")
-    raise ValueError(f"the practicum prints no equation ({text}); it numbers {', '.join(ranges)}; formula-sheet keys: {keys}")
+    raise ValueError(f"the practicum prints no equation ({text:.80}); it numbers {', '.join(ranges)}; formula-sheet keys: {keys}")
 
 
 def formula(number, section: str | None = None) -> Entry:
@@ -436,7 +436,7 @@ def formula(number, section: str | None = None) -> Entry:
     if section is not None:
         chosen = [e for e in found if e.section == str(section).strip()]
         if not chosen:
-            raise ValueError(f"({found[0].number or found[0].key}) is not printed in §{section}; it is in §{', §'.join(e.section for e in found)}")
+            raise ValueError(f"({found[0].number or found[0].key}) is not printed in §{section!s:.80}; it is in §{', §'.join(e.section for e in found)}")
         return chosen[0]
     if len(found) > 1:
         where = ", ".join(f"§{e.section} ({e.description_uk})" for e in found)
@@ -450,12 +450,18 @@ def formula(number, section: str | None = None) -> Entry:
 
 @lru_cache(maxsize=None)
 def _steps() -> tuple:
-    """``(task id, formula)`` for every step of every variant's worked solution of the book's tasks."""
+    """``(task id, formula)`` for every step of every variant's worked solution of the book's tasks.
+
+    A symbolic task (chapters 2–3: derivations, no formula steps) is recognised by its first variant and not
+    solved further: that would only re-derive equations with no step to read.
+    """
     out = []
     for task in BOOK_TASKS:
         for variant in task.variants:
-            for step in task.solve(variant).steps:
-                out.append((task.id, step.formula))
+            steps = task.solve(variant).steps
+            if not steps and variant == task.variants[0]:
+                break
+            out.extend((task.id, step.formula) for step in steps)
     return tuple(out)
 
 

@@ -69,10 +69,21 @@ def all_tasks() -> list[Task]:
 
 
 def get_task(task_id) -> Task:
-    """The task with the book's number ``task_id`` (``"1.1"``)."""
-    key = str(task_id).strip()
+    """The task with the book's number ``task_id`` (``"1.1"``).
+
+    Raises
+    ------
+    TypeError
+        If ``task_id`` is not a string: a number cannot tell task 2.1 from task 2.10.
+    ValueError
+        If no task has that number.
+    """
+    if not isinstance(task_id, str):
+        raise TypeError(f"a task number must be a string such as '2.10' (a number cannot tell 2.1 from 2.10), "
+                        f"got {type(task_id).__name__} {task_id!r:.80}")
+    key = task_id.strip()
     if key not in _TASKS:
-        raise ValueError(f"unknown task {task_id!r}; known: {', '.join(_TASKS)}")
+        raise ValueError(f"unknown task {task_id!r:.80}; known: {', '.join(_TASKS)}")
     return _TASKS[key]
 
 
@@ -82,4 +93,4 @@ def is_book_task(task_id) -> bool:
     >>> is_book_task("2.5"), is_book_task("9.1")
     (True, False)
     """
-    return str(task_id).strip() in _BOOK_IDS
+    return isinstance(task_id, str) and task_id.strip() in _BOOK_IDS

@@ -353,7 +353,7 @@ def view(render, task, variant=None, **options) -> Rendering:
         book_task = get_task(task)
         key = None if variant is None else book_task.check_variant(variant)
         return Rendering(_kept_bundle(name_of(render), book_task.id, key, tuple(sorted(options.items()))))
-    return Rendering(_bundle(render, get_task(task) if isinstance(task, str) else task, variant, options))
+    return Rendering(_bundle(render, task if isinstance(task, Task) else get_task(task), variant, options))
 
 
 def _bundle(render, task: Task, variant, options: dict) -> dict:

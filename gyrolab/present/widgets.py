@@ -74,7 +74,7 @@ class VariantPicker:
 
     def __init__(self, task: str | Task, render: Callable[[Task, Solution], object] | None = None, initial=None):
         self._source = task
-        self.task = get_task(task) if isinstance(task, str) else task
+        self.task = task if isinstance(task, Task) else get_task(task)
         self.render = render or SolutionView
         self.error: BaseException | None = None
         self.last_latency: float | None = None

@@ -138,6 +138,8 @@ def find_answer(task, variant, quantity: str) -> Answer:
     ------
     ValueError
         If there is no such answer, or it is a free-text answer the self-check cannot judge.
+    TypeError
+        If ``quantity`` is not a string.
 
     >>> find_answer("2.1", "1", "dcm[4,1]")
     Traceback (most recent call last):
@@ -145,8 +147,11 @@ def find_answer(task, variant, quantity: str) -> Answer:
     ValueError: task 2.1 has no answer 'dcm[4,1]'; answers: dcm[1,1], dcm[1,2], dcm[1,3], dcm[2,1], dcm[2,2], dcm[2,3], dcm[3,1], dcm[3,2], dcm[3,3]
     """
     task = _task(task)
+    if not isinstance(quantity, str):
+        raise TypeError(f"the answer's name must be a string such as 'f' or 'dcm[1,2]' (checkable_answers lists them), "
+                        f"got {type(quantity).__name__} {quantity!r:.80}")
     answers = solution_answers(task, task.solve(variant))
-    key = re.sub(r"\s+", "", str(quantity))  # «dcm[1, 2]» is dcm[1,2]
+    key = re.sub(r"\s+", "", quantity)  # «dcm[1, 2]» is dcm[1,2]
     for a in answers:
         if a.name == quantity or re.sub(r"\s+", "", a.name) == key:
             if not _checkable(a):
@@ -155,7 +160,7 @@ def find_answer(task, variant, quantity: str) -> Answer:
                 )
             return a
     names = ", ".join(a.name for a in answers if _checkable(a))
-    raise ValueError(f"task {task.id} has no answer {str(quantity)[:80]!r}; answers: {names}")
+    raise ValueError(f"task {task.id} has no answer {quantity[:80]!r}; answers: {names}")
 
 
 # --------------------------------------------------------------------- numbers
@@ -350,6 +355,8 @@ def check_answer(task_id, variant, quantity: str, text: str, *, significant: int
     ------
     ValueError
         For an unknown task, variant or answer (what the student typed never raises).
+    TypeError
+        For a task, variant or answer name of another type than those above, or a typed answer that is no string.
 
     Examples
     --------

@@ -17,7 +17,9 @@
 Exit status: 0 on success, 2 for a usage error (argparse's convention), 1 for a data
 error (unknown task or variant, malformed group list, existing output folder…), with a
 one-line message on stderr and no traceback.  :func:`main` returns the status instead of
-exiting, so that it can be called in-process.
+exiting, so that it can be called in-process.  A reader that goes away early (``... | head``) stops the output
+quietly, with status 1.  An output whose encoding cannot show Ukrainian (``PYTHONIOENCODING=ascii``, a Latin-1
+terminal) gets what it cannot show as ``\\u`` escapes rather than an error half-way.
 
 Examples
 --------
@@ -32,6 +34,7 @@ Examples
 from __future__ import annotations
 
 import argparse
+import io
 import os
 import re
 import sys
@@ -56,7 +59,7 @@ def _task_list(text: str) -> list[str]:
     """``"1.1,2.12, 2.8"`` → ``["1.1", "2.12", "2.8"]``; an empty item is a usage error."""
     items = [item.strip() for item in text.split(",")]
     if not text.strip() or any(not item for item in items):
-        raise argparse.ArgumentTypeError(f"expected task numbers separated by commas, e.g. 1.1,2.12,2.8; got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected task numbers separated by commas, e.g. 1.1,2.12,2.8; got {text!r:.80}")
     return items
 
 
@@ -284,13 +287,13 @@ def _student_edition(args, out) -> None:
 
 def _cache(args, out) -> None:
     if args.clear:
-        print(f"removed {cache.clear()} stored derivations from {cache.cache_dir()}", file=out)
+        print(f"removed {cache.clear()} stored derivations from {_shown_path(cache.cache_dir())}", file=out)
         return
     info = cache.summary()
     if not info["on"]:
         print("derivation cache: off (GYROLAB_CACHE=off); every derivation is computed afresh", file=out)
         return
-    print(f"derivation cache: {info['root']} (this code: namespace {info['current']})", file=out)
+    print(f"derivation cache: {_shown_path(info['root'])} (this code: namespace {info['current']})", file=out)
     if not info["namespaces"]:
         print("  empty", file=out)
     for name, (count, size) in info["namespaces"].items():
@@ -303,6 +306,7 @@ _COMMANDS = {"list": _list, "solve": _solve, "formula": _formula, "assign": _ass
 
 def main(argv=None) -> int:
     """Run the command line with ``argv`` (``sys.argv[1:]`` by default); returns the exit status."""
+    _escape_what_it_cannot_show(sys.stdout)  # before argparse, whose --help may print Ukrainian
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -310,16 +314,54 @@ def main(argv=None) -> int:
         return int(exc.code or 0)
     try:
         _COMMANDS[args.command](args, sys.stdout)
+        sys.stdout.flush()  # here, not at exit: a reader gone before the end is a broken pipe caught below
     except BrokenPipeError:  # the reader went away (`... | head`): stop quietly, as Unix tools do
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        _discard_stdout()
         return 1
     except (ValueError, OSError) as exc:
         print(f"{PROG}: error: {_one_line(exc)}", file=sys.stderr)
+        try:  # an output that failed (a full disk) would fail again at exit, with a second message
+            sys.stdout.flush()
+        except (OSError, ValueError):
+            _discard_stdout()
         return 1
     return 0
 
 
+def _escape_what_it_cannot_show(stream) -> None:
+    """Let ``stream`` write what its encoding cannot show (Ukrainian in ASCII, an undecodable byte of a path) as
+    ``\\u`` escapes, instead of failing half-way through the output."""
+    if isinstance(stream, io.TextIOWrapper) and stream.errors == "strict":
+        try:
+            stream.reconfigure(errors="backslashreplace")
+        except (ValueError, OSError):  # closed, or a stream that cannot change: leave it
+            pass
+
+
+def _discard_stdout() -> None:
+    """After a broken pipe or a failed write: what is still buffered for stdout goes to the null device, so that the
+    exit does not fail on it."""
+    try:
+        fd = sys.stdout.fileno()
+    except (OSError, ValueError):  # not a file (a notebook's or a test's stream): nothing is flushed at exit
+        return
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, fd)
+    os.close(null)
+
+
+def _shown_path(path, limit: int | None = None) -> str:
+    """A path as one line shows it: as it is, or quoted when it holds a line break, a tab or an undecodable byte;
+    with ``limit``, at most that many characters (its start and its end)."""
+    text = os.fsdecode(path) if isinstance(path, (str, bytes, os.PathLike)) else str(path)
+    if not text.isprintable():
+        text = repr(text)
+    if limit is None or len(text) <= limit:
+        return text
+    return f"{text[:limit // 2]}…{text[-(limit // 2 - 1):]}"
+
+
 def _one_line(exc: BaseException) -> str:
     if isinstance(exc, OSError) and exc.strerror and exc.filename:
-        return f"{exc.filename}: {exc.strerror}"
+        return f"{_shown_path(exc.filename, limit=200)}: {exc.strerror}"
     return " ".join(str(exc).split())
