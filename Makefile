@@ -1,0 +1,34 @@
+# Two commands from a fresh clone, with only python3 on the machine:
+#   make test   — the whole test suite (unit, property, architecture, doctests, every notebook under strict nbval)
+#   make book   — the book into _build/html (every notebook executed; a warning fails the build)
+#   make lab    — JupyterLab on the chapter notebooks, for students
+# The first use creates .venv from requirements.txt (exact pins); later uses reuse it, and reinstall only
+# when requirements.txt or pyproject.toml changed.
+
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: test book lab env clean-book
+
+env: $(STAMP)
+
+$(STAMP): requirements.txt pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.txt
+	@touch $(STAMP)
+
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+book: $(STAMP)
+	rm -rf _build
+	$(BIN)/jupyter-book build . -W --keep-going
+
+lab: $(STAMP)
+	$(BIN)/jupyter lab book/
+
+clean-book:
+	rm -rf _build
