@@ -23,6 +23,33 @@ CHROMIUM_ARGS = [
 #: TeX that MathJax should have replaced: any of these left in the visible text is a raw formula.
 RAW_TEX = re.compile(r"\$\$|\\frac|\\begin\{|\\left\(|\\mathbf\{|\\omega|\\cdot")
 
+#: Formulas, tables, figures and code that stick out of the window or are cut by an ancestor with
+#: ``overflow: hidden`` -- unless a scrolling ancestor that fits the window holds it (the reader can scroll
+#: there); a scrolling box wider than the window is judged in turn by its own ancestors.
+CLIPPED_JS = r"""() => {
+  const vw = window.innerWidth, out = [];
+  const main = document.querySelector('main') || document.body;
+  for (const e of main.querySelectorAll('mjx-container, table, img, pre')) {
+    let r = e.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0) continue;
+    let a = e.parentElement, scrolls = false, cutBy = null;
+    while (a && a !== document.documentElement) {
+      const s = getComputedStyle(a), ar = a.getBoundingClientRect();
+      if (s.overflowX === 'auto' || s.overflowX === 'scroll') {
+        // A box that scrolls shows all of its content -- if the box itself can be seen: judge the box next.
+        if (ar.right <= vw + 1) { scrolls = true; break; }
+        r = ar;
+      } else if ((s.overflowX === 'hidden' || s.overflowX === 'clip') && r.right > ar.right + 1) {
+        cutBy = a.tagName.toLowerCase() + '.' + a.className; break;
+      }
+      a = a.parentElement;
+    }
+    if (!scrolls && (cutBy || r.right > vw + 1))
+      out.push(e.tagName.toLowerCase() + ' cut by ' + (cutBy || 'the window') + ': ' + (e.textContent || e.getAttribute('src') || '').slice(0, 50));
+  }
+  return out;
+}"""
+
 
 @dataclass
 class PageReport:
@@ -31,10 +58,12 @@ class PageReport:
     external_requests: list = field(default_factory=list)
     raw_tex: list = field(default_factory=list)
     broken_images: list = field(default_factory=list)
+    clipped: list = field(default_factory=list)
     images: int = 0
     tables: int = 0
     math: int = 0
     lang: str = ""
+    width: int = 0
     text: str = ""
     page_text: str = ""
 
@@ -48,6 +77,8 @@ class PageReport:
             out.append(f"raw TeX in the page text: {self.raw_tex[:5]}")
         if self.broken_images:
             out.append(f"missing or empty images: {self.broken_images}")
+        if self.clipped:
+            out.append(f"{len(self.clipped)} elements cut off at {self.width} px: {self.clipped[:3]}")
         if self.lang != "uk":
             out.append(f'<html lang="{self.lang}">, expected "uk"')
         return out
@@ -95,6 +126,8 @@ def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 
     report.images = page.evaluate("document.images.length")
     report.tables = page.evaluate("document.querySelectorAll('main table').length")
     report.math = page.evaluate("document.querySelectorAll('mjx-container').length")
+    report.width = page.evaluate("window.innerWidth")
+    report.clipped = page.evaluate(CLIPPED_JS)
     if screenshot:
         page.screenshot(path=screenshot, full_page=True)
     page.close()

@@ -52,6 +52,21 @@ def browser_context(chromium):
     context.close()
 
 
+@pytest.fixture(scope="session")
+def phone_context(chromium):
+    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True)
+    yield context
+    context.close()
+
+
+@pytest.mark.parametrize("page_name", _toc_pages())
+def test_page_fits_a_phone(phone_context, book_url, page_name):
+    """At 390 px nothing is cut off: a formula or table wider than the screen scrolls in its own box."""
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    report = inspect(phone_context, f"{book_url}/{page_name}.html", screenshot=str(SHOTS / f"phone_{page_name.replace('/', '_')}.png"))
+    assert report.problems() == []
+
+
 @pytest.mark.parametrize("page_name", _toc_pages())
 def test_page_renders_offline_in_ukrainian(browser_context, book_url, page_name):
     SHOTS.mkdir(parents=True, exist_ok=True)
@@ -80,6 +95,9 @@ FIXTURES = {
     "missing_image.html": '<html lang="uk"><body><main><img src="no-such-figure.png"></main></body></html>',
     "external_request.html": '<html lang="uk"><body><main><script src="https://cdn.example.invalid/x.js"></script></main></body></html>',
     "english.html": '<html lang="en"><body><main><p>text</p></main></body></html>',
+    "clipped.html": '<html lang="uk"><body><main><div style="width:200px;overflow:hidden">'
+    '<table><tr><td style="white-space:nowrap">дуже довгий рядок таблиці, що не влазить у 200 пікселів</td></tr></table>'
+    "</div></main></body></html>",
 }
 
 
@@ -100,6 +118,7 @@ def fixture_url(tmp_path_factory):
         ("missing_image.html", "missing or empty images"),
         ("external_request.html", "requests leaving localhost"),
         ("english.html", 'lang="en"'),
+        ("clipped.html", "cut off at 1280 px"),
     ],
 )
 def test_checks_catch_bad_pages(browser_context, fixture_url, name, expected):
