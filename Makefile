@@ -1,7 +1,7 @@
 # Two commands from a fresh clone, with only python3 on the machine:
 #   make test   — the whole test suite (unit, property, architecture, doctests, every notebook under strict nbval)
 #   make book   — the book into _build/html (every notebook executed; a warning fails the build)
-#   make lab    — JupyterLab on the chapter notebooks, for students
+#   make lab    — JupyterLab (in Ukrainian) on the chapter notebooks, for students
 # The first use creates .venv from requirements.txt (exact pins); later uses reuse it, and reinstall only
 # when requirements.txt or pyproject.toml changed.
 
@@ -27,8 +27,9 @@ book: $(STAMP)
 	rm -rf _build
 	$(BIN)/jupyter-book build . -W --keep-going
 
+# JUPYTER_CONFIG_PATH: JupyterLab's defaults for this workbook (the Ukrainian interface), book/_lab/README.md
 lab: $(STAMP)
-	$(BIN)/jupyter lab book/
+	JUPYTER_CONFIG_PATH=$(CURDIR)/book/_lab $(BIN)/jupyter lab book/
 
 clean-book:
 	rm -rf _build

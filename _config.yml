@@ -18,6 +18,7 @@ exclude_patterns:
   - .jupyter_cache
   - book/_static
   - book/_ext
+  - book/_lab
 
 execute:
   execute_notebooks: force   # every build runs every notebook

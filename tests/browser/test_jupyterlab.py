@@ -3,7 +3,9 @@
 Starts JupyterLab (from requirements.txt) on 127.0.0.1 with a random token in a private
 configuration directory, opens a copy of the chapter 1 notebook in headless Chromium and drives
 the UI: clears the saved outputs, runs all cells, switches the planet of a solution picker and of
-a plot picker, and checks that the solution and the figure change.
+a plot picker, and checks that the solution and the figure change.  JupyterLab gets the workbook's own
+defaults exactly as ``make lab`` gives them (``JUPYTER_CONFIG_PATH=book/_lab``): its interface is Ukrainian,
+so the menus are driven by their Ukrainian names.
 """
 from __future__ import annotations
 
@@ -21,6 +23,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SHOTS = ROOT / "tests" / "output" / "screenshots"
+LAB_DEFAULTS = ROOT / "book" / "_lab"
 
 
 def _free_port() -> int:
@@ -44,6 +47,7 @@ def lab(tmp_path_factory):
         JUPYTER_RUNTIME_DIR=str(home / "runtime"),
         JUPYTERLAB_WORKSPACES_DIR=str(home / "workspaces"),
         JUPYTERLAB_SETTINGS_DIR=str(home / "settings"),
+        JUPYTER_CONFIG_PATH=str(LAB_DEFAULTS),  # as make lab starts it: the Ukrainian interface
     )
     env.pop("MPLBACKEND", None)  # the kernel uses the inline backend only if MPLBACKEND is unset
     # render every cell (JupyterLab 4 otherwise renders only the cells in view) and skip the news prompt
@@ -105,7 +109,7 @@ def _wait_kernel_idle(page, timeout_ms: int = 90000) -> None:
     """Wait until the status bar says the kernel is idle (it has started and connected)."""
     page.wait_for_function(
         "() => [...document.querySelectorAll('.jp-StatusBar-Item, .jp-StatusBar-TextItem')]"
-        ".some(e => /ipykernel\\)?\\s*\\|\\s*Idle/.test(e.textContent))",
+        ".some(e => /ipykernel\\)?\\s*\\|\\s*(Idle|Очікування)/.test(e.textContent))",
         timeout=timeout_ms,
     )
 
@@ -119,17 +123,31 @@ def _run_all_fresh(page):
     """Clear the saved outputs first, so that what appears afterwards comes from this run."""
     from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
-    _menu(page, "Edit", "Clear Outputs of All Cells")
+    _menu(page, "Редагування", "Очистити вихідні дані всіх клітинок")
     page.wait_for_function("document.querySelectorAll('.jp-OutputArea-output').length === 0", timeout=30000)
     for attempt in range(3):
         _wait_kernel_idle(page)
-        _menu(page, "Run", "Run All Cells")
+        _menu(page, "Виконати", "Запустити всі клітинки")
         try:  # the first cell has run: execution really started
             page.wait_for_selector(".jp-InputPrompt:text-matches('\\[1\\]')", timeout=30000)
             return
         except PlaywrightTimeout:
             if attempt == 2:
                 raise
+
+
+def test_make_lab_starts_it_the_same_way():
+    """The test's JupyterLab is the students' one: make lab points JUPYTER_CONFIG_PATH at the same folder."""
+    makefile = (ROOT / "Makefile").read_text(encoding="utf-8")
+    assert "JUPYTER_CONFIG_PATH=$(CURDIR)/book/_lab" in makefile
+    overrides = (LAB_DEFAULTS / "labconfig" / "default_setting_overrides.json").read_text(encoding="utf-8")
+    assert '"locale": "uk_UA"' in overrides
+
+
+def test_interface_is_ukrainian(lab_page):
+    page, _ = lab_page
+    labels = page.locator(".lm-MenuBar-itemLabel").all_text_contents()
+    assert {"Файл", "Редагування", "Виконати", "Ядро"} <= set(labels), labels
 
 
 def test_run_all_switch_variant_and_plot(lab_page):
