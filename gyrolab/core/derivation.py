@@ -20,6 +20,14 @@ A derivation survives pickling (the derivation cache) with its relations unevalu
 >>> d.step("і тотожність", sp.Eq(x, x, evaluate=False))
 >>> pickle.loads(pickle.dumps(d)).steps[-1][1]
 Eq(x, x)
+
+A checked step whose two sides print alike is shown as its sentence and ✓ alone, never as ``x = x``:
+
+>>> d.step("та сама формула, що й у книзі", sp.Eq(x, x, evaluate=False), check=True)
+>>> print(d._repr_markdown_().splitlines()[-1])
+та сама формула, що й у книзі ✓
+>>> print(repr(d).splitlines()[-1])
+  та сама формула, що й у книзі  [перевірено]
 """
 from __future__ import annotations
 
@@ -95,12 +103,28 @@ class Derivation:
         lines = [f"**{self.title}**", ""]
         for text, expr, check in self.steps:
             mark = " ✓" if check else ""
-            lines += [f"{text}{mark}", "", f"$$ {self._latex(expr)} $$", ""]
+            if _reads_as_tautology(expr):  # a check of what the step before reached: its sentence says what held
+                lines += [f"{text}{mark}", ""]
+            else:
+                lines += [f"{text}{mark}", "", f"$$ {self._latex(expr)} $$", ""]
         return "\n".join(lines)
 
     def __repr__(self) -> str:
         lines = [self.title]
         for text, expr, check in self.steps:
-            shown = expr if isinstance(expr, str) else sp.sstr(expr)
-            lines.append(f"  {text}: {shown}" + ("  [перевірено]" if check else ""))
+            flag = "  [перевірено]" if check else ""
+            if _reads_as_tautology(expr):
+                lines.append(f"  {text}{flag}")
+            else:
+                shown = expr if isinstance(expr, str) else sp.sstr(expr)
+                lines.append(f"  {text}: {shown}{flag}")
         return "\n".join(lines)
+
+
+def _reads_as_tautology(expr) -> bool:
+    """A relation whose two sides print the same (``gm = gm``): shown, it would read like a glitch.
+
+    Such a step checks that two routes (gyrolab's formula and the book's, say) give the same expression; once
+    sympy has brought both to one form there is nothing left to show but the sentence and its ✓.
+    """
+    return isinstance(expr, sp.Equality) and sp.latex(expr.lhs) == sp.latex(expr.rhs)

@@ -18,9 +18,9 @@ from gyrolab.course.chapter2.point import methods_agree
 from gyrolab.course.chapter2.rotations import GIMBAL_FRAMES
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, trig_zeros
-from gyrolab.present.views import View
+from gyrolab.present.views import Rendering, View
 
-__all__ = ["sequence_latex", "dcm_table_latex", "spherical_explanation", "dcm_checks_table", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison",
+__all__ = ["sequence_latex", "dcm_table_latex", "spherical_explanation", "spherical_cosine", "dcm_checks_table", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison",
            "PointKinematicsView", "PointKinematicsTable"]
 
 
@@ -214,6 +214,24 @@ def spherical_explanation(picture: SphericalPicture, a, b) -> str:
         rf"{head}:\ \triangle\, {P}\!-\!{X}\!-\!{Q},\ b = {sp.latex(e['b'])},\ c = {sp.latex(e['c'])},\ "
         rf"\cos A = {sp.latex(e['cos_A'])};\ \cos b\cos c + \sin b \sin c \cos A = {sp.latex(sp.expand(e['cos']))}"
     )
+
+
+def spherical_cosine(picture: SphericalPicture, a, b) -> Rendering:
+    """How the spherical method finds cos(a, b), typeset: what a notebook shows (:func:`spherical_explanation`
+    gives the LaTeX); its plain text, for nbval and the command line, is the cosine found.
+
+    >>> from gyrolab.mechanics.rotations import EULER
+    >>> spherical_cosine(SphericalPicture(EULER), (0, 3), (3, 3))
+    спосіб сферичного трикутника: cos(ζ, z) = -sin(psi)*sin(varphi) + cos(psi)*cos(varphi)*cos(vartheta)
+    """
+    e = picture.explain(a, b)
+    P = picture.names[a[0]][a[1] - 1] if isinstance(a, tuple) else picture.name(e["p"])
+    Q = picture.names[b[0]][b[1] - 1] if isinstance(b, tuple) else picture.name(e["q"])
+    axes = ", ".join(sp.pretty(sp.Symbol(name.lstrip("\\")), use_unicode=True) for name in (P, Q))
+    return Rendering({
+        "text/markdown": f"$$\n{spherical_explanation(picture, a, b)}\n$$",
+        "text/plain": f"спосіб сферичного трикутника: cos({axes}) = {sp.sstr(sp.expand(e['cos']))}",
+    })
 
 
 def dcm_checks_table(task_id: str) -> str:

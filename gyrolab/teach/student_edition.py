@@ -2,13 +2,45 @@
 
 In the source notebooks (``book/chapter*.ipynb``) every cell that shows a solution — a variant
 picker, a worked solution, a comparison with the book's answers, a derivation, an errata list,
-prose that quotes a result — carries the tag ``solution``.  :func:`student_notebook` drops those
-cells, puts one self-check cell (:func:`gyrolab.teach.selfcheck.self_check`) where each task's solution
-cells were, and clears every output, so nothing computed survives.  :func:`leaks` is the guard: it
-searches a notebook's sources and outputs for any answer of the chapter's tasks (our values at the
-printed precision and to three and four significant digits, with a decimal point or comma, the
-book's printed strings, and the worded answers), and ``tests/test_student_edition.py`` runs it on
-every student notebook and on a planted answer.
+prose that quotes a result or only introduces what such a cell shows — carries the tag ``solution``.
+:func:`student_notebook` drops those cells, puts one self-check cell
+(:func:`gyrolab.teach.selfcheck.self_check`) where each task's solution cells were, and clears every
+output, so nothing computed survives.  :func:`leaks` is the guard: it searches a notebook's sources
+and outputs for any answer of the chapter's tasks (our values at the printed precision and to three
+and four significant digits, with a decimal point or comma, the book's printed strings, and the
+worded answers), and ``tests/test_student_edition.py`` runs it on every student notebook and on a
+planted answer.
+
+**Prose about a solution inside a larger cell.**  A sentence that speaks of what the edition removes
+(«Оберіть планету — розв'язок перерахується:», «Точки нижче…») sits in a cell whose other sentences
+the student needs.  Two HTML comments mark it, as the tag marks a cell:
+
+* ``<!-- solution -->`` … ``<!-- /solution -->`` — the text between them is dropped from the
+  student edition;
+* ``<!-- student: текст -->`` — the text is shown in the student edition only (a sentence that
+  replaces a dropped one, so the paragraph still reads: «…прецесії:» becomes «…прецесії.»).
+
+Why comments: MyST (Jupyter Book 1) and JupyterLab both pass an HTML comment through as an
+invisible raw node, inside a paragraph as well as between blocks, so the built book and the teacher's
+notebook read exactly as without the marks.  MyST's own ``%`` comment would end the paragraph it
+stands in and shows as text in JupyterLab; splitting the cell moves the sentence into a paragraph of
+its own.  A whole paragraph that only introduces a solution is therefore split into a cell of its
+own and tagged (a cell boundary is a paragraph boundary: nothing changes in the book); the
+comments serve a sentence, or a part of one.  One rule keeps the book unchanged: a mark may open a
+line only if it stands alone on it at the start of a paragraph (a line opening with ``<!--`` is an
+HTML block in CommonMark: it would end the paragraph and show the rest of its line unformatted).
+:func:`book_markdown` is what the book reads; ``tests/test_student_edition.py`` renders every
+marked cell both ways with MyST's parser and requires the same HTML.
+
+**Links to pages the student edition does not ship.**  The edition is the chapter notebooks only
+(:func:`chapter_notebooks`); a link such as ``[T-1.3.4](errata.ipynb)`` would point at nothing in
+the student's folder.  Those pages are in the built book, so the link goes there: to
+``html.baseurl`` of ``_config.yml`` when the book has one (``…/book/errata.html``), else — this book
+configures no address, and a guessed one would be worse than none — to plain text naming the page
+by its title: «T-1.3.4 на сторінці «Похибки книги» зібраної книги».  An anchor of a cell the
+edition removed is treated the same way; links between shipped notebooks stay.  The built book
+shows every solution, but it is what the students are given to read anyway; the reference names a
+page, it copies nothing from it.
 
 Examples
 --------
@@ -19,14 +51,21 @@ Examples
 ... ])
 >>> [c.source for c in student_notebook(nb).cells]
 ['Теорія.', 'from gyrolab.teach.selfcheck import self_check', 'self_check("2.12")']
+>>> text = "Закон прецесії<!-- solution -->:<!-- /solution --><!-- student: . --> Див. [T-1.3.4](errata.ipynb)."
+>>> student_markdown(text)
+'Закон прецесії. Див. [T-1.3.4](errata.ipynb).'
+>>> book_markdown(text)
+'Закон прецесії: Див. [T-1.3.4](errata.ipynb).'
 """
 from __future__ import annotations
 
 import math
 import pathlib
 import re
+from dataclasses import dataclass
 
 import nbformat
+import yaml
 
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
@@ -34,12 +73,16 @@ from gyrolab.teach.answers import solution_answers
 from gyrolab.teach.output import output_folder
 from gyrolab.teach.selfcheck import checkable_answers
 
-__all__ = ["SOLUTION_TAG", "student_notebook", "tasks_in", "answer_strings", "leaks", "write_student_edition", "chapter_notebooks"]
+__all__ = [
+    "SOLUTION_TAG", "student_notebook", "student_markdown", "book_markdown", "BookPages", "book_pages", "relative_links",
+    "tasks_in", "answer_strings", "leaks", "write_student_edition", "chapter_notebooks",
+]
 
 SOLUTION_TAG = "solution"
 _TASK_CALL = re.compile(r"""(?:(?:get_task|picker|self_check)\(|view\(\s*[\w.]+\s*,)\s*["'](\d+\.\d+)["']""")
 _TASK_LOOP = re.compile(r"""for\s+task_id\s+in\s+\(([^)]*)\)""")
 _IMPORT = "from gyrolab.teach.selfcheck import self_check"
+_PROJECT_BOOK = pathlib.Path(__file__).resolve().parents[2] / "book"
 
 
 def tasks_in(source: str) -> list[str]:
@@ -63,16 +106,224 @@ def _has_checkable_answers(task_id: str) -> bool:
     return bool(checkable_answers(task_id, get_task(task_id).variants[0]))
 
 
-def student_notebook(nb):
-    """A copy of ``nb`` without solution cells, with a self-check per task in their place, and no outputs."""
+_MARK = re.compile(r"<!-- (?:(?P<open>solution)|(?P<close>/solution)|student: (?P<note>.*?)) -->", re.S)
+_LOOSE_MARK = re.compile(r"<!--\s*/?\s*(?:solution|student)", re.I)
+_LINE_OF_MARKS = re.compile(r"(?m)^[ \t]*(?:\x00[ \t]*)+\n?")
+
+
+def _marks(source: str, where: str = "") -> list[re.Match]:
+    """The marks of ``source`` in order, checked: spans closed and not nested, notes outside spans."""
+    marks = list(_MARK.finditer(source))
+    at = f" in {where}" if where else ""
+    if len(_LOOSE_MARK.findall(source)) != len(marks):
+        bad = next(m.group(0) for m in _LOOSE_MARK.finditer(source) if not any(k.start() == m.start() for k in marks))
+        raise ValueError(f"a mark{at} is misspelt near {source[source.index(bad):][:40]!r}; "
+                         "write <!-- solution -->, <!-- /solution --> or <!-- student: text -->")
+    open_at = None
+    for m in marks:
+        if m["note"] is not None and ("--" in m["note"] or m["note"].startswith(">")):
+            raise ValueError(f"a student note{at} may not contain '--' (it would end the comment): {m['note'][:40]!r}")
+        misplaced = (open_at is not None) if (m["open"] or m["note"] is not None) else (open_at is None)
+        if misplaced:
+            raise ValueError(f"the marks{at} do not pair: {m.group(0)!r} near {source[max(m.start() - 40, 0):m.end()]!r}")
+        if m["open"]:
+            open_at = m
+        elif m["close"]:
+            open_at = None
+    if open_at is not None:
+        raise ValueError(f"<!-- solution -->{at} is not closed: {source[open_at.start():][:60]!r}")
+    return marks
+
+
+def student_markdown(source: str, where: str = "") -> str:
+    """What the student edition shows of a markdown cell: marked spans dropped, student notes shown.
+
+    A cell without marks is returned unchanged; in one with marks, the spaces a dropped span leaves at
+    the ends of lines and of the cell, and runs of blank lines, are removed.
+
+    >>> student_markdown("Оберіть варіант. <!-- solution -->Точки нижче — наші.<!-- /solution -->")
+    'Оберіть варіант.'
+    >>> student_markdown("<!-- solution -->Розв'язок вище.<!-- /solution --><!-- student: Розв'яжіть самі. -->")
+    "Розв'яжіть самі."
+    """
+    marks = _marks(source, where)
+    if not marks:
+        return source
+    out, at, inside = [], 0, False
+    for m in marks:
+        if not inside:
+            out.append(source[at:m.start()])
+        if m["note"] is not None:
+            out.append(m["note"])
+        inside = bool(m["open"])
+        at = m.end()
+    out.append(source[at:])
+    text = re.sub(r"[ \t]+$", "", "".join(out), flags=re.M)
+    return re.sub(r"\n{3,}", "\n\n", text).strip()
+
+
+def book_markdown(source: str) -> str:
+    """What the built book (and the teacher's notebook) reads of a markdown cell: the marks dropped, the
+    marked text kept, the student notes dropped; a line that held only marks goes with them.
+
+    >>> book_markdown("<!-- solution -->\\nОберіть варіант:<!-- /solution --><!-- student: Розв'яжіть. -->")
+    'Оберіть варіант:'
+    """
+    _marks(source)
+    return _LINE_OF_MARKS.sub("", _MARK.sub("\x00", source)).replace("\x00", "")
+
+
+_LINK = re.compile(r"(?<!!)\[(?P<text>[^\]\n]+)\]\((?P<target>[^)\s]+)\)")
+_IMAGE_OR_HTML = re.compile(r"!\[[^\]\n]*\]\((?P<target>[^)\s]+)\)|\b(?:href|src)=\"(?P<attr>[^\"]+)\"")
+_EXTERNAL = re.compile(r"^(?:[a-zA-Z][a-zA-Z0-9+.-]*:|//)")
+_LABEL = re.compile(r"(?m)^\((?P<label>[^()\s]+)\)=[ \t]*$|\b(?:id|name)=\"(?P<id>[^\"]+)\"")
+
+
+def relative_links(source: str) -> list[str]:
+    """The targets of the links, images and HTML ``href``/``src`` of a markdown source that point into the
+    book (no scheme), in order: ``errata.ipynb``, ``chapter2.ipynb#nutation``, ``#label``.
+
+    >>> relative_links('[a](errata.ipynb), [b](https://x.org), ![c](fig.png), <a href="#k">d</a>')
+    ['errata.ipynb', 'fig.png', '#k']
+    """
+    found = [(m.start(), m["target"]) for m in _LINK.finditer(source)]
+    found += [(m.start(), m["target"] or m["attr"]) for m in _IMAGE_OR_HTML.finditer(source)]
+    return [t for _, t in sorted(found) if not _EXTERNAL.match(t)]
+
+
+def _labels(cells) -> set[str]:
+    return {m["label"] or m["id"] for c in cells if c.cell_type == "markdown" for m in _LABEL.finditer(c.source)}
+
+
+@dataclass(frozen=True)
+class BookPages:
+    """What the student edition needs to know of the book its notebooks come from.
+
+    Attributes
+    ----------
+    folder : Path
+        The folder of the pages (``book/``).
+    shipped : frozenset of str
+        The file names the student edition contains (:func:`chapter_notebooks`).
+    base_url : str or None
+        ``html.baseurl`` of the book's ``_config.yml`` (in the folder above ``folder``), if configured.
+    prefix : str
+        The path of ``folder`` from the book's root, the folder of ``_config.yml`` (``"book/"``): the
+        built page of ``errata.ipynb`` is ``base_url`` + ``book/errata.html``.
+    """
+
+    folder: pathlib.Path
+    shipped: frozenset
+    base_url: str | None
+    prefix: str
+
+    def title(self, name: str) -> str:
+        """A page's title, its first level-1 heading (the file name if the page is not in ``folder``)."""
+        path = self.folder / name
+        if not path.is_file():
+            return name
+        if path.suffix == ".ipynb":
+            nb = nbformat.read(path, as_version=4)
+            text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+        else:
+            text = path.read_text(encoding="utf-8")
+        heading = re.search(r"(?m)^#[ \t]+(.+?)[ \t#]*$", text)
+        return heading.group(1).strip() if heading else name
+
+    def url(self, name: str, anchor: str = "") -> str | None:
+        """The address of a page in the built book, or None when the book configures no base URL."""
+        if not self.base_url:
+            return None
+        page = self.base_url.rstrip("/") + "/" + self.prefix + name.rsplit(".", 1)[0] + ".html"
+        return page + (f"#{anchor}" if anchor else "")
+
+
+def book_pages(book_dir=None) -> BookPages:
+    """:class:`BookPages` of a book folder (``book/`` of the project by default).
+
+    >>> pages = book_pages()
+    >>> sorted(pages.shipped)[:2], pages.title("errata.ipynb"), pages.base_url
+    (['chapter1.ipynb', 'chapter2.ipynb'], 'Похибки книги', None)
+    """
+    folder = pathlib.Path(book_dir) if book_dir is not None else _PROJECT_BOOK
+    config = folder.parent / "_config.yml"
+    base_url, prefix = None, ""
+    if config.is_file():
+        try:
+            settings = yaml.safe_load(config.read_text(encoding="utf-8"))
+        except yaml.YAMLError as err:
+            raise ValueError(f"{config} is not valid YAML ({err.__class__.__name__}); the book's address is read from it") from None
+        html = settings.get("html") if isinstance(settings, dict) else None
+        url = html.get("baseurl") if isinstance(html, dict) else None
+        base_url = url if isinstance(url, str) and url.strip() else None
+        prefix = folder.name + "/"
+    return BookPages(folder, frozenset(p.name for p in chapter_notebooks(folder)), base_url, prefix)
+
+
+def _link_to_book(m: re.Match, pages: BookPages, page: str, anchor: str, title: str = "") -> str:
+    """A link to ``page`` of the built book, or the link's text naming that page when the book has no address.
+
+    «див. [похибку T-1.1.3](errata.ipynb)» → «див. похибку T-1.1.3 на сторінці «Похибки книги» зібраної
+    книги»; a text that already says it is a page keeps its own word: «див. [сторінку даних](…)» →
+    «див. сторінку даних «Додаток. Параметри планет» зібраної книги».
+    """
+    url = pages.url(page, anchor) if page else None
+    if url:
+        return f"[{m['text']}]({url})"
+    title = title or pages.title(page)
+    if re.search(r"сторін", m["text"], re.I):
+        return f"{m['text']} «{title}» зібраної книги"
+    return f"{m['text']} на сторінці «{title}» зібраної книги"
+
+
+def _rewrite_links(source: str, pages: BookPages, name: str | None, own_title: str, labels: set[str]) -> str:
+    """Links to a page the edition does not ship, or to an anchor of this page it removed, made to point at the book."""
+    def rewrite(m: re.Match) -> str:
+        target = m["target"]
+        if _EXTERNAL.match(target):
+            return m.group(0)
+        path, _, anchor = target.partition("#")
+        own = not path or path == name
+        if not own and path in pages.shipped:
+            return m.group(0)  # another student notebook: the test checks that its anchors are there
+        if own and (not anchor or anchor in labels):
+            return m.group(0)
+        if own and not name:  # an anchor this page lost, the page's file name unknown: name it by its title
+            return _link_to_book(m, pages, "", anchor, own_title)
+        return _link_to_book(m, pages, path or name, anchor)
+
+    return _LINK.sub(rewrite, source)
+
+
+def student_notebook(nb, pages: BookPages | None = None, name: str | None = None):
+    """A copy of ``nb`` without solution cells, with a self-check per task in their place, and no outputs.
+
+    Markdown cells lose their marked spans and show their student notes (:func:`student_markdown`);
+    links to a page the edition does not ship go to the built book (see the module docstring).
+
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode
+        A chapter notebook.
+    pages : BookPages, optional
+        The book the notebook belongs to (:func:`book_pages` of the project's ``book/`` by default).
+    name : str, optional
+        The notebook's file name (``chapter1.ipynb``): a link to one of its own anchors that the
+        edition removed then goes to that page of the built book.
+    """
+    pages = pages if pages is not None else book_pages()
     out = nbformat.v4.new_notebook(metadata={k: v for k, v in nb.metadata.items() if k != "widgets"})
     checked: set[str] = set()
     imported = False
-    for cell in nb.cells:
+    for k, cell in enumerate(nb.cells):
         if not _is_solution(cell):
             copy = nbformat.from_dict(dict(cell))
             if copy.cell_type == "code":
                 copy.outputs, copy.execution_count = [], None
+            elif copy.cell_type == "markdown":
+                copy.source = student_markdown(copy.source, where=f"{name or 'the notebook'}, cell {k}")
+                if not copy.source:
+                    continue
             copy.metadata.pop("widgets", None)
             copy.pop("attachments", None)
             out.cells.append(copy)
@@ -84,6 +335,12 @@ def student_notebook(nb):
         for task_id in new:
             out.cells.append(nbformat.v4.new_code_cell(f'self_check("{task_id}")'))
             checked.add(task_id)
+    labels = _labels(out.cells)
+    heading = re.search(r"(?m)^#[ \t]+(.+?)[ \t#]*$", "\n".join(c.source for c in nb.cells if c.cell_type == "markdown"))
+    own_title = heading.group(1).strip() if heading else "цей розділ"
+    for cell in out.cells:
+        if cell.cell_type == "markdown":
+            cell.source = _rewrite_links(cell.source, pages, name, own_title, labels)
     return out
 
 
@@ -153,7 +410,8 @@ def leaks(nb, task_ids) -> list[tuple[int, str]]:
 
 
 def chapter_notebooks(book: pathlib.Path) -> list[pathlib.Path]:
-    return sorted(book.glob("chapter*.ipynb"))
+    """The notebooks the student edition is made of: the chapters (``chapter*.ipynb``) of a book folder."""
+    return sorted(pathlib.Path(book).glob("chapter*.ipynb"))
 
 
 def write_student_edition(out_dir, book_dir=None, overwrite: bool = False) -> list[pathlib.Path]:
@@ -183,14 +441,15 @@ def write_student_edition(out_dir, book_dir=None, overwrite: bool = False) -> li
     ValueError
         If a student notebook would still contain an answer (the leak guard); nothing is written.
     """
-    book = pathlib.Path(book_dir) if book_dir is not None else pathlib.Path(__file__).resolve().parents[2] / "book"
+    book = pathlib.Path(book_dir) if book_dir is not None else _PROJECT_BOOK
     sources = chapter_notebooks(book)
+    pages = book_pages(book)
     if not sources:
         raise FileNotFoundError(f"no chapter notebooks (chapter*.ipynb) in {book}")
     with output_folder(out_dir, overwrite=overwrite, protect=[book], what="student-edition") as folder:
         for path in sources:
             nb = nbformat.read(path, as_version=4)
-            student = student_notebook(nb)
+            student = student_notebook(nb, pages, name=path.name)
             task_ids = [t for c in nb.cells for t in tasks_in(c.source)]
             found = leaks(student, dict.fromkeys(task_ids))
             if found:

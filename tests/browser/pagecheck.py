@@ -117,7 +117,9 @@ def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 
     report.lang = page.evaluate("document.documentElement.lang")
     report.text = page.evaluate(
         """() => { const main = (document.querySelector('main') || document.body).cloneNode(true);
-                   main.querySelectorAll('pre, code, script, style, mjx-container, .MathJax').forEach(e => e.remove());
+                   main.querySelectorAll('div.cell_input, code, script, style, mjx-container, .MathJax').forEach(e => e.remove());
+                   // code shown in prose is code; a cell's printed output is what the reader reads
+                   main.querySelectorAll('pre').forEach(e => { if (!e.closest('div.cell_output')) e.remove(); });
                    return main.innerText; }"""
     )
     report.raw_tex = RAW_TEX.findall(report.text)
