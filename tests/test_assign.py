@@ -182,10 +182,12 @@ def read_key(out):
 
 def test_files_written(written):
     a, out = written
-    sheets = sorted(p.name for p in (out / STUDENTS_FOLDER).iterdir())
+    sheets = sorted(p.name for p in (out / STUDENTS_FOLDER).iterdir() if p.is_file())
     assert len(sheets) == 2 * 12 + 1 and "sheets.html" in sheets
+    notebooks = sorted(p.name for p in (out / STUDENTS_FOLDER).iterdir() if p.is_dir())  # tests/test_personal.py: inside
+    assert notebooks == [f"{i + 1:02d}_{s.id}" for i, s in enumerate(a.students)]
     assert sheets[0] == "01_S00.html" and sheets[1] == "01_S00.md"
-    assert sorted(p.name for p in (out / TEACHER_FOLDER).iterdir()) == ["key.csv", "key.html", "variants.csv"]
+    assert sorted(p.name for p in (out / TEACHER_FOLDER).iterdir()) == ["assignment.json", "key.csv", "key.html", "variants.csv"]
     assert sorted(p.name for p in out.iterdir()) == [MANIFEST, TEACHER_FOLDER, STUDENTS_FOLDER]
     for path in out.rglob("*"):
         assert path.is_dir() or path.stat().st_size > 0
@@ -196,8 +198,9 @@ def test_the_key_never_travels_with_the_sheets(written):
     """Issue: `--out sheets/` wrote sheets/key.csv beside sheets/sheets/, so the folder sent to the group held the key."""
     a, out = written
     students = out / STUDENTS_FOLDER
-    assert {p.suffix for p in students.iterdir()} == {".html", ".md"}
-    assert not [p for p in students.iterdir() if p.name.startswith(("key", "variants"))]
+    assert {p.suffix for p in students.iterdir() if p.is_file()} == {".html", ".md"}
+    assert {p.suffix for p in students.rglob("*") if p.parent != students} == {".ipynb"}  # the personal notebooks
+    assert not [p for p in students.rglob("*") if p.name.startswith(("key", "variants", "assignment"))]
     text = (students / "sheets.html").read_text(encoding="utf-8")
     assert "Ключ" not in text and "книга" not in text and "†" not in text
     given = "".join(given_text(g) for i in range(len(a.students)) for task, variant in a.pairs(i) for g in task.solve(variant).given)
@@ -210,18 +213,20 @@ def test_the_key_never_travels_with_the_sheets(written):
 def test_key_agrees_with_solve(written):
     a, out = written
     rows = read_key(out)
+    keyed = key_rows(a)
+    assert len(rows) == len(keyed)
     by = {}
-    for r in rows:
-        by.setdefault((r["id"], r["task"]), []).append(r)
+    for r, k in zip(rows, keyed):  # the file names each answer by its caption, in the order of key_rows
+        assert (r["id"], r["task"], r["variant"], r["quantity"]) == (k.student.id, k.task.id, k.variant, k.answer.caption)
+        by.setdefault((r["id"], r["task"]), []).append((r, k.answer.name))
     for i, s in enumerate(a.students):
         for task, variant in a.pairs(i):
             mine = by[(s.id, task.id)]
-            assert {r["variant"] for r in mine} == {variant}
+            assert {r["variant"] for r, _ in mine} == {variant}
             solution = task.solve(variant)
             printed = task.printed_answers().get(variant, {})
             compared = {c.quantity: c for c in compare_solution(task, solution)}
-            for r in mine:
-                name = r["answer"]
+            for r, name in mine:
                 if task.id == "2.1":
                     m = re.fullmatch(r"dcm\[(\d),(\d)\]", name)
                     if m:
@@ -258,7 +263,9 @@ def test_key_marks_errata(written):
     marked = [r for r in rows if r["erratum"]]
     assert marked, "the chosen tasks have errata (2.12 θ_m of every variant)"
     assert all(r["printed"] and r["printed"] != r["ours"] for r in marked)
-    assert any(r["task"] == "2.12" and r["answer"] == "theta_m" for r in marked)
+    assert any(r["task"] == "2.12" and r["quantity"] == "амплітуда нутації (θₘ, ″)" for r in marked)
+    # no internal name but in the erratum's id, which is the errata list's reference (A-2.12-1-theta_m)
+    assert "answer" not in rows[0] and not any("theta_m" in cell for r in rows for k, cell in r.items() if k != "erratum")
     html = (out / TEACHER_FOLDER / "key.html").read_text(encoding="utf-8")
     assert marked[0]["erratum"] in html and "†" in html
 
@@ -312,7 +319,8 @@ def test_existing_folder_is_refused_then_overwritten(tmp_path):
     with pytest.raises(FileExistsError, match="already exists"):
         write_assignment(assign_variants(group(3), ["1.3"], 1), out)
     write_assignment(assign_variants(group(3), ["1.3"], 1), out, overwrite=True)
-    assert len(list((out / STUDENTS_FOLDER).iterdir())) == 2 * 3 + 1  # no stale sheets of the 5-student run
+    assert len(list((out / STUDENTS_FOLDER).iterdir())) == 3 * 3 + 1  # no stale sheets or notebooks of the 5-student run
+    assert sorted(p.name for p in (out / STUDENTS_FOLDER).iterdir() if p.is_dir()) == ["01_S00", "02_S01", "03_S02"]
     assert (out / "notes.txt").read_text() == "mine"  # not ours: left alone
     (tmp_path / "file").write_text("x")
     with pytest.raises(NotADirectoryError):
@@ -363,7 +371,8 @@ def check_folder(a, out):
     name their student, the Markdown sheets name them (escaped), the manifest lists exactly the files."""
     n = len(a.students)
     students, teacher = out / STUDENTS_FOLDER, out / TEACHER_FOLDER
-    assert len(list(students.iterdir())) == 2 * n + 1
+    assert len([p for p in students.iterdir() if p.is_file()]) == 2 * n + 1
+    assert len([p for p in students.iterdir() if p.is_dir()]) == n  # each student's notebooks
     variants = read_csv(teacher / "variants.csv")
     assert [(r["name"], r["id"]) for r in variants] == [(s.name, s.id) for s in a.students]
     key = read_csv(teacher / "key.csv")

@@ -72,9 +72,9 @@ def test_solve_by_label_and_single_variant(capsys):
 def test_solve_symbolic_task_prints_its_elements(capsys):
     code, out, _ = run(capsys, "solve", "2.1", "--variant", "1")
     assert code == 0
-    assert "Символьні результати:" in out and "  dcm[1,2] = -sin(beta)" in out
+    assert "Символьні результати:" in out and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)) = -sin(beta)" in out
     code, out, _ = run(capsys, "solve", "2.2", "--variant", "1")
-    assert "  omega[3][2] = -alpha_dot*sin(beta) + gamma_dot" in out
+    assert "  проєкція кутової швидкості ω на вісь y = -alpha_dot*sin(beta) + gamma_dot" in out
 
 
 def test_solve_errors(capsys):
@@ -87,8 +87,8 @@ def test_assign_writes_the_folder(capsys, group_file, tmp_path):
     out_dir = tmp_path / "out"
     code, out, err = run(capsys, "assign", str(group_file), "--tasks", "1.1, 2.12,2.8", "--seed", "7", "--out", str(out_dir))
     assert code == 0 and err == ""
-    assert out == (f"wrote 3 sheets to {out_dir / STUDENTS} (to hand out) and the answer key to {out_dir / TEACHER} (keep it) "
-                   "(tasks 1.1, 2.12, 2.8; seed 7)\n")
+    assert out == (f"wrote 3 sheets and the personal notebooks to {out_dir / STUDENTS} (to hand out) and the answer key and "
+                   f"the assignment record to {out_dir / TEACHER} (keep it; grade reads it) (tasks 1.1, 2.12, 2.8; seed 7)\n")
     assert len(list((out_dir / STUDENTS).glob("*.md"))) == 3
     with open(out_dir / TEACHER / "key.csv", encoding="utf-8-sig", newline="") as f:
         rows = list(csv.DictReader(f))

@@ -24,6 +24,10 @@ size and the cost of what they read (the limits are in their docstrings), and wh
 proportion is ``unreadable``, with a Ukrainian message that names the value and the limit.
 The readers and their errors are re-exported here.
 
+:func:`check_answer` finds the answer and calls :func:`judge_answer`, which holds the rules; the self-check,
+the answer key's property tests and ``python -m gyrolab grade`` all judge through it (``grade`` solves each
+variant once and calls :func:`judge_answer` directly).
+
 Examples
 --------
 >>> check_answer("2.12", "1", "f", "833 Гц").ok
@@ -71,6 +75,8 @@ from gyrolab.teach.typed_numbers import (
 __all__ = [
     "CheckResult",
     "check_answer",
+    "judge_answer",
+    "answer_symbols",
     "checkable_answers",
     "find_answer",
     "DEFAULT_SIGNIFICANT",
@@ -225,7 +231,7 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
     except AnswerLimitError as exc:
         return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {exc}.")
     except AnswerFormatError as exc:
-        return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {exc}. Приклади: «0,196 1/с», «833 Гц», «4.2 кН».")
+        return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {exc}. Приклади запису: {NUMBER_EXAMPLES}.")
     expected = unit_quantity(answer.unit)
     want = answer.unit_text or "безрозмірна"
     if not student.unit.is_compatible_with(expected):
@@ -297,15 +303,30 @@ def _judge_text(answer: Answer, text: str) -> CheckResult:
     return CheckResult(False, "wrong", "Неправильно.")
 
 
+#: How a number with its unit, and an expression, may be typed: shown when what was typed cannot be read.  None
+#: of them is an answer of any task (tests/test_selfcheck.py checks it): an example must not give a value away.
+NUMBER_EXAMPLES = "«12,5 Н·м», «3,2·10⁻⁴ кг·м²», «45 об/хв»"
+EXPRESSION_EXAMPLES = "«a*cos(b) + c^2», «-sin(x)/(1 + y^2)»"
+
+
 # --------------------------------------------------------------------- expressions
 
 
-def _task_symbols(task: Task, variant) -> set:
+def answer_symbols(answers) -> set:
+    """The symbols a student may type in the expressions of one variant: those of its symbolic answers.
+
+    >>> sorted(str(s) for s in answer_symbols(checkable_answers("2.1", "1")))
+    ['alpha', 'beta', 'gamma']
+    """
     symbols = set()
-    for a in solution_answers(task, task.solve(variant)):
+    for a in answers:
         if a.kind == "expression":
             symbols |= a.ours.free_symbols
     return symbols
+
+
+def _task_symbols(task: Task, variant) -> set:
+    return answer_symbols(solution_answers(task, task.solve(variant)))
 
 
 def _judge_expression(answer: Answer, text: str, symbols) -> CheckResult:
@@ -316,7 +337,7 @@ def _judge_expression(answer: Answer, text: str, symbols) -> CheckResult:
     except AnswerFormatError as exc:
         return CheckResult(
             False, "unreadable",
-            f"Не вдалося прочитати вираз: {exc}. Аргументи функцій — у дужках; приклади: «-sin(beta)*cos(gamma)», «α̇·cos(β)».",
+            f"Не вдалося прочитати вираз: {exc}. Аргументи функцій — у дужках; приклади запису: {EXPRESSION_EXAMPLES}.",
         )
     if verdict == "right":
         return CheckResult(True, "right", "Правильно: ваш вираз тотожно дорівнює нашому.")
@@ -371,14 +392,60 @@ def check_answer(task_id, variant, quantity: str, text: str, *, significant: int
     >>> print(check_answer("2.12", "1", "f", "833 Гц**9**9**9").message)
     Не вдалося прочитати відповідь: степінь у показнику степеня не дозволено: «Гц**9**9**9».
     """
-    if isinstance(significant, bool) or not isinstance(significant, int) or not 1 <= significant <= MAX_SIGNIFICANT:
-        raise ValueError(f"significant must be a whole number from 1 to {MAX_SIGNIFICANT}, got {significant!r}")
+    _check_significant(significant)
     task = _task(task_id)
     answer = find_answer(task, variant, quantity)
+    return judge_answer(answer, text, significant=significant)
+
+
+def _check_significant(significant) -> None:
+    if isinstance(significant, bool) or not isinstance(significant, int) or not 1 <= significant <= MAX_SIGNIFICANT:
+        raise ValueError(f"significant must be a whole number from 1 to {MAX_SIGNIFICANT}, got {significant!r}")
+
+
+def judge_answer(answer: Answer, text: str, *, symbols=None, significant: int = DEFAULT_SIGNIFICANT) -> CheckResult:
+    """Judge what a student typed against one answer already found: the judgement :func:`check_answer` makes.
+
+    :func:`check_answer` finds the answer (solving the variant) on every call; a caller judging many answers of
+    the same variants (``python -m gyrolab grade``) solves each variant once (:func:`checkable_answers`) and judges
+    here, with the same rules.
+
+    Parameters
+    ----------
+    answer : Answer
+        A checkable answer of a solved variant (:func:`checkable_answers`, :func:`find_answer`).
+    text : str
+        What the student typed.
+    symbols : set, optional
+        The symbols an expression may name (:func:`answer_symbols` of the variant's answers); found by solving
+        the variant when omitted.
+    significant : int
+        As in :func:`check_answer`.
+
+    Raises
+    ------
+    ValueError
+        For a free-text answer the self-check cannot judge, or a bad ``significant``.
+    TypeError
+        For an ``answer`` that is no :class:`Answer`, or a typed answer that is no string.
+
+    Examples
+    --------
+    >>> answers = checkable_answers("2.12", "1")
+    >>> [judge_answer(a, t).status for a, t in zip(answers, ["833 Гц", "1,31 ″"])]
+    ['right', 'book_erratum']
+    """
+    _check_significant(significant)
+    if not isinstance(answer, Answer):
+        raise TypeError(f"answer must be an Answer (checkable_answers lists them), got {type(answer).__name__}")
+    if not _checkable(answer):
+        raise ValueError(f"answer {answer.name!r} of task {answer.task} is free text; the self-check cannot judge it (compare with the worked solution)")
     if not isinstance(text, str):
         raise TypeError(f"the typed answer must be a string, got {type(text).__name__} {text!r:.80}")
     if answer.kind == "number":
         return _judge_number(answer, text, significant)
     if answer.kind == "text":
         return _judge_text(answer, text)
-    return _judge_expression(answer, text, _task_symbols(task, answer.variant))
+    if symbols is None:
+        symbols = _task_symbols(_task(answer.task), answer.variant)
+    return _judge_expression(answer, text, symbols)

@@ -17,6 +17,11 @@ list from the task spine only:
   ``alpha_dot``, d²α/dt² → ``alpha_ddot`` (what a student types).  An entry equal to an
   earlier one (the DCM by the second method) is not repeated.
 
+What a reader calls each answer is :attr:`Answer.caption` (plain text) or :attr:`Answer.caption_html`
+(:mod:`gyrolab.teach.captions`): the words, the symbol and the unit, never the internal name.  A quantity's
+words are its label and its symbol the left-hand side of the formula that gave it; a symbolic element's words
+are made from the solution's structure (the matrix and its axes, the frame a vector is projected on).
+
 Examples
 --------
 >>> from gyrolab import get_task
@@ -26,6 +31,10 @@ Examples
 >>> sym = {a.name: a.ours_text for a in solution_answers(get_task("2.2"), get_task("2.2").solve("1"))}
 >>> sym["omega[3][1]"]
 'alpha_dot*cos(beta)*cos(gamma) - beta_dot*sin(gamma)'
+>>> [a.caption for a in solution_answers(task, task.solve("2"))]
+['частота нутації (f, Гц)', 'амплітуда нутації (θₘ, ″)']
+>>> [a.caption for a in solution_answers(get_task("2.2"), get_task("2.2").solve("1"))][6]
+'проєкція кутової швидкості ω на вісь x'
 """
 from __future__ import annotations
 
@@ -41,6 +50,7 @@ from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import magnitude_in
 from gyrolab.present.views import printed_unit_text
+from gyrolab.teach.captions import caption, element_label, result_symbol
 
 __all__ = ["Answer", "solution_answers", "symbolic_answers", "plain_symbols", "format_significant", "KEY_DIGITS"]
 
@@ -55,9 +65,11 @@ class Answer:
     Attributes
     ----------
     name : str
-        The quantity's name (``"f"``) or the path of a symbolic element (``"dcm[1,2]"``).
+        The quantity's name (``"f"``) or the path of a symbolic element (``"dcm[1,2]"``): internal, for code
+        and for what a student types; a reader sees :attr:`caption`.
     label_uk : str
-        Ukrainian caption (the quantity's label; the path for a symbolic element).
+        The Ukrainian words: the quantity's label (it may hold inline TeX, ``$T_c$``); for a symbolic element,
+        plain words made from the solution's structure («проєкція кутової швидкості ω на вісь ξ₂»).
     kind : str
         ``"number"``, ``"text"`` (a word, e.g. a direction) or ``"expression"`` (sympy).
     ours : pint.Quantity, str or sympy.Expr
@@ -70,6 +82,10 @@ class Answer:
         The book's printed answer, if any.
     erratum : Erratum or None
         The erratum that explains why the printed answer disagrees with ours.
+    symbol : str
+        The answer's symbol in TeX (``"\\theta_{m}"``: the left-hand side of the formula that gave it), or ``""``.
+    quantity_unit : str
+        The task quantity's own unit (``"J"``), which the caption names; ``""`` for words and expressions.
     """
 
     task: str
@@ -81,6 +97,8 @@ class Answer:
     unit: str = ""
     printed: PrintedNumber | PrintedText | None = None
     erratum: Erratum | None = None
+    symbol: str = ""
+    quantity_unit: str = ""
 
     @cached_property
     def ours_text(self) -> str:
@@ -98,6 +116,22 @@ class Answer:
     def unit_text(self) -> str:
         """The unit in the book's Ukrainian style (``"10⁻⁵ Н·м"``)."""
         return printed_unit_text(self.unit) if self.unit else ""
+
+    @cached_property
+    def caption(self) -> str:
+        """What a reader calls this answer, as plain text: words (symbol, unit) — «амплітуда нутації (θₘ, ″)».
+
+        Distinct among the answers of one variant; no internal name, no TeX (:mod:`gyrolab.teach.captions`)."""
+        return caption(self.label_uk, self.symbol, self._caption_unit)
+
+    @cached_property
+    def caption_html(self) -> str:
+        """:attr:`caption` as HTML (escaped; subscripts as ``<sub>``)."""
+        return caption(self.label_uk, self.symbol, self._caption_unit, html=True)
+
+    @property
+    def _caption_unit(self) -> str:
+        return printed_unit_text(self.quantity_unit) if self.kind == "number" and self.quantity_unit else ""
 
     @property
     def printed_text(self) -> str:
@@ -142,6 +176,8 @@ def _quantity_answers(task: Task, solution: Solution) -> list[Answer]:
                 unit if kind == "number" else "",
                 c.printed if c is not None else None,
                 c.erratum if c is not None and not c.agrees else None,
+                symbol=result_symbol(solution, q.name) if kind == "number" else "",
+                quantity_unit=q.unit if kind == "number" else "",
             )
         )
     return answers
@@ -164,28 +200,30 @@ def plain_symbols(expr):
     return expr.xreplace(funcs)
 
 
-def _flatten(path: str, value, out: dict) -> None:
+def _flatten(path: str, chain: tuple, value, out: dict) -> None:
+    """Every sympy element of ``value`` by its path, with its place (``chain``, as :func:`~gyrolab.teach.captions.element_label`
+    reads it) and the element."""
     if isinstance(value, sp.MatrixBase):
         rows, cols = value.shape
         for i in range(rows):
             for j in range(cols):
                 if cols == 1 or rows == 1:
-                    key = f"{path}[{max(i, j) + 1}]"
+                    k = max(i, j) + 1
+                    out[f"{path}[{k}]"] = (chain + (("component", k),), plain_symbols(value[i, j]))
                 else:
-                    key = f"{path}[{i + 1},{j + 1}]"
-                out[key] = plain_symbols(value[i, j])
+                    out[f"{path}[{i + 1},{j + 1}]"] = (chain + (("cell", i + 1, j + 1),), plain_symbols(value[i, j]))
     elif isinstance(value, sp.Basic):
-        out[path] = plain_symbols(value)
+        out[path] = (chain, plain_symbols(value))
     elif isinstance(value, dict):
         for k, v in value.items():
-            _flatten(f"{path}[{k}]", v, out)
+            _flatten(f"{path}[{k}]", chain + (("key", k),), v, out)
     elif isinstance(value, (tuple, list)):
         symbolic = [v for v in value if _has_sympy(v)]
         if len(symbolic) == 1:
-            _flatten(path, symbolic[0], out)
+            _flatten(path, chain, symbolic[0], out)
         else:
             for k, v in enumerate(value, start=1):
-                _flatten(f"{path}[{k}]", v, out)
+                _flatten(f"{path}[{k}]", chain + (("item", k),), v, out)
 
 
 def _has_sympy(value) -> bool:
@@ -198,6 +236,23 @@ def _has_sympy(value) -> bool:
     return False
 
 
+def _symbolic_elements(solution: Solution) -> dict[str, tuple[tuple, sp.Expr]]:
+    """Every sympy element of ``solution.symbolic`` by its path: its place and the element (see the module docstring)."""
+    out: dict[str, tuple[tuple, sp.Expr]] = {}
+    seen: list = []
+    for key, value in solution.symbolic.items():
+        if not _has_sympy(value):
+            continue
+        entry: dict[str, tuple[tuple, sp.Expr]] = {}
+        _flatten(key, (key,), value, entry)
+        values = [expr for _, expr in entry.values()]
+        if values in seen:
+            continue
+        seen.append(values)
+        out.update(entry)
+    return out
+
+
 def symbolic_answers(solution: Solution) -> dict[str, sp.Expr]:
     """Every sympy element of ``solution.symbolic`` by its path (see the module docstring).
 
@@ -206,24 +261,18 @@ def symbolic_answers(solution: Solution) -> dict[str, sp.Expr]:
     >>> len(dcm), dcm["dcm[1,2]"]
     (9, -sin(beta))
     """
-    out: dict[str, sp.Expr] = {}
-    seen: list = []
-    for key, value in solution.symbolic.items():
-        if not _has_sympy(value):
-            continue
-        entry: dict[str, sp.Expr] = {}
-        _flatten(key, value, entry)
-        values = list(entry.values())
-        if values in seen:
-            continue
-        seen.append(values)
-        out.update(entry)
-    return out
+    return {path: expr for path, (_, expr) in _symbolic_elements(solution).items()}
 
 
 def solution_answers(task: Task, solution: Solution) -> list[Answer]:
-    """All answers of a solved variant: the task's quantities, then the symbolic elements."""
+    """All answers of a solved variant: the task's quantities, then the symbolic elements.
+
+    A symbolic element's words come from :func:`~gyrolab.teach.captions.element_label`; one it does not know is
+    named by its place among the expressions («вираз 3»), never by its path.
+    """
     answers = _quantity_answers(task, solution)
-    for name, expr in symbolic_answers(solution).items():
-        answers.append(Answer(task.id, solution.variant, name, name, "expression", expr))
+    for n, (name, (chain, expr)) in enumerate(_symbolic_elements(solution).items(), start=1):
+        described = element_label(solution.symbolic, chain)
+        words, symbol = described if described is not None else (f"вираз {n}", "")
+        answers.append(Answer(task.id, solution.variant, name, words, "expression", expr, symbol=symbol))
     return answers

@@ -10,9 +10,11 @@ assignment, and adding a task does not change the variants of the others.  The w
 linear in the group's size.
 
 What is written for the students and the teacher is elsewhere: the sheets in
-:mod:`gyrolab.teach.sheets`, the answer key in :mod:`gyrolab.teach.key`, the two folders in
-:mod:`gyrolab.teach.assignment_folder`.  :class:`Solved` is what they share: each
-(task, variant) pair solved once, however many students have it.
+:mod:`gyrolab.teach.sheets`, the personal notebooks in :mod:`gyrolab.teach.personal`, the answer
+key in :mod:`gyrolab.teach.key`, the two folders in :mod:`gyrolab.teach.assignment_folder`.
+:class:`Solved` is what they share: each (task, variant) pair solved once, however many students
+have it.  :meth:`Assignment.record` is the teacher's record of the assignment in the format of
+:mod:`gyrolab.teach.practical` (what ``grade`` reads back).
 
 Examples
 --------
@@ -23,6 +25,9 @@ Examples
 True
 >>> len({a.variant(i, "1.1") for i in range(3)})
 3
+>>> a.record()["students"][0] == {"number": 1, "id": "KV-01", "name": "Іваненко Іван",
+...                               "variants": {"1.1": a.variant(0, "1.1"), "2.12": a.variant(0, "2.12")}}
+True
 """
 from __future__ import annotations
 
@@ -33,6 +38,7 @@ from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answers import Answer, solution_answers
 from gyrolab.teach.group import EmptyGroupError, Student
+from gyrolab.teach.practical import FORMAT, assignment_id, check_assignment
 
 __all__ = ["Assignment", "Solved", "assign_variants", "variant_column"]
 
@@ -89,6 +95,35 @@ class Assignment:
     def pairs(self, student: int):
         """(task, variant) for every task of the assignment, for one student."""
         return list(zip(self.tasks, self.table[student]))
+
+    def record(self) -> dict:
+        """The teacher's record of this assignment, checked (:func:`gyrolab.teach.practical.check_assignment`).
+
+        ``{"format": 1, "id": …, "seed": 7, "tasks": ["1.1", …], "students": [{"number": 1, "id": "KV-01",
+        "name": "…", "variants": {"1.1": "earth", …}}, …]}``: ``number`` is the place in the group list,
+        ``id`` and ``name`` are as in the list (``""`` without that column), and ``id`` of the record is
+        :func:`~gyrolab.teach.practical.assignment_id`, a digest of the rest.
+
+        Raises
+        ------
+        TypeError
+            If the seed is neither an integer nor a string (the record is JSON).
+        gyrolab.teach.practical.SubmissionError
+            If the record breaks its format (a name longer than the format allows, …); the message names the field.
+        """
+        if isinstance(self.seed, bool) or not isinstance(self.seed, (int, str)):
+            raise TypeError(f"the seed of a recorded assignment must be an integer or a string, got {type(self.seed).__name__} {self.seed!r:.80}")
+        record = {
+            "format": FORMAT,
+            "seed": self.seed,
+            "tasks": [t.id for t in self.tasks],
+            "students": [
+                {"number": k, "id": s.id, "name": s.name, "variants": dict(zip((t.id for t in self.tasks), row))}
+                for k, (s, row) in enumerate(zip(self.students, self.table), start=1)
+            ],
+        }
+        record["id"] = assignment_id(record)
+        return check_assignment(record)
 
 
 def _resolve_tasks(tasks) -> tuple[Task, ...]:

@@ -5,10 +5,18 @@ folders, written into a staging folder, swapped in at the end, a manifest of its
 
 * ``OUT/для_студентів/`` (:data:`STUDENTS_FOLDER`) — to hand out, no answers in it:
   ``NN_<student>.md`` and ``.html``, a sheet per student (:mod:`gyrolab.teach.sheets`),
-  and ``sheets.html``, all the sheets in one file, one per printed page;
+  ``sheets.html``, all the sheets in one file, one per printed page, and ``NN_<student>/``, the
+  student's personal notebooks, ``chapterN.ipynb`` for each chapter holding one of their tasks
+  (:mod:`gyrolab.teach.personal`);
 * ``OUT/для_викладача/`` (:data:`TEACHER_FOLDER`) — the teacher's, never to be sent:
-  ``key.csv`` and ``key.html``, the answer key, and ``variants.csv``, the variant table
-  (:mod:`gyrolab.teach.key`).
+  ``key.csv`` and ``key.html``, the answer key, ``variants.csv``, the variant table
+  (:mod:`gyrolab.teach.key`), and ``assignment.json``, the record of the assignment that
+  ``grade`` reads back (:meth:`gyrolab.teach.assign.Assignment.record`, the format of
+  :mod:`gyrolab.teach.practical`).
+
+A student's notebook is one of the files ``assign`` wrote: ``--overwrite`` replaces it only if it is
+unchanged; one a student has edited (in this folder) makes the run refuse and change nothing
+(:mod:`gyrolab.teach.output`).  The students work on their own copies.
 
 The CSV files are UTF-8 with a byte-order mark (what a spreadsheet needs to read the
 letters right).  Everything is written in one pass over the group and each (task,
@@ -24,30 +32,36 @@ Examples
 >>> a = assign_variants(parse_group("name\\nКоваль Анна\\nМельник Петро\\n"), ["1.3"], seed=1)
 >>> for p in sorted(write_assignment(a, out)):
 ...     print(p.relative_to(out))
+для_викладача/assignment.json
 для_викладача/key.csv
 для_викладача/key.html
 для_викладача/variants.csv
+для_студентів/01_Коваль_Анна/chapter1.ipynb
 для_студентів/01_Коваль_Анна.html
 для_студентів/01_Коваль_Анна.md
+для_студентів/02_Мельник_Петро/chapter1.ipynb
 для_студентів/02_Мельник_Петро.html
 для_студентів/02_Мельник_Петро.md
 для_студентів/sheets.html
 """
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Callable
 
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.key import key_csv, key_html, variants_csv
 from gyrolab.teach.output import output_folder
+from gyrolab.teach.personal import PersonalNotebooks, notebook_name
+from gyrolab.teach.practical import ASSIGNMENT_FILE
 from gyrolab.teach.sheets import Sheets, html_page_halves
 
 __all__ = ["STUDENTS_FOLDER", "TEACHER_FOLDER", "sheet_file_stem", "write_assignment"]
 
-#: What goes to the students: the sheets.
+#: What goes to the students: the sheets and the personal notebooks.
 STUDENTS_FOLDER = "для_студентів"
-#: What stays with the teacher: the answer key and the variant table.
+#: What stays with the teacher: the answer key, the variant table and the assignment's record.
 TEACHER_FOLDER = "для_викладача"
 
 
@@ -61,8 +75,9 @@ def sheet_file_stem(assignment: Assignment, student: int) -> str:
 
 
 def write_assignment(assignment: Assignment, out, overwrite: bool = False,
-                     progress: Callable[[int, int], None] | None = None) -> list[Path]:
-    """Write the sheets into ``out/для_студентів`` and the key into ``out/для_викладача``.
+                     progress: Callable[[int, int], None] | None = None, book_dir=None) -> list[Path]:
+    """Write the sheets and the personal notebooks into ``out/для_студентів``, the key and the record into
+    ``out/для_викладача``.
 
     Parameters
     ----------
@@ -75,8 +90,11 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
         Replace the files an earlier run wrote (listed in its manifest, each only if
         unchanged since); every other file in ``out`` is kept.
     progress : callable, optional
-        Called as ``progress(done, total)`` after each student's sheets (``total`` is the
-        group's size), for a progress line; the key follows the last sheet.
+        Called as ``progress(done, total)`` after each student's sheets and notebooks (``total``
+        is the group's size), for a progress line; the key follows the last sheet.
+    book_dir : str or Path, optional
+        Where the chapter notebooks the statements come from are (``book/`` of the checkout by
+        default; see :mod:`gyrolab.teach.personal`).
 
     Returns
     -------
@@ -93,11 +111,17 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
         If ``out`` is a file.
     OSError
         If a file cannot be written; ``out`` is then exactly as it was.
+    ValueError
+        If a personal notebook would show an answer (the leak guard), or the record breaks its
+        format (:class:`gyrolab.teach.practical.SubmissionError`): nothing is written.
     """
+    record = assignment.record()
     solved = Solved()
     sheets = Sheets(assignment, solved)
+    notebooks = PersonalNotebooks(assignment, record["id"], solved, book_dir=book_dir)
     n = len(assignment.students)
-    with output_folder(out, overwrite=overwrite, what="assign") as folder:
+    with output_folder(out, overwrite=overwrite, what="assign") as folder:  # a refused target fails before any work
+        notebooks.check_leaks()
         head, tail = html_page_halves("Індивідуальні завдання")
         with folder.open(f"{STUDENTS_FOLDER}/sheets.html") as all_sheets:
             all_sheets.write(head)
@@ -107,10 +131,13 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
                 folder.write(f"{stem}.md", sheets.markdown(i))
                 folder.write(f"{stem}.html", sheets.html(i, section))
                 all_sheets.write(section + "\n")
+                for chapter in notebooks.chapters(i):
+                    folder.write(f"{stem}/{notebook_name(chapter)}", notebooks.text(i, chapter))
                 if progress is not None:
                     progress(i + 1, n)
             all_sheets.write(tail)
         folder.write(f"{TEACHER_FOLDER}/key.csv", key_csv(assignment, solved), encoding="utf-8-sig")
         folder.write(f"{TEACHER_FOLDER}/variants.csv", variants_csv(assignment), encoding="utf-8-sig")
         folder.write(f"{TEACHER_FOLDER}/key.html", key_html(assignment, solved))
+        folder.write(f"{TEACHER_FOLDER}/{ASSIGNMENT_FILE}", json.dumps(record, ensure_ascii=False, indent=1) + "\n")
     return folder.written

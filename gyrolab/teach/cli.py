@@ -1,4 +1,4 @@
-"""The command line: ``python -m gyrolab list | solve | formula | assign | student-edition | cache``.
+"""The command line: ``python -m gyrolab list | solve | formula | assign | student-edition | grade | cache``.
 
 * ``list`` — every task with its variants;
 * ``solve TASK [--variant V]`` — the worked solution of one variant as text (symbolic
@@ -11,6 +11,10 @@
   answer key in ``DIR/для_викладача`` (:mod:`gyrolab.teach.assignment_folder`);
 * ``student-edition --out DIR [--overwrite]`` — the chapter notebooks without worked
   solutions, with self-checks (:mod:`gyrolab.teach.student_edition`);
+* ``grade SUBMISSIONS --assignment DIR --out DIR [--answers FORM.csv] [--overwrite]`` — the submitted personal
+  notebooks (and answer forms) judged against the assignment (:mod:`gyrolab.teach.grade`): ``gradebook.csv``,
+  ``gradebook.html`` and a feedback file per student in ``DIR`` (:mod:`gyrolab.teach.gradebook`); every file that
+  could not be graded, and why, is a line of the report (status 0 all the same);
 * ``cache [--clear]`` — where the derivation cache is and what it holds, or empty it
   (:mod:`gyrolab.core.cache`).
 
@@ -48,7 +52,7 @@ from gyrolab.core.units import unit_text
 from gyrolab.course import formulas as index
 from gyrolab.course.registry import all_tasks, get_task
 from gyrolab.present.views import SolutionView, plain_symbol
-from gyrolab.teach.answers import symbolic_answers
+from gyrolab.teach.answers import solution_answers
 
 __all__ = ["main", "build_parser"]
 
@@ -125,6 +129,29 @@ def build_parser() -> argparse.ArgumentParser:
                          help="replace the notebooks an earlier 'student-edition' wrote into DIR (if unchanged); "
                          "your own files in DIR are kept")
 
+    grade = commands.add_parser(
+        "grade", help="grade the submitted notebooks; write the gradebook and feedback",
+        description="Grade the personal notebooks the students submitted (and answer forms): each notebook is matched "
+        "to its student by its metadata, never by its file name, and every answer its self-checks recorded is judged "
+        "afresh against that student's variant. Writes into DIR: gradebook.csv (a row per student, a column per task, "
+        "the total; semicolons, UTF-8 with BOM, for a spreadsheet and Moodle's grade import), gradebook.html (the table "
+        "and the problems) and feedback/, a file per student that says what was right and what to revisit, without "
+        "the correct values. Notebooks are read as data: nothing in them is run.",
+        epilog="SUBMISSIONS is a folder: every *.ipynb under it is a notebook, every *.csv an answer form (columns "
+        "id and/or name, task, quantity, answer, optional variant; commas or semicolons). A file that cannot be "
+        "graded (unreadable, not a notebook, another assignment, an unknown student, a duplicate...) is reported on "
+        "stdout and in gradebook.html, and the rest is graded: the status is 0. DIR may not be or lie inside "
+        "SUBMISSIONS or a folder of the project.",
+    )
+    grade.add_argument("submissions", metavar="SUBMISSIONS", help="the folder of submitted notebooks")
+    grade.add_argument("--assignment", "-a", required=True, metavar="DIR",
+                       help="the output folder of 'assign' (or its для_викладача/assignment.json)")
+    grade.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder (must not exist unless --overwrite)")
+    grade.add_argument("--answers", action="append", default=[], metavar="FORM.csv",
+                       help="an answer form (CSV) kept outside SUBMISSIONS; may be given more than once")
+    grade.add_argument("--overwrite", action="store_true",
+                       help="replace what an earlier 'grade' wrote into DIR (if unchanged); your own files in DIR are kept")
+
     cache_command = commands.add_parser(
         "cache", help="show or clear the derivation cache",
         description="Show where the derivation cache is (GYROLAB_CACHE_DIR, GYROLAB_CACHE=off) and what it holds; "
@@ -157,11 +184,11 @@ def _solve(args, out) -> None:
         variant = args.variant
     solution = task.solve(variant)
     print(repr(SolutionView(task, solution)), file=out)
-    symbolic = symbolic_answers(solution)
+    symbolic = [a for a in solution_answers(task, solution) if a.kind == "expression"]
     if symbolic:
         print("Символьні результати:", file=out)
-        for name, expr in symbolic.items():
-            print(f"  {name} = {expr}", file=out)
+        for a in symbolic:
+            print(f"  {a.caption} = {a.ours_text}", file=out)
 
 
 _LATEX_WORDS = {"gg": "≫", "ll": "≪", "times": "×", "perp": "⊥", "cos": " cos ", "sin": " sin ", "odot": "☉", "pi": "π", "Phi": "Φ",
@@ -272,8 +299,9 @@ def _assign(args, out) -> None:
     progress = _progress_line if len(students) >= _PROGRESS_FROM else None
     write_assignment(assignment, args.out, overwrite=args.overwrite, progress=progress)
     print(
-        f"wrote {len(students)} sheets to {os.path.join(args.out, STUDENTS_FOLDER)} (to hand out) and the answer key to "
-        f"{os.path.join(args.out, TEACHER_FOLDER)} (keep it) (tasks {', '.join(t.id for t in assignment.tasks)}; seed {args.seed})",
+        f"wrote {len(students)} sheets and the personal notebooks to {os.path.join(args.out, STUDENTS_FOLDER)} (to hand out) "
+        f"and the answer key and the assignment record to {os.path.join(args.out, TEACHER_FOLDER)} (keep it; grade reads it) "
+        f"(tasks {', '.join(t.id for t in assignment.tasks)}; seed {args.seed})",
         file=out,
     )
 
@@ -283,6 +311,22 @@ def _student_edition(args, out) -> None:
 
     written = write_student_edition(args.out, overwrite=args.overwrite)
     print(f"wrote {len(written)} student notebooks to {args.out}: {', '.join(p.name for p in written)}", file=out)
+
+
+def _grade(args, out) -> None:
+    from gyrolab.teach.grade import grade_submissions  # deferred: `list` and `solve` need none of it
+    from gyrolab.teach.gradebook import gradebook_folder, write_files  # deferred: as above
+
+    with gradebook_folder(args.out, args.submissions, overwrite=args.overwrite) as folder:  # refused before grading
+        book = grade_submissions(args.submissions, args.assignment, args.answers)
+        write_files(folder, book)
+    submitted = sum(s.submitted for s in book.students)
+    print(f"graded {len(book.students)} students of assignment {book.assignment} ({submitted} with answers): wrote "
+          f"gradebook.csv, gradebook.html and {len(book.students)} feedback files to {_shown_path(args.out)}", file=out)
+    if book.problems:
+        print(f"{len(book.problems)} problem(s) reported (also in gradebook.html):", file=out)
+        for p in book.problems:
+            print(f"  {p.line()}", file=out)
 
 
 def _cache(args, out) -> None:
@@ -301,7 +345,8 @@ def _cache(args, out) -> None:
         print(f"  {name}: {count} entries, {size / 1024:.0f} KiB{mark}", file=out)
 
 
-_COMMANDS = {"list": _list, "solve": _solve, "formula": _formula, "assign": _assign, "student-edition": _student_edition, "cache": _cache}
+_COMMANDS = {"list": _list, "solve": _solve, "formula": _formula, "assign": _assign, "student-edition": _student_edition, "grade": _grade,
+             "cache": _cache}
 
 
 def main(argv=None) -> int:

@@ -1,8 +1,8 @@
 """The teacher's answer key and the variant table, as CSV and HTML.
 
 * :func:`key_csv` — a row per answer of every student's variants (columns :data:`KEY_COLUMNS`):
-  our answer with its unit, the book's printed value beside it where the book prints one,
-  and the erratum's id where the printed value is wrong;
+  the answer's caption, our answer with its unit, the book's printed value beside it where the book
+  prints one, and the erratum's id where the printed value is wrong;
 * :func:`key_html` — the same as a page: a table per task, a block of rows per student;
 * :func:`variants_csv` — a row per student, a column per task.
 
@@ -12,15 +12,20 @@ cells are formatted once.  Every CSV cell goes through :func:`spreadsheet_safe`:
 such as ``=HYPERLINK(…)`` is shown by a spreadsheet as text, never run as a formula (a program
 reading the files takes the apostrophe off with :func:`spreadsheet_value`).
 
+An answer is named by its caption (:attr:`~gyrolab.teach.answers.Answer.caption`; in HTML
+:attr:`~gyrolab.teach.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``):
+the key is the teacher's to read.  No column holds the internal name, because no tool reads the key
+(``python -m gyrolab grade`` judges the records of the personal notebooks and the answer forms).
+
 Examples
 --------
 >>> from gyrolab.teach.assign import assign_variants
 >>> from gyrolab.teach.group import parse_group
 >>> a = assign_variants(parse_group("name,id\\n=1+1,KV-01\\n"), ["2.12"], seed=1)
 >>> print("".join(key_csv(a)))  # doctest: +ELLIPSIS
-no,name,id,task,variant,variant_label,answer,label,ours,unit,printed,erratum
-1,'=1+1,KV-01,2.12,...,f,...
-1,'=1+1,KV-01,2.12,...,theta_m,...
+no,name,id,task,variant,variant_label,quantity,ours,unit,printed,erratum
+1,'=1+1,KV-01,2.12,...,"частота нутації (f, Гц)",...
+1,'=1+1,KV-01,2.12,...,"амплітуда нутації (θₘ, ″)",...
 """
 from __future__ import annotations
 
@@ -35,11 +40,13 @@ from gyrolab.core.task import Task
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.group import Student
-from gyrolab.teach.sheets import html_page_halves, plain_caption, variant_label
+from gyrolab.teach.sheets import html_page_halves, variant_label
 
 __all__ = ["KEY_COLUMNS", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
 
-KEY_COLUMNS = ("no", "name", "id", "task", "variant", "variant_label", "answer", "label", "ours", "unit", "printed", "erratum")
+#: The key's columns: the student (number in the list, name, ID), the task and variant, the answer's caption
+#: (``quantity``), our value and its unit, the book's printed value and the erratum's id.
+KEY_COLUMNS = ("no", "name", "id", "task", "variant", "variant_label", "quantity", "ours", "unit", "printed", "erratum")
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r", "\n", "\uff1d", "\uff0b", "\uff0d", "\uff20")
 _NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
@@ -84,7 +91,7 @@ class KeyRow:
 def _answer_cells(task: Task, variant: str, a: Answer) -> tuple[str, ...]:
     return (
         task.id, variant, variant_label(task, variant),
-        a.name, plain_caption(a.label_uk), a.ours_text, a.unit_text, a.printed_text, a.erratum_id,
+        a.caption, a.ours_text, a.unit_text, a.printed_text, a.erratum_id,
     )
 
 
@@ -151,7 +158,7 @@ def _key_cells(a: Answer) -> str:
     printed = html.escape(a.printed_text)
     if a.erratum is not None:
         printed = f'<span class="erratum" title="{html.escape(a.erratum.cause)}">{printed} † {html.escape(a.erratum.id)}</span>'
-    return f"<td>{html.escape(plain_caption(a.label_uk))}</td><td>{ours}</td><td>{printed}</td>"
+    return f"<td>{a.caption_html}</td><td>{ours}</td><td>{printed}</td>"
 
 
 def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[str]:

@@ -7,6 +7,21 @@ shown in the widget and re-raised, never swallowed.  :func:`check_answer` and
 :func:`checkable_answers` are re-exported here, so that ``from gyrolab.teach.selfcheck import
 self_check, check_answer`` (what the student edition's notebooks write) keeps working.
 
+**A personal notebook's self-check** (``self_check("2.12", variant="3", fixed=True,
+notebook="chapter2.ipynb")``, the cell ``assign`` writes) shows only the student's variant and records
+what the student typed and the verdict *in the notebook itself*, for ``python -m gyrolab grade``.
+JupyterLab does not save a widget's state reliably, but it does save cell outputs; so besides the
+widget the box shows one more output, with a display id, whose data are the record
+(:data:`gyrolab.teach.practical.ANSWERS_MIME` → ``{"format": 1, "task": …, "variant": …, "answers":
+{name: {"typed": …, "status": …}}}``) and a Ukrainian summary as ``text/plain`` (which answers were
+checked and the verdicts, never a correct value).  Every check updates that output; saving the
+notebook keeps it in the ``.ipynb``.  When the cell runs again, the box reads ``notebook`` (as JSON
+data, nothing executed: :func:`gyrolab.teach.practical.read_notebook_json`) and starts from the answers
+its earlier records for this task and variant held, judged afresh.  A missing notebook (the cell run
+elsewhere) restores nothing; a notebook that cannot be read gives a one-line Ukrainian note in the
+widget saying why.  ``box.record`` and ``box.record_bundle`` are the record and the output's data, with
+or without a kernel.
+
 Examples
 --------
 >>> box = self_check("2.12", variant="1", quantity="f")
@@ -15,13 +30,30 @@ Examples
 (True, 'Правильно (з точністю відповіді книги: до 1 Гц).')
 >>> check_answer("2.1", "1", "dcm[1,2]", "-sin(β)").ok
 True
+
+A personal notebook's self-check records what was typed (the variant is fixed: its box shows only it):
+
+>>> box = self_check("2.12", variant="3", fixed=True, notebook="no-such-notebook.ipynb")
+>>> box.variant_box.options, box.variant_box.disabled
+((('варіант 3', '3'),), True)
+>>> box.text.value = "833 Гц"
+>>> box.record
+{'format': 1, 'task': '2.12', 'variant': '3', 'answers': {'f': {'typed': '833 Гц', 'status': 'wrong'}}}
+>>> print(box.record_bundle["text/plain"])
+Самоперевірка задачі 2.12 (варіант 3): перевірено 1 з 2 відповідей.
+  частота нутації (f, Гц): неправильно
+  амплітуда нутації (θₘ, ″): ще не перевірено
+Збережіть ноутбук, щоб відповіді залишилися в ньому.
 """
 from __future__ import annotations
 
 import html
+import json
+import os
+from pathlib import Path
 
 import ipywidgets as widgets
-from IPython.display import HTML
+from IPython.display import HTML, display
 
 from gyrolab.core.task import Task
 from gyrolab.course.registry import get_task
@@ -29,16 +61,39 @@ from gyrolab.present.widgets import show_error
 from gyrolab.teach.answer_check import (
     DEFAULT_SIGNIFICANT,
     CheckResult,
+    answer_symbols,
     check_answer,
     checkable_answers,
     find_answer,
+    judge_answer,
 )
 from gyrolab.teach.answers import Answer
+from gyrolab.teach.practical import (
+    ANSWERS_MIME,
+    FORMAT,
+    MAX_NOTEBOOK_BYTES,
+    MAX_TYPED,
+    SubmissionError,
+    answer_records,
+    read_notebook_json,
+)
+from gyrolab.teach.typed_numbers import too_long
 
 __all__ = ["SelfCheck", "self_check", "check_answer", "checkable_answers"]
 
 
 _COLOURS = {True: "#176b1c", False: "#b00"}
+
+#: The verdicts as the record's summary names them (check_answer's statuses).
+_VERDICTS = {
+    "right": "правильно",
+    "imprecise": "майже: округлено надто грубо",
+    "wrong": "неправильно",
+    "wrong_unit": "неправильна одиниця",
+    "no_unit": "без одиниці",
+    "book_erratum": "як надруковано в книзі, з похибкою книги",
+    "unreadable": "не вдалося прочитати",
+}
 
 
 def _task(task_or_id) -> Task:
@@ -57,6 +112,29 @@ class SelfCheck:
         The answer shown first (the first checkable one by default).
     significant : int
         Passed to :func:`check_answer`.
+    fixed : bool
+        Show only ``variant`` (a personal notebook's self-check; ``variant`` is then required) and record
+        every check in an output of the cell (see the module docstring).
+    notebook : str or os.PathLike, optional
+        With ``fixed``: the notebook file holding this cell, relative to the kernel's working folder; the
+        answers its records hold for this task and variant are restored.
+
+    Attributes
+    ----------
+    record : dict or None
+        The answers recorded so far (``fixed`` only): ``{"format": 1, "task": …, "variant": …, "answers":
+        {name: {"typed": …, "status": …}}}``.
+    record_bundle : dict or None
+        The data of the record's output: the record under ``ANSWERS_MIME`` and the summary as ``text/plain``.
+    note : str or None
+        Why the saved answers could not be read (a Ukrainian line the widget shows), or None.
+
+    Raises
+    ------
+    ValueError
+        For ``fixed`` without a variant, or ``notebook`` without ``fixed``.
+    TypeError
+        For a ``fixed`` that is no bool or a ``notebook`` that is no path.
 
     Examples
     --------
@@ -64,27 +142,65 @@ class SelfCheck:
     >>> box.text.value = "833 Гц"
     >>> box.check().ok, "Правильно" in box.output.outputs[0]["data"]["text/html"]
     (True, True)
+    >>> box.record is None
+    True
+    >>> SelfCheck("2.12", fixed=True)
+    Traceback (most recent call last):
+    ...
+    ValueError: fixed=True shows one variant only: name it, e.g. self_check("2.12", variant="1", fixed=True)
     """
 
-    def __init__(self, task, variant=None, quantity: str | None = None, *, significant: int = DEFAULT_SIGNIFICANT):
+    def __init__(
+        self,
+        task,
+        variant=None,
+        quantity: str | None = None,
+        *,
+        significant: int = DEFAULT_SIGNIFICANT,
+        fixed: bool = False,
+        notebook: str | os.PathLike | None = None,
+    ):
         self.task = _task(task)
+        if not isinstance(fixed, bool):
+            raise TypeError(f"fixed must be True or False, got {type(fixed).__name__} {fixed!r:.80}")
+        if fixed and variant is None:
+            raise ValueError(f'fixed=True shows one variant only: name it, e.g. self_check("{self.task.id}", variant="{self.task.variants[0]}", fixed=True)')
+        if notebook is not None and not fixed:
+            raise ValueError("notebook= restores the answers of one fixed variant: pass fixed=True and the variant as well")
+        if notebook is not None and (not isinstance(notebook, (str, os.PathLike)) or not os.fspath(notebook)):
+            raise TypeError(f"notebook must be the notebook's file name, e.g. 'chapter2.ipynb', got {type(notebook).__name__} {notebook!r:.80}")
         self.significant = significant
+        self.fixed = fixed
+        self.notebook = notebook
         self.result: CheckResult | None = None
         self.error: BaseException | None = None
+        self.note: str | None = None
+        self._answers: dict[str, tuple[str, CheckResult]] | None = {} if fixed else None
+        self._handle = None  # the record's DisplayHandle, once the box is shown in a kernel
+        self._filling = False  # True while the box itself writes the text field (no check then)
         first = self.task.check_variant(variant if variant is not None else self.task.variants[0])
+        shown = [first] if fixed else list(self.task.variants)
         self.variant_box = widgets.Dropdown(
-            options=[(self.task.variant_labels.get(v, v), v) for v in self.task.variants], value=first, description="Варіант:"
+            options=[(self.task.variant_labels.get(v, v), v) for v in shown], value=first, description="Варіант:", disabled=fixed
         )
         self.quantity_box = widgets.Dropdown(description="Величина:")
         self.text = widgets.Text(description="Відповідь:", continuous_update=False)
         self.button = widgets.Button(description="Перевірити", button_style="primary")
         self.output = widgets.Output()
         self._fill_quantities(quantity)
-        self.widget = widgets.VBox([self.variant_box, self.quantity_box, widgets.HBox([self.text, self.button]), self.output])
+        children = [self.variant_box, self.quantity_box, widgets.HBox([self.text, self.button]), self.output]
+        if notebook is not None:
+            self._restore(Path(notebook))
+            if self.note is not None:
+                children.insert(0, widgets.HTML(f'<div class="gl-selfcheck-note" style="color:#8a5a00">⚠ {html.escape(self.note)}</div>'))
+            self._show_saved()
+        self.widget = widgets.VBox(children)
         self.variant_box.observe(self._on_variant, names="value")
         self.quantity_box.observe(self._on_quantity, names="value")
         self.button.on_click(lambda _button: self.check())
         self.text.observe(self._on_submit, names="value")  # continuous_update=False: fires on Enter
+
+    # ----------------------------------------------------------------- the widget
 
     def _fill_quantities(self, keep: str | None = None) -> None:
         answers = checkable_answers(self.task, self.variant_box.value)
@@ -116,31 +232,117 @@ class SelfCheck:
     def _on_quantity(self, change) -> None:
         self._placeholder()
         self._clear()
+        if self._answers is not None:
+            self._show_saved()
 
     def _on_submit(self, change) -> None:
-        if change["new"].strip():
+        if change["new"].strip() and not self._filling:
             self.check()
 
     def _clear(self) -> None:
         self.result = None
         self.output.outputs = ()
 
-    def check(self) -> CheckResult:
-        """Check the typed answer and show the verdict; an exception is shown and re-raised."""
-        try:
-            result = check_answer(self.task, self.variant_box.value, self.quantity_box.value, self.text.value, significant=self.significant)
-        except Exception as exc:
-            self.error = exc
-            show_error(self.output, exc)
-            raise
-        self.error = None
+    def _show(self, result: CheckResult) -> None:
         self.result = result
         self.output.outputs = ()
         mark = "✔" if result.ok else "✘"
         self.output.append_display_data(
             HTML(f'<div class="gl-selfcheck" style="color:{_COLOURS[result.ok]}">{mark} {html.escape(result.message)}</div>')
         )
+
+    def _show_saved(self) -> None:
+        """A recording box: the text field and the verdict show the last check of the selected answer (or nothing)."""
+        typed, result = self._answers.get(self.quantity_box.value, ("", None))
+        self._filling = True
+        try:
+            self.text.value = typed
+        finally:
+            self._filling = False
+        if result is not None:
+            self._show(result)
+
+    def check(self) -> CheckResult:
+        """Check the typed answer and show the verdict (and record it, for a fixed variant); an exception is shown
+        and re-raised."""
+        text = self.text.value
+        try:
+            if self._answers is not None and len(text) > MAX_TYPED:  # the record keeps what it can hold, judged as such
+                result = CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {too_long('запис', len(text), MAX_TYPED)}.")
+            else:
+                result = check_answer(self.task, self.variant_box.value, self.quantity_box.value, text, significant=self.significant)
+        except Exception as exc:
+            self.error = exc
+            show_error(self.output, exc)
+            raise
+        self.error = None
+        self._show(result)
+        if self._answers is not None:
+            self._answers[self.quantity_box.value] = (text[:MAX_TYPED], result)
+            if self._handle is not None:
+                self._handle.update(self.record_bundle, raw=True)
         return result
+
+    # ----------------------------------------------------------------- the record
+
+    @property
+    def record(self) -> dict | None:
+        """The answers recorded so far (a new dict), in the order of the task's answers; None unless ``fixed``."""
+        if self._answers is None:
+            return None
+        order = [a.name for a in checkable_answers(self.task, self.variant_box.value)]
+        answers = {name: {"typed": self._answers[name][0], "status": self._answers[name][1].status} for name in order if name in self._answers}
+        return {"format": FORMAT, "task": self.task.id, "variant": self.variant_box.value, "answers": answers}
+
+    @property
+    def record_bundle(self) -> dict | None:
+        """The data of the record's output: ``{ANSWERS_MIME: record, "text/plain": summary}``; None unless ``fixed``."""
+        record = self.record
+        if record is None:
+            return None
+        return {ANSWERS_MIME: record, "text/plain": self._summary(record)}
+
+    def _summary(self, record: dict) -> str:
+        """Which answers were checked and their verdicts, in Ukrainian; no value, neither ours nor typed."""
+        answers = checkable_answers(self.task, self.variant_box.value)
+        label = self.task.variant_labels.get(record["variant"], record["variant"])
+        total = len(answers)
+        checked = sum(1 for a in answers if a.name in record["answers"])
+        lines = [f"Самоперевірка задачі {self.task.id} ({label}): перевірено {checked} з {total} {_answers_genitive(total)}."]
+        for a in answers:
+            entry = record["answers"].get(a.name)
+            lines.append(f"  {_caption(a)}: {_VERDICTS.get(entry['status'], entry['status']) if entry else 'ще не перевірено'}")
+        lines.append("Збережіть ноутбук, щоб відповіді залишилися в ньому.")
+        return "\n".join(lines)
+
+    def _restore(self, path: Path) -> None:
+        """Start from the answers that ``path``'s records of this task and variant hold, judged afresh; or set :attr:`note`."""
+        saved, why = _saved_answers(path, self.task.id, self.variant_box.value)
+        if why is not None:
+            self.note = f"Збережені відповіді з «{str(self.notebook)[:80]}» не вдалося прочитати: {why}."
+            return
+        answers = checkable_answers(self.task, self.variant_box.value)
+        symbols = answer_symbols(answers)
+        for a in answers:
+            if a.name in saved:
+                typed = saved[a.name]
+                self._answers[a.name] = (typed, judge_answer(a, typed, symbols=symbols, significant=self.significant))
+
+    def _display_with_record(self) -> None:
+        display(self._repr_mimebundle_(), raw=True)
+        if self._handle is None:
+            self._handle = display(self.record_bundle, raw=True, display_id=True)
+        else:  # shown again: one more output with the same display id, updated with the others
+            self._handle.display(self.record_bundle, raw=True)
+
+    @property
+    def _ipython_display_(self):
+        """A recording box shows itself: the widget, then the record's output (whose display id each check updates).
+
+        Any other box has no such method (IPython then shows :meth:`_repr_mimebundle_`, as always)."""
+        if self._answers is None:
+            raise AttributeError("_ipython_display_")
+        return self._display_with_record
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         """The live widget for Jupyter, plus a static note for the built book (which has no kernel)."""
@@ -152,13 +354,49 @@ class SelfCheck:
         return bundle
 
 
+def _answers_genitive(n: int) -> str:
+    """«з 1 відповіді», «з 2 відповідей», «з 21 відповіді»."""
+    return "відповіді" if n % 10 == 1 and n % 100 != 11 else "відповідей"
+
+
+def _saved_answers(path: Path, task_id: str, variant: str) -> tuple[dict[str, str], str | None]:
+    """The typed answers the records of ``(task_id, variant)`` in the notebook at ``path`` hold (a later record
+    supersedes an earlier one, answer by answer), and None; or nothing and a Ukrainian reason why the notebook
+    could not be read.  A missing file is no reason: nothing was saved there."""
+    if not path.exists():
+        return {}, None
+    try:
+        nb = read_notebook_json(path, what=None)
+    except IsADirectoryError:
+        return {}, "це тека, а не файл"
+    except PermissionError:
+        return {}, "немає дозволу читати файл"
+    except OSError as exc:
+        return {}, f"помилка читання файлу ({type(exc).__name__})"
+    except SubmissionError as exc:
+        return {}, str(exc)
+    if not isinstance(nb.get("cells"), list):
+        return {}, "у файлі немає комірок ноутбука"
+    records, skipped = answer_records(nb)
+    saved: dict[str, str] = {}
+    ours = [r for r in records if r["task"] == task_id and r["variant"] == variant]
+    for r in ours:
+        saved.update((name, entry["typed"]) for name, entry in r["answers"].items())
+    if not ours and skipped:
+        return {}, f"запис відповідей у ноутбуці пошкоджено ({len(skipped)})"
+    return saved, None
+
+
 def _caption(answer: Answer) -> str:
-    if answer.kind == "expression":
-        return answer.name
-    unit = f", {answer.unit_text}" if answer.unit_text else ""
-    return f"{answer.label_uk} ({answer.name}{unit})"
+    """The dropdown's name of an answer: its Ukrainian caption (:attr:`Answer.caption`), never the internal name.
+
+    >>> [_caption(a) for a in checkable_answers("1.1", "earth")][::5]
+    ['період маятника L = 1 м (Tₘ, с)', 'довжина маятника з періодом Tc (Lc, км)']
+    """
+    return answer.caption
 
 
 def self_check(task_or_id, **kwargs) -> SelfCheck:
-    """A :class:`SelfCheck` for a task object or a task number (``self_check("2.12")``)."""
+    """A :class:`SelfCheck` for a task object or a task number (``self_check("2.12")``); a personal notebook's:
+    ``self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")``."""
     return SelfCheck(task_or_id, **kwargs)

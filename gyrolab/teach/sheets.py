@@ -31,7 +31,7 @@ Examples
 <BLANKLINE>
 - радіус кулі (колеса): $R = 0.05000\\ \\text{м}$
 ...
-**Знайти:** повний кінетичний момент відносно центру мас, кг·м²·с⁻¹; кінетична енергія, Дж.
+**Знайти:** повний кінетичний момент відносно центру мас (KC, кг·м²·с⁻¹); кінетична енергія (T, Дж).
 >>> print(Sheets(a).html_section(0).splitlines()[2])
 <p><b>Студент:</b> KV-01<br>Практикум «Основи теорії чутливих елементів систем орієнтації»</p>
 """
@@ -49,6 +49,7 @@ from gyrolab.core.units import superscript, unit_text
 from gyrolab.present.views import printed_unit_text
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
+from gyrolab.teach.captions import plain_text
 
 __all__ = [
     "COURSE_UK",
@@ -57,8 +58,9 @@ __all__ = [
     "sheet_html",
     "html_page",
     "markdown_escape",
-    "plain_caption",
     "given_text",
+    "number_text",
+    "to_find",
     "variant_label",
     "html_page_halves",
     "render_markdown",
@@ -168,18 +170,17 @@ def variant_label(task: Task, variant: str) -> str:
 _PRETTY = {"varphi": "φ", "vartheta": "ϑ"}
 
 
-def plain_caption(text: str) -> str:
-    r"""Inline LaTeX of a caption as plain text: ``$J_C = \kappa m R^2$`` → ``J_C = κ m R^2``.
+def number_text(x: float, decimal: str = ".") -> str:
+    """A number as plain text, four significant digits as the sheets print it: ``6.674·10⁻¹¹``; ``decimal=","``
+    writes the decimal comma of Ukrainian prose.
 
-    >>> plain_caption("частка в $J_C = \\kappa m R^2$, $r_{in} = kR$")
-    'частка в J_C = κ m R^2, r_in = kR'
+    >>> number_text(6.6738e-11), number_text(0.05, decimal=",")
+    ('6.674·10⁻¹¹', '0,05000')
     """
-    def plain(m):
-        body = m.group(1).replace("\\cdot", "·")
-        body = re.sub(r"\\([A-Za-z]+)\s*", lambda c: _PRETTY.get(c.group(1)) or sp.pretty(sp.Symbol(c.group(1))) + " ", body)
-        return re.sub(r"[{}]", "", body).replace("  ", " ")
-
-    return re.sub(r"\$([^$]*)\$", plain, text)
+    if decimal not in (".", ","):
+        raise ValueError(f"decimal must be '.' or ',', got {decimal!r}")
+    number = re.sub(r" \\cdot 10\^\{(-?\d+)\}", lambda m: "·10" + superscript(m.group(1)), number_latex(float(x)))
+    return number.replace(".", decimal)
 
 
 def given_text(g: Given) -> str:
@@ -190,21 +191,16 @@ def given_text(g: Given) -> str:
     'γ = 6.674·10⁻¹¹ м³·кг⁻¹·с⁻²'
     """
     q = g.value.to(g.display_unit) if g.display_unit else g.value
-    number = re.sub(r" \\cdot 10\^\{(-?\d+)\}", lambda m: "·10" + superscript(m.group(1)), number_latex(float(q.magnitude)))
+    number = number_text(float(q.magnitude))
     symbol = _PRETTY.get(g.symbol) or sp.pretty(sp.Symbol(g.symbol), use_unicode=True)
     unit = unit_text(q.units)
     return f"{symbol} = {number} {unit}".rstrip()
 
 
-def _to_find(task: Task, answers: list[Answer]) -> str:
+def to_find(task: Task, answers: list[Answer]) -> str:
     """What a sheet names under «Знайти»: the numbers, and the words the book prints, with the task's own unit
     (``Дж``, not the printed column's ``10²⁹ кг·м²·с⁻²``)."""
-    items = [
-        (plain_caption(a.label_uk), printed_unit_text(task.quantity(a.name).unit) if a.kind == "number" else "")
-        for a in answers
-        if a.kind == "number" or (a.kind == "text" and a.printed is not None)
-    ]
-    return "; ".join(caption + (f", {unit}" if unit else "") for caption, unit in items)
+    return "; ".join(a.caption for a in answers if a.kind == "number" or (a.kind == "text" and a.printed is not None))
 
 
 # --------------------------------------------------------------------- the template
@@ -226,12 +222,12 @@ def _section(task: Task, variant: str, solved: Solved) -> list:
     if solution.given:
         blocks.append(("p", [Bold("Дано:")]))
         blocks.append(("ul", [
-            [Text(g.description_uk, plain_caption(g.description_uk)), Text(": "), Text(f"${g.latex()}$", given_text(g))]
+            [Text(g.description_uk, plain_text(g.description_uk)), Text(": "), Text(f"${g.latex()}$", given_text(g))]
             for g in solution.given
         ]))
     else:
         blocks.append(("p", [Bold("Дано:"), Text(" умова й таблиця варіантів задачі в практикумі.")]))
-    find = _to_find(task, answers)
+    find = to_find(task, answers)
     if find:
         blocks.append(("p", [Bold("Знайти:"), Text(f" {find}.")]))
     return blocks

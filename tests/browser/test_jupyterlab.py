@@ -32,14 +32,9 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def lab(tmp_path_factory):
+def _start_lab(home: pathlib.Path, work: pathlib.Path):
+    """JupyterLab on ``work`` in a private configuration under ``home``, as ``make lab`` starts it; yields (base, token)."""
     port, token = _free_port(), secrets.token_hex(16)
-    home = tmp_path_factory.mktemp("jupyter")
-    # a copy of the notebook, so that JupyterLab's autosave can never touch the repository
-    work = home / "work"
-    (work / "book").mkdir(parents=True)
-    shutil.copy(ROOT / "book" / "chapter1.ipynb", work / "book" / "chapter1.ipynb")
     env = dict(
         os.environ,
         JUPYTER_CONFIG_DIR=str(home / "config"),
@@ -74,13 +69,25 @@ def lab(tmp_path_factory):
                 proc.kill()
                 raise RuntimeError("JupyterLab did not start within 60 s:\n" + (home / "jupyterlab.log").read_text()[-3000:])
             time.sleep(0.5)
-    yield base, token
-    proc.terminate()
     try:
-        proc.wait(timeout=15)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-    log.close()
+        yield base, token
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        log.close()
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    home = tmp_path_factory.mktemp("jupyter")
+    # a copy of the notebook, so that JupyterLab's autosave can never touch the repository
+    work = home / "work"
+    (work / "book").mkdir(parents=True)
+    shutil.copy(ROOT / "book" / "chapter1.ipynb", work / "book" / "chapter1.ipynb")
+    yield from _start_lab(home, work)
 
 
 @pytest.fixture(scope="module")
@@ -174,3 +181,74 @@ def test_run_all_switch_variant_and_plot(lab_page):
     errors = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']")
     assert errors.count() == 0
     assert external == [], f"JupyterLab requested outside hosts: {external}"
+
+
+# --------------------------------------------------------------------- the practical, start to finish
+
+
+@pytest.fixture(scope="module")
+def personal(tmp_path_factory):
+    """An assignment of task 2.12 to one student, and JupyterLab on the student's own folder (as handed out)."""
+    from gyrolab.teach.assign import assign_variants
+    from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, write_assignment
+    from gyrolab.teach.group import parse_group
+
+    home = tmp_path_factory.mktemp("practical")
+    out = home / "out"
+    assignment = assign_variants(parse_group("name,id\nКоваль Анна,KV-01\n"), ["2.12"], seed=3)
+    write_assignment(assignment, out)
+    (folder,) = [p for p in (out / STUDENTS_FOLDER).glob("01_*") if p.is_dir()]
+    for served in _start_lab(home, folder):
+        yield served, out, folder, assignment.variant(0, "2.12")
+
+
+def test_a_personal_notebook_answered_saved_and_graded(personal, chromium):
+    """A student opens their notebook, checks two answers (one right, one wrong), saves it through the UI;
+    grade finds both answers in the saved file, with the right verdicts."""
+    import json
+
+    from gyrolab.teach.answer_check import checkable_answers
+    from gyrolab.teach.grade import grade_submissions
+    from gyrolab.teach.practical import ANSWERS_MIME
+
+    (base, token), out, folder, variant = personal
+    f, theta = checkable_answers("2.12", variant)
+    right = f"{f.ours_text} {f.unit_text}"
+    context = chromium.new_context(viewport={"width": 1400, "height": 1000})
+    page = context.new_page()
+    page.goto(f"{base}/lab/tree/chapter2.ipynb?token={token}", timeout=60000)
+    page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60000)
+    _wait_kernel_idle(page)
+    _menu(page, "Виконати", "Запустити всі клітинки")
+    page.wait_for_selector(".widget-text input", timeout=120000)
+    quantity = page.locator(".widget-dropdown select").nth(1)
+    answer = page.locator(".widget-text input").first
+    def check(caption: str, typed: str, shows: str) -> None:
+        quantity.select_option(label=caption)
+        # choosing a quantity makes the kernel fill the field with what was saved for it: let that land first
+        page.wait_for_function("el => el.value === ''", arg=answer.element_handle(), timeout=30000)
+        _wait_kernel_idle(page)
+        answer.fill(typed)
+        answer.press("Enter")
+        page.wait_for_selector(shows, timeout=30000)
+
+    check(f.caption, right, ".jp-OutputArea-output :text('перевірено 1 з 2')")
+    page.wait_for_selector(".widget-output :text('Правильно')", timeout=30000)
+    check(theta.caption, "5 ″", ".jp-OutputArea-output :text('перевірено 2 з 2')")
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SHOTS / "jupyterlab_personal_notebook.png"))
+    page.locator('.jp-NotebookPanel-toolbar [data-command="docmanager:save"]').first.click()  # the toolbar's save button
+    saved = folder / "chapter2.ipynb"
+    deadline = time.monotonic() + 30
+    while ANSWERS_MIME not in saved.read_text(encoding="utf-8") or '"typed": "5 ″"' not in saved.read_text(encoding="utf-8"):
+        if time.monotonic() > deadline:
+            raise AssertionError("the saved notebook holds no record of both answers 30 s after saving")
+        time.sleep(0.5)
+    context.close()
+    nb = json.loads(saved.read_text(encoding="utf-8"))
+    assert nb["metadata"]["gyrolab"]["student"]["id"] == "KV-01"
+    book = grade_submissions(folder, out)
+    (student,) = book.students
+    (task,) = student.tasks
+    assert {v.name: v.status for v in task.verdicts} == {f.name: "right", theta.name: "wrong"}
+    assert (task.points, task.maximum) == (1, 2) and tuple(book.problems) == ()

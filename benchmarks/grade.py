@@ -1,0 +1,108 @@
+"""Benchmark, run by hand (not a timed test): python benchmarks/grade.py [--students 30] [--repeat 3]
+
+Grades a group of 30 students × 4 chapters (tasks 1.1, 2.12, 3.1 and 4.1: numbers, an erratum, symbolic
+expressions) with ``python -m gyrolab grade`` in a fresh process, against the floor of a process that only imports
+what ``grade`` imports; the ratio is the grading's own cost.  Every run derives afresh (GYROLAB_CACHE=off): each
+(task, variant) is solved in the run, as on a teacher's first run.  Each personal notebook carries ~100 KB of other
+outputs, like a saved chapter notebook.  Target: ≤ 5 s for the grading process.  Machines are noisy: compare
+ratios, not seconds.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+from gyrolab.course.registry import get_task
+from gyrolab.teach.answer_check import checkable_answers
+from gyrolab.teach.practical import ANSWERS_MIME, assignment_id
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+#: One task of each chapter, each with checkable answers.
+TASKS = ("1.1", "2.12", "3.1", "4.1")
+#: What the floor process imports: the command line and the grader, nothing graded.
+FLOOR = "import gyrolab.teach.cli, gyrolab.teach.grade, gyrolab.teach.gradebook"
+
+
+def _typed(answer, right: bool, comma: bool) -> str:
+    if answer.kind == "expression":
+        return answer.ours_text if right else f"{answer.ours_text} + 1"
+    if answer.kind == "text":
+        return answer.ours_text if right else "Верт."
+    value = answer.ours_text if right else f"{2 * float(answer.ours_text):.4g}"  # twice ours: a lost factor ½
+    text = f"{value} {answer.unit_text}".strip()
+    return text.replace(".", ",") if comma else text
+
+
+def build(folder, students: int = 30, tasks=TASKS) -> dict:
+    """Write ``folder/assignment.json`` and ``folder/submissions/NN/chapterN.ipynb`` (one notebook per chapter per
+    student); every third answer wrong, the last answer of each task left out; returns the record."""
+    folder = pathlib.Path(folder)
+    record = {"format": 1, "seed": 0, "tasks": list(tasks), "students": []}
+    for i in range(students):
+        variants = {t: get_task(t).variants[i % len(get_task(t).variants)] for t in tasks}
+        record["students"].append({"number": i + 1, "id": f"S{i + 1:03d}", "name": f"Студентка-{i + 1} Прізвище", "variants": variants})
+    record["id"] = assignment_id(record)
+    (folder / "assignment.json").write_text(json.dumps(record, ensure_ascii=False), encoding="utf-8")
+    filler = {"output_type": "display_data", "metadata": {}, "data": {"image/png": "iVBORw0KGgo" * 9000, "text/plain": "<Figure>"}}
+    for s in record["students"]:
+        for task in tasks:
+            variant = s["variants"][task]
+            answers = checkable_answers(task, variant)[:-1]
+            typed = {a.name: {"typed": _typed(a, (s["number"] + j) % 3 != 0, j % 2 == 1), "status": "right"}
+                     for j, a in enumerate(answers)}
+            out = {"output_type": "display_data", "metadata": {}, "data": {
+                ANSWERS_MIME: {"format": 1, "task": task, "variant": variant, "answers": typed}, "text/plain": "Самоперевірка"}}
+            chapter = get_task(task).chapter
+            meta = {"format": 1, "kind": "personal", "assignment": record["id"], "chapter": chapter,
+                    "student": {k: s[k] for k in ("number", "id", "name")}, "tasks": {task: variant}}
+            cells = [{"cell_type": "code", "metadata": {}, "execution_count": 1, "source": "figure()", "outputs": [filler]},
+                     {"cell_type": "code", "metadata": {}, "execution_count": 2, "source": f'self_check("{task}")', "outputs": [out]}]
+            path = folder / "submissions" / f"{s['number']:02d}" / f"chapter{chapter}.ipynb"
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps({"nbformat": 4, "nbformat_minor": 5, "metadata": {"gyrolab": meta}, "cells": cells},
+                                       ensure_ascii=False), encoding="utf-8")
+    return record
+
+
+def seconds(command) -> float:
+    """Wall time of one process (its output checked: a failing run is no timing)."""
+    env = dict(os.environ, GYROLAB_CACHE="off")
+    start = time.perf_counter()
+    subprocess.run(command, cwd=ROOT, env=env, check=True, capture_output=True)
+    return time.perf_counter() - start
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--students", type=int, default=30)
+    parser.add_argument("--repeat", type=int, default=3, help="pairs of runs; medians are reported")
+    args = parser.parse_args()
+    if args.students < 1 or args.repeat < 1:
+        parser.error("--students and --repeat must be at least 1")
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = pathlib.Path(tmp)
+        build(tmp, args.students)
+        pairs = []
+        for k in range(args.repeat):
+            floor = seconds([sys.executable, "-c", FLOOR])
+            graded = seconds([sys.executable, "-m", "gyrolab", "grade", str(tmp / "submissions"), "--assignment",
+                              str(tmp / "assignment.json"), "--out", str(tmp / f"out{k}")])
+            pairs.append((graded, floor))
+        size = sum(p.stat().st_size for p in (tmp / "submissions").rglob("*.ipynb")) / 1e6
+    graded = statistics.median(g for g, _ in pairs)
+    floor = statistics.median(f for _, f in pairs)
+    ratio = statistics.median(g / f for g, f in pairs)
+    print(f"grade {args.students} students × {len(TASKS)} chapters ({', '.join(TASKS)}; {args.students * len(TASKS)} notebooks, "
+          f"{size:.1f} MB), cold: {graded:.2f} s (target ≤ 5 s); import-only floor {floor:.2f} s; ratio {ratio:.2f} "
+          f"(medians of {args.repeat} pairs)")
+
+
+if __name__ == "__main__":
+    main()

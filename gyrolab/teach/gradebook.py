@@ -1,0 +1,286 @@
+"""The graded assignment written out: the gradebook (CSV for a spreadsheet and Moodle, HTML for the teacher) and a
+feedback file per student.
+
+:func:`write_gradebook` writes, through :func:`gyrolab.teach.output.output_folder` (refused inside the project
+and inside the submissions folder, written aside and swapped in, only its own files ever replaced):
+
+* ``gradebook.csv`` (:func:`gradebook_csv`) — a row per student of the assignment, in list order, submitted or
+  not; columns :data:`CSV_HEAD` and, per task, its points and their maximum, then the total and its maximum and
+  whether anything was submitted.  **For a spreadsheet in the Ukrainian locale** (LibreOffice, Excel uk-UA): the
+  separator is a semicolon (the locale's list separator, so the file opens in columns by a double click), the text
+  is UTF-8 with a byte-order mark (without it Excel reads the letters as cp1251), a non-whole number would be
+  written with a decimal comma (the points are whole numbers: none is), and a text cell that a spreadsheet would
+  run as a formula (``=…``) is quoted with an apostrophe (:func:`gyrolab.teach.key.spreadsheet_safe`).
+  **For Moodle** (Grades → Import → CSV file): the teacher chooses the encoding UTF-8 and the separator
+  «semicolon» (Moodle removes the byte-order mark), then maps «ID» to the users' *ID number* or *email address*
+  («Map from» / «Map to»; the group list's ID column must hold one of them) and a task's or the total's column to a
+  grade item (or a new one), and ignores the rest.  Moodle reads a grade as a number (in the decimal notation of
+  its language; ``-`` or an empty cell is no grade) and **stops the whole import at a row whose user it cannot
+  find**, and a row with an empty identifier is not matched: a student without an ID in the group list has to be
+  graded by hand (the gradebook's page says so).  Every header is distinct, as Moodle's CSV reader requires.
+* ``gradebook.html`` (:func:`gradebook_html`) — the same table for the teacher, each task's points with a mark per
+  answer (its verdict and what was typed in the mark's tooltip), and the list of problems.  Everything that comes
+  from a submission is escaped.
+* ``feedback/NN_<slug>.md`` (:func:`feedback_markdown`) — for each student, in Ukrainian: per task the points and
+  each answer's verdict (right, imprecise, wrong unit, the book's erratum value, wrong, unreadable, missing) and what
+  to revisit — never a correct value: only our own sentences and the self-check's messages, which name units,
+  digits and hints but no value (their examples of how to write an answer are left out: they are real answers).
+
+Examples
+--------
+>>> from gyrolab.teach.grade import Gradebook, StudentGrade, TaskGrade, Verdict
+>>> t = TaskGrade("2.12", "Нутація", "1", "варіант 1", (Verdict("f", "частота нутації", "right"),
+...               Verdict("theta_m", "амплітуда нутації", "missing")))
+>>> book = Gradebook("0123456789abcdef", ("2.12",), (StudentGrade(1, "KV-01", "=Коваль", (t,), ("a.ipynb",)),), ())
+>>> print("".join(gradebook_csv(book)).lstrip("\\ufeff"), end="")
+№;ПІБ;ID;Задача 2.12;Задача 2.12: макс.;Разом;Разом: макс.;Здано
+1;'=Коваль;KV-01;1;2;1;2;так
+"""
+from __future__ import annotations
+
+import csv
+import html
+import io
+import re
+from pathlib import Path
+from typing import Iterator
+
+from gyrolab.teach.grade import (
+    STATUS_UK,
+    Gradebook,
+    StudentGrade,
+    TaskGrade,
+    Verdict,
+    shown,
+)
+from gyrolab.teach.group import Student
+from gyrolab.teach.key import spreadsheet_safe
+from gyrolab.teach.output import OutputFolder, OutputRefused, output_folder
+from gyrolab.teach.sheets import COURSE_UK, html_page_halves, markdown_escape
+
+__all__ = ["CSV_HEAD", "MARKS", "write_gradebook", "gradebook_folder", "write_files", "gradebook_csv", "gradebook_html", "feedback_markdown", "feedback_file_stem"]
+
+#: The first columns of ``gradebook.csv``: the number in the list, the name, the ID (what Moodle maps users by).
+CSV_HEAD = ("№", "ПІБ", "ID")
+#: A verdict's mark in the gradebook's page and the feedback.
+MARKS = {"right": "✓", "imprecise": "≈", "wrong_unit": "✗", "no_unit": "✗", "book_erratum": "†", "wrong": "✗",
+         "unreadable": "?", "missing": "—"}
+
+#: What to revisit after each kind of mistake (said once per task).
+_REVISIT = {
+    "imprecise": "округлення: записуйте відповідь із тією кількістю значущих цифр, з якою дано умову",
+    "wrong_unit": "одиниці вимірювання: у яких одиницях шукана величина і як їх переводити",
+    "no_unit": "одиниці вимірювання: відповідь — число з одиницею",
+    "book_erratum": "таблиці відповідей книги: у цьому місці там похибка (див. перелік похибок) — перерахуйте самостійно",
+    "wrong": "хід розв'язку: формули, підстановку даних і переведення одиниць",
+    "unreadable": "запис відповіді: число з одиницею (як «1,5 м/с» чи «42 Гц») або вираз через позначення задачі, "
+                  "аргументи функцій — у дужках",
+    "missing": "дайте відповідь на кожну величину задачі й перевірте її самоперевіркою",
+}
+
+
+def _number(x) -> str:
+    """A number for a spreadsheet of the Ukrainian locale: a whole number as it is, else with a decimal comma.
+
+    >>> _number(3), _number(2.5), _number(4.0)
+    ('3', '2,5', '4')
+    """
+    return str(x) if isinstance(x, int) else f"{x:g}".replace(".", ",")
+
+
+def _csv_line(cells) -> str:
+    buffer = io.StringIO()
+    csv.writer(buffer, delimiter=";", lineterminator="\r\n").writerow(cells)
+    return buffer.getvalue()
+
+
+def gradebook_csv(book: Gradebook) -> Iterator[str]:
+    """``gradebook.csv`` as text, a piece per student (see the module docstring for the format and why)."""
+    head = list(CSV_HEAD)
+    for t in book.tasks:
+        head += [f"Задача {t}", f"Задача {t}: макс."]
+    yield _csv_line(head + ["Разом", "Разом: макс.", "Здано"])
+    for s in book.students:
+        cells = [str(s.number), spreadsheet_safe(shown(s.name, 200)), spreadsheet_safe(shown(s.id, 200))]
+        for t in s.tasks:
+            cells += [_number(t.points), _number(t.maximum)]
+        yield _csv_line(cells + [_number(s.total), _number(s.maximum), "так" if s.submitted else "ні"])
+
+
+# --------------------------------------------------------------------- the teacher's page
+
+
+def _e(text) -> str:
+    return html.escape(shown(text, 400), quote=True)
+
+
+def _mark(v: Verdict) -> str:
+    tip = f"{v.caption}: {STATUS_UK[v.status]}"
+    if v.typed:
+        tip += f"; введено «{v.typed}»"
+    if v.source:
+        tip += f" ({v.source})"
+    return f'<span class="v-{v.status}" title="{_e(tip)}">{MARKS[v.status]}</span>'
+
+
+def _counts(t: TaskGrade) -> str:
+    counts: dict[str, int] = {}
+    for v in t.verdicts:
+        counts[v.status] = counts.get(v.status, 0) + 1
+    return "; ".join(f"{STATUS_UK[status]}: {n}" for status, n in counts.items())
+
+
+def _variant_text(t: TaskGrade) -> str:
+    """«варіант 3», «варіант: Меркурій» (a label that does not say «варіант» itself gets it)."""
+    return t.variant_label if t.variant_label.lower().startswith("варіант") else f"варіант: {t.variant_label}"
+
+
+def _task_cell(t: TaskGrade) -> str:
+    return (f'<td><b>{t.points}/{t.maximum}</b> <small>{_e(_variant_text(t))}</small><br>'
+            f'<span class="marks">{"".join(_mark(v) for v in t.verdicts)}</span><br><small>{_e(_counts(t))}</small></td>')
+
+
+_STYLE = (
+    "<style>.v-right{color:#070}.v-imprecise,.v-book_erratum{color:#a60}.v-wrong,.v-wrong_unit,.v-no_unit{color:#a00}"
+    ".v-unreadable,.v-missing{color:#666}.marks{font-size:1.2em;letter-spacing:.1em}body{max-width:none;margin:1em 2em}</style>\n"
+)
+
+
+def gradebook_html(book: Gradebook) -> Iterator[str]:
+    """``gradebook.html``: the table (student, each task's points with a mark per answer, the total) and the problems."""
+    head, tail = html_page_halves("Журнал оцінок")
+    yield head.replace("</head>", _STYLE + "</head>", 1)
+    submitted = sum(s.submitted for s in book.students)
+    no_id = [s for s in book.students if not s.id]
+    yield (
+        f"<h1>Журнал оцінок</h1>\n<p>Практикум «{_e(COURSE_UK)}». Завдання {_e(book.assignment)}; задачі: "
+        f"{_e(', '.join(book.tasks))}; студентів: {len(book.students)}, з них надіслали відповіді: {submitted}.</p>\n"
+        "<p>Бал — кількість правильних відповідей; максимум — кількість відповідей, які можна перевірити у варіанті "
+        "студента. Позначки: ✓ правильно, ≈ неточно, † значення з похибкою книги, ✗ неправильно або неправильна "
+        "одиниця, ? не вдалося прочитати, — немає відповіді (підказка позначки — що введено і звідки).</p>\n"
+    )
+    if no_id:
+        yield (f"<p>Без ідентифікатора у списку групи: {len(no_id)} студент(ів) — Moodle не зіставить їхні рядки "
+               "gradebook.csv; оцінки цих студентів внесіть вручну.</p>\n")
+    yield "<table><thead><tr><th>№</th><th>студент</th>"
+    yield "".join(f"<th>Задача {_e(t)}</th>" for t in book.tasks)
+    yield "<th>Разом</th><th>файли</th></tr></thead><tbody>\n"
+    for s in book.students:
+        files = "<br>".join(_e(src) for src in s.sources) or "не надіслано"
+        yield (f"<tr><td>{s.number}</td><td>{_e(s.label)}</td>{''.join(_task_cell(t) for t in s.tasks)}"
+               f"<td><b>{s.total}/{s.maximum}</b></td><td><small>{files}</small></td></tr>\n")
+    yield "</tbody></table>\n"
+    yield f"<h2>Проблеми ({len(book.problems)})</h2>\n"
+    if book.problems:
+        yield "<ul>\n" + "".join(f"<li><code>{_e(p.source)}</code>: {_e(p.reason)}</li>\n" for p in book.problems) + "</ul>\n"
+    else:
+        yield "<p>Проблем немає: кожен файл прочитано й оцінено.</p>\n"
+    yield tail.lstrip("\n")
+
+
+# --------------------------------------------------------------------- the students' feedback
+
+
+def _verdict_line(v: Verdict) -> str:
+    """A verdict for the student: our sentence, and the check's message where it helps (it names no value)."""
+    caption = markdown_escape(v.caption)
+    if v.status == "right":
+        said = "правильно."
+    elif v.status == "missing":
+        said = "відповіді немає."
+    elif v.status == "book_erratum":
+        said = ("ви навели значення, надруковане в книзі, але в книзі тут похибка (див. перелік похибок) — "
+                "перерахуйте самостійно.")
+    else:
+        message = shown(v.message, 300) or f"{STATUS_UK[v.status]}."
+        said = markdown_escape(message[:1].lower() + message[1:] if message[1:2].islower() else message)
+        if v.status == "no_unit":
+            said = f"без одиниці: {said}"
+    return f"- {MARKS[v.status]} {caption} — {said}"
+
+
+def _task_section(t: TaskGrade) -> list[str]:
+    label = _variant_text(t)
+    heading = f"{markdown_escape(label[:1].upper() + label[1:])}. Бали: {t.points} з {t.maximum}."
+    lines = [f"## Задача {t.task}. {markdown_escape(t.title)}", "", heading, ""]
+    lines += [_verdict_line(v) for v in t.verdicts]
+    revisit = [_REVISIT[status] for status in dict.fromkeys(v.status for v in t.verdicts) if status in _REVISIT]
+    if revisit:
+        lines += ["", f"Що повторити в задачі {t.task}:", ""] + [f"- {r}." for r in revisit]
+    return lines + [""]
+
+
+def feedback_markdown(book: Gradebook, s: StudentGrade) -> str:
+    """The feedback of one student (Markdown, Ukrainian): each task's points, each answer's verdict, what to revisit."""
+    lines = [
+        "# Відгук на практичну роботу", "",
+        f"**Студент:** {markdown_escape(shown(s.label, 200))}  ", f"Практикум «{COURSE_UK}»  ",
+        f"Разом: {s.total} з {s.maximum} балів (1 бал за кожну правильну відповідь).", "",
+    ]
+    if not s.submitted:
+        lines += ["Ваших відповідей не отримано: не знайдено ні вашого ноутбука, ні рядків форми відповідей.", ""]
+    for t in s.tasks:
+        lines += _task_section(t)
+    return "\n".join(lines)
+
+
+def feedback_file_stem(book: Gradebook, s: StudentGrade) -> str:
+    """``"07_KV-07"``: the number in the list (as many digits as the group needs) and the student's slug, as ``assign``
+    names the student's sheet."""
+    width = max(2, len(str(len(book.students))))
+    return f"{s.number:0{width}d}_{Student(s.number, shown(s.name, 200), shown(s.id, 200)).slug()}"
+
+
+def gradebook_folder(out, submissions=None, *, overwrite: bool = False):
+    """The output folder of ``grade`` (a context manager, :func:`gyrolab.teach.output.output_folder`), checked before
+    anything is graded: refused when it is, lies inside or holds the ``submissions`` folder, or a folder of the project.
+
+    Raises
+    ------
+    gyrolab.teach.output.OutputRefused, FileExistsError, NotADirectoryError
+        As :func:`gyrolab.teach.output.output_folder`; nothing is written then.
+    """
+    protect = []
+    if submissions is not None:
+        inbox, target = Path(submissions).resolve(), Path(out).resolve() if str(out).strip() else None
+        if target is not None and (target == inbox or inbox in target.parents):
+            how = "is" if target == inbox else "lies inside"
+            raise OutputRefused(f"refusing to write into {out}: it {how} the submissions folder {submissions}; choose a folder outside it")
+        protect.append(inbox)
+    return output_folder(out, overwrite=overwrite, protect=protect, what="grade")
+
+
+def write_files(folder: OutputFolder, book: Gradebook) -> None:
+    """Write ``gradebook.csv``, ``gradebook.html`` and ``feedback/`` into an open output folder."""
+    folder.write("gradebook.csv", gradebook_csv(book), encoding="utf-8-sig")
+    folder.write("gradebook.html", gradebook_html(book))
+    for s in book.students:
+        folder.write(f"feedback/{feedback_file_stem(book, s)}.md", feedback_markdown(book, s))
+
+
+def write_gradebook(book: Gradebook, out, submissions=None, *, overwrite: bool = False) -> list[Path]:
+    """Write ``gradebook.csv``, ``gradebook.html`` and ``feedback/`` into ``out`` (see the module docstring).
+
+    Parameters
+    ----------
+    book : Gradebook
+    out : str or Path
+        A new folder, or (with ``overwrite``) an earlier output of ``grade``.
+    submissions : str or Path, optional
+        The submissions folder, which ``out`` may not be, lie in or hold.
+    overwrite : bool
+        Replace the files an earlier run wrote (each only if unchanged since); other files are kept.
+
+    Returns
+    -------
+    list of Path
+        The files written.
+
+    Raises
+    ------
+    gyrolab.teach.output.OutputRefused, FileExistsError, NotADirectoryError
+        As :func:`gradebook_folder`; nothing is written then.
+    """
+    with gradebook_folder(out, submissions, overwrite=overwrite) as folder:
+        write_files(folder, book)
+    return folder.written

@@ -1,0 +1,541 @@
+"""Personal notebooks: one per student and chapter, holding that student's tasks, data, work cells and self-checks.
+
+``assign`` writes ``для_студентів/NN_<student>/chapterN.ipynb`` for every chapter that holds one of the
+student's tasks (:mod:`gyrolab.teach.assignment_folder`).  A personal notebook holds, in this order:
+
+* **the title** (markdown): the chapter, the student (name and ID as in the group list), the tasks of the
+  chapter with the student's variants, and what to do — run the preparation cell, work in the empty cells,
+  check the answers with the self-check, save the notebook (Ctrl+S) and hand in the ``.ipynb`` file;
+* **the preparation** (code): ``from gyrolab.core.units import Q_`` and ``from gyrolab.teach.selfcheck import
+  self_check``;
+* for each of the student's tasks of the chapter, in the order of their numbers:
+
+  - **the task** (markdown): its number and title, its statement as the chapter notebook words it
+    (:func:`task_statements`), the student's variant and what to find (as on the sheet);
+  - **the given data** (code), when the task has numerical data: one variable per datum, a pint quantity in
+    the unit the sheet shows (``J = Q_(0.0005, "kg*m^2")``) or a plain number for a ratio, each with a
+    Ukrainian comment naming the datum and giving its value with a decimal comma and Ukrainian units;
+  - **«Ваш розв'язок»** (markdown) over two empty code cells, the student's own (ordinary cells: no
+    metadata, no tags);
+  - **the self-check** (a markdown hint, then the code cell
+    ``self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")``), when the self-check can judge an
+    answer of the task (the equations of 3.4–3.5 it cannot: the hint then says the teacher checks them).
+
+No cell has an output.  Each generated cell carries ``metadata["gyrolab"] = {"role": …, "task": …, "variant": …}``
+(``role``: ``title``, ``setup``, ``task``, ``given``, ``work``, ``check-hint``, ``check``; the given-data cell also
+lists its data: ``"given": [{"name": "J", "symbol": "J", "value": 0.0005, "unit": "kg*m^2"}, …]``), and the
+notebook's ``metadata["gyrolab"]`` says whose it is (the format of :mod:`gyrolab.teach.practical`).  Cell ids are
+fixed (``task-2-12``, …): the same assignment always gives the same bytes.
+
+The statements come from the chapter notebooks (``book/chapterN.ipynb`` of the source checkout, or ``book_dir``),
+as the student edition shows them (:func:`gyrolab.teach.student_edition.student_notebook`: solution cells and
+marked solution spans dropped, links to pages it does not ship pointed at the built book).  A task's statement is
+the prose that introduces it — the paragraph that names it (a heading «Задача 1.1…», «Задачі 2.1–2.2…», or a
+bold «**2.12.**») in the markdown before its first solution cell — up to the method («**Метод.**»), a note for
+the teacher, a heading, another task's paragraph or the end of the cell; a sentence about the workbook (naming
+``gyrolab``) ends it too.  A task whose prose is not found (no chapter notebook at hand, as in an installed
+package without the book) has the sheet's statement: its title, variant and what to find.
+:meth:`PersonalNotebooks.check_leaks` is the guard: every (task, variant) block of an assignment is searched for
+the tasks' answers with :func:`gyrolab.teach.student_edition.leaks`, and ``assign`` writes nothing if one is found.
+
+Examples
+--------
+>>> from gyrolab.teach.assign import assign_variants
+>>> from gyrolab.teach.group import parse_group
+>>> a = assign_variants(parse_group("name,id\\nКоваль Анна,KV-01\\n"), ["2.12", "1.3"], seed=1)
+>>> books = PersonalNotebooks(a, a.record()["id"])
+>>> books.chapters(0)
+[1, 2]
+>>> nb = books.notebook(0, 2)
+>>> nb.metadata["gyrolab"]["student"], nb.metadata["gyrolab"]["tasks"] == {"2.12": a.variant(0, "2.12")}
+({'number': 1, 'id': 'KV-01', 'name': 'Коваль Анна'}, True)
+>>> [c.metadata.get("gyrolab", {}).get("role", "(student)") for c in nb.cells]
+['title', 'setup', 'task', 'given', 'work', '(student)', '(student)', 'check-hint', 'check']
+>>> print(nb.cells[3].source.splitlines()[1])
+J = Q_(0.0005, "kg*m^2")  # осьовий момент інерції: 5,000·10⁻⁴ кг·м²
+>>> nb.cells[-1].source == f'self_check("2.12", variant="{a.variant(0, "2.12")}", fixed=True, notebook="chapter2.ipynb")'
+True
+"""
+from __future__ import annotations
+
+import ast
+import json
+import keyword
+import math
+import pathlib
+import re
+import unicodedata
+
+import nbformat
+
+from gyrolab.core.invariants import check
+from gyrolab.core.task import Given, Solution, Task
+from gyrolab.core.units import ureg, unit_text
+from gyrolab.teach.answer_check import checkable_answers
+from gyrolab.teach.assign import Assignment, Solved
+from gyrolab.teach.practical import FORMAT, NOTEBOOK_KEY
+from gyrolab.teach.captions import plain_text
+from gyrolab.teach.sheets import COURSE_UK, markdown_escape, number_text, to_find, variant_label
+from gyrolab.teach.student_edition import SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, student_notebook, tasks_in
+
+__all__ = [
+    "PersonalNotebooks",
+    "personal_notebook",
+    "notebook_name",
+    "task_statements",
+    "book_statements",
+    "chapter_statements",
+    "chapter_title",
+    "given_cell",
+    "python_name",
+    "SETUP_SOURCE",
+]
+
+#: The preparation cell: what the given data and the self-check need.
+SETUP_SOURCE = (
+    "# Підготовка: виконайте цю клітинку першою (і знову після перезапуску ядра).\n"
+    "from gyrolab.core.units import Q_  # величина з одиницею: Q_(1.5, \"m\")\n"
+    "from gyrolab.teach.selfcheck import self_check  # самоперевірка відповідей"
+)
+_SETUP_CELL = nbformat.v4.new_code_cell(SETUP_SOURCE, id="setup", metadata={NOTEBOOK_KEY: {"role": "setup"}})
+#: Names the preparation cell defines: no given datum may take them.
+_RESERVED = frozenset({"Q_", "self_check"})
+_KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
+_BOOK = pathlib.Path(__file__).resolve().parents[2] / "book"
+
+
+def notebook_name(chapter: int) -> str:
+    """The file name of a chapter's personal notebook: ``chapter2.ipynb``.
+
+    >>> notebook_name(2)
+    'chapter2.ipynb'
+    """
+    if isinstance(chapter, bool) or not isinstance(chapter, int) or chapter < 1:
+        raise ValueError(f"a chapter is a positive integer, got {chapter!r:.40}")
+    return f"chapter{chapter}.ipynb"
+
+
+# --------------------------------------------------------------------- the statements
+
+_N = r"\d+\.\d+"
+_HEADING = re.compile(r"#{1,6}\s")
+#: «Задача 1.1», «Задачі 1.3–1.5», «задачі 2.8–2.11», «Задачі 4.10 і 4.14» in a heading.
+_HEADING_TASKS = re.compile(rf"[Зз]адач[аі]\s+((?:{_N}(?:\\?\*)?(?:\s*[–-]\s*{_N}(?:\\?\*)?)?(?:\s*(?:,|і|та)\s*)?)+)")
+_RANGE = re.compile(rf"({_N})(?:\\?\*)?(?:\s*[–-]\s*({_N}))?")
+#: «**2.12.**», «**2.9**», «**2.10–2.11.**», «**2.14\*.**» anywhere in a paragraph.
+_BOLD_TASKS = re.compile(rf"\*\*({_N})(?:\\?\*)?(?:\s*[–-]\s*({_N})(?:\\?\*)?)?\.?\*\*")
+#: A paragraph that ends a statement: the method, or a note addressed to the teacher.
+_STOP = re.compile(r"^\*\*Метод\.\*\*|для викладача")
+#: A sentence about the workbook rather than the task ends a statement.
+_WORKBOOK = re.compile(r"`gyrolab")
+
+
+def _covers(first: str, last: str, task_id: str) -> bool:
+    (c1, m1), (c2, m2), (c, m) = (tuple(map(int, x.split("."))) for x in (first, last, task_id))
+    return c1 == c2 == c and m1 <= m <= m2
+
+
+def _named(paragraph: str) -> list[tuple[str, str]]:
+    """The task ranges a paragraph introduces: a heading's «Задачі …», or bold task numbers."""
+    found = []
+    if _HEADING.match(paragraph):
+        for m in _HEADING_TASKS.finditer(paragraph):
+            found += [(r.group(1), r.group(2) or r.group(1)) for r in _RANGE.finditer(m.group(1))]
+    found += [(m.group(1), m.group(2) or m.group(1)) for m in _BOLD_TASKS.finditer(paragraph)]
+    return found
+
+
+def _names(paragraph: str, task_id: str) -> bool:
+    return any(_covers(a, b, task_id) for a, b in _named(paragraph))
+
+
+def _before_workbook(paragraph: str) -> str:
+    """The paragraph up to the sentence that speaks of the workbook (``gyrolab``), if any."""
+    m = _WORKBOOK.search(paragraph)
+    if m is None:
+        return paragraph
+    ends = [e.end() for e in re.finditer(r"[.!?:](?=\s)", paragraph[: m.start()])]
+    return paragraph[: ends[-1]] if ends else ""
+
+
+def _statement(cells: list[list[str]], task_id: str) -> str | None:
+    for paragraphs in reversed(cells):
+        for k in range(len(paragraphs) - 1, -1, -1):
+            if not _names(paragraphs[k], task_id):
+                continue
+            kept = []
+            for j, p in enumerate(paragraphs[k:]):
+                if j and (_STOP.search(p) or _HEADING.match(p) or (_named(p) and not _names(p, task_id))):
+                    break
+                if j == 0 and _HEADING.match(p):
+                    continue  # the personal notebook has its own heading
+                text = _before_workbook(p)
+                if text.strip():
+                    kept.append(text.strip())
+                if text != p:
+                    break
+            return "\n\n".join(kept) or None
+    return None
+
+
+#: Marks each cell of a chapter notebook with its place, to find it again in the student edition of the notebook.
+_PLACE = "gyrolab-place"
+
+
+def task_statements(nb, pages: BookPages | None = None, name: str | None = None) -> dict[str, str]:
+    """The statement of each task a chapter notebook solves (see the module docstring), by task number.
+
+    The prose is what the student edition shows of each markdown cell
+    (:func:`gyrolab.teach.student_edition.student_notebook`: marked solution spans dropped, links to pages it
+    does not ship pointed at the built book); ``pages`` and ``name`` are passed on to it.  A task whose
+    introducing prose is not found is absent.
+
+    >>> import nbformat
+    >>> nb = nbformat.v4.new_notebook(cells=[
+    ...     nbformat.v4.new_markdown_cell("### Задача 1.2. Орбіта\\n\\nЗнайти орбітальний момент інерції."
+    ...         "<!-- solution --> Він великий.<!-- /solution -->\\n\\n**Метод.** $J_o = M R_o^2$."),
+    ...     nbformat.v4.new_code_cell('picker("1.2")', metadata={"tags": ["solution"]}),
+    ... ])
+    >>> task_statements(nb)
+    {'1.2': 'Знайти орбітальний момент інерції.'}
+    """
+    marked = nbformat.from_dict(nb)
+    for k, cell in enumerate(marked.cells):
+        cell.setdefault("metadata", {})[_PLACE] = k
+    shown = {c.metadata[_PLACE]: c.source for c in student_notebook(marked, pages, name=name).cells
+             if c.cell_type == "markdown" and _PLACE in c.metadata}
+    found: dict[str, str] = {}
+    prose: list[list[str]] = []
+    for k, cell in enumerate(marked.cells):
+        if cell.cell_type == "code" and SOLUTION_TAG in cell.metadata.get("tags", []):
+            for task_id in tasks_in(cell.source):
+                if task_id not in found:
+                    statement = _statement(prose, task_id)
+                    if statement is not None:
+                        found[task_id] = statement
+        elif k in shown:
+            prose.append([p for p in re.split(r"\n\s*\n", shown[k].strip()) if p.strip()])
+    return found
+
+
+def chapter_title(chapter: int, book_dir=None) -> str:
+    """A chapter's heading as its notebook prints it (``Розділ 2. Кінематика поворотів…``); ``Розділ 2`` when the
+    chapter's notebook is not in ``book_dir`` (``book/`` of the checkout by default).
+
+    >>> chapter_title(1)
+    'Розділ 1. Головні динамічні величини'
+    """
+    path = (pathlib.Path(book_dir) if book_dir is not None else _BOOK) / notebook_name(chapter)
+    if path.is_file():
+        for cell in json.loads(path.read_text(encoding="utf-8")).get("cells", []):
+            if cell.get("cell_type") == "markdown":
+                source = cell.get("source", "")
+                first = ("".join(source) if isinstance(source, list) else source).strip().splitlines()[:1]
+                if first and first[0].startswith("# "):
+                    return first[0][2:].strip()
+                break
+    return f"Розділ {chapter}"
+
+
+def chapter_statements(chapter: int, book_dir=None) -> dict[str, str]:
+    """The statements of a chapter's tasks (:func:`task_statements` of its notebook in ``book_dir``, ``book/`` of
+    the checkout by default); ``{}`` when the notebook is not there (an installed package has no book)."""
+    book = pathlib.Path(book_dir) if book_dir is not None else _BOOK
+    path = book / notebook_name(chapter)
+    if not path.is_file():
+        return {}
+    return task_statements(nbformat.read(path, as_version=4), book_pages(book), name=path.name)
+
+
+def book_statements(book_dir=None) -> dict[str, str]:
+    """The statements of every chapter notebook (``chapter*.ipynb``) in ``book_dir`` (``book/`` of the checkout by
+    default), by task number; ``{}`` when the folder is not there."""
+    book = pathlib.Path(book_dir) if book_dir is not None else _BOOK
+    found: dict[str, str] = {}
+    if book.is_dir():
+        pages = book_pages(book)
+        for path in chapter_notebooks(book):
+            found.update(task_statements(nbformat.read(path, as_version=4), pages, name=path.name))
+    return found
+
+
+# --------------------------------------------------------------------- the given data
+
+
+def python_name(symbol: str) -> str:
+    r"""A given datum's symbol as a Python name: ``J_e`` stays, ``\rho_{\text{Земля}}`` → ``rho_Земля``.
+
+    >>> python_name("g_{\\text{Місяць}}"), python_name("Delta_t"), python_name("\\omega_{\\text{Земля}}")
+    ('g_Місяць', 'Delta_t', 'omega_Земля')
+
+    Raises
+    ------
+    InvariantError
+        If nothing usable is left, or the name is a keyword or one the preparation cell defines.
+    """
+    text = re.sub(r"\\(?:text|mathrm)\{([^}]*)\}", r"\1", symbol)
+    text = re.sub(r"\\([A-Za-z]+)", r"\1", text)
+    text = re.sub(r"[{}\s]", "", text)
+    name = unicodedata.normalize("NFKC", re.sub(r"\W+", "_", text).strip("_"))
+    check(name.isidentifier() and not keyword.iskeyword(name) and name not in _RESERVED,
+          f"the given datum {symbol!r} has no usable Python name (got {name!r})")
+    return name
+
+
+def _literal(x: float) -> str:
+    """The shortest Python float literal within 1e-14 of ``x`` (no conversion noise: 0.0005, not 0.0005000000000000001)."""
+    check(math.isfinite(x), f"a given datum is not finite: {x!r}")
+    for digits in range(1, 18):
+        text = f"{x:.{digits}g}"
+        if abs(float(text) - x) <= 1e-14 * abs(x):
+            return repr(float(text))
+    return repr(x)
+
+
+def _datum(g: Given) -> dict:
+    """One datum as the notebook writes it: name, symbol, the literal, its unit string ("" for a plain number)."""
+    unit = g.display_unit or format(g.value.units, "~C")
+    q = g.value.to(unit) if unit not in ("", "dimensionless") else g.value.to("dimensionless")
+    check(q.magnitude is not None and not hasattr(q.magnitude, "__len__"), f"the given datum {g.symbol} is not one number")
+    plain = q.dimensionless and q.units == ureg.dimensionless
+    magnitude = q.magnitude
+    if isinstance(magnitude, int) and not isinstance(magnitude, bool):
+        literal = str(magnitude)
+    else:
+        literal = _literal(float(magnitude))
+    unit = "" if plain else unit
+    if unit:
+        check(ureg.Quantity(1, unit).units == q.units, f"the unit {unit!r} of {g.symbol} does not read back as {q.units}")
+    return {"name": python_name(g.symbol), "symbol": g.symbol, "value": ast.literal_eval(literal), "unit": unit,
+            "literal": literal, "caption": " ".join(plain_text(g.description_uk).split()),
+            "shown": f"{number_text(float(magnitude), decimal=',')} {unit_text(q.units)}".rstrip()}
+
+
+def given_cell(solution: Solution) -> tuple[str, list[dict]]:
+    """The given-data cell's source and its data (``[{"name", "symbol", "value", "unit"}, …]``; ``unit`` is ``""``
+    for a plain number).
+
+    >>> from gyrolab import get_task
+    >>> source, data = given_cell(get_task("1.3").solve("solid_ball"))
+    >>> print(source.splitlines()[1])
+    R = Q_(0.05, "m")  # радіус кулі (колеса): 0,05000 м
+    >>> data[-1]
+    {'name': 'n', 'symbol': 'n', 'value': 1, 'unit': ''}
+    """
+    data = [_datum(g) for g in solution.given]
+    names = [d["name"] for d in data]
+    check(len(set(names)) == len(names), f"task {solution.task_id}: two given data have one Python name: {names}")
+    label = f"Дані вашого варіанта (задача {solution.task_id}): величини з одиницями, Q_(число, \"одиниця\")."
+    lines = [f"# {label}"]
+    for d in data:
+        value = f'Q_({d["literal"]}, {_python_string(d["unit"])})' if d["unit"] else d["literal"]
+        lines.append(f"{d['name']} = {value}  # {d['caption']}: {d['shown']}")
+    return "\n".join(lines), [{k: d[k] for k in ("name", "symbol", "value", "unit")} for d in data]
+
+
+def _python_string(text: str) -> str:
+    """A double-quoted Python string literal of ``text`` (what the contract's self-check cell spells)."""
+    literal = json.dumps(text, ensure_ascii=False)
+    check(ast.literal_eval(literal) == text, f"{text!r} has no plain string literal")
+    return literal
+
+
+# --------------------------------------------------------------------- the notebook
+
+
+def _cell_id(task_id: str, role: str) -> str:
+    return f"{role}-{task_id.replace('.', '-')}"
+
+
+def _variant_words(task: Task, variant: str) -> str:
+    """``варіант 3``, ``варіант 3: ξ → η1 → ξ2``, ``єдиний варіант``, ``варіант: суцільна куля``."""
+    label = variant_label(task, variant)
+    if label.startswith(("варіант", "єдиний")):
+        return label
+    return f"варіант {label}" if label == variant or label.startswith(f"{variant}:") else f"варіант: {label}"
+
+
+def _what_to_type(task: Task, variant: str) -> str:
+    """What the self-check of a variant takes, in words (``""`` when it can judge nothing)."""
+    answers = checkable_answers(task, variant)
+    kinds = {a.kind for a in answers}
+    number = "число з одиницею, напр. «1,25 Гц»" if any(a.unit_text for a in answers if a.kind == "number") else "число, напр. «0,5»"
+    words = [w for kind, w in (("number", number), ("expression", "вираз, напр. «sin(alpha)*cos(beta)»"),
+                               ("text", "слово, як у відповіді книги")) if kind in kinds]
+    return " або ".join(words)
+
+
+class PersonalNotebooks:
+    """The personal notebooks of an assignment; each (task, variant) block is built once.
+
+    Parameters
+    ----------
+    assignment : Assignment
+    assignment_id : str
+        The ``id`` of the assignment's record (:meth:`Assignment.record`), written into every notebook.
+    solved : Solved, optional
+        Shared with the sheets and the key, so that each variant is solved once for all.
+    statements : dict, optional
+        The tasks' statements by task number; by default each chapter's are read from its notebook in
+        ``book_dir`` (:func:`chapter_statements`) when the first of its notebooks is built.
+    book_dir : str or Path, optional
+        Where the chapter notebooks are (``book/`` of the checkout by default).
+    """
+
+    def __init__(self, assignment: Assignment, assignment_id: str, solved: Solved | None = None,
+                 statements: dict[str, str] | None = None, book_dir=None):
+        if not isinstance(assignment_id, str) or not assignment_id:
+            raise ValueError(f"assignment_id must be the record's id (a string), got {assignment_id!r:.40}")
+        self.assignment = assignment
+        self.assignment_id = assignment_id
+        self.solved = solved or Solved()
+        self.book_dir = book_dir
+        self._statements = statements
+        self._blocks: dict[tuple[str, str], list[dict]] = {}
+        self._chapters: dict[int, dict[str, str]] = {}
+        self._titles: dict[int, str] = {}
+
+    # ------------------------------------------------------------ what a student has
+
+    def tasks(self, student: int, chapter: int) -> list[tuple[Task, str]]:
+        """(task, variant) of the student's tasks of the chapter, in the order of their numbers."""
+        pairs = [(t, v) for t, v in self.assignment.pairs(student) if t.chapter == chapter]
+        return sorted(pairs, key=lambda p: tuple(int(x) for x in p[0].id.split(".")))
+
+    def chapters(self, student: int) -> list[int]:
+        """The chapters holding one of the student's tasks, in order."""
+        return sorted({t.chapter for t, _ in self.assignment.pairs(student)})
+
+    # ------------------------------------------------------------ the cells
+
+    def block(self, task: Task, variant: str) -> list[dict]:
+        """The cells of one task for one variant (the same for every student with it)."""
+        key = (task.id, variant)
+        if key not in self._blocks:
+            self._blocks[key] = self._build_block(task, variant)
+        return self._blocks[key]
+
+    def _build_block(self, task: Task, variant: str) -> list[dict]:
+        solution, answers = self.solved(task, variant)
+        meta = {"task": task.id, "variant": variant}
+        new_md, new_code = nbformat.v4.new_markdown_cell, nbformat.v4.new_code_cell
+        parts = [f"## Задача {task.id}. {task.title_uk}"]
+        statement = self.statement(task)
+        if statement:
+            parts.append(statement)
+        facts = [f"**Варіант:** {variant_label(task, variant)}"]
+        facts.append("**Дано:** дані вашого варіанта — у клітинці коду нижче." if solution.given
+                     else "**Дано:** умова й таблиця варіантів задачі в практикумі.")
+        find = to_find(task, answers)
+        if find:
+            facts.append(f"**Знайти:** {find}.")
+        parts.append("  \n".join(facts))
+        cells = [new_md("\n\n".join(parts), id=_cell_id(task.id, "task"), metadata={NOTEBOOK_KEY: {"role": "task", **meta}})]
+        if solution.given:
+            source, data = given_cell(solution)
+            cells.append(new_code(source, id=_cell_id(task.id, "given"), metadata={NOTEBOOK_KEY: {"role": "given", **meta, "given": data}}))
+        cells.append(new_md(
+            f"**Ваш розв'язок** (задача {task.id}). Пишіть код і пояснення в клітинках нижче; додавайте нові клітинки, "
+            "скільки потрібно (кнопка «+» або клавіша B).",
+            id=_cell_id(task.id, "work"), metadata={NOTEBOOK_KEY: {"role": "work", **meta}}))
+        cells += [new_code("", id=_cell_id(task.id, f"mine{k}")) for k in (1, 2)]
+        typed = _what_to_type(task, variant)
+        if typed:
+            cells.append(new_md(
+                f"**Самоперевірка задачі {task.id}.** Виконайте клітинку нижче, оберіть величину, введіть відповідь "
+                f"({typed}) і натисніть «Перевірити». Введене зберігається в ноутбуці: не видаляйте цю клітинку.",
+                id=_cell_id(task.id, "check-hint"), metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}}))
+            source = (f"self_check({_python_string(task.id)}, variant={_python_string(variant)}, fixed=True, "
+                      f"notebook={_python_string(notebook_name(task.chapter))})")
+            cells.append(new_code(source, id=_cell_id(task.id, "check"),
+                                  metadata={NOTEBOOK_KEY: {"role": "check", **meta}, "deletable": False}))
+        else:
+            cells.append(new_md(
+                f"**Перевірка задачі {task.id}.** Самоперевірки для цієї задачі немає: її розв'язок (рівняння) перевіряє "
+                "викладач.", id=_cell_id(task.id, "check-hint"), metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}}))
+        return cells
+
+    def _title(self, chapter: int) -> str:
+        if chapter not in self._titles:
+            self._titles[chapter] = chapter_title(chapter, self.book_dir)
+        return self._titles[chapter]
+
+    def statement(self, task: Task) -> str | None:
+        """The task's statement as its chapter notebook words it (None when not found; see the module docstring)."""
+        if self._statements is not None:
+            return self._statements.get(task.id)
+        if task.chapter not in self._chapters:
+            self._chapters[task.chapter] = chapter_statements(task.chapter, self.book_dir)
+        return self._chapters[task.chapter].get(task.id)
+
+    def _title_cell(self, student: int, chapter: int, pairs) -> dict:
+        s = self.assignment.students[student]
+        name = notebook_name(chapter)
+        tasks = ", ".join(f"{t.id} ({_variant_words(t, v)})" for t, v in pairs)
+        roles = {c.metadata.get(NOTEBOOK_KEY, {}).get("role") for t, v in pairs for c in self.block(t, v)}
+        checks = "check" in roles
+        steps = ["Виконайте клітинку підготовки нижче (Shift+Enter), далі — клітинки по черзі згори вниз."]
+        if "given" in roles:
+            steps.append("Числові дані вашого варіанта вже записано під умовою задачі як змінні з одиницями: з ними можна "
+                         "одразу рахувати, а `.to(\"одиниця\")` переводить результат в іншу одиницю.")
+        steps.append("Розв'язуйте в порожніх клітинках під написом «Ваш розв'язок»; додавайте свої клітинки, скільки потрібно.")
+        if checks:
+            steps.append("Перевірте відповіді в клітинці самоперевірки під розв'язком: введіть відповідь і натисніть "
+                         "«Перевірити». Ноутбук запам'ятовує введене, тож клітинку самоперевірки не видаляйте й не змінюйте.")
+        steps.append(f"Збережіть ноутбук (Ctrl+S) і здайте викладачеві файл `{name}` (не перейменовуйте його).")
+        text = "\n\n".join([
+            f"# Індивідуальне завдання. {self._title(chapter)}",
+            f"**Студент:** {markdown_escape(s.label)}  \nПрактикум «{COURSE_UK}»  \n**Задачі:** {tasks}",
+            "**Що зробити**\n\n" + "\n".join(f"{k}. {step}" for k, step in enumerate(steps, start=1)),
+        ])
+        return {"cell_type": "markdown", "id": "title", "metadata": {NOTEBOOK_KEY: {"role": "title"}}, "source": text}
+
+    # ------------------------------------------------------------ the notebook
+
+    def notebook(self, student: int, chapter: int):
+        """The personal notebook of student number ``student`` (0-based) for ``chapter`` (an ``nbformat`` node).
+
+        Raises
+        ------
+        ValueError
+            If the student has no task in that chapter.
+        """
+        pairs = self.tasks(student, chapter)
+        if not pairs:
+            raise ValueError(f"student {student + 1} has no task in chapter {chapter}; chapters: {self.chapters(student)}")
+        s = self.assignment.students[student]
+        cells = [self._title_cell(student, chapter, pairs), _SETUP_CELL]
+        for task, variant in pairs:
+            cells += self.block(task, variant)
+        identity = {"format": FORMAT, "kind": "personal", "assignment": self.assignment_id,
+                    "student": {"number": student + 1, "id": s.id, "name": s.name}, "chapter": chapter,
+                    "tasks": {t.id: v for t, v in pairs}}
+        metadata = {"kernelspec": dict(_KERNELSPEC), "language_info": {"name": "python"}, NOTEBOOK_KEY: identity}
+        return nbformat.from_dict({"nbformat": 4, "nbformat_minor": 5, "metadata": metadata, "cells": cells})
+
+    def text(self, student: int, chapter: int) -> str:
+        """The personal notebook as the ``.ipynb`` file's text (``nbformat.writes`` validates it against the format)."""
+        text = nbformat.writes(self.notebook(student, chapter))
+        return text if text.endswith("\n") else text + "\n"
+
+    def check_leaks(self) -> None:
+        """Refuse (``ValueError``) if any task block of the assignment shows an answer of its task.
+
+        Every (task, variant) block is searched once with :func:`gyrolab.teach.student_edition.leaks`; a given-data
+        cell may hold a number that is also an answer, since it holds nothing but the variant's data (1.1: the
+        pendulum whose period is the low orbit's is as long as the planet's radius; 4.2: a ratio is the factor given).
+        """
+        for task in self.assignment.tasks:
+            variants = dict.fromkeys(row[self.assignment.task_index(task.id)] for row in self.assignment.table)
+            cells = [nbformat.from_dict({**c, "id": f"c{k}"}) for k, c in enumerate(c for v in variants for c in self.block(task, v))]
+            found = [(k, s) for k, s in leaks(nbformat.v4.new_notebook(cells=cells), [task.id])
+                     if cells[k].metadata.get(NOTEBOOK_KEY, {}).get("role") != "given"]
+            if found:
+                raise ValueError(f"the personal notebooks would show answers of task {task.id}: {found[:5]}")
+
+
+def personal_notebook(assignment: Assignment, student: int, chapter: int, assignment_id: str | None = None, **kwargs):
+    """One personal notebook (see :class:`PersonalNotebooks`); ``assignment_id`` is the record's by default."""
+    if assignment_id is None:
+        assignment_id = assignment.record()["id"]
+    return PersonalNotebooks(assignment, assignment_id, **kwargs).notebook(student, chapter)

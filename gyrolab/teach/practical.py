@@ -1,0 +1,244 @@
+"""The practical's shared formats: the assignment record, a personal notebook's identity, the recorded answers.
+
+``assign`` writes the teacher's record of an assignment (``для_викладача/assignment.json``) and each student's
+own notebooks, whose metadata say whose they are; a personal notebook's self-check records what the student
+typed in a cell output that saving keeps in the ``.ipynb``; ``grade`` reads both back.  This module holds the
+formats and their readers — and reads submissions as data only: JSON with a size limit, every field checked,
+nothing executed or unpickled.
+
+* The assignment record: ``{"format": 1, "id": …, "seed": 7, "tasks": ["1.1", …], "students": [{"number": 1,
+  "id": "KV-01", "name": "…", "variants": {"1.1": "earth", …}}, …]}``; ``id`` is a digest of the rest.
+* A personal notebook's metadata (``nb.metadata["gyrolab"]``): ``{"format": 1, "kind": "personal",
+  "assignment": <id>, "student": {"number": …, "id": …, "name": …}, "chapter": 2, "tasks": {"2.12": "3"}}``.
+* A recorded answer: a display output whose data holds :data:`ANSWERS_MIME` → ``{"format": 1, "task": "2.12",
+  "variant": "3", "answers": {"f": {"typed": "833 Гц", "status": "right"}, …}}``.
+
+Examples
+--------
+>>> record = {"format": 1, "seed": 7, "tasks": ["1.3"], "students": [{"number": 1, "id": "KV-01", "name": "Коваль Анна",
+...           "variants": {"1.3": "solid_ball"}}]}
+>>> record["id"] = assignment_id(record)
+>>> len(record["id"]), check_assignment(record) is record
+(16, True)
+>>> nb = {"metadata": {"gyrolab": {"format": 1, "kind": "personal", "assignment": record["id"], "chapter": 1,
+...       "student": {"number": 1, "id": "KV-01", "name": "Коваль Анна"}, "tasks": {"1.3": "solid_ball"}}},
+...       "cells": [{"cell_type": "code", "outputs": [{"output_type": "display_data", "data": {ANSWERS_MIME:
+...       {"format": 1, "task": "1.3", "variant": "solid_ball", "answers": {"T": {"typed": "0,07 Дж", "status": "right"}}}}}]}]}
+>>> notebook_identity(nb)["student"]["id"]
+'KV-01'
+>>> [(r["task"], sorted(r["answers"])) for r in answer_records(nb)[0]]
+[('1.3', ['T'])]
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+from pathlib import Path
+
+__all__ = [
+    "FORMAT",
+    "ASSIGNMENT_FILE",
+    "ANSWERS_MIME",
+    "NOTEBOOK_KEY",
+    "MAX_NOTEBOOK_BYTES",
+    "MAX_TYPED",
+    "SubmissionError",
+    "assignment_id",
+    "check_assignment",
+    "read_assignment",
+    "notebook_identity",
+    "answer_records",
+    "read_notebook_json",
+]
+
+#: The version of every format here; a reader refuses any other.
+FORMAT = 1
+#: The teacher's record of an assignment, in ``OUT/для_викладача/``.
+ASSIGNMENT_FILE = "assignment.json"
+#: The MIME type of the output in which a personal self-check records the typed answers.
+ANSWERS_MIME = "application/vnd.gyrolab.answers+json"
+#: The key of gyrolab's metadata in a notebook.
+NOTEBOOK_KEY = "gyrolab"
+#: A submitted notebook larger than this is refused unread (a personal notebook with its outputs is ~100 KB).
+MAX_NOTEBOOK_BYTES = 20_000_000
+#: What a recorded answer may hold: longer text is no answer a student typed into the self-check (its limit is 2000).
+MAX_TYPED = 4000
+
+_TASK_ID = re.compile(r"[1-9][0-9]?\.[1-9][0-9]?")
+_SHORT = 200
+
+
+class SubmissionError(ValueError):
+    """A submitted file (or the assignment record) cannot be read as what it claims; the message, in Ukrainian
+    (a student or a teacher reads it), says why and names the value and what is allowed."""
+
+
+def _kind(value) -> str:
+    return {str: "текст", int: "число", float: "число", list: "список", dict: "об'єкт", bool: "логічне значення",
+            type(None): "порожнє значення"}.get(type(value), type(value).__name__)
+
+
+def _canonical(record: dict) -> bytes:
+    return json.dumps({k: v for k, v in record.items() if k != "id"}, sort_keys=True, separators=(",", ":"), ensure_ascii=False).encode()
+
+
+def assignment_id(record: dict) -> str:
+    """The first 16 hex digits of the SHA-256 of the record without its ``id`` (canonical JSON)."""
+    return hashlib.sha256(_canonical(record)).hexdigest()[:16]
+
+
+def _text(value, what: str, limit: int = _SHORT) -> str:
+    if not isinstance(value, str) or len(value) > limit or "\n" in value or "\r" in value:
+        raise SubmissionError(f"{what}: має бути один рядок тексту до {limit} символів, а не {_kind(value)} {str(value)[:40]!r}")
+    return value
+
+
+def _variants(value, what: str) -> dict:
+    if not isinstance(value, dict) or len(value) > 100:
+        raise SubmissionError(f"{what}: має бути відповідність «номер задачі → варіант» (до 100 задач), а не {_kind(value)}")
+    for task, variant in value.items():
+        if not isinstance(task, str) or not _TASK_ID.fullmatch(task):
+            raise SubmissionError(f"{what}: «{str(task)[:40]}» не номер задачі (номер — як 2.12)")
+        _text(variant, f"{what}: варіант задачі {task}", 60)
+    return value
+
+
+def check_assignment(record) -> dict:
+    """``record`` if it is a valid assignment record (format, tasks, students, and an ``id`` that is its digest).
+
+    Raises
+    ------
+    SubmissionError
+        Naming the first field that is wrong.
+    """
+    if not isinstance(record, dict) or record.get("format") != FORMAT:
+        raise SubmissionError(f"це не запис завдання формату {FORMAT} (його пише python -m gyrolab assign)")
+    tasks = record.get("tasks")
+    if not isinstance(tasks, list) or not tasks or not all(isinstance(t, str) and _TASK_ID.fullmatch(t) for t in tasks):
+        raise SubmissionError("у записі завдання поле tasks має бути непорожнім списком номерів задач")
+    students = record.get("students")
+    if not isinstance(students, list) or not students:
+        raise SubmissionError("у записі завдання немає студентів")
+    for k, s in enumerate(students, start=1):
+        if not isinstance(s, dict) or s.get("number") != k:
+            raise SubmissionError(f"студента №{k} у записі завдання пошкоджено (номери мають іти 1, 2, …)")
+        _text(s.get("id"), f"ID студента №{k}")
+        _text(s.get("name"), f"ім'я студента №{k}")
+        if set(_variants(s.get("variants"), f"варіанти студента №{k}")) != set(tasks):
+            raise SubmissionError(f"варіанти студента №{k} не відповідають саме задачам {', '.join(tasks)}")
+    if record.get("id") != assignment_id(record):
+        raise SubmissionError("запис завдання змінено після того, як його записав assign (id не збігається з його дайджестом)")
+    return record
+
+
+def read_assignment(path) -> dict:
+    """The assignment record at ``path`` (the file, or the ``assign`` output folder holding ``для_викладача/assignment.json``)."""
+    path = Path(path)
+    if path.is_dir():
+        candidates = [path / "для_викладача" / ASSIGNMENT_FILE, path / ASSIGNMENT_FILE]
+        path = next((p for p in candidates if p.is_file()), candidates[0])
+    if not path.is_file():
+        raise SubmissionError(f"немає запису завдання {str(path)[:200]} (його пише python -m gyrolab assign у для_викладача/)")
+    return check_assignment(read_notebook_json(path, what="запис завдання"))
+
+
+def read_notebook_json(path, *, what: str | None = "файл") -> dict:
+    """A JSON file read as data: refused when larger than :data:`MAX_NOTEBOOK_BYTES`, not UTF-8, or not a JSON object.
+
+    The messages are Ukrainian (a student reads them in the self-check, a teacher in the gradebook) and begin with
+    ``what`` and a colon (with ``what=None``, with the reason itself); an error reading the file itself
+    (``OSError``) is not caught here.
+
+    >>> import tempfile, os
+    >>> with tempfile.NamedTemporaryFile("w", suffix=".ipynb", delete=False) as f:
+    ...     _ = f.write('{"cells": [' + "1" * 5000 + ']}')
+    >>> read_notebook_json(f.name, what="ноутбук")
+    Traceback (most recent call last):
+    ...
+    gyrolab.teach.practical.SubmissionError: ноутбук: число з понад 4300 цифр — це не ноутбук
+    >>> os.unlink(f.name)
+    """
+    path = Path(path)
+    it = f"{what}: " if what else ""
+    size = path.stat().st_size
+    if size > MAX_NOTEBOOK_BYTES:
+        raise SubmissionError(f"{it}завеликий ({size} байтів; читається щонайбільше {MAX_NOTEBOOK_BYTES})")
+    try:
+        data = json.loads(path.read_bytes().decode("utf-8-sig"))
+    except UnicodeDecodeError:
+        raise SubmissionError(f"{it}не текст у кодуванні UTF-8 — це не ноутбук") from None
+    except json.JSONDecodeError as exc:
+        raise SubmissionError(f"{it}не JSON (помилка в рядку {exc.lineno}) — це не ноутбук") from None
+    except ValueError:  # json's own limit on the digits of an integer (sys.get_int_max_str_digits)
+        raise SubmissionError(f"{it}число з понад 4300 цифр — це не ноутбук") from None
+    except RecursionError:
+        raise SubmissionError(f"{it}забагато вкладених структур — це не ноутбук") from None
+    if not isinstance(data, dict):
+        raise SubmissionError(f"{it}не об'єкт JSON — це не ноутбук")
+    return data
+
+
+def notebook_identity(nb) -> dict | None:
+    """The checked ``metadata["gyrolab"]`` of a personal notebook (a dict read from JSON), or None when it has none.
+
+    Raises
+    ------
+    SubmissionError
+        When the metadata are there but malformed (a field of the wrong kind, an unknown format).
+    """
+    meta = nb.get("metadata") if isinstance(nb, dict) else None
+    own = meta.get(NOTEBOOK_KEY) if isinstance(meta, dict) else None
+    if own is None:
+        return None
+    if not isinstance(own, dict) or own.get("format") != FORMAT or own.get("kind") != "personal":
+        raise SubmissionError(f"вид або формат: це не метадані персонального ноутбука формату {FORMAT}")
+    _text(own.get("assignment"), "ідентифікатор завдання", 32)
+    student = own.get("student")
+    if not isinstance(student, dict) or not isinstance(student.get("number"), int) or isinstance(student.get("number"), bool):
+        raise SubmissionError("студент: немає номера студента у списку")
+    _text(student.get("id"), "студент (ID)")
+    _text(student.get("name"), "студент (ім'я)")
+    if not isinstance(own.get("chapter"), int) or isinstance(own.get("chapter"), bool):
+        raise SubmissionError("розділ: має бути номер розділу")
+    _variants(own.get("tasks"), "задачі")
+    return own
+
+
+def _record(data) -> dict:
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise SubmissionError(f"запис відповідей не формату {FORMAT}")
+    task = data.get("task")
+    if not isinstance(task, str) or not _TASK_ID.fullmatch(task):
+        raise SubmissionError(f"запис відповідей не називає номера задачі: «{str(task)[:40]}»")
+    _text(data.get("variant"), f"варіант відповідей до задачі {task}", 60)
+    answers = data.get("answers")
+    if not isinstance(answers, dict) or len(answers) > 100:
+        raise SubmissionError(f"відповіді до задачі {task} пошкоджено")
+    for name, entry in answers.items():
+        _text(name, f"назва відповіді в задачі {task}", 60)
+        if not isinstance(entry, dict) or not isinstance(entry.get("typed"), str) or len(entry["typed"]) > MAX_TYPED:
+            raise SubmissionError(f"відповідь «{name[:40]}» до задачі {task} пошкоджено або вона довша за {MAX_TYPED} символів")
+    return data
+
+
+def answer_records(nb) -> tuple[list[dict], list[str]]:
+    """Every valid answer record in the outputs of a notebook (a dict read from JSON), in cell order, and a one-line
+    reason for each record skipped as malformed.  A record later in the notebook supersedes an earlier one of the
+    same task and answer (the grader decides; this reader only collects)."""
+    found, skipped = [], []
+    cells = nb.get("cells") if isinstance(nb, dict) else None
+    if not isinstance(cells, list):
+        return found, ["у ноутбуці немає комірок"]
+    for cell in cells:
+        outputs = cell.get("outputs") if isinstance(cell, dict) else None
+        if not isinstance(outputs, list):
+            continue
+        for out in outputs:
+            data = out.get("data") if isinstance(out, dict) else None
+            if isinstance(data, dict) and ANSWERS_MIME in data:
+                try:
+                    found.append(_record(data[ANSWERS_MIME]))
+                except SubmissionError as exc:
+                    skipped.append(str(exc))
+    return found, skipped

@@ -1,0 +1,488 @@
+"""Grading (gyrolab.teach.grade, gyrolab.teach.gradebook, `python -m gyrolab grade`): the key's own answers get
+full marks, a digit off does not, the student is known by the notebook's metadata, every problem is a report line,
+and the written gradebook opens in a Ukrainian spreadsheet and says no correct value in the feedback."""
+import csv
+import importlib.util
+import io
+import json
+import math
+import os
+import pathlib
+import re
+import sys
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from gyrolab.core.printed import PrintedNumber
+from gyrolab.core.units import magnitude_in
+from gyrolab.course.registry import get_task
+from gyrolab.teach import grade as grade_module
+from gyrolab.teach.answer_check import DEFAULT_SIGNIFICANT, checkable_answers
+from gyrolab.teach.answers import format_significant
+from gyrolab.teach.cli import main
+from gyrolab.teach.grade import STATUSES, grade_submissions
+from gyrolab.teach.gradebook import feedback_file_stem, write_gradebook
+from gyrolab.teach.output import OutputRefused
+from gyrolab.teach.practical import ANSWERS_MIME, assignment_id
+from gyrolab.teach.student_edition import answer_strings
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+NAMES = ["Коваль Анна", "Мельник Петро", "Шевчук Ірина", "Бойко Олег"]
+
+
+# --------------------------------------------------------------------- fixtures: records and notebooks as dicts
+
+
+def make_record(tasks, variants, names=NAMES, ids=None):
+    """An assignment record (contract §1): ``variants[i][task]`` is student i's variant."""
+    ids = ids if ids is not None else [f"KV-{k:02d}" for k in range(1, len(names) + 1)]
+    record = {"format": 1, "seed": 7, "tasks": list(tasks), "students": [
+        {"number": k, "id": ids[k - 1], "name": name, "variants": dict(variants[k - 1])} for k, name in enumerate(names, start=1)
+    ]}
+    record["id"] = assignment_id(record)
+    return record
+
+
+def answer_output(task, variant, answers, status="right"):
+    """A self-check's display output (contract §3): ``answers`` maps an answer's name to what was typed."""
+    return {"output_type": "display_data", "metadata": {}, "data": {
+        ANSWERS_MIME: {"format": 1, "task": task, "variant": variant,
+                       "answers": {n: {"typed": t, "status": status} for n, t in answers.items()}},
+        "text/plain": "Самоперевірка",
+    }}
+
+
+def notebook(record, number, chapter, records=(), *, tasks=None, student=None, assignment=None):
+    """A personal notebook (contract §2) holding the given answer outputs, one code cell each."""
+    s = record["students"][number - 1]
+    if tasks is None:
+        tasks = {t: v for t, v in s["variants"].items() if get_task(t).chapter == chapter}
+    meta = {"format": 1, "kind": "personal", "assignment": record["id"] if assignment is None else assignment,
+            "student": student or {"number": s["number"], "id": s["id"], "name": s["name"]}, "chapter": chapter, "tasks": tasks}
+    cells = [{"cell_type": "markdown", "metadata": {}, "source": "# Розділ"}]
+    for out in records:
+        cells.append({"cell_type": "code", "metadata": {}, "execution_count": 1, "source": "self_check(...)", "outputs": [out]})
+    return {"nbformat": 4, "nbformat_minor": 5, "metadata": {"gyrolab": meta}, "cells": cells}
+
+
+def put(folder, name, nb):
+    path = pathlib.Path(folder) / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(nb, ensure_ascii=False), encoding="utf-8")
+    return path
+
+
+def key_text(a):
+    """What the key prints: our value formatted like the book's, with its unit."""
+    return f"{a.ours_text} {a.unit_text}".strip() if a.kind == "number" else a.ours_text
+
+
+def right_answers(task, variant, style="key"):
+    out = {}
+    for a in checkable_answers(task, variant):
+        if style == "str" and a.kind == "number":
+            out[a.name] = str(a.ours)
+        elif style == "comma" and a.kind == "number":
+            out[a.name] = key_text(a).replace(".", ",")
+        else:
+            out[a.name] = key_text(a)
+    return out
+
+
+def problems_of(book, needle=""):
+    return [p for p in book.problems if needle in p.reason]
+
+
+@pytest.fixture
+def pair(tmp_path):
+    """A record of 4 students with tasks 1.1 and 2.12 and an empty submissions folder."""
+    record = make_record(["1.1", "2.12"], [{"1.1": v1, "2.12": v2} for v1, v2 in
+                                          [("mercury", "1"), ("venus", "2"), ("mercury", "3"), ("earth", "1")]])
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    return record, subs
+
+
+# --------------------------------------------------------------------- the key's answers get full marks
+
+
+PAIRS = [(t, v) for t in ("1.1", "2.12", "4.1", "2.10", "2.1", "3.1") for v in get_task(t).variants]
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.sampled_from(PAIRS), st.sampled_from(["key", "comma", "str"]))
+def test_the_keys_own_answers_get_full_marks(tmp_path_factory, pair_, style):
+    task, variant = pair_
+    record = make_record([task], [{task: variant}], names=["Коваль Анна"])
+    subs = tmp_path_factory.mktemp("subs")
+    put(subs, "x.ipynb", notebook(record, 1, get_task(task).chapter, [answer_output(task, variant, right_answers(task, variant, style))]))
+    book = grade_submissions(subs, record)
+    s = book.students[0]
+    assert s.maximum == len(checkable_answers(task, variant)) > 0
+    assert s.total == s.maximum, [(v.name, v.status, v.typed, v.message) for v in s.tasks[0].verdicts]
+    assert not book.problems
+
+
+def _required(a) -> str:
+    """Our value at the precision the check requires: the book's printed digits, else DEFAULT_SIGNIFICANT."""
+    if isinstance(a.printed, PrintedNumber):
+        return a.ours_text
+    return format_significant(magnitude_in(a.ours, a.unit), DEFAULT_SIGNIFICANT)
+
+
+def _one_digit_off(text: str, up: bool) -> str:
+    mantissa, e, exponent = text.partition("e")
+    k = max(i for i, ch in enumerate(mantissa) if ch.isdigit())
+    d = int(mantissa[k])
+    d = d - 1 if d == 9 or (not up and d > 0) else d + 1
+    return mantissa[:k] + str(d) + mantissa[k + 1:] + e + exponent
+
+
+NUMBERS = [(t, v, a.name) for t in ("1.1", "2.12", "4.1", "2.10", "2.13") for v in get_task(t).variants
+           for a in checkable_answers(t, v) if a.kind == "number" and magnitude_in(a.ours, a.unit) != 0]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.sampled_from(NUMBERS), st.booleans())
+def test_one_digit_off_is_not_right(tmp_path_factory, which, up):
+    task, variant, name = which
+    a = next(a for a in checkable_answers(task, variant) if a.name == name)
+    typed = f"{_one_digit_off(_required(a), up)} {a.unit_text}"
+    record = make_record([task], [{task: variant}], names=["Коваль Анна"])
+    subs = tmp_path_factory.mktemp("subs")
+    put(subs, "x.ipynb", notebook(record, 1, get_task(task).chapter, [answer_output(task, variant, {name: typed})]))
+    verdict = next(v for v in grade_submissions(subs, record).students[0].tasks[0].verdicts if v.name == name)
+    assert verdict.status != "right", (typed, a.ours_text, verdict.message)
+    assert verdict.status in ("wrong", "book_erratum", "imprecise")
+
+
+def test_the_digit_changer_changes_the_last_digit():
+    assert _one_digit_off("7.955e-4", True) == "7.956e-4" and _one_digit_off("2619", True) == "2618"
+    assert _one_digit_off("0.10", False) == "0.11" and _one_digit_off("833", False) == "832"
+
+
+# --------------------------------------------------------------------- what is judged
+
+
+def test_a_stored_status_right_for_a_wrong_answer_is_graded_wrong(pair):
+    record, subs = pair
+    put(subs, "a.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "834 Гц", "theta_m": "1 м"}, status="right")]))
+    verdicts = {v.name: v.status for v in grade_submissions(subs, record).students[0].tasks[1].verdicts}
+    assert verdicts == {"f": "wrong", "theta_m": "wrong_unit"}
+
+
+def test_the_latest_record_of_an_answer_wins_and_a_blank_entry_is_no_answer(pair):
+    record, subs = pair
+    outs = [answer_output("2.12", "1", {"f": "800 Гц"}), answer_output("2.12", "1", {"f": "833 Гц", "theta_m": "5 ″"}),
+            answer_output("2.12", "1", {"theta_m": "1,31e-4 ″", "f": "  "})]
+    put(subs, "a.ipynb", notebook(record, 1, 2, outs))
+    t = grade_submissions(subs, record).students[0].tasks[1]
+    assert [(v.name, v.status) for v in t.verdicts] == [("f", "right"), ("theta_m", "right")] and t.points == 2
+
+
+def test_the_student_is_known_by_the_metadata_not_the_file_name(pair):
+    record, subs = pair
+    put(subs, "01_Коваль_Анна/chapter2.ipynb", notebook(record, 2, 2, [answer_output("2.12", "2", right_answers("2.12", "2"))]))
+    book = grade_submissions(subs, record)
+    assert [s.total for s in book.students] == [0, 2, 0, 0] and book.students[1].sources == ("01_Коваль_Анна/chapter2.ipynb",)
+
+
+def test_each_variant_is_solved_once_for_the_group(pair, monkeypatch):
+    record, subs = pair
+    for k in (1, 3):
+        put(subs, f"{k}.ipynb", notebook(record, k, 1, [answer_output("1.1", "mercury", right_answers("1.1", "mercury"))]))
+    calls = []
+    real = grade_module.checkable_answers
+    monkeypatch.setattr(grade_module, "checkable_answers", lambda t, v: calls.append((t, v)) or real(t, v))
+    book = grade_submissions(subs, record)
+    assert sorted(calls) == sorted(set(calls)) and ("1.1", "mercury") in calls
+    assert [s.tasks[0].points for s in book.students] == [6, 0, 6, 0]
+
+
+# --------------------------------------------------------------------- every problem is a report line
+
+
+def test_a_variant_other_than_the_assigned_one_is_reported_and_not_graded(pair):
+    record, subs = pair
+    put(subs, "meta.ipynb", notebook(record, 1, 2, [answer_output("2.12", "5", right_answers("2.12", "5"))], tasks={"2.12": "5"}))
+    book = grade_submissions(subs, record)
+    assert book.students[0].total == 0
+    reasons = [p.reason for p in book.problems if p.source == "meta.ipynb"]
+    assert any("у метаданих задача 2.12 має варіант «5»" in r for r in reasons), reasons
+    assert any("записано для варіанта «5», а студентові задано «1» — їх не оцінено" in r for r in reasons), reasons
+
+
+def test_records_of_the_assigned_variant_count_even_when_others_do_not(pair):
+    record, subs = pair
+    outs = [answer_output("2.12", "1", right_answers("2.12", "1")), answer_output("2.12", "4", {"f": "1 Гц"})]
+    put(subs, "a.ipynb", notebook(record, 1, 2, outs))
+    book = grade_submissions(subs, record)
+    assert book.students[0].tasks[1].points == 2 and len(problems_of(book, "варіанта «4»")) == 1
+
+
+def test_a_duplicate_is_graded_once_and_the_choice_is_explained(pair):
+    record, subs = pair
+    more = put(subs, "a_full.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", right_answers("2.12", "1"))]))
+    less = put(subs, "b_half.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "833 Гц"})]))
+    os.utime(less, (more.stat().st_mtime + 100,) * 2)  # newer, but with fewer answers
+    book = grade_submissions(subs, record)
+    assert book.students[0].tasks[1].points == 2 and book.students[0].sources == ("a_full.ipynb",)
+    (p,) = problems_of(book, "дублікат")
+    assert p.source == "b_half.ipynb" and "«a_full.ipynb» (у ньому більше відповідей: 2 проти 1)" in p.reason
+
+
+def test_a_duplicate_with_as_many_answers_yields_to_the_newer_file(pair):
+    record, subs = pair
+    old = put(subs, "a.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "833 Гц"})]))
+    new = put(subs, "b.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "800 Гц"})]))
+    os.utime(old, (new.stat().st_mtime - 100,) * 2)
+    book = grade_submissions(subs, record)
+    assert book.students[0].tasks[1].points == 0 and book.students[0].sources == ("b.ipynb",)
+    (p,) = problems_of(book, "дублікат")
+    assert p.source == "a.ipynb" and "змінено пізніше" in p.reason
+
+
+def test_notebooks_that_cannot_be_graded_are_reported_by_file(pair):
+    record, subs = pair
+    right = [answer_output("2.12", "1", right_answers("2.12", "1"))]
+    put(subs, "stranger.ipynb", notebook(record, 1, 2, right, student={"number": 1, "id": "KV-99", "name": "Чужий"}))
+    put(subs, "other.ipynb", notebook(record, 1, 2, right, assignment="ffffffffffffffff"))
+    plain = notebook(record, 1, 2, right)
+    del plain["metadata"]["gyrolab"]
+    put(subs, "plain.ipynb", plain)
+    put(subs, "ch3.ipynb", notebook(record, 1, 3, right, tasks={}))
+    (subs / "garbage.ipynb").write_text("це не JSON", encoding="utf-8")
+    (subs / "cp1251.ipynb").write_bytes("{\"а\": 1}".encode("cp1251"))
+    (subs / "list.ipynb").write_text("[1, 2]", encoding="utf-8")
+    (subs / "notes.txt").write_text("привіт", encoding="utf-8")
+    with open(subs / "huge.ipynb", "wb") as f:  # sparse: no disk is spent
+        f.truncate(grade_module.MAX_NOTEBOOK_BYTES + 1)
+    (subs / ".ipynb_checkpoints").mkdir()
+    put(subs, ".ipynb_checkpoints/chapter2-checkpoint.ipynb", notebook(record, 1, 2, right))
+    book = grade_submissions(subs, record)
+    reasons = {p.source: p.reason for p in book.problems}
+    expected = {
+        "stranger.ipynb": "невідомий студент №1 «Чужий (KV-99)»",
+        "other.ipynb": "ноутбук іншого завдання (ffffffffffffffff",
+        "plain.ipynb": "ноутбук без метаданих gyrolab",
+        "ch3.ipynb": "у розділі 3 студентові не задано жодної задачі",
+        "garbage.ipynb": "файл: не JSON (помилка в рядку 1) — це не ноутбук",
+        "cp1251.ipynb": "не текст у кодуванні UTF-8",
+        "list.ipynb": "не об'єкт JSON",
+        "notes.txt": "не ноутбук (.ipynb) і не форма відповідей (.csv)",
+        "huge.ipynb": "файл завеликий",
+    }
+    assert set(reasons) == set(expected), reasons
+    for source, fragment in expected.items():
+        assert fragment in reasons[source], (source, reasons[source])
+    assert book.students[0].total == 0 and not book.students[0].submitted  # the checkpoint copy is never read
+
+
+def test_answers_to_tasks_not_assigned_and_to_unknown_quantities_are_reported(pair):
+    record, subs = pair
+    outs = [answer_output("2.13", "1", {"omega_pr": "263 °/год"}), answer_output("1.1", "mercury", {"T_m": "3,255 с"}),
+            answer_output("2.12", "1", {"f": "833 Гц", "frequency": "833 Гц"})]
+    put(subs, "a.ipynb", notebook(record, 1, 2, outs))
+    book = grade_submissions(subs, record)
+    assert [t.points for t in book.students[0].tasks] == [0, 1]
+    reasons = [p.reason for p in book.problems]
+    assert any("задачі 2.13, якої студентові в розділі 2 не задано" in r for r in reasons)
+    assert any("задачі 1.1, якої студентові в розділі 2 не задано" in r for r in reasons)
+    assert any("невідомих величин задачі 2.12 («frequency»)" in r for r in reasons), reasons
+
+
+# --------------------------------------------------------------------- answer forms
+
+
+@pytest.mark.parametrize("delimiter,bom", [(",", False), (";", True), (";", False), (",", True)])
+def test_an_answer_form_is_read_with_either_separator_and_with_or_without_a_bom(pair, delimiter, bom, tmp_path):
+    record, subs = pair
+    rows = [["id", "name", "task", "quantity", "answer", "variant"],
+            ["KV-01", "", "2.12", "f", "833 Гц", "1"],
+            ["", "мельник  петро", "2.12", "частота нутації", "1333 Гц", ""],
+            ["KV-03", "", "2.12", "theta_m", "5 ″", "4"],
+            ["KV-77", "", "2.12", "f", "833 Гц", ""],
+            ["KV-04", "", "9.9", "f", "833 Гц", ""],
+            ["KV-04", "", "2.12", "швидкість", "833 Гц", ""],
+            ["KV-04", "", "1.1", "T_m", "2,006 с", ""]]
+    buffer = io.StringIO()
+    csv.writer(buffer, delimiter=delimiter).writerows(rows)  # «2,006 с» quoted where the separator is a comma
+    text = buffer.getvalue()
+    assert ('"2,006 с"' in text) == (delimiter == ",")
+    form = tmp_path / "форма.csv"
+    form.write_bytes(("\ufeff" if bom else "").encode() + text.encode())
+    book = grade_submissions(subs, record, [form])
+    points = [[t.points for t in s.tasks] for s in book.students]
+    assert points == [[0, 1], [0, 1], [0, 0], [1, 0]], points
+    reasons = [p.reason for p in book.problems]
+    assert any(r.startswith("рядок 4: варіант «4» задачі 2.12") for r in reasons)
+    assert any(r.startswith("рядок 5: невідомий студент «KV-77»") for r in reasons)
+    assert any(r.startswith("рядок 6: задачі «9.9» у завданні немає") for r in reasons)
+    assert any(r.startswith("рядок 7: у задачі 2.12 немає величини «швидкість»") for r in reasons)
+    assert book.students[3].sources == (str(form),) and not book.students[2].submitted
+
+
+def test_a_form_in_the_folder_is_read_and_supersedes_the_notebook(pair):
+    record, subs = pair
+    put(subs, "a.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "833 Гц", "theta_m": "1 ″"})]))
+    (subs / "form.csv").write_text("ПІБ;задача;величина;відповідь\nКоваль Анна;2.12;theta_m;1,31e-4 ″\n", encoding="utf-8")
+    (subs / "group.csv").write_text("name\nКоваль Анна\n", encoding="utf-8")
+    book = grade_submissions(subs, record)
+    t = book.students[0].tasks[1]
+    assert t.points == 2 and t.verdicts[1].source == "form.csv, рядок 2"
+    assert book.students[0].sources == ("a.ipynb", "form.csv")
+    assert [p.source for p in book.problems] == ["group.csv"] and "не форма відповідей" in book.problems[0].reason
+
+
+# --------------------------------------------------------------------- what is written
+
+
+def _plant_group(record, subs):
+    put(subs, "1.ipynb", notebook(record, 1, 1, [answer_output("1.1", "mercury", right_answers("1.1", "mercury"))]))
+    put(subs, "1b.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "833 Гц", "theta_m": "1,31 ″"})]))
+    put(subs, "2.ipynb", notebook(record, 2, 2, [answer_output("2.12", "2", {"f": "1333", "theta_m": "abc"})]))
+    put(subs, "3.ipynb", notebook(record, 3, 1, [answer_output("1.1", "mercury", {"T_m": "3,3 с", "J": "0.64 кг"})]))
+
+
+def test_the_gradebook_csv_opens_in_a_ukrainian_spreadsheet_and_sums_up(pair, tmp_path):
+    record, subs = pair
+    _plant_group(record, subs)
+    book = grade_submissions(subs, record)
+    write_gradebook(book, tmp_path / "out", subs)
+    raw = (tmp_path / "out" / "gradebook.csv").read_bytes()
+    assert raw.startswith(b"\xef\xbb\xbf") and b"\r\n" in raw
+    with open(tmp_path / "out" / "gradebook.csv", encoding="utf-8-sig", newline="") as f:
+        rows = list(csv.reader(f, delimiter=";"))
+    assert rows[0] == ["№", "ПІБ", "ID", "Задача 1.1", "Задача 1.1: макс.", "Задача 2.12", "Задача 2.12: макс.",
+                       "Разом", "Разом: макс.", "Здано"]
+    assert [r[:3] for r in rows[1:]] == [[str(k), NAMES[k - 1], f"KV-{k:02d}"] for k in range(1, 5)]
+    for r in rows[1:]:
+        assert int(r[7]) == int(r[3]) + int(r[5]) and int(r[8]) == int(r[4]) + int(r[6]) == 8
+    assert [r[3] for r in rows[1:]] == ["6", "0", "0", "0"] and [r[5] for r in rows[1:]] == ["1", "0", "0", "0"]
+    assert [r[9] for r in rows[1:]] == ["так", "так", "так", "ні"]
+    assert not any("." in cell for r in rows[1:] for cell in r[3:9])  # whole numbers: no decimal point to misread
+
+
+def test_the_gradebook_page_shows_points_verdicts_and_problems(pair, tmp_path):
+    record, subs = pair
+    _plant_group(record, subs)
+    (subs / "bad.ipynb").write_text("{", encoding="utf-8")
+    write_gradebook(grade_submissions(subs, record), tmp_path / "out", subs)
+    page = (tmp_path / "out" / "gradebook.html").read_text(encoding="utf-8")
+    assert "<b>6/6</b>" in page and "<b>7/8</b>" in page and "<b>0/8</b>" in page
+    assert "Проблеми (1)" in page and "<code>bad.ipynb</code>: файл: не JSON" in page
+    assert 'title="амплітуда нутації (θₘ, ″): значення з похибкою книги; введено «1,31 ″» (1b.ipynb)"' in page
+
+
+def _leaked(text, tasks):
+    """The answer strings of ``tasks`` (every variant) found as whole numbers or words in ``text``."""
+    found = [s for s in answer_strings(tasks) if re.search(rf"(?<![\d.,]){re.escape(s)}(?![\d])", text)]
+    for t in tasks:
+        for v in get_task(t).variants:
+            found += [a.ours_text for a in checkable_answers(t, v) if a.kind == "expression" and len(a.ours_text) > 8 and a.ours_text in text]
+    return found
+
+
+def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
+    record, subs = pair
+    _plant_group(record, subs)
+    book = grade_submissions(subs, record)
+    written = write_gradebook(book, tmp_path / "out", subs)
+    feedback = sorted(p for p in written if p.parent.name == "feedback")
+    assert [p.name for p in feedback] == [f"{feedback_file_stem(book, s)}.md" for s in book.students] == \
+        ["01_KV-01.md", "02_KV-02.md", "03_KV-03.md", "04_KV-04.md"]
+    texts = [p.read_text(encoding="utf-8") for p in feedback]
+    for text in texts:
+        assert not _leaked(text, ["1.1", "2.12"]), _leaked(text, ["1.1", "2.12"])
+    first, second, third, fourth = texts
+    assert "Разом: 7 з 8 балів" in first and "† амплітуда нутації (θₘ, ″) — ви навели значення, надруковане в книзі" in first
+    assert "✗ частота нутації (f, Гц) — без одиниці: вкажіть одиницю" in second and "? амплітуда нутації (θₘ, ″) — не вдалося прочитати" in second
+    assert "Що повторити в задачі 2.12" in second and "одиниці вимірювання" in second
+    assert "≈ період маятника L = 1 м (Tₘ, с) — майже: значення правильне" in third and "✗ момент інерції планети (J, кг·м²) — неправильна одиниця: «кг»" in third
+    assert "Варіант: Меркурій. Бали: 0 з 6." in third and "Варіант 3. Бали: 0 з 2." in third
+    assert "Ваших відповідей не отримано" in fourth and fourth.count("відповіді немає") == 8
+    assert "3.255" in _leaked(first + " 3.255 ", ["1.1"])  # the leak check itself can fail
+
+
+def test_every_status_has_a_caption_and_a_mark():
+    from gyrolab.teach.grade import STATUS_UK
+    from gyrolab.teach.gradebook import MARKS
+
+    assert set(STATUS_UK) == set(MARKS) == set(STATUSES)
+
+
+# --------------------------------------------------------------------- the command line
+
+
+def _cli(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_the_command_grades_writes_and_reports_problems_with_status_0(pair, tmp_path, capsys):
+    record, subs = pair
+    _plant_group(record, subs)
+    (subs / "readme.md").write_text("x", encoding="utf-8")
+    (tmp_path / "a" / "для_викладача").mkdir(parents=True)
+    (tmp_path / "a" / "для_викладача" / "assignment.json").write_text(json.dumps(record, ensure_ascii=False), encoding="utf-8")
+    code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
+    assert code == 0 and err == "", err
+    assert out.startswith(f"graded 4 students of assignment {record['id']} (3 with answers): wrote gradebook.csv")
+    assert "1 problem(s) reported (also in gradebook.html):\n  readme.md: не ноутбук (.ipynb)" in out
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".gyrolab-manifest.json", "feedback", "gradebook.csv", "gradebook.html"]
+    code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
+    assert code == 1 and "already exists" in err
+    code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out", "--overwrite")
+    assert code == 0
+
+
+def test_the_command_refuses_to_write_into_the_submissions(pair, tmp_path, capsys):
+    record, subs = pair
+    (tmp_path / "assignment.json").write_text(json.dumps(record), encoding="utf-8")
+    for out in (subs, subs / "grades"):
+        code, _, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "assignment.json", "--out", out)
+        assert code == 1 and "the submissions folder" in err, err
+    assert sorted(p.name for p in subs.iterdir()) == []
+    with pytest.raises(OutputRefused):
+        write_gradebook(grade_submissions(subs, record), subs, subs)
+
+
+def test_the_command_reports_a_missing_or_changed_record_and_usage_errors(pair, tmp_path, capsys):
+    record, subs = pair
+    code, _, err = _cli(capsys, "grade", subs, "--assignment", tmp_path, "--out", tmp_path / "out")
+    assert code == 1 and "немає запису завдання" in err and not (tmp_path / "out").exists()
+    changed = dict(record, seed=8)
+    (tmp_path / "assignment.json").write_text(json.dumps(changed), encoding="utf-8")
+    code, _, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "assignment.json", "--out", tmp_path / "out")
+    assert code == 1 and "запис завдання змінено" in err and not (tmp_path / "out").exists()
+    code, _, err = _cli(capsys, "grade", subs, "--out", tmp_path / "out")
+    assert code == 2 and "--assignment" in err
+    code, _, err = _cli(capsys, "grade", tmp_path / "nowhere", "--assignment", tmp_path / "assignment.json", "--out", tmp_path / "o2")
+    assert code == 1
+
+
+def test_a_record_with_a_variant_its_task_does_not_have_is_a_data_error(pair, tmp_path, capsys):
+    _, subs = pair
+    record = make_record(["2.12"], [{"2.12": "99"}], names=["Коваль Анна"])
+    with pytest.raises(ValueError, match="variant '99' of task 2.12, which has the variants 1, 2"):
+        grade_submissions(subs, record)
+    (tmp_path / "assignment.json").write_text(json.dumps(record), encoding="utf-8")
+    code, _, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "assignment.json", "--out", tmp_path / "out")
+    assert code == 1 and "variant '99'" in err and not (tmp_path / "out").exists()
+
+
+# --------------------------------------------------------------------- the benchmark's own code runs
+
+
+def test_the_benchmark_builds_and_grades_a_small_group(tmp_path):
+    spec = importlib.util.spec_from_file_location("grade_benchmark", ROOT / "benchmarks" / "grade.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    record = bench.build(tmp_path, students=3)
+    book = grade_submissions(tmp_path / "submissions", record)
+    assert [s.submitted for s in book.students] == [True] * 3 and not book.problems
+    assert all(0 < s.total < s.maximum for s in book.students)
+    assert math.isfinite(bench.seconds([sys.executable, "-c", "pass"]))

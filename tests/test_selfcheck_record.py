@@ -1,0 +1,305 @@
+"""A personal notebook's self-check records what was typed and the verdict in the notebook (issue 14, contract §3):
+the record, its Ukrainian summary (no correct values), restoring it from the saved notebook, and the round trip
+through nbformat and gyrolab.teach.practical.answer_records."""
+import json
+
+import nbformat
+import pytest
+
+from gyrolab.teach.answer_check import check_answer, find_answer
+from gyrolab.teach.practical import (
+    ANSWERS_MIME,
+    MAX_TYPED,
+    answer_records,
+    read_notebook_json,
+)
+from gyrolab.teach.selfcheck import SelfCheck, self_check
+from gyrolab.teach.student_edition import answer_strings
+
+RIGHT_F = "417 Гц"  # 2.12, variant 3: the nutation frequency
+
+
+def record_of(task, variant, answers):
+    return {"format": 1, "task": task, "variant": variant, "answers": answers}
+
+
+def notebook_with(*records, path):
+    """A notebook file (as nbformat writes it) whose outputs hold ``records``, one cell each, in order."""
+    cells = []
+    for r in records:
+        cell = nbformat.v4.new_code_cell(f'self_check("{r["task"]}", variant="{r["variant"]}", fixed=True, notebook="{path.name}")')
+        cell.outputs = [nbformat.v4.new_output("display_data", data={ANSWERS_MIME: r, "text/plain": "…"})]
+        cells.append(cell)
+    nbformat.write(nbformat.v4.new_notebook(cells=cells), path)
+    return path
+
+
+def shown(box):
+    return box.output.outputs[0]["data"]["text/html"]
+
+
+# --------------------------------------------------------------------- the record
+
+
+def test_the_record_holds_the_latest_typed_answer_and_verdict_of_each_quantity():
+    box = self_check("2.12", variant="3", fixed=True)
+    assert box.record == record_of("2.12", "3", {})
+    box.text.value = "1 Гц"  # Enter
+    assert box.record["answers"] == {"f": {"typed": "1 Гц", "status": "wrong"}}
+    box.text.value = RIGHT_F
+    assert box.record["answers"] == {"f": {"typed": RIGHT_F, "status": "right"}}
+    box.quantity_box.value = "theta_m"
+    assert box.text.value == "" and box.result is None  # nothing saved for this answer yet
+    box.text.value = "вісім"
+    box.button.click()
+    assert box.record == record_of("2.12", "3", {"f": {"typed": RIGHT_F, "status": "right"}, "theta_m": {"typed": "вісім", "status": "unreadable"}})
+    assert box.record_bundle[ANSWERS_MIME] == box.record
+    box.quantity_box.value = "f"  # back: the saved answer and its verdict are shown again
+    assert box.text.value == RIGHT_F and box.result.ok and "Правильно" in shown(box)
+
+
+def test_the_status_is_check_answers_verdict():
+    box = self_check("2.12", variant="3", fixed=True)
+    cases = [("theta_m", "4,73e-2 ″", "right"), ("theta_m", "4,7e-2 ″", "imprecise"), ("theta_m", "4,73e-2 м", "wrong_unit"),
+             ("f", "417", "no_unit"), ("f", "0,4 кГц", "imprecise"), ("theta_m", "4,73 ″", "book_erratum")]
+    for quantity, typed, status in cases:
+        box.quantity_box.value = quantity
+        box.text.value = typed
+        assert check_answer("2.12", "3", quantity, typed).status == status
+        assert box.record["answers"][quantity] == {"typed": typed, "status": status}
+
+
+def test_a_variant_given_by_its_label_is_recorded_by_its_id():
+    box = self_check("1.1", variant="Земля", fixed=True, quantity="T_m")
+    box.text.value = "2.006 с"
+    assert box.record["variant"] == "earth" and box.record["answers"]["T_m"]["status"] == "right"
+
+
+def test_an_error_while_checking_is_shown_and_recorded_nowhere(monkeypatch):
+    import gyrolab.teach.selfcheck as sc
+
+    box = self_check("2.12", variant="3", fixed=True)
+    box.text.value = RIGHT_F
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("checker broke")
+
+    monkeypatch.setattr(sc, "check_answer", broken)
+    with pytest.raises(RuntimeError, match="checker broke"):
+        box.text.value = "1 Гц"  # Enter
+    with pytest.raises(RuntimeError, match="checker broke"):
+        box.check()
+    assert "checker broke" in shown(box)
+    assert box.record["answers"] == {"f": {"typed": RIGHT_F, "status": "right"}}
+
+
+def test_a_typed_text_beyond_what_a_record_holds_is_unreadable_and_cut():
+    box = self_check("2.12", variant="3", fixed=True)
+    box.text.value = RIGHT_F + " " * (MAX_TYPED + 10)  # right where nothing is recorded (the number reader strips)
+    entry = box.record["answers"]["f"]
+    assert entry["status"] == "unreadable" and len(entry["typed"]) == MAX_TYPED
+    assert f"дозволено щонайбільше {MAX_TYPED}" in box.result.message
+    nb = {"cells": [{"cell_type": "code", "outputs": [{"output_type": "display_data", "data": box.record_bundle}]}]}
+    assert answer_records(nb) == ([box.record], [])
+    box.text.value = RIGHT_F + " " * (MAX_TYPED - len(RIGHT_F))  # exactly at the limit: judged
+    assert box.record["answers"]["f"]["status"] == "right"
+
+
+# --------------------------------------------------------------------- the summary
+
+
+def test_the_summary_is_ukrainian_and_names_no_value():
+    box = self_check("2.12", variant="3", fixed=True)
+    box.text.value = RIGHT_F
+    box.quantity_box.value = "theta_m"
+    box.text.value = "4,73 ″"  # the book's erratum: its printed number
+    assert box.record["answers"]["theta_m"]["status"] == "book_erratum"
+    summary = box.record_bundle["text/plain"]
+    assert summary.splitlines() == [
+        "Самоперевірка задачі 2.12 (варіант 3): перевірено 2 з 2 відповідей.",
+        "  частота нутації (f, Гц): правильно",
+        "  амплітуда нутації (θₘ, ″): як надруковано в книзі, з похибкою книги",
+        "Збережіть ноутбук, щоб відповіді залишилися в ньому.",
+    ]
+    values = answer_strings(["2.12"]) | {RIGHT_F, "417", "4,73", "4.73"}
+    assert {"417", "4.73"} <= answer_strings(["2.12"])  # the guard can fail: it knows these answers
+    assert [s for s in values if s in summary] == []
+    assert "theta_m" not in summary and "f:" not in summary
+
+
+def test_the_summary_counts_in_ukrainian():
+    box = self_check("2.10", variant="1", fixed=True)
+    assert box.record_bundle["text/plain"].splitlines()[0] == "Самоперевірка задачі 2.10 (1: Земля, 90°): перевірено 0 з 2 відповідей."
+    box = self_check("2.1", variant="1", fixed=True, quantity="dcm[1,2]")
+    box.text.value = "-sin(beta)"
+    lines = box.record_bundle["text/plain"].splitlines()
+    assert lines[0].endswith("перевірено 1 з 9 відповідей.") and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)): правильно" in lines
+    assert "dcm" not in box.record_bundle["text/plain"]  # an answer is named in Ukrainian, never by its internal name
+
+
+# --------------------------------------------------------------------- restoring from the saved notebook
+
+
+def test_the_answers_saved_for_this_variant_are_restored(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    notebook_with(
+        record_of("2.12", "3", {"f": {"typed": "1 Гц", "status": "wrong"}}),
+        record_of("2.12", "2", {"theta_m": {"typed": "1 ″", "status": "wrong"}}),  # another variant: not ours
+        record_of("2.13", "3", {"omega_pr": {"typed": "1 °/год", "status": "wrong"}}),  # another task
+        record_of("2.12", "3", {"f": {"typed": RIGHT_F, "status": "wrong"}}),  # later: supersedes; the status is judged afresh
+        path=tmp_path / "chapter2.ipynb",
+    )
+    box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    assert box.note is None
+    assert box.record == record_of("2.12", "3", {"f": {"typed": RIGHT_F, "status": "right"}})
+    assert box.text.value == RIGHT_F and box.result.ok and "Правильно" in shown(box)
+    box.quantity_box.value = "theta_m"
+    assert box.text.value == "" and box.result is None
+    box.text.value = "1 ″"
+    assert box.record["answers"] == {"f": {"typed": RIGHT_F, "status": "right"}, "theta_m": {"typed": "1 ″", "status": "wrong"}}
+
+
+def test_a_record_of_another_variant_is_not_restored(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    notebook_with(record_of("2.12", "2", {"f": {"typed": RIGHT_F, "status": "right"}}), path=tmp_path / "chapter2.ipynb")
+    box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    assert box.note is None and box.record["answers"] == {} and box.text.value == ""
+    assert self_check("2.12", variant="2", fixed=True, notebook="chapter2.ipynb").record["answers"] == {
+        "f": {"typed": RIGHT_F, "status": "wrong"}}  # 417 Hz is variant 3's frequency
+
+
+def test_restoring_keeps_the_answers_of_the_task_only(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    notebook_with(record_of("2.12", "3", {"g": {"typed": "1", "status": "right"}, "f": {"typed": RIGHT_F, "status": "right"}}),
+                  path=tmp_path / "chapter2.ipynb")
+    assert self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb").record["answers"] == {
+        "f": {"typed": RIGHT_F, "status": "right"}}
+
+
+def test_a_missing_notebook_restores_nothing_and_says_nothing(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    assert box.note is None and box.record["answers"] == {} and len(box.widget.children) == 4
+
+
+@pytest.mark.parametrize(
+    "content, reason",
+    [
+        (b'{"cells": [', "не JSON (помилка в рядку 1) — це не ноутбук"),
+        (b"\xff\xfe\x00garbage", "не текст у кодуванні UTF-8 — це не ноутбук"),
+        (b"[1, 2]", "не об'єкт JSON — це не ноутбук"),
+        (b'{"metadata": {}}', "у файлі немає комірок ноутбука"),
+        (json.dumps({"cells": [{"outputs": [{"data": {ANSWERS_MIME: {"format": 1, "task": "2.12", "variant": "3", "answers": []}}}]}]}).encode(),
+         "запис відповідей у ноутбуці пошкоджено (1)"),
+        (b"[" * 100_000 + b"]" * 100_000, "забагато вкладених структур — це не ноутбук"),
+    ],
+    ids=["not JSON", "not UTF-8", "not an object", "no cells", "a malformed record", "too deep"],
+)
+def test_an_unreadable_notebook_gives_a_ukrainian_note(tmp_path, monkeypatch, content, reason):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "chapter2.ipynb").write_bytes(content)
+    box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    assert box.note == f"Збережені відповіді з «chapter2.ipynb» не вдалося прочитати: {reason}."
+    assert "\n" not in box.note and box.record["answers"] == {}
+    note = box.widget.children[0]
+    assert "не вдалося прочитати" in note.value and reason.replace("'", "&#x27;") in note.value
+    box.text.value = RIGHT_F  # the box still checks and records
+    assert box.record["answers"]["f"]["status"] == "right"
+
+
+def test_a_folder_in_place_of_the_notebook_gives_a_note(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "chapter2.ipynb").mkdir()
+    assert self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb").note.endswith(": це тека, а не файл.")
+
+
+# --------------------------------------------------------------------- arguments
+
+
+def test_fixed_needs_a_variant_and_notebook_needs_fixed():
+    with pytest.raises(ValueError, match="fixed=True shows one variant only"):
+        self_check("2.12", fixed=True)
+    with pytest.raises(ValueError, match="pass fixed=True"):
+        self_check("2.12", variant="3", notebook="chapter2.ipynb")
+    with pytest.raises(TypeError, match="fixed must be True or False"):
+        self_check("2.12", variant="3", fixed="yes")
+    with pytest.raises(TypeError, match="notebook must be the notebook's file name"):
+        self_check("2.12", variant="3", fixed=True, notebook=2)
+    with pytest.raises(TypeError, match="notebook must be the notebook's file name"):
+        self_check("2.12", variant="3", fixed=True, notebook="")
+    with pytest.raises(ValueError, match="has no variant"):
+        self_check("2.12", variant="99", fixed=True)
+
+
+def test_a_fixed_box_shows_only_its_variant():
+    box = self_check("2.12", variant="3", fixed=True)
+    assert box.variant_box.options == (("варіант 3", "3"),) and box.variant_box.disabled
+    assert [v for _, v in box.quantity_box.options] == ["f", "theta_m"]
+
+
+def test_without_fixed_the_box_is_as_before():
+    box = SelfCheck("2.12", variant="1")
+    assert box.record is None and box.record_bundle is None and box.note is None
+    assert not hasattr(box, "_ipython_display_")  # Jupyter shows _repr_mimebundle_ (the widget and the static note)
+    assert len(box.variant_box.options) > 1 and not box.variant_box.disabled and len(box.widget.children) == 4
+    box.text.value = "833 Гц"
+    box.quantity_box.value = "theta_m"
+    assert box.text.value == "833 Гц" and box.result is None  # the text stays, as it always did
+    assert callable(self_check("2.12", variant="1", fixed=True)._ipython_display_)
+
+
+# --------------------------------------------------------------------- the round trip
+
+
+def test_the_record_output_round_trips_through_a_saved_notebook(tmp_path):
+    box = self_check("2.12", variant="3", fixed=True)
+    box.text.value = RIGHT_F
+    box.quantity_box.value = "theta_m"
+    box.text.value = "1 ″"
+    cell = nbformat.v4.new_code_cell('self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")')
+    cell.outputs = [nbformat.v4.new_output("display_data", data=box.record_bundle)]
+    path = tmp_path / "chapter2.ipynb"
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("Задача 2.12."), cell]), path)
+    read = nbformat.read(path, as_version=4)
+    nbformat.validate(read)
+    assert answer_records(read) == ([box.record], [])
+    assert answer_records(read_notebook_json(path)) == ([box.record], [])
+    assert read.cells[1].outputs[0].data["text/plain"] == box.record_bundle["text/plain"]
+
+
+def test_in_a_kernel_the_record_is_an_output_that_every_check_updates(tmp_path):
+    """The real thing: the cell shows the widget and the record; a later check updates the record's output (by its
+    display id); the saved notebook holds the answers; running the cell again restores them."""
+    from nbclient import NotebookClient
+
+    call = 'from gyrolab.teach.selfcheck import self_check\nbox = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")\nbox'
+    nb = nbformat.v4.new_notebook(cells=[
+        nbformat.v4.new_code_cell(call),
+        nbformat.v4.new_code_cell(f'box.text.value = "{RIGHT_F}"'),
+        nbformat.v4.new_code_cell('box.quantity_box.value = "theta_m"\nbox.text.value = "1 м"'),
+    ])
+    NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    outputs = nb.cells[0].outputs
+    assert [o.output_type for o in outputs] == ["display_data", "display_data"]
+    assert "application/vnd.jupyter.widget-view+json" in outputs[0].data and "text/markdown" in outputs[0].data
+    expected = record_of("2.12", "3", {"f": {"typed": RIGHT_F, "status": "right"}, "theta_m": {"typed": "1 м", "status": "wrong_unit"}})
+    assert outputs[1].data[ANSWERS_MIME] == expected
+    assert "частота нутації (f, Гц): правильно" in outputs[1].data["text/plain"]
+    assert nb.cells[1].outputs == [] and nb.cells[2].outputs == []
+    path = tmp_path / "chapter2.ipynb"
+    nbformat.write(nb, path)
+    assert answer_records(read_notebook_json(path)) == ([expected], [])
+
+    again = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(call)])
+    NotebookClient(again, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    assert again.cells[0].outputs[1].data[ANSWERS_MIME] == expected
+
+
+def test_find_answer_agrees_with_the_summary_labels():
+    """The summary names each answer by its Ukrainian caption, as the widget's dropdown does."""
+    box = self_check("2.12", variant="3", fixed=True)
+    summary = box.record_bundle["text/plain"]
+    for name in ("f", "theta_m"):
+        label = find_answer("2.12", "3", name).caption
+        assert f"  {label}: ще не перевірено" in summary
+        assert label in {v: k for k, v in box.quantity_box.options}[name]
