@@ -2,6 +2,7 @@
 #   make test   — the whole test suite (unit, property, architecture, doctests, every notebook under strict nbval)
 #   make book   — the book into _build/html (every notebook executed; a warning fails the build)
 #   make lab    — JupyterLab (in Ukrainian) on the chapter notebooks, for students
+#   make pdf    — the book printed as one A4 PDF, _build/pdf/gyrolab.pdf (builds the book if it is not built)
 # The first use creates .venv from requirements.txt (exact pins); later uses reuse it, and reinstall only
 # when requirements.txt or pyproject.toml changed.
 
@@ -10,7 +11,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test book lab env clean-book
+.PHONY: test book lab pdf env clean-book
 
 env: $(STAMP)
 
@@ -33,3 +34,8 @@ lab: $(STAMP)
 
 clean-book:
 	rm -rf _build
+
+# The printed book, from _build/html (built first if missing) by the system Chromium: book/_pdf/print_book.py
+pdf: $(STAMP)
+	@test -f _build/html/index.html || $(MAKE) --no-print-directory book
+	$(BIN)/python book/_pdf/print_book.py book _build/html _build/pdf/gyrolab.pdf

@@ -16,10 +16,18 @@ def pytest_addoption(parser):
         default=None,
         help="path of the built book (_build/html): runs the browser tests in tests/browser against it",
     )
+    parser.addoption(
+        "--built-pdf",
+        default=None,
+        help="path of the printed book (_build/pdf/gyrolab.pdf, make pdf): runs the tests in tests/pdf against it",
+    )
 
 
 def pytest_ignore_collect(collection_path, config):
-    """The browser tests need a built book and a browser: they run only when --built-book is given."""
+    """The browser tests need a built book and a browser, the PDF tests a printed book: they run only when
+    --built-book (--built-pdf) is given."""
     if "browser" in collection_path.parts and config.getoption("--built-book") is None:
+        return True
+    if "pdf" in collection_path.parts and config.getoption("--built-pdf") is None:
         return True
     return None

@@ -5,10 +5,8 @@ Screenshots go to tests/output/screenshots/.
 """
 from __future__ import annotations
 
-import functools
-import http.server
 import pathlib
-import threading
+import sys
 
 import pytest
 from pagecheck import inspect
@@ -16,6 +14,8 @@ from pagecheck import inspect
 from gyrolab.present.booktoc import toc_pages
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "book" / "_pdf"))
+from print_book import serve  # noqa: E402  (the printer's own local server)
 SHOTS = ROOT / "tests" / "output" / "screenshots"
 
 
@@ -23,24 +23,12 @@ def _toc_pages() -> list[str]:
     return toc_pages(ROOT)
 
 
-class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):  # keep the test output readable
-        pass
-
-
-def _serve(directory: pathlib.Path):
-    handler = functools.partial(_QuietHandler, directory=str(directory))
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    return server
-
-
 @pytest.fixture(scope="session")
 def book_url(pytestconfig):
     built = pathlib.Path(pytestconfig.getoption("--built-book")).resolve()
     if not (built / "index.html").is_file():
         raise FileNotFoundError(f"--built-book {built} has no index.html: build the book first")
-    server = _serve(built)
+    server = serve(built)
     yield f"http://127.0.0.1:{server.server_address[1]}"
     server.shutdown()
 
@@ -106,7 +94,7 @@ def fixture_url(tmp_path_factory):
     directory = tmp_path_factory.mktemp("fixtures")
     for name, html in FIXTURES.items():
         (directory / name).write_text(html, encoding="utf-8")
-    server = _serve(directory)
+    server = serve(directory)
     yield f"http://127.0.0.1:{server.server_address[1]}"
     server.shutdown()
 

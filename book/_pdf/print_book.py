@@ -1,0 +1,322 @@
+"""Print the built book as one A4 PDF: title page, contents with page numbers, every page of the book.
+
+Route: the built HTML pages (``make book``) are printed by the system Chromium through Playwright, the same
+browser and driver the browser tests use, and joined with pypdf.  Why not the alternatives:
+
+* Jupyter Book 1's ``pdfhtml`` builder prints through pyppeteer, which downloads its own Chromium on first
+  use -- this machine (and CI) reaches only the package registries;
+* ``pdflatex``/``xelatex`` needs a TeX distribution of ~1 GB with Cyrillic fonts, and would typeset the
+  notebooks' HTML outputs (tables, worked solutions) poorly or not at all;
+* printing the HTML keeps the formulas exactly as MathJax sets them on the pages, the figures, the tables,
+  and the print rules of ``book/_static/gyrolab.css`` (no navigation, no code inputs, one variant per task).
+
+Chromium cannot number pages across documents nor fill a table of contents with page numbers (CSS
+``target-counter`` is not supported), so the book is printed in two passes: each page of the table of
+contents first (every chapter starts on a new sheet because each is its own document), then the title and
+contents page from the page counts, then a transparent overlay of page numbers (also printed by Chromium)
+merged onto every page but the title.  The PDF gets an outline (bookmarks) of the chapters and
+``/Lang (uk)``.
+
+Usage (``make pdf`` runs the first; the second prints what a teacher hands out and keeps)::
+
+    python book/_pdf/print_book.py book _build/html _build/pdf/gyrolab.pdf
+    python book/_pdf/print_book.py sheets ЛА-31/ ЛА-31-друк/
+
+The output is written to a temporary file beside the target and moved into place at the end; the target
+must be a ``.pdf`` file that is not inside the book's sources.
+"""
+from __future__ import annotations
+
+import argparse
+import functools
+import html
+import http.server
+import os
+import pathlib
+import sys
+import tempfile
+import threading
+from urllib.parse import urlparse
+
+import yaml
+from pypdf import PdfReader, PdfWriter
+from pypdf.generic import NameObject, TextStringObject
+
+from gyrolab.present.booktoc import toc_pages
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--font-render-hinting=none"]
+#: The sheet and its margins (Chromium's units).  The page numbers sit in the bottom margin.
+PAPER = {"format": "A4", "margin": {"top": "18mm", "bottom": "20mm", "left": "18mm", "right": "18mm"}}
+
+
+#: The contents' name for the book's first page (whose own heading is the book's title).
+INTRODUCTION = "Вступ"
+
+
+class PrintError(RuntimeError):
+    """The book cannot be printed as asked; the message says why."""
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):  # an access log is nobody's business here
+        pass
+
+
+def serve(directory: pathlib.Path) -> http.server.ThreadingHTTPServer:
+    """A quiet HTTP server of ``directory`` on a free port of 127.0.0.1, in a daemon thread (``shutdown()`` ends it);
+    the browser tests serve the built book with it too."""
+    handler = functools.partial(_QuietHandler, directory=str(directory))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+_READY_JS = """async () => {
+    if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
+    await Promise.all([...document.images].map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
+    await document.fonts.ready;
+}"""
+
+
+#: A sheet's printable width in CSS pixels (A4 less the margins): the pages are laid out at this width.
+PRINT_WIDTH = round((210 - 2 * 18) / 25.4 * 96)
+
+#: What does not fit the sheet's width is scaled down to fit (a scrolling box cannot scroll on paper):
+#: display formulas, tables, code and images wider than the column, and paragraphs and list items whose
+#: inline formulas run past its edge.
+_FIT_JS = """() => {
+    const main = document.querySelector('main') || document.body;
+    const right = main.getBoundingClientRect().right;
+    for (const e of main.querySelectorAll('mjx-container[display="true"], table, pre, img, li, p')) {
+        if (e.closest('[style*="zoom"]')) continue;
+        const inner = e.matches('mjx-container') ? (e.querySelector(':scope > mjx-math') || e) : e;
+        const box = e.getBoundingClientRect();
+        const room = Math.min(e.parentElement.getBoundingClientRect().right, right) - box.left;
+        const need = Math.max(inner.scrollWidth, inner.getBoundingClientRect().width);
+        if (room > 0 && need > room + 1) { e.style.zoom = (room / need).toFixed(3); }
+    }
+}"""
+
+
+def _local_only(route):
+    host = urlparse(route.request.url).hostname
+    if route.request.url.startswith(("data:", "blob:", "file:")) or host in ("127.0.0.1", "localhost"):
+        route.continue_()
+    else:  # the book is offline; nothing is fetched from elsewhere, not even for printing
+        route.abort()
+
+
+def _print_url(context, url: str, path: pathlib.Path) -> str:
+    page = context.new_page()
+    page.route("**/*", _local_only)
+    page.goto(url, wait_until="load", timeout=60000)
+    page.evaluate(_READY_JS)
+    title = page.evaluate("(document.querySelector('main h1') || {}).textContent || document.title")
+    page.emulate_media(media="print")
+    page.evaluate(_FIT_JS)
+    page.pdf(path=str(path), print_background=True, **PAPER)
+    page.close()
+    return " ".join(title.replace("#", "").split())
+
+
+def _print_html(context, text: str, path: pathlib.Path, *, paper=None) -> None:
+    page = context.new_page()
+    page.route("**/*", _local_only)
+    page.set_content(text, wait_until="load")
+    page.evaluate("document.fonts.ready")
+    page.pdf(path=str(path), print_background=False, **(paper or PAPER))
+    page.close()
+
+
+_FRONT = """<!DOCTYPE html><html lang="uk"><head><meta charset="utf-8"><style>
+  body {{ font-family: "DejaVu Sans", sans-serif; color: #222; }}
+  .title {{ height: 240mm; display: flex; flex-direction: column; justify-content: center; text-align: center;
+            page-break-after: always; }}
+  .title h1 {{ font-size: 26pt; margin: 0 0 12mm; }} .title p {{ font-size: 12pt; margin: 0 12mm; line-height: 1.5; }}
+  h2 {{ font-size: 18pt; margin: 0 0 8mm; }}
+  ol {{ list-style: none; padding: 0; font-size: 12pt; }}
+  li {{ display: flex; align-items: baseline; margin: 0 0 3mm; }}
+  li .name {{ flex: none; max-width: 85%; }} li .dots {{ flex: 1; border-bottom: 1px dotted #888; margin: 0 2mm; }}
+  li .page {{ flex: none; }}
+</style></head><body>
+<section class="title"><h1>{title}</h1><p>{author}</p></section>
+<section><h2>Зміст</h2><ol>{entries}</ol></section>
+</body></html>"""
+
+
+def _front_matter(title: str, author: str, entries) -> str:
+    items = "".join(
+        f'<li><span class="name">{html.escape(name)}</span><span class="dots"></span><span class="page">{number}</span></li>'
+        for name, number in entries
+    )
+    return _FRONT.format(title=html.escape(title), author=html.escape(author), entries=items)
+
+
+def _numbers(count: int, first: int) -> str:
+    """An HTML document of ``count`` empty A4 sheets, each with its page number at the bottom centre."""
+    sheets = "".join(
+        f'<div class="sheet"><span>{first + k}</span></div>' for k in range(count)
+    )
+    return ("<!DOCTYPE html><html><head><meta charset='utf-8'><style>@page { size: A4; margin: 0; } "
+            "body { margin: 0; font-family: 'DejaVu Sans', sans-serif; font-size: 10pt; color: #444; } "
+            ".sheet { position: relative; width: 210mm; height: 297mm; page-break-after: always; overflow: hidden; } "
+            ".sheet span { position: absolute; bottom: 9mm; left: 0; right: 0; text-align: center; }"
+            "</style></head><body>" + sheets + "</body></html>")
+
+
+def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = ROOT) -> dict:
+    """Print the built book at ``built`` (``_build/html``) to ``out``; returns what was printed (for the summary)."""
+    from playwright.sync_api import sync_playwright  # deferred: Playwright starts a driver process on import
+
+    built, out = pathlib.Path(built).resolve(), pathlib.Path(out).resolve()
+    if not (built / "index.html").is_file():
+        raise PrintError(f"no built book at {built} (build it first: make book)")
+    if out.suffix.lower() != ".pdf":
+        raise PrintError(f"the output must be a .pdf file, got {out}")
+    for source in (root / "book", root / "gyrolab", root / "tests"):
+        if out.is_relative_to(source):
+            raise PrintError(f"refusing to write the PDF into the sources ({source}); choose a path under _build/")
+    if out.exists() and out.is_dir():
+        raise PrintError(f"{out} is a folder, not a .pdf file")
+    if not pathlib.Path(CHROMIUM).exists():
+        raise PrintError(f"no Chromium at {CHROMIUM}: apt-get install chromium (or set CHROMIUM)")
+    config = yaml.safe_load((root / "_config.yml").read_text(encoding="utf-8"))
+    pages = toc_pages(root)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    server = serve(built)
+    base = f"http://127.0.0.1:{server.server_address[1]}"
+    with tempfile.TemporaryDirectory(prefix=".print-", dir=out.parent) as tmp, sync_playwright() as p:
+        tmp = pathlib.Path(tmp)
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        context = browser.new_context(locale="uk-UA", viewport={"width": PRINT_WIDTH, "height": 1000})
+        parts = []
+        for k, name in enumerate(pages):
+            if not (built / f"{name}.html").is_file():
+                raise PrintError(f"the built book has no page {name}.html (is the build complete?)")
+            path = tmp / f"{k:02d}.pdf"
+            title = _print_url(context, f"{base}/{name}.html", path)
+            # the root page's heading is the book's title, which the title sheet already shows
+            parts.append((INTRODUCTION if k == 0 else title, PdfReader(path)))
+        # the front matter: the title sheet, then the contents (one sheet; checked below)
+        front_pages = 2
+        entries, number = [], front_pages + 1
+        for title, reader in parts:
+            entries.append((title, number))
+            number += len(reader.pages)
+        front = tmp / "front.pdf"
+        _print_html(context, _front_matter(config["title"], config.get("author", ""), entries), front)
+        front_reader = PdfReader(front)
+        if len(front_reader.pages) != front_pages:
+            raise PrintError(f"the title and contents took {len(front_reader.pages)} sheets, expected {front_pages}")
+        total = number - 1
+        numbers = tmp / "numbers.pdf"
+        _print_html(context, _numbers(total - 1, 2), numbers, paper={"format": "A4", "margin": {"top": "0", "bottom": "0", "left": "0", "right": "0"}})
+        number_reader = PdfReader(numbers)
+        browser.close()
+
+        writer = PdfWriter()
+        for page in front_reader.pages:
+            writer.add_page(page)
+        starts = []
+        for title, reader in parts:
+            starts.append((title, len(writer.pages)))
+            for page in reader.pages:
+                writer.add_page(page)
+        for k in range(1, len(writer.pages)):  # every sheet but the title gets its number
+            writer.pages[k].merge_page(number_reader.pages[k - 1])
+        writer.add_outline_item(title="Зміст", page_number=1)
+        for title, index in starts:
+            writer.add_outline_item(title=title, page_number=index)
+        writer.add_metadata({"/Title": config["title"], "/Author": config.get("author", ""), "/Creator": "gyrolab book/_pdf/print_book.py (Chromium, pypdf)"})
+        writer._root_object[NameObject("/Lang")] = TextStringObject("uk")
+        partial = tmp / "book.pdf"
+        with open(partial, "wb") as f:
+            writer.write(f)
+        os.replace(partial, out)
+    server.shutdown()
+    return {"pages": total, "chapters": [(t, i + 1) for t, i in starts]}
+
+
+#: What ``sheets`` prints from an ``assign`` folder, and the PDF each becomes: the students' sheets (one per
+#: sheet of paper, as ``sheets.html`` lays them out) and the answer key.  Two files, so the key never has to be
+#: printed with, or sent beside, the sheets.
+TEACHER_PRINTS = {"для_студентів/sheets.html": "аркуші_студентів.pdf", "для_викладача/key.html": "ключ_відповідей.pdf"}
+
+
+def print_sheets(assignment: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = ROOT) -> list[pathlib.Path]:
+    """Print an ``assign`` folder's sheets and key (:data:`TEACHER_PRINTS`) as A4 PDFs into the folder ``out``.
+
+    ``out`` may be new, or hold only these PDFs (they are replaced); it may not lie in the ``assign`` folder
+    (whose files ``assign --overwrite`` manages, and which a stale PDF would outlive) or in the sources.  Each
+    PDF is written aside and moved into place when it is complete.
+    """
+    from playwright.sync_api import sync_playwright  # deferred: Playwright starts a driver process on import
+
+    assignment, out = pathlib.Path(assignment).resolve(), pathlib.Path(out).resolve()
+    sources = {rel: assignment / rel for rel in TEACHER_PRINTS}
+    missing = [rel for rel, path in sources.items() if not path.is_file()]
+    if missing:
+        raise PrintError(f"{assignment} is not an assign folder: no {', '.join(missing)} (write one with python -m gyrolab assign)")
+    if out == assignment or out.is_relative_to(assignment) or assignment.is_relative_to(out):
+        raise PrintError(f"print into a folder beside the assign folder, not {out} (assign --overwrite manages that one)")
+    for source in (root / "book", root / "gyrolab", root / "tests"):
+        if out.is_relative_to(source):
+            raise PrintError(f"refusing to write into the sources ({source})")
+    if out.exists():
+        if not out.is_dir():
+            raise PrintError(f"{out} exists and is not a folder")
+        others = sorted(p.name for p in out.iterdir() if p.name not in TEACHER_PRINTS.values())
+        if others:
+            raise PrintError(f"{out} holds other files ({', '.join(others[:5])}); choose a new folder")
+    if not pathlib.Path(CHROMIUM).exists():
+        raise PrintError(f"no Chromium at {CHROMIUM}: apt-get install chromium (or set CHROMIUM)")
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    with tempfile.TemporaryDirectory(prefix=".print-", dir=out) as tmp, sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        context = browser.new_context(locale="uk-UA", viewport={"width": PRINT_WIDTH, "height": 1000})
+        for rel, name in TEACHER_PRINTS.items():
+            partial = pathlib.Path(tmp) / name
+            page = context.new_page()
+            page.route("**/*", _local_only)
+            page.goto(sources[rel].as_uri(), wait_until="load", timeout=60000)
+            page.evaluate(_READY_JS)
+            page.emulate_media(media="print")
+            page.evaluate(_FIT_JS)
+            page.pdf(path=str(partial), print_background=True, **PAPER)
+            page.close()
+            os.replace(partial, out / name)
+            written.append(out / name)
+        browser.close()
+    return written
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description="Print the built book as one A4 PDF, or an assign folder's sheets and key.")
+    commands = parser.add_subparsers(dest="command")
+    book = commands.add_parser("book", help="the built book (make book) as one PDF (what make pdf runs)")
+    book.add_argument("built", type=pathlib.Path, help="the built HTML book, e.g. _build/html")
+    book.add_argument("out", type=pathlib.Path, help="the PDF to write, e.g. _build/pdf/gyrolab.pdf")
+    sheets = commands.add_parser("sheets", help="an assign folder's sheets and answer key as two PDFs")
+    sheets.add_argument("assignment", type=pathlib.Path, help="the folder python -m gyrolab assign wrote, e.g. ЛА-31/")
+    sheets.add_argument("out", type=pathlib.Path, help="a new folder beside it for the PDFs, e.g. ЛА-31-друк/")
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "sheets":
+            for path in print_sheets(args.assignment, args.out):
+                print(f"{path}: {len(PdfReader(path).pages)} pages")
+            return 0
+        if args.command != "book":
+            parser.error("choose book or sheets")
+        summary = print_book(args.built, args.out)
+    except PrintError as exc:
+        print(f"print_book: {exc}", file=sys.stderr)
+        return 2
+    print(f"{args.out}: {summary['pages']} pages, {len(summary['chapters'])} parts")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

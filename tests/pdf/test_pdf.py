@@ -1,0 +1,219 @@
+"""The printed book (make pdf) as a reader gets it: every page rendered by pdftoppm, its text by pdftotext.
+
+Run after ``make pdf``: ``python -m pytest tests/pdf --built-pdf _build/pdf/gyrolab.pdf``.  Checks: A4 sheets;
+no blank page; a contents page that lists every page of the book with the sheet it starts on, and each of
+those sheets opens with that page's title; page numbers on every sheet but the title; an outline of the
+chapters; the PDF says its language is Ukrainian; no raw LaTeX left in the text; the figures are there.
+The checks themselves are shown to fail on planted PDFs (a blank sheet, raw TeX).
+"""
+from __future__ import annotations
+
+import json
+import pathlib
+import re
+import sys
+
+import pytest
+from pypdf import PdfReader, PdfWriter
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+from pdfcheck import RAW_TEX, blank_pages, normalised, outside_margins, page_images, page_numbers, page_texts, page_words  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "book" / "_pdf"))
+from print_book import INTRODUCTION, TEACHER_PRINTS, PrintError, print_sheets  # noqa: E402
+
+from gyrolab.present.booktoc import toc_pages  # noqa: E402
+
+A4 = (595.3, 841.9)  # points
+MM = 72 / 25.4  # points per millimetre
+
+
+def _source_title(page: str) -> str:
+    """The first heading of a page of the book, read from its source (not from the PDF under test)."""
+    md = ROOT / f"{page}.md"
+    if md.exists():
+        lines = md.read_text(encoding="utf-8").splitlines()
+    else:
+        nb = json.loads((ROOT / f"{page}.ipynb").read_text(encoding="utf-8"))
+        lines = [line for cell in nb["cells"] if cell["cell_type"] == "markdown" for line in "".join(cell["source"]).splitlines()]
+    heading = next(line for line in lines if line.startswith("# "))
+    return " ".join(re.sub(r"[*_`]", "", heading[2:]).split())
+
+
+@pytest.fixture(scope="module")
+def pdf(pytestconfig) -> pathlib.Path:
+    path = pathlib.Path(pytestconfig.getoption("--built-pdf")).resolve()
+    if not path.is_file():
+        raise FileNotFoundError(f"--built-pdf {path} does not exist: make pdf first")
+    return path
+
+
+@pytest.fixture(scope="module")
+def texts(pdf):
+    return page_texts(pdf)
+
+
+@pytest.fixture(scope="module")
+def reader(pdf):
+    return PdfReader(pdf)
+
+
+def test_a4_sheets_and_page_count(reader, texts):
+    assert len(reader.pages) == len(texts) >= 30
+    for k, page in enumerate(reader.pages, start=1):
+        width, height = float(page.mediabox.width), float(page.mediabox.height)
+        assert abs(width - A4[0]) < 2 and abs(height - A4[1]) < 2, f"sheet {k} is {width}×{height} pt, not A4"
+
+
+def test_no_blank_page(pdf):
+    images = page_images(pdf)
+    assert len(images) == len(PdfReader(pdf).pages)
+    assert blank_pages(images) == []
+
+
+def test_contents_list_every_page_where_it_starts(texts, reader):
+    contents = texts[1]
+    assert contents.split()[0] == "Зміст"
+    starts = {}
+    for line in contents.splitlines():
+        found = re.match(r"\s*(\S.*?)\s+(\d+)\s*$", line)
+        if found:
+            starts[len(starts)] = (found.group(1), int(found.group(2)))
+    pages = toc_pages(ROOT)
+    numbers = [n for _, n in starts.values()]
+    assert len(numbers) == len(pages), contents
+    assert numbers == sorted(numbers) and numbers[0] == 3
+    for page, number in zip(pages[1:], numbers[1:]):
+        title = _source_title(page)
+        # the sheet the contents name opens with that page's title (the heading may wrap over lines)
+        assert normalised(texts[number - 1]).startswith(title[:40]), (page, number, texts[number - 1][:200])
+        assert title[:30] in normalised(contents), title
+    assert INTRODUCTION in contents
+    # and the outline (bookmarks) points at the same sheets
+    outline = [(item.title, reader.get_destination_page_number(item) + 1) for item in reader.outline]
+    assert [n for _, n in outline[1:]] == numbers
+
+
+@pytest.fixture(scope="module")
+def words(pdf):
+    return page_words(pdf)
+
+
+def test_every_sheet_but_the_title_is_numbered(words):
+    # the number sits in the bottom margin (20 mm), and nothing else does
+    numbers = page_numbers(words, footer_pt=18 * MM)
+    assert numbers[0] is None
+    assert numbers[1:] == [str(k) for k in range(2, len(words) + 1)]
+
+
+def test_nothing_is_cut_off_at_the_sheet_edge(words):
+    # a formula or table wider than the column would run into the 18 mm side margins (and be clipped there)
+    assert outside_margins(words, margin_pt=18 * MM) == []
+
+
+def test_language_and_title(reader):
+    assert reader.trailer["/Root"]["/Lang"] == "uk"
+    assert "робочий зошит" in reader.metadata.title
+
+
+def test_no_raw_latex(texts):
+    leftovers = {k + 1: RAW_TEX.findall(t) for k, t in enumerate(texts) if RAW_TEX.search(t)}
+    assert leftovers == {}
+
+
+def test_figures_are_printed(reader):
+    images = sum(len(page.images) for page in reader.pages)
+    assert images >= 20, f"only {images} images in the PDF"
+
+
+def test_no_code_inputs_or_navigation(texts):
+    whole = "\n".join(texts)
+    for plumbing in ("picker(", "from gyrolab", "import ", "Показати результат", "Наступна", "Попередня"):
+        assert plumbing not in whole, plumbing
+
+
+# --------------------------------------------------------------------- what a teacher prints
+
+
+@pytest.fixture(scope="module")
+def printed_sheets(tmp_path_factory):
+    from gyrolab.teach.assign import assign_variants
+    from gyrolab.teach.assignment_folder import write_assignment
+    from gyrolab.teach.group import parse_group
+
+    home = tmp_path_factory.mktemp("sheets")
+    group = parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\nСидоренко Марко,KV-03\n")
+    write_assignment(assign_variants(group, ["1.1", "2.12", "4.1"], seed=7), home / "ЛА-31")
+    return home, print_sheets(home / "ЛА-31", home / "ЛА-31-друк")
+
+
+def test_the_sheets_print_one_student_after_another_and_the_key_apart(printed_sheets):
+    home, written = printed_sheets
+    assert [p.name for p in written] == list(TEACHER_PRINTS.values())
+    sheets, key = (page_texts(p) for p in written)
+    firsts = [k for k, text in enumerate(sheets) if "Індивідуальне завдання" in text]
+    assert len(firsts) == 3 and firsts[0] == 0  # each student's sheet starts a new sheet of paper
+    for k, name in zip(firsts, ("Коваль Анна", "Петренко Ольга", "Сидоренко Марко")):
+        assert name in sheets[k]
+    assert "Ключ відповідей" in key[0] and not any("Ключ відповідей" in t for t in sheets)
+    for path in written:
+        assert blank_pages(page_images(path)) == []
+        assert not any(RAW_TEX.search(t) for t in page_texts(path))
+        assert outside_margins(page_words(path), margin_pt=18 * MM) == []
+
+
+def test_the_teachers_print_is_refused_where_it_could_do_harm(printed_sheets, tmp_path):
+    home, _ = printed_sheets
+    with pytest.raises(PrintError, match="beside the assign folder"):
+        print_sheets(home / "ЛА-31", home / "ЛА-31" / "друк")
+    (tmp_path / "notes.txt").write_text("мої нотатки", encoding="utf-8")
+    with pytest.raises(PrintError, match="holds other files"):
+        print_sheets(home / "ЛА-31", tmp_path)
+    assert (tmp_path / "notes.txt").read_text(encoding="utf-8") == "мої нотатки"
+    with pytest.raises(PrintError, match="not an assign folder"):
+        print_sheets(tmp_path, home / "elsewhere")
+    with pytest.raises(PrintError, match="sources"):
+        print_sheets(home / "ЛА-31", ROOT / "book" / "друк")
+
+
+# --------------------------------------------------------------------- the checks can fail
+
+
+def test_a_blank_sheet_is_found(tmp_path, pdf):
+    planted = tmp_path / "blank.pdf"
+    writer = PdfWriter()
+    writer.append(PdfReader(pdf), pages=(2, 4))
+    writer.add_blank_page(width=A4[0], height=A4[1])
+    writer.write(planted)
+    assert blank_pages(page_images(planted)) == [3]
+
+
+def _text_pdf(path: pathlib.Path, text: bytes, x: float = 72, y: float = 700) -> pathlib.Path:
+    """A one-sheet A4 PDF with one line of text at (x, y) points, written by pypdf itself."""
+    from pypdf.generic import DecodedStreamObject, DictionaryObject, NameObject
+
+    writer = PdfWriter()
+    page = writer.add_blank_page(width=A4[0], height=A4[1])
+    font = DictionaryObject({NameObject("/Type"): NameObject("/Font"), NameObject("/Subtype"): NameObject("/Type1"),
+                             NameObject("/BaseFont"): NameObject("/Helvetica")})
+    page[NameObject("/Resources")] = DictionaryObject({NameObject("/Font"): DictionaryObject({NameObject("/F1"): writer._add_object(font)})})
+    stream = DecodedStreamObject()
+    stream.set_data(b"BT /F1 12 Tf %.1f %.1f Td (" % (x, y) + text + b") Tj ET")
+    page[NameObject("/Contents")] = writer._add_object(stream)
+    writer.write(path)
+    return path
+
+
+def test_raw_tex_is_found(tmp_path):
+    # as when MathJax did not run, or an output printed a formula's LaTeX source
+    planted = _text_pdf(tmp_path / "tex.pdf", rb"T = \\frac{1}{2} J \\omega^2")
+    assert RAW_TEX.findall(page_texts(planted)[0]) == ["\\frac", "\\omega"]
+
+
+def test_text_past_the_margin_and_a_missing_number_are_found(tmp_path):
+    planted = page_words(_text_pdf(tmp_path / "wide.pdf", b"a formula that runs off the sheet", x=450))
+    assert outside_margins(planted, margin_pt=18 * MM)[:3] == [(1, "runs"), (1, "off"), (1, "the")]
+    assert page_numbers(planted, footer_pt=18 * MM) == [None]
+    low = page_words(_text_pdf(tmp_path / "low.pdf", b"7", x=290, y=25))
+    assert page_numbers(low, footer_pt=18 * MM) == ["7"] and outside_margins(low, margin_pt=18 * MM) == []
