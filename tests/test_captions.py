@@ -1,4 +1,4 @@
-"""What a reader calls each answer (gyrolab.teach.captions, Answer.caption): Ukrainian words, the symbol in Unicode and
+"""What a reader calls each answer (gyrolab.present.captions, Answer.caption): Ukrainian words, the symbol in Unicode and
 the unit, never an internal name — in the self-check's dropdown and in the teacher's answer key (issue 18, item 3)."""
 import html
 import re
@@ -11,7 +11,7 @@ from gyrolab.core.task import Solution, Task
 from gyrolab.teach.answer_check import checkable_answers
 from gyrolab.teach.answers import Answer, solution_answers
 from gyrolab.teach.assign import assign_variants
-from gyrolab.teach.captions import (
+from gyrolab.present.captions import (
     FORBIDDEN,
     caption,
     element_label,

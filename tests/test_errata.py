@@ -59,3 +59,19 @@ def test_transposed_digits_in_2_13_variant_4():
     assert a.solve("4").results["f"] == b.solve("4").results["f"]
     assert a.printed_answers()["4"]["f"][0].text == "571"
     assert b.printed_answers()["4"]["f"][0].text == "517"
+
+
+def test_errata_report_names_quantities_as_a_reader_does():
+    """An erratum's quantity is shown by its caption (words and symbol), never by its internal name; the erratum's
+    own id (A-2.12-1-theta_m) is a reference and may keep it."""
+    import re
+
+    report = ErrataReport()
+    titles = re.findall(r"<b>[^<]*</b> — (.*?)</p>", report._repr_html_())  # each card's heading line
+    lines = [line.split(":", 1)[1] for line in repr(report).splitlines() if line.startswith("  A-")]
+    shown = "\n".join(titles + lines)
+    internal = {e.quantity for e in answer_errata() if not re.fullmatch(r"[A-Za-z]", e.quantity)}
+    assert internal >= {"theta_m", "T_m"}
+    leaked = sorted(q for q in internal if re.search(rf"(?<![\w]){re.escape(q)}(?![\w])", shown))
+    assert leaked == []
+    assert "амплітуда нутації (θ<sub>m</sub>)" in report._repr_html_() and "амплітуда нутації (θₘ)" in repr(report)

@@ -5,7 +5,9 @@
 * :mod:`.figures` — figures as PNG images; :mod:`.plots`, :mod:`.sensing_plots`, :mod:`.simulation_plots` —
   the book's figures;
 * :mod:`.widgets` — the variant picker and the sliders; :mod:`.reports` — the errata page, the planet tables,
-  the formula-sheet page; :mod:`.booktoc` — the book's table of contents.
+  the formula-sheet page; :mod:`.booktoc` — the book's table of contents;
+* :mod:`.captions` — what a reader calls a quantity or an answer: Ukrainian words, the symbol in Unicode, the
+  unit (plain text and HTML), with inline TeX turned into plain text.
 
 May import: gyrolab.course, gyrolab.mechanics and gyrolab.core.
 """

@@ -27,6 +27,7 @@ from gyrolab.course.formula_sheet import compare_all
 from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density_from_mass, get_planet, gravitational_constant, surface_gravity_from_mass
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.bodies import dotted
+from gyrolab.present.captions import caption, result_symbol
 from gyrolab.present.views import erratum_anchor, printed_unit_text
 
 __all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport",
@@ -163,7 +164,9 @@ class ErrataReport:
             if c.status != "erratum":
                 raise InvariantError(f"erratum {e.id} does not reproduce: {c.erratum_problem or c.status}")
             task = get_task(e.task)
-            self.answer_rows.append((e, c, task.variant_labels.get(e.variant, e.variant), task.quantity(e.quantity).label_uk))
+            label, symbol = task.quantity(e.quantity).label_uk, result_symbol(task.solve(e.variant), e.quantity)
+            named = (caption(label, symbol), caption(label, symbol, html=True))  # plain text, HTML: never the internal name
+            self.answer_rows.append((e, c, task.variant_labels.get(e.variant, e.variant), named))
         self.text_rows = []
         for t in text_errata():
             if chapter is not None and t.chapter != chapter:
@@ -174,8 +177,8 @@ class ErrataReport:
 
     def __repr__(self):
         lines = ["Похибки у надрукованих відповідях:"]
-        for e, c, variant, label in self.answer_rows:
-            lines.append(f"  {e.id}: задача {e.task}, {variant}, {e.quantity}: книга {e.printed}, наше {c.ours_text} — {e.cause}")
+        for e, c, variant, (named, _) in self.answer_rows:
+            lines.append(f"  {e.id}: задача {e.task}, {variant}, {named}: книга {e.printed}, наше {c.ours_text} — {e.cause}")
         lines.append("Похибки в тексті й даних:")
         for t, evidence in self.text_rows:
             lines.append(f"  {t.id} ({t.where}): {t.cause}")
@@ -204,7 +207,7 @@ class ErrataReport:
                 out.append(
                     _card(
                         t.id,
-                        t.where,
+                        html.escape(t.where),
                         [
                             ("надруковано", html.escape(t.printed)),
                             ("правильно", html.escape(t.corrected)),
@@ -218,11 +221,11 @@ class ErrataReport:
 
 
 def _answer_card(row) -> str:
-    e, c, variant, label = row
+    e, c, variant, (_, named) = row
     unit = html.escape(printed_unit_text(c.unit))
     return _card(
         e.id,
-        f"задача {e.task}, {variant}: {label} ({e.quantity})",
+        f"задача {html.escape(e.task)}, {html.escape(variant)}: {named}",
         [
             ("книга", f"{html.escape(e.printed)} {unit}"),
             ("наше", f"<b>{html.escape(c.ours_text)}</b> {unit}"),
@@ -238,7 +241,7 @@ def _answer_group_card(rows) -> str:
 
     Every erratum keeps its anchor (on its table row), so links from the comparison tables still land on it.
     """
-    e0, c0, _, label = rows[0]
+    e0, c0, _, (_, named) = rows[0]
     unit = html.escape(printed_unit_text(c0.unit))
     body = "".join(
         f"<tr id='{erratum_anchor(e.id)}'><td>{html.escape(variant)}</td><td>{html.escape(e.printed)}</td>"
@@ -253,19 +256,19 @@ def _answer_group_card(rows) -> str:
     )
     ids = f"{rows[0][0].id} … {rows[-1][0].id}"
     return (
-        f"<div class='gl-erratum-card'><p><b>{html.escape(ids)}</b> — задача {html.escape(e0.task)}: {html.escape(label)} "
-        f"({html.escape(e0.quantity)}), {len(rows)} варіантів</p>{table}<dl class='gl-fields'>{items}</dl>"
+        f"<div class='gl-erratum-card'><p><b>{html.escape(ids)}</b> — задача {html.escape(e0.task)}: {named}, "
+        f"{len(rows)} варіантів</p>{table}<dl class='gl-fields'>{items}</dl>"
         + "".join(f"<p>{html.escape(text)}</p>" for text in evidences)
         + "</div>"
     )
 
 
-def _card(erratum_id: str, title: str, fields, evidence_html: str) -> str:
-    """One erratum as a block: id and where, a short field list, the evidence paragraph."""
+def _card(erratum_id: str, title_html: str, fields, evidence_html: str) -> str:
+    """One erratum as a block: id and where (HTML, escaped by the caller), a short field list, the evidence paragraph."""
     items = "".join(f"<dt>{html.escape(k)}</dt><dd>{v}</dd>" for k, v in fields)
     return (
         f"<div class='gl-erratum-card' id='{erratum_anchor(erratum_id)}'>"
-        f"<p><b>{html.escape(erratum_id)}</b> — {html.escape(title)}</p>"
+        f"<p><b>{html.escape(erratum_id)}</b> — {title_html}</p>"
         f"<dl class='gl-fields'>{items}</dl><p>{evidence_html}</p></div>"
     )
 

@@ -1,8 +1,6 @@
 """The teacher's and the student's tools: answers, variants for a group, sheets and keys, self-checks, the CLI.
 
 * :mod:`.answers` — the answers of a solved variant, as a student would write them;
-* :mod:`.captions` — what a reader calls each answer: its Ukrainian caption (words, the symbol in Unicode, the unit),
-  as plain text and HTML;
 * :mod:`.group` — the group list (a teacher's CSV file) parsed and checked;
 * :mod:`.assign` — a balanced, reproducible assignment of variants;
 * :mod:`.sheets` — the students' sheets, one template rendered to Markdown and HTML;

@@ -18,7 +18,7 @@ list from the task spine only:
   earlier one (the DCM by the second method) is not repeated.
 
 What a reader calls each answer is :attr:`Answer.caption` (plain text) or :attr:`Answer.caption_html`
-(:mod:`gyrolab.teach.captions`): the words, the symbol and the unit, never the internal name.  A quantity's
+(:mod:`gyrolab.present.captions`): the words, the symbol and the unit, never the internal name.  A quantity's
 words are its label and its symbol the left-hand side of the formula that gave it; a symbolic element's words
 are made from the solution's structure (the matrix and its axes, the frame a vector is projected on).
 
@@ -50,7 +50,7 @@ from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import magnitude_in
 from gyrolab.present.views import printed_unit_text
-from gyrolab.teach.captions import caption, element_label, result_symbol
+from gyrolab.present.captions import caption, element_label, result_symbol
 
 __all__ = ["Answer", "solution_answers", "symbolic_answers", "plain_symbols", "format_significant", "KEY_DIGITS"]
 
@@ -121,7 +121,7 @@ class Answer:
     def caption(self) -> str:
         """What a reader calls this answer, as plain text: words (symbol, unit) — «амплітуда нутації (θₘ, ″)».
 
-        Distinct among the answers of one variant; no internal name, no TeX (:mod:`gyrolab.teach.captions`)."""
+        Distinct among the answers of one variant; no internal name, no TeX (:mod:`gyrolab.present.captions`)."""
         return caption(self.label_uk, self.symbol, self._caption_unit)
 
     @cached_property
@@ -201,7 +201,7 @@ def plain_symbols(expr):
 
 
 def _flatten(path: str, chain: tuple, value, out: dict) -> None:
-    """Every sympy element of ``value`` by its path, with its place (``chain``, as :func:`~gyrolab.teach.captions.element_label`
+    """Every sympy element of ``value`` by its path, with its place (``chain``, as :func:`~gyrolab.present.captions.element_label`
     reads it) and the element."""
     if isinstance(value, sp.MatrixBase):
         rows, cols = value.shape
@@ -267,7 +267,7 @@ def symbolic_answers(solution: Solution) -> dict[str, sp.Expr]:
 def solution_answers(task: Task, solution: Solution) -> list[Answer]:
     """All answers of a solved variant: the task's quantities, then the symbolic elements.
 
-    A symbolic element's words come from :func:`~gyrolab.teach.captions.element_label`; one it does not know is
+    A symbolic element's words come from :func:`~gyrolab.present.captions.element_label`; one it does not know is
     named by its place among the expressions («вираз 3»), never by its path.
     """
     answers = _quantity_answers(task, solution)

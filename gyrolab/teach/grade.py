@@ -79,7 +79,7 @@ from gyrolab.teach.practical import (
     read_assignment,
     read_notebook_json,
 )
-from gyrolab.teach.captions import plain_text
+from gyrolab.present.captions import plain_text
 from gyrolab.teach.sheets import variant_label
 
 __all__ = [

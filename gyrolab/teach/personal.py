@@ -74,7 +74,7 @@ from gyrolab.core.units import ureg, unit_text
 from gyrolab.teach.answer_check import checkable_answers
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.practical import FORMAT, NOTEBOOK_KEY
-from gyrolab.teach.captions import plain_text
+from gyrolab.present.captions import plain_text
 from gyrolab.teach.sheets import COURSE_UK, markdown_escape, number_text, to_find, variant_label
 from gyrolab.teach.student_edition import SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, student_notebook, tasks_in
 

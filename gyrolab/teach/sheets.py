@@ -49,7 +49,7 @@ from gyrolab.core.units import superscript, unit_text
 from gyrolab.present.views import printed_unit_text
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
-from gyrolab.teach.captions import plain_text
+from gyrolab.present.captions import plain_text
 
 __all__ = [
     "COURSE_UK",
