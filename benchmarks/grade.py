@@ -21,7 +21,7 @@ import time
 
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answer_check import checkable_answers
-from gyrolab.teach.practical import ANSWERS_MIME, assignment_id
+from gyrolab.teach.practical import ANSWERS_MIME, seal
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 #: One task of each chapter, each with checkable answers.
@@ -48,7 +48,7 @@ def build(folder, students: int = 30, tasks=TASKS) -> dict:
     for i in range(students):
         variants = {t: get_task(t).variants[i % len(get_task(t).variants)] for t in tasks}
         record["students"].append({"number": i + 1, "id": f"S{i + 1:03d}", "name": f"Студентка-{i + 1} Прізвище", "variants": variants})
-    record["id"] = assignment_id(record)
+    record = seal(record)
     (folder / "assignment.json").write_text(json.dumps(record, ensure_ascii=False), encoding="utf-8")
     filler = {"output_type": "display_data", "metadata": {}, "data": {"image/png": "iVBORw0KGgo" * 9000, "text/plain": "<Figure>"}}
     for s in record["students"]:

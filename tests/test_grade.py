@@ -25,7 +25,7 @@ from gyrolab.teach.cli import main
 from gyrolab.teach.grade import STATUSES, grade_submissions
 from gyrolab.teach.gradebook import feedback_file_stem, write_gradebook
 from gyrolab.teach.output import OutputRefused
-from gyrolab.teach.practical import ANSWERS_MIME, assignment_id
+from gyrolab.teach.practical import ANSWERS_MIME, seal
 from gyrolab.teach.student_edition import answer_strings
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -41,8 +41,7 @@ def make_record(tasks, variants, names=NAMES, ids=None):
     record = {"format": 1, "seed": 7, "tasks": list(tasks), "students": [
         {"number": k, "id": ids[k - 1], "name": name, "variants": dict(variants[k - 1])} for k, name in enumerate(names, start=1)
     ]}
-    record["id"] = assignment_id(record)
-    return record
+    return seal(record)
 
 
 def answer_output(task, variant, answers, status="right"):
@@ -210,8 +209,8 @@ def test_a_variant_other_than_the_assigned_one_is_reported_and_not_graded(pair):
     book = grade_submissions(subs, record)
     assert book.students[0].total == 0
     reasons = [p.reason for p in book.problems if p.source == "meta.ipynb"]
-    assert any("у метаданих задача 2.12 має варіант «5»" in r for r in reasons), reasons
-    assert any("записано для варіанта «5», а студентові задано «1» — їх не оцінено" in r for r in reasons), reasons
+    assert any("у метаданих задача 2.12 має варіант «варіант 5»" in r for r in reasons), reasons
+    assert any("записано для варіанта «варіант 5», а студентові задано «варіант 1» — їх не оцінено" in r for r in reasons), reasons
 
 
 def test_records_of_the_assigned_variant_count_even_when_others_do_not(pair):
@@ -219,7 +218,7 @@ def test_records_of_the_assigned_variant_count_even_when_others_do_not(pair):
     outs = [answer_output("2.12", "1", right_answers("2.12", "1")), answer_output("2.12", "4", {"f": "1 Гц"})]
     put(subs, "a.ipynb", notebook(record, 1, 2, outs))
     book = grade_submissions(subs, record)
-    assert book.students[0].tasks[1].points == 2 and len(problems_of(book, "варіанта «4»")) == 1
+    assert book.students[0].tasks[1].points == 2 and len(problems_of(book, "варіанта «варіант 4»")) == 1
 
 
 def test_a_duplicate_is_graded_once_and_the_choice_is_explained(pair):
@@ -271,7 +270,7 @@ def test_notebooks_that_cannot_be_graded_are_reported_by_file(pair):
         "garbage.ipynb": "файл: не JSON (помилка в рядку 1) — це не ноутбук",
         "cp1251.ipynb": "не текст у кодуванні UTF-8",
         "list.ipynb": "не об'єкт JSON",
-        "notes.txt": "не ноутбук (.ipynb) і не форма відповідей (.csv)",
+        "notes.txt": "не ноутбук (.ipynb) — пропущено",
         "huge.ipynb": "файл завеликий",
     }
     assert set(reasons) == set(expected), reasons
@@ -324,16 +323,24 @@ def test_an_answer_form_is_read_with_either_separator_and_with_or_without_a_bom(
     assert book.students[3].sources == (str(form),) and not book.students[2].submitted
 
 
-def test_a_form_in_the_folder_is_read_and_supersedes_the_notebook(pair):
+def test_a_form_among_the_notebooks_is_not_read_and_the_teachers_form_supersedes_them(pair, tmp_path):
+    """Found in review: a CSV a student put among the submissions could change another student's grade, silently."""
     record, subs = pair
     put(subs, "a.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "833 Гц", "theta_m": "1 ″"})]))
-    (subs / "form.csv").write_text("ПІБ;задача;величина;відповідь\nКоваль Анна;2.12;theta_m;1,31e-4 ″\n", encoding="utf-8")
-    (subs / "group.csv").write_text("name\nКоваль Анна\n", encoding="utf-8")
+    planted = "ПІБ;задача;величина;відповідь\nКоваль Анна;2.12;f;1 Гц\n"
+    (subs / "mallory").mkdir()
+    (subs / "mallory" / "form.csv").write_text(planted, encoding="utf-8")
     book = grade_submissions(subs, record)
+    assert book.students[0].tasks[1].points == 1  # the notebook's answers alone: f right, theta_m wrong
+    assert [v.status for v in book.students[0].tasks[1].verdicts] == ["right", "wrong"]
+    assert [p.source for p in book.problems] == ["mallory/form.csv"] and "--answers" in book.problems[0].reason
+    form = tmp_path / "форма.csv"
+    form.write_text("ПІБ;задача;величина;відповідь\nКоваль Анна;2.12;theta_m;1,31e-4 ″\n", encoding="utf-8")
+    book = grade_submissions(subs, record, [form])
     t = book.students[0].tasks[1]
-    assert t.points == 2 and t.verdicts[1].source == "form.csv, рядок 2"
-    assert book.students[0].sources == ("a.ipynb", "form.csv")
-    assert [p.source for p in book.problems] == ["group.csv"] and "не форма відповідей" in book.problems[0].reason
+    assert t.points == 2 and t.verdicts[1].source == f"{form}, рядок 2"
+    assert book.students[0].sources == ("a.ipynb", str(form))
+    assert any("замінює введену в a.ipynb" in p.reason for p in book.problems)
 
 
 # --------------------------------------------------------------------- what is written
@@ -373,7 +380,7 @@ def test_the_gradebook_page_shows_points_verdicts_and_problems(pair, tmp_path):
     page = (tmp_path / "out" / "gradebook.html").read_text(encoding="utf-8")
     assert "<b>6/6</b>" in page and "<b>7/8</b>" in page and "<b>0/8</b>" in page
     assert "Проблеми (1)" in page and "<code>bad.ipynb</code>: файл: не JSON" in page
-    assert 'title="амплітуда нутації (θₘ, ″): значення з похибкою книги; введено «1,31 ″» (1b.ipynb)"' in page
+    assert 'title="амплітуда нутації (θₘ, ″): значення, надруковане з похибкою книги; введено «1,31 ″» (1b.ipynb)"' in page
 
 
 def _leaked(text, tasks):
@@ -398,9 +405,9 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
         assert not _leaked(text, ["1.1", "2.12"]), _leaked(text, ["1.1", "2.12"])
     first, second, third, fourth = texts
     assert "Разом: 7 з 8 балів" in first and "† амплітуда нутації (θₘ, ″) — ви навели значення, надруковане в книзі" in first
-    assert "✗ частота нутації (f, Гц) — без одиниці: вкажіть одиницю" in second and "? амплітуда нутації (θₘ, ″) — не вдалося прочитати" in second
+    assert "✗ частота нутації (f, Гц) — без одиниці: число без одиниці" in second and "? амплітуда нутації (θₘ, ″) — відповідь не вдалося прочитати" in second
     assert "Що повторити в задачі 2.12" in second and "одиниці вимірювання" in second
-    assert "≈ період маятника L = 1 м (Tₘ, с) — майже: значення правильне" in third and "✗ момент інерції планети (J, кг·м²) — неправильна одиниця: «кг»" in third
+    assert "≈ період маятника L = 1 м (Tₘ, с) — значення правильне, але округлене" in third and "✗ момент інерції планети (J, кг·м²) — одиниця не та" in third
     assert "Варіант: Меркурій. Бали: 0 з 6." in third and "Варіант 3. Бали: 0 з 2." in third
     assert "Ваших відповідей не отримано" in fourth and fourth.count("відповіді немає") == 8
     assert "3.255" in _leaked(first + " 3.255 ", ["1.1"])  # the leak check itself can fail
@@ -486,3 +493,43 @@ def test_the_benchmark_builds_and_grades_a_small_group(tmp_path):
     assert [s.submitted for s in book.students] == [True] * 3 and not book.problems
     assert all(0 < s.total < s.maximum for s in book.students)
     assert math.isfinite(bench.seconds([sys.executable, "-c", "pass"]))
+
+
+def test_a_form_names_variants_and_answers_as_the_student_sees_them_and_a_split_value_is_reported(pair, tmp_path):
+    """Found in review: «Нептун» and «θₘ» were refused; an unquoted «0,082 ″» in a comma-separated form was
+    graded as «0» (imprecise) and «082 ″» dropped."""
+    record, subs = pair
+    form = tmp_path / "форма.csv"
+    form.write_text("name,task,quantity,answer,variant\n"
+                    "Коваль Анна,1.1,Tₘ,3.255 с,Меркурій\n"
+                    "Коваль Анна,2.12,θₘ,\"1,31e-4 ″\",\n"
+                    "Коваль Анна,2.12,f,833,5 Гц,\n", encoding="utf-8")
+    book = grade_submissions(subs, record, [form])
+    anna = book.students[0]
+    assert {v.name: v.status for v in anna.tasks[0].verdicts}["T_m"] == "right"
+    assert {v.name: v.status for v in anna.tasks[1].verdicts} == {"f": "missing", "theta_m": "right"}
+    (problem,) = book.problems
+    assert problem.source == f"{form}" and problem.reason.startswith("рядок 4: комірок більше (6), ніж стовпців у заголовку (5)")
+
+
+def test_a_student_added_to_the_list_later_leaves_the_handed_out_notebooks_valid(tmp_path):
+    """Found in review: the assignment's id was a digest of the whole record, students included, so one student
+    added to the end of the list (the others keep their variants) made every notebook handed out «another
+    assignment's»."""
+    from gyrolab.teach.assign import assign_variants
+    from gyrolab.teach.group import parse_group
+
+    first = assign_variants(parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\n"), ["2.12"], 5).record()
+    later = assign_variants(parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\nБойко Олег,KV-03\n"),
+                            ["2.12"], 5).record()
+    assert later["id"] == first["id"] and later["digest"] != first["digest"]
+    assert later["students"][:2] == first["students"]
+    subs = tmp_path / "subs"
+    variant = first["students"][0]["variants"]["2.12"]
+    put(subs, "anna.ipynb", notebook(first, 1, 2, [answer_output("2.12", variant, right_answers("2.12", variant))]))
+    book = grade_submissions(subs, later)
+    assert book.problems == () and book.students[0].tasks[0].points == 2
+    edited = json.loads(json.dumps(later))
+    edited["students"][2]["variants"]["2.12"] = variant if variant != "1" else "2"
+    with pytest.raises(ValueError, match="запис завдання змінено"):
+        grade_submissions(subs, edited)

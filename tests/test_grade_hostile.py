@@ -24,9 +24,9 @@ def setup(tmp_path):
     return record, subs, tmp_path
 
 
-def graded(record, subs, tmp_path, out="out"):
+def graded(record, subs, tmp_path, out="out", answers=()):
     """Grade and write; the book and the texts written (page, csv, each feedback)."""
-    book = grade_submissions(subs, record)
+    book = grade_submissions(subs, record, answers)
     written = write_gradebook(book, tmp_path / out, subs)
     texts = {p.name if p.parent.name != "feedback" else f"feedback/{p.name}": p.read_text(encoding="utf-8-sig") for p in written}
     return book, texts
@@ -144,9 +144,13 @@ def test_files_that_are_not_regular_are_never_opened(setup):
     os.symlink("/dev/zero", subs / "zero.ipynb")  # reading it would never end
     os.symlink(subs, subs / "loop")  # a folder that holds itself
     os.symlink(subs / "nowhere.ipynb", subs / "dangling.ipynb")
+    secret = tmp_path / "secret.ipynb"  # found in review: a link to a file elsewhere was opened and read
+    secret.write_text('{"cells": []}', encoding="utf-8")
+    os.symlink(secret, subs / "link.ipynb")
     book, _ = graded(record, subs, tmp_path)
-    assert "не звичайний файл" in reason(book, "fifo.ipynb") and "не звичайний файл" in reason(book, "zero.ipynb")
-    assert "посилання на теку" in reason(book, "loop") and "не прочитано" in reason(book, "dangling.ipynb")
+    assert "не звичайний файл" in reason(book, "fifo.ipynb") and "символьне посилання" in reason(book, "zero.ipynb")
+    assert "посилання на теку" in reason(book, "loop") and "символьне посилання" in reason(book, "dangling.ipynb")
+    assert "символьне посилання" in reason(book, "link.ipynb")
 
 
 def test_malformed_structures_inside_a_notebook_are_skipped_and_counted(setup):
@@ -184,17 +188,19 @@ def test_a_flood_of_records_and_unknown_names_is_judged_once_per_answer_and_repo
 
 def test_answer_forms_that_are_hostile_are_refused_or_capped(setup):
     record, subs, tmp_path = setup
-    (subs / "wide.csv").write_text("id,task,quantity,answer\nKV-01,2.12,f," + "8" * 200_000 + "\n", encoding="utf-8")
-    (subs / "cp1251.csv").write_bytes("id,task,quantity,answer\nKV-01,2.12,f,833 Гц\n".encode("cp1251"))
-    (subs / "many.csv").write_text("id;task;quantity;answer\n" + "KV-99;2.12;f;1\n" * 10_000 + "KV-02;2.12;f;1333 Гц\n", encoding="utf-8")
-    (subs / "long.csv").write_text(f"id,task,quantity,answer\nKV-01,2.12,f,{'1' * (MAX_TYPED + 1)}\n", encoding="utf-8")
-    (subs / "empty.csv").write_text("\n\n", encoding="utf-8")
-    (subs / "nul.csv").write_bytes(b"id,task,quantity,answer\nKV-01,2.12,f,8\x0033\n")
-    book, _ = graded(record, subs, tmp_path)
-    assert "не CSV" in reason(book, "wide.csv") and "не в кодуванні UTF-8" in reason(book, "cp1251.csv")
-    many = [p.reason for p in book.problems if p.source == "many.csv"]
+    forms = tmp_path / "forms"  # the teacher's forms: given with --answers, never found among the notebooks
+    forms.mkdir()
+    (forms / "wide.csv").write_text("id,task,quantity,answer\nKV-01,2.12,f," + "8" * 200_000 + "\n", encoding="utf-8")
+    (forms / "cp1251.csv").write_bytes("id,task,quantity,answer\nKV-01,2.12,f,833 Гц\n".encode("cp1251"))
+    (forms / "many.csv").write_text("id;task;quantity;answer\n" + "KV-99;2.12;f;1\n" * 10_000 + "KV-02;2.12;f;1333 Гц\n", encoding="utf-8")
+    (forms / "long.csv").write_text(f"id,task,quantity,answer\nKV-01,2.12,f,{'1' * (MAX_TYPED + 1)}\n", encoding="utf-8")
+    (forms / "empty.csv").write_text("\n\n", encoding="utf-8")
+    (forms / "nul.csv").write_bytes(b"id,task,quantity,answer\nKV-01,2.12,f,8\x0033\n")
+    book, _ = graded(record, subs, tmp_path, answers=sorted(forms.iterdir()))
+    assert "не CSV" in reason(book, str(forms / "wide.csv")) and "не в кодуванні UTF-8" in reason(book, str(forms / "cp1251.csv"))
+    many = [p.reason for p in book.problems if p.source == str(forms / "many.csv")]
     assert len(many) == MAX_PROBLEMS_PER_FILE + 1 and many[-1] == f"і ще {10_000 - MAX_PROBLEMS_PER_FILE} проблем(и) в цьому файлі"
-    assert "довша за" in reason(book, "long.csv") and "порожній CSV" in reason(book, "empty.csv")
+    assert "довша за" in reason(book, str(forms / "long.csv")) and "порожній CSV" in reason(book, str(forms / "empty.csv"))
     assert book.students[1].tasks[0].points == 1 and book.students[0].tasks[0].points == 0
 
 
@@ -228,3 +234,36 @@ def test_the_output_never_lands_in_the_submissions_and_keeps_the_teachers_files(
     assert (tmp_path / "out" / "мої_нотатки.txt").read_text(encoding="utf-8") == "не чіпати"
     assert sorted(p.name for p in subs.iterdir()) == ["a.ipynb"]
     assert pathlib.Path(tmp_path / "out" / "gradebook.csv").read_bytes().startswith(b"\xef\xbb\xbf")
+
+
+# --------------------------------------------------------------------- one command's output is never another's
+
+
+def _tree(folder: pathlib.Path) -> dict:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_grade_never_writes_over_an_assign_folder_nor_assign_over_a_gradebook(tmp_path, capsys):
+    """Found in review: `grade --overwrite --out ЛА-31` removed the key, the record and every personal notebook."""
+    from gyrolab.teach.cli import main
+
+    group = tmp_path / "group.csv"
+    group.write_text("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\n", encoding="utf-8")
+    assigned = tmp_path / "ЛА-31"
+    assert main(["assign", str(group), "--tasks", "2.12", "--seed", "3", "--out", str(assigned)]) == 0
+    (assigned / "нотатки.txt").write_text("мої нотатки", encoding="utf-8")
+    before = _tree(assigned)
+    subs = tmp_path / "здані"
+    subs.mkdir()
+    for out in (assigned, assigned / "для_викладача", tmp_path):  # the assign folder, its part, a folder holding it
+        code = main(["grade", str(subs), "--assignment", str(assigned), "--out", str(out), "--overwrite"])
+        assert code == 1, out
+    assert _tree(assigned) == before
+    capsys.readouterr()
+    grades = tmp_path / "оцінки"
+    assert main(["grade", str(subs), "--assignment", str(assigned), "--out", str(grades)]) == 0
+    graded = _tree(grades)
+    assert main(["assign", str(group), "--tasks", "2.12", "--seed", "3", "--out", str(grades), "--overwrite"]) == 1
+    assert "holds what `grade` wrote, not `assign`" in capsys.readouterr().err
+    assert _tree(grades) == graded
+    assert main(["grade", str(subs), "--assignment", str(assigned), "--out", str(grades), "--overwrite"]) == 0

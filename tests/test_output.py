@@ -191,7 +191,7 @@ def test_a_damaged_manifest_is_refused(previous, manifest):
 def test_a_failure_while_writing_leaves_the_previous_output(previous):
     before = snapshot(previous)
     with pytest.raises(RuntimeError, match="planted"):
-        with output_folder(previous, overwrite=True) as folder:
+        with output_folder(previous, overwrite=True, what="test") as folder:
             folder.write("a/1.txt", "new")
             raise RuntimeError("planted")
     assert snapshot(previous) == before

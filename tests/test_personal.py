@@ -28,6 +28,7 @@ from gyrolab.teach.practical import (
     answer_records,
     SubmissionError,
     assignment_id,
+    record_digest,
     check_assignment,
     notebook_identity,
     read_assignment,
@@ -174,9 +175,9 @@ def test_assignment_record_round_trip(written):
     a, out = written
     record = read_assignment(out)
     assert record == json.loads((out / TEACHER_FOLDER / ASSIGNMENT_FILE).read_text(encoding="utf-8"))
-    assert record == a.record() and set(record) == {"format", "id", "seed", "tasks", "students"}
+    assert record == a.record() and set(record) == {"format", "id", "digest", "seed", "tasks", "students"}
     assert record["format"] == 1 and record["seed"] == 11 and record["tasks"] == ["1.1", "2.12", "1.3", "2.8", "4.2", "2.1"]
-    assert re.fullmatch(r"[0-9a-f]{16}", record["id"]) and record["id"] == assignment_id(record)
+    assert re.fullmatch(r"[0-9a-f]{16}", record["id"]) and record["id"] == assignment_id(record) and record["digest"] == record_digest(record)
     assert record["students"] == [
         {"number": i + 1, "id": s.id, "name": s.name, "variants": {t.id: v for t, v in a.pairs(i)}} for i, s in enumerate(a.students)
     ]

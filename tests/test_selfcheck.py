@@ -100,10 +100,13 @@ def test_messages_say_why():
 
 
 def test_book_erratum_is_not_accepted_and_is_named():
-    """1.1 earth T_m: the book prints 2.007 (double rounding); ours is 2.006."""
+    """1.1 earth T_m: the book prints 2.007 (double rounding); ours is 2.006.  The message says it is the book's
+    misprint but not which one nor why: «A-2.12-4-theta_m: множник 10²» would give the right value away."""
     assert check_answer("1.1", "earth", "T_m", "2.006 с").ok
     r = check_answer("1.1", "earth", "T_m", "2.007 с")
-    assert r.status == "book_erratum" and "A-1.1-earth-T_m" in r.message
+    assert r.status == "book_erratum" and "похибка" in r.message
+    assert "A-1.1" not in r.message and "округлення" not in r.message
+    assert "10²" not in check_answer("2.12", "4", "theta_m", "8,2 ″").message
     r = check_answer("2.12", "1", "theta_m", "1,31 ″")  # a factor 10⁴ in the book
     assert r.status == "book_erratum"
     assert check_answer("2.12", "1", "theta_m", "1,31e-4 ″").ok

@@ -13,7 +13,7 @@ from gyrolab.teach.practical import (
     answer_records,
     read_notebook_json,
 )
-from gyrolab.teach.selfcheck import SelfCheck, self_check
+from gyrolab.teach.selfcheck import _TYPED_IN_THIS_KERNEL, SelfCheck, self_check
 from gyrolab.teach.student_edition import answer_strings
 
 RIGHT_F = "417 Гц"  # 2.12, variant 3: the nutation frequency
@@ -118,7 +118,7 @@ def test_the_summary_is_ukrainian_and_names_no_value():
     assert summary.splitlines() == [
         "Самоперевірка задачі 2.12 (варіант 3): перевірено 2 з 2 відповідей.",
         "  частота нутації (f, Гц): правильно",
-        "  амплітуда нутації (θₘ, ″): як надруковано в книзі, з похибкою книги",
+        "  амплітуда нутації (θₘ, ″): значення, надруковане з похибкою книги",
         "Збережіть ноутбук, щоб відповіді залишилися в ньому.",
     ]
     values = answer_strings(["2.12"]) | {RIGHT_F, "417", "4,73", "4.73"}
@@ -176,10 +176,35 @@ def test_restoring_keeps_the_answers_of_the_task_only(tmp_path, monkeypatch):
         "f": {"typed": RIGHT_F, "status": "right"}}
 
 
-def test_a_missing_notebook_restores_nothing_and_says_nothing(tmp_path, monkeypatch):
+def test_a_missing_notebook_restores_nothing_and_says_so(tmp_path, monkeypatch):
+    """Found in review: a renamed notebook restored nothing, silently, and the next save dropped its answers."""
     monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("JPY_SESSION_NAME", raising=False)
     box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
-    assert box.note is None and box.record["answers"] == {} and len(box.widget.children) == 4
+    assert box.record["answers"] == {} and len(box.widget.children) == 5
+    assert box.note.startswith("Файлу «chapter2.ipynb» у робочій теці немає")
+
+
+def test_a_renamed_notebook_is_found_through_its_session(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    first = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    first.text.value = RIGHT_F
+    renamed = tmp_path / "chapter2 (1).ipynb"
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(outputs=[
+        nbformat.v4.new_output("display_data", data=first.record_bundle)])]), renamed)
+    _TYPED_IN_THIS_KERNEL.clear()  # a new kernel: only the file holds the answers
+    monkeypatch.setenv("JPY_SESSION_NAME", str(renamed))
+    again = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    assert again.note is None and again.record["answers"]["f"] == {"typed": RIGHT_F, "status": "right"}
+
+
+def test_answers_checked_but_not_yet_saved_survive_a_rerun_of_the_cell(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    nbformat.write(nbformat.v4.new_notebook(), tmp_path / "chapter2.ipynb")  # saved before any check
+    first = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    first.text.value = RIGHT_F
+    again = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")  # the cell run again, same kernel
+    assert again.record["answers"]["f"] == {"typed": RIGHT_F, "status": "right"}
 
 
 @pytest.mark.parametrize(

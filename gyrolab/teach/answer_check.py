@@ -54,7 +54,7 @@ import pint
 
 from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Task
-from gyrolab.core.units import magnitude_in, unit_text
+from gyrolab.core.units import magnitude_in, superscript, unit_text
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answers import Answer, format_significant, solution_answers
 from gyrolab.teach.typed_expressions import (
@@ -77,6 +77,7 @@ __all__ = [
     "check_answer",
     "judge_answer",
     "answer_symbols",
+    "VERDICT_WORDS",
     "checkable_answers",
     "find_answer",
     "DEFAULT_SIGNIFICANT",
@@ -195,7 +196,20 @@ def _precision_text(answer: Answer, reference: PrintedNumber, significant: int) 
         return f"з точністю до {_digits(significant, genitive=True)}"
     step = reference.ulp * unit_quantity(answer.unit)
     unit = unit_text(step.units)
-    return f"з точністю відповіді книги: до {format_significant(float(step.magnitude), 1).replace('.', ',')} {unit}".rstrip()
+    return f"з точністю відповіді книги: до {_number_uk(float(step.magnitude))} {unit}".rstrip()
+
+
+def _number_uk(x: float) -> str:
+    """One significant digit as a Ukrainian reader writes it: ``0,01``, ``1·10⁻⁴``, ``1·10²⁹``.
+
+    >>> _number_uk(0.01), _number_uk(1e-4), _number_uk(1e29), _number_uk(5.0)
+    ('0,01', '1·10⁻⁴', '1·10²⁹', '5')
+    """
+    text = format_significant(x, 1)
+    if "e" in text:
+        mantissa, power = text.split("e")
+        return f"{mantissa.replace('.', ',')}·10{superscript(str(int(power)))}"
+    return text.replace(".", ",")
 
 
 def _digits(n: int, genitive: bool = False) -> str:
@@ -262,12 +276,12 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
         if precise or math.isclose(value, ours, rel_tol=1e-12):  # an exact value needs no more digits: «0,5»
             return CheckResult(True, "right", f"Правильно ({precision}).")
         return _imprecise(reference)
-    if not precise and abs(value - ours) <= 0.5 * student_ulp * (1 + 1e-9):
+    if not precise and value != 0 and abs(value - ours) <= 0.5 * student_ulp * (1 + 1e-9):  # «0 МГц» is no rounding
         return _imprecise(reference)
     if answer.erratum is not None and isinstance(answer.printed, PrintedNumber) and answer.printed.agrees(value):
         return CheckResult(
             False, "book_erratum",
-            f"Так надруковано в книзі, але там похибка ({answer.erratum.id}: {answer.erratum.cause}). Перерахуйте уважно.",
+            "Так надруковано в книзі, але там похибка. Перерахуйте уважно.",  # the id and cause would give the value away
         )
     return CheckResult(False, "wrong", "Неправильно." + _hint(value / ours if ours else math.nan))
 
@@ -302,6 +316,17 @@ def _judge_text(answer: Answer, text: str) -> CheckResult:
             return CheckResult(True, "right", "Правильно.")
     return CheckResult(False, "wrong", "Неправильно.")
 
+
+#: Each verdict in a word or two, as the student (self-check summary, feedback) and the teacher (gradebook) read it.
+VERDICT_WORDS = {
+    "right": "правильно",
+    "imprecise": "неточно: округлено надто грубо",
+    "wrong_unit": "неправильна одиниця",
+    "no_unit": "без одиниці",
+    "book_erratum": "значення, надруковане з похибкою книги",
+    "wrong": "неправильно",
+    "unreadable": "не вдалося прочитати",
+}
 
 #: How a number with its unit, and an expression, may be typed: shown when what was typed cannot be read.  None
 #: of them is an answer of any task (tests/test_selfcheck.py checks it): an example must not give a value away.

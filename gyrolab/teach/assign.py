@@ -38,7 +38,7 @@ from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answers import Answer, solution_answers
 from gyrolab.teach.group import EmptyGroupError, Student
-from gyrolab.teach.practical import FORMAT, assignment_id, check_assignment
+from gyrolab.teach.practical import FORMAT, check_assignment, seal
 
 __all__ = ["Assignment", "Solved", "assign_variants", "variant_column"]
 
@@ -102,7 +102,7 @@ class Assignment:
         ``{"format": 1, "id": …, "seed": 7, "tasks": ["1.1", …], "students": [{"number": 1, "id": "KV-01",
         "name": "…", "variants": {"1.1": "earth", …}}, …]}``: ``number`` is the place in the group list,
         ``id`` and ``name`` are as in the list (``""`` without that column), and ``id`` of the record is
-        :func:`~gyrolab.teach.practical.assignment_id`, a digest of the rest.
+        :func:`~gyrolab.teach.practical.assignment_id` (its seed and tasks), ``digest`` one of the whole record.
 
         Raises
         ------
@@ -122,8 +122,7 @@ class Assignment:
                 for k, (s, row) in enumerate(zip(self.students, self.table), start=1)
             ],
         }
-        record["id"] = assignment_id(record)
-        return check_assignment(record)
+        return check_assignment(seal(record))
 
 
 def _resolve_tasks(tasks) -> tuple[Task, ...]:

@@ -34,10 +34,10 @@ student's variant.
 Examples
 --------
 >>> import json, tempfile, pathlib
->>> from gyrolab.teach.practical import ANSWERS_MIME, assignment_id
+>>> from gyrolab.teach.practical import ANSWERS_MIME, seal
 >>> record = {"format": 1, "seed": 1, "tasks": ["2.12"],
 ...           "students": [{"number": 1, "id": "KV-01", "name": "Коваль Анна", "variants": {"2.12": "1"}}]}
->>> record["id"] = assignment_id(record)
+>>> record = seal(record)
 >>> nb = {"metadata": {"gyrolab": {"format": 1, "kind": "personal", "assignment": record["id"], "chapter": 2,
 ...       "student": {"number": 1, "id": "KV-01", "name": "Коваль Анна"}, "tasks": {"2.12": "1"}}},
 ...       "cells": [{"cell_type": "code", "outputs": [{"output_type": "display_data", "data": {ANSWERS_MIME:
@@ -62,6 +62,7 @@ from pathlib import Path
 
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answer_check import (
+    VERDICT_WORDS,
     CheckResult,
     answer_symbols,
     checkable_answers,
@@ -98,11 +99,7 @@ __all__ = [
 #: Every verdict on one answer: the self-check's statuses and ``missing`` (no answer given).
 STATUSES = ("right", "imprecise", "wrong_unit", "no_unit", "book_erratum", "wrong", "unreadable", "missing")
 #: The verdicts as the teacher and the student read them.
-STATUS_UK = {
-    "right": "правильно", "imprecise": "неточно (надто грубо округлено)", "wrong_unit": "неправильна одиниця",
-    "no_unit": "без одиниці", "book_erratum": "значення з похибкою книги", "wrong": "неправильно",
-    "unreadable": "не вдалося прочитати", "missing": "немає відповіді",
-}
+STATUS_UK = {**VERDICT_WORDS, "missing": "немає відповіді"}
 #: Problems reported for one file at most; the rest are counted in one more line.
 MAX_PROBLEMS_PER_FILE = 20
 
@@ -237,9 +234,12 @@ class _Key:
             for a in answers:  # a form may name an answer by its caption, or by its words alone where they are unique
                 lookup.setdefault(_norm(a.caption), a)
             words = [_norm(plain_text(a.label_uk)) for a in answers]
-            for a, w in zip(answers, words):
+            symbols = [_norm(plain_text(f"${a.symbol}$")) if a.symbol else "" for a in answers]  # «θₘ», «ω₂»
+            for a, w, sym in zip(answers, words, symbols):
                 if words.count(w) == 1:
                     lookup.setdefault(w, a)
+                if sym and symbols.count(sym) == 1:
+                    lookup.setdefault(sym, a)
             self._solved[task, variant] = (answers, answer_symbols(answers), lookup)
         answers, _, lookup = self._solved[task, variant]
         return answers, lookup
@@ -311,12 +311,15 @@ def _files(folder: Path, problems: _Problems):
 def _regular_size(path: Path, source: str, problems: _Problems) -> int | None:
     """The size of a regular file within the limit, else None (and the problem reported)."""
     try:
-        st = os.stat(path)
+        st = os.lstat(path)  # a link is not followed: it could point anywhere on the teacher's machine
     except OSError as exc:
         problems.add(source, f"файл не прочитано ({shown(exc.strerror or exc, 80)}) — не оцінено")
         return None
+    if stat.S_ISLNK(st.st_mode):
+        problems.add(source, "символьне посилання, а не зданий файл — не прочитано")
+        return None
     if not stat.S_ISREG(st.st_mode):
-        problems.add(source, "не звичайний файл (пристрій, канал чи посилання на теку) — пропущено")
+        problems.add(source, "не звичайний файл (пристрій чи канал) — пропущено")
         return None
     if st.st_size > MAX_NOTEBOOK_BYTES:
         problems.add(source, f"файл завеликий ({st.st_size} байтів; читаємо щонайбільше {MAX_NOTEBOOK_BYTES}) — не оцінено")
@@ -389,8 +392,8 @@ def _notebook(path: Path, source: str, record: dict, problems: _Problems) -> _Su
         return None
     for task, variant in identity["tasks"].items():
         if task in assigned and variant != assigned[task]:
-            problems.add(source, f"у метаданих задача {task} має варіант «{shown(variant, 40)}», а студентові задано "
-                                 f"«{assigned[task]}»: відповіді іншого варіанта не оцінено")
+            problems.add(source, f"у метаданих задача {task} має варіант «{shown(_variant_label(task, variant), 40)}», "
+                                 f"а студентові задано «{_variant_label(task, assigned[task])}»: відповіді іншого варіанта не оцінено")
         elif task not in assigned:
             problems.add(source, f"у метаданих задача {task}, якої студентові в розділі {chapter} не задано")
     records, skipped = answer_records(nb)
@@ -412,9 +415,9 @@ def _notebook(path: Path, source: str, record: dict, problems: _Problems) -> _Su
         if task not in assigned:
             problems.add(source, f"відповіді до задачі {task}, якої студентові в розділі {chapter} не задано — не оцінено")
         else:
-            wrong = ", ".join(f"«{shown(v, 20)}»" for v in sorted(variants)[:3])
+            wrong = ", ".join(f"«{shown(_variant_label(task, v), 20)}»" for v in sorted(variants)[:3])
             problems.add(source, f"відповіді до задачі {task} записано для варіанта {wrong}, а студентові задано "
-                                 f"«{assigned[task]}» — їх не оцінено")
+                                 f"«{_variant_label(task, assigned[task])}» — їх не оцінено")
     return _Submission(source, student["number"], chapter, answers, mtime)
 
 
@@ -453,8 +456,13 @@ def _form(path: Path, source: str, record: dict, key: _Key, problems: _Problems)
     by_name = {_norm(s["name"]): s for s in record["students"] if s["name"]}
     found = []
     for n, row in rows[1:]:
-        cell = {what: (row[i].strip() if i is not None and i < len(row) else "") for what, i in column.items()}
         where = f"рядок {n}"
+        if len(row) > len(header):  # «0,082 ″» unquoted in a comma-separated form: the value split in two
+            problems.add(source, f"{where}: комірок більше ({len(row)}), ніж стовпців у заголовку ({len(header)}) — "
+                                 "мабуть, десяткова кома у файлі з роздільником «,»: візьміть відповідь у лапки або "
+                                 "збережіть форму з роздільником «;»; не оцінено")
+            continue
+        cell = {what: (row[i].strip() if i is not None and i < len(row) else "") for what, i in column.items()}
         student = by_id.get(_norm(cell["id"])) if cell["id"] else by_name.get(_norm(cell["name"]))
         if student is None:
             problems.add(source, f"{where}: невідомий студент «{shown(cell['id'] or cell['name'], 60)}» — пропущено")
@@ -464,9 +472,9 @@ def _form(path: Path, source: str, record: dict, key: _Key, problems: _Problems)
             problems.add(source, f"{where}: задачі «{shown(task, 20)}» у завданні немає — пропущено")
             continue
         variant = student["variants"][task]
-        if cell["variant"] and cell["variant"] != variant:
+        if cell["variant"] and _variant_named(task, cell["variant"]) != variant:  # by its id or its label: «Нептун»
             problems.add(source, f"{where}: варіант «{shown(cell['variant'], 20)}» задачі {task}, а студентові задано "
-                                 f"«{variant}» — не оцінено")
+                                 f"«{_variant_label(task, variant)}» — не оцінено")
             continue
         answer = key.find(task, variant, cell["quantity"])
         if answer is None:
@@ -476,6 +484,19 @@ def _form(path: Path, source: str, record: dict, key: _Key, problems: _Problems)
         elif typed:
             found.append((student["number"], task, answer.name, typed, f"{source}, {where}"))
     return found
+
+
+def _variant_label(task: str, variant: str) -> str:
+    """A variant as the student sees it («Нептун», «варіант 3»); a variant the task does not have, as it came."""
+    return get_task(task).variant_labels.get(variant, variant)
+
+
+def _variant_named(task: str, text: str) -> str | None:
+    """The variant of ``task`` that ``text`` names, by its id or its label (``neptune``, «Нептун»), or None."""
+    try:
+        return get_task(task).check_variant(text)
+    except (KeyError, ValueError):
+        return None
 
 
 # --------------------------------------------------------------------- grading
@@ -540,11 +561,13 @@ def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
     Parameters
     ----------
     submissions : str or Path
-        A folder: every ``*.ipynb`` under it is read as a personal notebook, every ``*.csv`` as an answer form.
+        A folder: every ``*.ipynb`` under it is read as a personal notebook.  A ``*.csv`` there is reported and
+        not read (a form among the students' files could grade anyone): the teacher's forms come as ``answers``.
     assignment : dict, str or Path
         The assignment record (a dict), its file, or the ``assign`` output folder holding it.
     answers : iterable of str or Path
-        More answer forms (CSV), read after those in the folder.
+        The teacher's answer forms (CSV), read after the notebooks; an answer in a form replaces the same answer
+        of a notebook, and each such replacement is reported.
 
     Returns
     -------
@@ -580,12 +603,14 @@ def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
             sub = _notebook(path, source, record, problems)
             if sub is not None:
                 subs.setdefault((sub.number, sub.chapter), []).append(sub)
-        elif suffix == ".csv":
-            forms.append((path, source))
+        elif suffix == ".csv" and path.resolve() in {p.resolve() for p in extra}:
+            continue  # an answer form the teacher named: read below
+        elif suffix == ".csv":  # a form a student dropped among the notebooks could grade anyone: never read
+            problems.add(source, "форму відповідей (.csv) серед зданих ноутбуків не прочитано: форму викладача "
+                                 "передайте окремо (--answers) — пропущено")
         else:
-            problems.add(source, "не ноутбук (.ipynb) і не форма відповідей (.csv) — пропущено")
-    seen = {p.resolve() for p, _ in forms}
-    forms += [(p, shown(p, 200)) for p in extra if p.resolve() not in seen]
+            problems.add(source, "не ноутбук (.ipynb) — пропущено")
+    forms += [(p, shown(p, 200)) for p in extra]
     typed: dict[int, dict[tuple[str, str], tuple[str, str, str]]] = {}
     sources: dict[int, list[str]] = {}
     for (number, _), group in sorted(subs.items()):
@@ -595,7 +620,11 @@ def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
     for path, source in forms:
         rows = _form(path, source, record, key, problems)
         for number, task, name, text, where in rows:
-            typed.setdefault(number, {})[task, _name_key(name)] = (name, text, where)
+            mine = typed.setdefault(number, {})
+            before = mine.get((task, _name_key(name)))
+            if before is not None and before[1] != text:  # the teacher's form wins, and says so
+                problems.add(where, f"відповідь «{shown(name, 60)}» до задачі {task} замінює введену в {shown(before[2], 120)}")
+            mine[task, _name_key(name)] = (name, text, where)
         for number in dict.fromkeys(r[0] for r in rows):
             sources.setdefault(number, []).append(source)
     students = []

@@ -181,22 +181,23 @@ def gradebook_html(book: Gradebook) -> Iterator[str]:
 # --------------------------------------------------------------------- the students' feedback
 
 
+#: What the feedback says of each verdict.  Fixed sentences: the check's own message may hint at the value (a factor
+#: of ten, the sign), which the self-check may tell while the student works but the graded feedback must not.
+_FEEDBACK = {
+    "right": "правильно.",
+    "missing": "відповіді немає.",
+    "book_erratum": "ви навели значення, надруковане в книзі, але в книзі тут похибка — перерахуйте самостійно.",
+    "imprecise": "значення правильне, але округлене надто грубо: дайте стільки значущих цифр, скільки в даних.",
+    "wrong_unit": "одиниця не та: ця величина вимірюється в інших одиницях.",
+    "no_unit": "без одиниці: число без одиниці вимірювання не є відповіддю.",
+    "wrong": "неправильно.",
+    "unreadable": "відповідь не вдалося прочитати: число з одиницею (напр. «12,5 Н·м») або вираз.",
+}
+
+
 def _verdict_line(v: Verdict) -> str:
-    """A verdict for the student: our sentence, and the check's message where it helps (it names no value)."""
-    caption = markdown_escape(v.caption)
-    if v.status == "right":
-        said = "правильно."
-    elif v.status == "missing":
-        said = "відповіді немає."
-    elif v.status == "book_erratum":
-        said = ("ви навели значення, надруковане в книзі, але в книзі тут похибка (див. перелік похибок) — "
-                "перерахуйте самостійно.")
-    else:
-        message = shown(v.message, 300) or f"{STATUS_UK[v.status]}."
-        said = markdown_escape(message[:1].lower() + message[1:] if message[1:2].islower() else message)
-        if v.status == "no_unit":
-            said = f"без одиниці: {said}"
-    return f"- {MARKS[v.status]} {caption} — {said}"
+    """A verdict for the student, as a fixed sentence (:data:`_FEEDBACK`): it names no value and hints at none."""
+    return f"- {MARKS[v.status]} {markdown_escape(v.caption)} — {_FEEDBACK[v.status]}"
 
 
 def _task_section(t: TaskGrade) -> list[str]:

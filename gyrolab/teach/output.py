@@ -161,6 +161,14 @@ def _read_manifest(folder: Path) -> dict[str, dict] | None:
     return files
 
 
+def _manifest_what(folder: Path) -> str:
+    """Which command wrote the output folder (its manifest's ``what``), read after :func:`_read_manifest` accepted it."""
+    what = json.loads((folder / MANIFEST).read_text(encoding="utf-8")).get("what")
+    if not isinstance(what, str):
+        raise OutputRefused(f"{folder / MANIFEST} does not say which command wrote it; choose a new folder")
+    return what
+
+
 def _check_relative(rel: str) -> str:
     parts = PurePosixPath(rel).parts
     if (not isinstance(rel, str) or not parts or rel.startswith("/") or "\\" in rel or ":" in parts[0]
@@ -250,8 +258,11 @@ class OutputFolder:
             empty = not any(entries)
         if files is None and not empty:
             outer = _enclosing_output(self.target)
-            hint = f"it is a part of the output {outer}: overwrite that folder" if outer else "choose a new folder, or empty this one"
+            hint = f"it is a part of the output {outer}; choose a new folder" if outer else "choose a new folder, or empty this one"
             raise OutputRefused(f"output folder {target} holds files gyrolab did not write (it has no {MANIFEST}); {hint}")
+        if files is not None and (made_by := _manifest_what(self.target)) != self.what:
+            raise OutputRefused(f"output folder {target} holds what `{made_by}` wrote, not `{self.what}`; "
+                                f"--overwrite replaces only a command's own output: choose a new folder")
         if not overwrite:
             raise FileExistsError(f"output folder {target} already exists; choose another or overwrite it (--overwrite)")
         files = files or {}

@@ -158,6 +158,18 @@ def _before_workbook(paragraph: str) -> str:
     return paragraph[: ends[-1]] if ends else ""
 
 
+def _own_part(paragraph: str, task_id: str) -> str:
+    """The paragraph up to the bold number of another task that follows this task's own («**2.12.** … **2.13.** …»)."""
+    marks = list(_BOLD_TASKS.finditer(paragraph))
+    ours = next((k for k, m in enumerate(marks) if _covers(m.group(1), m.group(2) or m.group(1), task_id)), None)
+    if ours is None:
+        return paragraph
+    for m in marks[ours + 1:]:
+        if not _covers(m.group(1), m.group(2) or m.group(1), task_id):
+            return paragraph[: m.start()].rstrip()
+    return paragraph
+
+
 def _statement(cells: list[list[str]], task_id: str) -> str | None:
     for paragraphs in reversed(cells):
         for k in range(len(paragraphs) - 1, -1, -1):
@@ -169,7 +181,7 @@ def _statement(cells: list[list[str]], task_id: str) -> str | None:
                     break
                 if j == 0 and _HEADING.match(p):
                     continue  # the personal notebook has its own heading
-                text = _before_workbook(p)
+                text = _before_workbook(_own_part(p, task_id) if j == 0 else p)
                 if text.strip():
                     kept.append(text.strip())
                 if text != p:

@@ -6,8 +6,9 @@ typed in a cell output that saving keeps in the ``.ipynb``; ``grade`` reads both
 formats and their readers — and reads submissions as data only: JSON with a size limit, every field checked,
 nothing executed or unpickled.
 
-* The assignment record: ``{"format": 1, "id": …, "seed": 7, "tasks": ["1.1", …], "students": [{"number": 1,
-  "id": "KV-01", "name": "…", "variants": {"1.1": "earth", …}}, …]}``; ``id`` is a digest of the rest.
+* The assignment record: ``{"format": 1, "id": …, "digest": …, "seed": 7, "tasks": ["1.1", …], "students":
+  [{"number": 1, "id": "KV-01", "name": "…", "variants": {"1.1": "earth", …}}, …]}``; ``id`` names the
+  assignment (a digest of its seed and tasks), ``digest`` is one of the whole record.
 * A personal notebook's metadata (``nb.metadata["gyrolab"]``): ``{"format": 1, "kind": "personal",
   "assignment": <id>, "student": {"number": …, "id": …, "name": …}, "chapter": 2, "tasks": {"2.12": "3"}}``.
 * A recorded answer: a display output whose data holds :data:`ANSWERS_MIME` → ``{"format": 1, "task": "2.12",
@@ -17,7 +18,7 @@ Examples
 --------
 >>> record = {"format": 1, "seed": 7, "tasks": ["1.3"], "students": [{"number": 1, "id": "KV-01", "name": "Коваль Анна",
 ...           "variants": {"1.3": "solid_ball"}}]}
->>> record["id"] = assignment_id(record)
+>>> record = seal(record)
 >>> len(record["id"]), check_assignment(record) is record
 (16, True)
 >>> nb = {"metadata": {"gyrolab": {"format": 1, "kind": "personal", "assignment": record["id"], "chapter": 1,
@@ -45,6 +46,8 @@ __all__ = [
     "MAX_TYPED",
     "SubmissionError",
     "assignment_id",
+    "record_digest",
+    "seal",
     "check_assignment",
     "read_assignment",
     "notebook_identity",
@@ -79,13 +82,31 @@ def _kind(value) -> str:
             type(None): "порожнє значення"}.get(type(value), type(value).__name__)
 
 
-def _canonical(record: dict) -> bytes:
-    return json.dumps({k: v for k, v in record.items() if k != "id"}, sort_keys=True, separators=(",", ":"), ensure_ascii=False).encode()
+def _digest_of(data: dict) -> str:
+    canonical = json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False).encode()
+    return hashlib.sha256(canonical).hexdigest()[:16]
 
 
 def assignment_id(record: dict) -> str:
-    """The first 16 hex digits of the SHA-256 of the record without its ``id`` (canonical JSON)."""
-    return hashlib.sha256(_canonical(record)).hexdigest()[:16]
+    """Which assignment this is: 16 hex digits of the SHA-256 of its format, seed and tasks (canonical JSON).
+
+    The students are left out, so that a student added to the end of the list later (``assign --overwrite``
+    with the longer list: the others keep their variants) leaves the notebooks already handed out valid; grade
+    still matches each notebook to a student of the record by number, ID and name, and checks the variants.
+    """
+    return _digest_of({k: record.get(k) for k in ("format", "seed", "tasks")})
+
+
+def record_digest(record: dict) -> str:
+    """16 hex digits of the SHA-256 of the whole record but its ``id`` and ``digest``: an edited record shows."""
+    return _digest_of({k: v for k, v in record.items() if k not in ("id", "digest")})
+
+
+def seal(record: dict) -> dict:
+    """``record`` with its ``id`` (:func:`assignment_id`) and ``digest`` (:func:`record_digest`) set."""
+    record["id"] = assignment_id(record)
+    record["digest"] = record_digest(record)
+    return record
 
 
 def _text(value, what: str, limit: int = _SHORT) -> str:
@@ -127,8 +148,8 @@ def check_assignment(record) -> dict:
         _text(s.get("name"), f"ім'я студента №{k}")
         if set(_variants(s.get("variants"), f"варіанти студента №{k}")) != set(tasks):
             raise SubmissionError(f"варіанти студента №{k} не відповідають саме задачам {', '.join(tasks)}")
-    if record.get("id") != assignment_id(record):
-        raise SubmissionError("запис завдання змінено після того, як його записав assign (id не збігається з його дайджестом)")
+    if record.get("id") != assignment_id(record) or record.get("digest") != record_digest(record):
+        raise SubmissionError("запис завдання змінено після того, як його записав assign (не збігається його дайджест)")
     return record
 
 
@@ -164,8 +185,12 @@ def read_notebook_json(path, *, what: str | None = "файл") -> dict:
     size = path.stat().st_size
     if size > MAX_NOTEBOOK_BYTES:
         raise SubmissionError(f"{it}завеликий ({size} байтів; читається щонайбільше {MAX_NOTEBOOK_BYTES})")
+    with open(path, "rb") as f:  # at most the limit is read, whatever the file grew to since its size was taken
+        raw = f.read(MAX_NOTEBOOK_BYTES + 1)
+    if len(raw) > MAX_NOTEBOOK_BYTES:
+        raise SubmissionError(f"{it}завеликий (понад {MAX_NOTEBOOK_BYTES} байтів)")
     try:
-        data = json.loads(path.read_bytes().decode("utf-8-sig"))
+        data = json.loads(raw.decode("utf-8-sig"))
     except UnicodeDecodeError:
         raise SubmissionError(f"{it}не текст у кодуванні UTF-8 — це не ноутбук") from None
     except json.JSONDecodeError as exc:

@@ -60,6 +60,7 @@ from gyrolab.course.registry import get_task
 from gyrolab.present.widgets import show_error
 from gyrolab.teach.answer_check import (
     DEFAULT_SIGNIFICANT,
+    VERDICT_WORDS,
     CheckResult,
     answer_symbols,
     check_answer,
@@ -85,15 +86,6 @@ __all__ = ["SelfCheck", "self_check", "check_answer", "checkable_answers"]
 _COLOURS = {True: "#176b1c", False: "#b00"}
 
 #: The verdicts as the record's summary names them (check_answer's statuses).
-_VERDICTS = {
-    "right": "правильно",
-    "imprecise": "майже: округлено надто грубо",
-    "wrong": "неправильно",
-    "wrong_unit": "неправильна одиниця",
-    "no_unit": "без одиниці",
-    "book_erratum": "як надруковано в книзі, з похибкою книги",
-    "unreadable": "не вдалося прочитати",
-}
 
 
 def _task(task_or_id) -> Task:
@@ -172,6 +164,7 @@ class SelfCheck:
         self.significant = significant
         self.fixed = fixed
         self.notebook = notebook
+        self._notebook_where = os.path.abspath(notebook) if notebook is not None else None  # this kernel's own key
         self.result: CheckResult | None = None
         self.error: BaseException | None = None
         self.note: str | None = None
@@ -279,6 +272,8 @@ class SelfCheck:
         self._show(result)
         if self._answers is not None:
             self._answers[self.quantity_box.value] = (text[:MAX_TYPED], result)
+            if self.notebook is not None:
+                _TYPED_IN_THIS_KERNEL.setdefault(self._kept_key(), {})[self.quantity_box.value] = text[:MAX_TYPED]
             if self._handle is not None:
                 self._handle.update(self.record_bundle, raw=True)
         return result
@@ -311,16 +306,27 @@ class SelfCheck:
         lines = [f"Самоперевірка задачі {self.task.id} ({label}): перевірено {checked} з {total} {_answers_genitive(total)}."]
         for a in answers:
             entry = record["answers"].get(a.name)
-            lines.append(f"  {_caption(a)}: {_VERDICTS.get(entry['status'], entry['status']) if entry else 'ще не перевірено'}")
+            lines.append(f"  {_caption(a)}: {VERDICT_WORDS.get(entry['status'], entry['status']) if entry else 'ще не перевірено'}")
         lines.append("Збережіть ноутбук, щоб відповіді залишилися в ньому.")
         return "\n".join(lines)
 
+    def _kept_key(self) -> tuple[str, str, str]:
+        return self._notebook_where, self.task.id, self.variant_box.value
+
     def _restore(self, path: Path) -> None:
-        """Start from the answers that ``path``'s records of this task and variant hold, judged afresh; or set :attr:`note`."""
-        saved, why = _saved_answers(path, self.task.id, self.variant_box.value)
+        """Start from the answers that ``path``'s records of this task and variant hold, and those checked since in
+        this kernel (newer: the file holds what was last saved), judged afresh; or set :attr:`note`."""
+        path = _notebook_file(path)
+        if path is None:
+            saved, why = {}, None
+            self.note = (f"Файлу «{str(self.notebook)[:80]}» у робочій теці немає (ноутбук перейменовано чи перенесено?): "
+                         "збережені в ньому відповіді не відновлено; нові перевірки збережуться разом із цим ноутбуком.")
+        else:
+            saved, why = _saved_answers(path, self.task.id, self.variant_box.value)
         if why is not None:
             self.note = f"Збережені відповіді з «{str(self.notebook)[:80]}» не вдалося прочитати: {why}."
             return
+        saved.update(_TYPED_IN_THIS_KERNEL.get(self._kept_key(), {}))
         answers = checkable_answers(self.task, self.variant_box.value)
         symbols = answer_symbols(answers)
         for a in answers:
@@ -359,12 +365,26 @@ def _answers_genitive(n: int) -> str:
     return "відповіді" if n % 10 == 1 and n % 100 != 11 else "відповідей"
 
 
+#: What each recording self-check of this kernel was given, by (notebook, task, variant): re-running the cell
+#: before the notebook was saved must not lose it (the file holds only what was saved).
+_TYPED_IN_THIS_KERNEL: dict[tuple[str, str, str], dict[str, str]] = {}
+
+
+def _notebook_file(path: Path) -> Path | None:
+    """The notebook file to restore from: ``path`` in the kernel's working folder; or, when the student renamed the
+    notebook, the one JupyterLab started this kernel for (``JPY_SESSION_NAME``); None when neither is there."""
+    if path.exists():
+        return path
+    session = os.environ.get("JPY_SESSION_NAME", "")
+    if session.endswith(".ipynb") and Path(session).is_file():
+        return Path(session)
+    return None
+
+
 def _saved_answers(path: Path, task_id: str, variant: str) -> tuple[dict[str, str], str | None]:
     """The typed answers the records of ``(task_id, variant)`` in the notebook at ``path`` hold (a later record
     supersedes an earlier one, answer by answer), and None; or nothing and a Ukrainian reason why the notebook
-    could not be read.  A missing file is no reason: nothing was saved there."""
-    if not path.exists():
-        return {}, None
+    could not be read."""
     try:
         nb = read_notebook_json(path, what=None)
     except IsADirectoryError:
