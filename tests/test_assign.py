@@ -207,7 +207,8 @@ def test_the_key_never_travels_with_the_sheets(written):
     for r in key_rows(a):
         ours = r.answer.ours_text
         if r.answer.kind == "number" and PrintedNumber.parse(ours).significant >= 3:
-            assert ours not in text or ours in given, (r.task.id, r.answer.name)
+            for written in (ours, ours.replace(".", ",")):  # the sheets write the decimal comma
+                assert written not in text or written in given, (r.task.id, r.answer.name)
 
 
 def test_key_agrees_with_solve(written):

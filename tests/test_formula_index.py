@@ -239,7 +239,7 @@ def test_cli_formula_prints_the_relation_unit_domain_condition_place_and_tasks(c
         "    що це: дрейф Магнуса (середня швидкість навколо зовнішньої осі)",
         "    одиниця: рад·с⁻¹",
         "    область: H > 0; |beta^*| < 90°; J_1 ≥ 0",
-        "    умова: мала нутація з амплітудою кутової швидкості a біля кута β^*",
+        "    умова: мала нутація з амплітудою кутової швидкості a біля кута β*",
         "    у книзі: (4.9), §4.1.2",
         "    задачі: жодна (у покрокових розв'язках не застосовано)",
         "  задачі: жодна (у покрокових розв'язках не застосовано)",
@@ -248,7 +248,7 @@ def test_cli_formula_prints_the_relation_unit_domain_condition_place_and_tasks(c
 
 def test_cli_formula_of_a_used_and_a_reused_number(capsys):
     code, out, _ = run(capsys, "formula", "4.16")
-    assert code == 0 and "  задачі: 4.10, 4.14, 4.15" in out and "    умова: усталений режим, V_N ≪ Rω cos φ" in out
+    assert code == 0 and "  задачі: 4.10, 4.14, 4.15" in out and "    умова: усталений режим, VN ≪ Rω cos φ" in out
     code, out, _ = run(capsys, "formula", "2.20")
     assert code == 0 and out.startswith("Номер (2.20) у практикумі надруковано двічі: §2.1.6, §2.3.1.\n(2.20) — кутова швидкість")
     assert "\n(2.20) — матриця напрямних косинусів для кутів Крилова" in out and "похибка T-2.20" in out

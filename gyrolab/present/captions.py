@@ -64,7 +64,14 @@ _SIGNS = {
     "cdot": "·", "times": "×", "pm": "±", "mp": "∓", "approx": "≈", "ne": "≠", "neq": "≠", "le": "≤", "leq": "≤",
     "ge": "≥", "geq": "≥", "infty": "∞", "odot": "☉", "circ": "°", "prime": "′", "to": "→", "rightarrow": "→",
     "partial": "∂", "nabla": "∇", "ldots": "…", "dots": "…", "cdots": "⋯", "langle": "⟨", "rangle": "⟩", "vert": "|",
+    "gg": "≫", "ll": "≪", "perp": "⊥", "parallel": "∥", "sim": "∼", "equiv": "≡",
 }
+#: Relations, set with a space on either side (TeX's relation spacing): «a ≫ b», «H ⊥ ω».
+_RELATIONS = {"approx", "ne", "neq", "le", "leq", "ge", "geq", "to", "rightarrow", "gg", "ll", "perp", "parallel", "sim",
+              "equiv"}
+#: Functions set upright with a space on either side: «HU cos φ», never «HUcosφ».
+_FUNCTIONS = {"sin", "cos", "tan", "tg", "cot", "ctg", "arcsin", "arccos", "arctan", "arctg", "sinh", "cosh", "tanh",
+              "exp", "ln", "log", "lg", "max", "min", "sgn"}
 _SPACES = {",": " ", ";": " ", ":": " ", " ": " ", "quad": " ", "qquad": " ", "!": "", "\\": " "}
 _FONTS = {"mathbf", "boldsymbol", "bm", "mathrm", "mathit", "mathsf", "text", "textrm", "operatorname", "mathcal"}
 _ACCENTS = {"dot": "\u0307", "ddot": "\u0308", "bar": "\u0304", "tilde": "\u0303", "hat": "\u0302", "vec": "\u20d7"}
@@ -126,8 +133,13 @@ class _Parser:
         if not token.startswith("\\") or len(token) == 1:
             return token
         name = token[1:]
+        if name in _SIGNS:  # as in TeX, the spaces after a sign's name end it and are not set: «\times H» → «×H»
+            while self.pos < len(self.tokens) and self.tokens[self.pos] == " ":
+                self.pos += 1
         if name in _GREEK:
             return _GREEK[name]
+        if name in _RELATIONS:
+            return f" {_SIGNS[name]} "
         if name in _SIGNS:
             return _SIGNS[name]
         if name in _SPACES:
@@ -144,7 +156,9 @@ class _Parser:
             return ""
         if len(name) == 1 and not name.isalpha():  # \{ \} \% \# \&: the character itself
             return name if name not in FORBIDDEN else " "
-        return name  # \cos, \sin, \ln, and any command we do not know: its name
+        if name in _FUNCTIONS:
+            return f" {name} "
+        return name  # any command we do not know: its name
 
 
 def _render(node, html: bool) -> str:
@@ -162,6 +176,7 @@ def _render(node, html: bool) -> str:
         return "√" + _wrapped(_render(node[1], html))
     _, base, sub, sup, primes = node
     text = _render(base, html)
+    text = text.rstrip()  # a function, « cos »: its scripts go on the name, «cos²β»
     if sub is not None:
         plain = _render(sub, False)
         if plain in ("dot", "ddot"):  # alpha_dot: our name of a time derivative
@@ -179,7 +194,7 @@ def _render(node, html: bool) -> str:
             text += f"<sup>{_render(sup, True)}</sup>"
         else:
             text += plain.translate(_SUP_TABLE) if plain and all(c in _SUP for c in plain) else plain
-    return text
+    return text  # «cos²β»: a function's scripts close it up
 
 
 def _accented(text: str, mark: str) -> str:
@@ -194,7 +209,9 @@ def _wrapped(text: str) -> str:
 
 
 def _math(tex: str, html: bool) -> str:
-    return _render(("group", _Parser(tex).sequence()), html)
+    text = re.sub(r" {2,}", " ", _render(("group", _Parser(tex).sequence()), html))
+    text = re.sub(rf"\b({'|'.join(sorted(_FUNCTIONS))}) \(", r"\1(", text)  # «cos(ξ, y)», «sin (2πt)» is not written
+    return text.replace("( ", "(").strip()
 
 
 _INLINE = re.compile(r"\$([^$]*)\$")
@@ -229,7 +246,9 @@ def plain_text(text: str) -> str:
     >>> plain_text(r"частка в $J_C = \kappa m R^2$, $r_{in} = kR$; при n_m = 1")
     'частка в JC = κ m R², rᵢₙ = kR; при nₘ = 1'
     >>> plain_text(r"$T = \tfrac43 T_\odot^2/(T_☾\cos i)$, $T_{доби}\,J_e/(J - J_e)$")
-    'T = 4/3 T☉²/(T☾cos i), Tдоби Jₑ/(J - Jₑ)'
+    'T = 4/3 T☉²/(T☾ cos i), Tдоби Jₑ/(J - Jₑ)'
+    >>> plain_text(r"$|U\times H| = HU \sin\varphi$, $\cos^2\beta$, $\cos(\xi, y)$, $H \perp \omega$, $a \gg b$")
+    '|U×H| = HU sin φ, cos²β, cos(ξ, y), H ⊥ ω, a ≫ b'
     """
     if not isinstance(text, str):
         raise TypeError(f"a label must be a string, got {type(text).__name__} {text!r:.80}")

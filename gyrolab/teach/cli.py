@@ -40,7 +40,6 @@ from __future__ import annotations
 import argparse
 import io
 import os
-import re
 import sys
 import textwrap
 
@@ -51,7 +50,8 @@ from gyrolab.core.formula import NOTES
 from gyrolab.core.units import unit_text
 from gyrolab.course import formulas as index
 from gyrolab.course.registry import all_tasks, get_task
-from gyrolab.present.views import SolutionView, plain_symbol
+from gyrolab.present.captions import plain_text
+from gyrolab.present.views import SolutionView
 from gyrolab.teach.answers import solution_answers
 
 __all__ = ["main", "build_parser"]
@@ -191,19 +191,6 @@ def _solve(args, out) -> None:
             print(f"  {a.caption} = {a.ours_text}", file=out)
 
 
-_LATEX_WORDS = {"gg": "≫", "ll": "≪", "times": "×", "perp": "⊥", "cos": " cos ", "sin": " sin ", "odot": "☉", "pi": "π", "Phi": "Φ",
-                "varepsilon": "ε"}
-
-
-def _plain_text(text: str) -> str:
-    r"""Inline LaTeX of a description or condition as plain text: ``$H^2 \gg 4J'_e m g l$`` → ``H^2 ≫ 4J'_e m g l``."""
-    text = re.sub(r"\\text\{([^}]*)\}", r"\1", text.replace("$", "").replace(r"\,", " "))
-    text = re.sub(r"\\(?:mathbf|boldsymbol)\s*", "{}", re.sub(r"\\tfrac(\d)(\d)", r"\1/\2", text))
-    text = re.sub(r"\\([A-Za-z]+)", lambda m: _LATEX_WORDS.get(m.group(1), plain_symbol(m.group(0))), text)
-    text = text.replace("{", "").replace("}", "")
-    return re.sub(r" {2,}", " ", text.replace("( ", "(")).strip()
-
-
 def _tasks_text(item) -> str:
     used = index.tasks_using(item)
     return ", ".join(used) if used else "жодна (у покрокових розв'язках не застосовано)"
@@ -220,10 +207,10 @@ def _where(f) -> str:
 def _formula_lines(f) -> list[str]:
     return [
         f"  {f.symbol} = {sp.sstr(f.expr)}",
-        f"    що це: {_plain_text(f.description_uk) or 'не описано'}",
+        f"    що це: {plain_text(f.description_uk) or 'не описано'}",
         f"    одиниця: {unit_text(f.unit) or 'безрозмірна'}",
         f"    область: {index.domain_uk(f) or 'без обмежень'}",
-        f"    умова: {_plain_text(f.condition_uk) or 'не вказано'}",
+        f"    умова: {plain_text(f.condition_uk) or 'не вказано'}",
         f"    у книзі: {_where(f) or 'не наведено (допоміжна формула gyrolab)'}",
         f"    задачі: {_tasks_text(f)}",
     ]
@@ -274,7 +261,7 @@ def _formula_list(out) -> None:
     loose = index.unnumbered_formulas()
     print(f"Формули без номера рівняння ({len(loose)})", file=out)
     for f in loose:
-        what = _plain_text(f.description_uk) or "не описано"
+        what = plain_text(f.description_uk) or "не описано"
         print(f"{f.symbol} = {sp.sstr(f.expr)} [{unit_text(f.unit) or 'безрозмірна'}] — {what} ({_where(f) or 'допоміжна формула gyrolab'}); "
               f"задачі: {', '.join(index.tasks_using(f)) or '—'}", file=out)
 

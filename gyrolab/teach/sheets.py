@@ -184,17 +184,18 @@ def number_text(x: float, decimal: str = ".") -> str:
 
 
 def given_text(g: Given) -> str:
-    """A given datum as plain text, with the book's digits and Ukrainian units: ``ρ = 769 кг·м⁻³``.
+    """A given datum as plain text, as a Ukrainian reader writes it: the book's digits with a decimal comma, a
+    no-break space before the unit (a line never breaks between them), Ukrainian units: ``ρ = 769 кг·м⁻³``.
 
     >>> from gyrolab.core.units import Q_
     >>> given_text(Given("gamma", "гравітаційна стала", Q_(6.6738e-11, "m^3/(kg*s^2)")))
-    'γ = 6.674·10⁻¹¹ м³·кг⁻¹·с⁻²'
+    'γ = 6,674·10⁻¹¹\xa0м³·кг⁻¹·с⁻²'
     """
     q = g.value.to(g.display_unit) if g.display_unit else g.value
-    number = number_text(float(q.magnitude))
+    number = number_text(float(q.magnitude), decimal=",")
     symbol = _PRETTY.get(g.symbol) or sp.pretty(sp.Symbol(g.symbol), use_unicode=True)
     unit = unit_text(q.units)
-    return f"{symbol} = {number} {unit}".rstrip()
+    return f"{symbol} = {number}\u00a0{unit}" if unit else f"{symbol} = {number}"
 
 
 def to_find(task: Task, answers: list[Answer]) -> str:
