@@ -21,6 +21,7 @@ from gyrolab.core.units import magnitude_in
 from gyrolab.teach.assign import assign_variants, variant_column
 from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
 from gyrolab.teach.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
+from gyrolab.present.numbers import split_scale, spreadsheet_number
 from gyrolab.teach.key import key_rows, spreadsheet_value
 from gyrolab.teach.output import MANIFEST
 from gyrolab.teach.sheets import given_text, sheet_markdown
@@ -173,7 +174,7 @@ def written(tmp_path_factory):
 def read_csv(path):
     """A CSV file of ours as a spreadsheet-free program reads it: the guarding apostrophes taken off."""
     with open(path, encoding="utf-8-sig", newline="") as f:
-        return [{k: spreadsheet_value(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        return [{k: spreadsheet_value(v) for k, v in row.items()} for row in csv.DictReader(f, delimiter=";")]
 
 
 def read_key(out):
@@ -248,13 +249,15 @@ def test_key_agrees_with_solve(written):
                     assert r["ours"] == result
                 elif name in printed:
                     p, unit = printed[name]
-                    assert r["printed"] == p.text
-                    assert PrintedNumber.parse(r["ours"]).agrees(magnitude_in(result, unit))
+                    scale, _ = split_scale(unit)  # the column's scale is folded into the number, as a spreadsheet reads it
+                    assert r["printed"] == spreadsheet_number(p.text, scale)
+                    as_read = PrintedNumber.parse(r["ours"].replace(",", ".").replace("E", "e"))
+                    assert as_read.agrees(magnitude_in(result, unit) * 10.0**scale)
                     c = compared[name]
                     assert r["erratum"] == (c.erratum.id if c.status == "erratum" else "")
                 else:
                     value = magnitude_in(result, task.quantity(name).unit)
-                    assert float(r["ours"]) == pytest.approx(value, rel=1e-3)
+                    assert float(r["ours"].replace(",", ".")) == pytest.approx(value, rel=1e-3)
                     assert r["printed"] == "" and r["erratum"] == ""
 
 
@@ -308,7 +311,7 @@ def test_sheet_of_a_symbolic_task_names_the_variant():
 
 def test_variants_csv(written):
     a, out = written
-    rows = list(csv.reader(io.StringIO((out / TEACHER_FOLDER / "variants.csv").read_text(encoding="utf-8-sig"))))
+    rows = list(csv.reader(io.StringIO((out / TEACHER_FOLDER / "variants.csv").read_text(encoding="utf-8-sig")), delimiter=";"))
     assert rows[0] == ["no", "name", "id", *(t.id for t in a.tasks)]
     assert [tuple(r[3:]) for r in rows[1:]] == list(a.table)
 
@@ -518,8 +521,8 @@ def test_names_in_any_script_and_spreadsheet_formulas(tmp_path):
     write_assignment(a, tmp_path / "out")
     check_folder(a, tmp_path / "out")
     raw = (tmp_path / "out" / TEACHER_FOLDER / "variants.csv").read_text(encoding="utf-8-sig")
-    assert "\n1,\"'=HYPERLINK" in raw and "\n3,'@SUM(A1)," in raw and "\n4,'-2+3," in raw and "\n5,''quoted," in raw
-    assert "\n2,+1," in raw  # a plain number is no formula
+    assert "\n1;\"'=HYPERLINK" in raw and "\n3;'@SUM(A1);" in raw and "\n4;'-2+3;" in raw and "\n5;''quoted;" in raw
+    assert "\n2;+1;" in raw  # a plain number is no formula
     assert "<script>" not in (tmp_path / "out" / STUDENTS_FOLDER / "sheets.html").read_text(encoding="utf-8")
 
 

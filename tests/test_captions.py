@@ -224,7 +224,7 @@ def visible_html(page: str) -> str:
 def visible_csv(text: str, answers) -> str:
     """The key's CSV less our values of expressions (the ``ours`` cells of those rows)."""
     expressions = {a.ours_text for a in answers if a.kind == "expression"}
-    return "\n".join(cell for line in text.splitlines() for cell in line.split(",") if cell.strip("'\"") not in expressions)
+    return "\n".join(cell for line in text.splitlines() for cell in line.split(";") if cell.strip("'\"") not in expressions)
 
 
 def test_the_answer_key_names_no_answer_by_its_internal_name(assignment):
@@ -234,7 +234,7 @@ def test_the_answer_key_names_no_answer_by_its_internal_name(assignment):
     assert leaked(visible_html(page), answers) == []
     assert leaked(visible_csv(table, answers), answers) == []
     assert "амплітуда нутації (θ<sub>m</sub>, ″)" in page and "амплітуда нутації (θₘ, ″)" in table
-    assert table.splitlines()[0] == "no,name,id,task,variant,variant_label,quantity,ours,unit,printed,erratum"
+    assert table.splitlines()[0] == "no;name;id;task;variant;variant_label;quantity;ours;unit;printed;erratum"
 
 
 def test_the_key_check_can_fail(assignment, monkeypatch):

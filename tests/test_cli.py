@@ -1,5 +1,6 @@
 """The command line (gyrolab.teach.cli), run in-process through main(argv); one real subprocess."""
 import csv
+import re
 import pathlib
 import subprocess
 import sys
@@ -91,7 +92,7 @@ def test_assign_writes_the_folder(capsys, group_file, tmp_path):
                    f"the assignment record to {out_dir / TEACHER} (keep it; grade reads it) (tasks 1.1, 2.12, 2.8; seed 7)\n")
     assert len(list((out_dir / STUDENTS).glob("*.md"))) == 3
     with open(out_dir / TEACHER / "key.csv", encoding="utf-8-sig", newline="") as f:
-        rows = list(csv.DictReader(f))
+        rows = list(csv.DictReader(f, delimiter=";"))
     assert {r["task"] for r in rows} == {"1.1", "2.12", "2.8"}
     assert {r["name"] for r in rows} == {"Коваль Анна", "Мельник Петро", "Шевчук Ірина"}
     for r in rows:
@@ -267,10 +268,10 @@ def test_assign_exports_are_safe_in_a_spreadsheet(capsys, tmp_path):
     assert [p.name for p in csv_files] == ["key.csv", "variants.csv"]
     for path in csv_files:
         with open(path, encoding="utf-8-sig", newline="") as f:
-            rows = list(csv.DictReader(f))
+            rows = list(csv.DictReader(f, delimiter=";"))
         for row in rows:
             for cell in row.values():
-                assert not cell.startswith(("=", "+", "-", "@", "\t", "\r")) or cell.lstrip("+-").replace(".", "", 1).isdigit(), cell
+                assert not cell.startswith(("=", "+", "-", "@", "\t", "\r")) or re.fullmatch(r"[+-]\d+([.,]\d*)?(E[+-]\d+)?", cell), cell
         assert set(NASTY) <= {spreadsheet_value(r["name"]) for r in rows}  # the apostrophe is all that was added
 
 

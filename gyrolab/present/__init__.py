@@ -6,6 +6,8 @@
   the book's figures;
 * :mod:`.widgets` — the variant picker and the sliders; :mod:`.reports` — the errata page, the planet tables,
   the formula-sheet page; :mod:`.booktoc` — the book's table of contents;
+* :mod:`.numbers` — numbers as a Ukrainian reader writes them (decimal comma and minus sign from Babel, ·10ⁿ, a
+  column's scale folded in), and as a Ukrainian-locale spreadsheet reads them;
 * :mod:`.captions` — what a reader calls a quantity or an answer: Ukrainian words, the symbol in Unicode, the
   unit (plain text and HTML), with inline TeX turned into plain text.
 

@@ -23,9 +23,9 @@ Examples
 >>> from gyrolab.teach.group import parse_group
 >>> a = assign_variants(parse_group("name,id\\n=1+1,KV-01\\n"), ["2.12"], seed=1)
 >>> print("".join(key_csv(a)))  # doctest: +ELLIPSIS
-no,name,id,task,variant,variant_label,quantity,ours,unit,printed,erratum
-1,'=1+1,KV-01,2.12,...,"частота нутації (f, Гц)",...
-1,'=1+1,KV-01,2.12,...,"амплітуда нутації (θₘ, ″)",...
+no;name;id;task;variant;variant_label;quantity;ours;unit;printed;erratum
+1;'=1+1;KV-01;2.12;...;частота нутації (f, Гц);...
+1;'=1+1;KV-01;2.12;...;амплітуда нутації (θₘ, ″);...
 """
 from __future__ import annotations
 
@@ -36,20 +36,22 @@ import re
 from dataclasses import dataclass
 from typing import Iterator
 
+from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.task import Task
+from gyrolab.present.numbers import reader_quantity, reader_unit, split_scale, spreadsheet_number
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.group import Student
 from gyrolab.teach.sheets import html_page_halves, variant_label
 
-__all__ = ["KEY_COLUMNS", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
+__all__ = ["KEY_COLUMNS", "CSV_DELIMITER", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
 
 #: The key's columns: the student (number in the list, name, ID), the task and variant, the answer's caption
 #: (``quantity``), our value and its unit, the book's printed value and the erratum's id.
 KEY_COLUMNS = ("no", "name", "id", "task", "variant", "variant_label", "quantity", "ours", "unit", "printed", "erratum")
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r", "\n", "\uff1d", "\uff0b", "\uff0d", "\uff20")
-_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_NUMBER = re.compile(r"[+-]?(?:\d+[.,]?\d*|[.,]\d+)(?:[eE][+-]?\d+)?")  # «-0.5», «-6,24E-02»: numbers, no formulas
 
 
 def spreadsheet_safe(cell: str) -> str:
@@ -57,8 +59,8 @@ def spreadsheet_safe(cell: str) -> str:
     (or their full-width forms) gets a leading apostrophe (OWASP's advice); a plain number is left alone.
     So does text that starts with an apostrophe, so that :func:`spreadsheet_value` can undo it.
 
-    >>> [spreadsheet_safe(c) for c in ("=HYPERLINK(\\"x\\")", "@SUM(A1)", "-sin(beta)", "-0.5", "+1e-3", "Коваль", "'a")]
-    ['\\'=HYPERLINK("x")', "'@SUM(A1)", "'-sin(beta)", '-0.5', '+1e-3', 'Коваль', "''a"]
+    >>> [spreadsheet_safe(c) for c in ("=HYPERLINK(\\"x\\")", "@SUM(A1)", "-sin(beta)", "-0.5", "+1e-3", "-6,24E-02", "Коваль", "'a")]
+    ['\\'=HYPERLINK("x")', "'@SUM(A1)", "'-sin(beta)", '-0.5', '+1e-3', '-6,24E-02', 'Коваль', "''a"]
     """
     if cell.startswith("'") or (cell.startswith(_FORMULA_START) and not _NUMBER.fullmatch(cell)):
         return "'" + cell
@@ -89,10 +91,15 @@ class KeyRow:
 
 
 def _answer_cells(task: Task, variant: str, a: Answer) -> tuple[str, ...]:
-    return (
-        task.id, variant, variant_label(task, variant),
-        a.caption, a.ours_text, a.unit_text, a.printed_text, a.erratum_id,
-    )
+    """The answer's cells of a CSV row: a number as a Ukrainian-locale spreadsheet reads one (``7,935E+37``, the
+    column's scale folded in) and the unit proper; a word or an expression as it is."""
+    ours, unit, printed = a.ours_text, a.unit_text, a.printed_text
+    if a.kind == "number":
+        scale, base = split_scale(a.unit)
+        ours = spreadsheet_number(a.ours_text, scale)
+        printed = spreadsheet_number(a.printed_text, scale) if isinstance(a.printed, PrintedNumber) else a.printed_text
+        unit = reader_unit(base, a.quantity_unit)
+    return (task.id, variant, variant_label(task, variant), a.caption, ours, unit, printed, a.erratum_id)
 
 
 def key_rows(assignment: Assignment, solved: Solved | None = None) -> list[KeyRow]:
@@ -113,10 +120,15 @@ def key_rows(assignment: Assignment, solved: Solved | None = None) -> list[KeyRo
     return rows
 
 
+#: The CSV files' separator: a semicolon, the list separator of a Ukrainian locale, so that Excel and LibreOffice
+#: in uk-UA open the file in columns (a comma is the decimal sign there), as gradebook.csv does.
+CSV_DELIMITER = ";"
+
+
 def _csv_text(rows) -> str:
     """CSV lines of ``rows``, every cell made :func:`spreadsheet_safe`."""
     buffer = io.StringIO()
-    csv.writer(buffer, lineterminator="\n").writerows([spreadsheet_safe(c) for c in row] for row in rows)
+    csv.writer(buffer, delimiter=CSV_DELIMITER, lineterminator="\n").writerows([spreadsheet_safe(c) for c in row] for row in rows)
     return buffer.getvalue()
 
 
@@ -136,7 +148,7 @@ def key_csv(assignment: Assignment, solved: Solved | None = None) -> Iterator[st
             key = (task.id, variant)
             if key not in tails:
                 tails[key] = [_csv_text([_answer_cells(task, variant, a)]) for a in solved(task, variant)[1]]
-            lines += [f"{head},{tail}" for tail in tails[key]]
+            lines += [f"{head}{CSV_DELIMITER}{tail}" for tail in tails[key]]
         yield "".join(lines)
 
 
@@ -152,10 +164,13 @@ def variants_csv(assignment: Assignment) -> Iterator[str]:
 
 
 def _key_cells(a: Answer) -> str:
-    ours = html.escape(a.ours_text) + (f" {html.escape(a.unit_text)}" if a.unit_text else "")
-    if a.kind == "expression":
-        ours = f"<code>{html.escape(a.ours_text)}</code>"
-    printed = html.escape(a.printed_text)
+    if a.kind == "number":  # as a Ukrainian reader writes it: 7,935·10³⁷ кг·м², 2,110·10²⁹ Дж
+        ours = html.escape(reader_quantity(a.ours_text, a.unit, a.quantity_unit))
+        printed = html.escape(reader_quantity(a.printed_text, a.unit, a.quantity_unit) if isinstance(a.printed, PrintedNumber)
+                              else a.printed_text)
+    else:
+        ours = f"<code>{html.escape(a.ours_text)}</code>" if a.kind == "expression" else html.escape(a.ours_text)
+        printed = html.escape(a.printed_text)
     if a.erratum is not None:
         printed = f'<span class="erratum" title="{html.escape(a.erratum.cause)}">{printed} † {html.escape(a.erratum.id)}</span>'
     return f"<td>{a.caption_html}</td><td>{ours}</td><td>{printed}</td>"
