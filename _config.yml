@@ -40,6 +40,11 @@ html:
   home_page_in_navbar: true
   extra_footer: "Числа й формули обчислює бібліотека gyrolab; надруковані відповіді книги — лише для порівняння."
 
+latex:
+  # The PDF is printed from the HTML (book/_pdf/print_book.py), not typeset by LaTeX; sphinx-jupyterbook-latex
+  # would force numfig back on for every builder (its config-inited hook), undoing `numfig: false` below.
+  use_jupyterbook_latex: false
+
 launch_buttons:
   notebook_interface: jupyterlab
 
@@ -52,6 +57,10 @@ sphinx:
     html_context:
       default_mode: light      # the theme logs a console error when no colour mode is set
     language: uk
+    # Figures carry their number in the caption text («Рис. 2.3. …», cell metadata "mystnb"; see CONTRIBUTING.md,
+    # Figures): Sphinx's numfig would print «Fig. 21» (uk has no translation of "Fig. %s", and with no numbered
+    # toctree it counts through the whole book, not per chapter), so it is off and nothing is numbered twice.
+    numfig: false
     html_static_path: [book/_static]
     html_css_files: [gyrolab.css]
     html_show_copyright: true

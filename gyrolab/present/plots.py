@@ -164,7 +164,8 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -
     order = {3: (0, 1, 2), 2: (2, 0, 1), 1: (1, 2, 0)}[vertical]
     numeric = RotationSequence(sequence.axes, tuple(sp.Float(v) for v in np.radians(angles_deg)))
     frames = [np.eye(3)] + [np.array(numeric.dcm_between(0, k), dtype=float) for k in (1, 2, 3)]
-    styles = [("black", 2.0, "-"), ("tab:blue", 1.0, "--"), ("tab:green", 1.0, "--"), ("tab:red", 2.0, "-")]
+    # S, T, K, P: the two intermediate frames differ by line style, not only by hue (grayscale, colour-blind readers)
+    styles = [("black", 2.0, "-"), ("#006BA4", 1.2, "--"), ("#FF800E", 1.6, ":"), ("tab:red", 2.0, "-")]
     for k, (A, (color, width, ls)) in enumerate(zip(frames, styles)):
         for j in range(3):
             v = A[:, j][list(order)]
@@ -190,7 +191,7 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -
 
 
 def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0), names=None) -> Figure:
-    """The frames of a rotation sequence in 3D — S (black), T and K (dashed), P (red) — one panel per
+    """The frames of a rotation sequence in 3D — S (black), T (dashed), K (dotted), P (red) — one panel per
     vertical-axis option of Table 2.1 (ξ, η or ζ up).
 
     Parameters

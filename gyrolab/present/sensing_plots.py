@@ -63,8 +63,10 @@ def gyropendulum_frequencies_vs_spin(J, J_e, m, l, g_pl, n_mark=None, title: str
     fig, ax = _figure()
     x = n_grid.to("rpm").magnitude
     for k, (e, a) in enumerate(zip(exact, approx)):
-        ax.plot(x, e, color=f"C{k}", lw=2, label=f"ω{'₁₂'[k]} точно")
-        ax.plot(x, a, color=f"C{k}", lw=1, ls="--", label=f"ω{'₁₂'[k]} за ({4.2 + k / 10:.1f})")
+        # ω₁ and ω₂ differ by marker as well as hue (grayscale, colour-blind readers)
+        mark = {"marker": "os"[k], "markevery": 12, "ms": 3.5}
+        ax.plot(x, e, color=f"C{k}", lw=2, label=f"ω{'₁₂'[k]} точно", **mark)
+        ax.plot(x, a, color=f"C{k}", lw=1, ls="--", label=f"ω{'₁₂'[k]} за ({4.2 + k / 10:.1f})", **mark)
     ax.axvline(n_cross.to("rpm").magnitude, color="0.5", lw=1, ls=":")
     ax.annotate("H² = J′ₑmgl", (n_cross.to("rpm").magnitude, min(exact[0].min(), approx[0].min())), xytext=(4, 8), textcoords="offset points", fontsize=8)
     if n_mark is not None:
@@ -102,7 +104,7 @@ def compass_velocity_error_plot(planet_id: str = "earth", speeds_kmh=(10, 20, 40
         beta = S.compass_velocity_error.evaluate(
             V_N=Q_(v, "km/h"), R_pl=planet.radius, omega_pl=planet_angular_rate(planet), varphi_g=Q_(latitude, "deg")
         ).to("deg").magnitude
-        ax.plot(latitude, -beta, color=f"C{k}", label=f"{v} км/год")
+        ax.plot(latitude, -beta, color=f"C{k}", ls=("-", "--", "-.", ":")[k % 4], label=f"{v} км/год")
     ax.set_yscale("log")
     ax.minorticks_off()
     _decade_ticks(ax, "y", [line.get_ydata().min() for line in ax.lines] + [line.get_ydata().max() for line in ax.lines])
@@ -152,7 +154,7 @@ def gimbal_impact_plot(A: float = 3.0, J3: float = 1.0) -> Figure:
     fig, ax = _figure(4.0)
     for k, (axis, label) in enumerate((("outer", "удар навколо зовнішньої осі"), ("inner", "удар навколо внутрішньої осі"))):
         alpha, beta = (sp.lambdify(t, q.subs(values), "numpy")(times) for q in motions[axis])
-        ax.plot(alpha * np.ones_like(times), beta * np.ones_like(times), color=f"C{k}", label=label)
+        ax.plot(alpha * np.ones_like(times), beta * np.ones_like(times), color=f"C{k}", ls=("-", "--")[k], label=label)
         ax.scatter([np.mean(alpha)], [np.mean(beta)], color=f"C{k}", marker="x")
     ax.scatter([0], [0], color="k", s=12, label="до удару")
     ax.set_aspect("equal", adjustable="datalim")

@@ -115,7 +115,7 @@ def _draw_impulse(ax, J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
     out = {"kick": kick}
     if duration > 0:
         pulse = _impulse_trace(J, J_e, spin, impulse, duration, periods)
-        ax.plot(*pulse["apex"], color="C3", lw=1.0, label=f"повні рівняння, удар тривалістю {duration:g} с")
+        ax.plot(*pulse["apex"], color="C3", lw=1.0, ls="--", label=f"повні рівняння, удар тривалістю {duration:g} с")
         out["pulse"] = pulse
     return out
 
@@ -297,9 +297,9 @@ def _mark_condition(ax, x, ratio, condition: str) -> None:
     for level, style in ((1.0, ":"), (10.0, "--")):
         if lr[0] <= math.log(level) <= lr[-1]:
             xv = math.exp(np.interp(math.log(level), lr, lx))
-            ax.axvline(xv, color="C2", ls=style, lw=1)
+            ax.axvline(xv, color="0.35", ls=style, lw=1)
             ax.text(xv, 0.03, f" {condition} = {level:g}", transform=ax.get_xaxis_transform(), fontsize=7, va="bottom", ha="right",
-                    rotation=90, color="C2")
+                    rotation=90, color="0.35")
 
 
 def _plain_log_ticks(ax) -> None:
@@ -332,8 +332,11 @@ def formula_error_plot(kind: str, **options) -> Figure:
         raise ValueError(f"unknown family {kind!r}; known: {', '.join(ERROR_PLOTS)}")
     data = ERROR_PLOTS[kind](**options)
     fig, (ax,) = _axes(figsize=(6.4, 3.6))
+    # each family's curves differ by marker and line style too, not only by hue (grayscale, colour-blind readers);
+    # the condition lines are grey, apart from every curve
     for k, (label, errors) in enumerate(data["errors"].items()):
-        ax.plot(data["x"], np.maximum(np.abs(errors), 1e-16), marker="o", ms=3, lw=1.2, color=f"C{k}", label=label)
+        marker, ls = (("o", "-"), ("s", "--"), ("^", "-."))[k % 3]
+        ax.plot(data["x"], np.maximum(np.abs(errors), 1e-16), marker=marker, ms=3.5, lw=1.2, ls=ls, color=f"C{k}", label=label)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.minorticks_off()

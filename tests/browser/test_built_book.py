@@ -134,3 +134,53 @@ def test_every_chapter_offers_its_notebook_for_download(browser_context, book_ur
             notebook = nbformat.reads(json.dumps(json.load(response)), as_version=4)
         nbformat.validate(notebook)
         assert any(c.cell_type == "code" and "gyrolab" in c.source for c in notebook.cells)
+
+
+
+# --- figures as a textbook has them (issue 18, item 8) ---------------------------------------------------------
+FIGURES_JS = r"""() => {
+  const out = [];
+  for (const img of (document.querySelector('main') || document.body).querySelectorAll('img')) {
+    const alt = (img.getAttribute('alt') || '').trim(), src = img.getAttribute('src') || '';
+    if (!alt || /[\/\\]|\.(png|jpe?g|svg|gif)\b|^[0-9a-f]{16,}/i.test(alt)) out.push('alt is a file name or empty: ' + src.slice(-40));
+    const figure = img.closest('figure'), caption = figure && figure.querySelector('figcaption');
+    if (!figure) out.push('not in a <figure>: ' + src.slice(-40));
+    else if (!caption || !/^Рис\. \d+\.\d+\. /.test(caption.textContent.trim())) out.push('no «Рис. N.k.» caption: ' + src.slice(-40));
+  }
+  return out;
+}"""
+
+
+def _figure_problems(context, url=None, html=None) -> tuple[int, list[str]]:
+    """(number of images in main, what is wrong with them) on a page, or on ``html`` (a planted case)."""
+    page = context.new_page()
+    if html is None:
+        page.goto(url)
+    else:
+        page.set_content(html)
+    count = page.eval_on_selector_all("main img", "els => els.length")
+    problems = page.evaluate(FIGURES_JS)
+    page.close()
+    return count, problems
+
+
+@pytest.mark.parametrize("page_name", [p for p in _toc_pages() if p.startswith("book/chapter")])
+def test_every_figure_has_a_caption_and_an_alt_text(browser_context, book_url, page_name):
+    """Every image of a chapter: an alt text that is not a file name, inside a <figure> captioned «Рис. N.k. …»."""
+    count, problems = _figure_problems(browser_context, f"{book_url}/{page_name}.html")
+    assert count > 0 and problems == []
+
+
+@pytest.mark.parametrize("html, expected", [
+    ('<main><img src="a.png"></main>', "alt is a file name or empty"),
+    ('<main><img src="a.png" alt="../_images/2ac204.png"></main>', "alt is a file name or empty"),
+    ('<main><img src="a.png" alt="Графік періоду від густини планет."></main>', "not in a <figure>"),
+    ('<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. Період</figcaption></figure></main>',
+     "no «Рис. N.k.» caption"),
+    ('<main><figure><img src="a.png" alt="Графік періоду від густини."></figure></main>', "no «Рис. N.k.» caption"),
+])
+def test_the_figure_check_catches_a_bad_figure(browser_context, html, expected):
+    count, problems = _figure_problems(browser_context, html=f'<html lang="uk"><body>{html}</body></html>')
+    assert count == 1 and any(expected in p for p in problems), problems
+    good = '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>'
+    assert _figure_problems(browser_context, html=good) == (1, [])
