@@ -44,3 +44,39 @@ def test_the_check_finds_a_tautology():
     d.step("інший крок", sp.Eq(x + 1, 1 + x, evaluate=False), check=True)  # prints alike too: x + 1
     assert tautologies(d._repr_markdown_()) == []
     assert d._repr_markdown_().count("✓") == 2
+
+
+# --------------------------------------------------------------------- typography of the prose we write
+
+#: A straight apostrophe inside a Ukrainian word (розв'язок): the typographic one is ’ (U+2019).
+STRAIGHT_APOSTROPHE = re.compile(r"(?<=[А-Яа-яЄєІіЇїҐґ])'(?=[А-Яа-яЄєІіЇїҐґ])")
+#: A breakable space between a number and its unit (60 км/год): it takes a no-break space (U+00A0).
+SPACE_BEFORE_UNIT = re.compile(r"(?<=\d) (?=(?:км/год|об/хв|км|мм|см|м/с|м|с|кг|г|Гц|Н|Дж|хв|год|рад|Вт|т|°)(?![А-Яа-яЄєІіЇїҐґA-Za-z]))")
+#: What is not prose: code blocks, display and inline math, inline code.
+NOT_PROSE = re.compile(r"```.*?```|\$\$.*?\$\$|\$[^$\n]*\$|`[^`\n]*`", re.S)
+
+
+def typography_problems(markdown: str) -> list[str]:
+    prose = NOT_PROSE.sub(" ", markdown)
+    found = [f"straight apostrophe: «{prose[max(0, m.start() - 12):m.end() + 12]}»" for m in STRAIGHT_APOSTROPHE.finditer(prose)]
+    found += [f"breakable space before a unit: «{prose[max(0, m.start() - 8):m.end() + 8]}»" for m in SPACE_BEFORE_UNIT.finditer(prose)]
+    return found
+
+
+def _prose_sources():
+    yield "index.md", (ROOT / "book" / "index.md").read_text(encoding="utf-8")
+    for path in NOTEBOOKS:
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.cell_type == "markdown":
+                yield path.name, cell.source
+
+
+def test_the_prose_keeps_its_typography():
+    found = [f"{name}: {p}" for name, text in _prose_sources() for p in typography_problems(text)]
+    assert found == []
+
+
+def test_the_typography_check_can_fail():
+    planted = "Розв'язок: корабель іде зі швидкістю 60 км/год. Формула $a' = 2 м$ і код `x = 'a'` — не проза."
+    assert typography_problems(planted) == ["straight apostrophe: «Розв'язок: корабе»",
+                                            "breakable space before a unit: «кістю 60 км/год. »"]

@@ -205,12 +205,12 @@ ANNOUNCEMENTS = [
     # «розв'язок перерахується»: only a picker recomputes a solution
     (r"перерахується|перерахун", "a picker that recomputes the solution", _on_page(r"\bpicker\(")),
     # the worked solution itself, or what it shows
-    (r"\b[УуВв] розв'язку\b|розв'язк\w* (?:нижче|вище)|[Вв]исновок задачі|[Оо]станній крок|[Тт]ут це робить"
+    (r"\b[УуВв] розв['’]язку\b|розв['’]язк\w* (?:нижче|вище)|[Вв]исновок задачі|[Оо]станній крок|[Тт]ут це робить"
      r"|перевіряє обидва твердження|ту саму перевірку|[Нн]аша матриця|[Нн]аші рівняння|[Пп]оруч із наближеними",
      "a worked solution", _on_page(_SOLUTION_SHOWN)),
     # the comparison of every variant with the book's answers
-    (r"(?:таблиц\w*|розв'язк\w*) (?:усіх|всіх) варіантів|[Уу]сі варіанти|[Уу]сі \d+ варіант|[Рр]озв'язки всіх"
-     r"|[Рр]озв'язки для кожно|поруч із (?:відповідями|надрукованими)|проти надрукованих",
+    (r"(?:таблиц\w*|розв['’]язк\w*) (?:усіх|всіх) варіантів|[Уу]сі варіанти|[Уу]сі \d+ варіант|[Рр]озв['’]язки всіх"
+     r"|[Рр]озв['’]язки для кожно|поруч із (?:відповідями|надрукованими)|проти надрукованих",
      "a table or list of every variant", _on_page(r"ComparisonTable\(|ResultsTable\(|\.variants\b")),
     (r"[Рр]озгорніть", "a folded output", _on_page(tags=("hide-output", "hide-input", "hide-cell"))),
     # the chapter's errata list
@@ -355,10 +355,10 @@ def test_the_checks_catch_the_student_edition_before_the_marks(edition):
         found[name] = " | ".join(f"{phrase} → {thing}" for _, phrase, thing in announcements_without_their_thing(student))
         if name == "chapter4.ipynb":  # 4.19's statement is its heading: without its student note, nothing follows it
             assert empty_sections(student) == ["### Задача 4.19\\*: ротор — тонкий обід, ширину зменшено вдвічі"]
-    assert "розв'язок перерахується: → a picker that recomputes the solution" in found["chapter1.ipynb"]
+    assert "розв’язок перерахується: → a picker that recomputes the solution" in found["chapter1.ipynb"]
     assert "Символьна перевірка для двох точок: → the cell that follows" in found["chapter1.ipynb"]
     assert "Перевірку виконано під час побудови сторінки: → the cell that follows" in found["chapter4.ipynb"]
-    assert "наведено в розв'язку, рядок «точно»). → a worked solution" in found["chapter4.ipynb"]
+    assert "наведено в розв’язку, рядок «точно»). → a worked solution" in found["chapter4.ipynb"]
     assert "(див. похибки). → the errata list" in found["chapter2.ipynb"]
     assert "Висновок задачі: найкоротший запис дають супу → a worked solution" in found["chapter3.ipynb"]
 
