@@ -14,7 +14,6 @@ from gyrolab.course.chapter2 import rotations
 from gyrolab.course.chapter4 import derivations as D
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4 import tasks as T
-from gyrolab.course.registry import BOOK_TASKS
 from gyrolab.teach.cli import main
 
 x, y = sp.symbols("x y")

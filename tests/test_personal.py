@@ -6,7 +6,6 @@ Nothing of a generated notebook is evaluated in the test process: the given data
 import ast
 import json
 import math
-import pathlib
 import re
 
 import nbformat

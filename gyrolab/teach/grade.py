@@ -69,7 +69,7 @@ from gyrolab.teach.answer_check import (
     judge_answer,
 )
 from gyrolab.teach.answers import Answer
-from gyrolab.teach.group import ID_HEADERS, NAME_HEADERS
+from gyrolab.teach.group import ID_HEADERS, NAME_HEADERS, student_label
 from gyrolab.teach.practical import (
     MAX_NOTEBOOK_BYTES,
     MAX_TYPED,
@@ -170,7 +170,7 @@ class StudentGrade:
 
     @property
     def label(self) -> str:
-        return f"{self.name} ({self.id})" if self.name and self.id else self.name or self.id
+        return student_label(self.name, self.id)
 
     @property
     def total(self) -> int:
@@ -353,8 +353,8 @@ def _record_student(record: dict, who: dict) -> dict | None:
 
 
 def _label(who: dict) -> str:
-    name, sid = shown(who.get("name", ""), 60), shown(who.get("id", ""), 40)
-    return f"{name} ({sid})" if name and sid else name or sid
+    """A submitted notebook's student, as named to the teacher, each part cut to a bounded length."""
+    return student_label(shown(who.get("name", ""), 60), shown(who.get("id", ""), 40))
 
 
 def _notebook(path: Path, source: str, record: dict, problems: _Problems) -> _Submission | None:
@@ -392,8 +392,8 @@ def _notebook(path: Path, source: str, record: dict, problems: _Problems) -> _Su
         return None
     for task, variant in identity["tasks"].items():
         if task in assigned and variant != assigned[task]:
-            problems.add(source, f"у метаданих задача {task} має варіант «{shown(_variant_label(task, variant), 40)}», "
-                                 f"а студентові задано «{_variant_label(task, assigned[task])}»: відповіді іншого варіанта не оцінено")
+            problems.add(source, f"у метаданих задача {task} має варіант «{shown(variant_label(get_task(task), variant), 40)}», "
+                                 f"а студентові задано «{variant_label(get_task(task), assigned[task])}»: відповіді іншого варіанта не оцінено")
         elif task not in assigned:
             problems.add(source, f"у метаданих задача {task}, якої студентові в розділі {chapter} не задано")
     records, skipped = answer_records(nb)
@@ -415,9 +415,9 @@ def _notebook(path: Path, source: str, record: dict, problems: _Problems) -> _Su
         if task not in assigned:
             problems.add(source, f"відповіді до задачі {task}, якої студентові в розділі {chapter} не задано — не оцінено")
         else:
-            wrong = ", ".join(f"«{shown(_variant_label(task, v), 20)}»" for v in sorted(variants)[:3])
+            wrong = ", ".join(f"«{shown(variant_label(get_task(task), v), 20)}»" for v in sorted(variants)[:3])
             problems.add(source, f"відповіді до задачі {task} записано для варіанта {wrong}, а студентові задано "
-                                 f"«{_variant_label(task, assigned[task])}» — їх не оцінено")
+                                 f"«{variant_label(get_task(task), assigned[task])}» — їх не оцінено")
     return _Submission(source, student["number"], chapter, answers, mtime)
 
 
@@ -474,7 +474,7 @@ def _form(path: Path, source: str, record: dict, key: _Key, problems: _Problems)
         variant = student["variants"][task]
         if cell["variant"] and _variant_named(task, cell["variant"]) != variant:  # by its id or its label: «Нептун»
             problems.add(source, f"{where}: варіант «{shown(cell['variant'], 20)}» задачі {task}, а студентові задано "
-                                 f"«{_variant_label(task, variant)}» — не оцінено")
+                                 f"«{variant_label(get_task(task), variant)}» — не оцінено")
             continue
         answer = key.find(task, variant, cell["quantity"])
         if answer is None:
@@ -484,11 +484,6 @@ def _form(path: Path, source: str, record: dict, key: _Key, problems: _Problems)
         elif typed:
             found.append((student["number"], task, answer.name, typed, f"{source}, {where}"))
     return found
-
-
-def _variant_label(task: str, variant: str) -> str:
-    """A variant as the student sees it («Нептун», «варіант 3»); a variant the task does not have, as it came."""
-    return get_task(task).variant_labels.get(variant, variant)
 
 
 def _variant_named(task: str, text: str) -> str | None:

@@ -41,7 +41,6 @@ from __future__ import annotations
 import csv
 import html
 import io
-import re
 from pathlib import Path
 from typing import Iterator
 

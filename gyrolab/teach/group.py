@@ -36,7 +36,7 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Student", "GroupFileError", "EmptyGroupError", "NAME_HEADERS", "ID_HEADERS", "SLUG_BYTES", "parse_group", "read_group"]
+__all__ = ["Student", "student_label", "GroupFileError", "EmptyGroupError", "NAME_HEADERS", "ID_HEADERS", "SLUG_BYTES", "parse_group", "read_group"]
 
 #: Header names of the name column and of the ID column (compared in lower case).
 NAME_HEADERS = ("name", "піб", "ім'я", "ім’я", "студент")
@@ -55,6 +55,15 @@ class EmptyGroupError(GroupFileError):
     """The group list has no students."""
 
 
+def student_label(name: str, sid: str) -> str:
+    """How a student is named to a reader: ``"Іваненко Іван (KV-01)"``, or whichever of the two is known.
+
+    >>> student_label("Іваненко Іван", "KV-01"), student_label("", "KV-01")
+    ('Іваненко Іван (KV-01)', 'KV-01')
+    """
+    return f"{name} ({sid})" if name and sid else name or sid
+
+
 @dataclass(frozen=True)
 class Student:
     """One student of the group list: the line it came from, the name and the ID (either may be empty)."""
@@ -65,10 +74,8 @@ class Student:
 
     @property
     def label(self) -> str:
-        """``"Іваненко Іван (KV-01)"``, or whichever of the two is known."""
-        if self.name and self.id:
-            return f"{self.name} ({self.id})"
-        return self.name or self.id
+        """``"Іваненко Іван (KV-01)"``, or whichever of the two is known (:func:`student_label`)."""
+        return student_label(self.name, self.id)
 
     def slug(self) -> str:
         """A file-name part: letters, digits and ``-`` of the ID (or the name), other runs as ``_``.

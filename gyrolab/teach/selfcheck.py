@@ -48,7 +48,6 @@ A personal notebook's self-check records what was typed (the variant is fixed: i
 from __future__ import annotations
 
 import html
-import json
 import os
 from pathlib import Path
 
@@ -68,11 +67,9 @@ from gyrolab.teach.answer_check import (
     find_answer,
     judge_answer,
 )
-from gyrolab.teach.answers import Answer
 from gyrolab.teach.practical import (
     ANSWERS_MIME,
     FORMAT,
-    MAX_NOTEBOOK_BYTES,
     MAX_TYPED,
     SubmissionError,
     answer_records,
@@ -197,7 +194,7 @@ class SelfCheck:
 
     def _fill_quantities(self, keep: str | None = None) -> None:
         answers = checkable_answers(self.task, self.variant_box.value)
-        options = [(_caption(a), a.name) for a in answers]
+        options = [(a.caption, a.name) for a in answers]  # what the student reads: never the internal name
         names = [name for _, name in options]
         value = keep if keep in names else (names[0] if names else None)
         if keep is not None and keep not in names:
@@ -306,7 +303,7 @@ class SelfCheck:
         lines = [f"Самоперевірка задачі {self.task.id} ({label}): перевірено {checked} з {total} {_answers_genitive(total)}."]
         for a in answers:
             entry = record["answers"].get(a.name)
-            lines.append(f"  {_caption(a)}: {VERDICT_WORDS.get(entry['status'], entry['status']) if entry else 'ще не перевірено'}")
+            lines.append(f"  {a.caption}: {VERDICT_WORDS.get(entry['status'], entry['status']) if entry else 'ще не перевірено'}")
         lines.append("Збережіть ноутбук, щоб відповіді залишилися в ньому.")
         return "\n".join(lines)
 
@@ -405,15 +402,6 @@ def _saved_answers(path: Path, task_id: str, variant: str) -> tuple[dict[str, st
     if not ours and skipped:
         return {}, f"запис відповідей у ноутбуці пошкоджено ({len(skipped)})"
     return saved, None
-
-
-def _caption(answer: Answer) -> str:
-    """The dropdown's name of an answer: its Ukrainian caption (:attr:`Answer.caption`), never the internal name.
-
-    >>> [_caption(a) for a in checkable_answers("1.1", "earth")][::5]
-    ['період маятника L = 1 м (Tₘ, с)', 'довжина маятника з періодом Tc (Lc, км)']
-    """
-    return answer.caption
 
 
 def self_check(task_or_id, **kwargs) -> SelfCheck:

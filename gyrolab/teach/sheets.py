@@ -46,7 +46,6 @@ import sympy as sp
 from gyrolab.core.formula import number_latex
 from gyrolab.core.task import Given, Task
 from gyrolab.core.units import superscript, unit_text
-from gyrolab.present.views import printed_unit_text
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.present.captions import plain_text
