@@ -63,6 +63,7 @@ sphinx:
     numfig: false
     html_static_path: [book/_static]
     html_css_files: [gyrolab.css]
+    html_js_files: [gyrolab.js]   # the variant switches (gyrolab/present/switch.py)
     html_show_copyright: true
     nb_merge_streams: true
     nb_render_markdown_format: myst   # markdown outputs (worked solutions) with tables and dollar math

@@ -28,6 +28,7 @@ from IPython.display import HTML
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
 from gyrolab.present.figures import image, image_of_png, png
+from gyrolab.present.switch import shown_markdown, static_variants, switch_markdown
 from gyrolab.present.views import SolutionView, view
 
 __all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
@@ -105,24 +106,22 @@ class VariantPicker:
 
         JupyterLab shows the widget.  The built book has no kernel; it is configured
         (``nb_mime_priority_overrides`` in ``_config.yml``) to prefer the static
-        Markdown or image, so the reader sees the shown variant's solution.
+        Markdown or image: there, a switch over every variant (:mod:`gyrolab.present.switch`).
         """
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
         bundle.update(self._static_bundle())
         return bundle
 
     def _static_bundle(self) -> dict:
+        """The page's rendering (:mod:`gyrolab.present.switch`): every variant when the book is built, else the shown one."""
         content = self.output.outputs[0]["data"] if self.output.outputs else {}
-        label = self.task.variant_labels.get(self.variant, self.variant)
-        note = (
-            f"*Варіант: **{label}**. Щоб обрати інший, виконайте ноутбук у JupyterLab; "
-            "таблиця всіх варіантів — нижче.*"
-        )
-        if "text/markdown" in content:
-            return {"text/markdown": note + "\n\n" + content["text/markdown"]}
-        if "image/png" in content:
-            return {"image/png": content["image/png"]}
-        return {k: v for k, v in content.items() if k != "text/plain"}
+        labels = self.task.variant_labels
+        if static_variants() == "all":
+            def bundle(variant):
+                return content if variant == self.variant else view(self.render, self._source, variant).bundle
+
+            return {"text/markdown": switch_markdown(self.task.id, self.task.variants, labels, self.variant, bundle)}
+        return shown_markdown(labels.get(self.variant, self.variant), content)
 
 
 def picker(task_or_id, **kwargs) -> VariantPicker:

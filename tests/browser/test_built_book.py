@@ -184,3 +184,103 @@ def test_the_figure_check_catches_a_bad_figure(browser_context, html, expected):
     assert count == 1 and any(expected in p for p in problems), problems
     good = '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>'
     assert _figure_problems(browser_context, html=good) == (1, [])
+
+
+# --- variants switch without a kernel (issue 18, item 1) -----------------------------------------------------
+SHOWN_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`)).map(select => {
+  const shown = Array.from(select.closest('.gl-switch').children).filter(el => el.classList.contains('gl-variant') && el.offsetParent !== null);
+  const img = shown.length === 1 ? shown[0].querySelector('img') : null;
+  return {value: select.value, shown: shown.length, text: shown.length === 1 ? shown[0].innerText : '',
+          img: img ? img.getAttribute('src') : null, loaded: img ? img.complete && img.naturalWidth > 0 : null,
+          alt: img ? img.alt : null};
+})"""
+
+
+def _switches(page, task):
+    page.wait_for_function("() => !window.MathJax || !MathJax.startup || MathJax.startup.promise")
+    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
+    page.wait_for_function("() => Array.from(document.images).every(i => i.loading === 'lazy' || i.complete)")
+    return page.evaluate(SHOWN_JS, task)
+
+
+def _choose(page, task, label, *, keyboard=False):
+    select = page.locator(f'select.gl-switch-select[data-task="{task}"]').first
+    if keyboard:
+        select.focus()
+        page.keyboard.press("ArrowDown")
+    else:
+        select.select_option(label=label)
+    # a hidden variant's figure is loaded lazily: once shown, and near the window
+    page.evaluate(LOAD_SHOWN_JS, task)
+    page.wait_for_function(LOADED_JS, arg=task)
+
+
+LOAD_SHOWN_JS = r"""task => document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`).forEach(select => {
+  const img = Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img'))[0];
+  if (img) img.scrollIntoView();
+})"""
+LOADED_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`)).every(select =>
+  Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img')).every(i => i.complete && i.naturalWidth > 0))"""
+
+
+@pytest.mark.parametrize("page_name, task, first, other, solution_words", [
+    ("book/chapter1", "1.1", "Земля", "Марс", "Задача 1.1 — Марс"),
+    ("book/chapter2", "2.1", "1", "2", "Задача 2.1"),
+])
+def test_choosing_a_variant_shows_its_solution_and_figure(browser_context, book_url, page_name, task, first, other, solution_words):
+    """A task's switch shows one variant; choosing another shows its worked solution and figure, in every switch of
+    the task on the page (the solution and the figure follow together), typeset, with the figure loaded."""
+    page = browser_context.new_page()
+    errors = []
+    # (the browser's own request for /favicon.ico, which the book does not have, is not the page's)
+    page.on("response", lambda r: errors.append(f"{r.status} {r.url}") if r.status >= 400 and not r.url.endswith("/favicon.ico") else None)
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" and "Failed to load resource" not in m.text else None)
+    page.goto(f"{book_url}/{page_name}.html")
+    before = _switches(page, task)
+    assert len(before) >= 2 and all(s["shown"] == 1 for s in before), before
+    figure_before = next(s for s in before if s["img"])
+    assert figure_before["loaded"], figure_before
+    label = page.locator(f'select.gl-switch-select[data-task="{task}"] option:checked').first.text_content()
+    assert label.startswith(first)
+
+    options = page.locator(f'select.gl-switch-select[data-task="{task}"]').first.locator("option").all_text_contents()
+    option = next(o for o in options if o.startswith(other))
+    _choose(page, task, option)
+    after = _switches(page, task)
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SHOTS / f"switch_{task}.png"), full_page=False)
+    assert all(s["shown"] == 1 and s["value"] == after[0]["value"] != before[0]["value"] for s in after), after
+    solution = next(s for s in after if not s["img"])
+    assert solution_words in solution["text"] and solution["text"] != next(s for s in before if not s["img"])["text"]
+    assert "\\frac" not in solution["text"] and "$" not in solution["text"]  # typeset by MathJax, not raw TeX
+    figure_after = next(s for s in after if s["img"])
+    assert figure_after["img"] != figure_before["img"] and figure_after["loaded"], figure_after
+    assert option in figure_after["alt"] and len(figure_after["alt"]) > len(option) + 20
+
+    _choose(page, task, None, keyboard=True)  # the select is a native control: the keyboard moves it too
+    assert _switches(page, task)[0]["value"] not in (before[0]["value"], after[0]["value"])
+    assert errors == []
+    page.close()
+
+
+def test_without_javascript_and_in_print_the_initial_variant_is_named(chromium, book_url):
+    """No script: the select is hidden, the initial variant is shown and named; in print, likewise for the chosen one."""
+    context = chromium.new_context(viewport={"width": 1280, "height": 900}, java_script_enabled=False)
+    page = context.new_page()
+    page.goto(f"{book_url}/book/chapter1.html")
+    switch = page.locator(".gl-switch").first
+    assert not switch.locator("select").is_visible()
+    assert switch.locator(".gl-switch-current").inner_text() == "Варіант: Земля"
+    assert switch.locator(".gl-variant").filter(has_text="Задача 1.1 — Земля").is_visible()
+    assert not switch.locator(".gl-variant").filter(has_text="Задача 1.1 — Марс").is_visible()
+    context.close()
+
+    page = chromium.new_page()
+    page.goto(f"{book_url}/book/chapter1.html")
+    page.locator('select.gl-switch-select[data-task="1.1"]').first.select_option(label="Марс")
+    page.emulate_media(media="print")
+    switch = page.locator(".gl-switch").first
+    assert not switch.locator("select").is_visible()
+    assert switch.locator(".gl-switch-current").inner_text() == "Варіант: Марс"
+    assert switch.locator(".gl-variant").filter(has_text="Задача 1.1 — Марс").is_visible()
+    page.close()

@@ -1,0 +1,119 @@
+"""The variant switch of the built book: every variant of a picker pre-rendered, one shown, chosen without a kernel.
+
+A :class:`~gyrolab.present.widgets.VariantPicker` is a live dropdown in JupyterLab.  The built book has no kernel,
+so what a picker shows there is its *static* rendering, Markdown that myst-nb parses (``nb_render_markdown_format:
+myst``): a ``<select>`` of the task's variants above one container per variant, the worked solution or figure of
+each, with only the chosen one displayed.  ``book/_static/gyrolab.js`` makes the select switch the containers (and
+every other switch of the same task on the page); without JavaScript, and in print, the page shows the picker's
+initial variant and names it.  ``book/_ext/gyrolab_sphinx.py`` writes the variants' figures (data URIs here) as image
+files loaded only when their variant is chosen, and gives them the cell's alt text.
+
+Rendering every variant costs what solving and drawing them costs (seconds for chapter 2's simulations), which only
+the book build needs: the build sets :data:`STATIC_VARIANTS_ENV` to ``"all"`` for the kernels that execute its
+notebooks (:func:`static_variants` reads it).  Elsewhere — JupyterLab, nbval — a picker's static rendering is the
+shown variant alone, with a note.
+
+Examples
+--------
+>>> from gyrolab import get_task
+>>> from gyrolab.present.views import SolutionView, view
+>>> task = get_task("1.2")
+>>> text = switch_markdown("1.2", task.variants, task.variant_labels, "earth", lambda v: view(SolutionView, "1.2", v).bundle)
+>>> text.count("{container} gl-variant"), text.count("gl-variant-shown")
+(9, 1)
+"""
+from __future__ import annotations
+
+import base64
+import html
+import os
+import re
+from typing import Callable, Mapping, Sequence
+
+__all__ = ["STATIC_VARIANTS_ENV", "static_variants", "switch_markdown", "shown_markdown"]
+
+#: The environment variable the book build sets (``all``) so that every picker pre-renders every variant.
+STATIC_VARIANTS_ENV = "GYROLAB_STATIC_VARIANTS"
+_STATIC_CHOICES = ("shown", "all")
+
+
+def static_variants(environ: Mapping[str, str] | None = None) -> str:
+    """Which variants a picker's static rendering holds: ``"all"`` (the book build) or ``"shown"`` (the default).
+
+    >>> static_variants({}), static_variants({"GYROLAB_STATIC_VARIANTS": "all"})
+    ('shown', 'all')
+    >>> static_variants({"GYROLAB_STATIC_VARIANTS": "every"})
+    Traceback (most recent call last):
+    ...
+    ValueError: GYROLAB_STATIC_VARIANTS='every': allowed are 'shown' (the default) and 'all'
+    """
+    value = (os.environ if environ is None else environ).get(STATIC_VARIANTS_ENV, "shown")
+    if value not in _STATIC_CHOICES:
+        raise ValueError(f"{STATIC_VARIANTS_ENV}={value!r}: allowed are 'shown' (the default) and 'all'")
+    return value
+
+
+def _content(bundle: dict, label: str) -> str:
+    """A variant's rendering as MyST Markdown: its Markdown, or its PNG as an image (a data URI)."""
+    if "text/markdown" in bundle:
+        return bundle["text/markdown"].strip("\n")
+    if "image/png" in bundle:
+        data = bundle["image/png"]
+        data = data if isinstance(data, str) else base64.b64encode(data).decode("ascii")
+        # the alt text is the cell's own (mystnb.image.alt), prefixed by the book's Sphinx extension
+        return f"![Варіант: {_alt_text(label)}.](data:image/png;base64,{''.join(data.split())})"
+    raise TypeError(f"a variant's rendering has {sorted(bundle)}: a switch shows Markdown or a PNG image")
+
+
+def _alt_text(label: str) -> str:
+    return re.sub(r"[\[\]\\\n]", " ", label)
+
+
+def _fence(contents: Sequence[str], depth: int) -> str:
+    """A colon fence longer than any run of colons at a line start in ``contents``, ``depth`` levels out."""
+    longest = max((len(m.group(0)) for text in contents for m in re.finditer(r"(?m)^\s*:{3,}", text)), default=0)
+    return ":" * (max(3, longest + 1) + depth)
+
+
+def switch_markdown(task_id: str, variants: Sequence[str], labels: Mapping[str, str], shown: str,
+                    bundle: Callable[[str], dict]) -> str:
+    """MyST Markdown of a switch over ``variants`` of task ``task_id``: a select, then each variant's rendering
+    (``bundle(variant)``, a MIME bundle of Markdown or a PNG) in its own container; ``shown`` is displayed first.
+
+    The n-th option of the select is the n-th container (``book/_static/gyrolab.js`` relies on it).
+    """
+    if shown not in variants:
+        raise ValueError(f"shown variant {shown!r} is not one of {list(variants)}")
+    names = {v: labels.get(v, v) for v in variants}
+    contents = [_content(bundle(v), names[v]) for v in variants]
+    inner, outer = _fence(contents, 0), _fence(contents, 1)
+    options = "".join(
+        f'<option value="{html.escape(v)}"{" selected" if v == shown else ""}>{html.escape(names[v])}</option>'
+        for v in variants
+    )
+    task = html.escape(task_id)
+    control = (
+        f'<div class="gl-switch-control" data-task="{task}">'
+        f'<label class="gl-switch-label">Варіант: <select class="gl-switch-select" data-task="{task}" '
+        f'aria-label="Варіант задачі {task}">{options}</select></label>'
+        f'<span class="gl-switch-current">Варіант: <b>{html.escape(names[shown])}</b></span></div>'
+    )
+    parts = [f"{outer}{{container}} gl-switch", control, ""]
+    for v, content in zip(variants, contents):
+        classes = "gl-variant gl-variant-shown" if v == shown else "gl-variant"
+        parts += [f"{inner}{{container}} {classes}", content, inner, ""]
+    parts.append(outer)
+    return "\n".join(parts) + "\n"
+
+
+def shown_markdown(label: str, bundle: dict) -> dict:
+    """The static rendering of a picker outside the book build: the shown variant, named, with a note."""
+    note = (
+        f"*Варіант: **{label}**. Інший варіант можна обрати в зібраній книзі (HTML) або "
+        "виконавши блокнот у JupyterLab.*"
+    )
+    if "text/markdown" in bundle:
+        return {"text/markdown": note + "\n\n" + bundle["text/markdown"]}
+    if "image/png" in bundle:
+        return {"image/png": bundle["image/png"]}
+    return {k: v for k, v in bundle.items() if k != "text/plain"}
