@@ -1,6 +1,6 @@
 # Jupyter Book 1 configuration. The book root is the repository root; the pages live in book/.
 title: "Гіроскопічні чутливі елементи: робочий зошит"
-author: "gyrolab — за методичними вказівками Ю.Ф. Лазарєва «Основи теорії чутливих елементів систем орієнтації» (НТУУ «КПІ», 2015)"
+author: "gyrolab — за методичними вказівками Ю. Ф. Лазарєва «Основи теорії чутливих елементів систем орієнтації» (НТУУ «КПІ», 2015)"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
@@ -38,7 +38,7 @@ html:
   use_repository_button: false
   use_issues_button: false
   home_page_in_navbar: true
-  extra_footer: "Числа й формули обчислює бібліотека gyrolab; надруковані відповіді книги — лише для порівняння."
+  extra_footer: "Числа й формули обчислює бібліотека gyrolab; надруковані відповіді практикуму — лише для порівняння."
 
 latex:
   # The PDF is printed from the HTML (book/_pdf/print_book.py), not typeset by LaTeX; sphinx-jupyterbook-latex

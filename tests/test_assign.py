@@ -11,7 +11,7 @@ from collections import Counter
 
 import pytest
 import sympy as sp
-from hypothesis import event, given, settings
+from hypothesis import event, example, given, settings
 from hypothesis import strategies as st
 
 from gyrolab import all_tasks, get_task
@@ -195,6 +195,28 @@ def test_files_written(written):
     assert (out / STUDENTS_FOLDER / "sheets.html").read_text(encoding="utf-8").count('<section class="sheet">') == 12
 
 
+#: What only the key says: its column headers and its legend.  Not the bare «практикум»: every sheet names the
+#: course («Практикум «Основи…»») and says where the statement is («умова … в практикумі»).
+KEY_MARKS = ("<th>практикум</th>", "<th>наше</th>", "помилка практикуму", "переліку помилок", "наше")
+
+
+def key_marks_in(text: str) -> list[str]:
+    """The marks of the key (:data:`KEY_MARKS`) found in ``text``."""
+    return [mark for mark in KEY_MARKS if mark in text]
+
+
+def test_the_leak_guard_finds_the_key_in_a_sheet(written):
+    """The guard can fail: the key itself is full of its marks, and a sheet with the key's table pasted in is caught."""
+    _, out = written
+    key = (out / TEACHER_FOLDER / "key.html").read_text(encoding="utf-8")
+    assert set(key_marks_in(key)) == set(KEY_MARKS)
+    sheet = (out / STUDENTS_FOLDER / "sheets.html").read_text(encoding="utf-8")
+    assert key_marks_in(sheet) == []
+    header = re.search(r"<thead>.*?</thead>", key).group(0)
+    assert "<th>практикум</th>" in key_marks_in(sheet.replace("</section>", header + "</section>", 1))
+    assert "помилка практикуму" in key_marks_in(sheet + "<p>† — помилка практикуму</p>")
+
+
 def test_the_key_never_travels_with_the_sheets(written):
     """Issue: `--out sheets/` wrote sheets/key.csv beside sheets/sheets/, so the folder sent to the group held the key."""
     a, out = written
@@ -203,7 +225,7 @@ def test_the_key_never_travels_with_the_sheets(written):
     assert {p.suffix for p in students.rglob("*") if p.parent != students} == {".ipynb"}  # the personal notebooks
     assert not [p for p in students.rglob("*") if p.name.startswith(("key", "variants", "assignment"))]
     text = (students / "sheets.html").read_text(encoding="utf-8")
-    assert "Ключ" not in text and "книга" not in text and "†" not in text
+    assert "Ключ" not in text and key_marks_in(text) == [] and "†" not in text
     given = "".join(given_text(g) for i in range(len(a.students)) for task, variant in a.pairs(i) for g in task.solve(variant).given)
     for r in key_rows(a):
         ours = r.answer.ours_text
@@ -298,8 +320,7 @@ def test_sheets_have_given_data_and_no_answers(written):
             a_text = r.answer.ours_text
             if r.no == i + 1 and r.answer.kind == "number" and PrintedNumber.parse(a_text).significant >= 3:
                 assert a_text not in md or a_text in data, (r.task.id, r.answer.name)  # 1.1: L_c = R
-        for word in ("книга", "наше", "похибка"):
-            assert word not in md and word not in html
+        assert key_marks_in(md) == [] and key_marks_in(html) == []
 
 
 def test_sheet_of_a_symbolic_task_names_the_variant():
@@ -456,6 +477,9 @@ def group_lists(draw):
 
 @settings(max_examples=150, deadline=None)
 @given(group_lists())
+# found by hypothesis: a row starting with "#" whose quoted cell holds a line break is not a comment, it is refused
+@example(("utf-8", 'name,id\n\n0,0\n0,1\n#,"\n"\n',
+          [("0,0", {"name": "0", "id": "0"}), ("0,1", {"name": "0", "id": "1"}), ('#,"\n"', {"name": "#", "id": "\n"})]))
 def test_any_group_list_gives_a_correct_assignment_or_one_error_line(tmp_path_factory, sample):
     import tempfile
 
@@ -482,7 +506,8 @@ def test_any_group_list_gives_a_correct_assignment_or_one_error_line(tmp_path_fa
         key = "id" if "id" in data[0][1] else "name"
         valid = (
             bool(expected)
-            and not any("\n" in v or "\r" in v for row in kept for v in row.values())
+            # the list is read line by line: a quoted line break is an error even in a row that starts as a comment
+            and not any("\n" in v or "\r" in v for _, row in data for v in row.values())
             and all(_acceptable(row[c]) for row in expected for c in row if c != "group")
             and len({row[key].casefold() for row in expected}) == len(expected)
         )

@@ -122,6 +122,7 @@ ARGUMENTS = {
     "course.chapter4.tasks._task_change_ratio": ("4.5", 0), "course.chapter3.equations.task_3_4": (3,),
     "mechanics.models._gyropendulum_equations": (True, "oscillation"),
     "course.experiments.textbook_comparison": ("4.1", "2"),
+    "course.confirmations.chapter2.confirm": ("2.16",), "course.confirmations.chapter4.confirm": ("4.5",),
     "present.views._kept_bundle": ("gyrolab.present.kinematics_views:DcmView", "2.1", "3", ()),
     "present.figures._kept_png": ("gyrolab.present.plots:rolling_energy_split", (), ()),
     "present.simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "present.simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
@@ -129,6 +130,8 @@ ARGUMENTS = {
 
 
 def _all_cached():
+    import gyrolab.course.confirmations.chapter2  # noqa: F401  (the qualitative answers by the full model)
+    import gyrolab.course.confirmations.chapter4  # noqa: F401
     import gyrolab.course.errata  # noqa: F401  (every proof of a text erratum)
     import gyrolab.course.experiments  # noqa: F401
     import gyrolab.present.simulation_plots  # noqa: F401

@@ -59,8 +59,9 @@ def test_solve_prints_the_worked_solution(capsys):
     code, out, err = run(capsys, "solve", "2.12", "--variant", "3")
     assert code == 0 and err == ""
     assert out.startswith("Задача 2.12 — варіант 3\nДано:")
-    assert "f: наше 417, книга 417 [Гц] — збігається" in out
-    assert "theta_m: наше 4.73e-2, книга 4.73 [″] — похибка книги" in out
+    assert "f: наше 417\u00a0Гц, практикум 417\u00a0Гц — збігається" in out  # numbers as a Ukrainian reader writes them
+    assert "theta_m: наше 4,73·10⁻²\u00a0″, практикум 4,73\u00a0″ — помилка практикуму" in out
+    assert "  l = 0,04\u00a0м  (плече сили від точки підвісу)" in out
 
 
 def test_solve_by_label_and_single_variant(capsys):

@@ -264,13 +264,13 @@ def test_notebooks_that_cannot_be_graded_are_reported_by_file(pair):
     reasons = {p.source: p.reason for p in book.problems}
     expected = {
         "stranger.ipynb": "невідомий студент №1 «Чужий (KV-99)»",
-        "other.ipynb": "ноутбук іншого завдання (ffffffffffffffff",
-        "plain.ipynb": "ноутбук без метаданих gyrolab",
+        "other.ipynb": "блокнот іншого завдання (ffffffffffffffff",
+        "plain.ipynb": "блокнот без метаданих gyrolab",
         "ch3.ipynb": "у розділі 3 студентові не задано жодної задачі",
-        "garbage.ipynb": "файл: не JSON (помилка в рядку 1) — це не ноутбук",
+        "garbage.ipynb": "файл: не JSON (помилка в рядку 1) — це не блокнот",
         "cp1251.ipynb": "не текст у кодуванні UTF-8",
-        "list.ipynb": "не об'єкт JSON",
-        "notes.txt": "не ноутбук (.ipynb) — пропущено",
+        "list.ipynb": "не об’єкт JSON",
+        "notes.txt": "не блокнот (.ipynb) — пропущено",
         "huge.ipynb": "файл завеликий",
     }
     assert set(reasons) == set(expected), reasons
@@ -380,7 +380,7 @@ def test_the_gradebook_page_shows_points_verdicts_and_problems(pair, tmp_path):
     page = (tmp_path / "out" / "gradebook.html").read_text(encoding="utf-8")
     assert "<b>6/6</b>" in page and "<b>7/8</b>" in page and "<b>0/8</b>" in page
     assert "Проблеми (1)" in page and "<code>bad.ipynb</code>: файл: не JSON" in page
-    assert 'title="амплітуда нутації (θₘ, ″): значення, надруковане з похибкою книги; введено «1,31 ″» (1b.ipynb)"' in page
+    assert 'title="амплітуда нутації (θₘ, ″): значення, надруковане в практикумі з помилкою; введено «1,31 ″» (1b.ipynb)"' in page
 
 
 def _leaked(text, tasks):
@@ -404,7 +404,7 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
     for text in texts:
         assert not _leaked(text, ["1.1", "2.12"]), _leaked(text, ["1.1", "2.12"])
     first, second, third, fourth = texts
-    assert "Разом: 7 з 8 балів" in first and "† амплітуда нутації (θₘ, ″) — ви навели значення, надруковане в книзі" in first
+    assert "Разом: 7 з 8 балів" in first and "† амплітуда нутації (θₘ, ″) — ви навели значення з практикуму, але в практикумі тут помилка" in first
     assert "✗ частота нутації (f, Гц) — без одиниці: число без одиниці" in second and "? амплітуда нутації (θₘ, ″) — відповідь не вдалося прочитати" in second
     assert "Що повторити в задачі 2.12" in second and "одиниці вимірювання" in second
     assert "≈ період маятника L = 1 м (Tₘ, с) — значення правильне, але округлене" in third and "✗ момент інерції планети (J, кг·м²) — одиниця не та" in third
@@ -438,7 +438,7 @@ def test_the_command_grades_writes_and_reports_problems_with_status_0(pair, tmp_
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
     assert code == 0 and err == "", err
     assert out.startswith(f"graded 4 students of assignment {record['id']} (3 with answers): wrote gradebook.csv")
-    assert "1 problem(s) reported (also in gradebook.html):\n  readme.md: не ноутбук (.ipynb)" in out
+    assert "1 problem(s) reported (also in gradebook.html):\n  readme.md: не блокнот (.ipynb)" in out
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".gyrolab-manifest.json", "feedback", "gradebook.csv", "gradebook.html"]
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
     assert code == 1 and "already exists" in err
@@ -533,3 +533,12 @@ def test_a_student_added_to_the_list_later_leaves_the_handed_out_notebooks_valid
     edited["students"][2]["variants"]["2.12"] = variant if variant != "1" else "2"
     with pytest.raises(ValueError, match="запис завдання змінено"):
         grade_submissions(subs, edited)
+
+
+@pytest.mark.parametrize("task", ["3.3", "3.6"])
+def test_a_variant_is_still_read_by_its_former_label(task):
+    """The label «карданів підвіс задачі 2.5» became «кардановий …» (the glossary's term); a form from an older key says the old one."""
+    assert get_task(task).variant_labels["1"] == "кардановий підвіс задачі 2.5"
+    for label in ("кардановий підвіс задачі 2.5", "карданів підвіс задачі 2.5", "  Карданів підвіс задачі 2.5 "):
+        assert grade_module._variant_named(task, label) == "1"
+    assert grade_module._variant_named(task, "карданний підвіс") is None

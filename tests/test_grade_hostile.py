@@ -77,7 +77,7 @@ def test_metadata_of_the_wrong_kind_are_no_identity(setup, metadata):
     nb["metadata"] = metadata
     put(subs, "odd.ipynb", nb)
     book, _ = graded(record, subs, tmp_path)
-    assert "ноутбук без метаданих" in reason(book, "odd.ipynb") or "пошкоджені" in reason(book, "odd.ipynb")
+    assert "блокнот без метаданих" in reason(book, "odd.ipynb") or "пошкоджені" in reason(book, "odd.ipynb")
 
 
 def test_json_that_is_too_deep_or_holds_a_huge_integer_is_refused(setup):

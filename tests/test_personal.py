@@ -135,7 +135,7 @@ def check_notebook(nb: dict, a, student: int, chapter: int, record_id: str):
         with_data = ["given"] if task.solve(variant).given else []
         check = ["check-hint", "check"] if "check" in roles else ["check-hint"]
         assert roles == ["task", *with_data, "work", None, None, *check], roles
-        assert any("Ваш розв'язок" in "".join(c["source"]) for c in cells if role(c) == "work")
+        assert any("Ваш розв’язок" in "".join(c["source"]) for c in cells if role(c) == "work")
         if with_data:
             check_given(next(c for c in cells if role(c) == "given"), task, variant)
         if "check" in roles:
@@ -145,7 +145,7 @@ def check_notebook(nb: dict, a, student: int, chapter: int, record_id: str):
         assert heading == f"## Задача {task.id}. {task.title_uk}"
     title = "".join(nb["cells"][0]["source"])
     assert s.label.replace("*", "\\*") in title or s.label in title
-    for words in ("Ctrl+S", f"`{notebook_name(chapter)}`", "Ваш розв'язок"):
+    for words in ("Ctrl+S", f"`{notebook_name(chapter)}`", "Ваш розв’язок"):
         assert words in title
 
 

@@ -104,7 +104,7 @@ def test_book_erratum_is_not_accepted_and_is_named():
     misprint but not which one nor why: «A-2.12-4-theta_m: множник 10²» would give the right value away."""
     assert check_answer("1.1", "earth", "T_m", "2.006 с").ok
     r = check_answer("1.1", "earth", "T_m", "2.007 с")
-    assert r.status == "book_erratum" and "похибка" in r.message
+    assert r.status == "book_erratum" and "помилка" in r.message
     assert "A-1.1" not in r.message and "округлення" not in r.message
     assert "10²" not in check_answer("2.12", "4", "theta_m", "8,2 ″").message
     r = check_answer("2.12", "1", "theta_m", "1,31 ″")  # a factor 10⁴ in the book
@@ -251,7 +251,7 @@ def test_no_name_outside_the_vocabulary_reaches_the_parser(monkeypatch):
 
     calls = []
     monkeypatch.setattr(te, "_ExpressionParser", lambda *a, **k: calls.append(a))
-    with pytest.raises(AnswerFormatError, match="невідоме ім'я «os»; у цій задачі є: alpha, beta, gamma"):
+    with pytest.raises(AnswerFormatError, match="невідоме ім’я «os»; у цій задачі є: alpha, beta, gamma"):
         parse_student_expression("os", sp.symbols("alpha beta gamma"))
     assert calls == []
 

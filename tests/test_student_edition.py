@@ -214,7 +214,7 @@ ANNOUNCEMENTS = [
      "a table or list of every variant", _on_page(r"ComparisonTable\(|ResultsTable\(|\.variants\b")),
     (r"[Рр]озгорніть", "a folded output", _on_page(tags=("hide-output", "hide-input", "hide-cell"))),
     # the chapter's errata list
-    (r"[Пп]ерелік|\(див\. похибки\)|сторінці \[?похибок", "the errata list", _on_page(r"ErrataReport\(")),
+    (r"[Пп]ерелік|\(див\. (?:похибки|помилки)\)|сторінці \[?(?:похибок|помилок)", "the errata list", _on_page(r"ErrataReport\(")),
     # a caption, a pointer or a lead-in to the cell that follows
     (r"[Сс]уцільна (?:лінія|крива)|[Шш]трихов|Точки —|[Тт]очки нижче|[Чч]ервон\w* лінія|[Рр]исунок (?:нижче|поворотів)"
      r"|[Кк]олонк\w* «|\b[Оо]сь\b|[Пп]еревіримо|[Сс]имвольна перевірка|[Пп]еревірку виконано"
@@ -319,8 +319,8 @@ def test_links_to_pages_it_does_not_ship_name_the_page_of_the_built_book(edition
     _, student = edition["chapter1.ipynb"]
     text = "\n".join(c.source for c in student.cells if c.cell_type == "markdown")
     assert "errata.ipynb" not in text and "appendix_planets.ipynb" not in text
-    assert "(T-1.3.4 на сторінці «Похибки книги» зібраної книги)" in text
-    assert "див. сторінку даних «Додаток. Параметри планет» зібраної книги, де" in text
+    assert "(T-1.3.4 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита)" in text
+    assert "див. сторінку даних «Додаток. Параметри планет» вебверсії зошита, де" in text
 
 
 @pytest.mark.parametrize("name", [p.name for p in CHAPTERS])
@@ -359,7 +359,7 @@ def test_the_checks_catch_the_student_edition_before_the_marks(edition):
     assert "Символьна перевірка для двох точок: → the cell that follows" in found["chapter1.ipynb"]
     assert "Перевірку виконано під час побудови сторінки: → the cell that follows" in found["chapter4.ipynb"]
     assert "наведено в розв’язку, рядок «точно»). → a worked solution" in found["chapter4.ipynb"]
-    assert "(див. похибки). → the errata list" in found["chapter2.ipynb"]
+    assert "(див. перелік помилок нижче). → the errata list" in found["chapter2.ipynb"]
     assert "Висновок задачі: найкоротший запис дають супу → a worked solution" in found["chapter3.ipynb"]
 
 
@@ -370,8 +370,8 @@ def test_planted_announcements_an_empty_section_and_a_dead_link_are_caught(editi
     planted.cells += [
         nbformat.v4.new_markdown_cell("Оберіть планету — розв'язок перерахується:"),
         nbformat.v4.new_code_cell('self_check("1.1")'),
-        nbformat.v4.new_markdown_cell("Усі варіанти поруч із відповідями книги; пояснення — на сторінці [похибок](errata.ipynb)."),
-        nbformat.v4.new_markdown_cell("## Похибки книги в цьому розділі\n\nТут — перелік, перевірений під час виконання сторінки."),
+        nbformat.v4.new_markdown_cell("Усі варіанти поруч із відповідями практикуму; пояснення — на сторінці [помилок](errata.ipynb)."),
+        nbformat.v4.new_markdown_cell("## Помилки практикуму в цьому розділі\n\nТут — перелік, перевірений під час виконання сторінки."),
         nbformat.v4.new_markdown_cell("### Задача 1.6\n\n### Задача 1.7\n\nУмова. Див. [розв'язок](#solution-1-7), [розділ 2](chapter2.ipynb)."),
     ]
     k = len(student.cells)
@@ -461,7 +461,7 @@ def test_a_link_goes_to_the_built_book_when_it_has_an_address(tmp_path):
     book = root / "book"
     book.mkdir(parents=True)
     (root / "_config.yml").write_text("title: x\nhtml:\n  baseurl: https://example.org/gyro/\n", encoding="utf-8")
-    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# Похибки книги")]), book / "errata.ipynb")
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# Помилки практикуму й опорного конспекту")]), book / "errata.ipynb")
     chapter = nbformat.v4.new_notebook(cells=[
         nbformat.v4.new_markdown_cell("(intro)=\n# Розділ 9\n\nДив. [T-9](errata.ipynb#t-9), [розділ 8](chapter8.ipynb), [вступ](#intro)."),
         nbformat.v4.new_markdown_cell("(worked)=\nРозв'язок.", metadata={"tags": [SOLUTION_TAG]}),
@@ -478,5 +478,5 @@ def test_a_link_goes_to_the_built_book_when_it_has_an_address(tmp_path):
     ]
     (root / "_config.yml").write_text("title: x\n", encoding="utf-8")
     student = student_notebook(chapter, book_pages(book))  # no address, no file name: the text names the page
-    assert student.cells[0].source.endswith("Див. T-9 на сторінці «Похибки книги» зібраної книги, [розділ 8](chapter8.ipynb), [вступ](#intro).")
-    assert student.cells[1].source == "Як у розв'язку на сторінці «Розділ 9» зібраної книги і [тут](chapter9.ipynb#worked)."
+    assert student.cells[0].source.endswith("Див. T-9 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита, [розділ 8](chapter8.ipynb), [вступ](#intro).")
+    assert student.cells[1].source == "Як у розв'язку на сторінці «Розділ 9» вебверсії зошита і [тут](chapter9.ipynb#worked)."

@@ -75,7 +75,9 @@ def serve(directory: pathlib.Path) -> http.server.ThreadingHTTPServer:
 
 _READY_JS = """async () => {
     if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
-    await Promise.all([...document.images].map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
+    // a hidden variant's figure (loading="lazy", gyrolab/present/switch.py) is not printed and never loads: skip it
+    const printed = [...document.images].filter(i => !(i.loading === 'lazy' && i.offsetParent === null));
+    await Promise.all(printed.map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
     await document.fonts.ready;
 }"""
 

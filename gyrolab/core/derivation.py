@@ -23,11 +23,11 @@ Eq(x, x)
 
 A checked step whose two sides print alike is shown as its sentence and ✓ alone, never as ``x = x``:
 
->>> d.step("та сама формула, що й у книзі", sp.Eq(x, x, evaluate=False), check=True)
+>>> d.step("та сама формула, що й у практикумі", sp.Eq(x, x, evaluate=False), check=True)
 >>> print(d._repr_markdown_().splitlines()[-1])
-та сама формула, що й у книзі ✓
+та сама формула, що й у практикумі ✓
 >>> print(repr(d).splitlines()[-1])
-  та сама формула, що й у книзі  [перевірено]
+  та сама формула, що й у практикумі  [перевірено]
 """
 from __future__ import annotations
 

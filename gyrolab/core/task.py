@@ -20,7 +20,7 @@ ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, eart
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Callable, Mapping
 
@@ -349,6 +349,9 @@ class Task:
         The results the task asks for, in the book's order.
     answers : AnswerTable, optional
         Where the printed answers are.
+    former_labels : mapping, optional
+        Labels a variant was shown under before (old label → variant id). :meth:`check_variant` still accepts
+        them, so an answer form written from an older key names its variant as it did.
     """
 
     id: str
@@ -358,6 +361,7 @@ class Task:
     solver: Callable[..., Solution]
     quantities: tuple[Quantity, ...]
     answers: AnswerTable | None = None
+    former_labels: Mapping[str, str] = field(default_factory=dict)
 
     @property
     def chapter(self) -> int:
@@ -371,6 +375,9 @@ class Task:
         if key in self.variants:
             return key
         for v, label in self.variant_labels.items():
+            if key.lower() == label.lower():
+                return v
+        for label, v in self.former_labels.items():
             if key.lower() == label.lower():
                 return v
         raise ValueError(f"task {self.id} has no variant {variant!r:.80}; choose one of: {', '.join(self.variants)}")

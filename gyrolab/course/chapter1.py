@@ -438,7 +438,8 @@ def _check_density_period() -> str:
     G = gravitational_constant()
     ours = low_orbit_period_from_density.evaluate(rho=earth.mean_density, gamma=G).to("min")
     printed = BOOK_low_orbit_period_from_density.evaluate(rho=earth.mean_density, gamma=G).to("min")
-    return f"Земля: √(3π/(γρ)) = {ours.magnitude:.1f} хв, надрукована формула дає {printed.magnitude:.1f} хв; відношення √π"
+    ours_uk, printed_uk = (f"{v:.1f}".replace(".", ",") for v in (ours.magnitude, printed.magnitude))
+    return f"Земля: √(3π/(γρ)) = {ours_uk}\u00a0хв, надрукована формула дає {printed_uk}\u00a0хв; відношення √π"
 
 
 @disk_cached
@@ -446,7 +447,8 @@ def _check_two_gammas() -> str:
     a, b = gravitational_constant("practicum_text"), gravitational_constant("practicum_appendix")
     rel = float(abs(b - a) / b)
     check(a != b and rel < 2e-4, f"the two printed γ should differ, by less than 0.02 %; got {a} and {b}")
-    return f"відносна різниця γ: {100 * rel:.3f} %, вплив на T_c: {50 * rel:.4f} %"
+    percent, effect = (f"{v:.{d}f}".replace(".", ",") for v, d in ((100 * rel, 3), (50 * rel, 4)))
+    return f"відносна різниця γ: {percent}\u00a0%, вплив на T_c: {effect}\u00a0%"
 
 
 @disk_cached

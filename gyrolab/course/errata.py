@@ -10,7 +10,7 @@ on disk (:mod:`gyrolab.core.cache`): recomputed whenever gyrolab's code or data 
 Examples
 --------
 >>> print(proof("T-1.3.4"))
-Земля: √(3π/(γρ)) = 84.3 хв, надрукована формула дає 149.5 хв; відношення √π
+Земля: √(3π/(γρ)) = 84,3 хв, надрукована формула дає 149,5 хв; відношення √π
 >>> proof("T-9.9")
 Traceback (most recent call last):
 ...

@@ -371,7 +371,7 @@ def textbook_comparison(task_id: str, variant) -> SimulationComparison:
     elif task_id == "4.1":
         m, l, g = _si(_given(sol, "m"), "kg"), _si(_given(sol, "l"), "m"), _si(_given(sol, "g_pl"), "m/s^2")
         r = gyropendulum_frequencies(J, J_e, m, l, g, spin)
-        lost = "π загублено при переведенні об/хв у рад/с, тобто в H (похибка у відповідях)"
+        lost = "π загублено під час переведення об/хв у рад/с, тобто в H (помилка у відповідях практикуму)"
         rows = tuple(
             ComparisonRow(k, label, "rad/s", r[k], _si(res[k], "rad/s"), _printed(task, variant, k), {"точний корінь лінійних рівнянь": r[f"{k}_exact"]},
                           f"надруковане в π разів {how}: {lost}")

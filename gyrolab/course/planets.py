@@ -220,7 +220,7 @@ def _check_sheet_moon_mass() -> str:
     printed = sheet.gravity
     check(abs(g_sheet / printed - 0.1) < 0.01, f"the sheet's Moon mass should give a tenth of its printed g, got {g_sheet:~P}")
     check(abs(g_pr / printed - 1) < 0.03, f"the practicum's Moon mass should give the printed g, got {g_pr:~P}")
-    return f"γM/R²: {g_sheet.magnitude:.3f} м/с² (аркуш), {g_pr.magnitude:.3f} м/с² (практикум), надруковано {printed.magnitude} м/с²"
+    return f"γM/R²: {g_sheet.magnitude:.3f} м/с² (конспект), {g_pr.magnitude:.3f} м/с² (практикум), надруковано {printed.magnitude} м/с²"
 
 
 @disk_cached
@@ -238,7 +238,7 @@ def _check_saturn_density() -> str:
     saturn = rel.pop("saturn")
     check(saturn > 0.2, f"Saturn's printed density should exceed M/V by over 20 %, got {saturn:+.1%}")
     check(all(abs(r) < 0.08 for r in rel.values()), f"the other planets' printed densities should be within 8 % of M/V: {rel}")
-    return f"надрукована/обчислена густина Сатурна: +{100 * saturn:.0f} %; решта: до {100 * max(map(abs, rel.values())):.0f} %"
+    return f"надрукована/обчислена густина Сатурна: +{100 * saturn:.0f}\u00a0%; решта: до {100 * max(map(abs, rel.values())):.0f}\u00a0%"
 
 
 #: The errata of the planet tables and the functions that prove them (each returns its evidence as one line).

@@ -295,7 +295,7 @@ def moment_law(K: sp.Matrix, omega: sp.Matrix, moment, t, *, axes=("X", "Y", "Z"
     """
     d = Derivation(title or f"Закон моментів в осях {frame} (3.10)")
     moment = sp.Matrix(moment)
-    d.step(f"проєкції моменту імпульсу на осі {frame}", sp.Eq(_symbol(rf"\mathbf{{K}}_{{{frame}}}"), dotted(K)))
+    d.step(f"проєкції кінетичного моменту на осі {frame}", sp.Eq(_symbol(rf"\mathbf{{K}}_{{{frame}}}"), dotted(K)))
     d.step(f"кутова швидкість осей {frame}", sp.Eq(_symbol(rf"\boldsymbol{{\omega}}^{{{frame}}}"), dotted(omega)))
     raw_local = K.diff(t)
     local = tidy(raw_local)

@@ -1,16 +1,23 @@
-"""Numbers as a Ukrainian reader writes them: the decimal comma, powers of ten as ·10ⁿ, a column's scale folded in.
+r"""Numbers as a Ukrainian reader writes them: the decimal comma, powers of ten as ·10ⁿ, a column's scale folded in.
 
 gyrolab computes and compares numbers in the programmer's notation (``7.935``, ``1.31e-4`` with the unit
 ``1e37 kg*m^2``); what a reader sees is written here.  The locale's symbols come from Babel (CLDR, locale
 ``uk``), not from a table of our own: the decimal comma and the minus sign.  The digits are kept exactly as
-formatted (the book's printed precision), never re-rounded.
+formatted (the book's printed precision), never re-rounded; folding a column's scale in only moves the comma.
 
-* :func:`reader_number` — ``"1.31e-4"`` → ``"1,31·10⁻⁴"``; with a column's scale, ``("7.935", 37)`` →
-  ``"7,935·10³⁷"``;
+* :func:`reader_number` — ``"1.31e-4"`` → ``"1,31·10⁻⁴"``; with a column's scale folded in, one number in the
+  standard form with the printed digits: ``("7.935", 37)`` → ``"7,935·10³⁷"``, ``("0.064", 37)`` → ``"6,4·10³⁵"``;
 * :func:`reader_quantity` — a number and its unit (``"7.935"``, ``"1e37 kg*m^2"``) → ``"7,935·10³⁷ кг·м²"``,
   the unit named as SI names it where the quantity's own unit is a named one (``Дж``, ``Н·м``, ``Гц``);
 * :func:`spreadsheet_number` — the same number as a Ukrainian-locale spreadsheet reads a number from a CSV cell:
-  ``"7,935E+37"`` (LibreOffice and Excel in uk-UA take the decimal comma and an E exponent; ``·10³⁷`` would be text).
+  ``"7,935E+37"`` (LibreOffice and Excel in uk-UA take the decimal comma and an E exponent; ``·10³⁷`` would be text);
+* :func:`significant` — a computed value with the views' four significant digits, in the programmer's notation
+  (``5.787e33``), for the functions above;
+* :func:`reader_latex`, :func:`reader_quantity_latex` — the same inside a formula (``$…$``): the decimal comma as
+  ``{,}`` (MathJax sets a bare comma as punctuation, with a space after it), powers of ten as ``\cdot 10^{n}``,
+  Ukrainian unit names in ``\text{…}``; :func:`latex_decimals` writes the decimal commas of a formula sympy typeset;
+* :func:`si_quantity` — a value in SI units as a worked substitution shows it: named derived units where they are
+  the convention (``Дж``, ``Н·м``, ``Н``, ``Гц``), base units otherwise.
 
 Examples
 --------
@@ -20,16 +27,22 @@ Examples
 ('2,110·10²⁹\xa0Дж', '833\xa0Гц')
 >>> spreadsheet_number("7.935", 37), spreadsheet_number("0.1215")
 ('7,935E+37', '0,1215')
+>>> from gyrolab.core.units import Q_
+>>> reader_latex(significant(5.7867e33)), reader_quantity_latex(Q_(2.0e-5, "kg*m/s^2"), "N")
+('5{,}787 \\cdot 10^{33}', '2{,}000 \\cdot 10^{-5}\\ \\text{Н}')
 """
 from __future__ import annotations
 
 import re
 
+import pint
 from babel.numbers import get_decimal_symbol, get_minus_sign_symbol
 
-from gyrolab.core.units import superscript, unit_text, ureg
+from gyrolab.core.formula import number_latex
+from gyrolab.core.units import superscript, unit_latex, unit_text, ureg
 
-__all__ = ["LOCALE", "reader_number", "reader_quantity", "spreadsheet_number", "split_scale", "reader_unit"]
+__all__ = ["LOCALE", "reader_number", "reader_quantity", "spreadsheet_number", "split_scale", "reader_unit", "significant",
+           "reader_latex", "reader_quantity_latex", "latex_decimals", "si_quantity", "reader_text"]
 
 #: The locale whose symbols every reader-facing number uses (Babel, CLDR).
 LOCALE = "uk"
@@ -37,21 +50,44 @@ _DECIMAL = get_decimal_symbol(LOCALE)
 _MINUS = get_minus_sign_symbol(LOCALE)
 _NUMBER = re.compile(r"(?P<sign>[-+]?)(?P<mantissa>\d+(?:\.\d*)?|\.\d+)(?:[eE](?P<power>[-+]?\d+))?")
 _SCALE = re.compile(r"1e(?P<power>[-+]?\d+)\s+(?P<unit>.+)")
+#: What :func:`gyrolab.core.formula.number_latex` writes: a mantissa and an optional ``\cdot 10^{n}``.
+_LATEX_NUMBER = re.compile(r"(?P<mantissa>-?\d+(?:\.\d+)?)(?: \\cdot 10\^\{(?P<power>-?\d+)\})?")
+#: A decimal point between digits, as sympy typesets a float.
+_LATEX_POINT = re.compile(r"(?<=\d)\.(?=\d)")
+#: The SI unit with a name of its own that a substitution shows, by dimension (energy and moment: see si_quantity).
+_NAMED_SI = ("N", "N/m", "W", "Pa")
 
 
-def _parts(text: str) -> tuple[str, str, int]:
+def _parts(text: str, scale: int = 0) -> tuple[str, str, int]:
+    """Sign, mantissa and power of ten of ``text`` times ``10**scale``.
+
+    A column's scale folded in gives one number in the standard form, its mantissa in [1, 10) with the same significant
+    digits (``"0.064"`` in a column of 10³⁷ is 6.4·10³⁵, not 0.064·10³⁷); without a scale the text's own notation is kept.
+    """
     found = _NUMBER.fullmatch(text.strip())
     if found is None:
         raise ValueError(f"not a number as gyrolab formats one: {text[:40]!r} (digits, a point, an optional e-exponent)")
-    return found["sign"], found["mantissa"], int(found["power"] or 0)
+    sign, mantissa, power = found["sign"], found["mantissa"], int(found["power"] or 0)
+    if not scale:
+        return sign, mantissa, power
+    whole, _, fraction = mantissa.partition(".")
+    digits = whole + fraction
+    significant = digits.lstrip("0")
+    if not significant:  # zero: no power of ten to show
+        return sign, mantissa, 0
+    power += scale + len(whole) - (len(digits) - len(significant)) - 1
+    return sign, significant[0] + ("." + significant[1:] if len(significant) > 1 else ""), power
 
 
 def reader_number(text: str, scale: int = 0) -> str:
     """``text`` (``"7.935"``, ``"1.31e-4"``) times ``10**scale`` as a Ukrainian reader writes it: the same digits,
-    the decimal comma, ``·10ⁿ`` for a power of ten (none when it is 10⁰)."""
-    sign, mantissa, power = _parts(text)
+    the decimal comma, ``·10ⁿ`` for a power of ten (none when it is 10⁰).
+
+    >>> reader_number("0.064", 37), reader_number("7.955e-4", 33), reader_number("2440", 3), reader_number("0.0", 5)
+    ('6,4·10³⁵', '7,955·10²⁹', '2,440·10⁶', '0,0')
+    """
+    sign, mantissa, power = _parts(text, scale)
     number = (_MINUS if sign == "-" else "") + mantissa.replace(".", _DECIMAL)
-    power += scale
     return f"{number}·10{superscript(str(power))}" if power else number
 
 
@@ -93,3 +129,89 @@ def reader_unit(unit: str, quantity_unit: str = "") -> str:
         if abs(factor - 1) < 1e-12 and ureg.Unit(unit).dimensionality == ureg.Unit(quantity_unit).dimensionality:
             shown = quantity_unit
     return unit_text(ureg.Unit(shown)) if shown else ""
+
+
+def significant(x: float, digits: int = 4) -> str:
+    """``x`` with ``digits`` significant digits, as every view rounds a computed value, in the programmer's notation
+    that :func:`reader_number` and :func:`reader_latex` read: ``"5.787e33"``, ``"84.45"``, ``"6378"``.
+
+    The digits are :func:`gyrolab.core.formula.number_latex`'s (whole numbers below 10⁵ without decimals, a power of
+    ten outside [0.01, 10⁵)), so a value reads the same in every view.
+
+    >>> significant(5.7867e33), significant(84.449), significant(6378.0), significant(0.05), significant(-2.5e-7)
+    ('5.787e33', '84.45', '6378', '0.05000', '-2.500e-7')
+    """
+    found = _LATEX_NUMBER.fullmatch(number_latex(float(x), digits))
+    if found is None:
+        raise ValueError(f"not a finite number: {x!r}")
+    return found["mantissa"] + (f"e{found['power']}" if found["power"] else "")
+
+
+def reader_latex(text: str, scale: int = 0) -> str:
+    r""":func:`reader_number` inside a formula: ``"1.31e-4"`` → ``1{,}31 \cdot 10^{-4}`` (TeX's own minus sign).
+
+    >>> reader_latex("1.31e-4"), reader_latex("7.935", 37), reader_latex("-0.5"), reader_latex("2618")
+    ('1{,}31 \\cdot 10^{-4}', '7{,}935 \\cdot 10^{37}', '-0{,}5', '2618')
+    """
+    sign, mantissa, power = _parts(text, scale)
+    number = ("-" if sign == "-" else "") + mantissa.replace(".", "{" + _DECIMAL + "}")
+    return rf"{number} \cdot 10^{{{power}}}" if power else number
+
+
+def latex_decimals(tex: str) -> str:
+    r"""The LaTeX of an expression (as sympy typesets it) with its decimal points as decimal commas, ``{,}``.
+
+    Only for what sympy typeset from an expression: a reference such as (2.19) is not a decimal.
+
+    >>> latex_decimals(r"0.5 J \omega^{2}")
+    '0{,}5 J \\omega^{2}'
+    """
+    return _LATEX_POINT.sub("{" + _DECIMAL + "}", tex)
+
+
+def reader_quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4) -> str:
+    r"""A quantity inside a formula, as a reader writes it: ``2{,}006\ \text{с}``, four significant digits.
+
+    >>> from gyrolab.core.units import Q_
+    >>> reader_quantity_latex(Q_(84.449, "min")), reader_quantity_latex(Q_(0.5714, ""))
+    ('84{,}45\\ \\text{хв}', '0{,}5714')
+    """
+    if unit is not None:
+        q = q.to(unit)
+    number = reader_latex(significant(float(q.magnitude), digits))
+    unit_tex = unit_latex(q.units)  # angles are dimensionless for pint but still have a unit to show
+    return number + (r"\ " + unit_tex if unit_tex else "")
+
+
+def si_quantity(q: pint.Quantity) -> pint.Quantity:
+    """``q`` in SI units as a worked substitution shows it: the named unit where SI has one by convention, else base
+    units.
+
+    A moment of force (given in newton-metres) stays in Н·м and an energy in Дж, though both are kg·m²·s⁻²; a force
+    is in Н, a stiffness in Н/м, a frequency given in hertz in Гц.  Everything else — a moment of inertia, an angular
+    momentum (kg·m²·s⁻¹, as the book writes it), a rate (rad/s) — in base units.
+
+    >>> from gyrolab.core.units import Q_
+    >>> [unit_text(si_quantity(Q_(v, u)).units) for v, u in ((2, "N*m"), (3, "J"), (1, "mN"), (5, "N*m*s"), (2, "t"), (1, "Hz"))]
+    ['Н·м', 'Дж', 'Н', 'кг·м²·с⁻¹', 'кг', 'Гц']
+    """
+    base = q.to_base_units()
+    names = q.units._units  # the unit's parts by name, prefixed or not: millinewton, kilojoule
+    named = lambda unit: any(name.endswith(unit) for name in names)  # noqa: E731
+    dimension = q.dimensionality
+    if dimension == ureg.joule.dimensionality:
+        wanted = "N*m" if named("newton") and not named("joule") else "J"
+    elif dimension == ureg.hertz.dimensionality and named("hertz"):
+        wanted = "Hz"
+    else:
+        wanted = next((unit for unit in _NAMED_SI if dimension == ureg.Unit(unit).dimensionality), None)
+    return base.to(wanted) if wanted else base
+
+
+def reader_text(x: float, format_spec: str) -> str:
+    """A computed number formatted by ``format_spec`` (``".4g"``, ``".2e"``, ``".3f"``), as a reader writes it.
+
+    >>> reader_text(1.51e-10, ".2e"), reader_text(833.333, ".6g"), reader_text(3.6987, ".3f"), reader_text(2618.0, ".4g")
+    ('1,51·10⁻¹⁰', '833,333', '3,699', '2618')
+    """
+    return reader_number(format(float(x), format_spec))

@@ -1,7 +1,10 @@
 """Book pages generated from data: the planet tables side by side, their self-consistency, the errata.
 
 Each report has an HTML representation for the book and a plain-text one that
-nbval compares.
+nbval compares.  Every number in either is written as a Ukrainian reader writes it
+(:mod:`gyrolab.present.numbers`): a number printed in the seeds' tables keeps its printed digits (and the
+thousands' spaces it was printed with), a computed one the decimal comma and ·10ⁿ, a printed column's
+scale folded into the number.
 
 Examples
 --------
@@ -13,14 +16,16 @@ True
 from __future__ import annotations
 
 import html
+import re
 
 import sympy as sp
 
 from gyrolab.core.check import compare_task
-from gyrolab.core.errata import answer_errata, text_errata
+from gyrolab.core.errata import Erratum, answer_errata, text_errata
 from gyrolab.core.invariants import InvariantError
+from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
-from gyrolab.core.units import unit_text
+from gyrolab.core.units import as_quantity, superscript, unit_text
 from gyrolab.course.chapter4.tasks import planet_periods
 from gyrolab.course.errata import PROOFS
 from gyrolab.course.formula_sheet import compare_all
@@ -28,10 +33,11 @@ from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.present.captions import caption, result_symbol
-from gyrolab.present.views import erratum_anchor, printed_unit_text
+from gyrolab.present.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
+from gyrolab.present.views import answer_text, column_unit, erratum_anchor, printed_unit_text
 
 __all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport",
-           "gravitational_constants", "source_differences"]
+           "gravitational_constants", "source_differences", "printed_cell", "hypothesis_text"]
 
 _FIELD_UK = {
     "radius": "радіус поверхні",
@@ -44,6 +50,33 @@ _FIELD_UK = {
     "orbital_period_days": "період обігу",
     "orbital_period": "період обігу",
 }
+
+
+#: An erratum's factor that is a number (``2``, ``100``, ``1e4``), not an expression of π.
+_FACTOR = re.compile(r"\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+#: The seeds' places of the gravitational constant, in words.
+_SOURCE_UK = {"practicum_text": "практикум, п. 1.3.4", "practicum_appendix": "додаток практикуму", "formula_sheet": "опорний конспект"}
+
+
+def printed_cell(text: str) -> str:
+    """A number printed in a seed's table as a reader writes it: as printed (``"71 492"``, ``"0,33"``) unless it was
+    kept in the programmer's notation, which becomes the decimal comma and ·10ⁿ (``"7,35e21"`` → ``"7,35·10²¹"``).
+
+    >>> printed_cell("71 492"), printed_cell("7,35e21"), printed_cell("3.699")
+    ('71 492', '7,35·10²¹', '3,699')
+    """
+    if "." not in text and "e" not in text.lower():
+        return text
+    return reader_number(PrintedNumber.parse(text).text)
+
+
+def _printed_quantity(text: str, unit: str) -> str:
+    """A printed number with its table's unit, the scale folded in: ``("0,0735", "1e24 kg")`` → ``7,35·10²² кг``."""
+    scale, base = split_scale(unit)
+    if not scale:
+        name = reader_unit(base)
+        return f"{printed_cell(text)}\u00a0{name}" if name else printed_cell(text)
+    return reader_quantity(PrintedNumber.parse(text).text, unit)
 
 
 def _text_table(rows) -> str:
@@ -83,9 +116,8 @@ class PlanetSourcesTable:
     def _cell(self, planet_id: str, field: str) -> tuple[str, bool]:
         p, q = get_planet(planet_id), get_planet(planet_id, "formula_sheet")
         if (planet_id, field) in self.differences:
-            sheet_unit = printed_unit_text(self._sheet.unit(field))
-            return f"П {p.printed[field]} / К {q.printed[field]} {sheet_unit}", True
-        return p.printed[field], False
+            return f"П {printed_cell(p.printed[field])} / К {_printed_quantity(q.printed[field], self._sheet.unit(field))}", True
+        return printed_cell(p.printed[field]), False
 
     def _rows(self, planets):
         rows, marks = [], set()
@@ -129,11 +161,11 @@ class PlanetConsistencyTable:
             self.rows.append(
                 [
                     p.name_uk,
-                    p.printed["gravity"],
-                    f"{surface_gravity_from_mass(p).magnitude:.3f}",
-                    p.printed["mean_density"],
-                    f"{density_from_mass(p).magnitude:.0f}",
-                    f"{ratio:.4f}",
+                    printed_cell(p.printed["gravity"]),
+                    reader_text(surface_gravity_from_mass(p).magnitude, ".3f"),
+                    printed_cell(p.printed["mean_density"]),
+                    reader_text(density_from_mass(p).magnitude, ".0f"),
+                    reader_text(ratio, ".4f"),
                 ]
             )
 
@@ -164,9 +196,10 @@ class ErrataReport:
             if c.status != "erratum":
                 raise InvariantError(f"erratum {e.id} does not reproduce: {c.erratum_problem or c.status}")
             task = get_task(e.task)
-            label, symbol = task.quantity(e.quantity).label_uk, result_symbol(task.solve(e.variant), e.quantity)
+            quantity = task.quantity(e.quantity)
+            label, symbol = quantity.label_uk, result_symbol(task.solve(e.variant), e.quantity)
             named = (caption(label, symbol), caption(label, symbol, html=True))  # plain text, HTML: never the internal name
-            self.answer_rows.append((e, c, task.variant_labels.get(e.variant, e.variant), named))
+            self.answer_rows.append((e, c, task.variant_labels.get(e.variant, e.variant), named, quantity.unit))
         self.text_rows = []
         for t in text_errata():
             if chapter is not None and t.chapter != chapter:
@@ -176,10 +209,11 @@ class ErrataReport:
             self.text_rows.append((t, PROOFS[t.id]()))
 
     def __repr__(self):
-        lines = ["Похибки у надрукованих відповідях:"]
-        for e, c, variant, (named, _) in self.answer_rows:
-            lines.append(f"  {e.id}: задача {e.task}, {variant}, {named}: книга {e.printed}, наше {c.ours_text} — {e.cause}")
-        lines.append("Похибки в тексті й даних:")
+        lines = ["Помилки в надрукованих відповідях:"]
+        for e, c, variant, (named, _), unit in self.answer_rows:
+            printed, ours = answer_text(c, unit, which="printed"), answer_text(c, unit)
+            lines.append(f"  {e.id}: задача {e.task}, {variant}, {named}: практикум {printed}, наше {ours} — {e.cause}")
+        lines.append("Помилки в тексті й даних:")
         for t, evidence in self.text_rows:
             lines.append(f"  {t.id} ({t.where}): {t.cause}")
         return "\n".join(lines)
@@ -220,17 +254,46 @@ class ErrataReport:
         return "\n".join(out)
 
 
+def hypothesis_text(e: Erratum) -> str:
+    """An erratum's hypothesis in words, its numbers and units as a reader writes them.
+
+    >>> from gyrolab.core.errata import Erratum
+    >>> [hypothesis_text(Erratum("A", "2.12", "1", "theta_m", "1.31", "1.31e-4", "", "", h)) for h in ("factor 1e4", "factor 0.5",
+    ...  "factor 1/pi", "override l=8 m", "round_twice")]
+    ['надруковане = наше × 10⁴', 'надруковане = наше × 0,5', 'надруковане = наше × 1/π', "розв'язок з l = 8\xa0м дає надруковане", 'подвійне округлення нашого значення дає надруковане']
+    """
+    kind, _, arg = e.hypothesis.partition(" ")
+    if kind == "factor" and _FACTOR.fullmatch(arg):  # a number; an expression of π («1/pi») keeps core's words
+        factor = PrintedNumber.parse(arg)
+        if factor.text.startswith("1e"):
+            return f"надруковане = наше × 10{superscript(factor.exponent)}"
+        return f"надруковане = наше × {reader_number(factor.text)}"
+    if kind == "override":
+        symbol, _, value = arg.partition("=")
+        q = as_quantity(value.strip(), name=symbol.strip())
+        return f"розв'язок з {symbol.strip()} = {reader_text(q.magnitude, 'g')}\u00a0{unit_text(q.units)} дає надруковане"
+    return e.hypothesis_uk
+
+
+def _as_printed(c, unit: str) -> str:
+    """The printed answer with its column's scale folded in, and — where the book printed a power of ten of its own in
+    a scaled column — as printed, which the erratum's cause may speak of («10⁻³ замість 10⁻⁷»)."""
+    text = answer_text(c, unit, which="printed")
+    if split_scale(c.unit)[0] and isinstance(c.printed, PrintedNumber) and c.printed.exponent:
+        text += f" (надруковано {reader_number(c.printed.text)} у стовпці «{printed_unit_text(c.unit)}»)"
+    return text
+
+
 def _answer_card(row) -> str:
-    e, c, variant, (_, named) = row
-    unit = html.escape(printed_unit_text(c.unit))
+    e, c, variant, (_, named), unit = row
     return _card(
         e.id,
         f"задача {html.escape(e.task)}, {html.escape(variant)}: {named}",
         [
-            ("книга", f"{html.escape(e.printed)} {unit}"),
-            ("наше", f"<b>{html.escape(c.ours_text)}</b> {unit}"),
+            ("практикум", html.escape(_as_printed(c, unit))),
+            ("наше", f"<b>{html.escape(answer_text(c, unit))}</b>"),
             ("причина", html.escape(e.cause)),
-            ("гіпотеза, перевірена обчисленням", html.escape(e.hypothesis_uk)),
+            ("гіпотеза, перевірена обчисленням", html.escape(hypothesis_text(e))),
         ],
         html.escape(e.evidence),
     )
@@ -241,18 +304,19 @@ def _answer_group_card(rows) -> str:
 
     Every erratum keeps its anchor (on its table row), so links from the comparison tables still land on it.
     """
-    e0, c0, _, (_, named) = rows[0]
-    unit = html.escape(printed_unit_text(c0.unit))
+    e0, c0, _, (_, named), quantity_unit = rows[0]
+    unit = html.escape(column_unit(c0, quantity_unit))
     body = "".join(
-        f"<tr id='{erratum_anchor(e.id)}'><td>{html.escape(variant)}</td><td>{html.escape(e.printed)}</td>"
-        f"<td><b>{html.escape(c.ours_text)}</b></td></tr>"
-        for e, c, variant, _ in rows
+        f"<tr id='{erratum_anchor(e.id)}'><td>{html.escape(variant)}</td>"
+        f"<td>{html.escape(answer_text(c, quantity_unit, unit=False, which='printed'))}</td>"
+        f"<td><b>{html.escape(answer_text(c, quantity_unit, unit=False))}</b></td></tr>"
+        for e, c, variant, _, _ in rows
     )
-    table = f"<table class='gl-table'><thead><tr><th>варіант</th><th>книга, {unit}</th><th>наше, {unit}</th></tr></thead><tbody>{body}</tbody></table>"
-    evidences = list(dict.fromkeys(e.evidence for e, _, _, _ in rows))
+    table = f"<table class='gl-table'><thead><tr><th>варіант</th><th>практикум, {unit}</th><th>наше, {unit}</th></tr></thead><tbody>{body}</tbody></table>"
+    evidences = list(dict.fromkeys(e.evidence for e, _, _, _, _ in rows))
     items = "".join(
         f"<dt>{html.escape(k)}</dt><dd>{v}</dd>"
-        for k, v in (("причина", html.escape(e0.cause)), ("гіпотеза, перевірена обчисленням", html.escape(e0.hypothesis_uk)))
+        for k, v in (("причина", html.escape(e0.cause)), ("гіпотеза, перевірена обчисленням", html.escape(hypothesis_text(e0))))
     )
     ids = f"{rows[0][0].id} … {rows[-1][0].id}"
     return (
@@ -292,7 +356,7 @@ class PlanetPeriodsTable:
     def _table(self):
 
         header = ["планета", *(f"{h}, {unit_text(u)}" for h, u in self.COLUMNS.values())]
-        rows = [[p.name_uk, *(f"{periods[k].to(u).magnitude:.4g}" for k, (_, u) in self.COLUMNS.items())] for p, periods in self.rows]
+        rows = [[p.name_uk, *(reader_text(periods[k].to(u).magnitude, ".4g") for k, (_, u) in self.COLUMNS.items())] for p, periods in self.rows]
         return header, rows
 
     def __repr__(self):
@@ -350,13 +414,30 @@ class FormulaSheetReport:
 
 
 def gravitational_constants() -> str:
-    """The gravitational constant γ as each place of the seeds prints it, one line each."""
-    return "\n".join(f"{source:20s} γ = {gravitational_constant(source):~P}" for source in ("practicum_text", "practicum_appendix", "formula_sheet"))
+    """The gravitational constant γ as each place of the seeds prints it, one line each.
+
+    >>> print(gravitational_constants().splitlines()[0])
+    практикум, п. 1.3.4  γ = 6,673·10⁻¹¹\xa0м³·кг⁻¹·с⁻²
+    """
+    width = max(map(len, _SOURCE_UK.values()))
+    lines = []
+    for source, words in _SOURCE_UK.items():
+        q = gravitational_constant(source)
+        lines.append(f"{words:{width}s}  γ = {reader_text(q.magnitude, 'g')}\u00a0{unit_text(q.units)}")
+    return "\n".join(lines)
 
 
 def source_differences() -> str:
-    """Every datum on which the two planet tables differ: both printed values and the relative difference."""
-    return "\n".join(
-        f"{d.planet:8s} {d.field:13s} практикум: {d.printed_practicum:>8s}   конспект: {d.printed_formula_sheet:>8s}   різниця {100 * d.relative:+.1f} %"
-        for d in compare_sources()
-    )
+    """Every datum on which the two planet tables differ: both printed values (each table's scale folded in) and the
+    relative difference.
+
+    >>> print(source_differences().splitlines()[0])  # doctest: +NORMALIZE_WHITESPACE
+    Місяць, маса   практикум: 7,35·10²²\xa0кг   конспект: 7,35·10²¹\xa0кг   різниця -90,0\xa0%
+    """
+    practicum, sheet = read_table("planets_practicum.csv"), read_table("planets_formula_sheet.csv")
+    rows = [(f"{get_planet(d.planet).name_uk}, {_FIELD_UK[d.field]}", _printed_quantity(d.printed_practicum, practicum.unit(d.field)),
+             _printed_quantity(d.printed_formula_sheet, sheet.unit(d.field)), reader_text(100 * d.relative, "+.1f").lstrip("+"))
+            for d in compare_sources()]
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    return "\n".join(f"{what:{widths[0]}s}  практикум: {a:>{widths[1]}s}   конспект: {b:>{widths[2]}s}   різниця {rel}\u00a0%"
+                     for what, a, b, rel in rows)

@@ -126,7 +126,7 @@ def schuler_period_vs_density() -> Figure:
     fig, ax = _figure(4.0)
     for formula, style, label in (
         (S.schuler_frequency_from_density, "-", "2π/ω, ω = 2√(πγρ/3)"),
-        (S.schuler_frequency_from_density_printed, "--", "як надруковано: ω = 2√(γρ/3) (похибка T-4.21)"),
+        (S.schuler_frequency_from_density_printed, "--", "як надруковано: ω = 2√(γρ/3) (помилка T-4.21)"),
     ):
         w = formula.evaluate(gamma=gamma, rho_pl=Q_(grid, "kg/m^3")).to("rad/s").magnitude
         ax.plot(grid, 2 * math.pi / w / 60, color="0.4", ls=style, lw=1.4, label=label)

@@ -1,17 +1,21 @@
 """The simulated motion beside the book's formulas and printed answers, as a table for the notebooks.
 
+Every number as a Ukrainian reader writes it (the decimal comma, ·10ⁿ: :mod:`gyrolab.present.numbers`), in the
+Markdown and the plain text alike; the digits are those the view has always shown (six significant, the relative
+difference with three).
+
 Examples
 --------
 >>> from gyrolab import get_task
 >>> view = SimulationComparisonView(get_task("2.13"), get_task("2.13").solve("1"))
 >>> print(view._repr_markdown_().splitlines()[0])
-**Задача 2.13, варіант 1: повні рівняння проти наближених формул**
+**Задача 2.13, варіант 1: повні рівняння і наближені формули**
 """
 from __future__ import annotations
 
 from gyrolab.core.task import Solution, Task
-from gyrolab.core.units import unit_text
 from gyrolab.course.experiments import textbook_comparison
+from gyrolab.present.numbers import reader_text, reader_unit
 
 __all__ = ["SimulationComparisonView"]
 
@@ -27,18 +31,20 @@ class SimulationComparisonView:
 
     def __repr__(self) -> str:
         c = self.comparison
-        lines = [f"Задача {c.task_id}, варіант {c.variant}: моделювання | формула | відносна різниця | у книзі"]
+        lines = [f"Задача {c.task_id}, варіант {c.variant}: моделювання | формула | відносна різниця | у практикумі"]
         for r in c.rows:
-            printed = "—" if r.printed is None else f"{r.printed:.4g}"
-            lines.append(f"  {r.quantity} [{unit_text(r.unit)}]: {r.simulated:.6g} | {r.formula:.6g} | {r.relative_error:.2e} | {printed}")
+            printed = "—" if r.printed is None else reader_text(r.printed, ".4g")
+            lines.append(f"  {r.quantity} [{reader_unit(r.unit)}]: {reader_text(r.simulated, '.6g')} | {reader_text(r.formula, '.6g')} | "
+                         f"{reader_text(r.relative_error, '.2e')} | {printed}")
         return "\n".join(lines)
 
     def _repr_markdown_(self) -> str:
         c = self.comparison
-        head = "| величина | моделювання | формула | відносна різниця | у книзі | інше | примітка |\n|---|---|---|---|---|---|---|\n"
+        head = "| величина | моделювання | формула | відносна різниця | у практикумі | інше | примітка |\n|---|---|---|---|---|---|---|\n"
         lines = []
         for r in c.rows:
-            printed = "—" if r.printed is None else f"{r.printed:.4g}"
-            other = "; ".join(f"{k}: {v:.6g}" for k, v in r.other.items()) or "—"
-            lines.append(f"| {r.label_uk}, {unit_text(r.unit)} | {r.simulated:.6g} | {r.formula:.6g} | {r.relative_error:.2e} | {printed} | {other} | {r.note_uk} |")
-        return f"**Задача {c.task_id}, варіант {c.variant}: повні рівняння проти наближених формул**\n\n" + head + "\n".join(lines)
+            printed = "—" if r.printed is None else reader_text(r.printed, ".4g")
+            other = "; ".join(f"{k}: {reader_text(v, '.6g')}" for k, v in r.other.items()) or "—"
+            lines.append(f"| {r.label_uk}, {reader_unit(r.unit)} | {reader_text(r.simulated, '.6g')} | {reader_text(r.formula, '.6g')} | "
+                         f"{reader_text(r.relative_error, '.2e')} | {printed} | {other} | {r.note_uk} |")
+        return f"**Задача {c.task_id}, варіант {c.variant}: повні рівняння і наближені формули**\n\n" + head + "\n".join(lines)

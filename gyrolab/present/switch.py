@@ -109,8 +109,8 @@ def switch_markdown(task_id: str, variants: Sequence[str], labels: Mapping[str, 
 def shown_markdown(label: str, bundle: dict) -> dict:
     """The static rendering of a picker outside the book build: the shown variant, named, with a note."""
     note = (
-        f"*Варіант: **{label}**. Інший варіант можна обрати в зібраній книзі (HTML) або "
-        "виконавши блокнот у JupyterLab.*"
+        f"*Варіант: **{label}**. Інший варіант можна обрати у вебверсії зошита або "
+        "запустивши клітинки блокнота в JupyterLab.*"
     )
     if "text/markdown" in bundle:
         return {"text/markdown": note + "\n\n" + bundle["text/markdown"]}

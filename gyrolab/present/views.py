@@ -5,6 +5,11 @@ Jupyter and the built book, and a plain-text one that nbval compares and the
 command line prints.  :func:`view` shows one of them (or a figure) for a variant of a
 task, and keeps what the book's own tasks show on disk.
 
+Every number is written as a Ukrainian reader writes it (:mod:`gyrolab.present.numbers`), in the rich
+representation and in the plain text alike (``solve`` prints the latter to a teacher): the decimal comma
+(``{,}`` inside a formula), powers of ten as ·10ⁿ, a printed column's scale folded into the number, and the
+quantity's own named unit (``Дж``, not the printed column's ``кг·м²·с⁻²``).
+
 Examples
 --------
 >>> from gyrolab import get_task
@@ -13,10 +18,10 @@ Examples
 Задача 1.3 — суцільна куля
 >>> table = ComparisonTable(get_task("1.3"))
 >>> print(repr(table))
-Задача 1.3: порівняння з відповідями книги
-варіант        величина  книга  наше   стан
-суцільна куля  K_C       2e-3   2e-3   збігається
-суцільна куля  T         7e-2   7e-2   збігається
+Задача 1.3: порівняння з відповідями практикуму
+варіант        величина  практикум         наше              стан
+суцільна куля  K_C       2·10⁻³ кг·м²·с⁻¹  2·10⁻³ кг·м²·с⁻¹  збігається
+суцільна куля  T         7·10⁻² Дж         7·10⁻² Дж         збігається
 """
 from __future__ import annotations
 
@@ -30,20 +35,24 @@ from matplotlib.figure import Figure
 
 from gyrolab.core.cache import disk_cached, is_simple_key
 from gyrolab.core.check import Comparison, compare_solution, compare_task, verify_task
-from gyrolab.core.task import Solution, Task
+from gyrolab.core.printed import PrintedNumber
+from gyrolab.core.task import Given, Solution, Step, Task
 from gyrolab.core.units import unit_latex, unit_text
 from gyrolab.course.registry import get_task, is_book_task
+from gyrolab.present.captions import html_text, result_symbol
 from gyrolab.present.figures import image_of_png, name_of, png_of, resolve
+from gyrolab.present.numbers import (latex_decimals, reader_number, reader_quantity, reader_quantity_latex, reader_text, reader_unit,
+                                     si_quantity, split_scale)
 
 __all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "View", "Rendering", "view", "bundle_of",
-           "printed_unit_text", "STATUS_UK", "erratum_anchor"]
+           "printed_unit_text", "STATUS_UK", "erratum_anchor", "given_latex", "step_latex", "formula_latex", "answer_text", "column_unit"]
 
 #: Ukrainian names of the checker's statuses.
 STATUS_UK = {
     "agrees": "збігається",
-    "erratum": "похибка книги",
+    "erratum": "помилка практикуму",
     "MISMATCH": "НЕ ЗБІГАЄТЬСЯ",
-    "STALE ERRATUM": "ЗАСТАРІЛА ПОХИБКА",
+    "STALE ERRATUM": "ЗАСТАРІЛИЙ ЗАПИС ПОМИЛКИ",
 }
 
 _SUP = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
@@ -61,6 +70,64 @@ def printed_unit_text(unit: str) -> str:
     if m:
         return f"10{m.group('exp').lstrip('+').translate(_SUP)} {unit_text(m.group('unit'))}"
     return unit_text(unit)
+
+
+def answer_text(c: Comparison, quantity_unit: str = "", *, unit: bool = True, which: str = "ours") -> str:
+    """Our answer (``which="ours"``) or the printed one (``"printed"``) of a comparison as a reader writes it: a number
+    with the column's scale folded in and, with ``unit``, the quantity's own unit (``4,932·10²³ Дж``); a word or a
+    change («Зменшиться у 2 рази») as it is.
+
+    >>> from gyrolab import get_task
+    >>> from gyrolab.core.check import compare_solution
+    >>> c = {c.quantity: c for c in compare_solution(get_task("1.1"), get_task("1.1").solve("mercury"))}["T"]
+    >>> answer_text(c, "J"), answer_text(c, "J", which="printed", unit=False)
+    ('4,932·10²³\xa0Дж', '9,865·10²³')
+    """
+    if which not in ("ours", "printed"):
+        raise ValueError(f"which must be 'ours' or 'printed', got {which!r}")
+    text = c.ours_text if which == "ours" else c.printed.text
+    if not isinstance(c.printed, PrintedNumber):
+        return text
+    if unit:
+        return reader_quantity(text, c.unit, quantity_unit)
+    return reader_number(text, split_scale(c.unit)[0])
+
+
+def column_unit(c: Comparison, quantity_unit: str = "") -> str:
+    """The unit of a column of printed answers with its scale folded into the numbers: ``Дж`` for ``1e29 kg*m^2/s^2``."""
+    return reader_unit(split_scale(c.unit)[1], quantity_unit) if isinstance(c.printed, PrintedNumber) else printed_unit_text(c.unit)
+
+
+def given_latex(g: Given) -> str:
+    r"""A given datum in LaTeX as a reader writes it: ``M = 3{,}300 \cdot 10^{23}\ \text{кг}``."""
+    return f"{sp.latex(sp.Symbol(g.symbol))} = {reader_quantity_latex(g.value, g.display_unit)}"
+
+
+def formula_latex(f) -> str:
+    """``symbol = expr`` of a formula in LaTeX, a decimal in it written with the decimal comma."""
+    return latex_decimals(f.latex())
+
+
+def step_latex(step: Step) -> str:
+    r"""A step of a worked solution in LaTeX: formula = substitution = result, every number as a reader writes it.
+
+    The substitution is in SI units, so that its arithmetic can be followed by hand, with the named units where
+    they are the convention (:func:`~gyrolab.present.numbers.si_quantity`: a moment in Н·м, an energy in Дж).
+
+    >>> from gyrolab import get_task
+    >>> print(step_latex(get_task("2.12").solve("1").steps[4]))  # doctest: +NORMALIZE_WHITESPACE
+    M_{e dt} = \Delta_{t} F l = \left(1{,}000 \cdot 10^{-3}\ \text{с}\right) \left(2{,}000 \cdot 10^{-5}\ \text{Н}\right)
+    \left(0{,}05000\ \text{м}\right) = 1{,}000 \cdot 10^{-9}\ \text{Н}\cdot\text{м}\cdot\text{с}
+    """
+    f = step.formula
+    if not f.parameters:  # a number: nothing to substitute
+        return formula_latex(f)
+    slots = {s: f"\\gyrolabslot{{{i}}}" for i, s in enumerate(f.parameters)}
+    substitution = latex_decimals(sp.latex(f.expr, symbol_names=slots))
+    for i, s in enumerate(f.parameters):
+        value = rf"\left({reader_quantity_latex(si_quantity(step.values[s.name]))}\right)"
+        substitution = substitution.replace(f"\\gyrolabslot{{{i}}}", value)
+    return f"{formula_latex(f)} = {substitution} = {reader_quantity_latex(step.result, step.display_unit)}"
 
 
 def erratum_anchor(erratum_id: str) -> str:
@@ -96,24 +163,24 @@ class SolutionView:
         s = self.solution
         lines = [f"**{self._title()}**", "", "*Дано:*", ""]
         for g in s.given:
-            lines.append(f"- {g.description_uk}: ${g.latex()}$")
-        lines += ["", "*Розв'язання:*", ""]
+            lines.append(f"- {g.description_uk}: ${given_latex(g)}$")
+        lines += ["", "*Розв’язання:*", ""]
         for step in s.steps:
             desc = step.formula.description_uk
             ref = f" ({step.formula.ref})" if step.formula.ref else ""
-            lines += [f"{desc}{ref}:", "", f"$$ {step.latex()} $$", ""]
+            lines += [f"{desc}{ref}:", "", f"$$ {step_latex(step)} $$", ""]
         if s.labels:
             lines += ["*Висновки:*", ""]
             lines += [f"- {self._label_caption(k)}: {v}" for k, v in s.labels.items()]
             lines.append("")
         if self.comparisons:
-            lines += ["*Порівняння з відповіддю книги:*", "", "| величина | наше | книга | стан |", "|---|---|---|---|"]
+            lines += ["*Порівняння з відповіддю практикуму:*", "", "| величина | наше | практикум | стан |", "|---|---|---|---|"]
             for q in self.task.quantities:
                 c = self.comparisons.get(q.name)
                 if c is None:
                     continue
-                unit = printed_unit_text(c.unit)
-                lines.append(f"| {q.label_uk} | {c.ours_text} {unit} | {c.printed.text} {unit} | {_status_md(c)} |")
+                ours, printed = answer_text(c, q.unit), answer_text(c, q.unit, which="printed")
+                lines.append(f"| {q.label_uk} | {ours} | {printed} | {_status_md(c)} |")
         return "\n".join(lines)
 
     def __repr__(self) -> str:
@@ -121,7 +188,7 @@ class SolutionView:
         lines = [self._title(), "Дано:"]
         for g in s.given:
             lines.append(f"  {plain_symbol(g.symbol)} = {_plain(g.value, g.display_unit)}  ({g.description_uk})")
-        lines.append("Розв'язання:")
+        lines.append("Розв’язання:")
         for step in s.steps:
             lines.append(f"  {step.formula.symbol} = {sp.sstr(step.formula.expr)} = {_plain(step.result, step.display_unit)}")
         for k, v in s.labels.items():
@@ -129,7 +196,7 @@ class SolutionView:
         for q in self.task.quantities:
             c = self.comparisons.get(q.name)
             if c is not None:
-                lines.append(f"  {q.name}: наше {c.ours_text}, книга {c.printed.text} [{printed_unit_text(c.unit)}] — {STATUS_UK[c.status]}")
+                lines.append(f"  {q.name}: наше {answer_text(c, q.unit)}, практикум {answer_text(c, q.unit, which='printed')} — {STATUS_UK[c.status]}")
         return "\n".join(lines)
 
 
@@ -149,9 +216,11 @@ def plain_symbol(name: str) -> str:
 
 
 def _plain(q, unit=None) -> str:
+    """A value in plain text with five significant digits, as a reader writes it: ``3,3·10²³ кг``."""
     if unit:
         q = q.to(unit)
-    return f"{float(q.magnitude):.5g} {unit_text(q.units)}".strip()
+    number, name = reader_text(q.magnitude, ".5g"), unit_text(q.units)
+    return f"{number}\u00a0{name}" if name else number
 
 
 def _status_md(c: Comparison) -> str:
@@ -177,30 +246,39 @@ class ComparisonTable:
         self.rows = verify_task(task) if strict else compare_task(task)
 
     def _columns(self):
-        return ["варіант", "величина", "книга", "наше", "стан"]
+        return ["варіант", "величина", "практикум", "наше", "стан"]
+
+    def _quantity_unit(self, name: str) -> str:
+        return next((q.unit for q in self.task.quantities if q.name == name), "")
 
     def _cells(self, c: Comparison):
-        return [_variant_label(self.task, c.variant), c.quantity, c.printed.text, c.ours_text, STATUS_UK[c.status]]
+        unit = self._quantity_unit(c.quantity)
+        return [_variant_label(self.task, c.variant), c.quantity, answer_text(c, unit, which="printed"), answer_text(c, unit),
+                STATUS_UK[c.status]]
 
     def __repr__(self) -> str:
         table = [self._columns()] + [self._cells(c) for c in self.rows]
         widths = [max(len(r[i]) for r in table) for i in range(len(table[0]))]
-        lines = [f"Задача {self.task.id}: порівняння з відповідями книги"]
+        lines = [f"Задача {self.task.id}: порівняння з відповідями практикуму"]
         for r in table:
             lines.append("  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip())
         return "\n".join(lines)
 
     def _repr_html_(self) -> str:
-        units = {c.quantity: printed_unit_text(c.unit) for c in self.rows}
+        units = {c.quantity: column_unit(c, self._quantity_unit(c.quantity)) for c in self.rows}
         names = {q.name: q.label_uk for q in self.task.quantities}
         variants = list(dict.fromkeys(c.variant for c in self.rows))
         quantities = list(dict.fromkeys(c.quantity for c in self.rows))
         by = {(c.variant, c.quantity): c for c in self.rows}
+        # the quantity by its words and its typeset symbol, never by its internal name (theta_m)
+        first = self.task.solve(self.task.variants[0])
+        symbols = {q: html_text(f"${result_symbol(first, q)}$") if result_symbol(first, q) else "" for q in quantities}
         head = "".join(
-            f'<th colspan="2">{html.escape(names[q])}<br><small>{html.escape(q)}, {html.escape(units[q])}</small></th>'
+            f'<th colspan="2">{html.escape(names[q])}<br><small>'
+            f'{", ".join(filter(None, (symbols[q], html.escape(units[q]))))}</small></th>'
             for q in quantities
         )
-        sub = "".join("<th>книга</th><th>наше</th>" for _ in quantities)
+        sub = "".join("<th>практикум</th><th>наше</th>" for _ in quantities)
         body = []
         for v in variants:
             cells = []
@@ -209,7 +287,8 @@ class ComparisonTable:
                 if c is None:
                     cells.append("<td></td><td></td>")
                     continue
-                ours = html.escape(c.ours_text)
+                unit = self._quantity_unit(q)
+                ours = html.escape(answer_text(c, unit, unit=False))
                 if c.status == "erratum":
                     ours = (
                         f'<a href="errata.html#{erratum_anchor(c.erratum.id)}" title="{html.escape(c.erratum.cause)}">'
@@ -218,12 +297,12 @@ class ComparisonTable:
                 elif c.status != "agrees":
                     ours = f"<b>{ours} ({STATUS_UK[c.status]})</b>"
                 cls = {"agrees": "gl-agree", "erratum": "gl-erratum"}.get(c.status, "gl-bad")
-                cells.append(f"<td>{html.escape(c.printed.text)}</td><td class='{cls}'>{ours}</td>")
+                cells.append(f"<td>{html.escape(answer_text(c, unit, unit=False, which='printed'))}</td><td class='{cls}'>{ours}</td>")
             body.append(f"<tr><th>{html.escape(_variant_label(self.task, v))}</th>{''.join(cells)}</tr>")
         n_err = sum(c.status == "erratum" for c in self.rows)
         caption = (
             f"Задача {self.task.id}: {len(self.rows)} надрукованих відповідей, "
-            f"{len(self.rows) - n_err} збігаються з нашими, {n_err} — похибки книги (†, посилання на сторінку похибок)"
+            f"{len(self.rows) - n_err} збігаються з нашими, {n_err} — помилки практикуму (†, посилання на сторінку помилок)"
         )
         return (
             f'<table class="gl-compare"><caption>{html.escape(caption)}</caption>'
@@ -249,7 +328,7 @@ class FormulaList:
         for f in self.formulas:
             unit = unit_latex(f.unit)
             cond = f" *Умова:* {f.condition_uk}." if f.condition_uk else ""
-            lines.append(f"- ({f.ref}) {f.description_uk}: $\\displaystyle {f.latex()}$" + (f", $[{unit}]$" if unit else "") + f".{cond}")
+            lines.append(f"- ({f.ref}) {f.description_uk}: $\\displaystyle {formula_latex(f)}$" + (f", $[{unit}]$" if unit else "") + f".{cond}")
         return "\n".join(lines)
 
     def __repr__(self) -> str:
@@ -274,7 +353,7 @@ class ResultsTable:
         value = solution.result(name)
         if isinstance(value, str):
             return value
-        return f"{float(value.to(self.columns[name]).magnitude):.{self.digits}g}"
+        return reader_text(value.to(self.columns[name]).magnitude, f".{self.digits}g")
 
     def _header(self) -> list[str]:
         labels = {q.name: q.label_uk for q in self.task.quantities}

@@ -33,7 +33,7 @@ Examples
 >>> check_answer("2.12", "1", "f", "833 Гц").ok
 True
 >>> print(check_answer("2.12", "1", "f", "0,833 кГц").message)
-Правильно (з точністю відповіді книги: до 1 Гц).
+Правильно (з точністю відповіді практикуму: до 1 Гц).
 >>> r = check_answer("2.12", "1", "f", "833 м")
 >>> r.status, r.ok
 ('wrong_unit', False)
@@ -196,7 +196,7 @@ def _precision_text(answer: Answer, reference: PrintedNumber, significant: int) 
         return f"з точністю до {_digits(significant, genitive=True)}"
     step = reference.ulp * unit_quantity(answer.unit)
     unit = unit_text(step.units)
-    return f"з точністю відповіді книги: до {_number_uk(float(step.magnitude))} {unit}".rstrip()
+    return f"з точністю відповіді практикуму: до {_number_uk(float(step.magnitude))} {unit}".rstrip()
 
 
 def _number_uk(x: float) -> str:
@@ -235,7 +235,7 @@ def _hint(ratio: float) -> str:
         return f" Схоже на помилку в порядку величини (множник 10^{round(log)}): перевірте переведення одиниць."
     for factor, what in ((2 * math.pi, "2π"), (2.0, "2")):
         if abs(ratio / factor - 1) < 0.01 or abs(ratio * factor - 1) < 0.01:
-            return f" Схоже, загублено або зайвий множник {what}."
+            return f" Схоже, загублено або додано зайвий множник {what}."
     return ""
 
 
@@ -281,7 +281,7 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
     if answer.erratum is not None and isinstance(answer.printed, PrintedNumber) and answer.printed.agrees(value):
         return CheckResult(
             False, "book_erratum",
-            "Так надруковано в книзі, але там похибка. Перерахуйте уважно.",  # the id and cause would give the value away
+            "Так надруковано в практикумі, але там помилка. Перерахуйте уважно.",  # the id and cause would give the value away
         )
     return CheckResult(False, "wrong", "Неправильно." + _hint(value / ours if ours else math.nan))
 
@@ -323,7 +323,7 @@ VERDICT_WORDS = {
     "imprecise": "неточно: округлено надто грубо",
     "wrong_unit": "неправильна одиниця",
     "no_unit": "без одиниці",
-    "book_erratum": "значення, надруковане з похибкою книги",
+    "book_erratum": "значення, надруковане в практикумі з помилкою",
     "wrong": "неправильно",
     "unreadable": "не вдалося прочитати",
 }

@@ -104,7 +104,7 @@ def build_parser() -> argparse.ArgumentParser:
         "reproducible with the seed) and write two folders into DIR: DIR/для_студентів, a sheet per student "
         "(HTML and Markdown, no answers) and all sheets in one printable sheets.html, to hand out; and "
         "DIR/для_викладача, the answer key (key.csv, key.html) and the variant table (variants.csv), to keep.",
-        epilog="GROUP is a CSV file with a header line naming a name column (name, ПІБ, ім'я, студент) "
+        epilog="GROUP is a CSV file with a header line naming a name column (name, ПІБ, ім’я, студент) "
         "and/or an ID column (id, номер, №), separated by commas, semicolons or tabs; one student per line. "
         "DIR may not be, hold or lie inside a folder of the project (book/, gyrolab/, tests/...). Everything is "
         "written aside and moved in at the end: on an error DIR stays as it was.",
@@ -193,7 +193,7 @@ def _solve(args, out) -> None:
 
 def _tasks_text(item) -> str:
     used = index.tasks_using(item)
-    return ", ".join(used) if used else "жодна (у покрокових розв'язках не застосовано)"
+    return ", ".join(used) if used else "жодна (у покрокових розв’язках не застосовано)"
 
 
 def _where(f) -> str:
@@ -211,14 +211,14 @@ def _formula_lines(f) -> list[str]:
         f"    одиниця: {unit_text(f.unit) or 'безрозмірна'}",
         f"    область: {index.domain_uk(f) or 'без обмежень'}",
         f"    умова: {plain_text(f.condition_uk) or 'не вказано'}",
-        f"    у книзі: {_where(f) or 'не наведено (допоміжна формула gyrolab)'}",
+        f"    у практикумі: {_where(f) or 'не наведено (допоміжна формула gyrolab)'}",
         f"    задачі: {_tasks_text(f)}",
     ]
 
 
 def _entry_lines(entry) -> list[str]:
     title = f"«{entry.key}»" if entry.key else f"({entry.number})"
-    lines = [f"{title} — {entry.description_uk}", f"  у книзі: {entry.where_uk}"]
+    lines = [f"{title} — {entry.description_uk}", f"  джерело: {entry.where_uk}"]
     for f in entry.formulas:
         lines += _formula_lines(f)
     if entry.implemented_by:
@@ -255,7 +255,7 @@ def _formula_list(out) -> None:
             f"реалізація: {', '.join(e.implemented_by)}" if e.implemented_by else "реалізації немає")
         again = f"; номер також у §{', §'.join(e.reused_in)}" if e.reused_in else ""
         print(f"({e.number}) §{e.section} — {e.description_uk}; {what}{again}; задачі: {', '.join(index.tasks_using(e)) or '—'}", file=out)
-    print(f"Аркуш формул: без номерів, за ключами ({len(sheet)})", file=out)
+    print(f"Опорний конспект: без номерів, за ключами ({len(sheet)})", file=out)
     for e in sheet:
         print(f"«{e.key}» — {e.description_uk}; реалізація: {', '.join(e.implemented_by)}", file=out)
     loose = index.unnumbered_formulas()

@@ -375,10 +375,10 @@ def _notebook(path: Path, source: str, record: dict, problems: _Problems) -> _Su
         problems.add(source, _metadata_reason(exc))
         return None
     if identity is None:
-        problems.add(source, "ноутбук без метаданих gyrolab (не персональний ноутбук цього практикуму) — не оцінено")
+        problems.add(source, "блокнот без метаданих gyrolab (не персональний блокнот цього практикуму) — не оцінено")
         return None
     if identity["assignment"] != record["id"]:
-        problems.add(source, f"ноутбук іншого завдання ({shown(identity['assignment'], 32)}, а оцінюємо {record['id']}) — не оцінено")
+        problems.add(source, f"блокнот іншого завдання ({shown(identity['assignment'], 32)}, а оцінюємо {record['id']}) — не оцінено")
         return None
     who = identity["student"]
     student = _record_student(record, who)
@@ -511,7 +511,7 @@ def _choose(subs: list[_Submission], key: _Key, record: dict, problems: _Problem
             why = f"відповідей стільки ж ({best.counted}), але його змінено пізніше"
         else:
             why = f"відповідей стільки ж ({best.counted}) і час зміни той самий; обрано перший за назвою"
-        problems.add(other.source, f"дублікат: ще один ноутбук розділу {best.chapter} того самого студента; оцінено "
+        problems.add(other.source, f"дублікат: ще один блокнот розділу {best.chapter} того самого студента; оцінено "
                                    f"«{best.source}» ({why}), цей — ні")
     return best
 
@@ -601,10 +601,10 @@ def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
         elif suffix == ".csv" and path.resolve() in {p.resolve() for p in extra}:
             continue  # an answer form the teacher named: read below
         elif suffix == ".csv":  # a form a student dropped among the notebooks could grade anyone: never read
-            problems.add(source, "форму відповідей (.csv) серед зданих ноутбуків не прочитано: форму викладача "
+            problems.add(source, "форму відповідей (.csv) серед зданих блокнотів не прочитано: форму викладача "
                                  "передайте окремо (--answers) — пропущено")
         else:
-            problems.add(source, "не ноутбук (.ipynb) — пропущено")
+            problems.add(source, "не блокнот (.ipynb) — пропущено")
     forms += [(p, shown(p, 200)) for p in extra]
     typed: dict[int, dict[tuple[str, str], tuple[str, str, str]]] = {}
     sources: dict[int, list[str]] = {}

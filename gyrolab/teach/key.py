@@ -185,12 +185,12 @@ def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[s
     yield (
         "<h1>Ключ відповідей (для викладача)</h1>\n"
         f"<p>Задачі: {html.escape(tasks)}; seed: {html.escape(str(assignment.seed))}; студентів: {len(assignment.students)}. "
-        "«Книга» — надрукована відповідь практикуму; † — похибка книги (ідентифікатор у переліку похибок), правильна — наша.</p>\n"
+        "«Практикум» — відповідь, надрукована в практикумі; † — помилка практикуму (ідентифікатор у переліку помилок), правильна відповідь — наша.</p>\n"
     )
     for j, task in enumerate(assignment.tasks):
         yield (
             f"<h2>Задача {html.escape(task.id)}. {html.escape(task.title_uk)}</h2>\n"
-            "<table><thead><tr><th>№</th><th>студент</th><th>варіант</th><th>величина</th><th>наше</th><th>книга</th></tr></thead><tbody>\n"
+            "<table><thead><tr><th>№</th><th>студент</th><th>варіант</th><th>величина</th><th>наше</th><th>практикум</th></tr></thead><tbody>\n"
         )
         blocks: dict[str, tuple[int, str, str, str]] = {}
         for i, student in enumerate(assignment.students):

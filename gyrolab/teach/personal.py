@@ -371,9 +371,9 @@ def _what_to_type(task: Task, variant: str) -> str:
     """What the self-check of a variant takes, in words (``""`` when it can judge nothing)."""
     answers = checkable_answers(task, variant)
     kinds = {a.kind for a in answers}
-    number = "число з одиницею, напр. «1,25 Гц»" if any(a.unit_text for a in answers if a.kind == "number") else "число, напр. «0,5»"
+    number = "число з одиницею, напр. «1,25\u00a0Гц»" if any(a.unit_text for a in answers if a.kind == "number") else "число, напр. «0,5»"
     words = [w for kind, w in (("number", number), ("expression", "вираз, напр. «sin(alpha)*cos(beta)»"),
-                               ("text", "слово, як у відповіді книги")) if kind in kinds]
+                               ("text", "слово, як у відповіді практикуму")) if kind in kinds]
     return " або ".join(words)
 
 
@@ -447,7 +447,7 @@ class PersonalNotebooks:
             source, data = given_cell(solution)
             cells.append(new_code(source, id=_cell_id(task.id, "given"), metadata={NOTEBOOK_KEY: {"role": "given", **meta, "given": data}}))
         cells.append(new_md(
-            f"**Ваш розв'язок** (задача {task.id}). Пишіть код і пояснення в клітинках нижче; додавайте нові клітинки, "
+            f"**Ваш розв’язок** (задача {task.id}). Пишіть код і пояснення в клітинках нижче; додавайте нові клітинки, "
             "скільки потрібно (кнопка «+» або клавіша B).",
             id=_cell_id(task.id, "work"), metadata={NOTEBOOK_KEY: {"role": "work", **meta}}))
         cells += [new_code("", id=_cell_id(task.id, f"mine{k}")) for k in (1, 2)]
@@ -455,7 +455,7 @@ class PersonalNotebooks:
         if typed:
             cells.append(new_md(
                 f"**Самоперевірка задачі {task.id}.** Виконайте клітинку нижче, оберіть величину, введіть відповідь "
-                f"({typed}) і натисніть «Перевірити». Введене зберігається в ноутбуці: не видаляйте цю клітинку.",
+                f"({typed}) і натисніть «Перевірити». Введене зберігається в блокноті: не видаляйте цю клітинку.",
                 id=_cell_id(task.id, "check-hint"), metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}}))
             source = (f"self_check({_python_string(task.id)}, variant={_python_string(variant)}, fixed=True, "
                       f"notebook={_python_string(notebook_name(task.chapter))})")
@@ -463,7 +463,7 @@ class PersonalNotebooks:
                                   metadata={NOTEBOOK_KEY: {"role": "check", **meta}, "deletable": False}))
         else:
             cells.append(new_md(
-                f"**Перевірка задачі {task.id}.** Самоперевірки для цієї задачі немає: її розв'язок (рівняння) перевіряє "
+                f"**Перевірка задачі {task.id}.** Самоперевірки для цієї задачі немає: її розв’язок (рівняння) перевіряє "
                 "викладач.", id=_cell_id(task.id, "check-hint"), metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}}))
         return cells
 
@@ -490,11 +490,11 @@ class PersonalNotebooks:
         if "given" in roles:
             steps.append("Числові дані вашого варіанта вже записано під умовою задачі як змінні з одиницями: з ними можна "
                          "одразу рахувати, а `.to(\"одиниця\")` переводить результат в іншу одиницю.")
-        steps.append("Розв'язуйте в порожніх клітинках під написом «Ваш розв'язок»; додавайте свої клітинки, скільки потрібно.")
+        steps.append("Розв’язуйте в порожніх клітинках під написом «Ваш розв’язок»; додавайте свої клітинки, скільки потрібно.")
         if checks:
-            steps.append("Перевірте відповіді в клітинці самоперевірки під розв'язком: введіть відповідь і натисніть "
-                         "«Перевірити». Ноутбук запам'ятовує введене, тож клітинку самоперевірки не видаляйте й не змінюйте.")
-        steps.append(f"Збережіть ноутбук (Ctrl+S) і здайте викладачеві файл `{name}` (не перейменовуйте його).")
+            steps.append("Перевірте відповіді в клітинці самоперевірки під розв’язком: введіть відповідь і натисніть "
+                         "«Перевірити». Блокнот запам’ятовує введене, тож клітинку самоперевірки не видаляйте й не змінюйте.")
+        steps.append(f"Збережіть блокнот (Ctrl+S) і здайте викладачеві файл `{name}` (не перейменовуйте його).")
         text = "\n\n".join([
             f"# Індивідуальне завдання. {self._title(chapter)}",
             f"**Студент:** {markdown_escape(s.label)}  \nПрактикум «{COURSE_UK}»  \n**Задачі:** {tasks}",

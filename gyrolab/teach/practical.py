@@ -78,7 +78,7 @@ class SubmissionError(ValueError):
 
 
 def _kind(value) -> str:
-    return {str: "текст", int: "число", float: "число", list: "список", dict: "об'єкт", bool: "логічне значення",
+    return {str: "текст", int: "число", float: "число", list: "список", dict: "об’єкт", bool: "логічне значення",
             type(None): "порожнє значення"}.get(type(value), type(value).__name__)
 
 
@@ -145,7 +145,7 @@ def check_assignment(record) -> dict:
         if not isinstance(s, dict) or s.get("number") != k:
             raise SubmissionError(f"студента №{k} у записі завдання пошкоджено (номери мають іти 1, 2, …)")
         _text(s.get("id"), f"ID студента №{k}")
-        _text(s.get("name"), f"ім'я студента №{k}")
+        _text(s.get("name"), f"ім’я студента №{k}")
         if set(_variants(s.get("variants"), f"варіанти студента №{k}")) != set(tasks):
             raise SubmissionError(f"варіанти студента №{k} не відповідають саме задачам {', '.join(tasks)}")
     if record.get("id") != assignment_id(record) or record.get("digest") != record_digest(record):
@@ -174,10 +174,10 @@ def read_notebook_json(path, *, what: str | None = "файл") -> dict:
     >>> import tempfile, os
     >>> with tempfile.NamedTemporaryFile("w", suffix=".ipynb", delete=False) as f:
     ...     _ = f.write('{"cells": [' + "1" * 5000 + ']}')
-    >>> read_notebook_json(f.name, what="ноутбук")
+    >>> read_notebook_json(f.name, what="блокнот")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.practical.SubmissionError: ноутбук: число з понад 4300 цифр — це не ноутбук
+    gyrolab.teach.practical.SubmissionError: блокнот: число з понад 4300 цифр — це не блокнот
     >>> os.unlink(f.name)
     """
     path = Path(path)
@@ -192,15 +192,15 @@ def read_notebook_json(path, *, what: str | None = "файл") -> dict:
     try:
         data = json.loads(raw.decode("utf-8-sig"))
     except UnicodeDecodeError:
-        raise SubmissionError(f"{it}не текст у кодуванні UTF-8 — це не ноутбук") from None
+        raise SubmissionError(f"{it}не текст у кодуванні UTF-8 — це не блокнот") from None
     except json.JSONDecodeError as exc:
-        raise SubmissionError(f"{it}не JSON (помилка в рядку {exc.lineno}) — це не ноутбук") from None
+        raise SubmissionError(f"{it}не JSON (помилка в рядку {exc.lineno}) — це не блокнот") from None
     except ValueError:  # json's own limit on the digits of an integer (sys.get_int_max_str_digits)
-        raise SubmissionError(f"{it}число з понад 4300 цифр — це не ноутбук") from None
+        raise SubmissionError(f"{it}число з понад 4300 цифр — це не блокнот") from None
     except RecursionError:
-        raise SubmissionError(f"{it}забагато вкладених структур — це не ноутбук") from None
+        raise SubmissionError(f"{it}забагато вкладених структур — це не блокнот") from None
     if not isinstance(data, dict):
-        raise SubmissionError(f"{it}не об'єкт JSON — це не ноутбук")
+        raise SubmissionError(f"{it}не об’єкт JSON — це не блокнот")
     return data
 
 
@@ -217,13 +217,13 @@ def notebook_identity(nb) -> dict | None:
     if own is None:
         return None
     if not isinstance(own, dict) or own.get("format") != FORMAT or own.get("kind") != "personal":
-        raise SubmissionError(f"вид або формат: це не метадані персонального ноутбука формату {FORMAT}")
+        raise SubmissionError(f"вид або формат: це не метадані персонального блокнота формату {FORMAT}")
     _text(own.get("assignment"), "ідентифікатор завдання", 32)
     student = own.get("student")
     if not isinstance(student, dict) or not isinstance(student.get("number"), int) or isinstance(student.get("number"), bool):
         raise SubmissionError("студент: немає номера студента у списку")
     _text(student.get("id"), "студент (ID)")
-    _text(student.get("name"), "студент (ім'я)")
+    _text(student.get("name"), "студент (ім’я)")
     if not isinstance(own.get("chapter"), int) or isinstance(own.get("chapter"), bool):
         raise SubmissionError("розділ: має бути номер розділу")
     _variants(own.get("tasks"), "задачі")
@@ -254,7 +254,7 @@ def answer_records(nb) -> tuple[list[dict], list[str]]:
     found, skipped = [], []
     cells = nb.get("cells") if isinstance(nb, dict) else None
     if not isinstance(cells, list):
-        return found, ["у ноутбуці немає комірок"]
+        return found, ["у блокноті немає клітинок"]
     for cell in cells:
         outputs = cell.get("outputs") if isinstance(cell, dict) else None
         if not isinstance(outputs, list):

@@ -27,7 +27,7 @@ Examples
 >>> box = self_check("2.12", variant="1", quantity="f")
 >>> box.text.value = "833 Гц"
 >>> box.result.ok, box.result.message
-(True, 'Правильно (з точністю відповіді книги: до 1 Гц).')
+(True, 'Правильно (з точністю відповіді практикуму: до 1 Гц).')
 >>> check_answer("2.1", "1", "dcm[1,2]", "-sin(β)").ok
 True
 
@@ -43,7 +43,7 @@ A personal notebook's self-check records what was typed (the variant is fixed: i
 Самоперевірка задачі 2.12 (варіант 3): перевірено 1 з 2 відповідей.
   частота нутації (f, Гц): неправильно
   амплітуда нутації (θₘ, ″): ще не перевірено
-Збережіть ноутбук, щоб відповіді залишилися в ньому.
+Збережіть блокнот, щоб відповіді залишилися в ньому.
 """
 from __future__ import annotations
 
@@ -213,7 +213,7 @@ class SelfCheck:
         elif a.kind == "expression":
             self.text.placeholder = "вираз, напр. sin(alpha)*cos(beta)"
         else:
-            self.text.placeholder = "слово, напр. як у відповіді книги"
+            self.text.placeholder = "слово, напр. як у відповіді практикуму"
 
     def _on_variant(self, change) -> None:
         self._fill_quantities(self.quantity_box.value)
@@ -304,7 +304,7 @@ class SelfCheck:
         for a in answers:
             entry = record["answers"].get(a.name)
             lines.append(f"  {a.caption}: {VERDICT_WORDS.get(entry['status'], entry['status']) if entry else 'ще не перевірено'}")
-        lines.append("Збережіть ноутбук, щоб відповіді залишилися в ньому.")
+        lines.append("Збережіть блокнот, щоб відповіді залишилися в ньому.")
         return "\n".join(lines)
 
     def _kept_key(self) -> tuple[str, str, str]:
@@ -316,8 +316,8 @@ class SelfCheck:
         path = _notebook_file(path)
         if path is None:
             saved, why = {}, None
-            self.note = (f"Файлу «{str(self.notebook)[:80]}» у робочій теці немає (ноутбук перейменовано чи перенесено?): "
-                         "збережені в ньому відповіді не відновлено; нові перевірки збережуться разом із цим ноутбуком.")
+            self.note = (f"Файлу «{str(self.notebook)[:80]}» у робочій теці немає (блокнот перейменовано чи перенесено?): "
+                         "збережені в ньому відповіді не відновлено; нові перевірки збережуться разом із цим блокнотом.")
         else:
             saved, why = _saved_answers(path, self.task.id, self.variant_box.value)
         if why is not None:
@@ -351,7 +351,7 @@ class SelfCheck:
         """The live widget for Jupyter, plus a static note for the built book (which has no kernel)."""
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
         bundle["text/markdown"] = (
-            f"*Самоперевірка відповіді до задачі {self.task.id}: виконайте ноутбук у JupyterLab, "
+            f"*Самоперевірка відповіді до задачі {self.task.id}: відкрийте цей блокнот у JupyterLab, запустіть усі клітинки, "
             "введіть число з одиницею або вираз і натисніть «Перевірити».*"
         )
         return bundle
@@ -393,14 +393,14 @@ def _saved_answers(path: Path, task_id: str, variant: str) -> tuple[dict[str, st
     except SubmissionError as exc:
         return {}, str(exc)
     if not isinstance(nb.get("cells"), list):
-        return {}, "у файлі немає комірок ноутбука"
+        return {}, "у файлі немає клітинок блокнота"
     records, skipped = answer_records(nb)
     saved: dict[str, str] = {}
     ours = [r for r in records if r["task"] == task_id and r["variant"] == variant]
     for r in ours:
         saved.update((name, entry["typed"]) for name, entry in r["answers"].items())
     if not ours and skipped:
-        return {}, f"запис відповідей у ноутбуці пошкоджено ({len(skipped)})"
+        return {}, f"запис відповідей у блокноті пошкоджено ({len(skipped)})"
     return saved, None
 
 

@@ -37,8 +37,8 @@ marked cell both ways with MyST's parser and requires the same HTML.
 the student's folder.  Those pages are in the built book, so the link goes there: to
 ``html.baseurl`` of ``_config.yml`` when the book has one (``…/book/errata.html``), else — this book
 configures no address, and a guessed one would be worse than none — to plain text naming the page
-by its title: «T-1.3.4 на сторінці «Похибки книги» зібраної книги».  An anchor of a cell the
-edition removed is treated the same way; links between shipped notebooks stay.  The built book
+by its title: «T-1.3.4 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита».  An
+anchor of a cell the edition removed is treated the same way; links between shipped notebooks stay.  The built book
 shows every solution, but it is what the students are given to read anyway; the reference names a
 page, it copies nothing from it.
 
@@ -243,7 +243,7 @@ def book_pages(book_dir=None) -> BookPages:
 
     >>> pages = book_pages()
     >>> sorted(pages.shipped)[:2], pages.title("errata.ipynb"), pages.base_url
-    (['chapter1.ipynb', 'chapter2.ipynb'], 'Похибки книги', None)
+    (['chapter1.ipynb', 'chapter2.ipynb'], 'Помилки практикуму й опорного конспекту', None)
     """
     folder = pathlib.Path(book_dir) if book_dir is not None else _PROJECT_BOOK
     config = folder.parent / "_config.yml"
@@ -263,17 +263,17 @@ def book_pages(book_dir=None) -> BookPages:
 def _link_to_book(m: re.Match, pages: BookPages, page: str, anchor: str, title: str = "") -> str:
     """A link to ``page`` of the built book, or the link's text naming that page when the book has no address.
 
-    «див. [похибку T-1.1.3](errata.ipynb)» → «див. похибку T-1.1.3 на сторінці «Похибки книги» зібраної
-    книги»; a text that already says it is a page keeps its own word: «див. [сторінку даних](…)» →
-    «див. сторінку даних «Додаток. Параметри планет» зібраної книги».
+    «див. [помилку T-1.1.3](errata.ipynb)» → «див. помилку T-1.1.3 на сторінці «Помилки практикуму й опорного
+    конспекту» вебверсії зошита»; a text that already says it is a page keeps its own word: «див. [сторінку
+    даних](…)» → «див. сторінку даних «Додаток. Параметри планет» вебверсії зошита».
     """
     url = pages.url(page, anchor) if page else None
     if url:
         return f"[{m['text']}]({url})"
     title = title or pages.title(page)
     if re.search(r"сторін", m["text"], re.I):
-        return f"{m['text']} «{title}» зібраної книги"
-    return f"{m['text']} на сторінці «{title}» зібраної книги"
+        return f"{m['text']} «{title}» вебверсії зошита"
+    return f"{m['text']} на сторінці «{title}» вебверсії зошита"
 
 
 def _rewrite_links(source: str, pages: BookPages, name: str | None, own_title: str, labels: set[str]) -> str:

@@ -357,7 +357,7 @@ def _check_tokens(tokens, vocabulary) -> None:
         if tok.type == tokenize.NAME:
             if tok.string not in vocabulary:
                 allowed = ", ".join(sorted(n.replace("lambda_", "lambda") for n in vocabulary if n not in _FUNCTIONS))
-                raise AnswerFormatError(f"невідоме ім'я «{shorten(tok.string.replace('lambda_', 'lambda'))}»; у цій задачі є: {allowed}")
+                raise AnswerFormatError(f"невідоме ім’я «{shorten(tok.string.replace('lambda_', 'lambda'))}»; у цій задачі є: {allowed}")
         elif tok.type == tokenize.NUMBER:
             if not LITERAL.fullmatch(tok.string):
                 raise AnswerFormatError(f"незрозуміле число «{shorten(tok.string)}»")
@@ -556,7 +556,7 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     >>> parse_student_expression("__import__('os')", [a, b])
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerFormatError: невідоме ім'я «__import__»; у цій задачі є: alpha, beta
+    gyrolab.teach.typed_numbers.AnswerFormatError: невідоме ім’я «__import__»; у цій задачі є: alpha, beta
     >>> parse_student_expression("sin(α)**100000", [a, b])
     Traceback (most recent call last):
     ...

@@ -111,6 +111,9 @@ def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 
     page.evaluate(
         """async () => {
             if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
+            // the hidden variants' figures load only when chosen (loading="lazy"): load them all, so that every
+            // one is checked as an image that is really there
+            document.querySelectorAll('img[loading="lazy"]').forEach(i => { i.loading = 'eager'; });
             await Promise.all([...document.images].map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
         }"""
     )

@@ -35,14 +35,16 @@ def book_url(pytestconfig):
 
 @pytest.fixture(scope="session")
 def browser_context(chromium):
-    context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA")
+    # reduced motion: the animations do not play by themselves while a page is measured and photographed
+    # (tests/browser/test_animation_player.py plays them)
+    context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce")
     yield context
     context.close()
 
 
 @pytest.fixture(scope="session")
 def phone_context(chromium):
-    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True)
+    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, reduced_motion="reduce")
     yield context
     context.close()
 
@@ -64,15 +66,14 @@ def test_page_renders_offline_in_ukrainian(browser_context, book_url, page_name)
         assert report.math > 0, "MathJax rendered no formula"
     if "chapter" in page_name:
         assert report.images > 0 and report.tables > 0
-        assert "Показати результат" in report.text  # the collapsed all-variant solutions, labelled in Ukrainian
-        # each picker shows its variant statically and says that choosing another needs a running kernel
-        assert "виконайте ноутбук у JupyterLab" in report.text
+        # each picker is a switch over its variants, labelled in Ukrainian (test_choosing_a_variant_… below)
+        assert "Варіант:" in report.text and "Інший варіант можна обрати" not in report.text
 
 
 def test_interface_strings_are_ukrainian(browser_context, book_url):
-    """The theme's visible strings: search, the page contents, the show/hide toggles."""
+    """The theme's visible strings: search, the page contents; the variant switches'."""
     report = inspect(browser_context, f"{book_url}/book/chapter1.html")
-    for word in ("Пошук", "Зміст", "Показати результат"):
+    for word in ("Пошук", "Зміст", "Варіант:"):
         assert word in report.page_text, word
     assert "Search" not in report.page_text and "Contents" not in report.page_text
 
@@ -142,7 +143,8 @@ FIGURES_JS = r"""() => {
   const out = [];
   for (const img of (document.querySelector('main') || document.body).querySelectorAll('img')) {
     const alt = (img.getAttribute('alt') || '').trim(), src = img.getAttribute('src') || '';
-    if (!alt || /[\/\\]|\.(png|jpe?g|svg|gif)\b|^[0-9a-f]{16,}/i.test(alt)) out.push('alt is a file name or empty: ' + src.slice(-40));
+    // a path or an image file's name (a unit like «об/хв» in a variant's label is words, not a path)
+    if (!alt || /(^|\s)(\.\.?\/|\/|_images\/)|\\|\.(png|jpe?g|svg|gif)\b|^[0-9a-f]{16,}/i.test(alt)) out.push('alt is a file name or empty: ' + src.slice(-40));
     const figure = img.closest('figure'), caption = figure && figure.querySelector('figcaption');
     if (!figure) out.push('not in a <figure>: ' + src.slice(-40));
     else if (!caption || !/^Рис\. \d+\.\d+\. /.test(caption.textContent.trim())) out.push('no «Рис. N.k.» caption: ' + src.slice(-40));
@@ -174,6 +176,7 @@ def test_every_figure_has_a_caption_and_an_alt_text(browser_context, book_url, p
 @pytest.mark.parametrize("html, expected", [
     ('<main><img src="a.png"></main>', "alt is a file name or empty"),
     ('<main><img src="a.png" alt="../_images/2ac204.png"></main>', "alt is a file name or empty"),
+    ('<main><img src="a.png" alt="_images/2ac204"></main>', "alt is a file name or empty"),
     ('<main><img src="a.png" alt="Графік періоду від густини планет."></main>', "not in a <figure>"),
     ('<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. Період</figcaption></figure></main>',
      "no «Рис. N.k.» caption"),

@@ -170,8 +170,8 @@ _DCM_CHECKS = (Quantity("methods_agree", "два способи збігають
 TASKS = (
     _kinematics_task("2.1", "Матриця напрямних косинусів двома способами", _solve_dcm, _DCM_CHECKS),
     _kinematics_task("2.2", "Проєкції кутової швидкості", _solve_angular_velocity, ()),
-    _kinematics_task("2.3", "Орієнтація рухомого об'єкта", _solve_dcm, _DCM_CHECKS),
-    _kinematics_task("2.4", "Кутова швидкість рухомого об'єкта", _solve_angular_velocity, ()),
+    _kinematics_task("2.3", "Орієнтація рухомого об’єкта", _solve_dcm, _DCM_CHECKS),
+    _kinematics_task("2.4", "Кутова швидкість рухомого об’єкта", _solve_angular_velocity, ()),
     _gimbal_task("2.5", "Гіроскоп у кардановому підвісі: матриця ротор–основа", _solve_gimbal_dcm, _DCM_CHECKS),
     _gimbal_task("2.6", "Гіроскоп у кардановому підвісі: кутові швидкості рамок і ротора", _solve_gimbal_rates, ()),
 )

@@ -31,23 +31,25 @@ __all__ = ["TASKS", "PROOFS"]
 PROOFS: dict = {}
 
 
-def _task(task_id, title_uk, variants, labels, solver) -> Task:
+def _task(task_id, title_uk, variants, labels, solver, former_labels=None) -> Task:
     # symbolic results only: Solution.symbolic holds K, Q, T (and Π), or the equations; labels["agree"] our cross-check
-    return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=())
+    return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=(),
+                former_labels=former_labels or {})
 
 
 def _tasks() -> tuple[Task, ...]:
     labels = sequence_labels(SEQUENCES_TABLE_2_2)  # tasks 3.1, 3.2 and 3.4 take the sequences of task 2.1
     twelve = tuple(labels)
-    single = {"1": "карданів підвіс задачі 2.5"}
+    single = {"1": "кардановий підвіс задачі 2.5"}
+    single_former = {"карданів підвіс задачі 2.5": "1"}  # the label before the review of the terms; old answer forms say it
     pendulum = {v: f"{name} (послідовність {labels[str(seq)].split(': ')[1]}), вертикаль ξ" for v, (seq, _, name) in GYROPENDULUM_VARIANTS.items()}
     return (
         _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", twelve, labels, symbolic_solver("3.1", partial(solve_bodies, "3.1"))),
         _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", twelve, labels, symbolic_solver("3.2", partial(solve_bodies, "3.2"))),
-        _task("3.3", "Гіроскоп у кардановому підвісі: кінетичні моменти і T", ("1",), single, symbolic_solver("3.3", partial(solve_bodies, "3.3"))),
+        _task("3.3", "Гіроскоп у кардановому підвісі: кінетичні моменти і T", ("1",), single, symbolic_solver("3.3", partial(solve_bodies, "3.3")), single_former),
         _task("3.4", "Рівняння зрівноваженого симетричного гіроскопа чотирма способами", twelve, labels, symbolic_solver("3.4", partial(solve_equations, "3.4"))),
         _task("3.5", "Рівняння гіромаятника: Жильбер і закон моментів", tuple(GYROPENDULUM_VARIANTS), pendulum, symbolic_solver("3.5", partial(solve_equations, "3.5"))),
-        _task("3.6", "Рівняння гіроскопа в кардановому підвісі трьома способами", ("1",), single, symbolic_solver("3.6", partial(solve_equations, "3.6"))),
+        _task("3.6", "Рівняння гіроскопа в кардановому підвісі трьома способами", ("1",), single, symbolic_solver("3.6", partial(solve_equations, "3.6")), single_former),
     )
 
 

@@ -162,7 +162,7 @@ def derive_gimbal_impacts():
         motions[axis] = (a_t, b_t)
         where = "зовнішньої" if axis == "outer" else "внутрішньої"
         d.step(
-            f"удар навколо {where} осі: $\\dot\\alpha(0) = {sp.latex(p0)}$, $\\dot\\beta(0) = {sp.latex(q0)}$; розв'язок (підстановка в рівняння дає нуль)",
+            f"удар навколо {where} осі: $\\dot\\alpha(0) = {sp.latex(p0)}$, $\\dot\\beta(0) = {sp.latex(q0)}$; розв’язок (підстановка в рівняння дає нуль)",
             sp.Eq(sp.Tuple(sp.Symbol("alpha"), sp.Symbol("beta")), sp.Tuple(a_t, b_t)),
         )
     mean = {axis: tuple(sp.cancel(sp.integrate(q, (t, 0, 2 * sp.pi / lam)) * lam / (2 * sp.pi)) for q in m) for axis, m in motions.items()}

@@ -71,7 +71,7 @@ gimbal_J1 = Formula("J_1", J_2X + J_1Z, "kg*m^2", "4.4", r"стала части
                     section="4.1.1")
 gimbal_J2 = Formula(
     "J_2", J_1X + J_e - J_1Z, "kg*m^2", "4.4",
-    r"частина, що множиться на $\cos^2\beta$ (з кінетичної енергії; надруковано інакше — див. похибку T-4.4-J2)",
+    r"частина, що множиться на $\cos^2\beta$ (з кінетичної енергії; надруковано інакше — див. помилку T-4.4-J2)",
     (*_nonnegative("J_1X", "J_1Z"), *_positive("J_e")), section="4.1.1", note="виправлено",
 )
 gimbal_J2_printed = Formula("J_2", J_1X + J_1Y - J_e, "kg*m^2", "4.4", "як надруковано в (4.4)", (*_nonnegative("J_1X", "J_1Y"), *_positive("J_e")),
@@ -92,7 +92,7 @@ two_degree_frequency = Formula(
 )
 rate_gyro_frequency = Formula(
     "omega_0", sp.sqrt(c / J_1), "rad/s", "4.6", "частота власних коливань гіротахометра", (("J_1", "positive"), ("c", "positive")),
-    "пружна в'язь лінійна, демпфірування не враховано", section="4.1.1",
+    "пружна в’язь лінійна, демпфірування не враховано", section="4.1.1",
 )
 two_degree_compass_frequency = Formula(
     "omega_0", sp.sqrt(H * omega_pl * sp.cos(varphi) / J_1), "rad/s", "4.7", "частота власних коливань двоступеневого гірокомпаса",
@@ -132,7 +132,7 @@ elastic_drift_overload = Formula(
 )
 rate_gyro_vibration_error = Formula(
     "Delta_u", H * u_m**2 / (4 * c), "rad/s", "4.13",
-    r"похибка гіротахометра від кутової вібрації основи ($u_m$ — амплітуда навколо осі під 45°; надруковано з $2c$ — див. похибку T-4.13)",
+    r"похибка гіротахометра від кутової вібрації основи ($u_m$ — амплітуда навколо осі під 45°; надруковано з $2c$ — див. помилку T-4.13)",
     (("c", "positive"), *_H_POSITIVE), "вісь вібрації під 45° до головної осі, частота вібрації мала порівняно з власною", section="4.1.2", note="виправлено",
 )
 rate_gyro_vibration_error_printed = Formula("Delta_u", H * u_m**2 / (2 * c), "rad/s", "4.13", "як надруковано в (4.13)", _positive("c", "H"),
@@ -170,7 +170,7 @@ schuler_frequency = Formula("omega_Sh", sp.sqrt(g_pl / R_pl), "rad/s", "4.21", "
                             section="4.1.2")
 schuler_frequency_from_density = Formula(
     "omega_Sh", 2 * sp.sqrt(sp.pi * gamma * rho_pl / 3), "rad/s", "4.21",
-    r"через густину: $g/R = \tfrac43\pi\gamma\rho$ (надруковано без $\pi$ — див. похибку T-4.21)", (("rho_pl", "positive"), ("gamma", "positive")),
+    r"через густину: $g/R = \tfrac43\pi\gamma\rho$ (надруковано без $\pi$ — див. помилку T-4.21)", (("rho_pl", "positive"), ("gamma", "positive")),
     "куляста планета, сила тяжіння без відцентрової складової", section="4.1.2", note="виправлено",
 )
 schuler_frequency_from_density_printed = Formula("omega_Sh", 2 * sp.sqrt(gamma * rho_pl / 3), "rad/s", "4.21", "як надруковано в (4.21)",
