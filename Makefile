@@ -21,8 +21,10 @@ $(STAMP): requirements.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	@touch $(STAMP)
 
+# -n auto: one worker per core (pytest-xdist); --dist loadfile keeps a notebook's cells, which share one kernel, and
+# every test file together on one worker
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n auto --dist loadfile
 
 book: $(STAMP)
 	rm -rf _build

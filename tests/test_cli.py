@@ -52,7 +52,7 @@ def test_list_names_every_task_and_variant(capsys):
     assert code == 0 and err == ""
     for task in all_tasks():
         assert f"\n{task.id:<5} {task.title_uk}" in "\n" + out
-    assert "mercury (Меркурій)" in out and "9 variants" in out and "1 variant)" in out
+    assert "mercury (Меркурій)" in out and "9 варіантів" in out and "1 варіант)" in out
 
 
 def test_solve_prints_the_worked_solution(capsys):
@@ -60,7 +60,7 @@ def test_solve_prints_the_worked_solution(capsys):
     assert code == 0 and err == ""
     assert out.startswith("Задача 2.12 — варіант 3\nДано:")
     assert "f: наше 417\u00a0Гц, практикум 417\u00a0Гц — збігається" in out  # numbers as a Ukrainian reader writes them
-    assert "theta_m: наше 4,73·10⁻²\u00a0″, практикум 4,73\u00a0″ — помилка практикуму" in out
+    assert "θₘ: наше 4,73·10⁻²\u00a0″, практикум 4,73\u00a0″ — помилка практикуму" in out  # the symbol, not theta_m
     assert "  l = 0,04\u00a0м  (плече сили від точки підвісу)" in out
 
 

@@ -73,10 +73,10 @@ def toy(tmp_path):
 def test_the_toy_task_is_listed_and_solved_by_the_cli(toy, capsys):
     assert get_task("5.1") is toy[0] and all_tasks()[-1] is toy[0]
     assert main(["list"]) == 0
-    assert "5.1   Кінетична енергія маховика (3 variants)" in capsys.readouterr().out
+    assert "5.1   Кінетична енергія маховика (3 варіанти)" in capsys.readouterr().out
     assert main(["solve", "5.1", "--variant", "2"]) == 0
     out = capsys.readouterr().out
-    assert out.startswith("Задача 5.1 — варіант 2") and "T = J*omega**2/2 = 14804\u00a0Дж" in out
+    assert out.startswith("Задача 5.1 — варіант 2") and "T = J*omega**2/2 = 14\u00a0804\u00a0Дж" in out
     assert "T: наше 1,48·10⁴\u00a0Дж, практикум 1,48·10⁴\u00a0Дж — збігається" in out  # printed 14.8 in a column of kJ
 
 

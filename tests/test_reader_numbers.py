@@ -25,7 +25,7 @@ from gyrolab.course.errata import PROOFS
 from gyrolab.course.formulas import course_formulas
 from gyrolab.mechanics.rotations import EULER, KRYLOV
 from gyrolab.course.chapter2 import rotations
-from gyrolab.present import numbers
+from gyrolab.core import numbers
 from gyrolab.present.equations_views import BodyQuantitiesView, EquationsView
 from gyrolab.present.kinematics_views import (AngularVelocityView, DcmView, GimbalRatesView, MatrixComparison, PointKinematicsTable,
                                               PointKinematicsView)
@@ -103,10 +103,7 @@ def solutions():
 
 #: Reader-facing text written by a layer below present, with a decimal point or e-notation still in it, by where it is
 #: written: (task, the solution's label) → the module that writes it.  Fix it there; then remove it here.
-ELSEWHERE = {
-    ("2.15", "observed"): "gyrolab/course/chapter2 (the observed period, «18.613 років»)",
-    ("4.1", "exact"): "gyrolab/course/chapter4 (the exact roots, «0.0624267 с⁻¹», «2.4e-05»)",
-}
+ELSEWHERE: dict = {}  # the labels the course writes use gyrolab.core.numbers too (2.15's period, 4.1's exact roots)
 
 
 def _without_labels(shown: str, solution, known: set) -> str:

@@ -1,6 +1,8 @@
 """The spine of the workbook: what every task, answer and erratum is made of — no physics, no practicum.
 
-* :mod:`.units` — the one pint registry and the Ukrainian spelling of units;
+* :mod:`.units` — the one pint registry and the Ukrainian spelling of units; :mod:`.numbers` — numbers as a
+  Ukrainian reader writes them (decimal comma and minus sign from Babel, ·10ⁿ, thousands grouped, a column's scale
+  folded in), and as a Ukrainian-locale spreadsheet reads them — for every layer that writes reader text;
 * :mod:`.printed` — numbers as the book prints them, with their printed precision;
 * :mod:`.tables` — the book's tables (``gyrolab/data/*.csv``, units in the headers);
 * :mod:`.formula` — :class:`~.formula.Formula`: a relation typeset, substituted and evaluated on quantities;
@@ -9,5 +11,5 @@
 * :mod:`.check` — every printed answer against ours; :mod:`.errata` — errata as data;
 * :mod:`.cache` — the derivation cache on disk; :mod:`.invariants` — what gyrolab raises when its own invariant fails.
 
-May import: nothing else of gyrolab (numpy, sympy, pint only).
+May import: nothing else of gyrolab (numpy, sympy, pint, Babel only).
 """

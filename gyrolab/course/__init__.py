@@ -5,6 +5,8 @@
   formulas, its derivations and the proofs of its text errata (``PROOFS``);
 * :mod:`.formula_sheet` — the lecture formula sheet transcribed and compared with our derivations;
 * :mod:`.experiments` — the full motion simulated beside the approximate formulas of chapters 2 and 4;
+* :mod:`.confirmations` — each qualitative answer (tasks 2.14–2.16, 4.3–4.20) set beside the full model's
+  motion, or why no model of gyrolab applies;
 * :mod:`.registry` — every task in the book's order (an explicit list, never an import side effect);
 * :mod:`.errata` — every text erratum's proof (an explicit list).
 

@@ -27,6 +27,7 @@ from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, as_quantity
+from gyrolab.core.numbers import reader_text
 from gyrolab.course.planets import PLANET_IDS, get_planet, gravitational_constant
 from gyrolab.mechanics.points import PointMasses, angular_momentum_about_pole, kinetic_energy, momentum
 
@@ -411,7 +412,7 @@ def _check_double_kinetic_energy() -> str:
     s = float(v_o @ Q + w @ K)
     check(np.isclose(2 * direct, s) and not np.isclose(2 * direct, s / 2), "Σ m v² should equal v_O·Q + ω·K_O, not half of it")
     check(np.isclose(direct, kinetic_energy(v_o, Q, w, K)), "(1.10) should give ½ Σ m v²")
-    return f"Σ m v² = {2 * direct:.6f}, v_O·Q + ω·K_O = {s:.6f}, половина суми = {s / 2:.6f}"
+    return f"Σ m v² = {reader_text(2 * direct, '.6f')}, v_O·Q + ω·K_O = {reader_text(s, '.6f')}, половина суми = {reader_text(s / 2, '.6f')}"
 
 
 @disk_cached
@@ -422,7 +423,7 @@ def _check_homogeneous_ball_gyration() -> str:
     mass = rho_ * sp.integrate(r**2, (r, 0, R_)) * sp.integrate(sp.sin(th), (th, 0, sp.pi)) * 2 * sp.pi
     k_axis = sp.sqrt(sp.simplify(J_axis / (mass * R_**2)))
     check(k_axis == sp.sqrt(sp.Rational(2, 5)) and k_axis != RADIUS_OF_GYRATION_FRACTION, f"a homogeneous ball's r_in/R should be √(2/5), not 4/7; got {k_axis}")
-    return f"r_in/R = {k_axis} ≈ {float(k_axis):.4f}; 4/7 ≈ {4 / 7:.4f}"
+    return f"r_in/R = {k_axis} ≈ {reader_text(float(k_axis), '.4f')}; 4/7 ≈ {reader_text(4 / 7, '.4f')}"
 
 
 @disk_cached
@@ -438,7 +439,7 @@ def _check_density_period() -> str:
     G = gravitational_constant()
     ours = low_orbit_period_from_density.evaluate(rho=earth.mean_density, gamma=G).to("min")
     printed = BOOK_low_orbit_period_from_density.evaluate(rho=earth.mean_density, gamma=G).to("min")
-    ours_uk, printed_uk = (f"{v:.1f}".replace(".", ",") for v in (ours.magnitude, printed.magnitude))
+    ours_uk, printed_uk = (reader_text(v, ".1f") for v in (ours.magnitude, printed.magnitude))
     return f"Земля: √(3π/(γρ)) = {ours_uk}\u00a0хв, надрукована формула дає {printed_uk}\u00a0хв; відношення √π"
 
 
@@ -447,7 +448,7 @@ def _check_two_gammas() -> str:
     a, b = gravitational_constant("practicum_text"), gravitational_constant("practicum_appendix")
     rel = float(abs(b - a) / b)
     check(a != b and rel < 2e-4, f"the two printed γ should differ, by less than 0.02 %; got {a} and {b}")
-    percent, effect = (f"{v:.{d}f}".replace(".", ",") for v, d in ((100 * rel, 3), (50 * rel, 4)))
+    percent, effect = (reader_text(v, f".{d}f") for v, d in ((100 * rel, 3), (50 * rel, 4)))
     return f"відносна різниця γ: {percent}\u00a0%, вплив на T_c: {effect}\u00a0%"
 
 

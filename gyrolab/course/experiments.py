@@ -23,6 +23,7 @@ import numpy as np
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.units import Q_
+from gyrolab.core.numbers import reader_text
 from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate, step_nutation_amplitude
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies
@@ -356,7 +357,7 @@ def textbook_comparison(task_id: str, variant) -> SimulationComparison:
                           {"імпульс тривалістю Δt": pulse["lambda"] * hz}),
             ComparisonRow("theta_m", "амплітуда нутації ϑ_m", "arcsec", kick["theta_m"] * arcsec, _si(res["theta_m"], "arcsec"),
                           _printed(task, variant, "theta_m"), {"імпульс тривалістю Δt": pulse["theta_m"] * arcsec},
-                          f"λΔt = {lam_dt:.3g}: формула (2.19) вимагає λΔt ≪ 1; прямокутний імпульс дає ϑ_m·|sin(λΔt/2)/(λΔt/2)|"),
+                          f"λΔt = {reader_text(lam_dt, '.3g')}: формула (2.19) вимагає λΔt ≪ 1; прямокутний імпульс дає ϑ_m·|sin(λΔt/2)/(λΔt/2)|"),
         )
     elif task_id == "2.13":
         M = _si(_given(sol, "M"), "N*m")

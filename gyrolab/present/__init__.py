@@ -4,10 +4,11 @@
   :mod:`.equations_views`, :mod:`.simulation_views` — the views of chapters 2 and 3 and of the simulations;
 * :mod:`.figures` — figures as PNG images; :mod:`.plots`, :mod:`.sensing_plots`, :mod:`.simulation_plots` —
   the book's figures;
-* :mod:`.widgets` — the variant picker and the sliders; :mod:`.reports` — the errata page, the planet tables,
-  the formula-sheet page; :mod:`.booktoc` — the book's table of contents;
-* :mod:`.numbers` — numbers as a Ukrainian reader writes them (decimal comma and minus sign from Babel, ·10ⁿ, a
-  column's scale folded in), and as a Ukrainian-locale spreadsheet reads them;
+* :mod:`.widgets` — the variant picker and the sliders; :mod:`.switch` — a picker in the built book, a switch over
+  every variant pre-rendered; :mod:`.reports` — the errata page, the planet tables, the formula-sheet page;
+  :mod:`.booktoc` — the book's table of contents;
+* :mod:`.animation` — the instruments' motion from the full model, played in the page (canvas, no CDN);
+  :mod:`.confirmation_views` — the qualitative answers beside the full model's;
 * :mod:`.captions` — what a reader calls a quantity or an answer: Ukrainian words, the symbol in Unicode, the
   unit (plain text and HTML), with inline TeX turned into plain text.
 

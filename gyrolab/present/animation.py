@@ -52,7 +52,7 @@ from gyrolab.core.units import Q_, superscript
 from gyrolab.mechanics.models import balanced_gyroscope, gimbal_model, gyropendulum, pendulous_gyrocompass
 from gyrolab.course.experiments import gimbal_formulas
 from gyrolab.mechanics.seam import Trajectory, equilibrium, linear_modes, simulate
-from gyrolab.present.numbers import LOCALE, reader_number
+from gyrolab.core.numbers import LOCALE, reader_number
 
 __all__ = [
     "KINDS",
@@ -130,10 +130,10 @@ def _unit_vector(name: str, v) -> tuple:
 
 # --- Ukrainian text -------------------------------------------------------------------------------------------
 def _number(x: float, digits: int = 3) -> str:
-    """``x`` with ``digits`` significant digits as a Ukrainian reader writes it: ``5·10⁻⁴``, ``0,01``, ``20000``.
+    """``x`` with ``digits`` significant digits as a Ukrainian reader writes it: ``5·10⁻⁴``, ``0,01``, ``20 000``.
 
-    >>> _number(5e-4), _number(0.01), _number(20000.0), _number(9672.4)
-    ('5·10⁻⁴', '0,01', '20000', '9670')
+    >>> _number(5e-4), _number(0.01), _number(20000.0), _number(9672.4)  # thousands grouped by a no-break space
+    ('5·10⁻⁴', '0,01', '20\xa0000', '9670')
     """
     if x != 0 and not 1e-3 <= abs(x) < 1e5:
         mantissa, power = f"{x:.{digits - 1}e}".split("e")

@@ -2,7 +2,7 @@
 
 Each report has an HTML representation for the book and a plain-text one that
 nbval compares.  Every number in either is written as a Ukrainian reader writes it
-(:mod:`gyrolab.present.numbers`): a number printed in the seeds' tables keeps its printed digits (and the
+(:mod:`gyrolab.core.numbers`): a number printed in the seeds' tables keeps its printed digits (and the
 thousands' spaces it was printed with), a computed one the decimal comma and ·10ⁿ, a printed column's
 scale folded into the number.
 
@@ -33,7 +33,7 @@ from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.present.captions import caption, result_symbol
-from gyrolab.present.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
+from gyrolab.core.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
 from gyrolab.present.views import answer_text, column_unit, erratum_anchor, printed_unit_text
 
 __all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport",

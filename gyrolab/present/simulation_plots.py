@@ -31,6 +31,7 @@ from matplotlib.figure import Figure
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.units import Q_
+from gyrolab.core.numbers import reader_text
 from gyrolab.course import experiments as sim
 from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate
 from gyrolab.mechanics.seam import DEFAULT_RTOL
@@ -155,8 +156,8 @@ def impulse_apex_figure(J: float, J_e: float, spin: float, impulse: float, *, du
     fig, (ax,) = _axes()
     r = _draw_impulse(ax, J, J_e, spin, impulse, duration, periods)
     k = r["kick"]
-    _style_apex(ax, f"після удару: λ = {k['lambda']:.5g} рад/с (формула {k['lambda_formula']:.5g}),\n"
-                    f"ϑ_m = {k['theta_m'] * ARCSEC:.4g}″ (формула {k['theta_m_formula'] * ARCSEC:.4g}″)")
+    _style_apex(ax, f"після удару: λ = {reader_text(k['lambda'], '.5g')} рад/с (формула {reader_text(k['lambda_formula'], '.5g')}),\n"
+                    f"ϑ_m = {reader_text(k['theta_m'] * ARCSEC, '.4g')}″ (формула {reader_text(k['theta_m_formula'] * ARCSEC, '.4g')}″)")
     return fig
 
 
@@ -164,8 +165,8 @@ def step_apex_figure(J: float, J_e: float, spin: float, moment: float, *, period
     """The apex under a suddenly applied moment M (N·m): approximate cycloid and the simulation."""
     fig, (ax,) = _axes()
     s = _draw_step(ax, J, J_e, spin, moment, periods)["step"]
-    _style_apex(ax, f"раптовий момент: ω_пр = {s['omega_pr']:.5g} рад/с (формула {s['omega_pr_formula']:.5g}),\n"
-                    f"ϑ_m = {s['theta_m'] * ARCSEC:.4g}″ (формула {s['theta_m_formula'] * ARCSEC:.4g}″)")
+    _style_apex(ax, f"раптовий момент: ω_пр = {reader_text(s['omega_pr'], '.5g')} рад/с (формула {reader_text(s['omega_pr_formula'], '.5g')}),\n"
+                    f"ϑ_m = {reader_text(s['theta_m'] * ARCSEC, '.4g')}″ (формула {reader_text(s['theta_m_formula'] * ARCSEC, '.4g')}″)")
     return fig
 
 
@@ -187,7 +188,7 @@ def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: floa
     _style_apex(left, f"удар S = {impulse:g} Н·м·с\nвідносна різниця: λ {k['lambda_error']:+.1e}, ϑ_m {k['theta_m_error']:+.1e}")
     s = _draw_step(right, J, J_e, spin, moment)["step"]
     _style_apex(right, f"раптовий момент M = {moment:g} Н·м\nвідносна різниця: ω_пр {s['omega_pr_error']:+.1e}, ϑ_m {s['theta_m_error']:+.1e}")
-    fig.suptitle(f"n = {spin_rpm:g} об/хв, H = {J * spin:.4g} Н·м·с", fontsize=9)
+    fig.suptitle(f"n = {reader_text(spin_rpm, 'g')} об/хв, H = {reader_text(J * spin, '.4g')} Н·м·с", fontsize=9)
     return fig
 
 
@@ -203,8 +204,8 @@ def nutation_comparison_plot(task, solution) -> Figure:
         fig, (ax,) = _axes()
         r = _draw_impulse(ax, J, J_e, spin, res["M_e_dt"].to("N*m*s").magnitude, duration=given["Delta_t"].to("s").magnitude)
         k, p = r["kick"], r["pulse"]
-        _style_apex(ax, f"задача 2.12, варіант {solution.variant}: ϑ_m = {k['theta_m'] * ARCSEC:.3g}″ (миттєвий удар; формула "
-                        f"{k['theta_m_formula'] * ARCSEC:.3g}″),\n{p['theta_m'] * ARCSEC:.3g}″ (удар тривалістю Δt = {given['Delta_t'].to('s').magnitude:g} с)")
+        _style_apex(ax, f"задача 2.12, варіант {solution.variant}: ϑ_m = {reader_text(k['theta_m'] * ARCSEC, '.3g')}″ (миттєвий удар; формула "
+                        f"{reader_text(k['theta_m_formula'] * ARCSEC, '.3g')}″),\n{reader_text(p['theta_m'] * ARCSEC, '.3g')}″ (удар тривалістю Δt = {reader_text(given['Delta_t'].to('s').magnitude, 'g')} с)")
         return fig
     fig, (ax,) = _axes()
     s = _draw_step(ax, J, J_e, spin, given["M"].to("N*m").magnitude)["step"]

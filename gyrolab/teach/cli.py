@@ -164,9 +164,22 @@ def build_parser() -> argparse.ArgumentParser:
 def _list(args, out) -> None:
     for task in all_tasks():
         n = len(task.variants)
-        print(f"{task.id:<5} {task.title_uk} ({n} variant{'s' if n != 1 else ''})", file=out)
+        print(f"{task.id:<5} {task.title_uk} ({n} {_variants_word(n)})", file=out)
         names = [_variant_name(task, v) for v in task.variants]
         print(textwrap.fill("; ".join(names), width=100, initial_indent="      ", subsequent_indent="      "), file=out)
+
+
+def _variants_word(n: int) -> str:
+    """«варіант» agreeing with the number ``n``, as Ukrainian counts: 1 варіант, 3 варіанти, 9 (11, 12) варіантів.
+
+    >>> [f"{n} {_variants_word(n)}" for n in (1, 3, 9, 11, 21, 24)]
+    ['1 варіант', '3 варіанти', '9 варіантів', '11 варіантів', '21 варіант', '24 варіанти']
+    """
+    if n % 10 == 1 and n % 100 != 11:
+        return "варіант"
+    if 2 <= n % 10 <= 4 and not 12 <= n % 100 <= 14:
+        return "варіанти"
+    return "варіантів"
 
 
 def _variant_name(task, variant: str) -> str:

@@ -89,8 +89,11 @@ def _is_local(url: str) -> bool:
     return parsed.scheme in ("data", "blob", "about") or parsed.hostname in ("127.0.0.1", "localhost", "::1")
 
 
-def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 20000) -> PageReport:
+def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 20000, hidden_figures: bool = True) -> PageReport:
     """Load ``url`` in a new page of ``context``, let MathJax finish, and report what the reader gets.
+
+    With ``hidden_figures``, the figures of the variants a switch hides (loaded lazily, when chosen) are loaded too
+    and checked like the others.
 
     Every request to a host other than localhost is recorded and aborted before it leaves.
     """
@@ -109,13 +112,15 @@ def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 
     page.on("pageerror", lambda e: report.console_errors.append(str(e)))
     page.goto(url, wait_until="load", timeout=timeout_ms)
     page.evaluate(
-        """async () => {
+        """async (hidden) => {
             if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
             // the hidden variants' figures load only when chosen (loading="lazy"): load them all, so that every
-            // one is checked as an image that is really there
-            document.querySelectorAll('img[loading="lazy"]').forEach(i => { i.loading = 'eager'; });
-            await Promise.all([...document.images].map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
-        }"""
+            // one is checked as an image that is really there -- or leave them out of the check
+            if (hidden) document.querySelectorAll('img[loading="lazy"]').forEach(i => { i.loading = 'eager'; });
+            const checked = [...document.images].filter(i => hidden || i.loading !== 'lazy');
+            await Promise.all(checked.map(i => i.complete ? null : new Promise(r => { i.onload = i.onerror = r; })));
+        }""",
+        hidden_figures,
     )
     report.lang = page.evaluate("document.documentElement.lang")
     report.text = page.evaluate(
@@ -127,7 +132,9 @@ def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 
     )
     report.raw_tex = RAW_TEX.findall(report.text)
     report.page_text = page.evaluate("document.body.innerText")
-    report.broken_images = page.evaluate("[...document.images].filter(i => !i.complete || i.naturalWidth === 0).map(i => i.src)")
+    report.broken_images = page.evaluate(
+        "hidden => [...document.images].filter(i => hidden || i.loading !== 'lazy')"
+        ".filter(i => !i.complete || i.naturalWidth === 0).map(i => i.src)", hidden_figures)
     report.images = page.evaluate("document.images.length")
     report.tables = page.evaluate("document.querySelectorAll('main table').length")
     report.math = page.evaluate("document.querySelectorAll('mjx-container').length")

@@ -53,7 +53,9 @@ def phone_context(chromium):
 def test_page_fits_a_phone(phone_context, book_url, page_name):
     """At 390 px nothing is cut off: a formula or table wider than the screen scrolls in its own box."""
     SHOTS.mkdir(parents=True, exist_ok=True)
-    report = inspect(phone_context, f"{book_url}/{page_name}.html", screenshot=str(SHOTS / f"phone_{page_name.replace('/', '_')}.png"))
+    # (the hidden variants' figures are checked once, at desktop width, by the next test)
+    report = inspect(phone_context, f"{book_url}/{page_name}.html", screenshot=str(SHOTS / f"phone_{page_name.replace('/', '_')}.png"),
+                     hidden_figures=False)
     assert report.problems() == []
 
 
@@ -82,6 +84,9 @@ def test_interface_strings_are_ukrainian(browser_context, book_url):
 FIXTURES = {
     "raw_formula.html": '<html lang="uk"><body><main><p>Формула $$\\frac{a}{b}$$ без MathJax.</p></main></body></html>',
     "missing_image.html": '<html lang="uk"><body><main><img src="no-such-figure.png"></main></body></html>',
+    # a switch's hidden variant whose figure file is missing: loaded lazily, only when chosen, but checked all the same
+    "missing_hidden_figure.html": '<html lang="uk"><body><main><div style="display:none">'
+    '<img loading="lazy" alt="Графік." src="no-such-variant.png"></div></main></body></html>',
     "external_request.html": '<html lang="uk"><body><main><script src="https://cdn.example.invalid/x.js"></script></main></body></html>',
     "english.html": '<html lang="en"><body><main><p>text</p></main></body></html>',
     "clipped.html": '<html lang="uk"><body><main><div style="width:200px;overflow:hidden">'
@@ -105,6 +110,7 @@ def fixture_url(tmp_path_factory):
     [
         ("raw_formula.html", "raw TeX"),
         ("missing_image.html", "missing or empty images"),
+        ("missing_hidden_figure.html", "missing or empty images"),
         ("external_request.html", "requests leaving localhost"),
         ("english.html", 'lang="en"'),
         ("clipped.html", "cut off at 1280 px"),
@@ -115,8 +121,11 @@ def test_checks_catch_bad_pages(browser_context, fixture_url, name, expected):
     assert any(expected in p for p in problems), problems
 
 
-def test_every_chapter_offers_its_notebook_for_download(browser_context, book_url):
-    """The page's download button links to the source notebook, which the server returns intact."""
+def test_every_chapter_offers_its_notebook_for_download(chromium, book_url):
+    """The page's download button links to the source notebook, which the server returns intact.
+
+    (The link is in the page's HTML; without scripts the page does not spend seconds typesetting its formulas first.)"""
+    browser_context = chromium.new_context(java_script_enabled=False)
     import json
     import urllib.request
 
@@ -135,6 +144,7 @@ def test_every_chapter_offers_its_notebook_for_download(browser_context, book_ur
             notebook = nbformat.reads(json.dumps(json.load(response)), as_version=4)
         nbformat.validate(notebook)
         assert any(c.cell_type == "code" and "gyrolab" in c.source for c in notebook.cells)
+    browser_context.close()
 
 
 

@@ -28,6 +28,7 @@ from gyrolab.core.printed import parse_printed
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_
+from gyrolab.core.numbers import reader_text
 from gyrolab.course.planets import get_planet
 
 __all__ = [
@@ -318,14 +319,14 @@ def solve_starred(task_id: str, overrides=None):
         calc.apply(precession_moment, "N*m")
         period, psource = observed("earth_precession_period")
         calc.label("direction", "уздовж лінії рівнодення (перпендикулярно до осі Землі й до нормалі екліптики); момент прагне повернути площину екватора до площини екліптики")
-        calc.label("observed", f"спостережуваний період прецесії {period.magnitude:g} років ({psource})")
+        calc.label("observed", f"спостережуваний період прецесії {reader_text(period.magnitude, 'g')} років ({psource})")
     elif task_id == "2.15":
         calc.give("T_s", "період обігу Землі навколо Сонця", earth.orbital_period, "day")
         calc.give("T_m", "період обігу Місяця (сидеричний, у секундах з додатка)", moon.orbital_period, "day")
         calc.give("i", "нахил орбіти Місяця до екліптики (умова задачі)", Q_(5 + 9 / 60, "deg"), "deg", domain="acute")
         calc.apply(node_regression_period, "year")
         period, psource = observed("moon_node_period")
-        calc.label("observed", f"спостережуваний період {period.magnitude:g} років ({psource})")
+        calc.label("observed", f"спостережуваний період {reader_text(period.magnitude, 'g')} років ({psource})")
     elif task_id == "2.16":
         calc.give("J_ax", "осьовий момент інерції Землі (умова задачі)", Q_(8.02e37, "kg*m^2"), "kg*m^2")
         calc.give("J_eq", "екваторіальний момент інерції Землі (умова задачі)", Q_(7.97e37, "kg*m^2"), "kg*m^2")

@@ -20,6 +20,7 @@ import sympy as sp
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
+from gyrolab.core.numbers import reader_text
 from gyrolab.course.chapter3.equations import gimbal_inertia_coefficients
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import derive_rate_gyro_vibration_error, gimbal_massless_limit
@@ -108,9 +109,9 @@ def _check_schuler_density() -> str:
           f"the corrected (4.21) should agree with √(g/R) within 2 % for the terrestrial planets: {corrected_ratios}")
     earth = next(r for r in rows if r[0].id == "earth")
     return (
-        f"Земля: 2√(γρ/3) / √(g/R) = {earth[1]:.3f} ≈ 1/√π = {1 / math.sqrt(math.pi):.3f}, а 2√(πγρ/3) / √(g/R) = {earth[2]:.3f}. "
-        f"Для всіх планет надрукована форма дає {min(printed_ratios):.2f}–{max(printed_ratios):.2f} від √(g/R), виправлена — "
-        f"{min(corrected_ratios):.2f}–{max(corrected_ratios):.2f}"
+        f"Земля: 2√(γρ/3) / √(g/R) = {reader_text(earth[1], '.3f')} ≈ 1/√π = {reader_text(1 / math.sqrt(math.pi), '.3f')}, а 2√(πγρ/3) / √(g/R) = {reader_text(earth[2], '.3f')}. "
+        f"Для всіх планет надрукована форма дає {reader_text(min(printed_ratios), '.2f')}–{reader_text(max(printed_ratios), '.2f')} від √(g/R), виправлена — "
+        f"{reader_text(min(corrected_ratios), '.2f')}–{reader_text(max(corrected_ratios), '.2f')}"
     )
 
 

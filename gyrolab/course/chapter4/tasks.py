@@ -31,6 +31,7 @@ from gyrolab.core.printed import change_text, parse_printed
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import ANY_FINITE, AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, ureg
+from gyrolab.core.numbers import reader_text
 from gyrolab.course.chapter2.gyroscopes import planet_rate, spin_momentum, spin_rate
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies
@@ -75,8 +76,8 @@ def _solve_gyropendulum(variant: str, overrides=None):
     worst = max(abs(float(a / e) - 1) for a, e in zip((slow, fast), exact))
     calc.label(
         "exact",
-        f"точні корені (4.2*), (4.3*): ω₁ = {exact[0].to('rad/s').magnitude:.6g} с⁻¹, ω₂ = {exact[1].to('rad/s').magnitude:.6g} с⁻¹; "
-        f"наближення відрізняються від них щонайбільше на {worst:.1e} (відносно)",
+        f"точні корені (4.2*), (4.3*): ω₁ = {reader_text(exact[0].to('rad/s').magnitude, '.6g')} с⁻¹, ω₂ = {reader_text(exact[1].to('rad/s').magnitude, '.6g')} с⁻¹; "
+        f"наближення відрізняються від них щонайбільше на {reader_text(worst, '.1e')} (відносно)",
     )
     return calc.solution("4.1", variant)
 

@@ -40,7 +40,7 @@ MEASUREMENT_RTOL = 1e-7
 
 
 #: A number inside a reader's text, as gyrolab formats it (``1.969``, ``3e-13``), marked for the view to write it as a
-#: Ukrainian reader does (:func:`gyrolab.present.numbers.reader_number`: the decimal comma, ·10ⁿ).
+#: Ukrainian reader does (:func:`gyrolab.core.numbers.reader_number`: the decimal comma, ·10ⁿ).
 NUMBER = re.compile(r"⟦([^⟧]*)⟧")
 
 

@@ -1,4 +1,5 @@
-r"""Numbers as a Ukrainian reader writes them: the decimal comma, powers of ten as ·10ⁿ, a column's scale folded in.
+r"""Numbers as a Ukrainian reader writes them: the decimal comma, powers of ten as ·10ⁿ, a column's scale folded in,
+thousands grouped from five digits on.
 
 gyrolab computes and compares numbers in the programmer's notation (``7.935``, ``1.31e-4`` with the unit
 ``1e37 kg*m^2``); what a reader sees is written here.  The locale's symbols come from Babel (CLDR, locale
@@ -23,6 +24,8 @@ Examples
 --------
 >>> reader_number("1.31e-4"), reader_number("7.935", 37), reader_number("-0.5"), reader_number("2618")
 ('1,31·10⁻⁴', '7,935·10³⁷', '-0,5', '2618')
+>>> reader_number("25776"), reader_latex("31006")  # thousands grouped from five digits on, by a no-break space
+('25\xa0776', '31\\,006')
 >>> reader_quantity("2.110", "1e29 kg*m^2/s^2", "J"), reader_quantity("833", "Hz")  # a no-break space before the unit
 ('2,110·10²⁹\xa0Дж', '833\xa0Гц')
 >>> spreadsheet_number("7.935", 37), spreadsheet_number("0.1215")
@@ -36,7 +39,7 @@ from __future__ import annotations
 import re
 
 import pint
-from babel.numbers import get_decimal_symbol, get_minus_sign_symbol
+from babel.numbers import get_decimal_symbol, get_group_symbol, get_minus_sign_symbol
 
 from gyrolab.core.formula import number_latex
 from gyrolab.core.units import superscript, unit_latex, unit_text, ureg
@@ -48,6 +51,9 @@ __all__ = ["LOCALE", "reader_number", "reader_quantity", "spreadsheet_number", "
 LOCALE = "uk"
 _DECIMAL = get_decimal_symbol(LOCALE)
 _MINUS = get_minus_sign_symbol(LOCALE)
+_GROUP = get_group_symbol(LOCALE)  # a no-break space
+#: The fewest digits of a whole part that are grouped in threes (ДСТУ: 25 776, but 2618).
+GROUPED_FROM = 5
 _NUMBER = re.compile(r"(?P<sign>[-+]?)(?P<mantissa>\d+(?:\.\d*)?|\.\d+)(?:[eE](?P<power>[-+]?\d+))?")
 _SCALE = re.compile(r"1e(?P<power>[-+]?\d+)\s+(?P<unit>.+)")
 #: What :func:`gyrolab.core.formula.number_latex` writes: a mantissa and an optional ``\cdot 10^{n}``.
@@ -79,6 +85,19 @@ def _parts(text: str, scale: int = 0) -> tuple[str, str, int]:
     return sign, significant[0] + ("." + significant[1:] if len(significant) > 1 else ""), power
 
 
+def _grouped(mantissa: str, separator: str) -> str:
+    """The whole part of ``mantissa`` in groups of three digits when it has :data:`GROUPED_FROM` digits or more.
+
+    >>> _grouped("25776", " "), _grouped("2618", " "), _grouped("123456.25", " ")
+    ('25 776', '2618', '123 456.25')
+    """
+    whole, point, fraction = mantissa.partition(".")
+    if len(whole) >= GROUPED_FROM:
+        head = len(whole) % 3 or 3
+        whole = separator.join([whole[:head]] + [whole[i:i + 3] for i in range(head, len(whole), 3)])
+    return whole + point + fraction
+
+
 def reader_number(text: str, scale: int = 0) -> str:
     """``text`` (``"7.935"``, ``"1.31e-4"``) times ``10**scale`` as a Ukrainian reader writes it: the same digits,
     the decimal comma, ``·10ⁿ`` for a power of ten (none when it is 10⁰).
@@ -87,7 +106,7 @@ def reader_number(text: str, scale: int = 0) -> str:
     ('6,4·10³⁵', '7,955·10²⁹', '2,440·10⁶', '0,0')
     """
     sign, mantissa, power = _parts(text, scale)
-    number = (_MINUS if sign == "-" else "") + mantissa.replace(".", _DECIMAL)
+    number = (_MINUS if sign == "-" else "") + _grouped(mantissa, _GROUP).replace(".", _DECIMAL)
     return f"{number}·10{superscript(str(power))}" if power else number
 
 
@@ -154,7 +173,7 @@ def reader_latex(text: str, scale: int = 0) -> str:
     ('1{,}31 \\cdot 10^{-4}', '7{,}935 \\cdot 10^{37}', '-0{,}5', '2618')
     """
     sign, mantissa, power = _parts(text, scale)
-    number = ("-" if sign == "-" else "") + mantissa.replace(".", "{" + _DECIMAL + "}")
+    number = ("-" if sign == "-" else "") + _grouped(mantissa, r"\,").replace(".", "{" + _DECIMAL + "}")
     return rf"{number} \cdot 10^{{{power}}}" if power else number
 
 
