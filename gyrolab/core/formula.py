@@ -184,6 +184,28 @@ NOTES = {
 }
 
 
+
+#: A rate named as gyrolab names it, ``alpha_dot`` (α̇), ``alpha_ddot`` (α̈), ``alpha_dot^o``.
+_DOTTED = re.compile(r"(?P<base>.+?)_(?P<dots>d?dot)(?:\^(?P<mark>.+))?")
+
+
+def symbol_latex(name: str) -> str:
+    r"""LaTeX of a symbol named ``name`` as the book writes it: a rate with its dot over the letter.
+
+    >>> symbol_latex("alpha_dot"), symbol_latex("alpha_dot^o"), symbol_latex("omega_1")
+    ('\\dot{\\alpha}', '\\dot{\\alpha}^{o}', '\\omega_{1}')
+    """
+    found = _DOTTED.fullmatch(name)
+    if found is None:
+        return sp.latex(sp.Symbol(name))
+    dotted = f"\\{found['dots']}{{{sp.latex(sp.Symbol(found['base']))}}}"
+    return dotted + (f"^{{{found['mark']}}}" if found["mark"] else "")
+
+
+def dotted_names(expr) -> dict:
+    """``symbol_names`` for sympy's ``latex``: each rate of ``expr`` (``alpha_dot``) with its dot over the letter."""
+    return {s: symbol_latex(s.name) for s in getattr(expr, "free_symbols", ()) if _DOTTED.fullmatch(s.name)}
+
 @dataclass(frozen=True)
 class Formula:
     r"""A named relation ``symbol = expr`` with the unit of its result.
@@ -378,16 +400,16 @@ class Formula:
     @cached_property
     def _latex_template(self) -> str:
         """The expression's LaTeX with each parameter as a placeholder token (typeset once, filled per call)."""
-        names = {s: f"\\gyrolabslot{{{i}}}" for i, s in enumerate(self.parameters)}
+        names = {**dotted_names(self.expr), **{s: f"\\gyrolabslot{{{i}}}" for i, s in enumerate(self.parameters)}}
         return sp.latex(self.expr, symbol_names=names)
 
     @cached_property
     def _expr_latex(self) -> str:
-        return sp.latex(self.expr)
+        return sp.latex(self.expr, symbol_names=dotted_names(self.expr))
 
     def latex(self) -> str:
         """``symbol = expr`` in LaTeX."""
-        return f"{self.lhs_latex or sp.latex(self.lhs)} = {self._expr_latex}"
+        return f"{self.lhs_latex or sp.latex(self.lhs, symbol_names=dotted_names(self.lhs))} = {self._expr_latex}"
 
     def substitution_latex(self, values: dict) -> str:
         """The right-hand side with every parameter replaced by its value in SI units.

@@ -25,7 +25,7 @@ from typing import Mapping
 import sympy as sp
 
 from gyrolab.core.cache import disk_cached
-from gyrolab.core.formula import Formula
+from gyrolab.core.formula import Formula, symbol_latex
 from gyrolab.core.invariants import InvariantError
 from gyrolab.core.printed import change_text, parse_printed
 from gyrolab.core.tables import read_table
@@ -110,7 +110,7 @@ def _solve_top_scaling(variant: str, overrides=None):
     for name, formula, what in (("omega_1", S.gyropendulum_slow_frequency, "менша"), ("omega_2", S.gyropendulum_fast_frequency, "більша")):
         ratio = Formula(
             name, _top_ratio(formula), "dimensionless", description_uk=f"{what} частота після зміни / до зміни ($ml^2 = J_e$)",
-            lhs_latex=f"{{{sp.latex(sp.Symbol(name))}}}'/{{{sp.latex(sp.Symbol(name))}}}", **formula.citation,
+            lhs_latex=f"{{{symbol_latex(name)}}}'/{{{symbol_latex(name)}}}", **formula.citation,
         )
         calc.label(name, change_text(calc.apply(ratio).magnitude))
     return calc.solution("4.2", variant)
@@ -212,7 +212,7 @@ def change_ratio(change: Change, scale: Mapping[str, object] | None = None, plan
 
 def _ratio_latex(change: Change) -> str:
     r"""``T'/T`` or ``\omega_1'/\omega_1``: the left-hand side of a ratio new/old."""
-    base = "T" if change.period else sp.latex(sp.Symbol(change.result))
+    base = "T" if change.period else symbol_latex(change.result)
     return f"{{{base}}}'/{{{base}}}"
 
 
