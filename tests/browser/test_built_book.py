@@ -176,10 +176,19 @@ def _figure_problems(context, url=None, html=None) -> tuple[int, list[str]]:
     return count, problems
 
 
+@pytest.fixture(scope="module")
+def static_context(chromium):
+    """A browser without scripts: the page as its HTML has it (figures, captions, alt texts), without seconds of
+    MathJax typesetting first."""
+    context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA", java_script_enabled=False)
+    yield context
+    context.close()
+
+
 @pytest.mark.parametrize("page_name", [p for p in _toc_pages() if p.startswith("book/chapter")])
-def test_every_figure_has_a_caption_and_an_alt_text(browser_context, book_url, page_name):
+def test_every_figure_has_a_caption_and_an_alt_text(static_context, book_url, page_name):
     """Every image of a chapter: an alt text that is not a file name, inside a <figure> captioned «Рис. N.k. …»."""
-    count, problems = _figure_problems(browser_context, f"{book_url}/{page_name}.html")
+    count, problems = _figure_problems(static_context, f"{book_url}/{page_name}.html")
     assert count > 0 and problems == []
 
 
