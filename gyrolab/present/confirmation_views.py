@@ -22,7 +22,7 @@ from gyrolab.course.confirmations import chapter2 as confirmations2
 from gyrolab.course.confirmations import chapter4 as confirmations4
 from gyrolab.core.numbers import reader_number
 
-__all__ = ["ConfirmationView", "confirmation", "reader_text"]
+__all__ = ["ConfirmationView", "confirmation", "marked_numbers"]
 
 
 def confirmation(task_id: str) -> Confirmation:
@@ -34,11 +34,11 @@ def confirmation(task_id: str) -> Confirmation:
     raise ValueError(f"no confirmation for task {task_id!r}; there are 2.14–2.16 and 4.3–4.20")
 
 
-def reader_text(text: str) -> str:
+def marked_numbers(text: str) -> str:
     """A confirmation's text with its marked numbers written as a Ukrainian reader writes them.
 
     >>> from gyrolab.course.confirmations import number
-    >>> reader_text("зростає в " + number(1.96928) + " рази")
+    >>> marked_numbers("зростає в " + number(1.96928) + " рази")
     'зростає в 1,969 рази'
     """
     return NUMBER.sub(lambda m: reader_number(m[1]), text)
@@ -71,12 +71,12 @@ def _tolerance(c: Check) -> str:
         return "—"
     unit = f"\u00a0{c.absolute_unit_uk}" if c.absolute_unit_uk else ""
     bound = f"±{reader_number(f'{c.tolerance:.1e}')}{unit}" if c.tolerance > 0 else "немає: малий параметр не малий"
-    return f"{bound} ({reader_text(c.basis_uk)})" if c.basis_uk else bound
+    return f"{bound} ({marked_numbers(c.basis_uk)})" if c.basis_uk else bound
 
 
 def _row_cells(c: Check) -> list[str]:
     model = (_absolute_value(c.model, c.tolerance) if c.absolute_unit_uk and c.tolerance > 0 else _value(c.model, c.ratio, c.tolerance))
-    return [reader_text(c.label_uk), _value(c.formula, c.ratio, c.tolerance), model, _tolerance(c), reader_text(c.verdict_uk)]
+    return [marked_numbers(c.label_uk), _value(c.formula, c.ratio, c.tolerance), model, _tolerance(c), marked_numbers(c.verdict_uk)]
 
 
 def _drift_text(c: Confirmation) -> str:
@@ -119,13 +119,13 @@ class ConfirmationView:
     def _repr_markdown_(self) -> str:
         parts = []
         for c in self._modelled():
-            lines = [f"**Задача {c.task_id}** — повна модель: {c.model_uk}", "", f"*Ситуація:* {reader_text(c.situation_uk)}.", "",
+            lines = [f"**Задача {c.task_id}** — повна модель: {c.model_uk}", "", f"*Ситуація:* {marked_numbers(c.situation_uk)}.", "",
                      "| величина | за формулою | повна модель | допуск (звідки) | висновок |", "|---|---|---|---|---|"]
             lines += ["| " + " | ".join(cell.replace("|", "\\|") for cell in _row_cells(k)) + " |" for k in c.checks]
             lines.append("")
-            lines += [f"- {reader_text(n)}" for n in c.notes_uk]
+            lines += [f"- {marked_numbers(n)}" for n in c.notes_uk]
             lines.append(f"- {_drift_text(c)}")
-            lines += ["", f"**Висновок:** {reader_text(c.verdict_uk)}."]
+            lines += ["", f"**Висновок:** {marked_numbers(c.verdict_uk)}."]
             parts.append("\n".join(lines))
         rest = self._unmodelled()
         if rest:
@@ -138,13 +138,13 @@ class ConfirmationView:
         out = []
         for c in self._modelled():
             out.append(f"Задача {c.task_id} — повна модель: {c.model_uk}")
-            out.append(f"  ситуація: {reader_text(c.situation_uk)}")
+            out.append(f"  ситуація: {marked_numbers(c.situation_uk)}")
             for k in c.checks:
                 label, formula, model, tol, verdict = _row_cells(k)
                 out.append(f"  {label}: формула {formula} | модель {model} | допуск {tol} | {verdict}")
-            out += [f"  · {reader_text(n)}" for n in c.notes_uk]
+            out += [f"  · {marked_numbers(n)}" for n in c.notes_uk]
             out.append(f"  · {_drift_text(c)}")
-            out.append(f"  висновок: {reader_text(c.verdict_uk)}")
+            out.append(f"  висновок: {marked_numbers(c.verdict_uk)}")
         rest = self._unmodelled()
         if rest:
             out.append("Задачі без моделі в gyrolab:")
