@@ -80,3 +80,37 @@ def test_the_typography_check_can_fail():
     planted = "Розв'язок: корабель іде зі швидкістю 60 км/год. Формула $a' = 2 м$ і код `x = 'a'` — не проза."
     assert typography_problems(planted) == ["straight apostrophe: «Розв'язок: корабе»",
                                             "breakable space before a unit: «кістю 60 км/год. »"]
+
+
+# --------------------------------------------------------------------- a truth value never stands for a formula
+
+#: A boolean, None or NaN typeset where a formula belongs: ``$$ \text{False} $$``, ``$\mathrm{True}$``.
+BOOLEAN_FORMULA = re.compile(r"\\(?:text|mathrm)\{\s*(?:False|True|None|nan|NaN)\s*\}|\$\$\s*(?:False|True|None|nan)\s*\$\$")
+
+
+def test_no_stored_output_shows_a_truth_value_for_a_formula():
+    found = [(path.stem, m.group(0)) for path in NOTEBOOKS for md in _markdown_outputs(path) for m in BOOLEAN_FORMULA.finditer(md)]
+    assert found == []
+
+
+@pytest.mark.parametrize("task_id", ["3.4", "3.5", "3.6"])
+def test_every_variant_of_the_equations_of_motion_shows_its_formulas(task_id):
+    """153 derivation steps of chapter 3 once printed ``\\text{False}``: a relation of matrices evaluated to a bool."""
+    from gyrolab import get_task
+    from gyrolab.present.equations_views import EquationsView
+
+    task = get_task(task_id)
+    for variant in task.variants:
+        shown = EquationsView(task, task.solve(variant))._repr_markdown_()
+        assert BOOLEAN_FORMULA.findall(shown) == [], (task_id, variant)
+        assert r"\mathbf{K}" in shown or task_id != "3.4", "the projections of K are shown as a formula"
+
+
+def test_a_derivation_refuses_a_truth_value_as_its_formula():
+    K = sp.Symbol("K")
+    d = Derivation("demo")
+    with pytest.raises(TypeError, match=r"step 'проєкції' shows False, not a formula"):
+        d.step("проєкції", sp.Eq(K, sp.Matrix([1, 2])))  # evaluates to False
+    d.step("проєкції", sp.Eq(K, sp.Matrix([1, 2]), evaluate=False))
+    assert r"\left[\begin{matrix}1\\2\end{matrix}\right]" in d._repr_markdown_()
+    assert BOOLEAN_FORMULA.findall("ось $$ \\text{False} $$ і $\\mathrm{None}$") == ["\\text{False}", "\\mathrm{None}"]

@@ -244,8 +244,8 @@ def lagrange_equations(model: LagrangeModel, coordinates=None) -> EquationsOfMot
     title = "Рівняння Жильбера (3.17)" if model.gilbert else "Рівняння Лагранжа другого роду (3.3)"
     d = Derivation(title)
     Tn, Pn = f"T{star}", rf"\Pi{star}"
-    d.step("кінетична енергія через узагальнені координати і швидкості", sp.Eq(_symbol(Tn), dotted(model.kinetic)))
-    d.step("потенціальна енергія", sp.Eq(_symbol(Pn), dotted(model.potential)))
+    d.step("кінетична енергія через узагальнені координати і швидкості", sp.Eq(_symbol(Tn), dotted(model.kinetic), evaluate=False))
+    d.step("потенціальна енергія", sp.Eq(_symbol(Pn), dotted(model.potential), evaluate=False))
     t = model.t
     lhs, rhs, steps = [], [], {}
     for q in qs:
@@ -254,22 +254,22 @@ def lagrange_equations(model: LagrangeModel, coordinates=None) -> EquationsOfMot
         raw = model.kinetic.diff(rate)
         p = tidy(raw)
         checked_step(d, f"частинна похідна від ${Tn}$ за узагальненою швидкістю $\\dot{{{qn}}}$",
-                 sp.Eq(_symbol(rf"\frac{{\partial {Tn}}}{{\partial \dot{{{qn}}}}}"), dotted(p)), raw, p)
+                 sp.Eq(_symbol(rf"\frac{{\partial {Tn}}}{{\partial \dot{{{qn}}}}}"), dotted(p), evaluate=False), raw, p)
         raw_dt = p.diff(t)
         p_dt = tidy(raw_dt)
         checked_step(d, "повна похідна цього виразу за часом",
-                 sp.Eq(_symbol(rf"\frac{{d}}{{dt}}\frac{{\partial {Tn}}}{{\partial \dot{{{qn}}}}}"), dotted(p_dt)), raw_dt, p_dt)
+                 sp.Eq(_symbol(rf"\frac{{d}}{{dt}}\frac{{\partial {Tn}}}{{\partial \dot{{{qn}}}}}"), dotted(p_dt), evaluate=False), raw_dt, p_dt)
         raw_q = model.kinetic.diff(q)
         p_q = tidy(raw_q)
         checked_step(d, f"частинна похідна від ${Tn}$ за узагальненою координатою ${qn}$",
-                 sp.Eq(_symbol(rf"\frac{{\partial {Tn}}}{{\partial {qn}}}"), dotted(p_q)), raw_q, p_q)
+                 sp.Eq(_symbol(rf"\frac{{\partial {Tn}}}{{\partial {qn}}}"), dotted(p_q), evaluate=False), raw_q, p_q)
         raw_pi = model.potential.diff(q)
         pi_q = tidy(raw_pi)
         checked_step(d, f"частинна похідна від ${Pn}$ за ${qn}$",
-                 sp.Eq(_symbol(rf"\frac{{\partial {Pn}}}{{\partial {qn}}}"), dotted(pi_q)), raw_pi, pi_q)
+                 sp.Eq(_symbol(rf"\frac{{\partial {Pn}}}{{\partial {qn}}}"), dotted(pi_q), evaluate=False), raw_pi, pi_q)
         left = tidy(p_dt - p_q + pi_q)
         checked_step(d, f"рівняння для координати ${qn}$: зводимо подібні члени",
-                 sp.Eq(dotted(left), dotted(model.forces[q])), p_dt - p_q + pi_q, left)
+                 sp.Eq(dotted(left), dotted(model.forces[q]), evaluate=False), p_dt - p_q + pi_q, left)
         lhs.append(left)
         rhs.append(model.forces[q])
         steps[q] = {"dT_dqdot": p, "ddt_dT_dqdot": p_dt, "dT_dq": p_q, "dPi_dq": pi_q}
@@ -295,17 +295,17 @@ def moment_law(K: sp.Matrix, omega: sp.Matrix, moment, t, *, axes=("X", "Y", "Z"
     """
     d = Derivation(title or f"Закон моментів в осях {frame} (3.10)")
     moment = sp.Matrix(moment)
-    d.step(f"проєкції кінетичного моменту на осі {frame}", sp.Eq(_symbol(rf"\mathbf{{K}}_{{{frame}}}"), dotted(K)))
-    d.step(f"кутова швидкість осей {frame}", sp.Eq(_symbol(rf"\boldsymbol{{\omega}}^{{{frame}}}"), dotted(omega)))
+    d.step(f"проєкції кінетичного моменту на осі {frame}", sp.Eq(_symbol(rf"\mathbf{{K}}_{{{frame}}}"), dotted(K), evaluate=False))
+    d.step(f"кутова швидкість осей {frame}", sp.Eq(_symbol(rf"\boldsymbol{{\omega}}^{{{frame}}}"), dotted(omega), evaluate=False))
     raw_local = K.diff(t)
     local = tidy(raw_local)
-    checked_step(d, "локальна похідна: похідні від проєкцій", sp.Eq(_symbol(r"\frac{\tilde d \mathbf{K}}{dt}"), dotted(local)), raw_local, local)
+    checked_step(d, "локальна похідна: похідні від проєкцій", sp.Eq(_symbol(r"\frac{\tilde d \mathbf{K}}{dt}"), dotted(local), evaluate=False), raw_local, local)
     raw_transport = cross(omega, K)
     transport = tidy(raw_transport)
     checked_step(d, r"переносна складова $\boldsymbol{\omega}\times\mathbf{K}$ (2.12)",
-             sp.Eq(_symbol(r"\boldsymbol{\omega}\times\mathbf{K}"), dotted(transport)), raw_transport, transport)
+             sp.Eq(_symbol(r"\boldsymbol{\omega}\times\mathbf{K}"), dotted(transport), evaluate=False), raw_transport, transport)
     lhs = tidy(local + transport)
-    checked_step(d, f"рівняння (3.11) в проєкціях на осі {', '.join(axes)}", sp.Eq(dotted(lhs), dotted(moment)), local + transport, lhs)
+    checked_step(d, f"рівняння (3.11) в проєкціях на осі ${', '.join(axes)}$", sp.Eq(dotted(lhs), dotted(moment), evaluate=False), local + transport, lhs)
     return EquationsOfMotion(d.title, tuple(axes), tuple(lhs), tuple(moment), d, units or {}, "N*m")
 
 
@@ -325,7 +325,7 @@ def projected_moment_law(system: BodySystem, bodies, frame: int, axis: int, load
     if reaction is not None:
         rhs = rhs + reaction[axis - 1]
     if d is not None:
-        checked_step(d, text, sp.Eq(dotted(lhs), dotted(rhs)), raw, lhs)
+        checked_step(d, text, sp.Eq(dotted(lhs), dotted(rhs), evaluate=False), raw, lhs)
     return lhs, rhs
 
 
@@ -371,10 +371,10 @@ def spin_form(system: BodySystem, eom: EquationsOfMotion, rotor: str, *, elimina
     units = dict(eom.units)
     units[H] = "N*m*s"
     d = Derivation(f"{eom.method}: через власний кінетичний момент H")
-    d.step("власний кінетичний момент ротора", sp.Eq(sp.Symbol("H"), dotted(J * w_fig)))
+    d.step("власний кінетичний момент ротора", sp.Eq(sp.Symbol("H"), dotted(J * w_fig), evaluate=False))
     out = EquationsOfMotion(eom.method + ", через H", eom.labels, tuple(lhs), tuple(rhs), d, units, eom.expected_unit)
     for eq, label in zip(out.equations, out.labels):
-        d.step(f"рівняння для {sp.latex(sp.Symbol(_name(label)))}", dotted(eq))
+        d.step(f"рівняння для ${sp.latex(sp.Symbol(_name(label)))}$", dotted(eq))
     return out
 
 

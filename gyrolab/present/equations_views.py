@@ -13,6 +13,7 @@ import sympy as sp
 from gyrolab.core.task import Solution, Task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
+from gyrolab.present.captions import plain_text
 from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.present.views import View
 
@@ -28,6 +29,22 @@ def _method_title(key: str) -> str:
         "gilbert": "рівняння Жильбера", "moment_law": "закон моментів", "spin_form": "через власний кінетичний момент H",
         "euler_ishlinsky": "метод Ейлера–Ішлинського", "reduced": "через J₁, J₂, J₃ (4.4) і H",
     }[key]
+
+
+#: What each cross-check of task 3.4–3.6 compares, in the reader's words (the keys are the course's own names).
+_AGREEMENTS = {
+    "S = A^{SK} K": "закон моментів у нерухомих осях S і в супутніх осях K, перерахований матрицею $A^{SK}$",
+    "S = A^{SP} P": "закон моментів у нерухомих осях S і в осях тіла P, перерахований матрицею $A^{SP}$",
+    "Lagrange = n_q · S": "рівняння Лагранжа і проєкції закону моментів в осях S на осі поворотів",
+    "Жильбер = закон моментів": "рівняння Жильбера і закон моментів у супутніх осях",
+    "Euler–Ishlinsky = Lagrange": "метод Ейлера–Ішлинського і рівняння Лагранжа",
+    "moment law = Lagrange": "закон моментів і рівняння Лагранжа",
+}
+
+
+def _capitalized(text: str) -> str:
+    """``text`` with its first letter capital and the rest as written (``str.capitalize`` would lowercase names)."""
+    return text[:1].upper() + text[1:]
 
 
 def _vector_latex(vector, names) -> str:
@@ -58,7 +75,7 @@ class BodyQuantitiesView(View):
                 lines += ["Імпульс дорівнює нулю: центр мас нерухомий (він у точці підвісу).", ""]
         lines += ["Кінетична енергія:", "", f"$$ T = {sp.latex(dotted(s['T']))} $$", ""]
         if "Pi" in s:
-            lines += [r"Потенціальна енергія (вісь $l$ — вісь фігури; вертикаль — за таблицею 2.1, вгору):", ""]
+            lines += [r"Потенціальна енергія (вісь $l$ — вісь фігури; вертикаль — за таблицею 2.1, угору):", ""]
             for v, pi in s["Pi"].items():
                 lines += [f"$$ \\Pi_{{{names[0][v - 1]}}} = {sp.latex(dotted(pi))} $$"]
             lines.append("")
@@ -83,17 +100,18 @@ class EquationsView(View):
         lines = [f"**Задача {self.task.id}, {self.task.variant_labels[self.solution.variant]}**", "",
                  f"$$ {sequence_latex(s['sequence'], names, frames)} $$", ""]
         for key, eom in s["methods"].items():
-            lines += [f"***{_method_title(key).capitalize()}***", ""]
+            lines += [f"***{_capitalized(_method_title(key))}***", ""]
             if self.derivations:
                 lines.append(eom._repr_markdown_())
             else:
                 lines.append(eom._repr_markdown_().split("**" + eom.method + ": система рівнянь**")[-1])
             lines.append("")
         lines += ["*Порівняння способів:*", ""]
-        lines += [f"- {name}: {'збігаються' if ok else 'НЕ збігаються'}" for name, ok in s["agree"].items()]
+        lines += [f"- {_AGREEMENTS[name]}: {'збігаються' if ok else 'НЕ збігаються'}" for name, ok in s["agree"].items()]
         lines.append("- розмірність кожного члена кожного рівняння перевірено системою одиниць: Н·м")
         return "\n".join(lines)
 
     def _text(self) -> str:
         s = self.solution.symbolic
-        return f"Задача {self.task.id}, варіант {self.solution.variant}: " + ", ".join(f"{k}: {v}" for k, v in s["agree"].items())
+        return f"Задача {self.task.id}, варіант {self.solution.variant}: " + "; ".join(
+            f"{plain_text(_AGREEMENTS[k])}: {'збігаються' if ok else 'НЕ збігаються'}" for k, ok in s["agree"].items())

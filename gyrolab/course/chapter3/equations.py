@@ -70,7 +70,7 @@ def task_3_4(variant) -> dict:
         forms[frame] = moment_law(
             system.angular_momentum(frame=frame), system.frame_omega(frame), system.to_frame(M_K, 2, frame), system.t,
             axes=tuple(AXIS_NAMES[frame]), frame=FRAME_NAMES[frame], units=units,
-            title=f"Закон моментів в осях {FRAME_NAMES[frame]} ({' '.join(AXIS_NAMES[frame])})",
+            title=f"Закон моментів в осях {FRAME_NAMES[frame]} (${' '.join(AXIS_NAMES[frame])}$)",
         )
     lagrange = lagrange_equations(LagrangeModel.from_system(system, loads=[Load("тіло", MOMENTS_K, 2)]))
     A = system.chain_t
@@ -130,22 +130,22 @@ def gimbal_euler_ishlinsky(system: BodySystem | None = None, loads=None) -> Equa
     reaction = sp.Matrix([sp.Symbol("N_{x_1}"), 0, sp.Symbol("N_{z_1}")])
     d = Derivation("Гіроскоп у кардановому підвісі: спосіб Ейлера–Ішлинського")
     d.step("реакція зовнішньої рамки на внутрішню: підшипники внутрішньої осі не передають моменту навколо неї",
-           sp.Eq(sp.Symbol(r"\mathbf{N}_{1}"), reaction))
+           sp.Eq(sp.Symbol(r"\mathbf{N}_{1}"), reaction, evaluate=False))
     h_l, h_r = projected_moment_law(system, [rotor], 2, 3, loads, d=d, text="ротор: проєкція закону моментів на головну вісь z₁")
     e = [projected_moment_law(system, [inner, rotor], 2, k, loads, reaction) for k in (1, 2, 3)]
     for k, (l_, r_) in enumerate(e):
-        d.step(f"ротор і внутрішня рамка, осі внутрішньої рамки: проєкція на {GIMBAL_AXIS_NAMES[2][k]}", sp.Eq(dotted(l_), dotted(r_)))
+        d.step(f"ротор і внутрішня рамка, осі внутрішньої рамки: проєкція на ${GIMBAL_AXIS_NAMES[2][k]}$", sp.Eq(dotted(l_), dotted(r_), evaluate=False))
     solved = sp.solve([sp.Eq(e[0][0], e[0][1]), sp.Eq(e[2][0], e[2][1])], list(reaction[::2]), dict=True)[0]
-    d.step("реакції з проєкцій на x₁ і z₁", sp.Eq(reaction, dotted(reaction.subs(solved))))
+    d.step("реакції з проєкцій на x₁ і z₁", sp.Eq(reaction, dotted(reaction.subs(solved)), evaluate=False))
     back = -system.to_frame(reaction, 2, 1)
     a_l, a_r = projected_moment_law(system, [outer], 1, 1, loads, back)
-    d.step("зовнішня рамка навколо зовнішньої осі x₂, з реакцією внутрішньої рамки", sp.Eq(dotted(a_l), dotted(a_r)))
+    d.step("зовнішня рамка навколо зовнішньої осі x₂, з реакцією внутрішньої рамки", sp.Eq(dotted(a_l), dotted(a_r), evaluate=False))
     a_r = a_r.subs(solved)
     moved = tidy(a_l - (a_r - sum((x for x in sp.Add.make_args(sp.expand(a_r)) if not x.atoms(sp.Derivative)), sp.Integer(0))))
     raw_alpha = a_l - a_r
     alpha_l = tidy(moved)
     alpha_r = tidy(alpha_l - raw_alpha)
-    checked_step(d, "підставляємо реакції: рівняння для α", sp.Eq(dotted(alpha_l), dotted(alpha_r)), raw_alpha, alpha_l - alpha_r)
+    checked_step(d, "підставляємо реакції: рівняння для α", sp.Eq(dotted(alpha_l), dotted(alpha_r), evaluate=False), raw_alpha, alpha_l - alpha_r)
     units = {**system.units(), **{m: "N*m" for m in GIMBAL_MOMENTS}}
     return EquationsOfMotion(d.title, system.coordinates, (alpha_l, e[1][0], h_l), (alpha_r, e[1][1], h_r), d, units, "N*m")
 
