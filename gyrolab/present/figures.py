@@ -10,6 +10,11 @@ else is drawn every time.  :func:`task_image` does the same for a figure of one 
 tasks, named by its number (a task registered at run time is drawn every time).  With ``GYROLAB_CACHE=off``
 (the test suite) every figure is drawn.
 
+Every PNG carries what a reader reads in it: the figure's visible texts (titles, axis labels, tick labels, legend
+entries, annotations) as a JSON list in an ``iTXt`` chunk named :data:`TEXTS_KEY` (:func:`png_texts` reads it back),
+so that a test can read the words and numbers of every image of the built book, all variants included, without
+drawing anything again.
+
 The one thing the cache cannot see is a font installed after a figure was kept (matplotlib falls back to
 DejaVu Sans, which it ships); ``python -m gyrolab cache --clear`` draws everything afresh.
 
@@ -25,25 +30,75 @@ from __future__ import annotations
 
 import importlib
 import io
+import json
+import struct
+import zlib
 from typing import Callable
 
 import matplotlib.style
+from matplotlib.text import Text
 from IPython.display import Image
 
 from gyrolab.core.cache import disk_cached, is_simple_key
 from gyrolab.course.registry import get_task, is_book_task
 
-__all__ = ["DPI", "png", "png_of", "image", "task_image", "image_of_png", "name_of", "resolve"]
+__all__ = ["DPI", "TEXTS_KEY", "png", "png_of", "png_texts", "figure_texts", "image", "task_image", "image_of_png", "name_of",
+           "resolve"]
 
 #: Resolution of every figure's PNG (pickers, sliders and figures shown by a cell alike).
 DPI = 90
 
 
+#: The keyword of the PNG chunk that holds a figure's texts.
+TEXTS_KEY = "gyrolab-texts"
+_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def figure_texts(fig) -> list[str]:
+    """Every visible, non-empty text of a drawn figure, in drawing order: titles, labels, ticks, legends, annotations.
+
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots(); _ = ax.set_title("Рис."); _ = ax.plot([0, 1], label="крива"); _ = ax.legend()
+    >>> _ = fig.canvas.draw(); texts = figure_texts(fig); plt.close(fig)
+    >>> "Рис." in texts, "крива" in texts, "−0.2" in texts  # matplotlib's own tick labels (a point, U+2212)
+    (True, True, True)
+    """
+    return [t.get_text() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
+
+
 def png_of(fig) -> bytes:
-    """The PNG of a matplotlib Figure at :data:`DPI`."""
+    """The PNG of a matplotlib Figure at :data:`DPI`, its texts (:func:`figure_texts`) in a :data:`TEXTS_KEY` chunk."""
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=DPI)
-    return buffer.getvalue()
+    fig.savefig(buffer, format="png", dpi=DPI)  # draws the figure: the tick labels exist from here on
+    data = buffer.getvalue()
+    payload = TEXTS_KEY.encode("latin-1") + b"\0\0\0\0\0" + json.dumps(figure_texts(fig), ensure_ascii=False).encode("utf-8")
+    chunk = struct.pack(">I", len(payload)) + b"iTXt" + payload + struct.pack(">I", zlib.crc32(b"iTXt" + payload))
+    end = data.rindex(b"IEND") - 4  # the IEND chunk's length field
+    return data[:end] + chunk + data[end:]
+
+
+def png_texts(data: bytes) -> list[str] | None:
+    """The texts :func:`png_of` wrote into a PNG, or None for a PNG without them.
+
+    >>> import matplotlib.pyplot as plt
+    >>> fig, ax = plt.subplots(); _ = ax.set_xlabel("t, с")
+    >>> "t, с" in png_texts(png_of(fig)); plt.close(fig)
+    True
+    """
+    if not data.startswith(_PNG_SIGNATURE):
+        raise ValueError(f"not a PNG: it starts with {data[:8]!r}")
+    pos = len(_PNG_SIGNATURE)
+    while pos + 8 <= len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"iTXt" and body.startswith(TEXTS_KEY.encode("latin-1") + b"\0"):
+            keyword_end = body.index(b"\0")
+            rest = body[keyword_end + 3:]  # compression flag and method
+            rest = rest[rest.index(b"\0") + 1:]  # language tag
+            rest = rest[rest.index(b"\0") + 1:]  # translated keyword
+            return json.loads(rest.decode("utf-8"))
+        pos += 12 + length
+    return None
 
 
 def png(draw: Callable, *args, **kwargs) -> bytes:
