@@ -21,7 +21,7 @@ from gyrolab.core.units import magnitude_in
 from gyrolab.teach.assign import assign_variants, variant_column
 from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
 from gyrolab.teach.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
-from gyrolab.core.numbers import split_scale, spreadsheet_number
+from gyrolab.core.notation.numbers import split_scale, spreadsheet_number
 from gyrolab.teach.key import key_rows, spreadsheet_value
 from gyrolab.teach.output import MANIFEST
 from gyrolab.teach.sheets import given_text, sheet_markdown

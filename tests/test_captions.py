@@ -11,13 +11,8 @@ from gyrolab.core.task import Solution, Task
 from gyrolab.teach.answer_check import checkable_answers
 from gyrolab.teach.answers import Answer, solution_answers
 from gyrolab.teach.assign import assign_variants
-from gyrolab.present.captions import (
-    FORBIDDEN,
-    caption,
-    element_label,
-    html_text,
-    plain_text,
-)
+from gyrolab.core.notation.tex import FORBIDDEN, html_text, plain_text
+from gyrolab.present.captions import caption, element_label
 from gyrolab.teach.group import parse_group
 from gyrolab.teach.key import key_csv, key_html, key_rows
 from gyrolab.teach.selfcheck import SelfCheck

@@ -1,7 +1,8 @@
 import pytest
 import sympy as sp
 
-from gyrolab.core.formula import Formula, FormulaDimensionError, number_latex, quantity_latex
+from gyrolab.core.formula import Formula, FormulaDimensionError
+from gyrolab.core.notation.numbers import reader_latex, reader_quantity_latex, significant
 from gyrolab.core.units import Q_, as_quantity
 
 m, v = sp.symbols("m v")
@@ -29,12 +30,12 @@ def test_mixed_input_units_are_converted():
 
 
 def test_latex_formatting():
-    assert number_latex(5.7866e33) == r"5.787 \cdot 10^{33}"
-    assert number_latex(9.9996e-6) == r"1.000 \cdot 10^{-5}"
-    assert number_latex(84.45) == "84.45"
-    assert quantity_latex(Q_(2, "m/s")) == r"2\ \text{м}\cdot\text{с}^{-1}"
-    assert quantity_latex(Q_(2.5, "m/s")) == r"2.500\ \text{м}\cdot\text{с}^{-1}"
-    assert number_latex(0.002) == r"2.000 \cdot 10^{-3}"
+    assert reader_latex(significant(5.7866e33)) == r"5{,}787 \cdot 10^{33}"
+    assert reader_latex(significant(9.9996e-6)) == r"1{,}000 \cdot 10^{-5}"
+    assert reader_latex(significant(84.45)) == "84{,}45"
+    assert reader_quantity_latex(Q_(2, "m/s")) == r"2\ \text{м}\cdot\text{с}^{-1}"
+    assert reader_quantity_latex(Q_(2.5, "m/s")) == r"2{,}500\ \text{м}\cdot\text{с}^{-1}"
+    assert reader_latex(significant(0.002)) == r"2{,}000 \cdot 10^{-3}"
 
 
 def test_as_quantity_errors():

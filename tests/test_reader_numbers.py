@@ -25,7 +25,7 @@ from gyrolab.course.errata import PROOFS
 from gyrolab.course.formulas import course_formulas
 from gyrolab.mechanics.rotations import EULER, KRYLOV
 from gyrolab.course.chapter2 import rotations
-from gyrolab.core import numbers
+from gyrolab.core.notation import numbers
 from gyrolab.present.equations_views import BodyQuantitiesView, EquationsView
 from gyrolab.present.kinematics_views import (AngularVelocityView, DcmView, GimbalRatesView, MatrixComparison, PointKinematicsTable,
                                               PointKinematicsView)
@@ -103,7 +103,7 @@ def solutions():
 
 #: Reader-facing text written by a layer below present, with a decimal point or e-notation still in it, by where it is
 #: written: (task, the solution's label) → the module that writes it.  Fix it there; then remove it here.
-ELSEWHERE: dict = {}  # the labels the course writes use gyrolab.core.numbers too (2.15's period, 4.1's exact roots)
+ELSEWHERE: dict = {}  # the labels the course writes use gyrolab.core.notation.numbers too (2.15's period, 4.1's exact roots)
 
 
 def _without_labels(shown: str, solution, known: set) -> str:
@@ -193,7 +193,7 @@ def test_simulations_beside_the_formulas(solutions):
             markdown = markdown.replace(row.note_uk, " ") if row.note_uk else markdown
         found += [f"{task_id}: {p}" for p in problems(markdown, "text/markdown") + problems(repr(view))]
     assert found == []
-    assert "| 833,333 | 833,333 | -2,02·10⁻¹¹ | 833 |" in SimulationComparisonView(get_task("2.12"), solutions["2.12"]["1"])._repr_markdown_()
+    assert "| 833,333 | 833,333 | −2,02·10⁻¹¹ | 833 |" in SimulationComparisonView(get_task("2.12"), solutions["2.12"]["1"])._repr_markdown_()
 
 
 # --------------------------------------------------------------------- the appendix and the errata page
@@ -254,7 +254,7 @@ def test_the_command_line_writes_numbers_as_a_reader(capsys):
 @pytest.mark.parametrize("x, latex, text", [
     (5.7867e33, r"5{,}787 \cdot 10^{33}", "5,787·10³³"),
     (84.449, "84{,}45", "84,45"),
-    (-2.5e-7, r"-2{,}500 \cdot 10^{-7}", "-2,500·10⁻⁷"),
+    (-2.5e-7, r"-2{,}500 \cdot 10^{-7}", "−2,500·10⁻⁷"),
     (6378.0, "6378", "6378"),
 ])
 def test_significant_digits_in_latex_and_text(x, latex, text):

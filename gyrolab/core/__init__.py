@@ -1,8 +1,9 @@
 """The spine of the workbook: what every task, answer and erratum is made of — no physics, no practicum.
 
-* :mod:`.units` — the one pint registry and the Ukrainian spelling of units; :mod:`.numbers` — numbers as a
-  Ukrainian reader writes them (decimal comma and minus sign from Babel, ·10ⁿ, thousands grouped, a column's scale
-  folded in), and as a Ukrainian-locale spreadsheet reads them — for every layer that writes reader text;
+* :mod:`.units` — the one pint registry;
+* :mod:`.notation` — how everything a reader sees is written, for every layer: numbers (decimal comma, ·10ⁿ by one
+  rule, the minus sign), units by their Ukrainian names, symbols (TeX, text, HTML, Python name; the table of the
+  book's symbols), formulas in TeX and in Unicode, nouns agreeing with numerals (Babel's plural rules);
 * :mod:`.printed` — numbers as the book prints them, with their printed precision;
 * :mod:`.tables` — the book's tables (``gyrolab/data/*.csv``, units in the headers);
 * :mod:`.formula` — :class:`~.formula.Formula`: a relation typeset, substituted and evaluated on quantities;

@@ -63,54 +63,19 @@ import numpy as np
 import pint
 import sympy as sp
 
-from gyrolab.core.units import unit_latex, ureg
+from gyrolab.core.units import ureg
+from gyrolab.core.notation.expressions import expression_latex
+from gyrolab.core.notation.numbers import reader_quantity_latex
+from gyrolab.core.notation.symbols import symbol_latex
 
 __all__ = [
-    "Formula", "FormulaDimensionError", "DOMAIN_RULES", "NOTES", "EQUATION_NUMBER", "SECTION_NUMBER", "TASK_REFERENCE", "quantity_latex",
+    "Formula", "FormulaDimensionError", "DOMAIN_RULES", "NOTES", "EQUATION_NUMBER", "SECTION_NUMBER", "TASK_REFERENCE",
     "all_finite",
 ]
 
 
 class FormulaDimensionError(ValueError):
     """A formula's result does not have the dimension the formula declares."""
-
-
-def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4) -> str:
-    r"""LaTeX of a quantity with ``digits`` significant digits, e.g. ``5.787\cdot 10^{33}\ \text{кг}…``.
-
-    Examples
-    --------
-    >>> from gyrolab.core.units import Q_
-    >>> quantity_latex(Q_(5.7867e33, "kg*m^2/s"))
-    '5.787 \\cdot 10^{33}\\ \\text{кг}\\cdot\\text{м}^{2}\\cdot\\text{с}^{-1}'
-    >>> quantity_latex(Q_(84.45, "min"))
-    '84.45\\ \\text{хв}'
-    """
-    if unit is not None:
-        q = q.to(unit)
-    x = float(q.magnitude)
-    unit_tex = unit_latex(q.units)  # angles are dimensionless for pint but still have a unit to show
-    return number_latex(x, digits) + (r"\ " + unit_tex if unit_tex else "")
-
-
-def number_latex(x: float, digits: int = 4) -> str:
-    r"""A number with ``digits`` significant digits; powers of ten as ``\cdot 10^{n}`` outside [0.01, 1e5).
-
-    Whole numbers below 10⁵ are written without decimals (``1``, ``6378``).
-    """
-    if x == 0:
-        return "0"
-    if float(x).is_integer() and abs(x) < 1e5:
-        return str(int(x))
-    exp = int(np.floor(np.log10(abs(x))))
-    if -2 <= exp < 5:
-        decimals = max(digits - 1 - exp, 0)
-        return f"{x:.{decimals}f}"
-    mantissa = x / 10.0**exp
-    if round(abs(mantissa), digits - 1) >= 10:
-        mantissa /= 10
-        exp += 1
-    return f"{mantissa:.{digits - 1}f} \\cdot 10^{{{exp}}}"
 
 
 def _check_citation(symbol: str, name: str, value: str, form: re.Pattern, allowed: str) -> None:
@@ -184,27 +149,6 @@ NOTES = {
 }
 
 
-
-#: A rate named as gyrolab names it, ``alpha_dot`` (α̇), ``alpha_ddot`` (α̈), ``alpha_dot^o``.
-_DOTTED = re.compile(r"(?P<base>.+?)_(?P<dots>d?dot)(?:\^(?P<mark>.+))?")
-
-
-def symbol_latex(name: str) -> str:
-    r"""LaTeX of a symbol named ``name`` as the book writes it: a rate with its dot over the letter.
-
-    >>> symbol_latex("alpha_dot"), symbol_latex("alpha_dot^o"), symbol_latex("omega_1")
-    ('\\dot{\\alpha}', '\\dot{\\alpha}^{o}', '\\omega_{1}')
-    """
-    found = _DOTTED.fullmatch(name)
-    if found is None:
-        return sp.latex(sp.Symbol(name))
-    dotted = f"\\{found['dots']}{{{sp.latex(sp.Symbol(found['base']))}}}"
-    return dotted + (f"^{{{found['mark']}}}" if found["mark"] else "")
-
-
-def dotted_names(expr) -> dict:
-    """``symbol_names`` for sympy's ``latex``: each rate of ``expr`` (``alpha_dot``) with its dot over the letter."""
-    return {s: symbol_latex(s.name) for s in getattr(expr, "free_symbols", ()) if _DOTTED.fullmatch(s.name)}
 
 @dataclass(frozen=True)
 class Formula:
@@ -400,16 +344,15 @@ class Formula:
     @cached_property
     def _latex_template(self) -> str:
         """The expression's LaTeX with each parameter as a placeholder token (typeset once, filled per call)."""
-        names = {**dotted_names(self.expr), **{s: f"\\gyrolabslot{{{i}}}" for i, s in enumerate(self.parameters)}}
-        return sp.latex(self.expr, symbol_names=names)
+        return expression_latex(self.expr, {s: f"\\gyrolabslot{{{i}}}" for i, s in enumerate(self.parameters)})
 
     @cached_property
     def _expr_latex(self) -> str:
-        return sp.latex(self.expr, symbol_names=dotted_names(self.expr))
+        return expression_latex(self.expr)
 
     def latex(self) -> str:
         """``symbol = expr`` in LaTeX."""
-        return f"{self.lhs_latex or sp.latex(self.lhs, symbol_names=dotted_names(self.lhs))} = {self._expr_latex}"
+        return f"{self.lhs_latex or symbol_latex(self.symbol)} = {self._expr_latex}"
 
     def substitution_latex(self, values: dict) -> str:
         """The right-hand side with every parameter replaced by its value in SI units.
@@ -419,6 +362,6 @@ class Formula:
         out = self._latex_template
         for i, s in enumerate(self.parameters):
             q = values[s.name].to_base_units()
-            text = rf"\left({quantity_latex(q)}\right)"
+            text = rf"\left({reader_quantity_latex(q)}\right)"
             out = out.replace(f"\\gyrolabslot{{{i}}}", text)
         return out

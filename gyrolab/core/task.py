@@ -27,7 +27,9 @@ from typing import Callable, Mapping
 import pint
 import sympy as sp
 
-from gyrolab.core.formula import DOMAIN_RULES, Formula, all_finite, quantity_latex
+from gyrolab.core.formula import DOMAIN_RULES, Formula, all_finite
+from gyrolab.core.notation.numbers import reader_quantity_latex
+from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.printed import parse_answer
 from gyrolab.core.tables import read_table
 from gyrolab.core.units import ureg
@@ -45,7 +47,7 @@ class Given:
     display_unit: str | None = None
 
     def latex(self) -> str:
-        return f"{sp.latex(sp.Symbol(self.symbol))} = {quantity_latex(self.value, self.display_unit)}"
+        return f"{symbol_latex(self.symbol)} = {reader_quantity_latex(self.value, self.display_unit)}"
 
 
 @dataclass(frozen=True)
@@ -64,7 +66,7 @@ class Step:
             return f"{f.latex()}"
         return (
             f"{f.latex()} = "
-            f"{f.substitution_latex(self.values)} = {quantity_latex(self.result, self.display_unit)}"
+            f"{f.substitution_latex(self.values)} = {reader_quantity_latex(self.result, self.display_unit)}"
         )
 
 

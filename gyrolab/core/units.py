@@ -2,52 +2,24 @@
 
 Inside gyrolab every formula works on :class:`pint.Quantity` values, so that a
 formula that is dimensionally wrong fails loudly instead of returning a number
-in the wrong unit.  This module owns the registry and the Ukrainian spelling of
-units used in the book.
+in the wrong unit.  This module owns the registry; how a unit is written for a
+reader (Ukrainian names, powers as superscripts) is :mod:`gyrolab.core.notation.units`.
 
 Examples
 --------
->>> from gyrolab.core.units import Q_, unit_latex
+>>> from gyrolab.core.units import Q_
 >>> Q_(1, "min").to("s")
 <Quantity(60, 'second')>
->>> unit_latex("kg*m^2/s")
-'\\\\text{кг}\\\\cdot\\\\text{м}^{2}\\\\cdot\\\\text{с}^{-1}'
 """
 from __future__ import annotations
 
 import pint
 
-__all__ = ["ureg", "Q_", "as_quantity", "unit_latex", "unit_text", "magnitude_in", "superscript", "UK_UNIT_NAMES"]
+__all__ = ["ureg", "Q_", "as_quantity", "magnitude_in"]
 
 ureg = pint.UnitRegistry()
 ureg.formatter.default_format = "~P"
 Q_ = ureg.Quantity
-
-#: Ukrainian abbreviations of the base and derived units used in the book.
-UK_UNIT_NAMES = {
-    "meter": "м",
-    "kilometer": "км",
-    "centimeter": "см",
-    "second": "с",
-    "millisecond": "мс",
-    "minute": "хв",
-    "hour": "год",
-    "day": "діб",
-    "kilogram": "кг",
-    "gram": "г",
-    "radian": "рад",
-    "degree": "°",
-    "newton": "Н",
-    "joule": "Дж",
-    "metric_ton": "т",
-    "revolutions_per_minute": "об/хв",
-    "arcsecond": "″",
-    "arcminute": "′",
-    "hertz": "Гц",
-    "year": "р.",
-    "watt": "Вт",
-}
-
 
 def as_quantity(value, unit: str | None = None, *, name: str = "value") -> pint.Quantity:
     """Return ``value`` as a quantity, parsing strings such as ``"10 cm"``.
@@ -106,52 +78,3 @@ def magnitude_in(q: pint.Quantity, unit: str) -> float:
     """
     scale = ureg.parse_expression(unit)
     return float((q / scale).to("dimensionless").magnitude)
-
-
-def _unit_parts(unit):
-    u = ureg.Unit(unit) if isinstance(unit, str) else unit
-    return [(str(name), int(power) if float(power).is_integer() else power) for name, power in u._units.items()]
-
-
-def unit_latex(unit) -> str:
-    """LaTeX of a unit with Ukrainian abbreviations, negative powers written out.
-
-    Examples
-    --------
-    >>> unit_latex("m/s^2")
-    '\\\\text{м}\\\\cdot\\\\text{с}^{-2}'
-    >>> unit_latex("dimensionless")
-    ''
-    """
-    parts = []
-    for name, power in _unit_parts(unit):
-        text = UK_UNIT_NAMES.get(name, name)
-        parts.append(rf"\text{{{text}}}" + ("" if power == 1 else f"^{{{power}}}"))
-    return r"\cdot".join(parts)
-
-
-_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-
-
-def superscript(text) -> str:
-    """Digits and minus signs as superscripts, for plain-text powers: ``superscript(-11)`` → ``'⁻¹¹'``.
-
-    >>> "10" + superscript(-11)
-    '10⁻¹¹'
-    """
-    return str(text).translate(_SUPERSCRIPT)
-
-
-def unit_text(unit) -> str:
-    """Plain-text unit with Ukrainian abbreviations, e.g. ``кг·м²/с``.
-
-    Examples
-    --------
-    >>> unit_text("kg*m^2/s")
-    'кг·м²·с⁻¹'
-    """
-    parts = []
-    for name, power in _unit_parts(unit):
-        text = UK_UNIT_NAMES.get(name, name)
-        parts.append(text + ("" if power == 1 else superscript(power)))
-    return "·".join(parts)

@@ -27,7 +27,7 @@ from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, as_quantity
-from gyrolab.core.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_text
 from gyrolab.course.planets import PLANET_IDS, get_planet, gravitational_constant
 from gyrolab.mechanics.points import PointMasses, angular_momentum_about_pole, kinetic_energy, momentum
 

@@ -23,7 +23,7 @@ import numpy as np
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.units import Q_
-from gyrolab.core.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_text
 from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate, step_nutation_amplitude
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies

@@ -33,7 +33,7 @@ import pint
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
 from gyrolab.core.tables import read_table
-from gyrolab.core.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_text
 
 __all__ = [
     "Planet",

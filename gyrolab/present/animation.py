@@ -48,11 +48,12 @@ from importlib.resources import files
 import numpy as np
 from babel.numbers import get_decimal_symbol, get_minus_sign_symbol
 
-from gyrolab.core.units import Q_, superscript
+from gyrolab.core.units import Q_
+from gyrolab.core.notation.tex import superscript
 from gyrolab.mechanics.models import balanced_gyroscope, gimbal_model, gyropendulum, pendulous_gyrocompass
 from gyrolab.course.experiments import gimbal_formulas
 from gyrolab.mechanics.seam import Trajectory, equilibrium, linear_modes, simulate
-from gyrolab.core.numbers import LOCALE, reader_number
+from gyrolab.core.notation.numbers import LOCALE, reader_number
 
 __all__ = [
     "KINDS",

@@ -14,22 +14,10 @@ dropdown, the answer key, a CSV header, the command line — and never an intern
 ``words (symbol, unit)``: «період маятника L = 1 м (Tₘ, с)», «елемент (1, 2) матриці напрямних косинусів
 (a₁₂ = cos(ξ, y))», «проєкція кутової швидкості ω на вісь ξ₂».
 
-**From TeX to text** (:func:`plain_text`, :func:`html_text`): the inline TeX of a label (``$…$``) and a symbol
-become Unicode — Greek letters, ``\cdot`` as ·, a prime as ′, ``\dot`` and a subscript ``dot`` (our name for
-a time derivative, ``alpha_dot``) as a dot above.  A subscript or superscript is set in Unicode's sub- and
-superscript letters where Unicode has every character of it (``T_m`` → Tₘ, ``\omega_{pr}`` → ωₚᵣ, ``R^2`` → R²);
-otherwise it follows its base in plain letters (``T_c`` → Tc, ``K_C`` → KC).  A subscript of three or more
-lowercase Latin letters (``T_{node}``, ``\beta_{mean}``, ``\delta_{coulomb}``) is a word of our code, not the
-book's notation, and is left out.  In HTML a subscript is ``<sub>`` (T<sub>c</sub>) and the text is escaped.
-A plain ``n_m`` outside ``$…$`` in a label is read as a subscript too.  An unknown command is written by its
-name, without the backslash.
+The TeX of the words and the symbol becomes Unicode text or HTML by :mod:`gyrolab.core.notation.tex`.
 
 Examples
 --------
->>> plain_text("довжина маятника з періодом $T_c$"), html_text("довжина маятника з періодом $T_c$")
-('довжина маятника з періодом Tc', 'довжина маятника з періодом T<sub>c</sub>')
->>> plain_text(r"$\theta_m$, $\omega_{pr}$, ${\omega_{1}}'/{\omega_{1}}$, $\beta^{*}$, $\alpha_{dot}$, $T_{node}$")
-'θₘ, ωₚᵣ, ω₁′/ω₁, β*, α̇, T'
 >>> caption("амплітуда нутації", r"\theta_{m}", "″")
 'амплітуда нутації (θₘ, ″)'
 >>> caption("довжина маятника з періодом $T_c$", "L_{c}", "км", html=True)
@@ -38,232 +26,15 @@ Examples
 from __future__ import annotations
 
 import html as _html
-import re
 from typing import Mapping
 
 import sympy as sp
 
+from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.core.task import Solution
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES
 
-__all__ = ["caption", "plain_text", "html_text", "element_label", "result_symbol", "FORBIDDEN"]
-
-#: Characters no caption holds: TeX's and our internal names' punctuation.
-FORBIDDEN = frozenset("_[]$\\")
-
-# --------------------------------------------------------------------- TeX to text
-
-_GREEK = {
-    "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε", "varepsilon": "ε", "zeta": "ζ", "eta": "η",
-    "theta": "θ", "vartheta": "ϑ", "iota": "ι", "kappa": "κ", "lambda": "λ", "mu": "μ", "nu": "ν", "xi": "ξ", "pi": "π",
-    "rho": "ρ", "sigma": "σ", "tau": "τ", "upsilon": "υ", "phi": "φ", "varphi": "φ", "chi": "χ", "psi": "ψ", "omega": "ω",
-    "Gamma": "Γ", "Delta": "Δ", "Theta": "Θ", "Lambda": "Λ", "Xi": "Ξ", "Pi": "Π", "Sigma": "Σ", "Phi": "Φ", "Psi": "Ψ",
-    "Omega": "Ω",
-}
-_SIGNS = {
-    "cdot": "·", "times": "×", "pm": "±", "mp": "∓", "approx": "≈", "ne": "≠", "neq": "≠", "le": "≤", "leq": "≤",
-    "ge": "≥", "geq": "≥", "infty": "∞", "odot": "☉", "circ": "°", "prime": "′", "to": "→", "rightarrow": "→",
-    "partial": "∂", "nabla": "∇", "ldots": "…", "dots": "…", "cdots": "⋯", "langle": "⟨", "rangle": "⟩", "vert": "|",
-    "gg": "≫", "ll": "≪", "perp": "⊥", "parallel": "∥", "sim": "∼", "equiv": "≡",
-}
-#: Relations, set with a space on either side (TeX's relation spacing): «a ≫ b», «H ⊥ ω».
-_RELATIONS = {"approx", "ne", "neq", "le", "leq", "ge", "geq", "to", "rightarrow", "gg", "ll", "perp", "parallel", "sim",
-              "equiv"}
-#: Functions set upright with a space on either side: «HU cos φ», never «HUcosφ».
-_FUNCTIONS = {"sin", "cos", "tan", "tg", "cot", "ctg", "arcsin", "arccos", "arctan", "arctg", "sinh", "cosh", "tanh",
-              "exp", "ln", "log", "lg", "max", "min", "sgn"}
-_SPACES = {",": " ", ";": " ", ":": " ", " ": " ", "quad": " ", "qquad": " ", "!": "", "\\": " "}
-_FONTS = {"mathbf", "boldsymbol", "bm", "mathrm", "mathit", "mathsf", "text", "textrm", "operatorname", "mathcal"}
-_ACCENTS = {"dot": "\u0307", "ddot": "\u0308", "bar": "\u0304", "tilde": "\u0303", "hat": "\u0302", "vec": "\u20d7"}
-_FRACTIONS = {"frac", "tfrac", "dfrac"}
-_DELIMITER_SIZES = {"left", "right", "big", "Big", "bigg", "Bigg"}
-
-_SUB = dict(zip("0123456789+-−=()aehijklmnoprstuvxəβγρφχ", "₀₁₂₃₄₅₆₇₈₉₊₋₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓₔᵦᵧᵨᵩᵪ"))
-_SUP = dict(zip("0123456789+-−=()abcdefghijklmnoprstuvwxyz", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁻⁼⁽⁾ᵃᵇᶜᵈᵉᶠᵍʰⁱʲᵏˡᵐⁿᵒᵖʳˢᵗᵘᵛʷˣʸᶻ"))
-_SUB_TABLE, _SUP_TABLE = str.maketrans(_SUB), str.maketrans(_SUP)
-#: A subscript that is a word of our code (three or more lowercase Latin letters), not the book's notation.
-_CODE_WORD = re.compile(r"[a-z]{3,}")
-_TOKEN = re.compile(r"\\[A-Za-z]+|\\.|.", re.DOTALL)
-
-
-class _Parser:
-    """Simple TeX (what our labels and symbols hold) as a tree: strings, ``("group", …)``, ``("script", …)`` …"""
-
-    def __init__(self, tex: str):
-        self.tokens = _TOKEN.findall(tex)
-        self.pos = 0
-
-    def sequence(self, closing: bool = False) -> list:
-        nodes = []
-        while self.pos < len(self.tokens):
-            if self.tokens[self.pos] == "}":
-                self.pos += 1
-                if closing:
-                    return nodes
-                continue  # an unmatched brace is dropped
-            nodes.append(self.scripted())
-        return nodes
-
-    def scripted(self):
-        token = self.tokens[self.pos]
-        base = "" if token in ("_", "^", "'") else self.atom()
-        sub, sup, primes = None, None, 0
-        while self.pos < len(self.tokens) and self.tokens[self.pos] in ("_", "^", "'"):
-            op = self.tokens[self.pos]
-            self.pos += 1
-            if op == "'":
-                primes += 1
-            elif self.pos < len(self.tokens):
-                arg = self.atom()
-                if op == "_":
-                    sub = arg
-                else:
-                    sup = arg
-        if sub is None and sup is None and not primes:
-            return base
-        return ("script", base, sub, sup, primes)
-
-    def atom(self):
-        if self.pos >= len(self.tokens):
-            return ""
-        token = self.tokens[self.pos]
-        self.pos += 1
-        if token == "{":
-            return ("group", self.sequence(closing=True))
-        if not token.startswith("\\") or len(token) == 1:
-            return token
-        name = token[1:]
-        if name in _SIGNS:  # as in TeX, the spaces after a sign's name end it and are not set: «\times H» → «×H»
-            while self.pos < len(self.tokens) and self.tokens[self.pos] == " ":
-                self.pos += 1
-        if name in _GREEK:
-            return _GREEK[name]
-        if name in _RELATIONS:
-            return f" {_SIGNS[name]} "
-        if name in _SIGNS:
-            return _SIGNS[name]
-        if name in _SPACES:
-            return _SPACES[name]
-        if name in _FONTS:
-            return ("group", [self.atom()])
-        if name in _ACCENTS:
-            return ("accent", _ACCENTS[name], self.atom())
-        if name in _FRACTIONS:
-            return ("frac", self.atom(), self.atom())
-        if name == "sqrt":
-            return ("sqrt", self.atom())
-        if name in _DELIMITER_SIZES:
-            return ""
-        if len(name) == 1 and not name.isalpha():  # \{ \} \% \# \&: the character itself
-            return name if name not in FORBIDDEN else " "
-        if name in _FUNCTIONS:
-            return f" {name} "
-        return name  # any command we do not know: its name
-
-
-def _render(node, html: bool) -> str:
-    if isinstance(node, str):
-        return _html.escape(node, quote=False) if html else node
-    kind = node[0]
-    if kind == "group":
-        return "".join(_render(n, html) for n in node[1])
-    if kind == "accent":
-        return _accented(_render(node[2], html), node[1])
-    if kind == "frac":
-        num, den = (_render(n, html) for n in node[1:])
-        return f"{_wrapped(num)}/{_wrapped(den)}"
-    if kind == "sqrt":
-        return "√" + _wrapped(_render(node[1], html))
-    _, base, sub, sup, primes = node
-    text = _render(base, html)
-    text = text.rstrip()  # a function, « cos »: its scripts go on the name, «cos²β»
-    if sub is not None:
-        plain = _render(sub, False)
-        if plain in ("dot", "ddot"):  # alpha_dot: our name of a time derivative
-            text = _accented(text, _ACCENTS[plain])
-        elif _CODE_WORD.fullmatch(plain):
-            pass
-        elif html:
-            text += f"<sub>{_render(sub, True)}</sub>"
-        else:
-            text += plain.translate(_SUB_TABLE) if plain and all(c in _SUB for c in plain) else plain
-    text += "′" * primes
-    if sup is not None:
-        plain = _render(sup, False)
-        if html:
-            text += f"<sup>{_render(sup, True)}</sup>"
-        else:
-            text += plain.translate(_SUP_TABLE) if plain and all(c in _SUP for c in plain) else plain
-    return text  # «cos²β»: a function's scripts close it up
-
-
-def _accented(text: str, mark: str) -> str:
-    """``text`` with a combining ``mark`` on its first character (an HTML entity counts as one)."""
-    end = text.index(";") + 1 if text.startswith("&") and ";" in text else 1
-    return text[:end] + mark + text[end:]
-
-
-def _wrapped(text: str) -> str:
-    """A numerator, denominator or radicand: in parentheses unless it is one term."""
-    return f"({text})" if re.search(r"[\s+\-−·/]", text) else text
-
-
-def _math(tex: str, html: bool) -> str:
-    text = re.sub(r" {2,}", " ", _render(("group", _Parser(tex).sequence()), html))
-    text = re.sub(rf"\b({'|'.join(sorted(_FUNCTIONS))}) \(", r"\1(", text)  # «cos(ξ, y)», «sin (2πt)» is not written
-    return text.replace("( ", "(").strip()
-
-
-_INLINE = re.compile(r"\$([^$]*)\$")
-_BARE_SUBSCRIPT = re.compile(r"(?<![\w\\])([^\W\d_])_(\{[^{}]*\}|[^\W_]+)")
-
-
-def _text(text: str, html: bool) -> str:
-    out, last = [], 0
-    for m in _INLINE.finditer(text):
-        out.append(_prose(text[last:m.start()], html))
-        out.append(_math(m.group(1), html))
-        last = m.end()
-    out.append(_prose(text[last:], html))
-    return "".join(out)
-
-
-def _prose(text: str, html: bool) -> str:
-    """Text outside ``$…$``: escaped for HTML, a bare ``n_m`` set as a subscript."""
-    out, last = [], 0
-    for m in _BARE_SUBSCRIPT.finditer(text):
-        out.append(_html.escape(text[last:m.start()], quote=False) if html else text[last:m.start()])
-        out.append(_math(f"{m.group(1)}_{m.group(2)}", html))
-        last = m.end()
-    tail = text[last:]
-    out.append(_html.escape(tail, quote=False) if html else tail)
-    return "".join(out)
-
-
-def plain_text(text: str) -> str:
-    r"""A label with inline TeX (``$…$``) as plain Unicode text (see the module docstring).
-
-    >>> plain_text(r"частка в $J_C = \kappa m R^2$, $r_{in} = kR$; при n_m = 1")
-    'частка в JC = κ m R², rᵢₙ = kR; при nₘ = 1'
-    >>> plain_text(r"$T = \tfrac43 T_\odot^2/(T_☾\cos i)$, $T_{доби}\,J_e/(J - J_e)$")
-    'T = 4/3 T☉²/(T☾ cos i), Tдоби Jₑ/(J - Jₑ)'
-    >>> plain_text(r"$|U\times H| = HU \sin\varphi$, $\cos^2\beta$, $\cos(\xi, y)$, $H \perp \omega$, $a \gg b$")
-    '|U×H| = HU sin φ, cos²β, cos(ξ, y), H ⊥ ω, a ≫ b'
-    """
-    if not isinstance(text, str):
-        raise TypeError(f"a label must be a string, got {type(text).__name__} {text!r:.80}")
-    return _text(text, html=False)
-
-
-def html_text(text: str) -> str:
-    r"""A label with inline TeX as HTML: escaped text, subscripts and superscripts as ``<sub>``/``<sup>``.
-
-    >>> html_text(r"<b> $\omega_{pr}$, $\beta^{*}$")
-    '&lt;b&gt; ω<sub>pr</sub>, β<sup>*</sup>'
-    """
-    if not isinstance(text, str):
-        raise TypeError(f"a label must be a string, got {type(text).__name__} {text!r:.80}")
-    return _text(text, html=True)
+__all__ = ["caption", "element_label", "result_symbol"]
 
 
 def caption(label: str, symbol: str = "", unit: str = "", *, html: bool = False) -> str:

@@ -4,7 +4,7 @@
 answer, the full model's, the tolerance the approximation allows and the verdict — then what else the full motion
 shows and how well the runs kept their invariants.  Tasks whose instrument has no model in gyrolab are gathered in
 one table at the end, with why.  Numbers are written as a Ukrainian reader writes them
-(:mod:`gyrolab.core.numbers`).
+(:mod:`gyrolab.core.notation.numbers`).
 
 Examples
 --------
@@ -20,7 +20,7 @@ import math
 from gyrolab.course.confirmations import DIRECTION_UK, NUMBER, Check, Confirmation, direction, general
 from gyrolab.course.confirmations import chapter2 as confirmations2
 from gyrolab.course.confirmations import chapter4 as confirmations4
-from gyrolab.core.numbers import reader_number
+from gyrolab.core.notation.numbers import reader_number
 
 __all__ = ["ConfirmationView", "confirmation", "marked_numbers"]
 

@@ -13,7 +13,7 @@ import sympy as sp
 from gyrolab.core.task import Solution, Task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
-from gyrolab.present.captions import plain_text
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.present.views import View
 

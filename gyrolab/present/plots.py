@@ -18,7 +18,8 @@ import numpy as np
 import sympy as sp
 from matplotlib.figure import Figure
 
-from gyrolab.core.units import Q_, superscript
+from gyrolab.core.units import Q_
+from gyrolab.core.notation.tex import superscript
 from gyrolab.course.chapter1 import low_orbit_period, low_orbit_period_from_density, rolling_data, solve_rolling
 from gyrolab.course.planets import all_planets, gravitational_constant
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES, RotationSequence

@@ -2,7 +2,7 @@
 
 Each report has an HTML representation for the book and a plain-text one that
 nbval compares.  Every number in either is written as a Ukrainian reader writes it
-(:mod:`gyrolab.core.numbers`): a number printed in the seeds' tables keeps its printed digits (and the
+(:mod:`gyrolab.core.notation.numbers`): a number printed in the seeds' tables keeps its printed digits (and the
 thousands' spaces it was printed with), a computed one the decimal comma and ·10ⁿ, a printed column's
 scale folded into the number.
 
@@ -25,7 +25,9 @@ from gyrolab.core.errata import Erratum, answer_errata, text_errata
 from gyrolab.core.invariants import InvariantError
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
-from gyrolab.core.units import as_quantity, superscript, unit_text
+from gyrolab.core.units import as_quantity
+from gyrolab.core.notation.units import unit_text
+from gyrolab.core.notation.tex import superscript
 from gyrolab.course.chapter4.tasks import planet_periods
 from gyrolab.course.errata import PROOFS
 from gyrolab.course.formula_sheet import compare_all
@@ -33,7 +35,7 @@ from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.present.captions import caption, result_symbol
-from gyrolab.core.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
+from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
 from gyrolab.present.views import answer_text, column_unit, erratum_anchor, printed_unit_text
 
 __all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport",
@@ -432,7 +434,7 @@ def source_differences() -> str:
     relative difference.
 
     >>> print(source_differences().splitlines()[0])  # doctest: +NORMALIZE_WHITESPACE
-    Місяць, маса   практикум: 7,35·10²²\xa0кг   конспект: 7,35·10²¹\xa0кг   різниця -90,0\xa0%
+    Місяць, маса   практикум: 7,35·10²²\xa0кг   конспект: 7,35·10²¹\xa0кг   різниця −90,0\xa0%
     """
     practicum, sheet = read_table("planets_practicum.csv"), read_table("planets_formula_sheet.csv")
     rows = [(f"{get_planet(d.planet).name_uk}, {_FIELD_UK[d.field]}", _printed_quantity(d.printed_practicum, practicum.unit(d.field)),

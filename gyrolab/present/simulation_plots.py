@@ -31,7 +31,7 @@ from matplotlib.figure import Figure
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.units import Q_
-from gyrolab.core.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_text
 from gyrolab.course import experiments as sim
 from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate
 from gyrolab.mechanics.seam import DEFAULT_RTOL

@@ -1,6 +1,6 @@
 """The simulated motion beside the book's formulas and printed answers, as a table for the notebooks.
 
-Every number as a Ukrainian reader writes it (the decimal comma, ·10ⁿ: :mod:`gyrolab.core.numbers`), in the
+Every number as a Ukrainian reader writes it (the decimal comma, ·10ⁿ: :mod:`gyrolab.core.notation.numbers`), in the
 Markdown and the plain text alike; the digits are those the view has always shown (six significant, the relative
 difference with three).
 
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.experiments import textbook_comparison
-from gyrolab.core.numbers import reader_text, reader_unit
+from gyrolab.core.notation.numbers import reader_text, reader_unit
 
 __all__ = ["SimulationComparisonView"]
 

@@ -5,7 +5,7 @@ Jupyter and the built book, and a plain-text one that nbval compares and the
 command line prints.  :func:`view` shows one of them (or a figure) for a variant of a
 task, and keeps what the book's own tasks show on disk.
 
-Every number is written as a Ukrainian reader writes it (:mod:`gyrolab.core.numbers`), in the rich
+Every number is written as a Ukrainian reader writes it (:mod:`gyrolab.core.notation.numbers`), in the rich
 representation and in the plain text alike (``solve`` prints the latter to a teacher): the decimal comma
 (``{,}`` inside a formula), powers of ten as ·10ⁿ, a printed column's scale folded into the number, and the
 quantity's own named unit (``Дж``, not the printed column's ``кг·м²·с⁻²``).
@@ -37,11 +37,12 @@ from gyrolab.core.cache import disk_cached, is_simple_key
 from gyrolab.core.check import Comparison, compare_solution, compare_task, verify_task
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.task import Given, Solution, Step, Task
-from gyrolab.core.units import unit_latex, unit_text
+from gyrolab.core.notation.units import unit_latex, unit_text
 from gyrolab.course.registry import get_task, is_book_task
-from gyrolab.present.captions import html_text, plain_text, result_symbol
+from gyrolab.core.notation.tex import html_text, plain_text
+from gyrolab.present.captions import result_symbol
 from gyrolab.present.figures import image_of_png, name_of, png_of, resolve
-from gyrolab.core.numbers import (latex_decimals, reader_number, reader_quantity, reader_quantity_latex, reader_text, reader_unit,
+from gyrolab.core.notation.numbers import (latex_decimals, reader_number, reader_quantity, reader_quantity_latex, reader_text, reader_unit,
                                      si_quantity, split_scale)
 
 __all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "View", "Rendering", "view", "bundle_of",
@@ -112,7 +113,7 @@ def step_latex(step: Step) -> str:
     r"""A step of a worked solution in LaTeX: formula = substitution = result, every number as a reader writes it.
 
     The substitution is in SI units, so that its arithmetic can be followed by hand, with the named units where
-    they are the convention (:func:`~gyrolab.core.numbers.si_quantity`: a moment in Н·м, an energy in Дж).
+    they are the convention (:func:`~gyrolab.core.notation.numbers.si_quantity`: a moment in Н·м, an energy in Дж).
 
     >>> from gyrolab import get_task
     >>> print(step_latex(get_task("2.12").solve("1").steps[4]))  # doctest: +NORMALIZE_WHITESPACE

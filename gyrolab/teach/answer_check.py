@@ -54,7 +54,9 @@ import pint
 
 from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Task
-from gyrolab.core.units import magnitude_in, superscript, unit_text
+from gyrolab.core.units import magnitude_in
+from gyrolab.core.notation.units import unit_text
+from gyrolab.core.notation.tex import superscript
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answers import Answer, format_significant, solution_answers
 from gyrolab.teach.typed_expressions import (

@@ -47,10 +47,10 @@ import sympy as sp
 
 from gyrolab.core import cache
 from gyrolab.core.formula import NOTES
-from gyrolab.core.units import unit_text
+from gyrolab.core.notation.units import unit_text
 from gyrolab.course import formulas as index
 from gyrolab.course.registry import all_tasks, get_task
-from gyrolab.present.captions import plain_text
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.present.views import SolutionView
 from gyrolab.teach.answers import solution_answers
 

@@ -80,7 +80,7 @@ from gyrolab.teach.practical import (
     read_assignment,
     read_notebook_json,
 )
-from gyrolab.present.captions import plain_text
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.teach.sheets import variant_label
 
 __all__ = [

@@ -38,7 +38,7 @@ from typing import Iterator
 
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.task import Task
-from gyrolab.core.numbers import reader_quantity, reader_unit, split_scale, spreadsheet_number
+from gyrolab.core.notation.numbers import reader_quantity, reader_unit, split_scale, spreadsheet_number
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.group import Student

@@ -70,11 +70,12 @@ import nbformat
 
 from gyrolab.core.invariants import check
 from gyrolab.core.task import Given, Solution, Task
-from gyrolab.core.units import ureg, unit_text
+from gyrolab.core.units import ureg
+from gyrolab.core.notation.units import unit_text
 from gyrolab.teach.answer_check import checkable_answers
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.practical import FORMAT, NOTEBOOK_KEY
-from gyrolab.present.captions import plain_text
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.teach.sheets import COURSE_UK, markdown_escape, number_text, to_find, variant_label
 from gyrolab.teach.student_edition import SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, student_notebook, tasks_in
 

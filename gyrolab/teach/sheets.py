@@ -29,7 +29,7 @@ Examples
 <BLANKLINE>
 **Дано:**
 <BLANKLINE>
-- радіус кулі (колеса): $R = 0.05000\\ \\text{м}$
+- радіус кулі (колеса): $R = 0{,}05000\\ \\text{м}$
 ...
 **Знайти:** повний кінетичний момент відносно центру мас (KC, кг·м²·с⁻¹); кінетична енергія (T, Дж).
 >>> print(Sheets(a).html_section(0).splitlines()[2])
@@ -43,12 +43,13 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from gyrolab.core.formula import number_latex
 from gyrolab.core.task import Given, Task
-from gyrolab.core.units import superscript, unit_text
+from gyrolab.core.notation.units import unit_text
+from gyrolab.core.notation.numbers import significant
+from gyrolab.core.notation.tex import superscript
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
-from gyrolab.present.captions import plain_text
+from gyrolab.core.notation.tex import plain_text
 
 __all__ = [
     "COURSE_UK",
@@ -178,8 +179,8 @@ def number_text(x: float, decimal: str = ".") -> str:
     """
     if decimal not in (".", ","):
         raise ValueError(f"decimal must be '.' or ',', got {decimal!r}")
-    number = re.sub(r" \\cdot 10\^\{(-?\d+)\}", lambda m: "·10" + superscript(m.group(1)), number_latex(float(x)))
-    return number.replace(".", decimal)
+    mantissa, _, power = significant(float(x)).partition("e")
+    return mantissa.replace(".", decimal) + ("·10" + superscript(power) if power else "")
 
 
 def given_text(g: Given) -> str:

@@ -48,7 +48,8 @@ import pint
 
 from gyrolab.core.invariants import check
 from gyrolab.core.printed import PrintedNumber
-from gyrolab.core.units import UK_UNIT_NAMES, ureg
+from gyrolab.core.units import ureg
+from gyrolab.core.notation.units import UK_UNIT_NAMES
 
 __all__ = [
     "AnswerFormatError",

@@ -28,7 +28,7 @@ from gyrolab.core.printed import parse_printed
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_
-from gyrolab.core.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_text
 from gyrolab.course.planets import get_planet
 
 __all__ = [

@@ -20,7 +20,7 @@ import sympy as sp
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
-from gyrolab.core.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_text
 from gyrolab.course.chapter3.equations import gimbal_inertia_coefficients
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import derive_rate_gyro_vibration_error, gimbal_massless_limit

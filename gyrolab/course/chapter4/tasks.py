@@ -25,13 +25,14 @@ from typing import Mapping
 import sympy as sp
 
 from gyrolab.core.cache import disk_cached
-from gyrolab.core.formula import Formula, symbol_latex
+from gyrolab.core.formula import Formula
+from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.invariants import InvariantError
 from gyrolab.core.printed import change_text, parse_printed
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import ANY_FINITE, AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, ureg
-from gyrolab.core.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_text
 from gyrolab.course.chapter2.gyroscopes import planet_rate, spin_momentum, spin_rate
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies

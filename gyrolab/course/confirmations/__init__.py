@@ -40,13 +40,13 @@ MEASUREMENT_RTOL = 1e-7
 
 
 #: A number inside a reader's text, as gyrolab formats it (``1.969``, ``3e-13``), marked for the view to write it as a
-#: Ukrainian reader does (:func:`gyrolab.core.numbers.reader_number`: the decimal comma, ·10ⁿ).
+#: Ukrainian reader does (:func:`gyrolab.core.notation.numbers.reader_number`: the decimal comma, ·10ⁿ).
 NUMBER = re.compile(r"⟦([^⟧]*)⟧")
 
 
 def general(value: float, digits: int = 6) -> str:
     """``value`` to ``digits`` significant digits, trailing zeros dropped, in the programmer's notation a view reads: a power
-    of ten outside [0.01, 10⁵), as every view of gyrolab writes one (:func:`gyrolab.core.formula.number_latex`).
+    of ten outside [0.01, 10⁵), as every view of gyrolab writes one (:func:`gyrolab.core.notation.numbers.significant`).
 
     >>> general(0.00018, 2), general(0.0054, 2), general(0.021, 2), general(25776.2, 5), general(1.797e22, 4), general(2.0, 5)
     ('1.8e-04', '5.4e-03', '0.021', '25776', '1.797e+22', '2')

@@ -3,7 +3,8 @@ thousands grouped from five digits on.
 
 gyrolab computes and compares numbers in the programmer's notation (``7.935``, ``1.31e-4`` with the unit
 ``1e37 kg*m^2``); what a reader sees is written here.  The locale's symbols come from Babel (CLDR, locale
-``uk``), not from a table of our own: the decimal comma and the minus sign.  The digits are kept exactly as
+``uk``), not from a table of our own: the decimal comma and the group separator; the minus sign is the typographic
+one (:mod:`gyrolab.core.notation.locale`).  The digits are kept exactly as
 formatted (the book's printed precision), never re-rounded; folding a column's scale in only moves the comma.
 
 * :func:`reader_number` — ``"1.31e-4"`` → ``"1,31·10⁻⁴"``; with a column's scale folded in, one number in the
@@ -23,11 +24,13 @@ formatted (the book's printed precision), never re-rounded; folding a column's s
 Examples
 --------
 >>> reader_number("1.31e-4"), reader_number("7.935", 37), reader_number("-0.5"), reader_number("2618")
-('1,31·10⁻⁴', '7,935·10³⁷', '-0,5', '2618')
+('1,31·10⁻⁴', '7,935·10³⁷', '−0,5', '2618')
 >>> reader_number("25776"), reader_latex("31006")  # thousands grouped from five digits on, by a no-break space
 ('25\xa0776', '31\\,006')
 >>> reader_quantity("2.110", "1e29 kg*m^2/s^2", "J"), reader_quantity("833", "Hz")  # a no-break space before the unit
 ('2,110·10²⁹\xa0Дж', '833\xa0Гц')
+>>> reader_quantity("27.32", "day"), reader_quantity("433", "day"), reader_quantity("25", "day")  # the day agrees
+('27,32\xa0доби', '433\xa0доби', '25\xa0діб')
 >>> spreadsheet_number("7.935", 37), spreadsheet_number("0.1215")
 ('7,935E+37', '0,1215')
 >>> from gyrolab.core.units import Q_
@@ -36,28 +39,25 @@ Examples
 """
 from __future__ import annotations
 
+import math
 import re
 
 import pint
-from babel.numbers import get_decimal_symbol, get_group_symbol, get_minus_sign_symbol
 
-from gyrolab.core.formula import number_latex
-from gyrolab.core.units import superscript, unit_latex, unit_text, ureg
+from gyrolab.core.notation.locale import DECIMAL, GROUP, LOCALE, MINUS, grouped
+from gyrolab.core.notation.tex import superscript
+from gyrolab.core.notation.units import WORD_UNITS, unit_latex, unit_text
+from gyrolab.core.notation.words import agreeing
+from gyrolab.core.units import ureg
 
 __all__ = ["LOCALE", "reader_number", "reader_quantity", "spreadsheet_number", "split_scale", "reader_unit", "significant",
-           "reader_latex", "reader_quantity_latex", "latex_decimals", "si_quantity", "reader_text"]
+           "reader_latex", "reader_quantity_latex", "latex_decimals", "si_quantity", "reader_text", "PLAIN_RANGE"]
 
-#: The locale whose symbols every reader-facing number uses (Babel, CLDR).
-LOCALE = "uk"
-_DECIMAL = get_decimal_symbol(LOCALE)
-_MINUS = get_minus_sign_symbol(LOCALE)
-_GROUP = get_group_symbol(LOCALE)  # a no-break space
-#: The fewest digits of a whole part that are grouped in threes (ДСТУ: 25 776, but 2618).
-GROUPED_FROM = 5
-_NUMBER = re.compile(r"(?P<sign>[-+]?)(?P<mantissa>\d+(?:\.\d*)?|\.\d+)(?:[eE](?P<power>[-+]?\d+))?")
+#: Where a computed value is written without a power of ten: 0,01 ≤ |x| < 10⁵ (and whole numbers below 10⁵ without
+#: decimals); outside it, in the standard form m·10ⁿ.  The one rule of every view, table, sheet, key and message.
+PLAIN_RANGE = (1e-2, 1e5)
+_NUMBER = re.compile(r"(?P<sign>[-+−]?)(?P<mantissa>\d+(?:\.\d*)?|\.\d+)(?:[eE](?P<power>[-+]?\d+))?")
 _SCALE = re.compile(r"1e(?P<power>[-+]?\d+)\s+(?P<unit>.+)")
-#: What :func:`gyrolab.core.formula.number_latex` writes: a mantissa and an optional ``\cdot 10^{n}``.
-_LATEX_NUMBER = re.compile(r"(?P<mantissa>-?\d+(?:\.\d+)?)(?: \\cdot 10\^\{(?P<power>-?\d+)\})?")
 #: A decimal point between digits, as sympy typesets a float.
 _LATEX_POINT = re.compile(r"(?<=\d)\.(?=\d)")
 #: The SI unit with a name of its own that a substitution shows, by dimension (energy and moment: see si_quantity).
@@ -85,19 +85,6 @@ def _parts(text: str, scale: int = 0) -> tuple[str, str, int]:
     return sign, significant[0] + ("." + significant[1:] if len(significant) > 1 else ""), power
 
 
-def _grouped(mantissa: str, separator: str) -> str:
-    """The whole part of ``mantissa`` in groups of three digits when it has :data:`GROUPED_FROM` digits or more.
-
-    >>> _grouped("25776", " "), _grouped("2618", " "), _grouped("123456.25", " ")
-    ('25 776', '2618', '123 456.25')
-    """
-    whole, point, fraction = mantissa.partition(".")
-    if len(whole) >= GROUPED_FROM:
-        head = len(whole) % 3 or 3
-        whole = separator.join([whole[:head]] + [whole[i:i + 3] for i in range(head, len(whole), 3)])
-    return whole + point + fraction
-
-
 def reader_number(text: str, scale: int = 0) -> str:
     """``text`` (``"7.935"``, ``"1.31e-4"``) times ``10**scale`` as a Ukrainian reader writes it: the same digits,
     the decimal comma, ``·10ⁿ`` for a power of ten (none when it is 10⁰).
@@ -106,14 +93,14 @@ def reader_number(text: str, scale: int = 0) -> str:
     ('6,4·10³⁵', '7,955·10²⁹', '2,440·10⁶', '0,0')
     """
     sign, mantissa, power = _parts(text, scale)
-    number = (_MINUS if sign == "-" else "") + _grouped(mantissa, _GROUP).replace(".", _DECIMAL)
+    number = (MINUS if sign in ("-", "−") else "") + grouped(mantissa, GROUP).replace(".", DECIMAL)
     return f"{number}·10{superscript(str(power))}" if power else number
 
 
 def spreadsheet_number(text: str, scale: int = 0) -> str:
     """``text`` times ``10**scale`` as a cell a Ukrainian-locale spreadsheet reads as a number: ``7,935E+37``."""
     sign, mantissa, power = _parts(text)
-    number = ("-" if sign == "-" else "") + mantissa.replace(".", ",")
+    number = ("-" if sign in ("-", "−") else "") + mantissa.replace(".", ",")
     power += scale
     return f"{number}E{power:+03d}" if power else number
 
@@ -131,9 +118,17 @@ def reader_quantity(text: str, unit: str, quantity_unit: str = "") -> str:
     (``kg*m^2/s^2`` and ``J``: a factor of exactly 1), the quantity's name is shown: «Дж», not «кг·м²·с⁻²».
     """
     scale, base = split_scale(unit)
-    name = reader_unit(base, quantity_unit)
     number = reader_number(text, scale)
+    name = _word_unit(number, base) or reader_unit(base, quantity_unit)
     return f"{number}\u00a0{name}" if name else number
+
+
+def _word_unit(number: str, unit) -> str:
+    """The unit ``number`` is in, if it is a word (the day), agreeing with the number as written: «433 доби»,
+    «5 діб»; else ``""``."""
+    parts = list(ureg.Unit(unit)._units.items()) if unit else []
+    phrase = WORD_UNITS.get(parts[0][0]) if len(parts) == 1 and parts[0][1] == 1 else None
+    return agreeing(number, phrase) if phrase else ""
 
 
 def reader_unit(unit: str, quantity_unit: str = "") -> str:
@@ -150,20 +145,41 @@ def reader_unit(unit: str, quantity_unit: str = "") -> str:
     return unit_text(ureg.Unit(shown)) if shown else ""
 
 
-def significant(x: float, digits: int = 4) -> str:
+def significant(x: float, digits: int = 4, *, trim: bool = False) -> str:
     """``x`` with ``digits`` significant digits, as every view rounds a computed value, in the programmer's notation
     that :func:`reader_number` and :func:`reader_latex` read: ``"5.787e33"``, ``"84.45"``, ``"6378"``.
 
-    The digits are :func:`gyrolab.core.formula.number_latex`'s (whole numbers below 10⁵ without decimals, a power of
-    ten outside [0.01, 10⁵)), so a value reads the same in every view.
+    Inside :data:`PLAIN_RANGE` without a power of ten (a whole number below 10⁵ without decimals), outside it in the
+    standard form; the mantissa keeps its trailing zeros, which are significant (``0.05000``), unless ``trim`` drops
+    them as Python's ``g`` format does (``0.05``).
 
     >>> significant(5.7867e33), significant(84.449), significant(6378.0), significant(0.05), significant(-2.5e-7)
     ('5.787e33', '84.45', '6378', '0.05000', '-2.500e-7')
+    >>> significant(99999.7), significant(0.0099996), significant(0.0), significant(0.05, trim=True), significant(2.5e-7, 3, trim=True)
+    ('1.000e5', '0.01000', '0', '0.05', '2.5e-7')
+    >>> significant(float("nan"))
+    Traceback (most recent call last):
+    ...
+    ValueError: not a finite number: nan
     """
-    found = _LATEX_NUMBER.fullmatch(number_latex(float(x), digits))
-    if found is None:
+    x = float(x)
+    if not math.isfinite(x):
         raise ValueError(f"not a finite number: {x!r}")
-    return found["mantissa"] + (f"e{found['power']}" if found["power"] else "")
+    if x == 0:
+        return "0"
+    if x.is_integer() and abs(x) < PLAIN_RANGE[1]:
+        return str(int(x))
+    power = math.floor(math.log10(abs(x)))
+    if round(abs(x) / 10.0**power, digits - 1) >= 10:  # 9.99996 rounds up to 10.00: one more digit before the point
+        power += 1
+    low, high = PLAIN_RANGE
+    if low <= round(abs(x), max(digits - 1 - power, 0)) < high:
+        text, exponent = f"{x:.{max(digits - 1 - power, 0)}f}", ""
+    else:
+        text, exponent = f"{x / 10.0**power:.{digits - 1}f}", f"e{power}"
+    if trim and "." in text:
+        text = text.rstrip("0").rstrip(".")
+    return text + exponent
 
 
 def reader_latex(text: str, scale: int = 0) -> str:
@@ -173,7 +189,7 @@ def reader_latex(text: str, scale: int = 0) -> str:
     ('1{,}31 \\cdot 10^{-4}', '7{,}935 \\cdot 10^{37}', '-0{,}5', '2618')
     """
     sign, mantissa, power = _parts(text, scale)
-    number = ("-" if sign == "-" else "") + _grouped(mantissa, r"\,").replace(".", "{" + _DECIMAL + "}")
+    number = ("-" if sign in ("-", "−") else "") + grouped(mantissa, r"\,").replace(".", "{" + DECIMAL + "}")
     return rf"{number} \cdot 10^{{{power}}}" if power else number
 
 
@@ -185,21 +201,22 @@ def latex_decimals(tex: str) -> str:
     >>> latex_decimals(r"0.5 J \omega^{2}")
     '0{,}5 J \\omega^{2}'
     """
-    return _LATEX_POINT.sub("{" + _DECIMAL + "}", tex)
+    return _LATEX_POINT.sub("{" + DECIMAL + "}", tex)
 
 
 def reader_quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4) -> str:
     r"""A quantity inside a formula, as a reader writes it: ``2{,}006\ \text{с}``, four significant digits.
 
     >>> from gyrolab.core.units import Q_
-    >>> reader_quantity_latex(Q_(84.449, "min")), reader_quantity_latex(Q_(0.5714, ""))
-    ('84{,}45\\ \\text{хв}', '0{,}5714')
+    >>> reader_quantity_latex(Q_(84.449, "min")), reader_quantity_latex(Q_(0.5714, "")), reader_quantity_latex(Q_(433, "day"))
+    ('84{,}45\\ \\text{хв}', '0{,}5714', '433\\ \\text{доби}')
     """
     if unit is not None:
         q = q.to(unit)
-    number = reader_latex(significant(float(q.magnitude), digits))
-    unit_tex = unit_latex(q.units)  # angles are dimensionless for pint but still have a unit to show
-    return number + (r"\ " + unit_tex if unit_tex else "")
+    written = significant(float(q.magnitude), digits)
+    word = _word_unit(reader_number(written), q.units)
+    unit_tex = rf"\text{{{word}}}" if word else unit_latex(q.units)  # angles are dimensionless but have a unit to show
+    return reader_latex(written) + (r"\ " + unit_tex if unit_tex else "")
 
 
 def si_quantity(q: pint.Quantity) -> pint.Quantity:
@@ -227,10 +244,23 @@ def si_quantity(q: pint.Quantity) -> pint.Quantity:
     return base.to(wanted) if wanted else base
 
 
+_G_SPEC = re.compile(r"\.(?P<digits>[1-9]\d?)g")
+
+
 def reader_text(x: float, format_spec: str) -> str:
     """A computed number formatted by ``format_spec`` (``".4g"``, ``".2e"``, ``".3f"``), as a reader writes it.
 
+    A ``g`` format follows the one rule of :data:`PLAIN_RANGE` for where a power of ten starts (Python's own would
+    write 25 776 as 2.578e+04), and drops trailing zeros as ``g`` does; ``e`` and ``f`` are written as asked.
+
     >>> reader_text(1.51e-10, ".2e"), reader_text(833.333, ".6g"), reader_text(3.6987, ".3f"), reader_text(2618.0, ".4g")
     ('1,51·10⁻¹⁰', '833,333', '3,699', '2618')
+    >>> reader_text(25776.4, ".4g"), reader_text(0.0004567, ".3g"), reader_text(-1.5, "g")
+    ('25\xa0776', '4,57·10⁻⁴', '−1,5')
     """
+    found = _G_SPEC.fullmatch(format_spec)
+    if found:
+        return reader_number(significant(x, int(found["digits"]), trim=True))
+    if format_spec == "g":
+        return reader_number(significant(x, 6, trim=True))
     return reader_number(format(float(x), format_spec))

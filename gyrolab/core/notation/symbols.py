@@ -1,0 +1,171 @@
+r"""A quantity's symbol: the one spelling of each symbol of the book, in TeX, Unicode text, HTML and as a Python name.
+
+gyrolab names a quantity in code by an ASCII name (``omega_pr``, ``alpha_dot``, ``J_e``, ``beta^*``): sympy's symbol
+names, the keys of results.  What a reader sees is the book's symbol: :class:`Symbol` holds its parts — a base
+letter, a subscript, a superscript, an accent (a time derivative's dot) — and writes it in every form:
+
+* :attr:`Symbol.latex` for MathJax (``\omega_{\text{пр}}``: a subscript that is a word is upright, as ISO 80000-2
+  sets descriptive subscripts);
+* :attr:`Symbol.text` in Unicode (``ωₚᵣ``, ``α̇``, ``Tₘ``; a subscript Unicode cannot set small follows its base:
+  ``ωпр``);
+* :attr:`Symbol.html` (``ω<sub>пр</sub>``);
+* :attr:`Symbol.python`, the ASCII name it came from.
+
+:func:`symbol` finds the symbol of a Python name: :data:`SYMBOLS` first — the table of symbols, one per quantity
+across the book, where the book's symbol is not what the name spells (documented in CONTRIBUTING.md, tested
+against what the pages print) — then the name read by sympy's own rules (``omega_1`` → ω₁) with our spelling of a
+rate (``alpha_dot`` → α̇, ``alpha_ddot`` → α̈).  :func:`symbol_names` gives sympy's ``latex`` the book's symbols
+for every free symbol of an expression.
+
+Examples
+--------
+>>> s = symbol("alpha_dot")
+>>> s.latex, s.text, s.html, s.python
+('\\dot{\\alpha}', 'α̇', 'α̇', 'alpha_dot')
+>>> symbol("omega_1").text, symbol("J_e").html, symbol("beta^*").text, symbol("T_m").latex
+('ω₁', 'J<sub>e</sub>', 'β*', 'T_{m}')
+>>> symbol("omega_pr").latex, symbol("omega_pr").text
+('\\omega_{\\text{pr}}', 'ωₚᵣ')
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import sympy as sp
+
+from gyrolab.core.notation.tex import html_text, plain_text
+
+__all__ = ["Symbol", "SYMBOLS", "symbol", "symbol_latex", "symbol_names"]
+
+#: The accents a symbol may carry, by the name of their TeX command.
+_ACCENTS = ("dot", "ddot", "bar", "hat", "tilde")
+#: A rate named as gyrolab names it, ``alpha_dot`` (α̇), ``alpha_ddot`` (α̈), ``alpha_dot^o``.
+_DOTTED = re.compile(r"(?P<base>.+?)_(?P<dots>d?dot)(?:\^(?P<mark>.+))?")
+#: A subscript that is a word or an abbreviation (two or more letters), set upright in TeX.
+_WORD = re.compile(r"[^\W\d_]{2,}")
+
+
+@dataclass(frozen=True)
+class Symbol:
+    r"""A symbol of the book: base letter (TeX), subscript, superscript and accent, and the Python name it answers to.
+
+    Parameters
+    ----------
+    python : str
+        The ASCII name gyrolab uses in code (a sympy symbol's name, a result's key).
+    base : str
+        The base letter in TeX (``r"\omega"``, ``"T"``, ``"J'"``).
+    sub, sup : str
+        The subscript and superscript as written (TeX allowed: ``"1"``, ``"пр"``, ``r"\odot"``, ``"*"``); a subscript
+        of two or more letters is a word and is set upright.
+    accent : str
+        ``""`` or one of ``dot``, ``ddot`` (a time derivative), ``bar``, ``hat``, ``tilde``.
+
+    >>> Symbol("T_day", "T", sub="доби").text, Symbol("x", "x", accent="bar").latex
+    ('Tдоби', '\\bar{x}')
+    >>> Symbol("x", "x", accent="acute")
+    Traceback (most recent call last):
+    ...
+    ValueError: symbol x: accent 'acute' is not one of dot, ddot, bar, hat, tilde (or '' for none)
+    """
+
+    python: str
+    base: str
+    sub: str = ""
+    sup: str = ""
+    accent: str = ""
+
+    def __post_init__(self):
+        if self.accent and self.accent not in _ACCENTS:
+            raise ValueError(f"symbol {self.python}: accent {self.accent!r} is not one of {', '.join(_ACCENTS)} (or '' for none)")
+        if not self.base:
+            raise ValueError(f"symbol {self.python}: the base letter is empty")
+
+    @property
+    def latex(self) -> str:
+        """The symbol in TeX, for MathJax."""
+        tex = rf"\{self.accent}{{{self.base}}}" if self.accent else self.base
+        if self.sub:
+            sub = rf"\text{{{self.sub}}}" if _WORD.fullmatch(self.sub) else self.sub
+            tex += f"_{{{sub}}}"
+        if self.sup:
+            tex += f"^{{{self.sup}}}"
+        return tex
+
+    @property
+    def text(self) -> str:
+        """The symbol in Unicode text."""
+        return plain_text(f"${self._plain_tex}$")
+
+    @property
+    def html(self) -> str:
+        """The symbol in HTML (escaped; scripts as ``<sub>``/``<sup>``)."""
+        return html_text(f"${self._plain_tex}$")
+
+    @property
+    def _plain_tex(self) -> str:
+        """TeX the text converter reads: a word subscript in braces, not ``\\text`` (the converter sets it as letters)."""
+        tex = rf"\{self.accent}{{{self.base}}}" if self.accent else self.base
+        return tex + (f"_{{{self.sub}}}" if self.sub else "") + (f"^{{{self.sup}}}" if self.sup else "")
+
+
+#: The book's symbol of every quantity whose Python name does not spell it by sympy's rules: one symbol per
+#: quantity across the book (CONTRIBUTING.md, «The table of symbols»).
+SYMBOLS: dict[str, Symbol] = {s.python: s for s in (
+    Symbol("omega_pr", r"\omega", "pr"),      # the precession rate (the practicum's ω_pr)
+    Symbol("theta_m", r"\vartheta", "m"),     # the nutation amplitude: ϑ as in the prose
+    Symbol("epsilon", r"\varepsilon"),
+)}
+
+
+def symbol(name: str) -> Symbol:
+    r"""The book's symbol of the quantity named ``name`` in code (see the module docstring).
+
+    >>> symbol("theta_m").text, symbol("psi").text, symbol("alpha_ddot").latex, symbol("alpha_dot^o").latex
+    ('ϑₘ', 'ψ', '\\ddot{\\alpha}', '\\dot{\\alpha}^{o}')
+    >>> symbol("")
+    Traceback (most recent call last):
+    ...
+    ValueError: a symbol's name is empty
+    """
+    if not isinstance(name, str):
+        raise TypeError(f"a symbol's name must be a string, got {type(name).__name__} {name!r:.40}")
+    if not name:
+        raise ValueError("a symbol's name is empty")
+    if name in SYMBOLS:
+        return SYMBOLS[name]
+    found = _DOTTED.fullmatch(name)
+    if found is not None:
+        inner = symbol(found["base"])
+        return Symbol(name, inner.base, inner.sub, found["mark"] or inner.sup, found["dots"])
+    base, sub, sup = _split(sp.latex(sp.Symbol(name)))
+    return Symbol(name, base, sub, sup)
+
+
+def _split(tex: str) -> tuple[str, str, str]:
+    """A symbol as sympy typesets its name (``\\omega_{1}``, ``T^{*}``, ``J'_{e}``) as base, subscript, superscript."""
+    found = re.fullmatch(r"(?P<base>.+?)(?:_\{(?P<sub>[^{}]*)\})?(?:\^\{(?P<sup>[^{}]*)\})?", tex)
+    if found is None:  # nested braces (a subscript with a script of its own): keep the whole as the base
+        return tex, "", ""
+    return found["base"], found["sub"] or "", found["sup"] or ""
+
+
+def symbol_latex(name: str) -> str:
+    r"""The book's symbol of ``name`` in TeX: ``symbol(name).latex``, or sympy's own typesetting of the name where
+    :func:`symbol` keeps it whole (a name that is already TeX, ``\omega_{\text{Земля}}``).
+
+    >>> symbol_latex("alpha_dot"), symbol_latex("omega_1"), symbol_latex("theta_m")
+    ('\\dot{\\alpha}', '\\omega_{1}', '\\vartheta_{m}')
+    """
+    return symbol(name).latex
+
+
+def symbol_names(expr) -> dict:
+    r"""``symbol_names`` for sympy's ``latex``: every free symbol of ``expr`` as the book writes it.
+
+    >>> import sympy as sp
+    >>> sp.latex(sp.Symbol("alpha_dot") * sp.Symbol("omega_pr"), symbol_names=symbol_names(sp.Symbol("alpha_dot") * sp.Symbol("omega_pr")))
+    '\\dot{\\alpha} \\omega_{\\text{pr}}'
+    """
+    return {s: symbol_latex(s.name) for s in getattr(expr, "free_symbols", ()) if isinstance(s, sp.Symbol)}
