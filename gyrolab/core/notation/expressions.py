@@ -150,7 +150,9 @@ class _UnicodePrinter(StrPrinter):
 
     def _root(self, base) -> str:
         text = self._print(base)
-        return text if _is_atom_text(text) else f"({text})"
+        single = isinstance(base, (sp.Symbol, sp.Integer, sp.NumberSymbol)) or (
+            isinstance(base, sp.Function) and not isinstance(base, sp.core.function.AppliedUndef))
+        return text if single and _is_atom_text(text) else f"({text})"
 
     def _wrapped(self, expr, *, power: bool = False, multiplication: bool = False) -> str:
         text = self._print(expr)
@@ -188,9 +190,10 @@ class _UnicodePrinter(StrPrinter):
         if not denominator:
             return sign + top
         bottom = self._product(denominator)
-        if len(denominator) > 1 or isinstance(denominator[0], sp.Add) or " " in bottom or "/" in bottom:
+        wrapped = bottom.startswith("(") and _closing(bottom) == len(bottom) - 1  # one parenthesised sum already
+        if not wrapped and (len(denominator) > 1 or isinstance(denominator[0], sp.Add) or " " in bottom or "/" in bottom):
             bottom = f"({bottom})"
-        if len(numerator) == 1 and isinstance(numerator[0], sp.Add):
+        if len(numerator) == 1 and isinstance(numerator[0], sp.Add) and not top.startswith("("):
             top = f"({top})"
         return f"{sign}{top}/{bottom}"
 
@@ -232,6 +235,16 @@ class _UnicodePrinter(StrPrinter):
     _print_MutableDenseMatrix = _print_MatrixBase
 
 
+def _closing(text: str) -> int:
+    """The index of the parenthesis that closes the one ``text`` opens with."""
+    depth = 0
+    for i, character in enumerate(text):
+        depth += {"(": 1, ")": -1}.get(character, 0)
+        if depth == 0:
+            return i
+    return -1
+
+
 def _is_atom_text(text: str) -> bool:
     """Whether a printed argument reads as one term (a letter with scripts, a number), needing no parentheses."""
     return not re.search(r"[\s+/·()−-]", text)
@@ -245,6 +258,8 @@ def _joint(left, right, so_far: str, text: str) -> str:
         return " "
     if isinstance(left, (sp.Integer, sp.Float, sp.Rational)) and isinstance(right, (sp.Integer, sp.Float, sp.Rational)):
         return "·"
+    if isinstance(left, sp.Pow) and left.exp == sp.Rational(1, 2):  # √2 nₘ, not √2nₘ
+        return " "
     if left.is_number:
         return ""
     if _single_letter(so_far.rsplit(" ", 1)[-1]) and _single_letter(text) and not _dotted(text):

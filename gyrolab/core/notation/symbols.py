@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from gyrolab.core.notation.tex import html_text, plain_text
+from gyrolab.core.notation.tex import SUBSCRIPT_CHARACTERS, html_text, plain_text, subscript
 
 __all__ = ["Symbol", "SYMBOLS", "symbol", "symbol_latex", "symbol_names"]
 
@@ -95,8 +95,16 @@ class Symbol:
 
     @property
     def text(self) -> str:
-        """The symbol in Unicode text."""
-        return plain_text(f"${self._plain_tex}$")
+        """The symbol in Unicode text: a subscript in Unicode's subscript letters where it has them all (ωₚᵣ), else
+        in plain letters after the base (Tdoby); never dropped."""
+        tex = rf"\{self.accent}{{{self.base}}}" if self.accent else self.base
+        text = plain_text(f"${tex}$")
+        if self.sub:
+            sub = plain_text(f"${self.sub}$")
+            text += subscript(sub) if all(c in SUBSCRIPT_CHARACTERS for c in sub) else sub
+        if self.sup:
+            text += plain_text(f"${{}}^{{{self.sup}}}$")
+        return text
 
     @property
     def html(self) -> str:
