@@ -1,0 +1,104 @@
+"""The reader-text audit's counts: ``python tests/audit/report.py [--built-book _build/html] [--built-pdf FILE]``.
+
+Runs every surface it can (tests/audit/surfaces.py: the ones that need no build always; the built pages, the search
+index and the figures with ``--built-book``; the printed book with ``--built-pdf``) and prints a table of how many
+defects of each kind (tests/audit/catalogue.py) each surface has, beside what ``tests/audit/known.json`` lists.
+
+* ``--list [FILE]`` writes every finding, one a line (surface, where, kind, the match, the finer place, an excerpt),
+  to FILE or to stdout;
+* ``--update-known`` rewrites the entries of the surfaces that ran in ``known.json`` from what they found (for the
+  lead, after fixes land: read the diff — an entry that grows is a new defect, not a fix);
+* ``--surface NAME`` (repeatable) runs only those surfaces.
+
+Examples
+--------
+>>> from catalogue import Finding
+>>> print(table({"cli": [Finding("english", "usage", "usage: …", "--help (stdout)")]}, {"entries": []}, {"cli": 1.23}))
+kind               cli  total
+truth-value          0      0
+raw-tex              0      0
+code-syntax          0      0
+identifier           0      0
+english              1      1
+decimal-point        0      0
+hyphen-minus         0      0
+numeral-agreement    0      0
+proper-name-case     0      0
+total                1      1
+known.json           0      0
+seconds            1.2
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import pathlib
+import sys
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+for _path in (str(ROOT), str(HERE)):  # the checkout's gyrolab, and the audit's own modules
+    if _path not in sys.path:
+        sys.path.insert(0, _path)
+
+from baseline import counts, load, save, updated  # noqa: E402
+from catalogue import KINDS  # noqa: E402
+from surfaces import SURFACES, run_surface  # noqa: E402
+
+__all__ = ["main", "table"]
+
+
+def table(findings_by_surface: dict, known: dict, seconds: dict) -> str:
+    """Counts per kind (rows) per surface (columns), with the totals, what known.json lists and the time taken."""
+    names = list(findings_by_surface)
+    per = counts(findings_by_surface)
+    width = max(6, *(len(n) + 1 for n in names))
+    lines = ["kind".ljust(18) + "".join(n.rjust(width) for n in names) + "total".rjust(7)]
+    for kind in KINDS:
+        row = [per[n][kind] for n in names]
+        lines.append(kind.ljust(18) + "".join(str(c).rjust(width) for c in row) + str(sum(row)).rjust(7))
+    totals = [sum(per[n].values()) for n in names]
+    lines.append("total".ljust(18) + "".join(str(c).rjust(width) for c in totals) + str(sum(totals)).rjust(7))
+    listed = [sum(e["count"] for e in known["entries"] if e["surface"] == n) for n in names]
+    lines.append("known.json".ljust(18) + "".join(str(c).rjust(width) for c in listed) + str(sum(listed)).rjust(7))
+    lines.append("seconds".ljust(18) + "".join(f"{seconds[n]:.1f}".rjust(width) for n in names))
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python tests/audit/report.py", description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--built-book", type=pathlib.Path, help="the built book (_build/html): pages, search, figures")
+    parser.add_argument("--built-pdf", type=pathlib.Path, help="the printed book (_build/pdf/gyrolab.pdf)")
+    parser.add_argument("--surface", action="append", choices=list(SURFACES), help="run only this surface (repeatable)")
+    parser.add_argument("--list", nargs="?", const="-", metavar="FILE", help="write every finding to FILE (or stdout)")
+    parser.add_argument("--update-known", action="store_true", help="rewrite known.json's entries of the surfaces run")
+    args = parser.parse_args(argv)
+    os.environ.setdefault("GYROLAB_CACHE", "off")  # as the test suite runs them
+    chosen = args.surface or [name for name, (needs, _) in SURFACES.items()
+                              if needs is None or (needs == "book" and args.built_book) or (needs == "pdf" and args.built_pdf)]
+    findings, seconds = {}, {}
+    for name in chosen:
+        start = time.perf_counter()
+        findings[name] = run_surface(name, args.built_book, args.built_pdf)
+        seconds[name] = time.perf_counter() - start
+    known = load()
+    print(table(findings, known, seconds))
+    skipped = [n for n in SURFACES if n not in findings]
+    if skipped:
+        print(f"not run: {', '.join(skipped)} (--built-book, --built-pdf)")
+    if args.list:
+        lines = [f"{s}\t{f.where}\t{f.kind}\t{f.match}\t{f.at}\t{f.excerpt}" for s, fs in findings.items() for f in fs]
+        if args.list == "-":
+            print("\n".join(lines))
+        else:
+            pathlib.Path(args.list).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    if args.update_known:
+        save(updated(known, findings))
+        print(f"rewrote the entries of {', '.join(findings)} in {HERE / 'known.json'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
