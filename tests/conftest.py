@@ -14,20 +14,29 @@ def pytest_addoption(parser):
     parser.addoption(
         "--built-book",
         default=None,
-        help="path of the built book (_build/html): runs the browser tests in tests/browser against it",
+        help="path of the built book (_build/html): runs the browser tests in tests/browser and the audit of the built "
+        "pages, search index and figures (tests/audit/test_audit_built.py) against it",
     )
     parser.addoption(
         "--built-pdf",
         default=None,
-        help="path of the printed book (_build/pdf/gyrolab.pdf, make pdf): runs the tests in tests/pdf against it",
+        help="path of the printed book (_build/pdf/gyrolab.pdf, make pdf): runs the tests in tests/pdf and the audit of "
+        "the printed text (tests/audit/test_audit_printed.py) against it",
     )
 
 
+#: The reader-text audit's surfaces that read a build (tests/audit): the option each needs.
+BUILT_AUDITS = {"test_audit_built.py": "--built-book", "test_audit_printed.py": "--built-pdf"}
+
+
 def pytest_ignore_collect(collection_path, config):
-    """The browser tests need a built book and a browser, the PDF tests a printed book: they run only when
-    --built-book (--built-pdf) is given."""
+    """The browser tests need a built book and a browser, the PDF tests a printed book, and so do the audit's built
+    surfaces: they run only when --built-book (--built-pdf) is given."""
     if "browser" in collection_path.parts and config.getoption("--built-book") is None:
         return True
     if "pdf" in collection_path.parts and config.getoption("--built-pdf") is None:
+        return True
+    option = BUILT_AUDITS.get(collection_path.name) if "audit" in collection_path.parts else None
+    if option is not None and config.getoption(option) is None:
         return True
     return None

@@ -26,10 +26,10 @@ from collections import Counter
 
 from catalogue import KINDS, Finding
 
-__all__ = ["KNOWN", "ABOUT", "load", "save", "entry", "differences", "updated", "counts", "message"]
+__all__ = ["KNOWN", "ABOUT", "load", "save", "entry", "differences", "updated", "counts", "message", "check"]
 
 KNOWN = pathlib.Path(__file__).with_name("known.json")
-ABOUT = ("The reader-text defects still open on each surface (tests/audit/README in README.md, 'The reader-text audit'). "
+ABOUT = ("The reader-text defects still open on each surface (CONTRIBUTING.md, 'The reader-text audit'). "
          "Not an allow-list: a defect fixed is an entry deleted, and issue 23's goal is an empty list. "
          "An entry is counted by surface, where, kind and match; 'example' only helps to find it.")
 
@@ -51,8 +51,8 @@ def load(path: pathlib.Path = KNOWN) -> dict:
 
 def save(known: dict, path: pathlib.Path = KNOWN) -> None:
     entries = sorted(known["entries"], key=lambda e: (e["surface"], e["where"], KINDS.index(e["kind"]), e["match"]))
-    text = json.dumps({"about": ABOUT, "entries": entries}, ensure_ascii=False, indent=1)
-    path.write_text(text + "\n", encoding="utf-8")
+    lines = ",\n".join("  " + json.dumps(e, ensure_ascii=False) for e in entries)  # an entry a line: diffs read as a list
+    path.write_text(f'{{\n "about": {json.dumps(ABOUT, ensure_ascii=False)},\n "entries": [\n{lines}\n ]\n}}\n', encoding="utf-8")
 
 
 def entry(surface: str, f: Finding, count: int) -> dict:
@@ -111,3 +111,11 @@ def updated(known: dict, findings_by_surface: dict[str, list[Finding]]) -> dict:
 def counts(findings_by_surface: dict[str, list[Finding]]) -> dict[str, Counter]:
     """How many findings of each kind each surface has."""
     return {surface: Counter(f.kind for f in findings) for surface, findings in findings_by_surface.items()}
+
+
+def check(surface: str, findings: list[Finding]) -> None:
+    """Fail (``AssertionError``, this is a test's helper) unless ``findings`` are exactly what known.json lists for
+    ``surface``."""
+    new, gone = differences(surface, findings, load())
+    if new or gone:
+        raise AssertionError(message(surface, new, gone))

@@ -402,7 +402,7 @@ def _is_reference(text: str, a: int, b: int, last_reference_end: int | None) -> 
         return True  # an equation number in parentheses: (4.9), (4.2*), (1.1 е)
     if re.search(r"(?:^|\n)[ \t]*$", before) and re.match(r"\.?[ \t]+\S", text[b:b + 12]):
         return True  # a numbered line or heading: «2.12  Нутація…»
-    if re.match(r"\s*[–—-]\s*\d\.\d{1,2}(?!\d)", text[b:b + 8]) and not re.search(r"[=≈]\s*$", before):
+    if re.match(r"(?:[ \u00a0]*[–—][ \u00a0]*|-)[1-9]\.\d{1,2}(?!\d)", text[b:b + 8]) and not re.search(r"[=≈]\s*$", before):
         return True  # a range of tasks: 2.1–2.7
     if re.match(r"\*?[.:][ \u00a0]+\S", text[b:b + 4]) and not re.search(r"[=≈<>±]\s*$", before):
         return True  # a task's label: «2.13. До такого самого гіроскопа», «1.5: велосипед», «2.14*. Вісь Землі»

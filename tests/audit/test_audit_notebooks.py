@@ -1,0 +1,7 @@
+"""The stored outputs and Markdown cells of book/*.ipynb hold no reader-text defect beyond tests/audit/known.json."""
+from baseline import check
+from surfaces import notebook_surface
+
+
+def test_the_notebooks_as_jupyterlab_shows_them():
+    check("notebooks", notebook_surface())

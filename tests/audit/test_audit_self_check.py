@@ -1,0 +1,7 @@
+"""The self-check's verdicts on a corpus of typed answers hold no reader-text defect beyond tests/audit/known.json."""
+from baseline import check
+from surfaces import self_check_surface
+
+
+def test_the_verdicts_a_student_reads():
+    check("self-check", self_check_surface())
