@@ -8,25 +8,26 @@ defects of each kind (tests/audit/catalogue.py) each surface has, beside what ``
   to FILE or to stdout;
 * ``--update-known`` rewrites the entries of the surfaces that ran in ``known.json`` from what they found (for the
   lead, after fixes land: read the diff — an entry that grows is a new defect, not a fix);
-* ``--surface NAME`` (repeatable) runs only those surfaces.
+* ``--surface NAME`` (repeatable) runs only those surfaces;
+* ``--summary`` ends with one line of counts (what ``.ci/run`` puts in its summary).
 
 Examples
 --------
 >>> from catalogue import Finding
 >>> print(table({"cli": [Finding("english", "usage", "usage: …", "--help (stdout)")]}, {"entries": []}, {"cli": 1.23}))
-kind               cli  total
-truth-value          0      0
-raw-tex              0      0
-code-syntax          0      0
-identifier           0      0
-english              1      1
-decimal-point        0      0
-hyphen-minus         0      0
-numeral-agreement    0      0
-proper-name-case     0      0
-total                1      1
-known.json           0      0
-seconds            1.2
+kind                 cli  total
+truth-value            0      0
+raw-tex                0      0
+code-syntax            0      0
+identifier             0      0
+english                1      1
+decimal-point          0      0
+hyphen-minus           0      0
+numeral-agreement      0      0
+proper-name-case       0      0
+total                  1      1
+known.json             0      0
+seconds              1.2
 """
 from __future__ import annotations
 
@@ -46,24 +47,42 @@ from baseline import counts, load, save, updated  # noqa: E402
 from catalogue import KINDS  # noqa: E402
 from surfaces import SURFACES, run_surface  # noqa: E402
 
-__all__ = ["main", "table"]
+__all__ = ["main", "table", "summary"]
 
 
 def table(findings_by_surface: dict, known: dict, seconds: dict) -> str:
     """Counts per kind (rows) per surface (columns), with the totals, what known.json lists and the time taken."""
     names = list(findings_by_surface)
     per = counts(findings_by_surface)
-    width = max(6, *(len(n) + 1 for n in names))
-    lines = ["kind".ljust(18) + "".join(n.rjust(width) for n in names) + "total".rjust(7)]
+    widths = [max(6, len(n) + 1) for n in names]
+
+    def row(label, cells, total=""):
+        return label.ljust(18) + "".join(str(c).rjust(w) for c, w in zip(cells, widths)) + str(total).rjust(7)
+
+    lines = [row("kind", names, "total")]
     for kind in KINDS:
-        row = [per[n][kind] for n in names]
-        lines.append(kind.ljust(18) + "".join(str(c).rjust(width) for c in row) + str(sum(row)).rjust(7))
+        cells = [per[n][kind] for n in names]
+        lines.append(row(kind, cells, sum(cells)))
     totals = [sum(per[n].values()) for n in names]
-    lines.append("total".ljust(18) + "".join(str(c).rjust(width) for c in totals) + str(sum(totals)).rjust(7))
+    lines.append(row("total", totals, sum(totals)))
     listed = [sum(e["count"] for e in known["entries"] if e["surface"] == n) for n in names]
-    lines.append("known.json".ljust(18) + "".join(str(c).rjust(width) for c in listed) + str(sum(listed)).rjust(7))
-    lines.append("seconds".ljust(18) + "".join(f"{seconds[n]:.1f}".rjust(width) for n in names))
+    lines.append(row("known.json", listed, sum(listed)))
+    lines.append(row("seconds", [f"{seconds[n]:.1f}" for n in names]).rstrip())
     return "\n".join(lines)
+
+
+def summary(findings_by_surface: dict) -> str:
+    """One line: the defects found, by kind, and by surface.
+
+    >>> from catalogue import Finding
+    >>> summary({"cli": [Finding("english", "usage", "")], "pages": []})
+    '1 open defects (english 1; cli 1, pages 0)'
+    """
+    per = counts(findings_by_surface)
+    by_kind = {k: sum(c[k] for c in per.values()) for k in KINDS}
+    kinds = ", ".join(f"{k} {n}" for k, n in by_kind.items() if n)
+    surfaces = ", ".join(f"{s} {sum(c.values())}" for s, c in per.items())
+    return f"{sum(by_kind.values())} open defects ({kinds}{'; ' if kinds else ''}{surfaces})"
 
 
 def main(argv=None) -> int:
@@ -74,6 +93,7 @@ def main(argv=None) -> int:
     parser.add_argument("--surface", action="append", choices=list(SURFACES), help="run only this surface (repeatable)")
     parser.add_argument("--list", nargs="?", const="-", metavar="FILE", help="write every finding to FILE (or stdout)")
     parser.add_argument("--update-known", action="store_true", help="rewrite known.json's entries of the surfaces run")
+    parser.add_argument("--summary", action="store_true", help="end with one line of counts, by kind and by surface")
     args = parser.parse_args(argv)
     os.environ.setdefault("GYROLAB_CACHE", "off")  # as the test suite runs them
     chosen = args.surface or [name for name, (needs, _) in SURFACES.items()
@@ -84,10 +104,12 @@ def main(argv=None) -> int:
         findings[name] = run_surface(name, args.built_book, args.built_pdf)
         seconds[name] = time.perf_counter() - start
     known = load()
-    print(table(findings, known, seconds))
     skipped = [n for n in SURFACES if n not in findings]
+    print(table(findings, known, seconds))
     if skipped:
         print(f"not run: {', '.join(skipped)} (--built-book, --built-pdf)")
+    if args.summary:
+        print(summary(findings) + (f"; not run: {', '.join(skipped)}" if skipped else ""))
     if args.list:
         lines = [f"{s}\t{f.where}\t{f.kind}\t{f.match}\t{f.at}\t{f.excerpt}" for s, fs in findings.items() for f in fs]
         if args.list == "-":
