@@ -35,12 +35,12 @@ Examples
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from decimal import Decimal, InvalidOperation
 
 from babel import Locale
 
-__all__ = ["KINDS", "CONTEXTS", "Finding", "audit", "truth_value", "raw_tex", "code_syntax", "identifier", "english",
+__all__ = ["KINDS", "CONTEXTS", "Finding", "audit", "excerpt", "truth_value", "raw_tex", "code_syntax", "identifier", "english",
            "decimal_point", "hyphen_minus", "numeral_agreement", "proper_name_case", "NOUN_FORMS", "plural_category"]
 
 KINDS = ("truth-value", "raw-tex", "code-syntax", "identifier", "english", "decimal-point", "hyphen-minus",
@@ -52,17 +52,19 @@ CONTEXT_CHARS = 30
 
 @dataclass(frozen=True)
 class Finding:
-    """One defect: its kind, the offending text itself (``match``), an excerpt around it, and where it was found
-    (filled in by the surface that read the text)."""
+    """One defect: its kind, the offending text itself (``match``), an excerpt around it, where it was found (filled
+    in by the surface that read the text) and its span in the text that was judged (``start``, ``end``)."""
 
     kind: str
     match: str
     excerpt: str
     where: str = ""
     at: str = ""
+    start: int = field(default=-1, compare=False)
+    end: int = field(default=-1, compare=False)
 
     def placed(self, where: str, at: str = "") -> "Finding":
-        return Finding(self.kind, self.match, self.excerpt, where, at)
+        return replace(self, where=where, at=at)
 
 
 # --------------------------------------------------------------------- helpers
@@ -72,7 +74,8 @@ _L = "A-Za-zА-ЯЄІЇҐа-яєіїґ’'"
 _LETTER = r"[^\W\d_]"
 
 
-def _excerpt(text: str, start: int, end: int) -> str:
+def excerpt(text: str, start: int, end: int) -> str:
+    """``text[start:end]`` with :data:`CONTEXT_CHARS` characters around it, white space folded."""
     left = text[max(0, start - CONTEXT_CHARS):start]
     right = text[end:end + CONTEXT_CHARS]
     return " ".join(f"{'…' if start > CONTEXT_CHARS else ''}{left}{text[start:end]}{right}{'…' if end + CONTEXT_CHARS < len(text) else ''}".split())
@@ -95,7 +98,7 @@ def _findings(kind: str, text: str, spans) -> list[Finding]:
             merged[-1] = (merged[-1][0], max(b, merged[-1][1]))
         else:
             merged.append((a, b))
-    return [Finding(kind, " ".join(text[a:b].split()) or text[a:b], _excerpt(text, a, b)) for a, b in merged]
+    return [Finding(kind, " ".join(text[a:b].split()) or text[a:b], excerpt(text, a, b), start=a, end=b) for a, b in merged]
 
 
 def _tex_text_parts(tex: str) -> list[tuple[int, int]]:

@@ -47,7 +47,7 @@ from html.parser import HTMLParser
 from typing import Callable, Iterable
 from unittest import mock
 
-from catalogue import Finding, audit
+from catalogue import Finding, audit, excerpt
 
 __all__ = ["Segment", "SURFACES", "BUILT", "html_segments", "markdown_segments", "csv_segments", "figure_segments",
            "judge", "notebook_surface", "cli_surface", "teacher_files_surface", "self_check_surface", "pages_surface",
@@ -71,7 +71,9 @@ class Segment:
 
 
 #: An example of what to type, in «…» after a word that introduces one: «a*cos(b) + c^2», «cos(β)^2».
-_TYPING_EXAMPLES = re.compile(r"(?:[Пп]риклад\w* запису|[Нн]априклад|напр\.|як-от|e\.g\.)[:,]?[ \u00a0]*(?:«[^«»]*»(?:,[ \u00a0]*|[ \u00a0]+(?:або|чи|і)[ \u00a0]+)?)+")
+_TYPING_EXAMPLES = re.compile(r"(?:[Пп]риклад\w* запису|[Нн]априклад|напр\.|як-от|e\.g\.)[:,]?[ \u00a0]*"
+                              r"(?:(?:«[^«»]*»(?:,[ \u00a0]*|[ \u00a0]+(?:або|чи|і)[ \u00a0]+)?)+"
+                              r"|[^\s«][^;«»\n]*$)")  # or, unquoted, the rest of a placeholder: «вираз, напр. sin(a)*b»
 
 
 def typing_examples(text: str) -> str:
@@ -87,8 +89,12 @@ def typing_examples(text: str) -> str:
 
 def judge(segments: Iterable[Segment]) -> list[Finding]:
     """The catalogue's findings in every segment, placed (typing examples read by :func:`typing_examples`)."""
-    found = [f.placed(s.where, s.at) for s in segments for f in audit(typing_examples(s.text), s.context, source=s.source)]
-    return [Finding(f.kind, f.match.replace(_SCRIPT_MARK, ""), f.excerpt.replace(_SCRIPT_MARK, ""), f.where, f.at) for f in found]
+    found = []
+    for s in segments:
+        for f in audit(typing_examples(s.text), s.context, source=s.source):  # same length: the excerpt is the text's own
+            found.append(Finding(f.kind, f.match.replace(_SCRIPT_MARK, ""), excerpt(s.text, f.start, f.end).replace(_SCRIPT_MARK, ""),
+                                 s.where, s.at, f.start, f.end))
+    return found
 
 
 # --------------------------------------------------------------------- HTML

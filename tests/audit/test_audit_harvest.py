@@ -206,6 +206,8 @@ def test_what_a_student_typed_is_theirs():
     segments = surfaces._without_answers([surfaces.Segment("gradebook.html", "введено «3.255 с» і «0.5»")], {"3.255 с"})
     assert segments[0].text == "введено «…» і «0.5»"
     assert surfaces.typing_examples("напр. «sin(alpha)*cos(beta)»") == "напр. «sin(alpha)·cos(beta)»"
+    assert surfaces.typing_examples("вираз, напр. sin(a)*b^2") == "вираз, напр. sin(a)·bˆ2"
+    assert surfaces.typing_examples("H*u_m**2; наприклад 2") == "H*u_m**2; наприклад 2"
 
 
 # --------------------------------------------------------------------- the baseline
