@@ -230,6 +230,8 @@ _REPO_FILE = re.compile(r"(?<![\w/.])(?:\.ci|gyrolab|book|tests|benchmarks|data)
                         r"|(?<![\w/.])[\w-]+\.py\b")
 #: A name joined by underscores (theta_m, omega_pr, ω_пр, T_m, j2_evidence): a programmer's name or subscript.
 _SNAKE = re.compile(r"(?<![\w\\])(?=[\w′']*[A-Za-zΑ-Ωα-ωϑϕϵ])" + _LETTER + r"[\w′']*(?:_[\w′']+)+")
+#: An environment variable (GYROLAB_CACHE_DIR): a setting the reader types, not a symbol (J_OX is a symbol).
+_ENVIRONMENT = re.compile(r"[A-Z]{3,}(?:_[A-Z0-9]+)+")
 #: A class name in text (SolutionView, LagrangesMethod).
 _CAMEL = re.compile(r"(?<![\w.])[A-Z][a-z]+(?:[A-Z][a-z0-9]+)+(?![\w])")
 #: Names of software written in CamelCase: not identifiers.
@@ -265,7 +267,7 @@ def _identifier_spans(text: str, context: str) -> list[tuple[int, int]]:
     if context == "code":
         return spans
     spans += _spans(_ERRATUM_ID, text)
-    spans += [(a, b) for a, b in _spans(_SNAKE, text) if not text[a:b].isupper() and not _inside(spans, a, b)]
+    spans += [(a, b) for a, b in _spans(_SNAKE, text) if not _ENVIRONMENT.fullmatch(text[a:b]) and not _inside(spans, a, b)]
     spans += [(a, b) for a, b in _spans(_CAMEL, text) if text[a:b] not in CAMEL_NAMES and not _inside(spans, a, b)]
     return [s for s in spans if not _inside([t for t in spans if t != s], *s)]
 

@@ -673,6 +673,9 @@ def _corpus(answer) -> dict[str, str]:
         "e-notation": f"{number:.3e} {unit}", "huge exponent": f"1e999 {unit}", "power of ten": f"{number:.3e}".replace("e", "·10^") + f" {unit}",
         "negative": f"-{value} {unit}", "pint unit": f"{value} newton * meter", "two numbers": f"{value} {value} {unit}",
     }
+    corpus["10⁴ times"] = f"{number * 1e4:.4g} {unit}".replace(".", ",")
+    if answer.erratum is not None:
+        corpus["the book's erratum"] = f"{answer.printed_text} {unit}"
     if unit in ("с⁻¹", "рад/с", "рад·с⁻¹"):
         corpus["hertz for rad/s"] = f"{value} Гц"
     if unit == "Гц":

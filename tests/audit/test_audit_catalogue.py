@@ -36,6 +36,7 @@ DEFECTS = [
     ("identifier", "code", "benchmarks/run.py", ["benchmarks/run.py"]),
     ("identifier", "code", "gyrolab.course.chapter4.formulas", ["gyrolab.course.chapter4.formulas"]),
     ("identifier", "prose", "вид ComparisonTable", ["ComparisonTable"]),
+    ("identifier", "prose", "моменти J_OX, J_OY і M_X", ["J_OX", "J_OY", "M_X"]),
     ("identifier", "math", r"\text{theta\_m}", ["theta\\_m"]),
     ("english", "prose", "the result has dimension [mass] / [time] ** 2", ["the", "result", "has", "dimension", "mass", "time"]),
     ("english", "prose", "прецесія: reproduced; РПР: not derivable; ГМ: differs", ["reproduced", "not", "derivable", "differs"]),
