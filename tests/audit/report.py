@@ -95,7 +95,7 @@ def main(argv=None) -> int:
     parser.add_argument("--update-known", action="store_true", help="rewrite known.json's entries of the surfaces run")
     parser.add_argument("--summary", action="store_true", help="end with one line of counts, by kind and by surface")
     args = parser.parse_args(argv)
-    os.environ.setdefault("GYROLAB_CACHE", "off")  # as the test suite runs them
+    os.environ["GYROLAB_CACHE"] = "off"  # as the test suite runs them (conftest.py)
     chosen = args.surface or [name for name, (needs, _) in SURFACES.items()
                               if needs is None or (needs == "book" and args.built_book) or (needs == "pdf" and args.built_pdf)]
     findings, seconds = {}, {}

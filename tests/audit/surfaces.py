@@ -352,10 +352,11 @@ def figure_segments(texts: Iterable[str], where: str, at: str) -> list[Segment]:
 
 
 def notebook_surface(book: pathlib.Path = ROOT / "book") -> list[Finding]:
-    """The Markdown cells and stored outputs of every notebook of the book, as JupyterLab shows them: of each output
-    the one representation it renders (text/html before text/markdown before text/latex before a PNG before
-    text/plain, JupyterLab's order; a PNG by the texts its figure wrote into it), and printed streams; ``where`` is
-    the notebook and what was read."""
+    """The Markdown cells and stored outputs of every notebook of the book: of each output the representation
+    JupyterLab renders (text/html before text/markdown before text/latex before a PNG before text/plain, its order; a
+    PNG by the texts its figure wrote into it), printed streams, and the plain view behind a rich output (what a
+    terminal, nbval and the CLI print; not a widget's, which nothing shows as text); ``where`` is the notebook and
+    what was read."""
     import nbformat  # deferred: only this surface reads notebooks
     from gyrolab.present.figures import png_texts  # deferred: as above
 
@@ -383,7 +384,18 @@ def notebook_surface(book: pathlib.Path = ROOT / "book") -> list[Finding]:
                     segments += figure_segments(texts or [], f"{path.name} image/png", at)
                 elif "text/plain" in data:
                     segments += _plain(data["text/plain"], f"{path.name} text/plain", at)
+                    continue
+                if "text/plain" in data and _WIDGET not in data and "image/png" not in data:
+                    # the plain view of a rich output: what a terminal, nbval and `python -m gyrolab solve` print
+                    segments += _plain(data["text/plain"], f"{path.name} text/plain behind {_shown(data)}", at)
     return judge(segments)
+
+
+_WIDGET = "application/vnd.jupyter.widget-view+json"
+
+
+def _shown(data: dict) -> str:
+    return next(m for m in ("text/html", "text/markdown", "text/latex", "image/png", "text/plain") if m in data)
 
 
 def _plain(text: str, where: str, at: str = "") -> list[Segment]:
@@ -472,8 +484,9 @@ def cli_surface(tmp: pathlib.Path | None = None) -> list[Finding]:
             ("cache", ["cache"]),
         ]
         segments = []
-        for label, argv in runs:  # an argv that needs what an earlier run wrote is a function
-            segments += _command_segments(label, argv() if callable(argv) else argv, hide)
+        with mock.patch.dict(os.environ, GYROLAB_CACHE="off"):  # what `cache` prints does not hang on the caller's cache
+            for label, argv in runs:  # an argv that needs what an earlier run wrote is a function
+                segments += _command_segments(label, argv() if callable(argv) else argv, hide)
         with mock.patch.dict(os.environ, GYROLAB_CACHE="on", GYROLAB_CACHE_DIR=str(tmp / "cache")):
             segments += _command_segments("cache (on, empty)", ["cache"], hide)
             segments += _command_segments("cache --clear", ["cache", "--clear"], hide)
