@@ -69,7 +69,6 @@ class Finding:
 
 # --------------------------------------------------------------------- helpers
 
-_L = "A-Za-zА-ЯЄІЇҐа-яєіїґ’'"
 #: A letter of any script (what ``\\w`` holds, less digits and the underscore).
 _LETTER = r"[^\W\d_]"
 

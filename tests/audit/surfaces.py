@@ -632,8 +632,9 @@ def personal_notebook_segments(path: pathlib.Path) -> list[Segment]:
 
 
 def widget_segments(widget, where: str) -> list[Segment]:
-    """The words an ipywidgets box shows: descriptions, placeholders, labels of options and buttons, and the HTML
-    of its HTML widgets, walking its children."""
+    """The words an ipywidgets box shows: descriptions, placeholders, tooltips, labels of options and buttons, the
+    HTML of its HTML widgets and what its Output widgets display (a self-check's verdict), walking its children; for
+    an object that holds widgets as attributes (:class:`gyrolab.teach.selfcheck.SelfCheck`), every one of them."""
     import ipywidgets  # deferred: as above
 
     segments, seen = [], set()
@@ -650,6 +651,13 @@ def widget_segments(widget, where: str) -> list[Segment]:
             segments.extend(html_segments(w.value, where))
         elif isinstance(w, (ipywidgets.Label,)) and w.value.strip():
             segments.append(Segment(where, w.value, "prose", "label"))
+        elif isinstance(w, ipywidgets.Output):  # the verdict a box shows
+            for out in w.outputs:
+                data = out.get("data", {})
+                if "text/html" in data:
+                    segments.extend(_placed(html_segments(data["text/html"], where), "output"))
+                elif "text/plain" in data or "text" in out:
+                    segments.extend(_plain(data.get("text/plain", out.get("text", "")), where, "output"))
         if isinstance(getattr(w, "options", None), (tuple, list)):
             for option in w.options:
                 label = option[0] if isinstance(option, tuple) else option
@@ -659,10 +667,10 @@ def widget_segments(widget, where: str) -> list[Segment]:
             walk(child)
 
     walk(widget)
-    for name in dir(widget):
-        value = getattr(widget, name, None) if not name.startswith("__") else None
-        if isinstance(value, ipywidgets.Widget):
-            walk(value)
+    if not isinstance(widget, ipywidgets.Widget):  # a box that holds its widgets (SelfCheck): each of them
+        for value in vars(widget).values():
+            if isinstance(value, ipywidgets.Widget):
+                walk(value)
     return segments
 
 

@@ -201,6 +201,18 @@ def test_a_command_is_read_on_both_streams_with_what_the_teacher_typed_left_out(
                             ("english", "tasks"), ("english", "the"), ("english", "usage"), ("numeral-agreement", "2 варіантів")])
 
 
+def test_a_widget_box_is_read_by_its_words_and_its_verdict():
+    import ipywidgets
+    from IPython.display import HTML
+
+    out = ipywidgets.Output()
+    out.append_display_data(HTML("<div>✘ Неправильно: 2 варіантів</div>"))
+    box = ipywidgets.VBox([ipywidgets.Dropdown(description="Quantity:", options=[("omega_pr", "w")]),
+                           ipywidgets.HBox([ipywidgets.Text(placeholder="e.g. 833 hertz"), ipywidgets.Button(description="Перевірити")]), out])
+    found = _kinds(surfaces.judge(surfaces.widget_segments(box, "self-check")))
+    assert found == [("english", "Quantity"), ("english", "hertz"), ("identifier", "omega_pr"), ("numeral-agreement", "2 варіантів")]
+
+
 def test_what_a_student_typed_is_theirs():
     assert surfaces._without_typed("Не вдалося прочитати «Гц**9**9»: «x»", "833 Гц**9**9") == "Не вдалося прочитати «…»: «x»"
     segments = surfaces._without_answers([surfaces.Segment("gradebook.html", "введено «3.255 с» і «0.5»")], {"3.255 с"})
