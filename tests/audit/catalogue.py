@@ -532,16 +532,21 @@ NOUN_FORMS = {
 }
 _CATEGORIES = ("one", "few", "many", "other")
 _FORM_CATEGORIES: dict[str, set] = {}
-for _forms in NOUN_FORMS.values():
+_FORM_LEMMAS: dict[str, set] = {}
+for _lemma, _forms in NOUN_FORMS.items():
     for _category, _form in zip(_CATEGORIES, _forms):
         _FORM_CATEGORIES.setdefault(_form, set()).add(_category)
+        _FORM_LEMMAS.setdefault(_form, set()).add(_lemma)
 _PLURAL = Locale.parse("uk").plural_form
 #: A numeral: digits, optionally grouped by threes with a (no-break, thin) space, optionally with a decimal comma.
 _NUMERAL = re.compile(r"(?<![\w.,/·×^*−-])(\d{1,3}(?:[ \u00a0\u202f]\d{3})+|\d+)(?:,(\d+))?(?![\w.,]\d|[\w%°′″])")
 _WORD = re.compile(r"[\s\u00a0]+([а-яєіїґ’]+)")
-#: Prepositions that govern a case other than the nominative or accusative (з двох варіантів, для 2 студентів).
-_GOVERNING = frozenset("з із зі зо для до від без після біля серед близько коло крім окрім замість навколо протягом "
-                       "щодо проти завдяки згідно між поміж перед над під при по".split())
+#: Prepositions that govern the genitive: the noun is then genitive, singular after a numeral of ``one`` and a
+#: fraction (з 21 бала, до 1,5 раза), plural after the rest (з 2 відповідей, для 5 студентів).
+_GENITIVE = frozenset("з із зі зо для до від без після біля серед близько коло крім окрім замість навколо протягом "
+                      "щодо".split())
+#: Prepositions of the dative, the instrumental or the locative: not judged (по 2 бали, між 3 варіантами).
+_GOVERNING = frozenset("проти завдяки згідно між поміж перед над під при по".split())
 #: Words after which a number is a label, not a count (варіант 5 задачі 2.12, рядок 3).
 _LABELS = re.compile(r"(?:[Вв]аріант\w*|[Зз]адач\w*|[Рр]ис\.|[Тт]абл\.|\bп\.|[Рр]озділ\w*|№|[Рр]івнян\w*|[Фф]ормул\w*|"
                      r"[Рр]ядк\w*|[Рр]ядок|[Сс]товпц\w*|[Сс]торінк\w*|\bс\.|[Кк]літинк\w*|[Кк]рок\w*|[Сс]туд\w*|[Аа]ркуш\w*)"
@@ -572,15 +577,17 @@ def numeral_agreement(text: str, context: str = "prose") -> list[Finding]:
     відповіді), «2 варіантів», «25 772 років», «433 діб», «у 1,5 рази» (→ раза: a fraction takes the genitive
     singular).  Also a noun whose ending a template left in brackets: «3 студент(ів)», «проблем(и)».
 
-    Not judged: a number after a preposition that governs another case (``з 2 відповідей``, ``для 3 студентів``), a
-    number that labels (``варіант 5 задачі 2.12``, ``рядок 3``), a noun that is not in the table.
+    After a preposition of the genitive the noun is genitive: singular after a numeral of ``one`` or a fraction, plural
+    after the others («з 21 балів» → з 21 бала; «з 2 відповідей», «для 5 студентів» are right).  Not judged: a number
+    after a preposition of another case (``по 2 бали``, ``між 3 варіантами``), a number that labels (``варіант 5
+    задачі 2.12``, ``рядок 3``), a noun that is not in the table.
 
     >>> [f.match for f in numeral_agreement("54 надрукованих відповідей; 2 варіантів; 25 772 років; 433 діб; у 1,5 рази")]
     ['54 надрукованих відповідей', '2 варіантів', '25 772 років', '433 діб', '1,5 рази']
-    >>> [f.match for f in numeral_agreement("3 студент(ів) і ще 2 проблем(и)")]
-    ['студент(ів)', 'проблем(и)']
+    >>> [f.match for f in numeral_agreement("3 студент(ів) і ще 2 проблем(и); разом 21 з 21 балів")]
+    ['студент(ів)', 'проблем(и)', '21 балів']
     >>> numeral_agreement("2 варіанти, 54 надруковані відповіді, у 1,5 раза, 18,613 року, 27,32 доби, 5 разів, 21 варіант, "
-    ...                   "1 з 2 відповідей, варіант 5 задачі 2.12, у 3 варіантах, 11 студентів")
+    ...                   "1 з 2 відповідей, варіант 5 задачі 2.12, у 3 варіантах, 11 студентів, з 21 бала, до 1,5 раза")
     []
     """
     return _findings("numeral-agreement", text, _numeral_agreement_spans(text, context))
@@ -596,7 +603,8 @@ def _numeral_agreement_spans(text: str, context: str) -> list[tuple[int, int]]:
     for m in _NUMERAL.finditer(text):
         before = text[max(0, m.start() - 30):m.start()]
         previous = re.search(r"([а-яєіїґ’]+)[\s\u00a0]*$", before)
-        if (previous and previous.group(1).lower() in _GOVERNING) or _LABELS.search(before):
+        preposition = previous.group(1).lower() if previous else ""
+        if preposition in _GOVERNING or _LABELS.search(before):
             continue
         word = _WORD.match(text, m.end())
         if word is None:
@@ -608,8 +616,12 @@ def _numeral_agreement_spans(text: str, context: str) -> list[tuple[int, int]]:
                 continue
         if noun.group(1) not in _FORM_CATEGORIES or text.startswith("(", noun.end()):
             continue  # not a noun we count, or one with its ending in brackets (found above)
-        numeral = m.group(0)
-        if plural_category(numeral) not in _FORM_CATEGORIES[noun.group(1)]:
+        category, form = plural_category(m.group(0)), noun.group(1)
+        if preposition in _GENITIVE:
+            wrong = all(form != NOUN_FORMS[lemma][3 if category in ("one", "other") else 2] for lemma in _FORM_LEMMAS[form])
+        else:
+            wrong = category not in _FORM_CATEGORIES[form]
+        if wrong:
             spans.append((m.start(), noun.end()))
     return spans
 

@@ -867,7 +867,7 @@ def _tex_commands(built: pathlib.Path) -> dict[str, str]:
         words.update(w.lower() for w in re.findall(r"(?<!\\)\b[A-Za-z]{2,}\b", outside))
     words |= {stem.stemWord(w) for w in words}
     forms = {}
-    for name in commands - words - {w.title() for w in words}:
+    for name in sorted(commands - words - {w.title() for w in words}):
         for form in (name.lower(), stem.stemWord(name.lower())):
             if form not in words:
                 forms.setdefault(form, name)
