@@ -319,7 +319,7 @@ def test_links_to_pages_it_does_not_ship_name_the_page_of_the_built_book(edition
     _, student = edition["chapter1.ipynb"]
     text = "\n".join(c.source for c in student.cells if c.cell_type == "markdown")
     assert "errata.ipynb" not in text and "appendix_planets.ipynb" not in text
-    assert "(T-1.3.4 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита)" in text
+    assert "(див. помилку до п.\u00a01.3.4 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита)" in text
     assert "див. сторінку даних «Додаток. Параметри планет» вебверсії зошита, де" in text
 
 
@@ -357,8 +357,8 @@ def test_the_checks_catch_the_student_edition_before_the_marks(edition):
             assert empty_sections(student) == ["### Задача 4.19\\*: ротор — тонкий обід, ширину зменшено вдвічі"]
     assert "розв’язок перерахується: → a picker that recomputes the solution" in found["chapter1.ipynb"]
     assert "Символьна перевірка для двох точок: → the cell that follows" in found["chapter1.ipynb"]
-    assert "Перевірку виконано під час побудови сторінки: → the cell that follows" in found["chapter4.ipynb"]
-    assert "наведено в розв’язку, рядок «точно»). → a worked solution" in found["chapter4.ipynb"]
+    assert "Перевірку виконано під час збирання сторінки: → the cell that follows" in found["chapter4.ipynb"]
+    assert "(відносну різницю наведено в розв’язку). → a worked solution" in found["chapter4.ipynb"]
     assert "(див. перелік помилок нижче). → the errata list" in found["chapter2.ipynb"]
     assert "Висновок задачі: найкоротший запис дають супу → a worked solution" in found["chapter3.ipynb"]
 
