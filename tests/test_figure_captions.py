@@ -161,7 +161,7 @@ def test_a_figure_never_referred_to_is_caught():
     def drop(nb):
         for cell in nb.cells:
             if cell.cell_type == "markdown":
-                cell.source = cell.source.replace("рис. 2.8", "рисунок нижче")
+                cell.source = re.sub(r"рис\.\s2\.8", "рисунок нижче", cell.source)  # a no-break space or not
     problems = reference_problems(_planted(drop), 2)
     assert problems == ["рис. 2.8 is never referred to from the prose"]
 

@@ -50,25 +50,56 @@ def test_the_check_finds_a_tautology():
 
 #: A straight apostrophe inside a Ukrainian word (розв'язок): the typographic one is ’ (U+2019).
 STRAIGHT_APOSTROPHE = re.compile(r"(?<=[А-Яа-яЄєІіЇїҐґ])'(?=[А-Яа-яЄєІіЇїҐґ])")
-#: A breakable space between a number and its unit (60 км/год): it takes a no-break space (U+00A0).
-SPACE_BEFORE_UNIT = re.compile(r"(?<=\d) (?=(?:км/год|об/хв|км|мм|см|м/с|м|с|кг|г|Гц|Н|Дж|хв|год|рад|Вт|т|°)(?![А-Яа-яЄєІіЇїҐґA-Za-z]))")
+#: A breakable space between a number and its unit (60 км/год): it takes a no-break space (U+00A0).  (A degree
+#: sign takes no space at all: :data:`SPACE_BEFORE_DEGREE`.)
+SPACE_BEFORE_UNIT = re.compile(r"(?<=\d) (?=(?:км/год|об/хв|км|мм|см|м/с|м|с|кг|г|Гц|Н|Дж|хв|год|рад|Вт|т)(?![А-Яа-яЄєІіЇїҐґA-Za-z]))")
+#: A breakable space after an abbreviation that a number follows («рис. 2.3», «табл. 4.1», «п. 1.3.4», «с. 12»).
+SPACE_AFTER_ABBREVIATION = re.compile(r"(?<![\w.])(?:[Рр]ис|[Тт]абл|п|с)\. (?=\d)")
+#: Spaces around a slash between words («після / до»): the slash joins the words without them.
+SPACED_SLASH = re.compile(r"(?<=[А-Яа-яЄєІіЇїҐґ]) / (?=[А-Яа-яЄєІіЇїҐґ])")
+#: A percent sign glued to its number or after a breakable space («67%», «67 %»): it takes a no-break space.
+PERCENT = re.compile(r"(?<=\d)(?: ?)%")
+#: A space between a number and a degree, minute or second sign («6 °»): they stand close.
+SPACE_BEFORE_DEGREE = re.compile(r"(?<=\d)[ \u00a0](?=[°′″])")
+#: The cross outside mathematics: in the prose it is the vector product only, and that is written in math.
+CROSS = re.compile(r"×")
+#: An internal id of an erratum (T-1.3.4, D-saturn-density, A-2.12-1-theta_m) shown as text.
+ERRATUM_ID = re.compile(r"(?<![\w-])[ATD]-(?:\d|[a-z]{3,})[\w.*-]*")
 #: What is not prose: code blocks, display and inline math, inline code.
 NOT_PROSE = re.compile(r"```.*?```|\$\$.*?\$\$|\$[^$\n]*\$|`[^`\n]*`", re.S)
+#: The number that starts a figure's caption: «Рис. 2.3. » is checked by tests/test_figure_captions.py.
+CAPTION_NUMBER = re.compile(r"^Рис\. \d+\.\d+\. ")
 
 
 def typography_problems(markdown: str) -> list[str]:
     prose = NOT_PROSE.sub(" ", markdown)
-    found = [f"straight apostrophe: «{prose[max(0, m.start() - 12):m.end() + 12]}»" for m in STRAIGHT_APOSTROPHE.finditer(prose)]
-    found += [f"breakable space before a unit: «{prose[max(0, m.start() - 8):m.end() + 8]}»" for m in SPACE_BEFORE_UNIT.finditer(prose)]
+
+    def quoted(kind, pattern, before=8, after=8):
+        return [f"{kind}: «{prose[max(0, m.start() - before):m.end() + after]}»" for m in pattern.finditer(prose)]
+
+    found = quoted("straight apostrophe", STRAIGHT_APOSTROPHE, 12, 12)
+    found += quoted("breakable space before a unit", SPACE_BEFORE_UNIT)
+    found += quoted("breakable space after an abbreviation", SPACE_AFTER_ABBREVIATION)
+    found += quoted("spaces around a slash", SPACED_SLASH)
+    found += quoted("percent sign without a no-break space", PERCENT)
+    found += quoted("space before a degree sign", SPACE_BEFORE_DEGREE)
+    found += quoted("cross outside mathematics", CROSS)
+    found += quoted("internal erratum id", ERRATUM_ID, 0, 0)
     return found
 
 
 def _prose_sources():
     yield "index.md", (ROOT / "book" / "index.md").read_text(encoding="utf-8")
     for path in NOTEBOOKS:
-        for cell in nbformat.read(path, as_version=4).cells:
+        for k, cell in enumerate(nbformat.read(path, as_version=4).cells):
             if cell.cell_type == "markdown":
-                yield path.name, cell.source
+                yield f"{path.name}[{k}]", cell.source
+            shown = cell.metadata.get("mystnb", {})
+            caption, alt = shown.get("figure", {}).get("caption"), shown.get("image", {}).get("alt")
+            if caption:
+                yield f"{path.name}[{k}] caption", CAPTION_NUMBER.sub("", caption)
+            if alt:
+                yield f"{path.name}[{k}] alt", alt
 
 
 def test_the_prose_keeps_its_typography():
@@ -80,6 +111,33 @@ def test_the_typography_check_can_fail():
     planted = "Розв'язок: корабель іде зі швидкістю 60 км/год. Формула $a' = 2 м$ і код `x = 'a'` — не проза."
     assert typography_problems(planted) == ["straight apostrophe: «Розв'язок: корабе»",
                                             "breakable space before a unit: «кістю 60 км/год. »"]
+
+
+@pytest.mark.parametrize("planted, kind", [
+    ("як на рис. 2.3 видно", "breakable space after an abbreviation"),
+    ("дані табл. 4.1", "breakable space after an abbreviation"),
+    ("у п. 1.3.4 практикуму", "breakable space after an abbreviation"),
+    ("відношення «після / до»", "spaces around a slash"),
+    ("частка 67% енергії", "percent sign without a no-break space"),
+    ("частка 67 % енергії", "percent sign without a no-break space"),
+    ("кут 6 ° від осі", "space before a degree sign"),
+    ("надруковане = наше × 2", "cross outside mathematics"),
+    ("див. [T-1.3.4](errata.ipynb)", "internal erratum id"),
+    ("див. D-saturn-density", "internal erratum id"),
+])
+def test_each_typography_check_can_fail(planted, kind):
+    """Each planted defect is found once and by its own check; the corrected text passes."""
+    assert [p.split(":")[0] for p in typography_problems(planted)] == [kind]
+    fixed = {"рис. 2": "рис.\u00a02", "табл. 4": "табл.\u00a04", "п. 1": "п.\u00a01", "після / до": "після/до",
+             "67% ": "67\u00a0% ", "67 % ": "67\u00a0% ", "6 °": "6°", "наше × 2": "2 · наше",
+             "[T-1.3.4]": "[помилку до п.\u00a01.3.4]", "D-saturn-density": "помилку в додатку"}
+    for wrong, right in fixed.items():
+        planted = planted.replace(wrong, right)
+    assert typography_problems(planted) == []
+
+
+def test_the_typography_check_reads_math_and_code_as_not_prose():
+    assert typography_problems("вектор $\\mathbf a\\times\\mathbf b$, код `x = 67%` і $$6\\ ° $$") == []
 
 
 # --------------------------------------------------------------------- a truth value never stands for a formula
