@@ -2,8 +2,9 @@
 
 A reader of the built book (and of its PDF) needs what a cell shows — a worked solution, a table, a figure — not
 ``picker("2.1", render=DcmView)`` or an import.  Each code cell of a page of the book therefore carries the myst-nb
-tag ``remove-input`` (myst-nb 1.4: the input is not rendered, the outputs are) or, where the source itself is worth
-a look, ``hide-input`` (the input folded under a summary whose words the cell states).  JupyterLab ignores these tags
+tag ``remove-input`` (myst-nb 1.4: the input is not rendered, the outputs are).  ``hide-input`` (the input folded
+under a summary) is allowed where a source is worth a look, with the summary's words stated in the cell — but myst-nb
+1.4 writes the summary's ``aria-label`` in English («Toggle hidden content», myst_nb/sphinx_.py), so no cell uses it.  JupyterLab ignores these tags
 and shows every input: students run and edit the cells.  A code cell whose input the built book still shows needs
 a reason in :data:`SHOWN_INPUTS`; a reason that no longer matches a cell fails too.
 """
@@ -113,8 +114,10 @@ def test_the_cell_level_option_removes_an_input_too():
 
 def test_a_folded_input_must_say_it_is_code():
     nb = _chapter1()
-    folded = next(cell for cell in nb.cells if "hide-input" in cell.metadata.get("tags", []))
-    del folded.metadata["mystnb"]["code_prompt_show"]
+    prompts = {"code_prompt_show": "Показати код прикладу", "code_prompt_hide": "Сховати код прикладу"}
+    nb.cells.append(nbformat.v4.new_code_cell("plots.rolling_energy()", metadata={"tags": ["hide-input"], "mystnb": prompts}))
+    assert input_problems(nb, "chapter1.ipynb") == []
+    del nb.cells[-1].metadata["mystnb"]["code_prompt_show"]
     assert len(problems := input_problems(nb, "chapter1.ipynb")) == 1 and "code_prompt_show" in problems[0]
 
 
