@@ -239,7 +239,7 @@ def test_picker_renderers():
     for task_id in ("2.12", "2.13"):
         task = gyrolab.get_task(task_id)
         fig = P.nutation_comparison_plot(task, task.solve("2"))
-        assert fig.axes[0].get_title().startswith(f"задача {task_id}")
+        assert fig.axes[0].get_title(loc="left").startswith(f"задача {task_id}")
 
 
 @pytest.mark.parametrize("kind", [k for k, rtol in P.SWEEP_RTOL.items() if rtol != S.DEFAULT_RTOL])

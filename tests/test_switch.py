@@ -8,13 +8,15 @@ import pytest
 from markdown_it import MarkdownIt
 from mdit_py_plugins.colon_fence import colon_fence_plugin
 
+from matplotlib.figure import Figure
+
 from gyrolab import get_task
-from gyrolab.present import plots
+from gyrolab.present import figures, plots
 from gyrolab.present.switch import STATIC_VARIANTS_ENV, shown_markdown, static_variants, switch_markdown
 from gyrolab.present.views import SolutionView, view
 from gyrolab.present.widgets import picker
 
-PNG = b"\x89PNG\r\n\x1a\n" + b"\0" * 16
+PNG = figures.png_of(Figure(figsize=(2.0, 1.0)))  # 360 × 180 pixels, shown 180 px wide
 
 
 def _containers(markdown: str) -> list[tuple[str, str]]:
@@ -65,13 +67,13 @@ def test_labels_and_ids_are_escaped():
     assert 'value="&quot;x&quot;"' in text and 'data-task="&lt;9&gt;"' in text
 
 
-def test_a_figure_becomes_an_image_with_its_variant_in_the_alt_text():
+def test_a_figure_becomes_an_image_at_its_displayed_width_with_its_variant_in_the_alt_text():
     data = base64.b64encode(PNG).decode()
     text = switch_markdown("9.9", ["a"], {"a": "Марс [x]"}, "a", lambda v: {"image/png": data, "text/plain": "<Image>"})
     (_, content), = _variants(text)
-    assert content.strip() == f"![Варіант: Марс  x .](data:image/png;base64,{data})"
+    assert content.strip() == f"```{{image}} data:image/png;base64,{data}\n:alt: Варіант: Марс  x .\n:width: 180px\n```"
     raw = switch_markdown("9.9", ["a"], {}, "a", lambda v: {"image/png": PNG})
-    assert f"base64,{data})" in raw
+    assert f"base64,{data}\n" in raw
 
 
 def test_a_rendering_that_is_neither_markdown_nor_an_image_is_refused():
@@ -105,7 +107,7 @@ def test_a_picker_renders_every_variant_only_for_the_book_build(monkeypatch):
     assert next(c for info, c in variants if info.endswith("shown")).startswith("**Задача 1.2 — Місяць**")
 
     figure = picker("1.1", render=plots.planet_on_density_plot, initial="earth")._repr_mimebundle_()
-    images = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)\)", figure["text/markdown"])
+    images = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)\n", figure["text/markdown"])
     assert len(images) == 9 and len(set(images)) == 9  # a different figure per planet
     assert all(base64.b64decode(i).startswith(b"\x89PNG") for i in images)
 

@@ -59,7 +59,8 @@ def test_mimebundle_has_the_live_widget_and_a_static_rendering():
     p.dropdown.value = "mars"
     assert "Марс" in p._repr_mimebundle_()["text/markdown"]
     plot = picker("1.1", render=planet_on_density_plot)
-    assert "image/png" in plot._repr_mimebundle_()
+    shown, metadata = plot._repr_mimebundle_()  # a figure: shown at its displayed width, half its pixels
+    assert "image/png" in shown and metadata == {"image/png": {"width": 576}}
 
 
 RENDERERS = {
@@ -105,7 +106,8 @@ def test_slider_figure_redraws_and_surfaces_errors():
     first = s.output.outputs[0]["data"]["image/png"]
     s.sliders["spin_rpm"].value = 12000
     assert s.error is None and s.output.outputs[0]["data"]["image/png"] != first
-    assert "image/png" in s._repr_mimebundle_()
+    shown, metadata = s._repr_mimebundle_()
+    assert "image/png" in shown and metadata["image/png"]["width"] == 594  # 6,6 in at 90 CSS px per inch
 
     def broken(a):
         raise ValueError(f"bad a={a}")

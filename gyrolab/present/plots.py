@@ -11,7 +11,6 @@ True
 """
 from __future__ import annotations
 
-import re
 from types import MappingProxyType
 
 import numpy as np
@@ -19,12 +18,13 @@ import sympy as sp
 from matplotlib.figure import Figure
 
 from gyrolab.core.units import Q_
-from gyrolab.core.notation.tex import superscript
+from gyrolab.core.notation.numbers import reader_text
+from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.course.chapter1 import low_orbit_period, low_orbit_period_from_density, rolling_data, solve_rolling
 from gyrolab.course.planets import all_planets, gravitational_constant
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES, RotationSequence
-from gyrolab.present.figures import image
-from gyrolab.present.views import plain_symbol, view
+from gyrolab.present.figures import MIN_TEXT_PT, image, math_symbol
+from gyrolab.present.views import view
 
 __all__ = [
     "low_orbit_period_vs_density",
@@ -43,30 +43,22 @@ __all__ = [
 
 
 #: Label offsets (points) that keep the crowded planet names apart.
-PLANET_LABEL_OFFSETS = MappingProxyType({"uranus": (-4, 6), "jupiter": (5, -10), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -11)})
+PLANET_LABEL_OFFSETS = MappingProxyType({"uranus": (-4, 6), "jupiter": (5, -12), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -13)})
 
 
-def decade_label(k: int) -> str:
-    """Plain-text label of the tick 10**k (no mathtext to parse): ``1``, ``10``, ``10³``, ``10⁻²``.
-
-    >>> [decade_label(k) for k in (-2, 0, 1, 3)]
-    ['10⁻²', '1', '10', '10³']
-    """
-    return {0: "1", 1: "10"}.get(k, "10" + superscript(k))
-
-
-def label_planets_on_density_axis(ax, planets, rho, values, grid, highlight: str | None = None, fontsize: int = 7) -> None:
-    """Name each planet's point, ring the highlighted one, and give the log density axis plain labels."""
+def label_planets_on_density_axis(ax, planets, rho, values, grid, highlight: str | None = None, offsets=PLANET_LABEL_OFFSETS) -> None:
+    """Name each planet's point (``offsets``: points from the point, by planet id), ring the highlighted one, and put
+    a few round densities on the log density axis."""
+    fontsize = MIN_TEXT_PT
     for p, x, y in zip(planets, rho, values):
-        offset = PLANET_LABEL_OFFSETS.get(p.id, (4, 4))
+        offset = offsets.get(p.id, (4, 4))
         ax.annotate(p.name_uk, (x, y), textcoords="offset points", xytext=offset, fontsize=fontsize, ha="left" if offset[0] >= 0 else "right")
         if p.id == highlight:
             ax.scatter([x], [y], s=160, facecolors="none", edgecolors="C3", lw=2, zorder=4, label=p.name_uk)
     ax.set_xscale("log")
     ax.minorticks_off()  # a few plain labels read better, and draw much faster, than log minor labels
-    xticks = [t for t in (500, 700, 1000, 1500, 2000, 3000, 5000, 7000) if grid[0] <= t <= grid[-1]]
-    ax.set_xticks(xticks, [str(t) for t in xticks])
-    ax.set_xlabel("середня густина ρ, кг/м³")
+    ax.set_xticks([t for t in (500, 700, 1000, 1500, 2000, 3000, 5000, 7000) if grid[0] <= t <= grid[-1]])
+    ax.set_xlabel(r"середня густина $\rho$, кг/м³")
 
 
 def low_orbit_period_vs_density(highlight: str | None = None, source: str = "practicum") -> Figure:
@@ -92,14 +84,14 @@ def low_orbit_period_vs_density(highlight: str | None = None, source: str = "pra
     fig = Figure(figsize=(6.4, 4.2))
     fig.subplots_adjust(left=0.13, right=0.97, bottom=0.13, top=0.97)
     ax = fig.add_subplot()
-    ax.plot(grid, law, color="0.4", lw=1.5, label=r"закон $T_c=\sqrt{3\pi/(\gamma\rho)}$")
-    ax.scatter(rho, period, color="C0", zorder=3, label=r"$T_c = 2\pi\sqrt{R/g}$ з таблиці")
-    label_planets_on_density_axis(ax, planets, rho, period, grid, highlight, fontsize=8)
+    T_c = symbol_latex("T_c")
+    ax.plot(grid, law, color="0.4", lw=1.5, label=rf"закон ${T_c} = \sqrt{{3\pi/(\gamma\rho)}}$")
+    ax.scatter(rho, period, color="C0", zorder=3, label=rf"${T_c} = 2\pi\sqrt{{R/g}}$ з таблиці")
+    label_planets_on_density_axis(ax, planets, rho, period, grid, highlight)
     ax.set_yscale("log")
-    yticks = [t for t in (60, 80, 100, 120, 150, 200, 250, 300) if law.min() * 0.9 <= t <= law.max() * 1.1]
-    ax.set_yticks(yticks, [str(t) for t in yticks])
-    ax.set_ylabel("період низького супутника $T_c$, хв")
-    ax.legend(fontsize=8)
+    ax.set_yticks([t for t in (60, 80, 100, 120, 150, 200, 250, 300) if law.min() * 0.9 <= t <= law.max() * 1.1])
+    ax.set_ylabel(f"період низького супутника {math_symbol('T_c')}, хв")
+    ax.legend()
     ax.grid(True, which="both", alpha=0.3)
     return fig
 
@@ -107,7 +99,7 @@ def low_orbit_period_vs_density(highlight: str | None = None, source: str = "pra
 def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
     """Kinetic energy of tasks 1.3–1.5 split into translation and rotation, as fractions of the total."""
     fig = Figure(figsize=(6.4, 3.2))
-    fig.subplots_adjust(left=0.25, right=0.97, bottom=0.17, top=0.85)
+    fig.subplots_adjust(left=0.24, right=0.97, bottom=0.17, top=0.85)
     ax = fig.add_subplot()
     labels, trans, rot = [], [], []
     for task_id in ("1.3", "1.4", "1.5"):
@@ -119,15 +111,16 @@ def rolling_energy_split(speed=Q_(1, "m/s")) -> Figure:
         trans.append(s.results["T_1"].to("J").magnitude / total)
         rot.append(s.results["T_2"].to("J").magnitude / total)
     y = np.arange(len(labels))
-    ax.barh(y, trans, color="C0", label="поступальний рух $T_1$")
-    ax.barh(y, rot, left=trans, color="C1", label="обертання $T_2$")
+    ax.barh(y, trans, color="C0", label=f"поступальний рух {math_symbol('T_1')}")
+    ax.barh(y, rot, left=trans, color="C1", hatch="//", edgecolor="white", label=f"обертання {math_symbol('T_2')}")
     for yi, a, b in zip(y, trans, rot):
-        ax.text(a / 2, yi, f"{a:.0%}", ha="center", va="center", color="white")
-        ax.text(a + b / 2, yi, f"{b:.0%}", ha="center", va="center", color="white")
-    ax.set_yticks(y, ["1.3 суцільна куля", "1.4 порожня куля", "1.5 велосипед"])
+        for x, share in ((a / 2, a), (a + b / 2, b)):
+            ax.text(x, yi, f"{reader_text(100 * share, '.0f')}\u00a0%", ha="center", va="center", color="white", weight="bold",
+                    bbox={"boxstyle": "round,pad=0.15", "facecolor": "0.2", "edgecolor": "none", "alpha": 0.55})
+    ax.set_yticks(y, ["суцільна куля\n(задача 1.3)", "порожня куля\n(задача 1.4)", "велосипед\n(задача 1.5)"])
     ax.set_xlim(0, 1)
     ax.set_xlabel("частка повної кінетичної енергії")
-    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=2, fontsize=8, frameon=False)
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncols=2, frameon=False)
     return fig
 
 
@@ -141,19 +134,13 @@ def planet_on_density_plot(task, solution) -> Figure:
 VERTICAL_AXIS_OPTIONS = {1: "ξ", 2: "η", 3: "ζ"}
 
 
-_SUBSCRIPT = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
-
-
 def text_label(latex_name: str) -> str:
-    r"""A LaTeX symbol name as plain Unicode where it can be (``\xi_1`` → ``ξ₁``), else as mathtext (``$x_c$``).
+    r"""A symbol of the pictures (an axis, an angle), given in TeX, as mathtext: as the page's formulas set it.
 
-    Plain text draws without matplotlib's mathtext parser: a third quicker for the 3D rotation pictures.
-
-    >>> text_label(r"\xi_1"), text_label(r"\vartheta"), text_label("x_c")
-    ('ξ₁', 'ϑ', '$x_c$')
+    >>> text_label(r"\xi_1"), text_label("x_c")
+    ('$\\xi_1$', '$x_c$')
     """
-    plain = re.sub(r"_\{?(\d+)\}?", lambda m: m.group(1).translate(_SUBSCRIPT), plain_symbol(latex_name))
-    return plain if "_" not in plain and "^" not in plain else f"${latex_name}$"
+    return f"${latex_name}$"
 
 
 def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -> None:
@@ -171,7 +158,7 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -
         for j in range(3):
             v = A[:, j][list(order)]
             ax.plot([0, v[0]], [0, v[1]], [0, v[2]], color=color, lw=width, ls=ls)
-            ax.text(*(1.08 * v), text_label(names[k][j]), color=color, fontsize=8)
+            ax.text(*(1.1 * v), text_label(names[k][j]), color=color, fontsize=MIN_TEXT_PT, ha="center", va="center")
     # the angle of each rotation: an arc in its rotation plane from an old axis to its new position
     in_plane = {1: (1, 2), 2: (2, 0), 3: (0, 1)}  # (p, q) indices with (n, p, q) right-handed
     for k, (axis, angle) in enumerate(zip(sequence.axes, np.radians(angles_deg))):
@@ -182,13 +169,13 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -
         arc = radius * (np.outer(np.cos(t), p) + np.outer(np.sin(t), q))[:, list(order)]
         ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color="tab:purple", lw=1.2)
         mid = arc[len(t) // 2] * 1.15
-        ax.text(*mid, text_label(sp.latex(sequence.angles[k])), color="tab:purple", fontsize=9)
+        ax.text(*mid, text_label(sp.latex(sequence.angles[k])), color="tab:purple", fontsize=MIN_TEXT_PT, ha="center", va="center")
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-1, 1)
-    ax.set_box_aspect((1, 1, 1))
+    ax.set_box_aspect((1, 1, 1), zoom=1.45)  # the frames fill the panel: 3D axes leave a wide margin
     ax.set_axis_off()
     ax.view_init(elev=20, azim=30)
-    ax.set_title(f"вертикаль — {text_label(names[0][vertical - 1])}", fontsize=9)
+    ax.set_title(f"вертикаль — {text_label(names[0][vertical - 1])}", pad=0)
 
 
 def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0), names=None) -> Figure:
@@ -201,12 +188,13 @@ def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0
     verticals : options of Table 2.1 to draw (1: ξ, 2: η, 3: ζ vertical).
     angles_deg : three angles used for the picture (the DCM itself is symbolic).
     """
-    fig = Figure(figsize=(3.2 * len(verticals), 3.4))
-    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.86, wspace=0.0)
+    # three panels fill the page's width (6,6 in, 594 px): nothing shrinks below the style's text sizes on a phone
+    fig = Figure(figsize=(2.2 * len(verticals), 2.7) if len(verticals) > 1 else (3.4, 3.4))
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.84 if len(verticals) > 1 else 0.8, wspace=0.0)
     for n, vertical in enumerate(verticals, start=1):
         _draw_rotation_frames(fig.add_subplot(1, len(verticals), n, projection="3d"), sequence, vertical, angles_deg, names)
-    angles = ", ".join(f"{text_label(sp.latex(a))} = {d:.0f}°" for a, d in zip(sequence.angles, np.asarray(angles_deg)))
-    fig.suptitle(f"послідовність {sequence.label}; {angles}", fontsize=9)
+    angles = ", ".join(f"{text_label(sp.latex(a))} = {reader_text(d, '.0f')}°" for a, d in zip(sequence.angles, np.asarray(angles_deg)))
+    fig.suptitle(f"послідовність {sequence.label};{' ' if len(verticals) > 1 else chr(10)}{angles}")
     return fig
 
 
@@ -233,8 +221,9 @@ def nutation_trace(omega_pr: float, lam: float, theta_impulse: float = 0.0, peri
     ax = fig.add_subplot()
     ax.plot(alpha * arcsec, beta * arcsec, color="C0")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("α, кут. с")
-    ax.set_ylabel("β, кут. с")
+    ax.locator_params(nbins=6)  # a tick in the standard form (2·10⁻⁴) is wide: fewer of them
+    ax.set_xlabel(r"$\alpha$, ″")
+    ax.set_ylabel(r"$\beta$, ″")
     ax.grid(alpha=0.3)
     return fig
 
@@ -243,7 +232,7 @@ def step_nutation_plot(task, solution) -> Figure:
     """Renderer for the 2.13 picker: the apex trace for the chosen variant."""
     r = solution.results
     fig = nutation_trace(r["omega_pr"].to("rad/s").magnitude, r["lambda"].to("rad/s").magnitude)
-    fig.axes[0].set_title(f"задача 2.13, варіант {solution.variant}: прецесія з нутацією (циклоїда)", fontsize=9)
+    fig.axes[0].set_title(f"задача 2.13, варіант {solution.variant}: прецесія з нутацією (циклоїда)")
     return fig
 
 
@@ -266,7 +255,7 @@ def impulse_nutation_plot(task, solution) -> Figure:
     """Renderer for the 2.12 picker: after an impulse the apex circles the new angular momentum (2.18)–(2.19)."""
     r = solution.results
     fig = nutation_trace(0.0, r["lambda"].to("rad/s").magnitude, theta_impulse=r["theta_m"].to("rad").magnitude, periods=1.0)
-    fig.axes[0].set_title(f"задача 2.12, варіант {solution.variant}: нутаційний конус після удару", fontsize=9)
+    fig.axes[0].set_title(f"задача 2.12, варіант {solution.variant}: нутаційний конус після удару")
     return fig
 
 

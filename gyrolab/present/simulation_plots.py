@@ -32,11 +32,13 @@ from matplotlib.figure import Figure
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.units import Q_
 from gyrolab.core.notation.numbers import reader_text
+from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.course import experiments as sim
 from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate
+from gyrolab.course.chapter4.formulas import J_ep
 from gyrolab.mechanics.seam import DEFAULT_RTOL
-from gyrolab.present.figures import image
-from gyrolab.present.plots import decade_label, nutation_trace
+from gyrolab.present.figures import MIN_TEXT_PT, image, math_symbol, signed
+from gyrolab.present.plots import nutation_trace
 
 __all__ = [
     "approximate_apex",
@@ -76,18 +78,36 @@ _IMPULSE_AXES = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0))   # S × e₀ = ξ, S = η
 _STEP_AXES = ((0.0, -1.0, 0.0), (-1.0, 0.0, 0.0))    # M = −η (M_y = −M), M × e₀ = −ξ
 
 
-def _axes(figsize=(6.4, 3.4), panels: int = 1):
+def _axes(figsize=(6.4, 3.6), panels: int = 1, legend_right: bool = False, top: float = 0.78):
+    """A figure of ``panels`` axes side by side; ``legend_right`` leaves the right part of a single panel's figure to
+    its legend (an apex trace is round: a legend inside would cover it)."""
     fig = Figure(figsize=figsize)
-    fig.subplots_adjust(left=0.13 if panels == 1 else 0.09, right=0.97, bottom=0.15, top=0.82 if panels == 1 else 0.78, wspace=0.32)
+    if panels == 1:
+        fig.subplots_adjust(left=0.14, right=0.6 if legend_right else 0.97, bottom=0.15, top=top)
+    else:  # room below for the figure's legend
+        fig.subplots_adjust(left=0.1, right=0.98, bottom=0.22, top=0.76, wspace=0.38)
     return fig, [fig.add_subplot(1, panels, k + 1) for k in range(panels)]
 
 
 #: Angle units for the apex axes: (arcseconds per unit, label).
 _ANGLE_UNITS = ((3600.0, "°"), (60.0, "′"), (1.0, "″"))
+#: The symbols the titles and legends write (the book's, from the table of symbols), as mathtext.
+_THETA_M, _OMEGA_PR, _LAMBDA = math_symbol("theta_m"), math_symbol("omega_pr"), math_symbol("lambda")
 
 
-def _style_apex(ax, title: str) -> None:
-    """Equal axes in the largest of °, ′, ″ that keeps the numbers ≥ 1, plain tick labels, the legend, the title."""
+def _number(x: float, digits: int = 4) -> str:
+    """A computed value in a title, as the book writes it (``digits`` significant, trailing zeros dropped)."""
+    return reader_text(x, f".{digits}g")
+
+
+def _difference(x: float) -> str:
+    """A relative difference in a title, its sign always shown: ``+2,0·10⁻³``."""
+    return signed(reader_text(x, ".1e"))
+
+
+def _style_apex(ax, title: str, legend: bool = True) -> None:
+    """Equal axes in the largest of °, ′, ″ that keeps the numbers ≥ 1, the legend at the right (``legend``), the
+    title from the axes' left edge."""
     extent = max((float(np.max(np.abs(line.get_xydata()))) for line in ax.lines), default=1.0)
     factor, label = next(((f, u) for f, u in _ANGLE_UNITS if extent >= 2 * f), _ANGLE_UNITS[-1])
     if factor != 1.0:
@@ -101,8 +121,11 @@ def _style_apex(ax, title: str) -> None:
     ax.set_xlabel(f"вздовж першого напрямку, {label}")
     ax.set_ylabel(f"вздовж другого, {label}")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-    ax.set_title(title, fontsize=8)
+    if legend:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.04, 1.0), borderaxespad=0)
+        ax.set_title(title, loc="left")
+    else:
+        ax.set_title(title)
 
 
 def _draw_impulse(ax, J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
@@ -110,13 +133,13 @@ def _draw_impulse(ax, J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
     lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
     theta = impulse_nutation_amplitude.evaluate(M_e_dt=Q_(impulse, "N*m*s"), H=Q_(H, "N*m*s")).to("rad").magnitude
     x, y = approximate_apex(0.0, lam, theta_impulse=theta, periods=periods)
-    ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія (2.18), (2.19)")
+    ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.18), (2.19)")
     kick = _impulse_trace(J, J_e, spin, impulse, 0.0, periods)
-    ax.plot(*kick["apex"], color="C0", lw=1.0, label="повні рівняння, миттєвий удар")
+    ax.plot(*kick["apex"], color="C0", lw=1.0, label="повні рівняння:\nмиттєвий удар")
     out = {"kick": kick}
     if duration > 0:
         pulse = _impulse_trace(J, J_e, spin, impulse, duration, periods)
-        ax.plot(*pulse["apex"], color="C3", lw=1.0, ls="--", label=f"повні рівняння, удар тривалістю {duration:g} с")
+        ax.plot(*pulse["apex"], color="C3", lw=1.0, ls="--", label=f"повні рівняння: удар\nтривалістю {_number(duration)}\u00a0с")
         out["pulse"] = pulse
     return out
 
@@ -142,7 +165,7 @@ def _draw_step(ax, J, J_e, spin, moment, periods=3.0) -> dict:
     w = precession_rate.evaluate(M=Q_(moment, "N*m"), H=Q_(H, "N*m*s")).to("rad/s").magnitude
     lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
     x, y = approximate_apex(w, lam, periods=periods)
-    ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія (2.20), (2.21)")
+    ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.20), (2.21)")
     run = _step_trace(J, J_e, spin, moment, periods)
     ax.plot(*run["apex"], color="C0", lw=1.0, label="повні рівняння")
     return {"step": run}
@@ -153,20 +176,20 @@ def impulse_apex_figure(J: float, J_e: float, spin: float, impulse: float, *, du
 
     ``spin`` in rad/s, inertias in kg·m².
     """
-    fig, (ax,) = _axes()
+    fig, (ax,) = _axes(legend_right=True)
     r = _draw_impulse(ax, J, J_e, spin, impulse, duration, periods)
     k = r["kick"]
-    _style_apex(ax, f"після удару: λ = {reader_text(k['lambda'], '.5g')} рад/с (формула {reader_text(k['lambda_formula'], '.5g')}),\n"
-                    f"ϑ_m = {reader_text(k['theta_m'] * ARCSEC, '.4g')}″ (формула {reader_text(k['theta_m_formula'] * ARCSEC, '.4g')}″)")
+    _style_apex(ax, f"після удару:\n{_LAMBDA} = {_number(k['lambda'], 5)}\u00a0рад/с (формула {_number(k['lambda_formula'], 5)}),\n"
+                    f"{_THETA_M} = {_number(k['theta_m'] * ARCSEC)}″ (формула {_number(k['theta_m_formula'] * ARCSEC)}″)")
     return fig
 
 
 def step_apex_figure(J: float, J_e: float, spin: float, moment: float, *, periods: float = 3.0) -> Figure:
     """The apex under a suddenly applied moment M (N·m): approximate cycloid and the simulation."""
-    fig, (ax,) = _axes()
+    fig, (ax,) = _axes(legend_right=True)
     s = _draw_step(ax, J, J_e, spin, moment, periods)["step"]
-    _style_apex(ax, f"раптовий момент: ω_пр = {reader_text(s['omega_pr'], '.5g')} рад/с (формула {reader_text(s['omega_pr_formula'], '.5g')}),\n"
-                    f"ϑ_m = {reader_text(s['theta_m'] * ARCSEC, '.4g')}″ (формула {reader_text(s['theta_m_formula'] * ARCSEC, '.4g')}″)")
+    _style_apex(ax, f"раптовий момент:\n{_OMEGA_PR} = {_number(s['omega_pr'], 5)}\u00a0рад/с (формула {_number(s['omega_pr_formula'], 5)}),\n"
+                    f"{_THETA_M} = {_number(s['theta_m'] * ARCSEC)}″ (формула {_number(s['theta_m_formula'] * ARCSEC)}″)")
     return fig
 
 
@@ -183,12 +206,18 @@ def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: floa
     spin = Q_(spin_rpm, "rpm").to("rad/s").magnitude
     if spin <= 0:
         raise ValueError(f"the spin must be positive, got {spin_rpm!r} rpm")
-    fig, (left, right) = _axes(figsize=(9.0, 3.6), panels=2)
+    fig, (left, right) = _axes(figsize=(6.6, 4.6), panels=2)
     k = _draw_impulse(left, J, J_e, spin, impulse)["kick"]
-    _style_apex(left, f"удар S = {impulse:g} Н·м·с\nвідносна різниця: λ {k['lambda_error']:+.1e}, ϑ_m {k['theta_m_error']:+.1e}")
+    _style_apex(left, f"удар $S$ = {_number(impulse)}\u00a0Н·м·с;\nвідносна різниця:\n{_LAMBDA} {_difference(k['lambda_error'])}, "
+                      f"{_THETA_M} {_difference(k['theta_m_error'])}", legend=False)
     s = _draw_step(right, J, J_e, spin, moment)["step"]
-    _style_apex(right, f"раптовий момент M = {moment:g} Н·м\nвідносна різниця: ω_пр {s['omega_pr_error']:+.1e}, ϑ_m {s['theta_m_error']:+.1e}")
-    fig.suptitle(f"n = {reader_text(spin_rpm, 'g')} об/хв, H = {reader_text(J * spin, '.4g')} Н·м·с", fontsize=9)
+    _style_apex(right, f"раптовий момент $M$ = {_number(moment)}\u00a0Н·м;\nвідносна різниця:\n{_OMEGA_PR} {_difference(s['omega_pr_error'])}, "
+                       f"{_THETA_M} {_difference(s['theta_m_error'])}", legend=False)
+    for ax in (left, right):  # one legend for both: the same two kinds of line (the equations are in the captions)
+        for line, label in zip(ax.lines, ("наближена теорія", "повні рівняння")):
+            line.set_label(label)
+    fig.legend(handles=left.lines[:2], loc="lower center", ncols=2, frameon=False)
+    fig.suptitle(f"$n$ = {_number(spin_rpm, 6)}\u00a0об/хв, $H$ = {_number(J * spin)}\u00a0Н·м·с")
     return fig
 
 
@@ -201,16 +230,19 @@ def nutation_comparison_plot(task, solution) -> Figure:
     J, J_e = (given[s].to("kg*m^2").magnitude for s in ("J", "J_e"))
     spin = res["Omega"].to("rad/s").magnitude
     if solution.task_id == "2.12":
-        fig, (ax,) = _axes()
+        fig, (ax,) = _axes(legend_right=True)
         r = _draw_impulse(ax, J, J_e, spin, res["M_e_dt"].to("N*m*s").magnitude, duration=given["Delta_t"].to("s").magnitude)
         k, p = r["kick"], r["pulse"]
-        _style_apex(ax, f"задача 2.12, варіант {solution.variant}: ϑ_m = {reader_text(k['theta_m'] * ARCSEC, '.3g')}″ (миттєвий удар; формула "
-                        f"{reader_text(k['theta_m_formula'] * ARCSEC, '.3g')}″),\n{reader_text(p['theta_m'] * ARCSEC, '.3g')}″ (удар тривалістю Δt = {reader_text(given['Delta_t'].to('s').magnitude, 'g')} с)")
+        _style_apex(ax, f"задача 2.12, варіант {solution.variant}\nмиттєвий удар: {_THETA_M} = {_number(k['theta_m'] * ARCSEC, 3)}″ "
+                        f"(формула {_number(k['theta_m_formula'] * ARCSEC, 3)}″)\nудар тривалістю "
+                        f"{math_symbol('Delta_t')} = {_number(given['Delta_t'].to('s').magnitude)}\u00a0с: {_THETA_M} = "
+                        f"{_number(p['theta_m'] * ARCSEC, 3)}″")
         return fig
-    fig, (ax,) = _axes()
+    fig, (ax,) = _axes(legend_right=True)
     s = _draw_step(ax, J, J_e, spin, given["M"].to("N*m").magnitude)["step"]
-    _style_apex(ax, f"задача 2.13, варіант {solution.variant}: відносна різниця моделювання і формул\n"
-                    f"ω_пр {s['omega_pr_error']:+.1e}, λ {s['lambda_error']:+.1e}, ϑ_m {s['theta_m_error']:+.1e}")
+    _style_apex(ax, f"задача 2.13, варіант {solution.variant}\nвідносна різниця моделювання і формул:\n"
+                    f"{_OMEGA_PR} {_difference(s['omega_pr_error'])}, {_LAMBDA} {_difference(s['lambda_error'])}, "
+                    f"{_THETA_M} {_difference(s['theta_m_error'])}")
     return fig
 
 
@@ -219,6 +251,17 @@ def nutation_comparison_plot(task, solution) -> Figure:
 #: simulation's default 1e-10; each value here is the loosest that moves no plotted error by more than 1e-3 of
 #: itself against the default (tests/test_simulation.py checks this), and makes the plot 3–4× quicker to draw.
 #: The step family keeps the default: its errors fall faster than 1/H² and reach the integration's own level.
+#: The symbols of the sweeps' legends and conditions (TeX, inside mathtext).
+_T, _JE = symbol_latex("theta_m"), symbol_latex("J_e")
+_NUTATION_FREQUENCY = rf"${symbol_latex('lambda')} = H/{_JE}$ (2.18)"
+_SPIN_LABEL = f"частота обертання ротора {math_symbol('n')}, об/хв"
+
+
+def _rotor(J: float, J_e: float) -> str:
+    """The rotor of a sweep in its title: «J = 5·10⁻⁴, Jₑ = 3·10⁻⁴ кг·м²»."""
+    return f"{math_symbol('J')} = {_number(J)}, {math_symbol('J_e')} = {_number(J_e)}\u00a0кг·м²"
+
+
 SWEEP_RTOL = MappingProxyType({"impulse": 1e-9, "step": DEFAULT_RTOL, "gyropendulum": sim.FREQUENCY_RTOL, "gimbal": 1e-9, "gyrocompass": 1e-8})
 
 
@@ -227,10 +270,10 @@ def _sweep_impulse(points=6, J=5e-4, J_e=3e-4, impulse=0.01, rtol=None):
     spins = np.geomspace(100.0, 3000.0, points)
     rows = [sim.impulse_nutation(J, J_e, w, impulse, rtol=rtol or SWEEP_RTOL["impulse"]) for w in spins]
     return {
-        "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
-        "errors": {"λ = H/Jₑ (2.18)": [r["lambda_error"] for r in rows], "ϑ_m = S/H (2.19)": [r["theta_m_error"] for r in rows]},
-        "ratio": J * spins / impulse, "condition": "H/S = 1/ϑ_m",
-        "title": f"удар S = {impulse:g} Н·м·с; J = {J:g}, Jₑ = {J_e:g} кг·м²",
+        "x": spins * 60 / (2 * math.pi), "xlabel": _SPIN_LABEL,
+        "errors": {_NUTATION_FREQUENCY: [r["lambda_error"] for r in rows], rf"${_T} = S/H$ (2.19)": [r["theta_m_error"] for r in rows]},
+        "ratio": J * spins / impulse, "condition": rf"$H/S = 1/{_T}$",
+        "title": f"удар $S$ = {_number(impulse)}\u00a0Н·м·с; {_rotor(J, J_e)}",
     }
 
 
@@ -239,11 +282,12 @@ def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0, rtol=None):
     spins = np.geomspace(100.0, 1500.0, points)
     rows = [sim.step_nutation(J, J_e, w, moment, rtol=rtol or SWEEP_RTOL["step"]) for w in spins]
     return {
-        "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
-        "errors": {"ω_пр = M/H (2.20)": [r["omega_pr_error"] for r in rows], "λ = H/Jₑ (2.18)": [r["lambda_error"] for r in rows],
-                   "ϑ_m = MJₑ/H² (2.21)": [r["theta_m_error"] for r in rows]},
-        "ratio": (J * spins) ** 2 / (moment * J_e), "condition": "H²/(M·Jₑ) = 1/ϑ_m",
-        "title": f"раптовий момент M = {moment:g} Н·м; J = {J:g}, Jₑ = {J_e:g} кг·м²",
+        "x": spins * 60 / (2 * math.pi), "xlabel": _SPIN_LABEL,
+        "errors": {rf"${symbol_latex('omega_pr')} = M/H$ (2.20)": [r["omega_pr_error"] for r in rows],
+                   _NUTATION_FREQUENCY: [r["lambda_error"] for r in rows],
+                   rf"${_T} = M {_JE}/H^2$ (2.21)": [r["theta_m_error"] for r in rows]},
+        "ratio": (J * spins) ** 2 / (moment * J_e), "condition": rf"$H^2/(M {_JE}) = 1/{_T}$",
+        "title": f"раптовий момент $M$ = {_number(moment)}\u00a0Н·м; {_rotor(J, J_e)}",
     }
 
 
@@ -253,10 +297,11 @@ def _sweep_gyropendulum(points=5, J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062, rto
     rows = [sim.gyropendulum_frequencies(J, J_e, m, l, g, w, slow_periods=3.0, fast_periods=4.0, rtol=rtol or SWEEP_RTOL["gyropendulum"])
             for w in spins]
     return {
-        "x": spins * 60 / (2 * math.pi), "xlabel": "частота обертання ротора n, об/хв",
-        "errors": {"ω₁ = mgl/H (4.2)": [r["omega_1_error"] for r in rows], "ω₂ = H/J′ₑ (4.3)": [r["omega_2_error"] for r in rows]},
-        "ratio": (J * spins) ** 2 / (4 * (J_e + m * l * l) * m * g * l), "condition": "H²/(4J′ₑmgl)",
-        "title": f"гіромаятник: J = {J:g}, Jₑ = {J_e:g} кг·м², m = {m:g} кг, l = {l:g} м",
+        "x": spins * 60 / (2 * math.pi), "xlabel": _SPIN_LABEL,
+        "errors": {rf"${symbol_latex('omega_1')} = m g l/H$ (4.2)": [r["omega_1_error"] for r in rows],
+                   rf"${symbol_latex('omega_2')} = H/{symbol_latex(J_ep.name)}$ (4.3)": [r["omega_2_error"] for r in rows]},
+        "ratio": (J * spins) ** 2 / (4 * (J_e + m * l * l) * m * g * l), "condition": rf"$H^2/(4 {symbol_latex(J_ep.name)} m g l)$",
+        "title": f"гіромаятник: {_rotor(J, J_e)}, $m$ = {_number(m)}\u00a0кг, $l$ = {_number(l)}\u00a0м",
     }
 
 
@@ -268,9 +313,10 @@ def _sweep_gimbal(points=5, spin=2000.0, rtol=None):
     rows = [sim.gimbal_nutation(inertias, J, J_e, spin, 0.5, a, periods=12, rtol=rtol or SWEEP_RTOL["gimbal"]) for a in kicks]
     return {
         "x": kicks, "xlabel": "початкова кутова швидкість навколо зовнішньої осі, рад/с",
-        "errors": {"λ (4.4)": [r["lambda_error"] for r in rows], "дрейф Магнуса (4.9)": [r["drift_error"] for r in rows]},
-        "ratio": np.array([r["lambda"] / r["a"] for r in rows]), "condition": "λ/a (мала нутація)",
-        "title": f"гіроскоп у кардановому підвісі, Ω = {spin:g} рад/с, β* ≈ 0,5 рад", "reverse": True,
+        "errors": {rf"{_LAMBDA} (4.4)": [r["lambda_error"] for r in rows], "дрейф Магнуса (4.9)": [r["drift_error"] for r in rows]},
+        "ratio": np.array([r["lambda"] / r["a"] for r in rows]), "condition": rf"${symbol_latex('lambda')}/a$ (мала нутація)",
+        "title": f"гіроскоп у кардановому підвісі, {math_symbol('Omega')} = {_number(spin)}\u00a0рад/с, "
+                 f"{math_symbol('beta^*')} ≈ {_number(0.5)}\u00a0рад", "reverse": True,
     }
 
 
@@ -279,10 +325,11 @@ def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=m
     Hs = np.geomspace(0.5, 500.0, points)
     rows = [sim.gyrocompass_motion(H, m, l, g, omega, latitude, R, V_N=10.0, periods=3, rtol=rtol or SWEEP_RTOL["gyrocompass"]) for H in Hs]
     return {
-        "x": Hs, "xlabel": "кінетичний момент H, Н·м·с",
-        "errors": {"ω₀ (4.8)": [r["omega_0_error"] for r in rows], "швидкісна похибка (4.16)": [r["heading_error"] for r in rows]},
-        "ratio": m * g * l / (Hs * omega * math.cos(latitude)), "condition": "mgl/(Hω cos φ)",
-        "title": f"маятниковий гірокомпас, φ = {math.degrees(latitude):g}°, V_N = 10 м/с", "reverse": True,
+        "x": Hs, "xlabel": f"кінетичний момент {math_symbol('H')}, Н·м·с",
+        "errors": {f"{math_symbol('omega_0')} (4.8)": [r["omega_0_error"] for r in rows], "швидкісна похибка (4.16)": [r["heading_error"] for r in rows]},
+        "ratio": m * g * l / (Hs * omega * math.cos(latitude)), "condition": r"$m g l/(H \omega \cos\varphi)$",
+        "title": f"маятниковий гірокомпас, {math_symbol('varphi')} = {_number(math.degrees(latitude))}°, {math_symbol('V_N')} = {_number(10.0)}\u00a0м/с",
+        "reverse": True,
     }
 
 
@@ -299,12 +346,12 @@ def _mark_condition(ax, x, ratio, condition: str) -> None:
         if lr[0] <= math.log(level) <= lr[-1]:
             xv = math.exp(np.interp(math.log(level), lr, lx))
             ax.axvline(xv, color="0.35", ls=style, lw=1)
-            ax.text(xv, 0.03, f" {condition} = {level:g}", transform=ax.get_xaxis_transform(), fontsize=7, va="bottom", ha="right",
-                    rotation=90, color="0.35")
+            ax.text(xv, 0.03, f" {condition} = {_number(level)}", transform=ax.get_xaxis_transform(), fontsize=MIN_TEXT_PT, va="bottom",
+                    ha="right", rotation=90, color="0.35")
 
 
 def _plain_log_ticks(ax) -> None:
-    """Decade ticks (1, 2, 5 × decades on a short x range) labelled in plain text: no mathtext, quick to draw."""
+    """Decade ticks (1, 2, 5 × decades on a short range), labelled by the figure's reader ticks (no minor labels)."""
     ax.relim()
     ax.autoscale_view()
     for lim, setter, limiter in ((ax.get_xlim(), ax.set_xticks, ax.set_xlim), (ax.get_ylim(), ax.set_yticks, ax.set_ylim)):
@@ -312,12 +359,10 @@ def _plain_log_ticks(ax) -> None:
         decades = range(math.floor(lo), math.ceil(hi) + 1)
         if hi - lo < 2.5:
             ticks = [m * 10.0**k for k in decades for m in (1, 2, 5) if lo <= math.log10(m * 10.0**k) <= hi]
-            labels = [f"{t:g}" for t in ticks]
         else:
             step = max(1, round((hi - lo) / 6))
             ticks = [10.0**k for k in decades if lo <= k <= hi and k % step == 0]
-            labels = [decade_label(int(round(math.log10(t)))) for t in ticks]
-        setter(ticks, labels)
+        setter(ticks)
         limiter(lim)
 
 
@@ -332,7 +377,7 @@ def formula_error_plot(kind: str, **options) -> Figure:
     if kind not in ERROR_PLOTS:
         raise ValueError(f"unknown family {kind!r}; known: {', '.join(ERROR_PLOTS)}")
     data = ERROR_PLOTS[kind](**options)
-    fig, (ax,) = _axes(figsize=(6.4, 3.6))
+    fig, (ax,) = _axes(figsize=(6.4, 3.6), top=0.9)
     # each family's curves differ by marker and line style too, not only by hue (grayscale, colour-blind readers);
     # the condition lines are grey, apart from every curve
     for k, (label, errors) in enumerate(data["errors"].items()):
@@ -345,9 +390,9 @@ def formula_error_plot(kind: str, **options) -> Figure:
     _mark_condition(ax, data["x"], data["ratio"], data["condition"])
     ax.set_xlabel(data["xlabel"])
     ax.set_ylabel("|моделювання / формула − 1|")
-    ax.set_title(data["title"], fontsize=8)
+    ax.set_title(data["title"])
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(loc="best")
     return fig
 
 

@@ -30,6 +30,8 @@ import os
 import re
 from typing import Callable, Mapping, Sequence
 
+from gyrolab.present.figures import bundle_metadata
+
 __all__ = ["STATIC_VARIANTS_ENV", "static_variants", "switch_markdown", "shown_markdown"]
 
 #: The environment variable the book build sets (``all``) so that every picker pre-renders every variant.
@@ -54,14 +56,17 @@ def static_variants(environ: Mapping[str, str] | None = None) -> str:
 
 
 def _content(bundle: dict, label: str) -> str:
-    """A variant's rendering as MyST Markdown: its Markdown, or its PNG as an image (a data URI)."""
+    """A variant's rendering as MyST Markdown: its Markdown, or its PNG as an image (a data URI) at its displayed width."""
     if "text/markdown" in bundle:
         return bundle["text/markdown"].strip("\n")
     if "image/png" in bundle:
         data = bundle["image/png"]
         data = data if isinstance(data, str) else base64.b64encode(data).decode("ascii")
-        # the alt text is the cell's own (mystnb.image.alt), prefixed by the book's Sphinx extension
-        return f"![Варіант: {_alt_text(label)}.](data:image/png;base64,{''.join(data.split())})"
+        width = bundle_metadata(bundle)["image/png"]["width"]
+        # the alt text is the cell's own (mystnb.image.alt), prefixed by the book's Sphinx extension; the width is
+        # the figure's displayed one (its PNG has twice as many pixels: figures.DPI)
+        return (f"```{{image}} data:image/png;base64,{''.join(data.split())}\n:alt: Варіант: {_alt_text(label)}.\n"
+                f":width: {width}px\n```")
     raise TypeError(f"a variant's rendering has {sorted(bundle)}: a switch shows Markdown or a PNG image")
 
 

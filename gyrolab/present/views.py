@@ -28,7 +28,6 @@ from __future__ import annotations
 import html
 import re
 
-import matplotlib.style
 import sympy as sp
 from IPython.core.formatters import format_display_data
 from matplotlib.figure import Figure
@@ -41,7 +40,7 @@ from gyrolab.core.notation.units import unit_latex, unit_text
 from gyrolab.course.registry import get_task, is_book_task
 from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.present.captions import result_symbol
-from gyrolab.present.figures import image_of_png, name_of, png_of, resolve
+from gyrolab.present.figures import bundle_metadata, figure_style, image_of_png, name_of, png_of, resolve
 from gyrolab.core.notation.numbers import (latex_decimals, reader_number, reader_quantity, reader_quantity_latex, reader_text, reader_unit,
                                      si_quantity, split_scale)
 
@@ -404,8 +403,9 @@ class Rendering:
     def __init__(self, bundle: dict):
         self.bundle = dict(bundle)
 
-    def _repr_mimebundle_(self, include=None, exclude=None) -> dict:
-        return dict(self.bundle)
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        metadata = bundle_metadata(self.bundle)  # a figure's PNG is shown at its displayed width, not its pixels'
+        return (dict(self.bundle), metadata) if metadata else dict(self.bundle)
 
     def __repr__(self) -> str:
         return self.bundle.get("text/plain", "")
@@ -439,7 +439,7 @@ def view(render, task, variant=None, **options) -> Rendering:
 
 
 def _bundle(render, task: Task, variant, options: dict) -> dict:
-    with matplotlib.style.context("default"):  # a figure looks the same whatever the reader's matplotlib settings
+    with figure_style():  # a figure looks the same whatever the reader's matplotlib settings
         shown = render(task, **options) if variant is None else render(task, task.solve(variant), **options)
         return bundle_of(shown)
 

@@ -27,7 +27,7 @@ from IPython.display import HTML
 
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
-from gyrolab.present.figures import image, image_of_png, png
+from gyrolab.present.figures import bundle_metadata, image, image_of_png, png
 from gyrolab.present.switch import shown_markdown, static_variants, switch_markdown
 from gyrolab.present.views import SolutionView, view
 
@@ -110,7 +110,8 @@ class VariantPicker:
         """
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
         bundle.update(self._static_bundle())
-        return bundle
+        metadata = bundle_metadata(bundle)  # a figure's PNG at its displayed width
+        return (bundle, metadata) if metadata else bundle
 
     def _static_bundle(self) -> dict:
         """The page's rendering (:mod:`gyrolab.present.switch`): every variant when the book is built, else the shown one."""
@@ -193,4 +194,5 @@ class SliderFigure:
         content = self.output.outputs[0]["data"] if self.output.outputs else {}
         if "image/png" in content:
             bundle["image/png"] = content["image/png"]
+            return bundle, bundle_metadata(bundle)  # the figure at its displayed width
         return bundle
