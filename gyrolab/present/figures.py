@@ -300,7 +300,7 @@ def png_of(fig) -> bytes:
     :data:`TEXTS_KEY` chunk."""
     pixels, texts = _drawn(fig, DPI)
     picture = PillowImage.fromarray(pixels, "RGBA").convert("RGB")
-    picture = picture.quantize(colors=_PALETTE_COLOURS, method=PillowImage.Quantize.MEDIANCUT, dither=PillowImage.Dither.NONE)
+    picture = picture.quantize(colors=_PALETTE_COLOURS, method=PillowImage.Quantize.FASTOCTREE, dither=PillowImage.Dither.NONE)
     info = PngInfo()
     info.add_itxt(TEXTS_KEY, json.dumps(texts, ensure_ascii=False))
     buffer = io.BytesIO()
