@@ -169,7 +169,7 @@ def _draw_rotation_frames(ax, sequence, vertical: int, angles_deg, names=None) -
         arc = radius * (np.outer(np.cos(t), p) + np.outer(np.sin(t), q))[:, list(order)]
         ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color="tab:purple", lw=1.2)
         mid = arc[len(t) // 2] * 1.15
-        ax.text(*mid, text_label(sp.latex(sequence.angles[k])), color="tab:purple", fontsize=MIN_TEXT_PT, ha="center", va="center")
+        ax.text(*mid, text_label(symbol_latex(sequence.angles[k].name)), color="tab:purple", fontsize=MIN_TEXT_PT, ha="center", va="center")
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-1, 1)
     ax.set_box_aspect((1, 1, 1), zoom=1.45)  # the frames fill the panel: 3D axes leave a wide margin
@@ -193,7 +193,7 @@ def rotation_picture(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.84 if len(verticals) > 1 else 0.8, wspace=0.0)
     for n, vertical in enumerate(verticals, start=1):
         _draw_rotation_frames(fig.add_subplot(1, len(verticals), n, projection="3d"), sequence, vertical, angles_deg, names)
-    angles = ", ".join(f"{text_label(sp.latex(a))} = {reader_text(d, '.0f')}°" for a, d in zip(sequence.angles, np.asarray(angles_deg)))
+    angles = ", ".join(f"{text_label(symbol_latex(a.name))} = {reader_text(d, '.0f')}°" for a, d in zip(sequence.angles, np.asarray(angles_deg)))
     fig.suptitle(f"послідовність {sequence.label};{' ' if len(verticals) > 1 else chr(10)}{angles}")
     return fig
 
