@@ -5,13 +5,16 @@ Screenshots go to tests/output/screenshots/.
 """
 from __future__ import annotations
 
+import base64
 import pathlib
 import sys
 
 import pytest
+from matplotlib.figure import Figure
 from pagecheck import inspect
 
 from gyrolab.present.booktoc import toc_pages
+from gyrolab.present.figures import png_of
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
@@ -206,6 +209,42 @@ def test_the_figure_check_catches_a_bad_figure(browser_context, html, expected):
     assert count == 1 and any(expected in p for p in problems), problems
     good = '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>'
     assert _figure_problems(browser_context, html=good) == (1, [])
+
+
+# --- figures sharp on a high-density screen (issue 23, item 5) ---------------------------------------------------
+SHARP_JS = r"""async () => {
+  const images = [...(document.querySelector('main') || document.body).querySelectorAll('img')];
+  images.forEach(i => { i.loading = 'eager'; });  // the hidden variants' figures too
+  await Promise.all(images.map(i => i.complete ? null : new Promise(done => { i.onload = i.onerror = done; })));
+  return images.map(i => {
+    const shown = parseFloat(i.style.width || i.getAttribute('width') || '0');
+    return !shown ? 'no displayed width (shown at its pixels): ' + i.src.slice(-40)
+         : i.naturalWidth < 2 * shown ? `${i.naturalWidth} pixels for ${shown} px: ${i.src.slice(-40)}` : null;
+  }).filter(Boolean);
+}"""
+
+
+def _sharpness_problems(context, url=None, html=None) -> list[str]:
+    page = context.new_page()
+    page.goto(url) if html is None else page.set_content(html)
+    problems = page.evaluate(SHARP_JS)
+    page.close()
+    return problems
+
+
+@pytest.mark.parametrize("page_name", [p for p in _toc_pages() if p.startswith("book/chapter")])
+def test_every_figure_has_twice_the_pixels_it_is_shown_with(static_context, book_url, page_name):
+    """A figure's PNG has two pixels per CSS px of its displayed width (gyrolab.present.figures.DPI): sharp on a
+    high-density screen and in print, at the size a 1x figure had."""
+    assert _sharpness_problems(static_context, f"{book_url}/{page_name}.html") == []
+
+
+def test_the_sharpness_check_catches_a_1x_figure(static_context):
+    data = base64.b64encode(png_of(Figure(figsize=(2.0, 1.0)))).decode()  # 360 pixels, shown 180 px wide
+    page = '<main><img src="data:image/png;base64,{}" style="{}"></main>'
+    assert _sharpness_problems(static_context, html=page.format(data, "width: 180px;")) == []
+    assert "360 pixels for 360 px" in _sharpness_problems(static_context, html=page.format(data, "width: 360px;"))[0]
+    assert "no displayed width" in _sharpness_problems(static_context, html=page.format(data, ""))[0]
 
 
 # --- variants switch without a kernel (issue 18, item 1) -----------------------------------------------------
