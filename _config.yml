@@ -1,6 +1,8 @@
 # Jupyter Book 1 configuration. The book root is the repository root; the pages live in book/.
 title: "Гіроскопічні чутливі елементи: робочий зошит"
-author: "gyrolab — за методичними вказівками Ю. Ф. Лазарєва «Основи теорії чутливих елементів систем орієнтації» (НТУУ «КПІ», 2015)"
+# The footer prints the author as it stands (book/_templates/author.html drops the theme's «Автор» before it) and
+# «© 2026» (the catalogue book/_locales translates Sphinx's «© Copyright %s.»).
+author: "Укладено за методичними вказівками Ю. Ф. Лазарєва «Основи теорії чутливих елементів систем орієнтації» (НТУУ «КПІ», 2015)"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
@@ -19,6 +21,8 @@ exclude_patterns:
   - book/_static
   - book/_ext
   - book/_lab
+  - book/_locales
+  - book/_templates
 
 execute:
   execute_notebooks: force   # every build runs every notebook
@@ -52,11 +56,16 @@ sphinx:
   extra_extensions:
     - sphinx-mathjax-offline   # MathJax from the build's _static, not a CDN
   local_extensions:
-    gyrolab_sphinx: book/_ext  # drops a duplicated theme script that errors in the browser console
+    gyrolab_sphinx: book/_ext  # the variant switches' images, the page's scripts, the interface's catalogue, search
   config:
     html_context:
       default_mode: light      # the theme logs a console error when no colour mode is set
     language: uk
+    # The interface in Ukrainian: Sphinx's, the themes' and the search page's strings from one catalogue,
+    # book/_locales/uk/LC_MESSAGES/sphinx.po (compiled when the book is built, book/_ext/gyrolab_locale.py);
+    # the theme's components that write English without a catalogue are overridden in book/_templates.
+    locale_dirs: [book/_locales]
+    templates_path: [book/_templates]
     # Figures carry their number in the caption text («Рис. 2.3. …», cell metadata "mystnb"; see CONTRIBUTING.md,
     # Figures): Sphinx's numfig would print «Fig. 21» (uk has no translation of "Fig. %s", and with no numbered
     # toctree it counts through the whole book, not per chapter), so it is off and nothing is numbered twice.
@@ -65,6 +74,9 @@ sphinx:
     html_css_files: [gyrolab.css]
     html_js_files: [gyrolab.js]   # the variant switches (gyrolab/present/switch.py)
     html_show_copyright: true
+    mathjax3_config:
+      options:
+        enableMenu: false        # MathJax's context menu speaks only English (myst-parser adds processHtmlClass here)
     nb_merge_streams: true
     nb_render_markdown_format: myst   # markdown outputs (worked solutions) with tables and dollar math
     nb_code_prompt_show: "Показати результат"

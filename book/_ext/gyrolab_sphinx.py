@@ -1,8 +1,16 @@
 """Small Sphinx fixes for the built book.
 
-* Jupyter Book 1 registers the inline scripts of sphinx-thebe and sphinx-togglebutton twice
-  (once with the file name ``None``, once with ``''``), so every page logs "Identifier
-  'THEBE_JS_URL' has already been declared" in the browser console; the duplicates are dropped.
+* Jupyter Book 1 registers the inline scripts of sphinx-togglebutton twice (once with the file name ``None``, once
+  with ``''``); the duplicates are dropped.
+* sphinx-thebe is not loaded: Jupyter Book always adds it (its configuration script, its own script and style, and
+  a ``text/x-thebe-config`` block in every page), but the book has no live-code button, and thebe would run the
+  cells on a Binder server, off localhost.  (Its scripts, registered twice, also made every page log "Identifier
+  'THEBE_JS_URL' has already been declared" in the browser console.)
+* The widgets' saved state is not shipped: the kernel that executes a notebook (nbclient, ``store_widget_state``)
+  saves every widget's state in the notebook's metadata (``widgets``), and myst-nb writes it into the page as a
+  ``<script type="application/vnd.jupyter.widget-state+json">`` (0.52 MB of chapter 2's 1.14 MB) for a widget
+  manager to read -- but the book loads none (``nb_ipywidgets_js: {}``) and shows each widget's static rendering
+  (``nb_mime_priority_overrides``), so nothing reads it; it is dropped from every page.
 * The variant switches (gyrolab/present/switch.py): the kernels that execute the book's notebooks are told to
   pre-render every variant of every picker (``GYROLAB_STATIC_VARIANTS=all``, inherited from this process), and the
   variants' figures, which arrive as data URIs inside the switch's Markdown, are written as image files under
@@ -26,18 +34,42 @@ STATIC_VARIANTS_ENV = "GYROLAB_STATIC_VARIANTS"
 _PNG_URI = "data:image/png;base64,"
 
 
-def _dedupe_scripts(app, pagename, templatename, context, doctree):
+#: The MIME type of the widgets' saved state (myst_nb.core.render.WIDGET_STATE_MIMETYPE), which no page needs.
+WIDGET_STATE_MIMETYPE = "application/vnd.jupyter.widget-state+json"
+
+
+#: What sphinx-thebe puts in every page (sphinx_thebe.init_thebe_core, update_thebe_context).
+_THEBE_FILES = ("sphinx-thebe.js", "sphinx-thebe.css")
+_THEBE_SCRIPT_BODY = "const THEBE_JS_URL"
+_THEBE_RAW = ('type="text/x-thebe-config"', "<script>kernelName")
+
+
+def _page_scripts(app, pagename, templatename, context, doctree):
+    """The page's scripts and styles without duplicates, without thebe and without the widgets' saved state."""
+    context["css_files"] = [c for c in context.get("css_files", []) if not str(getattr(c, "filename", c)).endswith(_THEBE_FILES)]
     scripts = context.get("script_files")
     if not scripts:
         return
     seen, unique = set(), []
     for script in scripts:
+        attributes = getattr(script, "attributes", {})
+        if attributes.get("type") == WIDGET_STATE_MIMETYPE:
+            continue
+        if str(getattr(script, "filename", "") or "").endswith(_THEBE_FILES) or attributes.get("body", "").startswith(_THEBE_SCRIPT_BODY):
+            continue
         filename = getattr(script, "filename", script) or ""
-        key = (str(filename), tuple(sorted(getattr(script, "attributes", {}).items())))
+        key = (str(filename), tuple(sorted(attributes.items())))
         if key not in seen:
             seen.add(key)
             unique.append(script)
     context["script_files"] = unique
+
+
+def _drop_thebe_config(app, doctree, docname):
+    """The ``<script type="text/x-thebe-config">`` and ``kernelName`` blocks sphinx-thebe adds to every page."""
+    for raw in list(doctree.findall(nodes.raw)):
+        if any(marker in raw.astext() for marker in _THEBE_RAW):
+            raw.parent.remove(raw)
 
 
 def _ancestor(node, test):
@@ -81,5 +113,8 @@ class SwitchImages(SphinxPostTransform):
 def setup(app):
     os.environ[STATIC_VARIANTS_ENV] = "all"
     app.add_post_transform(SwitchImages)
-    app.connect("html-page-context", _dedupe_scripts, priority=900)
+    app.connect("html-page-context", _page_scripts, priority=900)
+    app.connect("doctree-resolved", _drop_thebe_config, priority=900)  # after sphinx-thebe's own (500)
+    app.setup_extension("gyrolab_locale")
+    app.setup_extension("gyrolab_search")
     return {"parallel_read_safe": True, "parallel_write_safe": True}

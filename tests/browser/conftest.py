@@ -4,8 +4,14 @@ from __future__ import annotations
 import os
 import pathlib
 
+import sys
+
 import pytest
 from pagecheck import CHROMIUM_ARGS
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "book" / "_pdf"))
+from print_book import serve  # noqa: E402  (the printer's own local server)
 
 
 @pytest.fixture(scope="session")
@@ -19,3 +25,29 @@ def chromium():
         browser = p.chromium.launch(executable_path=executable, args=CHROMIUM_ARGS)
         yield browser
         browser.close()
+
+
+@pytest.fixture(scope="session")
+def book_url(pytestconfig):
+    built = pathlib.Path(pytestconfig.getoption("--built-book")).resolve()
+    if not (built / "index.html").is_file():
+        raise FileNotFoundError(f"--built-book {built} has no index.html: build the book first")
+    server = serve(built)
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+@pytest.fixture(scope="session")
+def browser_context(chromium):
+    # reduced motion: the animations do not play by themselves while a page is measured and photographed
+    # (tests/browser/test_animation_player.py plays them)
+    context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce")
+    yield context
+    context.close()
+
+
+@pytest.fixture(scope="session")
+def phone_context(chromium):
+    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, reduced_motion="reduce")
+    yield context
+    context.close()

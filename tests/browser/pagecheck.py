@@ -144,3 +144,65 @@ def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 
         page.screenshot(path=screenshot, full_page=True)
     page.close()
     return report
+
+
+# --- the interface in Ukrainian (issue 23, item 3) -----------------------------------------------------------------
+#: Latin-letter words the interface may show: file formats on the download buttons, keys as printed on a keyboard
+#: (the search's shortcut, the animation players' tooltips), the names of programs (the contents list the headings,
+#: «Як працювати в JupyterLab»).
+INTERFACE_ALLOWED = frozenset({"ipynb", "md", "pdf", "Ctrl", "K", "Home", "End", "JavaScript", "JupyterLab", "gyrolab"})
+
+#: Every string of a page's interface: the text of everything outside the article (hidden parts too: menus, dialogs,
+#: the back-to-top button, what <noscript> would show), and everywhere -- the article included -- the attributes a
+#: reader meets as text (title, aria-label, placeholder, a tooltip's data attributes) and the titles of SVG icons.
+#: The article's own prose is read by tests/audit, and so are the lines of other pages that the search page quotes;
+#: formulas (a heading's, in the contents) are not words.
+INTERFACE_JS = r"""() => {
+  const out = [];
+  const article = document.querySelector('article.bd-article');
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  let n;
+  while ((n = walker.nextNode())) {
+    const p = n.parentElement;
+    if (!p || (article && article.contains(n)) || p.closest('script, style, mjx-container, #search-results ul.search')) continue;
+    let t = n.textContent;
+    if (p.closest('noscript')) t = new DOMParser().parseFromString(t, 'text/html').body.textContent;
+    if (t.trim()) out.push(t.trim());
+  }
+  for (const e of document.querySelectorAll('[title], [aria-label], [placeholder], [data-bs-title], [data-tooltip], [aria-description]'))
+    for (const a of ['title', 'aria-label', 'placeholder', 'data-bs-title', 'data-tooltip', 'aria-description']) {
+      const v = e.getAttribute(a);
+      if (v && v.trim()) out.push(v.trim());
+    }
+  for (const t of document.querySelectorAll('svg title')) if (t.textContent.trim()) out.push(t.textContent.trim());
+  out.push(document.title);
+  return [...new Set(out)];
+}"""
+
+_LATIN_WORD = re.compile(r"[A-Za-z]+")
+
+
+def english_words(strings, allowed=INTERFACE_ALLOWED) -> list[str]:
+    """The strings among ``strings`` that hold a Latin-letter word not in ``allowed``.
+
+    >>> english_words(["Угору", "Back to top", "Ctrl + K", ".ipynb"])
+    ['Back to top']
+    """
+    return [s for s in strings if any(w not in allowed for w in _LATIN_WORD.findall(s))]
+
+
+def interface_english(page) -> list[str]:
+    """The interface strings of a loaded ``page`` that are not Ukrainian."""
+    return english_words(page.evaluate(INTERFACE_JS))
+
+
+def run_search(page, book_url: str, query: str) -> str:
+    """Search the built book for ``query`` on its search page, wait until every result's lines are shown, and return
+    the page's summary («Пошук завершено. …» or «Нічого не знайдено. …»)."""
+    page.goto(f"{book_url}/search.html?q={query}")
+    page.wait_for_function("""() => { const s = document.querySelector('#search-results .search-summary');
+                                      return s && /завершено|Нічого/.test(s.textContent); }""", timeout=30000)
+    # each result's lines are fetched from its page after the list is shown
+    page.wait_for_function("""() => [...document.querySelectorAll('#search-results ul.search > li')]
+                                      .every(li => li.querySelector('p.context'))""", timeout=30000)
+    return page.locator("#search-results .search-summary").inner_text()

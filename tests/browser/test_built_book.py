@@ -23,32 +23,6 @@ def _toc_pages() -> list[str]:
     return toc_pages(ROOT)
 
 
-@pytest.fixture(scope="session")
-def book_url(pytestconfig):
-    built = pathlib.Path(pytestconfig.getoption("--built-book")).resolve()
-    if not (built / "index.html").is_file():
-        raise FileNotFoundError(f"--built-book {built} has no index.html: build the book first")
-    server = serve(built)
-    yield f"http://127.0.0.1:{server.server_address[1]}"
-    server.shutdown()
-
-
-@pytest.fixture(scope="session")
-def browser_context(chromium):
-    # reduced motion: the animations do not play by themselves while a page is measured and photographed
-    # (tests/browser/test_animation_player.py plays them)
-    context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce")
-    yield context
-    context.close()
-
-
-@pytest.fixture(scope="session")
-def phone_context(chromium):
-    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, reduced_motion="reduce")
-    yield context
-    context.close()
-
-
 @pytest.mark.parametrize("page_name", _toc_pages())
 def test_page_fits_a_phone(phone_context, book_url, page_name):
     """At 390 px nothing is cut off: a formula or table wider than the screen scrolls in its own box."""
