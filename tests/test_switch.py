@@ -113,3 +113,14 @@ def test_a_picker_renders_every_variant_only_for_the_book_build(monkeypatch):
 def test_outside_the_book_build_a_figure_stays_an_image():
     assert shown_markdown("Земля", {"image/png": "iVBOR", "text/plain": "x"}) == {"image/png": "iVBOR"}
     assert shown_markdown("Земля", {"text/html": "<p>т</p>", "text/plain": "x"}) == {"text/html": "<p>т</p>"}
+
+
+def test_a_switch_names_what_is_chosen():
+    bundle = {"image/png": PNG}
+    default = switch_markdown("2.1", ["1", "2"], {}, "1", lambda v: bundle)
+    assert "Варіант: <select" in default and 'aria-label="Варіант задачі 2.1"' in default
+    assert "<span class=\"gl-switch-current\">Варіант: <b>1</b>" in default
+    named = switch_markdown("figure:f", ["0", "1"], {"0": "n = 3000 об/хв"}, "0", lambda v: bundle,
+                            caption="Значення", aria_label="Значення параметрів «рисунка»")
+    assert "Значення: <select" in named and "Варіант" not in named and "![Значення: n = 3000 об/хв.](" in named
+    assert 'aria-label="Значення параметрів «рисунка»"' in named

@@ -114,3 +114,63 @@ def test_slider_figure_redraws_and_surfaces_errors():
         SliderFigure(broken, {"a": ("a", 0.0, 2.0, 0.5, 1.0)})
     with pytest.raises(ValueError, match="outside"):
         SliderFigure(broken, {"a": ("a", 0.0, 2.0, 0.5, 3.0)})
+
+
+def _apex_slider(**kwargs):
+    from gyrolab.present import simulation_plots
+    from gyrolab.present.widgets import SliderFigure
+
+    return SliderFigure(simulation_plots.apex_trace_figure, {
+        "spin_rpm": ("n, об/хв", 200, 30000, 100, 3000), "impulse": ("імпульс S, Н·м·с", 0.001, 0.1, 0.001, 0.01),
+        "moment": ("момент M, Н·м", 0.05, 5.0, 0.05, 0.5),
+    }, **kwargs)
+
+
+def test_in_the_book_build_a_slider_figure_is_a_switch_over_its_positions(monkeypatch):
+    """No kernel in the built book: the figure is pre-drawn for a few positions, one select chooses among them, the
+    values named in the reader's notation; the live sliders stay for JupyterLab (the widget view)."""
+    import base64
+    import re
+
+    from gyrolab.present.switch import STATIC_VARIANTS_ENV
+
+    monkeypatch.setenv(STATIC_VARIANTS_ENV, "all")
+    s = _apex_slider(positions=[{"spin_rpm": 600}, {"spin_rpm": 600, "moment": 2.0}])
+    bundle = s._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle and "image/png" not in bundle
+    markdown = bundle["text/markdown"]
+    assert markdown.count("{container} gl-variant") == 3 and markdown.count("gl-variant-shown") == 1
+    images = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)\)", markdown)
+    assert len(set(images)) == 3 and all(base64.b64decode(i).startswith(b"\x89PNG") for i in images)
+    options = [o.replace("\N{NO-BREAK SPACE}", " ") for o in re.findall(r"<option[^>]*>([^<]*)</option>", markdown)]
+    assert options == ["n = 3000 об/хв; імпульс S = 0,01 Н·м·с; момент M = 0,5 Н·м",
+                       "n = 600 об/хв; імпульс S = 0,01 Н·м·с; момент M = 0,5 Н·м",
+                       "n = 600 об/хв; імпульс S = 0,01 Н·м·с; момент M = 2 Н·м"]
+    assert "Значення: <select" in markdown and 'aria-label="Значення параметрів рисунка"' in markdown
+    assert 'data-task="figure:apex_trace_figure"' in markdown
+
+    monkeypatch.delenv(STATIC_VARIANTS_ENV)
+    alone = s._repr_mimebundle_()
+    assert "image/png" in alone and "text/markdown" not in alone
+
+
+def test_slider_positions_are_checked_and_default_to_the_ends():
+    from gyrolab.present.widgets import SliderFigure
+
+    def draw(a, b):
+        from matplotlib.figure import Figure
+        fig = Figure()
+        fig.add_subplot().plot([0, 1], [a, b])
+        return fig
+
+    sliders = {"a": ("a", 0.0, 2.0, 0.5, 1.0), "b": ("b", 0.0, 1.0, 0.5, 0.0)}
+    assert SliderFigure(draw, sliders).positions == [{"a": 1.0, "b": 0.0}, {"a": 0.0, "b": 0.0}, {"a": 2.0, "b": 0.0},
+                                                     {"a": 1.0, "b": 1.0}]
+    with pytest.raises(ValueError, match="no slider 'c'"):
+        SliderFigure(draw, sliders, positions=[{"c": 1.0}])
+    with pytest.raises(ValueError, match=r"a = 3.0 is outside \[0.0, 2.0\]"):
+        SliderFigure(draw, sliders, positions=[{"a": 3.0}])
+    with pytest.raises(ValueError, match="a = True"):
+        SliderFigure(draw, sliders, positions=[{"a": True}])
+    with pytest.raises(TypeError, match="non-empty dict"):
+        SliderFigure(draw, sliders, positions=[{}])

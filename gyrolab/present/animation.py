@@ -416,7 +416,12 @@ _STYLE = (".gl-anim{font:14px/1.35 system-ui,-apple-system,'Segoe UI',sans-serif
           ".gl-anim input[type=range]{flex:1 1 140px;min-width:120px;max-width:100%;margin:0}"
           ".gl-anim output{font-variant-numeric:tabular-nums;min-width:9.5em;white-space:nowrap}"
           ".gl-anim .gl-anim-note{font-size:12px;color:#444;margin:6px 0 0}"
-          "@media print{.gl-anim .gl-anim-controls,.gl-anim .gl-anim-keys{display:none}}")
+          # what the reader can do says only what the medium allows: keys where there is a keyboard and a mouse,
+          # nothing that moves on paper (a frame is printed, and a note says so)
+          ".gl-anim .gl-anim-paper{display:none}"
+          "@media (hover:none),(pointer:coarse){.gl-anim .gl-anim-keys{display:none}}"
+          "@media print{.gl-anim .gl-anim-controls,.gl-anim .gl-anim-keys,.gl-anim .gl-anim-live{display:none}"
+          ".gl-anim .gl-anim-paper{display:block}}")
 
 
 _PLAY, _PAUSE = "M5 3v14l12-7z", "M4 3h4v14H4zM12 3h4v14h-4z"
@@ -451,8 +456,10 @@ def _html(data: dict) -> str:
         f'<input type="range" min="0" max="{data["n"] - 1}" step="1" value="0" aria-label="Час моделювання">'
         '<output aria-live="off">t = 0 с</output></div>'
         f'<p class="gl-anim-note">{esc(notes)}. Синя лінія — пройдений слід вершини, сіра — увесь шлях.</p>'
-        '<p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити або зупинити, ← → — крок, Home — на початок; '
-        "рисунок ліворуч можна повертати мишею.</p>"
+        '<p class="gl-anim-note gl-anim-live">Кнопки зупиняють рух або ведуть його кадр за кадром; тривимірний рисунок '
+        "можна повертати, перетягуючи його.</p>"
+        '<p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити або зупинити, ← → — крок, Home — на початок.</p>'
+        '<p class="gl-anim-note gl-anim-paper">На папері — один кадр; рух показують вебверсія зошита і JupyterLab.</p>'
         '<p class="gl-anim-note gl-anim-nojs">Анімація потребує JavaScript: запустіть клітинку в JupyterLab або відкрийте вебверсію зошита.</p>'
         f'<script type="application/json" class="gl-anim-data">{data_json}</script>'
         f"<script>({_read_player().strip()})(document.currentScript.parentElement);</script>"

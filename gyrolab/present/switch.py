@@ -53,7 +53,7 @@ def static_variants(environ: Mapping[str, str] | None = None) -> str:
     return value
 
 
-def _content(bundle: dict, label: str) -> str:
+def _content(bundle: dict, label: str, caption: str = "Варіант") -> str:
     """A variant's rendering as MyST Markdown: its Markdown, or its PNG as an image (a data URI)."""
     if "text/markdown" in bundle:
         return bundle["text/markdown"].strip("\n")
@@ -61,7 +61,7 @@ def _content(bundle: dict, label: str) -> str:
         data = bundle["image/png"]
         data = data if isinstance(data, str) else base64.b64encode(data).decode("ascii")
         # the alt text is the cell's own (mystnb.image.alt), prefixed by the book's Sphinx extension
-        return f"![Варіант: {_alt_text(label)}.](data:image/png;base64,{''.join(data.split())})"
+        return f"![{caption}: {_alt_text(label)}.](data:image/png;base64,{''.join(data.split())})"
     raise TypeError(f"a variant's rendering has {sorted(bundle)}: a switch shows Markdown or a PNG image")
 
 
@@ -76,27 +76,32 @@ def _fence(contents: Sequence[str], depth: int) -> str:
 
 
 def switch_markdown(task_id: str, variants: Sequence[str], labels: Mapping[str, str], shown: str,
-                    bundle: Callable[[str], dict]) -> str:
+                    bundle: Callable[[str], dict], *, caption: str = "Варіант", aria_label: str | None = None) -> str:
     """MyST Markdown of a switch over ``variants`` of task ``task_id``: a select, then each variant's rendering
     (``bundle(variant)``, a MIME bundle of Markdown or a PNG) in its own container; ``shown`` is displayed first.
 
-    The n-th option of the select is the n-th container (``book/_static/gyrolab.js`` relies on it).
+    ``caption`` names what is chosen («Варіант: …»; a slider figure's switch says «Значення: …»), ``aria_label``
+    the select for a screen reader («Варіант задачі 2.1» by default).  Every switch with the same ``task_id`` on a
+    page follows the others.  The n-th option of the select is the n-th container (``book/_static/gyrolab.js``
+    relies on it).
     """
     if shown not in variants:
         raise ValueError(f"shown variant {shown!r} is not one of {list(variants)}")
     names = {v: labels.get(v, v) for v in variants}
-    contents = [_content(bundle(v), names[v]) for v in variants]
+    contents = [_content(bundle(v), names[v], caption) for v in variants]
     inner, outer = _fence(contents, 0), _fence(contents, 1)
     options = "".join(
         f'<option value="{html.escape(v)}"{" selected" if v == shown else ""}>{html.escape(names[v])}</option>'
         for v in variants
     )
     task = html.escape(task_id)
+    name = html.escape(caption)
+    label = html.escape(aria_label if aria_label is not None else f"Варіант задачі {task_id}")
     control = (
         f'<div class="gl-switch-control" data-task="{task}">'
-        f'<label class="gl-switch-label">Варіант: <select class="gl-switch-select" data-task="{task}" '
-        f'aria-label="Варіант задачі {task}">{options}</select></label>'
-        f'<span class="gl-switch-current">Варіант: <b>{html.escape(names[shown])}</b></span></div>'
+        f'<label class="gl-switch-label">{name}: <select class="gl-switch-select" data-task="{task}" '
+        f'aria-label="{label}">{options}</select></label>'
+        f'<span class="gl-switch-current">{name}: <b>{html.escape(names[shown])}</b></span></div>'
     )
     parts = [f"{outer}{{container}} gl-switch", control, ""]
     for v, content in zip(variants, contents):

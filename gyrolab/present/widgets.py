@@ -25,6 +25,7 @@ from typing import Callable
 import ipywidgets as widgets
 from IPython.display import HTML
 
+from gyrolab.core.numbers import reader_text
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
 from gyrolab.present.figures import image, image_of_png, png
@@ -137,23 +138,31 @@ class SliderFigure:
     draw : callable
         ``draw(**values) -> Figure``.
     sliders : mapping
-        ``name -> (description, min, max, step, initial)``; a float slider per parameter.
+        ``name -> (description, min, max, step, initial)``; a float slider per parameter.  A description
+        ``"n, об/хв"`` names the value and its unit (the switch below writes «n = 3000 об/хв»).
+    positions : sequence of mappings, optional
+        The slider positions the built book pre-renders (``name -> value``; a slider not named keeps its initial
+        value), after the initial one; by default each slider at its two ends.
 
-    An exception while drawing is shown in the output area and re-raised, never swallowed.
-    The built book shows the figure drawn for the initial values, with a note.
+    JupyterLab shows the live sliders.  The built book has no kernel: there the figure is a switch
+    (:mod:`gyrolab.present.switch`) over the initial position and ``positions``, each drawn when the book is built,
+    the chosen values named above the figure.  An exception while drawing is shown in the output area and
+    re-raised, never swallowed.
 
     Examples
     --------
     >>> from matplotlib.figure import Figure
     >>> def draw(a):
     ...     fig = Figure(); fig.add_subplot().plot([0, 1], [0, a]); return fig
-    >>> s = SliderFigure(draw, {"a": ("нахил", 0.0, 2.0, 0.1, 1.0)})
+    >>> s = SliderFigure(draw, {"a": ("нахил a, рад", 0.0, 2.0, 0.1, 1.0)}, positions=[{"a": 0.5}])
     >>> s.sliders["a"].value = 1.5
     >>> s.values, len(s.output.outputs)
     ({'a': 1.5}, 1)
+    >>> s.positions, s.position_label({"a": 0.5}).split()
+    ([{'a': 1.0}, {'a': 0.5}], ['нахил', 'a', '=', '0,5', 'рад'])
     """
 
-    def __init__(self, draw: Callable, sliders: dict):
+    def __init__(self, draw: Callable, sliders: dict, positions=None):
         self.draw = draw
         self.sliders = {}
         for name, (description, low, high, step, initial) in sliders.items():
@@ -170,7 +179,34 @@ class SliderFigure:
             slider.observe(lambda change: self.redraw(), names="value")
         self.widget = widgets.VBox([*self.sliders.values(), self.output])
         self._initial = self.values
+        self.positions = [dict(self._initial)] + [self._position(p) for p in (self._ends() if positions is None else positions)]
         self.redraw()
+
+    def _ends(self) -> list[dict]:
+        return [{name: end} for name, slider in self.sliders.items() for end in (slider.min, slider.max)
+                if end != slider.value]
+
+    def _position(self, position) -> dict:
+        """``position`` (``name -> value``) completed with the initial values, each value checked against its slider."""
+        if not isinstance(position, dict) or not position:
+            raise TypeError(f"a slider position is a non-empty dict of slider names to values, not {position!r}")
+        values = dict(self._initial)
+        for name, value in position.items():
+            if name not in self.sliders:
+                raise ValueError(f"slider position {position!r}: no slider {name!r}; the sliders are {list(self.sliders)}")
+            slider = self.sliders[name]
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not slider.min <= value <= slider.max:
+                raise ValueError(f"slider position {position!r}: {name} = {value!r} is outside [{slider.min}, {slider.max}]")
+            values[name] = float(value)
+        return values
+
+    def position_label(self, values: dict) -> str:
+        """The values of a position as the reader reads them: «n = 3000 об/хв; імпульс S = 0,01 Н·м·с»."""
+        parts = []
+        for name, slider in self.sliders.items():
+            quantity, _, unit = slider.description.partition(", ")
+            parts.append(f"{quantity} = {reader_text(values[name], '.6g')}" + (f"\N{NO-BREAK SPACE}{unit}" if unit else ""))
+        return "; ".join(parts)
 
     @property
     def values(self) -> dict:
@@ -189,7 +225,18 @@ class SliderFigure:
             _render_into(self, lambda: image_of_png(png(self.draw, **values)))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
+        """The live sliders for Jupyter, and a static rendering: in the book build a switch over the positions,
+        elsewhere the figure shown."""
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
+        if static_variants() == "all":
+            keys = [str(k) for k in range(len(self.positions))]
+            labels = {k: self.position_label(p) for k, p in zip(keys, self.positions)}
+            figures = dict(zip(keys, self.positions))
+            name = getattr(self.draw, "__name__", "figure")
+            bundle["text/markdown"] = switch_markdown(
+                f"figure:{name}", keys, labels, "0", lambda k: {"image/png": image(self.draw, **figures[k]).data},
+                caption="Значення", aria_label="Значення параметрів рисунка")
+            return bundle
         content = self.output.outputs[0]["data"] if self.output.outputs else {}
         if "image/png" in content:
             bundle["image/png"] = content["image/png"]

@@ -13,6 +13,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
 from print_book import serve  # noqa: E402  (the printer's own local server)
 
+#: How long a page of the built book may take to load (chapter 2 holds hundreds of formulas; a busy machine is slow).
+NAVIGATION_MS = 60000
+
 
 @pytest.fixture(scope="session")
 def chromium():
@@ -42,6 +45,7 @@ def browser_context(chromium):
     # reduced motion: the animations do not play by themselves while a page is measured and photographed
     # (tests/browser/test_animation_player.py plays them)
     context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce")
+    context.set_default_navigation_timeout(NAVIGATION_MS)
     yield context
     context.close()
 
@@ -49,5 +53,6 @@ def browser_context(chromium):
 @pytest.fixture(scope="session")
 def phone_context(chromium):
     context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, reduced_motion="reduce")
+    context.set_default_navigation_timeout(NAVIGATION_MS)
     yield context
     context.close()

@@ -206,3 +206,58 @@ def run_search(page, book_url: str, query: str) -> str:
     page.wait_for_function("""() => [...document.querySelectorAll('#search-results ul.search > li')]
                                       .every(li => li.querySelector('p.context'))""", timeout=30000)
     return page.locator("#search-results .search-summary").inner_text()
+
+
+# --- the page says only what it has (issue 23, item 4) ----------------------------------------------------------
+#: What a sentence about an interface the medium lacks says: sliders, keys, a mouse; running a cell.
+INTERACTION = re.compile(r"повзун\w*|клавіш\w*|\bмиш(?:а|і|у|ею|кою|ці)\b|виконання клітинки|запустіть клітинку", re.IGNORECASE)
+
+
+def interaction_sentences(text: str) -> list[str]:
+    """The sentences of ``text`` that speak of sliders, keys, the mouse or running a cell.
+
+    >>> interaction_sentences("Рис. 2.8. Кути. Змінюйте повзунками швидкість. Клавіші: пробіл — пауза.")
+    ['Змінюйте повзунками швидкість.', 'Клавіші: пробіл — пауза.']
+    """
+    sentences = re.split(r"(?<=[.!?])\s+", " ".join(text.split()))
+    return [s for s in sentences if INTERACTION.search(s)]
+
+
+# --- weight (issue 23, item 4 of «Must hold») ------------------------------------------------------------------------
+#: What a page must not carry: the widgets' saved state (nothing reads it: the book loads no widget manager) and
+#: sphinx-thebe's configuration (the book has no live code).
+DEAD_WEIGHT = ("application/vnd.jupyter.widget-state+json", "text/x-thebe-config", "THEBE_JS_URL")
+
+
+def dead_weight(html_text: str) -> list[str]:
+    """Which of :data:`DEAD_WEIGHT` a page's HTML holds.
+
+    >>> dead_weight('<script type="application/vnd.jupyter.widget-state+json">{}</script>')
+    ['application/vnd.jupyter.widget-state+json']
+    """
+    return [marker for marker in DEAD_WEIGHT if marker in html_text]
+
+
+def page_weight(context, url: str, timeout_ms: int = 60000) -> dict:
+    """What loading ``url`` in a new page of ``context`` transfers, until the load event and MathJax's typesetting:
+    the page's own HTML bytes, all bytes (every response body, the HTML included), the number of responses and the
+    URLs (served by the test's own uncompressed server, so bytes are the files' sizes)."""
+    page = context.new_page()
+    sizes = {}
+
+    def done(response):
+        try:
+            sizes[response.url] = len(response.body())
+        except Exception as exc:  # a redirect or an aborted response has no body: counted as nothing, named
+            sizes[response.url] = 0
+            sizes.setdefault("errors", []).append(f"{response.url}: {exc}")
+
+    page.on("response", done)
+    page.goto(url, wait_until="load", timeout=timeout_ms)
+    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
+    page.wait_for_load_state("networkidle", timeout=timeout_ms)
+    page.close()
+    errors = sizes.pop("errors", [])
+    if errors:
+        raise RuntimeError(f"{url}: responses without a body: {errors}")
+    return {"html": sizes.get(url, 0), "total": sum(sizes.values()), "responses": len(sizes), "urls": sorted(sizes)}

@@ -280,3 +280,31 @@ def test_without_javascript_and_in_print_the_initial_variant_is_named(chromium, 
     assert switch.locator(".gl-switch-current").inner_text() == "Варіант: Марс"
     assert switch.locator(".gl-variant").filter(has_text="Задача 1.1 — Марс").is_visible()
     page.close()
+
+
+# --- a slider figure without a kernel (issue 23, item 4) -------------------------------------------------------------
+SLIDER = "figure:apex_trace_figure"  # chapter 2's SliderFigure (fig. 2.8): a switch over pre-rendered positions
+
+
+def test_a_slider_figure_switches_between_pre_rendered_positions(browser_context, book_url):
+    """The built book has no kernel to move fig. 2.8's sliders: a select over a few positions, each drawn when the book
+    was built; choosing one (by mouse or keyboard) shows its picture, loaded only then, with the values named."""
+    page = browser_context.new_page()
+    page.goto(f"{book_url}/book/chapter2.html")
+    before = _switches(page, SLIDER)
+    assert len(before) == 1 and before[0]["shown"] == 1 and before[0]["loaded"], before
+    select = page.locator(f'select.gl-switch-select[data-task="{SLIDER}"]')
+    options = select.locator("option").all_text_contents()
+    assert len(options) >= 4 and options[0].startswith("n = 3000") and "0,01" in options[0], options
+    hidden = page.eval_on_selector_all(f'select[data-task="{SLIDER}"]', """s => [...s[0].closest('.gl-switch')
+        .querySelectorAll('.gl-variant:not(.gl-variant-shown) img')].map(i => i.loading)""")
+    assert hidden and set(hidden) == {"lazy"}, hidden  # the other positions' pictures wait until chosen
+    slow = next(o for o in options if o.startswith("n = 600") and "M = 2" in o)
+    _choose(page, SLIDER, slow)
+    after = _switches(page, SLIDER)[0]
+    assert after["img"] != before[0]["img"] and after["loaded"] and "Значення: n = 600" in after["alt"], after
+    _choose(page, SLIDER, None, keyboard=True)
+    assert _switches(page, SLIDER)[0]["img"] not in (before[0]["img"], after["img"])
+    # and the code that builds the sliders is JupyterLab's, not the reader's
+    assert "SliderFigure(" not in page.locator("main").inner_text()
+    page.close()

@@ -87,6 +87,7 @@ def lab(tmp_path_factory):
     work = home / "work"
     (work / "book").mkdir(parents=True)
     shutil.copy(ROOT / "book" / "chapter1.ipynb", work / "book" / "chapter1.ipynb")
+    shutil.copy(ROOT / "book" / "chapter2.ipynb", work / "book" / "chapter2.ipynb")
     yield from _start_lab(home, work)
 
 
@@ -252,3 +253,25 @@ def test_a_personal_notebook_answered_saved_and_graded(personal, chromium):
     (task,) = student.tasks
     assert {v.name: v.status for v in task.verdicts} == {f.name: "right", theta.name: "wrong"}
     assert (task.points, task.maximum) == (1, 2) and tuple(book.problems) == ()
+
+
+def test_text_for_one_medium_in_jupyterlab(lab, chromium):
+    """A notebook's Markdown says what JupyterLab has: the sentence for JupyterLab (sliders that move) is shown, the
+    built book's and the printed book's (``hidden`` in the Markdown, shown there by book/_static/gyrolab.css) are not
+    -- JupyterLab's sanitizer keeps the class and the attribute."""
+    base, token = lab
+    context = chromium.new_context(viewport={"width": 1400, "height": 1000})
+    page = context.new_page()
+    page.route("**/*", lambda r: r.continue_() if "127.0.0.1" in r.request.url or r.request.url.startswith("data:") else r.abort())
+    page.goto(f"{base}/lab/tree/book/chapter2.ipynb?token={token}", timeout=60000)
+    page.wait_for_selector(".jp-MarkdownOutput div.gl-only-lab", state="attached", timeout=60000)
+    lab_only = page.locator(".jp-MarkdownOutput div.gl-only-lab").first
+    lab_only.scroll_into_view_if_needed()
+    assert lab_only.is_visible() and "змінюйте повзунками" in lab_only.inner_text()
+    for other in ("gl-only-web", "gl-only-print"):
+        hidden = page.locator(f".jp-MarkdownOutput div.{other}")
+        assert hidden.count() >= 1 and hidden.first.get_attribute("hidden") is not None
+        assert not hidden.first.is_visible(), other
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(SHOTS / "jupyterlab_chapter2_one_medium.png"))
+    context.close()

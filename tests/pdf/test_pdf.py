@@ -21,9 +21,12 @@ from pdfcheck import RAW_TEX, blank_pages, normalised, outside_margins, page_ima
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
-from print_book import INTRODUCTION, TEACHER_PRINTS, PrintError, print_sheets  # noqa: E402
+from print_book import CHROMIUM, INTRODUCTION, TEACHER_PRINTS, PrintError, print_sheets  # noqa: E402
 
 from gyrolab.present.booktoc import toc_pages  # noqa: E402
+
+sys.path.insert(0, str(ROOT / "tests" / "browser"))
+from pagecheck import CHROMIUM_ARGS, interaction_sentences  # noqa: E402  (the browser tests' reader of the same)
 
 A4 = (595.3, 841.9)  # points
 MM = 72 / 25.4  # points per millimetre
@@ -209,6 +212,29 @@ def test_raw_tex_is_found(tmp_path):
     # as when MathJax did not run, or an output printed a formula's LaTeX source
     planted = _text_pdf(tmp_path / "tex.pdf", rb"T = \\frac{1}{2} J \\omega^2")
     assert RAW_TEX.findall(page_texts(planted)[0]) == ["\\frac", "\\omega"]
+
+
+def test_paper_is_told_nothing_about_keys_mice_or_sliders(texts):
+    """Nothing moves on paper: no sentence about sliders, keys, the mouse or running a cell (issue 23, item 4;
+    the built book's pages on a phone and in print media: tests/browser/test_media.py)."""
+    found = {k + 1: interaction_sentences(t) for k, t in enumerate(texts) if interaction_sentences(t)}
+    assert found == {}
+
+
+def test_a_sentence_about_sliders_is_found_in_a_pdf(tmp_path):
+    """The check above reads Ukrainian from a PDF that Chromium printed, as the book's PDF is printed."""
+    from playwright.sync_api import sync_playwright
+
+    planted = tmp_path / "sliders.pdf"
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        page = browser.new_page()
+        page.set_content('<html lang="uk"><body><p>Рис. 2.8. Спробуйте самі: змінюйте повзунками швидкість ротора.</p>'
+                         "<p>Клавіші: пробіл — відтворити.</p></body></html>")
+        page.pdf(path=str(planted), format="A4")
+        browser.close()
+    assert interaction_sentences(page_texts(planted)[0]) == ["Спробуйте самі: змінюйте повзунками швидкість ротора.",
+                                                             "Клавіші: пробіл — відтворити."]
 
 
 def test_text_past_the_margin_and_a_missing_number_are_found(tmp_path):
