@@ -275,3 +275,17 @@ def test_a_title_cannot_open_an_attribute():
     scene = dataclasses.replace(anim.scene, title='x" onmouseover="alert(1)')
     html = A.animate(anim.trajectory, scene, anim.x, anim.y)._repr_html_()
     assert 'onmouseover="alert' not in html and "x&quot; onmouseover=&quot;alert(1)" in html
+
+
+def test_the_notes_say_what_each_medium_offers():
+    """Buttons and dragging on every screen, keys only with a keyboard and a mouse (the player's own CSS, as
+    JupyterLab shows it without the book's stylesheet), on paper only that a frame is printed; nothing about a
+    mouse or about the picture's side (a phone stacks the pictures)."""
+    html = A.impulse_animation(frames=41)._repr_html_()
+    style = re.search(r"<style>(.*?)</style>", html, re.S).group(1)
+    notes = dict(re.findall(r'<p class="gl-anim-note gl-anim-(\w+)"[^>]*>(.*?)</p>', html))
+    assert "перетягуючи" in notes["live"] and "Клавіші" in notes["keys"] and "На папері" in notes["paper"]
+    assert "@media (hover:none),(pointer:coarse){.gl-anim .gl-anim-keys{display:none}}" in style
+    assert re.search(r"@media print\{[^}]*\.gl-anim-keys[^}]*\.gl-anim-live\{display:none\}", style)
+    assert '<p class="gl-anim-note gl-anim-paper" hidden="hidden">' in html  # hidden even where the style is stripped
+    assert not re.search(r"миш|ліворуч|праворуч", html)

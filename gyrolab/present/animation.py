@@ -418,10 +418,10 @@ _STYLE = (".gl-anim{font:14px/1.35 system-ui,-apple-system,'Segoe UI',sans-serif
           ".gl-anim .gl-anim-note{font-size:12px;color:#444;margin:6px 0 0}"
           # what the reader can do says only what the medium allows: keys where there is a keyboard and a mouse,
           # nothing that moves on paper (a frame is printed, and a note says so)
-          ".gl-anim .gl-anim-paper{display:none}"
+          # (the paper's note is also hidden="hidden": a notebook not yet trusted shows the player without this style)
           "@media (hover:none),(pointer:coarse){.gl-anim .gl-anim-keys{display:none}}"
           "@media print{.gl-anim .gl-anim-controls,.gl-anim .gl-anim-keys,.gl-anim .gl-anim-live{display:none}"
-          ".gl-anim .gl-anim-paper{display:block}}")
+          ".gl-anim .gl-anim-paper[hidden]{display:block!important}}")
 
 
 _PLAY, _PAUSE = "M5 3v14l12-7z", "M4 3h4v14H4zM12 3h4v14h-4z"
@@ -459,7 +459,7 @@ def _html(data: dict) -> str:
         '<p class="gl-anim-note gl-anim-live">Кнопки зупиняють рух або ведуть його кадр за кадром; тривимірний рисунок '
         "можна повертати, перетягуючи його.</p>"
         '<p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити або зупинити, ← → — крок, Home — на початок.</p>'
-        '<p class="gl-anim-note gl-anim-paper">На папері — один кадр; рух показують вебверсія зошита і JupyterLab.</p>'
+        '<p class="gl-anim-note gl-anim-paper" hidden="hidden">На папері — один кадр; рух показують вебверсія зошита і JupyterLab.</p>'
         '<p class="gl-anim-note gl-anim-nojs">Анімація потребує JavaScript: запустіть клітинку в JupyterLab або відкрийте вебверсію зошита.</p>'
         f'<script type="application/json" class="gl-anim-data">{data_json}</script>'
         f"<script>({_read_player().strip()})(document.currentScript.parentElement);</script>"

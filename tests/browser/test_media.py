@@ -85,7 +85,7 @@ def test_each_medium_gets_its_own_sentence(chromium, book_url):
 @pytest.mark.parametrize("html", [
     # a sentence for JupyterLab that the book forgot to mark, and one marked for the wrong medium
     '<main><p>Спробуйте самі: змінюйте повзунками швидкість ротора.</p></main>',
-    '<main><div class="gl-only-web" hidden><p>Рисунок можна повертати мишею.</p></div></main>',
+    '<main><div class="gl-only-web" hidden="hidden"><p>Рисунок можна повертати мишею.</p></div></main>',
     '<main><p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити.</p></main>',
 ])
 def test_the_check_catches_a_sentence_the_medium_lacks(touch_phone, book_url, html):
