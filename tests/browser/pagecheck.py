@@ -144,3 +144,120 @@ def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 
         page.screenshot(path=screenshot, full_page=True)
     page.close()
     return report
+
+
+# --- the interface in Ukrainian (issue 23, item 3) -----------------------------------------------------------------
+#: Latin-letter words the interface may show: file formats on the download buttons, keys as printed on a keyboard
+#: (the search's shortcut, the animation players' tooltips), the names of programs (the contents list the headings,
+#: «Як працювати в JupyterLab»).
+INTERFACE_ALLOWED = frozenset({"ipynb", "md", "pdf", "Ctrl", "K", "Home", "End", "JavaScript", "JupyterLab", "gyrolab"})
+
+#: Every string of a page's interface: the text of everything outside the article (hidden parts too: menus, dialogs,
+#: the back-to-top button, what <noscript> would show), and everywhere -- the article included -- the attributes a
+#: reader meets as text (title, aria-label, placeholder, a tooltip's data attributes) and the titles of SVG icons.
+#: The article's own prose is read by tests/audit, and so are the lines of other pages that the search page quotes;
+#: formulas (a heading's, in the contents) are not words.
+INTERFACE_JS = r"""() => {
+  const out = [];
+  const article = document.querySelector('article.bd-article');
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  let n;
+  while ((n = walker.nextNode())) {
+    const p = n.parentElement;
+    if (!p || (article && article.contains(n)) || p.closest('script, style, mjx-container, #search-results ul.search')) continue;
+    let t = n.textContent;
+    if (p.closest('noscript')) t = new DOMParser().parseFromString(t, 'text/html').body.textContent;
+    if (t.trim()) out.push(t.trim());
+  }
+  for (const e of document.querySelectorAll('[title], [aria-label], [placeholder], [data-bs-title], [data-tooltip], [aria-description]'))
+    for (const a of ['title', 'aria-label', 'placeholder', 'data-bs-title', 'data-tooltip', 'aria-description']) {
+      const v = e.getAttribute(a);
+      if (v && v.trim()) out.push(v.trim());
+    }
+  for (const t of document.querySelectorAll('svg title')) if (t.textContent.trim()) out.push(t.textContent.trim());
+  out.push(document.title);
+  return [...new Set(out)];
+}"""
+
+_LATIN_WORD = re.compile(r"[A-Za-z]+")
+
+
+def english_words(strings, allowed=INTERFACE_ALLOWED) -> list[str]:
+    """The strings among ``strings`` that hold a Latin-letter word not in ``allowed``.
+
+    >>> english_words(["Угору", "Back to top", "Ctrl + K", ".ipynb"])
+    ['Back to top']
+    """
+    return [s for s in strings if any(w not in allowed for w in _LATIN_WORD.findall(s))]
+
+
+def interface_english(page) -> list[str]:
+    """The interface strings of a loaded ``page`` that are not Ukrainian."""
+    return english_words(page.evaluate(INTERFACE_JS))
+
+
+def run_search(page, book_url: str, query: str) -> str:
+    """Search the built book for ``query`` on its search page, wait until every result's lines are shown, and return
+    the page's summary («Пошук завершено. …» or «Нічого не знайдено. …»)."""
+    page.goto(f"{book_url}/search.html?q={query}")
+    page.wait_for_function("""() => { const s = document.querySelector('#search-results .search-summary');
+                                      return s && /завершено|Нічого/.test(s.textContent); }""", timeout=30000)
+    # each result's lines are fetched from its page after the list is shown
+    page.wait_for_function("""() => [...document.querySelectorAll('#search-results ul.search > li')]
+                                      .every(li => li.querySelector('p.context'))""", timeout=30000)
+    return page.locator("#search-results .search-summary").inner_text()
+
+
+# --- the page says only what it has (issue 23, item 4) ----------------------------------------------------------
+#: What a sentence about an interface the medium lacks says: sliders, keys, a mouse; running a cell.
+INTERACTION = re.compile(r"повзун\w*|клавіш\w*|\bмиш(?:а|і|у|ею|кою|ці)\b|виконання клітинки|запустіть клітинку", re.IGNORECASE)
+
+
+def interaction_sentences(text: str) -> list[str]:
+    """The sentences of ``text`` that speak of sliders, keys, the mouse or running a cell.
+
+    >>> interaction_sentences("Рис. 2.8. Кути. Змінюйте повзунками швидкість. Клавіші: пробіл — пауза.")
+    ['Змінюйте повзунками швидкість.', 'Клавіші: пробіл — пауза.']
+    """
+    sentences = re.split(r"(?<=[.!?])\s+", " ".join(text.split()))
+    return [s for s in sentences if INTERACTION.search(s)]
+
+
+# --- weight (issue 23, item 4 of «Must hold») ------------------------------------------------------------------------
+#: What a page must not carry: the widgets' saved state (nothing reads it: the book loads no widget manager) and
+#: sphinx-thebe's configuration (the book has no live code).
+DEAD_WEIGHT = ("application/vnd.jupyter.widget-state+json", "text/x-thebe-config", "THEBE_JS_URL")
+
+
+def dead_weight(html_text: str) -> list[str]:
+    """Which of :data:`DEAD_WEIGHT` a page's HTML holds.
+
+    >>> dead_weight('<script type="application/vnd.jupyter.widget-state+json">{}</script>')
+    ['application/vnd.jupyter.widget-state+json']
+    """
+    return [marker for marker in DEAD_WEIGHT if marker in html_text]
+
+
+def page_weight(context, url: str, timeout_ms: int = 60000) -> dict:
+    """What loading ``url`` in a new page of ``context`` transfers, until the load event and MathJax's typesetting:
+    the page's own HTML bytes, all bytes (every response body, the HTML included), the number of responses and the
+    URLs (served by the test's own uncompressed server, so bytes are the files' sizes)."""
+    page = context.new_page()
+    sizes = {}
+
+    def done(response):
+        try:
+            sizes[response.url] = len(response.body())
+        except Exception as exc:  # a redirect or an aborted response has no body: counted as nothing, named
+            sizes[response.url] = 0
+            sizes.setdefault("errors", []).append(f"{response.url}: {exc}")
+
+    page.on("response", done)
+    page.goto(url, wait_until="load", timeout=timeout_ms)
+    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
+    page.wait_for_load_state("networkidle", timeout=timeout_ms)
+    page.close()
+    errors = sizes.pop("errors", [])
+    if errors:
+        raise RuntimeError(f"{url}: responses without a body: {errors}")
+    return {"html": sizes.get(url, 0), "total": sum(sizes.values()), "responses": len(sizes), "urls": sorted(sizes)}

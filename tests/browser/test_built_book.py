@@ -26,32 +26,6 @@ def _toc_pages() -> list[str]:
     return toc_pages(ROOT)
 
 
-@pytest.fixture(scope="session")
-def book_url(pytestconfig):
-    built = pathlib.Path(pytestconfig.getoption("--built-book")).resolve()
-    if not (built / "index.html").is_file():
-        raise FileNotFoundError(f"--built-book {built} has no index.html: build the book first")
-    server = serve(built)
-    yield f"http://127.0.0.1:{server.server_address[1]}"
-    server.shutdown()
-
-
-@pytest.fixture(scope="session")
-def browser_context(chromium):
-    # reduced motion: the animations do not play by themselves while a page is measured and photographed
-    # (tests/browser/test_animation_player.py plays them)
-    context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce")
-    yield context
-    context.close()
-
-
-@pytest.fixture(scope="session")
-def phone_context(chromium):
-    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, reduced_motion="reduce")
-    yield context
-    context.close()
-
-
 @pytest.mark.parametrize("page_name", _toc_pages())
 def test_page_fits_a_phone(phone_context, book_url, page_name):
     """At 390 px nothing is cut off: a formula or table wider than the screen scrolls in its own box."""
@@ -344,4 +318,32 @@ def test_without_javascript_and_in_print_the_initial_variant_is_named(chromium, 
     assert not switch.locator("select").is_visible()
     assert switch.locator(".gl-switch-current").inner_text() == "Варіант: Марс"
     assert switch.locator(".gl-variant").filter(has_text="Задача 1.1 — Марс").is_visible()
+    page.close()
+
+
+# --- a slider figure without a kernel (issue 23, item 4) -------------------------------------------------------------
+SLIDER = "figure:apex_trace_figure"  # chapter 2's SliderFigure (fig. 2.8): a switch over pre-rendered positions
+
+
+def test_a_slider_figure_switches_between_pre_rendered_positions(browser_context, book_url):
+    """The built book has no kernel to move fig. 2.8's sliders: a select over a few positions, each drawn when the book
+    was built; choosing one (by mouse or keyboard) shows its picture, loaded only then, with the values named."""
+    page = browser_context.new_page()
+    page.goto(f"{book_url}/book/chapter2.html")
+    before = _switches(page, SLIDER)
+    assert len(before) == 1 and before[0]["shown"] == 1 and before[0]["loaded"], before
+    select = page.locator(f'select.gl-switch-select[data-task="{SLIDER}"]')
+    options = select.locator("option").all_text_contents()
+    assert len(options) >= 4 and options[0].startswith("n = 3000") and "0,01" in options[0], options
+    hidden = page.eval_on_selector_all(f'select[data-task="{SLIDER}"]', """s => [...s[0].closest('.gl-switch')
+        .querySelectorAll('.gl-variant:not(.gl-variant-shown) img')].map(i => i.loading)""")
+    assert hidden and set(hidden) == {"lazy"}, hidden  # the other positions' pictures wait until chosen
+    slow = next(o for o in options if o.startswith("n = 600") and "M = 2" in o)
+    _choose(page, SLIDER, slow)
+    after = _switches(page, SLIDER)[0]
+    assert after["img"] != before[0]["img"] and after["loaded"] and "Значення: n = 600" in after["alt"], after
+    _choose(page, SLIDER, None, keyboard=True)
+    assert _switches(page, SLIDER)[0]["img"] not in (before[0]["img"], after["img"])
+    # and the code that builds the sliders is JupyterLab's, not the reader's
+    assert "SliderFigure(" not in page.locator("main").inner_text()
     page.close()
