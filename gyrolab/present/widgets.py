@@ -25,7 +25,7 @@ from typing import Callable
 import ipywidgets as widgets
 from IPython.display import HTML
 
-from gyrolab.core.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
 from gyrolab.present.figures import bundle_metadata, image, image_of_png, png
