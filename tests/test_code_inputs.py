@@ -25,11 +25,7 @@ REMOVED = {"remove-input", "remove_input", "remove-cell", "remove_cell"}
 #: The tags with which myst-nb folds a cell's input under a summary.
 FOLDED = {"hide-input", "hide-cell"}
 #: Code cells whose input the built book shows, by notebook and the start of the source, with the reason.
-SHOWN_INPUTS = {
-    ("chapter2.ipynb", "SliderFigure("):
-        "the slider figure becomes a switch over pre-rendered positions in the built book (issue 23, item 4, the "
-        "helper «bookui»); its cell is tagged with that change",
-}
+SHOWN_INPUTS: dict = {}  # none today: every input is removed from the built book
 
 
 def book_notebooks() -> list[pathlib.Path]:

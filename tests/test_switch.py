@@ -124,5 +124,5 @@ def test_a_switch_names_what_is_chosen():
     assert "<span class=\"gl-switch-current\">Варіант: <b>1</b>" in default
     named = switch_markdown("figure:f", ["0", "1"], {"0": "n = 3000 об/хв"}, "0", lambda v: bundle,
                             caption="Значення", aria_label="Значення параметрів «рисунка»")
-    assert "Значення: <select" in named and "Варіант" not in named and "![Значення: n = 3000 об/хв.](" in named
+    assert "Значення: <select" in named and "Варіант" not in named and ":alt: Значення: n = 3000 об/хв.\n" in named
     assert 'aria-label="Значення параметрів «рисунка»"' in named

@@ -142,7 +142,7 @@ def test_in_the_book_build_a_slider_figure_is_a_switch_over_its_positions(monkey
     assert "application/vnd.jupyter.widget-view+json" in bundle and "image/png" not in bundle
     markdown = bundle["text/markdown"]
     assert markdown.count("{container} gl-variant") == 3 and markdown.count("gl-variant-shown") == 1
-    images = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)\)", markdown)
+    images = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)\n", markdown)
     assert len(set(images)) == 3 and all(base64.b64decode(i).startswith(b"\x89PNG") for i in images)
     options = [o.replace("\N{NO-BREAK SPACE}", " ") for o in re.findall(r"<option[^>]*>([^<]*)</option>", markdown)]
     assert options == ["n = 3000 об/хв; імпульс S = 0,01 Н·м·с; момент M = 0,5 Н·м",
@@ -152,8 +152,8 @@ def test_in_the_book_build_a_slider_figure_is_a_switch_over_its_positions(monkey
     assert 'data-task="figure:apex_trace_figure"' in markdown
 
     monkeypatch.delenv(STATIC_VARIANTS_ENV)
-    alone = s._repr_mimebundle_()
-    assert "image/png" in alone and "text/markdown" not in alone
+    alone, metadata = s._repr_mimebundle_()  # a PNG comes with its displayed width (figures.DISPLAY_DPI)
+    assert "image/png" in alone and "text/markdown" not in alone and metadata["image/png"]["width"] > 0
 
 
 def test_slider_positions_are_checked_and_default_to_the_ends():

@@ -3,9 +3,11 @@ as it should: each on planted pages, files, figures and outputs."""
 from __future__ import annotations
 
 import json
+import io
 import pathlib
 
 import matplotlib
+import PIL.Image
 import pytest
 
 matplotlib.use("Agg")
@@ -83,6 +85,7 @@ def test_a_csv_file_is_read_cell_by_cell():
 def _figure_png() -> bytes:
     fig, ax = plt.subplots()
     ax.plot([0, 0.0005], [1, 2], label="T-4.21")
+    ax.annotate("0.0002", (0.0002, 1.5))  # png_of writes the ticks in the reader's notation; a text can still err
     ax.set_title("удар тривалістю 0.001 с, $T_c = 2\\pi\\sqrt{R/g}$")
     ax.set_xlabel("$\\vartheta_m$, ″")
     ax.legend()
@@ -97,7 +100,7 @@ def test_a_figure_is_read_by_the_texts_it_carries():
     found = surfaces.judge(surfaces.figure_segments(png_texts(_figure_png()), "book/chapter9.html", "x.png"))
     kinds = {(f.kind, f.match) for f in found}
     assert ("identifier", "T-4.21") in kinds and ("decimal-point", "0.001") in kinds
-    assert any(k == "decimal-point" and m.startswith("0.000") for k, m in kinds)  # a tick
+    assert ("decimal-point", "0.0002") in kinds  # an annotation
     assert not [f for f in found if f.kind == "raw-tex"]  # mathtext is math
 
 
@@ -159,7 +162,9 @@ def test_every_figure_a_page_shows_is_read_and_one_without_texts_fails(tmp_path)
     built = _built(tmp_path)
     found = surfaces.figures_surface(built)
     assert {(f.where, f.at) for f in found} == {("book/chapter1.html", "x.png")}
-    (built / "_images" / "x.png").write_bytes(b"\x89PNG\r\n\x1a\n" + b"\0" * 16)
+    bare = io.BytesIO()
+    PIL.Image.new("RGB", (2, 2)).save(bare, format="PNG")  # a PNG not drawn by gyrolab: no texts chunk
+    (built / "_images" / "x.png").write_bytes(bare.getvalue())
     with pytest.raises(ValueError, match="PNGs without their figure's texts"):
         surfaces.figures_surface(built)
 
