@@ -22,9 +22,11 @@ from gyrolab.teach.assign import assign_variants, variant_column
 from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
 from gyrolab.teach.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
 from gyrolab.core.notation.numbers import split_scale, spreadsheet_number
-from gyrolab.teach.key import key_rows, spreadsheet_value
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.teach.answers import plain_symbols
+from gyrolab.teach.key import KEY_COLUMNS, key_rows, spreadsheet_value
 from gyrolab.teach.output import MANIFEST
-from gyrolab.teach.sheets import given_text, sheet_markdown
+from gyrolab.teach.sheets import given_text, sheet_markdown, student_fields, variant_label, variant_value
 
 
 def group(n: int) -> tuple[Student, ...]:
@@ -60,18 +62,18 @@ def test_name_only_and_id_only_lists():
 @pytest.mark.parametrize(
     "text, message",
     [
-        ("", "empty file"),
-        ("\n\n# only a comment\n", "empty file"),
-        ("name,id\n", "no students"),
-        ("surname,group\nА,1\n", "line 1: .*no name column"),
-        ("name,ПІБ\nА,Б\n", "line 1: the header has 2 name columns"),
-        ("name,id\nА,1\nБ\n", "line 3: 1 cell, the header has 2"),
-        ("name,id\nА,1\nБ,2,x\n", "line 3: 3 cells, the header has 2"),
-        ("name,id\nА,1\n,2\n", "line 3: empty name"),
-        ("name,id\nА,1\nБ,\n", "line 3: empty ID"),
-        ("name,id\nА,1\nБ,2\nВ,1\n", "line 4: duplicate ID '1', first on line 2"),
-        ("name\nА\nБ\nА\n", "line 4: duplicate name 'А'"),
-        ('name,id\n"А,1\n', "line 2: not a CSV row"),
+        ("", "файл порожній"),
+        ("\n\n# only a comment\n", "файл порожній"),
+        ("name,id\n", "у списку немає студентів"),
+        ("surname,group\nА,1\n", "рядок 1: .*немає ні стовпця імен"),
+        ("name,ПІБ\nА,Б\n", r"рядок 1: у заголовку кілька стовпців імен \(2\)"),
+        ("name,id\nА,1\nБ\n", "рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2"),
+        ("name,id\nА,1\nБ,2,x\n", "рядок 3: комірок у рядку — 3, а стовпців у заголовку — 2"),
+        ("name,id\nА,1\n,2\n", "рядок 3: не заповнено стовпець «name»"),
+        ("name,id\nА,1\nБ,\n", "рядок 3: не заповнено стовпець «id»"),
+        ("name,id\nА,1\nБ,2\nВ,1\n", "рядок 4: ID «1» уже є в рядку 2"),
+        ("name\nА\nБ\nА\n", "рядок 4: ім’я «А» уже є в рядку 2"),
+        ('name,id\n"А,1\n', "рядок 2: рядок не розбирається на комірки CSV"),
     ],
 )
 def test_malformed_group_lists_name_the_line(text, message):
@@ -91,7 +93,7 @@ def test_read_group_file(tmp_path):
     path.write_text("ПІБ;№\nКоваль Анна;1\n", encoding="utf-8-sig")
     assert read_group(path)[0].name == "Коваль Анна"
     path.write_bytes("name\nА\n".encode() + "Б\n".encode("cp1251"))
-    with pytest.raises(GroupFileError, match="line 3: not UTF-8"):
+    with pytest.raises(GroupFileError, match="рядок 3: не текст у кодуванні UTF-8"):
         read_group(path)
     with pytest.raises(FileNotFoundError):
         read_group(tmp_path / "missing.csv")
@@ -152,11 +154,11 @@ def test_known_assignment_is_pinned():
 
 
 def test_unknown_or_repeated_task():
-    with pytest.raises(ValueError, match="unknown task '9.9'"):
+    with pytest.raises(ValueError, match="невідома задача «9.9»"):
         assign_variants(group(2), ["1.1", "9.9"], 1)
-    with pytest.raises(ValueError, match="task 1.1 is listed twice"):
+    with pytest.raises(ValueError, match="задачу 1.1 названо двічі"):
         assign_variants(group(2), ["1.1", "1.1"], 1)
-    with pytest.raises(ValueError, match="no tasks"):
+    with pytest.raises(ValueError, match="не названо жодної задачі"):
         assign_variants(group(2), [], 1)
 
 
@@ -177,8 +179,13 @@ def read_csv(path):
         return [{k: spreadsheet_value(v) for k, v in row.items()} for row in csv.DictReader(f, delimiter=";")]
 
 
+#: The key's Ukrainian columns by what the checks below call them.
+KEY_FIELDS = dict(zip(KEY_COLUMNS, ("no", "name", "id", "task", "variant", "quantity", "ours", "unit", "printed", "erratum")))
+
+
 def read_key(out):
-    return read_csv(out / TEACHER_FOLDER / "key.csv")
+    """The key's rows, each cell by what the checks call it (the file's own headers are Ukrainian: :data:`KEY_COLUMNS`)."""
+    return [{KEY_FIELDS[k]: v for k, v in row.items()} for row in read_csv(out / TEACHER_FOLDER / "key.csv")]
 
 
 def test_files_written(written):
@@ -197,7 +204,7 @@ def test_files_written(written):
 
 #: What only the key says: its column headers and its legend.  Not the bare «практикум»: every sheet names the
 #: course («Практикум «Основи…»») and says where the statement is («умова … в практикумі»).
-KEY_MARKS = ("<th>практикум</th>", "<th>наше</th>", "помилка практикуму", "переліку помилок", "наше")
+KEY_MARKS = ("<th>у практикумі</th>", "<th>наше значення</th>", "помилка практикуму", "її причина", "наше")
 
 
 def key_marks_in(text: str) -> list[str]:
@@ -213,7 +220,7 @@ def test_the_leak_guard_finds_the_key_in_a_sheet(written):
     sheet = (out / STUDENTS_FOLDER / "sheets.html").read_text(encoding="utf-8")
     assert key_marks_in(sheet) == []
     header = re.search(r"<thead>.*?</thead>", key).group(0)
-    assert "<th>практикум</th>" in key_marks_in(sheet.replace("</section>", header + "</section>", 1))
+    assert "<th>у практикумі</th>" in key_marks_in(sheet.replace("</section>", header + "</section>", 1))
     assert "помилка практикуму" in key_marks_in(sheet + "<p>† — помилка практикуму</p>")
 
 
@@ -241,12 +248,13 @@ def test_key_agrees_with_solve(written):
     assert len(rows) == len(keyed)
     by = {}
     for r, k in zip(rows, keyed):  # the file names each answer by its caption, in the order of key_rows
-        assert (r["id"], r["task"], r["variant"], r["quantity"]) == (k.student.id, k.task.id, k.variant, k.answer.caption)
+        shown = variant_value(k.variant, variant_label(k.task, k.variant))  # the variant by its number or name
+        assert (r["id"], r["task"], r["variant"], r["quantity"]) == (k.student.id, k.task.id, shown, k.answer.caption)
         by.setdefault((r["id"], r["task"]), []).append((r, k.answer.name))
     for i, s in enumerate(a.students):
         for task, variant in a.pairs(i):
             mine = by[(s.id, task.id)]
-            assert {r["variant"] for r, _ in mine} == {variant}
+            assert {r["variant"] for r, _ in mine} == {variant_value(variant, variant_label(task, variant))}
             solution = task.solve(variant)
             printed = task.printed_answers().get(variant, {})
             compared = {c.quantity: c for c in compare_solution(task, solution)}
@@ -255,14 +263,11 @@ def test_key_agrees_with_solve(written):
                     m = re.fullmatch(r"dcm\[(\d),(\d)\]", name)
                     if m:
                         expected = solution.symbolic["dcm"][int(m.group(1)) - 1, int(m.group(2)) - 1]
-                        names = {s.name: s for s in solution.symbolic["dcm"].free_symbols}  # beta is not the beta function
-                        assert sp.simplify(sp.sympify(r["ours"], locals=names) - expected) == 0
+                        assert r["ours"] == expression_text(plain_symbols(expected))  # Unicode mathematics, not sympy's
                         continue
                 if task.id == "2.7" and name.startswith("velocity["):
                     k = int(name[len("velocity["):-1]) - 1
-                    names = {s.name.replace("lambda", "lam"): s for s in solution.symbolic["velocity"].free_symbols}
-                    ours = sp.sympify(r["ours"].replace("lambda", "lam"), locals=names)  # lambda is a Python keyword
-                    assert sp.expand(ours - solution.symbolic["velocity"][k]) == 0
+                    assert r["ours"] == expression_text(plain_symbols(solution.symbolic["velocity"][k]))
                     continue
                 if name not in {q.name for q in task.quantities}:
                     continue
@@ -276,7 +281,7 @@ def test_key_agrees_with_solve(written):
                     as_read = PrintedNumber.parse(r["ours"].replace(",", ".").replace("E", "e"))
                     assert as_read.agrees(magnitude_in(result, unit) * 10.0**scale)
                     c = compared[name]
-                    assert r["erratum"] == (c.erratum.id if c.status == "erratum" else "")
+                    assert r["erratum"] == (c.erratum.cause if c.status == "erratum" else "")  # the cause, not the id
                 else:
                     value = magnitude_in(result, task.quantity(name).unit)
                     assert float(r["ours"].replace(",", ".")) == pytest.approx(value, rel=1e-3)
@@ -290,8 +295,8 @@ def test_key_marks_errata(written):
     assert marked, "the chosen tasks have errata (2.12 θ_m of every variant)"
     assert all(r["printed"] and r["printed"] != r["ours"] for r in marked)
     assert any(r["task"] == "2.12" and r["quantity"] == "амплітуда нутації (θₘ, ″)" for r in marked)
-    # no internal name but in the erratum's id, which is the errata list's reference (A-2.12-1-theta_m)
-    assert "answer" not in rows[0] and not any("theta_m" in cell for r in rows for k, cell in r.items() if k != "erratum")
+    # no internal name anywhere: the erratum by its cause, not its id (A-2.12-1-theta_m)
+    assert not any("theta_m" in cell or re.search(r"\bA-\d", cell) for r in rows for cell in r.values())
     html = (out / TEACHER_FOLDER / "key.html").read_text(encoding="utf-8")
     assert marked[0]["erratum"] in html and "†" in html
 
@@ -309,10 +314,10 @@ def test_sheets_have_given_data_and_no_answers(written):
     for i, s in enumerate(a.students):
         md = (out / STUDENTS_FOLDER / f"{i + 1:02d}_{s.id}.md").read_text(encoding="utf-8")
         html = (out / STUDENTS_FOLDER / f"{i + 1:02d}_{s.id}.html").read_text(encoding="utf-8")
-        assert s.label in md and s.label in html
+        assert all(value in md and value in html for _, value in student_fields(s.name, s.id))
         for task, variant in a.pairs(i):
             assert f"Задача {task.id}. {task.title_uk}" in md
-            assert task.variant_labels[variant] in md
+            assert variant_value(variant, task.variant_labels[variant]) in md
             for g in task.solve(variant).given:
                 assert g.description_uk in md
         data = "".join(g.latex() for task, variant in a.pairs(i) for g in task.solve(variant).given)
@@ -326,22 +331,24 @@ def test_sheets_have_given_data_and_no_answers(written):
 def test_sheet_of_a_symbolic_task_names_the_variant():
     a = assign_variants(group(1), ["2.3"], 0)
     md = sheet_markdown(a, 0)
-    assert get_task("2.3").variant_labels[a.variant(0, "2.3")] in md
+    v = a.variant(0, "2.3")
+    assert f"**Варіант:** {variant_value(v, get_task('2.3').variant_labels[v])}" in md
     assert "cos" not in md  # no answer leaks
 
 
 def test_variants_csv(written):
     a, out = written
     rows = list(csv.reader(io.StringIO((out / TEACHER_FOLDER / "variants.csv").read_text(encoding="utf-8-sig")), delimiter=";"))
-    assert rows[0] == ["no", "name", "id", *(t.id for t in a.tasks)]
-    assert [tuple(r[3:]) for r in rows[1:]] == list(a.table)
+    assert rows[0] == ["№", "ПІБ", "ID", *(f"задача {t.id}" for t in a.tasks)]
+    assert [tuple(r[3:]) for r in rows[1:]] == [tuple(variant_value(v, variant_label(t, v)) for t, v in zip(a.tasks, row))
+                                               for row in a.table]
 
 
 def test_existing_folder_is_refused_then_overwritten(tmp_path):
     out = tmp_path / "out"
     write_assignment(assign_variants(group(5), ["1.3"], 1), out)
     (out / "notes.txt").write_text("mine")
-    with pytest.raises(FileExistsError, match="already exists"):
+    with pytest.raises(FileExistsError, match="вже існує"):
         write_assignment(assign_variants(group(3), ["1.3"], 1), out)
     write_assignment(assign_variants(group(3), ["1.3"], 1), out, overwrite=True)
     assert len(list((out / STUDENTS_FOLDER).iterdir())) == 3 * 3 + 1  # no stale sheets or notebooks of the 5-student run
@@ -399,17 +406,19 @@ def check_folder(a, out):
     assert len([p for p in students.iterdir() if p.is_file()]) == 2 * n + 1
     assert len([p for p in students.iterdir() if p.is_dir()]) == n  # each student's notebooks
     variants = read_csv(teacher / "variants.csv")
-    assert [(r["name"], r["id"]) for r in variants] == [(s.name, s.id) for s in a.students]
+    assert [(r["ПІБ"], r["ID"]) for r in variants] == [(s.name, s.id) for s in a.students]
     key = read_csv(teacher / "key.csv")
-    assert [(r["no"], r["name"], r["id"]) for r in key] == [(str(r.no), r.student.name, r.student.id) for r in key_rows(a)]
+    assert [(r["№"], r["ПІБ"], r["ID"]) for r in key] == [(str(r.no), r.student.name, r.student.id) for r in key_rows(a)]
     for i, s in enumerate(a.students):
         stem = students / f"{i + 1:0{max(2, len(str(n)))}d}_{s.slug()}"
-        assert s.label in check_html(stem.with_suffix(".html"))
+        page = check_html(stem.with_suffix(".html"))
         md = stem.with_suffix(".md").read_text(encoding="utf-8")
-        line = next(x for x in md.splitlines() if x.startswith("**Студент:**"))
-        assert re.sub(r"\\(.)", r"\1", line.removeprefix("**Студент:** ").removesuffix("  ")) == s.label
+        for field, value in student_fields(s.name, s.id):  # «ПІБ:», «ID:» — never «Студент:» for a woman
+            assert value in page
+            line = next(x for x in md.splitlines() if x.startswith(f"**{field}:**"))
+            assert re.sub(r"\\(.)", r"\1", line.removeprefix(f"**{field}:** ").removesuffix("  ")) == value
     all_sheets = check_html(students / "sheets.html")
-    assert all(s.label in all_sheets for s in a.students)
+    assert all(value in all_sheets for s in a.students for _, value in student_fields(s.name, s.id))
     check_html(teacher / "key.html")
     manifest = json.loads((out / MANIFEST).read_text(encoding="utf-8"))
     assert set(manifest["files"]) == {str(p.relative_to(out).as_posix()) for p in out.rglob("*") if p.is_file() and p.name != MANIFEST}
@@ -554,11 +563,11 @@ def test_names_in_any_script_and_spreadsheet_formulas(tmp_path):
 @pytest.mark.parametrize(
     "text, message",
     [
-        ("name\nА\x07Б\n", r"line 2: the name holds the control character U\+0007"),
-        ("name,id\nА,\x00\n", r"line 2: the ID holds the control character U\+0000"),
-        ("name\nКоваль Анна\nковаль  анна\n", "line 3: duplicate name 'коваль анна', first on line 2"),
-        ("id\nKV-01\nkv-01\n", "line 3: duplicate ID 'kv-01'"),
-        ("name\n\u0419\nИ\u0306\n", "line 3: duplicate name"),  # Й composed and decomposed: one name
+        ("name\nА\x07Б\n", r"рядок 2: ім’я містить керівний символ U\+0007"),
+        ("name,id\nА,\x00\n", r"рядок 2: ID містить керівний символ U\+0000"),
+        ("name\nКоваль Анна\nковаль  анна\n", "рядок 3: ім’я «коваль анна» уже є в рядку 2"),
+        ("id\nKV-01\nkv-01\n", "рядок 3: ID «kv-01» уже є"),
+        ("name\n\u0419\nИ\u0306\n", "рядок 3: ім’я «Й» уже є"),  # Й composed and decomposed: one name
     ],
 )
 def test_what_a_group_list_may_not_hold(text, message):

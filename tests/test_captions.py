@@ -229,7 +229,7 @@ def test_the_answer_key_names_no_answer_by_its_internal_name(assignment):
     assert leaked(visible_html(page), answers) == []
     assert leaked(visible_csv(table, answers), answers) == []
     assert "амплітуда нутації (θ<sub>m</sub>, ″)" in page and "амплітуда нутації (θₘ, ″)" in table
-    assert table.splitlines()[0] == "no;name;id;task;variant;variant_label;quantity;ours;unit;printed;erratum"
+    assert table.splitlines()[0] == "№;ПІБ;ID;задача;варіант;величина;наше значення;одиниця;у практикумі;помилка практикуму"
 
 
 def test_the_key_check_can_fail(assignment, monkeypatch):

@@ -36,14 +36,14 @@ def data_error(capsys, *argv) -> str:
     code, out, err = run(capsys, *argv)
     assert code == 1, (code, out, err)
     assert out == "" and err.count("\n") == 1 and "Traceback" not in err
-    assert err.startswith("python -m gyrolab: error: ")
+    assert err.startswith("python -m gyrolab: помилка: ")
     return err
 
 
 def usage_error(capsys, *argv) -> str:
     code, out, err = run(capsys, *argv)
     assert code == 2, (code, out, err)
-    assert "usage: python -m gyrolab" in err and "error:" in err and "Traceback" not in err
+    assert "використання: python -m gyrolab" in err and "помилка:" in err and "Traceback" not in err
     return err
 
 
@@ -52,7 +52,9 @@ def test_list_names_every_task_and_variant(capsys):
     assert code == 0 and err == ""
     for task in all_tasks():
         assert f"\n{task.id:<5} {task.title_uk}" in "\n" + out
-    assert "mercury (Меркурій)" in out and "9 варіантів" in out and "1 варіант)" in out
+    assert "      Меркурій; Венера;" in out and "mercury" not in out  # what --variant takes, never an internal id
+    assert "9 варіантів" in out and "1 варіант)" in out and "24 варіанти" in out
+    assert "Задачі 4.19* і 4.20* — якісні" in out  # the book's tasks that have no variants, and why
 
 
 def test_solve_prints_the_worked_solution(capsys):
@@ -74,30 +76,33 @@ def test_solve_by_label_and_single_variant(capsys):
 def test_solve_symbolic_task_prints_its_elements(capsys):
     code, out, _ = run(capsys, "solve", "2.1", "--variant", "1")
     assert code == 0
-    assert "Символьні результати:" in out and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)) = -sin(beta)" in out
+    assert "Символьні результати:" in out and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)) = −sin β" in out
     code, out, _ = run(capsys, "solve", "2.2", "--variant", "1")
-    assert "  проєкція кутової швидкості ω на вісь y = -alpha_dot*sin(beta) + gamma_dot" in out
+    assert "  проєкція кутової швидкості ω на вісь y = −α̇ sin β + γ̇" in out  # Unicode mathematics, not sympy's sstr
 
 
 def test_solve_errors(capsys):
-    assert "unknown task '9.9'; known: 1.1" in data_error(capsys, "solve", "9.9")
-    assert "task 2.12 has no variant '99'; choose one of: 1, 2" in data_error(capsys, "solve", "2.12", "--variant", "99")
-    assert "task 2.12 has 9 variants; choose one with --variant" in data_error(capsys, "solve", "2.12")
+    err = data_error(capsys, "solve", "9.9")
+    assert "невідома задача «9.9»; є задачі 1.1–1.5, 2.1–2.16, 3.1–3.6, 4.1–4.18." in err
+    assert "Задачі 4.19* і 4.20* — якісні" in err  # U17: why the book's 4.19*, 4.20* are not here
+    assert "у задачі 2.12 немає варіанта «99»; є: 1, 2, 3" in data_error(capsys, "solve", "2.12", "--variant", "99")
+    assert "у задачі 1.1 немає варіанта «Плутон»; є: Меркурій, Венера" in data_error(capsys, "solve", "1.1", "-v", "Плутон")
+    assert "задача 2.12 має 9 варіантів: виберіть один параметром --variant" in data_error(capsys, "solve", "2.12")
 
 
 def test_assign_writes_the_folder(capsys, group_file, tmp_path):
     out_dir = tmp_path / "out"
     code, out, err = run(capsys, "assign", str(group_file), "--tasks", "1.1, 2.12,2.8", "--seed", "7", "--out", str(out_dir))
     assert code == 0 and err == ""
-    assert out == (f"wrote 3 sheets and the personal notebooks to {out_dir / STUDENTS} (to hand out) and the answer key and "
-                   f"the assignment record to {out_dir / TEACHER} (keep it; grade reads it) (tasks 1.1, 2.12, 2.8; seed 7)\n")
+    assert out == (f"Записано 3 аркуші й персональні блокноти в {out_dir / STUDENTS} (роздати студентам), ключ відповідей і "
+                   f"запис завдання — в {out_dir / TEACHER} (залишити собі: його читає grade). Задачі: 1.1, 2.12, 2.8; зерно: 7.\n")
     assert len(list((out_dir / STUDENTS).glob("*.md"))) == 3
     with open(out_dir / TEACHER / "key.csv", encoding="utf-8-sig", newline="") as f:
         rows = list(csv.DictReader(f, delimiter=";"))
-    assert {r["task"] for r in rows} == {"1.1", "2.12", "2.8"}
-    assert {r["name"] for r in rows} == {"Коваль Анна", "Мельник Петро", "Шевчук Ірина"}
-    for r in rows:
-        assert r["variant"] in get_task(r["task"]).variants
+    assert {r["задача"] for r in rows} == {"1.1", "2.12", "2.8"}
+    assert {r["ПІБ"] for r in rows} == {"Коваль Анна", "Мельник Петро", "Шевчук Ірина"}
+    for r in rows:  # the variant by its number or name, as `solve --variant` takes it
+        assert get_task(r["задача"]).check_variant(r["варіант"].split(" (")[0]) in get_task(r["задача"]).variants
 
 
 def test_assign_is_reproducible(capsys, group_file, tmp_path):
@@ -110,7 +115,7 @@ def test_assign_existing_folder(capsys, group_file, tmp_path):
     out_dir = tmp_path / "out"
     out_dir.mkdir()
     err = data_error(capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", str(out_dir))
-    assert f"output folder {out_dir} already exists" in err and "--overwrite" in err
+    assert f"тека {out_dir} вже існує" in err and "--overwrite" in err
     code, _, _ = run(capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", str(out_dir), "--overwrite")
     assert code == 0 and (out_dir / TEACHER / "key.csv").exists()
 
@@ -118,11 +123,11 @@ def test_assign_existing_folder(capsys, group_file, tmp_path):
 @pytest.mark.parametrize(
     "text, message",
     [
-        ("ПІБ;№\nКоваль Анна;1\nМельник Петро\n", "line 3: 1 cell, the header has 2 (ПІБ, №)"),
-        ("ПІБ;№\nКоваль Анна;1\nМельник Петро;1\n", "line 3: duplicate ID '1', first on line 2"),
-        ("прізвище,група\nКоваль,ЛА-31\n", "line 1: the header 'прізвище,група' has no name column"),
-        ("ПІБ;№\n", "no students (only a header)"),
-        ("", "empty file"),
+        ("ПІБ;№\nКоваль Анна;1\nМельник Петро\n", "рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2 (ПІБ, №)"),
+        ("ПІБ;№\nКоваль Анна;1\nМельник Петро;1\n", "рядок 3: ID «1» уже є в рядку 2"),
+        ("прізвище,група\nКоваль,ЛА-31\n", "рядок 1: у заголовку «прізвище,група» немає ні стовпця імен"),
+        ("ПІБ;№\n", "у списку немає студентів (лише заголовок)"),
+        ("", "файл порожній"),
     ],
 )
 def test_assign_bad_group_list(capsys, tmp_path, text, message):
@@ -135,10 +140,10 @@ def test_assign_bad_group_list(capsys, tmp_path, text, message):
 
 def test_assign_data_errors(capsys, group_file, tmp_path):
     out = str(tmp_path / "out")
-    assert "unknown task '7.7'" in data_error(capsys, "assign", str(group_file), "--tasks", "1.1,7.7", "--seed", "1", "--out", out)
-    assert "task 1.1 is listed twice" in data_error(capsys, "assign", str(group_file), "--tasks", "1.1,1.1", "--seed", "1", "--out", out)
+    assert "невідома задача «7.7»" in data_error(capsys, "assign", str(group_file), "--tasks", "1.1,7.7", "--seed", "1", "--out", out)
+    assert "задачу 1.1 названо двічі" in data_error(capsys, "assign", str(group_file), "--tasks", "1.1,1.1", "--seed", "1", "--out", out)
     err = data_error(capsys, "assign", str(tmp_path / "missing.csv"), "--tasks", "1.1", "--seed", "1", "--out", out)
-    assert "missing.csv: No such file or directory" in err
+    assert "missing.csv: немає такого файлу чи теки" in err  # the system's error, in Ukrainian
 
 
 # --------------------------------------------------------------------- assign: nothing the user made is lost
@@ -170,7 +175,7 @@ def test_assign_overwrite_failing_later_keeps_the_previous_output(capsys, group_
         return real(self, variant, overrides)
 
     monkeypatch.setattr(Task, "solve", failing)
-    assert "planted failure" in data_error(capsys, "assign", str(group_file), "-t", "1.1,2.12", "-s", "8", "-o", str(out_dir), "--overwrite")
+    assert "planted failure" in data_error(capsys, "assign", str(group_file), "-t", "1.1,2.12", "-s", "8", "-o", str(out_dir), "--overwrite")  # a planted error passes through
     assert snapshot(out_dir) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["group.csv", "out"]  # no staging folder left
 
@@ -189,7 +194,7 @@ def test_assign_overwrite_with_a_file_name_too_long_keeps_the_previous_output(ca
     monkeypatch.setattr(group_module, "SLUG_BYTES", 10_000)  # as before the fix: the whole name in the file name
     long_names = group_file_text(tmp_path, "name\nКоваль Анна\nМельник Петро\n" + "Я" * 200 + "\n", "long.csv")
     err = data_error(capsys, "assign", str(long_names), "-t", "1.1,2.12", "-s", "7", "-o", str(out_dir), "--overwrite")
-    assert "File name too long" in err
+    assert "задовга назва файлу" in err
     assert snapshot(out_dir) == before
 
 
@@ -221,7 +226,7 @@ def test_assign_refuses_an_existing_folder_it_did_not_write(capsys, group_file, 
     out_dir.mkdir()
     (out_dir / "key.csv").write_text("someone's own key")
     err = data_error(capsys, "assign", str(group_file), "-t", "1.3", "-s", "1", "-o", str(out_dir), "--overwrite")
-    assert "holds files gyrolab did not write" in err
+    assert "є файли, яких не записував gyrolab" in err
     assert snapshot(out_dir) == {"key.csv": b"someone's own key"}
 
 
@@ -238,14 +243,14 @@ def test_assign_refuses_the_projects_folders(capsys, group_file, monkeypatch, ou
     monkeypatch.chdir(ROOT)
     before = project_state()
     err = data_error(capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", out, "--overwrite")
-    assert "empty path" in err if out == "" else "the project" in err
+    assert "не вказано теки" in err if out == "" else "проєкт" in err
     assert project_state() == before
 
 
 def test_assign_out_empty_is_not_the_current_folder(capsys, group_file, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     before = snapshot(tmp_path)
-    assert "empty path" in data_error(capsys, "assign", str(group_file), "-t", "1.3", "-s", "1", "-o", "", "--overwrite")
+    assert "не вказано теки" in data_error(capsys, "assign", str(group_file), "-t", "1.3", "-s", "1", "-o", "", "--overwrite")
     assert snapshot(tmp_path) == before
 
 
@@ -273,7 +278,7 @@ def test_assign_exports_are_safe_in_a_spreadsheet(capsys, tmp_path):
         for row in rows:
             for cell in row.values():
                 assert not cell.startswith(("=", "+", "-", "@", "\t", "\r")) or re.fullmatch(r"[+-]\d+([.,]\d*)?(E[+-]\d+)?", cell), cell
-        assert set(NASTY) <= {spreadsheet_value(r["name"]) for r in rows}  # the apostrophe is all that was added
+        assert set(NASTY) <= {spreadsheet_value(r["ПІБ"]) for r in rows}  # the apostrophe is all that was added
 
 
 def test_assign_reports_progress_on_long_runs(capsys, group_file, tmp_path, monkeypatch):
@@ -281,7 +286,7 @@ def test_assign_reports_progress_on_long_runs(capsys, group_file, tmp_path, monk
     code, out, err = assign(capsys, group_file, tmp_path / "out")
     lines = err.splitlines()
     assert code == 0 and 1 <= len(lines) <= 4, err
-    assert lines[-1] == "python -m gyrolab: assign: 3 of 3 sheets written; writing the answer key…"
+    assert lines[-1] == "python -m gyrolab: assign: записано аркушів — 3 з 3; далі — ключ відповідей…"
 
 
 def test_readme_shows_the_two_folders():
@@ -295,14 +300,14 @@ def test_readme_shows_the_two_folders():
 @pytest.mark.parametrize(
     "argv, message",
     [
-        ([], "the following arguments are required: COMMAND"),
-        (["frobnicate"], "invalid choice: 'frobnicate'"),
-        (["solve"], "the following arguments are required: TASK"),
-        (["assign", "g.csv", "--seed", "1", "--out", "o"], "the following arguments are required: --tasks"),
-        (["assign", "g.csv", "--tasks", "1.1", "--out", "o"], "the following arguments are required: --seed"),
-        (["assign", "g.csv", "--tasks", "1.1", "--seed", "1"], "the following arguments are required: --out"),
-        (["assign", "g.csv", "--tasks", "1.1,,2.8", "--seed", "1", "--out", "o"], "expected task numbers separated by commas"),
-        (["assign", "g.csv", "--tasks", "1.1", "--seed", "seven", "--out", "o"], "invalid int value: 'seven'"),
+        ([], "бракує обов’язкових аргументів: КОМАНДА"),
+        (["frobnicate"], "немає такого вибору: «frobnicate»"),
+        (["solve"], "бракує обов’язкових аргументів: ЗАДАЧА"),
+        (["assign", "g.csv", "--seed", "1", "--out", "o"], "бракує обов’язкових аргументів: --tasks"),
+        (["assign", "g.csv", "--tasks", "1.1", "--out", "o"], "бракує обов’язкових аргументів: --seed"),
+        (["assign", "g.csv", "--tasks", "1.1", "--seed", "1"], "бракує обов’язкових аргументів: --out"),
+        (["assign", "g.csv", "--tasks", "1.1,,2.8", "--seed", "1", "--out", "o"], "потрібні номери задач через кому"),
+        (["assign", "g.csv", "--tasks", "1.1", "--seed", "seven", "--out", "o"], "зерно має бути цілим числом, наприклад 7; отримано «seven»"),
     ],
 )
 def test_usage_errors_exit_2(capsys, argv, message):
@@ -311,13 +316,13 @@ def test_usage_errors_exit_2(capsys, argv, message):
 
 def test_help_in_process(capsys):
     code, out, _ = run(capsys, "assign", "--help")
-    assert code == 0 and "usage: python -m gyrolab assign" in out and "--overwrite" in out and "ПІБ" in out
+    assert code == 0 and "використання: python -m gyrolab assign" in out and "--overwrite" in out and "ПІБ" in out
 
 
 def test_python_m_gyrolab_help():
     proc = subprocess.run([sys.executable, "-m", "gyrolab", "--help"], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.startswith("usage: python -m gyrolab")
+    assert proc.stdout.startswith("використання: python -m gyrolab")
     for command in ("list", "solve", "assign"):
         assert command in proc.stdout
 
@@ -326,19 +331,19 @@ def test_cache_shows_clears_and_reports_off(capsys, tmp_path, monkeypatch):
     monkeypatch.setenv("GYROLAB_CACHE", "on")
     monkeypatch.setenv("GYROLAB_CACHE_DIR", str(tmp_path / "c"))
     code, out, _ = run(capsys, "cache")
-    assert code == 0 and str(tmp_path / "c") in out and "empty" in out
+    assert code == 0 and str(tmp_path / "c") in out and "порожній" in out
     from gyrolab.course.chapter4.tasks import _task_change_ratio
 
     _task_change_ratio("4.5", 0)
     code, out, _ = run(capsys, "cache")
-    assert code == 0 and "1 entries" in out and "← this code" in out
+    assert code == 0 and "1 запис," in out and "← поточна версія коду" in out
     code, out, _ = run(capsys, "cache", "--clear")
-    assert code == 0 and out.startswith("removed 1 stored derivations")
+    assert code == 0 and out.startswith("Вилучено 1 запис з кешу виведень")
     assert not list((tmp_path / "c").rglob("*.pickle"))
     monkeypatch.setenv("GYROLAB_CACHE", "off")
     code, out, _ = run(capsys, "cache")
-    assert code == 0 and "off" in out
-    assert "nothing to clear" in data_error(capsys, "cache", "--clear")
+    assert code == 0 and "вимкнено" in out
+    assert "очищати нічого" in data_error(capsys, "cache", "--clear")
 
 
 def test_unwritable_cache_keeps_the_result(tmp_path, monkeypatch):

@@ -231,17 +231,15 @@ def run(capsys, *argv):
 def test_cli_formula_prints_the_relation_unit_domain_condition_place_and_tasks(capsys):
     code, out, err = run(capsys, "formula", "4.9")
     assert code == 0 and err == ""
-    assert out.splitlines() == [
+    assert out.splitlines() == [  # Unicode mathematics, the book's symbols, the tasks said once (U18)
         "(4.9) — дрейф Магнуса",
         "  джерело: практикум, (4.9), §4.1.2",
-        "  alpha_dot = -J_1*a**2*tan(beta^*)/(2*H*cos(beta^*))",
+        "  задачі: жодна (у покрокових розв’язках не застосовано)",
+        "  α̇ = −J₁a² tg β*/(2H cos β*)",
         "    що це: дрейф Магнуса (середня швидкість навколо зовнішньої осі)",
         "    одиниця: рад·с⁻¹",
-        "    область: H > 0; |beta^*| < 90°; J_1 ≥ 0",
+        "    допустимі значення: H > 0; |β*| < 90°; J₁ ≥ 0",
         "    умова: мала нутація з амплітудою кутової швидкості a біля кута β*",
-        "    у практикумі: (4.9), §4.1.2",
-        "    задачі: жодна (у покрокових розв’язках не застосовано)",
-        "  задачі: жодна (у покрокових розв’язках не застосовано)",
     ]
 
 
@@ -259,29 +257,30 @@ def test_cli_formula_list_has_a_line_per_entry(capsys):
     code, out, err = run(capsys, "formula", "--list")
     assert code == 0 and err == ""
     lines = out.splitlines()
-    assert lines[0] == "Практикум: пронумеровані рівняння (записів: 74, різних номерів: 71)"
+    assert lines[0] == "Практикум: пронумеровані рівняння (74 записи, 71 номер)"
     for row in ROWS:
         assert sum(line.startswith(f"({row['number']}) §{row['section']} — ") for line in lines) == 1, row
-    assert any(line.startswith("(4.9) §4.1.2 — дрейф Магнуса; формули: alpha_dot; задачі: —") for line in lines)
+    assert any(line.startswith("(4.9) §4.1.2 — дрейф Магнуса; формули: α̇; задачі: —") for line in lines)
     assert any(line.startswith("«СЗГ» — Рівняння руху СЗГ") for line in lines)
-    assert any(line.startswith("T_m = 2*pi*sqrt(L/g) [с] — період математичного маятника (§1.3.1); задачі: 1.1") for line in lines)
+    assert any(line.startswith("Tₘ = 2π√(L/g), одиниця: с — період математичного маятника (§1.3.1); задачі: 1.1") for line in lines)
+    assert not any("gyrolab." in line for line in lines)  # no module path unless --code asks for them
 
 
 @pytest.mark.parametrize("argv, message", [
-    (("formula", "9.9"), "the practicum prints no equation (9.9)"),
-    (("formula", "4,9"), "'4,9' is not an equation number"),
-    (("formula", "2.19", "--section", "2.2"), "(2.19) is not printed in §2.2"),
+    (("formula", "9.9"), "у практикумі немає рівняння «9.9»; рівняння мають номери (1.1)–(1.10)"),
+    (("formula", "4,9"), "у практикумі немає ні рівняння, ні запису конспекту «4,9»"),
+    (("formula", "2.19", "--section", "2.2"), "(2.19) не надруковано в розділі «2.2»; його надруковано у §2.1.6, §2.3.1"),
 ])
 def test_cli_an_unknown_number_is_a_data_error(capsys, argv, message):
     code, out, err = run(capsys, *argv)
     assert code == 1 and out == "" and err.count("\n") == 1 and "Traceback" not in err
-    assert err.startswith(f"python -m gyrolab: error: {message}")
+    assert err.startswith(f"python -m gyrolab: помилка: {message}")
 
 
 @pytest.mark.parametrize("argv, message", [
-    (("formula",), "one of the arguments NUMBER --list is required"),
-    (("formula", "4.9", "--list"), "not allowed with argument"),
+    (("formula",), "потрібен один з аргументів: НОМЕР --list"),
+    (("formula", "4.9", "--list"), "не можна вживати разом з аргументом"),
 ])
 def test_cli_formula_usage_errors(capsys, argv, message):
     code, out, err = run(capsys, *argv)
-    assert code == 2 and "usage: python -m gyrolab formula" in err and message in err
+    assert code == 2 and "використання: python -m gyrolab formula" in err and message in err

@@ -6,7 +6,7 @@
 * overrides of given data (``Task.solve(variant, overrides)``): keys and values of any type, quantities of any unit
   (offset units such as °C included), arrays — a correct solution or such an error;
 * the command line (``main(argv)`` and a few real ``python -m gyrolab`` processes): exit status 0, 1 or 2, on 1
-  exactly one line ``python -m gyrolab: error: …``, never a traceback — whatever the arguments, the locale, the output
+  exactly one line ``python -m gyrolab: помилка: …``, never a traceback — whatever the arguments, the locale, the output
   encoding, a reader that goes away early or an output that cannot be written;
 * the derivation cache (``GYROLAB_CACHE``, ``GYROLAB_CACHE_DIR``): the result computed and right whatever the switch
   says, the directory is (a file, unwritable, a long or odd path) or its entries hold (garbage, torn, another pickle
@@ -55,7 +55,7 @@ TASK_IDS = tuple(t.id for t in all_tasks())
 FAST = tuple(t for t in TASK_IDS if t not in ("3.4", "3.5", "3.6"))
 #: What an error message may be long at most: the allowed values it lists and a short part of the input.
 MAX_MESSAGE = 800
-PREFIX = "python -m gyrolab: error: "
+PREFIX = "python -m gyrolab: помилка: "
 
 
 def check_error(exc: BaseException, *allowed: str) -> str:
@@ -391,7 +391,7 @@ def check_outcome(code, out, err, argv=()):
     if code == 0:
         assert err == "", err
     elif code == 2:
-        assert "usage: python -m gyrolab" in err and "error:" in err, err
+        assert "використання: python -m gyrolab" in err and "помилка:" in err, err
     else:
         assert out == "" and err.count("\n") == 1 and err.endswith("\n") and err.startswith(PREFIX), err
         assert len(err) <= MAX_MESSAGE + len(PREFIX) + 1, f"{len(err)} characters: {err[:200]}…"
@@ -420,7 +420,7 @@ def test_an_unreadable_group_file_is_one_line(tmp_path):
         (here / "group.csv").chmod(0)
         code, out, err = _run(["assign", "group.csv", "--tasks", "1.1", "--seed", "1", "--out", "out"])
     check_outcome(code, out, err)
-    assert code == 0 if os.geteuid() == 0 else "Permission denied" in err  # root reads it anyway
+    assert code == 0 if os.geteuid() == 0 else "немає дозволу" in err  # root reads it anyway
 
 
 # --- found by the fuzzing: the command line in-process ---------------------------------------------------------
@@ -458,7 +458,7 @@ def test_an_output_on_a_full_disk_is_one_error_line(monkeypatch, capsys):
         monkeypatch.setattr(sys, "stdout", full)
         code = main(["solve", "1.3"])
         full.flush()  # what the exit does: nothing is left to fail on
-    assert code == 1 and capsys.readouterr().err == f"{PREFIX}[Errno 28] No space left on device\n"
+    assert code == 1 and capsys.readouterr().err == f"{PREFIX}на диску не залишилося місця\n"
 
 
 def test_a_long_formula_number_or_section_is_not_repeated_in_full(capsys):
@@ -525,7 +525,7 @@ def test_python_m_gyrolab_assign_a_folder(tmp_path):
     proc = _process(["assign", str(tmp_path), "--tasks", "1.1", "--seed", "1", "--out", str(tmp_path / "out")], tmp_path)
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == 1 and out == b""
-    assert err.decode() == f"{PREFIX}{tmp_path}: Is a directory\n"
+    assert err.decode() == f"{PREFIX}{tmp_path}: це тека, а не файл\n"
 
 
 # ------------------------------------------------------------------------------------------------------------ cache
@@ -567,9 +567,9 @@ def check_cache_command(code, out, err) -> list[str]:
     check_outcome(code, out, err)
     lines = out.splitlines()
     if code == 0:
-        assert lines[0].startswith(("derivation cache: ", "removed ")) and all(line.startswith("  ") for line in lines[1:]), out
-        one_line = lines[0].startswith(("removed ", "derivation cache: off (GYROLAB_CACHE=off)"))
-        assert one_line == (len(lines) == 1) and (one_line or lines[0].endswith(f"(this code: namespace {cache.code_digest()[:20]})"))
+        assert lines[0].startswith(("Кеш виведень", "Вилучено ")) and all(line.startswith("  ") for line in lines[1:]), out
+        one_line = lines[0].startswith(("Вилучено ", "Кеш виведень вимкнено (GYROLAB_CACHE=off)"))
+        assert one_line == (len(lines) == 1) and (one_line or lines[0].endswith(f"(поточна версія коду — розділ {cache.code_digest()[:20]})"))
     return lines
 
 
@@ -665,7 +665,7 @@ def test_a_cache_directory_of_an_unknown_users_home(tmp_path, caplog):
             cache.cache_dir()
         code, out, err = _run(["cache"])
         check_outcome(code, out, err)
-        assert code == 1 and "no home folder" in err
+        assert code == 1 and "домашньої теки" in err
 
 
 def test_a_misspelt_cache_switch_computes_with_a_warning(tmp_path, caplog):
@@ -686,10 +686,10 @@ def test_a_cache_directory_with_a_line_break_is_listed_on_its_line(tmp_path):
         derive, _ = _counting()
         derive(1)
         code, out, err = _run(["cache"])
-        assert code == 0 and out.splitlines()[0] == f"derivation cache: {shown} (this code: namespace {cache.code_digest()[:20]})"
+        assert code == 0 and out.splitlines()[0] == f"Кеш виведень: {shown} (поточна версія коду — розділ {cache.code_digest()[:20]})"
         assert len(check_cache_command(code, out, err)) == 2
         code, out, err = _run(["cache", "--clear"])
-        assert code == 0 and out == f"removed 1 stored derivations from {shown}\n"
+        assert code == 0 and out == f"Вилучено 1 запис з кешу виведень {shown}.\n"
 
 
 # ----------------------------------------------------------------------------------------- every file written is valid

@@ -19,8 +19,7 @@ from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach import grade as grade_module
-from gyrolab.teach.answer_check import DEFAULT_SIGNIFICANT, checkable_answers
-from gyrolab.teach.answers import format_significant
+from gyrolab.teach.answer_check import DEFAULT_SIGNIFICANT, checkable_answers, reference
 from gyrolab.teach.cli import main
 from gyrolab.teach.grade import STATUSES, grade_submissions
 from gyrolab.teach.gradebook import feedback_file_stem, write_gradebook
@@ -128,7 +127,7 @@ def _required(a) -> str:
     """Our value at the precision the check requires: the book's printed digits, else DEFAULT_SIGNIFICANT."""
     if isinstance(a.printed, PrintedNumber):
         return a.ours_text
-    return format_significant(magnitude_in(a.ours, a.unit), DEFAULT_SIGNIFICANT)
+    return reference(a, DEFAULT_SIGNIFICANT).text
 
 
 def _one_digit_off(text: str, up: bool) -> str:
@@ -267,7 +266,7 @@ def test_notebooks_that_cannot_be_graded_are_reported_by_file(pair):
         "other.ipynb": "блокнот іншого завдання (ffffffffffffffff",
         "plain.ipynb": "блокнот без метаданих gyrolab",
         "ch3.ipynb": "у розділі 3 студентові не задано жодної задачі",
-        "garbage.ipynb": "файл: не JSON (помилка в рядку 1) — це не блокнот",
+        "garbage.ipynb": "файл не JSON (помилка в рядку 1), тож це не блокнот — не оцінено",
         "cp1251.ipynb": "не текст у кодуванні UTF-8",
         "list.ipynb": "не об’єкт JSON",
         "notes.txt": "не блокнот (.ipynb) — пропущено",
@@ -379,7 +378,7 @@ def test_the_gradebook_page_shows_points_verdicts_and_problems(pair, tmp_path):
     write_gradebook(grade_submissions(subs, record), tmp_path / "out", subs)
     page = (tmp_path / "out" / "gradebook.html").read_text(encoding="utf-8")
     assert "<b>6/6</b>" in page and "<b>7/8</b>" in page and "<b>0/8</b>" in page
-    assert "Проблеми (1)" in page and "<code>bad.ipynb</code>: файл: не JSON" in page
+    assert "Проблеми (1)" in page and "<code>bad.ipynb</code>: файл не JSON" in page
     assert 'title="амплітуда нутації (θₘ, ″): значення, надруковане в практикумі з помилкою; введено «1,31 ″» (1b.ipynb)"' in page
 
 
@@ -404,12 +403,16 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
     for text in texts:
         assert not _leaked(text, ["1.1", "2.12"]), _leaked(text, ["1.1", "2.12"])
     first, second, third, fourth = texts
-    assert "Разом: 7 з 8 балів" in first and "† амплітуда нутації (θₘ, ″) — ви навели значення з практикуму, але в практикумі тут помилка" in first
+    assert "Разом: 7 балів, найбільше можна — 8 балів" in first  # numerals agree (G9)
+    assert "† амплітуда нутації (θₘ, ″) — Ви навели значення з практикуму, але в практикумі тут помилка" in first  # the polite Ви (R14)
+    assert "**ПІБ:** Коваль Анна" in first and "Студент:" not in first  # a neutral word for a woman (G17)
     assert "✗ частота нутації (f, Гц) — без одиниці: число без одиниці" in second and "? амплітуда нутації (θₘ, ″) — відповідь не вдалося прочитати" in second
     assert "Що повторити в задачі 2.12" in second and "одиниці вимірювання" in second
     assert "≈ період маятника L = 1 м (Tₘ, с) — значення правильне, але округлене" in third and "✗ момент інерції планети (J, кг·м²) — одиниця не та" in third
-    assert "Варіант: Меркурій. Бали: 0 з 6." in third and "Варіант 3. Бали: 0 з 2." in third
+    assert "Варіант «Меркурій». Бали: 0 з 6." in third and "Варіант 3. Бали: 0 з 2." in third
     assert "Ваших відповідей не отримано" in fourth and fourth.count("відповіді немає") == 8
+    assert "- ○ період маятника" in fourth and "- —" not in fourth  # no two dashes in a row (Ty20)
+    assert "знайдіть кожну шукану величину й перевірте відповідь самоперевіркою" in fourth  # G16
     assert "3.255" in _leaked(first + " 3.255 ", ["1.1"])  # the leak check itself can fail
 
 
@@ -437,11 +440,11 @@ def test_the_command_grades_writes_and_reports_problems_with_status_0(pair, tmp_
     (tmp_path / "a" / "для_викладача" / "assignment.json").write_text(json.dumps(record, ensure_ascii=False), encoding="utf-8")
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
     assert code == 0 and err == "", err
-    assert out.startswith(f"graded 4 students of assignment {record['id']} (3 with answers): wrote gradebook.csv")
-    assert "1 problem(s) reported (also in gradebook.html):\n  readme.md: не блокнот (.ipynb)" in out
+    assert out.startswith(f"Оцінено завдання {record['id']}: у журналі 4 студенти, відповіді надіслали — 3. Записано gradebook.csv")
+    assert "1 проблема (див. також gradebook.html):\n  readme.md: не блокнот (.ipynb)" in out
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".gyrolab-manifest.json", "feedback", "gradebook.csv", "gradebook.html"]
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
-    assert code == 1 and "already exists" in err
+    assert code == 1 and "вже існує" in err
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out", "--overwrite")
     assert code == 0
 
@@ -451,7 +454,7 @@ def test_the_command_refuses_to_write_into_the_submissions(pair, tmp_path, capsy
     (tmp_path / "assignment.json").write_text(json.dumps(record), encoding="utf-8")
     for out in (subs, subs / "grades"):
         code, _, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "assignment.json", "--out", out)
-        assert code == 1 and "the submissions folder" in err, err
+        assert code == 1 and "тек" in err and "зданих робіт" in err, err
     assert sorted(p.name for p in subs.iterdir()) == []
     with pytest.raises(OutputRefused):
         write_gradebook(grade_submissions(subs, record), subs, subs)
@@ -474,11 +477,11 @@ def test_the_command_reports_a_missing_or_changed_record_and_usage_errors(pair, 
 def test_a_record_with_a_variant_its_task_does_not_have_is_a_data_error(pair, tmp_path, capsys):
     _, subs = pair
     record = make_record(["2.12"], [{"2.12": "99"}], names=["Коваль Анна"])
-    with pytest.raises(ValueError, match="variant '99' of task 2.12, which has the variants 1, 2"):
+    with pytest.raises(ValueError, match="студентові №1 дано варіант «99» задачі 2.12, а в неї є лише варіанти 1, 2"):
         grade_submissions(subs, record)
     (tmp_path / "assignment.json").write_text(json.dumps(record), encoding="utf-8")
     code, _, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "assignment.json", "--out", tmp_path / "out")
-    assert code == 1 and "variant '99'" in err and not (tmp_path / "out").exists()
+    assert code == 1 and "варіант «99»" in err and not (tmp_path / "out").exists()
 
 
 # --------------------------------------------------------------------- the benchmark's own code runs

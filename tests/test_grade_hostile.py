@@ -66,7 +66,7 @@ def test_crafted_metadata_are_refused_with_the_field_named(setup, changes, field
     record, subs, tmp_path = setup
     put(subs, "crafted.ipynb", _meta(record, **changes))
     book, _ = graded(record, subs, tmp_path)
-    assert f"метадані gyrolab пошкоджені (поле: {field}" in reason(book, "crafted.ipynb")
+    assert f"метадані gyrolab пошкоджені — {field}" in reason(book, "crafted.ipynb")
     assert book.students[0].total == 0
 
 
@@ -132,7 +132,7 @@ def test_control_characters_surrogates_and_undecodable_file_names_are_shown_safe
     os.close(fd)
     book, texts = graded(record, subs, tmp_path)
     assert "невідомий студент №1 «Коваль� Анна�[2J (KV-01)»" in reason(book, "t.ipynb")
-    assert "файл: не JSON" in reason(book, "bad��[2J.ipynb")
+    assert "файл не JSON" in reason(book, "bad��[2J.ipynb")
     for text in texts.values():
         assert "\x1b" not in text and "\u202e" not in text
     assert [v.status for v in book.students[0].tasks[0].verdicts] == ["unreadable", "unreadable"]
@@ -166,7 +166,7 @@ def test_malformed_structures_inside_a_notebook_are_skipped_and_counted(setup):
     ]
     put(subs, "a.ipynb", nb)
     book, _ = graded(record, subs, tmp_path)
-    assert "пошкоджених записів відповідей: 4" in reason(book, "a.ipynb")
+    assert "пошкоджених записів відповідей — 4" in reason(book, "a.ipynb")
     assert book.students[0].tasks[0].points == 2  # the valid record before the junk still counts
 
 
@@ -199,7 +199,7 @@ def test_answer_forms_that_are_hostile_are_refused_or_capped(setup):
     book, _ = graded(record, subs, tmp_path, answers=sorted(forms.iterdir()))
     assert "не CSV" in reason(book, str(forms / "wide.csv")) and "не в кодуванні UTF-8" in reason(book, str(forms / "cp1251.csv"))
     many = [p.reason for p in book.problems if p.source == str(forms / "many.csv")]
-    assert len(many) == MAX_PROBLEMS_PER_FILE + 1 and many[-1] == f"і ще {10_000 - MAX_PROBLEMS_PER_FILE} проблем(и) в цьому файлі"
+    assert len(many) == MAX_PROBLEMS_PER_FILE + 1 and many[-1] == f"і ще {10_000 - MAX_PROBLEMS_PER_FILE} проблем у цьому файлі"
     assert "довша за" in reason(book, str(forms / "long.csv")) and "порожній CSV" in reason(book, str(forms / "empty.csv"))
     assert book.students[1].tasks[0].points == 1 and book.students[0].tasks[0].points == 0
 
@@ -264,6 +264,6 @@ def test_grade_never_writes_over_an_assign_folder_nor_assign_over_a_gradebook(tm
     assert main(["grade", str(subs), "--assignment", str(assigned), "--out", str(grades)]) == 0
     graded = _tree(grades)
     assert main(["assign", str(group), "--tasks", "2.12", "--seed", "3", "--out", str(grades), "--overwrite"]) == 1
-    assert "holds what `grade` wrote, not `assign`" in capsys.readouterr().err
+    assert "записала команда grade, а не assign" in capsys.readouterr().err
     assert _tree(grades) == graded
     assert main(["grade", str(subs), "--assignment", str(assigned), "--out", str(grades), "--overwrite"]) == 0

@@ -41,21 +41,21 @@ def previous(tmp_path):
 @pytest.mark.parametrize("target", ["", "   "])
 def test_an_empty_path_is_refused(target):
     """Issue: `--out ""` meant the current directory."""
-    with pytest.raises(OutputRefused, match="empty path"):
+    with pytest.raises(OutputRefused, match="не вказано теки"):
         check_target(target)
 
 
 @pytest.mark.parametrize(
     "rel, how",
     [
-        ("book", "is .*book, a folder of the project"),
-        ("gyrolab", "is .*gyrolab, a folder of the project"),
-        ("gyrolab/data", "lies inside .*gyrolab, a folder of the project"),
-        ("tests", "is .*tests"),
-        ("book/students", "lies inside .*book"),
-        ("book/students/deep/er", "lies inside .*book"),
-        (".", "is the project"),
-        ("..", "holds the project"),
+        ("book", "це тека проєкту .*book"),
+        ("gyrolab", "це тека проєкту .*gyrolab"),
+        ("gyrolab/data", "вона лежить у теці проєкту .*gyrolab"),
+        ("tests", "це тека проєкту .*tests"),
+        ("book/students", "вона лежить у теці проєкту .*book"),
+        ("book/students/deep/er", "вона лежить у теці проєкту .*book"),
+        (".", "це тека проєкту"),
+        ("..", "у ній лежить проєкт"),
     ],
 )
 def test_the_projects_folders_are_refused(rel, how):
@@ -71,16 +71,16 @@ def test_the_projects_folders_are_refused(rel, how):
 
 def test_a_link_to_a_project_folder_is_refused(tmp_path):
     (tmp_path / "link").symlink_to(ROOT / "book", target_is_directory=True)
-    with pytest.raises(OutputRefused, match="is .*book"):
+    with pytest.raises(OutputRefused, match="це тека проєкту .*book"):
         check_target(tmp_path / "link")
-    with pytest.raises(OutputRefused, match="lies inside .*book"):
+    with pytest.raises(OutputRefused, match="вона лежить у теці проєкту .*book"):
         check_target(tmp_path / "link" / "new")
 
 
 def test_extra_protected_folders_and_a_new_folder_in_the_checkout(tmp_path):
-    with pytest.raises(OutputRefused, match="lies inside"):
+    with pytest.raises(OutputRefused, match="вона лежить у теці проєкту"):
         check_target(tmp_path / "src" / "out", protect=[tmp_path / "src"])
-    with pytest.raises(OutputRefused, match="contains"):
+    with pytest.raises(OutputRefused, match="у ній лежить .*src, тека проєкту"):
         check_target(tmp_path, protect=[tmp_path / "src"])
     assert check_target(ROOT / "sheets-of-LA-31") == ROOT / "sheets-of-LA-31"  # a new folder beside book/ is fine
 
@@ -106,7 +106,7 @@ def test_a_new_output_appears_whole_with_its_manifest(tmp_path):
 
 def test_an_existing_output_needs_overwrite(previous):
     before = snapshot(previous)
-    with pytest.raises(FileExistsError, match="already exists.*--overwrite"):
+    with pytest.raises(FileExistsError, match="вже існує.*--overwrite"):
         write(previous, {"b.txt": "new"})
     assert snapshot(previous) == before
 
@@ -140,36 +140,36 @@ def test_a_folder_without_our_manifest_is_refused_even_with_overwrite(tmp_path):
     (out / "sheets").mkdir()
     (out / "sheets" / "01_x.md").write_text("mine")
     before = snapshot(out)
-    with pytest.raises(OutputRefused, match="holds files gyrolab did not write"):
+    with pytest.raises(OutputRefused, match="є файли, яких не записував gyrolab"):
         write(out, {"key.csv": "ours"}, overwrite=True)
     assert snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["mine"]
 
 
 def test_a_part_of_an_output_is_named(previous):
-    with pytest.raises(OutputRefused, match=f"a part of the output {previous}"):
+    with pytest.raises(OutputRefused, match=f"частина теки {previous}"):
         write(previous / "a", {"1.txt": "x"}, overwrite=True)
 
 
 def test_a_file_changed_by_hand_is_not_overwritten(previous):
     (previous / "a" / "1.txt").write_text("одна правка\n", encoding="utf-8")  # another size
     before = snapshot(previous)
-    with pytest.raises(OutputRefused, match="changed after gyrolab wrote it"):
+    with pytest.raises(OutputRefused, match="змінено після того, як його записав gyrolab"):
         write(previous, {"a/1.txt": "x"}, overwrite=True)
     assert snapshot(previous) == before
     path = previous / "a" / "2.txt"
     path.write_bytes(path.read_bytes().replace("два".encode(), "дві".encode()))  # same size: only the hash tells
     before = snapshot(previous)
-    with pytest.raises(OutputRefused, match="changed after gyrolab wrote it"):
+    with pytest.raises(OutputRefused, match="змінено після того, як його записав gyrolab"):
         write(previous, {"a/2.txt": "x"}, overwrite=True)
     assert snapshot(previous) == before
 
 
 def test_a_teachers_file_in_the_way_is_not_replaced(previous):
     before = snapshot(previous)
-    with pytest.raises(OutputRefused, match="мої нотатки.md is in the way"):
+    with pytest.raises(OutputRefused, match="мої нотатки.md заважає"):
         write(previous, {"мої нотатки.md": "ours"}, overwrite=True)
-    with pytest.raises(OutputRefused, match="мої нотатки.md is in the way"):
+    with pytest.raises(OutputRefused, match="мої нотатки.md заважає"):
         write(previous, {"мої нотатки.md/inside.txt": "ours"}, overwrite=True)
     assert snapshot(previous) == before
 
@@ -180,7 +180,7 @@ def test_a_damaged_manifest_is_refused(previous, manifest):
     (previous / MANIFEST).write_text(manifest)
     (previous.parent / "outside.txt").write_text("not ours")
     before = snapshot(previous.parent)
-    with pytest.raises(OutputRefused, match="is damaged"):
+    with pytest.raises(OutputRefused, match="пошкоджено"):
         write(previous, {"b.txt": "x"}, overwrite=True)
     assert snapshot(previous.parent) == before
 
@@ -216,7 +216,7 @@ def test_a_full_disk_leaves_a_new_output_absent(tmp_path, monkeypatch):
         real(self, data)
 
     monkeypatch.setattr(output._Writer, "_put", full)
-    with pytest.raises(OSError, match="No space"):
+    with pytest.raises(OSError, match="No space"):  # the system's own error passes through; the CLI names it in Ukrainian
         write(tmp_path / "a" / "b" / "out", {f"{k}.txt": "x" for k in range(5)})
     assert list(tmp_path.iterdir()) == []  # not even the parents it created
 

@@ -20,6 +20,7 @@ from gyrolab.teach.assign import Solved, assign_variants
 from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, sheet_file_stem, write_assignment
 from gyrolab.teach.group import parse_group
 from gyrolab.teach.output import OutputRefused
+from gyrolab.teach.sheets import student_fields
 from gyrolab.teach.personal import SETUP_SOURCE, PersonalNotebooks, book_statements, given_cell, notebook_name, python_name
 from gyrolab.teach.practical import (
     ASSIGNMENT_FILE,
@@ -144,7 +145,8 @@ def check_notebook(nb: dict, a, student: int, chapter: int, record_id: str):
         heading = "".join(cells[0]["source"]).splitlines()[0]
         assert heading == f"## Задача {task.id}. {task.title_uk}"
     title = "".join(nb["cells"][0]["source"])
-    assert s.label.replace("*", "\\*") in title or s.label in title
+    for field, value in student_fields(s.name, s.id):  # «ПІБ:», «ID:» — a neutral word, never «Студент:»
+        assert f"**{field}:** {value.replace('*', chr(92) + '*')}" in title and "Студент:" not in title
     for words in ("Ctrl+S", f"`{notebook_name(chapter)}`", "Ваш розв’язок"):
         assert words in title
 
@@ -237,7 +239,7 @@ def test_the_leak_guard_refuses_to_write(tmp_path):
     a = assign_variants(group(2), ["2.12"], 1)
     answer = number_answer("2.12", a.variant(0, "2.12")).replace(".", ",")
     books = PersonalNotebooks(a, a.record()["id"], statements={"2.12": f"Підказка: {answer}."})
-    with pytest.raises(ValueError, match="would show answers of task 2.12"):
+    with pytest.raises(ValueError, match="було б видно відповіді задачі 2.12"):
         books.check_leaks()
     PersonalNotebooks(a, a.record()["id"]).check_leaks()
 
@@ -263,7 +265,7 @@ def test_an_edited_notebook_is_never_overwritten(tmp_path):
     edited = json.dumps(nb, ensure_ascii=False)
     path.write_text(edited, encoding="utf-8")
     before = sorted((p, p.read_bytes()) for p in out.rglob("*") if p.is_file())
-    with pytest.raises(OutputRefused, match="changed after gyrolab wrote it"):
+    with pytest.raises(OutputRefused, match="змінено після того, як його записав gyrolab"):
         write_assignment(assign_variants(group(2), ["1.3", "1.4"], 1), out, overwrite=True)
     assert sorted((p, p.read_bytes()) for p in out.rglob("*") if p.is_file()) == before
 
@@ -274,7 +276,8 @@ def test_no_book_at_hand_gives_the_sheet_statement(tmp_path):
     nb = PersonalNotebooks(a, a.record()["id"], book_dir=tmp_path).notebook(0, 2)
     task = "".join(nb.cells[2].source)
     assert nb.cells[0].source.startswith("# Індивідуальне завдання. Розділ 2\n")
-    assert task.startswith("## Задача 2.12.") and "**Знайти:**" in task and "Ротор з осьовим" not in task
+    assert task.startswith("## Задача 2.12.") and "**Шукані величини:**\n\n- частота нутації (f, Гц)" in task
+    assert "Знайти:" not in task and "Ротор з осьовим" not in task
 
 
 def test_a_student_without_a_task_of_a_chapter_has_no_notebook_of_it():
@@ -322,7 +325,7 @@ def test_python_names_of_given_data():
 def test_given_cell_literals_are_exact():
     source, data = given_cell(get_task("2.12").solve("1"))
     assert 'J = Q_(0.0005, "kg*m^2")' in source  # N·m·s² of the table, the sheet's kg·m², no conversion noise
-    assert "5,000·10⁻⁴ кг·м²" in source  # the Ukrainian comment: decimal comma, Ukrainian units
+    assert "5,000·10⁻⁴\u00a0кг·м²" in source  # the Ukrainian comment: decimal comma, Ukrainian units
     assert 'l = Q_(0.05, "m")' in source
 
 

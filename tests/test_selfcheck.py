@@ -92,7 +92,7 @@ def test_wrong_answers(task, variant, quantity, text, expected):
 def test_messages_say_why():
     assert "одиницю" in check_answer("2.12", "1", "f", "833").message
     assert "«м»" in check_answer("2.12", "1", "f", "833 м").message
-    assert "10^1" in check_answer("2.12", "1", "f", "8330 Гц").message
+    assert "множник 10¹" in check_answer("2.12", "1", "f", "8330 Гц").message  # a power as a superscript (Ty13)
     assert "знак" in check_answer("2.12", "1", "f", "-833 Гц").message
     assert "2π" in check_answer("2.12", "1", "f", "5236 Гц").message
     assert "5 значущих цифр" in check_answer("2.8", "1", "F", "15,5 кН").message
@@ -210,6 +210,14 @@ def test_free_text_and_unknown_answers_raise():
         ("2.7", "2", "r[1]", "b*sin(lambda*t)"),
         ("2.7", "2", "r[1]", "b*sin(lam*t)"),
         ("2.7", "1", "velocity[2]", "0"),
+        # as mathematics (and the key) writes it: functions without parentheses, the book's symbols, a decimal comma
+        ("2.1", "1", "dcm[1,2]", "-sin beta"),
+        ("2.1", "1", "dcm[1,2]", "−sin β"),
+        ("2.1", "1", "dcm[1,1]", "cos β cos γ"),
+        ("2.1", "1", "dcm[1,1]", "0,5(cos(β − γ) + cos(β + γ))"),
+        ("2.2", "1", "omega[3][2]", "−α̇ sin β + γ̇"),
+        ("2.3", "1", "dcm[1,1]", "cos φ cos ϑ"),
+        ("2.7", "2", "r[1]", "b sin λt"),
     ],
 )
 def test_equivalent_expressions_are_right(task, variant, quantity, text):
@@ -225,8 +233,9 @@ def test_equivalent_expressions_are_right(task, variant, quantity, text):
         ("2.1", "1", "dcm[1,2]", "-sin(beta) + sin(alpha)^2 + cos(alpha)^2", "wrong"),
         ("2.1", "1", "dcm[1,2]", "-sin(x)", "unreadable"),
         ("2.1", "1", "dcm[1,2]", "-sin(beta", "unreadable"),
-        ("2.1", "1", "dcm[1,2]", "-sin beta", "unreadable"),
-        ("2.1", "1", "dcm[1,2]", "-0,5*sin(beta)", "unreadable"),
+        ("2.1", "1", "dcm[1,2]", "-0,5*sin(beta)", "wrong"),  # U16: the decimal comma is read, as in a number
+        ("2.1", "1", "dcm[1,2]", "-sin β²", "unreadable"),  # sin(β²) or (sin β)²: ambiguous, refused
+        ("2.1", "1", "dcm[1,2]", "sin(α, β)", "unreadable"),  # a comma between arguments: no function takes two
         ("2.1", "1", "dcm[1,2]", "__import__('os').system('echo pwned')", "unreadable"),
         ("2.1", "1", "dcm[1,2]", "sin.__globals__", "unreadable"),
         ("2.1", "1", "dcm[1,2]", "(lambda: 1)()", "unreadable"),
@@ -251,7 +260,7 @@ def test_no_name_outside_the_vocabulary_reaches_the_parser(monkeypatch):
 
     calls = []
     monkeypatch.setattr(te, "_ExpressionParser", lambda *a, **k: calls.append(a))
-    with pytest.raises(AnswerFormatError, match="невідоме ім’я «os»; у цій задачі є: alpha, beta, gamma"):
+    with pytest.raises(AnswerFormatError, match=r"невідоме ім’я «os»; у цій задачі є α \(alpha\), β \(beta\), γ \(gamma\)"):
         parse_student_expression("os", sp.symbols("alpha beta gamma"))
     assert calls == []
 
@@ -352,9 +361,11 @@ SYMBOLIC = [
 
 @pytest.mark.parametrize("task_id, variant, answer", SYMBOLIC, ids=[f"{t}-{v}-{a.name}" for t, v, a in SYMBOLIC])
 def test_every_symbolic_answer_round_trips(task_id, variant, answer):
-    """Ours typed back is right; ours times sin²+cos² is right; minus ours (when not zero) is wrong."""
+    """Ours typed back — as the key writes it (Unicode mathematics) and as a keyboard spells it — is right; ours times
+    sin²+cos² is right; minus ours (when not zero) is wrong."""
     text = answer.ours_text
     assert check_answer(task_id, variant, answer.name, text).ok, text
+    assert check_answer(task_id, variant, answer.name, sp.sstr(answer.ours)).ok, sp.sstr(answer.ours)
     symbols = sorted(s.name for a in checkable_answers(task_id, variant) if a.kind == "expression" for s in a.ours.free_symbols)
     x = symbols[0]
     assert check_answer(task_id, variant, answer.name, f"({text})*(sin({x})^2 + cos({x})^2)").ok

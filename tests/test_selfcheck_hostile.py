@@ -61,39 +61,39 @@ HOSTILE = [
     ("sin(α)**100000", "check", EXPR, "sin(α)**100000", "unreadable", "показник степеня 100000 завеликий"),
     ("(α+β)**50", "check", EXPR, "(α+β)**50", "unreadable", "показник степеня 50 завеликий"),
     ("trig sum**40", "check", EXPR, "(sin(α)+cos(β)+sin(γ))**40", "unreadable", "показник степеня 40 завеликий"),
-    ("nested powers", "check", EXPR, "((((β**10)**10)**10)**10)**10", "unreadable", "многочлен степеня 100, дозволено щонайбільше 16"),
-    ("expansion too large", "check", EXPR, "(sin(α)+cos(α)+sin(β)+cos(β)+sin(γ)+cos(γ))^8", "unreadable", "доданків, дозволено щонайбільше 400"),
+    ("nested powers", "check", EXPR, "((((β**10)**10)**10)**10)**10", "unreadable", "степінь многочлена — 100, дозволено щонайбільше 16"),
+    ("expansion too large", "check", EXPR, "(sin(α)+cos(α)+sin(β)+cos(β)+sin(γ)+cos(γ))^8", "unreadable", "дозволено щонайбільше 400"),
     ("sqrt of a large power", "check", EXPR, "sqrt((" + "+".join(f"sin(α)^{k}" for k in range(1, 13)) + ")^12)", "unreadable", "дозволено щонайбільше 16"),
-    ("multiple angle", "check", EXPR, "sin(100000*β)", "unreadable", "кратність кута в sin(100000*beta) завелика: 100000"),
-    ("angle π/257", "check", EXPR, "sin(β + pi/257)", "unreadable", "знаменник при π 257"),
+    ("multiple angle", "check", EXPR, "sin(100000*β)", "unreadable", "кратність кута в «sin(100\u00a0000β)» завелика (100000"),
+    ("angle π/257", "check", EXPR, "sin(β + pi/257)", "unreadable", "знаменник при π (257"),
     ("function inside sin", "check", EXPR, "sin(cos(12*β))", "unreadable", "в аргументі sin не може бути інших функцій"),
-    ("roots of big numbers", "check", EXPR, "*".join(f"sqrt({10**29 + 2 * k + 1})" for k in range(40)), "unreadable", "під коренем число з 30 цифр"),
+    ("roots of big numbers", "check", EXPR, "*".join(f"sqrt({10**29 + 2 * k + 1})" for k in range(40)), "unreadable", "у числі під коренем забагато цифр (30"),
     ("many roots", "check", EXPR, "*".join(f"sqrt({k})" for k in range(2, 40)), "unreadable", "забагато коренів"),
     ("exp tower", "judged", EXPR, "exp(exp(exp(exp(10))))", "wrong", "Неправильно"),
     # huge literals
     ("1e999999", "check", EXPR, "1e999999", "unreadable", "порядок числа «1e999999» поза межами"),
-    ("1500 nines", "check", EXPR, "9" * 1500, "unreadable", "забагато цифр: 1500, дозволено щонайбільше 30"),
+    ("1500 nines", "check", EXPR, "9" * 1500, "unreadable", "забагато цифр (1500, дозволено щонайбільше 30)"),
     ("10⁹⁹⁹⁹⁹⁹", "check", EXPR, "10⁹⁹⁹⁹⁹⁹", "unreadable", "показник степеня (999999) завеликий"),
     ("1e300**12", "check", EXPR, "(1e300*sin(α))**12", "unreadable", "числа у виразі надто великі"),
     ("number 1e999999", "check", NUMBER, "1e999999 Гц", "unreadable", "поза межами"),
     ("number ·10⁹⁹⁹⁹⁹⁹⁹⁹", "check", NUMBER, "833·10⁹⁹⁹⁹⁹⁹⁹⁹ Гц", "unreadable", "поза межами"),
     ("number 10⁹⁹⁹⁹⁹⁹", "check", NUMBER, "10⁹⁹⁹⁹⁹⁹ Гц", "unreadable", "поза межами"),
     ("number beyond a double", "check", NUMBER, "9" * 25 + "e300 Гц", "unreadable", "поза межами"),
-    ("number of 150 digits", "check", NUMBER, "9" * 150 + " Гц", "unreadable", "забагато цифр: 150, дозволено щонайбільше 30"),
+    ("number of 150 digits", "check", NUMBER, "9" * 150 + " Гц", "unreadable", "забагато цифр (150, дозволено щонайбільше 30)"),
     ("exponent of 150 digits", "check", NUMBER, "833e" + "9" * 150 + " Гц", "unreadable", "поза межами"),
-    ("unit power м⁹⁹⁹⁹⁹⁹⁹⁹⁹", "check", NUMBER, "833 м⁹⁹⁹⁹⁹⁹⁹⁹⁹", "unreadable", "завеликий: дозволено щонайбільше 12"),
+    ("unit power м⁹⁹⁹⁹⁹⁹⁹⁹⁹", "check", NUMBER, "833 м⁹⁹⁹⁹⁹⁹⁹⁹⁹", "unreadable", "завеликий (дозволено щонайбільше 12)"),
     ("unit scale 10**400", "check", NUMBER, "833 10**400 Гц", "unreadable", "показник степеня 400"),
     ("unit inf", "check", NUMBER, "833 inf·Гц", "unreadable", "не вдалося прочитати одиницю"),
     # nesting and length
-    ("5000 nested parentheses", "check", EXPR, "(" * 5000 + "β" + ")" * 5000, "unreadable", "задовгий: 10001 символів"),
-    ("150 nested parentheses", "check", EXPR, "(" * 150 + "β" + ")" * 150, "unreadable", "150 рівнів, дозволено щонайбільше 12"),
-    ("nested parentheses in a unit", "check", NUMBER, "833 " + "(" * 40 + "Гц" + ")" * 40, "unreadable", "40 рівнів"),
-    ("10 MB expression", "check", EXPR, "1+" * 5_000_000 + "1", "unreadable", "вираз задовгий: 10000001 символів, дозволено щонайбільше 2000"),
+    ("5000 nested parentheses", "check", EXPR, "(" * 5000 + "β" + ")" * 5000, "unreadable", "задовгий (10\u00a0001 символ,"),
+    ("150 nested parentheses", "check", EXPR, "(" * 150 + "β" + ")" * 150, "unreadable", "глибина 150, дозволено щонайбільше 12"),
+    ("nested parentheses in a unit", "check", NUMBER, "833 " + "(" * 40 + "Гц" + ")" * 40, "unreadable", "глибина 40"),
+    ("10 MB expression", "check", EXPR, "1+" * 5_000_000 + "1", "unreadable", "вираз задовгий (10\u00a0000\u00a0001 символ, дозволено щонайбільше 2000)"),
     ("too many tokens", "check", EXPR, "+".join(["sin(α)*cos(β)"] * 62), "unreadable", "дозволено щонайбільше 500"),
     ("3000 Greek letters", "check", EXPR, "α" * 3000, "unreadable", "задовгий"),
-    ("10 MB number", "check", NUMBER, "1" * 10_000_000, "unreadable", "запис числа задовгий: 10000000 символів, дозволено щонайбільше 200"),
+    ("10 MB number", "check", NUMBER, "1" * 10_000_000, "unreadable", "запис числа задовгий (10\u00a0000\u00a0000 символів, дозволено щонайбільше 200)"),
     ("a million units", "check", NUMBER, "833 " + "Гц·" * 1_000_000, "unreadable", "задовгий"),
-    ("10 MB word", "check", WORD, "г" * 10_000_000, "unreadable", "задовгий: 10000000 символів"),
+    ("10 MB word", "check", WORD, "г" * 10_000_000, "unreadable", "задовгий (10\u00a0000\u00a0000 символів"),
 ]
 
 _WORKER = r"""
@@ -184,7 +184,7 @@ def test_hostile_input_is_refused_quickly_with_a_clear_message(verdicts, case):
 
 
 def test_limits_are_named_in_the_messages():
-    assert str(typed_numbers.too_long("вираз", 12000, 2000)) == "вираз задовгий: 12000 символів, дозволено щонайбільше 2000"
+    assert str(typed_numbers.too_long("вираз", 12000, 2000)) == "вираз задовгий (12\u00a0000 символів, дозволено щонайбільше 2000)"
     r = check_answer(*EXPR, "-sin(β)" + " " * 3000)
     assert r.status == "unreadable" and "3007 символів, дозволено щонайбільше 2000" in r.message
 

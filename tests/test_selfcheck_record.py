@@ -116,7 +116,7 @@ def test_the_summary_is_ukrainian_and_names_no_value():
     assert box.record["answers"]["theta_m"]["status"] == "book_erratum"
     summary = box.record_bundle["text/plain"]
     assert summary.splitlines() == [
-        "Самоперевірка задачі 2.12 (варіант 3): перевірено 2 з 2 відповідей.",
+        "Самоперевірка задачі 2.12, варіант 3: перевірено відповідей — 2 з 2.",
         "  частота нутації (f, Гц): правильно",
         "  амплітуда нутації (θₘ, ″): значення, надруковане в практикумі з помилкою",
         "Збережіть блокнот, щоб відповіді залишилися в ньому.",
@@ -129,11 +129,11 @@ def test_the_summary_is_ukrainian_and_names_no_value():
 
 def test_the_summary_counts_in_ukrainian():
     box = self_check("2.10", variant="1", fixed=True)
-    assert box.record_bundle["text/plain"].splitlines()[0] == "Самоперевірка задачі 2.10 (1: Земля, 90°): перевірено 0 з 2 відповідей."
+    assert box.record_bundle["text/plain"].splitlines()[0] == "Самоперевірка задачі 2.10, варіант 1 (Земля, 90°): перевірено відповідей — 0 з 2."
     box = self_check("2.1", variant="1", fixed=True, quantity="dcm[1,2]")
     box.text.value = "-sin(beta)"
     lines = box.record_bundle["text/plain"].splitlines()
-    assert lines[0].endswith("перевірено 1 з 9 відповідей.") and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)): правильно" in lines
+    assert lines[0].endswith("перевірено відповідей — 1 з 9.") and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)): правильно" in lines
     assert "dcm" not in box.record_bundle["text/plain"]  # an answer is named in Ukrainian, never by its internal name
 
 
@@ -210,13 +210,13 @@ def test_answers_checked_but_not_yet_saved_survive_a_rerun_of_the_cell(tmp_path,
 @pytest.mark.parametrize(
     "content, reason",
     [
-        (b'{"cells": [', "не JSON (помилка в рядку 1) — це не блокнот"),
-        (b"\xff\xfe\x00garbage", "не текст у кодуванні UTF-8 — це не блокнот"),
-        (b"[1, 2]", "не об’єкт JSON — це не блокнот"),
+        (b'{"cells": [', "не JSON (помилка в рядку 1), тож це не блокнот"),
+        (b"\xff\xfe\x00garbage", "не текст у кодуванні UTF-8, тож це не блокнот"),
+        (b"[1, 2]", "не об’єкт JSON, тож це не блокнот"),
         (b'{"metadata": {}}', "у файлі немає клітинок блокнота"),
         (json.dumps({"cells": [{"outputs": [{"data": {ANSWERS_MIME: {"format": 1, "task": "2.12", "variant": "3", "answers": []}}}]}]}).encode(),
          "запис відповідей у блокноті пошкоджено (1)"),
-        (b"[" * 100_000 + b"]" * 100_000, "забагато вкладених структур — це не блокнот"),
+        (b"[" * 100_000 + b"]" * 100_000, "файл має забагато вкладених структур, тож це не блокнот"),
     ],
     ids=["not JSON", "not UTF-8", "not an object", "no cells", "a malformed record", "too deep"],
 )

@@ -90,16 +90,16 @@ def test_write_refuses_an_existing_folder_and_overwrites_when_told(tmp_path):
     out = tmp_path / "students"
     written = write_student_edition(out, book_dir=book)
     assert sorted(p.name for p in written) == ["chapter1.ipynb", "chapter2.ipynb", "chapter3.ipynb"]
-    with pytest.raises(FileExistsError, match="exists"):
+    with pytest.raises(FileExistsError, match="вже існує"):
         write_student_edition(out, book_dir=book)
     assert len(write_student_edition(out, book_dir=book, overwrite=True)) == 3
 
 
 def test_cli_student_edition(tmp_path, capsys):
     assert main(["student-edition", "--out", str(tmp_path / "s")]) == 0
-    assert "student notebooks" in capsys.readouterr().out
+    assert "блокноти студентського видання" in capsys.readouterr().out
     assert main(["student-edition", "--out", str(tmp_path / "s")]) == 1
-    assert "exists" in capsys.readouterr().err
+    assert "вже існує" in capsys.readouterr().err
 
 
 def _state(folder):
@@ -113,7 +113,7 @@ def test_the_teachers_notebooks_cannot_be_replaced(tmp_path, capsys, monkeypatch
     before = _state(BOOK)
     assert main(["student-edition", "--out", out, "--overwrite"]) == 1
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "the project" in err
+    assert err.count("\n") == 1 and "проєкт" in err
     assert _state(BOOK) == before and not (BOOK / "students").exists()
 
 
@@ -135,7 +135,7 @@ def test_a_failing_chapter_leaves_the_previous_edition(tmp_path, monkeypatch):
         return [(0, "planted")] if len(calls) == 3 else real(nb, task_ids)
 
     monkeypatch.setattr(student_edition, "leaks", leaking)
-    with pytest.raises(ValueError, match="would still show answers"):
+    with pytest.raises(ValueError, match="ще було б видно відповіді"):
         write_student_edition(out, book_dir=book, overwrite=True)
     assert {p.name: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["book", "book-last-year", "students"]
@@ -444,12 +444,12 @@ def test_a_mark_that_would_change_the_book_is_seen(source):
 
 
 @pytest.mark.parametrize("source, message", [
-    ("a <!-- solution -->b", "not closed"),
-    ("a <!-- /solution -->b", "do not pair"),
-    ("<!-- solution -->a <!-- solution -->b<!-- /solution -->", "do not pair"),
-    ("<!-- solution -->a <!-- student: b --><!-- /solution -->", "do not pair"),
-    ("a <!-- solutions -->b<!-- /solution -->", "misspelt"),
-    ("a <!-- student: b -- c -->", "may not contain"),
+    ("a <!-- solution -->b", "не закрито"),
+    ("a <!-- /solution -->b", "не утворюють пар"),
+    ("<!-- solution -->a <!-- solution -->b<!-- /solution -->", "не утворюють пар"),
+    ("<!-- solution -->a <!-- student: b --><!-- /solution -->", "не утворюють пар"),
+    ("a <!-- solutions -->b<!-- /solution -->", "написано з помилкою"),
+    ("a <!-- student: b -- c -->", "не може містити"),
 ])
 def test_marks_that_do_not_pair_are_refused(source, message):
     with pytest.raises(ValueError, match=message):

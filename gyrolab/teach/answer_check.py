@@ -33,7 +33,7 @@ Examples
 >>> check_answer("2.12", "1", "f", "833 Гц").ok
 True
 >>> print(check_answer("2.12", "1", "f", "0,833 кГц").message)
-Правильно (з точністю відповіді практикуму: до 1 Гц).
+Правильно (точність — 1\xa0Гц, як у відповіді практикуму).
 >>> r = check_answer("2.12", "1", "f", "833 м")
 >>> r.status, r.ok
 ('wrong_unit', False)
@@ -42,7 +42,13 @@ True
 >>> check_answer("2.1", "1", "dcm[1,2]", "sin(beta)").status
 'wrong'
 >>> print(check_answer("2.1", "1", "dcm[1,2]", "10^10^10").message)
-Не вдалося прочитати вираз: степінь у показнику степеня не дозволено: «10^10^10» (показник — число, наприклад «cos(β)^2»).
+Не вдалося прочитати вираз: степінь у показнику степеня не дозволено («10^10^10»; показник — число, наприклад «cos(β)^2»).
+
+Every message is a Ukrainian sentence for the student, written by the notation of the book: units by their
+Ukrainian names (Дж, Н·м, Гц, never pint's «hertz»), the unit a student can use named as the task names it (Дж,
+not the printed column's 10²⁹ кг·м²·с⁻²), powers of ten as 10ⁿ, numbers with the decimal comma, a count with its
+noun agreeing («3 значущі цифри»), no first person, one colon at most.  An angular velocity (с⁻¹, рад/с) given as
+a frequency in Гц is a wrong unit, never «Правильно», though Гц and с⁻¹ are the same unit to pint: ω = 2πf.
 """
 from __future__ import annotations
 
@@ -52,20 +58,21 @@ from dataclasses import dataclass
 
 import pint
 
+from gyrolab.core.notation.numbers import reader_quantity, reader_unit, significant as significant_text, split_scale
+from gyrolab.core.notation.tex import superscript
+from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Task
-from gyrolab.core.units import magnitude_in
-from gyrolab.core.notation.units import unit_text
-from gyrolab.core.notation.tex import superscript
+from gyrolab.core.units import magnitude_in, ureg
 from gyrolab.course.registry import get_task
-from gyrolab.teach.answers import Answer, format_significant, solution_answers
+from gyrolab.teach.answers import Answer, solution_answers
 from gyrolab.teach.typed_expressions import (
     compare_expressions,
     parse_student_expression,
 )
 from gyrolab.teach.typed_numbers import (
+    DECIMAL_RANGE,
     MAX_ANSWER_LENGTH,
-    MAX_DECIMAL_EXPONENT,
     AnswerFormatError,
     AnswerLimitError,
     parse_student_number,
@@ -82,6 +89,8 @@ __all__ = [
     "VERDICT_WORDS",
     "checkable_answers",
     "find_answer",
+    "reference",
+    "example_unit",
     "DEFAULT_SIGNIFICANT",
     # the readers, re-exported
     "AnswerFormatError",
@@ -177,53 +186,52 @@ def find_answer(task, variant, quantity: str) -> Answer:
 _ANGLES = {"radian", "degree", "arcminute", "arcsecond", "turn", "revolution", "revolutions_per_minute", "milliradian", "microradian"}
 
 
-def _angle_kind(q: pint.Quantity) -> str | None:
-    names = {str(n) for n in q.units._units}
+def _rate_kind(unit: pint.Quantity, expected: bool = False) -> str | None:
+    """``"frequency"`` for a unit in hertz, ``"angular"`` for one with an angle (rad/s, °/год, об/хв), else None.
+
+    For the ``expected`` unit of an answer, a bare rate (с⁻¹) is angular too: the book gives a frequency in Гц and an
+    angular velocity in с⁻¹ or рад·с⁻¹ (ω₁, ω₂ of 4.1), so that a frequency typed for it is a wrong unit, not right.
+    """
+    names = {str(n) for n in unit.units._units}
     if "hertz" in names:
         return "frequency"
     if names & _ANGLES:
         return "angular"
+    if expected and unit.dimensionality == ureg.hertz.dimensionality:
+        return "angular"
     return None
 
 
-def _reference(answer: Answer, ours: float, significant: int) -> PrintedNumber:
-    """Our value written at the precision it must be matched to."""
+def reference(answer: Answer, significant: int = None) -> PrintedNumber:
+    """Our value written at the precision it must be matched to: like the book's printed number where there is one,
+    else to ``significant`` significant digits (:data:`DEFAULT_SIGNIFICANT`).
+
+    >>> reference(find_answer("2.12", "1", "f")).text, reference(find_answer("2.16", "1", "T_nut")).text
+    ('833', '1.59e+02')
+    """
+    significant = DEFAULT_SIGNIFICANT if significant is None else significant
+    ours = magnitude_in(answer.ours, answer.unit)
     if isinstance(answer.printed, PrintedNumber):
         return PrintedNumber.parse(answer.printed.format_like(ours))
-    return PrintedNumber.parse(format_significant(ours, significant))
+    return PrintedNumber.parse(f"{ours:.{significant - 1}e}")  # a precision to compare with, never shown
 
 
-def _precision_text(answer: Answer, reference: PrintedNumber, significant: int) -> str:
+def example_unit(answer: Answer) -> str:
+    """The unit a message names for an answer: the task quantity's own, as the sheet and the statement name it (Дж,
+    not the printed column's ``10²⁹ кг·м²·с⁻²``); ``""`` for a number without a unit.
+
+    >>> example_unit(find_answer("1.1", "earth", "T")), example_unit(find_answer("4.1", "1", "omega_1"))
+    ('Дж', 'с⁻¹')
+    """
+    return reader_unit(answer.quantity_unit) if answer.quantity_unit else reader_unit(split_scale(answer.unit)[1])
+
+
+def _precision_text(answer: Answer, reference_: PrintedNumber, significant: int) -> str:
+    """«точність — 3 значущі цифри», «точність — 1 Гц, як у відповіді практикуму»."""
     if not isinstance(answer.printed, PrintedNumber):
-        return f"з точністю до {_digits(significant, genitive=True)}"
-    step = reference.ulp * unit_quantity(answer.unit)
-    unit = unit_text(step.units)
-    return f"з точністю відповіді практикуму: до {_number_uk(float(step.magnitude))} {unit}".rstrip()
-
-
-def _number_uk(x: float) -> str:
-    """One significant digit as a Ukrainian reader writes it: ``0,01``, ``1·10⁻⁴``, ``1·10²⁹``.
-
-    >>> _number_uk(0.01), _number_uk(1e-4), _number_uk(1e29), _number_uk(5.0)
-    ('0,01', '1·10⁻⁴', '1·10²⁹', '5')
-    """
-    text = format_significant(x, 1)
-    if "e" in text:
-        mantissa, power = text.split("e")
-        return f"{mantissa.replace('.', ',')}·10{superscript(str(int(power)))}"
-    return text.replace(".", ",")
-
-
-def _digits(n: int, genitive: bool = False) -> str:
-    """«3 значущі цифри», «5 значущих цифр»; after «до» (``genitive``): «1 значущої цифри», «3 значущих цифр».
-
-    >>> _digits(1), _digits(3), _digits(5), _digits(12), _digits(1, genitive=True), _digits(3, genitive=True)
-    ('1 значущу цифру', '3 значущі цифри', '5 значущих цифр', '12 значущих цифр', '1 значущої цифри', '3 значущих цифр')
-    """
-    one, few = n % 10 == 1 and n % 100 != 11, n % 10 in (2, 3, 4) and n % 100 not in (12, 13, 14)
-    if genitive:
-        return f"{n} значущої цифри" if one else f"{n} значущих цифр"
-    return f"{n} значущу цифру" if one else f"{n} значущі цифри" if few else f"{n} значущих цифр"
+        return f"точність — {counted(significant, 'значуща цифра')}"
+    step = reference_.ulp * unit_quantity(answer.unit)
+    return f"точність — {reader_quantity(significant_text(float(step.magnitude), 1, trim=True), str(step.units), answer.quantity_unit)}, як у відповіді практикуму"
 
 
 def _hint(ratio: float) -> str:
@@ -234,7 +242,7 @@ def _hint(ratio: float) -> str:
         return " Перевірте знак."
     log = math.log10(ratio)
     if abs(log - round(log)) < 0.004 and round(log) != 0:
-        return f" Схоже на помилку в порядку величини (множник 10^{round(log)}): перевірте переведення одиниць."
+        return f" Схоже на помилку в порядку величини (множник 10{superscript(round(log))}): перевірте переведення одиниць."
     for factor, what in ((2 * math.pi, "2π"), (2.0, "2")):
         if abs(ratio / factor - 1) < 0.01 or abs(ratio * factor - 1) < 0.01:
             return f" Схоже, загублено або додано зайвий множник {what}."
@@ -249,37 +257,41 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
     except AnswerFormatError as exc:
         return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {exc}. Приклади запису: {NUMBER_EXAMPLES}.")
     expected = unit_quantity(answer.unit)
-    want = answer.unit_text or "безрозмірна"
+    want = example_unit(answer)
     if not student.unit.is_compatible_with(expected):
         if student.unit.dimensionless and not student.unit_typed:
-            return CheckResult(False, "no_unit", f"Вкажіть одиницю вимірювання, наприклад: {want}.")
+            return CheckResult(False, "no_unit", f"Вкажіть одиницю вимірювання, наприклад {want}.")
+        if not want:
+            return CheckResult(False, "wrong_unit", f"Неправильна одиниця: ця величина безрозмірна, а введено «{student.unit_typed}».")
         return CheckResult(
             False, "wrong_unit", f"Неправильна одиниця: «{student.unit_typed}» не є одиницею цієї величини (потрібна, наприклад, {want})."
         )
-    if {_angle_kind(student.unit), _angle_kind(expected)} == {"frequency", "angular"}:
+    if {_rate_kind(student.unit), _rate_kind(expected, expected=True)} == {"frequency", "angular"}:
         return CheckResult(
-            False, "wrong_unit", f"Частота (Гц) і кутова швидкість (рад/с, об/хв) — різні величини: ω = 2πf. Потрібна одиниця, наприклад, {want}."
+            False, "wrong_unit", f"Частота (Гц) і кутова швидкість (рад/с, с⁻¹, об/хв) — різні величини, ω = 2πf. Потрібна одиниця, "
+            f"наприклад, {want}."
         )
     ours = magnitude_in(answer.ours, answer.unit)
     try:  # a unit of the right dimension that pint cannot scale (an offset or logarithmic one, such as degC or dB)
         value = magnitude_in(student.quantity, answer.unit)
         student_ulp = student.number.ulp * abs(magnitude_in(student.unit, answer.unit))
     except (pint.errors.PintError, ArithmeticError, TypeError, ValueError):
-        return CheckResult(False, "wrong_unit", f"Одиницю «{student.unit_typed}» не вдалося перевести в {want}; вкажіть, наприклад, {want}.")
+        return CheckResult(False, "wrong_unit", f"Одиницю «{student.unit_typed}» не вдалося перевести в {want or 'безрозмірне число'}; "
+                                                f"вкажіть, наприклад, {want or 'число без одиниці'}.")
     if not math.isfinite(value):
         return CheckResult(
             False, "unreadable",
-            f"Не вдалося прочитати відповідь: значення поза межами (від 10^-{MAX_DECIMAL_EXPONENT} до 10^{MAX_DECIMAL_EXPONENT} в одиницях {want}).",
+            f"Не вдалося прочитати відповідь: значення поза межами (дозволено {DECIMAL_RANGE}{f' {want}' if want else ''}).",
         )
-    reference = _reference(answer, ours, significant)
-    precise = student_ulp <= reference.ulp * (1 + 1e-9)
-    precision = _precision_text(answer, reference, significant)
-    if math.isclose(value, ours, rel_tol=1e-12) or reference.agrees(value):
+    reference_ = reference(answer, significant)
+    precise = student_ulp <= reference_.ulp * (1 + 1e-9)
+    precision = _precision_text(answer, reference_, significant)
+    if math.isclose(value, ours, rel_tol=1e-12) or reference_.agrees(value):
         if precise or math.isclose(value, ours, rel_tol=1e-12):  # an exact value needs no more digits: «0,5»
             return CheckResult(True, "right", f"Правильно ({precision}).")
-        return _imprecise(reference)
+        return _imprecise(reference_)
     if not precise and value != 0 and abs(value - ours) <= 0.5 * student_ulp * (1 + 1e-9):  # «0 МГц» is no rounding
-        return _imprecise(reference)
+        return _imprecise(reference_)
     if answer.erratum is not None and isinstance(answer.printed, PrintedNumber) and answer.printed.agrees(value):
         return CheckResult(
             False, "book_erratum",
@@ -291,7 +303,8 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
 def _imprecise(reference: PrintedNumber) -> CheckResult:
     return CheckResult(
         False, "imprecise",
-        f"Майже: значення правильне, але округлене надто грубо — потрібно щонайменше {_digits(reference.significant)}.",
+        f"Майже: значення правильне, але округлене надто грубо — у відповіді має бути щонайменше "
+        f"{counted(reference.significant, 'значуща цифра')}.",
     )
 
 
@@ -322,7 +335,7 @@ def _judge_text(answer: Answer, text: str) -> CheckResult:
 #: Each verdict in a word or two, as the student (self-check summary, feedback) and the teacher (gradebook) read it.
 VERDICT_WORDS = {
     "right": "правильно",
-    "imprecise": "неточно: округлено надто грубо",
+    "imprecise": "округлено надто грубо",
     "wrong_unit": "неправильна одиниця",
     "no_unit": "без одиниці",
     "book_erratum": "значення, надруковане в практикумі з помилкою",
@@ -333,7 +346,7 @@ VERDICT_WORDS = {
 #: How a number with its unit, and an expression, may be typed: shown when what was typed cannot be read.  None
 #: of them is an answer of any task (tests/test_selfcheck.py checks it): an example must not give a value away.
 NUMBER_EXAMPLES = "«12,5 Н·м», «3,2·10⁻⁴ кг·м²», «45 об/хв»"
-EXPRESSION_EXAMPLES = "«a*cos(b) + c^2», «-sin(x)/(1 + y^2)»"
+EXPRESSION_EXAMPLES = "«a·cos(b) + c²», «−sin(x)/(1 + y²)»"
 
 
 # --------------------------------------------------------------------- expressions
@@ -367,7 +380,7 @@ def _judge_expression(answer: Answer, text: str, symbols) -> CheckResult:
             f"Не вдалося прочитати вираз: {exc}. Аргументи функцій — у дужках; приклади запису: {EXPRESSION_EXAMPLES}.",
         )
     if verdict == "right":
-        return CheckResult(True, "right", "Правильно: ваш вираз тотожно дорівнює нашому.")
+        return CheckResult(True, "right", "Правильно: вираз тотожно дорівнює правильному.")
     if verdict == "opposite":
         return CheckResult(False, "wrong", "Неправильно: знак протилежний.")
     return CheckResult(False, "wrong", "Неправильно: вираз не дорівнює правильному.")
@@ -413,11 +426,11 @@ def check_answer(task_id, variant, quantity: str, text: str, *, significant: int
     >>> check_answer("2.13", "1", "omega_pr", "262 °/год").status
     'book_erratum'
     >>> print(check_answer("2.16", "1", "T_nut", "159 діб").message)
-    Правильно (з точністю до 3 значущих цифр).
+    Правильно (точність — 3 значущі цифри).
     >>> check_answer("2.16", "1", "T_nut", "160 діб").status, check_answer("2.16", "1", "T_nut", "0,4 р.").status
     ('wrong', 'imprecise')
     >>> print(check_answer("2.12", "1", "f", "833 Гц**9**9**9").message)
-    Не вдалося прочитати відповідь: степінь у показнику степеня не дозволено: «Гц**9**9**9».
+    Не вдалося прочитати відповідь: степінь у показнику степеня не дозволено («Гц**9**9**9»).
     """
     _check_significant(significant)
     task = _task(task_id)

@@ -14,8 +14,14 @@ list from the task spine only:
   like the book's a₁₂), ``velocity[3]`` the third component of a vector, ``omega[3][1]``
   the first component of entry ``3`` of a dictionary of vectors.  Angles that are
   functions of time are written as plain symbols: α(t) → ``alpha``, dα/dt →
-  ``alpha_dot``, d²α/dt² → ``alpha_ddot`` (what a student types).  An entry equal to an
-  earlier one (the DCM by the second method) is not repeated.
+  ``alpha_dot``, d²α/dt² → ``alpha_ddot`` (what a student may type; a reader sees α, α̇, α̈).  An entry equal
+  to an earlier one (the DCM by the second method) is not repeated.
+
+Our value as text (:attr:`Answer.ours_text`) is a number in the programmer's notation, formatted like the printed
+one or to :data:`KEY_DIGITS` significant digits by the one rule of the notation
+(:func:`gyrolab.core.notation.numbers.significant`: ``25776``, not ``2.578e4``), which the writers of the key and
+the messages turn into a reader's (``25 776``); an expression is Unicode mathematics
+(:func:`gyrolab.core.notation.expressions.expression_text`: ``α̇ cos β cos γ − β̇ sin γ``).
 
 What a reader calls each answer is :attr:`Answer.caption` (plain text) or :attr:`Answer.caption_html`
 (:mod:`gyrolab.present.captions`): the words, the symbol and the unit, never the internal name.  A quantity's
@@ -30,7 +36,7 @@ Examples
 [('f', '1333', 'Гц', '1333', ''), ('theta_m', '8.2e-3', '″', '0.82', 'A-2.12-2-theta_m')]
 >>> sym = {a.name: a.ours_text for a in solution_answers(get_task("2.2"), get_task("2.2").solve("1"))}
 >>> sym["omega[3][1]"]
-'alpha_dot*cos(beta)*cos(gamma) - beta_dot*sin(gamma)'
+'α̇ cos β cos γ − β̇ sin γ'
 >>> [a.caption for a in solution_answers(task, task.solve("2"))]
 ['частота нутації (f, Гц)', 'амплітуда нутації (θₘ, ″)']
 >>> [a.caption for a in solution_answers(get_task("2.2"), get_task("2.2").solve("1"))][6]
@@ -46,13 +52,15 @@ import sympy as sp
 
 from gyrolab.core.check import compare_solution
 from gyrolab.core.errata import Erratum
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.numbers import significant
 from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import magnitude_in
 from gyrolab.present.views import printed_unit_text
 from gyrolab.present.captions import caption, element_label, result_symbol
 
-__all__ = ["Answer", "solution_answers", "symbolic_answers", "plain_symbols", "format_significant", "KEY_DIGITS"]
+__all__ = ["Answer", "solution_answers", "symbolic_answers", "plain_symbols", "KEY_DIGITS"]
 
 #: Significant digits of our value where the book prints no answer to format it like.
 KEY_DIGITS = 4
@@ -102,15 +110,16 @@ class Answer:
 
     @cached_property
     def ours_text(self) -> str:
-        """Our value as text: like the printed number where there is one, else to :data:`KEY_DIGITS` digits."""
+        """Our value as text: like the printed number where there is one, else to :data:`KEY_DIGITS` digits (the
+        programmer's notation, for :mod:`gyrolab.core.notation.numbers`); an expression in Unicode mathematics."""
         if self.kind == "expression":
-            return sp.sstr(self.ours)
+            return expression_text(self.ours)
         if self.kind == "text":
             return str(self.ours)
         value = magnitude_in(self.ours, self.unit)
         if isinstance(self.printed, PrintedNumber):
             return self.printed.format_like(value)
-        return format_significant(value, KEY_DIGITS)
+        return significant(value, KEY_DIGITS)
 
     @property
     def unit_text(self) -> str:
@@ -140,26 +149,6 @@ class Answer:
     @property
     def erratum_id(self) -> str:
         return self.erratum.id if self.erratum is not None else ""
-
-
-def format_significant(x: float, digits: int) -> str:
-    """``x`` rounded to ``digits`` significant digits, in the book's style of writing numbers.
-
-    Plain notation for moderate magnitudes, e-notation otherwise; trailing zeros are kept,
-    because they are significant.
-
-    >>> format_significant(714.2857, 4), format_significant(4.9242e-3, 3), format_significant(2.2e36, 3)
-    ('714.3', '4.92e-3', '2.20e36')
-    >>> format_significant(0.0, 3)
-    '0.00'
-    """
-    if digits < 1:
-        raise ValueError(f"digits must be at least 1, got {digits}")
-    mantissa, _, exp = f"{x:.{digits - 1}e}".partition("e")
-    exponent = int(exp)
-    if -2 <= exponent < digits:
-        return f"{x:.{max(digits - 1 - exponent, 0)}f}"
-    return f"{mantissa}e{exponent}"
 
 
 def _quantity_answers(task: Task, solution: Solution) -> list[Answer]:

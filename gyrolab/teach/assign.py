@@ -35,12 +35,101 @@ import random
 from dataclasses import dataclass
 
 from gyrolab.core.task import Solution, Task
-from gyrolab.course.registry import get_task
+from gyrolab.course.registry import all_tasks
 from gyrolab.teach.answers import Answer, solution_answers
 from gyrolab.teach.group import EmptyGroupError, Student
 from gyrolab.teach.practical import FORMAT, check_assignment, seal
 
-__all__ = ["Assignment", "Solved", "assign_variants", "variant_column"]
+__all__ = ["Assignment", "Solved", "assign_variants", "variant_column", "find_task", "find_variant", "variant_name", "choices_text",
+           "starred_note"]
+
+
+# --------------------------------------------------------------------- tasks and variants, as a teacher names them
+
+
+def _ranges(ids) -> str:
+    """Task numbers as ranges of consecutive numbers in a chapter: ``1.1–1.5, 2.1–2.16, 4.1``."""
+    runs: list[list[tuple[int, int]]] = []
+    for chapter, number in sorted(tuple(int(x) for x in i.split(".")) for i in ids):
+        if runs and runs[-1][-1][0] == chapter and runs[-1][-1][1] == number - 1:
+            runs[-1].append((chapter, number))
+        else:
+            runs.append([(chapter, number)])
+    return ", ".join(f"{a}.{b}" if len(run) == 1 else f"{a}.{b}–{c}.{d}" for run in runs for (a, b), (c, d) in [(run[0], run[-1])])
+
+
+def starred_note() -> str:
+    """Why the book's starred tasks 4.19*, 4.20* are not among the tasks (they are qualitative, without variants): a
+    sentence, or ``""`` when none is missing."""
+    from gyrolab.course.confirmations.chapter4 import TASK_IDS  # deferred: only an unknown task's message needs it
+
+    known = {t.id for t in all_tasks()}
+    missing = [t for t in TASK_IDS if t not in known]
+    if not missing:
+        return ""
+    listed = " і ".join(", ".join(f"{t}*" for t in missing).rsplit(", ", 1))
+    return (f" Задачі {listed} — якісні: їх розв’язано в розділі 4 книжки виведенням і моделюванням, варіантів і "
+            "числових відповідей вони не мають.")
+
+
+def find_task(task_id: str):
+    """The task with the number ``task_id``, or a ``ValueError`` in Ukrainian naming the tasks there are.
+
+    >>> find_task("2.12").id
+    '2.12'
+    >>> find_task("9.9")
+    Traceback (most recent call last):
+    ...
+    ValueError: невідома задача «9.9»; є задачі 1.1–1.5, 2.1–2.16, 3.1–3.6, 4.1–4.18. Задачі 4.19* і 4.20* — якісні: їх розв’язано в розділі 4 книжки виведенням і моделюванням, варіантів і числових відповідей вони не мають.
+    """
+    key = str(task_id).strip()
+    for task in all_tasks():
+        if task.id == key:
+            return task
+    shown = " ".join(str(task_id).split())[:40]
+    raise ValueError(f"невідома задача «{shown}»; є задачі {_ranges(t.id for t in all_tasks())}.{starred_note()}")
+
+
+def choices_text(task) -> str:
+    """The variants of ``task`` as one names them to ``--variant``: ``1, 2, …`` or «Меркурій, Венера, …»."""
+    return ", ".join(variant_name(task, v) for v in task.variants)
+
+
+def find_variant(task, text: str) -> str:
+    """The variant of ``task`` that ``text`` names (its number or its name), or a ``ValueError`` in Ukrainian.
+
+    >>> find_variant(find_task("1.1"), "Земля"), find_variant(find_task("2.12"), " 3 ")
+    ('earth', '3')
+    >>> find_variant(find_task("2.12"), "99")
+    Traceback (most recent call last):
+    ...
+    ValueError: у задачі 2.12 немає варіанта «99»; є: 1, 2, 3, 4, 5, 6, 7, 8, 9
+    """
+    try:
+        return task.check_variant(text)
+    except ValueError:
+        shown = " ".join(str(text).split())[:40]
+        raise ValueError(f"у задачі {task.id} немає варіанта «{shown}»; є: {choices_text(task)}") from None
+
+
+def variant_name(task, variant: str) -> str:
+    """A variant as ``list`` shows it and ``--variant`` takes it: its number (``7``, ``4: Земля, n = 60 000 об/хв``)
+    or its name (``Меркурій``, ``єдиний варіант``), never an internal id (``mercury``) unless two variants share
+    a name.
+
+    >>> [variant_name(find_task(t), v) for t, v in (("2.12", "7"), ("1.1", "mercury"), ("2.14", "1"))]
+    ['7', 'Меркурій', 'єдиний варіант']
+    """
+    label = task.variant_labels.get(variant, variant)
+    labels = [task.variant_labels.get(v, v).casefold() for v in task.variants]
+    if variant.isdigit() and label == f"варіант {variant}":
+        return variant
+    if variant.isdigit() or labels.count(label.casefold()) == 1:
+        return label
+    return variant
+
+
+# --------------------------------------------------------------------- the assignment
 
 
 def variant_column(variants, n: int, rng: random.Random) -> list[str]:
@@ -56,7 +145,7 @@ def variant_column(variants, n: int, rng: random.Random) -> list[str]:
     """
     variants = list(variants)
     if not variants:
-        raise ValueError("a task needs at least one variant")
+        raise ValueError("у задачі немає жодного варіанта")
     column: list[str] = []
     while len(column) < n:
         block = variants[:]
@@ -86,7 +175,7 @@ class Assignment:
         for j, t in enumerate(self.tasks):
             if t.id == str(task_id).strip():
                 return j
-        raise ValueError(f"task {task_id!r} is not in this assignment; tasks: {', '.join(t.id for t in self.tasks)}")
+        raise ValueError(f"задачі «{str(task_id)[:40]}» у цьому завданні немає; є {', '.join(t.id for t in self.tasks)}")
 
     def variant(self, student: int, task_id: str) -> str:
         """The variant of student number ``student`` (0-based, list order) for task ``task_id``."""
@@ -126,13 +215,13 @@ class Assignment:
 
 
 def _resolve_tasks(tasks) -> tuple[Task, ...]:
-    resolved = tuple(t if isinstance(t, Task) else get_task(t) for t in tasks)
+    resolved = tuple(t if isinstance(t, Task) else find_task(t) for t in tasks)
     if not resolved:
-        raise ValueError("no tasks to assign")
+        raise ValueError("не названо жодної задачі")
     ids = [t.id for t in resolved]
     duplicates = sorted({i for i in ids if ids.count(i) > 1})
     if duplicates:
-        raise ValueError(f"task {', '.join(duplicates)} is listed twice")
+        raise ValueError(f"задачу {', '.join(duplicates)} названо двічі")
     return resolved
 
 
@@ -157,7 +246,7 @@ def assign_variants(students, tasks, seed) -> Assignment:
     """
     students = tuple(students)
     if not students:
-        raise EmptyGroupError("no students to assign variants to")
+        raise EmptyGroupError("у списку групи немає студентів")
     resolved = _resolve_tasks(tasks)
     columns = [variant_column(t.variants, len(students), _task_rng(seed, t.id)) for t in resolved]
     table = tuple(zip(*columns))
@@ -169,7 +258,7 @@ class Solved:
     solution per variant of each task.
 
     >>> solved = Solved()
-    >>> solved(get_task("2.12"), "2")[1] is solved(get_task("2.12"), "2")[1]
+    >>> solved(find_task("2.12"), "2")[1] is solved(find_task("2.12"), "2")[1]
     True
     """
 

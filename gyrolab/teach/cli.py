@@ -2,10 +2,11 @@
 
 * ``list`` — every task with its variants;
 * ``solve TASK [--variant V]`` — the worked solution of one variant as text (symbolic
-  results element by element);
-* ``formula NUMBER [--section S]`` or ``formula --list`` — one numbered equation of the practicum
+  results element by element, in Unicode mathematics);
+* ``formula NUMBER [--section S] [--code]`` or ``formula --list`` — one numbered equation of the practicum
   (``4.9``) or formula-sheet entry (``СЗГ``): the relation, its unit, domain and condition, where the
-  book has it and which tasks use it; or the whole index (:mod:`gyrolab.course.formulas`);
+  book has it and which tasks use it (with ``--code``, the functions of gyrolab that implement it); or the whole
+  index (:mod:`gyrolab.course.formulas`);
 * ``assign GROUP.csv --tasks 1.1,2.12 --seed 7 --out DIR [--overwrite]`` — variants for
   a group (:mod:`gyrolab.teach.assign`): the students' sheets in ``DIR/для_студентів`` and the
   answer key in ``DIR/для_викладача`` (:mod:`gyrolab.teach.assignment_folder`);
@@ -17,6 +18,13 @@
   could not be graded, and why, is a line of the report (status 0 all the same);
 * ``cache [--clear]`` — where the derivation cache is and what it holds, or empty it
   (:mod:`gyrolab.core.cache`).
+
+Everything it writes is Ukrainian: the help and argparse's own usage and errors (:mod:`gyrolab.teach.argparse_uk`,
+a gettext catalogue), its summaries and its errors, whose numerals agree with their nouns
+(:func:`gyrolab.core.notation.words.counted`); formulas are Unicode mathematics
+(:func:`gyrolab.core.notation.expressions.expression_text`), numbers as a Ukrainian reader writes them.  A task or
+a variant that does not exist is named with what exists, in Ukrainian, before anything is computed; an error of
+the operating system is named in Ukrainian too (:func:`gyrolab.teach.output.system_message`).
 
 Exit status: 0 on success, 2 for a usage error (argparse's convention), 1 for a data
 error (unknown task or variant, malformed group list, existing output folder…), with a
@@ -40,161 +48,176 @@ from __future__ import annotations
 import argparse
 import io
 import os
+import re
 import sys
 import textwrap
 
-import sympy as sp
-
 from gyrolab.core import cache
 from gyrolab.core.formula import NOTES
-from gyrolab.core.notation.units import unit_text
-from gyrolab.course import formulas as index
-from gyrolab.course.registry import all_tasks, get_task
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.locale import grouped
+from gyrolab.core.notation.numbers import reader_number
+from gyrolab.core.notation.symbols import symbol
 from gyrolab.core.notation.tex import plain_text
+from gyrolab.core.notation.units import unit_text
+from gyrolab.core.notation.words import counted
+from gyrolab.course import formulas as index
+from gyrolab.course.registry import all_tasks
 from gyrolab.present.views import SolutionView
 from gyrolab.teach.answers import solution_answers
+from gyrolab.teach.argparse_uk import UkrainianArgumentParser
+from gyrolab.teach.assign import choices_text, find_task, find_variant, starred_note, variant_name
+from gyrolab.teach.output import system_message
 
 __all__ = ["main", "build_parser"]
 
 PROG = "python -m gyrolab"
 
 
+# --------------------------------------------------------------------- arguments
+
+
 def _task_list(text: str) -> list[str]:
     """``"1.1,2.12, 2.8"`` → ``["1.1", "2.12", "2.8"]``; an empty item is a usage error."""
     items = [item.strip() for item in text.split(",")]
     if not text.strip() or any(not item for item in items):
-        raise argparse.ArgumentTypeError(f"expected task numbers separated by commas, e.g. 1.1,2.12,2.8; got {text!r:.80}")
+        raise argparse.ArgumentTypeError(f"потрібні номери задач через кому, наприклад 1.1,2.12,2.8; отримано «{text:.80}»")
     return items
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog=PROG,
-        description="gyrolab: tasks of the KPI practicum on gyroscopic sensing elements — "
-        "worked solutions, and variants with answer keys for a group of students.",
-        epilog=f"Run '{PROG} COMMAND --help' for the options of a command.",
-    )
-    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+def _seed(text: str) -> int:
+    """The seed of ``assign``: a whole number (``7``, ``-3``)."""
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"зерно має бути цілим числом, наприклад 7; отримано «{text:.80}»") from None
 
-    commands.add_parser("list", help="list the tasks and their variants", description="List every task with its variants.")
+
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of ``python -m gyrolab``: its help, usage and errors in Ukrainian."""
+    parser = UkrainianArgumentParser(
+        prog=PROG,
+        description="gyrolab: задачі практикуму КПІ «Основи теорії чутливих елементів систем орієнтації» — "
+        "покрокові розв’язки, а також варіанти з ключами відповідей для групи студентів.",
+        epilog=f"Параметри кожної команди: {PROG} КОМАНДА --help.",
+    )
+    commands = parser.add_subparsers(dest="command", required=True, metavar="КОМАНДА")
+
+    commands.add_parser("list", help="перелік задач і їхніх варіантів",
+                        description="Показати кожну задачу з її варіантами — тим, що можна дати параметру --variant команди solve.")
 
     solve = commands.add_parser(
-        "solve", help="print the worked solution of one variant",
-        description="Print the worked solution of one variant of a task: given data, steps, results, "
-        "and the book's printed answers beside ours.",
+        "solve", help="покроковий розв’язок одного варіанта задачі",
+        description="Показати покроковий розв’язок одного варіанта задачі: дані, кроки, результати й поруч — відповіді, "
+        "надруковані в практикумі.",
     )
-    solve.add_argument("task", metavar="TASK", help="task number, e.g. 2.12")
-    solve.add_argument("--variant", "-v", metavar="V", help="variant id or label (see 'list'); optional for a task with one variant")
+    solve.add_argument("task", metavar="ЗАДАЧА", help="номер задачі, наприклад 2.12")
+    solve.add_argument("--variant", "-v", metavar="ВАРІАНТ",
+                       help="номер або назва варіанта (див. list); для задачі з одним варіантом його можна не вказувати")
 
     formula = commands.add_parser(
-        "formula", help="look up a numbered formula of the practicum or an entry of the formula sheet",
-        description="Print one numbered equation of the practicum (e.g. 4.9) or one entry of the formula sheet (by its key, "
-        "e.g. СЗГ): the relation, its unit, domain and condition, where the book has it and which tasks use it; "
-        "or, with --list, the whole index.",
-        epilog="The practicum prints (1.4), (2.19) and (2.20) in two sections each: both are shown unless --section picks one.",
+        "formula", help="пронумерована формула практикуму або запис опорного конспекту",
+        description="Показати одне пронумероване рівняння практикуму (наприклад, 4.9) або один запис опорного конспекту "
+        "(за ключем, наприклад СЗГ): співвідношення, одиницю, допустимі значення й умову, де його наведено в книжці й у яких "
+        "задачах застосовано; з --list — увесь покажчик.",
+        epilog="Деякі номери практикум друкує у двох розділах: тоді показано обидва записи, якщо --section не вибирає один.",
     )
     which = formula.add_mutually_exclusive_group(required=True)
-    which.add_argument("number", nargs="?", metavar="NUMBER", help="equation number as printed (4.9) or formula-sheet key (СЗГ)")
-    which.add_argument("--list", action="store_true", help="list every numbered equation, sheet entry and unnumbered formula")
-    formula.add_argument("--section", metavar="S", help="the section, for a number the book prints twice (e.g. 2.3.1)")
+    which.add_argument("number", nargs="?", metavar="НОМЕР",
+                       help="номер рівняння, як його надруковано (4.9), або ключ опорного конспекту (СЗГ)")
+    which.add_argument("--list", action="store_true", help="показати всі пронумеровані рівняння, записи конспекту й формули без номера")
+    formula.add_argument("--section", metavar="РОЗДІЛ", help="розділ — для номера, який практикум друкує двічі (наприклад, 2.3.1)")
+    formula.add_argument("--code", action="store_true",
+                         help="показати й функції gyrolab, що реалізують і перевіряють кожну формулу (для того, хто супроводжує код)")
 
     assign = commands.add_parser(
-        "assign", help="assign variants to a group; write sheets and the answer key",
-        description="Give each student of a group list one variant of each task (balanced, neighbours differ, "
-        "reproducible with the seed) and write two folders into DIR: DIR/для_студентів, a sheet per student "
-        "(HTML and Markdown, no answers) and all sheets in one printable sheets.html, to hand out; and "
-        "DIR/для_викладача, the answer key (key.csv, key.html) and the variant table (variants.csv), to keep.",
-        epilog="GROUP is a CSV file with a header line naming a name column (name, ПІБ, ім’я, студент) "
-        "and/or an ID column (id, номер, №), separated by commas, semicolons or tabs; one student per line. "
-        "DIR may not be, hold or lie inside a folder of the project (book/, gyrolab/, tests/...). Everything is "
-        "written aside and moved in at the end: on an error DIR stays as it was.",
+        "assign", help="розподілити варіанти в групі; записати аркуші й ключ відповідей",
+        description="Дати кожному студентові зі списку групи по одному варіанту кожної задачі (рівномірно; сусіди за списком "
+        "мають різні варіанти; те саме зерно дає той самий розподіл) і записати в ТЕКУ дві теки: ТЕКА/для_студентів, щоб "
+        "роздати, — аркуш кожного студента (HTML і Markdown, без відповідей), усі аркуші в одному файлі sheets.html для друку "
+        "й персональні блокноти; ТЕКА/для_викладача, щоб залишити собі, — ключ відповідей (key.csv, key.html), таблицю "
+        "варіантів (variants.csv) і запис завдання (assignment.json), який читає команда grade.",
+        epilog="ГРУПА — файл CSV: у першому рядку назви стовпців, серед них стовпець імен (ПІБ, ім’я, студент або name) і/або "
+        "стовпець ідентифікаторів (ID, номер або №), розділені комами, крапками з комою чи табуляцією; далі по одному "
+        "студентові в рядку. ТЕКА не може бути текою проєкту (book/, gyrolab/, tests/…), містити її чи лежати в ній. Усе "
+        "записується спершу окремо й переноситься в ТЕКУ наприкінці: якщо станеться помилка, ТЕКА залишиться такою, як була.",
     )
-    assign.add_argument("group", metavar="GROUP", help="the group list (CSV)")
-    assign.add_argument("--tasks", "-t", required=True, type=_task_list, metavar="T1,T2,...", help="task numbers, comma-separated")
-    assign.add_argument("--seed", "-s", required=True, type=int, help="integer seed: the same seed gives the same variants")
-    assign.add_argument("--out", "-o", required=True, metavar="DIR",
-                        help="output folder for для_студентів/ and для_викладача/ (must not exist unless --overwrite)")
+    assign.add_argument("group", metavar="ГРУПА", help="список групи (CSV)")
+    assign.add_argument("--tasks", "-t", required=True, type=_task_list, metavar="Т1,Т2,…", help="номери задач через кому")
+    assign.add_argument("--seed", "-s", required=True, type=_seed, metavar="ЗЕРНО",
+                        help="ціле число — зерно генератора: те саме зерно дає ті самі варіанти")
+    assign.add_argument("--out", "-o", required=True, metavar="ТЕКА",
+                        help="тека для для_студентів/ і для_викладача/ (її не має існувати, якщо не вказано --overwrite)")
     assign.add_argument("--overwrite", action="store_true",
-                        help="replace what an earlier 'assign' wrote into DIR (the files its manifest lists, if unchanged); "
-                        "your own files in DIR are kept")
+                        help="замінити те, що записала в ТЕКУ попередня команда assign (файли з її переліку, якщо їх не "
+                        "змінено); ваші власні файли в ТЕЦІ залишаються")
 
     student = commands.add_parser(
-        "student-edition", help="write the chapter notebooks without worked solutions, with self-checks",
-        description="Write the student edition of the chapter notebooks: the cells tagged 'solution' removed, a "
-        "self-check widget in their place, no outputs; refused if any answer would still show. DIR may not be, hold "
-        "or lie inside a folder of the project (book/ holds the teacher's notebooks).",
+        "student-edition", help="записати блокноти розділів без розв’язків, із самоперевіркою",
+        description="Записати студентське видання блокнотів розділів: клітинки з розв’язками вилучено, на їхньому місці — "
+        "самоперевірка, виводів немає; видання не записується, якщо хоч одна відповідь залишилася б видимою. ТЕКА не може "
+        "бути текою проєкту, містити її чи лежати в ній (у book/ — блокноти викладача).",
     )
-    student.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder (must not exist unless --overwrite)")
+    student.add_argument("--out", "-o", required=True, metavar="ТЕКА", help="тека для видання (її не має існувати, якщо не вказано --overwrite)")
     student.add_argument("--overwrite", action="store_true",
-                         help="replace the notebooks an earlier 'student-edition' wrote into DIR (if unchanged); "
-                         "your own files in DIR are kept")
+                         help="замінити блокноти, які записала в ТЕКУ попередня команда student-edition (якщо їх не змінено); "
+                         "ваші власні файли залишаються")
 
     grade = commands.add_parser(
-        "grade", help="grade the submitted notebooks; write the gradebook and feedback",
-        description="Grade the personal notebooks the students submitted (and answer forms): each notebook is matched "
-        "to its student by its metadata, never by its file name, and every answer its self-checks recorded is judged "
-        "afresh against that student's variant. Writes into DIR: gradebook.csv (a row per student, a column per task, "
-        "the total; semicolons, UTF-8 with BOM, for a spreadsheet and Moodle's grade import), gradebook.html (the table "
-        "and the problems) and feedback/, a file per student that says what was right and what to revisit, without "
-        "the correct values. Notebooks are read as data: nothing in them is run.",
-        epilog="SUBMISSIONS is a folder: every *.ipynb under it is a notebook, every *.csv an answer form (columns "
-        "id and/or name, task, quantity, answer, optional variant; commas or semicolons). A file that cannot be "
-        "graded (unreadable, not a notebook, another assignment, an unknown student, a duplicate...) is reported on "
-        "stdout and in gradebook.html, and the rest is graded: the status is 0. DIR may not be or lie inside "
-        "SUBMISSIONS or a folder of the project.",
+        "grade", help="оцінити здані блокноти; записати журнал оцінок і відгуки",
+        description="Оцінити персональні блокноти, які здали студенти (і форми відповідей): кожен блокнот зіставляється зі "
+        "студентом за його метаданими, ніколи — за назвою файлу, і кожну відповідь, записану самоперевіркою, перевіряється "
+        "наново для варіанта цього студента. У ТЕКУ записуються gradebook.csv (рядок на студента, стовпець на задачу, сума; "
+        "крапка з комою, UTF-8 з BOM — для електронної таблиці й імпорту оцінок у Moodle), gradebook.html (таблиця й перелік "
+        "проблем) і feedback/ — відгук кожному студентові: що правильно і що повторити, без правильних значень. Блокноти "
+        "читаються як дані: нічого в них не виконується.",
+        epilog="ЗДАНІ — тека: кожен файл .ipynb у ній — блокнот. Форми відповідей (CSV зі стовпцями ПІБ і/або ID, задача, "
+        "величина, відповідь і, за бажання, варіант; роздільник — кома або крапка з комою) подавайте окремо параметром "
+        "--answers: CSV серед зданих файлів не читається. Файл, який не вдалося оцінити (непрочитний, не блокнот, іншого "
+        "завдання, невідомого студента, дублікат…), названо в підсумку й у gradebook.html, а решту оцінено: код завершення 0. "
+        "ТЕКА не може бути текою ЗДАНІ, лежати в ній чи бути текою проєкту.",
     )
-    grade.add_argument("submissions", metavar="SUBMISSIONS", help="the folder of submitted notebooks")
-    grade.add_argument("--assignment", "-a", required=True, metavar="DIR",
-                       help="the output folder of 'assign' (or its для_викладача/assignment.json)")
-    grade.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder (must not exist unless --overwrite)")
-    grade.add_argument("--answers", action="append", default=[], metavar="FORM.csv",
-                       help="an answer form (CSV) kept outside SUBMISSIONS; may be given more than once")
+    grade.add_argument("submissions", metavar="ЗДАНІ", help="тека зданих блокнотів")
+    grade.add_argument("--assignment", "-a", required=True, metavar="ЗАВДАННЯ",
+                       help="тека, яку записала команда assign (або її файл для_викладача/assignment.json)")
+    grade.add_argument("--out", "-o", required=True, metavar="ТЕКА",
+                       help="тека для журналу й відгуків (її не має існувати, якщо не вказано --overwrite)")
+    grade.add_argument("--answers", action="append", default=[], metavar="ФОРМА.csv",
+                       help="форма відповідей (CSV) поза текою ЗДАНІ; параметр можна повторювати")
     grade.add_argument("--overwrite", action="store_true",
-                       help="replace what an earlier 'grade' wrote into DIR (if unchanged); your own files in DIR are kept")
+                       help="замінити те, що записала в ТЕКУ попередня команда grade (якщо не змінено); ваші власні файли залишаються")
 
     cache_command = commands.add_parser(
-        "cache", help="show or clear the derivation cache",
-        description="Show where the derivation cache is (GYROLAB_CACHE_DIR, GYROLAB_CACHE=off) and what it holds; "
-        "--clear removes every stored derivation.",
+        "cache", help="показати або очистити кеш виведень",
+        description="Показати, де лежить кеш виведень (змінні середовища GYROLAB_CACHE_DIR і GYROLAB_CACHE=off) і що в ньому; "
+        "--clear вилучає всі збережені виведення.",
     )
-    cache_command.add_argument("--clear", action="store_true", help="remove every stored derivation")
+    cache_command.add_argument("--clear", action="store_true", help="вилучити всі збережені виведення")
     return parser
+
+
+# --------------------------------------------------------------------- tasks and variants
 
 
 def _list(args, out) -> None:
     for task in all_tasks():
-        n = len(task.variants)
-        print(f"{task.id:<5} {task.title_uk} ({n} {_variants_word(n)})", file=out)
-        names = [_variant_name(task, v) for v in task.variants]
+        print(f"{task.id:<5} {task.title_uk} ({counted(len(task.variants), 'варіант')})", file=out)
+        names = [variant_name(task, v) for v in task.variants]
         print(textwrap.fill("; ".join(names), width=100, initial_indent="      ", subsequent_indent="      "), file=out)
-
-
-def _variants_word(n: int) -> str:
-    """«варіант» agreeing with the number ``n``, as Ukrainian counts: 1 варіант, 3 варіанти, 9 (11, 12) варіантів.
-
-    >>> [f"{n} {_variants_word(n)}" for n in (1, 3, 9, 11, 21, 24)]
-    ['1 варіант', '3 варіанти', '9 варіантів', '11 варіантів', '21 варіант', '24 варіанти']
-    """
-    if n % 10 == 1 and n % 100 != 11:
-        return "варіант"
-    if 2 <= n % 10 <= 4 and not 12 <= n % 100 <= 14:
-        return "варіанти"
-    return "варіантів"
-
-
-def _variant_name(task, variant: str) -> str:
-    label = task.variant_labels.get(variant, variant)
-    return label if label == variant or label.startswith(f"{variant}:") else f"{variant} ({label})"
+    note = starred_note()
+    if note:
+        print(textwrap.fill(note.strip(), width=100), file=out)
 
 
 def _solve(args, out) -> None:
-    task = get_task(args.task)
+    task = find_task(args.task)
     if args.variant is None:
         if len(task.variants) != 1:
-            raise ValueError(f"task {task.id} has {len(task.variants)} variants; choose one with --variant: {', '.join(task.variants)}")
+            raise ValueError(f"задача {task.id} має {counted(len(task.variants), 'варіант')}: виберіть один параметром --variant "
+                             f"(є: {choices_text(task)})")
         variant = task.variants[0]
     else:
-        variant = args.variant
+        variant = find_variant(task, args.variant)
     solution = task.solve(variant)
     print(repr(SolutionView(task, solution)), file=out)
     symbolic = [a for a in solution_answers(task, solution) if a.kind == "expression"]
@@ -204,9 +227,22 @@ def _solve(args, out) -> None:
             print(f"  {a.caption} = {a.ours_text}", file=out)
 
 
+# --------------------------------------------------------------------- formulas
+
+
+def _text(text: str) -> str:
+    """A course text (a description, a condition, a note) as plain text: its TeX and subscripts in Unicode."""
+    return " ".join(plain_text(text).split()) if text else ""
+
+
 def _tasks_text(item) -> str:
     used = index.tasks_using(item)
     return ", ".join(used) if used else "жодна (у покрокових розв’язках не застосовано)"
+
+
+def _domain(f) -> str:
+    """The values a formula's parameters may take, by the book's symbols: ``H > 0; |β*| < 90°``."""
+    return "; ".join(index.DOMAIN_UK[rule].format(symbol(name).text) for name, rule in f.domain)
 
 
 def _where(f) -> str:
@@ -217,76 +253,128 @@ def _where(f) -> str:
     ) if part)
 
 
-def _formula_lines(f) -> list[str]:
-    return [
-        f"  {f.symbol} = {sp.sstr(f.expr)}",
-        f"    що це: {plain_text(f.description_uk) or 'не описано'}",
+def _relation(f) -> str:
+    """``α̇ = −J₁a² tg β*/(2H cos β*)``: the formula in Unicode mathematics."""
+    return f"{symbol(f.symbol).text} = {expression_text(f.expr)}"
+
+
+def _formula_lines(f, several: bool) -> list[str]:
+    """A formula of an entry; its tasks only when the entry has ``several`` formulas (else the entry's line says them)."""
+    lines = [
+        f"  {_relation(f)}",
+        f"    що це: {_text(f.description_uk) or 'не описано'}",
         f"    одиниця: {unit_text(f.unit) or 'безрозмірна'}",
-        f"    область: {index.domain_uk(f) or 'без обмежень'}",
-        f"    умова: {plain_text(f.condition_uk) or 'не вказано'}",
-        f"    у практикумі: {_where(f) or 'не наведено (допоміжна формула gyrolab)'}",
-        f"    задачі: {_tasks_text(f)}",
+        f"    допустимі значення: {_domain(f) or 'без обмежень'}",
+        f"    умова: {_text(f.condition_uk) or 'не вказано'}",
     ]
-
-
-def _entry_lines(entry) -> list[str]:
-    title = f"«{entry.key}»" if entry.key else f"({entry.number})"
-    lines = [f"{title} — {entry.description_uk}", f"  джерело: {entry.where_uk}"]
-    for f in entry.formulas:
-        lines += _formula_lines(f)
-    if entry.implemented_by:
-        lines.append(f"  реалізація й перевірка: {', '.join(entry.implemented_by)}")
-    if not entry.formulas and not entry.implemented_by:
-        lines.append("  реалізація: немає")
-    if entry.note_uk:
-        lines.append(f"  примітка: {entry.note_uk}")
-    lines.append(f"  задачі: {_tasks_text(entry)}")
+    if f.note:
+        lines.append(f"    форма: {NOTES[f.note][0]}")
+    if several:
+        lines.append(f"    застосовано в задачах: {_tasks_text(f)}")
     return lines
+
+
+def _implementation(entry, code: bool) -> str:
+    """What in gyrolab states or checks an entry beyond its formulas: the functions with ``code``, else a count."""
+    if not entry.implemented_by:
+        return ""
+    if code:
+        return ", ".join(entry.implemented_by)
+    return f"є в gyrolab ({counted(len(entry.implemented_by), 'функція')}; --code показує які)"
+
+
+def _entry_lines(entry, code: bool = False) -> list[str]:
+    title = f"«{entry.key}»" if entry.key else f"({entry.number})"
+    lines = [f"{title} — {_text(entry.description_uk)}", f"  джерело: {_text(entry.where_uk)}",
+             f"  задачі: {_tasks_text(entry)}"]
+    for f in entry.formulas:
+        lines += _formula_lines(f, several=len(entry.formulas) > 1)
+    implemented = _implementation(entry, code)
+    if implemented:
+        lines.append(f"  реалізація й перевірка: {implemented}")
+    if not entry.formulas and not entry.implemented_by:
+        lines.append("  реалізації в gyrolab немає")
+    if entry.note_uk:
+        lines.append(f"  примітка: {_text(entry.note_uk)}")
+    return lines
+
+
+def _entries(number: str):
+    """The entries of an equation number or a formula-sheet key, or a ``ValueError`` in Ukrainian naming those there are."""
+    try:
+        return index.entries(number)
+    except ValueError:
+        pass
+    entries = index.all_entries()
+    keys = ", ".join(f"«{e.key}»" for e in entries if e.key)
+    ranges = []
+    for chapter in sorted({int(e.number.split(".")[0]) for e in entries if e.number}):
+        last = max(int(e.number.split(".")[1]) for e in entries if e.number.split(".")[0] == str(chapter))
+        ranges.append(f"({chapter}.1)–({chapter}.{last})")
+    shown = " ".join(str(number).split())[:40]
+    what = "рівняння" if re.fullmatch(r"\(?\s*\d+\.\d+\s*\)?", shown) else "ні рівняння, ні запису конспекту"
+    raise ValueError(f"у практикумі немає {what} «{shown}»; рівняння мають номери {', '.join(ranges)}, "
+                     f"записи опорного конспекту — ключі {keys}")
 
 
 def _formula(args, out) -> None:
     if args.list:
-        _formula_list(out)
+        _formula_list(out, args.code)
         return
-    found = (index.formula(args.number, section=args.section),) if args.section is not None else index.entries(args.number)
+    found = _entries(args.number)
+    if args.section is not None:
+        chosen = tuple(e for e in found if e.section == args.section.strip())
+        if not chosen:
+            title = f"«{found[0].key}»" if found[0].key else f"({found[0].number})"
+            where = f"у §{', §'.join(e.section for e in found)}" if all(e.section for e in found) else "в опорному конспекті, без розділу"
+            raise ValueError(f"{title} не надруковано в розділі «{args.section.strip()[:40]}»; його надруковано {where}")
+        found = chosen
     if len(found) > 1:
         times = "двічі" if len(found) == 2 else f"{len(found)} рази"
         print(f"Номер ({found[0].number}) у практикумі надруковано {times}: §{', §'.join(e.section for e in found)}.", file=out)
     for k, entry in enumerate(found):
         if k:
             print(file=out)
-        print("\n".join(_entry_lines(entry)), file=out)
+        print("\n".join(_entry_lines(entry, args.code)), file=out)
 
 
-def _formula_list(out) -> None:
+def _formula_list(out, code: bool = False) -> None:
     practicum = [e for e in index.all_entries() if not e.key]
     sheet = [e for e in index.all_entries() if e.key]
-    print(f"Практикум: пронумеровані рівняння (записів: {len(practicum)}, різних номерів: {len({e.number for e in practicum})})", file=out)
+    numbers = len({e.number for e in practicum})
+    print(f"Практикум: пронумеровані рівняння ({counted(len(practicum), 'запис')}, {counted(numbers, 'номер')})", file=out)
     for e in practicum:
-        symbols = (f.symbol + (f" ({f.note})" if f.note else "") for f in e.formulas)
-        what = f"формули: {', '.join(symbols)}" if e.formulas else (
-            f"реалізація: {', '.join(e.implemented_by)}" if e.implemented_by else "реалізації немає")
+        if e.formulas:
+            what = "формули: " + ", ".join(symbol(f.symbol).text + (f" ({f.note})" if f.note else "") for f in e.formulas)
+        else:
+            what = f"реалізація: {_implementation(e, code)}" if e.implemented_by else "реалізації в gyrolab немає"
         again = f"; номер також у §{', §'.join(e.reused_in)}" if e.reused_in else ""
-        print(f"({e.number}) §{e.section} — {e.description_uk}; {what}{again}; задачі: {', '.join(index.tasks_using(e)) or '—'}", file=out)
-    print(f"Опорний конспект: без номерів, за ключами ({len(sheet)})", file=out)
+        print(f"({e.number}) §{e.section} — {_text(e.description_uk)}; {what}{again}; задачі: {', '.join(index.tasks_using(e)) or '—'}", file=out)
+    print(f"Опорний конспект: записи без номерів, за ключами ({counted(len(sheet), 'запис')})", file=out)
     for e in sheet:
-        print(f"«{e.key}» — {e.description_uk}; реалізація: {', '.join(e.implemented_by)}", file=out)
+        print(f"«{e.key}» — {_text(e.description_uk)}; реалізація: {_implementation(e, code) or 'немає'}", file=out)
     loose = index.unnumbered_formulas()
-    print(f"Формули без номера рівняння ({len(loose)})", file=out)
+    print(f"Формули без номера рівняння ({counted(len(loose), 'формула')})", file=out)
     for f in loose:
-        what = plain_text(f.description_uk) or "не описано"
-        print(f"{f.symbol} = {sp.sstr(f.expr)} [{unit_text(f.unit) or 'безрозмірна'}] — {what} ({_where(f) or 'допоміжна формула gyrolab'}); "
+        what = _text(f.description_uk) or "не описано"
+        unit = unit_text(f.unit) or "безрозмірна"
+        print(f"{_relation(f)}, одиниця: {unit} — {what} ({_where(f) or 'допоміжна формула gyrolab'}); "
               f"задачі: {', '.join(index.tasks_using(f)) or '—'}", file=out)
 
 
+# --------------------------------------------------------------------- assign, student edition, grade
+
+
+#: The vowels after which «і» becomes «й» before a consonant (the euphony of Ukrainian: «аркуші й блокноти»).
+_VOWELS = frozenset("аеєиіїоуюяАЕЄИІЇОУЮЯ")
 #: From this many students on, ``assign`` reports its progress on stderr (a line per quarter of the sheets).
 _PROGRESS_FROM = 1000
 
 
 def _progress_line(done: int, total: int) -> None:
     if done * 4 // total != (done - 1) * 4 // total:
-        then = "; writing the answer key" if done == total else ""
-        print(f"{PROG}: assign: {done} of {total} sheets written{then}…", file=sys.stderr, flush=True)
+        then = "; далі — ключ відповідей" if done == total else ""
+        print(f"{PROG}: assign: записано аркушів — {grouped(str(done))} з {grouped(str(total))}{then}…", file=sys.stderr, flush=True)
 
 
 def _assign(args, out) -> None:
@@ -294,14 +382,16 @@ def _assign(args, out) -> None:
     from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment  # deferred: as above
     from gyrolab.teach.group import read_group  # deferred: as above
 
+    tasks = [find_task(t) for t in args.tasks]
     students = read_group(args.group)
-    assignment = assign_variants(students, args.tasks, args.seed)
+    assignment = assign_variants(students, tasks, args.seed)
     progress = _progress_line if len(students) >= _PROGRESS_FROM else None
     write_assignment(assignment, args.out, overwrite=args.overwrite, progress=progress)
+    sheets = counted(len(students), "аркуш")
     print(
-        f"wrote {len(students)} sheets and the personal notebooks to {os.path.join(args.out, STUDENTS_FOLDER)} (to hand out) "
-        f"and the answer key and the assignment record to {os.path.join(args.out, TEACHER_FOLDER)} (keep it; grade reads it) "
-        f"(tasks {', '.join(t.id for t in assignment.tasks)}; seed {args.seed})",
+        f"Записано {sheets} {'й' if sheets[-1] in _VOWELS else 'і'} персональні блокноти в {_shown_path(os.path.join(args.out, STUDENTS_FOLDER))} "
+        f"(роздати студентам), ключ відповідей і запис завдання — в {_shown_path(os.path.join(args.out, TEACHER_FOLDER))} "
+        f"(залишити собі: його читає grade). Задачі: {', '.join(t.id for t in assignment.tasks)}; зерно: {args.seed}.",
         file=out,
     )
 
@@ -310,7 +400,8 @@ def _student_edition(args, out) -> None:
     from gyrolab.teach.student_edition import write_student_edition  # deferred: nbformat alone takes ~1 s to import
 
     written = write_student_edition(args.out, overwrite=args.overwrite)
-    print(f"wrote {len(written)} student notebooks to {args.out}: {', '.join(p.name for p in written)}", file=out)
+    print(f"Записано {counted(len(written), 'блокнот')} студентського видання в {_shown_path(args.out)}: "
+          f"{', '.join(p.name for p in written)}.", file=out)
 
 
 def _grade(args, out) -> None:
@@ -321,28 +412,47 @@ def _grade(args, out) -> None:
         book = grade_submissions(args.submissions, args.assignment, args.answers)
         write_files(folder, book)
     submitted = sum(s.submitted for s in book.students)
-    print(f"graded {len(book.students)} students of assignment {book.assignment} ({submitted} with answers): wrote "
-          f"gradebook.csv, gradebook.html and {len(book.students)} feedback files to {_shown_path(args.out)}", file=out)
+    n = len(book.students)
+    print(f"Оцінено завдання {book.assignment}: у журналі {counted(n, 'студент')}, відповіді надіслали — {grouped(str(submitted))}. "
+          f"Записано gradebook.csv, gradebook.html і {counted(n, 'файл')} відгуків у {_shown_path(args.out)}.", file=out)
     if book.problems:
-        print(f"{len(book.problems)} problem(s) reported (also in gradebook.html):", file=out)
+        print(f"{counted(len(book.problems), 'проблема')} (див. також gradebook.html):", file=out)
         for p in book.problems:
             print(f"  {p.line()}", file=out)
 
 
+# --------------------------------------------------------------------- the cache
+
+
+def _cache_switch() -> None:
+    """A ``GYROLAB_CACHE`` that is neither on nor off is named in Ukrainian (before the cache reads it)."""
+    value = os.environ.get("GYROLAB_CACHE", "on")
+    if value.strip().lower() not in ("", "on", "1", "true", "yes", "off", "0", "false", "no"):
+        raise ValueError(f"змінна середовища GYROLAB_CACHE має бути on або off (чи 1/0, true/false, yes/no), а не «{value[:40]}»")
+
+
 def _cache(args, out) -> None:
+    _cache_switch()
+    try:
+        info = cache.summary()
+    except ValueError:  # the folder's «~» names a home folder that is not there (the switch is checked above)
+        raise ValueError("не вдалося знайти теку кешу виведень: домашньої теки, на яку вказує «~» у змінній середовища "
+                         "GYROLAB_CACHE_DIR чи XDG_CACHE_HOME, немає") from None
     if args.clear:
-        print(f"removed {cache.clear()} stored derivations from {_shown_path(cache.cache_dir())}", file=out)
+        if not info["on"]:
+            raise ValueError("кеш виведень вимкнено (GYROLAB_CACHE=off): очищати нічого")
+        removed = cache.clear()
+        print(f"Вилучено {counted(removed, 'запис')} з кешу виведень {_shown_path(cache.cache_dir())}.", file=out)
         return
-    info = cache.summary()
     if not info["on"]:
-        print("derivation cache: off (GYROLAB_CACHE=off); every derivation is computed afresh", file=out)
+        print("Кеш виведень вимкнено (GYROLAB_CACHE=off): кожне виведення обчислюється наново.", file=out)
         return
-    print(f"derivation cache: {_shown_path(info['root'])} (this code: namespace {info['current']})", file=out)
+    print(f"Кеш виведень: {_shown_path(info['root'])} (поточна версія коду — розділ {info['current']})", file=out)
     if not info["namespaces"]:
-        print("  empty", file=out)
+        print("  порожній", file=out)
     for name, (count, size) in info["namespaces"].items():
-        mark = "  ← this code" if name == info["current"] else ""
-        print(f"  {name}: {count} entries, {size / 1024:.0f} KiB{mark}", file=out)
+        mark = "  ← поточна версія коду" if name == info["current"] else ""
+        print(f"  {name}: {counted(count, 'запис')}, {reader_number(str(round(size / 1024)))}\u00a0КіБ{mark}", file=out)
 
 
 _COMMANDS = {"list": _list, "solve": _solve, "formula": _formula, "assign": _assign, "student-edition": _student_edition, "grade": _grade,
@@ -351,7 +461,7 @@ _COMMANDS = {"list": _list, "solve": _solve, "formula": _formula, "assign": _ass
 
 def main(argv=None) -> int:
     """Run the command line with ``argv`` (``sys.argv[1:]`` by default); returns the exit status."""
-    _escape_what_it_cannot_show(sys.stdout)  # before argparse, whose --help may print Ukrainian
+    _escape_what_it_cannot_show(sys.stdout)  # before argparse, whose --help prints Ukrainian
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -364,7 +474,7 @@ def main(argv=None) -> int:
         _discard_stdout()
         return 1
     except (ValueError, OSError) as exc:
-        print(f"{PROG}: error: {_one_line(exc)}", file=sys.stderr)
+        print(f"{PROG}: помилка: {_one_line(exc)}", file=sys.stderr)
         try:  # an output that failed (a full disk) would fail again at exit, with a second message
             sys.stdout.flush()
         except (OSError, ValueError):
@@ -407,6 +517,10 @@ def _shown_path(path, limit: int | None = None) -> str:
 
 
 def _one_line(exc: BaseException) -> str:
-    if isinstance(exc, OSError) and exc.strerror and exc.filename:
-        return f"{_shown_path(exc.filename, limit=200)}: {exc.strerror}"
+    """An error as one line: an operating system's error by the file and what happened, in Ukrainian."""
+    if isinstance(exc, OSError) and exc.errno is not None:
+        text = system_message(exc)
+        return f"{_shown_path(exc.filename, limit=200)}: {text}" if exc.filename else text
+    if type(exc) is ValueError and str(exc) == "embedded null byte":  # Python's own, for a path holding \x00
+        return "у назві файлу чи теки є нульовий символ (\\x00)"
     return " ".join(str(exc).split())

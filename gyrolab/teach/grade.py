@@ -60,6 +60,9 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
+from gyrolab.core.notation.locale import grouped
+from gyrolab.core.notation.tex import plain_text
+from gyrolab.core.notation.words import counted
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answer_check import (
     VERDICT_WORDS,
@@ -69,6 +72,7 @@ from gyrolab.teach.answer_check import (
     judge_answer,
 )
 from gyrolab.teach.answers import Answer
+from gyrolab.teach.assign import find_task
 from gyrolab.teach.group import ID_HEADERS, NAME_HEADERS, student_label
 from gyrolab.teach.practical import (
     MAX_NOTEBOOK_BYTES,
@@ -80,7 +84,7 @@ from gyrolab.teach.practical import (
     read_assignment,
     read_notebook_json,
 )
-from gyrolab.core.notation.tex import plain_text
+from gyrolab.teach.output import system_message
 from gyrolab.teach.sheets import variant_label
 
 __all__ = [
@@ -271,7 +275,7 @@ class _Problems:
             self.items.append(Problem(source, reason))
 
     def done(self) -> tuple[Problem, ...]:
-        more = [Problem(s, f"і ще {n - MAX_PROBLEMS_PER_FILE} проблем(и) в цьому файлі") for s, n in self._count.items()
+        more = [Problem(s, f"і ще {counted(n - MAX_PROBLEMS_PER_FILE, 'проблема')} у цьому файлі") for s, n in self._count.items()
                 if n > MAX_PROBLEMS_PER_FILE]
         return tuple(self.items + more)
 
@@ -281,7 +285,7 @@ def _read_reason(exc: SubmissionError) -> str:
 
 
 def _metadata_reason(exc: SubmissionError) -> str:
-    return f"метадані gyrolab пошкоджені (поле: {exc}) — не оцінено"
+    return f"метадані gyrolab пошкоджені — {exc}; не оцінено"
 
 
 # --------------------------------------------------------------------- the files
@@ -294,7 +298,7 @@ def _files(folder: Path, problems: _Problems):
 
     def unlisted(exc: OSError) -> None:
         where = shown(os.path.relpath(exc.filename, folder), 200) if exc.filename else "."
-        problems.add(where, f"теку не прочитано ({shown(exc.strerror or exc, 80)}) — пропущено")
+        problems.add(where, f"теку не прочитано ({system_message(exc)}) — пропущено")
 
     for top, dirs, names in os.walk(folder, onerror=unlisted):
         for d in dirs:
@@ -313,7 +317,7 @@ def _regular_size(path: Path, source: str, problems: _Problems) -> int | None:
     try:
         st = os.lstat(path)  # a link is not followed: it could point anywhere on the teacher's machine
     except OSError as exc:
-        problems.add(source, f"файл не прочитано ({shown(exc.strerror or exc, 80)}) — не оцінено")
+        problems.add(source, f"файл не прочитано ({system_message(exc)}) — не оцінено")
         return None
     if stat.S_ISLNK(st.st_mode):
         problems.add(source, "символьне посилання, а не зданий файл — не прочитано")
@@ -322,7 +326,7 @@ def _regular_size(path: Path, source: str, problems: _Problems) -> int | None:
         problems.add(source, "не звичайний файл (пристрій чи канал) — пропущено")
         return None
     if st.st_size > MAX_NOTEBOOK_BYTES:
-        problems.add(source, f"файл завеликий ({st.st_size} байтів; читаємо щонайбільше {MAX_NOTEBOOK_BYTES}) — не оцінено")
+        problems.add(source, f"файл завеликий ({grouped(str(st.st_size))}\u00a0Б; читається щонайбільше {grouped(str(MAX_NOTEBOOK_BYTES))}\u00a0Б) — не оцінено")
         return None
     return st.st_size
 
@@ -364,7 +368,7 @@ def _notebook(path: Path, source: str, record: dict, problems: _Problems) -> _Su
         mtime = os.stat(path).st_mtime
         nb = read_notebook_json(path, what="файл")
     except OSError as exc:
-        problems.add(source, f"файл не прочитано ({shown(exc.strerror or exc, 80)}) — не оцінено")
+        problems.add(source, f"файл не прочитано ({system_message(exc)}) — не оцінено")
         return None
     except SubmissionError as exc:
         problems.add(source, _read_reason(exc))
@@ -398,7 +402,7 @@ def _notebook(path: Path, source: str, record: dict, problems: _Problems) -> _Su
             problems.add(source, f"у метаданих задача {task}, якої студентові в розділі {chapter} не задано")
     records, skipped = answer_records(nb)
     if skipped:
-        problems.add(source, f"пошкоджених записів відповідей: {len(skipped)} — пропущено")
+        problems.add(source, f"пошкоджених записів відповідей — {len(skipped)}, їх пропущено")
     answers: dict[tuple[str, str], tuple[str, str, str]] = {}
     foreign: dict[str, set[str]] = {}
     for r in records:
@@ -431,7 +435,7 @@ def _form(path: Path, source: str, record: dict, key: _Key, problems: _Problems)
     try:
         text = path.read_bytes().decode("utf-8-sig")
     except OSError as exc:
-        problems.add(source, f"файл не прочитано ({shown(exc.strerror or exc, 80)}) — не оцінено")
+        problems.add(source, f"файл не прочитано ({system_message(exc)}) — не оцінено")
         return []
     except UnicodeDecodeError:
         problems.add(source, "CSV не в кодуванні UTF-8 — не прочитано (збережіть як «CSV UTF-8»)")
@@ -441,7 +445,7 @@ def _form(path: Path, source: str, record: dict, key: _Key, problems: _Problems)
     try:
         rows = list(csv.reader(io.StringIO(text, newline=""), delimiter=delimiter, strict=True))
     except csv.Error as exc:
-        problems.add(source, f"не CSV ({shown(exc, 80)}) — не прочитано")
+        problems.add(source, "не CSV (рядки не розбираються на комірки) — не прочитано")
         return []
     rows = [(n, row) for n, row in enumerate(rows, start=1) if any(cell.strip() for cell in row)]
     if not rows:
@@ -450,7 +454,7 @@ def _form(path: Path, source: str, record: dict, key: _Key, problems: _Problems)
     header = [cell.strip().lower() for cell in rows[0][1]]
     column = {what: next((i for i, h in enumerate(header) if h in names), None) for what, names in _FORM_COLUMNS.items()}
     if None in (column["task"], column["quantity"], column["answer"]) or (column["id"] is None and column["name"] is None):
-        problems.add(source, "CSV без стовпців id або name, task, quantity, answer — це не форма відповідей; пропущено")
+        problems.add(source, "у CSV немає стовпців ПІБ або ID, задача, величина й відповідь, тож це не форма відповідей — пропущено")
         return []
     by_id = {_norm(s["id"]): s for s in record["students"] if s["id"]}
     by_name = {_norm(s["name"]): s for s in record["students"] if s["name"]}
@@ -542,12 +546,12 @@ def _task_grade(task_id: str, variant: str, typed: dict, key: _Key, problems: _P
 
 def _check_variants(record: dict) -> None:
     """Every task of the record is a task of the course and every variant one of its variants (else ValueError)."""
-    tasks = {t: get_task(t) for t in record["tasks"]}
+    tasks = {t: find_task(t) for t in record["tasks"]}
     for s in record["students"]:
         for t, v in s["variants"].items():
             if v not in tasks[t].variants:
-                raise ValueError(f"the assignment record gives student {s['number']} variant {v!r:.40} of task {t}, "
-                                 f"which has the variants {', '.join(tasks[t].variants)}")
+                raise ValueError(f"у записі завдання студентові №{s['number']} дано варіант «{shown(v, 40)}» задачі {t}, а в неї є "
+                                 f"лише варіанти {', '.join(tasks[t].variants)}")
 
 
 def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
@@ -584,11 +588,11 @@ def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
     _check_variants(record)
     folder = Path(submissions)
     if not folder.is_dir():
-        raise NotADirectoryError(f"the submissions {shown(folder, 200)} are not a folder")
+        raise NotADirectoryError(f"здані роботи {shown(folder, 200)} — не тека: назвіть теку, у якій лежать здані блокноти")
     extra = [Path(p) for p in answers]
     for p in extra:
         if not p.is_file():
-            raise FileNotFoundError(f"no answer form (CSV) at {shown(p, 200)}")
+            raise FileNotFoundError(f"немає форми відповідей (CSV) {shown(p, 200)}")
     key, problems = _Key(), _Problems()
     subs: dict[tuple[int, int], list[_Submission]] = {}
     forms: list[tuple[Path, str]] = []

@@ -44,6 +44,7 @@ import io
 from pathlib import Path
 from typing import Iterator
 
+from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.teach.grade import (
     STATUS_UK,
     Gradebook,
@@ -55,7 +56,7 @@ from gyrolab.teach.grade import (
 from gyrolab.teach.group import Student
 from gyrolab.teach.key import spreadsheet_safe
 from gyrolab.teach.output import OutputFolder, OutputRefused, output_folder
-from gyrolab.teach.sheets import COURSE_UK, html_page_halves, markdown_escape
+from gyrolab.teach.sheets import COURSE_UK, html_page_halves, markdown_escape, student_fields, variant_phrase
 
 __all__ = ["CSV_HEAD", "MARKS", "write_gradebook", "gradebook_folder", "write_files", "gradebook_csv", "gradebook_html", "feedback_markdown", "feedback_file_stem"]
 
@@ -63,7 +64,7 @@ __all__ = ["CSV_HEAD", "MARKS", "write_gradebook", "gradebook_folder", "write_fi
 CSV_HEAD = ("№", "ПІБ", "ID")
 #: A verdict's mark in the gradebook's page and the feedback.
 MARKS = {"right": "✓", "imprecise": "≈", "wrong_unit": "✗", "no_unit": "✗", "book_erratum": "†", "wrong": "✗",
-         "unreadable": "?", "missing": "—"}
+         "unreadable": "?", "missing": "○"}  # not «—»: after a list's «-» it would read as two dashes
 
 #: What to revisit after each kind of mistake (said once per task).
 _REVISIT = {
@@ -71,10 +72,10 @@ _REVISIT = {
     "wrong_unit": "одиниці вимірювання: у яких одиницях шукана величина і як їх переводити",
     "no_unit": "одиниці вимірювання: відповідь — число з одиницею",
     "book_erratum": "таблиці відповідей практикуму: у цьому місці там помилка (див. перелік помилок) — перерахуйте самостійно",
-    "wrong": "хід розв’язку: формули, підстановку даних і переведення одиниць",
+    "wrong": "хід розв’язку: формули, підстановка даних і переведення одиниць",
     "unreadable": "запис відповіді: число з одиницею (як «1,5 м/с» чи «42 Гц») або вираз через позначення задачі, "
                   "аргументи функцій — у дужках",
-    "missing": "дайте відповідь на кожну величину задачі й перевірте її самоперевіркою",
+    "missing": "знайдіть кожну шукану величину й перевірте відповідь самоперевіркою",
 }
 
 
@@ -130,8 +131,8 @@ def _counts(t: TaskGrade) -> str:
 
 
 def _variant_text(t: TaskGrade) -> str:
-    """«варіант 3», «варіант: Меркурій» (a label that does not say «варіант» itself gets it)."""
-    return t.variant_label if t.variant_label.lower().startswith("варіант") else f"варіант: {t.variant_label}"
+    """«варіант 3», «варіант «Меркурій»», «варіант 4 (Земля, 90°)», «єдиний варіант» (:func:`~gyrolab.teach.sheets.variant_phrase`)."""
+    return variant_phrase(t.variant, t.variant_label)
 
 
 def _task_cell(t: TaskGrade) -> str:
@@ -153,15 +154,18 @@ def gradebook_html(book: Gradebook) -> Iterator[str]:
     no_id = [s for s in book.students if not s.id]
     yield (
         f"<h1>Журнал оцінок</h1>\n<p>Практикум «{_e(COURSE_UK)}». Завдання {_e(book.assignment)}; задачі: "
-        f"{_e(', '.join(book.tasks))}; студентів: {len(book.students)}, з них надіслали відповіді: {submitted}.</p>\n"
+        f"{_e(', '.join(book.tasks))}; у списку групи {counted(len(book.students), 'студент')}, відповіді надіслали — "
+        f"{submitted}.</p>\n"
         "<p>Бал — кількість правильних відповідей; максимум — кількість відповідей, які можна перевірити у варіанті "
-        "студента. Позначки: ✓ правильно, ≈ неточно, † значення, надруковане в практикумі з помилкою, ✗ неправильно або неправильна "
-        "одиниця, ? не вдалося прочитати, — немає відповіді (підказка позначки — що введено і звідки).</p>\n"
+        f"студента. Позначки: {MARKS['right']} правильно, {MARKS['imprecise']} округлено надто грубо, {MARKS['book_erratum']} "
+        f"значення, надруковане в практикумі з помилкою, {MARKS['wrong']} неправильно або неправильна одиниця, "
+        f"{MARKS['unreadable']} не вдалося прочитати, {MARKS['missing']} немає відповіді. Підказка, що з’являється під "
+        "курсором над позначкою, показує введену відповідь і файл, з якого її взято.</p>\n"
     )
     if no_id:
-        yield (f"<p>Без ідентифікатора у списку групи: {len(no_id)} студент(ів) — Moodle не зіставить їхні рядки "
-               "gradebook.csv; оцінки цих студентів внесіть вручну.</p>\n")
-    yield "<table><thead><tr><th>№</th><th>студент</th>"
+        yield (f"<p>У списку групи немає ідентифікатора: {counted(len(no_id), 'студент')} — Moodle не зіставить цих рядків "
+               "gradebook.csv; оцінки внесіть вручну.</p>\n")
+    yield "<table><thead><tr><th>№</th><th>ПІБ</th>"
     yield "".join(f"<th>Задача {_e(t)}</th>" for t in book.tasks)
     yield "<th>Разом</th><th>файли</th></tr></thead><tbody>\n"
     for s in book.students:
@@ -185,12 +189,12 @@ def gradebook_html(book: Gradebook) -> Iterator[str]:
 _FEEDBACK = {
     "right": "правильно.",
     "missing": "відповіді немає.",
-    "book_erratum": "ви навели значення з практикуму, але в практикумі тут помилка — перерахуйте самостійно.",
-    "imprecise": "значення правильне, але округлене надто грубо: дайте стільки значущих цифр, скільки в даних.",
+    "book_erratum": "Ви навели значення з практикуму, але в практикумі тут помилка — перерахуйте самостійно.",
+    "imprecise": "значення правильне, але округлене надто грубо — дайте стільки значущих цифр, скільки їх у даних.",
     "wrong_unit": "одиниця не та: ця величина вимірюється в інших одиницях.",
     "no_unit": "без одиниці: число без одиниці вимірювання не є відповіддю.",
     "wrong": "неправильно.",
-    "unreadable": "відповідь не вдалося прочитати: число з одиницею (напр. «12,5 Н·м») або вираз.",
+    "unreadable": "відповідь не вдалося прочитати — запишіть число з одиницею (напр. «12,5 Н·м») або вираз.",
 }
 
 
@@ -200,8 +204,7 @@ def _verdict_line(v: Verdict) -> str:
 
 
 def _task_section(t: TaskGrade) -> list[str]:
-    label = _variant_text(t)
-    heading = f"{markdown_escape(label[:1].upper() + label[1:])}. Бали: {t.points} з {t.maximum}."
+    heading = f"{markdown_escape(capitalized(_variant_text(t)))}. Бали: {t.points} з {t.maximum}."
     lines = [f"## Задача {t.task}. {markdown_escape(t.title)}", "", heading, ""]
     lines += [_verdict_line(v) for v in t.verdicts]
     revisit = [_REVISIT[status] for status in dict.fromkeys(v.status for v in t.verdicts) if status in _REVISIT]
@@ -211,14 +214,19 @@ def _task_section(t: TaskGrade) -> list[str]:
 
 
 def feedback_markdown(book: Gradebook, s: StudentGrade) -> str:
-    """The feedback of one student (Markdown, Ukrainian): each task's points, each answer's verdict, what to revisit."""
-    lines = [
-        "# Відгук на практичну роботу", "",
-        f"**Студент:** {markdown_escape(shown(s.label, 200))}  ", f"Практикум «{COURSE_UK}»  ",
-        f"Разом: {s.total} з {s.maximum} балів (1 бал за кожну правильну відповідь).", "",
+    """The feedback of one student (Markdown, Ukrainian): each task's points, each answer's verdict, what to revisit.
+
+    A letter to one person: the polite «Ви», «Ваш» with a capital letter; the student named by «ПІБ» and «ID»
+    (a neutral word, whoever the student is); every count agrees with its noun («1 бал», «22 бали»).
+    """
+    lines = ["# Відгук на практичну роботу", ""]
+    lines += [f"**{field}:** {markdown_escape(shown(value, 200))}  " for field, value in student_fields(s.name, s.id)]
+    lines += [
+        f"Практикум «{COURSE_UK}»  ",
+        f"Разом: {counted(s.total, 'бал')}, найбільше можна — {counted(s.maximum, 'бал')} (1 бал за кожну правильну відповідь).", "",
     ]
     if not s.submitted:
-        lines += ["Ваших відповідей не отримано: не знайдено ні вашого блокнота, ні рядків форми відповідей.", ""]
+        lines += ["Ваших відповідей не отримано: не знайдено ні Вашого блокнота, ні рядків форми відповідей.", ""]
     for t in s.tasks:
         lines += _task_section(t)
     return "\n".join(lines)
@@ -244,8 +252,8 @@ def gradebook_folder(out, submissions=None, *, overwrite: bool = False):
     if submissions is not None:
         inbox, target = Path(submissions).resolve(), Path(out).resolve() if str(out).strip() else None
         if target is not None and (target == inbox or inbox in target.parents):
-            how = "is" if target == inbox else "lies inside"
-            raise OutputRefused(f"refusing to write into {out}: it {how} the submissions folder {submissions}; choose a folder outside it")
+            how = "це і є тека" if target == inbox else "вона лежить у теці"
+            raise OutputRefused(f"у теку {out} не записано нічого: {how} зданих робіт {submissions}; виберіть теку поза нею")
         protect.append(inbox)
     return output_folder(out, overwrite=overwrite, protect=protect, what="grade")
 

@@ -26,7 +26,9 @@ Examples
 >>> parse_group("name\\n")
 Traceback (most recent call last):
 ...
-gyrolab.teach.group.EmptyGroupError: group list: no students (only a header)
+gyrolab.teach.group.EmptyGroupError: список групи: у списку немає студентів (лише заголовок)
+
+The messages are Ukrainian (the teacher reads them on the command line) and name the file and the line.
 """
 from __future__ import annotations
 
@@ -41,6 +43,9 @@ __all__ = ["Student", "student_label", "GroupFileError", "EmptyGroupError", "NAM
 #: Header names of the name column and of the ID column (compared in lower case).
 NAME_HEADERS = ("name", "піб", "ім'я", "ім’я", "студент")
 ID_HEADERS = ("id", "номер", "№")
+#: What a column or a cell is, in the messages.
+_WHAT_UK = {"name": "ім’я", "ID": "ID"}
+_COLUMNS_UK = {"name": "імен", "ID": "ідентифікаторів"}
 
 #: The longest file-name part (UTF-8 bytes) a student gives a sheet: with the number and the extension the
 #: name stays well under the 255 bytes every common file system allows.
@@ -107,7 +112,7 @@ def _delimiter(header_line: str) -> str:
 def _find_column(header: list[str], names: tuple[str, ...], what: str, source: str, line: int) -> int | None:
     found = [i for i, cell in enumerate(header) if cell.strip().lower() in names]
     if len(found) > 1:
-        raise GroupFileError(f"{source}, line {line}: the header has {len(found)} {what} columns; keep one")
+        raise GroupFileError(f"{source}, рядок {line}: у заголовку кілька стовпців {_COLUMNS_UK[what]} ({len(found)}); залиште один")
     return found[0] if found else None
 
 
@@ -122,7 +127,7 @@ def _record(line: str, delimiter: str, source: str, number: int) -> list[str]:
     try:
         rows = list(csv.reader([line], delimiter=delimiter, strict=True))
     except csv.Error as exc:
-        raise GroupFileError(f"{source}, line {number}: not a CSV row ({exc})") from None
+        raise GroupFileError(f"{source}, рядок {number}: рядок не розбирається на комірки CSV (перевірте лапки)") from None
     return [cell.strip() for cell in rows[0]] if rows else []
 
 
@@ -131,11 +136,11 @@ def _clean(cell: str, what: str, source: str, number: int) -> str:
     text = " ".join(unicodedata.normalize("NFC", cell).split())
     for ch in text:
         if unicodedata.category(ch) in ("Cc", "Cs") or (0xFDD0 <= ord(ch) <= 0xFDEF) or (ord(ch) & 0xFFFE) == 0xFFFE:
-            raise GroupFileError(f"{source}, line {number}: the {what} holds the control character U+{ord(ch):04X}")
+            raise GroupFileError(f"{source}, рядок {number}: {_WHAT_UK[what]} містить керівний символ U+{ord(ch):04X}")
     return text
 
 
-def parse_group(text: str, source: str = "group list") -> tuple[Student, ...]:
+def parse_group(text: str, source: str = "список групи") -> tuple[Student, ...]:
     """The students of a group list given as text (the format is in the module docstring).
 
     Parameters
@@ -158,12 +163,12 @@ def parse_group(text: str, source: str = "group list") -> tuple[Student, ...]:
     >>> parse_group("name,id\\nКоваль Анна,1\\nМельник Петро\\n", "group.csv")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.group.GroupFileError: group.csv, line 3: 1 cell, the header has 2 (name, id)
+    gyrolab.teach.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2 (name, id)
     """
     text = text.removeprefix("\ufeff")
     lines = list(_data_lines(text))
     if not lines:
-        raise EmptyGroupError(f"{source}: empty file (expected a header line such as 'name,id')")
+        raise EmptyGroupError(f"{source}: файл порожній (перший рядок має бути заголовком, наприклад «ПІБ;ID»)")
     (header_number, header_line), *rows = lines
     delimiter = _delimiter(header_line)
     header = _record(header_line, delimiter, source, header_number)
@@ -171,12 +176,12 @@ def parse_group(text: str, source: str = "group list") -> tuple[Student, ...]:
     id_col = _find_column(header, ID_HEADERS, "ID", source, header_number)
     if name_col is None and id_col is None:
         raise GroupFileError(
-            f"{source}, line {header_number}: the header {header_line.strip()!r} has no name column "
-            f"({', '.join(NAME_HEADERS)}) and no ID column ({', '.join(ID_HEADERS)})"
+            f"{source}, рядок {header_number}: у заголовку «{header_line.strip()[:80]}» немає ні стовпця імен "
+            f"({', '.join(NAME_HEADERS)}), ні стовпця ідентифікаторів ({', '.join(ID_HEADERS)})"
         )
     students = [_student(number, line, delimiter, header, name_col, id_col, source) for number, line in rows]
     if not students:
-        raise EmptyGroupError(f"{source}: no students (only a header)")
+        raise EmptyGroupError(f"{source}: у списку немає студентів (лише заголовок)")
     _check_unique(students, "id" if id_col is not None else "name", source)
     return tuple(students)
 
@@ -184,16 +189,15 @@ def parse_group(text: str, source: str = "group list") -> tuple[Student, ...]:
 def _student(number, line, delimiter, header, name_col, id_col, source) -> Student:
     cells = _record(line, delimiter, source, number)
     if len(cells) != len(header) and not (len(cells) > len(header) and not any(cells[len(header):])):
-        plural = "cell" if len(cells) == 1 else "cells"
         raise GroupFileError(
-            f"{source}, line {number}: {len(cells)} {plural}, the header has {len(header)} ({', '.join(header)})"
+            f"{source}, рядок {number}: комірок у рядку — {len(cells)}, а стовпців у заголовку — {len(header)} ({', '.join(header)})"
         )
     found = {}
     for col, what in ((name_col, "name"), (id_col, "ID")):
         if col is not None:
             found[what] = _clean(cells[col], what, source, number)
             if not found[what]:
-                raise GroupFileError(f"{source}, line {number}: empty {what} (column {header[col]!r})")
+                raise GroupFileError(f"{source}, рядок {number}: не заповнено стовпець «{header[col]}»")
     return Student(number, found.get("name", ""), found.get("ID", ""))
 
 
@@ -204,8 +208,8 @@ def _check_unique(students, field: str, source: str) -> None:
         value = getattr(s, field)
         key = value.casefold()
         if key in seen:
-            what, advice = ("ID", "") if field == "id" else ("name", " (add an ID column to tell them apart)")
-            raise GroupFileError(f"{source}, line {s.line}: duplicate {what} {value!r}, first on line {seen[key]}{advice}")
+            what, advice = ("ID", "") if field == "id" else ("ім’я", " (додайте стовпець ID, щоб розрізнити студентів)")
+            raise GroupFileError(f"{source}, рядок {s.line}: {what} «{value}» уже є в рядку {seen[key]}{advice}")
         seen[key] = s.line
 
 
@@ -225,5 +229,5 @@ def read_group(path) -> tuple[Student, ...]:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = data[: exc.start].count(b"\n") + 1
-        raise GroupFileError(f"{path}, line {line}: not UTF-8 text (save the list as CSV UTF-8)") from None
+        raise GroupFileError(f"{path}, рядок {line}: не текст у кодуванні UTF-8 (збережіть список як «CSV UTF-8»)") from None
     return parse_group(text, str(path))

@@ -1,8 +1,8 @@
 """The teacher's answer key and the variant table, as CSV and HTML.
 
-* :func:`key_csv` — a row per answer of every student's variants (columns :data:`KEY_COLUMNS`):
-  the answer's caption, our answer with its unit, the book's printed value beside it where the book
-  prints one, and the erratum's id where the printed value is wrong;
+* :func:`key_csv` — a row per answer of every student's variants (columns :data:`KEY_COLUMNS`, Ukrainian, as a
+  teacher reads them): the answer's caption, our answer with its unit, the book's printed value beside it where the
+  book prints one, and the erratum's cause where the printed value is wrong;
 * :func:`key_html` — the same as a page: a table per task, a block of rows per student;
 * :func:`variants_csv` — a row per student, a column per task.
 
@@ -13,9 +13,12 @@ such as ``=HYPERLINK(…)`` is shown by a spreadsheet as text, never run as a fo
 reading the files takes the apostrophe off with :func:`spreadsheet_value`).
 
 An answer is named by its caption (:attr:`~gyrolab.teach.answers.Answer.caption`; in HTML
-:attr:`~gyrolab.teach.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``):
-the key is the teacher's to read.  No column holds the internal name, because no tool reads the key
-(``python -m gyrolab grade`` judges the records of the personal notebooks and the answer forms).
+:attr:`~gyrolab.teach.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``), a
+variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»: :func:`~gyrolab.teach.sheets.variant_value`),
+never its internal id (``mars``), an erratum by its cause («загублено множник ½»), an expression in Unicode
+mathematics (``−sin α sin γ cos β + cos α cos γ``): the key is the teacher's to read.  No column holds an internal
+name, because no tool reads the key (``python -m gyrolab grade`` judges the records of the personal notebooks and
+the answer forms).
 
 Examples
 --------
@@ -23,7 +26,7 @@ Examples
 >>> from gyrolab.teach.group import parse_group
 >>> a = assign_variants(parse_group("name,id\\n=1+1,KV-01\\n"), ["2.12"], seed=1)
 >>> print("".join(key_csv(a)))  # doctest: +ELLIPSIS
-no;name;id;task;variant;variant_label;quantity;ours;unit;printed;erratum
+№;ПІБ;ID;задача;варіант;величина;наше значення;одиниця;у практикумі;помилка практикуму
 1;'=1+1;KV-01;2.12;...;частота нутації (f, Гц);...
 1;'=1+1;KV-01;2.12;...;амплітуда нутації (θₘ, ″);...
 """
@@ -36,19 +39,20 @@ import re
 from dataclasses import dataclass
 from typing import Iterator
 
+from gyrolab.core.notation.numbers import reader_quantity, reader_unit, split_scale, spreadsheet_number
+from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.task import Task
-from gyrolab.core.notation.numbers import reader_quantity, reader_unit, split_scale, spreadsheet_number
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.group import Student
-from gyrolab.teach.sheets import html_page_halves, variant_label
+from gyrolab.teach.sheets import html_page_halves, variant_label, variant_value
 
 __all__ = ["KEY_COLUMNS", "CSV_DELIMITER", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
 
 #: The key's columns: the student (number in the list, name, ID), the task and variant, the answer's caption
-#: (``quantity``), our value and its unit, the book's printed value and the erratum's id.
-KEY_COLUMNS = ("no", "name", "id", "task", "variant", "variant_label", "quantity", "ours", "unit", "printed", "erratum")
+#: («величина»), our value and its unit, the book's printed value and the erratum's cause.
+KEY_COLUMNS = ("№", "ПІБ", "ID", "задача", "варіант", "величина", "наше значення", "одиниця", "у практикумі", "помилка практикуму")
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r", "\n", "\uff1d", "\uff0b", "\uff0d", "\uff20")
 _NUMBER = re.compile(r"[+-]?(?:\d+[.,]?\d*|[.,]\d+)(?:[eE][+-]?\d+)?")  # «-0.5», «-6,24E-02»: numbers, no formulas
@@ -92,14 +96,15 @@ class KeyRow:
 
 def _answer_cells(task: Task, variant: str, a: Answer) -> tuple[str, ...]:
     """The answer's cells of a CSV row: a number as a Ukrainian-locale spreadsheet reads one (``7,935E+37``, the
-    column's scale folded in) and the unit proper; a word or an expression as it is."""
+    column's scale folded in) and the unit proper; a word or an expression (Unicode mathematics) as it is."""
     ours, unit, printed = a.ours_text, a.unit_text, a.printed_text
     if a.kind == "number":
         scale, base = split_scale(a.unit)
         ours = spreadsheet_number(a.ours_text, scale)
         printed = spreadsheet_number(a.printed_text, scale) if isinstance(a.printed, PrintedNumber) else a.printed_text
         unit = reader_unit(base, a.quantity_unit)
-    return (task.id, variant, variant_label(task, variant), a.caption, ours, unit, printed, a.erratum_id)
+    cause = a.erratum.cause if a.erratum is not None else ""
+    return (task.id, variant_value(variant, variant_label(task, variant)), a.caption, ours, unit, printed, cause)
 
 
 def key_rows(assignment: Assignment, solved: Solved | None = None) -> list[KeyRow]:
@@ -153,12 +158,14 @@ def key_csv(assignment: Assignment, solved: Solved | None = None) -> Iterator[st
 
 
 def variants_csv(assignment: Assignment) -> Iterator[str]:
-    """The variant table: a row per student, a column per task; a piece per 1000 students."""
-    yield _csv_text([["no", "name", "id", *(t.id for t in assignment.tasks)]])
+    """The variant table: a row per student, a column per task («задача 2.12»: a bare «2.12» a spreadsheet would
+    read as a date), each variant by its number or name; a piece per 1000 students."""
+    yield _csv_text([["№", "ПІБ", "ID", *(f"задача {t.id}" for t in assignment.tasks)]])
     students = assignment.students
+    names = [{v: variant_value(v, variant_label(t, v)) for v in t.variants} for t in assignment.tasks]
     for start in range(0, len(students), 1000):
         yield _csv_text(
-            [str(i + 1), students[i].name, students[i].id, *assignment.table[i]]
+            [str(i + 1), students[i].name, students[i].id, *(names[j][v] for j, v in enumerate(assignment.table[i]))]
             for i in range(start, min(start + 1000, len(students)))
         )
 
@@ -169,10 +176,10 @@ def _key_cells(a: Answer) -> str:
         printed = html.escape(reader_quantity(a.printed_text, a.unit, a.quantity_unit) if isinstance(a.printed, PrintedNumber)
                               else a.printed_text)
     else:
-        ours = f"<code>{html.escape(a.ours_text)}</code>" if a.kind == "expression" else html.escape(a.ours_text)
+        ours = html.escape(a.ours_text)
         printed = html.escape(a.printed_text)
     if a.erratum is not None:
-        printed = f'<span class="erratum" title="{html.escape(a.erratum.cause)}">{printed} † {html.escape(a.erratum.id)}</span>'
+        printed = f'<span class="erratum">{printed} † {html.escape(a.erratum.cause)}</span>'
     return f"<td>{a.caption_html}</td><td>{ours}</td><td>{printed}</td>"
 
 
@@ -184,13 +191,14 @@ def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[s
     yield head
     yield (
         "<h1>Ключ відповідей (для викладача)</h1>\n"
-        f"<p>Задачі: {html.escape(tasks)}; seed: {html.escape(str(assignment.seed))}; студентів: {len(assignment.students)}. "
-        "«Практикум» — відповідь, надрукована в практикумі; † — помилка практикуму (ідентифікатор у переліку помилок), правильна відповідь — наша.</p>\n"
+        f"<p>Задачі: {html.escape(tasks)}; зерно генератора (--seed): {html.escape(str(assignment.seed))}; у списку групи "
+        f"{counted(len(assignment.students), 'студент')}. «У практикумі» — відповідь, надрукована в практикумі; † — помилка "
+        "практикуму (поруч — її причина), правильна відповідь — наша.</p>\n"
     )
     for j, task in enumerate(assignment.tasks):
         yield (
             f"<h2>Задача {html.escape(task.id)}. {html.escape(task.title_uk)}</h2>\n"
-            "<table><thead><tr><th>№</th><th>студент</th><th>варіант</th><th>величина</th><th>наше</th><th>практикум</th></tr></thead><tbody>\n"
+            "<table><thead><tr><th>№</th><th>ПІБ</th><th>варіант</th><th>величина</th><th>наше значення</th><th>у практикумі</th></tr></thead><tbody>\n"
         )
         blocks: dict[str, tuple[int, str, str, str]] = {}
         for i, student in enumerate(assignment.students):
@@ -199,7 +207,7 @@ def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[s
                 answers = solved(task, variant)[1]
                 rest = "".join(f"<tr>{_key_cells(a)}</tr>\n" for a in answers[1:])
                 first = _key_cells(answers[0]) if answers else ""
-                blocks[variant] = (len(answers), html.escape(variant_label(task, variant)), first, rest)
+                blocks[variant] = (len(answers), html.escape(variant_value(variant, variant_label(task, variant))), first, rest)
             n, label, first, rest = blocks[variant]
             if n:
                 span = f' rowspan="{n}"'

@@ -41,15 +41,19 @@ Examples
 ...     pass
 Traceback (most recent call last):
 ...
-FileExistsError: output folder ... already exists; choose another or overwrite it (--overwrite)
+FileExistsError: тека ... вже існує: виберіть іншу або дозвольте замінити записане в ній (--overwrite)
 >>> check_target("")
 Traceback (most recent call last):
 ...
-gyrolab.teach.output.OutputRefused: the output folder is an empty path; name a folder (e.g. --out group-LA-31)
+gyrolab.teach.output.OutputRefused: не вказано теки для запису: назвіть теку (наприклад, --out ЛА-31)
+
+The messages are Ukrainian: they reach the teacher through the command line.  :func:`system_message` names an
+error of the operating system (a missing file, a full disk) in Ukrainian too.
 """
 from __future__ import annotations
 
 import codecs
+import errno
 import hashlib
 import json
 import os
@@ -59,7 +63,8 @@ import stat
 from contextlib import contextmanager
 from pathlib import Path, PurePosixPath
 
-__all__ = ["MANIFEST", "PROJECT_FOLDERS", "OutputRefused", "OutputFolder", "output_folder", "check_target", "protected_folders", "project_root"]
+__all__ = ["MANIFEST", "PROJECT_FOLDERS", "OutputRefused", "OutputFolder", "output_folder", "check_target", "protected_folders", "project_root",
+           "system_message"]
 
 #: The manifest's file name, at the top of every folder gyrolab writes.
 MANIFEST = ".gyrolab-manifest.json"
@@ -73,6 +78,44 @@ _FORMAT = 1
 
 class OutputRefused(ValueError):
     """The output folder is refused, or the swap would lose a file; the one-line message says why and what to do."""
+
+
+#: What the operating system's errors mean, in Ukrainian (the C library's own words are English).
+_SYSTEM_ERRORS = {getattr(errno, code): words for code, words in {
+    "ENOENT": "немає такого файлу чи теки",
+    "EACCES": "немає дозволу",
+    "EPERM": "операцію не дозволено",
+    "EEXIST": "такий файл чи тека вже є",
+    "ENOTDIR": "це не тека",
+    "EISDIR": "це тека, а не файл",
+    "ENOSPC": "на диску не залишилося місця",
+    "EDQUOT": "вичерпано дискову квоту",
+    "EROFS": "файлову систему відкрито лише для читання",
+    "ENAMETOOLONG": "задовга назва файлу",
+    "ENOTEMPTY": "тека не порожня",
+    "EBUSY": "файл чи тека зайняті іншою програмою",
+    "EMFILE": "відкрито забагато файлів",
+    "ELOOP": "забагато символьних посилань поспіль",
+    "EXDEV": "не можна перенести на іншу файлову систему",
+    "EIO": "помилка введення-виведення",
+    "EINVAL": "неприпустимий аргумент",
+}.items() if hasattr(errno, code)}
+
+
+def system_message(exc: OSError) -> str:
+    """What an error of the operating system means, in Ukrainian; one without a message of its own is named by
+    its code.
+
+    >>> system_message(FileNotFoundError(2, "No such file or directory", "a.csv"))
+    'немає такого файлу чи теки'
+    >>> system_message(OSError(errno.EHOSTDOWN, "Host is down"))
+    'помилка операційної системи (код EHOSTDOWN)'
+    """
+    if exc.errno in _SYSTEM_ERRORS:
+        return _SYSTEM_ERRORS[exc.errno]
+    if exc.errno is not None:
+        return f"помилка операційної системи (код {errno.errorcode.get(exc.errno, exc.errno)})"
+    return " ".join(str(exc).split())
 
 
 # --------------------------------------------------------------------- the target
@@ -122,20 +165,20 @@ def check_target(target, protect=()) -> Path:
         If the target is an existing file.
     """
     if target is None or not os.fspath(target).strip():
-        raise OutputRefused("the output folder is an empty path; name a folder (e.g. --out group-LA-31)")
+        raise OutputRefused("не вказано теки для запису: назвіть теку (наприклад, --out ЛА-31)")
     path = Path(os.fspath(target)).expanduser().resolve()
     root = project_root()
     if root is not None and path.exists() and _is_or_inside(root, path):
-        how = "is" if _same(path, root) else "holds"
-        raise OutputRefused(f"refusing to write into {target}: it {how} the project {root}; choose a new folder, e.g. {root / 'sheets'}")
+        how = "це тека проєкту" if _same(path, root) else "у ній лежить проєкт"
+        raise OutputRefused(f"у теку {target} не записано нічого: {how} {root}; виберіть нову теку, наприклад {root / 'sheets'}")
     for folder in protected_folders(protect):
         if _is_or_inside(path, folder):
-            how = "is" if _same(path, folder) else "lies inside"
-            raise OutputRefused(f"refusing to write into {target}: it {how} {folder}, a folder of the project; choose a folder outside it")
+            how = "це тека проєкту" if _same(path, folder) else "вона лежить у теці проєкту"
+            raise OutputRefused(f"у теку {target} не записано нічого: {how} {folder}; виберіть теку поза нею")
         if path.exists() and _is_or_inside(folder, path):
-            raise OutputRefused(f"refusing to write into {target}: it contains {folder}, a folder of the project; choose a new folder")
+            raise OutputRefused(f"у теку {target} не записано нічого: у ній лежить {folder}, тека проєкту; виберіть нову теку")
     if path.exists() and not path.is_dir():
-        raise NotADirectoryError(f"output {target} exists and is not a folder")
+        raise NotADirectoryError(f"{target} вже існує, і це не тека, а файл: виберіть іншу назву")
     return path
 
 
@@ -157,7 +200,8 @@ def _read_manifest(folder: Path) -> dict[str, dict] | None:
             if not (isinstance(meta, dict) and isinstance(meta.get("sha256"), str) and isinstance(meta.get("bytes"), int)):
                 raise ValueError(f"bad entry {rel!r}")
     except (ValueError, KeyError, TypeError, OSError) as exc:
-        raise OutputRefused(f"{path} is damaged ({' '.join(str(exc).split())}); gyrolab cannot tell its files from yours: choose a new folder") from None
+        raise OutputRefused(f"перелік записаних файлів {path} пошкоджено, тож не видно, які файли записав gyrolab, а які — ви: "
+                            "виберіть нову теку") from None
     return files
 
 
@@ -165,7 +209,7 @@ def _manifest_what(folder: Path) -> str:
     """Which command wrote the output folder (its manifest's ``what``), read after :func:`_read_manifest` accepted it."""
     what = json.loads((folder / MANIFEST).read_text(encoding="utf-8")).get("what")
     if not isinstance(what, str):
-        raise OutputRefused(f"{folder / MANIFEST} does not say which command wrote it; choose a new folder")
+        raise OutputRefused(f"з переліку {folder / MANIFEST} не видно, яка команда записала цю теку: виберіть нову теку")
     return what
 
 
@@ -258,13 +302,13 @@ class OutputFolder:
             empty = not any(entries)
         if files is None and not empty:
             outer = _enclosing_output(self.target)
-            hint = f"it is a part of the output {outer}; choose a new folder" if outer else "choose a new folder, or empty this one"
-            raise OutputRefused(f"output folder {target} holds files gyrolab did not write (it has no {MANIFEST}); {hint}")
+            hint = f"вона — частина теки {outer}, яку записав gyrolab; виберіть нову теку" if outer else "виберіть нову теку або спорожніть цю"
+            raise OutputRefused(f"у теці {target} є файли, яких не записував gyrolab (у ній немає переліку {MANIFEST}): {hint}")
         if files is not None and (made_by := _manifest_what(self.target)) != self.what:
-            raise OutputRefused(f"output folder {target} holds what `{made_by}` wrote, not `{self.what}`; "
-                                f"--overwrite replaces only a command's own output: choose a new folder")
+            raise OutputRefused(f"теку {target} записала команда {made_by}, а не {self.what}; --overwrite замінює лише записане "
+                                "тією самою командою: виберіть нову теку")
         if not overwrite:
-            raise FileExistsError(f"output folder {target} already exists; choose another or overwrite it (--overwrite)")
+            raise FileExistsError(f"тека {target} вже існує: виберіть іншу або дозвольте замінити записане в ній (--overwrite)")
         files = files or {}
         self._check_unchanged(files, deep=False)
         return files
@@ -278,7 +322,7 @@ class OutputFolder:
                 return path
             except FileExistsError:
                 continue
-        raise FileExistsError(f"cannot create a staging folder in {where}")
+        raise FileExistsError(f"не вдалося створити тимчасову теку в {where}")
 
     # ------------------------------------------------------------ writing
 
@@ -324,9 +368,10 @@ class OutputFolder:
             if parent not in inside:
                 inside[parent] = os.path.join(os.path.realpath(parent), "").startswith(top)
             if not stat.S_ISREG(st.st_mode) or not inside[parent]:
-                raise OutputRefused(f"{path} is no longer the file gyrolab wrote; move it away and run again")
+                raise OutputRefused(f"{path} — вже не той файл, який записав gyrolab: перенесіть його деінде й запустіть команду знову")
             if st.st_size != meta["bytes"] or (deep and _sha256(path) != meta["sha256"]):
-                raise OutputRefused(f"{path} was changed after gyrolab wrote it; to keep your changes, move it away (or delete it) and run again")
+                raise OutputRefused(f"файл {path} змінено після того, як його записав gyrolab: щоб зберегти зміни, перенесіть його "
+                                    "деінде (або вилучіть) і запустіть команду знову")
 
     def _check_room(self, old: dict[str, dict]) -> None:
         """No new file (or its folder) would replace anything the old manifest does not list."""
@@ -343,7 +388,7 @@ class OutputFolder:
                 if k < len(parts) and path.is_dir() and not path.is_symlink():
                     folders_seen.add(sub)
                     continue
-                raise OutputRefused(f"{path} is in the way: gyrolab did not write it; move it away and run again")
+                raise OutputRefused(f"{path} заважає: цього файлу gyrolab не записував; перенесіть його деінде й запустіть команду знову")
 
     # ------------------------------------------------------------ the swap
 
@@ -408,8 +453,9 @@ class OutputFolder:
                 if not d.startswith(backup):
                     _rmdir_quietly(d)
             if failed:
-                raise OSError(f"the swap into {target} failed ({exc}) and could not be fully undone: "
-                              f"the previous files are in {backup}") from exc
+                reason = system_message(exc) if isinstance(exc, OSError) else " ".join(str(exc).split())
+                raise OSError(f"не вдалося замінити файли в {target} ({reason}), і зробленого не вдалося повністю скасувати: "
+                              f"попередні файли — в {backup}") from exc
             shutil.rmtree(backup, ignore_errors=True)
             raise
         emptied = set()  # the folders of the old files (and theirs): removed if nothing is left in them

@@ -11,10 +11,12 @@ student's tasks (:mod:`gyrolab.teach.assignment_folder`).  A personal notebook h
 * for each of the student's tasks of the chapter, in the order of their numbers:
 
   - **the task** (markdown): its number and title, its statement as the chapter notebook words it
-    (:func:`task_statements`), the student's variant and what to find (as on the sheet);
+    (:func:`task_statements`), the student's variant and the quantities to find (as on the sheet: a list under
+    «Шукані величини»);
   - **the given data** (code), when the task has numerical data: one variable per datum, a pint quantity in
     the unit the sheet shows (``J = Q_(0.0005, "kg*m^2")``) or a plain number for a ratio, each with a
-    Ukrainian comment naming the datum and giving its value with a decimal comma and Ukrainian units;
+    Ukrainian comment naming the datum and giving its value as the sheet writes it (decimal comma, ·10ⁿ,
+    thousands grouped, Ukrainian units: :func:`gyrolab.teach.sheets.given_quantity`);
   - **«Ваш розв'язок»** (markdown) over two empty code cells, the student's own (ordinary cells: no
     metadata, no tags);
   - **the self-check** (a markdown hint, then the code cell
@@ -52,7 +54,7 @@ Examples
 >>> [c.metadata.get("gyrolab", {}).get("role", "(student)") for c in nb.cells]
 ['title', 'setup', 'task', 'given', 'work', '(student)', '(student)', 'check-hint', 'check']
 >>> print(nb.cells[3].source.splitlines()[1])
-J = Q_(0.0005, "kg*m^2")  # осьовий момент інерції: 5,000·10⁻⁴ кг·м²
+J = Q_(0.0005, "kg*m^2")  # осьовий момент інерції: 5,000·10⁻⁴\xa0кг·м²
 >>> nb.cells[-1].source == f'self_check("2.12", variant="{a.variant(0, "2.12")}", fixed=True, notebook="chapter2.ipynb")'
 True
 """
@@ -70,14 +72,16 @@ import nbformat
 
 from gyrolab.core.invariants import check
 from gyrolab.core.task import Given, Solution, Task
+from gyrolab.core.notation.numbers import reader_quantity
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.units import ureg
-from gyrolab.core.notation.units import unit_text
 from gyrolab.teach.answer_check import checkable_answers
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.practical import FORMAT, NOTEBOOK_KEY
-from gyrolab.core.notation.tex import plain_text
-from gyrolab.teach.sheets import COURSE_UK, markdown_escape, number_text, to_find, variant_label
-from gyrolab.teach.student_edition import SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, student_notebook, tasks_in
+from gyrolab.teach.sheets import (COURSE_UK, given_quantity, markdown_escape, student_fields, to_find, variant_label,
+                                  variant_phrase, variant_value)
+from gyrolab.teach.student_edition import (SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, leaks_text,
+                                           student_notebook, tasks_in)
 
 __all__ = [
     "PersonalNotebooks",
@@ -321,7 +325,7 @@ def _datum(g: Given) -> dict:
         check(ureg.Quantity(1, unit).units == q.units, f"the unit {unit!r} of {g.symbol} does not read back as {q.units}")
     return {"name": python_name(g.symbol), "symbol": g.symbol, "value": ast.literal_eval(literal), "unit": unit,
             "literal": literal, "caption": " ".join(plain_text(g.description_uk).split()),
-            "shown": f"{number_text(float(magnitude), decimal=',')} {unit_text(q.units)}".rstrip()}
+            "shown": given_quantity(g)}
 
 
 def given_cell(solution: Solution) -> tuple[str, list[dict]]:
@@ -331,7 +335,7 @@ def given_cell(solution: Solution) -> tuple[str, list[dict]]:
     >>> from gyrolab import get_task
     >>> source, data = given_cell(get_task("1.3").solve("solid_ball"))
     >>> print(source.splitlines()[1])
-    R = Q_(0.05, "m")  # радіус кулі (колеса): 0,05000 м
+    R = Q_(0.05, "m")  # радіус кулі (колеса): 0,05000\xa0м
     >>> data[-1]
     {'name': 'n', 'symbol': 'n', 'value': 1, 'unit': ''}
     """
@@ -361,19 +365,18 @@ def _cell_id(task_id: str, role: str) -> str:
 
 
 def _variant_words(task: Task, variant: str) -> str:
-    """``варіант 3``, ``варіант 3: ξ → η1 → ξ2``, ``єдиний варіант``, ``варіант: суцільна куля``."""
-    label = variant_label(task, variant)
-    if label.startswith(("варіант", "єдиний")):
-        return label
-    return f"варіант {label}" if label == variant or label.startswith(f"{variant}:") else f"варіант: {label}"
+    """``варіант 3``, ``варіант 3 (ξ → η1 → ξ2)``, ``єдиний варіант``, ``варіант «суцільна куля»``."""
+    return variant_phrase(variant, variant_label(task, variant))
 
 
 def _what_to_type(task: Task, variant: str) -> str:
-    """What the self-check of a variant takes, in words (``""`` when it can judge nothing)."""
+    """What the self-check of a variant takes, in words (``""`` when it can judge nothing); an example number is
+    in the unit of the task's first quantity (``1,25 доби`` for a period in days), never one of the answers."""
     answers = checkable_answers(task, variant)
     kinds = {a.kind for a in answers}
-    number = "число з одиницею, напр. «1,25\u00a0Гц»" if any(a.unit_text for a in answers if a.kind == "number") else "число, напр. «0,5»"
-    words = [w for kind, w in (("number", number), ("expression", "вираз, напр. «sin(alpha)*cos(beta)»"),
+    units = [a.quantity_unit for a in answers if a.kind == "number" and a.quantity_unit]
+    number = f"число з одиницею, напр. «{reader_quantity('1.25', units[0])}»" if units else "число, напр. «0,5»"
+    words = [w for kind, w in (("number", number), ("expression", "вираз, напр. «sin(α) cos(β)»"),
                                ("text", "слово, як у відповіді практикуму")) if kind in kinds]
     return " або ".join(words)
 
@@ -436,13 +439,13 @@ class PersonalNotebooks:
         statement = self.statement(task)
         if statement:
             parts.append(statement)
-        facts = [f"**Варіант:** {variant_label(task, variant)}"]
+        facts = [f"**Варіант:** {markdown_escape(variant_value(variant, variant_label(task, variant)))}"]
         facts.append("**Дано:** дані вашого варіанта — у клітинці коду нижче." if solution.given
                      else "**Дано:** умова й таблиця варіантів задачі в практикумі.")
+        parts.append("  \n".join(facts))
         find = to_find(task, answers)
         if find:
-            facts.append(f"**Знайти:** {find}.")
-        parts.append("  \n".join(facts))
+            parts.append("**Шукані величини:**\n\n" + "\n".join(f"- {markdown_escape(caption)}" for caption in find))
         cells = [new_md("\n\n".join(parts), id=_cell_id(task.id, "task"), metadata={NOTEBOOK_KEY: {"role": "task", **meta}})]
         if solution.given:
             source, data = given_cell(solution)
@@ -490,7 +493,7 @@ class PersonalNotebooks:
         steps = ["Виконайте клітинку підготовки нижче (Shift+Enter), далі — клітинки по черзі згори вниз."]
         if "given" in roles:
             steps.append("Числові дані вашого варіанта вже записано під умовою задачі як змінні з одиницями: з ними можна "
-                         "одразу рахувати, а `.to(\"одиниця\")` переводить результат в іншу одиницю.")
+                         "одразу обчислювати, а `.to(\"одиниця\")` переводить результат в іншу одиницю.")
         steps.append("Розв’язуйте в порожніх клітинках під написом «Ваш розв’язок»; додавайте свої клітинки, скільки потрібно.")
         if checks:
             steps.append("Перевірте відповіді в клітинці самоперевірки під розв’язком: введіть відповідь і натисніть "
@@ -498,7 +501,8 @@ class PersonalNotebooks:
         steps.append(f"Збережіть блокнот (Ctrl+S) і здайте викладачеві файл `{name}` (не перейменовуйте його).")
         text = "\n\n".join([
             f"# Індивідуальне завдання. {self._title(chapter)}",
-            f"**Студент:** {markdown_escape(s.label)}  \nПрактикум «{COURSE_UK}»  \n**Задачі:** {tasks}",
+            "".join(f"**{field}:** {markdown_escape(value)}  \n" for field, value in student_fields(s.name, s.id))
+            + f"Практикум «{COURSE_UK}»  \n**Задачі:** {tasks}",
             "**Що зробити**\n\n" + "\n".join(f"{k}. {step}" for k, step in enumerate(steps, start=1)),
         ])
         return {"cell_type": "markdown", "id": "title", "metadata": {NOTEBOOK_KEY: {"role": "title"}}, "source": text}
@@ -544,7 +548,7 @@ class PersonalNotebooks:
             found = [(k, s) for k, s in leaks(nbformat.v4.new_notebook(cells=cells), [task.id])
                      if cells[k].metadata.get(NOTEBOOK_KEY, {}).get("role") != "given"]
             if found:
-                raise ValueError(f"the personal notebooks would show answers of task {task.id}: {found[:5]}")
+                raise ValueError(f"у персональних блокнотах було б видно відповіді задачі {task.id} ({leaks_text(found)})")
 
 
 def personal_notebook(assignment: Assignment, student: int, chapter: int, assignment_id: str | None = None, **kwargs):

@@ -37,6 +37,8 @@ import json
 import re
 from pathlib import Path
 
+from gyrolab.core.notation.locale import grouped
+
 __all__ = [
     "FORMAT",
     "ASSIGNMENT_FILE",
@@ -137,7 +139,7 @@ def check_assignment(record) -> dict:
         raise SubmissionError(f"це не запис завдання формату {FORMAT} (його пише python -m gyrolab assign)")
     tasks = record.get("tasks")
     if not isinstance(tasks, list) or not tasks or not all(isinstance(t, str) and _TASK_ID.fullmatch(t) for t in tasks):
-        raise SubmissionError("у записі завдання поле tasks має бути непорожнім списком номерів задач")
+        raise SubmissionError("у записі завдання немає переліку номерів задач (або він порожній чи пошкоджений)")
     students = record.get("students")
     if not isinstance(students, list) or not students:
         raise SubmissionError("у записі завдання немає студентів")
@@ -168,39 +170,40 @@ def read_notebook_json(path, *, what: str | None = "файл") -> dict:
     """A JSON file read as data: refused when larger than :data:`MAX_NOTEBOOK_BYTES`, not UTF-8, or not a JSON object.
 
     The messages are Ukrainian (a student reads them in the self-check, a teacher in the gradebook) and begin with
-    ``what`` and a colon (with ``what=None``, with the reason itself); an error reading the file itself
-    (``OSError``) is not caught here.
+    ``what`` («файл не JSON …»; with ``what=None``, with the reason itself: «не JSON …»); an error reading the file
+    itself (``OSError``) is not caught here.
 
     >>> import tempfile, os
     >>> with tempfile.NamedTemporaryFile("w", suffix=".ipynb", delete=False) as f:
     ...     _ = f.write('{"cells": [' + "1" * 5000 + ']}')
-    >>> read_notebook_json(f.name, what="блокнот")
+    >>> read_notebook_json(f.name, what="файл")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.practical.SubmissionError: блокнот: число з понад 4300 цифр — це не блокнот
+    gyrolab.teach.practical.SubmissionError: файл містить число з понад 4300 цифрами, тож це не блокнот
     >>> os.unlink(f.name)
     """
     path = Path(path)
-    it = f"{what}: " if what else ""
+    it = f"{what} " if what else ""
     size = path.stat().st_size
+    limit = f"читається щонайбільше {grouped(str(MAX_NOTEBOOK_BYTES))}\u00a0Б"
     if size > MAX_NOTEBOOK_BYTES:
-        raise SubmissionError(f"{it}завеликий ({size} байтів; читається щонайбільше {MAX_NOTEBOOK_BYTES})")
+        raise SubmissionError(f"{what or 'файл'} завеликий ({grouped(str(size))}\u00a0Б; {limit})")
     with open(path, "rb") as f:  # at most the limit is read, whatever the file grew to since its size was taken
         raw = f.read(MAX_NOTEBOOK_BYTES + 1)
     if len(raw) > MAX_NOTEBOOK_BYTES:
-        raise SubmissionError(f"{it}завеликий (понад {MAX_NOTEBOOK_BYTES} байтів)")
+        raise SubmissionError(f"{what or 'файл'} завеликий ({limit})")
     try:
         data = json.loads(raw.decode("utf-8-sig"))
     except UnicodeDecodeError:
-        raise SubmissionError(f"{it}не текст у кодуванні UTF-8 — це не блокнот") from None
+        raise SubmissionError(f"{it}не текст у кодуванні UTF-8, тож це не блокнот") from None
     except json.JSONDecodeError as exc:
-        raise SubmissionError(f"{it}не JSON (помилка в рядку {exc.lineno}) — це не блокнот") from None
+        raise SubmissionError(f"{it}не JSON (помилка в рядку {exc.lineno}), тож це не блокнот") from None
     except ValueError:  # json's own limit on the digits of an integer (sys.get_int_max_str_digits)
-        raise SubmissionError(f"{it}число з понад 4300 цифр — це не блокнот") from None
+        raise SubmissionError(f"{what or 'файл'} містить число з понад 4300 цифрами, тож це не блокнот") from None
     except RecursionError:
-        raise SubmissionError(f"{it}забагато вкладених структур — це не блокнот") from None
+        raise SubmissionError(f"{what or 'файл'} має забагато вкладених структур, тож це не блокнот") from None
     if not isinstance(data, dict):
-        raise SubmissionError(f"{it}не об’єкт JSON — це не блокнот")
+        raise SubmissionError(f"{it}не об’єкт JSON, тож це не блокнот")
     return data
 
 
@@ -225,7 +228,7 @@ def notebook_identity(nb) -> dict | None:
     _text(student.get("id"), "студент (ID)")
     _text(student.get("name"), "студент (ім’я)")
     if not isinstance(own.get("chapter"), int) or isinstance(own.get("chapter"), bool):
-        raise SubmissionError("розділ: має бути номер розділу")
+        raise SubmissionError("розділ: немає номера розділу")
     _variants(own.get("tasks"), "задачі")
     return own
 

@@ -27,7 +27,7 @@ Examples
 >>> box = self_check("2.12", variant="1", quantity="f")
 >>> box.text.value = "833 Гц"
 >>> box.result.ok, box.result.message
-(True, 'Правильно (з точністю відповіді практикуму: до 1 Гц).')
+(True, 'Правильно (точність — 1\xa0Гц, як у відповіді практикуму).')
 >>> check_answer("2.1", "1", "dcm[1,2]", "-sin(β)").ok
 True
 
@@ -40,7 +40,7 @@ A personal notebook's self-check records what was typed (the variant is fixed: i
 >>> box.record
 {'format': 1, 'task': '2.12', 'variant': '3', 'answers': {'f': {'typed': '833 Гц', 'status': 'wrong'}}}
 >>> print(box.record_bundle["text/plain"])
-Самоперевірка задачі 2.12 (варіант 3): перевірено 1 з 2 відповідей.
+Самоперевірка задачі 2.12, варіант 3: перевірено відповідей — 1 з 2.
   частота нутації (f, Гц): неправильно
   амплітуда нутації (θₘ, ″): ще не перевірено
 Збережіть блокнот, щоб відповіді залишилися в ньому.
@@ -54,6 +54,7 @@ from pathlib import Path
 import ipywidgets as widgets
 from IPython.display import HTML, display
 
+from gyrolab.core.notation.numbers import reader_quantity
 from gyrolab.core.task import Task
 from gyrolab.course.registry import get_task
 from gyrolab.present.widgets import show_error
@@ -64,9 +65,11 @@ from gyrolab.teach.answer_check import (
     answer_symbols,
     check_answer,
     checkable_answers,
+    example_unit,
     find_answer,
     judge_answer,
 )
+from gyrolab.teach.output import system_message
 from gyrolab.teach.practical import (
     ANSWERS_MIME,
     FORMAT,
@@ -75,14 +78,13 @@ from gyrolab.teach.practical import (
     answer_records,
     read_notebook_json,
 )
+from gyrolab.teach.sheets import variant_label, variant_phrase
 from gyrolab.teach.typed_numbers import too_long
 
 __all__ = ["SelfCheck", "self_check", "check_answer", "checkable_answers"]
 
 
 _COLOURS = {True: "#176b1c", False: "#b00"}
-
-#: The verdicts as the record's summary names them (check_answer's statuses).
 
 
 def _task(task_or_id) -> Task:
@@ -208,10 +210,11 @@ class SelfCheck:
         a = answers.get(self.quantity_box.value)
         if a is None:
             self.text.placeholder = ""
-        elif a.kind == "number":
-            self.text.placeholder = f"число й одиниця, напр. 1,25 {a.unit_text}".rstrip()
+        elif a.kind == "number":  # in the quantity's own unit (Дж), not the printed column's (10²⁹ кг·м²·с⁻²)
+            unit = example_unit(a)
+            self.text.placeholder = f"число й одиниця, напр. {reader_quantity('1.25', a.quantity_unit)}" if unit else "число, напр. 0,5"
         elif a.kind == "expression":
-            self.text.placeholder = "вираз, напр. sin(alpha)*cos(beta)"
+            self.text.placeholder = "вираз, напр. sin(α) cos(β)"
         else:
             self.text.placeholder = "слово, напр. як у відповіді практикуму"
 
@@ -297,10 +300,10 @@ class SelfCheck:
     def _summary(self, record: dict) -> str:
         """Which answers were checked and their verdicts, in Ukrainian; no value, neither ours nor typed."""
         answers = checkable_answers(self.task, self.variant_box.value)
-        label = self.task.variant_labels.get(record["variant"], record["variant"])
+        phrase = variant_phrase(record["variant"], variant_label(self.task, record["variant"]))
         total = len(answers)
         checked = sum(1 for a in answers if a.name in record["answers"])
-        lines = [f"Самоперевірка задачі {self.task.id} ({label}): перевірено {checked} з {total} {_answers_genitive(total)}."]
+        lines = [f"Самоперевірка задачі {self.task.id}, {phrase}: перевірено відповідей — {checked} з {total}."]
         for a in answers:
             entry = record["answers"].get(a.name)
             lines.append(f"  {a.caption}: {VERDICT_WORDS.get(entry['status'], entry['status']) if entry else 'ще не перевірено'}")
@@ -357,11 +360,6 @@ class SelfCheck:
         return bundle
 
 
-def _answers_genitive(n: int) -> str:
-    """«з 1 відповіді», «з 2 відповідей», «з 21 відповіді»."""
-    return "відповіді" if n % 10 == 1 and n % 100 != 11 else "відповідей"
-
-
 #: What each recording self-check of this kernel was given, by (notebook, task, variant): re-running the cell
 #: before the notebook was saved must not lose it (the file holds only what was saved).
 _TYPED_IN_THIS_KERNEL: dict[tuple[str, str, str], dict[str, str]] = {}
@@ -389,7 +387,7 @@ def _saved_answers(path: Path, task_id: str, variant: str) -> tuple[dict[str, st
     except PermissionError:
         return {}, "немає дозволу читати файл"
     except OSError as exc:
-        return {}, f"помилка читання файлу ({type(exc).__name__})"
+        return {}, f"помилка читання файлу ({system_message(exc)})"
     except SubmissionError as exc:
         return {}, str(exc)
     if not isinstance(nb.get("cells"), list):

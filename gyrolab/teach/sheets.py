@@ -4,9 +4,12 @@ A sheet says, for one student: who it is for, and for each task its number and t
 the student's variant, the given data and what to find — never an answer.  What it says
 is written once, as blocks (a heading, a paragraph, a list) of spans (:func:`_header` and
 :func:`_section` below); :func:`render_markdown` and :func:`render_html` render any blocks, so the two
-formats cannot drift apart.  In Markdown the formulas are LaTeX (``$R = 0.05\\ \\text{м}$``),
-in HTML plain text with the book's digits and Ukrainian units (``R = 0.05000 м``).
-A student's name is text from the teacher's list: it is escaped in both formats.
+formats cannot drift apart.  In Markdown the formulas are LaTeX (``$R = 0{,}05\\ \\text{м}$``,
+:meth:`gyrolab.core.task.Given.latex`), in HTML Unicode text with the book's symbols and the same numbers
+(``R = 0,05 м``): both are written by :mod:`gyrolab.core.notation` — the decimal comma, ·10ⁿ by one rule,
+thousands grouped (``n = 40 000 об/хв``), Ukrainian units.  What to find is a list of the quantities' names
+under «Шукані величини» (a name is in the nominative: «кінетична енергія …», which «Знайти:» would need in the
+accusative).  A student's name and ID are text from the teacher's list: they are escaped in both formats.
 
 A task's section is the same for every student with that variant, so :class:`Sheets`
 renders it once per (task, variant): a group of 10,000 costs a few dozen sections and
@@ -20,7 +23,7 @@ Examples
 >>> print(Sheets(a).markdown(0))  # doctest: +ELLIPSIS
 # Індивідуальне завдання
 <BLANKLINE>
-**Студент:** KV-01  
+**ID:** KV-01  
 Практикум «Основи теорії чутливих елементів систем орієнтації»
 <BLANKLINE>
 ## Задача 1.3. Суцільна куля котиться площиною
@@ -29,11 +32,14 @@ Examples
 <BLANKLINE>
 **Дано:**
 <BLANKLINE>
-- радіус кулі (колеса): $R = 0{,}05000\\ \\text{м}$
+- радіус кулі (колеса): $R = ...
 ...
-**Знайти:** повний кінетичний момент відносно центру мас (KC, кг·м²·с⁻¹); кінетична енергія (T, Дж).
+**Шукані величини:**
+<BLANKLINE>
+- повний кінетичний момент ...
+- кінетична енергія (T, Дж)
 >>> print(Sheets(a).html_section(0).splitlines()[2])
-<p><b>Студент:</b> KV-01<br>Практикум «Основи теорії чутливих елементів систем орієнтації»</p>
+<p><b>ID:</b> KV-01<br>Практикум «Основи теорії чутливих елементів систем орієнтації»</p>
 """
 from __future__ import annotations
 
@@ -41,15 +47,12 @@ import html as _html
 import re
 from dataclasses import dataclass
 
-import sympy as sp
-
+from gyrolab.core.notation.numbers import reader_quantity, significant
+from gyrolab.core.notation.symbols import symbol
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.task import Given, Task
-from gyrolab.core.notation.units import unit_text
-from gyrolab.core.notation.numbers import significant
-from gyrolab.core.notation.tex import superscript
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
-from gyrolab.core.notation.tex import plain_text
 
 __all__ = [
     "COURSE_UK",
@@ -59,9 +62,13 @@ __all__ = [
     "html_page",
     "markdown_escape",
     "given_text",
-    "number_text",
+    "given_html",
+    "given_quantity",
     "to_find",
     "variant_label",
+    "variant_value",
+    "variant_phrase",
+    "student_fields",
     "html_page_halves",
     "render_markdown",
     "render_html",
@@ -85,6 +92,20 @@ class Text:
 
     def html(self) -> str:
         return _html.escape(self.md if self.plain is None else self.plain)
+
+
+@dataclass(frozen=True)
+class Html:
+    """Our own words as Markdown and, apart, as HTML already made safe (a symbol's ``<sub>``)."""
+
+    md: str
+    html_text: str
+
+    def markdown(self) -> str:
+        return self.md
+
+    def html(self) -> str:
+        return self.html_text
 
 
 @dataclass(frozen=True)
@@ -164,53 +185,102 @@ def markdown_escape(text: str) -> str:
 
 
 def variant_label(task: Task, variant: str) -> str:
+    """The task's own name of a variant (``"варіант 7"``, ``"4: Земля, n = 60 000 об/хв"``, ``"Марс"``)."""
     return task.variant_labels.get(variant, variant)
 
 
-_PRETTY = {"varphi": "φ", "vartheta": "ϑ"}
+_NUMBERED = re.compile(r"(?P<number>\d+): (?P<rest>.+)", re.DOTALL)
 
 
-def number_text(x: float, decimal: str = ".") -> str:
-    """A number as plain text, four significant digits as the sheets print it: ``6.674·10⁻¹¹``; ``decimal=","``
-    writes the decimal comma of Ukrainian prose.
+def variant_value(variant: str, label: str) -> str:
+    """A variant after «Варіант:», from its id and its label: ``7``, ``4 (Земля, n = 60 000 об/хв)``, ``Марс``,
+    ``єдиний`` — never «Варіант: варіант 7» nor «Варіант: 4: Земля…».
 
-    >>> number_text(6.6738e-11), number_text(0.05, decimal=",")
-    ('6.674·10⁻¹¹', '0,05000')
+    >>> [variant_value(v, l) for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))]
+    ['7', '4 (Земля, 90°)', 'Марс', 'єдиний']
     """
-    if decimal not in (".", ","):
-        raise ValueError(f"decimal must be '.' or ',', got {decimal!r}")
-    mantissa, _, power = significant(float(x)).partition("e")
-    return mantissa.replace(".", decimal) + ("·10" + superscript(power) if power else "")
+    if label == f"варіант {variant}":
+        return variant
+    if label == "єдиний варіант":
+        return "єдиний"
+    found = _NUMBERED.fullmatch(label)
+    if found and found["number"] == variant:
+        return f"{variant} ({found['rest']})"
+    return label
+
+
+def variant_phrase(variant: str, label: str) -> str:
+    """A variant inside a sentence: «варіант 7», «варіант 4 (Земля, 90°)», «варіант «Марс»», «єдиний варіант».
+
+    >>> [variant_phrase(v, l) for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))]
+    ['варіант 7', 'варіант 4 (Земля, 90°)', 'варіант «Марс»', 'єдиний варіант']
+    """
+    value = variant_value(variant, label)
+    if value == "єдиний":
+        return "єдиний варіант"
+    return f"варіант {value}" if value.startswith(variant) and variant.isdigit() else f"варіант «{value}»"
+
+
+def student_fields(name: str, sid: str) -> list[tuple[str, str]]:
+    """How a sheet, a notebook and a feedback name their student: «ПІБ» and «ID», whichever the group list has
+    (a neutral word, whoever the student is: not «Студент:» for a woman).
+
+    >>> student_fields("Коваленко Олена Петрівна", "KV-01"), student_fields("", "KV-02")
+    ([('ПІБ', 'Коваленко Олена Петрівна'), ('ID', 'KV-01')], [('ID', 'KV-02')])
+    """
+    return [(field, value) for field, value in (("ПІБ", name), ("ID", sid)) if value]
+
+
+def given_quantity(g: Given) -> str:
+    """A given datum's value with its unit, as a Ukrainian reader writes it: the number as the worked solution
+    shows it (:meth:`~gyrolab.core.task.Given.latex`: four significant digits), the decimal comma, ·10ⁿ,
+    thousands grouped, a no-break space before the Ukrainian unit: ``6,674·10⁻¹¹\xa0м³·кг⁻¹·с⁻²``.
+
+    >>> from gyrolab.core.units import Q_
+    >>> given_quantity(Given("n", "частота обертання", Q_(40000, "rpm"))), given_quantity(Given("k", "частка", Q_(0.5714, "")))
+    ('40\xa0000\xa0об/хв', '0,5714')
+    """
+    q = g.value.to(g.display_unit) if g.display_unit else g.value
+    return reader_quantity(significant(float(q.magnitude)), str(q.units))
 
 
 def given_text(g: Given) -> str:
-    """A given datum as plain text, as a Ukrainian reader writes it: the book's digits with a decimal comma, a
-    no-break space before the unit (a line never breaks between them), Ukrainian units: ``ρ = 769 кг·м⁻³``.
+    """A given datum as plain text: the book's symbol (:func:`gyrolab.core.notation.symbols.symbol`) and
+    :func:`given_quantity`: ``γ = 6,674·10⁻¹¹ м³·кг⁻¹·с⁻²``.
 
     >>> from gyrolab.core.units import Q_
     >>> given_text(Given("gamma", "гравітаційна стала", Q_(6.6738e-11, "m^3/(kg*s^2)")))
     'γ = 6,674·10⁻¹¹\xa0м³·кг⁻¹·с⁻²'
     """
-    q = g.value.to(g.display_unit) if g.display_unit else g.value
-    number = number_text(float(q.magnitude), decimal=",")
-    symbol = _PRETTY.get(g.symbol) or sp.pretty(sp.Symbol(g.symbol), use_unicode=True)
-    unit = unit_text(q.units)
-    return f"{symbol} = {number}\u00a0{unit}" if unit else f"{symbol} = {number}"
+    return f"{symbol(g.symbol).text} = {given_quantity(g)}"
 
 
-def to_find(task: Task, answers: list[Answer]) -> str:
-    """What a sheet names under «Знайти»: the numbers, and the words the book prints, with the task's own unit
-    (``Дж``, not the printed column's ``10²⁹ кг·м²·с⁻²``)."""
-    return "; ".join(a.caption for a in answers if a.kind == "number" or (a.kind == "text" and a.printed is not None))
+def given_html(g: Given) -> str:
+    """:func:`given_text` as HTML: the symbol's subscripts as ``<sub>``, the rest escaped.
+
+    >>> from gyrolab.core.units import Q_
+    >>> given_html(Given("J_e", "екваторіальний момент інерції", Q_(3e-4, "kg*m^2")))
+    'J<sub>e</sub> = 3,000·10⁻⁴\xa0кг·м²'
+    """
+    return f"{symbol(g.symbol).html} = {_html.escape(given_quantity(g))}"
+
+
+def to_find(task: Task, answers: list[Answer]) -> list[str]:
+    """What a sheet lists under «Шукані величини»: the numbers, and the words the book prints, by their captions
+    with the task's own unit (``Дж``, not the printed column's ``10²⁹ кг·м²·с⁻²``)."""
+    return [a.caption for a in answers if a.kind == "number" or (a.kind == "text" and a.printed is not None)]
 
 
 # --------------------------------------------------------------------- the template
 
 
-def _header(label: str) -> list:
+def _header(name: str, sid: str) -> list:
+    spans: list = []
+    for field, value in student_fields(name, sid):
+        spans += [Bold(f"{field}:"), Text(" "), Name(value), Break()]
     return [
         ("h1", [Text("Індивідуальне завдання")]),
-        ("p", [Bold("Студент:"), Text(" "), Name(label), Break(), Text(f"Практикум «{COURSE_UK}»")]),
+        ("p", spans + [Text(f"Практикум «{COURSE_UK}»")]),
     ]
 
 
@@ -218,19 +288,20 @@ def _section(task: Task, variant: str, solved: Solved) -> list:
     solution, answers = solved(task, variant)
     blocks = [
         ("h2", [Text(f"Задача {task.id}. {task.title_uk}")]),
-        ("p", [Bold("Варіант:"), Text(" " + variant_label(task, variant))]),
+        ("p", [Bold("Варіант:"), Text(" " + variant_value(variant, variant_label(task, variant)))]),
     ]
     if solution.given:
         blocks.append(("p", [Bold("Дано:")]))
         blocks.append(("ul", [
-            [Text(g.description_uk, plain_text(g.description_uk)), Text(": "), Text(f"${g.latex()}$", given_text(g))]
+            [Text(g.description_uk, plain_text(g.description_uk)), Text(": "), Html(f"${g.latex()}$", given_html(g))]
             for g in solution.given
         ]))
     else:
         blocks.append(("p", [Bold("Дано:"), Text(" умова й таблиця варіантів задачі в практикумі.")]))
     find = to_find(task, answers)
     if find:
-        blocks.append(("p", [Bold("Знайти:"), Text(f" {find}.")]))
+        blocks.append(("p", [Bold("Шукані величини:")]))
+        blocks.append(("ul", [[Name(caption)] for caption in find]))
     return blocks
 
 
@@ -258,13 +329,15 @@ class Sheets:
 
     def markdown(self, student: int) -> str:
         """The sheet of student number ``student`` (0-based) in Markdown, formulas in LaTeX."""
-        parts = [render_markdown(_header(self.assignment.students[student].label))]
+        s = self.assignment.students[student]
+        parts = [render_markdown(_header(s.name, s.id))]
         parts += [self._rendered(task, variant)[0] for task, variant in self.assignment.pairs(student)]
         return "\n\n".join(parts) + "\n"
 
     def html_section(self, student: int) -> str:
         """The sheet as an HTML ``<section>`` (a printed page of :meth:`all_html`)."""
-        parts = ['<section class="sheet">', render_html(_header(self.assignment.students[student].label))]
+        s = self.assignment.students[student]
+        parts = ['<section class="sheet">', render_html(_header(s.name, s.id))]
         parts += [self._rendered(task, variant)[1] for task, variant in self.assignment.pairs(student)]
         parts.append("</section>")
         return "\n".join(parts)

@@ -67,6 +67,7 @@ from dataclasses import dataclass
 import nbformat
 import yaml
 
+from gyrolab.core.notation.numbers import reader_number, significant
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.answers import solution_answers
@@ -74,7 +75,7 @@ from gyrolab.teach.output import output_folder
 from gyrolab.teach.selfcheck import checkable_answers
 
 __all__ = [
-    "SOLUTION_TAG", "student_notebook", "student_markdown", "book_markdown", "BookPages", "book_pages", "relative_links",
+    "SOLUTION_TAG", "student_notebook", "student_markdown", "book_markdown", "leaks_text", "BookPages", "book_pages", "relative_links",
     "tasks_in", "answer_strings", "leaks", "write_student_edition", "chapter_notebooks",
 ]
 
@@ -114,24 +115,24 @@ _LINE_OF_MARKS = re.compile(r"(?m)^[ \t]*(?:\x00[ \t]*)+\n?")
 def _marks(source: str, where: str = "") -> list[re.Match]:
     """The marks of ``source`` in order, checked: spans closed and not nested, notes outside spans."""
     marks = list(_MARK.finditer(source))
-    at = f" in {where}" if where else ""
+    at = f" ({where})" if where else ""
     if len(_LOOSE_MARK.findall(source)) != len(marks):
         bad = next(m.group(0) for m in _LOOSE_MARK.finditer(source) if not any(k.start() == m.start() for k in marks))
-        raise ValueError(f"a mark{at} is misspelt near {source[source.index(bad):][:40]!r}; "
-                         "write <!-- solution -->, <!-- /solution --> or <!-- student: text -->")
+        raise ValueError(f"позначку{at} написано з помилкою біля «{source[source.index(bad):][:40]}»; позначки такі: "
+                         "<!-- solution -->, <!-- /solution --> і <!-- student: текст -->")
     open_at = None
     for m in marks:
         if m["note"] is not None and ("--" in m["note"] or m["note"].startswith(">")):
-            raise ValueError(f"a student note{at} may not contain '--' (it would end the comment): {m['note'][:40]!r}")
+            raise ValueError(f"примітка для студента{at} не може містити «--», бо це закрило б коментар («{m['note'][:40]}»)")
         misplaced = (open_at is not None) if (m["open"] or m["note"] is not None) else (open_at is None)
         if misplaced:
-            raise ValueError(f"the marks{at} do not pair: {m.group(0)!r} near {source[max(m.start() - 40, 0):m.end()]!r}")
+            raise ValueError(f"позначки{at} не утворюють пар: «{m.group(0)}» біля «{source[max(m.start() - 40, 0):m.end()]}»")
         if m["open"]:
             open_at = m
         elif m["close"]:
             open_at = None
     if open_at is not None:
-        raise ValueError(f"<!-- solution -->{at} is not closed: {source[open_at.start():][:60]!r}")
+        raise ValueError(f"позначку <!-- solution -->{at} не закрито: «{source[open_at.start():][:60]}»")
     return marks
 
 
@@ -252,7 +253,7 @@ def book_pages(book_dir=None) -> BookPages:
         try:
             settings = yaml.safe_load(config.read_text(encoding="utf-8"))
         except yaml.YAMLError as err:
-            raise ValueError(f"{config} is not valid YAML ({err.__class__.__name__}); the book's address is read from it") from None
+            raise ValueError(f"{config} — не коректний YAML, а з нього читається адреса книжки") from None
         html = settings.get("html") if isinstance(settings, dict) else None
         url = html.get("baseurl") if isinstance(html, dict) else None
         base_url = url if isinstance(url, str) and url.strip() else None
@@ -321,7 +322,7 @@ def student_notebook(nb, pages: BookPages | None = None, name: str | None = None
             if copy.cell_type == "code":
                 copy.outputs, copy.execution_count = [], None
             elif copy.cell_type == "markdown":
-                copy.source = student_markdown(copy.source, where=f"{name or 'the notebook'}, cell {k}")
+                copy.source = student_markdown(copy.source, where=f"{name or 'блокнот'}, клітинка {k}")
                 if not copy.source:
                     continue
             copy.metadata.pop("widgets", None)
@@ -356,6 +357,7 @@ def _number_forms(x: float) -> set[str]:
             forms.add(f"{x:.{max(digits - 1 - exp, 0)}f}")
         forms.add(f"{x / 10**exp:.{digits - 1}f}e{exp}")
     forms |= {f.replace(".", ",") for f in forms}
+    forms |= {reader_number(significant(x, digits, trim=trim)) for digits in (3, 4) for trim in (False, True)}  # «25 776»
     return forms
 
 
@@ -392,6 +394,16 @@ def _cell_texts(cell) -> list[str]:
         for data in output.get("data", {}).values():
             texts.append(data if isinstance(data, str) else str(data))
     return texts
+
+
+def leaks_text(found: list[tuple[int, str]]) -> str:
+    """The first leaks found, for a message: «клітинка 12: «833»; клітинка 14: «0,48»».
+
+    >>> leaks_text([(12, "833"), (14, "0,48")])
+    'клітинка 12: «833»; клітинка 14: «0,48»'
+    """
+    shown = "; ".join(f"клітинка {k}: «{s}»" for k, s in found[:5])
+    return shown + (" …" if len(found) > 5 else "")
 
 
 def leaks(nb, task_ids) -> list[tuple[int, str]]:
@@ -445,7 +457,7 @@ def write_student_edition(out_dir, book_dir=None, overwrite: bool = False) -> li
     sources = chapter_notebooks(book)
     pages = book_pages(book)
     if not sources:
-        raise FileNotFoundError(f"no chapter notebooks (chapter*.ipynb) in {book}")
+        raise FileNotFoundError(f"у {book} немає блокнотів розділів (chapter*.ipynb)")
     with output_folder(out_dir, overwrite=overwrite, protect=[book], what="student-edition") as folder:
         for path in sources:
             nb = nbformat.read(path, as_version=4)
@@ -453,7 +465,7 @@ def write_student_edition(out_dir, book_dir=None, overwrite: bool = False) -> li
             task_ids = [t for c in nb.cells for t in tasks_in(c.source)]
             found = leaks(student, dict.fromkeys(task_ids))
             if found:
-                raise ValueError(f"{path.name}: the student edition would still show answers: {found[:5]}")
+                raise ValueError(f"{path.name}: у студентському виданні ще було б видно відповіді ({leaks_text(found)})")
             nbformat.validate(student)
             text = nbformat.writes(student)
             folder.write(path.name, text if text.endswith("\n") else text + "\n")

@@ -5,7 +5,11 @@
 functions (sin, cos, tan/tg, cot/ctg, sqrt, exp, ln, pi); no other name is accepted, and nothing is
 evaluated but the arithmetic of the typed expression.  Greek letters may be typed as such (``α``,
 ``ψ``) or spelled (``alpha``); a time derivative is ``alpha_dot`` (or ``α̇``); ``x²`` is ``x^2``;
-juxtaposition multiplies (``2cos(β)cos(γ)``), as in sympy's implicit multiplication.
+juxtaposition multiplies (``2cos(β)cos(γ)``), as in sympy's implicit multiplication.  A function may be written
+as mathematics (and the answer key) writes it, without parentheses: ``sin β sin γ``, ``cos² β``, ``sin λt`` — its
+argument is what is juxtaposed after it, up to a sign, a parenthesis or the next function.  A number may be written
+with a decimal comma, as a number with its unit is (``0,5sin(β)``): no function takes two arguments, so a comma
+between two digits can only be one.
 
 :func:`compare_expressions` proves the difference of ours and the typed one identically zero
 (:func:`gyrolab.mechanics.rotations.trig_zeros`; the sum too, for the sign), never by comparing
@@ -48,7 +52,16 @@ Examples
 >>> parse_student_expression("(α+β)^50", [a, b])
 Traceback (most recent call last):
 ...
-gyrolab.teach.typed_numbers.AnswerLimitError: показник степеня 50 завеликий: дозволено цілі числа від -12 до 12 і дроби p/q з |p| і q не більше 12
+gyrolab.teach.typed_numbers.AnswerLimitError: показник степеня 50 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
+>>> compare_expressions(sp.sin(b) / 2, parse_student_expression("0,5sin(β)", [a, b]))
+'right'
+>>> parse_student_expression("−sin α sin β + cos² β/2", [a, b])
+-sin(alpha)*sin(beta) + cos(beta)**2/2
+>>> t, v = sp.symbols("t v"); parse_student_expression("at² + tv", [sp.Symbol("a"), t, v])
+a*t**2 + t*v
+>>> J, Je, ad = sp.symbols("J J_e alpha_dot")
+>>> parse_student_expression("J (α̇ sin β)²/2 + Jₑ α̇²", [J, Je, ad, b])
+J*alpha_dot**2*sin(beta)**2/2 + J_e*alpha_dot**2
 """
 from __future__ import annotations
 
@@ -60,6 +73,10 @@ from dataclasses import dataclass
 import sympy as sp
 
 from gyrolab.core.invariants import check
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.locale import MINUS, grouped
+from gyrolab.core.notation.symbols import symbol
+from gyrolab.core.notation.tex import superscript
 from gyrolab.mechanics.rotations import trig_zeros
 from gyrolab.teach.typed_numbers import (
     LITERAL,
@@ -216,7 +233,7 @@ def _trig_expansion(name: str, arg) -> tuple[int, int]:
     function or root in it.
     """
     if arg.atoms(sp.Function) or any(not p.exp.is_Integer for p in arg.atoms(sp.Pow)):
-        raise AnswerLimitError(f"в аргументі {name} не може бути інших функцій чи коренів: «{name}({shorten(sp.sstr(arg))})»")
+        raise AnswerLimitError(f"в аргументі {name} не може бути інших функцій чи коренів («{name}({shorten(expression_text(arg))})»)")
     terms = degree = 1
     for form in (arg, sp.expand(arg)):
         parts = sp.Add.make_args(form)
@@ -228,11 +245,12 @@ def _trig_expansion(name: str, arg) -> tuple[int, int]:
                 n = abs(int(coeff))
             elif _has_pi(rest) and coeff.q > MAX_ANGLE_MULTIPLE:
                 raise AnswerLimitError(
-                    f"кут «{shorten(sp.sstr(part))}» у {name}: знаменник при π {coeff.q}, дозволено щонайбільше {MAX_ANGLE_MULTIPLE}"
+                    f"у куті «{shorten(expression_text(part))}» функції {name} завеликий знаменник при π "
+                    f"({coeff.q}, дозволено щонайбільше {MAX_ANGLE_MULTIPLE})"
                 )
             if n > MAX_ANGLE_MULTIPLE:
                 raise AnswerLimitError(
-                    f"кратність кута в {name}({shorten(sp.sstr(arg))}) завелика: {n}, дозволено щонайбільше {MAX_ANGLE_MULTIPLE}"
+                    f"кратність кута в «{name}({shorten(expression_text(arg))})» завелика ({n}, дозволено щонайбільше {MAX_ANGLE_MULTIPLE})"
                 )
             count *= n // 2 + 1
             deg += n
@@ -280,7 +298,8 @@ def _cost_of(expr) -> _Cost:
 
 
 def _count_text(n: int) -> str:
-    return str(n) if n < 10**6 else f"понад 10^{len(str(n)) - 1}"
+    """A count for a message: ``12 000``, or ``понад 10⁸`` for a huge one (not written out in full)."""
+    return grouped(str(n)) if n < 10**6 else f"понад 10{superscript(len(str(n)) - 1)}"
 
 
 def _check_cost(cost: _Cost) -> None:
@@ -288,18 +307,19 @@ def _check_cost(cost: _Cost) -> None:
     degree = max(cost.deg, cost.deg_den)
     if degree > MAX_DEGREE:
         raise AnswerLimitError(
-            f"вираз надто складний: після розкриття дужок вийшов би многочлен степеня {_count_text(degree)}, дозволено щонайбільше {MAX_DEGREE}"
+            f"вираз надто складний (після розкриття дужок степінь многочлена — {_count_text(degree)}, дозволено щонайбільше {MAX_DEGREE})"
         )
     if cost.terms > MAX_TERMS:
         raise AnswerLimitError(
-            f"вираз надто складний: після розкриття дужок вийшло б {_count_text(cost.terms)} доданків, дозволено щонайбільше {MAX_TERMS}"
+            f"вираз надто складний (після розкриття дужок доданків — {_count_text(cost.terms)}, дозволено щонайбільше {MAX_TERMS})"
         )
     if cost.digits > MAX_COEFFICIENT_DIGITS:
         raise AnswerLimitError(
-            f"числа у виразі надто великі: до {_count_text(cost.digits)} цифр після розкриття дужок, дозволено щонайбільше {MAX_COEFFICIENT_DIGITS}"
+            f"числа у виразі надто великі (після розкриття дужок цифр у числі — {_count_text(cost.digits)}, дозволено щонайбільше "
+            f"{grouped(str(MAX_COEFFICIENT_DIGITS))})"
         )
     if cost.roots > MAX_ROOTS:
-        raise AnswerLimitError(f"забагато коренів і дробових степенів у виразі: {cost.roots}, дозволено щонайбільше {MAX_ROOTS}")
+        raise AnswerLimitError(f"забагато коренів і дробових степенів у виразі ({cost.roots}, дозволено щонайбільше {MAX_ROOTS})")
 
 
 # --------------------------------------------------------------------- reading
@@ -346,7 +366,46 @@ def _spell_out(text: str) -> str:
     text = re.sub(r"([" + "".join(_GREEK) + r"])([\u0307\u0308])?", greek, text)
     text = re.sub(r"[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+", lambda m: f"**({m.group().translate(SUPERSCRIPT)})", text)
     text = re.sub(r"\blambda(?=\b|_)", "lambda_", text)
+    text = re.sub(r"(?<=\d),(?=\d)", ".", text)  # a decimal comma: no function takes two arguments
     return text.replace("−", "-").replace("·", "*").replace("×", "*").translate(str.maketrans("", "", "\u200b"))
+
+
+def _book_symbols(text: str, vocabulary) -> str:
+    """The task's symbols typed as the book (and the key) writes them — ``Jₑ``, ``δ̇₁``, ``β*`` — as their names.
+
+    Only the symbols of the task, by their text from :func:`gyrolab.core.notation.symbols.symbol`, longest first
+    (``α̇`` before ``α``); a plain Greek letter is left to :func:`_spell_out`.
+    """
+    spelled = {}
+    for value in vocabulary.values():
+        if isinstance(value, sp.Symbol):
+            shown = symbol(value.name).text
+            if shown != value.name and not shown.isascii() and len(shown) > 1:
+                spelled[shown] = value.name
+    for shown in sorted(spelled, key=len, reverse=True):
+        if shown in text:
+            text = text.replace(shown, f" {spelled[shown]} ")  # «lambda…» becomes lambda_… in _spell_out, as typed
+    return text
+
+
+def _split_letters(tokens, vocabulary) -> list:
+    """A name the task does not have, made of letters each of which is one of its one-letter symbols, is their
+    product, as mathematics juxtaposes letters: ``at²`` is a·t² where the task has a and t (and no «at»)."""
+    out = []
+    for tok in tokens:
+        if tok.type == tokenize.NAME and tok.string not in vocabulary and len(tok.string) > 1 \
+                and all(ch in vocabulary and ch not in _FUNCTIONS for ch in tok.string):
+            row, col = tok.start
+            out += [tokenize.TokenInfo(tokenize.NAME, ch, (row, col + k), (row, col + k + 1), tok.line) for k, ch in enumerate(tok.string)]
+        else:
+            out.append(tok)
+    return out
+
+
+def _names_text(vocabulary) -> str:
+    """The task's symbols as a student may type them: the symbol and its spelling, «α (alpha), α̇ (alpha_dot)»."""
+    names = sorted({v.name for v in vocabulary.values() if isinstance(v, sp.Symbol)})
+    return ", ".join(f"{symbol(n).text} ({n})" if symbol(n).text != n else n for n in names)
 
 
 def _check_tokens(tokens, vocabulary) -> None:
@@ -356,15 +415,15 @@ def _check_tokens(tokens, vocabulary) -> None:
             continue
         if tok.type == tokenize.NAME:
             if tok.string not in vocabulary:
-                allowed = ", ".join(sorted(n.replace("lambda_", "lambda") for n in vocabulary if n not in _FUNCTIONS))
-                raise AnswerFormatError(f"невідоме ім’я «{shorten(tok.string.replace('lambda_', 'lambda'))}»; у цій задачі є: {allowed}")
+                raise AnswerFormatError(f"невідоме ім’я «{shorten(tok.string.replace('lambda_', 'lambda'))}»; у цій задачі є "
+                                        f"{_names_text(vocabulary)}")
         elif tok.type == tokenize.NUMBER:
             if not LITERAL.fullmatch(tok.string):
                 raise AnswerFormatError(f"незрозуміле число «{shorten(tok.string)}»")
         elif tok.type == tokenize.OP and tok.string in _OPERATORS:
             continue
         elif tok.string == ",":
-            raise AnswerFormatError("у виразі дробову частину відділяйте крапкою, не комою")
+            raise AnswerFormatError("кома у виразі може стояти лише між цифрами числа (0,5); аргумент функції — один, у дужках")
         else:
             raise AnswerFormatError(f"недозволений символ «{shorten(tok.string)}»")
 
@@ -478,32 +537,76 @@ class _ExpressionParser:
         if self.peek() not in ("**", "^"):
             return base
         self.take()
+        return self.raised(base, begin)
+
+    def raised(self, base: _Node, begin: int) -> _Node:
+        """``base`` to the power that follows (the ``**`` or ``^`` taken): a number, bounded, and what it costs."""
         start = self.pos
         exponent = self.unary()
         shown = _joined(self.tokens[start:self.pos])
         if exponent.powered:
             raise AnswerLimitError(
-                f"степінь у показнику степеня не дозволено: «{shorten(_joined(self.tokens[begin:self.pos]))}»"
-                " (показник — число, наприклад «cos(β)^2»)"
+                f"степінь у показнику степеня не дозволено («{shorten(_joined(self.tokens[begin:self.pos]))}»; "
+                "показник — число, наприклад «cos(β)^2»)"
             )
         e = exponent.expr
         if not e.is_Rational:
             raise AnswerFormatError(f"показник степеня має бути числом (наприклад «cos(β)^2», «x^(1/2)»), а не «{shorten(shown)}»")
         if abs(e.p) > MAX_POWER or e.q > MAX_POWER:
             raise AnswerLimitError(
-                f"показник степеня {shorten(shown)} завеликий: дозволено цілі числа від -{MAX_POWER} до {MAX_POWER}"
-                f" і дроби p/q з |p| і q не більше {MAX_POWER}"
+                f"показник степеня {shorten(shown)} завеликий (дозволено цілі числа від {MINUS}{MAX_POWER} до {MAX_POWER}"
+                f" і дроби p/q з |p| і q не більше {MAX_POWER})"
             )
         if e.is_Integer:
             cost = _pow_cost(base.cost, int(e))
         else:
             if base.expr.is_Rational and _number_digits(base.expr) > MAX_ROOT_DIGITS:
                 raise AnswerLimitError(
-                    f"під коренем число з {_number_digits(base.expr)} цифр, дозволено щонайбільше {MAX_ROOT_DIGITS}"
+                    f"у числі під коренем забагато цифр ({_number_digits(base.expr)}, дозволено щонайбільше {MAX_ROOT_DIGITS})"
                 )
             cost = _opaque_cost(base.cost, e.p, root=True)
         _check_cost(cost)
         return _Node(base.expr**e, cost, True)
+
+    def bare(self, name: str, begin: int) -> _Node:
+        """A function written as mathematics writes it, without parentheses — ``sin β``, ``cos² β``, ``sin λt`` (how
+        the key and the book write it): its argument is the letters and numbers juxtaposed after it, up to a sign, a
+        parenthesis or another function; a power written after the function's name (``cos²``) raises its value."""
+        power_at = None
+        if self.peek() in ("**", "^"):  # cos² β, cos^2 β, cos^(2) β: (cos β)²
+            power_at = self.pos
+            self.take()
+            exponent_at = self.pos
+            if self.peek() == "(":
+                self.take()
+                depth = 1
+                while depth:
+                    depth += {"(": 1, ")": -1}.get(self.take().string, 0)
+            elif self.take().type != tokenize.NUMBER:
+                raise _Syntax
+            end = self.pos
+        factors = []
+        while self.pos < len(self.tokens) and self.tokens[self.pos].type in (tokenize.NAME, tokenize.NUMBER) \
+                and self.tokens[self.pos].string not in _CALLABLE:
+            factors.append(self.primary())
+        if not factors:
+            raise _Syntax
+        if self.peek() in ("**", "^"):  # sin β² is sin(β²) to one reader and (sin β)² to another
+            raise AnswerFormatError(f"степінь після аргументу функції {name} без дужок неоднозначний: пишіть «{name}(β)^2» "
+                                    f"або «{name}(β^2)»")
+        cost = factors[0].cost
+        for f in factors[1:]:
+            cost = _mul_cost(cost, f.cost)
+            _check_cost(cost)
+        value = self.apply(name, self.vocabulary[name], _Node(sp.Mul(*[f.expr for f in factors]), cost))
+        if power_at is None:
+            return value
+        after, self.pos = self.pos, exponent_at  # read the exponent where it was written: «(2)», «2»
+        node = self.raised(value, begin)
+        if self.pos != end:
+            raise _Syntax
+        self.pos = after
+        return node
 
     def primary(self) -> _Node:
         tok = self.take()
@@ -515,7 +618,7 @@ class _ExpressionParser:
             if tok.string not in _CALLABLE:
                 return _Node(self.vocabulary[tok.string], _ATOM)
             if self.peek() != "(":
-                raise _Syntax
+                return self.bare(tok.string, self.pos - 1)
             self.take()
             arg = self.sum()
             if self.take().string != ")":
@@ -533,7 +636,7 @@ class _ExpressionParser:
             cost = _trig_cost(func, arg.expr, arg.cost)
         elif func is sp.sqrt:
             if arg.expr.is_Rational and _number_digits(arg.expr) > MAX_ROOT_DIGITS:
-                raise AnswerLimitError(f"під коренем число з {_number_digits(arg.expr)} цифр, дозволено щонайбільше {MAX_ROOT_DIGITS}")
+                raise AnswerLimitError(f"у числі під коренем забагато цифр ({_number_digits(arg.expr)}, дозволено щонайбільше {MAX_ROOT_DIGITS})")
             cost = _opaque_cost(arg.cost, root=True)
         else:
             cost = _opaque_cost(arg.cost)
@@ -556,23 +659,23 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     >>> parse_student_expression("__import__('os')", [a, b])
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerFormatError: невідоме ім’я «__import__»; у цій задачі є: alpha, beta
+    gyrolab.teach.typed_numbers.AnswerFormatError: невідоме ім’я «__import__»; у цій задачі є α (alpha), β (beta)
     >>> parse_student_expression("sin(α)**100000", [a, b])
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerLimitError: показник степеня 100000 завеликий: дозволено цілі числа від -12 до 12 і дроби p/q з |p| і q не більше 12
+    gyrolab.teach.typed_numbers.AnswerLimitError: показник степеня 100000 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
     """
     text = str(text)
     if len(text) > MAX_EXPRESSION_LENGTH:
         raise too_long("вираз", len(text), MAX_EXPRESSION_LENGTH)
     vocabulary = _vocabulary(symbols)
-    source = _spell_out(text).strip()
+    source = _spell_out(_book_symbols(text, vocabulary)).strip()
     if not source:
         raise AnswerFormatError("введіть вираз")
     check_nesting(source, "у виразі")
-    tokens = tokens_of(source)
+    tokens = _split_letters(tokens_of(source), vocabulary)
     if len(tokens) > MAX_TOKENS:
-        raise AnswerLimitError(f"вираз задовгий: {len(tokens)} чисел, імен і знаків, дозволено щонайбільше {MAX_TOKENS}")
+        raise AnswerLimitError(f"вираз задовгий (чисел, імен і знаків у ньому — {grouped(str(len(tokens)))}, дозволено щонайбільше {MAX_TOKENS})")
     _check_tokens(tokens, vocabulary)
     if len(tokens) == 1 and tokens[0].string in _CALLABLE:
         raise AnswerFormatError(f"«{text}» — не вираз")

@@ -33,7 +33,11 @@ Examples
 >>> parse_student_number("833 Гц^10^10")
 Traceback (most recent call last):
 ...
-gyrolab.teach.typed_numbers.AnswerLimitError: степінь у показнику степеня не дозволено: «Гц^10^10»
+gyrolab.teach.typed_numbers.AnswerLimitError: степінь у показнику степеня не дозволено («Гц^10^10»)
+
+The messages are Ukrainian sentences for the student, without a colon of their own (the judge puts them after
+«Не вдалося прочитати відповідь:»): what is typed is echoed in «», a power of ten as ·10ⁿ (``10⁻³⁰⁰``), the minus
+sign −, a count with its noun agreeing (:func:`gyrolab.core.notation.words.counted`).
 """
 from __future__ import annotations
 
@@ -48,8 +52,11 @@ import pint
 
 from gyrolab.core.invariants import check
 from gyrolab.core.printed import PrintedNumber
-from gyrolab.core.units import ureg
+from gyrolab.core.notation.locale import MINUS, grouped
+from gyrolab.core.notation.tex import superscript
 from gyrolab.core.notation.units import UK_UNIT_NAMES
+from gyrolab.core.notation.words import counted
+from gyrolab.core.units import ureg
 
 __all__ = [
     "AnswerFormatError",
@@ -71,6 +78,7 @@ __all__ = [
     "check_literal",
     "LITERAL",
     "SUPERSCRIPT",
+    "DECIMAL_RANGE",
 ]
 
 #: Characters of a number with its unit (``"7,29·10^-5 Н·м"``: 15), of a unit alone, or of a word.
@@ -85,6 +93,10 @@ MAX_DECIMAL_EXPONENT = 300
 MAX_POWER = 12
 
 
+#: The range of a typed number, and of a unit's scale, as the messages name it: «від 10⁻³⁰⁰ до 10³⁰⁰».
+DECIMAL_RANGE = f"від 10{superscript(-MAX_DECIMAL_EXPONENT)} до 10{superscript(MAX_DECIMAL_EXPONENT)}"
+
+
 class AnswerFormatError(ValueError):
     """What the student typed cannot be read; the message (Ukrainian) says why."""
 
@@ -96,10 +108,12 @@ class AnswerLimitError(AnswerFormatError):
 def too_long(what: str, n: int, limit: int) -> AnswerLimitError:
     """The error for a text of ``n`` characters where ``limit`` are allowed (``what``: «вираз», «запис числа»…).
 
-    >>> print(too_long("вираз", 12000, 2000))
-    вираз задовгий: 12000 символів, дозволено щонайбільше 2000
+    >>> print(too_long("вираз", 12000, 2000)), print(too_long("запис числа", 201, 200))
+    вираз задовгий (12 000 символів, дозволено щонайбільше 2000)
+    запис числа задовгий (201 символ, дозволено щонайбільше 200)
+    (None, None)
     """
-    return AnswerLimitError(f"{what} задовгий: {n} символів, дозволено щонайбільше {limit}")
+    return AnswerLimitError(f"{what} задовгий ({counted(n, 'символ')}, дозволено щонайбільше {grouped(str(limit))})")
 
 
 def shorten(text: str, limit: int = 40) -> str:
@@ -124,7 +138,7 @@ def _check_decimal_exponent(power: str, shown: str) -> int:
     digits = power.lstrip("+-").lstrip("0")
     if len(digits) > len(str(MAX_DECIMAL_EXPONENT)) or int(digits or 0) > MAX_DECIMAL_EXPONENT:
         raise AnswerLimitError(
-            f"порядок числа «{shorten(shown)}» поза межами: дозволено від 10^-{MAX_DECIMAL_EXPONENT} до 10^{MAX_DECIMAL_EXPONENT}"
+            f"порядок числа «{shorten(shown)}» поза межами (дозволено {DECIMAL_RANGE})"
         )
     return int(power)
 
@@ -135,7 +149,7 @@ def check_literal(literal: str) -> None:
     check(m is not None, f"{literal!r} should have been refused before as not a number")
     digits = sum(ch.isdigit() for ch in m.group("mantissa"))
     if digits > MAX_NUMBER_DIGITS:
-        raise AnswerLimitError(f"у числі «{shorten(literal)}» забагато цифр: {digits}, дозволено щонайбільше {MAX_NUMBER_DIGITS}")
+        raise AnswerLimitError(f"у числі «{shorten(literal)}» забагато цифр ({digits}, дозволено щонайбільше {MAX_NUMBER_DIGITS})")
     if m.group("exponent"):
         _check_decimal_exponent(m.group("exponent"), literal)
 
@@ -171,11 +185,11 @@ def check_nesting(text: str, where: str) -> None:
     >>> check_nesting("(" * 13 + ")" * 13, "у виразі")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerLimitError: забагато вкладених дужок у виразі: 13 рівнів, дозволено щонайбільше 12
+    gyrolab.teach.typed_numbers.AnswerLimitError: забагато вкладених дужок у виразі (глибина 13, дозволено щонайбільше 12)
     """
     depth = _nesting(text)
     if depth > MAX_NESTING:
-        raise AnswerLimitError(f"забагато вкладених дужок {where}: {depth} рівнів, дозволено щонайбільше {MAX_NESTING}")
+        raise AnswerLimitError(f"забагато вкладених дужок {where} (глибина {depth}, дозволено щонайбільше {MAX_NESTING})")
 
 
 # --------------------------------------------------------------------- units
@@ -241,14 +255,15 @@ def _check_unit_text(source: str, typed: str) -> None:
         digits = tokens[pos].string.lstrip("0") or "0"
         pos += 1
         if peek() in ("**", "^") or parenthesized and peek() == ")" and pos + 1 < len(tokens) and tokens[pos + 1].string in ("**", "^"):
-            raise AnswerLimitError(f"степінь у показнику степеня не дозволено: «{shorten(typed)}»")
+            raise AnswerLimitError(f"степінь у показнику степеня не дозволено («{shorten(typed)}»)")
         if parenthesized:
             if peek() != ")":
                 raise _UnitSyntax
             pos += 1
         if len(digits) > len(str(limit)) or int(digits) > limit:
             raise AnswerLimitError(
-                f"показник степеня {sign}{shorten(digits, 12)} в одиниці «{shorten(typed)}» завеликий: дозволено щонайбільше {limit}"
+                f"показник степеня {MINUS if sign == '-' else ''}{shorten(digits, 12)} в одиниці «{shorten(typed)}» завеликий "
+                f"(дозволено щонайбільше {limit})"
             )
         return int(sign + digits)
 
@@ -287,15 +302,13 @@ def _check_unit_text(source: str, typed: str) -> None:
             if peek() in ("**", "^"):
                 pos += 1
                 if inner_powered:
-                    raise AnswerLimitError(f"степінь степеня в одиниці не дозволено: «{shorten(typed)}»")
+                    raise AnswerLimitError(f"степінь степеня в одиниці не дозволено («{shorten(typed)}»)")
                 exponent = integer_exponent(MAX_DECIMAL_EXPONENT if tok.type == tokenize.NUMBER else MAX_POWER)
                 powered = True
             powered |= inner_powered
             scale += size * abs(exponent)
             if scale > MAX_DECIMAL_EXPONENT:
-                raise AnswerLimitError(
-                    f"множник одиниці «{shorten(typed)}» поза межами: дозволено від 10^-{MAX_DECIMAL_EXPONENT} до 10^{MAX_DECIMAL_EXPONENT}"
-                )
+                raise AnswerLimitError(f"множник одиниці «{shorten(typed)}» поза межами (дозволено {DECIMAL_RANGE})")
         return powered
 
     try:
@@ -320,7 +333,7 @@ def parse_student_unit(text: str) -> pint.Quantity:
     >>> parse_student_unit("Гц**10**10")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerLimitError: степінь у показнику степеня не дозволено: «Гц**10**10»
+    gyrolab.teach.typed_numbers.AnswerLimitError: степінь у показнику степеня не дозволено («Гц**10**10»)
     """
     typed = text.strip()
     if len(typed) > MAX_ANSWER_LENGTH:
@@ -394,11 +407,11 @@ def parse_student_number(text: str) -> StudentNumber:
     >>> parse_student_number("Гц")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerFormatError: не бачу числа на початку: «Гц»
+    gyrolab.teach.typed_numbers.AnswerFormatError: на початку немає числа («Гц»)
     >>> parse_student_number("1e999999 Гц")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerLimitError: порядок числа «1e999999» поза межами: дозволено від 10^-300 до 10^300
+    gyrolab.teach.typed_numbers.AnswerLimitError: порядок числа «1e999999» поза межами (дозволено від 10⁻³⁰⁰ до 10³⁰⁰)
     """
     text = str(text)
     if len(text.strip()) > MAX_ANSWER_LENGTH:
@@ -410,18 +423,18 @@ def parse_student_number(text: str) -> StudentNumber:
     else:
         m = _NUMBER.match(norm)
         if not m:
-            raise AnswerFormatError(f"не бачу числа на початку: «{text}»")
+            raise AnswerFormatError(f"на початку немає числа («{shorten(text.strip(), 60)}»)")
         digits = re.sub(r"^([-+]?)(?=[.,])", r"\g<1>0", m.group("mantissa").replace(" ", ""))  # «,5» is 0,5
         count = sum(ch.isdigit() for ch in digits)
         if count > MAX_NUMBER_DIGITS:
-            raise AnswerLimitError(f"у числі «{shorten(digits)}» забагато цифр: {count}, дозволено щонайбільше {MAX_NUMBER_DIGITS}")
+            raise AnswerLimitError(f"у числі «{shorten(digits)}» забагато цифр ({count}, дозволено щонайбільше {MAX_NUMBER_DIGITS})")
         power = m.group("e") or m.group("caret") or (m.group("sup") or "").translate(SUPERSCRIPT)
     if power:
         _check_decimal_exponent(power, norm[: m.start("rest")].strip())
     number = PrintedNumber.parse(digits + (f"e{power}" if power else ""))
     if not math.isfinite(number.value) or (number.value == 0) != (digits.strip("+-.,0") == ""):
         raise AnswerLimitError(
-            f"число «{shorten(norm[: m.start('rest')].strip())}» поза межами: дозволено від 10^-{MAX_DECIMAL_EXPONENT} до 10^{MAX_DECIMAL_EXPONENT}"
+            f"число «{shorten(norm[: m.start('rest')].strip())}» поза межами (дозволено {DECIMAL_RANGE})"
         )
     rest = m.group("rest").strip()
     return StudentNumber(number, parse_student_unit(rest), rest)
