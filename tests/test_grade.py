@@ -396,7 +396,7 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
     _plant_group(record, subs)
     book = grade_submissions(subs, record)
     written = write_gradebook(book, tmp_path / "out", subs)
-    feedback = sorted(p for p in written if p.parent.name == "feedback")
+    feedback = sorted(p for p in written if p.parent.name == "відгуки")
     assert [p.name for p in feedback] == [f"{feedback_file_stem(book, s)}.md" for s in book.students] == \
         ["01_KV-01.md", "02_KV-02.md", "03_KV-03.md", "04_KV-04.md"]
     texts = [p.read_text(encoding="utf-8") for p in feedback]
@@ -442,7 +442,7 @@ def test_the_command_grades_writes_and_reports_problems_with_status_0(pair, tmp_
     assert code == 0 and err == "", err
     assert out.startswith(f"Оцінено завдання {record['id']}: у журналі 4 студенти, відповіді надіслали — 3. Записано gradebook.csv")
     assert "1 проблема (див. також gradebook.html):\n  readme.md: не блокнот (.ipynb)" in out
-    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".gyrolab-manifest.json", "feedback", "gradebook.csv", "gradebook.html"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".gyrolab-manifest.json", "gradebook.csv", "gradebook.html", "відгуки"]
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
     assert code == 1 and "вже існує" in err
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out", "--overwrite")

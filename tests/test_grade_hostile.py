@@ -28,7 +28,7 @@ def graded(record, subs, tmp_path, out="out", answers=()):
     """Grade and write; the book and the texts written (page, csv, each feedback)."""
     book = grade_submissions(subs, record, answers)
     written = write_gradebook(book, tmp_path / out, subs)
-    texts = {p.name if p.parent.name != "feedback" else f"feedback/{p.name}": p.read_text(encoding="utf-8-sig") for p in written}
+    texts = {p.name if p.parent.name != "відгуки" else f"відгуки/{p.name}": p.read_text(encoding="utf-8-sig") for p in written}
     return book, texts
 
 
@@ -112,7 +112,7 @@ def test_script_in_answers_names_and_file_names_is_escaped_everywhere(setup):
     nb["metadata"]["gyrolab"]["student"]["name"] = "<b>Чужий</b>"
     put(subs, "stranger.ipynb", nb)
     book, texts = graded(record, subs, tmp_path)
-    page, md = texts["gradebook.html"], texts["feedback/01_HYPERLINK_http_e.md"]
+    page, md = texts["gradebook.html"], texts["відгуки/01_HYPERLINK_http_e.md"]
     assert "<script" not in page and "<img" not in page and "<b>Чужий" not in page
     assert "&lt;script&gt;" in page and "&lt;img src=x onerror=alert(2)&gt;.ipynb" in page and "&lt;b&gt;Чужий&lt;/b&gt;" in page
     assert not re.search(r"(?<!\\)[<>]", md) and "\\<script\\>" in md  # every angle bracket escaped for Markdown

@@ -260,7 +260,7 @@ def test_no_name_outside_the_vocabulary_reaches_the_parser(monkeypatch):
 
     calls = []
     monkeypatch.setattr(te, "_ExpressionParser", lambda *a, **k: calls.append(a))
-    with pytest.raises(AnswerFormatError, match=r"невідоме ім’я «os»; у цій задачі є α \(alpha\), β \(beta\), γ \(gamma\)"):
+    with pytest.raises(AnswerFormatError, match=r"невідоме ім’я «os»; у цій задачі є α, β, γ"):
         parse_student_expression("os", sp.symbols("alpha beta gamma"))
     assert calls == []
 

@@ -34,6 +34,7 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass
 
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import all_tasks
 from gyrolab.teach.answers import Answer, solution_answers
@@ -125,7 +126,7 @@ def variant_name(task, variant: str) -> str:
     if variant.isdigit() and label == f"варіант {variant}":
         return variant
     if variant.isdigit() or labels.count(label.casefold()) == 1:
-        return label
+        return plain_text(label) if variant.isdigit() else label  # a name is typed as it is written
     return variant
 
 

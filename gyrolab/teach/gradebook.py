@@ -21,7 +21,7 @@ and inside the submissions folder, written aside and swapped in, only its own fi
 * ``gradebook.html`` (:func:`gradebook_html`) — the same table for the teacher, each task's points with a mark per
   answer (its verdict and what was typed in the mark's tooltip), and the list of problems.  Everything that comes
   from a submission is escaped.
-* ``feedback/NN_<slug>.md`` (:func:`feedback_markdown`) — for each student, in Ukrainian: per task the points and
+* ``відгуки/NN_<slug>.md`` (:func:`feedback_markdown`) — for each student, in Ukrainian: per task the points and
   each answer's verdict (right, imprecise, wrong unit, the book's erratum value, wrong, unreadable, missing) and what
   to revisit — never a correct value: only our own sentences and the self-check's messages, which name units,
   digits and hints but no value (their examples of how to write an answer are left out: they are real answers).
@@ -58,8 +58,10 @@ from gyrolab.teach.key import spreadsheet_safe
 from gyrolab.teach.output import OutputFolder, OutputRefused, output_folder
 from gyrolab.teach.sheets import COURSE_UK, html_page_halves, markdown_escape, student_fields, variant_phrase
 
-__all__ = ["CSV_HEAD", "MARKS", "write_gradebook", "gradebook_folder", "write_files", "gradebook_csv", "gradebook_html", "feedback_markdown", "feedback_file_stem"]
+__all__ = ["CSV_HEAD", "MARKS", "FEEDBACK_FOLDER", "write_gradebook", "gradebook_folder", "write_files", "gradebook_csv", "gradebook_html", "feedback_markdown", "feedback_file_stem"]
 
+#: The folder of the students' feedback, a file each (Ukrainian, as ``assign``'s для_студентів and для_викладача).
+FEEDBACK_FOLDER = "відгуки"
 #: The first columns of ``gradebook.csv``: the number in the list, the name, the ID (what Moodle maps users by).
 CSV_HEAD = ("№", "ПІБ", "ID")
 #: A verdict's mark in the gradebook's page and the feedback.
@@ -259,15 +261,15 @@ def gradebook_folder(out, submissions=None, *, overwrite: bool = False):
 
 
 def write_files(folder: OutputFolder, book: Gradebook) -> None:
-    """Write ``gradebook.csv``, ``gradebook.html`` and ``feedback/`` into an open output folder."""
+    """Write ``gradebook.csv``, ``gradebook.html`` and ``відгуки/`` (:data:`FEEDBACK_FOLDER`) into an open output folder."""
     folder.write("gradebook.csv", gradebook_csv(book), encoding="utf-8-sig")
     folder.write("gradebook.html", gradebook_html(book))
     for s in book.students:
-        folder.write(f"feedback/{feedback_file_stem(book, s)}.md", feedback_markdown(book, s))
+        folder.write(f"{FEEDBACK_FOLDER}/{feedback_file_stem(book, s)}.md", feedback_markdown(book, s))
 
 
 def write_gradebook(book: Gradebook, out, submissions=None, *, overwrite: bool = False) -> list[Path]:
-    """Write ``gradebook.csv``, ``gradebook.html`` and ``feedback/`` into ``out`` (see the module docstring).
+    """Write ``gradebook.csv``, ``gradebook.html`` and ``відгуки/`` into ``out`` (see the module docstring).
 
     Parameters
     ----------

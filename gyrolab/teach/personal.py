@@ -487,7 +487,7 @@ class PersonalNotebooks:
     def _title_cell(self, student: int, chapter: int, pairs) -> dict:
         s = self.assignment.students[student]
         name = notebook_name(chapter)
-        tasks = ", ".join(f"{t.id} ({_variant_words(t, v)})" for t, v in pairs)
+        tasks = "; ".join(f"задача {t.id} — {_variant_words(t, v)}" for t, v in pairs)
         roles = {c.metadata.get(NOTEBOOK_KEY, {}).get("role") for t, v in pairs for c in self.block(t, v)}
         checks = "check" in roles
         steps = ["Виконайте клітинку підготовки нижче (Shift+Enter), далі — клітинки по черзі згори вниз."]
@@ -502,7 +502,7 @@ class PersonalNotebooks:
         text = "\n\n".join([
             f"# Індивідуальне завдання. {self._title(chapter)}",
             "".join(f"**{field}:** {markdown_escape(value)}  \n" for field, value in student_fields(s.name, s.id))
-            + f"Практикум «{COURSE_UK}»  \n**Задачі:** {tasks}",
+            + f"Практикум «{COURSE_UK}»  \n**Задачі й варіанти:** {tasks}",
             "**Що зробити**\n\n" + "\n".join(f"{k}. {step}" for k, step in enumerate(steps, start=1)),
         ])
         return {"cell_type": "markdown", "id": "title", "metadata": {NOTEBOOK_KEY: {"role": "title"}}, "source": text}

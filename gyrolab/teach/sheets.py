@@ -185,8 +185,14 @@ def markdown_escape(text: str) -> str:
 
 
 def variant_label(task: Task, variant: str) -> str:
-    """The task's own name of a variant (``"варіант 7"``, ``"4: Земля, n = 60 000 об/хв"``, ``"Марс"``)."""
-    return task.variant_labels.get(variant, variant)
+    """The task's own name of a variant (``"варіант 7"``, ``"4: Земля, n = 60 000 об/хв"``, ``"Марс"``), as a reader
+    reads it: its TeX and subscripts in Unicode (:func:`gyrolab.core.notation.tex.plain_text`).
+
+    >>> from gyrolab import get_task
+    >>> variant_label(get_task("1.1"), "mars"), variant_label(get_task("2.12"), "7")
+    ('Марс', 'варіант 7')
+    """
+    return plain_text(task.variant_labels.get(variant, variant))
 
 
 _NUMBERED = re.compile(r"(?P<number>\d+): (?P<rest>.+)", re.DOTALL)

@@ -403,9 +403,9 @@ def _split_letters(tokens, vocabulary) -> list:
 
 
 def _names_text(vocabulary) -> str:
-    """The task's symbols as a student may type them: the symbol and its spelling, «α (alpha), α̇ (alpha_dot)»."""
+    """The task's symbols as the book writes them: «α, β, γ, α̇» (each may be typed so, or spelled: alpha, alpha_dot)."""
     names = sorted({v.name for v in vocabulary.values() if isinstance(v, sp.Symbol)})
-    return ", ".join(f"{symbol(n).text} ({n})" if symbol(n).text != n else n for n in names)
+    return ", ".join(symbol(n).text for n in names)
 
 
 def _check_tokens(tokens, vocabulary) -> None:
@@ -659,7 +659,7 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     >>> parse_student_expression("__import__('os')", [a, b])
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerFormatError: невідоме ім’я «__import__»; у цій задачі є α (alpha), β (beta)
+    gyrolab.teach.typed_numbers.AnswerFormatError: невідоме ім’я «__import__»; у цій задачі є α, β
     >>> parse_student_expression("sin(α)**100000", [a, b])
     Traceback (most recent call last):
     ...

@@ -316,7 +316,7 @@ def _check_unit_text(source: str, typed: str) -> None:
         if pos != len(tokens):
             raise _UnitSyntax
     except _UnitSyntax:
-        raise AnswerFormatError(f"не вдалося прочитати одиницю «{shorten(source.strip(), 60)}»") from None
+        raise AnswerFormatError(f"не вдалося прочитати одиницю «{shorten(typed.strip(), 60)}»") from None
 
 
 def parse_student_unit(text: str) -> pint.Quantity:
@@ -352,10 +352,10 @@ def parse_student_unit(text: str) -> pint.Quantity:
     except pint.errors.UndefinedUnitError as exc:
         raise AnswerFormatError(f"невідома одиниця «{shorten(', '.join(exc.unit_names))}»") from None
     except Exception:  # pint's expression parser raises assorted errors on malformed input
-        raise AnswerFormatError(f"не вдалося прочитати одиницю «{shorten(text.strip(), 60)}»") from None
+        raise AnswerFormatError(f"не вдалося прочитати одиницю «{shorten(typed, 60)}»") from None
     magnitude = q.magnitude
     if not isinstance(magnitude, (int, float)) or not math.isfinite(magnitude) or magnitude == 0:
-        raise AnswerFormatError(f"не вдалося прочитати одиницю «{shorten(text.strip(), 60)}»")
+        raise AnswerFormatError(f"не вдалося прочитати одиницю «{shorten(typed, 60)}»")
     return q
 
 
