@@ -258,7 +258,7 @@ def test_fixed_needs_a_variant_and_notebook_needs_fixed():
 
 def test_a_fixed_box_shows_only_its_variant():
     box = self_check("2.12", variant="3", fixed=True)
-    assert box.variant_box.options == (("варіант 3", "3"),) and box.variant_box.disabled
+    assert box.variant_box.options == (("3", "3"),) and box.variant_box.disabled  # «Варіант: 3», not «Варіант: варіант 3»
     assert [v for _, v in box.quantity_box.options] == ["f", "theta_m"]
 
 

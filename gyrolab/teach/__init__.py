@@ -18,7 +18,8 @@
 * :mod:`.student_edition` — the chapter notebooks without solutions, with self-checks, and the leak guard;
 * :mod:`.grade` — the submitted personal notebooks (and answer forms) read as data and judged: a gradebook and the problems;
 * :mod:`.gradebook` — the gradebook written out: CSV for a spreadsheet and Moodle, HTML for the teacher, feedback per student;
-* :mod:`.cli` — ``python -m gyrolab``.
+* :mod:`.cli` — ``python -m gyrolab``, in Ukrainian: its help and argparse's own words from a gettext catalogue
+  (:mod:`.argparse_uk`, ``locale/uk/LC_MESSAGES/argparse.po``).
 
 May import: gyrolab.present, gyrolab.course, gyrolab.mechanics and gyrolab.core.
 """

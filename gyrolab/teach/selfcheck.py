@@ -35,7 +35,7 @@ A personal notebook's self-check records what was typed (the variant is fixed: i
 
 >>> box = self_check("2.12", variant="3", fixed=True, notebook="no-such-notebook.ipynb")
 >>> box.variant_box.options, box.variant_box.disabled
-((('варіант 3', '3'),), True)
+((('3', '3'),), True)
 >>> box.text.value = "833 Гц"
 >>> box.record
 {'format': 1, 'task': '2.12', 'variant': '3', 'answers': {'f': {'typed': '833 Гц', 'status': 'wrong'}}}
@@ -78,7 +78,7 @@ from gyrolab.teach.practical import (
     answer_records,
     read_notebook_json,
 )
-from gyrolab.teach.sheets import variant_label, variant_phrase
+from gyrolab.teach.sheets import variant_label, variant_phrase, variant_value
 from gyrolab.teach.typed_numbers import too_long
 
 __all__ = ["SelfCheck", "self_check", "check_answer", "checkable_answers"]
@@ -173,7 +173,8 @@ class SelfCheck:
         first = self.task.check_variant(variant if variant is not None else self.task.variants[0])
         shown = [first] if fixed else list(self.task.variants)
         self.variant_box = widgets.Dropdown(
-            options=[(self.task.variant_labels.get(v, v), v) for v in shown], value=first, description="Варіант:", disabled=fixed
+            options=[(variant_value(v, variant_label(self.task, v)), v) for v in shown], value=first, description="Варіант:",
+            disabled=fixed,  # «Варіант: 3», «Варіант: 4 (Земля, 90°)»: never «Варіант: варіант 3»
         )
         self.quantity_box = widgets.Dropdown(description="Величина:")
         self.text = widgets.Text(description="Відповідь:", continuous_update=False)
