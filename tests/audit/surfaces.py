@@ -592,7 +592,9 @@ def _teacher_segments(assignment: pathlib.Path, graded: pathlib.Path) -> list[Se
     segments += html_segments((teacher / "key.html").read_text(encoding="utf-8"), "key.html")
     segments += csv_segments((graded / "gradebook.csv").read_text(encoding="utf-8-sig"), "gradebook.csv")
     segments += html_segments((graded / "gradebook.html").read_text(encoding="utf-8"), "gradebook.html")
-    for path in sorted((graded / "feedback").iterdir()):
+    from gyrolab.teach.gradebook import FEEDBACK_FOLDER  # deferred: as above
+
+    for path in sorted((graded / FEEDBACK_FOLDER).iterdir()):
         text = path.read_text(encoding="utf-8")
         if path.suffix == ".html":
             segments += _placed(html_segments(text, "feedback .html"), path.stem)
