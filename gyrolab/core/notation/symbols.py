@@ -112,10 +112,42 @@ class Symbol:
 
 #: The book's symbol of every quantity whose Python name does not spell it by sympy's rules: one symbol per
 #: quantity across the book (CONTRIBUTING.md, «The table of symbols»).
+#:
+#: The practicum's own symbols are kept, with its Latin subscripts (set upright, as words): ω_pr, T_pr, g_pl, R_pl,
+#: ω_pl, ρ_pl, ω_Sh, M_gyr, m_bc, r_in; ϑ for the nutation angle, ε for the obliquity, ⟨β⟩ and ⟨α⟩ for the mean
+#: errors (4.18), (4.22).  For a quantity the practicum does not name, a symbol a Ukrainian reader reads with the
+#: words beside it: a Ukrainian subscript (T_доби, T_нут, T_вузл, ω_др), the book's own letters (J and Jₑ for the
+#: Earth's moments of inertia, as for any rotor), the astronomical signs (T☉, T☾, n☉, n☾), a prime for the same
+#: quantity found another way or after a change (T′_нут; g′_pl, R′_pl … on the other planet of a "how does it change"
+#: task).  Two names of one quantity (``T_rot`` and ``T_day``, ``delta`` and ``delta_coulomb``) get one symbol.
 SYMBOLS: dict[str, Symbol] = {s.python: s for s in (
     Symbol("omega_pr", r"\omega", "pr"),      # the precession rate (the practicum's ω_pr)
+    Symbol("T_pr", "T", "pr"),                # the precession's period, with the rate's subscript
     Symbol("theta_m", r"\vartheta", "m"),     # the nutation amplitude: ϑ as in the prose
-    Symbol("epsilon", r"\varepsilon"),
+    Symbol("epsilon", r"\varepsilon"),        # the obliquity of the ecliptic
+    Symbol("g_pl", "g", "pl"), Symbol("R_pl", "R", "pl"), Symbol("omega_pl", r"\omega", "pl"), Symbol("rho_pl", r"\rho", "pl"),
+    # the same planet data on the other planet of a "how does it change" task (chapter 4): primed, as the ratio T′/T
+    Symbol("g_pl'", "g", "pl", r"\prime"), Symbol("R_pl'", "R", "pl", r"\prime"), Symbol("omega_pl'", r"\omega", "pl", r"\prime"),
+    Symbol("rho_pl'", r"\rho", "pl", r"\prime"),
+    Symbol("omega_Sh", r"\omega", "Sh"),      # the Schuler frequency (4.21), and its period computed two ways
+    Symbol("T_Sh", "T", "Sh"), Symbol("T_Sh_rho", "T", "Sh"),
+    Symbol("M_gyr", "M", "gyr"),              # the gyroscopic moment (2.17)
+    Symbol("m_bc", "m", "bc"),                # the mass of the whole bicycle (1.10)
+    Symbol("r_in", "r", "in"),                # the radius of inertia (1.3.2)
+    Symbol("T_rot", "T", "доби"), Symbol("T_day", "T", "доби"),  # a planet's sidereal day: its rotation period
+    Symbol("T_orbit", "T", "обіг"),           # a planet's orbital period (1.2): T_o is the orbit's kinetic energy
+    Symbol("J_ax", "J"), Symbol("J_eq", "J", "e"),  # the Earth's axial and equatorial moments of inertia (2.14, 2.16)
+    Symbol("T_nut", "T", "нут"),              # the period of free nutation (2.16)
+    Symbol("T_Euler", "T", "нут", r"\prime"),  # … the same from the observed dynamical flattening e
+    Symbol("H_dyn", "e"),                     # the dynamical flattening (J − Jₑ)/J: H is the angular momentum
+    Symbol("T_node", "T", "вузл"),            # the period of the regression of the nodes (2.15)
+    Symbol("T_sun", "T", r"\odot"), Symbol("T_moon", "T", "☾"),  # the orbital periods of the Earth and the Moon
+    Symbol("n_S", "n", r"\odot"), Symbol("n_M", "n", "☾"),      # … and their mean motions
+    Symbol("Delta_t", r"\Delta{}t"),          # a duration is one symbol, Δt
+    Symbol("M_e_dt", r"M_{e}\Delta{}t"),      # the moment's impulse, the moment times the blow's duration
+    Symbol("omega_dr", r"\omega", "др"),      # the largest drift rate (4.12)
+    Symbol("delta_coulomb", r"\delta"),       # the dead zone under Coulomb friction: the same dead zone δ
+    Symbol("beta_mean", r"\langle\beta\rangle"), Symbol("alpha_mean", r"\langle\alpha\rangle"),  # the mean errors
 )}
 
 
