@@ -62,16 +62,100 @@ from functools import cached_property
 import numpy as np
 import pint
 import sympy as sp
+from sympy.printing.precedence import PRECEDENCE
 
 from gyrolab.core.units import ureg
 from gyrolab.core.notation.expressions import expression_latex
-from gyrolab.core.notation.numbers import reader_quantity_latex
+from gyrolab.core.notation.numbers import reader_latex, reader_number, si_quantity, significant
 from gyrolab.core.notation.symbols import symbol_latex
+from gyrolab.core.notation.units import WORD_UNITS, unit_latex, unit_text
+from gyrolab.core.notation.words import agreeing
 
 __all__ = [
     "Formula", "FormulaDimensionError", "DOMAIN_RULES", "NOTES", "EQUATION_NUMBER", "SECTION_NUMBER", "TASK_REFERENCE",
-    "all_finite",
+    "all_finite", "quantity_latex", "quantity_text", "substituted_unit",
 ]
+
+#: Units written without a space after the number: 6°, 23′, 1,31″ (the degree, the minute and the second of arc).
+_ANGLE_SIGNS = ("°", "′", "″")
+
+
+def _unit_parts(written: str, unit) -> tuple[str, str, bool]:
+    """The unit of a number written for a reader (``written``, as :func:`~gyrolab.core.notation.numbers.reader_number`
+    writes it): its TeX, its text, and whether a space separates it from the number.  A unit that is a word agrees
+    with the number («433 доби», «5 діб»); an angle's sign follows the number without a space («6°»)."""
+    parts = list(unit._units.items())
+    word = WORD_UNITS.get(parts[0][0]) if len(parts) == 1 and parts[0][1] == 1 else None
+    if word:
+        text = agreeing(written, word)
+        return rf"\text{{{text}}}", text, True
+    text = unit_text(unit)
+    return unit_latex(unit), text, text not in _ANGLE_SIGNS
+
+
+def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4, *, trim: bool = False) -> str:
+    r"""A quantity inside a formula as a reader writes it: ``digits`` significant digits (``trim`` drops trailing
+    zeros, for a value stated exactly), the decimal comma, the Ukrainian unit — agreeing with the number where it is a
+    word, without a space where it is the sign of an angle.
+
+    >>> from gyrolab.core.units import Q_
+    >>> quantity_latex(Q_(0.05, "m"), digits=1), quantity_latex(Q_(6, "deg")), quantity_latex(Q_(27.32, "day")), quantity_latex(Q_(0.4, ""), trim=True)
+    ('0{,}05\\ \\text{м}', '6\\text{°}', '27{,}32\\ \\text{доби}', '0{,}4')
+    """
+    if unit is not None:
+        q = q.to(unit)
+    written = significant(float(q.magnitude), digits, trim=trim)
+    tex, _, spaced = _unit_parts(reader_number(written), q.units)
+    return reader_latex(written) + ((r"\ " if spaced else "") + tex if tex else "")
+
+
+def quantity_text(q: pint.Quantity, unit: str | None = None, digits: int = 4, *, trim: bool = False) -> str:
+    r"""The same as plain text: ``0,05\xa0м``, ``6°``, ``27,32\xa0доби`` (a no-break space before a unit).
+
+    >>> from gyrolab.core.units import Q_
+    >>> quantity_text(Q_(-4.1064, "deg")), quantity_text(Q_(433, "day")), quantity_text(Q_(2.5e-7, "s"), digits=2)
+    ('−4,106°', '433\xa0доби', '2,5·10⁻⁷\xa0с')
+    """
+    if unit is not None:
+        q = q.to(unit)
+    written = reader_number(significant(float(q.magnitude), digits, trim=trim))
+    _, text, spaced = _unit_parts(written, q.units)
+    return written + (("\u00a0" if spaced else "") + text if text else "")
+
+
+def substituted_unit(q: pint.Quantity, unit: str | None = None) -> pint.Quantity:
+    """``q`` as a worked substitution shows it, so that its arithmetic can be followed by hand: in ``unit`` (the
+    unit the solution shows the value in) where that is a coherent SI unit — a factor of exactly 1 to the base units,
+    as N·m·s and rad/s are — so that one solution writes one quantity in one unit; otherwise in SI
+    (:func:`~gyrolab.core.notation.numbers.si_quantity`: km → m, min → s, об/хв → рад/с, ° → рад).
+
+    >>> from gyrolab.core.units import Q_
+    >>> [unit_text(substituted_unit(Q_(1, u), u).units) for u in ("N*m*s", "rad/s", "km", "rpm", "deg")]
+    ['Н·м·с', 'рад·с⁻¹', 'м', 'рад·с⁻¹', 'рад']
+    """
+    if unit and unit not in ("", "dimensionless"):
+        one = ureg.Quantity(1, unit)
+        if one.is_compatible_with(q.units) and abs(one.to_base_units().magnitude - 1) < 1e-12 and unit_text(one.units) not in _ANGLE_SIGNS:
+            return q.to(unit)
+    return si_quantity(q)
+
+
+class _Value(sp.Symbol):
+    """A parameter of a formula replaced by its value in a substitution.
+
+    It sorts as the symbol it replaces (the same name and class key: the factors stay in the formula's order) and
+    has a precedence between a sum's and a product's, so that sympy's printer brackets it exactly where a value with
+    a unit needs brackets — as a factor of a product and as the base of a power — and nowhere else: not as a term of a
+    sum, a function's argument, a numerator or denominator, or under a root sign.
+    """
+
+    precedence = (PRECEDENCE["Add"] + PRECEDENCE["Mul"]) // 2
+    #: not a bare symbol to the printer, which would bracket a power's base a second time when its TeX holds a ``^``
+    is_Symbol = False
+
+    @classmethod
+    def class_key(cls):
+        return sp.Symbol.class_key()
 
 
 class FormulaDimensionError(ValueError):
@@ -342,11 +426,6 @@ class Formula:
                 raise ValueError(f"{self._label()}: {name} = {q:~P} is not allowed; it needs {allowed}")
 
     @cached_property
-    def _latex_template(self) -> str:
-        """The expression's LaTeX with each parameter as a placeholder token (typeset once, filled per call)."""
-        return expression_latex(self.expr, {s: f"\\gyrolabslot{{{i}}}" for i, s in enumerate(self.parameters)})
-
-    @cached_property
     def _expr_latex(self) -> str:
         return expression_latex(self.expr)
 
@@ -354,14 +433,31 @@ class Formula:
         """``symbol = expr`` in LaTeX."""
         return f"{self.lhs_latex or symbol_latex(self.symbol)} = {self._expr_latex}"
 
-    def substitution_latex(self, values: dict) -> str:
-        """The right-hand side with every parameter replaced by its value in SI units.
+    def substitution_latex(self, values: dict, written: dict | None = None) -> str:
+        r"""The right-hand side with every parameter replaced by its value, bracketed only where a reader needs the
+        brackets.
 
-        SI throughout, so that the arithmetic of the substitution can be followed by hand.
+        ``written`` says how the solution writes each value: ``name → (unit, digits, trim)`` — the value is shown in
+        ``unit`` if that is coherent SI, else in SI (:func:`substituted_unit`), with ``digits`` significant digits
+        (``trim``: trailing zeros dropped, for a datum stated exactly); four digits in SI by default.
+
+        >>> import sympy as sp
+        >>> from gyrolab.core.units import Q_
+        >>> L, g, phi = sp.symbols("L g varphi")
+        >>> Formula("T", 2 * sp.pi * sp.sqrt(L / g), "s").substitution_latex({"L": Q_(1, "m"), "g": Q_(9.8062, "m/s^2")})
+        '2 \\pi \\sqrt{\\frac{1\\ \\text{м}}{9{,}806\\ \\text{м}\\cdot\\text{с}^{-2}}}'
+        >>> Formula("x", L * sp.sin(phi) - g * L**2, "m").substitution_latex(
+        ...     {"L": Q_(5, "cm"), "g": Q_(-1, "1/m"), "varphi": Q_(0.5, "rad")}, {"L": ("cm", 1, False), "varphi": (None, 4, True)})
+        '- \\left(0{,}05\\ \\text{м}\\right)^{2} \\left(- 1\\ \\text{м}^{-1}\\right) + \\left(0{,}05\\ \\text{м}\\right) \\sin{\\left(0{,}5\\ \\text{рад} \\right)}'
         """
-        out = self._latex_template
-        for i, s in enumerate(self.parameters):
-            q = values[s.name].to_base_units()
-            text = rf"\left({reader_quantity_latex(q)}\right)"
-            out = out.replace(f"\\gyrolabslot{{{i}}}", text)
-        return out
+        names, replace = {}, {}
+        for s in self.parameters:
+            unit, digits, trim = (written or {}).get(s.name, (None, 4, False))
+            q = substituted_unit(values[s.name], unit)
+            value = _Value(s.name)
+            negative = float(q.magnitude) < 0
+            names[value] = quantity_latex(-q if negative else q, digits=digits or 4, trim=trim)
+            replace[s] = sp.Mul(sp.S.NegativeOne, value, evaluate=False) if negative else value
+        with sp.evaluate(False):
+            shown = self.expr.xreplace(replace)
+        return expression_latex(shown, names)

@@ -24,6 +24,9 @@ import re
 import sys
 from dataclasses import dataclass
 
+from gyrolab.core.notation.numbers import reader_number
+from gyrolab.core.notation.words import counted
+
 __all__ = ["PrintedNumber", "PrintedText", "PrintedChange", "change_text", "parse_answer", "parse_printed"]
 
 _NUMBER = re.compile(r"^(?P<sign>[-+]?)(?P<int>\d+)(?:\.(?P<frac>\d*))?(?:[eE](?P<exp>[-+]?\d+))?$")
@@ -108,48 +111,40 @@ class PrintedNumber:
 
 @dataclass(frozen=True)
 class PrintedText:
-    """A printed answer that is a word, not a number (e.g. a direction, «Гориз.»): agreement is equality.
+    """A printed answer that is a word, not a number (e.g. a direction, «Гориз.»): agreement is equality — or, for a
+    word the book abbreviates with a full stop, ours is the whole word («горизонтальний» for «Гориз.»).
 
-    >>> PrintedText("Гориз.").agrees("Гориз."), PrintedText("Гориз.").agrees("Верт.")
-    (True, False)
+    >>> PrintedText("Гориз.").agrees("Гориз."), PrintedText("Гориз.").agrees("горизонтальний"), PrintedText("Гориз.").agrees("вертикальний")
+    (True, True, False)
     """
 
     text: str
 
     def agrees(self, x) -> bool:
-        return isinstance(x, str) and x.strip() == self.text.strip()
+        if not isinstance(x, str):
+            return False
+        printed, ours = self.text.strip(), x.strip()
+        if printed.endswith(".") and len(printed) > 2:  # an abbreviation: the word it cuts short
+            return ours.lower().startswith(printed[:-1].lower()) or ours == printed
+        return ours == printed
 
     def format_like(self, x) -> str:
         return str(x)
 
 
-_CHANGE = re.compile(r"^(?P<word>збільшиться|зменшиться)\s+у\s+(?P<factor>\d[\d\s,.]*?)\s+раз(?:и|ів|а)?$", re.IGNORECASE)
-
-
-def _times_word(factor_text: str) -> str:
-    """«раз», «рази» or «разів» after a number, as Ukrainian (and the book) writes it.
-
-    >>> [_times_word(t) for t in ("21", "2", "5", "13", "1,6")]
-    ['раз', 'рази', 'разів', 'разів', 'рази']
-    """
-    if "," in factor_text or "." in factor_text:
-        return "рази"  # the book's usage for fractions («у 1,6 рази»)
-    n = int(factor_text.replace(" ", ""))
-    if n % 10 == 1 and n % 100 != 11:
-        return "раз"
-    if 2 <= n % 10 <= 4 and not 12 <= n % 100 <= 14:
-        return "рази"
-    return "разів"
+_CHANGE = re.compile(r"^(?P<word>збільшиться|зменшиться)\s+[ув]\s+(?P<factor>\d[\d\s,.]*?)\s+раз(?:и|ів|а)?$", re.IGNORECASE)
 
 
 def change_text(ratio: float, decimals: int | None = None, significant: int = 3) -> str:
-    """A ratio new/old in words: «Збільшиться у 5,88 рази», «Зменшиться у 2 рази», «Не зміниться».
+    """A ratio new/old in words: «Збільшиться в 5,88 раза», «Зменшиться в 2 рази», «Не зміниться» — «раз» agreeing
+    with the factor (:func:`~gyrolab.core.notation.words.agreeing`: «в 1,5 раза», «у 5 разів»), «в» between the
+    verb's vowel and the number.
 
     The factor is written with ``decimals`` digits after the comma, or else with
     ``significant`` significant digits (trailing zeros dropped).
 
-    >>> change_text(0.5), change_text(5.8826), change_text(1.6, decimals=1), change_text(1.0)
-    ('Зменшиться у 2 рази', 'Збільшиться у 5,88 рази', 'Збільшиться у 1,6 рази', 'Не зміниться')
+    >>> change_text(0.5), change_text(5.8826), change_text(1.6, decimals=1), change_text(1.0), change_text(1 / 21)
+    ('Зменшиться в 2 рази', 'Збільшиться в 5,88 раза', 'Збільшиться в 1,6 раза', 'Не зміниться', 'Зменшиться в 21 раз')
     """
     if not (math.isfinite(ratio) and ratio > 0):
         raise ValueError(f"a ratio new/old must be a positive number, got {ratio!r}")
@@ -163,19 +158,19 @@ def change_text(ratio: float, decimals: int | None = None, significant: int = 3)
         text = text.rstrip("0").rstrip(".") if "." in text else text
     else:
         text = f"{factor:.{decimals}f}"
-    text = text.replace(".", ",")
-    return f"{word} у {text} {_times_word(text)}"
+    return f"{word} в {counted(reader_number(text), 'раз')}"
 
 
 @dataclass(frozen=True)
 class PrintedChange:
     """A printed answer «Збільшиться у 1,6 рази»: a ratio new/old, its direction and its factor as printed.
 
-    Our ratio agrees when it goes the same way and its factor (≥ 1) rounds to the printed one.
+    Our ratio agrees when it goes the same way and its factor (≥ 1) rounds to the printed one; ours is written as a
+    reader writes it (:func:`change_text`), whatever the book's own wording.
 
     >>> p = PrintedChange.parse("Збільшиться у 1,3846 рази")
     >>> p.agrees(18 / 13), p.agrees(13 / 18), p.format_like(1.384615)
-    (True, False, 'Збільшиться у 1,3846 рази')
+    (True, False, 'Збільшиться в 1,3846 раза')
     """
 
     text: str

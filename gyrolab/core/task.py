@@ -19,6 +19,7 @@ ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, eart
 """
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -27,27 +28,64 @@ from typing import Callable, Mapping
 import pint
 import sympy as sp
 
-from gyrolab.core.formula import DOMAIN_RULES, Formula, all_finite
-from gyrolab.core.notation.numbers import reader_quantity_latex
-from gyrolab.core.notation.symbols import symbol_latex
-from gyrolab.core.printed import parse_answer
+from gyrolab.core.formula import DOMAIN_RULES, Formula, all_finite, quantity_latex, quantity_text
+from gyrolab.core.notation.numbers import reader_latex, significant
+from gyrolab.core.notation.symbols import symbol, symbol_latex
+from gyrolab.core.notation.units import unit_latex, unit_text
+from gyrolab.core.printed import PrintedNumber, parse_answer
 from gyrolab.core.tables import read_table
 from gyrolab.core.units import ureg
 
 __all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "symbolic_solver", "GIVEN_KINDS", "ANY_FINITE"]
 
-
 @dataclass(frozen=True)
 class Given:
-    """One given datum of a task: symbol, what it is, and its value."""
+    r"""One given datum of a task: symbol, what it is, and its value — written with the digits its source gives.
+
+    ``digits`` is the number of significant digits the task's table prints the datum with (``"0,05"``: one, ``"30 000"``:
+    five); a datum the task states exactly (``None``) is written with at most four, trailing zeros dropped.  ``exact``
+    is a value the task states as a fraction (``"4/7"``), written so.
+
+    >>> from gyrolab.core.units import Q_
+    >>> Given("l", "плече сили", Q_(5, "cm"), "m", digits=1).text(), Given("kappa", "коефіцієнт", Q_(0.4, "")).latex()
+    ('l = 0,05\xa0м', '\\kappa = 0{,}4')
+    >>> Given("k", "частка", Q_(4 / 7, ""), exact="4/7").latex(), Given("Delta_t", "тривалість", Q_(1e-3, "s"), "s", digits=1).text()
+    ('k = \\frac{4}{7}', 'Δt = 1·10⁻³\xa0с')
+    """
 
     symbol: str
     description_uk: str
     value: pint.Quantity
     display_unit: str | None = None
+    digits: int | None = None
+    exact: str = ""
+
+    def _shown(self) -> pint.Quantity:
+        return self.value.to(self.display_unit) if self.display_unit else self.value
+
+    def value_latex(self) -> str:
+        """The datum's value (and unit) in TeX, as the worked solution's «Дано» writes it."""
+        if self.exact:
+            numerator, _, denominator = self.exact.partition("/")
+            number = rf"\frac{{{numerator}}}{{{denominator}}}" if denominator else self.exact
+            unit = unit_latex(self._shown().units)
+            return number + (rf"\ {unit}" if unit else "")
+        return quantity_latex(self._shown(), digits=self.digits or 4, trim=self.digits is None)
+
+    def value_text(self) -> str:
+        """The datum's value (and unit) as plain text."""
+        if self.exact:
+            unit = unit_text(self._shown().units)
+            return self.exact + (f"\u00a0{unit}" if unit else "")
+        return quantity_text(self._shown(), digits=self.digits or 4, trim=self.digits is None)
 
     def latex(self) -> str:
-        return f"{symbol_latex(self.symbol)} = {reader_quantity_latex(self.value, self.display_unit)}"
+        """``symbol = value`` in TeX."""
+        return f"{symbol_latex(self.symbol)} = {self.value_latex()}"
+
+    def text(self) -> str:
+        """``symbol = value`` as plain text (the book's symbol in Unicode)."""
+        return f"{symbol(self.symbol).text} = {self.value_text()}"
 
 
 @dataclass(frozen=True)
@@ -59,15 +97,46 @@ class Step:
     result: pint.Quantity
     display_unit: str | None = None
 
-    def latex(self) -> str:
-        """``T_m = 2π√(L/g) = 2π√(1 м / 9.806 м/с²) = 2.006 с``."""
+    def latex(self, written: Mapping | None = None) -> str:
+        r"""The step in TeX: formula = substitution = result, every number as a reader writes it.
+
+        ``written`` says how the solution writes each value (:meth:`Solution.written`; see
+        :meth:`~gyrolab.core.formula.Formula.substitution_latex`).  A formula that is one of its parameters under another
+        name is a conversion: its value is shown in its own unit, then in the result's — «Ω = n = 30 000 об/хв =
+        30 000·π/30 рад/с = 3142 рад/с», never «Ω = n = (3142 рад/с) = 3142 рад/с» — or, in the same unit, once.
+
+        >>> import sympy as sp
+        >>> from gyrolab.core.units import Q_
+        >>> spin = Formula("Omega", sp.Symbol("n"), "rad/s")
+        >>> print(Step(spin, {"n": Q_(30000, "rpm")}, Q_(30000, "rpm").to("rad/s")).latex({"n": ("rpm", 5, False)}))
+        \Omega = n = 30\,000\ \text{об/хв} = 30\,000 \cdot \frac{\pi}{30}\ \text{рад}\cdot\text{с}^{-1} = 3142\ \text{рад}\cdot\text{с}^{-1}
+        >>> print(Step(Formula("r", sp.Symbol("s"), ""), {"s": Q_(0.5, "")}, Q_(0.5, "")).latex({"s": (None, None, True)}))
+        r = s = 0{,}5
+        """
         f = self.formula
         if not f.parameters:  # a number: nothing to substitute
             return f"{f.latex()}"
-        return (
-            f"{f.latex()} = "
-            f"{f.substitution_latex(self.values)} = {reader_quantity_latex(self.result, self.display_unit)}"
-        )
+        result = quantity_latex(self.result, self.display_unit)
+        if f.expr in f.parameters:  # the formula is one of its parameters: a conversion of units, or none
+            return f"{f.latex()} = {self._conversion_latex(written or {}, result)}"
+        return f"{f.latex()} = {f.substitution_latex(self.values, written)} = {result}"
+
+    def _conversion_latex(self, written: Mapping, result: str) -> str:
+        name = self.formula.expr.name
+        unit, digits, trim = written.get(name, (None, 4, False))
+        value = self.values[name].to(unit) if unit else self.values[name]
+        shown = quantity_latex(value, digits=digits or 4, trim=trim)
+        target = self.result.to(self.display_unit) if self.display_unit else self.result
+        factor = ureg.Quantity(1, value.units).to(target.units).magnitude
+        if abs(factor - 1) < 1e-12:
+            return shown
+        ratio = sp.nsimplify(factor / math.pi, rational=True, tolerance=1e-12)
+        if not ratio.is_Rational or ratio.q > 360 or abs(ratio.p) > 360:  # not a simple multiple of π: no factor shown
+            return f"{shown} = {result}"
+        pi = r"\pi" if ratio.p == 1 else rf"{ratio.p}\pi"
+        times = pi if ratio.q == 1 else rf"\frac{{{pi}}}{{{ratio.q}}}"
+        number = reader_latex(significant(float(value.magnitude), digits or 4, trim=trim))
+        return rf"{shown} = {number} \cdot {times}\ {unit_latex(target.units)} = {result}"
 
 
 @dataclass(frozen=True)
@@ -86,6 +155,13 @@ class Solution:
         for name in ("labels", "symbolic"):  # optional: an empty mapping when not given
             if getattr(self, name) is None:
                 object.__setattr__(self, name, {})
+
+    def written(self) -> dict:
+        """How the solution writes each value it substitutes, ``name → (unit, digits, trim)``: a given datum in its
+        unit with the digits its source gives (:class:`Given`), a result in the unit its step shows, with four."""
+        shown = {g.symbol: (g.display_unit, g.digits, g.digits is None) for g in self.given}
+        shown.update({s.formula.symbol: (s.display_unit or s.formula.unit, 4, False) for s in self.steps})
+        return shown
 
     def result(self, name: str):
         """A result by name: a quantity, or a word for a qualitative result (a direction)."""
@@ -186,7 +262,7 @@ class Calculation:
         return f"task {self._task_id}, " if self._task_id else ""
 
     def give(self, symbol: str, description_uk: str, value: pint.Quantity, display_unit: str | None = None,
-             domain: str | None = None) -> None:
+             domain: str | None = None, *, digits: int | None = None, exact: str = "") -> None:
         """Record a given datum (an override of the same name replaces it), checked against its domain.
 
         Parameters
@@ -200,6 +276,12 @@ class Calculation:
         domain : str, optional
             The values the datum may take: a rule of :data:`~gyrolab.core.formula.DOMAIN_RULES`, or
             :data:`ANY_FINITE`; by default that of its kind (:data:`GIVEN_KINDS`).
+        digits : int, optional
+            The significant digits the source prints the datum with (:attr:`Given.digits`); ``None`` for a datum
+            stated exactly.
+        exact : str, optional
+            A value the task states as a fraction, ``"4/7"`` (:attr:`Given.exact`).  An override drops both: what a
+            reader sees is the value used.
 
         Raises
         ------
@@ -213,6 +295,7 @@ class Calculation:
         own = value
         if symbol in self._overrides:
             value = self._overrides.pop(symbol)
+            digits, exact = None, ""
         for q in (own, value):
             if not isinstance(q, pint.Quantity):
                 raise TypeError(f"{where}{symbol} must be a pint Quantity, got {type(q).__name__} {q!r:.80}")
@@ -236,14 +319,15 @@ class Calculation:
                 raise ValueError(f"{where}{symbol} = {_shown(value)} is not allowed: it needs {allowed}{kind}")
         if display_unit is None:
             display_unit = str(value.units)
-        self._given.append(Given(symbol, description_uk, value, display_unit))
+        self._given.append(Given(symbol, description_uk, value, display_unit, digits, exact))
         self._values[symbol] = value
 
     def give_cell(self, table, row: dict, column: str, symbol: str, description_uk: str, display_unit: str | None = None,
                   domain: str | None = None) -> None:
-        """Record a given datum read from a data table's cell (printed number × the column's unit); see :meth:`give`."""
+        """Record a given datum read from a data table's cell (printed number × the column's unit), with the digits
+        the table prints it with; see :meth:`give`."""
         value = table.quantity(row, column)
-        self.give(symbol, description_uk, value, display_unit or str(value.units), domain)
+        self.give(symbol, description_uk, value, display_unit or str(value.units), domain, digits=PrintedNumber.parse(row[column]).significant)
 
     def apply(self, formula: Formula, display_unit: str | None = None) -> pint.Quantity:
         """Evaluate ``formula`` on the values known so far, record the step, return the result."""

@@ -28,7 +28,7 @@ from gyrolab.core.tables import read_table
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, as_quantity
 from gyrolab.core.notation.numbers import reader_text
-from gyrolab.course.planets import PLANET_IDS, get_planet, gravitational_constant
+from gyrolab.course.planets import PLANET_IDS, get_planet, gravitational_constant, gravitational_constant_digits
 from gyrolab.mechanics.points import PointMasses, angular_momentum_about_pole, kinetic_energy, momentum
 
 __all__ = [
@@ -58,7 +58,7 @@ __all__ = [
 ]
 
 L, g, M, R, k, J, omega, T_rot, rho, gamma = sp.symbols("L g M R k J omega T_rot rho gamma")
-T_c, R_o, J_o, omega_o, T_o = sp.symbols("T_c R_o J_o omega_o T_o")
+T_c, R_o, J_o, omega_o, T_orbit = sp.symbols("T_c R_o J_o omega_o T_orbit")
 m, V, n, kappa, J_C, m_total = sp.symbols("m V n kappa J_C m_bc")
 
 #: The practicum's assumption for task 1.1: the planet's radius of gyration is 4/7 of its radius.
@@ -72,7 +72,7 @@ def _positive(*names: str) -> tuple:
 
 pendulum_period = Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", description_uk="період математичного маятника", section="1.3.1",
                           domain=_positive("L", "g"))
-planet_moment_of_inertia = Formula("J", M * (k * R) ** 2, "kg*m^2", description_uk=r"момент інерції планети, $J = M r_{in}^2$, $r_{in} = kR$", section="1.3.2",
+planet_moment_of_inertia = Formula("J", M * (k * R) ** 2, "kg*m^2", description_uk=r"момент інерції планети $J = M r_{\text{in}}^2$ з радіусом інерції $r_{\text{in}} = kR$", section="1.3.2",
                                    domain=_positive("M", "k", "R"))
 spin_rate = Formula("omega", 2 * sp.pi / T_rot, "rad/s", description_uk="кутова швидкість власного обертання", section="1.3.3", domain=_positive("T_rot"))
 spin_angular_momentum = Formula("H", J * omega, "kg*m^2/s", description_uk="власний кінетичний момент", section="1.3.3", domain=_positive("J"))
@@ -80,7 +80,7 @@ spin_kinetic_energy = Formula("T", J * omega**2 / 2, "J", description_uk="кін
 low_orbit_period = Formula("T_c", 2 * sp.pi * sp.sqrt(R / g), "s", description_uk="період обертання низького супутника", section="1.3.4",
                            domain=_positive("R", "g"))
 low_orbit_period_from_density = Formula(
-    "T_rho", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", description_uk="той самий період лише через середню густину (перевірка)",
+    "T_rho", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", description_uk="той самий період, для перевірки — лише через середню густину",
     section="1.3.4", note="виправлено", domain=_positive("gamma", "rho"),
 )
 equivalent_pendulum_length = Formula(
@@ -91,7 +91,7 @@ equivalent_pendulum_length = Formula(
 # --- 1.3.5 – 1.3.6: orbital motion ----------------------------------------------------------------
 orbital_moment_of_inertia = Formula("J_o", M * R_o**2, "kg*m^2", description_uk="орбітальний момент інерції", section="1.3.6",
                                     domain=_positive("M", "R_o"))
-orbital_rate = Formula("omega_o", 2 * sp.pi / T_o, "rad/s", description_uk="орбітальна кутова швидкість", section="1.3.5", domain=_positive("T_o"))
+orbital_rate = Formula("omega_o", 2 * sp.pi / T_orbit, "rad/s", description_uk="орбітальна кутова швидкість", section="1.3.5", domain=_positive("T_orbit"))
 orbital_angular_momentum = Formula("H_o", J_o * omega_o, "kg*m^2/s", description_uk="орбітальний кінетичний момент", section="1.3.5",
                                    domain=_positive("J_o"))
 orbital_kinetic_energy = Formula("T_o", J_o * omega_o**2 / 2, "J", description_uk="кінетична енергія орбітального руху", section="1.3.5",
@@ -113,9 +113,9 @@ ROLLING_BODIES = {
     "bicycle": {"kappa": sp.Integer(1), "count": 2, "label_uk": "велосипед (два колеса, маса в ободах)"},
 }
 rolling_rate = Formula("omega", V / R, "rad/s", description_uk="кутова швидкість кочення без ковзання", section="1.3.7", domain=_positive("R"))
-central_moment_of_inertia = Formula("J_C", kappa * m * R**2, "kg*m^2", description_uk="момент інерції відносно центру", section="1.3.7",
+central_moment_of_inertia = Formula("J_C", kappa * m * R**2, "kg*m^2", description_uk="момент інерції відносно центра", section="1.3.7",
                                     domain=_positive("kappa", "m", "R"))
-rolling_angular_momentum = Formula("K_C", n * J_C * omega, "kg*m^2/s", "1.4", "кінетичний момент відносно центру мас", _positive("n", "J_C"),
+rolling_angular_momentum = Formula("K_C", n * J_C * omega, "kg*m^2/s", "1.4", "кінетичний момент відносно центра мас", _positive("n", "J_C"),
                                    section="1.3.7")
 translational_energy = Formula("T_1", m_total * V**2 / 2, "J", "1.10", "енергія поступального руху", _positive(m_total.name), section="1.3.7")
 rotational_energy = Formula("T_2", n * J_C * omega**2 / 2, "J", "1.10", "енергія обертального руху", _positive("n", "J_C"), section="1.3.7")
@@ -125,9 +125,9 @@ rolling_total_energy = Formula("T", T_1 + T_2, "J", "1.10", "повна кіне
 
 
 def _planet_task_given(calc: Calculation, planet) -> None:
-    calc.give("M", "маса планети", planet.mass, "kg")
-    calc.give("R", "радіус поверхні", planet.radius, "km")
-    calc.give("g", "прискорення вільного падіння", planet.gravity, "m/s^2")
+    calc.give("M", "маса планети", planet.mass, "kg", digits=planet.digits("mass"))
+    calc.give("R", "радіус поверхні", planet.radius, "km", digits=planet.digits("radius"))
+    calc.give("g", "прискорення вільного падіння", planet.gravity, "m/s^2", digits=planet.digits("gravity"))
 
 
 def solve_planet_spin(variant: str, overrides=None):
@@ -136,10 +136,11 @@ def solve_planet_spin(variant: str, overrides=None):
     calc = Calculation(overrides, task_id="1.1")
     calc.give("L", "довжина маятника", Q_(1, "m"), "m")
     _planet_task_given(calc, planet)
-    calc.give("k", r"частка радіуса інерції, $r_{in} = kR$ (умова задачі)", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "", domain="positive")
-    calc.give("T_rot", "період власного обертання", planet.rotation_period, "s")
-    calc.give("rho", "середня густина", planet.mean_density, "kg/m^3")
-    calc.give("gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)")
+    calc.give("k", r"відношення радіуса інерції $r_{\text{in}}$ до радіуса планети за умовою задачі", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "",
+              domain="positive", exact=str(RADIUS_OF_GYRATION_FRACTION))
+    calc.give("T_rot", "період власного обертання (зоряна доба планети)", planet.rotation_period, "s", digits=planet.digits("rotation_period"))
+    calc.give("rho", "середня густина", planet.mean_density, "kg/m^3", digits=planet.digits("mean_density"))
+    calc.give("gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)", digits=gravitational_constant_digits())
     calc.apply(pendulum_period, "s")
     calc.apply(planet_moment_of_inertia, "kg*m^2")
     calc.apply(spin_rate, "rad/s")
@@ -155,9 +156,9 @@ def solve_planet_orbit(variant: str, overrides=None):
     """Task 1.2 for one planet: orbital moment of inertia, angular momentum and kinetic energy."""
     planet = get_planet(variant)
     calc = Calculation(overrides, task_id="1.2")
-    calc.give("M", "маса планети", planet.mass, "kg")
-    calc.give("R_o", "радіус орбіти", planet.orbit_radius, "km")
-    calc.give("T_o", "період обігу орбіти", planet.orbital_period, "s")
+    calc.give("M", "маса планети", planet.mass, "kg", digits=planet.digits("mass"))
+    calc.give("R_o", "радіус орбіти", planet.orbit_radius, "km", digits=planet.digits("orbit_radius"))
+    calc.give("T_orbit", "період обігу планети по орбіті", planet.orbital_period, "s", digits=planet.digits("orbital_period"))
     calc.apply(orbital_moment_of_inertia, "kg*m^2")
     calc.apply(orbital_rate, "rad/s")
     calc.apply(orbital_angular_momentum, "kg*m^2/s")
@@ -220,7 +221,7 @@ def solve_rolling(task_id: str, body: str, diameter, mass, speed, total_mass=Non
     calc.give("m", "маса кулі (одного колеса)", mass.to("kg"), "kg")
     calc.give("m_bc", "маса всього тіла, що рухається", total_mass.to("kg"), "kg")
     calc.give("V", "швидкість центра мас", speed.to("m/s"), "m/s", domain="positive")  # as the speed argument above
-    calc.give("kappa", r"частка в $J_C = \kappa m R^2$", Q_(float(spec["kappa"]), ""), "", domain="positive")
+    calc.give("kappa", r"коефіцієнт $\kappa$ у $J_C = \kappa m R^2$", Q_(float(spec["kappa"]), ""), "", domain="positive", exact=str(spec["kappa"]))
     calc.give("n", "кількість тіл, що обертаються", Q_(spec["count"], ""), "", domain="positive")
     calc.apply(rolling_rate, "rad/s")
     calc.apply(central_moment_of_inertia, "kg*m^2")
@@ -455,7 +456,7 @@ def _check_two_gammas() -> str:
 @disk_cached
 def _check_orbital_energy_dimension() -> str:
     earth = get_planet("earth")
-    w = orbital_rate.evaluate(T_o=earth.orbital_period)
+    w = orbital_rate.evaluate(T_orbit=earth.orbital_period)
     try:
         BOOK_orbital_kinetic_energy.evaluate(M=earth.mass, omega_o=w)
     except FormulaDimensionError as exc:

@@ -32,6 +32,7 @@ import pint
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
+from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
 from gyrolab.core.notation.numbers import reader_text
 
@@ -42,6 +43,7 @@ __all__ = [
     "get_planet",
     "all_planets",
     "gravitational_constant",
+    "gravitational_constant_digits",
     "compare_sources",
     "FIELDS",
     "surface_gravity_from_mass",
@@ -88,6 +90,43 @@ class Planet:
 
     def __repr__(self) -> str:  # keep notebook output short
         return f"Planet({self.id!r}, source={self.source!r})"
+
+    @property
+    def on_uk(self) -> str:
+        """Where on the planet, in Ukrainian: «на Землі», «на Місяці» (the locative a datum's description needs).
+
+        >>> get_planet("moon").on_uk
+        'на Місяці'
+        """
+        return "на " + _LOCATIVE_UK[self.id]
+
+    @property
+    def of_uk(self) -> str:
+        """The planet's name in the genitive case: «Землі», «Місяця» (радіус Місяця).
+
+        >>> get_planet("moon").of_uk
+        'Місяця'
+        """
+        return _GENITIVE_UK[self.id]
+
+    def digits(self, field: str) -> int:
+        """The significant digits the seed prints ``field`` with (``"0,0735"``: three; ``"6378"``: four), so that a
+        worked solution gives the datum as the table does.
+
+        >>> get_planet("moon").digits("mass"), get_planet("earth").digits("radius")
+        (3, 4)
+        """
+        if field not in self.printed:
+            raise KeyError(f"a planet has no field {field!r}; fields: {', '.join(FIELDS)}")
+        return PrintedNumber.parse(self.printed[field]).significant
+
+
+#: The planets' names in the genitive case.
+_GENITIVE_UK = {"mercury": "Меркурія", "venus": "Венери", "earth": "Землі", "moon": "Місяця", "mars": "Марса", "jupiter": "Юпітера",
+                "saturn": "Сатурна", "uranus": "Урана", "neptune": "Нептуна"}
+#: The planets' names in the locative case, after «на».
+_LOCATIVE_UK = {"mercury": "Меркурії", "venus": "Венері", "earth": "Землі", "moon": "Місяці", "mars": "Марсі", "jupiter": "Юпітері",
+                "saturn": "Сатурні", "uranus": "Урані", "neptune": "Нептуні"}
 
 
 @lru_cache(maxsize=None)
@@ -161,6 +200,16 @@ def gravitational_constant(source: str = "practicum_appendix") -> pint.Quantity:
     if row is None:
         raise ValueError(f"unknown source {source!r} of the gravitational constant; known: {', '.join(table.column('source'))}")
     return table.quantity(row, "gamma")
+
+
+def gravitational_constant_digits(source: str = "practicum_appendix") -> int:
+    """The significant digits one place of the seeds prints γ with.
+
+    >>> gravitational_constant_digits(), gravitational_constant_digits("practicum_text")
+    (5, 4)
+    """
+    gravitational_constant(source)  # an unknown source is refused there
+    return PrintedNumber.parse(read_table("constants.csv").row("source", source)["gamma"]).significant
 
 
 @dataclass(frozen=True)

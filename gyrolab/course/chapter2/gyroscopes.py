@@ -24,11 +24,12 @@ from gyrolab.core.cache import disk_cached
 from gyrolab.core.derivation import Derivation
 from gyrolab.core.formula import Formula
 from gyrolab.core.invariants import check
-from gyrolab.core.printed import parse_printed
+from gyrolab.core.printed import PrintedNumber, parse_printed
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_
 from gyrolab.core.notation.numbers import reader_text
+from gyrolab.core.notation.words import counted
 from gyrolab.course.planets import get_planet
 
 __all__ = [
@@ -57,7 +58,7 @@ _POS = "positive"
 _NONNEG = "nonnegative"
 rotor_inertia = Formula("J", m * r**2, "kg*m^2", description_uk="момент інерції ротора через радіус інерції", section="1.3.2",
                         domain=(("m", _POS), ("r", _POS)))
-spin_rate = Formula("Omega", n, "rad/s", description_uk="кутова швидкість власного обертання (n об/хв)")
+spin_rate = Formula("Omega", n, "rad/s", description_uk="кутова швидкість власного обертання ротора")
 spin_momentum = Formula("H", J * Omega, "N*m*s", "2.14", "власний кінетичний момент", (("J", _POS),), section="2.1.5")
 harmonic_rate_max = Formula("omega", 2 * sp.pi * theta_m / T, "rad/s", description_uk=r"найбільша кутова швидкість хитавиці $\vartheta = \vartheta_m\sin(2\pi t/T)$",
                             domain=(("theta_m", _NONNEG), ("T", _POS)))
@@ -65,9 +66,10 @@ turning_rate = Formula("omega", 2 * sp.pi / T, "rad/s", description_uk="куто
 gyroscopic_moment = Formula("M_gyr", H * omega, "N*m", "2.17", r"гіроскопічний момент $|\mathbf{H}\times\boldsymbol{\omega}|$, $\mathbf{H}\perp\boldsymbol{\omega}$",
                             (("H", _POS), ("omega", _NONNEG)), section="2.1.5")
 M_gyr = sp.Symbol("M_gyr")
-bearing_force = Formula("F", M_gyr / l, "N", description_uk="додаткова сила в кожному підшипнику: пара сил на плечі l", section="2.3.3",
+bearing_force = Formula("F", M_gyr / l, "N", description_uk="додаткова сила в кожному підшипнику — пара сил на плечі l", section="2.3.3",
                         domain=(("M_gyr", _NONNEG), ("l", _POS)))
-planet_rate = Formula("U", 2 * sp.pi / T, "rad/s", description_uk="кутова швидкість власного обертання планети", domain=(("T", _POS),))
+T_rot = sp.Symbol("T_rot")  # a planet's rotation period, its sidereal day, as in task 1.1
+planet_rate = Formula("U", 2 * sp.pi / T_rot, "rad/s", description_uk="кутова швидкість власного обертання планети", domain=(("T_rot", _POS),))
 horizontal_holding_moment = Formula("M", H * U * sp.sin(phi), "N*m", "2.16", r"момент, що утримує горизонтальний $\mathbf{H}$ (уздовж меридіана): $|\mathbf{U}\times\mathbf{H}| = HU\sin\varphi$",
                                     (("H", _POS), ("U", _POS), ("varphi", "latitude")), section="2.1.5")
 vertical_holding_moment = Formula("M", H * U * sp.cos(phi), "N*m", "2.16", r"момент, що утримує вертикальний $\mathbf{H}$: $|\mathbf{U}\times\mathbf{H}| = HU\cos\varphi$",
@@ -120,7 +122,7 @@ def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: 
     row, table = _row(filename, variant)
     planet = get_planet(row["planet"])
     calc = Calculation(overrides, task_id=task_id)
-    calc.give("T", f"період власного обертання ({planet.name_uk})", planet.rotation_period, "s")
+    calc.give("T_rot", f"період власного обертання планети ({planet.name_uk})", planet.rotation_period, "s", digits=planet.digits("rotation_period"))
     calc.give_cell(table, row, "latitude", "varphi", "широта", "deg", domain="latitude")
     calc.give_cell(table, row, "H", "H", "кінетичний момент гіроскопа", "N*m*s", domain=_POS)
     calc.apply(planet_rate, "rad/s")
@@ -131,7 +133,7 @@ def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: 
     h = np.array([0.0, 0.0, 1.0]) if vertical else np.array([0.0, 1.0, 0.0])
     moment = np.cross(u, h)
     horizontal = abs(moment[2]) <= 1e-12 * np.linalg.norm(moment)
-    calc.label("direction", "Гориз." if horizontal else "не горизонтальний")
+    calc.label("direction", "горизонтальний" if horizontal else "не горизонтальний")  # the book abbreviates: «Гориз.»
     return calc.solution(task_id, variant)
 
 
@@ -232,26 +234,31 @@ def observed(quantity: str):
     return (Q_(value, row["unit"]) if row["unit"] else Q_(value, "")), row["source"]
 
 
-T_pr, eps, J_ax, J_eq, T_day, T_s, T_m, inc = sp.symbols("T_pr epsilon J_ax J_eq T_day T_s T_m i")
+def _observed_digits(quantity: str) -> int:
+    """The significant digits an observed value is printed with in ``data/observed_values.csv``."""
+    return PrintedNumber.parse(read_table("observed_values.csv").row("quantity", quantity)["value"]).significant
+
+
+T_pr, eps, J_ax, J_eq, T_day, T_sun, T_moon, inc = sp.symbols("T_pr epsilon J_ax J_eq T_day T_sun T_moon i")
 precession_rate_from_period = Formula("omega_pr", 2 * sp.pi / T_pr, "rad/s", "2.16", "кутова швидкість прецесії", (("T_pr", _POS),), section="2.1.5")
 earth_spin_momentum = Formula("H", J_ax * 2 * sp.pi / T_day, "N*m*s", "2.14", "власний кінетичний момент Землі", (("J_ax", _POS), ("T_day", _POS)),
                               section="2.1.5")
 omega_pr_sym = sp.Symbol("omega_pr")
-precession_moment = Formula("M", omega_pr_sym * H * sp.sin(eps), "N*m", "2.16", r"$|\boldsymbol\omega_{pr}\times\mathbf H| = \omega_{pr}H\sin\varepsilon$",
+precession_moment = Formula("M", omega_pr_sym * H * sp.sin(eps), "N*m", "2.16", r"момент сил, що спричиняє прецесію, $|\boldsymbol\omega_{\text{pr}}\times\mathbf H|$",
                             (("omega_pr", _NONNEG), ("H", _POS), ("epsilon", "axis_angle")), section="2.1.5")
 node_regression_period = Formula(
-    "T_node", sp.Rational(4, 3) * T_s**2 / (T_m * sp.cos(inc)), "year", description_uk=r"період регресії вузлів, $T = \tfrac43 T_\odot^2/(T_☾\cos i)$",
-    section="2.2.4", task="2.15*", domain=(("T_s", _POS), ("T_m", _POS), ("i", "acute")),
+    "T_node", sp.Rational(4, 3) * T_sun**2 / (T_moon * sp.cos(inc)), "year", description_uk="період регресії вузлів місячної орбіти",
+    section="2.2.4", task="2.15*", domain=(("T_sun", _POS), ("T_moon", _POS), ("i", "acute")),
 )
 free_nutation_period = Formula(
-    "T_nut", T_day * J_eq / (J_ax - J_eq), "day", description_uk=r"період вільної нутації відносно тіла, $T = T_{доби}\,J_e/(J - J_e)$",
+    "T_nut", T_day * J_eq / (J_ax - J_eq), "day", description_uk="період вільної нутації відносно тіла Землі",
     section="2.2.4", task="2.16*", domain=(("T_day", _POS), ("J_ax", _POS), ("J_eq", _POS), (J_ax - J_eq, _POS)),  # an oblate body
 )
 
 
 H_dyn = sp.Symbol("H_dyn")
 euler_period_from_flattening = Formula(
-    "T_Euler", T_day * (1 - H_dyn) / H_dyn, "day", description_uk=r"той самий період зі спостережуваним стисненням $H = (J - J_e)/J$",
+    "T_Euler", T_day * (1 - H_dyn) / H_dyn, "day", description_uk=r"той самий період за спостережуваним динамічним стисненням $e = (J - J_e)/J$",
     section="2.2.4", task="2.16*", domain=(("T_day", _POS), ("H_dyn", _POS), (1 - H_dyn, _POS)),  # 0 < (J − J_e)/J < 1
 )
 
@@ -310,33 +317,36 @@ def solve_starred(task_id: str, overrides=None):
     calc = Calculation(overrides, task_id=task_id)
     if task_id == "2.14":
         obliquity, source = observed("earth_obliquity")
-        calc.give("T_pr", "період прецесії (умова задачі)", Q_(25776, "year"), "year")
-        calc.give("J_ax", "осьовий момент інерції Землі (з умови задачі 2.16)", Q_(8.02e37, "kg*m^2"), "kg*m^2")
-        calc.give("T_day", "зоряна доба", earth.rotation_period, "s")
-        calc.give("epsilon", f"нахил осі до нормалі екліптики ({source})", obliquity, "deg", domain="axis_angle")
+        calc.give("T_pr", "період прецесії за умовою задачі", Q_(25776, "year"), "year")
+        calc.give("J_ax", "осьовий момент інерції Землі за умовою задачі 2.16", Q_(8.02e37, "kg*m^2"), "kg*m^2")
+        calc.give("T_day", "зоряна доба, період власного обертання Землі", earth.rotation_period, "s", digits=earth.digits("rotation_period"))
+        calc.give("epsilon", f"нахил осі до нормалі екліптики ({source})", obliquity, "deg", domain="axis_angle",
+                  digits=_observed_digits("earth_obliquity"))
         calc.apply(precession_rate_from_period, "rad/s")
         calc.apply(earth_spin_momentum, "N*m*s")
         calc.apply(precession_moment, "N*m")
         period, psource = observed("earth_precession_period")
         calc.label("direction", "уздовж лінії рівнодення (перпендикулярно до осі Землі й до нормалі екліптики); момент прагне повернути площину екватора до площини екліптики")
-        calc.label("observed", f"спостережуваний період прецесії {reader_text(period.magnitude, 'g')} років ({psource})")
+        calc.label("observed", f"спостережуваний період прецесії {counted(reader_text(period.magnitude, 'g'), 'рік')} ({psource})")
     elif task_id == "2.15":
-        calc.give("T_s", "період обігу Землі навколо Сонця", earth.orbital_period, "day")
-        calc.give("T_m", "період обігу Місяця (сидеричний, у секундах з додатка)", moon.orbital_period, "day")
-        calc.give("i", "нахил орбіти Місяця до екліптики (умова задачі)", Q_(5 + 9 / 60, "deg"), "deg", domain="acute")
+        calc.give("T_sun", "період обігу Землі навколо Сонця", earth.orbital_period, "day", digits=earth.digits("orbital_period"))
+        calc.give("T_moon", "сидеричний період обігу Місяця, за значенням у секундах з додатка", moon.orbital_period, "day",
+                  digits=moon.digits("orbital_period"))
+        calc.give("i", "нахил орбіти Місяця до екліптики за умовою задачі, 5°9′", Q_(5 + 9 / 60, "deg"), "deg", domain="acute")
         calc.apply(node_regression_period, "year")
         period, psource = observed("moon_node_period")
-        calc.label("observed", f"спостережуваний період {reader_text(period.magnitude, 'g')} років ({psource})")
+        calc.label("observed", f"спостережуваний період {counted(reader_text(period.magnitude, 'g'), 'рік')} ({psource})")
     elif task_id == "2.16":
-        calc.give("J_ax", "осьовий момент інерції Землі (умова задачі)", Q_(8.02e37, "kg*m^2"), "kg*m^2")
-        calc.give("J_eq", "екваторіальний момент інерції Землі (умова задачі)", Q_(7.97e37, "kg*m^2"), "kg*m^2")
-        calc.give("T_day", "зоряна доба", earth.rotation_period, "s")
+        calc.give("J_ax", "осьовий момент інерції Землі за умовою задачі", Q_(8.02e37, "kg*m^2"), "kg*m^2")
+        calc.give("J_eq", "екваторіальний момент інерції Землі за умовою задачі", Q_(7.97e37, "kg*m^2"), "kg*m^2")
+        calc.give("T_day", "зоряна доба, період власного обертання Землі", earth.rotation_period, "s", digits=earth.digits("rotation_period"))
         calc.apply(free_nutation_period, "day")
         flattening, fsource = observed("earth_dynamical_flattening")
-        calc.give("H_dyn", f"динамічне стиснення Землі (C − A)/C за спостереженнями ({fsource})", flattening, "", domain=_POS)
+        calc.give("H_dyn", f"динамічне стиснення Землі $e = (J - J_e)/J$ за спостереженнями ({fsource})", flattening, "", domain=_POS,
+                  digits=_observed_digits("earth_dynamical_flattening"))
         calc.apply(euler_period_from_flattening, "day")
         period, psource = observed("chandler_period")
-        calc.label("observed", f"спостережуваний період (чандлерівське коливання полюса) {period.magnitude:g} діб ({psource})")
+        calc.label("observed", f"спостережуваний період {counted(reader_text(period.magnitude, 'g'), 'доба')} ({psource})")
     else:
         raise ValueError(f"starred tasks are 2.14, 2.15, 2.16; got {task_id!r}")
     return calc.solution(task_id, "1")
@@ -350,7 +360,7 @@ def _starred_task(task_id: str, title_uk: str, quantities) -> Task:
 
 
 STARRED_TASKS = (
-    _starred_task("2.14", "Момент, що спричиняє прецесію Землі", (Quantity("M", "момент сил", "N*m"), Quantity("direction", "напрямок", ""))),
+    _starred_task("2.14", "Момент, що спричиняє прецесію Землі", (Quantity("M", "момент сил", "N*m"), Quantity("direction", "напрям моменту", ""))),
     _starred_task("2.15", "Період прецесії площини місячної орбіти", (Quantity("T_node", "період прецесії", "year"),)),
     _starred_task("2.16", "Період вільної нутації Землі", (Quantity("T_nut", "період нутації", "day"),)),
 )

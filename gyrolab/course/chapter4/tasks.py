@@ -11,9 +11,9 @@ Examples
 --------
 >>> from gyrolab import get_task
 >>> get_task("4.7").solve("1").labels["T_0"]
-'Збільшиться у 12,7 рази'
+'Збільшиться в 12,7 раза'
 >>> get_task("4.2").solve("3").labels["omega_2"]
-'Зменшиться у 2,5 рази'
+'Зменшиться в 2,5 раза'
 """
 from __future__ import annotations
 
@@ -60,7 +60,7 @@ def give_gyropendulum(calc: Calculation, variant: str) -> None:
     calc.give_cell(table, row, "m", "m", "маса гіромаятника", "kg")
     calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
     calc.give_cell(table, row, "l", "l", "зміщення центра мас від точки підвісу", "cm")
-    calc.give("g_pl", f"прискорення сили тяжіння ({planet.name_uk})", planet.gravity, "m/s^2")
+    calc.give("g_pl", f"прискорення вільного падіння {planet.on_uk}", planet.gravity, "m/s^2", digits=planet.digits("gravity"))
 
 
 def _solve_gyropendulum(variant: str, overrides=None):
@@ -120,28 +120,31 @@ def _solve_top_scaling(variant: str, overrides=None):
 # --- the "how does it change" tasks -----------------------------------------------------------------
 def planet_angular_rate(planet):
     """ω_pl = 2π/T of a planet's rotation, by the same formula as chapter 2's holding moment (2.10–2.11)."""
-    return planet_rate.evaluate(T=planet.rotation_period)
+    return planet_rate.evaluate(T_rot=planet.rotation_period)
 
 
-#: Planet data a formula may use: symbol → (what, how to get it from a Planet).
+#: Planet data a formula may use: symbol → (what — «{on}» is «на Місяці», «{of}» «Місяця» —, how to get it from a Planet,
+#: its unit, the table's field for its digits).
 PLANET_SYMBOLS = {
-    "g_pl": ("прискорення сили тяжіння", lambda p: p.gravity, "m/s^2"),
-    "omega_pl": ("кутова швидкість обертання, 2π/T", planet_angular_rate, "rad/s"),
-    "R_pl": ("радіус", lambda p: p.radius, "km"),
-    "rho_pl": ("середня густина", lambda p: p.mean_density, "kg/m^3"),
+    "g_pl": ("прискорення вільного падіння {on}", lambda p: p.gravity, "m/s^2", "gravity"),
+    "omega_pl": ("кутова швидкість власного обертання {of}", planet_angular_rate, "rad/s", None),
+    "R_pl": ("радіус {of}", lambda p: p.radius, "km", "radius"),
+    "rho_pl": ("середня густина {of}", lambda p: p.mean_density, "kg/m^3", "mean_density"),
 }
 
 
-def _planet_symbol(name: str, planet) -> sp.Symbol:
-    base = sp.latex(sp.Symbol(name)).split("_")[0]
-    return sp.Symbol(rf"{base}_{{\text{{{planet.name_uk}}}}}")
+def _planet_symbol(name: str, after: bool) -> sp.Symbol:
+    """A planet datum's symbol in a "how does it change" task: ``g_pl`` on the planet before the change, ``g_pl'`` (g′_pl)
+    on the planet after it, as the ratio of the answers is written T′/T."""
+    return sp.Symbol(name + ("'" if after else ""))
 
 
-def planet_symbol_values(planet) -> dict:
-    """``{planet-specific symbol: (description, quantity, display unit)}`` for one planet."""
+def planet_symbol_values(planet, after: bool = False) -> dict:
+    """``{symbol: (description, quantity, display unit, digits)}`` of one planet's data, the planet before the change
+    (``after`` false: g_pl …) or after it (g′_pl …)."""
     return {
-        _planet_symbol(name, planet): (f"{what} ({planet.name_uk})", get(planet), unit)
-        for name, (what, get, unit) in PLANET_SYMBOLS.items()
+        _planet_symbol(name, after): (what.format(on=planet.on_uk, of=planet.of_uk), get(planet), unit, planet.digits(field) if field else None)
+        for name, (what, get, unit, field) in PLANET_SYMBOLS.items()
     }
 
 
@@ -184,17 +187,15 @@ def change_ratio(change: Change, scale: Mapping[str, object] | None = None, plan
     Examples
     --------
     >>> change_ratio(Change("T", "період", S.two_degree_compass_frequency, period=True), planets=("earth", "moon"))
-    sqrt(\\omega_{\\text{Земля}})/sqrt(\\omega_{\\text{Місяць}})
+    sqrt(omega_pl)/sqrt(omega_pl')
     """
     expr = change.formula.expr.subs({sp.Symbol(k): v for k, v in change.fixed.items()})
     before, after = expr, expr
     allowed = set()
     if planets is not None:
-        old, new = (get_planet(p) for p in planets)
         for name in PLANET_SYMBOLS:
-            s = sp.Symbol(name)
-            before, after = before.subs(s, _planet_symbol(name, old)), after.subs(s, _planet_symbol(name, new))
-            allowed |= {_planet_symbol(name, old), _planet_symbol(name, new)}
+            after = after.subs(sp.Symbol(name), _planet_symbol(name, True))
+            allowed |= {_planet_symbol(name, False), _planet_symbol(name, True)}
     if scale:
         after = after.subs({sp.Symbol(k): v * sp.Symbol(k) for k, v in scale.items()}, simultaneous=True)
     # physical parameters are positive: that lets sqrt(γρ₁)/sqrt(γρ₂) cancel γ
@@ -233,20 +234,20 @@ class ChangeTask:
         calc.label("scenario", self.scenario_uk)
         values = {}
         if self.planets is not None:
-            for p in self.planets:
-                values.update(planet_symbol_values(get_planet(p)))
+            for p, after in zip(self.planets, (False, True)):
+                values.update(planet_symbol_values(get_planet(p), after))
         given = set()
         registered = any(t is self for t in CHANGE_TASKS)  # the book's own task: its ratios are kept on disk
         for index, ch in enumerate(self.changes):
             ratio = _task_change_ratio(self.id, index) if registered else change_ratio(ch, self.scale, self.planets)
             for s in sorted(ratio.free_symbols, key=str):
                 if s.name not in given:
-                    what, q, unit = values[s]
-                    calc.give(s.name, what, q, unit)  # planet data: g, R, ρ, ω_пл — positive by their kind
+                    what, q, unit, digits = values[s]
+                    calc.give(s.name, what, q, unit, digits=digits)  # planet data: g, R, ρ, ω_pl — positive by their kind
                     given.add(s.name)
-            what = "період" if ch.period else "значення"
+            what = "періодів" if ch.period else "значень"
             value = calc.apply(Formula(
-                ch.result, ratio, "dimensionless", description_uk=f"{ch.label_uk}: {what} після / до", lhs_latex=_ratio_latex(ch),
+                ch.result, ratio, "dimensionless", description_uk=f"{ch.label_uk} — відношення {what} після зміни й до неї", lhs_latex=_ratio_latex(ch),
                 **ch.formula.citation,
             ))
             calc.label(ch.result, change_text(float(value.magnitude)))

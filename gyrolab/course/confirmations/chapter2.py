@@ -181,7 +181,7 @@ def _degrees_minutes(angle: float) -> str:
 def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
     """2.15*: the Moon's orbit as a rigid ring under the averaged tidal moment: the regression period."""
     sol = solve_starred("2.15")
-    T_s, T_m = (_given(sol, s).to("s").magnitude for s in ("T_s", "T_m"))
+    T_s, T_m = (_given(sol, s).to("s").magnitude for s in ("T_sun", "T_moon"))
     inc = _given(sol, "i").to("rad").magnitude
     n_s, n_m = 2 * math.pi / T_s, 2 * math.pi / T_m
     # a ring of unit mass and radius: J = 1, J_e = 1/2; the averaged moment along the line of nodes (derive_node_regression)
