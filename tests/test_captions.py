@@ -132,18 +132,18 @@ def test_the_dropdown_still_hands_the_checker_the_answers_name():
 
 def test_one_caption_of_each_kind():
     first = {t: checkable_answers(t, get_task(t).variants[0]) for t in ("2.12", "2.13", "2.15", "3.2", "3.6", "4.9", "4.13", "4.17")}
-    assert [a.caption for a in first["2.12"]] == ["частота нутації (f, Гц)", "амплітуда нутації (θₘ, ″)"]
+    assert [a.caption for a in first["2.12"]] == ["частота нутації (f, Гц)", "амплітуда нутації (ϑₘ, ″)"]
     assert first["2.13"][2].caption == "кутова швидкість прецесії (ωₚᵣ, °·год⁻¹)"
-    assert first["2.15"][0].caption == "період прецесії (T, р.)"  # T_node: «node» is our word, not the book's
+    assert first["2.15"][0].caption == "період прецесії (Tвузл, р.)"  # T_node: the table of symbols' T_вузл
     captions = {a.name: a.caption for a in first["3.2"]}
     assert captions["Pi[2]"] == "потенціальна енергія, вертикальна вісь η (Π)"
     assert captions["inertia_about_pole[1,2]"] == "елемент (1, 2) матриці моментів інерції відносно точки підвісу (осі x і y)"
     assert captions["K[2][1]"] == "проєкція кінетичного моменту K на вісь ξ₂"
     assert first["3.6"][2].caption == "множник при cos²β у зведеному моменті інерції A (J₂)"
-    assert first["4.9"][0].caption == "найбільша швидкість дрейфу при nₘ = 1 (ωdr, °·год⁻¹)"
+    assert first["4.9"][0].caption == "найбільша швидкість дрейфу за nₘ = 1 (ωдр, °·год⁻¹)"
     assert first["4.13"][0].caption == "швидкість дрейфу (α̇′/α̇)"
     assert [a.caption for a in first["4.17"]] == [
-        "застійна зона (тертя не залежить від навантаження) (δ′/δ)", "застійна зона (кулонове тертя) (δ′/δ)"]
+        "застійна зона (тертя не залежить від навантаження), δ′/δ", "застійна зона (кулонове тертя), δ′/δ"]
 
 
 # --------------------------------------------------------------------- TeX to text
@@ -173,7 +173,7 @@ def test_tex_is_written_as_unicode_or_html(tex, plain, markup):
 
 
 def test_a_caption_has_only_the_parts_it_has():
-    assert caption("напрямок моменту") == "напрямок моменту"
+    assert caption("напрям моменту") == "напрям моменту"
     assert caption("кінетична енергія", "T") == "кінетична енергія (T)"
     assert caption("x", "", "Дж") == "x (Дж)"
     assert caption("а <б>", r"\theta_m", "м", html=True) == "а &lt;б&gt; (θ<sub>m</sub>, м)"
@@ -228,7 +228,7 @@ def test_the_answer_key_names_no_answer_by_its_internal_name(assignment):
     assert "theta_m" in {a.name for a in answers} and "dcm[1,2]" in {a.name for a in answers}
     assert leaked(visible_html(page), answers) == []
     assert leaked(visible_csv(table, answers), answers) == []
-    assert "амплітуда нутації (θ<sub>m</sub>, ″)" in page and "амплітуда нутації (θₘ, ″)" in table
+    assert "амплітуда нутації (ϑ<sub>m</sub>, ″)" in page and "амплітуда нутації (ϑₘ, ″)" in table
     assert table.splitlines()[0] == "no;name;id;task;variant;variant_label;quantity;ours;unit;printed;erratum"
 
 

@@ -41,8 +41,8 @@ def test_4_2_ratio_of_the_fast_frequency():
 
 @pytest.mark.parametrize("task", CHANGE_TASKS, ids=lambda t: t.id)
 def test_every_ratio_depends_only_on_what_changes(task):
-    # a move between planets leaves the planets' data, g_pl on the first and g_pl' (g′_pl) on the second; nothing else
-    planet_data = {sp.Symbol(n + prime) for n in chapter4.PLANET_SYMBOLS for prime in ("", "'")} if task.planets else set()
+    # a move between planets leaves the planets' data, g_pl_earth and g_pl_moon (g_pl and g′_pl); nothing else
+    planet_data = {sp.Symbol(f"{n}_{p}") for n in chapter4.PLANET_SYMBOLS for p in task.planets} if task.planets else set()
     for ch in task.changes:
         ratio = change_ratio(ch, task.scale, task.planets)
         assert not ((ratio.free_symbols - planet_data) & {sp.Symbol(n) for n in S.SYMBOL_UNITS})
@@ -64,7 +64,7 @@ def test_moon_ratios_equal_direct_evaluation_for_any_instrument(m, l, H, J1, phi
             values = {"g_pl": p.gravity, "omega_pl": chapter4.planet_angular_rate(p)} | inst
             return 1 / formula.evaluate(**{s.name: values[s.name] for s in formula.parameters}).m
         ratio = change_ratio(Change("T", "період", formula, period=True), planets=("earth", "moon"))
-        values = {s: q for s, (_, q, _, _) in (chapter4.planet_symbol_values(earth) | chapter4.planet_symbol_values(moon, after=True)).items()}
+        values = {s: q for s, (_, q, _, _) in (chapter4.planet_symbol_values(earth) | chapter4.planet_symbol_values(moon)).items()}
         symbolic = float(ratio.subs({s: values[s].to_base_units().m for s in ratio.free_symbols}))
         assert symbolic == pytest.approx(period(moon) / period(earth), rel=1e-9)
 

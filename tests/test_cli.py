@@ -60,8 +60,8 @@ def test_solve_prints_the_worked_solution(capsys):
     assert code == 0 and err == ""
     assert out.startswith("Задача 2.12 — варіант 3\nДано:")
     assert "f: наше 417\u00a0Гц, практикум 417\u00a0Гц — збігається" in out  # numbers as a Ukrainian reader writes them
-    assert "θₘ: наше 4,73·10⁻²\u00a0″, практикум 4,73\u00a0″ — помилка практикуму" in out  # the symbol, not theta_m
-    assert "  l = 0,04\u00a0м  (плече сили від точки підвісу)" in out
+    assert "ϑₘ: наше 4,73·10⁻²″, практикум 4,73″ — помилка практикуму" in out  # the symbol, not theta_m
+    assert "  плече сили від точки підвісу: l = 0,04\u00a0м" in out
 
 
 def test_solve_by_label_and_single_variant(capsys):

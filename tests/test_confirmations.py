@@ -36,7 +36,7 @@ def test_every_qualitative_task_has_a_confirmation(results):
     for task_id, c in results.items():
         assert c.task_id == task_id
         if c.applicable:
-            assert c.checks and c.verdict_uk.split(":")[0] in ("підтверджено", "уточнено")
+            assert c.checks and c.verdict_uk.split(" — ")[0] in ("підтверджено", "уточнено")
         else:
             assert c.verdict_uk.startswith("модель не застосовна: ") and len(c.reason_uk) > 20
 
@@ -111,7 +111,7 @@ def test_euler_wobble_is_prograde_for_an_oblate_body_only():
 
 def test_moon_velocity_error_is_not_small(results):
     c = results["4.15"]
-    assert c.verdict_uk.startswith("уточнено: ")
+    assert c.verdict_uk.startswith("уточнено — ")
     fast = c.check("швидкісна похибка, Місяць / Земля (60")
     assert fast.tolerance == 0 and not fast.agrees and fast.direction_model == fast.direction_formula == 1
     phi, V = math.radians(60), 60 / 3.6
@@ -123,7 +123,7 @@ def test_moon_velocity_error_is_not_small(results):
 
 def test_magnus_drift_after_an_outer_impact_grows_as_the_cube_of_the_impulse(results):
     c = results["4.20"]
-    assert c.verdict_uk.startswith("уточнено: ")
+    assert c.verdict_uk.startswith("уточнено — ")
     args = (C4.DEMO_GIMBAL, 1e-4, 6e-5, 2000.0)
     small, large = (C4.gimbal_impact(*args, s, "outer", periods=12) for s in (1e-3, 2e-3))
     inner = C4.gimbal_impact(*args, 2e-3, "inner", periods=12)
@@ -147,7 +147,7 @@ def test_check_rules():
         direction(-1.0)
     with pytest.raises(InvariantError, match="no note"):
         _ = Check("x", 2.0, 3.0, 0.01).verdict_uk
-    assert Check("x", 2.0, 3.0, 0.01, note_uk="інакше").verdict_uk == "уточнено: інакше"
+    assert Check("x", 2.0, 3.0, 0.01, note_uk="інакше").verdict_uk == "уточнено — інакше"
     with pytest.raises(ValueError, match="why"):
         Confirmation("4.4", "", "щось")
     assert C4.tolerance(0.7) == 0 and C4.tolerance(0.1) == pytest.approx(0.2 + MEASUREMENT_RTOL)
@@ -158,7 +158,7 @@ def test_view_writes_numbers_as_a_ukrainian_reader(results):
     text, md = repr(view), view._repr_markdown_()
     assert "⟦" not in text and "⟦" not in md
     assert "1,9999 (збільшиться)" in md and "0,50004 (зменшиться)" in md
-    assert "| 4.4 |" in md and "модель не застосовна" in text
+    assert "| 4.4 |" in md and "Модель не застосовна" in text
     assert number(2.5) == "⟦2.5⟧"
     with pytest.raises(ValueError, match="no confirmation"):
         confirmation("4.1")
@@ -233,7 +233,7 @@ def test_precession_direction_is_an_angle_within_its_derived_tolerance():
 def test_the_2_16_text_is_built_from_the_simulated_part_of_a_period(monkeypatch):
     monkeypatch.setattr(C2, "WOBBLE_PERIODS", 0.25)
     c = C2.confirm_2_16()
-    assert c.confirmed and "⟦0.25⟧ періоду обходу" in c.situation_uk
+    assert c.confirmed and "⟦0.25|період⟧ обходу" in c.situation_uk
     assert C2.free_wobble(1.0, 0.9, 10.0, periods=0.25)["periods"] == 0.25
 
 
@@ -241,8 +241,8 @@ def test_inputs_in_the_text_are_the_values_used(results):
     sol = C2.solve_starred("2.14")
     eps = next(g.value for g in sol.given if g.symbol == "epsilon").to("deg").magnitude
     assert f"ε = {number(eps, '.4g')}°" in results["2.14"].situation_uk
-    assert number(C2.observed("chandler_period")[0].magnitude, ".3g") in results["2.16"].notes_uk[-1]
-    assert number(C2.observed("moon_node_period")[0].magnitude, ".4g") in results["2.15"].notes_uk[-1]
+    assert number(C2.observed("chandler_period")[0].magnitude, ".3g", "доба") in results["2.16"].notes_uk[-1]
+    assert number(C2.observed("moon_node_period")[0].magnitude, ".4g", "рік") in results["2.15"].notes_uk[-1]
     assert f"{number(C4.SLOW_SPEED * 3.6, '.3g')} км/год" in results["4.15"].refinement_uk
     assert f"Jₑ = {number(C4.DEMO_ROTOR_J_E, '.2g')}" in results["4.13"].situation_uk
     assert f"n = {number(C4.SLOW_ROTOR_RPM, '.5g')} → {number(C4.SLOW_ROTOR_RPM / 2, '.5g')}" in results["4.3"].check("менша частота ω₁ (повільний").label_uk

@@ -127,8 +127,8 @@ def test_an_override_error_names_the_task_the_symbol_the_value_and_what_is_allow
      "task 4.10, varphi_g = 90 deg is not allowed: it needs a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)"),
     ("4.10", {"R_pl": Q_(0, "km")}, "task 4.10, R_pl = 0 km is not allowed: it needs a positive value (a length)"),  # a ZeroDivisionError
     ("4.2", {"s": Q_(0, "")}, "task 4.2, s = 0 is not allowed: it needs a positive value"),
-    ("4.6", {r"\rho_{\text{Місяць}}": Q_(-3340, "kg/m^3")},
-     r"task 4.6, \rho_{\text{Місяць}} = -3340 kg/m³ is not allowed: it needs a positive value (a density)"),
+    ("4.6", {"rho_pl_moon": Q_(-3340, "kg/m^3")},
+     r"task 4.6, rho_pl_moon = -3340 kg/m³ is not allowed: it needs a positive value (a density)"),
 ])
 def test_override_errors_of_other_tasks(task_id, overrides, message):
     task = get_task(task_id)
@@ -166,7 +166,7 @@ def test_an_override_must_be_a_quantity_of_the_datums_dimension():
 
 
 def test_an_unknown_override_lists_the_given_data():
-    with pytest.raises(ValueError, match=r"^task 1\.2, overrides for unknown given data: R \(the given data: M, R_o, T_o\)$"):
+    with pytest.raises(ValueError, match=r"^task 1\.2, overrides for unknown given data: R \(the given data: M, R_o, T_orbit\)$"):
         get_task("1.2").solve("earth", {"R": Q_(1, "m")})
 
 

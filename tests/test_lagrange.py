@@ -198,4 +198,4 @@ def test_j2_evidence():
 def test_display_form_has_dots():
     eom = task_3_6()["reduced"]
     assert r"\ddot{\alpha}" in sp.latex(dotted(eom.lhs[0]))
-    assert "перевірено" in repr(task_3_6()["lagrange"].derivation)
+    assert "✓" in repr(task_3_6()["lagrange"].derivation)  # a checked step

@@ -76,7 +76,7 @@ def test_the_toy_task_is_listed_and_solved_by_the_cli(toy, capsys):
     assert "5.1   Кінетична енергія маховика (3 варіанти)" in capsys.readouterr().out
     assert main(["solve", "5.1", "--variant", "2"]) == 0
     out = capsys.readouterr().out
-    assert out.startswith("Задача 5.1 — варіант 2") and "T = J*omega**2/2 = 14\u00a0804\u00a0Дж" in out
+    assert out.startswith("Задача 5.1 — варіант 2") and "T = Jω²/2 = 14\u00a0804\u00a0Дж" in out  # mathematics, not Python
     assert "T: наше 1,48·10⁴\u00a0Дж, практикум 1,48·10⁴\u00a0Дж — збігається" in out  # printed 14.8 in a column of kJ
 
 

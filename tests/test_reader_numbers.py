@@ -205,7 +205,8 @@ def test_planet_tables():
         found += problems(report._repr_html_(), "text/html") + problems(repr(report))
     found += problems(gravitational_constants()) + problems(source_differences())
     assert found == []
-    assert printed_cell("71 492") == "71 492" and printed_cell("7,35e21") == "7,35·10²¹"  # printed digits and spaces kept
+    assert printed_cell("71 492") == "71\u00a0492" and printed_cell("7,35e21") == "7,35·10²¹"  # printed digits kept, grouped by one rule
+    assert printed_cell("1 330") == "1330"  # four digits are not grouped
 
 
 def _words_of_the_data(text: str) -> str:
@@ -226,8 +227,8 @@ def test_the_errata_page():
     assert "<th>практикум, Дж</th>" in page and "<td>9,865·10²³</td>" in page  # task 1.1's T: the column of 10²⁹ J folded in
     assert "надруковано 1,086·10⁻³ у стовпці «10⁴⁷ кг·м²»" in page  # what the cause «10⁻³ замість 10⁻⁷» speaks of
     by_hypothesis = {e.hypothesis: hypothesis_text(e) for e in answer_errata()}
-    assert by_hypothesis["factor 1e4"] == "надруковане = наше × 10⁴"
-    assert by_hypothesis["override l=8 m"] == "розв'язок з l = 8\u00a0м дає надруковане"
+    assert by_hypothesis["factor 1e4"] == "надруковане = 10⁴ · наше"
+    assert by_hypothesis["override l=8 m"] == "розв’язок з l = 8\u00a0м дає надруковане число"
 
 
 # --------------------------------------------------------------------- the command line

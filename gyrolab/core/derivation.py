@@ -12,7 +12,7 @@ Examples
 >>> d.step("розкриваємо дужки", sp.Eq((x + 1) ** 2, x**2 + 2 * x + 1), check=True)
 >>> print(repr(d))
 demo
-  розкриваємо дужки: Eq((x + 1)**2, x**2 + 2*x + 1)  [перевірено]
+  розкриваємо дужки: (x + 1)² = x² + 2x + 1 ✓
 
 A derivation survives pickling (the derivation cache) with its relations unevaluated:
 
@@ -27,11 +27,15 @@ A checked step whose two sides print alike is shown as its sentence and ✓ alon
 >>> print(d._repr_markdown_().splitlines()[-1])
 та сама формула, що й у практикумі ✓
 >>> print(repr(d).splitlines()[-1])
-  та сама формула, що й у практикумі  [перевірено]
+  та сама формула, що й у практикумі ✓
 """
 from __future__ import annotations
 
 import sympy as sp
+
+from gyrolab.core.formula import single_brackets
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.tex import plain_text
 
 __all__ = ["Derivation", "DerivationError"]
 
@@ -105,7 +109,8 @@ class Derivation:
         return sp.latex(expr)
 
     def _repr_markdown_(self) -> str:
-        lines = [f"**{self.title}**", ""]
+        # the title is bold text, where a reader's browser may not typeset TeX: its symbols in Unicode
+        lines = [f"**{plain_text(self.title)}**", ""]
         for text, expr, check in self.steps:
             mark = " ✓" if check else ""
             if _reads_as_tautology(expr):  # a check of what the step before reached: its sentence says what held
@@ -115,14 +120,17 @@ class Derivation:
         return "\n".join(lines)
 
     def __repr__(self) -> str:
-        lines = [self.title]
+        """The derivation as plain text: its sentences with their TeX read, each relation in Unicode mathematics
+        (:func:`~gyrolab.core.notation.expressions.expression_text`), never Python's syntax."""
+        lines = [plain_text(self.title)]
         for text, expr, check in self.steps:
-            flag = "  [перевірено]" if check else ""
+            flag = " ✓" if check else ""
             if _reads_as_tautology(expr):
-                lines.append(f"  {text}{flag}")
+                lines.append(f"  {plain_text(text)}{flag}")
             else:
-                shown = expr if isinstance(expr, str) else sp.sstr(expr)
-                lines.append(f"  {text}: {shown}{flag}")
+                shown = plain_text(f"${expr}$") if isinstance(expr, str) else single_brackets(expression_text(expr))
+                sentence = plain_text(text)
+                lines.append(f"  {sentence}{' —' if ':' in sentence else ':'} {shown}{flag}")  # one colon a line
         return "\n".join(lines)
 
 

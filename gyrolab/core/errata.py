@@ -60,8 +60,9 @@ class Erratum:
     def hypothesis_uk(self) -> str:
         """The hypothesis in words, for the errata page."""
         kind, _, arg = self.hypothesis.partition(" ")
+        factor = arg.replace("pi", "π")
         return {
-            "factor": f"надруковане = наше × {arg.replace('pi', 'π')}",
+            "factor": f"надруковане = наше{factor[1:]}" if factor.startswith("1/") else f"надруковане = {factor} · наше",
             "round_twice": "подвійне округлення нашого значення дає надруковане",
             "truncated": "відкидання зайвих цифр (без округлення) дає надруковане",
             "override": f"розв’язок з {arg} дає надруковане",

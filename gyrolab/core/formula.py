@@ -73,7 +73,7 @@ from gyrolab.core.notation.words import agreeing
 
 __all__ = [
     "Formula", "FormulaDimensionError", "DOMAIN_RULES", "NOTES", "EQUATION_NUMBER", "SECTION_NUMBER", "TASK_REFERENCE",
-    "all_finite", "quantity_latex", "quantity_text", "substituted_unit",
+    "all_finite", "quantity_latex", "quantity_text", "substituted_unit", "single_brackets",
 ]
 
 #: Units written without a space after the number: 6°, 23′, 1,31″ (the degree, the minute and the second of arc).
@@ -90,12 +90,24 @@ def _unit_parts(written: str, unit) -> tuple[str, str, bool]:
         text = agreeing(written, word)
         return rf"\text{{{text}}}", text, True
     text = unit_text(unit)
-    return unit_latex(unit), text, text not in _ANGLE_SIGNS
+    return unit_latex(unit), text, text[:1] not in _ANGLE_SIGNS  # 6°, and 0,02°/год too
 
 
-def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4, *, trim: bool = False) -> str:
-    r"""A quantity inside a formula as a reader writes it: ``digits`` significant digits (``trim`` drops trailing
-    zeros, for a value stated exactly), the decimal comma, the Ukrainian unit — agreeing with the number where it is a
+def _written(x: float, digits: int | None, trim: bool) -> str:
+    """``x`` with ``digits`` significant digits (:func:`~gyrolab.core.notation.numbers.significant`; four by default).
+    Digits a source gives are kept in a whole number too: a printed «2,0» is «2.0», where ``significant`` writes a
+    whole number bare (as a computed 433 is «433»)."""
+    text = significant(x, digits or 4, trim=trim)
+    whole = len(text.lstrip("-"))
+    if digits and not trim and x != 0 and text.lstrip("-").isdigit() and digits > whole:
+        return f"{x:.{digits - whole}f}"
+    return text
+
+
+def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int | None = None, *, trim: bool = False) -> str:
+    r"""A quantity inside a formula as a reader writes it: ``digits`` significant digits — the digits its source
+    gives, or four for a computed value (``None``) — (``trim`` drops trailing zeros, for a value stated exactly), the
+    decimal comma, the Ukrainian unit — agreeing with the number where it is a
     word, without a space where it is the sign of an angle.
 
     >>> from gyrolab.core.units import Q_
@@ -104,21 +116,21 @@ def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int = 4, *
     """
     if unit is not None:
         q = q.to(unit)
-    written = significant(float(q.magnitude), digits, trim=trim)
+    written = _written(float(q.magnitude), digits, trim)
     tex, _, spaced = _unit_parts(reader_number(written), q.units)
     return reader_latex(written) + ((r"\ " if spaced else "") + tex if tex else "")
 
 
-def quantity_text(q: pint.Quantity, unit: str | None = None, digits: int = 4, *, trim: bool = False) -> str:
+def quantity_text(q: pint.Quantity, unit: str | None = None, digits: int | None = None, *, trim: bool = False) -> str:
     r"""The same as plain text: ``0,05\xa0м``, ``6°``, ``27,32\xa0доби`` (a no-break space before a unit).
 
     >>> from gyrolab.core.units import Q_
-    >>> quantity_text(Q_(-4.1064, "deg")), quantity_text(Q_(433, "day")), quantity_text(Q_(2.5e-7, "s"), digits=2)
-    ('−4,106°', '433\xa0доби', '2,5·10⁻⁷\xa0с')
+    >>> quantity_text(Q_(-4.1064, "deg")), quantity_text(Q_(433, "day")), quantity_text(Q_(2.5e-7, "s"), digits=2), quantity_text(Q_(2, "t"), digits=2)
+    ('−4,106°', '433\xa0доби', '2,5·10⁻⁷\xa0с', '2,0\xa0т')
     """
     if unit is not None:
         q = q.to(unit)
-    written = reader_number(significant(float(q.magnitude), digits, trim=trim))
+    written = reader_number(_written(float(q.magnitude), digits, trim))
     _, text, spaced = _unit_parts(written, q.units)
     return written + (("\u00a0" if spaced else "") + text if text else "")
 
@@ -140,6 +152,32 @@ def substituted_unit(q: pint.Quantity, unit: str | None = None) -> pint.Quantity
     return si_quantity(q)
 
 
+def single_brackets(text: str) -> str:
+    """A formula's text with brackets doubled around one group written once: «2/((s² + 1))» → «2/(s² + 1)»,
+    «(((−H + √x)))/2» → «(−H + √x)/2».
+
+    >>> single_brackets("ω = (((−H + √(H² + 4J)))/(2J), ((H)))"), single_brackets("2/((s² + 1))"), single_brackets("arctg(V/(Rω cos φ))")
+    ('ω = ((−H + √(H² + 4J))/(2J), (H))', '2/(s² + 1)', 'arctg(V/(Rω cos φ))')
+    """
+    while True:
+        closing = _matching_brackets(text)
+        double = next((i for i in sorted(closing) if text.startswith("((", i) and closing[i + 1] + 1 == closing[i]), None)
+        if double is None:
+            return text
+        text = text[:double] + text[double + 1:closing[double]] + text[closing[double] + 1:]
+
+
+def _matching_brackets(text: str) -> dict:
+    """Where each ``(`` of ``text`` is closed: ``{index of "(": index of its ")"}`` (unbalanced ones left out)."""
+    stack, closing = [], {}
+    for i, character in enumerate(text):
+        if character == "(":
+            stack.append(i)
+        elif character == ")" and stack:
+            closing[stack.pop()] = i
+    return closing
+
+
 class _Value(sp.Symbol):
     """A parameter of a formula replaced by its value in a substitution.
 
@@ -159,7 +197,29 @@ class _Value(sp.Symbol):
 
 
 class FormulaDimensionError(ValueError):
-    """A formula's result does not have the dimension the formula declares."""
+    """A formula's result does not have the dimension the formula declares.
+
+    The message (English) is for a programmer; :attr:`message_uk` says the same to a reader, in the book's units:
+
+    >>> e = FormulaDimensionError("…", ureg.Unit("kg/s^2"), "J")
+    >>> e.message_uk
+    'дає одиницю кг·с⁻², а мала б дати Дж (кг·м²·с⁻²)'
+    """
+
+    def __init__(self, message: str, result_units=None, claimed_unit: str = ""):
+        super().__init__(message)
+        self.result_units, self.claimed_unit = result_units, claimed_unit
+
+    @property
+    def message_uk(self) -> str:
+        """What the units checker found, in Ukrainian, for a page: «дає одиницю кг·с⁻², а мала б дати Дж (кг·м²·с⁻²)»."""
+        got = "іншу"
+        if self.result_units is not None:  # in base units, the radians (a ratio of lengths) left out: ½Mω² is in kg/s²
+            base = ureg.Quantity(1, self.result_units).to_base_units().units
+            got = unit_text(base / ureg.radian ** base._units.get("radian", 0))
+        claimed = unit_text(self.claimed_unit)
+        base = unit_text(ureg.Quantity(1, self.claimed_unit).to_base_units().units)
+        return f"дає одиницю {got}, а мала б дати {claimed}" + (f" ({base})" if base != claimed else "")
 
 
 def _check_citation(symbol: str, name: str, value: str, form: re.Pattern, allowed: str) -> None:
@@ -382,7 +442,8 @@ class Formula:
         if not result.is_compatible_with(self.unit):
             raise FormulaDimensionError(
                 f"{self._label()}: the result has dimension {result.dimensionality}, "
-                f"but the formula claims {self.unit} ({ureg.Quantity(1, self.unit).dimensionality})"
+                f"but the formula claims {self.unit} ({ureg.Quantity(1, self.unit).dimensionality})",
+                result.units, self.unit,
             )
         with np.errstate(all="ignore"):
             result = result.to(self.unit)
@@ -438,8 +499,9 @@ class Formula:
         brackets.
 
         ``written`` says how the solution writes each value: ``name → (unit, digits, trim)`` — the value is shown in
-        ``unit`` if that is coherent SI, else in SI (:func:`substituted_unit`), with ``digits`` significant digits
-        (``trim``: trailing zeros dropped, for a datum stated exactly); four digits in SI by default.
+        ``unit`` if that is coherent SI, else in SI (:func:`substituted_unit`), with ``digits`` significant digits (its
+        source's; ``None``: four) (``trim``: trailing zeros dropped, for a datum stated exactly); four digits in SI by
+        default.
 
         >>> import sympy as sp
         >>> from gyrolab.core.units import Q_
@@ -452,11 +514,11 @@ class Formula:
         """
         names, replace = {}, {}
         for s in self.parameters:
-            unit, digits, trim = (written or {}).get(s.name, (None, 4, False))
+            unit, digits, trim = (written or {}).get(s.name, (None, None, False))
             q = substituted_unit(values[s.name], unit)
             value = _Value(s.name)
             negative = float(q.magnitude) < 0
-            names[value] = quantity_latex(-q if negative else q, digits=digits or 4, trim=trim)
+            names[value] = quantity_latex(-q if negative else q, digits=digits, trim=trim)
             replace[s] = sp.Mul(sp.S.NegativeOne, value, evaluate=False) if negative else value
         with sp.evaluate(False):
             shown = self.expr.xreplace(replace)

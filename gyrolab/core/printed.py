@@ -111,22 +111,16 @@ class PrintedNumber:
 
 @dataclass(frozen=True)
 class PrintedText:
-    """A printed answer that is a word, not a number (e.g. a direction, «Гориз.»): agreement is equality — or, for a
-    word the book abbreviates with a full stop, ours is the whole word («горизонтальний» for «Гориз.»).
+    """A printed answer that is a word, not a number (e.g. a direction, «Гориз.»): agreement is equality.
 
-    >>> PrintedText("Гориз.").agrees("Гориз."), PrintedText("Гориз.").agrees("горизонтальний"), PrintedText("Гориз.").agrees("вертикальний")
-    (True, True, False)
+    >>> PrintedText("Гориз.").agrees("Гориз."), PrintedText("Гориз.").agrees("Верт.")
+    (True, False)
     """
 
     text: str
 
     def agrees(self, x) -> bool:
-        if not isinstance(x, str):
-            return False
-        printed, ours = self.text.strip(), x.strip()
-        if printed.endswith(".") and len(printed) > 2:  # an abbreviation: the word it cuts short
-            return ours.lower().startswith(printed[:-1].lower()) or ours == printed
-        return ours == printed
+        return isinstance(x, str) and x.strip() == self.text.strip()
 
     def format_like(self, x) -> str:
         return str(x)

@@ -70,14 +70,14 @@ class Given:
             number = rf"\frac{{{numerator}}}{{{denominator}}}" if denominator else self.exact
             unit = unit_latex(self._shown().units)
             return number + (rf"\ {unit}" if unit else "")
-        return quantity_latex(self._shown(), digits=self.digits or 4, trim=self.digits is None)
+        return quantity_latex(self._shown(), digits=self.digits, trim=self.digits is None)
 
     def value_text(self) -> str:
         """The datum's value (and unit) as plain text."""
         if self.exact:
             unit = unit_text(self._shown().units)
             return self.exact + (f"\u00a0{unit}" if unit else "")
-        return quantity_text(self._shown(), digits=self.digits or 4, trim=self.digits is None)
+        return quantity_text(self._shown(), digits=self.digits, trim=self.digits is None)
 
     def latex(self) -> str:
         """``symbol = value`` in TeX."""
@@ -123,9 +123,9 @@ class Step:
 
     def _conversion_latex(self, written: Mapping, result: str) -> str:
         name = self.formula.expr.name
-        unit, digits, trim = written.get(name, (None, 4, False))
+        unit, digits, trim = written.get(name, (None, None, False))
         value = self.values[name].to(unit) if unit else self.values[name]
-        shown = quantity_latex(value, digits=digits or 4, trim=trim)
+        shown = quantity_latex(value, digits=digits, trim=trim)
         target = self.result.to(self.display_unit) if self.display_unit else self.result
         factor = ureg.Quantity(1, value.units).to(target.units).magnitude
         if abs(factor - 1) < 1e-12:
@@ -160,7 +160,7 @@ class Solution:
         """How the solution writes each value it substitutes, ``name → (unit, digits, trim)``: a given datum in its
         unit with the digits its source gives (:class:`Given`), a result in the unit its step shows, with four."""
         shown = {g.symbol: (g.display_unit, g.digits, g.digits is None) for g in self.given}
-        shown.update({s.formula.symbol: (s.display_unit or s.formula.unit, 4, False) for s in self.steps})
+        shown.update({s.formula.symbol: (s.display_unit or s.formula.unit, None, False) for s in self.steps})
         return shown
 
     def result(self, name: str):

@@ -27,7 +27,9 @@ from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, as_quantity
+from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.numbers import reader_text
+from gyrolab.core.notation.symbols import symbol
 from gyrolab.course.planets import PLANET_IDS, get_planet, gravitational_constant, gravitational_constant_digits
 from gyrolab.mechanics.points import PointMasses, angular_momentum_about_pole, kinetic_energy, momentum
 
@@ -413,7 +415,8 @@ def _check_double_kinetic_energy() -> str:
     s = float(v_o @ Q + w @ K)
     check(np.isclose(2 * direct, s) and not np.isclose(2 * direct, s / 2), "Σ m v² should equal v_O·Q + ω·K_O, not half of it")
     check(np.isclose(direct, kinetic_energy(v_o, Q, w, K)), "(1.10) should give ½ Σ m v²")
-    return f"Σ m v² = {reader_text(2 * direct, '.6f')}, v_O·Q + ω·K_O = {reader_text(s, '.6f')}, половина суми = {reader_text(s / 2, '.6f')}"
+    return (f"Σ m v² = {reader_text(2 * direct, '.6f')}, vO·Q + ω·KO = {reader_text(s, '.6f')}, "
+            f"половина суми = {reader_text(s / 2, '.6f')}")
 
 
 @disk_cached
@@ -424,7 +427,7 @@ def _check_homogeneous_ball_gyration() -> str:
     mass = rho_ * sp.integrate(r**2, (r, 0, R_)) * sp.integrate(sp.sin(th), (th, 0, sp.pi)) * 2 * sp.pi
     k_axis = sp.sqrt(sp.simplify(J_axis / (mass * R_**2)))
     check(k_axis == sp.sqrt(sp.Rational(2, 5)) and k_axis != RADIUS_OF_GYRATION_FRACTION, f"a homogeneous ball's r_in/R should be √(2/5), not 4/7; got {k_axis}")
-    return f"r_in/R = {k_axis} ≈ {reader_text(float(k_axis), '.4f')}; 4/7 ≈ {reader_text(4 / 7, '.4f')}"
+    return f"{symbol('r_in').text}/R = {expression_text(k_axis)} ≈ {reader_text(float(k_axis), '.4f')}, а не 4/7 ≈ {reader_text(4 / 7, '.4f')}"
 
 
 @disk_cached
@@ -450,7 +453,7 @@ def _check_two_gammas() -> str:
     rel = float(abs(b - a) / b)
     check(a != b and rel < 2e-4, f"the two printed γ should differ, by less than 0.02 %; got {a} and {b}")
     percent, effect = (reader_text(v, f".{d}f") for v, d in ((100 * rel, 3), (50 * rel, 4)))
-    return f"відносна різниця γ: {percent}\u00a0%, вплив на T_c: {effect}\u00a0%"
+    return f"відносна різниця двох γ — {percent}\u00a0%, вплив на {symbol('T_c').text} — {effect}\u00a0%"
 
 
 @disk_cached
@@ -460,7 +463,7 @@ def _check_orbital_energy_dimension() -> str:
     try:
         BOOK_orbital_kinetic_energy.evaluate(M=earth.mass, omega_o=w)
     except FormulaDimensionError as exc:
-        return f"система одиниць відкидає надруковану формулу: {exc}"
+        return f"система одиниць відкидає надруковану формулу: ½Mωₒ² {exc.message_uk}"
     raise InvariantError("½Mω² passed the dimension check as an energy")
 
 

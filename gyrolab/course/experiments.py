@@ -355,16 +355,16 @@ def textbook_comparison(task_id: str, variant) -> SimulationComparison:
         rows = (
             ComparisonRow("f", "частота нутації f = λ/2π", "Hz", kick["lambda"] * hz, _si(res["f"], "Hz"), _printed(task, variant, "f"),
                           {"імпульс тривалістю Δt": pulse["lambda"] * hz}),
-            ComparisonRow("theta_m", "амплітуда нутації ϑ_m", "arcsec", kick["theta_m"] * arcsec, _si(res["theta_m"], "arcsec"),
+            ComparisonRow("theta_m", "амплітуда нутації ϑₘ", "arcsec", kick["theta_m"] * arcsec, _si(res["theta_m"], "arcsec"),
                           _printed(task, variant, "theta_m"), {"імпульс тривалістю Δt": pulse["theta_m"] * arcsec},
-                          f"λΔt = {reader_text(lam_dt, '.3g')}: формула (2.19) вимагає λΔt ≪ 1; прямокутний імпульс дає ϑ_m·|sin(λΔt/2)/(λΔt/2)|"),
+                          f"λΔt = {reader_text(lam_dt, '.3g')}, а формула (2.19) вимагає λΔt ≪ 1; прямокутний імпульс дає ϑₘ|sin(λΔt/2)/(λΔt/2)|"),
         )
     elif task_id == "2.13":
         M = _si(_given(sol, "M"), "N*m")
         r = step_nutation(J, J_e, spin, M)
         rows = (
             ComparisonRow("f", "частота нутації f = λ/2π", "Hz", r["lambda"] * hz, _si(res["f"], "Hz"), _printed(task, variant, "f")),
-            ComparisonRow("theta_m", "амплітуда нутації ϑ_m", "arcsec", r["theta_m"] * arcsec, _si(res["theta_m"], "arcsec"),
+            ComparisonRow("theta_m", "амплітуда нутації ϑₘ", "arcsec", r["theta_m"] * arcsec, _si(res["theta_m"], "arcsec"),
                           _printed(task, variant, "theta_m")),
             ComparisonRow("omega_pr", "кутова швидкість прецесії", "deg/h", abs(r["omega_pr"]) * 180 / math.pi * 3600,
                           _si(res["omega_pr"], "deg/h"), _printed(task, variant, "omega_pr")),

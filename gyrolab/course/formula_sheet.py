@@ -24,15 +24,17 @@ import sympy as sp
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import InvariantError, check
+from gyrolab.core.notation.expressions import expression_latex, expression_text
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.course.chapter2.rotations import table_sequence
 from gyrolab.course.chapter3.equations import J1, J2, J3, task_3_4, task_3_6
-from gyrolab.mechanics.bodies import BodySystem, cross, symmetric_body, tidy
+from gyrolab.mechanics.bodies import BodySystem, cross, dotted, symmetric_body, tidy
 from gyrolab.mechanics.dimensions import check_dimensions
 from gyrolab.mechanics.lagrange import H, LagrangeModel, lagrange_equations, moment_law, spin_form, spin_substitution, with_spin
 from gyrolab.mechanics.models import GIMBAL_MOMENTS, J_AXIAL, J_E, MASS, OFFSET, symmetric_top
 from gyrolab.mechanics.rotations import EULER, RotationSequence, trig_zeros
 
-__all__ = ["SheetComparison", "compare_all", "comparison", "gyroscopic_power", "PROOFS"]
+__all__ = ["SheetComparison", "VERDICTS_UK", "compare_all", "comparison", "gyroscopic_power", "PROOFS"]
 
 t = sp.Symbol("t")
 s, c = sp.sin, sp.cos
@@ -52,7 +54,11 @@ class SheetComparison:
     checks: dict = field(default_factory=dict)
 
     def __repr__(self) -> str:
-        return f"{self.key}: {self.verdict} — {self.detail}"
+        return f"{self.key}: {VERDICTS_UK[self.verdict]} — {plain_text(self.detail)}"
+
+
+#: The verdicts of a comparison in the reader's words.
+VERDICTS_UK = {"reproduced": "відтворено нашим виведенням", "differs": "розходиться з нашим виведенням", "not derivable": "поза моделями курсу"}
 
 
 def _residuals(eqs) -> sp.Matrix:
@@ -102,8 +108,9 @@ def _szg() -> SheetComparison:
     differ = _termwise(_residuals(sheet), ours)
     verdict = "reproduced" if not differ else "differs"
     return SheetComparison("СЗГ", "Рівняння руху СЗГ", sheet, verdict,
-                           "закон моментів в супутніх осях ξ₂η₂ζ₂ послідовності ξ→η₁→ζ₂, H = J(γ̇ + α̇ sin β): збігається почленно"
-                           if not differ else f"відрізняються рівняння {differ}", {"terms_dimensioned": n})
+                           r"закон моментів у супутніх осях $\xi_2\eta_2\zeta_2$ послідовності $\xi \to \eta_1 \to \zeta_2$ з "
+                           r"$H = J(\dot\gamma + \dot\alpha\sin\beta)$ збігається з рівняннями аркуша почленно"
+                           if not differ else f"відрізняються рівняння {_numbers(differ)}", {"terms_dimensioned": n})
 
 
 def _bulgakov() -> SheetComparison:
@@ -120,7 +127,8 @@ def _bulgakov() -> SheetComparison:
     units = {t: "s", aK: "rad", bK: "rad", K: "N*m*s", MX: "N*m", MY: "N*m", MZ: "N*m"}
     n = sum(len(check_dimensions(e, units, u)) for e, u in zip(sheet, ("1/s", "1/s", "N*m")))
     return SheetComparison("Булгаков", "Рівняння руху СЗГ у формі Булгакова", sheet, "reproduced" if ok else "differs",
-                           f"закон моментів (3.10) для K = K·z_K в осях K: наші рівняння = рівняння аркуша × ({', '.join(map(str, factors))})",
+                           r"закон моментів (3.10) для $\mathbf K = K\mathbf z^0_K$ в осях K дає рівняння аркуша, помножені на "
+                           + ", ".join(f"${expression_latex(f)}$" for f in factors) + " відповідно",
                            {"factors": factors, "terms_dimensioned": n})
 
 
@@ -136,7 +144,8 @@ def _precession_law() -> SheetComparison:
     units = {wX: "rad/s", wY: "rad/s", MX: "N*m", MY: "N*m", Hs: "N*m*s"}
     n = sum(len(check_dimensions(e, units, "rad/s")) for e in sheet)
     return SheetComparison("прецесія", "Закон прецесії", sheet, "reproduced" if ok else "differs",
-                           "закон моментів з H = const уздовж Z осей Резаля: ω × H = M, звідки ω_Y = M_X/H, ω_X = −M_Y/H",
+                           r"закон моментів зі сталим $H$ уздовж осі $Z$ осей Резаля: $\boldsymbol\omega \times \mathbf H = \mathbf M$, "
+                           r"звідки $\omega_Y = M_X/H$, $\omega_X = -M_Y/H$",
                            {"terms_dimensioned": n})
 
 
@@ -155,7 +164,8 @@ def _differentiation_rule() -> SheetComparison:
     sheet = [sp.Eq(sp.Symbol(f"(da/dt)_{k + 1}P"), r) for k, r in enumerate(sheet_rows)]
     return SheetComparison("диференціювання", "Диференціювання вектора, заданого в рухомій системі координат", sheet,
                            "reproduced" if not differ else "differs",
-                           "проєкції повної похідної A^{SP}ᵀ·d(A^{SP}a_P)/dt для кутів Ейлера збігаються з формулою аркуша", {})
+                           r"проєкції повної похідної $(A^{SP})^{T}\,\frac{d}{dt}\left(A^{SP}\mathbf a_P\right)$ для кутів Ейлера "
+                           "збігаються з формулою аркуша", {})
 
 
 # --- the gyropendulum --------------------------------------------------------------------------------------------
@@ -202,13 +212,13 @@ def _gm_oscillation() -> SheetComparison:
     difference = [tidy(res_sheet[k - 1] - res_ours[k - 1]) for k in differ]
     conventions = _sign_conventions_matching(res_sheet, res_ours, (d1, d2), (M_eta, M_Z, M_X))
     detail = (
-        f"відрізняється рівняння {differ}: аркуш − наше = {', '.join(map(str, difference))}. Знак гіроскопічного члена "
-        f"H δ̇₁ cos δ₂ у другому рівнянні має бути «−»: потужність гіроскопічних членів за аркушем {power_sheet} ≠ 0 "
-        f"(вони виконували б роботу), у нас {power_ours}. "
-        + ("Жодна з 8 змін знаків δ₁, δ₂, H не дає рівнянь аркуша: симетрична матриця зв’язку лишається симетричною. "
+        f"відрізняється рівняння {_numbers(differ)}: аркуш мінус наше дає "
+        + ", ".join(f"${expression_latex(dotted(e))}$" for e in difference)
+        + r". Знак гіроскопічного члена $H\dot\delta_1\cos\delta_2$ у другому рівнянні має бути «−»: потужність гіроскопічних "
+        f"членів за аркушем ${expression_latex(dotted(power_sheet))} \\ne 0$ (вони виконували б роботу), у нас — ${expression_latex(power_ours)}$. "
+        + ("Жодна з восьми змін знаків δ₁, δ₂, H не дає рівнянь аркуша: симетрична матриця зв’язку лишається симетричною. "
            if not conventions else f"Збіг за інших знаків (δ₁, δ₂, H): {conventions}. ")
-        + "Решта членів (і Π = mgl cos δ₁ cos δ₂: вертикаль ξ вгору, "
-        "центр мас на +l осі фігури X) збігається"
+        + r"Решта членів (і $\Pi = mgl\cos\delta_1\cos\delta_2$, вертикаль ξ угору, центр мас на $+l$ осі фігури X) збігається"
     ) if differ else "збігається почленно"
     return SheetComparison("ГМ, кути осциляції", "Рівняння руху ГМ на нерухомій основі у кутах осциляції", sheet,
                            "differs" if differ else "reproduced", detail,
@@ -231,9 +241,10 @@ def _gm_euler() -> SheetComparison:
     differ = _termwise(_residuals(sheet), ours.residuals)
     return SheetComparison("ГМ, кути Ейлера", "Рівняння руху ГМ на нерухомій основі у кутах Ейлера", sheet,
                            "differs" if differ else "reproduced",
-                           "рівняння Лагранжа/Жильбера через H = J(φ̇ + ψ̇ cos ϑ), J'_e = J_e + ml², Q_ψ = M_ξ, Q_ϑ = M_Y, "
-                           "Q_φ = M_X; Π = mgl cos ϑ (вертикаль ξ вгору, центр мас на +l осі X): збігається почленно"
-                           if not differ else f"відрізняються рівняння {differ}", {"terms_dimensioned": n})
+                           r"рівняння Лагранжа і Жильбера з $H = J(\dot\varphi + \dot\psi\cos\vartheta)$, $J'_e = J_e + ml^2$, "
+                           r"$Q_\psi = M_\xi$, $Q_\vartheta = M_Y$, $Q_\varphi = M_X$ і $\Pi = mgl\cos\vartheta$ (вертикаль ξ угору, центр мас "
+                           r"на $+l$ осі X) збігаються з рівняннями аркуша почленно"
+                           if not differ else f"відрізняються рівняння {_numbers(differ)}", {"terms_dimensioned": n})
 
 
 # --- the gimbal gyroscope -----------------------------------------------------------------------------------------
@@ -256,10 +267,12 @@ def _gkp(result=None) -> SheetComparison:
     ins = r["inertias"]
     return SheetComparison(
         "ГКП", "Рівняння руху ГКП на нерухомій основі", sheet, "differs" if differ else "reproduced",
-        f"Лагранж, закон моментів і Ейлер–Ішлинський через H і J₁ = {ins['J1']}, J₂ = {ins['J2']}, J₃ = {ins['J3']}: "
-        "збігається почленно, якщо R — момент двигуна внутрішньої рамки на ротор (реакція −R на рамці), M_st — зовнішній "
-        "момент на ротор навколо головної осі. J₂ тут — коефіцієнт з T; надруковане в (4.4) J₂ = J_1X + J_1Y − J_e "
-        "відрізняється (див. j2_evidence)" if not differ else f"відрізняються рівняння {differ}",
+        f"рівняння Лагранжа, закон моментів і метод Ейлера–Ішлинського з H і $J_1 = {expression_latex(ins['J1'])}$, "
+        f"$J_2 = {expression_latex(ins['J2'])}$, $J_3 = {expression_latex(ins['J3'])}$ збігаються з рівняннями аркуша почленно, "
+        r"якщо $R$ — момент двигуна внутрішньої рамки на ротор (реакція $-R$ на рамці), а $M_{\text{st}}$ — зовнішній момент на ротор "
+        r"навколо головної осі. $J_2$ тут — коефіцієнт з кінетичної енергії; надруковане в (4.4) $J_2 = J_{1X} + J_{1Y} - J_e$ "
+        "відрізняється від нього (див. помилку практикуму в означенні J₂ після (4.4) на сторінці помилок)"
+        if not differ else f"відрізняються рівняння {_numbers(differ)}",
         {"terms_dimensioned": n, "J2": ins["J2"]},
     )
 
@@ -284,8 +297,8 @@ def _gkp_precession_relative(result=None) -> SheetComparison:
     ok = all(sp.simplify(solved[v] - w) == 0 for v, w in zip((alpha.diff(t), beta.diff(t)), limit))
     return SheetComparison("ГКП, прецесійні (відносні)", "Прецесійні рівняння руху ГКП на рухомій основі у відносних координатах",
                            sheet, "not derivable",
-                           "основа в наших моделях нерухома; перевірено розмірності всіх членів і граничний випадок u = 0, "
-                           f"J₁ = J₂ = J₃ = 0 нашої системи: {'збігається' if ok else 'НЕ збігається'}",
+                           "основа в наших моделях нерухома; перевірено розмірності всіх членів і граничний випадок нашої системи "
+                           f"(u = 0, J₁ = J₂ = J₃ = 0) — {'збігається' if ok else 'НЕ ЗБІГАЄТЬСЯ'}",
                            {"terms_dimensioned": n, "limit_ok": ok})
 
 
@@ -322,8 +335,8 @@ def _dg() -> SheetComparison:
     limit = sheet[0].subs({ux: 0, uy: 0, uz: 0}).doit()
     ok = sp.expand(held.subs({J3: Jd1, sp.Symbol("L"): M}).subs(beta_g, beta) - (limit.lhs - limit.rhs)) == 0
     return SheetComparison("ДГ", "Рівняння руху ДГ на рухомій основі", sheet, "not derivable",
-                           f"рухома основа поза нашими моделями; перевірено розмірності ({n} членів) і граничний випадок u = 0: "
-                           f"рівняння для β гіроскопа в кардановому підвісі з нерухомою зовнішньою рамкою — {'збігається' if ok else 'НЕ збігається'}",
+                           f"рухома основа поза нашими моделями; перевірено розмірності всіх {n} членів і граничний випадок u = 0: "
+                           f"рівняння для β гіроскопа в кардановому підвісі з нерухомою зовнішньою рамкою — {'збігається' if ok else 'НЕ ЗБІГАЄТЬСЯ'}",
                            {"terms_dimensioned": n, "limit_ok": ok})
 
 
@@ -340,7 +353,7 @@ def _gm_precession_moving() -> SheetComparison:
              MY1: "N*m", Mxi: "N*m", Hs: "N*m*s"}
     n = _dims(sheet, units, "rad/s")
     return SheetComparison("ГМ, прецесійні (рухома основа)", "Прецесійні рівняння руху ГМ на рухомій основі", sheet, "not derivable",
-                           f"рухома основа і лінеаризація поза нашими моделями; перевірено розмірності ({n} членів)", {"terms_dimensioned": n})
+                           f"рухома основа і лінеаризація поза нашими моделями; перевірено розмірності всіх {n} членів", {"terms_dimensioned": n})
 
 
 def _mgk() -> SheetComparison:
@@ -357,7 +370,7 @@ def _mgk() -> SheetComparison:
              R3: "m", K: "rad", wxi: "m/s^2", wzeta: "m/s^2", Mz1: "N*m", Meta: "N*m"}
     n = _dims([sp.Eq(sp.expand(e.lhs), sp.expand(e.rhs)) for e in sheet], units, "rad/s")
     return SheetComparison("МГК", "Прецесійні рівняння руху МГК на рухомій основі", sheet, "not derivable",
-                           f"рухома основа поза нашими моделями; перевірено розмірності ({n} членів; γ = w_ζ/g безрозмірне)",
+                           f"рухома основа поза нашими моделями; перевірено розмірності всіх {n} членів " + r"($\gamma = w_\zeta/g$ безрозмірне)",
                            {"terms_dimensioned": n})
 
 
@@ -393,8 +406,9 @@ def _free_top_limits() -> SheetComparison:
     }
     ok = all(limits.values())
     return SheetComparison("РПР, РНР, РВР", "Рівняння прецесійного, нутаційного руху і РВР", sheet, "not derivable",
-                           f"не виводяться нашими моделями; перевірено розмірності ({n} членів) і вільний рух (M = 0) симетричного "
-                           f"тіла навколо нерухомого K: ψ̇ = K/J_e, ϑ̇ = 0, φ̇ = (1/J − 1/J_e)K cos ϑ — {'збігається' if ok else 'НЕ збігається'}",
+                           f"не виводяться нашими моделями; перевірено розмірності всіх {n} членів і вільний рух (M = 0) симетричного "
+                           r"тіла навколо нерухомого $\mathbf K$: $\dot\psi = K/J_e$, $\dot\vartheta = 0$, $\dot\varphi = (1/J - 1/J_e)K\cos\vartheta$ — "
+                           + ("збігається" if ok else "НЕ ЗБІГАЄТЬСЯ"),
                            {"terms_dimensioned": n, "limits": limits})
 
 
@@ -414,6 +428,12 @@ _ENTRIES = {
     "МГК": _mgk,
     "ДГ": _dg,
 }
+
+
+def _numbers(equations) -> str:
+    """The numbers of equations that differ, as a reader lists them: «2», «1 і 3»."""
+    numbers = [str(k) for k in equations]
+    return " і ".join([", ".join(numbers[:-1]), numbers[-1]]) if len(numbers) > 1 else numbers[0]
 
 
 @disk_cached
@@ -439,8 +459,9 @@ def _check_sheet_gyropendulum_oscillation() -> str:
     check(not c.checks["sign_conventions_matching"], "no change of the signs of δ₁, δ₂, H should give the sheet's equations")
     check(c.checks["power_ours"] == 0 and c.checks["power_sheet"] != 0, f"only the sheet's gyroscopic terms should do work: {c.checks}")
     return (
-        f"аркуш − наше (рівняння 2) = {sp.sstr(c.checks['difference'][0])}; потужність гіроскопічних членів: "
-        f"за аркушем {sp.sstr(c.checks['power_sheet'])}, у нас {c.checks['power_ours']}; жодна зміна знаків δ₁, δ₂, H не дає рівнянь аркуша"
+        f"друге рівняння аркуша мінус наше = {expression_text(c.checks['difference'][0])}; потужність гіроскопічних членів "
+        f"за аркушем — {expression_text(c.checks['power_sheet'])}, у нас — {expression_text(c.checks['power_ours'])}; "
+        f"жодна зміна знаків δ₁, δ₂, H не дає рівнянь аркуша"
     )
 
 

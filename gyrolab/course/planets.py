@@ -34,7 +34,7 @@ from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
-from gyrolab.core.notation.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_number, reader_text
 
 __all__ = [
     "Planet",
@@ -270,7 +270,9 @@ def _check_sheet_moon_mass() -> str:
     printed = sheet.gravity
     check(abs(g_sheet / printed - 0.1) < 0.01, f"the sheet's Moon mass should give a tenth of its printed g, got {g_sheet:~P}")
     check(abs(g_pr / printed - 1) < 0.03, f"the practicum's Moon mass should give the printed g, got {g_pr:~P}")
-    return f"γM/R²: {reader_text(g_sheet.magnitude, '.3f')} м/с² (конспект), {reader_text(g_pr.magnitude, '.3f')} м/с² (практикум), надруковано {printed.magnitude} м/с²"
+    unit = "\u00a0м/с²"
+    return (f"γM/R² = {reader_text(g_sheet.magnitude, '.3f')}{unit} за конспектом і {reader_text(g_pr.magnitude, '.3f')}{unit} за практикумом; "
+            f"надруковано {reader_number(PrintedNumber.parse(sheet.printed['gravity']).text)}{unit}")
 
 
 @disk_cached
@@ -279,7 +281,8 @@ def _check_moon_orbital_days() -> str:
     moon = ratios.pop("moon")
     check(abs(moon - 1) > 2e-3, f"the Moon's two orbital periods should disagree, ratio {moon}")
     check(all(abs(r - 1) < 2e-4 for r in ratios.values()), f"the other planets' two orbital periods should agree: {ratios}")
-    return f"діб/секунд для Місяця: {reader_text(moon, '.4f')}; для решти: {reader_text(min(ratios.values()), '.5f')}…{reader_text(max(ratios.values()), '.5f')}"
+    return (f"відношення періоду обігу в добах до періоду в секундах для Місяця — {reader_text(moon, '.4f')}, "
+            f"для решти тіл — {reader_text(min(ratios.values()), '.5f')}…{reader_text(max(ratios.values()), '.5f')}")
 
 
 @disk_cached
@@ -288,7 +291,8 @@ def _check_saturn_density() -> str:
     saturn = rel.pop("saturn")
     check(saturn > 0.2, f"Saturn's printed density should exceed M/V by over 20 %, got {saturn:+.1%}")
     check(all(abs(r) < 0.08 for r in rel.values()), f"the other planets' printed densities should be within 8 % of M/V: {rel}")
-    return f"надрукована/обчислена густина Сатурна: +{reader_text(100 * saturn, '.0f')}\u00a0%; решта: до {reader_text(100 * max(map(abs, rel.values())), '.0f')}\u00a0%"
+    return (f"надрукована густина Сатурна більша за обчислену 3M/(4πR³) на {reader_text(100 * saturn, '.0f')}\u00a0%, "
+            f"для решти планет різниця — до {reader_text(100 * max(map(abs, rel.values())), '.0f')}\u00a0%")
 
 
 #: The errata of the planet tables and the functions that prove them (each returns its evidence as one line).

@@ -34,6 +34,9 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from gyrolab.core.derivation import Derivation, DerivationError
+from gyrolab.core.formula import single_brackets
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.units import Q_
 from gyrolab.mechanics.bodies import BodySystem, cross, dotted, tidy
 from gyrolab.mechanics.dimensions import EnergyDimensionError, check_dimensions, pretty_unit, unit_of
@@ -154,12 +157,17 @@ class EquationsOfMotion:
         return [check_dimensions(eq, self.units, self.expected_unit, name=f"{self.method}, рівняння для {_name(l)}")
                 for eq, l in zip(self.equations, self.labels)]
 
+    @property
+    def system_heading(self) -> str:
+        """The bold heading above the system of equations (bold text, where a browser may not typeset TeX: Unicode)."""
+        return f"**{plain_text(self.method)} — система рівнянь**"
+
     def _repr_markdown_(self) -> str:
         system = r" \\ ".join(f"{sp.latex(dotted(a))} &= {sp.latex(dotted(b))}" for a, b in zip(self.lhs, self.rhs))
-        return self.derivation._repr_markdown_() + f"\n**{self.method}: система рівнянь**\n\n$$ \\begin{{aligned}} {system} \\end{{aligned}} $$\n"
+        return self.derivation._repr_markdown_() + f"\n{self.system_heading}\n\n$$ \\begin{{aligned}} {system} \\end{{aligned}} $$\n"
 
     def __repr__(self) -> str:
-        return f"{self.method}:\n" + "\n".join(f"  {sp.sstr(dotted(e))}" for e in self.equations)
+        return f"{plain_text(self.method)}:\n" + "\n".join(f"  {single_brackets(expression_text(e))}" for e in self.equations)
 
 
 def _name(label) -> str:
@@ -299,13 +307,13 @@ def moment_law(K: sp.Matrix, omega: sp.Matrix, moment, t, *, axes=("X", "Y", "Z"
     d.step(f"кутова швидкість осей {frame}", sp.Eq(_symbol(rf"\boldsymbol{{\omega}}^{{{frame}}}"), dotted(omega), evaluate=False))
     raw_local = K.diff(t)
     local = tidy(raw_local)
-    checked_step(d, "локальна похідна: похідні від проєкцій", sp.Eq(_symbol(r"\frac{\tilde d \mathbf{K}}{dt}"), dotted(local), evaluate=False), raw_local, local)
+    checked_step(d, "локальна похідна, тобто похідні проєкцій за часом", sp.Eq(_symbol(r"\frac{\tilde d \mathbf{K}}{dt}"), dotted(local), evaluate=False), raw_local, local)
     raw_transport = cross(omega, K)
     transport = tidy(raw_transport)
     checked_step(d, r"переносна складова $\boldsymbol{\omega}\times\mathbf{K}$ (2.12)",
              sp.Eq(_symbol(r"\boldsymbol{\omega}\times\mathbf{K}"), dotted(transport), evaluate=False), raw_transport, transport)
     lhs = tidy(local + transport)
-    checked_step(d, f"рівняння (3.11) в проєкціях на осі ${', '.join(axes)}$", sp.Eq(dotted(lhs), dotted(moment), evaluate=False), local + transport, lhs)
+    checked_step(d, f"рівняння (3.11) у проєкціях на осі ${', '.join(axes)}$", sp.Eq(dotted(lhs), dotted(moment), evaluate=False), local + transport, lhs)
     return EquationsOfMotion(d.title, tuple(axes), tuple(lhs), tuple(moment), d, units or {}, "N*m")
 
 

@@ -30,6 +30,7 @@ from typing import Mapping
 
 import sympy as sp
 
+from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.core.task import Solution
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES
@@ -51,16 +52,23 @@ def caption(label: str, symbol: str = "", unit: str = "", *, html: bool = False)
     html : bool
         HTML (escaped, ``<sub>``) instead of plain text.
 
-    >>> caption("момент інерції планети", "J", "кг·м²"), caption("напрямок моменту")
-    ('момент інерції планети (J, кг·м²)', 'напрямок моменту')
+    >>> caption("момент інерції планети", "J", "кг·м²"), caption("напрям моменту")
+    ('момент інерції планети (J, кг·м²)', 'напрям моменту')
+    >>> caption("менша частота ω₁ (4.2)", r"\omega_{1}", "с⁻¹"), caption("застійна зона (кулонове тертя)", r"{\delta}'/{\delta}")
+    ('менша частота ω₁ (4.2), с⁻¹', 'застійна зона (кулонове тертя), δ′/δ')
     """
     render = html_text if html else plain_text
+    words = render(label)
     parts = [render(f"${symbol}$")] if symbol else []
+    if parts and parts[0] and parts[0] in words:  # «менша частота ω₁ (4.2)» names its symbol already
+        parts = []
     if unit:
         parts.append(_html.escape(unit, quote=False) if html else unit)
     parts = [p for p in parts if p]
-    words = render(label)
-    return f"{words} ({', '.join(parts)})" if parts else words
+    if not parts:
+        return words
+    # words that end in a remark in brackets take the rest after a comma: never «(кулонове тертя) (δ′/δ)»
+    return f"{words}, {', '.join(parts)}" if words.endswith(")") else f"{words} ({', '.join(parts)})"
 
 
 # --------------------------------------------------------------------- the symbol of a result
@@ -71,11 +79,11 @@ def result_symbol(solution: Solution, name: str) -> str:
 
     >>> from gyrolab import get_task
     >>> result_symbol(get_task("2.12").solve("1"), "theta_m"), result_symbol(get_task("4.4").solve("1"), "T_0")
-    ('\\theta_{m}', "{T}'/{T}")
+    ('\\vartheta_{m}', "{T}'/{T}")
     """
     for step in reversed(solution.steps):
         if step.formula.symbol == name:
-            return step.formula.lhs_latex or sp.latex(step.formula.lhs)
+            return step.formula.lhs_latex or symbol_latex(step.formula.symbol)  # the book's symbol (the table of symbols)
     return ""
 
 

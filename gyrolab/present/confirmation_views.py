@@ -10,8 +10,8 @@ Examples
 --------
 >>> print(repr(ConfirmationView("4.4", "4.8")))
 Задачі без моделі в gyrolab:
-  4.4 (той самий гіротахометр на Місяці): модель не застосовна: гіротахометра (двоступеневого гіроскопа з пружиною) в gyrolab немає; у (4.6) ω₀ = √(c/J₁) планети немає взагалі
-  4.8 (двоступеневий гірокомпас на Місяці): модель не застосовна: двоступеневого гірокомпаса в gyrolab немає
+  4.4 — той самий гіротахометр на Місяці. Модель не застосовна: гіротахометра (двоступеневого гіроскопа з пружиною) в gyrolab немає; у (4.6) ω₀ = √(c/J₁) планети немає взагалі
+  4.8 — двоступеневий гірокомпас на Місяці. Модель не застосовна: двоступеневого гірокомпаса в gyrolab немає
 """
 from __future__ import annotations
 
@@ -21,6 +21,7 @@ from gyrolab.course.confirmations import DIRECTION_UK, NUMBER, Check, Confirmati
 from gyrolab.course.confirmations import chapter2 as confirmations2
 from gyrolab.course.confirmations import chapter4 as confirmations4
 from gyrolab.core.notation.numbers import reader_number
+from gyrolab.core.notation.words import capitalized, counted
 
 __all__ = ["ConfirmationView", "confirmation", "marked_numbers"]
 
@@ -35,13 +36,14 @@ def confirmation(task_id: str) -> Confirmation:
 
 
 def marked_numbers(text: str) -> str:
-    """A confirmation's text with its marked numbers written as a Ukrainian reader writes them.
+    """A confirmation's text with its marked numbers written as a Ukrainian reader writes them, each with the noun it
+    counts agreeing with it.
 
     >>> from gyrolab.course.confirmations import number
-    >>> marked_numbers("зростає в " + number(1.96928) + " рази")
-    'зростає в 1,969 рази'
+    >>> marked_numbers("зростає в " + number(1.96928, noun="раз")), marked_numbers("за " + number(20, "d", "період"))
+    ('зростає в 1,969 раза', 'за 20 періодів')
     """
-    return NUMBER.sub(lambda m: reader_number(m[1]), text)
+    return NUMBER.sub(lambda m: counted(reader_number(m[1]), m[2]) if m[2] else reader_number(m[1]), text)
 
 
 #: Significant digits of a value in a table: a step of 10⁻⁵ relative at least, far above the last-bit noise (≈ 10⁻¹⁰ relative)
@@ -70,7 +72,9 @@ def _tolerance(c: Check) -> str:
     if c.formula is None:
         return "—"
     unit = f"\u00a0{c.absolute_unit_uk}" if c.absolute_unit_uk else ""
-    bound = f"±{reader_number(f'{c.tolerance:.1e}')}{unit}" if c.tolerance > 0 else "немає: малий параметр не малий"
+    if c.tolerance <= 0:
+        return f"не визначено, бо параметр не малий: {marked_numbers(c.basis_uk)}" if c.basis_uk else "не визначено"
+    bound = f"±{reader_number(f'{c.tolerance:.1e}')}{unit}"
     return f"{bound} ({marked_numbers(c.basis_uk)})" if c.basis_uk else bound
 
 
@@ -85,7 +89,7 @@ def _drift_text(c: Confirmation) -> str:
     # a coarse bound, the same on every machine: the drift itself is rounding noise of order 1e-15 … 1e-9
     bound = next((b for b in (1e-12, 1e-10, 1e-8, 1e-6) if c.invariant_drift < b), None)
     shown = f"менше за {reader_number(f'{bound:.0e}')}" if bound else reader_number(f"{c.invariant_drift:.1e}")
-    return f"інваріанти руху ({', '.join(c.invariants_uk)}) збережено з відносною похибкою {shown}"
+    return f"інваріанти руху ({', '.join(c.invariants_uk)}) збережено з відносною похибкою, {shown.replace('менше', 'меншою')}"
 
 
 class ConfirmationView:
@@ -93,7 +97,7 @@ class ConfirmationView:
 
     >>> view = ConfirmationView("4.13")
     >>> print(view._repr_markdown_().splitlines()[0])
-    **Задача 4.13** — повна модель: гіроскоп у кардановому підвісі: повні нелінійні рівняння розділу 3
+    **Задача 4.13** — повна модель: повні нелінійні рівняння розділу 3 для гіроскопа в кардановому підвісі
     """
 
     def __init__(self, *task_ids: str):
@@ -119,8 +123,8 @@ class ConfirmationView:
     def _repr_markdown_(self) -> str:
         parts = []
         for c in self._modelled():
-            lines = [f"**Задача {c.task_id}** — повна модель: {c.model_uk}", "", f"*Ситуація:* {marked_numbers(c.situation_uk)}.", "",
-                     "| величина | за формулою | повна модель | допуск (звідки) | висновок |", "|---|---|---|---|---|"]
+            lines = [f"**Задача {c.task_id}** — повна модель: {c.model_uk}", "", f"*Умови моделювання:* {marked_numbers(c.situation_uk)}.", "",
+                     "| величина | за формулою | повна модель | допуск (обґрунтування) | висновок |", "|---|---|---|---|---|"]
             lines += ["| " + " | ".join(cell.replace("|", "\\|") for cell in _row_cells(k)) + " |" for k in c.checks]
             lines.append("")
             lines += [f"- {marked_numbers(n)}" for n in c.notes_uk]
@@ -129,7 +133,7 @@ class ConfirmationView:
             parts.append("\n".join(lines))
         rest = self._unmodelled()
         if rest:
-            lines = ["**Задачі без моделі в gyrolab**", "", "| задача | ситуація | висновок |", "|---|---|---|"]
+            lines = ["**Задачі без моделі в gyrolab**", "", "| задача | умови | висновок |", "|---|---|---|"]
             lines += [f"| {c.task_id} | {c.situation_uk} | {c.verdict_uk} |" for c in rest]
             parts.append("\n".join(lines))
         return "\n\n".join(parts)
@@ -138,7 +142,7 @@ class ConfirmationView:
         out = []
         for c in self._modelled():
             out.append(f"Задача {c.task_id} — повна модель: {c.model_uk}")
-            out.append(f"  ситуація: {marked_numbers(c.situation_uk)}")
+            out.append(f"  умови моделювання: {marked_numbers(c.situation_uk)}")
             for k in c.checks:
                 label, formula, model, tol, verdict = _row_cells(k)
                 out.append(f"  {label}: формула {formula} | модель {model} | допуск {tol} | {verdict}")
@@ -148,5 +152,5 @@ class ConfirmationView:
         rest = self._unmodelled()
         if rest:
             out.append("Задачі без моделі в gyrolab:")
-            out += [f"  {c.task_id} ({c.situation_uk}): {c.verdict_uk}" for c in rest]
+            out += [f"  {c.task_id} — {c.situation_uk}. {capitalized(c.verdict_uk)}" for c in rest]
         return "\n".join(out)

@@ -3,8 +3,8 @@
 Examples
 --------
 >>> from gyrolab import get_task
->>> repr(BodyQuantitiesView(get_task("3.3"), get_task("3.3").solve("1"))).startswith("Задача 3.3, варіант 1: T = ")
-True
+>>> print(repr(BodyQuantitiesView(get_task("3.1"), get_task("3.1").solve("1"))))
+Задача 3.1, варіант 1: T = J (−α̇ sin β + γ̇)²/2 + Jₑ cos² β α̇²/2 + Jₑ β̇²/2
 """
 from __future__ import annotations
 
@@ -13,7 +13,9 @@ import sympy as sp
 from gyrolab.core.task import Solution, Task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
+from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.tex import plain_text
+from gyrolab.core.notation.words import capitalized
 from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.present.views import View
 
@@ -31,20 +33,20 @@ def _method_title(key: str) -> str:
     }[key]
 
 
-#: What each cross-check of task 3.4–3.6 compares, in the reader's words (the keys are the course's own names).
+#: What each cross-check of task 3.4–3.6 finds when it holds, in the reader's words (the keys are the course's own names).
 _AGREEMENTS = {
-    "S = A^{SK} K": "закон моментів у нерухомих осях S і в супутніх осях K, перерахований матрицею $A^{SK}$",
-    "S = A^{SP} P": "закон моментів у нерухомих осях S і в осях тіла P, перерахований матрицею $A^{SP}$",
-    "Lagrange = n_q · S": "рівняння Лагранжа і проєкції закону моментів в осях S на осі поворотів",
-    "Жильбер = закон моментів": "рівняння Жильбера і закон моментів у супутніх осях",
-    "Euler–Ishlinsky = Lagrange": "метод Ейлера–Ішлинського і рівняння Лагранжа",
-    "moment law = Lagrange": "закон моментів і рівняння Лагранжа",
+    "S = A^{SK} K": "закон моментів у нерухомих осях S дає ті самі рівняння, що й закон у супутніх осях K, перерахований матрицею $A^{SK}$",
+    "S = A^{SP} P": "закон моментів у нерухомих осях S дає ті самі рівняння, що й закон в осях тіла P, перерахований матрицею $A^{SP}$",
+    "Lagrange = n_q · S": "рівняння Лагранжа збігаються з проєкціями закону моментів в осях S на осі поворотів",
+    "Жильбер = закон моментів": "рівняння Жильбера збігаються із законом моментів у супутніх осях",
+    "Euler–Ishlinsky = Lagrange": "метод Ейлера–Ішлинського дає ті самі рівняння, що й рівняння Лагранжа",
+    "moment law = Lagrange": "закон моментів дає ті самі рівняння, що й рівняння Лагранжа",
 }
 
 
-def _capitalized(text: str) -> str:
-    """``text`` with its first letter capital and the rest as written (``str.capitalize`` would lowercase names)."""
-    return text[:1].upper() + text[1:]
+def _agreement(name: str, ok: bool) -> str:
+    """A cross-check as a sentence: what holds, or that it does not."""
+    return capitalized(_AGREEMENTS[name]) + "." if ok else f"НЕ ЗБІГАЮТЬСЯ: {_AGREEMENTS[name]}."
 
 
 def _vector_latex(vector, names) -> str:
@@ -83,7 +85,7 @@ class BodyQuantitiesView(View):
 
     def _text(self) -> str:
         s = self.solution.symbolic
-        return f"Задача {self.task.id}, варіант {self.solution.variant}: T = {sp.sstr(dotted(s['T']))}"
+        return f"Задача {self.task.id}, варіант {self.solution.variant}: T = {expression_text(s['T'])}"
 
 
 class EquationsView(View):
@@ -100,18 +102,17 @@ class EquationsView(View):
         lines = [f"**Задача {self.task.id}, {self.task.variant_labels[self.solution.variant]}**", "",
                  f"$$ {sequence_latex(s['sequence'], names, frames)} $$", ""]
         for key, eom in s["methods"].items():
-            lines += [f"***{_capitalized(_method_title(key))}***", ""]
+            lines += [f"***{capitalized(_method_title(key))}***", ""]
             if self.derivations:
                 lines.append(eom._repr_markdown_())
             else:
-                lines.append(eom._repr_markdown_().split("**" + eom.method + ": система рівнянь**")[-1])
+                lines.append(eom._repr_markdown_().split(eom.system_heading)[-1])
             lines.append("")
         lines += ["*Порівняння способів:*", ""]
-        lines += [f"- {_AGREEMENTS[name]}: {'збігаються' if ok else 'НЕ збігаються'}" for name, ok in s["agree"].items()]
-        lines.append("- розмірність кожного члена кожного рівняння перевірено системою одиниць: Н·м")
+        lines += [f"- {_agreement(name, ok)}" for name, ok in s["agree"].items()]
+        lines.append("- Кожен член кожного рівняння вимірюється в одиницях моменту сили, Н·м (перевірено системою одиниць).")
         return "\n".join(lines)
 
     def _text(self) -> str:
         s = self.solution.symbolic
-        return f"Задача {self.task.id}, варіант {self.solution.variant}: " + "; ".join(
-            f"{plain_text(_AGREEMENTS[k])}: {'збігаються' if ok else 'НЕ збігаються'}" for k, ok in s["agree"].items())
+        return f"Задача {self.task.id}, варіант {self.solution.variant}. " + " ".join(plain_text(_agreement(k, ok)) for k, ok in s["agree"].items())

@@ -18,6 +18,8 @@ from gyrolab.course.chapter2.point import methods_agree
 from gyrolab.course.chapter2.rotations import GIMBAL_FRAMES
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, trig_zeros
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.tex import plain_text, subscript
 from gyrolab.present.views import Rendering, View
 
 __all__ = ["sequence_latex", "dcm_table_latex", "spherical_explanation", "spherical_cosine", "dcm_checks_table", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison",
@@ -62,16 +64,26 @@ class DcmView(View):
         for i in range(3):
             for j in range(3):
                 lines.append(f"- ${spherical_explanation(picture, (0, i + 1), (3, j + 1))}$")
-        lines += [
-            "",
-            f"Обидва способи дають ту саму матрицю: **{self.solution.labels['methods_agree']}**. "
-            f"Умови ортогональності (2.6)–(2.8) $A A^T = E$, $\\det A = 1$ виконуються: **{self.solution.labels['orthogonal']}**.",
-        ]
+        lines += ["", _dcm_verdict(self.solution.labels)]
         return "\n".join(lines)
 
     def _text(self) -> str:
         seq = self.solution.symbolic["sequence"]
-        return f"Задача {self.solution.task_id}, варіант {self.solution.variant} ({seq.label}): A_SP = {sp.sstr(self.solution.symbolic['dcm'].tolist())}"
+        frames = self.solution.symbolic.get("frames", FRAME_NAMES)
+        dcm = plain_text(f"$A^{{{frames[0]}{frames[3]}}}$")
+        return (f"Задача {self.solution.task_id}, варіант {self.solution.variant}, послідовність {seq.label}: "
+                f"{dcm} = {expression_text(self.solution.symbolic['dcm'])}. {_dcm_verdict(self.solution.labels, text=True)}")
+
+
+def _dcm_verdict(labels, text: bool = False) -> str:
+    """What tasks 2.1, 2.3 and 2.5 found, as a sentence (never a «так»/«ні» report): Markdown, or plain ``text``."""
+    agree, orthogonal = labels["methods_agree"] == "так", labels["orthogonal"] == "так"
+    if agree and orthogonal:
+        conditions = "A·Aᵀ = E, det A = 1" if text else r"$A A^T = E$, $\det A = 1$"
+        return f"Обидва способи дають ту саму матрицю, і вона задовольняє умови ортогональності (2.6)–(2.8): {conditions}."
+    first = "Обидва способи дають ту саму матрицю." if agree else "СПОСОБИ ДАЮТЬ РІЗНІ МАТРИЦІ."
+    second = "Вона задовольняє умови ортогональності (2.6)–(2.8)." if orthogonal else "МАТРИЦЯ НЕ ЗАДОВОЛЬНЯЄ УМОВ ОРТОГОНАЛЬНОСТІ (2.6)–(2.8)."
+    return f"{first} {second}"
 
 
 def _dotted(expr):
@@ -96,7 +108,8 @@ class AngularVelocityView(View):
 
     def _text(self) -> str:
         om = self.solution.symbolic["omega"]
-        return f"Задача {self.solution.task_id}, варіант {self.solution.variant}: ω_P = {sp.sstr(list(om[3]))}"
+        return (f"Задача {self.solution.task_id}, варіант {self.solution.variant}: кутова швидкість на осі системи {FRAME_NAMES[3]} "
+                f"ω = {expression_text(sp.Matrix(om[3]))}")
 
 
 class GimbalRatesView(View):
@@ -116,7 +129,7 @@ class GimbalRatesView(View):
         return "\n".join(lines)
 
     def _text(self) -> str:
-        return "; ".join(f"{t}: {sp.sstr(list(w))}" for t, (w, _) in self.solution.symbolic["rates"].items())
+        return "; ".join(f"кутова швидкість {t}: {expression_text(sp.Matrix(w))}" for t, (w, _) in self.solution.symbolic["rates"].items())
 
 
 class MatrixComparison:
@@ -143,7 +156,8 @@ class MatrixComparison:
         )
 
     def __repr__(self) -> str:
-        return f"{self.title}: differing elements {self.differing}"
+        verdict = "збігаються" if not self.differing else "різняться в елементах " + ", ".join(f"a{subscript(i)}{subscript(j)}" for i, j in self.differing)
+        return f"{self.title}: наша матриця і надрукована {self.printed_label} {verdict}"
 
 
 class PointKinematicsTable(View):
@@ -167,7 +181,7 @@ class PointKinematicsTable(View):
         return "\n".join(lines)
 
     def _text(self) -> str:
-        return "\n".join(f"{s.variant}: v = {sp.sstr(list(s.symbolic['velocity']))}" for s in self.solutions)
+        return "\n".join(f"варіант {s.variant}: v = {expression_text(sp.Matrix(s.symbolic['velocity']))}" for s in self.solutions)
 
 
 class PointKinematicsView(View):
@@ -186,14 +200,23 @@ class PointKinematicsView(View):
             r"$$ \mathbf w = \underbrace{\tfrac{\tilde d^2\mathbf r}{dt^2}}_{\text{відносне}} + \underbrace{\boldsymbol\omega\times(\boldsymbol\omega\times\mathbf r)}_{\text{переносне}} + \underbrace{2\boldsymbol\omega\times\tfrac{\tilde d\mathbf r}{dt}}_{\text{коріолісове}} = "
             + vec(s["acceleration"]) + " $$",
             "",
-            f"Той самий результат прямим диференціюванням у нерухомій системі (п. 2.3.2): **{'так' if methods_agree(self.solution.variant) else 'ні'}**; "
-            f"три частини прискорення в сумі дають повне: **{self.solution.labels['parts_add_up']}**.",
+            _point_verdict(methods_agree(self.solution.variant), self.solution.labels["parts_add_up"] == "так"),
         ]
         return "\n".join(lines)
 
     def _text(self) -> str:
         s = self.solution.symbolic
-        return f"Задача 2.7, варіант {self.solution.variant}: v = {sp.sstr(list(s['velocity']))}, w = {sp.sstr(list(s['acceleration']))}"
+        return (f"Задача 2.7, варіант {self.solution.variant}: v = {expression_text(sp.Matrix(s['velocity']))}, "
+                f"w = {expression_text(sp.Matrix(s['acceleration']))}")
+
+
+def _point_verdict(direct: bool, parts: bool) -> str:
+    """What task 2.7 found, as a sentence."""
+    if direct and parts:
+        return "Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат, а три частини прискорення в сумі дають повне."
+    return " ".join(("Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат." if direct else
+                     "ПРЯМЕ ДИФЕРЕНЦІЮВАННЯ (п. 2.3.2) ДАЄ ІНШИЙ РЕЗУЛЬТАТ.",
+                     "Три частини прискорення в сумі дають повне." if parts else "ТРИ ЧАСТИНИ ПРИСКОРЕННЯ НЕ ДАЮТЬ У СУМІ ПОВНОГО."))
 
 
 def spherical_explanation(picture: SphericalPicture, a, b) -> str:
@@ -222,15 +245,15 @@ def spherical_cosine(picture: SphericalPicture, a, b) -> Rendering:
 
     >>> from gyrolab.mechanics.rotations import EULER
     >>> spherical_cosine(SphericalPicture(EULER), (0, 3), (3, 3))
-    спосіб сферичного трикутника: cos(ζ, z) = -sin(psi)*sin(varphi) + cos(psi)*cos(varphi)*cos(vartheta)
+    спосіб сферичного трикутника: cos(ζ, z) = −sin ψ sin φ + cos ψ cos φ cos ϑ
     """
     e = picture.explain(a, b)
     P = picture.names[a[0]][a[1] - 1] if isinstance(a, tuple) else picture.name(e["p"])
     Q = picture.names[b[0]][b[1] - 1] if isinstance(b, tuple) else picture.name(e["q"])
-    axes = ", ".join(sp.pretty(sp.Symbol(name.lstrip("\\")), use_unicode=True) for name in (P, Q))
+    axes = ", ".join(plain_text(f"${name}$") for name in (P, Q))
     return Rendering({
         "text/markdown": f"$$\n{spherical_explanation(picture, a, b)}\n$$",
-        "text/plain": f"спосіб сферичного трикутника: cos({axes}) = {sp.sstr(sp.expand(e['cos']))}",
+        "text/plain": f"спосіб сферичного трикутника: cos({axes}) = {expression_text(sp.expand(e['cos']))}",
     })
 
 

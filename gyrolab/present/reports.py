@@ -18,7 +18,6 @@ from __future__ import annotations
 import html
 import re
 
-import sympy as sp
 
 from gyrolab.core.check import compare_task
 from gyrolab.core.errata import Erratum, answer_errata, text_errata
@@ -26,11 +25,13 @@ from gyrolab.core.invariants import InvariantError
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
 from gyrolab.core.units import as_quantity
+from gyrolab.core.notation.expressions import expression_latex
 from gyrolab.core.notation.units import unit_text
-from gyrolab.core.notation.tex import superscript
+from gyrolab.core.notation.tex import html_text, plain_text, superscript
+from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.course.chapter4.tasks import planet_periods
 from gyrolab.course.errata import PROOFS
-from gyrolab.course.formula_sheet import compare_all
+from gyrolab.course.formula_sheet import VERDICTS_UK, compare_all
 from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density_from_mass, get_planet, gravitational_constant, surface_gravity_from_mass
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.bodies import dotted
@@ -61,14 +62,13 @@ _SOURCE_UK = {"practicum_text": "практикум, п. 1.3.4", "practicum_appe
 
 
 def printed_cell(text: str) -> str:
-    """A number printed in a seed's table as a reader writes it: as printed (``"71 492"``, ``"0,33"``) unless it was
-    kept in the programmer's notation, which becomes the decimal comma and ·10ⁿ (``"7,35e21"`` → ``"7,35·10²¹"``).
+    """A number printed in a seed's table as a reader writes it: the printed digits, the decimal comma, ·10ⁿ for a power
+    of ten (``"7,35e21"`` → ``"7,35·10²¹"``), thousands grouped by one rule — from five digits on, by a no-break space —
+    whatever spaces the seed printed (``"1 330"`` → ``"1330"``, ``"24764"`` → ``"24 764"``).
 
-    >>> printed_cell("71 492"), printed_cell("7,35e21"), printed_cell("3.699")
-    ('71 492', '7,35·10²¹', '3,699')
+    >>> printed_cell("71 492"), printed_cell("7,35e21"), printed_cell("3.699"), printed_cell("1 330")
+    ('71\xa0492', '7,35·10²¹', '3,699', '1330')
     """
-    if "." not in text and "e" not in text.lower():
-        return text
     return reader_number(PrintedNumber.parse(text).text)
 
 
@@ -147,16 +147,22 @@ class PlanetSourcesTable:
             rows, marks = self._rows(planets)
             header = ["параметр"] + [get_planet(p).name_uk for p in planets]
             n = len(marks)
-            out.append(_html_table(header, rows, marks, f"{title.capitalize()}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})"))
+            out.append(_html_table(header, rows, marks, f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})"))
         return "\n".join(out)
 
 
 class PlanetConsistencyTable:
-    """Each table checked against itself: γM/R² vs the printed g, M/(4/3πR³) vs the printed ρ, days vs seconds."""
+    """Each table checked against itself: γM/R² vs the printed g, 3M/(4πR³) vs the printed ρ, days vs seconds."""
+
+    #: The seeds' tables by source, in the genitive (таблиця практикуму).
+    SOURCES_UK = {"practicum": "практикуму", "formula_sheet": "опорного конспекту"}
 
     def __init__(self, source: str = "practicum"):
+        if source not in self.SOURCES_UK:
+            raise ValueError(f"unknown planet table {source!r}; known: {', '.join(self.SOURCES_UK)}")
         self.source = source
-        self.header = ["планета", "g надр., м/с²", "γM/R², м/с²", "ρ надр., кг/м³", "M/(4/3πR³), кг/м³", "період обігу: доби/секунди"]
+        self.header = ["планета", "g надруковане, м/с²", "γM/R², м/с²", "ρ надруковане, кг/м³", "3M/(4πR³), кг/м³",
+                       "період обігу в добах до періоду в секундах"]
         self.rows = []
         for p in all_planets(source):
             ratio = float((p.orbital_period_days / p.orbital_period).to(""))
@@ -171,11 +177,14 @@ class PlanetConsistencyTable:
                 ]
             )
 
+    def _title(self) -> str:
+        return f"Таблиця {self.SOURCES_UK[self.source]}: внутрішня узгодженість"
+
     def __repr__(self):
-        return f"Самоузгодженість таблиці ({self.source})\n" + _text_table([self.header] + self.rows)
+        return f"{self._title()}\n" + _text_table([self.header] + self.rows)
 
     def _repr_html_(self):
-        return _html_table(self.header, self.rows, caption=f"Таблиця «{self.source}», перевірена сама собою")
+        return _html_table(self.header, self.rows, caption=self._title())
 
 
 class ErrataReport:
@@ -211,13 +220,13 @@ class ErrataReport:
             self.text_rows.append((t, PROOFS[t.id]()))
 
     def __repr__(self):
-        lines = ["Помилки в надрукованих відповідях:"]
+        lines = ["Помилки в надрукованих відповідях"]
         for e, c, variant, (named, _), unit in self.answer_rows:
             printed, ours = answer_text(c, unit, which="printed"), answer_text(c, unit)
-            lines.append(f"  {e.id}: задача {e.task}, {variant}, {named}: практикум {printed}, наше {ours} — {e.cause}")
-        lines.append("Помилки в тексті й даних:")
+            lines.append(f"  Задача {e.task}, {_variant_text(variant)}, {named}: практикум {printed}, наше {ours} — {e.cause}")
+        lines.append("Помилки в тексті й даних")
         for t, evidence in self.text_rows:
-            lines.append(f"  {t.id} ({t.where}): {t.cause}")
+            lines.append(f"  {capitalized(t.where)} — {t.cause}")
         return "\n".join(lines)
 
     def _repr_html_(self):
@@ -243,12 +252,12 @@ class ErrataReport:
                 out.append(
                     _card(
                         t.id,
-                        html.escape(t.where),
+                        f"<b>{html.escape(capitalized(t.where))}</b>",
                         [
                             ("надруковано", html.escape(t.printed)),
                             ("правильно", html.escape(t.corrected)),
                             ("причина", html.escape(t.cause)),
-                            ("обчислено під час побудови", html.escape(evidence)),
+                            ("обчислено під час збирання сторінки", html.escape(evidence)),
                         ],
                         html.escape(t.evidence),
                     )
@@ -261,19 +270,19 @@ def hypothesis_text(e: Erratum) -> str:
 
     >>> from gyrolab.core.errata import Erratum
     >>> [hypothesis_text(Erratum("A", "2.12", "1", "theta_m", "1.31", "1.31e-4", "", "", h)) for h in ("factor 1e4", "factor 0.5",
-    ...  "factor 1/pi", "override l=8 m", "round_twice")]
-    ['надруковане = наше × 10⁴', 'надруковане = наше × 0,5', 'надруковане = наше × 1/π', "розв'язок з l = 8\xa0м дає надруковане", 'подвійне округлення нашого значення дає надруковане']
+    ...  "factor 1/pi", "factor pi", "override l=8 m", "round_twice")]
+    ['надруковане = 10⁴ · наше', 'надруковане = 0,5 · наше', 'надруковане = наше/π', 'надруковане = π · наше', 'розв’язок з l = 8\xa0м дає надруковане число', 'подвійне округлення нашого значення дає надруковане']
     """
     kind, _, arg = e.hypothesis.partition(" ")
     if kind == "factor" and _FACTOR.fullmatch(arg):  # a number; an expression of π («1/pi») keeps core's words
         factor = PrintedNumber.parse(arg)
         if factor.text.startswith("1e"):
-            return f"надруковане = наше × 10{superscript(factor.exponent)}"
-        return f"надруковане = наше × {reader_number(factor.text)}"
+            return f"надруковане = 10{superscript(factor.exponent)} · наше"
+        return f"надруковане = {reader_number(factor.text)} · наше"
     if kind == "override":
         symbol, _, value = arg.partition("=")
         q = as_quantity(value.strip(), name=symbol.strip())
-        return f"розв'язок з {symbol.strip()} = {reader_text(q.magnitude, 'g')}\u00a0{unit_text(q.units)} дає надруковане"
+        return f"розв’язок з {symbol.strip()} = {reader_text(q.magnitude, 'g')}\u00a0{unit_text(q.units)} дає надруковане число"
     return e.hypothesis_uk
 
 
@@ -286,11 +295,16 @@ def _as_printed(c, unit: str) -> str:
     return text
 
 
+def _variant_text(variant: str) -> str:
+    """A variant's label after the task's number: «варіант 1», «Земля», never «варіант варіант 1» or «1: Земля»."""
+    return variant if not variant[:1].isdigit() else f"варіант {variant}"
+
+
 def _answer_card(row) -> str:
     e, c, variant, (_, named), unit = row
     return _card(
         e.id,
-        f"задача {html.escape(e.task)}, {html.escape(variant)}: {named}",
+        f"<b>{html.escape(capitalized(e.cause))}</b> — задача {html.escape(e.task)}, {html.escape(_variant_text(variant))}: {named}",
         [
             ("практикум", html.escape(_as_printed(c, unit))),
             ("наше", f"<b>{html.escape(answer_text(c, unit))}</b>"),
@@ -320,21 +334,21 @@ def _answer_group_card(rows) -> str:
         f"<dt>{html.escape(k)}</dt><dd>{v}</dd>"
         for k, v in (("причина", html.escape(e0.cause)), ("гіпотеза, перевірена обчисленням", html.escape(hypothesis_text(e0))))
     )
-    ids = f"{rows[0][0].id} … {rows[-1][0].id}"
     return (
-        f"<div class='gl-erratum-card'><p><b>{html.escape(ids)}</b> — задача {html.escape(e0.task)}: {named}, "
-        f"{len(rows)} варіантів</p>{table}<dl class='gl-fields'>{items}</dl>"
+        f"<div class='gl-erratum-card'><p><b>{html.escape(capitalized(e0.cause))}</b> — задача {html.escape(e0.task)}: {named}, "
+        f"{html.escape(counted(len(rows), 'варіант'))}</p>{table}<dl class='gl-fields'>{items}</dl>"
         + "".join(f"<p>{html.escape(text)}</p>" for text in evidences)
         + "</div>"
     )
 
 
 def _card(erratum_id: str, title_html: str, fields, evidence_html: str) -> str:
-    """One erratum as a block: id and where (HTML, escaped by the caller), a short field list, the evidence paragraph."""
+    """One erratum as a block: its title — what it says, in HTML escaped by the caller (the id is only the anchor a
+    link lands on) —, a short field list, the evidence paragraph."""
     items = "".join(f"<dt>{html.escape(k)}</dt><dd>{v}</dd>" for k, v in fields)
     return (
         f"<div class='gl-erratum-card' id='{erratum_anchor(erratum_id)}'>"
-        f"<p><b>{html.escape(erratum_id)}</b> — {title_html}</p>"
+        f"<p>{title_html}</p>"
         f"<dl class='gl-fields'>{items}</dl><p>{evidence_html}</p></div>"
     )
 
@@ -367,28 +381,28 @@ class PlanetPeriodsTable:
 
     def _repr_html_(self):
         header, rows = self._table()
-        return _html_table(header, rows, caption="Періоди на планетах для еталонного приладу (data/reference_instrument.csv)")
+        return _html_table(header, rows, caption="Періоди на планетах для еталонного приладу")
 
 
 class FormulaSheetReport:
     """Every equation of the lecture formula sheet, typeset, with how our derivation compares (chapter 3)."""
 
-    VERDICT_UK = {"reproduced": "відтворено нашим виведенням", "differs": "розходиться з нашим виведенням", "not derivable": "поза моделями курсу"}
+    VERDICT_UK = VERDICTS_UK
+    #: The sheet's abbreviations, said once at the top of the page.
+    ABBREVIATIONS = ("СЗГ — симетричний зрівноважений гіроскоп; ГМ — гіромаятник; ГКП — гіроскоп у кардановому підвісі; "
+                     "МГК — маятниковий гірокомпас; ДГ — двоступеневий гіроскоп; РПР і РНР — рівняння прецесійного і нутаційного "
+                     "руху; РВР — так позначено в конспекті рівняння для λ, x, y (розшифрування там немає)")
     #: where the workbook derives (or uses) each entry
     WHERE = {
         "диференціювання": "розділ 2, правило (2.11)/(2.12); задача 2.7",
         "прецесія": "розділ 2, закон прецесії (2.15)/(2.16)",
         "СЗГ": "розділ 3, задача 3.4",
-        "Булгаков": "розділ 3, закон моментів для K = K·z_K",
-        "РПР, РНР, РВР": "—",
+        "Булгаков": r"розділ 3, закон моментів для $\mathbf K = K\mathbf z^0_K$",
         "ГМ, кути осциляції": "розділ 3, задача 3.5 (варіант 1)",
         "ГМ, кути Ейлера": "розділ 3, задача 3.5 (варіант 2)",
         "ГКП": "розділ 3, задача 3.6",
-        "ГКП, прецесійні (опорні)": "—",
-        "ГКП, прецесійні (відносні)": "граничний випадок — задача 3.6",
-        "ГМ, прецесійні (рухома основа)": "—",
-        "МГК": "—",
-        "ДГ": "граничний випадок — задача 3.6",
+        "ГКП, прецесійні (відносні)": "граничний випадок задачі 3.6",
+        "ДГ": "граничний випадок задачі 3.6",
     }
 
     def __init__(self):
@@ -397,22 +411,32 @@ class FormulaSheetReport:
 
     def _equations_latex(self, c) -> str:
 
-        rows = r" \\ ".join(f"{sp.latex(dotted(e.lhs))} &= {sp.latex(dotted(e.rhs))}" for e in c.sheet)
+        rows = r" \\ ".join(f"{expression_latex(dotted(e.lhs))} &= {expression_latex(dotted(e.rhs))}" for e in c.sheet)
         return rf"\begin{{aligned}} {rows} \end{{aligned}}"
 
+    def _where(self, c) -> str:
+        where = self.WHERE.get(c.key)
+        return f"У зошиті: {where}." if where else "У зошиті не розглянуто."
+
     def _repr_markdown_(self) -> str:
-        lines = []
+        lines = [f"*Скорочення:* {self.ABBREVIATIONS}.", ""]
         for c in self.comparisons:
             mark = {"reproduced": "✓", "differs": "✗", "not derivable": "—"}[c.verdict]
             lines += [
                 f"### {c.title_uk}", "", f"$$ {self._equations_latex(c)} $$", "",
-                f"**{mark} {self.VERDICT_UK[c.verdict]}.** Де в зошиті: {self.WHERE.get(c.key, '—')}.", "",
-                c.detail.replace("*", r"\*").replace("_", r"\_") + ".", "",
+                f"**{mark} {capitalized(self.VERDICT_UK[c.verdict])}.** {self._where(c)}", "",
+                capitalized(_markdown_prose(c.detail)) + ".", "",
             ]
         return "\n".join(lines)
 
     def __repr__(self) -> str:
-        return "\n".join(f"{c.key}: {c.verdict}" for c in self.comparisons)
+        return "\n".join(f"{c.title_uk}: {self.VERDICT_UK[c.verdict]}" for c in self.comparisons)
+
+
+def _markdown_prose(text: str) -> str:
+    """Text with inline TeX for a Markdown paragraph: a ``*`` outside ``$…$`` escaped (it would start emphasis)."""
+    parts = re.split(r"(\$[^$]*\$)", text)
+    return "".join(part if part.startswith("$") else part.replace("*", r"\*") for part in parts)
 
 
 def gravitational_constants() -> str:
@@ -434,12 +458,12 @@ def source_differences() -> str:
     relative difference.
 
     >>> print(source_differences().splitlines()[0])  # doctest: +NORMALIZE_WHITESPACE
-    Місяць, маса   практикум: 7,35·10²²\xa0кг   конспект: 7,35·10²¹\xa0кг   різниця −90,0\xa0%
+    Місяць, маса — практикум 7,35·10²²\xa0кг, конспект 7,35·10²¹\xa0кг, різниця −90,0\xa0%
     """
     practicum, sheet = read_table("planets_practicum.csv"), read_table("planets_formula_sheet.csv")
     rows = [(f"{get_planet(d.planet).name_uk}, {_FIELD_UK[d.field]}", _printed_quantity(d.printed_practicum, practicum.unit(d.field)),
              _printed_quantity(d.printed_formula_sheet, sheet.unit(d.field)), reader_text(100 * d.relative, "+.1f").lstrip("+"))
             for d in compare_sources()]
     widths = [max(len(r[i]) for r in rows) for i in range(3)]
-    return "\n".join(f"{what:{widths[0]}s}  практикум: {a:>{widths[1]}s}   конспект: {b:>{widths[2]}s}   різниця {rel}\u00a0%"
+    return "\n".join(f"{what:{widths[0]}s} — практикум {a:>{widths[1]}s}, конспект {b:>{widths[2]}s}, різниця {rel}\u00a0%"
                      for what, a, b, rel in rows)

@@ -34,17 +34,18 @@ class SimulationComparisonView:
         lines = [f"Задача {c.task_id}, варіант {c.variant}: моделювання | формула | відносна різниця | у практикумі"]
         for r in c.rows:
             printed = "—" if r.printed is None else reader_text(r.printed, ".4g")
-            lines.append(f"  {r.quantity} [{reader_unit(r.unit)}]: {reader_text(r.simulated, '.6g')} | {reader_text(r.formula, '.6g')} | "
+            lines.append(f"  {r.label_uk}, {reader_unit(r.unit)}: {reader_text(r.simulated, '.6g')} | {reader_text(r.formula, '.6g')} | "
                          f"{reader_text(r.relative_error, '.2e')} | {printed}")
         return "\n".join(lines)
 
     def _repr_markdown_(self) -> str:
         c = self.comparison
-        head = "| величина | моделювання | формула | відносна різниця | у практикумі | інше | примітка |\n|---|---|---|---|---|---|---|\n"
+        head = "| величина | моделювання | формула | відносна різниця | у практикумі | уточнена модель | примітка |\n|---|---|---|---|---|---|---|\n"
         lines = []
         for r in c.rows:
             printed = "—" if r.printed is None else reader_text(r.printed, ".4g")
             other = "; ".join(f"{k}: {reader_text(v, '.6g')}" for k, v in r.other.items()) or "—"
-            lines.append(f"| {r.label_uk}, {reader_unit(r.unit)} | {reader_text(r.simulated, '.6g')} | {reader_text(r.formula, '.6g')} | "
-                         f"{reader_text(r.relative_error, '.2e')} | {printed} | {other} | {r.note_uk} |")
+            cells = (f"{r.label_uk}, {reader_unit(r.unit)}", reader_text(r.simulated, '.6g'), reader_text(r.formula, '.6g'),
+                     reader_text(r.relative_error, '.2e'), printed, other, r.note_uk)
+            lines.append("| " + " | ".join(cell.replace("|", r"\|") for cell in cells) + " |")  # a «|» in a note would end its cell
         return f"**Задача {c.task_id}, варіант {c.variant}: повні рівняння і наближені формули**\n\n" + head + "\n".join(lines)

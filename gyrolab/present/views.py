@@ -5,10 +5,11 @@ Jupyter and the built book, and a plain-text one that nbval compares and the
 command line prints.  :func:`view` shows one of them (or a figure) for a variant of a
 task, and keeps what the book's own tasks show on disk.
 
-Every number is written as a Ukrainian reader writes it (:mod:`gyrolab.core.notation.numbers`), in the rich
-representation and in the plain text alike (``solve`` prints the latter to a teacher): the decimal comma
-(``{,}`` inside a formula), powers of ten as ·10ⁿ, a printed column's scale folded into the number, and the
-quantity's own named unit (``Дж``, not the printed column's ``кг·м²·с⁻²``).
+Everything is written by the notation of :mod:`gyrolab.core.notation`, in the rich representation and in the plain
+text alike (``solve`` prints the latter to a teacher): the book's symbols (the table of symbols), formulas as
+mathematics (never Python's ``*`` and ``**``), the decimal comma (``{,}`` inside a formula), powers of ten as ·10ⁿ,
+a printed column's scale folded into the number, the quantity's own named unit (``Дж``, not the printed column's
+``кг·м²·с⁻²``), the given data with the digits the task gives them, nouns agreeing with their numerals.
 
 Examples
 --------
@@ -19,8 +20,8 @@ Examples
 >>> table = ComparisonTable(get_task("1.3"))
 >>> print(repr(table))
 Задача 1.3: порівняння з відповідями практикуму
-варіант        величина  практикум         наше              стан
-суцільна куля  K_C       2·10⁻³ кг·м²·с⁻¹  2·10⁻³ кг·м²·с⁻¹  збігається
+варіант        величина  практикум         наше              висновок
+суцільна куля  KC        2·10⁻³ кг·м²·с⁻¹  2·10⁻³ кг·м²·с⁻¹  збігається
 суцільна куля  T         7·10⁻² Дж         7·10⁻² Дж         збігається
 """
 from __future__ import annotations
@@ -29,24 +30,27 @@ import html
 import re
 
 import matplotlib.style
-import sympy as sp
 from IPython.core.formatters import format_display_data
 from matplotlib.figure import Figure
 
 from gyrolab.core.cache import disk_cached, is_simple_key
 from gyrolab.core.check import Comparison, compare_solution, compare_task, verify_task
-from gyrolab.core.printed import PrintedNumber
+from gyrolab.core.formula import Formula, quantity_text, single_brackets
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
+from gyrolab.core.notation.symbols import symbol
+from gyrolab.core.notation.tex import GREEK, html_text, plain_text, superscript
+from gyrolab.core.notation.units import unit_text
+from gyrolab.core.notation.words import agreeing, capitalized, counted
+from gyrolab.core.printed import PrintedChange, PrintedNumber, parse_answer
 from gyrolab.core.task import Given, Solution, Step, Task
-from gyrolab.core.notation.units import unit_latex, unit_text
 from gyrolab.course.registry import get_task, is_book_task
-from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.present.captions import result_symbol
 from gyrolab.present.figures import image_of_png, name_of, png_of, resolve
-from gyrolab.core.notation.numbers import (latex_decimals, reader_number, reader_quantity, reader_quantity_latex, reader_text, reader_unit,
-                                     si_quantity, split_scale)
 
 __all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "View", "Rendering", "view", "bundle_of",
-           "printed_unit_text", "STATUS_UK", "erratum_anchor", "given_latex", "step_latex", "formula_latex", "answer_text", "column_unit"]
+           "printed_unit_text", "plain_symbol", "STATUS_UK", "erratum_anchor", "given_latex", "step_latex", "formula_latex",
+           "formula_text", "reference_text", "answer_text", "column_unit", "comparison_summary"]
 
 #: Ukrainian names of the checker's statuses.
 STATUS_UK = {
@@ -56,27 +60,35 @@ STATUS_UK = {
     "STALE ERRATUM": "ЗАСТАРІЛИЙ ЗАПИС ПОМИЛКИ",
 }
 
-_SUP = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
-
 
 def printed_unit_text(unit: str) -> str:
     """A printed column unit in the book's style: ``"1e37 kg*m^2"`` → ``"10³⁷ кг·м²"``.
 
-    >>> printed_unit_text("1e37 kg*m^2"), printed_unit_text("min")
-    ('10³⁷ кг·м²', 'хв')
+    >>> printed_unit_text("1e37 kg*m^2"), printed_unit_text("min"), printed_unit_text("1e-4 N")
+    ('10³⁷ кг·м²', 'хв', '10⁻⁴ Н')
     """
     if not unit:
         return ""
-    m = re.match(r"^\s*1e(?P<exp>[-+]?\d+)\s+(?P<unit>.+)$", unit)
-    if m:
-        return f"10{m.group('exp').lstrip('+').translate(_SUP)} {unit_text(m.group('unit'))}"
-    return unit_text(unit)
+    scale, base = split_scale(unit)
+    return f"10{superscript(scale)} {unit_text(base)}" if scale else unit_text(base)
+
+
+def plain_symbol(name: str) -> str:
+    r"""A symbol's TeX name with its Greek letters and ``\text`` read, its scripts kept as written: ``\omega_{\text{Земля}}``
+    → ``ω_Земля`` (for a figure's label, which sets the scripts itself).
+
+    >>> plain_symbol(r"\omega_{\text{Земля}}"), plain_symbol("T_m")
+    ('ω_Земля', 'T_m')
+    """
+    text = re.sub(r"\\text\{([^}]*)\}", r"\1", name)
+    text = re.sub(r"\\([A-Za-z]+)", lambda m: GREEK.get(m.group(1), m.group(1)), text)
+    return text.replace("{", "").replace("}", "")
 
 
 def answer_text(c: Comparison, quantity_unit: str = "", *, unit: bool = True, which: str = "ours") -> str:
     """Our answer (``which="ours"``) or the printed one (``"printed"``) of a comparison as a reader writes it: a number
     with the column's scale folded in and, with ``unit``, the quantity's own unit (``4,932·10²³ Дж``); a word or a
-    change («Зменшиться у 2 рази») as it is.
+    change («Зменшиться в 2 рази») as it is.
 
     >>> from gyrolab import get_task
     >>> from gyrolab.core.check import compare_solution
@@ -90,7 +102,8 @@ def answer_text(c: Comparison, quantity_unit: str = "", *, unit: bool = True, wh
     if not isinstance(c.printed, PrintedNumber):
         return text
     if unit:
-        return reader_quantity(text, c.unit, quantity_unit)
+        written = reader_quantity(text, c.unit, quantity_unit)
+        return re.sub("\u00a0(?=[°′″])", "", written)  # an angle's sign follows its number: 1,31″
     return reader_number(text, split_scale(c.unit)[0])
 
 
@@ -100,35 +113,64 @@ def column_unit(c: Comparison, quantity_unit: str = "") -> str:
 
 
 def given_latex(g: Given) -> str:
-    r"""A given datum in LaTeX as a reader writes it: ``M = 3{,}300 \cdot 10^{23}\ \text{кг}``."""
-    return f"{sp.latex(sp.Symbol(g.symbol))} = {reader_quantity_latex(g.value, g.display_unit)}"
+    r"""A given datum in LaTeX as a reader writes it, with the digits its task gives: ``M = 3{,}300 \cdot 10^{23}\ \text{кг}``."""
+    return g.latex()
 
 
-def formula_latex(f) -> str:
-    """``symbol = expr`` of a formula in LaTeX, a decimal in it written with the decimal comma."""
-    return latex_decimals(f.latex())
+def formula_latex(f: Formula) -> str:
+    """``symbol = expr`` of a formula in LaTeX, as the book writes it (its symbols, tg, decimal commas)."""
+    return f.latex()
 
 
-def step_latex(step: Step) -> str:
+def formula_text(f: Formula) -> str:
+    """``symbol = expr`` of a formula as Unicode mathematics: ``ωSh = √(gₚₗ/Rₚₗ)``, never Python's syntax.
+
+    >>> from gyrolab.course.chapter4 import formulas
+    >>> formula_text(formulas.magnus_drift)
+    'α̇ = −J₁a² tg β*/(2H cos β*)'
+    """
+    lhs = plain_text(f"${f.lhs_latex}$") if f.lhs_latex else symbol(f.symbol).text
+    return f"{lhs} = {single_brackets(expression_text(f.expr))}"
+
+
+#: How a formula's note reads after the place the book has it.
+_NOTES = {"виправлено": ", виправлено", "як надруковано": ", як надруковано", "точно": "*"}
+
+
+def reference_text(f: Formula) -> str:
+    """Where the book has a formula, as a reader reads it in parentheses: an equation by its number, ``(4.2*)``; a
+    section, ``(п. 1.3.4, виправлено)``; a task, ``(задача 1.1, пункт е)``; ``""`` for none.
+
+    >>> from gyrolab.core.formula import Formula
+    >>> [reference_text(Formula("x", 1, "", **where)) for where in ({"number": "4.2", "note": "точно"}, {"section": "1.3.4", "note": "виправлено"},
+    ...  {"task": "1.1 е)"}, {"task": "2.15*"}, {})]
+    ['(4.2*)', '(п. 1.3.4, виправлено)', '(задача 1.1, пункт е)', '(задача 2.15*)', '']
+    """
+    if f.number:
+        return f"({f.number}{'*' if f.note == 'точно' else ''})"
+    note = _NOTES.get(f.note, "")
+    if f.task:
+        number, _, part = f.task.partition(" ")
+        return f"(задача {number}{', пункт ' + part.rstrip(')') if part else ''}{note})"
+    if f.section:
+        return f"(п. {f.section}{note})"
+    return ""
+
+
+def step_latex(step: Step, written: dict | None = None) -> str:
     r"""A step of a worked solution in LaTeX: formula = substitution = result, every number as a reader writes it.
 
-    The substitution is in SI units, so that its arithmetic can be followed by hand, with the named units where
-    they are the convention (:func:`~gyrolab.core.notation.numbers.si_quantity`: a moment in Н·м, an energy in Дж).
+    The substitution shows each value in the unit the solution writes it in where that is coherent SI (N·m·s, rad/s),
+    else in SI, so that its arithmetic can be followed by hand (:meth:`~gyrolab.core.task.Step.latex`); ``written``
+    is :meth:`~gyrolab.core.task.Solution.written`.
 
     >>> from gyrolab import get_task
-    >>> print(step_latex(get_task("2.12").solve("1").steps[4]))  # doctest: +NORMALIZE_WHITESPACE
-    M_{e dt} = \Delta_{t} F l = \left(1{,}000 \cdot 10^{-3}\ \text{с}\right) \left(2{,}000 \cdot 10^{-5}\ \text{Н}\right)
-    \left(0{,}05000\ \text{м}\right) = 1{,}000 \cdot 10^{-9}\ \text{Н}\cdot\text{м}\cdot\text{с}
+    >>> solution = get_task("2.12").solve("1")
+    >>> print(step_latex(solution.steps[4], solution.written()))  # doctest: +NORMALIZE_WHITESPACE
+    M_{e}\Delta{}t = \Delta{}t F l = \left(1 \cdot 10^{-3}\ \text{с}\right) \left(2 \cdot 10^{-5}\ \text{Н}\right) \left(0{,}05\ \text{м}\right)
+    = 1{,}000 \cdot 10^{-9}\ \text{Н}\cdot\text{м}\cdot\text{с}
     """
-    f = step.formula
-    if not f.parameters:  # a number: nothing to substitute
-        return formula_latex(f)
-    slots = {s: f"\\gyrolabslot{{{i}}}" for i, s in enumerate(f.parameters)}
-    substitution = latex_decimals(sp.latex(f.expr, symbol_names=slots))
-    for i, s in enumerate(f.parameters):
-        value = rf"\left({reader_quantity_latex(si_quantity(step.values[s.name]))}\right)"
-        substitution = substitution.replace(f"\\gyrolabslot{{{i}}}", value)
-    return f"{formula_latex(f)} = {substitution} = {reader_quantity_latex(step.result, step.display_unit)}"
+    return step.latex(written)
 
 
 def erratum_anchor(erratum_id: str) -> str:
@@ -140,16 +182,33 @@ def _variant_label(task: Task, variant: str) -> str:
     return task.variant_labels.get(variant, variant)
 
 
+def _is_change(text: str) -> bool:
+    """Whether a qualitative result is a change in words («Зменшиться в 2 рази», «Не зміниться»)."""
+    return text == "Не зміниться" or isinstance(parse_answer(text), PrintedChange)
+
+
 class SolutionView:
-    """A worked solution: given data, steps (formula = substitution = result), results vs the book."""
+    """A worked solution: given data, steps (formula = substitution = result), conclusions, results vs the book."""
 
     def __init__(self, task: Task, solution: Solution):
         self.task = task
         self.solution = solution
         self.comparisons = {c.quantity: c for c in compare_solution(task, solution)}
 
-    #: Captions of qualitative results that are not quantities of the task.
-    LABEL_CAPTIONS = {"observed": "спостереження", "motion": "рух", "direction": "напрямок", "exact": "точно", "scenario": "що змінюється", "planet": "планета"}
+    #: Captions of qualitative results that are not quantities of the task; ``""``: the result is a sentence of its own.
+    LABEL_CAPTIONS = {"observed": "", "motion": "вид руху корабля", "direction": "напрям моменту", "exact": "", "planet": "",
+                      "vertical": "вертикальна вісь"}
+    #: A qualitative answer the book abbreviates (and ours, to compare, too), as a conclusion writes it in words.
+    WORDS = {"Гориз.": "горизонтальний", "Верт.": "вертикальний"}
+    #: A check a symbolic task reports as «так»/«ні», as the sentence it says either way.
+    CHECKS = {
+        "methods_agree": ("обидва способи дають ту саму матрицю", "СПОСОБИ ДАЮТЬ РІЗНІ МАТРИЦІ"),
+        "orthogonal": ("матриця ортогональна", "МАТРИЦЯ НЕ ОРТОГОНАЛЬНА"),
+        "parts_add_up": ("три частини прискорення в сумі дають повне", "ТРИ ЧАСТИНИ ПРИСКОРЕННЯ НЕ ДАЮТЬ У СУМІ ПОВНОГО"),
+        "agree": ("усі способи дають ті самі рівняння", "СПОСОБИ ДАЮТЬ РІЗНІ РІВНЯННЯ"),
+    }
+    #: The situation a qualitative task asks about: shown before the solution, not among the conclusions.
+    SCENARIO = "scenario"
 
     def _label_caption(self, key: str) -> str:
         for q in self.task.quantities:
@@ -157,73 +216,93 @@ class SolutionView:
                 return q.label_uk
         return self.LABEL_CAPTIONS.get(key, key)
 
+    def _conclusions(self) -> list[str]:
+        """The qualitative results as sentences: «Вид руху корабля: хитавиця», «Менша частота ω₁ зменшиться в 2 рази —
+        ω₁ = mgl/H обернено пропорційна H.»"""
+        labels = {k: v for k, v in self.solution.labels.items() if k != self.SCENARIO}
+        out = []
+        for key, text in labels.items():
+            if key.endswith("_reason") and key[: -len("_reason")] in labels:
+                continue  # said with its result
+            caption = self._label_caption(key)
+            reason = labels.get(f"{key}_reason", "")
+            if key in self.CHECKS and text in ("так", "ні"):
+                out.append(capitalized(self.CHECKS[key][text == "ні"]) + ".")
+                continue
+            if _is_change(text):
+                line = f"{capitalized(caption)} {text[:1].lower()}{text[1:]}"
+                line += f" — {reason}" if reason else "."
+            else:
+                value = plain_text(f"${text}$") if key == "vertical" else self.WORDS.get(text, text)  # an axis by its TeX name (x_c)
+                line = f"{capitalized(caption)}: {value}" if caption else capitalized(text)
+            out.append(line)
+        return out
+
     def _title(self) -> str:
         return f"Задача {self.task.id} — {_variant_label(self.task, self.solution.variant)}"
 
+    def _step_caption(self, step: Step) -> str:
+        reference = reference_text(step.formula)
+        return f"{step.formula.description_uk} {reference}".strip() if reference else step.formula.description_uk
+
     def _repr_markdown_(self) -> str:
         s = self.solution
-        lines = [f"**{self._title()}**", "", "*Дано:*", ""]
-        for g in s.given:
-            lines.append(f"- {g.description_uk}: ${given_latex(g)}$")
-        lines += ["", "*Розв’язання:*", ""]
+        lines = [f"**{self._title()}**", ""]
+        if self.SCENARIO in s.labels:
+            lines += [f"*Що змінюється:* {s.labels[self.SCENARIO]}.", ""]
+        if s.given:
+            lines += ["*Дано:*", ""]
+            lines += [f"- {g.description_uk}: ${g.latex()}$" for g in s.given]
+            lines.append("")
+        written = s.written()
+        if s.steps:
+            lines += ["*Розв’язання:*", ""]
         for step in s.steps:
-            desc = step.formula.description_uk
-            ref = f" ({step.formula.ref})" if step.formula.ref else ""
-            lines += [f"{desc}{ref}:", "", f"$$ {step_latex(step)} $$", ""]
-        if s.labels:
+            lines += [f"{capitalized(self._step_caption(step))}:", "", f"$$ {step_latex(step, written)} $$", ""]
+        conclusions = self._conclusions()
+        if conclusions:
             lines += ["*Висновки:*", ""]
-            lines += [f"- {self._label_caption(k)}: {v}" for k, v in s.labels.items()]
+            lines += [f"- {c}" for c in conclusions]
             lines.append("")
         if self.comparisons:
-            lines += ["*Порівняння з відповіддю практикуму:*", "", "| величина | наше | практикум | стан |", "|---|---|---|---|"]
+            lines += ["*Порівняння з відповіддю практикуму:*", "", "| величина | наше | практикум | висновок |", "|---|---|---|---|"]
             for q in self.task.quantities:
                 c = self.comparisons.get(q.name)
                 if c is None:
                     continue
                 ours, printed = answer_text(c, q.unit), answer_text(c, q.unit, which="printed")
-                lines.append(f"| {q.label_uk} | {ours} | {printed} | {_status_md(c)} |")
+                lines.append(f"| {_cell(q.label_uk)} | {_cell(ours)} | {_cell(printed)} | {_status_md(c)} |")
         return "\n".join(lines)
 
     def __repr__(self) -> str:
         s = self.solution
-        lines = [self._title(), "Дано:"]
-        for g in s.given:
-            lines.append(f"  {plain_symbol(g.symbol)} = {_plain(g.value, g.display_unit)}  ({g.description_uk})")
-        lines.append("Розв’язання:")
+        lines = [self._title()]
+        if self.SCENARIO in s.labels:
+            lines.append(f"Що змінюється: {plain_text(s.labels[self.SCENARIO])}.")
+        if s.given:
+            lines.append("Дано:")
+            lines += [f"  {plain_text(g.description_uk)}: {g.text()}" for g in s.given]
+        if s.steps:
+            lines.append("Розв’язання:")
         for step in s.steps:
-            lines.append(f"  {step.formula.symbol} = {sp.sstr(step.formula.expr)} = {_plain(step.result, step.display_unit)}")
-        for k, v in s.labels.items():
-            lines.append(f"  {self._label_caption(k)}: {v}")
+            result = quantity_text(step.result, step.display_unit)
+            lines.append(f"  {capitalized(plain_text(self._step_caption(step)))}: {formula_text(step.formula)} = {result}")
+        conclusions = self._conclusions()
+        if conclusions:
+            lines.append("Висновки:")
+            lines += [f"  {plain_text(c)}" for c in conclusions]
         for q in self.task.quantities:
             c = self.comparisons.get(q.name)
             if c is not None:
-                symbol = result_symbol(s, q.name)  # the answer by its symbol (θₘ), not its internal name (theta_m)
-                name = plain_text(f"${symbol}$") if symbol else q.label_uk
-                lines.append(f"  {name}: наше {answer_text(c, q.unit)}, практикум {answer_text(c, q.unit, which='printed')} — {STATUS_UK[c.status]}")
+                symbol_tex = result_symbol(s, q.name)  # the answer by its symbol (ϑₘ), not its internal name (theta_m)
+                name = plain_text(f"${symbol_tex}$") if symbol_tex else plain_text(q.label_uk)
+                lines.append(f"  {name}: наше {answer_text(c, q.unit)}, практикум {answer_text(c, q.unit, which='printed')} — {_status_text(c)}")
         return "\n".join(lines)
 
 
-_GREEK = {"omega": "ω", "rho": "ρ", "varphi": "φ", "vartheta": "ϑ", "gamma": "γ", "lambda": "λ", "beta": "β", "alpha": "α", "Omega": "Ω",
-          "xi": "ξ", "eta": "η", "zeta": "ζ", "psi": "ψ", "delta": "δ", "theta": "θ", "phi": "ϕ", "mu": "μ", "nu": "ν"}
-
-
-def plain_symbol(name: str) -> str:
-    r"""A symbol's name for plain text: ``\omega_{\text{Земля}}`` → ``ω_Земля``, ``J'_e`` and ``T_m`` unchanged.
-
-    >>> plain_symbol(r"\omega_{\text{Земля}}"), plain_symbol("T_m")
-    ('ω_Земля', 'T_m')
-    """
-    text = re.sub(r"\\text\{([^}]*)\}", r"\1", name)
-    text = re.sub(r"\\([A-Za-z]+)", lambda m: _GREEK.get(m.group(1), m.group(1)), text)
-    return text.replace("{", "").replace("}", "")
-
-
-def _plain(q, unit=None) -> str:
-    """A value in plain text with five significant digits, as a reader writes it: ``3,3·10²³ кг``."""
-    if unit:
-        q = q.to(unit)
-    number, name = reader_text(q.magnitude, ".5g"), unit_text(q.units)
-    return f"{number}\u00a0{name}" if name else number
+def _cell(text: str) -> str:
+    """Text for a Markdown table's cell: a ``|`` in it would end the cell."""
+    return text.replace("|", r"\|")
 
 
 def _status_md(c: Comparison) -> str:
@@ -231,6 +310,25 @@ def _status_md(c: Comparison) -> str:
     if c.erratum is not None:
         return f'<a href="errata.html#{erratum_anchor(c.erratum.id)}">{text}: {html.escape(c.erratum.cause)}</a>'
     return text
+
+
+def _status_text(c: Comparison) -> str:
+    return f"{STATUS_UK[c.status]}: {c.erratum.cause}" if c.erratum is not None else STATUS_UK[c.status]
+
+
+def comparison_summary(rows) -> str:
+    """How many printed answers there are and how many agree with ours, in words that agree with the numbers:
+    «54 надруковані відповіді, 45 збігаються з нашими, 9 — помилки практикуму», «… жодна не збігається …».
+
+    >>> comparison_summary(["agrees"] * 21 + ["erratum"]), comparison_summary(["erratum"] * 2)
+    ('22 надруковані відповіді, 21 збігається з нашими, 1 — помилка практикуму', '2 надруковані відповіді, жодна не збігається з нашими, 2 — помилки практикуму')
+    """
+    statuses = [getattr(r, "status", r) for r in rows]
+    errata = sum(status == "erratum" for status in statuses)
+    agree = sum(status == "agrees" for status in statuses)
+    agreeing_part = f"{agree} {agreeing(agree, 'збігається')}" if agree else "жодна не збігається"
+    out = f"{counted(len(statuses), 'надрукована відповідь')}, {agreeing_part} з нашими"
+    return out + (f", {errata} — {agreeing(errata, 'помилка практикуму')}" if errata else "")
 
 
 class ComparisonTable:
@@ -249,18 +347,25 @@ class ComparisonTable:
         self.rows = verify_task(task) if strict else compare_task(task)
 
     def _columns(self):
-        return ["варіант", "величина", "практикум", "наше", "стан"]
+        return ["варіант", "величина", "практикум", "наше", "висновок"]
 
     def _quantity_unit(self, name: str) -> str:
         return next((q.unit for q in self.task.quantities if q.name == name), "")
 
-    def _cells(self, c: Comparison):
+    def _symbols(self) -> dict:
+        """Each compared quantity's symbol in TeX (the left-hand side of the formula that gives it), or ``""``."""
+        first = self.task.solve(self.task.variants[0])
+        return {q: result_symbol(first, q) for q in dict.fromkeys(c.quantity for c in self.rows)}
+
+    def _cells(self, c: Comparison, symbols: dict):
         unit = self._quantity_unit(c.quantity)
-        return [_variant_label(self.task, c.variant), c.quantity, answer_text(c, unit, which="printed"), answer_text(c, unit),
-                STATUS_UK[c.status]]
+        label = next((q.label_uk for q in self.task.quantities if q.name == c.quantity), c.quantity)
+        name = plain_text(f"${symbols[c.quantity]}$") if symbols.get(c.quantity) else plain_text(label)
+        return [_variant_label(self.task, c.variant), name, answer_text(c, unit, which="printed"), answer_text(c, unit), STATUS_UK[c.status]]
 
     def __repr__(self) -> str:
-        table = [self._columns()] + [self._cells(c) for c in self.rows]
+        symbols = self._symbols()
+        table = [self._columns()] + [self._cells(c, symbols) for c in self.rows]
         widths = [max(len(r[i]) for r in table) for i in range(len(table[0]))]
         lines = [f"Задача {self.task.id}: порівняння з відповідями практикуму"]
         for r in table:
@@ -274,10 +379,9 @@ class ComparisonTable:
         quantities = list(dict.fromkeys(c.quantity for c in self.rows))
         by = {(c.variant, c.quantity): c for c in self.rows}
         # the quantity by its words and its typeset symbol, never by its internal name (theta_m)
-        first = self.task.solve(self.task.variants[0])
-        symbols = {q: html_text(f"${result_symbol(first, q)}$") if result_symbol(first, q) else "" for q in quantities}
+        symbols = {q: html_text(f"${tex}$") if tex else "" for q, tex in self._symbols().items()}
         head = "".join(
-            f'<th colspan="2">{html.escape(names[q])}<br><small>'
+            f'<th colspan="2">{html_text(names[q])}<br><small>'
             f'{", ".join(filter(None, (symbols[q], html.escape(units[q]))))}</small></th>'
             for q in quantities
         )
@@ -303,10 +407,7 @@ class ComparisonTable:
                 cells.append(f"<td>{html.escape(answer_text(c, unit, unit=False, which='printed'))}</td><td class='{cls}'>{ours}</td>")
             body.append(f"<tr><th>{html.escape(_variant_label(self.task, v))}</th>{''.join(cells)}</tr>")
         n_err = sum(c.status == "erratum" for c in self.rows)
-        caption = (
-            f"Задача {self.task.id}: {len(self.rows)} надрукованих відповідей, "
-            f"{len(self.rows) - n_err} збігаються з нашими, {n_err} — помилки практикуму (†, посилання на сторінку помилок)"
-        )
+        caption = f"Задача {self.task.id}: {comparison_summary(self.rows)}" + (" (†, посилання на сторінку помилок)" if n_err else "")
         return (
             f'<table class="gl-compare"><caption>{html.escape(caption)}</caption>'
             f'<thead><tr><th rowspan="2">варіант</th>{head}</tr><tr>{sub}</tr></thead>'
@@ -315,11 +416,11 @@ class ComparisonTable:
 
 
 class FormulaList:
-    """Formulas of the book as a list: number, relation, what it gives, its unit and when it holds.
+    """Formulas of the book as a list: number, what it gives, the relation, its unit and when it holds.
 
     >>> from gyrolab.course.chapter4 import formulas
     >>> print(repr(FormulaList([formulas.schuler_frequency])))
-    (4.21) omega_Sh = sqrt(g_pl/R_pl)  [рад·с⁻¹]  частота Шулера
+    (4.21) частота Шулера: ωSh = √(gₚₗ/Rₚₗ), рад·с⁻¹
     """
 
     def __init__(self, formulas, title: str = ""):
@@ -329,15 +430,19 @@ class FormulaList:
     def _repr_markdown_(self) -> str:
         lines = [f"**{self.title}**", ""] if self.title else []
         for f in self.formulas:
-            unit = unit_latex(f.unit)
+            unit = unit_text(f.unit)
             cond = f" *Умова:* {f.condition_uk}." if f.condition_uk else ""
-            lines.append(f"- ({f.ref}) {f.description_uk}: $\\displaystyle {formula_latex(f)}$" + (f", $[{unit}]$" if unit else "") + f".{cond}")
+            where = f"{reference_text(f)} " if reference_text(f) else ""
+            lines.append(f"- {where}{f.description_uk}: $\\displaystyle {formula_latex(f)}$" + (f", {unit}" if unit else "") + f".{cond}")
         return "\n".join(lines)
 
     def __repr__(self) -> str:
-        return "\n".join(
-            f"({f.ref}) {f.symbol} = {sp.sstr(f.expr)}  [{unit_text(f.unit)}]  {f.description_uk}".replace("  []", "") for f in self.formulas
-        )
+        lines = []
+        for f in self.formulas:
+            unit = unit_text(f.unit)
+            where = f"{reference_text(f)} " if reference_text(f) else ""
+            lines.append(f"{where}{plain_text(f.description_uk)}: {formula_text(f)}" + (f", {unit}" if unit else ""))
+        return "\n".join(lines)
 
 
 class ResultsTable:
@@ -359,7 +464,7 @@ class ResultsTable:
         return reader_text(value.to(self.columns[name]).magnitude, f".{self.digits}g")
 
     def _header(self) -> list[str]:
-        labels = {q.name: q.label_uk for q in self.task.quantities}
+        labels = {q.name: plain_text(q.label_uk) for q in self.task.quantities}
         return [f"{labels.get(n, n)}, {unit_text(u)}" if unit_text(u) else labels.get(n, n) for n, u in self.columns.items()]
 
     def __repr__(self) -> str:

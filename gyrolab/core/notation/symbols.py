@@ -118,17 +118,19 @@ class Symbol:
 #: errors (4.18), (4.22).  For a quantity the practicum does not name, a symbol a Ukrainian reader reads with the
 #: words beside it: a Ukrainian subscript (T_доби, T_нут, T_вузл, ω_др), the book's own letters (J and Jₑ for the
 #: Earth's moments of inertia, as for any rotor), the astronomical signs (T☉, T☾, n☉, n☾), a prime for the same
-#: quantity found another way or after a change (T′_нут; g′_pl, R′_pl … on the other planet of a "how does it change"
-#: task).  Two names of one quantity (``T_rot`` and ``T_day``, ``delta`` and ``delta_coulomb``) get one symbol.
+#: quantity found another way or after a change (T′_нут; g′_pl, R′_pl … on the Moon, where a "how does it change"
+#: task moves an instrument from the Earth).  Two names of one quantity (``T_rot`` and ``T_day``, ``delta`` and ``delta_coulomb``) get one symbol.
 SYMBOLS: dict[str, Symbol] = {s.python: s for s in (
     Symbol("omega_pr", r"\omega", "pr"),      # the precession rate (the practicum's ω_pr)
     Symbol("T_pr", "T", "pr"),                # the precession's period, with the rate's subscript
     Symbol("theta_m", r"\vartheta", "m"),     # the nutation amplitude: ϑ as in the prose
     Symbol("epsilon", r"\varepsilon"),        # the obliquity of the ecliptic
     Symbol("g_pl", "g", "pl"), Symbol("R_pl", "R", "pl"), Symbol("omega_pl", r"\omega", "pl"), Symbol("rho_pl", r"\rho", "pl"),
-    # the same planet data on the other planet of a "how does it change" task (chapter 4): primed, as the ratio T′/T
-    Symbol("g_pl'", "g", "pl", r"\prime"), Symbol("R_pl'", "R", "pl", r"\prime"), Symbol("omega_pl'", r"\omega", "pl", r"\prime"),
-    Symbol("rho_pl'", r"\rho", "pl", r"\prime"),
+    # the planet data of a "how does it change" task of chapter 4, which moves the instrument from the Earth to the Moon:
+    # the Earth's as the formula writes them, the Moon's primed, as the ratio of the answers is written T′/T
+    Symbol("g_pl_earth", "g", "pl"), Symbol("R_pl_earth", "R", "pl"), Symbol("omega_pl_earth", r"\omega", "pl"), Symbol("rho_pl_earth", r"\rho", "pl"),
+    Symbol("g_pl_moon", "g", "pl", r"\prime"), Symbol("R_pl_moon", "R", "pl", r"\prime"), Symbol("omega_pl_moon", r"\omega", "pl", r"\prime"),
+    Symbol("rho_pl_moon", r"\rho", "pl", r"\prime"),
     Symbol("omega_Sh", r"\omega", "Sh"),      # the Schuler frequency (4.21), and its period computed two ways
     Symbol("T_Sh", "T", "Sh"), Symbol("T_Sh_rho", "T", "Sh"),
     Symbol("M_gyr", "M", "gyr"),              # the gyroscopic moment (2.17)
@@ -148,6 +150,10 @@ SYMBOLS: dict[str, Symbol] = {s.python: s for s in (
     Symbol("omega_dr", r"\omega", "др"),      # the largest drift rate (4.12)
     Symbol("delta_coulomb", r"\delta"),       # the dead zone under Coulomb friction: the same dead zone δ
     Symbol("beta_mean", r"\langle\beta\rangle"), Symbol("alpha_mean", r"\langle\alpha\rangle"),  # the mean errors
+    Symbol("Delta_u", r"\langle\Delta{}u\rangle"),  # the rate gyro's mean error (4.13)
+    # the formula sheet's base rates on the object's axes x_c, y_c, z_c, and the primed ω₀′ of its gyropendulum
+    Symbol("u_x_c", "u", "x_{c}"), Symbol("u_y_c", "u", "y_{c}"), Symbol("u_z_c", "u", "z_{c}"),
+    Symbol("omega_0'", r"\omega", "0", r"\prime"),
 )}
 
 

@@ -7,12 +7,13 @@
 Examples
 --------
 >>> print(PROOFS["T-2.20"]())
-(2.20) = A₁(ψ)A₂(ϑ)A₃(−φ); відрізняється від A₁(ψ)A₂(ϑ)A₃(φ) в елементах a12, a21, a22, a31, a32; (2.19) збігається
+(2.20) = A₁(ψ)A₂(ϑ)A₃(−φ) і відрізняється від A₁(ψ)A₂(ϑ)A₃(φ) в елементах a₁₂, a₂₁, a₂₂, a₃₁, a₃₂; (2.19) збігається з нашою матрицею
 """
 from __future__ import annotations
 
 from gyrolab.core.cache import disk_cached
-from gyrolab.core.formula import Formula, FormulaDimensionError
+from gyrolab.core.formula import Formula, FormulaDimensionError, quantity_text
+from gyrolab.core.notation.tex import subscript
 from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.units import Q_
 from gyrolab.course.chapter2.gyroscopes import horizontal_holding_moment
@@ -32,7 +33,8 @@ def _check_krylov_sign() -> str:
     check(matrix_trig_zero(printed - mirrored), "the printed (2.20) should be A₁(ψ)A₂(ϑ)A₃(−φ)")
     check(differs, "the printed (2.20) should differ from A₁(ψ)A₂(ϑ)A₃(φ)")
     check(matrix_trig_zero(book_euler_matrix() - EULER.dcm), "the printed (2.19) should be the Euler matrix")
-    return f"(2.20) = A₁(ψ)A₂(ϑ)A₃(−φ); відрізняється від A₁(ψ)A₂(ϑ)A₃(φ) в елементах {', '.join(f'a{i}{j}' for i, j in differs)}; (2.19) збігається"
+    elements = ", ".join(f"a{subscript(i)}{subscript(j)}" for i, j in differs)
+    return f"(2.20) = A₁(ψ)A₂(ϑ)A₃(−φ) і відрізняється від A₁(ψ)A₂(ϑ)A₃(φ) в елементах {elements}; (2.19) збігається з нашою матрицею"
 
 
 @disk_cached
@@ -41,7 +43,7 @@ def _check_holding_moment_unit() -> str:
     try:
         Formula("M", horizontal_holding_moment.expr, "N").evaluate(H=Q_(1, "N*m*s"), U=Q_(7.29e-5, "rad/s"), varphi=Q_(90, "deg"))
     except FormulaDimensionError:
-        return f"HU sin φ = {value:~P}; як сила (Н) формулу відкинуто системою одиниць"
+        return f"HU sin φ = {quantity_text(value, 'N*m')} за φ = 90°; як силу (Н) цей вираз система одиниць відкидає"
     raise InvariantError("HU sin φ passed the units check as a force")
 
 

@@ -133,7 +133,7 @@ def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: 
     h = np.array([0.0, 0.0, 1.0]) if vertical else np.array([0.0, 1.0, 0.0])
     moment = np.cross(u, h)
     horizontal = abs(moment[2]) <= 1e-12 * np.linalg.norm(moment)
-    calc.label("direction", "горизонтальний" if horizontal else "не горизонтальний")  # the book abbreviates: «Гориз.»
+    calc.label("direction", "Гориз." if horizontal else "не горизонтальний")  # as the book prints it; a view writes the word
     return calc.solution(task_id, variant)
 
 
@@ -187,7 +187,7 @@ def _numeric_task(task_id, title_uk, filename, solver, quantities, label) -> Tas
 
 
 _FORCE = (Quantity("F", "додаткова сила притискання в підшипниках", "N"),)
-_HOLD = (Quantity("direction", "напрямок моменту", ""), Quantity("M", "момент, що утримує головну вісь", "N*m"))
+_HOLD = (Quantity("direction", "напрям моменту", ""), Quantity("M", "момент, що утримує головну вісь", "N*m"))
 
 TASKS = (
     _numeric_task(
@@ -301,9 +301,9 @@ def derive_node_regression():
     check(averaged[1] == 0 and averaged[2] == 0, f"the averaged tidal torque should lie along the line of nodes, got {averaged}")
     rate = sp.simplify(-averaged[0] / (H_ring * sp.sin(i_)))
     d = Derivation("Прецесія площини місячної орбіти (2.15*)")
-    d.step(r"Місяць на орбіті — кільце радіуса $r$; припливна сила Сонця на одиницю маси, $GM_\odot/R^3 = n_\odot^2$", sp.Eq(sp.Symbol(r"\mathbf f"), sp.Symbol(r"n_\odot^2\,(3(\boldsymbol\rho\cdot\hat{\mathbf s})\hat{\mathbf s} - \boldsymbol\rho)")))
-    d.step(r"момент $\overline{\mathbf M}$, усереднений за обертом Місяця ($u$) і за роком ($\lambda$), в осях екліптики (вісь $x$ — лінія вузлів)", averaged)
-    d.step(r"кінетичний момент кільця $H = m r^2 n_☾$; з закону прецесії $\omega_{pr} = \overline M/(H\sin i)$", sp.Eq(sp.Symbol(r"\omega_{pr}"), rate))
+    d.step(r"Місяць на орбіті — кільце радіуса $r$; припливна сила Сонця на одиницю маси, $GM_\odot/R^3 = n_\odot^2$", sp.Eq(sp.Symbol(r"\mathbf f"), sp.Symbol(r"n_\odot^2\,(3(\boldsymbol\rho\cdot\hat{\mathbf{s}})\hat{\mathbf{s}} - \boldsymbol\rho)")))
+    d.step(r"момент $\bar{\mathbf{M}}$, усереднений за обертом Місяця ($u$) і за роком ($\lambda$), в осях екліптики (вісь $x$ — лінія вузлів)", averaged)
+    d.step(r"кінетичний момент кільця $H = m r^2 n_☾$; із закону прецесії $\omega_{\text{pr}} = \bar{M}/(H\sin i)$", sp.Eq(sp.Symbol("omega_pr"), rate))
     d.step("збігається з формулою періоду регресії вузлів", sp.Eq(rate, sp.Rational(3, 4) * nS**2 / nM * sp.cos(i_), evaluate=False), check=True)
     return d
 

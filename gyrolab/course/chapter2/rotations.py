@@ -20,11 +20,13 @@ Examples
 """
 from __future__ import annotations
 
+import re
 from functools import lru_cache, partial
 
 import sympy as sp
 
 from gyrolab.core.cache import disk_cached
+from gyrolab.core.notation.tex import plain_text, subscript
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import Quantity, Solution, Task, symbolic_solver
 from gyrolab.mechanics.rotations import (
@@ -38,7 +40,7 @@ from gyrolab.mechanics.rotations import (
     matrix_trig_zero,
 )
 
-__all__ = ["TASKS", "sequence_labels", "SEQUENCES_TABLE_2_2", "SEQUENCES_TABLE_2_3", "VEHICLE_ANGLES", "GIMBAL_FRAMES", "table_sequence",
+__all__ = ["TASKS", "sequence_labels", "former_sequence_labels", "SEQUENCES_TABLE_2_2", "SEQUENCES_TABLE_2_3", "VEHICLE_ANGLES", "GIMBAL_FRAMES", "table_sequence",
            "book_euler_matrix", "book_krylov_matrix"]
 
 
@@ -108,8 +110,18 @@ def _solve_angular_velocity(task_id: str, variant: str) -> Solution:
 
 
 def sequence_labels(table) -> dict:
-    """The Ukrainian labels of a sequence table's variants: ``"1: ξ → ζ1 → η2"``."""
-    return {str(v): f"{v}: {a} → {b} → {c}" for v, (a, b, c) in table.items()}
+    """The Ukrainian labels of a sequence table's variants, the axes with their subscripts: ``"1: ξ → ζ₁ → η₂"``.
+
+    >>> sequence_labels({1: ("ξ", "ζ1", "η2")})
+    {'1': '1: ξ → ζ₁ → η₂'}
+    """
+    axis = lambda name: re.sub(r"(?<=\D)(\d+)$", lambda m: subscript(m.group(1)), name)  # noqa: E731
+    return {str(v): f"{v}: {' → '.join(axis(n) for n in names)}" for v, names in table.items()}
+
+
+def former_sequence_labels(table) -> dict:
+    """The labels the variants were shown under before (plain digits, ``"1: ξ → ζ1 → η2"``) → variant id."""
+    return {f"{v}: {a} → {b} → {c}": str(v) for v, (a, b, c) in table.items()}
 
 
 _VERTICAL_C = {"1": "x_c", "2": "y_c", "3": "z_c"}
@@ -148,7 +160,8 @@ def _gimbal_task(task_id: str, title_uk: str, solver, quantities) -> Task:
     """Tasks 2.5–2.6: the variants are the vertical axis of the base (the table after task 2.5)."""
     return Task(
         id=task_id, title_uk=title_uk, variants=tuple(_VERTICAL_C),
-        variant_labels={v: f"{v}: вертикально {n}" for v, n in _VERTICAL_C.items()}, solver=symbolic_solver(task_id, solver),
+        variant_labels={v: f"{v}: вертикальна вісь {plain_text(f'${n}$')}" for v, n in _VERTICAL_C.items()},
+        former_labels={f"{v}: вертикально {n}": v for v, n in _VERTICAL_C.items()}, solver=symbolic_solver(task_id, solver),
         quantities=quantities,
     )
 
@@ -160,12 +173,13 @@ def _kinematics_task(task_id: str, title_uk: str, solver, quantities) -> Task:
         title_uk=title_uk,
         variants=tuple(str(v) for v in table),
         variant_labels=sequence_labels(table),
+        former_labels=former_sequence_labels(table),
         solver=symbolic_solver(task_id, partial(solver, task_id)),
         quantities=quantities,
     )
 
 
-_DCM_CHECKS = (Quantity("methods_agree", "два способи збігаються", ""), Quantity("orthogonal", "ортогональність", ""))
+_DCM_CHECKS = (Quantity("methods_agree", "обидва способи дають ту саму матрицю", ""), Quantity("orthogonal", "матриця ортогональна", ""))
 
 TASKS = (
     _kinematics_task("2.1", "Матриця напрямних косинусів двома способами", _solve_dcm, _DCM_CHECKS),

@@ -14,14 +14,14 @@ Examples
 >>> [t.id for t in TASKS]
 ['3.1', '3.2', '3.3', '3.4', '3.5', '3.6']
 >>> TASKS[4].variant_labels["2"]
-'кути Ейлера ψ, ϑ, φ (послідовність ξ → η1 → ξ2), вертикаль ξ'
+'кути Ейлера ψ, ϑ, φ (послідовність ξ → η₁ → ξ₂), вертикаль ξ'
 """
 from __future__ import annotations
 
 from functools import partial
 
 from gyrolab.core.task import Task, symbolic_solver
-from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, sequence_labels
+from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, former_sequence_labels, sequence_labels
 from gyrolab.course.chapter3.equations import GYROPENDULUM_VARIANTS, solve_equations
 from gyrolab.course.chapter3.quantities import solve_bodies
 
@@ -39,15 +39,16 @@ def _task(task_id, title_uk, variants, labels, solver, former_labels=None) -> Ta
 
 def _tasks() -> tuple[Task, ...]:
     labels = sequence_labels(SEQUENCES_TABLE_2_2)  # tasks 3.1, 3.2 and 3.4 take the sequences of task 2.1
+    former = former_sequence_labels(SEQUENCES_TABLE_2_2)
     twelve = tuple(labels)
     single = {"1": "кардановий підвіс задачі 2.5"}
     single_former = {"карданів підвіс задачі 2.5": "1"}  # the label before the review of the terms; old answer forms say it
     pendulum = {v: f"{name} (послідовність {labels[str(seq)].split(': ')[1]}), вертикаль ξ" for v, (seq, _, name) in GYROPENDULUM_VARIANTS.items()}
     return (
-        _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", twelve, labels, symbolic_solver("3.1", partial(solve_bodies, "3.1"))),
-        _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", twelve, labels, symbolic_solver("3.2", partial(solve_bodies, "3.2"))),
+        _task("3.1", "Зрівноважене симетричне тіло: імпульс, кінетичний момент, енергія", twelve, labels, symbolic_solver("3.1", partial(solve_bodies, "3.1")), former),
+        _task("3.2", "Тіло зі зміщеним центром мас: кінетичний момент, T і Π", twelve, labels, symbolic_solver("3.2", partial(solve_bodies, "3.2")), former),
         _task("3.3", "Гіроскоп у кардановому підвісі: кінетичні моменти і T", ("1",), single, symbolic_solver("3.3", partial(solve_bodies, "3.3")), single_former),
-        _task("3.4", "Рівняння зрівноваженого симетричного гіроскопа чотирма способами", twelve, labels, symbolic_solver("3.4", partial(solve_equations, "3.4"))),
+        _task("3.4", "Рівняння зрівноваженого симетричного гіроскопа чотирма способами", twelve, labels, symbolic_solver("3.4", partial(solve_equations, "3.4")), former),
         _task("3.5", "Рівняння гіромаятника: Жильбер і закон моментів", tuple(GYROPENDULUM_VARIANTS), pendulum, symbolic_solver("3.5", partial(solve_equations, "3.5"))),
         _task("3.6", "Рівняння гіроскопа в кардановому підвісі трьома способами", ("1",), single, symbolic_solver("3.6", partial(solve_equations, "3.6")), single_former),
     )

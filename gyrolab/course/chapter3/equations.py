@@ -112,7 +112,7 @@ def task_3_5(variant, vertical=1, up=True, angles=None, moving_pole=False) -> di
     rhs = tidy(M_K - MASS * cross(rho_K, inertia_force))
     law = moment_law(system.rotational_angular_momentum(body, 2), system.frame_omega(2), rhs, system.t,
                      axes=tuple(AXIS_NAMES[2]), frame="K", units=units,
-                     title="Закон моментів в супутніх осях K (3.10) з моментом сили тяжіння і сили інерції полюса")
+                     title="Закон моментів у супутніх осях K (3.10) з моментом сили тяжіння і сили інерції полюса")
     agree = equations_equivalent(gilbert.residuals, law.residuals, axis_matrix(system, 2).T)
     gilbert.check_dimensions()
     law.check_dimensions()

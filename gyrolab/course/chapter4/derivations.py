@@ -199,7 +199,7 @@ def derive_rate_gyro_vibration_error():
     mean = period_average(error, (theta,))
     d = Derivation("Похибка гіротахометра від кутової вібрації (4.13)")
     d.step(r"складові кутової швидкості вздовж вхідної осі й осі обертання, $u = u_m\sin\nu t$ під 45°", sp.Eq(sp.Symbol("u_x"), u_x))
-    d.step(r"квазістатичний вихід: $c\beta = -H(u_x + u_z\beta)$, до другого порядку", sp.Eq(sp.Symbol(r"\beta"), sp.expand(beta_2)))
+    d.step(r"квазістатичний показ: $c\beta = -H(u_x + u_z\beta)$, до другого порядку", sp.Eq(sp.Symbol(r"\beta"), sp.expand(beta_2)))
     d.step(r"похибка показу $-c\beta/H - u_x$", sp.Eq(sp.Symbol(r"\Delta u"), error))
     d.step("середнє за період", sp.Eq(sp.Symbol(r"\langle\Delta u\rangle"), mean), check=sp.Eq(sp.Abs(mean), H * u_m**2 / (4 * c)))
     return d, mean

@@ -20,6 +20,7 @@ import sympy as sp
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
+from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.course.chapter3.equations import gimbal_inertia_coefficients
 from gyrolab.course.chapter4 import formulas as S
@@ -57,9 +58,10 @@ def j2_erratum_text() -> str:
     e = j2_evidence()
     check(e["printed_minus_ours"] != 0, "the printed J₂ should differ from the one in T")
     check(e["J1_agrees"] and e["J3_agrees"], "the printed J₁ and J₃ should be the ones in T")
-    return (f"з T гіроскопа в кардановому підвісі коефіцієнт при α̇²/2: A(β) = {sp.sstr(e['J1'])} + ({sp.sstr(e['J2'])})·cos²β; "
-            f"отже J₂ = {sp.sstr(e['J2'])}, а надруковане J₂ = {sp.sstr(e['printed_J2'])} більше на {sp.sstr(e['printed_minus_ours'])}; "
-            f"при β = 0 момент інерції навколо зовнішньої осі A(0) = {sp.sstr(e['A_at_beta_0'])}; J₁ і J₃ збігаються")
+    text = {k: expression_text(e[k]) for k in ("J1", "J2", "printed_J2", "printed_minus_ours", "A_at_beta_0")}
+    return (f"коефіцієнт при α̇²/2 у кінетичній енергії гіроскопа в кардановому підвісі — A(β) = {text['J1']} + ({text['J2']}) cos²β, "
+            f"отже J₂ = {text['J2']}, а надруковане J₂ = {text['printed_J2']} більше на {text['printed_minus_ours']}; "
+            f"за β = 0 момент інерції навколо зовнішньої осі A(0) = {text['A_at_beta_0']}; J₁ і J₃ збігаються")
 
 
 @disk_cached
@@ -73,8 +75,8 @@ def _check_gimbal_J2() -> str:
     check(sp.expand(derived - S.gimbal_J2.expr.xreplace({sym: by_name.get(sym.name, sym) for sym in S.gimbal_J2.expr.free_symbols})) == 0,
           f"the J₂ of (4.4) as corrected should be the one in T, {derived}")
     return (
-        f"рамки без інерції, β* = 0: з надрукованим J₂ виходить λ = {sp.sstr(printed)} (уявна частота, A = −Jₑ < 0); "
-        f"з J₂ = J₁X + Jₑ − J₁Z — λ = {sp.sstr(ours)}, тобто (4.1). Кінетична енергія (розділ 3): {j2_erratum_text()}"
+        f"для рамок без інерції за β* = 0 надруковане J₂ дає λ = {expression_text(printed)} — уявну частоту (A = −Jₑ < 0), "
+        f"а J₂ = J₁X + Jₑ − J₁Z дає λ = {expression_text(ours)}, тобто (4.1). Кінетична енергія (розділ 3): {j2_erratum_text()}"
     )
 
 
@@ -87,8 +89,8 @@ def _check_rate_gyro_vibration() -> str:
     per_component = sp.simplify(sp.Abs(mean).subs(u_m, sp.sqrt(2) * u_m))  # u_m as each component's amplitude
     check(sp.simplify(per_component - printed) == 0, "with u_m per component the mean error should be the printed (4.13)")
     return (
-        f"середнє квазістатичної похибки: |⟨Δu⟩| = {sp.sstr(sp.Abs(mean))}, удвічі менше за надруковане {sp.sstr(printed)}; "
-        f"надруковане виходить, якщо u_m — амплітуда кожної складової (u_x і u_z), а не вібрації навколо осі під 45°"
+        f"середня квазістатична похибка |⟨Δu⟩| = {expression_text(sp.Abs(mean))}, удвічі менша за надруковану {expression_text(printed)}; "
+        f"надрукована виходить, якщо uₘ — амплітуда кожної складової, за віссю x і за віссю z, а не вібрації навколо осі під 45°"
     )
 
 
@@ -109,7 +111,7 @@ def _check_schuler_density() -> str:
           f"the corrected (4.21) should agree with √(g/R) within 2 % for the terrestrial planets: {corrected_ratios}")
     earth = next(r for r in rows if r[0].id == "earth")
     return (
-        f"Земля: 2√(γρ/3) / √(g/R) = {reader_text(earth[1], '.3f')} ≈ 1/√π = {reader_text(1 / math.sqrt(math.pi), '.3f')}, а 2√(πγρ/3) / √(g/R) = {reader_text(earth[2], '.3f')}. "
+        f"для Землі 2√(γρ/3)/√(g/R) = {reader_text(earth[1], '.3f')} ≈ 1/√π = {reader_text(1 / math.sqrt(math.pi), '.3f')}, а 2√(πγρ/3)/√(g/R) = {reader_text(earth[2], '.3f')}. "
         f"Для всіх планет надрукована форма дає {reader_text(min(printed_ratios), '.2f')}–{reader_text(max(printed_ratios), '.2f')} від √(g/R), виправлена — "
         f"{reader_text(min(corrected_ratios), '.2f')}–{reader_text(max(corrected_ratios), '.2f')}"
     )

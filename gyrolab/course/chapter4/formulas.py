@@ -71,7 +71,7 @@ gimbal_J1 = Formula("J_1", J_2X + J_1Z, "kg*m^2", "4.4", r"стала части
                     section="4.1.1")
 gimbal_J2 = Formula(
     "J_2", J_1X + J_e - J_1Z, "kg*m^2", "4.4",
-    r"частина, що множиться на $\cos^2\beta$ (з кінетичної енергії; надруковано інакше — див. помилку T-4.4-J2)",
+    r"частина, що множиться на $\cos^2\beta$ (з кінетичної енергії; надруковано інакше — див. сторінку помилок)",
     (*_nonnegative("J_1X", "J_1Z"), *_positive("J_e")), section="4.1.1", note="виправлено",
 )
 gimbal_J2_printed = Formula("J_2", J_1X + J_1Y - J_e, "kg*m^2", "4.4", "як надруковано в (4.4)", (*_nonnegative("J_1X", "J_1Y"), *_positive("J_e")),
@@ -132,7 +132,7 @@ elastic_drift_overload = Formula(
 )
 rate_gyro_vibration_error = Formula(
     "Delta_u", H * u_m**2 / (4 * c), "rad/s", "4.13",
-    r"похибка гіротахометра від кутової вібрації основи ($u_m$ — амплітуда навколо осі під 45°; надруковано з $2c$ — див. помилку T-4.13)",
+    r"похибка гіротахометра від кутової вібрації основи ($u_m$ — амплітуда навколо осі під 45°; надруковано з $2c$ — див. сторінку помилок)",
     (("c", "positive"), *_H_POSITIVE), "вісь вібрації під 45° до головної осі, частота вібрації мала порівняно з власною", section="4.1.2", note="виправлено",
 )
 rate_gyro_vibration_error_printed = Formula("Delta_u", H * u_m**2 / (2 * c), "rad/s", "4.13", "як надруковано в (4.13)", _positive("c", "H"),
@@ -140,7 +140,7 @@ rate_gyro_vibration_error_printed = Formula("Delta_u", H * u_m**2 / (2 * c), "ra
 correction_rate = Formula("varepsilon_k", k / H, "rad/s", "4.15", "питома швидкість міжрамкової корекції", (*_H_POSITIVE, ("k", "nonnegative")),
                           section="4.1.2")
 turn_drift = Formula(
-    "alpha_dot^o", -omega_g * eps_k**2 / (2 * (omega_g**2 + eps_k**2)) * Phi_0**2, "rad/s", "4.14", "азимутальний дрейф гіроскопа напрямку на віражі",
+    "alpha_dot^o", -omega_g * eps_k**2 / (2 * (omega_g**2 + eps_k**2)) * Phi_0**2, "rad/s", "4.14", "азимутальний дрейф гіроскопа напряму на віражі",
     ((omega_g**2 + eps_k**2, "positive"),), r"малий кут крену $\Phi_0$", section="4.1.2",
 )
 compass_velocity_error = Formula(
@@ -170,7 +170,7 @@ schuler_frequency = Formula("omega_Sh", sp.sqrt(g_pl / R_pl), "rad/s", "4.21", "
                             section="4.1.2")
 schuler_frequency_from_density = Formula(
     "omega_Sh", 2 * sp.sqrt(sp.pi * gamma * rho_pl / 3), "rad/s", "4.21",
-    r"через густину: $g/R = \tfrac43\pi\gamma\rho$ (надруковано без $\pi$ — див. помилку T-4.21)", (("rho_pl", "positive"), ("gamma", "positive")),
+    r"через густину, $g/R = \tfrac43\pi\gamma\rho$ (надруковано без $\pi$ — див. сторінку помилок)", (("rho_pl", "positive"), ("gamma", "positive")),
     "куляста планета, сила тяжіння без відцентрової складової", section="4.1.2", note="виправлено",
 )
 schuler_frequency_from_density_printed = Formula("omega_Sh", 2 * sp.sqrt(gamma * rho_pl / 3), "rad/s", "4.21", "як надруковано в (4.21)",

@@ -28,11 +28,12 @@ from gyrolab.core.cache import disk_cached
 from gyrolab.core.formula import Formula
 from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.invariants import InvariantError
-from gyrolab.core.printed import change_text, parse_printed
+from gyrolab.core.printed import PrintedNumber, change_text, parse_printed
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import ANY_FINITE, AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, ureg
-from gyrolab.core.notation.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_number, reader_text
+from gyrolab.core.notation.words import counted
 from gyrolab.course.chapter2.gyroscopes import planet_rate, spin_momentum, spin_rate
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies
@@ -77,8 +78,9 @@ def _solve_gyropendulum(variant: str, overrides=None):
     worst = max(abs(float(a / e) - 1) for a, e in zip((slow, fast), exact))
     calc.label(
         "exact",
-        f"точні корені (4.2*), (4.3*): ω₁ = {reader_text(exact[0].to('rad/s').magnitude, '.6g')} с⁻¹, ω₂ = {reader_text(exact[1].to('rad/s').magnitude, '.6g')} с⁻¹; "
-        f"наближення відрізняються від них щонайбільше на {reader_text(worst, '.1e')} (відносно)",
+        f"точні корені (4.2*), (4.3*) — ω₁ = {reader_text(exact[0].to('rad/s').magnitude, '.6g')}\u00a0рад·с⁻¹, "
+        f"ω₂ = {reader_text(exact[1].to('rad/s').magnitude, '.6g')}\u00a0рад·с⁻¹; наближені формули відрізняються від них "
+        f"щонайбільше на {reader_text(worst, '.1e')} відносно",
     )
     return calc.solution("4.1", variant)
 
@@ -107,10 +109,11 @@ def _solve_top_scaling(variant: str, overrides=None):
     scale = factor if row["change"] == "increase" else 1 / factor
     words = "збільшено" if row["change"] == "increase" else "зменшено"
     calc = Calculation(overrides, task_id="4.2")
-    calc.give("s", f"у скільки разів змінено l ({words} у {row['factor']} рази)", Q_(scale, "dimensionless"), "dimensionless", domain="positive")
+    calc.give("s", f"відношення нової відстані l до старої (l {words} в {counted(reader_number(PrintedNumber.parse(row['factor']).text), 'раз')})",
+              Q_(scale, "dimensionless"), "dimensionless", domain="positive")
     for name, formula, what in (("omega_1", S.gyropendulum_slow_frequency, "менша"), ("omega_2", S.gyropendulum_fast_frequency, "більша")):
         ratio = Formula(
-            name, _top_ratio(formula), "dimensionless", description_uk=f"{what} частота після зміни / до зміни ($ml^2 = J_e$)",
+            name, _top_ratio(formula), "dimensionless", description_uk=f"{what} частота — відношення її значень після зміни й до неї, якщо $ml^2 = J_e$",
             lhs_latex=f"{{{symbol_latex(name)}}}'/{{{symbol_latex(name)}}}", **formula.citation,
         )
         calc.label(name, change_text(calc.apply(ratio).magnitude))
@@ -133,17 +136,17 @@ PLANET_SYMBOLS = {
 }
 
 
-def _planet_symbol(name: str, after: bool) -> sp.Symbol:
-    """A planet datum's symbol in a "how does it change" task: ``g_pl`` on the planet before the change, ``g_pl'`` (g′_pl)
-    on the planet after it, as the ratio of the answers is written T′/T."""
-    return sp.Symbol(name + ("'" if after else ""))
+def _planet_symbol(name: str, planet) -> sp.Symbol:
+    """A planet datum's symbol in a "how does it change" task: ``g_pl_earth``, ``g_pl_moon`` — a Python name a student's
+    notebook can use; the book writes the Earth's as the formula's own g_pl and the Moon's primed, g′_pl, as the ratio
+    of the answers is written T′/T (the table of symbols)."""
+    return sp.Symbol(f"{name}_{planet.id}")
 
 
-def planet_symbol_values(planet, after: bool = False) -> dict:
-    """``{symbol: (description, quantity, display unit, digits)}`` of one planet's data, the planet before the change
-    (``after`` false: g_pl …) or after it (g′_pl …)."""
+def planet_symbol_values(planet) -> dict:
+    """``{symbol: (description, quantity, display unit, digits)}`` of one planet's data."""
     return {
-        _planet_symbol(name, after): (what.format(on=planet.on_uk, of=planet.of_uk), get(planet), unit, planet.digits(field) if field else None)
+        _planet_symbol(name, planet): (what.format(on=planet.on_uk, of=planet.of_uk), get(planet), unit, planet.digits(field) if field else None)
         for name, (what, get, unit, field) in PLANET_SYMBOLS.items()
     }
 
@@ -187,15 +190,17 @@ def change_ratio(change: Change, scale: Mapping[str, object] | None = None, plan
     Examples
     --------
     >>> change_ratio(Change("T", "період", S.two_degree_compass_frequency, period=True), planets=("earth", "moon"))
-    sqrt(omega_pl)/sqrt(omega_pl')
+    sqrt(omega_pl_earth)/sqrt(omega_pl_moon)
     """
     expr = change.formula.expr.subs({sp.Symbol(k): v for k, v in change.fixed.items()})
     before, after = expr, expr
     allowed = set()
     if planets is not None:
+        old, new = (get_planet(p) for p in planets)
         for name in PLANET_SYMBOLS:
-            after = after.subs(sp.Symbol(name), _planet_symbol(name, True))
-            allowed |= {_planet_symbol(name, False), _planet_symbol(name, True)}
+            s = sp.Symbol(name)
+            before, after = before.subs(s, _planet_symbol(name, old)), after.subs(s, _planet_symbol(name, new))
+            allowed |= {_planet_symbol(name, old), _planet_symbol(name, new)}
     if scale:
         after = after.subs({sp.Symbol(k): v * sp.Symbol(k) for k, v in scale.items()}, simultaneous=True)
     # physical parameters are positive: that lets sqrt(γρ₁)/sqrt(γρ₂) cancel γ
@@ -234,8 +239,8 @@ class ChangeTask:
         calc.label("scenario", self.scenario_uk)
         values = {}
         if self.planets is not None:
-            for p, after in zip(self.planets, (False, True)):
-                values.update(planet_symbol_values(get_planet(p), after))
+            for p in self.planets:
+                values.update(planet_symbol_values(get_planet(p)))
         given = set()
         registered = any(t is self for t in CHANGE_TASKS)  # the book's own task: its ratios are kept on disk
         for index, ch in enumerate(self.changes):
@@ -315,8 +320,8 @@ CHANGE_TASKS = (
     ChangeTask(
         "4.5", "Гіромаятник перенесено на Місяць", "той самий прилад на Місяці",
         (
-            Change("omega_1", "менша частота ω₁", S.gyropendulum_slow_frequency, reason_uk="маятниковий момент mgl пропорційний прискоренню сили тяжіння."),
-            Change("omega_2", "більша частота ω₂", S.gyropendulum_fast_frequency, reason_uk="нутаційна частота H/J′ₑ від сили тяжіння не залежить."),
+            Change("omega_1", "менша частота ω₁", S.gyropendulum_slow_frequency, reason_uk="маятниковий момент mgl пропорційний прискоренню вільного падіння."),
+            Change("omega_2", "більша частота ω₂", S.gyropendulum_fast_frequency, reason_uk="нутаційна частота H/J′ₑ від прискорення вільного падіння не залежить."),
         ),
         planets=_EARTH_MOON,
     ),
@@ -332,26 +337,26 @@ CHANGE_TASKS = (
     ChangeTask(
         "4.7", "Маятниковий гірокомпас перенесено на Місяць", "той самий прилад на тій самій широті Місяця",
         (Change("T_0", "період власних коливань", S.pendulous_compass_frequency, period=True,
-                reason_uk="ω₀² ∝ g·ω_пл: на Місяці менші і сила тяжіння, і кутова швидкість обертання."),),
+                reason_uk=r"$\omega_0^2 ∝ g_{\text{pl}}\omega_{\text{pl}}$: на Місяці менші і прискорення вільного падіння, і кутова швидкість обертання."),),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
         "4.8", "Двоступеневий гірокомпас перенесено на Місяць", "той самий прилад на тій самій широті Місяця",
         (Change("T_0", "період власних коливань", S.two_degree_compass_frequency, period=True,
-                reason_uk="ω₀² ∝ ω_пл: напрямний момент дає лише обертання планети."),),
+                reason_uk=r"$\omega_0^2 ∝ \omega_{\text{pl}}$: напрямний момент дає лише обертання планети."),),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
         "4.11", "Гіромаятник на нерухомій основі на екваторі: Земля → Місяць", "нерухома основа (V = 0) на екваторі Місяця",
         (Change("beta^*", "відхилення на південь", S.gyropendulum_south_error, fixed={"V_E": 0, "V_N": 0, "varphi_g": 0},
-                reason_uk="β* = −Hω_пл/(mg_пл l): відношення ω_пл/g на Місяці менше, ніж на Землі."),),
+                reason_uk=r"$\beta^* = -H\omega_{\text{pl}}/(m g_{\text{pl}} l)$: відношення $\omega_{\text{pl}}/g_{\text{pl}}$ на Місяці менше, ніж на Землі."),),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
-        "4.12", "Гіромаятник, що швидко рухається на північ по екватору: Земля → Місяць", "та сама швидкість V_N на екваторі Місяця",
+        "4.12", "Гіромаятник, що швидко рухається на північ по екватору: Земля → Місяць", r"та сама швидкість $V_N$ на екваторі Місяця",
         (
             Change("alpha^*", "відхилення на схід (від руху)", S.gyropendulum_east_error,
-                   reason_uk="α* = −HV_N/(mg_пл l R_пл): на Місяці менші і g, і R (поки кут α* малий)."),
+                   reason_uk=r"$\alpha^* = -HV_N/(m g_{\text{pl}} l R_{\text{pl}})$: на Місяці менші і $g_{\text{pl}}$, і $R_{\text{pl}}$ (поки кут $\alpha^*$ малий)."),
             Change("beta^*", "відхилення на південь (від обертання планети)", S.gyropendulum_south_error, fixed={"V_E": 0, "varphi_g": 0},
                    reason_uk="як у задачі 4.11: рух на північ цієї складової не змінює."),
         ),
@@ -363,18 +368,19 @@ CHANGE_TASKS = (
         scale={"H": _HALF},
     ),
     ChangeTask(
-        "4.15", "Швидкісна похибка гірокомпаса при русі на північ: Земля → Місяць", "та сама швидкість V_N і широта на Місяці",
+        "4.15", "Швидкісна похибка гірокомпаса при русі на північ: Земля → Місяць", r"та сама швидкість $V_N$ і широта на Місяці",
         (Change("beta^*", "швидкісна похибка", S.compass_velocity_error,
-                reason_uk="β* = −V_N/(R_пл ω_пл cos φ): швидкість точки поверхні від обертання планети, R_пл ω_пл cos φ, на Місяці "
-                          "набагато менша. Але (4.16) — лише перший член точного закону β* = −arctg(V_N/(R_пл ω_пл cos φ)), і це "
-                          "відношення правильне лише для швидкостей V_N ≪ R_пл ω_пл cos φ на обох планетах. На Місяці ця швидкість — "
+                reason_uk=r"$\beta^* = -V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi)$: швидкість точки поверхні від обертання планети, "
+                          r"$R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$, на Місяці набагато менша. Але (4.16) — лише перший член точного закону "
+                          r"$\beta^* = -\operatorname{arctg}(V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi))$, і це відношення правильне лише для "
+                          r"швидкостей $V_N \ll R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$ на обох планетах. На Місяці ця швидкість — "
                           "кілька метрів за секунду: для корабельних швидкостей похибка там уже не мала, за точним законом наближається "
                           "до 90°, і зростає вона набагато менше, ніж у знайдене число разів."),),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
         "4.16", "Похибка двоступеневого гірокомпаса від хитавиці: Земля → Місяць", "та сама хитавиця і широта на Місяці",
-        (Change("beta_mean", "похибка від хитавиці", S.compass_rolling_error, reason_uk="похибка (4.18) обернено пропорційна ω_пл."),),
+        (Change("beta_mean", "похибка від хитавиці", S.compass_rolling_error, reason_uk=r"похибка (4.18) обернено пропорційна $\omega_{\text{pl}}$."),),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
@@ -389,17 +395,17 @@ CHANGE_TASKS = (
     ),
     ChangeTask(
         "4.18", "Похибка двоступеневого гірокомпаса від вертикального моменту: Земля → Місяць", "той самий момент і широта на Місяці",
-        (Change("beta^*", "похибка від моменту", S.compass_moment_error, reason_uk="похибка (4.17) обернено пропорційна ω_пл."),),
+        (Change("beta^*", "похибка від моменту", S.compass_moment_error, reason_uk=r"похибка (4.17) обернено пропорційна $\omega_{\text{pl}}$."),),
         planets=_EARTH_MOON,
     ),
 )
 
 
 # --- 4.9: maximum drift from elastic unbalance ------------------------------------------------------
-overload_x = Formula("n_Xm", S.n_m * sp.cos(sp.pi / 4), "dimensionless", "4.12", r"складова перевантаження вздовж $X$ при вібрації під 45°",
+overload_x = Formula("n_Xm", S.n_m * sp.cos(sp.pi / 4), "dimensionless", "4.12", "складова перевантаження вздовж осі X у разі вібрації під 45°",
                      (("n_m", "nonnegative"),), section="4.1.2")
-overload_z = Formula("n_Zm", S.n_m * sp.sin(sp.pi / 4), "dimensionless", "4.12", r"складова вздовж $Z$", (("n_m", "nonnegative"),), section="4.1.2")
-drift_rate_magnitude = Formula("omega_dr", sp.Abs(sp.Symbol("alpha_dot")), "deg/h", "4.12", "найбільша швидкість дрейфу (модуль)", section="4.1.2")
+overload_z = Formula("n_Zm", S.n_m * sp.sin(sp.pi / 4), "dimensionless", "4.12", "складова перевантаження вздовж осі Z", (("n_m", "nonnegative"),), section="4.1.2")
+drift_rate_magnitude = Formula("omega_dr", sp.Abs(sp.Symbol("alpha_dot")), "deg/h", "4.12", "найбільша швидкість дрейфу за модулем", section="4.1.2")
 
 
 def _solve_elastic_drift(variant: str, overrides=None):
@@ -412,8 +418,8 @@ def _solve_elastic_drift(variant: str, overrides=None):
     calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
     calc.give_cell(table, row, "c_X", "c_X", "жорсткість уздовж X", "N/m")
     calc.give_cell(table, row, "c_Z", "c_Z", "жорсткість уздовж Z", "N/m")
-    calc.give("g", "прискорення g, у якому виміряно перевантаження (земне — за означенням)", earth.gravity, "m/s^2")
-    calc.give("n_m", "амплітуда перевантаження (у таблиці її немає: беремо 1, дрейф ∝ n_m²)", Q_(1, "dimensionless"), "dimensionless",
+    calc.give("g", "прискорення вільного падіння на Землі, у земних g вимірюють перевантаження", earth.gravity, "m/s^2", digits=earth.digits("gravity"))
+    calc.give("n_m", r"амплітуда перевантаження — у таблиці її немає, беремо 1 (дрейф пропорційний $n_m^2$)", Q_(1, "dimensionless"), "dimensionless",
               domain="nonnegative")
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_momentum, "N*m*s")
@@ -421,7 +427,7 @@ def _solve_elastic_drift(variant: str, overrides=None):
     calc.apply(overload_z)
     calc.apply(S.elastic_drift_overload, "deg/h")
     calc.apply(drift_rate_magnitude, "deg/h")
-    calc.label("planet", f"не залежить від планети ({row['planet']}): перевантаження відраховують від земного g")
+    calc.label("planet", f"від планети ({row['planet']}) відповідь не залежить: перевантаження відлічують у земних g")
     return calc.solution("4.9", variant)
 
 
@@ -430,10 +436,10 @@ def _solve_velocity_error(task_id: str, variant: str, overrides=None):
     earth = get_planet("earth")
     calc = Calculation(overrides, task_id=task_id)
     # V_N may be zero (at rest) or negative (a course to the south); the latitude must be off the poles, (4.16) divides by cos φ
-    calc.give("V_N", "швидкість корабля, курс точно на північ (тоді V_N найбільша)", Q_(60, "km/h"), "km/h", domain=ANY_FINITE)
+    calc.give("V_N", r"швидкість корабля курсом точно на північ, за якого $V_N$ найбільша", Q_(60, "km/h"), "km/h", domain=ANY_FINITE)
     calc.give("varphi_g", "широта", Q_(60, "deg"), "deg", domain="off_pole")
-    calc.give("R_pl", "радіус Землі", earth.radius, "km")
-    calc.give("omega_pl", "кутова швидкість обертання Землі, 2π/T", planet_angular_rate(earth), "rad/s")
+    calc.give("R_pl", "радіус Землі", earth.radius, "km", digits=earth.digits("radius"))
+    calc.give("omega_pl", "кутова швидкість власного обертання Землі", planet_angular_rate(earth), "rad/s")
     calc.apply(S.compass_velocity_error, "deg")
     return calc.solution(task_id, variant)
 
@@ -472,8 +478,15 @@ _FREQUENCIES = (
 )
 
 
-def _task(task_id, title_uk, variants, labels, solver, quantities, answers=None) -> Task:
-    return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=quantities, answers=answers)
+def _task(task_id, title_uk, variants, labels, solver, quantities, answers=None, former_labels=None) -> Task:
+    return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=quantities, answers=answers,
+                former_labels=former_labels or {})
+
+
+def _scaling_label(row: dict) -> str:
+    """A variant of task 4.2 in words: «1: l зменшено в 2 рази» («÷» means a range in Ukrainian technical writing)."""
+    done = "збільшено" if row["change"] == "increase" else "зменшено"
+    return f"{row['variant']}: l {done} в {counted(reader_number(PrintedNumber.parse(row['factor']).text), 'раз')}"
 
 
 TASKS = (
@@ -484,15 +497,16 @@ TASKS = (
     ),
     _task(
         "4.2", "Дзига з ml² = Jₑ: відстань центра мас змінено", read_table("tasks_4_2.csv").variants(),
-        read_table("tasks_4_2.csv").variant_labels(lambda r: f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}"),
+        read_table("tasks_4_2.csv").variant_labels(_scaling_label),
         _solve_top_scaling, (Quantity("omega_1", "менша частота ω₁", ""), Quantity("omega_2", "більша частота ω₂", "")),
         AnswerTable("answers_4_2.csv", key_column="variant"),
+        {f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}": r["variant"] for r in read_table("tasks_4_2.csv").rows},
     ),
     *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.3", "4.4", "4.5", "4.6", "4.7", "4.8")),
     _task(
         "4.9", "Найбільший дрейф від моменту пружного дисбалансу", read_table("tasks_4_9.csv").variants(),
         read_table("tasks_4_9.csv").variant_labels(lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
-        _solve_elastic_drift, (Quantity("omega_dr", "найбільша швидкість дрейфу при n_m = 1", "deg/h"),),
+        _solve_elastic_drift, (Quantity("omega_dr", r"найбільша швидкість дрейфу за $n_m = 1$", "deg/h"),),
     ),
     _task("4.10", "Найбільша швидкісна похибка гірокомпаса", ("1",), {"1": "60 км/год, φ = 60°"}, partial(_solve_velocity_error, "4.10"),
           (Quantity("beta^*", "швидкісна похибка", "deg"),)),

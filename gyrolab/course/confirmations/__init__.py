@@ -40,8 +40,9 @@ MEASUREMENT_RTOL = 1e-7
 
 
 #: A number inside a reader's text, as gyrolab formats it (``1.969``, ``3e-13``), marked for the view to write it as a
-#: Ukrainian reader does (:func:`gyrolab.core.notation.numbers.reader_number`: the decimal comma, ·10ⁿ).
-NUMBER = re.compile(r"⟦([^⟧]*)⟧")
+#: Ukrainian reader does (:func:`gyrolab.core.notation.numbers.reader_number`: the decimal comma, ·10ⁿ) — with the
+#: noun that follows it, if any, to agree with the number as written (``⟦1.969|раз⟧`` → «1,969 раза»).
+NUMBER = re.compile(r"⟦([^⟧|]*)(?:\|([^⟧]*))?⟧")
 
 
 def general(value: float, digits: int = 6) -> str:
@@ -63,19 +64,19 @@ def general(value: float, digits: int = 6) -> str:
 _GENERAL = re.compile(r"\.?(\d*)g")
 
 
-def number(value: float, spec: str = ".4g") -> str:
-    """``value`` formatted by ``spec`` and marked as a number of a reader's text (see :data:`NUMBER`).
+def number(value: float, spec: str = ".4g", noun: str = "") -> str:
+    """``value`` formatted by ``spec`` and marked as a number of a reader's text (see :data:`NUMBER`), with the ``noun``
+    (a key of :data:`gyrolab.core.notation.words.PHRASES`) that is to agree with it.
 
     A general spec (``".4g"``, ``"g"``) follows :func:`general`: small and large magnitudes always with a power of ten,
     so one table never mixes ``0,00018`` with ``1,8·10⁻⁴``.
 
-    >>> number(1.96928, ".4g"), NUMBER.findall("у " + number(0.00038, ".2g") + " рад/с"), number(5, "02d")
-    ('⟦1.969⟧', ['3.8e-04'], '⟦05⟧')
+    >>> number(1.96928, ".4g"), NUMBER.findall("у " + number(0.00038, ".2g") + " рад/с"), number(5, "02d"), number(1.5, "g", "раз")
+    ('⟦1.969⟧', [('3.8e-04', '')], '⟦05⟧', '⟦1.5|раз⟧')
     """
     found = _GENERAL.fullmatch(spec)
-    if found is not None:
-        return f"⟦{general(value, int(found[1] or 6))}⟧"
-    return f"⟦{value:{spec}}⟧"
+    text = general(value, int(found[1] or 6)) if found is not None else f"{value:{spec}}"
+    return f"⟦{text}|{noun}⟧" if noun else f"⟦{text}⟧"
 
 
 def by_sign(value: float, positive: str, negative: str, what: str = "the value") -> str:
@@ -206,14 +207,14 @@ class Check:
 
     @property
     def verdict_uk(self) -> str:
-        """«підтверджено» within the tolerance (and, for a ratio, in the same direction), else «уточнено: …»."""
+        """«підтверджено» within the tolerance (and, for a ratio, in the same direction), else «уточнено — …»."""
         same_way = not self.ratio or self.formula is None or self.direction_formula == self.direction_model
         if self.agrees and same_way:
             return "підтверджено"
         if not self.note_uk:
             raise InvariantError(f"«{self.label_uk}»: the full model differs from the formula ({self.model!r} against {self.formula!r}) "
                                  "and no note says why")
-        return f"уточнено: {self.note_uk}"
+        return f"уточнено — {self.note_uk}"
 
 
 @dataclass(frozen=True)
@@ -224,7 +225,7 @@ class Confirmation:
     ----------
     task_id : str
     model_uk : str
-        The full model used («гіромаятник: повні нелінійні рівняння розділу 3»); empty where none applies.
+        The full model used («повні нелінійні рівняння розділу 3 для гіромаятника»); empty where none applies.
     situation_uk : str
         What was simulated: the instrument, its data, the change.
     checks : tuple of Check
@@ -270,14 +271,14 @@ class Confirmation:
 
     @property
     def verdict_uk(self) -> str:
-        """«підтверджено», «уточнено: …» or «модель не застосовна: …»."""
+        """«підтверджено», «уточнено — …» or «модель не застосовна: …»."""
         if not self.applicable:
             return f"модель не застосовна: {self.reason_uk}"
         if self.confirmed and not self.refinement_uk:
             return "підтверджено"
         if not self.refinement_uk:
             raise InvariantError(f"task {self.task_id}: the full model refines the answer, but no refinement is written")
-        return f"уточнено: {self.refinement_uk}"
+        return f"уточнено — {self.refinement_uk}"
 
     def check(self, label_start: str) -> Check:
         """The row whose label, its numbers unmarked (``⟦60⟧`` as ``60``), starts with ``label_start``."""

@@ -40,7 +40,7 @@ from gyrolab.mechanics.seam import DEFAULT_RTOL, simulate
 
 __all__ = ["steady_precession", "free_wobble", "confirm_2_14", "confirm_2_15", "confirm_2_16", "CONFIRMATIONS", "confirm"]
 
-_BALANCED = "зрівноважений симетричний гіроскоп: повні нелінійні рівняння розділу 3 (не закон прецесії)"
+_BALANCED = "повні нелінійні рівняння розділу 3 для зрівноваженого симетричного гіроскопа, а не закон прецесії"
 #: The energy of the balanced gyroscope under the constant moment M about the line of nodes (its potential −M·β).
 _ENERGY_UNDER_MOMENT = "енергія T − Mβ"
 #: The nutation periods of the precession runs (2.14*, 2.15*): a whole number, so the nutation leaves the chord.
@@ -144,13 +144,13 @@ def confirm_2_14(rtol: float = DEFAULT_RTOL) -> Confirmation:
     period = Q_(2 * math.pi / abs(r["rate"]), "s").to("year").magnitude
     small = abs(r["rate_formula"]) / r["lambda"]
     tol = 2 * small + MEASUREMENT_RTOL
-    basis = f"ω_пр/λ = {number(small, '.2g')}: член Jₑω_пр² рівнянь, якого закон прецесії не має"
+    basis = f"ωₚᵣ/λ = {number(small, '.2g')}: член Jₑωₚᵣ² рівнянь, якого закон прецесії не має"
     # the angle's own first neglected term (steady_precession); a direction is a ratio of the chord's components, read
     # to the measurement's resolution
     angle_tol = 2 * r["angle_term"] + MEASUREMENT_RTOL
-    # β = π/2 − ε: the term (ω_пр/λ)·tg β/(π·N) of steady_precession is (ω_пр/λ)·ctg ε/(π·N)
-    angle_basis = (f"нутація, якої закон прецесії не має: (ω_пр/λ)·ctg ε/(π·N) = {number(r['angle_term'], '.2g')} рад, "
-                   f"N = {number(r['periods'], 'g')} періодів нутації")
+    # β = π/2 − ε: the term (ωₚᵣ/λ)·tg β/(π·N) of steady_precession is (ωₚᵣ/λ)·ctg ε/(π·N)
+    angle_basis = (f"нутація, якої закон прецесії не має: (ωₚᵣ/λ)·ctg ε/(π·N) = {number(r['angle_term'], '.2g')} рад, "
+                   f"N = {number(r['periods'], 'g', 'період')} нутації")
     checks = (
         Check("період прецесії під моментом M з відповіді, роки", T_pr, period, tol, basis, ratio=False),
         Check("кут між зміщенням осі і вектором M (закон прецесії: 0), рад", 0.0, r["angle"], angle_tol, angle_basis, ratio=False,
@@ -163,13 +163,13 @@ def confirm_2_14(rtol: float = DEFAULT_RTOL) -> Confirmation:
     notes = (
         f"прецесія {sense}: вісь обходить нормаль до екліптики {way} спостережувана прецесія рівнодення, коли момент прагне "
         f"{by_sign(M, 'зменшити', 'збільшити', 'the moment about the line of nodes')} нахил осі",
-        f"повні рівняння відрізняються від закону прецесії на ω_пр/λ ≈ {number(small, '.1g')}: для Землі закон прецесії практично точний",
+        f"повні рівняння відрізняються від закону прецесії на ωₚᵣ/λ ≈ {number(small, '.1g')}: для Землі закон прецесії практично точний",
     )
     drift, names = invariant_summary(r["invariants"], energy_uk=_ENERGY_UNDER_MOMENT)
     days = Q_(r["t_end"], "s").to("day").magnitude
     return Confirmation("2.14", _BALANCED, f"Земля (J, Jₑ задачі 2.16, зоряна доба) під сталим моментом M = {number(M, '.4g')} Н·м уздовж лінії "
-                        f"рівнодення, нахил осі ε = {number(math.degrees(eps), '.4g')}°; рух протягом {number(r['periods'], 'g')} періодів "
-                        f"нутації ({number(days, '.3g')} доби)", checks, notes_uk=notes, invariant_drift=drift, invariants_uk=names)
+                        f"рівнодення, нахил осі ε = {number(math.degrees(eps), '.4g')}°; рух протягом {number(r['periods'], 'g', 'період')} "
+                        f"нутації ({number(days, '.3g', 'доба')})", checks, notes_uk=notes, invariant_drift=drift, invariants_uk=names)
 
 
 def _degrees_minutes(angle: float) -> str:
@@ -192,21 +192,21 @@ def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
     small = abs(r["rate_formula"]) / r["lambda"]
     tol = 2 * small + MEASUREMENT_RTOL
     checks = (Check("період регресії вузлів, роки", formula, period, tol,
-                    f"ω_пр/λ = {number(small, '.2g')} = (3/8)(n☉/n☾)² cos i: член Jₑω_пр² твердого кільця", ratio=False),)
+                    f"ωₚᵣ/λ = {number(small, '.2g')} = (3/8)(n☉/n☾)² cos i: член Jₑωₚᵣ² твердого кільця", ratio=False),)
     seen = observed("moon_node_period")[0].to("year").magnitude
     slower = by_sign(period / formula - 1, "повільніше", "швидше", "the ring's period against the formula's")
     # the orbit turns the same way as the Moon (n☾ > 0 about ξ): α̇ < 0 is the regression the nodes show
     regression = "зворотна, як і" if r["rate"] < 0 else "пряма, на відміну від"
     notes = (
-        f"тверде кільце прецесує на {number(abs(period / formula - 1) * 100, '.2g')} % {slower} за закон прецесії (член Jₑω_пр², другий порядок "
+        f"тверде кільце прецесує на {number(abs(period / formula - 1) * 100, '.2g')} % {slower} за закон прецесії (член Jₑωₚᵣ², другий порядок "
         f"за n☉/n☾); регресія вузлів {regression} спостережувана",
-        f"різниці зі спостережуваним періодом {number(seen, '.4g')} року ({number(abs(seen / period - 1) * 100, '.2g')} %) кільце не пояснює: "
+        f"різниці зі спостережуваним періодом {number(seen, '.4g', 'рік')} ({number(abs(seen / period - 1) * 100, '.2g')} %) кільце не пояснює: "
         "її дає збурення Сонцем самої орбіти (її форми і швидкості руху Місяця), а орбіта — не тверде тіло; такої моделі в gyrolab немає",
     )
     drift, names = invariant_summary(r["invariants"], energy_uk=_ENERGY_UNDER_MOMENT)
-    return Confirmation("2.15", "зрівноважений симетричний гіроскоп (повні рівняння) як тверде кільце орбіти: J = mr², Jₑ = mr²/2",
+    return Confirmation("2.15", "повні рівняння зрівноваженого симетричного гіроскопа, застосовані до орбіти як твердого кільця (J = mr², Jₑ = mr²/2)",
                         "орбіта Місяця — кільце з кінетичним моментом mr²n☾ під усередненим припливним моментом Сонця, нахил "
-                        f"{_degrees_minutes(inc)}; {number(r['periods'], 'g')} періодів нутації кільця", checks, notes_uk=notes,
+                        f"{_degrees_minutes(inc)}; {number(r['periods'], 'g', 'період')} нутації кільця", checks, notes_uk=notes,
                         invariant_drift=drift, invariants_uk=names)
 
 
@@ -225,7 +225,7 @@ def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
         runs.append(r)
         period = 2 * math.pi / abs(r["nu"]) / 86400
         tol = 2 * wobble**2 + MEASUREMENT_RTOL
-        basis = "точний розв’язок Ейлера; Ω доби = ω_z з точністю до (ωₑ/Ω)²"
+        basis = "точний розв’язок Ейлера; кутова швидкість доби Ω збігається з проєкцією кутової швидкості на вісь фігури з точністю до (ωₑ/Ω)²"
         checks.append(Check(f"період обходу полюса відносно тіла ({label}), доби", formula.to("day").magnitude, period, tol, basis, ratio=False))
         checks.append(Check(f"кутова швидкість обходу ({label}; + — у бік обертання Землі), рад/с", (J - Je) / Je * spin, r["nu"], tol, basis,
                             ratio=False))
@@ -235,17 +235,17 @@ def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
     same = senses.pop() == "prograde"
     chandler = observed("chandler_period")[0].to("day").magnitude
     notes = (
-        "період вільної нутації твердого симетричного тіла не залежить від її амплітуди: (J − Jₑ)/Jₑ·ω_z — точний розв’язок, повна модель "
+        "період вільної нутації твердого симетричного тіла не залежить від її амплітуди: (J − Jₑ)Ω/Jₑ — точний розв’язок, повна модель "
         "лише підтверджує його",
         "вісь обертання обходить вісь фігури " + ("в той самий бік, що й обертання Землі (проти годинникової стрілки, якщо дивитися з "
                                                   "північного полюса), — так рухається і спостережуваний полюс" if same else
                                                   "у бік, протилежний обертанню Землі (за годинниковою стрілкою, якщо дивитися з "
                                                   "північного полюса), — на відміну від спостережуваного полюса"),
-        f"{number(chandler, '.3g')} доби чандлерівського коливання модель твердого тіла не дає: подовження періоду — від пружності Землі й океанів",
+        f"{number(chandler, '.3g', 'доба')} чандлерівського коливання модель твердого тіла не дає: подовження періоду — від пружності Землі й океанів",
     )
     drift, names = invariant_summary(*(r["invariants"] for r in runs))
     return Confirmation("2.16", _BALANCED, f"Земля обертається вільно з екваторіальною кутовою швидкістю {number(wobble, '.1g')} Ω; "
-                        f"{number(WOBBLE_PERIODS, 'g')} періоду обходу полюса відносно тіла", tuple(checks), notes_uk=notes,
+                        f"моделювання триває {number(WOBBLE_PERIODS, 'g', 'період')} обходу полюса відносно тіла", tuple(checks), notes_uk=notes,
                         invariant_drift=drift, invariants_uk=names)
 
 

@@ -53,10 +53,10 @@ __all__ = [
     "confirm_4_14", "NO_MODEL", "CONFIRMATIONS", "TASK_IDS", "confirm",
 ]
 
-_GYROPENDULUM = "гіромаятник: повні нелінійні рівняння розділу 3"
-_COMPASS = "маятниковий гірокомпас: нелінійні прецесійні рівняння на обертовій планеті"
-_GIMBAL = "гіроскоп у кардановому підвісі: повні нелінійні рівняння розділу 3"
-_BALANCED = "зрівноважений симетричний гіроскоп: повні нелінійні рівняння розділу 3"
+_GYROPENDULUM = "повні нелінійні рівняння розділу 3 для гіромаятника"
+_COMPASS = "нелінійні прецесійні рівняння маятникового гірокомпаса на обертовій планеті"
+_GIMBAL = "повні нелінійні рівняння розділу 3 для гіроскопа в кардановому підвісі"
+_BALANCED = "повні нелінійні рівняння розділу 3 для зрівноваженого симетричного гіроскопа"
 
 #: The largest angle of the gyropendulum's modal runs (rad): a finite oscillation's frequencies differ from the linear ones by ~its square.
 MODAL_AMPLITUDE = 1e-3
@@ -112,7 +112,7 @@ def _rpm(spin: float) -> str:
 def _frequency_checks(before: dict, after: dict, formula: tuple, where: str) -> list:
     tol = tolerance(before["epsilon"], after["epsilon"])
     basis = f"J′mgl/H² = {number(before['epsilon'], '.2g')} до і {number(after['epsilon'], '.2g')} після"
-    return [Check(f"{label} ({where}), після / до", f, after[k] / before[k], tol, basis)
+    return [Check(f"{label} ({where}), після/до", f, after[k] / before[k], tol, basis)
             for k, label, f in (("omega_1", "менша частота ω₁", formula[0]), ("omega_2", "більша частота ω₂", formula[1]))]
 
 
@@ -128,9 +128,9 @@ def confirm_4_3() -> Confirmation:
         before, after = _pendulum(inst, earth["g"], spin), _pendulum(inst, earth["g"], spin / 2)
         checks += _frequency_checks(before, after, formula, where)
         exact = tolerance(MODAL_AMPLITUDE**2)
-        checks.append(Check(f"добуток ω₁ω₂ ({where}), після / до", 1.0, after["omega_1"] * after["omega_2"] / (before["omega_1"] * before["omega_2"]),
+        checks.append(Check(f"добуток ω₁ω₂ ({where}), після/до", 1.0, after["omega_1"] * after["omega_2"] / (before["omega_1"] * before["omega_2"]),
                             exact, f"точно: ω₁ω₂ = mgl/J′; {amplitude}"))
-        checks.append(Check(f"різниця ω₂ − ω₁ ({where}), після / до", 0.5,
+        checks.append(Check(f"різниця ω₂ − ω₁ ({where}), після/до", 0.5,
                             (after["omega_2"] - after["omega_1"]) / (before["omega_2"] - before["omega_1"]), exact,
                             f"точно: ω₂ − ω₁ = H/J′; {amplitude}"))
         drifts += [d for r in (before, after) for d in r["drift"].values()]
@@ -139,14 +139,15 @@ def confirm_4_3() -> Confirmation:
             rise = checks[-4].model
             if not 1 < rise < formula[0]:
                 raise InvariantError(f"4.3: the slow rotor's ω₁ should grow, but less than {formula[0]} times; it grows {rise!r} times")
-            notes.append(f"повільний ротор (після зміни H²/(4J′mgl) = {number(q, '.3g')}): ω₁ зростає і ω₂ спадає лише в {number(rise, '.4g')} рази, "
-                         "а не вдвічі — відхилення від 2 першого порядку за J′mgl/H² (≈ його зміна); точно зберігається добуток "
+            notes.append(f"повільний ротор (після зміни H²/(4J′mgl) = {number(q, '.3g')}): ω₁ зростає і ω₂ спадає лише в {number(rise, '.4g', 'раз')}, "
+                         "а не вдвічі; відхилення від 2 — першого порядку малості за J′mgl/H² (приблизно дорівнює зміні цього параметра); "
+                         "точно зберігається добуток "
                          "ω₁ω₂ = mgl/J′, а різниця ω₂ − ω₁ = H/J′ спадає рівно вдвічі")
-    notes.append("наближення (4.2), (4.3) справджуються, поки H² ≫ 4J′mgl; загальна формула — точні корені "
+    notes.append("наближення (4.2), (4.3) справедливі, поки H² ≫ 4J′mgl; загальна формула — точні корені "
                  "ω₁,₂ = (∓H + √(H² + 4J′mgl))/(2J′), і повна модель збігається з ними")
     drift, names = invariant_summary(*drifts)
     return Confirmation("4.3", _GYROPENDULUM, "гіромаятник задачі 4.1 (варіант 1) на Землі; швидкість ротора зменшено вдвічі; кожну частоту "
-                        f"виміряно з окремого руху на її моді ({amplitude})", tuple(checks), notes_uk=tuple(notes),
+                        f"виміряно за окремим рухом, у якому збуджено лише відповідну власну форму коливань ({amplitude})", tuple(checks), notes_uk=tuple(notes),
                         invariant_drift=drift, invariants_uk=names)
 
 
@@ -185,7 +186,7 @@ def confirm_4_7() -> Confirmation:
     tol = tolerance(earth["kappa"] / 2, moon["kappa"] / 2, offset**2)
     checks = (
         Check("період власних коливань, Місяць / Земля", _ratio("4.7", "T_0"), moon["period"] / earth["period"], tol,
-              f"Hω cos φ/(mgl) = {number(earth['kappa'], '.2g')} (Земля), {number(moon['kappa'], '.2g')} (Місяць); відхилення {number(offset, '.1g')} рад"),
+              f"Hω cos φ/(mgl) = {number(earth['kappa'], '.2g')} на Землі і {number(moon['kappa'], '.2g')} на Місяці; відхилення {number(offset, '.1g')} рад"),
         Check("період на Землі, с", earth["period_formula"], earth["period"], tolerance(earth["kappa"] / 2, offset**2),
               f"Hω cos φ/(mgl) = {number(earth['kappa'], '.2g')}", ratio=False),
         Check("період на Місяці, с", moon["period_formula"], moon["period"], tolerance(moon["kappa"] / 2, offset**2),
@@ -195,7 +196,7 @@ def confirm_4_7() -> Confirmation:
         raise InvariantError(f"4.7: the exact frequency is higher than (4.8)'s, so both periods should be shorter; deviations "
                              f"{checks[1].deviation!r} (Earth), {checks[2].deviation!r} (Moon)")
     notes = (
-        "(4.8) відкидає ω cos φ поруч із mgl/H: точна лінійна частота √((mgl/H + ω cos φ)·ω cos φ), тож обидва періоди трохи коротші, "
+        "формула (4.8) відкидає ω cos φ поруч із mgl/H: точна лінійна частота √((mgl/H + ω cos φ)·ω cos φ), тож обидва періоди трохи коротші, "
         f"на Землі на {number(abs(checks[1].deviation) * 100, '.2g')} %",
         "модель — прецесійна (без нутації і без загасання): час заспокоєння вона не визначає; на Місяці період "
         f"{number(moon['period'] / 3600, '.3g')} год проти {number(earth['period'] / 60, '.3g')} хв на Землі",
@@ -253,8 +254,8 @@ def confirm_4_15() -> Confirmation:
     for V, label in speeds:
         earth, moon = _compass("earth", phi, V_N=V, offset=VELOCITY_OFFSET), _compass("moon", phi, V_N=V, offset=VELOCITY_OFFSET)
         tol = tolerance(earth["x"] ** 2 / 3, moon["x"] ** 2 / 3)
-        basis = f"V/(Rω cos φ) = {number(earth['x'], '.2g')} (Земля), {number(moon['x'], '.2g')} (Місяць)"
-        note = (f"на Місяці Rω cos φ = {number(V / moon['x'], '.2g')} м/с < V: похибка не мала, arctg уже не лінійний — "
+        basis = f"V/(Rω cos φ) = {number(earth['x'], '.2g')} на Землі і {number(moon['x'], '.2g')} на Місяці"
+        note = (f"на Місяці Rω cos φ = {number(V / moon['x'], '.2g')} м/с < V, похибка не мала, і arctg уже не лінійний — "
                 f"{number(abs(math.degrees(moon['heading'])), '.3g')}° замість {number(abs(math.degrees(moon['heading_formula'])), '.3g')}° за (4.16)")
         checks.append(Check(f"швидкісна похибка, Місяць / Земля ({label})", formula, moon["heading"] / earth["heading"], tol, basis,
                             note_uk=note if tol == 0 else ""))
@@ -266,7 +267,7 @@ def confirm_4_15() -> Confirmation:
     latitude = f"{number(math.degrees(phi), '.4g')}°"
     refinement = (f"відношення ≈ {number(formula, '.4g')} правильне лише для швидкостей, малих порівняно зі швидкістю точки поверхні Місяця "
                   f"Rω cos φ = {number(surface, '.2g')} м/с (на {latitude}): для {speeds[1][1]} — {number(slow.model, '.4g')}; для {speeds[0][1]} "
-                  f"похибка на Місяці — {number(abs(checks[1].model), '.3g')}°, лише в {number(fast.model, '.3g')} разів більша, ніж на Землі")
+                  f"похибка на Місяці — {number(abs(checks[1].model), '.3g')}°, лише в {number(fast.model, '.3g', 'раз')} більша, ніж на Землі")
     return Confirmation("4.15", _COMPASS, f"гірокомпас на широті {latitude} на Землі і на Місяці, курс на північ; дві швидкості", tuple(checks),
                         refinement_uk=refinement)
 
@@ -319,15 +320,15 @@ def confirm_4_13() -> Confirmation:
     before, after = (gimbal_step_drift(DEMO_GIMBAL, J, J_e, w, moment) for w in (spin, spin / 2))
     _, A, J3 = _gimbal_constants(DEMO_GIMBAL, J_e)
     small = [moment * math.sqrt(A * J3) / (J * w) ** 2 for w in (spin, spin / 2)]  # the nutation's angle L·√(AJ₃)/H²
-    checks = (Check("швидкість дрейфу, після / до", _ratio("4.13", "alpha_dot"), after["drift"] / before["drift"], tolerance(*small),
+    checks = (Check("швидкість дрейфу, після/до", _ratio("4.13", "alpha_dot"), after["drift"] / before["drift"], tolerance(*small),
                     f"кут нутації L√(AJ₃)/H² = {number(small[0], '.2g')} до, {number(small[1], '.2g')} після"),
               Check("швидкість дрейфу до зміни, рад/с", before["drift_formula"], before["drift"], tolerance(small[0]),
                     f"кут нутації L√(AJ₃)/H² = {number(small[0], '.2g')}", ratio=False))
     growth = after["nutation"] / before["nutation"]
     if not growth > 1:
         raise InvariantError(f"4.13: the nutation ∝ L/H² should grow when H is halved; after / before = {growth!r}")
-    notes = (f"раптово прикладений момент додає нутацію з амплітудою ∝ L/H²: після зміни вона в {number(growth, '.3g')} "
-             "рази більша, але за таких моментів — мізерна (середнього дрейфу вона не змінює: за β = 0 дрейфу Магнуса немає)",
+    notes = (f"раптово прикладений момент додає нутацію з амплітудою ∝ L/H²: після зміни вона в {number(growth, '.3g', 'раз')} "
+             "більша, але за таких моментів — мізерна (середнього дрейфу вона не змінює: за β = 0 дрейфу Магнуса немає)",
              "дрейф = L/H — закон прецесії; сам середній момент пружного дисбалансу (від вібрації і податливості підвісу) модель не "
              "обчислює: пружного підвісу в gyrolab немає, момент узято з (4.11) для задачі 4.9, варіант 1")
     drift, names = invariant_summary(before["invariants"], after["invariants"])
@@ -378,11 +379,11 @@ def confirm_4_20() -> Confirmation:
         Check("частота нутації після удару навколо внутрішньої осі, рад/с", inner["lambda_formula"], inner["lambda"], tol, basis, ratio=False),
         Check("амплітуда коливань уздовж осі удару, зовнішня вісь, рад", theta * math.sqrt(J3 / A), outer["alpha_amplitude"], tol, basis, ratio=False),
         Check("амплітуда коливань уздовж осі удару, внутрішня вісь, рад", theta * math.sqrt(A / J3), inner["beta_amplitude"], tol, basis, ratio=False),
-        Check("ця амплітуда, внутрішній удар / зовнішній", A / J3, inner["beta_amplitude"] / outer["alpha_amplitude"], tolerance(2 * big**2), basis),
+        Check("відношення цих амплітуд, внутрішнього удару до зовнішнього", A / J3, inner["beta_amplitude"] / outer["alpha_amplitude"], tolerance(2 * big**2), basis),
         Check("середній зсув іншої осі (β) після зовнішнього удару, рад", theta, outer["beta_mean"], tol, basis, ratio=False),
         Check("середній зсув іншої осі (α) після внутрішнього удару, рад", -theta, inner["alpha_mean"], tol, basis, ratio=False),
         Check("дрейф навколо зовнішньої осі після зовнішнього удару, рад/с — дрейф Магнуса (4.9)", magnus, outer["drift"], tol,
-              f"(4.9) за виміряними β* = {number(outer['beta_mean'], '.3g')} рад і a = {number(outer['a'], '.3g')} рад/с", ratio=False),
+              f"за (4.9) з виміряними β* = {number(outer['beta_mean'], '.3g')} рад і a = {number(outer['a'], '.3g')} рад/с", ratio=False),
     )
     drift, names = invariant_summary(outer["invariants"], inner["invariants"])
     refinement = (f"удар навколо зовнішньої осі зсуває β на S/H, а з β* ≠ 0 нутація дає віковий дрейф Магнуса (4.9): вісь повільно повертається "
@@ -413,17 +414,17 @@ def confirm_4_19() -> Confirmation:
         thetas.append(impulse / (J * spin))
     resolution = (2 * math.pi / 256) ** 4  # the refined peaks' error (measure.amplitude) at 256 samples a period
     checks = (
-        Check("частота нутації λ, після / до", lam_formula, runs[1]["lambda"] / runs[0]["lambda"], tolerance(*(t**2 / 2 for t in thetas)),
+        Check("частота нутації λ, після/до", lam_formula, runs[1]["lambda"] / runs[0]["lambda"], tolerance(*(t**2 / 2 for t in thetas)),
               f"S/H = {number(thetas[0], '.2g')} до, {number(thetas[1], '.2g')} після: λ = √(H² + S²)/Jₑ"),
-        Check("амплітуда нутації, після / до", float(theta_ratio), runs[1]["theta_m"] / runs[0]["theta_m"],
-              tolerance(*(t**2 / 3 for t in thetas), resolution), f"S/H: ϑ_m = arctg(S/H)"),
+        Check("амплітуда нутації, після/до", float(theta_ratio), runs[1]["theta_m"] / runs[0]["theta_m"],
+              tolerance(*(t**2 / 3 for t in thetas), resolution), f"S/H, бо tg ϑₘ = S/H"),
     )
     drift, names = invariant_summary(*(r["drift"] for r in runs))
     rise = checks[0].model
     if not rise > 1:
         raise InvariantError(f"4.19: the narrower rim's λ = H/Jₑ should grow (its Jₑ/J falls); after / before = {rise!r}")
-    notes = (f"для обода b/r = {number(b / r_rim, 'g')} частота зростає лише в {number(rise, '.5g')} рази: вона майже не залежить від ширини",
-             "точно λ = √(H² + S²)/Jₑ і ϑ_m = arctg(S/H): обидва відношення відрізняються від формул лише в другому порядку за S/H")
+    notes = (f"для обода b/r = {number(b / r_rim, 'g')} частота зростає лише в {number(rise, '.5g', 'раз')}: вона майже не залежить від ширини",
+             "точно λ = √(H² + S²)/Jₑ і ϑₘ = arctg(S/H): обидва відношення відрізняються від формул лише в другому порядку за S/H")
     cm = lambda x: number(Q_(x, "m").to("cm").magnitude, ".3g")  # noqa: E731
     return Confirmation("4.19", _BALANCED, f"ротор — тонкий обід r = {cm(r_rim)} см, b = {cm(b)} см → {cm(b / 2)} см, маса "
                         f"{number(density_mass, '.3g')} → {number(density_mass / 2, '.3g')} кг; n = {_rpm(spin)} об/хв; миттєвий "
@@ -435,15 +436,15 @@ _NO_MODEL_REASONS = {
     "4.4": ("той самий гіротахометр на Місяці", "гіротахометра (двоступеневого гіроскопа з пружиною) в gyrolab немає; "
             "у (4.6) ω₀ = √(c/J₁) планети немає взагалі"),
     "4.6": ("період Шулера на Місяці і на Землі", "це властивість планети (маятник завдовжки R), а не приладу; моделі системи, "
-            "налаштованої на період Шулера, чи основи, що рухається з прискоренням, у gyrolab немає (модель гірокомпаса тримає широту сталою)"),
+            "налаштованої на період Шулера, чи основи, що рухається з прискоренням, у gyrolab немає (у моделі гірокомпаса широта стала)"),
     "4.8": ("двоступеневий гірокомпас на Місяці", "двоступеневого гірокомпаса в gyrolab немає"),
-    "4.9": ("дрейф від пружного дисбалансу", "підвіс моделі карданового гіроскопа жорсткий, основа нерухома: пружних в’язей і вібрації "
+    "4.9": ("дрейф від пружного дисбалансу", "підвіс моделі карданового гіроскопа жорсткий, а основа нерухома, тож пружних в’язей і вібрації "
             "немає (частину «дрейф = момент/H» перевіряє задача 4.13)"),
     "4.11": ("гіромаятник на нерухомій основі на екваторі, Земля → Місяць", "модель гіромаятника стоїть на основі, нерухомій в "
-             "інерціальному просторі: обертання планети в ній немає; модель гірокомпаса — для горизонтальної головної осі"),
+             "інерціальному просторі, тож обертання планети в ній немає; модель гірокомпаса — для горизонтальної головної осі"),
     "4.12": ("гіромаятник, що рухається на північ, Земля → Місяць", "як у задачі 4.11: гіромаятника на рухомій основі в gyrolab немає"),
     "4.16": ("двоступеневий гірокомпас під хитавицею, Земля → Місяць", "двоступеневого гірокомпаса і хитавиці основи в gyrolab немає"),
-    "4.17": ("гіромаятник із сухим тертям, Земля → Місяць", "рівняння всіх моделей gyrolab консервативні: тертя в них немає"),
+    "4.17": ("гіромаятник із сухим тертям, Земля → Місяць", "рівняння всіх моделей gyrolab консервативні, тертя в них немає"),
     "4.18": ("двоступеневий гірокомпас під вертикальним моментом, Земля → Місяць", "двоступеневого гірокомпаса в gyrolab немає"),
 }
 
