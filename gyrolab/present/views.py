@@ -37,8 +37,8 @@ from gyrolab.core.cache import disk_cached, is_simple_key
 from gyrolab.core.check import Comparison, compare_solution, compare_task, verify_task
 from gyrolab.core.formula import Formula, quantity_text, single_brackets
 from gyrolab.core.notation.expressions import expression_text
-from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
-from gyrolab.core.notation.symbols import symbol
+from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, significant, split_scale
+from gyrolab.core.notation.symbols import symbol, symbol_latex
 from gyrolab.core.notation.tex import GREEK, html_text, plain_text, superscript
 from gyrolab.core.notation.units import unit_text
 from gyrolab.core.notation.words import agreeing, capitalized, counted
@@ -48,7 +48,7 @@ from gyrolab.course.registry import get_task, is_book_task
 from gyrolab.present.captions import result_symbol
 from gyrolab.present.figures import image_of_png, name_of, png_of, resolve
 
-__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "View", "Rendering", "view", "bundle_of",
+__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "DefinitionComparison", "View", "Rendering", "view", "bundle_of",
            "printed_unit_text", "plain_symbol", "STATUS_UK", "erratum_anchor", "given_latex", "step_latex", "formula_latex",
            "formula_text", "reference_text", "answer_text", "column_unit", "comparison_summary"]
 
@@ -443,6 +443,43 @@ class FormulaList:
             where = f"{reference_text(f)} " if reference_text(f) else ""
             lines.append(f"{where}{plain_text(f.description_uk)}: {formula_text(f)}" + (f", {unit}" if unit else ""))
         return "\n".join(lines)
+
+
+class DefinitionComparison:
+    """Formulas of section 1.1 beside the sums over a body's points that define the quantities
+    (:func:`gyrolab.mechanics.points.compare_with_definitions`): a table in the reader's notation.
+
+    >>> import numpy as np
+    >>> view = DefinitionComparison([("Q (1.1)", np.array([2.9, 0.25, -0.1]), np.array([2.9, 0.25, -0.1]))])
+    >>> print(repr(view))
+    Q (1.1): за формулою (2,9; 0,25; −0,1), сумою за точками (2,9; 0,25; −0,1)
+    """
+
+    def __init__(self, rows):
+        self.rows = [(name, [float(x) for x in a], [float(x) for x in b]) for name, a, b in rows]
+
+    @staticmethod
+    def _symbol(name: str) -> tuple[str, str]:
+        """«K_O (1.4)» as its symbol (TeX, text) and the equation's reference."""
+        quantity, _, reference = name.partition(" ")
+        return symbol_latex(quantity), f"{symbol(quantity).text} {reference}".strip()
+
+    @staticmethod
+    def _vector(values) -> str:
+        """A vector's components (or one number), as a reader writes them: «(2,9; 0,25; −0,1)», «2,2425»."""
+        numbers = [reader_number(significant(x, 6, trim=True)) for x in values]
+        return numbers[0] if len(numbers) == 1 else f"({'; '.join(numbers)})"
+
+    def _repr_markdown_(self) -> str:
+        lines = ["| величина | за формулою | сумою за точками |", "|---|---|---|"]
+        for name, by_formula, by_points in self.rows:
+            tex, _ = self._symbol(name)
+            reference = name.partition(" ")[2]
+            lines.append(f"| ${tex}$ {reference} | {self._vector(by_formula)} | {self._vector(by_points)} |")
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        return "\n".join(f"{self._symbol(name)[1]}: за формулою {self._vector(a)}, сумою за точками {self._vector(b)}" for name, a, b in self.rows)
 
 
 class ResultsTable:
