@@ -118,7 +118,7 @@ PROPER_NAMES = ("лагранж лагранжа ейлер ейлера ішл�
                 "магнуса булгакова дорманда прінса меркурій венера марс юпітер сатурн нептун").split()
 _PROPER = re.compile(r"(?<![\w\-])(?:" + "|".join(sorted(PROPER_NAMES, key=len, reverse=True)) + r")(?!\w)")
 _TAUTOLOGY = re.compile(r"(?<!\w)(" + _LETTER + r"{4,})\w*:[ \u00a0]+(?:(?:не|це|за|для|у|в|й|і|з)\s+)*(" + _LETTER + r"{4,})", re.I)
-_COLON_CHAIN = re.compile(r":[ \u00a0][^:\n.;|—–()«»]*[^\W\d]:(?:[ \u00a0]|$)", re.M)
+_COLON_CHAIN = re.compile(r":[ \u00a0][^:\n.;|—–«»]*[^\W\d)]?:(?:[ \u00a0]|$)", re.M)
 #: A remark in brackets that ends in another one («(прискорення сили тяжіння (Місяць))»); brackets nested in a
 #: formula («arctg(V/(Rω cos φ))», «√((a + b)c)») are the formula's.
 _NESTED_REMARK = re.compile(r"\([^()]*[а-яіїєґ][^()]*\([^()]*\)\s*\)")

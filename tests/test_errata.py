@@ -68,10 +68,12 @@ def test_errata_report_names_quantities_as_a_reader_does():
 
     report = ErrataReport()
     titles = re.findall(r"<b>[^<]*</b> — (.*?)</p>", report._repr_html_())  # each card's heading line
-    lines = [line.split(":", 1)[1] for line in repr(report).splitlines() if line.startswith("  A-")]
+    lines = [line for line in repr(report).splitlines() if line.startswith("  Задача ")]
     shown = "\n".join(titles + lines)
     internal = {e.quantity for e in answer_errata() if not re.fullmatch(r"[A-Za-z]", e.quantity)}
     assert internal >= {"theta_m", "T_m"}
     leaked = sorted(q for q in internal if re.search(rf"(?<![\w]){re.escape(q)}(?![\w])", shown))
     assert leaked == []
-    assert "амплітуда нутації (θ<sub>m</sub>)" in report._repr_html_() and "амплітуда нутації (θₘ)" in repr(report)
+    assert "амплітуда нутації (ϑ<sub>m</sub>)" in report._repr_html_() and "амплітуда нутації (ϑₘ)" in repr(report)
+    assert len(lines) == len(answer_errata())  # every answer erratum, by its task, without its id
+    assert not re.search(r"[ATD]-\d", "\n".join(titles + lines))  # a card's title says what it is, not its id

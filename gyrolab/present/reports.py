@@ -308,7 +308,6 @@ def _answer_card(row) -> str:
         [
             ("практикум", html.escape(_as_printed(c, unit))),
             ("наше", f"<b>{html.escape(answer_text(c, unit))}</b>"),
-            ("причина", html.escape(e.cause)),
             ("гіпотеза, перевірена обчисленням", html.escape(hypothesis_text(e))),
         ],
         html.escape(e.evidence),
@@ -332,7 +331,7 @@ def _answer_group_card(rows) -> str:
     evidences = list(dict.fromkeys(e.evidence for e, _, _, _, _ in rows))
     items = "".join(
         f"<dt>{html.escape(k)}</dt><dd>{v}</dd>"
-        for k, v in (("причина", html.escape(e0.cause)), ("гіпотеза, перевірена обчисленням", html.escape(hypothesis_text(e0))))
+        for k, v in (("гіпотеза, перевірена обчисленням", html.escape(hypothesis_text(e0))),)
     )
     return (
         f"<div class='gl-erratum-card'><p><b>{html.escape(capitalized(e0.cause))}</b> — задача {html.escape(e0.task)}: {named}, "

@@ -286,7 +286,8 @@ class SolutionView:
             lines.append("Розв’язання:")
         for step in s.steps:
             result = quantity_text(step.result, step.display_unit)
-            lines.append(f"  {capitalized(plain_text(self._step_caption(step)))}: {formula_text(step.formula)} = {result}")
+            caption = capitalized(plain_text(self._step_caption(step)))
+            lines.append(f"  {caption}{' —' if ':' in caption else ':'} {formula_text(step.formula)} = {result}")  # one colon a line
         conclusions = self._conclusions()
         if conclusions:
             lines.append("Висновки:")

@@ -70,9 +70,9 @@ bearing_force = Formula("F", M_gyr / l, "N", description_uk="додаткова 
                         domain=(("M_gyr", _NONNEG), ("l", _POS)))
 T_rot = sp.Symbol("T_rot")  # a planet's rotation period, its sidereal day, as in task 1.1
 planet_rate = Formula("U", 2 * sp.pi / T_rot, "rad/s", description_uk="кутова швидкість власного обертання планети", domain=(("T_rot", _POS),))
-horizontal_holding_moment = Formula("M", H * U * sp.sin(phi), "N*m", "2.16", r"момент, що утримує горизонтальний $\mathbf{H}$ (уздовж меридіана): $|\mathbf{U}\times\mathbf{H}| = HU\sin\varphi$",
+horizontal_holding_moment = Formula("M", H * U * sp.sin(phi), "N*m", "2.16", r"момент, що утримує горизонтальний $\mathbf{H}$ уздовж меридіана, $|\mathbf{U}\times\mathbf{H}|$",
                                     (("H", _POS), ("U", _POS), ("varphi", "latitude")), section="2.1.5")
-vertical_holding_moment = Formula("M", H * U * sp.cos(phi), "N*m", "2.16", r"момент, що утримує вертикальний $\mathbf{H}$: $|\mathbf{U}\times\mathbf{H}| = HU\cos\varphi$",
+vertical_holding_moment = Formula("M", H * U * sp.cos(phi), "N*m", "2.16", r"момент, що утримує вертикальний $\mathbf{H}$, $|\mathbf{U}\times\mathbf{H}|$",
                                   (("H", _POS), ("U", _POS), ("varphi", "latitude")), section="2.1.5")
 nutation_frequency = Formula("lambda", H / J_e, "rad/s", "2.18", "кутова частота нутації", (("H", _POS), ("J_e", _POS)), section="2.1.6")
 nutation_frequency_hz = Formula("f", lam / (2 * sp.pi), "Hz", "2.18", r"частота нутації в герцах, $f = \lambda/2\pi$", (("lambda", _NONNEG),),

@@ -153,7 +153,7 @@ def confirm_2_14(rtol: float = DEFAULT_RTOL) -> Confirmation:
                    f"N = {number(r['periods'], 'g', 'період')} нутації")
     checks = (
         Check("період прецесії під моментом M з відповіді, роки", T_pr, period, tol, basis, ratio=False),
-        Check("кут між зміщенням осі і вектором M (закон прецесії: 0), рад", 0.0, r["angle"], angle_tol, angle_basis, ratio=False,
+        Check("кут між зміщенням осі і вектором M (за законом прецесії — нуль), рад", 0.0, r["angle"], angle_tol, angle_basis, ratio=False,
               absolute_unit_uk="рад"),
     )
     # the spin, and with it the orbital motion, is positive about ξ (e_ξ = sin β > 0): α̇ < 0 is against both, westward
