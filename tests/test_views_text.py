@@ -34,7 +34,8 @@ from gyrolab.present.kinematics_views import (AngularVelocityView, DcmView, Gimb
 from gyrolab.present.reports import (ErrataReport, FormulaSheetReport, PlanetConsistencyTable, PlanetPeriodsTable, PlanetSourcesTable,
                                      gravitational_constants, source_differences)
 from gyrolab.present.simulation_views import SimulationComparisonView
-from gyrolab.present.views import ComparisonTable, FormulaList, ResultsTable, SolutionView
+from gyrolab.mechanics import points
+from gyrolab.present.views import ComparisonTable, DefinitionComparison, FormulaList, ResultsTable, SolutionView
 from reader_defects import KINDS, defects
 
 #: The views of the symbolic tasks, by task (the others are shown by SolutionView).
@@ -74,6 +75,8 @@ def surfaces() -> list[tuple[str, str, str]]:
     out += _both("formulas", FormulaList(course_formulas()))
     out += _both("4.9 ResultsTable", ResultsTable(get_task("4.9")))
     out.append(("2.7 table", "text/markdown", PointKinematicsTable(get_task("2.7"))._repr_markdown_()))
+    body = points.PointMasses(masses=[0.5, 1.0, 1.5], positions=[[0.1, 0, 0], [0, 0.2, 0], [0, 0, 0.3]])
+    out += _both("1.1 by the points", DefinitionComparison(points.compare_with_definitions(body, [1.0, 0, 0], [0, 2.0, 5.0], [0, 0, 1.0])))
     for title, sequence, printed, label in (("Кути Ейлера", EULER, rotations.book_euler_matrix(), "(2.19)"),
                                             ("Кути Крилова", KRYLOV, rotations.book_krylov_matrix(), "(2.20)")):
         out += _both(f"matrix {label}", MatrixComparison(title, sequence.dcm, printed, label))

@@ -329,9 +329,9 @@ def derive_low_orbit_period():
     T_solution = sp.sqrt(T_squared)
     d.step(r"множимо обидві частини на $T_c^2/(mg)$ і добуваємо корінь", sp.Eq(Ts, T_solution))
     d.step(r"перевірка: цей $T_c$ задовольняє рівняння рівноваги", sp.Eq(with_T.lhs, with_T.rhs.subs(Ts, T_solution), evaluate=False), check=True)
-    d.step("збігається з формулою (1.3.4), за якою gyrolab рахує період у задачі 1.1", sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False), check=True)
+    d.step("збігається з формулою (1.3.4), за якою gyrolab обчислює період у задачі 1.1", sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False), check=True)
     via_density = sp.simplify(T_solution.subs(gs, gams * Ms / Rs**2).subs(Ms, rhos * sp.Rational(4, 3) * sp.pi * Rs**3))
-    d.step(r"$g = \gamma M/R^2$, $M = \tfrac43\pi\rho R^3$: радіус скорочується", sp.Eq(Ts, via_density))
+    d.step(r"$g = \gamma M/R^2$, $M = 4\pi\rho R^3/3$, і радіус скорочується", sp.Eq(Ts, via_density))
     d.step("збігається з формулою через густину, за якою gyrolab перевіряє (1.3.4)", sp.Eq(via_density, low_orbit_period_from_density.expr.subs({rho: rhos, gamma: gams}), evaluate=False), check=True)
     Ls = sp.Symbol("L_c", positive=True)
     L_solution = sp.simplify(gs * (T_solution / (2 * sp.pi)) ** 2)
@@ -376,7 +376,7 @@ def derive_inertia_matrix():
     d.step(r"подвійний векторний добуток $\boldsymbol{\rho}\times(\boldsymbol{\omega}\times\boldsymbol{\rho})$ для одного елемента маси $dm$", sp.Eq(rho.cross(w.cross(rho)), inertia_density * w), check=True)
     d.step("матриця під інтегралом: на діагоналі — осьові моменти (1.6), поза нею — відцентрові моменти (1.7) зі знаком «мінус»", inertia_density)
     d.step(
-        r"матриця симетрична, тож $I_{OP} = I_{OP}^{T}$ для будь-якого тіла",
+        r"матриця симетрична, отже $I_{OP} = I_{OP}^{T}$ для будь-якого тіла",
         sp.Eq(sp.Symbol("I_{OP}"), sp.Symbol("I_{OP}^{T}")),
         check=sp.Eq(inertia_density, inertia_density.T, evaluate=False),
     )

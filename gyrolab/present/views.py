@@ -287,7 +287,8 @@ class SolutionView:
         for step in s.steps:
             result = quantity_text(step.result, step.display_unit)
             caption = capitalized(plain_text(self._step_caption(step)))
-            lines.append(f"  {caption}{' —' if ':' in caption else ':'} {formula_text(step.formula)} = {result}")  # one colon a line
+            shown = formula_text(step.formula) if not step.formula.parameters else f"{formula_text(step.formula)} = {result}"  # a number once
+            lines.append(f"  {caption}{' —' if ':' in caption else ':'} {shown}")  # one colon a line
         conclusions = self._conclusions()
         if conclusions:
             lines.append("Висновки:")

@@ -150,7 +150,7 @@ def derive_gimbal_impacts():
     lam = H / sp.sqrt(A * J3)
     d = Derivation("Задача 4.20*: удар навколо внутрішньої і навколо зовнішньої осі")
     d.step(r"лінеаризовані рівняння після удару ($\beta = 0$, $A = J_1 + J_2$)", sp.Tuple(*(sp.Eq(e, 0) for e in equations)))
-    d.step(r"для швидкостей $p = \dot\alpha$, $q = \dot\beta$: $\ddot q = -\lambda^2 q$ — гармонічні коливання з частотою (4.4) при $\beta^* = 0$", sp.Eq(sp.Symbol("lambda"), lam))
+    d.step(r"для швидкостей $p = \dot\alpha$, $q = \dot\beta$: $\ddot q = -\lambda^2 q$ — гармонічні коливання з частотою (4.4) за $\beta^* = 0$", sp.Eq(sp.Symbol("lambda"), lam))
     motions = {}
     for axis, (p0, q0) in (("outer", (impulse / A, 0)), ("inner", (0, impulse / J3))):
         p = p0 * sp.cos(lam * t) - H / (A * lam) * q0 * sp.sin(lam * t)

@@ -78,7 +78,7 @@ gimbal_J2_printed = Formula("J_2", J_1X + J_1Y - J_e, "kg*m^2", "4.4", "як н�
                             section="4.1.1", note="як надруковано")
 gimbal_J3 = Formula("J_3", J_1Y + J_e, "kg*m^2", "4.4", "момент інерції навколо внутрішньої осі", (*_nonnegative("J_1Y"), *_positive("J_e")),
                     section="4.1.1")
-gimbal_A = Formula("A", J_1 + J_2 * sp.cos(beta_s) ** 2, "kg*m^2", "4.4", "момент інерції навколо зовнішньої осі при куті β*", _nonnegative("J_1"),
+gimbal_A = Formula("A", J_1 + J_2 * sp.cos(beta_s) ** 2, "kg*m^2", "4.4", "момент інерції навколо зовнішньої осі за кута β*", _nonnegative("J_1"),
                    section="4.1.1")
 gimbal_nutation_frequency = Formula(
     "lambda", H * sp.cos(beta_s) / sp.sqrt(A * J_3), "rad/s", "4.4", "частота нутації гіроскопа в кардановому підвісі",
@@ -170,13 +170,13 @@ schuler_frequency = Formula("omega_Sh", sp.sqrt(g_pl / R_pl), "rad/s", "4.21", "
                             section="4.1.2")
 schuler_frequency_from_density = Formula(
     "omega_Sh", 2 * sp.sqrt(sp.pi * gamma * rho_pl / 3), "rad/s", "4.21",
-    r"через густину, $g/R = \tfrac43\pi\gamma\rho$ (надруковано без $\pi$ — див. сторінку помилок)", (("rho_pl", "positive"), ("gamma", "positive")),
+    r"через густину, $g/R = 4\pi\gamma\rho/3$ (надруковано без $\pi$ — див. сторінку помилок)", (("rho_pl", "positive"), ("gamma", "positive")),
     "куляста планета, сила тяжіння без відцентрової складової", section="4.1.2", note="виправлено",
 )
 schuler_frequency_from_density_printed = Formula("omega_Sh", 2 * sp.sqrt(gamma * rho_pl / 3), "rad/s", "4.21", "як надруковано в (4.21)",
                                                  _positive("rho_pl", "gamma"), section="4.1.2", note="як надруковано")
 overload_amplitude = Formula(
-    "n_m", h * varphi_m * omega**2 / g, "dimensionless", "4.22", "амплітуда перевантаження точки підвісу при бортовій хитавиці", _positive("g"),
+    "n_m", h * varphi_m * omega**2 / g, "dimensionless", "4.22", "амплітуда перевантаження точки підвісу в разі бортової хитавиці", _positive("g"),
     section="4.1.2",
 )
 intercardinal_error = Formula(

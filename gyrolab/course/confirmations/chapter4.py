@@ -160,7 +160,7 @@ def confirm_4_5() -> Confirmation:
     if not fall > 0:
         raise InvariantError(f"4.5: ω₂ = H/J′ + ω₁ should fall with ω₁ on the Moon; after / before = {checks[1].model!r}")
     # to the measurement's resolution (MEASUREMENT_RTOL = 1e-7): two significant digits of a change of order 1e-5
-    notes = (f"точно ω₂ = H/J′ + ω₁, тож ω₂ трохи спадає разом з ω₁: на {number(fall, '.1e')} своєї величини — це член mgl/H, "
+    notes = (f"точно ω₂ = H/J′ + ω₁, отже ω₂ трохи спадає разом з ω₁: на {number(fall, '.1e')} своєї величини — це член mgl/H, "
              "першого порядку за J′mgl/H², якого (4.3) ω₂ ≈ H/J′ не має",)
     drift, names = invariant_summary(*(d for r in (before, after) for d in r["drift"].values()))
     return Confirmation("4.5", _GYROPENDULUM, "гіромаятник задачі 4.1 (варіант 1) на Землі і на Місяці", tuple(checks), notes_uk=notes,
@@ -196,7 +196,7 @@ def confirm_4_7() -> Confirmation:
         raise InvariantError(f"4.7: the exact frequency is higher than (4.8)'s, so both periods should be shorter; deviations "
                              f"{checks[1].deviation!r} (Earth), {checks[2].deviation!r} (Moon)")
     notes = (
-        "формула (4.8) відкидає ω cos φ поруч із mgl/H: точна лінійна частота √((mgl/H + ω cos φ)·ω cos φ), тож обидва періоди трохи коротші, "
+        "формула (4.8) відкидає ω cos φ поруч із mgl/H: точна лінійна частота √((mgl/H + ω cos φ)·ω cos φ), тому обидва періоди трохи коротші, "
         f"на Землі на {number(abs(checks[1].deviation) * 100, '.2g')} %",
         "модель — прецесійна (без нутації і без загасання): час заспокоєння вона не визначає; на Місяці період "
         f"{number(moon['period'] / 3600, '.3g')} год проти {number(earth['period'] / 60, '.3g')} хв на Землі",
