@@ -121,14 +121,14 @@ def derive_thin_rim_impact():
     d = Derivation("Задача 4.19*: ротор-обід удвічі вужчий")
     d.step(r"обід радіуса $r$, ширини $b$, товщини $\delta$: маса і моменти інерції", sp.Eq(sp.Tuple(sp.Symbol("m"), sp.Symbol("J"), sp.Symbol("J_e")), sp.Tuple(mass, J, J_e)))
     d.step(r"частота нутації (4.1) $\lambda = J\Omega/J_e$ і амплітуда після удару (2.19) $\vartheta_m = S/H$ (на стільки ж зсувається й середнє положення осі)", sp.Eq(sp.Tuple(sp.Symbol("lambda"), sp.Symbol("vartheta_m")), sp.Tuple(sp.simplify(lam), theta)))
-    d.step(r"відношення частот після і до ($b \to b/2$)", sp.Eq(sp.Symbol(r"\lambda'/\lambda"), lam_ratio))
+    d.step(r"відношення частот після і до ($b \to b/2$)", sp.Eq(sp.Symbol(r"{\lambda'}/{\lambda}"), lam_ratio))
     in_x = sp.cancel(lam_ratio.subs(b, x * r))  # a rational function of x = b/r, regular at 0
     series = in_x.subs(x, 0) + sp.cancel(in_x.diff(x, 2)).subs(x, 0) / 2 * x**2
     d.step(
-        r"для вузького обода ($x = b/r \ll 1$) частота майже не змінюється (для довгої труби, $b \gg r$, відношення прямує до 4): $\lambda'/\lambda \approx$",
-        sp.Eq(sp.Symbol(r"\lambda'/\lambda"), series), check=sp.Eq(in_x.subs(x, 0), 1),
+        r"для вузького обода ($x = b/r \ll 1$) частота майже не змінюється, наближено (для довгої труби, $b \gg r$, відношення прямує до 4)",
+        sp.Eq(sp.Symbol(r"{\lambda'}/{\lambda}"), series), check=sp.Eq(in_x.subs(x, 0), 1),
     )
-    d.step(r"відношення амплітуд: маса, а з нею $H$, удвічі менші", sp.Eq(sp.Symbol(r"\vartheta_m'/\vartheta_m"), theta_ratio), check=sp.Eq(theta_ratio, 2))
+    d.step(r"відношення амплітуд: маса, а з нею $H$, удвічі менші", sp.Eq(sp.Symbol(r"{\vartheta_m'}/{\vartheta_m}"), theta_ratio), check=sp.Eq(theta_ratio, 2))
     return d, lam_ratio, theta_ratio
 
 
@@ -168,7 +168,7 @@ def derive_gimbal_impacts():
     mean = {axis: tuple(sp.cancel(sp.integrate(q, (t, 0, 2 * sp.pi / lam)) * lam / (2 * sp.pi)) for q in m) for axis, m in motions.items()}
     d.step(
         r"середнє за період (зсув осі): удар змінює середній кут *іншої* осі на $S/H$",
-        sp.Eq(sp.Tuple(sp.Symbol(r"\bar\alpha_{outer}"), sp.Symbol(r"\bar\beta_{outer}"), sp.Symbol(r"\bar\alpha_{inner}"), sp.Symbol(r"\bar\beta_{inner}")), sp.Tuple(*mean["outer"], *mean["inner"])),
+        sp.Eq(sp.Tuple(*(sp.Symbol(rf"{{\bar\{angle}_{{\text{{{axis}}}}}}}") for axis in ("зовн", "внутр") for angle in ("alpha", "beta"))), sp.Tuple(*mean["outer"], *mean["inner"])),
         check=sp.Eq(sp.Tuple(*mean["outer"], *mean["inner"]), sp.Tuple(0, impulse / H, -impulse / H, 0)),
     )
     return d, motions
@@ -200,6 +200,6 @@ def derive_rate_gyro_vibration_error():
     d = Derivation("Похибка гіротахометра від кутової вібрації (4.13)")
     d.step(r"складові кутової швидкості вздовж вхідної осі й осі обертання, $u = u_m\sin\nu t$ під 45°", sp.Eq(sp.Symbol("u_x"), u_x))
     d.step(r"квазістатичний показ: $c\beta = -H(u_x + u_z\beta)$, до другого порядку", sp.Eq(sp.Symbol(r"\beta"), sp.expand(beta_2)))
-    d.step(r"похибка показу $-c\beta/H - u_x$", sp.Eq(sp.Symbol(r"\Delta u"), error))
-    d.step("середнє за період", sp.Eq(sp.Symbol(r"\langle\Delta u\rangle"), mean), check=sp.Eq(sp.Abs(mean), H * u_m**2 / (4 * c)))
+    d.step(r"похибка показу $-c\beta/H - u_x$", sp.Eq(sp.Symbol(r"\Delta{}u"), error))
+    d.step("середнє за період", sp.Eq(sp.Symbol(r"\langle\Delta{}u\rangle"), mean), check=sp.Eq(sp.Abs(mean), H * u_m**2 / (4 * c)))
     return d, mean
