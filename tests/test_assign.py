@@ -289,7 +289,7 @@ def test_key_marks_errata(written):
     marked = [r for r in rows if r["erratum"]]
     assert marked, "the chosen tasks have errata (2.12 θ_m of every variant)"
     assert all(r["printed"] and r["printed"] != r["ours"] for r in marked)
-    assert any(r["task"] == "2.12" and r["quantity"] == "амплітуда нутації (θₘ, ″)" for r in marked)
+    assert any(r["task"] == "2.12" and r["quantity"] == "амплітуда нутації (ϑₘ, ″)" for r in marked)
     # no internal name but in the erratum's id, which is the errata list's reference (A-2.12-1-theta_m)
     assert "answer" not in rows[0] and not any("theta_m" in cell for r in rows for k, cell in r.items() if k != "erratum")
     html = (out / TEACHER_FOLDER / "key.html").read_text(encoding="utf-8")

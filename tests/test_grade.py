@@ -380,7 +380,7 @@ def test_the_gradebook_page_shows_points_verdicts_and_problems(pair, tmp_path):
     page = (tmp_path / "out" / "gradebook.html").read_text(encoding="utf-8")
     assert "<b>6/6</b>" in page and "<b>7/8</b>" in page and "<b>0/8</b>" in page
     assert "Проблеми (1)" in page and "<code>bad.ipynb</code>: файл: не JSON" in page
-    assert 'title="амплітуда нутації (θₘ, ″): значення, надруковане в практикумі з помилкою; введено «1,31 ″» (1b.ipynb)"' in page
+    assert 'title="амплітуда нутації (ϑₘ, ″): значення, надруковане в практикумі з помилкою; введено «1,31 ″» (1b.ipynb)"' in page
 
 
 def _leaked(text, tasks):
@@ -404,8 +404,8 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
     for text in texts:
         assert not _leaked(text, ["1.1", "2.12"]), _leaked(text, ["1.1", "2.12"])
     first, second, third, fourth = texts
-    assert "Разом: 7 з 8 балів" in first and "† амплітуда нутації (θₘ, ″) — ви навели значення з практикуму, але в практикумі тут помилка" in first
-    assert "✗ частота нутації (f, Гц) — без одиниці: число без одиниці" in second and "? амплітуда нутації (θₘ, ″) — відповідь не вдалося прочитати" in second
+    assert "Разом: 7 з 8 балів" in first and "† амплітуда нутації (ϑₘ, ″) — ви навели значення з практикуму, але в практикумі тут помилка" in first
+    assert "✗ частота нутації (f, Гц) — без одиниці: число без одиниці" in second and "? амплітуда нутації (ϑₘ, ″) — відповідь не вдалося прочитати" in second
     assert "Що повторити в задачі 2.12" in second and "одиниці вимірювання" in second
     assert "≈ період маятника L = 1 м (Tₘ, с) — значення правильне, але округлене" in third and "✗ момент інерції планети (J, кг·м²) — одиниця не та" in third
     assert "Варіант: Меркурій. Бали: 0 з 6." in third and "Варіант 3. Бали: 0 з 2." in third

@@ -39,7 +39,7 @@ __all__ = ["caption", "element_label", "result_symbol"]
 
 
 def caption(label: str, symbol: str = "", unit: str = "", *, html: bool = False) -> str:
-    """An answer's caption: ``words (symbol, unit)``, each part only where there is one.
+    r"""An answer's caption: ``words (symbol, unit)``, each part only where there is one.
 
     Parameters
     ----------

@@ -32,7 +32,7 @@ Examples
 >>> sym["omega[3][1]"]
 'alpha_dot*cos(beta)*cos(gamma) - beta_dot*sin(gamma)'
 >>> [a.caption for a in solution_answers(task, task.solve("2"))]
-['частота нутації (f, Гц)', 'амплітуда нутації (θₘ, ″)']
+['частота нутації (f, Гц)', 'амплітуда нутації (ϑₘ, ″)']
 >>> [a.caption for a in solution_answers(get_task("2.2"), get_task("2.2").solve("1"))][6]
 'проєкція кутової швидкості ω на вісь x'
 """
@@ -119,7 +119,7 @@ class Answer:
 
     @cached_property
     def caption(self) -> str:
-        """What a reader calls this answer, as plain text: words (symbol, unit) — «амплітуда нутації (θₘ, ″)».
+        """What a reader calls this answer, as plain text: words (symbol, unit) — «амплітуда нутації (ϑₘ, ″)».
 
         Distinct among the answers of one variant; no internal name, no TeX (:mod:`gyrolab.present.captions`)."""
         return caption(self.label_uk, self.symbol, self._caption_unit)

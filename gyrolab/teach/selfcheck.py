@@ -42,7 +42,7 @@ A personal notebook's self-check records what was typed (the variant is fixed: i
 >>> print(box.record_bundle["text/plain"])
 Самоперевірка задачі 2.12 (варіант 3): перевірено 1 з 2 відповідей.
   частота нутації (f, Гц): неправильно
-  амплітуда нутації (θₘ, ″): ще не перевірено
+  амплітуда нутації (ϑₘ, ″): ще не перевірено
 Збережіть блокнот, щоб відповіді залишилися в ньому.
 """
 from __future__ import annotations
