@@ -27,8 +27,10 @@ from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, as_quantity
+from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.numbers import reader_text
-from gyrolab.course.planets import PLANET_IDS, get_planet, gravitational_constant
+from gyrolab.core.notation.symbols import symbol
+from gyrolab.course.planets import PLANET_IDS, get_planet, gravitational_constant, gravitational_constant_digits
 from gyrolab.mechanics.points import PointMasses, angular_momentum_about_pole, kinetic_energy, momentum
 
 __all__ = [
@@ -58,7 +60,7 @@ __all__ = [
 ]
 
 L, g, M, R, k, J, omega, T_rot, rho, gamma = sp.symbols("L g M R k J omega T_rot rho gamma")
-T_c, R_o, J_o, omega_o, T_o = sp.symbols("T_c R_o J_o omega_o T_o")
+T_c, R_o, J_o, omega_o, T_orbit = sp.symbols("T_c R_o J_o omega_o T_orbit")
 m, V, n, kappa, J_C, m_total = sp.symbols("m V n kappa J_C m_bc")
 
 #: The practicum's assumption for task 1.1: the planet's radius of gyration is 4/7 of its radius.
@@ -72,7 +74,7 @@ def _positive(*names: str) -> tuple:
 
 pendulum_period = Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", description_uk="період математичного маятника", section="1.3.1",
                           domain=_positive("L", "g"))
-planet_moment_of_inertia = Formula("J", M * (k * R) ** 2, "kg*m^2", description_uk=r"момент інерції планети, $J = M r_{in}^2$, $r_{in} = kR$", section="1.3.2",
+planet_moment_of_inertia = Formula("J", M * (k * R) ** 2, "kg*m^2", description_uk=r"момент інерції планети $J = M r_{\text{in}}^2$ з радіусом інерції $r_{\text{in}} = kR$", section="1.3.2",
                                    domain=_positive("M", "k", "R"))
 spin_rate = Formula("omega", 2 * sp.pi / T_rot, "rad/s", description_uk="кутова швидкість власного обертання", section="1.3.3", domain=_positive("T_rot"))
 spin_angular_momentum = Formula("H", J * omega, "kg*m^2/s", description_uk="власний кінетичний момент", section="1.3.3", domain=_positive("J"))
@@ -80,7 +82,7 @@ spin_kinetic_energy = Formula("T", J * omega**2 / 2, "J", description_uk="кін
 low_orbit_period = Formula("T_c", 2 * sp.pi * sp.sqrt(R / g), "s", description_uk="період обертання низького супутника", section="1.3.4",
                            domain=_positive("R", "g"))
 low_orbit_period_from_density = Formula(
-    "T_rho", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", description_uk="той самий період лише через середню густину (перевірка)",
+    "T_rho", sp.sqrt(3 * sp.pi / (gamma * rho)), "s", description_uk="той самий період, для перевірки — лише через середню густину",
     section="1.3.4", note="виправлено", domain=_positive("gamma", "rho"),
 )
 equivalent_pendulum_length = Formula(
@@ -91,7 +93,7 @@ equivalent_pendulum_length = Formula(
 # --- 1.3.5 – 1.3.6: orbital motion ----------------------------------------------------------------
 orbital_moment_of_inertia = Formula("J_o", M * R_o**2, "kg*m^2", description_uk="орбітальний момент інерції", section="1.3.6",
                                     domain=_positive("M", "R_o"))
-orbital_rate = Formula("omega_o", 2 * sp.pi / T_o, "rad/s", description_uk="орбітальна кутова швидкість", section="1.3.5", domain=_positive("T_o"))
+orbital_rate = Formula("omega_o", 2 * sp.pi / T_orbit, "rad/s", description_uk="орбітальна кутова швидкість", section="1.3.5", domain=_positive("T_orbit"))
 orbital_angular_momentum = Formula("H_o", J_o * omega_o, "kg*m^2/s", description_uk="орбітальний кінетичний момент", section="1.3.5",
                                    domain=_positive("J_o"))
 orbital_kinetic_energy = Formula("T_o", J_o * omega_o**2 / 2, "J", description_uk="кінетична енергія орбітального руху", section="1.3.5",
@@ -113,9 +115,9 @@ ROLLING_BODIES = {
     "bicycle": {"kappa": sp.Integer(1), "count": 2, "label_uk": "велосипед (два колеса, маса в ободах)"},
 }
 rolling_rate = Formula("omega", V / R, "rad/s", description_uk="кутова швидкість кочення без ковзання", section="1.3.7", domain=_positive("R"))
-central_moment_of_inertia = Formula("J_C", kappa * m * R**2, "kg*m^2", description_uk="момент інерції відносно центру", section="1.3.7",
+central_moment_of_inertia = Formula("J_C", kappa * m * R**2, "kg*m^2", description_uk="момент інерції відносно центра", section="1.3.7",
                                     domain=_positive("kappa", "m", "R"))
-rolling_angular_momentum = Formula("K_C", n * J_C * omega, "kg*m^2/s", "1.4", "кінетичний момент відносно центру мас", _positive("n", "J_C"),
+rolling_angular_momentum = Formula("K_C", n * J_C * omega, "kg*m^2/s", "1.4", "кінетичний момент відносно центра мас", _positive("n", "J_C"),
                                    section="1.3.7")
 translational_energy = Formula("T_1", m_total * V**2 / 2, "J", "1.10", "енергія поступального руху", _positive(m_total.name), section="1.3.7")
 rotational_energy = Formula("T_2", n * J_C * omega**2 / 2, "J", "1.10", "енергія обертального руху", _positive("n", "J_C"), section="1.3.7")
@@ -125,9 +127,9 @@ rolling_total_energy = Formula("T", T_1 + T_2, "J", "1.10", "повна кіне
 
 
 def _planet_task_given(calc: Calculation, planet) -> None:
-    calc.give("M", "маса планети", planet.mass, "kg")
-    calc.give("R", "радіус поверхні", planet.radius, "km")
-    calc.give("g", "прискорення вільного падіння", planet.gravity, "m/s^2")
+    calc.give("M", "маса планети", planet.mass, "kg", digits=planet.digits("mass"))
+    calc.give("R", "радіус поверхні", planet.radius, "km", digits=planet.digits("radius"))
+    calc.give("g", "прискорення вільного падіння", planet.gravity, "m/s^2", digits=planet.digits("gravity"))
 
 
 def solve_planet_spin(variant: str, overrides=None):
@@ -136,10 +138,11 @@ def solve_planet_spin(variant: str, overrides=None):
     calc = Calculation(overrides, task_id="1.1")
     calc.give("L", "довжина маятника", Q_(1, "m"), "m")
     _planet_task_given(calc, planet)
-    calc.give("k", r"частка радіуса інерції, $r_{in} = kR$ (умова задачі)", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "", domain="positive")
-    calc.give("T_rot", "період власного обертання", planet.rotation_period, "s")
-    calc.give("rho", "середня густина", planet.mean_density, "kg/m^3")
-    calc.give("gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)")
+    calc.give("k", r"відношення радіуса інерції $r_{\text{in}}$ до радіуса планети за умовою задачі", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "",
+              domain="positive", exact=str(RADIUS_OF_GYRATION_FRACTION))
+    calc.give("T_rot", "період власного обертання (зоряна доба планети)", planet.rotation_period, "s", digits=planet.digits("rotation_period"))
+    calc.give("rho", "середня густина", planet.mean_density, "kg/m^3", digits=planet.digits("mean_density"))
+    calc.give("gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)", digits=gravitational_constant_digits())
     calc.apply(pendulum_period, "s")
     calc.apply(planet_moment_of_inertia, "kg*m^2")
     calc.apply(spin_rate, "rad/s")
@@ -155,9 +158,9 @@ def solve_planet_orbit(variant: str, overrides=None):
     """Task 1.2 for one planet: orbital moment of inertia, angular momentum and kinetic energy."""
     planet = get_planet(variant)
     calc = Calculation(overrides, task_id="1.2")
-    calc.give("M", "маса планети", planet.mass, "kg")
-    calc.give("R_o", "радіус орбіти", planet.orbit_radius, "km")
-    calc.give("T_o", "період обігу орбіти", planet.orbital_period, "s")
+    calc.give("M", "маса планети", planet.mass, "kg", digits=planet.digits("mass"))
+    calc.give("R_o", "радіус орбіти", planet.orbit_radius, "km", digits=planet.digits("orbit_radius"))
+    calc.give("T_orbit", "період обігу планети по орбіті", planet.orbital_period, "s", digits=planet.digits("orbital_period"))
     calc.apply(orbital_moment_of_inertia, "kg*m^2")
     calc.apply(orbital_rate, "rad/s")
     calc.apply(orbital_angular_momentum, "kg*m^2/s")
@@ -220,7 +223,7 @@ def solve_rolling(task_id: str, body: str, diameter, mass, speed, total_mass=Non
     calc.give("m", "маса кулі (одного колеса)", mass.to("kg"), "kg")
     calc.give("m_bc", "маса всього тіла, що рухається", total_mass.to("kg"), "kg")
     calc.give("V", "швидкість центра мас", speed.to("m/s"), "m/s", domain="positive")  # as the speed argument above
-    calc.give("kappa", r"частка в $J_C = \kappa m R^2$", Q_(float(spec["kappa"]), ""), "", domain="positive")
+    calc.give("kappa", r"коефіцієнт $\kappa$ у $J_C = \kappa m R^2$", Q_(float(spec["kappa"]), ""), "", domain="positive", exact=str(spec["kappa"]))
     calc.give("n", "кількість тіл, що обертаються", Q_(spec["count"], ""), "", domain="positive")
     calc.apply(rolling_rate, "rad/s")
     calc.apply(central_moment_of_inertia, "kg*m^2")
@@ -283,7 +286,7 @@ TASK_1_2 = _planet_task(
 )
 
 _ROLLING_QUANTITIES = (
-    Quantity("K_C", "повний кінетичний момент відносно центру мас", "kg*m^2/s"),
+    Quantity("K_C", "повний кінетичний момент відносно центра мас", "kg*m^2/s"),
     Quantity("T", "кінетична енергія", "J"),
 )
 
@@ -326,9 +329,9 @@ def derive_low_orbit_period():
     T_solution = sp.sqrt(T_squared)
     d.step(r"множимо обидві частини на $T_c^2/(mg)$ і добуваємо корінь", sp.Eq(Ts, T_solution))
     d.step(r"перевірка: цей $T_c$ задовольняє рівняння рівноваги", sp.Eq(with_T.lhs, with_T.rhs.subs(Ts, T_solution), evaluate=False), check=True)
-    d.step("збігається з формулою (1.3.4), за якою gyrolab рахує період у задачі 1.1", sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False), check=True)
+    d.step("збігається з формулою (1.3.4), за якою gyrolab обчислює період у задачі 1.1", sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False), check=True)
     via_density = sp.simplify(T_solution.subs(gs, gams * Ms / Rs**2).subs(Ms, rhos * sp.Rational(4, 3) * sp.pi * Rs**3))
-    d.step(r"$g = \gamma M/R^2$, $M = \tfrac43\pi\rho R^3$: радіус скорочується", sp.Eq(Ts, via_density))
+    d.step(r"$g = \gamma M/R^2$, $M = 4\pi\rho R^3/3$, і радіус скорочується", sp.Eq(Ts, via_density))
     d.step("збігається з формулою через густину, за якою gyrolab перевіряє (1.3.4)", sp.Eq(via_density, low_orbit_period_from_density.expr.subs({rho: rhos, gamma: gams}), evaluate=False), check=True)
     Ls = sp.Symbol("L_c", positive=True)
     L_solution = sp.simplify(gs * (T_solution / (2 * sp.pi)) ** 2)
@@ -373,7 +376,7 @@ def derive_inertia_matrix():
     d.step(r"подвійний векторний добуток $\boldsymbol{\rho}\times(\boldsymbol{\omega}\times\boldsymbol{\rho})$ для одного елемента маси $dm$", sp.Eq(rho.cross(w.cross(rho)), inertia_density * w), check=True)
     d.step("матриця під інтегралом: на діагоналі — осьові моменти (1.6), поза нею — відцентрові моменти (1.7) зі знаком «мінус»", inertia_density)
     d.step(
-        r"матриця симетрична, тож $I_{OP} = I_{OP}^{T}$ для будь-якого тіла",
+        r"матриця симетрична, отже $I_{OP} = I_{OP}^{T}$ для будь-якого тіла",
         sp.Eq(sp.Symbol("I_{OP}"), sp.Symbol("I_{OP}^{T}")),
         check=sp.Eq(inertia_density, inertia_density.T, evaluate=False),
     )
@@ -412,7 +415,8 @@ def _check_double_kinetic_energy() -> str:
     s = float(v_o @ Q + w @ K)
     check(np.isclose(2 * direct, s) and not np.isclose(2 * direct, s / 2), "Σ m v² should equal v_O·Q + ω·K_O, not half of it")
     check(np.isclose(direct, kinetic_energy(v_o, Q, w, K)), "(1.10) should give ½ Σ m v²")
-    return f"Σ m v² = {reader_text(2 * direct, '.6f')}, v_O·Q + ω·K_O = {reader_text(s, '.6f')}, половина суми = {reader_text(s / 2, '.6f')}"
+    return (f"Σ m v² = {reader_text(2 * direct, '.6f')}, vO·Q + ω·KO = {reader_text(s, '.6f')}, "
+            f"половина суми = {reader_text(s / 2, '.6f')}")
 
 
 @disk_cached
@@ -423,7 +427,7 @@ def _check_homogeneous_ball_gyration() -> str:
     mass = rho_ * sp.integrate(r**2, (r, 0, R_)) * sp.integrate(sp.sin(th), (th, 0, sp.pi)) * 2 * sp.pi
     k_axis = sp.sqrt(sp.simplify(J_axis / (mass * R_**2)))
     check(k_axis == sp.sqrt(sp.Rational(2, 5)) and k_axis != RADIUS_OF_GYRATION_FRACTION, f"a homogeneous ball's r_in/R should be √(2/5), not 4/7; got {k_axis}")
-    return f"r_in/R = {k_axis} ≈ {reader_text(float(k_axis), '.4f')}; 4/7 ≈ {reader_text(4 / 7, '.4f')}"
+    return f"{symbol('r_in').text}/R = {expression_text(k_axis)} ≈ {reader_text(float(k_axis), '.4f')}, а не 4/7 ≈ {reader_text(4 / 7, '.4f')}"
 
 
 @disk_cached
@@ -449,17 +453,17 @@ def _check_two_gammas() -> str:
     rel = float(abs(b - a) / b)
     check(a != b and rel < 2e-4, f"the two printed γ should differ, by less than 0.02 %; got {a} and {b}")
     percent, effect = (reader_text(v, f".{d}f") for v, d in ((100 * rel, 3), (50 * rel, 4)))
-    return f"відносна різниця γ: {percent}\u00a0%, вплив на T_c: {effect}\u00a0%"
+    return f"відносна різниця двох γ — {percent}\u00a0%, вплив на {symbol('T_c').text} — {effect}\u00a0%"
 
 
 @disk_cached
 def _check_orbital_energy_dimension() -> str:
     earth = get_planet("earth")
-    w = orbital_rate.evaluate(T_o=earth.orbital_period)
+    w = orbital_rate.evaluate(T_orbit=earth.orbital_period)
     try:
         BOOK_orbital_kinetic_energy.evaluate(M=earth.mass, omega_o=w)
     except FormulaDimensionError as exc:
-        return f"система одиниць відкидає надруковану формулу: {exc}"
+        return f"система одиниць відкидає надруковану формулу: ½Mωₒ² {exc.message_uk}"
     raise InvariantError("½Mω² passed the dimension check as an energy")
 
 

@@ -32,8 +32,9 @@ import pint
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
+from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
-from gyrolab.core.notation.numbers import reader_text
+from gyrolab.core.notation.numbers import reader_number, reader_text
 
 __all__ = [
     "Planet",
@@ -42,6 +43,7 @@ __all__ = [
     "get_planet",
     "all_planets",
     "gravitational_constant",
+    "gravitational_constant_digits",
     "compare_sources",
     "FIELDS",
     "surface_gravity_from_mass",
@@ -88,6 +90,43 @@ class Planet:
 
     def __repr__(self) -> str:  # keep notebook output short
         return f"Planet({self.id!r}, source={self.source!r})"
+
+    @property
+    def on_uk(self) -> str:
+        """Where on the planet, in Ukrainian: «на Землі», «на Місяці» (the locative a datum's description needs).
+
+        >>> get_planet("moon").on_uk
+        'на Місяці'
+        """
+        return "на " + _LOCATIVE_UK[self.id]
+
+    @property
+    def of_uk(self) -> str:
+        """The planet's name in the genitive case: «Землі», «Місяця» (радіус Місяця).
+
+        >>> get_planet("moon").of_uk
+        'Місяця'
+        """
+        return _GENITIVE_UK[self.id]
+
+    def digits(self, field: str) -> int:
+        """The significant digits the seed prints ``field`` with (``"0,0735"``: three; ``"6378"``: four), so that a
+        worked solution gives the datum as the table does.
+
+        >>> get_planet("moon").digits("mass"), get_planet("earth").digits("radius")
+        (3, 4)
+        """
+        if field not in self.printed:
+            raise KeyError(f"a planet has no field {field!r}; fields: {', '.join(FIELDS)}")
+        return PrintedNumber.parse(self.printed[field]).significant
+
+
+#: The planets' names in the genitive case.
+_GENITIVE_UK = {"mercury": "Меркурія", "venus": "Венери", "earth": "Землі", "moon": "Місяця", "mars": "Марса", "jupiter": "Юпітера",
+                "saturn": "Сатурна", "uranus": "Урана", "neptune": "Нептуна"}
+#: The planets' names in the locative case, after «на».
+_LOCATIVE_UK = {"mercury": "Меркурії", "venus": "Венері", "earth": "Землі", "moon": "Місяці", "mars": "Марсі", "jupiter": "Юпітері",
+                "saturn": "Сатурні", "uranus": "Урані", "neptune": "Нептуні"}
 
 
 @lru_cache(maxsize=None)
@@ -163,6 +202,16 @@ def gravitational_constant(source: str = "practicum_appendix") -> pint.Quantity:
     return table.quantity(row, "gamma")
 
 
+def gravitational_constant_digits(source: str = "practicum_appendix") -> int:
+    """The significant digits one place of the seeds prints γ with.
+
+    >>> gravitational_constant_digits(), gravitational_constant_digits("practicum_text")
+    (5, 4)
+    """
+    gravitational_constant(source)  # an unknown source is refused there
+    return PrintedNumber.parse(read_table("constants.csv").row("source", source)["gamma"]).significant
+
+
 @dataclass(frozen=True)
 class SourceDifference:
     """One parameter of one planet on which the two seeds differ."""
@@ -221,7 +270,9 @@ def _check_sheet_moon_mass() -> str:
     printed = sheet.gravity
     check(abs(g_sheet / printed - 0.1) < 0.01, f"the sheet's Moon mass should give a tenth of its printed g, got {g_sheet:~P}")
     check(abs(g_pr / printed - 1) < 0.03, f"the practicum's Moon mass should give the printed g, got {g_pr:~P}")
-    return f"γM/R²: {reader_text(g_sheet.magnitude, '.3f')} м/с² (конспект), {reader_text(g_pr.magnitude, '.3f')} м/с² (практикум), надруковано {printed.magnitude} м/с²"
+    unit = "\u00a0м/с²"
+    return (f"γM/R² = {reader_text(g_sheet.magnitude, '.3f')}{unit} за конспектом і {reader_text(g_pr.magnitude, '.3f')}{unit} за практикумом; "
+            f"надруковано {reader_number(PrintedNumber.parse(sheet.printed['gravity']).text)}{unit}")
 
 
 @disk_cached
@@ -230,7 +281,8 @@ def _check_moon_orbital_days() -> str:
     moon = ratios.pop("moon")
     check(abs(moon - 1) > 2e-3, f"the Moon's two orbital periods should disagree, ratio {moon}")
     check(all(abs(r - 1) < 2e-4 for r in ratios.values()), f"the other planets' two orbital periods should agree: {ratios}")
-    return f"діб/секунд для Місяця: {reader_text(moon, '.4f')}; для решти: {reader_text(min(ratios.values()), '.5f')}…{reader_text(max(ratios.values()), '.5f')}"
+    return (f"відношення періоду обігу в добах до періоду в секундах для Місяця — {reader_text(moon, '.4f')}, "
+            f"для решти тіл — {reader_text(min(ratios.values()), '.5f')}…{reader_text(max(ratios.values()), '.5f')}")
 
 
 @disk_cached
@@ -239,7 +291,8 @@ def _check_saturn_density() -> str:
     saturn = rel.pop("saturn")
     check(saturn > 0.2, f"Saturn's printed density should exceed M/V by over 20 %, got {saturn:+.1%}")
     check(all(abs(r) < 0.08 for r in rel.values()), f"the other planets' printed densities should be within 8 % of M/V: {rel}")
-    return f"надрукована/обчислена густина Сатурна: +{reader_text(100 * saturn, '.0f')}\u00a0%; решта: до {reader_text(100 * max(map(abs, rel.values())), '.0f')}\u00a0%"
+    return (f"надрукована густина Сатурна більша за обчислену 3M/(4πR³) на {reader_text(100 * saturn, '.0f')}\u00a0%, "
+            f"для решти планет різниця — до {reader_text(100 * max(map(abs, rel.values())), '.0f')}\u00a0%")
 
 
 #: The errata of the planet tables and the functions that prove them (each returns its evidence as one line).
