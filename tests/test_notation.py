@@ -92,7 +92,7 @@ def test_every_symbol_of_the_table_has_every_form(name):
 
 def test_a_word_subscript_is_upright_and_never_dropped():
     assert symbols.symbol("omega_pr").latex == r"\omega_{\text{pr}}"
-    assert symbols.symbol("T_day").text == "Tday"  # not «T»: nothing of the name is lost in text
+    assert symbols.symbol("T_fall").text == "Tfall"  # not «T»: nothing of a name outside the table is lost in text
     assert symbols.Symbol("T_d", "T", sub="доби").html == "T<sub>доби</sub>"
 
 

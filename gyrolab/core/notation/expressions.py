@@ -95,6 +95,11 @@ class _UnicodePrinter(StrPrinter):
         wrt = "".join(f"∂{self._print(v)}{superscript(n) if n > 1 else ''}" for v, n in expr.variable_count)
         return f"∂{superscript(order) if order > 1 else ''}{self._print(inner)}/{wrt}"
 
+    def _print_Limit(self, expr):
+        function, variable, point, direction = expr.args
+        side = {"+": "+0", "-": "−0"}.get(str(direction), "") if point.is_finite else ""
+        return f"lim({self._print(variable)} → {self._print(point)}{side}) {self._wrapped(function, multiplication=True)}"
+
     def _print_Abs(self, expr):
         return f"|{self._print(expr.args[0])}|"
 
@@ -144,6 +149,8 @@ class _UnicodePrinter(StrPrinter):
             inverse = base if exponent == -1 else sp.Pow(base, -exponent, evaluate=False)
             return f"1/{self._wrapped(inverse, multiplication=True)}"
         shown = self._wrapped(base, power=True)
+        if isinstance(base, sp.Symbol) and not _ONE_BASE.fullmatch(shown):  # a name of several letters: (mgl)², not mgl²
+            shown = f"({shown})"
         if exponent.is_Integer:
             return shown + superscript(int(exponent))
         return f"{shown}^({self._print(exponent)})"
@@ -272,6 +279,10 @@ def _joint(left, right, so_far: str, text: str) -> str:
 _ONE_LETTER = re.compile(r"[A-Za-zΑ-Ωα-ωϑϕϵ][\u0300-\u036f]*[₀-₉⁰¹²³⁴-⁹⁺⁻*′]*")
 
 
+#: A symbol on one base letter, whatever its scripts (uₘ, Jₑ′, ω₁): raised to a power, it needs no parentheses.
+_ONE_BASE = re.compile(r"[A-Za-zΑ-Ωα-ωϑϕϵ][\u0300-\u036f]*[₀-₉ₐ-ₜᵢ-ᵪ⁰¹²³⁴-⁹⁺⁻*′]*")
+
+
 def _single_letter(text: str) -> bool:
     return bool(_ONE_LETTER.fullmatch(text.split("·")[-1])) if text else False
 
@@ -287,5 +298,7 @@ def expression_text(expr) -> str:
     >>> J, Om, l, m, Je = sp.symbols("J Omega l m J_e")
     >>> expression_text(sp.Eq(sp.Symbol("H"), J * Om)), expression_text(Je + l**2 * m), expression_text(-sp.I * sp.Symbol("H") / Je)
     ('H = JΩ', 'Jₑ + l²m', '−iH/Jₑ')
+    >>> mgl = sp.Symbol("mgl"); expression_text(mgl**2 + J), expression_text(sp.Limit(mgl / J, J, sp.oo))
+    ('J + (mgl)²', 'lim(J → ∞) (mgl/J)')
     """
     return _UnicodePrinter().doprint(expr)
