@@ -24,6 +24,7 @@ from __future__ import annotations
 import html
 import re
 
+from gyrolab.core.notation.symbols import SYMBOLS
 from gyrolab.core.notation.words import PHRASES, plural_category
 
 __all__ = ["reader_parts", "defects", "KINDS"]
@@ -201,13 +202,17 @@ def _numeral_disagreements(prose: str) -> list[tuple[int, int]]:
     return spans
 
 
+#: The plain-text forms of the table of symbols: symbols, not English words.
+SYMBOL_TEXTS = frozenset(s.text for s in SYMBOLS.values())
+
+
 def _english(prose: str) -> list[tuple[int, int]]:
     for title in CITED:
         prose = prose.replace(title, " " * len(title))
     spans = []
     for m in _LATIN_WORD.finditer(prose):
         word = m.group(0)
-        if word in ALLOWED_WORDS:
+        if word in ALLOWED_WORDS or word in SYMBOL_TEXTS:  # Mgyr: M_gyr in text, a symbol of the table
             continue
         if (len(word) >= 4 and re.search(r"[aeiouy]", word) and not word.isupper()) or word.lower() in _SHORT_ENGLISH and len(word) > 1:
             spans.append(m.span())

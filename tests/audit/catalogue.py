@@ -313,8 +313,16 @@ _LATIN_WORD = re.compile(r"(?<![\w\\\-$=])[A-Za-z]+(?:'[a-z]+)?(?![\w(])")
 _VOWEL = re.compile(r"[aeiouyAEIOUY]")
 
 
+def _symbol_texts() -> frozenset:
+    """The plain-text forms of the book's table of symbols (``Mgyr`` for M_gyr: a subscript Unicode cannot set
+    small follows its base): a symbol of the book, not an English word."""
+    from gyrolab.core.notation.symbols import SYMBOLS  # deferred: the catalogue's other checks need no gyrolab
+
+    return frozenset(s.text for s in SYMBOLS.values())
+
+
 def _is_english(word: str) -> bool:
-    if word in ALLOWED_WORDS or word in MATH_WORDS or re.fullmatch(_TRUTH_WORD, word):
+    if word in ALLOWED_WORDS or word in MATH_WORDS or re.fullmatch(_TRUTH_WORD, word) or word in _symbol_texts():
         return False
     if word in LATIN_UNITS:
         return True
