@@ -26,7 +26,8 @@ import json
 import pathlib
 
 from snowballstemmer import ukrainian_stemmer
-from sphinx.search import SearchLanguage
+from docutils import nodes
+from sphinx.search import SearchLanguage, WordCollector
 
 HERE = pathlib.Path(__file__).parent
 RUNTIME_JS = HERE / "snowball_base.js"
@@ -221,6 +222,20 @@ class SearchUkrainian(SearchLanguage):
         return self.stemmer.stemWord(word.lower())
 
 
+_collect_words = WordCollector.dispatch_visit
+
+
+def _words_outside_formulas(self, node) -> None:
+    """Sphinx's word collector without the formulas: a formula's TeX (``\\alpha``, ``\\cdot``, ``J_e``) is not a word
+    of the page, and a search for «alpha» must not find the pages that typeset α.  Sphinx 7.4 indexes every text node,
+    math included, and offers no hook to skip a node kind, so the collector's dispatch is wrapped (tests/audit reads
+    the index's terms, and tests/browser/test_search.py searches, so a Sphinx that changes this fails loudly)."""
+    if isinstance(node, (nodes.math, nodes.math_block)):
+        raise nodes.SkipNode
+    _collect_words(self, node)
+
+
 def setup(app):
+    WordCollector.dispatch_visit = _words_outside_formulas
     app.add_search_language(SearchUkrainian)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -46,14 +46,16 @@ from functools import lru_cache
 from importlib.resources import files
 
 import numpy as np
-from babel.numbers import get_decimal_symbol, get_minus_sign_symbol
 
 from gyrolab.core.units import Q_
 from gyrolab.core.notation.tex import superscript
 from gyrolab.mechanics.models import balanced_gyroscope, gimbal_model, gyropendulum, pendulous_gyrocompass
 from gyrolab.course.experiments import gimbal_formulas
 from gyrolab.mechanics.seam import Trajectory, equilibrium, linear_modes, simulate
-from gyrolab.core.notation.numbers import LOCALE, reader_number
+from gyrolab.core.notation.locale import DECIMAL, MINUS
+from gyrolab.core.notation.numbers import reader_number
+from gyrolab.core.notation.symbols import symbol
+from gyrolab.core.notation.words import agreeing, counted
 
 __all__ = [
     "KINDS",
@@ -144,27 +146,17 @@ def _number(x: float, digits: int = 3) -> str:
 
 
 def _times(k: float) -> str:
-    """«5 разів», «2 рази», «10⁴ разів», «2·10³ разів»: how many times, for «збільшено в …»."""
+    """«5 разів», «2 рази», «4,7 раза», «10⁴ разів», «2·10³ разів»: how many times, for «збільшено в …».
+
+    >>> [_times(k) for k in (5, 2, 4.7, 21, 1e4, 2e3)]
+    ['5 разів', '2 рази', '4,7 раза', '21 раз', '10⁴ разів', '2·10³ разів']
+    """
     if k >= 1000:
         power = int(math.floor(math.log10(k) + 1e-9))
         mantissa = round(k / 10**power, 2)
         head = "" if mantissa == 1 else f"{reader_number(f'{mantissa:g}')}·"
-        return f"{head}10{superscript(power)} разів"
-    rounded = float(f"{k:.2g}")
-    if rounded != int(rounded):
-        return f"{reader_number(f'{rounded:g}')} раза"   # a fraction: «у 4,7 раза»
-    return f"{int(rounded)} {_plural(int(rounded), ('раз', 'рази', 'разів'))}"
-
-
-def _plural(n: int, forms: tuple) -> str:
-    """The Ukrainian form of a noun after the whole number ``n``: (1 кадр, 2 кадри, 5 кадрів).
-
-    >>> [_plural(n, ("кадр", "кадри", "кадрів")) for n in (1, 3, 11, 21, 361, 400)]
-    ['кадр', 'кадри', 'кадрів', 'кадр', 'кадр', 'кадрів']
-    """
-    if 11 <= n % 100 <= 14:
-        return forms[2]
-    return forms[0] if n % 10 == 1 else forms[1] if n % 10 in (2, 3, 4) else forms[2]
+        return f"{head}10{superscript(power)} {agreeing(10**power, 'раз')}"  # a whole number ending in 0: «разів»
+    return counted(reader_number(f"{float(f'{k:.2g}'):g}"), "раз")
 
 
 def nice_scale(deviation: float, target: float = TARGET_DEVIATION) -> float:
@@ -381,7 +373,7 @@ class MotionAnimation:
             "marker": None if s.marker is None else [float(s.marker[0]), float(s.marker[1])], "markerLabel": s.marker_label,
             "playMs": round(self.playback_s * 1000), "autoplay": bool(self.autoplay),
             "notes": [self.scale_note(), self.speed_note()],
-            "decimal": get_decimal_symbol(LOCALE), "minus": get_minus_sign_symbol(LOCALE),
+            "decimal": DECIMAL, "minus": MINUS,
         }
         return _tidy(payload)
 
@@ -392,7 +384,7 @@ class MotionAnimation:
 
     def __repr__(self) -> str:
         t = self.times
-        return (f"Анімація «{self.scene.title}»: {self.frames} {_plural(self.frames, ('кадр', 'кадри', 'кадрів'))}, t від {_number(float(t[0]))} до {_number(float(t[-1]))} с; "
+        return (f"Анімація «{self.scene.title}»: {counted(self.frames, 'кадр')}, t від {_number(float(t[0]))} до {_number(float(t[-1]))} с; "
                 f"{self.scale_note()}. Її показують JupyterLab (запустіть клітинку) і вебверсія зошита.")
 
     def _repr_mimebundle_(self, include=None, exclude=None) -> dict:
@@ -650,7 +642,7 @@ def gyrocompass_animation(H: float = 3.0, m: float = 0.5, l: float = 0.02, g: fl
     scene = Scene("compass", "Маятниковий гірокомпас: головна вісь коливається навколо меридіана",
                   "азимут α (на схід)", "нахил β (північ угору)",
                   subtitle=(f"H = {_number(H)} Н·м·с, m = {_number(m)} кг, l = {_number(l)} м, широта {_number(latitude_deg)}°, "
-                            f"V_N = {_number(V_N)} м/с; старт за {_number(offset_deg)}° на схід від рівноваги; без загасання"),
+                            f"{symbol('V_N').text} = {_number(V_N)}\u00a0м/с; старт за {_number(offset_deg)}° на схід від рівноваги; без загасання"),
                   world=((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
                   marker=(float(y_eq[0]), float(y_eq[1])), marker_label="рівновага", equal_aspect=False)
     return animate(run, scene, run["alpha"], run["beta"], playback_s=playback_s, autoplay=autoplay)

@@ -271,9 +271,14 @@ def _identifier_spans(text: str, context: str) -> list[tuple[int, int]]:
     return [s for s in spans if not _inside([t for t in spans if t != s], *s)]
 
 
-def _in_tex_text(tex: str, detector) -> list[tuple[int, int]]:
-    """What ``detector`` finds, as prose, in the ``\\text{…}`` parts of TeX, at their offsets in ``tex``."""
-    return [(a + x, a + y) for a, b in _tex_text_parts(tex) for x, y in detector(tex[a:b], "prose")]
+def _in_tex_text(tex: str, detector, *, scripts: bool = True) -> list[tuple[int, int]]:
+    """What ``detector`` finds, as prose, in the ``\\text{…}`` parts of TeX, at their offsets in ``tex``; without
+    ``scripts``, not in a ``\\text{…}`` that is a subscript or superscript (``r_{\\text{in}}``, ``M_{\\text{gyr}}``: a
+    symbol's index, set upright as ISO 80000-2 sets a descriptive index, not a word of the sentence)."""
+    parts = _tex_text_parts(tex)
+    if not scripts:
+        parts = [(a, b) for a, b in parts if not re.search(r"[_^]\{\s*\\(?:text|textrm|mathrm)\s*\{$", tex[max(0, a - 14):a])]
+    return [(a + x, a + y) for a, b in parts for x, y in detector(tex[a:b], "prose")]
 
 
 def _inside(spans, a: int, b: int) -> bool:
@@ -356,7 +361,7 @@ def _english_spans(text: str, context: str) -> list[tuple[int, int]]:
     if context == "code":
         return []
     if context == "math":
-        return _in_tex_text(text, _english_spans)
+        return _in_tex_text(text, _english_spans, scripts=False)
     cited = [m.span() for title in CITED_TITLES for m in re.finditer(title, text)]
     cited += _spans(_FILE_NAME, text)
     return [m.span() for m in _LATIN_WORD.finditer(text) if _is_english(m.group(0)) and not _inside(cited, *m.span())]
@@ -548,7 +553,8 @@ for _lemma, _forms in NOUN_FORMS.items():
 _PLURAL = Locale.parse("uk").plural_form
 #: A numeral: digits, optionally grouped by threes with a (no-break, thin) space, optionally with a decimal comma.
 _NUMERAL = re.compile(r"(?<![\w.,/·×^*−-])(\d{1,3}(?:[ \u00a0\u202f]\d{3})+|\d+)(?:,(\d+))?(?![\w.,]\d|[\w%°′″])")
-_WORD = re.compile(r"[\s\u00a0]+([а-яєіїґ’]+)")
+#: The word after a numeral: on the same line (a table's plain text puts the next row's label after a number).
+_WORD = re.compile(r"[ \t\u00a0\u202f]+([а-яєіїґ’]+)")
 #: Prepositions that govern the genitive: the noun is then genitive, singular after a numeral of ``one`` and a
 #: fraction (з 21 бала, до 1,5 раза), plural after the rest (з 2 відповідей, для 5 студентів).
 _GENITIVE = frozenset("з із зі зо для до від без після біля серед близько коло крім окрім замість навколо протягом "
@@ -577,6 +583,38 @@ def plural_category(numeral: str) -> str:
     except InvalidOperation as exc:
         raise ValueError(f"not a numeral: {numeral!r}") from exc
     return _PLURAL(value)
+
+
+_QUOTES: frozenset | None = None
+
+
+def printed_quotes() -> frozenset:
+    """The practicum's printed answers that are words («Зменшиться у 1,5 рази»), verbatim from gyrolab's answer tables:
+    a quotation of the book keeps the book's grammar (the editor: «якщо це цитата надрукованої відповіді, виправляють
+    лише наш стовпець»), so a disagreement inside one is the book's, not ours."""
+    global _QUOTES
+    if _QUOTES is None:
+        import csv  # deferred: as below
+        from importlib import resources  # deferred: as below
+
+        found = set()
+        for entry in resources.files("gyrolab.data").iterdir():  # deferred use of gyrolab: only agreement needs it
+            if entry.name.startswith("answers_") and entry.name.endswith(".csv"):
+                rows = csv.reader(line for line in entry.read_text(encoding="utf-8").splitlines() if not line.startswith("#"))
+                found |= {cell.strip() for row in rows for cell in row if re.search(r"[а-яєіїґ]", cell)}
+        _QUOTES = frozenset(found)
+    return _QUOTES
+
+
+def _quoted(text: str, a: int, b: int) -> bool:
+    """Whether ``text[a:b]`` lies inside a verbatim printed answer (:func:`printed_quotes`)."""
+    for quote in printed_quotes():
+        start = text.find(quote)
+        while start != -1:
+            if start <= a and b <= start + len(quote):
+                return True
+            start = text.find(quote, start + 1)
+    return False
 
 
 def numeral_agreement(text: str, context: str = "prose") -> list[Finding]:
@@ -614,6 +652,8 @@ def _numeral_agreement_spans(text: str, context: str) -> list[tuple[int, int]]:
         preposition = previous.group(1).lower() if previous else ""
         if preposition in _GOVERNING or _LABELS.search(before):
             continue
+        if re.search(r"(?:^|[\s·⋅])10[ \u00a0]$", before):  # a printed page's 10⁴ flattened to «10 4»: an exponent
+            continue
         word = _WORD.match(text, m.end())
         if word is None:
             continue
@@ -629,7 +669,7 @@ def _numeral_agreement_spans(text: str, context: str) -> list[tuple[int, int]]:
             wrong = all(form != NOUN_FORMS[lemma][3 if category in ("one", "other") else 2] for lemma in _FORM_LEMMAS[form])
         else:
             wrong = category not in _FORM_CATEGORIES[form]
-        if wrong:
+        if wrong and not _quoted(text, m.start(), noun.end()):
             spans.append((m.start(), noun.end()))
     return spans
 

@@ -806,7 +806,8 @@ _INLINE_HINT = re.compile(r"""\b(toggleHint\w*|\w*[Tt]ext)\s*=\s*(["'])((?:(?!\2
 def interface_segments(built: pathlib.Path) -> list[Segment]:
     """The theme's and Sphinx's interface strings a reader meets that live in scripts: searchtools' and
     sphinx_highlight's messages (``_("…")``) unless the build's ``translations.js`` translates them, sphinx-copybutton's
-    messages for the page's language (English when it has none), and the toggle button's hints set inline."""
+    messages for the page's language (English when it has none) unless ``gyrolab.js`` gives them the catalogue's words
+    (``localiseCopyButton``: each message the catalogue translates), and the toggle button's hints set inline."""
     static = built / "_static"
     translated = set()
     catalogue = static / "translations.js"
@@ -829,8 +830,11 @@ def interface_segments(built: pathlib.Path) -> list[Segment]:
         if block:
             languages = dict(re.findall(r"'([\w-]+)'\s*:\s*\{(.*?)\}", block.group(1), re.S))
             shown = languages.get(lang, languages.get("en", ""))
+            localised = "localiseCopyButton" in ((static / "gyrolab.js").read_text(encoding="utf-8")
+                                                if (static / "gyrolab.js").is_file() else "")
             for key, value in re.findall(r"'(\w+)'\s*:\s*'([^']*)'", shown):
-                segments.append(Segment("_static/copybutton.js", value, "prose", f"повідомлення {key}"))
+                if not (localised and value in translated):
+                    segments.append(Segment("_static/copybutton.js", value, "prose", f"повідомлення {key}"))
     page = (built / "book" / "index.html").read_text(encoding="utf-8")
     for m in re.finditer(r"<script>(.*?)</script>", page, re.S):
         for hint in _INLINE_HINT.finditer(m.group(1)):
@@ -931,17 +935,19 @@ def printed_findings(texts: list[str], parts: list[tuple[int, str]], shown_as_co
 
 
 def layout_segments(text: str, where: str, at: str = "") -> list[Segment]:
-    """A page of ``pdftotext -layout``: the lines of a paragraph joined (a line with no wide gap continues the one
-    above), a table's row split at its gaps (three spaces or more) into cells.
+    """A page of ``pdftotext -layout``: the lines of a paragraph kept together (a line with no wide gap continues the
+    one above; the lines stay lines, so that a numeral at a line's end is not read with the next line's first word —
+    a formula printed by MathJax breaks into lines of its own), a table's row split at its gaps (three spaces or
+    more) into cells.
 
-    >>> [s.text for s in layout_segments("  у 1,5\\n  рази\\n\\n  задача     2 варіанти\\n", "PDF")]
-    ['у 1,5 рази', 'задача', '2 варіанти']
+    >>> [s.text for s in layout_segments("  у 1,5 рази\\n  далі\\n\\n  задача     2 варіанти\\n", "PDF")]
+    ['у 1,5 рази\\nдалі', 'задача', '2 варіанти']
     """
     segments, paragraph = [], []
 
     def flush():
         if paragraph:
-            segments.append(Segment(where, " ".join(paragraph), "prose", at))
+            segments.append(Segment(where, "\n".join(paragraph), "prose", at))
             paragraph.clear()
 
     for line in text.split("\n"):

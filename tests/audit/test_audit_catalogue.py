@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import pytest
 
+import catalogue  # noqa: E402
 from catalogue import CONTEXTS, KINDS, NOUN_FORMS, audit, plural_category
 
 #: (kind, context, text, what must be found): a planted defect of each kind, as the issue and the reviews quote them.
@@ -69,7 +70,7 @@ DEFECTS = [
     ("numeral-agreement", "prose", "близько 433\u00a0діб", []),  # after «близько» the genitive plural is right
     ("numeral-agreement", "prose", "Разом: 6 з 21 балів; для 1 студентів; з 5 бала", ["21 балів", "1 студентів", "5 бала"]),
     ("numeral-agreement", "prose", "коливання 433 діб", ["433 діб"]),
-    ("numeral-agreement", "prose", "Зменшиться у 1,5 рази", ["1,5 рази"]),
+    ("numeral-agreement", "prose", "Наше: зменшилася у 1,5 рази", ["1,5 рази"]),
     ("numeral-agreement", "prose", "збільшено у 7 рази", ["7 рази"]),
     ("numeral-agreement", "prose", "Без ідентифікатора: 3 студент(ів)", ["студент(ів)"]),
     ("numeral-agreement", "prose", "і ще 2 проблем(и) в цьому файлі", ["проблем(и)"]),
@@ -166,3 +167,11 @@ def test_each_noun_agrees_with_one_few_many_and_a_fraction(lemma):
     for numeral, form in wrong.items():
         found = [f.match for f in audit(f"{numeral} {form}") if f.kind == "numeral-agreement"]
         assert found == [f"{numeral} {form}"], (lemma, numeral, form)
+
+
+def test_a_quotation_of_a_printed_answer_keeps_the_books_grammar():
+    """«Зменшиться у 1,5 рази» is how the practicum prints task 4.2's answer: the printed column quotes it; our own
+    text must say «у 1,5 раза»."""
+    assert "Зменшиться у 1,5 рази" in catalogue.printed_quotes()
+    found = catalogue.numeral_agreement("практикум: Зменшиться у 1,5 рази; наше: у 2,5 рази")
+    assert [f.match for f in found] == ["2,5 рази"]

@@ -177,7 +177,8 @@ def test_a_missing_page_is_an_error_not_a_clean_surface(tmp_path):
 
 
 def test_a_printed_page_is_read_by_paragraphs_and_cells_and_its_part():
-    sheet = "Розділ 1\n\n   Текст, що переноситься у 1,5\n   рази на другий рядок.\n\n   ω      -0,01      T day\n"
+    sheet = ("Розділ 1\n\n   Текст, що переноситься: у 1,5 рази\n   на другий рядок.\n\n   ω      -0,01      T day\n\n"
+             "   за умовою задачі: k = 47\n   період власного обертання\n")  # MathJax's 4/7 at a line's end: no count
     found = surfaces.printed_findings(["Титул", sheet], [(1, "Розділ 1")], {"day"})
     assert [(f.where, f.at, f.kind, f.match) for f in found] == [("PDF: Розділ 1", "аркуш 2", "numeral-agreement", "1,5 рази"),
                                                                  ("PDF: Розділ 1", "аркуш 2", "hyphen-minus", "-0")]

@@ -61,7 +61,8 @@ _FRACTIONS = {"frac", "tfrac", "dfrac"}
 _DELIMITER_SIZES = {"left", "right", "big", "Big", "bigg", "Bigg"}
 
 _SUB = dict(zip("0123456789+-−=()aehijklmnoprstuvxəβγρφχ", "₀₁₂₃₄₅₆₇₈₉₊₋₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓₔᵦᵧᵨᵩᵪ"))
-_SUP = dict(zip("0123456789+-−=()abcdefghijklmnoprstuvwxyz", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁻⁼⁽⁾ᵃᵇᶜᵈᵉᶠᵍʰⁱʲᵏˡᵐⁿᵒᵖʳˢᵗᵘᵛʷˣʸᶻ"))
+_SUP = dict(zip("0123456789+-−=()abcdefghijklmnoprstuvwxyzABDEGHIJKLMNOPRTUW",
+                "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁻⁼⁽⁾ᵃᵇᶜᵈᵉᶠᵍʰⁱʲᵏˡᵐⁿᵒᵖʳˢᵗᵘᵛʷˣʸᶻᴬᴮᴰᴱᴳᴴᴵᴶᴷᴸᴹᴺᴼᴾᴿᵀᵁᵂ"))  # Aᵀ: a transpose
 _SUB_TABLE, _SUP_TABLE = str.maketrans(_SUB), str.maketrans(_SUP)
 #: The characters Unicode has as subscripts (a subscript made only of them is set small: T_m → Tₘ).
 SUBSCRIPT_CHARACTERS = frozenset(_SUB)
@@ -199,7 +200,8 @@ def _math(tex: str, html: bool) -> str:
 
 
 _INLINE = re.compile(r"\$([^$]*)\$")
-_BARE_SUBSCRIPT = re.compile(r"(?<![\w\\])([^\W\d_])_(\{[^{}]*\}|[^\W_]+)")
+#: A bare symbol outside ``$…$`` with a subscript and/or a superscript: ``v_C``, ``K_OP^ω``, ``A^SP``, ``ω^P``.
+_BARE_SUBSCRIPT = re.compile(r"(?<![\w\\])([^\W\d_])(?:_(\{[^{}]*\}|[^\W_^]+))?(?:\^(\{[^{}]*\}|[^\W_^]+))?(?<=[^\W_])")
 
 
 def _text(text: str, html: bool) -> str:
@@ -213,11 +215,15 @@ def _text(text: str, html: bool) -> str:
 
 
 def _prose(text: str, html: bool) -> str:
-    """Text outside ``$…$``: escaped for HTML, a bare ``n_m`` set as a subscript."""
+    """Text outside ``$…$``: escaped for HTML, a bare ``n_m`` (``K_O^ω``, ``A^SP``) set with its scripts."""
     out, last = [], 0
     for m in _BARE_SUBSCRIPT.finditer(text):
+        if m.group(2) is None and m.group(3) is None:
+            continue
         out.append(_html.escape(text[last:m.start()], quote=False) if html else text[last:m.start()])
-        out.append(_math(f"{m.group(1)}_{m.group(2)}", html))
+        braced = lambda script: script if script.startswith("{") else "{" + script + "}"  # noqa: E731 (TeX takes one token)
+        tex = m.group(1) + (f"_{braced(m.group(2))}" if m.group(2) else "") + (f"^{braced(m.group(3))}" if m.group(3) else "")
+        out.append(_math(tex, html))
         last = m.end()
     tail = text[last:]
     out.append(_html.escape(tail, quote=False) if html else tail)
@@ -229,6 +235,8 @@ def plain_text(text: str) -> str:
 
     >>> plain_text(r"частка в $J_C = \kappa m R^2$, $r_{in} = kR$; при n_m = 1")
     'частка в JC = κ m R², rᵢₙ = kR; при nₘ = 1'
+    >>> plain_text("K_OP^ω = I_OP·Ω_P, g_pl, A^SP")  # bare scripts outside $…$ too, each a whole group
+    'KOPω = IOP·ΩP, gₚₗ, ASP'
     >>> plain_text(r"$T = \tfrac43 T_\odot^2/(T_☾\cos i)$, $T_{доби}\,J_e/(J - J_e)$")
     'T = 4/3 T☉²/(T☾ cos i), Tдоби Jₑ/(J - Jₑ)'
     >>> plain_text(r"$|U\times H| = HU \sin\varphi$, $\cos^2\beta$, $\cos(\xi, y)$, $H \perp \omega$, $a \gg b$")
