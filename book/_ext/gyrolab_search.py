@@ -27,7 +27,7 @@ import pathlib
 
 from snowballstemmer import ukrainian_stemmer
 from docutils import nodes
-from sphinx.search import SearchLanguage, WordCollector
+from sphinx.search import IndexBuilder, SearchLanguage
 
 HERE = pathlib.Path(__file__).parent
 RUNTIME_JS = HERE / "snowball_base.js"
@@ -222,20 +222,22 @@ class SearchUkrainian(SearchLanguage):
         return self.stemmer.stemWord(word.lower())
 
 
-_collect_words = WordCollector.dispatch_visit
+_collect_words = IndexBuilder._word_collector
 
 
-def _words_outside_formulas(self, node) -> None:
-    """Sphinx's word collector without the formulas: a formula's TeX (``\\alpha``, ``\\cdot``, ``J_e``) is not a word
-    of the page, and a search for «alpha» must not find the pages that typeset α.  Sphinx 7.4 indexes every text node,
-    math included, and offers no hook to skip a node kind, so the collector's dispatch is wrapped (tests/audit reads
-    the index's terms, and tests/browser/test_search.py searches, so a Sphinx that changes this fails loudly)."""
-    if isinstance(node, (nodes.math, nodes.math_block)):
-        raise nodes.SkipNode
-    _collect_words(self, node)
+def _words_outside_formulas(self, doctree):
+    """Sphinx's word collector on a copy of the page without its formulas: a formula's TeX (``\\alpha``, ``\\cdot``,
+    ``J_e``) is not a word of the page, and a search for «alpha» must not find the pages that typeset α.  Sphinx 7.4
+    indexes every text node, math included, and offers no hook to skip a node kind, so its collector
+    (``IndexBuilder._word_collector``) is wrapped; tests/audit reads the index's terms and tests/browser/test_search.py
+    searches, so a Sphinx that changes this fails loudly."""
+    pruned = doctree.deepcopy()
+    for node in list(pruned.findall(lambda n: isinstance(n, (nodes.math, nodes.math_block)))):
+        node.parent.remove(node)
+    return _collect_words(self, pruned)
 
 
 def setup(app):
-    WordCollector.dispatch_visit = _words_outside_formulas
+    IndexBuilder._word_collector = _words_outside_formulas
     app.add_search_language(SearchUkrainian)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -2,19 +2,17 @@
 
 Runs every surface it can (tests/audit/surfaces.py: the ones that need no build always; the built pages, the search
 index and the figures with ``--built-book``; the printed book with ``--built-pdf``) and prints a table of how many
-defects of each kind (tests/audit/catalogue.py) each surface has, beside what ``tests/audit/known.json`` lists.
+defects of each kind (tests/audit/catalogue.py) each surface has (every surface's test requires none).
 
 * ``--list [FILE]`` writes every finding, one a line (surface, where, kind, the match, the finer place, an excerpt),
   to FILE or to stdout;
-* ``--update-known`` rewrites the entries of the surfaces that ran in ``known.json`` from what they found (for the
-  lead, after fixes land: read the diff — an entry that grows is a new defect, not a fix);
 * ``--surface NAME`` (repeatable) runs only those surfaces;
 * ``--summary`` ends with one line of counts (what ``.ci/run`` puts in its summary).
 
 Examples
 --------
 >>> from catalogue import Finding
->>> print(table({"cli": [Finding("english", "usage", "usage: …", "--help (stdout)")]}, {"entries": []}, {"cli": 1.23}))
+>>> print(table({"cli": [Finding("english", "usage", "usage: …", "--help (stdout)")]}, {"cli": 1.23}))
 kind                 cli  total
 truth-value            0      0
 raw-tex                0      0
@@ -26,7 +24,6 @@ hyphen-minus           0      0
 numeral-agreement      0      0
 proper-name-case       0      0
 total                  1      1
-known.json             0      0
 seconds              1.2
 """
 from __future__ import annotations
@@ -43,15 +40,15 @@ for _path in (str(ROOT), str(HERE)):  # the checkout's gyrolab, and the audit's 
     if _path not in sys.path:
         sys.path.insert(0, _path)
 
-from baseline import counts, load, save, updated  # noqa: E402
+from strict import counts  # noqa: E402
 from catalogue import KINDS  # noqa: E402
 from surfaces import SURFACES, run_surface  # noqa: E402
 
 __all__ = ["main", "table", "summary"]
 
 
-def table(findings_by_surface: dict, known: dict, seconds: dict) -> str:
-    """Counts per kind (rows) per surface (columns), with the totals, what known.json lists and the time taken."""
+def table(findings_by_surface: dict, seconds: dict) -> str:
+    """Counts per kind (rows) per surface (columns), with the totals and the time taken."""
     names = list(findings_by_surface)
     per = counts(findings_by_surface)
     widths = [max(6, len(n) + 1) for n in names]
@@ -65,8 +62,6 @@ def table(findings_by_surface: dict, known: dict, seconds: dict) -> str:
         lines.append(row(kind, cells, sum(cells)))
     totals = [sum(per[n].values()) for n in names]
     lines.append(row("total", totals, sum(totals)))
-    listed = [sum(e["count"] for e in known["entries"] if e["surface"] == n) for n in names]
-    lines.append(row("known.json", listed, sum(listed)))
     lines.append(row("seconds", [f"{seconds[n]:.1f}" for n in names]).rstrip())
     return "\n".join(lines)
 
@@ -92,7 +87,6 @@ def main(argv=None) -> int:
     parser.add_argument("--built-pdf", type=pathlib.Path, help="the printed book (_build/pdf/gyrolab.pdf)")
     parser.add_argument("--surface", action="append", choices=list(SURFACES), help="run only this surface (repeatable)")
     parser.add_argument("--list", nargs="?", const="-", metavar="FILE", help="write every finding to FILE (or stdout)")
-    parser.add_argument("--update-known", action="store_true", help="rewrite known.json's entries of the surfaces run")
     parser.add_argument("--summary", action="store_true", help="end with one line of counts, by kind and by surface")
     args = parser.parse_args(argv)
     os.environ["GYROLAB_CACHE"] = "off"  # as the test suite runs them (conftest.py)
@@ -103,9 +97,8 @@ def main(argv=None) -> int:
         start = time.perf_counter()
         findings[name] = run_surface(name, args.built_book, args.built_pdf)
         seconds[name] = time.perf_counter() - start
-    known = load()
     skipped = [n for n in SURFACES if n not in findings]
-    print(table(findings, known, seconds))
+    print(table(findings, seconds))
     if skipped:
         print(f"not run: {', '.join(skipped)} (--built-book, --built-pdf)")
     if args.summary:
@@ -116,9 +109,6 @@ def main(argv=None) -> int:
             print("\n".join(lines))
         else:
             pathlib.Path(args.list).write_text("\n".join(lines) + "\n", encoding="utf-8")
-    if args.update_known:
-        save(updated(known, findings))
-        print(f"rewrote the entries of {', '.join(findings)} in {HERE / 'known.json'}")
     return 0
 
 

@@ -2,7 +2,7 @@
 
 Each surface is a function that reads what a reader, a student or a teacher sees and returns the catalogue's
 findings, each placed: ``where`` is the stable place (a page of the book, a file of an assignment, a command) that
-the baseline (``known.json``) counts by, ``at`` the finer place for a person looking (a heading, a figure, a PDF
+a failure names, ``at`` the finer place for a person looking (a heading, a figure, a PDF
 sheet, a variant).  :data:`SURFACES` lists them:
 
 ``notebooks``
@@ -487,7 +487,7 @@ def cli_surface(tmp: pathlib.Path | None = None) -> list[Finding]:
         with mock.patch.dict(os.environ, GYROLAB_CACHE="off"):  # what `cache` prints does not hang on the caller's cache
             for label, argv in runs:  # an argv that needs what an earlier run wrote is a function
                 segments += _command_segments(label, argv() if callable(argv) else argv, hide)
-        with mock.patch.dict(os.environ, GYROLAB_CACHE="on", GYROLAB_CACHE_DIR=str(tmp / "cache")):
+        with mock.patch.dict(os.environ, GYROLAB_CACHE="on", GYROLAB_CACHE_DIR=str(tmp / "кеш")):  # a folder a teacher names
             segments += _command_segments("cache (on, empty)", ["cache"], hide)
             segments += _command_segments("cache --clear", ["cache", "--clear"], hide)
         return judge(segments)

@@ -1,6 +1,5 @@
-"""Every command of ``python -m gyrolab`` — help, normal runs, errors — holds no reader-text defect beyond
-tests/audit/known.json."""
-from baseline import check
+"""Every command of ``python -m gyrolab`` — help, normal runs, errors — holds no reader-text defect."""
+from strict import check
 from surfaces import cli_surface
 
 

@@ -1,4 +1,4 @@
-"""The surfaces' harvesters (tests/audit/surfaces.py) read what a person sees, and the baseline (baseline.py) fails
+"""The surfaces' harvesters (tests/audit/surfaces.py) read what a person sees, and a surface's test (strict.py) fails
 as it should: each on planted pages, files, figures and outputs."""
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ import pytest
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-import baseline  # noqa: E402
+import strict  # noqa: E402
 import surfaces  # noqa: E402
 from catalogue import Finding  # noqa: E402
 from gyrolab.present.figures import png_of  # noqa: E402
@@ -228,37 +228,14 @@ def test_what_a_student_typed_is_theirs():
     assert surfaces.typing_examples("H*u_m**2; наприклад 2") == "H*u_m**2; наприклад 2"
 
 
-# --------------------------------------------------------------------- the baseline
+# --------------------------------------------------------------------- strictness
 
 F = Finding("english", "Home", "На початок (Home)", "book/chapter2.html", "анімація 1")
 
 
-def test_the_baseline_fails_on_a_new_defect_and_on_a_fixed_one():
-    known = {"entries": [baseline.entry("pages", F, 2)]}
-    assert baseline.differences("pages", [F, F], known) == ([], [])
-    new, gone = baseline.differences("pages", [F, F, F, Finding("raw-tex", "\\psi", "x", "book/chapter3.html")], known)
-    assert gone == [] and len(new) == 2 and "3 found, 2 known" in new[0] and "«\\psi»: 1 found, 0 known" in new[1]
-    new, gone = baseline.differences("pages", [F], known)
-    assert new == [] and gone == ["pages · book/chapter2.html · english · «Home»: 2 known, 1 found — fixed? lower the count or delete the entry"]
-    assert baseline.differences("cli", [], known) == ([], [])  # another surface's entries are not this one's
-    assert "2 known, 1 found" in baseline.message("pages", new, gone)
-
-
-def test_the_baseline_is_rewritten_surface_by_surface(tmp_path):
-    known = {"entries": [baseline.entry("pages", F, 2), baseline.entry("cli", F, 1)]}
-    rewritten = baseline.updated(known, {"pages": [F]})
-    assert sorted((e["surface"], e["count"]) for e in rewritten["entries"]) == [("cli", 1), ("pages", 1)]
-    path = tmp_path / "known.json"
-    baseline.save(rewritten, path)
-    assert baseline.load(path)["entries"] == sorted(rewritten["entries"], key=lambda e: e["surface"])
-    path.write_text(json.dumps({"entries": [dict(baseline.entry("pages", F, 1), count=0)]}), encoding="utf-8")
-    with pytest.raises(ValueError, match="malformed entry"):
-        baseline.load(path)
-
-
-def test_the_stored_baseline_is_well_formed():
-    known = baseline.load()
-    assert set(known) == {"about", "entries"} and "Not an allow-list" in known["about"]
-    assert {e["surface"] for e in known["entries"]} <= set(surfaces.SURFACES)
-    keys = [(e["surface"], e["where"], e["kind"], e["match"]) for e in known["entries"]]
-    assert len(keys) == len(set(keys)), "an entry listed twice"
+def test_a_surface_with_any_finding_fails_and_names_it():
+    check_ok = strict.check("pages", [])  # nothing found: passes
+    assert check_ok is None
+    with pytest.raises(AssertionError, match=r"(?s)1 reader-text defects on surface «pages».*book/chapter2.html · english · «Home»"):
+        strict.check("pages", [F])
+    assert "… and 1 more" in strict.failure("pages", [F, F], limit=1)

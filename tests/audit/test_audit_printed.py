@@ -1,10 +1,10 @@
-"""The printed book holds no reader-text defect beyond tests/audit/known.json.  Runs with
+"""The printed book holds no reader-text defect.  Runs with
 ``--built-pdf _build/pdf/gyrolab.pdf`` (tests/conftest.py)."""
 import pathlib
 
 import pytest
 
-from baseline import check
+from strict import check
 from surfaces import pdf_surface
 
 

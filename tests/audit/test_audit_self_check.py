@@ -1,5 +1,5 @@
-"""The self-check's verdicts on a corpus of typed answers hold no reader-text defect beyond tests/audit/known.json."""
-from baseline import check
+"""The self-check's verdicts on a corpus of typed answers hold no reader-text defect."""
+from strict import check
 from surfaces import self_check_surface
 
 
