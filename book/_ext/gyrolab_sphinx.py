@@ -16,6 +16,9 @@
   variants' figures, which arrive as data URIs inside the switch's Markdown, are written as image files under
   ``_images/`` as myst-nb writes a cell's own images — loaded only when their variant is chosen (``loading="lazy"``
   on a hidden image), with the cell's alt text (``mystnb.image.alt``) as myst-nb gives it to an image output.
+* The pages' indentation is not shipped: the theme's templates indent every line of the frame (about 1,9 KB a page);
+  when the build has finished, each page's lines lose their leading blanks and the empty lines go — outside
+  ``<pre>``, ``<textarea>`` and ``<script>``, whose text is kept as written (:func:`without_indentation`).
 """
 from __future__ import annotations
 
@@ -24,6 +27,7 @@ import binascii
 import hashlib
 import os
 import pathlib
+import re
 
 from docutils import nodes
 from sphinx.transforms.post_transforms import SphinxPostTransform
@@ -110,8 +114,39 @@ class SwitchImages(SphinxPostTransform):
                 image["alt"] = f"{alt} {image.get('alt', '')}".strip()
 
 
+#: What keeps its text as written: preformatted text, a text area, a script.
+_VERBATIM = re.compile(r"(<pre\b.*?</pre>|<textarea\b.*?</textarea>|<script\b.*?</script>)", re.S | re.I)
+
+
+def without_indentation(page: str) -> str:
+    """``page`` (HTML) without the blanks that begin its lines and without empty lines, but inside ``<pre>``,
+    ``<textarea>`` and ``<script>``: a line break stays a line break, so no two words run together.
+
+    >>> without_indentation("<div>\\n    <p>a\\n      b</p>\\n\\n  <pre>  x\\n    y</pre>\\n</div>")
+    '<div>\\n<p>a\\nb</p>\\n<pre>  x\\n    y</pre>\\n</div>'
+    """
+    parts = _VERBATIM.split(page)
+    for i in range(0, len(parts), 2):  # the even parts lie outside the verbatim elements
+        parts[i] = re.sub(r"\n\s*\n", "\n", re.sub(r"\n[ \t]+", "\n", parts[i]))
+    return "".join(parts)
+
+
+def _pages_without_indentation(app, exception) -> None:
+    """Every HTML page of a finished build rewritten by :func:`without_indentation` (a temporary file swapped in)."""
+    if exception is not None or app.builder.format != "html":
+        return
+    for page in pathlib.Path(app.outdir).rglob("*.html"):
+        text = page.read_text(encoding="utf-8")
+        lean = without_indentation(text)
+        if lean != text:
+            temporary = page.with_name(page.name + ".tmp")
+            temporary.write_text(lean, encoding="utf-8")
+            temporary.replace(page)
+
+
 def setup(app):
     os.environ[STATIC_VARIANTS_ENV] = "all"
+    app.connect("build-finished", _pages_without_indentation)
     app.add_post_transform(SwitchImages)
     app.connect("html-page-context", _page_scripts, priority=900)
     app.connect("doctree-resolved", _drop_thebe_config, priority=900)  # after sphinx-thebe's own (500)

@@ -28,8 +28,6 @@ from __future__ import annotations
 import html as _html
 from typing import Mapping
 
-import sympy as sp
-
 from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.core.task import Solution

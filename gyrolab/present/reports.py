@@ -27,7 +27,7 @@ from gyrolab.core.tables import read_table
 from gyrolab.core.units import as_quantity
 from gyrolab.core.notation.expressions import expression_latex
 from gyrolab.core.notation.units import unit_text
-from gyrolab.core.notation.tex import html_text, plain_text, superscript
+from gyrolab.core.notation.tex import superscript
 from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.course.chapter4.tasks import planet_periods
 from gyrolab.course.errata import PROOFS

@@ -38,7 +38,7 @@ from gyrolab.core.formula import Formula, quantity_text, single_brackets
 from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, significant, split_scale
 from gyrolab.core.notation.symbols import symbol, symbol_latex
-from gyrolab.core.notation.tex import GREEK, html_text, plain_text, superscript
+from gyrolab.core.notation.tex import html_text, plain_text, superscript
 from gyrolab.core.notation.units import unit_text
 from gyrolab.core.notation.words import agreeing, capitalized, counted
 from gyrolab.core.printed import PrintedChange, PrintedNumber, parse_answer
@@ -48,7 +48,7 @@ from gyrolab.present.captions import result_symbol
 from gyrolab.present.figures import bundle_metadata, figure_style, image_of_png, name_of, png_of, resolve
 
 __all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "DefinitionComparison", "View", "Rendering", "view", "bundle_of",
-           "printed_unit_text", "plain_symbol", "STATUS_UK", "erratum_anchor", "given_latex", "step_latex", "formula_latex",
+           "printed_unit_text", "STATUS_UK", "erratum_anchor", "given_latex", "step_latex", "formula_latex",
            "formula_text", "reference_text", "answer_text", "column_unit", "comparison_summary"]
 
 #: Ukrainian names of the checker's statuses.
@@ -70,18 +70,6 @@ def printed_unit_text(unit: str) -> str:
         return ""
     scale, base = split_scale(unit)
     return f"10{superscript(scale)} {unit_text(base)}" if scale else unit_text(base)
-
-
-def plain_symbol(name: str) -> str:
-    r"""A symbol's TeX name with its Greek letters and ``\text`` read, its scripts kept as written: ``\omega_{\text{Земля}}``
-    → ``ω_Земля`` (for a figure's label, which sets the scripts itself).
-
-    >>> plain_symbol(r"\omega_{\text{Земля}}"), plain_symbol("T_m")
-    ('ω_Земля', 'T_m')
-    """
-    text = re.sub(r"\\text\{([^}]*)\}", r"\1", name)
-    text = re.sub(r"\\([A-Za-z]+)", lambda m: GREEK.get(m.group(1), m.group(1)), text)
-    return text.replace("{", "").replace("}", "")
 
 
 def answer_text(c: Comparison, quantity_unit: str = "", *, unit: bool = True, which: str = "ours") -> str:

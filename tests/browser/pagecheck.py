@@ -164,7 +164,8 @@ INTERFACE_JS = r"""() => {
   let n;
   while ((n = walker.nextNode())) {
     const p = n.parentElement;
-    if (!p || (article && article.contains(n)) || p.closest('script, style, mjx-container, #search-results ul.search')) continue;
+    // the article, and the contents' links that repeat its headings (tests/audit reads those as the page's text)
+    if (!p || (article && article.contains(n)) || p.closest('script, style, mjx-container, #search-results ul.search, .toc-entry a, nav.bd-links a')) continue;
     let t = n.textContent;
     if (p.closest('noscript')) t = new DOMParser().parseFromString(t, 'text/html').body.textContent;
     if (t.trim()) out.push(t.trim());

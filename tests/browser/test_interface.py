@@ -66,8 +66,9 @@ def test_the_footer_names_the_source_once_and_the_year(browser_context, book_url
 
 def test_copy_buttons_speak_ukrainian(browser_context, book_url):
     """sphinx-copybutton has no Ukrainian: its tooltip, its icon's title and what it says after a copy come from
-    the catalogue (book/_static/gyrolab.js)."""
-    page = _open(browser_context, f"{book_url}/book/chapter1.html")
+    the catalogue (book/_static/gyrolab.js).  The appendix prints text outputs, which carry the buttons (the chapters'
+    code inputs are removed from the built book)."""
+    page = _open(browser_context, f"{book_url}/book/appendix_planets.html")
     try:
         button = page.locator("button.copybtn").first
         assert button.get_attribute("data-tooltip") == "Копіювати"
