@@ -153,7 +153,7 @@ def test_the_scale_and_the_time_are_said_in_ukrainian(defaults):
     html = anim._repr_html_()
     assert anim.scale == (5.0, 5.0) and "відхилення збільшено в 5 разів" in html
     assert "рух сповільнено в 330 разів" in html
-    for label in ("Відтворити", "Крок вперед", "Крок назад", "На початок", "Час моделювання"):
+    for label in ("Відтворити", "Крок уперед", "Крок назад", "На початок", "Час моделювання"):
         assert f'aria-label="{label}"' in html
     assert html.count("<button") == 4 and 'type="range"' in html and 'lang="uk"' in html
     text = anim._repr_mimebundle_()["text/plain"]

@@ -26,7 +26,8 @@ from gyrolab.core.notation.expressions import expression_text
 from gyrolab.teach.answers import plain_symbols
 from gyrolab.teach.key import KEY_COLUMNS, key_rows, spreadsheet_value
 from gyrolab.teach.output import MANIFEST
-from gyrolab.teach.sheets import given_text, sheet_markdown, student_fields, variant_label, variant_value
+from gyrolab.teach.sheets import given_text, sheet_markdown, student_fields
+from gyrolab.present.captions import variant_label, variant_value
 
 
 def group(n: int) -> tuple[Student, ...]:

@@ -63,7 +63,7 @@ def test_the_dropdown_of_task_1_1():
     assert dropdown("1.1", "earth") == [
         "період маятника L = 1 м (Tₘ, с)",
         "момент інерції планети (J, кг·м²)",
-        "власний кінетичний момент (H, кг·м²·с⁻¹)",
+        "власний кінетичний момент (H, кг·м²/с)",
         "кінетична енергія власного обертання (T, Дж)",
         "період низького супутника (Tc, хв)",
         "довжина маятника з періодом Tc (Lc, км)",
@@ -133,14 +133,14 @@ def test_the_dropdown_still_hands_the_checker_the_answers_name():
 def test_one_caption_of_each_kind():
     first = {t: checkable_answers(t, get_task(t).variants[0]) for t in ("2.12", "2.13", "2.15", "3.2", "3.6", "4.9", "4.13", "4.17")}
     assert [a.caption for a in first["2.12"]] == ["частота нутації (f, Гц)", "амплітуда нутації (ϑₘ, ″)"]
-    assert first["2.13"][2].caption == "кутова швидкість прецесії (ωₚᵣ, °·год⁻¹)"
+    assert first["2.13"][2].caption == "кутова швидкість прецесії (ωₚᵣ, °/год)"
     assert first["2.15"][0].caption == "період прецесії (Tвузл, р.)"  # T_node: the table of symbols' T_вузл
     captions = {a.name: a.caption for a in first["3.2"]}
     assert captions["Pi[2]"] == "потенціальна енергія, вертикальна вісь η (Π)"
     assert captions["inertia_about_pole[1,2]"] == "елемент (1, 2) матриці моментів інерції відносно точки підвісу (осі x і y)"
     assert captions["K[2][1]"] == "проєкція кінетичного моменту K на вісь ξ₂"
     assert first["3.6"][2].caption == "множник при cos²β у зведеному моменті інерції A (J₂)"
-    assert first["4.9"][0].caption == "найбільша швидкість дрейфу за nₘ = 1 (ωдр, °·год⁻¹)"
+    assert first["4.9"][0].caption == "найбільша швидкість дрейфу за nₘ = 1 (ωдр, °/год)"
     assert first["4.13"][0].caption == "швидкість дрейфу (α̇′/α̇)"
     assert [a.caption for a in first["4.17"]] == [
         "застійна зона (тертя не залежить від навантаження), δ′/δ", "застійна зона (кулонове тертя), δ′/δ"]
@@ -160,7 +160,7 @@ def test_one_caption_of_each_kind():
         (r"$\beta^{*}$", "β*", "β<sup>*</sup>"),
         (r"$\alpha_{dot}$ $\alpha_{ddot}$ $\dot{\beta}$", "α̇ α̈ β̇", "α̇ α̈ β̇"),
         (r"$T_{node}$, $\delta_{coulomb}$", "T, δ", "T, δ"),
-        (r"$R^2$, $10^{-5}$", "R², 10⁻⁵", "R<sup>2</sup>, 10<sup>-5</sup>"),
+        (r"$R^2$, $10^{-5}$", "R², 10⁻⁵", "R<sup>2</sup>, 10<sup>−5</sup>"),
         (r"$\mathbf{H}\times\boldsymbol\omega$", "H×ω", "H×ω"),
         (r"$\tfrac43$, $\sqrt{R/g}$", "4/3, √(R/g)", "4/3, √(R/g)"),
         (r"$\foo x$", "foo x", "foo x"),

@@ -25,7 +25,7 @@ def test_holding_moment_never_exceeds_H_times_planet_rate(task_id):
     for v in task.variants:
         s = task.solve(v)
         H, U = next(g.value for g in s.given if g.symbol == "H"), s.results["U"]
-        assert s.labels["direction"] == "Гориз."
+        assert s.labels["direction"] == "горизонтальний"  # the book prints «Гориз.»
         assert s.results["M"].to("N*m").m <= (H * U).to("N*m").m * (1 + 1e-12)
 
 

@@ -43,7 +43,8 @@ def caption_problems(nb, chapter: int) -> list[str]:
         caption = meta.get("figure", {}).get("caption", "")
         name = meta.get("figure", {}).get("name", "")
         alt = meta.get("image", {}).get("alt", "")
-        if not caption.startswith(f"Рис. {chapter}.{number}. ") or len(caption) < len(f"Рис. {chapter}.{number}. ") + 20:
+        prefix = f"Рис.\u00a0{chapter}.{number}. "  # a no-break space after «Рис.»: the number never starts a line
+        if not caption.startswith(prefix) or len(caption) < len(prefix) + 20:
             problems.append(f"cell {k}: caption should start «Рис. {chapter}.{number}. » and say what is plotted, got {caption!r}")
         if name != f"fig-{chapter}-{number}":
             problems.append(f"cell {k}: figure name should be fig-{chapter}-{number}, got {name!r}")
@@ -134,9 +135,10 @@ def _figure(nb, number):
 
 @pytest.mark.parametrize("mutate, expected", [
     (lambda nb: _figure(nb, 2).metadata.pop("mystnb"), "caption should start «Рис. 2.2. »"),
-    (lambda nb: _figure(nb, 3).metadata["mystnb"]["figure"].update(caption="Рис. 2.4. " + "x" * 40), "«Рис. 2.3. »"),
-    (lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис. 2.1. "), "say what is plotted"),
-    (lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис. 2.1 без крапки після номера рисунка"), "«Рис. 2.1. »"),
+    (lambda nb: _figure(nb, 3).metadata["mystnb"]["figure"].update(caption="Рис.\u00a02.4. " + "x" * 40), "«Рис. 2.3. »"),
+    (lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис.\u00a02.1. "), "say what is plotted"),
+    (lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис.\u00a02.1 без крапки після номера рисунка"), "«Рис. 2.1. »"),
+    (lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис. 2.1. Повороти з пропуском, що розриває рядок"), "«Рис. 2.1. »"),
     (lambda nb: _figure(nb, 4).metadata["mystnb"]["figure"].update(name="fig-4"), "fig-2-4"),
     (lambda nb: _figure(nb, 5).metadata["mystnb"]["image"].update(alt="../_images/2ac204aa.png"), "alt"),
     (lambda nb: _figure(nb, 5).metadata["mystnb"]["image"].update(alt="2ac204aa5e1f90b3c7d8"), "alt"),

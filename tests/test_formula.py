@@ -33,8 +33,8 @@ def test_latex_formatting():
     assert reader_latex(significant(5.7866e33)) == r"5{,}787 \cdot 10^{33}"
     assert reader_latex(significant(9.9996e-6)) == r"1{,}000 \cdot 10^{-5}"
     assert reader_latex(significant(84.45)) == "84{,}45"
-    assert reader_quantity_latex(Q_(2, "m/s")) == r"2\ \text{м}\cdot\text{с}^{-1}"
-    assert reader_quantity_latex(Q_(2.5, "m/s")) == r"2{,}500\ \text{м}\cdot\text{с}^{-1}"
+    assert reader_quantity_latex(Q_(2, "m/s")) == r"2\ \text{м}/\text{с}"
+    assert reader_quantity_latex(Q_(2.5, "m/s")) == r"2{,}500\ \text{м}/\text{с}"
     assert reader_latex(significant(0.002)) == r"2{,}000 \cdot 10^{-3}"
 
 

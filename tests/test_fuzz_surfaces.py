@@ -42,6 +42,7 @@ from gyrolab.core.formula import all_finite
 from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import Q_
 from gyrolab.course.registry import is_book_task
+from gyrolab.present.captions import variant_title
 from gyrolab.present.views import ComparisonTable, Rendering, SolutionView, view
 from gyrolab.present.widgets import VariantPicker, picker
 from gyrolab.teach import student_edition
@@ -145,7 +146,7 @@ def test_any_variant_solved_shown_and_picked(task_id, data):
     elif how == "picker":
         assert isinstance(shown, VariantPicker) and shown.variant == variant and shown.error is None
     else:
-        assert isinstance(shown, Rendering) and repr(shown).startswith(f"Задача {task_id} — {task.variant_labels.get(variant, variant)}")
+        assert isinstance(shown, Rendering) and repr(shown).startswith(f"Задача {task_id} — {variant_title(task, variant)}")
 
 
 @settings(max_examples=200, deadline=timedelta(seconds=5), suppress_health_check=[HealthCheck.too_slow])

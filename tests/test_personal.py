@@ -325,7 +325,7 @@ def test_python_names_of_given_data():
 def test_given_cell_literals_are_exact():
     source, data = given_cell(get_task("2.12").solve("1"))
     assert 'J = Q_(0.0005, "kg*m^2")' in source  # N·m·s² of the table, the sheet's kg·m², no conversion noise
-    assert "5,000·10⁻⁴\u00a0кг·м²" in source  # the Ukrainian comment: decimal comma, Ukrainian units
+    assert "5·10⁻⁴\u00a0кг·м²" in source  # the Ukrainian comment: the table's digits, Ukrainian units (Ty16)
     assert 'l = Q_(0.05, "m")' in source
 
 

@@ -2,7 +2,7 @@
 
 Every view, report and command-line output is rendered afresh (``GYROLAB_CACHE=off``) for every variant of every
 book task, and nothing in it may be programmer's notation: no e-notation (``1.31e-4``), no decimal point
-(``2.006``), no unit spelt out in base units where SI names it (``кг·м²·с⁻²`` for Дж or Н·м), no number followed by a
+(``2.006``), no unit spelt out in base units where SI names it (``кг·м²/с²`` for Дж or Н·м), no number followed by a
 bare column scale (``0.064 10³⁷ кг·м²``).  Task numbers («задача 2.12»), equation and section numbers («(2.18)»,
 «(1.3.4)») and erratum ids («A-1.1-earth-T») are not decimals.
 
@@ -42,7 +42,7 @@ E_NOTATION = re.compile(r"(?<![\w.,])\d+(?:[.,]\d+)?[eE][-+]?\d+(?![\w])")
 #: A decimal point between digits: 2.006 (a dotted reference is taken out first).
 DECIMAL_POINT = re.compile(r"(?<![\w.])\d+\.\d+(?![\w.])")
 #: Energy or moment in base units, in text or in LaTeX.
-BASE_ENERGY = re.compile(r"кг·м²·с⁻²|\\text\{кг\}\\cdot\\text\{м\}\^\{2\}\\cdot\\text\{с\}\^\{-2\}")
+BASE_ENERGY = re.compile(r"кг·м²(?:/с²|·с⁻²)|\\text\{кг\}\\cdot\\text\{м\}\^\{2\}(?:/\\text\{с\}\^\{2\}|\\cdot\\text\{с\}\^\{-2\})")
 #: A number followed by a bare power of ten: «0.064 10³⁷ кг·м²», «2,27 10⁻⁵».
 BARE_SCALE = re.compile(r"\d[ \u00a0]+10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+")
 #: What holds digits and dots but is not a decimal: equation, section and task references, erratum ids, epochs.
@@ -76,12 +76,12 @@ def problems(shown: str, mime: str = "text/plain") -> list[str]:
 
 
 def test_the_check_finds_programmer_notation_and_spares_references():
-    planted = ("маса $M = 3.300 \\cdot 10^{23}$; наше 1.31e-4; книга 7,35e21 кг; T = 2,110 10²⁹ кг·м²·с⁻²; "
-               "$\\left(31006\\ \\text{кг}\\cdot\\text{м}^{2}\\cdot\\text{с}^{-2}\\right)$")
+    planted = ("маса $M = 3.300 \\cdot 10^{23}$; наше 1.31e-4; книга 7,35e21 кг; T = 2,110 10²⁹ кг·м²/с²; "
+               "$\\left(31006\\ \\text{кг}\\cdot\\text{м}^{2}/\\text{с}^{2}\\right)$")
     assert [p.split(":")[0] for p in problems(planted)] == ["base units", "base units", "bare scale", "e-notation", "e-notation",
                                                             "decimal point"]
     spared = ("Задача 2.12 — варіант 1; період (1.3.1), (1.3.4, виправлено), (4.2*), (1.1 е)): 2,006 с; задачі 1.1, 2.12 і 2.16; "
-              "п. 2.3.2; A-1.1-earth-T, T-4.4-J2; $2{,}006 \\cdot 10^{-4}\\ \\text{Дж}$; 7,955·10²⁹ кг·м²·с⁻¹; J2000.0")
+              "п. 2.3.2; A-1.1-earth-T, T-4.4-J2; $2{,}006 \\cdot 10^{-4}\\ \\text{Дж}$; 7,955·10²⁹ кг·м²/с; J2000.0")
     assert problems(spared) == []
     assert [p.split(":")[0] for p in problems('<td title="одиниці: 1.5e3">x</td>', "text/html")] == ["e-notation"]  # a tooltip
 
@@ -153,7 +153,7 @@ def test_comparison_tables_fold_the_column_scale(solutions):
 def test_an_answer_reads_as_one_quantity():
     rows = {(c.variant, c.quantity): c for c in ComparisonTable(get_task("1.1")).rows}
     assert answer_text(rows[("mercury", "J")], "kg*m^2") == "6,4·10³⁵\u00a0кг·м²"  # printed 0.064 in a column of 10³⁷ kg·m²
-    assert answer_text(rows[("mercury", "H")], "kg*m^2/s", which="printed") == "7,955·10²⁹\u00a0кг·м²·с⁻¹"
+    assert answer_text(rows[("mercury", "H")], "kg*m^2/s", which="printed") == "7,955·10²⁹\u00a0кг·м²/с"
     assert answer_text(rows[("earth", "T")], "J", unit=False) == "2,110·10²⁹"
     change = ComparisonTable(get_task("4.2")).rows[0]
     assert answer_text(change, "") == change.ours_text  # «Зменшиться у 2 рази»: a word, as it is

@@ -255,13 +255,14 @@ def test_a_planted_defect_in_the_command_line_is_found(tmp_path, monkeypatch):
 
 
 def test_argparse_speaks_ukrainian_in_usage_help_and_errors(capsys):
-    for argv in ([], ["bogus"], ["solve"], ["assign", "g.csv"], ["--help"], ["grade", "--help"]):
+    for argv in ([], ["bogus"], ["solve"], ["assign", "g.csv"], ["--help"], ["grade", "--help"], ["list", "--bogus"]):
         main(argv)
     out, err = capsys.readouterr()
     text = out + err
     for english in ("usage:", "error:", "the following arguments", "show this help", "positional arguments", "options:",
-                    "invalid choice"):
+                    "invalid choice", "unrecognized arguments"):
         assert english not in text
+    assert "незрозумілі аргументи: --bogus" in text  # argparse writes this one in parse_args, not parse_known_args
     assert "використання: python -m gyrolab" in text and "показати цю довідку й завершити роботу" in text
     assert "бракує обов’язкових аргументів: ЗАДАЧА" in text and "немає такого вибору: «bogus»" in text
 
@@ -518,7 +519,7 @@ def test_a_decimal_comma_is_read_in_an_expression_as_in_a_number():
 
 
 def test_the_example_unit_is_the_tasks_own():
-    """U4: «потрібна, наприклад, Дж», not the printed column's «10²⁹ кг·м²·с⁻²»."""
+    """U4: «потрібна, наприклад, Дж», not the printed column's «10²⁹ кг·м²/с²»."""
     message = check_answer("1.1", "earth", "T", "2,11 Н").message
     assert message.endswith("(потрібна, наприклад, Дж).") and "10²⁹" not in message
     assert "1\u00a0значущу" not in check_answer("2.16", "1", "T_nut", "0,4 р.").message

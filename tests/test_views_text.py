@@ -27,6 +27,7 @@ from gyrolab.course.confirmations import chapter4 as confirmations4
 from gyrolab.course.errata import PROOFS
 from gyrolab.course.formulas import course_formulas
 from gyrolab.mechanics.rotations import EULER, KRYLOV, SphericalPicture
+from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.present.confirmation_views import ConfirmationView
 from gyrolab.present.equations_views import BodyQuantitiesView, EquationsView
 from gyrolab.present.kinematics_views import (AngularVelocityView, DcmView, GimbalRatesView, MatrixComparison, PointKinematicsTable,
@@ -87,7 +88,9 @@ def surfaces() -> list[tuple[str, str, str]]:
         out += _both(f"{task_id} ConfirmationView", ConfirmationView(task_id))
     errata = ErrataReport()
     out += [("errata", "text/html", _quoted(errata._repr_html_())), ("errata", "text/plain", _quoted(repr(errata)))]
-    out += [(f"proof {name}", "text/plain", prove()) for name, prove in PROOFS.items()]
+    # a proof's line is a label: its formulas may be inline TeX, which the errata page sets as HTML (html_text)
+    out += [(f"proof {name}", "text/plain", plain_text(prove())) for name, prove in PROOFS.items()]
+    out += [(f"proof {name}", "text/html", html_text(prove())) for name, prove in PROOFS.items()]
     for name, report in (("planets", PlanetSourcesTable()), ("consistency", PlanetConsistencyTable("practicum")),
                          ("consistency К", PlanetConsistencyTable("formula_sheet")), ("periods", PlanetPeriodsTable())):
         out += [(name, "text/html", report._repr_html_()), (name, "text/plain", repr(report))]
@@ -139,7 +142,7 @@ PLANTED = [
     ("degree-space", "$\\varphi = 51\\ \\text{°}$", "text/markdown"),
     ("times-sign", "надруковане = наше × 10⁴", "text/plain"),
     ("times-sign", "5: l ÷ 1,5", "text/plain"),
-    ("unit-brackets", "- (4.21) частота Шулера: $\\omega = 1$, $[\\text{рад}\\cdot\\text{с}^{-1}]$.", "text/markdown"),
+    ("unit-brackets", "- (4.21) частота Шулера: $\\omega = 1$, $[\\text{рад}/\\text{с}]$.", "text/markdown"),
     ("numeral-agreement", "Задача 1.1: 54 надрукованих відповідей", "text/plain"),
     ("numeral-agreement", "Зменшиться у 1,5 рази; 433 діб; 25 772 років", "text/plain"),
     ("numeral-agreement", "3 студент(ів)", "text/plain"),
@@ -225,8 +228,10 @@ def test_a_given_datum_read_from_a_table_cell_carries_its_digits(tmp_path):
 
 
 def test_a_conversion_is_shown_as_a_conversion():
-    """«Ω = n = (3142 рад·с⁻¹) = 3142 рад·с⁻¹» read as a false equality: the value in its own unit, then converted."""
+    """«Ω = n = (3142 рад/с) = 3142 рад/с» read as a false equality (T28): a conversion by a multiple of π is the
+    equation of numerical values the textbooks write, «Ω = πn/30 = π·30 000/30 = 3142 рад/с»."""
     shown = SolutionView(get_task("4.1"), get_task("4.1").solve("1"))._repr_markdown_()
-    assert r"\Omega = n = 30\,000\ \text{об/хв} = 30\,000 \cdot \frac{\pi}{30}\ \text{рад}\cdot\text{с}^{-1} = 3142" in shown
+    assert r"\Omega = \frac{\pi n}{30} = \frac{\pi \cdot 30\,000}{30} = 3142\ \text{рад}/\text{с}" in shown
+    assert r"\Omega = n" not in shown and "Ω = πn/30 = 3142" in repr(SolutionView(get_task("4.1"), get_task("4.1").solve("1")))
     ratio = SolutionView(get_task("4.2"), get_task("4.2").solve("1"))._repr_markdown_()
     assert r"{\omega_{1}}'/{\omega_{1}} = s = 0{,}5 $$" in ratio

@@ -33,8 +33,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from gyrolab.core.formula import single_brackets
-from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.expressions import expression_latex, expression_text, single_brackets
 from gyrolab.core.notation.tex import plain_text
 
 __all__ = ["Derivation", "DerivationError"]
@@ -105,8 +104,8 @@ class Derivation:
         if isinstance(expr, str):
             return expr
         if isinstance(expr, sp.Equality):
-            return f"{sp.latex(expr.lhs)} = {sp.latex(expr.rhs)}"
-        return sp.latex(expr)
+            return f"{expression_latex(expr.lhs)} = {expression_latex(expr.rhs)}"
+        return expression_latex(expr)
 
     def _repr_markdown_(self) -> str:
         # the title is bold text, where a reader's browser may not typeset TeX: its symbols in Unicode

@@ -66,117 +66,14 @@ from sympy.printing.precedence import PRECEDENCE
 
 from gyrolab.core.units import ureg
 from gyrolab.core.notation.expressions import expression_latex
-from gyrolab.core.notation.numbers import reader_latex, reader_number, si_quantity, significant
+from gyrolab.core.notation.numbers import quantity_latex, substituted_unit
 from gyrolab.core.notation.symbols import symbol_latex
-from gyrolab.core.notation.units import WORD_UNITS, unit_latex, unit_text
-from gyrolab.core.notation.words import agreeing
+from gyrolab.core.notation.units import unit_text
 
 __all__ = [
     "Formula", "FormulaDimensionError", "DOMAIN_RULES", "NOTES", "EQUATION_NUMBER", "SECTION_NUMBER", "TASK_REFERENCE",
-    "all_finite", "quantity_latex", "quantity_text", "substituted_unit", "single_brackets",
+    "all_finite",
 ]
-
-#: Units written without a space after the number: 6°, 23′, 1,31″ (the degree, the minute and the second of arc).
-_ANGLE_SIGNS = ("°", "′", "″")
-
-
-def _unit_parts(written: str, unit) -> tuple[str, str, bool]:
-    """The unit of a number written for a reader (``written``, as :func:`~gyrolab.core.notation.numbers.reader_number`
-    writes it): its TeX, its text, and whether a space separates it from the number.  A unit that is a word agrees
-    with the number («433 доби», «5 діб»); an angle's sign follows the number without a space («6°»)."""
-    parts = list(unit._units.items())
-    word = WORD_UNITS.get(parts[0][0]) if len(parts) == 1 and parts[0][1] == 1 else None
-    if word:
-        text = agreeing(written, word)
-        return rf"\text{{{text}}}", text, True
-    text = unit_text(unit)
-    return unit_latex(unit), text, text[:1] not in _ANGLE_SIGNS  # 6°, and 0,02°/год too
-
-
-def _written(x: float, digits: int | None, trim: bool) -> str:
-    """``x`` with ``digits`` significant digits (:func:`~gyrolab.core.notation.numbers.significant`; four by default).
-    Digits a source gives are kept in a whole number too: a printed «2,0» is «2.0», where ``significant`` writes a
-    whole number bare (as a computed 433 is «433»)."""
-    text = significant(x, digits or 4, trim=trim)
-    whole = len(text.lstrip("-"))
-    if digits and not trim and x != 0 and text.lstrip("-").isdigit() and digits > whole:
-        return f"{x:.{digits - whole}f}"
-    return text
-
-
-def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int | None = None, *, trim: bool = False) -> str:
-    r"""A quantity inside a formula as a reader writes it: ``digits`` significant digits — the digits its source
-    gives, or four for a computed value (``None``) — (``trim`` drops trailing zeros, for a value stated exactly), the
-    decimal comma, the Ukrainian unit — agreeing with the number where it is a
-    word, without a space where it is the sign of an angle.
-
-    >>> from gyrolab.core.units import Q_
-    >>> quantity_latex(Q_(0.05, "m"), digits=1), quantity_latex(Q_(6, "deg")), quantity_latex(Q_(27.32, "day")), quantity_latex(Q_(0.4, ""), trim=True)
-    ('0{,}05\\ \\text{м}', '6\\text{°}', '27{,}32\\ \\text{доби}', '0{,}4')
-    """
-    if unit is not None:
-        q = q.to(unit)
-    written = _written(float(q.magnitude), digits, trim)
-    tex, _, spaced = _unit_parts(reader_number(written), q.units)
-    return reader_latex(written) + ((r"\ " if spaced else "") + tex if tex else "")
-
-
-def quantity_text(q: pint.Quantity, unit: str | None = None, digits: int | None = None, *, trim: bool = False) -> str:
-    r"""The same as plain text: ``0,05\xa0м``, ``6°``, ``27,32\xa0доби`` (a no-break space before a unit).
-
-    >>> from gyrolab.core.units import Q_
-    >>> quantity_text(Q_(-4.1064, "deg")), quantity_text(Q_(433, "day")), quantity_text(Q_(2.5e-7, "s"), digits=2), quantity_text(Q_(2, "t"), digits=2)
-    ('−4,106°', '433\xa0доби', '2,5·10⁻⁷\xa0с', '2,0\xa0т')
-    """
-    if unit is not None:
-        q = q.to(unit)
-    written = reader_number(_written(float(q.magnitude), digits, trim))
-    _, text, spaced = _unit_parts(written, q.units)
-    return written + (("\u00a0" if spaced else "") + text if text else "")
-
-
-def substituted_unit(q: pint.Quantity, unit: str | None = None) -> pint.Quantity:
-    """``q`` as a worked substitution shows it, so that its arithmetic can be followed by hand: in ``unit`` (the
-    unit the solution shows the value in) where that is a coherent SI unit — a factor of exactly 1 to the base units,
-    as N·m·s and rad/s are — so that one solution writes one quantity in one unit; otherwise in SI
-    (:func:`~gyrolab.core.notation.numbers.si_quantity`: km → m, min → s, об/хв → рад/с, ° → рад).
-
-    >>> from gyrolab.core.units import Q_
-    >>> [unit_text(substituted_unit(Q_(1, u), u).units) for u in ("N*m*s", "rad/s", "km", "rpm", "deg")]
-    ['Н·м·с', 'рад·с⁻¹', 'м', 'рад·с⁻¹', 'рад']
-    """
-    if unit and unit not in ("", "dimensionless"):
-        one = ureg.Quantity(1, unit)
-        if one.is_compatible_with(q.units) and abs(one.to_base_units().magnitude - 1) < 1e-12 and unit_text(one.units) not in _ANGLE_SIGNS:
-            return q.to(unit)
-    return si_quantity(q)
-
-
-def single_brackets(text: str) -> str:
-    """A formula's text with brackets doubled around one group written once: «2/((s² + 1))» → «2/(s² + 1)»,
-    «(((−H + √x)))/2» → «(−H + √x)/2».
-
-    >>> single_brackets("ω = (((−H + √(H² + 4J)))/(2J), ((H)))"), single_brackets("2/((s² + 1))"), single_brackets("arctg(V/(Rω cos φ))")
-    ('ω = ((−H + √(H² + 4J))/(2J), (H))', '2/(s² + 1)', 'arctg(V/(Rω cos φ))')
-    """
-    while True:
-        closing = _matching_brackets(text)
-        double = next((i for i in sorted(closing) if text.startswith("((", i) and closing[i + 1] + 1 == closing[i]), None)
-        if double is None:
-            return text
-        text = text[:double] + text[double + 1:closing[double]] + text[closing[double] + 1:]
-
-
-def _matching_brackets(text: str) -> dict:
-    """Where each ``(`` of ``text`` is closed: ``{index of "(": index of its ")"}`` (unbalanced ones left out)."""
-    stack, closing = [], {}
-    for i, character in enumerate(text):
-        if character == "(":
-            stack.append(i)
-        elif character == ")" and stack:
-            closing[stack.pop()] = i
-    return closing
-
 
 class _Value(sp.Symbol):
     """A parameter of a formula replaced by its value in a substitution.
@@ -203,7 +100,7 @@ class FormulaDimensionError(ValueError):
 
     >>> e = FormulaDimensionError("…", ureg.Unit("kg/s^2"), "J")
     >>> e.message_uk
-    'дає одиницю кг·с⁻², а мала б дати Дж (кг·м²·с⁻²)'
+    'дає одиницю кг/с², а мала б дати Дж (кг·м²/с²)'
     """
 
     def __init__(self, message: str, result_units=None, claimed_unit: str = ""):
@@ -212,7 +109,7 @@ class FormulaDimensionError(ValueError):
 
     @property
     def message_uk(self) -> str:
-        """What the units checker found, in Ukrainian, for a page: «дає одиницю кг·с⁻², а мала б дати Дж (кг·м²·с⁻²)»."""
+        """What the units checker found, in Ukrainian, for a page: «дає одиницю кг/с², а мала б дати Дж (кг·м²/с²)»."""
         got = "іншу"
         if self.result_units is not None:  # in base units, the radians (a ratio of lengths) left out: ½Mω² is in kg/s²
             base = ureg.Quantity(1, self.result_units).to_base_units().units
@@ -507,7 +404,7 @@ class Formula:
         >>> from gyrolab.core.units import Q_
         >>> L, g, phi = sp.symbols("L g varphi")
         >>> Formula("T", 2 * sp.pi * sp.sqrt(L / g), "s").substitution_latex({"L": Q_(1, "m"), "g": Q_(9.8062, "m/s^2")})
-        '2 \\pi \\sqrt{\\frac{1\\ \\text{м}}{9{,}806\\ \\text{м}\\cdot\\text{с}^{-2}}}'
+        '2 \\pi \\sqrt{\\frac{1\\ \\text{м}}{9{,}806\\ \\text{м}/\\text{с}^{2}}}'
         >>> Formula("x", L * sp.sin(phi) - g * L**2, "m").substitution_latex(
         ...     {"L": Q_(5, "cm"), "g": Q_(-1, "1/m"), "varphi": Q_(0.5, "rad")}, {"L": ("cm", 1, False), "varphi": (None, 4, True)})
         '- \\left(0{,}05\\ \\text{м}\\right)^{2} \\left(- 1\\ \\text{м}^{-1}\\right) + \\left(0{,}05\\ \\text{м}\\right) \\sin{\\left(0{,}5\\ \\text{рад} \\right)}'

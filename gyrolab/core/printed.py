@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from gyrolab.core.notation.numbers import reader_number
 from gyrolab.core.notation.words import counted
 
-__all__ = ["PrintedNumber", "PrintedText", "PrintedChange", "change_text", "parse_answer", "parse_printed"]
+__all__ = ["ABBREVIATIONS", "PrintedNumber", "PrintedText", "PrintedChange", "change_text", "parse_answer", "parse_printed"]
 
 _NUMBER = re.compile(r"^(?P<sign>[-+]?)(?P<int>\d+)(?:\.(?P<frac>\d*))?(?:[eE](?P<exp>[-+]?\d+))?$")
 #: Relative slack for binary floating point when a value sits exactly on a rounding edge.
@@ -109,18 +109,24 @@ class PrintedNumber:
         return body
 
 
+#: The words the book abbreviates in its answers, as our answers write them in full.
+ABBREVIATIONS = {"Гориз.": "горизонтальний", "Верт.": "вертикальний"}
+
+
 @dataclass(frozen=True)
 class PrintedText:
-    """A printed answer that is a word, not a number (e.g. a direction, «Гориз.»): agreement is equality.
+    """A printed answer that is a word, not a number (e.g. a direction, «Гориз.»): agreement is equality of the words,
+    the book's abbreviations (:data:`ABBREVIATIONS`) read in full.
 
-    >>> PrintedText("Гориз.").agrees("Гориз."), PrintedText("Гориз.").agrees("Верт.")
-    (True, False)
+    >>> PrintedText("Гориз.").agrees("горизонтальний"), PrintedText("Гориз.").agrees("Гориз."), PrintedText("Гориз.").agrees("Верт.")
+    (True, True, False)
     """
 
     text: str
 
     def agrees(self, x) -> bool:
-        return isinstance(x, str) and x.strip() == self.text.strip()
+        full = lambda word: ABBREVIATIONS.get(word.strip(), word.strip())  # noqa: E731
+        return isinstance(x, str) and full(x) == full(self.text)
 
     def format_like(self, x) -> str:
         return str(x)

@@ -28,7 +28,8 @@ from typing import Callable, Mapping
 import pint
 import sympy as sp
 
-from gyrolab.core.formula import DOMAIN_RULES, Formula, all_finite, quantity_latex, quantity_text
+from gyrolab.core.formula import DOMAIN_RULES, Formula, all_finite
+from gyrolab.core.notation.numbers import quantity_latex, quantity_text
 from gyrolab.core.notation.numbers import reader_latex, significant
 from gyrolab.core.notation.symbols import symbol, symbol_latex
 from gyrolab.core.notation.units import unit_latex, unit_text
@@ -102,14 +103,16 @@ class Step:
 
         ``written`` says how the solution writes each value (:meth:`Solution.written`; see
         :meth:`~gyrolab.core.formula.Formula.substitution_latex`).  A formula that is one of its parameters under another
-        name is a conversion: its value is shown in its own unit, then in the result's — «Ω = n = 30 000 об/хв =
-        30 000·π/30 рад/с = 3142 рад/с», never «Ω = n = (3142 рад/с) = 3142 рад/с» — or, in the same unit, once.
+        name is a conversion.  One whose factor is a simple multiple of π (об/хв to рад/с) is written as the equation of
+        numerical values the textbooks write, «Ω = πn/30 = π·30 000/30 = 3142 рад/с» (n the number of об/хв) — never
+        «Ω = n», which reads as a false equality of the numbers; another shows the value in its own unit, then in the
+        result's; one in the same unit, once.
 
         >>> import sympy as sp
         >>> from gyrolab.core.units import Q_
         >>> spin = Formula("Omega", sp.Symbol("n"), "rad/s")
         >>> print(Step(spin, {"n": Q_(30000, "rpm")}, Q_(30000, "rpm").to("rad/s")).latex({"n": ("rpm", 5, False)}))
-        \Omega = n = 30\,000\ \text{об/хв} = 30\,000 \cdot \frac{\pi}{30}\ \text{рад}\cdot\text{с}^{-1} = 3142\ \text{рад}\cdot\text{с}^{-1}
+        \Omega = \frac{\pi n}{30} = \frac{\pi \cdot 30\,000}{30} = 3142\ \text{рад}/\text{с}
         >>> print(Step(Formula("r", sp.Symbol("s"), ""), {"s": Q_(0.5, "")}, Q_(0.5, "")).latex({"s": (None, None, True)}))
         r = s = 0{,}5
         """
@@ -118,8 +121,52 @@ class Step:
             return f"{f.latex()}"
         result = quantity_latex(self.result, self.display_unit)
         if f.expr in f.parameters:  # the formula is one of its parameters: a conversion of units, or none
+            numerical = self._numerical_value_latex(written or {}, result)
+            if numerical:
+                return f"{f.lhs_latex or symbol_latex(f.symbol)} = {numerical}"
             return f"{f.latex()} = {self._conversion_latex(written or {}, result)}"
         return f"{f.latex()} = {f.substitution_latex(self.values, written)} = {result}"
+
+    def numerical_value_formula(self) -> sp.Expr | None:
+        """For a conversion by a multiple of π (об/хв to рад/с), the equation of numerical values it stands for —
+        ``pi*n/30`` — else None.
+
+        >>> from gyrolab.core.units import Q_
+        >>> Step(Formula("Omega", sp.Symbol("n"), "rad/s"), {"n": Q_(30, "rpm")}, Q_(30, "rpm").to("rad/s")).numerical_value_formula()
+        pi*n/30
+        """
+        f = self.formula
+        if not f.parameters or f.expr not in f.parameters:
+            return None
+        target = self.result.to(self.display_unit) if self.display_unit else self.result
+        ratio = self._pi_ratio(self.values[f.expr.name], target)
+        return None if ratio is None else ratio * sp.pi * f.expr
+
+    def _pi_ratio(self, value, target):
+        """The factor of a conversion from ``value``'s unit to ``target``'s over π, as a fraction p/q, or None."""
+        factor = ureg.Quantity(1, value.units).to(target.units).magnitude
+        if abs(factor - 1) < 1e-12:
+            return None
+        ratio = sp.nsimplify(factor / math.pi, rational=True, tolerance=1e-12)
+        return ratio if ratio.is_Rational and ratio.q <= 360 and abs(ratio.p) <= 360 else None
+
+    def _numerical_value_latex(self, written: Mapping, result: str) -> str:
+        r"""``\frac{\pi n}{30} = \frac{\pi \cdot 30\,000}{30} = …`` for a conversion by a multiple of π, else ``""``."""
+        name = self.formula.expr.name
+        unit, digits, trim = written.get(name, (None, None, False))
+        value = self.values[name].to(unit) if unit else self.values[name]
+        target = self.result.to(self.display_unit) if self.display_unit else self.result
+        ratio = self._pi_ratio(value, target)
+        if ratio is None:
+            return ""
+        number = reader_latex(significant(float(value.magnitude), digits or 4, trim=trim))
+        pi = r"\pi" if ratio.p == 1 else rf"{ratio.p}\pi"
+
+        def written_as(operand: str, joint: str) -> str:
+            top = f"{pi}{joint}{operand}"
+            return top if ratio.q == 1 else rf"\frac{{{top}}}{{{ratio.q}}}"
+        times = r" \cdot "
+        return f"{written_as(symbol_latex(name), ' ')} = {written_as(number, times)} = {result}"
 
     def _conversion_latex(self, written: Mapping, result: str) -> str:
         name = self.formula.expr.name

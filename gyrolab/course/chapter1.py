@@ -262,7 +262,7 @@ def _planet_task(task_id: str, title_uk: str, solver, quantities) -> Task:
 
 TASK_1_1 = _planet_task(
     "1.1",
-    "Маятник, момент інерції та власне обертання планети, низький супутник",
+    "Маятник, момент інерції, власне обертання, низький супутник",
     solve_planet_spin,
     (
         Quantity("T_m", "період маятника L = 1 м", "s"),

@@ -33,9 +33,8 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from gyrolab.core.notation.expressions import expression_latex, expression_text, single_brackets
 from gyrolab.core.derivation import Derivation, DerivationError
-from gyrolab.core.formula import single_brackets
-from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.units import Q_
 from gyrolab.mechanics.bodies import BodySystem, cross, dotted, tidy
@@ -163,7 +162,7 @@ class EquationsOfMotion:
         return f"**{plain_text(self.method)} — система рівнянь**"
 
     def _repr_markdown_(self) -> str:
-        system = r" \\ ".join(f"{sp.latex(dotted(a))} &= {sp.latex(dotted(b))}" for a, b in zip(self.lhs, self.rhs))
+        system = r" \\ ".join(f"{expression_latex(dotted(a))} &= {expression_latex(dotted(b))}" for a, b in zip(self.lhs, self.rhs))
         return self.derivation._repr_markdown_() + f"\n{self.system_heading}\n\n$$ \\begin{{aligned}} {system} \\end{{aligned}} $$\n"
 
     def __repr__(self) -> str:

@@ -444,7 +444,7 @@ def _html(data: dict) -> str:
         f'<button type="button" data-act="restart" aria-label="На початок" title="На початок (Home)">{_icon("M4 3h2v14H4zM17 3v14L7 10z")}</button>'
         f'<button type="button" data-act="back" aria-label="Крок назад" title="Крок назад (←)">{_icon("M14 3h2v14h-2zM13 3v14L4 10z")}</button>'
         f'<button type="button" data-act="play" aria-label="Відтворити" title="Відтворити або зупинити (пробіл)">{_icon(_PLAY)}</button>'
-        f'<button type="button" data-act="forward" aria-label="Крок вперед" title="Крок вперед (→)">{_icon("M4 3h2v14H4zM7 3v14l9-7z")}</button>'
+        f'<button type="button" data-act="forward" aria-label="Крок уперед" title="Крок уперед (→)">{_icon("M4 3h2v14H4zM7 3v14l9-7z")}</button>'
         f'<template class="gl-anim-pause">{_icon(_PAUSE)}</template>'
         f'<input type="range" min="0" max="{data["n"] - 1}" step="1" value="0" aria-label="Час моделювання">'
         '<output aria-live="off">t = 0 с</output></div>'
@@ -578,7 +578,7 @@ def gyropendulum_animation(J: float = 5e-4, J_e: float = 4e-4, m: float = 0.5, l
                   subtitle=(f"J = {_number(J)} кг·м², Jₑ = {_number(J_e)} кг·м², m = {_number(m)} кг, l = {_number(l)} м, "
                             f"n = {_number(spin_rpm, 4)} об/хв; відпущено з нахилом {_number(tilt)} рад"),
                   world=((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (-1.0, 0.0, 0.0)),
-                  axes=(((1.0, 0.0, 0.0), "ξ (вертикаль, вниз)"), ((0.0, 1.0, 0.0), "η"), ((0.0, 0.0, 1.0), "ζ")),
+                  axes=(((1.0, 0.0, 0.0), "ξ (вертикаль, униз)"), ((0.0, 1.0, 0.0), "η"), ((0.0, 0.0, 1.0), "ζ")),
                   e0=e0, u=u, v=v, centre=0.62)
     return animate(run, scene, *apex_angles(run, e0, u, v), playback_s=playback_s, autoplay=autoplay)
 

@@ -9,7 +9,7 @@ dropdown, the answer key, a CSV header, the command line — and never an intern
   its row and column axes, the frame a vector is projected on and that frame's axis names, the body;
 * **the symbol**, typeset from TeX (the left-hand side of the formula that gave the result,
   :func:`result_symbol`);
-* **the unit**, as the book's Ukrainian SI names write it (``Дж``, ``кг·м²·с⁻¹``).
+* **the unit**, as the book's Ukrainian SI names write it (``Дж``, ``кг·м²/с``).
 
 ``words (symbol, unit)``: «період маятника L = 1 м (Tₘ, с)», «елемент (1, 2) матриці напрямних косинусів
 (a₁₂ = cos(ξ, y))», «проєкція кутової швидкості ω на вісь ξ₂».
@@ -26,14 +26,15 @@ Examples
 from __future__ import annotations
 
 import html as _html
+import re
 from typing import Mapping
 
 from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.notation.tex import html_text, plain_text
-from gyrolab.core.task import Solution
+from gyrolab.core.task import Solution, Task
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES
 
-__all__ = ["caption", "element_label", "result_symbol"]
+__all__ = ["caption", "element_label", "result_symbol", "variant_label", "variant_value", "variant_phrase", "variant_title"]
 
 
 def caption(label: str, symbol: str = "", unit: str = "", *, html: bool = False) -> str:
@@ -193,3 +194,60 @@ def element_label(symbolic: Mapping, chain: tuple) -> tuple[str, str] | None:
         words, symbol = _INERTIAS[steps[0][1]]
         return plain_text(words), symbol
     return None
+
+
+# --------------------------------------------------------------------- the name of a variant
+
+def variant_label(task: Task, variant: str) -> str:
+    """The task's own name of a variant (``"варіант 7"``, ``"4: Земля, n = 60 000 об/хв"``, ``"Марс"``), as a reader
+    reads it: its TeX and subscripts in Unicode (:func:`gyrolab.core.notation.tex.plain_text`).
+
+    >>> from gyrolab import get_task
+    >>> variant_label(get_task("1.1"), "mars"), variant_label(get_task("2.12"), "7")
+    ('Марс', 'варіант 7')
+    """
+    return plain_text(task.variant_labels.get(variant, variant))
+
+
+_NUMBERED = re.compile(r"(?P<number>\d+): (?P<rest>.+)", re.DOTALL)
+
+
+def variant_value(variant: str, label: str) -> str:
+    """A variant after «Варіант:», from its id and its label: ``7``, ``4 (Земля, n = 60 000 об/хв)``, ``Марс``,
+    ``єдиний`` — never «Варіант: варіант 7» nor «Варіант: 4: Земля…».
+
+    >>> [variant_value(v, l) for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))]
+    ['7', '4 (Земля, 90°)', 'Марс', 'єдиний']
+    """
+    if label == f"варіант {variant}":
+        return variant
+    if label == "єдиний варіант":
+        return "єдиний"
+    found = _NUMBERED.fullmatch(label)
+    if found and found["number"] == variant:
+        return f"{variant} ({found['rest']})"
+    return label
+
+
+def variant_phrase(variant: str, label: str) -> str:
+    """A variant inside a sentence: «варіант 7», «варіант 4 (Земля, 90°)», «варіант «Марс»», «єдиний варіант».
+
+    >>> [variant_phrase(v, l) for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))]
+    ['варіант 7', 'варіант 4 (Земля, 90°)', 'варіант «Марс»', 'єдиний варіант']
+    """
+    value = variant_value(variant, label)
+    if value == "єдиний":
+        return "єдиний варіант"
+    return f"варіант {value}" if value.startswith(variant) and variant.isdigit() else f"варіант «{value}»"
+
+
+def variant_title(task: Task, variant: str) -> str:
+    """A variant after a task's number in a title: «варіант 7», «варіант 2 (Місяць, n = 30 000 об/хв)», a name as it
+    is («суцільна куля»).
+
+    >>> from gyrolab import get_task
+    >>> variant_title(get_task("2.12"), "7"), variant_title(get_task("4.1"), "2"), variant_title(get_task("1.3"), "solid_ball")
+    ('варіант 7', 'варіант 2 (Місяць, n = 30 000 об/хв)', 'суцільна куля')
+    """
+    value = variant_value(variant, variant_label(task, variant))
+    return f"варіант {value}" if value == variant or value.startswith(f"{variant} (") else value

@@ -8,13 +8,12 @@ Examples
 """
 from __future__ import annotations
 
-import sympy as sp
-
+from gyrolab.core.notation.expressions import expression_latex, expression_text
 from gyrolab.core.task import Solution, Task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
-from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.tex import plain_text
+from gyrolab.present.captions import variant_title
 from gyrolab.core.notation.words import capitalized
 from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.present.views import View
@@ -50,7 +49,7 @@ def _agreement(name: str, ok: bool) -> str:
 
 
 def _vector_latex(vector, names) -> str:
-    rows = r" \\ ".join(f"{n} &: {sp.latex(dotted(e))}" for n, e in zip(names, vector))
+    rows = r" \\ ".join(f"{n} &: {expression_latex(dotted(e))}" for n, e in zip(names, vector))
     return rf"\begin{{aligned}} {rows} \end{{aligned}}"
 
 
@@ -62,7 +61,7 @@ class BodyQuantitiesView(View):
         gimbal = self.task.id == "3.3"
         names = GIMBAL_AXIS_NAMES if gimbal else AXIS_NAMES
         frames = ("c", "2", "1", "r") if gimbal else FRAME_NAMES
-        lines = [f"**Задача {self.task.id}, {self.task.variant_labels[self.solution.variant]}**", "",
+        lines = [f"**Задача {self.task.id}, {variant_title(self.task, self.solution.variant)}**", "",
                  f"$$ {sequence_latex(s['sequence'], names, frames)} $$", ""]
         if gimbal:
             for key, frame, what in (("outer", 1, "зовнішньої рамки на її осі"), ("inner", 2, "внутрішньої рамки на її осі"), ("rotor", 2, "ротора на осі внутрішньої рамки")):
@@ -75,11 +74,11 @@ class BodyQuantitiesView(View):
                     lines += [f"Імпульс, {_FRAME_TITLES[frame]}:", "", f"$$ {_vector_latex(vector, names[frame])} $$", ""]
             else:
                 lines += ["Імпульс дорівнює нулю: центр мас нерухомий (він у точці підвісу).", ""]
-        lines += ["Кінетична енергія:", "", f"$$ T = {sp.latex(dotted(s['T']))} $$", ""]
+        lines += ["Кінетична енергія:", "", f"$$ T = {expression_latex(dotted(s['T']))} $$", ""]
         if "Pi" in s:
             lines += [r"Потенціальна енергія (вісь $l$ — вісь фігури; вертикаль — за таблицею 2.1, угору):", ""]
             for v, pi in s["Pi"].items():
-                lines += [f"$$ \\Pi_{{{names[0][v - 1]}}} = {sp.latex(dotted(pi))} $$"]
+                lines += [f"$$ \\Pi_{{{names[0][v - 1]}}} = {expression_latex(dotted(pi))} $$"]
             lines.append("")
         return "\n".join(lines)
 
@@ -99,7 +98,7 @@ class EquationsView(View):
         s = self.solution.symbolic
         gimbal = self.task.id == "3.6"
         names, frames = (GIMBAL_AXIS_NAMES, ("c", "2", "1", "r")) if gimbal else (AXIS_NAMES, FRAME_NAMES)
-        lines = [f"**Задача {self.task.id}, {self.task.variant_labels[self.solution.variant]}**", "",
+        lines = [f"**Задача {self.task.id}, {variant_title(self.task, self.solution.variant)}**", "",
                  f"$$ {sequence_latex(s['sequence'], names, frames)} $$", ""]
         for key, eom in s["methods"].items():
             lines += [f"***{capitalized(_method_title(key))}***", ""]

@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import sympy as sp
 
+from gyrolab.core.notation.expressions import expression_latex, expression_text
 from gyrolab.course.chapter2.point import methods_agree
 from gyrolab.course.chapter2.rotations import GIMBAL_FRAMES
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, trig_zeros
-from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.tex import plain_text, subscript
 from gyrolab.present.views import Rendering, View
 
@@ -37,7 +37,7 @@ def sequence_latex(seq: RotationSequence, names=AXIS_NAMES, frames=FRAME_NAMES) 
 def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES, frames=FRAME_NAMES) -> str:
     """A DCM as the book's table: the rows labelled by the axes of frame ``rows``, the columns by ``cols``."""
     head = " & ".join(names[cols])
-    body = r" \\ ".join(names[rows][i] + " & " + " & ".join(sp.latex(A[i, j]) for j in range(3)) for i in range(3))
+    body = r" \\ ".join(names[rows][i] + " & " + " & ".join(expression_latex(A[i, j]) for j in range(3)) for i in range(3))
     return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
 
 
@@ -102,7 +102,7 @@ class AngularVelocityView(View):
         lines = [f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
         for frame, omega in self.solution.symbolic["omega"].items():
             names = AXIS_NAMES[frame]
-            comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {sp.latex(_dotted(omega[i]))}" for i in range(3))
+            comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {expression_latex(_dotted(omega[i]))}" for i in range(3))
             lines += [f"На осі системи {FRAME_NAMES[frame]}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
         return "\n".join(lines)
 
@@ -124,7 +124,7 @@ class GimbalRatesView(View):
         ]
         for title, (omega, frame) in self.solution.symbolic["rates"].items():
             names = GIMBAL_AXIS_NAMES[frame]
-            comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {sp.latex(_dotted(omega[i]))}" for i in range(3))
+            comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {expression_latex(_dotted(omega[i]))}" for i in range(3))
             lines += [f"Кутова швидкість {title}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
         return "\n".join(lines)
 
@@ -171,7 +171,7 @@ class PointKinematicsTable(View):
         return [self.task.solve(v) for v in self.task.variants]
 
     def _markdown(self) -> str:
-        vec = lambda m: ",\\ ".join(sp.latex(e) for e in m)  # noqa: E731
+        vec = lambda m: ",\\ ".join(expression_latex(e) for e in m)  # noqa: E731
         lines = ["| варіант | $\\boldsymbol\\omega$ | $\\mathbf r$ | $\\mathbf v$ | $\\mathbf w$ |", "|---|---|---|---|---|"]
         for s in self.solutions:
             sym = s.symbolic
@@ -189,7 +189,7 @@ class PointKinematicsView(View):
 
     def _markdown(self) -> str:
         s = self.solution.symbolic
-        vec = lambda m: r"\begin{pmatrix}" + r" \\ ".join(sp.latex(sp.factor(e)) for e in m) + r"\end{pmatrix}"  # noqa: E731
+        vec = lambda m: r"\begin{pmatrix}" + r" \\ ".join(expression_latex(sp.factor(e)) for e in m) + r"\end{pmatrix}"  # noqa: E731
         lines = [
             f"**Задача 2.7, варіант {self.solution.variant}**: "
             f"$\\mathbf r = {vec(s['r'])}$, $\\boldsymbol\\omega = \\omega\\,\\mathbf{{{s['axis']}}}^0$ (стала)",
@@ -213,9 +213,9 @@ class PointKinematicsView(View):
 def _point_verdict(direct: bool, parts: bool) -> str:
     """What task 2.7 found, as a sentence."""
     if direct and parts:
-        return "Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат, а три частини прискорення в сумі дають повне."
-    return " ".join(("Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат." if direct else
-                     "ПРЯМЕ ДИФЕРЕНЦІЮВАННЯ (п. 2.3.2) ДАЄ ІНШИЙ РЕЗУЛЬТАТ.",
+        return "Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат, а три частини прискорення в сумі дають повне."
+    return " ".join(("Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат." if direct else
+                     "ПРЯМЕ ДИФЕРЕНЦІЮВАННЯ (п. 2.3.2) ДАЄ ІНШИЙ РЕЗУЛЬТАТ.",
                      "Три частини прискорення в сумі дають повне." if parts else "ТРИ ЧАСТИНИ ПРИСКОРЕННЯ НЕ ДАЮТЬ У СУМІ ПОВНОГО."))
 
 
@@ -231,11 +231,11 @@ def spherical_explanation(picture: SphericalPicture, a, b) -> str:
     if e["kind"] == "frame":
         return rf"{head} = 0 \quad\text{{(дві осі однієї системи)}}"
     if e["kind"] == "plane":
-        return rf"{head} = \cos\left({sp.latex(e['arc'])}\right) = {sp.latex(sp.expand(e['cos']))} \quad\text{{(обидві в площині повороту {e['plane']})}}"
+        return rf"{head} = \cos\left({expression_latex(e['arc'])}\right) = {expression_latex(sp.expand(e['cos']))} \quad\text{{(обидві в площині повороту {e['plane']})}}"
     X = picture.name(e["x"])
     return (
-        rf"{head}:\ \triangle\, {P}\!-\!{X}\!-\!{Q},\ b = {sp.latex(e['b'])},\ c = {sp.latex(e['c'])},\ "
-        rf"\cos A = {sp.latex(e['cos_A'])};\ \cos b\cos c + \sin b \sin c \cos A = {sp.latex(sp.expand(e['cos']))}"
+        rf"{head}:\ \triangle\, {P}\!-\!{X}\!-\!{Q},\ b = {expression_latex(e['b'])},\ c = {expression_latex(e['c'])},\ "
+        rf"\cos A = {expression_latex(e['cos_A'])};\ \cos b\cos c + \sin b \sin c \cos A = {expression_latex(sp.expand(e['cos']))}"
     )
 
 

@@ -27,10 +27,10 @@ from gyrolab.core.tables import read_table
 from gyrolab.core.units import as_quantity
 from gyrolab.core.notation.expressions import expression_latex
 from gyrolab.core.notation.units import unit_text
-from gyrolab.core.notation.tex import superscript
+from gyrolab.core.notation.tex import html_text, plain_text, superscript
 from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.course.chapter4.tasks import planet_periods
-from gyrolab.course.errata import PROOFS
+from gyrolab.course.errata import PROOFS, proof
 from gyrolab.course.formula_sheet import VERDICTS_UK, compare_all
 from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density_from_mass, get_planet, gravitational_constant, surface_gravity_from_mass
 from gyrolab.course.registry import get_task
@@ -39,7 +39,7 @@ from gyrolab.present.captions import caption, result_symbol
 from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
 from gyrolab.present.views import answer_text, column_unit, erratum_anchor, printed_unit_text
 
-__all__ = ["PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport",
+__all__ = ["Proof", "PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport",
            "gravitational_constants", "source_differences", "printed_cell", "hypothesis_text"]
 
 _FIELD_UK = {
@@ -58,7 +58,7 @@ _FIELD_UK = {
 #: An erratum's factor that is a number (``2``, ``100``, ``1e4``), not an expression of π.
 _FACTOR = re.compile(r"\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 #: The seeds' places of the gravitational constant, in words.
-_SOURCE_UK = {"practicum_text": "практикум, п. 1.3.4", "practicum_appendix": "додаток практикуму", "formula_sheet": "опорний конспект"}
+_SOURCE_UK = {"practicum_text": "практикум, п. 1.3.4", "practicum_appendix": "додаток практикуму", "formula_sheet": "опорний конспект"}
 
 
 def printed_cell(text: str) -> str:
@@ -257,7 +257,7 @@ class ErrataReport:
                             ("надруковано", html.escape(t.printed)),
                             ("правильно", html.escape(t.corrected)),
                             ("причина", html.escape(t.cause)),
-                            ("обчислено під час збирання сторінки", html.escape(evidence)),
+                            ("обчислено під час збирання сторінки", html_text(evidence)),  # its TeX as HTML: J<sub>1X</sub>
                         ],
                         html.escape(t.evidence),
                     )
@@ -438,11 +438,32 @@ def _markdown_prose(text: str) -> str:
     return "".join(part if part.startswith("$") else part.replace("*", r"\*") for part in parts)
 
 
+class Proof:
+    """A text erratum's evidence, computed by its proof, as a notebook shows it: a Markdown paragraph whose formulas
+    are set by MathJax (``J<sub>1X</sub>``), and plain Unicode text for a stream and for nbval.
+
+    >>> print(repr(Proof("T-1.3.4")))
+    Земля: √(3π/(γρ)) = 84,3\xa0хв, надрукована формула дає 149,5\xa0хв; відношення √π
+    >>> "$J_{1X}" in Proof("T-4.4-J2")._repr_markdown_(), "$" in repr(Proof("T-4.4-J2"))
+    (True, False)
+    """
+
+    def __init__(self, erratum_id: str):
+        self.erratum_id = erratum_id
+        self.text = proof(erratum_id)
+
+    def __repr__(self) -> str:
+        return plain_text(self.text)
+
+    def _repr_markdown_(self) -> str:
+        return _markdown_prose(self.text)
+
+
 def gravitational_constants() -> str:
     """The gravitational constant γ as each place of the seeds prints it, one line each.
 
     >>> print(gravitational_constants().splitlines()[0])
-    практикум, п. 1.3.4  γ = 6,673·10⁻¹¹\xa0м³·кг⁻¹·с⁻²
+    практикум, п. 1.3.4  γ = 6,673·10⁻¹¹\xa0м³·кг⁻¹·с⁻²
     """
     width = max(map(len, _SOURCE_UK.values()))
     lines = []

@@ -16,6 +16,7 @@ import sympy as sp
 from matplotlib.figure import Figure
 
 from gyrolab.core.units import Q_
+from gyrolab.present.captions import variant_title
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.course.chapter4 import formulas as S
@@ -101,7 +102,7 @@ def gyropendulum_frequencies_plot(task, solution) -> Figure:
     """Renderer for the 4.1 picker: the variant's gyropendulum across spin rates."""
     v = {g.symbol: g.value for g in solution.given}
     return gyropendulum_frequencies_vs_spin(
-        v["J"], v["J_e"], v["m"], v["l"], v["g_pl"], n_mark=v["n"], title=f"задача 4.1, варіант {task.variant_labels[solution.variant]}"
+        v["J"], v["J_e"], v["m"], v["l"], v["g_pl"], n_mark=v["n"], title=f"задача 4.1, {variant_title(task, solution.variant)}"
     )
 
 

@@ -118,8 +118,8 @@ def _style_apex(ax, title: str, legend: bool = True) -> None:
         ax.autoscale_view()
     ax.set_aspect("equal", adjustable="datalim")
     ax.locator_params(nbins=5)
-    ax.set_xlabel(f"вздовж першого напрямку, {label}")
-    ax.set_ylabel(f"вздовж другого, {label}")
+    ax.set_xlabel(f"уздовж першого напряму, {label}")
+    ax.set_ylabel(f"уздовж другого, {label}")
     ax.grid(alpha=0.3)
     if legend:
         ax.legend(loc="upper left", bbox_to_anchor=(1.04, 1.0), borderaxespad=0)

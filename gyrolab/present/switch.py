@@ -30,6 +30,9 @@ import os
 import re
 from typing import Callable, Mapping, Sequence
 
+from gyrolab.core.notation.tex import plain_text
+from gyrolab.present.captions import variant_value
+
 from gyrolab.present.figures import bundle_metadata
 
 __all__ = ["STATIC_VARIANTS_ENV", "static_variants", "switch_markdown", "shown_markdown"]
@@ -92,7 +95,8 @@ def switch_markdown(task_id: str, variants: Sequence[str], labels: Mapping[str, 
     """
     if shown not in variants:
         raise ValueError(f"shown variant {shown!r} is not one of {list(variants)}")
-    names = {v: labels.get(v, v) for v in variants}
+    # a variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»), never «Варіант: варіант 7»
+    names = {v: variant_value(v, plain_text(labels.get(v, v))) for v in variants}
     contents = [_content(bundle(v), names[v], caption) for v in variants]
     inner, outer = _fence(contents, 0), _fence(contents, 1)
     options = "".join(
@@ -116,10 +120,11 @@ def switch_markdown(task_id: str, variants: Sequence[str], labels: Mapping[str, 
     return "\n".join(parts) + "\n"
 
 
-def shown_markdown(label: str, bundle: dict) -> dict:
-    """The static rendering of a picker outside the book build: the shown variant, named, with a note."""
+def shown_markdown(label: str, bundle: dict, variant: str = "") -> dict:
+    """The static rendering of a picker outside the book build: the shown variant (its ``label``, the ``variant``'s
+    name in the task), named, with a note."""
     note = (
-        f"*Варіант: **{label}**. Інший варіант можна обрати у вебверсії зошита або "
+        f"*Варіант: **{variant_value(variant, plain_text(label))}**. Інший варіант можна обрати у вебверсії зошита або "
         "запустивши клітинки блокнота в JupyterLab.*"
     )
     if "text/markdown" in bundle:

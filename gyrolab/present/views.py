@@ -9,7 +9,7 @@ Everything is written by the notation of :mod:`gyrolab.core.notation`, in the ri
 text alike (``solve`` prints the latter to a teacher): the book's symbols (the table of symbols), formulas as
 mathematics (never Python's ``*`` and ``**``), the decimal comma (``{,}`` inside a formula), powers of ten as ·10ⁿ,
 a printed column's scale folded into the number, the quantity's own named unit (``Дж``, not the printed column's
-``кг·м²·с⁻²``), the given data with the digits the task gives them, nouns agreeing with their numerals.
+``кг·м²/с²``), the given data with the digits the task gives them, nouns agreeing with their numerals.
 
 Examples
 --------
@@ -21,7 +21,7 @@ Examples
 >>> print(repr(table))
 Задача 1.3: порівняння з відповідями практикуму
 варіант        величина  практикум         наше              висновок
-суцільна куля  KC        2·10⁻³ кг·м²·с⁻¹  2·10⁻³ кг·м²·с⁻¹  збігається
+суцільна куля  KC        2·10⁻³ кг·м²/с  2·10⁻³ кг·м²/с  збігається
 суцільна куля  T         7·10⁻² Дж         7·10⁻² Дж         збігається
 """
 from __future__ import annotations
@@ -34,7 +34,9 @@ from matplotlib.figure import Figure
 
 from gyrolab.core.cache import disk_cached, is_simple_key
 from gyrolab.core.check import Comparison, compare_solution, compare_task, verify_task
-from gyrolab.core.formula import Formula, quantity_text, single_brackets
+from gyrolab.core.formula import Formula
+from gyrolab.core.notation.expressions import single_brackets
+from gyrolab.core.notation.numbers import quantity_text
 from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, significant, split_scale
 from gyrolab.core.notation.symbols import symbol, symbol_latex
@@ -44,7 +46,7 @@ from gyrolab.core.notation.words import agreeing, capitalized, counted
 from gyrolab.core.printed import PrintedChange, PrintedNumber, parse_answer
 from gyrolab.core.task import Given, Solution, Step, Task
 from gyrolab.course.registry import get_task, is_book_task
-from gyrolab.present.captions import result_symbol
+from gyrolab.present.captions import result_symbol, variant_label, variant_title, variant_value
 from gyrolab.present.figures import bundle_metadata, figure_style, image_of_png, name_of, png_of, resolve
 
 __all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "DefinitionComparison", "View", "Rendering", "view", "bundle_of",
@@ -126,12 +128,12 @@ _NOTES = {"виправлено": ", виправлено", "як надруко
 
 def reference_text(f: Formula) -> str:
     """Where the book has a formula, as a reader reads it in parentheses: an equation by its number, ``(4.2*)``; a
-    section, ``(п. 1.3.4, виправлено)``; a task, ``(задача 1.1, пункт е)``; ``""`` for none.
+    section, ``(п. 1.3.4, виправлено)``; a task, ``(задача 1.1, пункт е)``; ``""`` for none.
 
     >>> from gyrolab.core.formula import Formula
     >>> [reference_text(Formula("x", 1, "", **where)) for where in ({"number": "4.2", "note": "точно"}, {"section": "1.3.4", "note": "виправлено"},
     ...  {"task": "1.1 е)"}, {"task": "2.15*"}, {})]
-    ['(4.2*)', '(п. 1.3.4, виправлено)', '(задача 1.1, пункт е)', '(задача 2.15*)', '']
+    ['(4.2*)', '(п. 1.3.4, виправлено)', '(задача 1.1, пункт е)', '(задача 2.15*)', '']
     """
     if f.number:
         return f"({f.number}{'*' if f.note == 'точно' else ''})"
@@ -140,7 +142,7 @@ def reference_text(f: Formula) -> str:
         number, _, part = f.task.partition(" ")
         return f"(задача {number}{', пункт ' + part.rstrip(')') if part else ''}{note})"
     if f.section:
-        return f"(п. {f.section}{note})"
+        return f"(п. {f.section}{note})"
     return ""
 
 
@@ -166,7 +168,9 @@ def erratum_anchor(erratum_id: str) -> str:
 
 
 def _variant_label(task: Task, variant: str) -> str:
-    return task.variant_labels.get(variant, variant)
+    """A variant in a table's «варіант» column: «7», «2 (Місяць, n = 30 000 об/хв)», «суцільна куля»."""
+    return variant_value(variant, variant_label(task, variant))
+
 
 
 def _is_change(text: str) -> bool:
@@ -185,8 +189,6 @@ class SolutionView:
     #: Captions of qualitative results that are not quantities of the task; ``""``: the result is a sentence of its own.
     LABEL_CAPTIONS = {"observed": "", "motion": "вид руху корабля", "direction": "напрям моменту", "exact": "", "planet": "",
                       "vertical": "вертикальна вісь"}
-    #: A qualitative answer the book abbreviates (and ours, to compare, too), as a conclusion writes it in words.
-    WORDS = {"Гориз.": "горизонтальний", "Верт.": "вертикальний"}
     #: A check a symbolic task reports as «так»/«ні», as the sentence it says either way.
     CHECKS = {
         "methods_agree": ("обидва способи дають ту саму матрицю", "СПОСОБИ ДАЮТЬ РІЗНІ МАТРИЦІ"),
@@ -220,13 +222,13 @@ class SolutionView:
                 line = f"{capitalized(caption)} {text[:1].lower()}{text[1:]}"
                 line += f" — {reason}" if reason else "."
             else:
-                value = plain_text(f"${text}$") if key == "vertical" else self.WORDS.get(text, text)  # an axis by its TeX name (x_c)
+                value = plain_text(f"${text}$") if key == "vertical" else text  # an axis by its TeX name (x_c)
                 line = f"{capitalized(caption)}: {value}" if caption else capitalized(text)
             out.append(line)
         return out
 
     def _title(self) -> str:
-        return f"Задача {self.task.id} — {_variant_label(self.task, self.solution.variant)}"
+        return f"Задача {self.task.id} — {variant_title(self.task, self.solution.variant)}"
 
     def _step_caption(self, step: Step) -> str:
         reference = reference_text(step.formula)
@@ -274,7 +276,10 @@ class SolutionView:
         for step in s.steps:
             result = quantity_text(step.result, step.display_unit)
             caption = capitalized(plain_text(self._step_caption(step)))
-            shown = formula_text(step.formula) if not step.formula.parameters else f"{formula_text(step.formula)} = {result}"  # a number once
+            numerical = step.numerical_value_formula()  # Ω = πn/30, not «Ω = n»
+            formula = (f"{symbol(step.formula.symbol).text} = {expression_text(numerical)}" if numerical is not None
+                       else formula_text(step.formula))
+            shown = formula if not step.formula.parameters else f"{formula} = {result}"  # a number once
             lines.append(f"  {caption}{' —' if ':' in caption else ':'} {shown}")  # one colon a line
         conclusions = self._conclusions()
         if conclusions:
@@ -307,17 +312,20 @@ def _status_text(c: Comparison) -> str:
 
 def comparison_summary(rows) -> str:
     """How many printed answers there are and how many agree with ours, in words that agree with the numbers:
-    «54 надруковані відповіді, 45 збігаються з нашими, 9 — помилки практикуму», «… жодна не збігається …».
+    «54 надруковані відповіді, 42 збігаються з нашими, 12 помилок практикуму», «… жодна не збігається …» — a list of
+    counts, each agreeing with its number (never «12 — помилок практикуму»).
 
     >>> comparison_summary(["agrees"] * 21 + ["erratum"]), comparison_summary(["erratum"] * 2)
-    ('22 надруковані відповіді, 21 збігається з нашими, 1 — помилка практикуму', '2 надруковані відповіді, жодна не збігається з нашими, 2 — помилки практикуму')
+    ('22 надруковані відповіді, 21 збігається з нашими, 1 помилка практикуму', '2 надруковані відповіді, жодна не збігається з нашими, 2 помилки практикуму')
+    >>> comparison_summary(["agrees"] * 42 + ["erratum"] * 12)
+    '54 надруковані відповіді, 42 збігаються з нашими, 12 помилок практикуму'
     """
     statuses = [getattr(r, "status", r) for r in rows]
     errata = sum(status == "erratum" for status in statuses)
     agree = sum(status == "agrees" for status in statuses)
     agreeing_part = f"{agree} {agreeing(agree, 'збігається')}" if agree else "жодна не збігається"
     out = f"{counted(len(statuses), 'надрукована відповідь')}, {agreeing_part} з нашими"
-    return out + (f", {errata} — {agreeing(errata, 'помилка практикуму')}" if errata else "")
+    return out + (f", {counted(errata, 'помилка практикуму')}" if errata else "")
 
 
 class ComparisonTable:
@@ -409,7 +417,7 @@ class FormulaList:
 
     >>> from gyrolab.course.chapter4 import formulas
     >>> print(repr(FormulaList([formulas.schuler_frequency])))
-    (4.21) частота Шулера: ωSh = √(gₚₗ/Rₚₗ), рад·с⁻¹
+    (4.21) частота Шулера: ωSh = √(gₚₗ/Rₚₗ), рад/с
     """
 
     def __init__(self, formulas, title: str = ""):

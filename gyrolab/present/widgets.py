@@ -29,6 +29,7 @@ from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
 from gyrolab.present.figures import bundle_metadata, image, image_of_png, png
+from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.present.switch import shown_markdown, static_variants, switch_markdown
 from gyrolab.present.views import SolutionView, view
 
@@ -82,7 +83,7 @@ class VariantPicker:
         self.last_latency: float | None = None
         first = self.task.check_variant(initial if initial is not None else self.task.variants[0])
         self.dropdown = widgets.Dropdown(
-            options=[(self.task.variant_labels.get(v, v), v) for v in self.task.variants],
+            options=[(variant_value(v, variant_label(self.task, v)), v) for v in self.task.variants],
             value=first,
             description="Варіант:",
         )
@@ -123,7 +124,7 @@ class VariantPicker:
                 return content if variant == self.variant else view(self.render, self._source, variant).bundle
 
             return {"text/markdown": switch_markdown(self.task.id, self.task.variants, labels, self.variant, bundle)}
-        return shown_markdown(labels.get(self.variant, self.variant), content)
+        return shown_markdown(labels.get(self.variant, self.variant), content, self.variant)
 
 
 def picker(task_or_id, **kwargs) -> VariantPicker:

@@ -46,7 +46,7 @@ True
 
 Every message is a Ukrainian sentence for the student, written by the notation of the book: units by their
 Ukrainian names (Дж, Н·м, Гц, never pint's «hertz»), the unit a student can use named as the task names it (Дж,
-not the printed column's 10²⁹ кг·м²·с⁻²), powers of ten as 10ⁿ, numbers with the decimal comma, a count with its
+not the printed column's 10²⁹ кг·м²/с²), powers of ten as 10ⁿ, numbers with the decimal comma, a count with its
 noun agreeing («3 значущі цифри»), no first person, one colon at most.  An angular velocity (с⁻¹, рад/с) given as
 a frequency in Гц is a wrong unit, never «Правильно», though Гц and с⁻¹ are the same unit to pint: ω = 2πf.
 """
@@ -190,7 +190,7 @@ def _rate_kind(unit: pint.Quantity, expected: bool = False) -> str | None:
     """``"frequency"`` for a unit in hertz, ``"angular"`` for one with an angle (rad/s, °/год, об/хв), else None.
 
     For the ``expected`` unit of an answer, a bare rate (с⁻¹) is angular too: the book gives a frequency in Гц and an
-    angular velocity in с⁻¹ or рад·с⁻¹ (ω₁, ω₂ of 4.1), so that a frequency typed for it is a wrong unit, not right.
+    angular velocity in с⁻¹ or рад/с (ω₁, ω₂ of 4.1), so that a frequency typed for it is a wrong unit, not right.
     """
     names = {str(n) for n in unit.units._units}
     if "hertz" in names:
@@ -218,7 +218,7 @@ def reference(answer: Answer, significant: int = None) -> PrintedNumber:
 
 def example_unit(answer: Answer) -> str:
     """The unit a message names for an answer: the task quantity's own, as the sheet and the statement name it (Дж,
-    not the printed column's ``10²⁹ кг·м²·с⁻²``); ``""`` for a number without a unit.
+    not the printed column's ``10²⁹ кг·м²/с²``); ``""`` for a number without a unit.
 
     >>> example_unit(find_answer("1.1", "earth", "T")), example_unit(find_answer("4.1", "1", "omega_1"))
     ('Дж', 'с⁻¹')

@@ -106,6 +106,10 @@ class UkrainianArgumentParser(argparse.ArgumentParser):
         with ukrainian():
             super().__init__(*args, **kwargs)
 
+    def parse_args(self, args=None, namespace=None):
+        with ukrainian():  # «unrecognized arguments» is written here, not in parse_known_args
+            return super().parse_args(args, namespace)
+
     def parse_known_args(self, args=None, namespace=None):
         with ukrainian():
             return super().parse_known_args(args, namespace)

@@ -85,7 +85,7 @@ from gyrolab.teach.practical import (
     read_notebook_json,
 )
 from gyrolab.teach.output import system_message
-from gyrolab.teach.sheets import variant_label
+from gyrolab.present.captions import variant_label
 
 __all__ = [
     "STATUSES",

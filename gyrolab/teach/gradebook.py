@@ -56,7 +56,8 @@ from gyrolab.teach.grade import (
 from gyrolab.teach.group import Student
 from gyrolab.teach.key import spreadsheet_safe
 from gyrolab.teach.output import OutputFolder, OutputRefused, output_folder
-from gyrolab.teach.sheets import COURSE_UK, html_page_halves, markdown_escape, student_fields, variant_phrase
+from gyrolab.teach.sheets import COURSE_UK, html_page_halves, markdown_escape, student_fields
+from gyrolab.present.captions import variant_phrase
 
 __all__ = ["CSV_HEAD", "MARKS", "FEEDBACK_FOLDER", "write_gradebook", "gradebook_folder", "write_files", "gradebook_csv", "gradebook_html", "feedback_markdown", "feedback_file_stem"]
 

@@ -46,7 +46,8 @@ from gyrolab.core.task import Task
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.group import Student
-from gyrolab.teach.sheets import html_page_halves, variant_label, variant_value
+from gyrolab.teach.sheets import html_page_halves
+from gyrolab.present.captions import variant_label, variant_value
 
 __all__ = ["KEY_COLUMNS", "CSV_DELIMITER", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
 

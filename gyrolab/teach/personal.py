@@ -54,7 +54,7 @@ Examples
 >>> [c.metadata.get("gyrolab", {}).get("role", "(student)") for c in nb.cells]
 ['title', 'setup', 'task', 'given', 'work', '(student)', '(student)', 'check-hint', 'check']
 >>> print(nb.cells[3].source.splitlines()[1])
-J = Q_(0.0005, "kg*m^2")  # осьовий момент інерції: 5,000·10⁻⁴\xa0кг·м²
+J = Q_(0.0005, "kg*m^2")  # осьовий момент інерції: 5·10⁻⁴\xa0кг·м²
 >>> nb.cells[-1].source == f'self_check("2.12", variant="{a.variant(0, "2.12")}", fixed=True, notebook="chapter2.ipynb")'
 True
 """
@@ -78,8 +78,8 @@ from gyrolab.core.units import ureg
 from gyrolab.teach.answer_check import checkable_answers
 from gyrolab.teach.assign import Assignment, Solved
 from gyrolab.teach.practical import FORMAT, NOTEBOOK_KEY
-from gyrolab.teach.sheets import (COURSE_UK, given_quantity, markdown_escape, student_fields, to_find, variant_label,
-                                  variant_phrase, variant_value)
+from gyrolab.teach.sheets import COURSE_UK, given_quantity, markdown_escape, student_fields, to_find
+from gyrolab.present.captions import variant_label, variant_phrase, variant_value
 from gyrolab.teach.student_edition import (SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, leaks_text,
                                            student_notebook, tasks_in)
 
@@ -335,7 +335,7 @@ def given_cell(solution: Solution) -> tuple[str, list[dict]]:
     >>> from gyrolab import get_task
     >>> source, data = given_cell(get_task("1.3").solve("solid_ball"))
     >>> print(source.splitlines()[1])
-    R = Q_(0.05, "m")  # радіус кулі (колеса): 0,05000\xa0м
+    R = Q_(0.05, "m")  # радіус кулі (колеса): 0,05\xa0м
     >>> data[-1]
     {'name': 'n', 'symbol': 'n', 'value': 1, 'unit': ''}
     """

@@ -78,7 +78,7 @@ from gyrolab.teach.practical import (
     answer_records,
     read_notebook_json,
 )
-from gyrolab.teach.sheets import variant_label, variant_phrase, variant_value
+from gyrolab.present.captions import variant_label, variant_phrase, variant_value
 from gyrolab.teach.typed_numbers import too_long
 
 __all__ = ["SelfCheck", "self_check", "check_answer", "checkable_answers"]
@@ -211,7 +211,7 @@ class SelfCheck:
         a = answers.get(self.quantity_box.value)
         if a is None:
             self.text.placeholder = ""
-        elif a.kind == "number":  # in the quantity's own unit (Дж), not the printed column's (10²⁹ кг·м²·с⁻²)
+        elif a.kind == "number":  # in the quantity's own unit (Дж), not the printed column's (10²⁹ кг·м²/с²)
             unit = example_unit(a)
             self.text.placeholder = f"число й одиниця, напр. {reader_quantity('1.25', a.quantity_unit)}" if unit else "число, напр. 0,5"
         elif a.kind == "expression":

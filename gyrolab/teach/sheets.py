@@ -47,9 +47,9 @@ import html as _html
 import re
 from dataclasses import dataclass
 
-from gyrolab.core.notation.numbers import reader_quantity, significant
 from gyrolab.core.notation.symbols import symbol
 from gyrolab.core.notation.tex import plain_text
+from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.core.task import Given, Task
 from gyrolab.teach.answers import Answer
 from gyrolab.teach.assign import Assignment, Solved
@@ -65,9 +65,6 @@ __all__ = [
     "given_html",
     "given_quantity",
     "to_find",
-    "variant_label",
-    "variant_value",
-    "variant_phrase",
     "student_fields",
     "html_page_halves",
     "render_markdown",
@@ -184,49 +181,6 @@ def markdown_escape(text: str) -> str:
 # --------------------------------------------------------------------- the sheet's words
 
 
-def variant_label(task: Task, variant: str) -> str:
-    """The task's own name of a variant (``"варіант 7"``, ``"4: Земля, n = 60 000 об/хв"``, ``"Марс"``), as a reader
-    reads it: its TeX and subscripts in Unicode (:func:`gyrolab.core.notation.tex.plain_text`).
-
-    >>> from gyrolab import get_task
-    >>> variant_label(get_task("1.1"), "mars"), variant_label(get_task("2.12"), "7")
-    ('Марс', 'варіант 7')
-    """
-    return plain_text(task.variant_labels.get(variant, variant))
-
-
-_NUMBERED = re.compile(r"(?P<number>\d+): (?P<rest>.+)", re.DOTALL)
-
-
-def variant_value(variant: str, label: str) -> str:
-    """A variant after «Варіант:», from its id and its label: ``7``, ``4 (Земля, n = 60 000 об/хв)``, ``Марс``,
-    ``єдиний`` — never «Варіант: варіант 7» nor «Варіант: 4: Земля…».
-
-    >>> [variant_value(v, l) for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))]
-    ['7', '4 (Земля, 90°)', 'Марс', 'єдиний']
-    """
-    if label == f"варіант {variant}":
-        return variant
-    if label == "єдиний варіант":
-        return "єдиний"
-    found = _NUMBERED.fullmatch(label)
-    if found and found["number"] == variant:
-        return f"{variant} ({found['rest']})"
-    return label
-
-
-def variant_phrase(variant: str, label: str) -> str:
-    """A variant inside a sentence: «варіант 7», «варіант 4 (Земля, 90°)», «варіант «Марс»», «єдиний варіант».
-
-    >>> [variant_phrase(v, l) for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))]
-    ['варіант 7', 'варіант 4 (Земля, 90°)', 'варіант «Марс»', 'єдиний варіант']
-    """
-    value = variant_value(variant, label)
-    if value == "єдиний":
-        return "єдиний варіант"
-    return f"варіант {value}" if value.startswith(variant) and variant.isdigit() else f"варіант «{value}»"
-
-
 def student_fields(name: str, sid: str) -> list[tuple[str, str]]:
     """How a sheet, a notebook and a feedback name their student: «ПІБ» and «ID», whichever the group list has
     (a neutral word, whoever the student is: not «Студент:» for a woman).
@@ -238,16 +192,15 @@ def student_fields(name: str, sid: str) -> list[tuple[str, str]]:
 
 
 def given_quantity(g: Given) -> str:
-    """A given datum's value with its unit, as a Ukrainian reader writes it: the number as the worked solution
-    shows it (:meth:`~gyrolab.core.task.Given.latex`: four significant digits), the decimal comma, ·10ⁿ,
-    thousands grouped, a no-break space before the Ukrainian unit: ``6,674·10⁻¹¹\xa0м³·кг⁻¹·с⁻²``.
+    """A given datum's value with its unit, as the worked solution writes it (:meth:`~gyrolab.core.task.Given.value_text`:
+    the digits its table prints, never four forced ones), the decimal comma, ·10ⁿ, thousands grouped, a no-break space
+    before the Ukrainian unit (none before an angle's sign): ``6,6738·10⁻¹¹\xa0м³·кг⁻¹·с⁻²``.
 
     >>> from gyrolab.core.units import Q_
-    >>> given_quantity(Given("n", "частота обертання", Q_(40000, "rpm"))), given_quantity(Given("k", "частка", Q_(0.5714, "")))
-    ('40\xa0000\xa0об/хв', '0,5714')
+    >>> given_quantity(Given("n", "частота обертання", Q_(40000, "rpm"))), given_quantity(Given("phi", "широта", Q_(90, "deg")))
+    ('40\xa0000\xa0об/хв', '90°')
     """
-    q = g.value.to(g.display_unit) if g.display_unit else g.value
-    return reader_quantity(significant(float(q.magnitude)), str(q.units))
+    return g.value_text()
 
 
 def given_text(g: Given) -> str:
@@ -255,8 +208,8 @@ def given_text(g: Given) -> str:
     :func:`given_quantity`: ``γ = 6,674·10⁻¹¹ м³·кг⁻¹·с⁻²``.
 
     >>> from gyrolab.core.units import Q_
-    >>> given_text(Given("gamma", "гравітаційна стала", Q_(6.6738e-11, "m^3/(kg*s^2)")))
-    'γ = 6,674·10⁻¹¹\xa0м³·кг⁻¹·с⁻²'
+    >>> given_text(Given("gamma", "гравітаційна стала", Q_(6.6738e-11, "m^3/(kg*s^2)"), digits=5))  # as its table prints it
+    'γ = 6,6738·10⁻¹¹\xa0м³·кг⁻¹·с⁻²'
     """
     return f"{symbol(g.symbol).text} = {given_quantity(g)}"
 
@@ -266,14 +219,14 @@ def given_html(g: Given) -> str:
 
     >>> from gyrolab.core.units import Q_
     >>> given_html(Given("J_e", "екваторіальний момент інерції", Q_(3e-4, "kg*m^2")))
-    'J<sub>e</sub> = 3,000·10⁻⁴\xa0кг·м²'
+    'J<sub>e</sub> = 3·10⁻⁴\xa0кг·м²'
     """
     return f"{symbol(g.symbol).html} = {_html.escape(given_quantity(g))}"
 
 
 def to_find(task: Task, answers: list[Answer]) -> list[str]:
     """What a sheet lists under «Шукані величини»: the numbers, and the words the book prints, by their captions
-    with the task's own unit (``Дж``, not the printed column's ``10²⁹ кг·м²·с⁻²``)."""
+    with the task's own unit (``Дж``, not the printed column's ``10²⁹ кг·м²/с²``)."""
     return [a.caption for a in answers if a.kind == "number" or (a.kind == "text" and a.printed is not None)]
 
 

@@ -368,8 +368,9 @@ def _is_distinctive(text: str) -> bool:
     return len(digits) >= 3 or (not any(ch.isdigit() for ch in text) and len(text) >= 12)
 
 
-def answer_strings(task_ids) -> set[str]:
-    """Every way an answer of these tasks could be written (see the module docstring)."""
+def answer_strings(task_ids, *, words: bool = True) -> set[str]:
+    """Every way an answer of these tasks could be written (see the module docstring); without ``words``, the
+    numbers only (a word answer — «горизонтальний» — is also a word of the statements the edition keeps)."""
     found: set[str] = set()
     for task_id in task_ids:
         task = get_task(task_id)
@@ -380,9 +381,9 @@ def answer_strings(task_ids) -> set[str]:
                 if a.kind == "number":
                     value = magnitude_in(a.ours, a.unit) if a.unit else float(a.ours.magnitude)
                     found |= {a.ours_text, a.ours_text.replace(".", ",")} | _number_forms(value)
-                elif a.kind == "text":
+                elif a.kind == "text" and words:
                     found.add(a.ours)
-                if a.printed is not None:
+                if a.printed is not None and (words or a.kind == "number"):
                     found |= {a.printed.text, a.printed.text.replace(".", ",")}
     return {s for s in found if s and _is_distinctive(s)}
 
@@ -407,17 +408,21 @@ def leaks_text(found: list[tuple[int, str]]) -> str:
 
 
 def leaks(nb, task_ids) -> list[tuple[int, str]]:
-    """``(cell index, answer text)`` for every answer of ``task_ids`` found in ``nb``'s sources or outputs.
+    """``(cell index, answer text)`` for every answer of ``task_ids`` found in ``nb``'s sources or outputs — a word
+    answer in the outputs only: the prose the edition keeps may use the same word (task 2.10's statement is about a
+    «горизонтальний гіроскоп»; its answer, the moment's direction, is «горизонтальний» too).
 
     A number counts only as a whole token (``2618`` is not found inside ``26180``).
     """
-    strings = sorted(answer_strings(task_ids), key=len, reverse=True)
+    numbers = sorted(answer_strings(task_ids, words=False), key=len, reverse=True)
+    everything = sorted(answer_strings(task_ids), key=len, reverse=True)
     found = []
     for k, cell in enumerate(nb.cells):
-        text = "\n".join(_cell_texts(cell))
-        for s in strings:
-            if re.search(rf"(?<![\d.,]){re.escape(s)}(?![\d])", text):
-                found.append((k, s))
+        texts = _cell_texts(cell)
+        for strings, text in ((numbers, texts[0]), (everything, "\n".join(texts[1:]))):  # the source, the outputs
+            for s in strings:
+                if re.search(rf"(?<![\d.,]){re.escape(s)}(?![\d])", text) and (k, s) not in found:
+                    found.append((k, s))
     return found
 
 

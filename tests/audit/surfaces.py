@@ -699,7 +699,7 @@ def _corpus(answer) -> dict[str, str]:
     corpus["10⁴ times"] = f"{number * 1e4:.4g} {unit}".replace(".", ",")
     if answer.erratum is not None:
         corpus["the book's erratum"] = f"{answer.printed_text} {unit}"
-    if unit in ("с⁻¹", "рад/с", "рад·с⁻¹"):
+    if unit in ("с⁻¹", "рад/с", "рад/с"):
         corpus["hertz for rad/s"] = f"{value} Гц"
     if unit == "Гц":
         corpus["rad/s for hertz"] = f"{value} рад/с"

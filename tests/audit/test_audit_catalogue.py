@@ -101,7 +101,7 @@ NEAR_MISSES = [
     ("prose", "файли key.csv і gradebook.html у теці для_викладача, GYROLAB_CACHE=off, 01_Коваль_Анна.md"),
     ("prose", "J2000.0; Python 3.11; (наприклад, 4.9)"),
     ("math", r"\xi_2 \eta_2 \zeta_2 + A^{SP} + 6{,}420 \cdot 10^{23} - 2 J_{e} \tag{4.9}"),
-    ("math", r"\text{рад}\cdot\text{с}^{-1} + \dot{\alpha} \tan\beta"),
+    ("math", r"\text{рад}/\text{с} + \dot{\alpha} \tan\beta"),
     ("code", "python -m gyrolab assign --tasks 1.1,2.12 --out ТЕКА; make pdf; book/"),
     ("cell", "-0,5"),
     ("cell", "6,077E+27"),

@@ -102,9 +102,9 @@ def test_play_pause_step_keyboard_and_two_independent_players(chromium, page_url
 
     # a step is exactly one frame, and the readout is that frame's time with a decimal comma
     first.get_by_role("button", name="На початок").click()
-    first.get_by_role("button", name="Крок вперед").click()
+    first.get_by_role("button", name="Крок уперед").click()
     assert _state(page, FIRST)["frame"] == 1 and _state(page, FIRST)["time"] == _time_text(players[0], 1)
-    first.get_by_role("button", name="Крок вперед").click()
+    first.get_by_role("button", name="Крок уперед").click()
     first.get_by_role("button", name="Крок назад").click()
     assert _state(page, FIRST)["frame"] == 1
 
@@ -133,7 +133,7 @@ def test_play_pause_step_keyboard_and_two_independent_players(chromium, page_url
     assert page.evaluate("document.activeElement.getAttribute('aria-label')") == "Крок назад"
     page.keyboard.press("Tab")
     page.keyboard.press("Tab")
-    page.keyboard.press("Enter")   # «Крок вперед»
+    page.keyboard.press("Enter")   # «Крок уперед»
     assert _state(page, FIRST)["frame"] == stopped["frame"] + 1
 
     # played to the end, the run stops on its last frame; the second player never moved
@@ -143,7 +143,7 @@ def test_play_pause_step_keyboard_and_two_independent_players(chromium, page_url
     assert _state(page, SECOND) == {"frame": 0, "time": "t = 0 с (0,0 хв)", "play": "Відтворити"}
 
     # and the second player on its own: a step there leaves the first where it is
-    page.locator(SECOND).get_by_role("button", name="Крок вперед").click()
+    page.locator(SECOND).get_by_role("button", name="Крок уперед").click()
     assert _state(page, SECOND)["frame"] == 1 and _state(page, FIRST)["frame"] == 120
     assert "відхилення за азимутом збільшено" in page.locator(SECOND).inner_text()
 
@@ -177,7 +177,7 @@ def test_nothing_overflows_a_phone(chromium, page_url):
     # the two views are stacked, each as wide as the player
     boxes = page.locator(f"{FIRST} >> canvas").evaluate_all("cs => cs.map(c => c.getBoundingClientRect().toJSON())")
     assert boxes[1]["top"] >= boxes[0]["bottom"] and boxes[0]["width"] > 300
-    page.locator(FIRST).get_by_role("button", name="Крок вперед").tap()
+    page.locator(FIRST).get_by_role("button", name="Крок уперед").tap()
     assert _state(page, FIRST)["frame"] == 1
     SHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SHOTS / "animation_phone.png"), full_page=True)

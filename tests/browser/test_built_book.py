@@ -134,7 +134,7 @@ FIGURES_JS = r"""() => {
     if (!alt || /(^|\s)(\.\.?\/|\/|_images\/)|\\|\.(png|jpe?g|svg|gif)\b|^[0-9a-f]{16,}/i.test(alt)) out.push('alt is a file name or empty: ' + src.slice(-40));
     const figure = img.closest('figure'), caption = figure && figure.querySelector('figcaption');
     if (!figure) out.push('not in a <figure>: ' + src.slice(-40));
-    else if (!caption || !/^Рис\. \d+\.\d+\. /.test(caption.textContent.trim())) out.push('no «Рис. N.k.» caption: ' + src.slice(-40));
+    else if (!caption || !/^Рис\.\u00a0\d+\.\d+\. /.test(caption.textContent.trim())) out.push('no «Рис. N.k.» caption: ' + src.slice(-40));
   }
   return out;
 }"""
@@ -177,11 +177,14 @@ def test_every_figure_has_a_caption_and_an_alt_text(static_context, book_url, pa
     ('<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. Період</figcaption></figure></main>',
      "no «Рис. N.k.» caption"),
     ('<main><figure><img src="a.png" alt="Графік періоду від густини."></figure></main>', "no «Рис. N.k.» caption"),
+    # a breaking space after «Рис.»: the number may land on the next line
+    ('<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>',
+     "no «Рис. N.k.» caption"),
 ])
 def test_the_figure_check_catches_a_bad_figure(browser_context, html, expected):
     count, problems = _figure_problems(browser_context, html=f'<html lang="uk"><body>{html}</body></html>')
     assert count == 1 and any(expected in p for p in problems), problems
-    good = '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>'
+    good = '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис.\u00a01.1. Період</figcaption></figure></main>'
     assert _figure_problems(browser_context, html=good) == (1, [])
 
 

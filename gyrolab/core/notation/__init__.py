@@ -6,7 +6,7 @@ every display of its notation:
 
 * :mod:`.locale` — the locale (Ukrainian, CLDR through Babel) and its symbols: decimal comma, minus sign, grouping;
 * :mod:`.tex` — simple TeX as Unicode text and HTML (Greek letters, scripts, accents, functions: tg, ctg);
-* :mod:`.units` — units by their Ukrainian SI names (Дж, Н·м, Гц, кг·м²·с⁻¹);
+* :mod:`.units` — units by their Ukrainian SI names (Дж, Н·м, Гц, кг·м²/с);
 * :mod:`.words` — nouns that agree with a numeral (Babel's plural rules: «54 надруковані відповіді», «1,5 раза»),
   and a sentence's capital letter;
 * :mod:`.numbers` — numbers as a reader writes them (the decimal comma, ·10ⁿ by one rule, thousands grouped,

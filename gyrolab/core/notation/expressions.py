@@ -35,7 +35,7 @@ from gyrolab.core.notation.numbers import latex_decimals, reader_number, signifi
 from gyrolab.core.notation.symbols import symbol, symbol_names
 from gyrolab.core.notation.tex import superscript
 
-__all__ = ["expression_latex", "expression_text"]
+__all__ = ["expression_latex", "expression_text", "single_brackets"]
 
 #: sympy's TeX of a function → the Ukrainian name, upright.
 _LATEX_FUNCTIONS = {r"\tan": r"\operatorname{tg}", r"\cot": r"\operatorname{ctg}", r"\operatorname{atan}": r"\operatorname{arctg}",
@@ -302,3 +302,29 @@ def expression_text(expr) -> str:
     ('J + (mgl)²', 'lim(J → ∞) (mgl/J)')
     """
     return _UnicodePrinter().doprint(expr)
+
+
+def single_brackets(text: str) -> str:
+    """A formula's text with brackets doubled around one group written once: «2/((s² + 1))» → «2/(s² + 1)»,
+    «(((−H + √x)))/2» → «(−H + √x)/2».
+
+    >>> single_brackets("ω = (((−H + √(H² + 4J)))/(2J), ((H)))"), single_brackets("2/((s² + 1))"), single_brackets("arctg(V/(Rω cos φ))")
+    ('ω = ((−H + √(H² + 4J))/(2J), (H))', '2/(s² + 1)', 'arctg(V/(Rω cos φ))')
+    """
+    while True:
+        closing = _matching_brackets(text)
+        double = next((i for i in sorted(closing) if text.startswith("((", i) and closing[i + 1] + 1 == closing[i]), None)
+        if double is None:
+            return text
+        text = text[:double] + text[double + 1:closing[double]] + text[closing[double] + 1:]
+
+
+def _matching_brackets(text: str) -> dict:
+    """Where each ``(`` of ``text`` is closed: ``{index of "(": index of its ")"}`` (unbalanced ones left out)."""
+    stack, closing = [], {}
+    for i, character in enumerate(text):
+        if character == "(":
+            stack.append(i)
+        elif character == ")" and stack:
+            closing[stack.pop()] = i
+    return closing

@@ -31,6 +31,8 @@ Examples
 ('2,110·10²⁹\xa0Дж', '833\xa0Гц')
 >>> reader_quantity("27.32", "day"), reader_quantity("433", "day"), reader_quantity("25", "day")  # the day agrees
 ('27,32\xa0доби', '433\xa0доби', '25\xa0діб')
+>>> reader_quantity("0.48", "arcsec"), reader_quantity("90", "deg")  # an angle's sign follows its number
+('0,48″', '90°')
 >>> spreadsheet_number("7.935", 37), spreadsheet_number("0.1215")
 ('7,935E+37', '0,1215')
 >>> from gyrolab.core.units import Q_
@@ -51,7 +53,8 @@ from gyrolab.core.notation.words import agreeing
 from gyrolab.core.units import ureg
 
 __all__ = ["LOCALE", "reader_number", "reader_quantity", "spreadsheet_number", "split_scale", "reader_unit", "significant",
-           "reader_latex", "reader_quantity_latex", "latex_decimals", "si_quantity", "reader_text", "PLAIN_RANGE"]
+           "reader_latex", "reader_quantity_latex", "latex_decimals", "si_quantity", "reader_text", "PLAIN_RANGE",
+           "quantity_latex", "quantity_text", "substituted_unit"]
 
 #: Where a computed value is written without a power of ten: 0,01 ≤ |x| < 10⁵ (and whole numbers below 10⁵ without
 #: decimals); outside it, in the standard form m·10ⁿ.  The one rule of every view, table, sheet, key and message.
@@ -115,12 +118,14 @@ def reader_quantity(text: str, unit: str, quantity_unit: str = "") -> str:
     """A number (formatted in ``unit``, which may carry a column's scale) and its unit, as a reader writes them.
 
     Where ``quantity_unit`` (the quantity's own unit) is the same unit as ``unit`` under another name
-    (``kg*m^2/s^2`` and ``J``: a factor of exactly 1), the quantity's name is shown: «Дж», not «кг·м²·с⁻²».
+    (``kg*m^2/s^2`` and ``J``: a factor of exactly 1), the quantity's name is shown: «Дж», not «кг·м²/с²».
     """
     scale, base = split_scale(unit)
     number = reader_number(text, scale)
     name = _word_unit(number, base) or reader_unit(base, quantity_unit)
-    return f"{number}\u00a0{name}" if name else number
+    if not name:
+        return number
+    return number + ("" if name[:1] in _ANGLE_SIGNS else "\u00a0") + name  # 0,48″ and 6°, but 833 Гц
 
 
 def _word_unit(number: str, unit) -> str:
@@ -135,7 +140,7 @@ def reader_unit(unit: str, quantity_unit: str = "") -> str:
     """A unit (without a scale) in Ukrainian, by the quantity's own name for it where that is the same unit.
 
     >>> reader_unit("kg*m^2/s^2", "J"), reader_unit("kg*m^2/s^2", "N*m"), reader_unit("1/s", "rad/s"), reader_unit("")
-    ('Дж', 'Н·м', 'рад·с⁻¹', '')
+    ('Дж', 'Н·м', 'рад/с', '')
     """
     shown = unit
     if quantity_unit and unit and quantity_unit != unit:
@@ -214,9 +219,8 @@ def reader_quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int
     if unit is not None:
         q = q.to(unit)
     written = significant(float(q.magnitude), digits)
-    word = _word_unit(reader_number(written), q.units)
-    unit_tex = rf"\text{{{word}}}" if word else unit_latex(q.units)  # angles are dimensionless but have a unit to show
-    return reader_latex(written) + (r"\ " + unit_tex if unit_tex else "")
+    unit_tex, _, spaced = _unit_parts(reader_number(written), q.units)  # angles are dimensionless but have a unit to show
+    return reader_latex(written) + ((r"\ " if spaced else "") + unit_tex if unit_tex else "")
 
 
 def si_quantity(q: pint.Quantity) -> pint.Quantity:
@@ -229,7 +233,7 @@ def si_quantity(q: pint.Quantity) -> pint.Quantity:
 
     >>> from gyrolab.core.units import Q_
     >>> [unit_text(si_quantity(Q_(v, u)).units) for v, u in ((2, "N*m"), (3, "J"), (1, "mN"), (5, "N*m*s"), (2, "t"), (1, "Hz"))]
-    ['Н·м', 'Дж', 'Н', 'кг·м²·с⁻¹', 'кг', 'Гц']
+    ['Н·м', 'Дж', 'Н', 'кг·м²/с', 'кг', 'Гц']
     """
     base = q.to_base_units()
     names = q.units._units  # the unit's parts by name, prefixed or not: millinewton, kilojoule
@@ -264,3 +268,79 @@ def reader_text(x: float, format_spec: str) -> str:
     if format_spec == "g":
         return reader_number(significant(x, 6, trim=True))
     return reader_number(format(float(x), format_spec))
+
+
+#: Units written without a space after the number: 6°, 23′, 1,31″ (the degree, the minute and the second of arc).
+_ANGLE_SIGNS = ("°", "′", "″")
+
+
+def _unit_parts(written: str, unit) -> tuple[str, str, bool]:
+    """The unit of a number written for a reader (``written``, as :func:`~gyrolab.core.notation.numbers.reader_number`
+    writes it): its TeX, its text, and whether a space separates it from the number.  A unit that is a word agrees
+    with the number («433 доби», «5 діб»); an angle's sign follows the number without a space («6°»)."""
+    parts = list(unit._units.items())
+    word = WORD_UNITS.get(parts[0][0]) if len(parts) == 1 and parts[0][1] == 1 else None
+    if word:
+        text = agreeing(written, word)
+        return rf"\text{{{text}}}", text, True
+    text = unit_text(unit)
+    return unit_latex(unit), text, text[:1] not in _ANGLE_SIGNS  # 6°, and 0,02°/год too
+
+
+def _written(x: float, digits: int | None, trim: bool) -> str:
+    """``x`` with ``digits`` significant digits (:func:`~gyrolab.core.notation.numbers.significant`; four by default).
+    Digits a source gives are kept in a whole number too: a printed «2,0» is «2.0», where ``significant`` writes a
+    whole number bare (as a computed 433 is «433»)."""
+    text = significant(x, digits or 4, trim=trim)
+    whole = len(text.lstrip("-"))
+    if digits and not trim and x != 0 and text.lstrip("-").isdigit() and digits > whole:
+        return f"{x:.{digits - whole}f}"
+    return text
+
+
+def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int | None = None, *, trim: bool = False) -> str:
+    r"""A quantity inside a formula as a reader writes it: ``digits`` significant digits — the digits its source
+    gives, or four for a computed value (``None``) — (``trim`` drops trailing zeros, for a value stated exactly), the
+    decimal comma, the Ukrainian unit — agreeing with the number where it is a
+    word, without a space where it is the sign of an angle.
+
+    >>> from gyrolab.core.units import Q_
+    >>> quantity_latex(Q_(0.05, "m"), digits=1), quantity_latex(Q_(6, "deg")), quantity_latex(Q_(27.32, "day")), quantity_latex(Q_(0.4, ""), trim=True)
+    ('0{,}05\\ \\text{м}', '6\\text{°}', '27{,}32\\ \\text{доби}', '0{,}4')
+    """
+    if unit is not None:
+        q = q.to(unit)
+    written = _written(float(q.magnitude), digits, trim)
+    tex, _, spaced = _unit_parts(reader_number(written), q.units)
+    return reader_latex(written) + ((r"\ " if spaced else "") + tex if tex else "")
+
+
+def quantity_text(q: pint.Quantity, unit: str | None = None, digits: int | None = None, *, trim: bool = False) -> str:
+    r"""The same as plain text: ``0,05\xa0м``, ``6°``, ``27,32\xa0доби`` (a no-break space before a unit).
+
+    >>> from gyrolab.core.units import Q_
+    >>> quantity_text(Q_(-4.1064, "deg")), quantity_text(Q_(433, "day")), quantity_text(Q_(2.5e-7, "s"), digits=2), quantity_text(Q_(2, "t"), digits=2)
+    ('−4,106°', '433\xa0доби', '2,5·10⁻⁷\xa0с', '2,0\xa0т')
+    """
+    if unit is not None:
+        q = q.to(unit)
+    written = reader_number(_written(float(q.magnitude), digits, trim))
+    _, text, spaced = _unit_parts(written, q.units)
+    return written + (("\u00a0" if spaced else "") + text if text else "")
+
+
+def substituted_unit(q: pint.Quantity, unit: str | None = None) -> pint.Quantity:
+    """``q`` as a worked substitution shows it, so that its arithmetic can be followed by hand: in ``unit`` (the
+    unit the solution shows the value in) where that is a coherent SI unit — a factor of exactly 1 to the base units,
+    as N·m·s and rad/s are — so that one solution writes one quantity in one unit; otherwise in SI
+    (:func:`~gyrolab.core.notation.numbers.si_quantity`: km → m, min → s, об/хв → рад/с, ° → рад).
+
+    >>> from gyrolab.core.units import Q_
+    >>> [unit_text(substituted_unit(Q_(1, u), u).units) for u in ("N*m*s", "rad/s", "km", "rpm", "deg")]
+    ['Н·м·с', 'рад/с', 'м', 'рад/с', 'рад']
+    """
+    if unit and unit not in ("", "dimensionless"):
+        one = ureg.Quantity(1, unit)
+        if one.is_compatible_with(q.units) and abs(one.to_base_units().magnitude - 1) < 1e-12 and unit_text(one.units) not in _ANGLE_SIGNS:
+            return q.to(unit)
+    return si_quantity(q)

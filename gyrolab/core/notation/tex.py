@@ -115,6 +115,8 @@ class _Parser:
         self.pos += 1
         if token == "{":
             return ("group", self.sequence(closing=True))
+        if token == "-":  # in mathematics a hyphen is the minus sign
+            return "−"
         if not token.startswith("\\") or len(token) == 1:
             return token
         name = token[1:]
@@ -238,7 +240,7 @@ def plain_text(text: str) -> str:
     >>> plain_text("K_OP^ω = I_OP·Ω_P, g_pl, A^SP")  # bare scripts outside $…$ too, each a whole group
     'KOPω = IOP·ΩP, gₚₗ, ASP'
     >>> plain_text(r"$T = \tfrac43 T_\odot^2/(T_☾\cos i)$, $T_{доби}\,J_e/(J - J_e)$")
-    'T = 4/3 T☉²/(T☾ cos i), Tдоби Jₑ/(J - Jₑ)'
+    'T = 4/3 T☉²/(T☾ cos i), Tдоби Jₑ/(J − Jₑ)'
     >>> plain_text(r"$|U\times H| = HU \sin\varphi$, $\cos^2\beta$, $\cos(\xi, y)$, $H \perp \omega$, $a \gg b$")
     '|U×H| = HU sin φ, cos²β, cos(ξ, y), H ⊥ ω, a ≫ b'
     """

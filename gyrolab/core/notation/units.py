@@ -1,16 +1,16 @@
-"""Units as a reader reads them: the Ukrainian names of SI (Дж, Н·м, Гц, кг·м²·с⁻¹), in text and in LaTeX.
+"""Units as a reader reads them: the Ukrainian names of SI (Дж, Н·м, Гц, кг·м²/с), in text and in LaTeX.
 
 A quantity is computed in pint's units (:mod:`gyrolab.core.units`, the one registry); what a reader sees is its
-unit written here: Ukrainian abbreviations, powers as superscripts (negative ones written out: ``м·с⁻²``), the
+unit written here: Ukrainian abbreviations, powers as superscripts, one unit below a solidus (``м/с²``, ``кг·м²/с``) or negative powers written out (``м³·кг⁻¹·с⁻²``), the
 multiplication dot.  A unit that is a word — the day, «доба» — agrees with the number before it where a number is
 written with it (:func:`gyrolab.core.notation.numbers.reader_quantity`: «433 доби», «27,32 доби», «5 діб»).
 
 Examples
 --------
 >>> unit_text("kg*m^2/s"), unit_text("N*m"), unit_text("Hz"), unit_text("dimensionless")
-('кг·м²·с⁻¹', 'Н·м', 'Гц', '')
+('кг·м²/с', 'Н·м', 'Гц', '')
 >>> unit_latex("kg*m^2/s")
-'\\\\text{кг}\\\\cdot\\\\text{м}^{2}\\\\cdot\\\\text{с}^{-1}'
+'\\\\text{кг}\\\\cdot\\\\text{м}^{2}/\\\\text{с}'
 """
 from __future__ import annotations
 
@@ -55,33 +55,50 @@ def _unit_parts(unit):
     return [(str(name), int(power) if float(power).is_integer() else power) for name, power in u._units.items()]
 
 
+def _split(unit) -> tuple[list, list]:
+    """The unit's parts with a positive power and those with a negative one: ``(name, power)`` each."""
+    parts = _unit_parts(unit)
+    return [(n, p) for n, p in parts if p > 0], [(n, -p) for n, p in parts if p < 0]
+
+
+def _solidus(unit) -> bool:
+    """Whether the unit is written with one solidus: a numerator and exactly one unit below it (``м/с²``, ``кг·м²/с``,
+    ``рад/с``) — as the book's prose writes units; with two or more below, powers are written out (``м³·кг⁻¹·с⁻²``:
+    ISO 80000-1 allows no second solidus)."""
+    above, below = _split(unit)
+    return bool(above) and len(below) == 1
+
+
 def unit_latex(unit) -> str:
-    """LaTeX of a unit with Ukrainian abbreviations, negative powers written out.
+    r"""LaTeX of a unit with Ukrainian abbreviations: one unit below a solidus, or negative powers written out.
 
     Examples
     --------
-    >>> unit_latex("m/s^2")
-    '\\\\text{м}\\\\cdot\\\\text{с}^{-2}'
+    >>> unit_latex("m/s^2"), unit_latex("kg*m^2/s"), unit_latex("m^3/(kg*s^2)")
+    ('\\text{м}/\\text{с}^{2}', '\\text{кг}\\cdot\\text{м}^{2}/\\text{с}', '\\text{м}^{3}\\cdot\\text{кг}^{-1}\\cdot\\text{с}^{-2}')
     >>> unit_latex("dimensionless")
     ''
     """
-    parts = []
-    for name, power in _unit_parts(unit):
-        text = UK_UNIT_NAMES.get(name, name)
-        parts.append(rf"\text{{{text}}}" + ("" if power == 1 else f"^{{{power}}}"))
-    return r"\cdot".join(parts)
+    def tex(parts):
+        return r"\cdot".join(rf"\text{{{UK_UNIT_NAMES.get(n, n)}}}" + ("" if p == 1 else f"^{{{p}}}") for n, p in parts)
+    if _solidus(unit):
+        above, below = _split(unit)
+        return f"{tex(above)}/{tex(below)}"
+    return tex(_unit_parts(unit))
 
 
 def unit_text(unit) -> str:
-    """Plain-text unit with Ukrainian abbreviations, e.g. ``кг·м²/с``.
+    """Plain-text unit with Ukrainian abbreviations: one unit below a solidus (``м/с²``, ``кг·м²/с``, ``рад/с``), or
+    negative powers written out where there are more below (``м³·кг⁻¹·с⁻²``) or nothing above (``с⁻¹``).
 
     Examples
     --------
-    >>> unit_text("kg*m^2/s")
-    'кг·м²·с⁻¹'
+    >>> unit_text("kg*m^2/s"), unit_text("m/s^2"), unit_text("kg/m^3"), unit_text("1/s"), unit_text("m^3/(kg*s^2)")
+    ('кг·м²/с', 'м/с²', 'кг/м³', 'с⁻¹', 'м³·кг⁻¹·с⁻²')
     """
-    parts = []
-    for name, power in _unit_parts(unit):
-        text = UK_UNIT_NAMES.get(name, name)
-        parts.append(text + ("" if power == 1 else superscript(power)))
-    return "·".join(parts)
+    def text(parts):
+        return "·".join(UK_UNIT_NAMES.get(n, n) + ("" if p == 1 else superscript(p)) for n, p in parts)
+    if _solidus(unit):
+        above, below = _split(unit)
+        return f"{text(above)}/{text(below)}"
+    return text(_unit_parts(unit))

@@ -12,7 +12,8 @@ Examples
 from __future__ import annotations
 
 from gyrolab.core.cache import disk_cached
-from gyrolab.core.formula import Formula, FormulaDimensionError, quantity_text
+from gyrolab.core.formula import Formula, FormulaDimensionError
+from gyrolab.core.notation.numbers import quantity_text
 from gyrolab.core.notation.tex import subscript
 from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.units import Q_

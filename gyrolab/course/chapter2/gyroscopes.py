@@ -133,7 +133,7 @@ def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: 
     h = np.array([0.0, 0.0, 1.0]) if vertical else np.array([0.0, 1.0, 0.0])
     moment = np.cross(u, h)
     horizontal = abs(moment[2]) <= 1e-12 * np.linalg.norm(moment)
-    calc.label("direction", "Гориз." if horizontal else "не горизонтальний")  # as the book prints it; a view writes the word
+    calc.label("direction", "горизонтальний" if horizontal else "не горизонтальний")  # the book prints «Гориз.»
     return calc.solution(task_id, variant)
 
 

@@ -15,6 +15,7 @@ from functools import lru_cache
 
 import sympy as sp
 
+from gyrolab.core.notation.expressions import expression_latex
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.derivation import Derivation
 from gyrolab.core.formula import Formula
@@ -162,7 +163,7 @@ def derive_gimbal_impacts():
         motions[axis] = (a_t, b_t)
         where = "зовнішньої" if axis == "outer" else "внутрішньої"
         d.step(
-            f"удар навколо {where} осі: $\\dot\\alpha(0) = {sp.latex(p0)}$, $\\dot\\beta(0) = {sp.latex(q0)}$; розв’язок (підстановка в рівняння дає нуль)",
+            f"удар навколо {where} осі: $\\dot\\alpha(0) = {expression_latex(p0)}$, $\\dot\\beta(0) = {expression_latex(q0)}$; розв’язок (підстановка в рівняння дає нуль)",
             sp.Eq(sp.Tuple(sp.Symbol("alpha"), sp.Symbol("beta")), sp.Tuple(a_t, b_t)),
         )
     mean = {axis: tuple(sp.cancel(sp.integrate(q, (t, 0, 2 * sp.pi / lam)) * lam / (2 * sp.pi)) for q in m) for axis, m in motions.items()}
@@ -198,7 +199,7 @@ def derive_rate_gyro_vibration_error():
     error = sp.expand(-c * beta_2 / H - u_x)
     mean = period_average(error, (theta,))
     d = Derivation("Похибка гіротахометра від кутової вібрації (4.13)")
-    d.step(r"складові кутової швидкості вздовж вхідної осі й осі обертання, $u = u_m\sin\nu t$ під 45°", sp.Eq(sp.Symbol("u_x"), u_x))
+    d.step(r"складові кутової швидкості уздовж вхідної осі й осі обертання, $u = u_m\sin\nu t$ під 45°", sp.Eq(sp.Symbol("u_x"), u_x))
     d.step(r"квазістатичний показ: $c\beta = -H(u_x + u_z\beta)$, до другого порядку", sp.Eq(sp.Symbol(r"\beta"), sp.expand(beta_2)))
     d.step(r"похибка показу $-c\beta/H - u_x$", sp.Eq(sp.Symbol(r"\Delta{}u"), error))
     d.step("середнє за період", sp.Eq(sp.Symbol(r"\langle\Delta{}u\rangle"), mean), check=sp.Eq(sp.Abs(mean), H * u_m**2 / (4 * c)))

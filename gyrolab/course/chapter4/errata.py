@@ -20,7 +20,7 @@ import sympy as sp
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
-from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.expressions import expression_latex, expression_text
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.course.chapter3.equations import gimbal_inertia_coefficients
 from gyrolab.course.chapter4 import formulas as S
@@ -54,11 +54,12 @@ def j2_evidence() -> dict:
 
 
 def j2_erratum_text() -> str:
-    """The evidence as one Ukrainian line, for a text erratum's check function."""
+    """The evidence as one Ukrainian line, for a text erratum's check function: its formulas in TeX (``$J_{1X}$``), so
+    that a page sets their indices (``J<sub>1X</sub>``: Unicode has no subscript X)."""
     e = j2_evidence()
     check(e["printed_minus_ours"] != 0, "the printed J₂ should differ from the one in T")
     check(e["J1_agrees"] and e["J3_agrees"], "the printed J₁ and J₃ should be the ones in T")
-    text = {k: expression_text(e[k]) for k in ("J1", "J2", "printed_J2", "printed_minus_ours", "A_at_beta_0")}
+    text = {k: f"${expression_latex(e[k])}$" for k in ("J1", "J2", "printed_J2", "printed_minus_ours", "A_at_beta_0")}
     return (f"коефіцієнт при α̇²/2 у кінетичній енергії гіроскопа в кардановому підвісі — A(β) = {text['J1']} + ({text['J2']}) cos²β, "
             f"отже J₂ = {text['J2']}, а надруковане J₂ = {text['printed_J2']} більше на {text['printed_minus_ours']}; "
             f"за β = 0 момент інерції навколо зовнішньої осі A(0) = {text['A_at_beta_0']}; J₁ і J₃ збігаються")
@@ -76,7 +77,7 @@ def _check_gimbal_J2() -> str:
           f"the J₂ of (4.4) as corrected should be the one in T, {derived}")
     return (
         f"для рамок без інерції за β* = 0 надруковане J₂ дає λ = {expression_text(printed)} — уявну частоту (A = −Jₑ < 0), "
-        f"а J₂ = J₁X + Jₑ − J₁Z дає λ = {expression_text(ours)}, тобто (4.1). Кінетична енергія (розділ 3): {j2_erratum_text()}"
+        f"а J₂ = $J_{{1X}} + J_e - J_{{1Z}}$ дає λ = {expression_text(ours)}, тобто (4.1). Кінетична енергія (розділ 3): {j2_erratum_text()}"
     )
 
 

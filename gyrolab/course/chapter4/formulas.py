@@ -113,7 +113,7 @@ magnus_drift = Formula(
 unbalance_drift = Formula(
     "alpha_dot",
     -Omega * eps**2 * J_1 * (J - J_e) ** 2 * (J_3 + J) ** 2 * sp.sin(beta_s) / (2 * J * (A * J_3 - J**2 * sp.cos(beta_s) ** 2) ** 2),
-    "rad/s", "4.10", "дрейф через динамічну незбалансованість ротора",
+    "rad/s", "4.10", "дрейф через динамічний дисбаланс ротора",
     (("J", "positive"), *_positive("J_e", "A", "J_3"), ("J_1", "nonnegative"), (A * J_3 - J**2 * sp.cos(beta_s) ** 2, "nonzero")),
     r"малий кут $\varepsilon$ між віссю фігури ротора і віссю обертання", section="4.1.2",
 )
@@ -123,7 +123,7 @@ elastic_displacement = Formula(
 )
 elastic_drift = Formula(
     "alpha_dot", -(c_X - c_Z) * x_m * z_m / (2 * H), "rad/s", "4.11", "дрейф від моменту пружного дисбалансу", (*_H_POSITIVE, *_positive("c_X", "c_Z")),
-    "вібрація основи одночасно вздовж X і Z, переміщення синфазні", section="4.1.2",
+    "вібрація основи одночасно уздовж X і Z, переміщення синфазні", section="4.1.2",
 )
 elastic_drift_overload = Formula(
     "alpha_dot", -((m * g) ** 2) / (2 * H) * (c_X - c_Z) / (c_X * c_Z) * n_Xm * n_Zm, "rad/s", "4.12",

@@ -78,8 +78,8 @@ def _solve_gyropendulum(variant: str, overrides=None):
     worst = max(abs(float(a / e) - 1) for a, e in zip((slow, fast), exact))
     calc.label(
         "exact",
-        f"точні корені (4.2*), (4.3*) — ω₁ = {reader_text(exact[0].to('rad/s').magnitude, '.6g')}\u00a0рад·с⁻¹, "
-        f"ω₂ = {reader_text(exact[1].to('rad/s').magnitude, '.6g')}\u00a0рад·с⁻¹; наближені формули відрізняються від них "
+        f"точні корені (4.2*), (4.3*) — ω₁ = {reader_text(exact[0].to('rad/s').magnitude, '.6g')}\u00a0рад/с, "
+        f"ω₂ = {reader_text(exact[1].to('rad/s').magnitude, '.6g')}\u00a0рад/с; наближені формули відрізняються від них "
         f"щонайбільше на {reader_text(worst, '.1e')} відносно",
     )
     return calc.solution("4.1", variant)
@@ -402,9 +402,9 @@ CHANGE_TASKS = (
 
 
 # --- 4.9: maximum drift from elastic unbalance ------------------------------------------------------
-overload_x = Formula("n_Xm", S.n_m * sp.cos(sp.pi / 4), "dimensionless", "4.12", "складова перевантаження вздовж осі X у разі вібрації під 45°",
+overload_x = Formula("n_Xm", S.n_m * sp.cos(sp.pi / 4), "dimensionless", "4.12", "складова перевантаження уздовж осі X у разі вібрації під 45°",
                      (("n_m", "nonnegative"),), section="4.1.2")
-overload_z = Formula("n_Zm", S.n_m * sp.sin(sp.pi / 4), "dimensionless", "4.12", "складова перевантаження вздовж осі Z", (("n_m", "nonnegative"),), section="4.1.2")
+overload_z = Formula("n_Zm", S.n_m * sp.sin(sp.pi / 4), "dimensionless", "4.12", "складова перевантаження уздовж осі Z", (("n_m", "nonnegative"),), section="4.1.2")
 drift_rate_magnitude = Formula("omega_dr", sp.Abs(sp.Symbol("alpha_dot")), "deg/h", "4.12", "найбільша швидкість дрейфу за модулем", section="4.1.2")
 
 
