@@ -121,7 +121,7 @@ def picker_latencies(repeat: int) -> None:
 DERIVE_ALL = """
 import time
 t = time.perf_counter()
-from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, SEQUENCES_TABLE_2_3
+from gyrolab.course.chapter2.derivations import SEQUENCES_TABLE_2_2, SEQUENCES_TABLE_2_3
 from gyrolab.mechanics.rotations import GIMBAL, RotationSequence, matrix_trig_zero
 sequences = [RotationSequence.from_names(*n) for n in (*SEQUENCES_TABLE_2_2.values(), *SEQUENCES_TABLE_2_3.values())] + [GIMBAL]
 for s in sequences:

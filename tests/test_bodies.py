@@ -3,9 +3,9 @@ import pytest
 import sympy as sp
 from sympy.physics.mechanics import Point, ReferenceFrame, RigidBody, inertia
 
-from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, table_sequence
-from gyrolab.course.chapter3 import quantities as Q3
-from gyrolab.course.chapter3.quantities import task_3_1, task_3_2, task_3_3
+from gyrolab.course.chapter2.derivations import SEQUENCES_TABLE_2_2, table_sequence
+from gyrolab.course.chapter3 import derivations as Q3
+from gyrolab.course.chapter3.derivations import task_3_1, task_3_2, task_3_3
 from gyrolab.mechanics import models as MODELS
 from gyrolab.mechanics.bodies import BodySystem, FrameChainError, symmetric_body, tidy
 from gyrolab.mechanics.bodies import RigidBody as Body

@@ -114,12 +114,12 @@ def test_an_exception_is_not_stored(cache_on):
 # --- every cached derivation of gyrolab: what comes back from the disk equals what was computed --------------
 #: Arguments to try for each disk-cached function of gyrolab (text checks take none).
 ARGUMENTS = {
-    "course.chapter3.quantities.solve_bodies": ("3.2", "4"), "course.chapter3.equations.solve_equations": ("3.6", "1"),
+    "course.chapter3.derivations.solve_bodies": ("3.2", "4"), "course.chapter3.derivations.solve_equations": ("3.6", "1"),
     "course.formula_sheet.comparison": ("ГМ, кути осциляції",),
-    "course.chapter2.rotations._solve_dcm": ("2.1", "5"), "course.chapter2.rotations._solve_angular_velocity": ("2.2", "5"),
-    "course.chapter2.rotations._solve_gimbal_dcm": ("2",), "course.chapter2.rotations._solve_gimbal_rates": ("2",),
-    "course.chapter2.point._solve": ("7",), "course.chapter2.point.methods_agree": ("7",),
-    "course.chapter4.tasks._task_change_ratio": ("4.5", 0), "course.chapter3.equations.task_3_4": (3,),
+    "course.chapter2.derivations.solve_dcm": ("2.1", "5"), "course.chapter2.derivations.solve_angular_velocity": ("2.2", "5"),
+    "course.chapter2.derivations.solve_gimbal_dcm": ("2",), "course.chapter2.derivations.solve_gimbal_rates": ("2",),
+    "course.chapter2.derivations.solve_point": ("7",), "course.chapter2.derivations.methods_agree": ("7",),
+    "course.chapter4.tasks._task_change_ratio": ("4.5", 0), "course.chapter3.derivations.task_3_4": (3,),
     "mechanics.models._gyropendulum_equations": (True, "oscillation"),
     "course.experiments.textbook_comparison": ("4.1", "2"),
     "course.confirmations.chapter2.confirm": ("2.16",), "course.confirmations.chapter4.confirm": ("4.5",),

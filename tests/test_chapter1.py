@@ -4,7 +4,8 @@ import pytest
 
 from gyrolab import all_tasks, get_planet, get_task
 from gyrolab.core.units import Q_
-from gyrolab.course.chapter1 import ROLLING_BODIES, low_orbit_period_from_density, solve_rolling
+from gyrolab.course.chapter1.formulas import ROLLING_BODIES, low_orbit_period_from_density
+from gyrolab.course.chapter1.tasks import solve_rolling
 from gyrolab.course.planets import PLANET_IDS, gravitational_constant
 
 
@@ -41,7 +42,7 @@ def test_task_1_2_against_plain_arithmetic(planet):
 @pytest.mark.parametrize("planet", PLANET_IDS)
 def test_low_orbit_period_two_methods_are_the_same_law(planet):
     """With g = γM/R² and ρ = M/(4/3πR³) from one planet's M and R, both formulas give the same period."""
-    from gyrolab.course.chapter1 import low_orbit_period
+    from gyrolab.course.chapter1.formulas import low_orbit_period
     from gyrolab.course.planets import density_from_mass, surface_gravity_from_mass
 
     p = get_planet(planet)

@@ -47,7 +47,8 @@ def test_variant_out_of_range(task_id, bad):
 
 
 def test_starred_tasks_with_stated_assumptions():
-    from gyrolab.course.chapter2.gyroscopes import derive_node_regression, observed
+    from gyrolab.course.chapter2.derivations import derive_node_regression
+    from gyrolab.course.chapter2.tasks import observed
 
     assert get_task("2.14").solve("1").results["M"].to("N*m").m == pytest.approx(1.797e22, rel=1e-3)
     node = get_task("2.15").solve("1").results["T_node"].to("year").m

@@ -14,8 +14,8 @@ from gyrolab import get_task
 from gyrolab.core.formula import DOMAIN_RULES, Formula, FormulaDimensionError, all_finite
 from gyrolab.core.task import ANY_FINITE, Calculation
 from gyrolab.core.units import Q_, ureg
-from gyrolab.course import chapter1
-from gyrolab.course.chapter2 import gyroscopes as G
+from gyrolab.course.chapter1 import formulas as F1
+from gyrolab.course.chapter2 import formulas as G
 from gyrolab.course.chapter4 import derivations as D
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.formulas import DOMAIN_UK, course_formulas, domain_uk
@@ -233,8 +233,8 @@ def test_give_records_a_value_in_its_domain_and_refuses_any_other(kind, x):
 # --- Formula.evaluate over every course formula -----------------------------------------------------------------------
 #: Values of the formulas no task evaluates, where the text's units (chapter 4's SYMBOL_UNITS) do not serve.
 _HAND = {
-    id(chapter1.BOOK_orbital_kinetic_energy): {"M": Q_(5.97e24, "kg"), "omega_o": Q_(1.99e-7, "rad/s")},
-    id(chapter1.BOOK_low_orbit_period_from_density): {"gamma": Q_(6.674e-11, "m^3/(kg*s^2)"), "rho": Q_(5515, "kg/m^3")},
+    id(F1.BOOK_orbital_kinetic_energy): {"M": Q_(5.97e24, "kg"), "omega_o": Q_(1.99e-7, "rad/s")},
+    id(F1.BOOK_low_orbit_period_from_density): {"gamma": Q_(6.674e-11, "m^3/(kg*s^2)"), "rho": Q_(5515, "kg/m^3")},
 }
 
 
@@ -259,7 +259,7 @@ def _base_values() -> dict:
 
 BASE = _base_values()
 FORMULAS = course_formulas()
-_WRONG_BY_DESIGN = (chapter1.BOOK_orbital_kinetic_energy,)  # the printed ½Mω², kept to show its dimension is wrong
+_WRONG_BY_DESIGN = (F1.BOOK_orbital_kinetic_energy,)  # the printed ½Mω², kept to show its dimension is wrong
 
 
 def _evaluate(f: Formula, values: dict):
@@ -356,20 +356,20 @@ def test_a_domain_must_name_a_parameter_and_a_known_rule():
 def test_a_formula_refuses_a_non_finite_value_in_any_unit(value):
     """Before, NaN went through to a NaN period and ∞ to an infinite one."""
     with pytest.raises(ValueError, match=r"^formula T_m \(1\.3\.1\): L = .* is not allowed; it needs a finite value \(not NaN or infinite\)$"):
-        chapter1.pendulum_period.evaluate(L=value, g=Q_(9.8, "m/s^2"))
+        F1.pendulum_period.evaluate(L=value, g=Q_(9.8, "m/s^2"))
 
 
 def test_a_result_that_overflows_is_refused():
     with pytest.raises(ValueError, match=r"^formula J \(1\.3\.2\): the result J = inf kg·m² is not a finite real number at M = 1×10³⁰⁰ kg, R = 1×10³⁰⁰ m, k = 0\.5; the values overflow or lie outside where the formula holds$"):
-        chapter1.planet_moment_of_inertia.evaluate(M=Q_(1e300, "kg"), k=Q_(0.5, ""), R=Q_(np.float64(1e300), "m"))
+        F1.planet_moment_of_inertia.evaluate(M=Q_(1e300, "kg"), k=Q_(0.5, ""), R=Q_(np.float64(1e300), "m"))
     with pytest.raises(ValueError, match=r"^formula J \(1\.3\.2\): cannot be evaluated at M = 1×10³⁰⁰ kg, R = 1×10³⁰⁰ m, k = 0\.5 \(.*\)$"):
-        chapter1.planet_moment_of_inertia.evaluate(M=Q_(1e300, "kg"), k=Q_(0.5, ""), R=Q_(1e300, "m"))  # Python floats overflow
+        F1.planet_moment_of_inertia.evaluate(M=Q_(1e300, "kg"), k=Q_(0.5, ""), R=Q_(1e300, "m"))  # Python floats overflow
 
 
 def test_chapter_1_and_2_formulas_have_domains_now():
     """They had none: 2π/T with T = 0, H/J_e with a negative H, M/H with H = 0 evaluated without a word."""
     with pytest.raises(ValueError, match=r"formula omega \(1\.3\.3\): T_rot = 0 s is not allowed; it needs a positive value"):
-        chapter1.spin_rate.evaluate(T_rot=Q_(0, "s"))
+        F1.spin_rate.evaluate(T_rot=Q_(0, "s"))
     with pytest.raises(ValueError, match=r"formula lambda \(2\.18\): H = -1 m·N·s is not allowed; it needs a positive value"):
         G.nutation_frequency.evaluate(H=Q_(-1, "N*m*s"), J_e=Q_(1, "kg*m^2"))
     with pytest.raises(ValueError, match=r"formula omega_pr \(2\.20\): H = 0 m·N·s is not allowed; it needs a positive value"):

@@ -4,7 +4,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from gyrolab.course.chapter1 import derive_inertia_matrix, derive_kinetic_energy, derive_momentum
+from gyrolab.course.chapter1.derivations import derive_inertia_matrix, derive_kinetic_energy, derive_momentum
 from gyrolab.mechanics.points import PointMasses, angular_momentum_about, angular_momentum_about_pole, compare_with_definitions, momentum
 
 finite = st.floats(-10, 10, allow_nan=False, allow_infinity=False)

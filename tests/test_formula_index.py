@@ -1,4 +1,6 @@
 """The formula index (gyrolab.course.formulas): the fields of a Formula, the equation table, reused numbers, the CLI."""
+import importlib
+import pkgutil
 import re
 
 import pytest
@@ -7,13 +9,13 @@ import sympy as sp
 from gyrolab import get_task
 from gyrolab.core.formula import DOMAIN_RULES, Formula
 from gyrolab.core.tables import read_table
-from gyrolab.course import chapter1, formula_sheet
+from gyrolab.course import formula_sheet
+from gyrolab.course.chapter1 import formulas as F1
 from gyrolab.course import formulas as index
-from gyrolab.course.chapter2 import gyroscopes as G
-from gyrolab.course.chapter2 import rotations
+from gyrolab.course.chapter2 import formulas as G
 from gyrolab.course.chapter4 import derivations as D
 from gyrolab.course.chapter4 import formulas as S
-from gyrolab.course.chapter4 import tasks as T
+from gyrolab.course.registry import CHAPTERS
 from gyrolab.teach.cli import main
 
 x, y = sp.symbols("x y")
@@ -42,12 +44,12 @@ def test_a_malformed_field_is_refused_with_its_allowed_form(fields, message):
 def test_the_fields_compose_the_citation_the_views_have_always_printed():
     exact_slow, _ = D.exact_gyropendulum_frequencies()
     expected = {
-        chapter1.pendulum_period: "1.3.1",
-        chapter1.low_orbit_period_from_density: "1.3.4, виправлено",
-        chapter1.BOOK_low_orbit_period_from_density: "1.3.4 (як надруковано)",
-        chapter1.BOOK_orbital_kinetic_energy: "1.3.5 (як надруковано)",
-        chapter1.equivalent_pendulum_length: "1.1 е)",
-        chapter1.rolling_angular_momentum: "1.4",
+        F1.pendulum_period: "1.3.1",
+        F1.low_orbit_period_from_density: "1.3.4, виправлено",
+        F1.BOOK_low_orbit_period_from_density: "1.3.4 (як надруковано)",
+        F1.BOOK_orbital_kinetic_energy: "1.3.5 (як надруковано)",
+        F1.equivalent_pendulum_length: "1.1 е)",
+        F1.rolling_angular_momentum: "1.4",
         G.spin_rate: "",
         G.bearing_force: "2.3.3",
         G.node_regression_period: "2.15*",
@@ -59,7 +61,7 @@ def test_the_fields_compose_the_citation_the_views_have_always_printed():
     assert [f.ref for f in expected] == list(expected.values())
     assert (exact_slow.number, exact_slow.section, exact_slow.note) == ("4.2", "4.1.1", "точно")
     assert (S.gimbal_J2_printed.number, S.gimbal_J2_printed.note) == ("4.4", "як надруковано")
-    assert (chapter1.equivalent_pendulum_length.section, chapter1.equivalent_pendulum_length.task) == ("1.2", "1.1 е)")
+    assert (F1.equivalent_pendulum_length.section, F1.equivalent_pendulum_length.task) == ("1.2", "1.1 е)")
 
 
 def test_a_ratio_built_from_a_formula_cites_the_same_place():
@@ -129,8 +131,8 @@ def test_every_row_is_an_entry_and_no_entry_claims_a_number_the_table_lacks():
 
 # --- reused numbers -----------------------------------------------------------------------------------------
 @pytest.mark.parametrize("number, formula, printed_matrix", [
-    ("2.19", G.impulse_nutation_amplitude, rotations.book_euler_matrix),
-    ("2.20", G.precession_rate, rotations.book_krylov_matrix),
+    ("2.19", G.impulse_nutation_amplitude, G.book_euler_matrix),
+    ("2.20", G.precession_rate, G.book_krylov_matrix),
 ])
 def test_a_reused_number_is_disambiguated_by_section(number, formula, printed_matrix):
     with pytest.raises(index.AmbiguousNumberError, match=rf"prints \({re.escape(number)}\) twice: §2\.1\.6 .*, §2\.3\.1 .*give the section"):
@@ -147,7 +149,7 @@ def test_a_reused_number_is_disambiguated_by_section(number, formula, printed_ma
 
 
 def test_the_reused_1_4_of_the_rolling_bodies():
-    assert index.formula("1.4", section="1.3.7").formulas == (chapter1.rolling_angular_momentum,)
+    assert index.formula("1.4", section="1.3.7").formulas == (F1.rolling_angular_momentum,)
     assert index.formula("1.4", section="1.1.2").formulas == ()
     assert index.tasks_using(index.formula("1.4", section="1.3.7")) == ("1.3", "1.4", "1.5")
     assert index.tasks_using(index.formula("1.4", section="1.1.2")) == ()
@@ -165,13 +167,33 @@ def test_only_the_spin_rate_of_chapter_4_has_no_number():
     assert index.formula("4.1").formulas == (G.nutation_frequency,)  # (4.1) is (2.18) again
 
 
-def test_the_explicit_list_holds_every_formula_of_the_course_modules():
+def _chapter_modules():
+    for chapter in CHAPTERS:
+        yield chapter
+        for info in pkgutil.iter_modules(chapter.__path__):
+            yield importlib.import_module(f"{chapter.__name__}.{info.name}")
+
+
+def test_the_list_assembled_from_the_chapters_holds_every_formula_of_their_modules():
     listed = index.course_formulas()
-    for module in (chapter1, G, S, T):
+    modules = list(_chapter_modules())
+    assert {m.__name__.rsplit(".", 1)[-1] for m in modules} >= {"formulas", "tasks", "derivations", "errata"}
+    for module in modules:
         for name, value in vars(module).items():
             if isinstance(value, Formula) and not name.startswith("_"):
-                assert any(f is value for f in listed), f"{module.__name__}.{name} is missing from course_formulas()"
+                assert any(f is value for f in listed), f"{module.__name__}.{name} is missing from its chapter's FORMULAS"
     assert len(listed) == len({id(f) for f in listed})
+
+
+def test_every_chapter_is_one_template():
+    """Every chapter is a package with the same manifest; a part it lacks is an empty manifest entry, never an empty
+    module."""
+    for chapter in CHAPTERS:
+        assert chapter.__all__ == ["TASKS", "FORMULAS", "DERIVED_FORMULAS", "PROOFS"], chapter.__name__
+        parts = {info.name for info in pkgutil.iter_modules(chapter.__path__)}
+        assert {"tasks"} <= parts <= {"formulas", "tasks", "derivations", "errata"}, (chapter.__name__, parts)
+        assert ("formulas" in parts) == bool(chapter.FORMULAS) and ("errata" in parts) == bool(chapter.PROOFS), chapter.__name__
+        assert all(t.id.startswith(chapter.__name__[-1] + ".") for t in chapter.TASKS)
 
 
 def test_every_numbered_step_of_every_solution_cites_an_entry():

@@ -3,7 +3,7 @@ import pytest
 import sympy as sp
 
 from gyrolab.course import formula_sheet as fs
-from gyrolab.course.chapter3.equations import task_3_6
+from gyrolab.course.chapter3.derivations import task_3_6
 from gyrolab.course.chapter4.errata import j2_evidence
 from gyrolab.mechanics.dimensions import TermDimensionError
 from gyrolab.mechanics.lagrange import H, check_dimensions

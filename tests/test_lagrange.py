@@ -5,8 +5,8 @@ from sympy.physics.mechanics import LagrangesMethod, Lagrangian, Point
 from test_bodies import _fixed_pole, chain_frames, mechanics_body
 
 from gyrolab.core.derivation import DerivationError
-from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2, table_sequence
-from gyrolab.course.chapter3.equations import MOMENTS_K, task_3_4, task_3_5, task_3_6
+from gyrolab.course.chapter2.derivations import SEQUENCES_TABLE_2_2, table_sequence
+from gyrolab.course.chapter3.derivations import MOMENTS_K, task_3_4, task_3_5, task_3_6
 from gyrolab.course.chapter4.errata import j2_erratum_text, j2_evidence
 from gyrolab.mechanics.bodies import BodySystem, dotted, symmetric_body
 from gyrolab.mechanics.dimensions import MissingUnitError, TermDimensionError

@@ -2,7 +2,8 @@ import pytest
 import sympy as sp
 
 from gyrolab import get_task
-from gyrolab.course.chapter2.point import by_differentiation_rule, by_fixed_frame, methods_agree, omega, t
+from gyrolab.course.chapter2.derivations import methods_agree
+from gyrolab.mechanics.kinematics import by_differentiation_rule, by_fixed_frame, omega, t
 from gyrolab.mechanics.rotations import matrix_trig_zero
 
 

@@ -24,7 +24,7 @@ from gyrolab.core.printed import PrintedNumber
 from gyrolab.course.errata import PROOFS
 from gyrolab.course.formulas import course_formulas
 from gyrolab.mechanics.rotations import EULER, KRYLOV
-from gyrolab.course.chapter2 import rotations
+from gyrolab.course.chapter2 import formulas as chapter2_formulas
 from gyrolab.core.notation import numbers
 from gyrolab.present.equations_views import BodyQuantitiesView, EquationsView
 from gyrolab.present.kinematics_views import (AngularVelocityView, DcmView, GimbalRatesView, MatrixComparison, PointKinematicsTable,
@@ -178,8 +178,8 @@ def test_kinematics_and_equations_views(solutions):
             shown = render(get_task(task_id), solution)
             found += [f"{task_id} {variant}: {p}" for p in problems(shown._repr_markdown_(), "text/markdown")]
     found += problems(PointKinematicsTable(get_task("2.7"))._repr_markdown_(), "text/markdown")
-    for title, sequence, printed, label in (("Ейлер", EULER, rotations.book_euler_matrix(), "(2.19)"),
-                                            ("Крилов", KRYLOV, rotations.book_krylov_matrix(), "(2.20)")):
+    for title, sequence, printed, label in (("Ейлер", EULER, chapter2_formulas.book_euler_matrix(), "(2.19)"),
+                                            ("Крилов", KRYLOV, chapter2_formulas.book_krylov_matrix(), "(2.20)")):
         found += problems(MatrixComparison(title, sequence.dcm, printed, label)._repr_markdown_(), "text/markdown")
     assert found == []
 

@@ -4,7 +4,7 @@ import pytest
 import sympy as sp
 from sympy.physics.mechanics import ReferenceFrame
 
-from gyrolab.course.chapter2.rotations import SEQUENCES_TABLE_2_2
+from gyrolab.course.chapter2.derivations import SEQUENCES_TABLE_2_2
 from gyrolab.mechanics.rotations import (
     EULER,
     RotationSequence,

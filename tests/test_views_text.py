@@ -19,8 +19,9 @@ from gyrolab import all_tasks, get_task
 from gyrolab.core.errata import text_errata
 from gyrolab.core.task import Given
 from gyrolab.core.units import Q_
-from gyrolab.course import chapter1
-from gyrolab.course.chapter2 import gyroscopes, rotations
+from gyrolab.course.chapter1 import derivations as chapter1_derivations
+from gyrolab.course.chapter2 import derivations as chapter2_derivations
+from gyrolab.course.chapter2 import formulas as chapter2_formulas
 from gyrolab.course.chapter4 import derivations
 from gyrolab.course.confirmations import chapter2 as confirmations2
 from gyrolab.course.confirmations import chapter4 as confirmations4
@@ -78,8 +79,8 @@ def surfaces() -> list[tuple[str, str, str]]:
     out.append(("2.7 table", "text/markdown", PointKinematicsTable(get_task("2.7"))._repr_markdown_()))
     body = points.PointMasses(masses=[0.5, 1.0, 1.5], positions=[[0.1, 0, 0], [0, 0.2, 0], [0, 0, 0.3]])
     out += _both("1.1 by the points", DefinitionComparison(points.compare_with_definitions(body, [1.0, 0, 0], [0, 2.0, 5.0], [0, 0, 1.0])))
-    for title, sequence, printed, label in (("Кути Ейлера", EULER, rotations.book_euler_matrix(), "(2.19)"),
-                                            ("Кути Крилова", KRYLOV, rotations.book_krylov_matrix(), "(2.20)")):
+    for title, sequence, printed, label in (("Кути Ейлера", EULER, chapter2_formulas.book_euler_matrix(), "(2.19)"),
+                                            ("Кути Крилова", KRYLOV, chapter2_formulas.book_krylov_matrix(), "(2.20)")):
         out += _both(f"matrix {label}", MatrixComparison(title, sequence.dcm, printed, label))
     cosine = spherical_cosine(SphericalPicture(EULER), (0, 3), (3, 3)).bundle
     out += [("spherical", "text/markdown", cosine["text/markdown"]), ("spherical", "text/plain", cosine["text/plain"])]
@@ -96,9 +97,9 @@ def surfaces() -> list[tuple[str, str, str]]:
         out += [(name, "text/html", report._repr_html_()), (name, "text/plain", repr(report))]
     out += [("γ", "text/plain", gravitational_constants()), ("differences", "text/plain", source_differences())]
     out += _both("formula sheet", FormulaSheetReport())
-    for name, derivation in (("1 momentum", chapter1.derive_momentum()), ("1 inertia", chapter1.derive_inertia_matrix()),
-                             ("1 energy", chapter1.derive_kinetic_energy()), ("1 orbit", chapter1.derive_low_orbit_period()),
-                             ("2.15", gyroscopes.derive_node_regression()), ("4 gyropendulum", derivations.derive_gyropendulum_frequencies()[0]),
+    for name, derivation in (("1 momentum", chapter1_derivations.derive_momentum()), ("1 inertia", chapter1_derivations.derive_inertia_matrix()),
+                             ("1 energy", chapter1_derivations.derive_kinetic_energy()), ("1 orbit", chapter1_derivations.derive_low_orbit_period()),
+                             ("2.15", chapter2_derivations.derive_node_regression()), ("4 gyropendulum", derivations.derive_gyropendulum_frequencies()[0]),
                              ("4.13", derivations.derive_rate_gyro_vibration_error()[0]), ("4.19", derivations.derive_thin_rim_impact()[0]),
                              ("4.20", derivations.derive_gimbal_impacts()[0])):
         out += _both(f"derivation {name}", derivation)

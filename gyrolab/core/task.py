@@ -34,7 +34,7 @@ from gyrolab.core.notation.numbers import reader_latex, significant
 from gyrolab.core.notation.symbols import symbol, symbol_latex
 from gyrolab.core.notation.units import unit_latex, unit_text
 from gyrolab.core.printed import PrintedNumber, parse_answer
-from gyrolab.core.tables import read_table
+from gyrolab.core.tables import Table, read_table
 from gyrolab.core.units import ureg
 
 __all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "symbolic_solver", "GIVEN_KINDS", "ANY_FINITE"]
@@ -492,9 +492,50 @@ class Task:
     variants: tuple[str, ...]
     variant_labels: Mapping[str, str]
     solver: Callable[..., Solution]
-    quantities: tuple[Quantity, ...]
+    quantities: tuple[Quantity, ...] = ()
     answers: AnswerTable | None = None
     former_labels: Mapping[str, str] = field(default_factory=dict)
+
+    @classmethod
+    def from_table(cls, id: str, title_uk: str, table, solver: Callable[..., Solution], quantities: tuple[Quantity, ...] = (), *,
+                   label: Callable[[dict], str] | None = None, answers=None, former_label: Callable[[dict], str] | None = None) -> "Task":
+        """A task whose variants are the rows of its variant table (the ``variant`` column), read once.
+
+        Parameters
+        ----------
+        id, title_uk, solver, quantities
+            As for :class:`Task`.
+        table : str, path or Table
+            The variant table: a table of ``gyrolab/data`` by name (``"tasks_4_1.csv"``), a path, or a table already read
+            (:func:`~gyrolab.core.tables.read_table`).
+        label : callable, optional
+            ``label(row)``: a variant's Ukrainian label; «варіант N» by default.
+        answers : str, path or AnswerTable, optional
+            Where the printed answers are: a table (by name or path) keyed by the same ``variant`` column, or an
+            :class:`AnswerTable`; none by default.
+        former_label : callable, optional
+            ``former_label(row)``: the label a variant was shown under before (:attr:`former_labels`).
+
+        Examples
+        --------
+        >>> task = Task.from_table("2.8", "Турбіна корабля", "tasks_2_8.csv", solver=None, answers="answers_2_8.csv")
+        >>> task.variants[:3], task.variant_labels["2"], task.answers.key_column
+        (('1', '2', '3'), 'варіант 2', 'variant')
+        >>> Task.from_table("2.8", "Турбіна корабля", "tasks_2_8.csv", solver=None, answers=8)
+        Traceback (most recent call last):
+        ...
+        TypeError: task 2.8: answers must name a table of printed answers (a file name or a path) or be an AnswerTable, got int 8
+        """
+        rows = table if isinstance(table, Table) else read_table(table)
+        label = label or (lambda row: f"варіант {row['variant']}")
+        if answers is not None and not isinstance(answers, AnswerTable):
+            if not isinstance(answers, (str, os.PathLike)):
+                raise TypeError(f"task {id}: answers must name a table of printed answers (a file name or a path) or be an AnswerTable, "
+                                f"got {type(answers).__name__} {answers!r:.80}")
+            answers = AnswerTable(answers, key_column="variant")
+        former = {former_label(row): row["variant"] for row in rows.rows} if former_label else {}
+        return cls(id=id, title_uk=title_uk, variants=rows.variants(), variant_labels=rows.variant_labels(label), solver=solver,
+                   quantities=tuple(quantities), answers=answers, former_labels=former)
 
     @property
     def chapter(self) -> int:

@@ -1,7 +1,7 @@
 """The proofs of the text errata: one explicit table, erratum id → the function that proves it.
 
-Each chapter module (and the planet tables, the formula sheet) keeps the proofs of its own errata in a
-``PROOFS`` dictionary; :data:`PROOFS` here joins them, in the book's order, and refuses an id proved twice.
+Each chapter's manifest (:data:`~gyrolab.course.registry.CHAPTERS`; and the planet tables, the formula sheet) has the
+proofs of its own errata in a ``PROOFS`` dictionary; :data:`PROOFS` here joins them, in the book's order, and refuses an id proved twice.
 A proof is a function without arguments that computes its evidence and returns it as one Ukrainian line; it
 raises :class:`~gyrolab.core.invariants.InvariantError` when the erratum no longer holds.  Its result is kept
 on disk (:mod:`gyrolab.core.cache`): recomputed whenever gyrolab's code or data change, and always with
@@ -20,7 +20,8 @@ from __future__ import annotations
 
 from typing import Callable
 
-from gyrolab.course import chapter1, chapter2, chapter3, chapter4, formula_sheet, planets
+from gyrolab.course import formula_sheet, planets
+from gyrolab.course.registry import CHAPTERS
 
 __all__ = ["PROOFS", "proof"]
 
@@ -36,7 +37,7 @@ def _joined(*tables: dict) -> dict[str, Callable[[], str]]:
 
 
 #: Every text erratum's proof, in the book's order: the planet tables, chapters 1–4, the formula sheet.
-PROOFS = _joined(planets.PROOFS, chapter1.PROOFS, chapter2.PROOFS, chapter3.PROOFS, chapter4.PROOFS, formula_sheet.PROOFS)
+PROOFS = _joined(planets.PROOFS, *(chapter.PROOFS for chapter in CHAPTERS), formula_sheet.PROOFS)
 
 
 def proof(erratum_id: str) -> str:

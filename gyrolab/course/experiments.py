@@ -24,7 +24,7 @@ import numpy as np
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.units import Q_
 from gyrolab.core.notation.numbers import reader_text
-from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate, step_nutation_amplitude
+from gyrolab.course.chapter2.formulas import impulse_nutation_amplitude, nutation_frequency, precession_rate, step_nutation_amplitude
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies
 from gyrolab.course.registry import get_task
@@ -66,7 +66,7 @@ def impulse_nutation(J: float, J_e: float, spin: float, impulse: float, *, durat
     Measured after the impulse: the nutation frequency ``lambda`` (zero crossings of β̇) and the amplitude
     ``theta_m`` = arcsin of half the range of e_ξ (the main axis circles the angular momentum, which lies in the
     ηζ plane, so e_ξ swings between ±sin θ).  Beside them: (2.18) λ = H/J_e and (2.19) ϑ_m = S/H through
-    :mod:`gyrolab.course.chapter2.gyroscopes`, and their relative errors.  For the kick the exact values are λ = √(H² + S²)/J_e and
+    :mod:`gyrolab.course.chapter2.formulas`, and their relative errors.  For the kick the exact values are λ = √(H² + S²)/J_e and
     θ = arctg(S/H): both errors are of order (S/H)² ∝ 1/H².
 
     Examples

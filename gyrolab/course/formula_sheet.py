@@ -26,8 +26,8 @@ from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.notation.expressions import expression_latex, expression_text
 from gyrolab.core.notation.tex import plain_text
-from gyrolab.course.chapter2.rotations import table_sequence
-from gyrolab.course.chapter3.equations import J1, J2, J3, task_3_4, task_3_6
+from gyrolab.course.chapter2.derivations import table_sequence
+from gyrolab.course.chapter3.derivations import J1, J2, J3, task_3_4, task_3_6
 from gyrolab.mechanics.bodies import BodySystem, cross, dotted, symmetric_body, tidy
 from gyrolab.mechanics.dimensions import check_dimensions
 from gyrolab.mechanics.lagrange import H, LagrangeModel, lagrange_equations, moment_law, spin_form, spin_substitution, with_spin

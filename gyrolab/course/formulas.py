@@ -28,7 +28,7 @@ Examples
 >>> e.number, e.section, [f.symbol for f in e.formulas]
 ('4.9', '4.1.2', ['alpha_dot'])
 >>> formula("2.19", section="2.3.1").implemented_by
-('gyrolab.course.chapter2.rotations.book_euler_matrix', 'gyrolab.mechanics.rotations.RotationSequence.dcm')
+('gyrolab.course.chapter2.formulas.book_euler_matrix', 'gyrolab.mechanics.rotations.RotationSequence.dcm')
 >>> formula("2.19")
 Traceback (most recent call last):
 ...
@@ -45,15 +45,14 @@ from functools import lru_cache
 
 from gyrolab.core.formula import EQUATION_NUMBER, SECTION_NUMBER, Formula
 from gyrolab.core.tables import read_table
-from gyrolab.course import chapter1, formula_sheet
-from gyrolab.course.chapter2 import gyroscopes as G
-from gyrolab.course.chapter2 import point, rotations
-from gyrolab.course.chapter3 import equations as chapter3_equations
+from gyrolab.course import formula_sheet
+from gyrolab.course.chapter1 import derivations as chapter1_derivations
+from gyrolab.course.chapter2 import derivations as chapter2_derivations
+from gyrolab.course.chapter2 import formulas as chapter2_formulas
+from gyrolab.course.chapter3 import derivations as chapter3_derivations
 from gyrolab.course.chapter4 import derivations as D
 from gyrolab.course.chapter4 import errata as chapter4_errata
-from gyrolab.course.chapter4 import formulas as S
-from gyrolab.course.chapter4 import tasks as T
-from gyrolab.course.registry import BOOK_TASKS
+from gyrolab.course.registry import BOOK_TASKS, CHAPTERS
 from gyrolab.mechanics import bodies, kinematics, lagrange, points
 from gyrolab.mechanics import rotations as mechanics_rotations
 
@@ -140,7 +139,8 @@ DOMAIN_UK = {
 def domain_uk(f: Formula) -> str:
     """The values a formula's parameters may take, in Ukrainian (``"H > 0; |beta^*| < 90°"``), or ``""``.
 
-    >>> domain_uk(S.magnus_drift)
+    >>> from gyrolab.course.chapter4.formulas import magnus_drift
+    >>> domain_uk(magnus_drift)
     'H > 0; |beta^*| < 90°; J_1 ≥ 0'
     """
     return "; ".join(DOMAIN_UK[rule].format(name) for name, rule in f.domain)
@@ -154,28 +154,13 @@ def _dotted(obj, argument=None) -> str:
 
 
 def course_formulas() -> tuple[Formula, ...]:
-    """Every formula of the course, explicitly, in the book's order (each once).
+    """Every formula of the course, in the book's order (each once): each chapter's ``FORMULAS``, then the formulas its
+    ``DERIVED_FORMULAS`` derive (the chapters' manifests, :data:`~gyrolab.course.registry.CHAPTERS`).
 
-    Chapter 1's, chapter 2's (:mod:`~gyrolab.course.chapter2.gyroscopes`), chapter 4's (the list of
-    :mod:`~gyrolab.course.chapter4.formulas` with the printed forms kept beside the corrected ones, the
-    helpers of task 4.9 and the exact frequencies of the gyropendulum).
+    >>> len(course_formulas()), course_formulas()[0].symbol
+    (79, 'T_m')
     """
-    exact_slow, exact_fast = D.exact_gyropendulum_frequencies()
-    listed = (
-        chapter1.pendulum_period, chapter1.planet_moment_of_inertia, chapter1.spin_rate, chapter1.spin_angular_momentum,
-        chapter1.spin_kinetic_energy, chapter1.low_orbit_period, chapter1.low_orbit_period_from_density,
-        chapter1.BOOK_low_orbit_period_from_density, chapter1.equivalent_pendulum_length, chapter1.orbital_rate,
-        chapter1.orbital_angular_momentum, chapter1.orbital_kinetic_energy, chapter1.BOOK_orbital_kinetic_energy,
-        chapter1.orbital_moment_of_inertia, chapter1.rolling_rate, chapter1.central_moment_of_inertia,
-        chapter1.rolling_angular_momentum, chapter1.translational_energy, chapter1.rotational_energy, chapter1.rolling_total_energy,
-        G.rotor_inertia, G.spin_rate, G.spin_momentum, G.harmonic_rate_max, G.turning_rate, G.gyroscopic_moment, G.bearing_force,
-        G.planet_rate, G.horizontal_holding_moment, G.vertical_holding_moment, G.nutation_frequency, G.nutation_frequency_hz,
-        G.impulse_moment, G.impulse_nutation_amplitude, G.precession_rate, G.step_nutation_amplitude,
-        G.precession_rate_from_period, G.earth_spin_momentum, G.precession_moment, G.node_regression_period,
-        G.free_nutation_period, G.euler_period_from_flattening,
-        *S.FORMULAS, S.gimbal_J2_printed, S.rate_gyro_vibration_error_printed, S.schuler_frequency_from_density_printed,
-        exact_slow, exact_fast, T.overload_x, T.overload_z, T.drift_rate_magnitude,
-    )
+    listed = [f for chapter in CHAPTERS for f in (*chapter.FORMULAS, *(f for derive in chapter.DERIVED_FORMULAS for f in derive()))]
     seen: list = []
     for f in listed:  # chapter 4's list repeats chapter 2's spin rate, angular momentum and nutation frequency
         if not any(f is g for g in seen):
@@ -225,17 +210,17 @@ def _implementations() -> dict:
     dcm, spherical = mechanics_rotations.RotationSequence.dcm, mechanics_rotations.RotationSequence.dcm_spherical
     inertia = points.PointMasses.inertia_matrix
     return {
-        ("1.1", "1.1.1"): ((points.momentum, bodies.BodySystem.momentum, chapter1.derive_momentum), ""),
-        ("1.2", "1.1.1"): ((points.center_of_mass_velocity, points.PointMasses.point_velocities, chapter1.derive_momentum), ""),
+        ("1.1", "1.1.1"): ((points.momentum, bodies.BodySystem.momentum, chapter1_derivations.derive_momentum), ""),
+        ("1.2", "1.1.1"): ((points.center_of_mass_velocity, points.PointMasses.point_velocities, chapter1_derivations.derive_momentum), ""),
         ("1.3", "1.1.2"): ((points.angular_momentum_about, points.compare_with_definitions), ""),
         ("1.4", "1.1.2"): ((points.angular_momentum_about_pole, bodies.BodySystem.angular_momentum, points.compare_with_definitions), ""),
-        ("1.5", "1.1.2"): ((points.rotational_angular_momentum, chapter1.derive_inertia_matrix), ""),
-        ("1.6", "1.1.2"): ((inertia, chapter1.derive_inertia_matrix), ""),
-        ("1.7", "1.1.2"): ((inertia, chapter1.derive_inertia_matrix), "знак «мінус» у відцентрових моментах, як у практикумі"),
+        ("1.5", "1.1.2"): ((points.rotational_angular_momentum, chapter1_derivations.derive_inertia_matrix), ""),
+        ("1.6", "1.1.2"): ((inertia, chapter1_derivations.derive_inertia_matrix), ""),
+        ("1.7", "1.1.2"): ((inertia, chapter1_derivations.derive_inertia_matrix), "знак «мінус» у відцентрових моментах, як у практикумі"),
         ("1.8", "1.1.2"): ((points.rotational_angular_momentum, bodies.BodySystem.rotational_angular_momentum), ""),
-        ("1.9", "1.1.2"): ((inertia, chapter1.derive_inertia_matrix), ""),
+        ("1.9", "1.1.2"): ((inertia, chapter1_derivations.derive_inertia_matrix), ""),
         ("1.10", "1.1.3"): (
-            (points.kinetic_energy, bodies.BodySystem.kinetic_energy, chapter1.derive_kinetic_energy),
+            (points.kinetic_energy, bodies.BodySystem.kinetic_energy, chapter1_derivations.derive_kinetic_energy),
             "висновок після формули надруковано з помилкою (T-1.1.3), сама формула правильна",
         ),
         ("2.1", "2.1.1"): ((), "означення радіус-вектора; окремого об’єкта gyrolab немає"),
@@ -248,17 +233,17 @@ def _implementations() -> dict:
         ("2.8", "2.1.1"): ((mechanics_rotations.is_orthogonal,), ""),
         ("2.9", "2.1.3"): ((dcm,), "матричний спосіб задач 2.1, 2.3, 2.5"),
         ("2.10", "2.1.3"): ((spherical, mechanics_rotations.SphericalPicture), "спосіб сферичного трикутника задач 2.1, 2.3"),
-        ("2.11", "2.1.4"): ((kinematics.by_differentiation_rule, point.methods_agree, (sheet, "диференціювання")), ""),
+        ("2.11", "2.1.4"): ((kinematics.by_differentiation_rule, chapter2_derivations.methods_agree, (sheet, "диференціювання")), ""),
         ("2.12", "2.1.4"): ((kinematics.by_differentiation_rule, lagrange.moment_law, (sheet, "диференціювання")), ""),
         ("2.13", "2.1.5"): ((lagrange.moment_law,), "те саме, що (3.10); в опорному конспекті — розділ «Закон моментів» (formula_sheet його не транскрибує)"),
         ("2.14", "2.1.5"): ((), "прецесійне рівняння не розв’язується окремо; формули, що цитують (2.14), дають власний кінетичний момент H"),
         ("2.15", "2.1.5"): (((sheet, "прецесія"),), ""),
         ("2.16", "2.1.5"): (((sheet, "прецесія"),), "формули, що цитують (2.16), — його модуль для заданих напрямків"),
         ("2.17", "2.1.5"): ((), ""),
-        ("2.19", "2.3.1"): ((rotations.book_euler_matrix, dcm), "надрукована матриця збігається з матричним способом (2.9) — це перевіряє доведення помилки T-2.20"),
-        ("2.20", "2.3.1"): ((rotations.book_krylov_matrix, dcm), "надруковано зі зміненим знаком φ (помилка T-2.20)"),
+        ("2.19", "2.3.1"): ((chapter2_formulas.book_euler_matrix, dcm), "надрукована матриця збігається з матричним способом (2.9) — це перевіряє доведення помилки T-2.20"),
+        ("2.20", "2.3.1"): ((chapter2_formulas.book_krylov_matrix, dcm), "надруковано зі зміненим знаком φ (помилка T-2.20)"),
         ("3.1", "3.1"): ((), "закон імпульсу; в задачах розділу 3 імпульс обчислюється, а рівняння поступального руху не складаються"),
-        ("3.2", "3.1"): ((lagrange.moment_law, chapter3_equations.task_3_4), "у нерухомих осях — перший спосіб задачі 3.4"),
+        ("3.2", "3.1"): ((lagrange.moment_law, chapter3_derivations.task_3_4), "у нерухомих осях — перший спосіб задачі 3.4"),
         ("3.3", "3.1"): ((lagrange.lagrange_equations,), "в опорному конспекті — розділ «Рівняння Лагранжа другого роду» (formula_sheet його не транскрибує)"),
         ("3.4", "3.1.1"): ((bodies.BodySystem.momentum,), "те саме, що (1.1)"),
         ("3.5", "3.1.1"): ((), "рівняння поступального руху в задачах не складаються"),
@@ -266,7 +251,7 @@ def _implementations() -> dict:
         ("3.7", "3.1.2"): ((), "проміжна форма; gyrolab складає закон моментів у формі (3.10)"),
         ("3.8", "3.1.2"): ((), "проміжна форма; gyrolab складає закон моментів у формі (3.10)"),
         ("3.9", "3.1.2"): ((bodies.BodySystem.rotational_angular_momentum,), "те саме, що (1.5)–(1.8)"),
-        ("3.10", "3.1.2"): ((lagrange.moment_law, lagrange.projected_moment_law, chapter3_equations.task_3_4), "в опорному конспекті — розділ «Закон моментів»"),
+        ("3.10", "3.1.2"): ((lagrange.moment_law, lagrange.projected_moment_law, chapter3_derivations.task_3_4), "в опорному конспекті — розділ «Закон моментів»"),
         ("3.11", "3.1.2"): ((lagrange.moment_law,), ""),
         ("3.12", "3.1.2"): ((bodies.BodySystem.rotational_angular_momentum,), "те саме, що (1.5)"),
         ("3.13", "3.1.2"): ((inertia,), "те саме, що (1.6)"),
@@ -274,7 +259,7 @@ def _implementations() -> dict:
         ("3.15", "3.1.2"): ((bodies.BodySystem.rotational_angular_momentum,), "те саме, що (1.8)"),
         ("3.16", "3.1.2"): ((inertia,), "те саме, що (1.9)"),
         ("3.17", "3.1.3"): (
-            (lagrange.gilbert_equations, bodies.BodySystem.kinetic_energy_star, chapter3_equations.task_3_5),
+            (lagrange.gilbert_equations, bodies.BodySystem.kinetic_energy_star, chapter3_derivations.task_3_5),
             "в опорному конспекті — розділ «Рівняння Жильбера» (formula_sheet його не транскрибує)",
         ),
         ("3.18", "3.1.3"): ((bodies.BodySystem.potential_energy_star,), ""),
@@ -287,7 +272,7 @@ def _implementations() -> dict:
 
 def _also() -> dict:
     """Formulas that state an equation although they cite another number: (number, section) → formulas."""
-    return {("4.1", "4.1.1"): (G.nutation_frequency,)}
+    return {("4.1", "4.1.1"): (chapter2_formulas.nutation_frequency,)}
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,9 @@
 """The practicum's tasks: one explicit list, built from each chapter's ``TASKS`` in the book's order.
 
-A maintainer adds a task to its chapter's ``TASKS`` (CONTRIBUTING.md); :func:`register` adds one at run time
+:data:`CHAPTERS` is the list of the chapters (each a package of the one chapter template, whose ``__init__`` is its
+manifest: ``TASKS``, ``FORMULAS``, ``DERIVED_FORMULAS``, ``PROOFS``); the task registry here, the formula index
+(:mod:`gyrolab.course.formulas`) and the errata (:mod:`gyrolab.course.errata`) read the manifests.  A maintainer adds
+a task to its chapter's ``tasks`` module (CONTRIBUTING.md); :func:`register` adds one at run time
 without editing gyrolab — a teacher's own task, a draft, a test's toy task — and hands back a function that
 removes it again.
 
@@ -20,10 +23,12 @@ from typing import Callable
 from gyrolab.core.task import Task
 from gyrolab.course import chapter1, chapter2, chapter3, chapter4
 
-__all__ = ["BOOK_TASKS", "get_task", "all_tasks", "register", "is_book_task"]
+__all__ = ["CHAPTERS", "BOOK_TASKS", "get_task", "all_tasks", "register", "is_book_task"]
 
+#: The chapters of the practicum, in the book's order: their manifests.
+CHAPTERS = (chapter1, chapter2, chapter3, chapter4)
 #: The tasks of the practicum, in the book's order.
-BOOK_TASKS: tuple[Task, ...] = (*chapter1.TASKS, *chapter2.TASKS, *chapter3.TASKS, *chapter4.TASKS)
+BOOK_TASKS: tuple[Task, ...] = tuple(task for chapter in CHAPTERS for task in chapter.TASKS)
 
 _TASKS: dict[str, Task] = {}
 

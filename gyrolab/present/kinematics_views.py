@@ -6,7 +6,7 @@ with LaTeX for the notebook and the built book, and as plain text (its ``repr``)
 Examples
 --------
 >>> from gyrolab.mechanics.rotations import KRYLOV
->>> from gyrolab.course.chapter2.rotations import book_krylov_matrix
+>>> from gyrolab.course.chapter2.formulas import book_krylov_matrix
 >>> MatrixComparison("Крилов", KRYLOV.dcm, book_krylov_matrix(), "(2.20)").differing
 [(1, 2), (2, 1), (2, 2), (3, 1), (3, 2)]
 """
@@ -15,8 +15,7 @@ from __future__ import annotations
 import sympy as sp
 
 from gyrolab.core.notation.expressions import expression_latex, expression_text
-from gyrolab.course.chapter2.point import methods_agree
-from gyrolab.course.chapter2.rotations import GIMBAL_FRAMES
+from gyrolab.course.chapter2.derivations import GIMBAL_FRAMES, methods_agree
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, trig_zeros
 from gyrolab.core.notation.tex import plain_text, subscript

@@ -20,7 +20,8 @@ from matplotlib.figure import Figure
 from gyrolab.core.units import Q_
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.notation.symbols import symbol_latex
-from gyrolab.course.chapter1 import low_orbit_period, low_orbit_period_from_density, rolling_data, solve_rolling
+from gyrolab.course.chapter1.formulas import low_orbit_period, low_orbit_period_from_density
+from gyrolab.course.chapter1.tasks import rolling_data, solve_rolling
 from gyrolab.course.planets import all_planets, gravitational_constant
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES, RotationSequence
 from gyrolab.present.figures import MIN_TEXT_PT, image, math_symbol

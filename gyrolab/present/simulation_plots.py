@@ -34,7 +34,7 @@ from gyrolab.core.units import Q_
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.course import experiments as sim
-from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate
+from gyrolab.course.chapter2.formulas import impulse_nutation_amplitude, nutation_frequency, precession_rate
 from gyrolab.course.chapter4.formulas import J_ep
 from gyrolab.mechanics.seam import DEFAULT_RTOL
 from gyrolab.present.figures import MIN_TEXT_PT, image, math_symbol, signed

@@ -17,8 +17,7 @@ from gyrolab.core.notation.numbers import quantity_text
 from gyrolab.core.notation.tex import subscript
 from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.units import Q_
-from gyrolab.course.chapter2.gyroscopes import horizontal_holding_moment
-from gyrolab.course.chapter2.rotations import book_euler_matrix, book_krylov_matrix
+from gyrolab.course.chapter2.formulas import book_euler_matrix, book_krylov_matrix, horizontal_holding_moment
 from gyrolab.mechanics.rotations import EULER, KRYLOV, RotationSequence, is_orthogonal, matrix_trig_zero, trig_zeros
 
 __all__ = ["PROOFS"]

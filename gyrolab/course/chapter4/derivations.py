@@ -20,7 +20,7 @@ from gyrolab.core.cache import disk_cached
 from gyrolab.core.derivation import Derivation
 from gyrolab.core.formula import Formula
 from gyrolab.core.invariants import InvariantError
-from gyrolab.course.chapter2.gyroscopes import period_average
+from gyrolab.course.chapter2.derivations import period_average
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.formulas import H, J_ep, g_pl, l, m
 

@@ -22,7 +22,7 @@ from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
 from gyrolab.core.notation.expressions import expression_latex, expression_text
 from gyrolab.core.notation.numbers import reader_text
-from gyrolab.course.chapter3.equations import gimbal_inertia_coefficients
+from gyrolab.course.chapter3.derivations import gimbal_inertia_coefficients
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import derive_rate_gyro_vibration_error, gimbal_massless_limit
 from gyrolab.course.planets import all_planets, gravitational_constant

@@ -26,7 +26,7 @@ from __future__ import annotations
 import sympy as sp
 
 from gyrolab.core.formula import Formula
-from gyrolab.course.chapter2.gyroscopes import nutation_frequency, spin_momentum, spin_rate
+from gyrolab.course.chapter2.formulas import nutation_frequency, spin_momentum, spin_rate
 
 __all__ = ["FORMULAS", "SYMBOL_UNITS"]
 

@@ -30,11 +30,11 @@ from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.invariants import InvariantError
 from gyrolab.core.printed import PrintedNumber, change_text, parse_printed
 from gyrolab.core.tables import read_table
-from gyrolab.core.task import ANY_FINITE, AnswerTable, Calculation, Quantity, Task
+from gyrolab.core.task import ANY_FINITE, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, ureg
 from gyrolab.core.notation.numbers import reader_number, reader_text
 from gyrolab.core.notation.words import counted
-from gyrolab.course.chapter2.gyroscopes import planet_rate, spin_momentum, spin_rate
+from gyrolab.course.chapter2.formulas import planet_rate, spin_momentum, spin_rate
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies
 from gyrolab.course.planets import get_planet
@@ -471,16 +471,11 @@ def planet_periods(planet_id: str) -> dict:
     return {k: 2 * math.pi * ureg.rad / w for k, w in frequencies.items()}
 
 
-# --- the registry -------------------------------------------------------------------------------------
+# --- the tasks ---------------------------------------------------------------------------------------
 _FREQUENCIES = (
     Quantity("omega_1", "менша частота ω₁ (4.2)", "1/s"),
     Quantity("omega_2", "більша частота ω₂ (4.3)", "1/s"),
 )
-
-
-def _task(task_id, title_uk, variants, labels, solver, quantities, answers=None, former_labels=None) -> Task:
-    return Task(id=task_id, title_uk=title_uk, variants=variants, variant_labels=labels, solver=solver, quantities=quantities, answers=answers,
-                former_labels=former_labels or {})
 
 
 def _scaling_label(row: dict) -> str:
@@ -490,28 +485,19 @@ def _scaling_label(row: dict) -> str:
 
 
 TASKS = (
-    _task(
-        "4.1", "Частоти власних коливань гіромаятника", read_table("tasks_4_1.csv").variants(),
-        read_table("tasks_4_1.csv").variant_labels(lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
-        _solve_gyropendulum, _FREQUENCIES, AnswerTable("answers_4_1.csv", key_column="variant"),
-    ),
-    _task(
-        "4.2", "Дзига з ml² = Jₑ: відстань центра мас змінено", read_table("tasks_4_2.csv").variants(),
-        read_table("tasks_4_2.csv").variant_labels(_scaling_label),
-        _solve_top_scaling, (Quantity("omega_1", "менша частота ω₁", ""), Quantity("omega_2", "більша частота ω₂", "")),
-        AnswerTable("answers_4_2.csv", key_column="variant"),
-        {f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}": r["variant"] for r in read_table("tasks_4_2.csv").rows},
-    ),
+    Task.from_table("4.1", "Частоти власних коливань гіромаятника", "tasks_4_1.csv", _solve_gyropendulum, _FREQUENCIES,
+                    label=lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв", answers="answers_4_1.csv"),
+    Task.from_table("4.2", "Дзига з ml² = Jₑ: відстань центра мас змінено", "tasks_4_2.csv", _solve_top_scaling,
+                    (Quantity("omega_1", "менша частота ω₁", ""), Quantity("omega_2", "більша частота ω₂", "")), label=_scaling_label,
+                    answers="answers_4_2.csv", former_label=lambda r: f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}"),
     *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.3", "4.4", "4.5", "4.6", "4.7", "4.8")),
-    _task(
-        "4.9", "Найбільший дрейф від моменту пружного дисбалансу", read_table("tasks_4_9.csv").variants(),
-        read_table("tasks_4_9.csv").variant_labels(lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
-        _solve_elastic_drift, (Quantity("omega_dr", r"найбільша швидкість дрейфу за $n_m = 1$", "deg/h"),),
-    ),
-    _task("4.10", "Найбільша швидкісна похибка гірокомпаса", ("1",), {"1": "60 км/год, φ = 60°"}, partial(_solve_velocity_error, "4.10"),
-          (Quantity("beta^*", "швидкісна похибка", "deg"),)),
+    Task.from_table("4.9", "Найбільший дрейф від моменту пружного дисбалансу", "tasks_4_9.csv", _solve_elastic_drift,
+                    (Quantity("omega_dr", r"найбільша швидкість дрейфу за $n_m = 1$", "deg/h"),),
+                    label=lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
+    Task(id="4.10", title_uk="Найбільша швидкісна похибка гірокомпаса", variants=("1",), variant_labels={"1": "60 км/год, φ = 60°"},
+         solver=partial(_solve_velocity_error, "4.10"), quantities=(Quantity("beta^*", "швидкісна похибка", "deg"),)),
     *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.11", "4.12", "4.13")),
-    _task("4.14", "Найбільша швидкісна похибка гірокомпаса (повторює 4.10)", ("1",), {"1": "60 км/год, φ = 60°"},
-          partial(_solve_velocity_error, "4.14"), (Quantity("beta^*", "швидкісна похибка", "deg"),)),
+    Task(id="4.14", title_uk="Найбільша швидкісна похибка гірокомпаса (повторює 4.10)", variants=("1",), variant_labels={"1": "60 км/год, φ = 60°"},
+         solver=partial(_solve_velocity_error, "4.14"), quantities=(Quantity("beta^*", "швидкісна похибка", "deg"),)),
     *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.15", "4.16", "4.17", "4.18")),
 )

@@ -1,14 +1,14 @@
 """Tasks 2.14*–2.16* by the full model: the Earth and the Moon's orbit as symmetric gyroscopes.
 
 The book answers the starred tasks of chapter 2 with the precession law (2.16) and Euler's free nutation
-(:func:`gyrolab.course.chapter2.gyroscopes.solve_starred`).  Here the same bodies are set in the balanced
+(:func:`gyrolab.course.chapter2.tasks.solve_starred`).  Here the same bodies are set in the balanced
 symmetric gyroscope of chapter 3 (:func:`gyrolab.mechanics.models.balanced_gyroscope`: the full nonlinear
 equations, no precession approximation) and the quantity each answer is about is read off the motion:
 
 * 2.14* — the Earth (J, J_e of task 2.16) under the moment the answer finds, about the line of nodes: the
   period and the sense of the precession it drives;
 * 2.15* — the Moon's orbit as a rigid ring (J = mr², J_e = mr²/2) under the Sun's tidal moment averaged over the
-  month and the year (:func:`~gyrolab.course.chapter2.gyroscopes.derive_node_regression`): the regression period;
+  month and the year (:func:`~gyrolab.course.chapter2.derivations.derive_node_regression`): the regression period;
 * 2.16* — the Earth spinning freely with a small equatorial angular velocity: the period and the sense in which
   the rotation axis circles the figure axis in the body.
 
@@ -31,7 +31,7 @@ import sympy as sp
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import InvariantError
 from gyrolab.core.units import Q_
-from gyrolab.course.chapter2.gyroscopes import observed, solve_starred
+from gyrolab.course.chapter2.tasks import observed, solve_starred
 from gyrolab.course.confirmations import MEASUREMENT_RTOL, Check, Confirmation, by_sign, invariant_summary, number
 from gyrolab.mechanics import measure
 from gyrolab.mechanics.models import balanced_gyroscope

@@ -1,14 +1,24 @@
-"""Tasks 3.4–3.6: the equations of motion of the practicum's instruments, each derived by several methods.
+"""The derivations of chapter 3: the quantities (3.1–3.3) and the equations of motion (3.4–3.6) of the practicum's bodies.
+
+3.1 — a balanced symmetric body on the last frame of a sequence of table 2.2; 3.2 — the same body with its
+centre of mass at ``l`` along the figure axis from the fixed suspension point (and the potential energy for
+each vertical axis of table 2.1); 3.3 — the gimbal gyroscope: momentum, angular momentum, kinetic and potential
+energy, from :class:`~gyrolab.mechanics.bodies.BodySystem`.
 
 3.4 — the balanced symmetric gyroscope by the moment law on the fixed, companion and rotor axes and by Lagrange;
 3.5 — the gyropendulum by Gilbert's form and by the moment law in the companion axes; 3.6 — the gimbal
 gyroscope by Euler–Ishlinsky (the bearing reactions written out and eliminated), by the moment law and by
 Lagrange, and through H and J₁, J₂, J₃ of (4.4).  Every method comes from
 :mod:`gyrolab.mechanics.lagrange`; that the methods give the same equations is proved here, and every term of
-every equation is checked to be a moment (N·m).
+every equation is checked to be a moment (N·m).  :func:`solve_bodies` and :func:`solve_equations` return each
+variant's :class:`~gyrolab.core.task.Solution` with these symbolic results.
 
 Examples
 --------
+>>> from gyrolab.mechanics.bodies import dotted
+>>> r = task_3_1(3)
+>>> r["Q"][0].T, dotted(r["K"][3]).T
+(Matrix([[0, 0, 0]]), Matrix([[J*(\\dot{\\alpha}*cos(beta) + \\dot{\\gamma}), J_e*(\\dot{\\alpha}*sin(beta)*sin(gamma) + \\dot{\\beta}*cos(gamma)), J_e*(\\dot{\\alpha}*sin(beta)*cos(gamma) - \\dot{\\beta}*sin(gamma))]]))
 >>> task_3_4(2)["agree"]
 {'S = A^{SK} K': True, 'S = A^{SP} P': True, 'Lagrange = n_q · S': True}
 >>> task_3_5(3, angles=sp.symbols("psi vartheta varphi"))["agree"]
@@ -21,8 +31,8 @@ import sympy as sp
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.derivation import Derivation, DerivationError
 from gyrolab.core.task import Solution
-from gyrolab.course.chapter2.rotations import table_sequence
-from gyrolab.mechanics.bodies import BodySystem, cross, dotted, tidy
+from gyrolab.course.chapter2.derivations import table_sequence
+from gyrolab.mechanics.bodies import BodySystem, collect_by_first_atom, cross, dotted, tidy
 from gyrolab.mechanics.lagrange import (
     EquationsOfMotion,
     LagrangeModel,
@@ -39,9 +49,91 @@ from gyrolab.mechanics.lagrange import (
 from gyrolab.mechanics.models import GIMBAL_INERTIAS, GIMBAL_MOMENTS, J_AXIAL, J_E, MASS, OFFSET, gimbal_gyroscope, gimbal_loads, symmetric_top
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES, RotationSequence, trig_zero
 
-__all__ = ["MOMENTS_K", "J1", "J2", "J3", "GYROPENDULUM_VARIANTS", "task_3_4", "task_3_5", "task_3_6", "gimbal_euler_ishlinsky",
-           "gimbal_inertia_coefficients", "solve_equations"]
+__all__ = ["task_3_1", "task_3_2", "task_3_3", "solve_bodies", "MOMENTS_K", "J1", "J2", "J3", "GYROPENDULUM_VARIANTS", "task_3_4",
+           "task_3_5", "task_3_6", "gimbal_euler_ishlinsky", "gimbal_inertia_coefficients", "solve_equations"]
 
+
+# --- tasks 3.1–3.3: the bodies' quantities ------------------------------------------------------------
+def task_3_1(variant) -> dict:
+    """Task 3.1: balanced symmetric body on the final frame of sequence ``variant`` of table 2.2.
+
+    Returns the momentum (zero: the centre of mass is the fixed point), the angular momentum projected on
+    the final axes xyz (P), the companion axes ξ₂η₂ζ₂ (K) and the fixed axes ξηζ (S), and T through the
+    generalized coordinates and velocities.
+    """
+    system = symmetric_top(table_sequence(variant))
+    frames = (3, 2, 0)
+    return {
+        "system": system,
+        "Q": {f: system.momentum(frame=f) for f in frames},
+        "K": {f: _factored(system.angular_momentum(frame=f)) for f in frames},
+        "T": system.kinetic_energy(),
+    }
+
+
+def _factored(vector: sp.Matrix) -> sp.Matrix:
+    """Each projection with its inertia factored out where that shortens it (J_e(…) instead of J_e… + J_e…).
+
+    ``sympy.collect(e, [J_e, J, m])`` on the terms of a tidied projection, without its pattern matching (tests
+    compare the two for every variant of tasks 3.1–3.3): sums inside a term are left as they are, as collect
+    leaves them here — tidy has already taken their common factors out."""
+    return vector.applyfunc(lambda e: collect_by_first_atom(e, [J_E, J_AXIAL, MASS], lambda c: c) if e != 0 else e)
+
+
+def task_3_2(variant, vertical=1, up=True) -> dict:
+    """Task 3.2: the same body with its centre of mass at ``l`` along the figure axis from the fixed suspension point.
+
+    Q and K (about the suspension point) on the fixed (S) and companion (K) axes, T and Π; ``vertical`` is the
+    variant of table 2.1 (1 = ξ, 2 = η, 3 = ζ).  The moments about the suspension point are J'_e = J_e + m l²
+    (the axial one is unchanged).
+    """
+    system = symmetric_top(table_sequence(variant), offset=OFFSET, vertical=vertical, up=up)
+    frames = (0, 2)
+    return {
+        "system": system,
+        "Q": {f: system.momentum(frame=f) for f in frames},
+        "K": {f: _factored(system.angular_momentum(frame=f)) for f in frames},
+        "T": system.kinetic_energy(),
+        "Pi": system.potential_energy(),
+        "inertia_about_pole": system.bodies[0].inertia_about_pole,
+    }
+
+
+def task_3_3() -> dict:
+    """Task 3.3: K₂ of the outer gimbal on its axes, K₁ of the inner gimbal on its axes, K of the rotor on the
+    inner gimbal's axes, and the kinetic energy of the gimbal gyroscope."""
+    system = gimbal_gyroscope()
+    outer, inner, rotor = system.bodies
+    return {
+        "system": system,
+        "K2": system.angular_momentum(outer, 1),
+        "K1": system.angular_momentum(inner, 2),
+        "K": _factored(system.angular_momentum(rotor, 2)),
+        "T": system.kinetic_energy(),
+    }
+
+
+@disk_cached  # in memory, Task.solve keeps each variant's solution
+def solve_bodies(task_id: str, variant: str) -> Solution:
+    if task_id == "3.1":
+        r = task_3_1(int(variant))
+        symbolic = {"sequence": r["system"].chain, "Q": r["Q"], "K": r["K"], "T": r["T"]}
+    elif task_id == "3.2":
+        r = task_3_2(int(variant), vertical=1)
+        chain = r["system"].chain
+        # Π for the other vertical axes of table 2.1: only the potential energy changes
+        potential = {v: symmetric_top(chain, offset=OFFSET, vertical=v, up=True).potential_energy() for v in (2, 3)}
+        symbolic = {
+            "sequence": chain, "Q": r["Q"], "K": r["K"], "T": r["T"],
+            "Pi": {1: r["Pi"], **potential}, "inertia_about_pole": r["inertia_about_pole"],
+        }
+    else:
+        r = task_3_3()
+        symbolic = {"sequence": r["system"].chain, "K": {"outer": r["K2"], "inner": r["K1"], "rotor": r["K"]}, "T": r["T"]}
+    return Solution(task_id, variant, (), (), {}, {}, symbolic)
+
+
+# --- tasks 3.4–3.6: the equations of motion -----------------------------------------------------------
 #: (4.4)'s reduced moments of inertia, as the derivation gives them (J2 differs from the printed one).
 J1, J2, J3 = sp.symbols("J_1 J_2 J_3", positive=True)
 
