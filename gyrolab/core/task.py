@@ -37,7 +37,7 @@ from gyrolab.core.printed import PrintedNumber, parse_answer
 from gyrolab.core.tables import Table, read_table
 from gyrolab.core.units import ureg
 
-__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "symbolic_solver", "GIVEN_KINDS", "ANY_FINITE"]
+__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "Curves", "symbolic_solver", "GIVEN_KINDS", "ANY_FINITE"]
 
 @dataclass(frozen=True)
 class Given:
@@ -457,6 +457,58 @@ class AnswerTable:
         return answers
 
 
+@dataclass(frozen=True)
+class Curves:
+    """A task's figure as data: curves y(x) over one abscissa, computed by the course from a variant's solution and
+    drawn by a generic function of :mod:`gyrolab.present` (the course computes, present draws).
+
+    Parameters
+    ----------
+    x, y : str
+        The symbols of the abscissa and the ordinate (names of the table of symbols, :mod:`gyrolab.core.notation.symbols`).
+    x_unit, y_unit : str
+        The units the values are in (pint's names, ``"rpm"``, ``"kJ"``).
+    x_values : tuple of float
+        The abscissa, in ``x_unit``.
+    lines : tuple of (str, tuple of float)
+        Each curve: its Ukrainian label and its values, in ``y_unit``, one per abscissa value.
+    point : (float, float), optional
+        The variant's own (x, y), marked on the curves.
+
+    Every value is a plain finite float, so a figure of simple arguments is kept on disk (:mod:`gyrolab.core.cache`).
+
+    Examples
+    --------
+    >>> c = Curves("n", "rpm", (0.0, 1000.0), "T", "kJ", (("J = 0,5 кг·м²", (0.0, 2.74)),), point=(1000.0, 2.74))
+    >>> c.lines[0][0], c.point
+    ('J = 0,5 кг·м²', (1000.0, 2.74))
+    >>> Curves("n", "rpm", (0.0, 1000.0), "T", "kJ", (("J", (0.0,)),))
+    Traceback (most recent call last):
+    ...
+    ValueError: curve 'J' of T(n) has 1 values for 2 abscissae
+    """
+
+    x: str
+    x_unit: str
+    x_values: tuple[float, ...]
+    y: str
+    y_unit: str
+    lines: tuple[tuple[str, tuple[float, ...]], ...]
+    point: tuple[float, float] | None = None
+
+    def __post_init__(self):
+        object.__setattr__(self, "x_values", tuple(float(v) for v in self.x_values))
+        object.__setattr__(self, "lines", tuple((str(label), tuple(float(v) for v in values)) for label, values in self.lines))
+        if not self.lines:
+            raise ValueError(f"a figure {self.y}({self.x}) needs at least one curve")
+        for label, values in self.lines:
+            if len(values) != len(self.x_values):
+                raise ValueError(f"curve {label!r} of {self.y}({self.x}) has {len(values)} values for {len(self.x_values)} abscissae")
+        numbers = (*self.x_values, *(v for _, values in self.lines for v in values), *(self.point or ()))
+        if not all(math.isfinite(v) for v in numbers):
+            raise ValueError(f"a figure {self.y}({self.x}) has a value that is not finite (NaN or infinite)")
+
+
 @lru_cache(maxsize=None)
 def _read_answers(answers: AnswerTable, quantities: tuple) -> dict:
     return answers.read(quantities)
@@ -485,6 +537,9 @@ class Task:
     former_labels : mapping, optional
         Labels a variant was shown under before (old label → variant id). :meth:`check_variant` still accepts
         them, so an answer form written from an older key names its variant as it did.
+    figure : callable, optional
+        ``figure(solution) -> Curves``: the arrays of the task's figure for one variant's solution (drawn by
+        :mod:`gyrolab.present`); ``None`` for a task without one.
     """
 
     id: str
@@ -495,10 +550,12 @@ class Task:
     quantities: tuple[Quantity, ...] = ()
     answers: AnswerTable | None = None
     former_labels: Mapping[str, str] = field(default_factory=dict)
+    figure: Callable[[Solution], Curves] | None = None
 
     @classmethod
     def from_table(cls, id: str, title_uk: str, table, solver: Callable[..., Solution], quantities: tuple[Quantity, ...] = (), *,
-                   label: Callable[[dict], str] | None = None, answers=None, former_label: Callable[[dict], str] | None = None) -> "Task":
+                   label: Callable[[dict], str] | None = None, answers=None, former_label: Callable[[dict], str] | None = None,
+                   figure: Callable[[Solution], Curves] | None = None) -> "Task":
         """A task whose variants are the rows of its variant table (the ``variant`` column), read once.
 
         Parameters
@@ -511,10 +568,13 @@ class Task:
         label : callable, optional
             ``label(row)``: a variant's Ukrainian label; «варіант N» by default.
         answers : str, path or AnswerTable, optional
-            Where the printed answers are: a table (by name or path) keyed by the same ``variant`` column, or an
+            Where the printed answers are: a table (by name or path) keyed by the same ``variant`` column — the
+            variant table itself when its columns named after the task's quantities hold the printed answers — or an
             :class:`AnswerTable`; none by default.
         former_label : callable, optional
             ``former_label(row)``: the label a variant was shown under before (:attr:`former_labels`).
+        figure : callable, optional
+            ``figure(solution) -> Curves`` (:attr:`figure`).
 
         Examples
         --------
@@ -535,7 +595,7 @@ class Task:
             answers = AnswerTable(answers, key_column="variant")
         former = {former_label(row): row["variant"] for row in rows.rows} if former_label else {}
         return cls(id=id, title_uk=title_uk, variants=rows.variants(), variant_labels=rows.variant_labels(label), solver=solver,
-                   quantities=tuple(quantities), answers=answers, former_labels=former)
+                   quantities=tuple(quantities), answers=answers, former_labels=former, figure=figure)
 
     @property
     def chapter(self) -> int:
