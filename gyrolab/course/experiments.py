@@ -32,18 +32,8 @@ from gyrolab.mechanics import measure
 from gyrolab.mechanics.models import balanced_gyroscope, gimbal_model, gyropendulum, pendulous_gyrocompass
 from gyrolab.mechanics.seam import DEFAULT_RTOL, IntegrationError, Model, equilibrium, linear_modes, modal_state, simulate, simulate_segments
 
-__all__ = [
-    "impulse_nutation",
-    "step_nutation",
-    "FREQUENCY_RTOL",
-    "gyropendulum_frequencies",
-    "gimbal_formulas",
-    "gimbal_nutation",
-    "gyrocompass_motion",
-    "ComparisonRow",
-    "SimulationComparison",
-    "textbook_comparison",
-]
+__all__ = ["impulse_nutation", "step_nutation", "FREQUENCY_RTOL", "gyropendulum_frequencies", "gimbal_formulas",
+           "gimbal_nutation", "gyrocompass_motion", "textbook_comparison"]
 
 
 def _relative(simulated, formula) -> float:

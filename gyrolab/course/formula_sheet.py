@@ -34,7 +34,7 @@ from gyrolab.mechanics.lagrange import H, LagrangeModel, lagrange_equations, mom
 from gyrolab.mechanics.models import GIMBAL_MOMENTS, J_AXIAL, J_E, MASS, OFFSET, symmetric_top
 from gyrolab.mechanics.rotations import EULER, RotationSequence, trig_zeros
 
-__all__ = ["SheetComparison", "VERDICTS_UK", "compare_all", "comparison", "gyroscopic_power", "PROOFS"]
+__all__ = ["VERDICTS_UK", "compare_all", "comparison", "PROOFS"]
 
 t = sp.Symbol("t")
 s, c = sp.sin, sp.cos

@@ -56,22 +56,7 @@ from gyrolab.course.registry import BOOK_TASKS, CHAPTERS
 from gyrolab.mechanics import bodies, kinematics, lagrange, points
 from gyrolab.mechanics import rotations as mechanics_rotations
 
-__all__ = [
-    "Entry",
-    "FormulaIndex",
-    "AmbiguousNumberError",
-    "EQUATIONS_TABLE",
-    "course_formulas",
-    "build_index",
-    "index",
-    "formula",
-    "entries",
-    "all_entries",
-    "unnumbered_formulas",
-    "tasks_using",
-    "domain_uk",
-    "DOMAIN_UK",
-]
+__all__ = ["index", "formula", "entries", "all_entries", "unnumbered_formulas", "tasks_using", "DOMAIN_UK"]
 
 #: The data table of the practicum's numbered equations.
 EQUATIONS_TABLE = "equations_practicum.csv"

@@ -36,20 +36,9 @@ from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
 from gyrolab.core.notation.numbers import reader_number, reader_text
 
-__all__ = [
-    "Planet",
-    "SOURCES",
-    "PLANET_IDS",
-    "get_planet",
-    "all_planets",
-    "gravitational_constant",
-    "gravitational_constant_digits",
-    "compare_sources",
-    "FIELDS",
-    "surface_gravity_from_mass",
-    "density_from_mass",
-    "PROOFS",
-]
+__all__ = ["Planet", "PLANET_IDS", "get_planet", "all_planets", "gravitational_constant",
+           "gravitational_constant_digits", "compare_sources", "FIELDS", "surface_gravity_from_mass",
+           "density_from_mass", "PROOFS"]
 
 #: The two planet tables, by source id.
 SOURCES = {

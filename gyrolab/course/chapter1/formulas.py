@@ -19,17 +19,7 @@ import sympy as sp
 
 from gyrolab.core.formula import Formula
 
-__all__ = [
-    "FORMULAS",
-    "pendulum_period",
-    "low_orbit_period",
-    "low_orbit_period_from_density",
-    "orbital_rate",
-    "BOOK_orbital_kinetic_energy",
-    "BOOK_low_orbit_period_from_density",
-    "RADIUS_OF_GYRATION_FRACTION",
-    "ROLLING_BODIES",
-]
+__all__ = ["FORMULAS", "low_orbit_period", "low_orbit_period_from_density"]
 
 L, g, M, R, k, J, omega, T_rot, rho, gamma = sp.symbols("L g M R k J omega T_rot rho gamma")
 T_c, R_o, J_o, omega_o, T_orbit = sp.symbols("T_c R_o J_o omega_o T_orbit")

@@ -166,7 +166,7 @@ _ROLLING_QUANTITIES = (
     Quantity("T", "кінетична енергія", "J"),
 )
 _ROLLING_TITLES = {"1.3": "Суцільна куля котиться площиною", "1.4": "Порожня куля котиться площиною", "1.5": "Велосипед котиться площиною"}
-_ROLLING_BODY = {task_id: rolling_data(task_id)["body"] for task_id in _ROLLING_TITLES}  # tasks_1_3to5.csv, one row a task
+_ROLLING_BODY = {row["task"]: row["body"] for row in read_table("tasks_1_3to5.csv").rows}  # one row a task
 
 #: The chapter's tasks in the book's order.  The planets are the variants of 1.1 and 1.2; each rolling body is the one
 #: variant of its task, and its printed answers are its task's row of answers_1_3to5.csv.

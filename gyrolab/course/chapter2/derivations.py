@@ -37,23 +37,8 @@ from gyrolab.core.task import Solution
 from gyrolab.mechanics.kinematics import by_differentiation_rule, by_fixed_frame, omega, t
 from gyrolab.mechanics.rotations import GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, is_orthogonal, matrix_trig_zero
 
-__all__ = [
-    "SEQUENCES_TABLE_2_2",
-    "SEQUENCES_TABLE_2_3",
-    "VERTICAL_C",
-    "GIMBAL_FRAMES",
-    "table_sequence",
-    "sequence_labels",
-    "former_sequence_labels",
-    "solve_dcm",
-    "solve_angular_velocity",
-    "solve_gimbal_dcm",
-    "solve_gimbal_rates",
-    "solve_point",
-    "methods_agree",
-    "period_average",
-    "derive_node_regression",
-]
+__all__ = ["SEQUENCES_TABLE_2_2", "SEQUENCES_TABLE_2_3", "GIMBAL_FRAMES", "table_sequence", "sequence_labels",
+           "former_sequence_labels", "methods_agree", "period_average", "derive_node_regression"]
 
 
 # --- tasks 2.1–2.6: orientation of a rigid body -------------------------------------------------------

@@ -19,19 +19,9 @@ import sympy as sp
 from gyrolab.core.formula import Formula
 from gyrolab.mechanics.rotations import EULER, KRYLOV
 
-__all__ = [
-    "FORMULAS",
-    "spin_rate",
-    "spin_momentum",
-    "planet_rate",
-    "horizontal_holding_moment",
-    "nutation_frequency",
-    "impulse_nutation_amplitude",
-    "step_nutation_amplitude",
-    "precession_rate",
-    "book_euler_matrix",
-    "book_krylov_matrix",
-]
+__all__ = ["FORMULAS", "spin_rate", "spin_momentum", "planet_rate", "nutation_frequency",
+           "impulse_nutation_amplitude", "step_nutation_amplitude", "precession_rate", "book_euler_matrix",
+           "book_krylov_matrix"]
 
 m, r, n, J, J_e, H, Omega, omega, theta_m, T, M, l, F, dt, U, phi, lam = sp.symbols(
     "m r n J J_e H Omega omega theta_m T M l F Delta_t U varphi lambda"

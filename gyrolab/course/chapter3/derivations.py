@@ -49,8 +49,8 @@ from gyrolab.mechanics.lagrange import (
 from gyrolab.mechanics.models import GIMBAL_INERTIAS, GIMBAL_MOMENTS, J_AXIAL, J_E, MASS, OFFSET, gimbal_gyroscope, gimbal_loads, symmetric_top
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES, RotationSequence, trig_zero
 
-__all__ = ["task_3_1", "task_3_2", "task_3_3", "solve_bodies", "MOMENTS_K", "J1", "J2", "J3", "GYROPENDULUM_VARIANTS", "task_3_4",
-           "task_3_5", "task_3_6", "gimbal_euler_ishlinsky", "gimbal_inertia_coefficients", "solve_equations"]
+__all__ = ["J1", "J2", "J3", "task_3_4", "task_3_5", "task_3_6", "gimbal_euler_ishlinsky",
+           "gimbal_inertia_coefficients"]
 
 
 # --- tasks 3.1–3.3: the bodies' quantities ------------------------------------------------------------

@@ -28,7 +28,7 @@ from gyrolab.course.chapter4.derivations import derive_rate_gyro_vibration_error
 from gyrolab.course.planets import all_planets, gravitational_constant
 from gyrolab.mechanics.models import GIMBAL_INERTIAS, J_E
 
-__all__ = ["PROOFS", "j2_evidence", "j2_erratum_text"]
+__all__ = ["PROOFS", "j2_evidence"]
 
 
 def j2_evidence() -> dict:

@@ -28,7 +28,7 @@ import sympy as sp
 from gyrolab.core.formula import Formula
 from gyrolab.course.chapter2.formulas import nutation_frequency, spin_momentum, spin_rate
 
-__all__ = ["FORMULAS", "SYMBOL_UNITS"]
+__all__ = ["FORMULAS"]
 
 H, J, J_e, m, g_pl, l, c, u, M, K, h, omega = sp.symbols("H J J_e m g_pl l c u M K h omega")
 J_ep, beta_s, A, J_1, J_2, J_3 = sp.symbols("{J'_e} beta^* A J_1 J_2 J_3")  # braces: J'_e² must typeset

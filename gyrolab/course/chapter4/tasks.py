@@ -39,15 +39,7 @@ from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies
 from gyrolab.course.planets import get_planet
 
-__all__ = [
-    "TASKS",
-    "Change",
-    "planet_symbol_values",
-    "planet_angular_rate",
-    "change_ratio",
-    "reference_instrument",
-    "planet_periods",
-]
+__all__ = ["TASKS", "planet_angular_rate", "reference_instrument", "planet_periods"]
 
 
 # --- 4.1: the gyropendulum's two frequencies ------------------------------------------------------

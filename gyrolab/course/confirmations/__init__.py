@@ -28,8 +28,8 @@ from dataclasses import dataclass, field
 
 from gyrolab.core.invariants import InvariantError
 
-__all__ = ["DIRECTION_UK", "Check", "Confirmation", "direction", "MEASUREMENT_RTOL", "NUMBER", "number", "general", "by_sign",
-           "INVARIANT_UK", "invariant_summary"]
+__all__ = ["DIRECTION_UK", "Check", "Confirmation", "direction", "MEASUREMENT_RTOL", "NUMBER", "number", "general",
+           "by_sign", "invariant_summary"]
 
 #: The words for a ratio after / before: it grows, falls or stays (within the tolerance).
 DIRECTION_UK = {1: "збільшиться", -1: "зменшиться", 0: "не зміниться"}

@@ -38,7 +38,7 @@ from gyrolab.mechanics.models import balanced_gyroscope
 from gyrolab.mechanics.rotations import GIMBAL
 from gyrolab.mechanics.seam import DEFAULT_RTOL, simulate
 
-__all__ = ["steady_precession", "free_wobble", "confirm_2_14", "confirm_2_15", "confirm_2_16", "CONFIRMATIONS", "confirm"]
+__all__ = ["CONFIRMATIONS", "confirm"]
 
 _BALANCED = "повні нелінійні рівняння розділу 3 для зрівноваженого симетричного гіроскопа, а не закон прецесії"
 #: The energy of the balanced gyroscope under the constant moment M about the line of nodes (its potential −M·β).

@@ -47,11 +47,7 @@ from gyrolab.mechanics import measure
 from gyrolab.mechanics.models import gimbal_model
 from gyrolab.mechanics.seam import DEFAULT_RTOL, simulate
 
-__all__ = [
-    "tolerance", "DEMO_GIMBAL", "gimbal_step_drift", "gimbal_impact",
-    "confirm_4_3", "confirm_4_5", "confirm_4_7", "confirm_4_10", "confirm_4_13", "confirm_4_15", "confirm_4_19", "confirm_4_20",
-    "confirm_4_14", "NO_MODEL", "CONFIRMATIONS", "TASK_IDS", "confirm",
-]
+__all__ = ["tolerance", "gimbal_impact", "CONFIRMATIONS", "TASK_IDS", "confirm"]
 
 _GYROPENDULUM = "повні нелінійні рівняння розділу 3 для гіромаятника"
 _COMPASS = "нелінійні прецесійні рівняння маятникового гірокомпаса на обертовій планеті"
