@@ -1,5 +1,7 @@
 """What the reader sees: views of solutions (Markdown with LaTeX, and plain text), figures, widgets, reports.
 
+* :mod:`.base` — the base of every view and report (a title, plain text, Markdown or HTML); :mod:`.html` — the one
+  writer of HTML markup (escaping, tables, pages), for the views, the reports and the teaching tools' pages;
 * :mod:`.views` — worked solutions, comparison tables, formula lists; :mod:`.kinematics_views`,
   :mod:`.equations_views`, :mod:`.simulation_views` — the views of chapters 2 and 3 and of the simulations;
 * :mod:`.figures` — figures as PNG images; :mod:`.plots`, :mod:`.sensing_plots`, :mod:`.simulation_plots` —

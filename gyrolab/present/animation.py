@@ -38,7 +38,6 @@ ValueError: frames = 1: an animation needs 2 to 2000 frames
 from __future__ import annotations
 
 import base64
-import html
 import json
 import math
 from dataclasses import dataclass, field
@@ -56,6 +55,8 @@ from gyrolab.core.notation.locale import DECIMAL, MINUS
 from gyrolab.core.notation.numbers import reader_number
 from gyrolab.core.notation.symbols import symbol
 from gyrolab.core.notation.words import agreeing, counted
+from gyrolab.present.base import HtmlView
+from gyrolab.present.html import escape
 
 __all__ = [
     "KINDS",
@@ -303,8 +304,8 @@ def apex_angles(trajectory: Trajectory, e0, u, v) -> tuple:
     return np.arctan2(np.asarray(u, dtype=float) @ e, along), np.arctan2(np.asarray(v, dtype=float) @ e, along)
 
 
-@dataclass
-class MotionAnimation:
+@dataclass(repr=False)  # the view's repr is its plain text (gyrolab.present.base)
+class MotionAnimation(HtmlView):
     """A simulated motion as a player: ``_repr_html_`` / ``_repr_mimebundle_`` for the notebook and the built book.
 
     Attributes
@@ -324,7 +325,7 @@ class MotionAnimation:
     scale: tuple
     playback_s: float
     autoplay: bool = True
-    _html: str | None = field(default=None, repr=False, compare=False)
+    _page: str | None = field(default=None, repr=False, compare=False)
 
     @property
     def frames(self) -> int:
@@ -377,12 +378,15 @@ class MotionAnimation:
         }
         return _tidy(payload)
 
-    def _repr_html_(self) -> str:
-        if self._html is None:
-            self._html = _html(self.payload())
-        return self._html
+    def title(self) -> str:
+        return self.scene.title
 
-    def __repr__(self) -> str:
+    def _html(self) -> str:
+        if self._page is None:
+            self._page = _player_html(self.payload())
+        return self._page
+
+    def _text(self) -> str:
         t = self.times
         return (f"Анімація «{self.scene.title}»: {counted(self.frames, 'кадр')}, t від {_number(float(t[0]))} до {_number(float(t[-1]))} с; "
                 f"{self.scale_note()}. Її показують JupyterLab (запустіть клітинку) і вебверсія зошита.")
@@ -425,19 +429,18 @@ def _icon(path: str) -> str:
     return f'<svg width="18" height="18" viewBox="0 0 20 20" aria-hidden="true" focusable="false"><path fill="currentColor" d="{path}"/></svg>'
 
 
-def _html(data: dict) -> str:
+def _player_html(data: dict) -> str:
     """The player: container, canvases, controls, the data and the script (no id: several on a page are independent)."""
-    esc = lambda s: html.escape(s, quote=True)  # noqa: E731  (text and attribute values alike)
     notes = "; ".join(data["notes"])
     data_json = json.dumps(data, ensure_ascii=False, separators=(",", ":")).replace("</", "<\\/")
     return (
-        f'<div class="gl-anim" lang="uk" role="region" aria-label="Анімація: {esc(data["title"])}">'
+        f'<div class="gl-anim" lang="uk" role="region" aria-label="Анімація: {escape(data["title"])}">'
         f"<style>{_STYLE}</style>"
-        f'<p class="gl-anim-title">{esc(data["title"])}</p>'
-        f'<p class="gl-anim-sub">{esc(data["subtitle"])}</p>'
+        f'<p class="gl-anim-title">{escape(data["title"])}</p>'
+        f'<p class="gl-anim-sub">{escape(data["subtitle"])}</p>'
         '<div class="gl-anim-views">'
         '<canvas class="gl-anim-3d" width="320" height="280" tabindex="0" role="img" '
-        f'aria-label="Тривимірний рисунок руху; {esc(data["notes"][0])}; перетягніть, щоб повернути"></canvas>'
+        f'aria-label="Тривимірний рисунок руху; {escape(data["notes"][0])}; перетягніть, щоб повернути"></canvas>'
         '<canvas class="gl-anim-2d" width="320" height="280" role="img" '
         'aria-label="Слід вершини головної осі у справжніх кутах"></canvas></div>'
         '<div class="gl-anim-controls" role="group" aria-label="Керування анімацією">'
@@ -448,7 +451,7 @@ def _html(data: dict) -> str:
         f'<template class="gl-anim-pause">{_icon(_PAUSE)}</template>'
         f'<input type="range" min="0" max="{data["n"] - 1}" step="1" value="0" aria-label="Час моделювання">'
         '<output aria-live="off">t = 0 с</output></div>'
-        f'<p class="gl-anim-note">{esc(notes)}. Синя лінія — пройдений слід вершини, сіра — увесь шлях.</p>'
+        f'<p class="gl-anim-note">{escape(notes)}. Синя лінія — пройдений слід вершини, сіра — увесь шлях.</p>'
         '<p class="gl-anim-note gl-anim-live">Кнопки зупиняють рух або ведуть його кадр за кадром; тривимірний рисунок '
         "можна повертати, перетягуючи його.</p>"
         '<p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити або зупинити, ← → — крок, Home — на початок.</p>'

@@ -22,6 +22,7 @@ from gyrolab.course.confirmations import chapter2 as confirmations2
 from gyrolab.course.confirmations import chapter4 as confirmations4
 from gyrolab.core.notation.numbers import reader_number
 from gyrolab.core.notation.words import capitalized, counted
+from gyrolab.present.base import MarkdownView, markdown_table
 
 __all__ = ["ConfirmationView", "confirmation", "marked_numbers"]
 
@@ -92,7 +93,7 @@ def _drift_text(c: Confirmation) -> str:
     return f"інваріанти руху ({', '.join(c.invariants_uk)}) збережено з відносною похибкою, {shown.replace('менше', 'меншою')}"
 
 
-class ConfirmationView:
+class ConfirmationView(MarkdownView):
     """The qualitative answers of the named tasks beside the full model's (Markdown for the book, plain text for nbval).
 
     >>> view = ConfirmationView("4.13")
@@ -120,25 +121,24 @@ class ConfirmationView:
     def _unmodelled(self):
         return [c for c in self.confirmations if not c.applicable]
 
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         parts = []
         for c in self._modelled():
             lines = [f"**Задача {c.task_id}** — повна модель: {c.model_uk}", "", f"*Умови моделювання:* {marked_numbers(c.situation_uk)}.", "",
-                     "| величина | за формулою | повна модель | допуск (обґрунтування) | висновок |", "|---|---|---|---|---|"]
-            lines += ["| " + " | ".join(cell.replace("|", "\\|") for cell in _row_cells(k)) + " |" for k in c.checks]
-            lines.append("")
+                     markdown_table(["величина", "за формулою", "повна модель", "допуск (обґрунтування)", "висновок"],
+                                    [_row_cells(k) for k in c.checks]), ""]
             lines += [f"- {marked_numbers(n)}" for n in c.notes_uk]
             lines.append(f"- {_drift_text(c)}")
             lines += ["", f"**Висновок:** {marked_numbers(c.verdict_uk)}."]
             parts.append("\n".join(lines))
         rest = self._unmodelled()
         if rest:
-            lines = ["**Задачі без моделі в gyrolab**", "", "| задача | умови | висновок |", "|---|---|---|"]
-            lines += [f"| {c.task_id} | {c.situation_uk} | {c.verdict_uk} |" for c in rest]
+            lines = ["**Задачі без моделі в gyrolab**", "",
+                     markdown_table(["задача", "умови", "висновок"], [[c.task_id, c.situation_uk, c.verdict_uk] for c in rest], escape=False)]
             parts.append("\n".join(lines))
         return "\n\n".join(parts)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         out = []
         for c in self._modelled():
             out.append(f"Задача {c.task_id} — повна модель: {c.model_uk}")

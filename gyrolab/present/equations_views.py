@@ -16,7 +16,7 @@ from gyrolab.core.notation.tex import plain_text
 from gyrolab.present.captions import variant_title
 from gyrolab.core.notation.words import capitalized
 from gyrolab.present.kinematics_views import sequence_latex
-from gyrolab.present.views import View
+from gyrolab.present.base import TaskView
 
 __all__ = ["BodyQuantitiesView", "EquationsView"]
 
@@ -53,7 +53,7 @@ def _vector_latex(vector, names) -> str:
     return rf"\begin{{aligned}} {rows} \end{{aligned}}"
 
 
-class BodyQuantitiesView(View):
+class BodyQuantitiesView(TaskView):
     """Tasks 3.1–3.3: momentum and angular momentum projections, kinetic (and potential) energy."""
 
     def _markdown(self) -> str:
@@ -87,7 +87,7 @@ class BodyQuantitiesView(View):
         return f"Задача {self.task.id}, варіант {self.solution.variant}: T = {expression_text(s['T'])}"
 
 
-class EquationsView(View):
+class EquationsView(TaskView):
     """Tasks 3.4–3.6: the equations by each method (derivations collapsed except the first), and whether they agree."""
 
     def __init__(self, task: Task, solution: Solution, derivations: bool = True):

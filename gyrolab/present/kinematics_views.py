@@ -20,7 +20,8 @@ from gyrolab.course.chapter2.rotations import GIMBAL_FRAMES
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, trig_zeros
 from gyrolab.core.notation.tex import plain_text, subscript
-from gyrolab.present.views import Rendering, View
+from gyrolab.present.base import MarkdownView, TaskView, markdown_table
+from gyrolab.present.views import Rendering
 
 __all__ = ["sequence_latex", "dcm_table_latex", "spherical_explanation", "spherical_cosine", "dcm_checks_table", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison",
            "PointKinematicsView", "PointKinematicsTable"]
@@ -41,7 +42,7 @@ def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES
     return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
 
 
-class DcmView(View):
+class DcmView(TaskView):
     """Task 2.1 for one sequence: the elementary matrices, their product, and the spherical method element by element."""
 
     def _markdown(self) -> str:
@@ -94,7 +95,7 @@ def _dotted(expr):
     return expr.xreplace(funcs)
 
 
-class AngularVelocityView(View):
+class AngularVelocityView(TaskView):
     """Task 2.2 for one sequence: ω projected on S, on the second intermediate frame K and on P."""
 
     def _markdown(self) -> str:
@@ -112,7 +113,7 @@ class AngularVelocityView(View):
                 f"ω = {expression_text(sp.Matrix(om[3]))}")
 
 
-class GimbalRatesView(View):
+class GimbalRatesView(TaskView):
     """Task 2.6: the angular velocities of the outer gimbal, the inner gimbal and the rotor."""
 
     def _markdown(self) -> str:
@@ -132,7 +133,7 @@ class GimbalRatesView(View):
         return "; ".join(f"кутова швидкість {t}: {expression_text(sp.Matrix(w))}" for t, (w, _) in self.solution.symbolic["rates"].items())
 
 
-class MatrixComparison:
+class MatrixComparison(MarkdownView):
     """Our DCM beside a printed one, with the elements that differ marked.
 
     """
@@ -141,7 +142,7 @@ class MatrixComparison:
         self.title, self.ours, self.printed, self.printed_label = title, ours, printed, printed_label
         self.differing = [(i // 3 + 1, i % 3 + 1) for i, zero in enumerate(trig_zeros(ours - printed)) if not zero]
 
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         verdict = (
             "збігаються" if not self.differing else "різняться в елементах " + ", ".join(f"$a_{{{i}{j}}}$" for i, j in self.differing)
         )
@@ -155,12 +156,12 @@ class MatrixComparison:
             ]
         )
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         verdict = "збігаються" if not self.differing else "різняться в елементах " + ", ".join(f"a{subscript(i)}{subscript(j)}" for i, j in self.differing)
         return f"{self.title}: наша матриця і надрукована {self.printed_label} {verdict}"
 
 
-class PointKinematicsTable(View):
+class PointKinematicsTable(TaskView):
     """All variants of task 2.7: r, v and w in the body axes (the rule (2.11)); the static book's listing."""
 
     def __init__(self, task):
@@ -172,19 +173,15 @@ class PointKinematicsTable(View):
 
     def _markdown(self) -> str:
         vec = lambda m: ",\\ ".join(expression_latex(e) for e in m)  # noqa: E731
-        lines = ["| варіант | $\\boldsymbol\\omega$ | $\\mathbf r$ | $\\mathbf v$ | $\\mathbf w$ |", "|---|---|---|---|---|"]
-        for s in self.solutions:
-            sym = s.symbolic
-            lines.append(
-                f"| {s.variant} | $\\omega\\,\\mathbf{{{sym['axis']}}}^0$ | $({vec(sym['r'])})$ | $({vec(sym['velocity'])})$ | $({vec(sym['acceleration'])})$ |"
-            )
-        return "\n".join(lines)
+        rows = [[s.variant, f"$\\omega\\,\\mathbf{{{s.symbolic['axis']}}}^0$",
+                 *(f"$({vec(s.symbolic[key])})$" for key in ("r", "velocity", "acceleration"))] for s in self.solutions]
+        return markdown_table(["варіант", "$\\boldsymbol\\omega$", "$\\mathbf r$", "$\\mathbf v$", "$\\mathbf w$"], rows, escape=False)
 
     def _text(self) -> str:
         return "\n".join(f"варіант {s.variant}: v = {expression_text(sp.Matrix(s.symbolic['velocity']))}" for s in self.solutions)
 
 
-class PointKinematicsView(View):
+class PointKinematicsView(TaskView):
     """Task 2.7 for one variant: the point's motion, the formulas, and the projections with their parts."""
 
     def _markdown(self) -> str:

@@ -15,9 +15,7 @@ True
 """
 from __future__ import annotations
 
-import html
 import re
-
 
 from gyrolab.core.check import compare_task
 from gyrolab.core.errata import Erratum, answer_errata, text_errata
@@ -35,7 +33,9 @@ from gyrolab.course.formula_sheet import VERDICTS_UK, compare_all
 from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density_from_mass, get_planet, gravitational_constant, surface_gravity_from_mass
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.bodies import dotted
+from gyrolab.present.base import HtmlView, MarkdownView, text_table
 from gyrolab.present.captions import caption, result_symbol
+from gyrolab.present.html import Markup, escape, row, table
 from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
 from gyrolab.present.views import answer_text, column_unit, erratum_anchor, printed_unit_text
 
@@ -81,26 +81,7 @@ def _printed_quantity(text: str, unit: str) -> str:
     return reader_quantity(PrintedNumber.parse(text).text, unit)
 
 
-def _text_table(rows) -> str:
-    widths = [max(len(str(r[i])) for r in rows) for i in range(len(rows[0]))]
-    return "\n".join("  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows)
-
-
-def _html_table(header, rows, marks=None, caption="") -> str:
-    marks = marks or set()
-    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
-    body = []
-    for i, r in enumerate(rows):
-        cells = "".join(
-            f"<td class='gl-diff'><b>{html.escape(str(c))}</b></td>" if (i, j) in marks else f"<td>{html.escape(str(c))}</td>"
-            for j, c in enumerate(r)
-        )
-        body.append(f"<tr>{cells}</tr>")
-    cap = f"<caption>{html.escape(caption)}</caption>" if caption else ""
-    return f"<table class='gl-table'>{cap}<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
-
-
-class PlanetSourcesTable:
+class PlanetSourcesTable(HtmlView):
     """The planet parameters laid out as in the seeds (parameters × planets), both sources in one table.
 
     A cell shows the practicum's printed value; where the formula sheet's value differs (not only
@@ -133,25 +114,29 @@ class PlanetSourcesTable:
             rows.append(row)
         return rows, marks
 
-    def __repr__(self):
-        out = ["Параметри планет: додаток практикуму (П); * — опорний конспект (К) подає інше значення"]
+    def title(self) -> str:
+        return "Параметри планет: додаток практикуму (П); * — опорний конспект (К) подає інше значення"
+
+    def _text(self):
+        out = [self.title()]
         for title, planets in self.GROUPS.items():
             rows, _ = self._rows(planets)
             header = ["параметр"] + [get_planet(p).name_uk for p in planets]
-            out += ["", title, _text_table([header] + rows)]
+            out += ["", title, text_table([header] + rows)]
         return "\n".join(out)
 
-    def _repr_html_(self):
+    def _html(self):
         out = []
         for title, planets in self.GROUPS.items():
             rows, marks = self._rows(planets)
             header = ["параметр"] + [get_planet(p).name_uk for p in planets]
             n = len(marks)
-            out.append(_html_table(header, rows, marks, f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})"))
+            out.append(table(header, rows, marks=marks,
+                             caption=f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})"))
         return "\n".join(out)
 
 
-class PlanetConsistencyTable:
+class PlanetConsistencyTable(HtmlView):
     """Each table checked against itself: γM/R² vs the printed g, 3M/(4πR³) vs the printed ρ, days vs seconds."""
 
     #: The seeds' tables by source, in the genitive (таблиця практикуму).
@@ -177,17 +162,17 @@ class PlanetConsistencyTable:
                 ]
             )
 
-    def _title(self) -> str:
+    def title(self) -> str:
         return f"Таблиця {self.SOURCES_UK[self.source]}: внутрішня узгодженість"
 
-    def __repr__(self):
-        return f"{self._title()}\n" + _text_table([self.header] + self.rows)
+    def _text(self):
+        return f"{self.title()}\n" + text_table([self.header] + self.rows)
 
-    def _repr_html_(self):
-        return _html_table(self.header, self.rows, caption=self._title())
+    def _html(self):
+        return table(self.header, self.rows, caption=self.title())
 
 
-class ErrataReport:
+class ErrataReport(HtmlView):
     """The errata page: printed answers that are wrong, and wrong formulas, claims and data of the seeds.
 
     Every answer erratum is re-verified by the checker while the report is built,
@@ -219,8 +204,11 @@ class ErrataReport:
                 raise InvariantError(f"text erratum {t.id} has no proof")
             self.text_rows.append((t, PROOFS[t.id]()))
 
-    def __repr__(self):
-        lines = ["Помилки в надрукованих відповідях"]
+    def title(self) -> str:
+        return "Помилки в надрукованих відповідях"
+
+    def _text(self):
+        lines = [self.title()]
         for e, c, variant, (named, _), unit in self.answer_rows:
             printed, ours = answer_text(c, unit, which="printed"), answer_text(c, unit)
             lines.append(f"  Задача {e.task}, {_variant_text(variant)}, {named}: практикум {printed}, наше {ours} — {e.cause}")
@@ -229,13 +217,13 @@ class ErrataReport:
             lines.append(f"  {capitalized(t.where)} — {t.cause}")
         return "\n".join(lines)
 
-    def _repr_html_(self):
+    def _html(self):
         out = []
         by_chapter: dict = {}
         for row in self.answer_rows:
             by_chapter.setdefault(str(row[0].chapter), []).append(row)
         for chapter, rows in by_chapter.items():
-            out.append(f"<h3>Розділ {html.escape(chapter)}: надруковані відповіді</h3>")
+            out.append(f"<h3>Розділ {escape(chapter)}: надруковані відповіді</h3>")
             groups_of_rows: dict = {}
             for row in rows:  # one card per (task, quantity, cause, hypothesis): a cause repeated in every row is one finding
                 e = row[0]
@@ -247,19 +235,19 @@ class ErrataReport:
             groups.setdefault(t.chapter, []).append((t, evidence))
         for chapter, rows in groups.items():
             title = "Додаток: дані планет" if chapter == "appendix" else f"Розділ {chapter}: теорія"
-            out.append(f"<h3>{html.escape(title)}</h3>")
+            out.append(f"<h3>{escape(title)}</h3>")
             for t, evidence in rows:
                 out.append(
                     _card(
                         t.id,
-                        f"<b>{html.escape(capitalized(t.where))}</b>",
+                        f"<b>{escape(capitalized(t.where))}</b>",
                         [
-                            ("надруковано", html.escape(t.printed)),
-                            ("правильно", html.escape(t.corrected)),
-                            ("причина", html.escape(t.cause)),
+                            ("надруковано", escape(t.printed)),
+                            ("правильно", escape(t.corrected)),
+                            ("причина", escape(t.cause)),
                             ("обчислено під час збирання сторінки", html_text(evidence)),  # its TeX as HTML: J<sub>1X</sub>
                         ],
-                        html.escape(t.evidence),
+                        escape(t.evidence),
                     )
                 )
         return "\n".join(out)
@@ -304,13 +292,13 @@ def _answer_card(row) -> str:
     e, c, variant, (_, named), unit = row
     return _card(
         e.id,
-        f"<b>{html.escape(capitalized(e.cause))}</b> — задача {html.escape(e.task)}, {html.escape(_variant_text(variant))}: {named}",
+        f"<b>{escape(capitalized(e.cause))}</b> — задача {escape(e.task)}, {escape(_variant_text(variant))}: {named}",
         [
-            ("практикум", html.escape(_as_printed(c, unit))),
-            ("наше", f"<b>{html.escape(answer_text(c, unit))}</b>"),
-            ("гіпотеза, перевірена обчисленням", html.escape(hypothesis_text(e))),
+            ("практикум", escape(_as_printed(c, unit))),
+            ("наше", f"<b>{escape(answer_text(c, unit))}</b>"),
+            ("гіпотеза, перевірена обчисленням", escape(hypothesis_text(e))),
         ],
-        html.escape(e.evidence),
+        escape(e.evidence),
     )
 
 
@@ -320,23 +308,21 @@ def _answer_group_card(rows) -> str:
     Every erratum keeps its anchor (on its table row), so links from the comparison tables still land on it.
     """
     e0, c0, _, (_, named), quantity_unit = rows[0]
-    unit = html.escape(column_unit(c0, quantity_unit))
-    body = "".join(
-        f"<tr id='{erratum_anchor(e.id)}'><td>{html.escape(variant)}</td>"
-        f"<td>{html.escape(answer_text(c, quantity_unit, unit=False, which='printed'))}</td>"
-        f"<td><b>{html.escape(answer_text(c, quantity_unit, unit=False))}</b></td></tr>"
+    unit = column_unit(c0, quantity_unit)
+    variants = table(["варіант", f"практикум, {unit}", f"наше, {unit}"], [
+        row([variant, answer_text(c, quantity_unit, unit=False, which="printed"),
+             Markup(f"<b>{escape(answer_text(c, quantity_unit, unit=False))}</b>")], id=erratum_anchor(e.id), quote="'")
         for e, c, variant, _, _ in rows
-    )
-    table = f"<table class='gl-table'><thead><tr><th>варіант</th><th>практикум, {unit}</th><th>наше, {unit}</th></tr></thead><tbody>{body}</tbody></table>"
+    ])
     evidences = list(dict.fromkeys(e.evidence for e, _, _, _, _ in rows))
     items = "".join(
-        f"<dt>{html.escape(k)}</dt><dd>{v}</dd>"
-        for k, v in (("гіпотеза, перевірена обчисленням", html.escape(hypothesis_text(e0))),)
+        f"<dt>{escape(k)}</dt><dd>{v}</dd>"
+        for k, v in (("гіпотеза, перевірена обчисленням", escape(hypothesis_text(e0))),)
     )
     return (
-        f"<div class='gl-erratum-card'><p><b>{html.escape(capitalized(e0.cause))}</b> — задача {html.escape(e0.task)}: {named}, "
-        f"{html.escape(counted(len(rows), 'варіант'))}</p>{table}<dl class='gl-fields'>{items}</dl>"
-        + "".join(f"<p>{html.escape(text)}</p>" for text in evidences)
+        f"<div class='gl-erratum-card'><p><b>{escape(capitalized(e0.cause))}</b> — задача {escape(e0.task)}: {named}, "
+        f"{escape(counted(len(rows), 'варіант'))}</p>{variants}<dl class='gl-fields'>{items}</dl>"
+        + "".join(f"<p>{escape(text)}</p>" for text in evidences)
         + "</div>"
     )
 
@@ -344,7 +330,7 @@ def _answer_group_card(rows) -> str:
 def _card(erratum_id: str, title_html: str, fields, evidence_html: str) -> str:
     """One erratum as a block: its title — what it says, in HTML escaped by the caller (the id is only the anchor a
     link lands on) —, a short field list, the evidence paragraph."""
-    items = "".join(f"<dt>{html.escape(k)}</dt><dd>{v}</dd>" for k, v in fields)
+    items = "".join(f"<dt>{escape(k)}</dt><dd>{v}</dd>" for k, v in fields)
     return (
         f"<div class='gl-erratum-card' id='{erratum_anchor(erratum_id)}'>"
         f"<p>{title_html}</p>"
@@ -352,7 +338,7 @@ def _card(erratum_id: str, title_html: str, fields, evidence_html: str) -> str:
     )
 
 
-class PlanetPeriodsTable:
+class PlanetPeriodsTable(HtmlView):
     """Per planet: the Schuler period and the reference instrument's natural periods (chapter 4)."""
 
     #: column → (heading, display unit)
@@ -374,16 +360,19 @@ class PlanetPeriodsTable:
         rows = [[p.name_uk, *(reader_text(periods[k].to(u).magnitude, ".4g") for k, (_, u) in self.COLUMNS.items())] for p, periods in self.rows]
         return header, rows
 
-    def __repr__(self):
+    def title(self) -> str:
+        return "Періоди на планетах для еталонного приладу"
+
+    def _text(self):
         header, rows = self._table()
-        return "Періоди на планетах (еталонний прилад)\n" + _text_table([header, *rows])
+        return "Періоди на планетах (еталонний прилад)\n" + text_table([header, *rows])
 
-    def _repr_html_(self):
+    def _html(self):
         header, rows = self._table()
-        return _html_table(header, rows, caption="Періоди на планетах для еталонного приладу")
+        return table(header, rows, caption=self.title())
 
 
-class FormulaSheetReport:
+class FormulaSheetReport(MarkdownView):
     """Every equation of the lecture formula sheet, typeset, with how our derivation compares (chapter 3)."""
 
     VERDICT_UK = VERDICTS_UK
@@ -417,7 +406,7 @@ class FormulaSheetReport:
         where = self.WHERE.get(c.key)
         return f"У зошиті: {where}." if where else "У зошиті не розглянуто."
 
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         lines = [f"*Скорочення:* {self.ABBREVIATIONS}.", ""]
         for c in self.comparisons:
             mark = {"reproduced": "✓", "differs": "✗", "not derivable": "—"}[c.verdict]
@@ -428,7 +417,7 @@ class FormulaSheetReport:
             ]
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         return "\n".join(f"{c.title_uk}: {self.VERDICT_UK[c.verdict]}" for c in self.comparisons)
 
 
@@ -438,7 +427,7 @@ def _markdown_prose(text: str) -> str:
     return "".join(part if part.startswith("$") else part.replace("*", r"\*") for part in parts)
 
 
-class Proof:
+class Proof(MarkdownView):
     """A text erratum's evidence, computed by its proof, as a notebook shows it: a Markdown paragraph whose formulas
     are set by MathJax (``J<sub>1X</sub>``), and plain Unicode text for a stream and for nbval.
 
@@ -452,10 +441,10 @@ class Proof:
         self.erratum_id = erratum_id
         self.text = proof(erratum_id)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         return plain_text(self.text)
 
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         return _markdown_prose(self.text)
 
 

@@ -16,11 +16,12 @@ from __future__ import annotations
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.experiments import textbook_comparison
 from gyrolab.core.notation.numbers import reader_text, reader_unit
+from gyrolab.present.base import MarkdownView, markdown_table
 
 __all__ = ["SimulationComparisonView"]
 
 
-class SimulationComparisonView:
+class SimulationComparisonView(MarkdownView):
     """A variant of task 2.12, 2.13 or 4.1 simulated: each quantity by the full equations, by the formula and as printed.
 
     A renderer for a variant picker: ``picker("2.12", render=SimulationComparisonView)``.
@@ -29,7 +30,10 @@ class SimulationComparisonView:
     def __init__(self, task: Task, solution: Solution):
         self.comparison = textbook_comparison(task.id, solution.variant)
 
-    def __repr__(self) -> str:
+    def title(self) -> str:
+        return f"Задача {self.comparison.task_id}, варіант {self.comparison.variant}: повні рівняння і наближені формули"
+
+    def _text(self) -> str:
         c = self.comparison
         lines = [f"Задача {c.task_id}, варіант {c.variant}: моделювання | формула | відносна різниця | у практикумі"]
         for r in c.rows:
@@ -38,14 +42,12 @@ class SimulationComparisonView:
                          f"{reader_text(r.relative_error, '.2e')} | {printed}")
         return "\n".join(lines)
 
-    def _repr_markdown_(self) -> str:
-        c = self.comparison
-        head = "| величина | моделювання | формула | відносна різниця | у практикумі | уточнена модель | примітка |\n|---|---|---|---|---|---|---|\n"
-        lines = []
-        for r in c.rows:
+    def _markdown(self) -> str:
+        rows = []
+        for r in self.comparison.rows:
             printed = "—" if r.printed is None else reader_text(r.printed, ".4g")
             other = "; ".join(f"{k}: {reader_text(v, '.6g')}" for k, v in r.other.items()) or "—"
-            cells = (f"{r.label_uk}, {reader_unit(r.unit)}", reader_text(r.simulated, '.6g'), reader_text(r.formula, '.6g'),
-                     reader_text(r.relative_error, '.2e'), printed, other, r.note_uk)
-            lines.append("| " + " | ".join(cell.replace("|", r"\|") for cell in cells) + " |")  # a «|» in a note would end its cell
-        return f"**Задача {c.task_id}, варіант {c.variant}: повні рівняння і наближені формули**\n\n" + head + "\n".join(lines)
+            rows.append([f"{r.label_uk}, {reader_unit(r.unit)}", reader_text(r.simulated, '.6g'), reader_text(r.formula, '.6g'),
+                         reader_text(r.relative_error, '.2e'), printed, other, r.note_uk])  # a «|» in a note is escaped
+        header = ["величина", "моделювання", "формула", "відносна різниця", "у практикумі", "уточнена модель", "примітка"]
+        return f"{self.heading()}\n\n" + markdown_table(header, rows)

@@ -25,7 +25,6 @@ Examples
 from __future__ import annotations
 
 import base64
-import html
 import os
 import re
 from typing import Callable, Mapping, Sequence
@@ -34,6 +33,7 @@ from gyrolab.core.notation.tex import plain_text
 from gyrolab.present.captions import variant_value
 
 from gyrolab.present.figures import bundle_metadata
+from gyrolab.present.html import escape
 
 __all__ = ["STATIC_VARIANTS_ENV", "static_variants", "switch_markdown", "shown_markdown"]
 
@@ -100,17 +100,17 @@ def switch_markdown(task_id: str, variants: Sequence[str], labels: Mapping[str, 
     contents = [_content(bundle(v), names[v], caption) for v in variants]
     inner, outer = _fence(contents, 0), _fence(contents, 1)
     options = "".join(
-        f'<option value="{html.escape(v)}"{" selected" if v == shown else ""}>{html.escape(names[v])}</option>'
+        f'<option value="{escape(v)}"{" selected" if v == shown else ""}>{escape(names[v])}</option>'
         for v in variants
     )
-    task = html.escape(task_id)
-    name = html.escape(caption)
-    label = html.escape(aria_label if aria_label is not None else f"Варіант задачі {task_id}")
+    task = escape(task_id)
+    name = escape(caption)
+    label = escape(aria_label if aria_label is not None else f"Варіант задачі {task_id}")
     control = (
         f'<div class="gl-switch-control" data-task="{task}">'
         f'<label class="gl-switch-label">{name}: <select class="gl-switch-select" data-task="{task}" '
         f'aria-label="{label}">{options}</select></label>'
-        f'<span class="gl-switch-current">{name}: <b>{html.escape(names[shown])}</b></span></div>'
+        f'<span class="gl-switch-current">{name}: <b>{escape(names[shown])}</b></span></div>'
     )
     parts = [f"{outer}{{container}} gl-switch", control, ""]
     for v, content in zip(variants, contents):

@@ -26,7 +26,6 @@ Examples
 """
 from __future__ import annotations
 
-import html
 import re
 
 from IPython.core.formatters import format_display_data
@@ -46,10 +45,12 @@ from gyrolab.core.notation.words import agreeing, capitalized, counted
 from gyrolab.core.printed import PrintedChange, PrintedNumber, parse_answer
 from gyrolab.core.task import Given, Solution, Step, Task
 from gyrolab.course.registry import get_task, is_book_task
+from gyrolab.present.base import HtmlView, MarkdownView, View, markdown_table, text_table
 from gyrolab.present.captions import result_symbol, variant_label, variant_title, variant_value
 from gyrolab.present.figures import bundle_metadata, figure_style, image_of_png, name_of, png_of, resolve
+from gyrolab.present.html import Markup, cell, escape, row, table
 
-__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "DefinitionComparison", "View", "Rendering", "view", "bundle_of",
+__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "DefinitionComparison", "Rendering", "view", "bundle_of",
            "printed_unit_text", "STATUS_UK", "erratum_anchor", "given_latex", "step_latex", "formula_latex",
            "formula_text", "reference_text", "answer_text", "column_unit", "comparison_summary"]
 
@@ -178,7 +179,7 @@ def _is_change(text: str) -> bool:
     return text == "Не зміниться" or isinstance(parse_answer(text), PrintedChange)
 
 
-class SolutionView:
+class SolutionView(MarkdownView):
     """A worked solution: given data, steps (formula = substitution = result), conclusions, results vs the book."""
 
     def __init__(self, task: Task, solution: Solution):
@@ -227,16 +228,16 @@ class SolutionView:
             out.append(line)
         return out
 
-    def _title(self) -> str:
+    def title(self) -> str:
         return f"Задача {self.task.id} — {variant_title(self.task, self.solution.variant)}"
 
     def _step_caption(self, step: Step) -> str:
         reference = reference_text(step.formula)
         return f"{step.formula.description_uk} {reference}".strip() if reference else step.formula.description_uk
 
-    def _repr_markdown_(self) -> str:
+    def _markdown(self) -> str:
         s = self.solution
-        lines = [f"**{self._title()}**", ""]
+        lines = [self.heading(), ""]
         if self.SCENARIO in s.labels:
             lines += [f"*Що змінюється:* {s.labels[self.SCENARIO]}.", ""]
         if s.given:
@@ -254,18 +255,14 @@ class SolutionView:
             lines += [f"- {c}" for c in conclusions]
             lines.append("")
         if self.comparisons:
-            lines += ["*Порівняння з відповіддю практикуму:*", "", "| величина | наше | практикум | висновок |", "|---|---|---|---|"]
-            for q in self.task.quantities:
-                c = self.comparisons.get(q.name)
-                if c is None:
-                    continue
-                ours, printed = answer_text(c, q.unit), answer_text(c, q.unit, which="printed")
-                lines.append(f"| {_cell(q.label_uk)} | {_cell(ours)} | {_cell(printed)} | {_status_md(c)} |")
+            rows = [[q.label_uk, answer_text(c, q.unit), answer_text(c, q.unit, which="printed"), _status_md(c)]
+                    for q in self.task.quantities if (c := self.comparisons.get(q.name)) is not None]
+            lines += ["*Порівняння з відповіддю практикуму:*", "", markdown_table(["величина", "наше", "практикум", "висновок"], rows)]
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         s = self.solution
-        lines = [self._title()]
+        lines = [self.title()]
         if self.SCENARIO in s.labels:
             lines.append(f"Що змінюється: {plain_text(s.labels[self.SCENARIO])}.")
         if s.given:
@@ -294,15 +291,10 @@ class SolutionView:
         return "\n".join(lines)
 
 
-def _cell(text: str) -> str:
-    """Text for a Markdown table's cell: a ``|`` in it would end the cell."""
-    return text.replace("|", r"\|")
-
-
 def _status_md(c: Comparison) -> str:
     text = STATUS_UK[c.status]
     if c.erratum is not None:
-        return f'<a href="errata.html#{erratum_anchor(c.erratum.id)}">{text}: {html.escape(c.erratum.cause)}</a>'
+        return f'<a href="errata.html#{erratum_anchor(c.erratum.id)}">{text}: {escape(c.erratum.cause)}</a>'
     return text
 
 
@@ -328,7 +320,7 @@ def comparison_summary(rows) -> str:
     return out + (f", {counted(errata, 'помилка практикуму')}" if errata else "")
 
 
-class ComparisonTable:
+class ComparisonTable(HtmlView):
     """Every variant of a task beside the book's printed answers; raises if a mismatch is unexplained.
 
     Parameters
@@ -342,6 +334,9 @@ class ComparisonTable:
     def __init__(self, task: Task, strict: bool = True):
         self.task = task
         self.rows = verify_task(task) if strict else compare_task(task)
+
+    def title(self) -> str:
+        return f"Задача {self.task.id}: порівняння з відповідями практикуму"
 
     def _columns(self):
         return ["варіант", "величина", "практикум", "наше", "висновок"]
@@ -360,16 +355,21 @@ class ComparisonTable:
         name = plain_text(f"${symbols[c.quantity]}$") if symbols.get(c.quantity) else plain_text(label)
         return [_variant_label(self.task, c.variant), name, answer_text(c, unit, which="printed"), answer_text(c, unit), STATUS_UK[c.status]]
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         symbols = self._symbols()
-        table = [self._columns()] + [self._cells(c, symbols) for c in self.rows]
-        widths = [max(len(r[i]) for r in table) for i in range(len(table[0]))]
-        lines = [f"Задача {self.task.id}: порівняння з відповідями практикуму"]
-        for r in table:
-            lines.append("  ".join(cell.ljust(w) for cell, w in zip(r, widths)).rstrip())
-        return "\n".join(lines)
+        return f"{self.title()}\n" + text_table([self._columns()] + [self._cells(c, symbols) for c in self.rows])
 
-    def _repr_html_(self) -> str:
+    def _ours_cell(self, c: Comparison, unit: str):
+        """Our answer's cell: agreeing, an erratum (bold, †, a link to it on the errata page), or not agreeing."""
+        ours = escape(answer_text(c, unit, unit=False))
+        if c.status == "erratum":
+            ours = (f'<a href="errata.html#{erratum_anchor(c.erratum.id)}" title="{escape(c.erratum.cause)}">'
+                    f"<b>{ours}</b>&nbsp;†</a>")
+        elif c.status != "agrees":
+            ours = f"<b>{ours} ({STATUS_UK[c.status]})</b>"
+        return cell(Markup(ours), class_={"agrees": "gl-agree", "erratum": "gl-erratum"}.get(c.status, "gl-bad"), quote="'")
+
+    def _html(self) -> str:
         units = {c.quantity: column_unit(c, self._quantity_unit(c.quantity)) for c in self.rows}
         names = {q.name: q.label_uk for q in self.task.quantities}
         variants = list(dict.fromkeys(c.variant for c in self.rows))
@@ -377,42 +377,29 @@ class ComparisonTable:
         by = {(c.variant, c.quantity): c for c in self.rows}
         # the quantity by its words and its typeset symbol, never by its internal name (theta_m)
         symbols = {q: html_text(f"${tex}$") if tex else "" for q, tex in self._symbols().items()}
-        head = "".join(
-            f'<th colspan="2">{html_text(names[q])}<br><small>'
-            f'{", ".join(filter(None, (symbols[q], html.escape(units[q]))))}</small></th>'
+        head = [cell("варіант", header=True, rowspan=2)] + [
+            cell(Markup(f'{html_text(names[q])}<br><small>{", ".join(filter(None, (symbols[q], escape(units[q]))))}</small>'),
+                 header=True, colspan=2)
             for q in quantities
-        )
-        sub = "".join("<th>практикум</th><th>наше</th>" for _ in quantities)
+        ]
+        sub = ["практикум", "наше"] * len(quantities)
         body = []
         for v in variants:
-            cells = []
+            cells = [cell(_variant_label(self.task, v), header=True)]
             for q in quantities:
                 c = by.get((v, q))
                 if c is None:
-                    cells.append("<td></td><td></td>")
+                    cells += ["", ""]
                     continue
                 unit = self._quantity_unit(q)
-                ours = html.escape(answer_text(c, unit, unit=False))
-                if c.status == "erratum":
-                    ours = (
-                        f'<a href="errata.html#{erratum_anchor(c.erratum.id)}" title="{html.escape(c.erratum.cause)}">'
-                        f"<b>{ours}</b>&nbsp;†</a>"
-                    )
-                elif c.status != "agrees":
-                    ours = f"<b>{ours} ({STATUS_UK[c.status]})</b>"
-                cls = {"agrees": "gl-agree", "erratum": "gl-erratum"}.get(c.status, "gl-bad")
-                cells.append(f"<td>{html.escape(answer_text(c, unit, unit=False, which='printed'))}</td><td class='{cls}'>{ours}</td>")
-            body.append(f"<tr><th>{html.escape(_variant_label(self.task, v))}</th>{''.join(cells)}</tr>")
+                cells += [answer_text(c, unit, unit=False, which="printed"), self._ours_cell(c, unit)]
+            body.append(row(cells))
         n_err = sum(c.status == "erratum" for c in self.rows)
         caption = f"Задача {self.task.id}: {comparison_summary(self.rows)}" + (" (†, посилання на сторінку помилок)" if n_err else "")
-        return (
-            f'<table class="gl-compare"><caption>{html.escape(caption)}</caption>'
-            f'<thead><tr><th rowspan="2">варіант</th>{head}</tr><tr>{sub}</tr></thead>'
-            f"<tbody>{''.join(body)}</tbody></table>"
-        )
+        return table([], body, caption=caption, class_="gl-compare", quote='"', header_rows=[head, sub])
 
 
-class FormulaList:
+class FormulaList(MarkdownView):
     """Formulas of the book as a list: number, what it gives, the relation, its unit and when it holds.
 
     >>> from gyrolab.course.chapter4 import formulas
@@ -422,10 +409,13 @@ class FormulaList:
 
     def __init__(self, formulas, title: str = ""):
         self.formulas = tuple(formulas)
-        self.title = title
+        self._title = title
 
-    def _repr_markdown_(self) -> str:
-        lines = [f"**{self.title}**", ""] if self.title else []
+    def title(self) -> str:
+        return self._title
+
+    def _markdown(self) -> str:
+        lines = [self.heading(), ""] if self.title() else []
         for f in self.formulas:
             unit = unit_text(f.unit)
             cond = f" *Умова:* {f.condition_uk}." if f.condition_uk else ""
@@ -433,7 +423,7 @@ class FormulaList:
             lines.append(f"- {where}{f.description_uk}: $\\displaystyle {formula_latex(f)}$" + (f", {unit}" if unit else "") + f".{cond}")
         return "\n".join(lines)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         lines = []
         for f in self.formulas:
             unit = unit_text(f.unit)
@@ -442,7 +432,7 @@ class FormulaList:
         return "\n".join(lines)
 
 
-class DefinitionComparison:
+class DefinitionComparison(MarkdownView):
     """Formulas of section 1.1 beside the sums over a body's points that define the quantities
     (:func:`gyrolab.mechanics.points.compare_with_definitions`): a table in the reader's notation.
 
@@ -467,19 +457,15 @@ class DefinitionComparison:
         numbers = [reader_number(significant(x, 6, trim=True)) for x in values]
         return numbers[0] if len(numbers) == 1 else f"({'; '.join(numbers)})"
 
-    def _repr_markdown_(self) -> str:
-        lines = ["| величина | за формулою | сумою за точками |", "|---|---|---|"]
-        for name, by_formula, by_points in self.rows:
-            tex, _ = self._symbol(name)
-            reference = name.partition(" ")[2]
-            lines.append(f"| ${tex}$ {reference} | {self._vector(by_formula)} | {self._vector(by_points)} |")
-        return "\n".join(lines)
+    def _markdown(self) -> str:
+        rows = [[f"${self._symbol(name)[0]}$ {name.partition(' ')[2]}", self._vector(a), self._vector(b)] for name, a, b in self.rows]
+        return markdown_table(["величина", "за формулою", "сумою за точками"], rows)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         return "\n".join(f"{self._symbol(name)[1]}: за формулою {self._vector(a)}, сумою за точками {self._vector(b)}" for name, a, b in self.rows)
 
 
-class ResultsTable:
+class ResultsTable(HtmlView):
     """Every variant of a task with our results (for tasks whose answers the book does not print).
 
     ``columns`` maps a result name to its display unit (default: every quantity of the task in its unit).
@@ -491,6 +477,9 @@ class ResultsTable:
         self.digits = digits
         self.rows = [(v, task.solve(v)) for v in task.variants]
 
+    def title(self) -> str:
+        return f"Задача {self.task.id}: усі варіанти"
+
     def _cell(self, solution, name: str) -> str:
         value = solution.result(name)
         if isinstance(value, str):
@@ -501,43 +490,19 @@ class ResultsTable:
         labels = {q.name: plain_text(q.label_uk) for q in self.task.quantities}
         return [f"{labels.get(n, n)}, {unit_text(u)}" if unit_text(u) else labels.get(n, n) for n, u in self.columns.items()]
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         lines = [f"Задача {self.task.id}: " + " | ".join(["варіант", *self._header()])]
         for v, s in self.rows:
             lines.append(" | ".join([_variant_label(self.task, v), *(self._cell(s, n) for n in self.columns)]))
         return "\n".join(lines)
 
-    def _repr_html_(self) -> str:
-        head = "".join(f"<th>{html.escape(h)}</th>" for h in ["варіант", *self._header()])
-        body = "".join(
-            f"<tr><th>{html.escape(_variant_label(self.task, v))}</th>" + "".join(f"<td>{html.escape(self._cell(s, n))}</td>" for n in self.columns) + "</tr>"
-            for v, s in self.rows
-        )
-        return f'<table class="gl-compare"><caption>Задача {html.escape(self.task.id)}: усі варіанти</caption><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+    def _html(self) -> str:
+        body = [[cell(_variant_label(self.task, v), header=True), *(self._cell(s, n) for n in self.columns)] for v, s in self.rows]
+        return table(["варіант", *self._header()], body, caption=self.title(), class_="gl-compare", quote='"')
 
 
 # --- views of one variant, and how a notebook shows them ---------------------------------------------------
-class View:
-    """A view of one variant of a task (or, with ``solution`` None, of the whole task): Markdown with LaTeX for
-    Jupyter and the built book (``_markdown``), plain text for nbval and the command line (``_text``)."""
-
-    def __init__(self, task: Task, solution: Solution | None):
-        self.task, self.solution = task, solution
-
-    def _markdown(self) -> str:
-        raise NotImplementedError
-
-    def _text(self) -> str:
-        raise NotImplementedError
-
-    def _repr_markdown_(self) -> str:
-        return self._markdown()
-
-    def __repr__(self) -> str:
-        return self._text()
-
-
-class Rendering:
+class Rendering(View):
     """What one view shows, as IPython shows it: its MIME bundle (Markdown and plain text, HTML, or a PNG)."""
 
     def __init__(self, bundle: dict):
@@ -547,7 +512,7 @@ class Rendering:
         metadata = bundle_metadata(self.bundle)  # a figure's PNG is shown at its displayed width, not its pixels'
         return (dict(self.bundle), metadata) if metadata else dict(self.bundle)
 
-    def __repr__(self) -> str:
+    def _text(self) -> str:
         return self.bundle.get("text/plain", "")
 
 

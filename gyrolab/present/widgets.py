@@ -18,7 +18,6 @@ Examples
 """
 from __future__ import annotations
 
-import html
 import time
 from typing import Callable
 
@@ -32,6 +31,7 @@ from gyrolab.present.figures import bundle_metadata, image, image_of_png, png
 from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.present.switch import shown_markdown, static_variants, switch_markdown
 from gyrolab.present.views import SolutionView, view
+from gyrolab.present.html import escape
 
 __all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
 
@@ -40,7 +40,7 @@ def show_error(output, exc: Exception) -> None:
     """Replace what ``output`` (an ipywidgets Output) shows with the error, in red; the caller re-raises."""
     output.outputs = ()
     output.append_display_data(
-        HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {html.escape(f"{type(exc).__name__}: {exc}")}</div>')
+        HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {escape(f"{type(exc).__name__}: {exc}")}</div>')
     )
 
 
