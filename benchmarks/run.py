@@ -86,10 +86,10 @@ PICKERS = [
     ("1.1", None, 50), ("1.2", None, 50), ("2.8", None, 50), ("2.10", None, 50), ("2.12", None, 50), ("2.13", None, 50),
     ("2.1", ("kinematics_views", "DcmView"), 50), ("2.2", ("kinematics_views", "AngularVelocityView"), 50),
     ("2.3", ("kinematics_views", "DcmView"), 50), ("2.7", ("kinematics_views", "PointKinematicsView"), 50),
-    ("1.1", ("plots", "planet_on_density_plot"), 250), ("2.1", ("plots", "rotation_picture_for"), 250),
-    ("2.12", ("plots", "impulse_nutation_plot"), 250), ("2.13", ("plots", "step_nutation_plot"), 250),
+    ("1.1", ("plots", "low_orbit_periods"), 250), ("2.1", ("plots", "rotation_frames"), 250),
+    ("2.12", ("plots", "impulse_nutation"), 250), ("2.13", ("plots", "step_nutation"), 250),
     ("3.1", ("equations_views", "BodyQuantitiesView"), 250), ("3.4", ("equations_views", "EquationsView"), 500),
-    ("4.1", None, 50), ("4.2", None, 50), ("4.9", None, 50), ("4.1", ("sensing_plots", "gyropendulum_frequencies_plot"), 250),
+    ("4.1", None, 50), ("4.2", None, 50), ("4.9", None, 50), ("4.1", ("sensing_plots", "gyropendulum_frequencies"), 250),
 ]
 
 

@@ -20,7 +20,7 @@ from gyrolab.course.experiments import impulse_nutation
 from gyrolab.mechanics.lagrange import LagrangeModel, lagrange_equations
 from gyrolab.mechanics.models import GIMBAL_INERTIAS, GIMBAL_MOMENTS, J_AXIAL, J_E, balanced_gyroscope, gimbal_gyroscope, gimbal_loads
 from gyrolab.present.figures import png_of
-from gyrolab.present.simulation_plots import apex_trace_figure
+from gyrolab.present.simulation_plots import apex_traces
 from gyrolab.teach.assign import assign_variants
 from gyrolab.teach.assignment_folder import write_assignment
 from gyrolab.teach.group import parse_group
@@ -123,7 +123,7 @@ def benchmark_gimbal(repeat: int = 3) -> dict:
 
 def benchmark_simulation(repeat: int = 5) -> dict:
     """Timings in seconds: compiling the balanced gyroscope (first call, from the derivation), one simulation over
-    10 nutation periods (target ≤ 0.5 s), and a redraw of :func:`gyrolab.present.simulation_plots.apex_trace_figure` with
+    10 nutation periods (target ≤ 0.5 s), and a redraw of :func:`gyrolab.present.simulation_plots.apex_traces` with
     rendering to PNG (target ≤ 0.3 s, the median).  Medians of ``repeat`` runs."""
     balanced_gyroscope.cache_clear()
     start = time.perf_counter()
@@ -136,7 +136,7 @@ def benchmark_simulation(repeat: int = 5) -> dict:
         sims.append(time.perf_counter() - start)
     for k in range(repeat):
         start = time.perf_counter()
-        png_of(apex_trace_figure(3000 + 500 * k, 0.01, 0.5))  # as the slider draws it
+        png_of(apex_traces(3000 + 500 * k, 0.01, 0.5))  # as the slider draws it
         draws.append(time.perf_counter() - start)
     return {"compile_s": compile_s, "simulation_10_periods_s": statistics.median(sims), "redraw_s": statistics.median(draws),
             "targets": {"simulation_10_periods_s": 0.5, "redraw_s": 0.3}}

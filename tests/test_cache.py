@@ -124,7 +124,7 @@ ARGUMENTS = {
     "course.experiments.textbook_comparison": ("4.1", "2"),
     "course.confirmations.chapter2.confirm": ("2.16",), "course.confirmations.chapter4.confirm": ("4.5",),
     "present.views._kept_bundle": ("gyrolab.present.kinematics_views:DcmView", "2.1", "3", ()),
-    "present.figures._kept_png": ("gyrolab.present.plots:rolling_energy_split", (), ()),
+    "present.figures._kept_png": ("gyrolab.present.plots:rolling_energy", (), ()),
     "present.simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "present.simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
 }
 
@@ -263,7 +263,7 @@ VIEWS = [("kinematics_views", "DcmView", "2.1", "3"), ("kinematics_views", "Angu
          ("kinematics_views", "GimbalRatesView", "2.6", "1"), ("kinematics_views", "PointKinematicsView", "2.7", "5"),
          ("kinematics_views", "PointKinematicsTable", "2.7", None), ("equations_views", "BodyQuantitiesView", "3.2", "4"),
          ("equations_views", "EquationsView", "3.5", "2"), ("views", "SolutionView", "4.1", "3"),
-         ("simulation_views", "SimulationComparisonView", "2.13", "2"), ("plots", "rotation_picture_for", "2.3", "4")]
+         ("simulation_views", "SimulationComparisonView", "2.13", "2"), ("plots", "rotation_frames", "2.3", "4")]
 
 
 @pytest.mark.parametrize("module,name,task_id,variant", VIEWS)

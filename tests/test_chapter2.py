@@ -101,10 +101,10 @@ def test_the_listing_of_2_7_is_typeset_from_every_variant():
 
 def test_a_nutation_trace_is_a_step_or_an_impulse_not_both():
     """The book draws the two in mirror-image axes: a sum would circle the wrong way for one of them."""
-    from gyrolab.present import plots
+    from gyrolab.course.figure_data import nutation_apex_data
 
-    assert len(plots.nutation_trace(1e-3, 50.0).axes) == len(plots.nutation_trace(0.0, 50.0, theta_impulse=1e-4).axes) == 1
+    assert len(nutation_apex_data(1e-3, 50.0)[0]) == len(nutation_apex_data(0.0, 50.0, theta_impulse=1e-4)[0]) == 600
     with pytest.raises(ValueError, match=r"omega_pr=0.001.*theta_impulse=0.0001.*not both"):
-        plots.nutation_trace(1e-3, 50.0, theta_impulse=1e-4)
+        nutation_apex_data(1e-3, 50.0, theta_impulse=1e-4)
     with pytest.raises(ValueError, match="nutation frequency must be positive, got -1"):
-        plots.nutation_trace(1e-3, -1.0)
+        nutation_apex_data(1e-3, -1.0)

@@ -144,7 +144,7 @@ def test_every_cell_that_draws_a_figure_shows_one():
     found = [f"{path.stem}: {cell.source[:60]!r}" for path in CHAPTERS for cell in _figure_cells(path)[1]
              if _calls_a_figure_function(cell.source) and cell not in _figure_cells(path)[2]]
     assert found == []
-    assert _calls_a_figure_function('picker("2.12", render=plots.impulse_nutation_plot)')
+    assert _calls_a_figure_function('picker("2.12", render=plots.impulse_nutation)')
     assert not _calls_a_figure_function('picker("2.12", render=SimulationComparisonView)')
 
 

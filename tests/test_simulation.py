@@ -227,7 +227,7 @@ def test_textbook_2_12_finite_impulse():
 
 # --- plots and timing --------------------------------------------------------------------------------------
 def test_simulated_apex_matches_the_approximate_trace():
-    fig = P.apex_trace_figure(30000, 1e-4, 1e-3)
+    fig = P.apex_traces(30000, 1e-4, 1e-3)
     for ax in fig.axes:
         approx, simulated = (np.asarray(line.get_xydata()) for line in ax.lines[:2])
         size = np.ptp(approx, axis=0).max()
@@ -238,14 +238,14 @@ def test_simulated_apex_matches_the_approximate_trace():
 def test_picker_renderers():
     for task_id in ("2.12", "2.13"):
         task = gyrolab.get_task(task_id)
-        fig = P.nutation_comparison_plot(task, task.solve("2"))
+        fig = P.nutation_comparison(task, task.solve("2"))
         assert fig.axes[0].get_title(loc="left").startswith(f"задача {task_id}")
 
 
 @pytest.mark.parametrize("kind", [k for k, rtol in P.SWEEP_RTOL.items() if rtol != S.DEFAULT_RTOL])
 def test_sweep_tolerance_does_not_move_the_plotted_errors(kind):
     """Each sweep's looser rtol changes no plotted formula error by more than 1e-3 of itself against the default."""
-    sweep = P.ERROR_PLOTS[kind]
+    sweep = P.SWEEPS[kind]
     loose, strict = sweep(points=3, rtol=P.SWEEP_RTOL[kind]), sweep(points=3, rtol=S.DEFAULT_RTOL)
     for label, errors in strict["errors"].items():
         assert np.asarray(loose["errors"][label]) == pytest.approx(np.asarray(errors), rel=1e-3), label

@@ -106,7 +106,7 @@ def test_a_picker_renders_every_variant_only_for_the_book_build(monkeypatch):
     assert [info for info, _ in variants if info.endswith("shown")] == ["{container} gl-variant gl-variant-shown"]
     assert next(c for info, c in variants if info.endswith("shown")).startswith("**Задача 1.2 — Місяць**")
 
-    figure = picker("1.1", render=plots.planet_on_density_plot, initial="earth")._repr_mimebundle_()
+    figure = picker("1.1", render=plots.low_orbit_periods, initial="earth")._repr_mimebundle_()
     images = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)\n", figure["text/markdown"])
     assert len(images) == 9 and len(set(images)) == 9  # a different figure per planet
     assert all(base64.b64decode(i).startswith(b"\x89PNG") for i in images)

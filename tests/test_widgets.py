@@ -1,7 +1,7 @@
 import pytest
 
 from gyrolab import get_task
-from gyrolab.present.plots import planet_on_density_plot
+from gyrolab.present.plots import low_orbit_periods
 from gyrolab.present.widgets import VariantPicker, picker
 
 
@@ -45,7 +45,7 @@ def test_bad_initial_variant():
 
 
 def test_plot_picker_redraws_an_image():
-    p = picker("1.1", render=planet_on_density_plot, initial="earth")
+    p = picker("1.1", render=low_orbit_periods, initial="earth")
     first = _data(p)["image/png"]
     p.dropdown.value = "saturn"
     assert _data(p)["image/png"] != first
@@ -58,24 +58,24 @@ def test_mimebundle_has_the_live_widget_and_a_static_rendering():
     assert "Місяць" in bundle["text/markdown"] and "$$" in bundle["text/markdown"]
     p.dropdown.value = "mars"
     assert "Марс" in p._repr_mimebundle_()["text/markdown"]
-    plot = picker("1.1", render=planet_on_density_plot)
+    plot = picker("1.1", render=low_orbit_periods)
     shown, metadata = plot._repr_mimebundle_()  # a figure: shown at its displayed width, half its pixels
     assert "image/png" in shown and metadata == {"image/png": {"width": 576}}
 
 
 RENDERERS = {
-    "2.1": ["DcmView", "rotation_picture_for"],
+    "2.1": ["DcmView", "rotation_frames"],
     "2.2": ["AngularVelocityView"],
-    "2.3": ["DcmView", "rotation_picture_for"],
+    "2.3": ["DcmView", "rotation_frames"],
     "2.4": ["AngularVelocityView"],
-    "2.5": ["DcmView", "gimbal_picture"],
+    "2.5": ["DcmView", "gimbal_frames"],
     "2.6": ["GimbalRatesView"],
     "2.7": ["PointKinematicsView"],
-    "2.12": ["impulse_nutation_plot", "nutation_comparison_plot", "SimulationComparisonView"],
-    "2.13": ["step_nutation_plot", "nutation_comparison_plot", "SimulationComparisonView"],
-    "3.1": ["BodyQuantitiesView", "rotation_picture_for"],
+    "2.12": ["impulse_nutation", "nutation_comparison", "SimulationComparisonView"],
+    "2.13": ["step_nutation", "nutation_comparison", "SimulationComparisonView"],
+    "3.1": ["BodyQuantitiesView", "rotation_frames"],
     "3.2": ["BodyQuantitiesView"],
-    "4.1": ["SolutionView", "gyropendulum_frequencies_plot", "SimulationComparisonView"],
+    "4.1": ["SolutionView", "gyropendulum_frequencies", "SimulationComparisonView"],
     "4.2": ["SolutionView"],
     "4.9": ["SolutionView"],
 }
@@ -100,7 +100,7 @@ def test_slider_figure_redraws_and_surfaces_errors():
     from gyrolab.present import simulation_plots
     from gyrolab.present.widgets import SliderFigure
 
-    s = SliderFigure(simulation_plots.apex_trace_figure, {
+    s = SliderFigure(simulation_plots.apex_traces, {
         "spin_rpm": ("n", 200, 30000, 100, 3000), "impulse": ("S", 0.001, 0.1, 0.001, 0.01), "moment": ("M", 0.05, 5.0, 0.05, 0.5),
     })
     first = s.output.outputs[0]["data"]["image/png"]
@@ -122,7 +122,7 @@ def _apex_slider(**kwargs):
     from gyrolab.present import simulation_plots
     from gyrolab.present.widgets import SliderFigure
 
-    return SliderFigure(simulation_plots.apex_trace_figure, {
+    return SliderFigure(simulation_plots.apex_traces, {
         "spin_rpm": ("n, об/хв", 200, 30000, 100, 3000), "impulse": ("імпульс S, Н·м·с", 0.001, 0.1, 0.001, 0.01),
         "moment": ("момент M, Н·м", 0.05, 5.0, 0.05, 0.5),
     }, **kwargs)
@@ -149,7 +149,7 @@ def test_in_the_book_build_a_slider_figure_is_a_switch_over_its_positions(monkey
                        "n = 600 об/хв; імпульс S = 0,01 Н·м·с; момент M = 0,5 Н·м",
                        "n = 600 об/хв; імпульс S = 0,01 Н·м·с; момент M = 2 Н·м"]
     assert "Значення: <select" in markdown and 'aria-label="Значення параметрів рисунка"' in markdown
-    assert 'data-task="figure:apex_trace_figure"' in markdown
+    assert 'data-task="figure:apex_traces"' in markdown
 
     monkeypatch.delenv(STATIC_VARIANTS_ENV)
     alone, metadata = s._repr_mimebundle_()  # a PNG comes with its displayed width (figures.DISPLAY_DPI)

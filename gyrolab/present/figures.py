@@ -36,9 +36,9 @@ DejaVu Sans, which it ships); ``python -m gyrolab cache --clear`` draws everythi
 Examples
 --------
 >>> from gyrolab.present import plots
->>> image(plots.rolling_energy_split).data[:8] == b"\\x89PNG\\r\\n\\x1a\\n"
+>>> image(plots.rolling_energy).data[:8] == b"\\x89PNG\\r\\n\\x1a\\n"
 True
->>> task_image(plots.gimbal_picture, "2.5", "3").format
+>>> task_image(plots.gimbal_frames, "2.5", "3").format
 'png'
 >>> tick_labels([0.0, 0.0002, 0.0004]), tick_labels([-0.5, 0.0, 0.5]), tick_labels([0.01, 1.0, 100.0], log=True)
 (['0', '2·10⁻⁴', '4·10⁻⁴'], ['−0,5', '0,0', '0,5'], ['10⁻²', '1', '10²'])
@@ -331,7 +331,7 @@ def display_width(data: bytes) -> int:
     """The width in CSS pixels at which the page shows a PNG of :func:`png_of`: its pixels at :data:`DISPLAY_DPI`.
 
     >>> from gyrolab.present import plots
-    >>> display_width(png(plots.rolling_energy_split))  # 6,4 in: 1152 pixels, shown 576 px wide
+    >>> display_width(png(plots.rolling_energy))  # 6,4 in: 1152 pixels, shown 576 px wide
     576
     """
     with _opened(data) as picture:
@@ -351,7 +351,7 @@ def bundle_metadata(bundle: dict) -> dict:
 
     >>> import base64
     >>> from gyrolab.present import plots
-    >>> bundle_metadata({"image/png": base64.b64encode(png(plots.rolling_energy_split)).decode()}), bundle_metadata({"text/plain": "x"})
+    >>> bundle_metadata({"image/png": base64.b64encode(png(plots.rolling_energy)).decode()}), bundle_metadata({"text/plain": "x"})
     ({'image/png': {'width': 576}}, {})
     """
     data = bundle.get("image/png")
@@ -369,8 +369,8 @@ def name_of(func) -> str | None:
     """``"module:qualname"`` of a function or class defined in gyrolab (whose code the cache's key covers), else None.
 
     >>> from gyrolab.present import plots
-    >>> name_of(plots.rotation_picture), name_of(print)
-    ('gyrolab.present.plots:rotation_picture', None)
+    >>> name_of(plots.rotation_frames), name_of(print)
+    ('gyrolab.present.plots:rotation_frames', None)
     """
     module, qualname = getattr(func, "__module__", None), getattr(func, "__qualname__", None)
     if not (isinstance(module, str) and isinstance(qualname, str)) or not module.startswith("gyrolab.") or "<" in qualname:

@@ -1,23 +1,25 @@
-"""Figures for issue #6: the full nonlinear motion against the approximate theory.
+"""Figures of the full nonlinear motion against the approximate theory (chapters 2 and 4).
 
-* :func:`impulse_apex_figure`, :func:`step_apex_figure` — the apex of the main axis from the full simulation on
-  top of the approximate trace of :func:`gyrolab.present.plots.nutation_trace` (whose curves are reused, not retyped:
-  the figure it returns is read back);
-* :func:`apex_trace_figure` — both cases side by side, for ipywidgets sliders (spin, impulse, moment);
-* :func:`nutation_comparison_plot` — the renderer for the 2.12 / 2.13 variant pickers;
-* :func:`formula_error_plot` — for one family of formulas, the simulated value against the formula across a
-  parameter range: the relative error on log axes, with the validity condition marked.
+As in :mod:`.plots`, ``draw_<what>(ax, data, …)`` draws on the axes it is given and ``<what>(…)`` is the book's figure:
+
+* :func:`draw_impulse_apex`, :func:`draw_step_apex` — the apex of the main axis from the full simulation on top of
+  the approximate trace (:func:`gyrolab.course.figure_data.nutation_apex_data`, the curve
+  :func:`~gyrolab.present.plots.draw_nutation_apex` draws);
+* :func:`apex_traces` — both cases side by side, for ipywidgets sliders (spin, impulse, moment);
+* :func:`nutation_comparison` — the 2.12 / 2.13 variant pickers' figure;
+* :func:`draw_formula_error`, :func:`formula_error` — for one family of formulas, the simulated value against the
+  formula across a parameter range: the relative error on log axes, with the validity condition marked.
 
 The apex is drawn as the projections of the main axis e on two fixed unit vectors, in arcseconds, chosen as
-:func:`~gyrolab.present.plots.nutation_trace` draws each case: after an impulse of moment S, along S × e₀ and S (the
-apex starts along the first and circles the new angular momentum); under a step moment M, along M and M × e₀
-(the apex precesses along the first and falls along the second).  These two pictures are seen from opposite
-sides of the apex — that is how ``nutation_trace`` draws them (its two formulas correspond to opposite senses of
-the nutation); in each panel the simulated and the approximate traces are drawn the same way.
+:func:`~gyrolab.course.figure_data.nutation_apex_data` gives each case: after an impulse of moment S, along S × e₀
+and S (the apex starts along the first and circles the new angular momentum); under a step moment M, along M and
+M × e₀ (the apex precesses along the first and falls along the second).  These two pictures are seen from opposite
+sides of the apex — that is how the approximate theory's two formulas draw them (they correspond to opposite senses
+of the nutation); in each panel the simulated and the approximate traces are drawn the same way.
 
 Examples
 --------
->>> fig = apex_trace_figure(3000, 0.01, 0.5)
+>>> fig = apex_traces(3000, 0.01, 0.5)
 >>> [len(ax.lines) for ax in fig.axes]
 [2, 2]
 """
@@ -36,35 +38,16 @@ from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.course import experiments as sim
 from gyrolab.course.chapter2.gyroscopes import impulse_nutation_amplitude, nutation_frequency, precession_rate
 from gyrolab.course.chapter4.formulas import J_ep
+from gyrolab.course.figure_data import nutation_apex_data
 from gyrolab.mechanics.seam import DEFAULT_RTOL
-from gyrolab.present.figures import MIN_TEXT_PT, image, math_symbol, signed
-from gyrolab.present.plots import nutation_trace
+from gyrolab.present.figures import MIN_TEXT_PT, math_symbol, signed
 
-__all__ = [
-    "approximate_apex",
-    "impulse_apex_figure",
-    "step_apex_figure",
-    "apex_trace_figure",
-    "nutation_comparison_plot",
-    "formula_error_plot",
-    "ERROR_PLOTS",
-    "formula_error",
-]
+__all__ = ["draw_impulse_apex", "draw_step_apex", "apex_traces", "nutation_comparison", "SWEEPS", "SWEEP_RTOL", "draw_formula_error",
+           "formula_error"]
 
 ARCSEC = 180 / math.pi * 3600
 #: The rotor of task 2.12, variant 1 (J, J_e in kg·m²): the sliders' default.
 DEFAULT_ROTOR = (5e-4, 3e-4)
-
-
-def approximate_apex(omega_pr: float, lam: float, theta_impulse: float = 0.0, periods: float = 3.0):
-    """The approximate apex trace (arcsec) exactly as :func:`~gyrolab.present.plots.nutation_trace` computes it.
-
-    ``nutation_trace`` returns only a figure; its line is read back so that the formulas (2.18)–(2.21) are not
-    written twice.
-    """
-    fig = nutation_trace(omega_pr, lam, theta_impulse=theta_impulse, periods=periods)
-    x, y = fig.axes[0].lines[0].get_data()
-    return np.asarray(x, dtype=float), np.asarray(y, dtype=float)
 
 
 def _apex(run, u, v):
@@ -128,20 +111,25 @@ def _style_apex(ax, title: str, legend: bool = True) -> None:
         ax.set_title(title)
 
 
-def _draw_impulse(ax, J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
+def _impulse_data(J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
+    """An impulse's apex: by the approximate theory, by the full equations for a kick and (``duration`` > 0) a pulse."""
     H = J * spin
     lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
     theta = impulse_nutation_amplitude.evaluate(M_e_dt=Q_(impulse, "N*m*s"), H=Q_(H, "N*m*s")).to("rad").magnitude
-    x, y = approximate_apex(0.0, lam, theta_impulse=theta, periods=periods)
-    ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.18), (2.19)")
-    kick = _impulse_trace(J, J_e, spin, impulse, 0.0, periods)
-    ax.plot(*kick["apex"], color="C0", lw=1.0, label="повні рівняння:\nмиттєвий удар")
-    out = {"kick": kick}
+    data = {"approximate": nutation_apex_data(0.0, lam, theta_impulse=theta, periods=periods), "kick": _impulse_trace(J, J_e, spin, impulse, 0.0, periods)}
     if duration > 0:
-        pulse = _impulse_trace(J, J_e, spin, impulse, duration, periods)
-        ax.plot(*pulse["apex"], color="C3", lw=1.0, ls="--", label=f"повні рівняння: удар\nтривалістю {_number(duration)}\u00a0с")
-        out["pulse"] = pulse
-    return out
+        data["pulse"] = _impulse_trace(J, J_e, spin, impulse, duration, periods)
+        data["duration"] = duration
+    return data
+
+
+def draw_impulse_apex(ax, data: dict) -> None:
+    """The apex after an impulse: the approximate circle (2.18), (2.19), the simulated kick and, if ``data`` has it, a
+    pulse of some duration."""
+    ax.plot(*data["approximate"], color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.18), (2.19)")
+    ax.plot(*data["kick"]["apex"], color="C0", lw=1.0, label="повні рівняння:\nмиттєвий удар")
+    if "pulse" in data:
+        ax.plot(*data["pulse"]["apex"], color="C3", lw=1.0, ls="--", label=f"повні рівняння: удар\nтривалістю {_number(data['duration'])}\u00a0с")
 
 
 def _trace(result: dict, axes) -> dict:
@@ -160,40 +148,21 @@ def _step_trace(J: float, J_e: float, spin: float, moment: float, periods: float
     return _trace(sim.step_nutation(J, J_e, spin, moment, periods=periods, samples_per_period=200), _STEP_AXES)
 
 
-def _draw_step(ax, J, J_e, spin, moment, periods=3.0) -> dict:
+def _step_data(J, J_e, spin, moment, periods=3.0) -> dict:
+    """A step moment's apex: by the approximate theory and by the full equations."""
     H = J * spin
     w = precession_rate.evaluate(M=Q_(moment, "N*m"), H=Q_(H, "N*m*s")).to("rad/s").magnitude
     lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
-    x, y = approximate_apex(w, lam, periods=periods)
-    ax.plot(x, y, color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.20), (2.21)")
-    run = _step_trace(J, J_e, spin, moment, periods)
-    ax.plot(*run["apex"], color="C0", lw=1.0, label="повні рівняння")
-    return {"step": run}
+    return {"approximate": nutation_apex_data(w, lam, periods=periods), "step": _step_trace(J, J_e, spin, moment, periods)}
 
 
-def impulse_apex_figure(J: float, J_e: float, spin: float, impulse: float, *, duration: float = 0.0, periods: float = 2.0) -> Figure:
-    """The apex after an impulse S (N·m·s): approximate circle, the simulated kick and (``duration`` > 0) the pulse.
-
-    ``spin`` in rad/s, inertias in kg·m².
-    """
-    fig, (ax,) = _axes(legend_right=True)
-    r = _draw_impulse(ax, J, J_e, spin, impulse, duration, periods)
-    k = r["kick"]
-    _style_apex(ax, f"після удару:\n{_LAMBDA} = {_number(k['lambda'], 5)}\u00a0рад/с (формула {_number(k['lambda_formula'], 5)}),\n"
-                    f"{_THETA_M} = {_number(k['theta_m'] * ARCSEC)}″ (формула {_number(k['theta_m_formula'] * ARCSEC)}″)")
-    return fig
+def draw_step_apex(ax, data: dict) -> None:
+    """The apex under a suddenly applied moment: the approximate cycloid (2.20), (2.21) and the simulation."""
+    ax.plot(*data["approximate"], color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.20), (2.21)")
+    ax.plot(*data["step"]["apex"], color="C0", lw=1.0, label="повні рівняння")
 
 
-def step_apex_figure(J: float, J_e: float, spin: float, moment: float, *, periods: float = 3.0) -> Figure:
-    """The apex under a suddenly applied moment M (N·m): approximate cycloid and the simulation."""
-    fig, (ax,) = _axes(legend_right=True)
-    s = _draw_step(ax, J, J_e, spin, moment, periods)["step"]
-    _style_apex(ax, f"раптовий момент:\n{_OMEGA_PR} = {_number(s['omega_pr'], 5)}\u00a0рад/с (формула {_number(s['omega_pr_formula'], 5)}),\n"
-                    f"{_THETA_M} = {_number(s['theta_m'] * ARCSEC)}″ (формула {_number(s['theta_m_formula'] * ARCSEC)}″)")
-    return fig
-
-
-def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: float = DEFAULT_ROTOR[0], J_e: float = DEFAULT_ROTOR[1]) -> Figure:
+def apex_traces(spin_rpm: float, impulse: float, moment: float, *, J: float = DEFAULT_ROTOR[0], J_e: float = DEFAULT_ROTOR[1]) -> Figure:
     """For sliders: the apex after an impulse (left) and under a step moment (right), simulated and approximate.
 
     Parameters
@@ -207,10 +176,14 @@ def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: floa
     if spin <= 0:
         raise ValueError(f"the spin must be positive, got {spin_rpm!r} rpm")
     fig, (left, right) = _axes(figsize=(6.6, 4.6), panels=2)
-    k = _draw_impulse(left, J, J_e, spin, impulse)["kick"]
+    impulse_data = _impulse_data(J, J_e, spin, impulse)
+    draw_impulse_apex(left, impulse_data)
+    k = impulse_data["kick"]
     _style_apex(left, f"удар $S$ = {_number(impulse)}\u00a0Н·м·с;\nвідносна різниця:\n{_LAMBDA} {_difference(k['lambda_error'])}, "
                       f"{_THETA_M} {_difference(k['theta_m_error'])}", legend=False)
-    s = _draw_step(right, J, J_e, spin, moment)["step"]
+    step_data = _step_data(J, J_e, spin, moment)
+    draw_step_apex(right, step_data)
+    s = step_data["step"]
     _style_apex(right, f"раптовий момент $M$ = {_number(moment)}\u00a0Н·м;\nвідносна різниця:\n{_OMEGA_PR} {_difference(s['omega_pr_error'])}, "
                        f"{_THETA_M} {_difference(s['theta_m_error'])}", legend=False)
     for ax in (left, right):  # one legend for both: the same two kinds of line (the equations are in the captions)
@@ -221,17 +194,18 @@ def apex_trace_figure(spin_rpm: float, impulse: float, moment: float, *, J: floa
     return fig
 
 
-def nutation_comparison_plot(task, solution) -> Figure:
-    """Renderer for the 2.12 / 2.13 pickers: the variant's apex, simulated over the approximate trace."""
+def nutation_comparison(task, solution) -> Figure:
+    """The 2.12 / 2.13 pickers' figure: the variant's apex, simulated over the approximate trace."""
     if solution.task_id not in ("2.12", "2.13"):
-        raise ValueError(f"nutation_comparison_plot draws tasks 2.12 and 2.13, got {solution.task_id!r}")
+        raise ValueError(f"nutation_comparison draws tasks 2.12 and 2.13, got {solution.task_id!r}")
     res = solution.results
     given = {g.symbol: g.value for g in solution.given}
     J, J_e = (given[s].to("kg*m^2").magnitude for s in ("J", "J_e"))
     spin = res["Omega"].to("rad/s").magnitude
     if solution.task_id == "2.12":
         fig, (ax,) = _axes(legend_right=True)
-        r = _draw_impulse(ax, J, J_e, spin, res["M_e_dt"].to("N*m*s").magnitude, duration=given["Delta_t"].to("s").magnitude)
+        r = _impulse_data(J, J_e, spin, res["M_e_dt"].to("N*m*s").magnitude, duration=given["Delta_t"].to("s").magnitude)
+        draw_impulse_apex(ax, r)
         k, p = r["kick"], r["pulse"]
         _style_apex(ax, f"задача 2.12, варіант {solution.variant}\nмиттєвий удар: {_THETA_M} = {_number(k['theta_m'] * ARCSEC, 3)}″ "
                         f"(формула {_number(k['theta_m_formula'] * ARCSEC, 3)}″)\nудар тривалістю "
@@ -239,7 +213,9 @@ def nutation_comparison_plot(task, solution) -> Figure:
                         f"{_number(p['theta_m'] * ARCSEC, 3)}″")
         return fig
     fig, (ax,) = _axes(legend_right=True)
-    s = _draw_step(ax, J, J_e, spin, given["M"].to("N*m").magnitude)["step"]
+    r = _step_data(J, J_e, spin, given["M"].to("N*m").magnitude)
+    draw_step_apex(ax, r)
+    s = r["step"]
     _style_apex(ax, f"задача 2.13, варіант {solution.variant}\nвідносна різниця моделювання і формул:\n"
                     f"{_OMEGA_PR} {_difference(s['omega_pr_error'])}, {_LAMBDA} {_difference(s['lambda_error'])}, "
                     f"{_THETA_M} {_difference(s['theta_m_error'])}")
@@ -333,8 +309,8 @@ def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=m
     }
 
 
-#: The families of :func:`formula_error_plot` (read-only: the figures are kept on disk by family name).
-ERROR_PLOTS = MappingProxyType({"impulse": _sweep_impulse, "step": _sweep_step, "gyropendulum": _sweep_gyropendulum,
+#: The families of :func:`formula_error` (read-only: the figures are kept on disk by family name).
+SWEEPS = MappingProxyType({"impulse": _sweep_impulse, "step": _sweep_step, "gyropendulum": _sweep_gyropendulum,
                                 "gimbal": _sweep_gimbal, "gyrocompass": _sweep_compass})
 
 
@@ -366,18 +342,10 @@ def _plain_log_ticks(ax) -> None:
         limiter(lim)
 
 
-def formula_error_plot(kind: str, **options) -> Figure:
-    """|simulated / formula − 1| across a parameter range for one family of formulas, with the validity condition.
-
-    ``kind``: one of :data:`ERROR_PLOTS` — ``"impulse"`` (2.18, 2.19 against the spin), ``"step"`` (2.18, 2.20,
-    2.21), ``"gyropendulum"`` (4.2, 4.3), ``"gimbal"`` (4.4, 4.9 against the nutation's size), ``"gyrocompass"``
-    (4.8, 4.16 against H).  ``options`` go to the sweep (``points``, the fixed parameters).  The condition of the
-    approximation is the ratio named in the legend: ≫ 1 where the formula holds; lines mark 1 and 10.
-    """
-    if kind not in ERROR_PLOTS:
-        raise ValueError(f"unknown family {kind!r}; known: {', '.join(ERROR_PLOTS)}")
-    data = ERROR_PLOTS[kind](**options)
-    fig, (ax,) = _axes(figsize=(6.4, 3.6), top=0.9)
+def draw_formula_error(ax, data: dict) -> None:
+    """|simulated / formula − 1| across a parameter range for one family of formulas (a sweep of :data:`SWEEPS`), on
+    log axes, with the validity condition: the ratio named in the legend, ≫ 1 where the formula holds; lines mark 1
+    and 10."""
     # each family's curves differ by marker and line style too, not only by hue (grayscale, colour-blind readers);
     # the condition lines are grey, apart from every curve
     for k, (label, errors) in enumerate(data["errors"].items()):
@@ -393,9 +361,17 @@ def formula_error_plot(kind: str, **options) -> Figure:
     ax.set_title(data["title"])
     ax.grid(alpha=0.3)
     ax.legend(loc="best")
+
+
+def formula_error(kind: str, **options) -> Figure:
+    """The book's figure of the relative error of a family of formulas against the full motion.
+
+    ``kind``: one of :data:`SWEEPS` — ``"impulse"`` (2.18, 2.19 against the spin), ``"step"`` (2.18, 2.20, 2.21),
+    ``"gyropendulum"`` (4.2, 4.3), ``"gimbal"`` (4.4, 4.9 against the nutation's size), ``"gyrocompass"`` (4.8, 4.16
+    against H).  ``options`` go to the sweep (``points``, the fixed parameters).
+    """
+    if kind not in SWEEPS:
+        raise ValueError(f"unknown family {kind!r}; known: {', '.join(SWEEPS)}")
+    fig, (ax,) = _axes(figsize=(6.4, 3.6), top=0.9)
+    draw_formula_error(ax, SWEEPS[kind](**options))
     return fig
-
-
-def formula_error(kind: str):
-    """The relative error of a family of formulas against the full motion, across the spin rate (kept on disk)."""
-    return image(formula_error_plot, kind)

@@ -325,7 +325,7 @@ def test_without_javascript_and_in_print_the_initial_variant_is_named(chromium, 
 
 
 # --- a slider figure without a kernel (issue 23, item 4) -------------------------------------------------------------
-SLIDER = "figure:apex_trace_figure"  # chapter 2's SliderFigure (fig. 2.8): a switch over pre-rendered positions
+SLIDER = "figure:apex_traces"  # chapter 2's SliderFigure (fig. 2.8): a switch over pre-rendered positions
 
 
 def test_a_slider_figure_switches_between_pre_rendered_positions(browser_context, book_url):
