@@ -50,6 +50,15 @@ def test_a_task_figure_is_kept_per_variant_and_equals_the_drawing(cache_on):
     assert len(images) == len(task.variants)  # the vertical axis differs: no variant is shown another's picture
 
 
+def test_a_book_task_is_kept_whether_named_by_its_number_or_given_as_the_object(cache_on):
+    """One path: whether a view is kept depends on the task, not on the type of the argument that names it."""
+    by_object = view(plots.gimbal_frames, get_task("2.5"), "3").bundle
+    assert len(_entries(cache_on)) == 1
+    assert view(plots.gimbal_frames, "2.5", "3").bundle == by_object and len(_entries(cache_on)) == 1
+    view(plots.gimbal_frames, dataclasses.replace(get_task("2.5"), title_uk="моя копія"), "3")  # a copy: drawn
+    assert len(_entries(cache_on)) == 1
+
+
 def test_what_the_key_cannot_name_is_drawn_every_time(cache_on):
     calls = []
 
@@ -81,7 +90,7 @@ def test_with_the_cache_off_nothing_is_kept(tmp_path, monkeypatch):
     assert figures.image(plots.rolling_energy).data.startswith(b"\x89PNG") and not list(tmp_path.rglob("*.pickle"))
 
 
-def test_pickers_by_number_show_kept_figures_and_a_task_object_is_drawn(cache_on):
+def test_pickers_show_kept_figures_whether_given_a_number_or_the_task(cache_on):
     first = picker("2.12", render=plots.impulse_nutation).output.outputs[0]["data"]["image/png"]
     again = picker("2.12", render=plots.impulse_nutation).output.outputs[0]["data"]["image/png"]
     assert first == again and len(_entries(cache_on)) == 1

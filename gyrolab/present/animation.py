@@ -58,24 +58,8 @@ from gyrolab.core.notation.words import agreeing, counted
 from gyrolab.present.base import HtmlView
 from gyrolab.present.html import escape
 
-__all__ = [
-    "KINDS",
-    "MAX_FRAMES",
-    "PAYLOAD_BUDGET",
-    "Scene",
-    "MotionAnimation",
-    "apex_angles",
-    "animate",
-    "quantize",
-    "dequantize",
-    "nice_scale",
-    "impulse_animation",
-    "step_moment_animation",
-    "gyropendulum_animation",
-    "gimbal_animation",
-    "gyrocompass_animation",
-    "GIMBALS",
-]
+__all__ = ["PAYLOAD_BUDGET", "quantize", "impulse_animation", "step_moment_animation", "gyropendulum_animation",
+           "gimbal_animation", "gyrocompass_animation"]
 
 #: What the player can draw: a rotor on its main axis, the gimbal gyroscope's rings, a compass over the horizon.
 KINDS = ("rotor", "gimbal", "compass")

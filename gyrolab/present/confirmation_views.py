@@ -24,7 +24,7 @@ from gyrolab.core.notation.numbers import reader_number
 from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.present.base import MarkdownView, markdown_table
 
-__all__ = ["ConfirmationView", "confirmation", "marked_numbers"]
+__all__ = ["ConfirmationView", "confirmation"]
 
 
 def confirmation(task_id: str) -> Confirmation:

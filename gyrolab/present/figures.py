@@ -7,8 +7,8 @@ matplotlib settings — so the same call gives the same PNG on every machine: a 
 arguments and of gyrolab's code.  :func:`image` therefore keeps it on disk like a derivation
 (:mod:`gyrolab.core.cache`, the one cache of gyrolab) when the drawing function is gyrolab's own and its arguments
 are simple values (str, int, float, bool, None, tuples of them); anything else is drawn every time.
-:func:`task_image` does the same for a figure of one variant of one of the book's tasks, named by its number (a
-task registered at run time is drawn every time).  With ``GYROLAB_CACHE=off`` (the test suite) every figure is drawn.
+:func:`gyrolab.present.views.view` does the same for a figure of one variant of one of the book's tasks (a task
+registered at run time is drawn every time).  With ``GYROLAB_CACHE=off`` (the test suite) every figure is drawn.
 
 **The reader's notation.**  :func:`png_of` gives every number axis of a figure the :class:`ReaderFormatter`, which
 writes tick labels with the one number writer (:mod:`gyrolab.core.notation.numbers`): the decimal comma, the minus
@@ -38,8 +38,6 @@ Examples
 >>> from gyrolab.present import plots
 >>> image(plots.rolling_energy).data[:8] == b"\\x89PNG\\r\\n\\x1a\\n"
 True
->>> task_image(plots.gimbal_frames, "2.5", "3").format
-'png'
 >>> tick_labels([0.0, 0.0002, 0.0004]), tick_labels([-0.5, 0.0, 0.5]), tick_labels([0.01, 1.0, 100.0], log=True)
 (['0', '2·10⁻⁴', '4·10⁻⁴'], ['−0,5', '0,0', '0,5'], ['10⁻²', '1', '10²'])
 """
@@ -66,11 +64,9 @@ from gyrolab.core.cache import disk_cached, is_simple_key
 from gyrolab.core.notation.numbers import PLAIN_RANGE, reader_number, significant
 from gyrolab.core.notation.symbols import symbol
 from gyrolab.core.notation.tex import superscript
-from gyrolab.course.registry import get_task, is_book_task
 
-__all__ = ["DPI", "DISPLAY_DPI", "STYLE", "MIN_TEXT_PT", "TEXTS_KEY", "figure_style", "ReaderFormatter", "tick_labels",
-           "reader_ticks", "math_symbol", "signed", "png", "png_of", "png_texts", "figure_texts", "display_width",
-           "bundle_metadata", "image", "task_image", "image_of_png", "name_of", "resolve"]
+__all__ = ["DPI", "MIN_TEXT_PT", "figure_style", "math_symbol", "signed", "png", "png_of", "bundle_metadata",
+           "image", "image_of_png", "name_of", "resolve"]
 
 #: CSS pixels per inch of a figure as the page shows it: a figure 6,4 in wide is 576 px wide on the page.
 DISPLAY_DPI = 90
@@ -401,25 +397,6 @@ def image(draw: Callable, *args, **kwargs) -> Image:
     if name is not None and all(is_simple_key(v) for v in (*args, *kwargs.values())):
         return image_of_png(_kept_png(name, args, tuple(sorted(kwargs.items()))))
     return image_of_png(png(draw, *args, **kwargs))
-
-
-def task_image(render: Callable, task_id: str, variant: str) -> Image:
-    """The figure ``render(task, solution)`` of one variant of the task numbered ``task_id``, as a PNG image.
-
-    Kept on disk for the book's own tasks and a gyrolab renderer; drawn every time for a task registered at run
-    time (its code is not gyrolab's, so the cache could not tell two of them apart).
-    """
-    task = get_task(task_id)
-    variant = task.check_variant(variant)
-    if is_book_task(task.id) and name_of(render) is not None:
-        return image(_task_figure, name_of(render), task.id, variant)
-    return image_of_png(png(render, task, task.solve(variant)))
-
-
-def _task_figure(render: str, task_id: str, variant: str):
-    """The renderer named ``render`` drawn for the variant of the task (a figure function of simple arguments)."""
-    task = get_task(task_id)
-    return resolve(render)(task, task.solve(variant))
 
 
 @disk_cached

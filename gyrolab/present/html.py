@@ -21,7 +21,10 @@ from __future__ import annotations
 import html as _html
 from collections.abc import Iterable, Mapping
 
-__all__ = ["Markup", "escape", "attributes", "cell", "row", "table", "page", "page_halves"]
+__all__ = ["Markup", "escape", "attributes", "element", "cell", "row", "table_open", "TABLE_CLOSE", "table", "page", "page_halves"]
+
+#: What ends a table :func:`table_open` began (after its rows).
+TABLE_CLOSE = "</tbody></table>"
 
 
 class Markup(str):
@@ -61,6 +64,21 @@ def attributes(values: Mapping | None = None, quote: str = '"') -> str:
                    if value is not None and value is not False)
 
 
+def _named(attrs: dict) -> dict:
+    """Keyword attributes by their HTML names: ``class_`` is ``class``."""
+    return {name.rstrip("_"): value for name, value in attrs.items()}
+
+
+def element(tag: str, content="", *, quote: str = '"', **attrs) -> Markup:
+    """An element ``<tag …>content</tag>``: ``content`` text (escaped) or :class:`Markup` (kept), ``attrs`` as in
+    :func:`cell`.
+
+    >>> element("p", "a < b"), element("ul", Markup(element("li", "x")), class_="gl")
+    ('<p>a &lt; b</p>', '<ul class="gl"><li>x</li></ul>')
+    """
+    return Markup(f"<{tag}{attributes(_named(attrs), quote)}>{escape(content)}</{tag}>")
+
+
 def cell(content, *, header: bool = False, quote: str = '"', **attrs) -> Markup:
     """A table cell: ``<td>`` (``<th>`` with ``header``) around ``content`` — text escaped, :class:`Markup` kept —
     with ``attrs`` (``class_`` for ``class``) in ``quote``.
@@ -68,9 +86,7 @@ def cell(content, *, header: bool = False, quote: str = '"', **attrs) -> Markup:
     >>> cell("a<b", header=True, colspan=2), cell(Markup("<b>1</b>"), class_="gl-bad", quote="'")
     ('<th colspan="2">a&lt;b</th>', "<td class='gl-bad'><b>1</b></td>")
     """
-    tag = "th" if header else "td"
-    named = {name.rstrip("_"): value for name, value in attrs.items()}
-    return _Cell(f"<{tag}{attributes(named, quote)}>{escape(content)}</{tag}>")
+    return _Cell(element("th" if header else "td", content, quote=quote, **attrs))
 
 
 def _cells(cells: Iterable, header: bool) -> str:
@@ -85,25 +101,35 @@ def row(cells: Iterable, *, header: bool = False, end: str = "", quote: str = '"
     >>> row(["a", cell("b", header=True)], id="r-1", quote="'")
     "<tr id='r-1'><td>a</td><th>b</th></tr>"
     """
-    named = {name.rstrip("_"): value for name, value in attrs.items()}
-    return _Row(f"<tr{attributes(named, quote)}>{_cells(cells, header)}</tr>{end}")
+    return _Row(f"<tr{attributes(_named(attrs), quote)}>{_cells(cells, header)}</tr>{end}")
 
 
-def table(header: Iterable, rows: Iterable, *, marks: Iterable = (), caption: str = "", class_: str = "gl-table",
+def table_open(header: Iterable = (), *, caption: str = "", class_: str | None = "gl-table", quote: str = "'",
+               header_rows: Iterable | None = None) -> Markup:
+    """A table up to its first row: ``<table>``, its ``caption`` (text), its head — one row of ``header`` cells, or
+    several rows, ``header_rows`` — and ``<tbody>``; its class ``class_`` (None: none) in ``quote``.  For a page
+    written row by row: the rows (:func:`row`) follow, then :data:`TABLE_CLOSE`.
+
+    >>> table_open(["№", "ПІБ"], class_=None) + row(["1", "Ann"], end="\\n") + TABLE_CLOSE
+    '<table><thead><tr><th>№</th><th>ПІБ</th></tr></thead><tbody><tr><td>1</td><td>Ann</td></tr>\\n</tbody></table>'
+    """
+    heads = [header] if header_rows is None else list(header_rows)
+    top = f"<caption>{escape(caption)}</caption>" if caption else ""
+    return Markup(f"<table{attributes({'class': class_}, quote)}>{top}<thead>{''.join(row(r, header=True) for r in heads)}</thead><tbody>")
+
+
+def table(header: Iterable, rows: Iterable, *, marks: Iterable = (), caption: str = "", class_: str | None = "gl-table",
           quote: str = "'", header_rows: Iterable | None = None) -> Markup:
-    """A table: its ``caption`` (text), a head of one row of ``header`` cells (or of several rows, ``header_rows``),
-    a body of ``rows``.
+    """A whole table: :func:`table_open`'s head (``header`` or ``header_rows``, ``caption``, ``class_``, ``quote``), a
+    body of ``rows``, :data:`TABLE_CLOSE`.
 
     A cell is text (escaped), :class:`Markup` (kept), or a :func:`cell`; a row is a list of cells or a :func:`row`.
-    ``marks``, ``(row, column)`` positions in ``rows``, are the cells set apart: bold, class ``gl-diff``.  The
-    table's class is ``class_``, written with ``quote`` (as are the marks' classes).
+    ``marks``, ``(row, column)`` positions in ``rows``, are the cells set apart: bold, class ``gl-diff`` (in ``quote``).
 
     >>> table([], [["1"]], header_rows=[[cell("x", header=True, rowspan=2)]], class_="gl-compare", quote='"')
     '<table class="gl-compare"><thead><tr><th rowspan="2">x</th></tr></thead><tbody><tr><td>1</td></tr></tbody></table>'
     """
     marked = set(marks)
-    heads = [header] if header_rows is None else list(header_rows)
-    head = "".join(row(r, header=True) for r in heads)
     body = []
     for i, r in enumerate(rows):
         if isinstance(r, _Row):
@@ -112,8 +138,8 @@ def table(header: Iterable, rows: Iterable, *, marks: Iterable = (), caption: st
         cells = [cell(Markup(f"<b>{escape(c)}</b>"), class_="gl-diff", quote=quote) if (i, j) in marked else c
                  for j, c in enumerate(r)]
         body.append(row(cells))
-    top = f"<caption>{escape(caption)}</caption>" if caption else ""
-    return Markup(f"<table{attributes({'class': class_}, quote)}>{top}<thead>{head}</thead><tbody>{''.join(body)}</tbody></table>")
+    head = table_open(header, caption=caption, class_=class_, quote=quote, header_rows=header_rows)
+    return Markup(f"{head}{''.join(body)}{TABLE_CLOSE}")
 
 
 def page(title: str, body: str = "", *, style: str = "", head: str = "", lang: str = "uk") -> str:

@@ -23,8 +23,8 @@ from gyrolab.core.notation.tex import plain_text, subscript
 from gyrolab.present.base import MarkdownView, TaskView, markdown_table
 from gyrolab.present.views import Rendering
 
-__all__ = ["sequence_latex", "dcm_table_latex", "spherical_explanation", "spherical_cosine", "dcm_checks_table", "DcmView", "AngularVelocityView", "GimbalRatesView", "MatrixComparison",
-           "PointKinematicsView", "PointKinematicsTable"]
+__all__ = ["sequence_latex", "spherical_cosine", "dcm_checks_table", "DcmView", "AngularVelocityView",
+           "GimbalRatesView", "MatrixComparison", "PointKinematicsView", "PointKinematicsTable"]
 
 
 def sequence_latex(seq: RotationSequence, names=AXIS_NAMES, frames=FRAME_NAMES) -> str:

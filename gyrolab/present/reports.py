@@ -39,8 +39,8 @@ from gyrolab.present.html import Markup, escape, row, table
 from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
 from gyrolab.present.views import answer_text, column_unit, erratum_anchor, printed_unit_text
 
-__all__ = ["Proof", "PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport", "ErrataReport",
-           "gravitational_constants", "source_differences", "printed_cell", "hypothesis_text"]
+__all__ = ["Proof", "PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport",
+           "ErrataReport", "gravitational_constants", "source_differences"]
 
 _FIELD_UK = {
     "radius": "радіус поверхні",

@@ -42,7 +42,7 @@ from gyrolab.course.figure_data import nutation_apex_data
 from gyrolab.mechanics.seam import DEFAULT_RTOL
 from gyrolab.present.figures import MIN_TEXT_PT, math_symbol, signed
 
-__all__ = ["draw_impulse_apex", "draw_step_apex", "apex_traces", "nutation_comparison", "SWEEPS", "SWEEP_RTOL", "draw_formula_error",
+__all__ = ["draw_impulse_apex", "draw_step_apex", "apex_traces", "nutation_comparison", "draw_formula_error",
            "formula_error"]
 
 ARCSEC = 180 / math.pi * 3600

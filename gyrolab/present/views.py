@@ -50,9 +50,8 @@ from gyrolab.present.captions import result_symbol, variant_label, variant_title
 from gyrolab.present.figures import bundle_metadata, figure_style, image_of_png, name_of, png_of, resolve
 from gyrolab.present.html import Markup, cell, escape, row, table
 
-__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "DefinitionComparison", "Rendering", "view", "bundle_of",
-           "printed_unit_text", "STATUS_UK", "erratum_anchor", "given_latex", "step_latex", "formula_latex",
-           "formula_text", "reference_text", "answer_text", "column_unit", "comparison_summary"]
+__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "DefinitionComparison", "Rendering",
+           "view", "printed_unit_text", "STATUS_UK", "erratum_anchor", "answer_text", "column_unit"]
 
 #: Ukrainian names of the checker's statuses.
 STATUS_UK = {
@@ -521,26 +520,33 @@ def bundle_of(shown) -> dict:
     return format_display_data(image_of_png(png_of(shown)) if isinstance(shown, Figure) else shown)[0]
 
 
-def view(render, task, variant=None, **options) -> Rendering:
+def view(render, task: str | Task, variant=None, **options) -> Rendering:
     """What ``render(task, solution, **options)`` shows for one variant of a task — ``render(task, **options)``
     with ``variant`` None, a view of the whole task.
 
     ``render`` is a view class (:class:`SolutionView`, :class:`~gyrolab.present.kinematics_views.DcmView` …) or a
-    figure function (:mod:`gyrolab.present.plots` …).  With ``task`` given by its number, a view of one of the
-    book's tasks by a gyrolab renderer (and simple options) is kept on disk like a derivation: it depends on
-    nothing but gyrolab's code and data (:mod:`gyrolab.core.cache`).  With a :class:`~gyrolab.core.task.Task`
-    object — a modified copy, a task of your own — it is rendered every time.
+    figure function (:mod:`gyrolab.present.plots` …); ``task``, a task's number or a task object, is looked up once.
+    A view of one of the book's own tasks (by its number or as the registered object: the same task either way) by
+    a gyrolab renderer and simple options is kept on disk like a derivation: it depends on nothing but gyrolab's code
+    and data (:mod:`gyrolab.core.cache`).  Any other task — a modified copy, a task of your own — is rendered every
+    time.
 
     >>> print(repr(view(SolutionView, "1.3", "solid_ball")).splitlines()[0])
     Задача 1.3 — суцільна куля
-    >>> sorted(view(ComparisonTable, "1.3").bundle)
+    >>> sorted(view(ComparisonTable, get_task("1.3")).bundle)
     ['text/html', 'text/plain']
     """
-    if isinstance(task, str) and is_book_task(task) and name_of(render) is not None and all(is_simple_key(v) for v in options.values()):
-        book_task = get_task(task)
-        key = None if variant is None else book_task.check_variant(variant)
-        return Rendering(_kept_bundle(name_of(render), book_task.id, key, tuple(sorted(options.items()))))
-    return Rendering(_bundle(render, task if isinstance(task, Task) else get_task(task), variant, options))
+    task = task if isinstance(task, Task) else get_task(task)
+    name = name_of(render)
+    if _is_book_task(task) and name is not None and all(is_simple_key(v) for v in options.values()):
+        key = None if variant is None else task.check_variant(variant)
+        return Rendering(_kept_bundle(name, task.id, key, tuple(sorted(options.items()))))
+    return Rendering(_bundle(render, task, variant, options))
+
+
+def _is_book_task(task: Task) -> bool:
+    """Whether ``task`` is one of the book's own tasks as registered (not a copy, not a task of the reader's)."""
+    return is_book_task(task.id) and get_task(task.id) is task
 
 
 def _bundle(render, task: Task, variant, options: dict) -> dict:

@@ -65,9 +65,8 @@ class VariantPicker:
     Parameters
     ----------
     task : str or Task
-        The task's number (``"2.1"``) or a task object.  Given by number, what the book's tasks show is kept on
-        disk (:func:`gyrolab.present.views.view`); a task object (a modified copy, a task of your own) is
-        rendered every time.
+        The task's number (``"2.1"``) or a task object, looked up once.  What the book's own tasks show is kept on
+        disk (:func:`gyrolab.present.views.view`); a modified copy or a task of your own is rendered every time.
     render : callable, optional
         ``render(task, solution) -> displayable``; :class:`~gyrolab.present.views.SolutionView` by default.
         A renderer may return a matplotlib figure; it is shown as an image.
@@ -76,7 +75,6 @@ class VariantPicker:
     """
 
     def __init__(self, task: str | Task, render: Callable[[Task, Solution], object] | None = None, initial=None):
-        self._source = task
         self.task = task if isinstance(task, Task) else get_task(task)
         self.render = render or SolutionView
         self.error: BaseException | None = None
@@ -101,7 +99,7 @@ class VariantPicker:
 
     def show(self, variant) -> None:
         """Solve and render ``variant`` into the output area; errors are displayed and re-raised."""
-        _render_into(self, lambda: view(self.render, self._source, variant))
+        _render_into(self, lambda: view(self.render, self.task, variant))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         """The live widget for Jupyter, plus a static rendering of the shown variant.
@@ -121,7 +119,7 @@ class VariantPicker:
         labels = self.task.variant_labels
         if static_variants() == "all":
             def bundle(variant):
-                return content if variant == self.variant else view(self.render, self._source, variant).bundle
+                return content if variant == self.variant else view(self.render, self.task, variant).bundle
 
             return {"text/markdown": switch_markdown(self.task.id, self.task.variants, labels, self.variant, bundle)}
         return shown_markdown(labels.get(self.variant, self.variant), content, self.variant)
