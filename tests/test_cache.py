@@ -123,7 +123,7 @@ ARGUMENTS = {
     "mechanics.models._gyropendulum_equations": (True, "oscillation"),
     "course.experiments.textbook_comparison": ("4.1", "2"),
     "course.confirmations.chapter2.confirm": ("2.16",), "course.confirmations.chapter4.confirm": ("4.5",),
-    "present.views._kept_bundle": ("gyrolab.present.kinematics_views:DcmView", "2.1", "3", ()),
+    "present.rendering._kept_bundle": ("gyrolab.present.kinematics_views:DcmView", "2.1", "3", ()),
     "present.figures._kept_png": ("gyrolab.present.plots:rolling_energy", (), ()),
     "present.simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "present.simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
 }
@@ -249,14 +249,14 @@ def test_a_modified_copy_of_a_qualitative_task_uses_its_own_data():
 
 def test_a_view_class_outside_gyrolab_is_typeset_afresh(cache_on):
     from gyrolab.present.kinematics_views import DcmView
-    from gyrolab.present.views import view
+    from gyrolab.present.rendering import view
 
     class Mine(DcmView):
         def _markdown(self):
             return "mine: " + super()._markdown()[:10]
 
     assert view(Mine, "2.1", "2").bundle["text/markdown"].startswith("mine: ")
-    assert not list(cache_on.glob("*/gyrolab.present.views._kept_bundle/*.pickle"))  # (the solution's derivation is kept)
+    assert not list(cache_on.glob("*/gyrolab.present.rendering._kept_bundle/*.pickle"))  # (the solution's derivation is kept)
 
 
 VIEWS = [("kinematics_views", "DcmView", "2.1", "3"), ("kinematics_views", "AngularVelocityView", "2.2", "7"),
@@ -272,10 +272,10 @@ def test_what_a_view_keeps_is_what_it_shows_afresh(cache_on, module, name, task_
     import importlib
 
     from gyrolab import get_task
-    from gyrolab.present.views import view
+    from gyrolab.present.rendering import view
 
     render = getattr(importlib.import_module(f"gyrolab.present.{module}"), name)
     kept = view(render, task_id, variant).bundle
-    assert len(list(cache_on.glob("*/gyrolab.present.views._kept_bundle/*.pickle"))) == 1
+    assert len(list(cache_on.glob("*/gyrolab.present.rendering._kept_bundle/*.pickle"))) == 1
     assert view(render, task_id, variant).bundle == kept == view(render, get_task(task_id), variant).bundle
     assert "text/plain" in kept and ("text/markdown" in kept or "image/png" in kept)

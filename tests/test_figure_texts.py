@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 from matplotlib.text import Text
 
 from gyrolab import get_task
-from gyrolab.present import figures, plots, sensing_plots, simulation_plots, views
+from gyrolab.present import figures, plots, rendering, sensing_plots, simulation_plots
 from gyrolab.present.switch import STATIC_VARIANTS_ENV
 
 BOOK = pathlib.Path(__file__).resolve().parent.parent / "book"
@@ -123,7 +123,7 @@ def book_figures() -> tuple:
     with pytest.MonkeyPatch.context() as patch:
         patch.setenv(STATIC_VARIANTS_ENV, "all")
         patch.setattr(figures, "png_of", spy)
-        patch.setattr(views, "png_of", spy)
+        patch.setattr(rendering, "png_of", spy)
         for path in CHAPTERS:
             imports, _, shown = _figure_cells(path)
             namespace: dict = {}

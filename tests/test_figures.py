@@ -10,13 +10,13 @@ import pytest
 from gyrolab import get_task
 from gyrolab.core.units import Q_
 from gyrolab.present import figures, plots, sensing_plots, simulation_plots
-from gyrolab.present.views import view
+from gyrolab.present.rendering import view
 from gyrolab.present.widgets import SliderFigure, picker
 
 
 def _entries(root):
     """The kept figures and views (not the derivations and simulations they are drawn from)."""
-    return sorted(p for p in root.rglob("*.pickle") if p.parent.name in ("gyrolab.present.figures._kept_png", "gyrolab.present.views._kept_bundle"))
+    return sorted(p for p in root.rglob("*.pickle") if p.parent.name in ("gyrolab.present.figures._kept_png", "gyrolab.present.rendering._kept_bundle"))
 
 
 def _png(bundle) -> bytes:

@@ -43,7 +43,8 @@ from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import Q_
 from gyrolab.course.registry import is_book_task
 from gyrolab.present.captions import variant_title
-from gyrolab.present.views import ComparisonTable, Rendering, SolutionView, view
+from gyrolab.present.rendering import Rendering, view
+from gyrolab.present.views import ComparisonTable, SolutionView
 from gyrolab.present.widgets import VariantPicker, picker
 from gyrolab.teach import student_edition
 from gyrolab.teach.answer_check import CheckResult, check_answer

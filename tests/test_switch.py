@@ -13,7 +13,8 @@ from matplotlib.figure import Figure
 from gyrolab import get_task
 from gyrolab.present import figures, plots
 from gyrolab.present.switch import STATIC_VARIANTS_ENV, shown_markdown, static_variants, switch_markdown
-from gyrolab.present.views import SolutionView, view
+from gyrolab.present.rendering import view
+from gyrolab.present.views import SolutionView
 from gyrolab.present.widgets import picker
 
 PNG = figures.png_of(Figure(figsize=(2.0, 1.0)))  # 360 × 180 pixels, shown 180 px wide

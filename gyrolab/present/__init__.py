@@ -4,8 +4,9 @@
   writer of HTML markup (escaping, tables, pages), for the views, the reports and the teaching tools' pages;
 * :mod:`.views` — worked solutions, comparison tables, formula lists; :mod:`.kinematics_views`,
   :mod:`.equations_views`, :mod:`.simulation_views` — the views of chapters 2 and 3 and of the simulations;
+  :mod:`.rendering` — how a notebook shows a view or a figure of a variant, kept on disk for the book's tasks;
 * :mod:`.figures` — figures as PNG images; :mod:`.plots`, :mod:`.sensing_plots`, :mod:`.simulation_plots` —
-  the book's figures;
+  the book's figures, each drawn by ``draw_<what>(ax, data)`` from :mod:`gyrolab.course.figure_data`;
 * :mod:`.widgets` — the variant picker and the sliders; :mod:`.switch` — a picker in the built book, a switch over
   every variant pre-rendered; :mod:`.reports` — the errata page, the planet tables, the formula-sheet page;
   :mod:`.booktoc` — the book's table of contents;

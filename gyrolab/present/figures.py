@@ -7,7 +7,7 @@ matplotlib settings — so the same call gives the same PNG on every machine: a 
 arguments and of gyrolab's code.  :func:`image` therefore keeps it on disk like a derivation
 (:mod:`gyrolab.core.cache`, the one cache of gyrolab) when the drawing function is gyrolab's own and its arguments
 are simple values (str, int, float, bool, None, tuples of them); anything else is drawn every time.
-:func:`gyrolab.present.views.view` does the same for a figure of one variant of one of the book's tasks (a task
+:func:`gyrolab.present.rendering.view` does the same for a figure of one variant of one of the book's tasks (a task
 registered at run time is drawn every time).  With ``GYROLAB_CACHE=off`` (the test suite) every figure is drawn.
 
 **The reader's notation.**  :func:`png_of` gives every number axis of a figure the :class:`ReaderFormatter`, which

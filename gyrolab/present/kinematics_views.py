@@ -21,7 +21,7 @@ from gyrolab.course.registry import get_task
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, trig_zeros
 from gyrolab.core.notation.tex import plain_text, subscript
 from gyrolab.present.base import MarkdownView, TaskView, markdown_table
-from gyrolab.present.views import Rendering
+from gyrolab.present.rendering import Rendering
 
 __all__ = ["sequence_latex", "spherical_cosine", "dcm_checks_table", "DcmView", "AngularVelocityView",
            "GimbalRatesView", "MatrixComparison", "PointKinematicsView", "PointKinematicsTable"]

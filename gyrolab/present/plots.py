@@ -3,7 +3,7 @@
 Each figure is drawn by ``draw_<what>(ax, data, …)`` on the axes it is given, from data the course computes
 (:mod:`gyrolab.course.figure_data`); ``<what>(…)`` is the book's figure of it, a :class:`matplotlib.figure.Figure`
 of the book's size — of a task's variant, ``<what>(task, solution)``, what a picker and
-:func:`~gyrolab.present.views.view` call; else of its parameters, what :func:`~gyrolab.present.figures.image` and a
+:func:`~gyrolab.present.rendering.view` call; else of its parameters, what :func:`~gyrolab.present.figures.image` and a
 slider call.  Nothing calls ``plt.show()``: notebooks display the figure and tests inspect it.
 
 Examples

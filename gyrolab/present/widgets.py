@@ -30,7 +30,8 @@ from gyrolab.course.registry import get_task
 from gyrolab.present.figures import bundle_metadata, image, image_of_png, png
 from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.present.switch import shown_markdown, static_variants, switch_markdown
-from gyrolab.present.views import SolutionView, view
+from gyrolab.present.rendering import view
+from gyrolab.present.views import SolutionView
 from gyrolab.present.html import escape
 
 __all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
@@ -66,7 +67,7 @@ class VariantPicker:
     ----------
     task : str or Task
         The task's number (``"2.1"``) or a task object, looked up once.  What the book's own tasks show is kept on
-        disk (:func:`gyrolab.present.views.view`); a modified copy or a task of your own is rendered every time.
+        disk (:func:`gyrolab.present.rendering.view`); a modified copy or a task of your own is rendered every time.
     render : callable, optional
         ``render(task, solution) -> displayable``; :class:`~gyrolab.present.views.SolutionView` by default.
         A renderer may return a matplotlib figure; it is shown as an image.
