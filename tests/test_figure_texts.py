@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 from matplotlib.text import Text
 
 from gyrolab import get_task
-from gyrolab.present import figures, plots, sensing_plots, simulation_plots, views
+from gyrolab.present import figures, plots, rendering, sensing_plots, simulation_plots
 from gyrolab.present.switch import STATIC_VARIANTS_ENV
 
 BOOK = pathlib.Path(__file__).resolve().parent.parent / "book"
@@ -123,7 +123,7 @@ def book_figures() -> tuple:
     with pytest.MonkeyPatch.context() as patch:
         patch.setenv(STATIC_VARIANTS_ENV, "all")
         patch.setattr(figures, "png_of", spy)
-        patch.setattr(views, "png_of", spy)
+        patch.setattr(rendering, "png_of", spy)
         for path in CHAPTERS:
             imports, _, shown = _figure_cells(path)
             namespace: dict = {}
@@ -144,7 +144,7 @@ def test_every_cell_that_draws_a_figure_shows_one():
     found = [f"{path.stem}: {cell.source[:60]!r}" for path in CHAPTERS for cell in _figure_cells(path)[1]
              if _calls_a_figure_function(cell.source) and cell not in _figure_cells(path)[2]]
     assert found == []
-    assert _calls_a_figure_function('picker("2.12", render=plots.impulse_nutation_plot)')
+    assert _calls_a_figure_function('picker("2.12", render=plots.impulse_nutation)')
     assert not _calls_a_figure_function('picker("2.12", render=SimulationComparisonView)')
 
 

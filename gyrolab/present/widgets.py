@@ -18,7 +18,6 @@ Examples
 """
 from __future__ import annotations
 
-import html
 import time
 from typing import Callable
 
@@ -31,7 +30,9 @@ from gyrolab.course.registry import get_task
 from gyrolab.present.figures import bundle_metadata, image, image_of_png, png
 from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.present.switch import shown_markdown, static_variants, switch_markdown
-from gyrolab.present.views import SolutionView, view
+from gyrolab.present.rendering import view
+from gyrolab.present.views import SolutionView
+from gyrolab.present.html import escape
 
 __all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
 
@@ -40,7 +41,7 @@ def show_error(output, exc: Exception) -> None:
     """Replace what ``output`` (an ipywidgets Output) shows with the error, in red; the caller re-raises."""
     output.outputs = ()
     output.append_display_data(
-        HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {html.escape(f"{type(exc).__name__}: {exc}")}</div>')
+        HTML(f'<div class="gl-error" style="color:#b00"><b>Помилка:</b> {escape(f"{type(exc).__name__}: {exc}")}</div>')
     )
 
 
@@ -65,9 +66,8 @@ class VariantPicker:
     Parameters
     ----------
     task : str or Task
-        The task's number (``"2.1"``) or a task object.  Given by number, what the book's tasks show is kept on
-        disk (:func:`gyrolab.present.views.view`); a task object (a modified copy, a task of your own) is
-        rendered every time.
+        The task's number (``"2.1"``) or a task object, looked up once.  What the book's own tasks show is kept on
+        disk (:func:`gyrolab.present.rendering.view`); a modified copy or a task of your own is rendered every time.
     render : callable, optional
         ``render(task, solution) -> displayable``; :class:`~gyrolab.present.views.SolutionView` by default.
         A renderer may return a matplotlib figure; it is shown as an image.
@@ -76,7 +76,6 @@ class VariantPicker:
     """
 
     def __init__(self, task: str | Task, render: Callable[[Task, Solution], object] | None = None, initial=None):
-        self._source = task
         self.task = task if isinstance(task, Task) else get_task(task)
         self.render = render or SolutionView
         self.error: BaseException | None = None
@@ -101,7 +100,7 @@ class VariantPicker:
 
     def show(self, variant) -> None:
         """Solve and render ``variant`` into the output area; errors are displayed and re-raised."""
-        _render_into(self, lambda: view(self.render, self._source, variant))
+        _render_into(self, lambda: view(self.render, self.task, variant))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         """The live widget for Jupyter, plus a static rendering of the shown variant.
@@ -121,7 +120,7 @@ class VariantPicker:
         labels = self.task.variant_labels
         if static_variants() == "all":
             def bundle(variant):
-                return content if variant == self.variant else view(self.render, self._source, variant).bundle
+                return content if variant == self.variant else view(self.render, self.task, variant).bundle
 
             return {"text/markdown": switch_markdown(self.task.id, self.task.variants, labels, self.variant, bundle)}
         return shown_markdown(labels.get(self.variant, self.variant), content, self.variant)
