@@ -113,24 +113,39 @@ def _expanded(where: str, folder: str) -> Path:
 
 
 def _package_files() -> list:
-    return sorted(p for p in _PACKAGE.rglob("*") if p.is_file() and "__pycache__" not in p.parts)
+    """Every file of the package outside ``__pycache__``, as path strings in the order of their parts (pathlib's).
+
+    Walked with :func:`os.scandir` (a file's type comes with its directory entry): :func:`_stamp` runs before
+    every entry is stored, dozens of times in a notebook, and ``Path.rglob`` with ``is_file`` and sorting Paths
+    cost it a millisecond each time.
+    """
+    found, folders = [], [str(_PACKAGE)]
+    while folders:
+        with os.scandir(folders.pop()) as entries:
+            for entry in entries:
+                if entry.is_dir():
+                    if entry.name != "__pycache__":
+                        folders.append(entry.path)
+                elif entry.is_file():
+                    found.append(entry.path)
+    return sorted(found, key=lambda path: path.split(os.sep))
 
 
 def _stamp() -> tuple:
     """(path, mtime, size) of every file of the package: cheap to compare, to notice an edit after import."""
     out = []
-    for p in _package_files():
+    for path in _package_files():
         try:
-            st = p.stat()
+            st = os.stat(path)
         except OSError:
             continue
-        out.append((str(p), st.st_mtime_ns, st.st_size))
+        out.append((path, st.st_mtime_ns, st.st_size))
     return tuple(out)
 
 
 def _digest() -> str:
     h = hashlib.sha256()
-    for path in _package_files():
+    for path in map(Path, _package_files()):
         h.update(str(path.relative_to(_PACKAGE)).encode())
         h.update(path.read_bytes())
     h.update(sys.version.encode())
