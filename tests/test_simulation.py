@@ -1,4 +1,5 @@
 """The full nonlinear motion against the approximate formulas (gyrolab.mechanics.seam, issue #6)."""
+import dataclasses
 import math
 
 import numpy as np
@@ -52,6 +53,36 @@ def test_equations_the_seam_rejects(build, match):
     x = sp.Function("x")(t)
     with pytest.raises(S.EquationFormError, match=match):
         S.compile_equations(sp.Matrix(build(x, t)), [x])
+
+
+def test_float_functions_give_numpys_bits():
+    """The right-hand side runs on Python floats with math.sin/cos (seam._FLOAT_FUNCTIONS): exactly numpy's values."""
+    x = np.random.default_rng(24).uniform(-1.0, 1.0, 20_000) * np.logspace(-8, 5, 20_000)
+    for name, scalar in S._FLOAT_FUNCTIONS.items():
+        assert np.array_equal(getattr(np, name)(x), [scalar(v) for v in x.tolist()]), name
+
+
+@pytest.mark.parametrize("model, y0, t_end", [
+    (M.balanced_gyroscope().bind(**ROTOR, M_y=-1.0), dict(alpha_dot=5.0, beta_dot=-3.0, gamma_dot=200.0), 0.2),
+    (M.gyropendulum().bind(**ROTOR, m=0.5, l=0.02, g=9.8062), dict(delta_1=0.3, delta_2=-0.2, delta_1_dot=1.0, varphi_dot=150.0), 1.0),
+    (M.gimbal_model().bind(J=1e-4, J_e=6e-5, **GIMBALS), dict(beta=0.5, alpha_dot=20.0, beta_dot=-10.0, gamma_dot=2000.0), 0.02),
+    (M.pendulous_gyrocompass().bind(H=0.1, m=1.0, g_pl=9.8, l=1e-3, omega_pl=7.29e-5, R_pl=6.371e6, varphi=0.8, V_N=10.0),
+     dict(alpha=0.1, beta=0.01), 3000.0),
+], ids=["balanced", "gyropendulum", "gimbal", "gyrocompass"])
+def test_runs_on_floats_are_the_runs_on_numpy_bit_for_bit(model, y0, t_end):
+    on_numpy = S.Model(dataclasses.replace(model.system, _rhs_floats=None), model.parameters)
+    fast, slow = (S.simulate(m, model.initial_state(**y0), (0.0, t_end)) for m in (model, on_numpy))
+    assert fast.nfev == slow.nfev and np.array_equal(fast.t, slow.t) and np.array_equal(fast.y, slow.y)
+
+
+def test_a_state_that_floats_refuse_is_evaluated_by_numpy():
+    """1/x at x = 0: ZeroDivisionError on floats, numpy's infinity (and its warning) as before."""
+    t = sp.Symbol("t")
+    x = sp.Function("x")(t)
+    model = S.compile_equations(sp.Matrix([x.diff(t, 2) - 1 / x]), [x]).bind()
+    with pytest.warns(RuntimeWarning, match="divide by zero"):
+        rate = model.rhs(0.0, np.array([0.0, 1.0]))
+    assert rate[0] == 1.0 and np.isinf(rate[1])
 
 
 # --- bad input ------------------------------------------------------------------------------------

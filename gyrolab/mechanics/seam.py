@@ -30,6 +30,7 @@ gyrolab.mechanics.seam.ParameterValueError: oscillator: w = -2 must be positive 
 from __future__ import annotations
 
 import math
+import types
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -66,6 +67,14 @@ DEFAULT_RTOL = 1e-10
 DEFAULT_ATOL = 1e-12
 #: solve_ivp silently raises a smaller rtol to this (with a warning); we refuse it instead.
 MIN_RTOL = 100 * np.finfo(float).eps
+
+
+#: What the right-hand side's generated code calls on Python floats instead of numpy's ufuncs (its other names,
+#: tan among them, stay numpy's).  solve_ivp calls the right-hand side once a state, some 10⁵ times in a notebook:
+#: on one number a ufunc call and a numpy scalar for every product are most of its cost.  ``math.sin`` and
+#: ``math.cos`` give numpy's float64 results bit for bit (tests/test_simulation.py compares them, and a run each
+#: way), and +, −, ×, / and ** on floats are the same IEEE operations as on numpy's scalars.
+_FLOAT_FUNCTIONS = {"sin": math.sin, "cos": math.cos}
 
 
 # --- errors ---------------------------------------------------------------------------------------
@@ -158,6 +167,7 @@ class CompiledSystem:
     checks: tuple = field(default=(), compare=False)
     _rhs: object = field(default=None, repr=False, compare=False)
     _outputs: object = field(default=None, repr=False, compare=False)
+    _rhs_floats: object = field(default=None, repr=False, compare=False)
 
     def bind(self, **values) -> "Model":
         """The system with numeric parameter values (SI units), checked.
@@ -278,6 +288,7 @@ def compile_equations(equations, coordinates=None, *, t=None, outputs=None, inva
     if missing_inv:
         raise EquationFormError(f"invariants {', '.join(sorted(missing_inv))} are not outputs")
     rhs = sp.lambdify((t, state, params), derivative, modules="numpy", cse=True)
+    rhs_floats = types.FunctionType(rhs.__code__, {**rhs.__globals__, **_FLOAT_FUNCTIONS}, rhs.__name__)
     out = sp.lambdify((state, params), out_exprs, modules="numpy", cse=True) if outputs else None
     return CompiledSystem(
         name=name or "system",
@@ -292,6 +303,7 @@ def compile_equations(equations, coordinates=None, *, t=None, outputs=None, inva
         checks=tuple(checks),
         _rhs=rhs,
         _outputs=out,
+        _rhs_floats=rhs_floats,
     )
 
 
@@ -322,7 +334,17 @@ class Model:
         return self.system.bind(**{**dict(zip(self.parameter_names, self.parameters)), **changes})
 
     def rhs(self, t, y) -> np.ndarray:
-        """dy/dt at time ``t`` and state ``y`` (ordered as :attr:`state_names`)."""
+        """dy/dt at time ``t`` and state ``y`` (ordered as :attr:`state_names`).
+
+        A state vector is evaluated on Python floats (:data:`_FLOAT_FUNCTIONS`): the same numbers as numpy's, at
+        less than half the cost a call; anything else, or a state where floats raise (a division by zero, an
+        overflow, sin of an infinity), by numpy, with its infinities, NaNs and warnings.
+        """
+        if isinstance(y, np.ndarray) and y.ndim == 1 and y.dtype == np.float64 and self.system._rhs_floats is not None:
+            try:
+                return np.array(self.system._rhs_floats(t, y.tolist(), self.parameters), dtype=float)
+            except (ArithmeticError, ValueError):
+                pass
         return np.array(self.system._rhs(t, y, self.parameters), dtype=float)
 
     def initial_state(self, **values) -> np.ndarray:
