@@ -299,7 +299,7 @@ def derive_node_regression():
     H_ring = m_ * r_**2 * nM
     # the averaged torque lies along the line of nodes (x) and turns the orbit's normal about the ecliptic normal
     check(averaged[1] == 0 and averaged[2] == 0, f"the averaged tidal torque should lie along the line of nodes, got {averaged}")
-    rate = sp.simplify(-averaged[0] / (H_ring * sp.sin(i_)))
+    rate = sp.cancel(-averaged[0] / (H_ring * sp.sin(i_)))  # a quotient of monomials: cancel is exact, simplify took 0.2 s
     d = Derivation("Прецесія площини місячної орбіти (2.15*)")
     d.step(r"Місяць на орбіті — кільце радіуса $r$; припливна сила Сонця на одиницю маси, $GM_\odot/R^3 = n_\odot^2$", sp.Eq(sp.Symbol(r"\mathbf f"), sp.Symbol(r"n_\odot^2\,(3(\boldsymbol\rho\cdot\hat{\mathbf{s}})\hat{\mathbf{s}} - \boldsymbol\rho)")))
     d.step(r"момент $\bar{\mathbf{M}}$, усереднений за обертом Місяця ($u$) і за роком ($\lambda$), в осях екліптики (вісь $x$ — лінія вузлів)", averaged)
