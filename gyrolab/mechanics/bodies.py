@@ -130,9 +130,11 @@ def collect_by_first_atom(expr, atoms, func):
 
 def _tidy_coefficient(expr):
     """The shorter of the two normal forms modulo sin² + cos² = 1 (no sin² / no cos²), collected in the trig atoms."""
+    forms = [_trig_reduced(expr, drop, keep) for drop, keep in ((sp.sin, sp.cos), (sp.cos, sp.sin))]
+    if forms[1] == forms[0]:  # no sin² or cos² to trade (most coefficients): one normal form, collected once
+        forms.pop()
     candidates = []
-    for drop, keep in ((sp.sin, sp.cos), (sp.cos, sp.sin)):
-        reduced = _trig_reduced(expr, drop, keep)
+    for reduced in forms:
         atoms = sorted(reduced.atoms(sp.sin, sp.cos), key=sp.default_sort_key)
         candidates.append(collect_by_first_atom(reduced, atoms, sp.factor_terms) if atoms else sp.factor_terms(reduced))
     return min(candidates, key=sp.count_ops)  # min keeps the first (cos-form) on a tie, as the book writes A = J1 + J2 cos²β
