@@ -18,6 +18,7 @@ from gyrolab.core.tables import read_table
 from gyrolab.core.task import Calculation, Curves, Quantity, Task
 from gyrolab.core.units import Q_
 from gyrolab.course.registry import all_tasks, get_task, register
+from gyrolab.present import plots
 from gyrolab.teach.cli import main
 from gyrolab.teach.selfcheck import check_answer
 from gyrolab.teach.student_edition import student_notebook, write_student_edition
@@ -159,3 +160,21 @@ def test_from_table_reads_variants_labels_and_answers_from_one_table(toy):
     assert task.variants == ("1", "2", "3") and task.variant_labels["3"] == "варіант 3"
     assert {v: a["T"][0].text for v, a in task.printed_answers().items()} == {"1": "24.7", "2": "14.8", "3": "63.2"}
     assert sorted(p.name for p in folder.iterdir()) == ["tasks_5_1.csv"]  # one data file: variants and printed answers
+
+
+def test_the_toy_tasks_figure_is_drawn_by_present_from_its_curves(toy):
+    """What CONTRIBUTING's notebook cell ``picker("5.1", render=plots.task_curves)`` shows: the variant's curve, its
+    answer ringed, the axes in the book's symbols and Ukrainian units."""
+    task, _ = toy
+    solution = task.solve("2")
+    ax = plots.task_curves(task, solution).axes[0]
+    assert (ax.get_xlabel(), ax.get_ylabel()) == ("$n$, об/хв", "$T$, кДж")
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["варіант 2", "відповідь варіанта"]
+    (line,) = ax.get_lines()
+    assert line.get_ydata()[-1] == pytest.approx(task.figure(solution).lines[0][1][-1])
+    assert tuple(ax.collections[0].get_offsets()[0]) == pytest.approx(task.figure(solution).point)
+
+
+def test_a_task_without_a_figure_is_refused_by_name():
+    with pytest.raises(ValueError, match="task 2.12 has no figure"):
+        plots.task_curves(get_task("2.12"), get_task("2.12").solve("1"))

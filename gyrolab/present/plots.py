@@ -20,7 +20,9 @@ from types import MappingProxyType
 import numpy as np
 from matplotlib.figure import Figure
 
+from gyrolab.core.task import Curves
 from gyrolab.core.units import Q_
+from gyrolab.core.notation.units import unit_text
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.course.figure_data import DensityData, low_orbit_period_data, nutation_apex_data, rolling_energy_data, rotation_frames_data
@@ -40,6 +42,8 @@ __all__ = [
     "step_nutation",
     "impulse_nutation",
     "draw_planet_labels",
+    "draw_curves",
+    "task_curves",
 ]
 
 
@@ -108,6 +112,52 @@ def rolling_energy(speed=Q_(1, "m/s")) -> Figure:
     fig = Figure(figsize=(6.4, 3.2))
     fig.subplots_adjust(left=0.24, right=0.97, bottom=0.17, top=0.85)
     draw_rolling_energy(fig.add_subplot(), rolling_energy_data(speed))
+    return fig
+
+
+# --- a task's figure from its data (Task.figure: Curves), for a new task without a drawing of its own ------------
+_LINE_STYLES = ("-", "--", "-.", ":")
+_MARKERS = ("o", "s", "^", "D", "v")
+
+
+def draw_curves(ax, curves: Curves) -> None:
+    """A task's figure from its data (:class:`~gyrolab.core.task.Curves`): each curve y(x), told apart by its line
+    style and marker as well as its colour (legible in print), the variant's own point ringed, the axes labelled with
+    the book's symbols and Ukrainian units.
+
+    Examples
+    --------
+    >>> fig = Figure()
+    >>> draw_curves(fig.add_subplot(), Curves("n", "rpm", (0.0, 1000.0), "T", "kJ", (("варіант 1", (0.0, 2.74)),), point=(1000.0, 2.74)))
+    >>> ax = fig.axes[0]; ax.get_xlabel(), ax.get_ylabel(), [t.get_text() for t in ax.get_legend().get_texts()]
+    ('$n$, об/хв', '$T$, кДж', ['варіант 1', 'відповідь варіанта'])
+    """
+    for k, (label, values) in enumerate(curves.lines):
+        ax.plot(curves.x_values, values, ls=_LINE_STYLES[k % len(_LINE_STYLES)], marker=_MARKERS[k % len(_MARKERS)],
+                markevery=max(1, len(curves.x_values) // 8), color=f"C{k}", label=label)
+    if curves.point is not None:
+        ax.scatter([curves.point[0]], [curves.point[1]], s=120, facecolors="none", edgecolors="C3", lw=2, zorder=4,
+                   label="відповідь варіанта")
+    ax.set_xlabel(f"{math_symbol(curves.x)}, {unit_text(curves.x_unit)}")
+    ax.set_ylabel(f"{math_symbol(curves.y)}, {unit_text(curves.y_unit)}")
+    ax.legend()
+    ax.grid(True, alpha=0.3)
+
+
+def task_curves(task, solution) -> Figure:
+    """A picker's figure of a task that computes its own (:attr:`~gyrolab.core.task.Task.figure`): the curves of the
+    variant's solution, drawn by :func:`draw_curves`.
+
+    Raises
+    ------
+    ValueError
+        If the task has no figure.
+    """
+    if task.figure is None:
+        raise ValueError(f"task {task.id} has no figure: give Task(figure=…) a function solution → Curves")
+    fig = Figure(figsize=(6.4, 4.2))
+    fig.subplots_adjust(left=0.13, right=0.97, bottom=0.13, top=0.97)
+    draw_curves(fig.add_subplot(), task.figure(solution))
     return fig
 
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 from gyrolab.core.notation.tex import superscript
 from gyrolab.core.units import ureg
 
-__all__ = ["UK_UNIT_NAMES", "WORD_UNITS", "unit_text", "unit_latex"]
+__all__ = ["UK_UNIT_NAMES", "UK_PREFIXES", "WORD_UNITS", "unit_name", "unit_text", "unit_latex"]
 
 #: Ukrainian abbreviations of the base and derived units used in the book.
 UK_UNIT_NAMES = {
@@ -43,6 +43,29 @@ UK_UNIT_NAMES = {
     "year": "р.",
     "watt": "Вт",
 }
+
+
+#: The SI prefixes' Ukrainian letters (ДСТУ 3651.0), for a prefixed unit the table above does not name (кДж, МН, мкс).
+UK_PREFIXES = {"giga": "Г", "mega": "М", "kilo": "к", "centi": "с", "milli": "м", "micro": "мк", "nano": "н"}
+
+
+def unit_name(name: str) -> str:
+    """The Ukrainian abbreviation of one of pint's unit names, a prefixed one too: ``"kilojoule"`` → ``"кДж"``.
+
+    >>> unit_name("joule"), unit_name("kilojoule"), unit_name("micronewton")
+    ('Дж', 'кДж', 'мкН')
+    >>> unit_name("furlong")
+    Traceback (most recent call last):
+    ...
+    ValueError: no Ukrainian name for the unit 'furlong'; named: meter, kilometer, …, and their SI prefixes giga, mega, kilo, centi, milli, micro, nano
+    """
+    if name in UK_UNIT_NAMES:
+        return UK_UNIT_NAMES[name]
+    for prefix, base, suffix in ureg.parse_unit_name(name):
+        if not suffix and prefix in UK_PREFIXES and base in UK_UNIT_NAMES:
+            return UK_PREFIXES[prefix] + UK_UNIT_NAMES[base]
+    raise ValueError(f"no Ukrainian name for the unit {name!r}; named: {', '.join(list(UK_UNIT_NAMES)[:2])}, …, "
+                     f"and their SI prefixes {', '.join(UK_PREFIXES)}")
 
 
 #: Units that are Ukrainian words, which agree with the number before them (the noun's phrase in
@@ -80,7 +103,7 @@ def unit_latex(unit) -> str:
     ''
     """
     def tex(parts):
-        return r"\cdot".join(rf"\text{{{UK_UNIT_NAMES.get(n, n)}}}" + ("" if p == 1 else f"^{{{p}}}") for n, p in parts)
+        return r"\cdot".join(rf"\text{{{unit_name(n)}}}" + ("" if p == 1 else f"^{{{p}}}") for n, p in parts)
     if _solidus(unit):
         above, below = _split(unit)
         return f"{tex(above)}/{tex(below)}"
@@ -97,7 +120,7 @@ def unit_text(unit) -> str:
     ('кг·м²/с', 'м/с²', 'кг/м³', 'с⁻¹', 'м³·кг⁻¹·с⁻²')
     """
     def text(parts):
-        return "·".join(UK_UNIT_NAMES.get(n, n) + ("" if p == 1 else superscript(p)) for n, p in parts)
+        return "·".join(unit_name(n) + ("" if p == 1 else superscript(p)) for n, p in parts)
     if _solidus(unit):
         above, below = _split(unit)
         return f"{text(above)}/{text(below)}"
