@@ -20,14 +20,14 @@ import tempfile
 import time
 
 from gyrolab.course.registry import get_task
-from gyrolab.teach.answer_check import checkable_answers
-from gyrolab.teach.practical import ANSWERS_MIME, seal
+from gyrolab.teach.typed.judge import checkable_answers
+from gyrolab.teach.formats.practical import ANSWERS_MIME, seal
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 #: One task of each chapter, each with checkable answers.
 TASKS = ("1.1", "2.12", "3.1", "4.1")
 #: What the floor process imports: the command line and the grader, nothing graded.
-FLOOR = "import gyrolab.teach.cli, gyrolab.teach.grade, gyrolab.teach.gradebook"
+FLOOR = "import gyrolab.cli.commands, gyrolab.teach.grading.grade, gyrolab.teach.grading.gradebook"
 
 
 def _typed(answer, right: bool, comma: bool) -> str:

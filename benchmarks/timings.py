@@ -21,9 +21,9 @@ from gyrolab.mechanics.lagrange import LagrangeModel, lagrange_equations
 from gyrolab.mechanics.models import GIMBAL_INERTIAS, GIMBAL_MOMENTS, J_AXIAL, J_E, balanced_gyroscope, gimbal_gyroscope, gimbal_loads
 from gyrolab.present.figures import png_of
 from gyrolab.present.simulation_plots import apex_trace_figure
-from gyrolab.teach.assign import assign_variants
-from gyrolab.teach.assignment_folder import write_assignment
-from gyrolab.teach.group import parse_group
+from gyrolab.teach.handout.assign import assign_variants
+from gyrolab.teach.handout.folder import write_assignment
+from gyrolab.teach.formats.group import parse_group
 
 __all__ = ["benchmark_gimbal", "benchmark_assign", "benchmark_assign_group", "benchmark_simulation"]
 

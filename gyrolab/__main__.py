@@ -1,7 +1,7 @@
-"""``python -m gyrolab``: see :mod:`gyrolab.teach.cli`."""
+"""``python -m gyrolab``: see :mod:`gyrolab.cli.commands`."""
 import sys
 
-from gyrolab.teach.cli import main
+from gyrolab.cli.commands import main
 
 if __name__ == "__main__":
     sys.exit(main())

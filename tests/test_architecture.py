@@ -11,7 +11,9 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 PACKAGE = ROOT / "gyrolab"
 SOURCES = sorted(p for p in PACKAGE.rglob("*.py") if "__pycache__" not in p.parts)
-LAYERS = ("teach", "present", "course", "mechanics", "core")
+LAYERS = ("cli", "teach", "present", "course", "mechanics", "core")
+#: teach by subsystem: each a subpackage whose docstring says what it holds and what it may import
+TEACH_SUBSYSTEMS = ("typed", "formats", "passes", "handout", "grading")
 
 
 def test_import_linter_contracts_are_kept():
@@ -20,7 +22,7 @@ def test_import_linter_contracts_are_kept():
     linter = pathlib.Path(sys.executable).with_name("lint-imports")
     proc = subprocess.run([str(linter), "--no-cache"], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-2000:]
-    assert "3 kept, 0 broken" in proc.stdout
+    assert "6 kept, 0 broken" in proc.stdout
 
 
 def _imports_inside_functions(tree):
@@ -57,3 +59,14 @@ def test_every_layer_says_what_it_holds_and_what_it_may_import(layer):
 def test_every_module_of_the_library_is_in_a_layer():
     loose = [p.name for p in PACKAGE.glob("*.py") if p.name not in ("__init__.py", "__main__.py")]
     assert not loose, f"modules outside the layers: {loose}"
+
+
+@pytest.mark.parametrize("subsystem", TEACH_SUBSYSTEMS)
+def test_every_teaching_subsystem_says_what_it_holds_and_re_exports_nothing(subsystem):
+    """gyrolab.teach by subsystem: each ``__init__`` is a docstring (what it holds, what it may import), no names."""
+    package = importlib.import_module(f"gyrolab.teach.{subsystem}")
+    doc = package.__doc__ or ""
+    assert len(doc.split()) > 15 and "May import" in doc, f"gyrolab.teach.{subsystem} needs a docstring: what it holds, what it may import"
+    tree = ast.parse(pathlib.Path(package.__file__).read_text(encoding="utf-8"))
+    code = [node for node in tree.body if not (isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant))]
+    assert not code, f"gyrolab.teach.{subsystem}/__init__.py re-exports or runs code (line {code[0].lineno}); import from the modules"

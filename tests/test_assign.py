@@ -1,4 +1,4 @@
-"""Assignment of variants (gyrolab.teach.assign), the group list (.group), the sheets (.sheets), the answer key (.key)
+"""Assignment of variants (gyrolab.teach.handout.assign), the group list (.group), the sheets (.sheets), the answer key (.key)
 and the two folders assign writes (.assignment_folder)."""
 import csv
 import html.parser
@@ -18,15 +18,16 @@ from gyrolab import all_tasks, get_task
 from gyrolab.core.check import compare_solution
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in
-from gyrolab.teach.assign import assign_variants, variant_column
-from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
-from gyrolab.teach.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
+from gyrolab.teach.handout.assign import assign_variants, variant_column
+from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
+from gyrolab.teach.formats.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
 from gyrolab.core.notation.numbers import split_scale, spreadsheet_number
 from gyrolab.core.notation.expressions import expression_text
-from gyrolab.teach.answers import plain_symbols
-from gyrolab.teach.key import KEY_COLUMNS, key_rows, spreadsheet_value
-from gyrolab.teach.output import MANIFEST
-from gyrolab.teach.sheets import given_text, sheet_markdown, student_fields
+from gyrolab.teach.typed.answers import plain_symbols
+from gyrolab.teach.handout.key import KEY_COLUMNS, key_rows, spreadsheet_value
+from gyrolab.core.folders import MANIFEST
+from gyrolab.teach.formats.documents import student_fields
+from gyrolab.teach.handout.sheets import given_text, sheet_markdown
 from gyrolab.present.captions import variant_label, variant_value
 
 
@@ -588,7 +589,7 @@ def test_each_variant_is_solved_and_rendered_once_whatever_the_group(tmp_path, m
     """No step grows with the group beyond writing its own lines: 20 and 400 students cost the same solving and
     rendering (before the fix every sheet rendered its tasks' data afresh, twice)."""
     from gyrolab.core.task import Given
-    from gyrolab.teach import assign as assign_module
+    from gyrolab.teach.handout import assign as assign_module
 
     calls = Counter()
     latex, answers = Given.latex, assign_module.solution_answers
@@ -606,3 +607,17 @@ def test_progress_is_reported_per_sheet(tmp_path):
     reports = []
     write_assignment(assign_variants(group(4), ["1.3"], 1), tmp_path / "out", progress=lambda done, total: reports.append((done, total)))
     assert reports == [(1, 4), (2, 4), (3, 4), (4, 4)]
+
+
+@pytest.mark.parametrize("module", ["gyrolab.teach.handout.assign", "gyrolab.teach.handout.folder", "gyrolab.teach.grading.grade"])
+def test_handing_out_and_grading_import_no_widget_library(module):
+    """A teacher's script or a CI job assigns and grades without ipywidgets: importing the module in a fresh
+    interpreter leaves ``ipywidgets`` out of ``sys.modules`` (the self-check, which needs it, is not imported)."""
+    import subprocess
+    import sys
+
+    code = f"import sys, {module}\nprint(sorted(m for m in ('ipywidgets', 'gyrolab.teach.selfcheck') if m in sys.modules))\n"
+    root = pathlib.Path(__file__).resolve().parent.parent
+    proc = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, check=False)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.strip() == "[]"

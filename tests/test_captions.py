@@ -8,13 +8,13 @@ import sympy as sp
 
 from gyrolab import all_tasks, get_task
 from gyrolab.core.task import Solution, Task
-from gyrolab.teach.answer_check import checkable_answers
-from gyrolab.teach.answers import Answer, solution_answers
-from gyrolab.teach.assign import assign_variants
+from gyrolab.teach.typed.judge import checkable_answers
+from gyrolab.teach.typed.answers import Answer, solution_answers
+from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.core.notation.tex import FORBIDDEN, html_text, plain_text
 from gyrolab.present.captions import caption, element_label
-from gyrolab.teach.group import parse_group
-from gyrolab.teach.key import key_csv, key_html, key_rows
+from gyrolab.teach.formats.group import parse_group
+from gyrolab.teach.handout.key import key_csv, key_html, key_rows
 from gyrolab.teach.selfcheck import SelfCheck
 
 CYRILLIC = re.compile(r"[а-яіїєґ]", re.IGNORECASE)

@@ -1,4 +1,4 @@
-"""The command line (gyrolab.teach.cli), run in-process through main(argv); one real subprocess."""
+"""The command line (gyrolab.cli.commands), run in-process through main(argv); one real subprocess."""
 import csv
 import re
 import pathlib
@@ -9,9 +9,9 @@ import pytest
 
 from gyrolab import all_tasks, get_task
 from gyrolab.core.task import Task
-from gyrolab.teach import cli
-from gyrolab.teach import group as group_module
-from gyrolab.teach.cli import main
+from gyrolab.cli import commands as cli
+from gyrolab.teach.formats import group as group_module
+from gyrolab.cli.commands import main
 
 GROUP = "ПІБ;№\nКоваль Анна;1\nМельник Петро;2\nШевчук Ірина;3\n"
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -163,8 +163,8 @@ def test_assign_overwrite_failing_later_keeps_the_previous_output(capsys, group_
     out_dir = tmp_path / "out"
     assert assign(capsys, group_file, out_dir)[0] == 0
     before = snapshot(out_dir)
-    from gyrolab.teach.assign import assign_variants
-    from gyrolab.teach.group import read_group
+    from gyrolab.teach.handout.assign import assign_variants
+    from gyrolab.teach.formats.group import read_group
 
     third = assign_variants(read_group(group_file), ["1.1", "2.12"], 8).variant(2, "2.12")  # the last student's
     real = Task.solve
@@ -268,7 +268,7 @@ def test_assign_exports_are_safe_in_a_spreadsheet(capsys, tmp_path):
     writer.writerows([name, f"=1+{k}" if k % 2 else str(k)] for k, name in enumerate(NASTY))
     out_dir = tmp_path / "out"
     assert assign(capsys, group_file_text(tmp_path, text.getvalue()), out_dir)[0] == 0
-    from gyrolab.teach.key import spreadsheet_value
+    from gyrolab.teach.handout.key import spreadsheet_value
 
     csv_files = sorted(out_dir.rglob("*.csv"))
     assert [p.name for p in csv_files] == ["key.csv", "variants.csv"]

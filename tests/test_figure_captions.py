@@ -14,7 +14,7 @@ import re
 import nbformat
 import pytest
 
-from gyrolab.teach.student_edition import book_markdown, student_markdown, student_notebook
+from gyrolab.teach.passes.student_edition import book_markdown, student_markdown, student_notebook
 
 BOOK = pathlib.Path(__file__).resolve().parent.parent / "book"
 CHAPTERS = sorted(BOOK.glob("chapter*.ipynb"))

@@ -14,7 +14,7 @@ from gyrolab.course.chapter2 import rotations
 from gyrolab.course.chapter4 import derivations as D
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4 import tasks as T
-from gyrolab.teach.cli import main
+from gyrolab.cli.commands import main
 
 x, y = sp.symbols("x y")
 ROWS = read_table(index.EQUATIONS_TABLE).rows

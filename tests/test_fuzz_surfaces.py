@@ -45,10 +45,10 @@ from gyrolab.course.registry import is_book_task
 from gyrolab.present.captions import variant_title
 from gyrolab.present.views import ComparisonTable, Rendering, SolutionView, view
 from gyrolab.present.widgets import VariantPicker, picker
-from gyrolab.teach import student_edition
-from gyrolab.teach.answer_check import CheckResult, check_answer
-from gyrolab.teach.cli import main
-from gyrolab.teach.output import output_folder
+from gyrolab.teach.passes import student_edition
+from gyrolab.teach.typed.judge import CheckResult, check_answer
+from gyrolab.cli.commands import main
+from gyrolab.core.folders import output_folder
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 TASK_IDS = tuple(t.id for t in all_tasks())

@@ -1,4 +1,4 @@
-"""Grading (gyrolab.teach.grade, gyrolab.teach.gradebook, `python -m gyrolab grade`): the key's own answers get
+"""Grading (gyrolab.teach.grading.grade, gyrolab.teach.grading.gradebook, `python -m gyrolab grade`): the key's own answers get
 full marks, a digit off does not, the student is known by the notebook's metadata, every problem is a report line,
 and the written gradebook opens in a Ukrainian spreadsheet and says no correct value in the feedback."""
 import csv
@@ -18,14 +18,16 @@ from hypothesis import strategies as st
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
-from gyrolab.teach import grade as grade_module
-from gyrolab.teach.answer_check import DEFAULT_SIGNIFICANT, checkable_answers, reference
-from gyrolab.teach.cli import main
-from gyrolab.teach.grade import STATUSES, grade_submissions
-from gyrolab.teach.gradebook import feedback_file_stem, write_gradebook
-from gyrolab.teach.output import OutputRefused
-from gyrolab.teach.practical import ANSWERS_MIME, seal
-from gyrolab.teach.student_edition import answer_strings
+from gyrolab.teach.grading import forms as forms_module
+from gyrolab.teach.typed import key as key_module
+from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, checkable_answers, reference
+from gyrolab.cli.commands import main
+from gyrolab.teach.grading.grade import grade_submissions
+from gyrolab.teach.grading.model import STATUSES
+from gyrolab.teach.grading.gradebook import feedback_file_stem, write_gradebook
+from gyrolab.core.folders import OutputRefused
+from gyrolab.teach.formats.practical import ANSWERS_MIME, MAX_NOTEBOOK_BYTES, seal
+from gyrolab.teach.passes.student_edition import answer_strings
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NAMES = ["Коваль Анна", "Мельник Петро", "Шевчук Ірина", "Бойко Олег"]
@@ -192,8 +194,8 @@ def test_each_variant_is_solved_once_for_the_group(pair, monkeypatch):
     for k in (1, 3):
         put(subs, f"{k}.ipynb", notebook(record, k, 1, [answer_output("1.1", "mercury", right_answers("1.1", "mercury"))]))
     calls = []
-    real = grade_module.checkable_answers
-    monkeypatch.setattr(grade_module, "checkable_answers", lambda t, v: calls.append((t, v)) or real(t, v))
+    real = key_module.solution_answers
+    monkeypatch.setattr(key_module, "solution_answers", lambda t, s: calls.append((t.id, s.variant)) or real(t, s))
     book = grade_submissions(subs, record)
     assert sorted(calls) == sorted(set(calls)) and ("1.1", "mercury") in calls
     assert [s.tasks[0].points for s in book.students] == [6, 0, 6, 0]
@@ -256,7 +258,7 @@ def test_notebooks_that_cannot_be_graded_are_reported_by_file(pair):
     (subs / "list.ipynb").write_text("[1, 2]", encoding="utf-8")
     (subs / "notes.txt").write_text("привіт", encoding="utf-8")
     with open(subs / "huge.ipynb", "wb") as f:  # sparse: no disk is spent
-        f.truncate(grade_module.MAX_NOTEBOOK_BYTES + 1)
+        f.truncate(MAX_NOTEBOOK_BYTES + 1)
     (subs / ".ipynb_checkpoints").mkdir()
     put(subs, ".ipynb_checkpoints/chapter2-checkpoint.ipynb", notebook(record, 1, 2, right))
     book = grade_submissions(subs, record)
@@ -417,8 +419,8 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
 
 
 def test_every_status_has_a_caption_and_a_mark():
-    from gyrolab.teach.grade import STATUS_UK
-    from gyrolab.teach.gradebook import MARKS
+    from gyrolab.teach.grading.model import STATUS_UK
+    from gyrolab.teach.grading.gradebook import MARKS
 
     assert set(STATUS_UK) == set(MARKS) == set(STATUSES)
 
@@ -519,8 +521,8 @@ def test_a_student_added_to_the_list_later_leaves_the_handed_out_notebooks_valid
     """Found in review: the assignment's id was a digest of the whole record, students included, so one student
     added to the end of the list (the others keep their variants) made every notebook handed out «another
     assignment's»."""
-    from gyrolab.teach.assign import assign_variants
-    from gyrolab.teach.group import parse_group
+    from gyrolab.teach.handout.assign import assign_variants
+    from gyrolab.teach.formats.group import parse_group
 
     first = assign_variants(parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\n"), ["2.12"], 5).record()
     later = assign_variants(parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\nБойко Олег,KV-03\n"),
@@ -543,5 +545,5 @@ def test_a_variant_is_still_read_by_its_former_label(task):
     """The label «карданів підвіс задачі 2.5» became «кардановий …» (the glossary's term); a form from an older key says the old one."""
     assert get_task(task).variant_labels["1"] == "кардановий підвіс задачі 2.5"
     for label in ("кардановий підвіс задачі 2.5", "карданів підвіс задачі 2.5", "  Карданів підвіс задачі 2.5 "):
-        assert grade_module._variant_named(task, label) == "1"
-    assert grade_module._variant_named(task, "карданний підвіс") is None
+        assert forms_module._variant_named(task, label) == "1"
+    assert forms_module._variant_named(task, "карданний підвіс") is None

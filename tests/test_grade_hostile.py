@@ -9,9 +9,10 @@ import re
 import pytest
 from test_grade import answer_output, make_record, notebook, put, right_answers
 
-from gyrolab.teach.grade import MAX_PROBLEMS_PER_FILE, grade_submissions
-from gyrolab.teach.gradebook import write_gradebook
-from gyrolab.teach.practical import MAX_TYPED
+from gyrolab.teach.grading.grade import grade_submissions
+from gyrolab.teach.grading.model import MAX_PROBLEMS_PER_FILE
+from gyrolab.teach.grading.gradebook import write_gradebook
+from gyrolab.teach.formats.practical import MAX_TYPED
 
 SCRIPT = "<script>alert('x')</script>"
 
@@ -245,7 +246,7 @@ def _tree(folder: pathlib.Path) -> dict:
 
 def test_grade_never_writes_over_an_assign_folder_nor_assign_over_a_gradebook(tmp_path, capsys):
     """Found in review: `grade --overwrite --out ЛА-31` removed the key, the record and every personal notebook."""
-    from gyrolab.teach.cli import main
+    from gyrolab.cli.commands import main
 
     group = tmp_path / "group.csv"
     group.write_text("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\n", encoding="utf-8")

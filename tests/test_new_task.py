@@ -13,9 +13,9 @@ from gyrolab.core.check import AnswerMismatch, verify_task
 from gyrolab.core.formula import Formula
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.course.registry import all_tasks, get_task, register
-from gyrolab.teach.cli import main
-from gyrolab.teach.selfcheck import check_answer
-from gyrolab.teach.student_edition import student_notebook, write_student_edition
+from gyrolab.cli.commands import main
+from gyrolab.teach.typed.judge import check_answer
+from gyrolab.teach.passes.student_edition import student_notebook, write_student_edition
 
 # --- the worked example of CONTRIBUTING.md: task 5.1, a flywheel -----------------------------------------------
 VARIANTS = """# Toy task 5.1 (not in the practicum): a flywheel's moment of inertia and speed.

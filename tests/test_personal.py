@@ -1,4 +1,4 @@
-"""The personal notebooks and the assignment record that ``assign`` writes (gyrolab.teach.personal, issue 14).
+"""The personal notebooks and the assignment record that ``assign`` writes (gyrolab.teach.handout.personal, issue 14).
 
 Nothing of a generated notebook is evaluated in the test process: the given data are read back with ``ast``
 (the literal arguments of ``Q_``) and from the cell's metadata, and one notebook is executed in a kernel.
@@ -15,14 +15,14 @@ from hypothesis import strategies as st
 
 from gyrolab import all_tasks, get_task
 from gyrolab.core.units import ureg
-from gyrolab.teach.answers import solution_answers
-from gyrolab.teach.assign import Solved, assign_variants
-from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, sheet_file_stem, write_assignment
-from gyrolab.teach.group import parse_group
-from gyrolab.teach.output import OutputRefused
-from gyrolab.teach.sheets import student_fields
-from gyrolab.teach.personal import SETUP_SOURCE, PersonalNotebooks, book_statements, given_cell, notebook_name, python_name
-from gyrolab.teach.practical import (
+from gyrolab.teach.typed.answers import solution_answers
+from gyrolab.teach.handout.assign import Solved, assign_variants
+from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, sheet_file_stem, write_assignment
+from gyrolab.teach.formats.group import parse_group
+from gyrolab.core.folders import OutputRefused
+from gyrolab.teach.formats.documents import student_fields
+from gyrolab.teach.handout.personal import SETUP_SOURCE, PersonalNotebooks, book_statements, given_cell, notebook_name, python_name
+from gyrolab.teach.formats.practical import (
     ASSIGNMENT_FILE,
     NOTEBOOK_KEY,
     answer_records,
@@ -34,7 +34,7 @@ from gyrolab.teach.practical import (
     read_assignment,
     read_notebook_json,
 )
-from gyrolab.teach.student_edition import leaks
+from gyrolab.teach.passes.student_edition import leaks
 
 KEY = NOTEBOOK_KEY
 
@@ -255,7 +255,7 @@ def test_same_assignment_same_bytes(written):
 
 
 def test_an_edited_notebook_is_never_overwritten(tmp_path):
-    """The policy of every file assign writes (gyrolab.teach.output): --overwrite replaces a notebook only if it is
+    """The policy of every file assign writes (gyrolab.core.folders): --overwrite replaces a notebook only if it is
     unchanged; one a student edited in the folder makes the run refuse, and nothing changes."""
     out = tmp_path / "out"
     write_assignment(assign_variants(group(2), ["1.3"], 1), out)

@@ -33,7 +33,7 @@ from gyrolab.present.reports import (ErrataReport, PlanetConsistencyTable, Plane
                                      hypothesis_text, printed_cell, source_differences)
 from gyrolab.present.simulation_views import SimulationComparisonView
 from gyrolab.present.views import ComparisonTable, FormulaList, ResultsTable, SolutionView, answer_text, step_latex
-from gyrolab.teach.cli import main
+from gyrolab.cli.commands import main
 
 # --------------------------------------------------------------------- what is programmer's notation
 

@@ -1,4 +1,4 @@
-"""The students' self-check: numbers with units, words, symbolic expressions (gyrolab.teach.answer_check), the widget
+"""The students' self-check: numbers with units, words, symbolic expressions (gyrolab.teach.typed.judge), the widget
 (gyrolab.teach.selfcheck).  Hostile input (too long, too large, too costly) is in test_selfcheck_hostile.py."""
 import pytest
 import sympy as sp
@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from gyrolab import all_tasks, get_task
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in, ureg
-from gyrolab.teach.answer_check import (
+from gyrolab.teach.typed.judge import (
     AnswerFormatError,
     check_answer,
     checkable_answers,
@@ -16,7 +16,7 @@ from gyrolab.teach.answer_check import (
     parse_student_expression,
     parse_student_number,
 )
-from gyrolab.teach.answers import plain_symbols
+from gyrolab.teach.typed.answers import plain_symbols
 from gyrolab.teach.selfcheck import SelfCheck
 
 
@@ -256,7 +256,7 @@ def test_opposite_sign_is_named():
 
 def test_no_name_outside_the_vocabulary_reaches_the_parser(monkeypatch):
     """Unknown names are refused before anything is built from the text; the message lists the task's symbols."""
-    import gyrolab.teach.typed_expressions as te
+    import gyrolab.teach.typed.expressions as te
 
     calls = []
     monkeypatch.setattr(te, "_ExpressionParser", lambda *a, **k: calls.append(a))
@@ -265,13 +265,13 @@ def test_no_name_outside_the_vocabulary_reaches_the_parser(monkeypatch):
     assert calls == []
 
 
-def test_the_selfcheck_module_still_offers_what_notebooks_import():
-    """The student edition writes ``from gyrolab.teach.selfcheck import self_check``; check_answer is there too."""
-    import gyrolab.teach.answer_check as ac
+def test_the_selfcheck_module_offers_what_notebooks_import_and_re_exports_nothing():
+    """The student edition writes ``from gyrolab.teach.selfcheck import self_check``; the judge is imported from its own
+    module (gyrolab.teach.typed.judge), never re-exported by the widget's."""
     import gyrolab.teach.selfcheck as sc
 
-    assert sc.check_answer is ac.check_answer and sc.checkable_answers is ac.checkable_answers
     assert callable(sc.self_check) and sc.SelfCheck is SelfCheck
+    assert sc.__all__ == ["SelfCheck", "self_check"]
 
 
 def test_the_answer_module_does_not_need_ipywidgets():
@@ -282,7 +282,7 @@ def test_the_answer_module_does_not_need_ipywidgets():
 
     code = (
         "import sys; sys.modules['ipywidgets'] = None\n"
-        "from gyrolab.teach.answer_check import check_answer\n"
+        "from gyrolab.teach.typed.judge import check_answer\n"
         "assert check_answer('2.12', '1', 'f', '833 Гц').ok\n"
         "assert 'ipywidgets' not in [m for m in sys.modules if sys.modules[m] is not None]\n"
     )
@@ -300,8 +300,8 @@ def _read_as_sympy_did(text, symbols):
         standard_transformations,
     )
 
-    from gyrolab.teach import typed_expressions as te
-    from gyrolab.teach.typed_numbers import tokens_of
+    from gyrolab.teach.typed import expressions as te
+    from gyrolab.teach.typed.limits import tokens_of
 
     vocabulary = te._vocabulary(symbols)
     source = te._spell_out(text).strip()
@@ -334,7 +334,7 @@ def test_the_parser_reads_what_sympy_read(text):
     """The bounded parser has sympy's precedence and implicit multiplication: same expression, or both refuse.
 
     Differences by design: a division by zero is refused (sympy gave zoo), and what is beyond the limits."""
-    from gyrolab.teach.answer_check import AnswerLimitError
+    from gyrolab.teach.typed.judge import AnswerLimitError
 
     symbols = sp.symbols("alpha beta gamma")
     try:

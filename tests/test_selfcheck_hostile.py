@@ -25,8 +25,8 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from gyrolab.teach import typed_expressions, typed_numbers
-from gyrolab.teach.answer_check import (
+from gyrolab.teach.typed import expressions as typed_expressions, limits as typed_limits
+from gyrolab.teach.typed.judge import (
     AnswerFormatError,
     AnswerLimitError,
     CheckResult,
@@ -99,8 +99,8 @@ HOSTILE = [
 _WORKER = r"""
 import json, resource, sys, time
 resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
-from gyrolab.teach import answer_check
-from gyrolab.teach.typed_numbers import AnswerFormatError
+from gyrolab.teach.typed import judge as answer_check
+from gyrolab.teach.typed.limits import AnswerFormatError
 SYMBOLS = sorted(answer_check._task_symbols(answer_check.get_task("2.1"), "1"), key=str)
 CALLS = {
     "number": answer_check.parse_student_number,
@@ -184,7 +184,7 @@ def test_hostile_input_is_refused_quickly_with_a_clear_message(verdicts, case):
 
 
 def test_limits_are_named_in_the_messages():
-    assert str(typed_numbers.too_long("вираз", 12000, 2000)) == "вираз задовгий (12\u00a0000 символів, дозволено щонайбільше 2000)"
+    assert str(typed_limits.too_long("вираз", 12000, 2000)) == "вираз задовгий (12\u00a0000 символів, дозволено щонайбільше 2000)"
     r = check_answer(*EXPR, "-sin(β)" + " " * 3000)
     assert r.status == "unreadable" and "3007 символів, дозволено щонайбільше 2000" in r.message
 
@@ -252,7 +252,7 @@ def test_a_denominator_that_is_identically_zero_is_unreadable():
 def test_every_real_answer_is_far_within_the_limits():
     """The answers of the course, as the key shows them: at most 19 terms and degree 7 once expanded."""
     from gyrolab import all_tasks
-    from gyrolab.teach.answer_check import checkable_answers
+    from gyrolab.teach.typed.judge import checkable_answers
 
     for task in all_tasks():
         if not any(a.kind == "expression" for a in checkable_answers(task, task.variants[0])):

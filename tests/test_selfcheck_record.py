@@ -1,20 +1,20 @@
 """A personal notebook's self-check records what was typed and the verdict in the notebook (issue 14, contract §3):
 the record, its Ukrainian summary (no correct values), restoring it from the saved notebook, and the round trip
-through nbformat and gyrolab.teach.practical.answer_records."""
+through nbformat and gyrolab.teach.formats.practical.answer_records."""
 import json
 
 import nbformat
 import pytest
 
-from gyrolab.teach.answer_check import check_answer, find_answer
-from gyrolab.teach.practical import (
+from gyrolab.teach.typed.judge import check_answer, find_answer
+from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
     MAX_TYPED,
     answer_records,
     read_notebook_json,
 )
 from gyrolab.teach.selfcheck import _TYPED_IN_THIS_KERNEL, SelfCheck, self_check
-from gyrolab.teach.student_edition import answer_strings
+from gyrolab.teach.passes.student_edition import answer_strings
 
 RIGHT_F = "417 Гц"  # 2.12, variant 3: the nutation frequency
 

@@ -7,8 +7,8 @@ import re
 import nbformat
 import pytest
 
-from gyrolab.teach.cli import main
-from gyrolab.teach.student_edition import (
+from gyrolab.cli.commands import main
+from gyrolab.teach.passes.student_edition import (
     SOLUTION_TAG,
     book_markdown,
     book_pages,
@@ -119,7 +119,7 @@ def test_the_teachers_notebooks_cannot_be_replaced(tmp_path, capsys, monkeypatch
 
 def test_a_failing_chapter_leaves_the_previous_edition(tmp_path, monkeypatch):
     """The leak guard refusing the third chapter: nothing written, the earlier edition (and a teacher's file) intact."""
-    from gyrolab.teach import student_edition
+    from gyrolab.teach.passes import student_edition
 
     earlier = _small_book(tmp_path / "book-last-year", note="Видання минулого року.")  # the edition to keep differs from the new one
     book = _small_book(tmp_path / "book")

@@ -34,13 +34,16 @@ from babel.messages.pofile import read_po
 
 from gyrolab import get_task
 from gyrolab.core.notation.words import PHRASES, agreeing
-from gyrolab.teach import answer_check, argparse_uk, cli, gradebook, key
-from gyrolab.teach.answer_check import check_answer, checkable_answers
-from gyrolab.teach.assign import assign_variants
-from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
-from gyrolab.teach.cli import main
-from gyrolab.teach.group import parse_group
-from gyrolab.teach.practical import ANSWERS_MIME
+from gyrolab.cli import argparse_uk, commands as cli
+from gyrolab.teach.grading import gradebook
+from gyrolab.teach.handout import key
+from gyrolab.teach.typed import judge as answer_check
+from gyrolab.teach.typed.judge import check_answer, checkable_answers
+from gyrolab.teach.handout.assign import assign_variants
+from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
+from gyrolab.cli.commands import main
+from gyrolab.teach.formats.group import parse_group
+from gyrolab.teach.formats.practical import ANSWERS_MIME
 from gyrolab.teach.selfcheck import self_check
 
 # --------------------------------------------------------------------- the reader

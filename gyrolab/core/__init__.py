@@ -10,7 +10,8 @@
 * :mod:`.derivation` — step-by-step symbolic derivations whose identities are checked;
 * :mod:`.task` — :class:`~.task.Task`, :class:`~.task.Solution`, :class:`~.task.Calculation`;
 * :mod:`.check` — every printed answer against ours; :mod:`.errata` — errata as data;
-* :mod:`.cache` — the derivation cache on disk; :mod:`.invariants` — what gyrolab raises when its own invariant fails.
+* :mod:`.cache` — the derivation cache on disk; :mod:`.invariants` — what gyrolab raises when its own invariant fails;
+* :mod:`.folders` — safe output folders: project folders refused, a manifest, written aside and swapped in.
 
 May import: nothing else of gyrolab (numpy, sympy, pint, Babel only).
 """

@@ -132,7 +132,7 @@ def element_label(symbolic: Mapping, chain: tuple) -> tuple[str, str] | None:
     chain : tuple
         Where the element is: the top-level key, then a step per level — ``("key", k)`` of a dictionary,
         ``("item", k)`` of a tuple, ``("component", k)`` of a vector, ``("cell", i, j)`` of a matrix (numbered
-        from 1), as :func:`gyrolab.teach.answers.symbolic_answers` walks them.
+        from 1), as :func:`gyrolab.teach.typed.answers.symbolic_answers` walks them.
 
     Returns
     -------

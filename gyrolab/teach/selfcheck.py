@@ -1,22 +1,22 @@
 """A self-check box for students: type an answer, press «Перевірити», read the verdict.
 
 :class:`SelfCheck` is the ipywidgets front end (Ukrainian messages) of
-:func:`gyrolab.teach.answer_check.check_answer`, which reads and judges what was typed (a number
+:func:`gyrolab.teach.typed.judge.check_answer`, which reads and judges what was typed (a number
 with its unit, a word or a symbolic expression, with bounded cost); an exception while checking is
-shown in the widget and re-raised, never swallowed.  :func:`check_answer` and
-:func:`checkable_answers` are re-exported here, so that ``from gyrolab.teach.selfcheck import
-self_check, check_answer`` (what the student edition's notebooks write) keeps working.
+shown in the widget and re-raised, never swallowed.  ``from gyrolab.teach.selfcheck import self_check`` is the
+line the student edition and the personal notebooks write; the checking itself is imported from
+:mod:`gyrolab.teach.typed.judge` (nothing is re-exported here).
 
 **A personal notebook's self-check** (``self_check("2.12", variant="3", fixed=True,
 notebook="chapter2.ipynb")``, the cell ``assign`` writes) shows only the student's variant and records
 what the student typed and the verdict *in the notebook itself*, for ``python -m gyrolab grade``.
 JupyterLab does not save a widget's state reliably, but it does save cell outputs; so besides the
 widget the box shows one more output, with a display id, whose data are the record
-(:data:`gyrolab.teach.practical.ANSWERS_MIME` → ``{"format": 1, "task": …, "variant": …, "answers":
+(:data:`gyrolab.teach.formats.practical.ANSWERS_MIME` → ``{"format": 1, "task": …, "variant": …, "answers":
 {name: {"typed": …, "status": …}}}``) and a Ukrainian summary as ``text/plain`` (which answers were
 checked and the verdicts, never a correct value).  Every check updates that output; saving the
 notebook keeps it in the ``.ipynb``.  When the cell runs again, the box reads ``notebook`` (as JSON
-data, nothing executed: :func:`gyrolab.teach.practical.read_notebook_json`) and starts from the answers
+data, nothing executed: :func:`gyrolab.teach.formats.practical.read_notebook_json`) and starts from the answers
 its earlier records for this task and variant held, judged afresh.  A missing notebook (the cell run
 elsewhere) restores nothing; a notebook that cannot be read gives a one-line Ukrainian note in the
 widget saying why.  ``box.record`` and ``box.record_bundle`` are the record and the output's data, with
@@ -58,7 +58,7 @@ from gyrolab.core.notation.numbers import reader_quantity
 from gyrolab.core.task import Task
 from gyrolab.course.registry import get_task
 from gyrolab.present.widgets import show_error
-from gyrolab.teach.answer_check import (
+from gyrolab.teach.typed.judge import (
     DEFAULT_SIGNIFICANT,
     VERDICT_WORDS,
     CheckResult,
@@ -69,8 +69,8 @@ from gyrolab.teach.answer_check import (
     find_answer,
     judge_answer,
 )
-from gyrolab.teach.output import system_message
-from gyrolab.teach.practical import (
+from gyrolab.core.folders import system_message
+from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
     FORMAT,
     MAX_TYPED,
@@ -79,9 +79,9 @@ from gyrolab.teach.practical import (
     read_notebook_json,
 )
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
-from gyrolab.teach.typed_numbers import too_long
+from gyrolab.teach.typed.limits import too_long
 
-__all__ = ["SelfCheck", "self_check", "check_answer", "checkable_answers"]
+__all__ = ["SelfCheck", "self_check"]
 
 
 _COLOURS = {True: "#176b1c", False: "#b00"}

@@ -14,7 +14,7 @@ sheet, a variant).  :data:`SURFACES` lists them:
     what ``assign`` and ``grade`` write for a small group: sheets (Markdown and HTML), the key, the variant table,
     the personal notebooks (Markdown cells, the self-check boxes), the gradebook (CSV, HTML) and the feedback;
 ``self-check``
-    the self-check's verdicts on a corpus of typed answers (:func:`gyrolab.teach.answer_check.check_answer`);
+    the self-check's verdicts on a corpus of typed answers (:func:`gyrolab.teach.typed.judge.check_answer`);
 ``pages``
     every page of ``_toc.yml`` in the built book, the search page, all variants of every switch (the hidden ones
     too), tooltips, alt texts, the animations' captions and the theme's interface strings (``--built-book``);
@@ -407,7 +407,7 @@ def _plain(text: str, where: str, at: str = "") -> list[Segment]:
 
 
 def _run(argv: list[str]) -> tuple[int, str, str]:
-    from gyrolab.teach.cli import main  # deferred: the built surfaces need none of gyrolab's teaching code
+    from gyrolab.cli.commands import main  # deferred: the built surfaces need none of gyrolab's teaching code
 
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err), mock.patch.dict(os.environ, COLUMNS="100"):
@@ -518,8 +518,8 @@ def fill_answers(assignment: pathlib.Path, subs: pathlib.Path) -> set[str]:
     """Copy the personal notebooks of ``assignment`` into ``subs`` with answers recorded as the self-check records
     them: the first student's right, the second's wrong or in another unit, the third's left out; and a file that is
     not a notebook.  Returns what was typed."""
-    from gyrolab.teach.answer_check import checkable_answers  # deferred: as above
-    from gyrolab.teach.practical import ANSWERS_MIME  # deferred: as above
+    from gyrolab.teach.typed.judge import checkable_answers  # deferred: as above
+    from gyrolab.teach.formats.practical import ANSWERS_MIME  # deferred: as above
 
     students = assignment / "для_студентів"
     everything = set()
@@ -592,7 +592,7 @@ def _teacher_segments(assignment: pathlib.Path, graded: pathlib.Path) -> list[Se
     segments += html_segments((teacher / "key.html").read_text(encoding="utf-8"), "key.html")
     segments += csv_segments((graded / "gradebook.csv").read_text(encoding="utf-8-sig"), "gradebook.csv")
     segments += html_segments((graded / "gradebook.html").read_text(encoding="utf-8"), "gradebook.html")
-    from gyrolab.teach.gradebook import FEEDBACK_FOLDER  # deferred: as above
+    from gyrolab.teach.grading.gradebook import FEEDBACK_FOLDER  # deferred: as above
 
     for path in sorted((graded / FEEDBACK_FOLDER).iterdir()):
         text = path.read_text(encoding="utf-8")
@@ -715,7 +715,7 @@ def self_check_surface() -> list[Finding]:
     """The verdict on every entry of the corpus typed into the answers of :data:`SELF_CHECK_ANSWERS`; what the
     student typed, where a message repeats it in «…», is theirs and is not judged."""
     from gyrolab import get_task  # deferred: as above
-    from gyrolab.teach.answer_check import check_answer, checkable_answers  # deferred: as above
+    from gyrolab.teach.typed.judge import check_answer, checkable_answers  # deferred: as above
 
     segments = []
     for task_id, variant in SELF_CHECK_ANSWERS:

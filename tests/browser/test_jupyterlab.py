@@ -190,9 +190,9 @@ def test_run_all_switch_variant_and_plot(lab_page):
 @pytest.fixture(scope="module")
 def personal(tmp_path_factory):
     """An assignment of task 2.12 to one student, and JupyterLab on the student's own folder (as handed out)."""
-    from gyrolab.teach.assign import assign_variants
-    from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, write_assignment
-    from gyrolab.teach.group import parse_group
+    from gyrolab.teach.handout.assign import assign_variants
+    from gyrolab.teach.handout.folder import STUDENTS_FOLDER, write_assignment
+    from gyrolab.teach.formats.group import parse_group
 
     home = tmp_path_factory.mktemp("practical")
     out = home / "out"
@@ -208,9 +208,9 @@ def test_a_personal_notebook_answered_saved_and_graded(personal, chromium):
     grade finds both answers in the saved file, with the right verdicts."""
     import json
 
-    from gyrolab.teach.answer_check import checkable_answers
-    from gyrolab.teach.grade import grade_submissions
-    from gyrolab.teach.practical import ANSWERS_MIME
+    from gyrolab.teach.typed.judge import checkable_answers
+    from gyrolab.teach.grading.grade import grade_submissions
+    from gyrolab.teach.formats.practical import ANSWERS_MIME
 
     (base, token), out, folder, variant = personal
     f, theta = checkable_answers("2.12", variant)

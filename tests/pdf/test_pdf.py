@@ -141,9 +141,9 @@ def test_no_code_inputs_or_navigation(texts):
 
 @pytest.fixture(scope="module")
 def printed_sheets(tmp_path_factory):
-    from gyrolab.teach.assign import assign_variants
-    from gyrolab.teach.assignment_folder import write_assignment
-    from gyrolab.teach.group import parse_group
+    from gyrolab.teach.handout.assign import assign_variants
+    from gyrolab.teach.handout.folder import write_assignment
+    from gyrolab.teach.formats.group import parse_group
 
     home = tmp_path_factory.mktemp("sheets")
     group = parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\nСидоренко Марко,KV-03\n")

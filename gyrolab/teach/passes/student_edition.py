@@ -70,9 +70,9 @@ import yaml
 from gyrolab.core.notation.numbers import reader_number, significant
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
-from gyrolab.teach.answers import solution_answers
-from gyrolab.teach.output import output_folder
-from gyrolab.teach.selfcheck import checkable_answers
+from gyrolab.teach.typed.answers import solution_answers
+from gyrolab.core.folders import output_folder
+from gyrolab.teach.typed.judge import checkable_answers
 
 __all__ = [
     "SOLUTION_TAG", "student_notebook", "student_markdown", "book_markdown", "leaks_text", "BookPages", "book_pages", "relative_links",
@@ -83,7 +83,7 @@ SOLUTION_TAG = "solution"
 _TASK_CALL = re.compile(r"""(?:(?:get_task|picker|self_check)\(|view\(\s*[\w.]+\s*,)\s*["'](\d+\.\d+)["']""")
 _TASK_LOOP = re.compile(r"""for\s+task_id\s+in\s+\(([^)]*)\)""")
 _IMPORT = "from gyrolab.teach.selfcheck import self_check"
-_PROJECT_BOOK = pathlib.Path(__file__).resolve().parents[2] / "book"
+_PROJECT_BOOK = pathlib.Path(__file__).resolve().parents[3] / "book"
 
 
 def tasks_in(source: str) -> list[str]:
@@ -434,7 +434,7 @@ def chapter_notebooks(book: pathlib.Path) -> list[pathlib.Path]:
 def write_student_edition(out_dir, book_dir=None, overwrite: bool = False) -> list[pathlib.Path]:
     """Write the student edition of every chapter notebook into ``out_dir``.
 
-    Through :func:`gyrolab.teach.output.output_folder`: ``out_dir`` may not be, contain or lie
+    Through :func:`gyrolab.core.folders.output_folder`: ``out_dir`` may not be, contain or lie
     inside the notebooks' folder or any other folder of the project (so ``--out book`` can no
     longer replace the teacher's notebooks); every notebook is written and checked first, and
     the folder appears (or replaces an earlier student edition) only when all passed.
@@ -453,7 +453,7 @@ def write_student_edition(out_dir, book_dir=None, overwrite: bool = False) -> li
     ------
     FileExistsError
         If ``out_dir`` exists and ``overwrite`` is false.
-    gyrolab.teach.output.OutputRefused
+    gyrolab.core.folders.OutputRefused
         For a folder of the project or of the notebooks, or a folder gyrolab did not write.
     ValueError
         If a student notebook would still contain an answer (the leak guard); nothing is written.

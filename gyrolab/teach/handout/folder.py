@@ -1,22 +1,22 @@
 """What ``assign`` writes: one folder, split into what goes to the students and what stays with the teacher.
 
-``OUT/`` (through :func:`gyrolab.teach.output.output_folder`: refused inside the project's
+``OUT/`` (through :func:`gyrolab.core.folders.output_folder`: refused inside the project's
 folders, written into a staging folder, swapped in at the end, a manifest of its files):
 
 * ``OUT/для_студентів/`` (:data:`STUDENTS_FOLDER`) — to hand out, no answers in it:
-  ``NN_<student>.md`` and ``.html``, a sheet per student (:mod:`gyrolab.teach.sheets`),
+  ``NN_<student>.md`` and ``.html``, a sheet per student (:mod:`gyrolab.teach.handout.sheets`),
   ``sheets.html``, all the sheets in one file, one per printed page, and ``NN_<student>/``, the
   student's personal notebooks, ``chapterN.ipynb`` for each chapter holding one of their tasks
-  (:mod:`gyrolab.teach.personal`);
+  (:mod:`gyrolab.teach.handout.personal`);
 * ``OUT/для_викладача/`` (:data:`TEACHER_FOLDER`) — the teacher's, never to be sent:
   ``key.csv`` and ``key.html``, the answer key, ``variants.csv``, the variant table
-  (:mod:`gyrolab.teach.key`), and ``assignment.json``, the record of the assignment that
-  ``grade`` reads back (:meth:`gyrolab.teach.assign.Assignment.record`, the format of
-  :mod:`gyrolab.teach.practical`).
+  (:mod:`gyrolab.teach.handout.key`), and ``assignment.json``, the record of the assignment that
+  ``grade`` reads back (:meth:`gyrolab.teach.handout.assign.Assignment.record`, the format of
+  :mod:`gyrolab.teach.formats.practical`).
 
 A student's notebook is one of the files ``assign`` wrote: ``--overwrite`` replaces it only if it is
 unchanged; one a student has edited (in this folder) makes the run refuse and change nothing
-(:mod:`gyrolab.teach.output`).  The students work on their own copies.
+(:mod:`gyrolab.core.folders`).  The students work on their own copies.
 
 The CSV files are UTF-8 with a byte-order mark (what a spreadsheet needs to read the
 letters right).  Everything is written in one pass over the group and each (task,
@@ -26,8 +26,8 @@ grow with it.
 Examples
 --------
 >>> import tempfile, pathlib
->>> from gyrolab.teach.assign import assign_variants
->>> from gyrolab.teach.group import parse_group
+>>> from gyrolab.teach.handout.assign import assign_variants
+>>> from gyrolab.teach.formats.group import parse_group
 >>> out = pathlib.Path(tempfile.mkdtemp()) / "ЛА-31"
 >>> a = assign_variants(parse_group("name\\nКоваль Анна\\nМельник Петро\\n"), ["1.3"], seed=1)
 >>> for p in sorted(write_assignment(a, out)):
@@ -50,12 +50,13 @@ import json
 from pathlib import Path
 from typing import Callable
 
-from gyrolab.teach.assign import Assignment, Solved
-from gyrolab.teach.key import key_csv, key_html, variants_csv
-from gyrolab.teach.output import output_folder
-from gyrolab.teach.personal import PersonalNotebooks, notebook_name
-from gyrolab.teach.practical import ASSIGNMENT_FILE
-from gyrolab.teach.sheets import Sheets, html_page_halves
+from gyrolab.teach.handout.assign import Assignment, Solved
+from gyrolab.teach.handout.key import key_csv, key_html, variants_csv
+from gyrolab.core.folders import output_folder
+from gyrolab.teach.handout.personal import PersonalNotebooks, notebook_name
+from gyrolab.teach.formats.practical import ASSIGNMENT_FILE
+from gyrolab.teach.formats.documents import html_page_halves
+from gyrolab.teach.handout.sheets import Sheets
 
 __all__ = ["STUDENTS_FOLDER", "TEACHER_FOLDER", "sheet_file_stem", "write_assignment"]
 
@@ -85,7 +86,7 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
     out : str or Path
         A folder that does not exist yet, or (with ``overwrite``) an earlier output of
         ``assign`` or an empty folder.  Not a folder of the project (see
-        :func:`gyrolab.teach.output.check_target`).
+        :func:`gyrolab.core.folders.check_target`).
     overwrite : bool
         Replace the files an earlier run wrote (listed in its manifest, each only if
         unchanged since); every other file in ``out`` is kept.
@@ -94,7 +95,7 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
         is the group's size), for a progress line; the key follows the last sheet.
     book_dir : str or Path, optional
         Where the chapter notebooks the statements come from are (``book/`` of the checkout by
-        default; see :mod:`gyrolab.teach.personal`).
+        default; see :mod:`gyrolab.teach.handout.personal`).
 
     Returns
     -------
@@ -105,7 +106,7 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
     ------
     FileExistsError
         If ``out`` exists and ``overwrite`` is false.
-    gyrolab.teach.output.OutputRefused
+    gyrolab.core.folders.OutputRefused
         For a folder of the project, or an existing folder gyrolab did not write.
     NotADirectoryError
         If ``out`` is a file.
@@ -113,7 +114,7 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
         If a file cannot be written; ``out`` is then exactly as it was.
     ValueError
         If a personal notebook would show an answer (the leak guard), or the record breaks its
-        format (:class:`gyrolab.teach.practical.SubmissionError`): nothing is written.
+        format (:class:`gyrolab.teach.formats.practical.SubmissionError`): nothing is written.
     """
     record = assignment.record()
     solved = Solved()

@@ -26,7 +26,7 @@ Examples
 >>> parse_group("name\\n")
 Traceback (most recent call last):
 ...
-gyrolab.teach.group.EmptyGroupError: список групи: у списку немає студентів (лише заголовок)
+gyrolab.teach.formats.group.EmptyGroupError: список групи: у списку немає студентів (лише заголовок)
 
 The messages are Ukrainian (the teacher reads them on the command line) and name the file and the line.
 """
@@ -163,7 +163,7 @@ def parse_group(text: str, source: str = "список групи") -> tuple[Stu
     >>> parse_group("name,id\\nКоваль Анна,1\\nМельник Петро\\n", "group.csv")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2 (name, id)
+    gyrolab.teach.formats.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2 (name, id)
     """
     text = text.removeprefix("\ufeff")
     lines = list(_data_lines(text))

@@ -9,22 +9,10 @@
 
 Bounded cost
 ------------
-A student can type anything, on a JupyterHub node shared with others, so nothing typed is evaluated
-before it is known to be small.  The length of the text, the digits and the exponent of each number
-and the structure of the unit are checked first; pint's parser (which evaluates ``**`` too, with
-Python's integers: ``10**10**10`` would take minutes and gigabytes) sees a unit only when it is a
-product of units and numbers with small integer powers, no power of a power, and a scale within
-10^±:data:`MAX_DECIMAL_EXPONENT`.  What is out of proportion raises :class:`AnswerLimitError`, whose
-Ukrainian message names the value and the limit:
-
-* :data:`MAX_ANSWER_LENGTH` — characters of a number with its unit, of a unit, of a word;
-* :data:`MAX_NESTING` — depth of parentheses (of an expression too);
-* :data:`MAX_NUMBER_DIGITS` — digits of one typed number;
-* :data:`MAX_DECIMAL_EXPONENT` — ``k`` of ``10^k``: of a number, and of a unit's scale;
-* :data:`MAX_POWER` — the power of a unit (and ``|p|``, ``q`` of an exponent ``p/q``).
-
-The errors and the small helpers for tokens and numbers are shared with
-:mod:`gyrolab.teach.typed_expressions`; :func:`unit_quantity` reads the book's units (trusted) too.
+Nothing typed is evaluated before it is known to be small (the limits of :mod:`gyrolab.teach.typed.limits`):
+pint's parser (which evaluates ``**`` too, with Python's integers: ``10**10**10`` would take minutes and gigabytes)
+sees a unit only when it is a product of units and numbers with small integer powers, no power of a power, and a
+scale within 10^±``MAX_DECIMAL_EXPONENT``.  :func:`unit_quantity` reads the book's units (trusted) too.
 
 Examples
 --------
@@ -33,7 +21,7 @@ Examples
 >>> parse_student_number("833 Гц^10^10")
 Traceback (most recent call last):
 ...
-gyrolab.teach.typed_numbers.AnswerLimitError: степінь у показнику степеня не дозволено («Гц^10^10»)
+gyrolab.teach.typed.limits.AnswerLimitError: степінь у показнику степеня не дозволено («Гц^10^10»)
 
 The messages are Ukrainian sentences for the student, without a colon of their own (the judge puts them after
 «Не вдалося прочитати відповідь:»): what is typed is echoed in «», a power of ten as ·10ⁿ (``10⁻³⁰⁰``), the minus
@@ -41,7 +29,6 @@ sign −, a count with its noun agreeing (:func:`gyrolab.core.notation.words.cou
 """
 from __future__ import annotations
 
-import io
 import math
 import re
 import tokenize
@@ -50,147 +37,34 @@ from decimal import Decimal
 
 import pint
 
-from gyrolab.core.invariants import check
 from gyrolab.core.printed import PrintedNumber
-from gyrolab.core.notation.locale import MINUS, grouped
-from gyrolab.core.notation.tex import superscript
+from gyrolab.core.notation.locale import MINUS
 from gyrolab.core.notation.units import UK_UNIT_NAMES
-from gyrolab.core.notation.words import counted
 from gyrolab.core.units import ureg
+from gyrolab.teach.typed.limits import (
+    DECIMAL_RANGE,
+    LITERAL,
+    MAX_ANSWER_LENGTH,
+    MAX_DECIMAL_EXPONENT,
+    MAX_NUMBER_DIGITS,
+    MAX_POWER,
+    SUPERSCRIPT,
+    AnswerFormatError,
+    AnswerLimitError,
+    check_decimal_exponent,
+    check_literal,
+    check_nesting,
+    shorten,
+    tokens_of,
+    too_long,
+)
 
 __all__ = [
-    "AnswerFormatError",
-    "AnswerLimitError",
     "StudentNumber",
     "parse_student_number",
     "parse_student_unit",
     "unit_quantity",
-    "MAX_ANSWER_LENGTH",
-    "MAX_NESTING",
-    "MAX_NUMBER_DIGITS",
-    "MAX_DECIMAL_EXPONENT",
-    "MAX_POWER",
-    # shared with gyrolab.teach.typed_expressions
-    "too_long",
-    "shorten",
-    "tokens_of",
-    "check_nesting",
-    "check_literal",
-    "LITERAL",
-    "SUPERSCRIPT",
-    "DECIMAL_RANGE",
 ]
-
-#: Characters of a number with its unit (``"7,29·10^-5 Н·м"``: 15), of a unit alone, or of a word.
-MAX_ANSWER_LENGTH = 200
-#: Depth of parentheses, a function's own included (the answers: 2).
-MAX_NESTING = 12
-#: Digits of one typed number (a float printed in full has 17).
-MAX_NUMBER_DIGITS = 30
-#: ``k`` of ``10^k``, of a typed number and of a unit's scale: a double holds up to 10^308.
-MAX_DECIMAL_EXPONENT = 300
-#: Largest exponent: ``|p|`` and ``q`` of ``x^(p/q)``, the power of a unit (``м²``: 2).
-MAX_POWER = 12
-
-
-#: The range of a typed number, and of a unit's scale, as the messages name it: «від 10⁻³⁰⁰ до 10³⁰⁰».
-DECIMAL_RANGE = f"від 10{superscript(-MAX_DECIMAL_EXPONENT)} до 10{superscript(MAX_DECIMAL_EXPONENT)}"
-
-
-class AnswerFormatError(ValueError):
-    """What the student typed cannot be read; the message (Ukrainian) says why."""
-
-
-class AnswerLimitError(AnswerFormatError):
-    """What the student typed is too long, too large or too costly to judge; the message names the limit."""
-
-
-def too_long(what: str, n: int, limit: int) -> AnswerLimitError:
-    """The error for a text of ``n`` characters where ``limit`` are allowed (``what``: «вираз», «запис числа»…).
-
-    >>> print(too_long("вираз", 12000, 2000)), print(too_long("запис числа", 201, 200))
-    вираз задовгий (12 000 символів, дозволено щонайбільше 2000)
-    запис числа задовгий (201 символ, дозволено щонайбільше 200)
-    (None, None)
-    """
-    return AnswerLimitError(f"{what} задовгий ({counted(n, 'символ')}, дозволено щонайбільше {grouped(str(limit))})")
-
-
-def shorten(text: str, limit: int = 40) -> str:
-    """``text`` for a message: at most ``limit`` characters.
-
-    >>> shorten("9" * 5000, 8)
-    '9999999…'
-    """
-    return text if len(text) <= limit else text[: limit - 1] + "…"
-
-
-# --------------------------------------------------------------------- tokens and literals
-
-#: Superscript digits and signs (``м²``, ``с⁻¹``, ``10⁻⁵``) as plain ones.
-SUPERSCRIPT = str.maketrans("⁻⁺⁰¹²³⁴⁵⁶⁷⁸⁹", "-+0123456789")
-#: A plain number as Python's tokenizer reads it: digits, a point, an exponent (no ``1_000``, ``0x1f``, ``1j``).
-LITERAL = re.compile(r"(?P<mantissa>\d+\.?\d*|\.\d+)(?:[eE](?P<exponent>[-+]?\d+))?")
-
-
-def _check_decimal_exponent(power: str, shown: str) -> int:
-    """The ``k`` of a typed ``10^k`` (a string of digits with a sign), refused beyond :data:`MAX_DECIMAL_EXPONENT`."""
-    digits = power.lstrip("+-").lstrip("0")
-    if len(digits) > len(str(MAX_DECIMAL_EXPONENT)) or int(digits or 0) > MAX_DECIMAL_EXPONENT:
-        raise AnswerLimitError(
-            f"порядок числа «{shorten(shown)}» поза межами (дозволено {DECIMAL_RANGE})"
-        )
-    return int(power)
-
-
-def check_literal(literal: str) -> None:
-    """A number as written (``"0.5"``, ``"1e-5"``): at most :data:`MAX_NUMBER_DIGITS` digits and a bounded exponent."""
-    m = LITERAL.fullmatch(literal)
-    check(m is not None, f"{literal!r} should have been refused before as not a number")
-    digits = sum(ch.isdigit() for ch in m.group("mantissa"))
-    if digits > MAX_NUMBER_DIGITS:
-        raise AnswerLimitError(f"у числі «{shorten(literal)}» забагато цифр ({digits}, дозволено щонайбільше {MAX_NUMBER_DIGITS})")
-    if m.group("exponent"):
-        _check_decimal_exponent(m.group("exponent"), literal)
-
-
-def tokens_of(text: str) -> list[tokenize.TokenInfo]:
-    """Python's tokens of ``text`` (what pint and the expression parser see), without the line structure."""
-    try:
-        tokens = list(tokenize.generate_tokens(io.StringIO(text).readline))
-    except (tokenize.TokenError, IndentationError, SyntaxError):
-        raise AnswerFormatError("незбалансовані дужки або незавершений вираз") from None
-    skip = (tokenize.NL, tokenize.ENDMARKER, tokenize.INDENT, tokenize.DEDENT, tokenize.COMMENT)
-    tokens = [t for t in tokens if t.type not in skip]
-    while tokens and tokens[-1].type == tokenize.NEWLINE and not tokens[-1].string.strip():
-        tokens.pop()
-    return tokens
-
-
-def _nesting(text: str) -> int:
-    """The deepest nesting of parentheses in ``text`` (counted on the characters: before any tokenizer runs)."""
-    depth = deepest = 0
-    for ch in text:
-        if ch == "(":
-            depth += 1
-            deepest = max(deepest, depth)
-        elif ch == ")":
-            depth -= 1
-    return deepest
-
-
-def check_nesting(text: str, where: str) -> None:
-    """Refuse ``text`` if its parentheses nest deeper than :data:`MAX_NESTING` (``where``: «у виразі», «в одиниці»).
-
-    >>> check_nesting("(" * 13 + ")" * 13, "у виразі")
-    Traceback (most recent call last):
-    ...
-    gyrolab.teach.typed_numbers.AnswerLimitError: забагато вкладених дужок у виразі (глибина 13, дозволено щонайбільше 12)
-    """
-    depth = _nesting(text)
-    if depth > MAX_NESTING:
-        raise AnswerLimitError(f"забагато вкладених дужок {where} (глибина {depth}, дозволено щонайбільше {MAX_NESTING})")
-
 
 # --------------------------------------------------------------------- units
 
@@ -329,11 +203,11 @@ def parse_student_unit(text: str) -> pint.Quantity:
     >>> parse_student_unit("фут")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerFormatError: невідома одиниця «фут»
+    gyrolab.teach.typed.limits.AnswerFormatError: невідома одиниця «фут»
     >>> parse_student_unit("Гц**10**10")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerLimitError: степінь у показнику степеня не дозволено («Гц**10**10»)
+    gyrolab.teach.typed.limits.AnswerLimitError: степінь у показнику степеня не дозволено («Гц**10**10»)
     """
     typed = text.strip()
     if len(typed) > MAX_ANSWER_LENGTH:
@@ -407,11 +281,11 @@ def parse_student_number(text: str) -> StudentNumber:
     >>> parse_student_number("Гц")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerFormatError: на початку немає числа («Гц»)
+    gyrolab.teach.typed.limits.AnswerFormatError: на початку немає числа («Гц»)
     >>> parse_student_number("1e999999 Гц")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerLimitError: порядок числа «1e999999» поза межами (дозволено від 10⁻³⁰⁰ до 10³⁰⁰)
+    gyrolab.teach.typed.limits.AnswerLimitError: порядок числа «1e999999» поза межами (дозволено від 10⁻³⁰⁰ до 10³⁰⁰)
     """
     text = str(text)
     if len(text.strip()) > MAX_ANSWER_LENGTH:
@@ -430,7 +304,7 @@ def parse_student_number(text: str) -> StudentNumber:
             raise AnswerLimitError(f"у числі «{shorten(digits)}» забагато цифр ({count}, дозволено щонайбільше {MAX_NUMBER_DIGITS})")
         power = m.group("e") or m.group("caret") or (m.group("sup") or "").translate(SUPERSCRIPT)
     if power:
-        _check_decimal_exponent(power, norm[: m.start("rest")].strip())
+        check_decimal_exponent(power, norm[: m.start("rest")].strip())
     number = PrintedNumber.parse(digits + (f"e{power}" if power else ""))
     if not math.isfinite(number.value) or (number.value == 0) != (digits.strip("+-.,0") == ""):
         raise AnswerLimitError(

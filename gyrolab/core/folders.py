@@ -45,7 +45,7 @@ FileExistsError: тека ... вже існує: виберіть іншу аб�
 >>> check_target("")
 Traceback (most recent call last):
 ...
-gyrolab.teach.output.OutputRefused: не вказано теки для запису: назвіть теку (наприклад, --out ЛА-31)
+gyrolab.core.folders.OutputRefused: не вказано теки для запису: назвіть теку (наприклад, --out ЛА-31)
 
 The messages are Ukrainian: they reach the teacher through the command line.  :func:`system_message` names an
 error of the operating system (a missing file, a full disk) in Ukrainian too.

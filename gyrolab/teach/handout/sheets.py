@@ -17,8 +17,8 @@ one header per student.
 
 Examples
 --------
->>> from gyrolab.teach.assign import assign_variants
->>> from gyrolab.teach.group import parse_group
+>>> from gyrolab.teach.handout.assign import assign_variants
+>>> from gyrolab.teach.formats.group import parse_group
 >>> a = assign_variants(parse_group("id\\nKV-01\\n"), ["1.3"], seed=1)
 >>> print(Sheets(a).markdown(0))  # doctest: +ELLIPSIS
 # Індивідуальне завдання
@@ -44,35 +44,27 @@ Examples
 from __future__ import annotations
 
 import html as _html
-import re
 from dataclasses import dataclass
 
 from gyrolab.core.notation.symbols import symbol
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.core.task import Given, Task
-from gyrolab.teach.answers import Answer
-from gyrolab.teach.assign import Assignment, Solved
+from gyrolab.teach.typed.answers import Answer
+from gyrolab.teach.formats.documents import COURSE_UK, html_page, markdown_escape, student_fields
+from gyrolab.teach.handout.assign import Assignment, Solved
 
 __all__ = [
-    "COURSE_UK",
     "Sheets",
     "sheet_markdown",
     "sheet_html",
-    "html_page",
-    "markdown_escape",
     "given_text",
     "given_html",
     "given_quantity",
     "to_find",
-    "student_fields",
-    "html_page_halves",
     "render_markdown",
     "render_html",
 ]
-
-COURSE_UK = "Основи теорії чутливих елементів систем орієнтації"
-
 
 # --------------------------------------------------------------------- spans and blocks
 
@@ -166,29 +158,7 @@ def render_html(blocks) -> str:
     return "\n".join(out)
 
 
-_MD_SPECIAL = re.compile(r"([\\`*_\[\]<>$|~&#])")
-
-
-def markdown_escape(text: str) -> str:
-    r"""``text`` with Markdown's (and Jupyter's ``$``) special characters backslash-escaped.
-
-    >>> markdown_escape("<b>*Ann*</b> $x$")
-    '\\<b\\>\\*Ann\\*\\</b\\> \\$x\\$'
-    """
-    return _MD_SPECIAL.sub(r"\\\1", text)
-
-
 # --------------------------------------------------------------------- the sheet's words
-
-
-def student_fields(name: str, sid: str) -> list[tuple[str, str]]:
-    """How a sheet, a notebook and a feedback name their student: «ПІБ» and «ID», whichever the group list has
-    (a neutral word, whoever the student is: not «Студент:» for a woman).
-
-    >>> student_fields("Коваленко Олена Петрівна", "KV-01"), student_fields("", "KV-02")
-    ([('ПІБ', 'Коваленко Олена Петрівна'), ('ID', 'KV-01')], [('ID', 'KV-02')])
-    """
-    return [(field, value) for field, value in (("ПІБ", name), ("ID", sid)) if value]
 
 
 def given_quantity(g: Given) -> str:
@@ -315,34 +285,3 @@ def sheet_markdown(assignment: Assignment, student: int, solved: Solved | None =
 def sheet_html(assignment: Assignment, student: int, solved: Solved | None = None) -> str:
     """The sheet of student number ``student`` (0-based) as a standalone HTML page (plain-text formulas)."""
     return Sheets(assignment, solved).html(student)
-
-
-# --------------------------------------------------------------------- the page
-
-_CSS = """
-body { font-family: "DejaVu Sans", Arial, sans-serif; max-width: 52em; margin: 2em auto; line-height: 1.4; }
-h1 { font-size: 1.4em; } h2 { font-size: 1.15em; margin-top: 1.4em; }
-table { border-collapse: collapse; } td, th { border: 1px solid #999; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }
-.sheet { page-break-after: always; } .sheet:last-child { page-break-after: auto; }
-.erratum { color: #a00; } code { white-space: pre-wrap; }
-"""
-
-
-def html_page(title: str, body: str = "") -> str:
-    """A standalone HTML page (UTF-8, Ukrainian) around ``body``, with the sheets' and the key's style."""
-    return (
-        '<!DOCTYPE html>\n<html lang="uk">\n<head>\n<meta charset="utf-8">\n'
-        f"<title>{_html.escape(title)}</title>\n<style>{_CSS}</style>\n</head>\n<body>\n{body}\n</body>\n</html>\n"
-    )
-
-
-def html_page_halves(title: str) -> tuple[str, str]:
-    """The page before and after its body, for a page written piece by piece.
-
-    >>> head, tail = html_page_halves("T")
-    >>> head + "<p>x</p>" + tail == html_page("T", "<p>x</p>")
-    True
-    """
-    page = html_page(title, "\0")
-    head, tail = page.split("\0")
-    return head, tail

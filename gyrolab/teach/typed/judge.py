@@ -1,10 +1,10 @@
 """A typed answer judged: is what the student typed right?
 
 :func:`check_answer` reads what a student typed for one answer of one variant
-(the names are those of :func:`gyrolab.teach.answers.solution_answers`) and judges it:
+(the names are those of :func:`gyrolab.teach.typed.answers.solution_answers`) and judges it:
 
 * **a number with its unit** — ``"0,196 1/с"``, ``"833 Гц"``, ``"4.2 кН"``,
-  ``"7,29·10^-5 Н·м"`` (read by :mod:`gyrolab.teach.typed_numbers`).  The value is converted
+  ``"7,29·10^-5 Н·м"`` (read by :mod:`gyrolab.teach.typed.numbers`).  The value is converted
   to the unit of the book's answer, so a right value in another unit is right; a unit of
   another dimension is wrong.  Where the book prints the answer, the value must round to
   ours at the book's printed precision (to the last printed digit); otherwise it must agree
@@ -17,7 +17,7 @@
 * **a symbolic expression** (an element of a DCM, a component of an angular velocity, tasks
   2.1–2.7) — read from a fixed dictionary of the task's symbols and a few functions and
   compared with ours by proving the difference identically zero, never by comparing strings
-  (:mod:`gyrolab.teach.typed_expressions`).
+  (:mod:`gyrolab.teach.typed.expressions`).
 
 Whatever is typed, the verdict comes within a fraction of a second: the readers bound the
 size and the cost of what they read (the limits are in their docstrings), and what is out of
@@ -65,24 +65,17 @@ from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Task
 from gyrolab.core.units import magnitude_in, ureg
 from gyrolab.course.registry import get_task
-from gyrolab.teach.answers import Answer, solution_answers
-from gyrolab.teach.typed_expressions import (
+from gyrolab.teach.typed.answers import Answer, solution_answers
+from gyrolab.teach.typed.expressions import (
     compare_expressions,
     parse_student_expression,
 )
-from gyrolab.teach.typed_numbers import (
-    DECIMAL_RANGE,
-    MAX_ANSWER_LENGTH,
-    AnswerFormatError,
-    AnswerLimitError,
-    parse_student_number,
-    parse_student_unit,
-    too_long,
-    unit_quantity,
-)
+from gyrolab.teach.typed.limits import DECIMAL_RANGE, MAX_ANSWER_LENGTH, AnswerFormatError, AnswerLimitError, too_long
+from gyrolab.teach.typed.numbers import parse_student_number, parse_student_unit, unit_quantity
 
 __all__ = [
     "CheckResult",
+    "is_checkable",
     "check_answer",
     "judge_answer",
     "answer_symbols",
@@ -134,8 +127,8 @@ def _task(task_or_id) -> Task:
     return task_or_id if isinstance(task_or_id, Task) else get_task(task_or_id)
 
 
-def _checkable(answer: Answer) -> bool:
-    """Numbers and expressions always; a word only where the book prints it (free text cannot be judged)."""
+def is_checkable(answer: Answer) -> bool:
+    """Whether an answer can be judged: numbers and expressions always; a word only where the book prints it (free text cannot be judged)."""
     return answer.kind != "text" or isinstance(answer.printed, PrintedText)
 
 
@@ -146,7 +139,7 @@ def checkable_answers(task, variant) -> list[Answer]:
     ['direction', 'M']
     """
     task = _task(task)
-    return [a for a in solution_answers(task, task.solve(variant)) if _checkable(a)]
+    return [a for a in solution_answers(task, task.solve(variant)) if is_checkable(a)]
 
 
 def find_answer(task, variant, quantity: str) -> Answer:
@@ -172,12 +165,12 @@ def find_answer(task, variant, quantity: str) -> Answer:
     key = re.sub(r"\s+", "", quantity)  # «dcm[1, 2]» is dcm[1,2]
     for a in answers:
         if a.name == quantity or re.sub(r"\s+", "", a.name) == key:
-            if not _checkable(a):
+            if not is_checkable(a):
                 raise ValueError(
                     f"answer {a.name!r} of task {task.id} is free text; the self-check cannot judge it (compare with the worked solution)"
                 )
             return a
-    names = ", ".join(a.name for a in answers if _checkable(a))
+    names = ", ".join(a.name for a in answers if is_checkable(a))
     raise ValueError(f"task {task.id} has no answer {quantity[:80]!r}; answers: {names}")
 
 
@@ -478,7 +471,7 @@ def judge_answer(answer: Answer, text: str, *, symbols=None, significant: int = 
     _check_significant(significant)
     if not isinstance(answer, Answer):
         raise TypeError(f"answer must be an Answer (checkable_answers lists them), got {type(answer).__name__}")
-    if not _checkable(answer):
+    if not is_checkable(answer):
         raise ValueError(f"answer {answer.name!r} of task {answer.task} is free text; the self-check cannot judge it (compare with the worked solution)")
     if not isinstance(text, str):
         raise TypeError(f"the typed answer must be a string, got {type(text).__name__} {text!r:.80}")

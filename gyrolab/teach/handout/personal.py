@@ -1,7 +1,7 @@
 """Personal notebooks: one per student and chapter, holding that student's tasks, data, work cells and self-checks.
 
 ``assign`` writes ``для_студентів/NN_<student>/chapterN.ipynb`` for every chapter that holds one of the
-student's tasks (:mod:`gyrolab.teach.assignment_folder`).  A personal notebook holds, in this order:
+student's tasks (:mod:`gyrolab.teach.handout.folder`).  A personal notebook holds, in this order:
 
 * **the title** (markdown): the chapter, the student (name and ID as in the group list), the tasks of the
   chapter with the student's variants, and what to do — run the preparation cell, work in the empty cells,
@@ -16,7 +16,7 @@ student's tasks (:mod:`gyrolab.teach.assignment_folder`).  A personal notebook h
   - **the given data** (code), when the task has numerical data: one variable per datum, a pint quantity in
     the unit the sheet shows (``J = Q_(0.0005, "kg*m^2")``) or a plain number for a ratio, each with a
     Ukrainian comment naming the datum and giving its value as the sheet writes it (decimal comma, ·10ⁿ,
-    thousands grouped, Ukrainian units: :func:`gyrolab.teach.sheets.given_quantity`);
+    thousands grouped, Ukrainian units: :func:`gyrolab.teach.handout.sheets.given_quantity`);
   - **«Ваш розв'язок»** (markdown) over two empty code cells, the student's own (ordinary cells: no
     metadata, no tags);
   - **the self-check** (a markdown hint, then the code cell
@@ -26,11 +26,11 @@ student's tasks (:mod:`gyrolab.teach.assignment_folder`).  A personal notebook h
 No cell has an output.  Each generated cell carries ``metadata["gyrolab"] = {"role": …, "task": …, "variant": …}``
 (``role``: ``title``, ``setup``, ``task``, ``given``, ``work``, ``check-hint``, ``check``; the given-data cell also
 lists its data: ``"given": [{"name": "J", "symbol": "J", "value": 0.0005, "unit": "kg*m^2"}, …]``), and the
-notebook's ``metadata["gyrolab"]`` says whose it is (the format of :mod:`gyrolab.teach.practical`).  Cell ids are
+notebook's ``metadata["gyrolab"]`` says whose it is (the format of :mod:`gyrolab.teach.formats.practical`).  Cell ids are
 fixed (``task-2-12``, …): the same assignment always gives the same bytes.
 
 The statements come from the chapter notebooks (``book/chapterN.ipynb`` of the source checkout, or ``book_dir``),
-as the student edition shows them (:func:`gyrolab.teach.student_edition.student_notebook`: solution cells and
+as the student edition shows them (:func:`gyrolab.teach.passes.student_edition.student_notebook`: solution cells and
 marked solution spans dropped, links to pages it does not ship pointed at the built book).  A task's statement is
 the prose that introduces it — the paragraph that names it (a heading «Задача 1.1…», «Задачі 2.1–2.2…», or a
 bold «**2.12.**») in the markdown before its first solution cell — up to the method («**Метод.**»), a note for
@@ -38,12 +38,12 @@ the teacher, a heading, another task's paragraph or the end of the cell; a sente
 ``gyrolab``) ends it too.  A task whose prose is not found (no chapter notebook at hand, as in an installed
 package without the book) has the sheet's statement: its title, variant and what to find.
 :meth:`PersonalNotebooks.check_leaks` is the guard: every (task, variant) block of an assignment is searched for
-the tasks' answers with :func:`gyrolab.teach.student_edition.leaks`, and ``assign`` writes nothing if one is found.
+the tasks' answers with :func:`gyrolab.teach.passes.student_edition.leaks`, and ``assign`` writes nothing if one is found.
 
 Examples
 --------
->>> from gyrolab.teach.assign import assign_variants
->>> from gyrolab.teach.group import parse_group
+>>> from gyrolab.teach.handout.assign import assign_variants
+>>> from gyrolab.teach.formats.group import parse_group
 >>> a = assign_variants(parse_group("name,id\\nКоваль Анна,KV-01\\n"), ["2.12", "1.3"], seed=1)
 >>> books = PersonalNotebooks(a, a.record()["id"])
 >>> books.chapters(0)
@@ -75,12 +75,13 @@ from gyrolab.core.task import Given, Solution, Task
 from gyrolab.core.notation.numbers import reader_quantity
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.units import ureg
-from gyrolab.teach.answer_check import checkable_answers
-from gyrolab.teach.assign import Assignment, Solved
-from gyrolab.teach.practical import FORMAT, NOTEBOOK_KEY
-from gyrolab.teach.sheets import COURSE_UK, given_quantity, markdown_escape, student_fields, to_find
+from gyrolab.teach.typed.judge import checkable_answers
+from gyrolab.teach.handout.assign import Assignment, Solved
+from gyrolab.teach.formats.practical import FORMAT, NOTEBOOK_KEY
+from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
+from gyrolab.teach.handout.sheets import given_quantity, to_find
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
-from gyrolab.teach.student_edition import (SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, leaks_text,
+from gyrolab.teach.passes.student_edition import (SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, leaks_text,
                                            student_notebook, tasks_in)
 
 __all__ = [
@@ -106,7 +107,7 @@ _SETUP_CELL = nbformat.v4.new_code_cell(SETUP_SOURCE, id="setup", metadata={NOTE
 #: Names the preparation cell defines: no given datum may take them.
 _RESERVED = frozenset({"Q_", "self_check"})
 _KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
-_BOOK = pathlib.Path(__file__).resolve().parents[2] / "book"
+_BOOK = pathlib.Path(__file__).resolve().parents[3] / "book"
 
 
 def notebook_name(chapter: int) -> str:
@@ -203,7 +204,7 @@ def task_statements(nb, pages: BookPages | None = None, name: str | None = None)
     """The statement of each task a chapter notebook solves (see the module docstring), by task number.
 
     The prose is what the student edition shows of each markdown cell
-    (:func:`gyrolab.teach.student_edition.student_notebook`: marked solution spans dropped, links to pages it
+    (:func:`gyrolab.teach.passes.student_edition.student_notebook`: marked solution spans dropped, links to pages it
     does not ship pointed at the built book); ``pages`` and ``name`` are passed on to it.  A task whose
     introducing prose is not found is absent.
 
@@ -538,7 +539,7 @@ class PersonalNotebooks:
     def check_leaks(self) -> None:
         """Refuse (``ValueError``) if any task block of the assignment shows an answer of its task.
 
-        Every (task, variant) block is searched once with :func:`gyrolab.teach.student_edition.leaks`; a given-data
+        Every (task, variant) block is searched once with :func:`gyrolab.teach.passes.student_edition.leaks`; a given-data
         cell may hold a number that is also an answer, since it holds nothing but the variant's data (1.1: the
         pendulum whose period is the low orbit's is as long as the planet's radius; 4.2: a ratio is the factor given).
         """

@@ -1,6 +1,6 @@
 """Variants for a group of students: a deterministic, balanced assignment.
 
-For each task the students, in list order (:mod:`gyrolab.teach.group`), take the variants
+For each task the students, in list order (:mod:`gyrolab.teach.formats.group`), take the variants
 of a fresh random permutation of the task's variants, block after block (a block never
 starts with the variant that ended the previous one).  Hence the counts of a task's
 variants differ by at most 1, and two neighbours in the list never share a variant when
@@ -10,15 +10,15 @@ assignment, and adding a task does not change the variants of the others.  The w
 linear in the group's size.
 
 What is written for the students and the teacher is elsewhere: the sheets in
-:mod:`gyrolab.teach.sheets`, the personal notebooks in :mod:`gyrolab.teach.personal`, the answer
-key in :mod:`gyrolab.teach.key`, the two folders in :mod:`gyrolab.teach.assignment_folder`.
+:mod:`gyrolab.teach.handout.sheets`, the personal notebooks in :mod:`gyrolab.teach.handout.personal`, the answer
+key in :mod:`gyrolab.teach.handout.key`, the two folders in :mod:`gyrolab.teach.handout.folder`.
 :class:`Solved` is what they share: each (task, variant) pair solved once, however many students
 have it.  :meth:`Assignment.record` is the teacher's record of the assignment in the format of
-:mod:`gyrolab.teach.practical` (what ``grade`` reads back).
+:mod:`gyrolab.teach.formats.practical` (what ``grade`` reads back).
 
 Examples
 --------
->>> from gyrolab.teach.group import parse_group
+>>> from gyrolab.teach.formats.group import parse_group
 >>> group = parse_group("name,id\\nІваненко Іван,KV-01\\nПетренко Ольга,KV-02\\nСидоренко Марко,KV-03\\n")
 >>> a = assign_variants(group, ["1.1", "2.12"], seed=7)
 >>> [a.variant(i, "2.12") for i in range(3)] == [a.variant(i, "2.12") for i in range(3)]
@@ -37,9 +37,9 @@ from dataclasses import dataclass
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import all_tasks
-from gyrolab.teach.answers import Answer, solution_answers
-from gyrolab.teach.group import EmptyGroupError, Student
-from gyrolab.teach.practical import FORMAT, check_assignment, seal
+from gyrolab.teach.typed.answers import Answer, solution_answers
+from gyrolab.teach.formats.group import EmptyGroupError, Student
+from gyrolab.teach.formats.practical import FORMAT, check_assignment, seal
 
 __all__ = ["Assignment", "Solved", "assign_variants", "variant_column", "find_task", "find_variant", "variant_name", "choices_text",
            "starred_note"]
@@ -187,18 +187,18 @@ class Assignment:
         return list(zip(self.tasks, self.table[student]))
 
     def record(self) -> dict:
-        """The teacher's record of this assignment, checked (:func:`gyrolab.teach.practical.check_assignment`).
+        """The teacher's record of this assignment, checked (:func:`gyrolab.teach.formats.practical.check_assignment`).
 
         ``{"format": 1, "id": …, "seed": 7, "tasks": ["1.1", …], "students": [{"number": 1, "id": "KV-01",
         "name": "…", "variants": {"1.1": "earth", …}}, …]}``: ``number`` is the place in the group list,
         ``id`` and ``name`` are as in the list (``""`` without that column), and ``id`` of the record is
-        :func:`~gyrolab.teach.practical.assignment_id` (its seed and tasks), ``digest`` one of the whole record.
+        :func:`~gyrolab.teach.formats.practical.assignment_id` (its seed and tasks), ``digest`` one of the whole record.
 
         Raises
         ------
         TypeError
             If the seed is neither an integer nor a string (the record is JSON).
-        gyrolab.teach.practical.SubmissionError
+        gyrolab.teach.formats.practical.SubmissionError
             If the record breaks its format (a name longer than the format allows, …); the message names the field.
         """
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, str)):
@@ -232,7 +232,7 @@ def assign_variants(students, tasks, seed) -> Assignment:
     Parameters
     ----------
     students : sequence of Student
-        The group in list order (:func:`gyrolab.teach.group.read_group`).
+        The group in list order (:func:`gyrolab.teach.formats.group.read_group`).
     tasks : sequence of str or Task
         Task numbers (``"2.12"``) or tasks.
     seed : int or str

@@ -1,4 +1,4 @@
-"""Safe output folders (gyrolab.teach.output): the project's folders refused, a manifest, written aside and swapped in,
+"""Safe output folders (gyrolab.core.folders): the project's folders refused, a manifest, written aside and swapped in,
 and every planted failure leaving the previous output byte for byte."""
 import errno
 import json
@@ -7,8 +7,8 @@ import pathlib
 
 import pytest
 
-from gyrolab.teach import output
-from gyrolab.teach.output import MANIFEST, OutputRefused, check_target, output_folder
+from gyrolab.core import folders as output
+from gyrolab.core.folders import MANIFEST, OutputRefused, check_target, output_folder
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 

@@ -8,23 +8,23 @@
   book has it and which tasks use it (with ``--code``, the functions of gyrolab that implement it); or the whole
   index (:mod:`gyrolab.course.formulas`);
 * ``assign GROUP.csv --tasks 1.1,2.12 --seed 7 --out DIR [--overwrite]`` — variants for
-  a group (:mod:`gyrolab.teach.assign`): the students' sheets in ``DIR/для_студентів`` and the
-  answer key in ``DIR/для_викладача`` (:mod:`gyrolab.teach.assignment_folder`);
+  a group (:mod:`gyrolab.teach.handout.assign`): the students' sheets in ``DIR/для_студентів`` and the
+  answer key in ``DIR/для_викладача`` (:mod:`gyrolab.teach.handout.folder`);
 * ``student-edition --out DIR [--overwrite]`` — the chapter notebooks without worked
-  solutions, with self-checks (:mod:`gyrolab.teach.student_edition`);
+  solutions, with self-checks (:mod:`gyrolab.teach.passes.student_edition`);
 * ``grade SUBMISSIONS --assignment DIR --out DIR [--answers FORM.csv] [--overwrite]`` — the submitted personal
-  notebooks (and answer forms) judged against the assignment (:mod:`gyrolab.teach.grade`): ``gradebook.csv``,
-  ``gradebook.html`` and a feedback file per student in ``DIR`` (:mod:`gyrolab.teach.gradebook`); every file that
+  notebooks (and answer forms) judged against the assignment (:mod:`gyrolab.teach.grading.grade`): ``gradebook.csv``,
+  ``gradebook.html`` and a feedback file per student in ``DIR`` (:mod:`gyrolab.teach.grading.gradebook`); every file that
   could not be graded, and why, is a line of the report (status 0 all the same);
 * ``cache [--clear]`` — where the derivation cache is and what it holds, or empty it
   (:mod:`gyrolab.core.cache`).
 
-Everything it writes is Ukrainian: the help and argparse's own usage and errors (:mod:`gyrolab.teach.argparse_uk`,
+Everything it writes is Ukrainian: the help and argparse's own usage and errors (:mod:`gyrolab.cli.argparse_uk`,
 a gettext catalogue), its summaries and its errors, whose numerals agree with their nouns
 (:func:`gyrolab.core.notation.words.counted`); formulas are Unicode mathematics
 (:func:`gyrolab.core.notation.expressions.expression_text`), numbers as a Ukrainian reader writes them.  A task or
 a variant that does not exist is named with what exists, in Ukrainian, before anything is computed; an error of
-the operating system is named in Ukrainian too (:func:`gyrolab.teach.output.system_message`).
+the operating system is named in Ukrainian too (:func:`gyrolab.core.folders.system_message`).
 
 Exit status: 0 on success, 2 for a usage error (argparse's convention), 1 for a data
 error (unknown task or variant, malformed group list, existing output folder…), with a
@@ -64,10 +64,10 @@ from gyrolab.core.notation.words import counted
 from gyrolab.course import formulas as index
 from gyrolab.course.registry import all_tasks
 from gyrolab.present.views import SolutionView
-from gyrolab.teach.answers import solution_answers
-from gyrolab.teach.argparse_uk import UkrainianArgumentParser
-from gyrolab.teach.assign import choices_text, find_task, find_variant, starred_note, variant_name
-from gyrolab.teach.output import system_message
+from gyrolab.teach.typed.answers import solution_answers
+from gyrolab.cli.argparse_uk import UkrainianArgumentParser
+from gyrolab.teach.handout.assign import choices_text, find_task, find_variant, starred_note, variant_name
+from gyrolab.core.folders import system_message
 
 __all__ = ["main", "build_parser"]
 
@@ -380,9 +380,9 @@ def _progress_line(done: int, total: int) -> None:
 
 
 def _assign(args, out) -> None:
-    from gyrolab.teach.assign import assign_variants  # deferred: `list` and `solve` need none of it
-    from gyrolab.teach.assignment_folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment  # deferred: as above
-    from gyrolab.teach.group import read_group  # deferred: as above
+    from gyrolab.teach.handout.assign import assign_variants  # deferred: `list` and `solve` need none of it
+    from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment  # deferred: as above
+    from gyrolab.teach.formats.group import read_group  # deferred: as above
 
     tasks = [find_task(t) for t in args.tasks]
     students = read_group(args.group)
@@ -399,7 +399,7 @@ def _assign(args, out) -> None:
 
 
 def _student_edition(args, out) -> None:
-    from gyrolab.teach.student_edition import write_student_edition  # deferred: nbformat alone takes ~1 s to import
+    from gyrolab.teach.passes.student_edition import write_student_edition  # deferred: nbformat alone takes ~1 s to import
 
     written = write_student_edition(args.out, overwrite=args.overwrite)
     print(f"Записано {counted(len(written), 'блокнот')} студентського видання в {_shown_path(args.out)}: "
@@ -407,8 +407,8 @@ def _student_edition(args, out) -> None:
 
 
 def _grade(args, out) -> None:
-    from gyrolab.teach.grade import grade_submissions  # deferred: `list` and `solve` need none of it
-    from gyrolab.teach.gradebook import gradebook_folder, write_files  # deferred: as above
+    from gyrolab.teach.grading.grade import grade_submissions  # deferred: `list` and `solve` need none of it
+    from gyrolab.teach.grading.gradebook import gradebook_folder, write_files  # deferred: as above
 
     with gradebook_folder(args.out, args.submissions, overwrite=args.overwrite) as folder:  # refused before grading
         book = grade_submissions(args.submissions, args.assignment, args.answers)

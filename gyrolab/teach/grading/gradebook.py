@@ -1,7 +1,7 @@
 """The graded assignment written out: the gradebook (CSV for a spreadsheet and Moodle, HTML for the teacher) and a
 feedback file per student.
 
-:func:`write_gradebook` writes, through :func:`gyrolab.teach.output.output_folder` (refused inside the project
+:func:`write_gradebook` writes, through :func:`gyrolab.core.folders.output_folder` (refused inside the project
 and inside the submissions folder, written aside and swapped in, only its own files ever replaced):
 
 * ``gradebook.csv`` (:func:`gradebook_csv`) — a row per student of the assignment, in list order, submitted or
@@ -10,7 +10,7 @@ and inside the submissions folder, written aside and swapped in, only its own fi
   separator is a semicolon (the locale's list separator, so the file opens in columns by a double click), the text
   is UTF-8 with a byte-order mark (without it Excel reads the letters as cp1251), a non-whole number would be
   written with a decimal comma (the points are whole numbers: none is), and a text cell that a spreadsheet would
-  run as a formula (``=…``) is quoted with an apostrophe (:func:`gyrolab.teach.key.spreadsheet_safe`).
+  run as a formula (``=…``) is quoted with an apostrophe (:func:`gyrolab.teach.handout.key.spreadsheet_safe`).
   **For Moodle** (Grades → Import → CSV file): the teacher chooses the encoding UTF-8 and the separator
   «semicolon» (Moodle removes the byte-order mark), then maps «ID» to the users' *ID number* or *email address*
   («Map from» / «Map to»; the group list's ID column must hold one of them) and a task's or the total's column to a
@@ -28,7 +28,7 @@ and inside the submissions folder, written aside and swapped in, only its own fi
 
 Examples
 --------
->>> from gyrolab.teach.grade import Gradebook, StudentGrade, TaskGrade, Verdict
+>>> from gyrolab.teach.grading.model import Gradebook, StudentGrade, TaskGrade, Verdict
 >>> t = TaskGrade("2.12", "Нутація", "1", "варіант 1", (Verdict("f", "частота нутації", "right"),
 ...               Verdict("theta_m", "амплітуда нутації", "missing")))
 >>> book = Gradebook("0123456789abcdef", ("2.12",), (StudentGrade(1, "KV-01", "=Коваль", (t,), ("a.ipynb",)),), ())
@@ -45,18 +45,18 @@ from pathlib import Path
 from typing import Iterator
 
 from gyrolab.core.notation.words import capitalized, counted
-from gyrolab.teach.grade import (
+from gyrolab.teach.grading.model import (
     STATUS_UK,
     Gradebook,
     StudentGrade,
     TaskGrade,
     Verdict,
-    shown,
 )
-from gyrolab.teach.group import Student
-from gyrolab.teach.key import spreadsheet_safe
-from gyrolab.teach.output import OutputFolder, OutputRefused, output_folder
-from gyrolab.teach.sheets import COURSE_UK, html_page_halves, markdown_escape, student_fields
+from gyrolab.teach.grading.text import shown
+from gyrolab.teach.formats.group import Student
+from gyrolab.teach.handout.key import spreadsheet_safe
+from gyrolab.core.folders import OutputFolder, OutputRefused, output_folder
+from gyrolab.teach.formats.documents import COURSE_UK, html_page_halves, markdown_escape, student_fields
 from gyrolab.present.captions import variant_phrase
 
 __all__ = ["CSV_HEAD", "MARKS", "FEEDBACK_FOLDER", "write_gradebook", "gradebook_folder", "write_files", "gradebook_csv", "gradebook_html", "feedback_markdown", "feedback_file_stem"]
@@ -134,7 +134,7 @@ def _counts(t: TaskGrade) -> str:
 
 
 def _variant_text(t: TaskGrade) -> str:
-    """«варіант 3», «варіант «Меркурій»», «варіант 4 (Земля, 90°)», «єдиний варіант» (:func:`~gyrolab.teach.sheets.variant_phrase`)."""
+    """«варіант 3», «варіант «Меркурій»», «варіант 4 (Земля, 90°)», «єдиний варіант» (:func:`~gyrolab.teach.handout.sheets.variant_phrase`)."""
     return variant_phrase(t.variant, t.variant_label)
 
 
@@ -243,13 +243,13 @@ def feedback_file_stem(book: Gradebook, s: StudentGrade) -> str:
 
 
 def gradebook_folder(out, submissions=None, *, overwrite: bool = False):
-    """The output folder of ``grade`` (a context manager, :func:`gyrolab.teach.output.output_folder`), checked before
+    """The output folder of ``grade`` (a context manager, :func:`gyrolab.core.folders.output_folder`), checked before
     anything is graded: refused when it is, lies inside or holds the ``submissions`` folder, or a folder of the project.
 
     Raises
     ------
-    gyrolab.teach.output.OutputRefused, FileExistsError, NotADirectoryError
-        As :func:`gyrolab.teach.output.output_folder`; nothing is written then.
+    gyrolab.core.folders.OutputRefused, FileExistsError, NotADirectoryError
+        As :func:`gyrolab.core.folders.output_folder`; nothing is written then.
     """
     protect = []
     if submissions is not None:
@@ -289,7 +289,7 @@ def write_gradebook(book: Gradebook, out, submissions=None, *, overwrite: bool =
 
     Raises
     ------
-    gyrolab.teach.output.OutputRefused, FileExistsError, NotADirectoryError
+    gyrolab.core.folders.OutputRefused, FileExistsError, NotADirectoryError
         As :func:`gradebook_folder`; nothing is written then.
     """
     with gradebook_folder(out, submissions, overwrite=overwrite) as folder:

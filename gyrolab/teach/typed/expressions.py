@@ -21,7 +21,7 @@ Bounded cost
 ------------
 The text, its tokens and the tree the parser builds are measured before sympy builds anything, and
 the cost of the exact comparison (the terms and degree of the expanded expressions) is bounded before
-it runs.  What is out of proportion raises :class:`~gyrolab.teach.typed_numbers.AnswerLimitError`
+it runs.  What is out of proportion raises :class:`~gyrolab.teach.typed.limits.AnswerLimitError`
 with a Ukrainian message that names the value and the limit.  The limits are generous for every real
 answer of the course (the largest has 207 characters, 87 tokens, parentheses 2 deep, powers up to 2,
 19 terms and degree 7 once expanded), and tight enough that the worst accepted answer is judged in
@@ -29,7 +29,7 @@ well under a second (about 0.4 s on a shared 2-core machine; ``tests/test_selfch
 
 * :data:`MAX_EXPRESSION_LENGTH` — characters;
 * :data:`MAX_TOKENS` — numbers, names and signs;
-* ``MAX_NESTING``, ``MAX_NUMBER_DIGITS``, ``MAX_DECIMAL_EXPONENT`` (:mod:`gyrolab.teach.typed_numbers`) — depth of
+* ``MAX_NESTING``, ``MAX_NUMBER_DIGITS``, ``MAX_DECIMAL_EXPONENT`` (:mod:`gyrolab.teach.typed.numbers`) — depth of
   parentheses, the digits and the exponent of a typed number;
 * ``MAX_POWER`` (the same module) — an exponent is a number ``p/q`` with ``|p|`` and ``q`` at most this;
 * :data:`MAX_ANGLE_MULTIPLE` — ``n`` of ``sin(n·α)``, ``q`` of ``sin(p·π/q)``;
@@ -52,7 +52,7 @@ Examples
 >>> parse_student_expression("(α+β)^50", [a, b])
 Traceback (most recent call last):
 ...
-gyrolab.teach.typed_numbers.AnswerLimitError: показник степеня 50 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
+gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 50 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
 >>> compare_expressions(sp.sin(b) / 2, parse_student_expression("0,5sin(β)", [a, b]))
 'right'
 >>> parse_student_expression("−sin α sin β + cos² β/2", [a, b])
@@ -78,7 +78,7 @@ from gyrolab.core.notation.locale import MINUS, grouped
 from gyrolab.core.notation.symbols import symbol
 from gyrolab.core.notation.tex import superscript
 from gyrolab.mechanics.rotations import trig_zeros
-from gyrolab.teach.typed_numbers import (
+from gyrolab.teach.typed.limits import (
     LITERAL,
     MAX_POWER,
     SUPERSCRIPT,
@@ -659,11 +659,11 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     >>> parse_student_expression("__import__('os')", [a, b])
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerFormatError: невідоме ім’я «__import__»; у цій задачі є α, β
+    gyrolab.teach.typed.limits.AnswerFormatError: невідоме ім’я «__import__»; у цій задачі є α, β
     >>> parse_student_expression("sin(α)**100000", [a, b])
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed_numbers.AnswerLimitError: показник степеня 100000 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
+    gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 100000 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
     """
     text = str(text)
     if len(text) > MAX_EXPRESSION_LENGTH:

@@ -1,6 +1,6 @@
 """The answers of a solved variant, in one list: numbers, words and symbolic expressions.
 
-The answer key (:mod:`gyrolab.teach.key`), the self-check (:mod:`gyrolab.teach.selfcheck`) and
+The answer key (:mod:`gyrolab.teach.handout.key`), the self-check (:mod:`gyrolab.teach.selfcheck`) and
 ``python -m gyrolab solve`` all need the same thing: every answer of a solution with its
 name, our value, the unit it is shown in, the book's printed value (where the book prints
 one) and the erratum that explains a disagreement.  :func:`solution_answers` builds that

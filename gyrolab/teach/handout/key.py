@@ -12,9 +12,9 @@ cells are formatted once.  Every CSV cell goes through :func:`spreadsheet_safe`:
 such as ``=HYPERLINK(…)`` is shown by a spreadsheet as text, never run as a formula (a program
 reading the files takes the apostrophe off with :func:`spreadsheet_value`).
 
-An answer is named by its caption (:attr:`~gyrolab.teach.answers.Answer.caption`; in HTML
-:attr:`~gyrolab.teach.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``), a
-variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»: :func:`~gyrolab.teach.sheets.variant_value`),
+An answer is named by its caption (:attr:`~gyrolab.teach.typed.answers.Answer.caption`; in HTML
+:attr:`~gyrolab.teach.typed.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``), a
+variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»: :func:`~gyrolab.teach.handout.sheets.variant_value`),
 never its internal id (``mars``), an erratum by its cause («загублено множник ½»), an expression in Unicode
 mathematics (``−sin α sin γ cos β + cos α cos γ``): the key is the teacher's to read.  No column holds an internal
 name, because no tool reads the key (``python -m gyrolab grade`` judges the records of the personal notebooks and
@@ -22,8 +22,8 @@ the answer forms).
 
 Examples
 --------
->>> from gyrolab.teach.assign import assign_variants
->>> from gyrolab.teach.group import parse_group
+>>> from gyrolab.teach.handout.assign import assign_variants
+>>> from gyrolab.teach.formats.group import parse_group
 >>> a = assign_variants(parse_group("name,id\\n=1+1,KV-01\\n"), ["2.12"], seed=1)
 >>> print("".join(key_csv(a)))  # doctest: +ELLIPSIS
 №;ПІБ;ID;задача;варіант;величина;наше значення;одиниця;у практикумі;помилка практикуму
@@ -43,10 +43,10 @@ from gyrolab.core.notation.numbers import reader_quantity, reader_unit, split_sc
 from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.task import Task
-from gyrolab.teach.answers import Answer
-from gyrolab.teach.assign import Assignment, Solved
-from gyrolab.teach.group import Student
-from gyrolab.teach.sheets import html_page_halves
+from gyrolab.teach.typed.answers import Answer
+from gyrolab.teach.handout.assign import Assignment, Solved
+from gyrolab.teach.formats.group import Student
+from gyrolab.teach.formats.documents import html_page_halves
 from gyrolab.present.captions import variant_label, variant_value
 
 __all__ = ["KEY_COLUMNS", "CSV_DELIMITER", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
@@ -111,8 +111,8 @@ def _answer_cells(task: Task, variant: str, a: Answer) -> tuple[str, ...]:
 def key_rows(assignment: Assignment, solved: Solved | None = None) -> list[KeyRow]:
     """Every answer of every student's variants, students in list order, tasks in the given order.
 
-    >>> from gyrolab.teach.assign import assign_variants
-    >>> from gyrolab.teach.group import parse_group
+    >>> from gyrolab.teach.handout.assign import assign_variants
+    >>> from gyrolab.teach.formats.group import parse_group
     >>> a = assign_variants(parse_group("id\\nKV-01\\n"), ["2.12"], seed=1)
     >>> [(r.answer.name, r.answer.printed_text) for r in key_rows(a)]  # doctest: +ELLIPSIS
     [('f', ...), ('theta_m', ...)]

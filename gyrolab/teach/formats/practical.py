@@ -179,7 +179,7 @@ def read_notebook_json(path, *, what: str | None = "файл") -> dict:
     >>> read_notebook_json(f.name, what="файл")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.practical.SubmissionError: файл містить число з понад 4300 цифрами, тож це не блокнот
+    gyrolab.teach.formats.practical.SubmissionError: файл містить число з понад 4300 цифрами, тож це не блокнот
     >>> os.unlink(f.name)
     """
     path = Path(path)

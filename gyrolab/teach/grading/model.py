@@ -1,0 +1,139 @@
+"""The gradebook: a verdict per answer, a grade per task and per student, and the problems met.
+
+:mod:`gyrolab.teach.grading.grade` fills it, :mod:`gyrolab.teach.grading.gradebook` writes it out.
+
+Examples
+--------
+>>> v = Verdict("f", "частота f, Гц", "right")
+>>> TaskGrade("2.12", "Гіроскоп", "1", "варіант 1", (v, Verdict("T", "період T, с", "missing"))).points
+1
+>>> Problems().done()
+()
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from gyrolab.core.notation.words import counted
+from gyrolab.teach.formats.group import student_label
+from gyrolab.teach.typed.judge import VERDICT_WORDS
+
+__all__ = [
+    "STATUSES",
+    "STATUS_UK",
+    "MAX_PROBLEMS_PER_FILE",
+    "Problem",
+    "Problems",
+    "Verdict",
+    "TaskGrade",
+    "StudentGrade",
+    "Gradebook",
+]
+
+#: Every verdict on one answer: the self-check's statuses and ``missing`` (no answer given).
+STATUSES = ("right", "imprecise", "wrong_unit", "no_unit", "book_erratum", "wrong", "unreadable", "missing")
+#: The verdicts as the teacher and the student read them.
+STATUS_UK = {**VERDICT_WORDS, "missing": "немає відповіді"}
+#: Problems reported for one file at most; the rest are counted in one more line.
+MAX_PROBLEMS_PER_FILE = 20
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A file (or a part of one) that was not graded, or not all of it: ``source`` as shown, ``reason`` in Ukrainian."""
+
+    source: str
+    reason: str
+
+    def line(self) -> str:
+        return f"{self.source}: {self.reason}"
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """One answer of a student's variant: its caption, the verdict, the check's message, what was typed, and where."""
+
+    name: str
+    caption: str
+    status: str
+    message: str = ""
+    typed: str = ""
+    source: str = ""
+
+    @property
+    def points(self) -> int:
+        return 1 if self.status == "right" else 0
+
+
+@dataclass(frozen=True)
+class TaskGrade:
+    """A student's task: the variant and a verdict per checkable answer."""
+
+    task: str
+    title: str
+    variant: str
+    variant_label: str
+    verdicts: tuple[Verdict, ...]
+
+    @property
+    def points(self) -> int:
+        return sum(v.points for v in self.verdicts)
+
+    @property
+    def maximum(self) -> int:
+        return len(self.verdicts)
+
+
+@dataclass(frozen=True)
+class StudentGrade:
+    """A student of the assignment (every one, submitted or not), with a :class:`TaskGrade` per assigned task."""
+
+    number: int
+    id: str
+    name: str
+    tasks: tuple[TaskGrade, ...]
+    sources: tuple[str, ...]
+
+    @property
+    def label(self) -> str:
+        return student_label(self.name, self.id)
+
+    @property
+    def total(self) -> int:
+        return sum(t.points for t in self.tasks)
+
+    @property
+    def maximum(self) -> int:
+        return sum(t.maximum for t in self.tasks)
+
+    @property
+    def submitted(self) -> bool:
+        return bool(self.sources)
+
+
+@dataclass(frozen=True)
+class Gradebook:
+    """The graded assignment: its id and tasks, every student in list order, and the problems met."""
+
+    assignment: str
+    tasks: tuple[str, ...]
+    students: tuple[StudentGrade, ...]
+    problems: tuple[Problem, ...]
+
+
+class Problems:
+    """The problems of a run, at most :data:`MAX_PROBLEMS_PER_FILE` per file (then one line counts the rest)."""
+
+    def __init__(self):
+        self.items: list[Problem] = []
+        self._count: dict[str, int] = {}
+
+    def add(self, source: str, reason: str) -> None:
+        n = self._count[source] = self._count.get(source, 0) + 1
+        if n <= MAX_PROBLEMS_PER_FILE:
+            self.items.append(Problem(source, reason))
+
+    def done(self) -> tuple[Problem, ...]:
+        more = [Problem(s, f"і ще {counted(n - MAX_PROBLEMS_PER_FILE, 'проблема')} у цьому файлі") for s, n in self._count.items()
+                if n > MAX_PROBLEMS_PER_FILE]
+        return tuple(self.items + more)
