@@ -20,7 +20,7 @@ import tempfile
 import time
 
 from gyrolab.course.registry import get_task
-from gyrolab.teach.typed.judge import checkable_answers
+from gyrolab.teach.typed.key import checkable_answers
 from gyrolab.teach.formats.practical import ANSWERS_MIME, seal
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent

@@ -589,12 +589,12 @@ def test_each_variant_is_solved_and_rendered_once_whatever_the_group(tmp_path, m
     """No step grows with the group beyond writing its own lines: 20 and 400 students cost the same solving and
     rendering (before the fix every sheet rendered its tasks' data afresh, twice)."""
     from gyrolab.core.task import Given
-    from gyrolab.teach.handout import assign as assign_module
+    from gyrolab.teach.typed import key as key_module
 
     calls = Counter()
-    latex, answers = Given.latex, assign_module.solution_answers
+    latex, answers = Given.latex, key_module.solution_answers
     monkeypatch.setattr(Given, "latex", lambda self: calls.update(["latex"]) or latex(self))
-    monkeypatch.setattr(assign_module, "solution_answers", lambda *args: calls.update(["answers"]) or answers(*args))
+    monkeypatch.setattr(key_module, "solution_answers", lambda *args: calls.update(["answers"]) or answers(*args))
     seen = {}
     for n in (20, 400):
         calls.clear()

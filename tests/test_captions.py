@@ -8,7 +8,7 @@ import sympy as sp
 
 from gyrolab import all_tasks, get_task
 from gyrolab.core.task import Solution, Task
-from gyrolab.teach.typed.judge import checkable_answers
+from gyrolab.teach.typed.key import checkable_answers
 from gyrolab.teach.typed.answers import Answer, solution_answers
 from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.core.notation.tex import FORBIDDEN, html_text, plain_text

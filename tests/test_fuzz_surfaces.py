@@ -46,7 +46,8 @@ from gyrolab.present.captions import variant_title
 from gyrolab.present.views import ComparisonTable, Rendering, SolutionView, view
 from gyrolab.present.widgets import VariantPicker, picker
 from gyrolab.teach.passes import student_edition
-from gyrolab.teach.typed.judge import CheckResult, check_answer
+from gyrolab.teach.typed.judge import CheckResult
+from gyrolab.teach.typed.key import check_answer
 from gyrolab.cli.commands import main
 from gyrolab.core.folders import output_folder
 

@@ -20,10 +20,11 @@ from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.grading import forms as forms_module
 from gyrolab.teach.typed import key as key_module
-from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, checkable_answers, reference
+from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, reference
+from gyrolab.teach.typed.key import checkable_answers
 from gyrolab.cli.commands import main
 from gyrolab.teach.grading.grade import grade_submissions
-from gyrolab.teach.grading.model import STATUSES
+from gyrolab.teach.typed.verdict import Verdict
 from gyrolab.teach.grading.gradebook import feedback_file_stem, write_gradebook
 from gyrolab.core.folders import OutputRefused
 from gyrolab.teach.formats.practical import ANSWERS_MIME, MAX_NOTEBOOK_BYTES, seal
@@ -418,11 +419,10 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
     assert "3.255" in _leaked(first + " 3.255 ", ["1.1"])  # the leak check itself can fail
 
 
-def test_every_status_has_a_caption_and_a_mark():
-    from gyrolab.teach.grading.model import STATUS_UK
+def test_every_verdict_has_a_word_and_a_mark():
     from gyrolab.teach.grading.gradebook import MARKS
 
-    assert set(STATUS_UK) == set(MARKS) == set(STATUSES)
+    assert set(MARKS) == set(Verdict) and all(v.word and v.word == v.word.lower() for v in Verdict)
 
 
 # --------------------------------------------------------------------- the command line

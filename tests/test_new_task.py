@@ -14,7 +14,7 @@ from gyrolab.core.formula import Formula
 from gyrolab.core.task import AnswerTable, Calculation, Quantity, Task
 from gyrolab.course.registry import all_tasks, get_task, register
 from gyrolab.cli.commands import main
-from gyrolab.teach.typed.judge import check_answer
+from gyrolab.teach.typed.key import check_answer
 from gyrolab.teach.passes.student_edition import student_notebook, write_student_edition
 
 # --- the worked example of CONTRIBUTING.md: task 5.1, a flywheel -----------------------------------------------

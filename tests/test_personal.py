@@ -16,7 +16,8 @@ from hypothesis import strategies as st
 from gyrolab import all_tasks, get_task
 from gyrolab.core.units import ureg
 from gyrolab.teach.typed.answers import solution_answers
-from gyrolab.teach.handout.assign import Solved, assign_variants
+from gyrolab.teach.handout.assign import assign_variants
+from gyrolab.teach.typed.key import AnswerKey
 from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, sheet_file_stem, write_assignment
 from gyrolab.teach.formats.group import parse_group
 from gyrolab.core.folders import OutputRefused
@@ -90,7 +91,7 @@ def same_quantity(number, unit, expected) -> bool:
 def check_given(cell, task, variant, solved=None):
     """The given-data cell of (task, variant) holds exactly the variant's data: names, numbers and units, in the
     source and in the metadata."""
-    expected = (solved(task, variant)[0] if solved else task.solve(variant)).given
+    expected = (solved.solution(task, variant) if solved else task.solve(variant)).given
     from_source = given_values(cell["source"] if isinstance(cell["source"], str) else "".join(cell["source"]))
     assert list(from_source) == [python_name(g.symbol) for g in expected]
     meta = cell["metadata"][KEY]["given"]
@@ -332,7 +333,7 @@ def test_given_cell_literals_are_exact():
 # --------------------------------------------------------------------- any group, seed and tasks
 
 CHEAP = [t for t in all_tasks() if t.chapter != 3]  # chapter 3's derivations cost seconds each, afresh in tests
-SOLVED = Solved()
+SOLVED = AnswerKey()
 _STATEMENTS = {}
 
 
@@ -364,7 +365,7 @@ def test_any_assignment_gives_each_student_their_variants_data(n, seed, tasks):
             for task_id, cells in by_task.items():
                 task, variant = get_task(task_id), a.variant(i, task_id)
                 data = [c for c in cells if role(c) == "given"]
-                assert len(data) == (1 if SOLVED(task, variant)[0].given else 0)
+                assert len(data) == (1 if SOLVED.solution(task, variant).given else 0)
                 for cell in data:
                     check_given(cell, task, variant, SOLVED)
 

@@ -8,14 +8,10 @@ from hypothesis import strategies as st
 from gyrolab import all_tasks, get_task
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in, ureg
-from gyrolab.teach.typed.judge import (
-    AnswerFormatError,
-    check_answer,
-    checkable_answers,
-    find_answer,
-    parse_student_expression,
-    parse_student_number,
-)
+from gyrolab.teach.typed.expressions import parse_student_expression
+from gyrolab.teach.typed.key import check_answer, checkable_answers, find_answer
+from gyrolab.teach.typed.limits import AnswerFormatError
+from gyrolab.teach.typed.numbers import parse_student_number
 from gyrolab.teach.typed.answers import plain_symbols
 from gyrolab.teach.selfcheck import SelfCheck
 
@@ -282,7 +278,7 @@ def test_the_answer_module_does_not_need_ipywidgets():
 
     code = (
         "import sys; sys.modules['ipywidgets'] = None\n"
-        "from gyrolab.teach.typed.judge import check_answer\n"
+        "from gyrolab.teach.typed.key import check_answer\n"
         "assert check_answer('2.12', '1', 'f', '833 Гц').ok\n"
         "assert 'ipywidgets' not in [m for m in sys.modules if sys.modules[m] is not None]\n"
     )
@@ -334,7 +330,7 @@ def test_the_parser_reads_what_sympy_read(text):
     """The bounded parser has sympy's precedence and implicit multiplication: same expression, or both refuse.
 
     Differences by design: a division by zero is refused (sympy gave zoo), and what is beyond the limits."""
-    from gyrolab.teach.typed.judge import AnswerLimitError
+    from gyrolab.teach.typed.limits import AnswerLimitError
 
     symbols = sp.symbols("alpha beta gamma")
     try:
@@ -412,14 +408,12 @@ def test_widget_changing_variant_or_answer_clears_the_verdict():
 
 
 def test_widget_shows_and_reraises_exceptions(monkeypatch):
-    import gyrolab.teach.selfcheck as sc
-
     box = SelfCheck("2.12", variant="1")
 
     def broken(*args, **kwargs):
         raise RuntimeError("checker broke")
 
-    monkeypatch.setattr(sc, "check_answer", broken)
+    monkeypatch.setattr(box.key, "judge", broken)
     with pytest.raises(RuntimeError, match="checker broke"):
         box.text.value = "x"  # Enter
     assert isinstance(box.error, RuntimeError) and "checker broke" in shown(box) and "Помилка" in shown(box)

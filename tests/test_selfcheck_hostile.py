@@ -26,15 +26,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from gyrolab.teach.typed import expressions as typed_expressions, limits as typed_limits
-from gyrolab.teach.typed.judge import (
-    AnswerFormatError,
-    AnswerLimitError,
-    CheckResult,
-    check_answer,
-    parse_student_expression,
-    parse_student_number,
-    parse_student_unit,
-)
+from gyrolab.teach.typed.expressions import parse_student_expression
+from gyrolab.teach.typed.judge import CheckResult
+from gyrolab.teach.typed.key import check_answer
+from gyrolab.teach.typed.limits import AnswerFormatError, AnswerLimitError
+from gyrolab.teach.typed.numbers import parse_student_number, parse_student_unit
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 EXPR = ("2.1", "1", "dcm[1,2]")  # -sin(β)
@@ -100,12 +96,16 @@ _WORKER = r"""
 import json, resource, sys, time
 resource.setrlimit(resource.RLIMIT_AS, (MEMORY, MEMORY))
 from gyrolab.teach.typed import judge as answer_check
+from gyrolab.teach.typed.answers import task_of
+from gyrolab.teach.typed.expressions import parse_student_expression
+from gyrolab.teach.typed.key import check_answer
 from gyrolab.teach.typed.limits import AnswerFormatError
-SYMBOLS = sorted(answer_check._task_symbols(answer_check.get_task("2.1"), "1"), key=str)
+from gyrolab.teach.typed.numbers import parse_student_number, parse_student_unit
+SYMBOLS = sorted(answer_check._task_symbols(task_of("2.1"), "1"), key=str)
 CALLS = {
-    "number": answer_check.parse_student_number,
-    "unit": answer_check.parse_student_unit,
-    "expression": lambda text: answer_check.parse_student_expression(text, SYMBOLS),
+    "number": parse_student_number,
+    "unit": parse_student_unit,
+    "expression": lambda text: parse_student_expression(text, SYMBOLS),
 }
 print(json.dumps("ready"), flush=True)
 for line in sys.stdin:
@@ -113,7 +113,7 @@ for line in sys.stdin:
     t = time.perf_counter()
     try:
         if case["call"] in ("check", "judged"):
-            r = answer_check.check_answer(*case["answer"], case["text"])
+            r = check_answer(*case["answer"], case["text"])
             out = {"status": r.status, "message": r.message}
         else:
             CALLS[case["call"]](case["text"])
@@ -252,7 +252,7 @@ def test_a_denominator_that_is_identically_zero_is_unreadable():
 def test_every_real_answer_is_far_within_the_limits():
     """The answers of the course, as the key shows them: at most 19 terms and degree 7 once expanded."""
     from gyrolab import all_tasks
-    from gyrolab.teach.typed.judge import checkable_answers
+    from gyrolab.teach.typed.key import checkable_answers
 
     for task in all_tasks():
         if not any(a.kind == "expression" for a in checkable_answers(task, task.variants[0])):

@@ -6,7 +6,7 @@ import json
 import nbformat
 import pytest
 
-from gyrolab.teach.typed.judge import check_answer, find_answer
+from gyrolab.teach.typed.key import check_answer, find_answer
 from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
     MAX_TYPED,
@@ -76,15 +76,13 @@ def test_a_variant_given_by_its_label_is_recorded_by_its_id():
 
 
 def test_an_error_while_checking_is_shown_and_recorded_nowhere(monkeypatch):
-    import gyrolab.teach.selfcheck as sc
-
     box = self_check("2.12", variant="3", fixed=True)
     box.text.value = RIGHT_F
 
     def broken(*args, **kwargs):
         raise RuntimeError("checker broke")
 
-    monkeypatch.setattr(sc, "check_answer", broken)
+    monkeypatch.setattr(box.key, "judge", broken)
     with pytest.raises(RuntimeError, match="checker broke"):
         box.text.value = "1 Гц"  # Enter
     with pytest.raises(RuntimeError, match="checker broke"):

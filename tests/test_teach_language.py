@@ -37,8 +37,9 @@ from gyrolab.core.notation.words import PHRASES, agreeing
 from gyrolab.cli import argparse_uk, commands as cli
 from gyrolab.teach.grading import gradebook
 from gyrolab.teach.handout import key
-from gyrolab.teach.typed import judge as answer_check
-from gyrolab.teach.typed.judge import check_answer, checkable_answers
+from gyrolab.teach.typed import judge as answer_check, verdict as verdict_module
+from gyrolab.teach.typed.verdict import Verdict
+from gyrolab.teach.typed.key import check_answer, checkable_answers
 from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
 from gyrolab.cli.commands import main
@@ -494,7 +495,7 @@ def test_the_self_check_speaks_ukrainian_for_any_answer():
 
 
 def test_a_planted_defect_in_the_self_check_is_found(monkeypatch):
-    monkeypatch.setitem(answer_check.VERDICT_WORDS, "no_unit", "no unit")  # the box below records «1», a number without its unit
+    monkeypatch.setitem(verdict_module._WORDS, Verdict.NO_UNIT, "no unit")  # the box below records «1», a number without its unit
     monkeypatch.setattr(answer_check, "_hint", lambda ratio: f" (множник 10^{round(ratio)})" if ratio > 5 else "")
     found = self_check_defects([("2.12", "1")])
     assert any(("english", "unit") in d for d in found.values())  # the record's summary names the verdicts

@@ -1,7 +1,8 @@
 """A self-check box for students: type an answer, press «Перевірити», read the verdict.
 
 :class:`SelfCheck` is the ipywidgets front end (Ukrainian messages) of
-:func:`gyrolab.teach.typed.judge.check_answer`, which reads and judges what was typed (a number
+:func:`gyrolab.teach.typed.judge.judge_answer` (through an :class:`~gyrolab.teach.typed.key.AnswerKey`: the
+variant solved once, not on every press), which reads and judges what was typed (a number
 with its unit, a word or a symbolic expression, with bounded cost); an exception while checking is
 shown in the widget and re-raised, never swallowed.  ``from gyrolab.teach.selfcheck import self_check`` is the
 line the student edition and the personal notebooks write; the checking itself is imported from
@@ -28,7 +29,7 @@ Examples
 >>> box.text.value = "833 Гц"
 >>> box.result.ok, box.result.message
 (True, 'Правильно (точність — 1\xa0Гц, як у відповіді практикуму).')
->>> check_answer("2.1", "1", "dcm[1,2]", "-sin(β)").ok
+>>> box.key.solution("2.12", "1") is box.key.solution("2.12", "1")  # solved once, however many presses
 True
 
 A personal notebook's self-check records what was typed (the variant is fixed: its box shows only it):
@@ -55,20 +56,11 @@ import ipywidgets as widgets
 from IPython.display import HTML, display
 
 from gyrolab.core.notation.numbers import reader_quantity
-from gyrolab.core.task import Task
-from gyrolab.course.registry import get_task
 from gyrolab.present.widgets import show_error
-from gyrolab.teach.typed.judge import (
-    DEFAULT_SIGNIFICANT,
-    VERDICT_WORDS,
-    CheckResult,
-    answer_symbols,
-    check_answer,
-    checkable_answers,
-    example_unit,
-    find_answer,
-    judge_answer,
-)
+from gyrolab.teach.typed.answers import task_of
+from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, CheckResult, check_significant, example_unit
+from gyrolab.teach.typed.key import AnswerKey
+from gyrolab.teach.typed.verdict import Verdict
 from gyrolab.core.folders import system_message
 from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
@@ -85,10 +77,6 @@ __all__ = ["SelfCheck", "self_check"]
 
 
 _COLOURS = {True: "#176b1c", False: "#b00"}
-
-
-def _task(task_or_id) -> Task:
-    return task_or_id if isinstance(task_or_id, Task) else get_task(task_or_id)
 
 
 class SelfCheck:
@@ -151,7 +139,8 @@ class SelfCheck:
         fixed: bool = False,
         notebook: str | os.PathLike | None = None,
     ):
-        self.task = _task(task)
+        self.task = task_of(task)
+        self.key = AnswerKey()  # each variant solved once, each typed text judged once: a press re-solves nothing
         if not isinstance(fixed, bool):
             raise TypeError(f"fixed must be True or False, got {type(fixed).__name__} {fixed!r:.80}")
         if fixed and variant is None:
@@ -196,18 +185,18 @@ class SelfCheck:
     # ----------------------------------------------------------------- the widget
 
     def _fill_quantities(self, keep: str | None = None) -> None:
-        answers = checkable_answers(self.task, self.variant_box.value)
+        answers = self.key.checkable(self.task, self.variant_box.value)
         options = [(a.caption, a.name) for a in answers]  # what the student reads: never the internal name
         names = [name for _, name in options]
         value = keep if keep in names else (names[0] if names else None)
         if keep is not None and keep not in names:
-            find_answer(self.task, self.variant_box.value, keep)  # raises the clear error
+            self.key.answer(self.task, self.variant_box.value, keep)  # raises the clear error
         self.quantity_box.options = options
         self.quantity_box.value = value
         self._placeholder()
 
     def _placeholder(self) -> None:
-        answers = {a.name: a for a in checkable_answers(self.task, self.variant_box.value)}
+        answers = {a.name: a for a in self.key.checkable(self.task, self.variant_box.value)}
         a = answers.get(self.quantity_box.value)
         if a is None:
             self.text.placeholder = ""
@@ -264,7 +253,10 @@ class SelfCheck:
             if self._answers is not None and len(text) > MAX_TYPED:  # the record keeps what it can hold, judged as such
                 result = CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {too_long('запис', len(text), MAX_TYPED)}.")
             else:
-                result = check_answer(self.task, self.variant_box.value, self.quantity_box.value, text, significant=self.significant)
+                check_significant(self.significant)
+                variant = self.variant_box.value
+                answer = self.key.answer(self.task, variant, self.quantity_box.value)
+                result = self.key.judge(self.task, variant, answer, text, significant=self.significant)
         except Exception as exc:
             self.error = exc
             show_error(self.output, exc)
@@ -286,8 +278,8 @@ class SelfCheck:
         """The answers recorded so far (a new dict), in the order of the task's answers; None unless ``fixed``."""
         if self._answers is None:
             return None
-        order = [a.name for a in checkable_answers(self.task, self.variant_box.value)]
-        answers = {name: {"typed": self._answers[name][0], "status": self._answers[name][1].status} for name in order if name in self._answers}
+        order = [a.name for a in self.key.checkable(self.task, self.variant_box.value)]
+        answers = {name: {"typed": self._answers[name][0], "status": str(self._answers[name][1].status)} for name in order if name in self._answers}
         return {"format": FORMAT, "task": self.task.id, "variant": self.variant_box.value, "answers": answers}
 
     @property
@@ -300,14 +292,14 @@ class SelfCheck:
 
     def _summary(self, record: dict) -> str:
         """Which answers were checked and their verdicts, in Ukrainian; no value, neither ours nor typed."""
-        answers = checkable_answers(self.task, self.variant_box.value)
+        answers = self.key.checkable(self.task, self.variant_box.value)
         phrase = variant_phrase(record["variant"], variant_label(self.task, record["variant"]))
         total = len(answers)
         checked = sum(1 for a in answers if a.name in record["answers"])
         lines = [f"Самоперевірка задачі {self.task.id}, {phrase}: перевірено відповідей — {checked} з {total}."]
         for a in answers:
             entry = record["answers"].get(a.name)
-            lines.append(f"  {a.caption}: {VERDICT_WORDS.get(entry['status'], entry['status']) if entry else 'ще не перевірено'}")
+            lines.append(f"  {a.caption}: {Verdict(entry['status']).word if entry else 'ще не перевірено'}")
         lines.append("Збережіть блокнот, щоб відповіді залишилися в ньому.")
         return "\n".join(lines)
 
@@ -328,12 +320,11 @@ class SelfCheck:
             self.note = f"Збережені відповіді з «{str(self.notebook)[:80]}» не вдалося прочитати: {why}."
             return
         saved.update(_TYPED_IN_THIS_KERNEL.get(self._kept_key(), {}))
-        answers = checkable_answers(self.task, self.variant_box.value)
-        symbols = answer_symbols(answers)
-        for a in answers:
+        variant = self.variant_box.value
+        for a in self.key.checkable(self.task, variant):
             if a.name in saved:
                 typed = saved[a.name]
-                self._answers[a.name] = (typed, judge_answer(a, typed, symbols=symbols, significant=self.significant))
+                self._answers[a.name] = (typed, self.key.judge(self.task, variant, a, typed, significant=self.significant))
 
     def _display_with_record(self) -> None:
         display(self._repr_mimebundle_(), raw=True)

@@ -518,7 +518,7 @@ def fill_answers(assignment: pathlib.Path, subs: pathlib.Path) -> set[str]:
     """Copy the personal notebooks of ``assignment`` into ``subs`` with answers recorded as the self-check records
     them: the first student's right, the second's wrong or in another unit, the third's left out; and a file that is
     not a notebook.  Returns what was typed."""
-    from gyrolab.teach.typed.judge import checkable_answers  # deferred: as above
+    from gyrolab.teach.typed.key import checkable_answers  # deferred: as above
     from gyrolab.teach.formats.practical import ANSWERS_MIME  # deferred: as above
 
     students = assignment / "для_студентів"
@@ -715,7 +715,7 @@ def self_check_surface() -> list[Finding]:
     """The verdict on every entry of the corpus typed into the answers of :data:`SELF_CHECK_ANSWERS`; what the
     student typed, where a message repeats it in «…», is theirs and is not judged."""
     from gyrolab import get_task  # deferred: as above
-    from gyrolab.teach.typed.judge import check_answer, checkable_answers  # deferred: as above
+    from gyrolab.teach.typed.key import check_answer, checkable_answers  # deferred: as above
 
     segments = []
     for task_id, variant in SELF_CHECK_ANSWERS:

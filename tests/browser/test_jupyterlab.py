@@ -208,7 +208,7 @@ def test_a_personal_notebook_answered_saved_and_graded(personal, chromium):
     grade finds both answers in the saved file, with the right verdicts."""
     import json
 
-    from gyrolab.teach.typed.judge import checkable_answers
+    from gyrolab.teach.typed.key import checkable_answers
     from gyrolab.teach.grading.grade import grade_submissions
     from gyrolab.teach.formats.practical import ANSWERS_MIME
 

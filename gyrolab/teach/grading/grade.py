@@ -46,8 +46,8 @@ Examples
 >>> _ = (folder / "будь-яка назва.ipynb").write_text(json.dumps(nb), encoding="utf-8")
 >>> book = grade_submissions(folder, record)
 >>> s = book.students[0]
->>> s.total, s.maximum, [v.status for v in s.tasks[0].verdicts]
-(1, 2, ['right', 'missing'])
+>>> s.total, s.maximum, [v.status.word for v in s.tasks[0].verdicts]
+(1, 2, ['правильно', 'немає відповіді'])
 """
 from __future__ import annotations
 
@@ -60,10 +60,11 @@ from gyrolab.teach.formats.practical import check_assignment, read_assignment
 from gyrolab.teach.grading.duplicates import choose
 from gyrolab.teach.grading.files import submitted_files
 from gyrolab.teach.grading.forms import read_form
-from gyrolab.teach.grading.model import Gradebook, Problems, StudentGrade, TaskGrade, Verdict
+from gyrolab.teach.grading.model import AnswerGrade, Gradebook, Problems, StudentGrade, TaskGrade
 from gyrolab.teach.grading.notebooks import Submission, read_notebook
 from gyrolab.teach.grading.text import shown
 from gyrolab.teach.typed.key import AnswerKey, name_key
+from gyrolab.teach.typed.verdict import Verdict
 
 __all__ = ["grade_submissions"]
 
@@ -79,11 +80,11 @@ def _task_grade(task_id: str, variant: str, typed: dict, key: AnswerKey, problem
         known.add(name_key(a.name))
         entry = typed.get((task_id, name_key(a.name)))
         if entry is None:
-            verdicts.append(Verdict(a.name, a.caption, "missing"))
+            verdicts.append(AnswerGrade(a.name, a.caption, Verdict.MISSING))
             continue
         _, text, source = entry
         result = key.judge(task_id, variant, a, text)
-        verdicts.append(Verdict(a.name, a.caption, result.status, shown(result.message, 300), shown(text, 200), source))
+        verdicts.append(AnswerGrade(a.name, a.caption, result.status, shown(result.message, 300), shown(text, 200), source))
     unknown: dict[str, list[str]] = {}
     for (task, key_of_name), (name, _, source) in typed.items():
         if task == task_id and key_of_name not in known:

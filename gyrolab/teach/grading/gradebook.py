@@ -28,9 +28,9 @@ and inside the submissions folder, written aside and swapped in, only its own fi
 
 Examples
 --------
->>> from gyrolab.teach.grading.model import Gradebook, StudentGrade, TaskGrade, Verdict
->>> t = TaskGrade("2.12", "Нутація", "1", "варіант 1", (Verdict("f", "частота нутації", "right"),
-...               Verdict("theta_m", "амплітуда нутації", "missing")))
+>>> from gyrolab.teach.grading.model import AnswerGrade, Gradebook, StudentGrade, TaskGrade
+>>> t = TaskGrade("2.12", "Нутація", "1", "варіант 1", (AnswerGrade("f", "частота нутації", "right"),
+...               AnswerGrade("theta_m", "амплітуда нутації", "missing")))
 >>> book = Gradebook("0123456789abcdef", ("2.12",), (StudentGrade(1, "KV-01", "=Коваль", (t,), ("a.ipynb",)),), ())
 >>> print("".join(gradebook_csv(book)).lstrip("\\ufeff"), end="")
 №;ПІБ;ID;Задача 2.12;Задача 2.12: макс.;Разом;Разом: макс.;Здано
@@ -46,13 +46,13 @@ from typing import Iterator
 
 from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.teach.grading.model import (
-    STATUS_UK,
     Gradebook,
     StudentGrade,
     TaskGrade,
-    Verdict,
+    AnswerGrade,
 )
 from gyrolab.teach.grading.text import shown
+from gyrolab.teach.typed.verdict import Verdict
 from gyrolab.teach.formats.group import Student
 from gyrolab.teach.handout.key import spreadsheet_safe
 from gyrolab.core.folders import OutputFolder, OutputRefused, output_folder
@@ -117,8 +117,8 @@ def _e(text) -> str:
     return html.escape(shown(text, 400), quote=True)
 
 
-def _mark(v: Verdict) -> str:
-    tip = f"{v.caption}: {STATUS_UK[v.status]}"
+def _mark(v: AnswerGrade) -> str:
+    tip = f"{v.caption}: {v.status.word}"
     if v.typed:
         tip += f"; введено «{v.typed}»"
     if v.source:
@@ -130,7 +130,7 @@ def _counts(t: TaskGrade) -> str:
     counts: dict[str, int] = {}
     for v in t.verdicts:
         counts[v.status] = counts.get(v.status, 0) + 1
-    return "; ".join(f"{STATUS_UK[status]}: {n}" for status, n in counts.items())
+    return "; ".join(f"{Verdict(status).word}: {n}" for status, n in counts.items())
 
 
 def _variant_text(t: TaskGrade) -> str:
@@ -201,7 +201,7 @@ _FEEDBACK = {
 }
 
 
-def _verdict_line(v: Verdict) -> str:
+def _verdict_line(v: AnswerGrade) -> str:
     """A verdict for the student, as a fixed sentence (:data:`_FEEDBACK`): it names no value and hints at none."""
     return f"- {MARKS[v.status]} {markdown_escape(v.caption)} — {_FEEDBACK[v.status]}"
 

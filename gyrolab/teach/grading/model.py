@@ -4,9 +4,11 @@
 
 Examples
 --------
->>> v = Verdict("f", "частота f, Гц", "right")
->>> TaskGrade("2.12", "Гіроскоп", "1", "варіант 1", (v, Verdict("T", "період T, с", "missing"))).points
+>>> v = AnswerGrade("f", "частота f, Гц", "right")
+>>> TaskGrade("2.12", "Гіроскоп", "1", "варіант 1", (v, AnswerGrade("T", "період T, с", "missing"))).points
 1
+>>> v.status.word
+'правильно'
 >>> Problems().done()
 ()
 """
@@ -16,24 +18,18 @@ from dataclasses import dataclass
 
 from gyrolab.core.notation.words import counted
 from gyrolab.teach.formats.group import student_label
-from gyrolab.teach.typed.judge import VERDICT_WORDS
+from gyrolab.teach.typed.verdict import Verdict
 
 __all__ = [
-    "STATUSES",
-    "STATUS_UK",
     "MAX_PROBLEMS_PER_FILE",
     "Problem",
     "Problems",
-    "Verdict",
+    "AnswerGrade",
     "TaskGrade",
     "StudentGrade",
     "Gradebook",
 ]
 
-#: Every verdict on one answer: the self-check's statuses and ``missing`` (no answer given).
-STATUSES = ("right", "imprecise", "wrong_unit", "no_unit", "book_erratum", "wrong", "unreadable", "missing")
-#: The verdicts as the teacher and the student read them.
-STATUS_UK = {**VERDICT_WORDS, "missing": "немає відповіді"}
 #: Problems reported for one file at most; the rest are counted in one more line.
 MAX_PROBLEMS_PER_FILE = 20
 
@@ -50,15 +46,19 @@ class Problem:
 
 
 @dataclass(frozen=True)
-class Verdict:
-    """One answer of a student's variant: its caption, the verdict, the check's message, what was typed, and where."""
+class AnswerGrade:
+    """One answer of a student's variant: its caption, the verdict (:class:`~gyrolab.teach.typed.verdict.Verdict`:
+    the judge's, or ``missing``), the check's message, what was typed, and where."""
 
     name: str
     caption: str
-    status: str
+    status: Verdict
     message: str = ""
     typed: str = ""
     source: str = ""
+
+    def __post_init__(self):
+        object.__setattr__(self, "status", Verdict(self.status))  # a verdict of the one list, or ValueError
 
     @property
     def points(self) -> int:
@@ -73,7 +73,7 @@ class TaskGrade:
     title: str
     variant: str
     variant_label: str
-    verdicts: tuple[Verdict, ...]
+    verdicts: tuple[AnswerGrade, ...]
 
     @property
     def points(self) -> int:

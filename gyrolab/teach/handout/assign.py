@@ -12,8 +12,8 @@ linear in the group's size.
 What is written for the students and the teacher is elsewhere: the sheets in
 :mod:`gyrolab.teach.handout.sheets`, the personal notebooks in :mod:`gyrolab.teach.handout.personal`, the answer
 key in :mod:`gyrolab.teach.handout.key`, the two folders in :mod:`gyrolab.teach.handout.folder`.
-:class:`Solved` is what they share: each (task, variant) pair solved once, however many students
-have it.  :meth:`Assignment.record` is the teacher's record of the assignment in the format of
+An :class:`~gyrolab.teach.typed.key.AnswerKey` is what they share: each (task, variant) pair solved once, however
+many students have it.  :meth:`Assignment.record` is the teacher's record of the assignment in the format of
 :mod:`gyrolab.teach.formats.practical` (what ``grade`` reads back).
 
 Examples
@@ -35,13 +35,12 @@ import random
 from dataclasses import dataclass
 
 from gyrolab.core.notation.tex import plain_text
-from gyrolab.core.task import Solution, Task
+from gyrolab.core.task import Task
 from gyrolab.course.registry import all_tasks
-from gyrolab.teach.typed.answers import Answer, solution_answers
 from gyrolab.teach.formats.group import EmptyGroupError, Student
 from gyrolab.teach.formats.practical import FORMAT, check_assignment, seal
 
-__all__ = ["Assignment", "Solved", "assign_variants", "variant_column", "find_task", "find_variant", "variant_name", "choices_text",
+__all__ = ["Assignment", "assign_variants", "variant_column", "find_task", "find_variant", "variant_name", "choices_text",
            "starred_note"]
 
 
@@ -252,23 +251,3 @@ def assign_variants(students, tasks, seed) -> Assignment:
     columns = [variant_column(t.variants, len(students), _task_rng(seed, t.id)) for t in resolved]
     table = tuple(zip(*columns))
     return Assignment(students, resolved, seed, table)
-
-
-class Solved:
-    """Each (task, variant) solved once, with its answers: a group of any size costs at most one
-    solution per variant of each task.
-
-    >>> solved = Solved()
-    >>> solved(find_task("2.12"), "2")[1] is solved(find_task("2.12"), "2")[1]
-    True
-    """
-
-    def __init__(self):
-        self._cache: dict[tuple[str, str], tuple[Solution, list[Answer]]] = {}
-
-    def __call__(self, task: Task, variant: str) -> tuple[Solution, list[Answer]]:
-        key = (task.id, variant)
-        if key not in self._cache:
-            solution = task.solve(variant)
-            self._cache[key] = (solution, solution_answers(task, solution))
-        return self._cache[key]

@@ -50,7 +50,8 @@ import json
 from pathlib import Path
 from typing import Callable
 
-from gyrolab.teach.handout.assign import Assignment, Solved
+from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.typed.key import AnswerKey
 from gyrolab.teach.handout.key import key_csv, key_html, variants_csv
 from gyrolab.core.folders import output_folder
 from gyrolab.teach.handout.personal import PersonalNotebooks, notebook_name
@@ -117,9 +118,9 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
         format (:class:`gyrolab.teach.formats.practical.SubmissionError`): nothing is written.
     """
     record = assignment.record()
-    solved = Solved()
-    sheets = Sheets(assignment, solved)
-    notebooks = PersonalNotebooks(assignment, record["id"], solved, book_dir=book_dir)
+    key = AnswerKey()
+    sheets = Sheets(assignment, key)
+    notebooks = PersonalNotebooks(assignment, record["id"], key, book_dir=book_dir)
     n = len(assignment.students)
     with output_folder(out, overwrite=overwrite, what="assign") as folder:  # a refused target fails before any work
         notebooks.check_leaks()
@@ -137,8 +138,8 @@ def write_assignment(assignment: Assignment, out, overwrite: bool = False,
                 if progress is not None:
                     progress(i + 1, n)
             all_sheets.write(tail)
-        folder.write(f"{TEACHER_FOLDER}/key.csv", key_csv(assignment, solved), encoding="utf-8-sig")
+        folder.write(f"{TEACHER_FOLDER}/key.csv", key_csv(assignment, key), encoding="utf-8-sig")
         folder.write(f"{TEACHER_FOLDER}/variants.csv", variants_csv(assignment), encoding="utf-8-sig")
-        folder.write(f"{TEACHER_FOLDER}/key.html", key_html(assignment, solved))
+        folder.write(f"{TEACHER_FOLDER}/key.html", key_html(assignment, key))
         folder.write(f"{TEACHER_FOLDER}/{ASSIGNMENT_FILE}", json.dumps(record, ensure_ascii=False, indent=1) + "\n")
     return folder.written

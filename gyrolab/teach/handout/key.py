@@ -44,7 +44,8 @@ from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.task import Task
 from gyrolab.teach.typed.answers import Answer
-from gyrolab.teach.handout.assign import Assignment, Solved
+from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.typed.key import AnswerKey
 from gyrolab.teach.formats.group import Student
 from gyrolab.teach.formats.documents import html_page_halves
 from gyrolab.present.captions import variant_label, variant_value
@@ -108,7 +109,7 @@ def _answer_cells(task: Task, variant: str, a: Answer) -> tuple[str, ...]:
     return (task.id, variant_value(variant, variant_label(task, variant)), a.caption, ours, unit, printed, cause)
 
 
-def key_rows(assignment: Assignment, solved: Solved | None = None) -> list[KeyRow]:
+def key_rows(assignment: Assignment, key: AnswerKey | None = None) -> list[KeyRow]:
     """Every answer of every student's variants, students in list order, tasks in the given order.
 
     >>> from gyrolab.teach.handout.assign import assign_variants
@@ -117,11 +118,11 @@ def key_rows(assignment: Assignment, solved: Solved | None = None) -> list[KeyRo
     >>> [(r.answer.name, r.answer.printed_text) for r in key_rows(a)]  # doctest: +ELLIPSIS
     [('f', ...), ('theta_m', ...)]
     """
-    solved = solved or Solved()
+    key = key or AnswerKey()
     rows = []
     for i, student in enumerate(assignment.students):
         for task, variant in assignment.pairs(i):
-            _, answers = solved(task, variant)
+            answers = key.answers(task, variant)
             rows += [KeyRow(i + 1, student, task, variant, a) for a in answers]
     return rows
 
@@ -138,23 +139,23 @@ def _csv_text(rows) -> str:
     return buffer.getvalue()
 
 
-def key_csv(assignment: Assignment, solved: Solved | None = None) -> Iterator[str]:
+def key_csv(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[str]:
     """The key as CSV text, a row per answer (columns :data:`KEY_COLUMNS`), a piece per student.
 
     A row is the student's cells and the answer's, each part formatted once: the answer's for
     each (task, variant), the student's for each student.
     """
-    solved = solved or Solved()
+    key = key or AnswerKey()
     tails: dict[tuple[str, str], list[str]] = {}
     yield _csv_text([KEY_COLUMNS])
     for i, student in enumerate(assignment.students):
         head = _csv_text([(str(i + 1), student.name, student.id)])[:-1]
         lines = []
         for task, variant in zip(assignment.tasks, assignment.table[i]):
-            key = (task.id, variant)
-            if key not in tails:
-                tails[key] = [_csv_text([_answer_cells(task, variant, a)]) for a in solved(task, variant)[1]]
-            lines += [f"{head}{CSV_DELIMITER}{tail}" for tail in tails[key]]
+            pair = (task.id, variant)
+            if pair not in tails:
+                tails[pair] = [_csv_text([_answer_cells(task, variant, a)]) for a in key.answers(task, variant)]
+            lines += [f"{head}{CSV_DELIMITER}{tail}" for tail in tails[pair]]
         yield "".join(lines)
 
 
@@ -184,9 +185,9 @@ def _key_cells(a: Answer) -> str:
     return f"<td>{a.caption_html}</td><td>{ours}</td><td>{printed}</td>"
 
 
-def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[str]:
+def key_html(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[str]:
     """The key as an HTML page: a table per task, a block of rows per student (a piece per block)."""
-    solved = solved or Solved()
+    key = key or AnswerKey()
     head, tail = html_page_halves("Ключ відповідей")
     tasks = ", ".join(t.id for t in assignment.tasks)
     yield head
@@ -205,7 +206,7 @@ def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[s
         for i, student in enumerate(assignment.students):
             variant = assignment.table[i][j]
             if variant not in blocks:
-                answers = solved(task, variant)[1]
+                answers = key.answers(task, variant)
                 rest = "".join(f"<tr>{_key_cells(a)}</tr>\n" for a in answers[1:])
                 first = _key_cells(answers[0]) if answers else ""
                 blocks[variant] = (len(answers), html.escape(variant_value(variant, variant_label(task, variant))), first, rest)

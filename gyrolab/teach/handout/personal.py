@@ -75,8 +75,8 @@ from gyrolab.core.task import Given, Solution, Task
 from gyrolab.core.notation.numbers import reader_quantity
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.units import ureg
-from gyrolab.teach.typed.judge import checkable_answers
-from gyrolab.teach.handout.assign import Assignment, Solved
+from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.typed.key import AnswerKey
 from gyrolab.teach.formats.practical import FORMAT, NOTEBOOK_KEY
 from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
 from gyrolab.teach.handout.sheets import given_quantity, to_find
@@ -370,10 +370,10 @@ def _variant_words(task: Task, variant: str) -> str:
     return variant_phrase(variant, variant_label(task, variant))
 
 
-def _what_to_type(task: Task, variant: str) -> str:
+def _what_to_type(task: Task, variant: str, key: AnswerKey) -> str:
     """What the self-check of a variant takes, in words (``""`` when it can judge nothing); an example number is
     in the unit of the task's first quantity (``1,25 доби`` for a period in days), never one of the answers."""
-    answers = checkable_answers(task, variant)
+    answers = key.checkable(task, variant)
     kinds = {a.kind for a in answers}
     units = [a.quantity_unit for a in answers if a.kind == "number" and a.quantity_unit]
     number = f"число з одиницею, напр. «{reader_quantity('1.25', units[0])}»" if units else "число, напр. «0,5»"
@@ -390,7 +390,7 @@ class PersonalNotebooks:
     assignment : Assignment
     assignment_id : str
         The ``id`` of the assignment's record (:meth:`Assignment.record`), written into every notebook.
-    solved : Solved, optional
+    key : AnswerKey, optional
         Shared with the sheets and the key, so that each variant is solved once for all.
     statements : dict, optional
         The tasks' statements by task number; by default each chapter's are read from its notebook in
@@ -399,13 +399,13 @@ class PersonalNotebooks:
         Where the chapter notebooks are (``book/`` of the checkout by default).
     """
 
-    def __init__(self, assignment: Assignment, assignment_id: str, solved: Solved | None = None,
+    def __init__(self, assignment: Assignment, assignment_id: str, key: AnswerKey | None = None,
                  statements: dict[str, str] | None = None, book_dir=None):
         if not isinstance(assignment_id, str) or not assignment_id:
             raise ValueError(f"assignment_id must be the record's id (a string), got {assignment_id!r:.40}")
         self.assignment = assignment
         self.assignment_id = assignment_id
-        self.solved = solved or Solved()
+        self.key = key or AnswerKey()
         self.book_dir = book_dir
         self._statements = statements
         self._blocks: dict[tuple[str, str], list[dict]] = {}
@@ -433,7 +433,7 @@ class PersonalNotebooks:
         return self._blocks[key]
 
     def _build_block(self, task: Task, variant: str) -> list[dict]:
-        solution, answers = self.solved(task, variant)
+        solution, answers = self.key.solution(task, variant), self.key.answers(task, variant)
         meta = {"task": task.id, "variant": variant}
         new_md, new_code = nbformat.v4.new_markdown_cell, nbformat.v4.new_code_cell
         parts = [f"## Задача {task.id}. {task.title_uk}"]
@@ -456,7 +456,7 @@ class PersonalNotebooks:
             "скільки потрібно (кнопка «+» або клавіша B).",
             id=_cell_id(task.id, "work"), metadata={NOTEBOOK_KEY: {"role": "work", **meta}}))
         cells += [new_code("", id=_cell_id(task.id, f"mine{k}")) for k in (1, 2)]
-        typed = _what_to_type(task, variant)
+        typed = _what_to_type(task, variant, self.key)
         if typed:
             cells.append(new_md(
                 f"**Самоперевірка задачі {task.id}.** Виконайте клітинку нижче, оберіть величину, введіть відповідь "

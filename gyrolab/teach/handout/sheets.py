@@ -52,7 +52,8 @@ from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.core.task import Given, Task
 from gyrolab.teach.typed.answers import Answer
 from gyrolab.teach.formats.documents import COURSE_UK, html_page, markdown_escape, student_fields
-from gyrolab.teach.handout.assign import Assignment, Solved
+from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.typed.key import AnswerKey
 
 __all__ = [
     "Sheets",
@@ -213,8 +214,8 @@ def _header(name: str, sid: str) -> list:
     ]
 
 
-def _section(task: Task, variant: str, solved: Solved) -> list:
-    solution, answers = solved(task, variant)
+def _section(task: Task, variant: str, key: AnswerKey) -> list:
+    solution, answers = key.solution(task, variant), key.answers(task, variant)
     blocks = [
         ("h2", [Text(f"Задача {task.id}. {task.title_uk}")]),
         ("p", [Bold("Варіант:"), Text(" " + variant_value(variant, variant_label(task, variant)))]),
@@ -240,19 +241,19 @@ class Sheets:
     Parameters
     ----------
     assignment : Assignment
-    solved : Solved, optional
+    key : AnswerKey, optional
         Shared with the answer key, so that each variant is solved once for both.
     """
 
-    def __init__(self, assignment: Assignment, solved: Solved | None = None):
+    def __init__(self, assignment: Assignment, key: AnswerKey | None = None):
         self.assignment = assignment
-        self.solved = solved or Solved()
+        self.key = key or AnswerKey()
         self._sections: dict[tuple[str, str], tuple[str, str]] = {}
 
     def _rendered(self, task: Task, variant: str) -> tuple[str, str]:
         key = (task.id, variant)
         if key not in self._sections:
-            blocks = _section(task, variant, self.solved)
+            blocks = _section(task, variant, self.key)
             self._sections[key] = (render_markdown(blocks), render_html(blocks))
         return self._sections[key]
 
@@ -277,11 +278,11 @@ class Sheets:
         return html_page(f"Завдання: {self.assignment.students[student].label}", section)
 
 
-def sheet_markdown(assignment: Assignment, student: int, solved: Solved | None = None) -> str:
+def sheet_markdown(assignment: Assignment, student: int, key: AnswerKey | None = None) -> str:
     """The sheet of student number ``student`` (0-based) in Markdown (see :class:`Sheets`)."""
-    return Sheets(assignment, solved).markdown(student)
+    return Sheets(assignment, key).markdown(student)
 
 
-def sheet_html(assignment: Assignment, student: int, solved: Solved | None = None) -> str:
+def sheet_html(assignment: Assignment, student: int, key: AnswerKey | None = None) -> str:
     """The sheet of student number ``student`` (0-based) as a standalone HTML page (plain-text formulas)."""
-    return Sheets(assignment, solved).html(student)
+    return Sheets(assignment, key).html(student)

@@ -72,7 +72,7 @@ from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.typed.answers import solution_answers
 from gyrolab.core.folders import output_folder
-from gyrolab.teach.typed.judge import checkable_answers
+from gyrolab.teach.typed.judge import is_checkable
 
 __all__ = [
     "SOLUTION_TAG", "student_notebook", "student_markdown", "book_markdown", "leaks_text", "BookPages", "book_pages", "relative_links",
@@ -104,7 +104,8 @@ def _is_solution(cell) -> bool:
 
 def _has_checkable_answers(task_id: str) -> bool:
     """Whether the self-check can judge anything of this task (the equations of 3.4–3.5 it cannot)."""
-    return bool(checkable_answers(task_id, get_task(task_id).variants[0]))
+    task = get_task(task_id)
+    return any(is_checkable(a) for a in solution_answers(task, task.solve(task.variants[0])))
 
 
 _MARK = re.compile(r"<!-- (?:(?P<open>solution)|(?P<close>/solution)|student: (?P<note>.*?)) -->", re.S)

@@ -59,8 +59,9 @@ from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import magnitude_in
 from gyrolab.present.views import printed_unit_text
 from gyrolab.present.captions import caption, element_label, result_symbol
+from gyrolab.course.registry import get_task
 
-__all__ = ["Answer", "solution_answers", "symbolic_answers", "plain_symbols", "KEY_DIGITS"]
+__all__ = ["Answer", "solution_answers", "symbolic_answers", "plain_symbols", "task_of", "KEY_DIGITS"]
 
 #: Significant digits of our value where the book prints no answer to format it like.
 KEY_DIGITS = 4
@@ -265,3 +266,12 @@ def solution_answers(task: Task, solution: Solution) -> list[Answer]:
         words, symbol = described if described is not None else (f"вираз {n}", "")
         answers.append(Answer(task.id, solution.variant, name, words, "expression", expr, symbol=symbol))
     return answers
+
+
+def task_of(task_or_id) -> Task:
+    """The task itself, given it or its number (``"2.12"``; :func:`gyrolab.course.registry.get_task` checks it).
+
+    >>> task_of("2.12") is task_of(task_of("2.12"))
+    True
+    """
+    return task_or_id if isinstance(task_or_id, Task) else get_task(task_or_id)

@@ -1,7 +1,7 @@
 """A typed answer judged: is what the student typed right?
 
-:func:`check_answer` reads what a student typed for one answer of one variant
-(the names are those of :func:`gyrolab.teach.typed.answers.solution_answers`) and judges it:
+:func:`judge_answer` judges what a student typed for one answer of one variant (an answer of
+:func:`gyrolab.teach.typed.answers.solution_answers`, found by its name in :mod:`gyrolab.teach.typed.key`):
 
 * **a number with its unit** — ``"0,196 1/с"``, ``"833 Гц"``, ``"4.2 кН"``,
   ``"7,29·10^-5 Н·м"`` (read by :mod:`gyrolab.teach.typed.numbers`).  The value is converted
@@ -22,25 +22,25 @@
 Whatever is typed, the verdict comes within a fraction of a second: the readers bound the
 size and the cost of what they read (the limits are in their docstrings), and what is out of
 proportion is ``unreadable``, with a Ukrainian message that names the value and the limit.
-The readers and their errors are re-exported here.
 
-:func:`check_answer` finds the answer and calls :func:`judge_answer`, which holds the rules; the self-check,
-the answer key's property tests and ``python -m gyrolab grade`` all judge through it (``grade`` solves each
-variant once and calls :func:`judge_answer` directly).
+:func:`judge_answer` holds the rules; the self-check, ``python -m gyrolab grade`` and
+:func:`gyrolab.teach.typed.key.check_answer` all judge through it, by an :class:`~gyrolab.teach.typed.key.AnswerKey`
+(each variant solved once, each verdict remembered).
 
 Examples
 --------
+>>> from gyrolab.teach.typed.key import check_answer
 >>> check_answer("2.12", "1", "f", "833 Гц").ok
 True
 >>> print(check_answer("2.12", "1", "f", "0,833 кГц").message)
 Правильно (точність — 1\xa0Гц, як у відповіді практикуму).
 >>> r = check_answer("2.12", "1", "f", "833 м")
 >>> r.status, r.ok
-('wrong_unit', False)
+(<Verdict.WRONG_UNIT: 'wrong_unit'>, False)
 >>> check_answer("2.1", "1", "dcm[1,2]", "-sin(β)").ok
 True
->>> check_answer("2.1", "1", "dcm[1,2]", "sin(beta)").status
-'wrong'
+>>> check_answer("2.1", "1", "dcm[1,2]", "sin(beta)").status == "wrong"
+True
 >>> print(check_answer("2.1", "1", "dcm[1,2]", "10^10^10").message)
 Не вдалося прочитати вираз: степінь у показнику степеня не дозволено («10^10^10»; показник — число, наприклад «cos(β)^2»).
 
@@ -53,7 +53,6 @@ a frequency in Гц is a wrong unit, never «Правильно», though Гц a
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass
 
 import pint
@@ -64,33 +63,24 @@ from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Task
 from gyrolab.core.units import magnitude_in, ureg
-from gyrolab.course.registry import get_task
-from gyrolab.teach.typed.answers import Answer, solution_answers
+from gyrolab.teach.typed.answers import Answer, solution_answers, task_of
 from gyrolab.teach.typed.expressions import (
     compare_expressions,
     parse_student_expression,
 )
 from gyrolab.teach.typed.limits import DECIMAL_RANGE, MAX_ANSWER_LENGTH, AnswerFormatError, AnswerLimitError, too_long
-from gyrolab.teach.typed.numbers import parse_student_number, parse_student_unit, unit_quantity
+from gyrolab.teach.typed.numbers import parse_student_number, unit_quantity
+from gyrolab.teach.typed.verdict import Verdict
 
 __all__ = [
     "CheckResult",
     "is_checkable",
-    "check_answer",
     "judge_answer",
     "answer_symbols",
-    "VERDICT_WORDS",
-    "checkable_answers",
-    "find_answer",
     "reference",
     "example_unit",
+    "check_significant",
     "DEFAULT_SIGNIFICANT",
-    # the readers, re-exported
-    "AnswerFormatError",
-    "AnswerLimitError",
-    "parse_student_number",
-    "parse_student_unit",
-    "parse_student_expression",
 ]
 
 #: Significant digits a value must have where the book prints no answer.
@@ -107,71 +97,29 @@ class CheckResult:
     ----------
     ok : bool
         True only when the answer is right.
-    status : str
+    status : Verdict
         ``right``, ``imprecise`` (right as far as it goes, too few digits), ``wrong``,
         ``book_erratum`` (the book's wrong printed value), ``wrong_unit``, ``no_unit``
-        or ``unreadable``.
+        or ``unreadable`` (:class:`~gyrolab.teach.typed.verdict.Verdict`, a string too).
     message : str
         A Ukrainian sentence for the student.
     """
 
     ok: bool
-    status: str
+    status: Verdict
     message: str
+
+    def __post_init__(self):
+        object.__setattr__(self, "status", Verdict(self.status))  # a verdict of the one list, or ValueError
 
 
 # --------------------------------------------------------------------- which answers
 
 
-def _task(task_or_id) -> Task:
-    return task_or_id if isinstance(task_or_id, Task) else get_task(task_or_id)
-
-
 def is_checkable(answer: Answer) -> bool:
-    """Whether an answer can be judged: numbers and expressions always; a word only where the book prints it (free text cannot be judged)."""
+    """Whether an answer can be judged: numbers and expressions always; a word only where the book prints it (free
+    text cannot be judged)."""
     return answer.kind != "text" or isinstance(answer.printed, PrintedText)
-
-
-def checkable_answers(task, variant) -> list[Answer]:
-    """The answers of one variant that the self-check can judge.
-
-    >>> [a.name for a in checkable_answers("2.10", "1")]
-    ['direction', 'M']
-    """
-    task = _task(task)
-    return [a for a in solution_answers(task, task.solve(variant)) if is_checkable(a)]
-
-
-def find_answer(task, variant, quantity: str) -> Answer:
-    """The checkable answer ``quantity`` of one variant.
-
-    Raises
-    ------
-    ValueError
-        If there is no such answer, or it is a free-text answer the self-check cannot judge.
-    TypeError
-        If ``quantity`` is not a string.
-
-    >>> find_answer("2.1", "1", "dcm[4,1]")
-    Traceback (most recent call last):
-    ...
-    ValueError: task 2.1 has no answer 'dcm[4,1]'; answers: dcm[1,1], dcm[1,2], dcm[1,3], dcm[2,1], dcm[2,2], dcm[2,3], dcm[3,1], dcm[3,2], dcm[3,3]
-    """
-    task = _task(task)
-    if not isinstance(quantity, str):
-        raise TypeError(f"the answer's name must be a string such as 'f' or 'dcm[1,2]' (checkable_answers lists them), "
-                        f"got {type(quantity).__name__} {quantity!r:.80}")
-    answers = solution_answers(task, task.solve(variant))
-    key = re.sub(r"\s+", "", quantity)  # «dcm[1, 2]» is dcm[1,2]
-    for a in answers:
-        if a.name == quantity or re.sub(r"\s+", "", a.name) == key:
-            if not is_checkable(a):
-                raise ValueError(
-                    f"answer {a.name!r} of task {task.id} is free text; the self-check cannot judge it (compare with the worked solution)"
-                )
-            return a
-    names = ", ".join(a.name for a in answers if is_checkable(a))
-    raise ValueError(f"task {task.id} has no answer {quantity[:80]!r}; answers: {names}")
 
 
 # --------------------------------------------------------------------- numbers
@@ -199,6 +147,7 @@ def reference(answer: Answer, significant: int = None) -> PrintedNumber:
     """Our value written at the precision it must be matched to: like the book's printed number where there is one,
     else to ``significant`` significant digits (:data:`DEFAULT_SIGNIFICANT`).
 
+    >>> from gyrolab.teach.typed.key import find_answer
     >>> reference(find_answer("2.12", "1", "f")).text, reference(find_answer("2.16", "1", "T_nut")).text
     ('833', '1.59e+02')
     """
@@ -213,6 +162,7 @@ def example_unit(answer: Answer) -> str:
     """The unit a message names for an answer: the task quantity's own, as the sheet and the statement name it (Дж,
     not the printed column's ``10²⁹ кг·м²/с²``); ``""`` for a number without a unit.
 
+    >>> from gyrolab.teach.typed.key import find_answer
     >>> example_unit(find_answer("1.1", "earth", "T")), example_unit(find_answer("4.1", "1", "omega_1"))
     ('Дж', 'с⁻¹')
     """
@@ -325,17 +275,6 @@ def _judge_text(answer: Answer, text: str) -> CheckResult:
     return CheckResult(False, "wrong", "Неправильно.")
 
 
-#: Each verdict in a word or two, as the student (self-check summary, feedback) and the teacher (gradebook) read it.
-VERDICT_WORDS = {
-    "right": "правильно",
-    "imprecise": "округлено надто грубо",
-    "wrong_unit": "неправильна одиниця",
-    "no_unit": "без одиниці",
-    "book_erratum": "значення, надруковане в практикумі з помилкою",
-    "wrong": "неправильно",
-    "unreadable": "не вдалося прочитати",
-}
-
 #: How a number with its unit, and an expression, may be typed: shown when what was typed cannot be read.  None
 #: of them is an answer of any task (tests/test_selfcheck.py checks it): an example must not give a value away.
 NUMBER_EXAMPLES = "«12,5 Н·м», «3,2·10⁻⁴ кг·м²», «45 об/хв»"
@@ -348,6 +287,7 @@ EXPRESSION_EXAMPLES = "«a·cos(b) + c²», «−sin(x)/(1 + y²)»"
 def answer_symbols(answers) -> set:
     """The symbols a student may type in the expressions of one variant: those of its symbolic answers.
 
+    >>> from gyrolab.teach.typed.key import checkable_answers
     >>> sorted(str(s) for s in answer_symbols(checkable_answers("2.1", "1")))
     ['alpha', 'beta', 'gamma']
     """
@@ -382,78 +322,29 @@ def _judge_expression(answer: Answer, text: str, symbols) -> CheckResult:
 # --------------------------------------------------------------------- the check
 
 
-def check_answer(task_id, variant, quantity: str, text: str, *, significant: int = DEFAULT_SIGNIFICANT) -> CheckResult:
-    """Judge what a student typed for one answer of one variant.
-
-    Parameters
-    ----------
-    task_id : str or Task
-        The book's task number (``"2.12"``).
-    variant : str or int
-        The variant (id or label, as :meth:`Task.check_variant` accepts).
-    quantity : str
-        The answer's name: a quantity (``"f"``) or a symbolic element (``"dcm[1,2]"``);
-        :func:`checkable_answers` lists them.
-    text : str
-        What the student typed.
-    significant : int
-        Significant digits required where the book prints no answer.
-
-    Returns
-    -------
-    CheckResult
-        Whatever the text, within a fraction of a second: what is too long or too costly
-        to judge is ``unreadable``, with the limit named.
-
-    Raises
-    ------
-    ValueError
-        For an unknown task, variant or answer (what the student typed never raises).
-    TypeError
-        For a task, variant or answer name of another type than those above, or a typed answer that is no string.
-
-    Examples
-    --------
-    >>> check_answer("2.13", "1", "omega_pr", "263 °/год").ok
-    True
-    >>> check_answer("2.13", "1", "omega_pr", "262 °/год").status
-    'book_erratum'
-    >>> print(check_answer("2.16", "1", "T_nut", "159 діб").message)
-    Правильно (точність — 3 значущі цифри).
-    >>> check_answer("2.16", "1", "T_nut", "160 діб").status, check_answer("2.16", "1", "T_nut", "0,4 р.").status
-    ('wrong', 'imprecise')
-    >>> print(check_answer("2.12", "1", "f", "833 Гц**9**9**9").message)
-    Не вдалося прочитати відповідь: степінь у показнику степеня не дозволено («Гц**9**9**9»).
-    """
-    _check_significant(significant)
-    task = _task(task_id)
-    answer = find_answer(task, variant, quantity)
-    return judge_answer(answer, text, significant=significant)
-
-
-def _check_significant(significant) -> None:
+def check_significant(significant) -> None:
+    """Refuse a ``significant`` that is no whole number from 1 to ``MAX_SIGNIFICANT`` (ValueError)."""
     if isinstance(significant, bool) or not isinstance(significant, int) or not 1 <= significant <= MAX_SIGNIFICANT:
         raise ValueError(f"significant must be a whole number from 1 to {MAX_SIGNIFICANT}, got {significant!r}")
 
 
 def judge_answer(answer: Answer, text: str, *, symbols=None, significant: int = DEFAULT_SIGNIFICANT) -> CheckResult:
-    """Judge what a student typed against one answer already found: the judgement :func:`check_answer` makes.
+    """Judge what a student typed against one answer already found.
 
-    :func:`check_answer` finds the answer (solving the variant) on every call; a caller judging many answers of
-    the same variants (``python -m gyrolab grade``) solves each variant once (:func:`checkable_answers`) and judges
-    here, with the same rules.
+    :class:`~gyrolab.teach.typed.key.AnswerKey` finds the answer (each variant solved once) and calls this,
+    remembering the verdict; :func:`~gyrolab.teach.typed.key.check_answer` is the same for one question.
 
     Parameters
     ----------
     answer : Answer
-        A checkable answer of a solved variant (:func:`checkable_answers`, :func:`find_answer`).
+        A checkable answer of a solved variant (:meth:`~gyrolab.teach.typed.key.AnswerKey.checkable`).
     text : str
         What the student typed.
     symbols : set, optional
         The symbols an expression may name (:func:`answer_symbols` of the variant's answers); found by solving
         the variant when omitted.
     significant : int
-        As in :func:`check_answer`.
+        Significant digits required where the book prints no answer.
 
     Raises
     ------
@@ -464,11 +355,12 @@ def judge_answer(answer: Answer, text: str, *, symbols=None, significant: int = 
 
     Examples
     --------
+    >>> from gyrolab.teach.typed.key import checkable_answers
     >>> answers = checkable_answers("2.12", "1")
     >>> [judge_answer(a, t).status for a, t in zip(answers, ["833 Гц", "1,31 ″"])]
-    ['right', 'book_erratum']
+    [<Verdict.RIGHT: 'right'>, <Verdict.BOOK_ERRATUM: 'book_erratum'>]
     """
-    _check_significant(significant)
+    check_significant(significant)
     if not isinstance(answer, Answer):
         raise TypeError(f"answer must be an Answer (checkable_answers lists them), got {type(answer).__name__}")
     if not is_checkable(answer):
@@ -480,5 +372,5 @@ def judge_answer(answer: Answer, text: str, *, symbols=None, significant: int = 
     if answer.kind == "text":
         return _judge_text(answer, text)
     if symbols is None:
-        symbols = _task_symbols(_task(answer.task), answer.variant)
+        symbols = _task_symbols(task_of(answer.task), answer.variant)
     return _judge_expression(answer, text, symbols)

@@ -14,7 +14,7 @@ Examples
 >>> key.find("2.12", "1", "f") is key.find("2.12", "1", "частота нутації (f, Гц)")
 True
 >>> key.judge("2.12", "1", key.find("2.12", "1", "f"), "833 Гц").status
-'right'
+<Verdict.RIGHT: 'right'>
 >>> key.solution("2.12", "1") is key.solution("2.12", "1")
 True
 """
@@ -25,21 +25,18 @@ import unicodedata
 from dataclasses import dataclass
 
 from gyrolab.core.notation.tex import plain_text
-from gyrolab.core.task import Solution, Task
-from gyrolab.course.registry import get_task
-from gyrolab.teach.typed.answers import Answer, solution_answers
-from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, CheckResult, answer_symbols, is_checkable, judge_answer
+from gyrolab.core.task import Solution
+from gyrolab.teach.typed.answers import Answer, solution_answers, task_of
+from gyrolab.teach.typed.judge import (
+    DEFAULT_SIGNIFICANT,
+    CheckResult,
+    answer_symbols,
+    check_significant,
+    is_checkable,
+    judge_answer,
+)
 
-__all__ = ["AnswerKey", "task_of", "norm", "name_key"]
-
-
-def task_of(task_or_id) -> Task:
-    """The task itself, given it or its number (``"2.12"``; :func:`gyrolab.course.registry.get_task` checks it).
-
-    >>> task_of("2.12") is task_of(task_of("2.12"))
-    True
-    """
-    return task_or_id if isinstance(task_or_id, Task) else get_task(task_or_id)
+__all__ = ["AnswerKey", "check_answer", "checkable_answers", "find_answer", "norm", "name_key"]
 
 
 def norm(text: str) -> str:
@@ -96,8 +93,9 @@ class AnswerKey:
         self._solved: dict[tuple[str, str], _Solved] = {}
         self._judged: dict[tuple[str, str, str, str, int], CheckResult] = {}
 
-    def _variant(self, task, variant: str) -> _Solved:
+    def _variant(self, task, variant) -> _Solved:
         task = task_of(task)
+        variant = task.check_variant(variant)
         memo = (task.id, variant)
         if memo not in self._solved:
             solution = task.solve(variant)
@@ -124,12 +122,111 @@ class AnswerKey:
         lookup = self._variant(task, variant).lookup
         return lookup.get(name_key(quantity)) or lookup.get(norm(quantity))
 
-    def judge(self, task, variant: str, answer: Answer, typed: str, *, significant: int = DEFAULT_SIGNIFICANT) -> CheckResult:
+    def answer(self, task, variant, quantity: str) -> Answer:
+        """The checkable answer named ``quantity`` (its name: ``f``, ``dcm[1, 2]``), or a clear error.
+
+        Raises
+        ------
+        ValueError
+            If there is no such answer, or it is a free-text answer the self-check cannot judge.
+        TypeError
+            If ``quantity`` is not a string.
+        """
+        task = task_of(task)
+        if not isinstance(quantity, str):
+            raise TypeError(f"the answer's name must be a string such as 'f' or 'dcm[1,2]' (checkable_answers lists them), "
+                            f"got {type(quantity).__name__} {quantity!r:.80}")
+        answers = self.answers(task, variant)
+        wanted = name_key(quantity)  # «dcm[1, 2]» is dcm[1,2]
+        for a in answers:
+            if a.name == quantity or name_key(a.name) == wanted:
+                if not is_checkable(a):
+                    raise ValueError(f"answer {a.name!r} of task {task.id} is free text; the self-check cannot judge it "
+                                     "(compare with the worked solution)")
+                return a
+        names = ", ".join(a.name for a in answers if is_checkable(a))
+        raise ValueError(f"task {task.id} has no answer {quantity[:80]!r}; answers: {names}")
+
+    def judge(self, task, variant, answer: Answer, typed: str, *, significant: int = DEFAULT_SIGNIFICANT) -> CheckResult:
         """The verdict on ``typed`` for ``answer`` (:func:`~gyrolab.teach.typed.judge.judge_answer`), remembered."""
+        task = task_of(task)
+        variant = task.check_variant(variant)
         solved = self._variant(task, variant)
-        if not isinstance(typed, str):  # the judge refuses it, with its message
+        if not isinstance(typed, str) or not isinstance(significant, int):  # the judge refuses them, with its message
             return judge_answer(answer, typed, symbols=solved.symbols, significant=significant)
-        memo = (task_of(task).id, variant, answer.name, typed, significant)
+        memo = (task.id, variant, answer.name, typed, significant)
         if memo not in self._judged:
             self._judged[memo] = judge_answer(answer, typed, symbols=solved.symbols, significant=significant)
         return self._judged[memo]
+
+
+# --------------------------------------------------------------------- one question, one key of its own
+
+
+def checkable_answers(task, variant) -> list[Answer]:
+    """The answers of one variant that the self-check can judge (a caller asking again keeps an :class:`AnswerKey`).
+
+    >>> [a.name for a in checkable_answers("2.10", "1")]
+    ['direction', 'M']
+    """
+    return AnswerKey().checkable(task, variant)
+
+
+def find_answer(task, variant, quantity: str) -> Answer:
+    """The checkable answer ``quantity`` of one variant (:meth:`AnswerKey.answer`).
+
+    >>> find_answer("2.1", "1", "dcm[4,1]")
+    Traceback (most recent call last):
+    ...
+    ValueError: task 2.1 has no answer 'dcm[4,1]'; answers: dcm[1,1], dcm[1,2], dcm[1,3], dcm[2,1], dcm[2,2], dcm[2,3], dcm[3,1], dcm[3,2], dcm[3,3]
+    """
+    return AnswerKey().answer(task, variant, quantity)
+
+
+def check_answer(task_id, variant, quantity: str, text: str, *, significant: int = DEFAULT_SIGNIFICANT) -> CheckResult:
+    """Judge what a student typed for one answer of one variant.
+
+    Parameters
+    ----------
+    task_id : str or Task
+        The book's task number (``"2.12"``).
+    variant : str or int
+        The variant (id or label, as :meth:`Task.check_variant` accepts).
+    quantity : str
+        The answer's name: a quantity (``"f"``) or a symbolic element (``"dcm[1,2]"``);
+        :func:`checkable_answers` lists them.
+    text : str
+        What the student typed.
+    significant : int
+        Significant digits required where the book prints no answer.
+
+    Returns
+    -------
+    CheckResult
+        Whatever the text, within a fraction of a second: what is too long or too costly
+        to judge is ``unreadable``, with the limit named.
+
+    Raises
+    ------
+    ValueError
+        For an unknown task, variant or answer (what the student typed never raises).
+    TypeError
+        For a task, variant or answer name of another type than those above, or a typed answer that is no string.
+
+    Examples
+    --------
+    >>> check_answer("2.13", "1", "omega_pr", "263 °/год").ok
+    True
+    >>> check_answer("2.13", "1", "omega_pr", "262 °/год").status
+    <Verdict.BOOK_ERRATUM: 'book_erratum'>
+    >>> print(check_answer("2.16", "1", "T_nut", "159 діб").message)
+    Правильно (точність — 3 значущі цифри).
+    >>> check_answer("2.16", "1", "T_nut", "160 діб").status, check_answer("2.16", "1", "T_nut", "0,4 р.").status
+    (<Verdict.WRONG: 'wrong'>, <Verdict.IMPRECISE: 'imprecise'>)
+    >>> print(check_answer("2.12", "1", "f", "833 Гц**9**9**9").message)
+    Не вдалося прочитати відповідь: степінь у показнику степеня не дозволено («Гц**9**9**9»).
+    """
+    check_significant(significant)
+    key = AnswerKey()
+    answer = key.answer(task_id, variant, quantity)
+    return key.judge(task_id, variant, answer, text, significant=significant)
