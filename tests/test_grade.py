@@ -28,7 +28,7 @@ from gyrolab.teach.typed.verdict import Verdict
 from gyrolab.teach.grading.gradebook import feedback_file_stem, write_gradebook
 from gyrolab.core.folders import OutputRefused
 from gyrolab.teach.formats.practical import ANSWERS_MIME, MAX_NOTEBOOK_BYTES, seal
-from gyrolab.teach.passes.student_edition import answer_strings
+from gyrolab.teach.passes.leaks import answer_strings
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NAMES = ["Коваль Анна", "Мельник Петро", "Шевчук Ірина", "Бойко Олег"]

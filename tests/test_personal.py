@@ -35,7 +35,7 @@ from gyrolab.teach.formats.practical import (
     read_assignment,
     read_notebook_json,
 )
-from gyrolab.teach.passes.student_edition import leaks
+from gyrolab.teach.passes.leaks import leaks
 
 KEY = NOTEBOOK_KEY
 

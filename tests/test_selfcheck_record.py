@@ -14,7 +14,7 @@ from gyrolab.teach.formats.practical import (
     read_notebook_json,
 )
 from gyrolab.teach.selfcheck import _TYPED_IN_THIS_KERNEL, SelfCheck, self_check
-from gyrolab.teach.passes.student_edition import answer_strings
+from gyrolab.teach.passes.leaks import answer_strings
 
 RIGHT_F = "417 Гц"  # 2.12, variant 3: the nutation frequency
 

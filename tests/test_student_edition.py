@@ -8,11 +8,11 @@ import nbformat
 import pytest
 
 from gyrolab.cli.commands import main
+from gyrolab.teach.passes.leaks import leaks
 from gyrolab.teach.passes.student_edition import (
     SOLUTION_TAG,
     book_markdown,
     book_pages,
-    leaks,
     relative_links,
     student_markdown,
     student_notebook,
@@ -480,3 +480,17 @@ def test_a_link_goes_to_the_built_book_when_it_has_an_address(tmp_path):
     student = student_notebook(chapter, book_pages(book))  # no address, no file name: the text names the page
     assert student.cells[0].source.endswith("Див. T-9 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита, [розділ 8](chapter8.ipynb), [вступ](#intro).")
     assert student.cells[1].source == "Як у розв'язку на сторінці «Розділ 9» вебверсії зошита і [тут](chapter9.ipynb#worked)."
+
+
+def test_the_student_edition_is_a_pipeline_of_single_purpose_steps(monkeypatch):
+    """Drop solutions, insert checks, clear outputs, rewrite links — each a step of its own (nbgrader's preprocessors);
+    the leak check runs on the result.  A step left out shows: without clearing outputs the answers leak."""
+    from gyrolab.teach.passes import student_edition
+
+    steps = student_edition.STUDENT_EDITION
+    assert [s.__name__ for s in steps] == ["insert_checks", "drop_solutions", "student_prose", "clear_outputs", "rewrite_links"]
+    nb = nbformat.read(BOOK / "chapter2.ipynb", as_version=4)
+    tasks = list(dict.fromkeys(t for c in nb.cells for t in student_edition.tasks_in(c.source)))
+    assert leaks(student_edition.student_notebook(nb, name="chapter2.ipynb"), tasks) == []
+    monkeypatch.setattr(student_edition, "STUDENT_EDITION", tuple(s for s in steps if s is not student_edition.clear_outputs))
+    assert leaks(student_edition.student_notebook(nb, name="chapter2.ipynb"), tasks) != []

@@ -35,11 +35,15 @@ from __future__ import annotations
 import hashlib
 import json
 import re
+from importlib import resources
 from pathlib import Path
+
+import jsonschema
 
 from gyrolab.core.notation.locale import grouped
 
 __all__ = [
+    "PERSONAL_SCHEMA",
     "FORMAT",
     "ASSIGNMENT_FILE",
     "ANSWERS_MIME",
@@ -111,9 +115,13 @@ def seal(record: dict) -> dict:
     return record
 
 
+def _line_reason(value, what: str, limit: int) -> str:
+    return f"{what}: має бути один рядок тексту до {limit} символів, а не {_kind(value)} {str(value)[:40]!r}"
+
+
 def _text(value, what: str, limit: int = _SHORT) -> str:
     if not isinstance(value, str) or len(value) > limit or "\n" in value or "\r" in value:
-        raise SubmissionError(f"{what}: має бути один рядок тексту до {limit} символів, а не {_kind(value)} {str(value)[:40]!r}")
+        raise SubmissionError(_line_reason(value, what, limit))
     return value
 
 
@@ -207,29 +215,91 @@ def read_notebook_json(path, *, what: str | None = "файл") -> dict:
     return data
 
 
+def _integer(checker, value) -> bool:
+    """An integer as Python reads it from JSON: ``3``, never ``3.0`` or ``true``."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+#: The metadata of a personal notebook, described by a versioned JSON schema shipped with the package.
+PERSONAL_SCHEMA = json.loads(resources.files("gyrolab.teach.formats").joinpath("personal_notebook.v1.json").read_text(encoding="utf-8"))
+_PERSONAL = jsonschema.validators.extend(
+    jsonschema.Draft202012Validator,
+    type_checker=jsonschema.Draft202012Validator.TYPE_CHECKER.redefine("integer", _integer),
+)(PERSONAL_SCHEMA)
+
+
+def _field(error) -> tuple:
+    """Where a schema error is, as (field, subfield): the missing field of a ``required`` error counts as there."""
+    path = list(error.absolute_path)
+    if error.validator == "required":
+        path.append(error.message.split("'")[1])
+    return tuple(str(p) for p in path[:2])
+
+
+def _rank(field: tuple) -> tuple[int, int]:
+    """The order the fields are named in: the schema's ``x-order``, a student's number before its ID and name."""
+    order, parts = PERSONAL_SCHEMA["x-order"], ("number", "id", "name")
+    top = order.index(field[0]) if field[0] in order else len(order)
+    sub = parts.index(field[1]) if field[0] == "student" and len(field) > 1 and field[1] in parts else -1
+    return top, sub
+
+
+def _identity_reason(own, errors) -> str:
+    """The Ukrainian sentence for the first field (in the schema's ``x-order``) that the schema refused."""
+    fields = {_field(e) for e in errors}
+    if any(f[:1] in (("format",), ("kind",)) or not f for f in fields):
+        return f"вид або формат: це не метадані персонального блокнота формату {FORMAT}"
+    first = min(fields, key=_rank)
+    if first[:1] == ("assignment",):
+        return _line_reason(own.get("assignment"), "ідентифікатор завдання", 32)
+    if first[:1] == ("student",):
+        student = own.get("student")
+        if not isinstance(student, dict) or first[1:] in ((), ("number",)):
+            return "студент: немає номера студента у списку"
+        what = {"id": "студент (ID)", "name": "студент (ім’я)"}[first[1]]
+        return _line_reason(student.get(first[1]), what, _SHORT)
+    if first[:1] == ("chapter",):
+        return "розділ: немає номера розділу"
+    tasks = own.get("tasks")
+    if not isinstance(tasks, dict) or len(tasks) > 100:
+        return f"задачі: має бути відповідність «номер задачі → варіант» (до 100 задач), а не {_kind(tasks)}"
+    for task, variant in tasks.items():  # the first task the schema refused, as the notebook lists them
+        if not _TASK_ID.fullmatch(task):
+            return f"задачі: «{str(task)[:40]}» не номер задачі (номер — як 2.12)"
+        if not _PERSONAL.evolve(schema=PERSONAL_SCHEMA["$defs"]["line60"]).is_valid(variant):
+            return _line_reason(variant, f"задачі: варіант задачі {task}", 60)
+    return "; ".join(sorted(e.message for e in errors))[:200]
+
+
 def notebook_identity(nb) -> dict | None:
     """The checked ``metadata["gyrolab"]`` of a personal notebook (a dict read from JSON), or None when it has none.
+
+    The metadata are checked against :data:`PERSONAL_SCHEMA` (``personal_notebook.v1.json``); the first field it
+    refuses is named in Ukrainian.
 
     Raises
     ------
     SubmissionError
         When the metadata are there but malformed (a field of the wrong kind, an unknown format).
+
+    Examples
+    --------
+    >>> meta = {"format": 1, "kind": "personal", "assignment": "a1", "chapter": 2, "tasks": {"2.12": "1"},
+    ...         "student": {"number": 1, "id": "KV-01", "name": "Коваль Анна"}}
+    >>> notebook_identity({"metadata": {"gyrolab": meta}})["chapter"]
+    2
+    >>> notebook_identity({"metadata": {"gyrolab": {**meta, "chapter": "2"}}})
+    Traceback (most recent call last):
+    ...
+    gyrolab.teach.formats.practical.SubmissionError: розділ: немає номера розділу
     """
     meta = nb.get("metadata") if isinstance(nb, dict) else None
     own = meta.get(NOTEBOOK_KEY) if isinstance(meta, dict) else None
     if own is None:
         return None
-    if not isinstance(own, dict) or own.get("format") != FORMAT or own.get("kind") != "personal":
-        raise SubmissionError(f"вид або формат: це не метадані персонального блокнота формату {FORMAT}")
-    _text(own.get("assignment"), "ідентифікатор завдання", 32)
-    student = own.get("student")
-    if not isinstance(student, dict) or not isinstance(student.get("number"), int) or isinstance(student.get("number"), bool):
-        raise SubmissionError("студент: немає номера студента у списку")
-    _text(student.get("id"), "студент (ID)")
-    _text(student.get("name"), "студент (ім’я)")
-    if not isinstance(own.get("chapter"), int) or isinstance(own.get("chapter"), bool):
-        raise SubmissionError("розділ: немає номера розділу")
-    _variants(own.get("tasks"), "задачі")
+    errors = list(_PERSONAL.iter_errors(own))
+    if errors:
+        raise SubmissionError(_identity_reason(own if isinstance(own, dict) else {}, errors))
     return own
 
 

@@ -38,7 +38,7 @@ the teacher, a heading, another task's paragraph or the end of the cell; a sente
 ``gyrolab``) ends it too.  A task whose prose is not found (no chapter notebook at hand, as in an installed
 package without the book) has the sheet's statement: its title, variant and what to find.
 :meth:`PersonalNotebooks.check_leaks` is the guard: every (task, variant) block of an assignment is searched for
-the tasks' answers with :func:`gyrolab.teach.passes.student_edition.leaks`, and ``assign`` writes nothing if one is found.
+the tasks' answers with :func:`gyrolab.teach.passes.leaks.leaks`, and ``assign`` writes nothing if one is found.
 
 Examples
 --------
@@ -81,8 +81,15 @@ from gyrolab.teach.formats.practical import FORMAT, NOTEBOOK_KEY
 from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
 from gyrolab.teach.handout.sheets import given_quantity, to_find
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
-from gyrolab.teach.passes.student_edition import (SOLUTION_TAG, BookPages, book_pages, chapter_notebooks, leaks, leaks_text,
-                                           student_notebook, tasks_in)
+from gyrolab.teach.passes.leaks import leaks, leaks_text
+from gyrolab.teach.passes.student_edition import (
+    SOLUTION_TAG,
+    BookPages,
+    book_pages,
+    chapter_notebooks,
+    student_notebook,
+    tasks_in,
+)
 
 __all__ = [
     "PersonalNotebooks",
@@ -539,7 +546,7 @@ class PersonalNotebooks:
     def check_leaks(self) -> None:
         """Refuse (``ValueError``) if any task block of the assignment shows an answer of its task.
 
-        Every (task, variant) block is searched once with :func:`gyrolab.teach.passes.student_edition.leaks`; a given-data
+        Every (task, variant) block is searched once with :func:`gyrolab.teach.passes.leaks.leaks`; a given-data
         cell may hold a number that is also an answer, since it holds nothing but the variant's data (1.1: the
         pendulum whose period is the low orbit's is as long as the planet's radius; 4.2: a ratio is the factor given).
         """

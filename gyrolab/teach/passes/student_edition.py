@@ -5,7 +5,7 @@ picker, a worked solution, a comparison with the book's answers, a derivation, a
 prose that quotes a result or only introduces what such a cell shows — carries the tag ``solution``.
 :func:`student_notebook` drops those cells, puts one self-check cell
 (:func:`gyrolab.teach.selfcheck.self_check`) where each task's solution cells were, and clears every
-output, so nothing computed survives.  :func:`leaks` is the guard: it searches a notebook's sources
+output, so nothing computed survives.  :func:`gyrolab.teach.passes.leaks.leaks` is the guard: it searches a notebook's sources
 and outputs for any answer of the chapter's tasks (our values at the printed precision and to three
 and four significant digits, with a decimal point or comma, the book's printed strings, and the
 worded answers), and ``tests/test_student_edition.py`` runs it on every student notebook and on a
@@ -59,24 +59,23 @@ Examples
 """
 from __future__ import annotations
 
-import math
 import pathlib
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import nbformat
 import yaml
 
-from gyrolab.core.notation.numbers import reader_number, significant
-from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.typed.answers import solution_answers
 from gyrolab.core.folders import output_folder
+from gyrolab.teach.passes.leaks import leaks, leaks_text
 from gyrolab.teach.typed.judge import is_checkable
 
 __all__ = [
-    "SOLUTION_TAG", "student_notebook", "student_markdown", "book_markdown", "leaks_text", "BookPages", "book_pages", "relative_links",
-    "tasks_in", "answer_strings", "leaks", "write_student_edition", "chapter_notebooks",
+    "SOLUTION_TAG", "student_notebook", "student_markdown", "book_markdown", "BookPages", "book_pages", "relative_links",
+    "tasks_in", "write_student_edition", "chapter_notebooks", "STUDENT_EDITION", "Pass", "insert_checks", "drop_solutions",
+    "student_prose", "clear_outputs", "rewrite_links",
 ]
 
 SOLUTION_TAG = "solution"
@@ -297,11 +296,91 @@ def _rewrite_links(source: str, pages: BookPages, name: str | None, own_title: s
     return _LINK.sub(rewrite, source)
 
 
+# --------------------------------------------------------------------- the pipeline
+
+
+@dataclass
+class Pass:
+    """What the steps of a pass know besides the notebook: the book, the notebook's file name and title, where each
+    copied cell was in the source (for a message), and the tasks whose self-checks it inserted."""
+
+    pages: BookPages
+    name: str | None
+    title: str
+    source_index: dict = field(default_factory=dict)  # id(cell) → its index in the source notebook
+    checked: list = field(default_factory=list)
+
+
+def insert_checks(nb, run: Pass):
+    """After the first solution code cell of each task the self-check can judge: a self-check of that task (and,
+    before the first, the import), so that once the solutions are dropped each stands where its task's were."""
+    cells = []
+    for cell in nb.cells:
+        cells.append(cell)
+        if not _is_solution(cell) or cell.cell_type != "code":
+            continue
+        new = [t for t in tasks_in(cell.source) if t not in run.checked and _has_checkable_answers(t)]
+        if new and not run.checked:
+            cells.append(nbformat.v4.new_code_cell(_IMPORT))
+        for task_id in new:
+            cells.append(nbformat.v4.new_code_cell(f'self_check("{task_id}")'))
+            run.checked.append(task_id)
+    nb.cells = cells
+    return nb
+
+
+def drop_solutions(nb, run: Pass):
+    """Every cell tagged :data:`SOLUTION_TAG` removed."""
+    nb.cells = [c for c in nb.cells if not _is_solution(c)]
+    return nb
+
+
+def student_prose(nb, run: Pass):
+    """Markdown cells without their marked spans, with their student notes (:func:`student_markdown`); a cell left
+    empty is dropped."""
+    cells = []
+    for cell in nb.cells:
+        if cell.cell_type == "markdown":
+            where = f"{run.name or 'блокнот'}, клітинка {run.source_index.get(id(cell), '?')}"
+            cell.source = student_markdown(cell.source, where=where)
+            if not cell.source:
+                continue
+        cells.append(cell)
+    nb.cells = cells
+    return nb
+
+
+def clear_outputs(nb, run: Pass):
+    """No outputs, no execution counts, no widget state, no attachments: nothing computed survives."""
+    nb.metadata.pop("widgets", None)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+        cell.metadata.pop("widgets", None)
+        cell.pop("attachments", None)
+    return nb
+
+
+def rewrite_links(nb, run: Pass):
+    """Links to a page the edition does not ship, or to an anchor it removed, made to point at the built book."""
+    labels = _labels(nb.cells)
+    for cell in nb.cells:
+        if cell.cell_type == "markdown":
+            cell.source = _rewrite_links(cell.source, run.pages, run.name, run.title, labels)
+    return nb
+
+
+#: The student edition, step by step (each a function of the notebook and the :class:`Pass`, as nbgrader's
+#: preprocessors are); the leak check (:func:`gyrolab.teach.passes.leaks.leaks`) runs on the result.
+STUDENT_EDITION = (insert_checks, drop_solutions, student_prose, clear_outputs, rewrite_links)
+
+
 def student_notebook(nb, pages: BookPages | None = None, name: str | None = None):
     """A copy of ``nb`` without solution cells, with a self-check per task in their place, and no outputs.
 
     Markdown cells lose their marked spans and show their student notes (:func:`student_markdown`);
-    links to a page the edition does not ship go to the built book (see the module docstring).
+    links to a page the edition does not ship go to the built book (see the module docstring).  The steps are
+    :data:`STUDENT_EDITION`.
 
     Parameters
     ----------
@@ -313,118 +392,16 @@ def student_notebook(nb, pages: BookPages | None = None, name: str | None = None
         The notebook's file name (``chapter1.ipynb``): a link to one of its own anchors that the
         edition removed then goes to that page of the built book.
     """
-    pages = pages if pages is not None else book_pages()
-    out = nbformat.v4.new_notebook(metadata={k: v for k, v in nb.metadata.items() if k != "widgets"})
-    checked: set[str] = set()
-    imported = False
-    for k, cell in enumerate(nb.cells):
-        if not _is_solution(cell):
-            copy = nbformat.from_dict(dict(cell))
-            if copy.cell_type == "code":
-                copy.outputs, copy.execution_count = [], None
-            elif copy.cell_type == "markdown":
-                copy.source = student_markdown(copy.source, where=f"{name or 'блокнот'}, клітинка {k}")
-                if not copy.source:
-                    continue
-            copy.metadata.pop("widgets", None)
-            copy.pop("attachments", None)
-            out.cells.append(copy)
-            continue
-        new = [t for t in (tasks_in(cell.source) if cell.cell_type == "code" else []) if t not in checked and _has_checkable_answers(t)]
-        if new and not imported:
-            out.cells.append(nbformat.v4.new_code_cell(_IMPORT))
-            imported = True
-        for task_id in new:
-            out.cells.append(nbformat.v4.new_code_cell(f'self_check("{task_id}")'))
-            checked.add(task_id)
-    labels = _labels(out.cells)
     heading = re.search(r"(?m)^#[ \t]+(.+?)[ \t#]*$", "\n".join(c.source for c in nb.cells if c.cell_type == "markdown"))
-    own_title = heading.group(1).strip() if heading else "цей розділ"
-    for cell in out.cells:
-        if cell.cell_type == "markdown":
-            cell.source = _rewrite_links(cell.source, pages, name, own_title, labels)
-    return out
-
-
-def _number_forms(x: float) -> set[str]:
-    """How a number may appear in a notebook: 3 and 4 significant digits, fixed or scientific, point or comma."""
-    if x == 0 or not math.isfinite(x):
-        return set()
-    forms = set()
-    for digits in (3, 4):
-        forms.add(f"{x:.{digits}g}")
-        exp = int(math.floor(math.log10(abs(x))))
-        if -4 <= exp < 6:
-            forms.add(f"{x:.{max(digits - 1 - exp, 0)}f}")
-        forms.add(f"{x / 10**exp:.{digits - 1}f}e{exp}")
-    forms |= {f.replace(".", ",") for f in forms}
-    forms |= {reader_number(significant(x, digits, trim=trim)) for digits in (3, 4) for trim in (False, True)}  # «25 776»
-    return forms
-
-
-def _is_distinctive(text: str) -> bool:
-    """A string worth searching for: at least three significant digits (so "2", "0,5" or "100" — common in
-    any prose and in the tasks' own data — are not), or a worded answer of some length."""
-    digits = re.sub(r"[^0-9]", "", text.split("e")[0]).strip("0")
-    return len(digits) >= 3 or (not any(ch.isdigit() for ch in text) and len(text) >= 12)
-
-
-def answer_strings(task_ids, *, words: bool = True) -> set[str]:
-    """Every way an answer of these tasks could be written (see the module docstring); without ``words``, the
-    numbers only (a word answer — «горизонтальний» — is also a word of the statements the edition keeps)."""
-    found: set[str] = set()
-    for task_id in task_ids:
-        task = get_task(task_id)
-        if not task.quantities:  # symbolic results only (DCMs, equations): protected by clearing every output
-            continue
-        for variant in task.variants:
-            for a in solution_answers(task, task.solve(variant)):
-                if a.kind == "number":
-                    value = magnitude_in(a.ours, a.unit) if a.unit else float(a.ours.magnitude)
-                    found |= {a.ours_text, a.ours_text.replace(".", ",")} | _number_forms(value)
-                elif a.kind == "text" and words:
-                    found.add(a.ours)
-                if a.printed is not None and (words or a.kind == "number"):
-                    found |= {a.printed.text, a.printed.text.replace(".", ",")}
-    return {s for s in found if s and _is_distinctive(s)}
-
-
-def _cell_texts(cell) -> list[str]:
-    texts = [cell.source]
-    for output in cell.get("outputs", []):
-        texts.append(output.get("text", ""))
-        for data in output.get("data", {}).values():
-            texts.append(data if isinstance(data, str) else str(data))
-    return texts
-
-
-def leaks_text(found: list[tuple[int, str]]) -> str:
-    """The first leaks found, for a message: «клітинка 12: «833»; клітинка 14: «0,48»».
-
-    >>> leaks_text([(12, "833"), (14, "0,48")])
-    'клітинка 12: «833»; клітинка 14: «0,48»'
-    """
-    shown = "; ".join(f"клітинка {k}: «{s}»" for k, s in found[:5])
-    return shown + (" …" if len(found) > 5 else "")
-
-
-def leaks(nb, task_ids) -> list[tuple[int, str]]:
-    """``(cell index, answer text)`` for every answer of ``task_ids`` found in ``nb``'s sources or outputs — a word
-    answer in the outputs only: the prose the edition keeps may use the same word (task 2.10's statement is about a
-    «горизонтальний гіроскоп»; its answer, the moment's direction, is «горизонтальний» too).
-
-    A number counts only as a whole token (``2618`` is not found inside ``26180``).
-    """
-    numbers = sorted(answer_strings(task_ids, words=False), key=len, reverse=True)
-    everything = sorted(answer_strings(task_ids), key=len, reverse=True)
-    found = []
+    run = Pass(pages if pages is not None else book_pages(), name, heading.group(1).strip() if heading else "цей розділ")
+    out = nbformat.v4.new_notebook(metadata=nbformat.from_dict(dict(nb.metadata)))
     for k, cell in enumerate(nb.cells):
-        texts = _cell_texts(cell)
-        for strings, text in ((numbers, texts[0]), (everything, "\n".join(texts[1:]))):  # the source, the outputs
-            for s in strings:
-                if re.search(rf"(?<![\d.,]){re.escape(s)}(?![\d])", text) and (k, s) not in found:
-                    found.append((k, s))
-    return found
+        copy = nbformat.from_dict(dict(cell))
+        run.source_index[id(copy)] = k
+        out.cells.append(copy)
+    for step in STUDENT_EDITION:
+        out = step(out, run)
+    return out
 
 
 def chapter_notebooks(book: pathlib.Path) -> list[pathlib.Path]:
