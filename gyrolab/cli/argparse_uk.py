@@ -46,7 +46,7 @@ from babel.messages.pofile import read_po
 
 from gyrolab.core.notation.locale import LOCALE
 
-__all__ = ["CATALOGUE", "translations", "ukrainian", "UkrainianArgumentParser"]
+__all__ = ["UkrainianArgumentParser"]
 
 #: argparse's messages in Ukrainian: a gettext catalogue (text), compiled in memory when first needed.
 CATALOGUE = Path(__file__).with_name("locale") / LOCALE / "LC_MESSAGES" / "argparse.po"

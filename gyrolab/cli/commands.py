@@ -69,7 +69,7 @@ from gyrolab.cli.argparse_uk import UkrainianArgumentParser
 from gyrolab.teach.handout.assign import choices_text, find_task, find_variant, starred_note, variant_name
 from gyrolab.core.folders import system_message
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main"]
 
 PROG = "python -m gyrolab"
 

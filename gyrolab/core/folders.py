@@ -63,8 +63,7 @@ import stat
 from contextlib import contextmanager
 from pathlib import Path, PurePosixPath
 
-__all__ = ["MANIFEST", "PROJECT_FOLDERS", "OutputRefused", "OutputFolder", "output_folder", "check_target", "protected_folders", "project_root",
-           "system_message"]
+__all__ = ["OutputRefused", "OutputFolder", "output_folder", "check_target", "system_message"]
 
 #: The manifest's file name, at the top of every folder gyrolab writes.
 MANIFEST = ".gyrolab-manifest.json"

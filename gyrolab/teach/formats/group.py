@@ -38,7 +38,16 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Student", "student_label", "GroupFileError", "EmptyGroupError", "NAME_HEADERS", "ID_HEADERS", "SLUG_BYTES", "parse_group", "read_group"]
+__all__ = [
+    "Student",
+    "student_label",
+    "GroupFileError",
+    "EmptyGroupError",
+    "NAME_HEADERS",
+    "ID_HEADERS",
+    "parse_group",
+    "read_group",
+]
 
 #: Header names of the name column and of the ID column (compared in lower case).
 NAME_HEADERS = ("name", "піб", "ім'я", "ім’я", "студент")

@@ -43,7 +43,6 @@ import jsonschema
 from gyrolab.core.notation.locale import grouped
 
 __all__ = [
-    "PERSONAL_SCHEMA",
     "FORMAT",
     "ASSIGNMENT_FILE",
     "ANSWERS_MIME",
@@ -52,7 +51,6 @@ __all__ = [
     "MAX_TYPED",
     "SubmissionError",
     "assignment_id",
-    "record_digest",
     "seal",
     "check_assignment",
     "read_assignment",

@@ -59,7 +59,7 @@ from gyrolab.core.folders import OutputFolder, OutputRefused, output_folder
 from gyrolab.teach.formats.documents import COURSE_UK, html_page_halves, markdown_escape, student_fields
 from gyrolab.present.captions import variant_phrase
 
-__all__ = ["CSV_HEAD", "MARKS", "FEEDBACK_FOLDER", "write_gradebook", "gradebook_folder", "write_files", "gradebook_csv", "gradebook_html", "feedback_markdown", "feedback_file_stem"]
+__all__ = ["gradebook_folder", "write_files"]
 
 #: The folder of the students' feedback, a file each (Ukrainian, as ``assign``'s для_студентів and для_викладача).
 FEEDBACK_FOLDER = "відгуки"

@@ -20,15 +20,7 @@ from gyrolab.core.notation.words import counted
 from gyrolab.teach.formats.group import student_label
 from gyrolab.teach.typed.verdict import Verdict
 
-__all__ = [
-    "MAX_PROBLEMS_PER_FILE",
-    "Problem",
-    "Problems",
-    "AnswerGrade",
-    "TaskGrade",
-    "StudentGrade",
-    "Gradebook",
-]
+__all__ = ["Problem", "Problems", "AnswerGrade", "TaskGrade", "StudentGrade", "Gradebook"]
 
 #: Problems reported for one file at most; the rest are counted in one more line.
 MAX_PROBLEMS_PER_FILE = 20

@@ -40,8 +40,15 @@ from gyrolab.course.registry import all_tasks
 from gyrolab.teach.formats.group import EmptyGroupError, Student
 from gyrolab.teach.formats.practical import FORMAT, check_assignment, seal
 
-__all__ = ["Assignment", "assign_variants", "variant_column", "find_task", "find_variant", "variant_name", "choices_text",
-           "starred_note"]
+__all__ = [
+    "Assignment",
+    "assign_variants",
+    "find_task",
+    "find_variant",
+    "variant_name",
+    "choices_text",
+    "starred_note",
+]
 
 
 # --------------------------------------------------------------------- tasks and variants, as a teacher names them

@@ -59,7 +59,7 @@ from gyrolab.teach.formats.practical import ASSIGNMENT_FILE
 from gyrolab.teach.formats.documents import html_page_halves
 from gyrolab.teach.handout.sheets import Sheets
 
-__all__ = ["STUDENTS_FOLDER", "TEACHER_FOLDER", "sheet_file_stem", "write_assignment"]
+__all__ = ["STUDENTS_FOLDER", "TEACHER_FOLDER", "write_assignment"]
 
 #: What goes to the students: the sheets and the personal notebooks.
 STUDENTS_FOLDER = "для_студентів"

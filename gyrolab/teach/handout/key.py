@@ -50,7 +50,7 @@ from gyrolab.teach.formats.group import Student
 from gyrolab.teach.formats.documents import html_page_halves
 from gyrolab.present.captions import variant_label, variant_value
 
-__all__ = ["KEY_COLUMNS", "CSV_DELIMITER", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
+__all__ = ["key_csv", "key_html", "variants_csv", "spreadsheet_safe"]
 
 #: The key's columns: the student (number in the list, name, ID), the task and variant, the answer's caption
 #: («величина»), our value and its unit, the book's printed value and the erratum's cause.

@@ -91,18 +91,7 @@ from gyrolab.teach.passes.student_edition import (
     tasks_in,
 )
 
-__all__ = [
-    "PersonalNotebooks",
-    "personal_notebook",
-    "notebook_name",
-    "task_statements",
-    "book_statements",
-    "chapter_statements",
-    "chapter_title",
-    "given_cell",
-    "python_name",
-    "SETUP_SOURCE",
-]
+__all__ = ["PersonalNotebooks", "personal_notebook", "notebook_name"]
 
 #: The preparation cell: what the given data and the self-check need.
 SETUP_SOURCE = (

@@ -55,17 +55,7 @@ from gyrolab.teach.formats.documents import COURSE_UK, html_page, markdown_escap
 from gyrolab.teach.handout.assign import Assignment
 from gyrolab.teach.typed.key import AnswerKey
 
-__all__ = [
-    "Sheets",
-    "sheet_markdown",
-    "sheet_html",
-    "given_text",
-    "given_html",
-    "given_quantity",
-    "to_find",
-    "render_markdown",
-    "render_html",
-]
+__all__ = ["Sheets", "given_quantity", "to_find"]
 
 # --------------------------------------------------------------------- spans and blocks
 

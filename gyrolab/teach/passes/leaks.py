@@ -21,7 +21,7 @@ from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.typed.answers import solution_answers
 
-__all__ = ["answer_strings", "leaks", "leaks_text"]
+__all__ = ["leaks", "leaks_text"]
 
 
 def _number_forms(x: float) -> set[str]:

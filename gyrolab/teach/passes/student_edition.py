@@ -73,9 +73,13 @@ from gyrolab.teach.passes.leaks import leaks, leaks_text
 from gyrolab.teach.typed.judge import is_checkable
 
 __all__ = [
-    "SOLUTION_TAG", "student_notebook", "student_markdown", "book_markdown", "BookPages", "book_pages", "relative_links",
-    "tasks_in", "write_student_edition", "chapter_notebooks", "STUDENT_EDITION", "Pass", "insert_checks", "drop_solutions",
-    "student_prose", "clear_outputs", "rewrite_links",
+    "SOLUTION_TAG",
+    "student_notebook",
+    "BookPages",
+    "book_pages",
+    "tasks_in",
+    "write_student_edition",
+    "chapter_notebooks",
 ]
 
 SOLUTION_TAG = "solution"

@@ -61,7 +61,7 @@ from gyrolab.present.views import printed_unit_text
 from gyrolab.present.captions import caption, element_label, result_symbol
 from gyrolab.course.registry import get_task
 
-__all__ = ["Answer", "solution_answers", "symbolic_answers", "plain_symbols", "task_of", "KEY_DIGITS"]
+__all__ = ["Answer", "solution_answers", "symbolic_answers", "task_of"]
 
 #: Significant digits of our value where the book prints no answer to format it like.
 KEY_DIGITS = 4

@@ -91,18 +91,7 @@ from gyrolab.teach.typed.limits import (
     too_long,
 )
 
-__all__ = [
-    "parse_student_expression",
-    "compare_expressions",
-    "MAX_EXPRESSION_LENGTH",
-    "MAX_TOKENS",
-    "MAX_ANGLE_MULTIPLE",
-    "MAX_ROOTS",
-    "MAX_ROOT_DIGITS",
-    "MAX_DEGREE",
-    "MAX_TERMS",
-    "MAX_COEFFICIENT_DIGITS",
-]
+__all__ = ["parse_student_expression", "compare_expressions"]
 
 #: Characters of an expression (the longest answer of the course, typed back: 207).
 MAX_EXPRESSION_LENGTH = 2000

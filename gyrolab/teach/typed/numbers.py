@@ -59,12 +59,7 @@ from gyrolab.teach.typed.limits import (
     too_long,
 )
 
-__all__ = [
-    "StudentNumber",
-    "parse_student_number",
-    "parse_student_unit",
-    "unit_quantity",
-]
+__all__ = ["StudentNumber", "parse_student_number", "unit_quantity"]
 
 # --------------------------------------------------------------------- units
 
