@@ -46,10 +46,11 @@ from gyrolab.present.captions import variant_title
 from gyrolab.present.rendering import Rendering, view
 from gyrolab.present.views import ComparisonTable, SolutionView
 from gyrolab.present.widgets import VariantPicker, picker
-from gyrolab.teach import student_edition
-from gyrolab.teach.answer_check import CheckResult, check_answer
-from gyrolab.teach.cli import main
-from gyrolab.teach.output import output_folder
+from gyrolab.teach.passes import student_edition
+from gyrolab.teach.typed.judge import CheckResult
+from gyrolab.teach.typed.key import check_answer
+from gyrolab.cli.commands import main
+from gyrolab.core.folders import output_folder
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 TASK_IDS = tuple(t.id for t in all_tasks())

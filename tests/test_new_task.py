@@ -19,9 +19,9 @@ from gyrolab.core.task import Calculation, Curves, Quantity, Task
 from gyrolab.core.units import Q_
 from gyrolab.course.registry import all_tasks, get_task, register
 from gyrolab.present import plots
-from gyrolab.teach.cli import main
-from gyrolab.teach.selfcheck import check_answer
-from gyrolab.teach.student_edition import student_notebook, write_student_edition
+from gyrolab.cli.commands import main
+from gyrolab.teach.typed.key import check_answer
+from gyrolab.teach.passes.student_edition import student_notebook, write_student_edition
 
 # --- the worked example of CONTRIBUTING.md: task 5.1, a flywheel -----------------------------------------------
 # 1. the table: the variants' data and the printed answers (kinetic energy, in kJ, printed to 3 significant digits)

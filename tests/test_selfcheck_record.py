@@ -1,20 +1,20 @@
 """A personal notebook's self-check records what was typed and the verdict in the notebook (issue 14, contract §3):
 the record, its Ukrainian summary (no correct values), restoring it from the saved notebook, and the round trip
-through nbformat and gyrolab.teach.practical.answer_records."""
+through nbformat and gyrolab.teach.formats.practical.answer_records."""
 import json
 
 import nbformat
 import pytest
 
-from gyrolab.teach.answer_check import check_answer, find_answer
-from gyrolab.teach.practical import (
+from gyrolab.teach.typed.key import check_answer, find_answer
+from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
     MAX_TYPED,
     answer_records,
     read_notebook_json,
 )
 from gyrolab.teach.selfcheck import _TYPED_IN_THIS_KERNEL, SelfCheck, self_check
-from gyrolab.teach.student_edition import answer_strings
+from gyrolab.teach.passes.leaks import answer_strings
 
 RIGHT_F = "417 Гц"  # 2.12, variant 3: the nutation frequency
 
@@ -76,15 +76,13 @@ def test_a_variant_given_by_its_label_is_recorded_by_its_id():
 
 
 def test_an_error_while_checking_is_shown_and_recorded_nowhere(monkeypatch):
-    import gyrolab.teach.selfcheck as sc
-
     box = self_check("2.12", variant="3", fixed=True)
     box.text.value = RIGHT_F
 
     def broken(*args, **kwargs):
         raise RuntimeError("checker broke")
 
-    monkeypatch.setattr(sc, "check_answer", broken)
+    monkeypatch.setattr(box.key, "judge", broken)
     with pytest.raises(RuntimeError, match="checker broke"):
         box.text.value = "1 Гц"  # Enter
     with pytest.raises(RuntimeError, match="checker broke"):

@@ -12,9 +12,9 @@ cells are formatted once.  Every CSV cell goes through :func:`spreadsheet_safe`:
 such as ``=HYPERLINK(…)`` is shown by a spreadsheet as text, never run as a formula (a program
 reading the files takes the apostrophe off with :func:`spreadsheet_value`).
 
-An answer is named by its caption (:attr:`~gyrolab.teach.answers.Answer.caption`; in HTML
-:attr:`~gyrolab.teach.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``), a
-variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»: :func:`~gyrolab.teach.sheets.variant_value`),
+An answer is named by its caption (:attr:`~gyrolab.teach.typed.answers.Answer.caption`; in HTML
+:attr:`~gyrolab.teach.typed.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``), a
+variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»: :func:`~gyrolab.teach.handout.sheets.variant_value`),
 never its internal id (``mars``), an erratum by its cause («загублено множник ½»), an expression in Unicode
 mathematics (``−sin α sin γ cos β + cos α cos γ``): the key is the teacher's to read.  No column holds an internal
 name, because no tool reads the key (``python -m gyrolab grade`` judges the records of the personal notebooks and
@@ -22,8 +22,8 @@ the answer forms).
 
 Examples
 --------
->>> from gyrolab.teach.assign import assign_variants
->>> from gyrolab.teach.group import parse_group
+>>> from gyrolab.teach.handout.assign import assign_variants
+>>> from gyrolab.teach.formats.group import parse_group
 >>> a = assign_variants(parse_group("name,id\\n=1+1,KV-01\\n"), ["2.12"], seed=1)
 >>> print("".join(key_csv(a)))  # doctest: +ELLIPSIS
 №;ПІБ;ID;задача;варіант;величина;наше значення;одиниця;у практикумі;помилка практикуму
@@ -43,13 +43,14 @@ from gyrolab.core.notation.numbers import reader_quantity, reader_unit, split_sc
 from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.task import Task
-from gyrolab.teach.answers import Answer
-from gyrolab.teach.assign import Assignment, Solved
-from gyrolab.teach.group import Student
-from gyrolab.teach.sheets import html_page_halves
+from gyrolab.teach.typed.answers import Answer
+from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.typed.key import AnswerKey
+from gyrolab.teach.formats.group import Student
+from gyrolab.teach.formats.documents import html_page_halves
 from gyrolab.present.captions import variant_label, variant_value
 
-__all__ = ["KEY_COLUMNS", "CSV_DELIMITER", "KeyRow", "key_rows", "key_csv", "key_html", "variants_csv", "spreadsheet_safe", "spreadsheet_value"]
+__all__ = ["key_csv", "key_html", "variants_csv", "spreadsheet_safe"]
 
 #: The key's columns: the student (number in the list, name, ID), the task and variant, the answer's caption
 #: («величина»), our value and its unit, the book's printed value and the erratum's cause.
@@ -108,20 +109,20 @@ def _answer_cells(task: Task, variant: str, a: Answer) -> tuple[str, ...]:
     return (task.id, variant_value(variant, variant_label(task, variant)), a.caption, ours, unit, printed, cause)
 
 
-def key_rows(assignment: Assignment, solved: Solved | None = None) -> list[KeyRow]:
+def key_rows(assignment: Assignment, key: AnswerKey | None = None) -> list[KeyRow]:
     """Every answer of every student's variants, students in list order, tasks in the given order.
 
-    >>> from gyrolab.teach.assign import assign_variants
-    >>> from gyrolab.teach.group import parse_group
+    >>> from gyrolab.teach.handout.assign import assign_variants
+    >>> from gyrolab.teach.formats.group import parse_group
     >>> a = assign_variants(parse_group("id\\nKV-01\\n"), ["2.12"], seed=1)
     >>> [(r.answer.name, r.answer.printed_text) for r in key_rows(a)]  # doctest: +ELLIPSIS
     [('f', ...), ('theta_m', ...)]
     """
-    solved = solved or Solved()
+    key = key or AnswerKey()
     rows = []
     for i, student in enumerate(assignment.students):
         for task, variant in assignment.pairs(i):
-            _, answers = solved(task, variant)
+            answers = key.answers(task, variant)
             rows += [KeyRow(i + 1, student, task, variant, a) for a in answers]
     return rows
 
@@ -138,23 +139,23 @@ def _csv_text(rows) -> str:
     return buffer.getvalue()
 
 
-def key_csv(assignment: Assignment, solved: Solved | None = None) -> Iterator[str]:
+def key_csv(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[str]:
     """The key as CSV text, a row per answer (columns :data:`KEY_COLUMNS`), a piece per student.
 
     A row is the student's cells and the answer's, each part formatted once: the answer's for
     each (task, variant), the student's for each student.
     """
-    solved = solved or Solved()
+    key = key or AnswerKey()
     tails: dict[tuple[str, str], list[str]] = {}
     yield _csv_text([KEY_COLUMNS])
     for i, student in enumerate(assignment.students):
         head = _csv_text([(str(i + 1), student.name, student.id)])[:-1]
         lines = []
         for task, variant in zip(assignment.tasks, assignment.table[i]):
-            key = (task.id, variant)
-            if key not in tails:
-                tails[key] = [_csv_text([_answer_cells(task, variant, a)]) for a in solved(task, variant)[1]]
-            lines += [f"{head}{CSV_DELIMITER}{tail}" for tail in tails[key]]
+            pair = (task.id, variant)
+            if pair not in tails:
+                tails[pair] = [_csv_text([_answer_cells(task, variant, a)]) for a in key.answers(task, variant)]
+            lines += [f"{head}{CSV_DELIMITER}{tail}" for tail in tails[pair]]
         yield "".join(lines)
 
 
@@ -184,9 +185,9 @@ def _key_cells(a: Answer) -> str:
     return f"<td>{a.caption_html}</td><td>{ours}</td><td>{printed}</td>"
 
 
-def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[str]:
+def key_html(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[str]:
     """The key as an HTML page: a table per task, a block of rows per student (a piece per block)."""
-    solved = solved or Solved()
+    key = key or AnswerKey()
     head, tail = html_page_halves("Ключ відповідей")
     tasks = ", ".join(t.id for t in assignment.tasks)
     yield head
@@ -205,7 +206,7 @@ def key_html(assignment: Assignment, solved: Solved | None = None) -> Iterator[s
         for i, student in enumerate(assignment.students):
             variant = assignment.table[i][j]
             if variant not in blocks:
-                answers = solved(task, variant)[1]
+                answers = key.answers(task, variant)
                 rest = "".join(f"<tr>{_key_cells(a)}</tr>\n" for a in answers[1:])
                 first = _key_cells(answers[0]) if answers else ""
                 blocks[variant] = (len(answers), html.escape(variant_value(variant, variant_label(task, variant))), first, rest)

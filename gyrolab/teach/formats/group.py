@@ -26,7 +26,7 @@ Examples
 >>> parse_group("name\\n")
 Traceback (most recent call last):
 ...
-gyrolab.teach.group.EmptyGroupError: список групи: у списку немає студентів (лише заголовок)
+gyrolab.teach.formats.group.EmptyGroupError: список групи: у списку немає студентів (лише заголовок)
 
 The messages are Ukrainian (the teacher reads them on the command line) and name the file and the line.
 """
@@ -38,7 +38,16 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Student", "student_label", "GroupFileError", "EmptyGroupError", "NAME_HEADERS", "ID_HEADERS", "SLUG_BYTES", "parse_group", "read_group"]
+__all__ = [
+    "Student",
+    "student_label",
+    "GroupFileError",
+    "EmptyGroupError",
+    "NAME_HEADERS",
+    "ID_HEADERS",
+    "parse_group",
+    "read_group",
+]
 
 #: Header names of the name column and of the ID column (compared in lower case).
 NAME_HEADERS = ("name", "піб", "ім'я", "ім’я", "студент")
@@ -163,7 +172,7 @@ def parse_group(text: str, source: str = "список групи") -> tuple[Stu
     >>> parse_group("name,id\\nКоваль Анна,1\\nМельник Петро\\n", "group.csv")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2 (name, id)
+    gyrolab.teach.formats.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2 (name, id)
     """
     text = text.removeprefix("\ufeff")
     lines = list(_data_lines(text))

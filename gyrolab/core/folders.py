@@ -45,7 +45,7 @@ FileExistsError: тека ... вже існує: виберіть іншу аб�
 >>> check_target("")
 Traceback (most recent call last):
 ...
-gyrolab.teach.output.OutputRefused: не вказано теки для запису: назвіть теку (наприклад, --out ЛА-31)
+gyrolab.core.folders.OutputRefused: не вказано теки для запису: назвіть теку (наприклад, --out ЛА-31)
 
 The messages are Ukrainian: they reach the teacher through the command line.  :func:`system_message` names an
 error of the operating system (a missing file, a full disk) in Ukrainian too.
@@ -63,8 +63,7 @@ import stat
 from contextlib import contextmanager
 from pathlib import Path, PurePosixPath
 
-__all__ = ["MANIFEST", "PROJECT_FOLDERS", "OutputRefused", "OutputFolder", "output_folder", "check_target", "protected_folders", "project_root",
-           "system_message"]
+__all__ = ["OutputRefused", "OutputFolder", "output_folder", "check_target", "system_message"]
 
 #: The manifest's file name, at the top of every folder gyrolab writes.
 MANIFEST = ".gyrolab-manifest.json"
