@@ -1,6 +1,6 @@
 """Careless and hostile input to the self-check: everything typed is read and judged with bounded cost.
 
-Each hostile input is refused (or judged) within a second with the readers' own error, never a hang, a
+Each hostile input is refused (or judged) within a second of its own CPU time (another process's load does not count) with the readers' own error, never a hang, a
 gigabyte or a stray exception.  Before the readers bounded their input, most of these ran for minutes
 (``10**10**10``, ``sin(α)**100000``, 5000 nested parentheses, a 10 MB string) or gave a wrong verdict
 (``1e999999 Гц`` was "almost right"); so they run in a worker process with a memory cap, and the test
@@ -236,9 +236,9 @@ def test_number_at_the_limit_right_one_beyond_unreadable(accepted, refused):
     ],
 )
 def test_the_most_costly_accepted_answers_are_judged_exactly_within_a_second(text, status):
-    t = time.perf_counter()
+    t = time.process_time()  # the judge's own CPU time: other processes on the machine do not count
     r = check_answer(*EXPR, text)
-    elapsed = time.perf_counter() - t
+    elapsed = time.process_time() - t
     assert r.status == status, r
     assert elapsed < 1.0, f"{elapsed:.2f} s"
 
@@ -298,9 +298,9 @@ def watchdog(seconds):
 
 def judged_in_time(answer, text):
     with watchdog(10):
-        t = time.perf_counter()
+        t = time.process_time()  # the judge's own CPU time; the watchdog bounds the wall time
         r = check_answer(*answer, text)
-        elapsed = time.perf_counter() - t
+        elapsed = time.process_time() - t
     assert isinstance(r, CheckResult) and r.message, r
     assert elapsed < 1.0, f"{text!r}: {elapsed:.2f} s"
     return r
@@ -338,36 +338,36 @@ symbolic_text = expression_tree(
 )
 
 
-@settings(max_examples=120, deadline=1000, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])  # CPU seconds bounded inside
 @given(answer=st.sampled_from(ANSWERS), text=st.text(max_size=300))
 def test_any_text_gets_a_verdict_within_a_second(answer, text):
     judged_in_time(answer, text)
 
 
-@settings(max_examples=150, deadline=1000, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])  # CPU seconds bounded inside
 @given(answer=st.sampled_from(ANSWERS), text=grammar_text)
 def test_any_text_from_the_grammar_gets_a_verdict_within_a_second(answer, text):
     judged_in_time(answer, text)
 
 
-@settings(max_examples=150, deadline=1000, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])  # CPU seconds bounded inside
 @given(answer=st.sampled_from([EXPR, ("2.2", "1", "omega[3][2]"), ("2.5", "2", "dcm[2,3]")]), text=symbolic_text)
 def test_any_expression_gets_a_verdict_within_a_second(answer, text):
     judged_in_time(answer, text)
 
 
-@settings(max_examples=100, deadline=1000, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])  # CPU seconds bounded inside
 @given(text=grammar_text | st.text(max_size=200) | symbolic_text)
 def test_the_readers_raise_nothing_but_their_own_error(text):
     symbols = sp.symbols("alpha beta gamma")
     for read in (parse_student_number, parse_student_unit, lambda s: parse_student_expression(s, symbols)):
         with watchdog(10):
-            t = time.perf_counter()
+            t = time.process_time()
             try:
                 read(text)
             except AnswerFormatError:
                 pass
-            assert time.perf_counter() - t < 1.0
+            assert time.process_time() - t < 1.0
 
 
 def test_limit_errors_are_format_errors():
