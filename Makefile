@@ -1,5 +1,6 @@
 # Two commands from a fresh clone, with only python3 on the machine:
-#   make test   — the whole test suite (unit, property, architecture, doctests, every notebook under strict nbval)
+#   make test   — the style (ruff format --check, ruff check) and the whole test suite (unit, property,
+#                 architecture, doctests, every notebook under strict nbval)
 #   make book   — the book into _build/html (every notebook executed; a warning fails the build)
 #   make lab    — JupyterLab (in Ukrainian) on the chapter notebooks, for students
 #   make pdf    — the book printed as one A4 PDF, _build/pdf/gyrolab.pdf (builds the book if it is not built)
@@ -24,6 +25,8 @@ $(STAMP): requirements.txt pyproject.toml
 # -n auto: one worker per core (pytest-xdist); --dist loadfile keeps a notebook's cells, which share one kernel, and
 # every test file together on one worker
 test: $(STAMP)
+	$(BIN)/ruff format --check --quiet .
+	$(BIN)/ruff check --quiet .
 	$(BIN)/python -m pytest -n auto --dist loadfile
 
 book: $(STAMP)

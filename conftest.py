@@ -1,4 +1,5 @@
 """Test setup for every path pytest collects (gyrolab/'s doctests, tests/, book/'s notebooks under nbval)."""
+
 import os
 
 import matplotlib

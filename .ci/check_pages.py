@@ -1,4 +1,5 @@
 """Check that every page listed in _toc.yml was built into _build/html; print a one-line count."""
+
 import pathlib
 import sys
 

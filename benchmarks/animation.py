@@ -11,6 +11,7 @@ Examples
 >>> sorted(rows[0]) == ["bytes", "bytes_ratio", "data_bytes", "frames", "name", "seconds", "time_ratio"]
 True
 """
+
 from __future__ import annotations
 
 import argparse
@@ -21,7 +22,13 @@ from gyrolab.present import animation as A
 
 __all__ = ["ANIMATIONS", "TIME_BUDGET_S", "compile_seconds", "measure", "main"]
 
-ANIMATIONS = (A.impulse_animation, A.step_moment_animation, A.gyropendulum_animation, A.gimbal_animation, A.gyrocompass_animation)
+ANIMATIONS = (
+    A.impulse_animation,
+    A.step_moment_animation,
+    A.gyropendulum_animation,
+    A.gimbal_animation,
+    A.gyrocompass_animation,
+)
 #: What one animation cell may take in a notebook build.
 TIME_BUDGET_S = 1.0
 
@@ -47,8 +54,17 @@ def measure(repeat: int = 3, only=None) -> list[dict]:
             html = anim._repr_html_()
             best = min(best, time.perf_counter() - start)
         data = len(anim.payload()["x"]["b64"]) + len(anim.payload()["y"]["b64"])
-        rows.append({"name": make.__name__, "frames": anim.frames, "seconds": best, "time_ratio": best / TIME_BUDGET_S,
-                     "bytes": len(html.encode("utf-8")), "data_bytes": data, "bytes_ratio": len(html.encode("utf-8")) / A.PAYLOAD_BUDGET})
+        rows.append(
+            {
+                "name": make.__name__,
+                "frames": anim.frames,
+                "seconds": best,
+                "time_ratio": best / TIME_BUDGET_S,
+                "bytes": len(html.encode("utf-8")),
+                "data_bytes": data,
+                "bytes_ratio": len(html.encode("utf-8")) / A.PAYLOAD_BUDGET,
+            }
+        )
     return rows
 
 
@@ -59,7 +75,9 @@ def main(argv=None) -> None:
     print(f"compiling the four models: {compile_seconds():.2f} s (once per process)")
     print(f"{'animation':26} {'frames':>6} {'time, s':>8} {'of 1 s':>7} {'HTML, B':>8} {'data, B':>8} {'of 150 kB':>9}")
     for r in measure(args.repeat):
-        print(f"{r['name']:26} {r['frames']:>6} {r['seconds']:>8.3f} {r['time_ratio']:>7.2f} {r['bytes']:>8} {r['data_bytes']:>8} {r['bytes_ratio']:>9.2f}")
+        print(
+            f"{r['name']:26} {r['frames']:>6} {r['seconds']:>8.3f} {r['time_ratio']:>7.2f} {r['bytes']:>8} {r['data_bytes']:>8} {r['bytes_ratio']:>9.2f}"
+        )
 
 
 if __name__ == "__main__":

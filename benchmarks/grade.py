@@ -7,6 +7,7 @@ what ``grade`` imports; the ratio is the grading's own cost.  Every run derives 
 outputs, like a saved chapter notebook.  Target: ≤ 5 s for the grading process.  Machines are noisy: compare
 ratios, not seconds.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,8 +21,8 @@ import tempfile
 import time
 
 from gyrolab.course.registry import get_task
-from gyrolab.teach.typed.key import checkable_answers
 from gyrolab.teach.formats.practical import ANSWERS_MIME, seal
+from gyrolab.teach.typed.key import checkable_answers
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 #: One task of each chapter, each with checkable answers.
@@ -47,27 +48,60 @@ def build(folder, students: int = 30, tasks=TASKS) -> dict:
     record = {"format": 1, "seed": 0, "tasks": list(tasks), "students": []}
     for i in range(students):
         variants = {t: get_task(t).variants[i % len(get_task(t).variants)] for t in tasks}
-        record["students"].append({"number": i + 1, "id": f"S{i + 1:03d}", "name": f"Студентка-{i + 1} Прізвище", "variants": variants})
+        record["students"].append(
+            {"number": i + 1, "id": f"S{i + 1:03d}", "name": f"Студентка-{i + 1} Прізвище", "variants": variants}
+        )
     record = seal(record)
     (folder / "assignment.json").write_text(json.dumps(record, ensure_ascii=False), encoding="utf-8")
-    filler = {"output_type": "display_data", "metadata": {}, "data": {"image/png": "iVBORw0KGgo" * 9000, "text/plain": "<Figure>"}}
+    filler = {
+        "output_type": "display_data",
+        "metadata": {},
+        "data": {"image/png": "iVBORw0KGgo" * 9000, "text/plain": "<Figure>"},
+    }
     for s in record["students"]:
         for task in tasks:
             variant = s["variants"][task]
             answers = checkable_answers(task, variant)[:-1]
-            typed = {a.name: {"typed": _typed(a, (s["number"] + j) % 3 != 0, j % 2 == 1), "status": "right"}
-                     for j, a in enumerate(answers)}
-            out = {"output_type": "display_data", "metadata": {}, "data": {
-                ANSWERS_MIME: {"format": 1, "task": task, "variant": variant, "answers": typed}, "text/plain": "Самоперевірка"}}
+            typed = {
+                a.name: {"typed": _typed(a, (s["number"] + j) % 3 != 0, j % 2 == 1), "status": "right"}
+                for j, a in enumerate(answers)
+            }
+            out = {
+                "output_type": "display_data",
+                "metadata": {},
+                "data": {
+                    ANSWERS_MIME: {"format": 1, "task": task, "variant": variant, "answers": typed},
+                    "text/plain": "Самоперевірка",
+                },
+            }
             chapter = get_task(task).chapter
-            meta = {"format": 1, "kind": "personal", "assignment": record["id"], "chapter": chapter,
-                    "student": {k: s[k] for k in ("number", "id", "name")}, "tasks": {task: variant}}
-            cells = [{"cell_type": "code", "metadata": {}, "execution_count": 1, "source": "figure()", "outputs": [filler]},
-                     {"cell_type": "code", "metadata": {}, "execution_count": 2, "source": f'self_check("{task}")', "outputs": [out]}]
+            meta = {
+                "format": 1,
+                "kind": "personal",
+                "assignment": record["id"],
+                "chapter": chapter,
+                "student": {k: s[k] for k in ("number", "id", "name")},
+                "tasks": {task: variant},
+            }
+            cells = [
+                {"cell_type": "code", "metadata": {}, "execution_count": 1, "source": "figure()", "outputs": [filler]},
+                {
+                    "cell_type": "code",
+                    "metadata": {},
+                    "execution_count": 2,
+                    "source": f'self_check("{task}")',
+                    "outputs": [out],
+                },
+            ]
             path = folder / "submissions" / f"{s['number']:02d}" / f"chapter{chapter}.ipynb"
             path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_text(json.dumps({"nbformat": 4, "nbformat_minor": 5, "metadata": {"gyrolab": meta}, "cells": cells},
-                                       ensure_ascii=False), encoding="utf-8")
+            path.write_text(
+                json.dumps(
+                    {"nbformat": 4, "nbformat_minor": 5, "metadata": {"gyrolab": meta}, "cells": cells},
+                    ensure_ascii=False,
+                ),
+                encoding="utf-8",
+            )
     return record
 
 
@@ -92,16 +126,29 @@ def main() -> None:
         pairs = []
         for k in range(args.repeat):
             floor = seconds([sys.executable, "-c", FLOOR])
-            graded = seconds([sys.executable, "-m", "gyrolab", "grade", str(tmp / "submissions"), "--assignment",
-                              str(tmp / "assignment.json"), "--out", str(tmp / f"out{k}")])
+            graded = seconds(
+                [
+                    sys.executable,
+                    "-m",
+                    "gyrolab",
+                    "grade",
+                    str(tmp / "submissions"),
+                    "--assignment",
+                    str(tmp / "assignment.json"),
+                    "--out",
+                    str(tmp / f"out{k}"),
+                ]
+            )
             pairs.append((graded, floor))
         size = sum(p.stat().st_size for p in (tmp / "submissions").rglob("*.ipynb")) / 1e6
     graded = statistics.median(g for g, _ in pairs)
     floor = statistics.median(f for _, f in pairs)
     ratio = statistics.median(g / f for g, f in pairs)
-    print(f"grade {args.students} students × {len(TASKS)} chapters ({', '.join(TASKS)}; {args.students * len(TASKS)} notebooks, "
-          f"{size:.1f} MB), cold: {graded:.2f} s (target ≤ 5 s); import-only floor {floor:.2f} s; ratio {ratio:.2f} "
-          f"(medians of {args.repeat} pairs)")
+    print(
+        f"grade {args.students} students × {len(TASKS)} chapters ({', '.join(TASKS)}; {args.students * len(TASKS)} notebooks, "
+        f"{size:.1f} MB), cold: {graded:.2f} s (target ≤ 5 s); import-only floor {floor:.2f} s; ratio {ratio:.2f} "
+        f"(medians of {args.repeat} pairs)"
+    )
 
 
 if __name__ == "__main__":

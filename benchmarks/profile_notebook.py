@@ -8,6 +8,7 @@ cProfile and the statistics are written for ``python -m pstats``; cProfile infla
 several times over, so read its shares beside the CPU seconds of the plain run.  Findings:
 benchmarks/cold-notebooks.md.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -26,7 +27,9 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("notebook", help="a notebook of book/ by its stem, e.g. chapter2")
-    parser.add_argument("--cprofile", metavar="FILE", help="profile the cells after the first and write the statistics here")
+    parser.add_argument(
+        "--cprofile", metavar="FILE", help="profile the cells after the first and write the statistics here"
+    )
     parser.add_argument("--cells", type=int, default=15, help="how many of the costliest cells to list")
     args = parser.parse_args()
     path = ROOT / "book" / f"{args.notebook}.ipynb"
@@ -53,7 +56,9 @@ def main() -> None:
     if profile is not None:
         profile.disable()
         profile.dump_stats(args.cprofile)
-    print(f"{path.name}: import cell {spent[0][0]:.2f} s CPU, the other {len(cells) - 1} cells {sum(s for s, _, _ in spent[1:]):.2f} s CPU")
+    print(
+        f"{path.name}: import cell {spent[0][0]:.2f} s CPU, the other {len(cells) - 1} cells {sum(s for s, _, _ in spent[1:]):.2f} s CPU"
+    )
     for seconds, k, first_line in sorted(spent[1:], reverse=True)[: args.cells]:
         print(f"{seconds:6.2f} s  cell {k:3d}  {first_line}")
 

@@ -13,6 +13,7 @@
 Every section but the notebooks' runs with GYROLAB_CACHE=off: its figures are derivations, not reads of the
 derivation cache.  Machines differ and are noisy: compare ratios, not seconds.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -31,7 +32,9 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 def run_notebook(nb) -> float:
     start = time.perf_counter()
-    NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ROOT / "book")}}).execute()
+    NotebookClient(
+        nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ROOT / "book")}}
+    ).execute()
     return time.perf_counter() - start
 
 
@@ -54,6 +57,7 @@ def notebook_ratios(repeat: int, names: list[str] | None = None) -> None:
                 notebook = nbformat.read(path, as_version=4)
                 imports = next(c.source for c in notebook.cells if c.cell_type == "code")
                 floor_nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(imports)])
+
                 def empty_cache():
                     os.environ["GYROLAB_CACHE_DIR"] = tempfile.mkdtemp(dir=scratch)
 
@@ -83,13 +87,26 @@ def notebook_ratios(repeat: int, names: list[str] | None = None) -> None:
 
 #: The pickers of the chapter notebooks: task, renderer (module, name; None = the worked solution), target in ms.
 PICKERS = [
-    ("1.1", None, 50), ("1.2", None, 50), ("2.8", None, 50), ("2.10", None, 50), ("2.12", None, 50), ("2.13", None, 50),
-    ("2.1", ("kinematics_views", "DcmView"), 50), ("2.2", ("kinematics_views", "AngularVelocityView"), 50),
-    ("2.3", ("kinematics_views", "DcmView"), 50), ("2.7", ("kinematics_views", "PointKinematicsView"), 50),
-    ("1.1", ("plots", "low_orbit_periods"), 250), ("2.1", ("plots", "rotation_frames"), 250),
-    ("2.12", ("plots", "impulse_nutation"), 250), ("2.13", ("plots", "step_nutation"), 250),
-    ("3.1", ("equations_views", "BodyQuantitiesView"), 250), ("3.4", ("equations_views", "EquationsView"), 500),
-    ("4.1", None, 50), ("4.2", None, 50), ("4.9", None, 50), ("4.1", ("sensing_plots", "gyropendulum_frequencies"), 250),
+    ("1.1", None, 50),
+    ("1.2", None, 50),
+    ("2.8", None, 50),
+    ("2.10", None, 50),
+    ("2.12", None, 50),
+    ("2.13", None, 50),
+    ("2.1", ("kinematics_views", "DcmView"), 50),
+    ("2.2", ("kinematics_views", "AngularVelocityView"), 50),
+    ("2.3", ("kinematics_views", "DcmView"), 50),
+    ("2.7", ("kinematics_views", "PointKinematicsView"), 50),
+    ("1.1", ("plots", "low_orbit_periods"), 250),
+    ("2.1", ("plots", "rotation_frames"), 250),
+    ("2.12", ("plots", "impulse_nutation"), 250),
+    ("2.13", ("plots", "step_nutation"), 250),
+    ("3.1", ("equations_views", "BodyQuantitiesView"), 250),
+    ("3.4", ("equations_views", "EquationsView"), 500),
+    ("4.1", None, 50),
+    ("4.2", None, 50),
+    ("4.9", None, 50),
+    ("4.1", ("sensing_plots", "gyropendulum_frequencies"), 250),
 ]
 
 
@@ -134,36 +151,58 @@ print(f"{time.perf_counter() - t:.2f} {len(sequences)}")
 
 def derivations() -> None:
     """All DCMs of chapter 2 by both methods, compared, and all angular velocities, in a fresh process."""
-    out = subprocess.run([sys.executable, "-c", DERIVE_ALL], cwd=ROOT, check=True, capture_output=True, text=True).stdout.split()
-    print(f"chapter 2 derivations: {out[1]} sequences, both DCM methods compared, ω on 4 frames each: {float(out[0]):.2f} s (target ≤ 5 s)")
+    out = subprocess.run(
+        [sys.executable, "-c", DERIVE_ALL], cwd=ROOT, check=True, capture_output=True, text=True
+    ).stdout.split()
+    print(
+        f"chapter 2 derivations: {out[1]} sequences, both DCM methods compared, ω on 4 frames each: {float(out[0]):.2f} s (target ≤ 5 s)"
+    )
 
 
 def gimbal_equations() -> None:
     """Chapter 3: the gimbal gyroscope's equations, ours (with every check) against LagrangesMethod, in a fresh process."""
     code = "from timings import benchmark_gimbal; r = benchmark_gimbal(3); print(r['ours_s'], r['lagranges_method_s'], r['ratio'])"
-    ours, theirs, ratio = subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()
-    print(f"gimbal gyroscope equations: ours {float(ours):.2f} s (target ≤ 3 s), LagrangesMethod {float(theirs):.2f} s, ratio {float(ratio):.2f}")
+    ours, theirs, ratio = subprocess.run(
+        [sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True
+    ).stdout.split()
+    print(
+        f"gimbal gyroscope equations: ours {float(ours):.2f} s (target ≤ 3 s), LagrangesMethod {float(theirs):.2f} s, ratio {float(ratio):.2f}"
+    )
 
 
 def teacher_tools() -> None:
     """Assigning 30 students × 5 tasks and writing the sheets and the key (target ≤ 5 s), and 10,000 students
     (target ≤ 10 s, peak memory ≤ 500 MB), each in a fresh process."""
     code = "from timings import benchmark_assign; print(benchmark_assign())"
-    seconds = float(subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()[-1])
+    seconds = float(
+        subprocess.run(
+            [sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True
+        ).stdout.split()[-1]
+    )
     print(f"assign 30 students × 5 tasks with sheets and key, cold: {seconds:.2f} s (target ≤ 5 s)")
-    code = ("from timings import benchmark_assign_group; r = benchmark_assign_group(10_000); "
-            "print(r['seconds'], r['overwrite_s'], r['warm_s'], r['peak_rss_mb'], r['files'], r['size_mb'])")
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()[-6:]
+    code = (
+        "from timings import benchmark_assign_group; r = benchmark_assign_group(10_000); "
+        "print(r['seconds'], r['overwrite_s'], r['warm_s'], r['peak_rss_mb'], r['files'], r['size_mb'])"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True
+    ).stdout.split()[-6:]
     seconds, overwrite_s, warm_s, peak, files, size = (float(x) for x in out)
-    print(f"assign 10,000 students × 5 tasks: {seconds:.2f} s (target ≤ 10 s; every variant solved beforehand in {warm_s:.2f} s), "
-          f"again with --overwrite {overwrite_s:.2f} s; peak memory {peak:.0f} MB (target ≤ 500 MB); {files:.0f} files, {size:.0f} MB")
+    print(
+        f"assign 10,000 students × 5 tasks: {seconds:.2f} s (target ≤ 10 s; every variant solved beforehand in {warm_s:.2f} s), "
+        f"again with --overwrite {overwrite_s:.2f} s; peak memory {peak:.0f} MB (target ≤ 500 MB); {files:.0f} files, {size:.0f} MB"
+    )
 
 
 def simulation() -> None:
     """Issue 6: one simulation over 10 nutation periods (target ≤ 0.5 s) and a slider redraw (target ≤ 300 ms median)."""
     code = "from timings import benchmark_simulation; r = benchmark_simulation(); print(r['simulation_10_periods_s'], r['redraw_s'])"
-    run, redraw = subprocess.run([sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True).stdout.split()[-2:]
-    print(f"simulation over 10 nutation periods: {1000 * float(run):.0f} ms (target ≤ 500 ms); slider redraw {1000 * float(redraw):.0f} ms (target ≤ 300 ms)")
+    run, redraw = subprocess.run(
+        [sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True
+    ).stdout.split()[-2:]
+    print(
+        f"simulation over 10 nutation periods: {1000 * float(run):.0f} ms (target ≤ 500 ms); slider redraw {1000 * float(redraw):.0f} ms (target ≤ 300 ms)"
+    )
 
 
 def test_suite() -> None:

@@ -5,6 +5,7 @@ Examples
 >>> sorted(benchmark_gimbal(repeat=1)) == ["lagranges_method_s", "ours_s", "ratio"]
 True
 """
+
 from __future__ import annotations
 
 import resource
@@ -14,16 +15,32 @@ import tempfile
 import time
 from pathlib import Path
 
-from sympy.physics.mechanics import LagrangesMethod, Lagrangian, Point, ReferenceFrame, RigidBody, dynamicsymbols, inertia
+from sympy.physics.mechanics import (
+    LagrangesMethod,
+    Lagrangian,
+    Point,
+    ReferenceFrame,
+    RigidBody,
+    dynamicsymbols,
+    inertia,
+)
 
 from gyrolab.course.experiments import impulse_nutation
 from gyrolab.mechanics.lagrange import LagrangeModel, lagrange_equations
-from gyrolab.mechanics.models import GIMBAL_INERTIAS, GIMBAL_MOMENTS, J_AXIAL, J_E, balanced_gyroscope, gimbal_gyroscope, gimbal_loads
+from gyrolab.mechanics.models import (
+    GIMBAL_INERTIAS,
+    GIMBAL_MOMENTS,
+    J_AXIAL,
+    J_E,
+    balanced_gyroscope,
+    gimbal_gyroscope,
+    gimbal_loads,
+)
 from gyrolab.present.figures import png_of
 from gyrolab.present.simulation_plots import apex_traces
+from gyrolab.teach.formats.group import parse_group
 from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.teach.handout.folder import write_assignment
-from gyrolab.teach.formats.group import parse_group
 
 __all__ = ["benchmark_gimbal", "benchmark_assign", "benchmark_assign_group", "benchmark_simulation"]
 
@@ -44,7 +61,9 @@ def benchmark_assign(n_students: int = 30, tasks=BENCHMARK_TASKS, seed: int = 0)
 
 
 def _group_text(n_students: int) -> str:
-    return "id,name\n" + "".join(f"S{i:05d},Студентка-{i} Прізвище Ім'я По-батькові\n" for i in range(1, n_students + 1))
+    return "id,name\n" + "".join(
+        f"S{i:05d},Студентка-{i} Прізвище Ім'я По-батькові\n" for i in range(1, n_students + 1)
+    )
 
 
 def _peak_rss_mb() -> float:
@@ -78,8 +97,17 @@ def benchmark_assign_group(n_students: int = 10_000, tasks=BENCHMARK_TASKS, seed
         overwrite_s = time.perf_counter() - start
         size_mb = sum(p.stat().st_size for p in written) / 1e6
     peak = _peak_rss_mb()
-    return {"students": n_students, "seconds": seconds, "overwrite_s": overwrite_s, "warm_s": warm_s, "files": len(written),
-            "size_mb": size_mb, "peak_rss_mb": peak, "growth_mb": peak - before, "targets": {"seconds": 10, "peak_rss_mb": 500}}
+    return {
+        "students": n_students,
+        "seconds": seconds,
+        "overwrite_s": overwrite_s,
+        "warm_s": warm_s,
+        "files": len(written),
+        "size_mb": size_mb,
+        "peak_rss_mb": peak,
+        "growth_mb": peak - before,
+        "targets": {"seconds": 10, "peak_rss_mb": 500},
+    }
 
 
 def _mechanics_gimbal():
@@ -138,5 +166,9 @@ def benchmark_simulation(repeat: int = 5) -> dict:
         start = time.perf_counter()
         png_of(apex_traces(3000 + 500 * k, 0.01, 0.5))  # as the slider draws it
         draws.append(time.perf_counter() - start)
-    return {"compile_s": compile_s, "simulation_10_periods_s": statistics.median(sims), "redraw_s": statistics.median(draws),
-            "targets": {"simulation_10_periods_s": 0.5, "redraw_s": 0.3}}
+    return {
+        "compile_s": compile_s,
+        "simulation_10_periods_s": statistics.median(sims),
+        "redraw_s": statistics.median(draws),
+        "targets": {"simulation_10_periods_s": 0.5, "redraw_s": 0.3},
+    }

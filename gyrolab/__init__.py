@@ -8,6 +8,7 @@ Examples
 >>> gyrolab.get_task("1.1").variants[:3]
 ('mercury', 'venus', 'earth')
 """
+
 from gyrolab.course.planets import all_planets, get_planet, gravitational_constant
 from gyrolab.course.registry import all_tasks, get_task
 

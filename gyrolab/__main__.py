@@ -1,4 +1,5 @@
 """``python -m gyrolab``: see :mod:`gyrolab.cli.commands`."""
+
 import sys
 
 from gyrolab.cli.commands import main

@@ -1,4 +1,5 @@
 """Fixtures and options of tests/ (the cache switched off and the Agg backend: ../conftest.py)."""
+
 import pytest
 
 

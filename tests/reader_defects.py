@@ -19,6 +19,7 @@ The kinds, by what the reader meets:
 * structure: a Markdown table row with more cells than its header (a ``|`` left unescaped), a heading with nothing
   under it, a substitution that repeats its result («Ω = n = (3142) = 3142»).
 """
+
 from __future__ import annotations
 
 import html
@@ -43,7 +44,9 @@ def reader_parts(text: str, mime: str) -> tuple[str, list[str]]:
     if mime == "text/html":
         titles = " ".join(html.unescape(t) for t in re.findall(r'title="([^"]*)"', text))
         body = re.sub(r"<(?:br|/p|/tr|/li|/dd|/dt|/h\d|/caption|/th|/td)\b[^>]*>", "\n", text)
-        body = re.sub(r"<su[bp]>", "\u200b", body)  # a script is part of its symbol, not of a word: T<sub>o</sub> is no «To»
+        body = re.sub(
+            r"<su[bp]>", "\u200b", body
+        )  # a script is part of its symbol, not of a word: T<sub>o</sub> is no «To»
         body = re.sub(r"</?(?:sub|sup|b|i|small|a\b[^>]*)>", "", body)  # inline: part of the word they mark
         body = html.unescape(re.sub(r"<[^>]+>", " ", body))
         return body + "\n" + titles, []
@@ -60,43 +63,75 @@ def reader_parts(text: str, mime: str) -> tuple[str, list[str]]:
 
 
 def _around(text: str, start: int, end: int, width: int = 25) -> str:
-    return " ".join(text[max(0, start - width):end + width].split())
+    return " ".join(text[max(0, start - width) : end + width].split())
 
 
 _LETTER = r"[^\W\d_]"
 _TRUTH = re.compile(r"(?<![A-Za-z_])(?:False|True|None|NaN|nan)(?![A-Za-z_])")
-_TRUTH_TEX = re.compile(r"\\(?:text|mathrm|operatorname)\s*\{\s*(?:False|True|None|NaN|nan)\s*\}|^\s*(?:False|True|None|nan)\s*$")
-_RAW_TEX = re.compile(r"\\[A-Za-z]+|\\[,;!{}]|(?:" + _LETTER + r"[′']?|\))[_^]\{[^{}\n]*\}|\{,\}|(?<![\w$])\$[^$\n]{1,80}\$")
+_TRUTH_TEX = re.compile(
+    r"\\(?:text|mathrm|operatorname)\s*\{\s*(?:False|True|None|NaN|nan)\s*\}|^\s*(?:False|True|None|nan)\s*$"
+)
+_RAW_TEX = re.compile(
+    r"\\[A-Za-z]+|\\[,;!{}]|(?:" + _LETTER + r"[′']?|\))[_^]\{[^{}\n]*\}|\{,\}|(?<![\w$])\$[^$\n]{1,80}\$"
+)
 _CODE = re.compile(
-    r"(?<=[\w)\]])\s?\*\*\s?(?=[\w(\[-])"      # a power: u_m**2
-    r"|(?<=[\w)\]′'])\*(?=[\w(\[])"             # a product: H*u_m, 2*H(t)
+    r"(?<=[\w)\]])\s?\*\*\s?(?=[\w(\[-])"  # a power: u_m**2
+    r"|(?<=[\w)\]′'])\*(?=[\w(\[])"  # a product: H*u_m, 2*H(t)
     r"|(?<=[\w)\]]) \* (?=[\w(\[])"
     r"|\b(?:sqrt|Derivative|Eq|Matrix|Function|Symbol|Rational|Float|Abs|atan2?|tan|asin|acos|log|array)\("
-    r"|(?<![\w\\])I\*|\*I(?!\w)"                # sympy's imaginary unit
-    r"|(?<![\w\\])\w*?_d?dot\b"                 # a rate spelt for Python
-    r"|(?<=[\w)\]])\^(?![{\s])"                 # a caret power: 10^4, beta^*
+    r"|(?<![\w\\])I\*|\*I(?!\w)"  # sympy's imaginary unit
+    r"|(?<![\w\\])\w*?_d?dot\b"  # a rate spelt for Python
+    r"|(?<=[\w)\]])\^(?![{\s])"  # a caret power: 10^4, beta^*
     r"|(?<![\w\\-])(?:alpha|beta|gamma|delta|epsilon|varepsilon|zeta|theta|vartheta|kappa|lambda|rho|sigma|varphi|phi|psi|"
-    r"omega|Omega|Delta|Phi)(?![\w(])"          # a Greek letter by its Python name
+    r"omega|Omega|Delta|Phi)(?![\w(])"  # a Greek letter by its Python name
     r"|[=!<>]=(?!=)"
 )
 _ERRATUM_ID = re.compile(r"(?<![\w-])[ATD]-(?:\d+(?:\.\d+)*|[a-z]+)(?:-[\w.*^′]+)*(?<!\.)")
-_PATH = re.compile(r"(?<![\w.])(?:gyrolab|sympy|numpy|scipy|pint)(?:[./][A-Za-z_][\w]*)+|(?<![\w/])[\w-]+\.(?:py|csv|ipynb)\b")
+_PATH = re.compile(
+    r"(?<![\w.])(?:gyrolab|sympy|numpy|scipy|pint)(?:[./][A-Za-z_][\w]*)+|(?<![\w/])[\w-]+\.(?:py|csv|ipynb)\b"
+)
 _SNAKE = re.compile(r"(?<![\w\\])(?=[\w′']*[A-Za-zΑ-Ωα-ωϑϕ])" + _LETTER + r"[\w′']*(?:_[\w′']+)+")
 #: Latin words a page may print: the library's name, mathematics' functions, cited titles.
-ALLOWED_WORDS = frozenset({"gyrolab", "sin", "cos", "tg", "ctg", "arctg", "arcsin", "arccos", "exp", "ln", "max", "min", "det",
-                           "const", "IERS", "Conventions", "SI", "CSV", "HTML", "PDF"})
+ALLOWED_WORDS = frozenset(
+    {
+        "gyrolab",
+        "sin",
+        "cos",
+        "tg",
+        "ctg",
+        "arctg",
+        "arcsin",
+        "arccos",
+        "exp",
+        "ln",
+        "max",
+        "min",
+        "det",
+        "const",
+        "IERS",
+        "Conventions",
+        "SI",
+        "CSV",
+        "HTML",
+        "PDF",
+    }
+)
 #: Titles of English-language sources the book cites, as published.
 CITED = ("Explanatory Supplement to the Astronomical Almanac", "IERS Conventions")
 _LATIN_WORD = re.compile(r"(?<![\w\\$-])[A-Za-z]+(?![\w(])")
-_SHORT_ENGLISH = frozenset("the and of to in is it for on or not no by at an as be are has all any can see per off set new via if so".split())
+_SHORT_ENGLISH = frozenset(
+    "the and of to in is it for on or not no by at an as be are has all any can see per off set new via if so".split()
+)
 _DECIMAL = re.compile(r"(?<![\w.,])\d+\.\d+(?![\w.]|\.\d)")
 _E_NOTATION = re.compile(r"(?<![\w.,])\d+(?:[.,]\d+)?[eE][-+]?\d+(?!\w)")
 #: A dotted number that is a reference: an equation (2.18), (4.2*), (1.3.4, виправлено), (1.1 е)); a task, a section,
 #: a figure after its word; a list of them; a section number of three parts; the epoch J2000.0.
 _REFERENCE = [
     re.compile(r"\(\s*\d+(?:\.\d+)+\*?(?=\s*(?:\)|,|;|\*|\s[а-яєіїґ]\)))"),
-    re.compile(r"(?:[Зз]адач\w*|[Рр]озділ\w*|\bп\.|§|[Рр]ис\.|[Тт]абл\w*|[Фф]ормул\w*|[Рр]івнян\w*|[Пп]овторю\w*|[Зз]ошит\w*)"
-               r"[\s\u00a0]*\(?\d+(?:\.\d+)+\*?(?:\s*(?:,|і|та|–|—|й)\s*\(?\d+(?:\.\d+)+\*?\)?)*"),
+    re.compile(
+        r"(?:[Зз]адач\w*|[Рр]озділ\w*|\bп\.|§|[Рр]ис\.|[Тт]абл\w*|[Фф]ормул\w*|[Рр]івнян\w*|[Пп]овторю\w*|[Зз]ошит\w*)"
+        r"[\s\u00a0]*\(?\d+(?:\.\d+)+\*?(?:\s*(?:,|і|та|–|—|й)\s*\(?\d+(?:\.\d+)+\*?\)?)*"
+    ),
     re.compile(r"\b\d+\.\d+\.\d+\b"),
     re.compile(r"\bJ2000\.0\b"),
     re.compile(r"^\s*\d+\.\d+\*?(?=\s)", re.M),  # a line that begins with a task's number (the command line's list)
@@ -109,16 +144,25 @@ _TIMES = re.compile(r"×[ \u00a0]*(?=[\d−-])|(?<=\d)[ \u00a0]*×|÷")
 _TIMES_TEX = re.compile(r"\\times[ ]*(?=\d|10\^)|\\div\b")
 _UNIT_BRACKETS = re.compile(r"\[\s*(?:[а-яєіїґА-ЯЄІЇҐ°′″]|\\text\{[а-яєіїґ°′″])")
 _PHRASE_FORMS = {form: (key, i) for key, forms in PHRASES.items() for i, form in enumerate(forms)}
-_COUNTED = re.compile(r"(?<![\w.,/·×^*−-])(\d{1,3}(?:[ \u00a0]\d{3})+|\d+)(,\d+)?[ \u00a0]+(" + "|".join(
-    sorted((re.escape(f) for f in _PHRASE_FORMS), key=len, reverse=True)) + r")(?![\w(])")
+_COUNTED = re.compile(
+    r"(?<![\w.,/·×^*−-])(\d{1,3}(?:[ \u00a0]\d{3})+|\d+)(,\d+)?[ \u00a0]+("
+    + "|".join(sorted((re.escape(f) for f in _PHRASE_FORMS), key=len, reverse=True))
+    + r")(?![\w(])"
+)
 #: A count a noun does not follow in the nominative: after a preposition that governs a case, or a label («варіант 5»).
-_NOT_A_COUNT = re.compile(r"(?:\b(?:з|із|зі|для|до|від|без|після|серед|крім|замість|щодо|понад|по|на|у|в|близько|біля|коло)|[Вв]аріант\w*|[Зз]адач\w*|"
-                          r"[Рр]ис\.|№|[Рр]ядк\w*|[Сс]товпц\w*|[Кк]рок\w*)[\s\u00a0]*$")
+_NOT_A_COUNT = re.compile(
+    r"(?:\b(?:з|із|зі|для|до|від|без|після|серед|крім|замість|щодо|понад|по|на|у|в|близько|біля|коло)|[Вв]аріант\w*|[Зз]адач\w*|"
+    r"[Рр]ис\.|№|[Рр]ядк\w*|[Сс]товпц\w*|[Кк]рок\w*)[\s\u00a0]*$"
+)
 _BRACKETED_ENDING = re.compile(r"(?<![\w])[а-яєіїґ’]{3,}\((?:и|і|ів|а|ок|ей|ь|я|у)\)")
-PROPER_NAMES = ("лагранж лагранжа ейлер ейлера ішлинського жильбер жильбера резаля шулер шулера коріоліса кеплера крилова "
-                "магнуса булгакова дорманда прінса меркурій венера марс юпітер сатурн нептун").split()
+PROPER_NAMES = (
+    "лагранж лагранжа ейлер ейлера ішлинського жильбер жильбера резаля шулер шулера коріоліса кеплера крилова "
+    "магнуса булгакова дорманда прінса меркурій венера марс юпітер сатурн нептун"
+).split()
 _PROPER = re.compile(r"(?<![\w\-])(?:" + "|".join(sorted(PROPER_NAMES, key=len, reverse=True)) + r")(?!\w)")
-_TAUTOLOGY = re.compile(r"(?<!\w)(" + _LETTER + r"{4,})\w*:[ \u00a0]+(?:(?:не|це|за|для|у|в|й|і|з)\s+)*(" + _LETTER + r"{4,})", re.I)
+_TAUTOLOGY = re.compile(
+    r"(?<!\w)(" + _LETTER + r"{4,})\w*:[ \u00a0]+(?:(?:не|це|за|для|у|в|й|і|з)\s+)*(" + _LETTER + r"{4,})", re.I
+)
 _COLON_CHAIN = re.compile(r":[ \u00a0][^:\n.;|—–«»]*[^\W\d)]?:(?:[ \u00a0]|$)", re.M)
 #: A remark in brackets that ends in another one («(прискорення сили тяжіння (Місяць))»); brackets nested in a
 #: formula («arctg(V/(Rω cos φ))», «√((a + b)c)») are the formula's.
@@ -136,6 +180,8 @@ def _doubled_brackets(text: str) -> list[tuple[int, int]]:
             pairs.add((open_at.pop(), position))
     doubled = [(a, b + 1) for a, b in pairs if (a + 1, b - 1) in pairs]
     return doubled + [m.span() for m in _NESTED_REMARK.finditer(text)]
+
+
 _DOUBLE_PARENTHESES_TEX = re.compile(r"\\left\(\s*\\left\(")
 _CAPITAL_AFTER_COLON = re.compile(r"(?<=\w):[ \u00a0]+(?:Зменшиться|Збільшиться|Не зміниться|Залишиться|Так|Ні)\b")
 _STRAIGHT_APOSTROPHE = re.compile(r"(?<=[а-яєіїґА-ЯЄІЇҐ])'(?=[а-яєіїґА-ЯЄІЇҐ])")
@@ -192,7 +238,7 @@ def _table_rows(markdown: str) -> list[str]:
 def _numeral_disagreements(prose: str) -> list[tuple[int, int]]:
     spans = [m.span() for m in _BRACKETED_ENDING.finditer(prose)]
     for m in _COUNTED.finditer(prose):
-        if _NOT_A_COUNT.search(prose[max(0, m.start() - 20):m.start()]):
+        if _NOT_A_COUNT.search(prose[max(0, m.start() - 20) : m.start()]):
             continue
         written = m.group(1) + (m.group(2) or "")
         key, _ = _PHRASE_FORMS[m.group(3)]
@@ -214,7 +260,11 @@ def _english(prose: str) -> list[tuple[int, int]]:
         word = m.group(0)
         if word in ALLOWED_WORDS or word in SYMBOL_TEXTS:  # Mgyr: M_gyr in text, a symbol of the table
             continue
-        if (len(word) >= 4 and re.search(r"[aeiouy]", word) and not word.isupper()) or word.lower() in _SHORT_ENGLISH and len(word) > 1:
+        if (
+            (len(word) >= 4 and re.search(r"[aeiouy]", word) and not word.isupper())
+            or word.lower() in _SHORT_ENGLISH
+            and len(word) > 1
+        ):
             spans.append(m.span())
     return spans
 
@@ -235,8 +285,15 @@ def _prose_defects(prose: str) -> list[tuple[str, str]]:
     add("raw-tex", [m.span() for m in _RAW_TEX.finditer(prose)])
     add("code-syntax", [m.span() for m in _CODE.finditer(prose)])
     ids = [m.span() for m in _ERRATUM_ID.finditer(prose)] + [m.span() for m in _PATH.finditer(prose)]
-    add("identifier", ids + [m.span() for m in _SNAKE.finditer(prose) if not m.group(0).isupper()
-                             and not any(a <= m.start() < b for a, b in ids)])
+    add(
+        "identifier",
+        ids
+        + [
+            m.span()
+            for m in _SNAKE.finditer(prose)
+            if not m.group(0).isupper() and not any(a <= m.start() < b for a, b in ids)
+        ],
+    )
     add("english", _english(prose))
     add("decimal-point", _decimals(prose))
     add("hyphen-minus", [m.span() for m in _HYPHEN_MINUS.finditer(prose)])
@@ -263,7 +320,10 @@ def _math_defects(tex: str) -> list[tuple[str, str]]:
         found.extend((kind, _around(tex, a, b)) for a, b in spans)
 
     add("truth-value", [m.span() for m in _TRUTH_TEX.finditer(tex)])
-    add("code-syntax", [m.span() for m in re.finditer(r"\*\*|\\operatorname\{(?:sqrt|Derivative|tan|atan)\}|\bDerivative\b", tex)])
+    add(
+        "code-syntax",
+        [m.span() for m in re.finditer(r"\*\*|\\operatorname\{(?:sqrt|Derivative|tan|atan)\}|\bDerivative\b", tex)],
+    )
     words = " ".join(re.findall(r"\\(?:text|mathrm|operatorname)\{([^{}]*)\}", tex))
     add("identifier", [m.span() for m in _SNAKE.finditer(words.replace("\\_", "_"))])
     add("decimal-point", _decimals(re.sub(r"\\[A-Za-z]+", " ", tex)))
@@ -287,7 +347,27 @@ def defects(text: str, mime: str = "text/plain") -> list[tuple[str, str]]:
     return found
 
 
-KINDS = ("truth-value", "raw-tex", "code-syntax", "identifier", "english", "decimal-point", "hyphen-minus", "degree-space",
-         "times-sign", "unit-brackets", "numeral-agreement", "proper-name-case", "tautology", "colon-chain",
-         "double-parentheses", "capital-after-colon", "straight-apostrophe", "spaced-slash", "editor-word", "echo",
-         "table-cells", "empty-heading")
+KINDS = (
+    "truth-value",
+    "raw-tex",
+    "code-syntax",
+    "identifier",
+    "english",
+    "decimal-point",
+    "hyphen-minus",
+    "degree-space",
+    "times-sign",
+    "unit-brackets",
+    "numeral-agreement",
+    "proper-name-case",
+    "tautology",
+    "colon-chain",
+    "double-parentheses",
+    "capital-after-colon",
+    "straight-apostrophe",
+    "spaced-slash",
+    "editor-word",
+    "echo",
+    "table-cells",
+    "empty-heading",
+)

@@ -4,6 +4,7 @@ Each player carries per frame two angles quantized to 16 bits over their range; 
 the trajectory that :func:`gyrolab.mechanics.seam.simulate` gives for the model within half a quantization step,
 (hi − lo)/65535/2 — for the default runs below 0.2″ (the step moment) to 0.2′ (the gyrocompass, 2° of swing).
 """
+
 import json
 import math
 import pathlib
@@ -46,8 +47,16 @@ def _close(decoded, exact, step):
 @pytest.fixture(scope="module")
 def defaults():
     """The five animations with the book's defaults (what the chapter notebooks show)."""
-    return {f.__name__: f() for f in (A.impulse_animation, A.step_moment_animation, A.gyropendulum_animation,
-                                      A.gimbal_animation, A.gyrocompass_animation)}
+    return {
+        f.__name__: f()
+        for f in (
+            A.impulse_animation,
+            A.step_moment_animation,
+            A.gyropendulum_animation,
+            A.gimbal_animation,
+            A.gyrocompass_animation,
+        )
+    }
 
 
 # --- the frames are the model's motion -----------------------------------------------------------------------
@@ -55,19 +64,24 @@ def test_impulse_frames_are_the_balanced_gyroscope_after_a_kick(defaults):
     anim = defaults["impulse_animation"]
     J, J_e, spin, S = 5e-4, 3e-4, 3000 * 2 * math.pi / 60, 0.01
     model = M.balanced_gyroscope().bind(J=J, J_e=J_e)
-    run = simulate(model, model.initial_state(beta_dot=S / J_e, gamma_dot=spin), (0.0, 3 * 2 * math.pi * J_e / (J * spin)), n_points=361)
+    run = simulate(
+        model,
+        model.initial_state(beta_dot=S / J_e, gamma_dot=spin),
+        (0.0, 3 * 2 * math.pi * J_e / (J * spin)),
+        n_points=361,
+    )
     data, x, y, (sx, sy) = _decoded(anim)
     assert data["n"] == 361 and data["t0"] == 0.0 and data["dt"] == pytest.approx(run.t[1] - run.t[0], rel=1e-12)
     # the apex towards ξ and η from ζ, written out here rather than through apex_angles
     _close(x, np.arctan2(run["e_xi"], run["e_zeta"]), sx)
     _close(y, np.arctan2(run["e_eta"], run["e_zeta"]), sy)
-    assert sx / 2 < 1e-6   # the quantization error: below 0.2″ of a nutation of 3.6°
+    assert sx / 2 < 1e-6  # the quantization error: below 0.2″ of a nutation of 3.6°
     assert max(anim.trajectory.relative_drift().values()) < INVARIANT_TOL
     # the cone: the axis circles the new angular momentum (tilted by arctg S/H from ζ towards η), through ζ (a circle
     # to 0.5 %: these are angles of projections, not arcs on the sphere)
     radius = np.hypot(x, y - math.atan(S / (J * spin)))
     assert np.ptp(radius) < 5e-3 * radius.mean() and radius.mean() == pytest.approx(math.atan(S / (J * spin)), rel=5e-3)
-    assert np.hypot(x[-1], y[-1]) < 0.05 * radius.mean()   # back near ζ after three periods 2π·J_e/H
+    assert np.hypot(x[-1], y[-1]) < 0.05 * radius.mean()  # back near ζ after three periods 2π·J_e/H
 
 
 def test_step_moment_frames_precess_at_right_angles_to_the_moment(defaults):
@@ -79,7 +93,9 @@ def test_step_moment_frames_precess_at_right_angles_to_the_moment(defaults):
     assert run.model.parameter("M_y") == -0.5 and max(run.relative_drift().values()) < INVARIANT_TOL
     # precession along −η (at right angles to the moment, about −η) at M/H on average, nodding by 2ϑ_m = 2MJ_e/H²
     H = 5e-4 * 3000 * 2 * math.pi / 60
-    assert x[-1] / run.t[-1] == pytest.approx(0.5 / H, rel=1e-2) and np.ptp(y) == pytest.approx(2 * 0.5 * 3e-4 / H**2, rel=2e-2)
+    assert x[-1] / run.t[-1] == pytest.approx(0.5 / H, rel=1e-2) and np.ptp(y) == pytest.approx(
+        2 * 0.5 * 3e-4 / H**2, rel=2e-2
+    )
 
 
 def test_gyropendulum_frames_and_its_invariants(defaults):
@@ -87,7 +103,12 @@ def test_gyropendulum_frames_and_its_invariants(defaults):
     data, x, y, (sx, sy) = _decoded(anim)
     run = anim.trajectory
     model = M.gyropendulum().bind(J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062)
-    again = simulate(model, model.initial_state(delta_1=0.1, varphi_dot=600 * 2 * math.pi / 60), (run.t[0], run.t[-1]), n_points=len(run.t))
+    again = simulate(
+        model,
+        model.initial_state(delta_1=0.1, varphi_dot=600 * 2 * math.pi / 60),
+        (run.t[0], run.t[-1]),
+        n_points=len(run.t),
+    )
     np.testing.assert_allclose(again.y, run.y, rtol=0, atol=1e-12 * np.max(np.abs(run.y)))
     _close(x, np.arctan2(run["e_eta"], run["e_xi"]), sx)
     _close(y, np.arctan2(run["e_zeta"], run["e_xi"]), sy)
@@ -122,14 +143,18 @@ def test_gyrocompass_frames_swing_about_the_equilibrium(defaults):
     half = len(run.t) // 2
     first, second = (np.max(np.abs(run["alpha"][s] - y_eq[0])) for s in (slice(0, half), slice(half, None)))
     assert first == pytest.approx(math.radians(1.0), rel=1e-6) and second == pytest.approx(first, rel=1e-5)
-    assert 75 * 60 < run.t[-1] / 2 < 85 * 60   # a period of about 80 min
+    assert 75 * 60 < run.t[-1] / 2 < 85 * 60  # a period of about 80 min
     assert data["minutes"] is True
 
 
 def test_the_picture_rebuilds_the_main_axis_as_the_model_has_it(defaults):
     """What the player draws at magnification 1 is the model's main axis (the formulas of animation_player.js)."""
-    for name, kind in (("impulse_animation", "rotor"), ("gyropendulum_animation", "rotor"), ("gimbal_animation", "gimbal"),
-                       ("gyrocompass_animation", "compass")):
+    for name, kind in (
+        ("impulse_animation", "rotor"),
+        ("gyropendulum_animation", "rotor"),
+        ("gimbal_animation", "gimbal"),
+        ("gyrocompass_animation", "compass"),
+    ):
         anim = defaults[name]
         s, run = anim.scene, anim.trajectory
         if kind == "rotor":
@@ -137,7 +162,7 @@ def test_the_picture_rebuilds_the_main_axis_as_the_model_has_it(defaults):
             d /= np.linalg.norm(d, axis=0)
             e = np.vstack([run["e_xi"], run["e_eta"], run["e_zeta"]])
         elif kind == "gimbal":
-            a, b = anim.x, s.beta0 + anim.y   # Rx(α)·Ry(β)·z
+            a, b = anim.x, s.beta0 + anim.y  # Rx(α)·Ry(β)·z
             d = np.vstack([np.sin(b), -np.sin(a) * np.cos(b), np.cos(a) * np.cos(b)])
             e = np.vstack([run["e_xi"], run["e_eta"], run["e_zeta"]])
         else:
@@ -157,19 +182,40 @@ def test_the_scale_and_the_time_are_said_in_ukrainian(defaults):
         assert f'aria-label="{label}"' in html
     assert html.count("<button") == 4 and 'type="range"' in html and 'lang="uk"' in html
     text = anim._repr_mimebundle_()["text/plain"]
-    assert text.startswith("Анімація «Вільний зрівноважений гіроскоп після удару") and "361 кадр," in text and "0,036 с" in text
+    assert (
+        text.startswith("Анімація «Вільний зрівноважений гіроскоп після удару")
+        and "361 кадр," in text
+        and "0,036 с" in text
+    )
     compass = defaults["gyrocompass_animation"]
-    assert compass.scale == (50.0, 200.0) and "за азимутом збільшено в 50 разів, нахил — в 200 разів" in compass.scale_note()
+    assert (
+        compass.scale == (50.0, 200.0)
+        and "за азимутом збільшено в 50 разів, нахил — в 200 разів" in compass.scale_note()
+    )
     assert defaults["gyropendulum_animation"].speed_note() == "рух сповільнено в 4,7 раза"
 
 
-@pytest.mark.parametrize("k, text", [(1e4, "10⁴ разів"), (2e3, "2·10³ разів"), (2, "2 рази"), (5, "5 разів"), (20, "20 разів"),
-                                     (22, "22 рази"), (12, "12 разів"), (1, "1 раз"), (4.7, "4,7 раза")])
+@pytest.mark.parametrize(
+    "k, text",
+    [
+        (1e4, "10⁴ разів"),
+        (2e3, "2·10³ разів"),
+        (2, "2 рази"),
+        (5, "5 разів"),
+        (20, "20 разів"),
+        (22, "22 рази"),
+        (12, "12 разів"),
+        (1, "1 раз"),
+        (4.7, "4,7 раза"),
+    ],
+)
 def test_how_many_times(k, text):
     assert A._times(k) == text
 
 
-@pytest.mark.parametrize("deviation, k", [(0.127, 5.0), (0.0122, 50.0), (3e-5, 2e4), (0.6, 1.0), (2.0, 1.0), (0.55, 1.0)])
+@pytest.mark.parametrize(
+    "deviation, k", [(0.127, 5.0), (0.0122, 50.0), (3e-5, 2e4), (0.6, 1.0), (2.0, 1.0), (0.55, 1.0)]
+)
 def test_the_magnification_is_a_round_number_that_keeps_the_picture_below_one_radian(deviation, k):
     assert A.nice_scale(deviation) == k and k * deviation <= max(1.0, deviation)
 
@@ -181,7 +227,7 @@ def test_no_external_resource_and_within_budget(defaults):
         assert not re.search(r"https?:|//cdn|\bsrc=|<link|@import|url\(", html, re.I), name
         assert anim.html_bytes <= A.PAYLOAD_BUDGET, (name, anim.html_bytes)
         total += anim.html_bytes
-    assert total <= PAGE_BUDGET / 4   # all five together fit a chapter page many times over
+    assert total <= PAGE_BUDGET / 4  # all five together fit a chapter page many times over
 
 
 def test_the_html_is_the_same_on_every_run():
@@ -195,7 +241,11 @@ def test_the_player_is_package_data():
     assert "animation_player.js" in tool["gyrolab.present"] or "*.js" in tool["gyrolab.present"]
     js = A._read_player()
     # one function of its container: nothing assigned to window or to an undeclared global
-    assert js.lstrip().startswith("function (root) {") and '"use strict";' in js and not re.search(r"window\.\w+\s*=[^=]", js)
+    assert (
+        js.lstrip().startswith("function (root) {")
+        and '"use strict";' in js
+        and not re.search(r"window\.\w+\s*=[^=]", js)
+    )
 
 
 def test_quantization_round_trip():
@@ -207,21 +257,36 @@ def test_quantization_round_trip():
 
 
 # --- bad arguments --------------------------------------------------------------------------------------------
-@pytest.mark.parametrize("call, error, match", [
-    (lambda: A.impulse_animation(frames=1), ValueError, r"frames = 1: an animation needs 2 to 2000 frames"),
-    (lambda: A.impulse_animation(frames=5000), ValueError, r"frames = 5000: .* 2 to 2000"),
-    (lambda: A.impulse_animation(frames=100.5), TypeError, r"frames = 100.5: expected a whole number"),
-    (lambda: A.impulse_animation(spin_rpm=-3000), ValueError, r"spin_rpm = -3000: expected a positive rotor speed"),
-    (lambda: A.impulse_animation(playback_s=0), ValueError, r"playback_s = 0: expected a positive number of seconds"),
-    (lambda: A.step_moment_animation(moment=float("nan")), ValueError, r"moment = nan: expected a positive number"),
-    (lambda: A.step_moment_animation(J=7e-4), ValueError, r"J ≤ 2·J_e"),
-    (lambda: A.gyropendulum_animation(tilt=2.0), ValueError, r"tilt = 2: expected a tilt below 1 rad"),
-    (lambda: A.gimbal_animation(beta0=1.5), ValueError, r"beta0 = 1.5: expected \|β₀\| < 1.4 rad"),
-    (lambda: A.gimbal_animation(kick="fast"), TypeError, r"kick = 'fast': expected a finite number"),
-    (lambda: A.gyrocompass_animation(latitude_deg=85), ValueError, r"latitude_deg = 85: expected a latitude within ±80°"),
-    (lambda: A.gyrocompass_animation(offset_deg=0), ValueError, r"offset_deg = 0: expected a start 0 < \|offset\| ≤ 20°"),
-    (lambda: A.impulse_animation(autoplay="yes"), TypeError, r"autoplay = 'yes': expected True or False"),
-])
+@pytest.mark.parametrize(
+    "call, error, match",
+    [
+        (lambda: A.impulse_animation(frames=1), ValueError, r"frames = 1: an animation needs 2 to 2000 frames"),
+        (lambda: A.impulse_animation(frames=5000), ValueError, r"frames = 5000: .* 2 to 2000"),
+        (lambda: A.impulse_animation(frames=100.5), TypeError, r"frames = 100.5: expected a whole number"),
+        (lambda: A.impulse_animation(spin_rpm=-3000), ValueError, r"spin_rpm = -3000: expected a positive rotor speed"),
+        (
+            lambda: A.impulse_animation(playback_s=0),
+            ValueError,
+            r"playback_s = 0: expected a positive number of seconds",
+        ),
+        (lambda: A.step_moment_animation(moment=float("nan")), ValueError, r"moment = nan: expected a positive number"),
+        (lambda: A.step_moment_animation(J=7e-4), ValueError, r"J ≤ 2·J_e"),
+        (lambda: A.gyropendulum_animation(tilt=2.0), ValueError, r"tilt = 2: expected a tilt below 1 rad"),
+        (lambda: A.gimbal_animation(beta0=1.5), ValueError, r"beta0 = 1.5: expected \|β₀\| < 1.4 rad"),
+        (lambda: A.gimbal_animation(kick="fast"), TypeError, r"kick = 'fast': expected a finite number"),
+        (
+            lambda: A.gyrocompass_animation(latitude_deg=85),
+            ValueError,
+            r"latitude_deg = 85: expected a latitude within ±80°",
+        ),
+        (
+            lambda: A.gyrocompass_animation(offset_deg=0),
+            ValueError,
+            r"offset_deg = 0: expected a start 0 < \|offset\| ≤ 20°",
+        ),
+        (lambda: A.impulse_animation(autoplay="yes"), TypeError, r"autoplay = 'yes': expected True or False"),
+    ],
+)
 def test_bad_arguments_say_what_is_allowed(call, error, match):
     with pytest.raises(error, match=match):
         call()
@@ -243,7 +308,12 @@ def test_bad_input_to_animate():
     with pytest.raises(ValueError, match="must be perpendicular"):
         A.Scene("rotor", "", "", "", u=(0.0, 0.0, 1.0))
     model = run.model
-    uneven = simulate(model, run.y[:, 0], (0.0, run.t[-1]), t_eval=np.sort(np.r_[0.0, np.random.default_rng(1).uniform(0, run.t[-1], 19), run.t[-1]]))
+    uneven = simulate(
+        model,
+        run.y[:, 0],
+        (0.0, run.t[-1]),
+        t_eval=np.sort(np.r_[0.0, np.random.default_rng(1).uniform(0, run.t[-1], 19), run.t[-1]]),
+    )
     with pytest.raises(ValueError, match="uniform grid"):
         A.animate(uneven, scene, *A.apex_angles(uneven, scene.e0, scene.u, scene.v))
 
@@ -251,6 +321,7 @@ def test_bad_input_to_animate():
 def test_the_stored_player_holds_no_integrator_noise(defaults):
     """Floats in the payload have at most 9 significant digits and each channel's range 6, so a last-bit difference
     of the integrator on another machine does not change the stored output that nbval compares exactly."""
+
     def floats(value):
         if isinstance(value, float):
             yield value

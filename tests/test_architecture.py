@@ -1,5 +1,6 @@
 """The house's rules, checked: layers and no import cycles (import-linter), no ``assert`` as an invariant, a reason
 for every deferred import, a docstring for every package that says what it holds and what it may import."""
+
 import ast
 import importlib
 import pathlib
@@ -40,7 +41,9 @@ def test_no_assert_statement_and_every_deferred_import_says_why(path):
     source = path.read_text(encoding="utf-8")
     tree = ast.parse(source)
     asserts = [node.lineno for node in ast.walk(tree) if isinstance(node, ast.Assert)]
-    assert not asserts, f"{path.name}: assert on lines {asserts}; raise a named exception (gyrolab.core.invariants.check)"
+    assert not asserts, (
+        f"{path.name}: assert on lines {asserts}; raise a named exception (gyrolab.core.invariants.check)"
+    )
     lines = source.splitlines()
     silent = [node.lineno for node in _imports_inside_functions(tree) if "# deferred:" not in lines[node.lineno - 1]]
     assert not silent, f"{path.name}: imports inside functions without '# deferred: <reason>' on lines {silent}"
@@ -50,10 +53,12 @@ def test_no_assert_statement_and_every_deferred_import_says_why(path):
 def test_every_layer_says_what_it_holds_and_what_it_may_import(layer):
     doc = importlib.import_module(f"gyrolab.{layer}").__doc__ or ""
     assert len(doc.split()) > 30, f"gyrolab.{layer} needs a docstring that describes the layer"
-    below = LAYERS[LAYERS.index(layer) + 1:]
+    below = LAYERS[LAYERS.index(layer) + 1 :]
     assert "May import" in doc, f"gyrolab.{layer}'s docstring should say what it may import"
     for lower in below:
-        assert f"gyrolab.{lower}" in doc, f"gyrolab.{layer}'s docstring should name gyrolab.{lower} among what it may import"
+        assert f"gyrolab.{lower}" in doc, (
+            f"gyrolab.{layer}'s docstring should name gyrolab.{lower} among what it may import"
+        )
 
 
 def test_every_module_of_the_library_is_in_a_layer():
@@ -66,7 +71,11 @@ def test_every_teaching_subsystem_says_what_it_holds_and_re_exports_nothing(subs
     """gyrolab.teach by subsystem: each ``__init__`` is a docstring (what it holds, what it may import), no names."""
     package = importlib.import_module(f"gyrolab.teach.{subsystem}")
     doc = package.__doc__ or ""
-    assert len(doc.split()) > 15 and "May import" in doc, f"gyrolab.teach.{subsystem} needs a docstring: what it holds, what it may import"
+    assert len(doc.split()) > 15 and "May import" in doc, (
+        f"gyrolab.teach.{subsystem} needs a docstring: what it holds, what it may import"
+    )
     tree = ast.parse(pathlib.Path(package.__file__).read_text(encoding="utf-8"))
     code = [node for node in tree.body if not (isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant))]
-    assert not code, f"gyrolab.teach.{subsystem}/__init__.py re-exports or runs code (line {code[0].lineno}); import from the modules"
+    assert not code, (
+        f"gyrolab.teach.{subsystem}/__init__.py re-exports or runs code (line {code[0].lineno}); import from the modules"
+    )

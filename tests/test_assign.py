@@ -1,5 +1,6 @@
 """Assignment of variants (gyrolab.teach.handout.assign), the group list (.group), the sheets (.sheets), the answer key (.key)
 and the two folders assign writes (.assignment_folder)."""
+
 import csv
 import html.parser
 import io
@@ -10,25 +11,24 @@ import unicodedata
 from collections import Counter
 
 import pytest
-import sympy as sp
 from hypothesis import event, example, given, settings
 from hypothesis import strategies as st
 
 from gyrolab import all_tasks, get_task
 from gyrolab.core.check import compare_solution
+from gyrolab.core.folders import MANIFEST
+from gyrolab.core.notation.expressions import expression_text
+from gyrolab.core.notation.numbers import split_scale, spreadsheet_number
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in
+from gyrolab.present.captions import variant_label, variant_value
+from gyrolab.teach.formats.documents import student_fields
+from gyrolab.teach.formats.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
 from gyrolab.teach.handout.assign import assign_variants, variant_column
 from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
-from gyrolab.teach.formats.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
-from gyrolab.core.notation.numbers import split_scale, spreadsheet_number
-from gyrolab.core.notation.expressions import expression_text
-from gyrolab.teach.typed.answers import plain_symbols
 from gyrolab.teach.handout.key import KEY_COLUMNS, key_rows, spreadsheet_value
-from gyrolab.core.folders import MANIFEST
-from gyrolab.teach.formats.documents import student_fields
 from gyrolab.teach.handout.sheets import given_text, sheet_markdown
-from gyrolab.present.captions import variant_label, variant_value
+from gyrolab.teach.typed.answers import plain_symbols
 
 
 def group(n: int) -> tuple[Student, ...]:
@@ -151,7 +151,11 @@ def test_known_assignment_is_pinned():
     """Pinned results: a change of the algorithm (which would change every teacher's sheets for a seed) must be deliberate."""
     assert [row[0] for row in assign_variants(group(5), ["2.12"], 7).table] == ["1", "3", "5", "4", "8"]
     assert assign_variants(group(5), ["1.1", "2.1"], 2024).table == (
-        ("jupiter", "12"), ("uranus", "5"), ("saturn", "1"), ("mercury", "6"), ("neptune", "11"),
+        ("jupiter", "12"),
+        ("uranus", "5"),
+        ("saturn", "1"),
+        ("mercury", "6"),
+        ("neptune", "11"),
     )
 
 
@@ -182,7 +186,9 @@ def read_csv(path):
 
 
 #: The key's Ukrainian columns by what the checks below call them.
-KEY_FIELDS = dict(zip(KEY_COLUMNS, ("no", "name", "id", "task", "variant", "quantity", "ours", "unit", "printed", "erratum")))
+KEY_FIELDS = dict(
+    zip(KEY_COLUMNS, ("no", "name", "id", "task", "variant", "quantity", "ours", "unit", "printed", "erratum"))
+)
 
 
 def read_key(out):
@@ -194,10 +200,17 @@ def test_files_written(written):
     a, out = written
     sheets = sorted(p.name for p in (out / STUDENTS_FOLDER).iterdir() if p.is_file())
     assert len(sheets) == 2 * 12 + 1 and "sheets.html" in sheets
-    notebooks = sorted(p.name for p in (out / STUDENTS_FOLDER).iterdir() if p.is_dir())  # tests/test_personal.py: inside
+    notebooks = sorted(
+        p.name for p in (out / STUDENTS_FOLDER).iterdir() if p.is_dir()
+    )  # tests/test_personal.py: inside
     assert notebooks == [f"{i + 1:02d}_{s.id}" for i, s in enumerate(a.students)]
     assert sheets[0] == "01_S00.html" and sheets[1] == "01_S00.md"
-    assert sorted(p.name for p in (out / TEACHER_FOLDER).iterdir()) == ["assignment.json", "key.csv", "key.html", "variants.csv"]
+    assert sorted(p.name for p in (out / TEACHER_FOLDER).iterdir()) == [
+        "assignment.json",
+        "key.csv",
+        "key.html",
+        "variants.csv",
+    ]
     assert sorted(p.name for p in out.iterdir()) == [MANIFEST, TEACHER_FOLDER, STUDENTS_FOLDER]
     for path in out.rglob("*"):
         assert path.is_dir() or path.stat().st_size > 0
@@ -235,7 +248,9 @@ def test_the_key_never_travels_with_the_sheets(written):
     assert not [p for p in students.rglob("*") if p.name.startswith(("key", "variants", "assignment"))]
     text = (students / "sheets.html").read_text(encoding="utf-8")
     assert "Ключ" not in text and key_marks_in(text) == [] and "†" not in text
-    given = "".join(given_text(g) for i in range(len(a.students)) for task, variant in a.pairs(i) for g in task.solve(variant).given)
+    given = "".join(
+        given_text(g) for i in range(len(a.students)) for task, variant in a.pairs(i) for g in task.solve(variant).given
+    )
     for r in key_rows(a):
         ours = r.answer.ours_text
         if r.answer.kind == "number" and PrintedNumber.parse(ours).significant >= 3:
@@ -268,7 +283,7 @@ def test_key_agrees_with_solve(written):
                         assert r["ours"] == expression_text(plain_symbols(expected))  # Unicode mathematics, not sympy's
                         continue
                 if task.id == "2.7" and name.startswith("velocity["):
-                    k = int(name[len("velocity["):-1]) - 1
+                    k = int(name[len("velocity[") : -1]) - 1
                     assert r["ours"] == expression_text(plain_symbols(solution.symbolic["velocity"][k]))
                     continue
                 if name not in {q.name for q in task.quantities}:
@@ -278,7 +293,9 @@ def test_key_agrees_with_solve(written):
                     assert r["ours"] == result
                 elif name in printed:
                     p, unit = printed[name]
-                    scale, _ = split_scale(unit)  # the column's scale is folded into the number, as a spreadsheet reads it
+                    scale, _ = split_scale(
+                        unit
+                    )  # the column's scale is folded into the number, as a spreadsheet reads it
                     assert r["printed"] == spreadsheet_number(p.text, scale)
                     as_read = PrintedNumber.parse(r["ours"].replace(",", ".").replace("E", "e"))
                     assert as_read.agrees(magnitude_in(result, unit) * 10.0**scale)
@@ -340,10 +357,13 @@ def test_sheet_of_a_symbolic_task_names_the_variant():
 
 def test_variants_csv(written):
     a, out = written
-    rows = list(csv.reader(io.StringIO((out / TEACHER_FOLDER / "variants.csv").read_text(encoding="utf-8-sig")), delimiter=";"))
+    rows = list(
+        csv.reader(io.StringIO((out / TEACHER_FOLDER / "variants.csv").read_text(encoding="utf-8-sig")), delimiter=";")
+    )
     assert rows[0] == ["№", "ПІБ", "ID", *(f"задача {t.id}" for t in a.tasks)]
-    assert [tuple(r[3:]) for r in rows[1:]] == [tuple(variant_value(v, variant_label(t, v)) for t, v in zip(a.tasks, row))
-                                               for row in a.table]
+    assert [tuple(r[3:]) for r in rows[1:]] == [
+        tuple(variant_value(v, variant_label(t, v)) for t, v in zip(a.tasks, row)) for row in a.table
+    ]
 
 
 def test_existing_folder_is_refused_then_overwritten(tmp_path):
@@ -353,7 +373,9 @@ def test_existing_folder_is_refused_then_overwritten(tmp_path):
     with pytest.raises(FileExistsError, match="вже існує"):
         write_assignment(assign_variants(group(3), ["1.3"], 1), out)
     write_assignment(assign_variants(group(3), ["1.3"], 1), out, overwrite=True)
-    assert len(list((out / STUDENTS_FOLDER).iterdir())) == 3 * 3 + 1  # no stale sheets or notebooks of the 5-student run
+    assert (
+        len(list((out / STUDENTS_FOLDER).iterdir())) == 3 * 3 + 1
+    )  # no stale sheets or notebooks of the 5-student run
     assert sorted(p.name for p in (out / STUDENTS_FOLDER).iterdir() if p.is_dir()) == ["01_S00", "02_S01", "03_S02"]
     assert (out / "notes.txt").read_text() == "mine"  # not ours: left alone
     (tmp_path / "file").write_text("x")
@@ -410,7 +432,9 @@ def check_folder(a, out):
     variants = read_csv(teacher / "variants.csv")
     assert [(r["ПІБ"], r["ID"]) for r in variants] == [(s.name, s.id) for s in a.students]
     key = read_csv(teacher / "key.csv")
-    assert [(r["№"], r["ПІБ"], r["ID"]) for r in key] == [(str(r.no), r.student.name, r.student.id) for r in key_rows(a)]
+    assert [(r["№"], r["ПІБ"], r["ID"]) for r in key] == [
+        (str(r.no), r.student.name, r.student.id) for r in key_rows(a)
+    ]
     for i, s in enumerate(a.students):
         stem = students / f"{i + 1:0{max(2, len(str(n)))}d}_{s.slug()}"
         page = check_html(stem.with_suffix(".html"))
@@ -423,7 +447,9 @@ def check_folder(a, out):
     assert all(value in all_sheets for s in a.students for _, value in student_fields(s.name, s.id))
     check_html(teacher / "key.html")
     manifest = json.loads((out / MANIFEST).read_text(encoding="utf-8"))
-    assert set(manifest["files"]) == {str(p.relative_to(out).as_posix()) for p in out.rglob("*") if p.is_file() and p.name != MANIFEST}
+    assert set(manifest["files"]) == {
+        str(p.relative_to(out).as_posix()) for p in out.rglob("*") if p.is_file() and p.name != MANIFEST
+    }
 
 
 def _norm(cell: str) -> str:
@@ -432,15 +458,39 @@ def _norm(cell: str) -> str:
 
 def _acceptable(cell: str) -> bool:
     return bool(cell) and not any(
-        unicodedata.category(c) in ("Cc", "Cs") or 0xFDD0 <= ord(c) <= 0xFDEF or (ord(c) & 0xFFFE) == 0xFFFE for c in cell
+        unicodedata.category(c) in ("Cc", "Cs") or 0xFDD0 <= ord(c) <= 0xFDEF or (ord(c) & 0xFFFE) == 0xFFFE
+        for c in cell
     )
 
 
-HEADERS = {"name": ["name", "ПІБ", "Ім'я", "ім’я", "СТУДЕНТ"], "id": ["id", "ID", "Номер", "№"], "group": ["група", "group"]}
+HEADERS = {
+    "name": ["name", "ПІБ", "Ім'я", "ім’я", "СТУДЕНТ"],
+    "id": ["id", "ID", "Номер", "№"],
+    "group": ["група", "group"],
+}
 
 
-SPECIAL_CELLS = ["Коваль Анна", "=HYPERLINK(\"x\")", "+1", "-2", "@A1", " #3", "'4", "Σωκράτης", "李小龙", "عمر",
-                 "Мельник  Петро", "Й", "Й", "x\ny", "tab\there", "Ann, B", 'say "hi"', "  ", ""]
+SPECIAL_CELLS = [
+    "Коваль Анна",
+    '=HYPERLINK("x")',
+    "+1",
+    "-2",
+    "@A1",
+    " #3",
+    "'4",
+    "Σωκράτης",
+    "李小龙",
+    "عمر",
+    "Мельник  Петро",
+    "Й",
+    "Й",
+    "x\ny",
+    "tab\there",
+    "Ann, B",
+    'say "hi"',
+    "  ",
+    "",
+]
 
 
 def _encodes(text: str, encoding: str) -> bool:
@@ -472,7 +522,9 @@ def group_lists(draw):
 
     def line(cells) -> str:
         buffer = io.StringIO()
-        csv.writer(buffer, delimiter=delimiter, quoting=quoting, lineterminator="\r\n").writerow(cells)  # quotes CR and LF
+        csv.writer(buffer, delimiter=delimiter, quoting=quoting, lineterminator="\r\n").writerow(
+            cells
+        )  # quotes CR and LF
         return buffer.getvalue().removesuffix("\r\n")
 
     lines = [line([draw(st.sampled_from(HEADERS[c])) for c in columns])]
@@ -489,8 +541,13 @@ def group_lists(draw):
 @settings(max_examples=150, deadline=None)
 @given(group_lists())
 # found by hypothesis: a row starting with "#" whose quoted cell holds a line break is not a comment, it is refused
-@example(("utf-8", 'name,id\n\n0,0\n0,1\n#,"\n"\n',
-          [("0,0", {"name": "0", "id": "0"}), ("0,1", {"name": "0", "id": "1"}), ('#,"\n"', {"name": "#", "id": "\n"})]))
+@example(
+    (
+        "utf-8",
+        'name,id\n\n0,0\n0,1\n#,"\n"\n',
+        [("0,0", {"name": "0", "id": "0"}), ("0,1", {"name": "0", "id": "1"}), ('#,"\n"', {"name": "#", "id": "\n"})],
+    )
+)
 def test_any_group_list_gives_a_correct_assignment_or_one_error_line(tmp_path_factory, sample):
     import tempfile
 
@@ -548,8 +605,19 @@ def test_check_folder_sees_a_broken_page(written, tmp_path):
 
 
 def test_names_in_any_script_and_spreadsheet_formulas(tmp_path):
-    names = ["=HYPERLINK(\"http://x\")", "+1", "@SUM(A1)", "-2+3", "'quoted", "<script>alert(1)</script>", "李小龙",
-             "عمر الخيام", "Ольга *Шевчук* [КВ]", "Σωκράτης & Co", "$x$ \\ `y`"]
+    names = [
+        '=HYPERLINK("http://x")',
+        "+1",
+        "@SUM(A1)",
+        "-2+3",
+        "'quoted",
+        "<script>alert(1)</script>",
+        "李小龙",
+        "عمر الخيام",
+        "Ольга *Шевчук* [КВ]",
+        "Σωκράτης & Co",
+        "$x$ \\ `y`",
+    ]
     text = io.StringIO()
     csv.writer(text, delimiter=";", lineterminator="\n").writerows([["ПІБ"], *([n] for n in names)])
     a = assign_variants(parse_group(text.getvalue()), ["1.3", "2.12"], 3)
@@ -579,7 +647,10 @@ def test_what_a_group_list_may_not_hold(text, message):
 
 def test_a_name_with_a_line_break_of_another_kind_stays_one_name():
     """Only LF, CR LF and CR end a line: U+2028 or NEL inside a cell is white space in the name, not a new student."""
-    assert [s.name for s in parse_group("name\nКоваль\u2028Анна\nМельник\x85Петро\n")] == ["Коваль Анна", "Мельник Петро"]
+    assert [s.name for s in parse_group("name\nКоваль\u2028Анна\nМельник\x85Петро\n")] == [
+        "Коваль Анна",
+        "Мельник Петро",
+    ]
 
 
 # --------------------------------------------------------------------- scale
@@ -605,11 +676,17 @@ def test_each_variant_is_solved_and_rendered_once_whatever_the_group(tmp_path, m
 
 def test_progress_is_reported_per_sheet(tmp_path):
     reports = []
-    write_assignment(assign_variants(group(4), ["1.3"], 1), tmp_path / "out", progress=lambda done, total: reports.append((done, total)))
+    write_assignment(
+        assign_variants(group(4), ["1.3"], 1),
+        tmp_path / "out",
+        progress=lambda done, total: reports.append((done, total)),
+    )
     assert reports == [(1, 4), (2, 4), (3, 4), (4, 4)]
 
 
-@pytest.mark.parametrize("module", ["gyrolab.teach.handout.assign", "gyrolab.teach.handout.folder", "gyrolab.teach.grading.grade"])
+@pytest.mark.parametrize(
+    "module", ["gyrolab.teach.handout.assign", "gyrolab.teach.handout.folder", "gyrolab.teach.grading.grade"]
+)
 def test_handing_out_and_grading_import_no_widget_library(module):
     """A teacher's script or a CI job assigns and grades without ipywidgets: importing the module in a fresh
     interpreter leaves ``ipywidgets`` out of ``sys.modules`` (the self-check, which needs it, is not imported)."""
@@ -618,6 +695,8 @@ def test_handing_out_and_grading_import_no_widget_library(module):
 
     code = f"import sys, {module}\nprint(sorted(m for m in ('ipywidgets', 'gyrolab.teach.selfcheck') if m in sys.modules))\n"
     root = pathlib.Path(__file__).resolve().parent.parent
-    proc = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, check=False
+    )
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert proc.stdout.strip() == "[]"

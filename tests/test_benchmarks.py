@@ -1,4 +1,5 @@
 """The benchmarks' own code runs (it is not a timed test: benchmarks/run.py reports the figures as ratios)."""
+
 import importlib.util
 import pathlib
 
@@ -22,7 +23,9 @@ def test_gimbal_timing_reports_both_derivations(timings):
 
 def test_simulation_timing_reports_each_figure(timings):
     r = timings.benchmark_simulation(repeat=1)
-    assert {"simulation_10_periods_s", "redraw_s", "compile_s"} <= set(r) and all(r[k] > 0 for k in ("simulation_10_periods_s", "redraw_s", "compile_s"))
+    assert {"simulation_10_periods_s", "redraw_s", "compile_s"} <= set(r) and all(
+        r[k] > 0 for k in ("simulation_10_periods_s", "redraw_s", "compile_s")
+    )
 
 
 def test_assign_timing_runs(timings):

@@ -1,14 +1,18 @@
 """Dynamic quantities of gyrolab.mechanics.bodies against sympy.physics.mechanics on the same models."""
+
 import pytest
 import sympy as sp
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 from sympy.physics.mechanics import Point, ReferenceFrame, RigidBody, inertia
 
 from gyrolab.course.chapter2.derivations import SEQUENCES_TABLE_2_2, table_sequence
 from gyrolab.course.chapter3 import derivations as Q3
 from gyrolab.course.chapter3.derivations import task_3_1, task_3_2, task_3_3
 from gyrolab.mechanics import models as MODELS
-from gyrolab.mechanics.bodies import BodySystem, FrameChainError, symmetric_body, tidy
+from gyrolab.mechanics.bodies import BodySystem, FrameChainError, _by_monomial, symmetric_body, tidy
 from gyrolab.mechanics.bodies import RigidBody as Body
+from gyrolab.mechanics.bodies import collect_by_first_atom as _collect_by_first_atom
 from gyrolab.mechanics.models import GIMBAL_INERTIAS, J_AXIAL, J_E, MASS, OFFSET, gimbal_gyroscope, symmetric_top
 from gyrolab.mechanics.rotations import EULER, GIMBAL, matrix_trig_zero, trig_zero
 
@@ -117,7 +121,7 @@ def test_gimbal_energy_and_angular_momenta_match_mechanics():
 def test_tidy_keeps_the_value_and_drops_the_spin_angle():
     system = symmetric_top(table_sequence(3))
     alpha, beta, gamma = system.coordinates
-    raw = (system.bodies[0].inertia_about_pole * system.omega(system.bodies[0], 3))
+    raw = system.bodies[0].inertia_about_pole * system.omega(system.bodies[0], 3)
     K_S = system.to_frame(raw, 3, 2)
     compact = tidy(K_S)
     assert matrix_trig_zero(compact - K_S)
@@ -148,12 +152,20 @@ def test_task_3_3_projections():
     a, b, c = r["system"].coordinates
     d = sp.Symbol("t")
     assert r["K2"] == sp.Matrix([J2X * a.diff(d), 0, 0])
-    assert matrix_trig_zero(r["K1"] - sp.Matrix([J1X * a.diff(d) * sp.cos(b), J1Y * b.diff(d), J1Z * a.diff(d) * sp.sin(b)]))
-    assert matrix_trig_zero(r["K"] - sp.Matrix([J_E * a.diff(d) * sp.cos(b), J_E * b.diff(d), J_AXIAL * (c.diff(d) + a.diff(d) * sp.sin(b))]))
+    assert matrix_trig_zero(
+        r["K1"] - sp.Matrix([J1X * a.diff(d) * sp.cos(b), J1Y * b.diff(d), J1Z * a.diff(d) * sp.sin(b)])
+    )
+    assert matrix_trig_zero(
+        r["K"]
+        - sp.Matrix([J_E * a.diff(d) * sp.cos(b), J_E * b.diff(d), J_AXIAL * (c.diff(d) + a.diff(d) * sp.sin(b))])
+    )
 
 
 def test_body_on_a_frame_the_chain_does_not_have():
-    with pytest.raises(FrameChainError, match=r"body 'рамка' is attached to frame 0, but the chain S→T→K→P \(1-2-3\) has moving frames 1 \(T\), 2 \(K\), 3 \(P\)"):
+    with pytest.raises(
+        FrameChainError,
+        match=r"body 'рамка' is attached to frame 0, but the chain S→T→K→P \(1-2-3\) has moving frames 1 \(T\), 2 \(K\), 3 \(P\)",
+    ):
         BodySystem(GIMBAL, [Body("рамка", 0, (1, 1, 1))])
     with pytest.raises(FrameChainError, match="frame 5"):
         BodySystem(EULER, [Body("ротор", 5, (1, 1, 1))])
@@ -173,18 +185,24 @@ def test_other_bad_bodies():
 
 
 # --- the fast helpers of tidy against the sympy functions they replace ---------------------------------------
-from hypothesis import assume, given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-
-from gyrolab.mechanics.bodies import _by_monomial
-from gyrolab.mechanics.bodies import collect_by_first_atom as _collect_by_first_atom
 
 _t = sp.Symbol("t")
 _a, _b = sp.Function("alpha")(_t), sp.Function("beta")(_t)
-_FACTORS = [sp.sin(_a), sp.cos(_a), sp.sin(_b), sp.cos(_b), sp.Symbol("J"), sp.Symbol("J_e"), _a.diff(_t), _b.diff(_t),
-            _a.diff(_t, 2), sp.Symbol("m")]
-_terms = st.lists(st.tuples(st.integers(-3, 3).filter(bool), st.lists(st.sampled_from(_FACTORS), max_size=4)),
-                  min_size=1, max_size=6)
+_FACTORS = [
+    sp.sin(_a),
+    sp.cos(_a),
+    sp.sin(_b),
+    sp.cos(_b),
+    sp.Symbol("J"),
+    sp.Symbol("J_e"),
+    _a.diff(_t),
+    _b.diff(_t),
+    _a.diff(_t, 2),
+    sp.Symbol("m"),
+]
+_terms = st.lists(
+    st.tuples(st.integers(-3, 3).filter(bool), st.lists(st.sampled_from(_FACTORS), max_size=4)), min_size=1, max_size=6
+)
 
 
 def _expanded(terms):
@@ -206,8 +224,10 @@ def test_by_monomial_is_poly_terms(terms):
     gens = sorted(expr.atoms(sp.Derivative), key=sp.default_sort_key)
     assume(gens)
     ours = {m: sp.expand(c) for m, c in _by_monomial(expr, gens).items()}
-    poly = {sp.Mul(*(g**k for g, k in zip(gens, monom))): sp.expand(c.as_expr() if hasattr(c, "as_expr") else c)
-            for monom, c in sp.Poly(expr, *gens).terms()}
+    poly = {
+        sp.Mul(*(g**k for g, k in zip(gens, monom))): sp.expand(c.as_expr() if hasattr(c, "as_expr") else c)
+        for monom, c in sp.Poly(expr, *gens).terms()
+    }
     assert ours == poly
 
 

@@ -1,5 +1,6 @@
 """The derivation cache: hits, misses, invalidation by code, the off switch, refused keys, torn entries — and that
 each cached derivation gives back exactly what it computes."""
+
 import pickle
 
 import pytest
@@ -62,7 +63,9 @@ def test_off_switch_computes_every_time_and_writes_nothing(tmp_path, monkeypatch
 
 def test_bad_switch_value(monkeypatch):
     monkeypatch.setenv("GYROLAB_CACHE", "maybe")
-    with pytest.raises(ValueError, match=r"GYROLAB_CACHE must be 'on' or 'off' \(or 1/0, true/false, yes/no\), got 'maybe'"):
+    with pytest.raises(
+        ValueError, match=r"GYROLAB_CACHE must be 'on' or 'off' \(or 1/0, true/false, yes/no\), got 'maybe'"
+    ):
         cache.cache_dir()
 
 
@@ -114,18 +117,25 @@ def test_an_exception_is_not_stored(cache_on):
 # --- every cached derivation of gyrolab: what comes back from the disk equals what was computed --------------
 #: Arguments to try for each disk-cached function of gyrolab (text checks take none).
 ARGUMENTS = {
-    "course.chapter3.derivations.solve_bodies": ("3.2", "4"), "course.chapter3.derivations.solve_equations": ("3.6", "1"),
+    "course.chapter3.derivations.solve_bodies": ("3.2", "4"),
+    "course.chapter3.derivations.solve_equations": ("3.6", "1"),
     "course.formula_sheet.comparison": ("ГМ, кути осциляції",),
-    "course.chapter2.derivations.solve_dcm": ("2.1", "5"), "course.chapter2.derivations.solve_angular_velocity": ("2.2", "5"),
-    "course.chapter2.derivations.solve_gimbal_dcm": ("2",), "course.chapter2.derivations.solve_gimbal_rates": ("2",),
-    "course.chapter2.derivations.solve_point": ("7",), "course.chapter2.derivations.methods_agree": ("7",),
-    "course.chapter4.tasks._task_change_ratio": ("4.5", 0), "course.chapter3.derivations.task_3_4": (3,),
+    "course.chapter2.derivations.solve_dcm": ("2.1", "5"),
+    "course.chapter2.derivations.solve_angular_velocity": ("2.2", "5"),
+    "course.chapter2.derivations.solve_gimbal_dcm": ("2",),
+    "course.chapter2.derivations.solve_gimbal_rates": ("2",),
+    "course.chapter2.derivations.solve_point": ("7",),
+    "course.chapter2.derivations.methods_agree": ("7",),
+    "course.chapter4.tasks._task_change_ratio": ("4.5", 0),
+    "course.chapter3.derivations.task_3_4": (3,),
     "mechanics.models._gyropendulum_equations": (True, "oscillation"),
     "course.experiments.textbook_comparison": ("4.1", "2"),
-    "course.confirmations.chapter2.confirm": ("2.16",), "course.confirmations.chapter4.confirm": ("4.5",),
+    "course.confirmations.chapter2.confirm": ("2.16",),
+    "course.confirmations.chapter4.confirm": ("4.5",),
     "present.rendering._kept_bundle": ("gyrolab.present.kinematics_views:DcmView", "2.1", "3", ()),
     "present.figures._kept_png": ("gyrolab.present.plots:rolling_energy", (), ()),
-    "present.simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0), "present.simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
+    "present.simulation_plots._impulse_trace": (5e-4, 3e-4, 3000.0, 0.01, 0.02, 2.0),
+    "present.simulation_plots._step_trace": (5e-4, 3e-4, 3000.0, 0.5, 3.0),
 }
 
 
@@ -137,8 +147,11 @@ def _all_cached():
     import gyrolab.present.simulation_plots  # noqa: F401
     import gyrolab.present.views  # noqa: F401
 
-    return {name.removeprefix("gyrolab."): f for name, f in cache.CACHED_FUNCTIONS.items() if name.startswith("gyrolab.") and "<locals>" not in name
-            and name != "gyrolab.core.cache.square"}
+    return {
+        name.removeprefix("gyrolab."): f
+        for name, f in cache.CACHED_FUNCTIONS.items()
+        if name.startswith("gyrolab.") and "<locals>" not in name and name != "gyrolab.core.cache.square"
+    }
 
 
 def _first_difference(a, b, path="result"):
@@ -161,7 +174,9 @@ def _first_difference(a, b, path="result"):
     if isinstance(a, np.ndarray):
         return None if np.array_equal(a, b) else f"{path}: array changed"
     if hasattr(a, "__dataclass_fields__"):
-        return _first_difference({f: getattr(a, f) for f in a.__dataclass_fields__}, {f: getattr(b, f) for f in b.__dataclass_fields__}, path)
+        return _first_difference(
+            {f: getattr(a, f) for f in a.__dataclass_fields__}, {f: getattr(b, f) for f in b.__dataclass_fields__}, path
+        )
     if hasattr(a, "__dict__"):
         return _first_difference(vars(a), vars(b), path)
     return None if a == b else f"{path}: {a!r:.80} became {b!r:.80}"
@@ -209,7 +224,9 @@ def test_files_changed_after_import_turn_the_cache_off_for_the_process(cache_on,
     assert len(calls) == 2 and not list(cache_on.rglob("*.pickle"))
 
 
-@pytest.mark.parametrize("value,on", [("off", False), ("0", False), ("False", False), ("no", False), ("on", True), ("1", True), ("", True)])
+@pytest.mark.parametrize(
+    "value,on", [("off", False), ("0", False), ("False", False), ("no", False), ("on", True), ("1", True), ("", True)]
+)
 def test_switch_spellings(monkeypatch, value, on):
     monkeypatch.setenv("GYROLAB_CACHE", value)
     assert (cache.cache_dir() is not None) is on
@@ -256,14 +273,23 @@ def test_a_view_class_outside_gyrolab_is_typeset_afresh(cache_on):
             return "mine: " + super()._markdown()[:10]
 
     assert view(Mine, "2.1", "2").bundle["text/markdown"].startswith("mine: ")
-    assert not list(cache_on.glob("*/gyrolab.present.rendering._kept_bundle/*.pickle"))  # (the solution's derivation is kept)
+    assert not list(
+        cache_on.glob("*/gyrolab.present.rendering._kept_bundle/*.pickle")
+    )  # (the solution's derivation is kept)
 
 
-VIEWS = [("kinematics_views", "DcmView", "2.1", "3"), ("kinematics_views", "AngularVelocityView", "2.2", "7"),
-         ("kinematics_views", "GimbalRatesView", "2.6", "1"), ("kinematics_views", "PointKinematicsView", "2.7", "5"),
-         ("kinematics_views", "PointKinematicsTable", "2.7", None), ("equations_views", "BodyQuantitiesView", "3.2", "4"),
-         ("equations_views", "EquationsView", "3.5", "2"), ("views", "SolutionView", "4.1", "3"),
-         ("simulation_views", "SimulationComparisonView", "2.13", "2"), ("plots", "rotation_frames", "2.3", "4")]
+VIEWS = [
+    ("kinematics_views", "DcmView", "2.1", "3"),
+    ("kinematics_views", "AngularVelocityView", "2.2", "7"),
+    ("kinematics_views", "GimbalRatesView", "2.6", "1"),
+    ("kinematics_views", "PointKinematicsView", "2.7", "5"),
+    ("kinematics_views", "PointKinematicsTable", "2.7", None),
+    ("equations_views", "BodyQuantitiesView", "3.2", "4"),
+    ("equations_views", "EquationsView", "3.5", "2"),
+    ("views", "SolutionView", "4.1", "3"),
+    ("simulation_views", "SimulationComparisonView", "2.13", "2"),
+    ("plots", "rotation_frames", "2.3", "4"),
+]
 
 
 @pytest.mark.parametrize("module,name,task_id,variant", VIEWS)

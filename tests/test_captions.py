@@ -1,5 +1,6 @@
 """What a reader calls each answer (gyrolab.present.captions, Answer.caption): Ukrainian words, the symbol in Unicode and
 the unit, never an internal name — in the self-check's dropdown and in the teacher's answer key (issue 18, item 3)."""
+
 import html
 import re
 
@@ -7,15 +8,15 @@ import pytest
 import sympy as sp
 
 from gyrolab import all_tasks, get_task
-from gyrolab.core.task import Solution, Task
-from gyrolab.teach.typed.key import checkable_answers
-from gyrolab.teach.typed.answers import Answer, solution_answers
-from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.core.notation.tex import FORBIDDEN, html_text, plain_text
+from gyrolab.core.task import Solution, Task
 from gyrolab.present.captions import caption, element_label
 from gyrolab.teach.formats.group import parse_group
+from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.teach.handout.key import key_csv, key_html, key_rows
 from gyrolab.teach.selfcheck import SelfCheck
+from gyrolab.teach.typed.answers import Answer, solution_answers
+from gyrolab.teach.typed.key import checkable_answers
 
 CYRILLIC = re.compile(r"[а-яіїєґ]", re.IGNORECASE)
 #: Latin words a caption may hold: the functions of a direction cosine (cos(ξ, y), cos²β).
@@ -73,7 +74,8 @@ def test_the_dropdown_of_task_1_1():
 def test_the_dropdown_of_task_2_1():
     assert dropdown("2.1", "1") == [
         f"елемент ({i}, {j}) матриці напрямних косинусів (a{'₀₁₂₃'[i]}{'₀₁₂₃'[j]} = cos({row}, {col}))"
-        for i, row in zip((1, 2, 3), "ξηζ") for j, col in zip((1, 2, 3), "xyz")
+        for i, row in zip((1, 2, 3), "ξηζ")
+        for j, col in zip((1, 2, 3), "xyz")
     ]
     assert dropdown("2.1", "1")[1] == "елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y))"
 
@@ -108,16 +110,27 @@ def test_the_dropdown_of_task_2_6():
 
 def test_the_dropdown_of_task_2_7():
     options = dropdown("2.7", "1")
-    assert options[:4] == ["координата x точки", "координата y точки", "координата z точки",
-                           "проєкція абсолютної швидкості точки на вісь x"]
-    assert options[6:8] == ["проєкція абсолютного прискорення точки на вісь x", "проєкція абсолютного прискорення точки на вісь y"]
+    assert options[:4] == [
+        "координата x точки",
+        "координата y точки",
+        "координата z точки",
+        "проєкція абсолютної швидкості точки на вісь x",
+    ]
+    assert options[6:8] == [
+        "проєкція абсолютного прискорення точки на вісь x",
+        "проєкція абсолютного прискорення точки на вісь y",
+    ]
     assert options[10] == "проєкція відносної швидкості точки на вісь y"
     assert options[13] == "проєкція переносної швидкості точки на вісь y"
     assert options[15:] == [
-        "проєкція відносного прискорення точки на вісь x", "проєкція відносного прискорення точки на вісь y",
-        "проєкція відносного прискорення точки на вісь z", "проєкція переносного прискорення точки на вісь x",
-        "проєкція переносного прискорення точки на вісь y", "проєкція переносного прискорення точки на вісь z",
-        "проєкція коріолісового прискорення точки на вісь x", "проєкція коріолісового прискорення точки на вісь y",
+        "проєкція відносного прискорення точки на вісь x",
+        "проєкція відносного прискорення точки на вісь y",
+        "проєкція відносного прискорення точки на вісь z",
+        "проєкція переносного прискорення точки на вісь x",
+        "проєкція переносного прискорення точки на вісь y",
+        "проєкція переносного прискорення точки на вісь z",
+        "проєкція коріолісового прискорення точки на вісь x",
+        "проєкція коріолісового прискорення точки на вісь y",
         "проєкція коріолісового прискорення точки на вісь z",
     ]
     assert len(options) == 24
@@ -131,19 +144,27 @@ def test_the_dropdown_still_hands_the_checker_the_answers_name():
 
 
 def test_one_caption_of_each_kind():
-    first = {t: checkable_answers(t, get_task(t).variants[0]) for t in ("2.12", "2.13", "2.15", "3.2", "3.6", "4.9", "4.13", "4.17")}
+    first = {
+        t: checkable_answers(t, get_task(t).variants[0])
+        for t in ("2.12", "2.13", "2.15", "3.2", "3.6", "4.9", "4.13", "4.17")
+    }
     assert [a.caption for a in first["2.12"]] == ["частота нутації (f, Гц)", "амплітуда нутації (ϑₘ, ″)"]
     assert first["2.13"][2].caption == "кутова швидкість прецесії (ωₚᵣ, °/год)"
     assert first["2.15"][0].caption == "період прецесії (Tвузл, р.)"  # T_node: the table of symbols' T_вузл
     captions = {a.name: a.caption for a in first["3.2"]}
     assert captions["Pi[2]"] == "потенціальна енергія, вертикальна вісь η (Π)"
-    assert captions["inertia_about_pole[1,2]"] == "елемент (1, 2) матриці моментів інерції відносно точки підвісу (осі x і y)"
+    assert (
+        captions["inertia_about_pole[1,2]"]
+        == "елемент (1, 2) матриці моментів інерції відносно точки підвісу (осі x і y)"
+    )
     assert captions["K[2][1]"] == "проєкція кінетичного моменту K на вісь ξ₂"
     assert first["3.6"][2].caption == "множник при cos²β у зведеному моменті інерції A (J₂)"
     assert first["4.9"][0].caption == "найбільша швидкість дрейфу за nₘ = 1 (ωдр, °/год)"
     assert first["4.13"][0].caption == "швидкість дрейфу (α̇′/α̇)"
     assert [a.caption for a in first["4.17"]] == [
-        "застійна зона (тертя не залежить від навантаження), δ′/δ", "застійна зона (кулонове тертя), δ′/δ"]
+        "застійна зона (тертя не залежить від навантаження), δ′/δ",
+        "застійна зона (кулонове тертя), δ′/δ",
+    ]
 
 
 # --------------------------------------------------------------------- TeX to text
@@ -219,7 +240,9 @@ def visible_html(page: str) -> str:
 def visible_csv(text: str, answers) -> str:
     """The key's CSV less our values of expressions (the ``ours`` cells of those rows)."""
     expressions = {a.ours_text for a in answers if a.kind == "expression"}
-    return "\n".join(cell for line in text.splitlines() for cell in line.split(";") if cell.strip("'\"") not in expressions)
+    return "\n".join(
+        cell for line in text.splitlines() for cell in line.split(";") if cell.strip("'\"") not in expressions
+    )
 
 
 def test_the_answer_key_names_no_answer_by_its_internal_name(assignment):
@@ -229,7 +252,10 @@ def test_the_answer_key_names_no_answer_by_its_internal_name(assignment):
     assert leaked(visible_html(page), answers) == []
     assert leaked(visible_csv(table, answers), answers) == []
     assert "амплітуда нутації (ϑ<sub>m</sub>, ″)" in page and "амплітуда нутації (ϑₘ, ″)" in table
-    assert table.splitlines()[0] == "№;ПІБ;ID;задача;варіант;величина;наше значення;одиниця;у практикумі;помилка практикуму"
+    assert (
+        table.splitlines()[0]
+        == "№;ПІБ;ID;задача;варіант;величина;наше значення;одиниця;у практикумі;помилка практикуму"
+    )
 
 
 def test_the_key_check_can_fail(assignment, monkeypatch):

@@ -61,15 +61,24 @@ def test_starred_tasks_with_stated_assumptions():
     assert any(checked for _, _, checked in derive_node_regression().steps)
 
 
-@pytest.mark.parametrize("task_id", ["2.1", "2.2", "2.3", "2.4", "2.5", "2.6", "2.7", "3.1", "3.2", "3.3", "3.4", "3.5", "3.6"])
+@pytest.mark.parametrize(
+    "task_id", ["2.1", "2.2", "2.3", "2.4", "2.5", "2.6", "2.7", "3.1", "3.2", "3.3", "3.4", "3.5", "3.6"]
+)
 def test_symbolic_tasks_refuse_overrides_by_name(task_id):
     task = get_task(task_id)
     with pytest.raises(ValueError, match=rf"task {task_id} is symbolic: it has no given data to override \(got J\)"):
         task.solve(task.variants[0], {"J": 1})
 
 
-@pytest.mark.parametrize("view,task_id,variant", [("DcmView", "2.1", "3"), ("AngularVelocityView", "2.2", "7"), ("GimbalRatesView", "2.6", "1"),
-                                               ("PointKinematicsView", "2.7", "5")])
+@pytest.mark.parametrize(
+    "view,task_id,variant",
+    [
+        ("DcmView", "2.1", "3"),
+        ("AngularVelocityView", "2.2", "7"),
+        ("GimbalRatesView", "2.6", "1"),
+        ("PointKinematicsView", "2.7", "5"),
+    ],
+)
 def test_view_markdown_of_the_tasks_solution_and_of_another(view, task_id, variant):
     import dataclasses
 

@@ -1,4 +1,5 @@
 """Chapter 4 tasks: numbers by hand, ratios independent of what does not change, the starred derivations."""
+
 import math
 
 import pytest
@@ -42,7 +43,9 @@ def test_4_2_ratio_of_the_fast_frequency():
 @pytest.mark.parametrize("task", CHANGE_TASKS, ids=lambda t: t.id)
 def test_every_ratio_depends_only_on_what_changes(task):
     # a move between planets leaves the planets' data, g_pl_earth and g_pl_moon (g_pl and g′_pl); nothing else
-    planet_data = {sp.Symbol(f"{n}_{p}") for n in chapter4.PLANET_SYMBOLS for p in task.planets} if task.planets else set()
+    planet_data = (
+        {sp.Symbol(f"{n}_{p}") for n in chapter4.PLANET_SYMBOLS for p in task.planets} if task.planets else set()
+    )
     for ch in task.changes:
         ratio = change_ratio(ch, task.scale, task.planets)
         assert not ((ratio.free_symbols - planet_data) & {sp.Symbol(n) for n in S.SYMBOL_UNITS})
@@ -50,21 +53,35 @@ def test_every_ratio_depends_only_on_what_changes(task):
 
 
 def _instrument(m, l, H, J1, c, phi):
-    return {"m": Q_(m, "kg"), "l": Q_(l, "m"), "H": Q_(H, "N*m*s"), "J_1": Q_(J1, "kg*m^2"), "c": Q_(c, "N*m/rad"), "varphi": Q_(phi, "deg")}
+    return {
+        "m": Q_(m, "kg"),
+        "l": Q_(l, "m"),
+        "H": Q_(H, "N*m*s"),
+        "J_1": Q_(J1, "kg*m^2"),
+        "c": Q_(c, "N*m/rad"),
+        "varphi": Q_(phi, "deg"),
+    }
 
 
 @settings(max_examples=25, deadline=None)
-@given(m=st.floats(0.05, 5), l=st.floats(1e-3, 0.1), H=st.floats(0.1, 10), J1=st.floats(1e-5, 1e-2), phi=st.floats(-80, 80))
+@given(
+    m=st.floats(0.05, 5), l=st.floats(1e-3, 0.1), H=st.floats(0.1, 10), J1=st.floats(1e-5, 1e-2), phi=st.floats(-80, 80)
+)
 def test_moon_ratios_equal_direct_evaluation_for_any_instrument(m, l, H, J1, phi):
     """Two methods agree: the symbolic ratio vs evaluating the formula on both planets, for a random instrument."""
     inst = _instrument(m, l, H, J1, 1.0, phi)
     earth, moon = get_planet("earth"), get_planet("moon")
     for formula in (S.pendulous_compass_frequency, S.two_degree_compass_frequency):
+
         def period(p):
             values = {"g_pl": p.gravity, "omega_pl": chapter4.planet_angular_rate(p)} | inst
             return 1 / formula.evaluate(**{s.name: values[s.name] for s in formula.parameters}).m
+
         ratio = change_ratio(Change("T", "період", formula, period=True), planets=("earth", "moon"))
-        values = {s: q for s, (_, q, _, _) in (chapter4.planet_symbol_values(earth) | chapter4.planet_symbol_values(moon)).items()}
+        values = {
+            s: q
+            for s, (_, q, _, _) in (chapter4.planet_symbol_values(earth) | chapter4.planet_symbol_values(moon)).items()
+        }
         symbolic = float(ratio.subs({s: values[s].to_base_units().m for s in ratio.free_symbols}))
         assert symbolic == pytest.approx(period(moon) / period(earth), rel=1e-9)
 

@@ -1,4 +1,5 @@
 """The checker must fail when it should: a planted mismatch, a stale erratum, a wrong hypothesis."""
+
 import dataclasses
 
 import pytest
@@ -16,8 +17,19 @@ def test_all_tasks_verify_every_printed_answer():
     results = verify_all(all_tasks())
     counts = {task_id: len(rows) for task_id, rows in results.items() if rows}
     assert counts == {
-        "1.1": 54, "1.2": 27, "1.3": 2, "1.4": 2, "1.5": 2,
-        "2.8": 9, "2.9": 9, "2.10": 18, "2.11": 18, "2.12": 18, "2.13": 27, "4.1": 18, "4.2": 18,
+        "1.1": 54,
+        "1.2": 27,
+        "1.3": 2,
+        "1.4": 2,
+        "1.5": 2,
+        "2.8": 9,
+        "2.9": 9,
+        "2.10": 18,
+        "2.11": 18,
+        "2.12": 18,
+        "2.13": 27,
+        "4.1": 18,
+        "4.2": 18,
     }
 
 
@@ -93,6 +105,9 @@ def test_unknown_hypothesis_kind_is_an_error(monkeypatch):
 
 def test_override_hypothesis_recomputes(monkeypatch):
     """g = 9.8 m/s² reproduces the Earth's printed 2.007 s too (mentioned in the evidence)."""
-    new = [dataclasses.replace(e, hypothesis="override g=9.8 m/s^2") if e.id == "A-1.1-earth-T_m" else e for e in answer_errata()]
+    new = [
+        dataclasses.replace(e, hypothesis="override g=9.8 m/s^2") if e.id == "A-1.1-earth-T_m" else e
+        for e in answer_errata()
+    ]
     _replace_errata(monkeypatch, new)
     verify_task(get_task("1.1"))

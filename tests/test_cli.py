@@ -1,17 +1,18 @@
 """The command line (gyrolab.cli.commands), run in-process through main(argv); one real subprocess."""
+
 import csv
-import re
 import pathlib
+import re
 import subprocess
 import sys
 
 import pytest
 
 from gyrolab import all_tasks, get_task
-from gyrolab.core.task import Task
 from gyrolab.cli import commands as cli
-from gyrolab.teach.formats import group as group_module
 from gyrolab.cli.commands import main
+from gyrolab.core.task import Task
+from gyrolab.teach.formats import group as group_module
 
 GROUP = "ПІБ;№\nКоваль Анна;1\nМельник Петро;2\nШевчук Ірина;3\n"
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -76,7 +77,10 @@ def test_solve_by_label_and_single_variant(capsys):
 def test_solve_symbolic_task_prints_its_elements(capsys):
     code, out, _ = run(capsys, "solve", "2.1", "--variant", "1")
     assert code == 0
-    assert "Символьні результати:" in out and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)) = −sin β" in out
+    assert (
+        "Символьні результати:" in out
+        and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)) = −sin β" in out
+    )
     code, out, _ = run(capsys, "solve", "2.2", "--variant", "1")
     assert "  проєкція кутової швидкості ω на вісь y = −α̇ sin β + γ̇" in out  # Unicode mathematics, not sympy's sstr
 
@@ -86,16 +90,22 @@ def test_solve_errors(capsys):
     assert "невідома задача «9.9»; є задачі 1.1–1.5, 2.1–2.16, 3.1–3.6, 4.1–4.18." in err
     assert "Задачі 4.19* і 4.20* — якісні" in err  # U17: why the book's 4.19*, 4.20* are not here
     assert "у задачі 2.12 немає варіанта «99»; є: 1, 2, 3" in data_error(capsys, "solve", "2.12", "--variant", "99")
-    assert "у задачі 1.1 немає варіанта «Плутон»; є: Меркурій, Венера" in data_error(capsys, "solve", "1.1", "-v", "Плутон")
+    assert "у задачі 1.1 немає варіанта «Плутон»; є: Меркурій, Венера" in data_error(
+        capsys, "solve", "1.1", "-v", "Плутон"
+    )
     assert "задача 2.12 має 9 варіантів: виберіть один параметром --variant" in data_error(capsys, "solve", "2.12")
 
 
 def test_assign_writes_the_folder(capsys, group_file, tmp_path):
     out_dir = tmp_path / "out"
-    code, out, err = run(capsys, "assign", str(group_file), "--tasks", "1.1, 2.12,2.8", "--seed", "7", "--out", str(out_dir))
+    code, out, err = run(
+        capsys, "assign", str(group_file), "--tasks", "1.1, 2.12,2.8", "--seed", "7", "--out", str(out_dir)
+    )
     assert code == 0 and err == ""
-    assert out == (f"Записано 3 аркуші й персональні блокноти в {out_dir / STUDENTS} (роздати студентам), ключ відповідей і "
-                   f"запис завдання — в {out_dir / TEACHER} (залишити собі: його читає python -m gyrolab grade). Задачі: 1.1, 2.12, 2.8; зерно: 7.\n")
+    assert out == (
+        f"Записано 3 аркуші й персональні блокноти в {out_dir / STUDENTS} (роздати студентам), ключ відповідей і "
+        f"запис завдання — в {out_dir / TEACHER} (залишити собі: його читає python -m gyrolab grade). Задачі: 1.1, 2.12, 2.8; зерно: 7.\n"
+    )
     assert len(list((out_dir / STUDENTS).glob("*.md"))) == 3
     with open(out_dir / TEACHER / "key.csv", encoding="utf-8-sig", newline="") as f:
         rows = list(csv.DictReader(f, delimiter=";"))
@@ -116,7 +126,9 @@ def test_assign_existing_folder(capsys, group_file, tmp_path):
     out_dir.mkdir()
     err = data_error(capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", str(out_dir))
     assert f"тека {out_dir} вже існує" in err and "--overwrite" in err
-    code, _, _ = run(capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", str(out_dir), "--overwrite")
+    code, _, _ = run(
+        capsys, "assign", str(group_file), "--tasks", "1.3", "--seed", "1", "--out", str(out_dir), "--overwrite"
+    )
     assert code == 0 and (out_dir / TEACHER / "key.csv").exists()
 
 
@@ -140,8 +152,12 @@ def test_assign_bad_group_list(capsys, tmp_path, text, message):
 
 def test_assign_data_errors(capsys, group_file, tmp_path):
     out = str(tmp_path / "out")
-    assert "невідома задача «7.7»" in data_error(capsys, "assign", str(group_file), "--tasks", "1.1,7.7", "--seed", "1", "--out", out)
-    assert "задачу 1.1 названо двічі" in data_error(capsys, "assign", str(group_file), "--tasks", "1.1,1.1", "--seed", "1", "--out", out)
+    assert "невідома задача «7.7»" in data_error(
+        capsys, "assign", str(group_file), "--tasks", "1.1,7.7", "--seed", "1", "--out", out
+    )
+    assert "задачу 1.1 названо двічі" in data_error(
+        capsys, "assign", str(group_file), "--tasks", "1.1,1.1", "--seed", "1", "--out", out
+    )
     err = data_error(capsys, "assign", str(tmp_path / "missing.csv"), "--tasks", "1.1", "--seed", "1", "--out", out)
     assert "missing.csv: немає такого файлу чи теки" in err  # the system's error, in Ukrainian
 
@@ -163,8 +179,8 @@ def test_assign_overwrite_failing_later_keeps_the_previous_output(capsys, group_
     out_dir = tmp_path / "out"
     assert assign(capsys, group_file, out_dir)[0] == 0
     before = snapshot(out_dir)
-    from gyrolab.teach.handout.assign import assign_variants
     from gyrolab.teach.formats.group import read_group
+    from gyrolab.teach.handout.assign import assign_variants
 
     third = assign_variants(read_group(group_file), ["1.1", "2.12"], 8).variant(2, "2.12")  # the last student's
     real = Task.solve
@@ -175,7 +191,9 @@ def test_assign_overwrite_failing_later_keeps_the_previous_output(capsys, group_
         return real(self, variant, overrides)
 
     monkeypatch.setattr(Task, "solve", failing)
-    assert "planted failure" in data_error(capsys, "assign", str(group_file), "-t", "1.1,2.12", "-s", "8", "-o", str(out_dir), "--overwrite")  # a planted error passes through
+    assert "planted failure" in data_error(
+        capsys, "assign", str(group_file), "-t", "1.1,2.12", "-s", "8", "-o", str(out_dir), "--overwrite"
+    )  # a planted error passes through
     assert snapshot(out_dir) == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["group.csv", "out"]  # no staging folder left
 
@@ -186,7 +204,9 @@ def group_file_text(folder: pathlib.Path, text: str, name: str = "group.csv") ->
     return path
 
 
-def test_assign_overwrite_with_a_file_name_too_long_keeps_the_previous_output(capsys, group_file, tmp_path, monkeypatch):
+def test_assign_overwrite_with_a_file_name_too_long_keeps_the_previous_output(
+    capsys, group_file, tmp_path, monkeypatch
+):
     """The issue's own example: a file name too long for the file system (here on the third sheet)."""
     out_dir = tmp_path / "out"
     assert assign(capsys, group_file, out_dir)[0] == 0
@@ -232,9 +252,11 @@ def test_assign_refuses_an_existing_folder_it_did_not_write(capsys, group_file, 
 
 def project_state():
     """What a refused run must not change: the project's top level, book/ and gyrolab/data (names and contents)."""
-    return ({p.name for p in ROOT.iterdir()},
-            {p.name: p.read_bytes() for p in (ROOT / "book").iterdir() if p.is_file()},
-            sorted(p.name for p in (ROOT / "gyrolab" / "data").iterdir()))
+    return (
+        {p.name for p in ROOT.iterdir()},
+        {p.name: p.read_bytes() for p in (ROOT / "book").iterdir() if p.is_file()},
+        sorted(p.name for p in (ROOT / "gyrolab" / "data").iterdir()),
+    )
 
 
 @pytest.mark.parametrize("out", ["", "book", ".", "gyrolab/data", "book/sheets", "tests", str(ROOT / "book"), ".."])
@@ -250,12 +272,22 @@ def test_assign_refuses_the_projects_folders(capsys, group_file, monkeypatch, ou
 def test_assign_out_empty_is_not_the_current_folder(capsys, group_file, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     before = snapshot(tmp_path)
-    assert "не вказано теки" in data_error(capsys, "assign", str(group_file), "-t", "1.3", "-s", "1", "-o", "", "--overwrite")
+    assert "не вказано теки" in data_error(
+        capsys, "assign", str(group_file), "-t", "1.3", "-s", "1", "-o", "", "--overwrite"
+    )
     assert snapshot(tmp_path) == before
 
 
-NASTY = ['=HYPERLINK("http://example.com/?leak","натисни")', "+1+2", "-3+4", "@SUM(A1:A9)", "=cmd|' /C calc'!A0",
-         "'=1+1", "Коваль;Анна", 'Шевчук "Ірина"']
+NASTY = [
+    '=HYPERLINK("http://example.com/?leak","натисни")',
+    "+1+2",
+    "-3+4",
+    "@SUM(A1:A9)",
+    "=cmd|' /C calc'!A0",
+    "'=1+1",
+    "Коваль;Анна",
+    'Шевчук "Ірина"',
+]
 
 
 def test_assign_exports_are_safe_in_a_spreadsheet(capsys, tmp_path):
@@ -277,7 +309,9 @@ def test_assign_exports_are_safe_in_a_spreadsheet(capsys, tmp_path):
             rows = list(csv.DictReader(f, delimiter=";"))
         for row in rows:
             for cell in row.values():
-                assert not cell.startswith(("=", "+", "-", "@", "\t", "\r")) or re.fullmatch(r"[+-]\d+([.,]\d*)?(E[+-]\d+)?", cell), cell
+                assert not cell.startswith(("=", "+", "-", "@", "\t", "\r")) or re.fullmatch(
+                    r"[+-]\d+([.,]\d*)?(E[+-]\d+)?", cell
+                ), cell
         assert set(NASTY) <= {spreadsheet_value(r["ПІБ"]) for r in rows}  # the apostrophe is all that was added
 
 
@@ -292,7 +326,7 @@ def test_assign_reports_progress_on_long_runs(capsys, group_file, tmp_path, monk
 def test_readme_shows_the_two_folders():
     """The README's teacher section shows where the key goes, apart from the sheets."""
     text = (ROOT / "README.md").read_text(encoding="utf-8")
-    section = text[text.index("## For teachers"):]
+    section = text[text.index("## For teachers") :]
     section = section[: section.index("\n## ", 3)]
     assert "--out" in section and STUDENTS in section and TEACHER in section
 
@@ -307,7 +341,10 @@ def test_readme_shows_the_two_folders():
         (["assign", "g.csv", "--tasks", "1.1", "--out", "o"], "бракує обов’язкових аргументів: --seed"),
         (["assign", "g.csv", "--tasks", "1.1", "--seed", "1"], "бракує обов’язкових аргументів: --out"),
         (["assign", "g.csv", "--tasks", "1.1,,2.8", "--seed", "1", "--out", "o"], "потрібні номери задач через кому"),
-        (["assign", "g.csv", "--tasks", "1.1", "--seed", "seven", "--out", "o"], "зерно має бути цілим числом, наприклад 7; отримано «seven»"),
+        (
+            ["assign", "g.csv", "--tasks", "1.1", "--seed", "seven", "--out", "o"],
+            "зерно має бути цілим числом, наприклад 7; отримано «seven»",
+        ),
     ],
 )
 def test_usage_errors_exit_2(capsys, argv, message):

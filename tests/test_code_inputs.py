@@ -8,6 +8,7 @@ under a summary) is allowed where a source is worth a look, with the summary's w
 and shows every input: students run and edit the cells.  A code cell whose input the built book still shows needs
 a reason in :data:`SHOWN_INPUTS`; a reason that no longer matches a cell fails too.
 """
+
 from __future__ import annotations
 
 import copy
@@ -58,16 +59,21 @@ def input_problems(nb, name: str, shown_inputs: dict = SHOWN_INPUTS) -> list[str
             prompts = [cell.metadata.get("mystnb", {}).get(key, "") for key in ("code_prompt_show", "code_prompt_hide")]
             # the book's own prompt («Показати результат», _config.yml) speaks of an output, not of code
             if not all(re.search(r"\bкод", prompt) for prompt in prompts):
-                problems.append(f"{name}[{k}]: a folded input needs its own code_prompt_show/code_prompt_hide "
-                                f"that say it is code, got {prompts}")
+                problems.append(
+                    f"{name}[{k}]: a folded input needs its own code_prompt_show/code_prompt_hide "
+                    f"that say it is code, got {prompts}"
+                )
             continue
         reason = next((key for key in shown_inputs if key[0] == name and cell.source.lstrip().startswith(key[1])), None)
         if reason is None:
             problems.append(f"{name}[{k}]: the built book shows the input «{first[:60]}» without a reason")
         else:
             reasons_used.add(reason)
-    problems += [f"{key[0]}: a reason for a shown input that no cell has: «{key[1]}»"
-                 for key in shown_inputs if key[0] == name and key not in reasons_used]
+    problems += [
+        f"{key[0]}: a reason for a shown input that no cell has: «{key[1]}»"
+        for key in shown_inputs
+        if key[0] == name and key not in reasons_used
+    ]
     return problems
 
 
@@ -77,8 +83,15 @@ def test_the_built_book_shows_outputs_not_calls(path):
 
 
 def test_every_page_of_the_book_is_read():
-    assert {p.name for p in book_notebooks()} >= {"chapter1.ipynb", "chapter2.ipynb", "chapter3.ipynb", "chapter4.ipynb",
-                                                  "errata.ipynb", "formula_sheet.ipynb", "appendix_planets.ipynb"}
+    assert {p.name for p in book_notebooks()} >= {
+        "chapter1.ipynb",
+        "chapter2.ipynb",
+        "chapter3.ipynb",
+        "chapter4.ipynb",
+        "errata.ipynb",
+        "formula_sheet.ipynb",
+        "appendix_planets.ipynb",
+    }
 
 
 def test_the_solution_tags_stay_beside_the_new_ones():
@@ -99,19 +112,24 @@ def test_an_untagged_code_cell_is_found():
     nb = _chapter1()
     nb.cells.append(nbformat.v4.new_code_cell('picker("1.2")', metadata={"tags": ["solution"]}))
     assert input_problems(nb, "chapter1.ipynb") == [
-        f"chapter1.ipynb[{len(nb.cells) - 1}]: the built book shows the input «picker(\"1.2\")» without a reason"]
+        f'chapter1.ipynb[{len(nb.cells) - 1}]: the built book shows the input «picker("1.2")» without a reason'
+    ]
 
 
 def test_the_cell_level_option_removes_an_input_too():
     nb = _chapter1()
-    nb.cells.append(nbformat.v4.new_code_cell("plots.rolling_energy()", metadata={"mystnb": {"remove_code_source": True}}))
+    nb.cells.append(
+        nbformat.v4.new_code_cell("plots.rolling_energy()", metadata={"mystnb": {"remove_code_source": True}})
+    )
     assert input_problems(nb, "chapter1.ipynb") == []
 
 
 def test_a_folded_input_must_say_it_is_code():
     nb = _chapter1()
     prompts = {"code_prompt_show": "Показати код прикладу", "code_prompt_hide": "Сховати код прикладу"}
-    nb.cells.append(nbformat.v4.new_code_cell("plots.rolling_energy()", metadata={"tags": ["hide-input"], "mystnb": prompts}))
+    nb.cells.append(
+        nbformat.v4.new_code_cell("plots.rolling_energy()", metadata={"tags": ["hide-input"], "mystnb": prompts})
+    )
     assert input_problems(nb, "chapter1.ipynb") == []
     del nb.cells[-1].metadata["mystnb"]["code_prompt_show"]
     assert len(problems := input_problems(nb, "chapter1.ipynb")) == 1 and "code_prompt_show" in problems[0]
@@ -126,7 +144,9 @@ def test_an_input_folded_in_jupyterlab_is_found():
 def test_a_stated_reason_that_matches_no_cell_is_found():
     nb = _chapter1()
     shown = {**SHOWN_INPUTS, ("chapter1.ipynb", "print(repr("): "a planted reason"}
-    assert input_problems(nb, "chapter1.ipynb", shown) == ["chapter1.ipynb: a reason for a shown input that no cell has: «print(repr(»"]
+    assert input_problems(nb, "chapter1.ipynb", shown) == [
+        "chapter1.ipynb: a reason for a shown input that no cell has: «print(repr(»"
+    ]
 
 
 def test_a_stated_reason_lets_its_cell_show_its_input():

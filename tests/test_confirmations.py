@@ -6,17 +6,27 @@ from the situation's data, never tuned to the result) plus the measurement's res
 invariants.  Further tests check what the full motion adds (second-order changes, the exact arctangent, the Magnus
 drift ∝ S³, the sense of Euler's wobble), so that a model or a measurement that went wrong would fail them.
 """
+
 import math
 import re
 
 import pytest
 
 from gyrolab.core.invariants import InvariantError
-from gyrolab.course.confirmations import INVARIANT_UK, MEASUREMENT_RTOL, Check, Confirmation, by_sign, direction, general, number
+from gyrolab.course.chapter4.tasks import planet_angular_rate
+from gyrolab.course.confirmations import (
+    INVARIANT_UK,
+    MEASUREMENT_RTOL,
+    Check,
+    Confirmation,
+    by_sign,
+    direction,
+    general,
+    number,
+)
 from gyrolab.course.confirmations import chapter2 as C2
 from gyrolab.course.confirmations import chapter4 as C4
 from gyrolab.course.planets import get_planet
-from gyrolab.course.chapter4.tasks import planet_angular_rate
 from gyrolab.present.confirmation_views import ConfirmationView, confirmation
 
 CONFIRMED = ("2.14", "2.15", "2.16", "4.3", "4.5", "4.7", "4.10", "4.13", "4.14", "4.19", "4.20")
@@ -48,7 +58,7 @@ def test_direction_and_ratio_agree_with_the_formula(results, task_id):
     for k in c.checks:
         if k.formula is None:
             continue
-        assert 0 < k.tolerance < 0.1, k.label_uk   # a stated bound of a small parameter, never "anything goes"
+        assert 0 < k.tolerance < 0.1, k.label_uk  # a stated bound of a small parameter, never "anything goes"
         assert abs(k.deviation) <= k.tolerance, (k.label_uk, k.deviation, k.tolerance)
         if k.ratio:
             assert k.direction_model == k.direction_formula, k.label_uk
@@ -66,7 +76,7 @@ def test_compass_equilibrium_is_the_exact_arctangent(results):
     assert abs(exact.deviation) < 1e-9
     linear = results["4.10"].check("швидкісна похибка")
     x = math.tan(math.radians(-exact.formula))
-    assert linear.deviation == pytest.approx(-x**2 / 3, rel=0.05)   # |arctg x| < |x| by x²/3: the cubic term
+    assert linear.deviation == pytest.approx(-(x**2) / 3, rel=0.05)  # |arctg x| < |x| by x²/3: the cubic term
 
 
 # --- what the full motion adds, checked so that it could fail -----------------------------------------------------
@@ -83,13 +93,16 @@ def test_slow_rotor_shows_the_change_the_formulas_neglect(results):
     fast = c.check("менша частота ω₁ (n = 30")
     assert abs(fast.deviation) < abs(slow.deviation) / 100
     for row in ("добуток ω₁ω₂ (повільний", "різниця ω₂ − ω₁ (повільний"):
-        assert abs(c.check(row).deviation) < 2e-6   # exact in the linear theory; the modal runs' amplitude is 1e-3 rad
+        assert abs(c.check(row).deviation) < 2e-6  # exact in the linear theory; the modal runs' amplitude is 1e-3 rad
 
 
 def test_rigid_ring_precesses_slower_by_the_inertia_term(results):
     """2.15: exactly J_e ω² sin β cos β − Hω cos β = M, so the ring's period is longer by (ω/λ)·cos i."""
     row = results["2.15"].check("період регресії")
-    n_s, n_m = (2 * math.pi / p.to("s").magnitude for p in (get_planet("earth").orbital_period, get_planet("moon").orbital_period))
+    n_s, n_m = (
+        2 * math.pi / p.to("s").magnitude
+        for p in (get_planet("earth").orbital_period, get_planet("moon").orbital_period)
+    )
     inc = math.radians(5 + 9 / 60)
     predicted = 0.75 * n_s**2 / n_m * math.cos(inc) / (2 * n_m) * math.cos(inc)
     assert row.deviation == pytest.approx(predicted, rel=0.02)
@@ -106,7 +119,7 @@ def test_euler_wobble_is_prograde_for_an_oblate_body_only():
     oblate = C2.free_wobble(1.0, 0.9, 10.0)
     prolate = C2.free_wobble(1.0, 1.2, 10.0)
     assert oblate["nu"] == pytest.approx((1.0 - 0.9) / 0.9 * 10.0, rel=1e-7)
-    assert prolate["nu"] == pytest.approx((1.0 - 1.2) / 1.2 * 10.0, rel=1e-7)   # negative: against the spin
+    assert prolate["nu"] == pytest.approx((1.0 - 1.2) / 1.2 * 10.0, rel=1e-7)  # negative: against the spin
 
 
 def test_moon_velocity_error_is_not_small(results):
@@ -115,8 +128,15 @@ def test_moon_velocity_error_is_not_small(results):
     fast = c.check("швидкісна похибка, Місяць / Земля (60")
     assert fast.tolerance == 0 and not fast.agrees and fast.direction_model == fast.direction_formula == 1
     phi, V = math.radians(60), 60 / 3.6
-    x = {p: V / (get_planet(p).radius.to("m").magnitude * planet_angular_rate(get_planet(p)).to("rad/s").magnitude * math.cos(phi))
-         for p in ("earth", "moon")}
+    x = {
+        p: V
+        / (
+            get_planet(p).radius.to("m").magnitude
+            * planet_angular_rate(get_planet(p)).to("rad/s").magnitude
+            * math.cos(phi)
+        )
+        for p in ("earth", "moon")
+    }
     assert fast.model == pytest.approx(math.atan(x["moon"]) / math.atan(x["earth"]), rel=1e-6)
     assert c.check("швидкісна похибка, Місяць / Земля (0.36").agrees
 
@@ -129,7 +149,9 @@ def test_magnus_drift_after_an_outer_impact_grows_as_the_cube_of_the_impulse(res
     inner = C4.gimbal_impact(*args, 2e-3, "inner", periods=12)
     assert small["drift"] < 0 and large["drift"] < 0
     theta = 2e-3 / (1e-4 * 2000.0)
-    assert large["drift"] / small["drift"] == pytest.approx(8.0, rel=C4.tolerance(4 * theta**2))   # tan β* ≈ S/H, a = S/A
+    assert large["drift"] / small["drift"] == pytest.approx(
+        8.0, rel=C4.tolerance(4 * theta**2)
+    )  # tan β* ≈ S/H, a = S/A
     assert abs(inner["drift"]) < 1e-6 * abs(large["drift"])
 
 
@@ -137,7 +159,7 @@ def test_drift_under_a_constant_moment_is_the_precession_law():
     rows = [C4.gimbal_step_drift(C4.DEMO_GIMBAL, 5e-4, 3e-4, w, 1e-4) for w in (3000.0, 1500.0)]
     for r in rows:
         assert r["drift"] == pytest.approx(r["drift_formula"], rel=1e-6)
-    assert rows[1]["nutation"] / rows[0]["nutation"] == pytest.approx(4.0, rel=1e-3)   # the nutation ∝ L/H²
+    assert rows[1]["nutation"] / rows[0]["nutation"] == pytest.approx(4.0, rel=1e-3)  # the nutation ∝ L/H²
 
 
 # --- the types and the view -----------------------------------------------------------------------------------------------
@@ -194,7 +216,7 @@ def test_the_drift_line_names_only_the_invariants_checked(results, texts):
     for text in texts["4.13"]:
         line = next(x for x in text.splitlines() if "інваріанти руху" in x)
         assert "енергія" not in line and INVARIANT_UK["K_outer"] in line
-    assert "енергія T − Mβ" in results["2.14"].invariants_uk   # under the constant moment, the energy with its potential
+    assert "енергія T − Mβ" in results["2.14"].invariants_uk  # under the constant moment, the energy with its potential
     for t in CONFIRMED:
         if math.isfinite(results[t].invariant_drift):
             assert results[t].invariants_uk, t
@@ -205,10 +227,12 @@ def test_the_drift_line_names_only_the_invariants_checked(results, texts):
 def test_direction_words_follow_the_computed_sign(results, texts):
     md = {t: texts[t][1] for t in ("2.14", "2.15", "4.10")}
     ring = results["2.15"].check("період регресії")
-    assert ("повільніше" in md["2.15"]) == (ring.model > ring.formula) and ("швидше" in md["2.15"]) == (ring.model < ring.formula)
+    assert ("повільніше" in md["2.15"]) == (ring.model > ring.formula) and ("швидше" in md["2.15"]) == (
+        ring.model < ring.formula
+    )
     linear = results["4.10"].check("швидкісна похибка")
     assert ("% менший" in md["4.10"]) == (abs(linear.model) < abs(linear.formula))
-    assert "прецесія зворотна" in md["2.14"] and "на захід" in md["2.14"]   # the Earth's precession is retrograde
+    assert "прецесія зворотна" in md["2.14"] and "на захід" in md["2.14"]  # the Earth's precession is retrograde
     assert by_sign(-1.0, "більший", "менший") == "менший" and by_sign(2.0, "більший", "менший") == "більший"
     with pytest.raises(InvariantError):
         by_sign(0.0, "більший", "менший")
@@ -225,7 +249,7 @@ def test_precession_direction_is_an_angle_within_its_derived_tolerance():
     assert half["angle_term"] / 10 < half["angle"] <= 2 * half["angle_term"]
     row = C2.confirm_2_14().check("кут між зміщенням осі")
     assert row.absolute_unit_uk == "рад" and row.formula == 0 and row.deviation == row.model
-    assert row.tolerance < 1e-6   # the cosine's 3·10⁻⁷ let through angles up to 8·10⁻⁴ rad
+    assert row.tolerance < 1e-6  # the cosine's 3·10⁻⁷ let through angles up to 8·10⁻⁴ rad
     with pytest.raises(ValueError, match="relatively"):
         Check("x", 1.0, 1.0, 0.1, absolute_unit_uk="рад")
 
@@ -245,8 +269,13 @@ def test_inputs_in_the_text_are_the_values_used(results):
     assert number(C2.observed("moon_node_period")[0].magnitude, ".4g", "рік") in results["2.15"].notes_uk[-1]
     assert f"{number(C4.SLOW_SPEED * 3.6, '.3g')} км/год" in results["4.15"].refinement_uk
     assert f"Jₑ = {number(C4.DEMO_ROTOR_J_E, '.2g')}" in results["4.13"].situation_uk
-    assert f"n = {number(C4.SLOW_ROTOR_RPM, '.5g')} → {number(C4.SLOW_ROTOR_RPM / 2, '.5g')}" in results["4.3"].check("менша частота ω₁ (повільний").label_uk
-    assert all(k.basis_uk for t in CONFIRMED for k in results[t].checks if k.formula is not None)   # every tolerance says where it is from
+    assert (
+        f"n = {number(C4.SLOW_ROTOR_RPM, '.5g')} → {number(C4.SLOW_ROTOR_RPM / 2, '.5g')}"
+        in results["4.3"].check("менша частота ω₁ (повільний").label_uk
+    )
+    assert all(
+        k.basis_uk for t in CONFIRMED for k in results[t].checks if k.formula is not None
+    )  # every tolerance says where it is from
 
 
 #: A number as the view writes it: digits with an optional decimal comma (superscript powers are not digits).
@@ -260,10 +289,12 @@ def test_no_number_is_shown_finer_than_the_integration_can_repeat(texts, task_id
     for text in texts[task_id]:
         for found in READER_NUMBER.finditer(text):
             digits = found[0].replace(",", "").lstrip("0")
-            assert len(digits) <= 5, (found[0], text[max(found.start() - 60, 0):found.end() + 20])
+            assert len(digits) <= 5, (found[0], text[max(found.start() - 60, 0) : found.end() + 20])
         assert not re.search(r"(?<![\d,])0,00", text), text
 
 
 def test_small_magnitudes_take_a_power_of_ten():
-    assert general(0.00018, 2) == "1.8e-04" and general(0.021, 2) == "0.021" and general(-0.00038201, 5) == "-3.8201e-04"
+    assert (
+        general(0.00018, 2) == "1.8e-04" and general(0.021, 2) == "0.021" and general(-0.00038201, 5) == "-3.8201e-04"
+    )
     assert number(0.0054, ".2g") == "⟦5.4e-03⟧" and number(30000, ".5g") == "⟦30000⟧"

@@ -1,6 +1,7 @@
 """Every physical input is checked against its domain: each given datum of each task where it enters (its override
 too), each parameter of each course formula where it is evaluated.  Non-finite values (NaN, ±inf, in any unit) are
 refused everywhere; zero and negative values wherever they are unphysical or divided by."""
+
 import math
 import re
 
@@ -45,14 +46,19 @@ NUMERIC = _numeric_tasks()
 #: The only (task, datum) → probes a task accepts: zero and negative values that are physical there.
 #: Everything else — NaN, ±inf always, zero and negative values of masses, lengths, periods, … — is refused.
 ACCEPTED = {
-    ("2.8", "theta_m"): {"zero"}, ("2.9", "theta_m"): {"zero"},  # no pitching: no gyroscopic moment
-    ("2.10", "varphi"): {"zero", "negative"}, ("2.11", "varphi"): {"zero", "negative"},  # any latitude
-    ("2.12", "F"): {"zero"}, ("2.13", "M"): {"zero"},  # no impact, no moment: no nutation
+    ("2.8", "theta_m"): {"zero"},
+    ("2.9", "theta_m"): {"zero"},  # no pitching: no gyroscopic moment
+    ("2.10", "varphi"): {"zero", "negative"},
+    ("2.11", "varphi"): {"zero", "negative"},  # any latitude
+    ("2.12", "F"): {"zero"},
+    ("2.13", "M"): {"zero"},  # no impact, no moment: no nutation
     ("2.14", "epsilon"): {"zero"},  # an axis along the ecliptic's normal: no moment
     ("2.15", "i"): {"zero", "negative"},  # cos i: the sign of the inclination does not matter
     ("4.9", "n_m"): {"zero"},  # no overload: no drift
-    ("4.10", "V_N"): {"zero", "negative"}, ("4.14", "V_N"): {"zero", "negative"},  # at rest, or a course to the south
-    ("4.10", "varphi_g"): {"zero", "negative"}, ("4.14", "varphi_g"): {"zero", "negative"},  # the equator, the south
+    ("4.10", "V_N"): {"zero", "negative"},
+    ("4.14", "V_N"): {"zero", "negative"},  # at rest, or a course to the south
+    ("4.10", "varphi_g"): {"zero", "negative"},
+    ("4.14", "varphi_g"): {"zero", "negative"},  # the equator, the south
 }
 
 
@@ -66,7 +72,9 @@ def _check_solution(task, variant, symbol, override, solution) -> list:
     for name, result in solution.results.items():
         if not all_finite(result):
             wrong.append(f"result {name} = {result:~P}")
-        elif units[name] == "J" and result.magnitude < 0:  # an energy (a moment of force, N·m, may be a signed component)
+        elif (
+            units[name] == "J" and result.magnitude < 0
+        ):  # an energy (a moment of force, N·m, may be a signed component)
             wrong.append(f"a negative energy {name} = {result:~P}")
         elif result.check("[time]") and result.magnitude <= 0:
             wrong.append(f"a period {name} = {result:~P}")
@@ -89,12 +97,17 @@ def test_every_given_datum_is_checked_when_overridden(task, solutions):
                     if datum.symbol not in message or not (f"task {task.id}" in message or "formula" in message):
                         failures.append(f"{variant} {datum.symbol}={probe}: unclear message {message!r}")
                     elif probe in ("zero", "negative") and not re.search(rf"{re.escape(datum.symbol)} = \S+", message):
-                        failures.append(f"{variant} {datum.symbol}={probe}: the message does not show the value: {message!r}")
+                        failures.append(
+                            f"{variant} {datum.symbol}={probe}: the message does not show the value: {message!r}"
+                        )
                     continue
                 except Exception as exc:  # noqa: BLE001 — anything else is the defect this test looks for
                     failures.append(f"{variant} {datum.symbol}={probe}: {type(exc).__name__}: {exc}")
                     continue
-                failures += [f"{variant} {datum.symbol}={probe}: {w}" for w in _check_solution(task, variant, datum.symbol, override, result)]
+                failures += [
+                    f"{variant} {datum.symbol}={probe}: {w}"
+                    for w in _check_solution(task, variant, datum.symbol, override, result)
+                ]
                 accepted.setdefault(datum.symbol, set()).add(probe)
     assert not failures, "\n".join(failures)
     expected = {symbol: probes for (t, symbol), probes in ACCEPTED.items() if t == task.id}
@@ -102,34 +115,71 @@ def test_every_given_datum_is_checked_when_overridden(task, solutions):
 
 
 # --- the messages, and the defects each check closes ---------------------------------------------------------------
-@pytest.mark.parametrize("overrides, message", [
-    # a negative mass gave a negative energy and moment of inertia
-    ({"M": Q_(-1, "kg")}, "task 1.1, M = -1 kg is not allowed: it needs a positive value (a mass)"),
-    ({"L": Q_(-1, "m")}, "task 1.1, L = -1 m is not allowed: it needs a positive value (a length)"),  # a NaN period
-    ({"T_rot": Q_(0, "s")}, "task 1.1, T_rot = 0 s is not allowed: it needs a positive value (a period or a duration)"),
-    ({"g": Q_(math.nan, "m/s^2")}, "task 1.1, g = nan m/s² is not allowed: it needs a finite value (an acceleration of gravity)"),
-    ({"rho": Q_(math.inf, "g/cm^3")}, "task 1.1, rho = inf g/cm³ is not allowed: it needs a finite value (a density)"),
-    ({"k": Q_(-0.5, "")}, "task 1.1, k = -0.5 is not allowed: it needs a positive value"),
-])
+@pytest.mark.parametrize(
+    "overrides, message",
+    [
+        # a negative mass gave a negative energy and moment of inertia
+        ({"M": Q_(-1, "kg")}, "task 1.1, M = -1 kg is not allowed: it needs a positive value (a mass)"),
+        ({"L": Q_(-1, "m")}, "task 1.1, L = -1 m is not allowed: it needs a positive value (a length)"),  # a NaN period
+        (
+            {"T_rot": Q_(0, "s")},
+            "task 1.1, T_rot = 0 s is not allowed: it needs a positive value (a period or a duration)",
+        ),
+        (
+            {"g": Q_(math.nan, "m/s^2")},
+            "task 1.1, g = nan m/s² is not allowed: it needs a finite value (an acceleration of gravity)",
+        ),
+        (
+            {"rho": Q_(math.inf, "g/cm^3")},
+            "task 1.1, rho = inf g/cm³ is not allowed: it needs a finite value (a density)",
+        ),
+        ({"k": Q_(-0.5, "")}, "task 1.1, k = -0.5 is not allowed: it needs a positive value"),
+    ],
+)
 def test_an_override_error_names_the_task_the_symbol_the_value_and_what_is_allowed(overrides, message):
     with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):
         get_task("1.1").solve("earth", overrides)
 
 
-@pytest.mark.parametrize("task_id, overrides, message", [
-    ("1.3", {"V": Q_(0, "m/s")}, "task 1.3, V = 0 m/s is not allowed: it needs a positive value (a velocity)"),
-    ("2.8", {"n": Q_(0, "rpm")}, "task 2.8, n = 0 rpm is not allowed: it needs a positive value (a rate of rotation)"),
-    ("2.10", {"varphi": Q_(95, "deg")}, "task 2.10, varphi = 95 deg is not allowed: it needs a latitude in [−90°, 90°]"),
-    ("2.12", {"F": Q_(-1, "N")}, "task 2.12, F = -1 N is not allowed: it needs a non-negative value (a force)"),
-    ("2.14", {"epsilon": Q_(200, "deg")}, "task 2.14, epsilon = 200 deg is not allowed: it needs an angle between two axes, in [0°, 180°]"),
-    ("4.9", {"c_Z": Q_(0, "N/m")}, "task 4.9, c_Z = 0 N/m is not allowed: it needs a positive value (a stiffness)"),
-    ("4.10", {"varphi_g": Q_(90, "deg")},
-     "task 4.10, varphi_g = 90 deg is not allowed: it needs a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)"),
-    ("4.10", {"R_pl": Q_(0, "km")}, "task 4.10, R_pl = 0 km is not allowed: it needs a positive value (a length)"),  # a ZeroDivisionError
-    ("4.2", {"s": Q_(0, "")}, "task 4.2, s = 0 is not allowed: it needs a positive value"),
-    ("4.6", {"rho_pl_moon": Q_(-3340, "kg/m^3")},
-     r"task 4.6, rho_pl_moon = -3340 kg/m³ is not allowed: it needs a positive value (a density)"),
-])
+@pytest.mark.parametrize(
+    "task_id, overrides, message",
+    [
+        ("1.3", {"V": Q_(0, "m/s")}, "task 1.3, V = 0 m/s is not allowed: it needs a positive value (a velocity)"),
+        (
+            "2.8",
+            {"n": Q_(0, "rpm")},
+            "task 2.8, n = 0 rpm is not allowed: it needs a positive value (a rate of rotation)",
+        ),
+        (
+            "2.10",
+            {"varphi": Q_(95, "deg")},
+            "task 2.10, varphi = 95 deg is not allowed: it needs a latitude in [−90°, 90°]",
+        ),
+        ("2.12", {"F": Q_(-1, "N")}, "task 2.12, F = -1 N is not allowed: it needs a non-negative value (a force)"),
+        (
+            "2.14",
+            {"epsilon": Q_(200, "deg")},
+            "task 2.14, epsilon = 200 deg is not allowed: it needs an angle between two axes, in [0°, 180°]",
+        ),
+        ("4.9", {"c_Z": Q_(0, "N/m")}, "task 4.9, c_Z = 0 N/m is not allowed: it needs a positive value (a stiffness)"),
+        (
+            "4.10",
+            {"varphi_g": Q_(90, "deg")},
+            "task 4.10, varphi_g = 90 deg is not allowed: it needs a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)",
+        ),
+        (
+            "4.10",
+            {"R_pl": Q_(0, "km")},
+            "task 4.10, R_pl = 0 km is not allowed: it needs a positive value (a length)",
+        ),  # a ZeroDivisionError
+        ("4.2", {"s": Q_(0, "")}, "task 4.2, s = 0 is not allowed: it needs a positive value"),
+        (
+            "4.6",
+            {"rho_pl_moon": Q_(-3340, "kg/m^3")},
+            r"task 4.6, rho_pl_moon = -3340 kg/m³ is not allowed: it needs a positive value (a density)",
+        ),
+    ],
+)
 def test_override_errors_of_other_tasks(task_id, overrides, message):
     task = get_task(task_id)
     with pytest.raises(ValueError, match=f"^{re.escape(message)}$"):
@@ -141,7 +191,10 @@ def test_the_starred_tasks_use_their_overrides():
     own = get_task("2.16").solve("1")
     wider = get_task("2.16").solve("1", {"J_eq": Q_(7.90e37, "kg*m^2")})
     assert wider.results["T_nut"] < own.results["T_nut"]
-    assert get_task("2.15").solve("1", {"i": Q_(0, "deg")}).results["T_node"] < get_task("2.15").solve("1").results["T_node"]
+    assert (
+        get_task("2.15").solve("1", {"i": Q_(0, "deg")}).results["T_node"]
+        < get_task("2.15").solve("1").results["T_node"]
+    )
     with pytest.raises(ValueError, match="task 2.14, T_pr = 0 a is not allowed: it needs a positive value"):
         get_task("2.14").solve("1", {"T_pr": Q_(0, "year")})
     with pytest.raises(ValueError, match="task 2.16, overrides for unknown given data: q"):
@@ -151,22 +204,34 @@ def test_the_starred_tasks_use_their_overrides():
 def test_a_relation_between_two_data_is_checked_by_the_formula():
     """(2.16*) divides by J − J_e: equal moments gave an infinite period, a prolate Earth a negative one."""
     for J_eq in (Q_(8.02e37, "kg*m^2"), Q_(9e37, "kg*m^2")):
-        with pytest.raises(ValueError, match=r"^formula T_nut \(2\.16\*\): J_ax - J_eq = -?\S+ kg·m² is not allowed; it needs a positive value$"):
+        with pytest.raises(
+            ValueError,
+            match=r"^formula T_nut \(2\.16\*\): J_ax - J_eq = -?\S+ kg·m² is not allowed; it needs a positive value$",
+        ):
             get_task("2.16").solve("1", {"J_eq": J_eq})
-    with pytest.raises(ValueError, match=r"formula T_Euler \(2\.16\*\): 1 - H_dyn = -0\.5 is not allowed; it needs a positive value"):
+    with pytest.raises(
+        ValueError, match=r"formula T_Euler \(2\.16\*\): 1 - H_dyn = -0\.5 is not allowed; it needs a positive value"
+    ):
         get_task("2.16").solve("1", {"H_dyn": Q_(1.5, "")})
 
 
 def test_an_override_must_be_a_quantity_of_the_datums_dimension():
-    with pytest.raises(ValueError, match=r"^task 1\.1, g = 9\.8 m has the wrong dimension: it needs an acceleration of gravity in units like m/s²$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^task 1\.1, g = 9\.8 m has the wrong dimension: it needs an acceleration of gravity in units like m/s²$",
+    ):
         get_task("1.1").solve("earth", {"g": Q_(9.8, "m")})
     with pytest.raises(TypeError, match=r"^task 1\.1, M must be a pint Quantity, got float -1\.0$"):
         get_task("1.1").solve("earth", {"M": -1.0})
-    assert get_task("1.1").solve("earth", {"g": Q_(980.62, "cm/s^2")}).results["T_m"].to("s").m == pytest.approx(2.00645, rel=1e-5)
+    assert get_task("1.1").solve("earth", {"g": Q_(980.62, "cm/s^2")}).results["T_m"].to("s").m == pytest.approx(
+        2.00645, rel=1e-5
+    )
 
 
 def test_an_unknown_override_lists_the_given_data():
-    with pytest.raises(ValueError, match=r"^task 1\.2, overrides for unknown given data: R \(the given data: M, R_o, T_orbit\)$"):
+    with pytest.raises(
+        ValueError, match=r"^task 1\.2, overrides for unknown given data: R \(the given data: M, R_o, T_orbit\)$"
+    ):
         get_task("1.2").solve("earth", {"R": Q_(1, "m")})
 
 
@@ -186,8 +251,11 @@ def test_the_errata_overrides_still_solve():
 
 # --- Calculation.give -------------------------------------------------------------------------------------------------
 def test_a_datum_of_no_physical_kind_must_declare_its_domain():
-    with pytest.raises(ValueError, match=r"^task x, given datum k \(a dimensionless number\) has no default domain: say which values it may take, "
-                                         r"domain= one of positive, .* or 'finite'$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^task x, given datum k \(a dimensionless number\) has no default domain: say which values it may take, "
+        r"domain= one of positive, .* or 'finite'$",
+    ):
         Calculation(task_id="x").give("k", "частка", Q_(0.5, ""))
     with pytest.raises(ValueError, match=r"given datum V \(a velocity\) has no default domain"):
         Calculation().give("V", "швидкість", Q_(1, "m/s"))
@@ -202,12 +270,23 @@ def test_a_default_domain_can_be_widened_or_narrowed():
     assert calc.value("x") == Q_(-2, "m")
     with pytest.raises(ValueError, match=r"^task x, y = nan m is not allowed: it needs a finite value \(a length\)$"):
         calc.give("y", "зміщення", Q_(math.nan, "m"), domain=ANY_FINITE)
-    with pytest.raises(ValueError, match=r"^task x, phi = 100 deg is not allowed: it needs a latitude in \[−90°, 90°\]$"):
+    with pytest.raises(
+        ValueError, match=r"^task x, phi = 100 deg is not allowed: it needs a latitude in \[−90°, 90°\]$"
+    ):
         calc.give("phi", "широта", Q_(100, "deg"), domain="latitude")
 
 
-_KINDS = st.sampled_from([("m", "kg", None), ("L", "km", None), ("T", "min", None), ("V", "m/s", ANY_FINITE), ("phi", "deg", "latitude"),
-                          ("F", "N", "nonnegative"), ("z", "", "nonzero")])
+_KINDS = st.sampled_from(
+    [
+        ("m", "kg", None),
+        ("L", "km", None),
+        ("T", "min", None),
+        ("V", "m/s", ANY_FINITE),
+        ("phi", "deg", "latitude"),
+        ("F", "N", "nonnegative"),
+        ("z", "", "nonzero"),
+    ]
+)
 _ANY_FLOAT = st.floats(allow_nan=True, allow_infinity=True)
 
 
@@ -288,11 +367,17 @@ def test_every_course_formula_refuses_non_finite_and_out_of_domain_values(formul
         if _is_angle(q):
             probes |= {"90°": Q_(90, "deg"), "−90°": Q_(-90, "deg"), "180°": Q_(180, "deg")}
         for probe, x in probes.items():
-            refused = probe in ("nan", "+inf", "-inf") or not bool(DOMAIN_RULES[rules[p.name]][0](x)) if p.name in rules else probe in ("nan", "+inf", "-inf")
+            refused = (
+                probe in ("nan", "+inf", "-inf") or not bool(DOMAIN_RULES[rules[p.name]][0](x))
+                if p.name in rules
+                else probe in ("nan", "+inf", "-inf")
+            )
             try:
                 out = _evaluate(formula, values | {p.name: x})
             except ValueError as exc:
-                if refused and not str(exc).startswith(f"{formula._label()}: {p.name} = {x:~P} is not allowed; it needs "):
+                if refused and not str(exc).startswith(
+                    f"{formula._label()}: {p.name} = {x:~P} is not allowed; it needs "
+                ):
                     failures.append(f"{p.name}={probe}: {exc}")
                 elif not refused and not str(exc).startswith(formula._label()):
                     failures.append(f"{p.name}={probe}: unclear {exc}")
@@ -311,7 +396,11 @@ def test_every_parameter_a_formula_divides_by_has_a_domain():
     """A parameter in a denominator (or under cos in one) must be declared positive or nonzero (or off the pole)."""
     missing = []
     for f in FORMULAS:
-        ruled = {name for name, rule in f.domain if isinstance(name, str) and rule in ("positive", "nonzero", "off_pole", "acute")}
+        ruled = {
+            name
+            for name, rule in f.domain
+            if isinstance(name, str) and rule in ("positive", "nonzero", "off_pole", "acute")
+        }
         relations = [name for name, _ in f.domain if not isinstance(name, str)]
         _, denominator = sp.fraction(sp.together(f.expr))
         for s in denominator.free_symbols:
@@ -325,15 +414,20 @@ def test_every_parameter_a_formula_divides_by_has_a_domain():
 @given(data=st.data())
 def test_evaluate_gives_a_finite_result_or_a_value_error_naming_the_formula(data):
     formula = data.draw(st.sampled_from(FORMULAS), label="formula")
-    values = {name: Q_(data.draw(st.one_of(_ANY_FLOAT, st.floats(-10, 10)), label=name), q.units) for name, q in BASE[id(formula)].items()}
+    values = {
+        name: Q_(data.draw(st.one_of(_ANY_FLOAT, st.floats(-10, 10)), label=name), q.units)
+        for name, q in BASE[id(formula)].items()
+    }
     non_finite = [name for name, q in values.items() if not math.isfinite(q.magnitude)]
     try:
         result = _evaluate(formula, values)
     except ValueError as exc:
         assert str(exc).startswith(formula._label())
         if non_finite:
-            assert re.match(rf"{re.escape(formula._label())}: ({'|'.join(map(re.escape, non_finite))}) = \S+ .*is not allowed; it needs a finite value",
-                            str(exc))
+            assert re.match(
+                rf"{re.escape(formula._label())}: ({'|'.join(map(re.escape, non_finite))}) = \S+ .*is not allowed; it needs a finite value",
+                str(exc),
+            )
     else:
         assert not non_finite and (result is None or all_finite(result))
 
@@ -341,9 +435,14 @@ def test_evaluate_gives_a_finite_result_or_a_value_error_naming_the_formula(data
 # --- the rules themselves ---------------------------------------------------------------------------------------------
 def test_a_domain_must_name_a_parameter_and_a_known_rule():
     x, y = sp.symbols("x y")
-    with pytest.raises(ValueError, match=r"^formula f: a domain entry must name a parameter or an expression of them; got 'H' \(parameters: x\)$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^formula f: a domain entry must name a parameter or an expression of them; got 'H' \(parameters: x\)$",
+    ):
         Formula("f", 1 / x, "", domain=(("H", "positive"),))  # a typo was silently never checked
-    with pytest.raises(ValueError, match=r"^formula f: the domain rule 'postive' of x is not one of positive, nonnegative"):
+    with pytest.raises(
+        ValueError, match=r"^formula f: the domain rule 'postive' of x is not one of positive, nonnegative"
+    ):
         Formula("f", 1 / x, "", domain=(("x", "postive"),))
     f = Formula("f", 1 / (x - y), "", domain=((x - y, "nonzero"),))
     assert f.evaluate(x=Q_(3, ""), y=Q_(1, "")).m == pytest.approx(0.5)
@@ -352,30 +451,53 @@ def test_a_domain_must_name_a_parameter_and_a_known_rule():
     assert domain_uk(f) == "x - y ≠ 0"
 
 
-@pytest.mark.parametrize("value", [Q_(math.nan, "m"), Q_(math.inf, "km"), Q_(-math.inf, "ft"), Q_(np.array([1.0, np.nan]), "m")])
+@pytest.mark.parametrize(
+    "value", [Q_(math.nan, "m"), Q_(math.inf, "km"), Q_(-math.inf, "ft"), Q_(np.array([1.0, np.nan]), "m")]
+)
 def test_a_formula_refuses_a_non_finite_value_in_any_unit(value):
     """Before, NaN went through to a NaN period and ∞ to an infinite one."""
-    with pytest.raises(ValueError, match=r"^formula T_m \(1\.3\.1\): L = .* is not allowed; it needs a finite value \(not NaN or infinite\)$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^formula T_m \(1\.3\.1\): L = .* is not allowed; it needs a finite value \(not NaN or infinite\)$",
+    ):
         F1.pendulum_period.evaluate(L=value, g=Q_(9.8, "m/s^2"))
 
 
 def test_a_result_that_overflows_is_refused():
-    with pytest.raises(ValueError, match=r"^formula J \(1\.3\.2\): the result J = inf kg·m² is not a finite real number at M = 1×10³⁰⁰ kg, R = 1×10³⁰⁰ m, k = 0\.5; the values overflow or lie outside where the formula holds$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^formula J \(1\.3\.2\): the result J = inf kg·m² is not a finite real number at M = 1×10³⁰⁰ kg, R = 1×10³⁰⁰ m, k = 0\.5; the values overflow or lie outside where the formula holds$",
+    ):
         F1.planet_moment_of_inertia.evaluate(M=Q_(1e300, "kg"), k=Q_(0.5, ""), R=Q_(np.float64(1e300), "m"))
-    with pytest.raises(ValueError, match=r"^formula J \(1\.3\.2\): cannot be evaluated at M = 1×10³⁰⁰ kg, R = 1×10³⁰⁰ m, k = 0\.5 \(.*\)$"):
-        F1.planet_moment_of_inertia.evaluate(M=Q_(1e300, "kg"), k=Q_(0.5, ""), R=Q_(1e300, "m"))  # Python floats overflow
+    with pytest.raises(
+        ValueError,
+        match=r"^formula J \(1\.3\.2\): cannot be evaluated at M = 1×10³⁰⁰ kg, R = 1×10³⁰⁰ m, k = 0\.5 \(.*\)$",
+    ):
+        F1.planet_moment_of_inertia.evaluate(
+            M=Q_(1e300, "kg"), k=Q_(0.5, ""), R=Q_(1e300, "m")
+        )  # Python floats overflow
 
 
 def test_chapter_1_and_2_formulas_have_domains_now():
     """They had none: 2π/T with T = 0, H/J_e with a negative H, M/H with H = 0 evaluated without a word."""
-    with pytest.raises(ValueError, match=r"formula omega \(1\.3\.3\): T_rot = 0 s is not allowed; it needs a positive value"):
+    with pytest.raises(
+        ValueError, match=r"formula omega \(1\.3\.3\): T_rot = 0 s is not allowed; it needs a positive value"
+    ):
         F1.spin_rate.evaluate(T_rot=Q_(0, "s"))
-    with pytest.raises(ValueError, match=r"formula lambda \(2\.18\): H = -1 m·N·s is not allowed; it needs a positive value"):
+    with pytest.raises(
+        ValueError, match=r"formula lambda \(2\.18\): H = -1 m·N·s is not allowed; it needs a positive value"
+    ):
         G.nutation_frequency.evaluate(H=Q_(-1, "N*m*s"), J_e=Q_(1, "kg*m^2"))
-    with pytest.raises(ValueError, match=r"formula omega_pr \(2\.20\): H = 0 m·N·s is not allowed; it needs a positive value"):
+    with pytest.raises(
+        ValueError, match=r"formula omega_pr \(2\.20\): H = 0 m·N·s is not allowed; it needs a positive value"
+    ):
         G.precession_rate.evaluate(M=Q_(1, "N*m"), H=Q_(0, "N*m*s"))
-    with pytest.raises(ValueError, match=r"formula beta\^\* \(4\.16\): omega_pl = 0 rad/s is not allowed; it needs a positive value"):
-        S.compass_velocity_error.evaluate(V_N=Q_(1, "m/s"), R_pl=Q_(6378, "km"), omega_pl=Q_(0, "rad/s"), varphi_g=Q_(10, "deg"))
+    with pytest.raises(
+        ValueError, match=r"formula beta\^\* \(4\.16\): omega_pl = 0 rad/s is not allowed; it needs a positive value"
+    ):
+        S.compass_velocity_error.evaluate(
+            V_N=Q_(1, "m/s"), R_pl=Q_(6378, "km"), omega_pl=Q_(0, "rad/s"), varphi_g=Q_(10, "deg")
+        )
 
 
 def test_every_rule_reads_in_ukrainian_and_every_formula_domain_is_shown():
@@ -398,5 +520,7 @@ def test_a_domain_expression_that_overflows_is_a_value_error():
     """Found by the property test above: (4.14)'s domain ω_g² + ε_k² overflowed in pint before any check."""
     from gyrolab.course.chapter4 import formulas as S
 
-    with pytest.raises(ValueError, match=r"formula alpha_dot\^o \(4.14\): omega_g\*\*2 \+ varepsilon_k\*\*2 cannot be evaluated"):
+    with pytest.raises(
+        ValueError, match=r"formula alpha_dot\^o \(4.14\): omega_g\*\*2 \+ varepsilon_k\*\*2 cannot be evaluated"
+    ):
         S.turn_drift.evaluate(omega_g=Q_(1e200, "rad/s"), varepsilon_k=Q_(1, "rad/s"), Phi_0=Q_(0.1, "rad"))

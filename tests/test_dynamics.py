@@ -5,7 +5,13 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from gyrolab.course.chapter1.derivations import derive_inertia_matrix, derive_kinetic_energy, derive_momentum
-from gyrolab.mechanics.points import PointMasses, angular_momentum_about, angular_momentum_about_pole, compare_with_definitions, momentum
+from gyrolab.mechanics.points import (
+    PointMasses,
+    angular_momentum_about,
+    angular_momentum_about_pole,
+    compare_with_definitions,
+    momentum,
+)
 
 finite = st.floats(-10, 10, allow_nan=False, allow_infinity=False)
 vec = arrays(float, 3, elements=finite)
@@ -55,7 +61,11 @@ def test_symbolic_derivations_verify():
 
 @pytest.mark.parametrize(
     "masses, positions, message",
-    [([], np.zeros((0, 3)), "non-empty"), ([1.0, -2.0], np.zeros((2, 3)), "every mass must be positive"), ([1.0], np.zeros((2, 3)), r"shape \(1, 3\)")],
+    [
+        ([], np.zeros((0, 3)), "non-empty"),
+        ([1.0, -2.0], np.zeros((2, 3)), "every mass must be positive"),
+        ([1.0], np.zeros((2, 3)), r"shape \(1, 3\)"),
+    ],
 )
 def test_point_masses_bad_input(masses, positions, message):
     with pytest.raises(ValueError, match=message):

@@ -28,7 +28,9 @@ def test_errata_ids_unique_and_fields_filled():
         assert e.cause and e.evidence and e.hypothesis, e.id
 
 
-@pytest.mark.parametrize("erratum_id", [e.id for e in answer_errata() if e.hypothesis == "typo" and e.quantity == "J_o"])
+@pytest.mark.parametrize(
+    "erratum_id", [e.id for e in answer_errata() if e.hypothesis == "typo" and e.quantity == "J_o"]
+)
 def test_typo_errata_are_contradicted_by_the_books_own_row(erratum_id):
     """A 'typo' J_o is refuted by the book's own H_o of the same row: printed H_o / ω_o agrees with our J_o."""
     e = next(x for x in answer_errata() if x.id == erratum_id)
@@ -37,7 +39,9 @@ def test_typo_errata_are_contradicted_by_the_books_own_row(erratum_id):
     answers = task.printed_answers()[e.variant]
     sol = task.solve(e.variant)
     H_printed, H_unit = answers["H_o"]
-    J_from_book = H_printed.value * magnitude_in(sol.result("H_o"), "kg*m^2/s") / magnitude_in(sol.result("H_o"), H_unit)
+    J_from_book = (
+        H_printed.value * magnitude_in(sol.result("H_o"), "kg*m^2/s") / magnitude_in(sol.result("H_o"), H_unit)
+    )
     J_from_book /= sol.result("omega_o").to("rad/s").magnitude
     J_printed, J_unit = answers["J_o"]
     ours = magnitude_in(sol.result("J_o"), J_unit)

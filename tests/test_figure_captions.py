@@ -5,6 +5,7 @@ to no figure that is not there, in the built book or in the student edition.
 The caption and alt text are myst-nb's cell-level metadata of the cell whose output is the image:
 ``"mystnb": {"figure": {"caption": ..., "name": ...}, "image": {"alt": ...}}`` (see CONTRIBUTING.md, Figures).
 """
+
 from __future__ import annotations
 
 import copy
@@ -31,8 +32,11 @@ def _chapter_number(path: pathlib.Path) -> int:
 
 def _figure_cells(nb) -> list[tuple[int, dict]]:
     """``(cell index, cell)`` for every code cell whose stored outputs hold a PNG image."""
-    return [(k, c) for k, c in enumerate(nb.cells)
-            if c.cell_type == "code" and any("image/png" in o.get("data", {}) for o in c.get("outputs", []))]
+    return [
+        (k, c)
+        for k, c in enumerate(nb.cells)
+        if c.cell_type == "code" and any("image/png" in o.get("data", {}) for o in c.get("outputs", []))
+    ]
 
 
 def caption_problems(nb, chapter: int) -> list[str]:
@@ -45,7 +49,9 @@ def caption_problems(nb, chapter: int) -> list[str]:
         alt = meta.get("image", {}).get("alt", "")
         prefix = f"Рис.\u00a0{chapter}.{number}. "  # a no-break space after «Рис.»: the number never starts a line
         if not caption.startswith(prefix) or len(caption) < len(prefix) + 20:
-            problems.append(f"cell {k}: caption should start «Рис. {chapter}.{number}. » and say what is plotted, got {caption!r}")
+            problems.append(
+                f"cell {k}: caption should start «Рис. {chapter}.{number}. » and say what is plotted, got {caption!r}"
+            )
         if name != f"fig-{chapter}-{number}":
             problems.append(f"cell {k}: figure name should be fig-{chapter}-{number}, got {name!r}")
         if len(alt.split()) < 5 or PATH_LIKE.search(alt) or not re.search("[а-яіїєґ]", alt):
@@ -133,21 +139,48 @@ def _figure(nb, number):
     return _figure_cells(nb)[number - 1][1]
 
 
-@pytest.mark.parametrize("mutate, expected", [
-    (lambda nb: _figure(nb, 2).metadata.pop("mystnb"), "caption should start «Рис. 2.2. »"),
-    (lambda nb: _figure(nb, 3).metadata["mystnb"]["figure"].update(caption="Рис.\u00a02.4. " + "x" * 40), "«Рис. 2.3. »"),
-    (lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис.\u00a02.1. "), "say what is plotted"),
-    (lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис.\u00a02.1 без крапки після номера рисунка"), "«Рис. 2.1. »"),
-    (lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис. 2.1. Повороти з пропуском, що розриває рядок"), "«Рис. 2.1. »"),
-    (lambda nb: _figure(nb, 4).metadata["mystnb"]["figure"].update(name="fig-4"), "fig-2-4"),
-    (lambda nb: _figure(nb, 5).metadata["mystnb"]["image"].update(alt="../_images/2ac204aa.png"), "alt"),
-    (lambda nb: _figure(nb, 5).metadata["mystnb"]["image"].update(alt="2ac204aa5e1f90b3c7d8"), "alt"),
-    (lambda nb: _figure(nb, 5).metadata["mystnb"]["image"].update(alt=""), "alt"),
-    (lambda nb: _figure(nb, 6).outputs.insert(0, nbformat.v4.new_output("display_data", data={"text/markdown": "розв'язок"})),
-     "one output"),
-    # a figure moved before another: the numbers no longer run in cell order
-    (lambda nb: nb.cells.insert(0, copy.deepcopy(_figure(nb, 2))), "«Рис. 2.1. »"),
-])
+@pytest.mark.parametrize(
+    "mutate, expected",
+    [
+        (lambda nb: _figure(nb, 2).metadata.pop("mystnb"), "caption should start «Рис. 2.2. »"),
+        (
+            lambda nb: _figure(nb, 3).metadata["mystnb"]["figure"].update(caption="Рис.\u00a02.4. " + "x" * 40),
+            "«Рис. 2.3. »",
+        ),
+        (
+            lambda nb: _figure(nb, 1).metadata["mystnb"]["figure"].update(caption="Рис.\u00a02.1. "),
+            "say what is plotted",
+        ),
+        (
+            lambda nb: (
+                _figure(nb, 1)
+                .metadata["mystnb"]["figure"]
+                .update(caption="Рис.\u00a02.1 без крапки після номера рисунка")
+            ),
+            "«Рис. 2.1. »",
+        ),
+        (
+            lambda nb: (
+                _figure(nb, 1)
+                .metadata["mystnb"]["figure"]
+                .update(caption="Рис. 2.1. Повороти з пропуском, що розриває рядок")
+            ),
+            "«Рис. 2.1. »",
+        ),
+        (lambda nb: _figure(nb, 4).metadata["mystnb"]["figure"].update(name="fig-4"), "fig-2-4"),
+        (lambda nb: _figure(nb, 5).metadata["mystnb"]["image"].update(alt="../_images/2ac204aa.png"), "alt"),
+        (lambda nb: _figure(nb, 5).metadata["mystnb"]["image"].update(alt="2ac204aa5e1f90b3c7d8"), "alt"),
+        (lambda nb: _figure(nb, 5).metadata["mystnb"]["image"].update(alt=""), "alt"),
+        (
+            lambda nb: _figure(nb, 6).outputs.insert(
+                0, nbformat.v4.new_output("display_data", data={"text/markdown": "розв'язок"})
+            ),
+            "one output",
+        ),
+        # a figure moved before another: the numbers no longer run in cell order
+        (lambda nb: nb.cells.insert(0, copy.deepcopy(_figure(nb, 2))), "«Рис. 2.1. »"),
+    ],
+)
 def test_a_planted_bad_caption_is_caught(mutate, expected):
     problems = caption_problems(_planted(mutate), 2)
     assert any(expected in p for p in problems), problems
@@ -164,6 +197,7 @@ def test_a_figure_never_referred_to_is_caught():
         for cell in nb.cells:
             if cell.cell_type == "markdown":
                 cell.source = re.sub(r"рис\.\s2\.8", "рисунок нижче", cell.source)  # a no-break space or not
+
     problems = reference_problems(_planted(drop), 2)
     assert problems == ["рис. 2.8 is never referred to from the prose"]
 

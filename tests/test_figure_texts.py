@@ -9,6 +9,7 @@ figure objects, and the PNGs the cells show are checked to be exactly the ones t
 so no figure is left out.  A cell that calls a figure function but stores no image would be missed: that is a
 failure too.
 """
+
 from __future__ import annotations
 
 import ast
@@ -79,7 +80,9 @@ def legibility_problems(fig) -> list[str]:
         size = t.get_fontsize()
         phone, laptop = shown_px(size, width, PHONE_COLUMN), shown_px(size, width, LAPTOP_COLUMN)
         if phone < PHONE_MIN_PX or laptop < LAPTOP_MIN_PX:
-            found.append(f"{t.get_text()!r}: {size:g} pt in a {width:g}-in figure is {phone:.1f} px on a phone, {laptop:.1f} px on a laptop")
+            found.append(
+                f"{t.get_text()!r}: {size:g} pt in a {width:g}-in figure is {phone:.1f} px on a phone, {laptop:.1f} px on a laptop"
+            )
     return found
 
 
@@ -93,9 +96,13 @@ def _figure_cells(path: pathlib.Path):
 
 def _calls_a_figure_function(source: str) -> bool:
     """Whether a cell names a function of the figure modules (``plots.rolling_energy``, ``render=plots.…``)."""
-    return any(isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in FIGURE_MODULES
-               and callable(getattr(FIGURE_MODULES[node.value.id], node.attr, None))
-               for node in ast.walk(ast.parse(source)))
+    return any(
+        isinstance(node, ast.Attribute)
+        and isinstance(node.value, ast.Name)
+        and node.value.id in FIGURE_MODULES
+        and callable(getattr(FIGURE_MODULES[node.value.id], node.attr, None))
+        for node in ast.walk(ast.parse(source))
+    )
 
 
 def _shown_pngs(result) -> list[bytes]:
@@ -141,8 +148,12 @@ def book_figures() -> tuple:
 
 def test_every_cell_that_draws_a_figure_shows_one():
     """The figure cells are found by their stored image: a cell naming a figure function without one is an error."""
-    found = [f"{path.stem}: {cell.source[:60]!r}" for path in CHAPTERS for cell in _figure_cells(path)[1]
-             if _calls_a_figure_function(cell.source) and cell not in _figure_cells(path)[2]]
+    found = [
+        f"{path.stem}: {cell.source[:60]!r}"
+        for path in CHAPTERS
+        for cell in _figure_cells(path)[1]
+        if _calls_a_figure_function(cell.source) and cell not in _figure_cells(path)[2]
+    ]
     assert found == []
     assert _calls_a_figure_function('picker("2.12", render=plots.impulse_nutation)')
     assert not _calls_a_figure_function('picker("2.12", render=SimulationComparisonView)')
@@ -176,7 +187,11 @@ def test_every_text_of_every_figure_is_in_the_readers_notation():
 
 
 def test_every_text_of_every_figure_is_legible_on_a_phone_and_a_laptop():
-    found = [f"{chapter} {source[:40]!r}: {p}" for chapter, source, fig, _ in book_figures() for p in legibility_problems(fig)]
+    found = [
+        f"{chapter} {source[:40]!r}: {p}"
+        for chapter, source, fig, _ in book_figures()
+        for p in legibility_problems(fig)
+    ]
     assert found == []
 
 
@@ -207,9 +222,20 @@ def test_each_check_finds_its_planted_defect(kind):
 
 
 def test_what_the_book_writes_passes():
-    good = ["−2·10⁻⁴", "0,5", "задача 2.12, варіант 1", "наближена теорія\n(2.18), (2.19)", "послідовність 1-3-2;",
-            r"$\vartheta_{m}$ = 1,31·10⁻⁴″", "67\u00a0%", r"$H^2/(M J_{e}) = 1/\vartheta_{m}$ = 10", "суцільна куля\n(задача 1.3)",
-            "вертикаль — $x_c$", "10²", "Рис. 2.3"]
+    good = [
+        "−2·10⁻⁴",
+        "0,5",
+        "задача 2.12, варіант 1",
+        "наближена теорія\n(2.18), (2.19)",
+        "послідовність 1-3-2;",
+        r"$\vartheta_{m}$ = 1,31·10⁻⁴″",
+        "67\u00a0%",
+        r"$H^2/(M J_{e}) = 1/\vartheta_{m}$ = 10",
+        "суцільна куля\n(задача 1.3)",
+        "вертикаль — $x_c$",
+        "10²",
+        "Рис. 2.3",
+    ]
     assert [p for text in good for p in text_problems(text)] == []
 
 

@@ -1,5 +1,6 @@
 """The book's figures as PNGs: drawn in one fixed style, so what the cache gives back is what drawing gives —
 and only what its key can name is kept."""
+
 import base64
 import dataclasses
 import functools
@@ -16,7 +17,11 @@ from gyrolab.present.widgets import SliderFigure, picker
 
 def _entries(root):
     """The kept figures and views (not the derivations and simulations they are drawn from)."""
-    return sorted(p for p in root.rglob("*.pickle") if p.parent.name in ("gyrolab.present.figures._kept_png", "gyrolab.present.rendering._kept_bundle"))
+    return sorted(
+        p
+        for p in root.rglob("*.pickle")
+        if p.parent.name in ("gyrolab.present.figures._kept_png", "gyrolab.present.rendering._kept_bundle")
+    )
 
 
 def _png(bundle) -> bytes:
@@ -96,8 +101,11 @@ def test_pickers_show_kept_figures_whether_given_a_number_or_the_task(cache_on):
     assert first == again and len(_entries(cache_on)) == 1
     drawn = picker(get_task("2.12"), render=plots.impulse_nutation).output.outputs[0]["data"]["image/png"]
     assert drawn == first and len(_entries(cache_on)) == 1
-    sliders = {"spin_rpm": ("n", 200, 30000, 100, 3000), "impulse": ("S", 0.001, 0.1, 0.001, 0.01),
-               "moment": ("M", 0.05, 5.0, 0.05, 0.5)}
+    sliders = {
+        "spin_rpm": ("n", 200, 30000, 100, 3000),
+        "impulse": ("S", 0.001, 0.1, 0.001, 0.01),
+        "moment": ("M", 0.05, 5.0, 0.05, 0.5),
+    }
     s = SliderFigure(simulation_plots.apex_traces, sliders)
     s.sliders["spin_rpm"].value = 12000  # drawn, not kept: a slider has endless positions
     s.sliders["spin_rpm"].value = 3000  # back where the book shows it: read
@@ -110,10 +118,16 @@ def test_a_failing_figure_is_not_kept(cache_on):
     assert _entries(cache_on) == []
 
 
-@pytest.mark.parametrize("show", [lambda: figures.image(plots.rolling_energy), lambda: view(plots.gimbal_chain, "3.3", "1"),
-                                  lambda: figures.image(sensing_plots.compass_velocity_error),
-                                  lambda: figures.image(sensing_plots.schuler_periods),
-                                  lambda: figures.image(sensing_plots.gimbal_impact, A=3.0, J3=1.0)])
+@pytest.mark.parametrize(
+    "show",
+    [
+        lambda: figures.image(plots.rolling_energy),
+        lambda: view(plots.gimbal_chain, "3.3", "1"),
+        lambda: figures.image(sensing_plots.compass_velocity_error),
+        lambda: figures.image(sensing_plots.schuler_periods),
+        lambda: figures.image(sensing_plots.gimbal_impact, A=3.0, J3=1.0),
+    ],
+)
 def test_every_figure_a_chapter_shows_is_a_png(show):
     shown = show()
     data = shown.data if hasattr(shown, "data") else _png(shown.bundle)

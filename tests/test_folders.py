@@ -1,5 +1,6 @@
 """Safe output folders (gyrolab.core.folders): the project's folders refused, a manifest, written aside and swapped in,
 and every planted failure leaving the previous output byte for byte."""
+
 import errno
 import json
 import os
@@ -174,8 +175,15 @@ def test_a_teachers_file_in_the_way_is_not_replaced(previous):
     assert snapshot(previous) == before
 
 
-@pytest.mark.parametrize("manifest", ["not json", '{"format": 1}', '{"format": 1, "files": {"../outside.txt": {"sha256": "", "bytes": 0}}}',
-                                      '{"format": 1, "files": {"/etc/passwd": {"sha256": "", "bytes": 0}}}'])
+@pytest.mark.parametrize(
+    "manifest",
+    [
+        "not json",
+        '{"format": 1}',
+        '{"format": 1, "files": {"../outside.txt": {"sha256": "", "bytes": 0}}}',
+        '{"format": 1, "files": {"/etc/passwd": {"sha256": "", "bytes": 0}}}',
+    ],
+)
 def test_a_damaged_manifest_is_refused(previous, manifest):
     (previous / MANIFEST).write_text(manifest)
     (previous.parent / "outside.txt").write_text("not ours")
@@ -216,7 +224,9 @@ def test_a_full_disk_leaves_a_new_output_absent(tmp_path, monkeypatch):
         real(self, data)
 
     monkeypatch.setattr(output._Writer, "_put", full)
-    with pytest.raises(OSError, match="No space"):  # the system's own error passes through; the CLI names it in Ukrainian
+    with pytest.raises(
+        OSError, match="No space"
+    ):  # the system's own error passes through; the CLI names it in Ukrainian
         write(tmp_path / "a" / "b" / "out", {f"{k}.txt": "x" for k in range(5)})
     assert list(tmp_path.iterdir()) == []  # not even the parents it created
 

@@ -1,4 +1,5 @@
 """The formula index (gyrolab.course.formulas): the fields of a Formula, the equation table, reused numbers, the CLI."""
+
 import importlib
 import pkgutil
 import re
@@ -7,16 +8,16 @@ import pytest
 import sympy as sp
 
 from gyrolab import get_task
+from gyrolab.cli.commands import main
 from gyrolab.core.formula import DOMAIN_RULES, Formula
 from gyrolab.core.tables import read_table
 from gyrolab.course import formula_sheet
-from gyrolab.course.chapter1 import formulas as F1
 from gyrolab.course import formulas as index
+from gyrolab.course.chapter1 import formulas as F1
 from gyrolab.course.chapter2 import formulas as G
 from gyrolab.course.chapter4 import derivations as D
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.registry import CHAPTERS
-from gyrolab.cli.commands import main
 
 x, y = sp.symbols("x y")
 ROWS = read_table(index.EQUATIONS_TABLE).rows
@@ -66,7 +67,10 @@ def test_the_fields_compose_the_citation_the_views_have_always_printed():
 
 def test_a_ratio_built_from_a_formula_cites_the_same_place():
     steps = get_task("4.2").solve("1").steps  # the ratios new/old of (4.2) and (4.3)
-    assert [(s.formula.number, s.formula.section, s.formula.ref) for s in steps] == [("4.2", "4.1.1", "4.2"), ("4.3", "4.1.1", "4.3")]
+    assert [(s.formula.number, s.formula.section, s.formula.ref) for s in steps] == [
+        ("4.2", "4.1.1", "4.2"),
+        ("4.3", "4.1.1", "4.3"),
+    ]
 
 
 # --- the equation table -------------------------------------------------------------------------------------
@@ -90,12 +94,15 @@ def test_a_duplicate_number_and_section_fails():
         index.build_index([*ROWS, _row("4.9", "4.1.2")], [])
 
 
-@pytest.mark.parametrize("number, section, message", [
-    ("4,9", "4.1.2", r"number '4,9' \(section 4\.1\.2\) is not an equation number of the form N\.M"),
-    ("4.09", "4.1.2", r"number '4\.09'"),
-    ("4.9", "4.1.x", r"section '4\.1\.x' of \(4\.9\) is not a section of chapter 4"),
-    ("4.9", "3.1.2", r"section '3\.1\.2' of \(4\.9\) is not a section of chapter 4"),
-])
+@pytest.mark.parametrize(
+    "number, section, message",
+    [
+        ("4,9", "4.1.2", r"number '4,9' \(section 4\.1\.2\) is not an equation number of the form N\.M"),
+        ("4.09", "4.1.2", r"number '4\.09'"),
+        ("4.9", "4.1.x", r"section '4\.1\.x' of \(4\.9\) is not a section of chapter 4"),
+        ("4.9", "3.1.2", r"section '3\.1\.2' of \(4\.9\) is not a section of chapter 4"),
+    ],
+)
 def test_a_malformed_row_fails(number, section, message):
     with pytest.raises(ValueError, match=message):
         index.build_index([*ROWS[:3], _row(number, section)], [])
@@ -103,17 +110,23 @@ def test_a_malformed_row_fails(number, section, message):
 
 def test_a_formula_citing_a_number_the_table_lacks_fails():
     stray = Formula("w", x / y, "1/s", "4.23", "вигадана", section="4.1.2")
-    with pytest.raises(ValueError, match=r"formula w \(вигадана\) cites \(4\.23\), which equations_practicum\.csv does not list"):
+    with pytest.raises(
+        ValueError, match=r"formula w \(вигадана\) cites \(4\.23\), which equations_practicum\.csv does not list"
+    ):
         index.build_index(ROWS, [stray])
 
 
 def test_a_formula_citing_a_reused_number_must_say_its_section():
     vague = Formula("theta_m", x / y, "arcsec", "2.19", "амплітуда")
-    with pytest.raises(ValueError, match=r"cites \(2\.19\), which the book prints in §2\.1\.6, §2\.3\.1; its section '' says neither"):
+    with pytest.raises(
+        ValueError, match=r"cites \(2\.19\), which the book prints in §2\.1\.6, §2\.3\.1; its section '' says neither"
+    ):
         index.build_index(ROWS, [vague])
     built = index.build_index(ROWS, [Formula("theta_m", x / y, "arcsec", "2.19", "амплітуда", section="2.3.1")])
     by_place = {(e.number, e.section): e for e in built.entries}
-    assert [f.symbol for f in by_place[("2.19", "2.3.1")].formulas] == ["theta_m"] and by_place[("2.19", "2.1.6")].formulas == ()
+    assert [f.symbol for f in by_place[("2.19", "2.3.1")].formulas] == ["theta_m"] and by_place[
+        ("2.19", "2.1.6")
+    ].formulas == ()
 
 
 def test_an_implementation_of_an_equation_the_table_lacks_fails():
@@ -130,21 +143,32 @@ def test_every_row_is_an_entry_and_no_entry_claims_a_number_the_table_lacks():
 
 
 # --- reused numbers -----------------------------------------------------------------------------------------
-@pytest.mark.parametrize("number, formula, printed_matrix", [
-    ("2.19", G.impulse_nutation_amplitude, G.book_euler_matrix),
-    ("2.20", G.precession_rate, G.book_krylov_matrix),
-])
+@pytest.mark.parametrize(
+    "number, formula, printed_matrix",
+    [
+        ("2.19", G.impulse_nutation_amplitude, G.book_euler_matrix),
+        ("2.20", G.precession_rate, G.book_krylov_matrix),
+    ],
+)
 def test_a_reused_number_is_disambiguated_by_section(number, formula, printed_matrix):
-    with pytest.raises(index.AmbiguousNumberError, match=rf"prints \({re.escape(number)}\) twice: §2\.1\.6 .*, §2\.3\.1 .*give the section"):
+    with pytest.raises(
+        index.AmbiguousNumberError,
+        match=rf"prints \({re.escape(number)}\) twice: §2\.1\.6 .*, §2\.3\.1 .*give the section",
+    ):
         index.formula(number)
     nutation, matrix = index.entries(number)
     assert (nutation.section, matrix.section) == ("2.1.6", "2.3.1")
     assert nutation.reused_in == ("2.3.1",) and matrix.reused_in == ("2.1.6",)
     assert index.formula(number, section="2.1.6").formulas == (formula,)
     matrix_entry = index.formula(number, section="2.3.1")
-    assert matrix_entry.formulas == () and f"{printed_matrix.__module__}.{printed_matrix.__qualname__}" in matrix_entry.implemented_by
+    assert (
+        matrix_entry.formulas == ()
+        and f"{printed_matrix.__module__}.{printed_matrix.__qualname__}" in matrix_entry.implemented_by
+    )
     assert "номер надруковано також у §2.1.6" in matrix_entry.where_uk
-    with pytest.raises(ValueError, match=rf"\({re.escape(number)}\) is not printed in §2\.2; it is in §2\.1\.6, §2\.3\.1"):
+    with pytest.raises(
+        ValueError, match=rf"\({re.escape(number)}\) is not printed in §2\.2; it is in §2\.1\.6, §2\.3\.1"
+    ):
         index.formula(number, section="2.2")
 
 
@@ -181,7 +205,9 @@ def test_the_list_assembled_from_the_chapters_holds_every_formula_of_their_modul
     for module in modules:
         for name, value in vars(module).items():
             if isinstance(value, Formula) and not name.startswith("_"):
-                assert any(f is value for f in listed), f"{module.__name__}.{name} is missing from its chapter's FORMULAS"
+                assert any(f is value for f in listed), (
+                    f"{module.__name__}.{name} is missing from its chapter's FORMULAS"
+                )
     assert len(listed) == len({id(f) for f in listed})
 
 
@@ -192,7 +218,9 @@ def test_every_chapter_is_one_template():
         assert chapter.__all__ == ["TASKS", "FORMULAS", "DERIVED_FORMULAS", "PROOFS"], chapter.__name__
         parts = {info.name for info in pkgutil.iter_modules(chapter.__path__)}
         assert {"tasks"} <= parts <= {"formulas", "tasks", "derivations", "errata"}, (chapter.__name__, parts)
-        assert ("formulas" in parts) == bool(chapter.FORMULAS) and ("errata" in parts) == bool(chapter.PROOFS), chapter.__name__
+        assert ("formulas" in parts) == bool(chapter.FORMULAS) and ("errata" in parts) == bool(chapter.PROOFS), (
+            chapter.__name__
+        )
         assert all(t.id.startswith(chapter.__name__[-1] + ".") for t in chapter.TASKS)
 
 
@@ -213,10 +241,19 @@ def test_sheet_entries_are_reached_by_the_keys_of_the_formula_sheet():
     assert (e.number, e.section, e.implemented_by) == ("", "", ("gyrolab.course.formula_sheet.comparison('ГКП')",))
 
 
-@pytest.mark.parametrize("text, message", [
-    ("9.9", r"the practicum prints no equation \(9\.9\); it numbers \(1\.1\)–\(1\.10\), \(2\.1\)–\(2\.21\), \(3\.1\)–\(3\.18\), \(4\.1\)–\(4\.22\)"),
-    ("4,9", r"'4,9' is not an equation number of the form N\.M .* nor a formula-sheet key; keys: «диференціювання»"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        (
+            "9.9",
+            r"the practicum prints no equation \(9\.9\); it numbers \(1\.1\)–\(1\.10\), \(2\.1\)–\(2\.21\), \(3\.1\)–\(3\.18\), \(4\.1\)–\(4\.22\)",
+        ),
+        (
+            "4,9",
+            r"'4,9' is not an equation number of the form N\.M .* nor a formula-sheet key; keys: «диференціювання»",
+        ),
+    ],
+)
 def test_an_unknown_number_is_a_clear_error(text, message):
     with pytest.raises(ValueError, match=message):
         index.formula(text)
@@ -240,7 +277,10 @@ def test_the_tasks_that_use_a_formula_come_from_the_solutions():
 
 def test_every_domain_rule_reads_in_ukrainian():
     assert set(index.DOMAIN_UK) == set(DOMAIN_RULES)
-    assert index.domain_uk(S.compass_velocity_error) == "|varphi_g| < 90° (не на полюсі: формула ділить на cos φ); R_pl > 0; omega_pl > 0"
+    assert (
+        index.domain_uk(S.compass_velocity_error)
+        == "|varphi_g| < 90° (не на полюсі: формула ділить на cos φ); R_pl > 0; omega_pl > 0"
+    )
 
 
 # --- the command line --------------------------------------------------------------------------------------------
@@ -269,7 +309,9 @@ def test_cli_formula_of_a_used_and_a_reused_number(capsys):
     code, out, _ = run(capsys, "formula", "4.16")
     assert code == 0 and "  задачі: 4.10, 4.14, 4.15" in out and "    умова: усталений режим, VN ≪ Rω cos φ" in out
     code, out, _ = run(capsys, "formula", "2.20")
-    assert code == 0 and out.startswith("Номер (2.20) у практикумі надруковано двічі: §2.1.6, §2.3.1.\n(2.20) — кутова швидкість")
+    assert code == 0 and out.startswith(
+        "Номер (2.20) у практикумі надруковано двічі: §2.1.6, §2.3.1.\n(2.20) — кутова швидкість"
+    )
     assert "\n(2.20) — матриця напрямних косинусів для кутів Крилова" in out and "помилка T-2.20" in out
     code, out, _ = run(capsys, "formula", "2.20", "--section", "2.3.1")
     assert code == 0 and out.startswith("(2.20) — матриця") and "кутова швидкість" not in out
@@ -284,25 +326,37 @@ def test_cli_formula_list_has_a_line_per_entry(capsys):
         assert sum(line.startswith(f"({row['number']}) §{row['section']} — ") for line in lines) == 1, row
     assert any(line.startswith("(4.9) §4.1.2 — дрейф Магнуса; формули: α̇; задачі: —") for line in lines)
     assert any(line.startswith("«СЗГ» — Рівняння руху СЗГ") for line in lines)
-    assert any(line.startswith("Tₘ = 2π√(L/g), одиниця: с — період математичного маятника (§1.3.1); задачі: 1.1") for line in lines)
+    assert any(
+        line.startswith("Tₘ = 2π√(L/g), одиниця: с — період математичного маятника (§1.3.1); задачі: 1.1")
+        for line in lines
+    )
     assert not any("gyrolab." in line for line in lines)  # no module path unless --code asks for them
 
 
-@pytest.mark.parametrize("argv, message", [
-    (("formula", "9.9"), "у практикумі немає рівняння «9.9»; рівняння мають номери (1.1)–(1.10)"),
-    (("formula", "4,9"), "у практикумі немає ні рівняння, ні запису конспекту «4,9»"),
-    (("formula", "2.19", "--section", "2.2"), "(2.19) не надруковано в розділі «2.2»; його надруковано у §2.1.6, §2.3.1"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (("formula", "9.9"), "у практикумі немає рівняння «9.9»; рівняння мають номери (1.1)–(1.10)"),
+        (("formula", "4,9"), "у практикумі немає ні рівняння, ні запису конспекту «4,9»"),
+        (
+            ("formula", "2.19", "--section", "2.2"),
+            "(2.19) не надруковано в розділі «2.2»; його надруковано у §2.1.6, §2.3.1",
+        ),
+    ],
+)
 def test_cli_an_unknown_number_is_a_data_error(capsys, argv, message):
     code, out, err = run(capsys, *argv)
     assert code == 1 and out == "" and err.count("\n") == 1 and "Traceback" not in err
     assert err.startswith(f"python -m gyrolab: помилка: {message}")
 
 
-@pytest.mark.parametrize("argv, message", [
-    (("formula",), "потрібен один з аргументів: НОМЕР --list"),
-    (("formula", "4.9", "--list"), "не можна вживати разом з аргументом"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (("formula",), "потрібен один з аргументів: НОМЕР --list"),
+        (("formula", "4.9", "--list"), "не можна вживати разом з аргументом"),
+    ],
+)
 def test_cli_formula_usage_errors(capsys, argv, message):
     code, out, err = run(capsys, *argv)
     assert code == 2 and "використання: python -m gyrolab formula" in err and message in err

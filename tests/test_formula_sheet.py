@@ -1,4 +1,5 @@
 """The formula sheet (seed 001) against our derivations: verdicts, the differences and their evidence."""
+
 import pytest
 import sympy as sp
 
@@ -12,10 +13,19 @@ from gyrolab.mechanics.rotations import trig_zero
 t = sp.Symbol("t")
 
 EXPECTED = {
-    "диференціювання": "reproduced", "прецесія": "reproduced", "СЗГ": "reproduced", "Булгаков": "reproduced",
-    "РПР, РНР, РВР": "not derivable", "ГМ, кути осциляції": "differs", "ГМ, кути Ейлера": "reproduced",
-    "ГКП": "reproduced", "ГКП, прецесійні (опорні)": "not derivable", "ГКП, прецесійні (відносні)": "not derivable",
-    "ГМ, прецесійні (рухома основа)": "not derivable", "МГК": "not derivable", "ДГ": "not derivable",
+    "диференціювання": "reproduced",
+    "прецесія": "reproduced",
+    "СЗГ": "reproduced",
+    "Булгаков": "reproduced",
+    "РПР, РНР, РВР": "not derivable",
+    "ГМ, кути осциляції": "differs",
+    "ГМ, кути Ейлера": "reproduced",
+    "ГКП": "reproduced",
+    "ГКП, прецесійні (опорні)": "not derivable",
+    "ГКП, прецесійні (відносні)": "not derivable",
+    "ГМ, прецесійні (рухома основа)": "not derivable",
+    "МГК": "not derivable",
+    "ДГ": "not derivable",
 }
 
 
@@ -79,8 +89,20 @@ def test_a_planted_sign_change_is_reported():
 def test_sheet_dimension_check_can_fail():
     c = fs.comparison("ГМ, прецесійні (рухома основа)")
     eq = c.sheet[0]
-    units = {t: "s", "alpha": "rad", "beta": "rad", "omega_0'": "rad/s", "omega_0": "rad/s", "R_3": "m", "g": "m/s^2",
-             "V_aE": "m/s", "V_aN": "m/s", "M_Y1": "N*m", "M_xi": "N*m", "H": "N*m*s"}
+    units = {
+        t: "s",
+        "alpha": "rad",
+        "beta": "rad",
+        "omega_0'": "rad/s",
+        "omega_0": "rad/s",
+        "R_3": "m",
+        "g": "m/s^2",
+        "V_aE": "m/s",
+        "V_aN": "m/s",
+        "M_Y1": "N*m",
+        "M_xi": "N*m",
+        "H": "N*m*s",
+    }
     assert check_dimensions(eq, units, "rad/s")
     with pytest.raises(TermDimensionError, match="the term"):
         check_dimensions(sp.Eq(eq.lhs + sp.Symbol("V_aE"), eq.rhs), units, "rad/s")

@@ -18,6 +18,7 @@ Covered elsewhere and not repeated here: the group list and the sheets and keys 
 data with random magnitudes (tests/test_domains.py).  A defect the fuzzing found has a plain test below with the
 example found ("Found: …"); each failed before its fix.
 """
+
 import contextlib
 import functools
 import io
@@ -37,7 +38,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from gyrolab import all_tasks, get_task
+from gyrolab.cli.commands import main
 from gyrolab.core import cache
+from gyrolab.core.folders import output_folder
 from gyrolab.core.formula import all_finite
 from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import Q_
@@ -49,8 +52,6 @@ from gyrolab.present.widgets import VariantPicker, picker
 from gyrolab.teach.passes import student_edition
 from gyrolab.teach.typed.judge import CheckResult
 from gyrolab.teach.typed.key import check_answer
-from gyrolab.cli.commands import main
-from gyrolab.core.folders import output_folder
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 TASK_IDS = tuple(t.id for t in all_tasks())
@@ -73,6 +74,7 @@ def check_error(exc: BaseException, *allowed: str) -> str:
 
 # ---------------------------------------------------------------------------------------- what a caller may pass
 
+
 class _Unprintable:
     """An object whose str() fails: what is refused must not be turned into text first."""
 
@@ -81,7 +83,9 @@ class _Unprintable:
 
 
 TEXT = st.text(st.characters(blacklist_categories=("Cs",)), max_size=12)
-LONG = st.builds(lambda s, n: s * n, st.sampled_from(["x", "1.1", "Я", " ", "\n", "\u2028", "'"]), st.integers(300, 5000))
+LONG = st.builds(
+    lambda s, n: s * n, st.sampled_from(["x", "1.1", "Я", " ", "\n", "\u2028", "'"]), st.integers(300, 5000)
+)
 
 
 def anything(*near) -> st.SearchStrategy:
@@ -89,13 +93,31 @@ def anything(*near) -> st.SearchStrategy:
     None, bytes, containers, objects."""
     real = st.sampled_from(near) if near else st.nothing()
     return st.one_of(
-        real, real.map(lambda s: f" {s}\n"), real.map(str.upper), real.map(lambda s: s + "0"),
+        real,
+        real.map(lambda s: f" {s}\n"),
+        real.map(str.upper),
+        real.map(lambda s: s + "0"),
         real.map(lambda s: float(s) if s.replace(".", "", 1).isdigit() else s),
-        TEXT, LONG, st.text(st.characters(min_codepoint=0xD800, max_codepoint=0xDFFF), min_size=1, max_size=2),
-        st.integers(), st.integers(0, 20), st.floats(), st.sampled_from([1.1, 2.1, 2.10, 4.9, 2.12]), st.booleans(), st.none(),
-        st.binary(max_size=6), st.lists(st.integers(), max_size=2), st.dictionaries(TEXT, st.integers(), max_size=2),
-        st.tuples(TEXT), st.builds(object), st.builds(_Unprintable), st.just(np.float64(1.1)), st.just(np.int64(1)),
-        st.just(np.str_("1")), st.just(np.array(["1", "2"])), st.complex_numbers(max_magnitude=10),
+        TEXT,
+        LONG,
+        st.text(st.characters(min_codepoint=0xD800, max_codepoint=0xDFFF), min_size=1, max_size=2),
+        st.integers(),
+        st.integers(0, 20),
+        st.floats(),
+        st.sampled_from([1.1, 2.1, 2.10, 4.9, 2.12]),
+        st.booleans(),
+        st.none(),
+        st.binary(max_size=6),
+        st.lists(st.integers(), max_size=2),
+        st.dictionaries(TEXT, st.integers(), max_size=2),
+        st.tuples(TEXT),
+        st.builds(object),
+        st.builds(_Unprintable),
+        st.just(np.float64(1.1)),
+        st.just(np.int64(1)),
+        st.just(np.str_("1")),
+        st.just(np.array(["1", "2"])),
+        st.complex_numbers(max_magnitude=10),
     )
 
 
@@ -148,7 +170,9 @@ def test_any_variant_solved_shown_and_picked(task_id, data):
     elif how == "picker":
         assert isinstance(shown, VariantPicker) and shown.variant == variant and shown.error is None
     else:
-        assert isinstance(shown, Rendering) and repr(shown).startswith(f"Задача {task_id} — {variant_title(task, variant)}")
+        assert isinstance(shown, Rendering) and repr(shown).startswith(
+            f"Задача {task_id} — {variant_title(task, variant)}"
+        )
 
 
 @settings(max_examples=200, deadline=timedelta(seconds=5), suppress_health_check=[HealthCheck.too_slow])
@@ -195,6 +219,7 @@ def test_any_arguments_to_check_answer(data):
 
 # --- found by the fuzzing: task numbers and variants ------------------------------------------------------------
 
+
 def test_a_float_task_number_is_refused_not_read_as_another_task():
     """Found: get_task(2.10) gave task 2.1 (str(2.10) == "2.1"); view, picker, assign and check_answer with it too."""
     with pytest.raises(TypeError, match=r"^a task number must be a string such as '2\.10'"):
@@ -224,7 +249,10 @@ def test_a_long_task_number_or_variant_is_not_repeated_in_full():
 
 def test_check_answer_refuses_an_answer_name_that_is_no_string():
     """Found: check_answer("2.12", "1", np.array(["f", "g"]), "1") raised numpy's "truth value … is ambiguous"."""
-    with pytest.raises(TypeError, match=r"^the answer's name must be a string such as 'f' or 'dcm\[1,2\]' \(checkable_answers lists them\), got ndarray"):
+    with pytest.raises(
+        TypeError,
+        match=r"^the answer's name must be a string such as 'f' or 'dcm\[1,2\]' \(checkable_answers lists them\), got ndarray",
+    ):
         check_answer("2.12", "1", np.array(["f", "g"]), "1")
     with pytest.raises(TypeError, match="the answer's name must be a string"):
         check_answer("2.12", "1", _Unprintable(), "1")
@@ -233,8 +261,37 @@ def test_check_answer_refuses_an_answer_name_that_is_no_string():
 # ------------------------------------------------------------------------------------------------------- overrides
 
 OVERRIDE_TASKS = ("1.1", "1.3", "2.8", "2.10", "2.12", "2.15", "4.2", "4.9", "4.14")
-UNITS = ["m", "km", "ft", "kg", "g", "s", "min", "day", "rad", "deg", "arcsec", "degC", "degF", "kelvin", "delta_degC", "",
-         "percent", "1/s", "rpm", "Hz", "deg/hour", "N", "N*m", "N*m*s", "m/s", "m/s^2", "kg*m^2", "kg/m^3", "N/m"]
+UNITS = [
+    "m",
+    "km",
+    "ft",
+    "kg",
+    "g",
+    "s",
+    "min",
+    "day",
+    "rad",
+    "deg",
+    "arcsec",
+    "degC",
+    "degF",
+    "kelvin",
+    "delta_degC",
+    "",
+    "percent",
+    "1/s",
+    "rpm",
+    "Hz",
+    "deg/hour",
+    "N",
+    "N*m",
+    "N*m*s",
+    "m/s",
+    "m/s^2",
+    "kg*m^2",
+    "kg/m^3",
+    "N/m",
+]
 
 
 @functools.cache
@@ -245,15 +302,25 @@ def _base(task_id: str) -> Solution:
 
 def _magnitudes():
     return st.one_of(
-        st.floats(), st.integers(-10**6, 10**6), st.sampled_from([0, -0.0, 10**400, 2**1100, 1e-320]),
+        st.floats(),
+        st.integers(-(10**6), 10**6),
+        st.sampled_from([0, -0.0, 10**400, 2**1100, 1e-320]),
         st.complex_numbers(max_magnitude=1e3, allow_nan=False),
         st.lists(st.floats(-1e3, 1e3, allow_nan=False), max_size=3).map(np.array),
     )
 
 
 def _override_values():
-    return st.one_of(st.builds(Q_, _magnitudes(), st.sampled_from(UNITS)), st.none(), TEXT, st.integers(), st.floats(),
-                     st.lists(st.integers(), max_size=2), st.just(np.arange(3)), st.builds(object))
+    return st.one_of(
+        st.builds(Q_, _magnitudes(), st.sampled_from(UNITS)),
+        st.none(),
+        TEXT,
+        st.integers(),
+        st.floats(),
+        st.lists(st.integers(), max_size=2),
+        st.just(np.arange(3)),
+        st.builds(object),
+    )
 
 
 @settings(max_examples=250, deadline=timedelta(seconds=3), suppress_health_check=[HealthCheck.too_slow])
@@ -261,17 +328,40 @@ def _override_values():
 def test_any_overrides(task_id, data):
     task = get_task(task_id)
     symbols = [g.symbol for g in _base(task_id).given] or ["J"]
-    keys = st.one_of(st.sampled_from(symbols), st.sampled_from(symbols).map(lambda s: s + "\n"), TEXT, LONG,
-                     st.integers(), st.none(), st.tuples(TEXT))
-    overrides = data.draw(st.one_of(
-        st.dictionaries(keys, _override_values(), max_size=3), st.dictionaries(st.sampled_from(symbols), _override_values(), max_size=3),
-        st.none(), TEXT, st.lists(st.tuples(TEXT, st.integers()), max_size=2), st.integers(), st.builds(object),
-    ))
+    keys = st.one_of(
+        st.sampled_from(symbols),
+        st.sampled_from(symbols).map(lambda s: s + "\n"),
+        TEXT,
+        LONG,
+        st.integers(),
+        st.none(),
+        st.tuples(TEXT),
+    )
+    overrides = data.draw(
+        st.one_of(
+            st.dictionaries(keys, _override_values(), max_size=3),
+            st.dictionaries(st.sampled_from(symbols), _override_values(), max_size=3),
+            st.none(),
+            TEXT,
+            st.lists(st.tuples(TEXT, st.integers()), max_size=2),
+            st.integers(),
+            st.builds(object),
+        )
+    )
     try:
         solution = task.solve(task.variants[0], overrides)
     except (ValueError, TypeError) as exc:
-        check_error(exc, "must be", "needs", "not allowed", "unknown given data", "wrong dimension", "symbolic",
-                    "not a finite real number", "no default domain")
+        check_error(
+            exc,
+            "must be",
+            "needs",
+            "not allowed",
+            "unknown given data",
+            "wrong dimension",
+            "symbolic",
+            "not a finite real number",
+            "no default domain",
+        )
         return
     assert isinstance(solution, Solution) and solution.task_id == task_id
     given_values = {g.symbol: g.value for g in solution.given}
@@ -284,7 +374,11 @@ def test_any_overrides(task_id, data):
 
 
 def _compatible_units(q):
-    return [u for u in UNITS + ["mm", "lb", "hour", "g*cm^2", "g/cm^3", "dyn", "km/h", "mrad", "turn"] if Q_(1, u).is_compatible_with(q)]
+    return [
+        u
+        for u in UNITS + ["mm", "lb", "hour", "g*cm^2", "g/cm^3", "dyn", "km/h", "mrad", "turn"]
+        if Q_(1, u).is_compatible_with(q)
+    ]
 
 
 @settings(max_examples=80, deadline=timedelta(seconds=3), suppress_health_check=[HealthCheck.too_slow])
@@ -308,11 +402,14 @@ def test_an_override_in_another_unit_changes_nothing(task_id, data):
 
 # --- found by the fuzzing: overrides ------------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("overrides", ["L", 1, ["L"], object()])
 def test_overrides_that_are_no_mapping_say_what_they_must_be(overrides):
     """Found: solve("earth", "L") said "dictionary update sequence element #0 has length 1; 2 is required", and
     solve("earth", 1) "'int' object is not iterable"."""
-    with pytest.raises(TypeError, match=r"^overrides of task 1\.1 must be a mapping of given data's symbols to pint quantities"):
+    with pytest.raises(
+        TypeError, match=r"^overrides of task 1\.1 must be a mapping of given data's symbols to pint quantities"
+    ):
         get_task("1.1").solve("earth", overrides)
 
 
@@ -320,7 +417,10 @@ def test_overrides_that_are_no_mapping_say_what_they_must_be(overrides):
 def test_an_override_key_that_is_no_string_says_what_it_must_be(task_id):
     """Found: solve("earth", {1: Q_(1, "m")}) said "sequence item 0: expected str instance, int found" (2.1: the same)."""
     task = get_task(task_id)
-    with pytest.raises(TypeError, match=rf"^task {task_id}: an override's key must be the symbol of a given datum \(a string\), got int 1"):
+    with pytest.raises(
+        TypeError,
+        match=rf"^task {task_id}: an override's key must be the symbol of a given datum \(a string\), got int 1",
+    ):
         task.solve(task.variants[0], {1: Q_(1, "m")})
 
 
@@ -330,7 +430,9 @@ def test_unknown_override_names_stay_on_one_line_and_short():
         with pytest.raises(ValueError, match="overrides for unknown given data") as info:
             get_task("1.1").solve("earth", {name: Q_(1, "m")})
         check_error(info.value)
-    with pytest.raises(ValueError, match=r"task 1\.1, overrides for unknown given data: 'L\\n' \(the given data: L, M,"):
+    with pytest.raises(
+        ValueError, match=r"task 1\.1, overrides for unknown given data: 'L\\n' \(the given data: L, M,"
+    ):
         get_task("1.1").solve("earth", {"L\n": Q_(1, "m")})
     with pytest.raises(ValueError, match=r"symbolic: it has no given data to override \(got 'J\\n'\)"):
         get_task("2.1").solve("1", {"J\n": 1})
@@ -340,21 +442,68 @@ def test_unknown_override_names_stay_on_one_line_and_short():
 def test_an_integer_too_large_for_a_float_is_not_a_finite_value(magnitude):
     """Found: solve("earth", {"L": Q_(10**400, "m")}) raised OverflowError: int too large to convert to float; the
     message then repeated all 401 digits (and 10**5000 cannot even be printed)."""
-    with pytest.raises(ValueError, match=r"^task 1\.1, L = .* is not allowed: it needs a finite value \(a length\)$") as info:
+    with pytest.raises(
+        ValueError, match=r"^task 1\.1, L = .* is not allowed: it needs a finite value \(a length\)$"
+    ) as info:
         get_task("1.1").solve("earth", {"L": Q_(magnitude, "m")})
     check_error(info.value)
 
 
 # ------------------------------------------------------------------------------------------------ the command line
 
-WORDS = ["list", "solve", "formula", "assign", "student-edition", "cache", "--clear", "--list", "--section", "--variant", "-v",
-         "--tasks", "-t", "--seed", "-s", "--out", "-o", "--overwrite", "-h", "--help", "--", "-", "--var", "--sec", "-1", "7",
-         "1.1", "2.12", "4.9", "1.4", "2.3.1", "1", "99", "Земля", "СЗГ", "1.1,2.12", "1.1,,2.8", "1e5",
-         "group.csv", "missing.csv", "folder", "out", "book", "."]
+WORDS = [
+    "list",
+    "solve",
+    "formula",
+    "assign",
+    "student-edition",
+    "cache",
+    "--clear",
+    "--list",
+    "--section",
+    "--variant",
+    "-v",
+    "--tasks",
+    "-t",
+    "--seed",
+    "-s",
+    "--out",
+    "-o",
+    "--overwrite",
+    "-h",
+    "--help",
+    "--",
+    "-",
+    "--var",
+    "--sec",
+    "-1",
+    "7",
+    "1.1",
+    "2.12",
+    "4.9",
+    "1.4",
+    "2.3.1",
+    "1",
+    "99",
+    "Земля",
+    "СЗГ",
+    "1.1,2.12",
+    "1.1,,2.8",
+    "1e5",
+    "group.csv",
+    "missing.csv",
+    "folder",
+    "out",
+    "book",
+    ".",
+]
 #: Junk, but never an absolute path or one leading out of the fresh folder the command runs in.
 JUNK = TEXT.filter(lambda s: "\x00" not in s and not s.startswith(("/", "~")) and ".." not in s)
 ARG = st.one_of(st.sampled_from(WORDS), st.sampled_from(WORDS), JUNK, LONG)
-ARGV = st.one_of(st.lists(ARG, max_size=7), st.tuples(st.sampled_from(WORDS[:6]), st.lists(ARG, max_size=6)).map(lambda t: [t[0], *t[1]]))
+ARGV = st.one_of(
+    st.lists(ARG, max_size=7),
+    st.tuples(st.sampled_from(WORDS[:6]), st.lists(ARG, max_size=6)).map(lambda t: [t[0], *t[1]]),
+)
 
 
 @contextlib.contextmanager
@@ -400,7 +549,11 @@ def check_outcome(code, out, err, argv=()):
         assert len(err) <= MAX_MESSAGE + len(PREFIX) + 1, f"{len(err)} characters: {err[:200]}…"
 
 
-@settings(max_examples=150, deadline=timedelta(seconds=20), suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=150,
+    deadline=timedelta(seconds=20),
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
 @given(ARGV)
 def test_any_command_line(tmp_path_factory, monkeypatch, argv):
     monkeypatch.setattr(student_edition, "write_student_edition", _quick_student_edition)
@@ -428,6 +581,7 @@ def test_an_unreadable_group_file_is_one_line(tmp_path):
 
 # --- found by the fuzzing: the command line in-process ---------------------------------------------------------
 
+
 @pytest.mark.parametrize("argv", [["list"], ["assign", "--help"]])
 def test_an_output_encoding_without_cyrillic_escapes_what_it_cannot_show(monkeypatch, argv):
     """Found: with an ASCII stdout, `list` failed with exit status 1 ("'ascii' codec can't encode characters in position
@@ -445,6 +599,7 @@ def test_an_output_encoding_without_cyrillic_escapes_what_it_cannot_show(monkeyp
 def test_a_broken_stdout_that_is_no_file_is_a_quiet_stop(monkeypatch):
     """Found: a stdout that is not a file (a notebook's, a test's) and whose reader is gone made the handler of the
     broken pipe itself fail (io.UnsupportedOperation: fileno)."""
+
     class Gone(io.StringIO):
         def write(self, text):
             raise BrokenPipeError(32, "Broken pipe")
@@ -475,6 +630,7 @@ def test_a_long_formula_number_or_section_is_not_repeated_in_full(capsys):
 
 # --- real processes: environment, encodings, readers that go away (each costs a second or two) ----------------------
 
+
 def _environment(**extra) -> dict:
     """An ordinary shell's environment (PYTHONUNBUFFERED, if the caller has it, hides how output is buffered)."""
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONUNBUFFERED", "PYTHONIOENCODING", "LC_ALL", "LANG")}
@@ -483,8 +639,13 @@ def _environment(**extra) -> dict:
 
 
 def _process(argv, tmp_path, **extra):
-    return subprocess.Popen([sys.executable, "-m", "gyrolab", *argv], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            cwd=tmp_path, env=_environment(**extra))
+    return subprocess.Popen(
+        [sys.executable, "-m", "gyrolab", *argv],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        cwd=tmp_path,
+        env=_environment(**extra),
+    )
 
 
 def test_python_m_gyrolab_with_an_ascii_output(tmp_path):
@@ -525,13 +686,16 @@ def test_a_reader_that_takes_ten_bytes_and_goes(tmp_path):
 
 
 def test_python_m_gyrolab_assign_a_folder(tmp_path):
-    proc = _process(["assign", str(tmp_path), "--tasks", "1.1", "--seed", "1", "--out", str(tmp_path / "out")], tmp_path)
+    proc = _process(
+        ["assign", str(tmp_path), "--tasks", "1.1", "--seed", "1", "--out", str(tmp_path / "out")], tmp_path
+    )
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == 1 and out == b""
     assert err.decode() == f"{PREFIX}{tmp_path}: це тека, а не файл\n"
 
 
 # ------------------------------------------------------------------------------------------------------------ cache
+
 
 def _counting():
     calls = []
@@ -570,15 +734,21 @@ def check_cache_command(code, out, err) -> list[str]:
     check_outcome(code, out, err)
     lines = out.splitlines()
     if code == 0:
-        assert lines[0].startswith(("Кеш виведень", "Вилучено ")) and all(line.startswith("  ") for line in lines[1:]), out
+        assert lines[0].startswith(("Кеш виведень", "Вилучено ")) and all(
+            line.startswith("  ") for line in lines[1:]
+        ), out
         one_line = lines[0].startswith(("Вилучено ", "Кеш виведень вимкнено (GYROLAB_CACHE=off)"))
-        assert one_line == (len(lines) == 1) and (one_line or lines[0].endswith(f"(поточна версія коду — розділ {cache.code_digest()[:20]})"))
+        assert one_line == (len(lines) == 1) and (
+            one_line or lines[0].endswith(f"(поточна версія коду — розділ {cache.code_digest()[:20]})")
+        )
     return lines
 
 
 def _namespaces_on_disk(root: pathlib.Path) -> list:
     try:
-        return [p for p in root.iterdir() if p.is_dir() and len(p.name) == 20 and set(p.name) <= set("0123456789abcdef")]
+        return [
+            p for p in root.iterdir() if p.is_dir() and len(p.name) == 20 and set(p.name) <= set("0123456789abcdef")
+        ]
     except OSError:
         return []
 
@@ -586,14 +756,22 @@ def _namespaces_on_disk(root: pathlib.Path) -> list:
 #: Names of a cache folder under a fresh one: any text, but never an absolute path or one leading out of it.
 NAMES = st.one_of(
     st.text(st.characters(blacklist_characters="\x00", blacklist_categories=("Cs",)), min_size=1, max_size=20).filter(
-        lambda s: not s.startswith("/") and ".." not in s),
-    st.sampled_from(["..", "~", "~root", " ", "\n", "a\nb", "-", "*", "$HOME", "\udcff\udcfe", "é" * 130, "Я" * 200, "a/" * 400]),
+        lambda s: not s.startswith("/") and ".." not in s
+    ),
+    st.sampled_from(
+        ["..", "~", "~root", " ", "\n", "a\nb", "-", "*", "$HOME", "\udcff\udcfe", "é" * 130, "Я" * 200, "a/" * 400]
+    ),
 )
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
-@given(name=NAMES, entry=st.one_of(st.none(), st.binary(max_size=40), st.integers(0, 60), st.integers(0, pickle.HIGHEST_PROTOCOL)),
-       how=st.sampled_from(["garbage", "torn", "protocol"]))
+@settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow]
+)
+@given(
+    name=NAMES,
+    entry=st.one_of(st.none(), st.binary(max_size=40), st.integers(0, 60), st.integers(0, pickle.HIGHEST_PROTOCOL)),
+    how=st.sampled_from(["garbage", "torn", "protocol"]),
+)
 def test_any_cache_directory_and_entry(tmp_path_factory, name, entry, how):
     """A derivation is computed and right wherever the cache is and whatever its entry holds; a foreign protocol is read."""
     with _cache_at(tmp_path_factory.getbasetemp(), lambda here: here / "c" / name) as here:
@@ -619,15 +797,22 @@ def test_any_cache_directory_and_entry(tmp_path_factory, name, entry, how):
         assert derive(7) == ("x", 7, 49)
 
 
-@pytest.mark.parametrize("where", ["a file", "inside a file", "unwritable", "long", "odd characters", "a link to nowhere"])
+@pytest.mark.parametrize(
+    "where", ["a file", "inside a file", "unwritable", "long", "odd characters", "a link to nowhere"]
+)
 def test_a_cache_directory_that_cannot_hold_entries(tmp_path, where):
     def directory(here):
         (here / "file").write_text("not a folder")
         (here / "ro").mkdir(mode=0o500)
         (here / "dangling").symlink_to(here / "nowhere" / "at all")
-        return {"a file": here / "file", "inside a file": here / "file" / "c", "unwritable": here / "ro" / "c",
-                "long": here / "/".join(["d" * 250] * 20), "odd characters": here / " ;$`'\"\\\t*?[]{}Ґ😀 ",
-                "a link to nowhere": here / "dangling"}[where]
+        return {
+            "a file": here / "file",
+            "inside a file": here / "file" / "c",
+            "unwritable": here / "ro" / "c",
+            "long": here / "/".join(["d" * 250] * 20),
+            "odd characters": here / " ;$`'\"\\\t*?[]{}Ґ😀 ",
+            "a link to nowhere": here / "dangling",
+        }[where]
 
     with _cache_at(tmp_path, directory):
         derive, _ = _counting()
@@ -637,9 +822,32 @@ def test_a_cache_directory_that_cannot_hold_entries(tmp_path, where):
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(switch=st.one_of(st.sampled_from(["on", " ON ", "On\n", "TRUE", "yes", "1", "", "\t", "off", "OFF ", "0", "No", "maybe",
-                                         "disabled", "офф", "2", "x" * 5000]),
-                        st.text(st.characters(blacklist_characters="\x00", blacklist_categories=("Cs",)), max_size=8)))
+@given(
+    switch=st.one_of(
+        st.sampled_from(
+            [
+                "on",
+                " ON ",
+                "On\n",
+                "TRUE",
+                "yes",
+                "1",
+                "",
+                "\t",
+                "off",
+                "OFF ",
+                "0",
+                "No",
+                "maybe",
+                "disabled",
+                "офф",
+                "2",
+                "x" * 5000,
+            ]
+        ),
+        st.text(st.characters(blacklist_characters="\x00", blacklist_categories=("Cs",)), max_size=8),
+    )
+)
 def test_any_cache_switch(tmp_path_factory, switch):
     """Found: GYROLAB_CACHE=maybe made every derivation raise; now it is computed (and the cache not used), with a
     warning, and `cache` says what the switch may be."""
@@ -656,6 +864,7 @@ def test_any_cache_switch(tmp_path_factory, switch):
 
 # --- found by the fuzzing: the cache -----------------------------------------------------------------------------
 
+
 def test_a_cache_directory_of_an_unknown_users_home(tmp_path, caplog):
     """Found: GYROLAB_CACHE_DIR=~nosuchuser/cache made every derivation raise RuntimeError ("Could not determine home
     directory."), and `python -m gyrolab cache` print a traceback."""
@@ -663,8 +872,11 @@ def test_a_cache_directory_of_an_unknown_users_home(tmp_path, caplog):
         derive, calls = _counting()
         assert derive(2) == derive(2) == ("x", 2, 4) and calls == [2, 2]
         assert "~nosuch-gyrolab-user" in caplog.text
-        with pytest.raises(ValueError, match=r"^GYROLAB_CACHE_DIR '~nosuch-gyrolab-user/cache': there is no home folder of "
-                                             r"user 'nosuch-gyrolab-user'"):
+        with pytest.raises(
+            ValueError,
+            match=r"^GYROLAB_CACHE_DIR '~nosuch-gyrolab-user/cache': there is no home folder of "
+            r"user 'nosuch-gyrolab-user'",
+        ):
             cache.cache_dir()
         code, out, err = _run(["cache"])
         check_outcome(code, out, err)
@@ -689,13 +901,18 @@ def test_a_cache_directory_with_a_line_break_is_listed_on_its_line(tmp_path):
         derive, _ = _counting()
         derive(1)
         code, out, err = _run(["cache"])
-        assert code == 0 and out.splitlines()[0] == f"Кеш виведень: {shown} (поточна версія коду — розділ {cache.code_digest()[:20]})"
+        assert (
+            code == 0
+            and out.splitlines()[0]
+            == f"Кеш виведень: {shown} (поточна версія коду — розділ {cache.code_digest()[:20]})"
+        )
         assert len(check_cache_command(code, out, err)) == 2
         code, out, err = _run(["cache", "--clear"])
         assert code == 0 and out == f"Вилучено 1 запис з кешу виведень {shown}.\n"
 
 
 # ----------------------------------------------------------------------------------------- every file written is valid
+
 
 def test_every_file_the_student_edition_writes_is_valid(tmp_path, capsys):
     out = tmp_path / "для студентів"

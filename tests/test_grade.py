@@ -1,6 +1,7 @@
 """Grading (gyrolab.teach.grading.grade, gyrolab.teach.grading.gradebook, `python -m gyrolab grade`): the key's own answers get
 full marks, a digit off does not, the student is known by the notebook's metadata, every problem is a report line,
 and the written gradebook opens in a Ukrainian spreadsheet and says no correct value in the feedback."""
+
 import csv
 import importlib.util
 import io
@@ -15,20 +16,20 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from gyrolab.cli.commands import main
+from gyrolab.core.folders import OutputRefused
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
+from gyrolab.teach.formats.practical import ANSWERS_MIME, MAX_NOTEBOOK_BYTES, seal
 from gyrolab.teach.grading import forms as forms_module
+from gyrolab.teach.grading.grade import grade_submissions
+from gyrolab.teach.grading.gradebook import feedback_file_stem, write_gradebook
+from gyrolab.teach.passes.leaks import answer_strings
 from gyrolab.teach.typed import key as key_module
 from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, reference
 from gyrolab.teach.typed.key import checkable_answers
-from gyrolab.cli.commands import main
-from gyrolab.teach.grading.grade import grade_submissions
 from gyrolab.teach.typed.verdict import Verdict
-from gyrolab.teach.grading.gradebook import feedback_file_stem, write_gradebook
-from gyrolab.core.folders import OutputRefused
-from gyrolab.teach.formats.practical import ANSWERS_MIME, MAX_NOTEBOOK_BYTES, seal
-from gyrolab.teach.passes.leaks import answer_strings
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 NAMES = ["Коваль Анна", "Мельник Петро", "Шевчук Ірина", "Бойко Олег"]
@@ -40,19 +41,33 @@ NAMES = ["Коваль Анна", "Мельник Петро", "Шевчук І�
 def make_record(tasks, variants, names=NAMES, ids=None):
     """An assignment record (contract §1): ``variants[i][task]`` is student i's variant."""
     ids = ids if ids is not None else [f"KV-{k:02d}" for k in range(1, len(names) + 1)]
-    record = {"format": 1, "seed": 7, "tasks": list(tasks), "students": [
-        {"number": k, "id": ids[k - 1], "name": name, "variants": dict(variants[k - 1])} for k, name in enumerate(names, start=1)
-    ]}
+    record = {
+        "format": 1,
+        "seed": 7,
+        "tasks": list(tasks),
+        "students": [
+            {"number": k, "id": ids[k - 1], "name": name, "variants": dict(variants[k - 1])}
+            for k, name in enumerate(names, start=1)
+        ],
+    }
     return seal(record)
 
 
 def answer_output(task, variant, answers, status="right"):
     """A self-check's display output (contract §3): ``answers`` maps an answer's name to what was typed."""
-    return {"output_type": "display_data", "metadata": {}, "data": {
-        ANSWERS_MIME: {"format": 1, "task": task, "variant": variant,
-                       "answers": {n: {"typed": t, "status": status} for n, t in answers.items()}},
-        "text/plain": "Самоперевірка",
-    }}
+    return {
+        "output_type": "display_data",
+        "metadata": {},
+        "data": {
+            ANSWERS_MIME: {
+                "format": 1,
+                "task": task,
+                "variant": variant,
+                "answers": {n: {"typed": t, "status": status} for n, t in answers.items()},
+            },
+            "text/plain": "Самоперевірка",
+        },
+    }
 
 
 def notebook(record, number, chapter, records=(), *, tasks=None, student=None, assignment=None):
@@ -60,11 +75,19 @@ def notebook(record, number, chapter, records=(), *, tasks=None, student=None, a
     s = record["students"][number - 1]
     if tasks is None:
         tasks = {t: v for t, v in s["variants"].items() if get_task(t).chapter == chapter}
-    meta = {"format": 1, "kind": "personal", "assignment": record["id"] if assignment is None else assignment,
-            "student": student or {"number": s["number"], "id": s["id"], "name": s["name"]}, "chapter": chapter, "tasks": tasks}
+    meta = {
+        "format": 1,
+        "kind": "personal",
+        "assignment": record["id"] if assignment is None else assignment,
+        "student": student or {"number": s["number"], "id": s["id"], "name": s["name"]},
+        "chapter": chapter,
+        "tasks": tasks,
+    }
     cells = [{"cell_type": "markdown", "metadata": {}, "source": "# Розділ"}]
     for out in records:
-        cells.append({"cell_type": "code", "metadata": {}, "execution_count": 1, "source": "self_check(...)", "outputs": [out]})
+        cells.append(
+            {"cell_type": "code", "metadata": {}, "execution_count": 1, "source": "self_check(...)", "outputs": [out]}
+        )
     return {"nbformat": 4, "nbformat_minor": 5, "metadata": {"gyrolab": meta}, "cells": cells}
 
 
@@ -99,8 +122,10 @@ def problems_of(book, needle=""):
 @pytest.fixture
 def pair(tmp_path):
     """A record of 4 students with tasks 1.1 and 2.12 and an empty submissions folder."""
-    record = make_record(["1.1", "2.12"], [{"1.1": v1, "2.12": v2} for v1, v2 in
-                                          [("mercury", "1"), ("venus", "2"), ("mercury", "3"), ("earth", "1")]])
+    record = make_record(
+        ["1.1", "2.12"],
+        [{"1.1": v1, "2.12": v2} for v1, v2 in [("mercury", "1"), ("venus", "2"), ("mercury", "3"), ("earth", "1")]],
+    )
     subs = tmp_path / "subs"
     subs.mkdir()
     return record, subs
@@ -118,7 +143,13 @@ def test_the_keys_own_answers_get_full_marks(tmp_path_factory, pair_, style):
     task, variant = pair_
     record = make_record([task], [{task: variant}], names=["Коваль Анна"])
     subs = tmp_path_factory.mktemp("subs")
-    put(subs, "x.ipynb", notebook(record, 1, get_task(task).chapter, [answer_output(task, variant, right_answers(task, variant, style))]))
+    put(
+        subs,
+        "x.ipynb",
+        notebook(
+            record, 1, get_task(task).chapter, [answer_output(task, variant, right_answers(task, variant, style))]
+        ),
+    )
     book = grade_submissions(subs, record)
     s = book.students[0]
     assert s.maximum == len(checkable_answers(task, variant)) > 0
@@ -138,11 +169,16 @@ def _one_digit_off(text: str, up: bool) -> str:
     k = max(i for i, ch in enumerate(mantissa) if ch.isdigit())
     d = int(mantissa[k])
     d = d - 1 if d == 9 or (not up and d > 0) else d + 1
-    return mantissa[:k] + str(d) + mantissa[k + 1:] + e + exponent
+    return mantissa[:k] + str(d) + mantissa[k + 1 :] + e + exponent
 
 
-NUMBERS = [(t, v, a.name) for t in ("1.1", "2.12", "4.1", "2.10", "2.13") for v in get_task(t).variants
-           for a in checkable_answers(t, v) if a.kind == "number" and magnitude_in(a.ours, a.unit) != 0]
+NUMBERS = [
+    (t, v, a.name)
+    for t in ("1.1", "2.12", "4.1", "2.10", "2.13")
+    for v in get_task(t).variants
+    for a in checkable_answers(t, v)
+    if a.kind == "number" and magnitude_in(a.ours, a.unit) != 0
+]
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -169,15 +205,22 @@ def test_the_digit_changer_changes_the_last_digit():
 
 def test_a_stored_status_right_for_a_wrong_answer_is_graded_wrong(pair):
     record, subs = pair
-    put(subs, "a.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "834 Гц", "theta_m": "1 м"}, status="right")]))
+    put(
+        subs,
+        "a.ipynb",
+        notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "834 Гц", "theta_m": "1 м"}, status="right")]),
+    )
     verdicts = {v.name: v.status for v in grade_submissions(subs, record).students[0].tasks[1].verdicts}
     assert verdicts == {"f": "wrong", "theta_m": "wrong_unit"}
 
 
 def test_the_latest_record_of_an_answer_wins_and_a_blank_entry_is_no_answer(pair):
     record, subs = pair
-    outs = [answer_output("2.12", "1", {"f": "800 Гц"}), answer_output("2.12", "1", {"f": "833 Гц", "theta_m": "5 ″"}),
-            answer_output("2.12", "1", {"theta_m": "1,31e-4 ″", "f": "  "})]
+    outs = [
+        answer_output("2.12", "1", {"f": "800 Гц"}),
+        answer_output("2.12", "1", {"f": "833 Гц", "theta_m": "5 ″"}),
+        answer_output("2.12", "1", {"theta_m": "1,31e-4 ″", "f": "  "}),
+    ]
     put(subs, "a.ipynb", notebook(record, 1, 2, outs))
     t = grade_submissions(subs, record).students[0].tasks[1]
     assert [(v.name, v.status) for v in t.verdicts] == [("f", "right"), ("theta_m", "right")] and t.points == 2
@@ -185,15 +228,25 @@ def test_the_latest_record_of_an_answer_wins_and_a_blank_entry_is_no_answer(pair
 
 def test_the_student_is_known_by_the_metadata_not_the_file_name(pair):
     record, subs = pair
-    put(subs, "01_Коваль_Анна/chapter2.ipynb", notebook(record, 2, 2, [answer_output("2.12", "2", right_answers("2.12", "2"))]))
+    put(
+        subs,
+        "01_Коваль_Анна/chapter2.ipynb",
+        notebook(record, 2, 2, [answer_output("2.12", "2", right_answers("2.12", "2"))]),
+    )
     book = grade_submissions(subs, record)
-    assert [s.total for s in book.students] == [0, 2, 0, 0] and book.students[1].sources == ("01_Коваль_Анна/chapter2.ipynb",)
+    assert [s.total for s in book.students] == [0, 2, 0, 0] and book.students[1].sources == (
+        "01_Коваль_Анна/chapter2.ipynb",
+    )
 
 
 def test_each_variant_is_solved_once_for_the_group(pair, monkeypatch):
     record, subs = pair
     for k in (1, 3):
-        put(subs, f"{k}.ipynb", notebook(record, k, 1, [answer_output("1.1", "mercury", right_answers("1.1", "mercury"))]))
+        put(
+            subs,
+            f"{k}.ipynb",
+            notebook(record, k, 1, [answer_output("1.1", "mercury", right_answers("1.1", "mercury"))]),
+        )
     calls = []
     real = key_module.solution_answers
     monkeypatch.setattr(key_module, "solution_answers", lambda t, s: calls.append((t.id, s.variant)) or real(t, s))
@@ -207,12 +260,18 @@ def test_each_variant_is_solved_once_for_the_group(pair, monkeypatch):
 
 def test_a_variant_other_than_the_assigned_one_is_reported_and_not_graded(pair):
     record, subs = pair
-    put(subs, "meta.ipynb", notebook(record, 1, 2, [answer_output("2.12", "5", right_answers("2.12", "5"))], tasks={"2.12": "5"}))
+    put(
+        subs,
+        "meta.ipynb",
+        notebook(record, 1, 2, [answer_output("2.12", "5", right_answers("2.12", "5"))], tasks={"2.12": "5"}),
+    )
     book = grade_submissions(subs, record)
     assert book.students[0].total == 0
     reasons = [p.reason for p in book.problems if p.source == "meta.ipynb"]
     assert any("у метаданих задача 2.12 має варіант «варіант 5»" in r for r in reasons), reasons
-    assert any("записано для варіанта «варіант 5», а студентові задано «варіант 1» — їх не оцінено" in r for r in reasons), reasons
+    assert any(
+        "записано для варіанта «варіант 5», а студентові задано «варіант 1» — їх не оцінено" in r for r in reasons
+    ), reasons
 
 
 def test_records_of_the_assigned_variant_count_even_when_others_do_not(pair):
@@ -255,7 +314,7 @@ def test_notebooks_that_cannot_be_graded_are_reported_by_file(pair):
     put(subs, "plain.ipynb", plain)
     put(subs, "ch3.ipynb", notebook(record, 1, 3, right, tasks={}))
     (subs / "garbage.ipynb").write_text("це не JSON", encoding="utf-8")
-    (subs / "cp1251.ipynb").write_bytes("{\"а\": 1}".encode("cp1251"))
+    (subs / "cp1251.ipynb").write_bytes('{"а": 1}'.encode("cp1251"))
     (subs / "list.ipynb").write_text("[1, 2]", encoding="utf-8")
     (subs / "notes.txt").write_text("привіт", encoding="utf-8")
     with open(subs / "huge.ipynb", "wb") as f:  # sparse: no disk is spent
@@ -283,8 +342,11 @@ def test_notebooks_that_cannot_be_graded_are_reported_by_file(pair):
 
 def test_answers_to_tasks_not_assigned_and_to_unknown_quantities_are_reported(pair):
     record, subs = pair
-    outs = [answer_output("2.13", "1", {"omega_pr": "263 °/год"}), answer_output("1.1", "mercury", {"T_m": "3,255 с"}),
-            answer_output("2.12", "1", {"f": "833 Гц", "frequency": "833 Гц"})]
+    outs = [
+        answer_output("2.13", "1", {"omega_pr": "263 °/год"}),
+        answer_output("1.1", "mercury", {"T_m": "3,255 с"}),
+        answer_output("2.12", "1", {"f": "833 Гц", "frequency": "833 Гц"}),
+    ]
     put(subs, "a.ipynb", notebook(record, 1, 2, outs))
     book = grade_submissions(subs, record)
     assert [t.points for t in book.students[0].tasks] == [0, 1]
@@ -300,14 +362,16 @@ def test_answers_to_tasks_not_assigned_and_to_unknown_quantities_are_reported(pa
 @pytest.mark.parametrize("delimiter,bom", [(",", False), (";", True), (";", False), (",", True)])
 def test_an_answer_form_is_read_with_either_separator_and_with_or_without_a_bom(pair, delimiter, bom, tmp_path):
     record, subs = pair
-    rows = [["id", "name", "task", "quantity", "answer", "variant"],
-            ["KV-01", "", "2.12", "f", "833 Гц", "1"],
-            ["", "мельник  петро", "2.12", "частота нутації", "1333 Гц", ""],
-            ["KV-03", "", "2.12", "theta_m", "5 ″", "4"],
-            ["KV-77", "", "2.12", "f", "833 Гц", ""],
-            ["KV-04", "", "9.9", "f", "833 Гц", ""],
-            ["KV-04", "", "2.12", "швидкість", "833 Гц", ""],
-            ["KV-04", "", "1.1", "T_m", "2,006 с", ""]]
+    rows = [
+        ["id", "name", "task", "quantity", "answer", "variant"],
+        ["KV-01", "", "2.12", "f", "833 Гц", "1"],
+        ["", "мельник  петро", "2.12", "частота нутації", "1333 Гц", ""],
+        ["KV-03", "", "2.12", "theta_m", "5 ″", "4"],
+        ["KV-77", "", "2.12", "f", "833 Гц", ""],
+        ["KV-04", "", "9.9", "f", "833 Гц", ""],
+        ["KV-04", "", "2.12", "швидкість", "833 Гц", ""],
+        ["KV-04", "", "1.1", "T_m", "2,006 с", ""],
+    ]
     buffer = io.StringIO()
     csv.writer(buffer, delimiter=delimiter).writerows(rows)  # «2,006 с» quoted where the separator is a comma
     text = buffer.getvalue()
@@ -364,8 +428,18 @@ def test_the_gradebook_csv_opens_in_a_ukrainian_spreadsheet_and_sums_up(pair, tm
     assert raw.startswith(b"\xef\xbb\xbf") and b"\r\n" in raw
     with open(tmp_path / "out" / "gradebook.csv", encoding="utf-8-sig", newline="") as f:
         rows = list(csv.reader(f, delimiter=";"))
-    assert rows[0] == ["№", "ПІБ", "ID", "Задача 1.1", "Задача 1.1: макс.", "Задача 2.12", "Задача 2.12: макс.",
-                       "Разом", "Разом: макс.", "Здано"]
+    assert rows[0] == [
+        "№",
+        "ПІБ",
+        "ID",
+        "Задача 1.1",
+        "Задача 1.1: макс.",
+        "Задача 2.12",
+        "Задача 2.12: макс.",
+        "Разом",
+        "Разом: макс.",
+        "Здано",
+    ]
     assert [r[:3] for r in rows[1:]] == [[str(k), NAMES[k - 1], f"KV-{k:02d}"] for k in range(1, 5)]
     for r in rows[1:]:
         assert int(r[7]) == int(r[3]) + int(r[5]) and int(r[8]) == int(r[4]) + int(r[6]) == 8
@@ -382,7 +456,10 @@ def test_the_gradebook_page_shows_points_verdicts_and_problems(pair, tmp_path):
     page = (tmp_path / "out" / "gradebook.html").read_text(encoding="utf-8")
     assert "<b>6/6</b>" in page and "<b>7/8</b>" in page and "<b>0/8</b>" in page
     assert "Проблеми (1)" in page and "<code>bad.ipynb</code>: файл не JSON" in page
-    assert 'title="амплітуда нутації (ϑₘ, ″): значення, надруковане в практикумі з помилкою; введено «1,31 ″» (1b.ipynb)"' in page
+    assert (
+        'title="амплітуда нутації (ϑₘ, ″): значення, надруковане в практикумі з помилкою; введено «1,31 ″» (1b.ipynb)"'
+        in page
+    )
 
 
 def _leaked(text, tasks):
@@ -390,7 +467,11 @@ def _leaked(text, tasks):
     found = [s for s in answer_strings(tasks) if re.search(rf"(?<![\d.,]){re.escape(s)}(?![\d])", text)]
     for t in tasks:
         for v in get_task(t).variants:
-            found += [a.ours_text for a in checkable_answers(t, v) if a.kind == "expression" and len(a.ours_text) > 8 and a.ours_text in text]
+            found += [
+                a.ours_text
+                for a in checkable_answers(t, v)
+                if a.kind == "expression" and len(a.ours_text) > 8 and a.ours_text in text
+            ]
     return found
 
 
@@ -400,18 +481,29 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
     book = grade_submissions(subs, record)
     written = write_gradebook(book, tmp_path / "out", subs)
     feedback = sorted(p for p in written if p.parent.name == "відгуки")
-    assert [p.name for p in feedback] == [f"{feedback_file_stem(book, s)}.md" for s in book.students] == \
-        ["01_KV-01.md", "02_KV-02.md", "03_KV-03.md", "04_KV-04.md"]
+    assert (
+        [p.name for p in feedback]
+        == [f"{feedback_file_stem(book, s)}.md" for s in book.students]
+        == ["01_KV-01.md", "02_KV-02.md", "03_KV-03.md", "04_KV-04.md"]
+    )
     texts = [p.read_text(encoding="utf-8") for p in feedback]
     for text in texts:
         assert not _leaked(text, ["1.1", "2.12"]), _leaked(text, ["1.1", "2.12"])
     first, second, third, fourth = texts
     assert "Разом: 7 балів, найбільше можна — 8 балів" in first  # numerals agree (G9)
-    assert "† амплітуда нутації (ϑₘ, ″) — Ви навели значення з практикуму, але в практикумі тут помилка" in first  # the polite Ви (R14)
+    assert (
+        "† амплітуда нутації (ϑₘ, ″) — Ви навели значення з практикуму, але в практикумі тут помилка" in first
+    )  # the polite Ви (R14)
     assert "**ПІБ:** Коваль Анна" in first and "Студент:" not in first  # a neutral word for a woman (G17)
-    assert "✗ частота нутації (f, Гц) — без одиниці: число без одиниці" in second and "? амплітуда нутації (ϑₘ, ″) — відповідь не вдалося прочитати" in second
+    assert (
+        "✗ частота нутації (f, Гц) — без одиниці: число без одиниці" in second
+        and "? амплітуда нутації (ϑₘ, ″) — відповідь не вдалося прочитати" in second
+    )
     assert "Що повторити в задачі 2.12" in second and "одиниці вимірювання" in second
-    assert "≈ період маятника L = 1 м (Tₘ, с) — значення правильне, але округлене" in third and "✗ момент інерції планети (J, кг·м²) — одиниця не та" in third
+    assert (
+        "≈ період маятника L = 1 м (Tₘ, с) — значення правильне, але округлене" in third
+        and "✗ момент інерції планети (J, кг·м²) — одиниця не та" in third
+    )
     assert "Варіант «Меркурій». Бали: 0 з 6." in third and "Варіант 3. Бали: 0 з 2." in third
     assert "Ваших відповідей не отримано" in fourth and fourth.count("відповіді немає") == 8
     assert "- ○ період маятника" in fourth and "- —" not in fourth  # no two dashes in a row (Ty20)
@@ -439,15 +531,26 @@ def test_the_command_grades_writes_and_reports_problems_with_status_0(pair, tmp_
     _plant_group(record, subs)
     (subs / "readme.md").write_text("x", encoding="utf-8")
     (tmp_path / "a" / "для_викладача").mkdir(parents=True)
-    (tmp_path / "a" / "для_викладача" / "assignment.json").write_text(json.dumps(record, ensure_ascii=False), encoding="utf-8")
+    (tmp_path / "a" / "для_викладача" / "assignment.json").write_text(
+        json.dumps(record, ensure_ascii=False), encoding="utf-8"
+    )
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
     assert code == 0 and err == "", err
-    assert out.startswith(f"Оцінено завдання {record['id']}: у журналі 4 студенти, відповіді надіслали — 3. Записано gradebook.csv")
+    assert out.startswith(
+        f"Оцінено завдання {record['id']}: у журналі 4 студенти, відповіді надіслали — 3. Записано gradebook.csv"
+    )
     assert "1 проблема (див. також gradebook.html):\n  readme.md: не блокнот (.ipynb)" in out
-    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [".gyrolab-manifest.json", "gradebook.csv", "gradebook.html", "відгуки"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
+        ".gyrolab-manifest.json",
+        "gradebook.csv",
+        "gradebook.html",
+        "відгуки",
+    ]
     code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out")
     assert code == 1 and "вже існує" in err
-    code, out, err = _cli(capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out", "--overwrite")
+    code, out, err = _cli(
+        capsys, "grade", subs, "--assignment", tmp_path / "a", "--out", tmp_path / "out", "--overwrite"
+    )
     assert code == 0
 
 
@@ -472,7 +575,9 @@ def test_the_command_reports_a_missing_or_changed_record_and_usage_errors(pair, 
     assert code == 1 and "запис завдання змінено" in err and not (tmp_path / "out").exists()
     code, _, err = _cli(capsys, "grade", subs, "--out", tmp_path / "out")
     assert code == 2 and "--assignment" in err
-    code, _, err = _cli(capsys, "grade", tmp_path / "nowhere", "--assignment", tmp_path / "assignment.json", "--out", tmp_path / "o2")
+    code, _, err = _cli(
+        capsys, "grade", tmp_path / "nowhere", "--assignment", tmp_path / "assignment.json", "--out", tmp_path / "o2"
+    )
     assert code == 1
 
 
@@ -505,28 +610,34 @@ def test_a_form_names_variants_and_answers_as_the_student_sees_them_and_a_split_
     graded as «0» (imprecise) and «082 ″» dropped."""
     record, subs = pair
     form = tmp_path / "форма.csv"
-    form.write_text("name,task,quantity,answer,variant\n"
-                    "Коваль Анна,1.1,Tₘ,3.255 с,Меркурій\n"
-                    "Коваль Анна,2.12,θₘ,\"1,31e-4 ″\",\n"
-                    "Коваль Анна,2.12,f,833,5 Гц,\n", encoding="utf-8")
+    form.write_text(
+        "name,task,quantity,answer,variant\n"
+        "Коваль Анна,1.1,Tₘ,3.255 с,Меркурій\n"
+        'Коваль Анна,2.12,θₘ,"1,31e-4 ″",\n'
+        "Коваль Анна,2.12,f,833,5 Гц,\n",
+        encoding="utf-8",
+    )
     book = grade_submissions(subs, record, [form])
     anna = book.students[0]
     assert {v.name: v.status for v in anna.tasks[0].verdicts}["T_m"] == "right"
     assert {v.name: v.status for v in anna.tasks[1].verdicts} == {"f": "missing", "theta_m": "right"}
     (problem,) = book.problems
-    assert problem.source == f"{form}" and problem.reason.startswith("рядок 4: комірок більше (6), ніж стовпців у заголовку (5)")
+    assert problem.source == f"{form}" and problem.reason.startswith(
+        "рядок 4: комірок більше (6), ніж стовпців у заголовку (5)"
+    )
 
 
 def test_a_student_added_to_the_list_later_leaves_the_handed_out_notebooks_valid(tmp_path):
     """Found in review: the assignment's id was a digest of the whole record, students included, so one student
     added to the end of the list (the others keep their variants) made every notebook handed out «another
     assignment's»."""
-    from gyrolab.teach.handout.assign import assign_variants
     from gyrolab.teach.formats.group import parse_group
+    from gyrolab.teach.handout.assign import assign_variants
 
     first = assign_variants(parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\n"), ["2.12"], 5).record()
-    later = assign_variants(parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\nБойко Олег,KV-03\n"),
-                            ["2.12"], 5).record()
+    later = assign_variants(
+        parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\nБойко Олег,KV-03\n"), ["2.12"], 5
+    ).record()
     assert later["id"] == first["id"] and later["digest"] != first["digest"]
     assert later["students"][:2] == first["students"]
     subs = tmp_path / "subs"

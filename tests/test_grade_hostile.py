@@ -1,5 +1,6 @@
 """Hostile submissions: whatever a file holds, `grade` reports it with a reason or reads it safely — it never runs it,
 never crashes, never blocks on it, and nothing from it reaches the teacher's page or the feedback unescaped."""
+
 import csv
 import json
 import os
@@ -9,17 +10,19 @@ import re
 import pytest
 from test_grade import answer_output, make_record, notebook, put, right_answers
 
-from gyrolab.teach.grading.grade import grade_submissions
-from gyrolab.teach.grading.model import MAX_PROBLEMS_PER_FILE
-from gyrolab.teach.grading.gradebook import write_gradebook
 from gyrolab.teach.formats.practical import MAX_TYPED
+from gyrolab.teach.grading.grade import grade_submissions
+from gyrolab.teach.grading.gradebook import write_gradebook
+from gyrolab.teach.grading.model import MAX_PROBLEMS_PER_FILE
 
 SCRIPT = "<script>alert('x')</script>"
 
 
 @pytest.fixture
 def setup(tmp_path):
-    record = make_record(["2.12", "2.1"], [{"2.12": "1", "2.1": "1"}, {"2.12": "2", "2.1": "2"}], names=["Коваль Анна", "Мельник Петро"])
+    record = make_record(
+        ["2.12", "2.1"], [{"2.12": "1", "2.1": "1"}, {"2.12": "2", "2.1": "2"}], names=["Коваль Анна", "Мельник Петро"]
+    )
     subs = tmp_path / "subs"
     subs.mkdir()
     return record, subs, tmp_path
@@ -29,7 +32,10 @@ def graded(record, subs, tmp_path, out="out", answers=()):
     """Grade and write; the book and the texts written (page, csv, each feedback)."""
     book = grade_submissions(subs, record, answers)
     written = write_gradebook(book, tmp_path / out, subs)
-    texts = {p.name if p.parent.name != "відгуки" else f"відгуки/{p.name}": p.read_text(encoding="utf-8-sig") for p in written}
+    texts = {
+        p.name if p.parent.name != "відгуки" else f"відгуки/{p.name}": p.read_text(encoding="utf-8-sig")
+        for p in written
+    }
     return book, texts
 
 
@@ -45,24 +51,27 @@ def _meta(record, **changes):
     return nb
 
 
-@pytest.mark.parametrize("changes,field", [
-    ({"student": {"number": "1", "id": "KV-01", "name": "Коваль Анна"}}, "студент"),
-    ({"student": {"number": True, "id": "KV-01", "name": "Коваль Анна"}}, "студент"),
-    ({"student": {"number": 1, "id": ["KV-01"], "name": "Коваль Анна"}}, "студент"),
-    ({"student": {"number": 1, "id": "KV-01", "name": "Я" * 1_000_000}}, "студент"),
-    ({"student": {"number": 1, "id": "KV-01", "name": "Коваль\nАнна"}}, "студент"),
-    ({"student": [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]}, "студент"),
-    ({"chapter": "2"}, "розділ"),
-    ({"chapter": True}, "розділ"),
-    ({"chapter": 2.0}, "розділ"),
-    ({"tasks": ["2.12"]}, "задачі"),
-    ({"tasks": {"2.12": 1}}, "задачі"),
-    ({"tasks": {"<b>": "1"}}, "задачі"),
-    ({"assignment": 12345}, "ідентифікатор завдання"),
-    ({"assignment": "x" * 10_000}, "ідентифікатор завдання"),
-    ({"format": 2}, "вид або формат"),
-    ({"kind": "student-edition"}, "вид або формат"),
-])
+@pytest.mark.parametrize(
+    "changes,field",
+    [
+        ({"student": {"number": "1", "id": "KV-01", "name": "Коваль Анна"}}, "студент"),
+        ({"student": {"number": True, "id": "KV-01", "name": "Коваль Анна"}}, "студент"),
+        ({"student": {"number": 1, "id": ["KV-01"], "name": "Коваль Анна"}}, "студент"),
+        ({"student": {"number": 1, "id": "KV-01", "name": "Я" * 1_000_000}}, "студент"),
+        ({"student": {"number": 1, "id": "KV-01", "name": "Коваль\nАнна"}}, "студент"),
+        ({"student": [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]}, "студент"),
+        ({"chapter": "2"}, "розділ"),
+        ({"chapter": True}, "розділ"),
+        ({"chapter": 2.0}, "розділ"),
+        ({"tasks": ["2.12"]}, "задачі"),
+        ({"tasks": {"2.12": 1}}, "задачі"),
+        ({"tasks": {"<b>": "1"}}, "задачі"),
+        ({"assignment": 12345}, "ідентифікатор завдання"),
+        ({"assignment": "x" * 10_000}, "ідентифікатор завдання"),
+        ({"format": 2}, "вид або формат"),
+        ({"kind": "student-edition"}, "вид або формат"),
+    ],
+)
 def test_crafted_metadata_are_refused_with_the_field_named(setup, changes, field):
     record, subs, tmp_path = setup
     put(subs, "crafted.ipynb", _meta(record, **changes))
@@ -105,7 +114,7 @@ def test_a_record_that_claims_right_for_a_wrong_answer_and_junk_beside_it(setup)
 
 
 def test_script_in_answers_names_and_file_names_is_escaped_everywhere(setup):
-    record = make_record(["2.12"], [{"2.12": "1"}], names=[f"{SCRIPT}=1+1;\"x\""], ids=["=HYPERLINK(\"http://e\")"])
+    record = make_record(["2.12"], [{"2.12": "1"}], names=[f'{SCRIPT}=1+1;"x"'], ids=['=HYPERLINK("http://e")'])
     _, subs, tmp_path = setup
     outs = [answer_output("2.12", "1", {"f": SCRIPT, "theta_m": f"1 {SCRIPT}", "<img src=x onerror=alert(1)>": "1"})]
     put(subs, "<img src=x onerror=alert(2)>.ipynb", notebook(record, 1, 2, outs))
@@ -115,11 +124,15 @@ def test_script_in_answers_names_and_file_names_is_escaped_everywhere(setup):
     book, texts = graded(record, subs, tmp_path)
     page, md = texts["gradebook.html"], texts["відгуки/01_HYPERLINK_http_e.md"]
     assert "<script" not in page and "<img" not in page and "<b>Чужий" not in page
-    assert "&lt;script&gt;" in page and "&lt;img src=x onerror=alert(2)&gt;.ipynb" in page and "&lt;b&gt;Чужий&lt;/b&gt;" in page
+    assert (
+        "&lt;script&gt;" in page
+        and "&lt;img src=x onerror=alert(2)&gt;.ipynb" in page
+        and "&lt;b&gt;Чужий&lt;/b&gt;" in page
+    )
     assert not re.search(r"(?<!\\)[<>]", md) and "\\<script\\>" in md  # every angle bracket escaped for Markdown
     assert [v.status for v in book.students[0].tasks[0].verdicts] == ["unreadable", "unreadable"]
     rows = list(csv.reader(texts["gradebook.csv"].splitlines(), delimiter=";"))
-    assert rows[1][1:3] == [f"{SCRIPT}=1+1;\"x\"", "'=HYPERLINK(\"http://e\")"]  # quoted cell; no formula runs
+    assert rows[1][1:3] == [f'{SCRIPT}=1+1;"x"', '\'=HYPERLINK("http://e")']  # quoted cell; no formula runs
 
 
 def test_control_characters_surrogates_and_undecodable_file_names_are_shown_safely(setup):
@@ -159,11 +172,28 @@ def test_malformed_structures_inside_a_notebook_are_skipped_and_counted(setup):
     nb = notebook(record, 1, 2, [answer_output("2.12", "1", right_answers("2.12", "1"))])
     mime = "application/vnd.gyrolab.answers+json"
     nb["cells"] += [
-        "a cell that is a string", {"cell_type": "code", "outputs": {"not": "a list"}}, {"cell_type": "code", "outputs": ["x", 1, None]},
-        {"cell_type": "code", "outputs": [{"data": [mime]}, {"data": {mime: "text"}}, {"data": {mime: {"format": 1, "task": "2.12"}}},
-                                          {"data": {mime: {"format": 1, "task": "2.12", "variant": "1", "answers": {"f": {"typed": 833}}}}},
-                                          {"data": {mime: {"format": 1, "task": "2.12", "variant": "1",
-                                                           "answers": {"f": {"typed": "1" * (MAX_TYPED + 1)}}}}}]},
+        "a cell that is a string",
+        {"cell_type": "code", "outputs": {"not": "a list"}},
+        {"cell_type": "code", "outputs": ["x", 1, None]},
+        {
+            "cell_type": "code",
+            "outputs": [
+                {"data": [mime]},
+                {"data": {mime: "text"}},
+                {"data": {mime: {"format": 1, "task": "2.12"}}},
+                {"data": {mime: {"format": 1, "task": "2.12", "variant": "1", "answers": {"f": {"typed": 833}}}}},
+                {
+                    "data": {
+                        mime: {
+                            "format": 1,
+                            "task": "2.12",
+                            "variant": "1",
+                            "answers": {"f": {"typed": "1" * (MAX_TYPED + 1)}},
+                        }
+                    }
+                },
+            ],
+        },
     ]
     put(subs, "a.ipynb", nb)
     book, _ = graded(record, subs, tmp_path)
@@ -175,7 +205,9 @@ def test_a_flood_of_records_and_unknown_names_is_judged_once_per_answer_and_repo
     record, subs, tmp_path = setup
     junk = {f"<x{k}>": "1" for k in range(99)}
     outs = [answer_output("2.12", "1", {**junk, "f": f"{800 + k % 50} Гц"}) for k in range(2000)]
-    outs.append(answer_output("2.1", "1", {"dcm[1,1]": "(" * 3000, "dcm[1,2]": "-sin(beta)", "dcm[1,3]": "x" * MAX_TYPED}))
+    outs.append(
+        answer_output("2.1", "1", {"dcm[1,1]": "(" * 3000, "dcm[1,2]": "-sin(beta)", "dcm[1,3]": "x" * MAX_TYPED})
+    )
     put(subs, "flood.ipynb", nb := notebook(record, 1, 2, outs))
     assert len(json.dumps(nb)) > 3_000_000
     book, texts = graded(record, subs, tmp_path)
@@ -193,15 +225,26 @@ def test_answer_forms_that_are_hostile_are_refused_or_capped(setup):
     forms.mkdir()
     (forms / "wide.csv").write_text("id,task,quantity,answer\nKV-01,2.12,f," + "8" * 200_000 + "\n", encoding="utf-8")
     (forms / "cp1251.csv").write_bytes("id,task,quantity,answer\nKV-01,2.12,f,833 Гц\n".encode("cp1251"))
-    (forms / "many.csv").write_text("id;task;quantity;answer\n" + "KV-99;2.12;f;1\n" * 10_000 + "KV-02;2.12;f;1333 Гц\n", encoding="utf-8")
-    (forms / "long.csv").write_text(f"id,task,quantity,answer\nKV-01,2.12,f,{'1' * (MAX_TYPED + 1)}\n", encoding="utf-8")
+    (forms / "many.csv").write_text(
+        "id;task;quantity;answer\n" + "KV-99;2.12;f;1\n" * 10_000 + "KV-02;2.12;f;1333 Гц\n", encoding="utf-8"
+    )
+    (forms / "long.csv").write_text(
+        f"id,task,quantity,answer\nKV-01,2.12,f,{'1' * (MAX_TYPED + 1)}\n", encoding="utf-8"
+    )
     (forms / "empty.csv").write_text("\n\n", encoding="utf-8")
     (forms / "nul.csv").write_bytes(b"id,task,quantity,answer\nKV-01,2.12,f,8\x0033\n")
     book, _ = graded(record, subs, tmp_path, answers=sorted(forms.iterdir()))
-    assert "не CSV" in reason(book, str(forms / "wide.csv")) and "не в кодуванні UTF-8" in reason(book, str(forms / "cp1251.csv"))
+    assert "не CSV" in reason(book, str(forms / "wide.csv")) and "не в кодуванні UTF-8" in reason(
+        book, str(forms / "cp1251.csv")
+    )
     many = [p.reason for p in book.problems if p.source == str(forms / "many.csv")]
-    assert len(many) == MAX_PROBLEMS_PER_FILE + 1 and many[-1] == f"і ще {10_000 - MAX_PROBLEMS_PER_FILE} проблем у цьому файлі"
-    assert "довша за" in reason(book, str(forms / "long.csv")) and "порожній CSV" in reason(book, str(forms / "empty.csv"))
+    assert (
+        len(many) == MAX_PROBLEMS_PER_FILE + 1
+        and many[-1] == f"і ще {10_000 - MAX_PROBLEMS_PER_FILE} проблем у цьому файлі"
+    )
+    assert "довша за" in reason(book, str(forms / "long.csv")) and "порожній CSV" in reason(
+        book, str(forms / "empty.csv")
+    )
     assert book.students[1].tasks[0].points == 1 and book.students[0].tasks[0].points == 0
 
 
@@ -219,11 +262,17 @@ def test_nothing_is_executed(setup):
     record, subs, tmp_path = setup
     marker = tmp_path / "ran"
     nb = notebook(record, 1, 2, [answer_output("2.12", "1", right_answers("2.12", "1"))])
-    nb["cells"].append({"cell_type": "code", "metadata": {}, "outputs": [], "source": f"open({str(marker)!r}, 'w').write('x')"})
+    nb["cells"].append(
+        {"cell_type": "code", "metadata": {}, "outputs": [], "source": f"open({str(marker)!r}, 'w').write('x')"}
+    )
     put(subs, "a.ipynb", nb)
     (subs / "b.ipynb").write_bytes(b"\x80\x04\x95cos\nsystem\n(S'touch " + os.fsencode(marker) + b"'\ntR.")
     book, _ = graded(record, subs, tmp_path)
-    assert not marker.exists() and book.students[0].tasks[0].points == 2 and "не текст у кодуванні UTF-8" in reason(book, "b.ipynb")
+    assert (
+        not marker.exists()
+        and book.students[0].tasks[0].points == 2
+        and "не текст у кодуванні UTF-8" in reason(book, "b.ipynb")
+    )
 
 
 def test_the_output_never_lands_in_the_submissions_and_keeps_the_teachers_files(setup):

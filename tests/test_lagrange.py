@@ -1,4 +1,5 @@
 """Equations of motion of gyrolab.mechanics.lagrange against sympy.physics.mechanics.LagrangesMethod, and their checks."""
+
 import pytest
 import sympy as sp
 from sympy.physics.mechanics import LagrangesMethod, Lagrangian, Point
@@ -128,11 +129,16 @@ def test_task_3_6_three_methods_agree_and_reproduce_the_sheet_form():
     Hf = sp.Function("H")(t)
     N, L, R, M_st = sp.symbols("N L R M_st")
     a, b = alpha.diff(t), beta.diff(t)
-    sheet = sp.Matrix([
-        (J1 + J2 * sp.cos(beta) ** 2) * alpha.diff(t, 2) - 2 * J2 * a * b * sp.sin(beta) * sp.cos(beta) + Hf * b * sp.cos(beta) - (N - R * sp.sin(beta)),
-        J3 * beta.diff(t, 2) + J2 * a**2 * sp.sin(beta) * sp.cos(beta) - Hf * a * sp.cos(beta) - L,
-        Hf.diff(t) - (R + M_st),
-    ])
+    sheet = sp.Matrix(
+        [
+            (J1 + J2 * sp.cos(beta) ** 2) * alpha.diff(t, 2)
+            - 2 * J2 * a * b * sp.sin(beta) * sp.cos(beta)
+            + Hf * b * sp.cos(beta)
+            - (N - R * sp.sin(beta)),
+            J3 * beta.diff(t, 2) + J2 * a**2 * sp.sin(beta) * sp.cos(beta) - Hf * a * sp.cos(beta) - L,
+            Hf.diff(t) - (R + M_st),
+        ]
+    )
     assert matrix_trig_zero(r["reduced"].residuals - sheet)
 
 
@@ -148,7 +154,10 @@ def test_dimension_check_catches_a_planted_wrong_term():
     eom = lagrange_equations(LagrangeModel.from_system(gimbal_gyroscope(), loads=gimbal_loads()))
     alpha = eom.labels[0]
     planted = sp.Eq(eom.lhs[0] + J_E * alpha.diff(sp.Symbol("t")), eom.rhs[0])
-    with pytest.raises(TermDimensionError, match=r"the term J_e\*Derivative\(alpha\(t\), t\) has dimension kg·m²·rad/s, i\.e\. N·m·s, expected N\*m"):
+    with pytest.raises(
+        TermDimensionError,
+        match=r"the term J_e\*Derivative\(alpha\(t\), t\) has dimension kg·m²·rad/s, i\.e\. N·m·s, expected N\*m",
+    ):
         check_dimensions(planted, eom.units, "N*m", name="рівняння для α")
     eom.lhs = (eom.lhs[0] + J_E * alpha.diff(sp.Symbol("t")),) + eom.lhs[1:]
     with pytest.raises(TermDimensionError, match="рівняння для alpha: the term"):
@@ -157,7 +166,10 @@ def test_dimension_check_catches_a_planted_wrong_term():
 
 def test_unknown_coordinate_names_it_and_lists_the_models():
     model = LagrangeModel.from_system(gimbal_gyroscope())
-    with pytest.raises(UnknownCoordinateError, match=r"'psi' is not a generalized coordinate of this model; its coordinates are: alpha, beta, gamma"):
+    with pytest.raises(
+        UnknownCoordinateError,
+        match=r"'psi' is not a generalized coordinate of this model; its coordinates are: alpha, beta, gamma",
+    ):
         lagrange_equations(model, coordinates=["alpha", "psi"])
     eom = lagrange_equations(model, coordinates=["beta"])
     assert len(eom.equations) == 1
@@ -166,15 +178,21 @@ def test_unknown_coordinate_names_it_and_lists_the_models():
 def test_potential_with_the_wrong_dimension():
     system = symmetric_top(table_sequence(3), offset=OFFSET, vertical=1)
     model = LagrangeModel.from_system(system)
-    with pytest.raises(EnergyDimensionError, match=r"the potential energy Π = g\*m\*cos\(beta\(t\)\) has dimension .*, expected J"):
-        LagrangeModel(model.kinetic, MASS * system.g * sp.cos(system.coordinates[1]), model.coordinates, model.t, {}, model.units)
+    with pytest.raises(
+        EnergyDimensionError, match=r"the potential energy Π = g\*m\*cos\(beta\(t\)\) has dimension .*, expected J"
+    ):
+        LagrangeModel(
+            model.kinetic, MASS * system.g * sp.cos(system.coordinates[1]), model.coordinates, model.t, {}, model.units
+        )
 
 
 def test_missing_unit_is_named():
     system = symmetric_top(table_sequence(3))
     model = LagrangeModel.from_system(system)
     with pytest.raises(MissingUnitError, match="no unit given for k"):
-        LagrangeModel(model.kinetic + sp.Symbol("k") * system.coordinates[0] ** 2, 0, model.coordinates, model.t, {}, model.units)
+        LagrangeModel(
+            model.kinetic + sp.Symbol("k") * system.coordinates[0] ** 2, 0, model.coordinates, model.t, {}, model.units
+        )
 
 
 def test_a_wrong_compact_form_is_refused():

@@ -1,4 +1,5 @@
 """Measurement functions on synthetic signals with known answers (gyrolab.mechanics.measure)."""
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -39,13 +40,18 @@ def test_frequency_of_noisy_sine_needs_hysteresis():
     t = _grid(2.0, 40, per_period=100)
     x = np.sin(2.0 * t) + 0.05 * rng.standard_normal(t.size)
     assert M.frequency_from_crossings(t, x, hysteresis=0.3, interpolation="linear") == pytest.approx(2.0, rel=2e-4)
-    assert len(M.zero_crossings(t, x, hysteresis=0.3)) == 40          # one per period
-    assert len(M.zero_crossings(t, x)) > 40                             # noise adds bursts without it
+    assert len(M.zero_crossings(t, x, hysteresis=0.3)) == 40  # one per period
+    assert len(M.zero_crossings(t, x)) > 40  # noise adds bursts without it
 
 
 @settings(max_examples=40, deadline=None)
-@given(omega=st.floats(0.1, 1e4), phase=st.floats(-np.pi, np.pi), offset=st.floats(-10, 10),
-       periods=st.floats(3.2, 20.0), amp=st.floats(1e-9, 1e3))
+@given(
+    omega=st.floats(0.1, 1e4),
+    phase=st.floats(-np.pi, np.pi),
+    offset=st.floats(-10, 10),
+    periods=st.floats(3.2, 20.0),
+    amp=st.floats(1e-9, 1e3),
+)
 def test_frequency_property(omega, phase, offset, periods, amp):
     t = _grid(omega, periods)
     x = offset + amp * np.sin(omega * t + phase)
@@ -58,7 +64,7 @@ def test_spectrum_peak_frequency():
     x = 0.2 + np.cos(7.3 * t) + 0.1 * np.sin(20.0 * t)
     assert M.spectrum_peak_frequency(t, x) == pytest.approx(7.3, rel=1e-3)
     with pytest.raises(M.MeasurementError, match="uniform"):
-        M.spectrum_peak_frequency(t ** 1.01, x)
+        M.spectrum_peak_frequency(t**1.01, x)
 
 
 def test_amplitude_with_drift():
@@ -75,16 +81,19 @@ def test_sine_fit_and_mean_rate():
     assert fit["rate"] == pytest.approx(0.01, rel=1e-9)
     assert fit["amplitude"] == pytest.approx(0.8, rel=1e-9)
     assert fit["phase"] == pytest.approx(-1.0, abs=1e-9)
-    assert abs(M.mean_rate(t, x) - 0.01) > 1e-3          # the plain line is biased
+    assert abs(M.mean_rate(t, x) - 0.01) > 1e-3  # the plain line is biased
     assert M.mean_level(t, x, omega=5.0, harmonics=2) == pytest.approx(2.0 + 0.01 * t.mean(), rel=1e-9)
 
 
-@pytest.mark.parametrize("t, x, match", [
-    ([0, 1, 2], [0, 1, 0], "at least 4"),
-    ([0, 2, 1, 3], [0, 1, 0, 1], "increase"),
-    ([0, 1, 2, 3], [0, np.nan, 0, 1], "finite"),
-    (np.linspace(0, 1, 50), np.linspace(0, 1, 50) ** 2, "fewer than 2"),
-])
+@pytest.mark.parametrize(
+    "t, x, match",
+    [
+        ([0, 1, 2], [0, 1, 0], "at least 4"),
+        ([0, 2, 1, 3], [0, 1, 0, 1], "increase"),
+        ([0, 1, 2, 3], [0, np.nan, 0, 1], "finite"),
+        (np.linspace(0, 1, 50), np.linspace(0, 1, 50) ** 2, "fewer than 2"),
+    ],
+)
 def test_bad_signals(t, x, match):
     with pytest.raises(M.MeasurementError, match=match):
         M.frequency_from_crossings(t, x, detrend="mean")

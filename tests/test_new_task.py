@@ -3,6 +3,7 @@
 registered without editing any gyrolab file, is seen by the CLI, the checker, the assignment, the self-check and the
 student edition.  A real task touches four files: the chapter's table in ``gyrolab/data``, the chapter's
 ``formulas`` and ``tasks`` modules, and the chapter's notebook."""
+
 import csv
 import io
 import pathlib
@@ -12,6 +13,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from gyrolab.cli.commands import main
 from gyrolab.core.check import AnswerMismatch, verify_task
 from gyrolab.core.formula import Formula
 from gyrolab.core.tables import read_table
@@ -19,9 +21,8 @@ from gyrolab.core.task import Calculation, Curves, Quantity, Task
 from gyrolab.core.units import Q_
 from gyrolab.course.registry import all_tasks, get_task, register
 from gyrolab.present import plots
-from gyrolab.cli.commands import main
-from gyrolab.teach.typed.key import check_answer
 from gyrolab.teach.passes.student_edition import student_notebook, write_student_edition
+from gyrolab.teach.typed.key import check_answer
 
 # --- the worked example of CONTRIBUTING.md: task 5.1, a flywheel -----------------------------------------------
 # 1. the table: the variants' data and the printed answers (kinetic energy, in kJ, printed to 3 significant digits)
@@ -57,12 +58,23 @@ def _toy_task(table_path: pathlib.Path) -> Task:
         """T(n) of the variant's flywheel from rest to twice its speed, by the same formulas; its own speed marked."""
         given = {g.symbol: g.value for g in solution.given}
         speeds = np.linspace(0, 2 * given["n"].to("rpm").magnitude, 41)
-        energies = kinetic_energy.evaluate(J=given["J"], omega=spin_rate.evaluate(n=Q_(speeds, "rpm"))).to("kJ").magnitude
+        energies = (
+            kinetic_energy.evaluate(J=given["J"], omega=spin_rate.evaluate(n=Q_(speeds, "rpm"))).to("kJ").magnitude
+        )
         point = (given["n"].to("rpm").magnitude, solution.results["T"].to("kJ").magnitude)
-        return Curves("n", "rpm", tuple(speeds), "T", "kJ", ((f"варіант {solution.variant}", tuple(energies)),), point=point)
+        return Curves(
+            "n", "rpm", tuple(speeds), "T", "kJ", ((f"варіант {solution.variant}", tuple(energies)),), point=point
+        )
 
-    return Task.from_table("5.1", "Кінетична енергія маховика", table, solve, (Quantity("T", "кінетична енергія маховика", "J"),),
-                           answers=table_path, figure=energy_curve)
+    return Task.from_table(
+        "5.1",
+        "Кінетична енергія маховика",
+        table,
+        solve,
+        (Quantity("T", "кінетична енергія маховика", "J"),),
+        answers=table_path,
+        figure=energy_curve,
+    )
 
 
 @pytest.fixture
@@ -80,7 +92,9 @@ def test_the_toy_task_is_listed_and_solved_by_the_cli(toy, capsys):
     assert "5.1   Кінетична енергія маховика (3 варіанти)" in capsys.readouterr().out
     assert main(["solve", "5.1", "--variant", "2"]) == 0
     out = capsys.readouterr().out
-    assert out.startswith("Задача 5.1 — варіант 2") and "T = Jω²/2 = 14\u00a0804\u00a0Дж" in out  # mathematics, not Python
+    assert (
+        out.startswith("Задача 5.1 — варіант 2") and "T = Jω²/2 = 14\u00a0804\u00a0Дж" in out
+    )  # mathematics, not Python
     assert "T: наше 1,48·10⁴\u00a0Дж, практикум 1,48·10⁴\u00a0Дж — збігається" in out  # printed 14.8 in a column of kJ
 
 
@@ -88,7 +102,10 @@ def test_the_checker_compares_the_toy_task_with_its_printed_answers(toy):
     task, folder = toy
     rows = verify_task(task)
     assert [(r.variant, r.printed.text, r.ours_text, r.status) for r in rows] == [
-        ("1", "24.7", "24.7", "agrees"), ("2", "14.8", "14.8", "agrees"), ("3", "63.2", "63.2", "agrees")]
+        ("1", "24.7", "24.7", "agrees"),
+        ("2", "14.8", "14.8", "agrees"),
+        ("3", "63.2", "63.2", "agrees"),
+    ]
     (folder / "tasks_5_1.csv").write_text(TABLE.replace(",14.8", ",14.9"), encoding="utf-8")  # a misprint, no erratum
     with pytest.raises(AnswerMismatch, match="task 5.1 2 T: printed 14.9, ours 14.8"):
         verify_task(task)
@@ -120,16 +137,31 @@ def test_the_self_check_judges_an_answer_to_the_toy_task(toy):
 def test_the_student_edition_puts_a_self_check_in_place_of_the_toy_tasks_solution(toy, tmp_path):
     book = tmp_path / "book"
     book.mkdir()
-    nb = nbformat.v4.new_notebook(cells=[
-        nbformat.v4.new_markdown_cell("# Розділ 5\n\nМаховик запасає енергію обертання."),
-        nbformat.v4.new_code_cell('picker("5.1")', metadata={"tags": ["solution"]}),
-        nbformat.v4.new_code_cell('ComparisonTable(get_task("5.1"))', metadata={"tags": ["solution"]}),
-        nbformat.v4.new_code_cell('picker("5.1", render=plots.task_curves)', metadata={"tags": ["solution"], "mystnb": {"figure": {
-            "caption": "Рис. 5.1. Кінетична енергія маховика залежно від частоти обертання", "name": "fig-5-1"}}}),
-    ])
+    nb = nbformat.v4.new_notebook(
+        cells=[
+            nbformat.v4.new_markdown_cell("# Розділ 5\n\nМаховик запасає енергію обертання."),
+            nbformat.v4.new_code_cell('picker("5.1")', metadata={"tags": ["solution"]}),
+            nbformat.v4.new_code_cell('ComparisonTable(get_task("5.1"))', metadata={"tags": ["solution"]}),
+            nbformat.v4.new_code_cell(
+                'picker("5.1", render=plots.task_curves)',
+                metadata={
+                    "tags": ["solution"],
+                    "mystnb": {
+                        "figure": {
+                            "caption": "Рис. 5.1. Кінетична енергія маховика залежно від частоти обертання",
+                            "name": "fig-5-1",
+                        }
+                    },
+                },
+            ),
+        ]
+    )
     nbformat.write(nb, book / "chapter5.ipynb")
     student = student_notebook(nb)
-    assert [c.source for c in student.cells][1:] == ["from gyrolab.teach.selfcheck import self_check", 'self_check("5.1")']
+    assert [c.source for c in student.cells][1:] == [
+        "from gyrolab.teach.selfcheck import self_check",
+        'self_check("5.1")',
+    ]
     (written,) = write_student_edition(tmp_path / "students", book_dir=book)
     assert [c.source for c in nbformat.read(written, as_version=4).cells][-1] == 'self_check("5.1")'
 
@@ -138,7 +170,7 @@ def test_the_toy_tasks_figure_is_its_formulas_over_an_axis_with_its_own_answer_m
     task, _ = toy
     solution = task.solve("2")
     curves = task.figure(solution)
-    (label, energies), = curves.lines
+    ((label, energies),) = curves.lines
     assert (curves.x, curves.x_unit, curves.y, curves.y_unit, label) == ("n", "rpm", "T", "kJ", "варіант 2")
     assert curves.x_values[0] == 0 and curves.x_values[-1] == pytest.approx(3000)
     assert curves.point == pytest.approx((1500, 14.804), rel=1e-4)  # the solution's own answer, on the curve

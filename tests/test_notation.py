@@ -1,4 +1,5 @@
 """The one notation (gyrolab.core.notation): numbers, counted nouns, symbols and formulas as a reader reads them."""
+
 from __future__ import annotations
 
 import re
@@ -6,13 +7,16 @@ from decimal import Decimal
 
 import pytest
 import sympy as sp
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
 from gyrolab.core.notation import expressions, numbers, symbols, words
 from gyrolab.course.formulas import course_formulas
 
 #: What Python or sympy writes and mathematics does not (a star between factors is multiplication; β* is a symbol).
-CODE_SYNTAX = re.compile(r"\*\*|(?<=[\w)])\*(?=[\w(])|\bsqrt\(|Derivative\(|\bEq\(|\bI\b|\btan\b|\batan\b|_|(?<![\w)])-(?=\d)|\(t\)")
+CODE_SYNTAX = re.compile(
+    r"\*\*|(?<=[\w)])\*(?=[\w(])|\bsqrt\(|Derivative\(|\bEq\(|\bI\b|\btan\b|\batan\b|_|(?<![\w)])-(?=\d)|\(t\)"
+)
 
 
 def _hand_rule(n: int) -> str:
@@ -36,16 +40,28 @@ def test_a_number_written_with_a_fraction_takes_the_genitive_singular(whole, fra
     assert words.agreeing(f"{whole},{fraction}", "раз") == "раза"
 
 
-@pytest.mark.parametrize("number, phrase, expected", [
-    (54, "надрукована відповідь", "54 надруковані відповіді"),
-    (18, "надрукована відповідь", "18 надрукованих відповідей"),
-    (21, "надрукована відповідь", "21 надрукована відповідь"),
-    (2, "варіант", "2 варіанти"), (24, "варіант", "24 варіанти"), (12, "варіант", "12 варіантів"),
-    (25772, "рік", "25\u00a0772 роки"), ("18,613", "рік", "18,613 року"), (433, "доба", "433 доби"),
-    ("27,32", "доба", "27,32 доби"), (5, "доба", "5 діб"), ("1,5", "раз", "1,5 раза"), (3, "раз", "3 рази"),
-    (3, "студент", "3 студенти"), (2, "проблема", "2 проблеми"), (1, "збігається", "1 збігається"),
-    (8, "збігається", "8 збігаються"),
-])
+@pytest.mark.parametrize(
+    "number, phrase, expected",
+    [
+        (54, "надрукована відповідь", "54 надруковані відповіді"),
+        (18, "надрукована відповідь", "18 надрукованих відповідей"),
+        (21, "надрукована відповідь", "21 надрукована відповідь"),
+        (2, "варіант", "2 варіанти"),
+        (24, "варіант", "24 варіанти"),
+        (12, "варіант", "12 варіантів"),
+        (25772, "рік", "25\u00a0772 роки"),
+        ("18,613", "рік", "18,613 року"),
+        (433, "доба", "433 доби"),
+        ("27,32", "доба", "27,32 доби"),
+        (5, "доба", "5 діб"),
+        ("1,5", "раз", "1,5 раза"),
+        (3, "раз", "3 рази"),
+        (3, "студент", "3 студенти"),
+        (2, "проблема", "2 проблеми"),
+        (1, "збігається", "1 збігається"),
+        (8, "збігається", "8 збігаються"),
+    ],
+)
 def test_counted_nouns_agree(number, phrase, expected):
     assert words.counted(number, phrase) == expected
 
@@ -101,7 +117,9 @@ def _course_relations():
         yield f"({f.ref}) {f.symbol}", sp.Eq(f.lhs, f.expr, evaluate=False), f
 
 
-@pytest.mark.parametrize("where, relation, formula", list(_course_relations()), ids=lambda v: v if isinstance(v, str) else "")
+@pytest.mark.parametrize(
+    "where, relation, formula", list(_course_relations()), ids=lambda v: v if isinstance(v, str) else ""
+)
 def test_every_course_formula_reads_as_mathematics(where, relation, formula):
     text = expressions.expression_text(relation)
     assert CODE_SYNTAX.findall(text) == [], (where, text)
@@ -123,8 +141,12 @@ def test_time_derivatives_read_with_dots():
     d1, d2, H = sp.Function("delta_1")(t), sp.Function("delta_2")(t), sp.Function("H")(t)
     assert expressions.expression_text(2 * H * sp.cos(d2) * d1.diff(t)) == "2H δ̇₁ cos δ₂"
     assert expressions.expression_text(d1.diff(t, 2)) == "δ̈₁"
-    assert expressions.expression_text(sp.Matrix([sp.Function("K")(t), -sp.Function("K")(t) * sp.cos(sp.Function("beta_K")(t)), 1])) \
+    assert (
+        expressions.expression_text(
+            sp.Matrix([sp.Function("K")(t), -sp.Function("K")(t) * sp.cos(sp.Function("beta_K")(t)), 1])
+        )
         == "(K, −K cos βK, 1)"
+    )
 
 
 def test_decimal_floats_in_formulas_are_written_as_a_reader_writes_them():

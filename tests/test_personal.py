@@ -3,6 +3,7 @@
 Nothing of a generated notebook is evaluated in the test process: the given data are read back with ``ast``
 (the literal arguments of ``Q_``) and from the cell's metadata, and one notebook is executed in a kernel.
 """
+
 import ast
 import json
 import math
@@ -14,28 +15,35 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from gyrolab import all_tasks, get_task
-from gyrolab.core.units import ureg
-from gyrolab.teach.typed.answers import solution_answers
-from gyrolab.teach.handout.assign import assign_variants
-from gyrolab.teach.typed.key import AnswerKey
-from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, sheet_file_stem, write_assignment
-from gyrolab.teach.formats.group import parse_group
 from gyrolab.core.folders import OutputRefused
+from gyrolab.core.units import ureg
 from gyrolab.teach.formats.documents import student_fields
-from gyrolab.teach.handout.personal import SETUP_SOURCE, PersonalNotebooks, book_statements, given_cell, notebook_name, python_name
+from gyrolab.teach.formats.group import parse_group
 from gyrolab.teach.formats.practical import (
     ASSIGNMENT_FILE,
     NOTEBOOK_KEY,
-    answer_records,
     SubmissionError,
+    answer_records,
     assignment_id,
-    record_digest,
     check_assignment,
     notebook_identity,
     read_assignment,
     read_notebook_json,
+    record_digest,
+)
+from gyrolab.teach.handout.assign import assign_variants
+from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, sheet_file_stem, write_assignment
+from gyrolab.teach.handout.personal import (
+    SETUP_SOURCE,
+    PersonalNotebooks,
+    book_statements,
+    given_cell,
+    notebook_name,
+    python_name,
 )
 from gyrolab.teach.passes.leaks import leaks
+from gyrolab.teach.typed.answers import solution_answers
+from gyrolab.teach.typed.key import AnswerKey
 
 KEY = NOTEBOOK_KEY
 
@@ -68,10 +76,17 @@ def given_values(source: str) -> dict[str, tuple[float, str]]:
     statement fails the test."""
     found = {}
     for node in ast.parse(source).body:
-        assert isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name), ast.dump(node)
+        assert isinstance(node, ast.Assign) and len(node.targets) == 1 and isinstance(node.targets[0], ast.Name), (
+            ast.dump(node)
+        )
         value = node.value
         if isinstance(value, ast.Call):
-            assert isinstance(value.func, ast.Name) and value.func.id == "Q_" and len(value.args) == 2 and not value.keywords
+            assert (
+                isinstance(value.func, ast.Name)
+                and value.func.id == "Q_"
+                and len(value.args) == 2
+                and not value.keywords
+            )
             number, unit = (ast.literal_eval(a) for a in value.args)
         else:
             number, unit = ast.literal_eval(value), ""
@@ -95,7 +110,9 @@ def check_given(cell, task, variant, solved=None):
     from_source = given_values(cell["source"] if isinstance(cell["source"], str) else "".join(cell["source"]))
     assert list(from_source) == [python_name(g.symbol) for g in expected]
     meta = cell["metadata"][KEY]["given"]
-    assert [d["name"] for d in meta] == list(from_source) and [d["symbol"] for d in meta] == [g.symbol for g in expected]
+    assert [d["name"] for d in meta] == list(from_source) and [d["symbol"] for d in meta] == [
+        g.symbol for g in expected
+    ]
     for g, d, (number, unit) in zip(expected, meta, from_source.values()):
         assert (d["value"], d["unit"]) == (number, unit), (task.id, g.symbol)
         assert same_quantity(number, unit, g.value), (task.id, variant, g.symbol, number, unit, g.value)
@@ -119,13 +136,20 @@ def check_notebook(nb: dict, a, student: int, chapter: int, record_id: str):
     """One personal notebook (as read from its JSON) against the assignment and the contract."""
     s = a.students[student]
     identity = notebook_identity(nb)
-    assert identity == {"format": 1, "kind": "personal", "assignment": record_id,
-                        "student": {"number": student + 1, "id": s.id, "name": s.name},
-                        "chapter": chapter, "tasks": {t.id: v for t, v in a.pairs(student) if t.chapter == chapter}}
+    assert identity == {
+        "format": 1,
+        "kind": "personal",
+        "assignment": record_id,
+        "student": {"number": student + 1, "id": s.id, "name": s.name},
+        "chapter": chapter,
+        "tasks": {t.id: v for t, v in a.pairs(student) if t.chapter == chapter},
+    }
     mine = sorted(((t, v) for t, v in a.pairs(student) if t.chapter == chapter), key=lambda p: number_key(p[0].id))
     by_task = blocks(nb)
     assert list(by_task) == [t.id for t, _ in mine]
-    assert [role(c) for c in nb["cells"][:2]] == ["title", "setup"] and "".join(nb["cells"][1]["source"]) == SETUP_SOURCE
+    assert [role(c) for c in nb["cells"][:2]] == ["title", "setup"] and "".join(
+        nb["cells"][1]["source"]
+    ) == SETUP_SOURCE
     for cell in nb["cells"]:
         assert cell.get("outputs", []) == [] and cell.get("execution_count") is None
         if role(cell) is None:  # the student's own cells: ordinary, empty
@@ -142,7 +166,9 @@ def check_notebook(nb: dict, a, student: int, chapter: int, record_id: str):
             check_given(next(c for c in cells if role(c) == "given"), task, variant)
         if "check" in roles:
             source = "".join(next(c for c in cells if role(c) == "check")["source"])
-            assert source == f'self_check("{task.id}", variant="{variant}", fixed=True, notebook="chapter{chapter}.ipynb")'
+            assert (
+                source == f'self_check("{task.id}", variant="{variant}", fixed=True, notebook="chapter{chapter}.ipynb")'
+            )
         heading = "".join(cells[0]["source"]).splitlines()[0]
         assert heading == f"## Задача {task.id}. {task.title_uk}"
     title = "".join(nb["cells"][0]["source"])
@@ -178,10 +204,19 @@ def test_assignment_record_round_trip(written):
     record = read_assignment(out)
     assert record == json.loads((out / TEACHER_FOLDER / ASSIGNMENT_FILE).read_text(encoding="utf-8"))
     assert record == a.record() and set(record) == {"format", "id", "digest", "seed", "tasks", "students"}
-    assert record["format"] == 1 and record["seed"] == 11 and record["tasks"] == ["1.1", "2.12", "1.3", "2.8", "4.2", "2.1"]
-    assert re.fullmatch(r"[0-9a-f]{16}", record["id"]) and record["id"] == assignment_id(record) and record["digest"] == record_digest(record)
+    assert (
+        record["format"] == 1
+        and record["seed"] == 11
+        and record["tasks"] == ["1.1", "2.12", "1.3", "2.8", "4.2", "2.1"]
+    )
+    assert (
+        re.fullmatch(r"[0-9a-f]{16}", record["id"])
+        and record["id"] == assignment_id(record)
+        and record["digest"] == record_digest(record)
+    )
     assert record["students"] == [
-        {"number": i + 1, "id": s.id, "name": s.name, "variants": {t.id: v for t, v in a.pairs(i)}} for i, s in enumerate(a.students)
+        {"number": i + 1, "id": s.id, "name": s.name, "variants": {t.id: v for t, v in a.pairs(i)}}
+        for i, s in enumerate(a.students)
     ]
     changed = json.loads(json.dumps(record))
     changed["students"][0]["variants"]["2.12"] = "999"
@@ -224,7 +259,9 @@ def test_the_check_sees_a_wrong_notebook(written):
     given_2_12 = next(c for c in nb["cells"] if role(c) == "given" and c["metadata"][KEY]["task"] == "2.12")
     bad = json.loads(json.dumps(nb))
     cell = next(c for c in bad["cells"] if c.get("id") == given_2_12["id"])
-    cell["source"] = re.sub(r'J = Q_\(([0-9.e+-]+),', lambda m: f"J = Q_({float(m.group(1)) * 1.001!r},", "".join(cell["source"]))
+    cell["source"] = re.sub(
+        r"J = Q_\(([0-9.e+-]+),", lambda m: f"J = Q_({float(m.group(1)) * 1.001!r},", "".join(cell["source"])
+    )
     with pytest.raises(AssertionError):
         check_notebook(bad, a, 0, 2, record_id)
     with pytest.raises(AssertionError):
@@ -298,7 +335,9 @@ def test_every_task_of_the_book_has_its_statement():
     assert sorted(statements, key=number_key) == sorted((t.id for t in all_tasks()), key=number_key)
     for task_id, text in statements.items():
         assert text.strip() and "**Метод.**" not in text and "gyrolab" not in text, task_id
-        assert "<!--" not in text and "](" not in text.replace("](http", ""), task_id  # marks and links as the student edition has them
+        assert "<!--" not in text and "](" not in text.replace("](http", ""), (
+            task_id
+        )  # marks and links as the student edition has them
 
 
 @pytest.mark.parametrize("task", all_tasks(), ids=lambda t: t.id)
@@ -359,7 +398,9 @@ def test_any_assignment_gives_each_student_their_variants_data(n, seed, tasks):
         for chapter in books.chapters(i):
             nb = json.loads(books.text(i, chapter))
             identity = notebook_identity(nb)
-            assert identity["tasks"] == {t: v for t, v in record["students"][i]["variants"].items() if get_task(t).chapter == chapter}
+            assert identity["tasks"] == {
+                t: v for t, v in record["students"][i]["variants"].items() if get_task(t).chapter == chapter
+            }
             by_task = blocks(nb)
             assert sorted(by_task, key=number_key) == list(by_task) == sorted(identity["tasks"], key=number_key)
             for task_id, cells in by_task.items():
@@ -386,23 +427,32 @@ def test_a_personal_notebook_runs_in_a_kernel(tmp_path):
     for cell in nb.cells:
         if role(cell) == "given":
             names.update({d["name"]: cell.metadata[KEY]["task"] for d in cell.metadata[KEY]["given"]})
-    probe = ("import json\nprint(json.dumps({k: [float(v.to_base_units().magnitude) if hasattr(v, 'to_base_units') else float(v), "
-             "str(v.to_base_units().units) if hasattr(v, 'to_base_units') else ''] for k, v in {"
-             + ", ".join(f"{k!r}: {k}" for k in ("J", "J_e", "F", "Delta_t", "l")) + "}.items()}))")
+    probe = (
+        "import json\nprint(json.dumps({k: [float(v.to_base_units().magnitude) if hasattr(v, 'to_base_units') else float(v), "
+        "str(v.to_base_units().units) if hasattr(v, 'to_base_units') else ''] for k, v in {"
+        + ", ".join(f"{k!r}: {k}" for k in ("J", "J_e", "F", "Delta_t", "l"))
+        + "}.items()}))"
+    )
     nb.cells.append(nbformat.v4.new_code_cell(probe))
     variant = a.variant(0, "2.12")
     right = next(x for x in solution_answers(get_task("2.12"), get_task("2.12").solve(variant)) if x.name == "f")
     typed = f"{right.ours_text.replace('.', ',')} {right.unit_text}"
-    nb.cells.append(nbformat.v4.new_code_cell(  # the student types an answer into the box of 2.12
-        "import gc\nfrom gyrolab.teach.selfcheck import SelfCheck\n"
-        "box = next(o for o in gc.get_objects() if isinstance(o, SelfCheck) and o.task.id == '2.12')\n"
-        f"box.quantity_box.value = 'f'\nbox.text.value = {typed!r}"))
-    nbclient.NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(folder)}}).execute()
+    nb.cells.append(
+        nbformat.v4.new_code_cell(  # the student types an answer into the box of 2.12
+            "import gc\nfrom gyrolab.teach.selfcheck import SelfCheck\n"
+            "box = next(o for o in gc.get_objects() if isinstance(o, SelfCheck) and o.task.id == '2.12')\n"
+            f"box.quantity_box.value = 'f'\nbox.text.value = {typed!r}"
+        )
+    )
+    nbclient.NotebookClient(
+        nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(folder)}}
+    ).execute()
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
     assert not errors, errors
     records, skipped = answer_records(json.loads(nbformat.writes(nb)))  # what saving the notebook keeps (contract §3)
     assert not skipped and [(r["task"], r["variant"], r["answers"]["f"]) for r in records if r["answers"]] == [
-        ("2.12", variant, {"typed": typed, "status": "right"})]
+        ("2.12", variant, {"typed": typed, "status": "right"})
+    ]
     printed = json.loads(nb.cells[-2].outputs[0]["text"])
     for g in get_task("2.12").solve(a.variant(0, "2.12")).given:
         if python_name(g.symbol) in printed:

@@ -1,5 +1,6 @@
 """The practical's shared formats (gyrolab.teach.formats.practical): a personal notebook's metadata described by a
 versioned JSON schema shipped with the package, and refused field by field with the Ukrainian sentences of old."""
+
 import json
 from importlib import resources
 
@@ -8,8 +9,14 @@ import pytest
 
 from gyrolab.teach.formats.practical import FORMAT, PERSONAL_SCHEMA, SubmissionError, notebook_identity
 
-GOOD = {"format": 1, "kind": "personal", "assignment": "a1b2", "chapter": 2, "tasks": {"2.12": "1", "2.13": "2"},
-        "student": {"number": 1, "id": "KV-01", "name": "Коваль Анна"}}
+GOOD = {
+    "format": 1,
+    "kind": "personal",
+    "assignment": "a1b2",
+    "chapter": 2,
+    "tasks": {"2.12": "1", "2.13": "2"},
+    "student": {"number": 1, "id": "KV-01", "name": "Коваль Анна"},
+}
 
 
 def _identity(**changes):
@@ -34,21 +41,42 @@ def test_the_schema_is_shipped_versioned_and_valid():
     assert _identity() == GOOD and notebook_identity({"metadata": {}}) is None
 
 
-@pytest.mark.parametrize("changes, message", [
-    ({"kind": "sheet"}, "вид або формат: це не метадані персонального блокнота формату 1"),
-    ({"format": 2}, "вид або формат: це не метадані персонального блокнота формату 1"),
-    ({"format": True}, "вид або формат: це не метадані персонального блокнота формату 1"),  # JSON true is no format 1
-    ({"assignment": "x" * 33}, "ідентифікатор завдання: має бути один рядок тексту до 32 символів, а не текст 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx'"),
-    ({"assignment": ...}, "ідентифікатор завдання: має бути один рядок тексту до 32 символів, а не порожнє значення 'None'"),
-    ({"student__number": "1", "chapter": None}, "студент: немає номера студента у списку"),
-    ({"student__number": True}, "студент: немає номера студента у списку"),
-    ({"student__id": "a\nb", "student__name": 5}, "студент (ID): має бути один рядок тексту до 200 символів, а не текст 'a\\nb'"),
-    ({"student__name": ["Анна"]}, "студент (ім’я): має бути один рядок тексту до 200 символів, а не список \"['Анна']\""),
-    ({"chapter": 2.0}, "розділ: немає номера розділу"),
-    ({"tasks": []}, "задачі: має бути відповідність «номер задачі → варіант» (до 100 задач), а не список"),
-    ({"tasks": {"2.12": "1", "2.12\n": "1"}}, "задачі: «2.12\n» не номер задачі (номер — як 2.12)"),
-    ({"tasks": {"2.12": "1", "2.13": 3}}, "задачі: варіант задачі 2.13: має бути один рядок тексту до 60 символів, а не число '3'"),
-])
+@pytest.mark.parametrize(
+    "changes, message",
+    [
+        ({"kind": "sheet"}, "вид або формат: це не метадані персонального блокнота формату 1"),
+        ({"format": 2}, "вид або формат: це не метадані персонального блокнота формату 1"),
+        (
+            {"format": True},
+            "вид або формат: це не метадані персонального блокнота формату 1",
+        ),  # JSON true is no format 1
+        (
+            {"assignment": "x" * 33},
+            "ідентифікатор завдання: має бути один рядок тексту до 32 символів, а не текст 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx'",
+        ),
+        (
+            {"assignment": ...},
+            "ідентифікатор завдання: має бути один рядок тексту до 32 символів, а не порожнє значення 'None'",
+        ),
+        ({"student__number": "1", "chapter": None}, "студент: немає номера студента у списку"),
+        ({"student__number": True}, "студент: немає номера студента у списку"),
+        (
+            {"student__id": "a\nb", "student__name": 5},
+            "студент (ID): має бути один рядок тексту до 200 символів, а не текст 'a\\nb'",
+        ),
+        (
+            {"student__name": ["Анна"]},
+            "студент (ім’я): має бути один рядок тексту до 200 символів, а не список \"['Анна']\"",
+        ),
+        ({"chapter": 2.0}, "розділ: немає номера розділу"),
+        ({"tasks": []}, "задачі: має бути відповідність «номер задачі → варіант» (до 100 задач), а не список"),
+        ({"tasks": {"2.12": "1", "2.12\n": "1"}}, "задачі: «2.12\n» не номер задачі (номер — як 2.12)"),
+        (
+            {"tasks": {"2.12": "1", "2.13": 3}},
+            "задачі: варіант задачі 2.13: має бути один рядок тексту до 60 символів, а не число '3'",
+        ),
+    ],
+)
 def test_a_planted_bad_metadata_is_refused_naming_the_field(changes, message):
     with pytest.raises(SubmissionError) as refused:
         _identity(**changes)

@@ -7,7 +7,14 @@ from gyrolab.core.printed import PrintedNumber, parse_printed
 
 @pytest.mark.parametrize(
     "text, value, ulp",
-    [("3.255", 3.255, 1e-3), ("7.955e-4", 7.955e-4, 1e-7), ("100", 100.0, 1.0), ("0,0735", 0.0735, 1e-4), ("71 492", 71492.0, 1.0), ("1.62e2", 162.0, 1.0)],
+    [
+        ("3.255", 3.255, 1e-3),
+        ("7.955e-4", 7.955e-4, 1e-7),
+        ("100", 100.0, 1.0),
+        ("0,0735", 0.0735, 1e-4),
+        ("71 492", 71492.0, 1.0),
+        ("1.62e2", 162.0, 1.0),
+    ],
 )
 def test_parse(text, value, ulp):
     p = PrintedNumber.parse(text)

@@ -11,6 +11,7 @@ a proof's computed line, a solution's qualitative conclusion — is not formatte
 decimal point are listed in ``ELSEWHERE`` with where they come from, and the test fails when one of them is fixed
 (so the list stays true) or a new one appears.
 """
+
 from __future__ import annotations
 
 import html
@@ -19,21 +20,35 @@ import re
 import pytest
 
 from gyrolab import all_tasks, get_task
+from gyrolab.cli.commands import main
 from gyrolab.core.errata import answer_errata, text_errata
+from gyrolab.core.notation import numbers
 from gyrolab.core.printed import PrintedNumber
+from gyrolab.course.chapter2 import formulas as chapter2_formulas
 from gyrolab.course.errata import PROOFS
 from gyrolab.course.formulas import course_formulas
 from gyrolab.mechanics.rotations import EULER, KRYLOV
-from gyrolab.course.chapter2 import formulas as chapter2_formulas
-from gyrolab.core.notation import numbers
 from gyrolab.present.equations_views import BodyQuantitiesView, EquationsView
-from gyrolab.present.kinematics_views import (AngularVelocityView, DcmView, GimbalRatesView, MatrixComparison, PointKinematicsTable,
-                                              PointKinematicsView)
-from gyrolab.present.reports import (ErrataReport, PlanetConsistencyTable, PlanetPeriodsTable, PlanetSourcesTable, gravitational_constants,
-                                     hypothesis_text, printed_cell, source_differences)
+from gyrolab.present.kinematics_views import (
+    AngularVelocityView,
+    DcmView,
+    GimbalRatesView,
+    MatrixComparison,
+    PointKinematicsTable,
+    PointKinematicsView,
+)
+from gyrolab.present.reports import (
+    ErrataReport,
+    PlanetConsistencyTable,
+    PlanetPeriodsTable,
+    PlanetSourcesTable,
+    gravitational_constants,
+    hypothesis_text,
+    printed_cell,
+    source_differences,
+)
 from gyrolab.present.simulation_views import SimulationComparisonView
 from gyrolab.present.views import ComparisonTable, FormulaList, ResultsTable, SolutionView, answer_text, step_latex
-from gyrolab.cli.commands import main
 
 # --------------------------------------------------------------------- what is programmer's notation
 
@@ -42,14 +57,20 @@ E_NOTATION = re.compile(r"(?<![\w.,])\d+(?:[.,]\d+)?[eE][-+]?\d+(?![\w])")
 #: A decimal point between digits: 2.006 (a dotted reference is taken out first).
 DECIMAL_POINT = re.compile(r"(?<![\w.])\d+\.\d+(?![\w.])")
 #: Energy or moment in base units, in text or in LaTeX.
-BASE_ENERGY = re.compile(r"кг·м²(?:/с²|·с⁻²)|\\text\{кг\}\\cdot\\text\{м\}\^\{2\}(?:/\\text\{с\}\^\{2\}|\\cdot\\text\{с\}\^\{-2\})")
+BASE_ENERGY = re.compile(
+    r"кг·м²(?:/с²|·с⁻²)|\\text\{кг\}\\cdot\\text\{м\}\^\{2\}(?:/\\text\{с\}\^\{2\}|\\cdot\\text\{с\}\^\{-2\})"
+)
 #: A number followed by a bare power of ten: «0.064 10³⁷ кг·м²», «2,27 10⁻⁵».
 BARE_SCALE = re.compile(r"\d[ \u00a0]+10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+")
 #: What holds digits and dots but is not a decimal: equation, section and task references, erratum ids, epochs.
 REFERENCES = [
-    re.compile(r"\(\s*\d+(?:\.\d+)+\*?(?=\s*(?:\)|,|\*|\s[а-яєіїґ]\)))"),  # (2.18), (1.3.4, виправлено), (4.2*), (1.1 е))
-    re.compile(r"(?:[Зз]адач\w*|повторю\w*|розділ\w*|п\.|§|[Рр]ис\.|таблиц\w*|формул\w*|рівнян\w*)\s*\d+(?:\.\d+)+\*?"
-               r"(?:\s*(?:,|і|та|–|—)\s*\d+(?:\.\d+)+\*?)*"),  # задача 2.12, задачі 1.1, 2.12; п. 2.3.2
+    re.compile(
+        r"\(\s*\d+(?:\.\d+)+\*?(?=\s*(?:\)|,|\*|\s[а-яєіїґ]\)))"
+    ),  # (2.18), (1.3.4, виправлено), (4.2*), (1.1 е))
+    re.compile(
+        r"(?:[Зз]адач\w*|повторю\w*|розділ\w*|п\.|§|[Рр]ис\.|таблиц\w*|формул\w*|рівнян\w*)\s*\d+(?:\.\d+)+\*?"
+        r"(?:\s*(?:,|і|та|–|—)\s*\d+(?:\.\d+)+\*?)*"
+    ),  # задача 2.12, задачі 1.1, 2.12; п. 2.3.2
     re.compile(r"\b[A-Z]+-\d+(?:\.\d+)+(?:-[\w*^]+)*"),  # A-1.1-earth-T, T-4.4-J2, T-1.3.4-gamma
     re.compile(r"\bJ2000\.0\b"),  # the astronomical epoch
 ]
@@ -66,24 +87,36 @@ def _reader_text(shown: str, mime: str) -> str:
 def problems(shown: str, mime: str = "text/plain") -> list[str]:
     """Every place in ``shown`` that a Ukrainian reader would not write so, with a little context."""
     text = _reader_text(shown, mime)
-    found = [f"base units: «{text[max(0, m.start() - 30):m.end() + 5]}»" for m in BASE_ENERGY.finditer(text)]
-    found += [f"bare scale: «{text[max(0, m.start() - 20):m.end() + 10]}»" for m in BARE_SCALE.finditer(text)]
+    found = [f"base units: «{text[max(0, m.start() - 30) : m.end() + 5]}»" for m in BASE_ENERGY.finditer(text)]
+    found += [f"bare scale: «{text[max(0, m.start() - 20) : m.end() + 10]}»" for m in BARE_SCALE.finditer(text)]
     for pattern in REFERENCES:
         text = pattern.sub(" ", text)
-    found += [f"e-notation: «{text[max(0, m.start() - 30):m.end() + 10]}»" for m in E_NOTATION.finditer(text)]
-    found += [f"decimal point: «{text[max(0, m.start() - 30):m.end() + 10]}»" for m in DECIMAL_POINT.finditer(text)]
+    found += [f"e-notation: «{text[max(0, m.start() - 30) : m.end() + 10]}»" for m in E_NOTATION.finditer(text)]
+    found += [f"decimal point: «{text[max(0, m.start() - 30) : m.end() + 10]}»" for m in DECIMAL_POINT.finditer(text)]
     return found
 
 
 def test_the_check_finds_programmer_notation_and_spares_references():
-    planted = ("маса $M = 3.300 \\cdot 10^{23}$; наше 1.31e-4; книга 7,35e21 кг; T = 2,110 10²⁹ кг·м²/с²; "
-               "$\\left(31006\\ \\text{кг}\\cdot\\text{м}^{2}/\\text{с}^{2}\\right)$")
-    assert [p.split(":")[0] for p in problems(planted)] == ["base units", "base units", "bare scale", "e-notation", "e-notation",
-                                                            "decimal point"]
-    spared = ("Задача 2.12 — варіант 1; період (1.3.1), (1.3.4, виправлено), (4.2*), (1.1 е)): 2,006 с; задачі 1.1, 2.12 і 2.16; "
-              "п. 2.3.2; A-1.1-earth-T, T-4.4-J2; $2{,}006 \\cdot 10^{-4}\\ \\text{Дж}$; 7,955·10²⁹ кг·м²/с; J2000.0")
+    planted = (
+        "маса $M = 3.300 \\cdot 10^{23}$; наше 1.31e-4; книга 7,35e21 кг; T = 2,110 10²⁹ кг·м²/с²; "
+        "$\\left(31006\\ \\text{кг}\\cdot\\text{м}^{2}/\\text{с}^{2}\\right)$"
+    )
+    assert [p.split(":")[0] for p in problems(planted)] == [
+        "base units",
+        "base units",
+        "bare scale",
+        "e-notation",
+        "e-notation",
+        "decimal point",
+    ]
+    spared = (
+        "Задача 2.12 — варіант 1; період (1.3.1), (1.3.4, виправлено), (4.2*), (1.1 е)): 2,006 с; задачі 1.1, 2.12 і 2.16; "
+        "п. 2.3.2; A-1.1-earth-T, T-4.4-J2; $2{,}006 \\cdot 10^{-4}\\ \\text{Дж}$; 7,955·10²⁹ кг·м²/с; J2000.0"
+    )
     assert problems(spared) == []
-    assert [p.split(":")[0] for p in problems('<td title="одиниці: 1.5e3">x</td>', "text/html")] == ["e-notation"]  # a tooltip
+    assert [p.split(":")[0] for p in problems('<td title="одиниці: 1.5e3">x</td>', "text/html")] == [
+        "e-notation"
+    ]  # a tooltip
 
 
 # --------------------------------------------------------------------- the solutions, each solved once
@@ -147,12 +180,16 @@ def test_comparison_tables_fold_the_column_scale(solutions):
         found += [f"{task_id} text/plain: {p}" for p in problems(repr(table))]
     assert found == []
     html_11 = ComparisonTable(get_task("1.1"))._repr_html_()
-    assert "<small>T, Дж</small>" in html_11 and "<td>4,220·10²⁹</td>" in html_11  # the printed 4.220 in a column of 10²⁹ J
+    assert (
+        "<small>T, Дж</small>" in html_11 and "<td>4,220·10²⁹</td>" in html_11
+    )  # the printed 4.220 in a column of 10²⁹ J
 
 
 def test_an_answer_reads_as_one_quantity():
     rows = {(c.variant, c.quantity): c for c in ComparisonTable(get_task("1.1")).rows}
-    assert answer_text(rows[("mercury", "J")], "kg*m^2") == "6,4·10³⁵\u00a0кг·м²"  # printed 0.064 in a column of 10³⁷ kg·m²
+    assert (
+        answer_text(rows[("mercury", "J")], "kg*m^2") == "6,4·10³⁵\u00a0кг·м²"
+    )  # printed 0.064 in a column of 10³⁷ kg·m²
     assert answer_text(rows[("mercury", "H")], "kg*m^2/s", which="printed") == "7,955·10²⁹\u00a0кг·м²/с"
     assert answer_text(rows[("earth", "T")], "J", unit=False) == "2,110·10²⁹"
     change = ComparisonTable(get_task("4.2")).rows[0]
@@ -170,16 +207,30 @@ def test_results_and_formula_lists(solutions):
 
 def test_kinematics_and_equations_views(solutions):
     found = []
-    renders = {"2.1": DcmView, "2.3": DcmView, "2.5": DcmView, "2.2": AngularVelocityView, "2.4": AngularVelocityView,
-               "2.6": GimbalRatesView, "2.7": PointKinematicsView, "3.1": BodyQuantitiesView, "3.2": BodyQuantitiesView,
-               "3.3": BodyQuantitiesView, "3.4": EquationsView, "3.5": EquationsView, "3.6": EquationsView}
+    renders = {
+        "2.1": DcmView,
+        "2.3": DcmView,
+        "2.5": DcmView,
+        "2.2": AngularVelocityView,
+        "2.4": AngularVelocityView,
+        "2.6": GimbalRatesView,
+        "2.7": PointKinematicsView,
+        "3.1": BodyQuantitiesView,
+        "3.2": BodyQuantitiesView,
+        "3.3": BodyQuantitiesView,
+        "3.4": EquationsView,
+        "3.5": EquationsView,
+        "3.6": EquationsView,
+    }
     for task_id, render in renders.items():
         for variant, solution in solutions[task_id].items():
             shown = render(get_task(task_id), solution)
             found += [f"{task_id} {variant}: {p}" for p in problems(shown._repr_markdown_(), "text/markdown")]
     found += problems(PointKinematicsTable(get_task("2.7"))._repr_markdown_(), "text/markdown")
-    for title, sequence, printed, label in (("Ейлер", EULER, chapter2_formulas.book_euler_matrix(), "(2.19)"),
-                                            ("Крилов", KRYLOV, chapter2_formulas.book_krylov_matrix(), "(2.20)")):
+    for title, sequence, printed, label in (
+        ("Ейлер", EULER, chapter2_formulas.book_euler_matrix(), "(2.19)"),
+        ("Крилов", KRYLOV, chapter2_formulas.book_krylov_matrix(), "(2.20)"),
+    ):
         found += problems(MatrixComparison(title, sequence.dcm, printed, label)._repr_markdown_(), "text/markdown")
     assert found == []
 
@@ -189,11 +240,16 @@ def test_simulations_beside_the_formulas(solutions):
     for task_id in ("2.12", "2.13", "4.1"):
         view = SimulationComparisonView(get_task(task_id), solutions[task_id]["1"])
         markdown = view._repr_markdown_()
-        for row in view.comparison.rows:  # a note is the course's words (gyrolab/course/experiments), not a number we format
+        for (
+            row
+        ) in view.comparison.rows:  # a note is the course's words (gyrolab/course/experiments), not a number we format
             markdown = markdown.replace(row.note_uk, " ") if row.note_uk else markdown
         found += [f"{task_id}: {p}" for p in problems(markdown, "text/markdown") + problems(repr(view))]
     assert found == []
-    assert "| 833,333 | 833,333 | −2,02·10⁻¹¹ | 833 |" in SimulationComparisonView(get_task("2.12"), solutions["2.12"]["1"])._repr_markdown_()
+    assert (
+        "| 833,333 | 833,333 | −2,02·10⁻¹¹ | 833 |"
+        in SimulationComparisonView(get_task("2.12"), solutions["2.12"]["1"])._repr_markdown_()
+    )
 
 
 # --------------------------------------------------------------------- the appendix and the errata page
@@ -201,11 +257,18 @@ def test_simulations_beside_the_formulas(solutions):
 
 def test_planet_tables():
     found = []
-    for report in (PlanetSourcesTable(), PlanetConsistencyTable("practicum"), PlanetConsistencyTable("formula_sheet"), PlanetPeriodsTable()):
+    for report in (
+        PlanetSourcesTable(),
+        PlanetConsistencyTable("practicum"),
+        PlanetConsistencyTable("formula_sheet"),
+        PlanetPeriodsTable(),
+    ):
         found += problems(report._repr_html_(), "text/html") + problems(repr(report))
     found += problems(gravitational_constants()) + problems(source_differences())
     assert found == []
-    assert printed_cell("71 492") == "71\u00a0492" and printed_cell("7,35e21") == "7,35·10²¹"  # printed digits kept, grouped by one rule
+    assert (
+        printed_cell("71 492") == "71\u00a0492" and printed_cell("7,35e21") == "7,35·10²¹"
+    )  # printed digits kept, grouped by one rule
     assert printed_cell("1 330") == "1330"  # four digits are not grouped
 
 
@@ -224,7 +287,9 @@ def test_the_errata_page():
     found = problems(_words_of_the_data(report._repr_html_()), "text/html") + problems(_words_of_the_data(repr(report)))
     assert found == []
     page = report._repr_html_()
-    assert "<th>практикум, Дж</th>" in page and "<td>9,865·10²³</td>" in page  # task 1.1's T: the column of 10²⁹ J folded in
+    assert (
+        "<th>практикум, Дж</th>" in page and "<td>9,865·10²³</td>" in page
+    )  # task 1.1's T: the column of 10²⁹ J folded in
     assert "надруковано 1,086·10⁻³ у стовпці «10⁴⁷ кг·м²»" in page  # what the cause «10⁻³ замість 10⁻⁷» speaks of
     by_hypothesis = {e.hypothesis: hypothesis_text(e) for e in answer_errata()}
     assert by_hypothesis["factor 1e4"] == "надруковане = 10⁴ · наше"
@@ -252,12 +317,15 @@ def test_the_command_line_writes_numbers_as_a_reader(capsys):
 # --------------------------------------------------------------------- the formatting itself
 
 
-@pytest.mark.parametrize("x, latex, text", [
-    (5.7867e33, r"5{,}787 \cdot 10^{33}", "5,787·10³³"),
-    (84.449, "84{,}45", "84,45"),
-    (-2.5e-7, r"-2{,}500 \cdot 10^{-7}", "−2,500·10⁻⁷"),
-    (6378.0, "6378", "6378"),
-])
+@pytest.mark.parametrize(
+    "x, latex, text",
+    [
+        (5.7867e33, r"5{,}787 \cdot 10^{33}", "5,787·10³³"),
+        (84.449, "84{,}45", "84,45"),
+        (-2.5e-7, r"-2{,}500 \cdot 10^{-7}", "−2,500·10⁻⁷"),
+        (6378.0, "6378", "6378"),
+    ],
+)
 def test_significant_digits_in_latex_and_text(x, latex, text):
     assert numbers.reader_latex(numbers.significant(x)) == latex
     assert numbers.reader_number(numbers.significant(x)) == text
@@ -268,5 +336,7 @@ def test_folding_a_scale_keeps_the_printed_digits():
         shown = numbers.reader_number(printed, scale)
         mantissa, _, power = shown.partition("·10")
         assert float(PrintedNumber.parse(printed).value) * 10.0**scale == pytest.approx(
-            float(mantissa.replace(",", ".")) * 10.0 ** int(power.translate(str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")) or 0))
+            float(mantissa.replace(",", "."))
+            * 10.0 ** int(power.translate(str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")) or 0)
+        )
         assert mantissa.replace(",", "").lstrip("0") == printed.split("e")[0].replace(".", "").lstrip("0")

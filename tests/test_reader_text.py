@@ -1,4 +1,5 @@
 """What the book's notebooks show a reader, read from their stored outputs (nbval keeps those equal to a fresh run)."""
+
 from __future__ import annotations
 
 import pathlib
@@ -52,7 +53,9 @@ def test_the_check_finds_a_tautology():
 STRAIGHT_APOSTROPHE = re.compile(r"(?<=[А-Яа-яЄєІіЇїҐґ])'(?=[А-Яа-яЄєІіЇїҐґ])")
 #: A breakable space between a number and its unit (60 км/год): it takes a no-break space (U+00A0).  (A degree
 #: sign takes no space at all: :data:`SPACE_BEFORE_DEGREE`.)
-SPACE_BEFORE_UNIT = re.compile(r"(?<=\d) (?=(?:км/год|об/хв|км|мм|см|м/с|м|с|кг|г|Гц|Н|Дж|хв|год|рад|Вт|т)(?![А-Яа-яЄєІіЇїҐґA-Za-z]))")
+SPACE_BEFORE_UNIT = re.compile(
+    r"(?<=\d) (?=(?:км/год|об/хв|км|мм|см|м/с|м|с|кг|г|Гц|Н|Дж|хв|год|рад|Вт|т)(?![А-Яа-яЄєІіЇїҐґA-Za-z]))"
+)
 #: A breakable space after an abbreviation that a number follows («рис. 2.3», «табл. 4.1», «п. 1.3.4», «с. 12»).
 SPACE_AFTER_ABBREVIATION = re.compile(r"(?<![\w.])(?:[Рр]ис|[Тт]абл|п|с)\. (?=\d)")
 #: Spaces around a slash between words («після / до»): the slash joins the words without them.
@@ -75,7 +78,7 @@ def typography_problems(markdown: str) -> list[str]:
     prose = NOT_PROSE.sub(" ", markdown)
 
     def quoted(kind, pattern, before=8, after=8):
-        return [f"{kind}: «{prose[max(0, m.start() - before):m.end() + after]}»" for m in pattern.finditer(prose)]
+        return [f"{kind}: «{prose[max(0, m.start() - before) : m.end() + after]}»" for m in pattern.finditer(prose)]
 
     found = quoted("straight apostrophe", STRAIGHT_APOSTROPHE, 12, 12)
     found += quoted("breakable space before a unit", SPACE_BEFORE_UNIT)
@@ -109,28 +112,42 @@ def test_the_prose_keeps_its_typography():
 
 def test_the_typography_check_can_fail():
     planted = "Розв'язок: корабель іде зі швидкістю 60 км/год. Формула $a' = 2 м$ і код `x = 'a'` — не проза."
-    assert typography_problems(planted) == ["straight apostrophe: «Розв'язок: корабе»",
-                                            "breakable space before a unit: «кістю 60 км/год. »"]
+    assert typography_problems(planted) == [
+        "straight apostrophe: «Розв'язок: корабе»",
+        "breakable space before a unit: «кістю 60 км/год. »",
+    ]
 
 
-@pytest.mark.parametrize("planted, kind", [
-    ("як на рис. 2.3 видно", "breakable space after an abbreviation"),
-    ("дані табл. 4.1", "breakable space after an abbreviation"),
-    ("у п. 1.3.4 практикуму", "breakable space after an abbreviation"),
-    ("відношення «після / до»", "spaces around a slash"),
-    ("частка 67% енергії", "percent sign without a no-break space"),
-    ("частка 67 % енергії", "percent sign without a no-break space"),
-    ("кут 6 ° від осі", "space before a degree sign"),
-    ("надруковане = наше × 2", "cross outside mathematics"),
-    ("див. [T-1.3.4](errata.ipynb)", "internal erratum id"),
-    ("див. D-saturn-density", "internal erratum id"),
-])
+@pytest.mark.parametrize(
+    "planted, kind",
+    [
+        ("як на рис. 2.3 видно", "breakable space after an abbreviation"),
+        ("дані табл. 4.1", "breakable space after an abbreviation"),
+        ("у п. 1.3.4 практикуму", "breakable space after an abbreviation"),
+        ("відношення «після / до»", "spaces around a slash"),
+        ("частка 67% енергії", "percent sign without a no-break space"),
+        ("частка 67 % енергії", "percent sign without a no-break space"),
+        ("кут 6 ° від осі", "space before a degree sign"),
+        ("надруковане = наше × 2", "cross outside mathematics"),
+        ("див. [T-1.3.4](errata.ipynb)", "internal erratum id"),
+        ("див. D-saturn-density", "internal erratum id"),
+    ],
+)
 def test_each_typography_check_can_fail(planted, kind):
     """Each planted defect is found once and by its own check; the corrected text passes."""
     assert [p.split(":")[0] for p in typography_problems(planted)] == [kind]
-    fixed = {"рис. 2": "рис.\u00a02", "табл. 4": "табл.\u00a04", "п. 1": "п.\u00a01", "після / до": "після/до",
-             "67% ": "67\u00a0% ", "67 % ": "67\u00a0% ", "6 °": "6°", "наше × 2": "2 · наше",
-             "[T-1.3.4]": "[помилку до п.\u00a01.3.4]", "D-saturn-density": "помилку в додатку"}
+    fixed = {
+        "рис. 2": "рис.\u00a02",
+        "табл. 4": "табл.\u00a04",
+        "п. 1": "п.\u00a01",
+        "після / до": "після/до",
+        "67% ": "67\u00a0% ",
+        "67 % ": "67\u00a0% ",
+        "6 °": "6°",
+        "наше × 2": "2 · наше",
+        "[T-1.3.4]": "[помилку до п.\u00a01.3.4]",
+        "D-saturn-density": "помилку в додатку",
+    }
     for wrong, right in fixed.items():
         planted = planted.replace(wrong, right)
     assert typography_problems(planted) == []
@@ -143,11 +160,18 @@ def test_the_typography_check_reads_math_and_code_as_not_prose():
 # --------------------------------------------------------------------- a truth value never stands for a formula
 
 #: A boolean, None or NaN typeset where a formula belongs: ``$$ \text{False} $$``, ``$\mathrm{True}$``.
-BOOLEAN_FORMULA = re.compile(r"\\(?:text|mathrm)\{\s*(?:False|True|None|nan|NaN)\s*\}|\$\$\s*(?:False|True|None|nan)\s*\$\$")
+BOOLEAN_FORMULA = re.compile(
+    r"\\(?:text|mathrm)\{\s*(?:False|True|None|nan|NaN)\s*\}|\$\$\s*(?:False|True|None|nan)\s*\$\$"
+)
 
 
 def test_no_stored_output_shows_a_truth_value_for_a_formula():
-    found = [(path.stem, m.group(0)) for path in NOTEBOOKS for md in _markdown_outputs(path) for m in BOOLEAN_FORMULA.finditer(md)]
+    found = [
+        (path.stem, m.group(0))
+        for path in NOTEBOOKS
+        for md in _markdown_outputs(path)
+        for m in BOOLEAN_FORMULA.finditer(md)
+    ]
     assert found == []
 
 

@@ -1,5 +1,6 @@
 """The students' self-check: numbers with units, words, symbolic expressions (gyrolab.teach.typed.judge), the widget
 (gyrolab.teach.selfcheck).  Hostile input (too long, too large, too costly) is in test_selfcheck_hostile.py."""
+
 import pytest
 import sympy as sp
 from hypothesis import assume, given, settings
@@ -8,12 +9,12 @@ from hypothesis import strategies as st
 from gyrolab import all_tasks, get_task
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in, ureg
+from gyrolab.teach.selfcheck import SelfCheck
+from gyrolab.teach.typed.answers import plain_symbols
 from gyrolab.teach.typed.expressions import parse_student_expression
 from gyrolab.teach.typed.key import check_answer, checkable_answers, find_answer
 from gyrolab.teach.typed.limits import AnswerFormatError
 from gyrolab.teach.typed.numbers import parse_student_number
-from gyrolab.teach.typed.answers import plain_symbols
-from gyrolab.teach.selfcheck import SelfCheck
 
 
 def status(*args):
@@ -25,8 +26,23 @@ def status(*args):
 
 @pytest.mark.parametrize(
     "text",
-    ["833 Гц", "833Гц", "833 Hz", "833 1/с", "833 с⁻¹", "833 c^-1", "0,833 кГц", "0.833 kHz", "8,33·10^2 Гц", "8.33×10² Гц",
-     "8.33e2 Гц", "8,33Е2 Гц", "833.3 Гц", "833,33 Гц", "  833   Гц  "],
+    [
+        "833 Гц",
+        "833Гц",
+        "833 Hz",
+        "833 1/с",
+        "833 с⁻¹",
+        "833 c^-1",
+        "0,833 кГц",
+        "0.833 kHz",
+        "8,33·10^2 Гц",
+        "8.33×10² Гц",
+        "8.33e2 Гц",
+        "8,33Е2 Гц",
+        "833.3 Гц",
+        "833,33 Гц",
+        "  833   Гц  ",
+    ],
 )
 def test_right_value_in_any_unit_and_spelling(text):
     assert check_answer("2.12", "1", "f", text).ok, check_answer("2.12", "1", "f", text)
@@ -283,7 +299,9 @@ def test_the_answer_module_does_not_need_ipywidgets():
         "assert 'ipywidgets' not in [m for m in sys.modules if sys.modules[m] is not None]\n"
     )
     root = pathlib.Path(__file__).resolve().parent.parent
-    proc = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, check=False
+    )
     assert proc.returncode == 0, proc.stderr[-2000:]
 
 
@@ -304,7 +322,10 @@ def _read_as_sympy_did(text, symbols):
     te._check_tokens(tokens_of(source), vocabulary)
     glob = {"__builtins__": {}, "Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol}
     transformations = standard_transformations + (implicit_multiplication, convert_xor)
-    return sp.nsimplify(parse_expr(source, local_dict=dict(vocabulary), global_dict=glob, transformations=transformations), rational=True)
+    return sp.nsimplify(
+        parse_expr(source, local_dict=dict(vocabulary), global_dict=glob, transformations=transformations),
+        rational=True,
+    )
 
 
 def _small_expressions():
@@ -318,7 +339,9 @@ def _small_expressions():
             st.tuples(inner, st.sampled_from(["+", "-", "*", "/", " ", "", "·"]), inner).map("".join),
             st.tuples(st.sampled_from(["-", "+", "--"]), inner).map("".join),
             st.tuples(inner, st.sampled_from(["^", "**"]), exponents).map(lambda t: f"({t[0]}){t[1]}{t[2]}"),
-            st.tuples(st.sampled_from(["sin", "cos", "tan", "tg", "ctg", "sqrt", "exp", "ln", ""]), inner).map(lambda t: f"{t[0]}({t[1]})"),
+            st.tuples(st.sampled_from(["sin", "cos", "tan", "tg", "ctg", "sqrt", "exp", "ln", ""]), inner).map(
+                lambda t: f"{t[0]}({t[1]})"
+            ),
         )
 
     return st.recursive(leaves, extend, max_leaves=7)
@@ -350,8 +373,12 @@ def test_the_parser_reads_what_sympy_read(text):
 
 
 SYMBOLIC = [
-    (t.id, v, a) for t in all_tasks() if t.id in ("2.1", "2.2", "2.3", "2.4", "2.5", "2.6", "2.7")
-    for v in t.variants[:3] for a in checkable_answers(t, v) if a.kind == "expression"
+    (t.id, v, a)
+    for t in all_tasks()
+    if t.id in ("2.1", "2.2", "2.3", "2.4", "2.5", "2.6", "2.7")
+    for v in t.variants[:3]
+    for a in checkable_answers(t, v)
+    if a.kind == "expression"
 ]
 
 
@@ -362,7 +389,9 @@ def test_every_symbolic_answer_round_trips(task_id, variant, answer):
     text = answer.ours_text
     assert check_answer(task_id, variant, answer.name, text).ok, text
     assert check_answer(task_id, variant, answer.name, sp.sstr(answer.ours)).ok, sp.sstr(answer.ours)
-    symbols = sorted(s.name for a in checkable_answers(task_id, variant) if a.kind == "expression" for s in a.ours.free_symbols)
+    symbols = sorted(
+        s.name for a in checkable_answers(task_id, variant) if a.kind == "expression" for s in a.ours.free_symbols
+    )
     x = symbols[0]
     assert check_answer(task_id, variant, answer.name, f"({text})*(sin({x})^2 + cos({x})^2)").ok
     if answer.ours != 0:

@@ -8,6 +8,7 @@ process kills the worker if one of them takes more than a few seconds: a regress
 hang the suite.  Then property tests: any text of bounded length, random or built from the grammar,
 gets a verdict within a second and nothing but the readers' own error.
 """
+
 import contextlib
 import faulthandler
 import json
@@ -25,7 +26,8 @@ import sympy as sp
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from gyrolab.teach.typed import expressions as typed_expressions, limits as typed_limits
+from gyrolab.teach.typed import expressions as typed_expressions
+from gyrolab.teach.typed import limits as typed_limits
 from gyrolab.teach.typed.expressions import parse_student_expression
 from gyrolab.teach.typed.judge import CheckResult
 from gyrolab.teach.typed.key import check_answer
@@ -48,7 +50,14 @@ HOSTILE = [
     ("tower 2**2**2**2**2", "check", EXPR, "2**2**2**2**2", "unreadable", "степінь у показнику степеня не дозволено"),
     ("tower in a unit", "check", NUMBER, "1 10**10**10 Гц", "unreadable", "степінь у показнику степеня не дозволено"),
     ("tower on a unit", "check", NUMBER, "833 Гц**9**9**9", "unreadable", "степінь у показнику степеня не дозволено"),
-    ("caret tower on a unit", "check", NUMBER, "833 Гц^10^10", "unreadable", "степінь у показнику степеня не дозволено"),
+    (
+        "caret tower on a unit",
+        "check",
+        NUMBER,
+        "833 Гц^10^10",
+        "unreadable",
+        "степінь у показнику степеня не дозволено",
+    ),
     ("power of a power in a unit", "check", NUMBER, "833 (10**300)**300 Гц", "unreadable", "степінь степеня в одиниці"),
     ("unit parser, tower", "unit", None, "Гц**10**10**10", "AnswerLimitError", "степінь у показнику степеня"),
     ("expression parser, tower", "expression", None, "10**10**10", "AnswerLimitError", "степінь у показнику степеня"),
@@ -57,13 +66,55 @@ HOSTILE = [
     ("sin(α)**100000", "check", EXPR, "sin(α)**100000", "unreadable", "показник степеня 100000 завеликий"),
     ("(α+β)**50", "check", EXPR, "(α+β)**50", "unreadable", "показник степеня 50 завеликий"),
     ("trig sum**40", "check", EXPR, "(sin(α)+cos(β)+sin(γ))**40", "unreadable", "показник степеня 40 завеликий"),
-    ("nested powers", "check", EXPR, "((((β**10)**10)**10)**10)**10", "unreadable", "степінь многочлена — 100, дозволено щонайбільше 16"),
-    ("expansion too large", "check", EXPR, "(sin(α)+cos(α)+sin(β)+cos(β)+sin(γ)+cos(γ))^8", "unreadable", "дозволено щонайбільше 400"),
-    ("sqrt of a large power", "check", EXPR, "sqrt((" + "+".join(f"sin(α)^{k}" for k in range(1, 13)) + ")^12)", "unreadable", "дозволено щонайбільше 16"),
-    ("multiple angle", "check", EXPR, "sin(100000*β)", "unreadable", "кратність кута в «sin(100\u00a0000β)» завелика (100000"),
+    (
+        "nested powers",
+        "check",
+        EXPR,
+        "((((β**10)**10)**10)**10)**10",
+        "unreadable",
+        "степінь многочлена — 100, дозволено щонайбільше 16",
+    ),
+    (
+        "expansion too large",
+        "check",
+        EXPR,
+        "(sin(α)+cos(α)+sin(β)+cos(β)+sin(γ)+cos(γ))^8",
+        "unreadable",
+        "дозволено щонайбільше 400",
+    ),
+    (
+        "sqrt of a large power",
+        "check",
+        EXPR,
+        "sqrt((" + "+".join(f"sin(α)^{k}" for k in range(1, 13)) + ")^12)",
+        "unreadable",
+        "дозволено щонайбільше 16",
+    ),
+    (
+        "multiple angle",
+        "check",
+        EXPR,
+        "sin(100000*β)",
+        "unreadable",
+        "кратність кута в «sin(100\u00a0000β)» завелика (100000",
+    ),
     ("angle π/257", "check", EXPR, "sin(β + pi/257)", "unreadable", "знаменник при π (257"),
-    ("function inside sin", "check", EXPR, "sin(cos(12*β))", "unreadable", "в аргументі sin не може бути інших функцій"),
-    ("roots of big numbers", "check", EXPR, "*".join(f"sqrt({10**29 + 2 * k + 1})" for k in range(40)), "unreadable", "у числі під коренем забагато цифр (30"),
+    (
+        "function inside sin",
+        "check",
+        EXPR,
+        "sin(cos(12*β))",
+        "unreadable",
+        "в аргументі sin не може бути інших функцій",
+    ),
+    (
+        "roots of big numbers",
+        "check",
+        EXPR,
+        "*".join(f"sqrt({10**29 + 2 * k + 1})" for k in range(40)),
+        "unreadable",
+        "у числі під коренем забагато цифр (30",
+    ),
     ("many roots", "check", EXPR, "*".join(f"sqrt({k})" for k in range(2, 40)), "unreadable", "забагато коренів"),
     ("exp tower", "judged", EXPR, "exp(exp(exp(exp(10))))", "wrong", "Неправильно"),
     # huge literals
@@ -75,19 +126,54 @@ HOSTILE = [
     ("number ·10⁹⁹⁹⁹⁹⁹⁹⁹", "check", NUMBER, "833·10⁹⁹⁹⁹⁹⁹⁹⁹ Гц", "unreadable", "поза межами"),
     ("number 10⁹⁹⁹⁹⁹⁹", "check", NUMBER, "10⁹⁹⁹⁹⁹⁹ Гц", "unreadable", "поза межами"),
     ("number beyond a double", "check", NUMBER, "9" * 25 + "e300 Гц", "unreadable", "поза межами"),
-    ("number of 150 digits", "check", NUMBER, "9" * 150 + " Гц", "unreadable", "забагато цифр (150, дозволено щонайбільше 30)"),
+    (
+        "number of 150 digits",
+        "check",
+        NUMBER,
+        "9" * 150 + " Гц",
+        "unreadable",
+        "забагато цифр (150, дозволено щонайбільше 30)",
+    ),
     ("exponent of 150 digits", "check", NUMBER, "833e" + "9" * 150 + " Гц", "unreadable", "поза межами"),
     ("unit power м⁹⁹⁹⁹⁹⁹⁹⁹⁹", "check", NUMBER, "833 м⁹⁹⁹⁹⁹⁹⁹⁹⁹", "unreadable", "завеликий (дозволено щонайбільше 12)"),
     ("unit scale 10**400", "check", NUMBER, "833 10**400 Гц", "unreadable", "показник степеня 400"),
     ("unit inf", "check", NUMBER, "833 inf·Гц", "unreadable", "не вдалося прочитати одиницю"),
     # nesting and length
-    ("5000 nested parentheses", "check", EXPR, "(" * 5000 + "β" + ")" * 5000, "unreadable", "задовгий (10\u00a0001 символ,"),
-    ("150 nested parentheses", "check", EXPR, "(" * 150 + "β" + ")" * 150, "unreadable", "глибина 150, дозволено щонайбільше 12"),
+    (
+        "5000 nested parentheses",
+        "check",
+        EXPR,
+        "(" * 5000 + "β" + ")" * 5000,
+        "unreadable",
+        "задовгий (10\u00a0001 символ,",
+    ),
+    (
+        "150 nested parentheses",
+        "check",
+        EXPR,
+        "(" * 150 + "β" + ")" * 150,
+        "unreadable",
+        "глибина 150, дозволено щонайбільше 12",
+    ),
     ("nested parentheses in a unit", "check", NUMBER, "833 " + "(" * 40 + "Гц" + ")" * 40, "unreadable", "глибина 40"),
-    ("10 MB expression", "check", EXPR, "1+" * 5_000_000 + "1", "unreadable", "вираз задовгий (10\u00a0000\u00a0001 символ, дозволено щонайбільше 2000)"),
+    (
+        "10 MB expression",
+        "check",
+        EXPR,
+        "1+" * 5_000_000 + "1",
+        "unreadable",
+        "вираз задовгий (10\u00a0000\u00a0001 символ, дозволено щонайбільше 2000)",
+    ),
     ("too many tokens", "check", EXPR, "+".join(["sin(α)*cos(β)"] * 62), "unreadable", "дозволено щонайбільше 500"),
     ("3000 Greek letters", "check", EXPR, "α" * 3000, "unreadable", "задовгий"),
-    ("10 MB number", "check", NUMBER, "1" * 10_000_000, "unreadable", "запис числа задовгий (10\u00a0000\u00a0000 символів, дозволено щонайбільше 200)"),
+    (
+        "10 MB number",
+        "check",
+        NUMBER,
+        "1" * 10_000_000,
+        "unreadable",
+        "запис числа задовгий (10\u00a0000\u00a0000 символів, дозволено щонайбільше 200)",
+    ),
     ("a million units", "check", NUMBER, "833 " + "Гц·" * 1_000_000, "unreadable", "задовгий"),
     ("10 MB word", "check", WORD, "г" * 10_000_000, "unreadable", "задовгий (10\u00a0000\u00a0000 символів"),
 ]
@@ -130,8 +216,14 @@ for line in sys.stdin:
 def _start_worker():
     env = dict(os.environ, PYTHONPATH=str(ROOT), OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
     proc = subprocess.Popen(
-        [sys.executable, "-c", _WORKER], cwd=ROOT, env=env, text=True, encoding="utf-8",
-        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+        [sys.executable, "-c", _WORKER],
+        cwd=ROOT,
+        env=env,
+        text=True,
+        encoding="utf-8",
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
     )
     lines = queue.Queue()
     threading.Thread(target=lambda: [lines.put(line) for line in proc.stdout] + [lines.put(None)], daemon=True).start()
@@ -149,14 +241,18 @@ def _run_isolated(cases):
                 pytest.fail("the worker process did not start")
             while pending:
                 case = pending.pop(0)
-                proc.stdin.write(json.dumps({k: case[k] for k in ("call", "answer", "text")}, ensure_ascii=False) + "\n")
+                proc.stdin.write(
+                    json.dumps({k: case[k] for k in ("call", "answer", "text")}, ensure_ascii=False) + "\n"
+                )
                 proc.stdin.flush()
                 try:
                     line = lines.get(timeout=PER_CASE)
                 except queue.Empty:
                     results[case["id"]] = {"status": f"killed after {PER_CASE} s", "message": "", "seconds": PER_CASE}
                     break
-                results[case["id"]] = json.loads(line) if line else {"status": "worker died", "message": "", "seconds": 0}
+                results[case["id"]] = (
+                    json.loads(line) if line else {"status": "worker died", "message": "", "seconds": 0}
+                )
                 if line is None:
                     break
         finally:
@@ -184,7 +280,10 @@ def test_hostile_input_is_refused_quickly_with_a_clear_message(verdicts, case):
 
 
 def test_limits_are_named_in_the_messages():
-    assert str(typed_limits.too_long("вираз", 12000, 2000)) == "вираз задовгий (12\u00a0000 символів, дозволено щонайбільше 2000)"
+    assert (
+        str(typed_limits.too_long("вираз", 12000, 2000))
+        == "вираз задовгий (12\u00a0000 символів, дозволено щонайбільше 2000)"
+    )
     r = check_answer(*EXPR, "-sin(β)" + " " * 3000)
     assert r.status == "unreadable" and "3007 символів, дозволено щонайбільше 2000" in r.message
 
@@ -192,7 +291,10 @@ def test_limits_are_named_in_the_messages():
 @pytest.mark.parametrize(
     "accepted, refused",
     [
-        ("-sin(β)" + " " * (typed_expressions.MAX_EXPRESSION_LENGTH - 7), "-sin(β)" + " " * (typed_expressions.MAX_EXPRESSION_LENGTH - 6)),
+        (
+            "-sin(β)" + " " * (typed_expressions.MAX_EXPRESSION_LENGTH - 7),
+            "-sin(β)" + " " * (typed_expressions.MAX_EXPRESSION_LENGTH - 6),
+        ),
         ("-sin(β)*(β/β)^12", "-sin(β)*(β/β)^13"),
         ("-sin(β)*(sin(α)^2+cos(α)^2)^7*γ/γ", "-sin(β)*(sin(α)^2+cos(α)^2)^7*γ^2/γ^2"),
         ("-" + "(" * 11 + "sin(β)" + ")" * 11, "-" + "(" * 12 + "sin(β)" + ")" * 12),
@@ -202,7 +304,17 @@ def test_limits_are_named_in_the_messages():
         ("-sin(β)*" + "*".join(["sqrt(2)"] * 12) + "/64", "-sin(β)*" + "*".join(["sqrt(2)"] * 14) + "/128"),
         ("-sin(β) + sqrt(999999999999) - sqrt(999999999999)", "-sin(β) + sqrt(1000000000000) - sqrt(1000000000000)"),
     ],
-    ids=["length", "power", "degree", "nesting", "angle multiple", "digits", "decimal exponent", "roots", "root digits"],
+    ids=[
+        "length",
+        "power",
+        "degree",
+        "nesting",
+        "angle multiple",
+        "digits",
+        "decimal exponent",
+        "roots",
+        "root digits",
+    ],
 )
 def test_at_the_limit_right_one_beyond_unreadable(accepted, refused):
     assert check_answer(*EXPR, accepted).status == "right", check_answer(*EXPR, accepted)
@@ -212,7 +324,11 @@ def test_at_the_limit_right_one_beyond_unreadable(accepted, refused):
 
 @pytest.mark.parametrize(
     "accepted, refused",
-    [("833 с^-12 с^11", "833 с^-13 с^12"), ("833·10^-300 10^300 Гц", "833·10^-301 10^301 Гц"), ("8,33·10^2 Гц", "8,33·10^2 Гц**(2**2)")],
+    [
+        ("833 с^-12 с^11", "833 с^-13 с^12"),
+        ("833·10^-300 10^300 Гц", "833·10^-301 10^301 Гц"),
+        ("8,33·10^2 Гц", "8,33·10^2 Гц**(2**2)"),
+    ],
     ids=["unit power", "scale", "unit tower"],
 )
 def test_number_at_the_limit_right_one_beyond_unreadable(accepted, refused):
@@ -230,7 +346,10 @@ def test_number_at_the_limit_right_one_beyond_unreadable(accepted, refused):
         ("-sin(β)*((sin(α)+cos(α))^2 - 2*sin(α)*cos(α))^7", "right"),  # exact at the edge: (sin²+cos²)^7 = 1
         ("+".join(f"1/(sin({a})+cos({b}))" for a, b in ["αβ", "βγ", "γα", "αγ", "βα", "γβ"]), "wrong"),
         ("(" + "+".join(f"exp(α/{k})" for k in range(1, 12)) + ")^3", "wrong"),
-        ("-sin(β)*(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7))^2/(17+2*(sqrt(6)+sqrt(10)+sqrt(14)+sqrt(15)+sqrt(21)+sqrt(35)))", "right"),
+        (
+            "-sin(β)*(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7))^2/(17+2*(sqrt(6)+sqrt(10)+sqrt(14)+sqrt(15)+sqrt(21)+sqrt(35)))",
+            "right",
+        ),
         ("-tan(β)*cos(β)", "right"),
         ("-sin(β)*(sqrt(3)+1)*(sqrt(3)-1)/2", "right"),  # √3·√3 = 3 before √3 becomes an unknown
     ],
@@ -262,12 +381,22 @@ def test_every_real_answer_is_far_within_the_limits():
                 if a.kind == "expression":
                     assert len(a.ours_text) <= typed_expressions.MAX_EXPRESSION_LENGTH // 5
                     cost = typed_expressions._cost_of(a.ours)
-                    assert cost.terms * 10 <= typed_expressions.MAX_TERMS and cost.deg * 2 <= typed_expressions.MAX_DEGREE, (a, cost)
+                    assert (
+                        cost.terms * 10 <= typed_expressions.MAX_TERMS and cost.deg * 2 <= typed_expressions.MAX_DEGREE
+                    ), (a, cost)
 
 
 # --------------------------------------------------------------------- properties: any text, a verdict in time
 
-ANSWERS = [EXPR, NUMBER, WORD, ("2.10", "1", "M"), ("2.2", "1", "omega[3][2]"), ("2.5", "2", "dcm[2,3]"), ("2.7", "2", "r[1]")]
+ANSWERS = [
+    EXPR,
+    NUMBER,
+    WORD,
+    ("2.10", "1", "M"),
+    ("2.2", "1", "omega[3][2]"),
+    ("2.5", "2", "dcm[2,3]"),
+    ("2.7", "2", "r[1]"),
+]
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -282,6 +411,7 @@ def watchdog(seconds):
     """A safety net for the in-process property tests: a TimeoutError after ``seconds`` instead of a hang; and,
     should the time go in one C call (a big integer power, where no signal handler runs), the test process ends
     with a traceback after 6 × ``seconds`` rather than hang a shared machine."""
+
     def expire(signum, frame):
         raise TimeoutError(f"no verdict after {seconds} s")
 
@@ -307,26 +437,130 @@ def judged_in_time(answer, text):
 
 
 PIECES = [
-    "0", "1", "2", "7", "9", "12", "13", "99", "833", "0,5", "4.2", ".5", "1e5", "1e-5", "1e300", "1e999", "9" * 40, "10",
-    "+", "-", "−", "*", "**", "/", "^", "·", "×", " ", "(", ")", "((", "))", ",", ".", "e", "E", "е",
-    "²", "³", "⁻¹", "⁹⁹", "⁻", "′", "″", "°", "'", '"',
-    "α", "β", "γ", "α̇", "λ", "φ", "ϑ", "π", "alpha", "beta", "gamma", "alpha_dot", "gamma_dot", "lambda", "t", "b", "x",
-    "sin", "cos", "tan", "tg", "cot", "ctg", "sqrt", "exp", "ln", "pi", "sin(", "cos(", "sqrt(",
-    "Гц", "кГц", "с", "с⁻¹", "1/с", "м", "км", "кг", "кг·м²", "Н", "кН", "Н·м", "Дж", "рад", "рад/с", "об/хв", "год", "діб",
-    "Hz", "kHz", "s", "m", "N", "degC", "dB", "inf", "nan", "Гориз.", "гориз", "вертик.",
+    "0",
+    "1",
+    "2",
+    "7",
+    "9",
+    "12",
+    "13",
+    "99",
+    "833",
+    "0,5",
+    "4.2",
+    ".5",
+    "1e5",
+    "1e-5",
+    "1e300",
+    "1e999",
+    "9" * 40,
+    "10",
+    "+",
+    "-",
+    "−",
+    "*",
+    "**",
+    "/",
+    "^",
+    "·",
+    "×",
+    " ",
+    "(",
+    ")",
+    "((",
+    "))",
+    ",",
+    ".",
+    "e",
+    "E",
+    "е",
+    "²",
+    "³",
+    "⁻¹",
+    "⁹⁹",
+    "⁻",
+    "′",
+    "″",
+    "°",
+    "'",
+    '"',
+    "α",
+    "β",
+    "γ",
+    "α̇",
+    "λ",
+    "φ",
+    "ϑ",
+    "π",
+    "alpha",
+    "beta",
+    "gamma",
+    "alpha_dot",
+    "gamma_dot",
+    "lambda",
+    "t",
+    "b",
+    "x",
+    "sin",
+    "cos",
+    "tan",
+    "tg",
+    "cot",
+    "ctg",
+    "sqrt",
+    "exp",
+    "ln",
+    "pi",
+    "sin(",
+    "cos(",
+    "sqrt(",
+    "Гц",
+    "кГц",
+    "с",
+    "с⁻¹",
+    "1/с",
+    "м",
+    "км",
+    "кг",
+    "кг·м²",
+    "Н",
+    "кН",
+    "Н·м",
+    "Дж",
+    "рад",
+    "рад/с",
+    "об/хв",
+    "год",
+    "діб",
+    "Hz",
+    "kHz",
+    "s",
+    "m",
+    "N",
+    "degC",
+    "dB",
+    "inf",
+    "nan",
+    "Гориз.",
+    "гориз",
+    "вертик.",
 ]
 grammar_text = st.lists(st.sampled_from(PIECES) | st.integers(0, 10**40).map(str), max_size=40).map("".join)
 
 
 def expression_tree(leaves):
     """Expressions built from the grammar: sums, products, quotients, powers (towers too), functions, parentheses."""
-    exponent = st.integers(-30, 30).map(str) | st.sampled_from(["(1/2)", "0.5", "(-1)", "1e9", "9**9", "(2^2)", "β", "sin(α)"])
+    exponent = st.integers(-30, 30).map(str) | st.sampled_from(
+        ["(1/2)", "0.5", "(-1)", "1e9", "9**9", "(2^2)", "β", "sin(α)"]
+    )
 
     def extend(inner):
         return st.one_of(
             st.tuples(inner, st.sampled_from(["+", "-", "*", "/", "", " ", "·"]), inner).map("".join),
             st.tuples(inner, st.sampled_from(["^", "**"]), exponent).map(lambda t: f"({t[0]}){t[1]}{t[2]}"),
-            st.tuples(st.sampled_from(["sin", "cos", "tan", "ctg", "sqrt", "exp", "ln", ""]), inner).map(lambda t: f"{t[0]}({t[1]})"),
+            st.tuples(st.sampled_from(["sin", "cos", "tan", "ctg", "sqrt", "exp", "ln", ""]), inner).map(
+                lambda t: f"{t[0]}({t[1]})"
+            ),
             st.tuples(st.integers(-20, 20), inner).map(lambda t: f"{t[0]}*({t[1]})"),
         )
 
@@ -334,7 +568,9 @@ def expression_tree(leaves):
 
 
 symbolic_text = expression_tree(
-    st.sampled_from(["α", "β", "γ", "alpha", "beta_dot", "gamma", "1", "2", "0.5", "pi", "12α", "π/3", "1e300", "9" * 30])
+    st.sampled_from(
+        ["α", "β", "γ", "alpha", "beta_dot", "gamma", "1", "2", "0.5", "pi", "12α", "π/3", "1e300", "9" * 30]
+    )
 )
 
 

@@ -1,20 +1,21 @@
 """A personal notebook's self-check records what was typed and the verdict in the notebook (issue 14, contract §3):
 the record, its Ukrainian summary (no correct values), restoring it from the saved notebook, and the round trip
 through nbformat and gyrolab.teach.formats.practical.answer_records."""
+
 import json
 
 import nbformat
 import pytest
 
-from gyrolab.teach.typed.key import check_answer, find_answer
 from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
     MAX_TYPED,
     answer_records,
     read_notebook_json,
 )
-from gyrolab.teach.selfcheck import _TYPED_IN_THIS_KERNEL, SelfCheck, self_check
 from gyrolab.teach.passes.leaks import answer_strings
+from gyrolab.teach.selfcheck import _TYPED_IN_THIS_KERNEL, SelfCheck, self_check
+from gyrolab.teach.typed.key import check_answer, find_answer
 
 RIGHT_F = "417 Гц"  # 2.12, variant 3: the nutation frequency
 
@@ -27,7 +28,9 @@ def notebook_with(*records, path):
     """A notebook file (as nbformat writes it) whose outputs hold ``records``, one cell each, in order."""
     cells = []
     for r in records:
-        cell = nbformat.v4.new_code_cell(f'self_check("{r["task"]}", variant="{r["variant"]}", fixed=True, notebook="{path.name}")')
+        cell = nbformat.v4.new_code_cell(
+            f'self_check("{r["task"]}", variant="{r["variant"]}", fixed=True, notebook="{path.name}")'
+        )
         cell.outputs = [nbformat.v4.new_output("display_data", data={ANSWERS_MIME: r, "text/plain": "…"})]
         cells.append(cell)
     nbformat.write(nbformat.v4.new_notebook(cells=cells), path)
@@ -52,7 +55,9 @@ def test_the_record_holds_the_latest_typed_answer_and_verdict_of_each_quantity()
     assert box.text.value == "" and box.result is None  # nothing saved for this answer yet
     box.text.value = "вісім"
     box.button.click()
-    assert box.record == record_of("2.12", "3", {"f": {"typed": RIGHT_F, "status": "right"}, "theta_m": {"typed": "вісім", "status": "unreadable"}})
+    assert box.record == record_of(
+        "2.12", "3", {"f": {"typed": RIGHT_F, "status": "right"}, "theta_m": {"typed": "вісім", "status": "unreadable"}}
+    )
     assert box.record_bundle[ANSWERS_MIME] == box.record
     box.quantity_box.value = "f"  # back: the saved answer and its verdict are shown again
     assert box.text.value == RIGHT_F and box.result.ok and "Правильно" in shown(box)
@@ -60,8 +65,14 @@ def test_the_record_holds_the_latest_typed_answer_and_verdict_of_each_quantity()
 
 def test_the_status_is_check_answers_verdict():
     box = self_check("2.12", variant="3", fixed=True)
-    cases = [("theta_m", "4,73e-2 ″", "right"), ("theta_m", "4,7e-2 ″", "imprecise"), ("theta_m", "4,73e-2 м", "wrong_unit"),
-             ("f", "417", "no_unit"), ("f", "0,4 кГц", "imprecise"), ("theta_m", "4,73 ″", "book_erratum")]
+    cases = [
+        ("theta_m", "4,73e-2 ″", "right"),
+        ("theta_m", "4,7e-2 ″", "imprecise"),
+        ("theta_m", "4,73e-2 м", "wrong_unit"),
+        ("f", "417", "no_unit"),
+        ("f", "0,4 кГц", "imprecise"),
+        ("theta_m", "4,73 ″", "book_erratum"),
+    ]
     for quantity, typed, status in cases:
         box.quantity_box.value = quantity
         box.text.value = typed
@@ -127,11 +138,17 @@ def test_the_summary_is_ukrainian_and_names_no_value():
 
 def test_the_summary_counts_in_ukrainian():
     box = self_check("2.10", variant="1", fixed=True)
-    assert box.record_bundle["text/plain"].splitlines()[0] == "Самоперевірка задачі 2.10, варіант 1 (Земля, 90°): перевірено відповідей — 0 з 2."
+    assert (
+        box.record_bundle["text/plain"].splitlines()[0]
+        == "Самоперевірка задачі 2.10, варіант 1 (Земля, 90°): перевірено відповідей — 0 з 2."
+    )
     box = self_check("2.1", variant="1", fixed=True, quantity="dcm[1,2]")
     box.text.value = "-sin(beta)"
     lines = box.record_bundle["text/plain"].splitlines()
-    assert lines[0].endswith("перевірено відповідей — 1 з 9.") and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)): правильно" in lines
+    assert (
+        lines[0].endswith("перевірено відповідей — 1 з 9.")
+        and "  елемент (1, 2) матриці напрямних косинусів (a₁₂ = cos(ξ, y)): правильно" in lines
+    )
     assert "dcm" not in box.record_bundle["text/plain"]  # an answer is named in Ukrainian, never by its internal name
 
 
@@ -144,7 +161,9 @@ def test_the_answers_saved_for_this_variant_are_restored(tmp_path, monkeypatch):
         record_of("2.12", "3", {"f": {"typed": "1 Гц", "status": "wrong"}}),
         record_of("2.12", "2", {"theta_m": {"typed": "1 ″", "status": "wrong"}}),  # another variant: not ours
         record_of("2.13", "3", {"omega_pr": {"typed": "1 °/год", "status": "wrong"}}),  # another task
-        record_of("2.12", "3", {"f": {"typed": RIGHT_F, "status": "wrong"}}),  # later: supersedes; the status is judged afresh
+        record_of(
+            "2.12", "3", {"f": {"typed": RIGHT_F, "status": "wrong"}}
+        ),  # later: supersedes; the status is judged afresh
         path=tmp_path / "chapter2.ipynb",
     )
     box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
@@ -154,24 +173,33 @@ def test_the_answers_saved_for_this_variant_are_restored(tmp_path, monkeypatch):
     box.quantity_box.value = "theta_m"
     assert box.text.value == "" and box.result is None
     box.text.value = "1 ″"
-    assert box.record["answers"] == {"f": {"typed": RIGHT_F, "status": "right"}, "theta_m": {"typed": "1 ″", "status": "wrong"}}
+    assert box.record["answers"] == {
+        "f": {"typed": RIGHT_F, "status": "right"},
+        "theta_m": {"typed": "1 ″", "status": "wrong"},
+    }
 
 
 def test_a_record_of_another_variant_is_not_restored(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    notebook_with(record_of("2.12", "2", {"f": {"typed": RIGHT_F, "status": "right"}}), path=tmp_path / "chapter2.ipynb")
+    notebook_with(
+        record_of("2.12", "2", {"f": {"typed": RIGHT_F, "status": "right"}}), path=tmp_path / "chapter2.ipynb"
+    )
     box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
     assert box.note is None and box.record["answers"] == {} and box.text.value == ""
     assert self_check("2.12", variant="2", fixed=True, notebook="chapter2.ipynb").record["answers"] == {
-        "f": {"typed": RIGHT_F, "status": "wrong"}}  # 417 Hz is variant 3's frequency
+        "f": {"typed": RIGHT_F, "status": "wrong"}
+    }  # 417 Hz is variant 3's frequency
 
 
 def test_restoring_keeps_the_answers_of_the_task_only(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    notebook_with(record_of("2.12", "3", {"g": {"typed": "1", "status": "right"}, "f": {"typed": RIGHT_F, "status": "right"}}),
-                  path=tmp_path / "chapter2.ipynb")
+    notebook_with(
+        record_of("2.12", "3", {"g": {"typed": "1", "status": "right"}, "f": {"typed": RIGHT_F, "status": "right"}}),
+        path=tmp_path / "chapter2.ipynb",
+    )
     assert self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb").record["answers"] == {
-        "f": {"typed": RIGHT_F, "status": "right"}}
+        "f": {"typed": RIGHT_F, "status": "right"}
+    }
 
 
 def test_a_missing_notebook_restores_nothing_and_says_so(tmp_path, monkeypatch):
@@ -188,8 +216,14 @@ def test_a_renamed_notebook_is_found_through_its_session(tmp_path, monkeypatch):
     first = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
     first.text.value = RIGHT_F
     renamed = tmp_path / "chapter2 (1).ipynb"
-    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(outputs=[
-        nbformat.v4.new_output("display_data", data=first.record_bundle)])]), renamed)
+    nbformat.write(
+        nbformat.v4.new_notebook(
+            cells=[
+                nbformat.v4.new_code_cell(outputs=[nbformat.v4.new_output("display_data", data=first.record_bundle)])
+            ]
+        ),
+        renamed,
+    )
     _TYPED_IN_THIS_KERNEL.clear()  # a new kernel: only the file holds the answers
     monkeypatch.setenv("JPY_SESSION_NAME", str(renamed))
     again = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
@@ -212,8 +246,20 @@ def test_answers_checked_but_not_yet_saved_survive_a_rerun_of_the_cell(tmp_path,
         (b"\xff\xfe\x00garbage", "не текст у кодуванні UTF-8, тож це не блокнот"),
         (b"[1, 2]", "не об’єкт JSON, тож це не блокнот"),
         (b'{"metadata": {}}', "у файлі немає клітинок блокнота"),
-        (json.dumps({"cells": [{"outputs": [{"data": {ANSWERS_MIME: {"format": 1, "task": "2.12", "variant": "3", "answers": []}}}]}]}).encode(),
-         "запис відповідей у блокноті пошкоджено (1)"),
+        (
+            json.dumps(
+                {
+                    "cells": [
+                        {
+                            "outputs": [
+                                {"data": {ANSWERS_MIME: {"format": 1, "task": "2.12", "variant": "3", "answers": []}}}
+                            ]
+                        }
+                    ]
+                }
+            ).encode(),
+            "запис відповідей у блокноті пошкоджено (1)",
+        ),
         (b"[" * 100_000 + b"]" * 100_000, "файл має забагато вкладених структур, тож це не блокнот"),
     ],
     ids=["not JSON", "not UTF-8", "not an object", "no cells", "a malformed record", "too deep"],
@@ -256,7 +302,9 @@ def test_fixed_needs_a_variant_and_notebook_needs_fixed():
 
 def test_a_fixed_box_shows_only_its_variant():
     box = self_check("2.12", variant="3", fixed=True)
-    assert box.variant_box.options == (("3", "3"),) and box.variant_box.disabled  # «Варіант: 3», not «Варіант: варіант 3»
+    assert (
+        box.variant_box.options == (("3", "3"),) and box.variant_box.disabled
+    )  # «Варіант: 3», not «Варіант: варіант 3»
     assert [v for _, v in box.quantity_box.options] == ["f", "theta_m"]
 
 
@@ -296,16 +344,20 @@ def test_in_a_kernel_the_record_is_an_output_that_every_check_updates(tmp_path):
     from nbclient import NotebookClient
 
     call = 'from gyrolab.teach.selfcheck import self_check\nbox = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")\nbox'
-    nb = nbformat.v4.new_notebook(cells=[
-        nbformat.v4.new_code_cell(call),
-        nbformat.v4.new_code_cell(f'box.text.value = "{RIGHT_F}"'),
-        nbformat.v4.new_code_cell('box.quantity_box.value = "theta_m"\nbox.text.value = "1 м"'),
-    ])
+    nb = nbformat.v4.new_notebook(
+        cells=[
+            nbformat.v4.new_code_cell(call),
+            nbformat.v4.new_code_cell(f'box.text.value = "{RIGHT_F}"'),
+            nbformat.v4.new_code_cell('box.quantity_box.value = "theta_m"\nbox.text.value = "1 м"'),
+        ]
+    )
     NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
     outputs = nb.cells[0].outputs
     assert [o.output_type for o in outputs] == ["display_data", "display_data"]
     assert "application/vnd.jupyter.widget-view+json" in outputs[0].data and "text/markdown" in outputs[0].data
-    expected = record_of("2.12", "3", {"f": {"typed": RIGHT_F, "status": "right"}, "theta_m": {"typed": "1 м", "status": "wrong_unit"}})
+    expected = record_of(
+        "2.12", "3", {"f": {"typed": RIGHT_F, "status": "right"}, "theta_m": {"typed": "1 м", "status": "wrong_unit"}}
+    )
     assert outputs[1].data[ANSWERS_MIME] == expected
     assert "частота нутації (f, Гц): правильно" in outputs[1].data["text/plain"]
     assert nb.cells[1].outputs == [] and nb.cells[2].outputs == []

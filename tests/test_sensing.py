@@ -1,4 +1,5 @@
 """The formulas of section 4.1: dimensions, domains, limit cases and exact-vs-approximate frequencies."""
+
 import math
 import re
 
@@ -16,7 +17,9 @@ from gyrolab.course.chapter4 import formulas as S
 
 def _sample(formula: Formula) -> dict:
     """One value of every parameter in the unit the text defines it in (angles 0.3 rad, off the poles)."""
-    return {s.name: Q_(0.3 if S.SYMBOL_UNITS[s.name] == "rad" else 2.0, S.SYMBOL_UNITS[s.name]) for s in formula.parameters}
+    return {
+        s.name: Q_(0.3 if S.SYMBOL_UNITS[s.name] == "rad" else 2.0, S.SYMBOL_UNITS[s.name]) for s in formula.parameters
+    }
 
 
 @pytest.mark.parametrize("formula", S.FORMULAS, ids=lambda f: f"{f.ref}-{f.symbol}")
@@ -71,7 +74,13 @@ _exact = {below: tuple(f.evaluate for f in D.exact_gyropendulum_frequencies(belo
 @given(H=st.floats(0.05, 50), J=st.floats(1e-4, 1e-2), mgl=st.floats(1e-4, 1.0))
 def test_exact_frequencies_product_and_difference(H, J, mgl):
     """ω₁ω₂ = mgl/J′ₑ exactly (as for the approximations), and ω₂ − ω₁ = H/J′ₑ for the gyropendulum."""
-    values = {"H": Q_(H, "N*m*s"), S.J_ep.name: Q_(J, "kg*m^2"), "m": Q_(1, "kg"), "g_pl": Q_(mgl, "m/s^2"), "l": Q_(1, "m")}
+    values = {
+        "H": Q_(H, "N*m*s"),
+        S.J_ep.name: Q_(J, "kg*m^2"),
+        "m": Q_(1, "kg"),
+        "g_pl": Q_(mgl, "m/s^2"),
+        "l": Q_(1, "m"),
+    }
     w1, w2 = (f(**values).to("rad/s").m for f in _exact[True])
     assert w1 * w2 == pytest.approx(mgl / J, rel=1e-9)
     assert w2 - w1 == pytest.approx(H / J, rel=1e-9)
@@ -84,9 +93,18 @@ def test_approximations_improve_as_the_spin_grows(below):
     """The relative error of (4.2)/(4.3) falls like 1/H² (≈ J′ₑmgl/H²)."""
     errors = []
     for H in (1.0, 10.0, 100.0):
-        values = {"H": Q_(H, "N*m*s"), S.J_ep.name: Q_(1e-3, "kg*m^2"), "m": Q_(0.5, "kg"), "g_pl": Q_(9.8, "m/s^2"), "l": Q_(0.02, "m")}
+        values = {
+            "H": Q_(H, "N*m*s"),
+            S.J_ep.name: Q_(1e-3, "kg*m^2"),
+            "m": Q_(0.5, "kg"),
+            "g_pl": Q_(9.8, "m/s^2"),
+            "l": Q_(0.02, "m"),
+        }
         exact = [f(**values).m for f in _exact[below]]
-        approx = [S.gyropendulum_slow_frequency.evaluate(**values).m, S.gyropendulum_fast_frequency.evaluate(**values).m]
+        approx = [
+            S.gyropendulum_slow_frequency.evaluate(**values).m,
+            S.gyropendulum_fast_frequency.evaluate(**values).m,
+        ]
         errors.append(max(abs(a / e - 1) for a, e in zip(approx, exact)))
     assert errors[0] > 50 * errors[1] > 2500 * errors[2] > 0
     assert errors[2] < 1e-6
@@ -95,9 +113,19 @@ def test_approximations_improve_as_the_spin_grows(below):
 def test_top_is_unstable_below_the_critical_spin():
     """For the top the roots are real only while H² > 4J′ₑmgl: below it the formula refuses (it gave NaN)."""
     w1, _ = D.exact_gyropendulum_frequencies(False)
-    values = {"H": Q_(0.01, "N*m*s"), S.J_ep.name: Q_(1e-3, "kg*m^2"), "m": Q_(0.5, "kg"), "g_pl": Q_(9.8, "m/s^2"), "l": Q_(0.02, "m")}
+    values = {
+        "H": Q_(0.01, "N*m*s"),
+        S.J_ep.name: Q_(1e-3, "kg*m^2"),
+        "m": Q_(0.5, "kg"),
+        "g_pl": Q_(9.8, "m/s^2"),
+        "l": Q_(0.02, "m"),
+    }
     assert 0.01**2 < 4 * 1e-3 * 0.5 * 9.8 * 0.02
-    with pytest.raises(ValueError, match=re.escape("formula omega_1 (4.2*): H**2 - 4*g_pl*l*m*{J'_e} = ") + r".* is not allowed; it needs a positive value"):
+    with pytest.raises(
+        ValueError,
+        match=re.escape("formula omega_1 (4.2*): H**2 - 4*g_pl*l*m*{J'_e} = ")
+        + r".* is not allowed; it needs a positive value",
+    ):
         w1.evaluate(**values)
 
 
@@ -116,8 +144,15 @@ def test_schuler_period_is_the_low_satellite_period_of_task_1_1():
 
 def test_elastic_drift_two_forms_agree():
     """(4.11) with the displacements x_m = mg·n_X/c_X, z_m = mg·n_Z/c_Z is (4.12)."""
-    values = {"m": Q_(0.4, "kg"), "g": Q_(9.8, "m/s^2"), "c_X": Q_(2e8, "N/m"), "c_Z": Q_(2e7, "N/m"),
-              "n_Xm": Q_(0.6, ""), "n_Zm": Q_(0.8, ""), "H": Q_(1.57, "N*m*s")}
+    values = {
+        "m": Q_(0.4, "kg"),
+        "g": Q_(9.8, "m/s^2"),
+        "c_X": Q_(2e8, "N/m"),
+        "c_Z": Q_(2e7, "N/m"),
+        "n_Xm": Q_(0.6, ""),
+        "n_Zm": Q_(0.8, ""),
+        "H": Q_(1.57, "N*m*s"),
+    }
     x_m = S.elastic_displacement.evaluate(**values)
     z_m = S.elastic_displacement.evaluate(**(values | {"c_X": values["c_Z"], "n_Xm": values["n_Zm"]}))
     first = S.elastic_drift.evaluate(H=values["H"], c_X=values["c_X"], c_Z=values["c_Z"], x_m=x_m, z_m=z_m)
@@ -127,7 +162,9 @@ def test_elastic_drift_two_forms_agree():
 
 def test_intercardinal_overload_amplitude():
     """n_m = hφ_mω²/g: a point at 10 m from the roll axis, 10° at 0.5 rad/s."""
-    n = S.overload_amplitude.evaluate(h=Q_(10, "m"), varphi_m=Q_(10, "deg"), omega=Q_(0.5, "rad/s"), g=Q_(9.81, "m/s^2"))
+    n = S.overload_amplitude.evaluate(
+        h=Q_(10, "m"), varphi_m=Q_(10, "deg"), omega=Q_(0.5, "rad/s"), g=Q_(9.81, "m/s^2")
+    )
     assert n.m == pytest.approx(10 * math.radians(10) * 0.25 / 9.81)
 
 
@@ -146,7 +183,10 @@ def test_two_degree_compass_is_the_two_degree_gyroscope_on_a_rotating_planet():
     assert sp.simplify(five - S.two_degree_compass_frequency.expr) == 0
 
 
-@pytest.mark.parametrize("formula, name", [(S.gimbal_nutation_frequency, "beta^*"), (S.magnus_drift, "beta^*"), (S.two_degree_frequency, "varepsilon")])
+@pytest.mark.parametrize(
+    "formula, name",
+    [(S.gimbal_nutation_frequency, "beta^*"), (S.magnus_drift, "beta^*"), (S.two_degree_frequency, "varepsilon")],
+)
 def test_an_angle_at_or_beyond_a_right_angle_is_rejected(formula, name):
     values = _sample(formula) | {name: Q_(90, "deg")}
     with pytest.raises(ValueError, match=rf"{re.escape(name)} = 90 deg is not allowed.*strictly between −90° and 90°"):
@@ -158,5 +198,12 @@ def test_rate_gyro_vibration_error_derived_is_half_the_printed():
 
     _, mean = derive_rate_gyro_vibration_error()
     values = {"H": Q_(1.0, "N*m*s"), "u_m": Q_(0.1, "rad/s"), "c": Q_(2.0, "N*m/rad")}
-    ours, printed = S.rate_gyro_vibration_error.evaluate(**values), S.rate_gyro_vibration_error_printed.evaluate(**values)
-    assert ours.m == pytest.approx(printed.m / 2) == pytest.approx(abs(float(mean.subs({sp.Symbol(k, positive=True): v.m for k, v in values.items()}))))
+    ours, printed = (
+        S.rate_gyro_vibration_error.evaluate(**values),
+        S.rate_gyro_vibration_error_printed.evaluate(**values),
+    )
+    assert (
+        ours.m
+        == pytest.approx(printed.m / 2)
+        == pytest.approx(abs(float(mean.subs({sp.Symbol(k, positive=True): v.m for k, v in values.items()}))))
+    )

@@ -1,4 +1,5 @@
 """The full nonlinear motion against the approximate formulas (gyrolab.mechanics.seam, issue #6)."""
+
 import dataclasses
 import math
 
@@ -39,15 +40,18 @@ def test_first_order_and_mixed_coordinates():
     cs = S.compile_equations(sp.Matrix([x.diff(t, 2) + k * x, y.diff(t) - x]), [x, y])
     assert cs.state_names == ("x", "y", "x_dot") and cs.orders == (2, 1)
     run = S.simulate(cs.bind(k=4.0), [1.0, 0.0, 0.0], (0.0, 1.0))
-    assert run["y"][-1] == pytest.approx(math.sin(2.0) / 2, rel=1e-9)   # y = ∫cos 2t dt
+    assert run["y"][-1] == pytest.approx(math.sin(2.0) / 2, rel=1e-9)  # y = ∫cos 2t dt
 
 
-@pytest.mark.parametrize("build, match", [
-    (lambda x, t: [x.diff(t, 2) ** 2 + x], "not linear"),
-    (lambda x, t: [sp.Integer(1)], "does not occur"),
-    (lambda x, t: [x.diff(t, 3) + x], "order 3"),
-    (lambda x, t: [0 * x.diff(t, 2) + x.diff(t) * x.diff(t, 2) - x.diff(t) * x.diff(t, 2) + x], "order 0"),
-])
+@pytest.mark.parametrize(
+    "build, match",
+    [
+        (lambda x, t: [x.diff(t, 2) ** 2 + x], "not linear"),
+        (lambda x, t: [sp.Integer(1)], "does not occur"),
+        (lambda x, t: [x.diff(t, 3) + x], "order 3"),
+        (lambda x, t: [0 * x.diff(t, 2) + x.diff(t) * x.diff(t, 2) - x.diff(t) * x.diff(t, 2) + x], "order 0"),
+    ],
+)
 def test_equations_the_seam_rejects(build, match):
     t = sp.Symbol("t")
     x = sp.Function("x")(t)
@@ -62,13 +66,30 @@ def test_float_functions_give_numpys_bits():
         assert np.array_equal(getattr(np, name)(x), [scalar(v) for v in x.tolist()]), name
 
 
-@pytest.mark.parametrize("model, y0, t_end", [
-    (M.balanced_gyroscope().bind(**ROTOR, M_y=-1.0), dict(alpha_dot=5.0, beta_dot=-3.0, gamma_dot=200.0), 0.2),
-    (M.gyropendulum().bind(**ROTOR, m=0.5, l=0.02, g=9.8062), dict(delta_1=0.3, delta_2=-0.2, delta_1_dot=1.0, varphi_dot=150.0), 1.0),
-    (M.gimbal_model().bind(J=1e-4, J_e=6e-5, **GIMBALS), dict(beta=0.5, alpha_dot=20.0, beta_dot=-10.0, gamma_dot=2000.0), 0.02),
-    (M.pendulous_gyrocompass().bind(H=0.1, m=1.0, g_pl=9.8, l=1e-3, omega_pl=7.29e-5, R_pl=6.371e6, varphi=0.8, V_N=10.0),
-     dict(alpha=0.1, beta=0.01), 3000.0),
-], ids=["balanced", "gyropendulum", "gimbal", "gyrocompass"])
+@pytest.mark.parametrize(
+    "model, y0, t_end",
+    [
+        (M.balanced_gyroscope().bind(**ROTOR, M_y=-1.0), dict(alpha_dot=5.0, beta_dot=-3.0, gamma_dot=200.0), 0.2),
+        (
+            M.gyropendulum().bind(**ROTOR, m=0.5, l=0.02, g=9.8062),
+            dict(delta_1=0.3, delta_2=-0.2, delta_1_dot=1.0, varphi_dot=150.0),
+            1.0,
+        ),
+        (
+            M.gimbal_model().bind(J=1e-4, J_e=6e-5, **GIMBALS),
+            dict(beta=0.5, alpha_dot=20.0, beta_dot=-10.0, gamma_dot=2000.0),
+            0.02,
+        ),
+        (
+            M.pendulous_gyrocompass().bind(
+                H=0.1, m=1.0, g_pl=9.8, l=1e-3, omega_pl=7.29e-5, R_pl=6.371e6, varphi=0.8, V_N=10.0
+            ),
+            dict(alpha=0.1, beta=0.01),
+            3000.0,
+        ),
+    ],
+    ids=["balanced", "gyropendulum", "gimbal", "gyrocompass"],
+)
 def test_runs_on_floats_are_the_runs_on_numpy_bit_for_bit(model, y0, t_end):
     on_numpy = S.Model(dataclasses.replace(model.system, _rhs_floats=None), model.parameters)
     fast, slow = (S.simulate(m, model.initial_state(**y0), (0.0, t_end)) for m in (model, on_numpy))
@@ -86,20 +107,25 @@ def test_a_state_that_floats_refuse_is_evaluated_by_numpy():
 
 
 # --- bad input ------------------------------------------------------------------------------------
-@pytest.mark.parametrize("values, error, match", [
-    (dict(J=5e-4, J_e=0.0), S.ParameterValueError, "J_e = 0 must be positive"),
-    (dict(J=-5e-4, J_e=3e-4), S.ParameterValueError, "J = -0.0005 must be positive"),
-    (dict(J=7e-4, J_e=3e-4), S.ParameterValueError, "J ≤ 2·J_e"),
-    (dict(J=5e-4), S.MissingParameterError, "no value for J_e"),
-    (dict(J=5e-4, J_e=3e-4, H=1.0), S.ParameterValueError, "unknown parameter"),
-    (dict(J=5e-4, J_e=float("nan")), S.ParameterValueError, "not a finite number"),
-])
+@pytest.mark.parametrize(
+    "values, error, match",
+    [
+        (dict(J=5e-4, J_e=0.0), S.ParameterValueError, "J_e = 0 must be positive"),
+        (dict(J=-5e-4, J_e=3e-4), S.ParameterValueError, "J = -0.0005 must be positive"),
+        (dict(J=7e-4, J_e=3e-4), S.ParameterValueError, "J ≤ 2·J_e"),
+        (dict(J=5e-4), S.MissingParameterError, "no value for J_e"),
+        (dict(J=5e-4, J_e=3e-4, H=1.0), S.ParameterValueError, "unknown parameter"),
+        (dict(J=5e-4, J_e=float("nan")), S.ParameterValueError, "not a finite number"),
+    ],
+)
 def test_bad_parameters(values, error, match):
     with pytest.raises(error, match=match):
         M.balanced_gyroscope().bind(**values)
 
 
-@pytest.mark.parametrize("rtol, match", [(0.0, "rtol = 0 cannot be met"), (-1e-6, "rtol = -1e-06"), (1e-20, "rtol = 1e-20")])
+@pytest.mark.parametrize(
+    "rtol, match", [(0.0, "rtol = 0 cannot be met"), (-1e-6, "rtol = -1e-06"), (1e-20, "rtol = 1e-20")]
+)
 def test_tolerance_that_cannot_be_met(rtol, match):
     model = M.balanced_gyroscope().bind(**ROTOR)
     with pytest.raises(S.ToleranceError, match=match):
@@ -138,19 +164,23 @@ def test_invariants_of_the_balanced_gyroscope():
     forced = free.with_parameters(M_y=-1.0)
     run = S.simulate(forced, forced.initial_state(gamma_dot=200.0), (0.0, 0.2))
     _check_invariants(run)
-    assert np.ptp(run["K_eta"]) > 1e-4   # under the moment K_η changes: the invariants are not trivially constant
+    assert np.ptp(run["K_eta"]) > 1e-4  # under the moment K_η changes: the invariants are not trivially constant
 
 
 def test_invariants_of_the_heavy_top_and_gyropendulum():
-    for angles, below, y in (("oscillation", True, dict(delta_1=0.3, delta_2=-0.2, delta_1_dot=1.0, varphi_dot=150.0)),
-                             ("euler", False, dict(vartheta=0.6, psi_dot=0.5, varphi_dot=150.0))):
+    for angles, below, y in (
+        ("oscillation", True, dict(delta_1=0.3, delta_2=-0.2, delta_1_dot=1.0, varphi_dot=150.0)),
+        ("euler", False, dict(vartheta=0.6, psi_dot=0.5, varphi_dot=150.0)),
+    ):
         model = M.gyropendulum(below, angles).bind(**ROTOR, m=0.5, l=0.02, g=9.8062)
         _check_invariants(S.simulate(model, model.initial_state(**y), (0.0, 2.0)))
 
 
 def test_invariants_of_the_gimbal_gyroscope():
     model = M.gimbal_model().bind(J=1e-4, J_e=6e-5, **GIMBALS)
-    run = S.simulate(model, model.initial_state(beta=0.5, alpha_dot=20.0, beta_dot=-10.0, gamma_dot=2000.0), (0.0, 0.05))
+    run = S.simulate(
+        model, model.initial_state(beta=0.5, alpha_dot=20.0, beta_dot=-10.0, gamma_dot=2000.0), (0.0, 0.05)
+    )
     _check_invariants(run)
 
 
@@ -166,14 +196,14 @@ def test_impulse_nutation_against_the_exact_solution():
         _check_invariants(r["run"])
         errors.append(r["lambda_error"])
     ratios = [errors[k] / errors[k + 1] for k in range(2)]
-    assert all(3.8 < q < 4.1 for q in ratios), ratios   # ∝ 1/H²
+    assert all(3.8 < q < 4.1 for q in ratios), ratios  # ∝ 1/H²
 
 
 def test_step_moment_precession_and_nutation():
     rows = [E.step_nutation(**ROTOR, spin=spin, moment=1.0) for spin in (100.0, 200.0, 400.0)]
     for key in ("omega_pr_error", "lambda_error", "theta_m_error"):
         e = [abs(r[key]) for r in rows]
-        assert e[0] > 8 * e[1] > 64 * e[2], (key, e)   # ∝ ϑ_m² ∝ 1/H⁴
+        assert e[0] > 8 * e[1] > 64 * e[2], (key, e)  # ∝ ϑ_m² ∝ 1/H⁴
     assert abs(rows[-1]["omega_pr_error"]) < 1e-4
     assert rows[0]["omega_pr"] > 0
     for r in rows:
@@ -195,12 +225,12 @@ def test_gyropendulum_frequencies():
     errs = []
     for spin in (40.0, 80.0, 160.0):
         r = E.gyropendulum_frequencies(**ROTOR, m=0.5, l=0.02, g=9.8062, spin=spin)
-        assert r["omega_1"] == pytest.approx(r["omega_1_exact"], rel=1e-6)   # linear theory: tight
+        assert r["omega_1"] == pytest.approx(r["omega_1_exact"], rel=1e-6)  # linear theory: tight
         assert r["omega_2"] == pytest.approx(r["omega_2_exact"], rel=1e-6)
         assert r["omega_1_linear"] == pytest.approx(r["omega_1_exact"], rel=1e-8)
         errs.append((abs(r["omega_1_error"]), abs(r["omega_2_error"])))
     for k in range(2):
-        assert errs[0][k] > 3 * errs[1][k] > 9 * errs[2][k], errs   # (4.2), (4.3): error ∝ J'_e mgl/H²
+        assert errs[0][k] > 3 * errs[1][k] > 9 * errs[2][k], errs  # (4.2), (4.3): error ∝ J'_e mgl/H²
 
 
 def test_textbook_4_1_printed_answers_drop_pi():
@@ -219,7 +249,7 @@ def test_gimbal_nutation_confirms_the_corrected_J2_and_magnus_drift():
     rows = [E.gimbal_nutation(GIMBALS, 1e-4, 6e-5, 2000.0, 0.5, a, periods=12) for a in (40.0, 20.0, 10.0)]
     for r in rows:
         assert abs(r["lambda_error"]) < 1e-4
-        assert abs(r["lambda_printed_J2_error"]) > 0.2    # the printed J₂ of (4.4) gives a wrong frequency
+        assert abs(r["lambda_printed_J2_error"]) > 0.2  # the printed J₂ of (4.4) gives a wrong frequency
         assert abs(r["drift_error"]) < 2e-3
         assert r["drift"] < 0
     e = [abs(r["drift_error"]) for r in rows]
@@ -233,7 +263,7 @@ def test_gyrocompass_period_and_velocity_error():
     for r in rows:
         assert r["omega_0"] == pytest.approx(r["omega_0_linear"], rel=1e-4)
     e = [r["omega_0_error"] for r in rows]
-    assert 0 < e[0] < e[1] < e[2]   # (4.8) drops ω cos φ beside mgl/H: worse for a larger H
+    assert 0 < e[0] < e[1] < e[2]  # (4.8) drops ω cos φ beside mgl/H: worse for a larger H
     moving = E.gyrocompass_motion(1.0, **args, V_N=10.0, periods=3)
     assert moving["heading"] == pytest.approx(moving["heading_formula"], rel=1e-3)
     assert moving["heading"] == pytest.approx(moving["heading_equilibrium"], rel=1e-6)
@@ -250,9 +280,9 @@ def test_textbook_2_13_agrees_with_formulas_and_print():
 def test_textbook_2_12_finite_impulse():
     c = E.textbook_comparison("2.12", "1")
     row = c.row("theta_m")
-    assert abs(row.relative_error) < 1e-6              # the kick: (2.19) holds
+    assert abs(row.relative_error) < 1e-6  # the kick: (2.19) holds
     ratio = row.other["імпульс тривалістю Δt"] / row.formula
-    assert 0.1 < ratio < 0.3                            # Δt = 1 ms ≈ a nutation period: (2.19) does not apply
+    assert 0.1 < ratio < 0.3  # Δt = 1 ms ≈ a nutation period: (2.19) does not apply
     assert "λΔt" in SimulationComparisonView(get_task("2.12"), get_task("2.12").solve("1"))._repr_markdown_()
 
 

@@ -1,6 +1,7 @@
 """The student edition: solutions removed, self-checks in their place, and a leak guard that can fail;
 its prose speaks only of what it contains, its links lead somewhere, and the marks that make it so leave
 the built book as it was."""
+
 import pathlib
 import re
 
@@ -71,7 +72,9 @@ def test_every_task_with_a_checkable_answer_gets_a_self_check():
     student = student_notebook(nb)
     checks = [c.source for c in student.cells if c.source.startswith("self_check(")]
     assert checks == [f'self_check("{t}")' for t in task_ids]
-    assert student.cells[[c.source for c in student.cells].index(checks[0]) - 1].source.startswith("from gyrolab.teach.selfcheck")
+    assert student.cells[[c.source for c in student.cells].index(checks[0]) - 1].source.startswith(
+        "from gyrolab.teach.selfcheck"
+    )
 
 
 def _small_book(folder, chapters=3, note=""):
@@ -121,7 +124,9 @@ def test_a_failing_chapter_leaves_the_previous_edition(tmp_path, monkeypatch):
     """The leak guard refusing the third chapter: nothing written, the earlier edition (and a teacher's file) intact."""
     from gyrolab.teach.passes import student_edition
 
-    earlier = _small_book(tmp_path / "book-last-year", note="Видання минулого року.")  # the edition to keep differs from the new one
+    earlier = _small_book(
+        tmp_path / "book-last-year", note="Видання минулого року."
+    )  # the edition to keep differs from the new one
     book = _small_book(tmp_path / "book")
     out = tmp_path / "students"
     write_student_edition(out, book_dir=earlier)
@@ -154,11 +159,12 @@ def test_a_student_notebook_runs_top_to_bottom(tmp_path, name):
 
     nb, _ = _chapter(BOOK / f"{name}.ipynb")
     student = student_notebook(nb)
-    NotebookClient(student, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    NotebookClient(
+        student, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}
+    ).execute()
     errors = [o for c in student.cells if c.cell_type == "code" for o in c.outputs if o.output_type == "error"]
     assert errors == []
     assert any("self_check(" in c.source and c.outputs for c in student.cells)
-
 
 
 # ------------------------------------------------------------- the prose of the student edition fits what it contains
@@ -182,9 +188,14 @@ def _code(cell) -> str:
 
 def _on_page(code_pattern=None, tags=()):
     """The thing is somewhere on the page: a code cell calling ``code_pattern``, or carrying one of ``tags``."""
+
     def present(nb, k):
-        return any(c.cell_type == "code" and ((code_pattern and re.search(code_pattern, _code(c)))
-                                             or set(tags) & set(c.metadata.get("tags", []))) for c in nb.cells)
+        return any(
+            c.cell_type == "code"
+            and ((code_pattern and re.search(code_pattern, _code(c))) or set(tags) & set(c.metadata.get("tags", [])))
+            for c in nb.cells
+        )
+
     return present
 
 
@@ -200,26 +211,42 @@ _SOLUTION_SHOWN = r"\bpicker\(|\bview\(|SolutionView|EquationsView"
 # student edition must have dropped the phrase or kept its thing.
 ANNOUNCEMENTS = [
     # a chooser: in the book the picker, in the student edition the self-check's «Варіант:» list
-    (r"\b[Оо]беріть\b|\b[Оо]бран\w* (?:варіант|планет|послідовн)|\bвибрати будь-яку", "a variant chooser",
-     _on_page(r"\bpicker\(|\bself_check\(")),
+    (
+        r"\b[Оо]беріть\b|\b[Оо]бран\w* (?:варіант|планет|послідовн)|\bвибрати будь-яку",
+        "a variant chooser",
+        _on_page(r"\bpicker\(|\bself_check\("),
+    ),
     # «розв'язок перерахується»: only a picker recomputes a solution
     (r"перерахується|перерахун", "a picker that recomputes the solution", _on_page(r"\bpicker\(")),
     # the worked solution itself, or what it shows
-    (r"\b[УуВв] розв['’]язку\b|розв['’]язк\w* (?:нижче|вище)|[Вв]исновок задачі|[Оо]станній крок|[Тт]ут це робить"
-     r"|перевіряє обидва твердження|ту саму перевірку|[Нн]аша матриця|[Нн]аші рівняння|[Пп]оруч із наближеними",
-     "a worked solution", _on_page(_SOLUTION_SHOWN)),
+    (
+        r"\b[УуВв] розв['’]язку\b|розв['’]язк\w* (?:нижче|вище)|[Вв]исновок задачі|[Оо]станній крок|[Тт]ут це робить"
+        r"|перевіряє обидва твердження|ту саму перевірку|[Нн]аша матриця|[Нн]аші рівняння|[Пп]оруч із наближеними",
+        "a worked solution",
+        _on_page(_SOLUTION_SHOWN),
+    ),
     # the comparison of every variant with the book's answers
-    (r"(?:таблиц\w*|розв['’]язк\w*) (?:усіх|всіх) варіантів|[Уу]сі варіанти|[Уу]сі \d+ варіант|[Рр]озв['’]язки всіх"
-     r"|[Рр]озв['’]язки для кожно|поруч із (?:відповідями|надрукованими)|проти надрукованих",
-     "a table or list of every variant", _on_page(r"ComparisonTable\(|ResultsTable\(|\.variants\b")),
+    (
+        r"(?:таблиц\w*|розв['’]язк\w*) (?:усіх|всіх) варіантів|[Уу]сі варіанти|[Уу]сі \d+ варіант|[Рр]озв['’]язки всіх"
+        r"|[Рр]озв['’]язки для кожно|поруч із (?:відповідями|надрукованими)|проти надрукованих",
+        "a table or list of every variant",
+        _on_page(r"ComparisonTable\(|ResultsTable\(|\.variants\b"),
+    ),
     (r"[Рр]озгорніть", "a folded output", _on_page(tags=("hide-output", "hide-input", "hide-cell"))),
     # the chapter's errata list
-    (r"[Пп]ерелік|\(див\. (?:похибки|помилки)\)|сторінці \[?(?:похибок|помилок)", "the errata list", _on_page(r"ErrataReport\(")),
+    (
+        r"[Пп]ерелік|\(див\. (?:похибки|помилки)\)|сторінці \[?(?:похибок|помилок)",
+        "the errata list",
+        _on_page(r"ErrataReport\("),
+    ),
     # a caption, a pointer or a lead-in to the cell that follows
-    (r"[Сс]уцільна (?:лінія|крива)|[Шш]трихов|Точки —|[Тт]очки нижче|[Чч]ервон\w* лінія|[Рр]исунок (?:нижче|поворотів)"
-     r"|[Кк]олонк\w* «|\b[Оо]сь\b|[Пп]еревіримо|[Сс]имвольна перевірка|[Пп]еревірку виконано"
-     r"|під час (?:побудови|виконання)|видно з|[Пп]орівняйте[^.]*стовпц|[Сс]пробуйте самі|[Тт]аблиця —",
-     "the cell that follows", _next_cell_shows),
+    (
+        r"[Сс]уцільна (?:лінія|крива)|[Шш]трихов|Точки —|[Тт]очки нижче|[Чч]ервон\w* лінія|[Рр]исунок (?:нижче|поворотів)"
+        r"|[Кк]олонк\w* «|\b[Оо]сь\b|[Пп]еревіримо|[Сс]имвольна перевірка|[Пп]еревірку виконано"
+        r"|під час (?:побудови|виконання)|видно з|[Пп]орівняйте[^.]*стовпц|[Сс]пробуйте самі|[Тт]аблиця —",
+        "the cell that follows",
+        _next_cell_shows,
+    ),
     # a cell that ends with a colon introduces the next cell
     (r":\s*\Z", "the cell that follows (the cell ends with a colon)", _next_cell_shows),
 ]
@@ -234,7 +261,7 @@ def announcements_without_their_thing(nb) -> list[tuple[int, str, str]]:
         for pattern, thing, present in ANNOUNCEMENTS:
             for m in re.finditer(pattern, cell.source):
                 if not present(nb, k):
-                    found.append((k, cell.source[max(m.start() - 30, 0):m.end() + 30].replace("\n", " "), thing))
+                    found.append((k, cell.source[max(m.start() - 30, 0) : m.end() + 30].replace("\n", " "), thing))
     return found
 
 
@@ -259,6 +286,7 @@ def empty_sections(nb) -> list[str]:
 def unreachable_links(nb, shipped: dict) -> list[tuple[int, str]]:
     """``(cell index, target)`` for every relative link of ``nb`` to a file the edition does not contain, or to an
     anchor (a MyST label ``(name)=``, an HTML ``id``) the target notebook does not define."""
+
     def labels(notebook):
         text = "\n".join(c.source for c in notebook.cells if c.cell_type == "markdown")
         return set(re.findall(r"(?m)^\(([^()\s]+)\)=\s*$", text)) | set(re.findall(r'\b(?:id|name)="([^"]+)"', text))
@@ -319,7 +347,9 @@ def test_links_to_pages_it_does_not_ship_name_the_page_of_the_built_book(edition
     _, student = edition["chapter1.ipynb"]
     text = "\n".join(c.source for c in student.cells if c.cell_type == "markdown")
     assert "errata.ipynb" not in text and "appendix_planets.ipynb" not in text
-    assert "(див. помилку до п.\u00a01.3.4 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита)" in text
+    assert (
+        "(див. помилку до п.\u00a01.3.4 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита)" in text
+    )
     assert "див. сторінку даних «Додаток. Параметри планет» вебверсії зошита, де" in text
 
 
@@ -352,7 +382,9 @@ def test_the_checks_catch_the_student_edition_before_the_marks(edition):
             if cell.cell_type == "markdown":
                 cell.source = book_markdown(cell.source)
         student = student_notebook(unmarked)
-        found[name] = " | ".join(f"{phrase} → {thing}" for _, phrase, thing in announcements_without_their_thing(student))
+        found[name] = " | ".join(
+            f"{phrase} → {thing}" for _, phrase, thing in announcements_without_their_thing(student)
+        )
         if name == "chapter4.ipynb":  # 4.19's statement is its heading: without its student note, nothing follows it
             assert empty_sections(student) == ["### Задача 4.19\\*: ротор — тонкий обід, ширину зменшено вдвічі"]
     assert "розв’язок перерахується: → a picker that recomputes the solution" in found["chapter1.ipynb"]
@@ -370,16 +402,27 @@ def test_planted_announcements_an_empty_section_and_a_dead_link_are_caught(editi
     planted.cells += [
         nbformat.v4.new_markdown_cell("Оберіть планету — розв'язок перерахується:"),
         nbformat.v4.new_code_cell('self_check("1.1")'),
-        nbformat.v4.new_markdown_cell("Усі варіанти поруч із відповідями практикуму; пояснення — на сторінці [помилок](errata.ipynb)."),
-        nbformat.v4.new_markdown_cell("## Помилки практикуму в цьому розділі\n\nТут — перелік, перевірений під час виконання сторінки."),
-        nbformat.v4.new_markdown_cell("### Задача 1.6\n\n### Задача 1.7\n\nУмова. Див. [розв'язок](#solution-1-7), [розділ 2](chapter2.ipynb)."),
+        nbformat.v4.new_markdown_cell(
+            "Усі варіанти поруч із відповідями практикуму; пояснення — на сторінці [помилок](errata.ipynb)."
+        ),
+        nbformat.v4.new_markdown_cell(
+            "## Помилки практикуму в цьому розділі\n\nТут — перелік, перевірений під час виконання сторінки."
+        ),
+        nbformat.v4.new_markdown_cell(
+            "### Задача 1.6\n\n### Задача 1.7\n\nУмова. Див. [розв'язок](#solution-1-7), [розділ 2](chapter2.ipynb)."
+        ),
     ]
     k = len(student.cells)
     assert announcements_without_their_thing(student) == []
     found = {(i, thing) for i, _, thing in announcements_without_their_thing(planted)}
-    assert {(k, "a picker that recomputes the solution"), (k, "the cell that follows (the cell ends with a colon)"),
-            (k + 2, "a table or list of every variant"), (k + 2, "the errata list"), (k + 3, "the errata list"),
-            (k + 3, "the cell that follows")} <= found
+    assert {
+        (k, "a picker that recomputes the solution"),
+        (k, "the cell that follows (the cell ends with a colon)"),
+        (k + 2, "a table or list of every variant"),
+        (k + 2, "the errata list"),
+        (k + 3, "the errata list"),
+        (k + 3, "the cell that follows"),
+    } <= found
     assert (k, "a variant chooser") not in found  # the self-checks of chapter 1 are a chooser
     assert empty_sections(planted) == ["### Задача 1.6"]
     assert unreachable_links(planted, shipped) == [(k + 2, "errata.ipynb"), (k + 4, "#solution-1-7")]
@@ -392,6 +435,7 @@ def test_planted_announcements_an_empty_section_and_a_dead_link_are_caught(editi
 
 # ----------------------------------------------------------------------- the marks leave the built book as it was
 
+
 def _myst_html():
     """MyST's markdown-it as Jupyter Book 1 parses a markdown cell, with the options of _config.yml's ``parse``."""
     mdit = pytest.importorskip("myst_parser.parsers.mdit")
@@ -400,8 +444,10 @@ def _myst_html():
     from myst_parser.config.main import MdParserConfig
 
     parse = yaml.safe_load((BOOK.parent / "_config.yml").read_text(encoding="utf-8"))["parse"]
-    config = MdParserConfig(enable_extensions=set(parse["myst_enable_extensions"]),
-                            dmath_double_inline=bool(parse.get("myst_dmath_double_inline")))
+    config = MdParserConfig(
+        enable_extensions=set(parse["myst_enable_extensions"]),
+        dmath_double_inline=bool(parse.get("myst_dmath_double_inline")),
+    )
     md = mdit.create_md_parser(config, RendererHTML)
 
     def render(text):
@@ -429,11 +475,14 @@ def test_the_marks_leave_the_built_book_as_it_was():
         assert render(cell.source) == render(book_markdown(cell.source)), (name, k)
 
 
-@pytest.mark.parametrize("source", [
-    "Текст.\n<!-- solution -->Оберіть варіант:<!-- /solution -->",           # opens a line: an HTML block
-    "Текст\n<!-- solution -->\nдалі.<!-- /solution -->",                       # alone on a line inside a paragraph
-    "Текст <!-- student: a -- b --> далі.",                                     # '--' ends no comment: shows
-])
+@pytest.mark.parametrize(
+    "source",
+    [
+        "Текст.\n<!-- solution -->Оберіть варіант:<!-- /solution -->",  # opens a line: an HTML block
+        "Текст\n<!-- solution -->\nдалі.<!-- /solution -->",  # alone on a line inside a paragraph
+        "Текст <!-- student: a -- b --> далі.",  # '--' ends no comment: shows
+    ],
+)
 def test_a_mark_that_would_change_the_book_is_seen(source):
     render = _myst_html()
     try:
@@ -443,14 +492,17 @@ def test_a_mark_that_would_change_the_book_is_seen(source):
     assert changed
 
 
-@pytest.mark.parametrize("source, message", [
-    ("a <!-- solution -->b", "не закрито"),
-    ("a <!-- /solution -->b", "не утворюють пар"),
-    ("<!-- solution -->a <!-- solution -->b<!-- /solution -->", "не утворюють пар"),
-    ("<!-- solution -->a <!-- student: b --><!-- /solution -->", "не утворюють пар"),
-    ("a <!-- solutions -->b<!-- /solution -->", "написано з помилкою"),
-    ("a <!-- student: b -- c -->", "не може містити"),
-])
+@pytest.mark.parametrize(
+    "source, message",
+    [
+        ("a <!-- solution -->b", "не закрито"),
+        ("a <!-- /solution -->b", "не утворюють пар"),
+        ("<!-- solution -->a <!-- solution -->b<!-- /solution -->", "не утворюють пар"),
+        ("<!-- solution -->a <!-- student: b --><!-- /solution -->", "не утворюють пар"),
+        ("a <!-- solutions -->b<!-- /solution -->", "написано з помилкою"),
+        ("a <!-- student: b -- c -->", "не може містити"),
+    ],
+)
 def test_marks_that_do_not_pair_are_refused(source, message):
     with pytest.raises(ValueError, match=message):
         student_markdown(source)
@@ -461,12 +513,19 @@ def test_a_link_goes_to_the_built_book_when_it_has_an_address(tmp_path):
     book = root / "book"
     book.mkdir(parents=True)
     (root / "_config.yml").write_text("title: x\nhtml:\n  baseurl: https://example.org/gyro/\n", encoding="utf-8")
-    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# Помилки практикуму й опорного конспекту")]), book / "errata.ipynb")
-    chapter = nbformat.v4.new_notebook(cells=[
-        nbformat.v4.new_markdown_cell("(intro)=\n# Розділ 9\n\nДив. [T-9](errata.ipynb#t-9), [розділ 8](chapter8.ipynb), [вступ](#intro)."),
-        nbformat.v4.new_markdown_cell("(worked)=\nРозв'язок.", metadata={"tags": [SOLUTION_TAG]}),
-        nbformat.v4.new_markdown_cell("Як у [розв'язку](#worked) і [тут](chapter9.ipynb#worked)."),
-    ])
+    nbformat.write(
+        nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# Помилки практикуму й опорного конспекту")]),
+        book / "errata.ipynb",
+    )
+    chapter = nbformat.v4.new_notebook(
+        cells=[
+            nbformat.v4.new_markdown_cell(
+                "(intro)=\n# Розділ 9\n\nДив. [T-9](errata.ipynb#t-9), [розділ 8](chapter8.ipynb), [вступ](#intro)."
+            ),
+            nbformat.v4.new_markdown_cell("(worked)=\nРозв'язок.", metadata={"tags": [SOLUTION_TAG]}),
+            nbformat.v4.new_markdown_cell("Як у [розв'язку](#worked) і [тут](chapter9.ipynb#worked)."),
+        ]
+    )
     for name in ("chapter8.ipynb", "chapter9.ipynb"):
         nbformat.write(chapter, book / name)
     pages = book_pages(book)
@@ -478,8 +537,13 @@ def test_a_link_goes_to_the_built_book_when_it_has_an_address(tmp_path):
     ]
     (root / "_config.yml").write_text("title: x\n", encoding="utf-8")
     student = student_notebook(chapter, book_pages(book))  # no address, no file name: the text names the page
-    assert student.cells[0].source.endswith("Див. T-9 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита, [розділ 8](chapter8.ipynb), [вступ](#intro).")
-    assert student.cells[1].source == "Як у розв'язку на сторінці «Розділ 9» вебверсії зошита і [тут](chapter9.ipynb#worked)."
+    assert student.cells[0].source.endswith(
+        "Див. T-9 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита, [розділ 8](chapter8.ipynb), [вступ](#intro)."
+    )
+    assert (
+        student.cells[1].source
+        == "Як у розв'язку на сторінці «Розділ 9» вебверсії зошита і [тут](chapter9.ipynb#worked)."
+    )
 
 
 def test_the_student_edition_is_a_pipeline_of_single_purpose_steps(monkeypatch):
@@ -488,9 +552,17 @@ def test_the_student_edition_is_a_pipeline_of_single_purpose_steps(monkeypatch):
     from gyrolab.teach.passes import student_edition
 
     steps = student_edition.STUDENT_EDITION
-    assert [s.__name__ for s in steps] == ["insert_checks", "drop_solutions", "student_prose", "clear_outputs", "rewrite_links"]
+    assert [s.__name__ for s in steps] == [
+        "insert_checks",
+        "drop_solutions",
+        "student_prose",
+        "clear_outputs",
+        "rewrite_links",
+    ]
     nb = nbformat.read(BOOK / "chapter2.ipynb", as_version=4)
     tasks = list(dict.fromkeys(t for c in nb.cells for t in student_edition.tasks_in(c.source)))
     assert leaks(student_edition.student_notebook(nb, name="chapter2.ipynb"), tasks) == []
-    monkeypatch.setattr(student_edition, "STUDENT_EDITION", tuple(s for s in steps if s is not student_edition.clear_outputs))
+    monkeypatch.setattr(
+        student_edition, "STUDENT_EDITION", tuple(s for s in steps if s is not student_edition.clear_outputs)
+    )
     assert leaks(student_edition.student_notebook(nb, name="chapter2.ipynb"), tasks) != []

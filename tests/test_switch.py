@@ -1,4 +1,5 @@
 """The built book's variant switch (gyrolab.present.switch): every variant pre-rendered, one shown."""
+
 from __future__ import annotations
 
 import base64
@@ -6,14 +7,13 @@ import re
 
 import pytest
 from markdown_it import MarkdownIt
-from mdit_py_plugins.colon_fence import colon_fence_plugin
-
 from matplotlib.figure import Figure
+from mdit_py_plugins.colon_fence import colon_fence_plugin
 
 from gyrolab import get_task
 from gyrolab.present import figures, plots
-from gyrolab.present.switch import STATIC_VARIANTS_ENV, shown_markdown, static_variants, switch_markdown
 from gyrolab.present.rendering import view
+from gyrolab.present.switch import STATIC_VARIANTS_ENV, shown_markdown, static_variants, switch_markdown
 from gyrolab.present.views import SolutionView
 from gyrolab.present.widgets import picker
 
@@ -37,9 +37,13 @@ def _variants(markdown: str) -> list[tuple[str, str]]:
 
 def test_every_variant_in_order_and_only_the_chosen_one_shown():
     task = get_task("1.2")
-    text = switch_markdown(task.id, task.variants, task.variant_labels, "mars", lambda v: view(SolutionView, "1.2", v).bundle)
+    text = switch_markdown(
+        task.id, task.variants, task.variant_labels, "mars", lambda v: view(SolutionView, "1.2", v).bundle
+    )
     variants = _variants(text)
-    assert [c.splitlines()[0] for _, c in variants] == [f"**Задача 1.2 — {task.variant_labels[v]}**" for v in task.variants]
+    assert [c.splitlines()[0] for _, c in variants] == [
+        f"**Задача 1.2 — {task.variant_labels[v]}**" for v in task.variants
+    ]
     assert [info.endswith("gl-variant-shown") for info, _ in variants] == [v == "mars" for v in task.variants]
     options = re.findall(r'<option value="([^"]+)"( selected)?>([^<]+)</option>', text)
     assert [(v, label) for v, _, label in options] == [(v, task.variant_labels[v]) for v in task.variants]
@@ -63,7 +67,7 @@ def test_a_variant_holding_colon_fences_does_not_close_the_switch():
 
 
 def test_labels_and_ids_are_escaped():
-    text = switch_markdown('<9>', ['"x"'], {'"x"': "<b>мітка</b> & ін."}, '"x"', lambda v: {"text/markdown": "так"})
+    text = switch_markdown("<9>", ['"x"'], {'"x"': "<b>мітка</b> & ін."}, '"x"', lambda v: {"text/markdown": "так"})
     assert "<b>мітка</b>" not in text and "&lt;b&gt;мітка&lt;/b&gt; &amp; ін." in text
     assert 'value="&quot;x&quot;"' in text and 'data-task="&lt;9&gt;"' in text
 
@@ -71,7 +75,7 @@ def test_labels_and_ids_are_escaped():
 def test_a_figure_becomes_an_image_at_its_displayed_width_with_its_variant_in_the_alt_text():
     data = base64.b64encode(PNG).decode()
     text = switch_markdown("9.9", ["a"], {"a": "Марс [x]"}, "a", lambda v: {"image/png": data, "text/plain": "<Image>"})
-    (_, content), = _variants(text)
+    ((_, content),) = _variants(text)
     assert content.strip() == f"```{{image}} data:image/png;base64,{data}\n:alt: Варіант: Марс  x .\n:width: 180px\n```"
     raw = switch_markdown("9.9", ["a"], {}, "a", lambda v: {"image/png": PNG})
     assert f"base64,{data}\n" in raw
@@ -122,8 +126,15 @@ def test_a_switch_names_what_is_chosen():
     bundle = {"image/png": PNG}
     default = switch_markdown("2.1", ["1", "2"], {}, "1", lambda v: bundle)
     assert "Варіант: <select" in default and 'aria-label="Варіант задачі 2.1"' in default
-    assert "<span class=\"gl-switch-current\">Варіант: <b>1</b>" in default
-    named = switch_markdown("figure:f", ["0", "1"], {"0": "n = 3000 об/хв"}, "0", lambda v: bundle,
-                            caption="Значення", aria_label="Значення параметрів «рисунка»")
+    assert '<span class="gl-switch-current">Варіант: <b>1</b>' in default
+    named = switch_markdown(
+        "figure:f",
+        ["0", "1"],
+        {"0": "n = 3000 об/хв"},
+        "0",
+        lambda v: bundle,
+        caption="Значення",
+        aria_label="Значення параметрів «рисунка»",
+    )
     assert "Значення: <select" in named and "Варіант" not in named and ":alt: Значення: n = 3000 об/хв.\n" in named
     assert 'aria-label="Значення параметрів «рисунка»"' in named

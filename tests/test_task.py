@@ -1,4 +1,5 @@
 """The task spine: every call solves afresh, so a solution is its caller's own; overrides replace given data."""
+
 import pytest
 
 from gyrolab import get_task

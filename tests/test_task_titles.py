@@ -1,5 +1,6 @@
 """One title per task (editor's finding U19): a chapter's heading «Задача N.k. …» is the title the student's sheet,
 the teacher's key and the personal notebook print, :attr:`gyrolab.core.task.Task.title_uk`."""
+
 from __future__ import annotations
 
 import re

@@ -15,15 +15,14 @@ as TeX (a decimal point only); the assignment uses tasks whose course texts (lab
 course writes in the book's notation (1.1, 1.3, 2.1, 2.12, 2.16, 4.1): the course's own texts are judged by the
 views' tests and the audit.
 """
+
 from __future__ import annotations
 
 import argparse
 import contextlib
 import csv
-import html
 import io
 import json
-import os
 import re
 from html.parser import HTMLParser
 
@@ -32,58 +31,141 @@ import sympy as sp
 from babel.messages.extract import extract_python
 from babel.messages.pofile import read_po
 
-from gyrolab import get_task
-from gyrolab.core.notation.words import PHRASES, agreeing
-from gyrolab.cli import argparse_uk, commands as cli
-from gyrolab.teach.grading import gradebook
-from gyrolab.teach.handout import key
-from gyrolab.teach.typed import judge as answer_check, verdict as verdict_module
-from gyrolab.teach.typed.verdict import Verdict
-from gyrolab.teach.typed.key import check_answer, checkable_answers
-from gyrolab.teach.handout.assign import assign_variants
-from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
+from gyrolab.cli import argparse_uk
+from gyrolab.cli import commands as cli
 from gyrolab.cli.commands import main
+from gyrolab.core.notation.words import PHRASES, agreeing
 from gyrolab.teach.formats.group import parse_group
 from gyrolab.teach.formats.practical import ANSWERS_MIME
+from gyrolab.teach.grading import gradebook
+from gyrolab.teach.handout import key
+from gyrolab.teach.handout.assign import assign_variants
+from gyrolab.teach.handout.folder import STUDENTS_FOLDER, write_assignment
 from gyrolab.teach.selfcheck import self_check
+from gyrolab.teach.typed import judge as answer_check
+from gyrolab.teach.typed import verdict as verdict_module
+from gyrolab.teach.typed.key import check_answer, checkable_answers
+from gyrolab.teach.typed.verdict import Verdict
 
 # --------------------------------------------------------------------- the reader
 
 #: Latin words a Ukrainian text of the tools may hold, each a name: the program, software and formats the teacher
 #: works with, a student's ID (the group list's own column), keys of the keyboard, a standard cited by its title.
-ALLOWED_WORDS = frozenset({"gyrolab", "Python", "JupyterLab", "Jupyter", "Moodle", "CSV", "HTML", "Markdown", "JSON", "UTF",
-                           "BOM", "ID", "Ctrl", "Shift", "Enter", "IERS", "Conventions", "YAML", "ipynb"})
+ALLOWED_WORDS = frozenset(
+    {
+        "gyrolab",
+        "Python",
+        "JupyterLab",
+        "Jupyter",
+        "Moodle",
+        "CSV",
+        "HTML",
+        "Markdown",
+        "JSON",
+        "UTF",
+        "BOM",
+        "ID",
+        "Ctrl",
+        "Shift",
+        "Enter",
+        "IERS",
+        "Conventions",
+        "YAML",
+        "ipynb",
+    }
+)
 #: Functions of mathematics written in Latin letters in Ukrainian too.
 MATH_WORDS = frozenset({"sin", "cos", "tg", "ctg", "arctg", "ln", "exp", "lg", "max", "min"})
 #: Short English words (the long ones are any Latin word of four letters or more with a vowel).
-SHORT_WORDS = frozenset({"the", "and", "of", "to", "in", "is", "it", "for", "on", "or", "not", "no", "by", "at", "an", "as",
-                         "be", "are", "was", "has", "all", "any", "can", "may", "but", "one", "two", "see", "use", "run",
-                         "per", "off", "set", "new", "yes", "out", "own", "day", "did", "get", "via", "too", "why", "how",
-                         "now", "if", "so", "up", "do", "we", "got", "key", "ours"})
+SHORT_WORDS = frozenset(
+    {
+        "the",
+        "and",
+        "of",
+        "to",
+        "in",
+        "is",
+        "it",
+        "for",
+        "on",
+        "or",
+        "not",
+        "no",
+        "by",
+        "at",
+        "an",
+        "as",
+        "be",
+        "are",
+        "was",
+        "has",
+        "all",
+        "any",
+        "can",
+        "may",
+        "but",
+        "one",
+        "two",
+        "see",
+        "use",
+        "run",
+        "per",
+        "off",
+        "set",
+        "new",
+        "yes",
+        "out",
+        "own",
+        "day",
+        "did",
+        "get",
+        "via",
+        "too",
+        "why",
+        "how",
+        "now",
+        "if",
+        "so",
+        "up",
+        "do",
+        "we",
+        "got",
+        "key",
+        "ours",
+    }
+)
 #: What is code by intent: the program and its commands as typed (``python -m gyrolab assign``, 'solve'), an option
 #: (``--variant``), an environment variable or its setting (``GYROLAB_CACHE=off``), a file's name (``key.csv``).
 _COMMANDS = r"(?:list|solve|formula|assign|student-edition|grade|cache)"
-_CODE = re.compile(rf"python -m gyrolab(?: {_COMMANDS}\b)?|'{_COMMANDS}'|(?m:^[ \t]+{_COMMANDS}(?=[ \t]{{2,}}|$))"
-                   r"|(?<![\w-])--?[a-z][\w-]*"
-                   r"|\b[A-Z][A-Z0-9]*(?:_[A-Z0-9]+)+(?:=\w+)?"
-                   r"|[\w.-]+\.(?:csv|html|md|ipynb|json|py|po|txt)\b")
+_CODE = re.compile(
+    rf"python -m gyrolab(?: {_COMMANDS}\b)?|'{_COMMANDS}'|(?m:^[ \t]+{_COMMANDS}(?=[ \t]{{2,}}|$))"
+    r"|(?<![\w-])--?[a-z][\w-]*"
+    r"|\b[A-Z][A-Z0-9]*(?:_[A-Z0-9]+)+(?:=\w+)?"
+    r"|[\w.-]+\.(?:csv|html|md|ipynb|json|py|po|txt)\b"
+)
 _LATIN_WORD = re.compile(r"(?<![\w\\])[A-Za-z]+(?![\w(])")
 _VOWEL = re.compile(r"[aeiouyAEIOUY]")
 #: A dotted number that is a reference (задача 2.12, рівняння (4.9), §4.1.2, «Задачі: 1.1, 2.12»), not a decimal.
-_REFERENCE = re.compile(r"(?:[Зз]адач\w*|[Рр]озділ\w*|[Рр]івнянн\w*|[Нн]омер\w*|§|\()(?:[\s:,]|наприклад|як-от)*"
-                        r"(?:\d+(?:\.\d+)+\*?\)?(?:\s*(?:,|;|і|й|–|\.)\s*))*$")
+_REFERENCE = re.compile(
+    r"(?:[Зз]адач\w*|[Рр]озділ\w*|[Рр]івнянн\w*|[Нн]омер\w*|§|\()(?:[\s:,]|наприклад|як-от)*"
+    r"(?:\d+(?:\.\d+)+\*?\)?(?:\s*(?:,|;|і|й|–|\.)\s*))*$"
+)
 _DOTTED = re.compile(r"(?<![\w.,])\d+(?:\.\d+)+(?![\w])")
 _E_NOTATION = re.compile(r"(?<![\w.,])\d+(?:[.,]\d+)?[eE][-+]?\d+(?![\w])")
 _HYPHEN_MINUS = re.compile(r"(?<![\w\d)])-\d")
-_IDENTIFIER = re.compile(r"(?<![\w\\])[A-Za-zΑ-ω][\w′']*(?:_[\w′']+)+"    # theta_m, T_m, alpha_dot
-                         r"|(?<![\w-])[ATD]-(?:\d+(?:\.\d+)*|[a-z]+)-[\w.-]+"  # an erratum's id, A-2.12-1-theta_m
-                         r"|\b[a-z]+\[\d[\d,\]\[]*"                            # an answer's path, dcm[1,2]
-                         r"|\bgyrolab(?:\.\w+)+")                              # a module path
+_IDENTIFIER = re.compile(
+    r"(?<![\w\\])[A-Za-zΑ-ω][\w′']*(?:_[\w′']+)+"  # theta_m, T_m, alpha_dot
+    r"|(?<![\w-])[ATD]-(?:\d+(?:\.\d+)*|[a-z]+)-[\w.-]+"  # an erratum's id, A-2.12-1-theta_m
+    r"|\b[a-z]+\[\d[\d,\]\[]*"  # an answer's path, dcm[1,2]
+    r"|\bgyrolab(?:\.\w+)+"
+)  # a module path
 _CODE_SYNTAX = re.compile(r"\*\*|(?<=[\w)])\*(?=[\w(])|\bsqrt\(|\bDerivative\(|\btan\(|\batan\(|\blog\(|\d\^[-+]?\d")
 _RAW_TEX = re.compile(r"\\[A-Za-z]+|\{,\}|[_^]\{")
 #: «студент(ів)», «проблем(и)»: a numeral's noun with its ending in brackets.
 _BRACKETED_ENDING = re.compile(r"[^\W\d_]\((?:ів|и|а|і|ей)\)")
-_NUMERAL = re.compile(r"(?<![\w.,])(\d{1,3}(?:[\u00a0\u202f ]\d{3})+|\d+)(,\d+)?(?:·10[⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+)?[ \u00a0]+([^\W\d_]+)(?:[ \u00a0]+([^\W\d_]+))?")
+_NUMERAL = re.compile(
+    r"(?<![\w.,])(\d{1,3}(?:[\u00a0\u202f ]\d{3})+|\d+)(,\d+)?(?:·10[⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+)?[ \u00a0]+([^\W\d_]+)(?:[ \u00a0]+([^\W\d_]+))?"
+)
 _FORMS = {form: phrase for phrase, forms in PHRASES.items() for form in forms}
 
 
@@ -112,11 +194,15 @@ def _decimal_points(text: str) -> list[str]:
     stands by it; a reference (задача 2.12, (4.9), §4.1.2, a task's number heading a line of a list) is none."""
     found = []
     for m in _DOTTED.finditer(text):
-        if m.group(0).count(".") > 1 or _REFERENCE.search(text[max(0, m.start() - 80):m.start()]):
+        if m.group(0).count(".") > 1 or _REFERENCE.search(text[max(0, m.start() - 80) : m.start()]):
             continue  # a section (4.1.2), a reference
-        after, before = text[m.end():m.end() + 6], text[max(0, m.start() - 12):m.start()]
-        if m.group(0).startswith("0.") or _DECIMAL_AFTER.match(after) and not after.lstrip().startswith(("задач", "варіант")) \
-                or _DECIMAL_BEFORE.search(before):
+        after, before = text[m.end() : m.end() + 6], text[max(0, m.start() - 12) : m.start()]
+        if (
+            m.group(0).startswith("0.")
+            or _DECIMAL_AFTER.match(after)
+            and not after.lstrip().startswith(("задач", "варіант"))
+            or _DECIMAL_BEFORE.search(before)
+        ):
             found.append(m.group(0))
     return found + _E_NOTATION.findall(text)
 
@@ -166,17 +252,28 @@ def without_echo(text: str, typed=()) -> str:
 # --------------------------------------------------------------------- the reader can fail
 
 
-@pytest.mark.parametrize("kind, planted, near_miss", [
-    ("english", "wrote 3 sheets to out", "Записано 3 аркуші в out.csv; python -m gyrolab list; --overwrite; 'solve'"),
-    ("english", "частота (hertz)", "sin β, tg α, Jₑ, Moodle, CSV, ID, GYROLAB_CACHE=off"),
-    ("decimal-point", "наше 6.420·10²³ кг", "задача 2.12, §4.1.2, (4.9), задачі 1.1, 2.12 і 2.16; 6,420·10²³"),
-    ("decimal-point", "наше 2.578e4", "наше 25\u00a0776"),
-    ("hyphen-minus", "значення -2,02·10⁻¹¹", "−2,02·10⁻¹¹, KV-01, ЛА-31"),
-    ("identifier", "величина theta_m, помилка A-2.12-1-theta_m, dcm[1,2]", "для_студентів, GYROLAB_CACHE_DIR, θₘ"),
-    ("code-syntax", "H = J*Omega, l**2*m, sqrt(L/g), множник 10^4", "H = JΩ, l²m, √(L/g), «a·cos(b) + c²», 10⁴"),
-    ("raw-tex", r"осі \xi_2, 6{,}420", "осі ξ₂, 6,420"),
-    ("numeral-agreement", "3 студент(ів), 2 варіантів, 54 надрукованих відповідей, у 1,5 рази", "3 студенти, 2 варіанти, 1,5 раза, 21 бал"),
-])
+@pytest.mark.parametrize(
+    "kind, planted, near_miss",
+    [
+        (
+            "english",
+            "wrote 3 sheets to out",
+            "Записано 3 аркуші в out.csv; python -m gyrolab list; --overwrite; 'solve'",
+        ),
+        ("english", "частота (hertz)", "sin β, tg α, Jₑ, Moodle, CSV, ID, GYROLAB_CACHE=off"),
+        ("decimal-point", "наше 6.420·10²³ кг", "задача 2.12, §4.1.2, (4.9), задачі 1.1, 2.12 і 2.16; 6,420·10²³"),
+        ("decimal-point", "наше 2.578e4", "наше 25\u00a0776"),
+        ("hyphen-minus", "значення -2,02·10⁻¹¹", "−2,02·10⁻¹¹, KV-01, ЛА-31"),
+        ("identifier", "величина theta_m, помилка A-2.12-1-theta_m, dcm[1,2]", "для_студентів, GYROLAB_CACHE_DIR, θₘ"),
+        ("code-syntax", "H = J*Omega, l**2*m, sqrt(L/g), множник 10^4", "H = JΩ, l²m, √(L/g), «a·cos(b) + c²», 10⁴"),
+        ("raw-tex", r"осі \xi_2, 6{,}420", "осі ξ₂, 6,420"),
+        (
+            "numeral-agreement",
+            "3 студент(ів), 2 варіантів, 54 надрукованих відповідей, у 1,5 рази",
+            "3 студенти, 2 варіанти, 1,5 раза, 21 бал",
+        ),
+    ],
+)
 def test_each_check_finds_its_planted_defect(kind, planted, near_miss):
     assert any(k == kind for k, _ in defects(planted)), defects(planted)
     assert [d for d in defects(near_miss) if d[0] == kind] == [], defects(near_miss)
@@ -209,23 +306,31 @@ def cli_defects(tmp_path) -> dict[str, list]:
     runs = {"--help": ["--help"], "(no command)": [], "bogus": ["bogus"]}
     for command in ("list", "solve", "formula", "assign", "student-edition", "grade", "cache"):
         runs[f"{command} --help"] = [command, "--help"]
-    runs.update({
-        "list": ["list"], "solve 9.9": ["solve", "9.9"], "solve 2.12": ["solve", "2.12"],
-        "solve 2.12 -v 99": ["solve", "2.12", "-v", "99"], "solve 1.1 -v Плутон": ["solve", "1.1", "-v", "Плутон"],
-        "formula 4.9": ["formula", "4.9"], "formula 2.19": ["formula", "2.19"], "formula 7.7": ["formula", "7.7"],
-        "formula 2.19 --section 9": ["formula", "2.19", "--section", "9"], "formula": ["formula"],
-        "assign": ["assign", group, "-t", "1.1,2.12", "-s", "1", "-o", out],
-        "assign again": ["assign", group, "-t", "1.1,2.12", "-s", "1", "-o", out],
-        "assign bad group": ["assign", bad, "-t", "1.1", "-s", "1", "-o", tmp_path / "o2"],
-        "assign no group": ["assign", tmp_path / "nowhere.csv", "-t", "1.1", "-s", "1", "-o", tmp_path / "o3"],
-        "assign unknown task": ["assign", group, "-t", "1.1,9.9", "-s", "1", "-o", tmp_path / "o4"],
-        "assign twice": ["assign", group, "-t", "1.1,1.1", "-s", "1", "-o", tmp_path / "o5"],
-        "assign bad seed": ["assign", group, "-t", "1.1", "-s", "сім", "-o", tmp_path / "o6"],
-        "assign empty task": ["assign", group, "-t", "1.1,", "-s", "1", "-o", tmp_path / "o7"],
-        "assign no --out": ["assign", group, "-t", "1.1", "-s", "1"],
-        "grade no record": ["grade", tmp_path, "--assignment", tmp_path / "o3", "--out", tmp_path / "g1"],
-        "grade into the submissions": ["grade", tmp_path, "--assignment", out, "--out", tmp_path / "g2"],
-    })
+    runs.update(
+        {
+            "list": ["list"],
+            "solve 9.9": ["solve", "9.9"],
+            "solve 2.12": ["solve", "2.12"],
+            "solve 2.12 -v 99": ["solve", "2.12", "-v", "99"],
+            "solve 1.1 -v Плутон": ["solve", "1.1", "-v", "Плутон"],
+            "formula 4.9": ["formula", "4.9"],
+            "formula 2.19": ["formula", "2.19"],
+            "formula 7.7": ["formula", "7.7"],
+            "formula 2.19 --section 9": ["formula", "2.19", "--section", "9"],
+            "formula": ["formula"],
+            "assign": ["assign", group, "-t", "1.1,2.12", "-s", "1", "-o", out],
+            "assign again": ["assign", group, "-t", "1.1,2.12", "-s", "1", "-o", out],
+            "assign bad group": ["assign", bad, "-t", "1.1", "-s", "1", "-o", tmp_path / "o2"],
+            "assign no group": ["assign", tmp_path / "nowhere.csv", "-t", "1.1", "-s", "1", "-o", tmp_path / "o3"],
+            "assign unknown task": ["assign", group, "-t", "1.1,9.9", "-s", "1", "-o", tmp_path / "o4"],
+            "assign twice": ["assign", group, "-t", "1.1,1.1", "-s", "1", "-o", tmp_path / "o5"],
+            "assign bad seed": ["assign", group, "-t", "1.1", "-s", "сім", "-o", tmp_path / "o6"],
+            "assign empty task": ["assign", group, "-t", "1.1,", "-s", "1", "-o", tmp_path / "o7"],
+            "assign no --out": ["assign", group, "-t", "1.1", "-s", "1"],
+            "grade no record": ["grade", tmp_path, "--assignment", tmp_path / "o3", "--out", tmp_path / "g1"],
+            "grade into the submissions": ["grade", tmp_path, "--assignment", out, "--out", tmp_path / "g2"],
+        }
+    )
     found = {}
     env = {"GYROLAB_CACHE": "on", "GYROLAB_CACHE_DIR": str(tmp_path / "кеш"), "COLUMNS": "100"}
     with pytest.MonkeyPatch.context() as mp:
@@ -243,7 +348,9 @@ def cli_defects(tmp_path) -> dict[str, list]:
     out2, err2 = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out2), contextlib.redirect_stderr(err2):
         main(["solve", "2.2", "-v", "1"])
-    symbolic = out2.getvalue().split("Символьні результати:", 1)[1]  # what the command line writes itself (the view: views' tests)
+    symbolic = out2.getvalue().split("Символьні результати:", 1)[
+        1
+    ]  # what the command line writes itself (the view: views' tests)
     found["solve 2.2 symbolic results"] = defects(symbolic)
     return {label: d for label, d in found.items() if d}
 
@@ -263,8 +370,16 @@ def test_argparse_speaks_ukrainian_in_usage_help_and_errors(capsys):
         main(argv)
     out, err = capsys.readouterr()
     text = out + err
-    for english in ("usage:", "error:", "the following arguments", "show this help", "positional arguments", "options:",
-                    "invalid choice", "unrecognized arguments"):
+    for english in (
+        "usage:",
+        "error:",
+        "the following arguments",
+        "show this help",
+        "positional arguments",
+        "options:",
+        "invalid choice",
+        "unrecognized arguments",
+    ):
         assert english not in text
     assert "незрозумілі аргументи: --bogus" in text  # argparse writes this one in parse_args, not parse_known_args
     assert "використання: python -m gyrolab" in text and "показати цю довідку й завершити роботу" in text
@@ -308,7 +423,7 @@ def test_every_translation_takes_the_arguments_of_its_message():
         names = re.findall(r"%\((\w+)\)[rsd]", msgid)
         args = {n: "x" for n in names} if names else ("x",) * len(re.findall(r"%[rsd]", msgid))
         english = msgid % args if args else msgid
-        for n in ((1, 2, 5) if plural else (None,)):
+        for n in (1, 2, 5) if plural else (None,):
             shown = t.ngettext(msgid, plural, n) if plural else t.gettext(msgid)
             assert shown != msgid, msgid
             assert (shown % args if args else shown) and english, msgid
@@ -395,10 +510,26 @@ def _graded(tmp_path, out):
     for cell in nb["cells"]:
         meta = cell["metadata"].get("gyrolab", {})
         if meta.get("role") == "check":
-            answers = {a.name: {"typed": typed, "status": "?"} for a, typed in
-                       zip(checkable_answers(meta["task"], meta["variant"]), ["1111 Гц", "0,48 ″", "159", "abc"])}
-            cell["outputs"] = [{"output_type": "display_data", "metadata": {}, "data": {
-                ANSWERS_MIME: {"format": 1, "task": meta["task"], "variant": meta["variant"], "answers": answers}}}]
+            answers = {
+                a.name: {"typed": typed, "status": "?"}
+                for a, typed in zip(
+                    checkable_answers(meta["task"], meta["variant"]), ["1111 Гц", "0,48 ″", "159", "abc"]
+                )
+            }
+            cell["outputs"] = [
+                {
+                    "output_type": "display_data",
+                    "metadata": {},
+                    "data": {
+                        ANSWERS_MIME: {
+                            "format": 1,
+                            "task": meta["task"],
+                            "variant": meta["variant"],
+                            "answers": answers,
+                        }
+                    },
+                }
+            ]
     (subs / "a.ipynb").write_text(json.dumps(nb), encoding="utf-8")
     (subs / "bad.ipynb").write_text("{", encoding="utf-8")
     (subs / "readme.txt").write_text("x", encoding="utf-8")
@@ -440,8 +571,12 @@ def test_the_files_a_teacher_opens_are_ukrainian(tmp_path, capsys):
 
 
 def test_a_planted_defect_in_the_files_is_found(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(key, "KEY_COLUMNS", ("no", "name", "id", "task", "variant", "quantity", "ours", "unit", "printed", "erratum"))
-    monkeypatch.setattr(gradebook, "counted", lambda n, phrase: f"{n} студент(ів)" if phrase == "студент" else f"{n} {phrase}")
+    monkeypatch.setattr(
+        key, "KEY_COLUMNS", ("no", "name", "id", "task", "variant", "quantity", "ours", "unit", "printed", "erratum")
+    )
+    monkeypatch.setattr(
+        gradebook, "counted", lambda n, phrase: f"{n} студент(ів)" if phrase == "студент" else f"{n} {phrase}"
+    )
     found = files_defects(tmp_path, capsys)
     assert ("english", "printed") in found["key.csv"] and ("english", "name") in found["key.csv"]
     assert any(k == "numeral-agreement" for k, _ in found["gradebook.html"])
@@ -455,9 +590,20 @@ def _corpus(a) -> list[str]:
     junk = ["", "abc", "1e999999 Гц", "833 Гц**9**9**9", "(" * 40 + ")" * 40, "x" * 300, "1,2,3", "10^10^10", "--5"]
     if a.kind == "number":
         value = float(a.printed.value) if a.printed is not None and hasattr(a.printed, "value") else 1.0
-        return junk + [f"{a.ours_text} {a.unit_text}", a.ours_text, f"{a.ours_text} м", f"{a.ours_text} Гц", f"{a.ours_text} рад/с",
-                       f"{a.ours_text} фут", f"{a.ours_text} degC", f"{value * 10:g} {a.unit_text}", f"-{a.ours_text} {a.unit_text}",
-                       f"{value * 2:g} {a.unit_text}", "1 " + a.unit_text, f"{a.ours_text} 1/с"]
+        return junk + [
+            f"{a.ours_text} {a.unit_text}",
+            a.ours_text,
+            f"{a.ours_text} м",
+            f"{a.ours_text} Гц",
+            f"{a.ours_text} рад/с",
+            f"{a.ours_text} фут",
+            f"{a.ours_text} degC",
+            f"{value * 10:g} {a.unit_text}",
+            f"-{a.ours_text} {a.unit_text}",
+            f"{value * 2:g} {a.unit_text}",
+            "1 " + a.unit_text,
+            f"{a.ours_text} 1/с",
+        ]
     if a.kind == "expression":
         text = a.ours_text
         return junk + [text, sp.sstr(a.ours), f"−({text})", "sin(x)", "sin(α, β)", "sin β²", "os", "0,5", "2*", "sin"]
@@ -466,7 +612,16 @@ def _corpus(a) -> list[str]:
 
 #: The tasks and variants whose self-check messages are read: numbers (with errata, a frequency, angular
 #: velocities in с⁻¹, days), words, expressions.
-SELF_CHECKED = [("2.12", "1"), ("4.1", "2"), ("1.1", "earth"), ("2.16", "1"), ("2.10", "1"), ("2.1", "1"), ("2.2", "1"), ("2.8", "1")]
+SELF_CHECKED = [
+    ("2.12", "1"),
+    ("4.1", "2"),
+    ("1.1", "earth"),
+    ("2.16", "1"),
+    ("2.10", "1"),
+    ("2.1", "1"),
+    ("2.2", "1"),
+    ("2.8", "1"),
+]
 
 
 def self_check_defects(pairs=SELF_CHECKED) -> dict[str, list]:
@@ -482,7 +637,12 @@ def self_check_defects(pairs=SELF_CHECKED) -> dict[str, list]:
                     found[f"{task} {a.name} «{typed[:30]}»: {message[:120]}"] = d
         box = self_check(task, variant=variant, fixed=True, notebook="no-such-notebook.ipynb")
         box.text.value = "1"
-        texts = [box.record_bundle["text/plain"], box.note or "", box.text.placeholder, box._repr_mimebundle_()["text/markdown"]]
+        texts = [
+            box.record_bundle["text/plain"],
+            box.note or "",
+            box.text.placeholder,
+            box._repr_mimebundle_()["text/markdown"],
+        ]
         for text in texts:
             d = defects(text)
             if d:
@@ -495,7 +655,9 @@ def test_the_self_check_speaks_ukrainian_for_any_answer():
 
 
 def test_a_planted_defect_in_the_self_check_is_found(monkeypatch):
-    monkeypatch.setitem(verdict_module._WORDS, Verdict.NO_UNIT, "no unit")  # the box below records «1», a number without its unit
+    monkeypatch.setitem(
+        verdict_module._WORDS, Verdict.NO_UNIT, "no unit"
+    )  # the box below records «1», a number without its unit
     monkeypatch.setattr(answer_check, "_hint", lambda ratio: f" (множник 10^{round(ratio)})" if ratio > 5 else "")
     found = self_check_defects([("2.12", "1")])
     assert any(("english", "unit") in d for d in found.values())  # the record's summary names the verdicts

@@ -8,15 +8,18 @@ no kind of defect may appear anywhere.  Each kind has a planted defect below tha
 What a seed prints and the errata page quotes as printed («надруковано: подвійна кінетична енергія …») is the book's
 wording, not ours: it is taken out before the page is read.
 """
+
 from __future__ import annotations
 
 import html
 import re
 
 import pytest
+from reader_defects import KINDS, defects
 
 from gyrolab import all_tasks, get_task
 from gyrolab.core.errata import text_errata
+from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.core.task import Given
 from gyrolab.core.units import Q_
 from gyrolab.course.chapter1 import derivations as chapter1_derivations
@@ -27,28 +30,57 @@ from gyrolab.course.confirmations import chapter2 as confirmations2
 from gyrolab.course.confirmations import chapter4 as confirmations4
 from gyrolab.course.errata import PROOFS
 from gyrolab.course.formulas import course_formulas
+from gyrolab.mechanics import points
 from gyrolab.mechanics.rotations import EULER, KRYLOV, SphericalPicture
-from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.present.confirmation_views import ConfirmationView
 from gyrolab.present.equations_views import BodyQuantitiesView, EquationsView
-from gyrolab.present.kinematics_views import (AngularVelocityView, DcmView, GimbalRatesView, MatrixComparison, PointKinematicsTable,
-                                              PointKinematicsView, dcm_checks_table, spherical_cosine)
-from gyrolab.present.reports import (ErrataReport, FormulaSheetReport, PlanetConsistencyTable, PlanetPeriodsTable, PlanetSourcesTable,
-                                     gravitational_constants, source_differences)
+from gyrolab.present.kinematics_views import (
+    AngularVelocityView,
+    DcmView,
+    GimbalRatesView,
+    MatrixComparison,
+    PointKinematicsTable,
+    PointKinematicsView,
+    dcm_checks_table,
+    spherical_cosine,
+)
+from gyrolab.present.reports import (
+    ErrataReport,
+    FormulaSheetReport,
+    PlanetConsistencyTable,
+    PlanetPeriodsTable,
+    PlanetSourcesTable,
+    gravitational_constants,
+    source_differences,
+)
 from gyrolab.present.simulation_views import SimulationComparisonView
-from gyrolab.mechanics import points
 from gyrolab.present.views import ComparisonTable, DefinitionComparison, FormulaList, ResultsTable, SolutionView
-from reader_defects import KINDS, defects
 
 #: The views of the symbolic tasks, by task (the others are shown by SolutionView).
-RENDERERS = {"2.1": DcmView, "2.3": DcmView, "2.5": DcmView, "2.2": AngularVelocityView, "2.4": AngularVelocityView,
-             "2.6": GimbalRatesView, "2.7": PointKinematicsView, "3.1": BodyQuantitiesView, "3.2": BodyQuantitiesView,
-             "3.3": BodyQuantitiesView, "3.4": EquationsView, "3.5": EquationsView, "3.6": EquationsView}
+RENDERERS = {
+    "2.1": DcmView,
+    "2.3": DcmView,
+    "2.5": DcmView,
+    "2.2": AngularVelocityView,
+    "2.4": AngularVelocityView,
+    "2.6": GimbalRatesView,
+    "2.7": PointKinematicsView,
+    "3.1": BodyQuantitiesView,
+    "3.2": BodyQuantitiesView,
+    "3.3": BodyQuantitiesView,
+    "3.4": EquationsView,
+    "3.5": EquationsView,
+    "3.6": EquationsView,
+}
 
 
 def _both(where: str, shown) -> list[tuple[str, str, str]]:
     """A view's rich form (Markdown or HTML) and its plain text."""
-    rich = ("text/markdown", shown._repr_markdown_()) if hasattr(shown, "_repr_markdown_") else ("text/html", shown._repr_html_())
+    rich = (
+        ("text/markdown", shown._repr_markdown_())
+        if hasattr(shown, "_repr_markdown_")
+        else ("text/html", shown._repr_html_())
+    )
     return [(where, *rich), (where, "text/plain", repr(shown))]
 
 
@@ -67,7 +99,10 @@ def surfaces() -> list[tuple[str, str, str]]:
         for variant in task.variants:
             solution = task.solve(variant)
             where = f"{task.id} {variant}"
-            out += _both(f"{where} {RENDERERS.get(task.id, SolutionView).__name__}", RENDERERS.get(task.id, SolutionView)(task, solution))
+            out += _both(
+                f"{where} {RENDERERS.get(task.id, SolutionView).__name__}",
+                RENDERERS.get(task.id, SolutionView)(task, solution),
+            )
             if task.id in RENDERERS:  # the command line's «solve» shows every task by its worked solution
                 out += _both(f"{where} SolutionView", SolutionView(task, solution))
             if task.id in ("2.12", "2.13", "4.1"):
@@ -78,9 +113,14 @@ def surfaces() -> list[tuple[str, str, str]]:
     out += _both("4.9 ResultsTable", ResultsTable(get_task("4.9")))
     out.append(("2.7 table", "text/markdown", PointKinematicsTable(get_task("2.7"))._repr_markdown_()))
     body = points.PointMasses(masses=[0.5, 1.0, 1.5], positions=[[0.1, 0, 0], [0, 0.2, 0], [0, 0, 0.3]])
-    out += _both("1.1 by the points", DefinitionComparison(points.compare_with_definitions(body, [1.0, 0, 0], [0, 2.0, 5.0], [0, 0, 1.0])))
-    for title, sequence, printed, label in (("Кути Ейлера", EULER, chapter2_formulas.book_euler_matrix(), "(2.19)"),
-                                            ("Кути Крилова", KRYLOV, chapter2_formulas.book_krylov_matrix(), "(2.20)")):
+    out += _both(
+        "1.1 by the points",
+        DefinitionComparison(points.compare_with_definitions(body, [1.0, 0, 0], [0, 2.0, 5.0], [0, 0, 1.0])),
+    )
+    for title, sequence, printed, label in (
+        ("Кути Ейлера", EULER, chapter2_formulas.book_euler_matrix(), "(2.19)"),
+        ("Кути Крилова", KRYLOV, chapter2_formulas.book_krylov_matrix(), "(2.20)"),
+    ):
         out += _both(f"matrix {label}", MatrixComparison(title, sequence.dcm, printed, label))
     cosine = spherical_cosine(SphericalPicture(EULER), (0, 3), (3, 3)).bundle
     out += [("spherical", "text/markdown", cosine["text/markdown"]), ("spherical", "text/plain", cosine["text/plain"])]
@@ -92,16 +132,26 @@ def surfaces() -> list[tuple[str, str, str]]:
     # a proof's line is a label: its formulas may be inline TeX, which the errata page sets as HTML (html_text)
     out += [(f"proof {name}", "text/plain", plain_text(prove())) for name, prove in PROOFS.items()]
     out += [(f"proof {name}", "text/html", html_text(prove())) for name, prove in PROOFS.items()]
-    for name, report in (("planets", PlanetSourcesTable()), ("consistency", PlanetConsistencyTable("practicum")),
-                         ("consistency К", PlanetConsistencyTable("formula_sheet")), ("periods", PlanetPeriodsTable())):
+    for name, report in (
+        ("planets", PlanetSourcesTable()),
+        ("consistency", PlanetConsistencyTable("practicum")),
+        ("consistency К", PlanetConsistencyTable("formula_sheet")),
+        ("periods", PlanetPeriodsTable()),
+    ):
         out += [(name, "text/html", report._repr_html_()), (name, "text/plain", repr(report))]
     out += [("γ", "text/plain", gravitational_constants()), ("differences", "text/plain", source_differences())]
     out += _both("formula sheet", FormulaSheetReport())
-    for name, derivation in (("1 momentum", chapter1_derivations.derive_momentum()), ("1 inertia", chapter1_derivations.derive_inertia_matrix()),
-                             ("1 energy", chapter1_derivations.derive_kinetic_energy()), ("1 orbit", chapter1_derivations.derive_low_orbit_period()),
-                             ("2.15", chapter2_derivations.derive_node_regression()), ("4 gyropendulum", derivations.derive_gyropendulum_frequencies()[0]),
-                             ("4.13", derivations.derive_rate_gyro_vibration_error()[0]), ("4.19", derivations.derive_thin_rim_impact()[0]),
-                             ("4.20", derivations.derive_gimbal_impacts()[0])):
+    for name, derivation in (
+        ("1 momentum", chapter1_derivations.derive_momentum()),
+        ("1 inertia", chapter1_derivations.derive_inertia_matrix()),
+        ("1 energy", chapter1_derivations.derive_kinetic_energy()),
+        ("1 orbit", chapter1_derivations.derive_low_orbit_period()),
+        ("2.15", chapter2_derivations.derive_node_regression()),
+        ("4 gyropendulum", derivations.derive_gyropendulum_frequencies()[0]),
+        ("4.13", derivations.derive_rate_gyro_vibration_error()[0]),
+        ("4.19", derivations.derive_thin_rim_impact()[0]),
+        ("4.20", derivations.derive_gimbal_impacts()[0]),
+    ):
         out += _both(f"derivation {name}", derivation)
     return out
 
@@ -115,7 +165,12 @@ def test_every_surface_is_read(surfaces):
 
 @pytest.mark.parametrize("kind", KINDS)
 def test_no_view_writes_a_defect_of_this_kind(surfaces, kind):
-    found = [f"{where} ({mime}): {excerpt}" for where, mime, text in surfaces for k, excerpt in defects(text, mime) if k == kind]
+    found = [
+        f"{where} ({mime}): {excerpt}"
+        for where, mime, text in surfaces
+        for k, excerpt in defects(text, mime)
+        if k == kind
+    ]
     assert found == []
 
 
@@ -179,11 +234,13 @@ def test_the_detector_finds_its_planted_defect(kind, text, mime):
 
 def test_what_a_reader_writes_passes_every_detector():
     """The corrections of the planted defects, as the views now write them, pass."""
-    written = ("Задача 1.1: 54 надруковані відповіді, жодна не збігається з нашими; зменшиться в 1,5 раза; 433 доби; "
-               "25 772 роки; 18,613 року; 2 варіанти; 1 варіант; рівняння Лагранжа; −90,0 %; 6°; 7,29·10⁻⁵ Н·м; "
-               "надруковане = 10⁴ · наше; розв’язок з l = 8 м; відношення «після/до»; H uₘ²/(4c); √10/5; задача 2.12, "
-               "(4.2*), (1.3.4, виправлено), п. 2.3.2; Explanatory Supplement to the Astronomical Almanac; arctg(V/(Rω cos φ)); "
-               "ρ×(ω×ρ); √((a + b)c); близько 433 діб; помилка практикуму: хибні одиниці (множник 10⁴)")
+    written = (
+        "Задача 1.1: 54 надруковані відповіді, жодна не збігається з нашими; зменшиться в 1,5 раза; 433 доби; "
+        "25 772 роки; 18,613 року; 2 варіанти; 1 варіант; рівняння Лагранжа; −90,0 %; 6°; 7,29·10⁻⁵ Н·м; "
+        "надруковане = 10⁴ · наше; розв’язок з l = 8 м; відношення «після/до»; H uₘ²/(4c); √10/5; задача 2.12, "
+        "(4.2*), (1.3.4, виправлено), п. 2.3.2; Explanatory Supplement to the Astronomical Almanac; arctg(V/(Rω cos φ)); "
+        "ρ×(ω×ρ); √((a + b)c); близько 433 діб; помилка практикуму: хибні одиниці (множник 10⁴)"
+    )
     assert defects(written) == []
     assert defects("$$ \\Omega = n = 30\\,000\\ \\text{об/хв} = 3142\\ \\text{рад} $$", "text/markdown") == []
 
@@ -216,7 +273,7 @@ def test_a_given_datum_read_from_a_table_cell_carries_its_digits(tmp_path):
     from gyrolab.core.task import Calculation
 
     path = tmp_path / "tasks_9_9.csv"
-    path.write_text("variant,l [cm],dt [1e-3 s]\n1,5,\"1,000\"\n", encoding="utf-8")
+    path.write_text('variant,l [cm],dt [1e-3 s]\n1,5,"1,000"\n', encoding="utf-8")
     table = read_table(path)
     calc = Calculation()
     calc.give_cell(table, table.row("variant", "1"), "l", "l", "плече", "m")
@@ -224,7 +281,10 @@ def test_a_given_datum_read_from_a_table_cell_carries_its_digits(tmp_path):
     l, dt = calc.solution("9.9", "1").given
     assert (l.value_text(), dt.value_text()) == ("0,05\u00a0м", "1,000·10⁻³\u00a0с")  # as printed: 5 cm, 1,000 ms
     planted = Given("l", "плече", Q_(5, "cm"), "m")  # the digits lost: the views' four
-    assert planted.value_text() == "0,05\u00a0м" and Given("l", "плече", Q_(5, "cm"), "m", digits=4).value_text() == "0,05000\u00a0м"
+    assert (
+        planted.value_text() == "0,05\u00a0м"
+        and Given("l", "плече", Q_(5, "cm"), "m", digits=4).value_text() == "0,05000\u00a0м"
+    )
     assert 1 not in _shown_digits(Given("l", "плече", Q_(5, "cm"), "m", digits=4))
 
 
@@ -233,6 +293,8 @@ def test_a_conversion_is_shown_as_a_conversion():
     equation of numerical values the textbooks write, «Ω = πn/30 = π·30 000/30 = 3142 рад/с»."""
     shown = SolutionView(get_task("4.1"), get_task("4.1").solve("1"))._repr_markdown_()
     assert r"\Omega = \frac{\pi n}{30} = \frac{\pi \cdot 30\,000}{30} = 3142\ \text{рад}/\text{с}" in shown
-    assert r"\Omega = n" not in shown and "Ω = πn/30 = 3142" in repr(SolutionView(get_task("4.1"), get_task("4.1").solve("1")))
+    assert r"\Omega = n" not in shown and "Ω = πn/30 = 3142" in repr(
+        SolutionView(get_task("4.1"), get_task("4.1").solve("1"))
+    )
     ratio = SolutionView(get_task("4.2"), get_task("4.2").solve("1"))._repr_markdown_()
     assert r"{\omega_{1}}'/{\omega_{1}} = s = 0{,}5 $$" in ratio

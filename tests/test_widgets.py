@@ -84,7 +84,15 @@ RENDERERS = {
 @pytest.mark.parametrize("task_id, renderer", [(t, r) for t, rs in RENDERERS.items() for r in rs])
 def test_every_option_of_every_notebook_picker_executes(task_id, renderer):
     """Each picker of the chapter notebooks, switched through all its variants, renders without error."""
-    from gyrolab.present import equations_views, kinematics_views, plots, sensing_plots, simulation_plots, simulation_views, views
+    from gyrolab.present import (
+        equations_views,
+        kinematics_views,
+        plots,
+        sensing_plots,
+        simulation_plots,
+        simulation_views,
+        views,
+    )
 
     modules = (kinematics_views, equations_views, plots, sensing_plots, simulation_plots, simulation_views, views)
     render = next(getattr(m, renderer) for m in modules if hasattr(m, renderer))
@@ -100,9 +108,14 @@ def test_slider_figure_redraws_and_surfaces_errors():
     from gyrolab.present import simulation_plots
     from gyrolab.present.widgets import SliderFigure
 
-    s = SliderFigure(simulation_plots.apex_traces, {
-        "spin_rpm": ("n", 200, 30000, 100, 3000), "impulse": ("S", 0.001, 0.1, 0.001, 0.01), "moment": ("M", 0.05, 5.0, 0.05, 0.5),
-    })
+    s = SliderFigure(
+        simulation_plots.apex_traces,
+        {
+            "spin_rpm": ("n", 200, 30000, 100, 3000),
+            "impulse": ("S", 0.001, 0.1, 0.001, 0.01),
+            "moment": ("M", 0.05, 5.0, 0.05, 0.5),
+        },
+    )
     first = s.output.outputs[0]["data"]["image/png"]
     s.sliders["spin_rpm"].value = 12000
     assert s.error is None and s.output.outputs[0]["data"]["image/png"] != first
@@ -122,10 +135,15 @@ def _apex_slider(**kwargs):
     from gyrolab.present import simulation_plots
     from gyrolab.present.widgets import SliderFigure
 
-    return SliderFigure(simulation_plots.apex_traces, {
-        "spin_rpm": ("n, об/хв", 200, 30000, 100, 3000), "impulse": ("імпульс S, Н·м·с", 0.001, 0.1, 0.001, 0.01),
-        "moment": ("момент M, Н·м", 0.05, 5.0, 0.05, 0.5),
-    }, **kwargs)
+    return SliderFigure(
+        simulation_plots.apex_traces,
+        {
+            "spin_rpm": ("n, об/хв", 200, 30000, 100, 3000),
+            "impulse": ("імпульс S, Н·м·с", 0.001, 0.1, 0.001, 0.01),
+            "moment": ("момент M, Н·м", 0.05, 5.0, 0.05, 0.5),
+        },
+        **kwargs,
+    )
 
 
 def test_in_the_book_build_a_slider_figure_is_a_switch_over_its_positions(monkeypatch):
@@ -145,9 +163,11 @@ def test_in_the_book_build_a_slider_figure_is_a_switch_over_its_positions(monkey
     images = re.findall(r"data:image/png;base64,([A-Za-z0-9+/=]+)\n", markdown)
     assert len(set(images)) == 3 and all(base64.b64decode(i).startswith(b"\x89PNG") for i in images)
     options = [o.replace("\N{NO-BREAK SPACE}", " ") for o in re.findall(r"<option[^>]*>([^<]*)</option>", markdown)]
-    assert options == ["n = 3000 об/хв; імпульс S = 0,01 Н·м·с; момент M = 0,5 Н·м",
-                       "n = 600 об/хв; імпульс S = 0,01 Н·м·с; момент M = 0,5 Н·м",
-                       "n = 600 об/хв; імпульс S = 0,01 Н·м·с; момент M = 2 Н·м"]
+    assert options == [
+        "n = 3000 об/хв; імпульс S = 0,01 Н·м·с; момент M = 0,5 Н·м",
+        "n = 600 об/хв; імпульс S = 0,01 Н·м·с; момент M = 0,5 Н·м",
+        "n = 600 об/хв; імпульс S = 0,01 Н·м·с; момент M = 2 Н·м",
+    ]
     assert "Значення: <select" in markdown and 'aria-label="Значення параметрів рисунка"' in markdown
     assert 'data-task="figure:apex_traces"' in markdown
 
@@ -161,13 +181,18 @@ def test_slider_positions_are_checked_and_default_to_the_ends():
 
     def draw(a, b):
         from matplotlib.figure import Figure
+
         fig = Figure()
         fig.add_subplot().plot([0, 1], [a, b])
         return fig
 
     sliders = {"a": ("a", 0.0, 2.0, 0.5, 1.0), "b": ("b", 0.0, 1.0, 0.5, 0.0)}
-    assert SliderFigure(draw, sliders).positions == [{"a": 1.0, "b": 0.0}, {"a": 0.0, "b": 0.0}, {"a": 2.0, "b": 0.0},
-                                                     {"a": 1.0, "b": 1.0}]
+    assert SliderFigure(draw, sliders).positions == [
+        {"a": 1.0, "b": 0.0},
+        {"a": 0.0, "b": 0.0},
+        {"a": 2.0, "b": 0.0},
+        {"a": 1.0, "b": 1.0},
+    ]
     with pytest.raises(ValueError, match="no slider 'c'"):
         SliderFigure(draw, sliders, positions=[{"c": 1.0}])
     with pytest.raises(ValueError, match=r"a = 3.0 is outside \[0.0, 2.0\]"):

@@ -14,6 +14,7 @@ Sphinx reads the catalogue of ``locale_dirs`` first and its own ``uk_UA`` one af
 
 Neither compiled file is committed (``book/_locales/.gitignore``): the ``.po`` is the source.
 """
+
 from __future__ import annotations
 
 import json

@@ -18,6 +18,7 @@ published repository snapshot; so the JavaScript is made here, at build time, fr
 tests/browser/test_search.py runs the translated stemmer in Chromium on every word of the book and compares it with
 the Python one.
 """
+
 from __future__ import annotations
 
 import ast
@@ -25,8 +26,8 @@ import inspect
 import json
 import pathlib
 
-from snowballstemmer import ukrainian_stemmer
 from docutils import nodes
+from snowballstemmer import ukrainian_stemmer
 from sphinx.search import IndexBuilder, SearchLanguage
 
 HERE = pathlib.Path(__file__).parent
@@ -85,7 +86,11 @@ class _Function:
         if isinstance(node, ast.Call) and not node.keywords:
             if isinstance(node.func, ast.Name) and node.func.id == "len" and len(node.args) == 1:
                 return f"{self.expr(node.args[0])}.length"
-            if isinstance(node.func, ast.Attribute) and isinstance(node.func.value, ast.Name) and node.func.value.id == "self":
+            if (
+                isinstance(node.func, ast.Attribute)
+                and isinstance(node.func.value, ast.Name)
+                and node.func.value.id == "self"
+            ):
                 return f"{self.expr(node.func)}({', '.join(self.expr(a) for a in node.args)})"
         raise TranslationError(f"expression {ast.unparse(node)}")
 
@@ -122,15 +127,23 @@ class _Function:
                 lines.append(f"{indent}}} else {{")
                 lines.extend(self.block(node.orelse, indent + "  "))
             return [*lines, f"{indent}}}"]
-        if isinstance(node, ast.While) and isinstance(node.test, ast.Constant) and node.test.value is True and not node.orelse:
+        if (
+            isinstance(node, ast.While)
+            and isinstance(node.test, ast.Constant)
+            and node.test.value is True
+            and not node.orelse
+        ):
             self.loops += 1
             body = self.block(node.body, indent + "  ")
             self.loops -= 1
             return [f"{indent}while (true) {{", *body, f"{indent}}}"]
         if isinstance(node, ast.Try) and len(node.handlers) == 1 and not node.orelse and not node.finalbody:
             handler = node.handlers[0]
-            if not (isinstance(handler.type, ast.Name) and handler.name is None
-                    and all(isinstance(s, ast.Pass) for s in handler.body)):
+            if not (
+                isinstance(handler.type, ast.Name)
+                and handler.name is None
+                and all(isinstance(s, ast.Pass) for s in handler.body)
+            ):
                 raise TranslationError(f"except clause {ast.unparse(handler)}")
             self.counter += 1
             label = f"{handler.type.id}_{self.counter}"
@@ -149,8 +162,14 @@ class _Function:
     def function(self, node: ast.FunctionDef) -> list[str]:
         if [a.arg for a in node.args.args] != ["self"] or node.decorator_list:
             raise TranslationError(f"method {node.name} takes arguments")
-        local = sorted({t.id for n in ast.walk(node) for t in getattr(n, "targets", [getattr(n, "target", None)])
-                        if isinstance(t, ast.Name)})
+        local = sorted(
+            {
+                t.id
+                for n in ast.walk(node)
+                for t in getattr(n, "targets", [getattr(n, "target", None)])
+                if isinstance(t, ast.Name)
+            }
+        )
         lines = [f"  this.{self._method_name(node.name)} = function () {{"]
         if local:
             lines.append(f"    let {', '.join(local)};")
@@ -166,8 +185,13 @@ def _table(node, class_name: str) -> str:
     if isinstance(node, ast.List):
         rows = []
         for element in node.elts:
-            if not (isinstance(element, ast.Call) and isinstance(element.func, ast.Name) and element.func.id == "Among"
-                    and len(element.args) == 3 and not element.keywords):
+            if not (
+                isinstance(element, ast.Call)
+                and isinstance(element.func, ast.Name)
+                and element.func.id == "Among"
+                and len(element.args) == 3
+                and not element.keywords
+            ):
                 raise TranslationError(f"{class_name}: table row {ast.unparse(element)}")
             s, substring_i, result = (ast.literal_eval(a) for a in element.args)
             rows.append(f"new SnowballAmong({json.dumps(s, ensure_ascii=False)}, {substring_i}, {result})")
@@ -190,8 +214,11 @@ def python_to_js(source: str, class_name: str) -> str:
     if len(classes) != 1:
         raise TranslationError(f"no class {class_name} in the module")
     body = [n for n in classes[0].body if not (isinstance(n, ast.Expr) and isinstance(n.value, ast.Constant))]
-    tables = {n.targets[0].id: n.value for n in body if isinstance(n, ast.Assign)
-              and len(n.targets) == 1 and isinstance(n.targets[0], ast.Name)}
+    tables = {
+        n.targets[0].id: n.value
+        for n in body
+        if isinstance(n, ast.Assign) and len(n.targets) == 1 and isinstance(n.targets[0], ast.Name)
+    }
     methods = [n for n in body if isinstance(n, ast.FunctionDef)]
     if len(tables) + len(methods) != len(body) or "_stem" not in {m.name for m in methods}:
         raise TranslationError(f"{class_name}: a class body other than tables and methods")
@@ -213,7 +240,8 @@ class SearchUkrainian(SearchLanguage):
     language_name = "Ukrainian"
     # Sphinx embeds this in language_data.js, which only the search page loads (book/_templates/layout.html)
     js_stemmer_code = RUNTIME_JS.read_text(encoding="utf-8") + python_to_js(
-        inspect.getsource(ukrainian_stemmer), "UkrainianStemmer")
+        inspect.getsource(ukrainian_stemmer), "UkrainianStemmer"
+    )
 
     def init(self, options: dict[str, str]) -> None:
         self.stemmer = ukrainian_stemmer.UkrainianStemmer()

@@ -20,6 +20,7 @@
   when the build has finished, each page's lines lose their leading blanks and the empty lines go — outside
   ``<pre>``, ``<textarea>`` and ``<script>``, whose text is kept as written (:func:`without_indentation`).
 """
+
 from __future__ import annotations
 
 import base64
@@ -50,7 +51,9 @@ _THEBE_RAW = ('type="text/x-thebe-config"', "<script>kernelName")
 
 def _page_scripts(app, pagename, templatename, context, doctree):
     """The page's scripts and styles without duplicates, without thebe and without the widgets' saved state."""
-    context["css_files"] = [c for c in context.get("css_files", []) if not str(getattr(c, "filename", c)).endswith(_THEBE_FILES)]
+    context["css_files"] = [
+        c for c in context.get("css_files", []) if not str(getattr(c, "filename", c)).endswith(_THEBE_FILES)
+    ]
     scripts = context.get("script_files")
     if not scripts:
         return
@@ -59,7 +62,9 @@ def _page_scripts(app, pagename, templatename, context, doctree):
         attributes = getattr(script, "attributes", {})
         if attributes.get("type") == WIDGET_STATE_MIMETYPE:
             continue
-        if str(getattr(script, "filename", "") or "").endswith(_THEBE_FILES) or attributes.get("body", "").startswith(_THEBE_SCRIPT_BODY):
+        if str(getattr(script, "filename", "") or "").endswith(_THEBE_FILES) or attributes.get("body", "").startswith(
+            _THEBE_SCRIPT_BODY
+        ):
             continue
         filename = getattr(script, "filename", script) or ""
         key = (str(filename), tuple(sorted(attributes.items())))
@@ -97,7 +102,7 @@ class SwitchImages(SphinxPostTransform):
             if variant is None or not uri.startswith(_PNG_URI):
                 continue
             try:
-                data = base64.b64decode(uri[len(_PNG_URI):], validate=True)
+                data = base64.b64decode(uri[len(_PNG_URI) :], validate=True)
             except binascii.Error as exc:
                 raise ValueError(f"{self.env.docname}: a variant switch's image is not valid base64 ({exc})") from exc
             name = f"{hashlib.sha256(data).hexdigest()}.png"
@@ -107,9 +112,15 @@ class SwitchImages(SphinxPostTransform):
             image["uri"] = relative_uri(page, f"_images/{name}")
             if "gl-variant-shown" not in variant["classes"]:
                 image["loading"] = "lazy"
-            cell = _ancestor(image.parent, lambda n: isinstance(n, nodes.container) and n.get("nb_element") == "cell_code")
+            cell = _ancestor(
+                image.parent, lambda n: isinstance(n, nodes.container) and n.get("nb_element") == "cell_code"
+            )
             metadata = cell.get("cell_metadata", {}) if cell is not None else {}
-            alt = metadata.get("mystnb", {}).get("image", {}).get("alt") if isinstance(metadata.get("mystnb"), dict) else None
+            alt = (
+                metadata.get("mystnb", {}).get("image", {}).get("alt")
+                if isinstance(metadata.get("mystnb"), dict)
+                else None
+            )
             if alt:
                 image["alt"] = f"{alt} {image.get('alt', '')}".strip()
 

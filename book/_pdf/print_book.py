@@ -25,6 +25,7 @@ Usage (``make pdf`` runs the first; the second prints what a teacher hands out a
 The output is written to a temporary file beside the target and moved into place at the end; the target
 must be a ``.pdf`` file that is not inside the book's sources.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -158,14 +159,14 @@ def _front_matter(title: str, author: str, entries) -> str:
 
 def _numbers(count: int, first: int) -> str:
     """An HTML document of ``count`` empty A4 sheets, each with its page number at the bottom centre."""
-    sheets = "".join(
-        f'<div class="sheet"><span>{first + k}</span></div>' for k in range(count)
+    sheets = "".join(f'<div class="sheet"><span>{first + k}</span></div>' for k in range(count))
+    return (
+        "<!DOCTYPE html><html><head><meta charset='utf-8'><style>@page { size: A4; margin: 0; } "
+        "body { margin: 0; font-family: 'DejaVu Sans', sans-serif; font-size: 10pt; color: #444; } "
+        ".sheet { position: relative; width: 210mm; height: 297mm; page-break-after: always; overflow: hidden; } "
+        ".sheet span { position: absolute; bottom: 9mm; left: 0; right: 0; text-align: center; }"
+        "</style></head><body>" + sheets + "</body></html>"
     )
-    return ("<!DOCTYPE html><html><head><meta charset='utf-8'><style>@page { size: A4; margin: 0; } "
-            "body { margin: 0; font-family: 'DejaVu Sans', sans-serif; font-size: 10pt; color: #444; } "
-            ".sheet { position: relative; width: 210mm; height: 297mm; page-break-after: always; overflow: hidden; } "
-            ".sheet span { position: absolute; bottom: 9mm; left: 0; right: 0; text-align: center; }"
-            "</style></head><body>" + sheets + "</body></html>")
 
 
 def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = ROOT) -> dict:
@@ -214,7 +215,12 @@ def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = R
             raise PrintError(f"the title and contents took {len(front_reader.pages)} sheets, expected {front_pages}")
         total = number - 1
         numbers = tmp / "numbers.pdf"
-        _print_html(context, _numbers(total - 1, 2), numbers, paper={"format": "A4", "margin": {"top": "0", "bottom": "0", "left": "0", "right": "0"}})
+        _print_html(
+            context,
+            _numbers(total - 1, 2),
+            numbers,
+            paper={"format": "A4", "margin": {"top": "0", "bottom": "0", "left": "0", "right": "0"}},
+        )
         number_reader = PdfReader(numbers)
         browser.close()
 
@@ -231,7 +237,13 @@ def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = R
         writer.add_outline_item(title="Зміст", page_number=1)
         for title, index in starts:
             writer.add_outline_item(title=title, page_number=index)
-        writer.add_metadata({"/Title": config["title"], "/Author": config.get("author", ""), "/Creator": "gyrolab book/_pdf/print_book.py (Chromium, pypdf)"})
+        writer.add_metadata(
+            {
+                "/Title": config["title"],
+                "/Author": config.get("author", ""),
+                "/Creator": "gyrolab book/_pdf/print_book.py (Chromium, pypdf)",
+            }
+        )
         writer._root_object[NameObject("/Lang")] = TextStringObject("uk")
         partial = tmp / "book.pdf"
         with open(partial, "wb") as f:
@@ -260,9 +272,13 @@ def print_sheets(assignment: pathlib.Path, out: pathlib.Path, *, root: pathlib.P
     sources = {rel: assignment / rel for rel in TEACHER_PRINTS}
     missing = [rel for rel, path in sources.items() if not path.is_file()]
     if missing:
-        raise PrintError(f"{assignment} is not an assign folder: no {', '.join(missing)} (write one with python -m gyrolab assign)")
+        raise PrintError(
+            f"{assignment} is not an assign folder: no {', '.join(missing)} (write one with python -m gyrolab assign)"
+        )
     if out == assignment or out.is_relative_to(assignment) or assignment.is_relative_to(out):
-        raise PrintError(f"print into a folder beside the assign folder, not {out} (assign --overwrite manages that one)")
+        raise PrintError(
+            f"print into a folder beside the assign folder, not {out} (assign --overwrite manages that one)"
+        )
     for source in (root / "book", root / "gyrolab", root / "tests"):
         if out.is_relative_to(source):
             raise PrintError(f"refusing to write into the sources ({source})")
@@ -296,7 +312,9 @@ def print_sheets(assignment: pathlib.Path, out: pathlib.Path, *, root: pathlib.P
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description="Print the built book as one A4 PDF, or an assign folder's sheets and key.")
+    parser = argparse.ArgumentParser(
+        description="Print the built book as one A4 PDF, or an assign folder's sheets and key."
+    )
     commands = parser.add_subparsers(dest="command")
     book = commands.add_parser("book", help="the built book (make book) as one PDF (what make pdf runs)")
     book.add_argument("built", type=pathlib.Path, help="the built HTML book, e.g. _build/html")

@@ -31,6 +31,7 @@ Examples
 >>> "показати цю довідку" in parser.format_help()
 True
 """
+
 from __future__ import annotations
 
 import argparse

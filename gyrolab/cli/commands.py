@@ -43,6 +43,7 @@ Examples
 >>> main(["solve", "9.9"])
 1
 """
+
 from __future__ import annotations
 
 import argparse
@@ -52,7 +53,9 @@ import re
 import sys
 import textwrap
 
+from gyrolab.cli.argparse_uk import UkrainianArgumentParser
 from gyrolab.core import cache
+from gyrolab.core.folders import system_message
 from gyrolab.core.formula import NOTES
 from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.locale import grouped
@@ -64,10 +67,8 @@ from gyrolab.core.notation.words import counted
 from gyrolab.course import formulas as index
 from gyrolab.course.registry import all_tasks
 from gyrolab.present.views import SolutionView
-from gyrolab.teach.typed.answers import solution_answers
-from gyrolab.cli.argparse_uk import UkrainianArgumentParser
 from gyrolab.teach.handout.assign import choices_text, find_task, find_variant, starred_note, variant_name
-from gyrolab.core.folders import system_message
+from gyrolab.teach.typed.answers import solution_answers
 
 __all__ = ["main"]
 
@@ -81,7 +82,9 @@ def _task_list(text: str) -> list[str]:
     """``"1.1,2.12, 2.8"`` → ``["1.1", "2.12", "2.8"]``; an empty item is a usage error."""
     items = [item.strip() for item in text.split(",")]
     if not text.strip() or any(not item for item in items):
-        raise argparse.ArgumentTypeError(f"потрібні номери задач через кому, наприклад 1.1,2.12,2.8; отримано «{text:.80}»")
+        raise argparse.ArgumentTypeError(
+            f"потрібні номери задач через кому, наприклад 1.1,2.12,2.8; отримано «{text:.80}»"
+        )
     return items
 
 
@@ -103,40 +106,61 @@ def build_parser() -> argparse.ArgumentParser:
     )
     commands = parser.add_subparsers(dest="command", required=True, metavar="КОМАНДА")
 
-    commands.add_parser("list", help="перелік задач і їхніх варіантів",
-                        description=f"Показати кожну задачу з її варіантами — тим, що можна дати параметру --variant команди 'solve'.")
+    commands.add_parser(
+        "list",
+        help="перелік задач і їхніх варіантів",
+        description="Показати кожну задачу з її варіантами — тим, що можна дати параметру --variant команди 'solve'.",
+    )
 
     solve = commands.add_parser(
-        "solve", help="покроковий розв’язок одного варіанта задачі",
+        "solve",
+        help="покроковий розв’язок одного варіанта задачі",
         description="Показати покроковий розв’язок одного варіанта задачі: дані, кроки, результати й поруч — відповіді, "
         "надруковані в практикумі.",
     )
     solve.add_argument("task", metavar="ЗАДАЧА", help="номер задачі, наприклад 2.12")
-    solve.add_argument("--variant", "-v", metavar="ВАРІАНТ",
-                       help=f"номер або назва варіанта (див. 'list'); для задачі з одним варіантом його можна не вказувати")
+    solve.add_argument(
+        "--variant",
+        "-v",
+        metavar="ВАРІАНТ",
+        help="номер або назва варіанта (див. 'list'); для задачі з одним варіантом його можна не вказувати",
+    )
 
     formula = commands.add_parser(
-        "formula", help="пронумерована формула практикуму або запис опорного конспекту",
+        "formula",
+        help="пронумерована формула практикуму або запис опорного конспекту",
         description="Показати одне пронумероване рівняння практикуму (наприклад, 4.9) або один запис опорного конспекту "
         "(за ключем, наприклад СЗГ): співвідношення, одиницю, допустимі значення й умову, де його наведено в книжці й у яких "
         "задачах застосовано; з --list — увесь покажчик.",
         epilog="Деякі номери практикум друкує у двох розділах: тоді показано обидва записи, якщо --section не вибирає один.",
     )
     which = formula.add_mutually_exclusive_group(required=True)
-    which.add_argument("number", nargs="?", metavar="НОМЕР",
-                       help="номер рівняння, як його надруковано (4.9), або ключ опорного конспекту (СЗГ)")
-    which.add_argument("--list", action="store_true", help="показати всі пронумеровані рівняння, записи конспекту й формули без номера")
-    formula.add_argument("--section", metavar="РОЗДІЛ", help="розділ — для номера, який практикум друкує двічі (наприклад, 2.3.1)")
-    formula.add_argument("--code", action="store_true",
-                         help="показати й функції gyrolab, що реалізують і перевіряють кожну формулу (для того, хто супроводжує код)")
+    which.add_argument(
+        "number",
+        nargs="?",
+        metavar="НОМЕР",
+        help="номер рівняння, як його надруковано (4.9), або ключ опорного конспекту (СЗГ)",
+    )
+    which.add_argument(
+        "--list", action="store_true", help="показати всі пронумеровані рівняння, записи конспекту й формули без номера"
+    )
+    formula.add_argument(
+        "--section", metavar="РОЗДІЛ", help="розділ — для номера, який практикум друкує двічі (наприклад, 2.3.1)"
+    )
+    formula.add_argument(
+        "--code",
+        action="store_true",
+        help="показати й функції gyrolab, що реалізують і перевіряють кожну формулу (для того, хто супроводжує код)",
+    )
 
     assign = commands.add_parser(
-        "assign", help="розподілити варіанти в групі; записати аркуші й ключ відповідей",
+        "assign",
+        help="розподілити варіанти в групі; записати аркуші й ключ відповідей",
         description="Дати кожному студентові зі списку групи по одному варіанту кожної задачі (рівномірно; сусіди за списком "
         "мають різні варіанти; те саме зерно дає той самий розподіл) і записати в ТЕКУ дві теки: ТЕКА/для_студентів, щоб "
         "роздати, — аркуш кожного студента (HTML і Markdown, без відповідей), усі аркуші в одному файлі sheets.html для друку "
         "й персональні блокноти; ТЕКА/для_викладача, щоб залишити собі, — ключ відповідей (key.csv, key.html), таблицю "
-        f"варіантів (variants.csv) і запис завдання (assignment.json), який читає команда 'grade'.",
+        "варіантів (variants.csv) і запис завдання (assignment.json), який читає команда 'grade'.",
         epilog="ГРУПА — файл CSV: у першому рядку назви стовпців, серед них стовпець імен (ПІБ, ім’я або студент) і/або "
         "стовпець ідентифікаторів (ID, номер або №), розділені комами, крапками з комою чи табуляцією; далі по одному "
         "студентові в рядку. ТЕКА не може бути текою проєкту gyrolab (блокнотів книжки, пакета, тестів…), містити її чи "
@@ -144,28 +168,55 @@ def build_parser() -> argparse.ArgumentParser:
         "залишиться такою, як була.",
     )
     assign.add_argument("group", metavar="ГРУПА", help="список групи (CSV)")
-    assign.add_argument("--tasks", "-t", required=True, type=_task_list, metavar="Т1,Т2,…", help="номери задач через кому")
-    assign.add_argument("--seed", "-s", required=True, type=_seed, metavar="ЗЕРНО",
-                        help="ціле число — зерно генератора: те саме зерно дає ті самі варіанти")
-    assign.add_argument("--out", "-o", required=True, metavar="ТЕКА",
-                        help="тека для для_студентів/ і для_викладача/ (її не має існувати, якщо не вказано --overwrite)")
-    assign.add_argument("--overwrite", action="store_true",
-                        help=f"замінити те, що записала в ТЕКУ попередня команда 'assign' (файли з її переліку, якщо "
-                        "їх не змінено); ваші власні файли в ТЕЦІ залишаються")
+    assign.add_argument(
+        "--tasks", "-t", required=True, type=_task_list, metavar="Т1,Т2,…", help="номери задач через кому"
+    )
+    assign.add_argument(
+        "--seed",
+        "-s",
+        required=True,
+        type=_seed,
+        metavar="ЗЕРНО",
+        help="ціле число — зерно генератора: те саме зерно дає ті самі варіанти",
+    )
+    assign.add_argument(
+        "--out",
+        "-o",
+        required=True,
+        metavar="ТЕКА",
+        help="тека для для_студентів/ і для_викладача/ (її не має існувати, якщо не вказано --overwrite)",
+    )
+    assign.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="замінити те, що записала в ТЕКУ попередня команда 'assign' (файли з її переліку, якщо "
+        "їх не змінено); ваші власні файли в ТЕЦІ залишаються",
+    )
 
     student = commands.add_parser(
-        "student-edition", help="записати блокноти розділів без розв’язків, із самоперевіркою",
+        "student-edition",
+        help="записати блокноти розділів без розв’язків, із самоперевіркою",
         description="Записати студентське видання блокнотів розділів: клітинки з розв’язками вилучено, на їхньому місці — "
         "самоперевірка, виводів немає; видання не записується, якщо хоч одна відповідь залишилася б видимою. ТЕКА не може "
         "бути текою проєкту, містити її чи лежати в ній (блокноти книжки — це блокноти викладача).",
     )
-    student.add_argument("--out", "-o", required=True, metavar="ТЕКА", help="тека для видання (її не має існувати, якщо не вказано --overwrite)")
-    student.add_argument("--overwrite", action="store_true",
-                         help=f"замінити блокноти, які записала в ТЕКУ попередня команда 'student-edition' (якщо їх не "
-                         "змінено); ваші власні файли залишаються")
+    student.add_argument(
+        "--out",
+        "-o",
+        required=True,
+        metavar="ТЕКА",
+        help="тека для видання (її не має існувати, якщо не вказано --overwrite)",
+    )
+    student.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="замінити блокноти, які записала в ТЕКУ попередня команда 'student-edition' (якщо їх не "
+        "змінено); ваші власні файли залишаються",
+    )
 
     grade = commands.add_parser(
-        "grade", help="оцінити здані блокноти; записати журнал оцінок і відгуки",
+        "grade",
+        help="оцінити здані блокноти; записати журнал оцінок і відгуки",
         description="Оцінити персональні блокноти, які здали студенти (і форми відповідей): кожен блокнот зіставляється зі "
         "студентом за його метаданими, ніколи — за назвою файлу, і кожну відповідь, записану самоперевіркою, перевіряється "
         "наново для варіанта цього студента. У ТЕКУ записуються gradebook.csv (рядок на студента, стовпець на задачу, сума; "
@@ -179,18 +230,37 @@ def build_parser() -> argparse.ArgumentParser:
         "ТЕКА не може бути текою ЗДАНІ, лежати в ній чи бути текою проєкту.",
     )
     grade.add_argument("submissions", metavar="ЗДАНІ", help="тека зданих блокнотів")
-    grade.add_argument("--assignment", "-a", required=True, metavar="ЗАВДАННЯ",
-                       help=f"тека, яку записала команда 'assign' (або її файл для_викладача/assignment.json)")
-    grade.add_argument("--out", "-o", required=True, metavar="ТЕКА",
-                       help="тека для журналу й відгуків (її не має існувати, якщо не вказано --overwrite)")
-    grade.add_argument("--answers", action="append", default=[], metavar="ФОРМА.csv",
-                       help="форма відповідей (CSV) поза текою ЗДАНІ; параметр можна повторювати")
-    grade.add_argument("--overwrite", action="store_true",
-                       help=f"замінити те, що записала в ТЕКУ попередня команда 'grade' (якщо не змінено); ваші власні файли "
-                       "залишаються")
+    grade.add_argument(
+        "--assignment",
+        "-a",
+        required=True,
+        metavar="ЗАВДАННЯ",
+        help="тека, яку записала команда 'assign' (або її файл для_викладача/assignment.json)",
+    )
+    grade.add_argument(
+        "--out",
+        "-o",
+        required=True,
+        metavar="ТЕКА",
+        help="тека для журналу й відгуків (її не має існувати, якщо не вказано --overwrite)",
+    )
+    grade.add_argument(
+        "--answers",
+        action="append",
+        default=[],
+        metavar="ФОРМА.csv",
+        help="форма відповідей (CSV) поза текою ЗДАНІ; параметр можна повторювати",
+    )
+    grade.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="замінити те, що записала в ТЕКУ попередня команда 'grade' (якщо не змінено); ваші власні файли "
+        "залишаються",
+    )
 
     cache_command = commands.add_parser(
-        "cache", help="показати або очистити кеш виведень",
+        "cache",
+        help="показати або очистити кеш виведень",
         description="Показати, де лежить кеш виведень (змінні середовища GYROLAB_CACHE_DIR і GYROLAB_CACHE=off) і що в ньому; "
         "--clear вилучає всі збережені виведення.",
     )
@@ -215,8 +285,10 @@ def _solve(args, out) -> None:
     task = find_task(args.task)
     if args.variant is None:
         if len(task.variants) != 1:
-            raise ValueError(f"задача {task.id} має {counted(len(task.variants), 'варіант')}: виберіть один параметром --variant "
-                             f"(є: {choices_text(task)})")
+            raise ValueError(
+                f"задача {task.id} має {counted(len(task.variants), 'варіант')}: виберіть один параметром --variant "
+                f"(є: {choices_text(task)})"
+            )
         variant = task.variants[0]
     else:
         variant = find_variant(task, args.variant)
@@ -249,10 +321,16 @@ def _domain(f) -> str:
 
 def _where(f) -> str:
     """Where the book has a formula: ``"(4.2), §4.1.1, точна форма…"``; ``""`` for gyrolab's own helper."""
-    return ", ".join(part for part in (
-        f"({f.number})" if f.number else "", f"§{f.section}" if f.section else "", f"задача {f.task}" if f.task else "",
-        NOTES[f.note][0] if f.note else "",
-    ) if part)
+    return ", ".join(
+        part
+        for part in (
+            f"({f.number})" if f.number else "",
+            f"§{f.section}" if f.section else "",
+            f"задача {f.task}" if f.task else "",
+            NOTES[f.note][0] if f.note else "",
+        )
+        if part
+    )
 
 
 def _relation(f) -> str:
@@ -287,8 +365,11 @@ def _implementation(entry, code: bool) -> str:
 
 def _entry_lines(entry, code: bool = False) -> list[str]:
     title = f"«{entry.key}»" if entry.key else f"({entry.number})"
-    lines = [f"{title} — {_text(entry.description_uk)}", f"  джерело: {_text(entry.where_uk)}",
-             f"  задачі: {_tasks_text(entry)}"]
+    lines = [
+        f"{title} — {_text(entry.description_uk)}",
+        f"  джерело: {_text(entry.where_uk)}",
+        f"  задачі: {_tasks_text(entry)}",
+    ]
     for f in entry.formulas:
         lines += _formula_lines(f, several=len(entry.formulas) > 1)
     implemented = _implementation(entry, code)
@@ -315,8 +396,10 @@ def _entries(number: str):
         ranges.append(f"({chapter}.1)–({chapter}.{last})")
     shown = " ".join(str(number).split())[:40]
     what = "рівняння" if re.fullmatch(r"\(?\s*\d+\.\d+\s*\)?", shown) else "ні рівняння, ні запису конспекту"
-    raise ValueError(f"у практикумі немає {what} «{shown}»; рівняння мають номери {', '.join(ranges)}, "
-                     f"записи опорного конспекту — ключі {keys}")
+    raise ValueError(
+        f"у практикумі немає {what} «{shown}»; рівняння мають номери {', '.join(ranges)}, "
+        f"записи опорного конспекту — ключі {keys}"
+    )
 
 
 def _formula(args, out) -> None:
@@ -328,12 +411,21 @@ def _formula(args, out) -> None:
         chosen = tuple(e for e in found if e.section == args.section.strip())
         if not chosen:
             title = f"«{found[0].key}»" if found[0].key else f"({found[0].number})"
-            where = f"у §{', §'.join(e.section for e in found)}" if all(e.section for e in found) else "в опорному конспекті, без розділу"
-            raise ValueError(f"{title} не надруковано в розділі «{args.section.strip()[:40]}»; його надруковано {where}")
+            where = (
+                f"у §{', §'.join(e.section for e in found)}"
+                if all(e.section for e in found)
+                else "в опорному конспекті, без розділу"
+            )
+            raise ValueError(
+                f"{title} не надруковано в розділі «{args.section.strip()[:40]}»; його надруковано {where}"
+            )
         found = chosen
     if len(found) > 1:
         times = "двічі" if len(found) == 2 else f"{len(found)} рази"
-        print(f"Номер ({found[0].number}) у практикумі надруковано {times}: §{', §'.join(e.section for e in found)}.", file=out)
+        print(
+            f"Номер ({found[0].number}) у практикумі надруковано {times}: §{', §'.join(e.section for e in found)}.",
+            file=out,
+        )
     for k, entry in enumerate(found):
         if k:
             print(file=out)
@@ -344,14 +436,21 @@ def _formula_list(out, code: bool = False) -> None:
     practicum = [e for e in index.all_entries() if not e.key]
     sheet = [e for e in index.all_entries() if e.key]
     numbers = len({e.number for e in practicum})
-    print(f"Практикум: пронумеровані рівняння ({counted(len(practicum), 'запис')}, {counted(numbers, 'номер')})", file=out)
+    print(
+        f"Практикум: пронумеровані рівняння ({counted(len(practicum), 'запис')}, {counted(numbers, 'номер')})", file=out
+    )
     for e in practicum:
         if e.formulas:
-            what = "формули: " + ", ".join(symbol(f.symbol).text + (f" ({f.note})" if f.note else "") for f in e.formulas)
+            what = "формули: " + ", ".join(
+                symbol(f.symbol).text + (f" ({f.note})" if f.note else "") for f in e.formulas
+            )
         else:
             what = f"реалізація: {_implementation(e, code)}" if e.implemented_by else "реалізації в gyrolab немає"
         again = f"; номер також у §{', §'.join(e.reused_in)}" if e.reused_in else ""
-        print(f"({e.number}) §{e.section} — {_text(e.description_uk)}; {what}{again}; задачі: {', '.join(index.tasks_using(e)) or '—'}", file=out)
+        print(
+            f"({e.number}) §{e.section} — {_text(e.description_uk)}; {what}{again}; задачі: {', '.join(index.tasks_using(e)) or '—'}",
+            file=out,
+        )
     print(f"Опорний конспект: записи без номерів, за ключами ({counted(len(sheet), 'запис')})", file=out)
     for e in sheet:
         print(f"«{e.key}» — {_text(e.description_uk)}; реалізація: {_implementation(e, code) or 'немає'}", file=out)
@@ -360,8 +459,11 @@ def _formula_list(out, code: bool = False) -> None:
     for f in loose:
         what = _text(f.description_uk) or "не описано"
         unit = unit_text(f.unit) or "безрозмірна"
-        print(f"{_relation(f)}, одиниця: {unit} — {what} ({_where(f) or 'допоміжна формула gyrolab'}); "
-              f"задачі: {', '.join(index.tasks_using(f)) or '—'}", file=out)
+        print(
+            f"{_relation(f)}, одиниця: {unit} — {what} ({_where(f) or 'допоміжна формула gyrolab'}); "
+            f"задачі: {', '.join(index.tasks_using(f)) or '—'}",
+            file=out,
+        )
 
 
 # --------------------------------------------------------------------- assign, student edition, grade
@@ -376,13 +478,17 @@ _PROGRESS_FROM = 1000
 def _progress_line(done: int, total: int) -> None:
     if done * 4 // total != (done - 1) * 4 // total:
         then = "; далі — ключ відповідей" if done == total else ""
-        print(f"{PROG}: assign: записано аркушів — {grouped(str(done))} з {grouped(str(total))}{then}…", file=sys.stderr, flush=True)
+        print(
+            f"{PROG}: assign: записано аркушів — {grouped(str(done))} з {grouped(str(total))}{then}…",
+            file=sys.stderr,
+            flush=True,
+        )
 
 
 def _assign(args, out) -> None:
+    from gyrolab.teach.formats.group import read_group  # deferred: as above
     from gyrolab.teach.handout.assign import assign_variants  # deferred: `list` and `solve` need none of it
     from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment  # deferred: as above
-    from gyrolab.teach.formats.group import read_group  # deferred: as above
 
     tasks = [find_task(t) for t in args.tasks]
     students = read_group(args.group)
@@ -399,11 +505,14 @@ def _assign(args, out) -> None:
 
 
 def _student_edition(args, out) -> None:
-    from gyrolab.teach.passes.student_edition import write_student_edition  # deferred: nbformat alone takes ~1 s to import
+    from gyrolab.teach.passes.student_edition import write_student_edition  # deferred: nbformat takes ~1 s
 
     written = write_student_edition(args.out, overwrite=args.overwrite)
-    print(f"Записано {counted(len(written), 'блокнот')} студентського видання в {_shown_path(args.out)}: "
-          f"{', '.join(p.name for p in written)}.", file=out)
+    print(
+        f"Записано {counted(len(written), 'блокнот')} студентського видання в {_shown_path(args.out)}: "
+        f"{', '.join(p.name for p in written)}.",
+        file=out,
+    )
 
 
 def _grade(args, out) -> None:
@@ -415,8 +524,11 @@ def _grade(args, out) -> None:
         write_files(folder, book)
     submitted = sum(s.submitted for s in book.students)
     n = len(book.students)
-    print(f"Оцінено завдання {book.assignment}: у журналі {counted(n, 'студент')}, відповіді надіслали — {grouped(str(submitted))}. "
-          f"Записано gradebook.csv, gradebook.html і {counted(n, 'файл')} відгуків у {_shown_path(args.out)}.", file=out)
+    print(
+        f"Оцінено завдання {book.assignment}: у журналі {counted(n, 'студент')}, відповіді надіслали — {grouped(str(submitted))}. "
+        f"Записано gradebook.csv, gradebook.html і {counted(n, 'файл')} відгуків у {_shown_path(args.out)}.",
+        file=out,
+    )
     if book.problems:
         print(f"{counted(len(book.problems), 'проблема')} (див. також gradebook.html):", file=out)
         for p in book.problems:
@@ -430,7 +542,9 @@ def _cache_switch() -> None:
     """A ``GYROLAB_CACHE`` that is neither on nor off is named in Ukrainian (before the cache reads it)."""
     value = os.environ.get("GYROLAB_CACHE", "on")
     if value.strip().lower() not in ("", "on", "1", "true", "yes", "off", "0", "false", "no"):
-        raise ValueError(f"змінна середовища має бути GYROLAB_CACHE=on або GYROLAB_CACHE=off (чи 1 або 0), а не «{value[:40]}»")
+        raise ValueError(
+            f"змінна середовища має бути GYROLAB_CACHE=on або GYROLAB_CACHE=off (чи 1 або 0), а не «{value[:40]}»"
+        )
 
 
 def _cache(args, out) -> None:
@@ -438,8 +552,10 @@ def _cache(args, out) -> None:
     try:
         info = cache.summary()
     except ValueError:  # the folder's «~» names a home folder that is not there (the switch is checked above)
-        raise ValueError("не вдалося знайти теку кешу виведень: домашньої теки, на яку вказує «~» у змінній середовища "
-                         "GYROLAB_CACHE_DIR чи XDG_CACHE_HOME, немає") from None
+        raise ValueError(
+            "не вдалося знайти теку кешу виведень: домашньої теки, на яку вказує «~» у змінній середовища "
+            "GYROLAB_CACHE_DIR чи XDG_CACHE_HOME, немає"
+        ) from None
     if args.clear:
         if not info["on"]:
             raise ValueError("кеш виведень вимкнено (GYROLAB_CACHE=off): очищати нічого")
@@ -457,8 +573,15 @@ def _cache(args, out) -> None:
         print(f"  {name}: {counted(count, 'запис')}, {reader_number(str(round(size / 1024)))}\u00a0КіБ{mark}", file=out)
 
 
-_COMMANDS = {"list": _list, "solve": _solve, "formula": _formula, "assign": _assign, "student-edition": _student_edition, "grade": _grade,
-             "cache": _cache}
+_COMMANDS = {
+    "list": _list,
+    "solve": _solve,
+    "formula": _formula,
+    "assign": _assign,
+    "student-edition": _student_edition,
+    "grade": _grade,
+    "cache": _cache,
+}
 
 
 def main(argv=None) -> int:
@@ -515,7 +638,7 @@ def _shown_path(path, limit: int | None = None) -> str:
         text = repr(text)
     if limit is None or len(text) <= limit:
         return text
-    return f"{text[:limit // 2]}…{text[-(limit // 2 - 1):]}"
+    return f"{text[: limit // 2]}…{text[-(limit // 2 - 1) :]}"
 
 
 def _one_line(exc: BaseException) -> str:

@@ -47,6 +47,7 @@ Examples
 >>> first, again, calls
 (144, 144, [12])
 """
+
 from __future__ import annotations
 
 import functools
@@ -62,7 +63,16 @@ import time
 from importlib import metadata
 from pathlib import Path
 
-__all__ = ["disk_cached", "is_simple_key", "cache_dir", "code_digest", "summary", "clear", "CACHED_FUNCTIONS", "KEPT_NAMESPACES"]
+__all__ = [
+    "disk_cached",
+    "is_simple_key",
+    "cache_dir",
+    "code_digest",
+    "summary",
+    "clear",
+    "CACHED_FUNCTIONS",
+    "KEPT_NAMESPACES",
+]
 
 log = logging.getLogger(__name__)
 
@@ -91,7 +101,9 @@ def cache_dir() -> Path | None:
     """
     switch = os.environ.get("GYROLAB_CACHE", "on").strip().lower()
     if switch not in _ON + _OFF:
-        raise ValueError(f"GYROLAB_CACHE must be 'on' or 'off' (or 1/0, true/false, yes/no), got {os.environ['GYROLAB_CACHE']!r:.80}")
+        raise ValueError(
+            f"GYROLAB_CACHE must be 'on' or 'off' (or 1/0, true/false, yes/no), got {os.environ['GYROLAB_CACHE']!r:.80}"
+        )
     if switch in _OFF:
         return None
     if os.environ.get("GYROLAB_CACHE_DIR"):
@@ -108,8 +120,10 @@ def _expanded(where: str, folder: str) -> Path:
     except RuntimeError:  # pathlib: "Could not determine home directory."
         user = folder[1:].split("/")[0]
         whose = f"of user {user!r}" if user else "(HOME is not set)"
-        raise ValueError(f"{where} {folder!r:.80}: there is no home folder {whose}; name the cache's folder without ~, "
-                         f"or set GYROLAB_CACHE=off") from None
+        raise ValueError(
+            f"{where} {folder!r:.80}: there is no home folder {whose}; name the cache's folder without ~, "
+            f"or set GYROLAB_CACHE=off"
+        ) from None
 
 
 def _package_files() -> list:
@@ -193,8 +207,10 @@ def is_simple_key(value) -> bool:
 
 def _check_key_part(value, where: str) -> None:
     if not is_simple_key(value):
-        raise TypeError(f"{where}: a disk-cached argument must be str, int, float, bool, None or a tuple of them, "
-                        f"got {type(value).__name__} {value!r}")
+        raise TypeError(
+            f"{where}: a disk-cached argument must be str, int, float, bool, None or a tuple of them, "
+            f"got {type(value).__name__} {value!r}"
+        )
 
 
 _NAMESPACE = re.compile(r"[0-9a-f]{20}")
@@ -222,7 +238,7 @@ def _prune(root: Path, keep: str) -> None:
             return 0.0
 
     others = sorted((p for p in _namespaces(root) if p.name != keep), key=written, reverse=True)
-    for old in others[KEPT_NAMESPACES - 1:]:
+    for old in others[KEPT_NAMESPACES - 1 :]:
         shutil.rmtree(old, ignore_errors=True)
 
 

@@ -13,6 +13,7 @@ Examples
 >>> [(r.quantity, r.printed.text, r.ours_text, r.status) for r in rows]
 [('K_C', '2e-3', '2e-3', 'agrees'), ('T', '7e-2', '7e-2', 'agrees')]
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -91,7 +92,9 @@ def compare_task(task: Task) -> list[Comparison]:
     answered = task.printed_answers()
     for e in answer_errata():
         if e.task == task.id and e.variant not in answered:
-            raise AnswerMismatch(f"erratum {e.id} names task {task.id} variant {e.variant!r}, which has no printed answers")
+            raise AnswerMismatch(
+                f"erratum {e.id} names task {task.id} variant {e.variant!r}, which has no printed answers"
+            )
     return [row for variant in answered for row in compare_solution(task, task.solve(variant))]
 
 
@@ -103,7 +106,9 @@ def verify_task(task: Task) -> list[Comparison]:
         lines = []
         for r in bad:
             why = r.erratum_problem or "no erratum explains it"
-            lines.append(f"task {r.task} {r.variant} {r.quantity}: printed {r.printed.text}, ours {r.ours_text} [{r.unit}] — {r.status}: {why}")
+            lines.append(
+                f"task {r.task} {r.variant} {r.quantity}: printed {r.printed.text}, ours {r.ours_text} [{r.unit}] — {r.status}: {why}"
+            )
         raise AnswerMismatch("\n".join(lines))
     return rows
 

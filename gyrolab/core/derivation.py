@@ -29,6 +29,7 @@ A checked step whose two sides print alike is shown as its sentence and ✓ alon
 >>> print(repr(d).splitlines()[-1])
   та сама формула, що й у практикумі ✓
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -90,13 +91,20 @@ class Derivation:
     # Pickling (the derivation cache): an unevaluated Eq(a, a) would come back evaluated, as True, so each
     # relation is stored as its two sides and rebuilt unevaluated.
     def __getstate__(self):
-        steps = [(text, ("Eq", expr.lhs, expr.rhs) if isinstance(expr, sp.Equality) else expr, check) for text, expr, check in self.steps]
+        steps = [
+            (text, ("Eq", expr.lhs, expr.rhs) if isinstance(expr, sp.Equality) else expr, check)
+            for text, expr, check in self.steps
+        ]
         return {"title": self.title, "steps": steps}
 
     def __setstate__(self, state):
         self.title = state["title"]
         self.steps = [
-            (text, sp.Eq(expr[1], expr[2], evaluate=False) if isinstance(expr, tuple) and expr[:1] == ("Eq",) else expr, check)
+            (
+                text,
+                sp.Eq(expr[1], expr[2], evaluate=False) if isinstance(expr, tuple) and expr[:1] == ("Eq",) else expr,
+                check,
+            )
             for text, expr, check in state["steps"]
         ]
 

@@ -24,6 +24,7 @@ Examples
 >>> e.printed, e.ours, e.hypothesis
 ('2.007', '2.006', 'round_twice')
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -62,7 +63,9 @@ class Erratum:
         kind, _, arg = self.hypothesis.partition(" ")
         factor = arg.replace("pi", "π")
         return {
-            "factor": f"надруковане = наше{factor[1:]}" if factor.startswith("1/") else f"надруковане = {factor} · наше",
+            "factor": f"надруковане = наше{factor[1:]}"
+            if factor.startswith("1/")
+            else f"надруковане = {factor} · наше",
             "round_twice": "подвійне округлення нашого значення дає надруковане",
             "truncated": "відкидання зайвих цифр (без округлення) дає надруковане",
             "override": f"розв’язок з {arg} дає надруковане",
@@ -102,7 +105,9 @@ class Erratum:
             return f"our value is now {printed.format_like(ours)}, the erratum records {self.ours}"
         predicted = self.hypothesis_value(task, printed, unit, ours)
         if predicted is not None and not printed.agrees(predicted):
-            return f"hypothesis '{self.hypothesis}' gives {printed.format_like(predicted)}, not the printed {printed.text}"
+            return (
+                f"hypothesis '{self.hypothesis}' gives {printed.format_like(predicted)}, not the printed {printed.text}"
+            )
         return None
 
 
@@ -117,7 +122,11 @@ def _factor(text: str) -> float:
     ValueError: factor 'x' is not a number (use digits, 'pi', '*' and '/')
     """
     try:
-        value = sp.parse_expr(text, local_dict={"pi": sp.pi}, global_dict={"Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational})
+        value = sp.parse_expr(
+            text,
+            local_dict={"pi": sp.pi},
+            global_dict={"Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational},
+        )
         return float(value)
     except (TypeError, ValueError, SyntaxError, NameError):
         raise ValueError(f"factor {text!r} is not a number (use digits, 'pi', '*' and '/')") from None

@@ -50,6 +50,7 @@ gyrolab.core.folders.OutputRefused: не вказано теки для запи
 The messages are Ukrainian: they reach the teacher through the command line.  :func:`system_message` names an
 error of the operating system (a missing file, a full disk) in Ukrainian too.
 """
+
 from __future__ import annotations
 
 import codecs
@@ -80,25 +81,29 @@ class OutputRefused(ValueError):
 
 
 #: What the operating system's errors mean, in Ukrainian (the C library's own words are English).
-_SYSTEM_ERRORS = {getattr(errno, code): words for code, words in {
-    "ENOENT": "немає такого файлу чи теки",
-    "EACCES": "немає дозволу",
-    "EPERM": "операцію не дозволено",
-    "EEXIST": "такий файл чи тека вже є",
-    "ENOTDIR": "це не тека",
-    "EISDIR": "це тека, а не файл",
-    "ENOSPC": "на диску не залишилося місця",
-    "EDQUOT": "вичерпано дискову квоту",
-    "EROFS": "файлову систему відкрито лише для читання",
-    "ENAMETOOLONG": "задовга назва файлу",
-    "ENOTEMPTY": "тека не порожня",
-    "EBUSY": "файл чи тека зайняті іншою програмою",
-    "EMFILE": "відкрито забагато файлів",
-    "ELOOP": "забагато символьних посилань поспіль",
-    "EXDEV": "не можна перенести на іншу файлову систему",
-    "EIO": "помилка введення-виведення",
-    "EINVAL": "неприпустимий аргумент",
-}.items() if hasattr(errno, code)}
+_SYSTEM_ERRORS = {
+    getattr(errno, code): words
+    for code, words in {
+        "ENOENT": "немає такого файлу чи теки",
+        "EACCES": "немає дозволу",
+        "EPERM": "операцію не дозволено",
+        "EEXIST": "такий файл чи тека вже є",
+        "ENOTDIR": "це не тека",
+        "EISDIR": "це тека, а не файл",
+        "ENOSPC": "на диску не залишилося місця",
+        "EDQUOT": "вичерпано дискову квоту",
+        "EROFS": "файлову систему відкрито лише для читання",
+        "ENAMETOOLONG": "задовга назва файлу",
+        "ENOTEMPTY": "тека не порожня",
+        "EBUSY": "файл чи тека зайняті іншою програмою",
+        "EMFILE": "відкрито забагато файлів",
+        "ELOOP": "забагато символьних посилань поспіль",
+        "EXDEV": "не можна перенести на іншу файлову систему",
+        "EIO": "помилка введення-виведення",
+        "EINVAL": "неприпустимий аргумент",
+    }.items()
+    if hasattr(errno, code)
+}
 
 
 def system_message(exc: OSError) -> str:
@@ -169,13 +174,17 @@ def check_target(target, protect=()) -> Path:
     root = project_root()
     if root is not None and path.exists() and _is_or_inside(root, path):
         how = "це тека проєкту" if _same(path, root) else "у ній лежить проєкт"
-        raise OutputRefused(f"у теку {target} не записано нічого: {how} {root}; виберіть нову теку, наприклад {root / 'sheets'}")
+        raise OutputRefused(
+            f"у теку {target} не записано нічого: {how} {root}; виберіть нову теку, наприклад {root / 'sheets'}"
+        )
     for folder in protected_folders(protect):
         if _is_or_inside(path, folder):
             how = "це тека проєкту" if _same(path, folder) else "вона лежить у теці проєкту"
             raise OutputRefused(f"у теку {target} не записано нічого: {how} {folder}; виберіть теку поза нею")
         if path.exists() and _is_or_inside(folder, path):
-            raise OutputRefused(f"у теку {target} не записано нічого: у ній лежить {folder}, тека проєкту; виберіть нову теку")
+            raise OutputRefused(
+                f"у теку {target} не записано нічого: у ній лежить {folder}, тека проєкту; виберіть нову теку"
+            )
     if path.exists() and not path.is_dir():
         raise NotADirectoryError(f"{target} вже існує, і це не тека, а файл: виберіть іншу назву")
     return path
@@ -196,11 +205,15 @@ def _read_manifest(folder: Path) -> dict[str, dict] | None:
             raise ValueError("unknown format")
         for rel, meta in files.items():
             _check_relative(rel)
-            if not (isinstance(meta, dict) and isinstance(meta.get("sha256"), str) and isinstance(meta.get("bytes"), int)):
+            if not (
+                isinstance(meta, dict) and isinstance(meta.get("sha256"), str) and isinstance(meta.get("bytes"), int)
+            ):
                 raise ValueError(f"bad entry {rel!r}")
-    except (ValueError, KeyError, TypeError, OSError) as exc:
-        raise OutputRefused(f"перелік записаних файлів {path} пошкоджено, тож не видно, які файли записав gyrolab, а які — ви: "
-                            "виберіть нову теку") from None
+    except (ValueError, KeyError, TypeError, OSError):
+        raise OutputRefused(
+            f"перелік записаних файлів {path} пошкоджено, тож не видно, які файли записав gyrolab, а які — ви: "
+            "виберіть нову теку"
+        ) from None
     return files
 
 
@@ -208,14 +221,24 @@ def _manifest_what(folder: Path) -> str:
     """Which command wrote the output folder (its manifest's ``what``), read after :func:`_read_manifest` accepted it."""
     what = json.loads((folder / MANIFEST).read_text(encoding="utf-8")).get("what")
     if not isinstance(what, str):
-        raise OutputRefused(f"з переліку {folder / MANIFEST} не видно, яка команда записала цю теку: виберіть нову теку")
+        raise OutputRefused(
+            f"з переліку {folder / MANIFEST} не видно, яка команда записала цю теку: виберіть нову теку"
+        )
     return what
 
 
 def _check_relative(rel: str) -> str:
     parts = PurePosixPath(rel).parts
-    if (not isinstance(rel, str) or not parts or rel.startswith("/") or "\\" in rel or ":" in parts[0]
-            or any(p in ("", ".", "..") for p in parts) or rel == MANIFEST or parts[0].startswith((_STAGING, _BACKUP))):
+    if (
+        not isinstance(rel, str)
+        or not parts
+        or rel.startswith("/")
+        or "\\" in rel
+        or ":" in parts[0]
+        or any(p in ("", ".", "..") for p in parts)
+        or rel == MANIFEST
+        or parts[0].startswith((_STAGING, _BACKUP))
+    ):
         raise ValueError(f"not a file name inside the folder: {rel!r}")
     return rel
 
@@ -301,13 +324,23 @@ class OutputFolder:
             empty = not any(entries)
         if files is None and not empty:
             outer = _enclosing_output(self.target)
-            hint = f"вона — частина теки {outer}, яку записав gyrolab; виберіть нову теку" if outer else "виберіть нову теку або спорожніть цю"
-            raise OutputRefused(f"у теці {target} є файли, яких не записував gyrolab (у ній немає переліку {MANIFEST}): {hint}")
+            hint = (
+                f"вона — частина теки {outer}, яку записав gyrolab; виберіть нову теку"
+                if outer
+                else "виберіть нову теку або спорожніть цю"
+            )
+            raise OutputRefused(
+                f"у теці {target} є файли, яких не записував gyrolab (у ній немає переліку {MANIFEST}): {hint}"
+            )
         if files is not None and (made_by := _manifest_what(self.target)) != self.what:
-            raise OutputRefused(f"теку {target} записала команда {made_by}, а не {self.what}; --overwrite замінює лише записане "
-                                "тією самою командою: виберіть нову теку")
+            raise OutputRefused(
+                f"теку {target} записала команда {made_by}, а не {self.what}; --overwrite замінює лише записане "
+                "тією самою командою: виберіть нову теку"
+            )
         if not overwrite:
-            raise FileExistsError(f"тека {target} вже існує: виберіть іншу або дозвольте замінити записане в ній (--overwrite)")
+            raise FileExistsError(
+                f"тека {target} вже існує: виберіть іншу або дозвольте замінити записане в ній (--overwrite)"
+            )
         files = files or {}
         self._check_unchanged(files, deep=False)
         return files
@@ -367,10 +400,14 @@ class OutputFolder:
             if parent not in inside:
                 inside[parent] = os.path.join(os.path.realpath(parent), "").startswith(top)
             if not stat.S_ISREG(st.st_mode) or not inside[parent]:
-                raise OutputRefused(f"{path} — вже не той файл, який записав gyrolab: перенесіть його деінде й запустіть команду знову")
+                raise OutputRefused(
+                    f"{path} — вже не той файл, який записав gyrolab: перенесіть його деінде й запустіть команду знову"
+                )
             if st.st_size != meta["bytes"] or (deep and _sha256(path) != meta["sha256"]):
-                raise OutputRefused(f"файл {path} змінено після того, як його записав gyrolab: щоб зберегти зміни, перенесіть його "
-                                    "деінде (або вилучіть) і запустіть команду знову")
+                raise OutputRefused(
+                    f"файл {path} змінено після того, як його записав gyrolab: щоб зберегти зміни, перенесіть його "
+                    "деінде (або вилучіть) і запустіть команду знову"
+                )
 
     def _check_room(self, old: dict[str, dict]) -> None:
         """No new file (or its folder) would replace anything the old manifest does not list."""
@@ -387,7 +424,9 @@ class OutputFolder:
                 if k < len(parts) and path.is_dir() and not path.is_symlink():
                     folders_seen.add(sub)
                     continue
-                raise OutputRefused(f"{path} заважає: цього файлу gyrolab не записував; перенесіть його деінде й запустіть команду знову")
+                raise OutputRefused(
+                    f"{path} заважає: цього файлу gyrolab не записував; перенесіть його деінде й запустіть команду знову"
+                )
 
     # ------------------------------------------------------------ the swap
 
@@ -396,12 +435,16 @@ class OutputFolder:
         if any(not meta for meta in self._files.values()):
             raise RuntimeError("a file is still being written")
         manifest = {
-            "written_by": "gyrolab", "format": _FORMAT, "what": self.what,
+            "written_by": "gyrolab",
+            "format": _FORMAT,
+            "what": self.what,
             "note": "The files gyrolab wrote here. --overwrite replaces only these, only if unchanged, and keeps every other file.",
             "files": self._files,
         }
         try:
-            (self.staging / MANIFEST).write_text(json.dumps(manifest, ensure_ascii=False, indent=1) + "\n", encoding="utf-8")
+            (self.staging / MANIFEST).write_text(
+                json.dumps(manifest, ensure_ascii=False, indent=1) + "\n", encoding="utf-8"
+            )
             if self._old is None:
                 os.rename(self.staging, self.target)
             else:
@@ -453,8 +496,10 @@ class OutputFolder:
                     _rmdir_quietly(d)
             if failed:
                 reason = system_message(exc) if isinstance(exc, OSError) else " ".join(str(exc).split())
-                raise OSError(f"не вдалося замінити файли в {target} ({reason}), і зробленого не вдалося повністю скасувати: "
-                              f"попередні файли — в {backup}") from exc
+                raise OSError(
+                    f"не вдалося замінити файли в {target} ({reason}), і зробленого не вдалося повністю скасувати: "
+                    f"попередні файли — в {backup}"
+                ) from exc
             shutil.rmtree(backup, ignore_errors=True)
             raise
         emptied = set()  # the folders of the old files (and theirs): removed if nothing is left in them

@@ -53,6 +53,7 @@ Traceback (most recent call last):
 ...
 ValueError: formula T_m: number '4,9' is not an equation number; the allowed form is N.M as printed (digits and one dot, e.g. '4.9'), or '' for a formula the book does not number
 """
+
 from __future__ import annotations
 
 import re
@@ -64,16 +65,23 @@ import pint
 import sympy as sp
 from sympy.printing.precedence import PRECEDENCE
 
-from gyrolab.core.units import ureg
 from gyrolab.core.notation.expressions import expression_latex
 from gyrolab.core.notation.numbers import quantity_latex, substituted_unit
 from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.notation.units import unit_text
+from gyrolab.core.units import ureg
 
 __all__ = [
-    "Formula", "FormulaDimensionError", "DOMAIN_RULES", "NOTES", "EQUATION_NUMBER", "SECTION_NUMBER", "TASK_REFERENCE",
+    "Formula",
+    "FormulaDimensionError",
+    "DOMAIN_RULES",
+    "NOTES",
+    "EQUATION_NUMBER",
+    "SECTION_NUMBER",
+    "TASK_REFERENCE",
     "all_finite",
 ]
+
 
 class _Value(sp.Symbol):
     """A parameter of a formula replaced by its value in a substitution.
@@ -128,7 +136,9 @@ def _check_citation(symbol: str, name: str, value: str, form: re.Pattern, allowe
             hint = f" (it looks like a section: pass section={value!r})"
         elif name == "number" and TASK_REFERENCE.fullmatch(value):
             hint = f" (it looks like a task: pass task={value!r}, or note='точно' for an exact form of ({value.rstrip('*')}))"
-        raise ValueError(f"formula {symbol}: {name} {value!r} is not {_ARTICLE[name]}; the allowed form is {allowed}{hint}")
+        raise ValueError(
+            f"formula {symbol}: {name} {value!r} is not {_ARTICLE[name]}; the allowed form is {allowed}{hint}"
+        )
 
 
 _ARTICLE = {"number": "an equation number", "section": "a section number", "task": "a task reference"}
@@ -190,7 +200,6 @@ NOTES = {
 }
 
 
-
 @dataclass(frozen=True)
 class Formula:
     r"""A named relation ``symbol = expr`` with the unit of its result.
@@ -247,13 +256,27 @@ class Formula:
     task: str = ""
 
     def __post_init__(self):
-        _check_citation(self.symbol, "number", self.number, EQUATION_NUMBER,
-                        "N.M as printed (digits and one dot, e.g. '4.9'), or '' for a formula the book does not number")
-        _check_citation(self.symbol, "section", self.section, SECTION_NUMBER, "two or three numbers with dots (e.g. '4.1.2'), or ''")
-        _check_citation(self.symbol, "task", self.task, TASK_REFERENCE,
-                        "a task number, starred or not, with its lettered part if any (e.g. '2.15*', '1.1 е)'), or ''")
+        _check_citation(
+            self.symbol,
+            "number",
+            self.number,
+            EQUATION_NUMBER,
+            "N.M as printed (digits and one dot, e.g. '4.9'), or '' for a formula the book does not number",
+        )
+        _check_citation(
+            self.symbol, "section", self.section, SECTION_NUMBER, "two or three numbers with dots (e.g. '4.1.2'), or ''"
+        )
+        _check_citation(
+            self.symbol,
+            "task",
+            self.task,
+            TASK_REFERENCE,
+            "a task number, starred or not, with its lettered part if any (e.g. '2.15*', '1.1 е)'), or ''",
+        )
         if self.note and self.note not in NOTES:
-            raise ValueError(f"formula {self.symbol}: note {self.note!r} is not one of {', '.join(map(repr, NOTES))} (or '')")
+            raise ValueError(
+                f"formula {self.symbol}: note {self.note!r} is not one of {', '.join(map(repr, NOTES))} (or '')"
+            )
         if self.domain:
             self._check_domain_entries()
 
@@ -264,7 +287,9 @@ class Formula:
                 raise ValueError(f"formula {self.symbol}: a domain entry is a pair (parameter, rule), got {entry!r}")
             target, rule = entry
             if rule not in DOMAIN_RULES:
-                raise ValueError(f"formula {self.symbol}: the domain rule {rule!r} of {target} is not one of {', '.join(DOMAIN_RULES)}")
+                raise ValueError(
+                    f"formula {self.symbol}: the domain rule {rule!r} of {target} is not one of {', '.join(DOMAIN_RULES)}"
+                )
             used = {target} if isinstance(target, str) else {s.name for s in getattr(target, "free_symbols", ())}
             if not isinstance(target, (str, sp.Expr)) or not used or not used <= names:
                 raise ValueError(
@@ -319,14 +344,18 @@ class Formula:
         names = [s.name for s in self.parameters]
         missing = [n for n in names if n not in values]
         if missing:
-            raise ValueError(f"{self._label()} needs {', '.join(missing)}; given: {', '.join(sorted(values)) or 'nothing'}")
+            raise ValueError(
+                f"{self._label()} needs {', '.join(missing)}; given: {', '.join(sorted(values)) or 'nothing'}"
+            )
         args = []
         for n in names:
             v = values[n]
             if not isinstance(v, pint.Quantity):
                 raise TypeError(f"{self._label()}: {n} must be a pint Quantity, got {type(v).__name__} {v!r}")
             if not all_finite(v):
-                raise ValueError(f"{self._label()}: {n} = {v:~P} is not allowed; it needs a finite value (not NaN or infinite)")
+                raise ValueError(
+                    f"{self._label()}: {n} = {v:~P} is not allowed; it needs a finite value (not NaN or infinite)"
+                )
             args.append(v)
         self._check_domain(values)
         try:
@@ -340,7 +369,8 @@ class Formula:
             raise FormulaDimensionError(
                 f"{self._label()}: the result has dimension {result.dimensionality}, "
                 f"but the formula claims {self.unit} ({ureg.Quantity(1, self.unit).dimensionality})",
-                result.units, self.unit,
+                result.units,
+                self.unit,
             )
         with np.errstate(all="ignore"):
             result = result.to(self.unit)
@@ -363,7 +393,9 @@ class Formula:
                 tests.append((target, None, rule))
             else:
                 symbols = tuple(sorted(target.free_symbols, key=lambda s: s.name))
-                tests.append((str(target), (tuple(s.name for s in symbols), sp.lambdify(symbols, target, modules="numpy")), rule))
+                tests.append(
+                    (str(target), (tuple(s.name for s in symbols), sp.lambdify(symbols, target, modules="numpy")), rule)
+                )
         return tuple(tests)
 
     def _check_domain(self, values) -> None:
@@ -377,7 +409,9 @@ class Formula:
                     with np.errstate(all="ignore"):
                         q = numeric(*(values[n] for n in needed))
                 except (ZeroDivisionError, OverflowError) as exc:  # pint's power of a float overflows in Python
-                    raise ValueError(f"{self._label()}: {name} cannot be evaluated at {self._values_text(values)} ({exc})") from exc
+                    raise ValueError(
+                        f"{self._label()}: {name} cannot be evaluated at {self._values_text(values)} ({exc})"
+                    ) from exc
                 if not isinstance(q, pint.Quantity):
                     q = ureg.Quantity(q, "dimensionless")
             if not all_finite(q) or not test(q):

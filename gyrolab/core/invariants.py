@@ -13,6 +13,7 @@ Traceback (most recent call last):
 ...
 gyrolab.core.invariants.InvariantError: one and one make three
 """
+
 from __future__ import annotations
 
 __all__ = ["InvariantError", "check"]

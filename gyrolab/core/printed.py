@@ -17,6 +17,7 @@ Examples
 >>> PrintedNumber.parse("4 334,6").value
 4334.6
 """
+
 from __future__ import annotations
 
 import math
@@ -27,7 +28,15 @@ from dataclasses import dataclass
 from gyrolab.core.notation.numbers import reader_number
 from gyrolab.core.notation.words import counted
 
-__all__ = ["ABBREVIATIONS", "PrintedNumber", "PrintedText", "PrintedChange", "change_text", "parse_answer", "parse_printed"]
+__all__ = [
+    "ABBREVIATIONS",
+    "PrintedNumber",
+    "PrintedText",
+    "PrintedChange",
+    "change_text",
+    "parse_answer",
+    "parse_printed",
+]
 
 _NUMBER = re.compile(r"^(?P<sign>[-+]?)(?P<int>\d+)(?:\.(?P<frac>\d*))?(?:[eE](?P<exp>[-+]?\d+))?$")
 #: Relative slack for binary floating point when a value sits exactly on a rounding edge.
@@ -132,7 +141,9 @@ class PrintedText:
         return str(x)
 
 
-_CHANGE = re.compile(r"^(?P<word>збільшиться|зменшиться)\s+[ув]\s+(?P<factor>\d[\d\s,.]*?)\s+раз(?:и|ів|а)?$", re.IGNORECASE)
+_CHANGE = re.compile(
+    r"^(?P<word>збільшиться|зменшиться)\s+[ув]\s+(?P<factor>\d[\d\s,.]*?)\s+раз(?:и|ів|а)?$", re.IGNORECASE
+)
 
 
 def change_text(ratio: float, decimals: int | None = None, significant: int = 3) -> str:

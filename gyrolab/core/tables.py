@@ -14,6 +14,7 @@ Examples
 >>> t.source.splitlines()[0][:40]
 'Printed answers to task 1.1 (practicum, '
 """
+
 from __future__ import annotations
 
 import csv
@@ -104,7 +105,9 @@ def read_table(source) -> Table:
             raise FileNotFoundError(f"no table file {str(path)!r}")
         return _parse(path.read_text(encoding="utf-8"), str(path))
     if not isinstance(source, str):
-        raise TypeError(f"a table is named by its file name in gyrolab/data or given as a path, got {type(source).__name__} {source!r}")
+        raise TypeError(
+            f"a table is named by its file name in gyrolab/data or given as a path, got {type(source).__name__} {source!r}"
+        )
     return _package_table(source)
 
 
@@ -127,7 +130,9 @@ def _parse(text: str, filename: str) -> Table:
     for cell in header:
         m = _HEADER.match(cell.strip())
         if m is None:
-            raise ValueError(f"{filename}: header cell {cell!r} is not 'name' or 'name [unit]' (use [dimensionless] for a ratio)")
+            raise ValueError(
+                f"{filename}: header cell {cell!r} is not 'name' or 'name [unit]' (use [dimensionless] for a ratio)"
+            )
         name = m.group("name").strip()
         if name in units:
             raise ValueError(f"{filename}: column {name!r} appears twice in the header")

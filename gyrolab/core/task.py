@@ -17,6 +17,7 @@ Traceback (most recent call last):
 ...
 ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, earth, moon, mars, jupiter, saturn, uranus, neptune
 """
+
 from __future__ import annotations
 
 import math
@@ -29,15 +30,27 @@ import pint
 import sympy as sp
 
 from gyrolab.core.formula import DOMAIN_RULES, Formula, all_finite
-from gyrolab.core.notation.numbers import quantity_latex, quantity_text
-from gyrolab.core.notation.numbers import reader_latex, significant
+from gyrolab.core.notation.numbers import quantity_latex, quantity_text, reader_latex, significant
 from gyrolab.core.notation.symbols import symbol, symbol_latex
 from gyrolab.core.notation.units import unit_latex, unit_text
 from gyrolab.core.printed import PrintedNumber, parse_answer
 from gyrolab.core.tables import Table, read_table
 from gyrolab.core.units import ureg
 
-__all__ = ["Given", "Step", "Solution", "Calculation", "Quantity", "Task", "AnswerTable", "Curves", "symbolic_solver", "GIVEN_KINDS", "ANY_FINITE"]
+__all__ = [
+    "Given",
+    "Step",
+    "Solution",
+    "Calculation",
+    "Quantity",
+    "Task",
+    "AnswerTable",
+    "Curves",
+    "symbolic_solver",
+    "GIVEN_KINDS",
+    "ANY_FINITE",
+]
+
 
 @dataclass(frozen=True)
 class Given:
@@ -165,6 +178,7 @@ class Step:
         def written_as(operand: str, joint: str) -> str:
             top = f"{pi}{joint}{operand}"
             return top if ratio.q == 1 else rf"\frac{{{top}}}{{{ratio.q}}}"
+
         times = r" \cdot "
         return f"{written_as(symbol_latex(name), ' ')} = {written_as(number, times)} = {result}"
 
@@ -216,7 +230,9 @@ class Solution:
             return self.results[name]
         if name in self.labels:
             return self.labels[name]
-        raise KeyError(f"task {self.task_id} has no result {name!r}; results: {', '.join([*self.results, *self.labels])}")
+        raise KeyError(
+            f"task {self.task_id} has no result {name!r}; results: {', '.join([*self.results, *self.labels])}"
+        )
 
 
 #: The domain a given datum has by default, by its physical kind (its dimension): (unit, rule of
@@ -308,8 +324,17 @@ class Calculation:
     def _where(self) -> str:
         return f"task {self._task_id}, " if self._task_id else ""
 
-    def give(self, symbol: str, description_uk: str, value: pint.Quantity, display_unit: str | None = None,
-             domain: str | None = None, *, digits: int | None = None, exact: str = "") -> None:
+    def give(
+        self,
+        symbol: str,
+        description_uk: str,
+        value: pint.Quantity,
+        display_unit: str | None = None,
+        domain: str | None = None,
+        *,
+        digits: int | None = None,
+        exact: str = "",
+    ) -> None:
         """Record a given datum (an override of the same name replaces it), checked against its domain.
 
         Parameters
@@ -349,7 +374,9 @@ class Calculation:
         default, what = _kind(own.units)
         kind = f" ({what})" if what else ""
         if value is not own and not value.is_compatible_with(own):
-            raise ValueError(f"{where}{symbol} = {_shown(value)} has the wrong dimension: it needs {what or 'a quantity'} in units like {own.units:~P}")
+            raise ValueError(
+                f"{where}{symbol} = {_shown(value)} has the wrong dimension: it needs {what or 'a quantity'} in units like {own.units:~P}"
+            )
         rule = default if domain is None else domain
         if rule is None:
             raise ValueError(
@@ -357,7 +384,9 @@ class Calculation:
                 f"domain= one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}"
             )
         if rule != ANY_FINITE and rule not in DOMAIN_RULES:
-            raise ValueError(f"{where}{symbol}: domain {rule!r} is not one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}")
+            raise ValueError(
+                f"{where}{symbol}: domain {rule!r} is not one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}"
+            )
         if not all_finite(value):
             raise ValueError(f"{where}{symbol} = {_shown(value)} is not allowed: it needs a finite value{kind}")
         if rule != ANY_FINITE:
@@ -369,12 +398,27 @@ class Calculation:
         self._given.append(Given(symbol, description_uk, value, display_unit, digits, exact))
         self._values[symbol] = value
 
-    def give_cell(self, table, row: dict, column: str, symbol: str, description_uk: str, display_unit: str | None = None,
-                  domain: str | None = None) -> None:
+    def give_cell(
+        self,
+        table,
+        row: dict,
+        column: str,
+        symbol: str,
+        description_uk: str,
+        display_unit: str | None = None,
+        domain: str | None = None,
+    ) -> None:
         """Record a given datum read from a data table's cell (printed number × the column's unit), with the digits
         the table prints it with; see :meth:`give`."""
         value = table.quantity(row, column)
-        self.give(symbol, description_uk, value, display_unit or str(value.units), domain, digits=PrintedNumber.parse(row[column]).significant)
+        self.give(
+            symbol,
+            description_uk,
+            value,
+            display_unit or str(value.units),
+            domain,
+            digits=PrintedNumber.parse(row[column]).significant,
+        )
 
     def apply(self, formula: Formula, display_unit: str | None = None) -> pint.Quantity:
         """Evaluate ``formula`` on the values known so far, record the step, return the result."""
@@ -395,7 +439,9 @@ class Calculation:
     def solution(self, task_id: str, variant: str) -> Solution:
         if self._overrides:
             given = ", ".join(g.symbol for g in self._given) or "none"
-            raise ValueError(f"{self._where()}overrides for unknown given data: {_names(self._overrides)} (the given data: {given})")
+            raise ValueError(
+                f"{self._where()}overrides for unknown given data: {_names(self._overrides)} (the given data: {given})"
+            )
         results = {s.formula.symbol: s.result for s in self._steps}
         return Solution(task_id, variant, tuple(self._given), tuple(self._steps), results, dict(self._labels))
 
@@ -498,12 +544,16 @@ class Curves:
 
     def __post_init__(self):
         object.__setattr__(self, "x_values", tuple(float(v) for v in self.x_values))
-        object.__setattr__(self, "lines", tuple((str(label), tuple(float(v) for v in values)) for label, values in self.lines))
+        object.__setattr__(
+            self, "lines", tuple((str(label), tuple(float(v) for v in values)) for label, values in self.lines)
+        )
         if not self.lines:
             raise ValueError(f"a figure {self.y}({self.x}) needs at least one curve")
         for label, values in self.lines:
             if len(values) != len(self.x_values):
-                raise ValueError(f"curve {label!r} of {self.y}({self.x}) has {len(values)} values for {len(self.x_values)} abscissae")
+                raise ValueError(
+                    f"curve {label!r} of {self.y}({self.x}) has {len(values)} values for {len(self.x_values)} abscissae"
+                )
         numbers = (*self.x_values, *(v for _, values in self.lines for v in values), *(self.point or ()))
         if not all(math.isfinite(v) for v in numbers):
             raise ValueError(f"a figure {self.y}({self.x}) has a value that is not finite (NaN or infinite)")
@@ -553,9 +603,19 @@ class Task:
     figure: Callable[[Solution], Curves] | None = None
 
     @classmethod
-    def from_table(cls, id: str, title_uk: str, table, solver: Callable[..., Solution], quantities: tuple[Quantity, ...] = (), *,
-                   label: Callable[[dict], str] | None = None, answers=None, former_label: Callable[[dict], str] | None = None,
-                   figure: Callable[[Solution], Curves] | None = None) -> "Task":
+    def from_table(
+        cls,
+        id: str,
+        title_uk: str,
+        table,
+        solver: Callable[..., Solution],
+        quantities: tuple[Quantity, ...] = (),
+        *,
+        label: Callable[[dict], str] | None = None,
+        answers=None,
+        former_label: Callable[[dict], str] | None = None,
+        figure: Callable[[Solution], Curves] | None = None,
+    ) -> "Task":
         """A task whose variants are the rows of its variant table (the ``variant`` column), read once.
 
         Parameters
@@ -590,12 +650,23 @@ class Task:
         label = label or (lambda row: f"варіант {row['variant']}")
         if answers is not None and not isinstance(answers, AnswerTable):
             if not isinstance(answers, (str, os.PathLike)):
-                raise TypeError(f"task {id}: answers must name a table of printed answers (a file name or a path) or be an AnswerTable, "
-                                f"got {type(answers).__name__} {answers!r:.80}")
+                raise TypeError(
+                    f"task {id}: answers must name a table of printed answers (a file name or a path) or be an AnswerTable, "
+                    f"got {type(answers).__name__} {answers!r:.80}"
+                )
             answers = AnswerTable(answers, key_column="variant")
         former = {former_label(row): row["variant"] for row in rows.rows} if former_label else {}
-        return cls(id=id, title_uk=title_uk, variants=rows.variants(), variant_labels=rows.variant_labels(label), solver=solver,
-                   quantities=tuple(quantities), answers=answers, former_labels=former, figure=figure)
+        return cls(
+            id=id,
+            title_uk=title_uk,
+            variants=rows.variants(),
+            variant_labels=rows.variant_labels(label),
+            solver=solver,
+            quantities=tuple(quantities),
+            answers=answers,
+            former_labels=former,
+            figure=figure,
+        )
 
     @property
     def chapter(self) -> int:
@@ -604,7 +675,9 @@ class Task:
     def check_variant(self, variant) -> str:
         """Return the variant id, or raise a clear error naming the allowed ones."""
         if isinstance(variant, bool) or not isinstance(variant, (str, int)):
-            raise TypeError(f"variant of task {self.id} must be a string or an integer, got {type(variant).__name__} {variant!r:.80}")
+            raise TypeError(
+                f"variant of task {self.id} must be a string or an integer, got {type(variant).__name__} {variant!r:.80}"
+            )
         key = str(variant).strip()
         if key in self.variants:
             return key
@@ -634,19 +707,25 @@ class Task:
         variant = self.check_variant(variant)
         if overrides is not None:
             if not isinstance(overrides, Mapping):
-                raise TypeError(f"overrides of task {self.id} must be a mapping of given data's symbols to pint quantities "
-                                f"(e.g. {{'L': Q_(2, 'm')}}), got {type(overrides).__name__} {overrides!r:.80}")
+                raise TypeError(
+                    f"overrides of task {self.id} must be a mapping of given data's symbols to pint quantities "
+                    f"(e.g. {{'L': Q_(2, 'm')}}), got {type(overrides).__name__} {overrides!r:.80}"
+                )
             for key in overrides:
                 if not isinstance(key, str):
-                    raise TypeError(f"task {self.id}: an override's key must be the symbol of a given datum (a string), "
-                                    f"got {type(key).__name__} {key!r:.80}")
+                    raise TypeError(
+                        f"task {self.id}: an override's key must be the symbol of a given datum (a string), "
+                        f"got {type(key).__name__} {key!r:.80}"
+                    )
         return self.solver(variant, overrides or None)
 
     def quantity(self, name: str) -> Quantity:
         for q in self.quantities:
             if q.name == name:
                 return q
-        raise KeyError(f"task {self.id} has no quantity {name!r}; quantities: {', '.join(q.name for q in self.quantities)}")
+        raise KeyError(
+            f"task {self.id} has no quantity {name!r}; quantities: {', '.join(q.name for q in self.quantities)}"
+        )
 
     def printed_answers(self) -> dict:
         """``{variant: {quantity: (PrintedNumber, printed unit)}}``; empty when the book prints none.
@@ -657,5 +736,9 @@ class Task:
             return {}
         names = tuple(q.name for q in self.quantities)
         # the package's tables are parsed once per process; a table given by its path, on every call
-        parsed = self.answers.read(names) if isinstance(self.answers.filename, os.PathLike) else _read_answers(self.answers, names)
+        parsed = (
+            self.answers.read(names)
+            if isinstance(self.answers.filename, os.PathLike)
+            else _read_answers(self.answers, names)
+        )
         return {v: dict(a) for v, a in parsed.items()}

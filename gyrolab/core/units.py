@@ -11,6 +11,7 @@ Examples
 >>> Q_(1, "min").to("s")
 <Quantity(60, 'second')>
 """
+
 from __future__ import annotations
 
 import pint
@@ -20,6 +21,7 @@ __all__ = ["ureg", "Q_", "as_quantity", "magnitude_in"]
 ureg = pint.UnitRegistry()
 ureg.formatter.default_format = "~P"
 Q_ = ureg.Quantity
+
 
 def as_quantity(value, unit: str | None = None, *, name: str = "value") -> pint.Quantity:
     """Return ``value`` as a quantity, parsing strings such as ``"10 cm"``.
@@ -57,8 +59,7 @@ def as_quantity(value, unit: str | None = None, *, name: str = "value") -> pint.
         q = Q_(float(value), unit)
     else:
         raise TypeError(
-            f"{name} must be a number, a string with a unit or a pint Quantity, "
-            f"got {type(value).__name__} {value!r}"
+            f"{name} must be a number, a string with a unit or a pint Quantity, got {type(value).__name__} {value!r}"
         )
     if unit is not None and not q.is_compatible_with(unit):
         raise ValueError(

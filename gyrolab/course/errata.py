@@ -16,6 +16,7 @@ Traceback (most recent call last):
 ...
 ValueError: no proof of a text erratum 'T-9.9'; proved: D-sheet-moon-mass, D-moon-orbital-days, D-saturn-density, T-1.1.3, T-1.3.2, T-1.3.4, T-1.3.4-gamma, T-1.3.5, T-2.20, T-2.10-unit, T-4.4-J2, T-4.13, T-4.21, T-sheet-GM-oscillation
 """
+
 from __future__ import annotations
 
 from typing import Callable

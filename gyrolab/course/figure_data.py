@@ -10,6 +10,7 @@ Examples
 >>> len(alpha), round(float(beta.max()), 3)  # the circle's diameter: 2ϑₘ = 2·10⁻⁴ rad, in arcseconds
 (600, 41.253)
 """
+
 from __future__ import annotations
 
 import math
@@ -27,9 +28,18 @@ from gyrolab.course.chapter4.tasks import planet_angular_rate
 from gyrolab.course.planets import Planet, all_planets, get_planet, gravitational_constant
 from gyrolab.mechanics.rotations import RotationSequence
 
-__all__ = ["DensityData", "low_orbit_period_data", "schuler_period_data", "rolling_energy_data", "nutation_apex_data",
-           "rotation_frames_data", "GyropendulumData", "gyropendulum_frequencies_data", "compass_velocity_error_data",
-           "gimbal_impact_data"]
+__all__ = [
+    "DensityData",
+    "low_orbit_period_data",
+    "schuler_period_data",
+    "rolling_energy_data",
+    "nutation_apex_data",
+    "rotation_frames_data",
+    "GyropendulumData",
+    "gyropendulum_frequencies_data",
+    "compass_velocity_error_data",
+    "gimbal_impact_data",
+]
 
 #: Arcseconds in a radian.
 ARCSEC = 180 / np.pi * 3600
@@ -75,7 +85,12 @@ def schuler_period_data() -> DensityData:
     planets = tuple(all_planets())
     gamma = gravitational_constant()
     rho = np.array([p.mean_density.to("kg/m^3").magnitude for p in planets])
-    period = np.array([(2 * math.pi / S.schuler_frequency.evaluate(g_pl=p.gravity, R_pl=p.radius)).to("min").magnitude for p in planets])
+    period = np.array(
+        [
+            (2 * math.pi / S.schuler_frequency.evaluate(g_pl=p.gravity, R_pl=p.radius)).to("min").magnitude
+            for p in planets
+        ]
+    )
     grid = np.geomspace(rho.min() * 0.8, rho.max() * 1.2, 60)
     laws = []
     for formula in (S.schuler_frequency_from_density, S.schuler_frequency_from_density_printed):
@@ -103,7 +118,9 @@ def rolling_energy_data(speed=Q_(1, "m/s")) -> tuple[list[str], list[float], lis
     return tasks, translation, rotation
 
 
-def nutation_apex_data(omega_pr: float, lam: float, theta_impulse: float = 0.0, periods: float = 3.0) -> tuple[np.ndarray, np.ndarray]:
+def nutation_apex_data(
+    omega_pr: float, lam: float, theta_impulse: float = 0.0, periods: float = 3.0
+) -> tuple[np.ndarray, np.ndarray]:
     """The apex of the main axis by the approximate theory (2.18)–(2.21): its angles α, β in arcseconds.
 
     A step moment gives the cycloid α = ω_pr(t − sin λt/λ), β = ω_pr(1 − cos λt)/λ; an impulse (``theta_impulse`` =
@@ -114,8 +131,10 @@ def nutation_apex_data(omega_pr: float, lam: float, theta_impulse: float = 0.0, 
     if lam <= 0:
         raise ValueError(f"nutation frequency must be positive, got {lam!r}")
     if omega_pr != 0 and theta_impulse != 0:
-        raise ValueError(f"the apex is a step moment's (omega_pr={omega_pr!r}) or an impulse's "
-                         f"(theta_impulse={theta_impulse!r}), not both: their axes are mirror images")
+        raise ValueError(
+            f"the apex is a step moment's (omega_pr={omega_pr!r}) or an impulse's "
+            f"(theta_impulse={theta_impulse!r}), not both: their axes are mirror images"
+        )
     t = np.linspace(0, periods * 2 * np.pi / lam, 600)
     alpha = omega_pr * (t - np.sin(lam * t) / lam) + theta_impulse * np.sin(lam * t)  # one term is zero
     beta = omega_pr * (1 - np.cos(lam * t)) / lam + theta_impulse * (1 - np.cos(lam * t))
@@ -158,7 +177,10 @@ def gyropendulum_frequencies_data(J, J_e, m, l, g_pl) -> GyropendulumData:
     n_grid = np.geomspace(n_cross.to("rpm").magnitude / 30, n_cross.to("rpm").magnitude * 3000, 120) * Q_(1, "rpm")
     H = (J * n_grid).to("N*m*s")
     values = {"H": H, S.J_ep.name: J_ep, "m": m, "g_pl": g_pl, "l": l}
-    exact = [f.evaluate(**{s.name: values[s.name] for s in f.parameters}).to("rad/s").magnitude for f in exact_gyropendulum_frequencies()]
+    exact = [
+        f.evaluate(**{s.name: values[s.name] for s in f.parameters}).to("rad/s").magnitude
+        for f in exact_gyropendulum_frequencies()
+    ]
     approx = [
         S.gyropendulum_slow_frequency.evaluate(m=m, g_pl=g_pl, l=l, H=H).to("rad/s").magnitude,
         S.gyropendulum_fast_frequency.evaluate(H=H, **{S.J_ep.name: J_ep}).to("rad/s").magnitude,
@@ -178,9 +200,16 @@ def compass_velocity_error_data(planet_id: str = "earth", speeds_kmh=(10, 20, 40
     latitude = np.linspace(0, 85, 171)
     errors = {}
     for v in speeds_kmh:
-        beta = S.compass_velocity_error.evaluate(
-            V_N=Q_(v, "km/h"), R_pl=planet.radius, omega_pl=planet_angular_rate(planet), varphi_g=Q_(latitude, "deg")
-        ).to("deg").magnitude
+        beta = (
+            S.compass_velocity_error.evaluate(
+                V_N=Q_(v, "km/h"),
+                R_pl=planet.radius,
+                omega_pl=planet_angular_rate(planet),
+                varphi_g=Q_(latitude, "deg"),
+            )
+            .to("deg")
+            .magnitude
+        )
         errors[v] = -beta
     return latitude, errors
 

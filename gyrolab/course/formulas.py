@@ -38,6 +38,7 @@ gyrolab.course.formulas.AmbiguousNumberError: the practicum prints (2.19) twice:
 >>> formula("СЗГ").implemented_by
 ("gyrolab.course.formula_sheet.comparison('СЗГ')",)
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -145,7 +146,11 @@ def course_formulas() -> tuple[Formula, ...]:
     >>> len(course_formulas()), course_formulas()[0].symbol
     (79, 'T_m')
     """
-    listed = [f for chapter in CHAPTERS for f in (*chapter.FORMULAS, *(f for derive in chapter.DERIVED_FORMULAS for f in derive()))]
+    listed = [
+        f
+        for chapter in CHAPTERS
+        for f in (*chapter.FORMULAS, *(f for derive in chapter.DERIVED_FORMULAS for f in derive()))
+    ]
     seen: list = []
     for f in listed:  # chapter 4's list repeats chapter 2's spin rate, angular momentum and nutation frequency
         if not any(f is g for g in seen):
@@ -196,12 +201,21 @@ def _implementations() -> dict:
     inertia = points.PointMasses.inertia_matrix
     return {
         ("1.1", "1.1.1"): ((points.momentum, bodies.BodySystem.momentum, chapter1_derivations.derive_momentum), ""),
-        ("1.2", "1.1.1"): ((points.center_of_mass_velocity, points.PointMasses.point_velocities, chapter1_derivations.derive_momentum), ""),
+        ("1.2", "1.1.1"): (
+            (points.center_of_mass_velocity, points.PointMasses.point_velocities, chapter1_derivations.derive_momentum),
+            "",
+        ),
         ("1.3", "1.1.2"): ((points.angular_momentum_about, points.compare_with_definitions), ""),
-        ("1.4", "1.1.2"): ((points.angular_momentum_about_pole, bodies.BodySystem.angular_momentum, points.compare_with_definitions), ""),
+        ("1.4", "1.1.2"): (
+            (points.angular_momentum_about_pole, bodies.BodySystem.angular_momentum, points.compare_with_definitions),
+            "",
+        ),
         ("1.5", "1.1.2"): ((points.rotational_angular_momentum, chapter1_derivations.derive_inertia_matrix), ""),
         ("1.6", "1.1.2"): ((inertia, chapter1_derivations.derive_inertia_matrix), ""),
-        ("1.7", "1.1.2"): ((inertia, chapter1_derivations.derive_inertia_matrix), "знак «мінус» у відцентрових моментах, як у практикумі"),
+        ("1.7", "1.1.2"): (
+            (inertia, chapter1_derivations.derive_inertia_matrix),
+            "знак «мінус» у відцентрових моментах, як у практикумі",
+        ),
         ("1.8", "1.1.2"): ((points.rotational_angular_momentum, bodies.BodySystem.rotational_angular_momentum), ""),
         ("1.9", "1.1.2"): ((inertia, chapter1_derivations.derive_inertia_matrix), ""),
         ("1.10", "1.1.3"): (
@@ -213,30 +227,63 @@ def _implementations() -> dict:
         ("2.3", "2.1.1"): ((kinematics.by_fixed_frame,), "координати в нерухомій системі, R_S = A·R_P"),
         ("2.4", "2.1.1"): ((kinematics.by_fixed_frame,), ""),
         ("2.5", "2.1.1"): ((kinematics.by_fixed_frame,), ""),
-        ("2.6", "2.1.1"): ((mechanics_rotations.is_orthogonal,), "перевіряється для кожної матриці задач 2.1, 2.3, 2.5"),
+        ("2.6", "2.1.1"): (
+            (mechanics_rotations.is_orthogonal,),
+            "перевіряється для кожної матриці задач 2.1, 2.3, 2.5",
+        ),
         ("2.7", "2.1.1"): ((mechanics_rotations.is_orthogonal,), ""),
         ("2.8", "2.1.1"): ((mechanics_rotations.is_orthogonal,), ""),
         ("2.9", "2.1.3"): ((dcm,), "матричний спосіб задач 2.1, 2.3, 2.5"),
-        ("2.10", "2.1.3"): ((spherical, mechanics_rotations.SphericalPicture), "спосіб сферичного трикутника задач 2.1, 2.3"),
-        ("2.11", "2.1.4"): ((kinematics.by_differentiation_rule, chapter2_derivations.methods_agree, (sheet, "диференціювання")), ""),
+        ("2.10", "2.1.3"): (
+            (spherical, mechanics_rotations.SphericalPicture),
+            "спосіб сферичного трикутника задач 2.1, 2.3",
+        ),
+        ("2.11", "2.1.4"): (
+            (kinematics.by_differentiation_rule, chapter2_derivations.methods_agree, (sheet, "диференціювання")),
+            "",
+        ),
         ("2.12", "2.1.4"): ((kinematics.by_differentiation_rule, lagrange.moment_law, (sheet, "диференціювання")), ""),
-        ("2.13", "2.1.5"): ((lagrange.moment_law,), "те саме, що (3.10); в опорному конспекті — розділ «Закон моментів» (formula_sheet його не транскрибує)"),
-        ("2.14", "2.1.5"): ((), "прецесійне рівняння не розв’язується окремо; формули, що цитують (2.14), дають власний кінетичний момент H"),
+        ("2.13", "2.1.5"): (
+            (lagrange.moment_law,),
+            "те саме, що (3.10); в опорному конспекті — розділ «Закон моментів» (formula_sheet його не транскрибує)",
+        ),
+        ("2.14", "2.1.5"): (
+            (),
+            "прецесійне рівняння не розв’язується окремо; формули, що цитують (2.14), дають власний кінетичний момент H",
+        ),
         ("2.15", "2.1.5"): (((sheet, "прецесія"),), ""),
         ("2.16", "2.1.5"): (((sheet, "прецесія"),), "формули, що цитують (2.16), — його модуль для заданих напрямків"),
         ("2.17", "2.1.5"): ((), ""),
-        ("2.19", "2.3.1"): ((chapter2_formulas.book_euler_matrix, dcm), "надрукована матриця збігається з матричним способом (2.9) — це перевіряє доведення помилки T-2.20"),
-        ("2.20", "2.3.1"): ((chapter2_formulas.book_krylov_matrix, dcm), "надруковано зі зміненим знаком φ (помилка T-2.20)"),
-        ("3.1", "3.1"): ((), "закон імпульсу; в задачах розділу 3 імпульс обчислюється, а рівняння поступального руху не складаються"),
-        ("3.2", "3.1"): ((lagrange.moment_law, chapter3_derivations.task_3_4), "у нерухомих осях — перший спосіб задачі 3.4"),
-        ("3.3", "3.1"): ((lagrange.lagrange_equations,), "в опорному конспекті — розділ «Рівняння Лагранжа другого роду» (formula_sheet його не транскрибує)"),
+        ("2.19", "2.3.1"): (
+            (chapter2_formulas.book_euler_matrix, dcm),
+            "надрукована матриця збігається з матричним способом (2.9) — це перевіряє доведення помилки T-2.20",
+        ),
+        ("2.20", "2.3.1"): (
+            (chapter2_formulas.book_krylov_matrix, dcm),
+            "надруковано зі зміненим знаком φ (помилка T-2.20)",
+        ),
+        ("3.1", "3.1"): (
+            (),
+            "закон імпульсу; в задачах розділу 3 імпульс обчислюється, а рівняння поступального руху не складаються",
+        ),
+        ("3.2", "3.1"): (
+            (lagrange.moment_law, chapter3_derivations.task_3_4),
+            "у нерухомих осях — перший спосіб задачі 3.4",
+        ),
+        ("3.3", "3.1"): (
+            (lagrange.lagrange_equations,),
+            "в опорному конспекті — розділ «Рівняння Лагранжа другого роду» (formula_sheet його не транскрибує)",
+        ),
         ("3.4", "3.1.1"): ((bodies.BodySystem.momentum,), "те саме, що (1.1)"),
         ("3.5", "3.1.1"): ((), "рівняння поступального руху в задачах не складаються"),
         ("3.6", "3.1.2"): ((kinematics.by_differentiation_rule,), "те саме, що (2.11)"),
         ("3.7", "3.1.2"): ((), "проміжна форма; gyrolab складає закон моментів у формі (3.10)"),
         ("3.8", "3.1.2"): ((), "проміжна форма; gyrolab складає закон моментів у формі (3.10)"),
         ("3.9", "3.1.2"): ((bodies.BodySystem.rotational_angular_momentum,), "те саме, що (1.5)–(1.8)"),
-        ("3.10", "3.1.2"): ((lagrange.moment_law, lagrange.projected_moment_law, chapter3_derivations.task_3_4), "в опорному конспекті — розділ «Закон моментів»"),
+        ("3.10", "3.1.2"): (
+            (lagrange.moment_law, lagrange.projected_moment_law, chapter3_derivations.task_3_4),
+            "в опорному конспекті — розділ «Закон моментів»",
+        ),
         ("3.11", "3.1.2"): ((lagrange.moment_law,), ""),
         ("3.12", "3.1.2"): ((bodies.BodySystem.rotational_angular_momentum,), "те саме, що (1.5)"),
         ("3.13", "3.1.2"): ((inertia,), "те саме, що (1.6)"),
@@ -249,8 +296,14 @@ def _implementations() -> dict:
         ),
         ("3.18", "3.1.3"): ((bodies.BodySystem.potential_energy_star,), ""),
         ("4.1", "4.1.1"): ((), "та сама формула, що (2.18)"),
-        ("4.4", "4.1.1"): ((chapter4_errata.j2_evidence, D.gimbal_massless_limit), "J₂ надруковано з помилкою (T-4.4-J2): поряд виправлена й надрукована"),
-        ("4.13", "4.1.2"): ((D.derive_rate_gyro_vibration_error,), "надруковано з 2c замість 4c (помилка T-4.13): поряд виправлена й надрукована"),
+        ("4.4", "4.1.1"): (
+            (chapter4_errata.j2_evidence, D.gimbal_massless_limit),
+            "J₂ надруковано з помилкою (T-4.4-J2): поряд виправлена й надрукована",
+        ),
+        ("4.13", "4.1.2"): (
+            (D.derive_rate_gyro_vibration_error,),
+            "надруковано з 2c замість 4c (помилка T-4.13): поряд виправлена й надрукована",
+        ),
         ("4.21", "4.1.2"): ((), "друга рівність надрукована без π (помилка T-4.21): поряд виправлена й надрукована"),
     }
 
@@ -304,9 +357,13 @@ def build_index(rows, formulas, implementations=None, also=None, sheet_keys=None
     for row in rows:
         number, section = row["number"], row["section"]
         if not EQUATION_NUMBER.fullmatch(number):
-            raise ValueError(f"{EQUATIONS_TABLE}: number {number!r} (section {section}) is not an equation number of the form N.M (e.g. '4.9')")
+            raise ValueError(
+                f"{EQUATIONS_TABLE}: number {number!r} (section {section}) is not an equation number of the form N.M (e.g. '4.9')"
+            )
         if not SECTION_NUMBER.fullmatch(section) or not number.startswith(section.split(".")[0] + "."):
-            raise ValueError(f"{EQUATIONS_TABLE}: section {section!r} of ({number}) is not a section of chapter {number.split('.')[0]} (e.g. '4.1.2')")
+            raise ValueError(
+                f"{EQUATIONS_TABLE}: section {section!r} of ({number}) is not a section of chapter {number.split('.')[0]} (e.g. '4.1.2')"
+            )
         if (number, section) in seen:
             raise ValueError(f"{EQUATIONS_TABLE}: ({number}) in §{section} is listed twice")
         seen.add((number, section))
@@ -318,7 +375,9 @@ def build_index(rows, formulas, implementations=None, also=None, sheet_keys=None
             unnumbered.append(f)
             continue
         if f.number not in sections:
-            raise ValueError(f"formula {f.symbol} ({f.description_uk}) cites ({f.number}), which {EQUATIONS_TABLE} does not list")
+            raise ValueError(
+                f"formula {f.symbol} ({f.description_uk}) cites ({f.number}), which {EQUATIONS_TABLE} does not list"
+            )
         places = sections[f.number]
         if len(places) == 1:
             attached[(f.number, places[0])].append(f)
@@ -332,18 +391,37 @@ def build_index(rows, formulas, implementations=None, also=None, sheet_keys=None
     for table, what in ((implementations, "implementation"), (also, "formula")):
         for key in table:
             if key not in seen:
-                raise ValueError(f"an {what} is given for ({key[0]}) in §{key[1]}, which {EQUATIONS_TABLE} does not list")
+                raise ValueError(
+                    f"an {what} is given for ({key[0]}) in §{key[1]}, which {EQUATIONS_TABLE} does not list"
+                )
     out = []
     for row in rows:
         key = (row["number"], row["section"])
         objects, note = implementations.get(key, ((), ""))
         extra = tuple(f for f in also.get(key, ()) if not any(f is g for g in attached[key]))
-        out.append(Entry(
-            row["number"], row["section"], row["description"], tuple(attached[key]) + extra,
-            tuple(_dotted(*o) if isinstance(o, tuple) else _dotted(o) for o in objects), note, reused_in=tuple(s for s in sections[row["number"]] if s != row["section"]),
-        ))
+        out.append(
+            Entry(
+                row["number"],
+                row["section"],
+                row["description"],
+                tuple(attached[key]) + extra,
+                tuple(_dotted(*o) if isinstance(o, tuple) else _dotted(o) for o in objects),
+                note,
+                reused_in=tuple(s for s in sections[row["number"]] if s != row["section"]),
+            )
+        )
     for key in sheet_keys:
-        out.append(Entry("", "", _SHEET_TITLES.get(key, key), (), (_dotted(formula_sheet.comparison, key),), _SHEET_NOTES.get(key, ""), key=key))
+        out.append(
+            Entry(
+                "",
+                "",
+                _SHEET_TITLES.get(key, key),
+                (),
+                (_dotted(formula_sheet.comparison, key),),
+                _SHEET_NOTES.get(key, ""),
+                key=key,
+            )
+        )
     return FormulaIndex(tuple(out), tuple(unnumbered))
 
 
@@ -384,12 +462,16 @@ def entries(number) -> tuple[Entry, ...]:
         return found
     keys = ", ".join(f"«{e.key}»" for e in all_entries() if e.key)
     if not EQUATION_NUMBER.fullmatch(text):
-        raise ValueError(f"{number!r:.80} is not an equation number of the form N.M (e.g. 4.9) nor a formula-sheet key; keys: {keys}")
+        raise ValueError(
+            f"{number!r:.80} is not an equation number of the form N.M (e.g. 4.9) nor a formula-sheet key; keys: {keys}"
+        )
     ranges = []
     for chapter in sorted({e.number.split(".")[0] for e in all_entries() if e.number}):
         last = max(int(e.number.split(".")[1]) for e in all_entries() if e.number.startswith(f"{chapter}."))
         ranges.append(f"({chapter}.1)–({chapter}.{last})")
-    raise ValueError(f"the practicum prints no equation ({text:.80}); it numbers {', '.join(ranges)}; formula-sheet keys: {keys}")
+    raise ValueError(
+        f"the practicum prints no equation ({text:.80}); it numbers {', '.join(ranges)}; formula-sheet keys: {keys}"
+    )
 
 
 def formula(number, section: str | None = None) -> Entry:
@@ -406,7 +488,9 @@ def formula(number, section: str | None = None) -> Entry:
     if section is not None:
         chosen = [e for e in found if e.section == str(section).strip()]
         if not chosen:
-            raise ValueError(f"({found[0].number or found[0].key}) is not printed in §{section!s:.80}; it is in §{', §'.join(e.section for e in found)}")
+            raise ValueError(
+                f"({found[0].number or found[0].key}) is not printed in §{section!s:.80}; it is in §{', §'.join(e.section for e in found)}"
+            )
         return chosen[0]
     if len(found) > 1:
         where = ", ".join(f"§{e.section} ({e.description_uk})" for e in found)

@@ -22,6 +22,7 @@ Traceback (most recent call last):
 ...
 ValueError: unknown planet 'pluto'; known: mercury (Меркурій), venus (Венера), earth (Земля), moon (Місяць), mars (Марс), jupiter (Юпітер), saturn (Сатурн), uranus (Уран), neptune (Нептун)
 """
+
 from __future__ import annotations
 
 import math
@@ -32,13 +33,23 @@ import pint
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
+from gyrolab.core.notation.numbers import reader_number, reader_text
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
-from gyrolab.core.notation.numbers import reader_number, reader_text
 
-__all__ = ["Planet", "PLANET_IDS", "get_planet", "all_planets", "gravitational_constant",
-           "gravitational_constant_digits", "compare_sources", "FIELDS", "surface_gravity_from_mass",
-           "density_from_mass", "PROOFS"]
+__all__ = [
+    "Planet",
+    "PLANET_IDS",
+    "get_planet",
+    "all_planets",
+    "gravitational_constant",
+    "gravitational_constant_digits",
+    "compare_sources",
+    "FIELDS",
+    "surface_gravity_from_mass",
+    "density_from_mass",
+    "PROOFS",
+]
 
 #: The two planet tables, by source id.
 SOURCES = {
@@ -111,11 +122,29 @@ class Planet:
 
 
 #: The planets' names in the genitive case.
-_GENITIVE_UK = {"mercury": "Меркурія", "venus": "Венери", "earth": "Землі", "moon": "Місяця", "mars": "Марса", "jupiter": "Юпітера",
-                "saturn": "Сатурна", "uranus": "Урана", "neptune": "Нептуна"}
+_GENITIVE_UK = {
+    "mercury": "Меркурія",
+    "venus": "Венери",
+    "earth": "Землі",
+    "moon": "Місяця",
+    "mars": "Марса",
+    "jupiter": "Юпітера",
+    "saturn": "Сатурна",
+    "uranus": "Урана",
+    "neptune": "Нептуна",
+}
 #: The planets' names in the locative case, after «на».
-_LOCATIVE_UK = {"mercury": "Меркурії", "venus": "Венері", "earth": "Землі", "moon": "Місяці", "mars": "Марсі", "jupiter": "Юпітері",
-                "saturn": "Сатурні", "uranus": "Урані", "neptune": "Нептуні"}
+_LOCATIVE_UK = {
+    "mercury": "Меркурії",
+    "venus": "Венері",
+    "earth": "Землі",
+    "moon": "Місяці",
+    "mars": "Марсі",
+    "jupiter": "Юпітері",
+    "saturn": "Сатурні",
+    "uranus": "Урані",
+    "neptune": "Нептуні",
+}
 
 
 @lru_cache(maxsize=None)
@@ -187,7 +216,9 @@ def gravitational_constant(source: str = "practicum_appendix") -> pint.Quantity:
     table = read_table("constants.csv")
     row = table.row("source", source) if source in table.column("source") else None
     if row is None:
-        raise ValueError(f"unknown source {source!r} of the gravitational constant; known: {', '.join(table.column('source'))}")
+        raise ValueError(
+            f"unknown source {source!r} of the gravitational constant; known: {', '.join(table.column('source'))}"
+        )
     return table.quantity(row, "gamma")
 
 
@@ -257,11 +288,16 @@ def _check_sheet_moon_mass() -> str:
     sheet, practicum = get_planet("moon", "formula_sheet"), get_planet("moon")
     g_sheet, g_pr = surface_gravity_from_mass(sheet), surface_gravity_from_mass(practicum)
     printed = sheet.gravity
-    check(abs(g_sheet / printed - 0.1) < 0.01, f"the sheet's Moon mass should give a tenth of its printed g, got {g_sheet:~P}")
+    check(
+        abs(g_sheet / printed - 0.1) < 0.01,
+        f"the sheet's Moon mass should give a tenth of its printed g, got {g_sheet:~P}",
+    )
     check(abs(g_pr / printed - 1) < 0.03, f"the practicum's Moon mass should give the printed g, got {g_pr:~P}")
     unit = "\u00a0м/с²"
-    return (f"γM/R² = {reader_text(g_sheet.magnitude, '.3f')}{unit} за конспектом і {reader_text(g_pr.magnitude, '.3f')}{unit} за практикумом; "
-            f"надруковано {reader_number(PrintedNumber.parse(sheet.printed['gravity']).text)}{unit}")
+    return (
+        f"γM/R² = {reader_text(g_sheet.magnitude, '.3f')}{unit} за конспектом і {reader_text(g_pr.magnitude, '.3f')}{unit} за практикумом; "
+        f"надруковано {reader_number(PrintedNumber.parse(sheet.printed['gravity']).text)}{unit}"
+    )
 
 
 @disk_cached
@@ -269,9 +305,14 @@ def _check_moon_orbital_days() -> str:
     ratios = {p.id: float((p.orbital_period_days / p.orbital_period).to("")) for p in all_planets()}
     moon = ratios.pop("moon")
     check(abs(moon - 1) > 2e-3, f"the Moon's two orbital periods should disagree, ratio {moon}")
-    check(all(abs(r - 1) < 2e-4 for r in ratios.values()), f"the other planets' two orbital periods should agree: {ratios}")
-    return (f"відношення періоду обігу в добах до періоду в секундах для Місяця — {reader_text(moon, '.4f')}, "
-            f"для решти тіл — {reader_text(min(ratios.values()), '.5f')}…{reader_text(max(ratios.values()), '.5f')}")
+    check(
+        all(abs(r - 1) < 2e-4 for r in ratios.values()),
+        f"the other planets' two orbital periods should agree: {ratios}",
+    )
+    return (
+        f"відношення періоду обігу в добах до періоду в секундах для Місяця — {reader_text(moon, '.4f')}, "
+        f"для решти тіл — {reader_text(min(ratios.values()), '.5f')}…{reader_text(max(ratios.values()), '.5f')}"
+    )
 
 
 @disk_cached
@@ -279,9 +320,14 @@ def _check_saturn_density() -> str:
     rel = {p.id: float((p.mean_density / density_from_mass(p)).to("")) - 1 for p in all_planets()}
     saturn = rel.pop("saturn")
     check(saturn > 0.2, f"Saturn's printed density should exceed M/V by over 20 %, got {saturn:+.1%}")
-    check(all(abs(r) < 0.08 for r in rel.values()), f"the other planets' printed densities should be within 8 % of M/V: {rel}")
-    return (f"надрукована густина Сатурна більша за обчислену 3M/(4πR³) на {reader_text(100 * saturn, '.0f')}\u00a0%, "
-            f"для решти планет різниця — до {reader_text(100 * max(map(abs, rel.values())), '.0f')}\u00a0%")
+    check(
+        all(abs(r) < 0.08 for r in rel.values()),
+        f"the other planets' printed densities should be within 8 % of M/V: {rel}",
+    )
+    return (
+        f"надрукована густина Сатурна більша за обчислену 3M/(4πR³) на {reader_text(100 * saturn, '.0f')}\u00a0%, "
+        f"для решти планет різниця — до {reader_text(100 * max(map(abs, rel.values())), '.0f')}\u00a0%"
+    )
 
 
 #: The errata of the planet tables and the functions that prove them (each returns its evidence as one line).

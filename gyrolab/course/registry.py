@@ -16,6 +16,7 @@ Traceback (most recent call last):
 ...
 ValueError: unknown task '9.9'; known: 1.1, 1.2, 1.3, 1.4, 1.5, 2.1, 2.2, 2.3, 2.4, 2.5, 2.6, 2.7, 2.8, 2.9, 2.10, 2.11, 2.12, 2.13, 2.14, 2.15, 2.16, 3.1, 3.2, 3.3, 3.4, 3.5, 3.6, 4.1, 4.2, 4.3, 4.4, 4.5, 4.6, 4.7, 4.8, 4.9, 4.10, 4.11, 4.12, 4.13, 4.14, 4.15, 4.16, 4.17, 4.18
 """
+
 from __future__ import annotations
 
 from typing import Callable
@@ -84,8 +85,10 @@ def get_task(task_id) -> Task:
         If no task has that number.
     """
     if not isinstance(task_id, str):
-        raise TypeError(f"a task number must be a string such as '2.10' (a number cannot tell 2.1 from 2.10), "
-                        f"got {type(task_id).__name__} {task_id!r:.80}")
+        raise TypeError(
+            f"a task number must be a string such as '2.10' (a number cannot tell 2.1 from 2.10), "
+            f"got {type(task_id).__name__} {task_id!r:.80}"
+        )
     key = task_id.strip()
     if key not in _TASKS:
         raise ValueError(f"unknown task {task_id!r:.80}; known: {', '.join(_TASKS)}")

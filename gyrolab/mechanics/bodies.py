@@ -30,6 +30,7 @@ Traceback (most recent call last):
 ...
 gyrolab.mechanics.bodies.FrameChainError: body 'тіло' is attached to frame 4, but the chain S→T→K→P (1-2-1) has moving frames 1 (T), 2 (K), 3 (P)
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -101,7 +102,9 @@ def _trig_reduced(expr, drop, keep):
         powers = [p for p in expr.atoms(sp.Pow) if isinstance(p.base, drop) and p.exp.is_Integer and p.exp >= 2]
         if not powers:
             return expr
-        expr = sp.expand(expr.xreplace({p: (1 - keep(p.base.args[0]) ** 2) * drop(p.base.args[0]) ** (p.exp - 2) for p in powers}))
+        expr = sp.expand(
+            expr.xreplace({p: (1 - keep(p.base.args[0]) ** 2) * drop(p.base.args[0]) ** (p.exp - 2) for p in powers})
+        )
 
 
 def collect_by_first_atom(expr, atoms, func):
@@ -137,7 +140,9 @@ def _tidy_coefficient(expr):
     for reduced in forms:
         atoms = sorted(reduced.atoms(sp.sin, sp.cos), key=sp.default_sort_key)
         candidates.append(collect_by_first_atom(reduced, atoms, sp.factor_terms) if atoms else sp.factor_terms(reduced))
-    return min(candidates, key=sp.count_ops)  # min keeps the first (cos-form) on a tie, as the book writes A = J1 + J2 cos²β
+    return min(
+        candidates, key=sp.count_ops
+    )  # min keeps the first (cos-form) on a tie, as the book writes A = J1 + J2 cos²β
 
 
 def tidy(expr):
@@ -294,8 +299,18 @@ class BodySystem:
         A body attached to a frame the chain does not have.
     """
 
-    def __init__(self, chain: RotationSequence, bodies, *, vertical=None, up: bool = True, g=None, t=None,
-                 pole_velocity=None, pole_acceleration=None):
+    def __init__(
+        self,
+        chain: RotationSequence,
+        bodies,
+        *,
+        vertical=None,
+        up: bool = True,
+        g=None,
+        t=None,
+        pole_velocity=None,
+        pole_acceleration=None,
+    ):
         self.chain = chain
         self.bodies = tuple(bodies)
         self.t = t if t is not None else sp.Symbol("t")

@@ -5,6 +5,7 @@ derivatives divide by seconds; sin, cos and their arguments are dimensionless); 
 checks that every term of an equation has the dimension the equation claims, and raises
 :class:`TermDimensionError` naming the first term that does not.
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -12,7 +13,14 @@ import sympy as sp
 from gyrolab.core.formula import FormulaDimensionError
 from gyrolab.core.units import Q_
 
-__all__ = ["TermDimensionError", "EnergyDimensionError", "MissingUnitError", "unit_of", "check_dimensions", "pretty_unit"]
+__all__ = [
+    "TermDimensionError",
+    "EnergyDimensionError",
+    "MissingUnitError",
+    "unit_of",
+    "check_dimensions",
+    "pretty_unit",
+]
 
 
 class TermDimensionError(FormulaDimensionError):
@@ -70,7 +78,9 @@ def unit_of(expr, units: dict):
         if not expr.exp.is_Number:
             exponent_unit = unit_of(expr.exp, units)
             if not exponent_unit.dimensionless:
-                raise TermDimensionError(f"{expr}: the exponent {expr.exp} has dimension {exponent_unit.dimensionality}")
+                raise TermDimensionError(
+                    f"{expr}: the exponent {expr.exp} has dimension {exponent_unit.dimensionality}"
+                )
             base = unit_of(expr.base, units)
             if not base.dimensionless:
                 raise TermDimensionError(f"{expr}: a dimensional base {expr.base} with a symbolic exponent")
@@ -90,7 +100,9 @@ def unit_of(expr, units: dict):
         for a in expr.args:
             v = unit_of(a, units)
             if not v.dimensionless:
-                raise TermDimensionError(f"{expr}: the argument {a} of {expr.func} has dimension {v.dimensionality}, must be dimensionless")
+                raise TermDimensionError(
+                    f"{expr}: the argument {a} of {expr.func} has dimension {v.dimensionality}, must be dimensionless"
+                )
         return Q_(1, "dimensionless")
     raise TypeError(f"cannot find the unit of {expr!r} ({type(expr).__name__})")
 

@@ -16,6 +16,7 @@ Matrix([[2*t, 0, -omega*t**2]])
 >>> by_fixed_frame(r, "y")["velocity"].applyfunc(sp.trigsimp).T
 Matrix([[2*t, 0, -omega*t**2]])
 """
+
 from __future__ import annotations
 
 import sympy as sp

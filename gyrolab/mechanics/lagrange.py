@@ -27,14 +27,15 @@ Traceback (most recent call last):
 ...
 gyrolab.mechanics.lagrange.UnknownCoordinateError: 'delta' is not a generalized coordinate of this model; its coordinates are: alpha, beta, gamma
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 import sympy as sp
 
-from gyrolab.core.notation.expressions import expression_latex, expression_text, single_brackets
 from gyrolab.core.derivation import Derivation, DerivationError
+from gyrolab.core.notation.expressions import expression_latex, expression_text, single_brackets
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.units import Q_
 from gyrolab.mechanics.bodies import BodySystem, cross, dotted, tidy
@@ -153,8 +154,10 @@ class EquationsOfMotion:
 
     def check_dimensions(self) -> list:
         """Every term of every equation has :attr:`expected_unit` (raises :class:`TermDimensionError`)."""
-        return [check_dimensions(eq, self.units, self.expected_unit, name=f"{self.method}, рівняння для {_name(l)}")
-                for eq, l in zip(self.equations, self.labels)]
+        return [
+            check_dimensions(eq, self.units, self.expected_unit, name=f"{self.method}, рівняння для {_name(l)}")
+            for eq, l in zip(self.equations, self.labels)
+        ]
 
     @property
     def system_heading(self) -> str:
@@ -162,11 +165,18 @@ class EquationsOfMotion:
         return f"**{plain_text(self.method)} — система рівнянь**"
 
     def _repr_markdown_(self) -> str:
-        system = r" \\ ".join(f"{expression_latex(dotted(a))} &= {expression_latex(dotted(b))}" for a, b in zip(self.lhs, self.rhs))
-        return self.derivation._repr_markdown_() + f"\n{self.system_heading}\n\n$$ \\begin{{aligned}} {system} \\end{{aligned}} $$\n"
+        system = r" \\ ".join(
+            f"{expression_latex(dotted(a))} &= {expression_latex(dotted(b))}" for a, b in zip(self.lhs, self.rhs)
+        )
+        return (
+            self.derivation._repr_markdown_()
+            + f"\n{self.system_heading}\n\n$$ \\begin{{aligned}} {system} \\end{{aligned}} $$\n"
+        )
 
     def __repr__(self) -> str:
-        return f"{plain_text(self.method)}:\n" + "\n".join(f"  {single_brackets(expression_text(e))}" for e in self.equations)
+        return f"{plain_text(self.method)}:\n" + "\n".join(
+            f"  {single_brackets(expression_text(e))}" for e in self.equations
+        )
 
 
 def _name(label) -> str:
@@ -212,7 +222,9 @@ class LagrangeModel:
                 continue
             u = unit_of(expr, self.units)
             if not u.is_compatible_with("J"):
-                raise EnergyDimensionError(f"the {label} = {expr} has dimension {pretty_unit(u)}, expected J (kg·m²/s²)")
+                raise EnergyDimensionError(
+                    f"the {label} = {expr} has dimension {pretty_unit(u)}, expected J (kg·m²/s²)"
+                )
 
     @classmethod
     def from_system(cls, system: BodySystem, forces=None, *, gilbert: bool = False, loads=None) -> "LagrangeModel":
@@ -251,7 +263,10 @@ def lagrange_equations(model: LagrangeModel, coordinates=None) -> EquationsOfMot
     title = "Рівняння Жильбера (3.17)" if model.gilbert else "Рівняння Лагранжа другого роду (3.3)"
     d = Derivation(title)
     Tn, Pn = f"T{star}", rf"\Pi{star}"
-    d.step("кінетична енергія через узагальнені координати і швидкості", sp.Eq(_symbol(Tn), dotted(model.kinetic), evaluate=False))
+    d.step(
+        "кінетична енергія через узагальнені координати і швидкості",
+        sp.Eq(_symbol(Tn), dotted(model.kinetic), evaluate=False),
+    )
     d.step("потенціальна енергія", sp.Eq(_symbol(Pn), dotted(model.potential), evaluate=False))
     t = model.t
     lhs, rhs, steps = [], [], {}
@@ -260,23 +275,52 @@ def lagrange_equations(model: LagrangeModel, coordinates=None) -> EquationsOfMot
         rate = q.diff(t)
         raw = model.kinetic.diff(rate)
         p = tidy(raw)
-        checked_step(d, f"частинна похідна від ${Tn}$ за узагальненою швидкістю $\\dot{{{qn}}}$",
-                 sp.Eq(_symbol(rf"\frac{{\partial {Tn}}}{{\partial \dot{{{qn}}}}}"), dotted(p), evaluate=False), raw, p)
+        checked_step(
+            d,
+            f"частинна похідна від ${Tn}$ за узагальненою швидкістю $\\dot{{{qn}}}$",
+            sp.Eq(_symbol(rf"\frac{{\partial {Tn}}}{{\partial \dot{{{qn}}}}}"), dotted(p), evaluate=False),
+            raw,
+            p,
+        )
         raw_dt = p.diff(t)
         p_dt = tidy(raw_dt)
-        checked_step(d, "повна похідна цього виразу за часом",
-                 sp.Eq(_symbol(rf"\frac{{d}}{{dt}}\frac{{\partial {Tn}}}{{\partial \dot{{{qn}}}}}"), dotted(p_dt), evaluate=False), raw_dt, p_dt)
+        checked_step(
+            d,
+            "повна похідна цього виразу за часом",
+            sp.Eq(
+                _symbol(rf"\frac{{d}}{{dt}}\frac{{\partial {Tn}}}{{\partial \dot{{{qn}}}}}"),
+                dotted(p_dt),
+                evaluate=False,
+            ),
+            raw_dt,
+            p_dt,
+        )
         raw_q = model.kinetic.diff(q)
         p_q = tidy(raw_q)
-        checked_step(d, f"частинна похідна від ${Tn}$ за узагальненою координатою ${qn}$",
-                 sp.Eq(_symbol(rf"\frac{{\partial {Tn}}}{{\partial {qn}}}"), dotted(p_q), evaluate=False), raw_q, p_q)
+        checked_step(
+            d,
+            f"частинна похідна від ${Tn}$ за узагальненою координатою ${qn}$",
+            sp.Eq(_symbol(rf"\frac{{\partial {Tn}}}{{\partial {qn}}}"), dotted(p_q), evaluate=False),
+            raw_q,
+            p_q,
+        )
         raw_pi = model.potential.diff(q)
         pi_q = tidy(raw_pi)
-        checked_step(d, f"частинна похідна від ${Pn}$ за ${qn}$",
-                 sp.Eq(_symbol(rf"\frac{{\partial {Pn}}}{{\partial {qn}}}"), dotted(pi_q), evaluate=False), raw_pi, pi_q)
+        checked_step(
+            d,
+            f"частинна похідна від ${Pn}$ за ${qn}$",
+            sp.Eq(_symbol(rf"\frac{{\partial {Pn}}}{{\partial {qn}}}"), dotted(pi_q), evaluate=False),
+            raw_pi,
+            pi_q,
+        )
         left = tidy(p_dt - p_q + pi_q)
-        checked_step(d, f"рівняння для координати ${qn}$: зводимо подібні члени",
-                 sp.Eq(dotted(left), dotted(model.forces[q]), evaluate=False), p_dt - p_q + pi_q, left)
+        checked_step(
+            d,
+            f"рівняння для координати ${qn}$: зводимо подібні члени",
+            sp.Eq(dotted(left), dotted(model.forces[q]), evaluate=False),
+            p_dt - p_q + pi_q,
+            left,
+        )
         lhs.append(left)
         rhs.append(model.forces[q])
         steps[q] = {"dT_dqdot": p, "ddt_dT_dqdot": p_dt, "dT_dq": p_q, "dPi_dq": pi_q}
@@ -293,8 +337,17 @@ def gilbert_equations(system: BodySystem, forces=None, *, loads=None) -> Equatio
 
 
 # --- the moment law in moving axes ----------------------------------------------------------------------
-def moment_law(K: sp.Matrix, omega: sp.Matrix, moment, t, *, axes=("X", "Y", "Z"), frame: str = "P",
-               units: dict | None = None, title: str | None = None) -> EquationsOfMotion:
+def moment_law(
+    K: sp.Matrix,
+    omega: sp.Matrix,
+    moment,
+    t,
+    *,
+    axes=("X", "Y", "Z"),
+    frame: str = "P",
+    units: dict | None = None,
+    title: str | None = None,
+) -> EquationsOfMotion:
     """(3.10)/(3.11): d̃K/dt + ω_F × K = M in projections on the axes of a frame F.
 
     ``K`` and ``moment`` are projections on F, ``omega`` the angular velocity of F on its own axes
@@ -302,22 +355,54 @@ def moment_law(K: sp.Matrix, omega: sp.Matrix, moment, t, *, axes=("X", "Y", "Z"
     """
     d = Derivation(title or f"Закон моментів в осях {frame} (3.10)")
     moment = sp.Matrix(moment)
-    d.step(f"проєкції кінетичного моменту на осі {frame}", sp.Eq(_symbol(rf"\mathbf{{K}}_{{{frame}}}"), dotted(K), evaluate=False))
-    d.step(f"кутова швидкість осей {frame}", sp.Eq(_symbol(rf"\boldsymbol{{\omega}}^{{{frame}}}"), dotted(omega), evaluate=False))
+    d.step(
+        f"проєкції кінетичного моменту на осі {frame}",
+        sp.Eq(_symbol(rf"\mathbf{{K}}_{{{frame}}}"), dotted(K), evaluate=False),
+    )
+    d.step(
+        f"кутова швидкість осей {frame}",
+        sp.Eq(_symbol(rf"\boldsymbol{{\omega}}^{{{frame}}}"), dotted(omega), evaluate=False),
+    )
     raw_local = K.diff(t)
     local = tidy(raw_local)
-    checked_step(d, "локальна похідна, тобто похідні проєкцій за часом", sp.Eq(_symbol(r"\frac{\tilde d \mathbf{K}}{dt}"), dotted(local), evaluate=False), raw_local, local)
+    checked_step(
+        d,
+        "локальна похідна, тобто похідні проєкцій за часом",
+        sp.Eq(_symbol(r"\frac{\tilde d \mathbf{K}}{dt}"), dotted(local), evaluate=False),
+        raw_local,
+        local,
+    )
     raw_transport = cross(omega, K)
     transport = tidy(raw_transport)
-    checked_step(d, r"переносна складова $\boldsymbol{\omega}\times\mathbf{K}$ (2.12)",
-             sp.Eq(_symbol(r"\boldsymbol{\omega}\times\mathbf{K}"), dotted(transport), evaluate=False), raw_transport, transport)
+    checked_step(
+        d,
+        r"переносна складова $\boldsymbol{\omega}\times\mathbf{K}$ (2.12)",
+        sp.Eq(_symbol(r"\boldsymbol{\omega}\times\mathbf{K}"), dotted(transport), evaluate=False),
+        raw_transport,
+        transport,
+    )
     lhs = tidy(local + transport)
-    checked_step(d, f"рівняння (3.11) у проєкціях на осі ${', '.join(axes)}$", sp.Eq(dotted(lhs), dotted(moment), evaluate=False), local + transport, lhs)
+    checked_step(
+        d,
+        f"рівняння (3.11) у проєкціях на осі ${', '.join(axes)}$",
+        sp.Eq(dotted(lhs), dotted(moment), evaluate=False),
+        local + transport,
+        lhs,
+    )
     return EquationsOfMotion(d.title, tuple(axes), tuple(lhs), tuple(moment), d, units or {}, "N*m")
 
 
-def projected_moment_law(system: BodySystem, bodies, frame: int, axis: int, loads, reaction=None, *, d: Derivation | None = None,
-                         text: str = ""):
+def projected_moment_law(
+    system: BodySystem,
+    bodies,
+    frame: int,
+    axis: int,
+    loads,
+    reaction=None,
+    *,
+    d: Derivation | None = None,
+    text: str = "",
+):
     """One projection of the moment law for a subsystem: (d̃K/dt + ω_F × K)·e_axis = Σ loads·e_axis (+ reaction).
 
     Returns ``(lhs, rhs)``; the step is added to ``d`` when given.
@@ -372,7 +457,9 @@ def spin_form(system: BodySystem, eom: EquationsOfMotion, rotor: str, *, elimina
     if eliminate:
         H_rate = sp.solve(sp.Eq(lhs[k], rhs[k]), H(t).diff(t))[0]
         lhs = [e if i == k else tidy(e.subs(H(t).diff(t), H_rate)) for i, e in enumerate(lhs)]
-    for i in range(len(lhs)):  # terms without accelerations or rates (gravity, eliminated moments) go to the right, as the book has them
+    for i in range(
+        len(lhs)
+    ):  # terms without accelerations or rates (gravity, eliminated moments) go to the right, as the book has them
         moved = sum((a for a in sp.Add.make_args(lhs[i]) if not a.atoms(sp.Derivative)), sp.Integer(0))
         lhs[i], rhs[i] = tidy(lhs[i] - moved), tidy(rhs[i] - moved)
     units = dict(eom.units)

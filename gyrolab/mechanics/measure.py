@@ -26,6 +26,7 @@ Traceback (most recent call last):
 ...
 gyrolab.mechanics.measure.MeasurementError: the signal crosses its mean upward fewer than 2 times: cannot measure a frequency (simulate longer)
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -113,7 +114,7 @@ def zero_crossings(t, x, *, hysteresis: float = 0.0, interpolation: str = "cubic
             lo, hi = t[i], t[i + 1]
             root = None
             if interpolation == "cubic" and 1 <= i < len(x) - 2:
-                root = _cubic_root(t[i - 1:i + 3], x[i - 1:i + 3], lo, hi)
+                root = _cubic_root(t[i - 1 : i + 3], x[i - 1 : i + 3], lo, hi)
             if root is None:
                 root = lo - x[i] * (hi - lo) / (x[i + 1] - x[i])
             out.append(root)
@@ -151,7 +152,9 @@ def frequency_from_crossings(t, x, *, detrend="linear", hysteresis: float = 0.0,
             if len(crossings) >= 2 and abs(_period(crossings) / before - 1) < 1e-13:
                 break
     if len(crossings) < 2:
-        raise MeasurementError("the signal crosses its mean upward fewer than 2 times: cannot measure a frequency (simulate longer)")
+        raise MeasurementError(
+            "the signal crosses its mean upward fewer than 2 times: cannot measure a frequency (simulate longer)"
+        )
     return float(2 * np.pi / _period(crossings))
 
 
@@ -187,7 +190,7 @@ def spectrum_peak_frequency(t, x, *, detrend="linear", pad: int = 8) -> float:
     k = int(np.argmax(mag[1:]) + 1)
     if k >= len(mag) - 1:
         raise MeasurementError("the spectrum peaks at the Nyquist frequency: sample more densely")
-    a, b, c = np.log(mag[k - 1:k + 2] + 1e-300)
+    a, b, c = np.log(mag[k - 1 : k + 2] + 1e-300)
     shift = 0.5 * (a - c) / (a - 2 * b + c) if (a - 2 * b + c) != 0 else 0.0
     return float(2 * np.pi * (k + shift) / (n * dt.mean()))
 
@@ -225,7 +228,9 @@ def _largest(x) -> float:
     a, b, c = x[:-2], x[1:-1], x[2:]
     peak = (b >= a) & (b >= c)
     curvature = (a - 2 * b + c)[peak]
-    refined = np.where(curvature < 0, b[peak] - (a[peak] - c[peak]) ** 2 / (8 * np.where(curvature < 0, curvature, -1.0)), b[peak])
+    refined = np.where(
+        curvature < 0, b[peak] - (a[peak] - c[peak]) ** 2 / (8 * np.where(curvature < 0, curvature, -1.0)), b[peak]
+    )
     return float(max(x[0], x[-1], *refined)) if refined.size else float(max(x[0], x[-1]))
 
 
@@ -255,8 +260,13 @@ def sine_fit(t, x, omega: float, harmonics: int = 1) -> dict:
     a, b = coef[2], coef[3]  # a cos ωτ + b sin ωτ = A sin(ωτ + ψ), τ = t − t̄
     amp = float(np.hypot(a, b))
     phase = float(np.angle(np.exp(1j * (np.arctan2(a, b) - omega * tm))))  # referred to t = 0
-    return {"offset": float(coef[0]), "rate": float(coef[1]), "amplitude": amp, "phase": phase,
-            "rms": float(np.sqrt(np.mean((A @ coef - x) ** 2)))}
+    return {
+        "offset": float(coef[0]),
+        "rate": float(coef[1]),
+        "amplitude": amp,
+        "phase": phase,
+        "rms": float(np.sqrt(np.mean((A @ coef - x) ** 2))),
+    }
 
 
 def mean_rate(t, x, *, omega: float | None = None, harmonics: int = 1) -> float:

@@ -24,6 +24,7 @@ Traceback (most recent call last):
 ...
 gyrolab.mechanics.seam.ParameterValueError: balanced gyroscope: J_e = -0.0003 must be positive (a moment of inertia, a mass, a length …)
 """
+
 from __future__ import annotations
 
 from functools import lru_cache
@@ -38,9 +39,20 @@ from gyrolab.mechanics.rotations import EULER, GIMBAL, RotationSequence
 from gyrolab.mechanics.seam import CompiledSystem, compile_equations
 
 __all__ = [
-    "J_E", "J_AXIAL", "MASS", "OFFSET", "GIMBAL_INERTIAS", "GIMBAL_MOMENTS", "OSCILLATION_ANGLES",
-    "symmetric_top", "gimbal_gyroscope", "gimbal_loads",
-    "balanced_gyroscope", "gyropendulum", "gimbal_model", "pendulous_gyrocompass",
+    "J_E",
+    "J_AXIAL",
+    "MASS",
+    "OFFSET",
+    "GIMBAL_INERTIAS",
+    "GIMBAL_MOMENTS",
+    "OSCILLATION_ANGLES",
+    "symmetric_top",
+    "gimbal_gyroscope",
+    "gimbal_loads",
+    "balanced_gyroscope",
+    "gyropendulum",
+    "gimbal_model",
+    "pendulous_gyrocompass",
 ]
 
 #: The symmetric body's equatorial and axial moments of inertia, its mass and the offset of its centre of mass.
@@ -69,11 +81,14 @@ def gimbal_gyroscope(chain: RotationSequence = GIMBAL) -> BodySystem:
     axis is the main axis z (the axis of the third rotation).
     """
     J2X, J2Y, J2Z, J1X, J1Y, J1Z = GIMBAL_INERTIAS
-    return BodySystem(chain, [
-        RigidBody("зовнішня рамка", 1, (J2X, J2Y, J2Z)),
-        RigidBody("внутрішня рамка", 2, (J1X, J1Y, J1Z)),
-        symmetric_body("ротор", 3, chain.axes[2], J_E, J_AXIAL),
-    ])
+    return BodySystem(
+        chain,
+        [
+            RigidBody("зовнішня рамка", 1, (J2X, J2Y, J2Z)),
+            RigidBody("внутрішня рамка", 2, (J1X, J1Y, J1Z)),
+            symmetric_body("ротор", 3, chain.axes[2], J_E, J_AXIAL),
+        ],
+    )
 
 
 GIMBAL_MOMENTS = sp.symbols("N L R M_st")
@@ -109,8 +124,10 @@ def _main_axis(system: BodySystem, axis: int) -> dict:
 
 
 def _rotor_check():
-    return ("a symmetric rotor needs J ≤ 2·J_e (J = J_e1 + J_e2 − …: the triangle inequality of the principal moments)",
-            lambda p: p["J"] <= 2 * p["J_e"] * (1 + 1e-12))
+    return (
+        "a symmetric rotor needs J ≤ 2·J_e (J = J_e1 + J_e2 − …: the triangle inequality of the principal moments)",
+        lambda p: p["J"] <= 2 * p["J_e"] * (1 + 1e-12),
+    )
 
 
 @lru_cache(maxsize=None)
@@ -124,8 +141,14 @@ def balanced_gyroscope() -> CompiledSystem:
     too (outputs, not listed as invariants).
     """
     eom, outputs = _balanced_gyroscope_equations()
-    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_xi"), defaults={"M_y": 0.0},
-                             checks=(_rotor_check(),), name="balanced gyroscope")
+    return compile_equations(
+        eom,
+        outputs=outputs,
+        invariants=("energy", "H", "K_xi"),
+        defaults={"M_y": 0.0},
+        checks=(_rotor_check(),),
+        name="balanced gyroscope",
+    )
 
 
 @disk_cached
@@ -142,7 +165,14 @@ def _balanced_gyroscope_equations():
     T = system.kinetic_energy()
     p = _momenta(system, T)
     K = system.angular_momentum(frame=0)
-    return eom, {"energy": T - M_y * beta, "H": p[gamma], "K_xi": K[0], "K_eta": K[1], "K_zeta": K[2], **_main_axis(system, 3)}
+    return eom, {
+        "energy": T - M_y * beta,
+        "H": p[gamma],
+        "K_xi": K[0],
+        "K_eta": K[1],
+        "K_zeta": K[2],
+        **_main_axis(system, 3),
+    }
 
 
 @lru_cache(maxsize=None)
@@ -164,8 +194,13 @@ def gyropendulum(centre_below: bool = True, angles: str = "oscillation") -> Comp
         raise ValueError(f"angles must be 'oscillation' or 'euler', got {angles!r}")
     eom, outputs = _gyropendulum_equations(bool(centre_below), angles)
     kind = "gyropendulum" if centre_below else "heavy top"
-    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_vertical"), checks=(_rotor_check(),),
-                             name=f"{kind} ({angles} angles)")
+    return compile_equations(
+        eom,
+        outputs=outputs,
+        invariants=("energy", "H", "K_vertical"),
+        checks=(_rotor_check(),),
+        name=f"{kind} ({angles} angles)",
+    )
 
 
 @disk_cached
@@ -190,8 +225,14 @@ def gimbal_model() -> CompiledSystem:
     """
     eom, outputs = _gimbal_equations()
     defaults = {"N": 0.0, "L": 0.0, "R": 0.0, "M_st": 0.0}
-    return compile_equations(eom, outputs=outputs, invariants=("energy", "H", "K_outer"), defaults=defaults,
-                             checks=(_rotor_check(),), name="gimbal gyroscope")
+    return compile_equations(
+        eom,
+        outputs=outputs,
+        invariants=("energy", "H", "K_outer"),
+        defaults=defaults,
+        checks=(_rotor_check(),),
+        name="gimbal gyroscope",
+    )
 
 
 @disk_cached
@@ -219,8 +260,13 @@ def pendulous_gyrocompass() -> CompiledSystem:
     Parameters: H, m, g_pl, l, omega_pl, R_pl (positive), varphi, V_N, V_E (V default 0).
     """
     equations, coordinates, outputs = _gyrocompass_equations()
-    return compile_equations(equations, coordinates, outputs=outputs, defaults={"V_N": 0.0, "V_E": 0.0},
-                             name="pendulous gyrocompass (precession equations)")
+    return compile_equations(
+        equations,
+        coordinates,
+        outputs=outputs,
+        defaults={"V_N": 0.0, "V_E": 0.0},
+        name="pendulous gyrocompass (precession equations)",
+    )
 
 
 @disk_cached
@@ -237,5 +283,7 @@ def _gyrocompass_equations():
     omega = sp.Matrix([-V_N / R, w * sp.cos(phi) + V_E / R, w * sp.sin(phi) + V_E * sp.tan(phi) / R])
     e_alpha, e_beta = e.diff(alpha), e.diff(beta)
     residual = H * (e_alpha * alpha.diff(t) + e_beta * beta.diff(t) + cross(omega, e)) - moment
-    equations = sp.Matrix([tidy(sp.expand((e_alpha.T * residual)[0] / sp.cos(beta))), tidy(sp.expand((e_beta.T * residual)[0]))])
+    equations = sp.Matrix(
+        [tidy(sp.expand((e_alpha.T * residual)[0] / sp.cos(beta))), tidy(sp.expand((e_beta.T * residual)[0]))]
+    )
     return equations, (alpha, beta), {"e_east": e[0], "e_north": e[1], "e_up": e[2]}

@@ -18,6 +18,7 @@ array([[0., 0., 0.],
 >>> rotational_angular_momentum(body.inertia_matrix(), omega)
 array([0., 0., 6.])
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -115,7 +116,9 @@ def rotational_angular_momentum(inertia, omega) -> np.ndarray:
 
 def angular_momentum_about_pole(mass: float, rho_c, v_pole, inertia, omega) -> np.ndarray:
     """K_O = m ρ_C × v_O + K_O^ω, eq. (1.4): translational plus rotational part."""
-    return _positive(mass, "mass") * np.cross(_vec(rho_c, "rho_c"), _vec(v_pole, "v_pole")) + rotational_angular_momentum(inertia, omega)
+    return _positive(mass, "mass") * np.cross(
+        _vec(rho_c, "rho_c"), _vec(v_pole, "v_pole")
+    ) + rotational_angular_momentum(inertia, omega)
 
 
 def angular_momentum_about(r_pole, Q, K_pole) -> np.ndarray:
@@ -129,12 +132,6 @@ def kinetic_energy(v_pole, Q, omega, K_pole) -> float:
 
 
 # --- symbolic derivations of section 1.1 ------------------------------------------------------
-
-
-
-
-
-
 
 
 def compare_with_definitions(body: PointMasses, v_pole, omega, r_pole) -> list[tuple[str, np.ndarray, np.ndarray]]:

@@ -29,6 +29,7 @@ Traceback (most recent call last):
 ...
 ValueError: rotations 1 and 2 are both about axis 1: consecutive rotations must be about different axes (got sequence 1-1-2)
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -174,7 +175,7 @@ def is_orthogonal(A: sp.Matrix) -> bool:
     ring_elements, R, relations = _trig_ring(list(A))
     if ring_elements is None or R is None:
         return sp.simplify(A * A.T - sp.eye(3)).is_zero_matrix and sp.simplify(A.det() - 1) == 0
-    a = [ring_elements[3 * i: 3 * i + 3] for i in range(3)]
+    a = [ring_elements[3 * i : 3 * i + 3] for i in range(3)]
     one = R(1)
     for i in range(3):
         for j in range(3):
@@ -398,17 +399,28 @@ class SphericalPicture:
                         cos_A = self.explain(pole_k, pole_m, depth - 1)["cos"]
                         value = sp.cos(b_side) * sp.cos(c_side) + sp.sin(b_side) * sp.sin(c_side) * cos_A
                         return {
-                            "kind": "triangle", "cos": value, "p": p, "q": q, "x": x,
-                            "b": b_side, "c": c_side, "cos_A": cos_A, "planes": (k + 1, m + 1),
+                            "kind": "triangle",
+                            "cos": value,
+                            "p": p,
+                            "q": q,
+                            "x": x,
+                            "b": b_side,
+                            "c": c_side,
+                            "cos_A": cos_A,
+                            "planes": (k + 1, m + 1),
                         }
         raise LookupError(f"no spherical triangle found for {self.name(p)} and {self.name(q)}")
-
 
 
 #: Axis names of the gimbal chain of task 2.5: base x_c y_c z_c, outer gimbal x₂y₂z₂, inner gimbal x₁y₁z₁, rotor xyz.
 GIMBAL_AXIS_NAMES = (("x_c", "y_c", "z_c"), ("x_2", "y_2", "z_2"), ("x_1", "y_1", "z_1"), ("x", "y", "z"))
 #: Axis names per frame: S = ξηζ, T = ξ₁η₁ζ₁, K = ξ₂η₂ζ₂, P = xyz.
-AXIS_NAMES = (("\\xi", "\\eta", "\\zeta"), ("\\xi_1", "\\eta_1", "\\zeta_1"), ("\\xi_2", "\\eta_2", "\\zeta_2"), ("x", "y", "z"))
+AXIS_NAMES = (
+    ("\\xi", "\\eta", "\\zeta"),
+    ("\\xi_1", "\\eta_1", "\\zeta_1"),
+    ("\\xi_2", "\\eta_2", "\\zeta_2"),
+    ("x", "y", "z"),
+)
 
 
 #: The practicum's Euler sequence (figure 2.2, matrix (2.19)): ψ about 1_S, ϑ about 2_T, φ about 1_K.
@@ -422,4 +434,3 @@ KRYLOV = RotationSequence((1, 2, 3), sp.symbols("psi vartheta varphi"))
 #: axis X, J_1Y the inner gimbal's about the inner axis Y, J_1Z about the main axis Z — so the chain is
 #: X of the base, Y of the outer gimbal, Z of the inner gimbal.
 GIMBAL = RotationSequence((1, 2, 3), sp.symbols("alpha beta gamma"))
-

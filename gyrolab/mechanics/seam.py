@@ -27,6 +27,7 @@ Traceback (most recent call last):
 ...
 gyrolab.mechanics.seam.ParameterValueError: oscillator: w = -2 must be positive (a moment of inertia, a mass, a length …)
 """
+
 from __future__ import annotations
 
 import math
@@ -118,7 +119,9 @@ def _order(residuals, q, t) -> int:
         raise EquationFormError(f"the coordinate {_name(q)} does not occur in the equations")
     order = max(orders, default=0)
     if order not in (1, 2):
-        raise EquationFormError(f"the coordinate {_name(q)} occurs with highest derivative of order {order}; only orders 1 and 2 are supported")
+        raise EquationFormError(
+            f"the coordinate {_name(q)} occurs with highest derivative of order {order}; only orders 1 and 2 are supported"
+        )
     return order
 
 
@@ -182,11 +185,15 @@ class CompiledSystem:
         """
         unknown = sorted(set(values) - set(self.parameter_names))
         if unknown:
-            raise ParameterValueError(f"{self.name}: unknown parameter(s) {', '.join(unknown)}; the parameters are {', '.join(self.parameter_names)}")
+            raise ParameterValueError(
+                f"{self.name}: unknown parameter(s) {', '.join(unknown)}; the parameters are {', '.join(self.parameter_names)}"
+            )
         merged = {**self.defaults, **values}
         missing = [p for p in self.parameter_names if p not in merged]
         if missing:
-            raise MissingParameterError(f"{self.name}: no value for {', '.join(missing)}; the parameters are {', '.join(self.parameter_names)}")
+            raise MissingParameterError(
+                f"{self.name}: no value for {', '.join(missing)}; the parameters are {', '.join(self.parameter_names)}"
+            )
         numbers = {}
         for p in self.parameter_names:
             v = merged[p]
@@ -196,16 +203,21 @@ class CompiledSystem:
             if not math.isfinite(x):
                 raise ParameterValueError(f"{self.name}: {p} = {x} is not a finite number")
             if p in self.positive and x <= 0:
-                raise ParameterValueError(f"{self.name}: {p} = {x:g} must be positive (a moment of inertia, a mass, a length …)")
+                raise ParameterValueError(
+                    f"{self.name}: {p} = {x:g} must be positive (a moment of inertia, a mass, a length …)"
+                )
             numbers[p] = x
         for text, test in self.checks:
             if not test(numbers):
-                raise ParameterValueError(f"{self.name}: {text} fails for " + ", ".join(f"{k} = {v:g}" for k, v in numbers.items()))
+                raise ParameterValueError(
+                    f"{self.name}: {text} fails for " + ", ".join(f"{k} = {v:g}" for k, v in numbers.items())
+                )
         return Model(self, tuple(numbers[p] for p in self.parameter_names))
 
 
-def compile_equations(equations, coordinates=None, *, t=None, outputs=None, invariants=(), defaults=None,
-                      checks=(), name: str = "") -> CompiledSystem:
+def compile_equations(
+    equations, coordinates=None, *, t=None, outputs=None, invariants=(), defaults=None, checks=(), name: str = ""
+) -> CompiledSystem:
     """Turn residuals ``r(q, q̇, q̈) = 0`` into a compiled first-order system (the one symbolic → numeric seam).
 
     Parameters
@@ -254,7 +266,9 @@ def compile_equations(equations, coordinates=None, *, t=None, outputs=None, inva
             raise EquationFormError("give the coordinates q(t) of a plain column of residuals")
         coordinates = tuple(coordinates)
     if len(residuals) != len(coordinates):
-        raise EquationFormError(f"{len(residuals)} equations for {len(coordinates)} coordinates ({', '.join(map(_name, coordinates))})")
+        raise EquationFormError(
+            f"{len(residuals)} equations for {len(coordinates)} coordinates ({', '.join(map(_name, coordinates))})"
+        )
     if t is None:
         t = coordinates[0].args[0]
     orders = tuple(_order(residuals, q, t) for q in coordinates)
@@ -263,7 +277,9 @@ def compile_equations(equations, coordinates=None, *, t=None, outputs=None, inva
     highest = sp.Matrix([sp.Symbol(f"{n}_ddot" if k == 2 else f"{n}_dot") for n, k in zip(names, orders)])
     mass = r.jacobian(highest)
     if mass.free_symbols & set(highest):
-        raise EquationFormError(f"the equations are not linear in the highest derivatives {', '.join(map(str, highest))}")
+        raise EquationFormError(
+            f"the equations are not linear in the highest derivatives {', '.join(map(str, highest))}"
+        )
     force = r.xreplace({h: 0 for h in highest})
     if sp.expand(mass.det()) == 0:
         raise EquationFormError(f"the coefficient matrix of {', '.join(map(str, highest))} is singular")
@@ -356,7 +372,9 @@ class Model:
         """
         unknown = sorted(set(values) - set(self.state_names))
         if unknown:
-            raise SimulationInputError(f"{self.name}: unknown state(s) {', '.join(unknown)}; the state is {', '.join(self.state_names)}")
+            raise SimulationInputError(
+                f"{self.name}: unknown state(s) {', '.join(unknown)}; the state is {', '.join(self.state_names)}"
+            )
         return np.array([float(values.get(n, 0.0)) for n in self.state_names])
 
     def outputs(self, y) -> dict:
@@ -366,7 +384,10 @@ class Model:
         y = np.asarray(y, dtype=float)
         values = self.system._outputs(y, self.parameters)
         shape = y.shape[1:]
-        return {k: np.broadcast_to(np.asarray(v, dtype=float), shape).copy() for k, v in zip(self.system.output_names, values)}
+        return {
+            k: np.broadcast_to(np.asarray(v, dtype=float), shape).copy()
+            for k, v in zip(self.system.output_names, values)
+        }
 
     def invariants(self, y) -> dict:
         """The conserved outputs at states ``y``."""
@@ -392,7 +413,9 @@ class Trajectory:
         outputs = self.model.outputs(self.y)
         if name in outputs:
             return outputs[name]
-        raise KeyError(f"{name!r} is neither a state ({', '.join(self.model.state_names)}) nor an output ({', '.join(self.model.system.output_names)})")
+        raise KeyError(
+            f"{name!r} is neither a state ({', '.join(self.model.state_names)}) nor an output ({', '.join(self.model.system.output_names)})"
+        )
 
     def invariants(self) -> dict:
         return self.model.invariants(self.y)
@@ -431,8 +454,10 @@ def check_tolerances(rtol, atol, n: int):
     if r.ndim != 0:
         raise ToleranceError(f"rtol must be one number, got {rtol!r}")
     if not math.isfinite(float(r)) or r < MIN_RTOL:
-        raise ToleranceError(f"rtol = {float(r):g} cannot be met: it must be at least {MIN_RTOL:.2g} (100 machine epsilons); "
-                             "solve_ivp would silently raise it to that")
+        raise ToleranceError(
+            f"rtol = {float(r):g} cannot be met: it must be at least {MIN_RTOL:.2g} (100 machine epsilons); "
+            "solve_ivp would silently raise it to that"
+        )
     a = np.asarray(atol, dtype=float)
     if a.ndim not in (0, 1) or (a.ndim == 1 and a.shape != (n,)):
         raise ToleranceError(f"atol must be one number or one per state ({n}), got shape {a.shape}")
@@ -454,8 +479,18 @@ def check_time_span(t_span) -> tuple:
     return t0, t1
 
 
-def simulate(model: Model, y0, t_span, *, n_points: int = 2001, t_eval=None, method: str = "DOP853",
-             rtol: float = DEFAULT_RTOL, atol=DEFAULT_ATOL, max_step: float = np.inf) -> Trajectory:
+def simulate(
+    model: Model,
+    y0,
+    t_span,
+    *,
+    n_points: int = 2001,
+    t_eval=None,
+    method: str = "DOP853",
+    rtol: float = DEFAULT_RTOL,
+    atol=DEFAULT_ATOL,
+    max_step: float = np.inf,
+) -> Trajectory:
     """Integrate ``model`` from ``y0`` over ``t_span`` with :func:`scipy.integrate.solve_ivp`.
 
     Parameters
@@ -479,7 +514,9 @@ def simulate(model: Model, y0, t_span, *, n_points: int = 2001, t_eval=None, met
     y0 = np.asarray(y0, dtype=float)
     n = len(model.state_names)
     if y0.shape != (n,):
-        raise SimulationInputError(f"{model.name}: the initial state needs {n} values ({', '.join(model.state_names)}), got shape {y0.shape}")
+        raise SimulationInputError(
+            f"{model.name}: the initial state needs {n} values ({', '.join(model.state_names)}), got shape {y0.shape}"
+        )
     if not np.all(np.isfinite(y0)):
         raise SimulationInputError(f"{model.name}: the initial state {y0} is not finite")
     rtol, atol = check_tolerances(rtol, atol, n)
@@ -510,7 +547,9 @@ def simulate_segments(segments, y0, t0: float = 0.0, **options) -> Trajectory:
         ys.append(run.y if k == 0 else run.y[:, 1:])
         nfev += run.nfev
         y, start = run.y[:, -1], stop
-    return Trajectory(segments[-1][0], np.concatenate(ts), np.concatenate(ys, axis=1), run.method, run.rtol, run.atol, nfev)
+    return Trajectory(
+        segments[-1][0], np.concatenate(ts), np.concatenate(ys, axis=1), run.method, run.rtol, run.atol, nfev
+    )
 
 
 # --- linear modes from the full equations ---------------------------------------------------------------
@@ -534,7 +573,9 @@ def linear_modes(model: Model, y_eq) -> list:
     Each conjugate pair of eigenvalues ±iω of the Jacobian gives one mode (the eigenvector of +iω).
     """
     values, vectors = np.linalg.eig(jacobian(model, y_eq))
-    modes = [(float(v.imag), vectors[:, k]) for k, v in enumerate(values) if v.imag > 1e-9 * max(1.0, np.max(np.abs(values)))]
+    modes = [
+        (float(v.imag), vectors[:, k]) for k, v in enumerate(values) if v.imag > 1e-9 * max(1.0, np.max(np.abs(values)))
+    ]
     return sorted(modes, key=lambda m: m[0])
 
 

@@ -35,6 +35,7 @@ Traceback (most recent call last):
 ...
 ValueError: frames = 1: an animation needs 2 to 2000 frames
 """
+
 from __future__ import annotations
 
 import base64
@@ -46,20 +47,27 @@ from importlib.resources import files
 
 import numpy as np
 
-from gyrolab.core.units import Q_
-from gyrolab.core.notation.tex import superscript
-from gyrolab.mechanics.models import balanced_gyroscope, gimbal_model, gyropendulum, pendulous_gyrocompass
-from gyrolab.course.experiments import gimbal_formulas
-from gyrolab.mechanics.seam import Trajectory, equilibrium, linear_modes, simulate
 from gyrolab.core.notation.locale import DECIMAL, MINUS
 from gyrolab.core.notation.numbers import reader_number
 from gyrolab.core.notation.symbols import symbol
+from gyrolab.core.notation.tex import superscript
 from gyrolab.core.notation.words import agreeing, counted
+from gyrolab.core.units import Q_
+from gyrolab.course.experiments import gimbal_formulas
+from gyrolab.mechanics.models import balanced_gyroscope, gimbal_model, gyropendulum, pendulous_gyrocompass
+from gyrolab.mechanics.seam import Trajectory, equilibrium, linear_modes, simulate
 from gyrolab.present.base import HtmlView
 from gyrolab.present.html import escape
 
-__all__ = ["PAYLOAD_BUDGET", "quantize", "impulse_animation", "step_moment_animation", "gyropendulum_animation",
-           "gimbal_animation", "gyrocompass_animation"]
+__all__ = [
+    "PAYLOAD_BUDGET",
+    "quantize",
+    "impulse_animation",
+    "step_moment_animation",
+    "gyropendulum_animation",
+    "gimbal_animation",
+    "gyrocompass_animation",
+]
 
 #: What the player can draw: a rotor on its main axis, the gimbal gyroscope's rings, a compass over the horizon.
 KINDS = ("rotor", "gimbal", "compass")
@@ -200,7 +208,10 @@ def _outward(lo: float, hi: float, digits: int = 6) -> tuple[float, float]:
     if size == 0:
         return 0.0, 0.0
     step = 10.0 ** (math.floor(math.log10(size)) - digits + 1)
-    down, up = float(f"{math.floor(lo / step) * step:.{digits + 2}g}"), float(f"{math.ceil(hi / step) * step:.{digits + 2}g}")
+    down, up = (
+        float(f"{math.floor(lo / step) * step:.{digits + 2}g}"),
+        float(f"{math.ceil(hi / step) * step:.{digits + 2}g}"),
+    )
     return min(down, lo), max(up, hi)
 
 
@@ -271,8 +282,14 @@ class Scene:
         world = np.asarray(self.world, dtype=float)
         if world.shape != (3, 3) or not np.allclose(world @ world.T, np.eye(3), atol=1e-9) or np.linalg.det(world) < 0:
             raise ValueError(f"world = {self.world!r}: expected a rotation (three orthonormal rows, right-handed)")
-        if self.kind == "rotor" and (abs(np.dot(self.e0, self.u)) > 1e-9 or abs(np.dot(self.e0, self.v)) > 1e-9 or abs(np.dot(self.u, self.v)) > 1e-9):
-            raise ValueError(f"e0 = {self.e0}, u = {self.u}, v = {self.v}: a rotor's three directions must be perpendicular")
+        if self.kind == "rotor" and (
+            abs(np.dot(self.e0, self.u)) > 1e-9
+            or abs(np.dot(self.e0, self.v)) > 1e-9
+            or abs(np.dot(self.u, self.v)) > 1e-9
+        ):
+            raise ValueError(
+                f"e0 = {self.e0}, u = {self.u}, v = {self.v}: a rotor's three directions must be perpendicular"
+            )
 
 
 def apex_angles(trajectory: Trajectory, e0, u, v) -> tuple:
@@ -284,7 +301,9 @@ def apex_angles(trajectory: Trajectory, e0, u, v) -> tuple:
     e = np.vstack([trajectory["e_xi"], trajectory["e_eta"], trajectory["e_zeta"]])
     along = np.asarray(e0, dtype=float) @ e
     if np.any(along <= 0):
-        raise ValueError("the main axis turns 90° or more away from e0: the apex angles are not defined (choose another e0)")
+        raise ValueError(
+            "the main axis turns 90° or more away from e0: the apex angles are not defined (choose another e0)"
+        )
     return np.arctan2(np.asarray(u, dtype=float) @ e, along), np.arctan2(np.asarray(v, dtype=float) @ e, along)
 
 
@@ -347,18 +366,37 @@ class MotionAnimation(HtmlView):
         x_unit, y_unit = _angle_unit(x_extent), _angle_unit(y_extent)
         t_end = float(t[-1])
         payload = {
-            "kind": s.kind, "title": s.title, "subtitle": s.subtitle, "n": len(t), "t0": float(t[0]), "dt": dt,
+            "kind": s.kind,
+            "title": s.title,
+            "subtitle": s.subtitle,
+            "n": len(t),
+            "t0": float(t[0]),
+            "dt": dt,
             "tdigits": max(0, min(6, math.ceil(-math.log10(dt) - 1e-9))),
             "minutes": t_end >= 600,
-            "x": quantize(self.x), "y": quantize(self.y), "k": [float(self.scale[0]), float(self.scale[1])],
-            "xunit": [x_unit[0], x_unit[1]], "yunit": [y_unit[0], y_unit[1]], "xlabel": s.x_label, "ylabel": s.y_label,
-            "equal": s.equal_aspect, "world": [list(r) for r in s.world],
-            "axes": [[list(v), label] for v, label in s.axes], "arrows": [[list(v), label] for v, label in s.arrows],
-            "e0": list(s.e0), "u": list(s.u), "v": list(s.v), "centre": s.centre, "beta0": s.beta0,
-            "marker": None if s.marker is None else [float(s.marker[0]), float(s.marker[1])], "markerLabel": s.marker_label,
-            "playMs": round(self.playback_s * 1000), "autoplay": bool(self.autoplay),
+            "x": quantize(self.x),
+            "y": quantize(self.y),
+            "k": [float(self.scale[0]), float(self.scale[1])],
+            "xunit": [x_unit[0], x_unit[1]],
+            "yunit": [y_unit[0], y_unit[1]],
+            "xlabel": s.x_label,
+            "ylabel": s.y_label,
+            "equal": s.equal_aspect,
+            "world": [list(r) for r in s.world],
+            "axes": [[list(v), label] for v, label in s.axes],
+            "arrows": [[list(v), label] for v, label in s.arrows],
+            "e0": list(s.e0),
+            "u": list(s.u),
+            "v": list(s.v),
+            "centre": s.centre,
+            "beta0": s.beta0,
+            "marker": None if s.marker is None else [float(s.marker[0]), float(s.marker[1])],
+            "markerLabel": s.marker_label,
+            "playMs": round(self.playback_s * 1000),
+            "autoplay": bool(self.autoplay),
             "notes": [self.scale_note(), self.speed_note()],
-            "decimal": DECIMAL, "minus": MINUS,
+            "decimal": DECIMAL,
+            "minus": MINUS,
         }
         return _tidy(payload)
 
@@ -372,8 +410,10 @@ class MotionAnimation(HtmlView):
 
     def _text(self) -> str:
         t = self.times
-        return (f"Анімація «{self.scene.title}»: {counted(self.frames, 'кадр')}, t від {_number(float(t[0]))} до {_number(float(t[-1]))} с; "
-                f"{self.scale_note()}. Її показують JupyterLab (запустіть клітинку) і вебверсія зошита.")
+        return (
+            f"Анімація «{self.scene.title}»: {counted(self.frames, 'кадр')}, t від {_number(float(t[0]))} до {_number(float(t[-1]))} с; "
+            f"{self.scale_note()}. Її показують JupyterLab (запустіть клітинку) і вебверсія зошита."
+        )
 
     def _repr_mimebundle_(self, include=None, exclude=None) -> dict:
         return {"text/html": self._repr_html_(), "text/plain": repr(self)}
@@ -384,25 +424,27 @@ class MotionAnimation(HtmlView):
         return len(self._repr_html_().encode("utf-8"))
 
 
-_STYLE = (".gl-anim{font:14px/1.35 system-ui,-apple-system,'Segoe UI',sans-serif;color:#222;background:#fff;border:1px solid #ccc;"
-          "border-radius:6px;padding:8px;margin:8px 0;max-width:100%;box-sizing:border-box;overflow:hidden}"
-          ".gl-anim *{box-sizing:border-box}"
-          ".gl-anim .gl-anim-title{font-weight:600;margin:0 0 2px}.gl-anim .gl-anim-sub{color:#555;font-size:12px;margin:0 0 6px}"
-          ".gl-anim .gl-anim-views{display:flex;flex-wrap:wrap;gap:8px}.gl-anim canvas{display:block;max-width:100%;touch-action:none;"
-          "border:1px solid #e2e2e2;border-radius:4px;background:#fff}"
-          ".gl-anim canvas:focus-visible,.gl-anim button:focus-visible,.gl-anim input:focus-visible{outline:3px solid #1a5fb4;outline-offset:2px}"
-          ".gl-anim .gl-anim-controls{display:flex;flex-wrap:wrap;align-items:center;gap:6px;margin-top:8px}"
-          ".gl-anim button{font:inherit;min-width:44px;min-height:36px;padding:2px 10px;border:1px solid #888;border-radius:4px;"
-          "background:#f4f4f4;color:#111;cursor:pointer}.gl-anim button:hover{background:#e6e6e6}"
-          ".gl-anim input[type=range]{flex:1 1 140px;min-width:120px;max-width:100%;margin:0}"
-          ".gl-anim output{font-variant-numeric:tabular-nums;min-width:9.5em;white-space:nowrap}"
-          ".gl-anim .gl-anim-note{font-size:12px;color:#444;margin:6px 0 0}"
-          # what the reader can do says only what the medium allows: keys where there is a keyboard and a mouse,
-          # nothing that moves on paper (a frame is printed, and a note says so)
-          # (the paper's note is also hidden="hidden": a notebook not yet trusted shows the player without this style)
-          "@media (hover:none),(pointer:coarse){.gl-anim .gl-anim-keys{display:none}}"
-          "@media print{.gl-anim .gl-anim-controls,.gl-anim .gl-anim-keys,.gl-anim .gl-anim-live{display:none}"
-          ".gl-anim .gl-anim-paper[hidden]{display:block!important}}")
+_STYLE = (
+    ".gl-anim{font:14px/1.35 system-ui,-apple-system,'Segoe UI',sans-serif;color:#222;background:#fff;border:1px solid #ccc;"
+    "border-radius:6px;padding:8px;margin:8px 0;max-width:100%;box-sizing:border-box;overflow:hidden}"
+    ".gl-anim *{box-sizing:border-box}"
+    ".gl-anim .gl-anim-title{font-weight:600;margin:0 0 2px}.gl-anim .gl-anim-sub{color:#555;font-size:12px;margin:0 0 6px}"
+    ".gl-anim .gl-anim-views{display:flex;flex-wrap:wrap;gap:8px}.gl-anim canvas{display:block;max-width:100%;touch-action:none;"
+    "border:1px solid #e2e2e2;border-radius:4px;background:#fff}"
+    ".gl-anim canvas:focus-visible,.gl-anim button:focus-visible,.gl-anim input:focus-visible{outline:3px solid #1a5fb4;outline-offset:2px}"
+    ".gl-anim .gl-anim-controls{display:flex;flex-wrap:wrap;align-items:center;gap:6px;margin-top:8px}"
+    ".gl-anim button{font:inherit;min-width:44px;min-height:36px;padding:2px 10px;border:1px solid #888;border-radius:4px;"
+    "background:#f4f4f4;color:#111;cursor:pointer}.gl-anim button:hover{background:#e6e6e6}"
+    ".gl-anim input[type=range]{flex:1 1 140px;min-width:120px;max-width:100%;margin:0}"
+    ".gl-anim output{font-variant-numeric:tabular-nums;min-width:9.5em;white-space:nowrap}"
+    ".gl-anim .gl-anim-note{font-size:12px;color:#444;margin:6px 0 0}"
+    # what the reader can do says only what the medium allows: keys where there is a keyboard and a mouse,
+    # nothing that moves on paper (a frame is printed, and a note says so)
+    # (the paper's note is also hidden="hidden": a notebook not yet trusted shows the player without this style)
+    "@media (hover:none),(pointer:coarse){.gl-anim .gl-anim-keys{display:none}}"
+    "@media print{.gl-anim .gl-anim-controls,.gl-anim .gl-anim-keys,.gl-anim .gl-anim-live{display:none}"
+    ".gl-anim .gl-anim-paper[hidden]{display:block!important}}"
+)
 
 
 _PLAY, _PAUSE = "M5 3v14l12-7z", "M4 3h4v14H4zM12 3h4v14h-4z"
@@ -447,21 +489,27 @@ def _player_html(data: dict) -> str:
     )
 
 
-def animate(trajectory: Trajectory, scene: Scene, x, y, *, scale=None, playback_s: float = 12.0, autoplay: bool = True) -> MotionAnimation:
+def animate(
+    trajectory: Trajectory, scene: Scene, x, y, *, scale=None, playback_s: float = 12.0, autoplay: bool = True
+) -> MotionAnimation:
     """A player of ``trajectory``: one frame a sample (a uniform time grid), the angles ``x``, ``y`` (rad) of each frame.
 
     ``scale`` — the 3D picture's magnification, one number or (kx, ky); by default :func:`nice_scale` of the largest
     deviation (one factor for both angles of a rotor or a gimbal, one each for the compass's azimuth and tilt).
     """
     if not isinstance(trajectory, Trajectory):
-        raise TypeError(f"trajectory: expected a gyrolab.mechanics.seam.Trajectory (from simulate), got {type(trajectory).__name__}")
+        raise TypeError(
+            f"trajectory: expected a gyrolab.mechanics.seam.Trajectory (from simulate), got {type(trajectory).__name__}"
+        )
     if not isinstance(scene, Scene):
         raise TypeError(f"scene: expected a Scene, got {type(scene).__name__}")
     t = np.asarray(trajectory.t, dtype=float)
     _frames(len(t))
     steps = np.diff(t)
     if not np.all(steps > 0) or np.ptp(steps) > 1e-9 * (t[-1] - t[0]):
-        raise ValueError("the trajectory's times must be a uniform grid (simulate with n_points, without t_eval): the player plays frames at equal steps")
+        raise ValueError(
+            "the trajectory's times must be a uniform grid (simulate with n_points, without t_eval): the player plays frames at equal steps"
+        )
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     if x.shape != t.shape or y.shape != t.shape:
         raise ValueError(f"x and y need one angle a frame ({len(t)}), got shapes {x.shape} and {y.shape}")
@@ -496,77 +544,149 @@ _FIXED_AXES = (((1.0, 0.0, 0.0), "ξ"), ((0.0, 1.0, 0.0), "η"), ((0.0, 0.0, 1.0
 _ROTOR_TEXT = "J = {J} кг·м², Jₑ = {J_e} кг·м², n = {n} об/хв"
 
 
-def impulse_animation(J: float = 5e-4, J_e: float = 3e-4, spin_rpm: float = 3000.0, impulse: float = 0.01, *, periods: float = 3.0,
-                      frames: int = 361, playback_s: float = 12.0, autoplay: bool = True) -> MotionAnimation:
+def impulse_animation(
+    J: float = 5e-4,
+    J_e: float = 3e-4,
+    spin_rpm: float = 3000.0,
+    impulse: float = 0.01,
+    *,
+    periods: float = 3.0,
+    frames: int = 361,
+    playback_s: float = 12.0,
+    autoplay: bool = True,
+) -> MotionAnimation:
     """(a) The free balanced gyroscope after an instantaneous impulse ``impulse`` (N·m·s) about the inner axis η.
 
     The rotor of task 2.12, variant 1 (J, J_e, kg·m²) at the slider's defaults of figure 2.8 (3000 rpm, 0.01 N·m·s);
     β̇(0) = S/J_e, as :func:`gyrolab.course.experiments.impulse_nutation` kicks it.  The axis leaves at right angles
     to the impulse and circles the new angular momentum: the nutation cone, ``periods`` periods 2π·J_e/H.
     """
-    J, J_e, impulse, periods = (_positive(n, v) for n, v in (("J", J), ("J_e", J_e), ("impulse", impulse), ("periods", periods)))
+    J, J_e, impulse, periods = (
+        _positive(n, v) for n, v in (("J", J), ("J_e", J_e), ("impulse", impulse), ("periods", periods))
+    )
     spin = _rad_per_s(_positive("spin_rpm", spin_rpm, "a positive rotor speed, rev/min"))
     frames = _frames(frames)
     model = balanced_gyroscope().bind(J=J, J_e=J_e)
     t_end = periods * 2 * math.pi * J_e / (J * spin)
     run = simulate(model, model.initial_state(beta_dot=impulse / J_e, gamma_dot=spin), (0.0, t_end), n_points=frames)
     e0, u, v = (0.0, 0.0, 1.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)
-    scene = Scene("rotor", "Вільний зрівноважений гіроскоп після удару: конус нутації",
-                  "відхилення до ξ", "відхилення до η",
-                  subtitle=_ROTOR_TEXT.format(J=_number(J), J_e=_number(J_e), n=_number(spin_rpm, 4)) + f", удар S = {_number(impulse)} Н·м·с навколо η",
-                  axes=_FIXED_AXES, arrows=(((0.0, 1.0, 0.0), "S"),), e0=e0, u=u, v=v)
+    scene = Scene(
+        "rotor",
+        "Вільний зрівноважений гіроскоп після удару: конус нутації",
+        "відхилення до ξ",
+        "відхилення до η",
+        subtitle=_ROTOR_TEXT.format(J=_number(J), J_e=_number(J_e), n=_number(spin_rpm, 4))
+        + f", удар S = {_number(impulse)} Н·м·с навколо η",
+        axes=_FIXED_AXES,
+        arrows=(((0.0, 1.0, 0.0), "S"),),
+        e0=e0,
+        u=u,
+        v=v,
+    )
     return animate(run, scene, *apex_angles(run, e0, u, v), playback_s=playback_s, autoplay=autoplay)
 
 
-def step_moment_animation(J: float = 5e-4, J_e: float = 3e-4, spin_rpm: float = 3000.0, moment: float = 0.5, *, periods: float = 2.0,
-                          frames: int = 401, playback_s: float = 14.0, autoplay: bool = True) -> MotionAnimation:
+def step_moment_animation(
+    J: float = 5e-4,
+    J_e: float = 3e-4,
+    spin_rpm: float = 3000.0,
+    moment: float = 0.5,
+    *,
+    periods: float = 2.0,
+    frames: int = 401,
+    playback_s: float = 14.0,
+    autoplay: bool = True,
+) -> MotionAnimation:
     """(b) The balanced gyroscope under a constant moment ``moment`` (N·m) suddenly applied about −η at t = 0.
 
     The rotor and moment at the defaults of figure 2.8 (task 2.12's rotor, 3000 rpm, 0.5 N·m), M_y = −M as in
     :func:`gyrolab.course.experiments.step_nutation`: the axis precesses at right angles to the moment (towards −η)
     and nods while it precesses — the cycloid, ``periods`` nutation periods.
     """
-    J, J_e, moment, periods = (_positive(n, v) for n, v in (("J", J), ("J_e", J_e), ("moment", moment), ("periods", periods)))
+    J, J_e, moment, periods = (
+        _positive(n, v) for n, v in (("J", J), ("J_e", J_e), ("moment", moment), ("periods", periods))
+    )
     spin = _rad_per_s(_positive("spin_rpm", spin_rpm, "a positive rotor speed, rev/min"))
     frames = _frames(frames)
     model = balanced_gyroscope().bind(J=J, J_e=J_e, M_y=-moment)
     t_end = periods * 2 * math.pi * J_e / (J * spin)
     run = simulate(model, model.initial_state(gamma_dot=spin), (0.0, t_end), n_points=frames)
     e0, u, v = (0.0, 0.0, 1.0), (0.0, -1.0, 0.0), (1.0, 0.0, 0.0)
-    scene = Scene("rotor", "Раптово прикладений сталий момент: прецесія з нутацією (циклоїда)",
-                  "відхилення до −η (прецесія)", "відхилення до ξ",
-                  subtitle=_ROTOR_TEXT.format(J=_number(J), J_e=_number(J_e), n=_number(spin_rpm, 4)) + f", момент M = {_number(moment)} Н·м навколо −η",
-                  axes=_FIXED_AXES, arrows=(((0.0, -1.0, 0.0), "M"),), e0=e0, u=u, v=v)
+    scene = Scene(
+        "rotor",
+        "Раптово прикладений сталий момент: прецесія з нутацією (циклоїда)",
+        "відхилення до −η (прецесія)",
+        "відхилення до ξ",
+        subtitle=_ROTOR_TEXT.format(J=_number(J), J_e=_number(J_e), n=_number(spin_rpm, 4))
+        + f", момент M = {_number(moment)} Н·м навколо −η",
+        axes=_FIXED_AXES,
+        arrows=(((0.0, -1.0, 0.0), "M"),),
+        e0=e0,
+        u=u,
+        v=v,
+    )
     return animate(run, scene, *apex_angles(run, e0, u, v), playback_s=playback_s, autoplay=autoplay)
 
 
-def gyropendulum_animation(J: float = 5e-4, J_e: float = 4e-4, m: float = 0.5, l: float = 0.02, g: float = 9.8062,
-                           spin_rpm: float = 600.0, tilt: float = 0.1, *, slow_periods: float = 2.0, frames: int = 801,
-                           playback_s: float = 20.0, autoplay: bool = True) -> MotionAnimation:
+def gyropendulum_animation(
+    J: float = 5e-4,
+    J_e: float = 4e-4,
+    m: float = 0.5,
+    l: float = 0.02,
+    g: float = 9.8062,
+    spin_rpm: float = 600.0,
+    tilt: float = 0.1,
+    *,
+    slow_periods: float = 2.0,
+    frames: int = 801,
+    playback_s: float = 20.0,
+    autoplay: bool = True,
+) -> MotionAnimation:
     """(c) The gyropendulum released at rest tilted by ``tilt`` (rad): the slow precession and the fast nutation together.
 
     The body of ``simulation_plots.formula_error("gyropendulum")`` (J, J_e kg·m², m kg, l m, g m/s²); at 600 rpm the fast frequency is about 19
     times the slow one, so both show.  Oscillation angles δ₁, δ₂ (the figure axis is the vertical ξ, pointing
     down, at rest); the run lasts ``slow_periods`` periods of the slow mode (4.2) ω₁ ≈ mgl/H.
     """
-    J, J_e, m, l, g, tilt, slow_periods = (_positive(n, v) for n, v in (("J", J), ("J_e", J_e), ("m", m), ("l", l), ("g", g),
-                                                                         ("tilt", tilt), ("slow_periods", slow_periods)))
+    J, J_e, m, l, g, tilt, slow_periods = (
+        _positive(n, v)
+        for n, v in (
+            ("J", J),
+            ("J_e", J_e),
+            ("m", m),
+            ("l", l),
+            ("g", g),
+            ("tilt", tilt),
+            ("slow_periods", slow_periods),
+        )
+    )
     if tilt >= 1.0:
-        raise ValueError(f"tilt = {tilt:g}: expected a tilt below 1 rad (the apex angles need the axis below the horizon)")
+        raise ValueError(
+            f"tilt = {tilt:g}: expected a tilt below 1 rad (the apex angles need the axis below the horizon)"
+        )
     spin = _rad_per_s(_positive("spin_rpm", spin_rpm, "a positive rotor speed, rev/min"))
     frames = _frames(frames)
     model = gyropendulum().bind(J=J, J_e=J_e, m=m, l=l, g=g)
-    slow = linear_modes(model, model.initial_state(varphi_dot=spin))[0][0]   # ω₁ of the linearised equations
+    slow = linear_modes(model, model.initial_state(varphi_dot=spin))[0][0]  # ω₁ of the linearised equations
     t_end = slow_periods * 2 * math.pi / slow
     run = simulate(model, model.initial_state(delta_1=tilt, varphi_dot=spin), (0.0, t_end), n_points=frames)
     e0, u, v = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
-    scene = Scene("rotor", "Гіромаятник: повільна прецесія і швидка нутація",
-                  "відхилення до η", "відхилення до ζ",
-                  subtitle=(f"J = {_number(J)} кг·м², Jₑ = {_number(J_e)} кг·м², m = {_number(m)} кг, l = {_number(l)} м, "
-                            f"n = {_number(spin_rpm, 4)} об/хв; відпущено з нахилом {_number(tilt)} рад"),
-                  world=((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (-1.0, 0.0, 0.0)),
-                  axes=(((1.0, 0.0, 0.0), "ξ (вертикаль, униз)"), ((0.0, 1.0, 0.0), "η"), ((0.0, 0.0, 1.0), "ζ")),
-                  e0=e0, u=u, v=v, centre=0.62)
+    scene = Scene(
+        "rotor",
+        "Гіромаятник: повільна прецесія і швидка нутація",
+        "відхилення до η",
+        "відхилення до ζ",
+        subtitle=(
+            f"J = {_number(J)} кг·м², Jₑ = {_number(J_e)} кг·м², m = {_number(m)} кг, l = {_number(l)} м, "
+            f"n = {_number(spin_rpm, 4)} об/хв; відпущено з нахилом {_number(tilt)} рад"
+        ),
+        world=((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (-1.0, 0.0, 0.0)),
+        axes=(((1.0, 0.0, 0.0), "ξ (вертикаль, униз)"), ((0.0, 1.0, 0.0), "η"), ((0.0, 0.0, 1.0), "ζ")),
+        e0=e0,
+        u=u,
+        v=v,
+        centre=0.62,
+    )
     return animate(run, scene, *apex_angles(run, e0, u, v), playback_s=playback_s, autoplay=autoplay)
 
 
@@ -574,9 +694,19 @@ def gyropendulum_animation(J: float = 5e-4, J_e: float = 4e-4, m: float = 0.5, l
 GIMBALS = {"J_2X": 4e-5, "J_1X": 2e-5, "J_1Y": 3e-5, "J_1Z": 1.5e-5}
 
 
-def gimbal_animation(spin_rpm: float = 20000.0, beta0: float = 0.5, kick: float = 50.0, *, J: float = 1e-4, J_e: float = 6e-5,
-                     inertias: dict | None = None, periods: float = 16.0, frames: int = 641, playback_s: float = 16.0,
-                     autoplay: bool = True) -> MotionAnimation:
+def gimbal_animation(
+    spin_rpm: float = 20000.0,
+    beta0: float = 0.5,
+    kick: float = 50.0,
+    *,
+    J: float = 1e-4,
+    J_e: float = 6e-5,
+    inertias: dict | None = None,
+    periods: float = 16.0,
+    frames: int = 641,
+    playback_s: float = 16.0,
+    autoplay: bool = True,
+) -> MotionAnimation:
     """(d) The gimbal gyroscope at β = ``beta0`` (rad) given a rate ``kick`` (rad/s) about the outer axis: nutation and drift.
 
     The gimbals and rotor of ``simulation_plots.formula_error("gimbal")`` (``inertias``: J_2X, J_1X, J_1Y, J_1Z; J, J_e, kg·m²), started as
@@ -594,19 +724,43 @@ def gimbal_animation(spin_rpm: float = 20000.0, beta0: float = 0.5, kick: float 
     # the nutation period from (4.4) with the corrected J₂, as the chapter's formulas give it at β₀
     lam = gimbal_formulas(inertias, J, J_e, J * spin, beta0, abs(kick))["lambda"]
     t_end = periods * 2 * math.pi / lam
-    run = simulate(model, model.initial_state(beta=beta0, alpha_dot=kick, gamma_dot=spin - kick * math.sin(beta0)), (0.0, t_end),
-                   n_points=frames)
-    scene = Scene("gimbal", "Гіроскоп у кардановому підвісі: нутація і дрейф",
-                  "α (зовнішня рамка)", "β − β₀ (внутрішня рамка)",
-                  subtitle=(f"J = {_number(J)} кг·м², Jₑ = {_number(J_e)} кг·м², n = {_number(spin_rpm, 4)} об/хв, β₀ = {_number(beta0)} рад; "
-                            f"поштовх α̇(0) = {_number(kick)} рад/с"),
-                  axes=(((1.0, 0.0, 0.0), "ξ (зовнішня вісь)"), ((0.0, 1.0, 0.0), "η"), ((0.0, 0.0, 1.0), "ζ")), beta0=beta0)
+    run = simulate(
+        model,
+        model.initial_state(beta=beta0, alpha_dot=kick, gamma_dot=spin - kick * math.sin(beta0)),
+        (0.0, t_end),
+        n_points=frames,
+    )
+    scene = Scene(
+        "gimbal",
+        "Гіроскоп у кардановому підвісі: нутація і дрейф",
+        "α (зовнішня рамка)",
+        "β − β₀ (внутрішня рамка)",
+        subtitle=(
+            f"J = {_number(J)} кг·м², Jₑ = {_number(J_e)} кг·м², n = {_number(spin_rpm, 4)} об/хв, β₀ = {_number(beta0)} рад; "
+            f"поштовх α̇(0) = {_number(kick)} рад/с"
+        ),
+        axes=(((1.0, 0.0, 0.0), "ξ (зовнішня вісь)"), ((0.0, 1.0, 0.0), "η"), ((0.0, 0.0, 1.0), "ζ")),
+        beta0=beta0,
+    )
     return animate(run, scene, run["alpha"], run["beta"] - beta0, playback_s=playback_s, autoplay=autoplay)
 
 
-def gyrocompass_animation(H: float = 3.0, m: float = 0.5, l: float = 0.02, g: float = 9.8062, omega: float = 7.292e-5,
-                          latitude_deg: float = 45.0, R: float = 6.378e6, V_N: float = 0.0, offset_deg: float = 1.0, *,
-                          periods: float = 2.0, frames: int = 481, playback_s: float = 20.0, autoplay: bool = True) -> MotionAnimation:
+def gyrocompass_animation(
+    H: float = 3.0,
+    m: float = 0.5,
+    l: float = 0.02,
+    g: float = 9.8062,
+    omega: float = 7.292e-5,
+    latitude_deg: float = 45.0,
+    R: float = 6.378e6,
+    V_N: float = 0.0,
+    offset_deg: float = 1.0,
+    *,
+    periods: float = 2.0,
+    frames: int = 481,
+    playback_s: float = 20.0,
+    autoplay: bool = True,
+) -> MotionAnimation:
     """(e) The pendulous gyrocompass started ``offset_deg`` east of its equilibrium: its axis swings about the meridian.
 
     The compass of ``simulation_plots.formula_error("gyrocompass")`` (m kg, l m, g m/s², the Earth's ω rad/s and R m, latitude 45°) with
@@ -614,22 +768,40 @@ def gyrocompass_animation(H: float = 3.0, m: float = 0.5, l: float = 0.02, g: fl
     :func:`gyrolab.mechanics.models.pendulous_gyrocompass`), so the axis swings about the equilibrium — the meridian,
     tilted slightly up — with a constant amplitude; a real compass damps the swing.  ``periods`` periods.
     """
-    H, m, l, g, omega, R, periods = (_positive(n, v) for n, v in (("H", H), ("m", m), ("l", l), ("g", g), ("omega", omega), ("R", R),
-                                                                   ("periods", periods)))
-    latitude_deg, V_N, offset_deg = _finite("latitude_deg", latitude_deg), _finite("V_N", V_N), _finite("offset_deg", offset_deg)
+    H, m, l, g, omega, R, periods = (
+        _positive(n, v)
+        for n, v in (("H", H), ("m", m), ("l", l), ("g", g), ("omega", omega), ("R", R), ("periods", periods))
+    )
+    latitude_deg, V_N, offset_deg = (
+        _finite("latitude_deg", latitude_deg),
+        _finite("V_N", V_N),
+        _finite("offset_deg", offset_deg),
+    )
     if not abs(latitude_deg) < 80:
-        raise ValueError(f"latitude_deg = {latitude_deg:g}: expected a latitude within ±80° (a gyrocompass loses the meridian near the poles)")
+        raise ValueError(
+            f"latitude_deg = {latitude_deg:g}: expected a latitude within ±80° (a gyrocompass loses the meridian near the poles)"
+        )
     if not 0 < abs(offset_deg) <= 20:
         raise ValueError(f"offset_deg = {offset_deg:g}: expected a start 0 < |offset| ≤ 20° off the equilibrium")
     frames = _frames(frames)
-    model = pendulous_gyrocompass().bind(H=H, m=m, g_pl=g, l=l, omega_pl=omega, R_pl=R, varphi=math.radians(latitude_deg), V_N=V_N)
+    model = pendulous_gyrocompass().bind(
+        H=H, m=m, g_pl=g, l=l, omega_pl=omega, R_pl=R, varphi=math.radians(latitude_deg), V_N=V_N
+    )
     y_eq = equilibrium(model, np.zeros(2), rate_scale=omega)
-    t_end = periods * 2 * math.pi / linear_modes(model, y_eq)[0][0]   # the linear period (the Jacobian's)
+    t_end = periods * 2 * math.pi / linear_modes(model, y_eq)[0][0]  # the linear period (the Jacobian's)
     run = simulate(model, y_eq + np.array([math.radians(offset_deg), 0.0]), (0.0, t_end), n_points=frames)
-    scene = Scene("compass", "Маятниковий гірокомпас: головна вісь коливається навколо меридіана",
-                  "азимут α (на схід)", "нахил β (північ угору)",
-                  subtitle=(f"H = {_number(H)} Н·м·с, m = {_number(m)} кг, l = {_number(l)} м, широта {_number(latitude_deg)}°, "
-                            f"{symbol('V_N').text} = {_number(V_N)}\u00a0м/с; старт за {_number(offset_deg)}° на схід від рівноваги; без загасання"),
-                  world=((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
-                  marker=(float(y_eq[0]), float(y_eq[1])), marker_label="рівновага", equal_aspect=False)
+    scene = Scene(
+        "compass",
+        "Маятниковий гірокомпас: головна вісь коливається навколо меридіана",
+        "азимут α (на схід)",
+        "нахил β (північ угору)",
+        subtitle=(
+            f"H = {_number(H)} Н·м·с, m = {_number(m)} кг, l = {_number(l)} м, широта {_number(latitude_deg)}°, "
+            f"{symbol('V_N').text} = {_number(V_N)}\u00a0м/с; старт за {_number(offset_deg)}° на схід від рівноваги; без загасання"
+        ),
+        world=((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
+        marker=(float(y_eq[0]), float(y_eq[1])),
+        marker_label="рівновага",
+        equal_aspect=False,
+    )
     return animate(run, scene, run["alpha"], run["beta"], playback_s=playback_s, autoplay=autoplay)

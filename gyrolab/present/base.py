@@ -27,6 +27,7 @@ Examples
 |---|---|
 | усі | a\\|b |
 """
+
 from __future__ import annotations
 
 from gyrolab.core.task import Solution, Task
@@ -90,6 +91,7 @@ def markdown_table(header, rows, *, escape: bool = True) -> str:
     |---|---|
     | 1 | x\|y |
     """
+
     def line(cells) -> str:
         return "| " + " | ".join(c.replace("|", r"\|") if escape else c for c in cells) + " |"
 

@@ -6,6 +6,7 @@ Examples
 >>> toc_pages(pathlib.Path(__file__).resolve().parents[2])[0]
 'book/index'
 """
+
 from __future__ import annotations
 
 import pathlib

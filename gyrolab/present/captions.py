@@ -23,6 +23,7 @@ Examples
 >>> caption("довжина маятника з періодом $T_c$", "L_{c}", "км", html=True)
 'довжина маятника з періодом T<sub>c</sub> (L<sub>c</sub>, км)'
 """
+
 from __future__ import annotations
 
 import html as _html
@@ -34,7 +35,15 @@ from gyrolab.core.notation.tex import html_text, plain_text
 from gyrolab.core.task import Solution, Task
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES
 
-__all__ = ["caption", "element_label", "result_symbol", "variant_label", "variant_value", "variant_phrase", "variant_title"]
+__all__ = [
+    "caption",
+    "element_label",
+    "result_symbol",
+    "variant_label",
+    "variant_value",
+    "variant_phrase",
+    "variant_title",
+]
 
 
 def caption(label: str, symbol: str = "", unit: str = "", *, html: bool = False) -> str:
@@ -82,7 +91,9 @@ def result_symbol(solution: Solution, name: str) -> str:
     """
     for step in reversed(solution.steps):
         if step.formula.symbol == name:
-            return step.formula.lhs_latex or symbol_latex(step.formula.symbol)  # the book's symbol (the table of symbols)
+            return step.formula.lhs_latex or symbol_latex(
+                step.formula.symbol
+            )  # the book's symbol (the table of symbols)
     return ""
 
 
@@ -105,8 +116,11 @@ _VECTORS = {
 _SCALARS = {"T": ("кінетична енергія", "T"), "Pi": ("потенціальна енергія", r"\Pi")}
 #: The gimbal's bodies by the key task 3.3 gives their angular momenta: the body (genitive) and the frame whose axes
 #: the projections are on (the solution does not carry it; ``present.equations_views`` shows the same).
-_GIMBAL_BODIES = {"outer": ("зовнішньої рамки на її осі", 1), "inner": ("внутрішньої рамки на її осі", 2),
-                  "rotor": ("ротора на осі внутрішньої рамки", 2)}
+_GIMBAL_BODIES = {
+    "outer": ("зовнішньої рамки на її осі", 1),
+    "inner": ("внутрішньої рамки на її осі", 2),
+    "rotor": ("ротора на осі внутрішньої рамки", 2),
+}
 #: Task 3.6's coefficients of the kinetic energy T = ½ A(β) α̇² + ½ J₃ β̇² + H²/2J, A(β) = J₁ + J₂ cos²β, by key.
 _INERTIAS = {
     "A": ("зведений момент інерції відносно зовнішньої осі", "A"),
@@ -152,15 +166,22 @@ def element_label(symbolic: Mapping, chain: tuple) -> tuple[str, str] | None:
     shape = tuple(s[0] for s in steps)
     names = symbolic.get("names", AXIS_NAMES)
     if key in ("dcm", "dcm_spherical") and shape == ("cell",):
-        (_, i, j), = steps
+        ((_, i, j),) = steps
         words = f"елемент ({i}, {j}) матриці напрямних косинусів"
         if key == "dcm_spherical":
             words += " за теоремою косинусів сферичного трикутника"
         return words, rf"a_{{{i}{j}}} = \cos({names[0][i - 1]}, {names[3][j - 1]})"
     if key == "inertia_about_pole" and shape == ("cell",):
-        (_, i, j), = steps
-        axes = _axis(AXIS_NAMES[_BODY][i - 1]) if i == j else f"{_axis(AXIS_NAMES[_BODY][i - 1])} і {_axis(AXIS_NAMES[_BODY][j - 1])}"
-        return f"елемент ({i}, {j}) матриці моментів інерції відносно точки підвісу ({'вісь' if i == j else 'осі'} {axes})", ""
+        ((_, i, j),) = steps
+        axes = (
+            _axis(AXIS_NAMES[_BODY][i - 1])
+            if i == j
+            else f"{_axis(AXIS_NAMES[_BODY][i - 1])} і {_axis(AXIS_NAMES[_BODY][j - 1])}"
+        )
+        return (
+            f"елемент ({i}, {j}) матриці моментів інерції відносно точки підвісу ({'вісь' if i == j else 'осі'} {axes})",
+            "",
+        )
     if key == "rates" and shape == ("key", "component"):
         (_, title), (_, k) = steps
         frames = [v for v in symbolic["rates"][title] if isinstance(v, int)]
@@ -197,6 +218,7 @@ def element_label(symbolic: Mapping, chain: tuple) -> tuple[str, str] | None:
 
 
 # --------------------------------------------------------------------- the name of a variant
+
 
 def variant_label(task: Task, variant: str) -> str:
     """The task's own name of a variant (``"варіант 7"``, ``"4: Земля, n = 60 000 об/хв"``, ``"Марс"``), as a reader

@@ -13,15 +13,16 @@ Examples
   4.4 — той самий гіротахометр на Місяці. Модель не застосовна: гіротахометра (двоступеневого гіроскопа з пружиною) в gyrolab немає; у (4.6) ω₀ = √(c/J₁) планети немає взагалі
   4.8 — двоступеневий гірокомпас на Місяці. Модель не застосовна: двоступеневого гірокомпаса в gyrolab немає
 """
+
 from __future__ import annotations
 
 import math
 
+from gyrolab.core.notation.numbers import reader_number
+from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.course.confirmations import DIRECTION_UK, NUMBER, Check, Confirmation, direction, general
 from gyrolab.course.confirmations import chapter2 as confirmations2
 from gyrolab.course.confirmations import chapter4 as confirmations4
-from gyrolab.core.notation.numbers import reader_number
-from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.present.base import MarkdownView, markdown_table
 
 __all__ = ["ConfirmationView", "confirmation"]
@@ -80,8 +81,18 @@ def _tolerance(c: Check) -> str:
 
 
 def _row_cells(c: Check) -> list[str]:
-    model = (_absolute_value(c.model, c.tolerance) if c.absolute_unit_uk and c.tolerance > 0 else _value(c.model, c.ratio, c.tolerance))
-    return [marked_numbers(c.label_uk), _value(c.formula, c.ratio, c.tolerance), model, _tolerance(c), marked_numbers(c.verdict_uk)]
+    model = (
+        _absolute_value(c.model, c.tolerance)
+        if c.absolute_unit_uk and c.tolerance > 0
+        else _value(c.model, c.ratio, c.tolerance)
+    )
+    return [
+        marked_numbers(c.label_uk),
+        _value(c.formula, c.ratio, c.tolerance),
+        model,
+        _tolerance(c),
+        marked_numbers(c.verdict_uk),
+    ]
 
 
 def _drift_text(c: Confirmation) -> str:
@@ -124,17 +135,32 @@ class ConfirmationView(MarkdownView):
     def _markdown(self) -> str:
         parts = []
         for c in self._modelled():
-            lines = [f"**Задача {c.task_id}** — повна модель: {c.model_uk}", "", f"*Умови моделювання:* {marked_numbers(c.situation_uk)}.", "",
-                     markdown_table(["величина", "за формулою", "повна модель", "допуск (обґрунтування)", "висновок"],
-                                    [_row_cells(k) for k in c.checks]), ""]
+            lines = [
+                f"**Задача {c.task_id}** — повна модель: {c.model_uk}",
+                "",
+                f"*Умови моделювання:* {marked_numbers(c.situation_uk)}.",
+                "",
+                markdown_table(
+                    ["величина", "за формулою", "повна модель", "допуск (обґрунтування)", "висновок"],
+                    [_row_cells(k) for k in c.checks],
+                ),
+                "",
+            ]
             lines += [f"- {marked_numbers(n)}" for n in c.notes_uk]
             lines.append(f"- {_drift_text(c)}")
             lines += ["", f"**Висновок:** {marked_numbers(c.verdict_uk)}."]
             parts.append("\n".join(lines))
         rest = self._unmodelled()
         if rest:
-            lines = ["**Задачі без моделі в gyrolab**", "",
-                     markdown_table(["задача", "умови", "висновок"], [[c.task_id, c.situation_uk, c.verdict_uk] for c in rest], escape=False)]
+            lines = [
+                "**Задачі без моделі в gyrolab**",
+                "",
+                markdown_table(
+                    ["задача", "умови", "висновок"],
+                    [[c.task_id, c.situation_uk, c.verdict_uk] for c in rest],
+                    escape=False,
+                ),
+            ]
             parts.append("\n".join(lines))
         return "\n\n".join(parts)
 

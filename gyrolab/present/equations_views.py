@@ -6,17 +6,18 @@ Examples
 >>> print(repr(BodyQuantitiesView(get_task("3.1"), get_task("3.1").solve("1"))))
 Задача 3.1, варіант 1: T = J (−α̇ sin β + γ̇)²/2 + Jₑ cos² β α̇²/2 + Jₑ β̇²/2
 """
+
 from __future__ import annotations
 
 from gyrolab.core.notation.expressions import expression_latex, expression_text
+from gyrolab.core.notation.tex import plain_text
+from gyrolab.core.notation.words import capitalized
 from gyrolab.core.task import Solution, Task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES
-from gyrolab.core.notation.tex import plain_text
-from gyrolab.present.captions import variant_title
-from gyrolab.core.notation.words import capitalized
-from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.present.base import TaskView
+from gyrolab.present.captions import variant_title
+from gyrolab.present.kinematics_views import sequence_latex
 
 __all__ = ["BodyQuantitiesView", "EquationsView"]
 
@@ -25,10 +26,15 @@ _FRAME_TITLES = {0: "нерухомі осі", 1: "осі першої пром�
 
 def _method_title(key: str) -> str:
     return {
-        "fixed": "закон моментів у нерухомих осях ξηζ", "companion": "закон моментів у супутніх осях ξ₂η₂ζ₂",
-        "rotor": "закон моментів в осях ротора xyz", "lagrange": "рівняння Лагранжа другого роду",
-        "gilbert": "рівняння Жильбера", "moment_law": "закон моментів", "spin_form": "через власний кінетичний момент H",
-        "euler_ishlinsky": "метод Ейлера–Ішлинського", "reduced": "через J₁, J₂, J₃ (4.4) і H",
+        "fixed": "закон моментів у нерухомих осях ξηζ",
+        "companion": "закон моментів у супутніх осях ξ₂η₂ζ₂",
+        "rotor": "закон моментів в осях ротора xyz",
+        "lagrange": "рівняння Лагранжа другого роду",
+        "gilbert": "рівняння Жильбера",
+        "moment_law": "закон моментів",
+        "spin_form": "через власний кінетичний момент H",
+        "euler_ishlinsky": "метод Ейлера–Ішлинського",
+        "reduced": "через J₁, J₂, J₃ (4.4) і H",
     }[key]
 
 
@@ -61,17 +67,35 @@ class BodyQuantitiesView(TaskView):
         gimbal = self.task.id == "3.3"
         names = GIMBAL_AXIS_NAMES if gimbal else AXIS_NAMES
         frames = ("c", "2", "1", "r") if gimbal else FRAME_NAMES
-        lines = [f"**Задача {self.task.id}, {variant_title(self.task, self.solution.variant)}**", "",
-                 f"$$ {sequence_latex(s['sequence'], names, frames)} $$", ""]
+        lines = [
+            f"**Задача {self.task.id}, {variant_title(self.task, self.solution.variant)}**",
+            "",
+            f"$$ {sequence_latex(s['sequence'], names, frames)} $$",
+            "",
+        ]
         if gimbal:
-            for key, frame, what in (("outer", 1, "зовнішньої рамки на її осі"), ("inner", 2, "внутрішньої рамки на її осі"), ("rotor", 2, "ротора на осі внутрішньої рамки")):
+            for key, frame, what in (
+                ("outer", 1, "зовнішньої рамки на її осі"),
+                ("inner", 2, "внутрішньої рамки на її осі"),
+                ("rotor", 2, "ротора на осі внутрішньої рамки"),
+            ):
                 lines += [f"Кінетичний момент {what}:", "", f"$$ {_vector_latex(s['K'][key], names[frame])} $$", ""]
         else:
             for frame, vector in s["K"].items():
-                lines += [f"Кінетичний момент (відносно точки підвісу), {_FRAME_TITLES[frame]}:", "", f"$$ {_vector_latex(vector, names[frame])} $$", ""]
+                lines += [
+                    f"Кінетичний момент (відносно точки підвісу), {_FRAME_TITLES[frame]}:",
+                    "",
+                    f"$$ {_vector_latex(vector, names[frame])} $$",
+                    "",
+                ]
             if any(e != 0 for v in s["Q"].values() for e in v):
                 for frame, vector in s["Q"].items():
-                    lines += [f"Імпульс, {_FRAME_TITLES[frame]}:", "", f"$$ {_vector_latex(vector, names[frame])} $$", ""]
+                    lines += [
+                        f"Імпульс, {_FRAME_TITLES[frame]}:",
+                        "",
+                        f"$$ {_vector_latex(vector, names[frame])} $$",
+                        "",
+                    ]
             else:
                 lines += ["Імпульс дорівнює нулю: центр мас нерухомий (він у точці підвісу).", ""]
         lines += ["Кінетична енергія:", "", f"$$ T = {expression_latex(dotted(s['T']))} $$", ""]
@@ -98,8 +122,12 @@ class EquationsView(TaskView):
         s = self.solution.symbolic
         gimbal = self.task.id == "3.6"
         names, frames = (GIMBAL_AXIS_NAMES, ("c", "2", "1", "r")) if gimbal else (AXIS_NAMES, FRAME_NAMES)
-        lines = [f"**Задача {self.task.id}, {variant_title(self.task, self.solution.variant)}**", "",
-                 f"$$ {sequence_latex(s['sequence'], names, frames)} $$", ""]
+        lines = [
+            f"**Задача {self.task.id}, {variant_title(self.task, self.solution.variant)}**",
+            "",
+            f"$$ {sequence_latex(s['sequence'], names, frames)} $$",
+            "",
+        ]
         for key, eom in s["methods"].items():
             lines += [f"***{capitalized(_method_title(key))}***", ""]
             if self.derivations:
@@ -109,9 +137,13 @@ class EquationsView(TaskView):
             lines.append("")
         lines += ["*Порівняння способів:*", ""]
         lines += [f"- {_agreement(name, ok)}" for name, ok in s["agree"].items()]
-        lines.append("- Кожен член кожного рівняння вимірюється в одиницях моменту сили, Н·м (перевірено системою одиниць).")
+        lines.append(
+            "- Кожен член кожного рівняння вимірюється в одиницях моменту сили, Н·м (перевірено системою одиниць)."
+        )
         return "\n".join(lines)
 
     def _text(self) -> str:
         s = self.solution.symbolic
-        return f"Задача {self.task.id}, варіант {self.solution.variant}. " + " ".join(plain_text(_agreement(k, ok)) for k, ok in s["agree"].items())
+        return f"Задача {self.task.id}, варіант {self.solution.variant}. " + " ".join(
+            plain_text(_agreement(k, ok)) for k, ok in s["agree"].items()
+        )

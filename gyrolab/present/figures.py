@@ -41,6 +41,7 @@ True
 >>> tick_labels([0.0, 0.0002, 0.0004]), tick_labels([-0.5, 0.0, 0.5]), tick_labels([0.01, 1.0, 100.0], log=True)
 (['0', '2·10⁻⁴', '4·10⁻⁴'], ['−0,5', '0,0', '0,5'], ['10⁻²', '1', '10²'])
 """
+
 from __future__ import annotations
 
 import base64
@@ -65,8 +66,20 @@ from gyrolab.core.notation.numbers import PLAIN_RANGE, reader_number, significan
 from gyrolab.core.notation.symbols import symbol
 from gyrolab.core.notation.tex import superscript
 
-__all__ = ["DPI", "MIN_TEXT_PT", "figure_style", "math_symbol", "signed", "png", "png_of", "bundle_metadata",
-           "image", "image_of_png", "name_of", "resolve"]
+__all__ = [
+    "DPI",
+    "MIN_TEXT_PT",
+    "figure_style",
+    "math_symbol",
+    "signed",
+    "png",
+    "png_of",
+    "bundle_metadata",
+    "image",
+    "image_of_png",
+    "name_of",
+    "resolve",
+]
 
 #: CSS pixels per inch of a figure as the page shows it: a figure 6,4 in wide is 576 px wide on the page.
 DISPLAY_DPI = 90
@@ -78,17 +91,19 @@ DPI = 2 * DISPLAY_DPI
 MIN_TEXT_PT = 10.0
 #: The book's figure style on top of matplotlib's default one: text sizes legible at the page's width (nothing
 #: below :data:`MIN_TEXT_PT`).  Read-only: a kept figure depends on it through gyrolab's code.
-STYLE = MappingProxyType({
-    "font.size": 11.0,
-    "axes.titlesize": 11.0,
-    "axes.labelsize": 11.0,
-    "figure.titlesize": 11.0,
-    "xtick.labelsize": 10.5,
-    "ytick.labelsize": 10.5,
-    "legend.fontsize": MIN_TEXT_PT,
-    "legend.title_fontsize": MIN_TEXT_PT,
-    "axes.unicode_minus": True,
-})
+STYLE = MappingProxyType(
+    {
+        "font.size": 11.0,
+        "axes.titlesize": 11.0,
+        "axes.labelsize": 11.0,
+        "figure.titlesize": 11.0,
+        "xtick.labelsize": 10.5,
+        "ytick.labelsize": 10.5,
+        "legend.fontsize": MIN_TEXT_PT,
+        "legend.title_fontsize": MIN_TEXT_PT,
+        "axes.unicode_minus": True,
+    }
+)
 #: The keyword of the PNG chunk that holds a figure's texts.
 TEXTS_KEY = "gyrolab-texts"
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -205,7 +220,9 @@ def reader_ticks(fig) -> None:
                 axis.set_major_formatter(ReaderFormatter())
             minor = axis.get_minor_formatter()
             if isinstance(minor, (ScalarFormatter, LogFormatter)):
-                axis.set_minor_formatter(ReaderFormatter(labelled_by=minor if isinstance(minor, LogFormatter) else None))
+                axis.set_minor_formatter(
+                    ReaderFormatter(labelled_by=minor if isinstance(minor, LogFormatter) else None)
+                )
 
 
 def math_symbol(name: str) -> str:
@@ -296,7 +313,9 @@ def png_of(fig) -> bytes:
     :data:`TEXTS_KEY` chunk."""
     pixels, texts = _drawn(fig, DPI)
     picture = PillowImage.fromarray(pixels, "RGBA").convert("RGB")
-    picture = picture.quantize(colors=_PALETTE_COLOURS, method=PillowImage.Quantize.FASTOCTREE, dither=PillowImage.Dither.NONE)
+    picture = picture.quantize(
+        colors=_PALETTE_COLOURS, method=PillowImage.Quantize.FASTOCTREE, dither=PillowImage.Dither.NONE
+    )
     info = PngInfo()
     info.add_itxt(TEXTS_KEY, json.dumps(texts, ensure_ascii=False))
     buffer = io.BytesIO()
@@ -369,7 +388,11 @@ def name_of(func) -> str | None:
     ('gyrolab.present.plots:rotation_frames', None)
     """
     module, qualname = getattr(func, "__module__", None), getattr(func, "__qualname__", None)
-    if not (isinstance(module, str) and isinstance(qualname, str)) or not module.startswith("gyrolab.") or "<" in qualname:
+    if (
+        not (isinstance(module, str) and isinstance(qualname, str))
+        or not module.startswith("gyrolab.")
+        or "<" in qualname
+    ):
         return None
     name = f"{module}:{qualname}"
     try:  # a function made elsewhere under a gyrolab module's name (a doctest's) is not reachable by it

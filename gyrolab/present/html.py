@@ -16,12 +16,25 @@ Examples
 >>> head + "<p>x</p>" + tail == page("Ключ", "<p>x</p>", style="p{}")
 True
 """
+
 from __future__ import annotations
 
 import html as _html
 from collections.abc import Iterable, Mapping
 
-__all__ = ["Markup", "escape", "attributes", "element", "cell", "row", "table_open", "TABLE_CLOSE", "table", "page", "page_halves"]
+__all__ = [
+    "Markup",
+    "escape",
+    "attributes",
+    "element",
+    "cell",
+    "row",
+    "table_open",
+    "TABLE_CLOSE",
+    "table",
+    "page",
+    "page_halves",
+]
 
 #: What ends a table :func:`table_open` began (after its rows).
 TABLE_CLOSE = "</tbody></table>"
@@ -60,8 +73,11 @@ def attributes(values: Mapping | None = None, quote: str = '"') -> str:
     """
     if quote not in ("'", '"'):
         raise ValueError(f"an attribute's quote is ' or \", got {quote!r}")
-    return "".join(f" {name}={quote}{escape(value)}{quote}" for name, value in (values or {}).items()
-                   if value is not None and value is not False)
+    return "".join(
+        f" {name}={quote}{escape(value)}{quote}"
+        for name, value in (values or {}).items()
+        if value is not None and value is not False
+    )
 
 
 def _named(attrs: dict) -> dict:
@@ -104,8 +120,14 @@ def row(cells: Iterable, *, header: bool = False, end: str = "", quote: str = '"
     return _Row(f"<tr{attributes(_named(attrs), quote)}>{_cells(cells, header)}</tr>{end}")
 
 
-def table_open(header: Iterable = (), *, caption: str = "", class_: str | None = "gl-table", quote: str = "'",
-               header_rows: Iterable | None = None) -> Markup:
+def table_open(
+    header: Iterable = (),
+    *,
+    caption: str = "",
+    class_: str | None = "gl-table",
+    quote: str = "'",
+    header_rows: Iterable | None = None,
+) -> Markup:
     """A table up to its first row: ``<table>``, its ``caption`` (text), its head — one row of ``header`` cells, or
     several rows, ``header_rows`` — and ``<tbody>``; its class ``class_`` (None: none) in ``quote``.  For a page
     written row by row: the rows (:func:`row`) follow, then :data:`TABLE_CLOSE`.
@@ -115,11 +137,21 @@ def table_open(header: Iterable = (), *, caption: str = "", class_: str | None =
     """
     heads = [header] if header_rows is None else list(header_rows)
     top = f"<caption>{escape(caption)}</caption>" if caption else ""
-    return Markup(f"<table{attributes({'class': class_}, quote)}>{top}<thead>{''.join(row(r, header=True) for r in heads)}</thead><tbody>")
+    return Markup(
+        f"<table{attributes({'class': class_}, quote)}>{top}<thead>{''.join(row(r, header=True) for r in heads)}</thead><tbody>"
+    )
 
 
-def table(header: Iterable, rows: Iterable, *, marks: Iterable = (), caption: str = "", class_: str | None = "gl-table",
-          quote: str = "'", header_rows: Iterable | None = None) -> Markup:
+def table(
+    header: Iterable,
+    rows: Iterable,
+    *,
+    marks: Iterable = (),
+    caption: str = "",
+    class_: str | None = "gl-table",
+    quote: str = "'",
+    header_rows: Iterable | None = None,
+) -> Markup:
     """A whole table: :func:`table_open`'s head (``header`` or ``header_rows``, ``caption``, ``class_``, ``quote``), a
     body of ``rows``, :data:`TABLE_CLOSE`.
 
@@ -135,8 +167,10 @@ def table(header: Iterable, rows: Iterable, *, marks: Iterable = (), caption: st
         if isinstance(r, _Row):
             body.append(r)
             continue
-        cells = [cell(Markup(f"<b>{escape(c)}</b>"), class_="gl-diff", quote=quote) if (i, j) in marked else c
-                 for j, c in enumerate(r)]
+        cells = [
+            cell(Markup(f"<b>{escape(c)}</b>"), class_="gl-diff", quote=quote) if (i, j) in marked else c
+            for j, c in enumerate(r)
+        ]
         body.append(row(cells))
     head = table_open(header, caption=caption, class_=class_, quote=quote, header_rows=header_rows)
     return Markup(f"{head}{''.join(body)}{TABLE_CLOSE}")

@@ -10,20 +10,38 @@ Examples
 >>> MatrixComparison("Крилов", KRYLOV.dcm, book_krylov_matrix(), "(2.20)").differing
 [(1, 2), (2, 1), (2, 2), (3, 1), (3, 2)]
 """
+
 from __future__ import annotations
 
 import sympy as sp
 
 from gyrolab.core.notation.expressions import expression_latex, expression_text
+from gyrolab.core.notation.tex import plain_text, subscript
 from gyrolab.course.chapter2.derivations import GIMBAL_FRAMES, methods_agree
 from gyrolab.course.registry import get_task
-from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, trig_zeros
-from gyrolab.core.notation.tex import plain_text, subscript
+from gyrolab.mechanics.rotations import (
+    AXIS_NAMES,
+    FRAME_NAMES,
+    GIMBAL,
+    GIMBAL_AXIS_NAMES,
+    RotationSequence,
+    SphericalPicture,
+    trig_zeros,
+)
 from gyrolab.present.base import MarkdownView, TaskView, markdown_table
 from gyrolab.present.rendering import Rendering
 
-__all__ = ["sequence_latex", "spherical_cosine", "dcm_checks_table", "DcmView", "AngularVelocityView",
-           "GimbalRatesView", "MatrixComparison", "PointKinematicsView", "PointKinematicsTable"]
+__all__ = [
+    "sequence_latex",
+    "spherical_cosine",
+    "dcm_checks_table",
+    "DcmView",
+    "AngularVelocityView",
+    "GimbalRatesView",
+    "MatrixComparison",
+    "PointKinematicsView",
+    "PointKinematicsTable",
+]
 
 
 def sequence_latex(seq: RotationSequence, names=AXIS_NAMES, frames=FRAME_NAMES) -> str:
@@ -37,7 +55,9 @@ def sequence_latex(seq: RotationSequence, names=AXIS_NAMES, frames=FRAME_NAMES) 
 def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES, frames=FRAME_NAMES) -> str:
     """A DCM as the book's table: the rows labelled by the axes of frame ``rows``, the columns by ``cols``."""
     head = " & ".join(names[cols])
-    body = r" \\ ".join(names[rows][i] + " & " + " & ".join(expression_latex(A[i, j]) for j in range(3)) for i in range(3))
+    body = r" \\ ".join(
+        names[rows][i] + " & " + " & ".join(expression_latex(A[i, j]) for j in range(3)) for i in range(3)
+    )
     return rf"\begin{{array}}{{c|ccc}} A^{{{frames[rows]}{frames[cols]}}} & {head} \\ \hline {body} \end{{array}}"
 
 
@@ -71,8 +91,10 @@ class DcmView(TaskView):
         seq = self.solution.symbolic["sequence"]
         frames = self.solution.symbolic.get("frames", FRAME_NAMES)
         dcm = plain_text(f"$A^{{{frames[0]}{frames[3]}}}$")
-        return (f"Задача {self.solution.task_id}, варіант {self.solution.variant}, послідовність {seq.label}: "
-                f"{dcm} = {expression_text(self.solution.symbolic['dcm'])}. {_dcm_verdict(self.solution.labels, text=True)}")
+        return (
+            f"Задача {self.solution.task_id}, варіант {self.solution.variant}, послідовність {seq.label}: "
+            f"{dcm} = {expression_text(self.solution.symbolic['dcm'])}. {_dcm_verdict(self.solution.labels, text=True)}"
+        )
 
 
 def _dcm_verdict(labels, text: bool = False) -> str:
@@ -80,9 +102,15 @@ def _dcm_verdict(labels, text: bool = False) -> str:
     agree, orthogonal = labels["methods_agree"] == "так", labels["orthogonal"] == "так"
     if agree and orthogonal:
         conditions = "A·Aᵀ = E, det A = 1" if text else r"$A A^T = E$, $\det A = 1$"
-        return f"Обидва способи дають ту саму матрицю, і вона задовольняє умови ортогональності (2.6)–(2.8): {conditions}."
+        return (
+            f"Обидва способи дають ту саму матрицю, і вона задовольняє умови ортогональності (2.6)–(2.8): {conditions}."
+        )
     first = "Обидва способи дають ту саму матрицю." if agree else "СПОСОБИ ДАЮТЬ РІЗНІ МАТРИЦІ."
-    second = "Вона задовольняє умови ортогональності (2.6)–(2.8)." if orthogonal else "МАТРИЦЯ НЕ ЗАДОВОЛЬНЯЄ УМОВ ОРТОГОНАЛЬНОСТІ (2.6)–(2.8)."
+    second = (
+        "Вона задовольняє умови ортогональності (2.6)–(2.8)."
+        if orthogonal
+        else "МАТРИЦЯ НЕ ЗАДОВОЛЬНЯЄ УМОВ ОРТОГОНАЛЬНОСТІ (2.6)–(2.8)."
+    )
     return f"{first} {second}"
 
 
@@ -99,17 +127,29 @@ class AngularVelocityView(TaskView):
 
     def _markdown(self) -> str:
         seq = self.solution.symbolic["sequence"]
-        lines = [f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**", "", f"$$ {sequence_latex(seq)} $$", ""]
+        lines = [
+            f"**Задача {self.solution.task_id}, варіант {self.solution.variant}: послідовність {seq.label}**",
+            "",
+            f"$$ {sequence_latex(seq)} $$",
+            "",
+        ]
         for frame, omega in self.solution.symbolic["omega"].items():
             names = AXIS_NAMES[frame]
             comps = r" \\ ".join(rf"\omega_{{{names[i]}}} &= {expression_latex(_dotted(omega[i]))}" for i in range(3))
-            lines += [f"На осі системи {FRAME_NAMES[frame]}:", "", rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$", ""]
+            lines += [
+                f"На осі системи {FRAME_NAMES[frame]}:",
+                "",
+                rf"$$ \begin{{aligned}} {comps} \end{{aligned}} $$",
+                "",
+            ]
         return "\n".join(lines)
 
     def _text(self) -> str:
         om = self.solution.symbolic["omega"]
-        return (f"Задача {self.solution.task_id}, варіант {self.solution.variant}: кутова швидкість на осі системи {FRAME_NAMES[3]} "
-                f"ω = {expression_text(sp.Matrix(om[3]))}")
+        return (
+            f"Задача {self.solution.task_id}, варіант {self.solution.variant}: кутова швидкість на осі системи {FRAME_NAMES[3]} "
+            f"ω = {expression_text(sp.Matrix(om[3]))}"
+        )
 
 
 class GimbalRatesView(TaskView):
@@ -129,13 +169,14 @@ class GimbalRatesView(TaskView):
         return "\n".join(lines)
 
     def _text(self) -> str:
-        return "; ".join(f"кутова швидкість {t}: {expression_text(sp.Matrix(w))}" for t, (w, _) in self.solution.symbolic["rates"].items())
+        return "; ".join(
+            f"кутова швидкість {t}: {expression_text(sp.Matrix(w))}"
+            for t, (w, _) in self.solution.symbolic["rates"].items()
+        )
 
 
 class MatrixComparison(MarkdownView):
-    """Our DCM beside a printed one, with the elements that differ marked.
-
-    """
+    """Our DCM beside a printed one, with the elements that differ marked."""
 
     def __init__(self, title: str, ours: sp.Matrix, printed: sp.Matrix, printed_label: str):
         self.title, self.ours, self.printed, self.printed_label = title, ours, printed, printed_label
@@ -143,7 +184,9 @@ class MatrixComparison(MarkdownView):
 
     def _markdown(self) -> str:
         verdict = (
-            "збігаються" if not self.differing else "різняться в елементах " + ", ".join(f"$a_{{{i}{j}}}$" for i, j in self.differing)
+            "збігаються"
+            if not self.differing
+            else "різняться в елементах " + ", ".join(f"$a_{{{i}{j}}}$" for i, j in self.differing)
         )
         return "\n".join(
             [
@@ -156,7 +199,11 @@ class MatrixComparison(MarkdownView):
         )
 
     def _text(self) -> str:
-        verdict = "збігаються" if not self.differing else "різняться в елементах " + ", ".join(f"a{subscript(i)}{subscript(j)}" for i, j in self.differing)
+        verdict = (
+            "збігаються"
+            if not self.differing
+            else "різняться в елементах " + ", ".join(f"a{subscript(i)}{subscript(j)}" for i, j in self.differing)
+        )
         return f"{self.title}: наша матриця і надрукована {self.printed_label} {verdict}"
 
 
@@ -172,12 +219,22 @@ class PointKinematicsTable(TaskView):
 
     def _markdown(self) -> str:
         vec = lambda m: ",\\ ".join(expression_latex(e) for e in m)  # noqa: E731
-        rows = [[s.variant, f"$\\omega\\,\\mathbf{{{s.symbolic['axis']}}}^0$",
-                 *(f"$({vec(s.symbolic[key])})$" for key in ("r", "velocity", "acceleration"))] for s in self.solutions]
-        return markdown_table(["варіант", "$\\boldsymbol\\omega$", "$\\mathbf r$", "$\\mathbf v$", "$\\mathbf w$"], rows, escape=False)
+        rows = [
+            [
+                s.variant,
+                f"$\\omega\\,\\mathbf{{{s.symbolic['axis']}}}^0$",
+                *(f"$({vec(s.symbolic[key])})$" for key in ("r", "velocity", "acceleration")),
+            ]
+            for s in self.solutions
+        ]
+        return markdown_table(
+            ["варіант", "$\\boldsymbol\\omega$", "$\\mathbf r$", "$\\mathbf v$", "$\\mathbf w$"], rows, escape=False
+        )
 
     def _text(self) -> str:
-        return "\n".join(f"варіант {s.variant}: v = {expression_text(sp.Matrix(s.symbolic['velocity']))}" for s in self.solutions)
+        return "\n".join(
+            f"варіант {s.variant}: v = {expression_text(sp.Matrix(s.symbolic['velocity']))}" for s in self.solutions
+        )
 
 
 class PointKinematicsView(TaskView):
@@ -191,10 +248,16 @@ class PointKinematicsView(TaskView):
             f"$\\mathbf r = {vec(s['r'])}$, $\\boldsymbol\\omega = \\omega\\,\\mathbf{{{s['axis']}}}^0$ (стала)",
             "",
             r"$$ \mathbf v = \underbrace{\tfrac{\tilde d\mathbf r}{dt}}_{\text{відносна}} + \underbrace{\boldsymbol\omega\times\mathbf r}_{\text{переносна}} = "
-            + vec(s["v_rel"]) + " + " + vec(s["v_tr"]) + " = " + vec(s["velocity"]) + " $$",
+            + vec(s["v_rel"])
+            + " + "
+            + vec(s["v_tr"])
+            + " = "
+            + vec(s["velocity"])
+            + " $$",
             "",
             r"$$ \mathbf w = \underbrace{\tfrac{\tilde d^2\mathbf r}{dt^2}}_{\text{відносне}} + \underbrace{\boldsymbol\omega\times(\boldsymbol\omega\times\mathbf r)}_{\text{переносне}} + \underbrace{2\boldsymbol\omega\times\tfrac{\tilde d\mathbf r}{dt}}_{\text{коріолісове}} = "
-            + vec(s["acceleration"]) + " $$",
+            + vec(s["acceleration"])
+            + " $$",
             "",
             _point_verdict(methods_agree(self.solution.variant), self.solution.labels["parts_add_up"] == "так"),
         ]
@@ -202,17 +265,26 @@ class PointKinematicsView(TaskView):
 
     def _text(self) -> str:
         s = self.solution.symbolic
-        return (f"Задача 2.7, варіант {self.solution.variant}: v = {expression_text(sp.Matrix(s['velocity']))}, "
-                f"w = {expression_text(sp.Matrix(s['acceleration']))}")
+        return (
+            f"Задача 2.7, варіант {self.solution.variant}: v = {expression_text(sp.Matrix(s['velocity']))}, "
+            f"w = {expression_text(sp.Matrix(s['acceleration']))}"
+        )
 
 
 def _point_verdict(direct: bool, parts: bool) -> str:
     """What task 2.7 found, as a sentence."""
     if direct and parts:
         return "Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат, а три частини прискорення в сумі дають повне."
-    return " ".join(("Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат." if direct else
-                     "ПРЯМЕ ДИФЕРЕНЦІЮВАННЯ (п. 2.3.2) ДАЄ ІНШИЙ РЕЗУЛЬТАТ.",
-                     "Три частини прискорення в сумі дають повне." if parts else "ТРИ ЧАСТИНИ ПРИСКОРЕННЯ НЕ ДАЮТЬ У СУМІ ПОВНОГО."))
+    return " ".join(
+        (
+            "Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат."
+            if direct
+            else "ПРЯМЕ ДИФЕРЕНЦІЮВАННЯ (п. 2.3.2) ДАЄ ІНШИЙ РЕЗУЛЬТАТ.",
+            "Три частини прискорення в сумі дають повне."
+            if parts
+            else "ТРИ ЧАСТИНИ ПРИСКОРЕННЯ НЕ ДАЮТЬ У СУМІ ПОВНОГО.",
+        )
+    )
 
 
 def spherical_explanation(picture: SphericalPicture, a, b) -> str:
@@ -247,10 +319,12 @@ def spherical_cosine(picture: SphericalPicture, a, b) -> Rendering:
     P = picture.names[a[0]][a[1] - 1] if isinstance(a, tuple) else picture.name(e["p"])
     Q = picture.names[b[0]][b[1] - 1] if isinstance(b, tuple) else picture.name(e["q"])
     axes = ", ".join(plain_text(f"${name}$") for name in (P, Q))
-    return Rendering({
-        "text/markdown": f"$$\n{spherical_explanation(picture, a, b)}\n$$",
-        "text/plain": f"спосіб сферичного трикутника: cos({axes}) = {expression_text(sp.expand(e['cos']))}",
-    })
+    return Rendering(
+        {
+            "text/markdown": f"$$\n{spherical_explanation(picture, a, b)}\n$$",
+            "text/plain": f"спосіб сферичного трикутника: cos({axes}) = {expression_text(sp.expand(e['cos']))}",
+        }
+    )
 
 
 def dcm_checks_table(task_id: str) -> str:
@@ -263,5 +337,7 @@ def dcm_checks_table(task_id: str) -> str:
     lines = ["варіант  послідовність  способи збігаються  ортогональна"]
     for v in task.variants:
         s = task.solve(v)
-        lines.append(f"{v:>7}  {s.symbolic['sequence'].label:>13}  {s.labels['methods_agree']:>18}  {s.labels['orthogonal']:>12}")
+        lines.append(
+            f"{v:>7}  {s.symbolic['sequence'].label:>13}  {s.labels['methods_agree']:>18}  {s.labels['orthogonal']:>12}"
+        )
     return "\n".join(lines)

@@ -13,6 +13,7 @@ Examples
 >>> len(fig.axes[0].collections) >= 1
 True
 """
+
 from __future__ import annotations
 
 from types import MappingProxyType
@@ -20,12 +21,18 @@ from types import MappingProxyType
 import numpy as np
 from matplotlib.figure import Figure
 
-from gyrolab.core.task import Curves
-from gyrolab.core.units import Q_
-from gyrolab.core.notation.units import unit_text
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.notation.symbols import symbol_latex
-from gyrolab.course.figure_data import DensityData, low_orbit_period_data, nutation_apex_data, rolling_energy_data, rotation_frames_data
+from gyrolab.core.notation.units import unit_text
+from gyrolab.core.task import Curves
+from gyrolab.core.units import Q_
+from gyrolab.course.figure_data import (
+    DensityData,
+    low_orbit_period_data,
+    nutation_apex_data,
+    rolling_energy_data,
+    rotation_frames_data,
+)
 from gyrolab.mechanics.rotations import AXIS_NAMES, GIMBAL_AXIS_NAMES
 from gyrolab.present.figures import MIN_TEXT_PT, math_symbol
 
@@ -48,16 +55,27 @@ __all__ = [
 
 
 #: Label offsets (points) that keep the crowded planet names apart.
-_PLANET_LABEL_OFFSETS = MappingProxyType({"uranus": (-4, 6), "jupiter": (5, -12), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -13)})
+_PLANET_LABEL_OFFSETS = MappingProxyType(
+    {"uranus": (-4, 6), "jupiter": (5, -12), "venus": (-4, 6), "mercury": (5, 3), "earth": (5, -13)}
+)
 
 
-def draw_planet_labels(ax, data: DensityData, values, highlight: str | None = None, offsets=_PLANET_LABEL_OFFSETS) -> None:
+def draw_planet_labels(
+    ax, data: DensityData, values, highlight: str | None = None, offsets=_PLANET_LABEL_OFFSETS
+) -> None:
     """Name each planet's point (``offsets``: points from the point, by planet id), ring the highlighted one, and put
     a few round densities on the log density axis."""
     fontsize = MIN_TEXT_PT
     for p, x, y in zip(data.planets, data.rho, values):
         offset = offsets.get(p.id, (4, 4))
-        ax.annotate(p.name_uk, (x, y), textcoords="offset points", xytext=offset, fontsize=fontsize, ha="left" if offset[0] >= 0 else "right")
+        ax.annotate(
+            p.name_uk,
+            (x, y),
+            textcoords="offset points",
+            xytext=offset,
+            fontsize=fontsize,
+            ha="left" if offset[0] >= 0 else "right",
+        )
         if p.id == highlight:
             ax.scatter([x], [y], s=160, facecolors="none", edgecolors="C3", lw=2, zorder=4, label=p.name_uk)
     ax.set_xscale("log")
@@ -99,8 +117,16 @@ def draw_rolling_energy(ax, data) -> None:
     ax.barh(y, rot, left=trans, color="C1", hatch="//", edgecolor="white", label=f"обертання {math_symbol('T_2')}")
     for yi, a, b in zip(y, trans, rot):
         for x, share in ((a / 2, a), (a + b / 2, b)):
-            ax.text(x, yi, f"{reader_text(100 * share, '.0f')}\u00a0%", ha="center", va="center", color="white", weight="bold",
-                    bbox={"boxstyle": "round,pad=0.15", "facecolor": "0.2", "edgecolor": "none", "alpha": 0.55})
+            ax.text(
+                x,
+                yi,
+                f"{reader_text(100 * share, '.0f')}\u00a0%",
+                ha="center",
+                va="center",
+                color="white",
+                weight="bold",
+                bbox={"boxstyle": "round,pad=0.15", "facecolor": "0.2", "edgecolor": "none", "alpha": 0.55},
+            )
     ax.set_yticks(y, ["суцільна куля\n(задача 1.3)", "порожня куля\n(задача 1.4)", "велосипед\n(задача 1.5)"])
     ax.set_xlim(0, 1)
     ax.set_xlabel("частка повної кінетичної енергії")
@@ -133,11 +159,26 @@ def draw_curves(ax, curves: Curves) -> None:
     ('$n$, об/хв', '$T$, кДж', ['варіант 1', 'відповідь варіанта'])
     """
     for k, (label, values) in enumerate(curves.lines):
-        ax.plot(curves.x_values, values, ls=_LINE_STYLES[k % len(_LINE_STYLES)], marker=_MARKERS[k % len(_MARKERS)],
-                markevery=max(1, len(curves.x_values) // 8), color=f"C{k}", label=label)
+        ax.plot(
+            curves.x_values,
+            values,
+            ls=_LINE_STYLES[k % len(_LINE_STYLES)],
+            marker=_MARKERS[k % len(_MARKERS)],
+            markevery=max(1, len(curves.x_values) // 8),
+            color=f"C{k}",
+            label=label,
+        )
     if curves.point is not None:
-        ax.scatter([curves.point[0]], [curves.point[1]], s=120, facecolors="none", edgecolors="C3", lw=2, zorder=4,
-                   label="відповідь варіанта")
+        ax.scatter(
+            [curves.point[0]],
+            [curves.point[1]],
+            s=120,
+            facecolors="none",
+            edgecolors="C3",
+            lw=2,
+            zorder=4,
+            label="відповідь варіанта",
+        )
     ax.set_xlabel(f"{math_symbol(curves.x)}, {unit_text(curves.x_unit)}")
     ax.set_ylabel(f"{math_symbol(curves.y)}, {unit_text(curves.y_unit)}")
     ax.legend()
@@ -181,7 +222,9 @@ def draw_rotation_frames(ax, frames, sequence, vertical: int, angles_deg, names=
     :func:`~gyrolab.course.figure_data.rotation_frames_data` for ``angles_deg``."""
     names = names or AXIS_NAMES
     if vertical not in _VERTICAL_AXIS_OPTIONS:
-        raise ValueError(f"vertical axis option must be 1, 2 or 3 (the axis of the initial frame drawn up), got {vertical!r}")
+        raise ValueError(
+            f"vertical axis option must be 1, 2 or 3 (the axis of the initial frame drawn up), got {vertical!r}"
+        )
     # a cyclic permutation of (ξ, η, ζ) that puts the chosen axis up (keeps the picture right-handed)
     order = {3: (0, 1, 2), 2: (2, 0, 1), 1: (1, 2, 0)}[vertical]
     # S, T, K, P: the two intermediate frames differ by line style, not only by hue (grayscale, colour-blind readers)
@@ -201,7 +244,14 @@ def draw_rotation_frames(ax, frames, sequence, vertical: int, angles_deg, names=
         arc = radius * (np.outer(np.cos(t), p) + np.outer(np.sin(t), q))[:, list(order)]
         ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color="tab:purple", lw=1.2)
         mid = arc[len(t) // 2] * 1.15
-        ax.text(*mid, _label(symbol_latex(sequence.angles[k].name)), color="tab:purple", fontsize=MIN_TEXT_PT, ha="center", va="center")
+        ax.text(
+            *mid,
+            _label(symbol_latex(sequence.angles[k].name)),
+            color="tab:purple",
+            fontsize=MIN_TEXT_PT,
+            ha="center",
+            va="center",
+        )
     for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
         setter(-1, 1)
     ax.set_box_aspect((1, 1, 1), zoom=1.45)  # the frames fill the panel: 3D axes leave a wide margin
@@ -218,8 +268,13 @@ def _rotation_figure(sequence, verticals=(1, 2, 3), angles_deg=(35.0, 25.0, 30.0
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.84 if len(verticals) > 1 else 0.8, wspace=0.0)
     frames = rotation_frames_data(sequence, angles_deg)
     for n, vertical in enumerate(verticals, start=1):
-        draw_rotation_frames(fig.add_subplot(1, len(verticals), n, projection="3d"), frames, sequence, vertical, angles_deg, names)
-    angles = ", ".join(f"{_label(symbol_latex(a.name))} = {reader_text(d, '.0f')}°" for a, d in zip(sequence.angles, np.asarray(angles_deg)))
+        draw_rotation_frames(
+            fig.add_subplot(1, len(verticals), n, projection="3d"), frames, sequence, vertical, angles_deg, names
+        )
+    angles = ", ".join(
+        f"{_label(symbol_latex(a.name))} = {reader_text(d, '.0f')}°"
+        for a, d in zip(sequence.angles, np.asarray(angles_deg))
+    )
     fig.suptitle(f"послідовність {sequence.label};{' ' if len(verticals) > 1 else chr(10)}{angles}")
     return fig
 
@@ -231,7 +286,9 @@ def rotation_frames(task, solution) -> Figure:
 
 def gimbal_frames(task, solution) -> Figure:
     """The 2.5 picker's figure: the gimbal chain with the base axis of the variant (Table 2.4) up."""
-    return _rotation_figure(solution.symbolic["sequence"], verticals=(solution.symbolic["vertical"],), names=GIMBAL_AXIS_NAMES)
+    return _rotation_figure(
+        solution.symbolic["sequence"], verticals=(solution.symbolic["vertical"],), names=GIMBAL_AXIS_NAMES
+    )
 
 
 def gimbal_chain(task, solution) -> Figure:
@@ -270,5 +327,7 @@ def step_nutation(task, solution) -> Figure:
 def impulse_nutation(task, solution) -> Figure:
     """The 2.12 picker's figure: after the variant's impulse the apex circles the new angular momentum (2.18)–(2.19)."""
     r = solution.results
-    data = nutation_apex_data(0.0, r["lambda"].to("rad/s").magnitude, theta_impulse=r["theta_m"].to("rad").magnitude, periods=1.0)
+    data = nutation_apex_data(
+        0.0, r["lambda"].to("rad/s").magnitude, theta_impulse=r["theta_m"].to("rad").magnitude, periods=1.0
+    )
     return _nutation_figure(data, f"задача 2.12, варіант {solution.variant}: нутаційний конус після удару")

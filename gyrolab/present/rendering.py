@@ -6,6 +6,7 @@ Examples
 >>> print(repr(view(SolutionView, "1.3", "solid_ball")).splitlines()[0])
 Задача 1.3 — суцільна куля
 """
+
 from __future__ import annotations
 
 from IPython.core.formatters import format_display_data

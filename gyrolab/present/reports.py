@@ -13,6 +13,7 @@ Examples
 >>> len(ErrataReport().answer_rows) > 0
 True
 """
+
 from __future__ import annotations
 
 import re
@@ -20,27 +21,43 @@ import re
 from gyrolab.core.check import compare_task
 from gyrolab.core.errata import Erratum, answer_errata, text_errata
 from gyrolab.core.invariants import InvariantError
+from gyrolab.core.notation.expressions import expression_latex
+from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
+from gyrolab.core.notation.tex import html_text, plain_text, superscript
+from gyrolab.core.notation.units import unit_text
+from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.tables import read_table
 from gyrolab.core.units import as_quantity
-from gyrolab.core.notation.expressions import expression_latex
-from gyrolab.core.notation.units import unit_text
-from gyrolab.core.notation.tex import html_text, plain_text, superscript
-from gyrolab.core.notation.words import capitalized, counted
 from gyrolab.course.chapter4.tasks import planet_periods
 from gyrolab.course.errata import PROOFS, proof
 from gyrolab.course.formula_sheet import VERDICTS_UK, compare_all
-from gyrolab.course.planets import FIELDS, all_planets, compare_sources, density_from_mass, get_planet, gravitational_constant, surface_gravity_from_mass
+from gyrolab.course.planets import (
+    FIELDS,
+    all_planets,
+    compare_sources,
+    density_from_mass,
+    get_planet,
+    gravitational_constant,
+    surface_gravity_from_mass,
+)
 from gyrolab.course.registry import get_task
 from gyrolab.mechanics.bodies import dotted
 from gyrolab.present.base import HtmlView, MarkdownView, text_table
 from gyrolab.present.captions import caption, result_symbol
 from gyrolab.present.html import Markup, escape, row, table
-from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, split_scale
 from gyrolab.present.views import answer_text, column_unit, erratum_anchor, printed_unit_text
 
-__all__ = ["Proof", "PlanetSourcesTable", "PlanetConsistencyTable", "PlanetPeriodsTable", "FormulaSheetReport",
-           "ErrataReport", "gravitational_constants", "source_differences"]
+__all__ = [
+    "Proof",
+    "PlanetSourcesTable",
+    "PlanetConsistencyTable",
+    "PlanetPeriodsTable",
+    "FormulaSheetReport",
+    "ErrataReport",
+    "gravitational_constants",
+    "source_differences",
+]
 
 _FIELD_UK = {
     "radius": "радіус поверхні",
@@ -58,7 +75,11 @@ _FIELD_UK = {
 #: An erratum's factor that is a number (``2``, ``100``, ``1e4``), not an expression of π.
 _FACTOR = re.compile(r"\d+(?:\.\d+)?(?:e[-+]?\d+)?")
 #: The seeds' places of the gravitational constant, in words.
-_SOURCE_UK = {"practicum_text": "практикум, п. 1.3.4", "practicum_appendix": "додаток практикуму", "formula_sheet": "опорний конспект"}
+_SOURCE_UK = {
+    "practicum_text": "практикум, п. 1.3.4",
+    "practicum_appendix": "додаток практикуму",
+    "formula_sheet": "опорний конспект",
+}
 
 
 def printed_cell(text: str) -> str:
@@ -89,7 +110,10 @@ class PlanetSourcesTable(HtmlView):
     """
 
     #: The seeds' two groups of bodies.
-    GROUPS = {"планети земної групи": ("mercury", "venus", "earth", "moon", "mars"), "планети-гіганти": ("jupiter", "saturn", "uranus", "neptune")}
+    GROUPS = {
+        "планети земної групи": ("mercury", "venus", "earth", "moon", "mars"),
+        "планети-гіганти": ("jupiter", "saturn", "uranus", "neptune"),
+    }
 
     def __init__(self):
         self.differences = {(d.planet, d.field) for d in compare_sources()}
@@ -99,7 +123,10 @@ class PlanetSourcesTable(HtmlView):
     def _cell(self, planet_id: str, field: str) -> tuple[str, bool]:
         p, q = get_planet(planet_id), get_planet(planet_id, "formula_sheet")
         if (planet_id, field) in self.differences:
-            return f"П {printed_cell(p.printed[field])} / К {_printed_quantity(q.printed[field], self._sheet.unit(field))}", True
+            return (
+                f"П {printed_cell(p.printed[field])} / К {_printed_quantity(q.printed[field], self._sheet.unit(field))}",
+                True,
+            )
         return printed_cell(p.printed[field]), False
 
     def _rows(self, planets):
@@ -131,8 +158,14 @@ class PlanetSourcesTable(HtmlView):
             rows, marks = self._rows(planets)
             header = ["параметр"] + [get_planet(p).name_uk for p in planets]
             n = len(marks)
-            out.append(table(header, rows, marks=marks,
-                             caption=f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})"))
+            out.append(
+                table(
+                    header,
+                    rows,
+                    marks=marks,
+                    caption=f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})",
+                )
+            )
         return "\n".join(out)
 
 
@@ -146,8 +179,14 @@ class PlanetConsistencyTable(HtmlView):
         if source not in self.SOURCES_UK:
             raise ValueError(f"unknown planet table {source!r}; known: {', '.join(self.SOURCES_UK)}")
         self.source = source
-        self.header = ["планета", "g надруковане, м/с²", "γM/R², м/с²", "ρ надруковане, кг/м³", "3M/(4πR³), кг/м³",
-                       "період обігу в добах до періоду в секундах"]
+        self.header = [
+            "планета",
+            "g надруковане, м/с²",
+            "γM/R², м/с²",
+            "ρ надруковане, кг/м³",
+            "3M/(4πR³), кг/м³",
+            "період обігу в добах до періоду в секундах",
+        ]
         self.rows = []
         for p in all_planets(source):
             ratio = float((p.orbital_period_days / p.orbital_period).to(""))
@@ -194,7 +233,10 @@ class ErrataReport(HtmlView):
             task = get_task(e.task)
             quantity = task.quantity(e.quantity)
             label, symbol = quantity.label_uk, result_symbol(task.solve(e.variant), e.quantity)
-            named = (caption(label, symbol), caption(label, symbol, html=True))  # plain text, HTML: never the internal name
+            named = (
+                caption(label, symbol),
+                caption(label, symbol, html=True),
+            )  # plain text, HTML: never the internal name
             self.answer_rows.append((e, c, task.variant_labels.get(e.variant, e.variant), named, quantity.unit))
         self.text_rows = []
         for t in text_errata():
@@ -211,7 +253,9 @@ class ErrataReport(HtmlView):
         lines = [self.title()]
         for e, c, variant, (named, _), unit in self.answer_rows:
             printed, ours = answer_text(c, unit, which="printed"), answer_text(c, unit)
-            lines.append(f"  Задача {e.task}, {_variant_text(variant)}, {named}: практикум {printed}, наше {ours} — {e.cause}")
+            lines.append(
+                f"  Задача {e.task}, {_variant_text(variant)}, {named}: практикум {printed}, наше {ours} — {e.cause}"
+            )
         lines.append("Помилки в тексті й даних")
         for t, evidence in self.text_rows:
             lines.append(f"  {capitalized(t.where)} — {t.cause}")
@@ -220,14 +264,15 @@ class ErrataReport(HtmlView):
     def _html(self):
         out = []
         by_chapter: dict = {}
-        for row in self.answer_rows:
-            by_chapter.setdefault(str(row[0].chapter), []).append(row)
+        for answer_row in self.answer_rows:
+            by_chapter.setdefault(str(answer_row[0].chapter), []).append(answer_row)
         for chapter, rows in by_chapter.items():
             out.append(f"<h3>Розділ {escape(chapter)}: надруковані відповіді</h3>")
             groups_of_rows: dict = {}
-            for row in rows:  # one card per (task, quantity, cause, hypothesis): a cause repeated in every row is one finding
-                e = row[0]
-                groups_of_rows.setdefault((e.task, e.quantity, e.cause, e.hypothesis), []).append(row)
+            # one card per (task, quantity, cause, hypothesis): a cause repeated in every row is one finding
+            for answer_row in rows:
+                e = answer_row[0]
+                groups_of_rows.setdefault((e.task, e.quantity, e.cause, e.hypothesis), []).append(answer_row)
             for group in groups_of_rows.values():
                 out.append(_answer_card(group[0]) if len(group) == 1 else _answer_group_card(group))
         groups: dict = {}
@@ -245,7 +290,10 @@ class ErrataReport(HtmlView):
                             ("надруковано", escape(t.printed)),
                             ("правильно", escape(t.corrected)),
                             ("причина", escape(t.cause)),
-                            ("обчислено під час збирання сторінки", html_text(evidence)),  # its TeX as HTML: J<sub>1X</sub>
+                            (
+                                "обчислено під час збирання сторінки",
+                                html_text(evidence),
+                            ),  # its TeX as HTML: J<sub>1X</sub>
                         ],
                         escape(t.evidence),
                     )
@@ -309,11 +357,21 @@ def _answer_group_card(rows) -> str:
     """
     e0, c0, _, (_, named), quantity_unit = rows[0]
     unit = column_unit(c0, quantity_unit)
-    variants = table(["варіант", f"практикум, {unit}", f"наше, {unit}"], [
-        row([variant, answer_text(c, quantity_unit, unit=False, which="printed"),
-             Markup(f"<b>{escape(answer_text(c, quantity_unit, unit=False))}</b>")], id=erratum_anchor(e.id), quote="'")
-        for e, c, variant, _, _ in rows
-    ])
+    variants = table(
+        ["варіант", f"практикум, {unit}", f"наше, {unit}"],
+        [
+            row(
+                [
+                    variant,
+                    answer_text(c, quantity_unit, unit=False, which="printed"),
+                    Markup(f"<b>{escape(answer_text(c, quantity_unit, unit=False))}</b>"),
+                ],
+                id=erratum_anchor(e.id),
+                quote="'",
+            )
+            for e, c, variant, _, _ in rows
+        ],
+    )
     evidences = list(dict.fromkeys(e.evidence for e, _, _, _, _ in rows))
     items = "".join(
         f"<dt>{escape(k)}</dt><dd>{v}</dd>"
@@ -357,7 +415,10 @@ class PlanetPeriodsTable(HtmlView):
     def _table(self):
 
         header = ["планета", *(f"{h}, {unit_text(u)}" for h, u in self.COLUMNS.values())]
-        rows = [[p.name_uk, *(reader_text(periods[k].to(u).magnitude, ".4g") for k, (_, u) in self.COLUMNS.items())] for p, periods in self.rows]
+        rows = [
+            [p.name_uk, *(reader_text(periods[k].to(u).magnitude, ".4g") for k, (_, u) in self.COLUMNS.items())]
+            for p, periods in self.rows
+        ]
         return header, rows
 
     def title(self) -> str:
@@ -377,9 +438,11 @@ class FormulaSheetReport(MarkdownView):
 
     VERDICT_UK = VERDICTS_UK
     #: The sheet's abbreviations, said once at the top of the page.
-    ABBREVIATIONS = ("СЗГ — симетричний зрівноважений гіроскоп; ГМ — гіромаятник; ГКП — гіроскоп у кардановому підвісі; "
-                     "МГК — маятниковий гірокомпас; ДГ — двоступеневий гіроскоп; РПР і РНР — рівняння прецесійного і нутаційного "
-                     "руху; РВР — так позначено в конспекті рівняння для λ, x, y (розшифрування там немає)")
+    ABBREVIATIONS = (
+        "СЗГ — симетричний зрівноважений гіроскоп; ГМ — гіромаятник; ГКП — гіроскоп у кардановому підвісі; "
+        "МГК — маятниковий гірокомпас; ДГ — двоступеневий гіроскоп; РПР і РНР — рівняння прецесійного і нутаційного "
+        "руху; РВР — так позначено в конспекті рівняння для λ, x, y (розшифрування там немає)"
+    )
     #: where the workbook derives (or uses) each entry
     WHERE = {
         "диференціювання": "розділ 2, правило (2.11)/(2.12); задача 2.7",
@@ -411,9 +474,14 @@ class FormulaSheetReport(MarkdownView):
         for c in self.comparisons:
             mark = {"reproduced": "✓", "differs": "✗", "not derivable": "—"}[c.verdict]
             lines += [
-                f"### {c.title_uk}", "", f"$$ {self._equations_latex(c)} $$", "",
-                f"**{mark} {capitalized(self.VERDICT_UK[c.verdict])}.** {self._where(c)}", "",
-                capitalized(_markdown_prose(c.detail)) + ".", "",
+                f"### {c.title_uk}",
+                "",
+                f"$$ {self._equations_latex(c)} $$",
+                "",
+                f"**{mark} {capitalized(self.VERDICT_UK[c.verdict])}.** {self._where(c)}",
+                "",
+                capitalized(_markdown_prose(c.detail)) + ".",
+                "",
             ]
         return "\n".join(lines)
 
@@ -470,9 +538,17 @@ def source_differences() -> str:
     Місяць, маса — практикум 7,35·10²²\xa0кг, конспект 7,35·10²¹\xa0кг, різниця −90,0\xa0%
     """
     practicum, sheet = read_table("planets_practicum.csv"), read_table("planets_formula_sheet.csv")
-    rows = [(f"{get_planet(d.planet).name_uk}, {_FIELD_UK[d.field]}", _printed_quantity(d.printed_practicum, practicum.unit(d.field)),
-             _printed_quantity(d.printed_formula_sheet, sheet.unit(d.field)), reader_text(100 * d.relative, "+.1f").lstrip("+"))
-            for d in compare_sources()]
+    rows = [
+        (
+            f"{get_planet(d.planet).name_uk}, {_FIELD_UK[d.field]}",
+            _printed_quantity(d.printed_practicum, practicum.unit(d.field)),
+            _printed_quantity(d.printed_formula_sheet, sheet.unit(d.field)),
+            reader_text(100 * d.relative, "+.1f").lstrip("+"),
+        )
+        for d in compare_sources()
+    ]
     widths = [max(len(r[i]) for r in rows) for i in range(3)]
-    return "\n".join(f"{what:{widths[0]}s} — практикум {a:>{widths[1]}s}, конспект {b:>{widths[2]}s}, різниця {rel}\u00a0%"
-                     for what, a, b, rel in rows)
+    return "\n".join(
+        f"{what:{widths[0]}s} — практикум {a:>{widths[1]}s}, конспект {b:>{widths[2]}s}, різниця {rel}\u00a0%"
+        for what, a, b, rel in rows
+    )

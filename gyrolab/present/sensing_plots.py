@@ -10,6 +10,7 @@ Examples
 >>> len(fig.axes[0].lines)
 2
 """
+
 from __future__ import annotations
 
 from types import MappingProxyType
@@ -17,23 +18,46 @@ from types import MappingProxyType
 import numpy as np
 from matplotlib.figure import Figure
 
-from gyrolab.present.captions import variant_title
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.course.chapter4 import formulas as S
-from gyrolab.course.figure_data import (GyropendulumData, compass_velocity_error_data, gimbal_impact_data, gyropendulum_frequencies_data,
-                                        schuler_period_data)
+from gyrolab.course.figure_data import (
+    GyropendulumData,
+    compass_velocity_error_data,
+    gimbal_impact_data,
+    gyropendulum_frequencies_data,
+    schuler_period_data,
+)
 from gyrolab.course.planets import get_planet
+from gyrolab.present.captions import variant_title
 from gyrolab.present.figures import MIN_TEXT_PT, math_symbol
 from gyrolab.present.plots import draw_planet_labels
 
-__all__ = ["draw_gyropendulum_frequencies", "gyropendulum_frequencies", "draw_compass_velocity_error", "compass_velocity_error",
-           "draw_schuler_periods", "schuler_periods", "draw_gimbal_impact", "gimbal_impact"]
+__all__ = [
+    "draw_gyropendulum_frequencies",
+    "gyropendulum_frequencies",
+    "draw_compass_velocity_error",
+    "compass_velocity_error",
+    "draw_schuler_periods",
+    "schuler_periods",
+    "draw_gimbal_impact",
+    "gimbal_impact",
+]
 
 
 #: Label offsets (points) of the planet names on the Schuler plot, whose linear period axis crowds the dense planets.
-_SCHULER_LABEL_OFFSETS = MappingProxyType({"uranus": (-4, 6), "jupiter": (-6, -14), "neptune": (7, -3), "moon": (-5, 6),
-                                           "mars": (5, -13), "venus": (-5, 6), "mercury": (5, 3), "earth": (5, -13)})
+_SCHULER_LABEL_OFFSETS = MappingProxyType(
+    {
+        "uranus": (-4, 6),
+        "jupiter": (-6, -14),
+        "neptune": (7, -3),
+        "moon": (-5, 6),
+        "mars": (5, -13),
+        "venus": (-5, 6),
+        "mercury": (5, 3),
+        "earth": (5, -13),
+    }
+)
 
 
 def _figure(height: float = 3.8, right: float = 0.97) -> tuple[Figure, object]:
@@ -67,8 +91,13 @@ def draw_gyropendulum_frequencies(ax, data: GyropendulumData, n_mark=None, title
         ax.plot(x, e, color=f"C{k}", lw=2, label=f"{omega} точно", **mark)
         ax.plot(x, a, color=f"C{k}", lw=1, ls="--", label=f"{omega} за ({('4.2', '4.3')[k]})", **mark)
     ax.axvline(data.n_cross, color="0.5", lw=1, ls=":")
-    ax.annotate(f"$H^2 = {symbol_latex(S.J_ep.name)} m g l$", (data.n_cross, min(exact[0].min(), approx[0].min())),
-                xytext=(4, 8), textcoords="offset points", fontsize=MIN_TEXT_PT)
+    ax.annotate(
+        f"$H^2 = {symbol_latex(S.J_ep.name)} m g l$",
+        (data.n_cross, min(exact[0].min(), approx[0].min())),
+        xytext=(4, 8),
+        textcoords="offset points",
+        fontsize=MIN_TEXT_PT,
+    )
     if n_mark is not None:
         ax.axvline(n_mark, color="C3", lw=1.5, label="варіант")
     ax.set_xscale("log")
@@ -89,8 +118,12 @@ def gyropendulum_frequencies(task, solution) -> Figure:
     """The 4.1 picker's figure: the variant's gyropendulum across spin rates, its own rate marked."""
     v = {g.symbol: g.value for g in solution.given}
     fig, ax = _figure()
-    draw_gyropendulum_frequencies(ax, gyropendulum_frequencies_data(v["J"], v["J_e"], v["m"], v["l"], v["g_pl"]), n_mark=v["n"].to("rpm").magnitude,
-                                  title=f"задача 4.1, {variant_title(task, solution.variant)}")
+    draw_gyropendulum_frequencies(
+        ax,
+        gyropendulum_frequencies_data(v["J"], v["J_e"], v["m"], v["l"], v["g_pl"]),
+        n_mark=v["n"].to("rpm").magnitude,
+        title=f"задача 4.1, {variant_title(task, solution.variant)}",
+    )
     return fig
 
 
@@ -99,7 +132,9 @@ def draw_compass_velocity_error(ax, data, planet_name: str) -> None:
     (:func:`~gyrolab.course.figure_data.compass_velocity_error_data`), on the planet named ``planet_name``."""
     latitude, errors = data
     for k, (v, beta) in enumerate(errors.items()):
-        ax.plot(latitude, beta, color=f"C{k}", ls=("-", "--", "-.", ":")[k % 4], label=f"{reader_text(v, 'g')}\u00a0км/год")
+        ax.plot(
+            latitude, beta, color=f"C{k}", ls=("-", "--", "-.", ":")[k % 4], label=f"{reader_text(v, 'g')}\u00a0км/год"
+        )
     ax.set_yscale("log")
     ax.minorticks_off()
     _decade_ticks(ax, "y", [b.min() for b in errors.values()] + [b.max() for b in errors.values()])
@@ -120,8 +155,14 @@ def compass_velocity_error(planet_id: str = "earth", speeds_kmh=(10, 20, 40, 60)
 def draw_schuler_periods(ax, data) -> None:
     """The Schuler period of every planet from its g and R against its mean density, with (4.21) corrected and as
     printed (:func:`~gyrolab.course.figure_data.schuler_period_data`)."""
-    for law, style, label in zip(data.laws, ("-", "--"), (r"$2\pi/\omega$, $\omega = 2\sqrt{\pi\gamma\rho/3}$",
-                                                          r"як надруковано в (4.21): $\omega = 2\sqrt{\gamma\rho/3}$")):
+    for law, style, label in zip(
+        data.laws,
+        ("-", "--"),
+        (
+            r"$2\pi/\omega$, $\omega = 2\sqrt{\pi\gamma\rho/3}$",
+            r"як надруковано в (4.21): $\omega = 2\sqrt{\gamma\rho/3}$",
+        ),
+    ):
         ax.plot(data.grid, law, color="0.4", ls=style, lw=1.4, label=label)
     ax.scatter(data.rho, data.period, color="C0", zorder=3, label=r"$2\pi\sqrt{R/g}$ з таблиці")
     draw_planet_labels(ax, data, data.period, offsets=_SCHULER_LABEL_OFFSETS)
@@ -140,7 +181,9 @@ def schuler_periods() -> Figure:
 def draw_gimbal_impact(ax, data, ratio: float) -> None:
     """4.20*: the apex trace (α, β) in units of S/H after the same impulse about the outer and the inner axis
     (:func:`~gyrolab.course.figure_data.gimbal_impact_data`), the inertias' ratio A/J₃ ``ratio`` in the title."""
-    for k, (axis, label) in enumerate((("outer", "удар навколо\nзовнішньої осі"), ("inner", "удар навколо\nвнутрішньої осі"))):
+    for k, (axis, label) in enumerate(
+        (("outer", "удар навколо\nзовнішньої осі"), ("inner", "удар навколо\nвнутрішньої осі"))
+    ):
         alpha, beta = data[axis]
         ax.plot(alpha, beta, color=f"C{k}", ls=("-", "--")[k], label=label)
         ax.scatter([np.mean(alpha)], [np.mean(beta)], color=f"C{k}", marker="x")
@@ -148,8 +191,10 @@ def draw_gimbal_impact(ax, data, ratio: float) -> None:
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel(r"$\alpha \cdot H/S$")
     ax.set_ylabel(r"$\beta \cdot H/S$")
-    ax.set_title(f"${symbol_latex('A')}/{symbol_latex('J_3')}$ = {reader_text(ratio, '.4g')}: хрестики — середнє положення осі після удару",
-                 loc="left")
+    ax.set_title(
+        f"${symbol_latex('A')}/{symbol_latex('J_3')}$ = {reader_text(ratio, '.4g')}: хрестики — середнє положення осі після удару",
+        loc="left",
+    )
     ax.legend(loc="upper left", bbox_to_anchor=(1.04, 1.0), borderaxespad=0)
     ax.grid(alpha=0.3)
 

@@ -23,6 +23,7 @@ Examples
 >>> [len(ax.lines) for ax in fig.axes]
 [2, 2]
 """
+
 from __future__ import annotations
 
 import math
@@ -32,9 +33,9 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from gyrolab.core.cache import disk_cached
-from gyrolab.core.units import Q_
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.notation.symbols import symbol_latex
+from gyrolab.core.units import Q_
 from gyrolab.course import experiments as sim
 from gyrolab.course.chapter2.formulas import impulse_nutation_amplitude, nutation_frequency, precession_rate
 from gyrolab.course.chapter4.formulas import J_ep
@@ -42,8 +43,14 @@ from gyrolab.course.figure_data import nutation_apex_data
 from gyrolab.mechanics.seam import DEFAULT_RTOL
 from gyrolab.present.figures import MIN_TEXT_PT, math_symbol, signed
 
-__all__ = ["draw_impulse_apex", "draw_step_apex", "apex_traces", "nutation_comparison", "draw_formula_error",
-           "formula_error"]
+__all__ = [
+    "draw_impulse_apex",
+    "draw_step_apex",
+    "apex_traces",
+    "nutation_comparison",
+    "draw_formula_error",
+    "formula_error",
+]
 
 ARCSEC = 180 / math.pi * 3600
 #: The rotor of task 2.12, variant 1 (J, J_e in kg·m²): the sliders' default.
@@ -57,8 +64,8 @@ def _apex(run, u, v):
 
 
 # the balanced gyroscope's impulse and moment act about the inner Résal axis y₂ (= η at the start; e₀ = ζ)
-_IMPULSE_AXES = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0))   # S × e₀ = ξ, S = η
-_STEP_AXES = ((0.0, -1.0, 0.0), (-1.0, 0.0, 0.0))    # M = −η (M_y = −M), M × e₀ = −ξ
+_IMPULSE_AXES = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0))  # S × e₀ = ξ, S = η
+_STEP_AXES = ((0.0, -1.0, 0.0), (-1.0, 0.0, 0.0))  # M = −η (M_y = −M), M × e₀ = −ξ
 
 
 def _axes(figsize=(6.4, 3.6), panels: int = 1, legend_right: bool = False, top: float = 0.78):
@@ -116,7 +123,10 @@ def _impulse_data(J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
     H = J * spin
     lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
     theta = impulse_nutation_amplitude.evaluate(M_e_dt=Q_(impulse, "N*m*s"), H=Q_(H, "N*m*s")).to("rad").magnitude
-    data = {"approximate": nutation_apex_data(0.0, lam, theta_impulse=theta, periods=periods), "kick": _impulse_trace(J, J_e, spin, impulse, 0.0, periods)}
+    data = {
+        "approximate": nutation_apex_data(0.0, lam, theta_impulse=theta, periods=periods),
+        "kick": _impulse_trace(J, J_e, spin, impulse, 0.0, periods),
+    }
     if duration > 0:
         data["pulse"] = _impulse_trace(J, J_e, spin, impulse, duration, periods)
         data["duration"] = duration
@@ -129,7 +139,13 @@ def draw_impulse_apex(ax, data: dict) -> None:
     ax.plot(*data["approximate"], color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.18), (2.19)")
     ax.plot(*data["kick"]["apex"], color="C0", lw=1.0, label="повні рівняння:\nмиттєвий удар")
     if "pulse" in data:
-        ax.plot(*data["pulse"]["apex"], color="C3", lw=1.0, ls="--", label=f"повні рівняння: удар\nтривалістю {_number(data['duration'])}\u00a0с")
+        ax.plot(
+            *data["pulse"]["apex"],
+            color="C3",
+            lw=1.0,
+            ls="--",
+            label=f"повні рівняння: удар\nтривалістю {_number(data['duration'])}\u00a0с",
+        )
 
 
 def _trace(result: dict, axes) -> dict:
@@ -140,7 +156,10 @@ def _trace(result: dict, axes) -> dict:
 
 @disk_cached
 def _impulse_trace(J: float, J_e: float, spin: float, impulse: float, duration: float, periods: float) -> dict:
-    return _trace(sim.impulse_nutation(J, J_e, spin, impulse, duration=duration, periods=periods, samples_per_period=240), _IMPULSE_AXES)
+    return _trace(
+        sim.impulse_nutation(J, J_e, spin, impulse, duration=duration, periods=periods, samples_per_period=240),
+        _IMPULSE_AXES,
+    )
 
 
 @disk_cached
@@ -153,7 +172,10 @@ def _step_data(J, J_e, spin, moment, periods=3.0) -> dict:
     H = J * spin
     w = precession_rate.evaluate(M=Q_(moment, "N*m"), H=Q_(H, "N*m*s")).to("rad/s").magnitude
     lam = nutation_frequency.evaluate(H=Q_(H, "N*m*s"), J_e=Q_(J_e, "kg*m^2")).to("rad/s").magnitude
-    return {"approximate": nutation_apex_data(w, lam, periods=periods), "step": _step_trace(J, J_e, spin, moment, periods)}
+    return {
+        "approximate": nutation_apex_data(w, lam, periods=periods),
+        "step": _step_trace(J, J_e, spin, moment, periods),
+    }
 
 
 def draw_step_apex(ax, data: dict) -> None:
@@ -162,7 +184,9 @@ def draw_step_apex(ax, data: dict) -> None:
     ax.plot(*data["step"]["apex"], color="C0", lw=1.0, label="повні рівняння")
 
 
-def apex_traces(spin_rpm: float, impulse: float, moment: float, *, J: float = DEFAULT_ROTOR[0], J_e: float = DEFAULT_ROTOR[1]) -> Figure:
+def apex_traces(
+    spin_rpm: float, impulse: float, moment: float, *, J: float = DEFAULT_ROTOR[0], J_e: float = DEFAULT_ROTOR[1]
+) -> Figure:
     """For sliders: the apex after an impulse (left) and under a step moment (right), simulated and approximate.
 
     Parameters
@@ -179,13 +203,21 @@ def apex_traces(spin_rpm: float, impulse: float, moment: float, *, J: float = DE
     impulse_data = _impulse_data(J, J_e, spin, impulse)
     draw_impulse_apex(left, impulse_data)
     k = impulse_data["kick"]
-    _style_apex(left, f"удар $S$ = {_number(impulse)}\u00a0Н·м·с;\nвідносна різниця:\n{_LAMBDA} {_difference(k['lambda_error'])}, "
-                      f"{_THETA_M} {_difference(k['theta_m_error'])}", legend=False)
+    _style_apex(
+        left,
+        f"удар $S$ = {_number(impulse)}\u00a0Н·м·с;\nвідносна різниця:\n{_LAMBDA} {_difference(k['lambda_error'])}, "
+        f"{_THETA_M} {_difference(k['theta_m_error'])}",
+        legend=False,
+    )
     step_data = _step_data(J, J_e, spin, moment)
     draw_step_apex(right, step_data)
     s = step_data["step"]
-    _style_apex(right, f"раптовий момент $M$ = {_number(moment)}\u00a0Н·м;\nвідносна різниця:\n{_OMEGA_PR} {_difference(s['omega_pr_error'])}, "
-                       f"{_THETA_M} {_difference(s['theta_m_error'])}", legend=False)
+    _style_apex(
+        right,
+        f"раптовий момент $M$ = {_number(moment)}\u00a0Н·м;\nвідносна різниця:\n{_OMEGA_PR} {_difference(s['omega_pr_error'])}, "
+        f"{_THETA_M} {_difference(s['theta_m_error'])}",
+        legend=False,
+    )
     for ax in (left, right):  # one legend for both: the same two kinds of line (the equations are in the captions)
         for line, label in zip(ax.lines, ("наближена теорія", "повні рівняння")):
             line.set_label(label)
@@ -204,21 +236,29 @@ def nutation_comparison(task, solution) -> Figure:
     spin = res["Omega"].to("rad/s").magnitude
     if solution.task_id == "2.12":
         fig, (ax,) = _axes(legend_right=True)
-        r = _impulse_data(J, J_e, spin, res["M_e_dt"].to("N*m*s").magnitude, duration=given["Delta_t"].to("s").magnitude)
+        r = _impulse_data(
+            J, J_e, spin, res["M_e_dt"].to("N*m*s").magnitude, duration=given["Delta_t"].to("s").magnitude
+        )
         draw_impulse_apex(ax, r)
         k, p = r["kick"], r["pulse"]
-        _style_apex(ax, f"задача 2.12, варіант {solution.variant}\nмиттєвий удар: {_THETA_M} = {_number(k['theta_m'] * ARCSEC, 3)}″ "
-                        f"(формула {_number(k['theta_m_formula'] * ARCSEC, 3)}″)\nудар тривалістю "
-                        f"{math_symbol('Delta_t')} = {_number(given['Delta_t'].to('s').magnitude)}\u00a0с: {_THETA_M} = "
-                        f"{_number(p['theta_m'] * ARCSEC, 3)}″")
+        _style_apex(
+            ax,
+            f"задача 2.12, варіант {solution.variant}\nмиттєвий удар: {_THETA_M} = {_number(k['theta_m'] * ARCSEC, 3)}″ "
+            f"(формула {_number(k['theta_m_formula'] * ARCSEC, 3)}″)\nудар тривалістю "
+            f"{math_symbol('Delta_t')} = {_number(given['Delta_t'].to('s').magnitude)}\u00a0с: {_THETA_M} = "
+            f"{_number(p['theta_m'] * ARCSEC, 3)}″",
+        )
         return fig
     fig, (ax,) = _axes(legend_right=True)
     r = _step_data(J, J_e, spin, given["M"].to("N*m").magnitude)
     draw_step_apex(ax, r)
     s = r["step"]
-    _style_apex(ax, f"задача 2.13, варіант {solution.variant}\nвідносна різниця моделювання і формул:\n"
-                    f"{_OMEGA_PR} {_difference(s['omega_pr_error'])}, {_LAMBDA} {_difference(s['lambda_error'])}, "
-                    f"{_THETA_M} {_difference(s['theta_m_error'])}")
+    _style_apex(
+        ax,
+        f"задача 2.13, варіант {solution.variant}\nвідносна різниця моделювання і формул:\n"
+        f"{_OMEGA_PR} {_difference(s['omega_pr_error'])}, {_LAMBDA} {_difference(s['lambda_error'])}, "
+        f"{_THETA_M} {_difference(s['theta_m_error'])}",
+    )
     return fig
 
 
@@ -238,7 +278,9 @@ def _rotor(J: float, J_e: float) -> str:
     return f"{math_symbol('J')} = {_number(J)}, {math_symbol('J_e')} = {_number(J_e)}\u00a0кг·м²"
 
 
-SWEEP_RTOL = MappingProxyType({"impulse": 1e-9, "step": DEFAULT_RTOL, "gyropendulum": sim.FREQUENCY_RTOL, "gimbal": 1e-9, "gyrocompass": 1e-8})
+SWEEP_RTOL = MappingProxyType(
+    {"impulse": 1e-9, "step": DEFAULT_RTOL, "gyropendulum": sim.FREQUENCY_RTOL, "gimbal": 1e-9, "gyrocompass": 1e-8}
+)
 
 
 @disk_cached
@@ -246,9 +288,14 @@ def _sweep_impulse(points=6, J=5e-4, J_e=3e-4, impulse=0.01, rtol=None):
     spins = np.geomspace(100.0, 3000.0, points)
     rows = [sim.impulse_nutation(J, J_e, w, impulse, rtol=rtol or SWEEP_RTOL["impulse"]) for w in spins]
     return {
-        "x": spins * 60 / (2 * math.pi), "xlabel": _SPIN_LABEL,
-        "errors": {_NUTATION_FREQUENCY: [r["lambda_error"] for r in rows], rf"${_T} = S/H$ (2.19)": [r["theta_m_error"] for r in rows]},
-        "ratio": J * spins / impulse, "condition": rf"$H/S = 1/{_T}$",
+        "x": spins * 60 / (2 * math.pi),
+        "xlabel": _SPIN_LABEL,
+        "errors": {
+            _NUTATION_FREQUENCY: [r["lambda_error"] for r in rows],
+            rf"${_T} = S/H$ (2.19)": [r["theta_m_error"] for r in rows],
+        },
+        "ratio": J * spins / impulse,
+        "condition": rf"$H/S = 1/{_T}$",
         "title": f"удар $S$ = {_number(impulse)}\u00a0Н·м·с; {_rotor(J, J_e)}",
     }
 
@@ -258,11 +305,15 @@ def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0, rtol=None):
     spins = np.geomspace(100.0, 1500.0, points)
     rows = [sim.step_nutation(J, J_e, w, moment, rtol=rtol or SWEEP_RTOL["step"]) for w in spins]
     return {
-        "x": spins * 60 / (2 * math.pi), "xlabel": _SPIN_LABEL,
-        "errors": {rf"${symbol_latex('omega_pr')} = M/H$ (2.20)": [r["omega_pr_error"] for r in rows],
-                   _NUTATION_FREQUENCY: [r["lambda_error"] for r in rows],
-                   rf"${_T} = M {_JE}/H^2$ (2.21)": [r["theta_m_error"] for r in rows]},
-        "ratio": (J * spins) ** 2 / (moment * J_e), "condition": rf"$H^2/(M {_JE}) = 1/{_T}$",
+        "x": spins * 60 / (2 * math.pi),
+        "xlabel": _SPIN_LABEL,
+        "errors": {
+            rf"${symbol_latex('omega_pr')} = M/H$ (2.20)": [r["omega_pr_error"] for r in rows],
+            _NUTATION_FREQUENCY: [r["lambda_error"] for r in rows],
+            rf"${_T} = M {_JE}/H^2$ (2.21)": [r["theta_m_error"] for r in rows],
+        },
+        "ratio": (J * spins) ** 2 / (moment * J_e),
+        "condition": rf"$H^2/(M {_JE}) = 1/{_T}$",
         "title": f"раптовий момент $M$ = {_number(moment)}\u00a0Н·м; {_rotor(J, J_e)}",
     }
 
@@ -270,13 +321,21 @@ def _sweep_step(points=6, J=5e-4, J_e=3e-4, moment=1.0, rtol=None):
 @disk_cached
 def _sweep_gyropendulum(points=5, J=5e-4, J_e=4e-4, m=0.5, l=0.02, g=9.8062, rtol=None):
     spins = np.geomspace(8.0, 300.0, points)
-    rows = [sim.gyropendulum_frequencies(J, J_e, m, l, g, w, slow_periods=3.0, fast_periods=4.0, rtol=rtol or SWEEP_RTOL["gyropendulum"])
-            for w in spins]
+    rows = [
+        sim.gyropendulum_frequencies(
+            J, J_e, m, l, g, w, slow_periods=3.0, fast_periods=4.0, rtol=rtol or SWEEP_RTOL["gyropendulum"]
+        )
+        for w in spins
+    ]
     return {
-        "x": spins * 60 / (2 * math.pi), "xlabel": _SPIN_LABEL,
-        "errors": {rf"${symbol_latex('omega_1')} = m g l/H$ (4.2)": [r["omega_1_error"] for r in rows],
-                   rf"${symbol_latex('omega_2')} = H/{symbol_latex(J_ep.name)}$ (4.3)": [r["omega_2_error"] for r in rows]},
-        "ratio": (J * spins) ** 2 / (4 * (J_e + m * l * l) * m * g * l), "condition": rf"$H^2/(4 {symbol_latex(J_ep.name)} m g l)$",
+        "x": spins * 60 / (2 * math.pi),
+        "xlabel": _SPIN_LABEL,
+        "errors": {
+            rf"${symbol_latex('omega_1')} = m g l/H$ (4.2)": [r["omega_1_error"] for r in rows],
+            rf"${symbol_latex('omega_2')} = H/{symbol_latex(J_ep.name)}$ (4.3)": [r["omega_2_error"] for r in rows],
+        },
+        "ratio": (J * spins) ** 2 / (4 * (J_e + m * l * l) * m * g * l),
+        "condition": rf"$H^2/(4 {symbol_latex(J_ep.name)} m g l)$",
         "title": f"гіромаятник: {_rotor(J, J_e)}, $m$ = {_number(m)}\u00a0кг, $l$ = {_number(l)}\u00a0м",
     }
 
@@ -286,32 +345,58 @@ def _sweep_gimbal(points=5, spin=2000.0, rtol=None):
     inertias = dict(J_2X=4e-5, J_1X=2e-5, J_1Y=3e-5, J_1Z=1.5e-5)
     J, J_e = 1e-4, 6e-5
     kicks = np.geomspace(5.0, 200.0, points)
-    rows = [sim.gimbal_nutation(inertias, J, J_e, spin, 0.5, a, periods=12, rtol=rtol or SWEEP_RTOL["gimbal"]) for a in kicks]
+    rows = [
+        sim.gimbal_nutation(inertias, J, J_e, spin, 0.5, a, periods=12, rtol=rtol or SWEEP_RTOL["gimbal"])
+        for a in kicks
+    ]
     return {
-        "x": kicks, "xlabel": "початкова кутова швидкість навколо зовнішньої осі, рад/с",
-        "errors": {rf"{_LAMBDA} (4.4)": [r["lambda_error"] for r in rows], "дрейф Магнуса (4.9)": [r["drift_error"] for r in rows]},
-        "ratio": np.array([r["lambda"] / r["a"] for r in rows]), "condition": rf"${symbol_latex('lambda')}/a$ (мала нутація)",
+        "x": kicks,
+        "xlabel": "початкова кутова швидкість навколо зовнішньої осі, рад/с",
+        "errors": {
+            rf"{_LAMBDA} (4.4)": [r["lambda_error"] for r in rows],
+            "дрейф Магнуса (4.9)": [r["drift_error"] for r in rows],
+        },
+        "ratio": np.array([r["lambda"] / r["a"] for r in rows]),
+        "condition": rf"${symbol_latex('lambda')}/a$ (мала нутація)",
         "title": f"гіроскоп у кардановому підвісі, {math_symbol('Omega')} = {_number(spin)}\u00a0рад/с, "
-                 f"{math_symbol('beta^*')} ≈ {_number(0.5)}\u00a0рад", "reverse": True,
+        f"{math_symbol('beta^*')} ≈ {_number(0.5)}\u00a0рад",
+        "reverse": True,
     }
 
 
 @disk_cached
 def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=math.radians(45), R=6.378e6, rtol=None):
     Hs = np.geomspace(0.5, 500.0, points)
-    rows = [sim.gyrocompass_motion(H, m, l, g, omega, latitude, R, V_N=10.0, periods=3, rtol=rtol or SWEEP_RTOL["gyrocompass"]) for H in Hs]
+    rows = [
+        sim.gyrocompass_motion(
+            H, m, l, g, omega, latitude, R, V_N=10.0, periods=3, rtol=rtol or SWEEP_RTOL["gyrocompass"]
+        )
+        for H in Hs
+    ]
     return {
-        "x": Hs, "xlabel": f"кінетичний момент {math_symbol('H')}, Н·м·с",
-        "errors": {f"{math_symbol('omega_0')} (4.8)": [r["omega_0_error"] for r in rows], "швидкісна похибка (4.16)": [r["heading_error"] for r in rows]},
-        "ratio": m * g * l / (Hs * omega * math.cos(latitude)), "condition": r"$m g l/(H \omega \cos\varphi)$",
+        "x": Hs,
+        "xlabel": f"кінетичний момент {math_symbol('H')}, Н·м·с",
+        "errors": {
+            f"{math_symbol('omega_0')} (4.8)": [r["omega_0_error"] for r in rows],
+            "швидкісна похибка (4.16)": [r["heading_error"] for r in rows],
+        },
+        "ratio": m * g * l / (Hs * omega * math.cos(latitude)),
+        "condition": r"$m g l/(H \omega \cos\varphi)$",
         "title": f"маятниковий гірокомпас, {math_symbol('varphi')} = {_number(math.degrees(latitude))}°, {math_symbol('V_N')} = {_number(10.0)}\u00a0м/с",
         "reverse": True,
     }
 
 
 #: The families of :func:`formula_error` (read-only: the figures are kept on disk by family name).
-SWEEPS = MappingProxyType({"impulse": _sweep_impulse, "step": _sweep_step, "gyropendulum": _sweep_gyropendulum,
-                                "gimbal": _sweep_gimbal, "gyrocompass": _sweep_compass})
+SWEEPS = MappingProxyType(
+    {
+        "impulse": _sweep_impulse,
+        "step": _sweep_step,
+        "gyropendulum": _sweep_gyropendulum,
+        "gimbal": _sweep_gimbal,
+        "gyrocompass": _sweep_compass,
+    }
+)
 
 
 def _mark_condition(ax, x, ratio, condition: str) -> None:
@@ -322,15 +407,27 @@ def _mark_condition(ax, x, ratio, condition: str) -> None:
         if lr[0] <= math.log(level) <= lr[-1]:
             xv = math.exp(np.interp(math.log(level), lr, lx))
             ax.axvline(xv, color="0.35", ls=style, lw=1)
-            ax.text(xv, 0.03, f" {condition} = {_number(level)}", transform=ax.get_xaxis_transform(), fontsize=MIN_TEXT_PT, va="bottom",
-                    ha="right", rotation=90, color="0.35")
+            ax.text(
+                xv,
+                0.03,
+                f" {condition} = {_number(level)}",
+                transform=ax.get_xaxis_transform(),
+                fontsize=MIN_TEXT_PT,
+                va="bottom",
+                ha="right",
+                rotation=90,
+                color="0.35",
+            )
 
 
 def _plain_log_ticks(ax) -> None:
     """Decade ticks (1, 2, 5 × decades on a short range), labelled by the figure's reader ticks (no minor labels)."""
     ax.relim()
     ax.autoscale_view()
-    for lim, setter, limiter in ((ax.get_xlim(), ax.set_xticks, ax.set_xlim), (ax.get_ylim(), ax.set_yticks, ax.set_ylim)):
+    for lim, setter, limiter in (
+        (ax.get_xlim(), ax.set_xticks, ax.set_xlim),
+        (ax.get_ylim(), ax.set_yticks, ax.set_ylim),
+    ):
         lo, hi = (math.log10(v) for v in lim)
         decades = range(math.floor(lo), math.ceil(hi) + 1)
         if hi - lo < 2.5:
@@ -350,7 +447,16 @@ def draw_formula_error(ax, data: dict) -> None:
     # the condition lines are grey, apart from every curve
     for k, (label, errors) in enumerate(data["errors"].items()):
         marker, ls = (("o", "-"), ("s", "--"), ("^", "-."))[k % 3]
-        ax.plot(data["x"], np.maximum(np.abs(errors), 1e-16), marker=marker, ms=3.5, lw=1.2, ls=ls, color=f"C{k}", label=label)
+        ax.plot(
+            data["x"],
+            np.maximum(np.abs(errors), 1e-16),
+            marker=marker,
+            ms=3.5,
+            lw=1.2,
+            ls=ls,
+            color=f"C{k}",
+            label=label,
+        )
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.minorticks_off()

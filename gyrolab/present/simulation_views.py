@@ -11,11 +11,12 @@ Examples
 >>> print(view._repr_markdown_().splitlines()[0])
 **Задача 2.13, варіант 1: повні рівняння і наближені формули**
 """
+
 from __future__ import annotations
 
+from gyrolab.core.notation.numbers import reader_text, reader_unit
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.experiments import textbook_comparison
-from gyrolab.core.notation.numbers import reader_text, reader_unit
 from gyrolab.present.base import MarkdownView, markdown_table
 
 __all__ = ["SimulationComparisonView"]
@@ -31,15 +32,19 @@ class SimulationComparisonView(MarkdownView):
         self.comparison = textbook_comparison(task.id, solution.variant)
 
     def title(self) -> str:
-        return f"Задача {self.comparison.task_id}, варіант {self.comparison.variant}: повні рівняння і наближені формули"
+        return (
+            f"Задача {self.comparison.task_id}, варіант {self.comparison.variant}: повні рівняння і наближені формули"
+        )
 
     def _text(self) -> str:
         c = self.comparison
         lines = [f"Задача {c.task_id}, варіант {c.variant}: моделювання | формула | відносна різниця | у практикумі"]
         for r in c.rows:
             printed = "—" if r.printed is None else reader_text(r.printed, ".4g")
-            lines.append(f"  {r.label_uk}, {reader_unit(r.unit)}: {reader_text(r.simulated, '.6g')} | {reader_text(r.formula, '.6g')} | "
-                         f"{reader_text(r.relative_error, '.2e')} | {printed}")
+            lines.append(
+                f"  {r.label_uk}, {reader_unit(r.unit)}: {reader_text(r.simulated, '.6g')} | {reader_text(r.formula, '.6g')} | "
+                f"{reader_text(r.relative_error, '.2e')} | {printed}"
+            )
         return "\n".join(lines)
 
     def _markdown(self) -> str:
@@ -47,7 +52,24 @@ class SimulationComparisonView(MarkdownView):
         for r in self.comparison.rows:
             printed = "—" if r.printed is None else reader_text(r.printed, ".4g")
             other = "; ".join(f"{k}: {reader_text(v, '.6g')}" for k, v in r.other.items()) or "—"
-            rows.append([f"{r.label_uk}, {reader_unit(r.unit)}", reader_text(r.simulated, '.6g'), reader_text(r.formula, '.6g'),
-                         reader_text(r.relative_error, '.2e'), printed, other, r.note_uk])  # a «|» in a note is escaped
-        header = ["величина", "моделювання", "формула", "відносна різниця", "у практикумі", "уточнена модель", "примітка"]
+            rows.append(
+                [
+                    f"{r.label_uk}, {reader_unit(r.unit)}",
+                    reader_text(r.simulated, ".6g"),
+                    reader_text(r.formula, ".6g"),
+                    reader_text(r.relative_error, ".2e"),
+                    printed,
+                    other,
+                    r.note_uk,
+                ]
+            )  # a «|» in a note is escaped
+        header = [
+            "величина",
+            "моделювання",
+            "формула",
+            "відносна різниця",
+            "у практикумі",
+            "уточнена модель",
+            "примітка",
+        ]
         return f"{self.heading()}\n\n" + markdown_table(header, rows)

@@ -23,6 +23,7 @@ Examples
 >>> text.count("{container} gl-variant"), text.count("gl-variant-shown")
 (9, 1)
 """
+
 from __future__ import annotations
 
 import base64
@@ -32,7 +33,6 @@ from typing import Callable, Mapping, Sequence
 
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.present.captions import variant_value
-
 from gyrolab.present.figures import bundle_metadata
 from gyrolab.present.html import escape
 
@@ -69,8 +69,10 @@ def _content(bundle: dict, label: str, caption: str = "Варіант") -> str:
         width = bundle_metadata(bundle)["image/png"]["width"]
         # the alt text is the cell's own (mystnb.image.alt), prefixed by the book's Sphinx extension; the width is
         # the figure's displayed one (its PNG has twice as many pixels: figures.DPI)
-        return (f"```{{image}} data:image/png;base64,{''.join(data.split())}\n:alt: {caption}: {_alt_text(label)}.\n"
-                f":width: {width}px\n```")
+        return (
+            f"```{{image}} data:image/png;base64,{''.join(data.split())}\n:alt: {caption}: {_alt_text(label)}.\n"
+            f":width: {width}px\n```"
+        )
     raise TypeError(f"a variant's rendering has {sorted(bundle)}: a switch shows Markdown or a PNG image")
 
 
@@ -84,8 +86,16 @@ def _fence(contents: Sequence[str], depth: int) -> str:
     return ":" * (max(3, longest + 1) + depth)
 
 
-def switch_markdown(task_id: str, variants: Sequence[str], labels: Mapping[str, str], shown: str,
-                    bundle: Callable[[str], dict], *, caption: str = "Варіант", aria_label: str | None = None) -> str:
+def switch_markdown(
+    task_id: str,
+    variants: Sequence[str],
+    labels: Mapping[str, str],
+    shown: str,
+    bundle: Callable[[str], dict],
+    *,
+    caption: str = "Варіант",
+    aria_label: str | None = None,
+) -> str:
     """MyST Markdown of a switch over ``variants`` of task ``task_id``: a select, then each variant's rendering
     (``bundle(variant)``, a MIME bundle of Markdown or a PNG) in its own container; ``shown`` is displayed first.
 
@@ -101,8 +111,7 @@ def switch_markdown(task_id: str, variants: Sequence[str], labels: Mapping[str, 
     contents = [_content(bundle(v), names[v], caption) for v in variants]
     inner, outer = _fence(contents, 0), _fence(contents, 1)
     options = "".join(
-        f'<option value="{escape(v)}"{" selected" if v == shown else ""}>{escape(names[v])}</option>'
-        for v in variants
+        f'<option value="{escape(v)}"{" selected" if v == shown else ""}>{escape(names[v])}</option>' for v in variants
     )
     task = escape(task_id)
     name = escape(caption)

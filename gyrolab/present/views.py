@@ -24,17 +24,23 @@ Examples
 суцільна куля  KC        2·10⁻³ кг·м²/с  2·10⁻³ кг·м²/с  збігається
 суцільна куля  T         7·10⁻² Дж         7·10⁻² Дж         збігається
 """
+
 from __future__ import annotations
 
 import re
 
-
 from gyrolab.core.check import Comparison, compare_solution, compare_task, verify_task
 from gyrolab.core.formula import Formula
-from gyrolab.core.notation.expressions import single_brackets
-from gyrolab.core.notation.numbers import quantity_text
-from gyrolab.core.notation.expressions import expression_text
-from gyrolab.core.notation.numbers import reader_number, reader_quantity, reader_text, reader_unit, significant, split_scale
+from gyrolab.core.notation.expressions import expression_text, single_brackets
+from gyrolab.core.notation.numbers import (
+    quantity_text,
+    reader_number,
+    reader_quantity,
+    reader_text,
+    reader_unit,
+    significant,
+    split_scale,
+)
 from gyrolab.core.notation.symbols import symbol, symbol_latex
 from gyrolab.core.notation.tex import html_text, plain_text, superscript
 from gyrolab.core.notation.units import unit_text
@@ -45,8 +51,18 @@ from gyrolab.present.base import HtmlView, MarkdownView, markdown_table, text_ta
 from gyrolab.present.captions import result_symbol, variant_label, variant_title, variant_value
 from gyrolab.present.html import Markup, cell, escape, row, table
 
-__all__ = ["SolutionView", "ComparisonTable", "FormulaList", "ResultsTable", "DefinitionComparison", "Rendering",
-           "view", "printed_unit_text", "STATUS_UK", "erratum_anchor", "answer_text", "column_unit"]
+__all__ = [
+    "SolutionView",
+    "ComparisonTable",
+    "FormulaList",
+    "ResultsTable",
+    "DefinitionComparison",
+    "printed_unit_text",
+    "STATUS_UK",
+    "erratum_anchor",
+    "answer_text",
+    "column_unit",
+]
 
 #: Ukrainian names of the checker's statuses.
 STATUS_UK = {
@@ -93,7 +109,11 @@ def answer_text(c: Comparison, quantity_unit: str = "", *, unit: bool = True, wh
 
 def column_unit(c: Comparison, quantity_unit: str = "") -> str:
     """The unit of a column of printed answers with its scale folded into the numbers: ``Дж`` for ``1e29 kg*m^2/s^2``."""
-    return reader_unit(split_scale(c.unit)[1], quantity_unit) if isinstance(c.printed, PrintedNumber) else printed_unit_text(c.unit)
+    return (
+        reader_unit(split_scale(c.unit)[1], quantity_unit)
+        if isinstance(c.printed, PrintedNumber)
+        else printed_unit_text(c.unit)
+    )
 
 
 def given_latex(g: Given) -> str:
@@ -167,7 +187,6 @@ def _variant_label(task: Task, variant: str) -> str:
     return variant_value(variant, variant_label(task, variant))
 
 
-
 def _is_change(text: str) -> bool:
     """Whether a qualitative result is a change in words («Зменшиться в 2 рази», «Не зміниться»)."""
     return text == "Не зміниться" or isinstance(parse_answer(text), PrintedChange)
@@ -182,13 +201,22 @@ class SolutionView(MarkdownView):
         self.comparisons = {c.quantity: c for c in compare_solution(task, solution)}
 
     #: Captions of qualitative results that are not quantities of the task; ``""``: the result is a sentence of its own.
-    LABEL_CAPTIONS = {"observed": "", "motion": "вид руху корабля", "direction": "напрям моменту", "exact": "", "planet": "",
-                      "vertical": "вертикальна вісь"}
+    LABEL_CAPTIONS = {
+        "observed": "",
+        "motion": "вид руху корабля",
+        "direction": "напрям моменту",
+        "exact": "",
+        "planet": "",
+        "vertical": "вертикальна вісь",
+    }
     #: A check a symbolic task reports as «так»/«ні», as the sentence it says either way.
     CHECKS = {
         "methods_agree": ("обидва способи дають ту саму матрицю", "СПОСОБИ ДАЮТЬ РІЗНІ МАТРИЦІ"),
         "orthogonal": ("матриця ортогональна", "МАТРИЦЯ НЕ ОРТОГОНАЛЬНА"),
-        "parts_add_up": ("три частини прискорення в сумі дають повне", "ТРИ ЧАСТИНИ ПРИСКОРЕННЯ НЕ ДАЮТЬ У СУМІ ПОВНОГО"),
+        "parts_add_up": (
+            "три частини прискорення в сумі дають повне",
+            "ТРИ ЧАСТИНИ ПРИСКОРЕННЯ НЕ ДАЮТЬ У СУМІ ПОВНОГО",
+        ),
         "agree": ("усі способи дають ті самі рівняння", "СПОСОБИ ДАЮТЬ РІЗНІ РІВНЯННЯ"),
     }
     #: The situation a qualitative task asks about: shown before the solution, not among the conclusions.
@@ -249,9 +277,16 @@ class SolutionView(MarkdownView):
             lines += [f"- {c}" for c in conclusions]
             lines.append("")
         if self.comparisons:
-            rows = [[q.label_uk, answer_text(c, q.unit), answer_text(c, q.unit, which="printed"), _status_md(c)]
-                    for q in self.task.quantities if (c := self.comparisons.get(q.name)) is not None]
-            lines += ["*Порівняння з відповіддю практикуму:*", "", markdown_table(["величина", "наше", "практикум", "висновок"], rows)]
+            rows = [
+                [q.label_uk, answer_text(c, q.unit), answer_text(c, q.unit, which="printed"), _status_md(c)]
+                for q in self.task.quantities
+                if (c := self.comparisons.get(q.name)) is not None
+            ]
+            lines += [
+                "*Порівняння з відповіддю практикуму:*",
+                "",
+                markdown_table(["величина", "наше", "практикум", "висновок"], rows),
+            ]
         return "\n".join(lines)
 
     def _text(self) -> str:
@@ -268,8 +303,11 @@ class SolutionView(MarkdownView):
             result = quantity_text(step.result, step.display_unit)
             caption = capitalized(plain_text(self._step_caption(step)))
             numerical = step.numerical_value_formula()  # Ω = πn/30, not «Ω = n»
-            formula = (f"{symbol(step.formula.symbol).text} = {expression_text(numerical)}" if numerical is not None
-                       else formula_text(step.formula))
+            formula = (
+                f"{symbol(step.formula.symbol).text} = {expression_text(numerical)}"
+                if numerical is not None
+                else formula_text(step.formula)
+            )
             shown = formula if not step.formula.parameters else f"{formula} = {result}"  # a number once
             lines.append(f"  {caption}{' —' if ':' in caption else ':'} {shown}")  # one colon a line
         conclusions = self._conclusions()
@@ -281,7 +319,9 @@ class SolutionView(MarkdownView):
             if c is not None:
                 symbol_tex = result_symbol(s, q.name)  # the answer by its symbol (ϑₘ), not its internal name (theta_m)
                 name = plain_text(f"${symbol_tex}$") if symbol_tex else plain_text(q.label_uk)
-                lines.append(f"  {name}: наше {answer_text(c, q.unit)}, практикум {answer_text(c, q.unit, which='printed')} — {_status_text(c)}")
+                lines.append(
+                    f"  {name}: наше {answer_text(c, q.unit)}, практикум {answer_text(c, q.unit, which='printed')} — {_status_text(c)}"
+                )
         return "\n".join(lines)
 
 
@@ -347,7 +387,13 @@ class ComparisonTable(HtmlView):
         unit = self._quantity_unit(c.quantity)
         label = next((q.label_uk for q in self.task.quantities if q.name == c.quantity), c.quantity)
         name = plain_text(f"${symbols[c.quantity]}$") if symbols.get(c.quantity) else plain_text(label)
-        return [_variant_label(self.task, c.variant), name, answer_text(c, unit, which="printed"), answer_text(c, unit), STATUS_UK[c.status]]
+        return [
+            _variant_label(self.task, c.variant),
+            name,
+            answer_text(c, unit, which="printed"),
+            answer_text(c, unit),
+            STATUS_UK[c.status],
+        ]
 
     def _text(self) -> str:
         symbols = self._symbols()
@@ -357,11 +403,15 @@ class ComparisonTable(HtmlView):
         """Our answer's cell: agreeing, an erratum (bold, †, a link to it on the errata page), or not agreeing."""
         ours = escape(answer_text(c, unit, unit=False))
         if c.status == "erratum":
-            ours = (f'<a href="errata.html#{erratum_anchor(c.erratum.id)}" title="{escape(c.erratum.cause)}">'
-                    f"<b>{ours}</b>&nbsp;†</a>")
+            ours = (
+                f'<a href="errata.html#{erratum_anchor(c.erratum.id)}" title="{escape(c.erratum.cause)}">'
+                f"<b>{ours}</b>&nbsp;†</a>"
+            )
         elif c.status != "agrees":
             ours = f"<b>{ours} ({STATUS_UK[c.status]})</b>"
-        return cell(Markup(ours), class_={"agrees": "gl-agree", "erratum": "gl-erratum"}.get(c.status, "gl-bad"), quote="'")
+        return cell(
+            Markup(ours), class_={"agrees": "gl-agree", "erratum": "gl-erratum"}.get(c.status, "gl-bad"), quote="'"
+        )
 
     def _html(self) -> str:
         units = {c.quantity: column_unit(c, self._quantity_unit(c.quantity)) for c in self.rows}
@@ -372,8 +422,13 @@ class ComparisonTable(HtmlView):
         # the quantity by its words and its typeset symbol, never by its internal name (theta_m)
         symbols = {q: html_text(f"${tex}$") if tex else "" for q, tex in self._symbols().items()}
         head = [cell("варіант", header=True, rowspan=2)] + [
-            cell(Markup(f'{html_text(names[q])}<br><small>{", ".join(filter(None, (symbols[q], escape(units[q]))))}</small>'),
-                 header=True, colspan=2)
+            cell(
+                Markup(
+                    f"{html_text(names[q])}<br><small>{', '.join(filter(None, (symbols[q], escape(units[q]))))}</small>"
+                ),
+                header=True,
+                colspan=2,
+            )
             for q in quantities
         ]
         sub = ["практикум", "наше"] * len(quantities)
@@ -389,7 +444,9 @@ class ComparisonTable(HtmlView):
                 cells += [answer_text(c, unit, unit=False, which="printed"), self._ours_cell(c, unit)]
             body.append(row(cells))
         n_err = sum(c.status == "erratum" for c in self.rows)
-        caption = f"Задача {self.task.id}: {comparison_summary(self.rows)}" + (" (†, посилання на сторінку помилок)" if n_err else "")
+        caption = f"Задача {self.task.id}: {comparison_summary(self.rows)}" + (
+            " (†, посилання на сторінку помилок)" if n_err else ""
+        )
         return table([], body, caption=caption, class_="gl-compare", quote='"', header_rows=[head, sub])
 
 
@@ -414,7 +471,11 @@ class FormulaList(MarkdownView):
             unit = unit_text(f.unit)
             cond = f" *Умова:* {f.condition_uk}." if f.condition_uk else ""
             where = f"{reference_text(f)} " if reference_text(f) else ""
-            lines.append(f"- {where}{f.description_uk}: $\\displaystyle {formula_latex(f)}$" + (f", {unit}" if unit else "") + f".{cond}")
+            lines.append(
+                f"- {where}{f.description_uk}: $\\displaystyle {formula_latex(f)}$"
+                + (f", {unit}" if unit else "")
+                + f".{cond}"
+            )
         return "\n".join(lines)
 
     def _text(self) -> str:
@@ -452,11 +513,17 @@ class DefinitionComparison(MarkdownView):
         return numbers[0] if len(numbers) == 1 else f"({'; '.join(numbers)})"
 
     def _markdown(self) -> str:
-        rows = [[f"${self._symbol(name)[0]}$ {name.partition(' ')[2]}", self._vector(a), self._vector(b)] for name, a, b in self.rows]
+        rows = [
+            [f"${self._symbol(name)[0]}$ {name.partition(' ')[2]}", self._vector(a), self._vector(b)]
+            for name, a, b in self.rows
+        ]
         return markdown_table(["величина", "за формулою", "сумою за точками"], rows)
 
     def _text(self) -> str:
-        return "\n".join(f"{self._symbol(name)[1]}: за формулою {self._vector(a)}, сумою за точками {self._vector(b)}" for name, a, b in self.rows)
+        return "\n".join(
+            f"{self._symbol(name)[1]}: за формулою {self._vector(a)}, сумою за точками {self._vector(b)}"
+            for name, a, b in self.rows
+        )
 
 
 class ResultsTable(HtmlView):
@@ -482,7 +549,9 @@ class ResultsTable(HtmlView):
 
     def _header(self) -> list[str]:
         labels = {q.name: plain_text(q.label_uk) for q in self.task.quantities}
-        return [f"{labels.get(n, n)}, {unit_text(u)}" if unit_text(u) else labels.get(n, n) for n, u in self.columns.items()]
+        return [
+            f"{labels.get(n, n)}, {unit_text(u)}" if unit_text(u) else labels.get(n, n) for n, u in self.columns.items()
+        ]
 
     def _text(self) -> str:
         lines = [f"Задача {self.task.id}: " + " | ".join(["варіант", *self._header()])]
@@ -491,5 +560,8 @@ class ResultsTable(HtmlView):
         return "\n".join(lines)
 
     def _html(self) -> str:
-        body = [[cell(_variant_label(self.task, v), header=True), *(self._cell(s, n) for n in self.columns)] for v, s in self.rows]
+        body = [
+            [cell(_variant_label(self.task, v), header=True), *(self._cell(s, n) for n in self.columns)]
+            for v, s in self.rows
+        ]
         return table(["варіант", *self._header()], body, caption=self.title(), class_="gl-compare", quote='"')

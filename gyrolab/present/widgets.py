@@ -16,6 +16,7 @@ Examples
 >>> picker.variant, len(picker.output.outputs)
 ('mars', 1)
 """
+
 from __future__ import annotations
 
 import time
@@ -27,12 +28,12 @@ from IPython.display import HTML
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.task import Solution, Task
 from gyrolab.course.registry import get_task
-from gyrolab.present.figures import bundle_metadata, image, image_of_png, png
 from gyrolab.present.captions import variant_label, variant_value
-from gyrolab.present.switch import shown_markdown, static_variants, switch_markdown
-from gyrolab.present.rendering import view
-from gyrolab.present.views import SolutionView
+from gyrolab.present.figures import bundle_metadata, image, image_of_png, png
 from gyrolab.present.html import escape
+from gyrolab.present.rendering import view
+from gyrolab.present.switch import shown_markdown, static_variants, switch_markdown
+from gyrolab.present.views import SolutionView
 
 __all__ = ["VariantPicker", "SliderFigure", "picker", "show_error"]
 
@@ -119,6 +120,7 @@ class VariantPicker:
         content = self.output.outputs[0]["data"] if self.output.outputs else {}
         labels = self.task.variant_labels
         if static_variants() == "all":
+
             def bundle(variant):
                 return content if variant == self.variant else view(self.render, self.task, variant).bundle
 
@@ -170,8 +172,14 @@ class SliderFigure:
             if not low <= initial <= high:
                 raise ValueError(f"slider {name!r}: initial value {initial} is outside [{low}, {high}]")
             self.sliders[name] = widgets.FloatSlider(
-                value=initial, min=low, max=high, step=step, description=description,
-                continuous_update=False, style={"description_width": "initial"}, layout=widgets.Layout(width="32em"),
+                value=initial,
+                min=low,
+                max=high,
+                step=step,
+                description=description,
+                continuous_update=False,
+                style={"description_width": "initial"},
+                layout=widgets.Layout(width="32em"),
             )
         self.output = widgets.Output()
         self.error = None
@@ -180,12 +188,18 @@ class SliderFigure:
             slider.observe(lambda change: self.redraw(), names="value")
         self.widget = widgets.VBox([*self.sliders.values(), self.output])
         self._initial = self.values
-        self.positions = [dict(self._initial)] + [self._position(p) for p in (self._ends() if positions is None else positions)]
+        self.positions = [dict(self._initial)] + [
+            self._position(p) for p in (self._ends() if positions is None else positions)
+        ]
         self.redraw()
 
     def _ends(self) -> list[dict]:
-        return [{name: end} for name, slider in self.sliders.items() for end in (slider.min, slider.max)
-                if end != slider.value]
+        return [
+            {name: end}
+            for name, slider in self.sliders.items()
+            for end in (slider.min, slider.max)
+            if end != slider.value
+        ]
 
     def _position(self, position) -> dict:
         """``position`` (``name -> value``) completed with the initial values, each value checked against its slider."""
@@ -194,10 +208,14 @@ class SliderFigure:
         values = dict(self._initial)
         for name, value in position.items():
             if name not in self.sliders:
-                raise ValueError(f"slider position {position!r}: no slider {name!r}; the sliders are {list(self.sliders)}")
+                raise ValueError(
+                    f"slider position {position!r}: no slider {name!r}; the sliders are {list(self.sliders)}"
+                )
             slider = self.sliders[name]
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not slider.min <= value <= slider.max:
-                raise ValueError(f"slider position {position!r}: {name} = {value!r} is outside [{slider.min}, {slider.max}]")
+                raise ValueError(
+                    f"slider position {position!r}: {name} = {value!r} is outside [{slider.min}, {slider.max}]"
+                )
             values[name] = float(value)
         return values
 
@@ -206,7 +224,9 @@ class SliderFigure:
         parts = []
         for name, slider in self.sliders.items():
             quantity, _, unit = slider.description.partition(", ")
-            parts.append(f"{quantity} = {reader_text(values[name], '.6g')}" + (f"\N{NO-BREAK SPACE}{unit}" if unit else ""))
+            parts.append(
+                f"{quantity} = {reader_text(values[name], '.6g')}" + (f"\N{NO-BREAK SPACE}{unit}" if unit else "")
+            )
         return "; ".join(parts)
 
     @property
@@ -235,8 +255,14 @@ class SliderFigure:
             figures = dict(zip(keys, self.positions))
             name = getattr(self.draw, "__name__", "figure")
             bundle["text/markdown"] = switch_markdown(
-                f"figure:{name}", keys, labels, "0", lambda k: {"image/png": image(self.draw, **figures[k]).data},
-                caption="Значення", aria_label="Значення параметрів рисунка")
+                f"figure:{name}",
+                keys,
+                labels,
+                "0",
+                lambda k: {"image/png": image(self.draw, **figures[k]).data},
+                caption="Значення",
+                aria_label="Значення параметрів рисунка",
+            )
             return bundle
         content = self.output.outputs[0]["data"] if self.output.outputs else {}
         if "image/png" in content:

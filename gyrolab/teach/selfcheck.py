@@ -46,6 +46,7 @@ A personal notebook's self-check records what was typed (the variant is fixed: i
   амплітуда нутації (ϑₘ, ″): ще не перевірено
 Збережіть блокнот, щоб відповіді залишилися в ньому.
 """
+
 from __future__ import annotations
 
 import html
@@ -55,13 +56,10 @@ from pathlib import Path
 import ipywidgets as widgets
 from IPython.display import HTML, display
 
-from gyrolab.core.notation.numbers import reader_quantity
-from gyrolab.present.widgets import show_error
-from gyrolab.teach.typed.answers import task_of
-from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, CheckResult, check_significant, example_unit
-from gyrolab.teach.typed.key import AnswerKey
-from gyrolab.teach.typed.verdict import Verdict
 from gyrolab.core.folders import system_message
+from gyrolab.core.notation.numbers import reader_quantity
+from gyrolab.present.captions import variant_label, variant_phrase, variant_value
+from gyrolab.present.widgets import show_error
 from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
     FORMAT,
@@ -70,8 +68,11 @@ from gyrolab.teach.formats.practical import (
     answer_records,
     read_notebook_json,
 )
-from gyrolab.present.captions import variant_label, variant_phrase, variant_value
+from gyrolab.teach.typed.answers import task_of
+from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, CheckResult, check_significant, example_unit
+from gyrolab.teach.typed.key import AnswerKey
 from gyrolab.teach.typed.limits import too_long
+from gyrolab.teach.typed.verdict import Verdict
 
 __all__ = ["SelfCheck", "self_check"]
 
@@ -144,11 +145,17 @@ class SelfCheck:
         if not isinstance(fixed, bool):
             raise TypeError(f"fixed must be True or False, got {type(fixed).__name__} {fixed!r:.80}")
         if fixed and variant is None:
-            raise ValueError(f'fixed=True shows one variant only: name it, e.g. self_check("{self.task.id}", variant="{self.task.variants[0]}", fixed=True)')
+            raise ValueError(
+                f'fixed=True shows one variant only: name it, e.g. self_check("{self.task.id}", variant="{self.task.variants[0]}", fixed=True)'
+            )
         if notebook is not None and not fixed:
-            raise ValueError("notebook= restores the answers of one fixed variant: pass fixed=True and the variant as well")
+            raise ValueError(
+                "notebook= restores the answers of one fixed variant: pass fixed=True and the variant as well"
+            )
         if notebook is not None and (not isinstance(notebook, (str, os.PathLike)) or not os.fspath(notebook)):
-            raise TypeError(f"notebook must be the notebook's file name, e.g. 'chapter2.ipynb', got {type(notebook).__name__} {notebook!r:.80}")
+            raise TypeError(
+                f"notebook must be the notebook's file name, e.g. 'chapter2.ipynb', got {type(notebook).__name__} {notebook!r:.80}"
+            )
         self.significant = significant
         self.fixed = fixed
         self.notebook = notebook
@@ -162,7 +169,9 @@ class SelfCheck:
         first = self.task.check_variant(variant if variant is not None else self.task.variants[0])
         shown = [first] if fixed else list(self.task.variants)
         self.variant_box = widgets.Dropdown(
-            options=[(variant_value(v, variant_label(self.task, v)), v) for v in shown], value=first, description="Варіант:",
+            options=[(variant_value(v, variant_label(self.task, v)), v) for v in shown],
+            value=first,
+            description="Варіант:",
             disabled=fixed,  # «Варіант: 3», «Варіант: 4 (Земля, 90°)»: never «Варіант: варіант 3»
         )
         self.quantity_box = widgets.Dropdown(description="Величина:")
@@ -174,7 +183,12 @@ class SelfCheck:
         if notebook is not None:
             self._restore(Path(notebook))
             if self.note is not None:
-                children.insert(0, widgets.HTML(f'<div class="gl-selfcheck-note" style="color:#8a5a00">⚠ {html.escape(self.note)}</div>'))
+                children.insert(
+                    0,
+                    widgets.HTML(
+                        f'<div class="gl-selfcheck-note" style="color:#8a5a00">⚠ {html.escape(self.note)}</div>'
+                    ),
+                )
             self._show_saved()
         self.widget = widgets.VBox(children)
         self.variant_box.observe(self._on_variant, names="value")
@@ -202,7 +216,9 @@ class SelfCheck:
             self.text.placeholder = ""
         elif a.kind == "number":  # in the quantity's own unit (Дж), not the printed column's (10²⁹ кг·м²/с²)
             unit = example_unit(a)
-            self.text.placeholder = f"число й одиниця, напр. {reader_quantity('1.25', a.quantity_unit)}" if unit else "число, напр. 0,5"
+            self.text.placeholder = (
+                f"число й одиниця, напр. {reader_quantity('1.25', a.quantity_unit)}" if unit else "число, напр. 0,5"
+            )
         elif a.kind == "expression":
             self.text.placeholder = "вираз, напр. sin(α) cos(β)"
         else:
@@ -231,7 +247,9 @@ class SelfCheck:
         self.output.outputs = ()
         mark = "✔" if result.ok else "✘"
         self.output.append_display_data(
-            HTML(f'<div class="gl-selfcheck" style="color:{_COLOURS[result.ok]}">{mark} {html.escape(result.message)}</div>')
+            HTML(
+                f'<div class="gl-selfcheck" style="color:{_COLOURS[result.ok]}">{mark} {html.escape(result.message)}</div>'
+            )
         )
 
     def _show_saved(self) -> None:
@@ -251,7 +269,9 @@ class SelfCheck:
         text = self.text.value
         try:
             if self._answers is not None and len(text) > MAX_TYPED:  # the record keeps what it can hold, judged as such
-                result = CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {too_long('запис', len(text), MAX_TYPED)}.")
+                result = CheckResult(
+                    False, "unreadable", f"Не вдалося прочитати відповідь: {too_long('запис', len(text), MAX_TYPED)}."
+                )
             else:
                 check_significant(self.significant)
                 variant = self.variant_box.value
@@ -279,7 +299,11 @@ class SelfCheck:
         if self._answers is None:
             return None
         order = [a.name for a in self.key.checkable(self.task, self.variant_box.value)]
-        answers = {name: {"typed": self._answers[name][0], "status": str(self._answers[name][1].status)} for name in order if name in self._answers}
+        answers = {
+            name: {"typed": self._answers[name][0], "status": str(self._answers[name][1].status)}
+            for name in order
+            if name in self._answers
+        }
         return {"format": FORMAT, "task": self.task.id, "variant": self.variant_box.value, "answers": answers}
 
     @property
@@ -312,8 +336,10 @@ class SelfCheck:
         path = _notebook_file(path)
         if path is None:
             saved, why = {}, None
-            self.note = (f"Файлу «{str(self.notebook)[:80]}» у робочій теці немає (блокнот перейменовано чи перенесено?): "
-                         "збережені в ньому відповіді не відновлено; нові перевірки збережуться разом із цим блокнотом.")
+            self.note = (
+                f"Файлу «{str(self.notebook)[:80]}» у робочій теці немає (блокнот перейменовано чи перенесено?): "
+                "збережені в ньому відповіді не відновлено; нові перевірки збережуться разом із цим блокнотом."
+            )
         else:
             saved, why = _saved_answers(path, self.task.id, self.variant_box.value)
         if why is not None:
@@ -324,7 +350,10 @@ class SelfCheck:
         for a in self.key.checkable(self.task, variant):
             if a.name in saved:
                 typed = saved[a.name]
-                self._answers[a.name] = (typed, self.key.judge(self.task, variant, a, typed, significant=self.significant))
+                self._answers[a.name] = (
+                    typed,
+                    self.key.judge(self.task, variant, a, typed, significant=self.significant),
+                )
 
     def _display_with_record(self) -> None:
         display(self._repr_mimebundle_(), raw=True)

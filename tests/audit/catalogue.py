@@ -32,6 +32,7 @@ Examples
 >>> audit("Задача 2.12: −2,02·10⁻¹¹; 2 варіанти, у 1,5 раза; рівняння Лагранжа", "prose")
 []
 """
+
 from __future__ import annotations
 
 import re
@@ -40,11 +41,36 @@ from decimal import Decimal, InvalidOperation
 
 from babel import Locale
 
-__all__ = ["KINDS", "CONTEXTS", "Finding", "audit", "excerpt", "truth_value", "raw_tex", "code_syntax", "identifier", "english",
-           "decimal_point", "hyphen_minus", "numeral_agreement", "proper_name_case", "NOUN_FORMS", "plural_category"]
+__all__ = [
+    "KINDS",
+    "CONTEXTS",
+    "Finding",
+    "audit",
+    "excerpt",
+    "truth_value",
+    "raw_tex",
+    "code_syntax",
+    "identifier",
+    "english",
+    "decimal_point",
+    "hyphen_minus",
+    "numeral_agreement",
+    "proper_name_case",
+    "NOUN_FORMS",
+    "plural_category",
+]
 
-KINDS = ("truth-value", "raw-tex", "code-syntax", "identifier", "english", "decimal-point", "hyphen-minus",
-         "numeral-agreement", "proper-name-case")
+KINDS = (
+    "truth-value",
+    "raw-tex",
+    "code-syntax",
+    "identifier",
+    "english",
+    "decimal-point",
+    "hyphen-minus",
+    "numeral-agreement",
+    "proper-name-case",
+)
 CONTEXTS = ("prose", "math", "code", "cell", "figure")
 #: How many characters of context an excerpt keeps on each side.
 CONTEXT_CHARS = 30
@@ -75,9 +101,11 @@ _LETTER = r"[^\W\d_]"
 
 def excerpt(text: str, start: int, end: int) -> str:
     """``text[start:end]`` with :data:`CONTEXT_CHARS` characters around it, white space folded."""
-    left = text[max(0, start - CONTEXT_CHARS):start]
-    right = text[end:end + CONTEXT_CHARS]
-    return " ".join(f"{'…' if start > CONTEXT_CHARS else ''}{left}{text[start:end]}{right}{'…' if end + CONTEXT_CHARS < len(text) else ''}".split())
+    left = text[max(0, start - CONTEXT_CHARS) : start]
+    right = text[end : end + CONTEXT_CHARS]
+    return " ".join(
+        f"{'…' if start > CONTEXT_CHARS else ''}{left}{text[start:end]}{right}{'…' if end + CONTEXT_CHARS < len(text) else ''}".split()
+    )
 
 
 def _check_context(context: str) -> None:
@@ -97,7 +125,9 @@ def _findings(kind: str, text: str, spans) -> list[Finding]:
             merged[-1] = (merged[-1][0], max(b, merged[-1][1]))
         else:
             merged.append((a, b))
-    return [Finding(kind, " ".join(text[a:b].split()) or text[a:b], excerpt(text, a, b), start=a, end=b) for a, b in merged]
+    return [
+        Finding(kind, " ".join(text[a:b].split()) or text[a:b], excerpt(text, a, b), start=a, end=b) for a, b in merged
+    ]
 
 
 def _tex_text_parts(tex: str) -> list[tuple[int, int]]:
@@ -110,8 +140,10 @@ _TEX_TEXT = re.compile(r"\\(?:text|textrm|mathrm|operatorname|textit|textbf|mbox
 # --------------------------------------------------------------------- 1. truth-value
 
 _TRUTH_WORD = r"(?:False|True|None|NaN|nan)"
-_TRUTH_TEX = re.compile(r"\\(?:text|textrm|mathrm|mathit|mathtt|mathsf|operatorname|mbox)\s*\{\s*" + _TRUTH_WORD + r"\s*\}"
-                        r"|(?<![\\A-Za-z])" + _TRUTH_WORD + r"(?![A-Za-z])")
+_TRUTH_TEX = re.compile(
+    r"\\(?:text|textrm|mathrm|mathit|mathtt|mathsf|operatorname|mbox)\s*\{\s*" + _TRUTH_WORD + r"\s*\}"
+    r"|(?<![\\A-Za-z])" + _TRUTH_WORD + r"(?![A-Za-z])"
+)
 _TRUTH_TEXT = re.compile(r"(?<![A-Za-z_])" + _TRUTH_WORD + r"(?![A-Za-z_])")
 
 
@@ -140,9 +172,9 @@ def _truth_value_spans(text: str, context: str) -> list[tuple[int, int]]:
 
 _RAW_TEX = re.compile(
     r"\\[A-Za-z]+(?:\{[^{}\n]*\}|[_^]\{[^{}\n]*\}|[_^]\w)*"  # a command with its argument or scripts: \xi_2, \text{…}
-    r"|\\[,;:!{}|]"                      # spacing and escaped braces: \, \{
-    r"|(?:[^\W_]+[′']?|\))[_^]\{[^{}\n]*\}"      # a braced sub- or superscript: A^{SP}, u_{x c}
-    r"|\{,\}"                            # TeX's decimal comma
+    r"|\\[,;:!{}|]"  # spacing and escaped braces: \, \{
+    r"|(?:[^\W_]+[′']?|\))[_^]\{[^{}\n]*\}"  # a braced sub- or superscript: A^{SP}, u_{x c}
+    r"|\{,\}"  # TeX's decimal comma
     r"|(?<![\w$])\$\$?[^$\n]{1,120}?\$\$?(?![\w$])"  # a formula in dollars printed as it is: $T_c$
 )
 #: Sub- and superscripts in the source of a title (the search index shows a heading's TeX as it is written).
@@ -176,20 +208,22 @@ def _raw_tex_spans(text: str, context: str, *, source: bool = False) -> list[tup
 # --------------------------------------------------------------------- 3. code-syntax
 
 #: Greek letters spelt as Python names (sympy's): in text they stand for α, β, … written as code.
-_GREEK_NAMES = ("alpha|beta|gamma|delta|epsilon|varepsilon|zeta|eta|theta|vartheta|iota|kappa|lambda|mu|nu|xi|pi|rho|"
-                "sigma|tau|upsilon|phi|varphi|chi|psi|omega|Gamma|Delta|Theta|Lambda|Xi|Pi|Sigma|Phi|Psi|Omega")
+_GREEK_NAMES = (
+    "alpha|beta|gamma|delta|epsilon|varepsilon|zeta|eta|theta|vartheta|iota|kappa|lambda|mu|nu|xi|pi|rho|"
+    "sigma|tau|upsilon|phi|varphi|chi|psi|omega|Gamma|Delta|Theta|Lambda|Xi|Pi|Sigma|Phi|Psi|Omega"
+)
 _CODE = re.compile(
-    r"(?<=[\w)\]])\s?\*\*\s?(?=[\w(\[-])"                       # a power: u_m**2, [time] ** 2
-    r"|(?<=[\w)\]′'])\*(?=[\w(\[])"                             # a product: H*u_m, 2*H(t), J*Omega
-    r"|(?<=[\w)\]]) \* (?=[\w(\[])"                             # a product with spaces: newton * meter
+    r"(?<=[\w)\]])\s?\*\*\s?(?=[\w(\[-])"  # a power: u_m**2, [time] ** 2
+    r"|(?<=[\w)\]′'])\*(?=[\w(\[])"  # a product: H*u_m, 2*H(t), J*Omega
+    r"|(?<=[\w)\]]) \* (?=[\w(\[])"  # a product with spaces: newton * meter
     r"|\b(?:sqrt|Derivative|Eq|Matrix|ImmutableMatrix|Function|Symbol|Integral|Subs|Abs|Rational|Float|Piecewise|"
-    r"atan2?|tan|asin|acos|log|array|Quantity)\("               # sympy, numpy, pint calls; tan and log (tg, ln)
-    r"|(?<![\w\\])I\*|\*I(?![\w])"                               # sympy's imaginary unit: -I*H
-    r"|(?<![\w\\])\w*?_d?dot\b"                                  # a rate spelt for Python: alpha_dot
-    r"|(?<=[\w)\]*])\^(?![{\s])"                                 # a caret power in text: 10^4, beta^*
-    r"|(?<![\w\\-])(?:" + _GREEK_NAMES + r")(?![\w(])"           # a Greek letter by its Python name: beta^*
-    r"|[=!<>]=(?!=)"                                             # Python's comparisons: ==, !=
-    r"|<\w[\w.]* object at 0x[0-9a-f]+>"                         # a Python repr
+    r"atan2?|tan|asin|acos|log|array|Quantity)\("  # sympy, numpy, pint calls; tan and log (tg, ln)
+    r"|(?<![\w\\])I\*|\*I(?![\w])"  # sympy's imaginary unit: -I*H
+    r"|(?<![\w\\])\w*?_d?dot\b"  # a rate spelt for Python: alpha_dot
+    r"|(?<=[\w)\]*])\^(?![{\s])"  # a caret power in text: 10^4, beta^*
+    r"|(?<![\w\\-])(?:" + _GREEK_NAMES + r")(?![\w(])"  # a Greek letter by its Python name: beta^*
+    r"|[=!<>]=(?!=)"  # Python's comparisons: ==, !=
+    r"|<\w[\w.]* object at 0x[0-9a-f]+>"  # a Python repr
 )
 
 
@@ -225,8 +259,10 @@ _ERRATUM_ID = re.compile(r"(?<![\w-])[ATD]-(?:\d+(?:\.\d+)*|[a-z]+)(?:-[\w.*^′
 #: A module path (gyrolab.course.chapter4.formulas, sympy.physics.mechanics).
 _MODULE = re.compile(r"(?<![\w.])(?:gyrolab|sympy|scipy|numpy|matplotlib|pint|ipywidgets|nbformat)(?:\.[A-Za-z_]\w*)+")
 #: A file of the repository (gyrolab/data/observed_values.csv, benchmarks/run.py) or a Python file.
-_REPO_FILE = re.compile(r"(?<![\w/.])(?:\.ci|gyrolab|book|tests|benchmarks|data)/(?:[\w.-]+/)*[\w.-]+\.(?:py|csv|ipynb|json|js|css|toml|ya?ml|txt|md)\b"
-                        r"|(?<![\w/.])[\w-]+\.py\b")
+_REPO_FILE = re.compile(
+    r"(?<![\w/.])(?:\.ci|gyrolab|book|tests|benchmarks|data)/(?:[\w.-]+/)*[\w.-]+\.(?:py|csv|ipynb|json|js|css|toml|ya?ml|txt|md)\b"
+    r"|(?<![\w/.])[\w-]+\.py\b"
+)
 #: A name joined by underscores (theta_m, omega_pr, ω_пр, T_m, j2_evidence): a programmer's name or subscript.
 _SNAKE = re.compile(r"(?<![\w\\])(?=[\w′']*[A-Za-zΑ-Ωα-ωϑϕϵ])" + _LETTER + r"[\w′']*(?:_[\w′']+)+")
 #: An environment variable (GYROLAB_CACHE_DIR): a setting the reader types, not a symbol (J_OX is a symbol).
@@ -234,7 +270,9 @@ _ENVIRONMENT = re.compile(r"[A-Z]{3,}(?:_[A-Z0-9]+)+")
 #: A class name in text (SolutionView, LagrangesMethod).
 _CAMEL = re.compile(r"(?<![\w.])[A-Z][a-z]+(?:[A-Z][a-z0-9]+)+(?![\w])")
 #: Names of software written in CamelCase: not identifiers.
-CAMEL_NAMES = frozenset({"JupyterLab", "JupyterHub", "MathJax", "SymPy", "SciPy", "NumPy", "JavaScript", "LaTeX", "PyPI"})
+CAMEL_NAMES = frozenset(
+    {"JupyterLab", "JupyterHub", "MathJax", "SymPy", "SciPy", "NumPy", "JavaScript", "LaTeX", "PyPI"}
+)
 
 
 def identifier(text: str, context: str = "prose") -> list[Finding]:
@@ -266,7 +304,9 @@ def _identifier_spans(text: str, context: str) -> list[tuple[int, int]]:
     if context == "code":
         return spans
     spans += _spans(_ERRATUM_ID, text)
-    spans += [(a, b) for a, b in _spans(_SNAKE, text) if not _ENVIRONMENT.fullmatch(text[a:b]) and not _inside(spans, a, b)]
+    spans += [
+        (a, b) for a, b in _spans(_SNAKE, text) if not _ENVIRONMENT.fullmatch(text[a:b]) and not _inside(spans, a, b)
+    ]
     spans += [(a, b) for a, b in _spans(_CAMEL, text) if text[a:b] not in CAMEL_NAMES and not _inside(spans, a, b)]
     return [s for s in spans if not _inside([t for t in spans if t != s], *s)]
 
@@ -277,7 +317,11 @@ def _in_tex_text(tex: str, detector, *, scripts: bool = True) -> list[tuple[int,
     symbol's index, set upright as ISO 80000-2 sets a descriptive index, not a word of the sentence)."""
     parts = _tex_text_parts(tex)
     if not scripts:
-        parts = [(a, b) for a, b in parts if not re.search(r"[_^]\{\s*\\(?:text|textrm|mathrm)\s*\{$", tex[max(0, a - 14):a])]
+        parts = [
+            (a, b)
+            for a, b in parts
+            if not re.search(r"[_^]\{\s*\\(?:text|textrm|mathrm)\s*\{$", tex[max(0, a - 14) : a])
+        ]
     return [(a + x, a + y) for a, b in parts for x, y in detector(tex[a:b], "prose")]
 
 
@@ -288,28 +332,142 @@ def _inside(spans, a: int, b: int) -> bool:
 # --------------------------------------------------------------------- 5. english
 
 #: Latin-letter words a Ukrainian page may print, each a name: software and formats the reader works with.
-ALLOWED_WORDS = frozenset({
-    "gyrolab",                                     # the library's name
-    "Jupyter", "JupyterLab", "JupyterHub",         # where the notebooks run
-    "MathJax", "Chromium", "Playwright",           # what typesets and prints the book
-    "Python", "SymPy", "sympy", "SciPy", "scipy", "NumPy", "numpy", "matplotlib", "pint", "Babel",  # libraries by name
-    "Moodle",                                      # the gradebook's destination
-    "CSV", "PDF", "HTML", "JSON", "UTF", "BOM", "PNG", "Markdown", "ipynb",  # formats and file types
-    "SI", "ID",                                    # the unit system; a student's ID (the group list's own column name)
-    "JavaScript",                                  # what the reader's browser must run for an animation
-    "Home", "End", "Space", "Enter", "Esc", "Tab", "Shift",  # keys, named as their keycaps print them
-})
+ALLOWED_WORDS = frozenset(
+    {
+        "gyrolab",  # the library's name
+        "Jupyter",
+        "JupyterLab",
+        "JupyterHub",  # where the notebooks run
+        "MathJax",
+        "Chromium",
+        "Playwright",  # what typesets and prints the book
+        "Python",
+        "SymPy",
+        "sympy",
+        "SciPy",
+        "scipy",
+        "NumPy",
+        "numpy",
+        "matplotlib",
+        "pint",
+        "Babel",  # libraries by name
+        "Moodle",  # the gradebook's destination
+        "CSV",
+        "PDF",
+        "HTML",
+        "JSON",
+        "UTF",
+        "BOM",
+        "PNG",
+        "Markdown",
+        "ipynb",  # formats and file types
+        "SI",
+        "ID",  # the unit system; a student's ID (the group list's own column name)
+        "JavaScript",  # what the reader's browser must run for an animation
+        "Home",
+        "End",
+        "Space",
+        "Enter",
+        "Esc",
+        "Tab",
+        "Shift",  # keys, named as their keycaps print them
+    }
+)
 #: Titles of English-language sources the book cites, kept as published (a citation is not the book's own words);
 #: patterns, for a printed page may set a superscript between their words.
 CITED_TITLES = (r"Explanatory Supplement to the Astronomical Almanac", r"IERS(?:\s+\S{1,4})?\s+Conventions", r"IERS")
 #: Function names of mathematics, written in Latin letters in Ukrainian too (sin, tg, ln …).
-MATH_WORDS = frozenset({"sin", "cos", "tg", "ctg", "arctg", "arcctg", "arcsin", "arccos", "sh", "ch", "th", "cth", "exp",
-                        "ln", "lg", "max", "min", "lim", "det", "const", "sgn", "mod", "tr", "rot", "div", "grad"})
+MATH_WORDS = frozenset(
+    {
+        "sin",
+        "cos",
+        "tg",
+        "ctg",
+        "arctg",
+        "arcctg",
+        "arcsin",
+        "arccos",
+        "sh",
+        "ch",
+        "th",
+        "cth",
+        "exp",
+        "ln",
+        "lg",
+        "max",
+        "min",
+        "lim",
+        "det",
+        "const",
+        "sgn",
+        "mod",
+        "tr",
+        "rot",
+        "div",
+        "grad",
+    }
+)
 #: Short English words (two or three letters) that are words, not symbols.
-SHORT_WORDS = frozenset({"the", "and", "of", "to", "in", "is", "it", "for", "on", "or", "not", "no", "by", "at", "an", "as",
-                         "be", "are", "was", "has", "had", "all", "any", "can", "may", "but", "its", "one", "two", "see",
-                         "use", "run", "got", "per", "off", "set", "new", "top", "yes", "you", "out", "own", "day",
-                         "did", "get", "via", "too", "why", "how", "now", "If", "if", "so", "up", "do", "we"})
+SHORT_WORDS = frozenset(
+    {
+        "the",
+        "and",
+        "of",
+        "to",
+        "in",
+        "is",
+        "it",
+        "for",
+        "on",
+        "or",
+        "not",
+        "no",
+        "by",
+        "at",
+        "an",
+        "as",
+        "be",
+        "are",
+        "was",
+        "has",
+        "had",
+        "all",
+        "any",
+        "can",
+        "may",
+        "but",
+        "its",
+        "one",
+        "two",
+        "see",
+        "use",
+        "run",
+        "got",
+        "per",
+        "off",
+        "set",
+        "new",
+        "top",
+        "yes",
+        "you",
+        "out",
+        "own",
+        "day",
+        "did",
+        "get",
+        "via",
+        "too",
+        "why",
+        "how",
+        "now",
+        "If",
+        "if",
+        "so",
+        "up",
+        "do",
+        "we",
+    }
+)
 #: Latin unit symbols that have Ukrainian ones (Гц, кг, об/хв, рад): in Ukrainian text they are English.
 LATIN_UNITS = frozenset({"Hz", "kHz", "kg", "rpm", "rad", "deg", "km", "mm", "cm", "sec", "min"}) - MATH_WORDS
 #: A file's name (key.csv, assignment.json): the name the file has, not words.
@@ -377,7 +535,8 @@ _REFERENCE_WORD = re.compile(
     r"(?:[Зз]адач\w*|[Рр]озділ\w*|[Пп]ідрозділ\w*|[Пп]ункт\w*|\bп\.|\bпп\.|§|[Рр]ис\.|[Рр]исун\w*|[Тт]абл\.|[Тт]аблиц\w*|"
     r"[Фф]ормул\w*|[Рр]івнян\w*|[Вв]иразі?\w*|[Зз]адачах|[Пп]овторю\w*|[Вв]ерсі\w*|[Tt]asks?|[Ee]quations?|[Ss]ections?|"
     r"[Vv]ersion|Python|[Зз]ошит\w*|[Нн]омер\w*|\\tag\s*\{|\\eqref\s*\{)"
-    r"(?:\s*(?:[,:]|e\.g\.|наприклад|як-от|number|номер\w*))*\s*(?:[(«\"'*]\s*)?$")
+    r"(?:\s*(?:[,:]|e\.g\.|наприклад|як-от|number|номер\w*))*\s*(?:[(«\"'*]\s*)?$"
+)
 #: What joins the references of a list: «задачі 1.1, 2.12 і 2.16», «2.8–2.11», «(2.20), (2.21)».
 _JOIN = re.compile(r"^[\s)*»\"']*(?:\([^()]*\))?[\s)*»\"']*(?:,|;|і|й|та|або|чи|–|—|-|/)[\s(«\"']*$")
 
@@ -389,18 +548,23 @@ def _decimal_evidence(text: str, a: int, b: int) -> bool:
     whole, frac = number.split(".")
     if whole.startswith("0") or len(frac) >= 3 or len(whole) >= 2:
         return True
-    after = text[b:b + 12]
+    after = text[b : b + 12]
     if re.match(r"[ \u00a0]*(?:·|×|\\cdot|\\times)[ \u00a0]*10|[ \u00a0]*%|[eE][-+]?\d", after):
         return True
-    if re.match(r"[ \u00a0]*(?:(?:с|м|км|кг|г|Гц|Н|Дж|хв|год|рад|об|мм|см|Вт|т|°|″|′|m|s|kg|Hz|J|N|rad|R)(?![а-яєіїґA-Za-z])"
-                r"|(?:доб|діб|рок|рік|раз|секунд|хвилин|годин|градус)[а-яєіїґ]*)", after):
+    if re.match(
+        r"[ \u00a0]*(?:(?:с|м|км|кг|г|Гц|Н|Дж|хв|год|рад|об|мм|см|Вт|т|°|″|′|m|s|kg|Hz|J|N|rad|R)(?![а-яєіїґA-Za-z])"
+        r"|(?:доб|діб|рок|рік|раз|секунд|хвилин|годин|градус)[а-яєіїґ]*)",
+        after,
+    ):
         return True  # a unit or a counted noun on the same line: «1.5 с», «0.632 R», «у 1.5 рази»
-    before = text[max(0, a - 3):a]
+    before = text[max(0, a - 3) : a]
     return bool(re.search(r"(?:[=≈<>±≤≥~−]|(?<![\d*])-)[ \u00a0]*$", before))
 
 
 #: A list of three or more task numbers: «1.1, 1.2, 2.12 і 4.18».
-_REFERENCE_LIST = re.compile(r"(?<![\w.,])(?:\d\.\d{1,2}\*?(?:,[ \u00a0]*|[ \u00a0]+(?:і|й|та|and)[ \u00a0]+)){2,}\d\.\d{1,2}\*?(?![\w.,]\d)")
+_REFERENCE_LIST = re.compile(
+    r"(?<![\w.,])(?:\d\.\d{1,2}\*?(?:,[ \u00a0]*|[ \u00a0]+(?:і|й|та|and)[ \u00a0]+)){2,}\d\.\d{1,2}\*?(?![\w.,]\d)"
+)
 
 
 def _in_reference_list(text: str, a: int, b: int) -> bool:
@@ -408,24 +572,28 @@ def _in_reference_list(text: str, a: int, b: int) -> bool:
 
 
 def _is_reference(text: str, a: int, b: int, last_reference_end: int | None) -> bool:
-    before = text[max(0, a - 40):a]
+    before = text[max(0, a - 40) : a]
     if _REFERENCE_WORD.search(before):
         return True
     if last_reference_end is not None and _JOIN.match(text[last_reference_end:a]):
         return True
     if _in_reference_list(text, a, b):
         return True
-    if re.search(r"\(\s*(?:e\.g\.|наприклад,?)?\s*$", before) and re.match(r"\*?\s*(?:\)|,|;|\s[а-яєіїґ]\)|\s*\d*\s*[а-яєіїґ]\))", text[b:b + 6]):
+    if re.search(r"\(\s*(?:e\.g\.|наприклад,?)?\s*$", before) and re.match(
+        r"\*?\s*(?:\)|,|;|\s[а-яєіїґ]\)|\s*\d*\s*[а-яєіїґ]\))", text[b : b + 6]
+    ):
         return True  # an equation number in parentheses: (4.9), (4.2*), (1.1 е)
-    if re.search(r"(?:^|\n)[ \t]*$", before) and re.match(r"\.?[ \t]+\S", text[b:b + 12]):
+    if re.search(r"(?:^|\n)[ \t]*$", before) and re.match(r"\.?[ \t]+\S", text[b : b + 12]):
         return True  # a numbered line or heading: «2.12  Нутація…»
-    if re.match(r"(?:[ \u00a0]*[–—][ \u00a0]*|-)[1-9]\.\d{1,2}(?!\d)", text[b:b + 8]) and not re.search(r"[=≈]\s*$", before):
+    if re.match(r"(?:[ \u00a0]*[–—][ \u00a0]*|-)[1-9]\.\d{1,2}(?!\d)", text[b : b + 8]) and not re.search(
+        r"[=≈]\s*$", before
+    ):
         return True  # a range of tasks: 2.1–2.7
-    if re.match(r"\*?[.:][ \u00a0]+\S", text[b:b + 4]) and not re.search(r"[=≈<>±]\s*$", before):
+    if re.match(r"\*?[.:][ \u00a0]+\S", text[b : b + 4]) and not re.search(r"[=≈<>±]\s*$", before):
         return True  # a task's label: «2.13. До такого самого гіроскопа», «1.5: велосипед», «2.14*. Вісь Землі»
-    if re.match(r"\*?[ \u00a0]+—[ \u00a0]", text[b:b + 4]) and re.search(r"(?:^|[.!?;:)][ \u00a0]+)$", before):
+    if re.match(r"\*?[ \u00a0]+—[ \u00a0]", text[b : b + 4]) and re.search(r"(?:^|[.!?;:)][ \u00a0]+)$", before):
         return True  # a task's label opening a sentence: «… одного. 2.9 — те саме для гребних коліс»
-    if re.match(r"\*(?![\w(])", text[b:b + 2]):
+    if re.match(r"\*(?![\w(])", text[b : b + 2]):
         return True  # a starred task: «з відповіді 2.14*»
     if text.strip() == text[a:b] + text[b:].strip() and re.fullmatch(r"\*?", text[b:].strip()):
         return True  # a number alone, as a table's column of task numbers has it: «4.4»
@@ -557,14 +725,17 @@ _NUMERAL = re.compile(r"(?<![\w.,/·×^*−-])(\d{1,3}(?:[ \u00a0\u202f]\d{3})+|
 _WORD = re.compile(r"[ \t\u00a0\u202f]+([а-яєіїґ’]+)")
 #: Prepositions that govern the genitive: the noun is then genitive, singular after a numeral of ``one`` and a
 #: fraction (з 21 бала, до 1,5 раза), plural after the rest (з 2 відповідей, для 5 студентів).
-_GENITIVE = frozenset("з із зі зо для до від без після біля серед близько коло крім окрім замість навколо протягом "
-                      "щодо".split())
+_GENITIVE = frozenset(
+    "з із зі зо для до від без після біля серед близько коло крім окрім замість навколо протягом щодо".split()
+)
 #: Prepositions of the dative, the instrumental or the locative: not judged (по 2 бали, між 3 варіантами).
 _GOVERNING = frozenset("проти завдяки згідно між поміж перед над під при по".split())
 #: Words after which a number is a label, not a count (варіант 5 задачі 2.12, рядок 3).
-_LABELS = re.compile(r"(?:[Вв]аріант\w*|[Зз]адач\w*|[Рр]ис\.|[Тт]абл\.|\bп\.|[Рр]озділ\w*|№|[Рр]івнян\w*|[Фф]ормул\w*|"
-                     r"[Рр]ядк\w*|[Рр]ядок|[Сс]товпц\w*|[Сс]торінк\w*|\bс\.|[Кк]літинк\w*|[Кк]рок\w*|[Сс]туд\w*|[Аа]ркуш\w*)"
-                     r"[\s\u00a0]*[:(«]?[\s\u00a0]*$")
+_LABELS = re.compile(
+    r"(?:[Вв]аріант\w*|[Зз]адач\w*|[Рр]ис\.|[Тт]абл\.|\bп\.|[Рр]озділ\w*|№|[Рр]івнян\w*|[Фф]ормул\w*|"
+    r"[Рр]ядк\w*|[Рр]ядок|[Сс]товпц\w*|[Сс]торінк\w*|\bс\.|[Кк]літинк\w*|[Кк]рок\w*|[Сс]туд\w*|[Аа]ркуш\w*)"
+    r"[\s\u00a0]*[:(«]?[\s\u00a0]*$"
+)
 #: Adjective endings: a word between the numeral and its noun (54 надруковані відповіді).
 _ADJECTIVE = re.compile(r"[а-яєіїґ’]+(?:их|і|ий|ій|а|е|я|ої|ого|им|ими|ому)$")
 #: A noun with its ending in brackets, as a template that does not agree writes it: студент(ів), проблем(и).
@@ -600,7 +771,9 @@ def printed_quotes() -> frozenset:
         found = set()
         for entry in resources.files("gyrolab.data").iterdir():  # deferred use of gyrolab: only agreement needs it
             if entry.name.startswith("answers_") and entry.name.endswith(".csv"):
-                rows = csv.reader(line for line in entry.read_text(encoding="utf-8").splitlines() if not line.startswith("#"))
+                rows = csv.reader(
+                    line for line in entry.read_text(encoding="utf-8").splitlines() if not line.startswith("#")
+                )
                 found |= {cell.strip() for row in rows for cell in row if re.search(r"[а-яєіїґ]", cell)}
         _QUOTES = frozenset(found)
     return _QUOTES
@@ -647,7 +820,7 @@ def _numeral_agreement_spans(text: str, context: str) -> list[tuple[int, int]]:
         return _in_tex_text(text, _numeral_agreement_spans)
     spans = _spans(_BRACKETED_ENDING, text)
     for m in _NUMERAL.finditer(text):
-        before = text[max(0, m.start() - 30):m.start()]
+        before = text[max(0, m.start() - 30) : m.start()]
         previous = re.search(r"([а-яєіїґ’]+)[\s\u00a0]*$", before)
         preposition = previous.group(1).lower() if previous else ""
         if preposition in _GOVERNING or _LABELS.search(before):
@@ -666,7 +839,9 @@ def _numeral_agreement_spans(text: str, context: str) -> list[tuple[int, int]]:
             continue  # not a noun we count, or one with its ending in brackets (found above)
         category, form = plural_category(m.group(0)), noun.group(1)
         if preposition in _GENITIVE:
-            wrong = all(form != NOUN_FORMS[lemma][3 if category in ("one", "other") else 2] for lemma in _FORM_LEMMAS[form])
+            wrong = all(
+                form != NOUN_FORMS[lemma][3 if category in ("one", "other") else 2] for lemma in _FORM_LEMMAS[form]
+            )
         else:
             wrong = category not in _FORM_CATEGORIES[form]
         if wrong and not _quoted(text, m.start(), noun.end()):
@@ -717,10 +892,17 @@ def _proper_name_case_spans(text: str, context: str) -> list[tuple[int, int]]:
 
 # --------------------------------------------------------------------- all kinds
 
-_DETECTORS = {"truth-value": _truth_value_spans, "raw-tex": _raw_tex_spans, "code-syntax": _code_syntax_spans,
-              "identifier": _identifier_spans, "english": _english_spans, "decimal-point": _decimal_point_spans,
-              "hyphen-minus": _hyphen_minus_spans, "numeral-agreement": _numeral_agreement_spans,
-              "proper-name-case": _proper_name_case_spans}
+_DETECTORS = {
+    "truth-value": _truth_value_spans,
+    "raw-tex": _raw_tex_spans,
+    "code-syntax": _code_syntax_spans,
+    "identifier": _identifier_spans,
+    "english": _english_spans,
+    "decimal-point": _decimal_point_spans,
+    "hyphen-minus": _hyphen_minus_spans,
+    "numeral-agreement": _numeral_agreement_spans,
+    "proper-name-case": _proper_name_case_spans,
+}
 #: The kinds that claim what they match: the kinds after them do not look inside.
 _CLAIMING = ("truth-value", "raw-tex", "code-syntax", "identifier")
 

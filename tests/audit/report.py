@@ -26,6 +26,7 @@ proper-name-case       0      0
 total                  1      1
 seconds              1.2
 """
+
 from __future__ import annotations
 
 import argparse
@@ -40,8 +41,8 @@ for _path in (str(ROOT), str(HERE)):  # the checkout's gyrolab, and the audit's 
     if _path not in sys.path:
         sys.path.insert(0, _path)
 
-from strict import counts  # noqa: E402
 from catalogue import KINDS  # noqa: E402
+from strict import counts  # noqa: E402
 from surfaces import SURFACES, run_surface  # noqa: E402
 
 __all__ = ["main", "table", "summary"]
@@ -81,8 +82,11 @@ def summary(findings_by_surface: dict) -> str:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python tests/audit/report.py", description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python tests/audit/report.py",
+        description=__doc__.split("\n\n")[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     parser.add_argument("--built-book", type=pathlib.Path, help="the built book (_build/html): pages, search, figures")
     parser.add_argument("--built-pdf", type=pathlib.Path, help="the printed book (_build/pdf/gyrolab.pdf)")
     parser.add_argument("--surface", action="append", choices=list(SURFACES), help="run only this surface (repeatable)")
@@ -90,8 +94,11 @@ def main(argv=None) -> int:
     parser.add_argument("--summary", action="store_true", help="end with one line of counts, by kind and by surface")
     args = parser.parse_args(argv)
     os.environ["GYROLAB_CACHE"] = "off"  # as the test suite runs them (conftest.py)
-    chosen = args.surface or [name for name, (needs, _) in SURFACES.items()
-                              if needs is None or (needs == "book" and args.built_book) or (needs == "pdf" and args.built_pdf)]
+    chosen = args.surface or [
+        name
+        for name, (needs, _) in SURFACES.items()
+        if needs is None or (needs == "book" and args.built_book) or (needs == "pdf" and args.built_pdf)
+    ]
     findings, seconds = {}, {}
     for name in chosen:
         start = time.perf_counter()

@@ -13,6 +13,7 @@ Examples
 >>> failure("pages", [])
 ''
 """
+
 from __future__ import annotations
 
 from collections import Counter
@@ -28,8 +29,11 @@ def failure(surface: str, findings: list[Finding], limit: int = 40) -> str:
         return ""
     lines = [f"{f.where} · {f.kind} · «{f.match}» — {f.at + ': ' if f.at else ''}{f.excerpt}" for f in findings[:limit]]
     more = f"\n  … and {len(findings) - limit} more" if len(findings) > limit else ""
-    return (f"{len(findings)} reader-text defects on surface «{surface}» (the catalogue: tests/audit/catalogue.py):\n  "
-            + "\n  ".join(lines) + more)
+    return (
+        f"{len(findings)} reader-text defects on surface «{surface}» (the catalogue: tests/audit/catalogue.py):\n  "
+        + "\n  ".join(lines)
+        + more
+    )
 
 
 def check(surface: str, findings: list[Finding]) -> None:

@@ -29,6 +29,7 @@ sheet, a variant).  :data:`SURFACES` lists them:
 A text is split before it is judged: math (MathJax's ``\\(…\\)``, ``\\[…\\]``, ``$$…$$``, the ``math`` elements,
 Markdown's ``$…$``, matplotlib's mathtext) from what is around it, inline code from prose, a CSV cell from the next.
 """
+
 from __future__ import annotations
 
 import base64
@@ -49,9 +50,24 @@ from unittest import mock
 
 from catalogue import Finding, audit, excerpt
 
-__all__ = ["Segment", "SURFACES", "BUILT", "html_segments", "markdown_segments", "csv_segments", "figure_segments",
-           "judge", "notebook_surface", "cli_surface", "teacher_files_surface", "self_check_surface", "pages_surface",
-           "search_surface", "figures_surface", "pdf_surface"]
+__all__ = [
+    "Segment",
+    "SURFACES",
+    "BUILT",
+    "html_segments",
+    "markdown_segments",
+    "csv_segments",
+    "figure_segments",
+    "judge",
+    "notebook_surface",
+    "cli_surface",
+    "teacher_files_surface",
+    "self_check_surface",
+    "pages_surface",
+    "search_surface",
+    "figures_surface",
+    "pdf_surface",
+]
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 #: What stands in the prose for a formula, and for inline code, split out of it (no letter: no word runs into it).
@@ -71,9 +87,11 @@ class Segment:
 
 
 #: An example of what to type, in «…» after a word that introduces one: «a*cos(b) + c^2», «cos(β)^2».
-_TYPING_EXAMPLES = re.compile(r"(?:[Пп]риклад\w* запису|[Нн]априклад|напр\.|як-от|e\.g\.)[:,]?[ \u00a0]*"
-                              r"(?:(?:«[^«»]*»(?:,[ \u00a0]*|[ \u00a0]+(?:або|чи|і)[ \u00a0]+)?)+"
-                              r"|[^\s«][^;«»\n]*$)")  # or, unquoted, the rest of a placeholder: «вираз, напр. sin(a)*b»
+_TYPING_EXAMPLES = re.compile(
+    r"(?:[Пп]риклад\w* запису|[Нн]априклад|напр\.|як-от|e\.g\.)[:,]?[ \u00a0]*"
+    r"(?:(?:«[^«»]*»(?:,[ \u00a0]*|[ \u00a0]+(?:або|чи|і)[ \u00a0]+)?)+"
+    r"|[^\s«][^;«»\n]*$)"
+)  # or, unquoted, the rest of a placeholder: «вираз, напр. sin(a)*b»
 
 
 def typing_examples(text: str) -> str:
@@ -91,19 +109,75 @@ def judge(segments: Iterable[Segment]) -> list[Finding]:
     """The catalogue's findings in every segment, placed (typing examples read by :func:`typing_examples`)."""
     found = []
     for s in segments:
-        for f in audit(typing_examples(s.text), s.context, source=s.source):  # same length: the excerpt is the text's own
-            found.append(Finding(f.kind, f.match.replace(_SCRIPT_MARK, ""), excerpt(s.text, f.start, f.end).replace(_SCRIPT_MARK, ""),
-                                 s.where, s.at, f.start, f.end))
+        for f in audit(
+            typing_examples(s.text), s.context, source=s.source
+        ):  # same length: the excerpt is the text's own
+            found.append(
+                Finding(
+                    f.kind,
+                    f.match.replace(_SCRIPT_MARK, ""),
+                    excerpt(s.text, f.start, f.end).replace(_SCRIPT_MARK, ""),
+                    s.where,
+                    s.at,
+                    f.start,
+                    f.end,
+                )
+            )
     return found
 
 
 # --------------------------------------------------------------------- HTML
 
 _SKIP = {"script", "style", "template", "noscript", "svg"}
-_BLOCK = {"p", "div", "li", "ul", "ol", "td", "th", "tr", "table", "thead", "tbody", "caption", "h1", "h2", "h3", "h4",
-          "h5", "h6", "section", "article", "header", "footer", "nav", "aside", "main", "figure", "figcaption",
-          "blockquote", "dt", "dd", "dl", "label", "option", "select", "button", "br", "hr", "pre", "details", "summary",
-          "form", "body", "html", "title", "img", "input", "textarea"}
+_BLOCK = {
+    "p",
+    "div",
+    "li",
+    "ul",
+    "ol",
+    "td",
+    "th",
+    "tr",
+    "table",
+    "thead",
+    "tbody",
+    "caption",
+    "h1",
+    "h2",
+    "h3",
+    "h4",
+    "h5",
+    "h6",
+    "section",
+    "article",
+    "header",
+    "footer",
+    "nav",
+    "aside",
+    "main",
+    "figure",
+    "figcaption",
+    "blockquote",
+    "dt",
+    "dd",
+    "dl",
+    "label",
+    "option",
+    "select",
+    "button",
+    "br",
+    "hr",
+    "pre",
+    "details",
+    "summary",
+    "form",
+    "body",
+    "html",
+    "title",
+    "img",
+    "input",
+    "textarea",
+}
 _VOID = {"br", "hr", "img", "input", "meta", "link", "source", "wbr", "col", "area", "base", "embed", "param", "track"}
 #: Attributes whose text a reader sees (a tooltip, a screen reader's label, an image's alternative, a placeholder).
 _SHOWN_ATTRIBUTES = ("alt", "title", "aria-label", "placeholder", "data-bs-title", "data-tooltip", "label")
@@ -137,8 +211,14 @@ class _PageReader(HTMLParser):
 
     def _emit(self, text: str, context: str) -> None:
         if text.strip():
-            self.segments.append(Segment(self.where, " ".join(text.split()) if context != "pre" else text.strip("\n"),
-                                         "prose" if context == "pre" else context, self._at()))
+            self.segments.append(
+                Segment(
+                    self.where,
+                    " ".join(text.split()) if context != "pre" else text.strip("\n"),
+                    "prose" if context == "pre" else context,
+                    self._at(),
+                )
+            )
 
     def _flush(self) -> None:
         text = "".join(self.text)
@@ -150,7 +230,7 @@ class _PageReader(HTMLParser):
             return
         pieces, last = [], 0
         for m in _MATHJAX.finditer(text):
-            pieces.append(text[last:m.start()])
+            pieces.append(text[last : m.start()])
             self._emit(next(g for g in m.groups() if g is not None), "math")
             pieces.append(FORMULA)
             last = m.end()
@@ -173,7 +253,9 @@ class _PageReader(HTMLParser):
         for name in _SHOWN_ATTRIBUTES:
             value = attrs.get(name)
             if value and value.strip():
-                self.segments.append(Segment(self.where, " ".join(value.split()), "prose", f"{self._at()} [{name}]".strip()))
+                self.segments.append(
+                    Segment(self.where, " ".join(value.split()), "prose", f"{self._at()} [{name}]".strip())
+                )
         if "math" in roles or "code" in roles:
             if tag not in _VOID:
                 self.stack.append((tag, ""))
@@ -308,8 +390,8 @@ def markdown_segments(markdown: str, where: str, at: str = "") -> list[Segment]:
         _MARKDOWN = _markdown_renderer()
     rendered = _MARKDOWN.render(markdown)
     rendered = re.sub(r'<(span|div) class="math (?:inline|block)[^"]*">', r'<\1 class="math">', rendered)
-    rendered = re.sub(r'<eqn>(.*?)</eqn>', r'<div class="math">\1</div>', rendered, flags=re.S)
-    rendered = re.sub(r'<eq>(.*?)</eq>', r'<span class="math">\1</span>', rendered, flags=re.S)
+    rendered = re.sub(r"<eqn>(.*?)</eqn>", r'<div class="math">\1</div>', rendered, flags=re.S)
+    rendered = re.sub(r"<eq>(.*?)</eq>", r'<span class="math">\1</span>', rendered, flags=re.S)
     segments = html_segments(rendered, where)
     return [Segment(s.where, s.text, s.context, at or s.at, s.source) for s in segments]
 
@@ -323,9 +405,12 @@ def csv_segments(text: str, where: str, delimiter: str | None = None) -> list[Se
     text = text.lstrip("\ufeff")
     if delimiter is None:
         delimiter = ";" if text.split("\n", 1)[0].count(";") >= text.split("\n", 1)[0].count(",") else ","
-    return [Segment(where, cell, "cell", f"рядок {r}, стовпець {c}")
-            for r, row in enumerate(csv.reader(io.StringIO(text), delimiter=delimiter), start=1)
-            for c, cell in enumerate(row, start=1) if cell.strip()]
+    return [
+        Segment(where, cell, "cell", f"рядок {r}, стовпець {c}")
+        for r, row in enumerate(csv.reader(io.StringIO(text), delimiter=delimiter), start=1)
+        for c, cell in enumerate(row, start=1)
+        if cell.strip()
+    ]
 
 
 _MATHTEXT = re.compile(r"(?<!\\)\$(.+?)(?<!\\)\$", re.S)
@@ -358,6 +443,7 @@ def notebook_surface(book: pathlib.Path = ROOT / "book") -> list[Finding]:
     terminal, nbval and the CLI print; not a widget's, which nothing shows as text); ``where`` is the notebook and
     what was read."""
     import nbformat  # deferred: only this surface reads notebooks
+
     from gyrolab.present.figures import png_texts  # deferred: as above
 
     segments = []
@@ -378,7 +464,9 @@ def notebook_surface(book: pathlib.Path = ROOT / "book") -> list[Finding]:
                 elif "text/markdown" in data:
                     segments += markdown_segments(data["text/markdown"], f"{path.name} text/markdown", at)
                 elif "text/latex" in data:
-                    segments.append(Segment(f"{path.name} text/latex", data["text/latex"].strip().strip("$"), "math", at))
+                    segments.append(
+                        Segment(f"{path.name} text/latex", data["text/latex"].strip().strip("$"), "math", at)
+                    )
                 elif "image/png" in data:
                     texts = png_texts(base64.b64decode(data["image/png"]))
                     segments += figure_segments(texts or [], f"{path.name} image/png", at)
@@ -418,9 +506,11 @@ def _run(argv: list[str]) -> tuple[int, str, str]:
 #: The command line's own words, which a teacher types: the program and its commands (code, as in a prose's code span).
 _PROGRAM = re.compile(r"python(?:3)? -m gyrolab(?: (?:list|solve|formula|assign|student-edition|grade|cache)\b)?")
 _COMMAND_NAMES = r"list|solve|formula|assign|student-edition|grade|cache"
-_COMMANDS_SHOWN = re.compile(r"\{(?:" + _COMMAND_NAMES + r")(?:,(?:" + _COMMAND_NAMES + r"))*\}"  # usage: {list,solve,…}
-                             r"|(?m:^[ \t]+(?:" + _COMMAND_NAMES + r")(?=[ \t]{2,}|$))"           # the list of commands
-                             r"|(?<=')(?:" + _COMMAND_NAMES + r")(?=')")                            # a command quoted: 'list'
+_COMMANDS_SHOWN = re.compile(
+    r"\{(?:" + _COMMAND_NAMES + r")(?:,(?:" + _COMMAND_NAMES + r"))*\}"  # usage: {list,solve,…}
+    r"|(?m:^[ \t]+(?:" + _COMMAND_NAMES + r")(?=[ \t]{2,}|$))"  # the list of commands
+    r"|(?<=')(?:" + _COMMAND_NAMES + r")(?=')"
+)  # a command quoted: 'list'
 
 
 def _command_segments(label: str, argv: list[str], hide: dict[str, str]) -> list[Segment]:
@@ -470,12 +560,24 @@ def cli_surface(tmp: pathlib.Path | None = None) -> list[Finding]:
             ("formula 9.99", ["formula", "9.99"]),
             ("formula", ["formula"]),
             ("assign", ["assign", str(group), "--tasks", TASKS, "--seed", "1", "--out", str(tmp / "a")]),
-            ("assign (folder exists)", ["assign", str(group), "--tasks", TASKS, "--seed", "1", "--out", str(tmp / "a")]),
-            ("assign (no group)", ["assign", str(tmp / "nowhere.csv"), "--tasks", "1.1", "--seed", "1", "--out", str(tmp / "b")]),
+            (
+                "assign (folder exists)",
+                ["assign", str(group), "--tasks", TASKS, "--seed", "1", "--out", str(tmp / "a")],
+            ),
+            (
+                "assign (no group)",
+                ["assign", str(tmp / "nowhere.csv"), "--tasks", "1.1", "--seed", "1", "--out", str(tmp / "b")],
+            ),
             ("assign (unknown task)", ["assign", str(group), "--tasks", "9.9", "--seed", "1", "--out", str(tmp / "c")]),
             ("assign (bad seed)", ["assign", str(group), "--tasks", "1.1", "--seed", "x", "--out", str(tmp / "d")]),
-            ("assign (empty task list)", ["assign", str(group), "--tasks", "1.1,", "--seed", "1", "--out", str(tmp / "e")]),
-            ("grade", lambda: ["grade", str(_submissions(tmp)), "--assignment", str(tmp / "a"), "--out", str(tmp / "g")]),
+            (
+                "assign (empty task list)",
+                ["assign", str(group), "--tasks", "1.1,", "--seed", "1", "--out", str(tmp / "e")],
+            ),
+            (
+                "grade",
+                lambda: ["grade", str(_submissions(tmp)), "--assignment", str(tmp / "a"), "--out", str(tmp / "g")],
+            ),
             ("grade (no record)", ["grade", str(tmp / "subs"), "--assignment", str(tmp), "--out", str(tmp / "h")]),
             ("grade (no --assignment)", ["grade", str(tmp / "subs"), "--out", str(tmp / "i")]),
             ("student-edition", ["student-edition", "--out", str(tmp / "se")]),
@@ -484,10 +586,14 @@ def cli_surface(tmp: pathlib.Path | None = None) -> list[Finding]:
             ("cache", ["cache"]),
         ]
         segments = []
-        with mock.patch.dict(os.environ, GYROLAB_CACHE="off"):  # what `cache` prints does not hang on the caller's cache
+        with mock.patch.dict(
+            os.environ, GYROLAB_CACHE="off"
+        ):  # what `cache` prints does not hang on the caller's cache
             for label, argv in runs:  # an argv that needs what an earlier run wrote is a function
                 segments += _command_segments(label, argv() if callable(argv) else argv, hide)
-        with mock.patch.dict(os.environ, GYROLAB_CACHE="on", GYROLAB_CACHE_DIR=str(tmp / "кеш")):  # a folder a teacher names
+        with mock.patch.dict(
+            os.environ, GYROLAB_CACHE="on", GYROLAB_CACHE_DIR=str(tmp / "кеш")
+        ):  # a folder a teacher names
             segments += _command_segments("cache (on, empty)", ["cache"], hide)
             segments += _command_segments("cache --clear", ["cache", "--clear"], hide)
         return judge(segments)
@@ -518,8 +624,8 @@ def fill_answers(assignment: pathlib.Path, subs: pathlib.Path) -> set[str]:
     """Copy the personal notebooks of ``assignment`` into ``subs`` with answers recorded as the self-check records
     them: the first student's right, the second's wrong or in another unit, the third's left out; and a file that is
     not a notebook.  Returns what was typed."""
-    from gyrolab.teach.typed.key import checkable_answers  # deferred: as above
     from gyrolab.teach.formats.practical import ANSWERS_MIME  # deferred: as above
+    from gyrolab.teach.typed.key import checkable_answers  # deferred: as above
 
     students = assignment / "для_студентів"
     everything = set()
@@ -535,10 +641,24 @@ def fill_answers(assignment: pathlib.Path, subs: pathlib.Path) -> set[str]:
                 for j, a in enumerate(answers[:-1] if k == 1 else answers):
                     typed[a.name] = {"typed": _typed(a, right=(k == 0 or j % 2)), "status": "right"}
                     everything.add(typed[a.name]["typed"])
-                nb["cells"].append({"cell_type": "code", "metadata": {}, "execution_count": 1, "source": f'self_check("{task}")',
-                                    "outputs": [{"output_type": "display_data", "metadata": {}, "data": {
-                                        ANSWERS_MIME: {"format": 1, "task": task, "variant": variant, "answers": typed},
-                                        "text/plain": "Самоперевірка"}}]})
+                nb["cells"].append(
+                    {
+                        "cell_type": "code",
+                        "metadata": {},
+                        "execution_count": 1,
+                        "source": f'self_check("{task}")',
+                        "outputs": [
+                            {
+                                "output_type": "display_data",
+                                "metadata": {},
+                                "data": {
+                                    ANSWERS_MIME: {"format": 1, "task": task, "variant": variant, "answers": typed},
+                                    "text/plain": "Самоперевірка",
+                                },
+                            }
+                        ],
+                    }
+                )
             target = subs / folder.name / path.name
             target.parent.mkdir(parents=True, exist_ok=True)
             target.write_text(json.dumps(nb, ensure_ascii=False), encoding="utf-8")
@@ -561,7 +681,9 @@ def teacher_files_surface(tmp: pathlib.Path | None = None) -> list[Finding]:
     (``sheet .md``, ``key.csv``, ``personal notebook chapter2.ipynb``, ``feedback .md`` …), the student in ``at``."""
     with _folder(tmp) as tmp:
         (tmp / "group.csv").write_text(GROUP, encoding="utf-8")
-        code, _, err = _run(["assign", str(tmp / "group.csv"), "--tasks", TASKS, "--seed", "1", "--out", str(tmp / "a")])
+        code, _, err = _run(
+            ["assign", str(tmp / "group.csv"), "--tasks", TASKS, "--seed", "1", "--out", str(tmp / "a")]
+        )
         if code != 0:
             raise RuntimeError(f"assign failed ({code}): {err}")
         typed = fill_answers(tmp / "a", tmp / "subs")
@@ -573,8 +695,12 @@ def teacher_files_surface(tmp: pathlib.Path | None = None) -> list[Finding]:
 
 def _without_answers(segments: list[Segment], typed: set[str]) -> list[Segment]:
     """The segments with what the students typed, where it is quoted («…»), left out: it is theirs."""
-    quoted = re.compile("|".join(f"«{re.escape(t)}»" for t in sorted(typed, key=len, reverse=True) if t)) if typed else None
-    return [Segment(s.where, quoted.sub("«…»", s.text) if quoted else s.text, s.context, s.at, s.source) for s in segments]
+    quoted = (
+        re.compile("|".join(f"«{re.escape(t)}»" for t in sorted(typed, key=len, reverse=True) if t)) if typed else None
+    )
+    return [
+        Segment(s.where, quoted.sub("«…»", s.text) if quoted else s.text, s.context, s.at, s.source) for s in segments
+    ]
 
 
 def _teacher_segments(assignment: pathlib.Path, graded: pathlib.Path) -> list[Segment]:
@@ -622,8 +748,11 @@ def personal_notebook_segments(path: pathlib.Path) -> list[Segment]:
         if cell["cell_type"] == "markdown":
             segments += markdown_segments(source, f"{where} markdown", f"{path.parent.name}, клітинка {k}")
         else:
-            segments += [Segment(f"{where} code comments", line.split("#", 1)[1], "prose", f"{path.parent.name}, клітинка {k}")
-                         for line in source.splitlines() if "#" in line and line.split("#", 1)[1].strip()]
+            segments += [
+                Segment(f"{where} code comments", line.split("#", 1)[1], "prose", f"{path.parent.name}, клітинка {k}")
+                for line in source.splitlines()
+                if "#" in line and line.split("#", 1)[1].strip()
+            ]
     for task, variant in nb["metadata"]["gyrolab"]["tasks"].items():
         box = self_check(task, variant=variant, fixed=True, notebook=str(path))
         segments += _placed(widget_segments(box, f"{where} self-check"), f"{path.parent.name}, {task}")
@@ -678,23 +807,43 @@ def widget_segments(widget, where: str) -> list[Segment]:
 
 # --------------------------------------------------------------------- self-check messages for typed answers
 
+
 #: What a student types, by the answer's kind: right, rounded, wrong unit, garbage, empty, e-notation, a huge exponent…
 def _corpus(answer) -> dict[str, str]:
     if answer.kind == "expression":
         right = answer.ours_text
-        return {"right": right, "wrong": f"{right} + 1", "negated": f"-({right})", "a comma": right.replace(".", ",") + ", 1",
-                "garbage": "абв(", "empty": "", "unknown symbol": "q*r", "power tower": "10^10^10",
-                "python power": f"({right})**2", "too long": "x+" * 400 + "x"}
+        return {
+            "right": right,
+            "wrong": f"{right} + 1",
+            "negated": f"-({right})",
+            "a comma": right.replace(".", ",") + ", 1",
+            "garbage": "абв(",
+            "empty": "",
+            "unknown symbol": "q*r",
+            "power tower": "10^10^10",
+            "python power": f"({right})**2",
+            "too long": "x+" * 400 + "x",
+        }
     if answer.kind == "text":
         return {"right": answer.ours_text, "wrong": "Верт.", "empty": "", "garbage": "???"}
     value, unit = answer.ours_text, answer.unit_text
     number = float(answer.ours_text)
     corpus = {
-        "right": f"{value} {unit}", "rounded": f"{float(f'{number:.1g}'):g} {unit}".replace(".", ","),
-        "wrong": f"{number * 2:.4g} {unit}".replace(".", ","), "no unit": value, "wrong unit": f"{value} кг",
-        "unit only": unit or "м", "garbage": "абв", "empty": "", "comma and point": f"{value.replace(',', '.')} {unit}",
-        "e-notation": f"{number:.3e} {unit}", "huge exponent": f"1e999 {unit}", "power of ten": f"{number:.3e}".replace("e", "·10^") + f" {unit}",
-        "negative": f"-{value} {unit}", "pint unit": f"{value} newton * meter", "two numbers": f"{value} {value} {unit}",
+        "right": f"{value} {unit}",
+        "rounded": f"{float(f'{number:.1g}'):g} {unit}".replace(".", ","),
+        "wrong": f"{number * 2:.4g} {unit}".replace(".", ","),
+        "no unit": value,
+        "wrong unit": f"{value} кг",
+        "unit only": unit or "м",
+        "garbage": "абв",
+        "empty": "",
+        "comma and point": f"{value.replace(',', '.')} {unit}",
+        "e-notation": f"{number:.3e} {unit}",
+        "huge exponent": f"1e999 {unit}",
+        "power of ten": f"{number:.3e}".replace("e", "·10^") + f" {unit}",
+        "negative": f"-{value} {unit}",
+        "pint unit": f"{value} newton * meter",
+        "two numbers": f"{value} {value} {unit}",
     }
     corpus["10⁴ times"] = f"{number * 1e4:.4g} {unit}".replace(".", ",")
     if answer.erratum is not None:
@@ -707,8 +856,16 @@ def _corpus(answer) -> dict[str, str]:
 
 
 #: The answers the corpus is typed into: one of each kind and of each unit family.
-SELF_CHECK_ANSWERS = (("1.1", "earth"), ("2.1", "1"), ("2.8", "1"), ("2.12", "1"), ("2.13", "1"), ("4.1", "2"), ("4.2", "1"),
-                      ("4.9", None))
+SELF_CHECK_ANSWERS = (
+    ("1.1", "earth"),
+    ("2.1", "1"),
+    ("2.8", "1"),
+    ("2.12", "1"),
+    ("2.13", "1"),
+    ("4.1", "2"),
+    ("4.2", "1"),
+    ("4.9", None),
+)
 
 
 def self_check_surface() -> list[Finding]:
@@ -724,15 +881,26 @@ def self_check_surface() -> list[Finding]:
             for case, typed in _corpus(answer).items():
                 message = check_answer(task_id, variant, answer.name, typed).message
                 message = _without_typed(message, typed)
-                segments.append(Segment(f"self-check {task_id} ({answer.kind})", message, "prose", f"{answer.name}: {case} «{typed[:40]}»"))
+                segments.append(
+                    Segment(
+                        f"self-check {task_id} ({answer.kind})",
+                        message,
+                        "prose",
+                        f"{answer.name}: {case} «{typed[:40]}»",
+                    )
+                )
     return judge(segments)
 
 
 def _without_typed(message: str, typed: str) -> str:
     """``message`` with every «…» that quotes (a part of) what was typed replaced by «…»."""
+
     def replace(m):
         quoted = m.group(1)
-        return "«…»" if quoted and (quoted in typed or quoted.replace(" ", "") in typed.replace(" ", "")) else m.group(0)
+        return (
+            "«…»" if quoted and (quoted in typed or quoted.replace(" ", "") in typed.replace(" ", "")) else m.group(0)
+        )
+
     return re.sub(r"«([^«»]*)»", replace, message)
 
 
@@ -772,6 +940,7 @@ def animation_segments(page: str, where: str) -> list[Segment]:
     """The words an animation draws on its canvas: title, subtitle, notes, axis labels and names (its JSON data)."""
     segments = []
     for k, m in enumerate(_ANIMATION.finditer(page), start=1):
+
         def walk(value, key=""):
             if isinstance(value, dict):
                 for name, item in value.items():
@@ -782,6 +951,7 @@ def animation_segments(page: str, where: str) -> list[Segment]:
                     walk(item, key)
             elif isinstance(value, str) and value.strip():
                 segments.append(Segment(where, value, "prose", f"анімація {k}: {key}"))
+
         walk(json.loads(m.group(1)))
     return segments
 
@@ -793,9 +963,21 @@ def animation_settings(built: pathlib.Path) -> list[Finding]:
         for k, m in enumerate(_ANIMATION.finditer((built / page).read_text(encoding="utf-8")), start=1):
             data = json.loads(m.group(1))
             if data.get("minus") == "-":
-                found.append(Finding("hyphen-minus", 'minus: "-"', "поділки анімації пишуть мінус дефісом", page, f"анімація {k}"))
+                found.append(
+                    Finding(
+                        "hyphen-minus", 'minus: "-"', "поділки анімації пишуть мінус дефісом", page, f"анімація {k}"
+                    )
+                )
             if data.get("decimal") == ".":
-                found.append(Finding("decimal-point", 'decimal: "."', "поділки анімації пишуть десяткову крапку", page, f"анімація {k}"))
+                found.append(
+                    Finding(
+                        "decimal-point",
+                        'decimal: "."',
+                        "поділки анімації пишуть десяткову крапку",
+                        page,
+                        f"анімація {k}",
+                    )
+                )
     return found
 
 
@@ -820,7 +1002,9 @@ def interface_segments(built: pathlib.Path) -> list[Segment]:
         if path.is_file():
             for m in _TRANSLATED.finditer(path.read_text(encoding="utf-8")):
                 if m.group(2) not in translated:
-                    segments.append(Segment(f"_static/{name}", re.sub(r"\$\{[^}]*\}", "5", m.group(2)), "prose", "повідомлення"))
+                    segments.append(
+                        Segment(f"_static/{name}", re.sub(r"\$\{[^}]*\}", "5", m.group(2)), "prose", "повідомлення")
+                    )
     copy = static / "copybutton.js"
     if copy.is_file():
         script = copy.read_text(encoding="utf-8")
@@ -830,8 +1014,9 @@ def interface_segments(built: pathlib.Path) -> list[Segment]:
         if block:
             languages = dict(re.findall(r"'([\w-]+)'\s*:\s*\{(.*?)\}", block.group(1), re.S))
             shown = languages.get(lang, languages.get("en", ""))
-            localised = "localiseCopyButton" in ((static / "gyrolab.js").read_text(encoding="utf-8")
-                                                if (static / "gyrolab.js").is_file() else "")
+            localised = "localiseCopyButton" in (
+                (static / "gyrolab.js").read_text(encoding="utf-8") if (static / "gyrolab.js").is_file() else ""
+            )
             for key, value in re.findall(r"'(\w+)'\s*:\s*'([^']*)'", shown):
                 if not (localised and value in translated):
                     segments.append(Segment("_static/copybutton.js", value, "prose", f"повідомлення {key}"))
@@ -846,13 +1031,15 @@ def search_surface(built: pathlib.Path) -> list[Finding]:
     """The search index: the titles a search lists (as their source, so TeX in a heading shows as written) and the
     terms it indexes that are TeX's commands (what makes a search for «frac» find every page)."""
     text = (built / "searchindex.js").read_text(encoding="utf-8")
-    index = json.loads(text[text.index("(") + 1:text.rindex(")")])
+    index = json.loads(text[text.index("(") + 1 : text.rindex(")")])
     titles = list(index["titles"]) + list(index.get("alltitles", {}))
     found = judge(Segment("searchindex.js titles", t, "prose", source=True) for t in titles)
     commands = _tex_commands(built)
     for term in sorted(index["terms"]):
         if term in commands:
-            found.append(Finding("raw-tex", term, f"пошук знаходить команду TeX «\\{commands[term]}»", "searchindex.js terms"))
+            found.append(
+                Finding("raw-tex", term, f"пошук знаходить команду TeX «\\{commands[term]}»", "searchindex.js terms")
+            )
     return found
 
 
@@ -898,7 +1085,9 @@ def figures_surface(built: pathlib.Path) -> list[Finding]:
                 continue
             segments += figure_segments(texts, page, path.name[:12])
     if unreadable:
-        raise ValueError(f"PNGs without their figure's texts (gyrolab.present.figures.png_of writes them): {unreadable}")
+        raise ValueError(
+            f"PNGs without their figure's texts (gyrolab.present.figures.png_of writes them): {unreadable}"
+        )
     return judge(segments)
 
 
@@ -914,11 +1103,15 @@ def pdf_surface(pdf: pathlib.Path) -> list[Finding]:
     from pypdf import PdfReader  # deferred: as above
 
     reader = PdfReader(pdf)
-    parts = [(reader.get_destination_page_number(item), item.title) for item in reader.outline if not isinstance(item, list)]
+    parts = [
+        (reader.get_destination_page_number(item), item.title) for item in reader.outline if not isinstance(item, list)
+    ]
     return printed_findings(page_texts(pdf), parts, math_and_code_words())
 
 
-def printed_findings(texts: list[str], parts: list[tuple[int, str]], shown_as_code: Iterable[str] = ()) -> list[Finding]:
+def printed_findings(
+    texts: list[str], parts: list[tuple[int, str]], shown_as_code: Iterable[str] = ()
+) -> list[Finding]:
     """The findings of a printed book's sheets (``texts``, one string a sheet), each placed in the part that the
     outline (``parts``: the 0-based sheet a part starts on, its title) says it belongs to; an English word in
     ``shown_as_code`` is not judged (see :func:`pdf_surface`).
@@ -992,9 +1185,13 @@ def math_and_code_words(book: pathlib.Path = ROOT / "book") -> frozenset:
             tex = re.sub(r"\\[A-Za-z]+", " ", s.text)
             words.update(re.findall(r"[A-Za-z]+", tex))
             words.update(re.sub(r"[_^{}]", "", w) for w in re.findall(r"[A-Za-z]+(?:[_^]\{?[A-Za-z]+\}?)+", tex))
-            words.update(re.sub(r"\s", "", w) for w in re.findall(r"(?<![A-Za-z])[A-Za-z](?:\s+[A-Za-z](?![A-Za-z]))+", tex))  # a t → at
+            words.update(
+                re.sub(r"\s", "", w) for w in re.findall(r"(?<![A-Za-z])[A-Za-z](?:\s+[A-Za-z](?![A-Za-z]))+", tex)
+            )  # a t → at
         elif _SCRIPT_MARK in s.text:
-            words.update(w.replace(_SCRIPT_MARK, "") for w in re.findall(f"[A-Za-z]+(?:{_SCRIPT_MARK}[A-Za-z]+)+", s.text))
+            words.update(
+                w.replace(_SCRIPT_MARK, "") for w in re.findall(f"[A-Za-z]+(?:{_SCRIPT_MARK}[A-Za-z]+)+", s.text)
+            )
     _MATH_WORDS = frozenset(words)
     return _MATH_WORDS
 
@@ -1016,7 +1213,9 @@ SURFACES: dict[str, tuple[str | None, Callable]] = {
 BUILT = tuple(name for name, (needs, _) in SURFACES.items() if needs)
 
 
-def run_surface(name: str, built_book: pathlib.Path | None = None, built_pdf: pathlib.Path | None = None) -> list[Finding]:
+def run_surface(
+    name: str, built_book: pathlib.Path | None = None, built_pdf: pathlib.Path | None = None
+) -> list[Finding]:
     """The findings of one surface; a built surface needs its ``built_book`` or ``built_pdf``."""
     if name not in SURFACES:
         raise ValueError(f"unknown surface {name!r}: the surfaces are {', '.join(SURFACES)}")

@@ -1,8 +1,8 @@
 """The built book — its pages (every variant), the search index, the figures — holds no reader-text defect.  Runs with ``--built-book _build/html`` (tests/conftest.py)."""
+
 import pathlib
 
 import pytest
-
 from strict import check
 from surfaces import figures_surface, pages_surface, search_surface
 

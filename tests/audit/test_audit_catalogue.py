@@ -1,9 +1,9 @@
 """The catalogue (tests/audit/catalogue.py): every kind fires on planted defects and stays quiet on correct Ukrainian."""
+
 from __future__ import annotations
 
-import pytest
-
 import catalogue  # noqa: E402
+import pytest
 from catalogue import CONTEXTS, KINDS, NOUN_FORMS, audit, plural_category
 
 #: (kind, context, text, what must be found): a planted defect of each kind, as the issue and the reviews quote them.
@@ -25,12 +25,21 @@ DEFECTS = [
     ("code-syntax", "prose", "r_in/R = sqrt(10)/5", ["sqrt("]),
     ("code-syntax", "prose", "Eq(g*m, V_c**2*m/R)", ["Eq(", "*", "**", "*"]),
     ("code-syntax", "prose", "Matrix([[1, 0]])", ["Matrix("]),
-    ("code-syntax", "prose", "alpha_dot = -J_1*a**2*tan(beta^*)/(2*H*cos(beta^*))",
-     ["alpha_dot", "*", "**", "*", "tan(", "beta", "^", "*", "*", "beta", "^"]),
+    (
+        "code-syntax",
+        "prose",
+        "alpha_dot = -J_1*a**2*tan(beta^*)/(2*H*cos(beta^*))",
+        ["alpha_dot", "*", "**", "*", "tan(", "beta", "^", "*", "*", "beta", "^"],
+    ),
     ("code-syntax", "prose", "atan(x) і 10^4 і newton * meter", ["atan(", "^", "*"]),
     ("code-syntax", "math", r"u_m**2", ["**"]),
     ("identifier", "prose", "картка A-2.12-1-theta_m", ["A-2.12-1-theta_m"]),
-    ("identifier", "prose", "(D-saturn-density), T-sheet-GM-oscillation", ["D-saturn-density", "T-sheet-GM-oscillation"]),
+    (
+        "identifier",
+        "prose",
+        "(D-saturn-density), T-sheet-GM-oscillation",
+        ["D-saturn-density", "T-sheet-GM-oscillation"],
+    ),
     ("identifier", "figure", "T-4.21", ["T-4.21"]),
     ("identifier", "prose", "кутова швидкість omega_pr, θ_m і j2_evidence", ["omega_pr", "θ_m", "j2_evidence"]),
     ("identifier", "prose", "дані: gyrolab/data/observed_values.csv", ["gyrolab/data/observed_values.csv"]),
@@ -39,8 +48,18 @@ DEFECTS = [
     ("identifier", "prose", "вид ComparisonTable", ["ComparisonTable"]),
     ("identifier", "prose", "моменти J_OX, J_OY і M_X", ["J_OX", "J_OY", "M_X"]),
     ("identifier", "math", r"\text{theta\_m}", ["theta\\_m"]),
-    ("english", "prose", "the result has dimension [mass] / [time] ** 2", ["the", "result", "has", "dimension", "mass", "time"]),
-    ("english", "prose", "прецесія: reproduced; РПР: not derivable; ГМ: differs", ["reproduced", "not", "derivable", "differs"]),
+    (
+        "english",
+        "prose",
+        "the result has dimension [mass] / [time] ** 2",
+        ["the", "result", "has", "dimension", "mass", "time"],
+    ),
+    (
+        "english",
+        "prose",
+        "прецесія: reproduced; РПР: not derivable; ГМ: differs",
+        ["reproduced", "not", "derivable", "differs"],
+    ),
     ("english", "prose", "Skip to main content", ["Skip", "to", "main", "content"]),
     ("english", "prose", "«833 hertz»; 12,5 newton meter", ["hertz", "newton", "meter"]),
     ("english", "cell", "no", ["no"]),
@@ -68,7 +87,12 @@ DEFECTS = [
     ("numeral-agreement", "prose", "спостережуваний період 25 772 років", ["25 772 років"]),
     ("numeral-agreement", "prose", "18,613 років", ["18,613 років"]),
     ("numeral-agreement", "prose", "близько 433\u00a0діб", []),  # after «близько» the genitive plural is right
-    ("numeral-agreement", "prose", "Разом: 6 з 21 балів; для 1 студентів; з 5 бала", ["21 балів", "1 студентів", "5 бала"]),
+    (
+        "numeral-agreement",
+        "prose",
+        "Разом: 6 з 21 балів; для 1 студентів; з 5 бала",
+        ["21 балів", "1 студентів", "5 бала"],
+    ),
     ("numeral-agreement", "prose", "коливання 433 діб", ["433 діб"]),
     ("numeral-agreement", "prose", "Наше: зменшилася у 1,5 рази", ["1,5 рази"]),
     ("numeral-agreement", "prose", "збільшено у 7 рази", ["7 рази"]),
@@ -78,8 +102,18 @@ DEFECTS = [
     ("numeral-agreement", "prose", "1 варіантів, 5 задачі, 11 помилки", ["1 варіантів", "5 задачі", "11 помилки"]),
     ("proper-name-case", "prose", "Рівняння лагранжа другого роду", ["лагранжа"]),
     ("proper-name-case", "prose", "Рівняння жильбера; метод ейлера–ішлинського", ["жильбера", "ейлера", "ішлинського"]),
-    ("proper-name-case", "prose", "осі резаля, період шулера, сила коріоліса, закон кеплера", ["резаля", "шулера", "коріоліса", "кеплера"]),
-    ("proper-name-case", "prose", "закон ньютона, форма булгакова, період чандлера", ["ньютона", "булгакова", "чандлера"]),
+    (
+        "proper-name-case",
+        "prose",
+        "осі резаля, період шулера, сила коріоліса, закон кеплера",
+        ["резаля", "шулера", "коріоліса", "кеплера"],
+    ),
+    (
+        "proper-name-case",
+        "prose",
+        "закон ньютона, форма булгакова, період чандлера",
+        ["ньютона", "булгакова", "чандлера"],
+    ),
 ]
 
 #: Correct Ukrainian (and correct notation) that looks like a defect: no kind may fire.
@@ -109,7 +143,9 @@ NEAR_MISSES = [
 ]
 
 
-@pytest.mark.parametrize("kind, context, text, expected", DEFECTS, ids=[f"{k}-{i}" for i, (k, *_) in enumerate(DEFECTS)])
+@pytest.mark.parametrize(
+    "kind, context, text, expected", DEFECTS, ids=[f"{k}-{i}" for i, (k, *_) in enumerate(DEFECTS)]
+)
 def test_a_planted_defect_is_found(kind, context, text, expected):
     found = [f.match for f in audit(text, context) if f.kind == kind]
     assert found == expected
@@ -128,7 +164,10 @@ def test_every_kind_has_planted_defects_and_every_context_near_misses():
 def test_the_notation_kinds_claim_what_they_match():
     """An id is one identifier, not also a decimal and English words; TeX is raw TeX, not an identifier or English."""
     assert [(f.kind, f.match) for f in audit("A-2.12-1-theta_m і \\omega_{pr} і \\text{the}")] == [
-        ("raw-tex", "\\omega_{pr}"), ("raw-tex", "\\text{the}"), ("identifier", "A-2.12-1-theta_m")]
+        ("raw-tex", "\\omega_{pr}"),
+        ("raw-tex", "\\text{the}"),
+        ("identifier", "A-2.12-1-theta_m"),
+    ]
     assert [f.kind for f in audit("T-4.21")] == ["identifier"]
     assert [f.kind for f in audit("4.21")] == []
 
@@ -144,9 +183,24 @@ def test_a_context_outside_the_list_is_refused():
         audit("x", "html")
 
 
-@pytest.mark.parametrize("numeral, category", [("1", "one"), ("21", "one"), ("2", "few"), ("24", "few"), ("22 772", "few"),
-                                               ("5", "many"), ("11", "many"), ("12", "many"), ("25 776", "many"),
-                                               ("0", "many"), ("1,5", "other"), ("1,0", "other"), ("18,613", "other")])
+@pytest.mark.parametrize(
+    "numeral, category",
+    [
+        ("1", "one"),
+        ("21", "one"),
+        ("2", "few"),
+        ("24", "few"),
+        ("22 772", "few"),
+        ("5", "many"),
+        ("11", "many"),
+        ("12", "many"),
+        ("25 776", "many"),
+        ("0", "many"),
+        ("1,5", "other"),
+        ("1,0", "other"),
+        ("18,613", "other"),
+    ],
+)
 def test_plural_categories_are_babels(numeral, category):
     assert plural_category(numeral) == category
 

@@ -1,4 +1,5 @@
 """Every command of ``python -m gyrolab`` — help, normal runs, errors — holds no reader-text defect."""
+
 from strict import check
 from surfaces import cli_surface
 

@@ -1,4 +1,5 @@
 """The stored outputs and Markdown cells of book/*.ipynb hold no reader-text defect."""
+
 from strict import check
 from surfaces import notebook_surface
 

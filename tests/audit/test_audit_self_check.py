@@ -1,4 +1,5 @@
 """The self-check's verdicts on a corpus of typed answers hold no reader-text defect."""
+
 from strict import check
 from surfaces import self_check_surface
 

@@ -1,5 +1,6 @@
 """What ``assign`` and ``grade`` write — sheets, key, variant table, personal notebooks and their self-checks,
 gradebook, feedback — holds no reader-text defect."""
+
 from strict import check
 from surfaces import teacher_files_surface
 

@@ -1,9 +1,9 @@
 """One Chromium for all browser tests (Playwright's sync API allows one driver per thread)."""
+
 from __future__ import annotations
 
 import os
 import pathlib
-
 import sys
 
 import pytest
@@ -52,7 +52,9 @@ def browser_context(chromium):
 
 @pytest.fixture(scope="session")
 def phone_context(chromium):
-    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, reduced_motion="reduce")
+    context = chromium.new_context(
+        viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, reduced_motion="reduce"
+    )
     context.set_default_navigation_timeout(NAVIGATION_MS)
     yield context
     context.close()

@@ -3,6 +3,7 @@
 Used by tests/browser/test_built_book.py on every page of _toc.yml, and on fixture pages that
 prove each check catches what it should.
 """
+
 from __future__ import annotations
 
 import re
@@ -89,7 +90,9 @@ def _is_local(url: str) -> bool:
     return parsed.scheme in ("data", "blob", "about") or parsed.hostname in ("127.0.0.1", "localhost", "::1")
 
 
-def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 20000, hidden_figures: bool = True) -> PageReport:
+def inspect(
+    context, url: str, screenshot: str | None = None, timeout_ms: int = 20000, hidden_figures: bool = True
+) -> PageReport:
     """Load ``url`` in a new page of ``context``, let MathJax finish, and report what the reader gets.
 
     With ``hidden_figures``, the figures of the variants a switch hides (loaded lazily, when chosen) are loaded too
@@ -134,7 +137,9 @@ def inspect(context, url: str, screenshot: str | None = None, timeout_ms: int = 
     report.page_text = page.evaluate("document.body.innerText")
     report.broken_images = page.evaluate(
         "hidden => [...document.images].filter(i => hidden || i.loading !== 'lazy')"
-        ".filter(i => !i.complete || i.naturalWidth === 0).map(i => i.src)", hidden_figures)
+        ".filter(i => !i.complete || i.naturalWidth === 0).map(i => i.src)",
+        hidden_figures,
+    )
     report.images = page.evaluate("document.images.length")
     report.tables = page.evaluate("document.querySelectorAll('main table').length")
     report.math = page.evaluate("document.querySelectorAll('mjx-container').length")
@@ -201,17 +206,25 @@ def run_search(page, book_url: str, query: str) -> str:
     """Search the built book for ``query`` on its search page, wait until every result's lines are shown, and return
     the page's summary («Пошук завершено. …» or «Нічого не знайдено. …»)."""
     page.goto(f"{book_url}/search.html?q={query}")
-    page.wait_for_function("""() => { const s = document.querySelector('#search-results .search-summary');
-                                      return s && /завершено|Нічого/.test(s.textContent); }""", timeout=30000)
+    page.wait_for_function(
+        """() => { const s = document.querySelector('#search-results .search-summary');
+                                      return s && /завершено|Нічого/.test(s.textContent); }""",
+        timeout=30000,
+    )
     # each result's lines are fetched from its page after the list is shown
-    page.wait_for_function("""() => [...document.querySelectorAll('#search-results ul.search > li')]
-                                      .every(li => li.querySelector('p.context'))""", timeout=30000)
+    page.wait_for_function(
+        """() => [...document.querySelectorAll('#search-results ul.search > li')]
+                                      .every(li => li.querySelector('p.context'))""",
+        timeout=30000,
+    )
     return page.locator("#search-results .search-summary").inner_text()
 
 
 # --- the page says only what it has (issue 23, item 4) ----------------------------------------------------------
 #: What a sentence about an interface the medium lacks says: sliders, keys, a mouse; running a cell.
-INTERACTION = re.compile(r"повзун\w*|клавіш\w*|\bмиш(?:а|і|у|ею|кою|ці)\b|виконання клітинки|запустіть клітинку", re.IGNORECASE)
+INTERACTION = re.compile(
+    r"повзун\w*|клавіш\w*|\bмиш(?:а|і|у|ею|кою|ці)\b|виконання клітинки|запустіть клітинку", re.IGNORECASE
+)
 
 
 def interaction_sentences(text: str) -> list[str]:

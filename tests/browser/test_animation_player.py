@@ -3,6 +3,7 @@
 Like the other browser tests it runs when --built-book is given (tests/conftest.py), but it needs no built book:
 the page is written here.  Screenshots go to tests/output/screenshots/.
 """
+
 from __future__ import annotations
 
 import pathlib
@@ -34,7 +35,9 @@ def page_url(tmp_path_factory, players):
     (directory / "index.html").write_text(
         '<!doctype html><html lang="uk"><head><meta charset="utf-8"><link rel="icon" href="data:,">'
         '<meta name="viewport" content="width=device-width, initial-scale=1"><title>Анімації</title></head>'
-        f'<body style="margin:8px;max-width:960px">{body}<p>кінець сторінки</p></body></html>', encoding="utf-8")
+        f'<body style="margin:8px;max-width:960px">{body}<p>кінець сторінки</p></body></html>',
+        encoding="utf-8",
+    )
     server = serve(directory)
     yield f"http://127.0.0.1:{server.server_address[1]}/index.html"
     server.shutdown()
@@ -67,8 +70,11 @@ def _open(chromium, url, **context_options):
 
 def _state(page, which):
     player = page.locator(which)
-    return {"frame": int(player.locator("input[type=range]").input_value()), "time": player.locator("output").inner_text(),
-            "play": player.locator('button[data-act="play"]').get_attribute("aria-label")}
+    return {
+        "frame": int(player.locator("input[type=range]").input_value()),
+        "time": player.locator("output").inner_text(),
+        "play": player.locator('button[data-act="play"]').get_attribute("aria-label"),
+    }
 
 
 def _pixels(page, which) -> str:
@@ -82,12 +88,14 @@ def _time_text(anim, frame: int) -> str:
 
 
 def test_play_pause_step_keyboard_and_two_independent_players(chromium, page_url, players):
-    context, page, problems = _open(chromium, page_url, viewport={"width": 1100, "height": 900}, reduced_motion="reduce")
+    context, page, problems = _open(
+        chromium, page_url, viewport={"width": 1100, "height": 900}, reduced_motion="reduce"
+    )
     first = page.locator(FIRST)
     # reduced motion: nothing plays by itself
     page.wait_for_timeout(300)
     assert _state(page, FIRST) == {"frame": 0, "time": "t = 0,0000 с", "play": "Відтворити"}
-    assert page.locator(".gl-anim-nojs").count() == 0   # the script ran in both players: the no-JavaScript note is gone
+    assert page.locator(".gl-anim-nojs").count() == 0  # the script ran in both players: the no-JavaScript note is gone
 
     # play: the frames advance and the canvas changes; pause: they stop
     before = _pixels(page, FIRST)
@@ -133,7 +141,7 @@ def test_play_pause_step_keyboard_and_two_independent_players(chromium, page_url
     assert page.evaluate("document.activeElement.getAttribute('aria-label')") == "Крок назад"
     page.keyboard.press("Tab")
     page.keyboard.press("Tab")
-    page.keyboard.press("Enter")   # «Крок уперед»
+    page.keyboard.press("Enter")  # «Крок уперед»
     assert _state(page, FIRST)["frame"] == stopped["frame"] + 1
 
     # played to the end, the run stops on its last frame; the second player never moved
@@ -154,15 +162,24 @@ def test_play_pause_step_keyboard_and_two_independent_players(chromium, page_url
 
 
 def test_it_plays_by_itself_only_without_reduced_motion(chromium, page_url):
-    context, page, problems = _open(chromium, page_url, viewport={"width": 1100, "height": 900}, reduced_motion="no-preference")
+    context, page, problems = _open(
+        chromium, page_url, viewport={"width": 1100, "height": 900}, reduced_motion="no-preference"
+    )
     page.wait_for_timeout(500)
-    assert _state(page, FIRST)["frame"] > 0   # in view: it started
+    assert _state(page, FIRST)["frame"] > 0  # in view: it started
     assert problems == {"errors": [], "external": []}
     context.close()
 
 
 def test_nothing_overflows_a_phone(chromium, page_url):
-    context, page, problems = _open(chromium, page_url, viewport={"width": 390, "height": 844}, is_mobile=True, has_touch=True, reduced_motion="reduce")
+    context, page, problems = _open(
+        chromium,
+        page_url,
+        viewport={"width": 390, "height": 844},
+        is_mobile=True,
+        has_touch=True,
+        reduced_motion="reduce",
+    )
     page.wait_for_timeout(200)
     wide = page.evaluate("""() => {
         const vw = document.documentElement.clientWidth, out = [];

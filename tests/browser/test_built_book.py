@@ -3,6 +3,7 @@
 Run after `jupyter-book build`: python -m pytest tests/browser --built-book _build/html
 Screenshots go to tests/output/screenshots/.
 """
+
 from __future__ import annotations
 
 import base64
@@ -19,6 +20,7 @@ from gyrolab.present.figures import png_of
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
 from print_book import serve  # noqa: E402  (the printer's own local server)
+
 SHOTS = ROOT / "tests" / "output" / "screenshots"
 
 
@@ -31,15 +33,21 @@ def test_page_fits_a_phone(phone_context, book_url, page_name):
     """At 390 px nothing is cut off: a formula or table wider than the screen scrolls in its own box."""
     SHOTS.mkdir(parents=True, exist_ok=True)
     # (the hidden variants' figures are checked once, at desktop width, by the next test)
-    report = inspect(phone_context, f"{book_url}/{page_name}.html", screenshot=str(SHOTS / f"phone_{page_name.replace('/', '_')}.png"),
-                     hidden_figures=False)
+    report = inspect(
+        phone_context,
+        f"{book_url}/{page_name}.html",
+        screenshot=str(SHOTS / f"phone_{page_name.replace('/', '_')}.png"),
+        hidden_figures=False,
+    )
     assert report.problems() == []
 
 
 @pytest.mark.parametrize("page_name", _toc_pages())
 def test_page_renders_offline_in_ukrainian(browser_context, book_url, page_name):
     SHOTS.mkdir(parents=True, exist_ok=True)
-    report = inspect(browser_context, f"{book_url}/{page_name}.html", screenshot=str(SHOTS / f"{page_name.replace('/', '_')}.png"))
+    report = inspect(
+        browser_context, f"{book_url}/{page_name}.html", screenshot=str(SHOTS / f"{page_name.replace('/', '_')}.png")
+    )
     assert report.problems() == []
     if "chapter" in page_name or "appendix" in page_name:
         assert report.math > 0, "MathJax rendered no formula"
@@ -124,7 +132,6 @@ def test_every_chapter_offers_its_notebook_for_download(chromium, book_url):
     browser_context.close()
 
 
-
 # --- figures as a textbook has them (issue 18, item 8) ---------------------------------------------------------
 FIGURES_JS = r"""() => {
   const out = [];
@@ -169,18 +176,25 @@ def test_every_figure_has_a_caption_and_an_alt_text(static_context, book_url, pa
     assert count > 0 and problems == []
 
 
-@pytest.mark.parametrize("html, expected", [
-    ('<main><img src="a.png"></main>', "alt is a file name or empty"),
-    ('<main><img src="a.png" alt="../_images/2ac204.png"></main>', "alt is a file name or empty"),
-    ('<main><img src="a.png" alt="_images/2ac204"></main>', "alt is a file name or empty"),
-    ('<main><img src="a.png" alt="Графік періоду від густини планет."></main>', "not in a <figure>"),
-    ('<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. Період</figcaption></figure></main>',
-     "no «Рис. N.k.» caption"),
-    ('<main><figure><img src="a.png" alt="Графік періоду від густини."></figure></main>', "no «Рис. N.k.» caption"),
-    # a breaking space after «Рис.»: the number may land on the next line
-    ('<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>',
-     "no «Рис. N.k.» caption"),
-])
+@pytest.mark.parametrize(
+    "html, expected",
+    [
+        ('<main><img src="a.png"></main>', "alt is a file name or empty"),
+        ('<main><img src="a.png" alt="../_images/2ac204.png"></main>', "alt is a file name or empty"),
+        ('<main><img src="a.png" alt="_images/2ac204"></main>', "alt is a file name or empty"),
+        ('<main><img src="a.png" alt="Графік періоду від густини планет."></main>', "not in a <figure>"),
+        (
+            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. Період</figcaption></figure></main>',
+            "no «Рис. N.k.» caption",
+        ),
+        ('<main><figure><img src="a.png" alt="Графік періоду від густини."></figure></main>', "no «Рис. N.k.» caption"),
+        # a breaking space after «Рис.»: the number may land on the next line
+        (
+            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>',
+            "no «Рис. N.k.» caption",
+        ),
+    ],
+)
 def test_the_figure_check_catches_a_bad_figure(browser_context, html, expected):
     count, problems = _figure_problems(browser_context, html=f'<html lang="uk"><body>{html}</body></html>')
     assert count == 1 and any(expected in p for p in problems), problems
@@ -261,18 +275,31 @@ LOADED_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-s
   Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img')).every(i => i.complete && i.naturalWidth > 0))"""
 
 
-@pytest.mark.parametrize("page_name, task, first, other, solution_words", [
-    ("book/chapter1", "1.1", "Земля", "Марс", "Задача 1.1 — Марс"),
-    ("book/chapter2", "2.1", "1", "2", "Задача 2.1"),
-])
-def test_choosing_a_variant_shows_its_solution_and_figure(browser_context, book_url, page_name, task, first, other, solution_words):
+@pytest.mark.parametrize(
+    "page_name, task, first, other, solution_words",
+    [
+        ("book/chapter1", "1.1", "Земля", "Марс", "Задача 1.1 — Марс"),
+        ("book/chapter2", "2.1", "1", "2", "Задача 2.1"),
+    ],
+)
+def test_choosing_a_variant_shows_its_solution_and_figure(
+    browser_context, book_url, page_name, task, first, other, solution_words
+):
     """A task's switch shows one variant; choosing another shows its worked solution and figure, in every switch of
     the task on the page (the solution and the figure follow together), typeset, with the figure loaded."""
     page = browser_context.new_page()
     errors = []
     # (the browser's own request for /favicon.ico, which the book does not have, is not the page's)
-    page.on("response", lambda r: errors.append(f"{r.status} {r.url}") if r.status >= 400 and not r.url.endswith("/favicon.ico") else None)
-    page.on("console", lambda m: errors.append(m.text) if m.type == "error" and "Failed to load resource" not in m.text else None)
+    page.on(
+        "response",
+        lambda r: (
+            errors.append(f"{r.status} {r.url}") if r.status >= 400 and not r.url.endswith("/favicon.ico") else None
+        ),
+    )
+    page.on(
+        "console",
+        lambda m: errors.append(m.text) if m.type == "error" and "Failed to load resource" not in m.text else None,
+    )
     page.goto(f"{book_url}/{page_name}.html")
     before = _switches(page, task)
     assert len(before) >= 2 and all(s["shown"] == 1 for s in before), before
@@ -338,8 +365,11 @@ def test_a_slider_figure_switches_between_pre_rendered_positions(browser_context
     select = page.locator(f'select.gl-switch-select[data-task="{SLIDER}"]')
     options = select.locator("option").all_text_contents()
     assert len(options) >= 4 and options[0].startswith("n = 3000") and "0,01" in options[0], options
-    hidden = page.eval_on_selector_all(f'select[data-task="{SLIDER}"]', """s => [...s[0].closest('.gl-switch')
-        .querySelectorAll('.gl-variant:not(.gl-variant-shown) img')].map(i => i.loading)""")
+    hidden = page.eval_on_selector_all(
+        f'select[data-task="{SLIDER}"]',
+        """s => [...s[0].closest('.gl-switch')
+        .querySelectorAll('.gl-variant:not(.gl-variant-shown) img')].map(i => i.loading)""",
+    )
     assert hidden and set(hidden) == {"lazy"}, hidden  # the other positions' pictures wait until chosen
     slow = next(o for o in options if o.startswith("n = 600") and "M = 2" in o)
     _choose(page, SLIDER, slow)

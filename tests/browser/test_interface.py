@@ -6,8 +6,8 @@ sphinx-copybutton through book/_static/gyrolab.js), book/_templates (components 
 catalogue), _config.yml (author, copyright, MathJax's menu off).
 Run after `jupyter-book build`: python -m pytest tests/browser --built-book _build/html
 """
-from __future__ import annotations
 
+from __future__ import annotations
 
 import pathlib
 
@@ -15,6 +15,7 @@ import pytest
 from pagecheck import english_words, interface_english, run_search
 
 from gyrolab.present.booktoc import toc_pages
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 PAGES = [f"{p}.html" for p in toc_pages(ROOT)] + ["genindex.html"]
@@ -42,7 +43,9 @@ def test_the_search_page_speaks_ukrainian(browser_context, book_url):
     page = browser_context.new_page()
     try:
         found = run_search(page, book_url, "гіроскоп")
-        assert found.startswith("Пошук завершено. Знайдено сторінок: ") and found.rstrip(".").split()[-1].isdigit(), found
+        assert found.startswith("Пошук завершено. Знайдено сторінок: ") and found.rstrip(".").split()[-1].isdigit(), (
+            found
+        )
         assert page.locator("#search-results h2").inner_text() == "Результати пошуку"
         assert interface_english(page) == []
         nothing = run_search(page, book_url, "гвинтокрилзюзя")
@@ -96,26 +99,37 @@ def test_mathjax_offers_no_english_menu(browser_context, book_url):
 
 
 # --- the check fails when it should -----------------------------------------------------------------------------
-@pytest.mark.parametrize("html, expected", [
-    ('<header><a href="#main">Skip to main content</a></header><main><article class="bd-article"><p>Текст</p></article></main>',
-     "Skip to main content"),
-    ('<main><article class="bd-article"><h1>Розділ<a class="headerlink" title="Link to this heading">#</a></h1></article></main>',
-     "Link to this heading"),
-    ('<input placeholder="Search this book...">', "Search this book..."),
-    ('<button data-tooltip="Copy"><svg><title>Копіювати</title></svg></button>', "Copy"),
-    ('<button aria-label="Пошук"><svg><title>Copy to clipboard</title></svg></button>', "Copy to clipboard"),
-    ('<noscript><p>Please activate JavaScript to enable the search functionality.</p></noscript>',
-     "Please activate JavaScript to enable the search functionality."),
-    ('<footer><p>© Copyright 2026.</p></footer>', "© Copyright 2026."),
-])
+@pytest.mark.parametrize(
+    "html, expected",
+    [
+        (
+            '<header><a href="#main">Skip to main content</a></header><main><article class="bd-article"><p>Текст</p></article></main>',
+            "Skip to main content",
+        ),
+        (
+            '<main><article class="bd-article"><h1>Розділ<a class="headerlink" title="Link to this heading">#</a></h1></article></main>',
+            "Link to this heading",
+        ),
+        ('<input placeholder="Search this book...">', "Search this book..."),
+        ('<button data-tooltip="Copy"><svg><title>Копіювати</title></svg></button>', "Copy"),
+        ('<button aria-label="Пошук"><svg><title>Copy to clipboard</title></svg></button>', "Copy to clipboard"),
+        (
+            "<noscript><p>Please activate JavaScript to enable the search functionality.</p></noscript>",
+            "Please activate JavaScript to enable the search functionality.",
+        ),
+        ("<footer><p>© Copyright 2026.</p></footer>", "© Copyright 2026."),
+    ],
+)
 def test_the_interface_check_catches_english(browser_context, html, expected):
     page = browser_context.new_page()
     try:
         page.set_content(f'<html lang="uk"><head><title>Сторінка</title></head><body>{html}</body></html>')
         assert expected in interface_english(page)
         # the article's own prose is not the interface's (tests/audit reads it)
-        page.set_content('<html lang="uk"><head><title>Сторінка</title></head><body><main><article class="bd-article">'
-                         '<p>Formula T_o</p></article><button title="Угору">Угору</button> Ctrl + K .ipynb</main></body></html>')
+        page.set_content(
+            '<html lang="uk"><head><title>Сторінка</title></head><body><main><article class="bd-article">'
+            '<p>Formula T_o</p></article><button title="Угору">Угору</button> Ctrl + K .ipynb</main></body></html>'
+        )
         assert interface_english(page) == []
     finally:
         page.close()

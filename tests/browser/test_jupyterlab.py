@@ -7,6 +7,7 @@ a plot picker, and checks that the solution and the figure change.  JupyterLab g
 defaults exactly as ``make lab`` gives them (``JUPYTER_CONFIG_PATH=book/_lab``): its interface is Ukrainian,
 so the menus are driven by their Ukrainian names.
 """
+
 from __future__ import annotations
 
 import os
@@ -48,15 +49,30 @@ def _start_lab(home: pathlib.Path, work: pathlib.Path):
     # render every cell (JupyterLab 4 otherwise renders only the cells in view) and skip the news prompt
     settings = home / "settings"
     (settings / "@jupyterlab" / "notebook-extension").mkdir(parents=True)
-    (settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings").write_text('{"windowingMode": "none"}')
+    (settings / "@jupyterlab" / "notebook-extension" / "tracker.jupyterlab-settings").write_text(
+        '{"windowingMode": "none"}'
+    )
     (settings / "@jupyterlab" / "apputils-extension").mkdir(parents=True)
-    (settings / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings").write_text('{"fetchNews": "false"}')
+    (settings / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings").write_text(
+        '{"fetchNews": "false"}'
+    )
     log = open(home / "jupyterlab.log", "w")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "jupyterlab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
-         f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={work}", "--allow-root",
-         "--ServerApp.allow_remote_access=False"],
-        env=env, stdout=log, stderr=subprocess.STDOUT,
+        [
+            sys.executable,
+            "-m",
+            "jupyterlab",
+            "--no-browser",
+            "--ip=127.0.0.1",
+            f"--port={port}",
+            f"--IdentityProvider.token={token}",
+            f"--ServerApp.root_dir={work}",
+            "--allow-root",
+            "--ServerApp.allow_remote_access=False",
+        ],
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
     )
     base = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 60
@@ -67,7 +83,9 @@ def _start_lab(home: pathlib.Path, work: pathlib.Path):
         except OSError:
             if proc.poll() is not None or time.monotonic() > deadline:
                 proc.kill()
-                raise RuntimeError("JupyterLab did not start within 60 s:\n" + (home / "jupyterlab.log").read_text()[-3000:])
+                raise RuntimeError(
+                    "JupyterLab did not start within 60 s:\n" + (home / "jupyterlab.log").read_text()[-3000:]
+                )
             time.sleep(0.5)
     try:
         yield base, token
@@ -176,7 +194,11 @@ def test_run_all_switch_variant_and_plot(lab_page):
     images = page.locator(".widget-output img")
     first = images.first.get_attribute("src")
     dropdowns.nth(1).select_option(label="Сатурн")
-    page.wait_for_function("src => { const i = document.querySelector('.widget-output img'); return i && i.src !== src; }", arg=first, timeout=30000)
+    page.wait_for_function(
+        "src => { const i = document.querySelector('.widget-output img'); return i && i.src !== src; }",
+        arg=first,
+        timeout=30000,
+    )
     SHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SHOTS / "jupyterlab_chapter1.png"))
     errors = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']")
@@ -190,9 +212,9 @@ def test_run_all_switch_variant_and_plot(lab_page):
 @pytest.fixture(scope="module")
 def personal(tmp_path_factory):
     """An assignment of task 2.12 to one student, and JupyterLab on the student's own folder (as handed out)."""
+    from gyrolab.teach.formats.group import parse_group
     from gyrolab.teach.handout.assign import assign_variants
     from gyrolab.teach.handout.folder import STUDENTS_FOLDER, write_assignment
-    from gyrolab.teach.formats.group import parse_group
 
     home = tmp_path_factory.mktemp("practical")
     out = home / "out"
@@ -208,9 +230,9 @@ def test_a_personal_notebook_answered_saved_and_graded(personal, chromium):
     grade finds both answers in the saved file, with the right verdicts."""
     import json
 
-    from gyrolab.teach.typed.key import checkable_answers
-    from gyrolab.teach.grading.grade import grade_submissions
     from gyrolab.teach.formats.practical import ANSWERS_MIME
+    from gyrolab.teach.grading.grade import grade_submissions
+    from gyrolab.teach.typed.key import checkable_answers
 
     (base, token), out, folder, variant = personal
     f, theta = checkable_answers("2.12", variant)
@@ -224,6 +246,7 @@ def test_a_personal_notebook_answered_saved_and_graded(personal, chromium):
     page.wait_for_selector(".widget-text input", timeout=120000)
     quantity = page.locator(".widget-dropdown select").nth(1)
     answer = page.locator(".widget-text input").first
+
     def check(caption: str, typed: str, shows: str) -> None:
         quantity.select_option(label=caption)
         # choosing a quantity makes the kernel fill the field with what was saved for it: let that land first
@@ -238,10 +261,14 @@ def test_a_personal_notebook_answered_saved_and_graded(personal, chromium):
     check(theta.caption, "5 ″", ".jp-OutputArea-output :text('перевірено відповідей — 2 з 2')")
     SHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SHOTS / "jupyterlab_personal_notebook.png"))
-    page.locator('.jp-NotebookPanel-toolbar [data-command="docmanager:save"]').first.click()  # the toolbar's save button
+    page.locator(
+        '.jp-NotebookPanel-toolbar [data-command="docmanager:save"]'
+    ).first.click()  # the toolbar's save button
     saved = folder / "chapter2.ipynb"
     deadline = time.monotonic() + 30
-    while ANSWERS_MIME not in saved.read_text(encoding="utf-8") or '"typed": "5 ″"' not in saved.read_text(encoding="utf-8"):
+    while ANSWERS_MIME not in saved.read_text(encoding="utf-8") or '"typed": "5 ″"' not in saved.read_text(
+        encoding="utf-8"
+    ):
         if time.monotonic() > deadline:
             raise AssertionError("the saved notebook holds no record of both answers 30 s after saving")
         time.sleep(0.5)
@@ -262,7 +289,10 @@ def test_text_for_one_medium_in_jupyterlab(lab, chromium):
     base, token = lab
     context = chromium.new_context(viewport={"width": 1400, "height": 1000})
     page = context.new_page()
-    page.route("**/*", lambda r: r.continue_() if "127.0.0.1" in r.request.url or r.request.url.startswith("data:") else r.abort())
+    page.route(
+        "**/*",
+        lambda r: r.continue_() if "127.0.0.1" in r.request.url or r.request.url.startswith("data:") else r.abort(),
+    )
     page.goto(f"{base}/lab/tree/book/chapter2.ipynb?token={token}", timeout=60000)
     page.wait_for_selector(".jp-MarkdownOutput div.gl-only-lab", state="attached", timeout=60000)
     lab_only = page.locator(".jp-MarkdownOutput div.gl-only-lab").first

@@ -4,6 +4,7 @@ built book.  (The PDF's text: tests/pdf/test_pdf.py; JupyterLab's: tests/browser
 
 Run after `jupyter-book build`: python -m pytest tests/browser --built-book _build/html
 """
+
 from __future__ import annotations
 
 import pathlib
@@ -29,8 +30,9 @@ def _main_text(page) -> str:
 
 @pytest.fixture(scope="module")
 def touch_phone(chromium):
-    context = chromium.new_context(viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, has_touch=True,
-                                   reduced_motion="reduce")
+    context = chromium.new_context(
+        viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, has_touch=True, reduced_motion="reduce"
+    )
     context.set_default_navigation_timeout(60000)
     yield context
     context.close()
@@ -67,13 +69,19 @@ def test_each_medium_gets_its_own_sentence(chromium, book_url):
     page.goto(f"{book_url}/book/chapter2.html")
     screen = _main_text(page)
     assert "над рисунком оберіть одне з кількох поєднань" in screen and "Клавіші: пробіл" in screen
-    assert "змінюйте повзунками" not in screen and "На папері" not in screen and "На рис.\u00a02.8 — ротор" not in screen
+    assert (
+        "змінюйте повзунками" not in screen and "На папері" not in screen and "На рис.\u00a02.8 — ротор" not in screen
+    )
     page.emulate_media(media="print")
     paper = _main_text(page)
-    assert "На рис.\u00a02.8 — ротор задачі 2.12" in paper  # a no-break space after «рис.» and "На папері — один кадр" in paper
+    assert (
+        "На рис.\u00a02.8 — ротор задачі 2.12" in paper
+    )  # a no-break space after «рис.» and "На папері — один кадр" in paper
     assert "над рисунком оберіть" not in paper and "перетягуючи" not in paper
     desk.close()
-    phone = chromium.new_context(viewport={"width": 390, "height": 844}, is_mobile=True, has_touch=True, reduced_motion="reduce")
+    phone = chromium.new_context(
+        viewport={"width": 390, "height": 844}, is_mobile=True, has_touch=True, reduced_motion="reduce"
+    )
     phone.set_default_navigation_timeout(60000)
     page = phone.new_page()
     page.goto(f"{book_url}/book/chapter2.html")
@@ -82,12 +90,15 @@ def test_each_medium_gets_its_own_sentence(chromium, book_url):
     phone.close()
 
 
-@pytest.mark.parametrize("html", [
-    # a sentence for JupyterLab that the book forgot to mark, and one marked for the wrong medium
-    '<main><p>Спробуйте самі: змінюйте повзунками швидкість ротора.</p></main>',
-    '<main><div class="gl-only-web" hidden="hidden"><p>Рисунок можна повертати мишею.</p></div></main>',
-    '<main><p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити.</p></main>',
-])
+@pytest.mark.parametrize(
+    "html",
+    [
+        # a sentence for JupyterLab that the book forgot to mark, and one marked for the wrong medium
+        "<main><p>Спробуйте самі: змінюйте повзунками швидкість ротора.</p></main>",
+        '<main><div class="gl-only-web" hidden="hidden"><p>Рисунок можна повертати мишею.</p></div></main>',
+        '<main><p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити.</p></main>',
+    ],
+)
 def test_the_check_catches_a_sentence_the_medium_lacks(touch_phone, book_url, html):
     page = touch_phone.new_page()
     page.goto(f"{book_url}/book/index.html")  # the book's stylesheet, then a planted page body

@@ -7,6 +7,7 @@ word find the same pages; the browser's stemmer gives Python's stem for every wo
 in the translation is caught); the lines quoted under each result hold no TeX.
 Run after `jupyter-book build`: python -m pytest tests/browser --built-book _build/html
 """
+
 from __future__ import annotations
 
 import html
@@ -62,8 +63,11 @@ def test_pages_hold_tex_for_the_check_to_catch(search_page, book_url):
     keeps the TeX: the wrapper is what removes it."""
     _results(search_page, book_url, "прецесія")
     source = search_page.evaluate("""async () => (await fetch('book/chapter2.html')).text()""")
-    raw = search_page.evaluate("""html => { const d = new DOMParser().parseFromString(html, 'text/html');
-                                            return d.querySelector('[role="main"]').textContent; }""", source)
+    raw = search_page.evaluate(
+        """html => { const d = new DOMParser().parseFromString(html, 'text/html');
+                                            return d.querySelector('[role="main"]').textContent; }""",
+        source,
+    )
     assert TEX.search(raw)
     cleaned = search_page.evaluate("html => Search.htmlToText(html)", source)
     assert not TEX.search(cleaned) and "прецес" in cleaned
@@ -107,7 +111,9 @@ def test_a_slip_in_the_translation_is_caught(search_page, words):
     source = inspect.getsource(gyrolab_search.ukrainian_stemmer)
     planted = source.replace('Among("ів", ', 'Among("ЖЖ", ', 1)
     assert planted != source
-    js = gyrolab_search.RUNTIME_JS.read_text(encoding="utf-8") + gyrolab_search.python_to_js(planted, "UkrainianStemmer")
+    js = gyrolab_search.RUNTIME_JS.read_text(encoding="utf-8") + gyrolab_search.python_to_js(
+        planted, "UkrainianStemmer"
+    )
     python = gyrolab_search.ukrainian_stemmer.UkrainianStemmer()
     browser = _stem_in_browser(search_page, js, words)
     assert any(python.stemWord(w) != b for w, b in zip(words, browser))

@@ -4,6 +4,7 @@ state and sphinx-thebe not shipped, the search index loaded by the search page o
 The bytes a page transfers when it loads are written to tests/output/weight.md (page, HTML, all bytes, responses).
 Run after `jupyter-book build`: python -m pytest tests/browser --built-book _build/html
 """
+
 from __future__ import annotations
 
 import pathlib
@@ -18,9 +19,16 @@ OUTPUT = ROOT / "tests" / "output"
 
 #: Each page's own HTML, in bytes, as built at the start of issue 23 (commit 9d9ca56): the ceiling.
 HTML_BYTES_BEFORE = {
-    "book/index.html": 28_301, "book/chapter1.html": 266_341, "book/chapter2.html": 1_144_216,
-    "book/chapter3.html": 514_248, "book/chapter4.html": 494_878, "book/formula_sheet.html": 33_952,
-    "book/appendix_planets.html": 31_842, "book/errata.html": 53_051, "search.html": 14_322, "genindex.html": 13_667,
+    "book/index.html": 28_301,
+    "book/chapter1.html": 266_341,
+    "book/chapter2.html": 1_144_216,
+    "book/chapter3.html": 514_248,
+    "book/chapter4.html": 494_878,
+    "book/formula_sheet.html": 33_952,
+    "book/appendix_planets.html": 31_842,
+    "book/errata.html": 53_051,
+    "search.html": 14_322,
+    "genindex.html": 13_667,
 }
 
 
@@ -30,7 +38,9 @@ def built(pytestconfig) -> pathlib.Path:
 
 
 def test_every_page_is_listed():
-    assert sorted(HTML_BYTES_BEFORE) == sorted([f"{p}.html" for p in toc_pages(ROOT)] + ["search.html", "genindex.html"])
+    assert sorted(HTML_BYTES_BEFORE) == sorted(
+        [f"{p}.html" for p in toc_pages(ROOT)] + ["search.html", "genindex.html"]
+    )
 
 
 @pytest.mark.parametrize("page_name", sorted(HTML_BYTES_BEFORE))
@@ -42,16 +52,23 @@ def test_no_page_is_heavier_than_before(built, page_name):
 def test_no_page_ships_what_nothing_reads(built):
     pages = sorted(built.rglob("*.html"))
     assert len(pages) >= len(HTML_BYTES_BEFORE)
-    assert {str(p.relative_to(built)): dead_weight(p.read_text(encoding="utf-8")) for p in pages
-            if dead_weight(p.read_text(encoding="utf-8"))} == {}
+    assert {
+        str(p.relative_to(built)): dead_weight(p.read_text(encoding="utf-8"))
+        for p in pages
+        if dead_weight(p.read_text(encoding="utf-8"))
+    } == {}
 
 
 def test_the_check_finds_the_widget_state_of_the_book_as_it_was():
     """The HTML of chapter 2 as built before: 0.52 MB of widget state and thebe's configuration."""
-    before = ('<script type="application/vnd.jupyter.widget-state+json">{"state": {}}</script>'
-              '<script>const THEBE_JS_URL = "https://unpkg.com/thebe@0.8.2/lib/index.js"</script>'
-              '<script type="text/x-thebe-config">{}</script>')
-    assert dead_weight(before) == list(("application/vnd.jupyter.widget-state+json", "text/x-thebe-config", "THEBE_JS_URL"))
+    before = (
+        '<script type="application/vnd.jupyter.widget-state+json">{"state": {}}</script>'
+        '<script>const THEBE_JS_URL = "https://unpkg.com/thebe@0.8.2/lib/index.js"</script>'
+        '<script type="text/x-thebe-config">{}</script>'
+    )
+    assert dead_weight(before) == list(
+        ("application/vnd.jupyter.widget-state+json", "text/x-thebe-config", "THEBE_JS_URL")
+    )
 
 
 def test_what_each_page_transfers(chromium, book_url):
@@ -66,5 +83,7 @@ def test_what_each_page_transfers(chromium, book_url):
         assert bool(searching) == (name == "search.html"), (name, searching)
         rows.append(f"| {name} | {weight['html']:,} | {weight['total']:,} | {weight['responses']} |".replace(",", " "))
     OUTPUT.mkdir(parents=True, exist_ok=True)
-    (OUTPUT / "weight.md").write_text("| page | HTML, bytes | transferred, bytes | responses |\n|---|---:|---:|---:|\n"
-                                      + "\n".join(rows) + "\n", encoding="utf-8")
+    (OUTPUT / "weight.md").write_text(
+        "| page | HTML, bytes | transferred, bytes | responses |\n|---|---:|---:|---:|\n" + "\n".join(rows) + "\n",
+        encoding="utf-8",
+    )

@@ -2,6 +2,7 @@
 
 Used by tests/pdf/test_pdf.py on the printed book and on planted PDFs that show each check can fail.
 """
+
 from __future__ import annotations
 
 import html
@@ -28,8 +29,9 @@ def _tool(name: str) -> str:
 
 def page_texts(pdf: pathlib.Path) -> list[str]:
     """The text of every page (pdftotext, layout kept), in order."""
-    text = subprocess.run([_tool("pdftotext"), "-layout", "-enc", "UTF-8", str(pdf), "-"],
-                          check=True, capture_output=True, timeout=300).stdout.decode("utf-8")
+    text = subprocess.run(
+        [_tool("pdftotext"), "-layout", "-enc", "UTF-8", str(pdf), "-"], check=True, capture_output=True, timeout=300
+    ).stdout.decode("utf-8")
     pages = text.split("\f")
     return pages[:-1] if pages and pages[-1].strip() == "" else pages
 
@@ -40,10 +42,15 @@ _WORD = re.compile(r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax=
 
 def page_words(pdf: pathlib.Path) -> list[tuple[float, float, list]]:
     """Every page's width and height (points) and its words as (x0, y0, x1, y1, text), from ``pdftotext -bbox``."""
-    out = subprocess.run([_tool("pdftotext"), "-bbox", "-enc", "UTF-8", str(pdf), "-"],
-                         check=True, capture_output=True, timeout=300).stdout.decode("utf-8")
+    out = subprocess.run(
+        [_tool("pdftotext"), "-bbox", "-enc", "UTF-8", str(pdf), "-"], check=True, capture_output=True, timeout=300
+    ).stdout.decode("utf-8")
     return [
-        (float(w), float(h), [(float(a), float(b), float(c), float(d), html.unescape(t)) for a, b, c, d, t in _WORD.findall(body)])
+        (
+            float(w),
+            float(h),
+            [(float(a), float(b), float(c), float(d), html.unescape(t)) for a, b, c, d, t in _WORD.findall(body)],
+        )
         for w, h, body in _PAGE.findall(out)
     ]
 
@@ -68,8 +75,12 @@ def page_numbers(pages, footer_pt: float) -> list[str | None]:
 def page_images(pdf: pathlib.Path, dpi: int = 30) -> list[Image.Image]:
     """Every page rendered by pdftoppm at ``dpi``, greyscale."""
     with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([_tool("pdftoppm"), "-r", str(dpi), "-gray", "-png", str(pdf), f"{tmp}/p"],
-                       check=True, capture_output=True, timeout=600)
+        subprocess.run(
+            [_tool("pdftoppm"), "-r", str(dpi), "-gray", "-png", str(pdf), f"{tmp}/p"],
+            check=True,
+            capture_output=True,
+            timeout=600,
+        )
         files = sorted(pathlib.Path(tmp).glob("p-*.png"), key=lambda p: int(p.stem.split("-")[1]))
         return [Image.open(f).copy() for f in files]
 

@@ -6,6 +6,7 @@ those sheets opens with that page's title; page numbers on every sheet but the t
 chapters; the PDF says its language is Ukrainian; no raw LaTeX left in the text; the figures are there.
 The checks themselves are shown to fail on planted PDFs (a blank sheet, raw TeX).
 """
+
 from __future__ import annotations
 
 import json
@@ -17,7 +18,16 @@ import pytest
 from pypdf import PdfReader, PdfWriter
 
 sys.path.insert(0, str(pathlib.Path(__file__).parent))
-from pdfcheck import RAW_TEX, blank_pages, normalised, outside_margins, page_images, page_numbers, page_texts, page_words  # noqa: E402
+from pdfcheck import (
+    RAW_TEX,
+    blank_pages,
+    normalised,
+    outside_margins,
+    page_images,
+    page_numbers,
+    page_texts,
+    page_words,
+)  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
@@ -39,7 +49,12 @@ def _source_title(page: str) -> str:
         lines = md.read_text(encoding="utf-8").splitlines()
     else:
         nb = json.loads((ROOT / f"{page}.ipynb").read_text(encoding="utf-8"))
-        lines = [line for cell in nb["cells"] if cell["cell_type"] == "markdown" for line in "".join(cell["source"]).splitlines()]
+        lines = [
+            line
+            for cell in nb["cells"]
+            if cell["cell_type"] == "markdown"
+            for line in "".join(cell["source"]).splitlines()
+        ]
     heading = next(line for line in lines if line.startswith("# "))
     return " ".join(re.sub(r"[*_`]", "", heading[2:]).split())
 
@@ -141,9 +156,9 @@ def test_no_code_inputs_or_navigation(texts):
 
 @pytest.fixture(scope="module")
 def printed_sheets(tmp_path_factory):
+    from gyrolab.teach.formats.group import parse_group
     from gyrolab.teach.handout.assign import assign_variants
     from gyrolab.teach.handout.folder import write_assignment
-    from gyrolab.teach.formats.group import parse_group
 
     home = tmp_path_factory.mktemp("sheets")
     group = parse_group("name,id\nКоваль Анна,KV-01\nПетренко Ольга,KV-02\nСидоренко Марко,KV-03\n")
@@ -198,9 +213,16 @@ def _text_pdf(path: pathlib.Path, text: bytes, x: float = 72, y: float = 700) ->
 
     writer = PdfWriter()
     page = writer.add_blank_page(width=A4[0], height=A4[1])
-    font = DictionaryObject({NameObject("/Type"): NameObject("/Font"), NameObject("/Subtype"): NameObject("/Type1"),
-                             NameObject("/BaseFont"): NameObject("/Helvetica")})
-    page[NameObject("/Resources")] = DictionaryObject({NameObject("/Font"): DictionaryObject({NameObject("/F1"): writer._add_object(font)})})
+    font = DictionaryObject(
+        {
+            NameObject("/Type"): NameObject("/Font"),
+            NameObject("/Subtype"): NameObject("/Type1"),
+            NameObject("/BaseFont"): NameObject("/Helvetica"),
+        }
+    )
+    page[NameObject("/Resources")] = DictionaryObject(
+        {NameObject("/Font"): DictionaryObject({NameObject("/F1"): writer._add_object(font)})}
+    )
     stream = DecodedStreamObject()
     stream.set_data(b"BT /F1 12 Tf %.1f %.1f Td (" % (x, y) + text + b") Tj ET")
     page[NameObject("/Contents")] = writer._add_object(stream)
@@ -229,12 +251,16 @@ def test_a_sentence_about_sliders_is_found_in_a_pdf(tmp_path):
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         page = browser.new_page()
-        page.set_content('<html lang="uk"><body><p>Рис. 2.8. Спробуйте самі: змінюйте повзунками швидкість ротора.</p>'
-                         "<p>Клавіші: пробіл — відтворити.</p></body></html>")
+        page.set_content(
+            '<html lang="uk"><body><p>Рис. 2.8. Спробуйте самі: змінюйте повзунками швидкість ротора.</p>'
+            "<p>Клавіші: пробіл — відтворити.</p></body></html>"
+        )
         page.pdf(path=str(planted), format="A4")
         browser.close()
-    assert interaction_sentences(page_texts(planted)[0]) == ["Спробуйте самі: змінюйте повзунками швидкість ротора.",
-                                                             "Клавіші: пробіл — відтворити."]
+    assert interaction_sentences(page_texts(planted)[0]) == [
+        "Спробуйте самі: змінюйте повзунками швидкість ротора.",
+        "Клавіші: пробіл — відтворити.",
+    ]
 
 
 def test_text_past_the_margin_and_a_missing_number_are_found(tmp_path):

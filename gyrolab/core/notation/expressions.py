@@ -24,6 +24,7 @@ Examples
 >>> expression_latex(sp.tan(beta) * sp.Float(0.5) * sp.Symbol("omega_pr"))
 '0{,}5 \\omega_{\\text{pr}} \\operatorname{tg}{\\left(\\beta^{*} \\right)}'
 """
+
 from __future__ import annotations
 
 import re
@@ -38,12 +39,24 @@ from gyrolab.core.notation.tex import superscript
 __all__ = ["expression_latex", "expression_text", "single_brackets"]
 
 #: sympy's TeX of a function → the Ukrainian name, upright.
-_LATEX_FUNCTIONS = {r"\tan": r"\operatorname{tg}", r"\cot": r"\operatorname{ctg}", r"\operatorname{atan}": r"\operatorname{arctg}",
-                    r"\operatorname{acot}": r"\operatorname{arcctg}", r"\arctan": r"\operatorname{arctg}"}
+_LATEX_FUNCTIONS = {
+    r"\tan": r"\operatorname{tg}",
+    r"\cot": r"\operatorname{ctg}",
+    r"\operatorname{atan}": r"\operatorname{arctg}",
+    r"\operatorname{acot}": r"\operatorname{arcctg}",
+    r"\arctan": r"\operatorname{arctg}",
+}
 _LATEX_FUNCTION = re.compile("|".join(re.escape(k) + r"(?![A-Za-z])" for k in _LATEX_FUNCTIONS))
 #: sympy's function → how Ukrainian mathematics writes it in text.
-_TEXT_FUNCTIONS = {"tan": "tg", "cot": "ctg", "atan": "arctg", "acot": "arcctg", "asin": "arcsin", "acos": "arccos",
-                   "log": "ln"}
+_TEXT_FUNCTIONS = {
+    "tan": "tg",
+    "cot": "ctg",
+    "atan": "arctg",
+    "acot": "arcctg",
+    "asin": "arcsin",
+    "acos": "arccos",
+    "log": "ln",
+}
 _MINUS = "−"
 
 
@@ -98,7 +111,9 @@ class _UnicodePrinter(StrPrinter):
     def _print_Limit(self, expr):
         function, variable, point, direction = expr.args
         side = {"+": "+0", "-": "−0"}.get(str(direction), "") if point.is_finite else ""
-        return f"lim({self._print(variable)} → {self._print(point)}{side}) {self._wrapped(function, multiplication=True)}"
+        return (
+            f"lim({self._print(variable)} → {self._print(point)}{side}) {self._wrapped(function, multiplication=True)}"
+        )
 
     def _print_Abs(self, expr):
         return f"|{self._print(expr.args[0])}|"
@@ -140,8 +155,13 @@ class _UnicodePrinter(StrPrinter):
             return f"√{self._root(base)}"
         if exponent == -sp.Rational(1, 2):
             return f"1/√{self._root(base)}"
-        if (exponent.is_Integer and exponent > 1 and isinstance(base, sp.Function)
-                and not isinstance(base, sp.core.function.AppliedUndef) and len(base.args) == 1):  # sin²β, tg²β
+        if (
+            exponent.is_Integer
+            and exponent > 1
+            and isinstance(base, sp.Function)
+            and not isinstance(base, sp.core.function.AppliedUndef)
+            and len(base.args) == 1
+        ):  # sin²β, tg²β
             head, _, argument = self._print(base).partition(" ")
             if argument and _is_atom_text(argument):
                 return f"{head}{superscript(int(exponent))} {argument}"
@@ -149,7 +169,9 @@ class _UnicodePrinter(StrPrinter):
             inverse = base if exponent == -1 else sp.Pow(base, -exponent, evaluate=False)
             return f"1/{self._wrapped(inverse, multiplication=True)}"
         shown = self._wrapped(base, power=True)
-        if isinstance(base, sp.Symbol) and not _ONE_BASE.fullmatch(shown):  # a name of several letters: (mgl)², not mgl²
+        if isinstance(base, sp.Symbol) and not _ONE_BASE.fullmatch(
+            shown
+        ):  # a name of several letters: (mgl)², not mgl²
             shown = f"({shown})"
         if exponent.is_Integer:
             return shown + superscript(int(exponent))
@@ -158,13 +180,15 @@ class _UnicodePrinter(StrPrinter):
     def _root(self, base) -> str:
         text = self._print(base)
         single = isinstance(base, (sp.Symbol, sp.Integer, sp.NumberSymbol)) or (
-            isinstance(base, sp.Function) and not isinstance(base, sp.core.function.AppliedUndef))
+            isinstance(base, sp.Function) and not isinstance(base, sp.core.function.AppliedUndef)
+        )
         return text if single and _is_atom_text(text) else f"({text})"
 
     def _wrapped(self, expr, *, power: bool = False, multiplication: bool = False) -> str:
         text = self._print(expr)
-        compound = isinstance(expr, (sp.Add, sp.core.relational.Relational)) or (power and (isinstance(expr, (sp.Mul, sp.Pow)) or
-                                                                            text.startswith(_MINUS) or " " in text or "/" in text))
+        compound = isinstance(expr, (sp.Add, sp.core.relational.Relational)) or (
+            power and (isinstance(expr, (sp.Mul, sp.Pow)) or text.startswith(_MINUS) or " " in text or "/" in text)
+        )
         if multiplication and (isinstance(expr, sp.Mul) or " " in text or "/" in text):
             compound = True
         if power and isinstance(expr, sp.Function) and not isinstance(expr, sp.core.function.AppliedUndef):
@@ -198,7 +222,9 @@ class _UnicodePrinter(StrPrinter):
             return sign + top
         bottom = self._product(denominator)
         wrapped = bottom.startswith("(") and _closing(bottom) == len(bottom) - 1  # one parenthesised sum already
-        if not wrapped and (len(denominator) > 1 or isinstance(denominator[0], sp.Add) or " " in bottom or "/" in bottom):
+        if not wrapped and (
+            len(denominator) > 1 or isinstance(denominator[0], sp.Add) or " " in bottom or "/" in bottom
+        ):
             bottom = f"({bottom})"
         if len(numerator) == 1 and isinstance(numerator[0], sp.Add) and not top.startswith("("):
             top = f"({top})"
@@ -206,7 +232,13 @@ class _UnicodePrinter(StrPrinter):
 
     def _product(self, factors) -> str:
         """Factors juxtaposed: numbers first, then letters; a space where two would read as one name."""
-        ordered = sorted(factors, key=lambda f: (not f.is_number, isinstance(f, sp.Function) and not isinstance(f, sp.core.function.AppliedUndef)))
+        ordered = sorted(
+            factors,
+            key=lambda f: (
+                not f.is_number,
+                isinstance(f, sp.Function) and not isinstance(f, sp.core.function.AppliedUndef),
+            ),
+        )
         out = ""
         previous = None
         for f in ordered:
@@ -313,10 +345,12 @@ def single_brackets(text: str) -> str:
     """
     while True:
         closing = _matching_brackets(text)
-        double = next((i for i in sorted(closing) if text.startswith("((", i) and closing[i + 1] + 1 == closing[i]), None)
+        double = next(
+            (i for i in sorted(closing) if text.startswith("((", i) and closing[i + 1] + 1 == closing[i]), None
+        )
         if double is None:
             return text
-        text = text[:double] + text[double + 1:closing[double]] + text[closing[double] + 1:]
+        text = text[:double] + text[double + 1 : closing[double]] + text[closing[double] + 1 :]
 
 
 def _matching_brackets(text: str) -> dict:

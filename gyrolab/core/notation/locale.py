@@ -8,6 +8,7 @@ Thousands are grouped from five digits on (ДСТУ: 25 776, but 2618).
 >>> DECIMAL, MINUS, GROUP, grouped("25776"), grouped("2618"), grouped("123456.25", " ")
 (',', '−', '\\xa0', '25\\xa0776', '2618', '123 456.25')
 """
+
 from __future__ import annotations
 
 from babel.numbers import get_decimal_symbol, get_group_symbol
@@ -29,5 +30,5 @@ def grouped(mantissa: str, separator: str = GROUP) -> str:
     whole, point, fraction = mantissa.partition(".")
     if len(whole) >= GROUPED_FROM:
         head = len(whole) % 3 or 3
-        whole = separator.join([whole[:head]] + [whole[i:i + 3] for i in range(head, len(whole), 3)])
+        whole = separator.join([whole[:head]] + [whole[i : i + 3] for i in range(head, len(whole), 3)])
     return whole + point + fraction

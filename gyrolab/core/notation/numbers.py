@@ -39,6 +39,7 @@ Examples
 >>> reader_latex(significant(5.7867e33)), reader_quantity_latex(Q_(2.0e-5, "kg*m/s^2"), "N")
 ('5{,}787 \\cdot 10^{33}', '2{,}000 \\cdot 10^{-5}\\ \\text{Н}')
 """
+
 from __future__ import annotations
 
 import math
@@ -52,9 +53,24 @@ from gyrolab.core.notation.units import WORD_UNITS, unit_latex, unit_text
 from gyrolab.core.notation.words import agreeing
 from gyrolab.core.units import ureg
 
-__all__ = ["LOCALE", "reader_number", "reader_quantity", "spreadsheet_number", "split_scale", "reader_unit", "significant",
-           "reader_latex", "reader_quantity_latex", "latex_decimals", "si_quantity", "reader_text", "PLAIN_RANGE",
-           "quantity_latex", "quantity_text", "substituted_unit"]
+__all__ = [
+    "LOCALE",
+    "reader_number",
+    "reader_quantity",
+    "spreadsheet_number",
+    "split_scale",
+    "reader_unit",
+    "significant",
+    "reader_latex",
+    "reader_quantity_latex",
+    "latex_decimals",
+    "si_quantity",
+    "reader_text",
+    "PLAIN_RANGE",
+    "quantity_latex",
+    "quantity_text",
+    "substituted_unit",
+]
 
 #: Where a computed value is written without a power of ten: 0,01 ≤ |x| < 10⁵ (and whole numbers below 10⁵ without
 #: decimals); outside it, in the standard form m·10ⁿ.  The one rule of every view, table, sheet, key and message.
@@ -75,7 +91,9 @@ def _parts(text: str, scale: int = 0) -> tuple[str, str, int]:
     """
     found = _NUMBER.fullmatch(text.strip())
     if found is None:
-        raise ValueError(f"not a number as gyrolab formats one: {text[:40]!r} (digits, a point, an optional e-exponent)")
+        raise ValueError(
+            f"not a number as gyrolab formats one: {text[:40]!r} (digits, a point, an optional e-exponent)"
+        )
     sign, mantissa, power = found["sign"], found["mantissa"], int(found["power"] or 0)
     if not scale:
         return sign, mantissa, power
@@ -219,7 +237,9 @@ def reader_quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int
     if unit is not None:
         q = q.to(unit)
     written = significant(float(q.magnitude), digits)
-    unit_tex, _, spaced = _unit_parts(reader_number(written), q.units)  # angles are dimensionless but have a unit to show
+    unit_tex, _, spaced = _unit_parts(
+        reader_number(written), q.units
+    )  # angles are dimensionless but have a unit to show
     return reader_latex(written) + ((r"\ " if spaced else "") + unit_tex if unit_tex else "")
 
 
@@ -341,6 +361,10 @@ def substituted_unit(q: pint.Quantity, unit: str | None = None) -> pint.Quantity
     """
     if unit and unit not in ("", "dimensionless"):
         one = ureg.Quantity(1, unit)
-        if one.is_compatible_with(q.units) and abs(one.to_base_units().magnitude - 1) < 1e-12 and unit_text(one.units) not in _ANGLE_SIGNS:
+        if (
+            one.is_compatible_with(q.units)
+            and abs(one.to_base_units().magnitude - 1) < 1e-12
+            and unit_text(one.units) not in _ANGLE_SIGNS
+        ):
             return q.to(unit)
     return si_quantity(q)

@@ -27,6 +27,7 @@ Examples
 >>> symbol("omega_pr").latex, symbol("omega_pr").text
 ('\\omega_{\\text{pr}}', 'ωₚᵣ')
 """
+
 from __future__ import annotations
 
 import re
@@ -78,7 +79,9 @@ class Symbol:
 
     def __post_init__(self):
         if self.accent and self.accent not in _ACCENTS:
-            raise ValueError(f"symbol {self.python}: accent {self.accent!r} is not one of {', '.join(_ACCENTS)} (or '' for none)")
+            raise ValueError(
+                f"symbol {self.python}: accent {self.accent!r} is not one of {', '.join(_ACCENTS)} (or '' for none)"
+            )
         if not self.base:
             raise ValueError(f"symbol {self.python}: the base letter is empty")
 
@@ -128,41 +131,60 @@ class Symbol:
 #: Earth's moments of inertia, as for any rotor), the astronomical signs (T☉, T☾, n☉, n☾), a prime for the same
 #: quantity found another way or after a change (T′_нут; g′_pl, R′_pl … on the Moon, where a "how does it change"
 #: task moves an instrument from the Earth).  Two names of one quantity (``T_rot`` and ``T_day``, ``delta`` and ``delta_coulomb``) get one symbol.
-SYMBOLS: dict[str, Symbol] = {s.python: s for s in (
-    Symbol("omega_pr", r"\omega", "pr"),      # the precession rate (the practicum's ω_pr)
-    Symbol("T_pr", "T", "pr"),                # the precession's period, with the rate's subscript
-    Symbol("theta_m", r"\vartheta", "m"),     # the nutation amplitude: ϑ as in the prose
-    Symbol("epsilon", r"\varepsilon"),        # the obliquity of the ecliptic
-    Symbol("g_pl", "g", "pl"), Symbol("R_pl", "R", "pl"), Symbol("omega_pl", r"\omega", "pl"), Symbol("rho_pl", r"\rho", "pl"),
-    # the planet data of a "how does it change" task of chapter 4, which moves the instrument from the Earth to the Moon:
-    # the Earth's as the formula writes them, the Moon's primed, as the ratio of the answers is written T′/T
-    Symbol("g_pl_earth", "g", "pl"), Symbol("R_pl_earth", "R", "pl"), Symbol("omega_pl_earth", r"\omega", "pl"), Symbol("rho_pl_earth", r"\rho", "pl"),
-    Symbol("g_pl_moon", "g", "pl", r"\prime"), Symbol("R_pl_moon", "R", "pl", r"\prime"), Symbol("omega_pl_moon", r"\omega", "pl", r"\prime"),
-    Symbol("rho_pl_moon", r"\rho", "pl", r"\prime"),
-    Symbol("omega_Sh", r"\omega", "Sh"),      # the Schuler frequency (4.21), and its period computed two ways
-    Symbol("T_Sh", "T", "Sh"), Symbol("T_Sh_rho", "T", "Sh"),
-    Symbol("M_gyr", "M", "gyr"),              # the gyroscopic moment (2.17)
-    Symbol("m_bc", "m", "bc"),                # the mass of the whole bicycle (1.10)
-    Symbol("r_in", "r", "in"),                # the radius of inertia (1.3.2)
-    Symbol("T_rot", "T", "доби"), Symbol("T_day", "T", "доби"),  # a planet's sidereal day: its rotation period
-    Symbol("T_orbit", "T", "обіг"),           # a planet's orbital period (1.2): T_o is the orbit's kinetic energy
-    Symbol("J_ax", "J"), Symbol("J_eq", "J", "e"),  # the Earth's axial and equatorial moments of inertia (2.14, 2.16)
-    Symbol("T_nut", "T", "нут"),              # the period of free nutation (2.16)
-    Symbol("T_Euler", "T", "нут", r"\prime"),  # … the same from the observed dynamical flattening e
-    Symbol("H_dyn", "e"),                     # the dynamical flattening (J − Jₑ)/J: H is the angular momentum
-    Symbol("T_node", "T", "вузл"),            # the period of the regression of the nodes (2.15)
-    Symbol("T_sun", "T", r"\odot"), Symbol("T_moon", "T", "☾"),  # the orbital periods of the Earth and the Moon
-    Symbol("n_S", "n", r"\odot"), Symbol("n_M", "n", "☾"),      # … and their mean motions
-    Symbol("Delta_t", r"\Delta{}t"),          # a duration is one symbol, Δt
-    Symbol("M_e_dt", r"M_{e}\Delta{}t"),      # the moment's impulse, the moment times the blow's duration
-    Symbol("omega_dr", r"\omega", "др"),      # the largest drift rate (4.12)
-    Symbol("delta_coulomb", r"\delta"),       # the dead zone under Coulomb friction: the same dead zone δ
-    Symbol("beta_mean", r"\langle\beta\rangle"), Symbol("alpha_mean", r"\langle\alpha\rangle"),  # the mean errors
-    Symbol("Delta_u", r"\langle\Delta{}u\rangle"),  # the rate gyro's mean error (4.13)
-    # the formula sheet's base rates on the object's axes x_c, y_c, z_c, and the primed ω₀′ of its gyropendulum
-    Symbol("u_x_c", "u", "x_{c}"), Symbol("u_y_c", "u", "y_{c}"), Symbol("u_z_c", "u", "z_{c}"),
-    Symbol("omega_0'", r"\omega", "0", r"\prime"),
-)}
+SYMBOLS: dict[str, Symbol] = {
+    s.python: s
+    for s in (
+        Symbol("omega_pr", r"\omega", "pr"),  # the precession rate (the practicum's ω_pr)
+        Symbol("T_pr", "T", "pr"),  # the precession's period, with the rate's subscript
+        Symbol("theta_m", r"\vartheta", "m"),  # the nutation amplitude: ϑ as in the prose
+        Symbol("epsilon", r"\varepsilon"),  # the obliquity of the ecliptic
+        Symbol("g_pl", "g", "pl"),
+        Symbol("R_pl", "R", "pl"),
+        Symbol("omega_pl", r"\omega", "pl"),
+        Symbol("rho_pl", r"\rho", "pl"),
+        # the planet data of a "how does it change" task of chapter 4, which moves the instrument from the Earth to the Moon:
+        # the Earth's as the formula writes them, the Moon's primed, as the ratio of the answers is written T′/T
+        Symbol("g_pl_earth", "g", "pl"),
+        Symbol("R_pl_earth", "R", "pl"),
+        Symbol("omega_pl_earth", r"\omega", "pl"),
+        Symbol("rho_pl_earth", r"\rho", "pl"),
+        Symbol("g_pl_moon", "g", "pl", r"\prime"),
+        Symbol("R_pl_moon", "R", "pl", r"\prime"),
+        Symbol("omega_pl_moon", r"\omega", "pl", r"\prime"),
+        Symbol("rho_pl_moon", r"\rho", "pl", r"\prime"),
+        Symbol("omega_Sh", r"\omega", "Sh"),  # the Schuler frequency (4.21), and its period computed two ways
+        Symbol("T_Sh", "T", "Sh"),
+        Symbol("T_Sh_rho", "T", "Sh"),
+        Symbol("M_gyr", "M", "gyr"),  # the gyroscopic moment (2.17)
+        Symbol("m_bc", "m", "bc"),  # the mass of the whole bicycle (1.10)
+        Symbol("r_in", "r", "in"),  # the radius of inertia (1.3.2)
+        Symbol("T_rot", "T", "доби"),
+        Symbol("T_day", "T", "доби"),  # a planet's sidereal day: its rotation period
+        Symbol("T_orbit", "T", "обіг"),  # a planet's orbital period (1.2): T_o is the orbit's kinetic energy
+        Symbol("J_ax", "J"),
+        Symbol("J_eq", "J", "e"),  # the Earth's axial and equatorial moments of inertia (2.14, 2.16)
+        Symbol("T_nut", "T", "нут"),  # the period of free nutation (2.16)
+        Symbol("T_Euler", "T", "нут", r"\prime"),  # … the same from the observed dynamical flattening e
+        Symbol("H_dyn", "e"),  # the dynamical flattening (J − Jₑ)/J: H is the angular momentum
+        Symbol("T_node", "T", "вузл"),  # the period of the regression of the nodes (2.15)
+        Symbol("T_sun", "T", r"\odot"),
+        Symbol("T_moon", "T", "☾"),  # the orbital periods of the Earth and the Moon
+        Symbol("n_S", "n", r"\odot"),
+        Symbol("n_M", "n", "☾"),  # … and their mean motions
+        Symbol("Delta_t", r"\Delta{}t"),  # a duration is one symbol, Δt
+        Symbol("M_e_dt", r"M_{e}\Delta{}t"),  # the moment's impulse, the moment times the blow's duration
+        Symbol("omega_dr", r"\omega", "др"),  # the largest drift rate (4.12)
+        Symbol("delta_coulomb", r"\delta"),  # the dead zone under Coulomb friction: the same dead zone δ
+        Symbol("beta_mean", r"\langle\beta\rangle"),
+        Symbol("alpha_mean", r"\langle\alpha\rangle"),  # the mean errors
+        Symbol("Delta_u", r"\langle\Delta{}u\rangle"),  # the rate gyro's mean error (4.13)
+        # the formula sheet's base rates on the object's axes x_c, y_c, z_c, and the primed ω₀′ of its gyropendulum
+        Symbol("u_x_c", "u", "x_{c}"),
+        Symbol("u_y_c", "u", "y_{c}"),
+        Symbol("u_z_c", "u", "z_{c}"),
+        Symbol("omega_0'", r"\omega", "0", r"\prime"),
+    )
+}
 
 
 def symbol(name: str) -> Symbol:

@@ -21,6 +21,7 @@ Examples
 >>> plain_text(r"$\alpha = \tan\beta$"), "10" + superscript(-11), "a" + subscript(12)
 ('α = tg β', '10⁻¹¹', 'a₁₂')
 """
+
 from __future__ import annotations
 
 import html as _html
@@ -34,24 +35,117 @@ FORBIDDEN = frozenset("_[]$\\")
 
 #: The Greek letters by their TeX names.
 GREEK = {
-    "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε", "varepsilon": "ε", "zeta": "ζ", "eta": "η",
-    "theta": "θ", "vartheta": "ϑ", "iota": "ι", "kappa": "κ", "lambda": "λ", "mu": "μ", "nu": "ν", "xi": "ξ", "pi": "π",
-    "rho": "ρ", "sigma": "σ", "tau": "τ", "upsilon": "υ", "phi": "φ", "varphi": "φ", "chi": "χ", "psi": "ψ", "omega": "ω",
-    "Gamma": "Γ", "Delta": "Δ", "Theta": "Θ", "Lambda": "Λ", "Xi": "Ξ", "Pi": "Π", "Sigma": "Σ", "Phi": "Φ", "Psi": "Ψ",
+    "alpha": "α",
+    "beta": "β",
+    "gamma": "γ",
+    "delta": "δ",
+    "epsilon": "ε",
+    "varepsilon": "ε",
+    "zeta": "ζ",
+    "eta": "η",
+    "theta": "θ",
+    "vartheta": "ϑ",
+    "iota": "ι",
+    "kappa": "κ",
+    "lambda": "λ",
+    "mu": "μ",
+    "nu": "ν",
+    "xi": "ξ",
+    "pi": "π",
+    "rho": "ρ",
+    "sigma": "σ",
+    "tau": "τ",
+    "upsilon": "υ",
+    "phi": "φ",
+    "varphi": "φ",
+    "chi": "χ",
+    "psi": "ψ",
+    "omega": "ω",
+    "Gamma": "Γ",
+    "Delta": "Δ",
+    "Theta": "Θ",
+    "Lambda": "Λ",
+    "Xi": "Ξ",
+    "Pi": "Π",
+    "Sigma": "Σ",
+    "Phi": "Φ",
+    "Psi": "Ψ",
     "Omega": "Ω",
 }
 _SIGNS = {
-    "cdot": "·", "times": "×", "pm": "±", "mp": "∓", "approx": "≈", "ne": "≠", "neq": "≠", "le": "≤", "leq": "≤",
-    "ge": "≥", "geq": "≥", "infty": "∞", "odot": "☉", "circ": "°", "prime": "′", "to": "→", "rightarrow": "→",
-    "partial": "∂", "nabla": "∇", "ldots": "…", "dots": "…", "cdots": "⋯", "langle": "⟨", "rangle": "⟩", "vert": "|",
-    "gg": "≫", "ll": "≪", "perp": "⊥", "parallel": "∥", "sim": "∼", "equiv": "≡",
+    "cdot": "·",
+    "times": "×",
+    "pm": "±",
+    "mp": "∓",
+    "approx": "≈",
+    "ne": "≠",
+    "neq": "≠",
+    "le": "≤",
+    "leq": "≤",
+    "ge": "≥",
+    "geq": "≥",
+    "infty": "∞",
+    "odot": "☉",
+    "circ": "°",
+    "prime": "′",
+    "to": "→",
+    "rightarrow": "→",
+    "partial": "∂",
+    "nabla": "∇",
+    "ldots": "…",
+    "dots": "…",
+    "cdots": "⋯",
+    "langle": "⟨",
+    "rangle": "⟩",
+    "vert": "|",
+    "gg": "≫",
+    "ll": "≪",
+    "perp": "⊥",
+    "parallel": "∥",
+    "sim": "∼",
+    "equiv": "≡",
 }
 #: Relations, set with a space on either side (TeX's relation spacing): «a ≫ b», «H ⊥ ω».
-_RELATIONS = {"approx", "ne", "neq", "le", "leq", "ge", "geq", "to", "rightarrow", "gg", "ll", "perp", "parallel", "sim",
-              "equiv"}
+_RELATIONS = {
+    "approx",
+    "ne",
+    "neq",
+    "le",
+    "leq",
+    "ge",
+    "geq",
+    "to",
+    "rightarrow",
+    "gg",
+    "ll",
+    "perp",
+    "parallel",
+    "sim",
+    "equiv",
+}
 #: Functions set upright with a space on either side: «HU cos φ», never «HUcosφ».
-_FUNCTIONS = {"sin", "cos", "tan", "tg", "cot", "ctg", "arcsin", "arccos", "arctan", "arctg", "sinh", "cosh", "tanh",
-              "exp", "ln", "log", "lg", "max", "min", "sgn"}
+_FUNCTIONS = {
+    "sin",
+    "cos",
+    "tan",
+    "tg",
+    "cot",
+    "ctg",
+    "arcsin",
+    "arccos",
+    "arctan",
+    "arctg",
+    "sinh",
+    "cosh",
+    "tanh",
+    "exp",
+    "ln",
+    "log",
+    "lg",
+    "max",
+    "min",
+    "sgn",
+}
 #: How a function's name is written in Ukrainian mathematics where it differs from TeX's.
 _FUNCTION_NAMES_UK = {"tan": "tg", "cot": "ctg", "arctan": "arctg", "arccot": "arcctg"}
 _SPACES = {",": " ", ";": " ", ":": " ", " ": " ", "quad": " ", "qquad": " ", "!": "", "\\": " "}
@@ -61,8 +155,12 @@ _FRACTIONS = {"frac", "tfrac", "dfrac"}
 _DELIMITER_SIZES = {"left", "right", "big", "Big", "bigg", "Bigg"}
 
 _SUB = dict(zip("0123456789+-−=()aehijklmnoprstuvxəβγρφχ", "₀₁₂₃₄₅₆₇₈₉₊₋₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓₔᵦᵧᵨᵩᵪ"))
-_SUP = dict(zip("0123456789+-−=()abcdefghijklmnoprstuvwxyzABDEGHIJKLMNOPRTUW",
-                "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁻⁼⁽⁾ᵃᵇᶜᵈᵉᶠᵍʰⁱʲᵏˡᵐⁿᵒᵖʳˢᵗᵘᵛʷˣʸᶻᴬᴮᴰᴱᴳᴴᴵᴶᴷᴸᴹᴺᴼᴾᴿᵀᵁᵂ"))  # Aᵀ: a transpose
+_SUP = dict(
+    zip(
+        "0123456789+-−=()abcdefghijklmnoprstuvwxyzABDEGHIJKLMNOPRTUW",
+        "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁻⁼⁽⁾ᵃᵇᶜᵈᵉᶠᵍʰⁱʲᵏˡᵐⁿᵒᵖʳˢᵗᵘᵛʷˣʸᶻᴬᴮᴰᴱᴳᴴᴵᴶᴷᴸᴹᴺᴼᴾᴿᵀᵁᵂ",
+    )
+)  # Aᵀ: a transpose
 _SUB_TABLE, _SUP_TABLE = str.maketrans(_SUB), str.maketrans(_SUP)
 #: The characters Unicode has as subscripts (a subscript made only of them is set small: T_m → Tₘ).
 SUBSCRIPT_CHARACTERS = frozenset(_SUB)
@@ -209,7 +307,7 @@ _BARE_SUBSCRIPT = re.compile(r"(?<![\w\\])([^\W\d_])(?:_(\{[^{}]*\}|[^\W_^]+))?(
 def _text(text: str, html: bool) -> str:
     out, last = [], 0
     for m in _INLINE.finditer(text):
-        out.append(_prose(text[last:m.start()], html))
+        out.append(_prose(text[last : m.start()], html))
         out.append(_math(m.group(1), html))
         last = m.end()
     out.append(_prose(text[last:], html))
@@ -222,9 +320,13 @@ def _prose(text: str, html: bool) -> str:
     for m in _BARE_SUBSCRIPT.finditer(text):
         if m.group(2) is None and m.group(3) is None:
             continue
-        out.append(_html.escape(text[last:m.start()], quote=False) if html else text[last:m.start()])
+        out.append(_html.escape(text[last : m.start()], quote=False) if html else text[last : m.start()])
         braced = lambda script: script if script.startswith("{") else "{" + script + "}"  # noqa: E731 (TeX takes one token)
-        tex = m.group(1) + (f"_{braced(m.group(2))}" if m.group(2) else "") + (f"^{braced(m.group(3))}" if m.group(3) else "")
+        tex = (
+            m.group(1)
+            + (f"_{braced(m.group(2))}" if m.group(2) else "")
+            + (f"^{braced(m.group(3))}" if m.group(3) else "")
+        )
         out.append(_math(tex, html))
         last = m.end()
     tail = text[last:]

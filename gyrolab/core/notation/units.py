@@ -12,6 +12,7 @@ Examples
 >>> unit_latex("kg*m^2/s")
 '\\\\text{кг}\\\\cdot\\\\text{м}^{2}/\\\\text{с}'
 """
+
 from __future__ import annotations
 
 from gyrolab.core.notation.tex import superscript
@@ -64,8 +65,10 @@ def unit_name(name: str) -> str:
     for prefix, base, suffix in ureg.parse_unit_name(name):
         if not suffix and prefix in UK_PREFIXES and base in UK_UNIT_NAMES:
             return UK_PREFIXES[prefix] + UK_UNIT_NAMES[base]
-    raise ValueError(f"no Ukrainian name for the unit {name!r}; named: {', '.join(list(UK_UNIT_NAMES)[:2])}, …, "
-                     f"and their SI prefixes {', '.join(UK_PREFIXES)}")
+    raise ValueError(
+        f"no Ukrainian name for the unit {name!r}; named: {', '.join(list(UK_UNIT_NAMES)[:2])}, …, "
+        f"and their SI prefixes {', '.join(UK_PREFIXES)}"
+    )
 
 
 #: Units that are Ukrainian words, which agree with the number before them (the noun's phrase in
@@ -102,8 +105,10 @@ def unit_latex(unit) -> str:
     >>> unit_latex("dimensionless")
     ''
     """
+
     def tex(parts):
         return r"\cdot".join(rf"\text{{{unit_name(n)}}}" + ("" if p == 1 else f"^{{{p}}}") for n, p in parts)
+
     if _solidus(unit):
         above, below = _split(unit)
         return f"{tex(above)}/{tex(below)}"
@@ -119,8 +124,10 @@ def unit_text(unit) -> str:
     >>> unit_text("kg*m^2/s"), unit_text("m/s^2"), unit_text("kg/m^3"), unit_text("1/s"), unit_text("m^3/(kg*s^2)")
     ('кг·м²/с', 'м/с²', 'кг/м³', 'с⁻¹', 'м³·кг⁻¹·с⁻²')
     """
+
     def text(parts):
         return "·".join(unit_name(n) + ("" if p == 1 else superscript(p)) for n, p in parts)
+
     if _solidus(unit):
         above, below = _split(unit)
         return f"{text(above)}/{text(below)}"

@@ -22,6 +22,7 @@ Examples
 >>> capitalized("рівняння Лагранжа другого роду")
 'Рівняння Лагранжа другого роду'
 """
+
 from __future__ import annotations
 
 import re
@@ -40,8 +41,12 @@ _RULE = Locale.parse(LOCALE).plural_form
 #: Every noun (or adjective and noun) gyrolab writes after a number: its forms for one, few, many and a fraction.
 PHRASES: dict[str, tuple[str, str, str, str]] = {
     "відповідь": ("відповідь", "відповіді", "відповідей", "відповіді"),
-    "надрукована відповідь": ("надрукована відповідь", "надруковані відповіді", "надрукованих відповідей",
-                              "надрукованої відповіді"),
+    "надрукована відповідь": (
+        "надрукована відповідь",
+        "надруковані відповіді",
+        "надрукованих відповідей",
+        "надрукованої відповіді",
+    ),
     "варіант": ("варіант", "варіанти", "варіантів", "варіанта"),
     "студент": ("студент", "студенти", "студентів", "студента"),
     "проблема": ("проблема", "проблеми", "проблем", "проблеми"),
@@ -98,13 +103,17 @@ def plural_category(number) -> str:
     TypeError: plural_category needs the number as written (a str), an int or a Decimal, not the float 2.5: whether it has a fractional part depends on how it is written
     """
     if isinstance(number, bool) or isinstance(number, float):
-        raise TypeError(f"plural_category needs the number as written (a str), an int or a Decimal, not the "
-                        f"{type(number).__name__} {number!r}: whether it has a fractional part depends on how it is written")
+        raise TypeError(
+            f"plural_category needs the number as written (a str), an int or a Decimal, not the "
+            f"{type(number).__name__} {number!r}: whether it has a fractional part depends on how it is written"
+        )
     if isinstance(number, str):
         found = _WRITTEN.fullmatch(number.strip())
         if found is None:
-            raise ValueError(f"not a number as written for a reader: {number[:40]!r} (digits, grouped by spaces, "
-                             "with a decimal comma or point, and an optional power of ten ·10ⁿ)")
+            raise ValueError(
+                f"not a number as written for a reader: {number[:40]!r} (digits, grouped by spaces, "
+                "with a decimal comma or point, and an optional power of ten ·10ⁿ)"
+            )
         text = re.sub(r"[\u00a0\u202f ]", "", found["mantissa"]).replace("−", "-").replace(",", ".")
         if found["power"] and "." not in text:
             return "many"
@@ -113,7 +122,9 @@ def plural_category(number) -> str:
         except InvalidOperation as exc:  # unreachable for a text _WRITTEN accepts; kept for a clear message
             raise ValueError(f"not a number: {number!r}") from exc
     elif not isinstance(number, (int, Decimal)):
-        raise TypeError(f"plural_category needs an int, a Decimal or the number as written, got {type(number).__name__}")
+        raise TypeError(
+            f"plural_category needs an int, a Decimal or the number as written, got {type(number).__name__}"
+        )
     return _RULE(abs(number))
 
 
@@ -130,8 +141,10 @@ def agreeing(number, phrase: str) -> str:
     forms = PHRASES.get(phrase)
     if forms is None:
         near = [p for p in PHRASES if p[:4] == phrase[:4]] or list(PHRASES)[:2]
-        raise ValueError(f"no forms of {phrase!r} are known; a phrase is given by its form for one (a key of PHRASES: "
-                         f"{', '.join(repr(p) for p in near[:2])}, …)")
+        raise ValueError(
+            f"no forms of {phrase!r} are known; a phrase is given by its form for one (a key of PHRASES: "
+            f"{', '.join(repr(p) for p in near[:2])}, …)"
+        )
     return forms[CATEGORIES.index(plural_category(number))]
 
 
@@ -161,5 +174,5 @@ def capitalized(text: str) -> str:
     """
     for i, character in enumerate(text):
         if character.isalpha():
-            return text[:i] + character.upper() + text[i + 1:]
+            return text[:i] + character.upper() + text[i + 1 :]
     return text

@@ -16,6 +16,7 @@ Examples
 >>> [t.id for t in TASKS], len(FORMULAS), sorted(PROOFS)
 (['1.1', '1.2', '1.3', '1.4', '1.5'], 20, ['T-1.1.3', 'T-1.3.2', 'T-1.3.4', 'T-1.3.4-gamma', 'T-1.3.5'])
 """
+
 from __future__ import annotations
 
 from gyrolab.course.chapter1 import errata, formulas, tasks

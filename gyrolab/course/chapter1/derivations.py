@@ -7,6 +7,7 @@ Examples
 >>> derive_low_orbit_period().title
 'Період низького супутника (1.3.4)'
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -30,15 +31,34 @@ def derive_low_orbit_period():
     T_squared = sp.cancel(with_T.rhs * Ts**2 / with_T.lhs)
     T_solution = sp.sqrt(T_squared)
     d.step(r"множимо обидві частини на $T_c^2/(mg)$ і добуваємо корінь", sp.Eq(Ts, T_solution))
-    d.step(r"перевірка: цей $T_c$ задовольняє рівняння рівноваги", sp.Eq(with_T.lhs, with_T.rhs.subs(Ts, T_solution), evaluate=False), check=True)
-    d.step("збігається з формулою (1.3.4), за якою gyrolab обчислює період у задачі 1.1", sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False), check=True)
+    d.step(
+        r"перевірка: цей $T_c$ задовольняє рівняння рівноваги",
+        sp.Eq(with_T.lhs, with_T.rhs.subs(Ts, T_solution), evaluate=False),
+        check=True,
+    )
+    d.step(
+        "збігається з формулою (1.3.4), за якою gyrolab обчислює період у задачі 1.1",
+        sp.Eq(T_solution, low_orbit_period.expr.subs({R: Rs, g: gs}), evaluate=False),
+        check=True,
+    )
     via_density = sp.simplify(T_solution.subs(gs, gams * Ms / Rs**2).subs(Ms, rhos * sp.Rational(4, 3) * sp.pi * Rs**3))
     d.step(r"$g = \gamma M/R^2$, $M = 4\pi\rho R^3/3$, і радіус скорочується", sp.Eq(Ts, via_density))
-    d.step("збігається з формулою через густину, за якою gyrolab перевіряє (1.3.4)", sp.Eq(via_density, low_orbit_period_from_density.expr.subs({rho: rhos, gamma: gams}), evaluate=False), check=True)
+    d.step(
+        "збігається з формулою через густину, за якою gyrolab перевіряє (1.3.4)",
+        sp.Eq(via_density, low_orbit_period_from_density.expr.subs({rho: rhos, gamma: gams}), evaluate=False),
+        check=True,
+    )
     Ls = sp.Symbol("L_c", positive=True)
     L_solution = sp.simplify(gs * (T_solution / (2 * sp.pi)) ** 2)
-    d.step(r"маятник з тим самим періодом: з $2\pi\sqrt{L_c/g} = T_c$ маємо $L_c = g\,(T_c/2\pi)^2$, тобто $L_c = R$", sp.Eq(Ls, L_solution))
-    d.step(r"перевірка: маятник довжиною $L_c$ має період $T_c$", sp.Eq(2 * sp.pi * sp.sqrt(L_solution / gs), T_solution, evaluate=False), check=True)
+    d.step(
+        r"маятник з тим самим періодом: з $2\pi\sqrt{L_c/g} = T_c$ маємо $L_c = g\,(T_c/2\pi)^2$, тобто $L_c = R$",
+        sp.Eq(Ls, L_solution),
+    )
+    d.step(
+        r"перевірка: маятник довжиною $L_c$ має період $T_c$",
+        sp.Eq(2 * sp.pi * sp.sqrt(L_solution / gs), T_solution, evaluate=False),
+        check=True,
+    )
     return d
 
 
@@ -58,7 +78,13 @@ def derive_momentum(n: int = 3):
     rho_c = sum((mi * r for mi, r in zip(masses, rhos)), sp.zeros(3, 1)) / m
     d = Derivation(f"Імпульс тіла з {n} точок (1.1)–(1.2)")
     q_sum = sum((mi * (v_o + w.cross(r)) for mi, r in zip(masses, rhos)), sp.zeros(3, 1))
-    d.step(r"сума імпульсів точок; швидкість кожної $\mathbf{v}_i = \mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i$", sp.Eq(sp.Symbol(r"\mathbf{Q}"), sp.Symbol(r"\sum_i m_i (\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i)")))
+    d.step(
+        r"сума імпульсів точок; швидкість кожної $\mathbf{v}_i = \mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i$",
+        sp.Eq(
+            sp.Symbol(r"\mathbf{Q}"),
+            sp.Symbol(r"\sum_i m_i (\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i)"),
+        ),
+    )
     d.step(
         r"та сама сума дорівнює $m(\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_C)$, де $\boldsymbol{\rho}_C = \sum_i m_i\boldsymbol{\rho}_i / m$ (перевірено покомпонентно)",
         sp.Eq(sp.Symbol(r"\mathbf{Q}"), sp.Symbol(r"m(\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_C)")),
@@ -75,8 +101,15 @@ def derive_inertia_matrix():
     w = sp.Matrix(sp.symbols("omega_x omega_y omega_z"))
     inertia_density = (rho.dot(rho)) * sp.eye(3) - rho * rho.T
     d = Derivation("Обертальна частина моменту імпульсу (1.5)–(1.9)")
-    d.step(r"подвійний векторний добуток $\boldsymbol{\rho}\times(\boldsymbol{\omega}\times\boldsymbol{\rho})$ для одного елемента маси $dm$", sp.Eq(rho.cross(w.cross(rho)), inertia_density * w), check=True)
-    d.step("матриця під інтегралом: на діагоналі — осьові моменти (1.6), поза нею — відцентрові моменти (1.7) зі знаком «мінус»", inertia_density)
+    d.step(
+        r"подвійний векторний добуток $\boldsymbol{\rho}\times(\boldsymbol{\omega}\times\boldsymbol{\rho})$ для одного елемента маси $dm$",
+        sp.Eq(rho.cross(w.cross(rho)), inertia_density * w),
+        check=True,
+    )
+    d.step(
+        "матриця під інтегралом: на діагоналі — осьові моменти (1.6), поза нею — відцентрові моменти (1.7) зі знаком «мінус»",
+        inertia_density,
+    )
     d.step(
         r"матриця симетрична, отже $I_{OP} = I_{OP}^{T}$ для будь-якого тіла",
         sp.Eq(sp.Symbol("I_{OP}"), sp.Symbol("I_{OP}^{T}")),
@@ -94,10 +127,16 @@ def derive_kinetic_energy(n: int = 2):
     Q = sum((mi * v for mi, v in zip(masses, vs)), sp.zeros(3, 1))
     K = sum((mi * r.cross(v) for mi, r, v in zip(masses, rhos, vs)), sp.zeros(3, 1))
     d = Derivation(f"Кінетична енергія тіла з {n} точок (1.10)")
-    d.step(r"означення: половина суми $m_i v_i^2$, де $\mathbf{v}_i = \mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i$", sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\sum_i m_i \mathbf{v}_i\cdot\mathbf{v}_i")))
+    d.step(
+        r"означення: половина суми $m_i v_i^2$, де $\mathbf{v}_i = \mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i$",
+        sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\sum_i m_i \mathbf{v}_i\cdot\mathbf{v}_i")),
+    )
     d.step(
         r"$\mathbf{v}_i\cdot\mathbf{v}_i = \mathbf{v}_i\cdot\mathbf{v}_O + \mathbf{v}_i\cdot(\boldsymbol{\omega}\times\boldsymbol{\rho}_i)$, а $\mathbf{v}_i\cdot(\boldsymbol{\omega}\times\boldsymbol{\rho}_i) = \boldsymbol{\omega}\cdot(\boldsymbol{\rho}_i\times\mathbf{v}_i)$; підсумовуючи, дістаємо (1.10) (перевірено в координатах)",
-        sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\left(\mathbf{v}_O\cdot\mathbf{Q} + \boldsymbol{\omega}\cdot\mathbf{K}_O\right)")),
+        sp.Eq(
+            sp.Symbol("T"),
+            sp.Symbol(r"\frac{1}{2}\left(\mathbf{v}_O\cdot\mathbf{Q} + \boldsymbol{\omega}\cdot\mathbf{K}_O\right)"),
+        ),
         check=sp.Eq(T_direct, (v_o.dot(Q) + w.dot(K)) / 2),
     )
     return d

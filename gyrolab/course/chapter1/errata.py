@@ -11,6 +11,7 @@ Examples
 >>> print(PROOFS["T-1.3.4"]())
 Земля: √(3π/(γρ)) = 84,3\u00a0хв, надрукована формула дає 149,5\u00a0хв; відношення √π
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -23,9 +24,9 @@ from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.numbers import reader_text
 from gyrolab.core.notation.symbols import symbol
 from gyrolab.course.chapter1.formulas import (
+    RADIUS_OF_GYRATION_FRACTION,
     BOOK_low_orbit_period_from_density,
     BOOK_orbital_kinetic_energy,
-    RADIUS_OF_GYRATION_FRACTION,
     gamma,
     low_orbit_period_from_density,
     orbital_rate,
@@ -46,10 +47,15 @@ def _check_double_kinetic_energy() -> str:
     Q = momentum(body.mass, v_o, w, body.center_of_mass)
     K = angular_momentum_about_pole(body.mass, body.center_of_mass, v_o, body.inertia_matrix(), w)
     s = float(v_o @ Q + w @ K)
-    check(np.isclose(2 * direct, s) and not np.isclose(2 * direct, s / 2), "Σ m v² should equal v_O·Q + ω·K_O, not half of it")
+    check(
+        np.isclose(2 * direct, s) and not np.isclose(2 * direct, s / 2),
+        "Σ m v² should equal v_O·Q + ω·K_O, not half of it",
+    )
     check(np.isclose(direct, kinetic_energy(v_o, Q, w, K)), "(1.10) should give ½ Σ m v²")
-    return (f"Σ m v² = {reader_text(2 * direct, '.6f')}, vO·Q + ω·KO = {reader_text(s, '.6f')}, "
-            f"половина суми = {reader_text(s / 2, '.6f')}")
+    return (
+        f"Σ m v² = {reader_text(2 * direct, '.6f')}, vO·Q + ω·KO = {reader_text(s, '.6f')}, "
+        f"половина суми = {reader_text(s / 2, '.6f')}"
+    )
 
 
 @disk_cached
@@ -59,7 +65,10 @@ def _check_homogeneous_ball_gyration() -> str:
     J_axis = rho_ * sp.integrate(r**4, (r, 0, R_)) * sp.integrate(sp.sin(th) ** 3, (th, 0, sp.pi)) * 2 * sp.pi
     mass = rho_ * sp.integrate(r**2, (r, 0, R_)) * sp.integrate(sp.sin(th), (th, 0, sp.pi)) * 2 * sp.pi
     k_axis = sp.sqrt(sp.simplify(J_axis / (mass * R_**2)))
-    check(k_axis == sp.sqrt(sp.Rational(2, 5)) and k_axis != RADIUS_OF_GYRATION_FRACTION, f"a homogeneous ball's r_in/R should be √(2/5), not 4/7; got {k_axis}")
+    check(
+        k_axis == sp.sqrt(sp.Rational(2, 5)) and k_axis != RADIUS_OF_GYRATION_FRACTION,
+        f"a homogeneous ball's r_in/R should be √(2/5), not 4/7; got {k_axis}",
+    )
     return f"{symbol('r_in').text}/R = {expression_text(k_axis)} ≈ {reader_text(float(k_axis), '.4f')}, а не 4/7 ≈ {reader_text(4 / 7, '.4f')}"
 
 

@@ -11,6 +11,7 @@ Examples
 >>> TASKS[4].variant_labels
 {'bicycle': 'велосипед (два колеса, маса в ободах)'}
 """
+
 from __future__ import annotations
 
 from functools import partial
@@ -57,11 +58,25 @@ def solve_planet_spin(variant: str, overrides=None):
     calc = Calculation(overrides, task_id="1.1")
     calc.give("L", "довжина маятника", Q_(1, "m"), "m")
     _planet_task_given(calc, planet)
-    calc.give("k", r"відношення радіуса інерції $r_{\text{in}}$ до радіуса планети за умовою задачі", Q_(float(RADIUS_OF_GYRATION_FRACTION), ""), "",
-              domain="positive", exact=str(RADIUS_OF_GYRATION_FRACTION))
-    calc.give("T_rot", "період власного обертання (зоряна доба планети)", planet.rotation_period, "s", digits=planet.digits("rotation_period"))
+    calc.give(
+        "k",
+        r"відношення радіуса інерції $r_{\text{in}}$ до радіуса планети за умовою задачі",
+        Q_(float(RADIUS_OF_GYRATION_FRACTION), ""),
+        "",
+        domain="positive",
+        exact=str(RADIUS_OF_GYRATION_FRACTION),
+    )
+    calc.give(
+        "T_rot",
+        "період власного обертання (зоряна доба планети)",
+        planet.rotation_period,
+        "s",
+        digits=planet.digits("rotation_period"),
+    )
     calc.give("rho", "середня густина", planet.mean_density, "kg/m^3", digits=planet.digits("mean_density"))
-    calc.give("gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)", digits=gravitational_constant_digits())
+    calc.give(
+        "gamma", "гравітаційна стала", gravitational_constant(), "m^3/(kg*s^2)", digits=gravitational_constant_digits()
+    )
     calc.apply(pendulum_period, "s")
     calc.apply(planet_moment_of_inertia, "kg*m^2")
     calc.apply(spin_rate, "rad/s")
@@ -79,7 +94,9 @@ def solve_planet_orbit(variant: str, overrides=None):
     calc = Calculation(overrides, task_id="1.2")
     calc.give("M", "маса планети", planet.mass, "kg", digits=planet.digits("mass"))
     calc.give("R_o", "радіус орбіти", planet.orbit_radius, "km", digits=planet.digits("orbit_radius"))
-    calc.give("T_orbit", "період обігу планети по орбіті", planet.orbital_period, "s", digits=planet.digits("orbital_period"))
+    calc.give(
+        "T_orbit", "період обігу планети по орбіті", planet.orbital_period, "s", digits=planet.digits("orbital_period")
+    )
     calc.apply(orbital_moment_of_inertia, "kg*m^2")
     calc.apply(orbital_rate, "rad/s")
     calc.apply(orbital_angular_momentum, "kg*m^2/s")
@@ -132,7 +149,12 @@ def solve_rolling(task_id: str, body: str, diameter, mass, speed, total_mass=Non
     if body not in ROLLING_BODIES:
         raise ValueError(f"unknown rolling body {body!r}; known: {', '.join(ROLLING_BODIES)}")
     total_mass = mass if total_mass is None else total_mass
-    for name, q, unit in (("diameter", diameter, "m"), ("mass", mass, "kg"), ("speed", speed, "m/s"), ("total_mass", total_mass, "kg")):
+    for name, q, unit in (
+        ("diameter", diameter, "m"),
+        ("mass", mass, "kg"),
+        ("speed", speed, "m/s"),
+        ("total_mass", total_mass, "kg"),
+    ):
         q = as_quantity(q, unit, name=name)
         if not q.magnitude > 0:
             raise ValueError(f"{name} must be positive, got {q:~P}")
@@ -142,7 +164,14 @@ def solve_rolling(task_id: str, body: str, diameter, mass, speed, total_mass=Non
     calc.give("m", "маса кулі (одного колеса)", mass.to("kg"), "kg")
     calc.give("m_bc", "маса всього тіла, що рухається", total_mass.to("kg"), "kg")
     calc.give("V", "швидкість центра мас", speed.to("m/s"), "m/s", domain="positive")  # as the speed argument above
-    calc.give("kappa", r"коефіцієнт $\kappa$ у $J_C = \kappa m R^2$", Q_(float(spec["kappa"]), ""), "", domain="positive", exact=str(spec["kappa"]))
+    calc.give(
+        "kappa",
+        r"коефіцієнт $\kappa$ у $J_C = \kappa m R^2$",
+        Q_(float(spec["kappa"]), ""),
+        "",
+        domain="positive",
+        exact=str(spec["kappa"]),
+    )
     calc.give("n", "кількість тіл, що обертаються", Q_(spec["count"], ""), "", domain="positive")
     calc.apply(rolling_rate, "rad/s")
     calc.apply(central_moment_of_inertia, "kg*m^2")
@@ -165,15 +194,22 @@ _ROLLING_QUANTITIES = (
     Quantity("K_C", "повний кінетичний момент відносно центра мас", "kg*m^2/s"),
     Quantity("T", "кінетична енергія", "J"),
 )
-_ROLLING_TITLES = {"1.3": "Суцільна куля котиться площиною", "1.4": "Порожня куля котиться площиною", "1.5": "Велосипед котиться площиною"}
+_ROLLING_TITLES = {
+    "1.3": "Суцільна куля котиться площиною",
+    "1.4": "Порожня куля котиться площиною",
+    "1.5": "Велосипед котиться площиною",
+}
 _ROLLING_BODY = {row["task"]: row["body"] for row in read_table("tasks_1_3to5.csv").rows}  # one row a task
 
 #: The chapter's tasks in the book's order.  The planets are the variants of 1.1 and 1.2; each rolling body is the one
 #: variant of its task, and its printed answers are its task's row of answers_1_3to5.csv.
 TASKS = (
     Task(
-        id="1.1", title_uk="Маятник, момент інерції, власне обертання, низький супутник", variants=PLANET_IDS,
-        variant_labels=_PLANET_LABELS, solver=solve_planet_spin,
+        id="1.1",
+        title_uk="Маятник, момент інерції, власне обертання, низький супутник",
+        variants=PLANET_IDS,
+        variant_labels=_PLANET_LABELS,
+        solver=solve_planet_spin,
         quantities=(
             Quantity("T_m", "період маятника L = 1 м", "s"),
             Quantity("J", "момент інерції планети", "kg*m^2"),
@@ -185,7 +221,11 @@ TASKS = (
         answers=AnswerTable("answers_1_1.csv", key_column="planet"),
     ),
     Task(
-        id="1.2", title_uk="Орбітальний рух планети", variants=PLANET_IDS, variant_labels=_PLANET_LABELS, solver=solve_planet_orbit,
+        id="1.2",
+        title_uk="Орбітальний рух планети",
+        variants=PLANET_IDS,
+        variant_labels=_PLANET_LABELS,
+        solver=solve_planet_orbit,
         quantities=(
             Quantity("J_o", "орбітальний момент інерції", "kg*m^2"),
             Quantity("H_o", "орбітальний кінетичний момент", "kg*m^2/s"),
@@ -195,9 +235,15 @@ TASKS = (
     ),
     *(
         Task(
-            id=task_id, title_uk=title_uk, variants=(body,), variant_labels={body: ROLLING_BODIES[body]["label_uk"]},
-            solver=partial(_solve_rolling_task, task_id), quantities=_ROLLING_QUANTITIES,
-            answers=AnswerTable("answers_1_3to5.csv", key_column="task", row_key=("task", task_id), variant_of_key=lambda _k, b=body: b),
+            id=task_id,
+            title_uk=title_uk,
+            variants=(body,),
+            variant_labels={body: ROLLING_BODIES[body]["label_uk"]},
+            solver=partial(_solve_rolling_task, task_id),
+            quantities=_ROLLING_QUANTITIES,
+            answers=AnswerTable(
+                "answers_1_3to5.csv", key_column="task", row_key=("task", task_id), variant_of_key=lambda _k, b=body: b
+            ),
         )
         for task_id, title_uk in _ROLLING_TITLES.items()
         for body in (_ROLLING_BODY[task_id],)

@@ -17,6 +17,7 @@ Examples
 >>> sorted(PROOFS)
 ['T-2.10-unit', 'T-2.20']
 """
+
 from __future__ import annotations
 
 from gyrolab.course.chapter2 import errata, formulas, tasks

@@ -21,6 +21,7 @@ Matrix([[2*a*t + v, 0, -a*omega*t**2 - omega*t*v]])
 >>> methods_agree("1"), solve_point("1").labels["parts_add_up"]
 (True, 'так')
 """
+
 from __future__ import annotations
 
 import re
@@ -35,10 +36,26 @@ from gyrolab.core.notation.tex import subscript
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import Solution
 from gyrolab.mechanics.kinematics import by_differentiation_rule, by_fixed_frame, omega, t
-from gyrolab.mechanics.rotations import GIMBAL, GIMBAL_AXIS_NAMES, RotationSequence, SphericalPicture, is_orthogonal, matrix_trig_zero
+from gyrolab.mechanics.rotations import (
+    GIMBAL,
+    GIMBAL_AXIS_NAMES,
+    RotationSequence,
+    SphericalPicture,
+    is_orthogonal,
+    matrix_trig_zero,
+)
 
-__all__ = ["SEQUENCES_TABLE_2_2", "SEQUENCES_TABLE_2_3", "GIMBAL_FRAMES", "table_sequence", "sequence_labels",
-           "former_sequence_labels", "methods_agree", "period_average", "derive_node_regression"]
+__all__ = [
+    "SEQUENCES_TABLE_2_2",
+    "SEQUENCES_TABLE_2_3",
+    "GIMBAL_FRAMES",
+    "table_sequence",
+    "sequence_labels",
+    "former_sequence_labels",
+    "methods_agree",
+    "period_average",
+    "derive_node_regression",
+]
 
 
 # --- tasks 2.1–2.6: orientation of a rigid body -------------------------------------------------------
@@ -72,7 +89,12 @@ def table_sequence(variant) -> RotationSequence:
 
 #: Task 2.3 names the vehicle's angles ψ, ϑ, φ (heading, pitch, roll in the book's order).
 VEHICLE_ANGLES = tuple(sp.symbols("psi vartheta varphi"))
-_TABLES = {"2.1": SEQUENCES_TABLE_2_2, "2.2": SEQUENCES_TABLE_2_2, "2.3": SEQUENCES_TABLE_2_3, "2.4": SEQUENCES_TABLE_2_3}
+_TABLES = {
+    "2.1": SEQUENCES_TABLE_2_2,
+    "2.2": SEQUENCES_TABLE_2_2,
+    "2.3": SEQUENCES_TABLE_2_3,
+    "2.4": SEQUENCES_TABLE_2_3,
+}
 
 
 @lru_cache(maxsize=None)
@@ -91,7 +113,11 @@ def solve_dcm(task_id: str, variant: str) -> Solution:
     agree = matrix_trig_zero(seq.dcm - seq.dcm_spherical)
     orthogonal = is_orthogonal(seq.dcm)
     return Solution(
-        task_id, variant, (), (), {},
+        task_id,
+        variant,
+        (),
+        (),
+        {},
         {"methods_agree": "так" if agree else "ні", "orthogonal": "так" if orthogonal else "ні"},
         {"sequence": seq, "dcm": seq.dcm, "dcm_spherical": seq.dcm_spherical, "picture": SphericalPicture(seq)},
     )
@@ -102,7 +128,12 @@ def solve_angular_velocity(task_id: str, variant: str) -> Solution:
     seq = _sequence(variant, task_id)
     frames = (0, 2, 3) if task_id == "2.2" else (0, 3)
     return Solution(
-        task_id, variant, (), (), {}, {},
+        task_id,
+        variant,
+        (),
+        (),
+        {},
+        {},
         {"sequence": seq, "omega": {frame: seq.angular_velocity(frame) for frame in frames}},
     )
 
@@ -129,15 +160,23 @@ VERTICAL_C = {"1": "x_c", "2": "y_c", "3": "z_c"}
 def solve_gimbal_dcm(variant: str) -> Solution:
     seq = GIMBAL
     return Solution(
-        "2.5", variant, (), (), {},
+        "2.5",
+        variant,
+        (),
+        (),
+        {},
         {
             "methods_agree": "так" if matrix_trig_zero(seq.dcm - seq.dcm_spherical) else "ні",
             "orthogonal": "так" if is_orthogonal(seq.dcm) else "ні",
             "vertical": VERTICAL_C[variant],
         },
         {
-            "sequence": seq, "dcm": seq.dcm, "dcm_spherical": seq.dcm_spherical,
-            "picture": SphericalPicture(seq, GIMBAL_AXIS_NAMES), "names": GIMBAL_AXIS_NAMES, "frames": GIMBAL_FRAMES,
+            "sequence": seq,
+            "dcm": seq.dcm,
+            "dcm_spherical": seq.dcm_spherical,
+            "picture": SphericalPicture(seq, GIMBAL_AXIS_NAMES),
+            "names": GIMBAL_AXIS_NAMES,
+            "frames": GIMBAL_FRAMES,
             "vertical": int(variant),
         },
     )
@@ -170,7 +209,15 @@ def solve_point(variant: str) -> Solution:
     r = _position(row)
     rule = by_differentiation_rule(r, row["omega_axis"])
     split = matrix_trig_zero(rule["acceleration"] - rule["w_rel"] - rule["w_tr"] - rule["w_cor"])
-    return Solution("2.7", variant, (), (), {}, {"parts_add_up": "так" if split else "ні"}, {"r": r, "axis": row["omega_axis"], **rule})
+    return Solution(
+        "2.7",
+        variant,
+        (),
+        (),
+        {},
+        {"parts_add_up": "так" if split else "ні"},
+        {"r": r, "axis": row["omega_axis"], **rule},
+    )
 
 
 @disk_cached
@@ -222,11 +269,32 @@ def derive_node_regression():
     averaged = torque.applyfunc(lambda e: period_average(e, (u, lon)))
     H_ring = m_ * r_**2 * nM
     # the averaged torque lies along the line of nodes (x) and turns the orbit's normal about the ecliptic normal
-    check(averaged[1] == 0 and averaged[2] == 0, f"the averaged tidal torque should lie along the line of nodes, got {averaged}")
-    rate = sp.cancel(-averaged[0] / (H_ring * sp.sin(i_)))  # a quotient of monomials: cancel is exact, simplify took 0.2 s
+    check(
+        averaged[1] == 0 and averaged[2] == 0,
+        f"the averaged tidal torque should lie along the line of nodes, got {averaged}",
+    )
+    rate = sp.cancel(
+        -averaged[0] / (H_ring * sp.sin(i_))
+    )  # a quotient of monomials: cancel is exact, simplify took 0.2 s
     d = Derivation("Прецесія площини місячної орбіти (2.15*)")
-    d.step(r"Місяць на орбіті — кільце радіуса $r$; припливна сила Сонця на одиницю маси, $GM_\odot/R^3 = n_\odot^2$", sp.Eq(sp.Symbol(r"\mathbf f"), sp.Symbol(r"n_\odot^2\,(3(\boldsymbol\rho\cdot\hat{\mathbf{s}})\hat{\mathbf{s}} - \boldsymbol\rho)")))
-    d.step(r"момент $\bar{\mathbf{M}}$, усереднений за обертом Місяця ($u$) і за роком ($\lambda$), в осях екліптики (вісь $x$ — лінія вузлів)", averaged)
-    d.step(r"кінетичний момент кільця $H = m r^2 n_☾$; із закону прецесії $\omega_{\text{pr}} = \bar{M}/(H\sin i)$", sp.Eq(sp.Symbol("omega_pr"), rate))
-    d.step("збігається з формулою періоду регресії вузлів", sp.Eq(rate, sp.Rational(3, 4) * nS**2 / nM * sp.cos(i_), evaluate=False), check=True)
+    d.step(
+        r"Місяць на орбіті — кільце радіуса $r$; припливна сила Сонця на одиницю маси, $GM_\odot/R^3 = n_\odot^2$",
+        sp.Eq(
+            sp.Symbol(r"\mathbf f"),
+            sp.Symbol(r"n_\odot^2\,(3(\boldsymbol\rho\cdot\hat{\mathbf{s}})\hat{\mathbf{s}} - \boldsymbol\rho)"),
+        ),
+    )
+    d.step(
+        r"момент $\bar{\mathbf{M}}$, усереднений за обертом Місяця ($u$) і за роком ($\lambda$), в осях екліптики (вісь $x$ — лінія вузлів)",
+        averaged,
+    )
+    d.step(
+        r"кінетичний момент кільця $H = m r^2 n_☾$; із закону прецесії $\omega_{\text{pr}} = \bar{M}/(H\sin i)$",
+        sp.Eq(sp.Symbol("omega_pr"), rate),
+    )
+    d.step(
+        "збігається з формулою періоду регресії вузлів",
+        sp.Eq(rate, sp.Rational(3, 4) * nS**2 / nM * sp.cos(i_), evaluate=False),
+        check=True,
+    )
     return d

@@ -9,13 +9,14 @@ Examples
 >>> print(PROOFS["T-2.20"]())
 (2.20) = A₁(ψ)A₂(ϑ)A₃(−φ) і відрізняється від A₁(ψ)A₂(ϑ)A₃(φ) в елементах a₁₂, a₂₁, a₂₂, a₃₁, a₃₂; (2.19) збігається з нашою матрицею
 """
+
 from __future__ import annotations
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.formula import Formula, FormulaDimensionError
+from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.notation.numbers import quantity_text
 from gyrolab.core.notation.tex import subscript
-from gyrolab.core.invariants import InvariantError, check
 from gyrolab.core.units import Q_
 from gyrolab.course.chapter2.formulas import book_euler_matrix, book_krylov_matrix, horizontal_holding_moment
 from gyrolab.mechanics.rotations import EULER, KRYLOV, RotationSequence, is_orthogonal, matrix_trig_zero, trig_zeros
@@ -41,7 +42,9 @@ def _check_krylov_sign() -> str:
 def _check_holding_moment_unit() -> str:
     value = horizontal_holding_moment.evaluate(H=Q_(1, "N*m*s"), U=Q_(7.29e-5, "rad/s"), varphi=Q_(90, "deg"))
     try:
-        Formula("M", horizontal_holding_moment.expr, "N").evaluate(H=Q_(1, "N*m*s"), U=Q_(7.29e-5, "rad/s"), varphi=Q_(90, "deg"))
+        Formula("M", horizontal_holding_moment.expr, "N").evaluate(
+            H=Q_(1, "N*m*s"), U=Q_(7.29e-5, "rad/s"), varphi=Q_(90, "deg")
+        )
     except FormulaDimensionError:
         return f"HU sin φ = {quantity_text(value, 'N*m')} за φ = 90°; як силу (Н) цей вираз система одиниць відкидає"
     raise InvariantError("HU sin φ passed the units check as a force")

@@ -12,6 +12,7 @@ Examples
 >>> [t.id for t in TASKS][:3], len(TASKS)
 (['2.1', '2.2', '2.3'], 16)
 """
+
 from __future__ import annotations
 
 from functools import partial
@@ -105,7 +106,13 @@ def _solve_holding_moment(filename: str, task_id: str, vertical: bool, variant: 
     row, table = _row(filename, variant)
     planet = get_planet(row["planet"])
     calc = Calculation(overrides, task_id=task_id)
-    calc.give("T_rot", f"період власного обертання планети ({planet.name_uk})", planet.rotation_period, "s", digits=planet.digits("rotation_period"))
+    calc.give(
+        "T_rot",
+        f"період власного обертання планети ({planet.name_uk})",
+        planet.rotation_period,
+        "s",
+        digits=planet.digits("rotation_period"),
+    )
     calc.give_cell(table, row, "latitude", "varphi", "широта", "deg", domain="latitude")
     calc.give_cell(table, row, "H", "H", "кінетичний момент гіроскопа", "N*m*s", domain=_POS)
     calc.apply(planet_rate, "rad/s")
@@ -182,40 +189,90 @@ def solve_starred(task_id: str, overrides=None):
         obliquity, source = observed("earth_obliquity")
         calc.give("T_pr", "період прецесії за умовою задачі", Q_(25776, "year"), "year")
         calc.give("J_ax", "осьовий момент інерції Землі за умовою задачі 2.16", Q_(8.02e37, "kg*m^2"), "kg*m^2")
-        calc.give("T_day", "зоряна доба, період власного обертання Землі", earth.rotation_period, "s", digits=earth.digits("rotation_period"))
-        calc.give("epsilon", f"нахил осі до нормалі екліптики ({source})", obliquity, "deg", domain="axis_angle",
-                  digits=_observed_digits("earth_obliquity"))
+        calc.give(
+            "T_day",
+            "зоряна доба, період власного обертання Землі",
+            earth.rotation_period,
+            "s",
+            digits=earth.digits("rotation_period"),
+        )
+        calc.give(
+            "epsilon",
+            f"нахил осі до нормалі екліптики ({source})",
+            obliquity,
+            "deg",
+            domain="axis_angle",
+            digits=_observed_digits("earth_obliquity"),
+        )
         calc.apply(precession_rate_from_period, "rad/s")
         calc.apply(earth_spin_momentum, "N*m*s")
         calc.apply(precession_moment, "N*m")
         period, psource = observed("earth_precession_period")
-        calc.label("direction", "уздовж лінії рівнодення (перпендикулярно до осі Землі й до нормалі екліптики); момент прагне повернути площину екватора до площини екліптики")
-        calc.label("observed", f"спостережуваний період прецесії {counted(reader_text(period.magnitude, 'g'), 'рік')} ({psource})")
+        calc.label(
+            "direction",
+            "уздовж лінії рівнодення (перпендикулярно до осі Землі й до нормалі екліптики); момент прагне повернути площину екватора до площини екліптики",
+        )
+        calc.label(
+            "observed",
+            f"спостережуваний період прецесії {counted(reader_text(period.magnitude, 'g'), 'рік')} ({psource})",
+        )
     elif task_id == "2.15":
-        calc.give("T_sun", "період обігу Землі навколо Сонця", earth.orbital_period, "day", digits=earth.digits("orbital_period"))
-        calc.give("T_moon", "сидеричний період обігу Місяця, за значенням у секундах з додатка", moon.orbital_period, "day",
-                  digits=moon.digits("orbital_period"))
-        calc.give("i", "нахил орбіти Місяця до екліптики за умовою задачі, 5°9′", Q_(5 + 9 / 60, "deg"), "deg", domain="acute")
+        calc.give(
+            "T_sun",
+            "період обігу Землі навколо Сонця",
+            earth.orbital_period,
+            "day",
+            digits=earth.digits("orbital_period"),
+        )
+        calc.give(
+            "T_moon",
+            "сидеричний період обігу Місяця, за значенням у секундах з додатка",
+            moon.orbital_period,
+            "day",
+            digits=moon.digits("orbital_period"),
+        )
+        calc.give(
+            "i", "нахил орбіти Місяця до екліптики за умовою задачі, 5°9′", Q_(5 + 9 / 60, "deg"), "deg", domain="acute"
+        )
         calc.apply(node_regression_period, "year")
         period, psource = observed("moon_node_period")
-        calc.label("observed", f"спостережуваний період {counted(reader_text(period.magnitude, 'g'), 'рік')} ({psource})")
+        calc.label(
+            "observed", f"спостережуваний період {counted(reader_text(period.magnitude, 'g'), 'рік')} ({psource})"
+        )
     elif task_id == "2.16":
         calc.give("J_ax", "осьовий момент інерції Землі за умовою задачі", Q_(8.02e37, "kg*m^2"), "kg*m^2")
         calc.give("J_eq", "екваторіальний момент інерції Землі за умовою задачі", Q_(7.97e37, "kg*m^2"), "kg*m^2")
-        calc.give("T_day", "зоряна доба, період власного обертання Землі", earth.rotation_period, "s", digits=earth.digits("rotation_period"))
+        calc.give(
+            "T_day",
+            "зоряна доба, період власного обертання Землі",
+            earth.rotation_period,
+            "s",
+            digits=earth.digits("rotation_period"),
+        )
         calc.apply(free_nutation_period, "day")
         flattening, fsource = observed("earth_dynamical_flattening")
-        calc.give("H_dyn", f"динамічне стиснення Землі $e = (J - J_e)/J$ за спостереженнями ({fsource})", flattening, "", domain=_POS,
-                  digits=_observed_digits("earth_dynamical_flattening"))
+        calc.give(
+            "H_dyn",
+            f"динамічне стиснення Землі $e = (J - J_e)/J$ за спостереженнями ({fsource})",
+            flattening,
+            "",
+            domain=_POS,
+            digits=_observed_digits("earth_dynamical_flattening"),
+        )
         calc.apply(euler_period_from_flattening, "day")
         period, psource = observed("chandler_period")
-        calc.label("observed", f"спостережуваний період {counted(reader_text(period.magnitude, 'g'), 'доба')} ({psource})")
+        calc.label(
+            "observed", f"спостережуваний період {counted(reader_text(period.magnitude, 'g'), 'доба')} ({psource})"
+        )
     else:
         raise ValueError(f"starred tasks are 2.14, 2.15, 2.16; got {task_id!r}")
     return calc.solution(task_id, "1")
 
 
-_DCM_CHECKS = (Quantity("methods_agree", "обидва способи дають ту саму матрицю", ""), Quantity("orthogonal", "матриця ортогональна", ""))
+_DCM_CHECKS = (
+    Quantity("methods_agree", "обидва способи дають ту саму матрицю", ""),
+    Quantity("orthogonal", "матриця ортогональна", ""),
+)
 _FORCE = (Quantity("F", "додаткова сила притискання в підшипниках", "N"),)
 _HOLD = (Quantity("direction", "напрям моменту", ""), Quantity("M", "момент, що утримує головну вісь", "N*m"))
 _NUTATION = (Quantity("f", "частота нутації", "Hz"), Quantity("theta_m", "амплітуда нутації", "arcsec"))
@@ -230,8 +287,13 @@ TASKS = (
     # 2.1–2.4: a variant is a rotation sequence of table 2.2 (2.1, 2.2) or 2.3 (2.3, 2.4)
     *(
         Task(
-            id=task_id, title_uk=title_uk, variants=tuple(str(v) for v in table), variant_labels=sequence_labels(table),
-            former_labels=former_sequence_labels(table), solver=symbolic_solver(task_id, partial(solver, task_id)), quantities=quantities,
+            id=task_id,
+            title_uk=title_uk,
+            variants=tuple(str(v) for v in table),
+            variant_labels=sequence_labels(table),
+            former_labels=former_sequence_labels(table),
+            solver=symbolic_solver(task_id, partial(solver, task_id)),
+            quantities=quantities,
         )
         for task_id, title_uk, table, solver, quantities in (
             ("2.1", "Матриця напрямних косинусів двома способами", SEQUENCES_TABLE_2_2, solve_dcm, _DCM_CHECKS),
@@ -243,9 +305,12 @@ TASKS = (
     # 2.5–2.6: the variants are the vertical axis of the base (the table after task 2.5)
     *(
         Task(
-            id=task_id, title_uk=title_uk, variants=tuple(VERTICAL_C),
+            id=task_id,
+            title_uk=title_uk,
+            variants=tuple(VERTICAL_C),
             variant_labels={v: f"{v}: вертикальна вісь {plain_text(f'${n}$')}" for v, n in VERTICAL_C.items()},
-            former_labels={f"{v}: вертикально {n}": v for v, n in VERTICAL_C.items()}, solver=symbolic_solver(task_id, solver),
+            former_labels={f"{v}: вертикально {n}": v for v, n in VERTICAL_C.items()},
+            solver=symbolic_solver(task_id, solver),
             quantities=quantities,
         )
         for task_id, title_uk, solver, quantities in (
@@ -253,24 +318,75 @@ TASKS = (
             ("2.6", "Гіроскоп у кардановому підвісі: кутові швидкості рамок і ротора", solve_gimbal_rates, ()),
         )
     ),
-    Task.from_table("2.7", "Швидкість і прискорення точки в обертовому тілі", "tasks_2_7.csv", symbolic_solver("2.7", solve_point)),
-    Task.from_table("2.8", "Турбіна корабля: сила в підшипниках від гіроскопічного моменту", "tasks_2_8.csv",
-                    partial(_solve_bearing_force, "tasks_2_8.csv", "2.8", "pitch"), _FORCE, answers="answers_2_8.csv"),
-    Task.from_table("2.9", "Гребні колеса пароплава: сила в підшипниках", "tasks_2_9.csv",
-                    partial(_solve_bearing_force, "tasks_2_9.csv", "2.9", "roll"), _FORCE, answers="answers_2_9.csv"),
-    Task.from_table("2.10", "Горизонтальний гіроскоп, нерухомий відносно поверхні планети", "tasks_2_10.csv",
-                    partial(_solve_holding_moment, "tasks_2_10.csv", "2.10", False), _HOLD, label=_planet_label, answers="answers_2_10.csv"),
-    Task.from_table("2.11", "Вертикальний гіроскоп, нерухомий відносно поверхні планети", "tasks_2_11.csv",
-                    partial(_solve_holding_moment, "tasks_2_11.csv", "2.11", True), _HOLD, label=_planet_label, answers="answers_2_11.csv"),
-    Task.from_table("2.12", "Нутація після ударного імпульсу", "tasks_2_12.csv", _solve_impulse_nutation, _NUTATION, answers="answers_2_12.csv"),
-    Task.from_table("2.13", "Вимушена прецесія і нутація після раптово прикладеного моменту", "tasks_2_13.csv", _solve_step_nutation,
-                    (*_NUTATION, Quantity("omega_pr", "кутова швидкість прецесії", "deg/h")), answers="answers_2_13.csv"),
+    Task.from_table(
+        "2.7", "Швидкість і прискорення точки в обертовому тілі", "tasks_2_7.csv", symbolic_solver("2.7", solve_point)
+    ),
+    Task.from_table(
+        "2.8",
+        "Турбіна корабля: сила в підшипниках від гіроскопічного моменту",
+        "tasks_2_8.csv",
+        partial(_solve_bearing_force, "tasks_2_8.csv", "2.8", "pitch"),
+        _FORCE,
+        answers="answers_2_8.csv",
+    ),
+    Task.from_table(
+        "2.9",
+        "Гребні колеса пароплава: сила в підшипниках",
+        "tasks_2_9.csv",
+        partial(_solve_bearing_force, "tasks_2_9.csv", "2.9", "roll"),
+        _FORCE,
+        answers="answers_2_9.csv",
+    ),
+    Task.from_table(
+        "2.10",
+        "Горизонтальний гіроскоп, нерухомий відносно поверхні планети",
+        "tasks_2_10.csv",
+        partial(_solve_holding_moment, "tasks_2_10.csv", "2.10", False),
+        _HOLD,
+        label=_planet_label,
+        answers="answers_2_10.csv",
+    ),
+    Task.from_table(
+        "2.11",
+        "Вертикальний гіроскоп, нерухомий відносно поверхні планети",
+        "tasks_2_11.csv",
+        partial(_solve_holding_moment, "tasks_2_11.csv", "2.11", True),
+        _HOLD,
+        label=_planet_label,
+        answers="answers_2_11.csv",
+    ),
+    Task.from_table(
+        "2.12",
+        "Нутація після ударного імпульсу",
+        "tasks_2_12.csv",
+        _solve_impulse_nutation,
+        _NUTATION,
+        answers="answers_2_12.csv",
+    ),
+    Task.from_table(
+        "2.13",
+        "Вимушена прецесія і нутація після раптово прикладеного моменту",
+        "tasks_2_13.csv",
+        _solve_step_nutation,
+        (*_NUTATION, Quantity("omega_pr", "кутова швидкість прецесії", "deg/h")),
+        answers="answers_2_13.csv",
+    ),
     # 2.14*–2.16*: one variant each
     *(
-        Task(id=task_id, title_uk=title_uk, variants=("1",), variant_labels={"1": "єдиний варіант"},
-             solver=lambda variant, overrides=None, _id=task_id: solve_starred(_id, overrides), quantities=quantities)
+        Task(
+            id=task_id,
+            title_uk=title_uk,
+            variants=("1",),
+            variant_labels={"1": "єдиний варіант"},
+            solver=lambda variant, overrides=None, _id=task_id: solve_starred(_id, overrides),
+            quantities=quantities,
+        )
         for task_id, title_uk, quantities in (
-            ("2.14", "Момент, що спричиняє прецесію Землі", (Quantity("M", "момент сил", "N*m"), Quantity("direction", "напрям моменту", ""))),
+            (
+                "2.14",
+                "Момент, що спричиняє прецесію Землі",
+                (Quantity("M", "момент сил", "N*m"), Quantity("direction", "напрям моменту", "")),
+            ),
             ("2.15", "Період прецесії площини місячної орбіти", (Quantity("T_node", "період прецесії", "year"),)),
             ("2.16", "Період вільної нутації Землі", (Quantity("T_nut", "період нутації", "day"),)),
         )

@@ -20,6 +20,7 @@ Examples
 >>> [t.id for t in TASKS], FORMULAS, PROOFS
 (['3.1', '3.2', '3.3', '3.4', '3.5', '3.6'], (), {})
 """
+
 from __future__ import annotations
 
 from gyrolab.course.chapter3 import tasks

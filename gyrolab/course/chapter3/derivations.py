@@ -24,6 +24,7 @@ Examples
 >>> task_3_5(3, angles=sp.symbols("psi vartheta varphi"))["agree"]
 True
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -46,11 +47,29 @@ from gyrolab.mechanics.lagrange import (
     projected_moment_law,
     spin_form,
 )
-from gyrolab.mechanics.models import GIMBAL_INERTIAS, GIMBAL_MOMENTS, J_AXIAL, J_E, MASS, OFFSET, gimbal_gyroscope, gimbal_loads, symmetric_top
+from gyrolab.mechanics.models import (
+    GIMBAL_INERTIAS,
+    GIMBAL_MOMENTS,
+    J_AXIAL,
+    J_E,
+    MASS,
+    OFFSET,
+    gimbal_gyroscope,
+    gimbal_loads,
+    symmetric_top,
+)
 from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, GIMBAL_AXIS_NAMES, RotationSequence, trig_zero
 
-__all__ = ["J1", "J2", "J3", "task_3_4", "task_3_5", "task_3_6", "gimbal_euler_ishlinsky",
-           "gimbal_inertia_coefficients"]
+__all__ = [
+    "J1",
+    "J2",
+    "J3",
+    "task_3_4",
+    "task_3_5",
+    "task_3_6",
+    "gimbal_euler_ishlinsky",
+    "gimbal_inertia_coefficients",
+]
 
 
 # --- tasks 3.1–3.3: the bodies' quantities ------------------------------------------------------------
@@ -124,12 +143,20 @@ def solve_bodies(task_id: str, variant: str) -> Solution:
         # Π for the other vertical axes of table 2.1: only the potential energy changes
         potential = {v: symmetric_top(chain, offset=OFFSET, vertical=v, up=True).potential_energy() for v in (2, 3)}
         symbolic = {
-            "sequence": chain, "Q": r["Q"], "K": r["K"], "T": r["T"],
-            "Pi": {1: r["Pi"], **potential}, "inertia_about_pole": r["inertia_about_pole"],
+            "sequence": chain,
+            "Q": r["Q"],
+            "K": r["K"],
+            "T": r["T"],
+            "Pi": {1: r["Pi"], **potential},
+            "inertia_about_pole": r["inertia_about_pole"],
         }
     else:
         r = task_3_3()
-        symbolic = {"sequence": r["system"].chain, "K": {"outer": r["K2"], "inner": r["K1"], "rotor": r["K"]}, "T": r["T"]}
+        symbolic = {
+            "sequence": r["system"].chain,
+            "K": {"outer": r["K2"], "inner": r["K1"], "rotor": r["K"]},
+            "T": r["T"],
+        }
     return Solution(task_id, variant, (), (), {}, {}, symbolic)
 
 
@@ -160,8 +187,13 @@ def task_3_4(variant) -> dict:
     forms = {}
     for frame in (0, 2, 3):
         forms[frame] = moment_law(
-            system.angular_momentum(frame=frame), system.frame_omega(frame), system.to_frame(M_K, 2, frame), system.t,
-            axes=tuple(AXIS_NAMES[frame]), frame=FRAME_NAMES[frame], units=units,
+            system.angular_momentum(frame=frame),
+            system.frame_omega(frame),
+            system.to_frame(M_K, 2, frame),
+            system.t,
+            axes=tuple(AXIS_NAMES[frame]),
+            frame=FRAME_NAMES[frame],
+            units=units,
             title=f"Закон моментів в осях {FRAME_NAMES[frame]} (${' '.join(AXIS_NAMES[frame])}$)",
         )
     lagrange = lagrange_equations(LagrangeModel.from_system(system, loads=[Load("тіло", MOMENTS_K, 2)]))
@@ -173,8 +205,15 @@ def task_3_4(variant) -> dict:
     }
     for eom in (*forms.values(), lagrange):
         eom.check_dimensions()
-    return {"system": system, "fixed": forms[0], "companion": forms[2], "rotor": forms[3], "lagrange": lagrange,
-            "agree": agree, "axes_determinant": tidy(axis_matrix(system, 0).det())}
+    return {
+        "system": system,
+        "fixed": forms[0],
+        "companion": forms[2],
+        "rotor": forms[3],
+        "lagrange": lagrange,
+        "agree": agree,
+        "axes_determinant": tidy(axis_matrix(system, 0).det()),
+    }
 
 
 def task_3_5(variant, vertical=1, up=True, angles=None, moving_pole=False) -> dict:
@@ -202,14 +241,26 @@ def task_3_5(variant, vertical=1, up=True, angles=None, moving_pole=False) -> di
     rho_K = system.center_of_mass(body, 2)
     inertia_force = system.to_frame(system.pole_acceleration, 0, 2) - system.gravity(2)
     rhs = tidy(M_K - MASS * cross(rho_K, inertia_force))
-    law = moment_law(system.rotational_angular_momentum(body, 2), system.frame_omega(2), rhs, system.t,
-                     axes=tuple(AXIS_NAMES[2]), frame="K", units=units,
-                     title="Закон моментів у супутніх осях K (3.10) з моментом сили тяжіння і сили інерції полюса")
+    law = moment_law(
+        system.rotational_angular_momentum(body, 2),
+        system.frame_omega(2),
+        rhs,
+        system.t,
+        axes=tuple(AXIS_NAMES[2]),
+        frame="K",
+        units=units,
+        title="Закон моментів у супутніх осях K (3.10) з моментом сили тяжіння і сили інерції полюса",
+    )
     agree = equations_equivalent(gilbert.residuals, law.residuals, axis_matrix(system, 2).T)
     gilbert.check_dimensions()
     law.check_dimensions()
-    return {"system": system, "gilbert": gilbert, "moment_law": law, "agree": agree,
-            "spin_form": spin_form(system, gilbert, body.name)}
+    return {
+        "system": system,
+        "gilbert": gilbert,
+        "moment_law": law,
+        "agree": agree,
+        "spin_form": spin_form(system, gilbert, body.name),
+    }
 
 
 def gimbal_euler_ishlinsky(system: BodySystem | None = None, loads=None) -> EquationsOfMotion:
@@ -221,25 +272,45 @@ def gimbal_euler_ishlinsky(system: BodySystem | None = None, loads=None) -> Equa
     outer, inner, rotor = system.bodies
     reaction = sp.Matrix([sp.Symbol("N_{x_1}"), 0, sp.Symbol("N_{z_1}")])
     d = Derivation("Гіроскоп у кардановому підвісі: спосіб Ейлера–Ішлинського")
-    d.step("реакція зовнішньої рамки на внутрішню: підшипники внутрішньої осі не передають моменту навколо неї",
-           sp.Eq(sp.Symbol(r"\mathbf{N}_{1}"), reaction, evaluate=False))
-    h_l, h_r = projected_moment_law(system, [rotor], 2, 3, loads, d=d, text="ротор: проєкція закону моментів на головну вісь z₁")
+    d.step(
+        "реакція зовнішньої рамки на внутрішню: підшипники внутрішньої осі не передають моменту навколо неї",
+        sp.Eq(sp.Symbol(r"\mathbf{N}_{1}"), reaction, evaluate=False),
+    )
+    h_l, h_r = projected_moment_law(
+        system, [rotor], 2, 3, loads, d=d, text="ротор: проєкція закону моментів на головну вісь z₁"
+    )
     e = [projected_moment_law(system, [inner, rotor], 2, k, loads, reaction) for k in (1, 2, 3)]
     for k, (l_, r_) in enumerate(e):
-        d.step(f"ротор і внутрішня рамка, осі внутрішньої рамки: проєкція на ${GIMBAL_AXIS_NAMES[2][k]}$", sp.Eq(dotted(l_), dotted(r_), evaluate=False))
+        d.step(
+            f"ротор і внутрішня рамка, осі внутрішньої рамки: проєкція на ${GIMBAL_AXIS_NAMES[2][k]}$",
+            sp.Eq(dotted(l_), dotted(r_), evaluate=False),
+        )
     solved = sp.solve([sp.Eq(e[0][0], e[0][1]), sp.Eq(e[2][0], e[2][1])], list(reaction[::2]), dict=True)[0]
     d.step("реакції з проєкцій на x₁ і z₁", sp.Eq(reaction, dotted(reaction.subs(solved)), evaluate=False))
     back = -system.to_frame(reaction, 2, 1)
     a_l, a_r = projected_moment_law(system, [outer], 1, 1, loads, back)
-    d.step("зовнішня рамка навколо зовнішньої осі x₂, з реакцією внутрішньої рамки", sp.Eq(dotted(a_l), dotted(a_r), evaluate=False))
+    d.step(
+        "зовнішня рамка навколо зовнішньої осі x₂, з реакцією внутрішньої рамки",
+        sp.Eq(dotted(a_l), dotted(a_r), evaluate=False),
+    )
     a_r = a_r.subs(solved)
-    moved = tidy(a_l - (a_r - sum((x for x in sp.Add.make_args(sp.expand(a_r)) if not x.atoms(sp.Derivative)), sp.Integer(0))))
+    moved = tidy(
+        a_l - (a_r - sum((x for x in sp.Add.make_args(sp.expand(a_r)) if not x.atoms(sp.Derivative)), sp.Integer(0)))
+    )
     raw_alpha = a_l - a_r
     alpha_l = tidy(moved)
     alpha_r = tidy(alpha_l - raw_alpha)
-    checked_step(d, "підставляємо реакції: рівняння для α", sp.Eq(dotted(alpha_l), dotted(alpha_r), evaluate=False), raw_alpha, alpha_l - alpha_r)
+    checked_step(
+        d,
+        "підставляємо реакції: рівняння для α",
+        sp.Eq(dotted(alpha_l), dotted(alpha_r), evaluate=False),
+        raw_alpha,
+        alpha_l - alpha_r,
+    )
     units = {**system.units(), **{m: "N*m" for m in GIMBAL_MOMENTS}}
-    return EquationsOfMotion(d.title, system.coordinates, (alpha_l, e[1][0], h_l), (alpha_r, e[1][1], h_r), d, units, "N*m")
+    return EquationsOfMotion(
+        d.title, system.coordinates, (alpha_l, e[1][0], h_l), (alpha_r, e[1][1], h_r), d, units, "N*m"
+    )
 
 
 def _gimbal_moment_law(system: BodySystem, loads) -> EquationsOfMotion:
@@ -248,12 +319,18 @@ def _gimbal_moment_law(system: BodySystem, loads) -> EquationsOfMotion:
     outer, inner, rotor = system.bodies
     d = Derivation("Гіроскоп у кардановому підвісі: закон моментів")
     eqs = [
-        projected_moment_law(system, [outer, inner, rotor], 1, 1, loads, d=d, text="увесь гіроскоп: проєкція на зовнішню вісь x₂"),
-        projected_moment_law(system, [inner, rotor], 2, 2, loads, d=d, text="ротор з внутрішньою рамкою: проєкція на внутрішню вісь y₁"),
+        projected_moment_law(
+            system, [outer, inner, rotor], 1, 1, loads, d=d, text="увесь гіроскоп: проєкція на зовнішню вісь x₂"
+        ),
+        projected_moment_law(
+            system, [inner, rotor], 2, 2, loads, d=d, text="ротор з внутрішньою рамкою: проєкція на внутрішню вісь y₁"
+        ),
         projected_moment_law(system, [rotor], 2, 3, loads, d=d, text="ротор: проєкція на головну вісь z₁"),
     ]
     units = {**system.units(), **{m: "N*m" for m in GIMBAL_MOMENTS}}
-    return EquationsOfMotion(d.title, system.coordinates, tuple(l for l, _ in eqs), tuple(r for _, r in eqs), d, units, "N*m")
+    return EquationsOfMotion(
+        d.title, system.coordinates, tuple(l for l, _ in eqs), tuple(r for _, r in eqs), d, units, "N*m"
+    )
 
 
 def gimbal_inertia_coefficients(system: BodySystem | None = None) -> dict:
@@ -318,10 +395,16 @@ def task_3_6() -> dict:
     for eq in reduced.equations:
         d.step("рівняння", dotted(eq))
     reduced.check_dimensions()
-    return {"system": system, "lagrange": lagrange, "euler_ishlinsky": ishlinsky, "moment_law": law,
-            "agree": agree, "spin_form": spun, "reduced": reduced, "inertias": gimbal_inertia_coefficients(system)}
-
-
+    return {
+        "system": system,
+        "lagrange": lagrange,
+        "euler_ishlinsky": ishlinsky,
+        "moment_law": law,
+        "agree": agree,
+        "spin_form": spun,
+        "reduced": reduced,
+        "inertias": gimbal_inertia_coefficients(system),
+    }
 
 
 @disk_cached  # in memory, Task.solve keeps each variant's solution
@@ -336,7 +419,12 @@ def solve_equations(task_id: str, variant: str) -> Solution:
         methods = {"gilbert": r["gilbert"], "moment_law": r["moment_law"], "spin_form": r["spin_form"]}
     else:
         r = task_3_6()
-        methods = {"euler_ishlinsky": r["euler_ishlinsky"], "moment_law": r["moment_law"], "lagrange": r["lagrange"], "reduced": r["reduced"]}
+        methods = {
+            "euler_ishlinsky": r["euler_ishlinsky"],
+            "moment_law": r["moment_law"],
+            "lagrange": r["lagrange"],
+            "reduced": r["reduced"],
+        }
     agree = all(r["agree"].values())
     symbolic = {"sequence": r["system"].chain, "methods": methods, "agree": r["agree"]}
     if "inertias" in r:

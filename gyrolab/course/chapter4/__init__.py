@@ -19,6 +19,7 @@ Examples
 >>> [f.symbol for derive in DERIVED_FORMULAS for f in derive()]
 ['omega_1', 'omega_2']
 """
+
 from __future__ import annotations
 
 from gyrolab.course.chapter4 import derivations, errata, formulas, tasks
@@ -30,8 +31,13 @@ TASKS = tasks.TASKS
 #: The chapter's formulas: section 4.1's list (with chapter 2's spin rate, angular momentum and (4.1) = (2.18)), the
 #: printed forms kept beside the corrected ones, and the helpers of task 4.9.
 FORMULAS = (
-    *formulas.FORMULAS, formulas.gimbal_J2_printed, formulas.rate_gyro_vibration_error_printed,
-    formulas.schuler_frequency_from_density_printed, tasks.overload_x, tasks.overload_z, tasks.drift_rate_magnitude,
+    *formulas.FORMULAS,
+    formulas.gimbal_J2_printed,
+    formulas.rate_gyro_vibration_error_printed,
+    formulas.schuler_frequency_from_density_printed,
+    tasks.overload_x,
+    tasks.overload_z,
+    tasks.drift_rate_magnitude,
 )
 #: Functions without arguments that derive further formulas (seconds each: called when the formula index is built):
 #: the exact frequencies of the gyropendulum.

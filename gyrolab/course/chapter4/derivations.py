@@ -9,17 +9,18 @@
 
 Every claimed identity is checked by sympy when the derivation is built (:class:`~gyrolab.core.derivation.Derivation`).
 """
+
 from __future__ import annotations
 
 from functools import lru_cache
 
 import sympy as sp
 
-from gyrolab.core.notation.expressions import expression_latex
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.derivation import Derivation
 from gyrolab.core.formula import Formula
 from gyrolab.core.invariants import InvariantError
+from gyrolab.core.notation.expressions import expression_latex
 from gyrolab.course.chapter2.derivations import period_average
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.formulas import H, J_ep, g_pl, l, m
@@ -63,7 +64,8 @@ def derive_gyropendulum_frequencies(centre_below: bool = True):
     d = Derivation(f"Частоти власних коливань {name}")
     d.step(
         r"лінеаризовані рівняння малих коливань навколо вертикалі, $\alpha, \beta \sim e^{st}$; визначник системи",
-        sp.Eq(sp.Symbol(r"\Delta(s)"), characteristic), check=sp.Eq(system.det(), characteristic),
+        sp.Eq(sp.Symbol(r"\Delta(s)"), characteristic),
+        check=sp.Eq(system.det(), characteristic),
     )
     d.step(r"коливання без наростання: $s = i\omega$", sp.Eq(on_axis, 0))
     if len(roots) != 2:
@@ -74,12 +76,17 @@ def derive_gyropendulum_frequencies(centre_below: bool = True):
     stable = mglp / (Jp * w2)
     d.step(
         r"отже $\omega_1 = mgl/(J'_e\omega_2)$ — та сама частота без різниці близьких чисел (для швидкого ротора)",
-        sp.Eq(sp.Symbol(r"\omega_1"), stable), check=sp.Eq(w1, stable),
+        sp.Eq(sp.Symbol(r"\omega_1"), stable),
+        check=sp.Eq(w1, stable),
     )
     w1 = stable
     slow = sp.limit(w1 * Hp, Hp, sp.oo)
     fast = sp.limit(w2 / Hp, Hp, sp.oo)
-    d.step(r"швидкий ротор, $H \to \infty$: менша частота — (4.2)", sp.Eq(sp.Limit(w1 * Hp, Hp, sp.oo), mglp), check=sp.Eq(slow, mglp))
+    d.step(
+        r"швидкий ротор, $H \to \infty$: менша частота — (4.2)",
+        sp.Eq(sp.Limit(w1 * Hp, Hp, sp.oo), mglp),
+        check=sp.Eq(slow, mglp),
+    )
     d.step(r"більша частота — (4.3)", sp.Eq(sp.Limit(w2 / Hp, Hp, sp.oo), 1 / Jp), check=sp.Eq(fast, 1 / Jp))
     plain = {Hp: H, Jp: J_ep, mglp: m * g_pl * l}
     return d, (w1.subs(plain), w2.subs(plain))
@@ -93,14 +100,36 @@ def exact_gyropendulum_frequencies(centre_below: bool = True) -> tuple[Formula, 
 @lru_cache(maxsize=None)  # in memory: a Formula compiles its numeric function once; disk keeps the derivation
 def _exact_formulas(centre_below: bool) -> tuple[Formula, Formula]:
     _, (w1, w2) = derive_gyropendulum_frequencies(centre_below)
-    condition = "точно для лінеаризованих рівнянь" + ("" if centre_below else r"; коливання стійкі, якщо $H^2 > 4J'_e mgl$")
+    condition = "точно для лінеаризованих рівнянь" + (
+        "" if centre_below else r"; коливання стійкі, якщо $H^2 > 4J'_e mgl$"
+    )
     # H, J'_e and mgl are positive (the derivation's assumptions); the top's roots are real only while it is stable
     domain = tuple((name, "positive") for name in ("H", J_ep.name, "m", "g_pl", "l"))
     if not centre_below:
         domain += ((H**2 - 4 * J_ep * m * g_pl * l, "positive"),)
     return (
-        Formula("omega_1", w1, "rad/s", "4.2", "менша частота (точно)", domain, condition_uk=condition, section="4.1.1", note="точно"),
-        Formula("omega_2", w2, "rad/s", "4.3", "більша частота (точно)", domain, condition_uk=condition, section="4.1.1", note="точно"),
+        Formula(
+            "omega_1",
+            w1,
+            "rad/s",
+            "4.2",
+            "менша частота (точно)",
+            domain,
+            condition_uk=condition,
+            section="4.1.1",
+            note="точно",
+        ),
+        Formula(
+            "omega_2",
+            w2,
+            "rad/s",
+            "4.3",
+            "більша частота (точно)",
+            domain,
+            condition_uk=condition,
+            section="4.1.1",
+            note="точно",
+        ),
     )
 
 
@@ -120,16 +149,27 @@ def derive_thin_rim_impact():
     theta_ratio = sp.simplify(theta.subs(b, b / 2) / theta)
     x = sp.Symbol("x", positive=True)  # b/r
     d = Derivation("Задача 4.19*: ротор-обід удвічі вужчий")
-    d.step(r"обід радіуса $r$, ширини $b$, товщини $\delta$: маса і моменти інерції", sp.Eq(sp.Tuple(sp.Symbol("m"), sp.Symbol("J"), sp.Symbol("J_e")), sp.Tuple(mass, J, J_e)))
-    d.step(r"частота нутації (4.1) $\lambda = J\Omega/J_e$ і амплітуда після удару (2.19) $\vartheta_m = S/H$ (на стільки ж зсувається й середнє положення осі)", sp.Eq(sp.Tuple(sp.Symbol("lambda"), sp.Symbol("vartheta_m")), sp.Tuple(sp.simplify(lam), theta)))
+    d.step(
+        r"обід радіуса $r$, ширини $b$, товщини $\delta$: маса і моменти інерції",
+        sp.Eq(sp.Tuple(sp.Symbol("m"), sp.Symbol("J"), sp.Symbol("J_e")), sp.Tuple(mass, J, J_e)),
+    )
+    d.step(
+        r"частота нутації (4.1) $\lambda = J\Omega/J_e$ і амплітуда після удару (2.19) $\vartheta_m = S/H$ (на стільки ж зсувається й середнє положення осі)",
+        sp.Eq(sp.Tuple(sp.Symbol("lambda"), sp.Symbol("vartheta_m")), sp.Tuple(sp.simplify(lam), theta)),
+    )
     d.step(r"відношення частот після і до ($b \to b/2$)", sp.Eq(sp.Symbol(r"{\lambda'}/{\lambda}"), lam_ratio))
     in_x = sp.cancel(lam_ratio.subs(b, x * r))  # a rational function of x = b/r, regular at 0
     series = in_x.subs(x, 0) + sp.cancel(in_x.diff(x, 2)).subs(x, 0) / 2 * x**2
     d.step(
         r"для вузького обода ($x = b/r \ll 1$) частота майже не змінюється, наближено (для довгої труби, $b \gg r$, відношення прямує до 4)",
-        sp.Eq(sp.Symbol(r"{\lambda'}/{\lambda}"), series), check=sp.Eq(in_x.subs(x, 0), 1),
+        sp.Eq(sp.Symbol(r"{\lambda'}/{\lambda}"), series),
+        check=sp.Eq(in_x.subs(x, 0), 1),
     )
-    d.step(r"відношення амплітуд: маса, а з нею $H$, удвічі менші", sp.Eq(sp.Symbol(r"{\vartheta_m'}/{\vartheta_m}"), theta_ratio), check=sp.Eq(theta_ratio, 2))
+    d.step(
+        r"відношення амплітуд: маса, а з нею $H$, удвічі менші",
+        sp.Eq(sp.Symbol(r"{\vartheta_m'}/{\vartheta_m}"), theta_ratio),
+        check=sp.Eq(theta_ratio, 2),
+    )
     return d, lam_ratio, theta_ratio
 
 
@@ -150,8 +190,14 @@ def derive_gimbal_impacts():
     equations = (A * alpha.diff(t, 2) + H * beta.diff(t), J3 * beta.diff(t, 2) - H * alpha.diff(t))
     lam = H / sp.sqrt(A * J3)
     d = Derivation("Задача 4.20*: удар навколо внутрішньої і навколо зовнішньої осі")
-    d.step(r"лінеаризовані рівняння після удару ($\beta = 0$, $A = J_1 + J_2$)", sp.Tuple(*(sp.Eq(e, 0) for e in equations)))
-    d.step(r"для швидкостей $p = \dot\alpha$, $q = \dot\beta$: $\ddot q = -\lambda^2 q$ — гармонічні коливання з частотою (4.4) за $\beta^* = 0$", sp.Eq(sp.Symbol("lambda"), lam))
+    d.step(
+        r"лінеаризовані рівняння після удару ($\beta = 0$, $A = J_1 + J_2$)",
+        sp.Tuple(*(sp.Eq(e, 0) for e in equations)),
+    )
+    d.step(
+        r"для швидкостей $p = \dot\alpha$, $q = \dot\beta$: $\ddot q = -\lambda^2 q$ — гармонічні коливання з частотою (4.4) за $\beta^* = 0$",
+        sp.Eq(sp.Symbol("lambda"), lam),
+    )
     motions = {}
     for axis, (p0, q0) in (("outer", (impulse / A, 0)), ("inner", (0, impulse / J3))):
         p = p0 * sp.cos(lam * t) - H / (A * lam) * q0 * sp.sin(lam * t)
@@ -166,10 +212,22 @@ def derive_gimbal_impacts():
             f"удар навколо {where} осі: $\\dot\\alpha(0) = {expression_latex(p0)}$, $\\dot\\beta(0) = {expression_latex(q0)}$; розв’язок (підстановка в рівняння дає нуль)",
             sp.Eq(sp.Tuple(sp.Symbol("alpha"), sp.Symbol("beta")), sp.Tuple(a_t, b_t)),
         )
-    mean = {axis: tuple(sp.cancel(sp.integrate(q, (t, 0, 2 * sp.pi / lam)) * lam / (2 * sp.pi)) for q in m) for axis, m in motions.items()}
+    mean = {
+        axis: tuple(sp.cancel(sp.integrate(q, (t, 0, 2 * sp.pi / lam)) * lam / (2 * sp.pi)) for q in m)
+        for axis, m in motions.items()
+    }
     d.step(
         r"середнє за період (зсув осі): удар змінює середній кут *іншої* осі на $S/H$",
-        sp.Eq(sp.Tuple(*(sp.Symbol(rf"{{\bar\{angle}_{{\text{{{axis}}}}}}}") for axis in ("зовн", "внутр") for angle in ("alpha", "beta"))), sp.Tuple(*mean["outer"], *mean["inner"])),
+        sp.Eq(
+            sp.Tuple(
+                *(
+                    sp.Symbol(rf"{{\bar\{angle}_{{\text{{{axis}}}}}}}")
+                    for axis in ("зовн", "внутр")
+                    for angle in ("alpha", "beta")
+                )
+            ),
+            sp.Tuple(*mean["outer"], *mean["inner"]),
+        ),
         check=sp.Eq(sp.Tuple(*mean["outer"], *mean["inner"]), sp.Tuple(0, impulse / H, -impulse / H, 0)),
     )
     return d, motions
@@ -180,7 +238,9 @@ def gimbal_massless_limit(J2: Formula) -> sp.Expr:
     frames = {S.J_2X: 0, S.J_1X: 0, S.J_1Y: 0, S.J_1Z: 0}
     A = S.gimbal_A.expr.subs({S.J_1: S.gimbal_J1.expr, S.J_2: J2.expr}).subs(frames).subs(S.beta_s, 0)
     J3 = S.gimbal_J3.expr.subs(frames)
-    return sp.simplify(sp.powdenest(S.gimbal_nutation_frequency.expr.subs({S.A: A, S.J_3: J3, S.beta_s: 0}), force=True))
+    return sp.simplify(
+        sp.powdenest(S.gimbal_nutation_frequency.expr.subs({S.A: A, S.J_3: J3, S.beta_s: 0}), force=True)
+    )
 
 
 @disk_cached
@@ -199,8 +259,18 @@ def derive_rate_gyro_vibration_error():
     error = sp.expand(-c * beta_2 / H - u_x)
     mean = period_average(error, (theta,))
     d = Derivation("Похибка гіротахометра від кутової вібрації (4.13)")
-    d.step(r"складові кутової швидкості уздовж вхідної осі й осі обертання, $u = u_m\sin\nu t$ під 45°", sp.Eq(sp.Symbol("u_x"), u_x))
-    d.step(r"квазістатичний показ: $c\beta = -H(u_x + u_z\beta)$, до другого порядку", sp.Eq(sp.Symbol(r"\beta"), sp.expand(beta_2)))
+    d.step(
+        r"складові кутової швидкості уздовж вхідної осі й осі обертання, $u = u_m\sin\nu t$ під 45°",
+        sp.Eq(sp.Symbol("u_x"), u_x),
+    )
+    d.step(
+        r"квазістатичний показ: $c\beta = -H(u_x + u_z\beta)$, до другого порядку",
+        sp.Eq(sp.Symbol(r"\beta"), sp.expand(beta_2)),
+    )
     d.step(r"похибка показу $-c\beta/H - u_x$", sp.Eq(sp.Symbol(r"\Delta{}u"), error))
-    d.step("середнє за період", sp.Eq(sp.Symbol(r"\langle\Delta{}u\rangle"), mean), check=sp.Eq(sp.Abs(mean), H * u_m**2 / (4 * c)))
+    d.step(
+        "середнє за період",
+        sp.Eq(sp.Symbol(r"\langle\Delta{}u\rangle"), mean),
+        check=sp.Eq(sp.Abs(mean), H * u_m**2 / (4 * c)),
+    )
     return d, mean

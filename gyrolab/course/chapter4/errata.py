@@ -12,6 +12,7 @@ Examples
 >>> e["J2"], e["printed_J2"], e["printed_minus_ours"]
 (J_1X - J_1Z + J_e, J_1X + J_1Y - J_e, J_1Y + J_1Z - 2*J_e)
 """
+
 from __future__ import annotations
 
 import math
@@ -43,7 +44,10 @@ def j2_evidence() -> dict:
     printed = {"J1": J2X + J1Z, "J2": J1X + J1Y - J_E, "J3": J1Y + J_E}
     beta = sp.Function("beta")(sp.Symbol("t"))
     return {
-        "A": c["A"], "J1": c["J1"], "J2": c["J2"], "J3": c["J3"],
+        "A": c["A"],
+        "J1": c["J1"],
+        "J2": c["J2"],
+        "J3": c["J3"],
         "printed_J2": printed["J2"],
         "printed_minus_ours": sp.expand(printed["J2"] - c["J2"]),
         "J1_agrees": sp.expand(printed["J1"] - c["J1"]) == 0,
@@ -60,21 +64,34 @@ def j2_erratum_text() -> str:
     check(e["printed_minus_ours"] != 0, "the printed J₂ should differ from the one in T")
     check(e["J1_agrees"] and e["J3_agrees"], "the printed J₁ and J₃ should be the ones in T")
     text = {k: f"${expression_latex(e[k])}$" for k in ("J1", "J2", "printed_J2", "printed_minus_ours", "A_at_beta_0")}
-    return (f"коефіцієнт при α̇²/2 у кінетичній енергії гіроскопа в кардановому підвісі — A(β) = {text['J1']} + ({text['J2']}) cos²β, "
-            f"отже J₂ = {text['J2']}, а надруковане J₂ = {text['printed_J2']} більше на {text['printed_minus_ours']}; "
-            f"за β = 0 момент інерції навколо зовнішньої осі A(0) = {text['A_at_beta_0']}; J₁ і J₃ збігаються")
+    return (
+        f"коефіцієнт при α̇²/2 у кінетичній енергії гіроскопа в кардановому підвісі — A(β) = {text['J1']} + ({text['J2']}) cos²β, "
+        f"отже J₂ = {text['J2']}, а надруковане J₂ = {text['printed_J2']} більше на {text['printed_minus_ours']}; "
+        f"за β = 0 момент інерції навколо зовнішньої осі A(0) = {text['A_at_beta_0']}; J₁ і J₃ збігаються"
+    )
 
 
 @disk_cached
 def _check_gimbal_J2() -> str:
     printed, ours = gimbal_massless_limit(S.gimbal_J2_printed), gimbal_massless_limit(S.gimbal_J2)
-    check(sp.simplify(ours - S.H / S.J_e) == 0, f"with the J₂ from T, λ should be H/J_e for massless frames; got {ours}")
-    check(printed.has(sp.I) or sp.simplify(printed - S.H / S.J_e) != 0, f"the printed J₂ should not give H/J_e; got {printed}")
+    check(
+        sp.simplify(ours - S.H / S.J_e) == 0, f"with the J₂ from T, λ should be H/J_e for massless frames; got {ours}"
+    )
+    check(
+        printed.has(sp.I) or sp.simplify(printed - S.H / S.J_e) != 0,
+        f"the printed J₂ should not give H/J_e; got {printed}",
+    )
     # the same J₂ comes out of the gimbal gyroscope's kinetic energy (chapter 3)
     derived = j2_evidence()["J2"]
     by_name = {sym.name: sym for sym in derived.free_symbols}  # the same names, maybe other assumptions
-    check(sp.expand(derived - S.gimbal_J2.expr.xreplace({sym: by_name.get(sym.name, sym) for sym in S.gimbal_J2.expr.free_symbols})) == 0,
-          f"the J₂ of (4.4) as corrected should be the one in T, {derived}")
+    check(
+        sp.expand(
+            derived
+            - S.gimbal_J2.expr.xreplace({sym: by_name.get(sym.name, sym) for sym in S.gimbal_J2.expr.free_symbols})
+        )
+        == 0,
+        f"the J₂ of (4.4) as corrected should be the one in T, {derived}",
+    )
     return (
         f"для рамок без інерції за β* = 0 надруковане J₂ дає λ = {expression_text(printed)} — уявну частоту (A = −Jₑ < 0), "
         f"а J₂ = $J_{{1X}} + J_e - J_{{1Z}}$ дає λ = {expression_text(ours)}, тобто (4.1). Кінетична енергія (розділ 3): {j2_erratum_text()}"
@@ -88,7 +105,9 @@ def _check_rate_gyro_vibration() -> str:
     printed = S.rate_gyro_vibration_error_printed.expr.subs({S.H: H, S.c: c, S.u_m: u_m})
     check(sp.simplify(sp.Abs(mean) - printed / 2) == 0, f"the mean error should be half the printed (4.13); got {mean}")
     per_component = sp.simplify(sp.Abs(mean).subs(u_m, sp.sqrt(2) * u_m))  # u_m as each component's amplitude
-    check(sp.simplify(per_component - printed) == 0, "with u_m per component the mean error should be the printed (4.13)")
+    check(
+        sp.simplify(per_component - printed) == 0, "with u_m per component the mean error should be the printed (4.13)"
+    )
     return (
         f"середня квазістатична похибка |⟨Δu⟩| = {expression_text(sp.Abs(mean))}, удвічі менша за надруковану {expression_text(printed)}; "
         f"надрукована виходить, якщо uₘ — амплітуда кожної складової, за віссю x і за віссю z, а не вібрації навколо осі під 45°"
@@ -107,9 +126,14 @@ def _check_schuler_density() -> str:
     printed_ratios, corrected_ratios = [r for _, r, _ in rows], [c for _, _, c in rows]
     # the printed form misses √π ≈ 1.77 for every planet; the corrected one agrees with √(g/R) as well as
     # the tables' own g, R and ρ agree with each other (within 2 % for the terrestrial planets; Saturn's ρ is erratum D-saturn-density)
-    check(all(abs(r - 1) > 0.35 for r in printed_ratios), f"the printed (4.21) should miss √π for every planet: {printed_ratios}")
-    check(all(abs(c - 1) < 0.02 for p, _, c in rows if p.id in ("mercury", "venus", "earth", "moon", "mars")),
-          f"the corrected (4.21) should agree with √(g/R) within 2 % for the terrestrial planets: {corrected_ratios}")
+    check(
+        all(abs(r - 1) > 0.35 for r in printed_ratios),
+        f"the printed (4.21) should miss √π for every planet: {printed_ratios}",
+    )
+    check(
+        all(abs(c - 1) < 0.02 for p, _, c in rows if p.id in ("mercury", "venus", "earth", "moon", "mars")),
+        f"the corrected (4.21) should agree with √(g/R) within 2 % for the terrestrial planets: {corrected_ratios}",
+    )
     earth = next(r for r in rows if r[0].id == "earth")
     return (
         f"для Землі 2√(γρ/3)/√(g/R) = {reader_text(earth[1], '.3f')} ≈ 1/√π = {reader_text(1 / math.sqrt(math.pi), '.3f')}, а 2√(πγρ/3)/√(g/R) = {reader_text(earth[2], '.3f')}. "

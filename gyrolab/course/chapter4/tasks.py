@@ -15,6 +15,7 @@ Examples
 >>> get_task("4.2").solve("3").labels["omega_2"]
 'Зменшиться в 2,5 раза'
 """
+
 from __future__ import annotations
 
 import math
@@ -26,14 +27,14 @@ import sympy as sp
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.formula import Formula
-from gyrolab.core.notation.symbols import symbol_latex
 from gyrolab.core.invariants import InvariantError
+from gyrolab.core.notation.numbers import reader_number, reader_text
+from gyrolab.core.notation.symbols import symbol_latex
+from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber, change_text, parse_printed
 from gyrolab.core.tables import read_table
 from gyrolab.core.task import ANY_FINITE, Calculation, Quantity, Task
 from gyrolab.core.units import Q_, ureg
-from gyrolab.core.notation.numbers import reader_number, reader_text
-from gyrolab.core.notation.words import counted
 from gyrolab.course.chapter2.formulas import planet_rate, spin_momentum, spin_rate
 from gyrolab.course.chapter4 import formulas as S
 from gyrolab.course.chapter4.derivations import exact_gyropendulum_frequencies
@@ -53,7 +54,9 @@ def give_gyropendulum(calc: Calculation, variant: str) -> None:
     calc.give_cell(table, row, "m", "m", "маса гіромаятника", "kg")
     calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
     calc.give_cell(table, row, "l", "l", "зміщення центра мас від точки підвісу", "cm")
-    calc.give("g_pl", f"прискорення вільного падіння {planet.on_uk}", planet.gravity, "m/s^2", digits=planet.digits("gravity"))
+    calc.give(
+        "g_pl", f"прискорення вільного падіння {planet.on_uk}", planet.gravity, "m/s^2", digits=planet.digits("gravity")
+    )
 
 
 def _solve_gyropendulum(variant: str, overrides=None):
@@ -97,16 +100,30 @@ def _solve_top_scaling(variant: str, overrides=None):
     row = table.row("variant", variant)
     factor = parse_printed(row["factor"])
     if row["change"] not in ("increase", "decrease"):
-        raise ValueError(f"tasks_4_2.csv variant {variant}: change must be 'increase' or 'decrease', got {row['change']!r}")
+        raise ValueError(
+            f"tasks_4_2.csv variant {variant}: change must be 'increase' or 'decrease', got {row['change']!r}"
+        )
     scale = factor if row["change"] == "increase" else 1 / factor
     words = "збільшено" if row["change"] == "increase" else "зменшено"
     calc = Calculation(overrides, task_id="4.2")
-    calc.give("s", f"відношення нової відстані l до старої (l {words} в {counted(reader_number(PrintedNumber.parse(row['factor']).text), 'раз')})",
-              Q_(scale, "dimensionless"), "dimensionless", domain="positive")
-    for name, formula, what in (("omega_1", S.gyropendulum_slow_frequency, "менша"), ("omega_2", S.gyropendulum_fast_frequency, "більша")):
+    calc.give(
+        "s",
+        f"відношення нової відстані l до старої (l {words} в {counted(reader_number(PrintedNumber.parse(row['factor']).text), 'раз')})",
+        Q_(scale, "dimensionless"),
+        "dimensionless",
+        domain="positive",
+    )
+    for name, formula, what in (
+        ("omega_1", S.gyropendulum_slow_frequency, "менша"),
+        ("omega_2", S.gyropendulum_fast_frequency, "більша"),
+    ):
         ratio = Formula(
-            name, _top_ratio(formula), "dimensionless", description_uk=f"{what} частота — відношення її значень після зміни й до неї, якщо $ml^2 = J_e$",
-            lhs_latex=f"{{{symbol_latex(name)}}}'/{{{symbol_latex(name)}}}", **formula.citation,
+            name,
+            _top_ratio(formula),
+            "dimensionless",
+            description_uk=f"{what} частота — відношення її значень після зміни й до неї, якщо $ml^2 = J_e$",
+            lhs_latex=f"{{{symbol_latex(name)}}}'/{{{symbol_latex(name)}}}",
+            **formula.citation,
         )
         calc.label(name, change_text(calc.apply(ratio).magnitude))
     return calc.solution("4.2", variant)
@@ -138,7 +155,12 @@ def _planet_symbol(name: str, planet) -> sp.Symbol:
 def planet_symbol_values(planet) -> dict:
     """``{symbol: (description, quantity, display unit, digits)}`` of one planet's data."""
     return {
-        _planet_symbol(name, planet): (what.format(on=planet.on_uk, of=planet.of_uk), get(planet), unit, planet.digits(field) if field else None)
+        _planet_symbol(name, planet): (
+            what.format(on=planet.on_uk, of=planet.of_uk),
+            get(planet),
+            unit,
+            planet.digits(field) if field else None,
+        )
         for name, (what, get, unit, field) in PLANET_SYMBOLS.items()
     }
 
@@ -171,7 +193,9 @@ class Change:
     reason_uk: str = ""
 
 
-def change_ratio(change: Change, scale: Mapping[str, object] | None = None, planets: tuple[str, str] | None = None) -> sp.Expr:
+def change_ratio(
+    change: Change, scale: Mapping[str, object] | None = None, planets: tuple[str, str] | None = None
+) -> sp.Expr:
     """The symbolic ratio new/old of ``change``'s quantity.
 
     ``scale`` multiplies parameters (``{"H": 1/2}``); ``planets`` = (from, to) moves
@@ -240,13 +264,21 @@ class ChangeTask:
             for s in sorted(ratio.free_symbols, key=str):
                 if s.name not in given:
                     what, q, unit, digits = values[s]
-                    calc.give(s.name, what, q, unit, digits=digits)  # planet data: g, R, ρ, ω_pl — positive by their kind
+                    calc.give(
+                        s.name, what, q, unit, digits=digits
+                    )  # planet data: g, R, ρ, ω_pl — positive by their kind
                     given.add(s.name)
             what = "періодів" if ch.period else "значень"
-            value = calc.apply(Formula(
-                ch.result, ratio, "dimensionless", description_uk=f"{ch.label_uk} — відношення {what} після зміни й до неї", lhs_latex=_ratio_latex(ch),
-                **ch.formula.citation,
-            ))
+            value = calc.apply(
+                Formula(
+                    ch.result,
+                    ratio,
+                    "dimensionless",
+                    description_uk=f"{ch.label_uk} — відношення {what} після зміни й до неї",
+                    lhs_latex=_ratio_latex(ch),
+                    **ch.formula.citation,
+                )
+            )
             calc.label(ch.result, change_text(float(value.magnitude)))
             if ch.reason_uk:
                 calc.label(f"{ch.result}_reason", ch.reason_uk)
@@ -257,8 +289,12 @@ class ChangeTask:
         for ch in self.changes:
             quantities += [Quantity(ch.result, ch.label_uk, ""), Quantity(f"{ch.result}_reason", "чому", "")]
         return Task(
-            id=self.id, title_uk=self.title_uk, variants=("1",), variant_labels={"1": "єдиний варіант"},
-            solver=lambda variant, overrides=None: self.solve(variant, overrides), quantities=tuple(quantities),
+            id=self.id,
+            title_uk=self.title_uk,
+            variants=("1",),
+            variant_labels={"1": "єдиний варіант"},
+            solver=lambda variant, overrides=None: self.solve(variant, overrides),
+            quantities=tuple(quantities),
         )
 
 
@@ -282,122 +318,274 @@ _EARTH_MOON = ("earth", "moon")
 _HALF = sp.Rational(1, 2)
 _PENDULUM_POSITIVE = (("m", "positive"), ("g_pl", "positive"), ("l", "positive"))
 _DRY_FRICTION_ERROR = Formula(
-    "delta", sp.Symbol("M_f") / (S.m * S.g_pl * S.l), "rad",
-    description_uk=r"застійна зона від моменту сухого тертя $M_f$: маятниковий момент $mgl\,\delta$ має його переважити", section="4.2.2",
+    "delta",
+    sp.Symbol("M_f") / (S.m * S.g_pl * S.l),
+    "rad",
+    description_uk=r"застійна зона від моменту сухого тертя $M_f$: маятниковий момент $mgl\,\delta$ має його переважити",
+    section="4.2.2",
     domain=(*_PENDULUM_POSITIVE, ("M_f", "nonnegative")),
 )
 _COULOMB_FRICTION_ERROR = Formula(
-    "delta", sp.Symbol("f_r") * S.m * S.g_pl / (S.m * S.g_pl * S.l), "rad",
-    description_uk=r"те саме, якщо тертя кулонове: $M_f = f\,r\,mg$ пропорційний навантаженню на опори", section="4.2.2",
+    "delta",
+    sp.Symbol("f_r") * S.m * S.g_pl / (S.m * S.g_pl * S.l),
+    "rad",
+    description_uk=r"те саме, якщо тертя кулонове: $M_f = f\,r\,mg$ пропорційний навантаженню на опори",
+    section="4.2.2",
     domain=(("l", "positive"), ("f_r", "nonnegative")),  # m·g cancels
 )
-_ELASTIC_DRIFT_FOR_H = Formula("alpha_dot", S.elastic_drift_overload.expr, "rad/s", "4.12", "дрейф від пружного дисбалансу", S.elastic_drift_overload.domain,
-                               section="4.1.2")
+_ELASTIC_DRIFT_FOR_H = Formula(
+    "alpha_dot",
+    S.elastic_drift_overload.expr,
+    "rad/s",
+    "4.12",
+    "дрейф від пружного дисбалансу",
+    S.elastic_drift_overload.domain,
+    section="4.1.2",
+)
 
 CHANGE_TASKS = (
     ChangeTask(
-        "4.3", "Гіромаятник: кутову швидкість власного обертання зменшено вдвічі", "Ω → Ω/2, отже H = JΩ → H/2",
+        "4.3",
+        "Гіромаятник: кутову швидкість власного обертання зменшено вдвічі",
+        "Ω → Ω/2, отже H = JΩ → H/2",
         (
-            Change("omega_1", "менша частота ω₁", S.gyropendulum_slow_frequency, reason_uk="ω₁ = mgl/H обернено пропорційна H."),
-            Change("omega_2", "більша частота ω₂", S.gyropendulum_fast_frequency, reason_uk="ω₂ = H/J′ₑ пропорційна H."),
+            Change(
+                "omega_1",
+                "менша частота ω₁",
+                S.gyropendulum_slow_frequency,
+                reason_uk="ω₁ = mgl/H обернено пропорційна H.",
+            ),
+            Change(
+                "omega_2", "більша частота ω₂", S.gyropendulum_fast_frequency, reason_uk="ω₂ = H/J′ₑ пропорційна H."
+            ),
         ),
         scale={"H": _HALF},
     ),
     ChangeTask(
-        "4.4", "Гіротахометр перенесено із Землі на Місяць", "той самий прилад на Місяці",
-        (Change("T_0", "період власних коливань", S.rate_gyro_frequency, period=True,
-                reason_uk="ω₀ = √(c/J₁) залежить лише від жорсткості пружини й моменту інерції, а не від планети."),),
-        planets=_EARTH_MOON,
-    ),
-    ChangeTask(
-        "4.5", "Гіромаятник перенесено на Місяць", "той самий прилад на Місяці",
+        "4.4",
+        "Гіротахометр перенесено із Землі на Місяць",
+        "той самий прилад на Місяці",
         (
-            Change("omega_1", "менша частота ω₁", S.gyropendulum_slow_frequency, reason_uk="маятниковий момент mgl пропорційний прискоренню вільного падіння."),
-            Change("omega_2", "більша частота ω₂", S.gyropendulum_fast_frequency, reason_uk="нутаційна частота H/J′ₑ від прискорення вільного падіння не залежить."),
+            Change(
+                "T_0",
+                "період власних коливань",
+                S.rate_gyro_frequency,
+                period=True,
+                reason_uk="ω₀ = √(c/J₁) залежить лише від жорсткості пружини й моменту інерції, а не від планети.",
+            ),
         ),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
-        "4.6", "Період Шулера на Місяці і на Землі", "гірокомпас на Місяці замість Землі",
+        "4.5",
+        "Гіромаятник перенесено на Місяць",
+        "той самий прилад на Місяці",
+        (
+            Change(
+                "omega_1",
+                "менша частота ω₁",
+                S.gyropendulum_slow_frequency,
+                reason_uk="маятниковий момент mgl пропорційний прискоренню вільного падіння.",
+            ),
+            Change(
+                "omega_2",
+                "більша частота ω₂",
+                S.gyropendulum_fast_frequency,
+                reason_uk="нутаційна частота H/J′ₑ від прискорення вільного падіння не залежить.",
+            ),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.6",
+        "Період Шулера на Місяці і на Землі",
+        "гірокомпас на Місяці замість Землі",
         (
             Change("T_Sh", "період Шулера (через g і R)", S.schuler_frequency, period=True, reason_uk="T = 2π√(R/g)."),
-            Change("T_Sh_rho", "період Шулера (через густину)", S.schuler_frequency_from_density, period=True,
-                   reason_uk="T = √(3π/(γρ)) залежить лише від середньої густини планети."),
+            Change(
+                "T_Sh_rho",
+                "період Шулера (через густину)",
+                S.schuler_frequency_from_density,
+                period=True,
+                reason_uk="T = √(3π/(γρ)) залежить лише від середньої густини планети.",
+            ),
         ),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
-        "4.7", "Маятниковий гірокомпас перенесено на Місяць", "той самий прилад на тій самій широті Місяця",
-        (Change("T_0", "період власних коливань", S.pendulous_compass_frequency, period=True,
-                reason_uk=r"$\omega_0^2 ∝ g_{\text{pl}}\omega_{\text{pl}}$: на Місяці менші і прискорення вільного падіння, і кутова швидкість обертання."),),
-        planets=_EARTH_MOON,
-    ),
-    ChangeTask(
-        "4.8", "Двоступеневий гірокомпас перенесено на Місяць", "той самий прилад на тій самій широті Місяця",
-        (Change("T_0", "період власних коливань", S.two_degree_compass_frequency, period=True,
-                reason_uk=r"$\omega_0^2 ∝ \omega_{\text{pl}}$: напрямний момент дає лише обертання планети."),),
-        planets=_EARTH_MOON,
-    ),
-    ChangeTask(
-        "4.11", "Гіромаятник на нерухомій основі на екваторі: Земля → Місяць", "нерухома основа (V = 0) на екваторі Місяця",
-        (Change("beta^*", "відхилення на південь", S.gyropendulum_south_error, fixed={"V_E": 0, "V_N": 0, "varphi_g": 0},
-                reason_uk=r"$\beta^* = -H\omega_{\text{pl}}/(m g_{\text{pl}} l)$: відношення $\omega_{\text{pl}}/g_{\text{pl}}$ на Місяці менше, ніж на Землі."),),
-        planets=_EARTH_MOON,
-    ),
-    ChangeTask(
-        "4.12", "Гіромаятник, що швидко рухається на північ по екватору: Земля → Місяць", r"та сама швидкість $V_N$ на екваторі Місяця",
+        "4.7",
+        "Маятниковий гірокомпас перенесено на Місяць",
+        "той самий прилад на тій самій широті Місяця",
         (
-            Change("alpha^*", "відхилення на схід (від руху)", S.gyropendulum_east_error,
-                   reason_uk=r"$\alpha^* = -HV_N/(m g_{\text{pl}} l R_{\text{pl}})$: на Місяці менші і $g_{\text{pl}}$, і $R_{\text{pl}}$ (поки кут $\alpha^*$ малий)."),
-            Change("beta^*", "відхилення на південь (від обертання планети)", S.gyropendulum_south_error, fixed={"V_E": 0, "varphi_g": 0},
-                   reason_uk="як у задачі 4.11: рух на північ цієї складової не змінює."),
+            Change(
+                "T_0",
+                "період власних коливань",
+                S.pendulous_compass_frequency,
+                period=True,
+                reason_uk=r"$\omega_0^2 ∝ g_{\text{pl}}\omega_{\text{pl}}$: на Місяці менші і прискорення вільного падіння, і кутова швидкість обертання.",
+            ),
         ),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
-        "4.13", "Дрейф від пружного дисбалансу, якщо швидкість ротора вдвічі менша", "Ω → Ω/2, отже H → H/2",
-        (Change("alpha_dot", "швидкість дрейфу", _ELASTIC_DRIFT_FOR_H, reason_uk="дрейф (4.12) обернено пропорційний H."),),
+        "4.8",
+        "Двоступеневий гірокомпас перенесено на Місяць",
+        "той самий прилад на тій самій широті Місяця",
+        (
+            Change(
+                "T_0",
+                "період власних коливань",
+                S.two_degree_compass_frequency,
+                period=True,
+                reason_uk=r"$\omega_0^2 ∝ \omega_{\text{pl}}$: напрямний момент дає лише обертання планети.",
+            ),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.11",
+        "Гіромаятник на нерухомій основі на екваторі: Земля → Місяць",
+        "нерухома основа (V = 0) на екваторі Місяця",
+        (
+            Change(
+                "beta^*",
+                "відхилення на південь",
+                S.gyropendulum_south_error,
+                fixed={"V_E": 0, "V_N": 0, "varphi_g": 0},
+                reason_uk=r"$\beta^* = -H\omega_{\text{pl}}/(m g_{\text{pl}} l)$: відношення $\omega_{\text{pl}}/g_{\text{pl}}$ на Місяці менше, ніж на Землі.",
+            ),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.12",
+        "Гіромаятник, що швидко рухається на північ по екватору: Земля → Місяць",
+        r"та сама швидкість $V_N$ на екваторі Місяця",
+        (
+            Change(
+                "alpha^*",
+                "відхилення на схід (від руху)",
+                S.gyropendulum_east_error,
+                reason_uk=r"$\alpha^* = -HV_N/(m g_{\text{pl}} l R_{\text{pl}})$: на Місяці менші і $g_{\text{pl}}$, і $R_{\text{pl}}$ (поки кут $\alpha^*$ малий).",
+            ),
+            Change(
+                "beta^*",
+                "відхилення на південь (від обертання планети)",
+                S.gyropendulum_south_error,
+                fixed={"V_E": 0, "varphi_g": 0},
+                reason_uk="як у задачі 4.11: рух на північ цієї складової не змінює.",
+            ),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.13",
+        "Дрейф від пружного дисбалансу, якщо швидкість ротора вдвічі менша",
+        "Ω → Ω/2, отже H → H/2",
+        (
+            Change(
+                "alpha_dot", "швидкість дрейфу", _ELASTIC_DRIFT_FOR_H, reason_uk="дрейф (4.12) обернено пропорційний H."
+            ),
+        ),
         scale={"H": _HALF},
     ),
     ChangeTask(
-        "4.15", "Швидкісна похибка гірокомпаса під час руху на північ: Земля → Місяць", r"та сама швидкість $V_N$ і широта на Місяці",
-        (Change("beta^*", "швидкісна похибка", S.compass_velocity_error,
-                reason_uk=r"$\beta^* = -V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi)$: швидкість точки поверхні від обертання планети, "
-                          r"$R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$, на Місяці набагато менша. Але (4.16) — лише перший член точного закону "
-                          r"$\beta^* = -\operatorname{arctg}(V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi))$, і це відношення правильне лише для "
-                          r"швидкостей $V_N \ll R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$ на обох планетах. На Місяці ця швидкість — "
-                          "кілька метрів за секунду: для корабельних швидкостей похибка там уже не мала, за точним законом наближається "
-                          "до 90°, і зростає вона набагато менше, ніж у знайдене число разів."),),
-        planets=_EARTH_MOON,
-    ),
-    ChangeTask(
-        "4.16", "Похибка двоступеневого гірокомпаса від хитавиці: Земля → Місяць", "та сама хитавиця і широта на Місяці",
-        (Change("beta_mean", "похибка від хитавиці", S.compass_rolling_error, reason_uk=r"похибка (4.18) обернено пропорційна $\omega_{\text{pl}}$."),),
-        planets=_EARTH_MOON,
-    ),
-    ChangeTask(
-        "4.17", "Похибка гіромаятника від сухого тертя: Земля → Місяць", "той самий прилад на Місяці",
+        "4.15",
+        "Швидкісна похибка гірокомпаса під час руху на північ: Земля → Місяць",
+        r"та сама швидкість $V_N$ і широта на Місяці",
         (
-            Change("delta", "застійна зона (тертя не залежить від навантаження)", _DRY_FRICTION_ERROR,
-                   reason_uk="момент тертя той самий, а маятниковий момент mgl, що йому протидіє, на Місяці менший."),
-            Change("delta_coulomb", "застійна зона (кулонове тертя)", _COULOMB_FRICTION_ERROR,
-                   reason_uk="якщо тертя пропорційне вазі, обидва моменти зменшуються однаково."),
+            Change(
+                "beta^*",
+                "швидкісна похибка",
+                S.compass_velocity_error,
+                reason_uk=r"$\beta^* = -V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi)$: швидкість точки поверхні від обертання планети, "
+                r"$R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$, на Місяці набагато менша. Але (4.16) — лише перший член точного закону "
+                r"$\beta^* = -\operatorname{arctg}(V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi))$, і це відношення правильне лише для "
+                r"швидкостей $V_N \ll R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$ на обох планетах. На Місяці ця швидкість — "
+                "кілька метрів за секунду: для корабельних швидкостей похибка там уже не мала, за точним законом наближається "
+                "до 90°, і зростає вона набагато менше, ніж у знайдене число разів.",
+            ),
         ),
         planets=_EARTH_MOON,
     ),
     ChangeTask(
-        "4.18", "Похибка двоступеневого гірокомпаса від вертикального моменту: Земля → Місяць", "той самий момент і широта на Місяці",
-        (Change("beta^*", "похибка від моменту", S.compass_moment_error, reason_uk=r"похибка (4.17) обернено пропорційна $\omega_{\text{pl}}$."),),
+        "4.16",
+        "Похибка двоступеневого гірокомпаса від хитавиці: Земля → Місяць",
+        "та сама хитавиця і широта на Місяці",
+        (
+            Change(
+                "beta_mean",
+                "похибка від хитавиці",
+                S.compass_rolling_error,
+                reason_uk=r"похибка (4.18) обернено пропорційна $\omega_{\text{pl}}$.",
+            ),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.17",
+        "Похибка гіромаятника від сухого тертя: Земля → Місяць",
+        "той самий прилад на Місяці",
+        (
+            Change(
+                "delta",
+                "застійна зона (тертя не залежить від навантаження)",
+                _DRY_FRICTION_ERROR,
+                reason_uk="момент тертя той самий, а маятниковий момент mgl, що йому протидіє, на Місяці менший.",
+            ),
+            Change(
+                "delta_coulomb",
+                "застійна зона (кулонове тертя)",
+                _COULOMB_FRICTION_ERROR,
+                reason_uk="якщо тертя пропорційне вазі, обидва моменти зменшуються однаково.",
+            ),
+        ),
+        planets=_EARTH_MOON,
+    ),
+    ChangeTask(
+        "4.18",
+        "Похибка двоступеневого гірокомпаса від вертикального моменту: Земля → Місяць",
+        "той самий момент і широта на Місяці",
+        (
+            Change(
+                "beta^*",
+                "похибка від моменту",
+                S.compass_moment_error,
+                reason_uk=r"похибка (4.17) обернено пропорційна $\omega_{\text{pl}}$.",
+            ),
+        ),
         planets=_EARTH_MOON,
     ),
 )
 
 
 # --- 4.9: maximum drift from elastic unbalance ------------------------------------------------------
-overload_x = Formula("n_Xm", S.n_m * sp.cos(sp.pi / 4), "dimensionless", "4.12", "складова перевантаження уздовж осі X у разі вібрації під 45°",
-                     (("n_m", "nonnegative"),), section="4.1.2")
-overload_z = Formula("n_Zm", S.n_m * sp.sin(sp.pi / 4), "dimensionless", "4.12", "складова перевантаження уздовж осі Z", (("n_m", "nonnegative"),), section="4.1.2")
-drift_rate_magnitude = Formula("omega_dr", sp.Abs(sp.Symbol("alpha_dot")), "deg/h", "4.12", "найбільша швидкість дрейфу за модулем", section="4.1.2")
+overload_x = Formula(
+    "n_Xm",
+    S.n_m * sp.cos(sp.pi / 4),
+    "dimensionless",
+    "4.12",
+    "складова перевантаження уздовж осі X у разі вібрації під 45°",
+    (("n_m", "nonnegative"),),
+    section="4.1.2",
+)
+overload_z = Formula(
+    "n_Zm",
+    S.n_m * sp.sin(sp.pi / 4),
+    "dimensionless",
+    "4.12",
+    "складова перевантаження уздовж осі Z",
+    (("n_m", "nonnegative"),),
+    section="4.1.2",
+)
+drift_rate_magnitude = Formula(
+    "omega_dr",
+    sp.Abs(sp.Symbol("alpha_dot")),
+    "deg/h",
+    "4.12",
+    "найбільша швидкість дрейфу за модулем",
+    section="4.1.2",
+)
 
 
 def _solve_elastic_drift(variant: str, overrides=None):
@@ -410,9 +598,20 @@ def _solve_elastic_drift(variant: str, overrides=None):
     calc.give_cell(table, row, "n", "n", "частота обертання ротора", "rpm")
     calc.give_cell(table, row, "c_X", "c_X", "жорсткість уздовж X", "N/m")
     calc.give_cell(table, row, "c_Z", "c_Z", "жорсткість уздовж Z", "N/m")
-    calc.give("g", "прискорення вільного падіння на Землі, у земних g вимірюють перевантаження", earth.gravity, "m/s^2", digits=earth.digits("gravity"))
-    calc.give("n_m", r"амплітуда перевантаження — у таблиці її немає, беремо 1 (дрейф пропорційний $n_m^2$)", Q_(1, "dimensionless"), "dimensionless",
-              domain="nonnegative")
+    calc.give(
+        "g",
+        "прискорення вільного падіння на Землі, у земних g вимірюють перевантаження",
+        earth.gravity,
+        "m/s^2",
+        digits=earth.digits("gravity"),
+    )
+    calc.give(
+        "n_m",
+        r"амплітуда перевантаження — у таблиці її немає, беремо 1 (дрейф пропорційний $n_m^2$)",
+        Q_(1, "dimensionless"),
+        "dimensionless",
+        domain="nonnegative",
+    )
     calc.apply(spin_rate, "rad/s")
     calc.apply(spin_momentum, "N*m*s")
     calc.apply(overload_x)
@@ -428,7 +627,13 @@ def _solve_velocity_error(task_id: str, variant: str, overrides=None):
     earth = get_planet("earth")
     calc = Calculation(overrides, task_id=task_id)
     # V_N may be zero (at rest) or negative (a course to the south); the latitude must be off the poles, (4.16) divides by cos φ
-    calc.give("V_N", r"швидкість корабля курсом точно на північ, за якого $V_N$ найбільша", Q_(60, "km/h"), "km/h", domain=ANY_FINITE)
+    calc.give(
+        "V_N",
+        r"швидкість корабля курсом точно на північ, за якого $V_N$ найбільша",
+        Q_(60, "km/h"),
+        "km/h",
+        domain=ANY_FINITE,
+    )
     calc.give("varphi_g", "широта", Q_(60, "deg"), "deg", domain="off_pole")
     calc.give("R_pl", "радіус Землі", earth.radius, "km", digits=earth.digits("radius"))
     calc.give("omega_pl", "кутова швидкість власного обертання Землі", planet_angular_rate(earth), "rad/s")
@@ -441,7 +646,10 @@ def _solve_velocity_error(task_id: str, variant: str, overrides=None):
 def reference_instrument() -> dict:
     """The reference instrument of ``data/reference_instrument.csv`` as quantities by symbol."""
     table = read_table("reference_instrument.csv")
-    return {row["symbol"]: (parse_printed(row["value"]) * ureg.parse_expression(row["unit"]), row["what"]) for row in table.rows}
+    return {
+        row["symbol"]: (parse_printed(row["value"]) * ureg.parse_expression(row["unit"]), row["what"])
+        for row in table.rows
+    }
 
 
 def planet_periods(planet_id: str) -> dict:
@@ -456,7 +664,9 @@ def planet_periods(planet_id: str) -> dict:
         "pendulous_compass": S.pendulous_compass_frequency.evaluate(
             m=ref["m"], g_pl=planet.gravity, l=ref["l"], omega_pl=omega_pl, varphi=ref["varphi"], H=H
         ),
-        "two_degree_compass": S.two_degree_compass_frequency.evaluate(H=H, omega_pl=omega_pl, varphi=ref["varphi"], J_1=ref["J_1"]),
+        "two_degree_compass": S.two_degree_compass_frequency.evaluate(
+            H=H, omega_pl=omega_pl, varphi=ref["varphi"], J_1=ref["J_1"]
+        ),
         "gyropendulum_slow": S.gyropendulum_slow_frequency.evaluate(m=ref["m"], g_pl=planet.gravity, l=ref["l"], H=H),
         "gyropendulum_fast": S.gyropendulum_fast_frequency.evaluate(H=H, **{S.J_ep.name: J_ep}),
     }
@@ -477,19 +687,50 @@ def _scaling_label(row: dict) -> str:
 
 
 TASKS = (
-    Task.from_table("4.1", "Частоти власних коливань гіромаятника", "tasks_4_1.csv", _solve_gyropendulum, _FREQUENCIES,
-                    label=lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв", answers="answers_4_1.csv"),
-    Task.from_table("4.2", "Дзига з ml² = Jₑ: відстань центра мас змінено", "tasks_4_2.csv", _solve_top_scaling,
-                    (Quantity("omega_1", "менша частота ω₁", ""), Quantity("omega_2", "більша частота ω₂", "")), label=_scaling_label,
-                    answers="answers_4_2.csv", former_label=lambda r: f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}"),
+    Task.from_table(
+        "4.1",
+        "Частоти власних коливань гіромаятника",
+        "tasks_4_1.csv",
+        _solve_gyropendulum,
+        _FREQUENCIES,
+        label=lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв",
+        answers="answers_4_1.csv",
+    ),
+    Task.from_table(
+        "4.2",
+        "Дзига з ml² = Jₑ: відстань центра мас змінено",
+        "tasks_4_2.csv",
+        _solve_top_scaling,
+        (Quantity("omega_1", "менша частота ω₁", ""), Quantity("omega_2", "більша частота ω₂", "")),
+        label=_scaling_label,
+        answers="answers_4_2.csv",
+        former_label=lambda r: f"{r['variant']}: l {'×' if r['change'] == 'increase' else '÷'} {r['factor']}",
+    ),
     *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.3", "4.4", "4.5", "4.6", "4.7", "4.8")),
-    Task.from_table("4.9", "Найбільший дрейф від моменту пружного дисбалансу", "tasks_4_9.csv", _solve_elastic_drift,
-                    (Quantity("omega_dr", r"найбільша швидкість дрейфу за $n_m = 1$", "deg/h"),),
-                    label=lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв"),
-    Task(id="4.10", title_uk="Найбільша швидкісна похибка гірокомпаса", variants=("1",), variant_labels={"1": "60 км/год, φ = 60°"},
-         solver=partial(_solve_velocity_error, "4.10"), quantities=(Quantity("beta^*", "швидкісна похибка", "deg"),)),
+    Task.from_table(
+        "4.9",
+        "Найбільший дрейф від моменту пружного дисбалансу",
+        "tasks_4_9.csv",
+        _solve_elastic_drift,
+        (Quantity("omega_dr", r"найбільша швидкість дрейфу за $n_m = 1$", "deg/h"),),
+        label=lambda r: f"{r['variant']}: {r['planet']}, n = {r['n']} об/хв",
+    ),
+    Task(
+        id="4.10",
+        title_uk="Найбільша швидкісна похибка гірокомпаса",
+        variants=("1",),
+        variant_labels={"1": "60 км/год, φ = 60°"},
+        solver=partial(_solve_velocity_error, "4.10"),
+        quantities=(Quantity("beta^*", "швидкісна похибка", "deg"),),
+    ),
     *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.11", "4.12", "4.13")),
-    Task(id="4.14", title_uk="Найбільша швидкісна похибка гірокомпаса (повторює 4.10)", variants=("1",), variant_labels={"1": "60 км/год, φ = 60°"},
-         solver=partial(_solve_velocity_error, "4.14"), quantities=(Quantity("beta^*", "швидкісна похибка", "deg"),)),
+    Task(
+        id="4.14",
+        title_uk="Найбільша швидкісна похибка гірокомпаса (повторює 4.10)",
+        variants=("1",),
+        variant_labels={"1": "60 км/год, φ = 60°"},
+        solver=partial(_solve_velocity_error, "4.14"),
+        quantities=(Quantity("beta^*", "швидкісна похибка", "deg"),),
+    ),
     *(ct.task() for ct in CHANGE_TASKS if ct.id in ("4.15", "4.16", "4.17", "4.18")),
 )

@@ -20,6 +20,7 @@ Examples
 >>> Confirmation("4.4", "", "той самий прилад на Місяці", reason_uk="гіротахометра в gyrolab немає").verdict_uk
 'модель не застосовна: гіротахометра в gyrolab немає'
 """
+
 from __future__ import annotations
 
 import math
@@ -28,8 +29,18 @@ from dataclasses import dataclass, field
 
 from gyrolab.core.invariants import InvariantError
 
-__all__ = ["DIRECTION_UK", "Check", "Confirmation", "direction", "MEASUREMENT_RTOL", "NUMBER", "number", "general",
-           "by_sign", "invariant_summary"]
+__all__ = [
+    "DIRECTION_UK",
+    "Check",
+    "Confirmation",
+    "direction",
+    "MEASUREMENT_RTOL",
+    "NUMBER",
+    "number",
+    "general",
+    "by_sign",
+    "invariant_summary",
+]
 
 #: The words for a ratio after / before: it grows, falls or stays (within the tolerance).
 DIRECTION_UK = {1: "збільшиться", -1: "зменшиться", 0: "не зміниться"}
@@ -173,7 +184,9 @@ class Check:
 
     def __post_init__(self):
         if self.absolute_unit_uk and self.ratio:
-            raise ValueError(f"«{self.label_uk}»: a ratio after / before is compared relatively, not in {self.absolute_unit_uk!r}")
+            raise ValueError(
+                f"«{self.label_uk}»: a ratio after / before is compared relatively, not in {self.absolute_unit_uk!r}"
+            )
 
     @property
     def deviation(self) -> float:
@@ -195,7 +208,9 @@ class Check:
     def direction_formula(self) -> int:
         """The formula's direction of change (+1, −1, 0) of a ratio row."""
         if not self.ratio or self.formula is None:
-            raise ValueError(f"«{self.label_uk}» is not a ratio after / before with a formula: it has no direction of change")
+            raise ValueError(
+                f"«{self.label_uk}» is not a ratio after / before with a formula: it has no direction of change"
+            )
         return direction(self.formula, self.tolerance)
 
     @property
@@ -212,8 +227,10 @@ class Check:
         if self.agrees and same_way:
             return "підтверджено"
         if not self.note_uk:
-            raise InvariantError(f"«{self.label_uk}»: the full model differs from the formula ({self.model!r} against {self.formula!r}) "
-                                 "and no note says why")
+            raise InvariantError(
+                f"«{self.label_uk}»: the full model differs from the formula ({self.model!r} against {self.formula!r}) "
+                "and no note says why"
+            )
         return f"уточнено — {self.note_uk}"
 
 
@@ -255,9 +272,13 @@ class Confirmation:
 
     def __post_init__(self):
         if not self.model_uk and not self.reason_uk:
-            raise ValueError(f"task {self.task_id}: a confirmation without a model must say why none applies (reason_uk)")
+            raise ValueError(
+                f"task {self.task_id}: a confirmation without a model must say why none applies (reason_uk)"
+            )
         if math.isfinite(self.invariant_drift) and not self.invariants_uk:
-            raise ValueError(f"task {self.task_id}: an invariants' drift needs the names of the invariants checked (invariants_uk)")
+            raise ValueError(
+                f"task {self.task_id}: an invariants' drift needs the names of the invariants checked (invariants_uk)"
+            )
 
     @property
     def applicable(self) -> bool:
@@ -277,7 +298,9 @@ class Confirmation:
         if self.confirmed and not self.refinement_uk:
             return "підтверджено"
         if not self.refinement_uk:
-            raise InvariantError(f"task {self.task_id}: the full model refines the answer, but no refinement is written")
+            raise InvariantError(
+                f"task {self.task_id}: the full model refines the answer, but no refinement is written"
+            )
         return f"уточнено — {self.refinement_uk}"
 
     def check(self, label_start: str) -> Check:
@@ -285,4 +308,6 @@ class Confirmation:
         for c in self.checks:
             if NUMBER.sub(lambda m: m[1], c.label_uk).startswith(label_start):
                 return c
-        raise KeyError(f"task {self.task_id} has no row starting with {label_start!r}; rows: {[c.label_uk for c in self.checks]}")
+        raise KeyError(
+            f"task {self.task_id} has no row starting with {label_start!r}; rows: {[c.label_uk for c in self.checks]}"
+        )

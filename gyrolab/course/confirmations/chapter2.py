@@ -20,6 +20,7 @@ Examples
 >>> c.verdict_uk, round(c.check("період").model, 1)
 ('підтверджено', 159.0)
 """
+
 from __future__ import annotations
 
 import math
@@ -56,8 +57,17 @@ def _given(solution, symbol: str):
     raise KeyError(f"task {solution.task_id} has no given {symbol!r}")
 
 
-def steady_precession(J: float, J_e: float, spin: float, beta0: float, moment: float, *, periods: float = PRECESSION_PERIODS,
-                      samples_per_period: int = 16, rtol: float = DEFAULT_RTOL) -> dict:
+def steady_precession(
+    J: float,
+    J_e: float,
+    spin: float,
+    beta0: float,
+    moment: float,
+    *,
+    periods: float = PRECESSION_PERIODS,
+    samples_per_period: int = 16,
+    rtol: float = DEFAULT_RTOL,
+) -> dict:
     """The balanced gyroscope under a constant moment ``moment`` (N·m) about the line of nodes y₂, started precessing.
 
     The main axis makes the angle π/2 − ``beta0`` with the fixed axis ξ (e_ξ = sin β).  It starts with the spin
@@ -83,7 +93,9 @@ def steady_precession(J: float, J_e: float, spin: float, beta0: float, moment: f
     y0 = model.initial_state(beta=beta0, alpha_dot=rate0, gamma_dot=spin - rate0 * math.sin(beta0))
     r = abs(rate0)
     scale = np.array([r * t_end, 1.0, spin * t_end, r, r, spin])
-    run = simulate(model, y0, (0.0, t_end), n_points=int(samples_per_period * periods) + 1, rtol=rtol, atol=rtol * scale)
+    run = simulate(
+        model, y0, (0.0, t_end), n_points=int(samples_per_period * periods) + 1, rtol=rtol, atol=rtol * scale
+    )
     rate = measure.mean_rate(run.t, run["alpha"], omega=lam, harmonics=2)
     e = np.vstack([run["e_xi"], run["e_eta"], run["e_zeta"]])
     shift = e[:, -1] - e[:, 0]
@@ -91,9 +103,18 @@ def steady_precession(J: float, J_e: float, spin: float, beta0: float, moment: f
     towards = math.copysign(1.0, moment) * np.array([0.0, math.cos(a_mid), math.sin(a_mid)])  # M_y along y₂ = η₁
     along = float(shift @ towards)
     small = r / lam
-    return {"rate": rate, "rate_formula": rate0, "lambda": lam, "H": H, "t_end": t_end, "periods": periods,
-            "toward_moment": along / float(np.linalg.norm(shift)), "angle": math.atan2(float(np.linalg.norm(np.cross(shift, towards))), along),
-            "angle_term": small * math.tan(beta0) / (math.pi * periods), "invariants": run.relative_drift()}
+    return {
+        "rate": rate,
+        "rate_formula": rate0,
+        "lambda": lam,
+        "H": H,
+        "t_end": t_end,
+        "periods": periods,
+        "toward_moment": along / float(np.linalg.norm(shift)),
+        "angle": math.atan2(float(np.linalg.norm(np.cross(shift, towards))), along),
+        "angle_term": small * math.tan(beta0) / (math.pi * periods),
+        "invariants": run.relative_drift(),
+    }
 
 
 @lru_cache(maxsize=None)
@@ -108,8 +129,16 @@ def _body_rates():
     return sp.lambdify([state], [omega[0].subs(plain), omega[1].subs(plain)], modules="numpy")
 
 
-def free_wobble(J: float, J_e: float, spin: float, *, wobble: float = 1e-6, periods: float = WOBBLE_PERIODS, samples_per_period: int = 200,
-                rtol: float = DEFAULT_RTOL) -> dict:
+def free_wobble(
+    J: float,
+    J_e: float,
+    spin: float,
+    *,
+    wobble: float = 1e-6,
+    periods: float = WOBBLE_PERIODS,
+    samples_per_period: int = 200,
+    rtol: float = DEFAULT_RTOL,
+) -> dict:
     """A free symmetric body spinning at ``spin`` about its figure axis, given an equatorial rate ``wobble``·spin.
 
     Measured: ``nu``, the signed rate at which the angular velocity circles the figure axis *in the body* (the slope
@@ -123,7 +152,9 @@ def free_wobble(J: float, J_e: float, spin: float, *, wobble: float = 1e-6, peri
     y0 = model.initial_state(beta_dot=w0, gamma_dot=spin)
     angle = wobble * J_e / J
     scale = np.array([angle, angle, spin * t_end, w0, w0, spin])
-    run = simulate(model, y0, (0.0, t_end), n_points=int(samples_per_period * periods) + 1, rtol=rtol, atol=rtol * scale)
+    run = simulate(
+        model, y0, (0.0, t_end), n_points=int(samples_per_period * periods) + 1, rtol=rtol, atol=rtol * scale
+    )
     wx, wy = (np.asarray(w, dtype=float) for w in _body_rates()(run.y))
     phase = np.unwrap(np.arctan2(wy, wx))
     nu = float(np.polyfit(run.t - run.t.mean(), phase, 1)[0])
@@ -149,17 +180,30 @@ def confirm_2_14(rtol: float = DEFAULT_RTOL) -> Confirmation:
     # to the measurement's resolution
     angle_tol = 2 * r["angle_term"] + MEASUREMENT_RTOL
     # β = π/2 − ε: the term (ωₚᵣ/λ)·tg β/(π·N) of steady_precession is (ωₚᵣ/λ)·ctg ε/(π·N)
-    angle_basis = (f"нутація, якої закон прецесії не має: (ωₚᵣ/λ)·ctg ε/(π·N) = {number(r['angle_term'], '.2g')} рад, "
-                   f"N = {number(r['periods'], 'g', 'період')} нутації")
+    angle_basis = (
+        f"нутація, якої закон прецесії не має: (ωₚᵣ/λ)·ctg ε/(π·N) = {number(r['angle_term'], '.2g')} рад, "
+        f"N = {number(r['periods'], 'g', 'період')} нутації"
+    )
     checks = (
         Check("період прецесії під моментом M з відповіді, роки", T_pr, period, tol, basis, ratio=False),
-        Check("кут між зміщенням осі і вектором M (за законом прецесії — нуль), рад", 0.0, r["angle"], angle_tol, angle_basis, ratio=False,
-              absolute_unit_uk="рад"),
+        Check(
+            "кут між зміщенням осі і вектором M (за законом прецесії — нуль), рад",
+            0.0,
+            r["angle"],
+            angle_tol,
+            angle_basis,
+            ratio=False,
+            absolute_unit_uk="рад",
+        ),
     )
     # the spin, and with it the orbital motion, is positive about ξ (e_ξ = sin β > 0): α̇ < 0 is against both, westward
     retrograde = r["rate"] < 0
     sense = "зворотна" if retrograde else "пряма"
-    way = "проти орбітального руху Землі (на захід), як і" if retrograde else "за орбітальним рухом Землі (на схід), на відміну від"
+    way = (
+        "проти орбітального руху Землі (на захід), як і"
+        if retrograde
+        else "за орбітальним рухом Землі (на схід), на відміну від"
+    )
     notes = (
         f"прецесія {sense}: вісь обходить нормаль до екліптики {way} спостережувана прецесія рівнодення, коли момент прагне "
         f"{by_sign(M, 'зменшити', 'збільшити', 'the moment about the line of nodes')} нахил осі",
@@ -167,9 +211,17 @@ def confirm_2_14(rtol: float = DEFAULT_RTOL) -> Confirmation:
     )
     drift, names = invariant_summary(r["invariants"], energy_uk=_ENERGY_UNDER_MOMENT)
     days = Q_(r["t_end"], "s").to("day").magnitude
-    return Confirmation("2.14", _BALANCED, f"Земля (J, Jₑ задачі 2.16, зоряна доба) під сталим моментом M = {number(M, '.4g')} Н·м уздовж лінії "
-                        f"рівнодення, нахил осі ε = {number(math.degrees(eps), '.4g')}°; рух протягом {number(r['periods'], 'g', 'період')} "
-                        f"нутації ({number(days, '.3g', 'доба')})", checks, notes_uk=notes, invariant_drift=drift, invariants_uk=names)
+    return Confirmation(
+        "2.14",
+        _BALANCED,
+        f"Земля (J, Jₑ задачі 2.16, зоряна доба) під сталим моментом M = {number(M, '.4g')} Н·м уздовж лінії "
+        f"рівнодення, нахил осі ε = {number(math.degrees(eps), '.4g')}°; рух протягом {number(r['periods'], 'g', 'період')} "
+        f"нутації ({number(days, '.3g', 'доба')})",
+        checks,
+        notes_uk=notes,
+        invariant_drift=drift,
+        invariants_uk=names,
+    )
 
 
 def _degrees_minutes(angle: float) -> str:
@@ -191,8 +243,16 @@ def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
     formula = sol.results["T_node"].to("year").magnitude
     small = abs(r["rate_formula"]) / r["lambda"]
     tol = 2 * small + MEASUREMENT_RTOL
-    checks = (Check("період регресії вузлів, роки", formula, period, tol,
-                    f"ωₚᵣ/λ = {number(small, '.2g')} = (3/8)(n☉/n☾)² cos i: член Jₑωₚᵣ² твердого кільця", ratio=False),)
+    checks = (
+        Check(
+            "період регресії вузлів, роки",
+            formula,
+            period,
+            tol,
+            f"ωₚᵣ/λ = {number(small, '.2g')} = (3/8)(n☉/n☾)² cos i: член Jₑωₚᵣ² твердого кільця",
+            ratio=False,
+        ),
+    )
     seen = observed("moon_node_period")[0].to("year").magnitude
     slower = by_sign(period / formula - 1, "повільніше", "швидше", "the ring's period against the formula's")
     # the orbit turns the same way as the Moon (n☾ > 0 about ξ): α̇ < 0 is the regression the nodes show
@@ -204,10 +264,16 @@ def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
         "її дає збурення Сонцем самої орбіти (її форми і швидкості руху Місяця), а орбіта — не тверде тіло; такої моделі в gyrolab немає",
     )
     drift, names = invariant_summary(r["invariants"], energy_uk=_ENERGY_UNDER_MOMENT)
-    return Confirmation("2.15", "повні рівняння зрівноваженого симетричного гіроскопа, застосовані до орбіти як твердого кільця (J = mr², Jₑ = mr²/2)",
-                        "орбіта Місяця — кільце з кінетичним моментом mr²n☾ під усередненим припливним моментом Сонця, нахил "
-                        f"{_degrees_minutes(inc)}; {number(r['periods'], 'g', 'період')} нутації кільця", checks, notes_uk=notes,
-                        invariant_drift=drift, invariants_uk=names)
+    return Confirmation(
+        "2.15",
+        "повні рівняння зрівноваженого симетричного гіроскопа, застосовані до орбіти як твердого кільця (J = mr², Jₑ = mr²/2)",
+        "орбіта Місяця — кільце з кінетичним моментом mr²n☾ під усередненим припливним моментом Сонця, нахил "
+        f"{_degrees_minutes(inc)}; {number(r['periods'], 'g', 'період')} нутації кільця",
+        checks,
+        notes_uk=notes,
+        invariant_drift=drift,
+        invariants_uk=names,
+    )
 
 
 def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
@@ -219,34 +285,66 @@ def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
     spin = 2 * math.pi / T_day
     wobble = 1e-6  # an equatorial rate of 10⁻⁶ of the spin: the pole's observed wander is of this order (≈ 0,2″)
     checks, runs = [], []
-    for label, Je, formula in (("дані задачі", J_e, sol.results["T_nut"]),
-                               ("спостережуване стиснення", J * (1 - _given(sol, "H_dyn").to("").magnitude), sol.results["T_Euler"])):
+    for label, Je, formula in (
+        ("дані задачі", J_e, sol.results["T_nut"]),
+        ("спостережуване стиснення", J * (1 - _given(sol, "H_dyn").to("").magnitude), sol.results["T_Euler"]),
+    ):
         r = free_wobble(J, Je, spin, wobble=wobble, periods=WOBBLE_PERIODS, rtol=rtol)
         runs.append(r)
         period = 2 * math.pi / abs(r["nu"]) / 86400
         tol = 2 * wobble**2 + MEASUREMENT_RTOL
         basis = "точний розв’язок Ейлера; кутова швидкість доби Ω збігається з проєкцією кутової швидкості на вісь фігури з точністю до (ωₑ/Ω)²"
-        checks.append(Check(f"період обходу полюса відносно тіла ({label}), доби", formula.to("day").magnitude, period, tol, basis, ratio=False))
-        checks.append(Check(f"кутова швидкість обходу ({label}; + — у бік обертання Землі), рад/с", (J - Je) / Je * spin, r["nu"], tol, basis,
-                            ratio=False))
+        checks.append(
+            Check(
+                f"період обходу полюса відносно тіла ({label}), доби",
+                formula.to("day").magnitude,
+                period,
+                tol,
+                basis,
+                ratio=False,
+            )
+        )
+        checks.append(
+            Check(
+                f"кутова швидкість обходу ({label}; + — у бік обертання Землі), рад/с",
+                (J - Je) / Je * spin,
+                r["nu"],
+                tol,
+                basis,
+                ratio=False,
+            )
+        )
     senses = {by_sign(r["nu"], "prograde", "retrograde", "the wobble's rate in the body") for r in runs}
     if len(senses) != 1:
-        raise InvariantError(f"2.16: the wobble turns one way with the task's data and the other with the observed flattening: {senses}")
+        raise InvariantError(
+            f"2.16: the wobble turns one way with the task's data and the other with the observed flattening: {senses}"
+        )
     same = senses.pop() == "prograde"
     chandler = observed("chandler_period")[0].to("day").magnitude
     notes = (
         "період вільної нутації твердого симетричного тіла не залежить від її амплітуди: (J − Jₑ)Ω/Jₑ — точний розв’язок, повна модель "
         "лише підтверджує його",
-        "вісь обертання обходить вісь фігури " + ("в той самий бік, що й обертання Землі (проти годинникової стрілки, якщо дивитися з "
-                                                  "північного полюса), — так рухається і спостережуваний полюс" if same else
-                                                  "у бік, протилежний обертанню Землі (за годинниковою стрілкою, якщо дивитися з "
-                                                  "північного полюса), — на відміну від спостережуваного полюса"),
+        "вісь обертання обходить вісь фігури "
+        + (
+            "в той самий бік, що й обертання Землі (проти годинникової стрілки, якщо дивитися з "
+            "північного полюса), — так рухається і спостережуваний полюс"
+            if same
+            else "у бік, протилежний обертанню Землі (за годинниковою стрілкою, якщо дивитися з "
+            "північного полюса), — на відміну від спостережуваного полюса"
+        ),
         f"{number(chandler, '.3g', 'доба')} чандлерівського коливання модель твердого тіла не дає: подовження періоду — від пружності Землі й океанів",
     )
     drift, names = invariant_summary(*(r["invariants"] for r in runs))
-    return Confirmation("2.16", _BALANCED, f"Земля обертається вільно з екваторіальною кутовою швидкістю {number(wobble, '.1g')} Ω; "
-                        f"моделювання триває {number(WOBBLE_PERIODS, 'g', 'період')} обходу полюса відносно тіла", tuple(checks), notes_uk=notes,
-                        invariant_drift=drift, invariants_uk=names)
+    return Confirmation(
+        "2.16",
+        _BALANCED,
+        f"Земля обертається вільно з екваторіальною кутовою швидкістю {number(wobble, '.1g')} Ω; "
+        f"моделювання триває {number(WOBBLE_PERIODS, 'g', 'період')} обходу полюса відносно тіла",
+        tuple(checks),
+        notes_uk=notes,
+        invariant_drift=drift,
+        invariants_uk=names,
+    )
 
 
 #: The chapter's confirmations, by task.

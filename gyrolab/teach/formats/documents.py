@@ -9,6 +9,7 @@ Examples
 >>> print(html_page("Ключ", "<p>x</p>").splitlines()[4])
 <title>Ключ</title>
 """
+
 from __future__ import annotations
 
 import html as _html

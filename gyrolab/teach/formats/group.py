@@ -30,6 +30,7 @@ gyrolab.teach.formats.group.EmptyGroupError: список групи: у спи�
 
 The messages are Ukrainian (the teacher reads them on the command line) and name the file and the line.
 """
+
 from __future__ import annotations
 
 import csv
@@ -121,7 +122,9 @@ def _delimiter(header_line: str) -> str:
 def _find_column(header: list[str], names: tuple[str, ...], what: str, source: str, line: int) -> int | None:
     found = [i for i, cell in enumerate(header) if cell.strip().lower() in names]
     if len(found) > 1:
-        raise GroupFileError(f"{source}, рядок {line}: у заголовку кілька стовпців {_COLUMNS_UK[what]} ({len(found)}); залиште один")
+        raise GroupFileError(
+            f"{source}, рядок {line}: у заголовку кілька стовпців {_COLUMNS_UK[what]} ({len(found)}); залиште один"
+        )
     return found[0] if found else None
 
 
@@ -135,8 +138,10 @@ def _data_lines(text: str):
 def _record(line: str, delimiter: str, source: str, number: int) -> list[str]:
     try:
         rows = list(csv.reader([line], delimiter=delimiter, strict=True))
-    except csv.Error as exc:
-        raise GroupFileError(f"{source}, рядок {number}: рядок не розбирається на комірки CSV (перевірте лапки)") from None
+    except csv.Error:
+        raise GroupFileError(
+            f"{source}, рядок {number}: рядок не розбирається на комірки CSV (перевірте лапки)"
+        ) from None
     return [cell.strip() for cell in rows[0]] if rows else []
 
 
@@ -197,7 +202,7 @@ def parse_group(text: str, source: str = "список групи") -> tuple[Stu
 
 def _student(number, line, delimiter, header, name_col, id_col, source) -> Student:
     cells = _record(line, delimiter, source, number)
-    if len(cells) != len(header) and not (len(cells) > len(header) and not any(cells[len(header):])):
+    if len(cells) != len(header) and not (len(cells) > len(header) and not any(cells[len(header) :])):
         raise GroupFileError(
             f"{source}, рядок {number}: комірок у рядку — {len(cells)}, а стовпців у заголовку — {len(header)} ({', '.join(header)})"
         )
@@ -238,5 +243,7 @@ def read_group(path) -> tuple[Student, ...]:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = data[: exc.start].count(b"\n") + 1
-        raise GroupFileError(f"{path}, рядок {line}: не текст у кодуванні UTF-8 (збережіть список як «CSV UTF-8»)") from None
+        raise GroupFileError(
+            f"{path}, рядок {line}: не текст у кодуванні UTF-8 (збережіть список як «CSV UTF-8»)"
+        ) from None
     return parse_group(text, str(path))

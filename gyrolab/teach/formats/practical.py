@@ -30,6 +30,7 @@ Examples
 >>> [(r["task"], sorted(r["answers"])) for r in answer_records(nb)[0]]
 [('1.3', ['T'])]
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -82,8 +83,15 @@ class SubmissionError(ValueError):
 
 
 def _kind(value) -> str:
-    return {str: "текст", int: "число", float: "число", list: "список", dict: "об’єкт", bool: "логічне значення",
-            type(None): "порожнє значення"}.get(type(value), type(value).__name__)
+    return {
+        str: "текст",
+        int: "число",
+        float: "число",
+        list: "список",
+        dict: "об’єкт",
+        bool: "логічне значення",
+        type(None): "порожнє значення",
+    }.get(type(value), type(value).__name__)
 
 
 def _digest_of(data: dict) -> str:
@@ -125,7 +133,9 @@ def _text(value, what: str, limit: int = _SHORT) -> str:
 
 def _variants(value, what: str) -> dict:
     if not isinstance(value, dict) or len(value) > 100:
-        raise SubmissionError(f"{what}: має бути відповідність «номер задачі → варіант» (до 100 задач), а не {_kind(value)}")
+        raise SubmissionError(
+            f"{what}: має бути відповідність «номер задачі → варіант» (до 100 задач), а не {_kind(value)}"
+        )
     for task, variant in value.items():
         if not isinstance(task, str) or not _TASK_ID.fullmatch(task):
             raise SubmissionError(f"{what}: «{str(task)[:40]}» не номер задачі (номер — як 2.12)")
@@ -168,7 +178,9 @@ def read_assignment(path) -> dict:
         candidates = [path / "для_викладача" / ASSIGNMENT_FILE, path / ASSIGNMENT_FILE]
         path = next((p for p in candidates if p.is_file()), candidates[0])
     if not path.is_file():
-        raise SubmissionError(f"немає запису завдання {str(path)[:200]} (його пише python -m gyrolab assign у для_викладача/)")
+        raise SubmissionError(
+            f"немає запису завдання {str(path)[:200]} (його пише python -m gyrolab assign у для_викладача/)"
+        )
     return check_assignment(read_notebook_json(path, what="запис завдання"))
 
 
@@ -219,7 +231,9 @@ def _integer(checker, value) -> bool:
 
 
 #: The metadata of a personal notebook, described by a versioned JSON schema shipped with the package.
-PERSONAL_SCHEMA = json.loads(resources.files("gyrolab.teach.formats").joinpath("personal_notebook.v1.json").read_text(encoding="utf-8"))
+PERSONAL_SCHEMA = json.loads(
+    resources.files("gyrolab.teach.formats").joinpath("personal_notebook.v1.json").read_text(encoding="utf-8")
+)
 _PERSONAL = jsonschema.validators.extend(
     jsonschema.Draft202012Validator,
     type_checker=jsonschema.Draft202012Validator.TYPE_CHECKER.redefine("integer", _integer),
@@ -314,7 +328,9 @@ def _record(data) -> dict:
     for name, entry in answers.items():
         _text(name, f"назва відповіді в задачі {task}", 60)
         if not isinstance(entry, dict) or not isinstance(entry.get("typed"), str) or len(entry["typed"]) > MAX_TYPED:
-            raise SubmissionError(f"відповідь «{name[:40]}» до задачі {task} пошкоджено або вона довша за {MAX_TYPED} символів")
+            raise SubmissionError(
+                f"відповідь «{name[:40]}» до задачі {task} пошкоджено або вона довша за {MAX_TYPED} символів"
+            )
     return data
 
 

@@ -2,6 +2,7 @@
 assigned variants; on a tie, the one modified later; on a tie again, the first by its path.  The others are
 reported, with the reason of the choice.
 """
+
 from __future__ import annotations
 
 from gyrolab.teach.grading.model import Problems
@@ -25,6 +26,9 @@ def choose(subs: list[Submission], key: AnswerKey, record: dict, problems: Probl
             why = f"відповідей стільки ж ({best.counted}), але його змінено пізніше"
         else:
             why = f"відповідей стільки ж ({best.counted}) і час зміни той самий; обрано перший за назвою"
-        problems.add(other.source, f"дублікат: ще один блокнот розділу {best.chapter} того самого студента; оцінено "
-                                   f"«{best.source}» ({why}), цей — ні")
+        problems.add(
+            other.source,
+            f"дублікат: ще один блокнот розділу {best.chapter} того самого студента; оцінено "
+            f"«{best.source}» ({why}), цей — ні",
+        )
     return best

@@ -1,6 +1,7 @@
 """The submissions folder walked as data: hidden files and folders skipped unread, links never followed, only
 regular files within the size limit read.
 """
+
 from __future__ import annotations
 
 import os
@@ -28,7 +29,9 @@ def submitted_files(folder: Path, problems: Problems):
     for top, dirs, names in os.walk(folder, onerror=unlisted):
         for d in dirs:
             if not d.startswith(".") and os.path.islink(os.path.join(top, d)):
-                problems.add(shown(os.path.relpath(os.path.join(top, d), folder), 200), "посилання на теку — не прочитано")
+                problems.add(
+                    shown(os.path.relpath(os.path.join(top, d), folder), 200), "посилання на теку — не прочитано"
+                )
         dirs[:] = sorted(d for d in dirs if not d.startswith(".") and not os.path.islink(os.path.join(top, d)))
         for name in names:
             if not name.startswith("."):
@@ -51,6 +54,9 @@ def regular_size(path: Path, source: str, problems: Problems) -> int | None:
         problems.add(source, "не звичайний файл (пристрій чи канал) — пропущено")
         return None
     if st.st_size > MAX_NOTEBOOK_BYTES:
-        problems.add(source, f"файл завеликий ({grouped(str(st.st_size))}\u00a0Б; читається щонайбільше {grouped(str(MAX_NOTEBOOK_BYTES))}\u00a0Б) — не оцінено")
+        problems.add(
+            source,
+            f"файл завеликий ({grouped(str(st.st_size))}\u00a0Б; читається щонайбільше {grouped(str(MAX_NOTEBOOK_BYTES))}\u00a0Б) — не оцінено",
+        )
         return None
     return st.st_size

@@ -1,5 +1,5 @@
-"""The teacher's answer forms (CSV, contract §4) parsed: the usable rows, and a problem for every other one.
-"""
+"""The teacher's answer forms (CSV, contract §4) parsed: the usable rows, and a problem for every other one."""
+
 from __future__ import annotations
 
 import csv
@@ -19,12 +19,18 @@ from gyrolab.teach.typed.key import AnswerKey, norm
 __all__ = ["read_form"]
 
 _FORM_COLUMNS = {
-    "task": ("task", "задача"), "quantity": ("quantity", "величина"), "answer": ("answer", "відповідь"),
-    "variant": ("variant", "варіант"), "id": ID_HEADERS, "name": NAME_HEADERS,
+    "task": ("task", "задача"),
+    "quantity": ("quantity", "величина"),
+    "answer": ("answer", "відповідь"),
+    "variant": ("variant", "варіант"),
+    "id": ID_HEADERS,
+    "name": NAME_HEADERS,
 }
 
 
-def read_form(path: Path, source: str, record: dict, key: AnswerKey, problems: Problems) -> list[tuple[int, str, str, str, str]]:
+def read_form(
+    path: Path, source: str, record: dict, key: AnswerKey, problems: Problems
+) -> list[tuple[int, str, str, str, str]]:
     """The answers of an answer form: (student number, task, answer name, typed, source) per usable row."""
     if regular_size(path, source, problems) is None:
         return []
@@ -40,7 +46,7 @@ def read_form(path: Path, source: str, record: dict, key: AnswerKey, problems: P
     delimiter = ";" if header_line.count(";") > header_line.count(",") else ","
     try:
         rows = list(csv.reader(io.StringIO(text, newline=""), delimiter=delimiter, strict=True))
-    except csv.Error as exc:
+    except csv.Error:
         problems.add(source, "не CSV (рядки не розбираються на комірки) — не прочитано")
         return []
     rows = [(n, row) for n, row in enumerate(rows, start=1) if any(cell.strip() for cell in row)]
@@ -48,9 +54,16 @@ def read_form(path: Path, source: str, record: dict, key: AnswerKey, problems: P
         problems.add(source, "порожній CSV — пропущено")
         return []
     header = [cell.strip().lower() for cell in rows[0][1]]
-    column = {what: next((i for i, h in enumerate(header) if h in names), None) for what, names in _FORM_COLUMNS.items()}
-    if None in (column["task"], column["quantity"], column["answer"]) or (column["id"] is None and column["name"] is None):
-        problems.add(source, "у CSV немає стовпців ПІБ або ID, задача, величина й відповідь, тож це не форма відповідей — пропущено")
+    column = {
+        what: next((i for i, h in enumerate(header) if h in names), None) for what, names in _FORM_COLUMNS.items()
+    }
+    if None in (column["task"], column["quantity"], column["answer"]) or (
+        column["id"] is None and column["name"] is None
+    ):
+        problems.add(
+            source,
+            "у CSV немає стовпців ПІБ або ID, задача, величина й відповідь, тож це не форма відповідей — пропущено",
+        )
         return []
     by_id = {norm(s["id"]): s for s in record["students"] if s["id"]}
     by_name = {norm(s["name"]): s for s in record["students"] if s["name"]}
@@ -58,9 +71,12 @@ def read_form(path: Path, source: str, record: dict, key: AnswerKey, problems: P
     for n, row in rows[1:]:
         where = f"рядок {n}"
         if len(row) > len(header):  # «0,082 ″» unquoted in a comma-separated form: the value split in two
-            problems.add(source, f"{where}: комірок більше ({len(row)}), ніж стовпців у заголовку ({len(header)}) — "
-                                 "мабуть, десяткова кома у файлі з роздільником «,»: візьміть відповідь у лапки або "
-                                 "збережіть форму з роздільником «;»; не оцінено")
+            problems.add(
+                source,
+                f"{where}: комірок більше ({len(row)}), ніж стовпців у заголовку ({len(header)}) — "
+                "мабуть, десяткова кома у файлі з роздільником «,»: візьміть відповідь у лапки або "
+                "збережіть форму з роздільником «;»; не оцінено",
+            )
             continue
         cell = {what: (row[i].strip() if i is not None and i < len(row) else "") for what, i in column.items()}
         student = by_id.get(norm(cell["id"])) if cell["id"] else by_name.get(norm(cell["name"]))
@@ -73,8 +89,11 @@ def read_form(path: Path, source: str, record: dict, key: AnswerKey, problems: P
             continue
         variant = student["variants"][task]
         if cell["variant"] and _variant_named(task, cell["variant"]) != variant:  # by its id or its label: «Нептун»
-            problems.add(source, f"{where}: варіант «{shown(cell['variant'], 20)}» задачі {task}, а студентові задано "
-                                 f"«{variant_label(get_task(task), variant)}» — не оцінено")
+            problems.add(
+                source,
+                f"{where}: варіант «{shown(cell['variant'], 20)}» задачі {task}, а студентові задано "
+                f"«{variant_label(get_task(task), variant)}» — не оцінено",
+            )
             continue
         answer = key.find(task, variant, cell["quantity"])
         if answer is None:

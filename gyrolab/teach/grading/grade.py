@@ -49,13 +49,13 @@ Examples
 >>> s.total, s.maximum, [v.status.word for v in s.tasks[0].verdicts]
 (1, 2, ['правильно', 'немає відповіді'])
 """
+
 from __future__ import annotations
 
 from pathlib import Path
 
 from gyrolab.course.registry import get_task
 from gyrolab.present.captions import variant_label
-from gyrolab.teach.handout.assign import find_task
 from gyrolab.teach.formats.practical import check_assignment, read_assignment
 from gyrolab.teach.grading.duplicates import choose
 from gyrolab.teach.grading.files import submitted_files
@@ -63,6 +63,7 @@ from gyrolab.teach.grading.forms import read_form
 from gyrolab.teach.grading.model import AnswerGrade, Gradebook, Problems, StudentGrade, TaskGrade
 from gyrolab.teach.grading.notebooks import Submission, read_notebook
 from gyrolab.teach.grading.text import shown
+from gyrolab.teach.handout.assign import find_task
 from gyrolab.teach.typed.key import AnswerKey, name_key
 from gyrolab.teach.typed.verdict import Verdict
 
@@ -84,7 +85,9 @@ def _task_grade(task_id: str, variant: str, typed: dict, key: AnswerKey, problem
             continue
         _, text, source = entry
         result = key.judge(task_id, variant, a, text)
-        verdicts.append(AnswerGrade(a.name, a.caption, result.status, shown(result.message, 300), shown(text, 200), source))
+        verdicts.append(
+            AnswerGrade(a.name, a.caption, result.status, shown(result.message, 300), shown(text, 200), source)
+        )
     unknown: dict[str, list[str]] = {}
     for (task, key_of_name), (name, _, source) in typed.items():
         if task == task_id and key_of_name not in known:
@@ -102,8 +105,10 @@ def _check_variants(record: dict) -> None:
     for s in record["students"]:
         for t, v in s["variants"].items():
             if v not in tasks[t].variants:
-                raise ValueError(f"у записі завдання студентові №{s['number']} дано варіант «{shown(v, 40)}» задачі {t}, а в неї є "
-                                 f"лише варіанти {', '.join(tasks[t].variants)}")
+                raise ValueError(
+                    f"у записі завдання студентові №{s['number']} дано варіант «{shown(v, 40)}» задачі {t}, а в неї є "
+                    f"лише варіанти {', '.join(tasks[t].variants)}"
+                )
 
 
 def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
@@ -140,7 +145,9 @@ def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
     _check_variants(record)
     folder = Path(submissions)
     if not folder.is_dir():
-        raise NotADirectoryError(f"здані роботи {shown(folder, 200)} — не тека: назвіть теку, у якій лежать здані блокноти")
+        raise NotADirectoryError(
+            f"здані роботи {shown(folder, 200)} — не тека: назвіть теку, у якій лежать здані блокноти"
+        )
     extra = [Path(p) for p in answers]
     for p in extra:
         if not p.is_file():
@@ -157,8 +164,11 @@ def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
         elif suffix == ".csv" and path.resolve() in {p.resolve() for p in extra}:
             continue  # an answer form the teacher named: read below
         elif suffix == ".csv":  # a form a student dropped among the notebooks could grade anyone: never read
-            problems.add(source, "форму відповідей (.csv) серед зданих блокнотів не прочитано: форму викладача "
-                                 "передайте окремо (--answers) — пропущено")
+            problems.add(
+                source,
+                "форму відповідей (.csv) серед зданих блокнотів не прочитано: форму викладача "
+                "передайте окремо (--answers) — пропущено",
+            )
         else:
             problems.add(source, "не блокнот (.ipynb) — пропущено")
     forms += [(p, shown(p, 200)) for p in extra]
@@ -174,7 +184,9 @@ def grade_submissions(submissions, assignment, answers=()) -> Gradebook:
             mine = typed.setdefault(number, {})
             before = mine.get((task, name_key(name)))
             if before is not None and before[1] != text:  # the teacher's form wins, and says so
-                problems.add(where, f"відповідь «{shown(name, 60)}» до задачі {task} замінює введену в {shown(before[2], 120)}")
+                problems.add(
+                    where, f"відповідь «{shown(name, 60)}» до задачі {task} замінює введену в {shown(before[2], 120)}"
+                )
             mine[task, name_key(name)] = (name, text, where)
         for number in dict.fromkeys(r[0] for r in rows):
             sources.setdefault(number, []).append(source)

@@ -36,6 +36,7 @@ Examples
 №;ПІБ;ID;Задача 2.12;Задача 2.12: макс.;Разом;Разом: макс.;Здано
 1;'=Коваль;KV-01;1;2;1;2;так
 """
+
 from __future__ import annotations
 
 import csv
@@ -44,20 +45,20 @@ import io
 from pathlib import Path
 from typing import Iterator
 
+from gyrolab.core.folders import OutputFolder, OutputRefused, output_folder
 from gyrolab.core.notation.words import capitalized, counted
+from gyrolab.present.captions import variant_phrase
+from gyrolab.teach.formats.documents import COURSE_UK, html_page_halves, markdown_escape, student_fields
+from gyrolab.teach.formats.group import Student
 from gyrolab.teach.grading.model import (
+    AnswerGrade,
     Gradebook,
     StudentGrade,
     TaskGrade,
-    AnswerGrade,
 )
 from gyrolab.teach.grading.text import shown
-from gyrolab.teach.typed.verdict import Verdict
-from gyrolab.teach.formats.group import Student
 from gyrolab.teach.handout.key import spreadsheet_safe
-from gyrolab.core.folders import OutputFolder, OutputRefused, output_folder
-from gyrolab.teach.formats.documents import COURSE_UK, html_page_halves, markdown_escape, student_fields
-from gyrolab.present.captions import variant_phrase
+from gyrolab.teach.typed.verdict import Verdict
 
 __all__ = ["gradebook_folder", "write_files"]
 
@@ -66,8 +67,16 @@ FEEDBACK_FOLDER = "відгуки"
 #: The first columns of ``gradebook.csv``: the number in the list, the name, the ID (what Moodle maps users by).
 CSV_HEAD = ("№", "ПІБ", "ID")
 #: A verdict's mark in the gradebook's page and the feedback.
-MARKS = {"right": "✓", "imprecise": "≈", "wrong_unit": "✗", "no_unit": "✗", "book_erratum": "†", "wrong": "✗",
-         "unreadable": "?", "missing": "○"}  # not «—»: after a list's «-» it would read as two dashes
+MARKS = {
+    "right": "✓",
+    "imprecise": "≈",
+    "wrong_unit": "✗",
+    "no_unit": "✗",
+    "book_erratum": "†",
+    "wrong": "✗",
+    "unreadable": "?",
+    "missing": "○",
+}  # not «—»: after a list's «-» it would read as two dashes
 
 #: What to revisit after each kind of mistake (said once per task).
 _REVISIT = {
@@ -77,7 +86,7 @@ _REVISIT = {
     "book_erratum": "таблиці відповідей практикуму: у цьому місці там помилка (див. перелік помилок) — перерахуйте самостійно",
     "wrong": "хід розв’язку: формули, підстановка даних і переведення одиниць",
     "unreadable": "запис відповіді: число з одиницею (як «1,5 м/с» чи «42 Гц») або вираз через позначення задачі, "
-                  "аргументи функцій — у дужках",
+    "аргументи функцій — у дужках",
     "missing": "знайдіть кожну шукану величину й перевірте відповідь самоперевіркою",
 }
 
@@ -139,8 +148,10 @@ def _variant_text(t: TaskGrade) -> str:
 
 
 def _task_cell(t: TaskGrade) -> str:
-    return (f'<td><b>{t.points}/{t.maximum}</b> <small>{_e(_variant_text(t))}</small><br>'
-            f'<span class="marks">{"".join(_mark(v) for v in t.verdicts)}</span><br><small>{_e(_counts(t))}</small></td>')
+    return (
+        f"<td><b>{t.points}/{t.maximum}</b> <small>{_e(_variant_text(t))}</small><br>"
+        f'<span class="marks">{"".join(_mark(v) for v in t.verdicts)}</span><br><small>{_e(_counts(t))}</small></td>'
+    )
 
 
 _STYLE = (
@@ -166,19 +177,27 @@ def gradebook_html(book: Gradebook) -> Iterator[str]:
         "курсором над позначкою, показує введену відповідь і файл, з якого її взято.</p>\n"
     )
     if no_id:
-        yield (f"<p>У списку групи немає ідентифікатора: {counted(len(no_id), 'студент')} — Moodle не зіставить цих рядків "
-               "gradebook.csv; оцінки внесіть вручну.</p>\n")
+        yield (
+            f"<p>У списку групи немає ідентифікатора: {counted(len(no_id), 'студент')} — Moodle не зіставить цих рядків "
+            "gradebook.csv; оцінки внесіть вручну.</p>\n"
+        )
     yield "<table><thead><tr><th>№</th><th>ПІБ</th>"
     yield "".join(f"<th>Задача {_e(t)}</th>" for t in book.tasks)
     yield "<th>Разом</th><th>файли</th></tr></thead><tbody>\n"
     for s in book.students:
         files = "<br>".join(_e(src) for src in s.sources) or "не надіслано"
-        yield (f"<tr><td>{s.number}</td><td>{_e(s.label)}</td>{''.join(_task_cell(t) for t in s.tasks)}"
-               f"<td><b>{s.total}/{s.maximum}</b></td><td><small>{files}</small></td></tr>\n")
+        yield (
+            f"<tr><td>{s.number}</td><td>{_e(s.label)}</td>{''.join(_task_cell(t) for t in s.tasks)}"
+            f"<td><b>{s.total}/{s.maximum}</b></td><td><small>{files}</small></td></tr>\n"
+        )
     yield "</tbody></table>\n"
     yield f"<h2>Проблеми ({len(book.problems)})</h2>\n"
     if book.problems:
-        yield "<ul>\n" + "".join(f"<li><code>{_e(p.source)}</code>: {_e(p.reason)}</li>\n" for p in book.problems) + "</ul>\n"
+        yield (
+            "<ul>\n"
+            + "".join(f"<li><code>{_e(p.source)}</code>: {_e(p.reason)}</li>\n" for p in book.problems)
+            + "</ul>\n"
+        )
     else:
         yield "<p>Проблем немає: кожен файл прочитано й оцінено.</p>\n"
     yield tail.lstrip("\n")
@@ -226,7 +245,8 @@ def feedback_markdown(book: Gradebook, s: StudentGrade) -> str:
     lines += [f"**{field}:** {markdown_escape(shown(value, 200))}  " for field, value in student_fields(s.name, s.id)]
     lines += [
         f"Практикум «{COURSE_UK}»  ",
-        f"Разом: {counted(s.total, 'бал')}, найбільше можна — {counted(s.maximum, 'бал')} (1 бал за кожну правильну відповідь).", "",
+        f"Разом: {counted(s.total, 'бал')}, найбільше можна — {counted(s.maximum, 'бал')} (1 бал за кожну правильну відповідь).",
+        "",
     ]
     if not s.submitted:
         lines += ["Ваших відповідей не отримано: не знайдено ні Вашого блокнота, ні рядків форми відповідей.", ""]
@@ -256,7 +276,9 @@ def gradebook_folder(out, submissions=None, *, overwrite: bool = False):
         inbox, target = Path(submissions).resolve(), Path(out).resolve() if str(out).strip() else None
         if target is not None and (target == inbox or inbox in target.parents):
             how = "це і є тека" if target == inbox else "вона лежить у теці"
-            raise OutputRefused(f"у теку {out} не записано нічого: {how} зданих робіт {submissions}; виберіть теку поза нею")
+            raise OutputRefused(
+                f"у теку {out} не записано нічого: {how} зданих робіт {submissions}; виберіть теку поза нею"
+            )
         protect.append(inbox)
     return output_folder(out, overwrite=overwrite, protect=protect, what="grade")
 

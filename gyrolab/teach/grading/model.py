@@ -12,6 +12,7 @@ Examples
 >>> Problems().done()
 ()
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -126,6 +127,9 @@ class Problems:
             self.items.append(Problem(source, reason))
 
     def done(self) -> tuple[Problem, ...]:
-        more = [Problem(s, f"і ще {counted(n - MAX_PROBLEMS_PER_FILE, 'проблема')} у цьому файлі") for s, n in self._count.items()
-                if n > MAX_PROBLEMS_PER_FILE]
+        more = [
+            Problem(s, f"і ще {counted(n - MAX_PROBLEMS_PER_FILE, 'проблема')} у цьому файлі")
+            for s, n in self._count.items()
+            if n > MAX_PROBLEMS_PER_FILE
+        ]
         return tuple(self.items + more)

@@ -1,6 +1,7 @@
 """A submitted notebook validated as data: whose it is (its ``gyrolab`` metadata, never its file name), which
 chapter, and the recorded answers of the student's own variants; whatever is wrong becomes a problem.
 """
+
 from __future__ import annotations
 
 import os
@@ -79,12 +80,18 @@ def read_notebook(path: Path, source: str, record: dict, problems: Problems) -> 
         problems.add(source, "блокнот без метаданих gyrolab (не персональний блокнот цього практикуму) — не оцінено")
         return None
     if identity["assignment"] != record["id"]:
-        problems.add(source, f"блокнот іншого завдання ({shown(identity['assignment'], 32)}, а оцінюємо {record['id']}) — не оцінено")
+        problems.add(
+            source,
+            f"блокнот іншого завдання ({shown(identity['assignment'], 32)}, а оцінюємо {record['id']}) — не оцінено",
+        )
         return None
     who = identity["student"]
     student = _record_student(record, who)
     if student is None:
-        problems.add(source, f"невідомий студент №{shown(who['number'], 12)} «{_label(who)}»: у цьому завданні такого немає — не оцінено")
+        problems.add(
+            source,
+            f"невідомий студент №{shown(who['number'], 12)} «{_label(who)}»: у цьому завданні такого немає — не оцінено",
+        )
         return None
     chapter = identity["chapter"]
     assigned = {t: v for t, v in student["variants"].items() if get_task(t).chapter == chapter}
@@ -93,8 +100,11 @@ def read_notebook(path: Path, source: str, record: dict, problems: Problems) -> 
         return None
     for task, variant in identity["tasks"].items():
         if task in assigned and variant != assigned[task]:
-            problems.add(source, f"у метаданих задача {task} має варіант «{shown(variant_label(get_task(task), variant), 40)}», "
-                                 f"а студентові задано «{variant_label(get_task(task), assigned[task])}»: відповіді іншого варіанта не оцінено")
+            problems.add(
+                source,
+                f"у метаданих задача {task} має варіант «{shown(variant_label(get_task(task), variant), 40)}», "
+                f"а студентові задано «{variant_label(get_task(task), assigned[task])}»: відповіді іншого варіанта не оцінено",
+            )
         elif task not in assigned:
             problems.add(source, f"у метаданих задача {task}, якої студентові в розділі {chapter} не задано")
     records, skipped = answer_records(nb)
@@ -114,9 +124,14 @@ def read_notebook(path: Path, source: str, record: dict, problems: Problems) -> 
                     answers[task, name_key(name)] = (name, entry["typed"], source)
     for task, variants in sorted(foreign.items()):
         if task not in assigned:
-            problems.add(source, f"відповіді до задачі {task}, якої студентові в розділі {chapter} не задано — не оцінено")
+            problems.add(
+                source, f"відповіді до задачі {task}, якої студентові в розділі {chapter} не задано — не оцінено"
+            )
         else:
             wrong = ", ".join(f"«{shown(variant_label(get_task(task), v), 20)}»" for v in sorted(variants)[:3])
-            problems.add(source, f"відповіді до задачі {task} записано для варіанта {wrong}, а студентові задано "
-                                 f"«{variant_label(get_task(task), assigned[task])}» — їх не оцінено")
+            problems.add(
+                source,
+                f"відповіді до задачі {task} записано для варіанта {wrong}, а студентові задано "
+                f"«{variant_label(get_task(task), assigned[task])}» — їх не оцінено",
+            )
     return Submission(source, student["number"], chapter, answers, mtime)

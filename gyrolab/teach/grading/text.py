@@ -2,6 +2,7 @@
 
 (Names are compared as :func:`gyrolab.teach.typed.key.norm` and :func:`~gyrolab.teach.typed.key.name_key` do.)
 """
+
 from __future__ import annotations
 
 __all__ = ["shown"]
@@ -15,4 +16,4 @@ def shown(text, limit: int = 80) -> str:
     ('a�[31mb�c�', 'яяяя…')
     """
     text = "".join(ch if ch.isprintable() else "�" for ch in str(text))
-    return text if len(text) <= limit else text[:limit - 1] + "…"
+    return text if len(text) <= limit else text[: limit - 1] + "…"

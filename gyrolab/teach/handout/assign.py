@@ -29,6 +29,7 @@ True
 ...                               "variants": {"1.1": a.variant(0, "1.1"), "2.12": a.variant(0, "2.12")}}
 True
 """
+
 from __future__ import annotations
 
 import random
@@ -62,7 +63,9 @@ def _ranges(ids) -> str:
             runs[-1].append((chapter, number))
         else:
             runs.append([(chapter, number)])
-    return ", ".join(f"{a}.{b}" if len(run) == 1 else f"{a}.{b}–{c}.{d}" for run in runs for (a, b), (c, d) in [(run[0], run[-1])])
+    return ", ".join(
+        f"{a}.{b}" if len(run) == 1 else f"{a}.{b}–{c}.{d}" for run in runs for (a, b), (c, d) in [(run[0], run[-1])]
+    )
 
 
 def starred_note() -> str:
@@ -75,8 +78,10 @@ def starred_note() -> str:
     if not missing:
         return ""
     listed = " і ".join(", ".join(f"{t}*" for t in missing).rsplit(", ", 1))
-    return (f" Задачі {listed} — якісні: їх розв’язано в розділі 4 книжки виведенням і моделюванням, варіантів і "
-            "числових відповідей вони не мають.")
+    return (
+        f" Задачі {listed} — якісні: їх розв’язано в розділі 4 книжки виведенням і моделюванням, варіантів і "
+        "числових відповідей вони не мають."
+    )
 
 
 def find_task(task_id: str):
@@ -182,7 +187,9 @@ class Assignment:
         for j, t in enumerate(self.tasks):
             if t.id == str(task_id).strip():
                 return j
-        raise ValueError(f"задачі «{str(task_id)[:40]}» у цьому завданні немає; є {', '.join(t.id for t in self.tasks)}")
+        raise ValueError(
+            f"задачі «{str(task_id)[:40]}» у цьому завданні немає; є {', '.join(t.id for t in self.tasks)}"
+        )
 
     def variant(self, student: int, task_id: str) -> str:
         """The variant of student number ``student`` (0-based, list order) for task ``task_id``."""
@@ -208,7 +215,9 @@ class Assignment:
             If the record breaks its format (a name longer than the format allows, …); the message names the field.
         """
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, str)):
-            raise TypeError(f"the seed of a recorded assignment must be an integer or a string, got {type(self.seed).__name__} {self.seed!r:.80}")
+            raise TypeError(
+                f"the seed of a recorded assignment must be an integer or a string, got {type(self.seed).__name__} {self.seed!r:.80}"
+            )
         record = {
             "format": FORMAT,
             "seed": self.seed,

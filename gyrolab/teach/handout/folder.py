@@ -44,20 +44,21 @@ Examples
 для_студентів/02_Мельник_Петро.md
 для_студентів/sheets.html
 """
+
 from __future__ import annotations
 
 import json
 from pathlib import Path
 from typing import Callable
 
-from gyrolab.teach.handout.assign import Assignment
-from gyrolab.teach.typed.key import AnswerKey
-from gyrolab.teach.handout.key import key_csv, key_html, variants_csv
 from gyrolab.core.folders import output_folder
-from gyrolab.teach.handout.personal import PersonalNotebooks, notebook_name
-from gyrolab.teach.formats.practical import ASSIGNMENT_FILE
 from gyrolab.teach.formats.documents import html_page_halves
+from gyrolab.teach.formats.practical import ASSIGNMENT_FILE
+from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.handout.key import key_csv, key_html, variants_csv
+from gyrolab.teach.handout.personal import PersonalNotebooks, notebook_name
 from gyrolab.teach.handout.sheets import Sheets
+from gyrolab.teach.typed.key import AnswerKey
 
 __all__ = ["STUDENTS_FOLDER", "TEACHER_FOLDER", "write_assignment"]
 
@@ -76,8 +77,13 @@ def sheet_file_stem(assignment: Assignment, student: int) -> str:
     return f"{student + 1:0{width}d}_{assignment.students[student].slug()}"
 
 
-def write_assignment(assignment: Assignment, out, overwrite: bool = False,
-                     progress: Callable[[int, int], None] | None = None, book_dir=None) -> list[Path]:
+def write_assignment(
+    assignment: Assignment,
+    out,
+    overwrite: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+    book_dir=None,
+) -> list[Path]:
     """Write the sheets and the personal notebooks into ``out/для_студентів``, the key and the record into
     ``out/для_викладача``.
 

@@ -30,6 +30,7 @@ Examples
 1;'=1+1;KV-01;2.12;...;частота нутації (f, Гц);...
 1;'=1+1;KV-01;2.12;...;амплітуда нутації (ϑₘ, ″);...
 """
+
 from __future__ import annotations
 
 import csv
@@ -43,18 +44,29 @@ from gyrolab.core.notation.numbers import reader_quantity, reader_unit, split_sc
 from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.task import Task
-from gyrolab.teach.typed.answers import Answer
-from gyrolab.teach.handout.assign import Assignment
-from gyrolab.teach.typed.key import AnswerKey
-from gyrolab.teach.formats.group import Student
-from gyrolab.teach.formats.documents import html_page_halves
 from gyrolab.present.captions import variant_label, variant_value
+from gyrolab.teach.formats.documents import html_page_halves
+from gyrolab.teach.formats.group import Student
+from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.typed.answers import Answer
+from gyrolab.teach.typed.key import AnswerKey
 
 __all__ = ["key_csv", "key_html", "variants_csv", "spreadsheet_safe"]
 
 #: The key's columns: the student (number in the list, name, ID), the task and variant, the answer's caption
 #: («величина»), our value and its unit, the book's printed value and the erratum's cause.
-KEY_COLUMNS = ("№", "ПІБ", "ID", "задача", "варіант", "величина", "наше значення", "одиниця", "у практикумі", "помилка практикуму")
+KEY_COLUMNS = (
+    "№",
+    "ПІБ",
+    "ID",
+    "задача",
+    "варіант",
+    "величина",
+    "наше значення",
+    "одиниця",
+    "у практикумі",
+    "помилка практикуму",
+)
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r", "\n", "\uff1d", "\uff0b", "\uff0d", "\uff20")
 _NUMBER = re.compile(r"[+-]?(?:\d+[.,]?\d*|[.,]\d+)(?:[eE][+-]?\d+)?")  # «-0.5», «-6,24E-02»: numbers, no formulas
@@ -135,7 +147,9 @@ CSV_DELIMITER = ";"
 def _csv_text(rows) -> str:
     """CSV lines of ``rows``, every cell made :func:`spreadsheet_safe`."""
     buffer = io.StringIO()
-    csv.writer(buffer, delimiter=CSV_DELIMITER, lineterminator="\n").writerows([spreadsheet_safe(c) for c in row] for row in rows)
+    csv.writer(buffer, delimiter=CSV_DELIMITER, lineterminator="\n").writerows(
+        [spreadsheet_safe(c) for c in row] for row in rows
+    )
     return buffer.getvalue()
 
 
@@ -175,8 +189,11 @@ def variants_csv(assignment: Assignment) -> Iterator[str]:
 def _key_cells(a: Answer) -> str:
     if a.kind == "number":  # as a Ukrainian reader writes it: 7,935·10³⁷ кг·м², 2,110·10²⁹ Дж
         ours = html.escape(reader_quantity(a.ours_text, a.unit, a.quantity_unit))
-        printed = html.escape(reader_quantity(a.printed_text, a.unit, a.quantity_unit) if isinstance(a.printed, PrintedNumber)
-                              else a.printed_text)
+        printed = html.escape(
+            reader_quantity(a.printed_text, a.unit, a.quantity_unit)
+            if isinstance(a.printed, PrintedNumber)
+            else a.printed_text
+        )
     else:
         ours = html.escape(a.ours_text)
         printed = html.escape(a.printed_text)
@@ -209,7 +226,12 @@ def key_html(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[s
                 answers = key.answers(task, variant)
                 rest = "".join(f"<tr>{_key_cells(a)}</tr>\n" for a in answers[1:])
                 first = _key_cells(answers[0]) if answers else ""
-                blocks[variant] = (len(answers), html.escape(variant_value(variant, variant_label(task, variant))), first, rest)
+                blocks[variant] = (
+                    len(answers),
+                    html.escape(variant_value(variant, variant_label(task, variant))),
+                    first,
+                    rest,
+                )
             n, label, first, rest = blocks[variant]
             if n:
                 span = f' rowspan="{n}"'

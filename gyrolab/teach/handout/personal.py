@@ -58,6 +58,7 @@ J = Q_(0.0005, "kg*m^2")  # осьовий момент інерції: 5·10⁻
 >>> nb.cells[-1].source == f'self_check("2.12", variant="{a.variant(0, "2.12")}", fixed=True, notebook="chapter2.ipynb")'
 True
 """
+
 from __future__ import annotations
 
 import ast
@@ -71,16 +72,15 @@ import unicodedata
 import nbformat
 
 from gyrolab.core.invariants import check
-from gyrolab.core.task import Given, Solution, Task
 from gyrolab.core.notation.numbers import reader_quantity
 from gyrolab.core.notation.tex import plain_text
+from gyrolab.core.task import Given, Solution, Task
 from gyrolab.core.units import ureg
-from gyrolab.teach.handout.assign import Assignment
-from gyrolab.teach.typed.key import AnswerKey
-from gyrolab.teach.formats.practical import FORMAT, NOTEBOOK_KEY
-from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
-from gyrolab.teach.handout.sheets import given_quantity, to_find
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
+from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
+from gyrolab.teach.formats.practical import FORMAT, NOTEBOOK_KEY
+from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.handout.sheets import given_quantity, to_find
 from gyrolab.teach.passes.leaks import leaks, leaks_text
 from gyrolab.teach.passes.student_edition import (
     SOLUTION_TAG,
@@ -90,13 +90,14 @@ from gyrolab.teach.passes.student_edition import (
     student_notebook,
     tasks_in,
 )
+from gyrolab.teach.typed.key import AnswerKey
 
 __all__ = ["PersonalNotebooks", "personal_notebook", "notebook_name"]
 
 #: The preparation cell: what the given data and the self-check need.
 SETUP_SOURCE = (
     "# Підготовка: виконайте цю клітинку першою (і знову після перезапуску ядра).\n"
-    "from gyrolab.core.units import Q_  # величина з одиницею: Q_(1.5, \"m\")\n"
+    'from gyrolab.core.units import Q_  # величина з одиницею: Q_(1.5, "m")\n'
     "from gyrolab.teach.selfcheck import self_check  # самоперевірка відповідей"
 )
 _SETUP_CELL = nbformat.v4.new_code_cell(SETUP_SOURCE, id="setup", metadata={NOTEBOOK_KEY: {"role": "setup"}})
@@ -166,7 +167,7 @@ def _own_part(paragraph: str, task_id: str) -> str:
     ours = next((k for k, m in enumerate(marks) if _covers(m.group(1), m.group(2) or m.group(1), task_id)), None)
     if ours is None:
         return paragraph
-    for m in marks[ours + 1:]:
+    for m in marks[ours + 1 :]:
         if not _covers(m.group(1), m.group(2) or m.group(1), task_id):
             return paragraph[: m.start()].rstrip()
     return paragraph
@@ -216,8 +217,11 @@ def task_statements(nb, pages: BookPages | None = None, name: str | None = None)
     marked = nbformat.from_dict(nb)
     for k, cell in enumerate(marked.cells):
         cell.setdefault("metadata", {})[_PLACE] = k
-    shown = {c.metadata[_PLACE]: c.source for c in student_notebook(marked, pages, name=name).cells
-             if c.cell_type == "markdown" and _PLACE in c.metadata}
+    shown = {
+        c.metadata[_PLACE]: c.source
+        for c in student_notebook(marked, pages, name=name).cells
+        if c.cell_type == "markdown" and _PLACE in c.metadata
+    }
     found: dict[str, str] = {}
     prose: list[list[str]] = []
     for k, cell in enumerate(marked.cells):
@@ -291,8 +295,10 @@ def python_name(symbol: str) -> str:
     text = re.sub(r"\\([A-Za-z]+)", r"\1", text)
     text = re.sub(r"[{}\s]", "", text)
     name = unicodedata.normalize("NFKC", re.sub(r"\W+", "_", text).strip("_"))
-    check(name.isidentifier() and not keyword.iskeyword(name) and name not in _RESERVED,
-          f"the given datum {symbol!r} has no usable Python name (got {name!r})")
+    check(
+        name.isidentifier() and not keyword.iskeyword(name) and name not in _RESERVED,
+        f"the given datum {symbol!r} has no usable Python name (got {name!r})",
+    )
     return name
 
 
@@ -310,7 +316,9 @@ def _datum(g: Given) -> dict:
     """One datum as the notebook writes it: name, symbol, the literal, its unit string ("" for a plain number)."""
     unit = g.display_unit or format(g.value.units, "~C")
     q = g.value.to(unit) if unit not in ("", "dimensionless") else g.value.to("dimensionless")
-    check(q.magnitude is not None and not hasattr(q.magnitude, "__len__"), f"the given datum {g.symbol} is not one number")
+    check(
+        q.magnitude is not None and not hasattr(q.magnitude, "__len__"), f"the given datum {g.symbol} is not one number"
+    )
     plain = q.dimensionless and q.units == ureg.dimensionless
     magnitude = q.magnitude
     if isinstance(magnitude, int) and not isinstance(magnitude, bool):
@@ -319,10 +327,18 @@ def _datum(g: Given) -> dict:
         literal = _literal(float(magnitude))
     unit = "" if plain else unit
     if unit:
-        check(ureg.Quantity(1, unit).units == q.units, f"the unit {unit!r} of {g.symbol} does not read back as {q.units}")
-    return {"name": python_name(g.symbol), "symbol": g.symbol, "value": ast.literal_eval(literal), "unit": unit,
-            "literal": literal, "caption": " ".join(plain_text(g.description_uk).split()),
-            "shown": given_quantity(g)}
+        check(
+            ureg.Quantity(1, unit).units == q.units, f"the unit {unit!r} of {g.symbol} does not read back as {q.units}"
+        )
+    return {
+        "name": python_name(g.symbol),
+        "symbol": g.symbol,
+        "value": ast.literal_eval(literal),
+        "unit": unit,
+        "literal": literal,
+        "caption": " ".join(plain_text(g.description_uk).split()),
+        "shown": given_quantity(g),
+    }
 
 
 def given_cell(solution: Solution) -> tuple[str, list[dict]]:
@@ -339,10 +355,10 @@ def given_cell(solution: Solution) -> tuple[str, list[dict]]:
     data = [_datum(g) for g in solution.given]
     names = [d["name"] for d in data]
     check(len(set(names)) == len(names), f"task {solution.task_id}: two given data have one Python name: {names}")
-    label = f"Дані вашого варіанта (задача {solution.task_id}): величини з одиницями, Q_(число, \"одиниця\")."
+    label = f'Дані вашого варіанта (задача {solution.task_id}): величини з одиницями, Q_(число, "одиниця").'
     lines = [f"# {label}"]
     for d in data:
-        value = f'Q_({d["literal"]}, {_python_string(d["unit"])})' if d["unit"] else d["literal"]
+        value = f"Q_({d['literal']}, {_python_string(d['unit'])})" if d["unit"] else d["literal"]
         lines.append(f"{d['name']} = {value}  # {d['caption']}: {d['shown']}")
     return "\n".join(lines), [{k: d[k] for k in ("name", "symbol", "value", "unit")} for d in data]
 
@@ -373,8 +389,15 @@ def _what_to_type(task: Task, variant: str, key: AnswerKey) -> str:
     kinds = {a.kind for a in answers}
     units = [a.quantity_unit for a in answers if a.kind == "number" and a.quantity_unit]
     number = f"число з одиницею, напр. «{reader_quantity('1.25', units[0])}»" if units else "число, напр. «0,5»"
-    words = [w for kind, w in (("number", number), ("expression", "вираз, напр. «sin(α) cos(β)»"),
-                               ("text", "слово, як у відповіді практикуму")) if kind in kinds]
+    words = [
+        w
+        for kind, w in (
+            ("number", number),
+            ("expression", "вираз, напр. «sin(α) cos(β)»"),
+            ("text", "слово, як у відповіді практикуму"),
+        )
+        if kind in kinds
+    ]
     return " або ".join(words)
 
 
@@ -395,8 +418,14 @@ class PersonalNotebooks:
         Where the chapter notebooks are (``book/`` of the checkout by default).
     """
 
-    def __init__(self, assignment: Assignment, assignment_id: str, key: AnswerKey | None = None,
-                 statements: dict[str, str] | None = None, book_dir=None):
+    def __init__(
+        self,
+        assignment: Assignment,
+        assignment_id: str,
+        key: AnswerKey | None = None,
+        statements: dict[str, str] | None = None,
+        book_dir=None,
+    ):
         if not isinstance(assignment_id, str) or not assignment_id:
             raise ValueError(f"assignment_id must be the record's id (a string), got {assignment_id!r:.40}")
         self.assignment = assignment
@@ -437,35 +466,66 @@ class PersonalNotebooks:
         if statement:
             parts.append(statement)
         facts = [f"**Варіант:** {markdown_escape(variant_value(variant, variant_label(task, variant)))}"]
-        facts.append("**Дано:** дані вашого варіанта — у клітинці коду нижче." if solution.given
-                     else "**Дано:** умова й таблиця варіантів задачі в практикумі.")
+        facts.append(
+            "**Дано:** дані вашого варіанта — у клітинці коду нижче."
+            if solution.given
+            else "**Дано:** умова й таблиця варіантів задачі в практикумі."
+        )
         parts.append("  \n".join(facts))
         find = to_find(task, answers)
         if find:
             parts.append("**Шукані величини:**\n\n" + "\n".join(f"- {markdown_escape(caption)}" for caption in find))
-        cells = [new_md("\n\n".join(parts), id=_cell_id(task.id, "task"), metadata={NOTEBOOK_KEY: {"role": "task", **meta}})]
+        cells = [
+            new_md("\n\n".join(parts), id=_cell_id(task.id, "task"), metadata={NOTEBOOK_KEY: {"role": "task", **meta}})
+        ]
         if solution.given:
             source, data = given_cell(solution)
-            cells.append(new_code(source, id=_cell_id(task.id, "given"), metadata={NOTEBOOK_KEY: {"role": "given", **meta, "given": data}}))
-        cells.append(new_md(
-            f"**Ваш розв’язок** (задача {task.id}). Пишіть код і пояснення в клітинках нижче; додавайте нові клітинки, "
-            "скільки потрібно (кнопка «+» або клавіша B).",
-            id=_cell_id(task.id, "work"), metadata={NOTEBOOK_KEY: {"role": "work", **meta}}))
+            cells.append(
+                new_code(
+                    source,
+                    id=_cell_id(task.id, "given"),
+                    metadata={NOTEBOOK_KEY: {"role": "given", **meta, "given": data}},
+                )
+            )
+        cells.append(
+            new_md(
+                f"**Ваш розв’язок** (задача {task.id}). Пишіть код і пояснення в клітинках нижче; додавайте нові клітинки, "
+                "скільки потрібно (кнопка «+» або клавіша B).",
+                id=_cell_id(task.id, "work"),
+                metadata={NOTEBOOK_KEY: {"role": "work", **meta}},
+            )
+        )
         cells += [new_code("", id=_cell_id(task.id, f"mine{k}")) for k in (1, 2)]
         typed = _what_to_type(task, variant, self.key)
         if typed:
-            cells.append(new_md(
-                f"**Самоперевірка задачі {task.id}.** Виконайте клітинку нижче, оберіть величину, введіть відповідь "
-                f"({typed}) і натисніть «Перевірити». Введене зберігається в блокноті: не видаляйте цю клітинку.",
-                id=_cell_id(task.id, "check-hint"), metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}}))
-            source = (f"self_check({_python_string(task.id)}, variant={_python_string(variant)}, fixed=True, "
-                      f"notebook={_python_string(notebook_name(task.chapter))})")
-            cells.append(new_code(source, id=_cell_id(task.id, "check"),
-                                  metadata={NOTEBOOK_KEY: {"role": "check", **meta}, "deletable": False}))
+            cells.append(
+                new_md(
+                    f"**Самоперевірка задачі {task.id}.** Виконайте клітинку нижче, оберіть величину, введіть відповідь "
+                    f"({typed}) і натисніть «Перевірити». Введене зберігається в блокноті: не видаляйте цю клітинку.",
+                    id=_cell_id(task.id, "check-hint"),
+                    metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}},
+                )
+            )
+            source = (
+                f"self_check({_python_string(task.id)}, variant={_python_string(variant)}, fixed=True, "
+                f"notebook={_python_string(notebook_name(task.chapter))})"
+            )
+            cells.append(
+                new_code(
+                    source,
+                    id=_cell_id(task.id, "check"),
+                    metadata={NOTEBOOK_KEY: {"role": "check", **meta}, "deletable": False},
+                )
+            )
         else:
-            cells.append(new_md(
-                f"**Перевірка задачі {task.id}.** Самоперевірки для цієї задачі немає: її розв’язок (рівняння) перевіряє "
-                "викладач.", id=_cell_id(task.id, "check-hint"), metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}}))
+            cells.append(
+                new_md(
+                    f"**Перевірка задачі {task.id}.** Самоперевірки для цієї задачі немає: її розв’язок (рівняння) перевіряє "
+                    "викладач.",
+                    id=_cell_id(task.id, "check-hint"),
+                    metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}},
+                )
+            )
         return cells
 
     def _title(self, chapter: int) -> str:
@@ -489,19 +549,27 @@ class PersonalNotebooks:
         checks = "check" in roles
         steps = ["Виконайте клітинку підготовки нижче (Shift+Enter), далі — клітинки по черзі згори вниз."]
         if "given" in roles:
-            steps.append("Числові дані вашого варіанта вже записано під умовою задачі як змінні з одиницями: з ними можна "
-                         "одразу обчислювати, а `.to(\"одиниця\")` переводить результат в іншу одиницю.")
-        steps.append("Розв’язуйте в порожніх клітинках під написом «Ваш розв’язок»; додавайте свої клітинки, скільки потрібно.")
+            steps.append(
+                "Числові дані вашого варіанта вже записано під умовою задачі як змінні з одиницями: з ними можна "
+                'одразу обчислювати, а `.to("одиниця")` переводить результат в іншу одиницю.'
+            )
+        steps.append(
+            "Розв’язуйте в порожніх клітинках під написом «Ваш розв’язок»; додавайте свої клітинки, скільки потрібно."
+        )
         if checks:
-            steps.append("Перевірте відповіді в клітинці самоперевірки під розв’язком: введіть відповідь і натисніть "
-                         "«Перевірити». Блокнот запам’ятовує введене, тож клітинку самоперевірки не видаляйте й не змінюйте.")
+            steps.append(
+                "Перевірте відповіді в клітинці самоперевірки під розв’язком: введіть відповідь і натисніть "
+                "«Перевірити». Блокнот запам’ятовує введене, тож клітинку самоперевірки не видаляйте й не змінюйте."
+            )
         steps.append(f"Збережіть блокнот (Ctrl+S) і здайте викладачеві файл `{name}` (не перейменовуйте його).")
-        text = "\n\n".join([
-            f"# Індивідуальне завдання. {self._title(chapter)}",
-            "".join(f"**{field}:** {markdown_escape(value)}  \n" for field, value in student_fields(s.name, s.id))
-            + f"Практикум «{COURSE_UK}»  \n**Задачі й варіанти:** {tasks}",
-            "**Що зробити**\n\n" + "\n".join(f"{k}. {step}" for k, step in enumerate(steps, start=1)),
-        ])
+        text = "\n\n".join(
+            [
+                f"# Індивідуальне завдання. {self._title(chapter)}",
+                "".join(f"**{field}:** {markdown_escape(value)}  \n" for field, value in student_fields(s.name, s.id))
+                + f"Практикум «{COURSE_UK}»  \n**Задачі й варіанти:** {tasks}",
+                "**Що зробити**\n\n" + "\n".join(f"{k}. {step}" for k, step in enumerate(steps, start=1)),
+            ]
+        )
         return {"cell_type": "markdown", "id": "title", "metadata": {NOTEBOOK_KEY: {"role": "title"}}, "source": text}
 
     # ------------------------------------------------------------ the notebook
@@ -516,14 +584,21 @@ class PersonalNotebooks:
         """
         pairs = self.tasks(student, chapter)
         if not pairs:
-            raise ValueError(f"student {student + 1} has no task in chapter {chapter}; chapters: {self.chapters(student)}")
+            raise ValueError(
+                f"student {student + 1} has no task in chapter {chapter}; chapters: {self.chapters(student)}"
+            )
         s = self.assignment.students[student]
         cells = [self._title_cell(student, chapter, pairs), _SETUP_CELL]
         for task, variant in pairs:
             cells += self.block(task, variant)
-        identity = {"format": FORMAT, "kind": "personal", "assignment": self.assignment_id,
-                    "student": {"number": student + 1, "id": s.id, "name": s.name}, "chapter": chapter,
-                    "tasks": {t.id: v for t, v in pairs}}
+        identity = {
+            "format": FORMAT,
+            "kind": "personal",
+            "assignment": self.assignment_id,
+            "student": {"number": student + 1, "id": s.id, "name": s.name},
+            "chapter": chapter,
+            "tasks": {t.id: v for t, v in pairs},
+        }
         metadata = {"kernelspec": dict(_KERNELSPEC), "language_info": {"name": "python"}, NOTEBOOK_KEY: identity}
         return nbformat.from_dict({"nbformat": 4, "nbformat_minor": 5, "metadata": metadata, "cells": cells})
 
@@ -541,11 +616,19 @@ class PersonalNotebooks:
         """
         for task in self.assignment.tasks:
             variants = dict.fromkeys(row[self.assignment.task_index(task.id)] for row in self.assignment.table)
-            cells = [nbformat.from_dict({**c, "id": f"c{k}"}) for k, c in enumerate(c for v in variants for c in self.block(task, v))]
-            found = [(k, s) for k, s in leaks(nbformat.v4.new_notebook(cells=cells), [task.id])
-                     if cells[k].metadata.get(NOTEBOOK_KEY, {}).get("role") != "given"]
+            cells = [
+                nbformat.from_dict({**c, "id": f"c{k}"})
+                for k, c in enumerate(c for v in variants for c in self.block(task, v))
+            ]
+            found = [
+                (k, s)
+                for k, s in leaks(nbformat.v4.new_notebook(cells=cells), [task.id])
+                if cells[k].metadata.get(NOTEBOOK_KEY, {}).get("role") != "given"
+            ]
             if found:
-                raise ValueError(f"у персональних блокнотах було б видно відповіді задачі {task.id} ({leaks_text(found)})")
+                raise ValueError(
+                    f"у персональних блокнотах було б видно відповіді задачі {task.id} ({leaks_text(found)})"
+                )
 
 
 def personal_notebook(assignment: Assignment, student: int, chapter: int, assignment_id: str | None = None, **kwargs):

@@ -23,7 +23,7 @@ Examples
 >>> print(Sheets(a).markdown(0))  # doctest: +ELLIPSIS
 # Індивідуальне завдання
 <BLANKLINE>
-**ID:** KV-01  
+**ID:** KV-01
 Практикум «Основи теорії чутливих елементів систем орієнтації»
 <BLANKLINE>
 ## Задача 1.3. Суцільна куля котиться площиною
@@ -41,6 +41,7 @@ Examples
 >>> print(Sheets(a).html_section(0).splitlines()[2])
 <p><b>ID:</b> KV-01<br>Практикум «Основи теорії чутливих елементів систем орієнтації»</p>
 """
+
 from __future__ import annotations
 
 import html as _html
@@ -48,11 +49,11 @@ from dataclasses import dataclass
 
 from gyrolab.core.notation.symbols import symbol
 from gyrolab.core.notation.tex import plain_text
-from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.core.task import Given, Task
-from gyrolab.teach.typed.answers import Answer
+from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.teach.formats.documents import COURSE_UK, html_page, markdown_escape, student_fields
 from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.typed.answers import Answer
 from gyrolab.teach.typed.key import AnswerKey
 
 __all__ = ["Sheets", "given_quantity", "to_find"]
@@ -143,7 +144,9 @@ def render_html(blocks) -> str:
     out = []
     for kind, content in blocks:
         if kind == "ul":
-            out.append("<ul>" + "".join("<li>" + "".join(s.html() for s in item) + "</li>" for item in content) + "</ul>")
+            out.append(
+                "<ul>" + "".join("<li>" + "".join(s.html() for s in item) + "</li>" for item in content) + "</ul>"
+            )
         else:
             out.append(f"<{kind}>" + "".join(s.html() for s in content) + f"</{kind}>")
     return "\n".join(out)
@@ -212,10 +215,19 @@ def _section(task: Task, variant: str, key: AnswerKey) -> list:
     ]
     if solution.given:
         blocks.append(("p", [Bold("Дано:")]))
-        blocks.append(("ul", [
-            [Text(g.description_uk, plain_text(g.description_uk)), Text(": "), Html(f"${g.latex()}$", given_html(g))]
-            for g in solution.given
-        ]))
+        blocks.append(
+            (
+                "ul",
+                [
+                    [
+                        Text(g.description_uk, plain_text(g.description_uk)),
+                        Text(": "),
+                        Html(f"${g.latex()}$", given_html(g)),
+                    ]
+                    for g in solution.given
+                ],
+            )
+        )
     else:
         blocks.append(("p", [Bold("Дано:"), Text(" умова й таблиця варіантів задачі в практикумі.")]))
     find = to_find(task, answers)

@@ -11,6 +11,7 @@ Examples
 >>> leaks(nb, ["2.12"])
 [(0, '833')]
 """
+
 from __future__ import annotations
 
 import math
@@ -36,7 +37,9 @@ def _number_forms(x: float) -> set[str]:
             forms.add(f"{x:.{max(digits - 1 - exp, 0)}f}")
         forms.add(f"{x / 10**exp:.{digits - 1}f}e{exp}")
     forms |= {f.replace(".", ",") for f in forms}
-    forms |= {reader_number(significant(x, digits, trim=trim)) for digits in (3, 4) for trim in (False, True)}  # «25 776»
+    forms |= {
+        reader_number(significant(x, digits, trim=trim)) for digits in (3, 4) for trim in (False, True)
+    }  # «25 776»
     return forms
 
 

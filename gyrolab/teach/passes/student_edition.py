@@ -57,6 +57,7 @@ Examples
 >>> book_markdown(text)
 'Закон прецесії: Див. [T-1.3.4](errata.ipynb).'
 """
+
 from __future__ import annotations
 
 import pathlib
@@ -66,10 +67,10 @@ from dataclasses import dataclass, field
 import nbformat
 import yaml
 
-from gyrolab.course.registry import get_task
-from gyrolab.teach.typed.answers import solution_answers
 from gyrolab.core.folders import output_folder
+from gyrolab.course.registry import get_task
 from gyrolab.teach.passes.leaks import leaks, leaks_text
+from gyrolab.teach.typed.answers import solution_answers
 from gyrolab.teach.typed.judge import is_checkable
 
 __all__ = [
@@ -122,21 +123,27 @@ def _marks(source: str, where: str = "") -> list[re.Match]:
     at = f" ({where})" if where else ""
     if len(_LOOSE_MARK.findall(source)) != len(marks):
         bad = next(m.group(0) for m in _LOOSE_MARK.finditer(source) if not any(k.start() == m.start() for k in marks))
-        raise ValueError(f"позначку{at} написано з помилкою біля «{source[source.index(bad):][:40]}»; позначки такі: "
-                         "<!-- solution -->, <!-- /solution --> і <!-- student: текст -->")
+        raise ValueError(
+            f"позначку{at} написано з помилкою біля «{source[source.index(bad) :][:40]}»; позначки такі: "
+            "<!-- solution -->, <!-- /solution --> і <!-- student: текст -->"
+        )
     open_at = None
     for m in marks:
         if m["note"] is not None and ("--" in m["note"] or m["note"].startswith(">")):
-            raise ValueError(f"примітка для студента{at} не може містити «--», бо це закрило б коментар («{m['note'][:40]}»)")
+            raise ValueError(
+                f"примітка для студента{at} не може містити «--», бо це закрило б коментар («{m['note'][:40]}»)"
+            )
         misplaced = (open_at is not None) if (m["open"] or m["note"] is not None) else (open_at is None)
         if misplaced:
-            raise ValueError(f"позначки{at} не утворюють пар: «{m.group(0)}» біля «{source[max(m.start() - 40, 0):m.end()]}»")
+            raise ValueError(
+                f"позначки{at} не утворюють пар: «{m.group(0)}» біля «{source[max(m.start() - 40, 0) : m.end()]}»"
+            )
         if m["open"]:
             open_at = m
         elif m["close"]:
             open_at = None
     if open_at is not None:
-        raise ValueError(f"позначку <!-- solution -->{at} не закрито: «{source[open_at.start():][:60]}»")
+        raise ValueError(f"позначку <!-- solution -->{at} не закрито: «{source[open_at.start() :][:60]}»")
     return marks
 
 
@@ -157,7 +164,7 @@ def student_markdown(source: str, where: str = "") -> str:
     out, at, inside = [], 0, False
     for m in marks:
         if not inside:
-            out.append(source[at:m.start()])
+            out.append(source[at : m.start()])
         if m["note"] is not None:
             out.append(m["note"])
         inside = bool(m["open"])
@@ -256,7 +263,7 @@ def book_pages(book_dir=None) -> BookPages:
     if config.is_file():
         try:
             settings = yaml.safe_load(config.read_text(encoding="utf-8"))
-        except yaml.YAMLError as err:
+        except yaml.YAMLError:
             raise ValueError(f"{config} — не коректний YAML, а з нього читається адреса книжки") from None
         html = settings.get("html") if isinstance(settings, dict) else None
         url = html.get("baseurl") if isinstance(html, dict) else None
@@ -283,6 +290,7 @@ def _link_to_book(m: re.Match, pages: BookPages, page: str, anchor: str, title: 
 
 def _rewrite_links(source: str, pages: BookPages, name: str | None, own_title: str, labels: set[str]) -> str:
     """Links to a page the edition does not ship, or to an anchor of this page it removed, made to point at the book."""
+
     def rewrite(m: re.Match) -> str:
         target = m["target"]
         if _EXTERNAL.match(target):
@@ -396,8 +404,12 @@ def student_notebook(nb, pages: BookPages | None = None, name: str | None = None
         The notebook's file name (``chapter1.ipynb``): a link to one of its own anchors that the
         edition removed then goes to that page of the built book.
     """
-    heading = re.search(r"(?m)^#[ \t]+(.+?)[ \t#]*$", "\n".join(c.source for c in nb.cells if c.cell_type == "markdown"))
-    run = Pass(pages if pages is not None else book_pages(), name, heading.group(1).strip() if heading else "цей розділ")
+    heading = re.search(
+        r"(?m)^#[ \t]+(.+?)[ \t#]*$", "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+    )
+    run = Pass(
+        pages if pages is not None else book_pages(), name, heading.group(1).strip() if heading else "цей розділ"
+    )
     out = nbformat.v4.new_notebook(metadata=nbformat.from_dict(dict(nb.metadata)))
     for k, cell in enumerate(nb.cells):
         copy = nbformat.from_dict(dict(cell))
@@ -452,7 +464,9 @@ def write_student_edition(out_dir, book_dir=None, overwrite: bool = False) -> li
             task_ids = [t for c in nb.cells for t in tasks_in(c.source)]
             found = leaks(student, dict.fromkeys(task_ids))
             if found:
-                raise ValueError(f"{path.name}: у студентському виданні ще було б видно відповіді ({leaks_text(found)})")
+                raise ValueError(
+                    f"{path.name}: у студентському виданні ще було б видно відповіді ({leaks_text(found)})"
+                )
             nbformat.validate(student)
             text = nbformat.writes(student)
             folder.write(path.name, text if text.endswith("\n") else text + "\n")

@@ -42,6 +42,7 @@ Examples
 >>> [a.caption for a in solution_answers(get_task("2.2"), get_task("2.2").solve("1"))][6]
 'проєкція кутової швидкості ω на вісь x'
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -57,9 +58,9 @@ from gyrolab.core.notation.numbers import significant
 from gyrolab.core.printed import PrintedNumber, PrintedText
 from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import magnitude_in
-from gyrolab.present.views import printed_unit_text
-from gyrolab.present.captions import caption, element_label, result_symbol
 from gyrolab.course.registry import get_task
+from gyrolab.present.captions import caption, element_label, result_symbol
+from gyrolab.present.views import printed_unit_text
 
 __all__ = ["Answer", "solution_answers", "symbolic_answers", "task_of"]
 
@@ -162,7 +163,12 @@ def _quantity_answers(task: Task, solution: Solution) -> list[Answer]:
         unit = (c.unit or "") if c is not None else q.unit
         answers.append(
             Answer(
-                task.id, solution.variant, q.name, q.label_uk, kind, ours,
+                task.id,
+                solution.variant,
+                q.name,
+                q.label_uk,
+                kind,
+                ours,
                 unit if kind == "number" else "",
                 c.printed if c is not None else None,
                 c.erratum if c is not None and not c.agrees else None,

@@ -63,6 +63,7 @@ a*t**2 + t*v
 >>> parse_student_expression("J (α̇ sin β)²/2 + Jₑ α̇²", [J, Je, ad, b])
 J*alpha_dot**2*sin(beta)**2/2 + J_e*alpha_dot**2
 """
+
 from __future__ import annotations
 
 import math
@@ -178,16 +179,25 @@ _ATOM = _Cost(deg=1)
 def _add_cost(a: _Cost, b: _Cost) -> _Cost:
     """``a + b`` as (n_a·d_b + n_b·d_a) / (d_a·d_b)."""
     return _capped(
-        num=a.num * b.den + b.num * a.den, den=a.den * b.den,
-        deg=max(a.deg + b.deg_den, b.deg + a.deg_den), deg_den=a.deg_den + b.deg_den,
-        digits=a.digits + b.digits, inner=a.inner + b.inner, roots=a.roots + b.roots,
+        num=a.num * b.den + b.num * a.den,
+        den=a.den * b.den,
+        deg=max(a.deg + b.deg_den, b.deg + a.deg_den),
+        deg_den=a.deg_den + b.deg_den,
+        digits=a.digits + b.digits,
+        inner=a.inner + b.inner,
+        roots=a.roots + b.roots,
     )
 
 
 def _mul_cost(a: _Cost, b: _Cost) -> _Cost:
     return _capped(
-        num=a.num * b.num, den=a.den * b.den, deg=a.deg + b.deg, deg_den=a.deg_den + b.deg_den,
-        digits=a.digits + b.digits, inner=a.inner + b.inner, roots=a.roots + b.roots,
+        num=a.num * b.num,
+        den=a.den * b.den,
+        deg=a.deg + b.deg,
+        deg_den=a.deg_den + b.deg_den,
+        digits=a.digits + b.digits,
+        inner=a.inner + b.inner,
+        roots=a.roots + b.roots,
     )
 
 
@@ -199,8 +209,13 @@ def _pow_cost(a: _Cost, n: int) -> _Cost:
     """``a**n`` for an integer ``n`` (a negative one swaps numerator and denominator)."""
     k = abs(n)
     powered = _capped(
-        num=_terms_of_power(a.num, k), den=_terms_of_power(a.den, k), deg=a.deg * k, deg_den=a.deg_den * k,
-        digits=a.digits * k, inner=a.inner, roots=a.roots,
+        num=_terms_of_power(a.num, k),
+        den=_terms_of_power(a.den, k),
+        deg=a.deg * k,
+        deg_den=a.deg_den * k,
+        digits=a.digits * k,
+        inner=a.inner,
+        roots=a.roots,
     )
     return powered if n >= 0 else _inverse_cost(powered)
 
@@ -222,7 +237,9 @@ def _trig_expansion(name: str, arg) -> tuple[int, int]:
     function or root in it.
     """
     if arg.atoms(sp.Function) or any(not p.exp.is_Integer for p in arg.atoms(sp.Pow)):
-        raise AnswerLimitError(f"в аргументі {name} не може бути інших функцій чи коренів («{name}({shorten(expression_text(arg))})»)")
+        raise AnswerLimitError(
+            f"в аргументі {name} не може бути інших функцій чи коренів («{name}({shorten(expression_text(arg))})»)"
+        )
     terms = degree = 1
     for form in (arg, sp.expand(arg)):
         parts = sp.Add.make_args(form)
@@ -254,8 +271,13 @@ def _trig_cost(func, arg, a: _Cost) -> _Cost:
     terms, degree = _trig_expansion(func.__name__, arg)
     quotient = func in (sp.tan, sp.cot)  # tan = sin/cos, cot = cos/sin
     return _capped(
-        num=terms, den=terms if quotient else 1, deg=degree, deg_den=degree if quotient else 0,
-        digits=degree // 3 + 1, inner=a.num + a.den + a.inner, roots=a.roots,
+        num=terms,
+        den=terms if quotient else 1,
+        deg=degree,
+        deg_den=degree if quotient else 0,
+        digits=degree // 3 + 1,
+        inner=a.num + a.den + a.inner,
+        roots=a.roots,
     )
 
 
@@ -308,21 +330,51 @@ def _check_cost(cost: _Cost) -> None:
             f"{grouped(str(MAX_COEFFICIENT_DIGITS))})"
         )
     if cost.roots > MAX_ROOTS:
-        raise AnswerLimitError(f"забагато коренів і дробових степенів у виразі ({cost.roots}, дозволено щонайбільше {MAX_ROOTS})")
+        raise AnswerLimitError(
+            f"забагато коренів і дробових степенів у виразі ({cost.roots}, дозволено щонайбільше {MAX_ROOTS})"
+        )
 
 
 # --------------------------------------------------------------------- reading
 
 _FUNCTIONS = {
-    "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "tg": sp.tan, "cot": sp.cot, "ctg": sp.cot,
-    "sqrt": sp.sqrt, "exp": sp.exp, "ln": sp.log, "pi": sp.pi,
+    "sin": sp.sin,
+    "cos": sp.cos,
+    "tan": sp.tan,
+    "tg": sp.tan,
+    "cot": sp.cot,
+    "ctg": sp.cot,
+    "sqrt": sp.sqrt,
+    "exp": sp.exp,
+    "ln": sp.log,
+    "pi": sp.pi,
 }
 _CALLABLE = {name for name, f in _FUNCTIONS.items() if callable(f)}
 _GREEK = {
-    "α": "alpha", "β": "beta", "γ": "gamma", "δ": "delta", "ε": "epsilon", "ζ": "zeta", "η": "eta",
-    "θ": "theta", "ϑ": "vartheta", "κ": "kappa", "λ": "lambda", "μ": "mu", "ν": "nu", "ξ": "xi",
-    "π": "pi", "ρ": "rho", "σ": "sigma", "τ": "tau", "φ": "phi", "ϕ": "phi", "χ": "chi", "ψ": "psi",
-    "ω": "omega", "Ω": "Omega",
+    "α": "alpha",
+    "β": "beta",
+    "γ": "gamma",
+    "δ": "delta",
+    "ε": "epsilon",
+    "ζ": "zeta",
+    "η": "eta",
+    "θ": "theta",
+    "ϑ": "vartheta",
+    "κ": "kappa",
+    "λ": "lambda",
+    "μ": "mu",
+    "ν": "nu",
+    "ξ": "xi",
+    "π": "pi",
+    "ρ": "rho",
+    "σ": "sigma",
+    "τ": "tau",
+    "φ": "phi",
+    "ϕ": "phi",
+    "χ": "chi",
+    "ψ": "psi",
+    "ω": "omega",
+    "Ω": "Omega",
 }
 #: Spellings that stand for each other when the task has only one of them (φ is varphi in the book's tasks).
 _VARIANTS = {"phi": "varphi", "varphi": "phi", "theta": "vartheta", "vartheta": "theta", "lambda": "lam"}
@@ -335,12 +387,12 @@ def _vocabulary(symbols) -> dict[str, object]:
     """The only names a typed expression may use: the task's symbols, their spellings, and a few functions."""
     names = dict(_FUNCTIONS)
     by_name = {s.name: s for s in symbols}
-    for name, symbol in by_name.items():
+    for name, sym in by_name.items():
         base, dot, suffix = name.partition("_")
-        names[name] = symbol
+        names[name] = sym
         alias = _VARIANTS.get(base)
         if alias and (alias + dot + suffix) not in by_name:
-            names[alias + dot + suffix] = symbol
+            names[alias + dot + suffix] = sym
     for name in list(names):  # `lambda` is a Python keyword: it is typed as lambda, read as lambda_
         if name.split("_")[0] == "lambda":
             names[name.replace("lambda", "lambda_", 1)] = names.pop(name)
@@ -349,6 +401,7 @@ def _vocabulary(symbols) -> dict[str, object]:
 
 def _spell_out(text: str) -> str:
     """Greek letters (with a dot above for a time derivative) become names, `lambda` becomes `lambda_`, ``x²`` is ``x**(2)``."""
+
     def greek(m):
         return f" {_GREEK[m.group(1)]}{_DOTS.get(m.group(2) or '', '')} "
 
@@ -382,10 +435,17 @@ def _split_letters(tokens, vocabulary) -> list:
     product, as mathematics juxtaposes letters: ``at²`` is a·t² where the task has a and t (and no «at»)."""
     out = []
     for tok in tokens:
-        if tok.type == tokenize.NAME and tok.string not in vocabulary and len(tok.string) > 1 \
-                and all(ch in vocabulary and ch not in _FUNCTIONS for ch in tok.string):
+        if (
+            tok.type == tokenize.NAME
+            and tok.string not in vocabulary
+            and len(tok.string) > 1
+            and all(ch in vocabulary and ch not in _FUNCTIONS for ch in tok.string)
+        ):
             row, col = tok.start
-            out += [tokenize.TokenInfo(tokenize.NAME, ch, (row, col + k), (row, col + k + 1), tok.line) for k, ch in enumerate(tok.string)]
+            out += [
+                tokenize.TokenInfo(tokenize.NAME, ch, (row, col + k), (row, col + k + 1), tok.line)
+                for k, ch in enumerate(tok.string)
+            ]
         else:
             out.append(tok)
     return out
@@ -404,15 +464,19 @@ def _check_tokens(tokens, vocabulary) -> None:
             continue
         if tok.type == tokenize.NAME:
             if tok.string not in vocabulary:
-                raise AnswerFormatError(f"невідоме ім’я «{shorten(tok.string.replace('lambda_', 'lambda'))}»; у цій задачі є "
-                                        f"{_names_text(vocabulary)}")
+                raise AnswerFormatError(
+                    f"невідоме ім’я «{shorten(tok.string.replace('lambda_', 'lambda'))}»; у цій задачі є "
+                    f"{_names_text(vocabulary)}"
+                )
         elif tok.type == tokenize.NUMBER:
             if not LITERAL.fullmatch(tok.string):
                 raise AnswerFormatError(f"незрозуміле число «{shorten(tok.string)}»")
         elif tok.type == tokenize.OP and tok.string in _OPERATORS:
             continue
         elif tok.string == ",":
-            raise AnswerFormatError("кома у виразі може стояти лише між цифрами числа (0,5); аргумент функції — один, у дужках")
+            raise AnswerFormatError(
+                "кома у виразі може стояти лише між цифрами числа (0,5); аргумент функції — один, у дужках"
+            )
         else:
             raise AnswerFormatError(f"недозволений символ «{shorten(tok.string)}»")
 
@@ -532,15 +596,17 @@ class _ExpressionParser:
         """``base`` to the power that follows (the ``**`` or ``^`` taken): a number, bounded, and what it costs."""
         start = self.pos
         exponent = self.unary()
-        shown = _joined(self.tokens[start:self.pos])
+        shown = _joined(self.tokens[start : self.pos])
         if exponent.powered:
             raise AnswerLimitError(
-                f"степінь у показнику степеня не дозволено («{shorten(_joined(self.tokens[begin:self.pos]))}»; "
+                f"степінь у показнику степеня не дозволено («{shorten(_joined(self.tokens[begin : self.pos]))}»; "
                 "показник — число, наприклад «cos(β)^2»)"
             )
         e = exponent.expr
         if not e.is_Rational:
-            raise AnswerFormatError(f"показник степеня має бути числом (наприклад «cos(β)^2», «x^(1/2)»), а не «{shorten(shown)}»")
+            raise AnswerFormatError(
+                f"показник степеня має бути числом (наприклад «cos(β)^2», «x^(1/2)»), а не «{shorten(shown)}»"
+            )
         if abs(e.p) > MAX_POWER or e.q > MAX_POWER:
             raise AnswerLimitError(
                 f"показник степеня {shorten(shown)} завеликий (дозволено цілі числа від {MINUS}{MAX_POWER} до {MAX_POWER}"
@@ -575,14 +641,19 @@ class _ExpressionParser:
                 raise _Syntax
             end = self.pos
         factors = []
-        while self.pos < len(self.tokens) and self.tokens[self.pos].type in (tokenize.NAME, tokenize.NUMBER) \
-                and self.tokens[self.pos].string not in _CALLABLE:
+        while (
+            self.pos < len(self.tokens)
+            and self.tokens[self.pos].type in (tokenize.NAME, tokenize.NUMBER)
+            and self.tokens[self.pos].string not in _CALLABLE
+        ):
             factors.append(self.primary())
         if not factors:
             raise _Syntax
         if self.peek() in ("**", "^"):  # sin β² is sin(β²) to one reader and (sin β)² to another
-            raise AnswerFormatError(f"степінь після аргументу функції {name} без дужок неоднозначний: пишіть «{name}(β)^2» "
-                                    f"або «{name}(β^2)»")
+            raise AnswerFormatError(
+                f"степінь після аргументу функції {name} без дужок неоднозначний: пишіть «{name}(β)^2» "
+                f"або «{name}(β^2)»"
+            )
         cost = factors[0].cost
         for f in factors[1:]:
             cost = _mul_cost(cost, f.cost)
@@ -625,7 +696,9 @@ class _ExpressionParser:
             cost = _trig_cost(func, arg.expr, arg.cost)
         elif func is sp.sqrt:
             if arg.expr.is_Rational and _number_digits(arg.expr) > MAX_ROOT_DIGITS:
-                raise AnswerLimitError(f"у числі під коренем забагато цифр ({_number_digits(arg.expr)}, дозволено щонайбільше {MAX_ROOT_DIGITS})")
+                raise AnswerLimitError(
+                    f"у числі під коренем забагато цифр ({_number_digits(arg.expr)}, дозволено щонайбільше {MAX_ROOT_DIGITS})"
+                )
             cost = _opaque_cost(arg.cost, root=True)
         else:
             cost = _opaque_cost(arg.cost)
@@ -664,7 +737,9 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     check_nesting(source, "у виразі")
     tokens = _split_letters(tokens_of(source), vocabulary)
     if len(tokens) > MAX_TOKENS:
-        raise AnswerLimitError(f"вираз задовгий (чисел, імен і знаків у ньому — {grouped(str(len(tokens)))}, дозволено щонайбільше {MAX_TOKENS})")
+        raise AnswerLimitError(
+            f"вираз задовгий (чисел, імен і знаків у ньому — {grouped(str(len(tokens)))}, дозволено щонайбільше {MAX_TOKENS})"
+        )
     _check_tokens(tokens, vocabulary)
     if len(tokens) == 1 and tokens[0].string in _CALLABLE:
         raise AnswerFormatError(f"«{text}» — не вираз")
@@ -697,7 +772,7 @@ def _fraction(expr):
     if expr.is_Pow and expr.exp.is_Integer:
         n, d = _fraction(expr.base)
         k = int(expr.exp)
-        return (n**k, d**k) if k >= 0 else (d ** -k, n ** -k)
+        return (n**k, d**k) if k >= 0 else (d**-k, n**-k)
     if isinstance(expr, sp.tan):
         return sp.sin(expr.args[0]), sp.cos(expr.args[0])
     if isinstance(expr, sp.cot):

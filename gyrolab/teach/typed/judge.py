@@ -50,6 +50,7 @@ not the printed column's 10²⁹ кг·м²/с²), powers of ten as 10ⁿ, numbe
 noun agreeing («3 значущі цифри»), no first person, one colon at most.  An angular velocity (с⁻¹, рад/с) given as
 a frequency in Гц is a wrong unit, never «Правильно», though Гц and с⁻¹ are the same unit to pint: ω = 2πf.
 """
+
 from __future__ import annotations
 
 import math
@@ -57,7 +58,8 @@ from dataclasses import dataclass
 
 import pint
 
-from gyrolab.core.notation.numbers import reader_quantity, reader_unit, significant as significant_text, split_scale
+from gyrolab.core.notation.numbers import reader_quantity, reader_unit, split_scale
+from gyrolab.core.notation.numbers import significant as significant_text
 from gyrolab.core.notation.tex import superscript
 from gyrolab.core.notation.words import counted
 from gyrolab.core.printed import PrintedNumber, PrintedText
@@ -124,7 +126,17 @@ def is_checkable(answer: Answer) -> bool:
 
 # --------------------------------------------------------------------- numbers
 
-_ANGLES = {"radian", "degree", "arcminute", "arcsecond", "turn", "revolution", "revolutions_per_minute", "milliradian", "microradian"}
+_ANGLES = {
+    "radian",
+    "degree",
+    "arcminute",
+    "arcsecond",
+    "turn",
+    "revolution",
+    "revolutions_per_minute",
+    "milliradian",
+    "microradian",
+}
 
 
 def _rate_kind(unit: pint.Quantity, expected: bool = False) -> str | None:
@@ -198,32 +210,45 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
     except AnswerLimitError as exc:
         return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {exc}.")
     except AnswerFormatError as exc:
-        return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {exc}. Приклади запису: {NUMBER_EXAMPLES}.")
+        return CheckResult(
+            False, "unreadable", f"Не вдалося прочитати відповідь: {exc}. Приклади запису: {NUMBER_EXAMPLES}."
+        )
     expected = unit_quantity(answer.unit)
     want = example_unit(answer)
     if not student.unit.is_compatible_with(expected):
         if student.unit.dimensionless and not student.unit_typed:
             return CheckResult(False, "no_unit", f"Вкажіть одиницю вимірювання, наприклад {want}.")
         if not want:
-            return CheckResult(False, "wrong_unit", f"Неправильна одиниця: ця величина безрозмірна, а введено «{student.unit_typed}».")
+            return CheckResult(
+                False, "wrong_unit", f"Неправильна одиниця: ця величина безрозмірна, а введено «{student.unit_typed}»."
+            )
         return CheckResult(
-            False, "wrong_unit", f"Неправильна одиниця: «{student.unit_typed}» не є одиницею цієї величини (потрібна, наприклад, {want})."
+            False,
+            "wrong_unit",
+            f"Неправильна одиниця: «{student.unit_typed}» не є одиницею цієї величини (потрібна, наприклад, {want}).",
         )
     if {_rate_kind(student.unit), _rate_kind(expected, expected=True)} == {"frequency", "angular"}:
         return CheckResult(
-            False, "wrong_unit", f"Частота (Гц) і кутова швидкість (рад/с, с⁻¹, об/хв) — різні величини, ω = 2πf. Потрібна одиниця, "
-            f"наприклад, {want}."
+            False,
+            "wrong_unit",
+            f"Частота (Гц) і кутова швидкість (рад/с, с⁻¹, об/хв) — різні величини, ω = 2πf. Потрібна одиниця, "
+            f"наприклад, {want}.",
         )
     ours = magnitude_in(answer.ours, answer.unit)
     try:  # a unit of the right dimension that pint cannot scale (an offset or logarithmic one, such as degC or dB)
         value = magnitude_in(student.quantity, answer.unit)
         student_ulp = student.number.ulp * abs(magnitude_in(student.unit, answer.unit))
     except (pint.errors.PintError, ArithmeticError, TypeError, ValueError):
-        return CheckResult(False, "wrong_unit", f"Одиницю «{student.unit_typed}» не вдалося перевести в {want or 'безрозмірне число'}; "
-                                                f"вкажіть, наприклад, {want or 'число без одиниці'}.")
+        return CheckResult(
+            False,
+            "wrong_unit",
+            f"Одиницю «{student.unit_typed}» не вдалося перевести в {want or 'безрозмірне число'}; "
+            f"вкажіть, наприклад, {want or 'число без одиниці'}.",
+        )
     if not math.isfinite(value):
         return CheckResult(
-            False, "unreadable",
+            False,
+            "unreadable",
             f"Не вдалося прочитати відповідь: значення поза межами (дозволено {DECIMAL_RANGE}{f' {want}' if want else ''}).",
         )
     reference_ = reference(answer, significant)
@@ -237,7 +262,8 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
         return _imprecise(reference_)
     if answer.erratum is not None and isinstance(answer.printed, PrintedNumber) and answer.printed.agrees(value):
         return CheckResult(
-            False, "book_erratum",
+            False,
+            "book_erratum",
             "Так надруковано в практикумі, але там помилка. Перерахуйте уважно.",  # the id and cause would give the value away
         )
     return CheckResult(False, "wrong", "Неправильно." + _hint(value / ours if ours else math.nan))
@@ -245,7 +271,8 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
 
 def _imprecise(reference: PrintedNumber) -> CheckResult:
     return CheckResult(
-        False, "imprecise",
+        False,
+        "imprecise",
         f"Майже: значення правильне, але округлене надто грубо — у відповіді має бути щонайменше "
         f"{counted(reference.significant, 'значуща цифра')}.",
     )
@@ -260,7 +287,11 @@ def _norm_word(text: str) -> str:
 
 def _judge_text(answer: Answer, text: str) -> CheckResult:
     if len(text.strip()) > MAX_ANSWER_LENGTH:
-        return CheckResult(False, "unreadable", f"Не вдалося прочитати відповідь: {too_long('запис', len(text.strip()), MAX_ANSWER_LENGTH)}.")
+        return CheckResult(
+            False,
+            "unreadable",
+            f"Не вдалося прочитати відповідь: {too_long('запис', len(text.strip()), MAX_ANSWER_LENGTH)}.",
+        )
     typed = _norm_word(text)
     if not typed:
         return CheckResult(False, "unreadable", "Введіть відповідь.")
@@ -309,7 +340,8 @@ def _judge_expression(answer: Answer, text: str, symbols) -> CheckResult:
         return CheckResult(False, "unreadable", f"Не вдалося прочитати вираз: {exc}.")
     except AnswerFormatError as exc:
         return CheckResult(
-            False, "unreadable",
+            False,
+            "unreadable",
             f"Не вдалося прочитати вираз: {exc}. Аргументи функцій — у дужках; приклади запису: {EXPRESSION_EXAMPLES}.",
         )
     if verdict == "right":
@@ -364,7 +396,9 @@ def judge_answer(answer: Answer, text: str, *, symbols=None, significant: int = 
     if not isinstance(answer, Answer):
         raise TypeError(f"answer must be an Answer (checkable_answers lists them), got {type(answer).__name__}")
     if not is_checkable(answer):
-        raise ValueError(f"answer {answer.name!r} of task {answer.task} is free text; the self-check cannot judge it (compare with the worked solution)")
+        raise ValueError(
+            f"answer {answer.name!r} of task {answer.task} is free text; the self-check cannot judge it (compare with the worked solution)"
+        )
     if not isinstance(text, str):
         raise TypeError(f"the typed answer must be a string, got {type(text).__name__} {text!r:.80}")
     if answer.kind == "number":

@@ -18,6 +18,7 @@ True
 >>> key.solution("2.12", "1") is key.solution("2.12", "1")
 True
 """
+
 from __future__ import annotations
 
 import re
@@ -134,20 +135,26 @@ class AnswerKey:
         """
         task = task_of(task)
         if not isinstance(quantity, str):
-            raise TypeError(f"the answer's name must be a string such as 'f' or 'dcm[1,2]' (checkable_answers lists them), "
-                            f"got {type(quantity).__name__} {quantity!r:.80}")
+            raise TypeError(
+                f"the answer's name must be a string such as 'f' or 'dcm[1,2]' (checkable_answers lists them), "
+                f"got {type(quantity).__name__} {quantity!r:.80}"
+            )
         answers = self.answers(task, variant)
         wanted = name_key(quantity)  # «dcm[1, 2]» is dcm[1,2]
         for a in answers:
             if a.name == quantity or name_key(a.name) == wanted:
                 if not is_checkable(a):
-                    raise ValueError(f"answer {a.name!r} of task {task.id} is free text; the self-check cannot judge it "
-                                     "(compare with the worked solution)")
+                    raise ValueError(
+                        f"answer {a.name!r} of task {task.id} is free text; the self-check cannot judge it "
+                        "(compare with the worked solution)"
+                    )
                 return a
         names = ", ".join(a.name for a in answers if is_checkable(a))
         raise ValueError(f"task {task.id} has no answer {quantity[:80]!r}; answers: {names}")
 
-    def judge(self, task, variant, answer: Answer, typed: str, *, significant: int = DEFAULT_SIGNIFICANT) -> CheckResult:
+    def judge(
+        self, task, variant, answer: Answer, typed: str, *, significant: int = DEFAULT_SIGNIFICANT
+    ) -> CheckResult:
         """The verdict on ``typed`` for ``answer`` (:func:`~gyrolab.teach.typed.judge.judge_answer`), remembered."""
         task = task_of(task)
         variant = task.check_variant(variant)

@@ -19,6 +19,7 @@ gyrolab.teach.typed.limits.AnswerLimitError: порядок числа «1e-400�
 >>> [t.string for t in tokens_of("a*cos(b)")]
 ['a', '*', 'cos', '(', 'b', ')']
 """
+
 from __future__ import annotations
 
 import io
@@ -105,9 +106,7 @@ def check_decimal_exponent(power: str, shown: str) -> int:
     """The ``k`` of a typed ``10^k`` (a string of digits with a sign), refused beyond :data:`MAX_DECIMAL_EXPONENT`."""
     digits = power.lstrip("+-").lstrip("0")
     if len(digits) > len(str(MAX_DECIMAL_EXPONENT)) or int(digits or 0) > MAX_DECIMAL_EXPONENT:
-        raise AnswerLimitError(
-            f"порядок числа «{shorten(shown)}» поза межами (дозволено {DECIMAL_RANGE})"
-        )
+        raise AnswerLimitError(f"порядок числа «{shorten(shown)}» поза межами (дозволено {DECIMAL_RANGE})")
     return int(power)
 
 
@@ -117,7 +116,9 @@ def check_literal(literal: str) -> None:
     check(m is not None, f"{literal!r} should have been refused before as not a number")
     digits = sum(ch.isdigit() for ch in m.group("mantissa"))
     if digits > MAX_NUMBER_DIGITS:
-        raise AnswerLimitError(f"у числі «{shorten(literal)}» забагато цифр ({digits}, дозволено щонайбільше {MAX_NUMBER_DIGITS})")
+        raise AnswerLimitError(
+            f"у числі «{shorten(literal)}» забагато цифр ({digits}, дозволено щонайбільше {MAX_NUMBER_DIGITS})"
+        )
     if m.group("exponent"):
         check_decimal_exponent(m.group("exponent"), literal)
 
@@ -157,4 +158,6 @@ def check_nesting(text: str, where: str) -> None:
     """
     depth = _nesting(text)
     if depth > MAX_NESTING:
-        raise AnswerLimitError(f"забагато вкладених дужок {where} (глибина {depth}, дозволено щонайбільше {MAX_NESTING})")
+        raise AnswerLimitError(
+            f"забагато вкладених дужок {where} (глибина {depth}, дозволено щонайбільше {MAX_NESTING})"
+        )

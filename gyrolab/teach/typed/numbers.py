@@ -27,6 +27,7 @@ The messages are Ukrainian sentences for the student, without a colon of their o
 «Не вдалося прочитати відповідь:»): what is typed is echoed in «», a power of ten as ·10ⁿ (``10⁻³⁰⁰``), the minus
 sign −, a count with its noun agreeing (:func:`gyrolab.core.notation.words.counted`).
 """
+
 from __future__ import annotations
 
 import math
@@ -37,9 +38,9 @@ from decimal import Decimal
 
 import pint
 
-from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.notation.locale import MINUS
 from gyrolab.core.notation.units import UK_UNIT_NAMES
+from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import ureg
 from gyrolab.teach.typed.limits import (
     DECIMAL_RANGE,
@@ -66,13 +67,37 @@ __all__ = ["StudentNumber", "parse_student_number", "unit_quantity"]
 #: Ukrainian unit names (the book's, from :mod:`gyrolab.core.units`) and a few more a student may type.
 _UK_UNITS = {uk.rstrip("."): name for name, uk in UK_UNIT_NAMES.items() if uk.isalpha() or uk.endswith(".")}
 _UK_UNITS.update(
-    {"доба": "day", "доби": "day", "діб": "day", "д": "day", "рік": "year", "роки": "year", "років": "year",
-     "р": "year", "об": "revolution", "град": "degree", "хв": "minute", "год": "hour", "т": "metric_ton",
-     "раз": "dimensionless", "рази": "dimensionless", "разів": "dimensionless",
-     "c": "second"}  # a Latin c typed for the Cyrillic с: the speed of light is never meant
+    {
+        "доба": "day",
+        "доби": "day",
+        "діб": "day",
+        "д": "day",
+        "рік": "year",
+        "роки": "year",
+        "років": "year",
+        "р": "year",
+        "об": "revolution",
+        "град": "degree",
+        "хв": "minute",
+        "год": "hour",
+        "т": "metric_ton",
+        "раз": "dimensionless",
+        "рази": "dimensionless",
+        "разів": "dimensionless",
+        "c": "second",
+    }  # a Latin c typed for the Cyrillic с: the speed of light is never meant
 )
 #: Units that take SI prefixes, and the prefixes, in Ukrainian.
-_PREFIXABLE = {"м": "meter", "с": "second", "г": "gram", "Н": "newton", "Дж": "joule", "Гц": "hertz", "Вт": "watt", "рад": "radian"}
+_PREFIXABLE = {
+    "м": "meter",
+    "с": "second",
+    "г": "gram",
+    "Н": "newton",
+    "Дж": "joule",
+    "Гц": "hertz",
+    "Вт": "watt",
+    "рад": "radian",
+}
 _PREFIXES = {"мк": "micro", "н": "nano", "м": "milli", "с": "centi", "к": "kilo", "М": "mega", "Г": "giga"}
 _SIGNS = {"°": " degree ", "″": " arcsecond ", '"': " arcsecond ", "′": " arcminute ", "'": " arcminute "}
 
@@ -82,8 +107,8 @@ def _unit_word(word: str) -> str:
     if bare in _UK_UNITS:
         return _UK_UNITS[bare]
     for prefix, si in _PREFIXES.items():
-        if bare.startswith(prefix) and bare[len(prefix):] in _PREFIXABLE:
-            return si + _PREFIXABLE[bare[len(prefix):]]
+        if bare.startswith(prefix) and bare[len(prefix) :] in _PREFIXABLE:
+            return si + _PREFIXABLE[bare[len(prefix) :]]
     if bare.isascii():
         return bare
     raise AnswerFormatError(f"невідома одиниця «{shorten(word)}»")
@@ -123,7 +148,13 @@ def _check_unit_text(source: str, typed: str) -> None:
             raise AnswerFormatError(f"показник степеня в одиниці «{shorten(typed)}» має бути цілим числом")
         digits = tokens[pos].string.lstrip("0") or "0"
         pos += 1
-        if peek() in ("**", "^") or parenthesized and peek() == ")" and pos + 1 < len(tokens) and tokens[pos + 1].string in ("**", "^"):
+        if (
+            peek() in ("**", "^")
+            or parenthesized
+            and peek() == ")"
+            and pos + 1 < len(tokens)
+            and tokens[pos + 1].string in ("**", "^")
+        ):
             raise AnswerLimitError(f"степінь у показнику степеня не дозволено («{shorten(typed)}»)")
         if parenthesized:
             if peek() != ")":
@@ -248,7 +279,8 @@ _POWER = (
 _NUMBER = re.compile(rf"^\s*(?P<mantissa>{_MANTISSA})(?:{_POWER})?(?P<rest>.*)$", re.DOTALL)
 #: A bare power of ten, ``"10⁻⁵ Н·м"`` or ``"10^5 Гц"``: the number 1·10^k.
 _TEN = re.compile(
-    r"^\s*(?P<sign>[-+]?)10(?:\s*(?:\^|\*\*)\s*\(?(?P<caret>[-+]?\d+)\)?|(?P<sup>[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))(?P<rest>.*)$", re.DOTALL
+    r"^\s*(?P<sign>[-+]?)10(?:\s*(?:\^|\*\*)\s*\(?(?P<caret>[-+]?\d+)\)?|(?P<sup>[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))(?P<rest>.*)$",
+    re.DOTALL,
 )
 
 
@@ -296,7 +328,9 @@ def parse_student_number(text: str) -> StudentNumber:
         digits = re.sub(r"^([-+]?)(?=[.,])", r"\g<1>0", m.group("mantissa").replace(" ", ""))  # «,5» is 0,5
         count = sum(ch.isdigit() for ch in digits)
         if count > MAX_NUMBER_DIGITS:
-            raise AnswerLimitError(f"у числі «{shorten(digits)}» забагато цифр ({count}, дозволено щонайбільше {MAX_NUMBER_DIGITS})")
+            raise AnswerLimitError(
+                f"у числі «{shorten(digits)}» забагато цифр ({count}, дозволено щонайбільше {MAX_NUMBER_DIGITS})"
+            )
         power = m.group("e") or m.group("caret") or (m.group("sup") or "").translate(SUPERSCRIPT)
     if power:
         check_decimal_exponent(power, norm[: m.start("rest")].strip())

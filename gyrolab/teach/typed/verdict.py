@@ -15,6 +15,7 @@ Traceback (most recent call last):
 ...
 ValueError: 'almost' is not a valid Verdict
 """
+
 from __future__ import annotations
 
 from enum import StrEnum
