@@ -1,4 +1,4 @@
-"""The claims of chapter 2's prose about how a gyroscope's axis moves, each checked against the full model.
+"""The claims of chapters 2 and 4 about how a gyroscope's axis moves, each checked against the full model.
 
 Every check runs the full equations of motion (:mod:`gyrolab.course.experiments`,
 :mod:`gyrolab.course.confirmations`) or a symbolic identity, never the formula the sentence explains.  The claims the
@@ -7,7 +7,8 @@ animations make with their own pictures are in :mod:`gyrolab.present.claims`.
 Examples
 --------
 >>> [c.id for c in CLAIMS]
-['2-impulse-apex', '2-step-apex', '2-precession-rate-correction', '2-magnus-drift', '2-tidal-moment-shares']
+['2-impulse-apex', '2-step-apex', '2-precession-rate-correction', '2-magnus-drift', '2-tidal-moment-shares',
+'2-free-wobble-amplitude', '4-velocity-error-course', '4-static-elastic-unbalance']
 >>> print(CLAIMS[0].verify())  # doctest: +ELLIPSIS
 after the impulse the apex starts along the push (cos = 1.0000); the cone's centre lies toward +η at 5.650°, ...
 """
@@ -18,12 +19,15 @@ import math
 
 import numpy as np
 import sympy as sp
+from scipy.optimize import minimize_scalar
 
 from gyrolab.core.claim import Claim
 from gyrolab.core.invariants import check
-from gyrolab.course.confirmations.chapter2 import steady_precession
+from gyrolab.course.confirmations.chapter2 import free_wobble, steady_precession
 from gyrolab.course.confirmations.chapter4 import DEMO_GIMBAL, gimbal_impact
 from gyrolab.course.experiments import impulse_nutation, step_nutation
+from gyrolab.mechanics.models import pendulous_gyrocompass
+from gyrolab.mechanics.seam import equilibrium
 
 __all__ = ["CLAIMS"]
 
@@ -110,6 +114,62 @@ def _tidal_moment_shares() -> str:
     return "one body's moment ∝ |sin 2δ|/2 vanishes only at its own declination 0; Moon at 0°, Sun at 10°: |M| ≠ 0"
 
 
+def _free_wobble_amplitude() -> str:
+    """The free nutation of a rigid symmetric body: ν/ω_z = (J − Jₑ)/Jₑ at any amplitude (ω_z: the angular velocity's
+    component on the figure axis)."""
+    exact = (1.0 - 0.9) / 0.9
+    runs = [free_wobble(1.0, 0.9, 10.0, wobble=w) for w in (1e-6, 1e-2)]
+    ratios = [r["nu"] / r["omega_z"] for r in runs]
+    check(all(abs(r / exact - 1) < 1e-8 for r in ratios), f"ν/ω_z should be (J − Jₑ)/Jₑ = {exact} at any amplitude")
+    return f"ν/ω_z = {ratios[0]:.10f} at a wobble of 10⁻⁶, {ratios[1]:.10f} at 10⁻²; (J − Jₑ)/Jₑ = {exact:.10f}"
+
+
+def _velocity_error_course() -> str:
+    """The compass on a ship at 60 km/h, latitude 60°: the exact equilibrium's azimuth error is largest on a course
+    arcsin x west of north (x = V/(Rω cos φ), first order), and larger than on the north course by x²/2 (second)."""
+    V, phi, R, omega = 60 / 3.6, math.radians(60.0), 6.378e6, 7.292e-5
+    base = pendulous_gyrocompass()
+
+    def error(course: float) -> float:
+        model = base.bind(
+            H=3.0,
+            m=0.5,
+            g_pl=9.8062,
+            l=0.02,
+            omega_pl=omega,
+            R_pl=R,
+            varphi=phi,
+            V_N=V * math.cos(course),
+            V_E=V * math.sin(course),
+        )
+        return abs(float(equilibrium(model, np.zeros(2), rate_scale=omega)[0]))
+
+    x = V / (R * omega * math.cos(phi))
+    worst = minimize_scalar(lambda K: -error(K), bounds=(-0.3, 0.3), method="bounded", options={"xatol": 1e-7}).x
+    check(
+        abs(worst + math.asin(x)) < math.radians(0.05), f"the worst course {math.degrees(worst):.3f}° is not −arcsin x"
+    )
+    excess = error(worst) / error(0.0) - 1
+    check(abs(excess / (x * x / 2) - 1) < 0.1, f"the worst error exceeds the north course's by {excess:.3g}, not x²/2")
+    return (
+        f"worst course {math.degrees(worst):.3f}° (−arcsin x = {-math.degrees(math.asin(x)):.3f}°); "
+        f"its error exceeds the north course's by {excess:.4g}, x²/2 = {x * x / 2:.4g}"
+    )
+
+
+def _static_elastic_unbalance() -> str:
+    """The weight's moment on a rotor displaced by its own weight through the suspension's compliances: the elastic
+    deflections x = mg_X/c_X, z = mg_Z/c_Z give M = m(g_Z x − g_X z) = (mg)² sin θ cos θ (1/c_X − 1/c_Z)."""
+    m, g, c_X, c_Z = sp.symbols("m g c_X c_Z", positive=True)
+    theta = sp.Symbol("theta", real=True)
+    g_X, g_Z = g * sp.sin(theta), g * sp.cos(theta)
+    moment = m * (g_Z * (m * g_X / c_X) - g_X * (m * g_Z / c_Z))
+    check(sp.simplify(moment - (m * g) ** 2 * sp.sin(theta) * sp.cos(theta) * (1 / c_X - 1 / c_Z)) == 0, "the moment")
+    vanishes = [moment.subs(theta, 0), moment.subs(theta, sp.pi / 2), moment.subs(c_Z, c_X)]
+    check(all(sp.simplify(v) == 0 for v in vanishes), "the moment should vanish along an axis or for equal stiffnesses")
+    return "M = (mg)² sin θ cos θ (1/c_X − 1/c_Z): zero for gravity along X or Z, or for c_X = c_Z"
+
+
 CLAIMS = (
     Claim("2-impulse-apex", "chapter2", "вершина осі рушає саме туди, куди її штовхнули, — уздовж сили", _impulse_apex),
     Claim("2-step-apex", "chapter2", "але в середньому йде до вектора моменту, під прямим кутом до сили", _step_apex),
@@ -125,5 +185,23 @@ CLAIMS = (
         "chapter2",
         "Місяця зникає щоразу, коли Місяць перетинає площину екватора, а частка Сонця — у дні рівнодення",
         _tidal_moment_shares,
+    ),
+    Claim(
+        "2-free-wobble-amplitude",
+        "chapter2",
+        "якщо $\\Omega$ — проєкція кутової швидкості на вісь фігури, не залежить від амплітуди",
+        _free_wobble_amplitude,
+    ),
+    Claim(
+        "4-velocity-error-course",
+        "chapter4",
+        "Точна рівновага компаса найбільшу похибку дає на курсі, відхиленому від меридіана на захід",
+        _velocity_error_course,
+    ),
+    Claim(
+        "4-static-elastic-unbalance",
+        "chapter4",
+        "якщо сила тяжіння напрямлена під кутом до обох осей жорсткості $X$ і $Z$, а жорсткості за ними різні",
+        _static_elastic_unbalance,
     ),
 )
