@@ -7,6 +7,7 @@ Nothing of a generated notebook is evaluated in the test process: the given data
 import ast
 import json
 import math
+import pathlib
 import re
 
 import nbformat
@@ -36,14 +37,16 @@ from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, sheet_
 from gyrolab.teach.handout.personal import (
     SETUP_SOURCE,
     PersonalNotebooks,
-    book_statements,
     given_cell,
     notebook_name,
     python_name,
 )
+from gyrolab.teach.handout.statements import read_book
 from gyrolab.teach.passes.leaks import leaks
 from gyrolab.teach.typed.answers import solution_answers
 from gyrolab.teach.typed.key import AnswerKey
+
+BOOK = pathlib.Path(__file__).resolve().parents[1] / "book"
 
 KEY = NOTEBOOK_KEY
 
@@ -308,14 +311,22 @@ def test_an_edited_notebook_is_never_overwritten(tmp_path):
     assert sorted((p, p.read_bytes()) for p in out.rglob("*") if p.is_file()) == before
 
 
-def test_no_book_at_hand_gives_the_sheet_statement(tmp_path):
-    """An installed package has no book/: the notebook then states the task as the sheet does."""
+def test_a_book_folder_without_the_chapter_gives_the_sheet_statement(tmp_path):
+    """Statements read from a folder that has no chapter notebooks: the notebook states the task as the sheet does."""
     a = assign_variants(group(1), ["2.12"], 1)
     nb = PersonalNotebooks(a, a.record()["id"], book_dir=tmp_path).notebook(0, 2)
     task = "".join(nb.cells[2].source)
     assert nb.cells[0].source.startswith("# Індивідуальне завдання. Розділ 2\n")
     assert task.startswith("## Задача 2.12.") and "**Шукані величини:**\n\n- частота нутації (f, Гц)" in task
     assert "Знайти:" not in task and "Ротор з осьовим" not in task
+
+
+def test_without_a_book_the_shipped_statements_are_used():
+    """An installed package has no book/: it writes the statements it ships, the same as the checkout's."""
+    a = assign_variants(group(1), ["2.12"], 1)
+    task = "".join(PersonalNotebooks(a, a.record()["id"]).notebook(0, 2).cells[2].source)
+    from_book = "".join(PersonalNotebooks(a, a.record()["id"], book_dir=BOOK).notebook(0, 2).cells[2].source)
+    assert "Ротор з осьовим" in task and task == from_book
 
 
 def test_a_student_without_a_task_of_a_chapter_has_no_notebook_of_it():
@@ -331,7 +342,7 @@ def test_a_student_without_a_task_of_a_chapter_has_no_notebook_of_it():
 
 def test_every_task_of_the_book_has_its_statement():
     """Each task's prose is found in its chapter notebook, without the method or words about the workbook."""
-    statements = book_statements()
+    statements = read_book(BOOK)["statements"]
     assert sorted(statements, key=number_key) == sorted((t.id for t in all_tasks()), key=number_key)
     for task_id, text in statements.items():
         assert text.strip() and "**Метод.**" not in text and "gyrolab" not in text, task_id
@@ -379,7 +390,7 @@ _STATEMENTS = {}
 def statements() -> dict:
     """The book's statements, read once for the property test (they do not depend on the assignment)."""
     if not _STATEMENTS:
-        _STATEMENTS.update(book_statements())
+        _STATEMENTS.update(read_book(BOOK)["statements"])
     return _STATEMENTS
 
 

@@ -11,7 +11,7 @@ student's tasks (:mod:`gyrolab.teach.handout.folder`).  A personal notebook hold
 * for each of the student's tasks of the chapter, in the order of their numbers:
 
   - **the task** (markdown): its number and title, its statement as the chapter notebook words it
-    (:func:`task_statements`), the student's variant and the quantities to find (as on the sheet: a list under
+    (:mod:`gyrolab.teach.handout.statements`), the student's variant and the quantities to find (as on the sheet: a list under
     «Шукані величини»);
   - **the given data** (code), when the task has numerical data: one variable per datum, a pint quantity in
     the unit the sheet shows (``J = Q_(0.0005, "kg*m^2")``) or a plain number for a ratio, each with a
@@ -29,14 +29,9 @@ lists its data: ``"given": [{"name": "J", "symbol": "J", "value": 0.0005, "unit"
 notebook's ``metadata["gyrolab"]`` says whose it is (the format of :mod:`gyrolab.teach.formats.practical`).  Cell ids are
 fixed (``task-2-12``, …): the same assignment always gives the same bytes.
 
-The statements come from the chapter notebooks (``book/chapterN.ipynb`` of the source checkout, or ``book_dir``),
-as the student edition shows them (:func:`gyrolab.teach.passes.student_edition.student_notebook`: solution cells and
-marked solution spans dropped, links to pages it does not ship pointed at the built book).  A task's statement is
-the prose that introduces it — the paragraph that names it (a heading «Задача 1.1…», «Задачі 2.1–2.2…», or a
-bold «**2.12.**») in the markdown before its first solution cell — up to the method («**Метод.**»), a note for
-the teacher, a heading, another task's paragraph or the end of the cell; a sentence about the workbook (naming
-``gyrolab``) ends it too.  A task whose prose is not found (no chapter notebook at hand, as in an installed
-package without the book) has the sheet's statement: its title, variant and what to find.
+The statements and chapter titles are the ones the package ships (:mod:`gyrolab.teach.handout.statements`: each
+marked in its chapter notebook's prose), or read from the chapter notebooks in ``book_dir``.  A task without a marked
+statement has the sheet's: its title, variant and what to find.
 :meth:`PersonalNotebooks.check_leaks` is the guard: every (task, variant) block of an assignment is searched for
 the tasks' answers with :func:`gyrolab.teach.passes.leaks.leaks`, and ``assign`` writes nothing if one is found.
 
@@ -65,7 +60,6 @@ import ast
 import json
 import keyword
 import math
-import pathlib
 import re
 import unicodedata
 
@@ -81,15 +75,8 @@ from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_
 from gyrolab.teach.formats.practical import FORMAT, NOTEBOOK_KEY
 from gyrolab.teach.handout.assign import Assignment
 from gyrolab.teach.handout.sheets import given_quantity, to_find
+from gyrolab.teach.handout.statements import read_book, shipped
 from gyrolab.teach.passes.leaks import leaks, leaks_text
-from gyrolab.teach.passes.student_edition import (
-    SOLUTION_TAG,
-    BookPages,
-    book_pages,
-    chapter_notebooks,
-    student_notebook,
-    tasks_in,
-)
 from gyrolab.teach.typed.key import AnswerKey
 
 __all__ = ["PersonalNotebooks", "personal_notebook", "notebook_name"]
@@ -104,7 +91,6 @@ _SETUP_CELL = nbformat.v4.new_code_cell(SETUP_SOURCE, id="setup", metadata={NOTE
 #: Names the preparation cell defines: no given datum may take them.
 _RESERVED = frozenset({"Q_", "self_check"})
 _KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
-_BOOK = pathlib.Path(__file__).resolve().parents[3] / "book"
 
 
 def notebook_name(chapter: int) -> str:
@@ -116,165 +102,6 @@ def notebook_name(chapter: int) -> str:
     if isinstance(chapter, bool) or not isinstance(chapter, int) or chapter < 1:
         raise ValueError(f"a chapter is a positive integer, got {chapter!r:.40}")
     return f"chapter{chapter}.ipynb"
-
-
-# --------------------------------------------------------------------- the statements
-
-_N = r"\d+\.\d+"
-_HEADING = re.compile(r"#{1,6}\s")
-#: «Задача 1.1», «Задачі 1.3–1.5», «задачі 2.8–2.11», «Задачі 4.10 і 4.14» in a heading.
-_HEADING_TASKS = re.compile(rf"[Зз]адач[аі]\s+((?:{_N}(?:\\?\*)?(?:\s*[–-]\s*{_N}(?:\\?\*)?)?(?:\s*(?:,|і|та)\s*)?)+)")
-_RANGE = re.compile(rf"({_N})(?:\\?\*)?(?:\s*[–-]\s*({_N}))?")
-#: «**2.12.**», «**2.9**», «**2.10–2.11.**», «**2.14\*.**» anywhere in a paragraph.
-_BOLD_TASKS = re.compile(rf"\*\*({_N})(?:\\?\*)?(?:\s*[–-]\s*({_N})(?:\\?\*)?)?\.?\*\*")
-#: A paragraph that ends a statement: the method, or a note addressed to the teacher.
-_STOP = re.compile(r"^\*\*Метод\.\*\*|для викладача")
-#: A sentence about the workbook rather than the task ends a statement.
-_WORKBOOK = re.compile(r"`gyrolab")
-
-
-def _covers(first: str, last: str, task_id: str) -> bool:
-    (c1, m1), (c2, m2), (c, m) = (tuple(map(int, x.split("."))) for x in (first, last, task_id))
-    return c1 == c2 == c and m1 <= m <= m2
-
-
-def _named(paragraph: str) -> list[tuple[str, str]]:
-    """The task ranges a paragraph introduces: a heading's «Задачі …», or bold task numbers."""
-    found = []
-    if _HEADING.match(paragraph):
-        for m in _HEADING_TASKS.finditer(paragraph):
-            found += [(r.group(1), r.group(2) or r.group(1)) for r in _RANGE.finditer(m.group(1))]
-    found += [(m.group(1), m.group(2) or m.group(1)) for m in _BOLD_TASKS.finditer(paragraph)]
-    return found
-
-
-def _names(paragraph: str, task_id: str) -> bool:
-    return any(_covers(a, b, task_id) for a, b in _named(paragraph))
-
-
-def _before_workbook(paragraph: str) -> str:
-    """The paragraph up to the sentence that speaks of the workbook (``gyrolab``), if any."""
-    m = _WORKBOOK.search(paragraph)
-    if m is None:
-        return paragraph
-    ends = [e.end() for e in re.finditer(r"[.!?:](?=\s)", paragraph[: m.start()])]
-    return paragraph[: ends[-1]] if ends else ""
-
-
-def _own_part(paragraph: str, task_id: str) -> str:
-    """The paragraph up to the bold number of another task that follows this task's own («**2.12.** … **2.13.** …»)."""
-    marks = list(_BOLD_TASKS.finditer(paragraph))
-    ours = next((k for k, m in enumerate(marks) if _covers(m.group(1), m.group(2) or m.group(1), task_id)), None)
-    if ours is None:
-        return paragraph
-    for m in marks[ours + 1 :]:
-        if not _covers(m.group(1), m.group(2) or m.group(1), task_id):
-            return paragraph[: m.start()].rstrip()
-    return paragraph
-
-
-def _statement(cells: list[list[str]], task_id: str) -> str | None:
-    for paragraphs in reversed(cells):
-        for k in range(len(paragraphs) - 1, -1, -1):
-            if not _names(paragraphs[k], task_id):
-                continue
-            kept = []
-            for j, p in enumerate(paragraphs[k:]):
-                if j and (_STOP.search(p) or _HEADING.match(p) or (_named(p) and not _names(p, task_id))):
-                    break
-                if j == 0 and _HEADING.match(p):
-                    continue  # the personal notebook has its own heading
-                text = _before_workbook(_own_part(p, task_id) if j == 0 else p)
-                if text.strip():
-                    kept.append(text.strip())
-                if text != p:
-                    break
-            return "\n\n".join(kept) or None
-    return None
-
-
-#: Marks each cell of a chapter notebook with its place, to find it again in the student edition of the notebook.
-_PLACE = "gyrolab-place"
-
-
-def task_statements(nb, pages: BookPages | None = None, name: str | None = None) -> dict[str, str]:
-    """The statement of each task a chapter notebook solves (see the module docstring), by task number.
-
-    The prose is what the student edition shows of each markdown cell
-    (:func:`gyrolab.teach.passes.student_edition.student_notebook`: marked solution spans dropped, links to pages it
-    does not ship pointed at the built book); ``pages`` and ``name`` are passed on to it.  A task whose
-    introducing prose is not found is absent.
-
-    >>> import nbformat
-    >>> nb = nbformat.v4.new_notebook(cells=[
-    ...     nbformat.v4.new_markdown_cell("### Задача 1.2. Орбіта\\n\\nЗнайти орбітальний момент інерції."
-    ...         "<!-- solution --> Він великий.<!-- /solution -->\\n\\n**Метод.** $J_o = M R_o^2$."),
-    ...     nbformat.v4.new_code_cell('picker("1.2")', metadata={"tags": ["solution"]}),
-    ... ])
-    >>> task_statements(nb)
-    {'1.2': 'Знайти орбітальний момент інерції.'}
-    """
-    marked = nbformat.from_dict(nb)
-    for k, cell in enumerate(marked.cells):
-        cell.setdefault("metadata", {})[_PLACE] = k
-    shown = {
-        c.metadata[_PLACE]: c.source
-        for c in student_notebook(marked, pages, name=name).cells
-        if c.cell_type == "markdown" and _PLACE in c.metadata
-    }
-    found: dict[str, str] = {}
-    prose: list[list[str]] = []
-    for k, cell in enumerate(marked.cells):
-        if cell.cell_type == "code" and SOLUTION_TAG in cell.metadata.get("tags", []):
-            for task_id in tasks_in(cell.source):
-                if task_id not in found:
-                    statement = _statement(prose, task_id)
-                    if statement is not None:
-                        found[task_id] = statement
-        elif k in shown:
-            prose.append([p for p in re.split(r"\n\s*\n", shown[k].strip()) if p.strip()])
-    return found
-
-
-def chapter_title(chapter: int, book_dir=None) -> str:
-    """A chapter's heading as its notebook prints it (``Розділ 2. Кінематика поворотів…``); ``Розділ 2`` when the
-    chapter's notebook is not in ``book_dir`` (``book/`` of the checkout by default).
-
-    >>> chapter_title(1)
-    'Розділ 1. Головні динамічні величини'
-    """
-    path = (pathlib.Path(book_dir) if book_dir is not None else _BOOK) / notebook_name(chapter)
-    if path.is_file():
-        for cell in json.loads(path.read_text(encoding="utf-8")).get("cells", []):
-            if cell.get("cell_type") == "markdown":
-                source = cell.get("source", "")
-                first = ("".join(source) if isinstance(source, list) else source).strip().splitlines()[:1]
-                if first and first[0].startswith("# "):
-                    return first[0][2:].strip()
-                break
-    return f"Розділ {chapter}"
-
-
-def chapter_statements(chapter: int, book_dir=None) -> dict[str, str]:
-    """The statements of a chapter's tasks (:func:`task_statements` of its notebook in ``book_dir``, ``book/`` of
-    the checkout by default); ``{}`` when the notebook is not there (an installed package has no book)."""
-    book = pathlib.Path(book_dir) if book_dir is not None else _BOOK
-    path = book / notebook_name(chapter)
-    if not path.is_file():
-        return {}
-    return task_statements(nbformat.read(path, as_version=4), book_pages(book), name=path.name)
-
-
-def book_statements(book_dir=None) -> dict[str, str]:
-    """The statements of every chapter notebook (``chapter*.ipynb``) in ``book_dir`` (``book/`` of the checkout by
-    default), by task number; ``{}`` when the folder is not there."""
-    book = pathlib.Path(book_dir) if book_dir is not None else _BOOK
-    found: dict[str, str] = {}
-    if book.is_dir():
-        pages = book_pages(book)
-        for path in chapter_notebooks(book):
-            found.update(task_statements(nbformat.read(path, as_version=4), pages, name=path.name))
-    return found
 
 
 # --------------------------------------------------------------------- the given data
@@ -412,10 +239,10 @@ class PersonalNotebooks:
     key : AnswerKey, optional
         Shared with the sheets and the key, so that each variant is solved once for all.
     statements : dict, optional
-        The tasks' statements by task number; by default each chapter's are read from its notebook in
-        ``book_dir`` (:func:`chapter_statements`) when the first of its notebooks is built.
+        The tasks' statements by task number; by default those of ``book_dir``, or the shipped ones.
     book_dir : str or Path, optional
-        Where the chapter notebooks are (``book/`` of the checkout by default).
+        Chapter notebooks to read the statements and titles from (:func:`~gyrolab.teach.handout.statements.read_book`);
+        by default the package's own (:func:`~gyrolab.teach.handout.statements.shipped`).
     """
 
     def __init__(
@@ -434,8 +261,7 @@ class PersonalNotebooks:
         self.book_dir = book_dir
         self._statements = statements
         self._blocks: dict[tuple[str, str], list[dict]] = {}
-        self._chapters: dict[int, dict[str, str]] = {}
-        self._titles: dict[int, str] = {}
+        self._book: dict | None = None
 
     # ------------------------------------------------------------ what a student has
 
@@ -529,17 +355,19 @@ class PersonalNotebooks:
         return cells
 
     def _title(self, chapter: int) -> str:
-        if chapter not in self._titles:
-            self._titles[chapter] = chapter_title(chapter, self.book_dir)
-        return self._titles[chapter]
+        return self._book_text()["titles"].get(str(chapter), f"Розділ {chapter}")
 
     def statement(self, task: Task) -> str | None:
         """The task's statement as its chapter notebook words it (None when not found; see the module docstring)."""
         if self._statements is not None:
             return self._statements.get(task.id)
-        if task.chapter not in self._chapters:
-            self._chapters[task.chapter] = chapter_statements(task.chapter, self.book_dir)
-        return self._chapters[task.chapter].get(task.id)
+        return self._book_text()["statements"].get(task.id)
+
+    def _book_text(self) -> dict:
+        """The titles and statements: of ``book_dir`` if given, else the shipped ones (read once)."""
+        if self._book is None:
+            self._book = shipped() if self.book_dir is None else read_book(self.book_dir)
+        return self._book
 
     def _title_cell(self, student: int, chapter: int, pairs) -> dict:
         s = self.assignment.students[student]
