@@ -76,7 +76,8 @@ def main(argv=None) -> None:
     print(f"{'animation':26} {'frames':>6} {'time, s':>8} {'of 1 s':>7} {'HTML, B':>8} {'data, B':>8} {'of 150 kB':>9}")
     for r in measure(args.repeat):
         print(
-            f"{r['name']:26} {r['frames']:>6} {r['seconds']:>8.3f} {r['time_ratio']:>7.2f} {r['bytes']:>8} {r['data_bytes']:>8} {r['bytes_ratio']:>9.2f}"
+            f"{r['name']:26} {r['frames']:>6} {r['seconds']:>8.3f} {r['time_ratio']:>7.2f} {r['bytes']:>8} "
+            f"{r['data_bytes']:>8} {r['bytes_ratio']:>9.2f}"
         )
 
 

@@ -145,9 +145,9 @@ def main() -> None:
     floor = statistics.median(f for _, f in pairs)
     ratio = statistics.median(g / f for g, f in pairs)
     print(
-        f"grade {args.students} students × {len(TASKS)} chapters ({', '.join(TASKS)}; {args.students * len(TASKS)} notebooks, "
-        f"{size:.1f} MB), cold: {graded:.2f} s (target ≤ 5 s); import-only floor {floor:.2f} s; ratio {ratio:.2f} "
-        f"(medians of {args.repeat} pairs)"
+        f"grade {args.students} students × {len(TASKS)} chapters ({', '.join(TASKS)}; {args.students * len(TASKS)} "
+        f"notebooks, {size:.1f} MB), cold: {graded:.2f} s (target ≤ 5 s); import-only floor {floor:.2f} s; ratio "
+        f"{ratio:.2f} (medians of {args.repeat} pairs)"
     )
 
 

@@ -57,7 +57,8 @@ def main() -> None:
         profile.disable()
         profile.dump_stats(args.cprofile)
     print(
-        f"{path.name}: import cell {spent[0][0]:.2f} s CPU, the other {len(cells) - 1} cells {sum(s for s, _, _ in spent[1:]):.2f} s CPU"
+        f"{path.name}: import cell {spent[0][0]:.2f} s CPU, the other {len(cells) - 1} cells "
+        f"{sum(s for s, _, _ in spent[1:]):.2f} s CPU"
     )
     for seconds, k, first_line in sorted(spent[1:], reverse=True)[: args.cells]:
         print(f"{seconds:6.2f} s  cell {k:3d}  {first_line}")

@@ -130,8 +130,8 @@ def picker_latencies(repeat: int) -> None:
                 (cold if k == 0 else warm).append(time.perf_counter() - start)
         name = renderer[1] if renderer else "SolutionView"
         print(
-            f"picker {task_id:5s} {name:22s} median {1000 * statistics.median(warm):6.1f} ms "
-            f"(first pass {1000 * statistics.median(cold):6.1f} ms) over {len(task.variants)} variants (target ≤ {target} ms)"
+            f"picker {task_id:5s} {name:22s} median {1000 * statistics.median(warm):6.1f} ms (first pass "
+            f"{1000 * statistics.median(cold):6.1f} ms) over {len(task.variants)} variants (target ≤ {target} ms)"
         )
 
 
@@ -155,18 +155,23 @@ def derivations() -> None:
         [sys.executable, "-c", DERIVE_ALL], cwd=ROOT, check=True, capture_output=True, text=True
     ).stdout.split()
     print(
-        f"chapter 2 derivations: {out[1]} sequences, both DCM methods compared, ω on 4 frames each: {float(out[0]):.2f} s (target ≤ 5 s)"
+        f"chapter 2 derivations: {out[1]} sequences, both DCM methods compared, ω on 4 frames each: "
+        f"{float(out[0]):.2f} s (target ≤ 5 s)"
     )
 
 
 def gimbal_equations() -> None:
     """Chapter 3: the gimbal gyroscope's equations, ours (with every check) against LagrangesMethod, in a fresh process."""
-    code = "from timings import benchmark_gimbal; r = benchmark_gimbal(3); print(r['ours_s'], r['lagranges_method_s'], r['ratio'])"
+    code = (
+        "from timings import benchmark_gimbal; r = benchmark_gimbal(3); print(r['ours_s'], "
+        "r['lagranges_method_s'], r['ratio'])"
+    )
     ours, theirs, ratio = subprocess.run(
         [sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True
     ).stdout.split()
     print(
-        f"gimbal gyroscope equations: ours {float(ours):.2f} s (target ≤ 3 s), LagrangesMethod {float(theirs):.2f} s, ratio {float(ratio):.2f}"
+        f"gimbal gyroscope equations: ours {float(ours):.2f} s (target ≤ 3 s), LagrangesMethod "
+        f"{float(theirs):.2f} s, ratio {float(ratio):.2f}"
     )
 
 
@@ -189,19 +194,24 @@ def teacher_tools() -> None:
     ).stdout.split()[-6:]
     seconds, overwrite_s, warm_s, peak, files, size = (float(x) for x in out)
     print(
-        f"assign 10,000 students × 5 tasks: {seconds:.2f} s (target ≤ 10 s; every variant solved beforehand in {warm_s:.2f} s), "
-        f"again with --overwrite {overwrite_s:.2f} s; peak memory {peak:.0f} MB (target ≤ 500 MB); {files:.0f} files, {size:.0f} MB"
+        f"assign 10,000 students × 5 tasks: {seconds:.2f} s (target ≤ 10 s; every variant solved beforehand in "
+        f"{warm_s:.2f} s), again with --overwrite {overwrite_s:.2f} s; peak memory {peak:.0f} MB (target ≤ 500 MB); "
+        f"{files:.0f} files, {size:.0f} MB"
     )
 
 
 def simulation() -> None:
     """Issue 6: one simulation over 10 nutation periods (target ≤ 0.5 s) and a slider redraw (target ≤ 300 ms median)."""
-    code = "from timings import benchmark_simulation; r = benchmark_simulation(); print(r['simulation_10_periods_s'], r['redraw_s'])"
+    code = (
+        "from timings import benchmark_simulation; r = benchmark_simulation(); "
+        "print(r['simulation_10_periods_s'], r['redraw_s'])"
+    )
     run, redraw = subprocess.run(
         [sys.executable, "-c", code], cwd=ROOT / "benchmarks", check=True, capture_output=True, text=True
     ).stdout.split()[-2:]
     print(
-        f"simulation over 10 nutation periods: {1000 * float(run):.0f} ms (target ≤ 500 ms); slider redraw {1000 * float(redraw):.0f} ms (target ≤ 300 ms)"
+        f"simulation over 10 nutation periods: {1000 * float(run):.0f} ms (target ≤ 500 ms); slider redraw "
+        f"{1000 * float(redraw):.0f} ms (target ≤ 300 ms)"
     )
 
 

@@ -21,8 +21,8 @@ def pytest_addoption(parser):
     parser.addoption(
         "--built-pdf",
         default=None,
-        help="path of the printed book (_build/pdf/gyrolab.pdf, make pdf): runs the tests in tests/pdf and the audit of "
-        "the printed text (tests/audit/test_audit_printed.py) against it",
+        help="path of the printed book (_build/pdf/gyrolab.pdf, make pdf): runs the tests in tests/pdf and the audit "
+        "of the printed text (tests/audit/test_audit_printed.py) against it",
     )
 
 

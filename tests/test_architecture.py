@@ -77,5 +77,6 @@ def test_every_teaching_subsystem_says_what_it_holds_and_re_exports_nothing(subs
     tree = ast.parse(pathlib.Path(package.__file__).read_text(encoding="utf-8"))
     code = [node for node in tree.body if not (isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant))]
     assert not code, (
-        f"gyrolab.teach.{subsystem}/__init__.py re-exports or runs code (line {code[0].lineno}); import from the modules"
+        f"gyrolab.teach.{subsystem}/__init__.py re-exports or runs code (line {code[0].lineno}); import from "
+        "the modules"
     )

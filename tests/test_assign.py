@@ -693,7 +693,10 @@ def test_handing_out_and_grading_import_no_widget_library(module):
     import subprocess
     import sys
 
-    code = f"import sys, {module}\nprint(sorted(m for m in ('ipywidgets', 'gyrolab.teach.selfcheck') if m in sys.modules))\n"
+    code = (
+        f"import sys, {module}\nprint(sorted(m for m in ('ipywidgets', 'gyrolab.teach.selfcheck') if m in "
+        "sys.modules))\n"
+    )
     root = pathlib.Path(__file__).resolve().parent.parent
     proc = subprocess.run(
         [sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=120, check=False

@@ -164,7 +164,8 @@ def test_task_3_3_projections():
 def test_body_on_a_frame_the_chain_does_not_have():
     with pytest.raises(
         FrameChainError,
-        match=r"body 'рамка' is attached to frame 0, but the chain S→T→K→P \(1-2-3\) has moving frames 1 \(T\), 2 \(K\), 3 \(P\)",
+        match=r"body 'рамка' is attached to frame 0, but the chain S→T→K→P \(1-2-3\) has moving frames 1 \(T\), 2 "
+        r"\(K\), 3 \(P\)",
     ):
         BodySystem(GIMBAL, [Body("рамка", 0, (1, 1, 1))])
     with pytest.raises(FrameChainError, match="frame 5"):

@@ -104,7 +104,8 @@ def test_assign_writes_the_folder(capsys, group_file, tmp_path):
     assert code == 0 and err == ""
     assert out == (
         f"Записано 3 аркуші й персональні блокноти в {out_dir / STUDENTS} (роздати студентам), ключ відповідей і "
-        f"запис завдання — в {out_dir / TEACHER} (залишити собі: його читає python -m gyrolab grade). Задачі: 1.1, 2.12, 2.8; зерно: 7.\n"
+        f"запис завдання — в {out_dir / TEACHER} (залишити собі: його читає python -m gyrolab grade). Задачі: 1.1, "
+        "2.12, 2.8; зерно: 7.\n"
     )
     assert len(list((out_dir / STUDENTS).glob("*.md"))) == 3
     with open(out_dir / TEACHER / "key.csv", encoding="utf-8-sig", newline="") as f:

@@ -165,7 +165,8 @@ def test_an_override_error_names_the_task_the_symbol_the_value_and_what_is_allow
         (
             "4.10",
             {"varphi_g": Q_(90, "deg")},
-            "task 4.10, varphi_g = 90 deg is not allowed: it needs a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)",
+            "task 4.10, varphi_g = 90 deg is not allowed: it needs a latitude strictly between −90° and 90° "
+            "(the formula divides by cos φ, which is 0 at a pole)",
         ),
         (
             "4.10",
@@ -218,7 +219,8 @@ def test_a_relation_between_two_data_is_checked_by_the_formula():
 def test_an_override_must_be_a_quantity_of_the_datums_dimension():
     with pytest.raises(
         ValueError,
-        match=r"^task 1\.1, g = 9\.8 m has the wrong dimension: it needs an acceleration of gravity in units like m/s²$",
+        match=r"^task 1\.1, g = 9\.8 m has the wrong dimension: it needs an acceleration of gravity in units like "
+        r"m/s²$",
     ):
         get_task("1.1").solve("earth", {"g": Q_(9.8, "m")})
     with pytest.raises(TypeError, match=r"^task 1\.1, M must be a pint Quantity, got float -1\.0$"):
@@ -425,7 +427,8 @@ def test_evaluate_gives_a_finite_result_or_a_value_error_naming_the_formula(data
         assert str(exc).startswith(formula._label())
         if non_finite:
             assert re.match(
-                rf"{re.escape(formula._label())}: ({'|'.join(map(re.escape, non_finite))}) = \S+ .*is not allowed; it needs a finite value",
+                rf"{re.escape(formula._label())}: ({'|'.join(map(re.escape, non_finite))}) = \S+ .*is not "
+                r"allowed; it needs a finite value",
                 str(exc),
             )
     else:
@@ -466,7 +469,8 @@ def test_a_formula_refuses_a_non_finite_value_in_any_unit(value):
 def test_a_result_that_overflows_is_refused():
     with pytest.raises(
         ValueError,
-        match=r"^formula J \(1\.3\.2\): the result J = inf kg·m² is not a finite real number at M = 1×10³⁰⁰ kg, R = 1×10³⁰⁰ m, k = 0\.5; the values overflow or lie outside where the formula holds$",
+        match=r"^formula J \(1\.3\.2\): the result J = inf kg·m² is not a finite real number at M = 1×10³⁰⁰ kg, R "
+        r"= 1×10³⁰⁰ m, k = 0\.5; the values overflow or lie outside where the formula holds$",
     ):
         F1.planet_moment_of_inertia.evaluate(M=Q_(1e300, "kg"), k=Q_(0.5, ""), R=Q_(np.float64(1e300), "m"))
     with pytest.raises(

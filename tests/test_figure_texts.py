@@ -81,7 +81,8 @@ def legibility_problems(fig) -> list[str]:
         phone, laptop = shown_px(size, width, PHONE_COLUMN), shown_px(size, width, LAPTOP_COLUMN)
         if phone < PHONE_MIN_PX or laptop < LAPTOP_MIN_PX:
             found.append(
-                f"{t.get_text()!r}: {size:g} pt in a {width:g}-in figure is {phone:.1f} px on a phone, {laptop:.1f} px on a laptop"
+                f"{t.get_text()!r}: {size:g} pt in a {width:g}-in figure is {phone:.1f} px on a phone, "
+                f"{laptop:.1f} px on a laptop"
             )
     return found
 

@@ -246,7 +246,8 @@ def test_sheet_entries_are_reached_by_the_keys_of_the_formula_sheet():
     [
         (
             "9.9",
-            r"the practicum prints no equation \(9\.9\); it numbers \(1\.1\)–\(1\.10\), \(2\.1\)–\(2\.21\), \(3\.1\)–\(3\.18\), \(4\.1\)–\(4\.22\)",
+            r"the practicum prints no equation \(9\.9\); it numbers \(1\.1\)–\(1\.10\), \(2\.1\)–\(2\.21\), "
+            r"\(3\.1\)–\(3\.18\), \(4\.1\)–\(4\.22\)",
         ),
         (
             "4,9",

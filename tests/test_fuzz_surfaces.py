@@ -251,7 +251,8 @@ def test_check_answer_refuses_an_answer_name_that_is_no_string():
     """Found: check_answer("2.12", "1", np.array(["f", "g"]), "1") raised numpy's "truth value … is ambiguous"."""
     with pytest.raises(
         TypeError,
-        match=r"^the answer's name must be a string such as 'f' or 'dcm\[1,2\]' \(checkable_answers lists them\), got ndarray",
+        match=r"^the answer's name must be a string such as 'f' or 'dcm\[1,2\]' \(checkable_answers lists them\), "
+        r"got ndarray",
     ):
         check_answer("2.12", "1", np.array(["f", "g"]), "1")
     with pytest.raises(TypeError, match="the answer's name must be a string"):

@@ -428,8 +428,8 @@ def test_a_personal_notebook_runs_in_a_kernel(tmp_path):
         if role(cell) == "given":
             names.update({d["name"]: cell.metadata[KEY]["task"] for d in cell.metadata[KEY]["given"]})
     probe = (
-        "import json\nprint(json.dumps({k: [float(v.to_base_units().magnitude) if hasattr(v, 'to_base_units') else float(v), "
-        "str(v.to_base_units().units) if hasattr(v, 'to_base_units') else ''] for k, v in {"
+        "import json\nprint(json.dumps({k: [float(v.to_base_units().magnitude) if hasattr(v, 'to_base_units') else "
+        "float(v), str(v.to_base_units().units) if hasattr(v, 'to_base_units') else ''] for k, v in {"
         + ", ".join(f"{k!r}: {k}" for k in ("J", "J_e", "F", "Delta_t", "l"))
         + "}.items()}))"
     )

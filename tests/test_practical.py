@@ -52,7 +52,8 @@ def test_the_schema_is_shipped_versioned_and_valid():
         ),  # JSON true is no format 1
         (
             {"assignment": "x" * 33},
-            "ідентифікатор завдання: має бути один рядок тексту до 32 символів, а не текст 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx'",
+            "ідентифікатор завдання: має бути один рядок тексту до 32 символів, а не текст "
+            "'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx'",
         ),
         (
             {"assignment": ...},

@@ -343,7 +343,10 @@ def test_in_a_kernel_the_record_is_an_output_that_every_check_updates(tmp_path):
     display id); the saved notebook holds the answers; running the cell again restores them."""
     from nbclient import NotebookClient
 
-    call = 'from gyrolab.teach.selfcheck import self_check\nbox = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")\nbox'
+    call = (
+        'from gyrolab.teach.selfcheck import self_check\nbox = self_check("2.12", variant="3", fixed=True, '
+        'notebook="chapter2.ipynb")\nbox'
+    )
     nb = nbformat.v4.new_notebook(
         cells=[
             nbformat.v4.new_code_cell(call),

@@ -241,9 +241,9 @@ ANNOUNCEMENTS = [
     ),
     # a caption, a pointer or a lead-in to the cell that follows
     (
-        r"[Сс]уцільна (?:лінія|крива)|[Шш]трихов|Точки —|[Тт]очки нижче|[Чч]ервон\w* лінія|[Рр]исунок (?:нижче|поворотів)"
-        r"|[Кк]олонк\w* «|\b[Оо]сь\b|[Пп]еревіримо|[Сс]имвольна перевірка|[Пп]еревірку виконано"
-        r"|під час (?:побудови|виконання)|видно з|[Пп]орівняйте[^.]*стовпц|[Сс]пробуйте самі|[Тт]аблиця —",
+        r"[Сс]уцільна (?:лінія|крива)|[Шш]трихов|Точки —|[Тт]очки нижче|[Чч]ервон\w* лінія|[Рр]исунок "
+        r"(?:нижче|поворотів)|[Кк]олонк\w* «|\b[Оо]сь\b|[Пп]еревіримо|[Сс]имвольна перевірка|[Пп]еревірку "
+        r"виконано|під час (?:побудови|виконання)|видно з|[Пп]орівняйте[^.]*стовпц|[Сс]пробуйте самі|[Тт]аблиця —",
         "the cell that follows",
         _next_cell_shows,
     ),
@@ -532,13 +532,15 @@ def test_a_link_goes_to_the_built_book_when_it_has_an_address(tmp_path):
     assert pages.base_url == "https://example.org/gyro/" and pages.shipped == {"chapter8.ipynb", "chapter9.ipynb"}
     student = student_notebook(chapter, pages, name="chapter9.ipynb")
     assert [c.source for c in student.cells] == [
-        "(intro)=\n# Розділ 9\n\nДив. [T-9](https://example.org/gyro/book/errata.html#t-9), [розділ 8](chapter8.ipynb), [вступ](#intro).",
+        "(intro)=\n# Розділ 9\n\nДив. [T-9](https://example.org/gyro/book/errata.html#t-9), [розділ "
+        "8](chapter8.ipynb), [вступ](#intro).",
         "Як у [розв'язку](https://example.org/gyro/book/chapter9.html#worked) і [тут](https://example.org/gyro/book/chapter9.html#worked).",
     ]
     (root / "_config.yml").write_text("title: x\n", encoding="utf-8")
     student = student_notebook(chapter, book_pages(book))  # no address, no file name: the text names the page
     assert student.cells[0].source.endswith(
-        "Див. T-9 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита, [розділ 8](chapter8.ipynb), [вступ](#intro)."
+        "Див. T-9 на сторінці «Помилки практикуму й опорного конспекту» вебверсії зошита, [розділ "
+        "8](chapter8.ipynb), [вступ](#intro)."
     )
     assert (
         student.cells[1].source

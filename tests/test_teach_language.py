@@ -164,7 +164,8 @@ _RAW_TEX = re.compile(r"\\[A-Za-z]+|\{,\}|[_^]\{")
 #: «студент(ів)», «проблем(и)»: a numeral's noun with its ending in brackets.
 _BRACKETED_ENDING = re.compile(r"[^\W\d_]\((?:ів|и|а|і|ей)\)")
 _NUMERAL = re.compile(
-    r"(?<![\w.,])(\d{1,3}(?:[\u00a0\u202f ]\d{3})+|\d+)(,\d+)?(?:·10[⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+)?[ \u00a0]+([^\W\d_]+)(?:[ \u00a0]+([^\W\d_]+))?"
+    r"(?<![\w.,])(\d{1,3}(?:[\u00a0\u202f ]\d{3})+|\d+)(,\d+)?(?:·10[⁰¹²³⁴⁵⁶⁷⁸⁹⁻]+)?[ "
+    r"\u00a0]+([^\W\d_]+)(?:[ \u00a0]+([^\W\d_]+))?"
 )
 _FORMS = {form: phrase for phrase, forms in PHRASES.items() for form in forms}
 

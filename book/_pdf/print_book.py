@@ -151,7 +151,8 @@ _FRONT = """<!DOCTYPE html><html lang="uk"><head><meta charset="utf-8"><style>
 
 def _front_matter(title: str, author: str, entries) -> str:
     items = "".join(
-        f'<li><span class="name">{html.escape(name)}</span><span class="dots"></span><span class="page">{number}</span></li>'
+        f'<li><span class="name">{html.escape(name)}</span><span class="dots"></span><span '
+        f'class="page">{number}</span></li>'
         for name, number in entries
     )
     return _FRONT.format(title=html.escape(title), author=html.escape(author), entries=items)

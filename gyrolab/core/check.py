@@ -82,7 +82,8 @@ def compare_solution(task: Task, solution) -> list[Comparison]:
         rows.append(Comparison(task.id, solution.variant, q.name, unit, printed, ours, erratum, problem))
     for quantity, e in errata.items():
         raise AnswerMismatch(
-            f"erratum {e.id} names task {task.id} variant {solution.variant!r} quantity {quantity!r}, which has no printed answer"
+            f"erratum {e.id} names task {task.id} variant {solution.variant!r} quantity {quantity!r}, which "
+            "has no printed answer"
         )
     return rows
 
@@ -107,7 +108,8 @@ def verify_task(task: Task) -> list[Comparison]:
         for r in bad:
             why = r.erratum_problem or "no erratum explains it"
             lines.append(
-                f"task {r.task} {r.variant} {r.quantity}: printed {r.printed.text}, ours {r.ours_text} [{r.unit}] — {r.status}: {why}"
+                f"task {r.task} {r.variant} {r.quantity}: printed {r.printed.text}, ours {r.ours_text} "
+                f"[{r.unit}] — {r.status}: {why}"
             )
         raise AnswerMismatch("\n".join(lines))
     return rows

@@ -73,8 +73,8 @@ class Derivation:
         """
         if isinstance(expr, (bool, sp.logic.boolalg.BooleanAtom)):
             raise TypeError(
-                f"{self.title}: step {text!r} shows {expr}, not a formula: a relation of matrices (or of a symbol and a "
-                "matrix) evaluates to True or False unless it is built with sp.Eq(lhs, rhs, evaluate=False)"
+                f"{self.title}: step {text!r} shows {expr}, not a formula: a relation of matrices (or of a symbol "
+                "and a matrix) evaluates to True or False unless it is built with sp.Eq(lhs, rhs, evaluate=False)"
             )
         relation = expr if check is True else (check if check is not False else None)
         if relation is not None:

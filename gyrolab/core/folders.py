@@ -425,7 +425,8 @@ class OutputFolder:
                     folders_seen.add(sub)
                     continue
                 raise OutputRefused(
-                    f"{path} заважає: цього файлу gyrolab не записував; перенесіть його деінде й запустіть команду знову"
+                    f"{path} заважає: цього файлу gyrolab не записував; перенесіть його деінде й запустіть "
+                    "команду знову"
                 )
 
     # ------------------------------------------------------------ the swap
@@ -438,7 +439,8 @@ class OutputFolder:
             "written_by": "gyrolab",
             "format": _FORMAT,
             "what": self.what,
-            "note": "The files gyrolab wrote here. --overwrite replaces only these, only if unchanged, and keeps every other file.",
+            "note": "The files gyrolab wrote here. --overwrite replaces only these, only if unchanged, and keeps "
+            "every other file.",
             "files": self._files,
         }
         try:

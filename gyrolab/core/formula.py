@@ -135,7 +135,10 @@ def _check_citation(symbol: str, name: str, value: str, form: re.Pattern, allowe
         if name == "number" and SECTION_NUMBER.fullmatch(value):
             hint = f" (it looks like a section: pass section={value!r})"
         elif name == "number" and TASK_REFERENCE.fullmatch(value):
-            hint = f" (it looks like a task: pass task={value!r}, or note='точно' for an exact form of ({value.rstrip('*')}))"
+            hint = (
+                f" (it looks like a task: pass task={value!r}, or note='точно' for an exact form of "
+                f"({value.rstrip('*')}))"
+            )
         raise ValueError(
             f"formula {symbol}: {name} {value!r} is not {_ARTICLE[name]}; the allowed form is {allowed}{hint}"
         )
@@ -288,13 +291,14 @@ class Formula:
             target, rule = entry
             if rule not in DOMAIN_RULES:
                 raise ValueError(
-                    f"formula {self.symbol}: the domain rule {rule!r} of {target} is not one of {', '.join(DOMAIN_RULES)}"
+                    f"formula {self.symbol}: the domain rule {rule!r} of {target} is not one of "
+                    f"{', '.join(DOMAIN_RULES)}"
                 )
             used = {target} if isinstance(target, str) else {s.name for s in getattr(target, "free_symbols", ())}
             if not isinstance(target, (str, sp.Expr)) or not used or not used <= names:
                 raise ValueError(
-                    f"formula {self.symbol}: a domain entry must name a parameter or an expression of them; got {target!r} "
-                    f"(parameters: {', '.join(sorted(names)) or 'none'})"
+                    f"formula {self.symbol}: a domain entry must name a parameter or an expression of them; got "
+                    f"{target!r} (parameters: {', '.join(sorted(names)) or 'none'})"
                 )
 
     @property
@@ -376,8 +380,8 @@ class Formula:
             result = result.to(self.unit)
         if not all_finite(result):
             raise ValueError(
-                f"{self._label()}: the result {self.symbol} = {result:~P} is not a finite real number at {self._values_text(values)}; "
-                "the values overflow or lie outside where the formula holds"
+                f"{self._label()}: the result {self.symbol} = {result:~P} is not a finite real number at "
+                f"{self._values_text(values)}; the values overflow or lie outside where the formula holds"
             )
         return result
 

@@ -106,7 +106,8 @@ def read_table(source) -> Table:
         return _parse(path.read_text(encoding="utf-8"), str(path))
     if not isinstance(source, str):
         raise TypeError(
-            f"a table is named by its file name in gyrolab/data or given as a path, got {type(source).__name__} {source!r}"
+            "a table is named by its file name in gyrolab/data or given as a path, got "
+            f"{type(source).__name__} {source!r}"
         )
     return _package_table(source)
 

@@ -375,13 +375,14 @@ class Calculation:
         kind = f" ({what})" if what else ""
         if value is not own and not value.is_compatible_with(own):
             raise ValueError(
-                f"{where}{symbol} = {_shown(value)} has the wrong dimension: it needs {what or 'a quantity'} in units like {own.units:~P}"
+                f"{where}{symbol} = {_shown(value)} has the wrong dimension: it needs {what or 'a quantity'} "
+                f"in units like {own.units:~P}"
             )
         rule = default if domain is None else domain
         if rule is None:
             raise ValueError(
-                f"{where}given datum {symbol} ({what or 'a dimensionless number'}) has no default domain: say which values it may take, "
-                f"domain= one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}"
+                f"{where}given datum {symbol} ({what or 'a dimensionless number'}) has no default domain: say which "
+                f"values it may take, domain= one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}"
             )
         if rule != ANY_FINITE and rule not in DOMAIN_RULES:
             raise ValueError(
@@ -651,8 +652,8 @@ class Task:
         if answers is not None and not isinstance(answers, AnswerTable):
             if not isinstance(answers, (str, os.PathLike)):
                 raise TypeError(
-                    f"task {id}: answers must name a table of printed answers (a file name or a path) or be an AnswerTable, "
-                    f"got {type(answers).__name__} {answers!r:.80}"
+                    f"task {id}: answers must name a table of printed answers (a file name or a path) or be an "
+                    f"AnswerTable, got {type(answers).__name__} {answers!r:.80}"
                 )
             answers = AnswerTable(answers, key_column="variant")
         former = {former_label(row): row["variant"] for row in rows.rows} if former_label else {}
@@ -676,7 +677,8 @@ class Task:
         """Return the variant id, or raise a clear error naming the allowed ones."""
         if isinstance(variant, bool) or not isinstance(variant, (str, int)):
             raise TypeError(
-                f"variant of task {self.id} must be a string or an integer, got {type(variant).__name__} {variant!r:.80}"
+                f"variant of task {self.id} must be a string or an integer, got {type(variant).__name__} "
+                f"{variant!r:.80}"
             )
         key = str(variant).strip()
         if key in self.variants:

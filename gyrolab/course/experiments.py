@@ -527,7 +527,8 @@ def textbook_comparison(task_id: str, variant) -> SimulationComparison:
                 _si(res["theta_m"], "arcsec"),
                 _printed(task, variant, "theta_m"),
                 {"імпульс тривалістю Δt": pulse["theta_m"] * arcsec},
-                f"λΔt = {reader_text(lam_dt, '.3g')}, а формула (2.19) вимагає λΔt ≪ 1; прямокутний імпульс дає ϑₘ|sin(λΔt/2)/(λΔt/2)|",
+                f"λΔt = {reader_text(lam_dt, '.3g')}, а формула (2.19) вимагає λΔt ≪ 1; прямокутний імпульс "
+                "дає ϑₘ|sin(λΔt/2)/(λΔt/2)|",
             ),
         )
     elif task_id == "2.13":

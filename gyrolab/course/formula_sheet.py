@@ -260,14 +260,18 @@ def _gm_oscillation() -> SheetComparison:
         (
             f"відрізняється рівняння {_numbers(differ)}: аркуш мінус наше дає "
             + ", ".join(f"${expression_latex(dotted(e))}$" for e in difference)
-            + r". Знак гіроскопічного члена $H\dot\delta_1\cos\delta_2$ у другому рівнянні має бути «−»: потужність гіроскопічних "
-            f"членів за аркушем ${expression_latex(dotted(power_sheet))} \\ne 0$ (вони виконували б роботу), у нас — ${expression_latex(power_ours)}$. "
+            + r". Знак гіроскопічного члена $H\dot\delta_1\cos\delta_2$ у другому рівнянні має бути «−»: "
+            r"потужність гіроскопічних "
+            f"членів за аркушем ${expression_latex(dotted(power_sheet))} \\ne 0$ (вони виконували б роботу), "
+            f"у нас — ${expression_latex(power_ours)}$. "
             + (
-                "Жодна з восьми змін знаків δ₁, δ₂, H не дає рівнянь аркуша: симетрична матриця зв’язку лишається симетричною. "
+                "Жодна з восьми змін знаків δ₁, δ₂, H не дає рівнянь аркуша: симетрична матриця зв’язку "
+                "лишається симетричною. "
                 if not conventions
                 else f"Збіг за інших знаків (δ₁, δ₂, H): {conventions}. "
             )
-            + r"Решта членів (і $\Pi = mgl\cos\delta_1\cos\delta_2$, вертикаль ξ угору, центр мас на $+l$ осі фігури X) збігається"
+            + r"Решта членів (і $\Pi = mgl\cos\delta_1\cos\delta_2$, вертикаль ξ угору, центр мас на $+l$ осі "
+            r"фігури X) збігається"
         )
         if differ
         else "збігається почленно"
@@ -310,8 +314,8 @@ def _gm_euler() -> SheetComparison:
         "Рівняння руху ГМ на нерухомій основі у кутах Ейлера",
         sheet,
         "differs" if differ else "reproduced",
-        r"рівняння Лагранжа і Жильбера з $H = J(\dot\varphi + \dot\psi\cos\vartheta)$, $J'_e = J_e + ml^2$, "
-        r"$Q_\psi = M_\xi$, $Q_\vartheta = M_Y$, $Q_\varphi = M_X$ і $\Pi = mgl\cos\vartheta$ (вертикаль ξ угору, центр мас "
+        r"рівняння Лагранжа і Жильбера з $H = J(\dot\varphi + \dot\psi\cos\vartheta)$, $J'_e = J_e + ml^2$, $Q_\psi "
+        r"= M_\xi$, $Q_\vartheta = M_Y$, $Q_\varphi = M_X$ і $\Pi = mgl\cos\vartheta$ (вертикаль ξ угору, центр мас "
         r"на $+l$ осі X) збігаються з рівняннями аркуша почленно"
         if not differ
         else f"відрізняються рівняння {_numbers(differ)}",
@@ -346,9 +350,12 @@ def _gkp(result=None) -> SheetComparison:
         sheet,
         "differs" if differ else "reproduced",
         f"рівняння Лагранжа, закон моментів і метод Ейлера–Ішлинського з H і $J_1 = {expression_latex(ins['J1'])}$, "
-        f"$J_2 = {expression_latex(ins['J2'])}$, $J_3 = {expression_latex(ins['J3'])}$ збігаються з рівняннями аркуша почленно, "
-        r"якщо $R$ — момент двигуна внутрішньої рамки на ротор (реакція $-R$ на рамці), а $M_{\text{st}}$ — зовнішній момент на ротор "
-        r"навколо головної осі. $J_2$ тут — коефіцієнт з кінетичної енергії; надруковане в (4.4) $J_2 = J_{1X} + J_{1Y} - J_e$ "
+        f"$J_2 = {expression_latex(ins['J2'])}$, $J_3 = {expression_latex(ins['J3'])}$ збігаються з "
+        "рівняннями аркуша почленно, "
+        r"якщо $R$ — момент двигуна внутрішньої рамки на ротор (реакція $-R$ на рамці), а $M_{\text{st}}$ — "
+        r"зовнішній момент на ротор "
+        r"навколо головної осі. $J_2$ тут — коефіцієнт з кінетичної енергії; надруковане в (4.4) $J_2 = "
+        r"J_{1X} + J_{1Y} - J_e$ "
         "відрізняється від нього (див. помилку практикуму в означенні J₂ після (4.4) на сторінці помилок)"
         if not differ
         else f"відрізняються рівняння {_numbers(differ)}",
@@ -463,7 +470,8 @@ def _dg() -> SheetComparison:
         sheet,
         "not derivable",
         f"рухома основа поза нашими моделями; перевірено розмірності всіх {n} членів і граничний випадок u = 0: "
-        f"рівняння для β гіроскопа в кардановому підвісі з нерухомою зовнішньою рамкою — {'збігається' if ok else 'НЕ ЗБІГАЄТЬСЯ'}",
+        "рівняння для β гіроскопа в кардановому підвісі з нерухомою зовнішньою рамкою — "
+        f"{'збігається' if ok else 'НЕ ЗБІГАЄТЬСЯ'}",
         {"terms_dimensioned": n, "limit_ok": ok},
     )
 
@@ -601,8 +609,8 @@ def _free_top_limits() -> SheetComparison:
         sheet,
         "not derivable",
         f"не виводяться нашими моделями; перевірено розмірності всіх {n} членів і вільний рух (M = 0) симетричного "
-        r"тіла навколо нерухомого $\mathbf K$: $\dot\psi = K/J_e$, $\dot\vartheta = 0$, $\dot\varphi = (1/J - 1/J_e)K\cos\vartheta$ — "
-        + ("збігається" if ok else "НЕ ЗБІГАЄТЬСЯ"),
+        r"тіла навколо нерухомого $\mathbf K$: $\dot\psi = K/J_e$, $\dot\vartheta = 0$, $\dot\varphi = (1/J "
+        r"- 1/J_e)K\cos\vartheta$ — " + ("збігається" if ok else "НЕ ЗБІГАЄТЬСЯ"),
         {"terms_dimensioned": n, "limits": limits},
     )
 
@@ -663,9 +671,9 @@ def _check_sheet_gyropendulum_oscillation() -> str:
         f"only the sheet's gyroscopic terms should do work: {c.checks}",
     )
     return (
-        f"друге рівняння аркуша мінус наше = {expression_text(c.checks['difference'][0])}; потужність гіроскопічних членів "
-        f"за аркушем — {expression_text(c.checks['power_sheet'])}, у нас — {expression_text(c.checks['power_ours'])}; "
-        f"жодна зміна знаків δ₁, δ₂, H не дає рівнянь аркуша"
+        f"друге рівняння аркуша мінус наше = {expression_text(c.checks['difference'][0])}; потужність гіроскопічних "
+        f"членів за аркушем — {expression_text(c.checks['power_sheet'])}, у нас — "
+        f"{expression_text(c.checks['power_ours'])}; жодна зміна знаків δ₁, δ₂, H не дає рівнянь аркуша"
     )
 
 

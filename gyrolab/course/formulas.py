@@ -249,7 +249,8 @@ def _implementations() -> dict:
         ),
         ("2.14", "2.1.5"): (
             (),
-            "прецесійне рівняння не розв’язується окремо; формули, що цитують (2.14), дають власний кінетичний момент H",
+            "прецесійне рівняння не розв’язується окремо; формули, що цитують (2.14), дають власний "
+            "кінетичний момент H",
         ),
         ("2.15", "2.1.5"): (((sheet, "прецесія"),), ""),
         ("2.16", "2.1.5"): (((sheet, "прецесія"),), "формули, що цитують (2.16), — його модуль для заданих напрямків"),
@@ -358,11 +359,13 @@ def build_index(rows, formulas, implementations=None, also=None, sheet_keys=None
         number, section = row["number"], row["section"]
         if not EQUATION_NUMBER.fullmatch(number):
             raise ValueError(
-                f"{EQUATIONS_TABLE}: number {number!r} (section {section}) is not an equation number of the form N.M (e.g. '4.9')"
+                f"{EQUATIONS_TABLE}: number {number!r} (section {section}) is not an equation number of the "
+                "form N.M (e.g. '4.9')"
             )
         if not SECTION_NUMBER.fullmatch(section) or not number.startswith(section.split(".")[0] + "."):
             raise ValueError(
-                f"{EQUATIONS_TABLE}: section {section!r} of ({number}) is not a section of chapter {number.split('.')[0]} (e.g. '4.1.2')"
+                f"{EQUATIONS_TABLE}: section {section!r} of ({number}) is not a section of chapter "
+                f"{number.split('.')[0]} (e.g. '4.1.2')"
             )
         if (number, section) in seen:
             raise ValueError(f"{EQUATIONS_TABLE}: ({number}) in §{section} is listed twice")
@@ -385,8 +388,8 @@ def build_index(rows, formulas, implementations=None, also=None, sheet_keys=None
             attached[(f.number, f.section)].append(f)
         else:
             raise ValueError(
-                f"formula {f.symbol} ({f.description_uk}) cites ({f.number}), which the book prints in §{', §'.join(places)}; "
-                f"its section {f.section!r} says neither"
+                f"formula {f.symbol} ({f.description_uk}) cites ({f.number}), which the book prints in "
+                f"§{', §'.join(places)}; its section {f.section!r} says neither"
             )
     for table, what in ((implementations, "implementation"), (also, "formula")):
         for key in table:
@@ -489,7 +492,8 @@ def formula(number, section: str | None = None) -> Entry:
         chosen = [e for e in found if e.section == str(section).strip()]
         if not chosen:
             raise ValueError(
-                f"({found[0].number or found[0].key}) is not printed in §{section!s:.80}; it is in §{', §'.join(e.section for e in found)}"
+                f"({found[0].number or found[0].key}) is not printed in §{section!s:.80}; it is in "
+                f"§{', §'.join(e.section for e in found)}"
             )
         return chosen[0]
     if len(found) > 1:

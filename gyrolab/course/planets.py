@@ -295,8 +295,9 @@ def _check_sheet_moon_mass() -> str:
     check(abs(g_pr / printed - 1) < 0.03, f"the practicum's Moon mass should give the printed g, got {g_pr:~P}")
     unit = "\u00a0м/с²"
     return (
-        f"γM/R² = {reader_text(g_sheet.magnitude, '.3f')}{unit} за конспектом і {reader_text(g_pr.magnitude, '.3f')}{unit} за практикумом; "
-        f"надруковано {reader_number(PrintedNumber.parse(sheet.printed['gravity']).text)}{unit}"
+        f"γM/R² = {reader_text(g_sheet.magnitude, '.3f')}{unit} за конспектом і "
+        f"{reader_text(g_pr.magnitude, '.3f')}{unit} за практикумом; надруковано "
+        f"{reader_number(PrintedNumber.parse(sheet.printed['gravity']).text)}{unit}"
     )
 
 

@@ -93,7 +93,8 @@ def unit_of(expr, units: dict):
             v = unit_of(a, units)
             if not v.is_compatible_with(u):
                 raise TermDimensionError(
-                    f"{expr}: {a} has dimension {v.dimensionality} ({_unit_str(v)}), but {first} has {u.dimensionality} ({_unit_str(u)})"
+                    f"{expr}: {a} has dimension {v.dimensionality} ({_unit_str(v)}), but {first} has "
+                    f"{u.dimensionality} ({_unit_str(u)})"
                 )
         return u
     if isinstance(expr, sp.Function):

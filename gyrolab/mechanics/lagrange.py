@@ -189,7 +189,8 @@ def _index(labels, label) -> int:
         if _name(l) == wanted or l == label:
             return k
     raise UnknownCoordinateError(
-        f"{wanted!r} is not a generalized coordinate of this model; its coordinates are: {', '.join(_name(l) for l in labels)}"
+        f"{wanted!r} is not a generalized coordinate of this model; its coordinates are: "
+        f"{', '.join(_name(l) for l in labels)}"
     )
 
 

@@ -120,7 +120,8 @@ def _order(residuals, q, t) -> int:
     order = max(orders, default=0)
     if order not in (1, 2):
         raise EquationFormError(
-            f"the coordinate {_name(q)} occurs with highest derivative of order {order}; only orders 1 and 2 are supported"
+            f"the coordinate {_name(q)} occurs with highest derivative of order {order}; only orders 1 and 2 "
+            "are supported"
         )
     return order
 
@@ -186,7 +187,8 @@ class CompiledSystem:
         unknown = sorted(set(values) - set(self.parameter_names))
         if unknown:
             raise ParameterValueError(
-                f"{self.name}: unknown parameter(s) {', '.join(unknown)}; the parameters are {', '.join(self.parameter_names)}"
+                f"{self.name}: unknown parameter(s) {', '.join(unknown)}; the parameters are "
+                f"{', '.join(self.parameter_names)}"
             )
         merged = {**self.defaults, **values}
         missing = [p for p in self.parameter_names if p not in merged]
@@ -414,7 +416,8 @@ class Trajectory:
         if name in outputs:
             return outputs[name]
         raise KeyError(
-            f"{name!r} is neither a state ({', '.join(self.model.state_names)}) nor an output ({', '.join(self.model.system.output_names)})"
+            f"{name!r} is neither a state ({', '.join(self.model.state_names)}) nor an output "
+            f"({', '.join(self.model.system.output_names)})"
         )
 
     def invariants(self) -> dict:

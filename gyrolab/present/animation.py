@@ -411,8 +411,9 @@ class MotionAnimation(HtmlView):
     def _text(self) -> str:
         t = self.times
         return (
-            f"Анімація «{self.scene.title}»: {counted(self.frames, 'кадр')}, t від {_number(float(t[0]))} до {_number(float(t[-1]))} с; "
-            f"{self.scale_note()}. Її показують JupyterLab (запустіть клітинку) і вебверсія зошита."
+            f"Анімація «{self.scene.title}»: {counted(self.frames, 'кадр')}, t від {_number(float(t[0]))} до "
+            f"{_number(float(t[-1]))} с; {self.scale_note()}. Її показують JupyterLab (запустіть клітинку) і "
+            "вебверсія зошита."
         )
 
     def _repr_mimebundle_(self, include=None, exclude=None) -> dict:
@@ -425,19 +426,21 @@ class MotionAnimation(HtmlView):
 
 
 _STYLE = (
-    ".gl-anim{font:14px/1.35 system-ui,-apple-system,'Segoe UI',sans-serif;color:#222;background:#fff;border:1px solid #ccc;"
-    "border-radius:6px;padding:8px;margin:8px 0;max-width:100%;box-sizing:border-box;overflow:hidden}"
-    ".gl-anim *{box-sizing:border-box}"
-    ".gl-anim .gl-anim-title{font-weight:600;margin:0 0 2px}.gl-anim .gl-anim-sub{color:#555;font-size:12px;margin:0 0 6px}"
-    ".gl-anim .gl-anim-views{display:flex;flex-wrap:wrap;gap:8px}.gl-anim canvas{display:block;max-width:100%;touch-action:none;"
-    "border:1px solid #e2e2e2;border-radius:4px;background:#fff}"
-    ".gl-anim canvas:focus-visible,.gl-anim button:focus-visible,.gl-anim input:focus-visible{outline:3px solid #1a5fb4;outline-offset:2px}"
-    ".gl-anim .gl-anim-controls{display:flex;flex-wrap:wrap;align-items:center;gap:6px;margin-top:8px}"
-    ".gl-anim button{font:inherit;min-width:44px;min-height:36px;padding:2px 10px;border:1px solid #888;border-radius:4px;"
-    "background:#f4f4f4;color:#111;cursor:pointer}.gl-anim button:hover{background:#e6e6e6}"
-    ".gl-anim input[type=range]{flex:1 1 140px;min-width:120px;max-width:100%;margin:0}"
-    ".gl-anim output{font-variant-numeric:tabular-nums;min-width:9.5em;white-space:nowrap}"
-    ".gl-anim .gl-anim-note{font-size:12px;color:#444;margin:6px 0 0}"
+    ".gl-anim{font:14px/1.35 system-ui,-apple-system,'Segoe UI',sans-serif;color:#222;background:#fff;border:1px "
+    "solid #ccc;border-radius:6px;padding:8px;margin:8px "
+    "0;max-width:100%;box-sizing:border-box;overflow:hidden}.gl-anim *{box-sizing:border-box}.gl-anim "
+    ".gl-anim-title{font-weight:600;margin:0 0 2px}.gl-anim .gl-anim-sub{color:#555;font-size:12px;margin:0 0 "
+    "6px}.gl-anim .gl-anim-views{display:flex;flex-wrap:wrap;gap:8px}.gl-anim "
+    "canvas{display:block;max-width:100%;touch-action:none;border:1px solid "
+    "#e2e2e2;border-radius:4px;background:#fff}.gl-anim canvas:focus-visible,.gl-anim button:focus-visible,.gl-anim "
+    "input:focus-visible{outline:3px solid #1a5fb4;outline-offset:2px}.gl-anim "
+    ".gl-anim-controls{display:flex;flex-wrap:wrap;align-items:center;gap:6px;margin-top:8px}.gl-anim "
+    "button{font:inherit;min-width:44px;min-height:36px;padding:2px 10px;border:1px solid "
+    "#888;border-radius:4px;background:#f4f4f4;color:#111;cursor:pointer}.gl-anim "
+    "button:hover{background:#e6e6e6}.gl-anim input[type=range]{flex:1 1 "
+    "140px;min-width:120px;max-width:100%;margin:0}.gl-anim "
+    "output{font-variant-numeric:tabular-nums;min-width:9.5em;white-space:nowrap}.gl-anim "
+    ".gl-anim-note{font-size:12px;color:#444;margin:6px 0 0}"
     # what the reader can do says only what the medium allows: keys where there is a keyboard and a mouse,
     # nothing that moves on paper (a frame is printed, and a note says so)
     # (the paper's note is also hidden="hidden": a notebook not yet trusted shows the player without this style)
@@ -452,7 +455,10 @@ _PLAY, _PAUSE = "M5 3v14l12-7z", "M4 3h4v14H4zM12 3h4v14h-4z"
 
 def _icon(path: str) -> str:
     """A button's glyph as inline SVG (a font may lack ⏮ and the like); the button's aria-label names it."""
-    return f'<svg width="18" height="18" viewBox="0 0 20 20" aria-hidden="true" focusable="false"><path fill="currentColor" d="{path}"/></svg>'
+    return (
+        '<svg width="18" height="18" viewBox="0 0 20 20" aria-hidden="true" focusable="false"><path '
+        f'fill="currentColor" d="{path}"/></svg>'
+    )
 
 
 def _player_html(data: dict) -> str:
@@ -470,19 +476,26 @@ def _player_html(data: dict) -> str:
         '<canvas class="gl-anim-2d" width="320" height="280" role="img" '
         'aria-label="Слід вершини головної осі у справжніх кутах"></canvas></div>'
         '<div class="gl-anim-controls" role="group" aria-label="Керування анімацією">'
-        f'<button type="button" data-act="restart" aria-label="На початок" title="На початок (Home)">{_icon("M4 3h2v14H4zM17 3v14L7 10z")}</button>'
-        f'<button type="button" data-act="back" aria-label="Крок назад" title="Крок назад (←)">{_icon("M14 3h2v14h-2zM13 3v14L4 10z")}</button>'
-        f'<button type="button" data-act="play" aria-label="Відтворити" title="Відтворити або зупинити (пробіл)">{_icon(_PLAY)}</button>'
-        f'<button type="button" data-act="forward" aria-label="Крок уперед" title="Крок уперед (→)">{_icon("M4 3h2v14H4zM7 3v14l9-7z")}</button>'
+        '<button type="button" data-act="restart" aria-label="На початок" title="На початок '
+        f'(Home)">{_icon("M4 3h2v14H4zM17 3v14L7 10z")}</button>'
+        '<button type="button" data-act="back" aria-label="Крок назад" title="Крок назад '
+        f'(←)">{_icon("M14 3h2v14h-2zM13 3v14L4 10z")}</button>'
+        '<button type="button" data-act="play" aria-label="Відтворити" title="Відтворити або зупинити '
+        f'(пробіл)">{_icon(_PLAY)}</button>'
+        '<button type="button" data-act="forward" aria-label="Крок уперед" title="Крок уперед '
+        f'(→)">{_icon("M4 3h2v14H4zM7 3v14l9-7z")}</button>'
         f'<template class="gl-anim-pause">{_icon(_PAUSE)}</template>'
         f'<input type="range" min="0" max="{data["n"] - 1}" step="1" value="0" aria-label="Час моделювання">'
         '<output aria-live="off">t = 0 с</output></div>'
         f'<p class="gl-anim-note">{escape(notes)}. Синя лінія — пройдений слід вершини, сіра — увесь шлях.</p>'
         '<p class="gl-anim-note gl-anim-live">Кнопки зупиняють рух або ведуть його кадр за кадром; тривимірний рисунок '
         "можна повертати, перетягуючи його.</p>"
-        '<p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити або зупинити, ← → — крок, Home — на початок.</p>'
-        '<p class="gl-anim-note gl-anim-paper" hidden="hidden">На папері — один кадр; рух показують вебверсія зошита і JupyterLab.</p>'
-        '<p class="gl-anim-note gl-anim-nojs">Анімація потребує JavaScript: запустіть клітинку в JupyterLab або відкрийте вебверсію зошита.</p>'
+        '<p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити або зупинити, ← → — крок, Home — '
+        "на початок.</p>"
+        '<p class="gl-anim-note gl-anim-paper" hidden="hidden">На папері — один кадр; рух показують '
+        "вебверсія зошита і JupyterLab.</p>"
+        '<p class="gl-anim-note gl-anim-nojs">Анімація потребує JavaScript: запустіть клітинку в JupyterLab '
+        "або відкрийте вебверсію зошита.</p>"
         f'<script type="application/json" class="gl-anim-data">{data_json}</script>'
         f"<script>({_read_player().strip()})(document.currentScript.parentElement);</script>"
         "</div>"
@@ -508,7 +521,8 @@ def animate(
     steps = np.diff(t)
     if not np.all(steps > 0) or np.ptp(steps) > 1e-9 * (t[-1] - t[0]):
         raise ValueError(
-            "the trajectory's times must be a uniform grid (simulate with n_points, without t_eval): the player plays frames at equal steps"
+            "the trajectory's times must be a uniform grid (simulate with n_points, without t_eval): the "
+            "player plays frames at equal steps"
         )
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     if x.shape != t.shape or y.shape != t.shape:
@@ -736,8 +750,8 @@ def gimbal_animation(
         "α (зовнішня рамка)",
         "β − β₀ (внутрішня рамка)",
         subtitle=(
-            f"J = {_number(J)} кг·м², Jₑ = {_number(J_e)} кг·м², n = {_number(spin_rpm, 4)} об/хв, β₀ = {_number(beta0)} рад; "
-            f"поштовх α̇(0) = {_number(kick)} рад/с"
+            f"J = {_number(J)} кг·м², Jₑ = {_number(J_e)} кг·м², n = {_number(spin_rpm, 4)} об/хв, β₀ = "
+            f"{_number(beta0)} рад; поштовх α̇(0) = {_number(kick)} рад/с"
         ),
         axes=(((1.0, 0.0, 0.0), "ξ (зовнішня вісь)"), ((0.0, 1.0, 0.0), "η"), ((0.0, 0.0, 1.0), "ζ")),
         beta0=beta0,
@@ -779,7 +793,8 @@ def gyrocompass_animation(
     )
     if not abs(latitude_deg) < 80:
         raise ValueError(
-            f"latitude_deg = {latitude_deg:g}: expected a latitude within ±80° (a gyrocompass loses the meridian near the poles)"
+            f"latitude_deg = {latitude_deg:g}: expected a latitude within ±80° (a gyrocompass loses the "
+            "meridian near the poles)"
         )
     if not 0 < abs(offset_deg) <= 20:
         raise ValueError(f"offset_deg = {offset_deg:g}: expected a start 0 < |offset| ≤ 20° off the equilibrium")
@@ -797,7 +812,8 @@ def gyrocompass_animation(
         "нахил β (північ угору)",
         subtitle=(
             f"H = {_number(H)} Н·м·с, m = {_number(m)} кг, l = {_number(l)} м, широта {_number(latitude_deg)}°, "
-            f"{symbol('V_N').text} = {_number(V_N)}\u00a0м/с; старт за {_number(offset_deg)}° на схід від рівноваги; без загасання"
+            f"{symbol('V_N').text} = {_number(V_N)}\u00a0м/с; старт за {_number(offset_deg)}° на схід від рівноваги; "
+            "без загасання"
         ),
         world=((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
         marker=(float(y_eq[0]), float(y_eq[1])),

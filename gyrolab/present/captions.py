@@ -179,7 +179,8 @@ def element_label(symbolic: Mapping, chain: tuple) -> tuple[str, str] | None:
             else f"{_axis(AXIS_NAMES[_BODY][i - 1])} і {_axis(AXIS_NAMES[_BODY][j - 1])}"
         )
         return (
-            f"елемент ({i}, {j}) матриці моментів інерції відносно точки підвісу ({'вісь' if i == j else 'осі'} {axes})",
+            f"елемент ({i}, {j}) матриці моментів інерції відносно точки підвісу "
+            f"({'вісь' if i == j else 'осі'} {axes})",
             "",
         )
     if key == "rates" and shape == ("key", "component"):

@@ -101,7 +101,10 @@ def _drift_text(c: Confirmation) -> str:
     # a coarse bound, the same on every machine: the drift itself is rounding noise of order 1e-15 … 1e-9
     bound = next((b for b in (1e-12, 1e-10, 1e-8, 1e-6) if c.invariant_drift < b), None)
     shown = f"менше за {reader_number(f'{bound:.0e}')}" if bound else reader_number(f"{c.invariant_drift:.1e}")
-    return f"інваріанти руху ({', '.join(c.invariants_uk)}) збережено з відносною похибкою, {shown.replace('менше', 'меншою')}"
+    return (
+        f"інваріанти руху ({', '.join(c.invariants_uk)}) збережено з відносною похибкою, "
+        f"{shown.replace('менше', 'меншою')}"
+    )
 
 
 class ConfirmationView(MarkdownView):

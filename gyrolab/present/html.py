@@ -138,7 +138,8 @@ def table_open(
     heads = [header] if header_rows is None else list(header_rows)
     top = f"<caption>{escape(caption)}</caption>" if caption else ""
     return Markup(
-        f"<table{attributes({'class': class_}, quote)}>{top}<thead>{''.join(row(r, header=True) for r in heads)}</thead><tbody>"
+        f"<table{attributes({'class': class_}, quote)}>{top}<thead>"
+        f"{''.join(row(r, header=True) for r in heads)}</thead><tbody>"
     )
 
 

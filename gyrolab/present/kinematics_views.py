@@ -147,8 +147,8 @@ class AngularVelocityView(TaskView):
     def _text(self) -> str:
         om = self.solution.symbolic["omega"]
         return (
-            f"Задача {self.solution.task_id}, варіант {self.solution.variant}: кутова швидкість на осі системи {FRAME_NAMES[3]} "
-            f"ω = {expression_text(sp.Matrix(om[3]))}"
+            f"Задача {self.solution.task_id}, варіант {self.solution.variant}: кутова швидкість на осі системи "
+            f"{FRAME_NAMES[3]} ω = {expression_text(sp.Matrix(om[3]))}"
         )
 
 
@@ -247,7 +247,8 @@ class PointKinematicsView(TaskView):
             f"**Задача 2.7, варіант {self.solution.variant}**: "
             f"$\\mathbf r = {vec(s['r'])}$, $\\boldsymbol\\omega = \\omega\\,\\mathbf{{{s['axis']}}}^0$ (стала)",
             "",
-            r"$$ \mathbf v = \underbrace{\tfrac{\tilde d\mathbf r}{dt}}_{\text{відносна}} + \underbrace{\boldsymbol\omega\times\mathbf r}_{\text{переносна}} = "
+            r"$$ \mathbf v = \underbrace{\tfrac{\tilde d\mathbf r}{dt}}_{\text{відносна}} + "
+            r"\underbrace{\boldsymbol\omega\times\mathbf r}_{\text{переносна}} = "
             + vec(s["v_rel"])
             + " + "
             + vec(s["v_tr"])
@@ -255,7 +256,9 @@ class PointKinematicsView(TaskView):
             + vec(s["velocity"])
             + " $$",
             "",
-            r"$$ \mathbf w = \underbrace{\tfrac{\tilde d^2\mathbf r}{dt^2}}_{\text{відносне}} + \underbrace{\boldsymbol\omega\times(\boldsymbol\omega\times\mathbf r)}_{\text{переносне}} + \underbrace{2\boldsymbol\omega\times\tfrac{\tilde d\mathbf r}{dt}}_{\text{коріолісове}} = "
+            r"$$ \mathbf w = \underbrace{\tfrac{\tilde d^2\mathbf r}{dt^2}}_{\text{відносне}} + "
+            r"\underbrace{\boldsymbol\omega\times(\boldsymbol\omega\times\mathbf r)}_{\text{переносне}} + "
+            r"\underbrace{2\boldsymbol\omega\times\tfrac{\tilde d\mathbf r}{dt}}_{\text{коріолісове}} = "
             + vec(s["acceleration"])
             + " $$",
             "",
@@ -274,7 +277,10 @@ class PointKinematicsView(TaskView):
 def _point_verdict(direct: bool, parts: bool) -> str:
     """What task 2.7 found, as a sentence."""
     if direct and parts:
-        return "Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат, а три частини прискорення в сумі дають повне."
+        return (
+            "Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат, а три частини "
+            "прискорення в сумі дають повне."
+        )
     return " ".join(
         (
             "Пряме диференціювання в нерухомій системі (п. 2.3.2) дає той самий результат."
@@ -299,11 +305,15 @@ def spherical_explanation(picture: SphericalPicture, a, b) -> str:
     if e["kind"] == "frame":
         return rf"{head} = 0 \quad\text{{(дві осі однієї системи)}}"
     if e["kind"] == "plane":
-        return rf"{head} = \cos\left({expression_latex(e['arc'])}\right) = {expression_latex(sp.expand(e['cos']))} \quad\text{{(обидві в площині повороту {e['plane']})}}"
+        return (
+            rf"{head} = \cos\left({expression_latex(e['arc'])}\right) = {expression_latex(sp.expand(e['cos']))} "
+            rf"\quad\text{{(обидві в площині повороту {e['plane']})}}"
+        )
     X = picture.name(e["x"])
     return (
-        rf"{head}:\ \triangle\, {P}\!-\!{X}\!-\!{Q},\ b = {expression_latex(e['b'])},\ c = {expression_latex(e['c'])},\ "
-        rf"\cos A = {expression_latex(e['cos_A'])};\ \cos b\cos c + \sin b \sin c \cos A = {expression_latex(sp.expand(e['cos']))}"
+        rf"{head}:\ \triangle\, {P}\!-\!{X}\!-\!{Q},\ b = {expression_latex(e['b'])},\ c = "
+        rf"{expression_latex(e['c'])},\ \cos A = {expression_latex(e['cos_A'])};\ \cos b\cos c + \sin b \sin c \cos "
+        rf"A = {expression_latex(sp.expand(e['cos']))}"
     )
 
 

@@ -124,7 +124,8 @@ class PlanetSourcesTable(HtmlView):
         p, q = get_planet(planet_id), get_planet(planet_id, "formula_sheet")
         if (planet_id, field) in self.differences:
             return (
-                f"П {printed_cell(p.printed[field])} / К {_printed_quantity(q.printed[field], self._sheet.unit(field))}",
+                f"П {printed_cell(p.printed[field])} / К "
+                f"{_printed_quantity(q.printed[field], self._sheet.unit(field))}",
                 True,
             )
         return printed_cell(p.printed[field]), False
@@ -163,7 +164,8 @@ class PlanetSourcesTable(HtmlView):
                     header,
                     rows,
                     marks=marks,
-                    caption=f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})",
+                    caption=f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено "
+                    f"розбіжності ({n})",
                 )
             )
         return "\n".join(out)
@@ -318,7 +320,10 @@ def hypothesis_text(e: Erratum) -> str:
     if kind == "override":
         symbol, _, value = arg.partition("=")
         q = as_quantity(value.strip(), name=symbol.strip())
-        return f"розв’язок з {symbol.strip()} = {reader_text(q.magnitude, 'g')}\u00a0{unit_text(q.units)} дає надруковане число"
+        return (
+            f"розв’язок з {symbol.strip()} = {reader_text(q.magnitude, 'g')}\u00a0{unit_text(q.units)} дає "
+            "надруковане число"
+        )
     return e.hypothesis_uk
 
 

@@ -192,7 +192,8 @@ def draw_gimbal_impact(ax, data, ratio: float) -> None:
     ax.set_xlabel(r"$\alpha \cdot H/S$")
     ax.set_ylabel(r"$\beta \cdot H/S$")
     ax.set_title(
-        f"${symbol_latex('A')}/{symbol_latex('J_3')}$ = {reader_text(ratio, '.4g')}: хрестики — середнє положення осі після удару",
+        f"${symbol_latex('A')}/{symbol_latex('J_3')}$ = {reader_text(ratio, '.4g')}: хрестики — середнє "
+        "положення осі після удару",
         loc="left",
     )
     ax.legend(loc="upper left", bbox_to_anchor=(1.04, 1.0), borderaxespad=0)

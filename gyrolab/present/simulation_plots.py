@@ -214,8 +214,8 @@ def apex_traces(
     s = step_data["step"]
     _style_apex(
         right,
-        f"раптовий момент $M$ = {_number(moment)}\u00a0Н·м;\nвідносна різниця:\n{_OMEGA_PR} {_difference(s['omega_pr_error'])}, "
-        f"{_THETA_M} {_difference(s['theta_m_error'])}",
+        f"раптовий момент $M$ = {_number(moment)}\u00a0Н·м;\nвідносна різниця:\n{_OMEGA_PR} "
+        f"{_difference(s['omega_pr_error'])}, {_THETA_M} {_difference(s['theta_m_error'])}",
         legend=False,
     )
     for ax in (left, right):  # one legend for both: the same two kinds of line (the equations are in the captions)
@@ -243,10 +243,10 @@ def nutation_comparison(task, solution) -> Figure:
         k, p = r["kick"], r["pulse"]
         _style_apex(
             ax,
-            f"задача 2.12, варіант {solution.variant}\nмиттєвий удар: {_THETA_M} = {_number(k['theta_m'] * ARCSEC, 3)}″ "
-            f"(формула {_number(k['theta_m_formula'] * ARCSEC, 3)}″)\nудар тривалістю "
-            f"{math_symbol('Delta_t')} = {_number(given['Delta_t'].to('s').magnitude)}\u00a0с: {_THETA_M} = "
-            f"{_number(p['theta_m'] * ARCSEC, 3)}″",
+            f"задача 2.12, варіант {solution.variant}\nмиттєвий удар: {_THETA_M} = "
+            f"{_number(k['theta_m'] * ARCSEC, 3)}″ (формула {_number(k['theta_m_formula'] * ARCSEC, 3)}″)\nудар "
+            f"тривалістю {math_symbol('Delta_t')} = {_number(given['Delta_t'].to('s').magnitude)}\u00a0с: {_THETA_M} "
+            f"= {_number(p['theta_m'] * ARCSEC, 3)}″",
         )
         return fig
     fig, (ax,) = _axes(legend_right=True)
@@ -382,7 +382,8 @@ def _sweep_compass(points=6, m=0.5, l=0.02, g=9.8062, omega=7.292e-5, latitude=m
         },
         "ratio": m * g * l / (Hs * omega * math.cos(latitude)),
         "condition": r"$m g l/(H \omega \cos\varphi)$",
-        "title": f"маятниковий гірокомпас, {math_symbol('varphi')} = {_number(math.degrees(latitude))}°, {math_symbol('V_N')} = {_number(10.0)}\u00a0м/с",
+        "title": f"маятниковий гірокомпас, {math_symbol('varphi')} = {_number(math.degrees(latitude))}°, "
+        f"{math_symbol('V_N')} = {_number(10.0)}\u00a0м/с",
         "reverse": True,
     }
 

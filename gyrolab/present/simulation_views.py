@@ -42,8 +42,8 @@ class SimulationComparisonView(MarkdownView):
         for r in c.rows:
             printed = "—" if r.printed is None else reader_text(r.printed, ".4g")
             lines.append(
-                f"  {r.label_uk}, {reader_unit(r.unit)}: {reader_text(r.simulated, '.6g')} | {reader_text(r.formula, '.6g')} | "
-                f"{reader_text(r.relative_error, '.2e')} | {printed}"
+                f"  {r.label_uk}, {reader_unit(r.unit)}: {reader_text(r.simulated, '.6g')} | "
+                f"{reader_text(r.formula, '.6g')} | {reader_text(r.relative_error, '.2e')} | {printed}"
             )
         return "\n".join(lines)
 

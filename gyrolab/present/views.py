@@ -320,7 +320,8 @@ class SolutionView(MarkdownView):
                 symbol_tex = result_symbol(s, q.name)  # the answer by its symbol (ϑₘ), not its internal name (theta_m)
                 name = plain_text(f"${symbol_tex}$") if symbol_tex else plain_text(q.label_uk)
                 lines.append(
-                    f"  {name}: наше {answer_text(c, q.unit)}, практикум {answer_text(c, q.unit, which='printed')} — {_status_text(c)}"
+                    f"  {name}: наше {answer_text(c, q.unit)}, практикум "
+                    f"{answer_text(c, q.unit, which='printed')} — {_status_text(c)}"
                 )
         return "\n".join(lines)
 

@@ -146,7 +146,8 @@ class SelfCheck:
             raise TypeError(f"fixed must be True or False, got {type(fixed).__name__} {fixed!r:.80}")
         if fixed and variant is None:
             raise ValueError(
-                f'fixed=True shows one variant only: name it, e.g. self_check("{self.task.id}", variant="{self.task.variants[0]}", fixed=True)'
+                f'fixed=True shows one variant only: name it, e.g. self_check("{self.task.id}", '
+                f'variant="{self.task.variants[0]}", fixed=True)'
             )
         if notebook is not None and not fixed:
             raise ValueError(
@@ -154,7 +155,8 @@ class SelfCheck:
             )
         if notebook is not None and (not isinstance(notebook, (str, os.PathLike)) or not os.fspath(notebook)):
             raise TypeError(
-                f"notebook must be the notebook's file name, e.g. 'chapter2.ipynb', got {type(notebook).__name__} {notebook!r:.80}"
+                "notebook must be the notebook's file name, e.g. 'chapter2.ipynb', got "
+                f"{type(notebook).__name__} {notebook!r:.80}"
             )
         self.significant = significant
         self.fixed = fixed
@@ -248,7 +250,8 @@ class SelfCheck:
         mark = "✔" if result.ok else "✘"
         self.output.append_display_data(
             HTML(
-                f'<div class="gl-selfcheck" style="color:{_COLOURS[result.ok]}">{mark} {html.escape(result.message)}</div>'
+                f'<div class="gl-selfcheck" style="color:{_COLOURS[result.ok]}">{mark} '
+                f"{html.escape(result.message)}</div>"
             )
         )
 
@@ -375,8 +378,8 @@ class SelfCheck:
         """The live widget for Jupyter, plus a static note for the built book (which has no kernel)."""
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
         bundle["text/markdown"] = (
-            f"*Самоперевірка відповіді до задачі {self.task.id}: відкрийте цей блокнот у JupyterLab, запустіть усі клітинки, "
-            "введіть число з одиницею або вираз і натисніть «Перевірити».*"
+            f"*Самоперевірка відповіді до задачі {self.task.id}: відкрийте цей блокнот у JupyterLab, запустіть усі "
+            "клітинки, введіть число з одиницею або вираз і натисніть «Перевірити».*"
         )
         return bundle
 

@@ -104,7 +104,8 @@ def excerpt(text: str, start: int, end: int) -> str:
     left = text[max(0, start - CONTEXT_CHARS) : start]
     right = text[end : end + CONTEXT_CHARS]
     return " ".join(
-        f"{'…' if start > CONTEXT_CHARS else ''}{left}{text[start:end]}{right}{'…' if end + CONTEXT_CHARS < len(text) else ''}".split()
+        f"{'…' if start > CONTEXT_CHARS else ''}{left}{text[start:end]}{right}"
+        f"{'…' if end + CONTEXT_CHARS < len(text) else ''}".split()
     )
 
 

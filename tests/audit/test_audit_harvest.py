@@ -201,7 +201,8 @@ def test_the_themes_scripts_are_read_unless_translated(tmp_path):
         ("english", "Searching"),
     ]
     (built / "_static" / "translations.js").write_text(
-        'Documentation.addTranslations({"locale": "uk", "messages": {"Search Results": "Результати пошуку"}, "plural_expr": "0"});',
+        'Documentation.addTranslations({"locale": "uk", "messages": {"Search Results": "Результати пошуку"}, '
+        '"plural_expr": "0"});',
         encoding="utf-8",
     )
     assert _kinds(surfaces.judge(surfaces.interface_segments(built))) == [("english", "Copy"), ("english", "Searching")]

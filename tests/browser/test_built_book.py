@@ -75,7 +75,8 @@ FIXTURES = {
     "external_request.html": '<html lang="uk"><body><main><script src="https://cdn.example.invalid/x.js"></script></main></body></html>',
     "english.html": '<html lang="en"><body><main><p>text</p></main></body></html>',
     "clipped.html": '<html lang="uk"><body><main><div style="width:200px;overflow:hidden">'
-    '<table><tr><td style="white-space:nowrap">дуже довгий рядок таблиці, що не влазить у 200 пікселів</td></tr></table>'
+    '<table><tr><td style="white-space:nowrap">дуже довгий рядок таблиці, що не влазить у 200 '
+    "пікселів</td></tr></table>"
     "</div></main></body></html>",
 }
 
@@ -184,13 +185,15 @@ def test_every_figure_has_a_caption_and_an_alt_text(static_context, book_url, pa
         ('<main><img src="a.png" alt="_images/2ac204"></main>', "alt is a file name or empty"),
         ('<main><img src="a.png" alt="Графік періоду від густини планет."></main>', "not in a <figure>"),
         (
-            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. Період</figcaption></figure></main>',
+            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. '
+            "Період</figcaption></figure></main>",
             "no «Рис. N.k.» caption",
         ),
         ('<main><figure><img src="a.png" alt="Графік періоду від густини."></figure></main>', "no «Рис. N.k.» caption"),
         # a breaking space after «Рис.»: the number may land on the next line
         (
-            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>',
+            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. '
+            "Період</figcaption></figure></main>",
             "no «Рис. N.k.» caption",
         ),
     ],
@@ -198,7 +201,10 @@ def test_every_figure_has_a_caption_and_an_alt_text(static_context, book_url, pa
 def test_the_figure_check_catches_a_bad_figure(browser_context, html, expected):
     count, problems = _figure_problems(browser_context, html=f'<html lang="uk"><body>{html}</body></html>')
     assert count == 1 and any(expected in p for p in problems), problems
-    good = '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис.\u00a01.1. Період</figcaption></figure></main>'
+    good = (
+        '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис.\u00a01.1. '
+        "Період</figcaption></figure></main>"
+    )
     assert _figure_problems(browser_context, html=good) == (1, [])
 
 

@@ -103,11 +103,13 @@ def test_mathjax_offers_no_english_menu(browser_context, book_url):
     "html, expected",
     [
         (
-            '<header><a href="#main">Skip to main content</a></header><main><article class="bd-article"><p>Текст</p></article></main>',
+            '<header><a href="#main">Skip to main content</a></header><main><article '
+            'class="bd-article"><p>Текст</p></article></main>',
             "Skip to main content",
         ),
         (
-            '<main><article class="bd-article"><h1>Розділ<a class="headerlink" title="Link to this heading">#</a></h1></article></main>',
+            '<main><article class="bd-article"><h1>Розділ<a class="headerlink" title="Link to this '
+            'heading">#</a></h1></article></main>',
             "Link to this heading",
         ),
         ('<input placeholder="Search this book...">', "Search this book..."),

@@ -79,14 +79,16 @@ def derive_momentum(n: int = 3):
     d = Derivation(f"Імпульс тіла з {n} точок (1.1)–(1.2)")
     q_sum = sum((mi * (v_o + w.cross(r)) for mi, r in zip(masses, rhos)), sp.zeros(3, 1))
     d.step(
-        r"сума імпульсів точок; швидкість кожної $\mathbf{v}_i = \mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i$",
+        r"сума імпульсів точок; швидкість кожної $\mathbf{v}_i = \mathbf{v}_O + "
+        r"\boldsymbol{\omega}\times\boldsymbol{\rho}_i$",
         sp.Eq(
             sp.Symbol(r"\mathbf{Q}"),
             sp.Symbol(r"\sum_i m_i (\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i)"),
         ),
     )
     d.step(
-        r"та сама сума дорівнює $m(\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_C)$, де $\boldsymbol{\rho}_C = \sum_i m_i\boldsymbol{\rho}_i / m$ (перевірено покомпонентно)",
+        r"та сама сума дорівнює $m(\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_C)$, де "
+        r"$\boldsymbol{\rho}_C = \sum_i m_i\boldsymbol{\rho}_i / m$ (перевірено покомпонентно)",
         sp.Eq(sp.Symbol(r"\mathbf{Q}"), sp.Symbol(r"m(\mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_C)")),
         check=sp.Eq(q_sum, m * (v_o + w.cross(rho_c))),
     )
@@ -102,12 +104,14 @@ def derive_inertia_matrix():
     inertia_density = (rho.dot(rho)) * sp.eye(3) - rho * rho.T
     d = Derivation("Обертальна частина моменту імпульсу (1.5)–(1.9)")
     d.step(
-        r"подвійний векторний добуток $\boldsymbol{\rho}\times(\boldsymbol{\omega}\times\boldsymbol{\rho})$ для одного елемента маси $dm$",
+        r"подвійний векторний добуток $\boldsymbol{\rho}\times(\boldsymbol{\omega}\times\boldsymbol{\rho})$ "
+        r"для одного елемента маси $dm$",
         sp.Eq(rho.cross(w.cross(rho)), inertia_density * w),
         check=True,
     )
     d.step(
-        "матриця під інтегралом: на діагоналі — осьові моменти (1.6), поза нею — відцентрові моменти (1.7) зі знаком «мінус»",
+        "матриця під інтегралом: на діагоналі — осьові моменти (1.6), поза нею — відцентрові моменти (1.7) "
+        "зі знаком «мінус»",
         inertia_density,
     )
     d.step(
@@ -128,11 +132,16 @@ def derive_kinetic_energy(n: int = 2):
     K = sum((mi * r.cross(v) for mi, r, v in zip(masses, rhos, vs)), sp.zeros(3, 1))
     d = Derivation(f"Кінетична енергія тіла з {n} точок (1.10)")
     d.step(
-        r"означення: половина суми $m_i v_i^2$, де $\mathbf{v}_i = \mathbf{v}_O + \boldsymbol{\omega}\times\boldsymbol{\rho}_i$",
+        r"означення: половина суми $m_i v_i^2$, де $\mathbf{v}_i = \mathbf{v}_O + "
+        r"\boldsymbol{\omega}\times\boldsymbol{\rho}_i$",
         sp.Eq(sp.Symbol("T"), sp.Symbol(r"\frac{1}{2}\sum_i m_i \mathbf{v}_i\cdot\mathbf{v}_i")),
     )
     d.step(
-        r"$\mathbf{v}_i\cdot\mathbf{v}_i = \mathbf{v}_i\cdot\mathbf{v}_O + \mathbf{v}_i\cdot(\boldsymbol{\omega}\times\boldsymbol{\rho}_i)$, а $\mathbf{v}_i\cdot(\boldsymbol{\omega}\times\boldsymbol{\rho}_i) = \boldsymbol{\omega}\cdot(\boldsymbol{\rho}_i\times\mathbf{v}_i)$; підсумовуючи, дістаємо (1.10) (перевірено в координатах)",
+        r"$\mathbf{v}_i\cdot\mathbf{v}_i = \mathbf{v}_i\cdot\mathbf{v}_O + "
+        r"\mathbf{v}_i\cdot(\boldsymbol{\omega}\times\boldsymbol{\rho}_i)$, а "
+        r"$\mathbf{v}_i\cdot(\boldsymbol{\omega}\times\boldsymbol{\rho}_i) = "
+        r"\boldsymbol{\omega}\cdot(\boldsymbol{\rho}_i\times\mathbf{v}_i)$; підсумовуючи, дістаємо (1.10) "
+        r"(перевірено в координатах)",
         sp.Eq(
             sp.Symbol("T"),
             sp.Symbol(r"\frac{1}{2}\left(\mathbf{v}_O\cdot\mathbf{Q} + \boldsymbol{\omega}\cdot\mathbf{K}_O\right)"),

@@ -69,7 +69,10 @@ def _check_homogeneous_ball_gyration() -> str:
         k_axis == sp.sqrt(sp.Rational(2, 5)) and k_axis != RADIUS_OF_GYRATION_FRACTION,
         f"a homogeneous ball's r_in/R should be √(2/5), not 4/7; got {k_axis}",
     )
-    return f"{symbol('r_in').text}/R = {expression_text(k_axis)} ≈ {reader_text(float(k_axis), '.4f')}, а не 4/7 ≈ {reader_text(4 / 7, '.4f')}"
+    return (
+        f"{symbol('r_in').text}/R = {expression_text(k_axis)} ≈ {reader_text(float(k_axis), '.4f')}, а не 4/7 ≈ "
+        f"{reader_text(4 / 7, '.4f')}"
+    )
 
 
 @disk_cached

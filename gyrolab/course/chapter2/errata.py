@@ -35,7 +35,10 @@ def _check_krylov_sign() -> str:
     check(differs, "the printed (2.20) should differ from A₁(ψ)A₂(ϑ)A₃(φ)")
     check(matrix_trig_zero(book_euler_matrix() - EULER.dcm), "the printed (2.19) should be the Euler matrix")
     elements = ", ".join(f"a{subscript(i)}{subscript(j)}" for i, j in differs)
-    return f"(2.20) = A₁(ψ)A₂(ϑ)A₃(−φ) і відрізняється від A₁(ψ)A₂(ϑ)A₃(φ) в елементах {elements}; (2.19) збігається з нашою матрицею"
+    return (
+        f"(2.20) = A₁(ψ)A₂(ϑ)A₃(−φ) і відрізняється від A₁(ψ)A₂(ϑ)A₃(φ) в елементах {elements}; (2.19) "
+        "збігається з нашою матрицею"
+    )
 
 
 @disk_cached

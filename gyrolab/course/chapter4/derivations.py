@@ -154,14 +154,16 @@ def derive_thin_rim_impact():
         sp.Eq(sp.Tuple(sp.Symbol("m"), sp.Symbol("J"), sp.Symbol("J_e")), sp.Tuple(mass, J, J_e)),
     )
     d.step(
-        r"частота нутації (4.1) $\lambda = J\Omega/J_e$ і амплітуда після удару (2.19) $\vartheta_m = S/H$ (на стільки ж зсувається й середнє положення осі)",
+        r"частота нутації (4.1) $\lambda = J\Omega/J_e$ і амплітуда після удару (2.19) $\vartheta_m = S/H$ "
+        r"(на стільки ж зсувається й середнє положення осі)",
         sp.Eq(sp.Tuple(sp.Symbol("lambda"), sp.Symbol("vartheta_m")), sp.Tuple(sp.simplify(lam), theta)),
     )
     d.step(r"відношення частот після і до ($b \to b/2$)", sp.Eq(sp.Symbol(r"{\lambda'}/{\lambda}"), lam_ratio))
     in_x = sp.cancel(lam_ratio.subs(b, x * r))  # a rational function of x = b/r, regular at 0
     series = in_x.subs(x, 0) + sp.cancel(in_x.diff(x, 2)).subs(x, 0) / 2 * x**2
     d.step(
-        r"для вузького обода ($x = b/r \ll 1$) частота майже не змінюється, наближено (для довгої труби, $b \gg r$, відношення прямує до 4)",
+        r"для вузького обода ($x = b/r \ll 1$) частота майже не змінюється, наближено (для довгої труби, $b "
+        r"\gg r$, відношення прямує до 4)",
         sp.Eq(sp.Symbol(r"{\lambda'}/{\lambda}"), series),
         check=sp.Eq(in_x.subs(x, 0), 1),
     )
@@ -195,7 +197,8 @@ def derive_gimbal_impacts():
         sp.Tuple(*(sp.Eq(e, 0) for e in equations)),
     )
     d.step(
-        r"для швидкостей $p = \dot\alpha$, $q = \dot\beta$: $\ddot q = -\lambda^2 q$ — гармонічні коливання з частотою (4.4) за $\beta^* = 0$",
+        r"для швидкостей $p = \dot\alpha$, $q = \dot\beta$: $\ddot q = -\lambda^2 q$ — гармонічні коливання "
+        r"з частотою (4.4) за $\beta^* = 0$",
         sp.Eq(sp.Symbol("lambda"), lam),
     )
     motions = {}
@@ -209,7 +212,8 @@ def derive_gimbal_impacts():
         motions[axis] = (a_t, b_t)
         where = "зовнішньої" if axis == "outer" else "внутрішньої"
         d.step(
-            f"удар навколо {where} осі: $\\dot\\alpha(0) = {expression_latex(p0)}$, $\\dot\\beta(0) = {expression_latex(q0)}$; розв’язок (підстановка в рівняння дає нуль)",
+            f"удар навколо {where} осі: $\\dot\\alpha(0) = {expression_latex(p0)}$, $\\dot\\beta(0) = "
+            f"{expression_latex(q0)}$; розв’язок (підстановка в рівняння дає нуль)",
             sp.Eq(sp.Tuple(sp.Symbol("alpha"), sp.Symbol("beta")), sp.Tuple(a_t, b_t)),
         )
     mean = {

@@ -65,9 +65,10 @@ def j2_erratum_text() -> str:
     check(e["J1_agrees"] and e["J3_agrees"], "the printed J₁ and J₃ should be the ones in T")
     text = {k: f"${expression_latex(e[k])}$" for k in ("J1", "J2", "printed_J2", "printed_minus_ours", "A_at_beta_0")}
     return (
-        f"коефіцієнт при α̇²/2 у кінетичній енергії гіроскопа в кардановому підвісі — A(β) = {text['J1']} + ({text['J2']}) cos²β, "
-        f"отже J₂ = {text['J2']}, а надруковане J₂ = {text['printed_J2']} більше на {text['printed_minus_ours']}; "
-        f"за β = 0 момент інерції навколо зовнішньої осі A(0) = {text['A_at_beta_0']}; J₁ і J₃ збігаються"
+        f"коефіцієнт при α̇²/2 у кінетичній енергії гіроскопа в кардановому підвісі — A(β) = {text['J1']} + "
+        f"({text['J2']}) cos²β, отже J₂ = {text['J2']}, а надруковане J₂ = {text['printed_J2']} більше на "
+        f"{text['printed_minus_ours']}; за β = 0 момент інерції навколо зовнішньої осі A(0) = {text['A_at_beta_0']}; "
+        "J₁ і J₃ збігаються"
     )
 
 
@@ -93,8 +94,9 @@ def _check_gimbal_J2() -> str:
         f"the J₂ of (4.4) as corrected should be the one in T, {derived}",
     )
     return (
-        f"для рамок без інерції за β* = 0 надруковане J₂ дає λ = {expression_text(printed)} — уявну частоту (A = −Jₑ < 0), "
-        f"а J₂ = $J_{{1X}} + J_e - J_{{1Z}}$ дає λ = {expression_text(ours)}, тобто (4.1). Кінетична енергія (розділ 3): {j2_erratum_text()}"
+        f"для рамок без інерції за β* = 0 надруковане J₂ дає λ = {expression_text(printed)} — уявну частоту (A = −Jₑ "
+        f"< 0), а J₂ = $J_{{1X}} + J_e - J_{{1Z}}$ дає λ = {expression_text(ours)}, тобто (4.1). Кінетична енергія "
+        f"(розділ 3): {j2_erratum_text()}"
     )
 
 
@@ -109,8 +111,9 @@ def _check_rate_gyro_vibration() -> str:
         sp.simplify(per_component - printed) == 0, "with u_m per component the mean error should be the printed (4.13)"
     )
     return (
-        f"середня квазістатична похибка |⟨Δu⟩| = {expression_text(sp.Abs(mean))}, удвічі менша за надруковану {expression_text(printed)}; "
-        f"надрукована виходить, якщо uₘ — амплітуда кожної складової, за віссю x і за віссю z, а не вібрації навколо осі під 45°"
+        f"середня квазістатична похибка |⟨Δu⟩| = {expression_text(sp.Abs(mean))}, удвічі менша за надруковану "
+        f"{expression_text(printed)}; надрукована виходить, якщо uₘ — амплітуда кожної складової, за віссю x і за "
+        "віссю z, а не вібрації навколо осі під 45°"
     )
 
 
@@ -136,9 +139,11 @@ def _check_schuler_density() -> str:
     )
     earth = next(r for r in rows if r[0].id == "earth")
     return (
-        f"для Землі 2√(γρ/3)/√(g/R) = {reader_text(earth[1], '.3f')} ≈ 1/√π = {reader_text(1 / math.sqrt(math.pi), '.3f')}, а 2√(πγρ/3)/√(g/R) = {reader_text(earth[2], '.3f')}. "
-        f"Для всіх планет надрукована форма дає {reader_text(min(printed_ratios), '.2f')}–{reader_text(max(printed_ratios), '.2f')} від √(g/R), виправлена — "
-        f"{reader_text(min(corrected_ratios), '.2f')}–{reader_text(max(corrected_ratios), '.2f')}"
+        f"для Землі 2√(γρ/3)/√(g/R) = {reader_text(earth[1], '.3f')} ≈ 1/√π = "
+        f"{reader_text(1 / math.sqrt(math.pi), '.3f')}, а 2√(πγρ/3)/√(g/R) = {reader_text(earth[2], '.3f')}. Для "
+        "всіх планет надрукована форма дає "
+        f"{reader_text(min(printed_ratios), '.2f')}–{reader_text(max(printed_ratios), '.2f')} від √(g/R), виправлена "
+        f"— {reader_text(min(corrected_ratios), '.2f')}–{reader_text(max(corrected_ratios), '.2f')}"
     )
 
 

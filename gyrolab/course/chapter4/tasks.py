@@ -73,8 +73,8 @@ def _solve_gyropendulum(variant: str, overrides=None):
     worst = max(abs(float(a / e) - 1) for a, e in zip((slow, fast), exact))
     calc.label(
         "exact",
-        f"точні корені (4.2*), (4.3*) — ω₁ = {reader_text(exact[0].to('rad/s').magnitude, '.6g')}\u00a0рад/с, "
-        f"ω₂ = {reader_text(exact[1].to('rad/s').magnitude, '.6g')}\u00a0рад/с; наближені формули відрізняються від них "
+        f"точні корені (4.2*), (4.3*) — ω₁ = {reader_text(exact[0].to('rad/s').magnitude, '.6g')}\u00a0рад/с, ω₂ = "
+        f"{reader_text(exact[1].to('rad/s').magnitude, '.6g')}\u00a0рад/с; наближені формули відрізняються від них "
         f"щонайбільше на {reader_text(worst, '.1e')} відносно",
     )
     return calc.solution("4.1", variant)
@@ -108,7 +108,8 @@ def _solve_top_scaling(variant: str, overrides=None):
     calc = Calculation(overrides, task_id="4.2")
     calc.give(
         "s",
-        f"відношення нової відстані l до старої (l {words} в {counted(reader_number(PrintedNumber.parse(row['factor']).text), 'раз')})",
+        f"відношення нової відстані l до старої (l {words} в "
+        f"{counted(reader_number(PrintedNumber.parse(row['factor']).text), 'раз')})",
         Q_(scale, "dimensionless"),
         "dimensionless",
         domain="positive",
@@ -422,7 +423,8 @@ CHANGE_TASKS = (
                 "період власних коливань",
                 S.pendulous_compass_frequency,
                 period=True,
-                reason_uk=r"$\omega_0^2 ∝ g_{\text{pl}}\omega_{\text{pl}}$: на Місяці менші і прискорення вільного падіння, і кутова швидкість обертання.",
+                reason_uk=r"$\omega_0^2 ∝ g_{\text{pl}}\omega_{\text{pl}}$: на Місяці менші і прискорення вільного "
+                r"падіння, і кутова швидкість обертання.",
             ),
         ),
         planets=_EARTH_MOON,
@@ -452,7 +454,8 @@ CHANGE_TASKS = (
                 "відхилення на південь",
                 S.gyropendulum_south_error,
                 fixed={"V_E": 0, "V_N": 0, "varphi_g": 0},
-                reason_uk=r"$\beta^* = -H\omega_{\text{pl}}/(m g_{\text{pl}} l)$: відношення $\omega_{\text{pl}}/g_{\text{pl}}$ на Місяці менше, ніж на Землі.",
+                reason_uk=r"$\beta^* = -H\omega_{\text{pl}}/(m g_{\text{pl}} l)$: відношення "
+                r"$\omega_{\text{pl}}/g_{\text{pl}}$ на Місяці менше, ніж на Землі.",
             ),
         ),
         planets=_EARTH_MOON,
@@ -466,7 +469,8 @@ CHANGE_TASKS = (
                 "alpha^*",
                 "відхилення на схід (від руху)",
                 S.gyropendulum_east_error,
-                reason_uk=r"$\alpha^* = -HV_N/(m g_{\text{pl}} l R_{\text{pl}})$: на Місяці менші і $g_{\text{pl}}$, і $R_{\text{pl}}$ (поки кут $\alpha^*$ малий).",
+                reason_uk=r"$\alpha^* = -HV_N/(m g_{\text{pl}} l R_{\text{pl}})$: на Місяці менші і $g_{\text{pl}}$, і "
+                r"$R_{\text{pl}}$ (поки кут $\alpha^*$ малий).",
             ),
             Change(
                 "beta^*",
@@ -498,11 +502,16 @@ CHANGE_TASKS = (
                 "beta^*",
                 "швидкісна похибка",
                 S.compass_velocity_error,
-                reason_uk=r"$\beta^* = -V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi)$: швидкість точки поверхні від обертання планети, "
-                r"$R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$, на Місяці набагато менша. Але (4.16) — лише перший член точного закону "
-                r"$\beta^* = -\operatorname{arctg}(V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi))$, і це відношення правильне лише для "
-                r"швидкостей $V_N \ll R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$ на обох планетах. На Місяці ця швидкість — "
-                "кілька метрів за секунду: для корабельних швидкостей похибка там уже не мала, за точним законом наближається "
+                reason_uk=r"$\beta^* = -V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi)$: швидкість точки поверхні "
+                r"від обертання планети, "
+                r"$R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$, на Місяці набагато менша. Але (4.16) — лише "
+                r"перший член точного закону "
+                r"$\beta^* = -\operatorname{arctg}(V_N/(R_{\text{pl}}\omega_{\text{pl}}\cos\varphi))$, і це "
+                r"відношення правильне лише для "
+                r"швидкостей $V_N \ll R_{\text{pl}}\omega_{\text{pl}}\cos\varphi$ на обох планетах. На "
+                r"Місяці ця швидкість — "
+                "кілька метрів за секунду: для корабельних швидкостей похибка там уже не мала, за точним "
+                "законом наближається "
                 "до 90°, і зростає вона набагато менше, ніж у знайдене число разів.",
             ),
         ),

@@ -168,10 +168,10 @@ def confirm_4_3() -> Confirmation:
                     f"4.3: the slow rotor's ω₁ should grow, but less than {formula[0]} times; it grows {rise!r} times"
                 )
             notes.append(
-                f"повільний ротор (після зміни H²/(4J′mgl) = {number(q, '.3g')}): ω₁ зростає і ω₂ спадає лише в {number(rise, '.4g', 'раз')}, "
-                "а не вдвічі; відхилення від 2 — першого порядку малості за J′mgl/H² (приблизно дорівнює зміні цього параметра); "
-                "точно зберігається добуток "
-                "ω₁ω₂ = mgl/J′, а різниця ω₂ − ω₁ = H/J′ спадає рівно вдвічі"
+                f"повільний ротор (після зміни H²/(4J′mgl) = {number(q, '.3g')}): ω₁ зростає і ω₂ спадає лише в "
+                f"{number(rise, '.4g', 'раз')}, а не вдвічі; відхилення від 2 — першого порядку малості за J′mgl/H² "
+                "(приблизно дорівнює зміні цього параметра); точно зберігається добуток ω₁ω₂ = mgl/J′, а різниця ω₂ "
+                "− ω₁ = H/J′ спадає рівно вдвічі"
             )
     notes.append(
         "наближення (4.2), (4.3) справедливі, поки H² ≫ 4J′mgl; загальна формула — точні корені "
@@ -202,8 +202,8 @@ def confirm_4_5() -> Confirmation:
         )
     # to the measurement's resolution (MEASUREMENT_RTOL = 1e-7): two significant digits of a change of order 1e-5
     notes = (
-        f"точно ω₂ = H/J′ + ω₁, отже ω₂ трохи спадає разом з ω₁: на {number(fall, '.1e')} своєї величини — це член mgl/H, "
-        "першого порядку за J′mgl/H², якого (4.3) ω₂ ≈ H/J′ не має",
+        f"точно ω₂ = H/J′ + ω₁, отже ω₂ трохи спадає разом з ω₁: на {number(fall, '.1e')} своєї величини — це член "
+        "mgl/H, першого порядку за J′mgl/H², якого (4.3) ω₂ ≈ H/J′ не має",
     )
     drift, names = invariant_summary(*(d for r in (before, after) for d in r["drift"].values()))
     return Confirmation(
@@ -242,7 +242,8 @@ def confirm_4_7() -> Confirmation:
             _ratio("4.7", "T_0"),
             moon["period"] / earth["period"],
             tol,
-            f"Hω cos φ/(mgl) = {number(earth['kappa'], '.2g')} на Землі і {number(moon['kappa'], '.2g')} на Місяці; відхилення {number(offset, '.1g')} рад",
+            f"Hω cos φ/(mgl) = {number(earth['kappa'], '.2g')} на Землі і {number(moon['kappa'], '.2g')} на "
+            f"Місяці; відхилення {number(offset, '.1g')} рад",
         ),
         Check(
             "період на Землі, с",
@@ -267,8 +268,8 @@ def confirm_4_7() -> Confirmation:
             f"{checks[1].deviation!r} (Earth), {checks[2].deviation!r} (Moon)"
         )
     notes = (
-        "формула (4.8) відкидає ω cos φ поруч із mgl/H: точна лінійна частота √((mgl/H + ω cos φ)·ω cos φ), тому обидва періоди трохи коротші, "
-        f"на Землі на {number(abs(checks[1].deviation) * 100, '.2g')} %",
+        "формула (4.8) відкидає ω cos φ поруч із mgl/H: точна лінійна частота √((mgl/H + ω cos φ)·ω cos φ), тому "
+        f"обидва періоди трохи коротші, на Землі на {number(abs(checks[1].deviation) * 100, '.2g')} %",
         "модель — прецесійна (без нутації і без загасання): час заспокоєння вона не визначає; на Місяці період "
         f"{number(moon['period'] / 3600, '.3g')} год проти {number(earth['period'] / 60, '.3g')} хв на Землі",
     )
@@ -276,7 +277,8 @@ def confirm_4_7() -> Confirmation:
         "4.7",
         _COMPASS,
         "ротор і маятник задачі 4.1 (варіант 1) як маятниковий гірокомпас на широті "
-        f"{number(math.degrees(inst['latitude']), '.4g')}°, Земля і Місяць; вісь відхилено на {number(offset, '.1g')} рад від рівноваги",
+        f"{number(math.degrees(inst['latitude']), '.4g')}°, Земля і Місяць; вісь відхилено на "
+        f"{number(offset, '.1g')} рад від рівноваги",
         checks,
         notes_uk=notes,
     )
@@ -319,12 +321,13 @@ def _velocity_error(task_id: str) -> Confirmation:
     repeats = " (дослівно повторює задачу 4.10)" if task_id == "4.14" else ""
     if not checks[0].deviation > -1:
         raise InvariantError(
-            f"{task_id}: the exact and the linear velocity errors have opposite signs ({checks[0].model!r}, {checks[0].formula!r})"
+            f"{task_id}: the exact and the linear velocity errors have opposite signs ({checks[0].model!r}, "
+            f"{checks[0].formula!r})"
         )
     smaller = by_sign(checks[0].deviation, "більший", "менший", f"{task_id}: |exact error| / |linear error| − 1")
     notes = (
-        f"точна рівновага — arctg(V/(Rω cos φ)): модуль похибки на {number(abs(checks[0].deviation) * 100, '.2g')} % {smaller} за лінійну "
-        "формулу; від H, m, l вона не залежить",
+        f"точна рівновага — arctg(V/(Rω cos φ)): модуль похибки на {number(abs(checks[0].deviation) * 100, '.2g')} % "
+        f"{smaller} за лінійну формулу; від H, m, l вона не залежить",
     )
     return Confirmation(
         task_id,
@@ -359,8 +362,9 @@ def confirm_4_15() -> Confirmation:
         tol = tolerance(earth["x"] ** 2 / 3, moon["x"] ** 2 / 3)
         basis = f"V/(Rω cos φ) = {number(earth['x'], '.2g')} на Землі і {number(moon['x'], '.2g')} на Місяці"
         note = (
-            f"на Місяці Rω cos φ = {number(V / moon['x'], '.2g')} м/с < V, похибка не мала, і arctg уже не лінійний — "
-            f"{number(abs(math.degrees(moon['heading'])), '.3g')}° замість {number(abs(math.degrees(moon['heading_formula'])), '.3g')}° за (4.16)"
+            f"на Місяці Rω cos φ = {number(V / moon['x'], '.2g')} м/с < V, похибка не мала, і arctg уже не лінійний "
+            f"— {number(abs(math.degrees(moon['heading'])), '.3g')}° замість "
+            f"{number(abs(math.degrees(moon['heading_formula'])), '.3g')}° за (4.16)"
         )
         checks.append(
             Check(
@@ -388,9 +392,10 @@ def confirm_4_15() -> Confirmation:
     surface = speeds[0][0] / _compass("moon", phi, V_N=speeds[0][0], offset=VELOCITY_OFFSET)["x"]
     latitude = f"{number(math.degrees(phi), '.4g')}°"
     refinement = (
-        f"відношення ≈ {number(formula, '.4g')} правильне лише для швидкостей, малих порівняно зі швидкістю точки поверхні Місяця "
-        f"Rω cos φ = {number(surface, '.2g')} м/с (на {latitude}): для {speeds[1][1]} — {number(slow.model, '.4g')}; для {speeds[0][1]} "
-        f"похибка на Місяці — {number(abs(checks[1].model), '.3g')}°, лише в {number(fast.model, '.3g', 'раз')} більша, ніж на Землі"
+        f"відношення ≈ {number(formula, '.4g')} правильне лише для швидкостей, малих порівняно зі швидкістю точки "
+        f"поверхні Місяця Rω cos φ = {number(surface, '.2g')} м/с (на {latitude}): для {speeds[1][1]} — "
+        f"{number(slow.model, '.4g')}; для {speeds[0][1]} похибка на Місяці — "
+        f"{number(abs(checks[1].model), '.3g')}°, лише в {number(fast.model, '.3g', 'раз')} більша, ніж на Землі"
     )
     return Confirmation(
         "4.15",
@@ -494,10 +499,11 @@ def confirm_4_13() -> Confirmation:
     if not growth > 1:
         raise InvariantError(f"4.13: the nutation ∝ L/H² should grow when H is halved; after / before = {growth!r}")
     notes = (
-        f"раптово прикладений момент додає нутацію з амплітудою ∝ L/H²: після зміни вона в {number(growth, '.3g', 'раз')} "
-        "більша, але за таких моментів — мізерна (середнього дрейфу вона не змінює: за β = 0 дрейфу Магнуса немає)",
-        "дрейф = L/H — закон прецесії; сам середній момент пружного дисбалансу (від вібрації і податливості підвісу) модель не "
-        "обчислює: пружного підвісу в gyrolab немає, момент узято з (4.11) для задачі 4.9, варіант 1",
+        "раптово прикладений момент додає нутацію з амплітудою ∝ L/H²: після зміни вона в "
+        f"{number(growth, '.3g', 'раз')} більша, але за таких моментів — мізерна (середнього дрейфу вона не змінює: "
+        "за β = 0 дрейфу Магнуса немає)",
+        "дрейф = L/H — закон прецесії; сам середній момент пружного дисбалансу (від вібрації і податливості підвісу) "
+        "модель не обчислює: пружного підвісу в gyrolab немає, момент узято з (4.11) для задачі 4.9, варіант 1",
     )
     drift, names = invariant_summary(before["invariants"], after["invariants"])
     return Confirmation(
@@ -632,15 +638,16 @@ def confirm_4_20() -> Confirmation:
             magnus,
             outer["drift"],
             tol,
-            f"за (4.9) з виміряними β* = {number(outer['beta_mean'], '.3g')} рад і a = {number(outer['a'], '.3g')} рад/с",
+            f"за (4.9) з виміряними β* = {number(outer['beta_mean'], '.3g')} рад і a = "
+            f"{number(outer['a'], '.3g')} рад/с",
             ratio=False,
         ),
     )
     drift, names = invariant_summary(outer["invariants"], inner["invariants"])
     refinement = (
-        f"удар навколо зовнішньої осі зсуває β на S/H, а з β* ≠ 0 нутація дає віковий дрейф Магнуса (4.9): вісь повільно повертається "
-        f"навколо зовнішньої осі зі швидкістю {number(abs(outer['drift']), '.2g')} рад/с (∝ S³); після удару навколо внутрішньої осі "
-        "β* = 0 і дрейфу немає"
+        "удар навколо зовнішньої осі зсуває β на S/H, а з β* ≠ 0 нутація дає віковий дрейф Магнуса (4.9): вісь "
+        f"повільно повертається навколо зовнішньої осі зі швидкістю {number(abs(outer['drift']), '.2g')} рад/с (∝ "
+        "S³); після удару навколо внутрішньої осі β* = 0 і дрейфу немає"
         + (
             " (виміряний — менше за мільйонну частку першого)"
             if abs(inner["drift"]) < 1e-6 * abs(outer["drift"])
@@ -650,8 +657,9 @@ def confirm_4_20() -> Confirmation:
     return Confirmation(
         "4.20",
         _GIMBAL,
-        f"гіроскоп у кардановому підвісі (рамки — наш вибір; A/J₃ = {number(A / J3, '.3g')}), H = {number(H, 'g')} Н·м·с, рамки "
-        f"перпендикулярні; миттєвий удар S = {number(impulse, 'g')} Н·м·с (S/H = {number(theta, 'g')} рад) навколо кожної осі",
+        f"гіроскоп у кардановому підвісі (рамки — наш вибір; A/J₃ = {number(A / J3, '.3g')}), H = {number(H, 'g')} "
+        f"Н·м·с, рамки перпендикулярні; миттєвий удар S = {number(impulse, 'g')} Н·м·с (S/H = {number(theta, 'g')} "
+        "рад) навколо кожної осі",
         checks,
         refinement_uk=refinement,
         invariant_drift=drift,
@@ -700,8 +708,10 @@ def confirm_4_19() -> Confirmation:
             f"4.19: the narrower rim's λ = H/Jₑ should grow (its Jₑ/J falls); after / before = {rise!r}"
         )
     notes = (
-        f"для обода b/r = {number(b / r_rim, 'g')} частота зростає лише в {number(rise, '.5g', 'раз')}: вона майже не залежить від ширини",
-        "точно λ = √(H² + S²)/Jₑ і ϑₘ = arctg(S/H): обидва відношення відрізняються від формул лише в другому порядку за S/H",
+        f"для обода b/r = {number(b / r_rim, 'g')} частота зростає лише в {number(rise, '.5g', 'раз')}: вона "
+        "майже не залежить від ширини",
+        "точно λ = √(H² + S²)/Jₑ і ϑₘ = arctg(S/H): обидва відношення відрізняються від формул лише в "
+        "другому порядку за S/H",
     )
     cm = lambda x: number(Q_(x, "m").to("cm").magnitude, ".3g")  # noqa: E731
     return Confirmation(
@@ -726,8 +736,8 @@ _NO_MODEL_REASONS = {
     ),
     "4.6": (
         "період Шулера на Місяці і на Землі",
-        "це властивість планети (маятник завдовжки R), а не приладу; моделі системи, "
-        "налаштованої на період Шулера, чи основи, що рухається з прискоренням, у gyrolab немає (у моделі гірокомпаса широта стала)",
+        "це властивість планети (маятник завдовжки R), а не приладу; моделі системи, налаштованої на період Шулера, "
+        "чи основи, що рухається з прискоренням, у gyrolab немає (у моделі гірокомпаса широта стала)",
     ),
     "4.8": ("двоступеневий гірокомпас на Місяці", "двоступеневого гірокомпаса в gyrolab немає"),
     "4.9": (
@@ -737,8 +747,8 @@ _NO_MODEL_REASONS = {
     ),
     "4.11": (
         "гіромаятник на нерухомій основі на екваторі, Земля → Місяць",
-        "модель гіромаятника стоїть на основі, нерухомій в "
-        "інерціальному просторі, тож обертання планети в ній немає; модель гірокомпаса — для горизонтальної головної осі",
+        "модель гіромаятника стоїть на основі, нерухомій в інерціальному просторі, тож обертання планети в ній "
+        "немає; модель гірокомпаса — для горизонтальної головної осі",
     ),
     "4.12": (
         "гіромаятник, що рухається на північ, Земля → Місяць",

@@ -204,7 +204,8 @@ def _student(number, line, delimiter, header, name_col, id_col, source) -> Stude
     cells = _record(line, delimiter, source, number)
     if len(cells) != len(header) and not (len(cells) > len(header) and not any(cells[len(header) :])):
         raise GroupFileError(
-            f"{source}, рядок {number}: комірок у рядку — {len(cells)}, а стовпців у заголовку — {len(header)} ({', '.join(header)})"
+            f"{source}, рядок {number}: комірок у рядку — {len(cells)}, а стовпців у заголовку — "
+            f"{len(header)} ({', '.join(header)})"
         )
     found = {}
     for col, what in ((name_col, "name"), (id_col, "ID")):

@@ -56,7 +56,8 @@ def regular_size(path: Path, source: str, problems: Problems) -> int | None:
     if st.st_size > MAX_NOTEBOOK_BYTES:
         problems.add(
             source,
-            f"файл завеликий ({grouped(str(st.st_size))}\u00a0Б; читається щонайбільше {grouped(str(MAX_NOTEBOOK_BYTES))}\u00a0Б) — не оцінено",
+            f"файл завеликий ({grouped(str(st.st_size))}\u00a0Б; читається щонайбільше "
+            f"{grouped(str(MAX_NOTEBOOK_BYTES))}\u00a0Б) — не оцінено",
         )
         return None
     return st.st_size

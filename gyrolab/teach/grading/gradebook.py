@@ -156,7 +156,8 @@ def _task_cell(t: TaskGrade) -> str:
 
 _STYLE = (
     "<style>.v-right{color:#070}.v-imprecise,.v-book_erratum{color:#a60}.v-wrong,.v-wrong_unit,.v-no_unit{color:#a00}"
-    ".v-unreadable,.v-missing{color:#666}.marks{font-size:1.2em;letter-spacing:.1em}body{max-width:none;margin:1em 2em}</style>\n"
+    ".v-unreadable,.v-missing{color:#666}.marks{font-size:1.2em;letter-spacing:.1em}body{max-width:none;margin:1em "
+    "2em}</style>\n"
 )
 
 
@@ -168,18 +169,18 @@ def gradebook_html(book: Gradebook) -> Iterator[str]:
     no_id = [s for s in book.students if not s.id]
     yield (
         f"<h1>Журнал оцінок</h1>\n<p>Практикум «{_e(COURSE_UK)}». Завдання {_e(book.assignment)}; задачі: "
-        f"{_e(', '.join(book.tasks))}; у списку групи {counted(len(book.students), 'студент')}, відповіді надіслали — "
-        f"{submitted}.</p>\n"
-        "<p>Бал — кількість правильних відповідей; максимум — кількість відповідей, які можна перевірити у варіанті "
-        f"студента. Позначки: {MARKS['right']} правильно, {MARKS['imprecise']} округлено надто грубо, {MARKS['book_erratum']} "
-        f"значення, надруковане в практикумі з помилкою, {MARKS['wrong']} неправильно або неправильна одиниця, "
-        f"{MARKS['unreadable']} не вдалося прочитати, {MARKS['missing']} немає відповіді. Підказка, що з’являється під "
-        "курсором над позначкою, показує введену відповідь і файл, з якого її взято.</p>\n"
+        f"{_e(', '.join(book.tasks))}; у списку групи {counted(len(book.students), 'студент')}, відповіді надіслали "
+        f"— {submitted}.</p>\n<p>Бал — кількість правильних відповідей; максимум — кількість відповідей, які можна "
+        f"перевірити у варіанті студента. Позначки: {MARKS['right']} правильно, {MARKS['imprecise']} округлено надто "
+        f"грубо, {MARKS['book_erratum']} значення, надруковане в практикумі з помилкою, {MARKS['wrong']} неправильно "
+        f"або неправильна одиниця, {MARKS['unreadable']} не вдалося прочитати, {MARKS['missing']} немає відповіді. "
+        "Підказка, що з’являється під курсором над позначкою, показує введену відповідь і файл, з якого її "
+        "взято.</p>\n"
     )
     if no_id:
         yield (
-            f"<p>У списку групи немає ідентифікатора: {counted(len(no_id), 'студент')} — Moodle не зіставить цих рядків "
-            "gradebook.csv; оцінки внесіть вручну.</p>\n"
+            f"<p>У списку групи немає ідентифікатора: {counted(len(no_id), 'студент')} — Moodle не зіставить цих "
+            "рядків gradebook.csv; оцінки внесіть вручну.</p>\n"
         )
     yield "<table><thead><tr><th>№</th><th>ПІБ</th>"
     yield "".join(f"<th>Задача {_e(t)}</th>" for t in book.tasks)
@@ -245,7 +246,8 @@ def feedback_markdown(book: Gradebook, s: StudentGrade) -> str:
     lines += [f"**{field}:** {markdown_escape(shown(value, 200))}  " for field, value in student_fields(s.name, s.id)]
     lines += [
         f"Практикум «{COURSE_UK}»  ",
-        f"Разом: {counted(s.total, 'бал')}, найбільше можна — {counted(s.maximum, 'бал')} (1 бал за кожну правильну відповідь).",
+        f"Разом: {counted(s.total, 'бал')}, найбільше можна — {counted(s.maximum, 'бал')} (1 бал за кожну "
+        "правильну відповідь).",
         "",
     ]
     if not s.submitted:

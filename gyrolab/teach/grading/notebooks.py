@@ -90,7 +90,8 @@ def read_notebook(path: Path, source: str, record: dict, problems: Problems) -> 
     if student is None:
         problems.add(
             source,
-            f"невідомий студент №{shown(who['number'], 12)} «{_label(who)}»: у цьому завданні такого немає — не оцінено",
+            f"невідомий студент №{shown(who['number'], 12)} «{_label(who)}»: у цьому завданні такого немає — "
+            "не оцінено",
         )
         return None
     chapter = identity["chapter"]
@@ -102,8 +103,9 @@ def read_notebook(path: Path, source: str, record: dict, problems: Problems) -> 
         if task in assigned and variant != assigned[task]:
             problems.add(
                 source,
-                f"у метаданих задача {task} має варіант «{shown(variant_label(get_task(task), variant), 40)}», "
-                f"а студентові задано «{variant_label(get_task(task), assigned[task])}»: відповіді іншого варіанта не оцінено",
+                f"у метаданих задача {task} має варіант «{shown(variant_label(get_task(task), variant), 40)}», а "
+                f"студентові задано «{variant_label(get_task(task), assigned[task])}»: відповіді іншого варіанта не "
+                "оцінено",
             )
         elif task not in assigned:
             problems.add(source, f"у метаданих задача {task}, якої студентові в розділі {chapter} не задано")

@@ -216,7 +216,8 @@ class Assignment:
         """
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, str)):
             raise TypeError(
-                f"the seed of a recorded assignment must be an integer or a string, got {type(self.seed).__name__} {self.seed!r:.80}"
+                "the seed of a recorded assignment must be an integer or a string, got "
+                f"{type(self.seed).__name__} {self.seed!r:.80}"
             )
         record = {
             "format": FORMAT,

@@ -209,15 +209,16 @@ def key_html(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[s
     tasks = ", ".join(t.id for t in assignment.tasks)
     yield head
     yield (
-        "<h1>Ключ відповідей (для викладача)</h1>\n"
-        f"<p>Задачі: {html.escape(tasks)}; зерно генератора (--seed): {html.escape(str(assignment.seed))}; у списку групи "
-        f"{counted(len(assignment.students), 'студент')}. «У практикумі» — відповідь, надрукована в практикумі; † — помилка "
-        "практикуму (поруч — її причина), правильна відповідь — наша.</p>\n"
+        f"<h1>Ключ відповідей (для викладача)</h1>\n<p>Задачі: {html.escape(tasks)}; зерно генератора (--seed): "
+        f"{html.escape(str(assignment.seed))}; у списку групи {counted(len(assignment.students), 'студент')}. «У "
+        "практикумі» — відповідь, надрукована в практикумі; † — помилка практикуму (поруч — її причина), правильна "
+        "відповідь — наша.</p>\n"
     )
     for j, task in enumerate(assignment.tasks):
         yield (
-            f"<h2>Задача {html.escape(task.id)}. {html.escape(task.title_uk)}</h2>\n"
-            "<table><thead><tr><th>№</th><th>ПІБ</th><th>варіант</th><th>величина</th><th>наше значення</th><th>у практикумі</th></tr></thead><tbody>\n"
+            f"<h2>Задача {html.escape(task.id)}. "
+            f"{html.escape(task.title_uk)}</h2>\n<table><thead><tr><th>№</th><th>ПІБ</th><th>варіант</th><th>величина"
+            "</th><th>наше значення</th><th>у практикумі</th></tr></thead><tbody>\n"
         )
         blocks: dict[str, tuple[int, str, str, str]] = {}
         for i, student in enumerate(assignment.students):

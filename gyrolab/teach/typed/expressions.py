@@ -256,7 +256,8 @@ def _trig_expansion(name: str, arg) -> tuple[int, int]:
                 )
             if n > MAX_ANGLE_MULTIPLE:
                 raise AnswerLimitError(
-                    f"кратність кута в «{name}({shorten(expression_text(arg))})» завелика ({n}, дозволено щонайбільше {MAX_ANGLE_MULTIPLE})"
+                    f"кратність кута в «{name}({shorten(expression_text(arg))})» завелика ({n}, дозволено "
+                    f"щонайбільше {MAX_ANGLE_MULTIPLE})"
                 )
             count *= n // 2 + 1
             deg += n
@@ -318,16 +319,18 @@ def _check_cost(cost: _Cost) -> None:
     degree = max(cost.deg, cost.deg_den)
     if degree > MAX_DEGREE:
         raise AnswerLimitError(
-            f"вираз надто складний (після розкриття дужок степінь многочлена — {_count_text(degree)}, дозволено щонайбільше {MAX_DEGREE})"
+            f"вираз надто складний (після розкриття дужок степінь многочлена — {_count_text(degree)}, "
+            f"дозволено щонайбільше {MAX_DEGREE})"
         )
     if cost.terms > MAX_TERMS:
         raise AnswerLimitError(
-            f"вираз надто складний (після розкриття дужок доданків — {_count_text(cost.terms)}, дозволено щонайбільше {MAX_TERMS})"
+            f"вираз надто складний (після розкриття дужок доданків — {_count_text(cost.terms)}, дозволено "
+            f"щонайбільше {MAX_TERMS})"
         )
     if cost.digits > MAX_COEFFICIENT_DIGITS:
         raise AnswerLimitError(
-            f"числа у виразі надто великі (після розкриття дужок цифр у числі — {_count_text(cost.digits)}, дозволено щонайбільше "
-            f"{grouped(str(MAX_COEFFICIENT_DIGITS))})"
+            f"числа у виразі надто великі (після розкриття дужок цифр у числі — {_count_text(cost.digits)}, "
+            f"дозволено щонайбільше {grouped(str(MAX_COEFFICIENT_DIGITS))})"
         )
     if cost.roots > MAX_ROOTS:
         raise AnswerLimitError(
@@ -609,15 +612,16 @@ class _ExpressionParser:
             )
         if abs(e.p) > MAX_POWER or e.q > MAX_POWER:
             raise AnswerLimitError(
-                f"показник степеня {shorten(shown)} завеликий (дозволено цілі числа від {MINUS}{MAX_POWER} до {MAX_POWER}"
-                f" і дроби p/q з |p| і q не більше {MAX_POWER})"
+                f"показник степеня {shorten(shown)} завеликий (дозволено цілі числа від {MINUS}{MAX_POWER} до "
+                f"{MAX_POWER} і дроби p/q з |p| і q не більше {MAX_POWER})"
             )
         if e.is_Integer:
             cost = _pow_cost(base.cost, int(e))
         else:
             if base.expr.is_Rational and _number_digits(base.expr) > MAX_ROOT_DIGITS:
                 raise AnswerLimitError(
-                    f"у числі під коренем забагато цифр ({_number_digits(base.expr)}, дозволено щонайбільше {MAX_ROOT_DIGITS})"
+                    f"у числі під коренем забагато цифр ({_number_digits(base.expr)}, дозволено щонайбільше "
+                    f"{MAX_ROOT_DIGITS})"
                 )
             cost = _opaque_cost(base.cost, e.p, root=True)
         _check_cost(cost)
@@ -697,7 +701,8 @@ class _ExpressionParser:
         elif func is sp.sqrt:
             if arg.expr.is_Rational and _number_digits(arg.expr) > MAX_ROOT_DIGITS:
                 raise AnswerLimitError(
-                    f"у числі під коренем забагато цифр ({_number_digits(arg.expr)}, дозволено щонайбільше {MAX_ROOT_DIGITS})"
+                    f"у числі під коренем забагато цифр ({_number_digits(arg.expr)}, дозволено щонайбільше "
+                    f"{MAX_ROOT_DIGITS})"
                 )
             cost = _opaque_cost(arg.cost, root=True)
         else:
@@ -738,7 +743,8 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     tokens = _split_letters(tokens_of(source), vocabulary)
     if len(tokens) > MAX_TOKENS:
         raise AnswerLimitError(
-            f"вираз задовгий (чисел, імен і знаків у ньому — {grouped(str(len(tokens)))}, дозволено щонайбільше {MAX_TOKENS})"
+            f"вираз задовгий (чисел, імен і знаків у ньому — {grouped(str(len(tokens)))}, дозволено "
+            f"щонайбільше {MAX_TOKENS})"
         )
     _check_tokens(tokens, vocabulary)
     if len(tokens) == 1 and tokens[0].string in _CALLABLE:

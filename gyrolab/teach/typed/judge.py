@@ -186,7 +186,10 @@ def _precision_text(answer: Answer, reference_: PrintedNumber, significant: int)
     if not isinstance(answer.printed, PrintedNumber):
         return f"точність — {counted(significant, 'значуща цифра')}"
     step = reference_.ulp * unit_quantity(answer.unit)
-    return f"точність — {reader_quantity(significant_text(float(step.magnitude), 1, trim=True), str(step.units), answer.quantity_unit)}, як у відповіді практикуму"
+    return (
+        "точність — "
+        f"{reader_quantity(significant_text(float(step.magnitude), 1, trim=True), str(step.units), answer.quantity_unit)}, як у відповіді практикуму"
+    )
 
 
 def _hint(ratio: float) -> str:
@@ -197,7 +200,10 @@ def _hint(ratio: float) -> str:
         return " Перевірте знак."
     log = math.log10(ratio)
     if abs(log - round(log)) < 0.004 and round(log) != 0:
-        return f" Схоже на помилку в порядку величини (множник 10{superscript(round(log))}): перевірте переведення одиниць."
+        return (
+            f" Схоже на помилку в порядку величини (множник 10{superscript(round(log))}): перевірте переведення "
+            "одиниць."
+        )
     for factor, what in ((2 * math.pi, "2π"), (2.0, "2")):
         if abs(ratio / factor - 1) < 0.01 or abs(ratio * factor - 1) < 0.01:
             return f" Схоже, загублено або додано зайвий множник {what}."
@@ -249,7 +255,8 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
         return CheckResult(
             False,
             "unreadable",
-            f"Не вдалося прочитати відповідь: значення поза межами (дозволено {DECIMAL_RANGE}{f' {want}' if want else ''}).",
+            "Не вдалося прочитати відповідь: значення поза межами (дозволено "
+            f"{DECIMAL_RANGE}{f' {want}' if want else ''}).",
         )
     reference_ = reference(answer, significant)
     precise = student_ulp <= reference_.ulp * (1 + 1e-9)
@@ -397,7 +404,8 @@ def judge_answer(answer: Answer, text: str, *, symbols=None, significant: int = 
         raise TypeError(f"answer must be an Answer (checkable_answers lists them), got {type(answer).__name__}")
     if not is_checkable(answer):
         raise ValueError(
-            f"answer {answer.name!r} of task {answer.task} is free text; the self-check cannot judge it (compare with the worked solution)"
+            f"answer {answer.name!r} of task {answer.task} is free text; the self-check cannot judge it "
+            "(compare with the worked solution)"
         )
     if not isinstance(text, str):
         raise TypeError(f"the typed answer must be a string, got {type(text).__name__} {text!r:.80}")

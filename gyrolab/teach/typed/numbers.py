@@ -162,8 +162,8 @@ def _check_unit_text(source: str, typed: str) -> None:
             pos += 1
         if len(digits) > len(str(limit)) or int(digits) > limit:
             raise AnswerLimitError(
-                f"показник степеня {MINUS if sign == '-' else ''}{shorten(digits, 12)} в одиниці «{shorten(typed)}» завеликий "
-                f"(дозволено щонайбільше {limit})"
+                f"показник степеня {MINUS if sign == '-' else ''}{shorten(digits, 12)} в одиниці «{shorten(typed)}» "
+                f"завеликий (дозволено щонайбільше {limit})"
             )
         return int(sign + digits)
 
