@@ -125,7 +125,8 @@ def test_gimbal_frames_are_the_gimbal_angles(defaults):
     _close(x, run["alpha"], sx)
     _close(y, run["beta"] - 0.5, sy)
     assert data["beta0"] == 0.5 and max(run.relative_drift().values()) < INVARIANT_TOL
-    # the outer gimbal drifts (Magnus) while both nod: its mean rate is far from zero but well below the nutation's swing
+    # the outer gimbal drifts (Magnus) while both nod: its mean rate is far from zero but well below the nutation's
+    # swing
     assert run["alpha"][-1] < -0.02 and np.ptp(run["beta"]) > 0.05
 
 

@@ -4,9 +4,9 @@ A reader of the built book (and of its PDF) needs what a cell shows — a worked
 ``picker("2.1", render=DcmView)`` or an import.  Each code cell of a page of the book therefore carries the myst-nb
 tag ``remove-input`` (myst-nb 1.4: the input is not rendered, the outputs are).  ``hide-input`` (the input folded
 under a summary) is allowed where a source is worth a look, with the summary's words stated in the cell — but myst-nb
-1.4 writes the summary's ``aria-label`` in English («Toggle hidden content», myst_nb/sphinx_.py), so no cell uses it.  JupyterLab ignores these tags
-and shows every input: students run and edit the cells.  A code cell whose input the built book still shows needs
-a reason in :data:`SHOWN_INPUTS`; a reason that no longer matches a cell fails too.
+1.4 writes the summary's ``aria-label`` in English («Toggle hidden content», myst_nb/sphinx_.py), so no cell uses it.
+JupyterLab ignores these tags and shows every input: students run and edit the cells.  A code cell whose input the built
+book still shows needs a reason in :data:`SHOWN_INPUTS`; a reason that no longer matches a cell fails too.
 """
 
 from __future__ import annotations

@@ -162,7 +162,7 @@ def test_drift_under_a_constant_moment_is_the_precession_law():
     assert rows[1]["nutation"] / rows[0]["nutation"] == pytest.approx(4.0, rel=1e-3)  # the nutation ∝ L/H²
 
 
-# --- the types and the view -----------------------------------------------------------------------------------------------
+# --- the types and the view -------------------------------------------------------------------------------------------
 def test_check_rules():
     assert direction(1.5) == 1 and direction(0.999, 1e-2) == 0
     with pytest.raises(ValueError, match="positive"):
@@ -186,7 +186,7 @@ def test_view_writes_numbers_as_a_ukrainian_reader(results):
         confirmation("4.1")
 
 
-# --- the review's points: what the text says must follow from what was computed ------------------------------------------
+# --- the review's points: what the text says must follow from what was computed ---------------------------------------
 ALL_TASKS = ("2.14", "2.15", "2.16", *(f"4.{k}" for k in range(3, 21)))
 #: A straight apostrophe between Cyrillic letters (the reader's text uses the typographic ’).
 STRAIGHT_APOSTROPHE = re.compile(r"[\u0400-\u04FF]'[\u0400-\u04FF]")

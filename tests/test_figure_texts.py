@@ -204,7 +204,8 @@ def test_every_figure_is_sharp_at_twice_its_displayed_size():
 
 
 # --- the checks can fail ------------------------------------------------------------------------------------------
-#: Texts of the figures as they were (shared/reviews/reader-2026-12.md, editor-2026-12.md), by the check that fails them.
+#: Texts of the figures as they were (shared/reviews/reader-2026-12.md, editor-2026-12.md), by the check that fails
+#: them.
 PLANTED = {
     "decimal point": ["0.0002", "J = 0.0005", "Δt = 0.001 с", "$J = 0.5$"],
     "e-notation": ["λ +2.0e-03", "ω +2,2e-12", "1e-4", r"$\mathdefault{2\times10^{1}}$"],

@@ -612,7 +612,8 @@ def test_a_broken_stdout_that_is_no_file_is_a_quiet_stop(monkeypatch):
 @pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs Linux's /dev/full")
 def test_an_output_on_a_full_disk_is_one_error_line(monkeypatch, capsys):
     """Found: `python -m gyrolab solve 1.3 > /dev/full` printed its error line, then "Exception ignored in: <_io.TextIOWrapper
-    name='<stdout>'…> OSError: [Errno 28] No space left on device" when Python flushed stdout at exit, and exited 120."""
+    name='<stdout>'…> OSError: [Errno 28] No space left on device" when Python flushed stdout at exit, and exited
+    120."""
     with open("/dev/full", "w", encoding="utf-8") as full:
         monkeypatch.setattr(sys, "stdout", full)
         code = main(["solve", "1.3"])

@@ -330,7 +330,8 @@ def _read_as_sympy_did(text, symbols):
 
 def _small_expressions():
     # sympy's parser is unbounded: no towers here, and exponents up to 3 (nested powers of numbers stay small).
-    # No decimals: sympy evaluated sin(0.5) or 2**0.5 in floating point (and nsimplify guessed a fraction); we are exact.
+    # No decimals: sympy evaluated sin(0.5) or 2**0.5 in floating point (and nsimplify guessed a fraction); we are
+    # exact.
     leaves = st.sampled_from(["alpha", "β", "gamma", "2", "3", "12", "pi", "(β)", "1/2"])
     exponents = st.sampled_from(["2", "3", "-1", "(1/2)", "(-2)", "+2", "(2/3)"])
 
@@ -448,7 +449,8 @@ def test_widget_shows_and_reraises_exceptions(monkeypatch):
     assert isinstance(box.error, RuntimeError) and "checker broke" in shown(box) and "Помилка" in shown(box)
     box.output.outputs = ()
     box.error = None
-    # the button's handler re-raises too; ipywidgets' dispatcher then reports it (a traceback in a kernel, a log record here)
+    # the button's handler re-raises too; ipywidgets' dispatcher then reports it (a traceback in a kernel, a log record
+    # here)
     box.button.click()
     assert isinstance(box.error, RuntimeError) and "checker broke" in shown(box)
     (handler,) = box.button._click_handlers.callbacks

@@ -1,9 +1,9 @@
 """Careless and hostile input to the self-check: everything typed is read and judged with bounded cost.
 
-Each hostile input is refused (or judged) within a second of its own CPU time (another process's load does not count) with the readers' own error, never a hang, a
-gigabyte or a stray exception.  Before the readers bounded their input, most of these ran for minutes
-(``10**10**10``, ``sin(α)**100000``, 5000 nested parentheses, a 10 MB string) or gave a wrong verdict
-(``1e999999 Гц`` was "almost right"); so they run in a worker process with a memory cap, and the test
+Each hostile input is refused (or judged) within a second of its own CPU time (another process's load does not count)
+with the readers' own error, never a hang, a gigabyte or a stray exception.  Before the readers bounded their input,
+most of these ran for minutes (``10**10**10``, ``sin(α)**100000``, 5000 nested parentheses, a 10 MB string) or gave a
+wrong verdict (``1e999999 Гц`` was "almost right"); so they run in a worker process with a memory cap, and the test
 process kills the worker if one of them takes more than a few seconds: a regression fails, it cannot
 hang the suite.  Then property tests: any text of bounded length, random or built from the grammar,
 gets a verdict within a second and nothing but the readers' own error.

@@ -14,8 +14,8 @@
   solutions, with self-checks (:mod:`gyrolab.teach.passes.student_edition`);
 * ``grade SUBMISSIONS --assignment DIR --out DIR [--answers FORM.csv] [--overwrite]`` — the submitted personal
   notebooks (and answer forms) judged against the assignment (:mod:`gyrolab.teach.grading.grade`): ``gradebook.csv``,
-  ``gradebook.html`` and a feedback file per student in ``DIR`` (:mod:`gyrolab.teach.grading.gradebook`); every file that
-  could not be graded, and why, is a line of the report (status 0 all the same);
+  ``gradebook.html`` and a feedback file per student in ``DIR`` (:mod:`gyrolab.teach.grading.gradebook`); every file
+  that could not be graded, and why, is a line of the report (status 0 all the same);
 * ``cache [--clear]`` — where the derivation cache is and what it holds, or empty it
   (:mod:`gyrolab.core.cache`).
 

@@ -51,7 +51,8 @@ composes the short citation the views print from them:
 >>> Formula("T_m", L / g, "s", "4,9")
 Traceback (most recent call last):
 ...
-ValueError: formula T_m: number '4,9' is not an equation number; the allowed form is N.M as printed (digits and one dot, e.g. '4.9'), or '' for a formula the book does not number
+ValueError: formula T_m: number '4,9' is not an equation number; the allowed form is N.M as printed (digits and one dot,
+e.g. '4.9'), or '' for a formula the book does not number
 """
 
 from __future__ import annotations
@@ -445,7 +446,8 @@ class Formula:
         '2 \\pi \\sqrt{\\frac{1\\ \\text{м}}{9{,}806\\ \\text{м}/\\text{с}^{2}}}'
         >>> Formula("x", L * sp.sin(phi) - g * L**2, "m").substitution_latex(
         ...     {"L": Q_(5, "cm"), "g": Q_(-1, "1/m"), "varphi": Q_(0.5, "rad")}, {"L": ("cm", 1, False), "varphi": (None, 4, True)})
-        '- \\left(0{,}05\\ \\text{м}\\right)^{2} \\left(- 1\\ \\text{м}^{-1}\\right) + \\left(0{,}05\\ \\text{м}\\right) \\sin{\\left(0{,}5\\ \\text{рад} \\right)}'
+        '- \\left(0{,}05\\ \\text{м}\\right)^{2} \\left(- 1\\ \\text{м}^{-1}\\right) + \\left(0{,}05\\ \\text{м}\\right)
+        \\sin{\\left(0{,}5\\ \\text{рад} \\right)}'
         """
         names, replace = {}, {}
         for s in self.parameters:

@@ -15,7 +15,8 @@ Examples
 >>> get_task("1.1").solve("pluto")
 Traceback (most recent call last):
 ...
-ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, earth, moon, mars, jupiter, saturn, uranus, neptune
+ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, earth, moon, mars, jupiter, saturn, uranus,
+neptune
 """
 
 from __future__ import annotations
@@ -56,9 +57,9 @@ __all__ = [
 class Given:
     r"""One given datum of a task: symbol, what it is, and its value — written with the digits its source gives.
 
-    ``digits`` is the number of significant digits the task's table prints the datum with (``"0,05"``: one, ``"30 000"``:
-    five); a datum the task states exactly (``None``) is written with at most four, trailing zeros dropped.  ``exact``
-    is a value the task states as a fraction (``"4/7"``), written so.
+    ``digits`` is the number of significant digits the task's table prints the datum with (``"0,05"``: one,
+    ``"30 000"``: five); a datum the task states exactly (``None``) is written with at most four, trailing zeros
+    dropped.  ``exact`` is a value the task states as a fraction (``"4/7"``), written so.
 
     >>> from gyrolab.core.units import Q_
     >>> Given("l", "плече сили", Q_(5, "cm"), "m", digits=1).text(), Given("kappa", "коефіцієнт", Q_(0.4, "")).latex()
@@ -115,11 +116,11 @@ class Step:
         r"""The step in TeX: formula = substitution = result, every number as a reader writes it.
 
         ``written`` says how the solution writes each value (:meth:`Solution.written`; see
-        :meth:`~gyrolab.core.formula.Formula.substitution_latex`).  A formula that is one of its parameters under another
-        name is a conversion.  One whose factor is a simple multiple of π (об/хв to рад/с) is written as the equation of
-        numerical values the textbooks write, «Ω = πn/30 = π·30 000/30 = 3142 рад/с» (n the number of об/хв) — never
-        «Ω = n», which reads as a false equality of the numbers; another shows the value in its own unit, then in the
-        result's; one in the same unit, once.
+        :meth:`~gyrolab.core.formula.Formula.substitution_latex`).  A formula that is one of its parameters under
+        another name is a conversion.  One whose factor is a simple multiple of π (об/хв to рад/с) is written as the
+        equation of numerical values the textbooks write, «Ω = πn/30 = π·30 000/30 = 3142 рад/с» (n the number of об/хв)
+        — never «Ω = n», which reads as a false equality of the numbers; another shows the value in its own unit, then
+        in the result's; one in the same unit, once.
 
         >>> import sympy as sp
         >>> from gyrolab.core.units import Q_
@@ -512,7 +513,8 @@ class Curves:
     Parameters
     ----------
     x, y : str
-        The symbols of the abscissa and the ordinate (names of the table of symbols, :mod:`gyrolab.core.notation.symbols`).
+        The symbols of the abscissa and the ordinate (names of the table of symbols,
+        :mod:`gyrolab.core.notation.symbols`).
     x_unit, y_unit : str
         The units the values are in (pint's names, ``"rpm"``, ``"kJ"``).
     x_values : tuple of float
@@ -624,8 +626,8 @@ class Task:
         id, title_uk, solver, quantities
             As for :class:`Task`.
         table : str, path or Table
-            The variant table: a table of ``gyrolab/data`` by name (``"tasks_4_1.csv"``), a path, or a table already read
-            (:func:`~gyrolab.core.tables.read_table`).
+            The variant table: a table of ``gyrolab/data`` by name (``"tasks_4_1.csv"``), a path, or a table already
+            read (:func:`~gyrolab.core.tables.read_table`).
         label : callable, optional
             ``label(row)``: a variant's Ukrainian label; «варіант N» by default.
         answers : str, path or AnswerTable, optional
@@ -645,7 +647,8 @@ class Task:
         >>> Task.from_table("2.8", "Турбіна корабля", "tasks_2_8.csv", solver=None, answers=8)
         Traceback (most recent call last):
         ...
-        TypeError: task 2.8: answers must name a table of printed answers (a file name or a path) or be an AnswerTable, got int 8
+        TypeError: task 2.8: answers must name a table of printed answers (a file name or a path) or be an AnswerTable,
+        got int 8
         """
         rows = table if isinstance(table, Table) else read_table(table)
         label = label or (lambda row: f"варіант {row['variant']}")
@@ -695,8 +698,8 @@ class Task:
         """Worked solution of one variant; ``overrides`` replace given data by symbol (used by errata).
 
         Each override is checked where its datum enters, as the datum itself is (:meth:`Calculation.give`): a finite
-        quantity of the datum's dimension within its domain, else a ``ValueError`` naming the task, the symbol, the value
-        and what is allowed.
+        quantity of the datum's dimension within its domain, else a ``ValueError`` naming the task, the symbol, the
+        value and what is allowed.
 
         Each call solves afresh (a numeric variant in milliseconds; a symbolic task's solver keeps its derivation
         on disk, :mod:`gyrolab.core.cache`), so the solution is the caller's own to change.

@@ -1,9 +1,9 @@
 """The proofs of the text errata: one explicit table, erratum id → the function that proves it.
 
 Each chapter's manifest (:data:`~gyrolab.course.registry.CHAPTERS`; and the planet tables, the formula sheet) has the
-proofs of its own errata in a ``PROOFS`` dictionary; :data:`PROOFS` here joins them, in the book's order, and refuses an id proved twice.
-A proof is a function without arguments that computes its evidence and returns it as one Ukrainian line; it
-raises :class:`~gyrolab.core.invariants.InvariantError` when the erratum no longer holds.  Its result is kept
+proofs of its own errata in a ``PROOFS`` dictionary; :data:`PROOFS` here joins them, in the book's order, and refuses an
+id proved twice. A proof is a function without arguments that computes its evidence and returns it as one Ukrainian
+line; it raises :class:`~gyrolab.core.invariants.InvariantError` when the erratum no longer holds.  Its result is kept
 on disk (:mod:`gyrolab.core.cache`): recomputed whenever gyrolab's code or data change, and always with
 ``GYROLAB_CACHE=off``, as in the tests.
 
@@ -14,7 +14,8 @@ Examples
 >>> proof("T-9.9")
 Traceback (most recent call last):
 ...
-ValueError: no proof of a text erratum 'T-9.9'; proved: D-sheet-moon-mass, D-moon-orbital-days, D-saturn-density, T-1.1.3, T-1.3.2, T-1.3.4, T-1.3.4-gamma, T-1.3.5, T-2.20, T-2.10-unit, T-4.4-J2, T-4.13, T-4.21, T-sheet-GM-oscillation
+ValueError: no proof of a text erratum 'T-9.9'; proved: D-sheet-moon-mass, D-moon-orbital-days, D-saturn-density,
+T-1.1.3, T-1.3.2, T-1.3.4, T-1.3.4-gamma, T-1.3.5, T-2.20, T-2.10-unit, T-4.4-J2, T-4.13, T-4.21, T-sheet-GM-oscillation
 """
 
 from __future__ import annotations

@@ -88,8 +88,8 @@ def impulse_nutation(
     Measured after the impulse: the nutation frequency ``lambda`` (zero crossings of β̇) and the amplitude
     ``theta_m`` = arcsin of half the range of e_ξ (the main axis circles the angular momentum, which lies in the
     ηζ plane, so e_ξ swings between ±sin θ).  Beside them: (2.18) λ = H/J_e and (2.19) ϑ_m = S/H through
-    :mod:`gyrolab.course.chapter2.formulas`, and their relative errors.  For the kick the exact values are λ = √(H² + S²)/J_e and
-    θ = arctg(S/H): both errors are of order (S/H)² ∝ 1/H².
+    :mod:`gyrolab.course.chapter2.formulas`, and their relative errors.  For the kick the exact values are λ = √(H² +
+    S²)/J_e and θ = arctg(S/H): both errors are of order (S/H)² ∝ 1/H².
 
     Examples
     --------
@@ -153,8 +153,8 @@ def step_nutation(
     """The balanced gyroscope, spinning at ``spin``, under a moment ``moment`` (N·m) suddenly applied at t = 0.
 
     The moment acts about the inner Résal axis y₂, M_y = −moment·sign(spin): the main axis precesses along +α
-    for either sense of the spin.  Measured: the mean precession rate (a fit of α with the nutation harmonics), the nutation
-    frequency (zero crossings of β̇) and amplitude (half the range of β); formulas (2.20), (2.18), (2.21).
+    for either sense of the spin.  Measured: the mean precession rate (a fit of α with the nutation harmonics), the
+    nutation frequency (zero crossings of β̇) and amplitude (half the range of β); formulas (2.20), (2.18), (2.21).
     """
     H = J * abs(spin)
     qH, qJe, qM = Q_(H, "N*m*s"), Q_(J_e, "kg*m^2"), Q_(abs(moment), "N*m")
@@ -224,8 +224,9 @@ def gyropendulum_frequencies(
     frequencies as 1e-10 to that level at a quarter of the cost (the slow mode's Radau steps dominate).
 
     Returns ``omega_1``, ``omega_2`` (simulated), ``omega_1_exact``, ``omega_2_exact`` (the exact roots of the
-    linearised equations, :func:`~gyrolab.course.chapter4.formulas.exact_gyropendulum_frequencies`), ``omega_1_formula``,
-    ``omega_2_formula`` ((4.2), (4.3)), ``omega_*_linear`` (the Jacobian's), the invariants' drift of both runs.
+    linearised equations, :func:`~gyrolab.course.chapter4.formulas.exact_gyropendulum_frequencies`),
+    ``omega_1_formula``, ``omega_2_formula`` ((4.2), (4.3)), ``omega_*_linear`` (the Jacobian's), the invariants' drift
+    of both runs.
     """
     H = J * spin
     values = {"H": Q_(H, "N*m*s"), "m": Q_(m, "kg"), "g_pl": Q_(g, "m/s^2"), "l": Q_(l, "m")}

@@ -32,7 +32,9 @@ Examples
 >>> formula("2.19")
 Traceback (most recent call last):
 ...
-gyrolab.course.formulas.AmbiguousNumberError: the practicum prints (2.19) twice: §2.1.6 (амплітуда нутації після ударного імпульсу, ϑ_m ≈ M_e·Δt/H), §2.3.1 (матриця напрямних косинусів для кутів Ейлера (номер надруковано вдруге)); give the section, e.g. formula('2.19', section='2.1.6')
+gyrolab.course.formulas.AmbiguousNumberError: the practicum prints (2.19) twice: §2.1.6 (амплітуда нутації після
+ударного імпульсу, ϑ_m ≈ M_e·Δt/H), §2.3.1 (матриця напрямних косинусів для кутів Ейлера (номер надруковано вдруге));
+give the section, e.g. formula('2.19', section='2.1.6')
 >>> [e.section for e in entries("2.19")]
 ['2.1.6', '2.3.1']
 >>> formula("СЗГ").implemented_by
@@ -349,7 +351,8 @@ def build_index(rows, formulas, implementations=None, also=None, sheet_keys=None
     >>> build_index([{"number": "4,9", "section": "4.1.2", "description": "дрейф"}], [])
     Traceback (most recent call last):
     ...
-    ValueError: equations_practicum.csv: number '4,9' (section 4.1.2) is not an equation number of the form N.M (e.g. '4.9')
+    ValueError: equations_practicum.csv: number '4,9' (section 4.1.2) is not an equation number of the form N.M (e.g.
+    '4.9')
     """
     implementations = {} if implementations is None else implementations
     also = {} if also is None else also

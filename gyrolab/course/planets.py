@@ -20,7 +20,8 @@ True
 >>> get_planet("pluto")
 Traceback (most recent call last):
 ...
-ValueError: unknown planet 'pluto'; known: mercury (Меркурій), venus (Венера), earth (Земля), moon (Місяць), mars (Марс), jupiter (Юпітер), saturn (Сатурн), uranus (Уран), neptune (Нептун)
+ValueError: unknown planet 'pluto'; known: mercury (Меркурій), venus (Венера), earth (Земля), moon (Місяць), mars
+(Марс), jupiter (Юпітер), saturn (Сатурн), uranus (Уран), neptune (Нептун)
 """
 
 from __future__ import annotations

@@ -24,11 +24,13 @@ Examples
 >>> J_e, J = sp.symbols("J_e J", positive=True)
 >>> top = BodySystem(EULER, [symmetric_body("ротор", 3, 1, J_e, J)])
 >>> print(dotted(top.kinetic_energy()))
-J*(\\dot{\\psi}*cos(vartheta) + \\dot{\\varphi})**2/2 + J_e*\\dot{\\psi}**2*sin(vartheta)**2/2 + J_e*\\dot{\\vartheta}**2/2
+J*(\\dot{\\psi}*cos(vartheta) + \\dot{\\varphi})**2/2 + J_e*\\dot{\\psi}**2*sin(vartheta)**2/2 +
+J_e*\\dot{\\vartheta}**2/2
 >>> BodySystem(EULER, [RigidBody("тіло", 4, (J_e, J_e, J))])
 Traceback (most recent call last):
 ...
-gyrolab.mechanics.bodies.FrameChainError: body 'тіло' is attached to frame 4, but the chain S→T→K→P (1-2-1) has moving frames 1 (T), 2 (K), 3 (P)
+gyrolab.mechanics.bodies.FrameChainError: body 'тіло' is attached to frame 4, but the chain S→T→K→P (1-2-1) has moving
+frames 1 (T), 2 (K), 3 (P)
 """
 
 from __future__ import annotations

@@ -125,7 +125,8 @@ def check_dimensions(equation, units: dict, expected: str, *, name: str = "equat
     >>> check_dimensions(sp.Eq(J * a.diff(t, 2) + J * a.diff(t), sp.Symbol("M")), u, "N*m", name="рівняння для α")
     Traceback (most recent call last):
     ...
-    gyrolab.mechanics.dimensions.TermDimensionError: рівняння для α: the term J*Derivative(alpha(t), t) has dimension kg·m²·rad/s, i.e. N·m·s, expected N*m
+    gyrolab.mechanics.dimensions.TermDimensionError: рівняння для α: the term J*Derivative(alpha(t), t) has dimension
+    kg·m²·rad/s, i.e. N·m·s, expected N*m
     """
     target = Q_(1, expected)
     sides = (equation.lhs, equation.rhs) if isinstance(equation, sp.Equality) else (equation,)

@@ -21,11 +21,13 @@ Examples
 >>> from gyrolab.mechanics.models import gimbal_gyroscope
 >>> eom = lagrange_equations(LagrangeModel.from_system(gimbal_gyroscope()))
 >>> print(dotted(eom.equation("beta")))
-Eq(-J*\\dot{\\alpha}*\\dot{\\gamma}*cos(beta) + \\ddot{\\beta}*(J_1Y + J_e) + \\dot{\\alpha}**2*(-J + J_1X - J_1Z + J_e)*sin(beta)*cos(beta), Q_beta)
+Eq(-J*\\dot{\\alpha}*\\dot{\\gamma}*cos(beta) + \\ddot{\\beta}*(J_1Y + J_e) + \\dot{\\alpha}**2*(-J + J_1X - J_1Z +
+J_e)*sin(beta)*cos(beta), Q_beta)
 >>> eom.equation("delta")
 Traceback (most recent call last):
 ...
-gyrolab.mechanics.lagrange.UnknownCoordinateError: 'delta' is not a generalized coordinate of this model; its coordinates are: alpha, beta, gamma
+gyrolab.mechanics.lagrange.UnknownCoordinateError: 'delta' is not a generalized coordinate of this model; its
+coordinates are: alpha, beta, gamma
 """
 
 from __future__ import annotations

@@ -24,7 +24,8 @@ Examples
 >>> frequency_from_crossings(t, np.ones_like(t))
 Traceback (most recent call last):
 ...
-gyrolab.mechanics.measure.MeasurementError: the signal crosses its mean upward fewer than 2 times: cannot measure a frequency (simulate longer)
+gyrolab.mechanics.measure.MeasurementError: the signal crosses its mean upward fewer than 2 times: cannot measure a
+frequency (simulate longer)
 """
 
 from __future__ import annotations

@@ -22,7 +22,8 @@ True
 >>> balanced_gyroscope().bind(J=5e-4, J_e=-3e-4)
 Traceback (most recent call last):
 ...
-gyrolab.mechanics.seam.ParameterValueError: balanced gyroscope: J_e = -0.0003 must be positive (a moment of inertia, a mass, a length …)
+gyrolab.mechanics.seam.ParameterValueError: balanced gyroscope: J_e = -0.0003 must be positive (a moment of inertia, a
+mass, a length …)
 """
 
 from __future__ import annotations

@@ -27,7 +27,8 @@ Matrix([
 >>> RotationSequence((1, 1, 2))
 Traceback (most recent call last):
 ...
-ValueError: rotations 1 and 2 are both about axis 1: consecutive rotations must be about different axes (got sequence 1-1-2)
+ValueError: rotations 1 and 2 are both about axis 1: consecutive rotations must be about different axes (got sequence
+1-1-2)
 """
 
 from __future__ import annotations

@@ -25,7 +25,8 @@ True
 >>> osc.bind(w=-2.0)
 Traceback (most recent call last):
 ...
-gyrolab.mechanics.seam.ParameterValueError: oscillator: w = -2 must be positive (a moment of inertia, a mass, a length …)
+gyrolab.mechanics.seam.ParameterValueError: oscillator: w = -2 must be positive (a moment of inertia, a mass, a length
+…)
 """
 
 from __future__ import annotations
@@ -451,7 +452,8 @@ def check_tolerances(rtol, atol, n: int):
     >>> check_tolerances(0.0, 1e-12, 2)
     Traceback (most recent call last):
     ...
-    gyrolab.mechanics.seam.ToleranceError: rtol = 0 cannot be met: it must be at least 2.2e-14 (100 machine epsilons); solve_ivp would silently raise it to that
+    gyrolab.mechanics.seam.ToleranceError: rtol = 0 cannot be met: it must be at least 2.2e-14 (100 machine epsilons);
+    solve_ivp would silently raise it to that
     """
     r = np.asarray(rtol, dtype=float)
     if r.ndim != 0:

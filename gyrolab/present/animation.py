@@ -658,9 +658,9 @@ def gyropendulum_animation(
 ) -> MotionAnimation:
     """(c) The gyropendulum released at rest tilted by ``tilt`` (rad): the slow precession and the fast nutation together.
 
-    The body of ``simulation_plots.formula_error("gyropendulum")`` (J, J_e kg·m², m kg, l m, g m/s²); at 600 rpm the fast frequency is about 19
-    times the slow one, so both show.  Oscillation angles δ₁, δ₂ (the figure axis is the vertical ξ, pointing
-    down, at rest); the run lasts ``slow_periods`` periods of the slow mode (4.2) ω₁ ≈ mgl/H.
+    The body of ``simulation_plots.formula_error("gyropendulum")`` (J, J_e kg·m², m kg, l m, g m/s²); at 600 rpm the
+    fast frequency is about 19 times the slow one, so both show.  Oscillation angles δ₁, δ₂ (the figure axis is the
+    vertical ξ, pointing down, at rest); the run lasts ``slow_periods`` periods of the slow mode (4.2) ω₁ ≈ mgl/H.
     """
     J, J_e, m, l, g, tilt, slow_periods = (
         _positive(n, v)
@@ -723,9 +723,9 @@ def gimbal_animation(
 ) -> MotionAnimation:
     """(d) The gimbal gyroscope at β = ``beta0`` (rad) given a rate ``kick`` (rad/s) about the outer axis: nutation and drift.
 
-    The gimbals and rotor of ``simulation_plots.formula_error("gimbal")`` (``inertias``: J_2X, J_1X, J_1Y, J_1Z; J, J_e, kg·m²), started as
-    :func:`gyrolab.course.experiments.gimbal_nutation` starts it (H = J·Ω).  Both rings nod at the nutation
-    frequency while the outer one drifts (the Magnus drift (4.9)); ``periods`` nutation periods (4.4).
+    The gimbals and rotor of ``simulation_plots.formula_error("gimbal")`` (``inertias``: J_2X, J_1X, J_1Y, J_1Z; J, J_e,
+    kg·m²), started as :func:`gyrolab.course.experiments.gimbal_nutation` starts it (H = J·Ω).  Both rings nod at the
+    nutation frequency while the outer one drifts (the Magnus drift (4.9)); ``periods`` nutation periods (4.4).
     """
     inertias = dict(GIMBALS if inertias is None else inertias)
     J, J_e, periods = (_positive(n, v) for n, v in (("J", J), ("J_e", J_e), ("periods", periods)))
@@ -777,8 +777,8 @@ def gyrocompass_animation(
 ) -> MotionAnimation:
     """(e) The pendulous gyrocompass started ``offset_deg`` east of its equilibrium: its axis swings about the meridian.
 
-    The compass of ``simulation_plots.formula_error("gyrocompass")`` (m kg, l m, g m/s², the Earth's ω rad/s and R m, latitude 45°) with
-    H = 3 N·m·s: a period of about 80 min.  The model has no damping (the precession equations of
+    The compass of ``simulation_plots.formula_error("gyrocompass")`` (m kg, l m, g m/s², the Earth's ω rad/s and R m,
+    latitude 45°) with H = 3 N·m·s: a period of about 80 min.  The model has no damping (the precession equations of
     :func:`gyrolab.mechanics.models.pendulous_gyrocompass`), so the axis swings about the equilibrium — the meridian,
     tilted slightly up — with a constant amplitude; a real compass damps the swing.  ``periods`` periods.
     """

@@ -10,7 +10,8 @@ Examples
 --------
 >>> print(repr(ConfirmationView("4.4", "4.8")))
 Задачі без моделі в gyrolab:
-  4.4 — той самий гіротахометр на Місяці. Модель не застосовна: гіротахометра (двоступеневого гіроскопа з пружиною) в gyrolab немає; у (4.6) ω₀ = √(c/J₁) планети немає взагалі
+  4.4 — той самий гіротахометр на Місяці. Модель не застосовна: гіротахометра (двоступеневого гіроскопа з пружиною) в
+  gyrolab немає; у (4.6) ω₀ = √(c/J₁) планети немає взагалі
   4.8 — двоступеневий гірокомпас на Місяці. Модель не застосовна: двоступеневого гірокомпаса в gyrolab немає
 """
 
@@ -48,8 +49,8 @@ def marked_numbers(text: str) -> str:
     return NUMBER.sub(lambda m: counted(reader_number(m[1]), m[2]) if m[2] else reader_number(m[1]), text)
 
 
-#: Significant digits of a value in a table: a step of 10⁻⁵ relative at least, far above the last-bit noise (≈ 10⁻¹⁰ relative)
-#: by which an integration on another CPU or libm may differ, so that the stored outputs compare exactly.
+#: Significant digits of a value in a table: a step of 10⁻⁵ relative at least, far above the last-bit noise (≈ 10⁻¹⁰
+#: relative) by which an integration on another CPU or libm may differ, so that the stored outputs compare exactly.
 DIGITS = 5
 
 

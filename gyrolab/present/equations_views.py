@@ -38,7 +38,8 @@ def _method_title(key: str) -> str:
     }[key]
 
 
-#: What each cross-check of task 3.4–3.6 finds when it holds, in the reader's words (the keys are the course's own names).
+#: What each cross-check of task 3.4–3.6 finds when it holds, in the reader's words (the keys are the course's own
+#: names).
 _AGREEMENTS = {
     "S = A^{SK} K": "закон моментів у нерухомих осях S дає ті самі рівняння, що й закон у супутніх осях K, "
     "перерахований матрицею $A^{SK}$",

@@ -9,7 +9,9 @@ Attributes are written in the quote the caller names (``'`` or ``"``), so every 
 Examples
 --------
 >>> table(["планета", "g, м/с²"], [["Земля", "9,81"], ["Марс", "3,7 <"]], marks={(1, 1)}, caption="g")
-"<table class='gl-table'><caption>g</caption><thead><tr><th>планета</th><th>g, м/с²</th></tr></thead><tbody><tr><td>Земля</td><td>9,81</td></tr><tr><td>Марс</td><td class='gl-diff'><b>3,7 &lt;</b></td></tr></tbody></table>"
+"<table class='gl-table'><caption>g</caption><thead><tr><th>планета</th><th>g,
+м/с²</th></tr></thead><tbody><tr><td>Земля</td><td>9,81</td></tr><tr><td>Марс</td><td class='gl-diff'><b>3,7
+&lt;</b></td></tr></tbody></table>"
 >>> row([cell("1", rowspan=2), Markup("<b>x</b>")], end="\\n")
 '<tr><td rowspan="2">1</td><td><b>x</b></td></tr>\\n'
 >>> head, tail = page_halves("Ключ", style="p{}")

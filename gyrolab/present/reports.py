@@ -309,7 +309,8 @@ def hypothesis_text(e: Erratum) -> str:
     >>> from gyrolab.core.errata import Erratum
     >>> [hypothesis_text(Erratum("A", "2.12", "1", "theta_m", "1.31", "1.31e-4", "", "", h)) for h in ("factor 1e4", "factor 0.5",
     ...  "factor 1/pi", "factor pi", "override l=8 m", "round_twice")]
-    ['надруковане = 10⁴ · наше', 'надруковане = 0,5 · наше', 'надруковане = наше/π', 'надруковане = π · наше', 'розв’язок з l = 8\xa0м дає надруковане число', 'подвійне округлення нашого значення дає надруковане']
+    ['надруковане = 10⁴ · наше', 'надруковане = 0,5 · наше', 'надруковане = наше/π', 'надруковане = π · наше',
+    'розв’язок з l = 8\xa0м дає надруковане число', 'подвійне округлення нашого значення дає надруковане']
     """
     kind, _, arg = e.hypothesis.partition(" ")
     if kind == "factor" and _FACTOR.fullmatch(arg):  # a number; an expression of π («1/pi») keeps core's words

@@ -171,7 +171,8 @@ def step_latex(step: Step, written: dict | None = None) -> str:
     >>> from gyrolab import get_task
     >>> solution = get_task("2.12").solve("1")
     >>> print(step_latex(solution.steps[4], solution.written()))  # doctest: +NORMALIZE_WHITESPACE
-    M_{e}\Delta{}t = \Delta{}t F l = \left(1 \cdot 10^{-3}\ \text{с}\right) \left(2 \cdot 10^{-5}\ \text{Н}\right) \left(0{,}05\ \text{м}\right)
+    M_{e}\Delta{}t = \Delta{}t F l = \left(1 \cdot 10^{-3}\ \text{с}\right) \left(2 \cdot 10^{-5}\ \text{Н}\right)
+    \left(0{,}05\ \text{м}\right)
     = 1{,}000 \cdot 10^{-9}\ \text{Н}\cdot\text{м}\cdot\text{с}
     """
     return step.latex(written)
@@ -343,7 +344,8 @@ def comparison_summary(rows) -> str:
     counts, each agreeing with its number (never «12 — помилок практикуму»).
 
     >>> comparison_summary(["agrees"] * 21 + ["erratum"]), comparison_summary(["erratum"] * 2)
-    ('22 надруковані відповіді, 21 збігається з нашими, 1 помилка практикуму', '2 надруковані відповіді, жодна не збігається з нашими, 2 помилки практикуму')
+    ('22 надруковані відповіді, 21 збігається з нашими, 1 помилка практикуму', '2 надруковані відповіді, жодна не
+    збігається з нашими, 2 помилки практикуму')
     >>> comparison_summary(["agrees"] * 42 + ["erratum"] * 12)
     '54 надруковані відповіді, 42 збігаються з нашими, 12 помилок практикуму'
     """

@@ -358,7 +358,8 @@ def html_segments(page: str, where: str, *, cell_inputs: bool = False) -> list[S
 
     >>> [(s.context, s.text) for s in html_segments('<h2>Задача</h2><p>Див. <code>x_1</code> і \\\\(T_c\\\\) '
     ...                                               '<span class="math">\\\\(a\\\\)</span></p><img alt="рис. 2">', "p")]
-    [('prose', 'Задача'), ('code', 'x_1'), ('math', 'a'), ('math', 'T_c'), ('prose', 'Див. ⟨к⟩ і ⟨ф⟩ ⟨ф⟩'), ('prose', 'рис. 2')]
+    [('prose', 'Задача'), ('code', 'x_1'), ('math', 'a'), ('math', 'T_c'), ('prose', 'Див. ⟨к⟩ і ⟨ф⟩ ⟨ф⟩'), ('prose',
+    'рис. 2')]
     """
     reader = _PageReader(where, cell_inputs=cell_inputs)
     reader.feed(page)
@@ -400,7 +401,8 @@ def csv_segments(text: str, where: str, delimiter: str | None = None) -> list[Se
     """Every cell of a CSV file as a spreadsheet shows it (``cell``), ``at`` its row and column.
 
     >>> [(s.text, s.at) for s in csv_segments("\\ufeffno;ours\\n1;-0,5\\n", "key.csv")]
-    [('no', 'рядок 1, стовпець 1'), ('ours', 'рядок 1, стовпець 2'), ('1', 'рядок 2, стовпець 1'), ('-0,5', 'рядок 2, стовпець 2')]
+    [('no', 'рядок 1, стовпець 1'), ('ours', 'рядок 1, стовпець 2'), ('1', 'рядок 2, стовпець 1'), ('-0,5', 'рядок 2,
+    стовпець 2')]
     """
     text = text.lstrip("\ufeff")
     if delimiter is None:

@@ -87,7 +87,8 @@ def _parts(text: str, scale: int = 0) -> tuple[str, str, int]:
     """Sign, mantissa and power of ten of ``text`` times ``10**scale``.
 
     A column's scale folded in gives one number in the standard form, its mantissa in [1, 10) with the same significant
-    digits (``"0.064"`` in a column of 10³⁷ is 6.4·10³⁵, not 0.064·10³⁷); without a scale the text's own notation is kept.
+    digits (``"0.064"`` in a column of 10³⁷ is 6.4·10³⁵, not 0.064·10³⁷); without a scale the text's own notation is
+    kept.
     """
     found = _NUMBER.fullmatch(text.strip())
     if found is None:

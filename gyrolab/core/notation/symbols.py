@@ -130,7 +130,8 @@ class Symbol:
 #: words beside it: a Ukrainian subscript (T_доби, T_нут, T_вузл, ω_др), the book's own letters (J and Jₑ for the
 #: Earth's moments of inertia, as for any rotor), the astronomical signs (T☉, T☾, n☉, n☾), a prime for the same
 #: quantity found another way or after a change (T′_нут; g′_pl, R′_pl … on the Moon, where a "how does it change"
-#: task moves an instrument from the Earth).  Two names of one quantity (``T_rot`` and ``T_day``, ``delta`` and ``delta_coulomb``) get one symbol.
+#: task moves an instrument from the Earth).  Two names of one quantity (``T_rot`` and ``T_day``, ``delta`` and
+#: ``delta_coulomb``) get one symbol.
 SYMBOLS: dict[str, Symbol] = {
     s.python: s
     for s in (
@@ -142,8 +143,8 @@ SYMBOLS: dict[str, Symbol] = {
         Symbol("R_pl", "R", "pl"),
         Symbol("omega_pl", r"\omega", "pl"),
         Symbol("rho_pl", r"\rho", "pl"),
-        # the planet data of a "how does it change" task of chapter 4, which moves the instrument from the Earth to the Moon:
-        # the Earth's as the formula writes them, the Moon's primed, as the ratio of the answers is written T′/T
+        # the planet data of a "how does it change" task of chapter 4, which moves the instrument from the Earth to the
+        # Moon: the Earth's as the formula writes them, the Moon's primed, as the ratio of the answers is written T′/T
         Symbol("g_pl_earth", "g", "pl"),
         Symbol("R_pl_earth", "R", "pl"),
         Symbol("omega_pl_earth", r"\omega", "pl"),

@@ -1,9 +1,10 @@
 """Units as a reader reads them: the Ukrainian names of SI (Дж, Н·м, Гц, кг·м²/с), in text and in LaTeX.
 
 A quantity is computed in pint's units (:mod:`gyrolab.core.units`, the one registry); what a reader sees is its
-unit written here: Ukrainian abbreviations, powers as superscripts, one unit below a solidus (``м/с²``, ``кг·м²/с``) or negative powers written out (``м³·кг⁻¹·с⁻²``), the
-multiplication dot.  A unit that is a word — the day, «доба» — agrees with the number before it where a number is
-written with it (:func:`gyrolab.core.notation.numbers.reader_quantity`: «433 доби», «27,32 доби», «5 діб»).
+unit written here: Ukrainian abbreviations, powers as superscripts, one unit below a solidus (``м/с²``, ``кг·м²/с``) or
+negative powers written out (``м³·кг⁻¹·с⁻²``), the multiplication dot.  A unit that is a word — the day, «доба» — agrees
+with the number before it where a number is written with it (:func:`gyrolab.core.notation.numbers.reader_quantity`: «433
+доби», «27,32 доби», «5 діб»).
 
 Examples
 --------
@@ -58,7 +59,8 @@ def unit_name(name: str) -> str:
     >>> unit_name("furlong")
     Traceback (most recent call last):
     ...
-    ValueError: no Ukrainian name for the unit 'furlong'; named: meter, kilometer, …, and their SI prefixes giga, mega, kilo, centi, milli, micro, nano
+    ValueError: no Ukrainian name for the unit 'furlong'; named: meter, kilometer, …, and their SI prefixes giga, mega,
+    kilo, centi, milli, micro, nano
     """
     if name in UK_UNIT_NAMES:
         return UK_UNIT_NAMES[name]
@@ -101,7 +103,8 @@ def unit_latex(unit) -> str:
     Examples
     --------
     >>> unit_latex("m/s^2"), unit_latex("kg*m^2/s"), unit_latex("m^3/(kg*s^2)")
-    ('\\text{м}/\\text{с}^{2}', '\\text{кг}\\cdot\\text{м}^{2}/\\text{с}', '\\text{м}^{3}\\cdot\\text{кг}^{-1}\\cdot\\text{с}^{-2}')
+    ('\\text{м}/\\text{с}^{2}', '\\text{кг}\\cdot\\text{м}^{2}/\\text{с}',
+    '\\text{м}^{3}\\cdot\\text{кг}^{-1}\\cdot\\text{с}^{-2}')
     >>> unit_latex("dimensionless")
     ''
     """

@@ -100,7 +100,8 @@ def plural_category(number) -> str:
     >>> plural_category(2.5)
     Traceback (most recent call last):
     ...
-    TypeError: plural_category needs the number as written (a str), an int or a Decimal, not the float 2.5: whether it has a fractional part depends on how it is written
+    TypeError: plural_category needs the number as written (a str), an int or a Decimal, not the float 2.5: whether it
+    has a fractional part depends on how it is written
     """
     if isinstance(number, bool) or isinstance(number, float):
         raise TypeError(
@@ -136,7 +137,8 @@ def agreeing(number, phrase: str) -> str:
     >>> agreeing(2, "студентів")
     Traceback (most recent call last):
     ...
-    ValueError: no forms of 'студентів' are known; a phrase is given by its form for one (a key of PHRASES: 'студент', …)
+    ValueError: no forms of 'студентів' are known; a phrase is given by its form for one (a key of PHRASES: 'студент',
+    …)
     """
     forms = PHRASES.get(phrase)
     if forms is None:

@@ -28,7 +28,8 @@ __all__ = ["TASKS", "FORMULAS", "DERIVED_FORMULAS", "PROOFS"]
 TASKS = tasks.TASKS
 #: The chapter's formulas in the book's order.
 FORMULAS = formulas.FORMULAS
-#: Functions that derive further formulas when the formula index is built: none: every formula of the chapter is written out.
+#: Functions that derive further formulas when the formula index is built: none: every formula of the chapter is written
+#: out.
 DERIVED_FORMULAS: tuple = ()
 #: The chapter's text errata: erratum id → the function that proves it.
 PROOFS = dict(errata.PROOFS)

@@ -18,7 +18,8 @@ Examples
 >>> from gyrolab.mechanics.bodies import dotted
 >>> r = task_3_1(3)
 >>> r["Q"][0].T, dotted(r["K"][3]).T
-(Matrix([[0, 0, 0]]), Matrix([[J*(\\dot{\\alpha}*cos(beta) + \\dot{\\gamma}), J_e*(\\dot{\\alpha}*sin(beta)*sin(gamma) + \\dot{\\beta}*cos(gamma)), J_e*(\\dot{\\alpha}*sin(beta)*cos(gamma) - \\dot{\\beta}*sin(gamma))]]))
+(Matrix([[0, 0, 0]]), Matrix([[J*(\\dot{\\alpha}*cos(beta) + \\dot{\\gamma}), J_e*(\\dot{\\alpha}*sin(beta)*sin(gamma) +
+\\dot{\\beta}*cos(gamma)), J_e*(\\dot{\\alpha}*sin(beta)*cos(gamma) - \\dot{\\beta}*sin(gamma))]]))
 >>> task_3_4(2)["agree"]
 {'S = A^{SK} K': True, 'S = A^{SP} P': True, 'Lagrange = n_q · S': True}
 >>> task_3_5(3, angles=sp.symbols("psi vartheta varphi"))["agree"]
@@ -373,7 +374,8 @@ def task_3_6() -> dict:
     >>> r["agree"]
     {'Euler–Ishlinsky = Lagrange': True, 'moment law = Lagrange': True}
     >>> print(dotted(r["reduced"].lhs[0]))
-    H*\\dot{\\beta}*cos(beta) - 2*J_2*\\dot{\\alpha}*\\dot{\\beta}*sin(beta)*cos(beta) + \\ddot{\\alpha}*(J_1 + J_2*cos(beta)**2)
+    H*\\dot{\\beta}*cos(beta) - 2*J_2*\\dot{\\alpha}*\\dot{\\beta}*sin(beta)*cos(beta) + \\ddot{\\alpha}*(J_1 +
+    J_2*cos(beta)**2)
     """
     system = gimbal_gyroscope()
     loads = gimbal_loads()

@@ -128,7 +128,8 @@ def _check_schuler_density() -> str:
         rows.append((p, float(printed / from_g), float(corrected / from_g)))
     printed_ratios, corrected_ratios = [r for _, r, _ in rows], [c for _, _, c in rows]
     # the printed form misses √π ≈ 1.77 for every planet; the corrected one agrees with √(g/R) as well as
-    # the tables' own g, R and ρ agree with each other (within 2 % for the terrestrial planets; Saturn's ρ is erratum D-saturn-density)
+    # the tables' own g, R and ρ agree with each other (within 2 % for the terrestrial planets; Saturn's ρ is erratum
+    # D-saturn-density)
     check(
         all(abs(r - 1) > 0.35 for r in printed_ratios),
         f"the printed (4.21) should miss √π for every planet: {printed_ratios}",

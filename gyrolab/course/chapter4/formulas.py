@@ -19,7 +19,8 @@ Examples
 >>> compass_velocity_error.evaluate(V_N=Q_(60, "km/h"), R_pl=Q_(6378, "km"), omega_pl=Q_(7.292e-5, "rad/s"), varphi_g=Q_(95, "deg"))
 Traceback (most recent call last):
 ...
-ValueError: formula beta^* (4.16): varphi_g = 95 deg is not allowed; it needs a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)
+ValueError: formula beta^* (4.16): varphi_g = 95 deg is not allowed; it needs a latitude strictly between −90° and 90°
+(the formula divides by cos φ, which is 0 at a pole)
 """
 
 from __future__ import annotations
@@ -395,7 +396,8 @@ intercardinal_error = Formula(
     section="4.1.2",
 )
 
-#: Every formula of section 4.1 in the book's order (with the spin-rate and angular-momentum helpers and (4.1) from chapter 2).
+#: Every formula of section 4.1 in the book's order (with the spin-rate and angular-momentum helpers and (4.1) from
+#: chapter 2).
 FORMULAS = (
     spin_rate,
     spin_momentum,

@@ -136,8 +136,8 @@ def planet_angular_rate(planet):
     return planet_rate.evaluate(T_rot=planet.rotation_period)
 
 
-#: Planet data a formula may use: symbol → (what — «{on}» is «на Місяці», «{of}» «Місяця» —, how to get it from a Planet,
-#: its unit, the table's field for its digits).
+#: Planet data a formula may use: symbol → (what — «{on}» is «на Місяці», «{of}» «Місяця» —, how to get it from a
+#: Planet, its unit, the table's field for its digits).
 PLANET_SYMBOLS = {
     "g_pl": ("прискорення вільного падіння {on}", lambda p: p.gravity, "m/s^2", "gravity"),
     "omega_pl": ("кутова швидкість власного обертання {of}", planet_angular_rate, "rad/s", None),
@@ -635,7 +635,8 @@ def _solve_elastic_drift(variant: str, overrides=None):
 def _solve_velocity_error(task_id: str, variant: str, overrides=None):
     earth = get_planet("earth")
     calc = Calculation(overrides, task_id=task_id)
-    # V_N may be zero (at rest) or negative (a course to the south); the latitude must be off the poles, (4.16) divides by cos φ
+    # V_N may be zero (at rest) or negative (a course to the south); the latitude must be off the poles, (4.16) divides
+    # by cos φ
     calc.give(
         "V_N",
         r"швидкість корабля курсом точно на північ, за якого $V_N$ найбільша",

@@ -143,7 +143,8 @@ def free_wobble(
 
     Measured: ``nu``, the signed rate at which the angular velocity circles the figure axis *in the body* (the slope
     of the unwrapped phase of its equatorial part on the body's axes x, y; positive: the same sense as the spin),
-    over ``periods`` of that motion, and each invariant's drift (``invariants``).  Euler's exact answer: ν = (J − J_e)/J_e · ω_z.
+    over ``periods`` of that motion, and each invariant's drift (``invariants``).  Euler's exact answer: ν = (J −
+    J_e)/J_e · ω_z.
     """
     model = balanced_gyroscope().bind(J=J, J_e=J_e)
     w0 = wobble * spin
@@ -237,7 +238,8 @@ def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
     T_s, T_m = (_given(sol, s).to("s").magnitude for s in ("T_sun", "T_moon"))
     inc = _given(sol, "i").to("rad").magnitude
     n_s, n_m = 2 * math.pi / T_s, 2 * math.pi / T_m
-    # a ring of unit mass and radius: J = 1, J_e = 1/2; the averaged moment along the line of nodes (derive_node_regression)
+    # a ring of unit mass and radius: J = 1, J_e = 1/2; the averaged moment along the line of nodes
+    # (derive_node_regression)
     M = 0.75 * n_s**2 * math.sin(inc) * math.cos(inc)
     r = steady_precession(1.0, 0.5, n_m, math.pi / 2 - inc, M, rtol=rtol)
     period = Q_(2 * math.pi / abs(r["rate"]), "s").to("year").magnitude

@@ -55,7 +55,8 @@ _COMPASS = "нелінійні прецесійні рівняння маятн�
 _GIMBAL = "повні нелінійні рівняння розділу 3 для гіроскопа в кардановому підвісі"
 _BALANCED = "повні нелінійні рівняння розділу 3 для зрівноваженого симетричного гіроскопа"
 
-#: The largest angle of the gyropendulum's modal runs (rad): a finite oscillation's frequencies differ from the linear ones by ~its square.
+#: The largest angle of the gyropendulum's modal runs (rad): a finite oscillation's frequencies differ from the linear
+#: ones by ~its square.
 MODAL_AMPLITUDE = 1e-3
 #: The slow rotor of 4.3 (rpm): a gyropendulum for which H² ≫ 4J′mgl no longer holds well.
 SLOW_ROTOR_RPM = 2000
@@ -407,7 +408,8 @@ def confirm_4_15() -> Confirmation:
 
 
 # --- the gimbal gyroscope: 4.13, 4.20* ------------------------------------------------------------------------
-#: Our gimbal (not in the seeds): the frames of gyrolab's simulations (J_2X, J_1X, J_1Y, J_1Z) with the rotor of task 4.9.
+#: Our gimbal (not in the seeds): the frames of gyrolab's simulations (J_2X, J_1X, J_1Y, J_1Z) with the rotor of task
+#: 4.9.
 DEMO_GIMBAL = {"J_2X": 4e-5, "J_1X": 2e-5, "J_1Y": 3e-5, "J_1Z": 1.5e-5}
 #: The equatorial moment of inertia (kg·m²) we give the rotor of task 4.9, which states only J.
 DEMO_ROTOR_J_E = 3e-4
@@ -668,8 +670,8 @@ def confirm_4_20() -> Confirmation:
 
 
 # --- the balanced gyroscope: 4.19* --------------------------------------------------------------------------------
-#: Our thin-rim rotor of 4.19* (the task gives none): radius and width (m), mass (kg; J = mr² = 5·10⁻⁴ kg·m²), rate (rpm),
-#: and the impact's impulse (N·m·s).  The narrower rim is half as wide and, of the same material, half as heavy.
+#: Our thin-rim rotor of 4.19* (the task gives none): radius and width (m), mass (kg; J = mr² = 5·10⁻⁴ kg·m²), rate
+#: (rpm), and the impact's impulse (N·m·s).  The narrower rim is half as wide and, of the same material, half as heavy.
 RIM_RADIUS, RIM_WIDTH, RIM_MASS, RIM_RPM, RIM_IMPULSE = 0.05, 0.02, 0.2, 30000, 0.01
 
 

@@ -177,7 +177,8 @@ def parse_group(text: str, source: str = "список групи") -> tuple[Stu
     >>> parse_group("name,id\\nКоваль Анна,1\\nМельник Петро\\n", "group.csv")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.formats.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2 (name, id)
+    gyrolab.teach.formats.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2
+    (name, id)
     """
     text = text.removeprefix("\ufeff")
     lines = list(_data_lines(text))

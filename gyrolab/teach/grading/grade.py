@@ -1,15 +1,15 @@
 """Grading the practical: the submitted personal notebooks (and answer forms) judged against the assignment.
 
 :func:`grade_submissions` reads a folder of submissions and returns a :class:`Gradebook`, which
-:mod:`gyrolab.teach.grading.gradebook` writes out.  A submission is data, never code: a notebook is read as JSON with a size
-limit (:func:`gyrolab.teach.formats.practical.read_notebook_json`), nothing in it is executed or unpickled, and whatever it
-holds becomes a verdict or a :class:`Problem` — never an exception.
+:mod:`gyrolab.teach.grading.gradebook` writes out.  A submission is data, never code: a notebook is read as JSON with a
+size limit (:func:`gyrolab.teach.formats.practical.read_notebook_json`), nothing in it is executed or unpickled, and
+whatever it holds becomes a verdict or a :class:`Problem` — never an exception.
 
 * **Whose it is.**  A notebook belongs to the student its ``gyrolab`` metadata name
-  (:func:`~gyrolab.teach.formats.practical.notebook_identity`): number, ID and name must all be those of a student of the
-  assignment record, and its assignment id the record's.  The file's name is never used.
-* **What is graded.**  The answers its self-checks recorded (:func:`~gyrolab.teach.formats.practical.answer_records`) for
-  the tasks of the notebook's chapter that the student was assigned, and only those recorded for the student's own
+  (:func:`~gyrolab.teach.formats.practical.notebook_identity`): number, ID and name must all be those of a student of
+  the assignment record, and its assignment id the record's.  The file's name is never used.
+* **What is graded.**  The answers its self-checks recorded (:func:`~gyrolab.teach.formats.practical.answer_records`)
+  for the tasks of the notebook's chapter that the student was assigned, and only those recorded for the student's own
   variant; a later record of a (task, answer) supersedes an earlier one, and an entry typed blank is no answer.
   What the student typed is judged afresh by :func:`~gyrolab.teach.typed.judge.judge_answer`; the ``status`` a
   record stores is never read.  Each (task, variant) is solved once for the whole group, and each distinct typed

@@ -14,11 +14,11 @@ reading the files takes the apostrophe off with :func:`spreadsheet_value`).
 
 An answer is named by its caption (:attr:`~gyrolab.teach.typed.answers.Answer.caption`; in HTML
 :attr:`~gyrolab.teach.typed.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``), a
-variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»: :func:`~gyrolab.teach.handout.sheets.variant_value`),
-never its internal id (``mars``), an erratum by its cause («загублено множник ½»), an expression in Unicode
-mathematics (``−sin α sin γ cos β + cos α cos γ``): the key is the teacher's to read.  No column holds an internal
-name, because no tool reads the key (``python -m gyrolab grade`` judges the records of the personal notebooks and
-the answer forms).
+variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»:
+:func:`~gyrolab.teach.handout.sheets.variant_value`), never its internal id (``mars``), an erratum by its cause
+(«загублено множник ½»), an expression in Unicode mathematics (``−sin α sin γ cos β + cos α cos γ``): the key is the
+teacher's to read.  No column holds an internal name, because no tool reads the key (``python -m gyrolab grade`` judges
+the records of the personal notebooks and the answer forms).
 
 Examples
 --------

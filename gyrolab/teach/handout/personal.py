@@ -26,8 +26,8 @@ student's tasks (:mod:`gyrolab.teach.handout.folder`).  A personal notebook hold
 No cell has an output.  Each generated cell carries ``metadata["gyrolab"] = {"role": …, "task": …, "variant": …}``
 (``role``: ``title``, ``setup``, ``task``, ``given``, ``work``, ``check-hint``, ``check``; the given-data cell also
 lists its data: ``"given": [{"name": "J", "symbol": "J", "value": 0.0005, "unit": "kg*m^2"}, …]``), and the
-notebook's ``metadata["gyrolab"]`` says whose it is (the format of :mod:`gyrolab.teach.formats.practical`).  Cell ids are
-fixed (``task-2-12``, …): the same assignment always gives the same bytes.
+notebook's ``metadata["gyrolab"]`` says whose it is (the format of :mod:`gyrolab.teach.formats.practical`).  Cell ids
+are fixed (``task-2-12``, …): the same assignment always gives the same bytes.
 
 The statements come from the chapter notebooks (``book/chapterN.ipynb`` of the source checkout, or ``book_dir``),
 as the student edition shows them (:func:`gyrolab.teach.passes.student_edition.student_notebook`: solution cells and

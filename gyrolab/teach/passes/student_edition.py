@@ -5,8 +5,8 @@ picker, a worked solution, a comparison with the book's answers, a derivation, a
 prose that quotes a result or only introduces what such a cell shows — carries the tag ``solution``.
 :func:`student_notebook` drops those cells, puts one self-check cell
 (:func:`gyrolab.teach.selfcheck.self_check`) where each task's solution cells were, and clears every
-output, so nothing computed survives.  :func:`gyrolab.teach.passes.leaks.leaks` is the guard: it searches a notebook's sources
-and outputs for any answer of the chapter's tasks (our values at the printed precision and to three
+output, so nothing computed survives.  :func:`gyrolab.teach.passes.leaks.leaks` is the guard: it searches a notebook's
+sources and outputs for any answer of the chapter's tasks (our values at the printed precision and to three
 and four significant digits, with a decimal point or comma, the book's printed strings, and the
 worded answers), and ``tests/test_student_edition.py`` runs it on every student notebook and on a
 planted answer.

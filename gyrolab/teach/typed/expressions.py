@@ -52,7 +52,8 @@ Examples
 >>> parse_student_expression("(α+β)^50", [a, b])
 Traceback (most recent call last):
 ...
-gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 50 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
+gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 50 завеликий (дозволено цілі числа від −12 до 12 і дроби
+p/q з |p| і q не більше 12)
 >>> compare_expressions(sp.sin(b) / 2, parse_student_expression("0,5sin(β)", [a, b]))
 'right'
 >>> parse_student_expression("−sin α sin β + cos² β/2", [a, b])
@@ -106,7 +107,8 @@ MAX_ROOTS = 12
 MAX_ROOT_DIGITS = 12
 #: Degree of the expression once multiplied out (a DCM element: 3; the largest of the course's answers: 7).
 MAX_DEGREE = 16
-#: Terms of the expression once multiplied out, sin and cos of sums expanded, both sides of a fraction (the answers: ≤ 19).
+#: Terms of the expression once multiplied out, sin and cos of sums expanded, both sides of a fraction (the answers: ≤
+#: 19).
 MAX_TERMS = 400
 #: Digits of the numbers that multiplying out can reach.
 MAX_COEFFICIENT_DIGITS = 1000
@@ -730,7 +732,8 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     >>> parse_student_expression("sin(α)**100000", [a, b])
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 100000 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
+    gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 100000 завеликий (дозволено цілі числа від −12 до 12 і
+    дроби p/q з |p| і q не більше 12)
     """
     text = str(text)
     if len(text) > MAX_EXPRESSION_LENGTH:

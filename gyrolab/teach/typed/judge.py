@@ -42,7 +42,8 @@ True
 >>> check_answer("2.1", "1", "dcm[1,2]", "sin(beta)").status == "wrong"
 True
 >>> print(check_answer("2.1", "1", "dcm[1,2]", "10^10^10").message)
-Не вдалося прочитати вираз: степінь у показнику степеня не дозволено («10^10^10»; показник — число, наприклад «cos(β)^2»).
+Не вдалося прочитати вираз: степінь у показнику степеня не дозволено («10^10^10»; показник — число, наприклад
+«cos(β)^2»).
 
 Every message is a Ukrainian sentence for the student, written by the notation of the book: units by their
 Ukrainian names (Дж, Н·м, Гц, never pint's «hertz»), the unit a student can use named as the task names it (Дж,

@@ -185,7 +185,8 @@ def find_answer(task, variant, quantity: str) -> Answer:
     >>> find_answer("2.1", "1", "dcm[4,1]")
     Traceback (most recent call last):
     ...
-    ValueError: task 2.1 has no answer 'dcm[4,1]'; answers: dcm[1,1], dcm[1,2], dcm[1,3], dcm[2,1], dcm[2,2], dcm[2,3], dcm[3,1], dcm[3,2], dcm[3,3]
+    ValueError: task 2.1 has no answer 'dcm[4,1]'; answers: dcm[1,1], dcm[1,2], dcm[1,3], dcm[2,1], dcm[2,2], dcm[2,3],
+    dcm[3,1], dcm[3,2], dcm[3,3]
     """
     return AnswerKey().answer(task, variant, quantity)
 

@@ -154,7 +154,8 @@ def check_nesting(text: str, where: str) -> None:
     >>> check_nesting("(" * 13 + ")" * 13, "у виразі")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed.limits.AnswerLimitError: забагато вкладених дужок у виразі (глибина 13, дозволено щонайбільше 12)
+    gyrolab.teach.typed.limits.AnswerLimitError: забагато вкладених дужок у виразі (глибина 13, дозволено щонайбільше
+    12)
     """
     depth = _nesting(text)
     if depth > MAX_NESTING:
