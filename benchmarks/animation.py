@@ -42,7 +42,8 @@ def compile_seconds() -> float:
 
 
 def measure(repeat: int = 3, only=None) -> list[dict]:
-    """Per animation: frames, best seconds of ``repeat`` generations, HTML bytes (and of them the data), budget ratios."""
+    """Per animation: frames, best seconds of ``repeat`` generations, HTML bytes (and of them the data),
+    budget ratios."""
     rows = []
     for make in ANIMATIONS:
         if only and make.__name__ not in only:

@@ -161,7 +161,8 @@ def derivations() -> None:
 
 
 def gimbal_equations() -> None:
-    """Chapter 3: the gimbal gyroscope's equations, ours (with every check) against LagrangesMethod, in a fresh process."""
+    """Chapter 3: the gimbal gyroscope's equations, ours (with every check) against LagrangesMethod,
+    in a fresh process."""
     code = (
         "from timings import benchmark_gimbal; r = benchmark_gimbal(3); print(r['ours_s'], "
         "r['lagranges_method_s'], r['ratio'])"
@@ -201,7 +202,8 @@ def teacher_tools() -> None:
 
 
 def simulation() -> None:
-    """Issue 6: one simulation over 10 nutation periods (target ≤ 0.5 s) and a slider redraw (target ≤ 300 ms median)."""
+    """Issue 6: one simulation over 10 nutation periods (target ≤ 0.5 s) and a slider redraw
+    (target ≤ 300 ms median)."""
     code = (
         "from timings import benchmark_simulation; r = benchmark_simulation(); "
         "print(r['simulation_10_periods_s'], r['redraw_s'])"

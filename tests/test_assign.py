@@ -148,7 +148,8 @@ def test_the_seed_matters_and_tasks_are_independent():
 
 
 def test_known_assignment_is_pinned():
-    """Pinned results: a change of the algorithm (which would change every teacher's sheets for a seed) must be deliberate."""
+    """Pinned results: a change of the algorithm (which would change every teacher's sheets for a
+    seed) must be deliberate."""
     assert [row[0] for row in assign_variants(group(5), ["2.12"], 7).table] == ["1", "3", "5", "4", "8"]
     assert assign_variants(group(5), ["1.1", "2.1"], 2024).table == (
         ("jupiter", "12"),
@@ -192,7 +193,8 @@ KEY_FIELDS = dict(
 
 
 def read_key(out):
-    """The key's rows, each cell by what the checks call it (the file's own headers are Ukrainian: :data:`KEY_COLUMNS`)."""
+    """The key's rows, each cell by what the checks call it (the file's own headers are Ukrainian:
+    :data:`KEY_COLUMNS`)."""
     return [{KEY_FIELDS[k]: v for k, v in row.items()} for row in read_csv(out / TEACHER_FOLDER / "key.csv")]
 
 
@@ -240,7 +242,8 @@ def test_the_leak_guard_finds_the_key_in_a_sheet(written):
 
 
 def test_the_key_never_travels_with_the_sheets(written):
-    """Issue: `--out sheets/` wrote sheets/key.csv beside sheets/sheets/, so the folder sent to the group held the key."""
+    """Issue: `--out sheets/` wrote sheets/key.csv beside sheets/sheets/,
+    so the folder sent to the group held the key."""
     a, out = written
     students = out / STUDENTS_FOLDER
     assert {p.suffix for p in students.iterdir() if p.is_file()} == {".html", ".md"}

@@ -176,7 +176,8 @@ def assign(capsys, group, out, *more, seed="7"):
 
 
 def test_assign_overwrite_failing_later_keeps_the_previous_output(capsys, group_file, tmp_path, monkeypatch):
-    """Issue: `assign --overwrite` deleted the old key first, so a later failure left neither the old key nor a new one."""
+    """Issue: `assign --overwrite` deleted the old key first,
+    so a later failure left neither the old key nor a new one."""
     out_dir = tmp_path / "out"
     assert assign(capsys, group_file, out_dir)[0] == 0
     before = snapshot(out_dir)

@@ -210,7 +210,8 @@ def test_the_straight_apostrophe_test_can_fail():
 
 
 def test_the_drift_line_names_only_the_invariants_checked(results, texts):
-    """4.13: the moment L works on β, so T is not conserved and only H and K_outer are checked — the text must say so."""
+    """4.13: the moment L works on β, so T is not conserved and only H and K_outer are checked —
+    the text must say so."""
     c = results["4.13"]
     assert c.invariants_uk == (INVARIANT_UK["H"], INVARIANT_UK["K_outer"])
     for text in texts["4.13"]:

@@ -71,7 +71,8 @@ def _book_text(cell) -> str:
 
 
 def _student_text(cell) -> str:
-    """What the student edition shows of a markdown cell: nothing of a ``solution`` cell, the rest without its marked spans."""
+    """What the student edition shows of a markdown cell: nothing of a ``solution`` cell,
+    the rest without its marked spans."""
     return "" if "solution" in cell.metadata.get("tags", []) else student_markdown(cell.source)
 
 
@@ -80,7 +81,8 @@ def _in_student_edition(cell) -> bool:
 
 
 def reference_problems(nb, chapter: int, render=_book_text, keep=lambda cell: True, every_figure=True) -> list[str]:
-    """References of the prose (as ``render`` shows a cell) to figures that are not there, and figures never referred to."""
+    """References of the prose (as ``render`` shows a cell) to figures that are not there,
+    and figures never referred to."""
     figures = _figure_numbers(nb, chapter, keep)
     referred = set()
     problems = []

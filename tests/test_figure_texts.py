@@ -119,7 +119,8 @@ def _shown_pngs(result) -> list[bytes]:
 
 @functools.cache
 def book_figures() -> tuple:
-    """``(chapter, cell source, figure, png)`` of every figure the book's chapters show, every variant of every picker."""
+    """``(chapter, cell source, figure, png)`` of every figure the book's chapters show,
+    every variant of every picker."""
     drawn, out = [], []
     real_png_of = figures.png_of
 

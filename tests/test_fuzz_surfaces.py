@@ -233,7 +233,8 @@ def test_a_float_task_number_is_refused_not_read_as_another_task():
 
 @pytest.mark.parametrize("call", [lambda v: view(SolutionView, v, "1"), lambda v: view(ComparisonTable, v), picker])
 def test_view_and_picker_of_something_that_is_no_task_say_what_is_allowed(call):
-    """Found: view(SolutionView, 1.1, "1") and picker(None) raised AttributeError: 'float' object has no attribute 'solve'."""
+    """Found: view(SolutionView, 1.1, "1") and picker(None) raised AttributeError:
+    'float' object has no attribute 'solve'."""
     for value in (1.1, None, b"1.1"):
         with pytest.raises(TypeError, match="a task number must be a string"):
             call(value)
@@ -416,7 +417,8 @@ def test_overrides_that_are_no_mapping_say_what_they_must_be(overrides):
 
 @pytest.mark.parametrize("task_id", ["1.1", "2.1"])
 def test_an_override_key_that_is_no_string_says_what_it_must_be(task_id):
-    """Found: solve("earth", {1: Q_(1, "m")}) said "sequence item 0: expected str instance, int found" (2.1: the same)."""
+    """Found: solve("earth", {1: Q_(1, "m")}) said "sequence item 0: expected str instance, int found" (2.1:
+    the same)."""
     task = get_task(task_id)
     with pytest.raises(
         TypeError,
@@ -426,7 +428,8 @@ def test_an_override_key_that_is_no_string_says_what_it_must_be(task_id):
 
 
 def test_unknown_override_names_stay_on_one_line_and_short():
-    """Found: an override named "L\\n" put a line break into the error; a name of 5000 characters was repeated in full."""
+    """Found: an override named "L\\n" put a line break into the error;
+    a name of 5000 characters was repeated in full."""
     for name in ("L\n", "z" * 5000):
         with pytest.raises(ValueError, match="overrides for unknown given data") as info:
             get_task("1.1").solve("earth", {name: Q_(1, "m")})
@@ -622,7 +625,8 @@ def test_an_output_on_a_full_disk_is_one_error_line(monkeypatch, capsys):
 
 
 def test_a_long_formula_number_or_section_is_not_repeated_in_full(capsys):
-    """Found: `formula` and `formula 1.4 --section` repeated an argument of 5000 characters in full in the error line."""
+    """Found: `formula` and `formula 1.4 --section` repeated an argument of 5000 characters
+    in full in the error line."""
     for argv in (["formula", "9" * 5000 + ".1"], ["formula", "x" * 5000], ["formula", "1.4", "--section", "x" * 5000]):
         code = main(argv)
         out, err = capsys.readouterr()
@@ -775,7 +779,8 @@ NAMES = st.one_of(
     how=st.sampled_from(["garbage", "torn", "protocol"]),
 )
 def test_any_cache_directory_and_entry(tmp_path_factory, name, entry, how):
-    """A derivation is computed and right wherever the cache is and whatever its entry holds; a foreign protocol is read."""
+    """A derivation is computed and right wherever the cache is and whatever its entry holds;
+    a foreign protocol is read."""
     with _cache_at(tmp_path_factory.getbasetemp(), lambda here: here / "c" / name) as here:
         derive, calls = _counting()
         assert derive(7) == ("x", 7, 49)

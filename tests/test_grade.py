@@ -653,7 +653,8 @@ def test_a_student_added_to_the_list_later_leaves_the_handed_out_notebooks_valid
 
 @pytest.mark.parametrize("task", ["3.3", "3.6"])
 def test_a_variant_is_still_read_by_its_former_label(task):
-    """The label «карданів підвіс задачі 2.5» became «кардановий …» (the glossary's term); a form from an older key says the old one."""
+    """The label «карданів підвіс задачі 2.5» became «кардановий …» (the glossary's term);
+    a form from an older key says the old one."""
     assert get_task(task).variant_labels["1"] == "кардановий підвіс задачі 2.5"
     for label in ("кардановий підвіс задачі 2.5", "карданів підвіс задачі 2.5", "  Карданів підвіс задачі 2.5 "):
         assert forms_module._variant_named(task, label) == "1"

@@ -1,4 +1,5 @@
-"""Equations of motion of gyrolab.mechanics.lagrange against sympy.physics.mechanics.LagrangesMethod, and their checks."""
+"""Equations of motion of gyrolab.mechanics.lagrange against sympy.physics.mechanics.LagrangesMethod,
+and their checks."""
 
 import pytest
 import sympy as sp

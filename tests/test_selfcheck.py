@@ -156,7 +156,8 @@ def test_our_answer_typed_back_is_right(task_id, variant, answer):
     smaller=st.booleans(),
 )
 def test_a_value_beyond_the_precision_is_wrong(i, factor, smaller):
-    """Off by more than the last digit of the reference (the key's text, at 4 digits where nothing is printed): wrong."""
+    """Off by more than the last digit of the reference (the key's text, at 4 digits where nothing is printed):
+    wrong."""
     task_id, variant, answer = NUMERIC[i]
     reference = PrintedNumber.parse(answer.ours_text)
     value = magnitude_in(answer.ours, answer.unit) * (1 / factor if smaller else factor)

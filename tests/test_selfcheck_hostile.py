@@ -231,7 +231,8 @@ def _start_worker():
 
 
 def _run_isolated(cases):
-    """Each case in a worker process; one that takes longer than PER_CASE seconds is killed (and a new worker started)."""
+    """Each case in a worker process; one that takes longer than PER_CASE seconds is killed
+    (and a new worker started)."""
     results, pending = {}, list(cases)
     while pending:
         proc, lines = _start_worker()

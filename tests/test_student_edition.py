@@ -182,7 +182,8 @@ def _shows(cell) -> bool:
 
 
 def _code(cell) -> str:
-    """A code cell's source without its import statements (``from gyrolab.present.widgets import picker`` shows nothing)."""
+    """A code cell's source without its import statements
+    (``from gyrolab.present.widgets import picker`` shows nothing)."""
     return re.sub(r"(?m)^(?:from|import)\s[^\n(]*(?:\([^)]*\))?.*$", "", cell.source)
 
 

@@ -341,7 +341,8 @@ def _relation(f) -> str:
 
 
 def _formula_lines(f, several: bool) -> list[str]:
-    """A formula of an entry; its tasks only when the entry has ``several`` formulas (else the entry's line says them)."""
+    """A formula of an entry; its tasks only when the entry has ``several`` formulas (else the
+    entry's line says them)."""
     lines = [
         f"  {_relation(f)}",
         f"    що це: {_text(f.description_uk) or 'не описано'}",
@@ -385,7 +386,8 @@ def _entry_lines(entry, code: bool = False) -> list[str]:
 
 
 def _entries(number: str):
-    """The entries of an equation number or a formula-sheet key, or a ``ValueError`` in Ukrainian naming those there are."""
+    """The entries of an equation number or a formula-sheet key,
+    or a ``ValueError`` in Ukrainian naming those there are."""
     try:
         return index.entries(number)
     except ValueError:

@@ -114,7 +114,8 @@ def cache_dir() -> Path | None:
 
 
 def _expanded(where: str, folder: str) -> Path:
-    """``folder`` with a leading ``~`` or ``~user`` expanded; a ValueError naming ``where`` when there is no such home."""
+    """``folder`` with a leading ``~`` or ``~user`` expanded;
+    a ValueError naming ``where`` when there is no such home."""
     try:
         return Path(folder).expanduser()
     except RuntimeError:  # pathlib: "Could not determine home directory."

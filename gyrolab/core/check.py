@@ -89,7 +89,8 @@ def compare_solution(task: Task, solution) -> list[Comparison]:
 
 
 def compare_task(task: Task) -> list[Comparison]:
-    """Compare every printed answer of ``task`` with our solutions (no exception on a mismatch: see :func:`verify_task`)."""
+    """Compare every printed answer of ``task`` with our solutions (no exception on a mismatch:
+    see :func:`verify_task`)."""
     answered = task.printed_answers()
     for e in answer_errata():
         if e.task == task.id and e.variant not in answered:

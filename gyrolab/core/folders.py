@@ -218,7 +218,8 @@ def _read_manifest(folder: Path) -> dict[str, dict] | None:
 
 
 def _manifest_what(folder: Path) -> str:
-    """Which command wrote the output folder (its manifest's ``what``), read after :func:`_read_manifest` accepted it."""
+    """Which command wrote the output folder (its manifest's ``what``),
+    read after :func:`_read_manifest` accepted it."""
     what = json.loads((folder / MANIFEST).read_text(encoding="utf-8")).get("what")
     if not isinstance(what, str):
         raise OutputRefused(

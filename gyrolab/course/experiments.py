@@ -287,7 +287,8 @@ def gyropendulum_frequencies(
 
 
 def gimbal_formulas(inertias: dict, J: float, J_e: float, H: float, beta_mean: float, a: float) -> dict:
-    """(4.4) with the corrected J₂ and with the printed J₂, and (4.9), through :mod:`gyrolab.course.chapter4.formulas`."""
+    """(4.4) with the corrected J₂ and with the printed J₂, and (4.9),
+    through :mod:`gyrolab.course.chapter4.formulas`."""
     kg = lambda x: Q_(x, "kg*m^2")  # noqa: E731
     q = {k: kg(v) for k, v in inertias.items()}
     beta = Q_(beta_mean, "rad")

@@ -435,7 +435,8 @@ def _gkp_precession_reference() -> SheetComparison:
 
 
 def _dg() -> SheetComparison:
-    """Two-degree gyro on a moving base: limit u = 0 is our gimbal's β-equation with the outer gimbal held (α̇ = α̈ = 0)."""
+    """Two-degree gyro on a moving base: limit u = 0 is our gimbal's β-equation with the outer
+    gimbal held (α̇ = α̈ = 0)."""
     beta = sp.Function("beta")(t)
     Jd1, Jd2 = sp.symbols("J_1 J_2", positive=True)
     ux, uy, uz = (sp.Function(n)(t) for n in ("u_x_c", "u_y_c", "u_z_c"))

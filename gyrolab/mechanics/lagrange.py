@@ -482,6 +482,7 @@ def equations_equivalent(a: sp.Matrix, b: sp.Matrix, transform: sp.Matrix) -> bo
 
 
 def axis_matrix(system: BodySystem, frame: int) -> sp.Matrix:
-    """Columns: the rotation axes n_q (= ∂ω/∂q̇ of the last frame) on ``frame``; Lagrange's equations are n_qᵀ·(moment law)."""
+    """Columns: the rotation axes n_q (= ∂ω/∂q̇ of the last frame) on ``frame``;
+    Lagrange's equations are n_qᵀ·(moment law)."""
     w = system.chain.angular_velocity(frame, system.t, of=3)
     return sp.Matrix.hstack(*(w.diff(q.diff(system.t)) for q in system.coordinates))

@@ -288,7 +288,8 @@ def mean_rate(t, x, *, omega: float | None = None, harmonics: int = 1) -> float:
 
 
 def mean_level(t, x, *, omega: float | None = None, harmonics: int = 1) -> float:
-    """The mean level of ``x`` over the record (at its middle time), without the oscillation's bias if ``omega`` is given."""
+    """The mean level of ``x`` over the record (at its middle time),
+    without the oscillation's bias if ``omega`` is given."""
     t, x = _arrays(t, x)
     if omega is None:
         return float(np.polyfit(t - t.mean(), x, 1)[1])

@@ -216,7 +216,8 @@ def _outward(lo: float, hi: float, digits: int = 6) -> tuple[float, float]:
 
 
 def _tidy(value, digits: int = 9):
-    """Every float in ``value`` (nested lists and dicts) to ``digits`` significant digits, for a stable stored output."""
+    """Every float in ``value`` (nested lists and dicts) to ``digits`` significant digits,
+    for a stable stored output."""
     if isinstance(value, float):
         return float(f"{value:.{digits}g}")
     if isinstance(value, dict):

@@ -62,7 +62,8 @@ def dcm_table_latex(A: sp.Matrix, rows: int = 0, cols: int = 3, names=AXIS_NAMES
 
 
 class DcmView(TaskView):
-    """Task 2.1 for one sequence: the elementary matrices, their product, and the spherical method element by element."""
+    """Task 2.1 for one sequence: the elementary matrices, their product,
+    and the spherical method element by element."""
 
     def _markdown(self) -> str:
         seq = self.solution.symbolic["sequence"]

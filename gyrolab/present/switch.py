@@ -60,7 +60,8 @@ def static_variants(environ: Mapping[str, str] | None = None) -> str:
 
 
 def _content(bundle: dict, label: str, caption: str = "Варіант") -> str:
-    """A variant's rendering as MyST Markdown: its Markdown, or its PNG as an image (a data URI) at its displayed width."""
+    """A variant's rendering as MyST Markdown: its Markdown,
+    or its PNG as an image (a data URI) at its displayed width."""
     if "text/markdown" in bundle:
         return bundle["text/markdown"].strip("\n")
     if "image/png" in bundle:

@@ -108,7 +108,8 @@ def answer_text(c: Comparison, quantity_unit: str = "", *, unit: bool = True, wh
 
 
 def column_unit(c: Comparison, quantity_unit: str = "") -> str:
-    """The unit of a column of printed answers with its scale folded into the numbers: ``Дж`` for ``1e29 kg*m^2/s^2``."""
+    """The unit of a column of printed answers with its scale folded into the numbers:
+    ``Дж`` for ``1e29 kg*m^2/s^2``."""
     return (
         reader_unit(split_scale(c.unit)[1], quantity_unit)
         if isinstance(c.printed, PrintedNumber)
@@ -117,7 +118,8 @@ def column_unit(c: Comparison, quantity_unit: str = "") -> str:
 
 
 def given_latex(g: Given) -> str:
-    r"""A given datum in LaTeX as a reader writes it, with the digits its task gives: ``M = 3{,}300 \cdot 10^{23}\ \text{кг}``."""
+    r"""A given datum in LaTeX as a reader writes it, with the digits its task gives:
+    ``M = 3{,}300 \cdot 10^{23}\ \text{кг}``."""
     return g.latex()
 
 

@@ -47,7 +47,8 @@ def show_error(output, exc: Exception) -> None:
 
 
 def _render_into(owner, make: Callable) -> None:
-    """Show ``make()`` (a displayable) in ``owner.output`` and time it; on an exception record it, show it and re-raise."""
+    """Show ``make()`` (a displayable) in ``owner.output`` and time it; on an exception record it,
+    show it and re-raise."""
     start = time.perf_counter()
     try:
         content = make()
@@ -116,7 +117,8 @@ class VariantPicker:
         return (bundle, metadata) if metadata else bundle
 
     def _static_bundle(self) -> dict:
-        """The page's rendering (:mod:`gyrolab.present.switch`): every variant when the book is built, else the shown one."""
+        """The page's rendering (:mod:`gyrolab.present.switch`): every variant when the book is built,
+        else the shown one."""
         content = self.output.outputs[0]["data"] if self.output.outputs else {}
         labels = self.task.variant_labels
         if static_variants() == "all":

@@ -1,4 +1,7 @@
-"""The built book — its pages (every variant), the search index, the figures — holds no reader-text defect.  Runs with ``--built-book _build/html`` (tests/conftest.py)."""
+"""The built book — its pages (every variant), the search index, the figures — holds no reader-text defect.
+
+Runs with
+``--built-book _build/html`` (tests/conftest.py)."""
 
 import pathlib
 

@@ -1,4 +1,5 @@
-"""The catalogue (tests/audit/catalogue.py): every kind fires on planted defects and stays quiet on correct Ukrainian."""
+"""The catalogue (tests/audit/catalogue.py): every kind fires on planted defects and stays
+quiet on correct Ukrainian."""
 
 from __future__ import annotations
 

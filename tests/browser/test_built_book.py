@@ -335,7 +335,8 @@ def test_choosing_a_variant_shows_its_solution_and_figure(
 
 
 def test_without_javascript_and_in_print_the_initial_variant_is_named(chromium, book_url):
-    """No script: the select is hidden, the initial variant is shown and named; in print, likewise for the chosen one."""
+    """No script: the select is hidden, the initial variant is shown and named; in print,
+    likewise for the chosen one."""
     context = chromium.new_context(viewport={"width": 1280, "height": 900}, java_script_enabled=False)
     page = context.new_page()
     page.goto(f"{book_url}/book/chapter1.html")

@@ -34,7 +34,8 @@ def _free_port() -> int:
 
 
 def _start_lab(home: pathlib.Path, work: pathlib.Path):
-    """JupyterLab on ``work`` in a private configuration under ``home``, as ``make lab`` starts it; yields (base, token)."""
+    """JupyterLab on ``work`` in a private configuration under ``home``, as ``make lab`` starts it; yields (base,
+    token)."""
     port, token = _free_port(), secrets.token_hex(16)
     env = dict(
         os.environ,

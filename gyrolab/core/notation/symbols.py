@@ -116,7 +116,8 @@ class Symbol:
 
     @property
     def _plain_tex(self) -> str:
-        """TeX the text converter reads: a word subscript in braces, not ``\\text`` (the converter sets it as letters)."""
+        """TeX the text converter reads: a word subscript in braces,
+        not ``\\text`` (the converter sets it as letters)."""
         tex = rf"\{self.accent}{{{self.base}}}" if self.accent else self.base
         return tex + (f"_{{{self.sub}}}" if self.sub else "") + (f"^{{{self.sup}}}" if self.sup else "")
 

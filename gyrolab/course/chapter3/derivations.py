@@ -360,7 +360,8 @@ def gimbal_inertia_coefficients(system: BodySystem | None = None) -> dict:
 
 
 def _in_reduced_inertias(expr):
-    """Replace the principal moments by J1, J2, J3 of (4.4) (with our J2): J_2X = J1 − J_1Z, J_1X = J2 − J_e + J_1Z, J_1Y = J3 − J_e."""
+    """Replace the principal moments by J1, J2, J3 of (4.4) (with our J2): J_2X = J1 − J_1Z, J_1X = J2 − J_e + J_1Z,
+    J_1Y = J3 − J_e."""
     J2X, J2Y, J2Z, J1X, J1Y, J1Z = GIMBAL_INERTIAS
     return tidy(sp.expand(sp.sympify(expr).subs({J2X: J1 - J1Z, J1X: J2 - J_E + J1Z, J1Y: J3 - J_E})))
 

@@ -282,7 +282,8 @@ def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
 
 
 def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
-    """2.16*: the Earth's free nutation relative to its body (Euler's period), with the task's and the observed flattening."""
+    """2.16*: the Earth's free nutation relative to its body (Euler's period),
+    with the task's and the observed flattening."""
     sol = solve_starred("2.16")
     J = _given(sol, "J_ax").to("kg*m^2").magnitude
     J_e = _given(sol, "J_eq").to("kg*m^2").magnitude

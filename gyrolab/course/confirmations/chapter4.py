@@ -192,7 +192,8 @@ def confirm_4_3() -> Confirmation:
 
 
 def confirm_4_5() -> Confirmation:
-    """4.5: the gyropendulum on the Moon — ω₁ falls with g, ω₂ stays but for mgl/H, first order in J′mgl/H² (ω₂ = H/J′ + ω₁)."""
+    """4.5: the gyropendulum on the Moon — ω₁ falls with g, ω₂ stays but for mgl/H,
+    first order in J′mgl/H² (ω₂ = H/J′ + ω₁)."""
     inst = _instrument()
     before, after = (_pendulum(inst, _planet(p)["g"], inst["spin"]) for p in ("earth", "moon"))
     checks = _frequency_checks(before, after, (_ratio("4.5", "omega_1"), _ratio("4.5", "omega_2")), "Земля → Місяць")

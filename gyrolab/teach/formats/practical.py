@@ -172,7 +172,8 @@ def check_assignment(record) -> dict:
 
 
 def read_assignment(path) -> dict:
-    """The assignment record at ``path`` (the file, or the ``assign`` output folder holding ``для_викладача/assignment.json``)."""
+    """The assignment record at ``path`` (the file, or the ``assign`` output folder holding
+    ``для_викладача/assignment.json``)."""
     path = Path(path)
     if path.is_dir():
         candidates = [path / "для_викладача" / ASSIGNMENT_FILE, path / ASSIGNMENT_FILE]

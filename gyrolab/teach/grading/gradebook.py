@@ -143,7 +143,8 @@ def _counts(t: TaskGrade) -> str:
 
 
 def _variant_text(t: TaskGrade) -> str:
-    """«варіант 3», «варіант «Меркурій»», «варіант 4 (Земля, 90°)», «єдиний варіант» (:func:`~gyrolab.teach.handout.sheets.variant_phrase`)."""
+    """«варіант 3», «варіант «Меркурій»», «варіант 4 (Земля, 90°)»,
+    «єдиний варіант» (:func:`~gyrolab.teach.handout.sheets.variant_phrase`)."""
     return variant_phrase(t.variant, t.variant_label)
 
 
@@ -162,7 +163,8 @@ _STYLE = (
 
 
 def gradebook_html(book: Gradebook) -> Iterator[str]:
-    """``gradebook.html``: the table (student, each task's points with a mark per answer, the total) and the problems."""
+    """``gradebook.html``: the table (student, each task's points with a mark per answer,
+    the total) and the problems."""
     head, tail = html_page_halves("Журнал оцінок")
     yield head.replace("</head>", _STYLE + "</head>", 1)
     submitted = sum(s.submitted for s in book.students)
@@ -286,7 +288,8 @@ def gradebook_folder(out, submissions=None, *, overwrite: bool = False):
 
 
 def write_files(folder: OutputFolder, book: Gradebook) -> None:
-    """Write ``gradebook.csv``, ``gradebook.html`` and ``відгуки/`` (:data:`FEEDBACK_FOLDER`) into an open output folder."""
+    """Write ``gradebook.csv``, ``gradebook.html`` and ``відгуки/`` (:data:`FEEDBACK_FOLDER`)
+    into an open output folder."""
     folder.write("gradebook.csv", gradebook_csv(book), encoding="utf-8-sig")
     folder.write("gradebook.html", gradebook_html(book))
     for s in book.students:

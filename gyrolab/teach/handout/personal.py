@@ -303,7 +303,8 @@ def python_name(symbol: str) -> str:
 
 
 def _literal(x: float) -> str:
-    """The shortest Python float literal within 1e-14 of ``x`` (no conversion noise: 0.0005, not 0.0005000000000000001)."""
+    """The shortest Python float literal within 1e-14 of ``x`` (no conversion noise: 0.0005,
+    not 0.0005000000000000001)."""
     check(math.isfinite(x), f"a given datum is not finite: {x!r}")
     for digits in range(1, 18):
         text = f"{x:.{digits}g}"

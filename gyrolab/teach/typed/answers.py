@@ -233,7 +233,8 @@ def _has_sympy(value) -> bool:
 
 
 def _symbolic_elements(solution: Solution) -> dict[str, tuple[tuple, sp.Expr]]:
-    """Every sympy element of ``solution.symbolic`` by its path: its place and the element (see the module docstring)."""
+    """Every sympy element of ``solution.symbolic`` by its path:
+    its place and the element (see the module docstring)."""
     out: dict[str, tuple[tuple, sp.Expr]] = {}
     seen: list = []
     for key, value in solution.symbolic.items():

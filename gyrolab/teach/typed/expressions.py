@@ -405,7 +405,8 @@ def _vocabulary(symbols) -> dict[str, object]:
 
 
 def _spell_out(text: str) -> str:
-    """Greek letters (with a dot above for a time derivative) become names, `lambda` becomes `lambda_`, ``x²`` is ``x**(2)``."""
+    """Greek letters (with a dot above for a time derivative) become names, `lambda` becomes `lambda_`,
+    ``x²`` is ``x**(2)``."""
 
     def greek(m):
         return f" {_GREEK[m.group(1)]}{_DOTS.get(m.group(2) or '', '')} "

@@ -37,7 +37,8 @@ class Verdict(StrEnum):
 
     @property
     def word(self) -> str:
-        """The verdict in a word or two, as the student (self-check summary, feedback) and the teacher (gradebook) read it."""
+        """The verdict in a word or two, as the student (self-check summary,
+        feedback) and the teacher (gradebook) read it."""
         return _WORDS[self]
 
 
