@@ -1,4 +1,5 @@
-"""Profile one notebook's cold run, by hand (not a timed test): python benchmarks/profile_notebook.py chapter2 [--cprofile out.prof]
+"""Profile one notebook's cold run, by hand (not a timed test):
+python benchmarks/profile_notebook.py chapter2 [--cprofile out.prof]
 
 The notebook runs in an in-process IPython kernel (its display hooks, the widgets' comms and the inline backend as
 in a real kernel, which a script from ``nbconvert --to script`` lacks: there the pickers' and views' renderings

@@ -1,5 +1,5 @@
-"""Assignment of variants (gyrolab.teach.handout.assign), the group list (.group), the sheets (.sheets), the answer key (.key)
-and the two folders assign writes (.assignment_folder)."""
+"""Assignment of variants (gyrolab.teach.handout.assign), the group list (.group), the sheets (.sheets),
+the answer key (.key) and the two folders assign writes (.assignment_folder)."""
 
 import csv
 import html.parser

@@ -1,5 +1,6 @@
-"""What a reader calls each answer (gyrolab.present.captions, Answer.caption): Ukrainian words, the symbol in Unicode and
-the unit, never an internal name — in the self-check's dropdown and in the teacher's answer key (issue 18, item 3)."""
+"""What a reader calls each answer (gyrolab.present.captions, Answer.caption): Ukrainian words,
+the symbol in Unicode and the unit, never an internal name — in the self-check's dropdown and in the teacher's answer
+key (issue 18, item 3)."""
 
 import html
 import re

@@ -614,9 +614,9 @@ def test_a_broken_stdout_that_is_no_file_is_a_quiet_stop(monkeypatch):
 
 @pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs Linux's /dev/full")
 def test_an_output_on_a_full_disk_is_one_error_line(monkeypatch, capsys):
-    """Found: `python -m gyrolab solve 1.3 > /dev/full` printed its error line, then "Exception ignored in: <_io.TextIOWrapper
-    name='<stdout>'…> OSError: [Errno 28] No space left on device" when Python flushed stdout at exit, and exited
-    120."""
+    """Found: `python -m gyrolab solve 1.3 > /dev/full` printed its error line, then "Exception ignored in:
+    <_io.TextIOWrapper name='<stdout>'…> OSError: [Errno 28] No space left on device" when Python flushed stdout at
+    exit, and exited 120."""
     with open("/dev/full", "w", encoding="utf-8") as full:
         monkeypatch.setattr(sys, "stdout", full)
         code = main(["solve", "1.3"])
@@ -901,8 +901,8 @@ def test_a_misspelt_cache_switch_computes_with_a_warning(tmp_path, caplog):
 
 
 def test_a_cache_directory_with_a_line_break_is_listed_on_its_line(tmp_path):
-    """Found: GYROLAB_CACHE_DIR with a line break (or an undecodable byte) broke `cache`'s first line and `cache --clear`'s
-    one line in two; the folder is now shown quoted when it holds such a character."""
+    """Found: GYROLAB_CACHE_DIR with a line break (or an undecodable byte) broke `cache`'s first
+    line and `cache --clear`'s one line in two; the folder is now shown quoted when it holds such a character."""
     with _cache_at(tmp_path, lambda here: here / "a\nb") as here:
         shown = repr(str(here / "a\nb"))
         derive, _ = _counting()

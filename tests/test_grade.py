@@ -1,6 +1,7 @@
-"""Grading (gyrolab.teach.grading.grade, gyrolab.teach.grading.gradebook, `python -m gyrolab grade`): the key's own answers get
-full marks, a digit off does not, the student is known by the notebook's metadata, every problem is a report line,
-and the written gradebook opens in a Ukrainian spreadsheet and says no correct value in the feedback."""
+"""Grading (gyrolab.teach.grading.grade, gyrolab.teach.grading.gradebook, `python -m gyrolab grade`):
+the key's own answers get full marks, a digit off does not, the student is known by the notebook's metadata, every
+problem is a report line, and the written gradebook opens in a Ukrainian spreadsheet and says no correct value in the
+feedback."""
 
 import csv
 import importlib.util

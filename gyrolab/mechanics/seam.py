@@ -573,7 +573,8 @@ def jacobian(model: Model, y, t: float = 0.0) -> np.ndarray:
 
 
 def linear_modes(model: Model, y_eq) -> list:
-    """The oscillatory modes of the equations linearised at the equilibrium ``y_eq``: [(ω, eigenvector), …], ω > 0 ascending.
+    """The oscillatory modes of the equations linearised at the equilibrium ``y_eq``: [(ω, eigenvector), …],
+    ω > 0 ascending.
 
     Each conjugate pair of eigenvalues ±iω of the Jacobian gives one mode (the eigenvector of +iω).
     """

@@ -153,7 +153,8 @@ def _times(k: float) -> str:
 
 
 def nice_scale(deviation: float, target: float = TARGET_DEVIATION) -> float:
-    """The magnification 1, 2, 5 × 10ⁿ nearest (in ratio) to ``target / deviation`` that keeps ``deviation·k`` ≤ 1 rad; never < 1.
+    """The magnification 1, 2, 5 × 10ⁿ nearest (in ratio) to ``target / deviation`` that keeps ``deviation·k`` ≤ 1 rad;
+    never < 1.
 
     >>> nice_scale(0.127), nice_scale(2e-5), nice_scale(0.9)
     (5.0, 20000.0, 1.0)
@@ -294,7 +295,8 @@ class Scene:
 
 
 def apex_angles(trajectory: Trajectory, e0, u, v) -> tuple:
-    """The main axis e(t) as two angles (rad): towards ``u`` and ``v`` from ``e0``, atan2(e·u, e·e0) and atan2(e·v, e·e0).
+    """The main axis e(t) as two angles (rad): towards ``u`` and ``v`` from ``e0``, atan2(e·u, e·e0) and atan2(e·v,
+    e·e0).
 
     ``e`` is the model's output ``e_xi``, ``e_eta``, ``e_zeta``.  For small deviations they are the projections of the
     apex on ``u`` and ``v``; e0 + tan x·u + tan y·v points along e exactly (while e·e0 > 0).
@@ -506,7 +508,8 @@ def _player_html(data: dict) -> str:
 def animate(
     trajectory: Trajectory, scene: Scene, x, y, *, scale=None, playback_s: float = 12.0, autoplay: bool = True
 ) -> MotionAnimation:
-    """A player of ``trajectory``: one frame a sample (a uniform time grid), the angles ``x``, ``y`` (rad) of each frame.
+    """A player of ``trajectory``: one frame a sample (a uniform time grid), the angles ``x``,
+    ``y`` (rad) of each frame.
 
     ``scale`` — the 3D picture's magnification, one number or (kx, ky); by default :func:`nice_scale` of the largest
     deviation (one factor for both angles of a rotor or a gimbal, one each for the compass's azimuth and tilt).
@@ -657,7 +660,8 @@ def gyropendulum_animation(
     playback_s: float = 20.0,
     autoplay: bool = True,
 ) -> MotionAnimation:
-    """(c) The gyropendulum released at rest tilted by ``tilt`` (rad): the slow precession and the fast nutation together.
+    """(c) The gyropendulum released at rest tilted by ``tilt`` (rad):
+    the slow precession and the fast nutation together.
 
     The body of ``simulation_plots.formula_error("gyropendulum")`` (J, J_e kg·m², m kg, l m, g m/s²); at 600 rpm the
     fast frequency is about 19 times the slow one, so both show.  Oscillation angles δ₁, δ₂ (the figure axis is the
@@ -722,7 +726,8 @@ def gimbal_animation(
     playback_s: float = 16.0,
     autoplay: bool = True,
 ) -> MotionAnimation:
-    """(d) The gimbal gyroscope at β = ``beta0`` (rad) given a rate ``kick`` (rad/s) about the outer axis: nutation and drift.
+    """(d) The gimbal gyroscope at β = ``beta0`` (rad) given a rate ``kick`` (rad/s) about the outer axis:
+    nutation and drift.
 
     The gimbals and rotor of ``simulation_plots.formula_error("gimbal")`` (``inertias``: J_2X, J_1X, J_1Y, J_1Z; J, J_e,
     kg·m²), started as :func:`gyrolab.course.experiments.gimbal_nutation` starts it (H = J·Ω).  Both rings nod at the

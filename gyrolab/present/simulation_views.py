@@ -23,7 +23,8 @@ __all__ = ["SimulationComparisonView"]
 
 
 class SimulationComparisonView(MarkdownView):
-    """A variant of task 2.12, 2.13 or 4.1 simulated: each quantity by the full equations, by the formula and as printed.
+    """A variant of task 2.12, 2.13 or 4.1 simulated: each quantity by the full equations,
+    by the formula and as printed.
 
     A renderer for a variant picker: ``picker("2.12", render=SimulationComparisonView)``.
     """

@@ -1,4 +1,5 @@
-"""The derivations of chapter 3: the quantities (3.1–3.3) and the equations of motion (3.4–3.6) of the practicum's bodies.
+"""The derivations of chapter 3: the quantities (3.1–3.3) and the equations of motion (3.4–3.6)
+of the practicum's bodies.
 
 3.1 — a balanced symmetric body on the last frame of a sequence of table 2.2; 3.2 — the same body with its
 centre of mass at ``l`` along the figure axis from the fixed suspension point (and the potential energy for

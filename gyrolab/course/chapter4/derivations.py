@@ -249,7 +249,8 @@ def gimbal_massless_limit(J2: Formula) -> sp.Expr:
 
 @disk_cached
 def derive_rate_gyro_vibration_error():
-    """(4.13) from the rate gyro's output equation, quasi-static: the mean error under angular vibration about the 45° axis.
+    """(4.13) from the rate gyro's output equation, quasi-static:
+    the mean error under angular vibration about the 45° axis.
 
     The output angle β obeys c·β = −H(u_x cos β + u_z sin β) when the vibration is slow compared with the natural
     frequency; u_x (input axis) and u_z (spin axis) are the components of u = u_m sin νt along the 45° axis.

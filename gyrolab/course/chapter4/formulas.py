@@ -1,4 +1,5 @@
-"""The formulas of the practicum's section 4.1: natural frequencies and motion parameters of gyroscopic sensing elements.
+"""The formulas of the practicum's section 4.1: natural frequencies and motion parameters of
+gyroscopic sensing elements.
 
 Each relation (4.1)–(4.22) is one :class:`~gyrolab.core.formula.Formula`: its unit is
 checked when it is evaluated, its ``domain`` rejects values it cannot take (a

@@ -301,7 +301,8 @@ class ChangeTask:
 
 @disk_cached
 def _task_change_ratio(task_id: str, index: int) -> sp.Expr:
-    """:func:`change_ratio` of change ``index`` of the book's qualitative task ``task_id`` (kept on disk: simplify is slow).
+    """:func:`change_ratio` of change ``index`` of the book's qualitative task ``task_id`` (kept on disk:
+    simplify is slow).
 
     Raises
     ------

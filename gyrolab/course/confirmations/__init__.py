@@ -57,8 +57,9 @@ NUMBER = re.compile(r"⟦([^⟧|]*)(?:\|([^⟧]*))?⟧")
 
 
 def general(value: float, digits: int = 6) -> str:
-    """``value`` to ``digits`` significant digits, trailing zeros dropped, in the programmer's notation a view reads: a power
-    of ten outside [0.01, 10⁵), as every view of gyrolab writes one (:func:`gyrolab.core.notation.numbers.significant`).
+    """``value`` to ``digits`` significant digits, trailing zeros dropped, in the programmer's notation a view reads:
+    a power of ten outside [0.01, 10⁵), as every view of gyrolab writes one
+    (:func:`gyrolab.core.notation.numbers.significant`).
 
     >>> general(0.00018, 2), general(0.0054, 2), general(0.021, 2), general(25776.2, 5), general(1.797e22, 4), general(2.0, 5)
     ('1.8e-04', '5.4e-03', '0.021', '25776', '1.797e+22', '2')

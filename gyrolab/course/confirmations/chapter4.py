@@ -67,7 +67,8 @@ SLOW_SPEED = 0.1
 
 
 def tolerance(*small: float) -> float:
-    """Twice the sum of the neglected first-order terms ``small`` plus the measurement's resolution; 0 when any is ≥ 1/2.
+    """Twice the sum of the neglected first-order terms ``small`` plus the measurement's resolution;
+    0 when any is ≥ 1/2.
 
     >>> tolerance(1e-3, 4e-3) == 2 * 5e-3 + MEASUREMENT_RTOL, tolerance(0.7)
     (True, 0.0)
@@ -436,7 +437,8 @@ def gimbal_step_drift(
     samples_per_period: int = 32,
     rtol: float = DEFAULT_RTOL,
 ) -> dict:
-    """The gimbal gyroscope, frames perpendicular (β = 0), under a moment ``moment`` about the inner axis applied at t = 0.
+    """The gimbal gyroscope, frames perpendicular (β = 0), under a moment ``moment`` about the
+    inner axis applied at t = 0.
 
     Measured over ``periods`` nutation periods: the mean drift ⟨α̇⟩ about the outer axis (a fit of α with the nutation's
     harmonics) and the amplitude of the nutation of α; the precession law's answer is −L/H.
@@ -533,7 +535,8 @@ def gimbal_impact(
     samples_per_period: int = 64,
     rtol: float = DEFAULT_RTOL,
 ) -> dict:
-    """The gimbal gyroscope at β = 0 after an instantaneous impulse ``impulse`` (N·m·s) about the ``"outer"`` or ``"inner"`` axis.
+    """The gimbal gyroscope at β = 0 after an instantaneous impulse ``impulse`` (N·m·s) about the
+    ``"outer"`` or ``"inner"`` axis.
 
     Measured: the nutation frequency λ (crossings of the coordinate about the other axis), the mean angles (levels of α
     and β), the amplitudes of α and β, the amplitude ``a`` of α̇ and the mean drift ⟨α̇⟩ (fits with 3 harmonics).

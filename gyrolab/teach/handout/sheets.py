@@ -156,9 +156,10 @@ def render_html(blocks) -> str:
 
 
 def given_quantity(g: Given) -> str:
-    """A given datum's value with its unit, as the worked solution writes it (:meth:`~gyrolab.core.task.Given.value_text`:
-    the digits its table prints, never four forced ones), the decimal comma, ·10ⁿ, thousands grouped, a no-break space
-    before the Ukrainian unit (none before an angle's sign): ``6,6738·10⁻¹¹\xa0м³·кг⁻¹·с⁻²``.
+    """A given datum's value with its unit, as the worked solution writes it
+    (:meth:`~gyrolab.core.task.Given.value_text`: the digits its table prints, never four forced ones), the decimal
+    comma, ·10ⁿ, thousands grouped, a no-break space before the Ukrainian unit (none before an angle's sign):
+    ``6,6738·10⁻¹¹\xa0м³·кг⁻¹·с⁻²``.
 
     >>> from gyrolab.core.units import Q_
     >>> given_quantity(Given("n", "частота обертання", Q_(40000, "rpm"))), given_quantity(Given("phi", "широта", Q_(90, "deg")))

@@ -197,8 +197,8 @@ def plain_symbols(expr):
 
 
 def _flatten(path: str, chain: tuple, value, out: dict) -> None:
-    """Every sympy element of ``value`` by its path, with its place (``chain``, as :func:`~gyrolab.present.captions.element_label`
-    reads it) and the element."""
+    """Every sympy element of ``value`` by its path, with its place (``chain``,
+    as :func:`~gyrolab.present.captions.element_label` reads it) and the element."""
     if isinstance(value, sp.MatrixBase):
         rows, cols = value.shape
         for i in range(rows):

@@ -232,7 +232,8 @@ def _has_pi(term) -> bool:
 
 
 def _trig_expansion(name: str, arg) -> tuple[int, int]:
-    """Terms and degree of sin/cos(``arg``) expanded (sums split, multiple angles as polynomials), for arg as built and multiplied out.
+    """Terms and degree of sin/cos(``arg``) expanded (sums split, multiple angles as polynomials),
+    for arg as built and multiplied out.
 
     ``sin(n·x)`` becomes a polynomial of degree n in sin x, cos x with n//2 + 1 terms; a sum of k terms
     splits into 2^(k-1) products.  Refuses what that would make too large, and an argument with a
@@ -815,7 +816,8 @@ def _is_trig_polynomial(expr) -> bool:
 
 
 def _as_trig_polynomials(exprs) -> list:
-    """``exprs`` (no denominators, cost already bounded) as polynomials in symbols, sines and cosines, for :func:`trig_zeros`.
+    """``exprs`` (no denominators, cost already bounded) as polynomials in symbols, sines and cosines,
+    for :func:`trig_zeros`.
 
     π and other constants, exp and ln become unknowns before anything expands (so that no sin(π/257) is
     rewritten in radicals, and no product of exponentials is merged and split again), roots after
