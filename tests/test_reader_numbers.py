@@ -136,7 +136,8 @@ def solutions():
 
 #: Reader-facing text written by a layer below present, with a decimal point or e-notation still in it, by where it is
 #: written: (task, the solution's label) → the module that writes it.  Fix it there; then remove it here.
-ELSEWHERE: dict = {}  # the labels the course writes use gyrolab.core.notation.numbers too (2.15's period, 4.1's exact roots)
+# the labels the course writes use gyrolab.core.notation.numbers too (2.15's period, 4.1's exact roots)
+ELSEWHERE: dict = {}
 
 
 def _without_labels(shown: str, solution, known: set) -> str:

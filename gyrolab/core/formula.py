@@ -18,7 +18,9 @@ Examples
 Traceback (most recent call last):
 ...
 ValueError: formula T_m (1.3.1) needs g; given: L
->>> Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", section="1.3.1", domain=(("g", "positive"),)).evaluate(L=Q_(1, "m"), g=Q_(-1, "m/s^2"))
+>>> Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", section="1.3.1", domain=(("g", "positive"),)).evaluate(
+...     L=Q_(1, "m"), g=Q_(-1, "m/s^2")
+... )
 Traceback (most recent call last):
 ...
 ValueError: formula T_m (1.3.1): g = -1 m/s² is not allowed; it needs a positive value
@@ -442,10 +444,14 @@ class Formula:
         >>> import sympy as sp
         >>> from gyrolab.core.units import Q_
         >>> L, g, phi = sp.symbols("L g varphi")
-        >>> Formula("T", 2 * sp.pi * sp.sqrt(L / g), "s").substitution_latex({"L": Q_(1, "m"), "g": Q_(9.8062, "m/s^2")})
+        >>> Formula("T", 2 * sp.pi * sp.sqrt(L / g), "s").substitution_latex(
+        ...     {"L": Q_(1, "m"), "g": Q_(9.8062, "m/s^2")}
+        ... )
         '2 \\pi \\sqrt{\\frac{1\\ \\text{м}}{9{,}806\\ \\text{м}/\\text{с}^{2}}}'
         >>> Formula("x", L * sp.sin(phi) - g * L**2, "m").substitution_latex(
-        ...     {"L": Q_(5, "cm"), "g": Q_(-1, "1/m"), "varphi": Q_(0.5, "rad")}, {"L": ("cm", 1, False), "varphi": (None, 4, True)})
+        ...     {"L": Q_(5, "cm"), "g": Q_(-1, "1/m"), "varphi": Q_(0.5, "rad")},
+        ...     {"L": ("cm", 1, False), "varphi": (None, 4, True)},
+        ... )
         '- \\left(0{,}05\\ \\text{м}\\right)^{2} \\left(- 1\\ \\text{м}^{-1}\\right) + \\left(0{,}05\\ \\text{м}\\right)
         \\sin{\\left(0{,}5\\ \\text{рад} \\right)}'
         """

@@ -127,7 +127,11 @@ class PrintedText:
     """A printed answer that is a word, not a number (e.g. a direction, «Гориз.»): agreement is equality of the words,
     the book's abbreviations (:data:`ABBREVIATIONS`) read in full.
 
-    >>> PrintedText("Гориз.").agrees("горизонтальний"), PrintedText("Гориз.").agrees("Гориз."), PrintedText("Гориз.").agrees("Верт.")
+    >>> (
+    ...     PrintedText("Гориз.").agrees("горизонтальний"),
+    ...     PrintedText("Гориз.").agrees("Гориз."),
+    ...     PrintedText("Гориз.").agrees("Верт."),
+    ... )
     (True, True, False)
     """
 

@@ -64,7 +64,10 @@ class Given:
     >>> from gyrolab.core.units import Q_
     >>> Given("l", "плече сили", Q_(5, "cm"), "m", digits=1).text(), Given("kappa", "коефіцієнт", Q_(0.4, "")).latex()
     ('l = 0,05\xa0м', '\\kappa = 0{,}4')
-    >>> Given("k", "частка", Q_(4 / 7, ""), exact="4/7").latex(), Given("Delta_t", "тривалість", Q_(1e-3, "s"), "s", digits=1).text()
+    >>> (
+    ...     Given("k", "частка", Q_(4 / 7, ""), exact="4/7").latex(),
+    ...     Given("Delta_t", "тривалість", Q_(1e-3, "s"), "s", digits=1).text(),
+    ... )
     ('k = \\frac{4}{7}', 'Δt = 1·10⁻³\xa0с')
     """
 
@@ -127,7 +130,9 @@ class Step:
         >>> spin = Formula("Omega", sp.Symbol("n"), "rad/s")
         >>> print(Step(spin, {"n": Q_(30000, "rpm")}, Q_(30000, "rpm").to("rad/s")).latex({"n": ("rpm", 5, False)}))
         \Omega = \frac{\pi n}{30} = \frac{\pi \cdot 30\,000}{30} = 3142\ \text{рад}/\text{с}
-        >>> print(Step(Formula("r", sp.Symbol("s"), ""), {"s": Q_(0.5, "")}, Q_(0.5, "")).latex({"s": (None, None, True)}))
+        >>> print(
+        ...     Step(Formula("r", sp.Symbol("s"), ""), {"s": Q_(0.5, "")}, Q_(0.5, "")).latex({"s": (None, None, True)})
+        ... )
         r = s = 0{,}5
         """
         f = self.formula
@@ -146,7 +151,9 @@ class Step:
         ``pi*n/30`` — else None.
 
         >>> from gyrolab.core.units import Q_
-        >>> Step(Formula("Omega", sp.Symbol("n"), "rad/s"), {"n": Q_(30, "rpm")}, Q_(30, "rpm").to("rad/s")).numerical_value_formula()
+        >>> Step(
+        ...     Formula("Omega", sp.Symbol("n"), "rad/s"), {"n": Q_(30, "rpm")}, Q_(30, "rpm").to("rad/s")
+        ... ).numerical_value_formula()
         pi*n/30
         """
         f = self.formula

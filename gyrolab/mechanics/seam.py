@@ -15,7 +15,8 @@ the book's formulas are in :mod:`gyrolab.course.experiments`.
 Examples
 --------
 >>> t = sp.Symbol("t"); x = sp.Function("x")(t); w = sp.Symbol("w", positive=True)
->>> osc = compile_equations(sp.Matrix([x.diff(t, 2) + w**2 * x]), [x], outputs={"E": x.diff(t)**2 + w**2 * x**2}, invariants=("E",), name="oscillator")
+>>> equation, energy = sp.Matrix([x.diff(t, 2) + w**2 * x]), x.diff(t) ** 2 + w**2 * x**2
+>>> osc = compile_equations(equation, [x], outputs={"E": energy}, invariants=("E",), name="oscillator")
 >>> model = osc.bind(w=2.0)
 >>> model.state_names, model.parameter_names
 (('x', 'x_dot'), ('w',))
@@ -249,7 +250,8 @@ def compile_equations(
     Examples
     --------
     >>> t = sp.Symbol("t"); x = sp.Function("x")(t); w = sp.Symbol("w", positive=True)
-    >>> osc = compile_equations(sp.Matrix([x.diff(t, 2) + w**2 * x]), [x], outputs={"E": x.diff(t)**2 + w**2 * x**2}, invariants=("E",), name="oscillator")
+    >>> equation, energy = sp.Matrix([x.diff(t, 2) + w**2 * x]), x.diff(t) ** 2 + w**2 * x**2
+    >>> osc = compile_equations(equation, [x], outputs={"E": energy}, invariants=("E",), name="oscillator")
     >>> osc.state_names, osc.parameter_names
     (('x', 'x_dot'), ('w',))
     >>> run = simulate(osc.bind(w=2.0), [1.0, 0.0], (0.0, math.pi))

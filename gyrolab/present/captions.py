@@ -62,7 +62,9 @@ def caption(label: str, symbol: str = "", unit: str = "", *, html: bool = False)
 
     >>> caption("момент інерції планети", "J", "кг·м²"), caption("напрям моменту")
     ('момент інерції планети (J, кг·м²)', 'напрям моменту')
-    >>> caption("менша частота ω₁ (4.2)", r"\omega_{1}", "с⁻¹"), caption("застійна зона (кулонове тертя)", r"{\delta}'/{\delta}")
+    >>> caption("менша частота ω₁ (4.2)", r"\omega_{1}", "с⁻¹"), caption(
+    ...     "застійна зона (кулонове тертя)", r"{\delta}'/{\delta}"
+    ... )
     ('менша частота ω₁ (4.2), с⁻¹', 'застійна зона (кулонове тертя), δ′/δ')
     """
     render = html_text if html else plain_text
@@ -239,7 +241,10 @@ def variant_value(variant: str, label: str) -> str:
     """A variant after «Варіант:», from its id and its label: ``7``, ``4 (Земля, n = 60 000 об/хв)``, ``Марс``,
     ``єдиний`` — never «Варіант: варіант 7» nor «Варіант: 4: Земля…».
 
-    >>> [variant_value(v, l) for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))]
+    >>> [
+    ...     variant_value(v, l)
+    ...     for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))
+    ... ]
     ['7', '4 (Земля, 90°)', 'Марс', 'єдиний']
     """
     if label == f"варіант {variant}":
@@ -255,7 +260,10 @@ def variant_value(variant: str, label: str) -> str:
 def variant_phrase(variant: str, label: str) -> str:
     """A variant inside a sentence: «варіант 7», «варіант 4 (Земля, 90°)», «варіант «Марс»», «єдиний варіант».
 
-    >>> [variant_phrase(v, l) for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))]
+    >>> [
+    ...     variant_phrase(v, l)
+    ...     for v, l in (("7", "варіант 7"), ("4", "4: Земля, 90°"), ("mars", "Марс"), ("1", "єдиний варіант"))
+    ... ]
     ['варіант 7', 'варіант 4 (Земля, 90°)', 'варіант «Марс»', 'єдиний варіант']
     """
     value = variant_value(variant, label)
@@ -269,7 +277,11 @@ def variant_title(task: Task, variant: str) -> str:
     is («суцільна куля»).
 
     >>> from gyrolab import get_task
-    >>> variant_title(get_task("2.12"), "7"), variant_title(get_task("4.1"), "2"), variant_title(get_task("1.3"), "solid_ball")
+    >>> (
+    ...     variant_title(get_task("2.12"), "7"),
+    ...     variant_title(get_task("4.1"), "2"),
+    ...     variant_title(get_task("1.3"), "solid_ball"),
+    ... )
     ('варіант 7', 'варіант 2 (Місяць, n = 30 000 об/хв)', 'суцільна куля')
     """
     value = variant_value(variant, variant_label(task, variant))

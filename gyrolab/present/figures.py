@@ -366,7 +366,10 @@ def bundle_metadata(bundle: dict) -> dict:
 
     >>> import base64
     >>> from gyrolab.present import plots
-    >>> bundle_metadata({"image/png": base64.b64encode(png(plots.rolling_energy)).decode()}), bundle_metadata({"text/plain": "x"})
+    >>> (
+    ...     bundle_metadata({"image/png": base64.b64encode(png(plots.rolling_energy)).decode()}),
+    ...     bundle_metadata({"text/plain": "x"}),
+    ... )
     ({'image/png': {'width': 576}}, {})
     """
     data = bundle.get("image/png")

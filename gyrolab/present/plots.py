@@ -154,7 +154,10 @@ def draw_curves(ax, curves: Curves) -> None:
     Examples
     --------
     >>> fig = Figure()
-    >>> draw_curves(fig.add_subplot(), Curves("n", "rpm", (0.0, 1000.0), "T", "kJ", (("варіант 1", (0.0, 2.74)),), point=(1000.0, 2.74)))
+    >>> draw_curves(
+    ...     fig.add_subplot(),
+    ...     Curves("n", "rpm", (0.0, 1000.0), "T", "kJ", (("варіант 1", (0.0, 2.74)),), point=(1000.0, 2.74)),
+    ... )
     >>> ax = fig.axes[0]; ax.get_xlabel(), ax.get_ylabel(), [t.get_text() for t in ax.get_legend().get_texts()]
     ('$n$, об/хв', '$T$, кДж', ['варіант 1', 'відповідь варіанта'])
     """

@@ -307,8 +307,10 @@ def hypothesis_text(e: Erratum) -> str:
     """An erratum's hypothesis in words, its numbers and units as a reader writes them.
 
     >>> from gyrolab.core.errata import Erratum
-    >>> [hypothesis_text(Erratum("A", "2.12", "1", "theta_m", "1.31", "1.31e-4", "", "", h)) for h in ("factor 1e4", "factor 0.5",
-    ...  "factor 1/pi", "factor pi", "override l=8 m", "round_twice")]
+    >>> [
+    ...     hypothesis_text(Erratum("A", "2.12", "1", "theta_m", "1.31", "1.31e-4", "", "", h))
+    ...     for h in ("factor 1e4", "factor 0.5", "factor 1/pi", "factor pi", "override l=8 m", "round_twice")
+    ... ]
     ['надруковане = 10⁴ · наше', 'надруковане = 0,5 · наше', 'надруковане = наше/π', 'надруковане = π · наше',
     'розв’язок з l = 8\xa0м дає надруковане число', 'подвійне округлення нашого значення дає надруковане']
     """

@@ -19,7 +19,9 @@ Examples
 >>> from gyrolab.present.rendering import view
 >>> from gyrolab.present.views import SolutionView
 >>> task = get_task("1.2")
->>> text = switch_markdown("1.2", task.variants, task.variant_labels, "earth", lambda v: view(SolutionView, "1.2", v).bundle)
+>>> text = switch_markdown(
+...     "1.2", task.variants, task.variant_labels, "earth", lambda v: view(SolutionView, "1.2", v).bundle
+... )
 >>> text.count("{container} gl-variant"), text.count("gl-variant-shown")
 (9, 1)
 """

@@ -148,8 +148,16 @@ def reference_text(f: Formula) -> str:
     section, ``(п. 1.3.4, виправлено)``; a task, ``(задача 1.1, пункт е)``; ``""`` for none.
 
     >>> from gyrolab.core.formula import Formula
-    >>> [reference_text(Formula("x", 1, "", **where)) for where in ({"number": "4.2", "note": "точно"}, {"section": "1.3.4", "note": "виправлено"},
-    ...  {"task": "1.1 е)"}, {"task": "2.15*"}, {})]
+    >>> [
+    ...     reference_text(Formula("x", 1, "", **where))
+    ...     for where in (
+    ...         {"number": "4.2", "note": "точно"},
+    ...         {"section": "1.3.4", "note": "виправлено"},
+    ...         {"task": "1.1 е)"},
+    ...         {"task": "2.15*"},
+    ...         {},
+    ...     )
+    ... ]
     ['(4.2*)', '(п. 1.3.4, виправлено)', '(задача 1.1, пункт е)', '(задача 2.15*)', '']
     """
     if f.number:

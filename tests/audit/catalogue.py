@@ -289,9 +289,14 @@ def identifier(text: str, context: str = "prose") -> list[Finding]:
 
     >>> [f.match for f in identifier("A-2.12-1-theta_m, D-saturn-density, T-4.21. Див. omega_pr, ω_пр і T_m")]
     ['A-2.12-1-theta_m', 'D-saturn-density', 'T-4.21', 'omega_pr', 'ω_пр', 'T_m']
-    >>> [f.match for f in identifier("gyrolab.course.chapter4.formulas", "code")], [f.match for f in identifier("див. gyrolab/data/tasks_5_1.csv")]
+    >>> (
+    ...     [f.match for f in identifier("gyrolab.course.chapter4.formulas", "code")],
+    ...     [f.match for f in identifier("див. gyrolab/data/tasks_5_1.csv")],
+    ... )
     (['gyrolab.course.chapter4.formulas'], ['gyrolab/data/tasks_5_1.csv'])
-    >>> identifier("для_студентів/01_Коваль_Анна.md, GYROLAB_CACHE=off, КВ-01, ЛА-31, T_c", "math") + identifier("python -m gyrolab assign", "code")
+    >>> identifier("для_студентів/01_Коваль_Анна.md, GYROLAB_CACHE=off, КВ-01, ЛА-31, T_c", "math") + identifier(
+    ...     "python -m gyrolab assign", "code"
+    ... )
     []
     """
     return _findings("identifier", text, _identifier_spans(text, context))
@@ -509,7 +514,9 @@ def english(text: str, context: str = "prose") -> list[Finding]:
 
     >>> [f.match for f in english("the result has dimension [mass] / [time], but 3 Hz; no;name")]
     ['the', 'result', 'has', 'dimension', 'mass', 'time', 'but', 'Hz', 'no', 'name']
-    >>> english("sin φ, tg β, mgl/H², HU, Jₑ, JupyterLab і Moodle, --variant, CSV, 4.2*, Rω") + english("\\\\text{m}", "math")
+    >>> english("sin φ, tg β, mgl/H², HU, Jₑ, JupyterLab і Moodle, --variant, CSV, 4.2*, Rω") + english(
+    ...     "\\\\text{m}", "math"
+    ... )
     []
     """
     return _findings("english", text, _english_spans(text, context))
@@ -618,7 +625,9 @@ def decimal_point(text: str, context: str = "prose") -> list[Finding]:
 
     >>> [f.match for f in decimal_point("J = 0.0005, γ = 6.673·10⁻¹¹ у (4.9); λ +2.0e-03, 1e-4, 1.5 с")]
     ['0.0005', '6.673', '2.0e-03', '1e-4', '1.5']
-    >>> decimal_point("задача 2.12, задачі 1.1, 2.12 і 2.16, (4.9), (4.2*), п. 1.3.4, рис. 2.8, табл. 4.2, 2.1–2.7, J2000.0")
+    >>> decimal_point(
+    ...     "задача 2.12, задачі 1.1, 2.12 і 2.16, (4.9), (4.2*), п. 1.3.4, рис. 2.8, табл. 4.2, 2.1–2.7, J2000.0"
+    ... )
     []
     >>> decimal_point("6,077E+27", "cell"), [f.match for f in decimal_point("2.578e4", "cell")]
     ([], ['2.578e4'])
@@ -657,7 +666,11 @@ def hyphen_minus(text: str, context: str = "prose") -> list[Finding]:
 
     >>> [f.excerpt for f in hyphen_minus("-2,02·10⁻¹¹ і різниця -90,0 %")]
     ['-2,02·10⁻¹¹ і різниця -90,0 %', '-2,02·10⁻¹¹ і різниця -90,0 %']
-    >>> hyphen_minus("−2,02, 1-2, A-2.12, 2.0e-03, 10^-4, 2026-12, --2") + hyphen_minus("-0,5", "cell") + hyphen_minus("x -1", "math")
+    >>> (
+    ...     hyphen_minus("−2,02, 1-2, A-2.12, 2.0e-03, 10^-4, 2026-12, --2")
+    ...     + hyphen_minus("-0,5", "cell")
+    ...     + hyphen_minus("x -1", "math")
+    ... )
     []
     """
     return _findings("hyphen-minus", text, _hyphen_minus_spans(text, context))
@@ -802,12 +815,17 @@ def numeral_agreement(text: str, context: str = "prose") -> list[Finding]:
     after a preposition of another case (``по 2 бали``, ``між 3 варіантами``), a number that labels (``варіант 5
     задачі 2.12``, ``рядок 3``), a noun that is not in the table.
 
-    >>> [f.match for f in numeral_agreement("54 надрукованих відповідей; 2 варіантів; 25 772 років; 433 діб; у 1,5 рази")]
+    >>> [
+    ...     f.match
+    ...     for f in numeral_agreement("54 надрукованих відповідей; 2 варіантів; 25 772 років; 433 діб; у 1,5 рази")
+    ... ]
     ['54 надрукованих відповідей', '2 варіантів', '25 772 років', '433 діб', '1,5 рази']
     >>> [f.match for f in numeral_agreement("3 студент(ів) і ще 2 проблем(и); разом 21 з 21 балів")]
     ['студент(ів)', 'проблем(и)', '21 балів']
-    >>> numeral_agreement("2 варіанти, 54 надруковані відповіді, у 1,5 раза, 18,613 року, 27,32 доби, 5 разів, 21 варіант, "
-    ...                   "1 з 2 відповідей, варіант 5 задачі 2.12, у 3 варіантах, 11 студентів, з 21 бала, до 1,5 раза")
+    >>> numeral_agreement(
+    ...     "2 варіанти, 54 надруковані відповіді, у 1,5 раза, 18,613 року, 27,32 доби, 5 разів, 21 варіант, "
+    ...     "1 з 2 відповідей, варіант 5 задачі 2.12, у 3 варіантах, 11 студентів, з 21 бала, до 1,5 раза"
+    ... )
     []
     """
     return _findings("numeral-agreement", text, _numeral_agreement_spans(text, context))

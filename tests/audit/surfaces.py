@@ -356,8 +356,11 @@ def html_segments(page: str, where: str, *, cell_inputs: bool = False) -> list[S
     math; inline code as code; a cell's printed output (``<pre>``) as prose, line breaks kept; the shown attributes
     (``alt``, ``title``, ``aria-label``, ``placeholder``…) each as prose.  ``at`` is the heading above.
 
-    >>> [(s.context, s.text) for s in html_segments('<h2>Задача</h2><p>Див. <code>x_1</code> і \\\\(T_c\\\\) '
-    ...                                               '<span class="math">\\\\(a\\\\)</span></p><img alt="рис. 2">', "p")]
+    >>> page = (
+    ...     '<h2>Задача</h2><p>Див. <code>x_1</code> і \\\\(T_c\\\\) '
+    ...     '<span class="math">\\\\(a\\\\)</span></p><img alt="рис. 2">'
+    ... )
+    >>> [(s.context, s.text) for s in html_segments(page, "p")]
     [('prose', 'Задача'), ('code', 'x_1'), ('math', 'a'), ('math', 'T_c'), ('prose', 'Див. ⟨к⟩ і ⟨ф⟩ ⟨ф⟩'), ('prose',
     'рис. 2')]
     """
@@ -1118,7 +1121,8 @@ def printed_findings(
     outline (``parts``: the 0-based sheet a part starts on, its title) says it belongs to; an English word in
     ``shown_as_code`` is not judged (see :func:`pdf_surface`).
 
-    >>> [(f.where, f.at, f.match) for f in printed_findings(["Зміст", "Розділ 1\\n  2 варіантів, make cache"], [(1, "Розділ 1")], {"make"})]
+    >>> sheets = ["Зміст", "Розділ 1\\n  2 варіантів, make cache"]
+    >>> [(f.where, f.at, f.match) for f in printed_findings(sheets, [(1, "Розділ 1")], {"make"})]
     [('PDF: Розділ 1', 'аркуш 2', 'cache'), ('PDF: Розділ 1', 'аркуш 2', '2 варіантів')]
     """
     starts, shown_as_code = sorted(parts), set(shown_as_code)

@@ -328,7 +328,11 @@ def expression_text(expr) -> str:
 
     >>> import sympy as sp
     >>> J, Om, l, m, Je = sp.symbols("J Omega l m J_e")
-    >>> expression_text(sp.Eq(sp.Symbol("H"), J * Om)), expression_text(Je + l**2 * m), expression_text(-sp.I * sp.Symbol("H") / Je)
+    >>> (
+    ...     expression_text(sp.Eq(sp.Symbol("H"), J * Om)),
+    ...     expression_text(Je + l**2 * m),
+    ...     expression_text(-sp.I * sp.Symbol("H") / Je),
+    ... )
     ('H = JΩ', 'Jₑ + l²m', '−iH/Jₑ')
     >>> mgl = sp.Symbol("mgl"); expression_text(mgl**2 + J), expression_text(sp.Limit(mgl / J, J, sp.oo))
     ('J + (mgl)²', 'lim(J → ∞) (mgl/J)')
@@ -340,7 +344,11 @@ def single_brackets(text: str) -> str:
     """A formula's text with brackets doubled around one group written once: «2/((s² + 1))» → «2/(s² + 1)»,
     «(((−H + √x)))/2» → «(−H + √x)/2».
 
-    >>> single_brackets("ω = (((−H + √(H² + 4J)))/(2J), ((H)))"), single_brackets("2/((s² + 1))"), single_brackets("arctg(V/(Rω cos φ))")
+    >>> (
+    ...     single_brackets("ω = (((−H + √(H² + 4J)))/(2J), ((H)))"),
+    ...     single_brackets("2/((s² + 1))"),
+    ...     single_brackets("arctg(V/(Rω cos φ))"),
+    ... )
     ('ω = ((−H + √(H² + 4J))/(2J), (H))', '2/(s² + 1)', 'arctg(V/(Rω cos φ))')
     """
     while True:

@@ -179,7 +179,13 @@ def significant(x: float, digits: int = 4, *, trim: bool = False) -> str:
 
     >>> significant(5.7867e33), significant(84.449), significant(6378.0), significant(0.05), significant(-2.5e-7)
     ('5.787e33', '84.45', '6378', '0.05000', '-2.500e-7')
-    >>> significant(99999.7), significant(0.0099996), significant(0.0), significant(0.05, trim=True), significant(2.5e-7, 3, trim=True)
+    >>> (
+    ...     significant(99999.7),
+    ...     significant(0.0099996),
+    ...     significant(0.0),
+    ...     significant(0.05, trim=True),
+    ...     significant(2.5e-7, 3, trim=True),
+    ... )
     ('1.000e5', '0.01000', '0', '0.05', '2.5e-7')
     >>> significant(float("nan"))
     Traceback (most recent call last):
@@ -232,7 +238,11 @@ def reader_quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int
     r"""A quantity inside a formula, as a reader writes it: ``2{,}006\ \text{с}``, four significant digits.
 
     >>> from gyrolab.core.units import Q_
-    >>> reader_quantity_latex(Q_(84.449, "min")), reader_quantity_latex(Q_(0.5714, "")), reader_quantity_latex(Q_(433, "day"))
+    >>> (
+    ...     reader_quantity_latex(Q_(84.449, "min")),
+    ...     reader_quantity_latex(Q_(0.5714, "")),
+    ...     reader_quantity_latex(Q_(433, "day")),
+    ... )
     ('84{,}45\\ \\text{хв}', '0{,}5714', '433\\ \\text{доби}')
     """
     if unit is not None:
@@ -253,7 +263,10 @@ def si_quantity(q: pint.Quantity) -> pint.Quantity:
     momentum (kg·m²·s⁻¹, as the book writes it), a rate (rad/s) — in base units.
 
     >>> from gyrolab.core.units import Q_
-    >>> [unit_text(si_quantity(Q_(v, u)).units) for v, u in ((2, "N*m"), (3, "J"), (1, "mN"), (5, "N*m*s"), (2, "t"), (1, "Hz"))]
+    >>> [
+    ...     unit_text(si_quantity(Q_(v, u)).units)
+    ...     for v, u in ((2, "N*m"), (3, "J"), (1, "mN"), (5, "N*m*s"), (2, "t"), (1, "Hz"))
+    ... ]
     ['Н·м', 'Дж', 'Н', 'кг·м²/с', 'кг', 'Гц']
     """
     base = q.to_base_units()
@@ -278,7 +291,12 @@ def reader_text(x: float, format_spec: str) -> str:
     A ``g`` format follows the one rule of :data:`PLAIN_RANGE` for where a power of ten starts (Python's own would
     write 25 776 as 2.578e+04), and drops trailing zeros as ``g`` does; ``e`` and ``f`` are written as asked.
 
-    >>> reader_text(1.51e-10, ".2e"), reader_text(833.333, ".6g"), reader_text(3.6987, ".3f"), reader_text(2618.0, ".4g")
+    >>> (
+    ...     reader_text(1.51e-10, ".2e"),
+    ...     reader_text(833.333, ".6g"),
+    ...     reader_text(3.6987, ".3f"),
+    ...     reader_text(2618.0, ".4g"),
+    ... )
     ('1,51·10⁻¹⁰', '833,333', '3,699', '2618')
     >>> reader_text(25776.4, ".4g"), reader_text(0.0004567, ".3g"), reader_text(-1.5, "g")
     ('25\xa0776', '4,57·10⁻⁴', '−1,5')
@@ -326,7 +344,12 @@ def quantity_latex(q: pint.Quantity, unit: str | None = None, digits: int | None
     word, without a space where it is the sign of an angle.
 
     >>> from gyrolab.core.units import Q_
-    >>> quantity_latex(Q_(0.05, "m"), digits=1), quantity_latex(Q_(6, "deg")), quantity_latex(Q_(27.32, "day")), quantity_latex(Q_(0.4, ""), trim=True)
+    >>> (
+    ...     quantity_latex(Q_(0.05, "m"), digits=1),
+    ...     quantity_latex(Q_(6, "deg")),
+    ...     quantity_latex(Q_(27.32, "day")),
+    ...     quantity_latex(Q_(0.4, ""), trim=True),
+    ... )
     ('0{,}05\\ \\text{м}', '6\\text{°}', '27{,}32\\ \\text{доби}', '0{,}4')
     """
     if unit is not None:
@@ -340,7 +363,12 @@ def quantity_text(q: pint.Quantity, unit: str | None = None, digits: int | None 
     r"""The same as plain text: ``0,05\xa0м``, ``6°``, ``27,32\xa0доби`` (a no-break space before a unit).
 
     >>> from gyrolab.core.units import Q_
-    >>> quantity_text(Q_(-4.1064, "deg")), quantity_text(Q_(433, "day")), quantity_text(Q_(2.5e-7, "s"), digits=2), quantity_text(Q_(2, "t"), digits=2)
+    >>> (
+    ...     quantity_text(Q_(-4.1064, "deg")),
+    ...     quantity_text(Q_(433, "day")),
+    ...     quantity_text(Q_(2.5e-7, "s"), digits=2),
+    ...     quantity_text(Q_(2, "t"), digits=2),
+    ... )
     ('−4,106°', '433\xa0доби', '2,5·10⁻⁷\xa0с', '2,0\xa0т')
     """
     if unit is not None:

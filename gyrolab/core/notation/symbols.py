@@ -235,7 +235,10 @@ def symbol_names(expr) -> dict:
     r"""``symbol_names`` for sympy's ``latex``: every free symbol of ``expr`` as the book writes it.
 
     >>> import sympy as sp
-    >>> sp.latex(sp.Symbol("alpha_dot") * sp.Symbol("omega_pr"), symbol_names=symbol_names(sp.Symbol("alpha_dot") * sp.Symbol("omega_pr")))
+    >>> sp.latex(
+    ...     sp.Symbol("alpha_dot") * sp.Symbol("omega_pr"),
+    ...     symbol_names=symbol_names(sp.Symbol("alpha_dot") * sp.Symbol("omega_pr")),
+    ... )
     '\\dot{\\alpha} \\omega_{\\text{pr}}'
     """
     return {s: symbol_latex(s.name) for s in getattr(expr, "free_symbols", ()) if isinstance(s, sp.Symbol)}

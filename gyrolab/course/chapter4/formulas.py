@@ -15,9 +15,13 @@ one (``*_printed``) and the text erratum is proved by :mod:`gyrolab.course.chapt
 Examples
 --------
 >>> from gyrolab.core.units import Q_
->>> gyropendulum_slow_frequency.evaluate(m=Q_(0.5, "kg"), g_pl=Q_(9.8062, "m/s^2"), l=Q_(2, "cm"), H=Q_(1.5708, "N*m*s"))
+>>> gyropendulum_slow_frequency.evaluate(
+...     m=Q_(0.5, "kg"), g_pl=Q_(9.8062, "m/s^2"), l=Q_(2, "cm"), H=Q_(1.5708, "N*m*s")
+... )
 <Quantity(0.06242806..., 'radian / second')>
->>> compass_velocity_error.evaluate(V_N=Q_(60, "km/h"), R_pl=Q_(6378, "km"), omega_pl=Q_(7.292e-5, "rad/s"), varphi_g=Q_(95, "deg"))
+>>> compass_velocity_error.evaluate(
+...     V_N=Q_(60, "km/h"), R_pl=Q_(6378, "km"), omega_pl=Q_(7.292e-5, "rad/s"), varphi_g=Q_(95, "deg")
+... )
 Traceback (most recent call last):
 ...
 ValueError: formula beta^* (4.16): varphi_g = 95 deg is not allowed; it needs a latitude strictly between −90° and 90°

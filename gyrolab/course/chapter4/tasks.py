@@ -323,7 +323,8 @@ _DRY_FRICTION_ERROR = Formula(
     "delta",
     sp.Symbol("M_f") / (S.m * S.g_pl * S.l),
     "rad",
-    description_uk=r"застійна зона від моменту сухого тертя $M_f$: маятниковий момент $mgl\,\delta$ має його переважити",
+    description_uk=r"застійна зона від моменту сухого тертя $M_f$: маятниковий момент $mgl\,\delta$ має його "
+    r"переважити",
     section="4.2.2",
     domain=(*_PENDULUM_POSITIVE, ("M_f", "nonnegative")),
 )

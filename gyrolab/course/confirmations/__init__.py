@@ -61,7 +61,14 @@ def general(value: float, digits: int = 6) -> str:
     a power of ten outside [0.01, 10⁵), as every view of gyrolab writes one
     (:func:`gyrolab.core.notation.numbers.significant`).
 
-    >>> general(0.00018, 2), general(0.0054, 2), general(0.021, 2), general(25776.2, 5), general(1.797e22, 4), general(2.0, 5)
+    >>> (
+    ...     general(0.00018, 2),
+    ...     general(0.0054, 2),
+    ...     general(0.021, 2),
+    ...     general(25776.2, 5),
+    ...     general(1.797e22, 4),
+    ...     general(2.0, 5),
+    ... )
     ('1.8e-04', '5.4e-03', '0.021', '25776', '1.797e+22', '2')
     """
     x = float(value)
@@ -83,7 +90,12 @@ def number(value: float, spec: str = ".4g", noun: str = "") -> str:
     A general spec (``".4g"``, ``"g"``) follows :func:`general`: small and large magnitudes always with a power of ten,
     so one table never mixes ``0,00018`` with ``1,8·10⁻⁴``.
 
-    >>> number(1.96928, ".4g"), NUMBER.findall("у " + number(0.00038, ".2g") + " рад/с"), number(5, "02d"), number(1.5, "g", "раз")
+    >>> (
+    ...     number(1.96928, ".4g"),
+    ...     NUMBER.findall("у " + number(0.00038, ".2g") + " рад/с"),
+    ...     number(5, "02d"),
+    ...     number(1.5, "g", "раз"),
+    ... )
     ('⟦1.969⟧', [('3.8e-04', '')], '⟦05⟧', '⟦1.5|раз⟧')
     """
     found = _GENERAL.fullmatch(spec)

@@ -21,10 +21,36 @@ Examples
 >>> record = seal(record)
 >>> len(record["id"]), check_assignment(record) is record
 (16, True)
->>> nb = {"metadata": {"gyrolab": {"format": 1, "kind": "personal", "assignment": record["id"], "chapter": 1,
-...       "student": {"number": 1, "id": "KV-01", "name": "Коваль Анна"}, "tasks": {"1.3": "solid_ball"}}},
-...       "cells": [{"cell_type": "code", "outputs": [{"output_type": "display_data", "data": {ANSWERS_MIME:
-...       {"format": 1, "task": "1.3", "variant": "solid_ball", "answers": {"T": {"typed": "0,07 Дж", "status": "right"}}}}}]}]}
+>>> nb = {
+...     "metadata": {
+...         "gyrolab": {
+...             "format": 1,
+...             "kind": "personal",
+...             "assignment": record["id"],
+...             "chapter": 1,
+...             "student": {"number": 1, "id": "KV-01", "name": "Коваль Анна"},
+...             "tasks": {"1.3": "solid_ball"},
+...         }
+...     },
+...     "cells": [
+...         {
+...             "cell_type": "code",
+...             "outputs": [
+...                 {
+...                     "output_type": "display_data",
+...                     "data": {
+...                         ANSWERS_MIME: {
+...                             "format": 1,
+...                             "task": "1.3",
+...                             "variant": "solid_ball",
+...                             "answers": {"T": {"typed": "0,07 Дж", "status": "right"}},
+...                         }
+...                     },
+...                 }
+...             ],
+...         }
+...     ],
+... }
 >>> notebook_identity(nb)["student"]["id"]
 'KV-01'
 >>> [(r["task"], sorted(r["answers"])) for r in answer_records(nb)[0]]

@@ -77,7 +77,10 @@ def spreadsheet_safe(cell: str) -> str:
     (or their full-width forms) gets a leading apostrophe (OWASP's advice); a plain number is left alone.
     So does text that starts with an apostrophe, so that :func:`spreadsheet_value` can undo it.
 
-    >>> [spreadsheet_safe(c) for c in ("=HYPERLINK(\\"x\\")", "@SUM(A1)", "-sin(beta)", "-0.5", "+1e-3", "-6,24E-02", "Коваль", "'a")]
+    >>> [
+    ...     spreadsheet_safe(c)
+    ...     for c in ("=HYPERLINK(\\"x\\")", "@SUM(A1)", "-sin(beta)", "-0.5", "+1e-3", "-6,24E-02", "Коваль", "'a")
+    ... ]
     ['\\'=HYPERLINK("x")', "'@SUM(A1)", "'-sin(beta)", '-0.5', '+1e-3', '-6,24E-02', 'Коваль', "''a"]
     """
     if cell.startswith("'") or (cell.startswith(_FORMULA_START) and not _NUMBER.fullmatch(cell)):

@@ -55,7 +55,9 @@ Examples
 ['title', 'setup', 'task', 'given', 'work', '(student)', '(student)', 'check-hint', 'check']
 >>> print(nb.cells[3].source.splitlines()[1])
 J = Q_(0.0005, "kg*m^2")  # осьовий момент інерції: 5·10⁻⁴\xa0кг·м²
->>> nb.cells[-1].source == f'self_check("2.12", variant="{a.variant(0, "2.12")}", fixed=True, notebook="chapter2.ipynb")'
+>>> nb.cells[
+...     -1
+... ].source == f'self_check("2.12", variant="{a.variant(0, "2.12")}", fixed=True, notebook="chapter2.ipynb")'
 True
 """
 

@@ -162,7 +162,10 @@ def given_quantity(g: Given) -> str:
     ``6,6738·10⁻¹¹\xa0м³·кг⁻¹·с⁻²``.
 
     >>> from gyrolab.core.units import Q_
-    >>> given_quantity(Given("n", "частота обертання", Q_(40000, "rpm"))), given_quantity(Given("phi", "широта", Q_(90, "deg")))
+    >>> (
+    ...     given_quantity(Given("n", "частота обертання", Q_(40000, "rpm"))),
+    ...     given_quantity(Given("phi", "широта", Q_(90, "deg"))),
+    ... )
     ('40\xa0000\xa0об/хв', '90°')
     """
     return g.value_text()
@@ -173,7 +176,9 @@ def given_text(g: Given) -> str:
     :func:`given_quantity`: ``γ = 6,674·10⁻¹¹ м³·кг⁻¹·с⁻²``.
 
     >>> from gyrolab.core.units import Q_
-    >>> given_text(Given("gamma", "гравітаційна стала", Q_(6.6738e-11, "m^3/(kg*s^2)"), digits=5))  # as its table prints it
+    >>> given_text(
+    ...     Given("gamma", "гравітаційна стала", Q_(6.6738e-11, "m^3/(kg*s^2)"), digits=5)
+    ... )  # as its table prints it
     'γ = 6,6738·10⁻¹¹\xa0м³·кг⁻¹·с⁻²'
     """
     return f"{symbol(g.symbol).text} = {given_quantity(g)}"

@@ -187,10 +187,10 @@ def _precision_text(answer: Answer, reference_: PrintedNumber, significant: int)
     if not isinstance(answer.printed, PrintedNumber):
         return f"точність — {counted(significant, 'значуща цифра')}"
     step = reference_.ulp * unit_quantity(answer.unit)
-    return (
-        "точність — "
-        f"{reader_quantity(significant_text(float(step.magnitude), 1, trim=True), str(step.units), answer.quantity_unit)}, як у відповіді практикуму"
+    shown = reader_quantity(
+        significant_text(float(step.magnitude), 1, trim=True), str(step.units), answer.quantity_unit
     )
+    return f"точність — {shown}, як у відповіді практикуму"
 
 
 def _hint(ratio: float) -> str:
@@ -272,7 +272,8 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
         return CheckResult(
             False,
             "book_erratum",
-            "Так надруковано в практикумі, але там помилка. Перерахуйте уважно.",  # the id and cause would give the value away
+            # the id and cause would give the value away
+            "Так надруковано в практикумі, але там помилка. Перерахуйте уважно.",
         )
     return CheckResult(False, "wrong", "Неправильно." + _hint(value / ours if ours else math.nan))
 
