@@ -140,7 +140,8 @@ import time
 t = time.perf_counter()
 from gyrolab.course.chapter2.derivations import SEQUENCES_TABLE_2_2, SEQUENCES_TABLE_2_3
 from gyrolab.mechanics.rotations import GIMBAL, RotationSequence, matrix_trig_zero
-sequences = [RotationSequence.from_names(*n) for n in (*SEQUENCES_TABLE_2_2.values(), *SEQUENCES_TABLE_2_3.values())] + [GIMBAL]
+sequences = [RotationSequence.from_names(*n) for n in (*SEQUENCES_TABLE_2_2.values(), \
+*SEQUENCES_TABLE_2_3.values())] + [GIMBAL]
 for s in sequences:
     assert matrix_trig_zero(s.dcm - s.dcm_spherical)
     for frame in (0, 1, 2, 3):

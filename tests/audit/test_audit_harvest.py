@@ -27,12 +27,14 @@ PAGE = """<html lang="uk"><head><title>Розділ 9</title><style>.x { content
 <script>var s = "Рівняння лагранжа";</script></head><body>
 <a class="skip-link" href="#main">Skip to main content</a>
 <h2>Задача 9.1<a class="headerlink" href="#z" title="Link to this heading">#</a></h2>
-<div class="cell docutils container"><div class="cell_input docutils container"><pre>x = H*u_m**2  # 54 надрукованих відповідей</pre></div>
+<div class="cell docutils container">\
+<div class="cell_input docutils container"><pre>x = H*u_m**2  # 54 надрукованих відповідей</pre></div>
 <div class="cell_output docutils container"><div class="gl-switch docutils container">
 <div class="gl-variant gl-variant-shown docutils container"><p>Період: 25 772 років</p></div>
 <div class="gl-variant docutils container"><p>Варіант, що схований: 433 діб і рівняння жильбера</p>
 <img alt="Рисунок: omega_pr" src="../_images/x.png"></div></div>
-<div class="output text_plain highlight-myst-ansi notranslate"><div class="highlight"><pre>[ 2.9  -0.1 ]</pre></div></div>
+<div class="output text_plain highlight-myst-ansi notranslate">\
+<div class="highlight"><pre>[ 2.9  -0.1 ]</pre></div></div>
 </div></div>
 <p>Формула <span class="math notranslate nohighlight">\\(\\text{False}\\)</span>, а поруч $$ True $$ і \\(\\xi_2\\);
 у тексті ж \\psi і <code class="docutils literal notranslate"><span class="pre">gyrolab/data/x.csv</span></code>,

@@ -46,7 +46,8 @@ CLIPPED_JS = r"""() => {
       a = a.parentElement;
     }
     if (!scrolls && (cutBy || r.right > vw + 1))
-      out.push(e.tagName.toLowerCase() + ' cut by ' + (cutBy || 'the window') + ': ' + (e.textContent || e.getAttribute('src') || '').slice(0, 50));
+      out.push(e.tagName.toLowerCase() + ' cut by ' + (cutBy || 'the window') + ': '
+               + (e.textContent || e.getAttribute('src') || '').slice(0, 50));
   }
   return out;
 }"""
@@ -128,7 +129,8 @@ def inspect(
     report.lang = page.evaluate("document.documentElement.lang")
     report.text = page.evaluate(
         """() => { const main = (document.querySelector('main') || document.body).cloneNode(true);
-                   main.querySelectorAll('div.cell_input, code, script, style, mjx-container, .MathJax').forEach(e => e.remove());
+                   main.querySelectorAll('div.cell_input, code, script, style, mjx-container, .MathJax')
+                       .forEach(e => e.remove());
                    // code shown in prose is code; a cell's printed output is what the reader reads
                    main.querySelectorAll('pre').forEach(e => { if (!e.closest('div.cell_output')) e.remove(); });
                    return main.innerText; }"""
@@ -170,12 +172,14 @@ INTERFACE_JS = r"""() => {
   while ((n = walker.nextNode())) {
     const p = n.parentElement;
     // the article, and the contents' links that repeat its headings (tests/audit reads those as the page's text)
-    if (!p || (article && article.contains(n)) || p.closest('script, style, mjx-container, #search-results ul.search, .toc-entry a, nav.bd-links a')) continue;
+    if (!p || (article && article.contains(n))
+        || p.closest('script, style, mjx-container, #search-results ul.search, .toc-entry a, nav.bd-links a')) continue;
     let t = n.textContent;
     if (p.closest('noscript')) t = new DOMParser().parseFromString(t, 'text/html').body.textContent;
     if (t.trim()) out.push(t.trim());
   }
-  for (const e of document.querySelectorAll('[title], [aria-label], [placeholder], [data-bs-title], [data-tooltip], [aria-description]'))
+  for (const e of document.querySelectorAll(
+      '[title], [aria-label], [placeholder], [data-bs-title], [data-tooltip], [aria-description]'))
     for (const a of ['title', 'aria-label', 'placeholder', 'data-bs-title', 'data-tooltip', 'aria-description']) {
       const v = e.getAttribute(a);
       if (v && v.trim()) out.push(v.trim());

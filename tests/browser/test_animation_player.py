@@ -183,10 +183,12 @@ def test_nothing_overflows_a_phone(chromium, page_url):
     page.wait_for_timeout(200)
     wide = page.evaluate("""() => {
         const vw = document.documentElement.clientWidth, out = [];
-        if (document.documentElement.scrollWidth > vw) out.push('page scrolls sideways: ' + document.documentElement.scrollWidth);
+        if (document.documentElement.scrollWidth > vw)
+            out.push('page scrolls sideways: ' + document.documentElement.scrollWidth);
         for (const e of document.querySelectorAll('.gl-anim, .gl-anim *')) {
             const r = e.getBoundingClientRect();
-            if (r.width && r.right > vw + 0.5) out.push(e.tagName + '.' + e.className + ' ends at ' + Math.round(r.right));
+            if (r.width && r.right > vw + 0.5)
+                out.push(e.tagName + '.' + e.className + ' ends at ' + Math.round(r.right));
         }
         return out;
     }""")

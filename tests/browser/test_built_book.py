@@ -139,10 +139,12 @@ FIGURES_JS = r"""() => {
   for (const img of (document.querySelector('main') || document.body).querySelectorAll('img')) {
     const alt = (img.getAttribute('alt') || '').trim(), src = img.getAttribute('src') || '';
     // a path or an image file's name (a unit like «об/хв» in a variant's label is words, not a path)
-    if (!alt || /(^|\s)(\.\.?\/|\/|_images\/)|\\|\.(png|jpe?g|svg|gif)\b|^[0-9a-f]{16,}/i.test(alt)) out.push('alt is a file name or empty: ' + src.slice(-40));
+    if (!alt || /(^|\s)(\.\.?\/|\/|_images\/)|\\|\.(png|jpe?g|svg|gif)\b|^[0-9a-f]{16,}/i.test(alt))
+      out.push('alt is a file name or empty: ' + src.slice(-40));
     const figure = img.closest('figure'), caption = figure && figure.querySelector('figcaption');
     if (!figure) out.push('not in a <figure>: ' + src.slice(-40));
-    else if (!caption || !/^Рис\.\u00a0\d+\.\d+\. /.test(caption.textContent.trim())) out.push('no «Рис. N.k.» caption: ' + src.slice(-40));
+    else if (!caption || !/^Рис\.\u00a0\d+\.\d+\. /.test(caption.textContent.trim()))
+      out.push('no «Рис. N.k.» caption: ' + src.slice(-40));
   }
   return out;
 }"""
@@ -245,8 +247,10 @@ def test_the_sharpness_check_catches_a_1x_figure(static_context):
 
 
 # --- variants switch without a kernel (issue 18, item 1) -----------------------------------------------------
-SHOWN_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`)).map(select => {
-  const shown = Array.from(select.closest('.gl-switch').children).filter(el => el.classList.contains('gl-variant') && el.offsetParent !== null);
+SHOWN_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`))
+  .map(select => {
+  const shown = Array.from(select.closest('.gl-switch').children)
+    .filter(el => el.classList.contains('gl-variant') && el.offsetParent !== null);
   const img = shown.length === 1 ? shown[0].querySelector('img') : null;
   return {value: select.value, shown: shown.length, text: shown.length === 1 ? shown[0].innerText : '',
           img: img ? img.getAttribute('src') : null, loaded: img ? img.complete && img.naturalWidth > 0 : null,
@@ -273,12 +277,14 @@ def _choose(page, task, label, *, keyboard=False):
     page.wait_for_function(LOADED_JS, arg=task)
 
 
-LOAD_SHOWN_JS = r"""task => document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`).forEach(select => {
+LOAD_SHOWN_JS = r"""task => document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`)
+  .forEach(select => {
   const img = Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img'))[0];
   if (img) img.scrollIntoView();
 })"""
-LOADED_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`)).every(select =>
-  Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img')).every(i => i.complete && i.naturalWidth > 0))"""
+LOADED_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`))
+  .every(select => Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img'))
+    .every(i => i.complete && i.naturalWidth > 0))"""
 
 
 @pytest.mark.parametrize(

@@ -46,7 +46,8 @@ def markdown_escape(text: str) -> str:
 _CSS = """
 body { font-family: "DejaVu Sans", Arial, sans-serif; max-width: 52em; margin: 2em auto; line-height: 1.4; }
 h1 { font-size: 1.4em; } h2 { font-size: 1.15em; margin-top: 1.4em; }
-table { border-collapse: collapse; } td, th { border: 1px solid #999; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }
+table { border-collapse: collapse; } \
+td, th { border: 1px solid #999; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }
 .sheet { page-break-after: always; } .sheet:last-child { page-break-after: auto; }
 .erratum { color: #a00; } code { white-space: pre-wrap; }
 """
