@@ -1,4 +1,5 @@
-"""Profile one notebook's cold run, by hand (not a timed test): python benchmarks/profile_notebook.py chapter2 [--cprofile out.prof]
+"""Profile one notebook's cold run, by hand (not a timed test):
+python benchmarks/profile_notebook.py chapter2 [--cprofile out.prof]
 
 The notebook runs in an in-process IPython kernel (its display hooks, the widgets' comms and the inline backend as
 in a real kernel, which a script from ``nbconvert --to script`` lacks: there the pickers' and views' renderings
@@ -57,7 +58,8 @@ def main() -> None:
         profile.disable()
         profile.dump_stats(args.cprofile)
     print(
-        f"{path.name}: import cell {spent[0][0]:.2f} s CPU, the other {len(cells) - 1} cells {sum(s for s, _, _ in spent[1:]):.2f} s CPU"
+        f"{path.name}: import cell {spent[0][0]:.2f} s CPU, the other {len(cells) - 1} cells "
+        f"{sum(s for s, _, _ in spent[1:]):.2f} s CPU"
     )
     for seconds, k, first_line in sorted(spent[1:], reverse=True)[: args.cells]:
         print(f"{seconds:6.2f} s  cell {k:3d}  {first_line}")

@@ -104,7 +104,8 @@ def test_assign_writes_the_folder(capsys, group_file, tmp_path):
     assert code == 0 and err == ""
     assert out == (
         f"Записано 3 аркуші й персональні блокноти в {out_dir / STUDENTS} (роздати студентам), ключ відповідей і "
-        f"запис завдання — в {out_dir / TEACHER} (залишити собі: його читає python -m gyrolab grade). Задачі: 1.1, 2.12, 2.8; зерно: 7.\n"
+        f"запис завдання — в {out_dir / TEACHER} (залишити собі: його читає python -m gyrolab grade). Задачі: 1.1, "
+        "2.12, 2.8; зерно: 7.\n"
     )
     assert len(list((out_dir / STUDENTS).glob("*.md"))) == 3
     with open(out_dir / TEACHER / "key.csv", encoding="utf-8-sig", newline="") as f:
@@ -175,7 +176,8 @@ def assign(capsys, group, out, *more, seed="7"):
 
 
 def test_assign_overwrite_failing_later_keeps_the_previous_output(capsys, group_file, tmp_path, monkeypatch):
-    """Issue: `assign --overwrite` deleted the old key first, so a later failure left neither the old key nor a new one."""
+    """Issue: `assign --overwrite` deleted the old key first,
+    so a later failure left neither the old key nor a new one."""
     out_dir = tmp_path / "out"
     assert assign(capsys, group_file, out_dir)[0] == 0
     before = snapshot(out_dir)

@@ -81,7 +81,8 @@ def legibility_problems(fig) -> list[str]:
         phone, laptop = shown_px(size, width, PHONE_COLUMN), shown_px(size, width, LAPTOP_COLUMN)
         if phone < PHONE_MIN_PX or laptop < LAPTOP_MIN_PX:
             found.append(
-                f"{t.get_text()!r}: {size:g} pt in a {width:g}-in figure is {phone:.1f} px on a phone, {laptop:.1f} px on a laptop"
+                f"{t.get_text()!r}: {size:g} pt in a {width:g}-in figure is {phone:.1f} px on a phone, "
+                f"{laptop:.1f} px on a laptop"
             )
     return found
 
@@ -118,7 +119,8 @@ def _shown_pngs(result) -> list[bytes]:
 
 @functools.cache
 def book_figures() -> tuple:
-    """``(chapter, cell source, figure, png)`` of every figure the book's chapters show, every variant of every picker."""
+    """``(chapter, cell source, figure, png)`` of every figure the book's chapters show,
+    every variant of every picker."""
     drawn, out = [], []
     real_png_of = figures.png_of
 
@@ -203,7 +205,8 @@ def test_every_figure_is_sharp_at_twice_its_displayed_size():
 
 
 # --- the checks can fail ------------------------------------------------------------------------------------------
-#: Texts of the figures as they were (shared/reviews/reader-2026-12.md, editor-2026-12.md), by the check that fails them.
+#: Texts of the figures as they were (shared/reviews/reader-2026-12.md, editor-2026-12.md), by the check that fails
+#: them.
 PLANTED = {
     "decimal point": ["0.0002", "J = 0.0005", "Δt = 0.001 с", "$J = 0.5$"],
     "e-notation": ["λ +2.0e-03", "ω +2,2e-12", "1e-4", r"$\mathdefault{2\times10^{1}}$"],

@@ -110,8 +110,8 @@ def test_the_check_finds_programmer_notation_and_spares_references():
         "decimal point",
     ]
     spared = (
-        "Задача 2.12 — варіант 1; період (1.3.1), (1.3.4, виправлено), (4.2*), (1.1 е)): 2,006 с; задачі 1.1, 2.12 і 2.16; "
-        "п. 2.3.2; A-1.1-earth-T, T-4.4-J2; $2{,}006 \\cdot 10^{-4}\\ \\text{Дж}$; 7,955·10²⁹ кг·м²/с; J2000.0"
+        "Задача 2.12 — варіант 1; період (1.3.1), (1.3.4, виправлено), (4.2*), (1.1 е)): 2,006 с; задачі 1.1, 2.12 і "
+        "2.16; п. 2.3.2; A-1.1-earth-T, T-4.4-J2; $2{,}006 \\cdot 10^{-4}\\ \\text{Дж}$; 7,955·10²⁹ кг·м²/с; J2000.0"
     )
     assert problems(spared) == []
     assert [p.split(":")[0] for p in problems('<td title="одиниці: 1.5e3">x</td>', "text/html")] == [
@@ -136,7 +136,8 @@ def solutions():
 
 #: Reader-facing text written by a layer below present, with a decimal point or e-notation still in it, by where it is
 #: written: (task, the solution's label) → the module that writes it.  Fix it there; then remove it here.
-ELSEWHERE: dict = {}  # the labels the course writes use gyrolab.core.notation.numbers too (2.15's period, 4.1's exact roots)
+# the labels the course writes use gyrolab.core.notation.numbers too (2.15's period, 4.1's exact roots)
+ELSEWHERE: dict = {}
 
 
 def _without_labels(shown: str, solution, known: set) -> str:

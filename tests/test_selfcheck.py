@@ -156,7 +156,8 @@ def test_our_answer_typed_back_is_right(task_id, variant, answer):
     smaller=st.booleans(),
 )
 def test_a_value_beyond_the_precision_is_wrong(i, factor, smaller):
-    """Off by more than the last digit of the reference (the key's text, at 4 digits where nothing is printed): wrong."""
+    """Off by more than the last digit of the reference (the key's text, at 4 digits where nothing is printed):
+    wrong."""
     task_id, variant, answer = NUMERIC[i]
     reference = PrintedNumber.parse(answer.ours_text)
     value = magnitude_in(answer.ours, answer.unit) * (1 / factor if smaller else factor)
@@ -330,7 +331,8 @@ def _read_as_sympy_did(text, symbols):
 
 def _small_expressions():
     # sympy's parser is unbounded: no towers here, and exponents up to 3 (nested powers of numbers stay small).
-    # No decimals: sympy evaluated sin(0.5) or 2**0.5 in floating point (and nsimplify guessed a fraction); we are exact.
+    # No decimals: sympy evaluated sin(0.5) or 2**0.5 in floating point (and nsimplify guessed a fraction); we are
+    # exact.
     leaves = st.sampled_from(["alpha", "β", "gamma", "2", "3", "12", "pi", "(β)", "1/2"])
     exponents = st.sampled_from(["2", "3", "-1", "(1/2)", "(-2)", "+2", "(2/3)"])
 
@@ -448,7 +450,8 @@ def test_widget_shows_and_reraises_exceptions(monkeypatch):
     assert isinstance(box.error, RuntimeError) and "checker broke" in shown(box) and "Помилка" in shown(box)
     box.output.outputs = ()
     box.error = None
-    # the button's handler re-raises too; ipywidgets' dispatcher then reports it (a traceback in a kernel, a log record here)
+    # the button's handler re-raises too; ipywidgets' dispatcher then reports it (a traceback in a kernel, a log record
+    # here)
     box.button.click()
     assert isinstance(box.error, RuntimeError) and "checker broke" in shown(box)
     (handler,) = box.button._click_handlers.callbacks

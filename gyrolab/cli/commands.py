@@ -14,8 +14,8 @@
   solutions, with self-checks (:mod:`gyrolab.teach.passes.student_edition`);
 * ``grade SUBMISSIONS --assignment DIR --out DIR [--answers FORM.csv] [--overwrite]`` — the submitted personal
   notebooks (and answer forms) judged against the assignment (:mod:`gyrolab.teach.grading.grade`): ``gradebook.csv``,
-  ``gradebook.html`` and a feedback file per student in ``DIR`` (:mod:`gyrolab.teach.grading.gradebook`); every file that
-  could not be graded, and why, is a line of the report (status 0 all the same);
+  ``gradebook.html`` and a feedback file per student in ``DIR`` (:mod:`gyrolab.teach.grading.gradebook`); every file
+  that could not be graded, and why, is a line of the report (status 0 all the same);
 * ``cache [--clear]`` — where the derivation cache is and what it holds, or empty it
   (:mod:`gyrolab.core.cache`).
 
@@ -115,8 +115,8 @@ def build_parser() -> argparse.ArgumentParser:
     solve = commands.add_parser(
         "solve",
         help="покроковий розв’язок одного варіанта задачі",
-        description="Показати покроковий розв’язок одного варіанта задачі: дані, кроки, результати й поруч — відповіді, "
-        "надруковані в практикумі.",
+        description="Показати покроковий розв’язок одного варіанта задачі: дані, кроки, результати й поруч — "
+        "відповіді, надруковані в практикумі.",
     )
     solve.add_argument("task", metavar="ЗАДАЧА", help="номер задачі, наприклад 2.12")
     solve.add_argument(
@@ -129,10 +129,11 @@ def build_parser() -> argparse.ArgumentParser:
     formula = commands.add_parser(
         "formula",
         help="пронумерована формула практикуму або запис опорного конспекту",
-        description="Показати одне пронумероване рівняння практикуму (наприклад, 4.9) або один запис опорного конспекту "
-        "(за ключем, наприклад СЗГ): співвідношення, одиницю, допустимі значення й умову, де його наведено в книжці й у яких "
-        "задачах застосовано; з --list — увесь покажчик.",
-        epilog="Деякі номери практикум друкує у двох розділах: тоді показано обидва записи, якщо --section не вибирає один.",
+        description="Показати одне пронумероване рівняння практикуму (наприклад, 4.9) або один запис опорного "
+        "конспекту (за ключем, наприклад СЗГ): співвідношення, одиницю, допустимі значення й умову, де його наведено "
+        "в книжці й у яких задачах застосовано; з --list — увесь покажчик.",
+        epilog="Деякі номери практикум друкує у двох розділах: тоді показано обидва записи, якщо --section не "
+        "вибирає один.",
     )
     which = formula.add_mutually_exclusive_group(required=True)
     which.add_argument(
@@ -156,16 +157,17 @@ def build_parser() -> argparse.ArgumentParser:
     assign = commands.add_parser(
         "assign",
         help="розподілити варіанти в групі; записати аркуші й ключ відповідей",
-        description="Дати кожному студентові зі списку групи по одному варіанту кожної задачі (рівномірно; сусіди за списком "
-        "мають різні варіанти; те саме зерно дає той самий розподіл) і записати в ТЕКУ дві теки: ТЕКА/для_студентів, щоб "
-        "роздати, — аркуш кожного студента (HTML і Markdown, без відповідей), усі аркуші в одному файлі sheets.html для друку "
-        "й персональні блокноти; ТЕКА/для_викладача, щоб залишити собі, — ключ відповідей (key.csv, key.html), таблицю "
-        "варіантів (variants.csv) і запис завдання (assignment.json), який читає команда 'grade'.",
-        epilog="ГРУПА — файл CSV: у першому рядку назви стовпців, серед них стовпець імен (ПІБ, ім’я або студент) і/або "
-        "стовпець ідентифікаторів (ID, номер або №), розділені комами, крапками з комою чи табуляцією; далі по одному "
-        "студентові в рядку. ТЕКА не може бути текою проєкту gyrolab (блокнотів книжки, пакета, тестів…), містити її чи "
-        "лежати в ній. Усе записується спершу окремо й переноситься в ТЕКУ наприкінці: якщо станеться помилка, ТЕКА "
-        "залишиться такою, як була.",
+        description="Дати кожному студентові зі списку групи по одному варіанту кожної задачі (рівномірно; сусіди за "
+        "списком мають різні варіанти; те саме зерно дає той самий розподіл) і записати в ТЕКУ дві теки: "
+        "ТЕКА/для_студентів, щоб роздати, — аркуш кожного студента (HTML і Markdown, без відповідей), усі аркуші в "
+        "одному файлі sheets.html для друку й персональні блокноти; ТЕКА/для_викладача, щоб залишити собі, — ключ "
+        "відповідей (key.csv, key.html), таблицю варіантів (variants.csv) і запис завдання (assignment.json), який "
+        "читає команда 'grade'.",
+        epilog="ГРУПА — файл CSV: у першому рядку назви стовпців, серед них стовпець імен (ПІБ, ім’я або студент) "
+        "і/або стовпець ідентифікаторів (ID, номер або №), розділені комами, крапками з комою чи табуляцією; далі по "
+        "одному студентові в рядку. ТЕКА не може бути текою проєкту gyrolab (блокнотів книжки, пакета, тестів…), "
+        "містити її чи лежати в ній. Усе записується спершу окремо й переноситься в ТЕКУ наприкінці: якщо станеться "
+        "помилка, ТЕКА залишиться такою, як була.",
     )
     assign.add_argument("group", metavar="ГРУПА", help="список групи (CSV)")
     assign.add_argument(
@@ -196,9 +198,9 @@ def build_parser() -> argparse.ArgumentParser:
     student = commands.add_parser(
         "student-edition",
         help="записати блокноти розділів без розв’язків, із самоперевіркою",
-        description="Записати студентське видання блокнотів розділів: клітинки з розв’язками вилучено, на їхньому місці — "
-        "самоперевірка, виводів немає; видання не записується, якщо хоч одна відповідь залишилася б видимою. ТЕКА не може "
-        "бути текою проєкту, містити її чи лежати в ній (блокноти книжки — це блокноти викладача).",
+        description="Записати студентське видання блокнотів розділів: клітинки з розв’язками вилучено, на їхньому "
+        "місці — самоперевірка, виводів немає; видання не записується, якщо хоч одна відповідь залишилася б видимою. "
+        "ТЕКА не може бути текою проєкту, містити її чи лежати в ній (блокноти книжки — це блокноти викладача).",
     )
     student.add_argument(
         "--out",
@@ -217,17 +219,17 @@ def build_parser() -> argparse.ArgumentParser:
     grade = commands.add_parser(
         "grade",
         help="оцінити здані блокноти; записати журнал оцінок і відгуки",
-        description="Оцінити персональні блокноти, які здали студенти (і форми відповідей): кожен блокнот зіставляється зі "
-        "студентом за його метаданими, ніколи — за назвою файлу, і кожну відповідь, записану самоперевіркою, перевіряється "
-        "наново для варіанта цього студента. У ТЕКУ записуються gradebook.csv (рядок на студента, стовпець на задачу, сума; "
-        "крапка з комою, UTF-8 з BOM — для електронної таблиці й імпорту оцінок у Moodle), gradebook.html (таблиця й перелік "
-        "проблем) і відгуки/ — відгук кожному студентові: що правильно і що повторити, без правильних значень. Блокноти "
-        "читаються як дані: нічого в них не виконується.",
-        epilog="ЗДАНІ — тека: кожен файл .ipynb у ній — блокнот. Форми відповідей (CSV зі стовпцями ПІБ і/або ID, задача, "
-        "величина, відповідь і, за бажання, варіант; роздільник — кома або крапка з комою) подавайте окремо параметром "
-        "--answers: CSV серед зданих файлів не читається. Файл, який не вдалося оцінити (непрочитний, не блокнот, іншого "
-        "завдання, невідомого студента, дублікат…), названо в підсумку й у gradebook.html, а решту оцінено: код завершення 0. "
-        "ТЕКА не може бути текою ЗДАНІ, лежати в ній чи бути текою проєкту.",
+        description="Оцінити персональні блокноти, які здали студенти (і форми відповідей): кожен блокнот "
+        "зіставляється зі студентом за його метаданими, ніколи — за назвою файлу, і кожну відповідь, записану "
+        "самоперевіркою, перевіряється наново для варіанта цього студента. У ТЕКУ записуються gradebook.csv (рядок "
+        "на студента, стовпець на задачу, сума; крапка з комою, UTF-8 з BOM — для електронної таблиці й імпорту "
+        "оцінок у Moodle), gradebook.html (таблиця й перелік проблем) і відгуки/ — відгук кожному студентові: що "
+        "правильно і що повторити, без правильних значень. Блокноти читаються як дані: нічого в них не виконується.",
+        epilog="ЗДАНІ — тека: кожен файл .ipynb у ній — блокнот. Форми відповідей (CSV зі стовпцями ПІБ і/або ID, "
+        "задача, величина, відповідь і, за бажання, варіант; роздільник — кома або крапка з комою) подавайте окремо "
+        "параметром --answers: CSV серед зданих файлів не читається. Файл, який не вдалося оцінити (непрочитний, не "
+        "блокнот, іншого завдання, невідомого студента, дублікат…), названо в підсумку й у gradebook.html, а решту "
+        "оцінено: код завершення 0. ТЕКА не може бути текою ЗДАНІ, лежати в ній чи бути текою проєкту.",
     )
     grade.add_argument("submissions", metavar="ЗДАНІ", help="тека зданих блокнотів")
     grade.add_argument(
@@ -261,8 +263,8 @@ def build_parser() -> argparse.ArgumentParser:
     cache_command = commands.add_parser(
         "cache",
         help="показати або очистити кеш виведень",
-        description="Показати, де лежить кеш виведень (змінні середовища GYROLAB_CACHE_DIR і GYROLAB_CACHE=off) і що в ньому; "
-        "--clear вилучає всі збережені виведення.",
+        description="Показати, де лежить кеш виведень (змінні середовища GYROLAB_CACHE_DIR і GYROLAB_CACHE=off) і що "
+        "в ньому; --clear вилучає всі збережені виведення.",
     )
     cache_command.add_argument("--clear", action="store_true", help="вилучити всі збережені виведення")
     return parser
@@ -339,7 +341,8 @@ def _relation(f) -> str:
 
 
 def _formula_lines(f, several: bool) -> list[str]:
-    """A formula of an entry; its tasks only when the entry has ``several`` formulas (else the entry's line says them)."""
+    """A formula of an entry; its tasks only when the entry has ``several`` formulas (else the
+    entry's line says them)."""
     lines = [
         f"  {_relation(f)}",
         f"    що це: {_text(f.description_uk) or 'не описано'}",
@@ -383,7 +386,8 @@ def _entry_lines(entry, code: bool = False) -> list[str]:
 
 
 def _entries(number: str):
-    """The entries of an equation number or a formula-sheet key, or a ``ValueError`` in Ukrainian naming those there are."""
+    """The entries of an equation number or a formula-sheet key,
+    or a ``ValueError`` in Ukrainian naming those there are."""
     try:
         return index.entries(number)
     except ValueError:
@@ -448,7 +452,8 @@ def _formula_list(out, code: bool = False) -> None:
             what = f"реалізація: {_implementation(e, code)}" if e.implemented_by else "реалізації в gyrolab немає"
         again = f"; номер також у §{', §'.join(e.reused_in)}" if e.reused_in else ""
         print(
-            f"({e.number}) §{e.section} — {_text(e.description_uk)}; {what}{again}; задачі: {', '.join(index.tasks_using(e)) or '—'}",
+            f"({e.number}) §{e.section} — {_text(e.description_uk)}; {what}{again}; задачі: "
+            f"{', '.join(index.tasks_using(e)) or '—'}",
             file=out,
         )
     print(f"Опорний конспект: записи без номерів, за ключами ({counted(len(sheet), 'запис')})", file=out)
@@ -497,9 +502,10 @@ def _assign(args, out) -> None:
     write_assignment(assignment, args.out, overwrite=args.overwrite, progress=progress)
     sheets = counted(len(students), "аркуш")
     print(
-        f"Записано {sheets} {'й' if sheets[-1] in _VOWELS else 'і'} персональні блокноти в {_shown_path(os.path.join(args.out, STUDENTS_FOLDER))} "
-        f"(роздати студентам), ключ відповідей і запис завдання — в {_shown_path(os.path.join(args.out, TEACHER_FOLDER))} "
-        f"(залишити собі: його читає {PROG} grade). Задачі: {', '.join(t.id for t in assignment.tasks)}; зерно: {args.seed}.",
+        f"Записано {sheets} {'й' if sheets[-1] in _VOWELS else 'і'} персональні блокноти в "
+        f"{_shown_path(os.path.join(args.out, STUDENTS_FOLDER))} (роздати студентам), ключ відповідей і запис "
+        f"завдання — в {_shown_path(os.path.join(args.out, TEACHER_FOLDER))} (залишити собі: його читає {PROG} "
+        f"grade). Задачі: {', '.join(t.id for t in assignment.tasks)}; зерно: {args.seed}.",
         file=out,
     )
 
@@ -525,8 +531,9 @@ def _grade(args, out) -> None:
     submitted = sum(s.submitted for s in book.students)
     n = len(book.students)
     print(
-        f"Оцінено завдання {book.assignment}: у журналі {counted(n, 'студент')}, відповіді надіслали — {grouped(str(submitted))}. "
-        f"Записано gradebook.csv, gradebook.html і {counted(n, 'файл')} відгуків у {_shown_path(args.out)}.",
+        f"Оцінено завдання {book.assignment}: у журналі {counted(n, 'студент')}, відповіді надіслали — "
+        f"{grouped(str(submitted))}. Записано gradebook.csv, gradebook.html і {counted(n, 'файл')} відгуків у "
+        f"{_shown_path(args.out)}.",
         file=out,
     )
     if book.problems:

@@ -82,13 +82,15 @@ def compare_solution(task: Task, solution) -> list[Comparison]:
         rows.append(Comparison(task.id, solution.variant, q.name, unit, printed, ours, erratum, problem))
     for quantity, e in errata.items():
         raise AnswerMismatch(
-            f"erratum {e.id} names task {task.id} variant {solution.variant!r} quantity {quantity!r}, which has no printed answer"
+            f"erratum {e.id} names task {task.id} variant {solution.variant!r} quantity {quantity!r}, which "
+            "has no printed answer"
         )
     return rows
 
 
 def compare_task(task: Task) -> list[Comparison]:
-    """Compare every printed answer of ``task`` with our solutions (no exception on a mismatch: see :func:`verify_task`)."""
+    """Compare every printed answer of ``task`` with our solutions (no exception on a mismatch:
+    see :func:`verify_task`)."""
     answered = task.printed_answers()
     for e in answer_errata():
         if e.task == task.id and e.variant not in answered:
@@ -107,7 +109,8 @@ def verify_task(task: Task) -> list[Comparison]:
         for r in bad:
             why = r.erratum_problem or "no erratum explains it"
             lines.append(
-                f"task {r.task} {r.variant} {r.quantity}: printed {r.printed.text}, ours {r.ours_text} [{r.unit}] — {r.status}: {why}"
+                f"task {r.task} {r.variant} {r.quantity}: printed {r.printed.text}, ours {r.ours_text} "
+                f"[{r.unit}] — {r.status}: {why}"
             )
         raise AnswerMismatch("\n".join(lines))
     return rows

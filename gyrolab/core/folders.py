@@ -218,7 +218,8 @@ def _read_manifest(folder: Path) -> dict[str, dict] | None:
 
 
 def _manifest_what(folder: Path) -> str:
-    """Which command wrote the output folder (its manifest's ``what``), read after :func:`_read_manifest` accepted it."""
+    """Which command wrote the output folder (its manifest's ``what``),
+    read after :func:`_read_manifest` accepted it."""
     what = json.loads((folder / MANIFEST).read_text(encoding="utf-8")).get("what")
     if not isinstance(what, str):
         raise OutputRefused(
@@ -425,7 +426,8 @@ class OutputFolder:
                     folders_seen.add(sub)
                     continue
                 raise OutputRefused(
-                    f"{path} заважає: цього файлу gyrolab не записував; перенесіть його деінде й запустіть команду знову"
+                    f"{path} заважає: цього файлу gyrolab не записував; перенесіть його деінде й запустіть "
+                    "команду знову"
                 )
 
     # ------------------------------------------------------------ the swap
@@ -438,7 +440,8 @@ class OutputFolder:
             "written_by": "gyrolab",
             "format": _FORMAT,
             "what": self.what,
-            "note": "The files gyrolab wrote here. --overwrite replaces only these, only if unchanged, and keeps every other file.",
+            "note": "The files gyrolab wrote here. --overwrite replaces only these, only if unchanged, and keeps "
+            "every other file.",
             "files": self._files,
         }
         try:

@@ -18,7 +18,9 @@ Examples
 Traceback (most recent call last):
 ...
 ValueError: formula T_m (1.3.1) needs g; given: L
->>> Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", section="1.3.1", domain=(("g", "positive"),)).evaluate(L=Q_(1, "m"), g=Q_(-1, "m/s^2"))
+>>> Formula("T_m", 2 * sp.pi * sp.sqrt(L / g), "s", section="1.3.1", domain=(("g", "positive"),)).evaluate(
+...     L=Q_(1, "m"), g=Q_(-1, "m/s^2")
+... )
 Traceback (most recent call last):
 ...
 ValueError: formula T_m (1.3.1): g = -1 m/s² is not allowed; it needs a positive value
@@ -51,7 +53,8 @@ composes the short citation the views print from them:
 >>> Formula("T_m", L / g, "s", "4,9")
 Traceback (most recent call last):
 ...
-ValueError: formula T_m: number '4,9' is not an equation number; the allowed form is N.M as printed (digits and one dot, e.g. '4.9'), or '' for a formula the book does not number
+ValueError: formula T_m: number '4,9' is not an equation number; the allowed form is N.M as printed (digits and one dot,
+e.g. '4.9'), or '' for a formula the book does not number
 """
 
 from __future__ import annotations
@@ -135,7 +138,10 @@ def _check_citation(symbol: str, name: str, value: str, form: re.Pattern, allowe
         if name == "number" and SECTION_NUMBER.fullmatch(value):
             hint = f" (it looks like a section: pass section={value!r})"
         elif name == "number" and TASK_REFERENCE.fullmatch(value):
-            hint = f" (it looks like a task: pass task={value!r}, or note='точно' for an exact form of ({value.rstrip('*')}))"
+            hint = (
+                f" (it looks like a task: pass task={value!r}, or note='точно' for an exact form of "
+                f"({value.rstrip('*')}))"
+            )
         raise ValueError(
             f"formula {symbol}: {name} {value!r} is not {_ARTICLE[name]}; the allowed form is {allowed}{hint}"
         )
@@ -288,13 +294,14 @@ class Formula:
             target, rule = entry
             if rule not in DOMAIN_RULES:
                 raise ValueError(
-                    f"formula {self.symbol}: the domain rule {rule!r} of {target} is not one of {', '.join(DOMAIN_RULES)}"
+                    f"formula {self.symbol}: the domain rule {rule!r} of {target} is not one of "
+                    f"{', '.join(DOMAIN_RULES)}"
                 )
             used = {target} if isinstance(target, str) else {s.name for s in getattr(target, "free_symbols", ())}
             if not isinstance(target, (str, sp.Expr)) or not used or not used <= names:
                 raise ValueError(
-                    f"formula {self.symbol}: a domain entry must name a parameter or an expression of them; got {target!r} "
-                    f"(parameters: {', '.join(sorted(names)) or 'none'})"
+                    f"formula {self.symbol}: a domain entry must name a parameter or an expression of them; got "
+                    f"{target!r} (parameters: {', '.join(sorted(names)) or 'none'})"
                 )
 
     @property
@@ -376,8 +383,8 @@ class Formula:
             result = result.to(self.unit)
         if not all_finite(result):
             raise ValueError(
-                f"{self._label()}: the result {self.symbol} = {result:~P} is not a finite real number at {self._values_text(values)}; "
-                "the values overflow or lie outside where the formula holds"
+                f"{self._label()}: the result {self.symbol} = {result:~P} is not a finite real number at "
+                f"{self._values_text(values)}; the values overflow or lie outside where the formula holds"
             )
         return result
 
@@ -437,11 +444,16 @@ class Formula:
         >>> import sympy as sp
         >>> from gyrolab.core.units import Q_
         >>> L, g, phi = sp.symbols("L g varphi")
-        >>> Formula("T", 2 * sp.pi * sp.sqrt(L / g), "s").substitution_latex({"L": Q_(1, "m"), "g": Q_(9.8062, "m/s^2")})
+        >>> Formula("T", 2 * sp.pi * sp.sqrt(L / g), "s").substitution_latex(
+        ...     {"L": Q_(1, "m"), "g": Q_(9.8062, "m/s^2")}
+        ... )
         '2 \\pi \\sqrt{\\frac{1\\ \\text{м}}{9{,}806\\ \\text{м}/\\text{с}^{2}}}'
         >>> Formula("x", L * sp.sin(phi) - g * L**2, "m").substitution_latex(
-        ...     {"L": Q_(5, "cm"), "g": Q_(-1, "1/m"), "varphi": Q_(0.5, "rad")}, {"L": ("cm", 1, False), "varphi": (None, 4, True)})
-        '- \\left(0{,}05\\ \\text{м}\\right)^{2} \\left(- 1\\ \\text{м}^{-1}\\right) + \\left(0{,}05\\ \\text{м}\\right) \\sin{\\left(0{,}5\\ \\text{рад} \\right)}'
+        ...     {"L": Q_(5, "cm"), "g": Q_(-1, "1/m"), "varphi": Q_(0.5, "rad")},
+        ...     {"L": ("cm", 1, False), "varphi": (None, 4, True)},
+        ... )
+        '- \\left(0{,}05\\ \\text{м}\\right)^{2} \\left(- 1\\ \\text{м}^{-1}\\right) + \\left(0{,}05\\ \\text{м}\\right)
+        \\sin{\\left(0{,}5\\ \\text{рад} \\right)}'
         """
         names, replace = {}, {}
         for s in self.parameters:

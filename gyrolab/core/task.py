@@ -15,7 +15,8 @@ Examples
 >>> get_task("1.1").solve("pluto")
 Traceback (most recent call last):
 ...
-ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, earth, moon, mars, jupiter, saturn, uranus, neptune
+ValueError: task 1.1 has no variant 'pluto'; choose one of: mercury, venus, earth, moon, mars, jupiter, saturn, uranus,
+neptune
 """
 
 from __future__ import annotations
@@ -56,14 +57,17 @@ __all__ = [
 class Given:
     r"""One given datum of a task: symbol, what it is, and its value — written with the digits its source gives.
 
-    ``digits`` is the number of significant digits the task's table prints the datum with (``"0,05"``: one, ``"30 000"``:
-    five); a datum the task states exactly (``None``) is written with at most four, trailing zeros dropped.  ``exact``
-    is a value the task states as a fraction (``"4/7"``), written so.
+    ``digits`` is the number of significant digits the task's table prints the datum with (``"0,05"``: one,
+    ``"30 000"``: five); a datum the task states exactly (``None``) is written with at most four, trailing zeros
+    dropped.  ``exact`` is a value the task states as a fraction (``"4/7"``), written so.
 
     >>> from gyrolab.core.units import Q_
     >>> Given("l", "плече сили", Q_(5, "cm"), "m", digits=1).text(), Given("kappa", "коефіцієнт", Q_(0.4, "")).latex()
     ('l = 0,05\xa0м', '\\kappa = 0{,}4')
-    >>> Given("k", "частка", Q_(4 / 7, ""), exact="4/7").latex(), Given("Delta_t", "тривалість", Q_(1e-3, "s"), "s", digits=1).text()
+    >>> (
+    ...     Given("k", "частка", Q_(4 / 7, ""), exact="4/7").latex(),
+    ...     Given("Delta_t", "тривалість", Q_(1e-3, "s"), "s", digits=1).text(),
+    ... )
     ('k = \\frac{4}{7}', 'Δt = 1·10⁻³\xa0с')
     """
 
@@ -115,18 +119,20 @@ class Step:
         r"""The step in TeX: formula = substitution = result, every number as a reader writes it.
 
         ``written`` says how the solution writes each value (:meth:`Solution.written`; see
-        :meth:`~gyrolab.core.formula.Formula.substitution_latex`).  A formula that is one of its parameters under another
-        name is a conversion.  One whose factor is a simple multiple of π (об/хв to рад/с) is written as the equation of
-        numerical values the textbooks write, «Ω = πn/30 = π·30 000/30 = 3142 рад/с» (n the number of об/хв) — never
-        «Ω = n», which reads as a false equality of the numbers; another shows the value in its own unit, then in the
-        result's; one in the same unit, once.
+        :meth:`~gyrolab.core.formula.Formula.substitution_latex`).  A formula that is one of its parameters under
+        another name is a conversion.  One whose factor is a simple multiple of π (об/хв to рад/с) is written as the
+        equation of numerical values the textbooks write, «Ω = πn/30 = π·30 000/30 = 3142 рад/с» (n the number of об/хв)
+        — never «Ω = n», which reads as a false equality of the numbers; another shows the value in its own unit, then
+        in the result's; one in the same unit, once.
 
         >>> import sympy as sp
         >>> from gyrolab.core.units import Q_
         >>> spin = Formula("Omega", sp.Symbol("n"), "rad/s")
         >>> print(Step(spin, {"n": Q_(30000, "rpm")}, Q_(30000, "rpm").to("rad/s")).latex({"n": ("rpm", 5, False)}))
         \Omega = \frac{\pi n}{30} = \frac{\pi \cdot 30\,000}{30} = 3142\ \text{рад}/\text{с}
-        >>> print(Step(Formula("r", sp.Symbol("s"), ""), {"s": Q_(0.5, "")}, Q_(0.5, "")).latex({"s": (None, None, True)}))
+        >>> print(
+        ...     Step(Formula("r", sp.Symbol("s"), ""), {"s": Q_(0.5, "")}, Q_(0.5, "")).latex({"s": (None, None, True)})
+        ... )
         r = s = 0{,}5
         """
         f = self.formula
@@ -145,7 +151,9 @@ class Step:
         ``pi*n/30`` — else None.
 
         >>> from gyrolab.core.units import Q_
-        >>> Step(Formula("Omega", sp.Symbol("n"), "rad/s"), {"n": Q_(30, "rpm")}, Q_(30, "rpm").to("rad/s")).numerical_value_formula()
+        >>> Step(
+        ...     Formula("Omega", sp.Symbol("n"), "rad/s"), {"n": Q_(30, "rpm")}, Q_(30, "rpm").to("rad/s")
+        ... ).numerical_value_formula()
         pi*n/30
         """
         f = self.formula
@@ -375,13 +383,14 @@ class Calculation:
         kind = f" ({what})" if what else ""
         if value is not own and not value.is_compatible_with(own):
             raise ValueError(
-                f"{where}{symbol} = {_shown(value)} has the wrong dimension: it needs {what or 'a quantity'} in units like {own.units:~P}"
+                f"{where}{symbol} = {_shown(value)} has the wrong dimension: it needs {what or 'a quantity'} "
+                f"in units like {own.units:~P}"
             )
         rule = default if domain is None else domain
         if rule is None:
             raise ValueError(
-                f"{where}given datum {symbol} ({what or 'a dimensionless number'}) has no default domain: say which values it may take, "
-                f"domain= one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}"
+                f"{where}given datum {symbol} ({what or 'a dimensionless number'}) has no default domain: say which "
+                f"values it may take, domain= one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}"
             )
         if rule != ANY_FINITE and rule not in DOMAIN_RULES:
             raise ValueError(
@@ -511,7 +520,8 @@ class Curves:
     Parameters
     ----------
     x, y : str
-        The symbols of the abscissa and the ordinate (names of the table of symbols, :mod:`gyrolab.core.notation.symbols`).
+        The symbols of the abscissa and the ordinate (names of the table of symbols,
+        :mod:`gyrolab.core.notation.symbols`).
     x_unit, y_unit : str
         The units the values are in (pint's names, ``"rpm"``, ``"kJ"``).
     x_values : tuple of float
@@ -623,8 +633,8 @@ class Task:
         id, title_uk, solver, quantities
             As for :class:`Task`.
         table : str, path or Table
-            The variant table: a table of ``gyrolab/data`` by name (``"tasks_4_1.csv"``), a path, or a table already read
-            (:func:`~gyrolab.core.tables.read_table`).
+            The variant table: a table of ``gyrolab/data`` by name (``"tasks_4_1.csv"``), a path, or a table already
+            read (:func:`~gyrolab.core.tables.read_table`).
         label : callable, optional
             ``label(row)``: a variant's Ukrainian label; «варіант N» by default.
         answers : str, path or AnswerTable, optional
@@ -644,15 +654,16 @@ class Task:
         >>> Task.from_table("2.8", "Турбіна корабля", "tasks_2_8.csv", solver=None, answers=8)
         Traceback (most recent call last):
         ...
-        TypeError: task 2.8: answers must name a table of printed answers (a file name or a path) or be an AnswerTable, got int 8
+        TypeError: task 2.8: answers must name a table of printed answers (a file name or a path) or be an AnswerTable,
+        got int 8
         """
         rows = table if isinstance(table, Table) else read_table(table)
         label = label or (lambda row: f"варіант {row['variant']}")
         if answers is not None and not isinstance(answers, AnswerTable):
             if not isinstance(answers, (str, os.PathLike)):
                 raise TypeError(
-                    f"task {id}: answers must name a table of printed answers (a file name or a path) or be an AnswerTable, "
-                    f"got {type(answers).__name__} {answers!r:.80}"
+                    f"task {id}: answers must name a table of printed answers (a file name or a path) or be an "
+                    f"AnswerTable, got {type(answers).__name__} {answers!r:.80}"
                 )
             answers = AnswerTable(answers, key_column="variant")
         former = {former_label(row): row["variant"] for row in rows.rows} if former_label else {}
@@ -676,7 +687,8 @@ class Task:
         """Return the variant id, or raise a clear error naming the allowed ones."""
         if isinstance(variant, bool) or not isinstance(variant, (str, int)):
             raise TypeError(
-                f"variant of task {self.id} must be a string or an integer, got {type(variant).__name__} {variant!r:.80}"
+                f"variant of task {self.id} must be a string or an integer, got {type(variant).__name__} "
+                f"{variant!r:.80}"
             )
         key = str(variant).strip()
         if key in self.variants:
@@ -693,8 +705,8 @@ class Task:
         """Worked solution of one variant; ``overrides`` replace given data by symbol (used by errata).
 
         Each override is checked where its datum enters, as the datum itself is (:meth:`Calculation.give`): a finite
-        quantity of the datum's dimension within its domain, else a ``ValueError`` naming the task, the symbol, the value
-        and what is allowed.
+        quantity of the datum's dimension within its domain, else a ``ValueError`` naming the task, the symbol, the
+        value and what is allowed.
 
         Each call solves afresh (a numeric variant in milliseconds; a symbolic task's solver keeps its derivation
         on disk, :mod:`gyrolab.core.cache`), so the solution is the caller's own to change.

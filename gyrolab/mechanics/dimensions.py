@@ -93,7 +93,8 @@ def unit_of(expr, units: dict):
             v = unit_of(a, units)
             if not v.is_compatible_with(u):
                 raise TermDimensionError(
-                    f"{expr}: {a} has dimension {v.dimensionality} ({_unit_str(v)}), but {first} has {u.dimensionality} ({_unit_str(u)})"
+                    f"{expr}: {a} has dimension {v.dimensionality} ({_unit_str(v)}), but {first} has "
+                    f"{u.dimensionality} ({_unit_str(u)})"
                 )
         return u
     if isinstance(expr, sp.Function):
@@ -124,7 +125,8 @@ def check_dimensions(equation, units: dict, expected: str, *, name: str = "equat
     >>> check_dimensions(sp.Eq(J * a.diff(t, 2) + J * a.diff(t), sp.Symbol("M")), u, "N*m", name="рівняння для α")
     Traceback (most recent call last):
     ...
-    gyrolab.mechanics.dimensions.TermDimensionError: рівняння для α: the term J*Derivative(alpha(t), t) has dimension kg·m²·rad/s, i.e. N·m·s, expected N*m
+    gyrolab.mechanics.dimensions.TermDimensionError: рівняння для α: the term J*Derivative(alpha(t), t) has dimension
+    kg·m²·rad/s, i.e. N·m·s, expected N*m
     """
     target = Q_(1, expected)
     sides = (equation.lhs, equation.rhs) if isinstance(equation, sp.Equality) else (equation,)

@@ -21,11 +21,13 @@ Examples
 >>> from gyrolab.mechanics.models import gimbal_gyroscope
 >>> eom = lagrange_equations(LagrangeModel.from_system(gimbal_gyroscope()))
 >>> print(dotted(eom.equation("beta")))
-Eq(-J*\\dot{\\alpha}*\\dot{\\gamma}*cos(beta) + \\ddot{\\beta}*(J_1Y + J_e) + \\dot{\\alpha}**2*(-J + J_1X - J_1Z + J_e)*sin(beta)*cos(beta), Q_beta)
+Eq(-J*\\dot{\\alpha}*\\dot{\\gamma}*cos(beta) + \\ddot{\\beta}*(J_1Y + J_e) + \\dot{\\alpha}**2*(-J + J_1X - J_1Z +
+J_e)*sin(beta)*cos(beta), Q_beta)
 >>> eom.equation("delta")
 Traceback (most recent call last):
 ...
-gyrolab.mechanics.lagrange.UnknownCoordinateError: 'delta' is not a generalized coordinate of this model; its coordinates are: alpha, beta, gamma
+gyrolab.mechanics.lagrange.UnknownCoordinateError: 'delta' is not a generalized coordinate of this model; its
+coordinates are: alpha, beta, gamma
 """
 
 from __future__ import annotations
@@ -189,7 +191,8 @@ def _index(labels, label) -> int:
         if _name(l) == wanted or l == label:
             return k
     raise UnknownCoordinateError(
-        f"{wanted!r} is not a generalized coordinate of this model; its coordinates are: {', '.join(_name(l) for l in labels)}"
+        f"{wanted!r} is not a generalized coordinate of this model; its coordinates are: "
+        f"{', '.join(_name(l) for l in labels)}"
     )
 
 
@@ -479,6 +482,7 @@ def equations_equivalent(a: sp.Matrix, b: sp.Matrix, transform: sp.Matrix) -> bo
 
 
 def axis_matrix(system: BodySystem, frame: int) -> sp.Matrix:
-    """Columns: the rotation axes n_q (= ∂ω/∂q̇ of the last frame) on ``frame``; Lagrange's equations are n_qᵀ·(moment law)."""
+    """Columns: the rotation axes n_q (= ∂ω/∂q̇ of the last frame) on ``frame``;
+    Lagrange's equations are n_qᵀ·(moment law)."""
     w = system.chain.angular_velocity(frame, system.t, of=3)
     return sp.Matrix.hstack(*(w.diff(q.diff(system.t)) for q in system.coordinates))

@@ -15,7 +15,8 @@ the book's formulas are in :mod:`gyrolab.course.experiments`.
 Examples
 --------
 >>> t = sp.Symbol("t"); x = sp.Function("x")(t); w = sp.Symbol("w", positive=True)
->>> osc = compile_equations(sp.Matrix([x.diff(t, 2) + w**2 * x]), [x], outputs={"E": x.diff(t)**2 + w**2 * x**2}, invariants=("E",), name="oscillator")
+>>> equation, energy = sp.Matrix([x.diff(t, 2) + w**2 * x]), x.diff(t) ** 2 + w**2 * x**2
+>>> osc = compile_equations(equation, [x], outputs={"E": energy}, invariants=("E",), name="oscillator")
 >>> model = osc.bind(w=2.0)
 >>> model.state_names, model.parameter_names
 (('x', 'x_dot'), ('w',))
@@ -25,7 +26,8 @@ True
 >>> osc.bind(w=-2.0)
 Traceback (most recent call last):
 ...
-gyrolab.mechanics.seam.ParameterValueError: oscillator: w = -2 must be positive (a moment of inertia, a mass, a length …)
+gyrolab.mechanics.seam.ParameterValueError: oscillator: w = -2 must be positive (a moment of inertia, a mass, a length
+…)
 """
 
 from __future__ import annotations
@@ -120,7 +122,8 @@ def _order(residuals, q, t) -> int:
     order = max(orders, default=0)
     if order not in (1, 2):
         raise EquationFormError(
-            f"the coordinate {_name(q)} occurs with highest derivative of order {order}; only orders 1 and 2 are supported"
+            f"the coordinate {_name(q)} occurs with highest derivative of order {order}; only orders 1 and 2 "
+            "are supported"
         )
     return order
 
@@ -186,7 +189,8 @@ class CompiledSystem:
         unknown = sorted(set(values) - set(self.parameter_names))
         if unknown:
             raise ParameterValueError(
-                f"{self.name}: unknown parameter(s) {', '.join(unknown)}; the parameters are {', '.join(self.parameter_names)}"
+                f"{self.name}: unknown parameter(s) {', '.join(unknown)}; the parameters are "
+                f"{', '.join(self.parameter_names)}"
             )
         merged = {**self.defaults, **values}
         missing = [p for p in self.parameter_names if p not in merged]
@@ -246,7 +250,8 @@ def compile_equations(
     Examples
     --------
     >>> t = sp.Symbol("t"); x = sp.Function("x")(t); w = sp.Symbol("w", positive=True)
-    >>> osc = compile_equations(sp.Matrix([x.diff(t, 2) + w**2 * x]), [x], outputs={"E": x.diff(t)**2 + w**2 * x**2}, invariants=("E",), name="oscillator")
+    >>> equation, energy = sp.Matrix([x.diff(t, 2) + w**2 * x]), x.diff(t) ** 2 + w**2 * x**2
+    >>> osc = compile_equations(equation, [x], outputs={"E": energy}, invariants=("E",), name="oscillator")
     >>> osc.state_names, osc.parameter_names
     (('x', 'x_dot'), ('w',))
     >>> run = simulate(osc.bind(w=2.0), [1.0, 0.0], (0.0, math.pi))
@@ -414,7 +419,8 @@ class Trajectory:
         if name in outputs:
             return outputs[name]
         raise KeyError(
-            f"{name!r} is neither a state ({', '.join(self.model.state_names)}) nor an output ({', '.join(self.model.system.output_names)})"
+            f"{name!r} is neither a state ({', '.join(self.model.state_names)}) nor an output "
+            f"({', '.join(self.model.system.output_names)})"
         )
 
     def invariants(self) -> dict:
@@ -448,7 +454,8 @@ def check_tolerances(rtol, atol, n: int):
     >>> check_tolerances(0.0, 1e-12, 2)
     Traceback (most recent call last):
     ...
-    gyrolab.mechanics.seam.ToleranceError: rtol = 0 cannot be met: it must be at least 2.2e-14 (100 machine epsilons); solve_ivp would silently raise it to that
+    gyrolab.mechanics.seam.ToleranceError: rtol = 0 cannot be met: it must be at least 2.2e-14 (100 machine epsilons);
+    solve_ivp would silently raise it to that
     """
     r = np.asarray(rtol, dtype=float)
     if r.ndim != 0:
@@ -568,7 +575,8 @@ def jacobian(model: Model, y, t: float = 0.0) -> np.ndarray:
 
 
 def linear_modes(model: Model, y_eq) -> list:
-    """The oscillatory modes of the equations linearised at the equilibrium ``y_eq``: [(ω, eigenvector), …], ω > 0 ascending.
+    """The oscillatory modes of the equations linearised at the equilibrium ``y_eq``: [(ω, eigenvector), …],
+    ω > 0 ascending.
 
     Each conjugate pair of eigenvalues ±iω of the Jacobian gives one mode (the eigenvector of +iω).
     """

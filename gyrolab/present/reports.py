@@ -124,7 +124,8 @@ class PlanetSourcesTable(HtmlView):
         p, q = get_planet(planet_id), get_planet(planet_id, "formula_sheet")
         if (planet_id, field) in self.differences:
             return (
-                f"П {printed_cell(p.printed[field])} / К {_printed_quantity(q.printed[field], self._sheet.unit(field))}",
+                f"П {printed_cell(p.printed[field])} / К "
+                f"{_printed_quantity(q.printed[field], self._sheet.unit(field))}",
                 True,
             )
         return printed_cell(p.printed[field]), False
@@ -163,7 +164,8 @@ class PlanetSourcesTable(HtmlView):
                     header,
                     rows,
                     marks=marks,
-                    caption=f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено розбіжності ({n})",
+                    caption=f"{capitalized(title)}: П — додаток практикуму, К — опорний конспект; виділено "
+                    f"розбіжності ({n})",
                 )
             )
         return "\n".join(out)
@@ -305,9 +307,12 @@ def hypothesis_text(e: Erratum) -> str:
     """An erratum's hypothesis in words, its numbers and units as a reader writes them.
 
     >>> from gyrolab.core.errata import Erratum
-    >>> [hypothesis_text(Erratum("A", "2.12", "1", "theta_m", "1.31", "1.31e-4", "", "", h)) for h in ("factor 1e4", "factor 0.5",
-    ...  "factor 1/pi", "factor pi", "override l=8 m", "round_twice")]
-    ['надруковане = 10⁴ · наше', 'надруковане = 0,5 · наше', 'надруковане = наше/π', 'надруковане = π · наше', 'розв’язок з l = 8\xa0м дає надруковане число', 'подвійне округлення нашого значення дає надруковане']
+    >>> [
+    ...     hypothesis_text(Erratum("A", "2.12", "1", "theta_m", "1.31", "1.31e-4", "", "", h))
+    ...     for h in ("factor 1e4", "factor 0.5", "factor 1/pi", "factor pi", "override l=8 m", "round_twice")
+    ... ]
+    ['надруковане = 10⁴ · наше', 'надруковане = 0,5 · наше', 'надруковане = наше/π', 'надруковане = π · наше',
+    'розв’язок з l = 8\xa0м дає надруковане число', 'подвійне округлення нашого значення дає надруковане']
     """
     kind, _, arg = e.hypothesis.partition(" ")
     if kind == "factor" and _FACTOR.fullmatch(arg):  # a number; an expression of π («1/pi») keeps core's words
@@ -318,7 +323,10 @@ def hypothesis_text(e: Erratum) -> str:
     if kind == "override":
         symbol, _, value = arg.partition("=")
         q = as_quantity(value.strip(), name=symbol.strip())
-        return f"розв’язок з {symbol.strip()} = {reader_text(q.magnitude, 'g')}\u00a0{unit_text(q.units)} дає надруковане число"
+        return (
+            f"розв’язок з {symbol.strip()} = {reader_text(q.magnitude, 'g')}\u00a0{unit_text(q.units)} дає "
+            "надруковане число"
+        )
     return e.hypothesis_uk
 
 

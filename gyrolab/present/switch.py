@@ -19,7 +19,9 @@ Examples
 >>> from gyrolab.present.rendering import view
 >>> from gyrolab.present.views import SolutionView
 >>> task = get_task("1.2")
->>> text = switch_markdown("1.2", task.variants, task.variant_labels, "earth", lambda v: view(SolutionView, "1.2", v).bundle)
+>>> text = switch_markdown(
+...     "1.2", task.variants, task.variant_labels, "earth", lambda v: view(SolutionView, "1.2", v).bundle
+... )
 >>> text.count("{container} gl-variant"), text.count("gl-variant-shown")
 (9, 1)
 """
@@ -60,7 +62,8 @@ def static_variants(environ: Mapping[str, str] | None = None) -> str:
 
 
 def _content(bundle: dict, label: str, caption: str = "Варіант") -> str:
-    """A variant's rendering as MyST Markdown: its Markdown, or its PNG as an image (a data URI) at its displayed width."""
+    """A variant's rendering as MyST Markdown: its Markdown,
+    or its PNG as an image (a data URI) at its displayed width."""
     if "text/markdown" in bundle:
         return bundle["text/markdown"].strip("\n")
     if "image/png" in bundle:

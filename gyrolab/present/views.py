@@ -108,7 +108,8 @@ def answer_text(c: Comparison, quantity_unit: str = "", *, unit: bool = True, wh
 
 
 def column_unit(c: Comparison, quantity_unit: str = "") -> str:
-    """The unit of a column of printed answers with its scale folded into the numbers: ``Дж`` for ``1e29 kg*m^2/s^2``."""
+    """The unit of a column of printed answers with its scale folded into the numbers:
+    ``Дж`` for ``1e29 kg*m^2/s^2``."""
     return (
         reader_unit(split_scale(c.unit)[1], quantity_unit)
         if isinstance(c.printed, PrintedNumber)
@@ -117,7 +118,8 @@ def column_unit(c: Comparison, quantity_unit: str = "") -> str:
 
 
 def given_latex(g: Given) -> str:
-    r"""A given datum in LaTeX as a reader writes it, with the digits its task gives: ``M = 3{,}300 \cdot 10^{23}\ \text{кг}``."""
+    r"""A given datum in LaTeX as a reader writes it, with the digits its task gives:
+    ``M = 3{,}300 \cdot 10^{23}\ \text{кг}``."""
     return g.latex()
 
 
@@ -146,8 +148,16 @@ def reference_text(f: Formula) -> str:
     section, ``(п. 1.3.4, виправлено)``; a task, ``(задача 1.1, пункт е)``; ``""`` for none.
 
     >>> from gyrolab.core.formula import Formula
-    >>> [reference_text(Formula("x", 1, "", **where)) for where in ({"number": "4.2", "note": "точно"}, {"section": "1.3.4", "note": "виправлено"},
-    ...  {"task": "1.1 е)"}, {"task": "2.15*"}, {})]
+    >>> [
+    ...     reference_text(Formula("x", 1, "", **where))
+    ...     for where in (
+    ...         {"number": "4.2", "note": "точно"},
+    ...         {"section": "1.3.4", "note": "виправлено"},
+    ...         {"task": "1.1 е)"},
+    ...         {"task": "2.15*"},
+    ...         {},
+    ...     )
+    ... ]
     ['(4.2*)', '(п. 1.3.4, виправлено)', '(задача 1.1, пункт е)', '(задача 2.15*)', '']
     """
     if f.number:
@@ -171,7 +181,8 @@ def step_latex(step: Step, written: dict | None = None) -> str:
     >>> from gyrolab import get_task
     >>> solution = get_task("2.12").solve("1")
     >>> print(step_latex(solution.steps[4], solution.written()))  # doctest: +NORMALIZE_WHITESPACE
-    M_{e}\Delta{}t = \Delta{}t F l = \left(1 \cdot 10^{-3}\ \text{с}\right) \left(2 \cdot 10^{-5}\ \text{Н}\right) \left(0{,}05\ \text{м}\right)
+    M_{e}\Delta{}t = \Delta{}t F l = \left(1 \cdot 10^{-3}\ \text{с}\right) \left(2 \cdot 10^{-5}\ \text{Н}\right)
+    \left(0{,}05\ \text{м}\right)
     = 1{,}000 \cdot 10^{-9}\ \text{Н}\cdot\text{м}\cdot\text{с}
     """
     return step.latex(written)
@@ -320,7 +331,8 @@ class SolutionView(MarkdownView):
                 symbol_tex = result_symbol(s, q.name)  # the answer by its symbol (ϑₘ), not its internal name (theta_m)
                 name = plain_text(f"${symbol_tex}$") if symbol_tex else plain_text(q.label_uk)
                 lines.append(
-                    f"  {name}: наше {answer_text(c, q.unit)}, практикум {answer_text(c, q.unit, which='printed')} — {_status_text(c)}"
+                    f"  {name}: наше {answer_text(c, q.unit)}, практикум "
+                    f"{answer_text(c, q.unit, which='printed')} — {_status_text(c)}"
                 )
         return "\n".join(lines)
 
@@ -342,7 +354,8 @@ def comparison_summary(rows) -> str:
     counts, each agreeing with its number (never «12 — помилок практикуму»).
 
     >>> comparison_summary(["agrees"] * 21 + ["erratum"]), comparison_summary(["erratum"] * 2)
-    ('22 надруковані відповіді, 21 збігається з нашими, 1 помилка практикуму', '2 надруковані відповіді, жодна не збігається з нашими, 2 помилки практикуму')
+    ('22 надруковані відповіді, 21 збігається з нашими, 1 помилка практикуму', '2 надруковані відповіді, жодна не
+    збігається з нашими, 2 помилки практикуму')
     >>> comparison_summary(["agrees"] * 42 + ["erratum"] * 12)
     '54 надруковані відповіді, 42 збігаються з нашими, 12 помилок практикуму'
     """

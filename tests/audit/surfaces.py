@@ -356,9 +356,13 @@ def html_segments(page: str, where: str, *, cell_inputs: bool = False) -> list[S
     math; inline code as code; a cell's printed output (``<pre>``) as prose, line breaks kept; the shown attributes
     (``alt``, ``title``, ``aria-label``, ``placeholder``…) each as prose.  ``at`` is the heading above.
 
-    >>> [(s.context, s.text) for s in html_segments('<h2>Задача</h2><p>Див. <code>x_1</code> і \\\\(T_c\\\\) '
-    ...                                               '<span class="math">\\\\(a\\\\)</span></p><img alt="рис. 2">', "p")]
-    [('prose', 'Задача'), ('code', 'x_1'), ('math', 'a'), ('math', 'T_c'), ('prose', 'Див. ⟨к⟩ і ⟨ф⟩ ⟨ф⟩'), ('prose', 'рис. 2')]
+    >>> page = (
+    ...     '<h2>Задача</h2><p>Див. <code>x_1</code> і \\\\(T_c\\\\) '
+    ...     '<span class="math">\\\\(a\\\\)</span></p><img alt="рис. 2">'
+    ... )
+    >>> [(s.context, s.text) for s in html_segments(page, "p")]
+    [('prose', 'Задача'), ('code', 'x_1'), ('math', 'a'), ('math', 'T_c'), ('prose', 'Див. ⟨к⟩ і ⟨ф⟩ ⟨ф⟩'), ('prose',
+    'рис. 2')]
     """
     reader = _PageReader(where, cell_inputs=cell_inputs)
     reader.feed(page)
@@ -400,7 +404,8 @@ def csv_segments(text: str, where: str, delimiter: str | None = None) -> list[Se
     """Every cell of a CSV file as a spreadsheet shows it (``cell``), ``at`` its row and column.
 
     >>> [(s.text, s.at) for s in csv_segments("\\ufeffno;ours\\n1;-0,5\\n", "key.csv")]
-    [('no', 'рядок 1, стовпець 1'), ('ours', 'рядок 1, стовпець 2'), ('1', 'рядок 2, стовпець 1'), ('-0,5', 'рядок 2, стовпець 2')]
+    [('no', 'рядок 1, стовпець 1'), ('ours', 'рядок 1, стовпець 2'), ('1', 'рядок 2, стовпець 1'), ('-0,5', 'рядок 2,
+    стовпець 2')]
     """
     text = text.lstrip("\ufeff")
     if delimiter is None:
@@ -1116,7 +1121,8 @@ def printed_findings(
     outline (``parts``: the 0-based sheet a part starts on, its title) says it belongs to; an English word in
     ``shown_as_code`` is not judged (see :func:`pdf_surface`).
 
-    >>> [(f.where, f.at, f.match) for f in printed_findings(["Зміст", "Розділ 1\\n  2 варіантів, make cache"], [(1, "Розділ 1")], {"make"})]
+    >>> sheets = ["Зміст", "Розділ 1\\n  2 варіантів, make cache"]
+    >>> [(f.where, f.at, f.match) for f in printed_findings(sheets, [(1, "Розділ 1")], {"make"})]
     [('PDF: Розділ 1', 'аркуш 2', 'cache'), ('PDF: Розділ 1', 'аркуш 2', '2 варіантів')]
     """
     starts, shown_as_code = sorted(parts), set(shown_as_code)

@@ -75,7 +75,8 @@ FIXTURES = {
     "external_request.html": '<html lang="uk"><body><main><script src="https://cdn.example.invalid/x.js"></script></main></body></html>',
     "english.html": '<html lang="en"><body><main><p>text</p></main></body></html>',
     "clipped.html": '<html lang="uk"><body><main><div style="width:200px;overflow:hidden">'
-    '<table><tr><td style="white-space:nowrap">дуже довгий рядок таблиці, що не влазить у 200 пікселів</td></tr></table>'
+    '<table><tr><td style="white-space:nowrap">дуже довгий рядок таблиці, що не влазить у 200 '
+    "пікселів</td></tr></table>"
     "</div></main></body></html>",
 }
 
@@ -138,10 +139,12 @@ FIGURES_JS = r"""() => {
   for (const img of (document.querySelector('main') || document.body).querySelectorAll('img')) {
     const alt = (img.getAttribute('alt') || '').trim(), src = img.getAttribute('src') || '';
     // a path or an image file's name (a unit like «об/хв» in a variant's label is words, not a path)
-    if (!alt || /(^|\s)(\.\.?\/|\/|_images\/)|\\|\.(png|jpe?g|svg|gif)\b|^[0-9a-f]{16,}/i.test(alt)) out.push('alt is a file name or empty: ' + src.slice(-40));
+    if (!alt || /(^|\s)(\.\.?\/|\/|_images\/)|\\|\.(png|jpe?g|svg|gif)\b|^[0-9a-f]{16,}/i.test(alt))
+      out.push('alt is a file name or empty: ' + src.slice(-40));
     const figure = img.closest('figure'), caption = figure && figure.querySelector('figcaption');
     if (!figure) out.push('not in a <figure>: ' + src.slice(-40));
-    else if (!caption || !/^Рис\.\u00a0\d+\.\d+\. /.test(caption.textContent.trim())) out.push('no «Рис. N.k.» caption: ' + src.slice(-40));
+    else if (!caption || !/^Рис\.\u00a0\d+\.\d+\. /.test(caption.textContent.trim()))
+      out.push('no «Рис. N.k.» caption: ' + src.slice(-40));
   }
   return out;
 }"""
@@ -184,13 +187,15 @@ def test_every_figure_has_a_caption_and_an_alt_text(static_context, book_url, pa
         ('<main><img src="a.png" alt="_images/2ac204"></main>', "alt is a file name or empty"),
         ('<main><img src="a.png" alt="Графік періоду від густини планет."></main>', "not in a <figure>"),
         (
-            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. Період</figcaption></figure></main>',
+            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Fig. 3. '
+            "Період</figcaption></figure></main>",
             "no «Рис. N.k.» caption",
         ),
         ('<main><figure><img src="a.png" alt="Графік періоду від густини."></figure></main>', "no «Рис. N.k.» caption"),
         # a breaking space after «Рис.»: the number may land on the next line
         (
-            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. Період</figcaption></figure></main>',
+            '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис. 1.1. '
+            "Період</figcaption></figure></main>",
             "no «Рис. N.k.» caption",
         ),
     ],
@@ -198,7 +203,10 @@ def test_every_figure_has_a_caption_and_an_alt_text(static_context, book_url, pa
 def test_the_figure_check_catches_a_bad_figure(browser_context, html, expected):
     count, problems = _figure_problems(browser_context, html=f'<html lang="uk"><body>{html}</body></html>')
     assert count == 1 and any(expected in p for p in problems), problems
-    good = '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис.\u00a01.1. Період</figcaption></figure></main>'
+    good = (
+        '<main><figure><img src="a.png" alt="Графік періоду від густини."><figcaption>Рис.\u00a01.1. '
+        "Період</figcaption></figure></main>"
+    )
     assert _figure_problems(browser_context, html=good) == (1, [])
 
 
@@ -239,8 +247,10 @@ def test_the_sharpness_check_catches_a_1x_figure(static_context):
 
 
 # --- variants switch without a kernel (issue 18, item 1) -----------------------------------------------------
-SHOWN_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`)).map(select => {
-  const shown = Array.from(select.closest('.gl-switch').children).filter(el => el.classList.contains('gl-variant') && el.offsetParent !== null);
+SHOWN_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`))
+  .map(select => {
+  const shown = Array.from(select.closest('.gl-switch').children)
+    .filter(el => el.classList.contains('gl-variant') && el.offsetParent !== null);
   const img = shown.length === 1 ? shown[0].querySelector('img') : null;
   return {value: select.value, shown: shown.length, text: shown.length === 1 ? shown[0].innerText : '',
           img: img ? img.getAttribute('src') : null, loaded: img ? img.complete && img.naturalWidth > 0 : null,
@@ -267,12 +277,14 @@ def _choose(page, task, label, *, keyboard=False):
     page.wait_for_function(LOADED_JS, arg=task)
 
 
-LOAD_SHOWN_JS = r"""task => document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`).forEach(select => {
+LOAD_SHOWN_JS = r"""task => document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`)
+  .forEach(select => {
   const img = Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img'))[0];
   if (img) img.scrollIntoView();
 })"""
-LOADED_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`)).every(select =>
-  Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img')).every(i => i.complete && i.naturalWidth > 0))"""
+LOADED_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-select[data-task="${task}"]`))
+  .every(select => Array.from(select.closest('.gl-switch').querySelectorAll('.gl-variant-shown img'))
+    .every(i => i.complete && i.naturalWidth > 0))"""
 
 
 @pytest.mark.parametrize(
@@ -329,7 +341,8 @@ def test_choosing_a_variant_shows_its_solution_and_figure(
 
 
 def test_without_javascript_and_in_print_the_initial_variant_is_named(chromium, book_url):
-    """No script: the select is hidden, the initial variant is shown and named; in print, likewise for the chosen one."""
+    """No script: the select is hidden, the initial variant is shown and named; in print,
+    likewise for the chosen one."""
     context = chromium.new_context(viewport={"width": 1280, "height": 900}, java_script_enabled=False)
     page = context.new_page()
     page.goto(f"{book_url}/book/chapter1.html")

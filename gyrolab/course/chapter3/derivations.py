@@ -1,4 +1,5 @@
-"""The derivations of chapter 3: the quantities (3.1–3.3) and the equations of motion (3.4–3.6) of the practicum's bodies.
+"""The derivations of chapter 3: the quantities (3.1–3.3) and the equations of motion (3.4–3.6)
+of the practicum's bodies.
 
 3.1 — a balanced symmetric body on the last frame of a sequence of table 2.2; 3.2 — the same body with its
 centre of mass at ``l`` along the figure axis from the fixed suspension point (and the potential energy for
@@ -18,7 +19,8 @@ Examples
 >>> from gyrolab.mechanics.bodies import dotted
 >>> r = task_3_1(3)
 >>> r["Q"][0].T, dotted(r["K"][3]).T
-(Matrix([[0, 0, 0]]), Matrix([[J*(\\dot{\\alpha}*cos(beta) + \\dot{\\gamma}), J_e*(\\dot{\\alpha}*sin(beta)*sin(gamma) + \\dot{\\beta}*cos(gamma)), J_e*(\\dot{\\alpha}*sin(beta)*cos(gamma) - \\dot{\\beta}*sin(gamma))]]))
+(Matrix([[0, 0, 0]]), Matrix([[J*(\\dot{\\alpha}*cos(beta) + \\dot{\\gamma}), J_e*(\\dot{\\alpha}*sin(beta)*sin(gamma) +
+\\dot{\\beta}*cos(gamma)), J_e*(\\dot{\\alpha}*sin(beta)*cos(gamma) - \\dot{\\beta}*sin(gamma))]]))
 >>> task_3_4(2)["agree"]
 {'S = A^{SK} K': True, 'S = A^{SP} P': True, 'Lagrange = n_q · S': True}
 >>> task_3_5(3, angles=sp.symbols("psi vartheta varphi"))["agree"]
@@ -359,7 +361,8 @@ def gimbal_inertia_coefficients(system: BodySystem | None = None) -> dict:
 
 
 def _in_reduced_inertias(expr):
-    """Replace the principal moments by J1, J2, J3 of (4.4) (with our J2): J_2X = J1 − J_1Z, J_1X = J2 − J_e + J_1Z, J_1Y = J3 − J_e."""
+    """Replace the principal moments by J1, J2, J3 of (4.4) (with our J2): J_2X = J1 − J_1Z, J_1X = J2 − J_e + J_1Z,
+    J_1Y = J3 − J_e."""
     J2X, J2Y, J2Z, J1X, J1Y, J1Z = GIMBAL_INERTIAS
     return tidy(sp.expand(sp.sympify(expr).subs({J2X: J1 - J1Z, J1X: J2 - J_E + J1Z, J1Y: J3 - J_E})))
 
@@ -373,7 +376,8 @@ def task_3_6() -> dict:
     >>> r["agree"]
     {'Euler–Ishlinsky = Lagrange': True, 'moment law = Lagrange': True}
     >>> print(dotted(r["reduced"].lhs[0]))
-    H*\\dot{\\beta}*cos(beta) - 2*J_2*\\dot{\\alpha}*\\dot{\\beta}*sin(beta)*cos(beta) + \\ddot{\\alpha}*(J_1 + J_2*cos(beta)**2)
+    H*\\dot{\\beta}*cos(beta) - 2*J_2*\\dot{\\alpha}*\\dot{\\beta}*sin(beta)*cos(beta) + \\ddot{\\alpha}*(J_1 +
+    J_2*cos(beta)**2)
     """
     system = gimbal_gyroscope()
     loads = gimbal_loads()

@@ -1,4 +1,5 @@
-"""The formulas of the practicum's section 4.1: natural frequencies and motion parameters of gyroscopic sensing elements.
+"""The formulas of the practicum's section 4.1: natural frequencies and motion parameters of
+gyroscopic sensing elements.
 
 Each relation (4.1)–(4.22) is one :class:`~gyrolab.core.formula.Formula`: its unit is
 checked when it is evaluated, its ``domain`` rejects values it cannot take (a
@@ -14,12 +15,17 @@ one (``*_printed``) and the text erratum is proved by :mod:`gyrolab.course.chapt
 Examples
 --------
 >>> from gyrolab.core.units import Q_
->>> gyropendulum_slow_frequency.evaluate(m=Q_(0.5, "kg"), g_pl=Q_(9.8062, "m/s^2"), l=Q_(2, "cm"), H=Q_(1.5708, "N*m*s"))
+>>> gyropendulum_slow_frequency.evaluate(
+...     m=Q_(0.5, "kg"), g_pl=Q_(9.8062, "m/s^2"), l=Q_(2, "cm"), H=Q_(1.5708, "N*m*s")
+... )
 <Quantity(0.06242806..., 'radian / second')>
->>> compass_velocity_error.evaluate(V_N=Q_(60, "km/h"), R_pl=Q_(6378, "km"), omega_pl=Q_(7.292e-5, "rad/s"), varphi_g=Q_(95, "deg"))
+>>> compass_velocity_error.evaluate(
+...     V_N=Q_(60, "km/h"), R_pl=Q_(6378, "km"), omega_pl=Q_(7.292e-5, "rad/s"), varphi_g=Q_(95, "deg")
+... )
 Traceback (most recent call last):
 ...
-ValueError: formula beta^* (4.16): varphi_g = 95 deg is not allowed; it needs a latitude strictly between −90° and 90° (the formula divides by cos φ, which is 0 at a pole)
+ValueError: formula beta^* (4.16): varphi_g = 95 deg is not allowed; it needs a latitude strictly between −90° and 90°
+(the formula divides by cos φ, which is 0 at a pole)
 """
 
 from __future__ import annotations
@@ -181,7 +187,8 @@ pendulous_compass_frequency = Formula(
     "4.8",
     "частота власних коливань маятникового гірокомпаса",
     (("H", "positive"), ("varphi", "off_pole"), *_positive("m", "g_pl", "l"), ("omega_pl", "nonnegative")),
-    r"прецесійна теорія ($mgl \ll H^2/J'_e$), маятниковий момент переважає гіроскопічний від обертання планети ($mgl/H \gg \omega_{pl}\cos\varphi$), малі відхилення",
+    r"прецесійна теорія ($mgl \ll H^2/J'_e$), маятниковий момент переважає гіроскопічний від обертання "
+    r"планети ($mgl/H \gg \omega_{pl}\cos\varphi$), малі відхилення",
     section="4.1.1",
 )
 
@@ -252,7 +259,8 @@ rate_gyro_vibration_error = Formula(
     H * u_m**2 / (4 * c),
     "rad/s",
     "4.13",
-    r"похибка гіротахометра від кутової вібрації основи ($u_m$ — амплітуда навколо осі під 45°; надруковано з $2c$ — див. сторінку помилок)",
+    r"похибка гіротахометра від кутової вібрації основи ($u_m$ — амплітуда навколо осі під 45°; надруковано "
+    r"з $2c$ — див. сторінку помилок)",
     (("c", "positive"), *_H_POSITIVE),
     "вісь вібрації під 45° до головної осі, частота вібрації мала порівняно з власною",
     section="4.1.2",
@@ -393,7 +401,8 @@ intercardinal_error = Formula(
     section="4.1.2",
 )
 
-#: Every formula of section 4.1 in the book's order (with the spin-rate and angular-momentum helpers and (4.1) from chapter 2).
+#: Every formula of section 4.1 in the book's order (with the spin-rate and angular-momentum helpers and (4.1) from
+#: chapter 2).
 FORMULAS = (
     spin_rate,
     spin_momentum,

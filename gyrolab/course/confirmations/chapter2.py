@@ -143,7 +143,8 @@ def free_wobble(
 
     Measured: ``nu``, the signed rate at which the angular velocity circles the figure axis *in the body* (the slope
     of the unwrapped phase of its equatorial part on the body's axes x, y; positive: the same sense as the spin),
-    over ``periods`` of that motion, and each invariant's drift (``invariants``).  Euler's exact answer: ν = (J − J_e)/J_e · ω_z.
+    over ``periods`` of that motion, and each invariant's drift (``invariants``).  Euler's exact answer: ν = (J −
+    J_e)/J_e · ω_z.
     """
     model = balanced_gyroscope().bind(J=J, J_e=J_e)
     w0 = wobble * spin
@@ -205,9 +206,10 @@ def confirm_2_14(rtol: float = DEFAULT_RTOL) -> Confirmation:
         else "за орбітальним рухом Землі (на схід), на відміну від"
     )
     notes = (
-        f"прецесія {sense}: вісь обходить нормаль до екліптики {way} спостережувана прецесія рівнодення, коли момент прагне "
-        f"{by_sign(M, 'зменшити', 'збільшити', 'the moment about the line of nodes')} нахил осі",
-        f"повні рівняння відрізняються від закону прецесії на ωₚᵣ/λ ≈ {number(small, '.1g')}: для Землі закон прецесії практично точний",
+        f"прецесія {sense}: вісь обходить нормаль до екліптики {way} спостережувана прецесія рівнодення, коли момент "
+        f"прагне {by_sign(M, 'зменшити', 'збільшити', 'the moment about the line of nodes')} нахил осі",
+        f"повні рівняння відрізняються від закону прецесії на ωₚᵣ/λ ≈ {number(small, '.1g')}: для Землі "
+        "закон прецесії практично точний",
     )
     drift, names = invariant_summary(r["invariants"], energy_uk=_ENERGY_UNDER_MOMENT)
     days = Q_(r["t_end"], "s").to("day").magnitude
@@ -215,8 +217,8 @@ def confirm_2_14(rtol: float = DEFAULT_RTOL) -> Confirmation:
         "2.14",
         _BALANCED,
         f"Земля (J, Jₑ задачі 2.16, зоряна доба) під сталим моментом M = {number(M, '.4g')} Н·м уздовж лінії "
-        f"рівнодення, нахил осі ε = {number(math.degrees(eps), '.4g')}°; рух протягом {number(r['periods'], 'g', 'період')} "
-        f"нутації ({number(days, '.3g', 'доба')})",
+        f"рівнодення, нахил осі ε = {number(math.degrees(eps), '.4g')}°; рух протягом "
+        f"{number(r['periods'], 'g', 'період')} нутації ({number(days, '.3g', 'доба')})",
         checks,
         notes_uk=notes,
         invariant_drift=drift,
@@ -236,7 +238,8 @@ def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
     T_s, T_m = (_given(sol, s).to("s").magnitude for s in ("T_sun", "T_moon"))
     inc = _given(sol, "i").to("rad").magnitude
     n_s, n_m = 2 * math.pi / T_s, 2 * math.pi / T_m
-    # a ring of unit mass and radius: J = 1, J_e = 1/2; the averaged moment along the line of nodes (derive_node_regression)
+    # a ring of unit mass and radius: J = 1, J_e = 1/2; the averaged moment along the line of nodes
+    # (derive_node_regression)
     M = 0.75 * n_s**2 * math.sin(inc) * math.cos(inc)
     r = steady_precession(1.0, 0.5, n_m, math.pi / 2 - inc, M, rtol=rtol)
     period = Q_(2 * math.pi / abs(r["rate"]), "s").to("year").magnitude
@@ -258,15 +261,17 @@ def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
     # the orbit turns the same way as the Moon (n☾ > 0 about ξ): α̇ < 0 is the regression the nodes show
     regression = "зворотна, як і" if r["rate"] < 0 else "пряма, на відміну від"
     notes = (
-        f"тверде кільце прецесує на {number(abs(period / formula - 1) * 100, '.2g')} % {slower} за закон прецесії (член Jₑωₚᵣ², другий порядок "
-        f"за n☉/n☾); регресія вузлів {regression} спостережувана",
-        f"різниці зі спостережуваним періодом {number(seen, '.4g', 'рік')} ({number(abs(seen / period - 1) * 100, '.2g')} %) кільце не пояснює: "
-        "її дає збурення Сонцем самої орбіти (її форми і швидкості руху Місяця), а орбіта — не тверде тіло; такої моделі в gyrolab немає",
+        f"тверде кільце прецесує на {number(abs(period / formula - 1) * 100, '.2g')} % {slower} за закон прецесії "
+        f"(член Jₑωₚᵣ², другий порядок за n☉/n☾); регресія вузлів {regression} спостережувана",
+        f"різниці зі спостережуваним періодом {number(seen, '.4g', 'рік')} "
+        f"({number(abs(seen / period - 1) * 100, '.2g')} %) кільце не пояснює: її дає збурення Сонцем самої орбіти "
+        "(її форми і швидкості руху Місяця), а орбіта — не тверде тіло; такої моделі в gyrolab немає",
     )
     drift, names = invariant_summary(r["invariants"], energy_uk=_ENERGY_UNDER_MOMENT)
     return Confirmation(
         "2.15",
-        "повні рівняння зрівноваженого симетричного гіроскопа, застосовані до орбіти як твердого кільця (J = mr², Jₑ = mr²/2)",
+        "повні рівняння зрівноваженого симетричного гіроскопа, застосовані до орбіти як твердого кільця (J = "
+        "mr², Jₑ = mr²/2)",
         "орбіта Місяця — кільце з кінетичним моментом mr²n☾ під усередненим припливним моментом Сонця, нахил "
         f"{_degrees_minutes(inc)}; {number(r['periods'], 'g', 'період')} нутації кільця",
         checks,
@@ -277,7 +282,8 @@ def confirm_2_15(rtol: float = DEFAULT_RTOL) -> Confirmation:
 
 
 def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
-    """2.16*: the Earth's free nutation relative to its body (Euler's period), with the task's and the observed flattening."""
+    """2.16*: the Earth's free nutation relative to its body (Euler's period),
+    with the task's and the observed flattening."""
     sol = solve_starred("2.16")
     J = _given(sol, "J_ax").to("kg*m^2").magnitude
     J_e = _given(sol, "J_eq").to("kg*m^2").magnitude
@@ -293,7 +299,10 @@ def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
         runs.append(r)
         period = 2 * math.pi / abs(r["nu"]) / 86400
         tol = 2 * wobble**2 + MEASUREMENT_RTOL
-        basis = "точний розв’язок Ейлера; кутова швидкість доби Ω збігається з проєкцією кутової швидкості на вісь фігури з точністю до (ωₑ/Ω)²"
+        basis = (
+            "точний розв’язок Ейлера; кутова швидкість доби Ω збігається з проєкцією кутової швидкості на вісь "
+            "фігури з точністю до (ωₑ/Ω)²"
+        )
         checks.append(
             Check(
                 f"період обходу полюса відносно тіла ({label}), доби",
@@ -322,8 +331,8 @@ def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
     same = senses.pop() == "prograde"
     chandler = observed("chandler_period")[0].to("day").magnitude
     notes = (
-        "період вільної нутації твердого симетричного тіла не залежить від її амплітуди: (J − Jₑ)Ω/Jₑ — точний розв’язок, повна модель "
-        "лише підтверджує його",
+        "період вільної нутації твердого симетричного тіла не залежить від її амплітуди: (J − Jₑ)Ω/Jₑ — точний "
+        "розв’язок, повна модель лише підтверджує його",
         "вісь обертання обходить вісь фігури "
         + (
             "в той самий бік, що й обертання Землі (проти годинникової стрілки, якщо дивитися з "
@@ -332,7 +341,8 @@ def confirm_2_16(rtol: float = DEFAULT_RTOL) -> Confirmation:
             else "у бік, протилежний обертанню Землі (за годинниковою стрілкою, якщо дивитися з "
             "північного полюса), — на відміну від спостережуваного полюса"
         ),
-        f"{number(chandler, '.3g', 'доба')} чандлерівського коливання модель твердого тіла не дає: подовження періоду — від пружності Землі й океанів",
+        f"{number(chandler, '.3g', 'доба')} чандлерівського коливання модель твердого тіла не дає: "
+        "подовження періоду — від пружності Землі й океанів",
     )
     drift, names = invariant_summary(*(r["invariants"] for r in runs))
     return Confirmation(

@@ -177,7 +177,8 @@ def parse_group(text: str, source: str = "список групи") -> tuple[Stu
     >>> parse_group("name,id\\nКоваль Анна,1\\nМельник Петро\\n", "group.csv")
     Traceback (most recent call last):
     ...
-    gyrolab.teach.formats.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2 (name, id)
+    gyrolab.teach.formats.group.GroupFileError: group.csv, рядок 3: комірок у рядку — 1, а стовпців у заголовку — 2
+    (name, id)
     """
     text = text.removeprefix("\ufeff")
     lines = list(_data_lines(text))
@@ -204,7 +205,8 @@ def _student(number, line, delimiter, header, name_col, id_col, source) -> Stude
     cells = _record(line, delimiter, source, number)
     if len(cells) != len(header) and not (len(cells) > len(header) and not any(cells[len(header) :])):
         raise GroupFileError(
-            f"{source}, рядок {number}: комірок у рядку — {len(cells)}, а стовпців у заголовку — {len(header)} ({', '.join(header)})"
+            f"{source}, рядок {number}: комірок у рядку — {len(cells)}, а стовпців у заголовку — "
+            f"{len(header)} ({', '.join(header)})"
         )
     found = {}
     for col, what in ((name_col, "name"), (id_col, "ID")):

@@ -83,7 +83,8 @@ _REVISIT = {
     "imprecise": "округлення: записуйте відповідь із тією кількістю значущих цифр, з якою дано умову",
     "wrong_unit": "одиниці вимірювання: у яких одиницях шукана величина і як їх переводити",
     "no_unit": "одиниці вимірювання: відповідь — число з одиницею",
-    "book_erratum": "таблиці відповідей практикуму: у цьому місці там помилка (див. перелік помилок) — перерахуйте самостійно",
+    "book_erratum": "таблиці відповідей практикуму: у цьому місці там помилка (див. перелік помилок) — перерахуйте "
+    "самостійно",
     "wrong": "хід розв’язку: формули, підстановка даних і переведення одиниць",
     "unreadable": "запис відповіді: число з одиницею (як «1,5 м/с» чи «42 Гц») або вираз через позначення задачі, "
     "аргументи функцій — у дужках",
@@ -143,7 +144,8 @@ def _counts(t: TaskGrade) -> str:
 
 
 def _variant_text(t: TaskGrade) -> str:
-    """«варіант 3», «варіант «Меркурій»», «варіант 4 (Земля, 90°)», «єдиний варіант» (:func:`~gyrolab.teach.handout.sheets.variant_phrase`)."""
+    """«варіант 3», «варіант «Меркурій»», «варіант 4 (Земля, 90°)»,
+    «єдиний варіант» (:func:`~gyrolab.teach.handout.sheets.variant_phrase`)."""
     return variant_phrase(t.variant, t.variant_label)
 
 
@@ -156,30 +158,32 @@ def _task_cell(t: TaskGrade) -> str:
 
 _STYLE = (
     "<style>.v-right{color:#070}.v-imprecise,.v-book_erratum{color:#a60}.v-wrong,.v-wrong_unit,.v-no_unit{color:#a00}"
-    ".v-unreadable,.v-missing{color:#666}.marks{font-size:1.2em;letter-spacing:.1em}body{max-width:none;margin:1em 2em}</style>\n"
+    ".v-unreadable,.v-missing{color:#666}.marks{font-size:1.2em;letter-spacing:.1em}body{max-width:none;margin:1em "
+    "2em}</style>\n"
 )
 
 
 def gradebook_html(book: Gradebook) -> Iterator[str]:
-    """``gradebook.html``: the table (student, each task's points with a mark per answer, the total) and the problems."""
+    """``gradebook.html``: the table (student, each task's points with a mark per answer,
+    the total) and the problems."""
     head, tail = html_page_halves("Журнал оцінок")
     yield head.replace("</head>", _STYLE + "</head>", 1)
     submitted = sum(s.submitted for s in book.students)
     no_id = [s for s in book.students if not s.id]
     yield (
         f"<h1>Журнал оцінок</h1>\n<p>Практикум «{_e(COURSE_UK)}». Завдання {_e(book.assignment)}; задачі: "
-        f"{_e(', '.join(book.tasks))}; у списку групи {counted(len(book.students), 'студент')}, відповіді надіслали — "
-        f"{submitted}.</p>\n"
-        "<p>Бал — кількість правильних відповідей; максимум — кількість відповідей, які можна перевірити у варіанті "
-        f"студента. Позначки: {MARKS['right']} правильно, {MARKS['imprecise']} округлено надто грубо, {MARKS['book_erratum']} "
-        f"значення, надруковане в практикумі з помилкою, {MARKS['wrong']} неправильно або неправильна одиниця, "
-        f"{MARKS['unreadable']} не вдалося прочитати, {MARKS['missing']} немає відповіді. Підказка, що з’являється під "
-        "курсором над позначкою, показує введену відповідь і файл, з якого її взято.</p>\n"
+        f"{_e(', '.join(book.tasks))}; у списку групи {counted(len(book.students), 'студент')}, відповіді надіслали "
+        f"— {submitted}.</p>\n<p>Бал — кількість правильних відповідей; максимум — кількість відповідей, які можна "
+        f"перевірити у варіанті студента. Позначки: {MARKS['right']} правильно, {MARKS['imprecise']} округлено надто "
+        f"грубо, {MARKS['book_erratum']} значення, надруковане в практикумі з помилкою, {MARKS['wrong']} неправильно "
+        f"або неправильна одиниця, {MARKS['unreadable']} не вдалося прочитати, {MARKS['missing']} немає відповіді. "
+        "Підказка, що з’являється під курсором над позначкою, показує введену відповідь і файл, з якого її "
+        "взято.</p>\n"
     )
     if no_id:
         yield (
-            f"<p>У списку групи немає ідентифікатора: {counted(len(no_id), 'студент')} — Moodle не зіставить цих рядків "
-            "gradebook.csv; оцінки внесіть вручну.</p>\n"
+            f"<p>У списку групи немає ідентифікатора: {counted(len(no_id), 'студент')} — Moodle не зіставить цих "
+            "рядків gradebook.csv; оцінки внесіть вручну.</p>\n"
         )
     yield "<table><thead><tr><th>№</th><th>ПІБ</th>"
     yield "".join(f"<th>Задача {_e(t)}</th>" for t in book.tasks)
@@ -245,7 +249,8 @@ def feedback_markdown(book: Gradebook, s: StudentGrade) -> str:
     lines += [f"**{field}:** {markdown_escape(shown(value, 200))}  " for field, value in student_fields(s.name, s.id)]
     lines += [
         f"Практикум «{COURSE_UK}»  ",
-        f"Разом: {counted(s.total, 'бал')}, найбільше можна — {counted(s.maximum, 'бал')} (1 бал за кожну правильну відповідь).",
+        f"Разом: {counted(s.total, 'бал')}, найбільше можна — {counted(s.maximum, 'бал')} (1 бал за кожну "
+        "правильну відповідь).",
         "",
     ]
     if not s.submitted:
@@ -284,7 +289,8 @@ def gradebook_folder(out, submissions=None, *, overwrite: bool = False):
 
 
 def write_files(folder: OutputFolder, book: Gradebook) -> None:
-    """Write ``gradebook.csv``, ``gradebook.html`` and ``відгуки/`` (:data:`FEEDBACK_FOLDER`) into an open output folder."""
+    """Write ``gradebook.csv``, ``gradebook.html`` and ``відгуки/`` (:data:`FEEDBACK_FOLDER`)
+    into an open output folder."""
     folder.write("gradebook.csv", gradebook_csv(book), encoding="utf-8-sig")
     folder.write("gradebook.html", gradebook_html(book))
     for s in book.students:

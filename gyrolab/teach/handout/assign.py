@@ -92,7 +92,8 @@ def find_task(task_id: str):
     >>> find_task("9.9")
     Traceback (most recent call last):
     ...
-    ValueError: невідома задача «9.9»; є задачі 1.1–1.5, 2.1–2.16, 3.1–3.6, 4.1–4.18. Задачі 4.19* і 4.20* — якісні: їх розв’язано в розділі 4 книжки виведенням і моделюванням, варіантів і числових відповідей вони не мають.
+    ValueError: невідома задача «9.9»; є задачі 1.1–1.5, 2.1–2.16, 3.1–3.6, 4.1–4.18. Задачі 4.19* і 4.20* — якісні: їх
+    розв’язано в розділі 4 книжки виведенням і моделюванням, варіантів і числових відповідей вони не мають.
     """
     key = str(task_id).strip()
     for task in all_tasks():
@@ -216,7 +217,8 @@ class Assignment:
         """
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, str)):
             raise TypeError(
-                f"the seed of a recorded assignment must be an integer or a string, got {type(self.seed).__name__} {self.seed!r:.80}"
+                "the seed of a recorded assignment must be an integer or a string, got "
+                f"{type(self.seed).__name__} {self.seed!r:.80}"
             )
         record = {
             "format": FORMAT,

@@ -14,11 +14,11 @@ reading the files takes the apostrophe off with :func:`spreadsheet_value`).
 
 An answer is named by its caption (:attr:`~gyrolab.teach.typed.answers.Answer.caption`; in HTML
 :attr:`~gyrolab.teach.typed.answers.Answer.caption_html`), never by its internal name (``theta_m``, ``dcm[1,2]``), a
-variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»: :func:`~gyrolab.teach.handout.sheets.variant_value`),
-never its internal id (``mars``), an erratum by its cause («загублено множник ½»), an expression in Unicode
-mathematics (``−sin α sin γ cos β + cos α cos γ``): the key is the teacher's to read.  No column holds an internal
-name, because no tool reads the key (``python -m gyrolab grade`` judges the records of the personal notebooks and
-the answer forms).
+variant by its number or name («7», «4 (Земля, n = 60 000 об/хв)», «Марс»:
+:func:`~gyrolab.teach.handout.sheets.variant_value`), never its internal id (``mars``), an erratum by its cause
+(«загублено множник ½»), an expression in Unicode mathematics (``−sin α sin γ cos β + cos α cos γ``): the key is the
+teacher's to read.  No column holds an internal name, because no tool reads the key (``python -m gyrolab grade`` judges
+the records of the personal notebooks and the answer forms).
 
 Examples
 --------
@@ -77,7 +77,10 @@ def spreadsheet_safe(cell: str) -> str:
     (or their full-width forms) gets a leading apostrophe (OWASP's advice); a plain number is left alone.
     So does text that starts with an apostrophe, so that :func:`spreadsheet_value` can undo it.
 
-    >>> [spreadsheet_safe(c) for c in ("=HYPERLINK(\\"x\\")", "@SUM(A1)", "-sin(beta)", "-0.5", "+1e-3", "-6,24E-02", "Коваль", "'a")]
+    >>> [
+    ...     spreadsheet_safe(c)
+    ...     for c in ("=HYPERLINK(\\"x\\")", "@SUM(A1)", "-sin(beta)", "-0.5", "+1e-3", "-6,24E-02", "Коваль", "'a")
+    ... ]
     ['\\'=HYPERLINK("x")', "'@SUM(A1)", "'-sin(beta)", '-0.5', '+1e-3', '-6,24E-02', 'Коваль', "''a"]
     """
     if cell.startswith("'") or (cell.startswith(_FORMULA_START) and not _NUMBER.fullmatch(cell)):
@@ -209,15 +212,16 @@ def key_html(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[s
     tasks = ", ".join(t.id for t in assignment.tasks)
     yield head
     yield (
-        "<h1>Ключ відповідей (для викладача)</h1>\n"
-        f"<p>Задачі: {html.escape(tasks)}; зерно генератора (--seed): {html.escape(str(assignment.seed))}; у списку групи "
-        f"{counted(len(assignment.students), 'студент')}. «У практикумі» — відповідь, надрукована в практикумі; † — помилка "
-        "практикуму (поруч — її причина), правильна відповідь — наша.</p>\n"
+        f"<h1>Ключ відповідей (для викладача)</h1>\n<p>Задачі: {html.escape(tasks)}; зерно генератора (--seed): "
+        f"{html.escape(str(assignment.seed))}; у списку групи {counted(len(assignment.students), 'студент')}. «У "
+        "практикумі» — відповідь, надрукована в практикумі; † — помилка практикуму (поруч — її причина), правильна "
+        "відповідь — наша.</p>\n"
     )
     for j, task in enumerate(assignment.tasks):
         yield (
-            f"<h2>Задача {html.escape(task.id)}. {html.escape(task.title_uk)}</h2>\n"
-            "<table><thead><tr><th>№</th><th>ПІБ</th><th>варіант</th><th>величина</th><th>наше значення</th><th>у практикумі</th></tr></thead><tbody>\n"
+            f"<h2>Задача {html.escape(task.id)}. "
+            f"{html.escape(task.title_uk)}</h2>\n<table><thead><tr><th>№</th><th>ПІБ</th><th>варіант</th><th>величина"
+            "</th><th>наше значення</th><th>у практикумі</th></tr></thead><tbody>\n"
         )
         blocks: dict[str, tuple[int, str, str, str]] = {}
         for i, student in enumerate(assignment.students):

@@ -26,8 +26,8 @@ student's tasks (:mod:`gyrolab.teach.handout.folder`).  A personal notebook hold
 No cell has an output.  Each generated cell carries ``metadata["gyrolab"] = {"role": …, "task": …, "variant": …}``
 (``role``: ``title``, ``setup``, ``task``, ``given``, ``work``, ``check-hint``, ``check``; the given-data cell also
 lists its data: ``"given": [{"name": "J", "symbol": "J", "value": 0.0005, "unit": "kg*m^2"}, …]``), and the
-notebook's ``metadata["gyrolab"]`` says whose it is (the format of :mod:`gyrolab.teach.formats.practical`).  Cell ids are
-fixed (``task-2-12``, …): the same assignment always gives the same bytes.
+notebook's ``metadata["gyrolab"]`` says whose it is (the format of :mod:`gyrolab.teach.formats.practical`).  Cell ids
+are fixed (``task-2-12``, …): the same assignment always gives the same bytes.
 
 The statements and chapter titles are the ones the package ships (:mod:`gyrolab.teach.handout.statements`: each
 marked in its chapter notebook's prose), or read from the chapter notebooks in ``book_dir``.  A task without a marked
@@ -50,7 +50,9 @@ Examples
 ['title', 'setup', 'task', 'given', 'work', '(student)', '(student)', 'check-hint', 'check']
 >>> print(nb.cells[3].source.splitlines()[1])
 J = Q_(0.0005, "kg*m^2")  # осьовий момент інерції: 5·10⁻⁴\xa0кг·м²
->>> nb.cells[-1].source == f'self_check("2.12", variant="{a.variant(0, "2.12")}", fixed=True, notebook="chapter2.ipynb")'
+>>> nb.cells[
+...     -1
+... ].source == f'self_check("2.12", variant="{a.variant(0, "2.12")}", fixed=True, notebook="chapter2.ipynb")'
 True
 """
 
@@ -130,7 +132,8 @@ def python_name(symbol: str) -> str:
 
 
 def _literal(x: float) -> str:
-    """The shortest Python float literal within 1e-14 of ``x`` (no conversion noise: 0.0005, not 0.0005000000000000001)."""
+    """The shortest Python float literal within 1e-14 of ``x`` (no conversion noise: 0.0005,
+    not 0.0005000000000000001)."""
     check(math.isfinite(x), f"a given datum is not finite: {x!r}")
     for digits in range(1, 18):
         text = f"{x:.{digits}g}"
@@ -315,8 +318,8 @@ class PersonalNotebooks:
             )
         cells.append(
             new_md(
-                f"**Ваш розв’язок** (задача {task.id}). Пишіть код і пояснення в клітинках нижче; додавайте нові клітинки, "
-                "скільки потрібно (кнопка «+» або клавіша B).",
+                f"**Ваш розв’язок** (задача {task.id}). Пишіть код і пояснення в клітинках нижче; додавайте нові "
+                "клітинки, скільки потрібно (кнопка «+» або клавіша B).",
                 id=_cell_id(task.id, "work"),
                 metadata={NOTEBOOK_KEY: {"role": "work", **meta}},
             )
@@ -326,8 +329,9 @@ class PersonalNotebooks:
         if typed:
             cells.append(
                 new_md(
-                    f"**Самоперевірка задачі {task.id}.** Виконайте клітинку нижче, оберіть величину, введіть відповідь "
-                    f"({typed}) і натисніть «Перевірити». Введене зберігається в блокноті: не видаляйте цю клітинку.",
+                    f"**Самоперевірка задачі {task.id}.** Виконайте клітинку нижче, оберіть величину, введіть "
+                    f"відповідь ({typed}) і натисніть «Перевірити». Введене зберігається в блокноті: не видаляйте цю "
+                    "клітинку.",
                     id=_cell_id(task.id, "check-hint"),
                     metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}},
                 )
@@ -346,8 +350,8 @@ class PersonalNotebooks:
         else:
             cells.append(
                 new_md(
-                    f"**Перевірка задачі {task.id}.** Самоперевірки для цієї задачі немає: її розв’язок (рівняння) перевіряє "
-                    "викладач.",
+                    f"**Перевірка задачі {task.id}.** Самоперевірки для цієї задачі немає: її розв’язок (рівняння) "
+                    "перевіряє викладач.",
                     id=_cell_id(task.id, "check-hint"),
                     metadata={NOTEBOOK_KEY: {"role": "check-hint", **meta}},
                 )

@@ -197,8 +197,8 @@ def plain_symbols(expr):
 
 
 def _flatten(path: str, chain: tuple, value, out: dict) -> None:
-    """Every sympy element of ``value`` by its path, with its place (``chain``, as :func:`~gyrolab.present.captions.element_label`
-    reads it) and the element."""
+    """Every sympy element of ``value`` by its path, with its place (``chain``,
+    as :func:`~gyrolab.present.captions.element_label` reads it) and the element."""
     if isinstance(value, sp.MatrixBase):
         rows, cols = value.shape
         for i in range(rows):
@@ -233,7 +233,8 @@ def _has_sympy(value) -> bool:
 
 
 def _symbolic_elements(solution: Solution) -> dict[str, tuple[tuple, sp.Expr]]:
-    """Every sympy element of ``solution.symbolic`` by its path: its place and the element (see the module docstring)."""
+    """Every sympy element of ``solution.symbolic`` by its path:
+    its place and the element (see the module docstring)."""
     out: dict[str, tuple[tuple, sp.Expr]] = {}
     seen: list = []
     for key, value in solution.symbolic.items():

@@ -52,7 +52,8 @@ Examples
 >>> parse_student_expression("(α+β)^50", [a, b])
 Traceback (most recent call last):
 ...
-gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 50 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
+gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 50 завеликий (дозволено цілі числа від −12 до 12 і дроби
+p/q з |p| і q не більше 12)
 >>> compare_expressions(sp.sin(b) / 2, parse_student_expression("0,5sin(β)", [a, b]))
 'right'
 >>> parse_student_expression("−sin α sin β + cos² β/2", [a, b])
@@ -106,7 +107,8 @@ MAX_ROOTS = 12
 MAX_ROOT_DIGITS = 12
 #: Degree of the expression once multiplied out (a DCM element: 3; the largest of the course's answers: 7).
 MAX_DEGREE = 16
-#: Terms of the expression once multiplied out, sin and cos of sums expanded, both sides of a fraction (the answers: ≤ 19).
+#: Terms of the expression once multiplied out, sin and cos of sums expanded, both sides of a fraction (the answers: ≤
+#: 19).
 MAX_TERMS = 400
 #: Digits of the numbers that multiplying out can reach.
 MAX_COEFFICIENT_DIGITS = 1000
@@ -230,7 +232,8 @@ def _has_pi(term) -> bool:
 
 
 def _trig_expansion(name: str, arg) -> tuple[int, int]:
-    """Terms and degree of sin/cos(``arg``) expanded (sums split, multiple angles as polynomials), for arg as built and multiplied out.
+    """Terms and degree of sin/cos(``arg``) expanded (sums split, multiple angles as polynomials),
+    for arg as built and multiplied out.
 
     ``sin(n·x)`` becomes a polynomial of degree n in sin x, cos x with n//2 + 1 terms; a sum of k terms
     splits into 2^(k-1) products.  Refuses what that would make too large, and an argument with a
@@ -256,7 +259,8 @@ def _trig_expansion(name: str, arg) -> tuple[int, int]:
                 )
             if n > MAX_ANGLE_MULTIPLE:
                 raise AnswerLimitError(
-                    f"кратність кута в «{name}({shorten(expression_text(arg))})» завелика ({n}, дозволено щонайбільше {MAX_ANGLE_MULTIPLE})"
+                    f"кратність кута в «{name}({shorten(expression_text(arg))})» завелика ({n}, дозволено "
+                    f"щонайбільше {MAX_ANGLE_MULTIPLE})"
                 )
             count *= n // 2 + 1
             deg += n
@@ -318,16 +322,18 @@ def _check_cost(cost: _Cost) -> None:
     degree = max(cost.deg, cost.deg_den)
     if degree > MAX_DEGREE:
         raise AnswerLimitError(
-            f"вираз надто складний (після розкриття дужок степінь многочлена — {_count_text(degree)}, дозволено щонайбільше {MAX_DEGREE})"
+            f"вираз надто складний (після розкриття дужок степінь многочлена — {_count_text(degree)}, "
+            f"дозволено щонайбільше {MAX_DEGREE})"
         )
     if cost.terms > MAX_TERMS:
         raise AnswerLimitError(
-            f"вираз надто складний (після розкриття дужок доданків — {_count_text(cost.terms)}, дозволено щонайбільше {MAX_TERMS})"
+            f"вираз надто складний (після розкриття дужок доданків — {_count_text(cost.terms)}, дозволено "
+            f"щонайбільше {MAX_TERMS})"
         )
     if cost.digits > MAX_COEFFICIENT_DIGITS:
         raise AnswerLimitError(
-            f"числа у виразі надто великі (після розкриття дужок цифр у числі — {_count_text(cost.digits)}, дозволено щонайбільше "
-            f"{grouped(str(MAX_COEFFICIENT_DIGITS))})"
+            f"числа у виразі надто великі (після розкриття дужок цифр у числі — {_count_text(cost.digits)}, "
+            f"дозволено щонайбільше {grouped(str(MAX_COEFFICIENT_DIGITS))})"
         )
     if cost.roots > MAX_ROOTS:
         raise AnswerLimitError(
@@ -400,7 +406,8 @@ def _vocabulary(symbols) -> dict[str, object]:
 
 
 def _spell_out(text: str) -> str:
-    """Greek letters (with a dot above for a time derivative) become names, `lambda` becomes `lambda_`, ``x²`` is ``x**(2)``."""
+    """Greek letters (with a dot above for a time derivative) become names, `lambda` becomes `lambda_`,
+    ``x²`` is ``x**(2)``."""
 
     def greek(m):
         return f" {_GREEK[m.group(1)]}{_DOTS.get(m.group(2) or '', '')} "
@@ -609,15 +616,16 @@ class _ExpressionParser:
             )
         if abs(e.p) > MAX_POWER or e.q > MAX_POWER:
             raise AnswerLimitError(
-                f"показник степеня {shorten(shown)} завеликий (дозволено цілі числа від {MINUS}{MAX_POWER} до {MAX_POWER}"
-                f" і дроби p/q з |p| і q не більше {MAX_POWER})"
+                f"показник степеня {shorten(shown)} завеликий (дозволено цілі числа від {MINUS}{MAX_POWER} до "
+                f"{MAX_POWER} і дроби p/q з |p| і q не більше {MAX_POWER})"
             )
         if e.is_Integer:
             cost = _pow_cost(base.cost, int(e))
         else:
             if base.expr.is_Rational and _number_digits(base.expr) > MAX_ROOT_DIGITS:
                 raise AnswerLimitError(
-                    f"у числі під коренем забагато цифр ({_number_digits(base.expr)}, дозволено щонайбільше {MAX_ROOT_DIGITS})"
+                    f"у числі під коренем забагато цифр ({_number_digits(base.expr)}, дозволено щонайбільше "
+                    f"{MAX_ROOT_DIGITS})"
                 )
             cost = _opaque_cost(base.cost, e.p, root=True)
         _check_cost(cost)
@@ -697,7 +705,8 @@ class _ExpressionParser:
         elif func is sp.sqrt:
             if arg.expr.is_Rational and _number_digits(arg.expr) > MAX_ROOT_DIGITS:
                 raise AnswerLimitError(
-                    f"у числі під коренем забагато цифр ({_number_digits(arg.expr)}, дозволено щонайбільше {MAX_ROOT_DIGITS})"
+                    f"у числі під коренем забагато цифр ({_number_digits(arg.expr)}, дозволено щонайбільше "
+                    f"{MAX_ROOT_DIGITS})"
                 )
             cost = _opaque_cost(arg.cost, root=True)
         else:
@@ -725,7 +734,8 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     >>> parse_student_expression("sin(α)**100000", [a, b])
     Traceback (most recent call last):
     ...
-    gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 100000 завеликий (дозволено цілі числа від −12 до 12 і дроби p/q з |p| і q не більше 12)
+    gyrolab.teach.typed.limits.AnswerLimitError: показник степеня 100000 завеликий (дозволено цілі числа від −12 до 12 і
+    дроби p/q з |p| і q не більше 12)
     """
     text = str(text)
     if len(text) > MAX_EXPRESSION_LENGTH:
@@ -738,7 +748,8 @@ def parse_student_expression(text: str, symbols) -> sp.Expr:
     tokens = _split_letters(tokens_of(source), vocabulary)
     if len(tokens) > MAX_TOKENS:
         raise AnswerLimitError(
-            f"вираз задовгий (чисел, імен і знаків у ньому — {grouped(str(len(tokens)))}, дозволено щонайбільше {MAX_TOKENS})"
+            f"вираз задовгий (чисел, імен і знаків у ньому — {grouped(str(len(tokens)))}, дозволено "
+            f"щонайбільше {MAX_TOKENS})"
         )
     _check_tokens(tokens, vocabulary)
     if len(tokens) == 1 and tokens[0].string in _CALLABLE:
@@ -805,7 +816,8 @@ def _is_trig_polynomial(expr) -> bool:
 
 
 def _as_trig_polynomials(exprs) -> list:
-    """``exprs`` (no denominators, cost already bounded) as polynomials in symbols, sines and cosines, for :func:`trig_zeros`.
+    """``exprs`` (no denominators, cost already bounded) as polynomials in symbols, sines and cosines,
+    for :func:`trig_zeros`.
 
     π and other constants, exp and ln become unknowns before anything expands (so that no sin(π/257) is
     rewritten in radicals, and no product of exponentials is merged and split again), roots after

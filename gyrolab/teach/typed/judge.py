@@ -42,7 +42,8 @@ True
 >>> check_answer("2.1", "1", "dcm[1,2]", "sin(beta)").status == "wrong"
 True
 >>> print(check_answer("2.1", "1", "dcm[1,2]", "10^10^10").message)
-Не вдалося прочитати вираз: степінь у показнику степеня не дозволено («10^10^10»; показник — число, наприклад «cos(β)^2»).
+Не вдалося прочитати вираз: степінь у показнику степеня не дозволено («10^10^10»; показник — число, наприклад
+«cos(β)^2»).
 
 Every message is a Ukrainian sentence for the student, written by the notation of the book: units by their
 Ukrainian names (Дж, Н·м, Гц, never pint's «hertz»), the unit a student can use named as the task names it (Дж,
@@ -186,7 +187,10 @@ def _precision_text(answer: Answer, reference_: PrintedNumber, significant: int)
     if not isinstance(answer.printed, PrintedNumber):
         return f"точність — {counted(significant, 'значуща цифра')}"
     step = reference_.ulp * unit_quantity(answer.unit)
-    return f"точність — {reader_quantity(significant_text(float(step.magnitude), 1, trim=True), str(step.units), answer.quantity_unit)}, як у відповіді практикуму"
+    shown = reader_quantity(
+        significant_text(float(step.magnitude), 1, trim=True), str(step.units), answer.quantity_unit
+    )
+    return f"точність — {shown}, як у відповіді практикуму"
 
 
 def _hint(ratio: float) -> str:
@@ -197,7 +201,10 @@ def _hint(ratio: float) -> str:
         return " Перевірте знак."
     log = math.log10(ratio)
     if abs(log - round(log)) < 0.004 and round(log) != 0:
-        return f" Схоже на помилку в порядку величини (множник 10{superscript(round(log))}): перевірте переведення одиниць."
+        return (
+            f" Схоже на помилку в порядку величини (множник 10{superscript(round(log))}): перевірте переведення "
+            "одиниць."
+        )
     for factor, what in ((2 * math.pi, "2π"), (2.0, "2")):
         if abs(ratio / factor - 1) < 0.01 or abs(ratio * factor - 1) < 0.01:
             return f" Схоже, загублено або додано зайвий множник {what}."
@@ -249,7 +256,8 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
         return CheckResult(
             False,
             "unreadable",
-            f"Не вдалося прочитати відповідь: значення поза межами (дозволено {DECIMAL_RANGE}{f' {want}' if want else ''}).",
+            "Не вдалося прочитати відповідь: значення поза межами (дозволено "
+            f"{DECIMAL_RANGE}{f' {want}' if want else ''}).",
         )
     reference_ = reference(answer, significant)
     precise = student_ulp <= reference_.ulp * (1 + 1e-9)
@@ -264,7 +272,8 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
         return CheckResult(
             False,
             "book_erratum",
-            "Так надруковано в практикумі, але там помилка. Перерахуйте уважно.",  # the id and cause would give the value away
+            # the id and cause would give the value away
+            "Так надруковано в практикумі, але там помилка. Перерахуйте уважно.",
         )
     return CheckResult(False, "wrong", "Неправильно." + _hint(value / ours if ours else math.nan))
 
@@ -397,7 +406,8 @@ def judge_answer(answer: Answer, text: str, *, symbols=None, significant: int = 
         raise TypeError(f"answer must be an Answer (checkable_answers lists them), got {type(answer).__name__}")
     if not is_checkable(answer):
         raise ValueError(
-            f"answer {answer.name!r} of task {answer.task} is free text; the self-check cannot judge it (compare with the worked solution)"
+            f"answer {answer.name!r} of task {answer.task} is free text; the self-check cannot judge it "
+            "(compare with the worked solution)"
         )
     if not isinstance(text, str):
         raise TypeError(f"the typed answer must be a string, got {type(text).__name__} {text!r:.80}")
