@@ -50,8 +50,8 @@ def _compass_tilt() -> str:
         "the excess tilt should change sign at the westernmost point",
     )
     return (
-        f"tilt {math.degrees(tilt.min()) * 60:.2f}′…{math.degrees(tilt.max()) * 60:.2f}′ above the horizon; meridian at "
-        f"{t[crossing] / 60:.1f} min with the largest excess, westernmost at {t[west] / 60:.1f} min"
+        f"tilt {math.degrees(tilt.min()) * 60:.2f}′…{math.degrees(tilt.max()) * 60:.2f}′ above the horizon; "
+        f"meridian at {t[crossing] / 60:.1f} min with the largest excess, westernmost at {t[west] / 60:.1f} min"
     )
 
 

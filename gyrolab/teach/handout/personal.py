@@ -11,7 +11,8 @@ student's tasks (:mod:`gyrolab.teach.handout.folder`).  A personal notebook hold
 * for each of the student's tasks of the chapter, in the order of their numbers:
 
   - **the task** (markdown): its number and title, its statement as the chapter notebook words it
-    (:mod:`gyrolab.teach.handout.statements`), the student's variant and the quantities to find (as on the sheet: a list under
+    (:mod:`gyrolab.teach.handout.statements`), the student's variant and the quantities to find (as on the sheet: a list
+    under
     «Шукані величини»);
   - **the given data** (code), when the task has numerical data: one variable per datum, a pint quantity in
     the unit the sheet shows (``J = Q_(0.0005, "kg*m^2")``) or a plain number for a ratio, each with a

@@ -45,8 +45,10 @@ _HIDDEN = re.compile("\ue000([0-9.]+)\ue002|\ue001([0-9.]+)\ue002")
 def statement_spans(cell, where: str = "") -> dict[str, tuple[int, int]]:
     """Where each statement of a markdown cell's metadata lies in its source: task → (start, end).
 
-    >>> cell = nbformat.v4.new_markdown_cell("**2.8.** Ротор.\\n**2.9** — те саме.", metadata={"gyrolab": {"statements": [
-    ...     {"task": "2.8", "from": "**2.8.**", "to": "Ротор."}, {"task": "2.9", "from": "**2.8.**", "to": "те саме."}]}})
+    >>> marks = [{"task": "2.8", "from": "**2.8.**", "to": "Ротор."},
+    ...          {"task": "2.9", "from": "**2.8.**", "to": "те саме."}]
+    >>> cell = nbformat.v4.new_markdown_cell("**2.8.** Ротор.\\n**2.9** — те саме.",
+    ...                                      metadata={"gyrolab": {"statements": marks}})
     >>> statement_spans(cell)
     {'2.8': (0, 15), '2.9': (0, 34)}
     >>> cell.metadata["gyrolab"]["statements"][0]["to"] = "Статор."
@@ -92,8 +94,8 @@ def task_statements(nb, pages: BookPages | None = None, name: str | None = None)
     :func:`~gyrolab.teach.passes.student_edition.student_notebook`.
 
     >>> nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(
-    ...     "### Задача 1.2. Орбіта\\n\\nЗнайти орбітальний момент інерції.<!-- solution --> Він великий.<!-- /solution -->"
-    ...     "\\n\\n**Метод.** $J_o = M R_o^2$.",
+    ...     "### Задача 1.2. Орбіта\\n\\nЗнайти орбітальний момент інерції.<!-- solution --> Він великий."
+    ...     "<!-- /solution -->\\n\\n**Метод.** $J_o = M R_o^2$.",
     ...     metadata={"gyrolab": {"statements": [{"task": "1.2", "from": "Знайти", "to": "<!-- /solution -->"}]}})])
     >>> task_statements(nb)
     {'1.2': 'Знайти орбітальний момент інерції.'}
