@@ -576,8 +576,9 @@ def impulse_animation(
     """(a) The free balanced gyroscope after an instantaneous impulse ``impulse`` (N·m·s) about the inner axis η.
 
     The rotor of task 2.12, variant 1 (J, J_e, kg·m²) at the slider's defaults of figure 2.8 (3000 rpm, 0.01 N·m·s);
-    β̇(0) = S/J_e, as :func:`gyrolab.course.experiments.impulse_nutation` kicks it.  The axis leaves at right angles
-    to the impulse and circles the new angular momentum: the nutation cone, ``periods`` periods 2π·J_e/H.
+    β̇(0) = S/J_e, as :func:`gyrolab.course.experiments.impulse_nutation` kicks it.  The apex leaves along the
+    push (+ξ = S × e₀) and circles the new angular momentum, tilted from the start toward the angular impulse S (+η)
+    by arctg(S/H): the nutation cone, ``periods`` periods 2π·J_e/H (claim 2-impulse-apex, gyrolab.course.claims).
     """
     J, J_e, impulse, periods = (
         _positive(n, v) for n, v in (("J", J), ("J_e", J_e), ("impulse", impulse), ("periods", periods))
@@ -618,8 +619,9 @@ def step_moment_animation(
     """(b) The balanced gyroscope under a constant moment ``moment`` (N·m) suddenly applied about −η at t = 0.
 
     The rotor and moment at the defaults of figure 2.8 (task 2.12's rotor, 3000 rpm, 0.5 N·m), M_y = −M as in
-    :func:`gyrolab.course.experiments.step_nutation`: the axis precesses at right angles to the moment (towards −η)
-    and nods while it precesses — the cycloid, ``periods`` nutation periods.
+    :func:`gyrolab.course.experiments.step_nutation`: the apex first falls along the force (−ξ), then precesses toward
+    the moment (−η), at right angles to the force, and nods while it precesses — the cycloid, ``periods`` nutation
+    periods (claim 2-step-apex, gyrolab.course.claims).
     """
     J, J_e, moment, periods = (
         _positive(n, v) for n, v in (("J", J), ("J_e", J_e), ("moment", moment), ("periods", periods))
