@@ -63,16 +63,7 @@ import time
 from importlib import metadata
 from pathlib import Path
 
-__all__ = [
-    "disk_cached",
-    "is_simple_key",
-    "cache_dir",
-    "code_digest",
-    "summary",
-    "clear",
-    "CACHED_FUNCTIONS",
-    "KEPT_NAMESPACES",
-]
+__all__ = ["disk_cached", "is_simple_key", "cache_dir", "summary", "clear"]
 
 log = logging.getLogger(__name__)
 

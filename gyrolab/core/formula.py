@@ -81,7 +81,6 @@ __all__ = [
     "NOTES",
     "EQUATION_NUMBER",
     "SECTION_NUMBER",
-    "TASK_REFERENCE",
     "all_finite",
 ]
 

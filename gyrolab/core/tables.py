@@ -29,7 +29,7 @@ from pathlib import Path
 from gyrolab.core.printed import parse_printed
 from gyrolab.core.units import ureg
 
-__all__ = ["Table", "read_table", "list_tables"]
+__all__ = ["Table", "read_table"]
 
 _HEADER = re.compile(r"^(?P<name>[^\[\]]+?)\s*(?:\[(?P<unit>[^\]]+)\])?$")
 

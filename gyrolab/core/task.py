@@ -48,7 +48,6 @@ __all__ = [
     "AnswerTable",
     "Curves",
     "symbolic_solver",
-    "GIVEN_KINDS",
     "ANY_FINITE",
 ]
 

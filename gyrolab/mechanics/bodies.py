@@ -48,12 +48,10 @@ __all__ = [
     "BodySystem",
     "symmetric_body",
     "carry",
-    "time_angles",
     "tidy",
     "collect_by_first_atom",
     "dotted",
     "cross",
-    "DYNAMIC_UNITS",
 ]
 
 #: Units the practicum's methodical notes (3.3) expect of each kind of quantity.

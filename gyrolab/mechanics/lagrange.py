@@ -48,7 +48,6 @@ __all__ = [
     "UnknownCoordinateError",
     "Load",
     "generalized_forces",
-    "load_moment",
     "LagrangeModel",
     "EquationsOfMotion",
     "lagrange_equations",

@@ -32,17 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = [
-    "MeasurementError",
-    "detrended",
-    "zero_crossings",
-    "frequency_from_crossings",
-    "spectrum_peak_frequency",
-    "amplitude",
-    "sine_fit",
-    "mean_rate",
-    "mean_level",
-]
+__all__ = ["MeasurementError", "frequency_from_crossings", "amplitude", "sine_fit", "mean_rate", "mean_level"]
 
 
 class MeasurementError(ValueError):

@@ -46,7 +46,6 @@ __all__ = [
     "OFFSET",
     "GIMBAL_INERTIAS",
     "GIMBAL_MOMENTS",
-    "OSCILLATION_ANGLES",
     "symmetric_top",
     "gimbal_gyroscope",
     "gimbal_loads",

@@ -41,7 +41,6 @@ from sympy.polys.domains import QQ
 from sympy.polys.rings import ring
 
 __all__ = [
-    "AXES",
     "FRAME_NAMES",
     "elementary_dcm",
     "RotationSequence",

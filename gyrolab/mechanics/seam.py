@@ -56,13 +56,9 @@ __all__ = [
     "simulate",
     "simulate_segments",
     "DEFAULT_RTOL",
-    "DEFAULT_ATOL",
-    "jacobian",
     "linear_modes",
     "equilibrium",
     "modal_state",
-    "check_tolerances",
-    "check_time_span",
 ]
 
 #: Tolerances used unless a caller passes others (relative; absolute for states of order one).

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from babel.numbers import get_decimal_symbol, get_group_symbol
 
-__all__ = ["LOCALE", "DECIMAL", "MINUS", "GROUP", "GROUPED_FROM", "grouped"]
+__all__ = ["LOCALE", "DECIMAL", "MINUS", "GROUP", "grouped"]
 
 #: The locale whose symbols and plural rules every reader-facing text uses (Babel, CLDR).
 LOCALE = "uk"

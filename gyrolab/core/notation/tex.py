@@ -27,7 +27,7 @@ from __future__ import annotations
 import html as _html
 import re
 
-__all__ = ["plain_text", "html_text", "superscript", "subscript", "GREEK", "FORBIDDEN", "SUBSCRIPT_CHARACTERS"]
+__all__ = ["plain_text", "html_text", "superscript", "subscript", "SUBSCRIPT_CHARACTERS"]
 
 #: Characters no reader text holds: TeX's and our internal names' punctuation.
 FORBIDDEN = frozenset("_[]$\\")

@@ -32,7 +32,7 @@ from babel import Locale
 
 from gyrolab.core.notation.locale import LOCALE, grouped
 
-__all__ = ["PHRASES", "CATEGORIES", "plural_category", "agreeing", "counted", "capitalized"]
+__all__ = ["PHRASES", "agreeing", "counted", "capitalized"]
 
 #: The plural categories of Ukrainian (CLDR), in the order :data:`PHRASES` gives the forms.
 CATEGORIES = ("one", "few", "many", "other")
