@@ -71,7 +71,7 @@ MIN_RTOL = 100 * np.finfo(float).eps
 #: What the right-hand side's generated code calls on Python floats instead of numpy's ufuncs (its other names,
 #: tan among them, stay numpy's).  solve_ivp calls the right-hand side once a state, some 10⁵ times in a notebook:
 #: on one number a ufunc call and a numpy scalar for every product are most of its cost.  ``math.sin`` and
-#: ``math.cos`` give numpy's float64 results bit for bit (tests/test_simulation.py compares them, and a run each
+#: ``math.cos`` give numpy's float64 results bit for bit (tests/test_seam.py compares them, and a run each
 #: way), and +, −, ×, / and ** on floats are the same IEEE operations as on numpy's scalars.
 _FLOAT_FUNCTIONS = {"sin": math.sin, "cos": math.cos}
 

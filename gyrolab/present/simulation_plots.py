@@ -265,7 +265,7 @@ def nutation_comparison(task, solution) -> Figure:
 # --- relative error of each formula across a parameter range ------------------------------------------------------
 #: Integration tolerance of each sweep.  A sweep plots formula errors of 1e-3 … 1, so it needs far less than the
 #: simulation's default 1e-10; each value here is the loosest that moves no plotted error by more than 1e-3 of
-#: itself against the default (tests/test_simulation.py checks this), and makes the plot 3–4× quicker to draw.
+#: itself against the default (tests/test_seam.py checks this), and makes the plot 3–4× quicker to draw.
 #: The step family keeps the default: its errors fall faster than 1/H² and reach the integration's own level.
 #: The symbols of the sweeps' legends and conditions (TeX, inside mathtext).
 _T, _JE = symbol_latex("theta_m"), symbol_latex("J_e")
