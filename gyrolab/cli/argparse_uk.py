@@ -18,7 +18,7 @@ strings:
 Nothing else changes: the language is the parser's, not the process's (no locale, no environment variable, no
 global text domain); outside those calls argparse is as it was.  While one runs, another thread's argparse would
 read Ukrainian too (the switch is of argparse's module globals, under a lock).  A Python whose argparse writes a
-message the catalogue lacks would show it in English: ``tests/test_cli_language.py`` extracts every message of the
+message the catalogue lacks would show it in English: ``tests/test_teach_language.py`` extracts every message of the
 running argparse (Babel's Python extractor) and fails on one without a translation.
 
 Examples
