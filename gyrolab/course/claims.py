@@ -8,7 +8,8 @@ Examples
 --------
 >>> [c.id for c in CLAIMS]
 ['2-impulse-apex', '2-step-apex', '2-precession-rate-correction', '2-magnus-drift', '2-tidal-moment-shares',
-'2-free-wobble-amplitude', '4-velocity-error-course', '4-static-elastic-unbalance']
+'2-cycloid-speed', '2-pulse-lengths', '2-free-wobble-amplitude', '4-velocity-error-course',
+'4-static-elastic-unbalance']
 >>> print(CLAIMS[0].verify())  # doctest: +ELLIPSIS
 after the impulse the apex starts along the push (cos = 1.0000); the cone's centre lies toward +η at 5.650°, ...
 """
@@ -26,6 +27,7 @@ from gyrolab.core.invariants import check
 from gyrolab.course.confirmations.chapter2 import free_wobble, steady_precession
 from gyrolab.course.confirmations.chapter4 import DEMO_GIMBAL, gimbal_impact
 from gyrolab.course.experiments import impulse_nutation, step_nutation
+from gyrolab.course.registry import get_task
 from gyrolab.mechanics.models import pendulous_gyrocompass
 from gyrolab.mechanics.seam import equilibrium
 
@@ -114,6 +116,30 @@ def _tidal_moment_shares() -> str:
     return "one body's moment ∝ |sin 2δ|/2 vanishes only at its own declination 0; Moon at 0°, Sun at 10°: |M| ≠ 0"
 
 
+def _cycloid_speed() -> str:
+    """Under a sudden moment the apex's speed runs from zero (at the cusps) to 2ω_pr (full model, 4 periods)."""
+    r = step_nutation(*_ROTOR, 0.01, periods=4, samples_per_period=400)
+    e = _apex(r["run"])
+    speed = np.linalg.norm(np.diff(e, axis=1), axis=0) / np.diff(r["run"].t) / (0.01 / r["H"])  # in units of ω_pr
+    check(float(speed.min()) < 0.01, f"the apex should stop at the cusps, slowest {speed.min():.3g} ω_pr")
+    check(abs(float(speed.max()) - 2) < 1e-3, f"the apex's top speed should be 2 ω_pr, got {speed.max():.5f} ω_pr")
+    return f"apex speed {speed.min():.4f}…{speed.max():.5f} ω_pr (sampled 400 times a nutation period)"
+
+
+def _pulse_lengths() -> str:
+    """Task 2.12's variants: the push lasts λΔt/2π nutation periods, from a fifth to almost six."""
+    task = get_task("2.12")
+    periods = []
+    for variant in task.variants:
+        solution = task.solve(variant)
+        dt = next(g.value for g in solution.given if g.symbol == "Delta_t").to("s").magnitude
+        periods.append(solution.results["lambda"].to("rad/s").magnitude * dt / (2 * math.pi))
+    check(
+        0.2 <= min(periods) < 0.25 and 5.5 < max(periods) < 6, f"the pushes last {min(periods)}…{max(periods)} periods"
+    )
+    return f"the pushes of the {len(periods)} variants last {min(periods):.3f}…{max(periods):.3f} nutation periods"
+
+
 def _free_wobble_amplitude() -> str:
     """The free nutation of a rigid symmetric body: ν/ω_z = (J − Jₑ)/Jₑ at any amplitude (ω_z: the angular velocity's
     component on the figure axis)."""
@@ -185,6 +211,18 @@ CLAIMS = (
         "chapter2",
         "Місяця зникає щоразу, коли Місяць перетинає площину екватора, а частка Сонця — у дні рівнодення",
         _tidal_moment_shares,
+    ),
+    Claim(
+        "2-cycloid-speed",
+        "chapter2",
+        "її миттєва швидкість змінюється від нуля (у вістрях циклоїди) до $2\\omega_{pr}$",
+        _cycloid_speed,
+    ),
+    Claim(
+        "2-pulse-lengths",
+        "chapter2",
+        "удар триває від п’ятої частини до майже шести періодів нутації",
+        _pulse_lengths,
     ),
     Claim(
         "2-free-wobble-amplitude",
