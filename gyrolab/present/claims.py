@@ -34,14 +34,15 @@ def _gimbal_angles() -> str:
 def _compass_tilt() -> str:
     """The compass player: the tilt stays above the horizon; its excess over the equilibrium tilt is largest when the
     axis crosses the meridian and changes sign at the westernmost azimuth."""
-    a = gyrocompass_animation()
+    periods = 2.0  # the player's default: what the page shows
+    a = gyrocompass_animation(periods=periods)
     azimuth, tilt, t = a.x, a.y, a.trajectory.t
     check(float(tilt.min()) > 0, f"the tilt should stay above the horizon, down to {tilt.min():.3g} rad")
     excess = tilt - a.scene.marker[1]
     crossing = int(np.flatnonzero(np.diff(np.sign(azimuth)) != 0)[0])  # the first pass of the meridian (east → west)
     check(azimuth[crossing] > 0 > azimuth[crossing + 1], "the axis should first cross the meridian from east to west")
     peak = int(np.argmax(excess))
-    period = t[-1] / 2  # the player runs two periods
+    period = t[-1] / periods
     check(abs(t[peak] - t[crossing]) < 0.01 * period, "the excess tilt should be largest at the meridian")
     west = int(np.argmin(azimuth))
     changes = np.flatnonzero(np.diff(np.sign(excess)) != 0)

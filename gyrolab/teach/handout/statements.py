@@ -31,7 +31,7 @@ import sys
 
 import nbformat
 
-from gyrolab.teach.passes.student_edition import BookPages, book_pages, chapter_notebooks, student_notebook
+from gyrolab.teach.passes.student_edition import BookPages, book_pages, chapter_notebooks, student_notebook, tidy_prose
 
 __all__ = ["SHIPPED", "statement_spans", "task_statements", "read_book", "shipped", "write_shipped"]
 
@@ -122,7 +122,7 @@ def task_statements(nb, pages: BookPages | None = None, name: str | None = None)
                 opened[m.group(1)] = m.end()
             else:
                 text = _HIDDEN.sub("", shown[opened.pop(m.group(2)) : m.start()])
-                found[m.group(2)] = re.sub(r"\n{3,}", "\n\n", re.sub(r"[ \t]+$", "", text, flags=re.M)).strip()
+                found[m.group(2)] = tidy_prose(text)
     return found
 
 

@@ -75,6 +75,7 @@ from gyrolab.teach.typed.judge import is_checkable
 
 __all__ = [
     "SOLUTION_TAG",
+    "tidy_prose",
     "student_notebook",
     "BookPages",
     "book_pages",
@@ -170,8 +171,17 @@ def student_markdown(source: str, where: str = "") -> str:
         inside = bool(m["open"])
         at = m.end()
     out.append(source[at:])
-    text = re.sub(r"[ \t]+$", "", "".join(out), flags=re.M)
-    return re.sub(r"\n{3,}", "\n\n", text).strip()
+    return tidy_prose("".join(out))
+
+
+def tidy_prose(text: str) -> str:
+    """Markdown prose without the spaces a dropped span leaves at the ends of lines and of the text, and without
+    runs of blank lines.
+
+    >>> tidy_prose("Оберіть варіант. \\n\\n\\n\\nДалі.  ")
+    'Оберіть варіант.\\n\\nДалі.'
+    """
+    return re.sub(r"\n{3,}", "\n\n", re.sub(r"[ \t]+$", "", text, flags=re.M)).strip()
 
 
 def book_markdown(source: str) -> str:
