@@ -38,8 +38,10 @@ from gyrolab.teach.handout.personal import (
     SETUP_SOURCE,
     PersonalNotebooks,
     given_cell,
+    given_data,
     notebook_name,
     python_name,
+    task_suffix,
 )
 from gyrolab.teach.handout.statements import read_book
 from gyrolab.teach.passes.leaks import leaks
@@ -106,12 +108,14 @@ def same_quantity(number, unit, expected) -> bool:
     return math.isclose(q.to(expected.units).magnitude, float(expected.magnitude), rel_tol=1e-12, abs_tol=0.0)
 
 
-def check_given(cell, task, variant, solved=None):
+def check_given(cell, task, variant, solved=None, shared=frozenset()):
     """The given-data cell of (task, variant) holds exactly the variant's data: names, numbers and units, in the
-    source and in the metadata."""
+    source and in the metadata; the names in ``shared`` (another task of the notebook gives them another value)
+    carry the task's suffix, the others are the symbols' own."""
     expected = (solved.solution(task, variant) if solved else task.solve(variant)).given
     from_source = given_values(cell["source"] if isinstance(cell["source"], str) else "".join(cell["source"]))
-    assert list(from_source) == [python_name(g.symbol) for g in expected]
+    own = [python_name(g.symbol) for g in expected]
+    assert list(from_source) == [n + task_suffix(task.id) if n in shared else n for n in own]
     meta = cell["metadata"][KEY]["given"]
     assert [d["name"] for d in meta] == list(from_source) and [d["symbol"] for d in meta] == [
         g.symbol for g in expected
@@ -121,6 +125,23 @@ def check_given(cell, task, variant, solved=None):
         assert same_quantity(number, unit, g.value), (task.id, variant, g.symbol, number, unit, g.value)
         if g.display_unit not in (None, "", "dimensionless"):
             assert unit == g.display_unit  # the unit the sheet shows
+
+
+def clashing(a, student, task_ids, task_id) -> frozenset[str]:
+    """The data names of ``task_id`` that another of the notebook's tasks gives another value or unit."""
+    own = {t: given_data(SOLVED.solution(get_task(t), a.variant(student, t))) for t in task_ids}
+    others = {(d["name"], repr(d["value"]), d["unit"]) for t, ds in own.items() if t != task_id for d in ds}
+    return frozenset(
+        d["name"]
+        for d in own[task_id]
+        if any(n == d["name"] and (v, u) != (repr(d["value"]), d["unit"]) for n, v, u in others)
+    )
+
+
+def given_data_of(nb, task_id) -> list[dict]:
+    """The data a task's given-data cell of ``nb`` lists in its metadata."""
+    (cell,) = [c for c in nb["cells"] if role(c) == "given" and c["metadata"][KEY]["task"] == task_id]
+    return cell["metadata"][KEY]["given"]
 
 
 def blocks(nb) -> dict[str, list]:
@@ -166,7 +187,12 @@ def check_notebook(nb: dict, a, student: int, chapter: int, record_id: str):
         assert roles == ["task", *with_data, "work", None, None, *check], roles
         assert any("Ваш розв’язок" in "".join(c["source"]) for c in cells if role(c) == "work")
         if with_data:
-            check_given(next(c for c in cells if role(c) == "given"), task, variant)
+            check_given(
+                next(c for c in cells if role(c) == "given"),
+                task,
+                variant,
+                shared=clashing(a, student, by_task, task.id),
+            )
         if "check" in roles:
             source = "".join(next(c for c in cells if role(c) == "check")["source"])
             assert (
@@ -419,7 +445,11 @@ def test_any_assignment_gives_each_student_their_variants_data(n, seed, tasks):
                 data = [c for c in cells if role(c) == "given"]
                 assert len(data) == (1 if SOLVED.solution(task, variant).given else 0)
                 for cell in data:
-                    check_given(cell, task, variant, SOLVED)
+                    check_given(cell, task, variant, SOLVED, shared=clashing(a, i, by_task, task_id))
+            defined = {}  # whatever order the cells run in, a name never means two quantities
+            for cell in nb["cells"]:
+                for d in cell["metadata"].get(KEY, {}).get("given", []):
+                    assert defined.setdefault(d["name"], (d["value"], d["unit"])) == (d["value"], d["unit"]), d
 
 
 # --------------------------------------------------------------------- in a kernel
@@ -441,7 +471,7 @@ def test_a_personal_notebook_runs_in_a_kernel(tmp_path):
     probe = (
         "import json\nprint(json.dumps({k: [float(v.to_base_units().magnitude) if hasattr(v, 'to_base_units') else "
         "float(v), str(v.to_base_units().units) if hasattr(v, 'to_base_units') else ''] for k, v in {"
-        + ", ".join(f"{k!r}: {k}" for k in ("J", "J_e", "F", "Delta_t", "l"))
+        + ", ".join(f"{k!r}: {k}" for k in names)
         + "}.items()}))"
     )
     nb.cells.append(nbformat.v4.new_code_cell(probe))
@@ -464,13 +494,43 @@ def test_a_personal_notebook_runs_in_a_kernel(tmp_path):
     assert not skipped and [(r["task"], r["variant"], r["answers"]["f"]) for r in records if r["answers"]] == [
         ("2.12", variant, {"typed": typed, "status": "right"})
     ]
-    printed = json.loads(nb.cells[-2].outputs[0]["text"])
-    for g in get_task("2.12").solve(a.variant(0, "2.12")).given:
-        if python_name(g.symbol) in printed:
-            number, unit = printed[python_name(g.symbol)]
+    printed = json.loads(nb.cells[-2].outputs[0]["text"])  # after running all: each task's data are its own
+    assert set(names.values()) == {"2.8", "2.12"} and {"l_2_8", "l_2_12", "n_2_8", "n_2_12"} <= set(printed)
+    for task_id in ("2.8", "2.12"):
+        for g, d in zip(get_task(task_id).solve(a.variant(0, task_id)).given, given_data_of(nb, task_id)):
+            number, unit = printed[d["name"]]
             base = g.value.to_base_units()
-            assert math.isclose(number, float(base.magnitude), rel_tol=1e-12) and ureg.Unit(unit) == base.units
+            assert math.isclose(number, float(base.magnitude), rel_tol=1e-12) and ureg.Unit(unit) == base.units, d
     checks = [c for c in nb.cells if role(c) == "check"]
     assert [c.metadata[KEY]["task"] for c in checks] == ["2.8", "2.12"]
     for c in checks:
         assert any("application/vnd.jupyter.widget-view+json" in o.get("data", {}) for o in c.outputs), c.outputs
+
+
+def test_after_running_all_cells_each_task_computes_with_its_own_data(tmp_path):
+    """Tasks of one chapter that share data names (4.1 and 4.9: J, m, n; 2.8, 2.9 and 2.12: l, n; 1.3 and 1.4: R, m…):
+    after every code cell of the notebook has run, in order, each task's variables are still its own variant's data
+    — what a work cell run afterwards computes with.  (Before the suffixes, 4.1's J was 4.9's.)"""
+    tasks = ["1.1", "1.2", "1.3", "1.4", "2.8", "2.9", "2.12", "2.13", "4.1", "4.9", "4.10", "4.14"]
+    a = assign_variants(group(6), tasks, 11)
+    books = PersonalNotebooks(a, a.record()["id"], SOLVED, statements=statements())
+    renamed = 0
+    for i in range(6):
+        for chapter in books.chapters(i):
+            nb = books.notebook(i, chapter)
+            namespace: dict = {}
+            for cell in nb.cells:
+                if cell.cell_type == "code" and role(cell) in ("setup", "given"):
+                    exec(cell.source, namespace)  # the cells run as «Запустити всі клітинки» runs them, in order
+            for task, variant in books.tasks(i, chapter):
+                expected = SOLVED.solution(task, variant).given
+                data = given_data_of(nb, task.id) if expected else []
+                renamed += sum(d["name"] != python_name(d["symbol"]) for d in data)
+                for g, d in zip(expected, data, strict=True):
+                    value = namespace[d["name"]]
+                    assert same_quantity(
+                        value.magnitude if hasattr(value, "magnitude") else value,
+                        format(value.units, "") if hasattr(value, "units") else "",
+                        g.value,
+                    ), (i, task.id, variant, d["name"], value, g.value)
+    assert renamed > 0  # the group does meet clashing names

@@ -172,9 +172,43 @@ def _datum(g: Given) -> dict:
     }
 
 
-def given_cell(solution: Solution) -> tuple[str, list[dict]]:
+def task_suffix(task_id: str) -> str:
+    """What a datum's name gets when another task of the notebook has a datum of that name: ``_4_1``.
+
+    >>> task_suffix("4.1"), task_suffix("2.12")
+    ('_4_1', '_2_12')
+    """
+    return "_" + task_id.replace(".", "_")
+
+
+def given_data(solution: Solution) -> list[dict]:
+    """The given data of a solved variant as the notebook writes them (name, symbol, the literal, the unit, the
+    caption and the sheet's text), named as if the task were alone in its notebook."""
+    return [_datum(g) for g in solution.given]
+
+
+def shared_names(data_by_task: dict[str, list[dict]]) -> dict[str, frozenset[str]]:
+    """For each task of one notebook, the names of its data that another task of the notebook gives another value or
+    unit: those get the task's suffix (:func:`task_suffix`), so that running a later task's data cell can never change
+    what an earlier task's work cell computes with.  A name two tasks give the same quantity (a planet's ``g``) stays.
+
+    >>> g, J1, J2 = ({"name": n, "value": v, "unit": ""} for n, v in [("g", 9.8), ("J", 1), ("J", 2)])
+    >>> shared_names({"4.1": [J1, g], "4.9": [J2, g]})
+    {'4.1': frozenset({'J'}), '4.9': frozenset({'J'})}
+    """
+    values: dict[str, set] = {}
+    for data in data_by_task.values():
+        for d in data:
+            values.setdefault(d["name"], set()).add((repr(d["value"]), d["unit"]))
+    clashing = {name for name, seen in values.items() if len(seen) > 1}
+    return {
+        task_id: frozenset(d["name"] for d in data if d["name"] in clashing) for task_id, data in data_by_task.items()
+    }
+
+
+def given_cell(solution: Solution, shared: frozenset[str] = frozenset()) -> tuple[str, list[dict]]:
     """The given-data cell's source and its data (``[{"name", "symbol", "value", "unit"}, …]``; ``unit`` is ``""``
-    for a plain number).
+    for a plain number); the names in ``shared`` get the task's suffix (:func:`shared_names`).
 
     >>> from gyrolab import get_task
     >>> source, data = given_cell(get_task("1.3").solve("solid_ball"))
@@ -182,12 +216,28 @@ def given_cell(solution: Solution) -> tuple[str, list[dict]]:
     R = Q_(0.05, "m")  # радіус кулі (колеса): 0,05\xa0м
     >>> data[-1]
     {'name': 'n', 'symbol': 'n', 'value': 1, 'unit': ''}
+    >>> source, data = given_cell(get_task("1.3").solve("solid_ball"), frozenset({"R"}))
+    >>> print("\\n".join(source.splitlines()[:3]))
+    # Дані вашого варіанта (задача 1.3): величини з одиницями, Q_(число, "одиниця").
+    # R є й в іншій задачі цього блокнота з іншим значенням, тож тут — R_1_3.
+    R_1_3 = Q_(0.05, "m")  # радіус кулі (колеса): 0,05\xa0м
     """
-    data = [_datum(g) for g in solution.given]
+    data = given_data(solution)
+    unknown = shared - {d["name"] for d in data}
+    check(not unknown, f"task {solution.task_id} has no given datum named {sorted(unknown)}")
+    renamed = [d["name"] for d in data if d["name"] in shared]
+    suffix = task_suffix(solution.task_id)
+    data = [{**d, "name": d["name"] + suffix} if d["name"] in shared else d for d in data]
     names = [d["name"] for d in data]
     check(len(set(names)) == len(names), f"task {solution.task_id}: two given data have one Python name: {names}")
     label = f'Дані вашого варіанта (задача {solution.task_id}): величини з одиницями, Q_(число, "одиниця").'
     lines = [f"# {label}"]
+    if renamed:
+        lines.append(
+            f"# {', '.join(renamed)} є й в іншій задачі цього блокнота з "
+            f"{'іншим значенням' if len(renamed) == 1 else 'іншими значеннями'}, тож тут — "
+            f"{', '.join(n + suffix for n in renamed)}."
+        )
     for d in data:
         value = f"Q_({d['literal']}, {_python_string(d['unit'])})" if d["unit"] else d["literal"]
         lines.append(f"{d['name']} = {value}  # {d['caption']}: {d['shown']}")
@@ -280,14 +330,19 @@ class PersonalNotebooks:
 
     # ------------------------------------------------------------ the cells
 
-    def block(self, task: Task, variant: str) -> list[dict]:
-        """The cells of one task for one variant (the same for every student with it)."""
-        key = (task.id, variant)
+    def block(self, task: Task, variant: str, shared: frozenset[str] = frozenset()) -> list[dict]:
+        """The cells of one task for one variant (the same for every student with it), the data named ``shared``
+        suffixed by the task (:func:`shared_names`)."""
+        key = (task.id, variant, shared)
         if key not in self._blocks:
-            self._blocks[key] = self._build_block(task, variant)
+            self._blocks[key] = self._build_block(task, variant, shared)
         return self._blocks[key]
 
-    def _build_block(self, task: Task, variant: str) -> list[dict]:
+    def _shared(self, pairs) -> dict[str, frozenset[str]]:
+        """The data names of each (task, variant) of one notebook that another of its tasks gives another value."""
+        return shared_names({t.id: given_data(self.key.solution(t, v)) for t, v in pairs})
+
+    def _build_block(self, task: Task, variant: str, shared: frozenset[str]) -> list[dict]:
         solution, answers = self.key.solution(task, variant), self.key.answers(task, variant)
         meta = {"task": task.id, "variant": variant}
         new_md, new_code = nbformat.v4.new_markdown_cell, nbformat.v4.new_code_cell
@@ -301,6 +356,12 @@ class PersonalNotebooks:
             if solution.given
             else "**Дано:** умова й таблиця варіантів задачі в практикумі."
         )
+        if shared:
+            renamed = ", ".join(f"`{n}{task_suffix(task.id)}`" for n in sorted(shared))
+            facts.append(
+                f"Деякі величини цієї задачі є й в іншій задачі блокнота, тож їхні змінні мають приписку задачі: "
+                f"{renamed}."
+            )
         parts.append("  \n".join(facts))
         find = to_find(task, answers)
         if find:
@@ -309,7 +370,7 @@ class PersonalNotebooks:
             new_md("\n\n".join(parts), id=_cell_id(task.id, "task"), metadata={NOTEBOOK_KEY: {"role": "task", **meta}})
         ]
         if solution.given:
-            source, data = given_cell(solution)
+            source, data = given_cell(solution, shared)
             cells.append(
                 new_code(
                     source,
@@ -422,8 +483,9 @@ class PersonalNotebooks:
             )
         s = self.assignment.students[student]
         cells = [self._title_cell(student, chapter, pairs), _SETUP_CELL]
+        shared = self._shared(pairs)
         for task, variant in pairs:
-            cells += self.block(task, variant)
+            cells += self.block(task, variant, shared[task.id])
         identity = {
             "format": FORMAT,
             "kind": "personal",
