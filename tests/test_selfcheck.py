@@ -413,7 +413,8 @@ def test_symbolic_names_follow_the_solution():
 
 
 def shown(box):
-    return box.output.outputs[0]["data"]["text/html"]
+    """What the box shows under the field: the verdict, or an error."""
+    return box.verdict.value + "".join(o["data"]["text/html"] for o in box.output.outputs)
 
 
 def test_widget_button_and_enter():
@@ -432,7 +433,7 @@ def test_widget_changing_variant_or_answer_clears_the_verdict():
     box.text.value = "-sin(beta)"
     assert box.result.ok
     box.variant_box.value = "2"
-    assert box.result is None and box.output.outputs == () and box.quantity_box.value == "dcm[1,2]"
+    assert box.result is None and shown(box) == "" and box.quantity_box.value == "dcm[1,2]"
     box.quantity_box.value = "dcm[3,3]"
     assert box.result is None
     assert [v for _, v in box.variant_box.options] == list(get_task("2.1").variants)

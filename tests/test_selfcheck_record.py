@@ -2,11 +2,16 @@
 the record, its Ukrainian summary (no correct values), restoring it from the saved notebook, and the round trip
 through nbformat and gyrolab.teach.formats.practical.answer_records."""
 
+import errno
 import json
+import os
+import subprocess
+import sys
 
 import nbformat
 import pytest
 
+from gyrolab.teach.formats.journal import journal_path
 from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
     MAX_TYPED,
@@ -14,7 +19,7 @@ from gyrolab.teach.formats.practical import (
     read_notebook_json,
 )
 from gyrolab.teach.passes.leaks import answer_strings
-from gyrolab.teach.selfcheck import _TYPED_IN_THIS_KERNEL, SelfCheck, self_check
+from gyrolab.teach.selfcheck import SelfCheck, self_check
 from gyrolab.teach.typed.key import check_answer, find_answer
 
 RIGHT_F = "417 Гц"  # 2.12, variant 3: the nutation frequency
@@ -38,7 +43,8 @@ def notebook_with(*records, path):
 
 
 def shown(box):
-    return box.output.outputs[0]["data"]["text/html"]
+    """What the box shows under the field: the verdict, or an error."""
+    return box.verdict.value + "".join(o["data"]["text/html"] for o in box.output.outputs)
 
 
 # --------------------------------------------------------------------- the record
@@ -207,8 +213,9 @@ def test_a_missing_notebook_restores_nothing_and_says_so(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     monkeypatch.delenv("JPY_SESSION_NAME", raising=False)
     box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
-    assert box.record["answers"] == {} and len(box.widget.children) == 5
-    assert box.note.startswith("Файлу «chapter2.ipynb» у робочій теці немає")
+    assert box.record["answers"] == {} and box.warning in box.widget.children
+    assert box.note.startswith("Файлу блокнота «chapter2.ipynb» у робочій теці немає")
+    assert "у робочій теці немає" in box.warning.value
 
 
 def test_a_renamed_notebook_is_found_through_its_session(tmp_path, monkeypatch):
@@ -224,7 +231,6 @@ def test_a_renamed_notebook_is_found_through_its_session(tmp_path, monkeypatch):
         ),
         renamed,
     )
-    _TYPED_IN_THIS_KERNEL.clear()  # a new kernel: only the file holds the answers
     monkeypatch.setenv("JPY_SESSION_NAME", str(renamed))
     again = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
     assert again.note is None and again.record["answers"]["f"] == {"typed": RIGHT_F, "status": "right"}
@@ -270,7 +276,7 @@ def test_an_unreadable_notebook_gives_a_ukrainian_note(tmp_path, monkeypatch, co
     box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
     assert box.note == f"Збережені відповіді з «chapter2.ipynb» не вдалося прочитати: {reason}."
     assert "\n" not in box.note and box.record["answers"] == {}
-    note = box.widget.children[0]
+    note = box.warning
     assert "не вдалося прочитати" in note.value and reason.replace("'", "&#x27;") in note.value
     box.text.value = RIGHT_F  # the box still checks and records
     assert box.record["answers"]["f"]["status"] == "right"
@@ -312,7 +318,7 @@ def test_without_fixed_the_box_is_as_before():
     box = SelfCheck("2.12", variant="1")
     assert box.record is None and box.record_bundle is None and box.note is None
     assert not hasattr(box, "_ipython_display_")  # Jupyter shows _repr_mimebundle_ (the widget and the static note)
-    assert len(box.variant_box.options) > 1 and not box.variant_box.disabled and len(box.widget.children) == 4
+    assert len(box.variant_box.options) > 1 and not box.variant_box.disabled and len(box.widget.children) == 5
     box.text.value = "833 Гц"
     box.quantity_box.value = "theta_m"
     assert box.text.value == "833 Гц" and box.result is None  # the text stays, as it always did
@@ -381,3 +387,97 @@ def test_find_answer_agrees_with_the_summary_labels():
         label = find_answer("2.12", "3", name).caption
         assert f"  {label}: ще не перевірено" in summary
         assert label in {v: k for k, v in box.quantity_box.options}[name]
+
+
+# --------------------------------------------------------------------- checks not yet saved: the journal
+
+
+def personal_file(path, records=(), student="KV-01"):
+    """A personal notebook of 2.12 variant 3 (its identity as assign writes it) holding ``records``."""
+    notebook_with(*records, path=path)
+    nb = json.loads(path.read_text(encoding="utf-8"))
+    nb["metadata"]["gyrolab"] = {
+        "format": 1,
+        "kind": "personal",
+        "assignment": "a1",
+        "chapter": 2,
+        "tasks": {"2.12": "3"},
+        "student": {"number": 1, "id": student, "name": "Коваль Анна"},
+    }
+    path.write_text(json.dumps(nb), encoding="utf-8")
+    os.utime(path, (1_000_000_000, 1_000_000_000))  # saved long ago: every check below is newer
+    return path
+
+
+def test_a_check_not_yet_saved_survives_a_kernel_restart(tmp_path, monkeypatch):
+    """Found in use: «Перезапустити ядро та запустити всі клітинки» before saving lost the latest checks, and the
+    next save wrote them empty.  Each check is written down at once, beside the notebook."""
+    monkeypatch.chdir(tmp_path)
+    personal_file(tmp_path / "chapter2.ipynb")
+    first_kernel = (
+        "from gyrolab.teach.selfcheck import self_check\n"
+        "box = self_check('2.12', variant='3', fixed=True, notebook='chapter2.ipynb')\n"
+        f"box.text.value = {RIGHT_F!r}\n"
+        "print(box.record['answers']['f']['status'])"
+    )
+    ran = subprocess.run([sys.executable, "-c", first_kernel], cwd=tmp_path, capture_output=True, text=True, check=True)
+    assert ran.stdout.strip() == "right" and journal_path(tmp_path / "chapter2.ipynb").is_file()
+    after_restart = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")  # this process: a new kernel
+    assert after_restart.record["answers"]["f"] == {"typed": RIGHT_F, "status": "right"}
+    assert after_restart.note is None and after_restart.text.value == RIGHT_F
+
+
+def test_a_file_saved_after_the_check_holds_what_the_student_kept(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    path = personal_file(tmp_path / "chapter2.ipynb")
+    self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb").text.value = RIGHT_F
+    personal_file(path)  # the student cleared the outputs and saved: the file, newer than the check, wins
+    os.utime(path, None)
+    assert self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb").record["answers"] == {}
+
+
+def test_another_files_or_students_journal_is_never_taken(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    personal_file(tmp_path / "chapter2.ipynb")
+    self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb").text.value = RIGHT_F
+    personal_file(tmp_path / "copy.ipynb")  # a copy made before the check: its own journal, empty
+    assert self_check("2.12", variant="3", fixed=True, notebook="copy.ipynb").record["answers"] == {}
+    personal_file(tmp_path / "chapter2.ipynb", student="KV-02")  # the file replaced by a classmate's
+    assert self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb").record["answers"] == {}
+
+
+def test_a_check_that_cannot_be_written_down_says_save_now(tmp_path, monkeypatch):
+    import gyrolab.teach.selfcheck as selfcheck
+
+    monkeypatch.chdir(tmp_path)
+    personal_file(tmp_path / "chapter2.ipynb")
+    box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+
+    def read_only(*args, **kwargs):
+        raise OSError(errno.EROFS, "Read-only file system")
+
+    monkeypatch.setattr(selfcheck, "write_check", read_only)
+    box.text.value = RIGHT_F
+    assert box.result.ok and box.record["answers"]["f"]["status"] == "right"  # checked and recorded all the same
+    assert "збережіть блокнот (Ctrl+S)" in box.warning.value and "Read-only" not in box.warning.value
+    monkeypatch.undo()
+    monkeypatch.chdir(tmp_path)
+    box.text.value = "1 Гц"
+    assert box.warning.value == ""  # written again: the warning goes
+
+
+def test_a_damaged_journal_gives_a_note_and_the_file_counts(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    path = personal_file(
+        tmp_path / "chapter2.ipynb", [record_of("2.12", "3", {"f": {"typed": RIGHT_F, "status": "right"}})]
+    )
+    journal_path(path).parent.mkdir()
+    journal_path(path).write_bytes(b"{not json")
+    box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    assert box.record["answers"]["f"]["typed"] == RIGHT_F
+    assert box.note == (
+        "Журнал перевірок блокнота «chapter2.ipynb» не прочитано (журнал перевірок «chapter2.ipynb.checks.json» "
+        "пошкоджено): взято збережене у файлі."
+    )
+    box.text.value = "1 Гц"  # the damaged journal is this module's own file: replaced
+    assert json.loads(journal_path(path).read_text(encoding="utf-8"))["checks"]["2.12|3|f"]["typed"] == "1 Гц"

@@ -16,12 +16,21 @@ widget the box shows one more output, with a display id, whose data are the reco
 (:data:`gyrolab.teach.formats.practical.ANSWERS_MIME` → ``{"format": 1, "task": …, "variant": …, "answers":
 {name: {"typed": …, "status": …}}}``) and a Ukrainian summary as ``text/plain`` (which answers were
 checked and the verdicts, never a correct value).  Every check updates that output; saving the
-notebook keeps it in the ``.ipynb``.  When the cell runs again, the box reads ``notebook`` (as JSON
-data, nothing executed: :func:`gyrolab.teach.formats.practical.read_notebook_json`) and starts from the answers
-its earlier records for this task and variant held, judged afresh.  A missing notebook (the cell run
-elsewhere) restores nothing; a notebook that cannot be read gives a one-line Ukrainian note in the
-widget saying why.  ``box.record`` and ``box.record_bundle`` are the record and the output's data, with
-or without a kernel.
+notebook keeps it in the ``.ipynb``.  When the cell runs again, the box finds the notebook it runs in — asked of the
+Jupyter server (:mod:`gyrolab.teach.kernel_notebook`), so a notebook saved under another name or copied restores its
+own answers, never another file's; ``notebook`` is only the last resort, for a kernel no notebook server started —
+reads it (as JSON data, nothing executed: :func:`gyrolab.teach.formats.practical.read_notebook_json`) and starts
+from the answers its records for this task and variant hold, judged afresh.  Each check is also written at once into
+the notebook's journal (:mod:`gyrolab.teach.formats.journal`), so that checks made after the last save survive a
+kernel restart.  A notebook that cannot be found restores nothing, and one that cannot be read gives a one-line
+Ukrainian note in the widget saying why.  ``box.record`` and ``box.record_bundle`` are the record and the output's
+data, with or without a kernel.
+
+Two things the box does for JupyterLab: the verdict is one HTML value (replaced at once, never appended: two checks
+in quick succession, a blur's and a click's, once showed two verdicts); and when its kernel restarts, the box of the
+old kernel greys out, takes no clicks and says to run the cell again (ipywidgets marks a widget whose kernel is gone
+``jupyter-widgets-disconnected``; the box carries its own style for it).  What a saved notebook keeps of the box is
+:mod:`gyrolab.teach.saving`'s business.
 
 Examples
 --------
@@ -50,24 +59,29 @@ A personal notebook's self-check records what was typed (the variant is fixed: i
 from __future__ import annotations
 
 import html
+import math
 import os
 from pathlib import Path
 
 import ipywidgets as widgets
-from IPython.display import HTML, display
+from IPython.display import display
 
 from gyrolab.core.folders import system_message
 from gyrolab.core.notation.numbers import reader_quantity
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
 from gyrolab.present.widgets import show_error
+from gyrolab.teach.formats.journal import read_checks, write_check
 from gyrolab.teach.formats.practical import (
     ANSWERS_MIME,
     FORMAT,
     MAX_TYPED,
+    NOTEBOOK_KEY,
     SubmissionError,
     answer_records,
+    notebook_identity,
     read_notebook_json,
 )
+from gyrolab.teach.kernel_notebook import notebook_file
 from gyrolab.teach.typed.answers import task_of
 from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, CheckResult, check_significant, example_unit
 from gyrolab.teach.typed.key import AnswerKey
@@ -78,6 +92,17 @@ __all__ = ["SelfCheck", "self_check"]
 
 
 _COLOURS = {True: "#176b1c", False: "#b00"}
+
+#: A recording box whose kernel has stopped or restarted: ipywidgets marks each of its views
+#: ``jupyter-widgets-disconnected``; the box then greys out, takes no clicks and says what to do.
+_DISCONNECTED_STYLE = """<style>
+.gl-selfcheck-box .jupyter-widgets-disconnected::before, .gl-selfcheck-box.jupyter-widgets-disconnected::before
+{content: none; display: none;}
+.gl-selfcheck-box.jupyter-widgets-disconnected > * {opacity: 0.45; pointer-events: none;}
+.gl-selfcheck-box.jupyter-widgets-disconnected::after {content: "Ядро цієї самоперевірки зупинено або перезапущено: \\
+виконайте клітинку ще раз (Shift+Enter). Збережені перевірки не зникли."; color: #8a5a00; font-weight: bold;
+padding: 0.3em 0;}
+</style>"""
 
 
 class SelfCheck:
@@ -120,7 +145,7 @@ class SelfCheck:
     --------
     >>> box = SelfCheck("2.12", variant="1", quantity="f")
     >>> box.text.value = "833 Гц"
-    >>> box.check().ok, "Правильно" in box.output.outputs[0]["data"]["text/html"]
+    >>> box.check().ok, "Правильно" in box.verdict.value
     (True, True)
     >>> box.record is None
     True
@@ -161,7 +186,8 @@ class SelfCheck:
         self.significant = significant
         self.fixed = fixed
         self.notebook = notebook
-        self._notebook_where = os.path.abspath(notebook) if notebook is not None else None  # this kernel's own key
+        self._where: Path | None = None  # the notebook file found for this kernel (kernel_notebook), when found
+        self._owner: dict | None = None  # its owner, as the journal keys it
         self.result: CheckResult | None = None
         self.error: BaseException | None = None
         self.note: str | None = None
@@ -179,20 +205,27 @@ class SelfCheck:
         self.quantity_box = widgets.Dropdown(description="Величина:")
         self.text = widgets.Text(description="Відповідь:", continuous_update=False)
         self.button = widgets.Button(description="Перевірити", button_style="primary")
-        self.output = widgets.Output()
+        # the verdict is one HTML value, replaced at once: an Output widget cleared and appended to in quick succession
+        # (a blur's check, then the click's) showed two verdicts at times
+        self.verdict = widgets.HTML()
+        self.output = widgets.Output()  # an exception while checking, shown as the other widgets show theirs
         self._fill_quantities(quantity)
-        children = [self.variant_box, self.quantity_box, widgets.HBox([self.text, self.button]), self.output]
+        children = [
+            self.variant_box,
+            self.quantity_box,
+            widgets.HBox([self.text, self.button]),
+            self.verdict,
+            self.output,
+        ]
+        self.warning = widgets.HTML()  # why saved answers were not restored, or a check not written down
         if notebook is not None:
-            self._restore(Path(notebook))
-            if self.note is not None:
-                children.insert(
-                    0,
-                    widgets.HTML(
-                        f'<div class="gl-selfcheck-note" style="color:#8a5a00">⚠ {html.escape(self.note)}</div>'
-                    ),
-                )
+            self._restore()
+            self._warn(self.note)
             self._show_saved()
+        if fixed:
+            children = [widgets.HTML(_DISCONNECTED_STYLE), self.warning, *children]
         self.widget = widgets.VBox(children)
+        self.widget.add_class("gl-selfcheck-box")
         self.variant_box.observe(self._on_variant, names="value")
         self.quantity_box.observe(self._on_quantity, names="value")
         self.button.on_click(lambda _button: self.check())
@@ -242,17 +275,17 @@ class SelfCheck:
 
     def _clear(self) -> None:
         self.result = None
+        self.verdict.value = ""
         self.output.outputs = ()
 
-    def _show(self, result: CheckResult) -> None:
+    def _show(self, result: CheckResult, typed: str) -> None:
+        """Show the verdict on ``typed`` (also in the verdict's ``data-typed``: what was judged, for a test)."""
         self.result = result
         self.output.outputs = ()
         mark = "✔" if result.ok else "✘"
-        self.output.append_display_data(
-            HTML(
-                f'<div class="gl-selfcheck" style="color:{_COLOURS[result.ok]}">{mark} '
-                f"{html.escape(result.message)}</div>"
-            )
+        self.verdict.value = (
+            f'<div class="gl-selfcheck" data-typed="{html.escape(typed[:MAX_TYPED])}" '
+            f'style="color:{_COLOURS[result.ok]}">{mark} {html.escape(result.message)}</div>'
         )
 
     def _show_saved(self) -> None:
@@ -264,7 +297,7 @@ class SelfCheck:
         finally:
             self._filling = False
         if result is not None:
-            self._show(result)
+            self._show(result, typed)
 
     def check(self) -> CheckResult:
         """Check the typed answer and show the verdict (and record it, for a fixed variant); an exception is shown
@@ -282,14 +315,15 @@ class SelfCheck:
                 result = self.key.judge(self.task, variant, answer, text, significant=self.significant)
         except Exception as exc:
             self.error = exc
+            self.verdict.value = ""
             show_error(self.output, exc)
             raise
         self.error = None
-        self._show(result)
+        self._show(result, text)
         if self._answers is not None:
             self._answers[self.quantity_box.value] = (text[:MAX_TYPED], result)
             if self.notebook is not None:
-                _TYPED_IN_THIS_KERNEL.setdefault(self._kept_key(), {})[self.quantity_box.value] = text[:MAX_TYPED]
+                self._journal(self.quantity_box.value, text[:MAX_TYPED])
             if self._handle is not None:
                 self._handle.update(self.record_bundle, raw=True)
         return result
@@ -330,25 +364,36 @@ class SelfCheck:
         lines.append("Збережіть блокнот, щоб відповіді залишилися в ньому.")
         return "\n".join(lines)
 
-    def _kept_key(self) -> tuple[str, str, str]:
-        return self._notebook_where, self.task.id, self.variant_box.value
+    def _warn(self, text: str | None) -> None:
+        self.warning.value = (
+            "" if text is None else f'<div class="gl-selfcheck-note" style="color:#8a5a00">⚠ {html.escape(text)}</div>'
+        )
 
-    def _restore(self, path: Path) -> None:
-        """Start from the answers that ``path``'s records of this task and variant hold, and those checked since in
-        this kernel (newer: the file holds what was last saved), judged afresh; or set :attr:`note`."""
-        path = _notebook_file(path)
-        if path is None:
-            saved, why = {}, None
+    def _restore(self) -> None:
+        """Start from the answers that this notebook's records of this task and variant hold, and the checks its
+        journal has that are newer than the file (not saved since), judged afresh; or set :attr:`note`."""
+        found = notebook_file(self.notebook)
+        if found is None:
             self.note = (
-                f"Файлу «{str(self.notebook)[:80]}» у робочій теці немає (блокнот перейменовано чи перенесено?): "
-                "збережені в ньому відповіді не відновлено; нові перевірки збережуться разом із цим блокнотом."
+                f"Файлу блокнота «{str(self.notebook)[:80]}» у робочій теці немає, а сервер Jupyter не назвав "
+                "іншого: збережені відповіді не відновлено; нові перевірки збережуться разом із блокнотом, коли ви "
+                "його збережете."
             )
-        else:
-            saved, why = _saved_answers(path, self.task.id, self.variant_box.value)
-        if why is not None:
-            self.note = f"Збережені відповіді з «{str(self.notebook)[:80]}» не вдалося прочитати: {why}."
             return
-        saved.update(_TYPED_IN_THIS_KERNEL.get(self._kept_key(), {}))
+        saved, owner, why = _saved_answers(found.path, self.task.id, self.variant_box.value)
+        if why is not None:
+            self.note = f"Збережені відповіді з «{found.path.name[:80]}» не вдалося прочитати: {why}."
+            return
+        self._where, self._owner = found.path, owner
+        try:
+            unsaved = read_checks(found.path, owner, self.task.id, self.variant_box.value)
+            saved_at = found.path.stat().st_mtime
+        except (ValueError, OSError) as exc:
+            self.note = (
+                f"Журнал перевірок блокнота «{found.path.name[:80]}» не прочитано ({exc}): взято збережене у файлі."
+            )
+            unsaved, saved_at = {}, math.inf
+        saved.update({name: typed for name, (typed, when) in unsaved.items() if when > saved_at})
         variant = self.variant_box.value
         for a in self.key.checkable(self.task, variant):
             if a.name in saved:
@@ -358,8 +403,25 @@ class SelfCheck:
                     self.key.judge(self.task, variant, a, typed, significant=self.significant),
                 )
 
+    def _journal(self, name: str, typed: str) -> None:
+        """Write one check into the notebook's journal at once (a restart before saving then loses nothing); when
+        the folder cannot be written, say so in the widget."""
+        if self._owner is None:
+            return
+        found = notebook_file(self.notebook)  # asked again: the student may have saved the notebook under a new name
+        where = found.path if found is not None else self._where
+        try:
+            write_check(where, self._owner, self.task.id, self.variant_box.value, name, typed)
+        except OSError as exc:
+            self._warn(
+                f"Перевірку не вдалося записати про запас ({system_message(exc)}): збережіть блокнот (Ctrl+S), "
+                "інакше після перезапуску ядра вона зникне."
+            )
+        else:
+            self._warn(None)
+
     def _display_with_record(self) -> None:
-        display(self._repr_mimebundle_(), raw=True)
+        display(self._repr_mimebundle_(), metadata={NOTEBOOK_KEY: {"role": "self-check"}}, raw=True)
         if self._handle is None:
             self._handle = display(self.record_bundle, raw=True, display_id=True)
         else:  # shown again: one more output with the same display id, updated with the others
@@ -377,6 +439,13 @@ class SelfCheck:
     def _repr_mimebundle_(self, include=None, exclude=None):
         """The live widget for Jupyter, plus a static note for the built book (which has no kernel)."""
         bundle = dict(self.widget._repr_mimebundle_(include=include, exclude=exclude) or {})
+        if self._answers is not None:  # a personal notebook's: what a reopened notebook shows until the cell runs
+            note = (
+                f"Самоперевірка задачі {self.task.id}: виконайте цю клітинку (Shift+Enter), щоб перевіряти "
+                "відповіді далі; що вже перевірено — нижче."
+            )
+            bundle["text/plain"], bundle["text/markdown"] = note, f"*{note}*"
+            return bundle
         bundle["text/markdown"] = (
             f"*Самоперевірка відповіді до задачі {self.task.id}: відкрийте цей блокнот у JupyterLab, запустіть усі "
             "клітинки, введіть число з одиницею або вираз і натисніть «Перевірити».*"
@@ -384,46 +453,38 @@ class SelfCheck:
         return bundle
 
 
-#: What each recording self-check of this kernel was given, by (notebook, task, variant): re-running the cell
-#: before the notebook was saved must not lose it (the file holds only what was saved).
-_TYPED_IN_THIS_KERNEL: dict[tuple[str, str, str], dict[str, str]] = {}
-
-
-def _notebook_file(path: Path) -> Path | None:
-    """The notebook file to restore from: ``path`` in the kernel's working folder; or, when the student renamed the
-    notebook, the one JupyterLab started this kernel for (``JPY_SESSION_NAME``); None when neither is there."""
-    if path.exists():
-        return path
-    session = os.environ.get("JPY_SESSION_NAME", "")
-    if session.endswith(".ipynb") and Path(session).is_file():
-        return Path(session)
-    return None
-
-
-def _saved_answers(path: Path, task_id: str, variant: str) -> tuple[dict[str, str], str | None]:
+def _saved_answers(path: Path, task_id: str, variant: str) -> tuple[dict[str, str], dict | None, str | None]:
     """The typed answers the records of ``(task_id, variant)`` in the notebook at ``path`` hold (a later record
-    supersedes an earlier one, answer by answer), and None; or nothing and a Ukrainian reason why the notebook
-    could not be read."""
+    supersedes an earlier one, answer by answer), the notebook's owner (``{"student", "assignment"}``, for the journal;
+    empty for a notebook that names no owner) and None; or nothing and a Ukrainian reason why the notebook could not
+    be read or is not this task's."""
     try:
         nb = read_notebook_json(path, what=None)
     except IsADirectoryError:
-        return {}, "це тека, а не файл"
+        return {}, None, "це тека, а не файл"
     except PermissionError:
-        return {}, "немає дозволу читати файл"
+        return {}, None, "немає дозволу читати файл"
     except OSError as exc:
-        return {}, f"помилка читання файлу ({system_message(exc)})"
+        return {}, None, f"помилка читання файлу ({system_message(exc)})"
     except SubmissionError as exc:
-        return {}, str(exc)
+        return {}, None, str(exc)
     if not isinstance(nb.get("cells"), list):
-        return {}, "у файлі немає клітинок блокнота"
+        return {}, None, "у файлі немає клітинок блокнота"
+    try:
+        identity = notebook_identity(nb)
+    except SubmissionError as exc:
+        return {}, None, str(exc)
+    if identity is not None and identity["tasks"].get(task_id) != variant:  # another student's or task's notebook
+        return {}, None, f"це блокнот не задачі {task_id} з варіантом {variant}"
     records, skipped = answer_records(nb)
     saved: dict[str, str] = {}
     ours = [r for r in records if r["task"] == task_id and r["variant"] == variant]
     for r in ours:
         saved.update((name, entry["typed"]) for name, entry in r["answers"].items())
     if not ours and skipped:
-        return {}, f"запис відповідей у блокноті пошкоджено ({len(skipped)})"
-    return saved, None
+        return {}, None, f"запис відповідей у блокноті пошкоджено ({len(skipped)})"
+    owner = {"student": identity["student"]["id"], "assignment": identity["assignment"]} if identity else {}
+    return saved, owner, None
 
 
 def self_check(task_or_id, **kwargs) -> SelfCheck:
