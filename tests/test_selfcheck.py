@@ -91,7 +91,7 @@ def test_right_answers(task, variant, quantity, text):
         ("2.8", "1", "F", "15,5 кН", "imprecise"),
         ("2.10", "1", "M", "7,29·10^-5 Н", "wrong_unit"),
         ("2.10", "1", "M", "7,29·10^-4 Н·м", "wrong"),
-        ("2.16", "1", "T_nut", "160 діб", "wrong"),
+        ("2.16", "1", "T_nut", "158 діб", "wrong"),
         ("2.16", "1", "T_nut", "0,4 р.", "imprecise"),
     ],
 )

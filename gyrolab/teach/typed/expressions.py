@@ -416,7 +416,8 @@ def _spell_out(text: str) -> str:
     text = re.sub(r"[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+", lambda m: f"**({m.group().translate(SUPERSCRIPT)})", text)
     text = re.sub(r"\blambda(?=\b|_)", "lambda_", text)
     text = re.sub(r"(?<=\d),(?=\d)", ".", text)  # a decimal comma: no function takes two arguments
-    return text.replace("−", "-").replace("·", "*").replace("×", "*").translate(str.maketrans("", "", "\u200b"))
+    text = re.sub("[·⋅∙•×]", "*", text)  # multiplication as typed, Word's dots among them
+    return text.replace("−", "-").translate(str.maketrans("", "", "\u200b"))
 
 
 def _book_symbols(text: str, vocabulary) -> str:
@@ -844,6 +845,44 @@ def _identically_zero(*exprs) -> list[bool]:
     return trig_zeros(sp.Matrix(_as_trig_polynomials(exprs)))
 
 
+def _whole_angles(*exprs) -> tuple:
+    """``exprs`` with every angle a whole multiple of one unknown: where a symbol's multiples in the arguments of
+    sin, cos, tan and cot are fractions (``sin(β/2)`` beside ``sin β``), the symbol is written as L times a new one,
+    L the least common denominator (β = 2u: sin u, sin 2u), so that the polynomial test expands the double angles.
+
+    Exact (β ↦ 2u is one to one); the cost is bounded again after (the multiples grow L times).
+
+    >>> b = sp.Symbol("beta")
+    >>> _whole_angles(-sp.sin(b), -2 * sp.sin(b / 2) * sp.cos(b / 2))
+    (-sin(2*_beta), -2*sin(_beta)*cos(_beta))
+    """
+    denominators: dict = {}
+    for expr in exprs:
+        for f in expr.atoms(*_TRIG):
+            arg = sp.expand(f.args[0])
+            for x in arg.free_symbols:
+                c = arg.coeff(x)
+                if c.is_Rational and c.q > 1:
+                    denominators[x] = math.lcm(denominators.get(x, 1), int(c.q))
+    if not denominators:
+        return exprs
+    for expr in exprs:
+        for f in expr.atoms(*_TRIG):
+            arg = sp.expand(f.args[0])
+            for x, q in denominators.items():
+                c = arg.coeff(x)
+                if c.is_Rational and abs(c * q) > MAX_ANGLE_MULTIPLE:
+                    raise AnswerLimitError(
+                        f"кути виразу з {symbol(x.name).text} надто різні: зведені до спільної частини "
+                        f"{symbol(x.name).text}/{q}, вони дають кратність {abs(c * q)} (дозволено щонайбільше "
+                        f"{MAX_ANGLE_MULTIPLE})"
+                    )
+    scaled = {x: q * sp.Dummy(x.name) for x, q in sorted(denominators.items(), key=lambda kv: kv[0].name)}
+    out = tuple(expr.subs(scaled) for expr in exprs)
+    _check_cost(_add_cost(*(_cost_of(e) for e in out)) if len(out) == 2 else _cost_of(out[0]))
+    return out
+
+
 def compare_expressions(ours, typed) -> str:
     """The typed expression against ours, exactly: ``"right"``, ``"opposite"`` (right but for the sign) or ``"wrong"``.
 
@@ -866,6 +905,7 @@ def compare_expressions(ours, typed) -> str:
     'right'
     """
     _check_cost(_add_cost(_cost_of(ours), _cost_of(typed)))
+    ours, typed = _whole_angles(ours, typed)
     n_ours, d_ours = _fraction(ours)
     n_typed, d_typed = _fraction(typed)
     if not d_typed.is_number and _identically_zero(d_typed)[0]:

@@ -55,6 +55,7 @@ a frequency in Гц is a wrong unit, never «Правильно», though Гц a
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 import pint
@@ -63,7 +64,7 @@ from gyrolab.core.notation.numbers import reader_quantity, reader_unit, split_sc
 from gyrolab.core.notation.numbers import significant as significant_text
 from gyrolab.core.notation.tex import superscript
 from gyrolab.core.notation.words import counted
-from gyrolab.core.printed import PrintedNumber, PrintedText
+from gyrolab.core.printed import ABBREVIATIONS, PrintedNumber, PrintedText
 from gyrolab.core.task import Task
 from gyrolab.core.units import magnitude_in, ureg
 from gyrolab.teach.typed.answers import Answer, solution_answers, task_of
@@ -72,7 +73,7 @@ from gyrolab.teach.typed.expressions import (
     parse_student_expression,
 )
 from gyrolab.teach.typed.limits import DECIMAL_RANGE, MAX_ANSWER_LENGTH, AnswerFormatError, AnswerLimitError, too_long
-from gyrolab.teach.typed.numbers import parse_student_number, unit_quantity
+from gyrolab.teach.typed.numbers import StudentNumber, parse_student_number, unit_quantity
 from gyrolab.teach.typed.verdict import Verdict
 
 __all__ = [
@@ -222,6 +223,8 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
         )
     expected = unit_quantity(answer.unit)
     want = example_unit(answer)
+    if not student.unit_typed and expected.units != ureg.dimensionless:  # «-4,11» for an angle in degrees too
+        return CheckResult(False, "no_unit", f"Вкажіть одиницю вимірювання, наприклад {want}.")
     if not student.unit.is_compatible_with(expected):
         if student.unit.dimensionless and not student.unit_typed:
             return CheckResult(False, "no_unit", f"Вкажіть одиницю вимірювання, наприклад {want}.")
@@ -243,8 +246,9 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
         )
     ours = magnitude_in(answer.ours, answer.unit)
     try:  # a unit of the right dimension that pint cannot scale (an offset or logarithmic one, such as degC or dB)
-        value = magnitude_in(student.quantity, answer.unit)
-        student_ulp = student.number.ulp * abs(magnitude_in(student.unit, answer.unit))
+        scale = float(magnitude_in(student.unit, answer.unit))  # one of the student's units in the answer's
+        if not math.isfinite(scale) or scale == 0:
+            raise ValueError(scale)
     except (pint.errors.PintError, ArithmeticError, TypeError, ValueError):
         return CheckResult(
             False,
@@ -252,22 +256,41 @@ def _judge_number(answer: Answer, text: str, significant: int) -> CheckResult:
             f"Одиницю «{student.unit_typed}» не вдалося перевести в {want or 'безрозмірне число'}; "
             f"вкажіть, наприклад, {want or 'число без одиниці'}.",
         )
-    if not math.isfinite(value):
+    if not math.isfinite(student.number.value * scale):
         return CheckResult(
             False,
             "unreadable",
             "Не вдалося прочитати відповідь: значення поза межами (дозволено "
             f"{DECIMAL_RANGE}{f' {want}' if want else ''}).",
         )
+    verdicts = [_judge_value(answer, reading, scale, ours, significant) for reading in student.readings()]
+    return next((v for v in verdicts if v.status != "wrong"), verdicts[0])
+
+
+def _judge_value(answer: Answer, student: StudentNumber, scale: float, ours: float, significant: int) -> CheckResult:
+    """A number read in a unit of the right kind, ``scale`` of the answer's unit: right, imprecise, the book's
+    erratum or wrong.
+
+    In the answer's own unit the value must round to ours at the book's printed precision (or to ``significant``
+    digits); in another unit, the digits are counted in that unit: as many significant digits as ours has in the
+    answer's unit, ours written in the student's unit (``1,37·10⁷ с`` for 159 діб has its 3 digits).
+    """
+    value = student.number.value * scale
     reference_ = reference(answer, significant)
-    precise = student_ulp <= reference_.ulp * (1 + 1e-9)
     precision = _precision_text(answer, reference_, significant)
-    if math.isclose(value, ours, rel_tol=1e-12) or reference_.agrees(value):
-        if precise or math.isclose(value, ours, rel_tol=1e-12):  # an exact value needs no more digits: «0,5»
-            return CheckResult(True, "right", f"Правильно ({precision}).")
-        return _imprecise(reference_)
-    if not precise and value != 0 and abs(value - ours) <= 0.5 * student_ulp * (1 + 1e-9):  # «0 МГц» is no rounding
-        return _imprecise(reference_)
+    if math.isclose(value, ours, rel_tol=1e-12):  # an exact value needs no more digits: «0,5», «1/2»
+        return CheckResult(True, "right", f"Правильно ({precision}).")
+    typed, step = student.number.value, 0.0 if student.exact else student.number.ulp
+    if math.isclose(abs(scale), 1, rel_tol=1e-12):
+        wanted = reference_
+    else:  # in the student's unit: ours to as many significant digits
+        digits = max(reference_.significant, 1)
+        wanted = PrintedNumber.parse(f"{ours / scale:.{digits - 1}e}")
+    precise = step <= wanted.ulp * (1 + 1e-9)
+    if wanted.agrees(typed):
+        return CheckResult(True, "right", f"Правильно ({precision}).") if precise else _imprecise(wanted)
+    if not precise and typed != 0 and abs(typed - ours / scale) <= 0.5 * step * (1 + 1e-9):  # «0 МГц» is no rounding
+        return _imprecise(wanted)
     if answer.erratum is not None and isinstance(answer.printed, PrintedNumber) and answer.printed.agrees(value):
         return CheckResult(
             False,
@@ -291,7 +314,40 @@ def _imprecise(reference: PrintedNumber) -> CheckResult:
 
 
 def _norm_word(text: str) -> str:
-    return " ".join(str(text).casefold().split())
+    return " ".join(str(text).casefold().replace("’", "'").split())
+
+
+#: Words that join alternatives: a hedge («горизонтально або вертикально») is never an answer.
+_CONNECTIVES = {"або", "чи", "чи-то", "і", "й", "та", "або-або", "or", "and", "либо", "или", "и"}
+#: Signs that join alternatives.
+_ALTERNATIVE_SIGNS = re.compile(r"[/\\|,;+&]")
+#: Endings of a Ukrainian adjective or adverb after its stem: «горизонтальн|ий», «…|а», «…|о», «…|ому».
+_ENDINGS = {"", "ий", "ій", "а", "я", "е", "є", "і", "ї", "о", "ого", "ому", "им", "ої", "ою", "у", "ю", "их", "ими"}
+
+
+def _stem(word: str) -> str:
+    """A word without its ending (``горизонтальний`` → ``горизонтальн``)."""
+    for n in (3, 2, 1):
+        if len(word) > n + 3 and word[-n:] in _ENDINGS:
+            return word[:-n]
+    return word
+
+
+def _matches_word(typed: str, full: str) -> bool:
+    """One typed word (no spaces) is ``full``: the same word in any form, or an abbreviation of it (≥ 3 letters).
+
+    >>> _matches_word("горизонтально", "горизонтальний"), _matches_word("гориз.", "горизонтальний")
+    (True, True)
+    >>> _matches_word("горизонтальновертикально", "горизонтальний"), _matches_word("го", "горизонтальний")
+    (False, False)
+    """
+    bare = typed.rstrip(".")
+    if not bare.isalpha():
+        return False
+    stem = _stem(full)
+    if bare.startswith(stem) and bare[len(stem) :] in _ENDINGS:
+        return True
+    return len(bare) >= 3 and full.startswith(bare)
 
 
 def _judge_text(answer: Answer, text: str) -> CheckResult:
@@ -304,14 +360,22 @@ def _judge_text(answer: Answer, text: str) -> CheckResult:
     typed = _norm_word(text)
     if not typed:
         return CheckResult(False, "unreadable", "Введіть відповідь.")
-    for expected in {_norm_word(answer.printed.text), _norm_word(answer.ours)}:
-        bare, typed_bare = expected.rstrip("."), typed.rstrip(".")
-        if typed_bare == bare:
-            return CheckResult(True, "right", "Правильно.")
-        if expected.endswith(".") and typed.startswith(bare):  # the book abbreviates: «Гориз.»
-            return CheckResult(True, "right", "Правильно.")
-        if typed.endswith(".") and len(typed_bare) >= 3 and bare.startswith(typed_bare):  # the student abbreviates
-            return CheckResult(True, "right", "Правильно.")
+    words = [w for w in re.split(r"[\s/\\|,;+&]+", typed) if w]
+    full = {
+        _norm_word(ABBREVIATIONS.get(answer.printed.text, answer.printed.text)).rstrip("."),
+        _norm_word(answer.ours),
+    }
+    others = {_norm_word(w) for w in ABBREVIATIONS.values()} - full
+    named = {f for f in full | others for w in words if _matches_word(w, f)}  # the answer words typed
+    hedged = bool(_ALTERNATIVE_SIGNS.search(typed)) or any(w in _CONNECTIVES for w in words) or len(named) > 1
+    if len(words) > 1 and hedged:
+        return CheckResult(
+            False, "wrong", "Неправильно: потрібна одна відповідь, а не кілька на вибір (без «або», «чи», «/»)."
+        )
+    if len(words) == 1 and any(_matches_word(words[0], f) for f in full):
+        return CheckResult(True, "right", "Правильно.")
+    if len(words) > 1:
+        return CheckResult(False, "wrong", "Неправильно: відповідь — одне слово.")
     return CheckResult(False, "wrong", "Неправильно.")
 
 

@@ -229,7 +229,7 @@ def check_answer(task_id, variant, quantity: str, text: str, *, significant: int
     <Verdict.BOOK_ERRATUM: 'book_erratum'>
     >>> print(check_answer("2.16", "1", "T_nut", "159 діб").message)
     Правильно (точність — 3 значущі цифри).
-    >>> check_answer("2.16", "1", "T_nut", "160 діб").status, check_answer("2.16", "1", "T_nut", "0,4 р.").status
+    >>> check_answer("2.16", "1", "T_nut", "158 діб").status, check_answer("2.16", "1", "T_nut", "0,4 р.").status
     (<Verdict.WRONG: 'wrong'>, <Verdict.IMPRECISE: 'imprecise'>)
     >>> print(check_answer("2.12", "1", "f", "833 Гц**9**9**9").message)
     Не вдалося прочитати відповідь: степінь у показнику степеня не дозволено («Гц**9**9**9»).

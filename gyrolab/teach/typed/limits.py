@@ -130,7 +130,7 @@ def tokens_of(text: str) -> list[tokenize.TokenInfo]:
     except (tokenize.TokenError, IndentationError, SyntaxError):
         raise AnswerFormatError("незбалансовані дужки або незавершений вираз") from None
     skip = (tokenize.NL, tokenize.ENDMARKER, tokenize.INDENT, tokenize.DEDENT, tokenize.COMMENT)
-    tokens = [t for t in tokens if t.type not in skip]
+    tokens = [t for t in tokens if t.type not in skip and not (t.type == tokenize.ERRORTOKEN and t.string.isspace())]
     while tokens and tokens[-1].type == tokenize.NEWLINE and not tokens[-1].string.strip():
         tokens.pop()
     return tokens

@@ -71,15 +71,42 @@ _UK_UNITS.update(
         "доба": "day",
         "доби": "day",
         "діб": "day",
+        "дні": "day",
+        "днів": "day",
+        "день": "day",
+        "дня": "day",
+        "дн": "day",
+        "сут": "day",  # Russian keyboard: сутки
+        "суток": "day",
         "д": "day",
         "рік": "year",
+        "року": "year",
         "роки": "year",
         "років": "year",
         "р": "year",
         "об": "revolution",
+        "оберт": "revolution",
+        "оберти": "revolution",
+        "обертів": "revolution",
         "град": "degree",
+        "градус": "degree",
+        "градуса": "degree",
+        "градуси": "degree",
+        "градусів": "degree",
         "хв": "minute",
+        "хвилина": "minute",
+        "хвилини": "minute",
+        "хвилин": "minute",
+        "мин": "minute",  # Russian keyboard
         "год": "hour",
+        "година": "hour",
+        "години": "hour",
+        "годин": "hour",
+        "ч": "hour",  # Russian keyboard: час
+        "сек": "second",
+        "секунда": "second",
+        "секунди": "second",
+        "секунд": "second",
         "т": "metric_ton",
         "раз": "dimensionless",
         "рази": "dimensionless",
@@ -99,16 +126,53 @@ _PREFIXABLE = {
     "рад": "radian",
 }
 _PREFIXES = {"мк": "micro", "н": "nano", "м": "milli", "с": "centi", "к": "kilo", "М": "mega", "Г": "giga"}
-_SIGNS = {"°": " degree ", "″": " arcsecond ", '"': " arcsecond ", "′": " arcminute ", "'": " arcminute "}
+#: Signs of angles, longest first: two primes or two apostrophes are seconds (as Word's ” is), one a minute; º (the
+#: ordinal indicator) and ˚ (a ring) are typed for the degree sign.
+_SIGNS = {
+    "''": " arcsecond ",
+    "′′": " arcsecond ",
+    "’’": " arcsecond ",
+    "°": " degree ",
+    "º": " degree ",
+    "˚": " degree ",
+    "″": " arcsecond ",
+    '"': " arcsecond ",
+    "”": " arcsecond ",
+    "′": " arcminute ",
+    "'": " arcminute ",
+    "’": " arcminute ",
+}
+#: Multiplication as typed, Word's dots among them (· ⋅ ∙ • ×).
+_TIMES = "·⋅∙•×"
 
 
-def _unit_word(word: str) -> str:
-    bare = word.rstrip(".")
+def _exact_unit_word(bare: str) -> str | None:
     if bare in _UK_UNITS:
         return _UK_UNITS[bare]
     for prefix, si in _PREFIXES.items():
         if bare.startswith(prefix) and bare[len(prefix) :] in _PREFIXABLE:
             return si + _PREFIXABLE[bare[len(prefix) :]]
+    return None
+
+
+#: Ukrainian unit names by their letters in any case (``гц``, ``ГЦ``, ``КМ``, ``СЕК``), for a name that is no unit
+#: as typed: the prefixes a student means first (``мгц`` is МГц, not millihertz).
+_CASELESS: dict[str, str] = {}
+for _prefix in ("", "М", "Г", "к", "мк", "н", "с", "м"):
+    for _name, _si in {**_UK_UNITS, **_PREFIXABLE}.items():
+        _word = _exact_unit_word(_prefix + _name)
+        if _word is not None and _word != "dimensionless" and not _name.isascii():
+            _CASELESS.setdefault((_prefix + _name).casefold(), _word)
+
+
+def _unit_word(word: str) -> str:
+    """pint's name of a unit word a student typed: Ukrainian (any case, the forms students use) or pint's own."""
+    bare = word.rstrip(".")
+    found = _exact_unit_word(bare)
+    if found is None and not bare.isascii():
+        found = _exact_unit_word(bare.lower()) or _CASELESS.get(bare.casefold())
+    if found is not None:
+        return found
     if bare.isascii():
         return bare
     raise AnswerFormatError(f"невідома одиниця «{shorten(word)}»")
@@ -240,12 +304,13 @@ def parse_student_unit(text: str) -> pint.Quantity:
         raise too_long("запис одиниці", len(typed), MAX_ANSWER_LENGTH)
     if not typed:
         return ureg.Quantity(1, "dimensionless")
-    text = typed
+    text = typed.replace("−", "-")
     for sign, name in _SIGNS.items():
         text = text.replace(sign, name)
     text = re.sub(r"[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+", lambda m: "**" + m.group().translate(SUPERSCRIPT), text)
+    text = re.sub(r"(?<=[^\W\d_])(-?\d+)(?![\d.,])", r"^\1", text)  # a power without ^: м2, с-1, kg m2
     text = re.sub(r"[^\W\d_]+\.?", lambda m: " " + _unit_word(m.group()) + " ", text)
-    text = re.sub(r"[·⋅×]", "*", text).replace("^", "**").replace("−", "-")
+    text = re.sub(f"[{_TIMES}]", "*", text).replace("^", "**")
     _check_unit_text(text, typed)
     try:
         q = unit_quantity(text)
@@ -273,10 +338,19 @@ def unit_quantity(unit: str) -> pint.Quantity:
 _MANTISSA = r"[-+]?(?:\d{1,3}(?:[ ]\d{3})+(?!\d)|\d+)(?:[.,]\d*)?|[-+]?[.,]\d+"
 _POWER = (
     r"[eEеЕ](?P<e>[-+]?\d+)"
-    r"|\s*[·*×xх]\s*10\s*(?:\^|\*\*)\s*\(?(?P<caret>[-+]?\d+)\)?"
-    r"|\s*[·*×xх]\s*10(?P<sup>[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)"
+    rf"|\s*[{_TIMES}*xх]\s*10\s*(?:\^|\*\*)\s*\(?(?P<caret>[-+]?\d+)\)?"
+    rf"|\s*[{_TIMES}*xх]\s*10(?P<sup>[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+)"
 )
 _NUMBER = re.compile(rf"^\s*(?P<mantissa>{_MANTISSA})(?:{_POWER})?(?P<rest>.*)$", re.DOTALL)
+#: A fraction of whole numbers, ``"1/2"``, ``"7/100 Дж"``: an exact number (a unit after it, never «/2»).
+_FRACTION = re.compile(r"^\s*(?P<p>[-+]?\d+)\s*/\s*(?P<q>\d+)(?![\d.,])(?P<rest>.*)$", re.DOTALL)
+#: An angle in degrees, minutes and seconds, ``"-4° 6′ 24″"``, ``"4°6'24''"``: the parts are added, all with the sign
+#: of the first; the last part may have decimals.
+_DEG, _MIN, _SEC = "[°º˚]", "(?:′|'|’)", "(?:″|\"|”|''|′′|’’)"
+_DMS = re.compile(
+    rf"^\s*(?P<sign>[-+]?)\s*(?:(?P<d>\d+(?:[.,]\d+)?)\s*{_DEG})?\s*(?:(?P<m>\d+(?:[.,]\d+)?)\s*(?!{_SEC}){_MIN})?"
+    rf"\s*(?:(?P<s>\d+(?:[.,]\d+)?)\s*{_SEC})?\s*$"
+)
 #: A bare power of ten, ``"10⁻⁵ Н·м"`` or ``"10^5 Гц"``: the number 1·10^k.
 _TEN = re.compile(
     r"^\s*(?P<sign>[-+]?)10(?:\s*(?:\^|\*\*)\s*\(?(?P<caret>[-+]?\d+)\)?|(?P<sup>[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+))(?P<rest>.*)$",
@@ -286,25 +360,83 @@ _TEN = re.compile(
 
 @dataclass(frozen=True)
 class StudentNumber:
-    """A typed number: its digits (which carry its precision) and its unit."""
+    """A typed number: its digits (which carry its precision) and its unit.
+
+    ``coarse`` is the other reading of a whole number ending in zeros (``2620`` may have 3 significant digits, as
+    ``2,62·10³`` has, or 4): the judge takes the reading that agrees with ours.  ``exact`` is a fraction (``1/2``).
+    """
 
     number: PrintedNumber
     unit: pint.Quantity
     unit_typed: str
+    coarse: PrintedNumber | None = None
+    exact: bool = False
 
     @property
     def quantity(self) -> pint.Quantity:
         return self.number.value * self.unit
 
+    def readings(self):
+        """This number, then its coarse reading (if any), each as a StudentNumber."""
+        yield self
+        if self.coarse is not None:
+            yield StudentNumber(self.coarse, self.unit, self.unit_typed)
+
+
+_ANGLE_UNITS = {3600: "degree", 60: "arcminute", 1: "arcsecond"}
+
+
+def _dms(m: re.Match, text: str) -> StudentNumber | None:
+    """An angle typed in degrees, minutes and seconds (two parts at least): the parts added, with the first's sign,
+    as a number of its last part's unit (``-4° 6′ 24″`` is −14 784″, to 1″)."""
+    parts = [(m.group(g), f) for g, f in (("d", 3600), ("m", 60), ("s", 1)) if m.group(g)]
+    if len(parts) < 2:
+        return None
+    for k, (digits, factor) in enumerate(parts):
+        if k < len(parts) - 1 and re.search("[.,]", digits):
+            raise AnswerFormatError(
+                f"у куті «{shorten(text.strip(), 60)}» дробовою може бути лише остання частина (градуси, хвилини, "
+                "секунди)"
+            )
+        if k > 0 and Decimal(digits.replace(",", ".")) >= 60:
+            raise AnswerFormatError(f"у куті «{shorten(text.strip(), 60)}» хвилин і секунд має бути менше 60")
+    count = sum(ch.isdigit() for digits, _ in parts for ch in digits)
+    if count > MAX_NUMBER_DIGITS:
+        raise AnswerLimitError(
+            f"у числі «{shorten(text.strip())}» забагато цифр ({count}, дозволено щонайбільше {MAX_NUMBER_DIGITS})"
+        )
+    last = parts[-1][1]
+    total = sum(Decimal(digits.replace(",", ".")) * (factor // last) for digits, factor in parts)
+    number = PrintedNumber.parse(("-" if m.group("sign") == "-" else "") + str(total))
+    return StudentNumber(number, ureg.Quantity(1, _ANGLE_UNITS[last]), "°′″"[[3600, 60, 1].index(last)])
+
+
+def _fraction(m: re.Match, text: str) -> StudentNumber:
+    """``1/2``, ``7/100 Дж``: an exact number."""
+    p, q = m.group("p"), m.group("q")
+    count = sum(ch.isdigit() for ch in p + q)
+    if count > MAX_NUMBER_DIGITS:
+        raise AnswerLimitError(
+            f"у дробі «{shorten(text.strip())}» забагато цифр ({count}, дозволено щонайбільше {MAX_NUMBER_DIGITS})"
+        )
+    if int(q) == 0:
+        raise AnswerFormatError(f"у дробі «{shorten(text.strip(), 60)}» знаменник — нуль")
+    value = int(p) / int(q)
+    rest = m.group("rest").strip()
+    return StudentNumber(PrintedNumber.parse(f"{value:.14e}"), parse_student_unit(rest), rest, exact=True)
+
 
 def parse_student_number(text: str) -> StudentNumber:
-    """Read ``"0,196 1/с"``, ``"4 334,6 Н"``, ``"7,29·10^-5 Н·м"``, ``"1.31e-4″"`` or ``"10⁻⁵ Н·м"``.
+    """Read ``"0,196 1/с"``, ``"4 334,6 Н"``, ``"7,29·10^-5 Н·м"``, ``"1.31e-4″"``, ``"10⁻⁵ Н·м"``, ``"1/2"`` or
+    ``"-4° 6′ 24″"``.
 
     >>> s = parse_student_number("7,29·10^-5 Н·м")
     >>> s.number.text, s.number.ulp, s.quantity
     ('7.29e-5', 1e-07, <Quantity(7.29e-05, 'newton * meter')>)
     >>> parse_student_number("0,196 1/с").quantity
     <Quantity(0.196, '1 / second')>
+    >>> parse_student_number("-4° 6′ 24″").quantity, parse_student_number("7/100 Дж").quantity
+    (<Quantity(-14784.0, 'arcsecond')>, <Quantity(0.07, 'joule')>)
     >>> parse_student_number("Гц")
     Traceback (most recent call last):
     ...
@@ -318,6 +450,15 @@ def parse_student_number(text: str) -> StudentNumber:
     if len(text.strip()) > MAX_ANSWER_LENGTH:
         raise too_long("запис числа", len(text.strip()), MAX_ANSWER_LENGTH)
     norm = text.replace("\u00a0", " ").replace("\u202f", " ").replace("−", "-").strip()
+    m = _DMS.match(norm)
+    if m:
+        angle = _dms(m, text)
+        if angle is not None:
+            return angle
+    m = _FRACTION.match(norm)
+    if m:
+        return _fraction(m, text)
+    coarse = None
     m = _TEN.match(norm)
     if m:
         digits, power = m.group("sign") + "1", m.group("caret") or m.group("sup").translate(SUPERSCRIPT)
@@ -332,6 +473,10 @@ def parse_student_number(text: str) -> StudentNumber:
                 f"у числі «{shorten(digits)}» забагато цифр ({count}, дозволено щонайбільше {MAX_NUMBER_DIGITS})"
             )
         power = m.group("e") or m.group("caret") or (m.group("sup") or "").translate(SUPERSCRIPT)
+        whole = re.fullmatch(r"([-+]?)(\d*[1-9])(0+)", digits)
+        if whole and not power:  # «2620»: 4 significant digits, or 3 as in «2,62·10³»
+            sign, head, zeros = whole.groups()
+            coarse = PrintedNumber.parse(f"{sign}{head[0]}.{head[1:]}e{len(head) - 1 + len(zeros)}")
     if power:
         check_decimal_exponent(power, norm[: m.start("rest")].strip())
     number = PrintedNumber.parse(digits + (f"e{power}" if power else ""))
@@ -340,4 +485,4 @@ def parse_student_number(text: str) -> StudentNumber:
             f"число «{shorten(norm[: m.start('rest')].strip())}» поза межами (дозволено {DECIMAL_RANGE})"
         )
     rest = m.group("rest").strip()
-    return StudentNumber(number, parse_student_unit(rest), rest)
+    return StudentNumber(number, parse_student_unit(rest), rest, coarse)
