@@ -458,8 +458,8 @@ def test_the_gradebook_page_shows_points_verdicts_and_problems(pair, tmp_path):
     assert "<b>6/6</b>" in page and "<b>7/8</b>" in page and "<b>0/8</b>" in page
     assert "Проблеми (1)" in page and "<code>bad.ipynb</code>: файл не JSON" in page
     assert (
-        'title="амплітуда нутації (ϑₘ, ″): значення, надруковане в практикумі з помилкою; введено «1,31 ″» (1b.ipynb)"'
-        in page
+        'title="амплітуда нутації (ϑₘ, ″): значення, надруковане в практикумі з помилкою; введено «1,31 ″»; '
+        'самоперевірка: Так надруковано в практикумі, але там помилка. Перерахуйте уважно. (1b.ipynb)"' in page
     )
 
 
@@ -493,17 +493,18 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
     first, second, third, fourth = texts
     assert "Разом: 7 балів, найбільше можна — 8 балів" in first  # numerals agree (G9)
     assert (
-        "† амплітуда нутації (ϑₘ, ″) — Ви навели значення з практикуму, але в практикумі тут помилка" in first
-    )  # the polite Ви (R14)
+        "† амплітуда нутації (ϑₘ, ″) — Так надруковано в практикумі, але там помилка. Перерахуйте уважно." in first
+    )  # the self-check's own sentence
     assert "**ПІБ:** Коваль Анна" in first and "Студент:" not in first  # a neutral word for a woman (G17)
     assert (
-        "✗ частота нутації (f, Гц) — без одиниці: число без одиниці" in second
-        and "? амплітуда нутації (ϑₘ, ″) — відповідь не вдалося прочитати" in second
+        "✗ частота нутації (f, Гц) — Вкажіть одиницю вимірювання, наприклад Гц." in second
+        and "? амплітуда нутації (ϑₘ, ″) — Не вдалося прочитати відповідь: на початку немає числа («abc»)" in second
     )
     assert "Що повторити в задачі 2.12" in second and "одиниці вимірювання" in second
     assert (
-        "≈ період маятника L = 1 м (Tₘ, с) — значення правильне, але округлене" in third
-        and "✗ момент інерції планети (J, кг·м²) — одиниця не та" in third
+        "≈ період маятника L = 1 м (Tₘ, с) — Майже: значення правильне, але округлене надто грубо — у відповіді має "
+        "бути щонайменше 4 значущі цифри." in third
+        and "✗ момент інерції планети (J, кг·м²) — Неправильна одиниця: «кг» не є одиницею цієї величини" in third
     )
     assert "Варіант «Меркурій». Бали: 0 з 6." in third and "Варіант 3. Бали: 0 з 2." in third
     assert "Ваших відповідей не отримано" in fourth and fourth.count("відповіді немає") == 8

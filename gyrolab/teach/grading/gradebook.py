@@ -23,8 +23,10 @@ and inside the submissions folder, written aside and swapped in, only its own fi
   from a submission is escaped.
 * ``відгуки/NN_<slug>.md`` (:func:`feedback_markdown`) — for each student, in Ukrainian: per task the points and
   each answer's verdict (right, imprecise, wrong unit, the book's erratum value, wrong, unreadable, missing) and what
-  to revisit — never a correct value: only our own sentences and the self-check's messages, which name units,
-  digits and hints but no value (their examples of how to write an answer are left out: they are real answers).
+  to revisit — never a correct value: our own sentences for a right or missing answer, and for any other the
+  self-check's own sentence, as the student saw it (the sign, 2π or ω = 2πf, the unit, the digits, the book's
+  misprint, «вкажіть одиницю»), which names units, digits and hints but no value (its examples of how to write an
+  answer are no answer of any task: ``tests/test_typed_judge.py`` checks it).
 
 Examples
 --------
@@ -131,6 +133,8 @@ def _mark(v: AnswerGrade) -> str:
     tip = f"{v.caption}: {v.status.word}"
     if v.typed:
         tip += f"; введено «{v.typed}»"
+    if v.status != Verdict.RIGHT and v.message:
+        tip += f"; самоперевірка: {v.message}"
     if v.source:
         tip += f" ({v.source})"
     return f'<span class="v-{v.status}" title="{_e(tip)}">{MARKS[v.status]}</span>'
@@ -210,8 +214,9 @@ def gradebook_html(book: Gradebook) -> Iterator[str]:
 # --------------------------------------------------------------------- the students' feedback
 
 
-#: What the feedback says of each verdict.  Fixed sentences: the check's own message may hint at the value (a factor
-#: of ten, the sign), which the self-check may tell while the student works but the graded feedback must not.
+#: What the feedback says of a right or a missing answer, and of one graded without the check's message; a wrong
+#: answer's line is the self-check's own sentence (:func:`_said`), which hints (the sign, 2π, a factor of ten, the
+#: unit, the digits) but never names our value.
 _FEEDBACK = {
     "right": "правильно.",
     "missing": "відповіді немає.",
@@ -224,9 +229,23 @@ _FEEDBACK = {
 }
 
 
+def _said(v: AnswerGrade) -> str:
+    """What the self-check said of a wrong answer, as the student saw it (the sign, 2π, the unit, the digits, the
+    book's misprint, «вкажіть одиницю»: a hint, never our value); the fixed sentence of :data:`_FEEDBACK` for a right
+    or missing answer, and for an answer graded without a message."""
+    if v.status in (Verdict.RIGHT, Verdict.MISSING) or not v.message.strip():
+        return _FEEDBACK[v.status]
+    return v.message
+
+
 def _verdict_line(v: AnswerGrade) -> str:
-    """A verdict for the student, as a fixed sentence (:data:`_FEEDBACK`): it names no value and hints at none."""
-    return f"- {MARKS[v.status]} {markdown_escape(v.caption)} — {_FEEDBACK[v.status]}"
+    """A verdict for the student: the self-check's own sentence (:func:`_said`), which names no value.
+
+    >>> print(_verdict_line(AnswerGrade("omega_1", "кутова швидкість (ω₁, с⁻¹)", "wrong",
+    ...       "Неправильно. Схоже, загублено або додано зайвий множник 2π.")))
+    - ✗ кутова швидкість (ω₁, с⁻¹) — Неправильно. Схоже, загублено або додано зайвий множник 2π.
+    """
+    return f"- {MARKS[v.status]} {markdown_escape(v.caption)} — {markdown_escape(_said(v))}"
 
 
 def _task_section(t: TaskGrade) -> list[str]:

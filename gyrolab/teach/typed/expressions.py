@@ -399,6 +399,10 @@ def _vocabulary(symbols) -> dict[str, object]:
         alias = _VARIANTS.get(base)
         if alias and (alias + dot + suffix) not in by_name:
             names[alias + dot + suffix] = sym
+    for name, sym in by_name.items():  # as the key writes it: J_1Y is shown «J1Y», and may be typed so
+        shown = symbol(name).text
+        if shown.isascii() and shown.isidentifier() and shown not in names:
+            names[shown] = sym
     for name in list(names):  # `lambda` is a Python keyword: it is typed as lambda, read as lambda_
         if name.split("_")[0] == "lambda":
             names[name.replace("lambda", "lambda_", 1)] = names.pop(name)
@@ -845,41 +849,46 @@ def _identically_zero(*exprs) -> list[bool]:
     return trig_zeros(sp.Matrix(_as_trig_polynomials(exprs)))
 
 
-def _whole_angles(*exprs) -> tuple:
-    """``exprs`` with every angle a whole multiple of one unknown: where a symbol's multiples in the arguments of
-    sin, cos, tan and cot are fractions (``sin(β/2)`` beside ``sin β``), the symbol is written as L times a new one,
-    L the least common denominator (β = 2u: sin u, sin 2u), so that the polynomial test expands the double angles.
+def _angle_terms(exprs):
+    """Every term ``c·m`` of the arguments of sin, cos, tan and cot in ``exprs``: its rational ``c`` and monomial
+    ``m``."""
+    for expr in exprs:
+        for f in expr.atoms(*_TRIG):
+            for term in sp.Add.make_args(sp.expand(f.args[0])):
+                yield term.as_coeff_Mul(rational=True)
 
-    Exact (β ↦ 2u is one to one); the cost is bounded again after (the multiples grow L times).
+
+def _whole_angles(*exprs) -> tuple:
+    """``exprs`` with every angle a whole multiple: where an argument of sin, cos, tan or cot has a fraction of an
+    angle (``sin(β/2)`` beside ``sin β``, ``cos(λt/2)``), one symbol of that angle is written as L times a new one, L
+    the least common denominator (β = 2u: sin u, sin 2u), so that the polynomial test expands the double angles.
+
+    Exact (β ↦ 2u is one to one); the multiples that result are bounded by :data:`MAX_ANGLE_MULTIPLE`.
 
     >>> b = sp.Symbol("beta")
     >>> _whole_angles(-sp.sin(b), -2 * sp.sin(b / 2) * sp.cos(b / 2))
     (-sin(2*_beta), -2*sin(_beta)*cos(_beta))
     """
     denominators: dict = {}
-    for expr in exprs:
-        for f in expr.atoms(*_TRIG):
-            arg = sp.expand(f.args[0])
-            for x in arg.free_symbols:
-                c = arg.coeff(x)
-                if c.is_Rational and c.q > 1:
-                    denominators[x] = math.lcm(denominators.get(x, 1), int(c.q))
+    for c, monomial in _angle_terms(exprs):
+        if c.q > 1:
+            linear = sorted((x for x in monomial.free_symbols if monomial.as_powers_dict().get(x) == 1), key=str)
+            if linear:
+                denominators[linear[0]] = math.lcm(denominators.get(linear[0], 1), int(c.q))
     if not denominators:
         return exprs
-    for expr in exprs:
-        for f in expr.atoms(*_TRIG):
-            arg = sp.expand(f.args[0])
-            for x, q in denominators.items():
-                c = arg.coeff(x)
-                if c.is_Rational and abs(c * q) > MAX_ANGLE_MULTIPLE:
-                    raise AnswerLimitError(
-                        f"кути виразу з {symbol(x.name).text} надто різні: зведені до спільної частини "
-                        f"{symbol(x.name).text}/{q}, вони дають кратність {abs(c * q)} (дозволено щонайбільше "
-                        f"{MAX_ANGLE_MULTIPLE})"
-                    )
     scaled = {x: q * sp.Dummy(x.name) for x, q in sorted(denominators.items(), key=lambda kv: kv[0].name)}
-    out = tuple(expr.subs(scaled) for expr in exprs)
-    _check_cost(_add_cost(*(_cost_of(e) for e in out)) if len(out) == 2 else _cost_of(out[0]))
+    out = tuple(expr.xreplace(scaled) for expr in exprs)
+    for c, monomial in _angle_terms(out):
+        if c.is_Integer and abs(c) > MAX_ANGLE_MULTIPLE and monomial.free_symbols:
+            names = {s.name for s in monomial.free_symbols}
+            x = next(x for x in sorted(denominators, key=str) if x.name in names)  # only scaled angles grow
+            raise AnswerLimitError(
+                f"кути виразу з {symbol(x.name).text} надто різні: зведені до спільної частини "
+                f"{symbol(x.name).text}/{denominators[x]}, вони дають кратність {abs(c)} (дозволено щонайбільше "
+                f"{MAX_ANGLE_MULTIPLE})"
+            )
+    _check_cost(_add_cost(*(_cost_of(e) for e in out)))
     return out
 
 
