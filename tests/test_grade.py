@@ -4,6 +4,7 @@ problem is a report line, and the written gradebook opens in a Ukrainian spreads
 feedback."""
 
 import csv
+import html
 import importlib.util
 import io
 import json
@@ -22,6 +23,7 @@ from gyrolab.core.folders import OutputRefused
 from gyrolab.core.printed import PrintedNumber
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
+from gyrolab.teach.formats.documents import markdown_escape
 from gyrolab.teach.formats.practical import ANSWERS_MIME, MAX_NOTEBOOK_BYTES, seal
 from gyrolab.teach.grading import forms as forms_module
 from gyrolab.teach.grading.grade import grade_submissions
@@ -29,7 +31,7 @@ from gyrolab.teach.grading.gradebook import feedback_file_stem, write_gradebook
 from gyrolab.teach.passes.leaks import answer_strings
 from gyrolab.teach.typed import key as key_module
 from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, reference
-from gyrolab.teach.typed.key import checkable_answers
+from gyrolab.teach.typed.key import check_answer, checkable_answers
 from gyrolab.teach.typed.verdict import Verdict
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -503,7 +505,8 @@ def test_the_feedback_says_what_to_revisit_and_no_correct_value(pair, tmp_path):
     assert "Що повторити в задачі 2.12" in second and "одиниці вимірювання" in second
     assert (
         "≈ період маятника L = 1 м (Tₘ, с) — Майже: значення правильне, але округлене надто грубо — у відповіді має "
-        "бути щонайменше 4 значущі цифри." in third
+        "бути щонайменше 4 значущі цифри."
+        in third
         and "✗ момент інерції планети (J, кг·м²) — Неправильна одиниця: «кг» не є одиницею цієї величини" in third
     )
     assert "Варіант «Меркурій». Бали: 0 з 6." in third and "Варіант 3. Бали: 0 з 2." in third
@@ -661,3 +664,31 @@ def test_a_variant_is_still_read_by_its_former_label(task):
     for label in ("кардановий підвіс задачі 2.5", "карданів підвіс задачі 2.5", "  Карданів підвіс задачі 2.5 "):
         assert forms_module._variant_named(task, label) == "1"
     assert forms_module._variant_named(task, "карданний підвіс") is None
+
+
+def test_the_feedback_keeps_the_self_checks_hint_and_never_the_value(tmp_path):
+    """A 2π slip, a frequency for an angular velocity and a missing unit reach the feedback file and the gradebook's
+    page as the sentences the student saw in the self-check; our values never do."""
+    record = make_record(["2.12", "4.1"], [{"2.12": "1", "4.1": "1"}], names=["Коваль Анна"])
+    subs = tmp_path / "subs"
+    typed_212 = {"f": "5234 Гц", "theta_m": "1,31"}  # f·2π; no unit
+    typed_41 = {"omega_1": "0,0624 Гц", "omega_2": "-2618 1/с"}  # ω in Гц; the sign
+    put(subs, "a.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", typed_212, status="wrong")]))
+    put(subs, "b.ipynb", notebook(record, 1, 4, [answer_output("4.1", "1", typed_41, status="wrong")]))
+    book = grade_submissions(subs, record)
+    written = write_gradebook(book, tmp_path / "out", subs)
+    (feedback,) = [p for p in written if p.parent.name == "відгуки"]
+    text = feedback.read_text(encoding="utf-8")
+    said = {
+        ("2.12", "f"): check_answer("2.12", "1", "f", "5234 Гц").message,
+        ("2.12", "theta_m"): check_answer("2.12", "1", "theta_m", "1,31").message,
+        ("4.1", "omega_1"): check_answer("4.1", "1", "omega_1", "0,0624 Гц").message,
+        ("4.1", "omega_2"): check_answer("4.1", "1", "omega_2", "-2618 1/с").message,
+    }
+    assert "зайвий множник 2π" in said["2.12", "f"] and "ω = 2πf" in said["4.1", "omega_1"]
+    assert "Вкажіть одиницю" in said["2.12", "theta_m"] and "Перевірте знак" in said["4.1", "omega_2"]
+    for message in said.values():
+        assert markdown_escape(message) in text, (message, text)
+    assert not _leaked(text, ["2.12", "4.1"]), _leaked(text, ["2.12", "4.1"])
+    page = (tmp_path / "out" / "gradebook.html").read_text(encoding="utf-8")
+    assert html.escape(f"самоперевірка: {said['2.12', 'f']}", quote=True) in page

@@ -12,6 +12,7 @@ expression answers (the first by the CRC-32 of their names), every template each
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import math
 import re
@@ -295,3 +296,13 @@ def test_the_corpus_test_can_fail(corpus):
 def test_the_corpus_writes_numbers_as_students_do(x, digits, style, text):
     assert written(x, digits, style) == text
     assert dms(-4.10667) == "-4° 6′ 24,0″"
+
+
+def test_the_self_check_benchmark_times_a_sample_of_the_corpus(corpus):
+    spec = importlib.util.spec_from_file_location(
+        "selfcheck_bench", Path(__file__).parent.parent / "benchmarks" / "selfcheck.py"
+    )
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    r = bench.run(repeat=1, slowest=3, sample=40, corpus=corpus[:2])
+    assert r["checks"] == 40 and len(r["worst"]) == 3 and 0 < r["floor"] and r["median"] <= r["p99"]
