@@ -8,16 +8,19 @@
   to the unit of the book's answer, so a right value in another unit is right; a unit of
   another dimension is wrong.  Where the book prints the answer, the value must round to
   ours at the book's printed precision (to the last printed digit); otherwise it must agree
-  with ours to ``significant`` significant digits (3 by default).  A value given with fewer
-  digits than that is "almost": right as far as it goes, but too coarse.  Where the book's
+  with ours to ``significant`` significant digits (3 by default).  In another unit the digits are counted in
+  that unit (``1,37·10⁷ с`` for 159 діб has its 3).  A value given with fewer
+  digits than that is "almost": right as far as it goes, but too coarse.  A number without a unit where the
+  answer has one (an angle too: ``-4,11``) is told to name its unit.  Where the book's
   printed answer is an erratum, ours is the standard, and a student who reproduces the
   book's number is told so.
-* **a word** (a direction printed as «Гориз.») — compared with the printed word,
-  abbreviations allowed.
+* **a word** (a direction printed as «Гориз.») — one word, the answer's in any form or abbreviated
+  («горизонтально», «гориз.»); a hedge («горизонтально або вертикально», «гориз/верт») is wrong, with a note
+  that one answer is wanted.
 * **a symbolic expression** (an element of a DCM, a component of an angular velocity, tasks
   2.1–2.7) — read from a fixed dictionary of the task's symbols and a few functions and
   compared with ours by proving the difference identically zero, never by comparing strings
-  (:mod:`gyrolab.teach.typed.expressions`).
+  (:mod:`gyrolab.teach.typed.expressions`), half and double angles too (``-2sin(β/2)cos(β/2)`` is −sin β).
 
 Whatever is typed, the verdict comes within a fraction of a second: the readers bound the
 size and the cost of what they read (the limits are in their docstrings), and what is out of

@@ -2,10 +2,15 @@
 
 :func:`parse_student_number` reads ``"0,196 1/с"``, ``"833 Гц"``, ``"4 334,6 Н"``, ``"7,29·10^-5 Н·м"``,
 ``"1.31e-4″"`` or ``"10⁻⁵ Н·м"``: a decimal comma or point, spaces between thousands, e-notation,
-``·10^k`` or a bare power of ten; the digits typed carry the value's precision.
+``·10^k`` (Word's ``⋅ ∙ •`` too) or a bare power of ten; the digits typed carry the value's precision (a whole
+number ending in zeros, ``2620``, is read both ways: 4 significant digits or 3).  A fraction of whole numbers
+(``"1/2"``, ``"7/100 Дж"``) is an exact number; an angle in degrees, minutes and seconds (``"-4° 6′ 24″"``,
+``"4°6'24''"``) is the sum of its parts, all with the sign of the first.
 :func:`parse_student_unit` reads the unit: Ukrainian names (``с, хв, год, діб, м, км, кг, Н, Дж, Гц,
-Вт, рад, об, °, ″``, with the prefixes ``мк, м, с, к, М, Г``) or pint's (``s, Hz, kN``…), joined by
-``·``, ``*``, ``/`` or a space, with powers ``м²``, ``с^-1``.
+Вт, рад, об, °, ″``, with the prefixes ``мк, м, с, к, М, Г``) in the forms students type (``сек, хвилин, година,
+днів, року, градусів``, the Russian keyboard's ``мин, ч``) and in any letter case (``гц, ГЦ, КМ``), or pint's
+(``s, Hz, kN``…), joined by ``·``, ``⋅``, ``∙``, ``•``, ``*``, ``/`` or a space, with powers ``м²``, ``с^-1`` or
+without the caret (``м2``, ``с-1``, ``kg m2``); ``''``, ``′′`` and ``”`` are seconds of arc, ``º`` a degree.
 
 Bounded cost
 ------------
@@ -308,8 +313,12 @@ def parse_student_unit(text: str) -> pint.Quantity:
     for sign, name in _SIGNS.items():
         text = text.replace(sign, name)
     text = re.sub(r"[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+", lambda m: "**" + m.group().translate(SUPERSCRIPT), text)
-    text = re.sub(r"(?<=[^\W\d_])(-?\d+)(?![\d.,])", r"^\1", text)  # a power without ^: м2, с-1, kg m2
-    text = re.sub(r"[^\W\d_]+\.?", lambda m: " " + _unit_word(m.group()) + " ", text)
+    text = re.sub(r"\b([^\W\d_]+)(-?\d+)(?![\d.,])", r"\1^\2", text)  # a power without ^: м2, с-1, kg m2 (not 1e-5)
+    text = re.sub(  # every word a unit; the e of a scale in e-notation (``1e-5 Н·м``) stays
+        r"(?P<e>(?<=\d)[eE](?=[-+]?\d))|[^\W\d_]+\.?",
+        lambda m: m.group() if m.group("e") else " " + _unit_word(m.group()) + " ",
+        text,
+    )
     text = re.sub(f"[{_TIMES}]", "*", text).replace("^", "**")
     _check_unit_text(text, typed)
     try:
