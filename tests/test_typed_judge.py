@@ -19,6 +19,8 @@ CASES = [
     ("4.10", "1", "beta^*", "-4 ° 6 ′ 24 ″", "right", "Правильно"),
     ("4.10", "1", "beta^*", "4° 6′ 24″", "wrong", "Перевірте знак"),
     ("4.10", "1", "beta^*", "-4° 75′", "unreadable", "менше 60"),
+    ("4.10", "1", "beta^*", "-4° 6′ 24″ Гц", "unreadable", "пишіть підряд"),
+    ("4.10", "1", "beta^*", "-4,1° 6", "unreadable", "пишіть підряд"),
     # two primes, two apostrophes, Word's ” are seconds; º (the ordinal indicator) a degree
     ("4.10", "1", "beta^*", "-4° 6' 24''", "right", "Правильно"),
     ("4.10", "1", "beta^*", "-4° 6′ 24′′", "right", "Правильно"),
@@ -138,6 +140,8 @@ def test_the_examples_of_how_to_write_are_no_answer_of_any_task():
     numbers = re.findall(r"«([^»]*)»", NUMBER_EXAMPLES)
     expressions = re.findall(r"«([^»]*)»", EXPRESSION_EXAMPLES)
     assert len(numbers) == 3 and len(expressions) == 2
+    angle = re.findall(r"«([^»]*)»", check_answer("4.10", "1", "beta^*", "-4,1° 6").message)[1]
+    numbers.append(angle)  # the example of an angle in degrees, minutes and seconds
     for task in all_tasks():
         for variant in task.variants:
             for a in key.checkable(task, variant):

@@ -356,6 +356,9 @@ _FRACTION = re.compile(r"^\s*(?P<p>[-+]?\d+)\s*/\s*(?P<q>\d+)(?![\d.,])(?P<rest>
 #: An angle in degrees, minutes and seconds, ``"-4° 6′ 24″"``, ``"4°6'24''"``: the parts are added, all with the sign
 #: of the first; the last part may have decimals.
 _DEG, _MIN, _SEC = "[°º˚]", "(?:′|'|’)", "(?:″|\"|”|''|′′|’’)"
+_ANGLE_SIGNS = "°º˚′'’″\"”"
+#: An angle's sign with a number after it: the parts of an angle, which only :data:`_DMS` reads (never multiplied).
+_SPLIT_ANGLE = re.compile(rf"[{_ANGLE_SIGNS}]\s*\d")
 _DMS = re.compile(
     rf"^\s*(?P<sign>[-+]?)\s*(?:(?P<d>\d+(?:[.,]\d+)?)\s*{_DEG})?\s*(?:(?P<m>\d+(?:[.,]\d+)?)\s*(?!{_SEC}){_MIN})?"
     rf"\s*(?:(?P<s>\d+(?:[.,]\d+)?)\s*{_SEC})?\s*$"
@@ -494,4 +497,9 @@ def parse_student_number(text: str) -> StudentNumber:
             f"число «{shorten(norm[: m.start('rest')].strip())}» поза межами (дозволено {DECIMAL_RANGE})"
         )
     rest = m.group("rest").strip()
+    if _SPLIT_ANGLE.search(rest):  # «4° 6′ 24″ Гц»: parts of an angle are added, never multiplied as units
+        raise AnswerFormatError(
+            f"кут «{shorten(text.strip(), 60)}» не прочитано — градуси, хвилини й секунди пишіть підряд, цілими "
+            "(дробовою лише останню частину) і без інших одиниць, як «12° 30′ 15″»"
+        )
     return StudentNumber(number, parse_student_unit(rest), rest, coarse)
