@@ -12,8 +12,9 @@ whatever it holds becomes a verdict or a :class:`Problem` — never an exception
   for the tasks of the notebook's chapter that the student was assigned, and only those recorded for the student's own
   variant; a later record of a (task, answer) supersedes an earlier one, and an entry typed blank is no answer.
   What the student typed is judged afresh by :func:`~gyrolab.teach.typed.judge.judge_answer`; the ``status`` a
-  record stores is never read.  Each (task, variant) is solved once for the whole group, and each distinct typed
-  text judged once.
+  record stores is never read.  The verdict's message — the sentence the self-check showed the student (a sign
+  slip, 2π, the unit, the digits, the book's misprint), never our value — goes with it to the feedback.  Each
+  (task, variant) is solved once for the whole group, and each distinct typed text judged once.
 * **Answer forms** (CSV, contract §4: ``id`` and/or ``name``, ``task``, ``quantity``, ``answer``, optional
   ``variant``; UTF-8 with or without a BOM, comma or semicolon) found in the folder or given apart: a row's answer
   supersedes a notebook's answer to the same (task, answer), and a later row an earlier one.  ``quantity`` is the
