@@ -28,8 +28,8 @@ from gyrolab.core.notation.numbers import reader_unit
 from gyrolab.core.printed import ABBREVIATIONS, PrintedNumber
 from gyrolab.core.units import magnitude_in, ureg
 from gyrolab.course.registry import all_tasks
-from gyrolab.teach.typed.judge import reference
-from gyrolab.teach.typed.key import AnswerKey
+from gyrolab.teach.typed.judge import EXPRESSION_EXAMPLES, NUMBER_EXAMPLES, reference
+from gyrolab.teach.typed.key import AnswerKey, check_answer
 
 CORPUS = json.loads((Path(__file__).parent / "data" / "typed_corpus.json").read_text(encoding="utf-8"))
 VERDICTS = {
@@ -306,3 +306,19 @@ def test_the_self_check_benchmark_times_a_sample_of_the_corpus(corpus):
     spec.loader.exec_module(bench)
     r = bench.run(repeat=1, slowest=3, sample=40, corpus=corpus[:2])
     assert r["checks"] == 40 and len(r["worst"]) == 3 and 0 < r["floor"] and r["median"] <= r["p99"]
+
+
+def test_the_examples_of_how_to_write_are_no_answer_of_any_task(corpus):
+    """The messages (and so the feedback) show these examples: none may be right, or almost, for any answer."""
+    key = corpus[0]  # every variant solved already
+    numbers = re.findall(r"«([^»]*)»", NUMBER_EXAMPLES)
+    expressions = re.findall(r"«([^»]*)»", EXPRESSION_EXAMPLES)
+    assert len(numbers) == 3 and len(expressions) == 2
+    angle = re.findall(r"«([^»]*)»", check_answer("4.10", "1", "beta^*", "-4,1° 6").message)[1]
+    numbers.append(angle)  # the example of an angle in degrees, minutes and seconds
+    for task in all_tasks():
+        for variant in task.variants:
+            for a in key.checkable(task, variant):
+                examples = numbers if a.kind == "number" else expressions if a.kind == "expression" else []
+                for typed in examples:
+                    assert key.judge(task, variant, a, typed).status not in ("right", "imprecise"), (task.id, typed)

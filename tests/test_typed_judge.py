@@ -7,8 +7,6 @@ import time
 
 import pytest
 
-from gyrolab.course.registry import all_tasks
-from gyrolab.teach.typed.judge import EXPRESSION_EXAMPLES, NUMBER_EXAMPLES
 from gyrolab.teach.typed.key import AnswerKey, check_answer
 
 # (task, variant, answer, typed, verdict, a phrase of the message)
@@ -132,19 +130,3 @@ def test_the_slowest_identity_stays_within_the_cost_limit():
         assert r.status in ("right", "wrong", "unreadable"), r
     assert worst <= 0.3, worst
     assert check_answer("2.1", "1", "dcm[1,2]", "-sin(β/13)").status == "unreadable"  # beyond the limit
-
-
-def test_the_examples_of_how_to_write_are_no_answer_of_any_task():
-    """The messages (and so the feedback) show these examples: none may be right, or almost, for any answer."""
-    key = AnswerKey()
-    numbers = re.findall(r"«([^»]*)»", NUMBER_EXAMPLES)
-    expressions = re.findall(r"«([^»]*)»", EXPRESSION_EXAMPLES)
-    assert len(numbers) == 3 and len(expressions) == 2
-    angle = re.findall(r"«([^»]*)»", check_answer("4.10", "1", "beta^*", "-4,1° 6").message)[1]
-    numbers.append(angle)  # the example of an angle in degrees, minutes and seconds
-    for task in all_tasks():
-        for variant in task.variants:
-            for a in key.checkable(task, variant):
-                examples = numbers if a.kind == "number" else expressions if a.kind == "expression" else []
-                for typed in examples:
-                    assert key.judge(task, variant, a, typed).status not in ("right", "imprecise"), (task.id, typed)

@@ -26,7 +26,7 @@ and inside the submissions folder, written aside and swapped in, only its own fi
   to revisit — never a correct value: our own sentences for a right or missing answer, and for any other the
   self-check's own sentence, as the student saw it (the sign, 2π or ω = 2πf, the unit, the digits, the book's
   misprint, «вкажіть одиницю»), which names units, digits and hints but no value (its examples of how to write an
-  answer are no answer of any task: ``tests/test_typed_judge.py`` checks it).
+  answer are no answer of any task: ``tests/test_typed_corpus.py`` checks it).
 
 Examples
 --------
