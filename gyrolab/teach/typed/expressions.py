@@ -399,6 +399,10 @@ def _vocabulary(symbols) -> dict[str, object]:
         alias = _VARIANTS.get(base)
         if alias and (alias + dot + suffix) not in by_name:
             names[alias + dot + suffix] = sym
+    for name, sym in by_name.items():  # as the key writes it: J_1Y is shown «J1Y», and may be typed so
+        shown = symbol(name).text
+        if shown.isascii() and shown.isidentifier() and shown not in names:
+            names[shown] = sym
     for name in list(names):  # `lambda` is a Python keyword: it is typed as lambda, read as lambda_
         if name.split("_")[0] == "lambda":
             names[name.replace("lambda", "lambda_", 1)] = names.pop(name)
@@ -416,7 +420,8 @@ def _spell_out(text: str) -> str:
     text = re.sub(r"[⁻⁺]?[⁰¹²³⁴⁵⁶⁷⁸⁹]+", lambda m: f"**({m.group().translate(SUPERSCRIPT)})", text)
     text = re.sub(r"\blambda(?=\b|_)", "lambda_", text)
     text = re.sub(r"(?<=\d),(?=\d)", ".", text)  # a decimal comma: no function takes two arguments
-    return text.replace("−", "-").replace("·", "*").replace("×", "*").translate(str.maketrans("", "", "\u200b"))
+    text = re.sub("[·⋅∙•×]", "*", text)  # multiplication as typed, Word's dots among them
+    return text.replace("−", "-").translate(str.maketrans("", "", "\u200b"))
 
 
 def _book_symbols(text: str, vocabulary) -> str:
@@ -844,6 +849,49 @@ def _identically_zero(*exprs) -> list[bool]:
     return trig_zeros(sp.Matrix(_as_trig_polynomials(exprs)))
 
 
+def _angle_terms(exprs):
+    """Every term ``c·m`` of the arguments of sin, cos, tan and cot in ``exprs``: its rational ``c`` and monomial
+    ``m``."""
+    for expr in exprs:
+        for f in expr.atoms(*_TRIG):
+            for term in sp.Add.make_args(sp.expand(f.args[0])):
+                yield term.as_coeff_Mul(rational=True)
+
+
+def _whole_angles(*exprs) -> tuple:
+    """``exprs`` with every angle a whole multiple: where an argument of sin, cos, tan or cot has a fraction of an
+    angle (``sin(β/2)`` beside ``sin β``, ``cos(λt/2)``), one symbol of that angle is written as L times a new one, L
+    the least common denominator (β = 2u: sin u, sin 2u), so that the polynomial test expands the double angles.
+
+    Exact (β ↦ 2u is one to one); the multiples that result are bounded by :data:`MAX_ANGLE_MULTIPLE`.
+
+    >>> b = sp.Symbol("beta")
+    >>> _whole_angles(-sp.sin(b), -2 * sp.sin(b / 2) * sp.cos(b / 2))
+    (-sin(2*_beta), -2*sin(_beta)*cos(_beta))
+    """
+    denominators: dict = {}
+    for c, monomial in _angle_terms(exprs):
+        if c.q > 1:
+            linear = sorted((x for x in monomial.free_symbols if monomial.as_powers_dict().get(x) == 1), key=str)
+            if linear:
+                denominators[linear[0]] = math.lcm(denominators.get(linear[0], 1), int(c.q))
+    if not denominators:
+        return exprs
+    scaled = {x: q * sp.Dummy(x.name) for x, q in sorted(denominators.items(), key=lambda kv: kv[0].name)}
+    out = tuple(expr.xreplace(scaled) for expr in exprs)
+    for c, monomial in _angle_terms(out):
+        if c.is_Integer and abs(c) > MAX_ANGLE_MULTIPLE and monomial.free_symbols:
+            names = {s.name for s in monomial.free_symbols}
+            x = next(x for x in sorted(denominators, key=str) if x.name in names)  # only scaled angles grow
+            raise AnswerLimitError(
+                f"кути виразу з {symbol(x.name).text} надто різні: зведені до спільної частини "
+                f"{symbol(x.name).text}/{denominators[x]}, вони дають кратність {abs(c)} (дозволено щонайбільше "
+                f"{MAX_ANGLE_MULTIPLE})"
+            )
+    _check_cost(_add_cost(*(_cost_of(e) for e in out)))
+    return out
+
+
 def compare_expressions(ours, typed) -> str:
     """The typed expression against ours, exactly: ``"right"``, ``"opposite"`` (right but for the sign) or ``"wrong"``.
 
@@ -866,6 +914,7 @@ def compare_expressions(ours, typed) -> str:
     'right'
     """
     _check_cost(_add_cost(_cost_of(ours), _cost_of(typed)))
+    ours, typed = _whole_angles(ours, typed)
     n_ours, d_ours = _fraction(ours)
     n_typed, d_typed = _fraction(typed)
     if not d_typed.is_number and _identically_zero(d_typed)[0]:
