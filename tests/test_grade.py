@@ -692,3 +692,16 @@ def test_the_feedback_keeps_the_self_checks_hint_and_never_the_value(tmp_path):
     assert not _leaked(text, ["2.12", "4.1"]), _leaked(text, ["2.12", "4.1"])
     page = (tmp_path / "out" / "gradebook.html").read_text(encoding="utf-8")
     assert html.escape(f"самоперевірка: {said['2.12', 'f']}", quote=True) in page
+
+
+def test_a_task_the_teacher_grades_says_so_not_zero_of_zero(tmp_path):
+    """Found in use: task 3.4 (equations, no self-check) said «Бали: 0 з 0» in the feedback."""
+    record = make_record(["3.4", "2.12"], [{"3.4": "1", "2.12": "1"}], names=["Коваль Анна"])
+    subs = tmp_path / "subs"
+    put(subs, "a.ipynb", notebook(record, 1, 2, [answer_output("2.12", "1", {"f": "1 Гц"}, status="wrong")]))
+    book = grade_submissions(subs, record)
+    written = write_gradebook(book, tmp_path / "out", subs)
+    (feedback,) = [p for p in written if p.parent.name == "відгуки"]
+    text = feedback.read_text(encoding="utf-8")
+    assert "Бали: 0 з 0" not in text and "оцінює викладач" in text, text
+    assert "Бали: 0 з 2." in text

@@ -46,3 +46,11 @@ def test_a_bad_statement_mark_is_refused_with_a_clear_error(marks, message):
     cell = nbformat.v4.new_markdown_cell("**2.8.** Ротор.", metadata={"gyrolab": {"statements": marks}})
     with pytest.raises(ValueError, match=message):
         statements.statement_spans(cell, "chapter2.ipynb, клітинка 26")
+
+
+def test_each_statement_asks_what_its_task_answers():
+    """Found in use: 2.1's statement also asked for the angular velocity's projections, which are 2.2's answers (2.1
+    neither checks nor grades them)."""
+    shipped = statements.shipped()["statements"]
+    assert "кутової" not in shipped["2.1"] and "матрицю напрямних" in shipped["2.1"]
+    assert "проєкції" in shipped["2.2"] and "кутової швидкості" in shipped["2.2"]

@@ -249,7 +249,12 @@ def _verdict_line(v: AnswerGrade) -> str:
 
 
 def _task_section(t: TaskGrade) -> list[str]:
-    heading = f"{markdown_escape(capitalized(_variant_text(t)))}. Бали: {t.points} з {t.maximum}."
+    points = (
+        f"Бали: {t.points} з {t.maximum}."
+        if t.maximum
+        else "Її розв’язок (рівняння) оцінює викладач: автоматичних балів за неї немає."
+    )
+    heading = f"{markdown_escape(capitalized(_variant_text(t)))}. {points}"
     lines = [f"## Задача {t.task}. {markdown_escape(t.title)}", "", heading, ""]
     lines += [_verdict_line(v) for v in t.verdicts]
     revisit = [_REVISIT[status] for status in dict.fromkeys(v.status for v in t.verdicts) if status in _REVISIT]

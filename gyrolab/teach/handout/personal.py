@@ -67,13 +67,16 @@ import re
 import unicodedata
 
 import nbformat
+import sympy as sp
 
 from gyrolab.core.invariants import check
 from gyrolab.core.notation.numbers import reader_quantity
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.task import Given, Solution, Task
 from gyrolab.core.units import ureg
+from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, RotationSequence
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
+from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
 from gyrolab.teach.formats.practical import FORMAT, NOTEBOOK_KEY
 from gyrolab.teach.handout.assign import Assignment
@@ -204,6 +207,36 @@ def shared_names(data_by_task: dict[str, list[dict]]) -> dict[str, frozenset[str
     return {
         task_id: frozenset(d["name"] for d in data if d["name"] in clashing) for task_id, data in data_by_task.items()
     }
+
+
+def given_words(solution: Solution) -> str | None:
+    r"""What a task without numerical data is given, in words, when its solution says it: the sequence of rotations
+    (the book's arrow notation and each rotation's angle and axis); None otherwise.
+
+    >>> from gyrolab import get_task
+    >>> words = given_words(get_task("2.1").solve("3"))
+    >>> words[:60]
+    'послідовність поворотів $S \\xrightarrow[\\xi]{\\alpha} T \\xrig'
+    >>> print(words[words.index(":") :].replace(", ", ",\n"))
+    : спершу на кут $\alpha$ навколо осі $\xi$,
+    далі на кут $\beta$ навколо осі $\eta_1$,
+    нарешті на кут $\gamma$ навколо осі $\xi_2$.
+    >>> given_words(get_task("4.3").solve(get_task("4.3").variants[0])) is None
+    True
+    """
+    sequence = (solution.symbolic or {}).get("sequence")
+    if not isinstance(sequence, RotationSequence):
+        return None
+    names = (solution.symbolic or {}).get("names", AXIS_NAMES)
+    frames = (solution.symbolic or {}).get("frames", FRAME_NAMES)
+    steps = [
+        f"на кут ${sp.latex(angle)}$ навколо осі ${names[k][axis - 1]}$"
+        for k, (axis, angle) in enumerate(zip(sequence.axes, sequence.angles))
+    ]
+    return (
+        f"послідовність поворотів ${sequence_latex(sequence, names, frames)}$: спершу {steps[0]}, далі {steps[1]}, "
+        f"нарешті {steps[2]}."
+    )
 
 
 def given_cell(solution: Solution, shared: frozenset[str] = frozenset()) -> tuple[str, list[dict]]:
@@ -354,7 +387,7 @@ class PersonalNotebooks:
         facts.append(
             "**Дано:** дані вашого варіанта — у клітинці коду нижче."
             if solution.given
-            else "**Дано:** умова й таблиця варіантів задачі в практикумі."
+            else f"**Дано:** {given_words(solution) or 'умова й таблиця варіантів задачі в практикумі.'}"
         )
         if shared:
             renamed = ", ".join(f"`{n}{task_suffix(task.id)}`" for n in sorted(shared))
