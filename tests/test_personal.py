@@ -534,3 +534,18 @@ def test_after_running_all_cells_each_task_computes_with_its_own_data(tmp_path):
                         g.value,
                     ), (i, task.id, variant, d["name"], value, g.value)
     assert renamed > 0  # the group does meet clashing names
+
+
+def test_without_gyrolab_the_first_cell_says_what_to_do(tmp_path):
+    """A kernel of another environment (no gyrolab): the preparation cell ends with one Ukrainian sentence naming the
+    command, not a bare «No module named 'gyrolab'»; any other missing module is reported as it is."""
+    import subprocess
+    import sys
+
+    ran = subprocess.run([sys.executable, "-S", "-c", SETUP_SOURCE], cwd=tmp_path, capture_output=True, text=True)
+    last = ran.stderr.strip().splitlines()[-1]
+    assert ran.returncode == 1 and last.startswith("ModuleNotFoundError: У цьому ядрі немає бібліотеки практикуму")
+    assert "python -m gyrolab lab ТЕКА" in last and "No module named" not in ran.stderr
+    other = SETUP_SOURCE.replace("from gyrolab.core.units import Q_", "import no_such_module_here")
+    ran = subprocess.run([sys.executable, "-c", other], cwd=tmp_path, capture_output=True, text=True)
+    assert "No module named 'no_such_module_here'" in ran.stderr

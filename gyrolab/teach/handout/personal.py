@@ -90,8 +90,16 @@ __all__ = ["PersonalNotebooks", "personal_notebook", "notebook_name"]
 #: The preparation cell: what the given data and the self-check need.
 SETUP_SOURCE = (
     "# Підготовка: виконайте цю клітинку першою (і знову після перезапуску ядра).\n"
-    'from gyrolab.core.units import Q_  # величина з одиницею: Q_(1.5, "m")\n'
-    "from gyrolab.teach.selfcheck import self_check  # самоперевірка відповідей"
+    "try:\n"
+    '    from gyrolab.core.units import Q_  # величина з одиницею: Q_(1.5, "m")\n'
+    "    from gyrolab.teach.selfcheck import self_check  # самоперевірка відповідей\n"
+    "except ModuleNotFoundError as missing:\n"
+    '    if not (missing.name or "").startswith("gyrolab"):\n'
+    "        raise\n"
+    "    raise ModuleNotFoundError(\n"
+    '        "У цьому ядрі немає бібліотеки практикуму gyrolab: відкрийте свою теку командою "\n'
+    '        "«python -m gyrolab lab ТЕКА» із середовища практикуму (див. README, розділ для студентів)."\n'
+    "    ) from None"
 )
 _SETUP_CELL = nbformat.v4.new_code_cell(SETUP_SOURCE, id="setup", metadata={NOTEBOOK_KEY: {"role": "setup"}})
 #: Names the preparation cell defines: no given datum may take them.
