@@ -33,9 +33,9 @@ book: $(STAMP)
 	rm -rf _build
 	$(BIN)/jupyter-book build . -W --keep-going
 
-# JUPYTER_CONFIG_PATH: JupyterLab's defaults for this workbook (the Ukrainian interface), book/_lab/README.md
+# python -m gyrolab lab: JupyterLab with this workbook's settings (the Ukrainian interface), book/_lab/README.md
 lab: $(STAMP)
-	JUPYTER_CONFIG_PATH=$(CURDIR)/book/_lab $(BIN)/jupyter lab book/
+	$(BIN)/python -m gyrolab lab book/
 
 clean-book:
 	rm -rf _build

@@ -1,4 +1,4 @@
-"""The command line: ``python -m gyrolab list | solve | formula | assign | student-edition | grade | cache``.
+"""The command line: ``python -m gyrolab list | solve | formula | assign | student-edition | grade | cache | lab``.
 
 * ``list`` — every task with its variants;
 * ``solve TASK [--variant V]`` — the worked solution of one variant as text (symbolic
@@ -17,7 +17,9 @@
   ``gradebook.html`` and a feedback file per student in ``DIR`` (:mod:`gyrolab.teach.grading.gradebook`); every file
   that could not be graded, and why, is a line of the report (status 0 all the same);
 * ``cache [--clear]`` — where the derivation cache is and what it holds, or empty it
-  (:mod:`gyrolab.core.cache`).
+  (:mod:`gyrolab.core.cache`);
+* ``lab [ТЕКА] [-- JUPYTERLAB'S OPTIONS]`` — JupyterLab on a student's folder, in Ukrainian, with the workbook's
+  settings (:mod:`gyrolab.cli.lab`); its status is JupyterLab's.
 
 Everything it writes is Ukrainian: the help and argparse's own usage and errors (:mod:`gyrolab.cli.argparse_uk`,
 a gettext catalogue), its summaries and its errors, whose numerals agree with their nouns
@@ -54,6 +56,7 @@ import sys
 import textwrap
 
 from gyrolab.cli.argparse_uk import UkrainianArgumentParser
+from gyrolab.cli.lab import check_folder, run_lab
 from gyrolab.core import cache
 from gyrolab.core.folders import system_message
 from gyrolab.core.formula import NOTES
@@ -267,6 +270,17 @@ def build_parser() -> argparse.ArgumentParser:
         "в ньому; --clear вилучає всі збережені виведення.",
     )
     cache_command.add_argument("--clear", action="store_true", help="вилучити всі збережені виведення")
+
+    lab = commands.add_parser(
+        "lab",
+        help="відкрити теку в JupyterLab українською (для студента)",
+        description="Запустити JupyterLab на ТЕЦІ з налаштуваннями зошита: інтерфейс українською, без запитів про "
+        "новини. Ваші власні налаштування JupyterLab зберігаються. JupyterLab працює, доки його не зупинити "
+        "(Ctrl+C у цьому вікні або «Файл → Завершити роботу»).",
+        epilog=f"Параметри після -- передаються самому JupyterLab, наприклад: {PROG} lab моя_тека -- --port=8890.",
+    )
+    lab.add_argument("folder", nargs="?", default=".", metavar="ТЕКА", help="тека з блокнотами (типово — поточна тека)")
+    lab.add_argument("jupyter_options", nargs=argparse.REMAINDER, metavar="-- ПАРАМЕТРИ", help=argparse.SUPPRESS)
     return parser
 
 
@@ -580,6 +594,21 @@ def _cache(args, out) -> None:
         print(f"  {name}: {counted(count, 'запис')}, {reader_number(str(round(size / 1024)))}\u00a0КіБ{mark}", file=out)
 
 
+# --------------------------------------------------------------------- JupyterLab for a student
+
+
+def _lab(args, out) -> int:
+    folder, options = args.folder, list(args.jupyter_options)
+    if options[:1] == ["--"]:
+        options = options[1:]
+    if folder.startswith("-"):  # `lab -- --port=8890`: argparse took JupyterLab's first option for the folder
+        folder, options = ".", [folder, *options]
+    folder = check_folder(folder)  # refused before anything starts
+    print(f"JupyterLab відкриває теку {_shown_path(folder)} (українською); зупинити — Ctrl+C у цьому вікні.", file=out)
+    out.flush()
+    return run_lab(folder, options)
+
+
 _COMMANDS = {
     "list": _list,
     "solve": _solve,
@@ -588,6 +617,7 @@ _COMMANDS = {
     "student-edition": _student_edition,
     "grade": _grade,
     "cache": _cache,
+    "lab": _lab,
 }
 
 
@@ -600,7 +630,7 @@ def main(argv=None) -> int:
     except SystemExit as exc:  # --help (0) or a usage error (2): argparse has printed the message
         return int(exc.code or 0)
     try:
-        _COMMANDS[args.command](args, sys.stdout)
+        status = _COMMANDS[args.command](args, sys.stdout)
         sys.stdout.flush()  # here, not at exit: a reader gone before the end is a broken pipe caught below
     except BrokenPipeError:  # the reader went away (`... | head`): stop quietly, as Unix tools do
         _discard_stdout()
@@ -612,7 +642,7 @@ def main(argv=None) -> int:
         except (OSError, ValueError):
             _discard_stdout()
         return 1
-    return 0
+    return int(status or 0)
 
 
 def _escape_what_it_cannot_show(stream) -> None:

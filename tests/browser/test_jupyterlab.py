@@ -33,9 +33,10 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def _start_lab(home: pathlib.Path, work: pathlib.Path):
+def _start_lab(home: pathlib.Path, work: pathlib.Path, command: list[str] | None = None):
     """JupyterLab on ``work`` in a private configuration under ``home``, as ``make lab`` starts it; yields (base,
-    token)."""
+    token).  ``command`` starts it instead of ``python -m jupyterlab`` (``python -m gyrolab lab FOLDER --``, which
+    names the folder and sets the workbook's defaults itself); the server's options follow it."""
     port, token = _free_port(), secrets.token_hex(16)
     env = dict(
         os.environ,
@@ -44,8 +45,9 @@ def _start_lab(home: pathlib.Path, work: pathlib.Path):
         JUPYTER_RUNTIME_DIR=str(home / "runtime"),
         JUPYTERLAB_WORKSPACES_DIR=str(home / "workspaces"),
         JUPYTERLAB_SETTINGS_DIR=str(home / "settings"),
-        JUPYTER_CONFIG_PATH=str(LAB_DEFAULTS),  # as make lab starts it: the Ukrainian interface
     )
+    if command is None:
+        env["JUPYTER_CONFIG_PATH"] = str(LAB_DEFAULTS)  # as make lab starts it: the Ukrainian interface
     env.pop("MPLBACKEND", None)  # the kernel uses the inline backend only if MPLBACKEND is unset
     # render every cell (JupyterLab 4 otherwise renders only the cells in view) and skip the news prompt
     settings = home / "settings"
@@ -60,14 +62,12 @@ def _start_lab(home: pathlib.Path, work: pathlib.Path):
     log = open(home / "jupyterlab.log", "w")
     proc = subprocess.Popen(
         [
-            sys.executable,
-            "-m",
-            "jupyterlab",
+            *(command or [sys.executable, "-m", "jupyterlab"]),
             "--no-browser",
             "--ip=127.0.0.1",
             f"--port={port}",
             f"--IdentityProvider.token={token}",
-            f"--ServerApp.root_dir={work}",
+            *([f"--ServerApp.root_dir={work}"] if command is None else []),  # a command names the folder itself
             "--allow-root",
             "--ServerApp.allow_remote_access=False",
         ],
@@ -164,9 +164,12 @@ def _run_all_fresh(page):
 
 
 def test_make_lab_starts_it_the_same_way():
-    """The test's JupyterLab is the students' one: make lab points JUPYTER_CONFIG_PATH at the same folder."""
+    """The test's JupyterLab is the students' one: make lab runs ``python -m gyrolab lab``, which points
+    JUPYTER_CONFIG_PATH at the same folder."""
+    from gyrolab.cli.lab import LAB_SETTINGS
+
     makefile = (ROOT / "Makefile").read_text(encoding="utf-8")
-    assert "JUPYTER_CONFIG_PATH=$(CURDIR)/book/_lab" in makefile
+    assert "$(BIN)/python -m gyrolab lab book/" in makefile and LAB_SETTINGS == LAB_DEFAULTS
     overrides = (LAB_DEFAULTS / "labconfig" / "default_setting_overrides.json").read_text(encoding="utf-8")
     assert '"locale": "uk_UA"' in overrides
 
