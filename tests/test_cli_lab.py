@@ -178,3 +178,29 @@ def test_the_settings_menus_labels_fall_back_on_the_catalogue():
     assert bundle._translator.gettext("Unknown") == "Unknown"
     bundle.update_locale("en")
     assert bundle._translator.pgettext("menu", "Code Folding") == "Code Folding"
+
+
+def test_the_extension_fills_jupyterlab_servers_own_catalogue(monkeypatch):
+    """Loaded into a server, the extension wraps jupyterlab_server's real functions (pinned in requirements.txt):
+    the catalogue the browser gets and the settings' menu labels both have the pack's gaps filled."""
+    from jupyterlab_server import translation_utils, translations_handler
+
+    bundle = translation_utils.TranslationBundle
+    monkeypatch.setattr(translations_handler, "get_language_pack", translations_handler.get_language_pack)
+    monkeypatch.setattr(bundle, "update_locale", bundle.update_locale)
+    before, _ = translations_handler.get_language_pack("uk_UA")
+    assert "Open Recent" not in before["jupyterlab"]  # the gap, as the pack leaves it
+
+    class Server:
+        class log:
+            info = staticmethod(lambda *args: None)
+
+    lab._load_jupyter_server_extension(Server)
+    lab._load_jupyter_server_extension(Server)  # a second load wraps nothing twice
+    after, message = translations_handler.get_language_pack("uk_UA")
+    assert message == "" and after["jupyterlab"]["Open Recent"] == ["Відкрити нещодавні"]
+    assert after["jupyterlab"]["Save"] == before["jupyterlab"]["Save"]  # the pack's own stay
+    assert not getattr(translations_handler.get_language_pack.__wrapped__, "gyrolab_supplement", False)
+    menus = bundle("jupyterlab", "uk_UA")
+    assert menus.pgettext("menu", "Save and Export Notebook As") == "Зберегти й експортувати блокнот як"
+    assert menus.pgettext("menu", "File") == "Файл"  # the pack's
