@@ -20,6 +20,10 @@ Two parts:
   (``translations_handler.get_language_pack``) and the gettext translations it uses for the settings schemas (the
   menus' own labels, ``TranslationBundle.update_locale``, through gettext's fallback).
 
+What no catalogue reaches is what JupyterLab 4.5 shows without its translator: a file type's name («Зберегти
+Notebook», «Python File») and the tooltip «More commands» of the toolbar's overflow button.  The notebook's debugger,
+whose toolbar button is another such string («Enable Debugger»), is switched off (``labconfig/page_config.json``).
+
 Examples
 --------
 >>> env = lab_environment({"JUPYTER_CONFIG_PATH": "/мої/налаштування"})
