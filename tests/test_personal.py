@@ -549,3 +549,12 @@ def test_without_gyrolab_the_first_cell_says_what_to_do(tmp_path):
     other = SETUP_SOURCE.replace("from gyrolab.core.units import Q_", "import no_such_module_here")
     ran = subprocess.run([sys.executable, "-c", other], cwd=tmp_path, capture_output=True, text=True)
     assert "No module named 'no_such_module_here'" in ran.stderr
+
+
+def test_the_first_cell_holds_the_students_guide():
+    """The README's section for students and the notebook's first cell say the same (gyrolab.teach.handout.guide)."""
+    from gyrolab.teach.handout.guide import student_guide
+
+    a = assign_variants(group(1), ["2.12"], 1)
+    nb = PersonalNotebooks(a, a.record()["id"], SOLVED, statements=statements()).notebook(0, 2)
+    assert student_guide(level=3) in nb.cells[0].source and "не перейменовуйте" not in nb.cells[0].source

@@ -261,7 +261,7 @@ def test_a_personal_notebook_answered_saved_and_graded(personal, chromium):
         page.wait_for_selector(shows, timeout=30000)
 
     check(f.caption, right, ".jp-OutputArea-output :text('перевірено відповідей — 1 з 2')")
-    page.wait_for_selector(".widget-output :text('Правильно')", timeout=30000)
+    page.wait_for_selector(".gl-selfcheck:has-text('Правильно')", timeout=30000)
     check(theta.caption, "5 ″", ".jp-OutputArea-output :text('перевірено відповідей — 2 з 2')")
     SHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SHOTS / "jupyterlab_personal_notebook.png"))

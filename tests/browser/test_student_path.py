@@ -14,6 +14,7 @@ import json
 import re
 import shutil
 import time
+import urllib.error
 import urllib.request
 
 import pytest
@@ -194,7 +195,12 @@ def test_the_students_path(student, chromium):
 
         # 6. the next day: the kernel gone, the copy reopened — no «model not found», the saved record shown
         for s in _api(base, token, "/api/sessions"):
-            _api(base, token, f"/api/sessions/{s['id']}", method="DELETE")
+            try:
+                _api(base, token, f"/api/sessions/{s['id']}", method="DELETE")
+            except urllib.error.HTTPError as gone:  # ended meanwhile (its kernel's restart): what we want
+                if gone.code != 404:
+                    raise
+        assert _api(base, token, "/api/sessions") == []
         page.goto(f"{base}/lab/tree/{COPY}?token={token}", timeout=60000)
         page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60000)
         page.wait_for_selector(".jp-OutputArea-output :text('виконайте цю клітинку')", timeout=60000)

@@ -80,6 +80,7 @@ from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
 from gyrolab.teach.formats.practical import FORMAT, NOTEBOOK_KEY
 from gyrolab.teach.handout.assign import Assignment
+from gyrolab.teach.handout.guide import student_guide
 from gyrolab.teach.handout.sheets import given_quantity, to_find
 from gyrolab.teach.handout.statements import read_book, shipped
 from gyrolab.teach.passes.leaks import leaks, leaks_text
@@ -98,7 +99,7 @@ SETUP_SOURCE = (
     "        raise\n"
     "    raise ModuleNotFoundError(\n"
     '        "У цьому ядрі немає бібліотеки практикуму gyrolab: відкрийте свою теку командою "\n'
-    '        "«python -m gyrolab lab ТЕКА» із середовища практикуму (див. README, розділ для студентів)."\n'
+    '        "«python -m gyrolab lab ТЕКА» із середовища практикуму (як — у першій клітинці блокнота)."\n'
     "    ) from None"
 )
 _SETUP_CELL = nbformat.v4.new_code_cell(SETUP_SOURCE, id="setup", metadata={NOTEBOOK_KEY: {"role": "setup"}})
@@ -506,6 +507,7 @@ class PersonalNotebooks:
                 "".join(f"**{field}:** {markdown_escape(value)}  \n" for field, value in student_fields(s.name, s.id))
                 + f"Практикум «{COURSE_UK}»  \n**Задачі й варіанти:** {tasks}",
                 "**Що зробити**\n\n" + "\n".join(f"{k}. {step}" for k, step in enumerate(steps, start=1)),
+                student_guide(level=3),
             ]
         )
         return {"cell_type": "markdown", "id": "title", "metadata": {NOTEBOOK_KEY: {"role": "title"}}, "source": text}
