@@ -393,3 +393,24 @@ def test_unwritable_cache_keeps_the_result(tmp_path, monkeypatch):
     monkeypatch.setenv("GYROLAB_CACHE", "on")
     monkeypatch.setenv("GYROLAB_CACHE_DIR", str(blocker))  # mkdir under a file fails
     assert _task_change_ratio("4.5", 0) == _task_change_ratio.uncached("4.5", 0)
+
+
+def test_the_help_says_where_an_output_folder_may_be(capsys):
+    """Found in review: the help said a folder «inside the project» is refused, but a new folder elsewhere in the
+    checkout is written (by design). The help now says the rule the writer keeps, folder by folder."""
+    from gyrolab.core.folders import PROJECT_FOLDERS, OutputRefused, check_target, project_root
+
+    for command in ("assign", "student-edition"):
+        code, out, _ = run(capsys, command, "--help")
+        said = " ".join(out.split())
+        assert code == 0
+        assert "нова тека деінде в копії проєкту — можна" in said
+        assert all(f"{name}/" in said for name in PROJECT_FOLDERS), said
+    root = project_root()
+    if root is not None:  # a source checkout: the rule as the writer keeps it
+        assert check_target(root / "аркуші-ЛА-31") == (root / "аркуші-ЛА-31").resolve()
+        for name in ("book", "tests"):
+            with pytest.raises(OutputRefused):
+                check_target(root / name / "аркуші")
+        with pytest.raises(OutputRefused):
+            check_target(root)

@@ -58,7 +58,7 @@ import textwrap
 from gyrolab.cli.argparse_uk import UkrainianArgumentParser
 from gyrolab.cli.lab import check_folder, run_lab
 from gyrolab.core import cache
-from gyrolab.core.folders import system_message
+from gyrolab.core.folders import PROJECT_FOLDERS, system_message
 from gyrolab.core.formula import NOTES
 from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.locale import grouped
@@ -76,6 +76,12 @@ from gyrolab.teach.typed.answers import solution_answers
 __all__ = ["main"]
 
 PROG = "python -m gyrolab"
+#: Where an output folder may not be (gyrolab.core.folders.check_target), as the help says it.
+_OUT_RULE = (
+    "ТЕКА не може бути текою копії проєкту gyrolab чи однією з її тек ("
+    + ", ".join(f"{name}/" for name in PROJECT_FOLDERS)
+    + "), лежати в них чи містити їх; нова тека деінде в копії проєкту — можна."
+)
 
 
 # --------------------------------------------------------------------- arguments
@@ -168,9 +174,8 @@ def build_parser() -> argparse.ArgumentParser:
         "читає команда 'grade'.",
         epilog="ГРУПА — файл CSV: у першому рядку назви стовпців, серед них стовпець імен (ПІБ, ім’я або студент) "
         "і/або стовпець ідентифікаторів (ID, номер або №), розділені комами, крапками з комою чи табуляцією; далі по "
-        "одному студентові в рядку. ТЕКА не може бути текою проєкту gyrolab (блокнотів книжки, пакета, тестів…), "
-        "містити її чи лежати в ній. Усе записується спершу окремо й переноситься в ТЕКУ наприкінці: якщо станеться "
-        "помилка, ТЕКА залишиться такою, як була.",
+        "одному студентові в рядку. " + _OUT_RULE + " Усе записується спершу окремо й переноситься в ТЕКУ наприкінці: "
+        "якщо станеться помилка, ТЕКА залишиться такою, як була.",
     )
     assign.add_argument("group", metavar="ГРУПА", help="список групи (CSV)")
     assign.add_argument(
@@ -203,7 +208,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="записати блокноти розділів без розв’язків, із самоперевіркою",
         description="Записати студентське видання блокнотів розділів: клітинки з розв’язками вилучено, на їхньому "
         "місці — самоперевірка, виводів немає; видання не записується, якщо хоч одна відповідь залишилася б видимою. "
-        "ТЕКА не може бути текою проєкту, містити її чи лежати в ній (блокноти книжки — це блокноти викладача).",
+        + _OUT_RULE
+        + " (Блокноти книжки — це блокноти викладача.)",
     )
     student.add_argument(
         "--out",
