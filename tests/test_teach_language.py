@@ -56,7 +56,9 @@ ALLOWED_WORDS = frozenset(
         "gyrolab",
         "Python",
         "JupyterLab",
+        "JupyterHub",
         "Jupyter",
+        "git",
         "Moodle",
         "CSV",
         "HTML",
@@ -142,12 +144,14 @@ _CODE = re.compile(
     r"|(?<![\w-])--?[a-z][\w-]*"
     r"|\b[A-Z][A-Z0-9]*(?:_[A-Z0-9]+)+(?:=\w+)?"
     r"|[\w.-]+\.(?:csv|html|md|ipynb|json|py|po|txt)\b"
+    r"|(?<![\w/.-])\.?[A-Za-z_][\w-]*/(?!\w)"  # a folder's name, as the help names it: book/, .venv/
 )
 _LATIN_WORD = re.compile(r"(?<![\w\\])[A-Za-z]+(?![\w(])")
 _VOWEL = re.compile(r"[aeiouyAEIOUY]")
-#: A dotted number that is a reference (задача 2.12, рівняння (4.9), §4.1.2, «Задачі: 1.1, 2.12»), not a decimal.
+#: A dotted number that is a reference (задача 2.12, рівняння (4.9), §4.1.2, «Задачі: 1.1, 2.12») or a program's
+#: version (Python 3.11), not a decimal.
 _REFERENCE = re.compile(
-    r"(?:[Зз]адач\w*|[Рр]озділ\w*|[Рр]івнянн\w*|[Нн]омер\w*|§|\()(?:[\s:,]|наприклад|як-от)*"
+    r"(?:[Зз]адач\w*|[Рр]озділ\w*|[Рр]івнянн\w*|[Нн]омер\w*|§|\(|Python)(?:[\s:,]|наприклад|як-от)*"
     r"(?:\d+(?:\.\d+)+\*?\)?(?:\s*(?:,|;|і|й|–|\.)\s*))*$"
 )
 _DOTTED = re.compile(r"(?<![\w.,])\d+(?:\.\d+)+(?![\w])")
@@ -480,8 +484,11 @@ def html_text(page: str) -> str:
 
 
 def markdown_defects(text: str) -> list:
-    """Markdown: its math (``$…$``) judged as TeX, the rest as text (markup and escapes taken off)."""
+    """Markdown: its math (``$…$``) judged as TeX, code (fenced blocks and ```…``` spans: commands to copy) left
+    out, the rest as text (markup and escapes taken off)."""
     found = []
+    text = re.sub(r"(?ms)^[ \t]*```.*?^[ \t]*```[ \t]*$", " ", text)  # a command to copy is code, not prose
+    text = re.sub(r"`[^`\n]+`", " ", text)
     for formula in re.findall(r"\$([^$]+)\$", text):
         found += defects(formula, math=True)
     prose = re.sub(r"\$[^$]+\$", " ", text)
