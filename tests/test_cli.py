@@ -397,15 +397,14 @@ def test_unwritable_cache_keeps_the_result(tmp_path, monkeypatch):
 
 def test_the_help_says_where_an_output_folder_may_be(capsys):
     """Found in review: the help said a folder «inside the project» is refused, but a new folder elsewhere in the
-    checkout is written (by design). The help now says the rule the writer keeps, folder by folder."""
-    from gyrolab.core.folders import PROJECT_FOLDERS, OutputRefused, check_target, project_root
+    checkout is written (by design). The help now says the rule the writer keeps."""
+    from gyrolab.core.folders import OutputRefused, check_target, project_root
 
     for command in ("assign", "student-edition"):
         code, out, _ = run(capsys, command, "--help")
         said = " ".join(out.split())
         assert code == 0
-        assert "нова тека деінде в копії проєкту — можна" in said
-        assert all(f"{name}/" in said for name in PROJECT_FOLDERS), said
+        assert "нова тека деінде в копії проєкту — можна" in said and "лежати в них чи містити їх" in said
     root = project_root()
     if root is not None:  # a source checkout: the rule as the writer keeps it
         assert check_target(root / "аркуші-ЛА-31") == (root / "аркуші-ЛА-31").resolve()

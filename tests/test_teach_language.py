@@ -144,7 +144,6 @@ _CODE = re.compile(
     r"|(?<![\w-])--?[a-z][\w-]*"
     r"|\b[A-Z][A-Z0-9]*(?:_[A-Z0-9]+)+(?:=\w+)?"
     r"|[\w.-]+\.(?:csv|html|md|ipynb|json|py|po|txt)\b"
-    r"|(?<![\w/.-])\.?[A-Za-z_][\w-]*/(?!\w)"  # a folder's name, as the help names it: book/, .venv/
 )
 _LATIN_WORD = re.compile(r"(?<![\w\\])[A-Za-z]+(?![\w(])")
 _VOWEL = re.compile(r"[aeiouyAEIOUY]")

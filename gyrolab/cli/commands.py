@@ -58,7 +58,7 @@ import textwrap
 from gyrolab.cli.argparse_uk import UkrainianArgumentParser
 from gyrolab.cli.lab import check_folder, run_lab
 from gyrolab.core import cache
-from gyrolab.core.folders import PROJECT_FOLDERS, system_message
+from gyrolab.core.folders import system_message
 from gyrolab.core.formula import NOTES
 from gyrolab.core.notation.expressions import expression_text
 from gyrolab.core.notation.locale import grouped
@@ -78,9 +78,8 @@ __all__ = ["main"]
 PROG = "python -m gyrolab"
 #: Where an output folder may not be (gyrolab.core.folders.check_target), as the help says it.
 _OUT_RULE = (
-    "ТЕКА не може бути текою копії проєкту gyrolab чи однією з її тек ("
-    + ", ".join(f"{name}/" for name in PROJECT_FOLDERS)
-    + "), лежати в них чи містити їх; нова тека деінде в копії проєкту — можна."
+    "ТЕКА не може бути текою копії проєкту gyrolab чи однією з її власних тек (пакета, блокнотів книжки, тестів, "
+    "середовища, зібраної книжки…), лежати в них чи містити їх; нова тека деінде в копії проєкту — можна."
 )
 
 

@@ -64,7 +64,7 @@ import stat
 from contextlib import contextmanager
 from pathlib import Path, PurePosixPath
 
-__all__ = ["PROJECT_FOLDERS", "OutputRefused", "OutputFolder", "output_folder", "check_target", "system_message"]
+__all__ = ["OutputRefused", "OutputFolder", "output_folder", "check_target", "system_message"]
 
 #: The manifest's file name, at the top of every folder gyrolab writes.
 MANIFEST = ".gyrolab-manifest.json"
