@@ -477,11 +477,12 @@ class PersonalNotebooks:
             self._book = shipped() if self.book_dir is None else read_book(self.book_dir)
         return self._book
 
-    def _title_cell(self, student: int, chapter: int, pairs) -> dict:
+    def _title_cell(self, student: int, chapter: int, pairs, blocks: list[dict]) -> dict:
+        """The title cell over the notebook's task ``blocks`` (what the steps say depends on the cells they hold)."""
         s = self.assignment.students[student]
         name = notebook_name(chapter)
         tasks = "; ".join(f"задача {t.id} — {_variant_words(t, v)}" for t, v in pairs)
-        roles = {c.metadata.get(NOTEBOOK_KEY, {}).get("role") for t, v in pairs for c in self.block(t, v)}
+        roles = {c.metadata.get(NOTEBOOK_KEY, {}).get("role") for c in blocks}
         checks = "check" in roles
         steps = ["Виконайте клітинку підготовки нижче (Shift+Enter), далі — клітинки по черзі згори вниз."]
         if "given" in roles:
@@ -528,10 +529,9 @@ class PersonalNotebooks:
                 f"student {student + 1} has no task in chapter {chapter}; chapters: {self.chapters(student)}"
             )
         s = self.assignment.students[student]
-        cells = [self._title_cell(student, chapter, pairs), _SETUP_CELL]
         shared = self._shared(pairs)
-        for task, variant in pairs:
-            cells += self.block(task, variant, shared[task.id])
+        blocks = [c for task, variant in pairs for c in self.block(task, variant, shared[task.id])]
+        cells = [self._title_cell(student, chapter, pairs, blocks), _SETUP_CELL, *blocks]
         identity = {
             "format": FORMAT,
             "kind": "personal",
