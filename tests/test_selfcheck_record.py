@@ -481,3 +481,23 @@ def test_a_damaged_journal_gives_a_note_and_the_file_counts(tmp_path, monkeypatc
     )
     box.text.value = "1 Гц"  # the damaged journal is this module's own file: replaced
     assert json.loads(journal_path(path).read_text(encoding="utf-8"))["checks"]["2.12|3|f"]["typed"] == "1 Гц"
+
+
+def test_a_journal_that_cannot_be_read_is_named_in_ukrainian(tmp_path, monkeypatch):
+    """An OSError reading the journal reaches the note as the system's Ukrainian sentence, not Python's English."""
+    import gyrolab.teach.selfcheck as selfcheck
+
+    monkeypatch.chdir(tmp_path)
+    personal_file(tmp_path / "chapter2.ipynb")
+
+    def unreadable(*args, **kwargs):
+        raise PermissionError(errno.EACCES, "Permission denied")
+
+    monkeypatch.setattr(selfcheck, "read_checks", unreadable)
+    box = self_check("2.12", variant="3", fixed=True, notebook="chapter2.ipynb")
+    assert box.note.startswith("Журнал перевірок блокнота «chapter2.ipynb» не прочитано (")
+    assert "Permission" not in box.note and "Errno" not in box.note
+    monkeypatch.undo()
+    monkeypatch.chdir(tmp_path)
+    box.text.value = RIGHT_F  # written down: the note of the restore stays shown
+    assert "не прочитано" in box.warning.value

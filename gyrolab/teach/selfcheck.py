@@ -388,9 +388,10 @@ class SelfCheck:
         try:
             unsaved = read_checks(found.path, owner, self.task.id, self.variant_box.value)
             saved_at = found.path.stat().st_mtime
-        except (ValueError, OSError) as exc:
+        except (ValueError, OSError) as exc:  # a ValueError's message is the journal reader's Ukrainian one
+            why = system_message(exc) if isinstance(exc, OSError) else str(exc)
             self.note = (
-                f"Журнал перевірок блокнота «{found.path.name[:80]}» не прочитано ({exc}): взято збережене у файлі."
+                f"Журнал перевірок блокнота «{found.path.name[:80]}» не прочитано ({why}): взято збережене у файлі."
             )
             unsaved, saved_at = {}, math.inf
         saved.update({name: typed for name, (typed, when) in unsaved.items() if when > saved_at})
@@ -408,7 +409,7 @@ class SelfCheck:
         the folder cannot be written, say so in the widget."""
         if self._owner is None:
             return
-        found = notebook_file(self.notebook)  # asked again: the student may have saved the notebook under a new name
+        found = notebook_file(self.notebook)  # asked again: the notebook may have been renamed while open
         where = found.path if found is not None else self._where
         try:
             write_check(where, self._owner, self.task.id, self.variant_box.value, name, typed)
@@ -418,7 +419,7 @@ class SelfCheck:
                 "інакше після перезапуску ядра вона зникне."
             )
         else:
-            self._warn(None)
+            self._warn(self.note)  # a write problem gone: what the box said on restoring, if anything, again
 
     def _display_with_record(self) -> None:
         display(self._repr_mimebundle_(), metadata={NOTEBOOK_KEY: {"role": "self-check"}}, raw=True)
