@@ -58,10 +58,11 @@ import pickle
 import re
 import shutil
 import sys
-import tempfile
 import time
 from importlib import metadata
 from pathlib import Path
+
+from gyrolab.core.folders import replace_file
 
 __all__ = ["disk_cached", "is_simple_key", "cache_dir", "summary", "clear"]
 
@@ -252,17 +253,10 @@ def _store(path: Path, key: str, value, name: str) -> None:
         payload = pickle.dumps((key, value), protocol=pickle.HIGHEST_PROTOCOL)
     except Exception as exc:
         raise TypeError(f"{name}: its result cannot be stored on disk ({exc}); do not mark it @disk_cached") from exc
-    tmp = None
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-        with os.fdopen(fd, "wb") as f:
-            f.write(payload)
-        os.replace(tmp, path)  # atomic: a reader sees the whole entry or none
+        replace_file(path, payload)  # atomic: a reader sees the whole entry or none
     except OSError as exc:  # a read-only shared cache, a full disk: the result stands, it is just not kept
         log.info("cannot write cache entry %s (%s)", path, exc)
-        if tmp is not None:
-            Path(tmp).unlink(missing_ok=True)
 
 
 def summary() -> dict:

@@ -61,10 +61,11 @@ import os
 import secrets
 import shutil
 import stat
+import tempfile
 from contextlib import contextmanager
 from pathlib import Path, PurePosixPath
 
-__all__ = ["OutputRefused", "OutputFolder", "output_folder", "check_target", "system_message"]
+__all__ = ["OutputRefused", "OutputFolder", "output_folder", "check_target", "replace_file", "system_message"]
 
 #: The manifest's file name, at the top of every folder gyrolab writes.
 MANIFEST = ".gyrolab-manifest.json"
@@ -123,6 +124,34 @@ def system_message(exc: OSError) -> str:
 
 
 # --------------------------------------------------------------------- the target
+
+
+def replace_file(path: Path, data: bytes) -> None:
+    """Write ``data`` as the file ``path`` at once: into a temporary file beside it, then swapped in, so that a reader
+    (or a crash) sees the whole old file or the whole new one; the folder is made if it is missing.
+
+    Raises
+    ------
+    OSError
+        If the folder cannot be written (the temporary file is removed).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> target = Path(tempfile.mkdtemp()) / "a" / "entry.json"
+    >>> replace_file(target, b"{}"); replace_file(target, b"[1]")
+    >>> target.read_bytes(), sorted(p.name for p in target.parent.iterdir())
+    (b'[1]', ['entry.json'])
+    """
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, staging = tempfile.mkstemp(dir=path.parent, prefix=".new-", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(staging, path)
+    except BaseException:
+        Path(staging).unlink(missing_ok=True)
+        raise
 
 
 def _package_folder() -> Path:

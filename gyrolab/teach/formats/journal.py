@@ -32,11 +32,10 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 import time as clock
 from pathlib import Path
 
+from gyrolab.core.folders import replace_file
 from gyrolab.teach.formats.practical import MAX_TYPED
 
 __all__ = ["JOURNAL_FOLDER", "MAX_JOURNAL", "journal_path", "read_checks", "write_check"]
@@ -140,12 +139,4 @@ def write_check(notebook, owner: dict, task_id: str, variant: str, name: str, ty
         "typed": typed[:MAX_TYPED],
         "time": clock.time() if time is None else float(time),
     }
-    path.parent.mkdir(exist_ok=True)
-    fd, staging = tempfile.mkstemp(dir=path.parent, prefix=".new-", suffix=".json")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            json.dump(data, f, ensure_ascii=False)
-        os.replace(staging, path)
-    except BaseException:
-        Path(staging).unlink(missing_ok=True)
-        raise
+    replace_file(path, json.dumps(data, ensure_ascii=False).encode("utf-8"))
