@@ -192,6 +192,7 @@ def test_the_students_path(student, chromium):
         assert "Ядро цієї самоперевірки зупинено" in said, said
         assert dead.locator(".widget-text").evaluate("e => getComputedStyle(e.parentElement).pointerEvents") == "none"
         page.screenshot(path=str(shots / "4_kernel_gone.png"))
+        _wait_kernel_idle(page)  # the new kernel up: a session whose kernel is mid-restart cannot be ended (HTTP 500)
 
         # 6. the next day: the kernel gone, the copy reopened — no «model not found», the saved record shown
         for s in _api(base, token, "/api/sessions"):
