@@ -8,7 +8,10 @@ import gettext
 import json
 import os
 import pathlib
+import signal
+import subprocess
 import sys
+import time
 
 import jupyterlab_language_pack_uk_UA
 import pytest
@@ -204,3 +207,42 @@ def test_the_extension_fills_jupyterlab_servers_own_catalogue(monkeypatch):
     menus = bundle("jupyterlab", "uk_UA")
     assert menus.pgettext("menu", "Save and Export Notebook As") == "Зберегти й експортувати блокнот як"
     assert menus.pgettext("menu", "File") == "Файл"  # the pack's
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads a process's state in /proc")
+def test_a_stop_sent_to_the_command_stops_jupyterlab_too(tmp_path):
+    """``kill`` of ``python -m gyrolab lab`` (as a service manager or a test's fixture stops it) stops JupyterLab: the
+    stand-in JupyterLab writes its process ID, the command gets SIGTERM, and the stand-in is gone within 10 s (it was
+    left running, an orphan holding its port and kernels, before the signal was passed on)."""
+    pid_file = tmp_path / "lab.pid"
+    stand_in = f"import os, time; open({str(pid_file)!r}, 'w').write(str(os.getpid())); time.sleep(120)"
+    script = (
+        "import subprocess, sys\n"
+        "from gyrolab.cli.lab import run_lab\n"
+        f"sys.exit(run_lab({str(tmp_path)!r}, start=lambda command, env: subprocess.Popen([sys.executable, '-c', "
+        f"{stand_in!r}])))\n"
+    )
+    command = subprocess.Popen([sys.executable, "-c", script], cwd=ROOT)
+    deadline = time.monotonic() + 60
+    while not (pid_file.exists() and pid_file.read_text()) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    lab_pid = int(pid_file.read_text())
+    try:
+        command.send_signal(signal.SIGTERM)
+        command.wait(timeout=30)
+        deadline = time.monotonic() + 10
+        while _running(lab_pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not _running(lab_pid), "JupyterLab left running after its command was stopped"
+    finally:
+        if _running(lab_pid):
+            os.kill(lab_pid, signal.SIGKILL)
+
+
+def _running(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    with open(f"/proc/{pid}/stat") as f:  # a zombie (exited, not yet reaped) has stopped
+        return f.read().split(")")[-1].split()[0] != "Z"

@@ -43,6 +43,7 @@ import importlib.util
 import io
 import os
 import pathlib
+import signal
 import subprocess
 import sys
 
@@ -116,7 +117,9 @@ def run_lab(folder, options=(), start=None) -> int:
     """Start JupyterLab on ``folder`` with the workbook's settings and wait until it stops; its exit status.
 
     ``start`` starts the command (:class:`subprocess.Popen`; a test passes its own).  Ctrl+C reaches JupyterLab too,
-    which asks whether to stop (or stops, on a second one): the wait goes on until it has."""
+    which asks whether to stop (or stops, on a second one): the wait goes on until it has.  A request to stop sent to
+    this command alone (SIGTERM: ``kill``, a service manager, a test's fixture; SIGHUP: the terminal closed) is passed
+    on to JupyterLab, which stops its kernels and exits — it is not left running on its own."""
     path = check_folder(folder)
     if importlib.util.find_spec("jupyterlab") is None:
         raise ValueError(
@@ -124,11 +127,17 @@ def run_lab(folder, options=(), start=None) -> int:
             "pip install -r requirements.txt"
         )
     process = (start or subprocess.Popen)(lab_command(path, options), env=lab_environment())
-    while True:
-        try:
-            return process.wait()
-        except KeyboardInterrupt:  # JupyterLab has it as well and decides: keep waiting for it
-            continue
+    passed_on = [s for s in (getattr(signal, "SIGTERM", None), getattr(signal, "SIGHUP", None)) if s is not None]
+    before = {s: signal.signal(s, lambda signum, _frame: process.send_signal(signum)) for s in passed_on}
+    try:
+        while True:
+            try:
+                return process.wait()
+            except KeyboardInterrupt:  # JupyterLab has it as well and decides: keep waiting for it
+                continue
+    finally:
+        for s, handler in before.items():
+            signal.signal(s, handler)
 
 
 # --------------------------------------------------------------------- the language pack's gaps
