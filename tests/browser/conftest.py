@@ -7,7 +7,7 @@ import pathlib
 import sys
 
 import pytest
-from pagecheck import CHROMIUM_ARGS
+from pagecheck import CHROMIUM_ARGS, Visit
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
@@ -58,3 +58,20 @@ def phone_context(chromium):
     context.set_default_navigation_timeout(NAVIGATION_MS)
     yield context
     context.close()
+
+
+@pytest.fixture(scope="session")
+def visits(chromium, book_url):
+    """``visits("book/chapter2.html")``: that page of the built book visited once, on first use, as a reader first
+    meets it (:class:`pagecheck.Visit`), and kept open for every check that only reads it -- the rendering, the
+    accessibility rules, the interface's words, the bytes transferred: one typesetting of each page, not four."""
+    opened: dict[str, Visit] = {}
+
+    def visit(page_name: str) -> Visit:
+        if page_name not in opened:
+            opened[page_name] = Visit(chromium, f"{book_url}/{page_name}", NAVIGATION_MS)
+        return opened[page_name]
+
+    yield visit
+    for v in opened.values():
+        v.close()

@@ -22,6 +22,25 @@ CHROMIUM_ARGS = [
     "--disable-sync",
 ]
 
+#: MathJax's script, wherever a page asks for it.
+MATHJAX = re.compile(r".*/_static/mathjax/.*")
+
+
+def untypeset(target) -> None:
+    """Answer MathJax's script with an empty one on ``target`` (a page or a context): the page's formulas stay TeX.
+
+    For the checks whose subject is not a formula -- a switch, a swipe, a heading, a sentence, a control's size:
+    typesetting is 8 of the 9 s a visit of chapter 2 (1 359 formulas) takes on these machines, and the book's script
+    works without MathJax (gyrolab.js asks whether it is there).  What reads formulas (test_built_book's rendering, the
+    phone's fit and wide tables, axe-core, the interface, the page weight) loads the page as a reader gets it."""
+    target.route(
+        MATHJAX,
+        lambda route: route.fulfill(
+            status=200, content_type="text/javascript", body="/* this check reads no formula */"
+        ),
+    )
+
+
 #: TeX that MathJax should have replaced: any of these left in the visible text is a raw formula.
 RAW_TEX = re.compile(r"\$\$|\\frac|\\begin\{|\\left\(|\\mathbf\{|\\omega|\\cdot")
 
@@ -92,18 +111,9 @@ def _is_local(url: str) -> bool:
     return parsed.scheme in ("data", "blob", "about") or parsed.hostname in ("127.0.0.1", "localhost", "::1")
 
 
-def inspect(
-    context, url: str, screenshot: str | None = None, timeout_ms: int = 20000, hidden_figures: bool = True
-) -> PageReport:
-    """Load ``url`` in a new page of ``context``, let MathJax finish, and report what the reader gets.
-
-    With ``hidden_figures``, the figures of the variants a switch hides (loaded lazily, when chosen) are loaded too
-    and checked like the others.
-
-    Every request to a host other than localhost is recorded and aborted before it leaves.
-    """
-    report = PageReport(url)
-    page = context.new_page()
+def watch(page, report: PageReport) -> None:
+    """Record on ``report`` what ``page`` logs as an error, and every request to a host other than localhost --
+    aborted before it leaves.  Set before the page is loaded."""
 
     def route(r):
         if _is_local(r.request.url):
@@ -115,7 +125,13 @@ def inspect(
     page.route("**/*", route)
     page.on("console", lambda m: report.console_errors.append(m.text) if m.type == "error" else None)
     page.on("pageerror", lambda e: report.console_errors.append(str(e)))
-    page.goto(url, wait_until="load", timeout=timeout_ms)
+
+
+def read_page(page, report: PageReport, screenshot: str | None = None, hidden_figures: bool = True) -> PageReport:
+    """Fill ``report`` with what the reader gets on the loaded ``page``, once MathJax has finished.
+
+    With ``hidden_figures``, the figures of the variants a switch hides (loaded lazily, when chosen) are loaded too
+    and checked like the others."""
     page.evaluate(
         """async (hidden) => {
             if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
@@ -150,8 +166,51 @@ def inspect(
     report.clipped = page.evaluate(CLIPPED_JS)
     if screenshot:
         page.screenshot(path=screenshot, full_page=True)
+    return report
+
+
+def inspect(
+    context, url: str, screenshot: str | None = None, timeout_ms: int = 20000, hidden_figures: bool = True
+) -> PageReport:
+    """Load ``url`` in a new page of ``context``, let MathJax finish, and report what the reader gets (:func:`watch`,
+    :func:`read_page`)."""
+    report = PageReport(url)
+    page = context.new_page()
+    watch(page, report)
+    page.goto(url, wait_until="load", timeout=timeout_ms)
+    read_page(page, report, screenshot, hidden_figures)
     page.close()
     return report
+
+
+class Visit:
+    """A page of the built book as a reader first meets it at the desktop width: a new browser context (nothing in
+    its cache), the page loaded, typeset and quiet on the network, what it logged and asked of other hosts recorded
+    from the start (:func:`watch`), and the bytes it transferred on the way (:attr:`weight`, as
+    :func:`page_weight`).  The page stays open for the checks that only read it; one that changes it (a choice, a
+    planted defect) opens its own."""
+
+    def __init__(self, browser, url: str, timeout_ms: int = 60000):
+        self.url = url
+        self.report = PageReport(url)
+        self.context = browser.new_context(
+            viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce"
+        )
+        self.context.set_default_navigation_timeout(timeout_ms)
+        self.page = self.context.new_page()
+        watch(self.page, self.report)
+        self.weight = page_weight(self.page, url, timeout_ms)
+        self._read = False
+
+    def read(self, screenshot: str | None = None) -> PageReport:
+        """The page's :class:`PageReport` (:func:`read_page`, the hidden variants' figures loaded too), read once."""
+        if not self._read:
+            read_page(self.page, self.report, screenshot)
+            self._read = True
+        return self.report
+
+    def close(self) -> None:
+        self.context.close()
 
 
 # --- the interface in Ukrainian (issue 23, item 3) -----------------------------------------------------------------
@@ -257,11 +316,10 @@ def dead_weight(html_text: str) -> list[str]:
     return [marker for marker in DEAD_WEIGHT if marker in html_text]
 
 
-def page_weight(context, url: str, timeout_ms: int = 60000) -> dict:
-    """What loading ``url`` in a new page of ``context`` transfers, until the load event and MathJax's typesetting:
+def page_weight(page, url: str, timeout_ms: int = 60000) -> dict:
+    """What loading ``url`` in ``page`` transfers, until the load event, MathJax's typesetting and a quiet network:
     the page's own HTML bytes, all bytes (every response body, the HTML included), the number of responses and the
     URLs (served by the test's own uncompressed server, so bytes are the files' sizes)."""
-    page = context.new_page()
     sizes = {}
 
     def done(response):
@@ -275,7 +333,7 @@ def page_weight(context, url: str, timeout_ms: int = 60000) -> dict:
     page.goto(url, wait_until="load", timeout=timeout_ms)
     page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
     page.wait_for_load_state("networkidle", timeout=timeout_ms)
-    page.close()
+    page.remove_listener("response", done)
     errors = sizes.pop("errors", [])
     if errors:
         raise RuntimeError(f"{url}: responses without a body: {errors}")

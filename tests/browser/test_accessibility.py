@@ -27,12 +27,8 @@ def _open(context, url: str):
 
 
 @pytest.mark.parametrize("page_name", _pages())
-def test_no_serious_violation_of_wcag_21_aa(browser_context, book_url, page_name):
-    page = _open(browser_context, f"{book_url}/{page_name}.html")
-    try:
-        assert axe_violations(page) == []
-    finally:
-        page.close()
+def test_no_serious_violation_of_wcag_21_aa(visits, page_name):
+    assert axe_violations(visits(f"{page_name}.html").page) == []
 
 
 # --- the check fails when it should: the kinds the book had (axe-core 4.14, December 2026) ------------------------

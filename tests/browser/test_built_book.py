@@ -12,7 +12,7 @@ import sys
 
 import pytest
 from matplotlib.figure import Figure
-from pagecheck import inspect
+from pagecheck import inspect, untypeset
 
 from gyrolab.present.booktoc import toc_pages
 from gyrolab.present.figures import png_of
@@ -43,11 +43,9 @@ def test_page_fits_a_phone(phone_context, book_url, page_name):
 
 
 @pytest.mark.parametrize("page_name", _toc_pages())
-def test_page_renders_offline_in_ukrainian(browser_context, book_url, page_name):
+def test_page_renders_offline_in_ukrainian(visits, page_name):
     SHOTS.mkdir(parents=True, exist_ok=True)
-    report = inspect(
-        browser_context, f"{book_url}/{page_name}.html", screenshot=str(SHOTS / f"{page_name.replace('/', '_')}.png")
-    )
+    report = visits(f"{page_name}.html").read(screenshot=str(SHOTS / f"{page_name.replace('/', '_')}.png"))
     assert report.problems() == []
     if "chapter" in page_name or "appendix" in page_name:
         assert report.math > 0, "MathJax rendered no formula"
@@ -57,9 +55,9 @@ def test_page_renders_offline_in_ukrainian(browser_context, book_url, page_name)
         assert "Варіант:" in report.text and "Інший варіант можна обрати" not in report.text
 
 
-def test_interface_strings_are_ukrainian(browser_context, book_url):
+def test_interface_strings_are_ukrainian(visits):
     """The theme's visible strings: search, the page contents; the variant switches'."""
-    report = inspect(browser_context, f"{book_url}/book/chapter1.html")
+    report = visits("book/chapter1.html").read()
     for word in ("Пошук", "Зміст", "Варіант:"):
         assert word in report.page_text, word
     assert "Search" not in report.page_text and "Contents" not in report.page_text
@@ -380,6 +378,7 @@ def test_a_slider_figure_switches_between_pre_rendered_positions(browser_context
     """The built book has no kernel to move fig. 2.8's sliders: a select over a few positions, each drawn when the book
     was built; choosing one (by mouse or keyboard) shows its picture, loaded only then, with the values named."""
     page = browser_context.new_page()
+    untypeset(page)  # a picture and its select are read, no formula (pagecheck.untypeset)
     page.goto(f"{book_url}/book/chapter2.html")
     before = _switches(page, SLIDER)
     assert len(before) == 1 and before[0]["shown"] == 1 and before[0]["loaded"], before

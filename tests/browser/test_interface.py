@@ -29,13 +29,10 @@ def _open(context, url):
 
 
 @pytest.mark.parametrize("page_name", PAGES)
-def test_every_page_s_interface_is_ukrainian(browser_context, book_url, page_name):
-    page = _open(browser_context, f"{book_url}/{page_name}")
-    try:
-        assert interface_english(page) == []
-        assert page.locator(".bd-search input").first.get_attribute("placeholder") == "Шукати в зошиті…"
-    finally:
-        page.close()
+def test_every_page_s_interface_is_ukrainian(visits, page_name):
+    page = visits(page_name).page
+    assert interface_english(page) == []
+    assert page.locator(".bd-search input").first.get_attribute("placeholder") == "Шукати в зошиті…"
 
 
 def test_the_search_page_speaks_ukrainian(browser_context, book_url):

@@ -1,6 +1,7 @@
 """The page says only what it has (issue 23, item 4): no sentence about sliders, keys or the mouse where there are
 none -- on a phone (390 px, touch, no keyboard) and on paper (print media) -- and none about running a cell in the
-built book.  (The PDF's text: tests/pdf/test_pdf.py; JupyterLab's: tests/browser/test_jupyterlab.py.)
+built book.  The pages are not typeset (:func:`pagecheck.untypeset`): the sentences are read, not the formulas.
+(The PDF's text: tests/pdf/test_pdf.py; JupyterLab's: tests/browser/test_jupyterlab.py.)
 
 Run after `jupyter-book build`: python -m pytest tests/browser --built-book _build/html
 """
@@ -10,7 +11,7 @@ from __future__ import annotations
 import pathlib
 
 import pytest
-from pagecheck import interaction_sentences
+from pagecheck import interaction_sentences, untypeset
 
 from gyrolab.present.booktoc import toc_pages
 
@@ -18,7 +19,6 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def _main_text(page) -> str:
-    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
     # what the reader sees (innerText: laid out, so what the medium's CSS hides is not there), without code inputs
     return page.evaluate("""() => { const style = document.createElement('style');
         style.textContent = 'div.cell_input, code { display: none !important; }';
@@ -34,6 +34,7 @@ def touch_phone(chromium):
         viewport={"width": 390, "height": 844}, locale="uk-UA", is_mobile=True, has_touch=True, reduced_motion="reduce"
     )
     context.set_default_navigation_timeout(60000)
+    untypeset(context)
     yield context
     context.close()
 
@@ -52,6 +53,7 @@ def test_a_phone_is_told_nothing_about_keys_mice_or_sliders(touch_phone, book_ur
 @pytest.mark.parametrize("page_name", toc_pages(ROOT))
 def test_paper_is_told_nothing_about_keys_mice_or_sliders(browser_context, book_url, page_name):
     page = browser_context.new_page()
+    untypeset(page)
     page.goto(f"{book_url}/{page_name}.html")
     page.emulate_media(media="print")
     try:
@@ -65,6 +67,7 @@ def test_each_medium_gets_its_own_sentence(chromium, book_url):
     the players take; a phone gets no keys; paper gets the values of the printed case and that a frame is printed."""
     desk = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce")
     desk.set_default_navigation_timeout(60000)
+    untypeset(desk)
     page = desk.new_page()
     page.goto(f"{book_url}/book/chapter2.html")
     screen = _main_text(page)
@@ -83,6 +86,7 @@ def test_each_medium_gets_its_own_sentence(chromium, book_url):
         viewport={"width": 390, "height": 844}, is_mobile=True, has_touch=True, reduced_motion="reduce"
     )
     phone.set_default_navigation_timeout(60000)
+    untypeset(phone)
     page = phone.new_page()
     page.goto(f"{book_url}/book/chapter2.html")
     text = _main_text(page)

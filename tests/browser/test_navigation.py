@@ -7,6 +7,7 @@ Each check also runs on a fixture page with the defect planted, where it must re
 from __future__ import annotations
 
 import pytest
+from pagecheck import untypeset
 from test_built_book import ROOT, serve_pages
 
 from gyrolab.present.booktoc import toc_pages
@@ -33,7 +34,9 @@ CONTENTS_JS = r"""() => {
 
 
 def _open(context, url):
+    """The page at ``url``, loaded, not typeset (:func:`pagecheck.untypeset`): headings and links are read."""
     page = context.new_page()
+    untypeset(page)
     page.goto(url, wait_until="load")
     return page
 

@@ -3,7 +3,8 @@ scrolls the page, a figure opens full size on a tap, a wide table shows that it 
 the controls are targets of 44 px at least; and the book has a favicon.
 
 Each check also runs with its defect planted (a style or the script changed on its way to the browser), where it must
-fail.
+fail.  The pages are not typeset (:func:`pagecheck.untypeset`) but for the wide tables, whose width the formulas in
+them make: a canvas, a figure and a control are no formula.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import re
 import urllib.request
 
 import pytest
+from pagecheck import untypeset
 
 #: The pages with animations, and how many players each has.
 ANIMATED = {"book/chapter2": 2, "book/chapter4": 3}
@@ -29,8 +31,10 @@ def phone(chromium):
     context.close()
 
 
-def _open(context, url, *, style=None, script_rewrite=None):
+def _open(context, url, *, style=None, script_rewrite=None, typeset=False):
     page = context.new_page()
+    if not typeset:
+        untypeset(page)
     if script_rewrite:
         page.route(
             re.compile(r".*/_static/gyrolab\.js(\?.*)?$"),
@@ -124,7 +128,8 @@ WIDE_JS = r"""() => Array.from(document.querySelectorAll('.gl-scrolls')).filter(
 
 
 def test_a_wide_table_shows_it_continues_and_keeps_its_caption(phone, book_url):
-    page = _open(phone, f"{book_url}/book/chapter2.html")
+    page = _open(phone, f"{book_url}/book/chapter2.html", typeset=True)
+    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
     try:
         boxes = page.evaluate(WIDE_JS)
         assert boxes and all(b["shaded"] for b in boxes), boxes
@@ -138,8 +143,12 @@ def test_a_wide_table_shows_it_continues_and_keeps_its_caption(phone, book_url):
     finally:
         page.close()
     planted = _open(
-        phone, f"{book_url}/book/chapter2.html", script_rewrite=lambda js: js.replace("shadeScrollBoxes();", "")
+        phone,
+        f"{book_url}/book/chapter2.html",
+        script_rewrite=lambda js: js.replace("shadeScrollBoxes();", ""),
+        typeset=True,
     )
+    planted.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
     try:
         assert planted.evaluate(WIDE_JS) == []
     finally:

@@ -1,5 +1,6 @@
 """The chosen variant follows the reader (issue 28, item 3): switches over the same set of variants move together, the
-choice survives a reload and travels in a link, and every option of a switch reads differently.
+choice survives a reload and travels in a link, and every option of a switch reads differently.  The pages are not
+typeset (MathJax answered with an empty script, :func:`pagecheck.untypeset`): these checks read switches, not formulas.
 
 Each check is run once on the built book and once on the book with a planted defect (the page or its script rewritten
 on its way to the browser, ``page.route``), where it must fail.
@@ -10,6 +11,7 @@ from __future__ import annotations
 import re
 
 import pytest
+from pagecheck import untypeset
 from test_navigation import seen
 
 #: A switch's shown variant: the select's value and the text of the one container displayed.
@@ -38,8 +40,9 @@ ALIKE_JS = r"""() => {
 
 def _open(context, url, rewrite=None, script_rewrite=None):
     """A page of the built book, with ``rewrite(html)`` applied to the page and ``script_rewrite(js)`` to
-    gyrolab.js on their way (a planted defect), typeset."""
+    gyrolab.js on their way (a planted defect); not typeset (:func:`pagecheck.untypeset`: a switch is no formula)."""
     page = context.new_page()
+    untypeset(page)
     if rewrite:
         page.route(
             re.compile(r".*/book/chapter\d\.html(\?.*)?$"),
@@ -51,7 +54,6 @@ def _open(context, url, rewrite=None, script_rewrite=None):
             lambda route: route.fulfill(response=route.fetch(), body=script_rewrite(route.fetch().text())),
         )
     page.goto(url, wait_until="load")
-    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
     return page
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import pathlib
 
 import pytest
-from pagecheck import dead_weight, page_weight
+from pagecheck import dead_weight
 
 from gyrolab.present.booktoc import toc_pages
 
@@ -73,14 +73,12 @@ def test_the_check_finds_the_widget_state_of_the_book_as_it_was():
     )
 
 
-def test_what_each_page_transfers(chromium, book_url):
-    """A cold visit of every page: only the search page fetches the search index and its stemmer; the table of bytes
-    goes to tests/output/weight.md."""
+def test_what_each_page_transfers(visits):
+    """A cold visit of every page (each in a new browser context: conftest.visits): only the search page fetches the
+    search index and its stemmer; the table of bytes goes to tests/output/weight.md."""
     rows = []
     for name in [f"{p}.html" for p in toc_pages(ROOT)] + ["search.html"]:
-        context = chromium.new_context(viewport={"width": 1280, "height": 900}, reduced_motion="reduce")
-        weight = page_weight(context, f"{book_url}/{name}")
-        context.close()
+        weight = visits(name).weight
         searching = [u for u in weight["urls"] if u.endswith(("searchindex.js", "language_data.js", "searchtools.js"))]
         assert bool(searching) == (name == "search.html"), (name, searching)
         rows.append(f"| {name} | {weight['html']:,} | {weight['total']:,} | {weight['responses']} |".replace(",", " "))
