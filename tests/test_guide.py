@@ -17,3 +17,11 @@ def test_the_guide_gives_the_command_and_the_rule_on_renaming():
     assert "python -m gyrolab lab ТЕКА" in guide and "pip install -r requirements.txt" in guide
     assert "JupyterHub" in guide and "«Зберегти як»" in guide and "перейменовувати безпечно" in guide
     assert "не перейменовуйте" not in guide and "оцінює кожен зданий блокнот" in guide
+
+
+def test_the_guide_says_where_the_hub_puts_the_folder_and_who_collects_it():
+    """Issue 31: on the department's hub the folder is already in the student's home (``hub handout``), the login is
+    the ID of the group list, and ``hub collect`` takes the saved notebooks from there."""
+    guide = " ".join(student_guide().split())
+    assert "логін на JupyterHub — ваш ID зі списку групи" in guide
+    assert "вже є у вашій домашній теці" in guide and "забирає блокноти, збережені у вашій домашній теці" in guide
