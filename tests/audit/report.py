@@ -116,9 +116,6 @@ def main(argv=None) -> int:
             print("\n".join(lines))
         else:
             pathlib.Path(args.list).write_text("\n".join(lines) + "\n", encoding="utf-8")
-    widgets = sys.modules.get("ipywidgets")
-    if widgets is not None:  # the views' widgets closed while their comms can close: none left to fail at exit
-        widgets.Widget.close_all()
     return 0
 
 
