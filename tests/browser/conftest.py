@@ -7,7 +7,7 @@ import pathlib
 import sys
 
 import pytest
-from pagecheck import CHROMIUM_ARGS, Visit
+from pagecheck import CHROMIUM_ARGS, DESKTOP, Visit
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
@@ -44,7 +44,7 @@ def book_url(pytestconfig):
 def browser_context(chromium):
     # reduced motion: the animations do not play by themselves while a page is measured and photographed
     # (tests/browser/test_animation_player.py plays them)
-    context = chromium.new_context(viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce")
+    context = chromium.new_context(**DESKTOP)
     context.set_default_navigation_timeout(NAVIGATION_MS)
     yield context
     context.close()

@@ -22,6 +22,10 @@ CHROMIUM_ARGS = [
     "--disable-sync",
 ]
 
+#: The reader's desktop window: what a new browser context for the book's pages is given (conftest.browser_context,
+#: :class:`Visit`); the animations do not play by themselves while a page is measured and photographed.
+DESKTOP = {"viewport": {"width": 1280, "height": 900}, "locale": "uk-UA", "reduced_motion": "reduce"}
+
 #: MathJax's script, wherever a page asks for it.
 MATHJAX = re.compile(r".*/_static/mathjax/.*")
 
@@ -39,6 +43,11 @@ def untypeset(target) -> None:
             status=200, content_type="text/javascript", body="/* this check reads no formula */"
         ),
     )
+
+
+def typeset(page) -> None:
+    """Wait until MathJax has typeset the loaded ``page`` (at once where the page has no MathJax)."""
+    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
 
 
 #: TeX that MathJax should have replaced: any of these left in the visible text is a raw formula.
@@ -193,9 +202,7 @@ class Visit:
     def __init__(self, browser, url: str, timeout_ms: int = 60000):
         self.url = url
         self.report = PageReport(url)
-        self.context = browser.new_context(
-            viewport={"width": 1280, "height": 900}, locale="uk-UA", reduced_motion="reduce"
-        )
+        self.context = browser.new_context(**DESKTOP)
         self.context.set_default_navigation_timeout(timeout_ms)
         self.page = self.context.new_page()
         watch(self.page, self.report)
@@ -331,7 +338,7 @@ def page_weight(page, url: str, timeout_ms: int = 60000) -> dict:
 
     page.on("response", done)
     page.goto(url, wait_until="load", timeout=timeout_ms)
-    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
+    typeset(page)
     page.wait_for_load_state("networkidle", timeout=timeout_ms)
     page.remove_listener("response", done)
     errors = sizes.pop("errors", [])

@@ -9,7 +9,7 @@ violation, at the desktop width (1280 px); fixture pages show that each kind of 
 from __future__ import annotations
 
 import pytest
-from pagecheck import axe_violations
+from pagecheck import axe_violations, typeset
 from test_built_book import ROOT, serve_pages
 
 from gyrolab.present.booktoc import toc_pages
@@ -22,7 +22,7 @@ def _pages() -> list[str]:
 def _open(context, url: str):
     page = context.new_page()
     page.goto(url, wait_until="load")
-    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
+    typeset(page)
     return page
 
 

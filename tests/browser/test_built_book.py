@@ -12,7 +12,7 @@ import sys
 
 import pytest
 from matplotlib.figure import Figure
-from pagecheck import inspect, untypeset
+from pagecheck import inspect, typeset, untypeset
 
 from gyrolab.present.booktoc import toc_pages
 from gyrolab.present.figures import png_of
@@ -266,7 +266,7 @@ SHOWN_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-se
 
 def _switches(page, task):
     page.wait_for_function("() => !window.MathJax || !MathJax.startup || MathJax.startup.promise")
-    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
+    typeset(page)
     page.wait_for_function("() => Array.from(document.images).every(i => i.loading === 'lazy' || i.complete)")
     return page.evaluate(SHOWN_JS, task)
 

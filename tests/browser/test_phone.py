@@ -13,7 +13,7 @@ import re
 import urllib.request
 
 import pytest
-from pagecheck import untypeset
+from pagecheck import typeset, untypeset
 
 #: The pages with animations, and how many players each has.
 ANIMATED = {"book/chapter2": 2, "book/chapter4": 3}
@@ -31,9 +31,9 @@ def phone(chromium):
     context.close()
 
 
-def _open(context, url, *, style=None, script_rewrite=None, typeset=False):
+def _open(context, url, *, style=None, script_rewrite=None, formulas=False):
     page = context.new_page()
-    if not typeset:
+    if not formulas:
         untypeset(page)
     if script_rewrite:
         page.route(
@@ -41,6 +41,8 @@ def _open(context, url, *, style=None, script_rewrite=None, typeset=False):
             lambda route: route.fulfill(response=route.fetch(), body=script_rewrite(route.fetch().text())),
         )
     page.goto(url, wait_until="load")
+    if formulas:
+        typeset(page)
     if style:
         page.add_style_tag(content=style)
     return page
@@ -128,8 +130,7 @@ WIDE_JS = r"""() => Array.from(document.querySelectorAll('.gl-scrolls')).filter(
 
 
 def test_a_wide_table_shows_it_continues_and_keeps_its_caption(phone, book_url):
-    page = _open(phone, f"{book_url}/book/chapter2.html", typeset=True)
-    page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
+    page = _open(phone, f"{book_url}/book/chapter2.html", formulas=True)
     try:
         boxes = page.evaluate(WIDE_JS)
         assert boxes and all(b["shaded"] for b in boxes), boxes
@@ -146,9 +147,8 @@ def test_a_wide_table_shows_it_continues_and_keeps_its_caption(phone, book_url):
         phone,
         f"{book_url}/book/chapter2.html",
         script_rewrite=lambda js: js.replace("shadeScrollBoxes();", ""),
-        typeset=True,
+        formulas=True,
     )
-    planted.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
     try:
         assert planted.evaluate(WIDE_JS) == []
     finally:
