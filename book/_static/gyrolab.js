@@ -80,6 +80,30 @@
     });
   }
 
+  // MathJax typesets what the reader can see. A page's hidden variants hold most of its formulas (chapter 2: 915 of
+  // 1 359, chapter 3: 947 of 1 198), and typesetting them all kept a reader waiting seconds for nothing: a variant's
+  // formulas are typeset when it is first shown. MathJax.startup.promise keeps meaning "everything shown is typeset"
+  // (the print script and the tests wait on it): the first typesetting is MathJax's pageReady (configured here,
+  // before MathJax loads), each later one is chained on that promise, as MathJax's documentation advises.
+  const HIDDEN = "div.gl-switch div.gl-variant:not(.gl-variant-shown)";
+  const shownMath = (root) => Array.from(root.querySelectorAll(".math")).filter((m) => !m.closest(HIDDEN));
+  function typesetWhatShows() {
+    const config = window.MathJax;
+    if (!config || typeof config !== "object" || config.startup && config.startup.pageReady) return;
+    config.startup = Object.assign({}, config.startup, {
+      pageReady: () => MathJax.typesetPromise(shownMath(document)),
+    });
+  }
+  typesetWhatShows();
+
+  function typesetShown(root) {
+    const mj = window.MathJax;
+    // MathJax not started yet: its pageReady takes what shows by then
+    if (!mj || !mj.startup || !mj.startup.promise || !mj.typesetPromise) return Promise.resolve();
+    mj.startup.promise = mj.startup.promise.then(() => mj.typesetPromise(shownMath(root)));
+    return mj.startup.promise;
+  }
+
   function variantsOf(select) {
     const root = select.closest(".gl-switch");
     return root ? Array.from(root.children).filter((el) => el.classList.contains("gl-variant")) : [];
@@ -92,7 +116,8 @@
     variantsOf(select).forEach((el, i) => el.classList.toggle("gl-variant-shown", i === index));
     const current = control.querySelector(".gl-switch-current b");
     if (current) current.textContent = select.options[index].text;
-    markWideFormulas(select.closest(".gl-switch"));
+    const root = select.closest(".gl-switch");
+    typesetShown(root).then(() => markWideFormulas(root));
   }
 
   // The reader's variant follows the reader. Switches over the same set of variants (data-set: the same variants

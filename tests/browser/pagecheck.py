@@ -34,9 +34,10 @@ def untypeset(target) -> None:
     """Answer MathJax's script with an empty one on ``target`` (a page or a context): the page's formulas stay TeX.
 
     For the checks whose subject is not a formula -- a switch, a swipe, a heading, a sentence, a control's size:
-    typesetting is 8 of the 9 s a visit of chapter 2 (1 359 formulas) takes on these machines, and the book's script
-    works without MathJax (gyrolab.js asks whether it is there).  What reads formulas (test_built_book's rendering, the
-    phone's fit and wide tables, axe-core, the interface, the page weight) loads the page as a reader gets it."""
+    typesetting is most of a visit's time on these machines (chapter 2: the 444 formulas it shows, of 1 359, take
+    about 4 of the 5 s), and the book's script works without MathJax (gyrolab.js asks whether it is there).  What
+    reads formulas (test_built_book's rendering, the phone's fit and wide tables, axe-core, the interface, the page
+    weight) loads the page as a reader gets it."""
     target.route(
         MATHJAX,
         lambda route: route.fulfill(
@@ -49,6 +50,9 @@ def typeset(page) -> None:
     """Wait until MathJax has typeset the loaded ``page`` (at once where the page has no MathJax)."""
     page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
 
+
+#: A variant a switch hides (gyrolab/present/switch.py); its formulas are typeset when it is first shown.
+HIDDEN_VARIANT = "div.gl-switch div.gl-variant:not(.gl-variant-shown)"
 
 #: TeX that MathJax should have replaced: any of these left in the visible text is a raw formula.
 RAW_TEX = re.compile(r"\$\$|\\frac|\\begin\{|\\left\(|\\mathbf\{|\\omega|\\cdot")
@@ -88,6 +92,9 @@ class PageReport:
     console_errors: list = field(default_factory=list)
     external_requests: list = field(default_factory=list)
     raw_tex: list = field(default_factory=list)
+    tex_errors: list = field(default_factory=list)
+    untypeset: list = field(default_factory=list)
+    deferred_math: int = 0
     broken_images: list = field(default_factory=list)
     clipped: list = field(default_factory=list)
     images: int = 0
@@ -106,6 +113,10 @@ class PageReport:
             out.append(f"requests leaving localhost: {self.external_requests}")
         if self.raw_tex:
             out.append(f"raw TeX in the page text: {self.raw_tex[:5]}")
+        if self.untypeset:
+            out.append(f"{len(self.untypeset)} shown formulas not typeset: {self.untypeset[:3]}")
+        if self.tex_errors:
+            out.append(f"{len(self.tex_errors)} formulas of hidden variants MathJax cannot read: {self.tex_errors[:3]}")
         if self.broken_images:
             out.append(f"missing or empty images: {self.broken_images}")
         if self.clipped:
@@ -153,13 +164,36 @@ def read_page(page, report: PageReport, screenshot: str | None = None, hidden_fi
         hidden_figures,
     )
     report.lang = page.evaluate("document.documentElement.lang")
+    # A hidden variant's formulas are typeset when the variant is first shown (book/_static/gyrolab.js): here they
+    # are still TeX. Each is read by MathJax's TeX input (no layout, so cheap), and an error is a problem as a
+    # wrongly typeset formula is; the text around them is checked with the rest.
+    deferred = page.evaluate(
+        r"""(hiddenVariant) => {
+            const math = [...document.querySelectorAll('.math')].filter(m => !m.querySelector('mjx-container'));
+            const hidden = math.filter(m => m.closest(hiddenVariant)), errors = [];
+            if (hidden.length && window.MathJax && MathJax.tex2mml) for (const m of hidden) {
+                const tex = m.textContent.trim(), display = !tex.startsWith('\\(');
+                const body = tex.replace(/^(\\\(|\\\[|\$\$)/, '').replace(/(\\\)|\\\]|\$\$)$/, '');
+                // a TeX error is an <merror>; an undefined command (MathJax's noundefined) is shown in red
+                if (/<merror|mathcolor="red"/.test(MathJax.tex2mml(body, {display}))) errors.push(tex.slice(0, 80));
+            }
+            const started = !!(window.MathJax && MathJax.startup && MathJax.startup.promise);
+            const shown = started ? math.filter(m => !m.closest(hiddenVariant)) : [];
+            return [hidden.length, errors, shown.map(m => m.textContent.trim().slice(0, 80))];
+        }""",
+        HIDDEN_VARIANT,
+    )
+    report.deferred_math, report.tex_errors, report.untypeset = deferred
     report.text = page.evaluate(
-        """() => { const main = (document.querySelector('main') || document.body).cloneNode(true);
+        """(hiddenVariant) => { const main = (document.querySelector('main') || document.body).cloneNode(true);
                    main.querySelectorAll('div.cell_input, code, script, style, mjx-container, .MathJax')
                        .forEach(e => e.remove());
+                   // the formulas of hidden variants, not typeset yet: read above
+                   main.querySelectorAll(hiddenVariant + ' .math').forEach(e => e.remove());
                    // code shown in prose is code; a cell's printed output is what the reader reads
                    main.querySelectorAll('pre').forEach(e => { if (!e.closest('div.cell_output')) e.remove(); });
-                   return main.innerText; }"""
+                   return main.innerText; }""",
+        HIDDEN_VARIANT,
     )
     report.raw_tex = RAW_TEX.findall(report.text)
     report.page_text = page.evaluate("document.body.innerText")
@@ -326,7 +360,9 @@ def dead_weight(html_text: str) -> list[str]:
 def page_weight(page, url: str, timeout_ms: int = 60000) -> dict:
     """What loading ``url`` in ``page`` transfers, until the load event, MathJax's typesetting and a quiet network:
     the page's own HTML bytes, all bytes (every response body, the HTML included), the number of responses and the
-    URLs (served by the test's own uncompressed server, so bytes are the files' sizes)."""
+    URLs (served by the test's own uncompressed server, so bytes are the files' sizes); and when MathJax was done
+    (seconds since the navigation began, as the page's clock says: reported, never a test's limit -- these machines
+    are noisy), with the formulas it typeset by then out of the page's all."""
     sizes = {}
 
     def done(response):
@@ -339,12 +375,25 @@ def page_weight(page, url: str, timeout_ms: int = 60000) -> dict:
     page.on("response", done)
     page.goto(url, wait_until="load", timeout=timeout_ms)
     typeset(page)
+    # when the reader has the page ready (its clock: since the navigation began), and how many formulas it typeset
+    ready = page.evaluate(
+        "() => [performance.now(), document.querySelectorAll('mjx-container').length,"
+        " document.querySelectorAll('.math').length]"
+    )
     page.wait_for_load_state("networkidle", timeout=timeout_ms)
     page.remove_listener("response", done)
     errors = sizes.pop("errors", [])
     if errors:
         raise RuntimeError(f"{url}: responses without a body: {errors}")
-    return {"html": sizes.get(url, 0), "total": sum(sizes.values()), "responses": len(sizes), "urls": sorted(sizes)}
+    return {
+        "html": sizes.get(url, 0),
+        "total": sum(sizes.values()),
+        "responses": len(sizes),
+        "urls": sorted(sizes),
+        "ready_s": ready[0] / 1000,
+        "typeset": ready[1],
+        "formulas": ready[2],
+    }
 
 
 #: axe-core's rules, as the npm registry gives them (pinned in tests/browser/package-lock.json; ``make browser-deps``).

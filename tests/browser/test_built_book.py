@@ -12,7 +12,7 @@ import sys
 
 import pytest
 from matplotlib.figure import Figure
-from pagecheck import inspect, typeset, untypeset
+from pagecheck import DESKTOP, inspect, typeset, untypeset
 
 from gyrolab.present.booktoc import toc_pages
 from gyrolab.present.figures import png_of
@@ -108,6 +108,63 @@ def fixture_url(tmp_path_factory):
 def test_checks_catch_bad_pages(browser_context, fixture_url, name, expected):
     problems = inspect(browser_context, f"{fixture_url}/{name}").problems()
     assert any(expected in p for p in problems), problems
+
+
+# A switch whose hidden variant has a formula MathJax cannot read, and a shown formula MathJax left untouched: the
+# book's MathJax (from the book's server) with gyrolab.js's way of typesetting only what shows, and without it.
+MATHJAX_FIXTURES = {
+    "hidden_bad_tex.html": '<html lang="uk"><head><script>window.MathJax = {{}}</script>'
+    '<script src="{book}/_static/gyrolab.js"></script><script defer src="{book}/_static/mathjax/tex-chtml.js">'
+    '</script></head><body><main><div class="gl-switch"><div class="gl-variant gl-variant-shown">'
+    '<span class="math">\\(a + b\\)</span></div><div class="gl-variant"><span class="math">\\(\\frac{{a}}\\)</span>'
+    "</div></div></main></body></html>",
+    "shown_untypeset.html": '<html lang="uk"><head><script>window.MathJax = {{startup: {{typeset: false}}}}</script>'
+    '<script defer src="{book}/_static/mathjax/tex-chtml.js"></script></head><body><main>'
+    '<p><span class="math">\\(x\\)</span> і <span class="math">\\(y\\)</span></p></main></body></html>',
+}
+
+
+@pytest.fixture(scope="module")
+def mathjax_fixture_url(tmp_path_factory, book_url):
+    pages = {name: html.format(book=book_url) for name, html in MATHJAX_FIXTURES.items()}
+    yield from serve_pages(tmp_path_factory, "mathjax-fixtures", pages)
+
+
+@pytest.mark.parametrize(
+    "name, expected",
+    [
+        ("hidden_bad_tex.html", "formulas of hidden variants MathJax cannot read"),
+        ("shown_untypeset.html", "not typeset"),
+    ],
+)
+def test_formula_checks_catch_bad_pages(browser_context, mathjax_fixture_url, name, expected):
+    problems = inspect(browser_context, f"{mathjax_fixture_url}/{name}").problems()
+    assert any(expected in p for p in problems), problems
+
+
+def test_a_hidden_variant_is_typeset_when_first_shown(chromium, book_url):
+    """Issue 28, item 5: MathJax typesets what shows (chapter 2's hidden variants hold 915 of its 1 359 formulas);
+    a variant's formulas are typeset when a reader first chooses it, and MathJax's promise covers that too.
+    (A context of its own: the choice is remembered, and the other tests expect the first variant.)"""
+    context = chromium.new_context(**DESKTOP)
+    page = context.new_page()
+    page.goto(f"{book_url}/book/chapter2.html", wait_until="load")
+    typeset(page)
+    count = """(select) => { const own = [...select.closest('.gl-switch').querySelectorAll(':scope > .gl-variant')];
+        return own.map(v => [v.querySelectorAll('.math').length,
+                             v.querySelectorAll('.math mjx-container').length]); }"""
+    select = page.locator("select.gl-switch-select").first
+    before = select.evaluate(count)
+    shown = select.evaluate("s => s.selectedIndex")
+    other = next(i for i, (n, _) in enumerate(before) if i != shown and n > 0)
+    assert before[shown][0] > 0 and before[shown][0] == before[shown][1], before  # the shown variant typeset
+    assert all(done == 0 for i, (_, done) in enumerate(before) if i != shown), before  # the hidden ones not yet
+    select.select_option(index=other)
+    typeset(page)
+    after = select.evaluate(count)
+    assert after[other][0] == after[other][1] > 0, after
+    assert all(done == 0 for i, (_, done) in enumerate(after) if i not in (shown, other)), after
+    context.close()
 
 
 def test_every_chapter_offers_its_notebook_for_download(chromium, book_url):
@@ -265,7 +322,9 @@ SHOWN_JS = r"""task => Array.from(document.querySelectorAll(`select.gl-switch-se
 
 
 def _switches(page, task):
-    page.wait_for_function("() => !window.MathJax || !MathJax.startup || MathJax.startup.promise")
+    page.wait_for_function(
+        "() => !window.MathJax || !MathJax.version || MathJax.startup.promise"
+    )  # loaded, or not at all
     typeset(page)
     page.wait_for_function("() => Array.from(document.images).every(i => i.loading === 'lazy' || i.complete)")
     return page.evaluate(SHOWN_JS, task)
@@ -319,6 +378,8 @@ def test_choosing_a_variant_shows_its_solution_and_figure(
         lambda m: errors.append(m.text) if m.type == "error" and "Failed to load resource" not in m.text else None,
     )
     page.goto(f"{book_url}/{page_name}.html")
+    page.evaluate(LOAD_SHOWN_JS, task)  # the figure is loaded lazily: scrolled to, as a reader reaches it
+    page.wait_for_function(LOADED_JS, arg=task)
     before = _switches(page, task)
     assert len(before) >= 2 and all(s["shown"] == 1 for s in before), before
     figure_before = next(s for s in before if s["img"])

@@ -81,9 +81,14 @@ def test_what_each_page_transfers(visits):
         weight = visits(name).weight
         searching = [u for u in weight["urls"] if u.endswith(("searchindex.js", "language_data.js", "searchtools.js"))]
         assert bool(searching) == (name == "search.html"), (name, searching)
-        rows.append(f"| {name} | {weight['html']:,} | {weight['total']:,} | {weight['responses']} |".replace(",", " "))
+        assert weight["typeset"] <= weight["formulas"], weight  # hidden variants wait until shown
+        row = f"| {name} | {weight['html']:,} | {weight['total']:,} | {weight['responses']} |".replace(",", " ")
+        ready = f"{weight['ready_s']:.1f}".replace(".", ",")
+        typeset = f"{weight['typeset']:,} of {weight['formulas']:,}".replace(",", " ")
+        rows.append(f"{row} {ready} | {typeset} |")
     OUTPUT.mkdir(parents=True, exist_ok=True)
     (OUTPUT / "weight.md").write_text(
-        "| page | HTML, bytes | transferred, bytes | responses |\n|---|---:|---:|---:|\n" + "\n".join(rows) + "\n",
+        "| page | HTML, bytes | transferred, bytes | responses | MathJax done, s | formulas typeset |\n"
+        "|---|---:|---:|---:|---:|---:|\n" + "\n".join(rows) + "\n",
         encoding="utf-8",
     )
