@@ -146,10 +146,14 @@ ARGUMENTS = {
 
 
 def _all_cached():
+    import gyrolab.course.chapter5.derivations  # noqa: F401  («Поза практикумом»: its derivations, its runs)
+    import gyrolab.course.confirmations.beyond  # noqa: F401
     import gyrolab.course.confirmations.chapter2  # noqa: F401  (the qualitative answers by the full model)
     import gyrolab.course.confirmations.chapter4  # noqa: F401
     import gyrolab.course.errata  # noqa: F401  (every proof of a text erratum)
     import gyrolab.course.experiments  # noqa: F401
+    import gyrolab.present.figures  # noqa: F401
+    import gyrolab.present.rendering  # noqa: F401
     import gyrolab.present.simulation_plots  # noqa: F401
     import gyrolab.present.views  # noqa: F401
 

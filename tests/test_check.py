@@ -33,6 +33,7 @@ def test_all_tasks_verify_every_printed_answer():
         "5.1": 24,  # «Поза практикумом»: our own answers, as data
         "5.2": 12,
         "5.3": 18,
+        "5.4": 18,
     }
 
 

@@ -430,6 +430,20 @@ PLANTED.update(
             _doctored(cb._integrating, theta=lambda out, *a: tuple(1.01 * x for x in out["theta"])),
         ),
         "5-rate-gyro-settles": (cb, "_integrating", _doctored(cb._integrating, theta=lambda out, *a: out["t"])),
+        # coning: a body that turns on average, an algorithm drifting against the reading, a correction that saves
+        # a tenth, a drift growing as the angle and not its square
+        "5-coning-reading": (cb, "_coning", _doctored(cb._coning, returns=1e-3)),
+        "5-coning-one-sample": (cb, "_coning", _doctored(cb._coning, drift_one=lambda out, *a, **k: -out["drift_one"])),
+        "5-coning-two-sample": (
+            cb,
+            "_coning",
+            _doctored(cb._coning, drift_two=lambda out, *a, **k: out["drift_one"] / 10),
+        ),
+        "5-coning-square": (
+            cb,
+            "_coning",
+            _doctored(cb._coning, drift_one=lambda out, *a, **k: out["drift_one"] / (2 if k else 1)),
+        ),
     }
 )
 

@@ -87,7 +87,7 @@ def test_solve_symbolic_task_prints_its_elements(capsys):
 
 def test_solve_errors(capsys):
     err = data_error(capsys, "solve", "9.9")
-    assert "невідома задача «9.9»; є задачі 1.1–1.5, 2.1–2.16, 3.1–3.6, 4.1–4.18, 5.1–5.3." in err
+    assert "невідома задача «9.9»; є задачі 1.1–1.5, 2.1–2.16, 3.1–3.6, 4.1–4.18, 5.1–5.4." in err
     assert "Задачі 4.19* і 4.20* — якісні" in err  # U17: why the book's 4.19*, 4.20* are not here
     assert "у задачі 2.12 немає варіанта «99»; є: 1, 2, 3" in data_error(capsys, "solve", "2.12", "--variant", "99")
     assert "у задачі 1.1 немає варіанта «Плутон»; є: Меркурій, Венера" in data_error(

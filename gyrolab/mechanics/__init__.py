@@ -11,7 +11,8 @@ They know nothing of tasks, variants, printed answers or errata (an import-linte
 * :mod:`.lagrange` — Lagrange's and Gilbert's equations, the moment law in moving axes, the spin form;
 * :mod:`.seam` — equations compiled once into a first-order system and integrated (scipy);
 * :mod:`.models` — the practicum's instruments as ready-made systems, symbolic and compiled;
-* :mod:`.measure` — frequency, amplitude, mean rate and drift read off a trajectory.
+* :mod:`.measure` — frequency, amplitude, mean rate and drift read off a trajectory;
+* :mod:`.strapdown` — a strapdown attitude algorithm: the attitude composed from angle increments.
 
 May import: gyrolab.core (units, formula, derivation, cache, invariants — not task, check, errata, tables or printed).
 """

@@ -44,6 +44,8 @@ __all__ = [
 ]
 
 ARCMIN = 180 / math.pi * 60
+#: Radians per second in degrees per hour.
+DEG_PER_HOUR = 180 / math.pi * 3600
 
 
 def _figure(height: float = 3.8, right: float = 0.97, panels: int = 1) -> tuple[Figure, list]:
@@ -168,7 +170,8 @@ class BeyondComparison(MarkdownView):
     """The page's table: what the nonlinear model measures beside what the formula gives.
 
     ``kind``: ``"settling"`` (the reference instrument and the Schuler compass, both with the damper), ``"manoeuvre"``
-    (the three compasses of :func:`manoeuvre`), ``"integrating"`` (the floated gyro at 10 τ).
+    (the three compasses of :func:`manoeuvre`), ``"integrating"`` (the floated gyro at 10 τ), ``"coning"`` (the
+    strapdown algorithms on :data:`~gyrolab.course.confirmations.beyond.CONING`; the model is the exact attitude).
 
     >>> print(BeyondComparison("integrating").title())
     Інтегрувальний гіроскоп: рівняння руху і формули
@@ -178,6 +181,7 @@ class BeyondComparison(MarkdownView):
         "settling": "Гірокомпас з демпфером: моделювання і формули",
         "manoeuvre": "Маневр: моделювання і формули",
         "integrating": "Інтегрувальний гіроскоп: рівняння руху і формули",
+        "coning": "Конічний рух: алгоритм орієнтації і формули",
     }
 
     def __init__(self, kind: str):
@@ -231,6 +235,17 @@ class BeyondComparison(MarkdownView):
                 )
             )
             return out
+        if self.kind == "coning":
+            r = B.coning(**B.CONING)
+            f = r["formulas"]
+            return [
+                (f"{name}, °/год", _cell(r[key] * DEG_PER_HOUR), _cell(f[key] * DEG_PER_HOUR))
+                for name, key in (
+                    ("стала швидкість, яку показує гіроскоп осі конуса", "reading"),
+                    ("дрейф, один приріст на крок", "drift_one"),
+                    ("дрейф, два прирости на крок", "drift_two"),
+                )
+            ]
         out = []
         for kind, rate, name in (("step", 0.01, "стрибок"), ("ramp", 1.0, "лінійне зростання")):
             r = B.integrating_response(kind, rate)

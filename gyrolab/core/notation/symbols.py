@@ -198,6 +198,16 @@ SYMBOLS: dict[str, Symbol] = {
         Symbol("k_int", "k", "інт"),
         Symbol("omega_in", r"\omega", "вх"),
         Symbol("k_in", r"\omega", "вх", accent="dot"),
+        # coning (5.4): its frequency and half-angle, the sampling rate and step of the attitude algorithm, the
+        # rectified rate the gyro across the cone reads, and the drifts of the one- and two-sample algorithms
+        Symbol("f_con", "f", "кон"),
+        Symbol("Omega_con", r"\Omega", "кон"),
+        Symbol("alpha_con", r"\alpha", "кон"),
+        Symbol("f_samp", "f", "дискр"),
+        Symbol("h_step", "h"),
+        Symbol("omega_rect", r"\omega", "x"),
+        Symbol("epsilon_1", r"\varepsilon", "1"),
+        Symbol("epsilon_2", r"\varepsilon", "2"),
     )
 }
 

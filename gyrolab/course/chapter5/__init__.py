@@ -1,10 +1,10 @@
 """Chapter 5, «Поза практикумом» (not from the practicum): the gyrocompass that settles, the manoeuvre, the
-rate-integrating gyro; tasks 5.1–5.3 of our own.
+rate-integrating gyro, coning in a strapdown unit; tasks 5.1–5.4 of our own.
 
 The chapter template (as every chapter of :mod:`gyrolab.course`):
 
 * :mod:`.formulas` — the page's formulas, each derived from the full models' own equations;
-* :mod:`.tasks` — tasks 5.1–5.3, each made from its variant table (our tables, our answers as data);
+* :mod:`.tasks` — tasks 5.1–5.4, each made from its variant table (our tables, our answers as data);
 * :mod:`.derivations` — the linear theory of the settling compass and of the floated gyro, checked by sympy.
 
 No ``errata.py``: the page has no printed source to correct.
@@ -12,7 +12,7 @@ No ``errata.py``: the page has no printed source to correct.
 Examples
 --------
 >>> [t.id for t in TASKS], len(FORMULAS), PROOFS
-(['5.1', '5.2', '5.3'], 12, {})
+(['5.1', '5.2', '5.3', '5.4'], 17, {})
 """
 
 from __future__ import annotations

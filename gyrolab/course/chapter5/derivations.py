@@ -8,7 +8,9 @@
   equilibrium and its damping error, the axis's jump in a short manoeuvre (the first- and second-kind ballistic
   deviations, the Schuler condition), each identity checked by sympy against :mod:`.formulas`;
 * :func:`derive_integrating_gyro` — the floated gyro's equation linearised, solved (sympy's ``dsolve``) for a step
-  and a ramp of the input rate, set against :mod:`.formulas`.
+  and a ramp of the input rate, set against :mod:`.formulas`;
+* :func:`derive_coning` — coning: the body rates of the coning attitude (its quaternion), the rectified rate, and
+  the drift of the one- and two-sample attitude algorithms from Bortz's equation, set against :mod:`.formulas`.
 
 Examples
 --------
@@ -36,6 +38,7 @@ __all__ = [
     "linear_compass",
     "derive_settling_compass",
     "derive_integrating_gyro",
+    "derive_coning",
 ]
 
 _t = sp.Symbol("t")
@@ -216,4 +219,82 @@ def derive_integrating_gyro() -> Derivation:
         sp.Eq(sp.Symbol(r"\dot\theta"), rate),
         check=sp.Eq(rate, F.integrating_gain.expr * F.omega_in),
     )
+    return d
+
+
+def _quaternion_product(p: sp.Matrix, q: sp.Matrix) -> sp.Matrix:
+    """p ⊗ q of quaternions (scalar first)."""
+    pv, qv = p[1:, 0], q[1:, 0]
+    return sp.Matrix([p[0] * q[0] - pv.dot(qv), *(p[0] * qv + q[0] * pv + pv.cross(qv))])
+
+
+@disk_cached
+def derive_coning() -> Derivation:
+    """Coning: the body turned by α about an axis that turns in its y–z plane at Ω (from y towards −z: the rectified
+    rate is then positive about x). The body rates from the attitude's
+    quaternion; the rectified rate; the drift of the one- and two-sample algorithms (the rotation vector of a step by
+    Bortz's equation to second order, φ = Δθ + ½∫θ × ω dt, against what each algorithm takes for it)."""
+    W, a, h = F.Omega_con, F.alpha_con, F.h_step
+    t0, tau = sp.symbols("t_0 tau")
+    half = a / 2
+    q = sp.Matrix([sp.cos(half), 0, sp.sin(half) * sp.cos(W * _t), -sp.sin(half) * sp.sin(W * _t)])
+    conjugate = sp.Matrix([q[0], -q[1], -q[2], -q[3]])
+    product = 2 * _quaternion_product(conjugate, q.diff(_t))
+    check(sp.simplify(product[0]) == 0, f"the scalar part of 2 q̄ ⊗ q̇ is {product[0]}, not 0: q is no unit quaternion")
+    rates = product[1:, 0]
+    omega = sp.Matrix([W * (1 - sp.cos(a)), -W * sp.sin(a) * sp.sin(W * _t), -W * sp.sin(a) * sp.cos(W * _t)])
+    d = Derivation("Конічний рух: кутова швидкість тіла і дрейф алгоритму орієнтації")
+    d.step(
+        r"кватерніон орієнтації: поворот на $\alpha_{\text{кон}}$ навколо осі "
+        r"$(0,\ \cos\Omega_{\text{кон}} t,\ -\sin\Omega_{\text{кон}} t)$",
+        sp.Eq(sp.Symbol("q"), q, evaluate=False),
+    )
+    d.step(
+        "кутова швидкість в осях тіла (з кватерніона і його похідної)",
+        sp.Eq(sp.Symbol(r"\boldsymbol\omega"), omega, evaluate=False),
+        check=sp.Eq(sp.Matrix(rates).applyfunc(sp.expand_trig), omega.applyfunc(sp.expand_trig), evaluate=False),
+    )
+    d.step(
+        r"складова вздовж осі конуса стала, хоча тіло навколо неї в середньому не повертається",
+        sp.Eq(sp.Symbol(F.coning_rectified_rate.symbol), omega[0]),
+        check=sp.Eq(omega[0], F.coning_rectified_rate.expr),
+    )
+    # integrated with Ω, h positive (sympy's integrals are otherwise piecewise in Ω = 0), then given back their names
+    Wp, hp = sp.Symbol(W.name, positive=True), sp.Symbol(h.name, positive=True)
+    back = {Wp: W, hp: h}
+    omega_p = omega.xreplace({W: Wp})
+    theta = omega_p.subs(_t, tau).integrate((tau, t0, _t))
+    cross = sp.simplify(theta.cross(omega_p)[0]).xreplace(back)
+    d.step(
+        r"$(\boldsymbol\theta \times \boldsymbol\omega)_x$, де $\boldsymbol\theta$ — приріст кута "
+        r"від початку кроку $t_0$",
+        sp.Eq(sp.Symbol(r"(\boldsymbol\theta\times\boldsymbol\omega)_x"), cross),
+        check=sp.Eq(cross, -W * sp.sin(a) ** 2 * (1 - sp.cos(W * (_t - t0)))),
+    )
+    missed = (sp.integrate(cross.xreplace({W: Wp}), (_t, t0, t0 + hp)) / 2).xreplace(back)
+    d.step(
+        r"один приріст на крок губить $\tfrac12\int\boldsymbol\theta\times\boldsymbol\omega\,dt$, "
+        r"однаково на кожному кроці: орієнтація щокроку відходить на мінус цей член, дрейф",
+        sp.Eq(sp.Symbol(F.coning_drift_one_sample.symbol), F.coning_drift_one_sample.expr),
+        check=sp.Eq(-missed / h, F.coning_drift_one_sample.expr),
+    )
+    first = omega_p.integrate((_t, t0, t0 + hp / 2))
+    second = omega_p.integrate((_t, t0 + hp / 2, t0 + hp))
+    correction = (sp.Rational(2, 3) * first.cross(second)[0]).xreplace(back)
+    d.step(
+        r"поправка двох приростів $\tfrac23(\Delta\boldsymbol\theta_1\times\Delta\boldsymbol\theta_2)_x$ "
+        r"забирає майже весь цей член: дрейф",
+        sp.Eq(sp.Symbol(F.coning_drift_two_sample.symbol), F.coning_drift_two_sample.expr),
+        check=sp.Eq((correction - missed) / h, F.coning_drift_two_sample.expr),
+    )
+    for name, formula, order, leading in (
+        ("одного приросту", F.coning_drift_one_sample, 3, W**3 * h**2 * sp.sin(a) ** 2 / 12),
+        ("двох приростів", F.coning_drift_two_sample, 5, W**5 * h**4 * sp.sin(a) ** 2 / 960),
+    ):
+        series = sp.series(formula.expr, h, 0, order).removeO()
+        d.step(
+            f"за малого кроку: дрейф {name}",
+            sp.Eq(sp.Symbol(formula.symbol), leading),
+            check=sp.Eq(sp.expand(series), leading),
+        )
     return d

@@ -1,5 +1,5 @@
 """The formulas of «Поза практикумом» (not from the practicum): the settling gyrocompass, the manoeuvre, the
-rate-integrating gyro.
+rate-integrating gyro, coning and the drift it gives a strapdown attitude algorithm.
 
 Each is derived in :mod:`gyrolab.course.chapter5.derivations` from the linearised equations of the full models of
 :mod:`gyrolab.mechanics.instruments` (the test suite checks that the derivation gives exactly these expressions, and
@@ -7,7 +7,9 @@ sets each beside the nonlinear simulation).  They carry no equation number (the 
 place is the page's section, ``5.1`` … ``5.3``.
 
 Notation: ω_pl cos φ the horizontal component of the planet's rate; K = mgl/H the pendulum's specific moment;
-ε = s/d the damper's offset ratio; τ = J/D the float's time constant.
+ε = s/d the damper's offset ratio; τ = J/D the float's time constant; coning: the body's x axis fixed in the mean,
+the body turned by α_кон about an axis that turns in the body's y–z plane at Ω_кон = 2π f_кон; the attitude algorithm
+takes the gyros' angle increments every h = 1/f_дискр.
 
 Examples
 --------
@@ -38,10 +40,16 @@ __all__ = [
     "integrating_gain",
     "step_response",
     "ramp_response",
+    "coning_angular_frequency",
+    "algorithm_step",
+    "coning_rectified_rate",
+    "coning_drift_one_sample",
+    "coning_drift_two_sample",
 ]
 
 H, m, g_pl, l, R_pl, omega_pl, varphi, epsilon_d, zeta = sp.symbols("H m g_pl l R_pl omega_pl varphi epsilon_d zeta")
 Delta_V, J, D, omega_in, k_in, t, p = sp.symbols("Delta_V J D omega_in k_in t p")
+f_con, alpha_con, f_samp, Omega_con, h_step = sp.symbols("f_con alpha_con f_samp Omega_con h_step")
 
 _W = omega_pl * sp.cos(varphi)  # the planet's rate about the local north
 _K = m * g_pl * l / H  # the pendulum's specific moment
@@ -165,6 +173,55 @@ ramp_response = Formula(
     section="5.3",
 )
 
+coning_angular_frequency = Formula(
+    "Omega_con",
+    2 * sp.pi * f_con,
+    "rad/s",
+    description_uk="кутова частота конічного руху",
+    domain=(("f_con", "positive"),),
+    section="5.4",
+)
+algorithm_step = Formula(
+    "h_step",
+    1 / f_samp,
+    "ms",
+    description_uk="крок алгоритму орієнтації (період опитування гіроскопів)",
+    domain=(("f_samp", "positive"),),
+    section="5.4",
+)
+coning_rectified_rate = Formula(
+    "omega_rect",
+    Omega_con * (1 - sp.cos(alpha_con)),
+    "deg/h",
+    description_uk="стала кутова швидкість, яку за конічного руху показує гіроскоп осі конуса",
+    domain=(("Omega_con", "positive"),),
+    condition_uk="точна для конічного руху з будь-яким кутом",
+    section="5.4",
+)
+coning_drift_one_sample = Formula(
+    "epsilon_1",
+    sp.sin(alpha_con) ** 2 * (Omega_con * h_step - sp.sin(Omega_con * h_step)) / (2 * h_step),
+    "deg/h",
+    description_uk="дрейф орієнтації, обчисленої за одним приростом кута на крок",
+    domain=(("Omega_con", "positive"), ("h_step", "positive")),
+    condition_uk="малий поворот за крок: з точністю до другого порядку за приростами кута",
+    section="5.4",
+)
+coning_drift_two_sample = Formula(
+    "epsilon_2",
+    sp.sin(alpha_con) ** 2
+    * (3 * Omega_con * h_step - 8 * sp.sin(Omega_con * h_step / 2) + sp.sin(Omega_con * h_step))
+    / (6 * h_step),
+    "deg/h",
+    description_uk=(
+        r"дрейф орієнтації за двома приростами на крок з поправкою "
+        r"$\tfrac{2}{3}\,\Delta\boldsymbol\theta_1\times\Delta\boldsymbol\theta_2$"
+    ),
+    domain=(("Omega_con", "positive"), ("h_step", "positive")),
+    condition_uk="малий поворот за крок: з точністю до другого порядку за приростами кута",
+    section="5.4",
+)
+
 #: The page's formulas in its order.
 FORMULAS = (
     damped_compass_frequency,
@@ -179,4 +236,9 @@ FORMULAS = (
     integrating_gain,
     step_response,
     ramp_response,
+    coning_angular_frequency,
+    algorithm_step,
+    coning_rectified_rate,
+    coning_drift_one_sample,
+    coning_drift_two_sample,
 )

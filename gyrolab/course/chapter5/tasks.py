@@ -1,7 +1,7 @@
-"""Tasks 5.1–5.3 of «Поза практикумом» (ours, not the practicum's): the settling compass, the manoeuvre, the
-rate-integrating gyro.
+"""Tasks 5.1–5.4 of «Поза практикумом» (ours, not the practicum's): the settling compass, the manoeuvre, the
+rate-integrating gyro, coning in a strapdown unit.
 
-The variant tables ``tasks_5_1.csv`` … ``tasks_5_3.csv`` are our own; their answer columns are gyrolab's answers,
+The variant tables ``tasks_5_1.csv`` … ``tasks_5_4.csv`` are our own; their answer columns are gyrolab's answers,
 written to three significant digits as a printed answer would be, so that the checker, the self-check and the key
 work on them as on the practicum's.  Every compass task is on the Earth (the planet data of
 :mod:`gyrolab.course.planets`).
@@ -9,7 +9,7 @@ work on them as on the practicum's.  Every compass task is on the Earth (the pla
 Examples
 --------
 >>> [t.id for t in TASKS]
-['5.1', '5.2', '5.3']
+['5.1', '5.2', '5.3', '5.4']
 >>> r = TASKS[0].solve("1").results
 >>> round(float(r["t_s"].to("h").magnitude), 2)
 1.86
@@ -23,7 +23,7 @@ from gyrolab.course.chapter4.tasks import planet_angular_rate
 from gyrolab.course.chapter5 import formulas as F
 from gyrolab.course.planets import get_planet
 
-__all__ = ["TASKS", "solve_5_1", "solve_5_2", "solve_5_3"]
+__all__ = ["TASKS", "solve_5_1", "solve_5_2", "solve_5_3", "solve_5_4"]
 
 
 def _earth(calc: Calculation, radius: bool = False) -> None:
@@ -89,6 +89,23 @@ def solve_5_3(variant: str, overrides=None):
     return calc.solution("5.3", variant)
 
 
+def solve_5_4(variant: str, overrides=None):
+    """5.4: coning in a strapdown unit — the rectified rate the gyro along the cone's axis reads, and the drift of the
+    one- and two-sample attitude algorithms."""
+    table = read_table("tasks_5_4.csv")
+    row = table.row("variant", variant)
+    calc = Calculation(overrides, task_id="5.4")
+    calc.give_cell(table, row, "f_con", "f_con", "частота конічного руху", "Hz", "positive")
+    calc.give_cell(table, row, "alpha_con", "alpha_con", "півкут конуса", "arcmin", "positive")
+    calc.give_cell(table, row, "f_samp", "f_samp", "частота опитування гіроскопів", "Hz", "positive")
+    calc.apply(F.coning_angular_frequency, "rad/s")
+    calc.apply(F.algorithm_step, "ms")
+    calc.apply(F.coning_rectified_rate, "deg/h")
+    calc.apply(F.coning_drift_one_sample, "deg/h")
+    calc.apply(F.coning_drift_two_sample, "deg/h")
+    return calc.solution("5.4", variant)
+
+
 TASKS = (
     Task.from_table(
         "5.1",
@@ -126,5 +143,17 @@ TASKS = (
             Quantity("theta", "кут виходу", "deg"),
         ),
         answers="tasks_5_3.csv",
+    ),
+    Task.from_table(
+        "5.4",
+        "Конічний рух у безплатформному блоці",
+        "tasks_5_4.csv",
+        solve_5_4,
+        (
+            Quantity("omega_rect", "стала швидкість, яку показує гіроскоп осі конуса", "deg/h"),
+            Quantity("epsilon_1", "дрейф алгоритму з одним приростом на крок", "deg/h"),
+            Quantity("epsilon_2", "дрейф алгоритму з двома приростами на крок", "deg/h"),
+        ),
+        answers="tasks_5_4.csv",
     ),
 )

@@ -1,4 +1,5 @@
-"""The claims of «Поза практикумом» about how its instruments move, each checked against the full model.
+"""The claims of «Поза практикумом» about how its instruments move, each checked against the full model (coning's
+against the exact attitude and the strapdown algorithm that follows it).
 
 The compass's from the nonlinear precession equations with the damper and the manoeuvre
 (:mod:`gyrolab.course.confirmations.beyond`), the floated gyro's from its own equation of motion; never from the
@@ -137,6 +138,46 @@ def _rate_gyro_settles() -> str:
     return f"rate gyro θ → {end[-1]:.4g} rad; integrating gyro θ̇ → {speeds[-1]:.4g} rad/s"
 
 
+# --- coning ---------------------------------------------------------------------------------------------------
+def _coning(**changes) -> dict:
+    return B.coning(**{**B.CONING, **changes})
+
+
+def _coning_reading() -> str:
+    r = _coning()
+    check(r["returns"] < 1e-12, f"the true attitude is {r['returns']:.3g} rad away from its start after a period")
+    check(abs(r["reading"]) > 0, "the gyro along the cone's axis reads nothing")
+    check(
+        abs(r["reading"] / r["formulas"]["reading"] - 1) < 1e-12,
+        f"the gyro reads {r['reading']:.6g} rad/s, the formula gives {r['formulas']['reading']:.6g}",
+    )
+    return f"reading {r['reading']:.5g} rad/s; the attitude back within {r['returns']:.1e} rad every period"
+
+
+def _coning_one_sample() -> str:
+    r = _coning()
+    check(r["drift_one"] * r["reading"] > 0, "the one-sample drift turns against the gyro's reading")
+    share = r["drift_one"] / r["formulas"]["drift_one"] - 1
+    check(abs(share) < 1e-4, f"the one-sample drift {r['drift_one']:.6g} rad/s is {share:.2g} off the formula's")
+    return f"drift {r['drift_one']:.5g} rad/s, the formula's {r['formulas']['drift_one']:.5g}"
+
+
+def _coning_two_sample() -> str:
+    r = _coning()
+    ratio = r["drift_one"] / r["drift_two"]
+    check(100 <= ratio < 1000, f"the two-sample algorithm's drift is {ratio:.4g} times smaller, not two orders")
+    share = r["drift_two"] / r["formulas"]["drift_two"] - 1
+    check(abs(share) < 1e-4, f"the two-sample drift {r['drift_two']:.6g} rad/s is {share:.2g} off the formula's")
+    return f"{ratio:.4g} times smaller"
+
+
+def _coning_square() -> str:
+    small, large = _coning(), _coning(alpha_arcmin=2 * B.CONING["alpha_arcmin"])
+    ratio = large["drift_one"] / small["drift_one"]
+    check(abs(ratio - 4) < 1e-2, f"doubling the cone's angle multiplies the drift by {ratio:.5g}, not 4")
+    return f"doubling α multiplies the drift by {ratio:.5g}"
+
+
 CLAIMS = tuple(
     Claim(claim_id, "chapter5", words, check_)
     for claim_id, words, check_ in (
@@ -161,6 +202,14 @@ CLAIMS = tuple(
             "відстає від $(H/D)\\int\\omega\\,dt$ на сталий кут $(H/D)\\omega\\tau$",
             _integrating_lag,
         ),
+        (
+            "5-coning-reading",
+            "показує сталу кутову швидкість, хоча тіло навколо цієї осі в середньому не повертається",
+            _coning_reading,
+        ),
+        ("5-coning-one-sample", "накопичує дрейф у той самий бік", _coning_one_sample),
+        ("5-coning-two-sample", "зменшує дрейф на два порядки", _coning_two_sample),
+        ("5-coning-square", "пропорційний квадрату кута конуса", _coning_square),
         (
             "5-rate-gyro-settles",
             "гіротахометр виходить на сталий кут, а інтегрувальний гіроскоп — на сталу швидкість зміни кута",

@@ -1,4 +1,4 @@
-"""«Поза практикумом» beside the full motion: the settling compass, the manoeuvre, the rate-integrating gyro.
+"""«Поза практикумом» beside the full motion: the settling compass, the manoeuvre, the rate-integrating gyro, coning.
 
 Each experiment integrates the nonlinear equations of :mod:`gyrolab.mechanics.instruments` (scipy's ``solve_ivp``,
 DOP853) and measures the motion; beside every measured value stands the formula of
@@ -7,6 +7,11 @@ DOP853) and measures the motion; beside every measured value stands the formula 
 The instruments: the chapter 4 reference instrument (task 4.1, variant 1: m = 0,5 кг, l = 2 см, H = JΩ, latitude
 45°, the Earth) — and the same pendulum with the rotor's H raised to Schuler's H = mlRω cos φ; the damper's offset
 ratio ε = s/d = 0,03 is our choice (:data:`EPSILON`).
+
+Coning (:func:`coning`) is no equation to integrate: its attitude is known exactly (the quaternion of
+:func:`gyrolab.course.chapter5.derivations.derive_coning`), and so are the gyros' angle increments over every step
+(the integrals of its body rates); the strapdown algorithm of :mod:`gyrolab.mechanics.strapdown` composes them, and
+the drift is measured between the attitude it computes and the true one.
 
 Examples
 --------
@@ -22,15 +27,18 @@ from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import fsolve
+from scipy.spatial.transform import Rotation
 
 from gyrolab.core.cache import disk_cached
 from gyrolab.core.invariants import check
+from gyrolab.core.tables import read_table
 from gyrolab.core.units import Q_
 from gyrolab.course.chapter4.tasks import planet_angular_rate, reference_instrument
 from gyrolab.course.chapter5 import formulas as F
 from gyrolab.course.planets import get_planet
 from gyrolab.mechanics.instruments import float_gyro, settling_gyrocompass
 from gyrolab.mechanics.seam import IntegrationError, Trajectory, jacobian, simulate
+from gyrolab.mechanics.strapdown import compose, drift_rate, two_sample
 
 __all__ = [
     "EPSILON",
@@ -46,15 +54,30 @@ __all__ = [
     "manoeuvre_run",
     "manoeuvre",
     "integrating_response",
+    "CONING",
+    "coning_attitude",
+    "coning_increments",
+    "coning",
     "settling_spiral_data",
     "manoeuvre_data",
     "integrating_gyro_data",
 ]
 
+_CONING_TABLE = read_table("tasks_5_4.csv")
 #: The damper's offset ratio s/d (our choice: a pin offset 3 % of its depth below the axis).
 EPSILON = 0.03
 #: The manoeuvre: the north velocity rises by ΔV m/s at a constant acceleration over t_a s.
 MANOEUVRE = {"Delta_V": 10.0, "t_a": 60.0}
+#: Coning, the page's example: variant 1 of task 5.4 (tasks_5_4.csv) — the cone's frequency f_кон Гц and half-angle
+#: α_кон кутових хвилин, the rate f_дискр Гц at which the algorithm takes the gyros' increments.
+CONING = {
+    name: float(_CONING_TABLE.quantity(_CONING_TABLE.row("variant", "1"), column).to(unit).magnitude)
+    for name, column, unit in (
+        ("f_con", "f_con", "Hz"),
+        ("alpha_arcmin", "alpha_con", "arcmin"),
+        ("f_samp", "f_samp", "Hz"),
+    )
+}
 #: The floated gyro (our choice, a small instrument): H N·m·s, J, A, C kg·m², D N·m·s (τ = 10 мс, H/D = 2),
 #: and the stiffness c N·m of a rate gyro with the same float, for contrast.
 FLOAT = {"H": 0.02, "J": 1e-4, "A": 1.2e-4, "C": 0.8e-4, "D": 0.01, "c": 0.2}
@@ -296,6 +319,75 @@ def integrating_response(kind: str, rate: float, span: float = 10.0, stiffness: 
         "t": tuple(float(x) for x in run.t),
         "theta": tuple(float(x) for x in run["theta"]),
         "formula": tuple(float(x) for x in ours),
+    }
+
+
+# --- coning -----------------------------------------------------------------------------------------------------
+def coning_attitude(alpha: float, Omega: float, times) -> Rotation:
+    """The true attitude of the coning body at ``times``: turned by ``alpha`` rad about (0, cos Ωt, −sin Ωt)."""
+    t = np.asarray(times, dtype=float)
+    half = alpha / 2
+    # scipy's quaternions are scalar last
+    return Rotation.from_quat(
+        np.stack(
+            [
+                np.zeros_like(t),
+                math.sin(half) * np.cos(Omega * t),
+                -math.sin(half) * np.sin(Omega * t),
+                np.full_like(t, math.cos(half)),
+            ],
+            axis=1,
+        )
+    )
+
+
+def coning_increments(alpha: float, Omega: float, start, end) -> np.ndarray:
+    """The gyros' angle increments ∫ω dt from ``start`` to ``end`` (arrays of times): the integrals of the body
+    rates ω = (Ω(1 − cos α), −Ω sin α sin Ωt, −Ω sin α cos Ωt) of :func:`derive_coning`."""
+    s, e = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+    return np.stack(
+        [
+            Omega * (1 - math.cos(alpha)) * (e - s),
+            math.sin(alpha) * (np.cos(Omega * e) - np.cos(Omega * s)),
+            -math.sin(alpha) * (np.sin(Omega * e) - np.sin(Omega * s)),
+        ],
+        axis=1,
+    )
+
+
+@lru_cache(maxsize=8)
+def coning(f_con: float, alpha_arcmin: float, f_samp: float, periods: float = 50.0) -> dict:
+    """Coning at ``f_con`` Гц with the half-angle ``alpha_arcmin``, the algorithm at ``f_samp`` Гц, over ``periods``
+    cones: the x gyro's mean reading, the drift of the one- and two-sample algorithms about the cone's axis
+    (measured: the slope of the attitude error), the true attitude's return after each period, and the formulas'
+    values; all rad/s, positive about the cone's axis x."""
+    for name, value in (("f_con", f_con), ("alpha_arcmin", alpha_arcmin), ("f_samp", f_samp), ("periods", periods)):
+        if not (math.isfinite(value) and value > 0):
+            raise ValueError(f"{name} = {value!r}: expected a positive number")
+    alpha, Omega, h = math.radians(alpha_arcmin / 60), 2 * math.pi * f_con, 1 / f_samp
+    n = int(round(periods * f_samp / f_con))
+    t = np.arange(n + 1) * h
+    start = coning_attitude(alpha, Omega, t[:1])[0]
+    true = coning_attitude(alpha, Omega, t[1:])
+    one = coning_increments(alpha, Omega, t[:-1], t[1:])
+    mid = t[:-1] + h / 2
+    two = two_sample(coning_increments(alpha, Omega, t[:-1], mid), coning_increments(alpha, Omega, mid, t[1:]))
+    drifts = {
+        name: float(drift_rate(t[1:], compose(steps, start), true)[0]) for name, steps in (("one", one), ("two", two))
+    }
+    cone = int(round(f_samp / f_con))  # steps a period, when f_samp is a multiple of f_con
+    returns = (start.inv() * true[cone - 1 :: cone]).magnitude() if cone * f_con == f_samp else np.array([np.nan])
+    values = {"Omega_con": Q_(Omega, "rad/s"), "alpha_con": Q_(alpha, "rad"), "h_step": Q_(h, "s")}
+    return {
+        "reading": float(one[:, 0].sum() / t[-1]),
+        "drift_one": drifts["one"],
+        "drift_two": drifts["two"],
+        "returns": float(np.max(returns)),
+        "formulas": {
+            "reading": float(F.coning_rectified_rate.evaluate(**values).to("rad/s").magnitude),
+            "drift_one": float(F.coning_drift_one_sample.evaluate(**values).to("rad/s").magnitude),
+            "drift_two": float(F.coning_drift_two_sample.evaluate(**values).to("rad/s").magnitude),
+        },
     }
 
 
