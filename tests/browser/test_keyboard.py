@@ -10,6 +10,7 @@ also runs on a fixture page with the defect planted, where it must report it.
 from __future__ import annotations
 
 import pytest
+from pagecheck import untypeset
 from test_built_book import ROOT, serve_pages
 
 from gyrolab.present.booktoc import toc_pages
@@ -124,3 +125,27 @@ def test_the_check_catches_an_unreachable_control_an_unseen_focus_and_a_needless
             assert tab_through(page)["out_of_order"] == [0], "the second link was reached first"
         finally:
             page.close()
+
+
+def test_the_download_menu_opens_and_is_walked_by_keyboard(browser_context, book_url):
+    """The download button opens its menu on Enter; the arrow keys walk its two items (the notebook, the print to PDF)
+    with a focus the reader can see; Esc closes it and gives the focus back to the button."""
+    page = browser_context.new_page()
+    untypeset(page)  # a menu is read, no formula
+    page.goto(f"{book_url}/book/chapter1.html", wait_until="load")
+    toggle = page.locator(".dropdown-download-buttons > button")
+    toggle.focus()
+    page.keyboard.press("Enter")
+    page.wait_for_function("() => document.querySelector('.dropdown-download-buttons .dropdown-menu.show')")
+    assert toggle.get_attribute("aria-expanded") == "true"
+    walked = []
+    for _ in range(2):
+        page.keyboard.press("ArrowDown")
+        now = page.evaluate(FOCUSED_JS)
+        walked.append((now["name"], now["visible"]))
+    assert [name.split(" ", 1)[1] for name, _ in walked] == [".ipynb", ".pdf"], walked
+    assert all(visible for _, visible in walked), walked
+    page.keyboard.press("Escape")
+    page.wait_for_function("() => !document.querySelector('.dropdown-download-buttons .dropdown-menu.show')")
+    assert page.evaluate("() => document.activeElement.matches('.dropdown-download-buttons > button')")
+    page.close()
