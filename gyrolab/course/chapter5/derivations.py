@@ -273,8 +273,9 @@ def derive_coning() -> Derivation:
     )
     missed = (sp.integrate(cross.xreplace({W: Wp}), (_t, t0, t0 + hp)) / 2).xreplace(back)
     d.step(
-        r"один приріст на крок губить $\tfrac12\int\boldsymbol\theta\times\boldsymbol\omega\,dt$, "
-        r"однаково на кожному кроці: орієнтація щокроку відходить на мінус цей член, дрейф",
+        r"один приріст на крок губить член рівняння Бортца, половину інтеграла "
+        r"$\boldsymbol\theta\times\boldsymbol\omega$ за крок, однаковий на кожному кроці: орієнтація щокроку "
+        r"відходить на мінус цей член, дрейф",
         sp.Eq(sp.Symbol(F.coning_drift_one_sample.symbol), F.coning_drift_one_sample.expr),
         check=sp.Eq(-missed / h, F.coning_drift_one_sample.expr),
     )
@@ -293,8 +294,8 @@ def derive_coning() -> Derivation:
     ):
         series = sp.series(formula.expr, h, 0, order).removeO()
         d.step(
-            f"за малого кроку: дрейф {name}",
-            sp.Eq(sp.Symbol(formula.symbol), leading),
+            f"за малого кроку (ряд за степенями $h$): дрейф {name}",
+            sp.Eq(sp.Symbol(formula.symbol), leading + sp.Order(h ** (order + 1)), evaluate=False),
             check=sp.Eq(sp.expand(series), leading),
         )
     return d
