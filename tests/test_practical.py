@@ -2,6 +2,8 @@
 versioned JSON schema shipped with the package, and refused field by field with the Ukrainian sentences of old."""
 
 import json
+import subprocess
+import sys
 from importlib import resources
 
 import jsonschema
@@ -82,3 +84,20 @@ def test_a_planted_bad_metadata_is_refused_naming_the_field(changes, message):
     with pytest.raises(SubmissionError) as refused:
         _identity(**changes)
     assert str(refused.value) == message
+
+
+def test_loading_the_formats_does_not_build_an_unused_format_grammar():
+    """jsonschema would import rfc3987_syntax (installed with JupyterLab), whose grammar takes ~1,3 s to build, for a
+    string format gyrolab's schema never checks: loading gyrolab's formats (every command does) keeps it out, and
+    leaves it importable for anything else."""
+    code = (
+        "import sys, importlib.util\n"
+        "import gyrolab.teach.formats.practical\n"
+        "print('rfc3987_syntax' in sys.modules, importlib.util.find_spec('rfc3987_syntax') is not None)\n"
+    )
+    loaded, installed = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout.split()
+    assert loaded == "False"
+    if installed == "True":  # (with JupyterLab installed it is; then it must still import)
+        subprocess.run([sys.executable, "-c", "import gyrolab.teach.formats.practical, rfc3987_syntax"], check=True)

@@ -73,12 +73,26 @@ from __future__ import annotations
 import hashlib
 import json
 import re
+import sys
 from importlib import resources
 from pathlib import Path
 
-import jsonschema
+# jsonschema imports rfc3987_syntax whenever it is installed (JupyterLab's jupyter-events installs it), for a string
+# format («iri») that gyrolab's schema never checks, and that module builds a Lark grammar as it is imported: 1,3 of
+# the 2,7 s that importing the command line took (python -X importtime), in every gyrolab command and every grading.
+# It is kept out while jsonschema loads (None in sys.modules makes its import fail, which jsonschema expects), and
+# left importable for anything else.
+_FORMAT_GRAMMAR = "rfc3987_syntax"
+_KEPT_OUT = _FORMAT_GRAMMAR not in sys.modules
+if _KEPT_OUT:
+    sys.modules[_FORMAT_GRAMMAR] = None
+try:
+    import jsonschema
+finally:
+    if _KEPT_OUT:
+        del sys.modules[_FORMAT_GRAMMAR]
 
-from gyrolab.core.notation.locale import grouped
+from gyrolab.core.notation.locale import grouped  # noqa: E402  (after jsonschema, above)
 
 __all__ = [
     "FORMAT",
