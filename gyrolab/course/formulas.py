@@ -146,7 +146,7 @@ def course_formulas() -> tuple[Formula, ...]:
     ``DERIVED_FORMULAS`` derive (the chapters' manifests, :data:`~gyrolab.course.registry.CHAPTERS`).
 
     >>> len(course_formulas()), course_formulas()[0].symbol
-    (91, 'T_m')
+    (97, 'T_m')
     """
     listed = [
         f

@@ -205,6 +205,7 @@ SYMBOLS: dict[str, Symbol] = {
         Symbol("alpha_con", r"\alpha", "кон"),
         Symbol("f_samp", "f", "дискр"),
         Symbol("h_step", "h"),
+        Symbol("gamma_step", r"\gamma", "h"),
         Symbol("omega_rect", r"\omega", "x"),
         Symbol("epsilon_1", r"\varepsilon", "1"),
         Symbol("epsilon_2", r"\varepsilon", "2"),

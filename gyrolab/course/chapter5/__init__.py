@@ -12,7 +12,7 @@ No ``errata.py``: the page has no printed source to correct.
 Examples
 --------
 >>> [t.id for t in TASKS], len(FORMULAS), PROOFS
-(['5.1', '5.2', '5.3', '5.4'], 17, {})
+(['5.1', '5.2', '5.3', '5.4'], 18, {})
 """
 
 from __future__ import annotations

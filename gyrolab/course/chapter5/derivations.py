@@ -235,6 +235,7 @@ def derive_coning() -> Derivation:
     quaternion; the rectified rate; the drift of the one- and two-sample algorithms (the rotation vector of a step by
     Bortz's equation to second order, φ = Δθ + ½∫θ × ω dt, against what each algorithm takes for it)."""
     W, a, h = F.Omega_con, F.alpha_con, F.h_step
+    per_step = {F.gamma_step: F.coning_step_angle.expr}  # γ_h = Ω_кон h
     t0, tau = sp.symbols("t_0 tau")
     half = a / 2
     q = sp.Matrix([sp.cos(half), 0, sp.sin(half) * sp.cos(W * _t), -sp.sin(half) * sp.sin(W * _t)])
@@ -271,13 +272,17 @@ def derive_coning() -> Derivation:
         sp.Eq(sp.Symbol(r"(\boldsymbol\theta\times\boldsymbol\omega)_x"), cross),
         check=sp.Eq(cross, -W * sp.sin(a) ** 2 * (1 - sp.cos(W * (_t - t0)))),
     )
+    d.step(
+        "кут, на який вісь повороту корпусу обертається за крок",
+        sp.Eq(sp.Symbol(F.coning_step_angle.symbol), F.coning_step_angle.expr),
+    )
     missed = (sp.integrate(cross.xreplace({W: Wp}), (_t, t0, t0 + hp)) / 2).xreplace(back)
     d.step(
         r"один приріст на крок губить член рівняння Бортца, половину інтеграла "
         r"$\boldsymbol\theta\times\boldsymbol\omega$ за крок, однаковий на кожному кроці: орієнтація щокроку "
         r"відходить на мінус цей член, дрейф",
         sp.Eq(sp.Symbol(F.coning_drift_one_sample.symbol), F.coning_drift_one_sample.expr),
-        check=sp.Eq(-missed / h, F.coning_drift_one_sample.expr),
+        check=sp.Eq(-missed / h, F.coning_drift_one_sample.expr.xreplace(per_step)),
     )
     first = omega_p.integrate((_t, t0, t0 + hp / 2))
     second = omega_p.integrate((_t, t0 + hp / 2, t0 + hp))
@@ -286,13 +291,13 @@ def derive_coning() -> Derivation:
         r"поправка двох приростів $\tfrac23(\Delta\boldsymbol\theta_1\times\Delta\boldsymbol\theta_2)_x$ "
         r"забирає майже весь цей член: дрейф",
         sp.Eq(sp.Symbol(F.coning_drift_two_sample.symbol), F.coning_drift_two_sample.expr),
-        check=sp.Eq((correction - missed) / h, F.coning_drift_two_sample.expr),
+        check=sp.Eq((correction - missed) / h, F.coning_drift_two_sample.expr.xreplace(per_step)),
     )
     for name, formula, order, leading in (
         ("одного приросту", F.coning_drift_one_sample, 3, W**3 * h**2 * sp.sin(a) ** 2 / 12),
         ("двох приростів", F.coning_drift_two_sample, 5, W**5 * h**4 * sp.sin(a) ** 2 / 960),
     ):
-        series = sp.series(formula.expr, h, 0, order).removeO()
+        series = sp.series(formula.expr.xreplace(per_step), h, 0, order).removeO()
         d.step(
             f"за малого кроку (ряд за степенями $h$): дрейф {name}",
             sp.Eq(sp.Symbol(formula.symbol), leading + sp.Order(h ** (order + 1)), evaluate=False),

@@ -42,6 +42,7 @@ __all__ = [
     "ramp_response",
     "coning_angular_frequency",
     "algorithm_step",
+    "coning_step_angle",
     "coning_rectified_rate",
     "coning_drift_one_sample",
     "coning_drift_two_sample",
@@ -50,6 +51,7 @@ __all__ = [
 H, m, g_pl, l, R_pl, omega_pl, varphi, epsilon_d, zeta = sp.symbols("H m g_pl l R_pl omega_pl varphi epsilon_d zeta")
 Delta_V, J, D, omega_in, k_in, t, p = sp.symbols("Delta_V J D omega_in k_in t p")
 f_con, alpha_con, f_samp, Omega_con, h_step = sp.symbols("f_con alpha_con f_samp Omega_con h_step")
+gamma_step = sp.Symbol("gamma_step")
 
 _W = omega_pl * sp.cos(varphi)  # the planet's rate about the local north
 _K = m * g_pl * l / H  # the pendulum's specific moment
@@ -185,8 +187,16 @@ algorithm_step = Formula(
     "h_step",
     1 / f_samp,
     "ms",
-    description_uk="крок алгоритму орієнтації (період опитування гіроскопів)",
+    description_uk="крок алгоритму орієнтації — період опитування гіроскопів",
     domain=(("f_samp", "positive"),),
+    section="5.4",
+)
+coning_step_angle = Formula(
+    "gamma_step",
+    Omega_con * h_step,
+    "rad",
+    description_uk="кут, на який вісь повороту корпусу обертається за крок алгоритму",
+    domain=(("Omega_con", "positive"), ("h_step", "positive")),
     section="5.4",
 )
 coning_rectified_rate = Formula(
@@ -200,25 +210,23 @@ coning_rectified_rate = Formula(
 )
 coning_drift_one_sample = Formula(
     "epsilon_1",
-    sp.sin(alpha_con) ** 2 * (Omega_con * h_step - sp.sin(Omega_con * h_step)) / (2 * h_step),
+    sp.sin(alpha_con) ** 2 * (gamma_step - sp.sin(gamma_step)) / (2 * h_step),
     "deg/h",
     description_uk="дрейф орієнтації, обчисленої за одним приростом кута на крок",
-    domain=(("Omega_con", "positive"), ("h_step", "positive")),
-    condition_uk="малий поворот за крок: з точністю до другого порядку за приростами кута",
+    domain=(("gamma_step", "positive"), ("h_step", "positive")),
+    condition_uk="малий поворот за крок (з точністю до другого порядку за приростами кута)",
     section="5.4",
 )
 coning_drift_two_sample = Formula(
     "epsilon_2",
-    sp.sin(alpha_con) ** 2
-    * (3 * Omega_con * h_step - 8 * sp.sin(Omega_con * h_step / 2) + sp.sin(Omega_con * h_step))
-    / (6 * h_step),
+    sp.sin(alpha_con) ** 2 * (3 * gamma_step - 8 * sp.sin(gamma_step / 2) + sp.sin(gamma_step)) / (6 * h_step),
     "deg/h",
     description_uk=(
         r"дрейф орієнтації за двома приростами на крок з поправкою "
         r"$\tfrac{2}{3}\,\Delta\boldsymbol\theta_1\times\Delta\boldsymbol\theta_2$"
     ),
-    domain=(("Omega_con", "positive"), ("h_step", "positive")),
-    condition_uk="малий поворот за крок: з точністю до другого порядку за приростами кута",
+    domain=(("gamma_step", "positive"), ("h_step", "positive")),
+    condition_uk="малий поворот за крок (з точністю до другого порядку за приростами кута)",
     section="5.4",
 )
 
@@ -238,6 +246,7 @@ FORMULAS = (
     ramp_response,
     coning_angular_frequency,
     algorithm_step,
+    coning_step_angle,
     coning_rectified_rate,
     coning_drift_one_sample,
     coning_drift_two_sample,

@@ -100,6 +100,7 @@ def solve_5_4(variant: str, overrides=None):
     calc.give_cell(table, row, "f_samp", "f_samp", "частота опитування гіроскопів", "Hz", "positive")
     calc.apply(F.coning_angular_frequency, "rad/s")
     calc.apply(F.algorithm_step, "ms")
+    calc.apply(F.coning_step_angle, "rad")
     calc.apply(F.coning_rectified_rate, "deg/h")
     calc.apply(F.coning_drift_one_sample, "deg/h")
     calc.apply(F.coning_drift_two_sample, "deg/h")
