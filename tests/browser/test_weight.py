@@ -25,7 +25,9 @@ HTML_BYTES_BEFORE = {
     "book/chapter2.html": 1_144_216,
     "book/chapter3.html": 514_248,
     "book/chapter4.html": 494_878,
-    "book/chapter5.html": 192_000,  # added in issue 27 («Поза практикумом»): 191 730 as first built, to the kB
+    # added in issue 27 («Поза практикумом»): 191 730 as first built; + §5.4 and task 5.4 (coning, issue 27 item 5,
+    # six variants pre-rendered): 235 355 as built, to the kB
+    "book/chapter5.html": 236_000,
     "book/formula_sheet.html": 35_231,  # 33 952 + the page's own «Зміст» (issue 28, item 4): 1 279 bytes of links
     "book/appendix_planets.html": 31_842,
     "book/errata.html": 53_051,
