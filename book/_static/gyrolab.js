@@ -100,7 +100,11 @@
     const mj = window.MathJax;
     // MathJax not started yet: its pageReady takes what shows by then
     if (!mj || !mj.startup || !mj.startup.promise || !mj.typesetPromise) return Promise.resolve();
-    mj.startup.promise = mj.startup.promise.then(() => mj.typesetPromise(shownMath(root)));
+    // (what is still TeX when its turn comes: a variant shown before, or at the page's start, is not typeset again)
+    mj.startup.promise = mj.startup.promise.then(() => {
+      const pending = shownMath(root).filter((m) => !m.querySelector("mjx-container"));
+      return pending.length ? mj.typesetPromise(pending) : undefined;
+    });
     return mj.startup.promise;
   }
 

@@ -377,12 +377,11 @@ def coning(f_con: float, alpha_arcmin: float, f_samp: float, periods: float = 50
     }
     cone = int(round(f_samp / f_con))  # steps a period, when f_samp is a multiple of f_con
     returns = (start.inv() * true[cone - 1 :: cone]).magnitude() if cone * f_con == f_samp else np.array([np.nan])
-    values = {
-        "Omega_con": Q_(Omega, "rad/s"),
-        "alpha_con": Q_(alpha, "rad"),
-        "h_step": Q_(h, "s"),
-        "gamma_step": Q_(Omega * h, "rad"),
-    }
+    # the formulas' side from the data alone, through the page's own chain Ω_кон, h, γ_h
+    values = {"alpha_con": Q_(alpha_arcmin, "arcmin")}
+    values["Omega_con"] = F.coning_angular_frequency.evaluate(f_con=Q_(f_con, "Hz"))
+    values["h_step"] = F.algorithm_step.evaluate(f_samp=Q_(f_samp, "Hz"))
+    values["gamma_step"] = F.coning_step_angle.evaluate(**values)
     return {
         "reading": float(one[:, 0].sum() / t[-1]),
         "drift_one": drifts["one"],
