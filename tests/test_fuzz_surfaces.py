@@ -26,6 +26,7 @@ import json
 import os
 import pathlib
 import pickle
+import re
 import subprocess
 import sys
 import tempfile
@@ -325,6 +326,21 @@ def _override_values():
     )
 
 
+@pytest.mark.parametrize(
+    "value, message",
+    [
+        (Q_(np.array([]), "rad"), "must be a single number, as the task's own value is; got shape (0,)"),
+        (Q_(np.array([1.0, 2.0]), ""), "must be a single number"),
+        (Q_(1e-320, "rad"), "whose reciprocal is finite, got"),
+        (Q_(2.0**512, "rad"), "cannot be evaluated at s ="),
+    ],
+)
+def test_an_override_hypothesis_found_is_refused_by_name(value, message):
+    """Task 4.2's distance ratio s (found by test_any_overrides): an empty array, a subnormal number, an overflow."""
+    with pytest.raises(ValueError, match=re.escape(message)):
+        get_task("4.2").solve("1", {"s": value})
+
+
 @settings(max_examples=250, deadline=timedelta(seconds=3), suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(OVERRIDE_TASKS + ("2.1",)), st.data())
 def test_any_overrides(task_id, data):
@@ -363,6 +379,7 @@ def test_any_overrides(task_id, data):
             "symbolic",
             "not a finite real number",
             "no default domain",
+            "cannot be evaluated",
         )
         return
     assert isinstance(solution, Solution) and solution.task_id == task_id

@@ -129,6 +129,15 @@ def test_every_course_formula_reads_as_mathematics(where, relation, formula):
     assert r"\tan" not in tex and "." not in re.sub(r"\\[a-zA-Z]+", "", tex).replace("...", ""), (where, tex)
 
 
+@pytest.mark.parametrize("function", [sp.asin, sp.acos, sp.atan, sp.acot, sp.tan, sp.cot])
+def test_every_trigonometric_function_is_typeset_by_its_ukrainian_name(function):
+    """sympy writes ``\\operatorname{acos}``, which a reader would see as «acos»; the book writes arccos, arctg."""
+    x = sp.Symbol("x")
+    tex = expressions.expression_latex(function(x / 2) ** 2 + function(x))
+    names = set(re.findall(r"\\(?:operatorname\{)?([a-z]+)", tex)) - {"left", "right", "frac"}
+    assert len(names) == 1 and names <= {"arcsin", "arccos", "arctg", "arcctg", "tg", "ctg"}, tex
+
+
 def test_the_syntax_check_finds_what_sympy_writes():
     f = next(f for f in course_formulas() if f.number == "4.9")
     planted = sp.sstr(sp.Eq(f.lhs, f.expr, evaluate=False))  # what the CLI printed before: «Eq(alpha_dot, -J_1*a**2*…)»

@@ -167,6 +167,8 @@ def change_text(ratio: float, decimals: int | None = None, significant: int = 3)
         return "Не зміниться"
     word = "Збільшиться" if ratio > 1 else "Зменшиться"
     factor = ratio if ratio > 1 else 1 / ratio
+    if not math.isfinite(factor):
+        raise ValueError(f"a ratio new/old must be a positive number whose reciprocal is finite, got {ratio!r}")
     if decimals is None:
         digits = max(significant - 1 - int(math.floor(math.log10(factor))), 0)
         text = f"{factor:.{digits}f}"

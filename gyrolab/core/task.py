@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Callable, Mapping
 
+import numpy as np
 import pint
 import sympy as sp
 
@@ -395,6 +396,12 @@ class Calculation:
             raise ValueError(
                 f"{where}{symbol}: domain {rule!r} is not one of {', '.join(DOMAIN_RULES)} or {ANY_FINITE!r}"
             )
+        if value is not own and np.shape(value.magnitude) != np.shape(own.magnitude):
+            shape = "a single number" if not np.shape(own.magnitude) else f"an array of shape {np.shape(own.magnitude)}"
+            raise ValueError(
+                f"{where}{symbol} = {_shown(value)} must be {shape}, as the task's own value is; got shape "
+                f"{np.shape(value.magnitude)}"
+            )
         if not all_finite(value):
             raise ValueError(f"{where}{symbol} = {_shown(value)} is not allowed: it needs a finite value{kind}")
         if rule != ANY_FINITE:
@@ -484,19 +491,38 @@ class Quantity:
     unit: str
 
 
+#: Who wrote a task's answer table (:attr:`AnswerTable.source`): the practicum, or gyrolab for its own tasks.
+ANSWER_SOURCES = ("practicum", "gyrolab")
+
+
 @dataclass(frozen=True)
 class AnswerTable:
     """Where a task's printed answers are: a data file, its key column, and the columns used.
 
     ``filename`` names a table of ``gyrolab/data`` or is a path (:func:`~gyrolab.core.tables.read_table`);
     ``variant_of_key`` maps the file's key to the task's variant id; ``row_key`` selects the rows for tasks
-    that share one file.
+    that share one file.  ``source`` says who wrote the answers: ``"practicum"`` (the book printed them) or
+    ``"gyrolab"`` (our own tasks beyond the practicum, whose answer table we keep), so a page never calls our own
+    answers the practicum's.
+
+    >>> AnswerTable("tasks_5_1.csv", "variant", source="ours")
+    Traceback (most recent call last):
+    ...
+    ValueError: the answers of tasks_5_1.csv: source must be one of 'practicum', 'gyrolab', got 'ours'
     """
 
     filename: object
     key_column: str
     row_key: tuple | None = None
     variant_of_key: Callable[[str], str] = staticmethod(lambda k: k)
+    source: str = "practicum"
+
+    def __post_init__(self):
+        if self.source not in ANSWER_SOURCES:
+            raise ValueError(
+                f"the answers of {self.filename}: source must be one of "
+                f"{', '.join(map(repr, ANSWER_SOURCES))}, got {self.source!r:.80}"
+            )
 
     def read(self, quantities) -> dict:
         table = read_table(self.filename)
@@ -624,6 +650,7 @@ class Task:
         answers=None,
         former_label: Callable[[dict], str] | None = None,
         figure: Callable[[Solution], Curves] | None = None,
+        answers_source: str = "practicum",
     ) -> "Task":
         """A task whose variants are the rows of its variant table (the ``variant`` column), read once.
 
@@ -644,6 +671,8 @@ class Task:
             ``former_label(row)``: the label a variant was shown under before (:attr:`former_labels`).
         figure : callable, optional
             ``figure(solution) -> Curves`` (:attr:`figure`).
+        answers_source : str
+            Who wrote the answers given by name or path (:attr:`AnswerTable.source`): ``"practicum"`` by default.
 
         Examples
         --------
@@ -664,7 +693,7 @@ class Task:
                     f"task {id}: answers must name a table of printed answers (a file name or a path) or be an "
                     f"AnswerTable, got {type(answers).__name__} {answers!r:.80}"
                 )
-            answers = AnswerTable(answers, key_column="variant")
+            answers = AnswerTable(answers, key_column="variant", source=answers_source)
         former = {former_label(row): row["variant"] for row in rows.rows} if former_label else {}
         return cls(
             id=id,

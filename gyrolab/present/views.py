@@ -59,6 +59,8 @@ __all__ = [
     "DefinitionComparison",
     "printed_unit_text",
     "STATUS_UK",
+    "ANSWERS_WORDS",
+    "answers_words",
     "erratum_anchor",
     "answer_text",
     "column_unit",
@@ -71,6 +73,35 @@ STATUS_UK = {
     "MISMATCH": "НЕ ЗБІГАЄТЬСЯ",
     "STALE ERRATUM": "ЗАСТАРІЛИЙ ЗАПИС ПОМИЛКИ",
 }
+
+
+#: How a page names a task's answer table, by who wrote it (:attr:`~gyrolab.core.task.AnswerTable.source`): its
+#: column beside ours, a comparison's title, one answer's, and the noun counted in a table's caption.  Our own tasks
+#: (chapter 5) are compared with the table of answers we keep, never called the practicum's.
+ANSWERS_WORDS = {
+    "practicum": {
+        "column": "практикум",
+        "title": "порівняння з відповідями практикуму",
+        "one": "Порівняння з відповіддю практикуму",
+        "counted": "надрукована відповідь",
+    },
+    "gyrolab": {
+        "column": "таблиця",
+        "title": "порівняння з таблицею відповідей розділу",
+        "one": "Порівняння з відповіддю з таблиці розділу",
+        "counted": "записана відповідь",
+    },
+}
+
+
+def answers_words(task: Task) -> dict:
+    """:data:`ANSWERS_WORDS` for the task's answer table (the practicum's when it has none).
+
+    >>> from gyrolab.course.registry import get_task
+    >>> answers_words(get_task("1.1"))["column"], answers_words(get_task("5.4"))["column"]
+    ('практикум', 'таблиця')
+    """
+    return ANSWERS_WORDS[task.answers.source if task.answers is not None else "practicum"]
 
 
 def printed_unit_text(unit: str) -> str:
@@ -293,10 +324,11 @@ class SolutionView(MarkdownView):
                 for q in self.task.quantities
                 if (c := self.comparisons.get(q.name)) is not None
             ]
+            words = answers_words(self.task)
             lines += [
-                "*Порівняння з відповіддю практикуму:*",
+                f"*{words['one']}:*",
                 "",
-                markdown_table(["величина", "наше", "практикум", "висновок"], rows),
+                markdown_table(["величина", "наше", words["column"], "висновок"], rows),
             ]
         return "\n".join(lines)
 
@@ -331,7 +363,7 @@ class SolutionView(MarkdownView):
                 symbol_tex = result_symbol(s, q.name)  # the answer by its symbol (ϑₘ), not its internal name (theta_m)
                 name = plain_text(f"${symbol_tex}$") if symbol_tex else plain_text(q.label_uk)
                 lines.append(
-                    f"  {name}: наше {answer_text(c, q.unit)}, практикум "
+                    f"  {name}: наше {answer_text(c, q.unit)}, {answers_words(self.task)['column']} "
                     f"{answer_text(c, q.unit, which='printed')} — {_status_text(c)}"
                 )
         return "\n".join(lines)
@@ -348,22 +380,25 @@ def _status_text(c: Comparison) -> str:
     return f"{STATUS_UK[c.status]}: {c.erratum.cause}" if c.erratum is not None else STATUS_UK[c.status]
 
 
-def comparison_summary(rows) -> str:
+def comparison_summary(rows, counted_as: str = "надрукована відповідь") -> str:
     """How many printed answers there are and how many agree with ours, in words that agree with the numbers:
     «54 надруковані відповіді, 42 збігаються з нашими, 12 помилок практикуму», «… жодна не збігається …» — a list of
-    counts, each agreeing with its number (never «12 — помилок практикуму»).
+    counts, each agreeing with its number (never «12 — помилок практикуму»).  ``counted_as`` is the noun counted
+    (:data:`ANSWERS_WORDS`: «записана відповідь» for our own tasks' table).
 
     >>> comparison_summary(["agrees"] * 21 + ["erratum"]), comparison_summary(["erratum"] * 2)
     ('22 надруковані відповіді, 21 збігається з нашими, 1 помилка практикуму', '2 надруковані відповіді, жодна не
     збігається з нашими, 2 помилки практикуму')
     >>> comparison_summary(["agrees"] * 42 + ["erratum"] * 12)
     '54 надруковані відповіді, 42 збігаються з нашими, 12 помилок практикуму'
+    >>> comparison_summary(["agrees"] * 18, "записана відповідь")
+    '18 записаних відповідей, 18 збігаються з нашими'
     """
     statuses = [getattr(r, "status", r) for r in rows]
     errata = sum(status == "erratum" for status in statuses)
     agree = sum(status == "agrees" for status in statuses)
     agreeing_part = f"{agree} {agreeing(agree, 'збігається')}" if agree else "жодна не збігається"
-    out = f"{counted(len(statuses), 'надрукована відповідь')}, {agreeing_part} з нашими"
+    out = f"{counted(len(statuses), counted_as)}, {agreeing_part} з нашими"
     return out + (f", {counted(errata, 'помилка практикуму')}" if errata else "")
 
 
@@ -383,10 +418,10 @@ class ComparisonTable(HtmlView):
         self.rows = verify_task(task) if strict else compare_task(task)
 
     def title(self) -> str:
-        return f"Задача {self.task.id}: порівняння з відповідями практикуму"
+        return f"Задача {self.task.id}: {answers_words(self.task)['title']}"
 
     def _columns(self):
-        return ["варіант", "величина", "практикум", "наше", "висновок"]
+        return ["варіант", "величина", answers_words(self.task)["column"], "наше", "висновок"]
 
     def _quantity_unit(self, name: str) -> str:
         return next((q.unit for q in self.task.quantities if q.name == name), "")
@@ -444,7 +479,7 @@ class ComparisonTable(HtmlView):
             )
             for q in quantities
         ]
-        sub = ["практикум", "наше"] * len(quantities)
+        sub = [answers_words(self.task)["column"], "наше"] * len(quantities)
         body = []
         for v in variants:
             cells = [cell(_variant_label(self.task, v), header=True)]
@@ -457,7 +492,7 @@ class ComparisonTable(HtmlView):
                 cells += [answer_text(c, unit, unit=False, which="printed"), self._ours_cell(c, unit)]
             body.append(row(cells))
         n_err = sum(c.status == "erratum" for c in self.rows)
-        caption = f"Задача {self.task.id}: {comparison_summary(self.rows)}" + (
+        caption = f"Задача {self.task.id}: {comparison_summary(self.rows, answers_words(self.task)['counted'])}" + (
             " (†, посилання на сторінку помилок)" if n_err else ""
         )
         return table([], body, caption=caption, class_="gl-compare", quote='"', header_rows=[head, sub])

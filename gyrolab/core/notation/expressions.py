@@ -45,6 +45,8 @@ _LATEX_FUNCTIONS = {
     r"\operatorname{atan}": r"\operatorname{arctg}",
     r"\operatorname{acot}": r"\operatorname{arcctg}",
     r"\arctan": r"\operatorname{arctg}",
+    r"\operatorname{asin}": r"\arcsin",
+    r"\operatorname{acos}": r"\arccos",
 }
 _LATEX_FUNCTION = re.compile("|".join(re.escape(k) + r"(?![A-Za-z])" for k in _LATEX_FUNCTIONS))
 #: sympy's function → how Ukrainian mathematics writes it in text.
@@ -68,6 +70,8 @@ def expression_latex(expr, symbol_names_: dict | None = None) -> str:
     >>> import sympy as sp
     >>> expression_latex(sp.Symbol("alpha_dot") + sp.cot(sp.Symbol("x")))
     '\\dot{\\alpha} + \\operatorname{ctg}{\\left(x \\right)}'
+    >>> expression_latex(sp.acos(sp.Symbol("x")) + sp.asin(sp.Symbol("y")) ** 2)
+    '\\arccos{\\left(x \\right)} + \\arcsin^{2}{\\left(y \\right)}'
     """
     names = symbol_names(expr)
     if symbol_names_:

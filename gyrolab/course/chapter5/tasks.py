@@ -120,6 +120,7 @@ TASKS = (
             Quantity("alpha_d", "похибка від загасання", "arcmin"),
         ),
         answers="tasks_5_1.csv",
+        answers_source="gyrolab",
         label=lambda r: f"{r['variant']}: φ = {r['varphi']}°, ε = {r['epsilon_d']}",
     ),
     Task.from_table(
@@ -132,6 +133,7 @@ TASKS = (
             Quantity("alpha_I", "балістична девіація першого роду", "arcmin"),
         ),
         answers="tasks_5_2.csv",
+        answers_source="gyrolab",
     ),
     Task.from_table(
         "5.3",
@@ -144,6 +146,7 @@ TASKS = (
             Quantity("theta", "кут виходу", "deg"),
         ),
         answers="tasks_5_3.csv",
+        answers_source="gyrolab",
     ),
     Task.from_table(
         "5.4",
@@ -156,5 +159,6 @@ TASKS = (
             Quantity("epsilon_2", "дрейф алгоритму з двома приростами на крок", "deg/h"),
         ),
         answers="tasks_5_4.csv",
+        answers_source="gyrolab",
     ),
 )

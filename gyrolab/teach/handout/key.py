@@ -93,6 +93,8 @@ def _answer_cells(task: Task, variant: str, a: Answer) -> tuple[str, ...]:
         ours = spreadsheet_number(a.ours_text, scale)
         printed = spreadsheet_number(a.printed_text, scale) if isinstance(a.printed, PrintedNumber) else a.printed_text
         unit = reader_unit(base, a.quantity_unit)
+    if not a.from_practicum:  # our own task (chapter 5): the practicum printed no answer
+        printed = ""
     cause = a.erratum.cause if a.erratum is not None else ""
     task_text = task_cell(task.id)  # «задача 2.12»: a bare «2.12» a spreadsheet would read as a date
     return (task_text, variant_value(variant, variant_label(task, variant)), a.caption, ours, unit, printed, cause)
@@ -189,6 +191,8 @@ def _key_cells(a: Answer) -> str:
     else:
         ours = html.escape(a.ours_text)
         printed = html.escape(a.printed_text)
+    if not a.from_practicum:  # our own task (chapter 5): the practicum printed no answer
+        printed = "—"
     if a.erratum is not None:
         printed = f'<span class="erratum">{printed} † {html.escape(a.erratum.cause)}</span>'
     return f"<td>{a.caption_html}</td><td>{ours}</td><td>{printed}</td>"
@@ -203,8 +207,8 @@ def key_html(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[s
     yield (
         f"<h1>Ключ відповідей (для викладача)</h1>\n<p>Задачі: {html.escape(tasks)}; зерно генератора (--seed): "
         f"{html.escape(str(assignment.seed))}; у списку групи {counted(len(assignment.students), 'студент')}. «У "
-        "практикумі» — відповідь, надрукована в практикумі; † — помилка практикуму (поруч — її причина), правильна "
-        "відповідь — наша.</p>\n"
+        "практикумі» — відповідь, надрукована в практикумі («—» у задач, яких у практикумі немає); † — помилка "
+        "практикуму (поруч — її причина), правильна відповідь — наша.</p>\n"
     )
     for j, task in enumerate(assignment.tasks):
         yield (

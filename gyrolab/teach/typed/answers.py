@@ -96,6 +96,9 @@ class Answer:
         The answer's symbol in TeX (``"\\theta_{m}"``: the left-hand side of the formula that gave it), or ``""``.
     quantity_unit : str
         The task quantity's own unit (``"J"``), which the caption names; ``""`` for words and expressions.
+    printed_by : str
+        Who wrote :attr:`printed` (:attr:`~gyrolab.core.task.AnswerTable.source`): ``"practicum"``, or ``"gyrolab"``
+        for our own tasks, whose answers the practicum never printed.
     """
 
     task: str
@@ -109,6 +112,12 @@ class Answer:
     erratum: Erratum | None = None
     symbol: str = ""
     quantity_unit: str = ""
+    printed_by: str = "practicum"
+
+    @property
+    def from_practicum(self) -> bool:
+        """Whether :attr:`printed` is the practicum's (not our own table's, chapter 5)."""
+        return self.printed_by == "practicum"
 
     @cached_property
     def ours_text(self) -> str:
@@ -174,6 +183,7 @@ def _quantity_answers(task: Task, solution: Solution) -> list[Answer]:
                 c.erratum if c is not None and not c.agrees else None,
                 symbol=result_symbol(solution, q.name) if kind == "number" else "",
                 quantity_unit=q.unit if kind == "number" else "",
+                printed_by=task.answers.source if task.answers is not None else "practicum",
             )
         )
     return answers

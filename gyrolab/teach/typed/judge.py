@@ -206,14 +206,15 @@ def example_unit(answer: Answer) -> str:
 
 
 def _precision_text(answer: Answer, reference_: PrintedNumber, significant: int) -> str:
-    """«точність — 3 значущі цифри», «точність — 1 Гц, як у відповіді практикуму»."""
+    """«точність — 3 значущі цифри», «точність — 1 Гц, як у відповіді практикуму» (our own task's: «…, як у записаній
+    відповіді»)."""
     if not isinstance(answer.printed, PrintedNumber):
         return f"точність — {counted(significant, 'значуща цифра')}"
     step = reference_.ulp * unit_quantity(answer.unit)
     shown = reader_quantity(
         significant_text(float(step.magnitude), 1, trim=True), str(step.units), answer.quantity_unit
     )
-    return f"точність — {shown}, як у відповіді практикуму"
+    return f"точність — {shown}, як у {'відповіді практикуму' if answer.from_practicum else 'записаній відповіді'}"
 
 
 def _judge_number(answer: Answer, text: str, significant: int, others) -> CheckResult:
