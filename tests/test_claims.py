@@ -26,6 +26,7 @@ from gyrolab.core.invariants import InvariantError
 from gyrolab.core.units import Q_
 from gyrolab.course.claims import CLAIMS as MODEL_CLAIMS
 from gyrolab.course.confirmations.chapter4 import confirm_4_20
+from gyrolab.course.formulas import course_formulas
 from gyrolab.present.claims import CLAIMS as ANIMATION_CLAIMS
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
@@ -97,6 +98,14 @@ def _doctored(real, **changes):
         return out
 
     return fake
+
+
+def _within_the_curve(out, *args, **kwargs):
+    """The compass's swing clipped to α₀e^{−ζω₀t}: a motion that never leaves the curve."""
+    f, t = out["formulas"], np.array(out["t"])
+    dev = np.array(out["alpha"]) - out["alpha_eq"]
+    curve = abs(dev[0]) * np.exp(-f["zeta"] * f["omega_0"] * t)
+    return tuple(out["alpha_eq"] + np.sign(dev) * np.minimum(np.abs(dev), curve))
 
 
 def _row(formula, model, **more):
@@ -410,7 +419,26 @@ PLANTED.update(
             "_settling",
             _doctored(cb._settling, settling=lambda out, *a, **k: 1.01 * out["formulas"]["settling"]),
         ),
-        "5-settles-in-hours": (cb, "_settling", _doctored(cb._settling, settling=5 * 3600.0)),
+        "5-settles-in-hours": (cb, "_settling", _doctored(cb._settling, settling=2.5 * 3600.0)),
+        "5-extremes-on-envelope": (
+            cb,
+            "_settling",
+            _doctored(
+                cb._settling, formulas=lambda out, *a, **k: {**out["formulas"], "zeta": 1.2 * out["formulas"]["zeta"]}
+            ),
+        ),
+        "5-outside-between": (cb, "_settling", _doctored(cb._settling, alpha=_within_the_curve)),
+        "5-later-other-zeta": (cb, "_OTHER_EPSILONS", (0.03,)),
+        "5-integrating-ramp-lag": (
+            cb,
+            "_ramp",
+            _doctored(cb._ramp, theta=lambda out, *a, **k: tuple(0.5 * x for x in out["theta"])),
+        ),
+        "5-period-near-schuler": (
+            cb,
+            "_settling",
+            _doctored(cb._settling, period=lambda out, *a, **k: 1.002 * out["period"]),
+        ),
         "5-damping-error": (cb, "_latitudes", lambda: tuple((lat, -m, f) for lat, m, f in c2.__dict__["_real_lat"]())),
         "5-schuler-straight": (cb, "_manoeuvre", _doctored(cb._manoeuvre, largest=lambda out, *a: 0.3 * _step(out))),
         "4-schuler-no-first-kind": (
@@ -447,6 +475,9 @@ PLANTED.update(
     }
 )
 
+#: 4.17: a pendulum whose dead zone does not depend on gravity (friction held by no weight).
+PLANTED["4-constant-friction"] = (c4, "_dead_zone", lambda moment, m, g, l: moment / (m * l))
+
 #: Errata cards checked by the words their proof computes: a proof that computes nothing plants the contradiction.
 PLANTED.update({c.id: (ce, "_proof", lambda e: "") for c in ce.CLAIMS if c.id not in PLANTED})
 
@@ -464,6 +495,11 @@ PLANTED_ARGUMENTS = {
     ),
     "4-schuler-density": (c4._schuler_density_only, {"outside": False}),
     "4-displacement-not-along-force": (c4._displacement_not_along_force, {"isotropic": True}),
+    "4-coulomb-friction": (c4._friction_cases, {"coulomb": False}),
+    "4-only-drift-angle-grows": (
+        c4._only_the_drift_angle_grows,
+        {"formulas": (*c4.sensing.MOTION_PARAMETERS, *(f for f in course_formulas() if f.symbol == "theta"))},
+    ),
     "4-each-component-doubles": (
         c4._each_component_doubles,
         {"formula": SimpleNamespace(parameters=_LINEAR_LAW, expr=sum(_LINEAR_LAW))},

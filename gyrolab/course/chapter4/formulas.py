@@ -35,7 +35,7 @@ import sympy as sp
 from gyrolab.core.formula import Formula
 from gyrolab.course.chapter2.formulas import nutation_frequency, spin_momentum, spin_rate
 
-__all__ = ["FORMULAS"]
+__all__ = ["FORMULAS", "MOTION_PARAMETERS"]
 
 H, J, J_e, m, g_pl, l, c, u, M, K, h, omega = sp.symbols("H J J_e m g_pl l c u M K h omega")
 J_ep, beta_s, A, J_1, J_2, J_3 = sp.symbols("{J'_e} beta^* A J_1 J_2 J_3")  # braces: J'_e² must typeset
@@ -437,6 +437,10 @@ FORMULAS = (
     overload_amplitude,
     intercardinal_error,
 )
+
+#: §4.2's list «Параметри руху чутливих елементів»: the constant errors and mean drift rates (4.9)–(4.22), with the
+#: Schuler frequency and the overload amplitude they use — the formulas of FORMULAS from the Magnus drift on.
+MOTION_PARAMETERS = FORMULAS[FORMULAS.index(magnus_drift) :]
 
 #: The unit of every symbol the formulas use (the text's definitions), for dimension checks.
 SYMBOL_UNITS = {

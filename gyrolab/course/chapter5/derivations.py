@@ -153,7 +153,7 @@ def derive_settling_compass() -> Derivation:
     first = F.first_kind_deviation.expr.xreplace({v: k for k, v in to_formula.items()}).subs(F.Delta_V, dV)
     d.step(r"за короткий маневр вісь повертається на $\Delta\alpha$", sp.Eq(sp.Symbol(r"\Delta\alpha"), jump_a))
     d.step(
-        r"перебіг за нову рівновагу — балістична девіація першого роду",
+        r"нова рівновага мінус положення осі після маневру — балістична девіація першого роду",
         sp.Eq(sp.Symbol(r"\alpha_{\mathrm{I}}"), first),
         check=sp.Eq(first, -(jump_a - shift * dV)),
     )

@@ -119,7 +119,7 @@ first_kind_deviation = Formula(
     "alpha_I",
     Delta_V * (m * l / H - 1 / (R_pl * _W)),
     "arcmin",
-    description_uk="балістична девіація першого роду (перебіг осі за нову рівновагу після маневру)",
+    description_uk="балістична девіація першого роду (нова рівновага мінус положення осі одразу після маневру)",
     domain=(("H", "positive"), ("m", "positive"), ("l", "positive"), ("R_pl", "positive"), *_PLANET),
     condition_uk="маневр значно коротший за період компаса, без загасання",
     section="5.2",

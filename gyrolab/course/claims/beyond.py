@@ -64,20 +64,75 @@ def _factor_constant() -> str:
 
 
 def _settling_formula_longer() -> str:
-    r = _settling()
-    f = r["formulas"]
-    half = math.pi / f["omega_d"]
+    """Both compasses of the page's table settle sooner than the formula says, by less than a half swing."""
+    out = []
+    for schuler in (False, True):
+        r = _settling(schuler=schuler)
+        f = r["formulas"]
+        half = math.pi / f["omega_d"]
+        check(
+            r["settling"] < f["settling"],
+            f"the run settles in {r['settling']:.4g} s, the envelope's {f['settling']:.4g} s",
+        )
+        check(f["settling"] - r["settling"] < half, "the envelope's settling time is more than a half swing longer")
+        out.append(f"{r['settling'] / 3600:.3f} h against the formula's {f['settling'] / 3600:.3f} h")
+    return "settled at " + "; ".join(out)
+
+
+def _envelope_ratio(run: dict) -> tuple[np.ndarray, np.ndarray]:
+    """|α − α*| of a run over the curve α₀e^{−ζω₀t} the formula counts the settling time by: at each sample, and at
+    the extremes of the swing."""
+    f, t = run["formulas"], np.array(run["t"])
+    dev = np.abs(np.array(run["alpha"]) - run["alpha_eq"])
+    ratio = dev / (dev[0] * np.exp(-f["zeta"] * f["omega_0"] * t))
+    inner = (dev[1:-1] >= dev[:-2]) & (dev[1:-1] >= dev[2:]) & (dev[1:-1] > 1e-3 * dev[0])
+    return ratio, ratio[1:-1][inner]
+
+
+def _extremes_on_envelope() -> str:
+    """The swing's largest deviations lie on α₀e^{−ζω₀t} (the swing starts at one)."""
+    ratio, at_extremes = _envelope_ratio(_settling())
+    off = float(np.max(np.abs(at_extremes - 1)))
+    check(len(at_extremes) >= 4 and off < 5e-3, f"the extremes lie {off:.3g} off the curve")
+    return f"{len(at_extremes)} extremes within {off:.1e} of α₀e^(−ζω₀t)"
+
+
+def _outside_between_extremes() -> str:
+    """Between the extremes |α − α*| rises above the curve, by up to 1/√(1 − ζ²)."""
+    run = _settling()
+    ratio, _ = _envelope_ratio(run)
+    zeta = run["formulas"]["zeta"]
+    bound = 1 / math.sqrt(1 - zeta**2)
+    largest = float(np.max(ratio[np.array(run["t"]) < run["settling"]]))
     check(
-        r["settling"] < f["settling"], f"the run settles in {r['settling']:.4g} s, the envelope's {f['settling']:.4g} s"
+        1 < largest <= bound * (1 + 5e-3) and largest > 1 + 0.9 * (bound - 1),
+        f"|α − α*| reaches {largest:.5g} of the curve",
     )
-    check(f["settling"] - r["settling"] < half, "the envelope's settling time is more than a half swing longer")
-    return f"settled at {r['settling'] / 3600:.3f} h; the envelope gives {f['settling'] / 3600:.3f} h"
+    return f"|α − α*| up to {largest:.5f} of the curve; 1/√(1 − ζ²) = {bound:.5f} (ζ = {zeta:.4f})"
+
+
+#: Dampers that give the Schuler-tuned compass a ζ of 0,10…0,20 (ε_д = 0,03 gives 0,36).
+_OTHER_EPSILONS = (0.008, 0.010, 0.012, 0.013, 0.014, 0.016)
+
+
+def _later_for_other_zeta() -> str:
+    """For another damper, the motion may settle later than the formula: the last 5 % extreme falls after t_з."""
+    H = B.compass()["H_Sh"]
+    later = []
+    for epsilon in _OTHER_EPSILONS:
+        r = B.settling(H, epsilon, periods=5.0)
+        if r["settling"] > r["formulas"]["settling"]:
+            later.append((r["formulas"]["zeta"], r["settling"] / r["formulas"]["settling"]))
+    check(bool(later), f"every damper of {_OTHER_EPSILONS} settles before the formula's time")
+    return "later than the formula at " + ", ".join(f"ζ = {z:.3f} (× {k:.3f})" for z, k in later)
 
 
 def _settles_in_hours() -> str:
+    latitude = math.degrees(B.compass()["varphi"])
     hours = _settling()["settling"] / 3600
-    check(1 < hours < 3, f"the Schuler compass with the damper settles in {hours:.3g} h")
-    return f"{hours:.3f} h"
+    check(abs(latitude - 45) < 1e-9, f"the page's compass is at {latitude:.4g}°, not 45°")
+    check(hours < 2, f"the Schuler compass with the damper settles in {hours:.3g} h")
+    return f"{hours:.3f} h at {latitude:g}°"
 
 
 def _error_east_grows() -> str:
@@ -127,6 +182,39 @@ def _integrating_lag() -> str:
     expected = r["gain"] * rate * r["tau"]
     check(abs(lag / expected - 1) < 1e-3, f"the lag is {lag:.4g} rad, (H/D)ωτ = {expected:.4g} rad")
     return f"lag {lag:.5g} rad against (H/D)ωτ = {expected:.5g} rad at 10τ"
+
+
+def _ramp() -> dict:
+    """The floated gyro after a ramp of input rate, ω = k·t (k = 0,01 рад/с²), over 10 time constants."""
+    return B.integrating_response("ramp", 0.01)
+
+
+def _integrating_ramp_lag() -> str:
+    """Under a ramp ω = k·t the lag behind (H/D)∫ω dt is (H/D)τ(ω − ω̇τ): it grows with ω."""
+    r = _ramp()
+    k, tau, gain = 0.01, r["tau"], r["gain"]
+    lags = []
+    for i in (-201, -1):  # at 5τ and 10τ
+        t, theta = r["t"][i], r["theta"][i]
+        lag = gain * k * t**2 / 2 - theta
+        expected = gain * tau * (k * t - k * tau)
+        check(abs(lag / expected - 1) < 1e-2, f"at t = {t:.4g} s the lag is {lag:.4g} rad, not {expected:.4g} rad")
+        lags.append(lag)
+    check(lags[1] > 1.5 * lags[0], f"the lag does not grow: {lags}")
+    return f"lag {lags[0]:.4g} rad at 5τ, {lags[1]:.4g} rad at 10τ: (H/D)τ(ω − ω̇τ)"
+
+
+def _period_near_schuler() -> str:
+    """The Schuler-tuned compass without the damper swings with ω₀² = g/R + (ω cos φ)²: a little faster than Schuler's
+    2π√(R/g)."""
+    c = B.compass()
+    run = _settling(damper=False)
+    schuler = 2 * math.pi * math.sqrt(c["R"] / c["g"])
+    exact = 2 * math.pi / math.sqrt(c["g"] / c["R"] + (c["omega"] * math.cos(c["varphi"])) ** 2)
+    check(run["period"] < schuler, f"the period {run['period']:.6g} s is not shorter than Schuler's {schuler:.6g} s")
+    check(abs(run["period"] / exact - 1) < 2e-4, f"the period {run['period']:.6g} s is not 2π/ω₀ = {exact:.6g} s")
+    check(1 - run["period"] / schuler < 5e-3, f"the period is {1 - run['period'] / schuler:.3g} shorter than Schuler's")
+    return f"{run['period'] / 60:.3f} min against Schuler's {schuler / 60:.3f} min (2π/ω₀ = {exact / 60:.3f} min)"
 
 
 def _rate_gyro_settles() -> str:
@@ -183,8 +271,19 @@ CLAIMS = tuple(
     for claim_id, words, check_ in (
         ("5-spiral", "вісь описує спіраль, що сходиться до рівноваги, а не еліпс", _spiral),
         ("5-factor-constant", "сусідніх відхилень однакове для кожного півколивання", _factor_constant),
-        ("5-settling-envelope", "дає час заспокоєння трохи більшим, ніж моделювання", _settling_formula_longer),
-        ("5-settles-in-hours", "заспокоюється за одну–три години", _settles_in_hours),
+        (
+            "5-settling-envelope",
+            "Для обох приладів таблиці формула дає час заспокоєння трохи більшим, ніж моделювання",
+            _settling_formula_longer,
+        ),
+        ("5-extremes-on-envelope", "найбільші відхилення лежать на кривій", _extremes_on_envelope),
+        ("5-outside-between", "кут ненадовго виходить за цю криву", _outside_between_extremes),
+        ("5-later-other-zeta", "моделювання може дати й трохи більший час", _later_for_other_zeta),
+        (
+            "5-settles-in-hours",
+            "На широті 45° налаштований на період Шулера компас з цим демпфером заспокоюється менш ніж за дві години",
+            _settles_in_hours,
+        ),
         (
             "5-damping-error",
             "осі зміщена на схід від меридіана, тим більше, чим більша широта, а на екваторі зміщення немає",
@@ -202,6 +301,8 @@ CLAIMS = tuple(
             "відстає від $(H/D)\\int\\omega\\,dt$ на сталий кут $(H/D)\\omega\\tau$",
             _integrating_lag,
         ),
+        ("5-integrating-ramp-lag", "за змінної — на $(H/D)\\tau(\\omega - \\dot\\omega\\tau)$", _integrating_ramp_lag),
+        ("5-period-near-schuler", "лише трохи коротший за період Шулера", _period_near_schuler),
         (
             "5-coning-reading",
             "показує сталу кутову швидкість, хоча тіло навколо цієї осі в середньому не повертається",

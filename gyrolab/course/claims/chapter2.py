@@ -83,14 +83,22 @@ def _step_apex() -> str:
 
 def _precession_rate_correction() -> str:
     """Started at the law's rate, the full equations precess at a rate off by −(ω_pr/λ)·sin β₀: a slow effect the law
-    drops, of order ω_pr/λ (the sign: slower when the moment pulls the axis toward the precession axis)."""
+    drops, of order ω_pr/λ (the sign: slower when the moment pulls the axis toward the precession axis).  The third
+    angle is the Earth's of confirmation 2.14 (β₀ = 90° − 23,44°), whose note «відрізняються від закону прецесії на
+    ωₚᵣ/λ ≈ 1·10⁻⁷» states this law where its 10⁻⁷ is below what the run resolves."""
     out = []
-    for beta0 in (math.pi / 6, math.pi / 2 - math.radians(5.15)):
+    for beta0 in (math.pi / 6, math.pi / 2 - math.radians(5.15), math.pi / 2 - math.radians(23.44)):
         r = steady_precession(1.0, 0.5, 100.0, beta0, 1.0)
         eps = abs(r["rate_formula"]) / r["lambda"]
         off = r["rate"] / r["rate_formula"] - 1
         check(abs(off / (-eps * math.sin(beta0)) - 1) < 0.05, f"β₀ = {beta0:.4f}: rate off by {off:.3g}, not −ε sin β₀")
         out.append(f"{off:.3e} against −ε sin β₀ = {-eps * math.sin(beta0):.3e}")
+    # the axis perpendicular to the precession axis (β₀ = 0, task 2.13's case): no first-order correction
+    r = steady_precession(1.0, 0.5, 100.0, 0.0, 1.0)
+    eps = abs(r["rate_formula"]) / r["lambda"]
+    off = r["rate"] / r["rate_formula"] - 1
+    check(abs(off) < 3 * eps**2, f"β₀ = 0: rate off by {off:.3g}, not of second order in ε = {eps:.3g}")
+    out.append(f"at β₀ = 0 {off:.2e} = {off / eps**2:.3g} ε²")
     return "the precession rate of the full equations is off the law's by " + "; ".join(out)
 
 
@@ -503,7 +511,7 @@ CLAIMS = tuple(
         ("2-nutation-small", "амплітуда яких для швидкого гіроскопа мала", _nutation_small),
         (
             "2-precession-rate-correction",
-            "поправку порядку $\\omega_{pr}/\\lambda$ до швидкості усталеної прецесії",
+            "поправку порядку $(\\omega_{pr}/\\lambda)\\cos\\theta$ до швидкості усталеної прецесії",
             _precession_rate_correction,
         ),
         ("2-magnus-drift", "віковий дрейф, який спричиняє сама нутація", _magnus_drift),

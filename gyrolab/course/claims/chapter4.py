@@ -25,6 +25,7 @@ from scipy.optimize import brentq, minimize_scalar
 
 from gyrolab.core.claim import Claim
 from gyrolab.core.invariants import check
+from gyrolab.core.units import ureg
 from gyrolab.course.chapter4 import formulas as sensing
 from gyrolab.course.chapter4.tasks import planet_angular_rate, reference_instrument
 from gyrolab.course.confirmations.chapter4 import (
@@ -382,6 +383,59 @@ def _compass_periods() -> str:
     return f"Moon/Earth period ratio: model {row.model:.6g}, (4.8) {row.formula:.6g} (+{excess:.2e})"
 
 
+def _dead_zone(friction_moment: float, m: float, g: float, l: float) -> float:
+    """The widest tilt friction still holds a pendulum at: the full pendulous moment mgl·sin δ equals the friction
+    moment (found by root finding, not the small-angle formula δ = M_f/(mgl) of task 4.17)."""
+    return brentq(lambda d: m * g * l * math.sin(d) - friction_moment, 0.0, math.pi / 2, xtol=1e-15, rtol=1e-14)
+
+
+def _friction_cases(coulomb: bool = True) -> str:
+    """4.17: a constant friction moment widens the dead zone g/g′ times on the Moon; a Coulomb one (∝ the load mg)
+    leaves it as it is.  ``coulomb=False`` plants the other law: a «Coulomb» moment that does not follow the load."""
+    p = _instrument()
+    m, l, g_earth = p["m"], p["l"], p["g"]
+    g_moon = get_planet("moon").gravity.to("m/s^2").magnitude
+    constant = 1e-3 * m * g_earth * l  # a friction moment of 10⁻³ of the pendulous moment on the Earth
+    ratio_constant = _dead_zone(constant, m, g_moon, l) / _dead_zone(constant, m, g_earth, l)
+    k = constant / (m * g_earth)  # M_f = f·r·mg, the same on the Earth
+    coulomb_moon = k * m * g_moon if coulomb else constant
+    ratio_coulomb = _dead_zone(coulomb_moon, m, g_moon, l) / _dead_zone(constant, m, g_earth, l)
+    neglected = _dead_zone(constant, m, g_moon, l) ** 2  # the small-angle formula's first neglected term, δ²/6
+    check(
+        abs(ratio_constant / (g_earth / g_moon) - 1) < neglected,
+        f"constant friction: the dead zone grows {ratio_constant:.6g} times, not g/g′ = {g_earth / g_moon:.6g}",
+    )
+    check(abs(ratio_coulomb - 1) < 1e-9, f"Coulomb friction: the dead zone changes {ratio_coulomb:.6g} times")
+    results = get_task("4.17").solve("1").results
+    task_constant, task_coulomb = (results[name].to("").magnitude for name in ("delta", "delta_coulomb"))
+    check(
+        abs(task_constant / (g_earth / g_moon) - 1) < 1e-9 and abs(task_coulomb - 1) < 1e-12,
+        f"task 4.17's ratios {task_constant:.6g}, {task_coulomb:.6g} are not g/g′ and 1",
+    )
+    return (
+        f"mgl·sin δ = M_f on the Moon against the Earth: constant M_f {ratio_constant:.6g} times "
+        f"(g/g′ = {g_earth / g_moon:.6g}), M_f ∝ mg {ratio_coulomb:.12g} times"
+    )
+
+
+def _only_the_drift_angle_grows(formulas=None) -> str:
+    """§4.2: every error listed is constant and every drift a mean rate — none depends on time; what grows with time
+    is only the angle α̇·t that a drift turns the axis by.  ``formulas`` plants another list."""
+    listed = sensing.MOTION_PARAMETERS if formulas is None else formulas
+    t = sp.Symbol("t")
+    timed = [f.number for f in listed if t in f.expr.free_symbols or any(s.name == "t" for s in f.parameters)]
+    check(not timed, f"({', '.join(timed)}) depend on the time t")
+    drifts = [f for f in listed if "дрейф" in f.description_uk]
+    rates = [
+        f.number for f in drifts if ureg.Quantity(1, f.unit).dimensionality == ureg.Quantity(1, "1/s").dimensionality
+    ]
+    check(drifts and len(rates) == len(drifts), f"a drift of the list is not a rate: {[f.number for f in drifts]}")
+    return (
+        f"{len(listed)} formulas, none of the time t; the {len(drifts)} drifts ({', '.join(dict.fromkeys(rates))}) are "
+        "rates, whose angle grows as α̇·t"
+    )
+
+
 def _linear_overstates() -> str:
     row = confirm_4_10().checks[0]
     over = abs(row.formula) / abs(row.model) - 1
@@ -735,6 +789,13 @@ CLAIMS = tuple(
             _compass_periods,
         ),
         ("4-vibration-quarter", "виведення дає в знаменнику 4, а не 2", _vibration_quarter),
+        (
+            "4-only-drift-angle-grows",
+            "з часом накопичується лише кут, на який через дрейф відходить вісь",
+            _only_the_drift_angle_grows,
+        ),
+        ("4-constant-friction", "похибка зростає в $g_\\text{pl}/g'_\\text{pl}$ разів", _friction_cases),
+        ("4-coulomb-friction", "обидва моменти зменшуються однаково і похибка не змінюється", _friction_cases),
         ("4-product-at-45", "цей добуток найбільший, коли вібрація напрямлена під 45° до обох осей", _product_at_45),
         (
             "4-overload-no-planet",
