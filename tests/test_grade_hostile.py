@@ -12,7 +12,7 @@ from test_grade import answer_output, make_record, notebook, put, right_answers
 
 from gyrolab.teach.formats.practical import MAX_TYPED
 from gyrolab.teach.grading.grade import grade_submissions
-from gyrolab.teach.grading.gradebook import write_gradebook
+from gyrolab.teach.grading.gradebook import gradebook_html, write_gradebook
 from gyrolab.teach.grading.model import MAX_PROBLEMS_PER_FILE
 
 SCRIPT = "<script>alert('x')</script>"
@@ -356,7 +356,14 @@ def test_a_classmates_copy_with_more_wrong_answers_never_displaces_their_own_not
     assert conflict.startswith("конфлікт: за метаданими це блокнот Мельник Петро (KV-02), а ") and (
         "належить Коваль Анна (KV-01) — не оцінено ні для кого" in conflict
     )
-    assert book.notebooks == 2 and book.answered == 2 and [s.submitted for s in book.students] == [False, True]
+    # the copy is read but held: it is not among the notebooks with an answer that were graded
+    assert (book.notebooks, book.answered, book.held) == (2, 1, 1)
+    assert [s.submitted for s in book.students] == [False, True]
+    page = "".join(gradebook_html(book))
+    assert (
+        "з них із хоча б однією відповіддю — 1; не оцінено ні для кого (конфлікт власника чи Ваше рішення --owner) — 1"
+        in page
+    )
 
 
 def test_a_copy_in_a_flat_folder_beside_the_students_own_folder_is_not_graded(setup):
@@ -379,3 +386,38 @@ def test_a_moodle_folder_naming_nobody_of_the_list_grades_nobody_and_says_so(set
     assert "а тека Moodle «Хтось Чужий_77_assignsubmission_file_» належить когось поза списком групи" in reason(
         book, "Хтось Чужий_77_assignsubmission_file_/chapter2.ipynb"
     )
+
+
+TEAM_1, TEAM_2 = "Бригада 1_301_assignsubmission_file_", "Бригада 2_302_assignsubmission_file_"
+
+
+def test_moodles_team_folders_grade_nobody_and_say_how_unless_told_they_are_teams(setup):
+    """Moodle's team submissions: a folder per team (mod/assign/classes/downloader.php: the group's name and id), its
+    members' notebooks inside. Read as participants' folders they name nobody; with teams=True each notebook is
+    graded for the student its metadata name, and no feedback is written for Moodle."""
+    record, subs, tmp_path = setup
+    _put_right(subs, f"{TEAM_1}/chapter2.ipynb", record, 1)
+    _put_right(subs, f"{TEAM_1}/Мельник/chapter2.ipynb", record, 2)
+    alone = grade_submissions(subs, record)
+    assert [s.total for s in alone.students] == [0, 0]
+    assert "якщо подання в Moodle командні (теки названо за командами), додайте --teams" in reason(alone, TEAM_1)
+    book = grade_submissions(subs, record, teams=True)
+    assert [s.total for s in book.students] == [2, 2] and book.teams and not book.participants
+    assert not [p for p in book.problems if TEAM_1 in p.source]
+    page = "".join(gradebook_html(book))
+    assert "Подання командні (--teams)" in page and "Відгуків для Moodle не записано" in page
+    written = write_gradebook(book, tmp_path / "out", subs)
+    assert not (tmp_path / "out" / "відгуки-Moodle.zip").exists(), written
+
+
+def test_a_copy_in_another_teams_folder_is_not_preferred_to_the_students_own(setup):
+    """A team can hand in anyone's notebook: a copy of KV-02's with every answer wrong, in another team's folder, and
+    KV-02's own in theirs — neither path names the student, so neither is graded until the teacher decides."""
+    record, subs, tmp_path = setup
+    _put_right(subs, f"{TEAM_1}/chapter2.ipynb", record, 2)
+    put(subs, f"{TEAM_2}/chapter2.ipynb", _wrong_everywhere(record, 2))
+    book = grade_submissions(subs, record, teams=True)
+    assert book.students[1].total == 0 and not book.students[1].sources
+    assert any(p.source.startswith((TEAM_1, TEAM_2)) for p in book.problems)
+    decided = grade_submissions(subs, record, owners=[f"{TEAM_2}/chapter2.ipynb=-"], teams=True)
+    assert decided.students[1].total == 2 and decided.students[1].sources == (f"{TEAM_1}/chapter2.ipynb",)

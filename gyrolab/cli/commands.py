@@ -13,7 +13,7 @@
   ``DIR/для_викладача`` (:mod:`gyrolab.teach.handout.folder`);
 * ``student-edition --out DIR [--overwrite]`` — the chapter notebooks without worked
   solutions, with self-checks (:mod:`gyrolab.teach.passes.student_edition`);
-* ``grade SUBMISSIONS --assignment DIR --out DIR [--answers FORM.csv] [--owner FILE=ID] [--overwrite]`` — the
+* ``grade SUBMISSIONS --assignment DIR --out DIR [--answers FORM.csv] [--owner FILE=ID] [--teams] [--overwrite]`` — the
   submitted personal notebooks (a folder, or Moodle's «Download all submissions» zip) and answer forms judged
   against the assignment (:mod:`gyrolab.teach.grading.grade`): ``gradebook.csv`` (for Moodle's import),
   ``gradebook-answers.csv``, ``gradebook.html``, a feedback file per student and, for Moodle's submissions, the
@@ -327,6 +327,12 @@ def build_parser() -> argparse.ArgumentParser:
         "його для цього студента, хоч шлях і називає іншого; ФАЙЛ=- — не оцінювати ні для кого; замість файлу можна "
         "назвати теку (теку Moodle, ПІБ у якій не такі, як у списку) — для всіх файлів у ній; параметр можна "
         "повторювати",
+    )
+    grade.add_argument(
+        "--teams",
+        action="store_true",
+        help="подання в Moodle командні («Подання в групах»): теки Moodle названо за командами, а не за студентами, "
+        "тож кожен блокнот оцінюється для студента, якого називають його метадані; відгуків для Moodle не записано",
     )
     grade.add_argument(
         "--overwrite",
@@ -705,7 +711,7 @@ def _grade(args, out) -> None:
     from gyrolab.teach.grading.gradebook import gradebook_folder, write_files  # deferred: as above
 
     with gradebook_folder(args.out, args.submissions, overwrite=args.overwrite) as folder:  # refused before grading
-        book = grade_submissions(args.submissions, args.assignment, args.answers, args.owner)
+        book = grade_submissions(args.submissions, args.assignment, args.answers, args.owner, teams=args.teams)
         write_files(folder, book)
     submitted = sum(s.submitted for s in book.students)
     n = len(book.students)
@@ -714,7 +720,9 @@ def _grade(args, out) -> None:
     print(
         f"Оцінено роботи {what} (задачі {', '.join(book.tasks)}; завдання {book.assignment}): у списку "
         f"{counted(n, 'студент')}; прочитано {counted(book.notebooks, 'блокнот')}, з відповідями — "
-        f"{grouped(str(book.answered))}; здали роботу (хоча б одну відповідь) — {counted(submitted, 'студент')}. "
+        f"{grouped(str(book.answered))}"
+        + (f", не оцінено ні для кого — {grouped(str(book.held))}" if book.held else "")
+        + f"; здали роботу (хоча б одну відповідь) — {counted(submitted, 'студент')}. "
         "Записано "
         f"gradebook.csv, gradebook-answers.csv, gradebook.html, картину групи (gradebook-group.html і PDF для друку), "
         f"{counted(n, 'файл')} відгуків{moodle} у "

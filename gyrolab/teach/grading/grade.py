@@ -257,7 +257,7 @@ def _proven(sub: Submission, owner: PathOwner | None, decision, record: dict, pr
     return True
 
 
-def grade_submissions(submissions, assignment, answers=(), owners=()) -> Gradebook:
+def grade_submissions(submissions, assignment, answers=(), owners=(), *, teams: bool = False) -> Gradebook:
     """Grade a folder or a zip of submissions against an assignment.
 
     Parameters
@@ -276,6 +276,11 @@ def grade_submissions(submissions, assignment, answers=(), owners=()) -> Gradebo
         The teacher's decisions of whose a file is, ``"FILE=ID"`` (``FILE`` as the report names it; the student's
         ID, name or list number) or ``"FILE=-"`` (graded for nobody); ``FILE`` may be a folder, for every file in
         it (a Moodle folder whose name is not the list's); see the module docstring.
+    teams : bool
+        Moodle's team submissions («Подання в групах»): each Moodle folder is a team's, ``<team>_<group id>_…``,
+        and holds its members' notebooks, so a Moodle folder names nobody — each notebook is graded for the student
+        its metadata name, as in a flat folder (two notebooks of one student from two folders are not resolved
+        automatically), and no feedback goes back to Moodle (its team folders are not the members' own).
 
     Returns
     -------
@@ -315,10 +320,12 @@ def grade_submissions(submissions, assignment, answers=(), owners=()) -> Gradebo
     forms: list[tuple[Path, str]] = []
     participants: dict[int, tuple[str, str]] = {}
     strangers: set[str] = set()
-    notebooks = answered = 0
+    notebooks = answered = held = 0
     extra_files = {p.resolve() for p in extra}
     for entry in entries:
         owner = path_owners.of(entry.parts)
+        if teams and owner is not None and owner.participant is not None:
+            owner = None  # a team's folder: it says nothing of which member a notebook is
         decision = _decision(entry, decided)
         if owner is not None and owner.participant is not None:
             number = decision[1] if decision[0] else owner.number
@@ -330,7 +337,8 @@ def grade_submissions(submissions, assignment, answers=(), owners=()) -> Gradebo
                     owner.where,
                     f"{owner.how} не називає жодного студента зі списку групи (ПІБ у Moodle і в списку різні?): "
                     "її блокноти не оцінено ні для кого; якщо це тека студента зі списку, вкажіть "
-                    f'--owner "{owner.where}=ID"',
+                    f'--owner "{owner.where}=ID"; якщо подання в Moodle командні (теки названо за командами), '
+                    "додайте --teams",
                 )
         if _moodle_own(entry):
             continue  # Moodle's online text, a comment: no submission of ours, and nothing to report
@@ -338,9 +346,11 @@ def grade_submissions(submissions, assignment, answers=(), owners=()) -> Gradebo
             sub = read_notebook(entry, record, problems)
             if sub is not None:
                 notebooks += 1
-                answered += bool(sub.answers)
                 if _proven(sub, owner, decision, record, problems):
+                    answered += bool(sub.answers)
                     subs.setdefault((sub.number, sub.chapter), []).append(sub)
+                else:
+                    held += 1
         elif entry.suffix == ".csv" and entry.path is not None and entry.path.resolve() in extra_files:
             continue  # an answer form the teacher named: read below
         elif entry.suffix == ".csv":  # a form a student dropped among the notebooks could grade anyone: never read
@@ -391,8 +401,10 @@ def grade_submissions(submissions, assignment, answers=(), owners=()) -> Gradebo
         problems.done(),
         notebooks=notebooks,
         answered=answered,
+        held=held,
         group=record.get("group", ""),
         participants=tuple((n, *p) for n, p in sorted(participants.items())),
         mode=record.get("mode", "practice"),
         hints=record.get("hints", True),
+        teams=teams,
     )

@@ -297,6 +297,24 @@ def _title(book: Gradebook) -> str:
     return f"група {shown(book.group, 80)}, {tasks}" if book.group else tasks
 
 
+def _teams_text(book: Gradebook) -> str:
+    """What team submissions change, for the page's head; ``""`` for a group that handed in one by one."""
+    if not book.teams:
+        return ""
+    return (
+        "<p>Подання командні (--teams): теки Moodle названо за командами, тож кожен блокнот оцінено для студента, "
+        "якого називають його метадані; два блокноти одного студента з різних тек не оцінено, доки Ви не вирішите "
+        "(--owner). Відгуків для Moodle не записано: командна тека — не тека студента.</p>\n"
+    )
+
+
+def _held_text(book: Gradebook) -> str:
+    """«; не оцінено ні для кого (конфлікт власника чи Ваше рішення --owner) — 2» where notebooks were held, else «»."""
+    if not book.held:
+        return ""
+    return f"; не оцінено ні для кого (конфлікт власника чи Ваше рішення --owner) — {book.held}"
+
+
 def gradebook_html(book: Gradebook, today: datetime.date | None = None) -> Iterator[str]:
     """``gradebook.html``: the assignment named in the teacher's words (course, group, tasks, the date of grading;
     its id only as a reference), what was read (notebooks, notebooks with answers, students), the table (student,
@@ -310,8 +328,8 @@ def gradebook_html(book: Gradebook, today: datetime.date | None = None) -> Itera
         f"<h1>Журнал оцінок: {_e(_title(book))}</h1>\n<p>Практикум «{_e(COURSE_UK)}»; оцінено {html.escape(when)} "
         f"(завдання {_e(book.assignment)} — для довідки).</p>\n<p>У списку групи "
         f"{counted(len(book.students), 'студент')}. Прочитано {counted(book.notebooks, 'блокнот')} цього завдання, "
-        f"з них із хоча б однією відповіддю — {book.answered}; здали роботу (хоча б одну відповідь) — "
-        f"{counted(submitted, 'студент')}.</p>\n"
+        f"з них із хоча б однією відповіддю — {book.answered}{_held_text(book)}; здали роботу (хоча б одну "
+        f"відповідь) — {counted(submitted, 'студент')}.</p>\n{_teams_text(book)}"
         f"<p>Бал — кількість правильних відповідей; максимум — кількість відповідей, які можна "
         f"перевірити у варіанті студента. Позначки: {MARKS['right']} правильно, {MARKS['imprecise']} округлено надто "
         f"грубо, {MARKS['book_erratum']} значення, надруковане в практикумі з помилкою, {MARKS['wrong']} неправильно "

@@ -113,7 +113,8 @@ class StudentGrade:
 @dataclass(frozen=True)
 class Gradebook:
     """The graded assignment: its id and tasks, every student in list order, and the problems met; the personal
-    notebooks of the assignment read (``notebooks``) and how many of them hold an answer (``answered``); the group's
+    notebooks of the assignment read (``notebooks``), how many of them were graded for nobody (``held``: a conflict of
+    owners, or the teacher's ``--owner …=-``) and how many of the others hold an answer (``answered``); the group's
     name, when the record has one; and the Moodle participants the submissions came from
     (``participants``: (student number, Moodle's full name, participant id)), to send the feedback back."""
 
@@ -123,12 +124,15 @@ class Gradebook:
     problems: tuple[Problem, ...]
     notebooks: int = 0
     answered: int = 0
+    held: int = 0
     group: str = ""
     participants: tuple[tuple[int, str, str], ...] = ()
     #: ``"practice"`` (personal notebooks with the self-check) or ``"test"`` (answer cells, no self-check).
     mode: str = "practice"
     #: False where the teacher switched the slips' hints off (``assign --no-hints``): the feedback says verdicts only.
     hints: bool = True
+    #: True for Moodle's team submissions (``grade --teams``): its folders are the teams', not the members'.
+    teams: bool = False
 
 
 class Problems:
