@@ -179,6 +179,61 @@ def _log_in(context, base: str, login: str, password: str):
     return page
 
 
+#: Words of JupyterHub's own pages (6.1) that a student would meet in English if the workbook's templates were missing.
+HUB_ENGLISH = ("Home", "Token", "Logout", "Login", "Start", "Stop", "My Server", "Services", "Admin", "not running")
+
+
+def _the_hubs_own_pages_are_ukrainian(page, base: str) -> None:
+    """The hub's page for a student's server (its navigation bar, its buttons) and the page for a server that is not
+    running: Ukrainian words, the page's language Ukrainian (book/_hub/templates)."""
+    page.goto(f"{base}/hub/home", timeout=60000)
+    nav = page.locator("nav").inner_text()
+    assert "Мій сервер" in nav and "Вийти" in nav, nav
+    body = page.locator("body").inner_text()
+    assert "Зупинити мій сервер" in body and "Відкрити мій сервер" in body, body
+    assert [w for w in HUB_ENGLISH if w in body] == [], body
+    assert page.evaluate("document.documentElement.lang") == "uk"
+    assert page.locator("#dark-theme-toggle").get_attribute("aria-label") == "Світла чи темна тема"
+
+
+@pytest.mark.parametrize(
+    "template, context",
+    [
+        ("not_running.html", {"failed": False}),
+        ("not_running.html", {"failed": True, "failed_message": "немає пам’яті"}),
+        ("not_running.html", {"failed": False, "implicit_spawn_seconds": 5}),
+        ("home.html", {"default_server": {"active": False}}),
+        ("home.html", {"default_server": {"active": True}}),
+    ],
+)
+def test_every_page_of_the_hub_a_student_meets_renders_in_ukrainian(template, context):
+    """Rendered as the hub renders them (its loader: the workbook's templates first, upstream's under «templates/»),
+    including the pages the hub test does not reach (a server that failed or stopped)."""
+    from jinja2 import ChoiceLoader, Environment, FileSystemLoader, PrefixLoader
+    from jupyterhub._data import DATA_FILES_PATH  # where JupyterHub finds its own templates
+
+    upstream = pathlib.Path(DATA_FILES_PATH) / "templates"
+    ours = ROOT / "book" / "_hub" / "templates"
+    loader = ChoiceLoader([PrefixLoader({"templates": FileSystemLoader([upstream])}, "/"), FileSystemLoader([ours])])
+    env = Environment(loader=loader, autoescape=True)
+    page = env.get_template(template).render(
+        static_url=lambda path, **_: f"/static/{path}",
+        base_url="/hub/",
+        user={"name": "kv-01", "json_escaped_name": "kv-01", "spawner": {"options_form": ""}},
+        parsed_scopes=set(),
+        services=[],
+        logout_url="/hub/logout",
+        login_url="/hub/login",
+        url="/user/kv-01/",
+        spawn_url="/hub/spawn",
+        server_name="",
+        **context,
+    )
+    text = re.sub(r"<script.*?</script>|<[^>]+>", " ", page, flags=re.S)
+    assert [w for w in HUB_ENGLISH if w in text] == [], text
+    assert "Вийти" in text and 'document.documentElement.lang = "uk"' in page
+
+
 def _right_text(record: dict, number: int) -> tuple[str, str]:
     from gyrolab.teach.typed.key import checkable_answers
 
@@ -254,6 +309,7 @@ def test_a_group_works_on_the_hub_and_is_graded(hub):
                 page.keyboard.press("Control+s")
                 saved = pathlib.Path(tmp / "homes" / login / folder / "chapter1.ipynb")
                 _wait(lambda: ANSWERS_MIME in saved.read_text(encoding="utf-8"), 60, f"{login}'s notebook saved")
+            _the_hubs_own_pages_are_ukrainian(pages[next(iter(USERS))], base)
         except Exception:
             OUTPUT.mkdir(parents=True, exist_ok=True)
             for page, path in shots:
