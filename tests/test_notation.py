@@ -129,13 +129,14 @@ def test_every_course_formula_reads_as_mathematics(where, relation, formula):
     assert r"\tan" not in tex and "." not in re.sub(r"\\[a-zA-Z]+", "", tex).replace("...", ""), (where, tex)
 
 
-@pytest.mark.parametrize("function", [sp.asin, sp.acos, sp.atan, sp.acot, sp.tan, sp.cot])
+@pytest.mark.parametrize("function", [sp.asin, sp.acos, sp.atan, sp.acot, sp.tan, sp.cot, sp.log])
 def test_every_trigonometric_function_is_typeset_by_its_ukrainian_name(function):
-    """sympy writes ``\\operatorname{acos}``, which a reader would see as «acos»; the book writes arccos, arctg."""
+    """sympy writes ``\\operatorname{acos}`` and ``\\log``, which a reader would see as «acos», «log»; the book writes
+    arccos, arctg, ln."""
     x = sp.Symbol("x")
     tex = expressions.expression_latex(function(x / 2) ** 2 + function(x))
     names = set(re.findall(r"\\(?:operatorname\{)?([a-z]+)", tex)) - {"left", "right", "frac"}
-    assert len(names) == 1 and names <= {"arcsin", "arccos", "arctg", "arcctg", "tg", "ctg"}, tex
+    assert len(names) == 1 and names <= {"arcsin", "arccos", "arctg", "arcctg", "tg", "ctg", "ln"}, tex
 
 
 def test_the_syntax_check_finds_what_sympy_writes():

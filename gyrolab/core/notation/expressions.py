@@ -47,6 +47,7 @@ _LATEX_FUNCTIONS = {
     r"\arctan": r"\operatorname{arctg}",
     r"\operatorname{asin}": r"\arcsin",
     r"\operatorname{acos}": r"\arccos",
+    r"\log": r"\ln",  # sympy's log is the natural one
 }
 _LATEX_FUNCTION = re.compile("|".join(re.escape(k) + r"(?![A-Za-z])" for k in _LATEX_FUNCTIONS))
 #: sympy's function → how Ukrainian mathematics writes it in text.

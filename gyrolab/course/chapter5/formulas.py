@@ -89,7 +89,7 @@ settling_time = Formula(
     "t_s",
     2 * H * sp.log(20) / (epsilon_d * m * g_pl * l),
     "h",
-    description_uk="час заспокоєння (обвідна коливань спадає до 5 % початкового відхилення)",
+    description_uk="час заспокоєння (обвідна коливань спадає до 5\u00a0% початкового відхилення)",
     domain=(*_POSITIVE, ("epsilon_d", "positive")),
     condition_uk=(
         r"лінійні коливання, $\zeta < 1$; обвідна $e^{-\zeta\omega_0 t}$, "
