@@ -89,6 +89,107 @@ _READY_JS = """async () => {
 #: A sheet's printable width in CSS pixels (A4 less the margins): the pages are laid out at this width.
 PRINT_WIDTH = round((210 - 2 * 18) / 25.4 * 96)
 
+#: The smallest scale a table may be printed at (10,5 pt text becomes 7 pt): a table that would need less is printed
+#: in parts, by groups of its columns, each with the table's first column (the variant) again.
+MIN_TABLE_ZOOM = 0.67
+
+#: Before the fitting below: a lead-in that ends with a colon («…(1.4):», «Дано:») stays on the sheet of what it
+#: introduces; and a table too wide for MIN_TABLE_ZOOM is split into parts by groups of columns, cut only where no
+#: cell spans the cut, each part as wide as the column allows at a readable size, its caption «(продовження)».
+_PAPER_JS = """(minZoom) => {
+    const main = document.querySelector('main') || document.body;
+    for (const p of [...main.querySelectorAll('p')]) {
+        if (!p.textContent.trim().endsWith(':')) continue;
+        // a lead-in after a lead-in («Розв’язання:», «Період … (2.15*):»): the box the first made takes the next too
+        const held = p.parentElement.classList.contains('gl-keep') && p === p.parentElement.lastElementChild;
+        const from = held ? p.parentElement : p;
+        let next = from.nextElementSibling;
+        while (next && next.getClientRects().length === 0) next = next.nextElementSibling;  // not printed
+        if (next) {  // in one box that is not broken (Chromium does not honour break-after: avoid before a flex
+            // box, as MathJax's display formulas are here)
+            let keep = from;
+            if (!held) {
+                keep = document.createElement('div');
+                keep.className = 'gl-keep';
+                keep.style.breakInside = 'avoid';
+                p.before(keep);
+                keep.append(p);
+            }
+            keep.append(next);
+            continue;
+        }
+        // the paragraph ends its box (a notebook cell's output or its Markdown): what it introduces is the next cell's
+        for (let e = p; e && e !== main; e = e === e.parentElement.lastElementChild ? e.parentElement : null) {
+            e.style.breakAfter = 'avoid';
+        }
+    }
+    const grid = (table) => {
+        const occupied = [], rows = [];
+        [...table.rows].forEach((tr, r) => {
+            rows.push([]);
+            let c = 0;
+            for (const cell of tr.cells) {
+                while ((occupied[r] || [])[c]) c++;
+                const span = cell.colSpan || 1, down = cell.rowSpan || 1;
+                rows[r].push({cell, col: c, span});
+                for (let i = 0; i < down; i++) for (let j = 0; j < span; j++) (occupied[r + i] ||= [])[c + j] = true;
+                c += span;
+            }
+        });
+        return rows;
+    };
+    const right = main.getBoundingClientRect().right;
+    for (const table of [...main.querySelectorAll('table')]) {
+        if (table.closest('table') !== table || table.rows.length === 0) continue;  // a table in a table: its own
+        const room = Math.min(table.parentElement.getBoundingClientRect().right, right)
+            - table.getBoundingClientRect().left;
+        const need = Math.max(table.scrollWidth, table.getBoundingClientRect().width);
+        if (!(room > 0 && need * minZoom > room)) continue;
+        const rows = grid(table);
+        const n = Math.max(...rows.map(r => r.reduce((m, e) => Math.max(m, e.col + e.span), 0)));
+        const widths = new Array(n).fill(0), cuts = new Array(n + 1).fill(true);
+        for (const r of rows) for (const e of r) {
+            if (e.span === 1) widths[e.col] = Math.max(widths[e.col], e.cell.getBoundingClientRect().width);
+            for (let k = e.col + 1; k < e.col + e.span; k++) cuts[k] = false;
+        }
+        const stub = rows[0].length ? rows[0][0].span : 1;  // the first column: the variant, kept in every part
+        if (!cuts[stub]) continue;
+        const stubWidth = widths.slice(0, stub).reduce((x, y) => x + y, 0);
+        const wide = (from, to) => stubWidth + widths.slice(from, to).reduce((x, y) => x + y, 0);
+        const ends = [];
+        for (let k = stub + 1; k < n; k++) if (cuts[k]) ends.push(k);
+        ends.push(n);
+        const groups = [];
+        for (let start = stub; start < n;) {
+            let end = null;
+            for (const k of ends) {
+                if (k <= start) continue;
+                if (end === null || wide(start, k) * minZoom <= room) end = k; else break;
+            }
+            groups.push([start, end]);
+            start = end;
+        }
+        if (groups.length < 2) continue;
+        const caption = table.caption ? table.caption.textContent.trim() : '';
+        let after = table;
+        groups.forEach(([a, b], g) => {
+            const part = table.cloneNode(true);
+            grid(part).forEach(r => r.forEach(e => {
+                const keep = e.col < stub || (e.col >= a && e.col + e.span <= b);
+                if (!keep) e.cell.remove();
+            }));
+            if (g > 0) {
+                const cap = part.caption || part.createCaption();
+                cap.textContent = caption ? `${caption} (продовження)` : '(продовження таблиці)';
+            }
+            part.classList.add('gl-table-part');
+            after.after(part);
+            after = part;
+        });
+        table.remove();
+    }
+}"""
+
 #: What does not fit the sheet's width is scaled down to fit (a scrolling box cannot scroll on paper):
 #: display formulas, tables, code and images wider than the column, and paragraphs and list items whose
 #: inline formulas run past its edge.
@@ -121,6 +222,7 @@ def _print_url(context, url: str, path: pathlib.Path) -> str:
     page.evaluate(_READY_JS)
     title = page.evaluate("(document.querySelector('main h1') || {}).textContent || document.title")
     page.emulate_media(media="print")
+    page.evaluate(_PAPER_JS, MIN_TABLE_ZOOM)
     page.evaluate(_FIT_JS)
     page.pdf(path=str(path), print_background=True, **PAPER)
     page.close()

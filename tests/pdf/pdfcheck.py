@@ -99,3 +99,53 @@ def blank_pages(images: list[Image.Image], *, footer_share: float = 0.08) -> lis
 def normalised(text: str) -> str:
     """Text with runs of white space (and hyphenation at line ends) folded, for searching titles."""
     return " ".join(text.replace("-\n", "").split())
+
+
+def _lines(words: list, height: float, footer_pt: float) -> list[tuple[float, float, str]]:
+    """A sheet's text lines above its footer, top to bottom: (top, height of the line's tallest word, text).
+
+    Words are one line when their vertical centres lie within half a word's height of each other."""
+    body = sorted((w for w in words if w[1] < height - footer_pt), key=lambda w: ((w[1] + w[3]) / 2, w[0]))
+    lines: list[list] = []
+    for x0, y0, x1, y1, text in body:
+        centre = (y0 + y1) / 2
+        if lines and abs(lines[-1][0] - centre) <= (y1 - y0) / 2:
+            lines[-1][3].append((x0, text))
+            lines[-1][2] = max(lines[-1][2], y1 - y0)
+        else:
+            lines.append([centre, y0, y1 - y0, [(x0, text)]])
+    return [(top, size, " ".join(t for _, t in sorted(ws))) for _, top, size, ws in lines]
+
+
+def stranded_headings(pages, headings, footer_pt: float) -> list[tuple[int, str]]:
+    """(sheet, heading) for every sheet whose last line of text is one of ``headings`` (normalised): a heading
+    left alone at the foot of a sheet, its text on the next."""
+    wanted = {normalised(h) for h in headings}
+    found = []
+    for k, (_, height, words) in enumerate(pages, start=1):
+        lines = _lines(words, height, footer_pt)
+        if lines and normalised(lines[-1][2]) in wanted:
+            found.append((k, lines[-1][2]))
+    return found
+
+
+def parted_lead_ins(pages, footer_pt: float) -> list[tuple[int, str]]:
+    """(sheet, line) for every sheet whose last line ends with a colon: a lead-in («…(1.4):») printed apart from the
+    formula, list or table it introduces."""
+    found = []
+    for k, (_, height, words) in enumerate(pages, start=1):
+        lines = _lines(words, height, footer_pt)
+        if len(lines) > 1 and lines[-1][2].rstrip().endswith(":"):
+            found.append((k, lines[-1][2]))
+    return found
+
+
+def tiny_words(pages, smallest_pt: float) -> list[tuple[int, int]]:
+    """(sheet, count) for every sheet with words printed smaller than ``smallest_pt`` (a word's box height): a table
+    or formula shrunk to fit the column until it cannot be read."""
+    found = []
+    for k, (_, _, words) in enumerate(pages, start=1):
+        n = sum(1 for _, y0, _, y1, t in words if y1 - y0 < smallest_pt and t.strip())
+        if n:
+            found.append((k, n))
+    return found

@@ -27,11 +27,22 @@ from pdfcheck import (
     page_numbers,
     page_texts,
     page_words,
+    parted_lead_ins,
+    stranded_headings,
 )  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
-from print_book import CHROMIUM, INTRODUCTION, TEACHER_PRINTS, PrintError, print_sheets  # noqa: E402
+from print_book import (  # noqa: E402
+    _PAPER_JS,
+    CHROMIUM,
+    INTRODUCTION,
+    MIN_TABLE_ZOOM,
+    PAPER,
+    TEACHER_PRINTS,
+    PrintError,
+    print_sheets,
+)
 
 from gyrolab.core.folders import OutputRefused  # noqa: E402
 from gyrolab.present.booktoc import toc_pages  # noqa: E402
@@ -58,6 +69,22 @@ def _source_title(page: str) -> str:
         ]
     heading = next(line for line in lines if line.startswith("# "))
     return " ".join(re.sub(r"[*_`]", "", heading[2:]).split())
+
+
+def _source_headings() -> list[str]:
+    """Every heading (#–####) of the book's pages, from their sources, as printed (no inline formulas)."""
+    found = []
+    for page in toc_pages(ROOT):
+        path = ROOT / f"{page}.ipynb"
+        if not path.exists():
+            continue
+        for cell in json.loads(path.read_text(encoding="utf-8"))["cells"]:
+            if cell["cell_type"] == "markdown":
+                for line in "".join(cell["source"]).splitlines():
+                    m = re.match(r"#{1,4} (.+)", line)
+                    if m and "$" not in m[1]:
+                        found.append(" ".join(re.sub(r"[*_`]", "", m[1]).split()))
+    return found
 
 
 @pytest.fixture(scope="module")
@@ -270,3 +297,71 @@ def test_text_past_the_margin_and_a_missing_number_are_found(tmp_path):
     assert page_numbers(planted, footer_pt=18 * MM) == [None]
     low = page_words(_text_pdf(tmp_path / "low.pdf", b"7", x=290, y=25))
     assert page_numbers(low, footer_pt=18 * MM) == ["7"] and outside_margins(low, margin_pt=18 * MM) == []
+
+
+#: The bottom band of a sheet that holds its number (the bottom margin).
+FOOTER_PT = 20 * MM
+
+
+def test_no_heading_stands_alone_at_a_sheets_foot(words):
+    headings = _source_headings()
+    assert len(headings) > 50
+    assert stranded_headings(words, headings, FOOTER_PT) == []
+
+
+def test_every_lead_in_is_printed_with_what_it_introduces(words):
+    """«Кінетичний момент … (1.4):» and its formula, «Дано:» and its list: on one sheet (print_book's _PAPER_JS)."""
+    assert parted_lead_ins(words, FOOTER_PT) == []
+
+
+def _printed(tmp_path, body: str, paper_js: bool) -> tuple[pathlib.Path, dict]:
+    """A fixture page printed as the book is (A4, the book's margins), with or without the book's paper pass."""
+    from playwright.sync_api import sync_playwright
+
+    path = tmp_path / f"fixture-{paper_js}.pdf"
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        page = browser.new_page(viewport={"width": 657, "height": 1000})
+        page.set_content(f'<html lang="uk"><body style="font-size:10.5pt"><main>{body}</main></body></html>')
+        page.emulate_media(media="print")
+        if paper_js:
+            page.evaluate(_PAPER_JS, MIN_TABLE_ZOOM)
+        parts = page.evaluate(
+            "() => [...document.querySelectorAll('table')].map(t => [t.getBoundingClientRect().width, "
+            "t.rows[0].cells.length, t.caption ? t.caption.textContent : ''])"
+        )
+        room = page.evaluate("document.querySelector('main').getBoundingClientRect().width")
+        page.pdf(path=str(path), **PAPER)
+        browser.close()
+    return path, {"parts": parts, "room": room}
+
+
+def test_the_paper_pass_keeps_a_lead_in_with_its_formula(tmp_path):
+    """A lead-in that falls at a sheet's foot, before a display formula laid out as the theme lays them (a flex
+    box, where Chromium ignores break-after: avoid): parted without the pass, together with it."""
+    # the sheet holds 259 mm = 979 px: the filler and the lead-in fit, the formula does not
+    filler = '<div style="height:950px">Текст, що заповнює аркуш.</div>'
+    body = filler + '<p style="margin:0">Енергія обертального руху (1.10):</p>'
+    body += '<div style="display:flex;height:80px">T = Jω²/2</div>'
+    before, _ = _printed(tmp_path, body, paper_js=False)
+    after, _ = _printed(tmp_path, body, paper_js=True)
+    assert parted_lead_ins(page_words(before), FOOTER_PT) == [(1, "Енергія обертального руху (1.10):")]
+    assert parted_lead_ins(page_words(after), FOOTER_PT) == []
+
+
+def test_the_paper_pass_prints_a_wide_table_in_parts_that_can_be_read(tmp_path):
+    """A table of 25 columns would print at a third of its size (1 823 px in 641); the pass cuts it by groups of
+    columns, each part with the first column again and readable at MIN_TABLE_ZOOM or larger, captioned
+    «(продовження)»."""
+    head = "<tr><th>варіант</th>" + "".join(f"<th>величина {k}</th>" for k in range(24)) + "</tr>"
+    rows = "".join(
+        f"<tr><th>{v}</th>" + "".join(f"<td>{v * 1000 + k},125</td>" for k in range(24)) + "</tr>" for v in range(3)
+    )
+    body = f"<table><caption>Порівняння</caption>{head}{rows}</table>"
+    pdf, seen = _printed(tmp_path, body, paper_js=True)
+    parts = seen["parts"]
+    assert len(parts) >= 2 and all(width * MIN_TABLE_ZOOM <= seen["room"] + 1 for width, _, _ in parts), seen
+    assert sum(cells - 1 for _, cells, _ in parts) == 24  # every column once, the first in every part
+    assert parts[0][2] == "Порівняння" and all(c == "Порівняння (продовження)" for _, _, c in parts[1:])
+    text = normalised(" ".join(page_texts(pdf)))
+    assert all(f"{k},125" in text for k in range(24)) and text.count("варіант") == len(parts), text
