@@ -57,13 +57,13 @@ HIDDEN_VARIANT = "div.gl-switch div.gl-variant:not(.gl-variant-shown)"
 #: TeX that MathJax should have replaced: any of these left in the visible text is a raw formula.
 RAW_TEX = re.compile(r"\$\$|\\frac|\\begin\{|\\left\(|\\mathbf\{|\\omega|\\cdot")
 
-#: Formulas, tables, figures and code that stick out of the window or are cut by an ancestor with
-#: ``overflow: hidden`` -- unless a scrolling ancestor that fits the window holds it (the reader can scroll
-#: there); a scrolling box wider than the window is judged in turn by its own ancestors.
+#: Formulas, tables, figures, code, the animations' canvases and the switches' selects that stick out of the window
+#: or are cut by an ancestor with ``overflow: hidden`` -- unless a scrolling ancestor that fits the window holds it
+#: (the reader can scroll there); a scrolling box wider than the window is judged in turn by its own ancestors.
 CLIPPED_JS = r"""() => {
   const vw = window.innerWidth, out = [];
   const main = document.querySelector('main') || document.body;
-  for (const e of main.querySelectorAll('mjx-container, table, img, pre')) {
+  for (const e of main.querySelectorAll('mjx-container, table, img, pre, canvas, select')) {
     let r = e.getBoundingClientRect();
     if (r.width === 0 && r.height === 0) continue;
     let a = e.parentElement, scrolls = false, cutBy = null;
