@@ -508,7 +508,7 @@ def _player_html(data: dict) -> str:
         f'<template class="gl-anim-pause">{_icon(_PAUSE)}</template>'
         f'<input type="range" min="0" max="{data["n"] - 1}" step="1" value="0" aria-label="Час моделювання">'
         '<output aria-live="off">t = 0 с</output></div>'
-        f'<p class="gl-anim-note">{escape(notes)}. Синя лінія — пройдений слід вершини, сіра — увесь шлях.</p>'
+        f'<p class="gl-anim-note">{escape(notes)}. Синя лінія — пройдений слід вершини, сіра штрихова — увесь шлях.</p>'
         '<p class="gl-anim-note gl-anim-live">Кнопки зупиняють рух або ведуть його кадр за кадром; тривимірний рисунок '
         "можна повертати, перетягуючи його.</p>"
         '<p class="gl-anim-note gl-anim-keys">Клавіші: пробіл — відтворити або зупинити, ← → — крок, Home — '

@@ -56,6 +56,20 @@ function (root) {
   var tips = [];
   for (var i = 0; i < N; i++) tips.push(mul(axisAt(i), TIP));
 
+  // --- the player's colours: every colour it draws with, and nothing else (tests/test_contrast.py measures each:
+  // 3:1 against the paper, or the horizon it is drawn over -- WCAG 2.1, 1.4.11 -- and the trace's marks apart in
+  // grayscale). The body's and the horizon's fills are outlined by their rims; the grid is a guide the ticks repeat.
+  var INK = {
+    paper: "#fff", horizon: "rgba(120,170,110,0.18)", body: "rgba(214,170,70,0.45)", grid: "#e4e4e4",
+    text: "#333", textDark: "#222", textAxis: "#555", textMeridian: "#444", textMoment: "#b34700",
+    rod: "#222", support: "#555", rim: "#7a5a10", reference: "#888", axes: "#888", moment: "#e66100",
+    base: "#777", bearing: "#555", outerFrame: "#4d4d4d", innerFrame: "#2e7d32",
+    horizonRim: "#6a8f5f", meridian: "#444", vertical: "#777", equilibrium: "#444", south: "#3d4f66",
+    ghost: "#808080", trace: "#1a5fb4", point: "#c01c28", start: "#333", target: "#333", zero: "#888", frame: "#777"
+  };
+  // the whole path, dashed: apart from the travelled trace (blue, solid) in grayscale too
+  var GHOST_DASH = [4, 3];
+
   // --- the 3D view: a fixed orthographic camera that the reader may turn ---------------------------------
   var cam = { rotor: { az: -0.6, el: 0.55 }, gimbal: { az: 0.8, el: 0.5 }, compass: { az: -0.35, el: 0.8 } }[D.kind];
   var W = D.world;
@@ -81,7 +95,7 @@ function (root) {
   }
   function label(ctx, p, text, box, color, align) {
     var q = project(p, box);
-    ctx.save(); ctx.fillStyle = color || "#333"; ctx.font = "13px system-ui, sans-serif";
+    ctx.save(); ctx.fillStyle = color || INK.text; ctx.font = "13px system-ui, sans-serif";
     ctx.textAlign = align || "center"; ctx.textBaseline = "middle";
     ctx.fillText(text, Math.min(Math.max(q[0], 14), box.w - 14), Math.min(Math.max(q[1], 10), box.h - 10));
     ctx.restore();
@@ -111,9 +125,10 @@ function (root) {
     // a second rim: the disc's thickness
     path(ctx, circle(add(centre, d, 0.05), pq[0], pq[1], r, 48), box, true); ctx.stroke(); ctx.restore();
   }
-  function polyline(ctx, pts, upto, box, color, width) {
+  function polyline(ctx, pts, upto, box, color, width, dash) {
     if (upto < 1) return;
-    ctx.save(); ctx.strokeStyle = color; ctx.lineWidth = width; ctx.lineJoin = "round"; ctx.beginPath();
+    ctx.save(); ctx.strokeStyle = color; ctx.lineWidth = width; ctx.lineJoin = "round"; ctx.setLineDash(dash || []);
+    ctx.beginPath();
     for (var j = 0; j <= upto; j++) {
       var q = project(pts[j], box);
       if (j === 0) ctx.moveTo(q[0], q[1]); else ctx.lineTo(q[0], q[1]);
@@ -128,61 +143,60 @@ function (root) {
   }
 
   var ICON_PLAY = btnPlay.innerHTML, ICON_PAUSE = root.querySelector("template.gl-anim-pause").innerHTML;
-  var BLUE = "#1a5fb4", GHOST = "#c4c4c4", RED = "#c01c28", BODY = "rgba(214,170,70,0.45)", RIM = "#7a5a10";
 
   function drawRotor(ctx, box, i) {
     var d = axisAt(i), c = mul(d, D.centre), hanging = D.centre > 0;
-    line(ctx, [0, 0, 0], D.e0, box, "#888", 1, [5, 4]);
+    line(ctx, [0, 0, 0], D.e0, box, INK.reference, 1, [5, 4]);
     // the axis: the part behind the disc first, the disc, then the part in front
     var tail = hanging ? [0, 0, 0] : mul(d, -0.55), head = d;
     var parts = [[tail, c], [c, head]];
     parts.sort(function (p, q) { return project(p[0], box)[2] + project(p[1], box)[2] - project(q[0], box)[2] - project(q[1], box)[2]; });
-    line(ctx, parts[0][0], parts[0][1], box, "#222", 3);
-    disc(ctx, c, d, hanging ? 0.3 : 0.45, box, BODY, RIM);
-    line(ctx, parts[1][0], parts[1][1], box, "#222", 3);
+    line(ctx, parts[0][0], parts[0][1], box, INK.rod, 3);
+    disc(ctx, c, d, hanging ? 0.3 : 0.45, box, INK.body, INK.rim);
+    line(ctx, parts[1][0], parts[1][1], box, INK.rod, 3);
     if (hanging) {
-      ctx.save(); var s = project([0, 0, 0], box); ctx.fillStyle = "#555";
+      ctx.save(); var s = project([0, 0, 0], box); ctx.fillStyle = INK.support;
       ctx.fillRect(s[0] - 16, s[1] - 6, 32, 5); ctx.restore();
     }
-    dot(ctx, [0, 0, 0], box, 3.5, "#222");
+    dot(ctx, [0, 0, 0], box, 3.5, INK.rod);
   }
   function drawGimbal(ctx, box, i) {
     var a = K[0] * X[i], b = D.beta0 + K[1] * Y[i];
     var x1 = outerFrame(a, [1, 0, 0]), y1 = outerFrame(a, [0, 1, 0]);
     var y2 = innerFrame(a, b, [0, 1, 0]), z2 = innerFrame(a, b, [0, 0, 1]);
     // the base: two posts on the outer axis ξ
-    line(ctx, [-1.3, 0, -1.1], [-1.3, 0, 0], box, "#777", 4); line(ctx, [1.3, 0, -1.1], [1.3, 0, 0], box, "#777", 4);
-    line(ctx, [-1.3, 0, -1.1], [1.3, 0, -1.1], box, "#777", 4);
-    line(ctx, [-1.3, 0, 0], [-1.0, 0, 0], box, "#555", 3); line(ctx, [1.0, 0, 0], [1.3, 0, 0], box, "#555", 3);
-    ctx.save(); ctx.strokeStyle = "#4d4d4d"; ctx.lineWidth = 4; path(ctx, circle([0, 0, 0], x1, y1, 1.0, 72), box); ctx.stroke(); ctx.restore();
-    line(ctx, mul(y1, 0.78), y1, box, "#4d4d4d", 3); line(ctx, mul(y1, -0.78), mul(y1, -1), box, "#4d4d4d", 3);
-    ctx.save(); ctx.strokeStyle = "#2e7d32"; ctx.lineWidth = 3.5; path(ctx, circle([0, 0, 0], y2, z2, 0.78, 72), box); ctx.stroke(); ctx.restore();
-    disc(ctx, [0, 0, 0], z2, 0.45, box, BODY, RIM);
-    line(ctx, mul(z2, -0.78), mul(z2, 1.0), box, "#222", 3);
-    line(ctx, [0, 0, 0], innerFrame(0, D.beta0, [0, 0, 1]), box, "#888", 1, [5, 4]);
-    label(ctx, mul(y1, -1.12), "зовнішня рамка", box, "#4d4d4d");
-    label(ctx, add(mul(z2, -0.62), y2, 0.62), "внутрішня рамка", box, "#2e7d32");
+    line(ctx, [-1.3, 0, -1.1], [-1.3, 0, 0], box, INK.base, 4); line(ctx, [1.3, 0, -1.1], [1.3, 0, 0], box, INK.base, 4);
+    line(ctx, [-1.3, 0, -1.1], [1.3, 0, -1.1], box, INK.base, 4);
+    line(ctx, [-1.3, 0, 0], [-1.0, 0, 0], box, INK.bearing, 3); line(ctx, [1.0, 0, 0], [1.3, 0, 0], box, INK.bearing, 3);
+    ctx.save(); ctx.strokeStyle = INK.outerFrame; ctx.lineWidth = 4; path(ctx, circle([0, 0, 0], x1, y1, 1.0, 72), box); ctx.stroke(); ctx.restore();
+    line(ctx, mul(y1, 0.78), y1, box, INK.outerFrame, 3); line(ctx, mul(y1, -0.78), mul(y1, -1), box, INK.outerFrame, 3);
+    ctx.save(); ctx.strokeStyle = INK.innerFrame; ctx.lineWidth = 3.5; path(ctx, circle([0, 0, 0], y2, z2, 0.78, 72), box); ctx.stroke(); ctx.restore();
+    disc(ctx, [0, 0, 0], z2, 0.45, box, INK.body, INK.rim);
+    line(ctx, mul(z2, -0.78), mul(z2, 1.0), box, INK.rod, 3);
+    line(ctx, [0, 0, 0], innerFrame(0, D.beta0, [0, 0, 1]), box, INK.reference, 1, [5, 4]);
+    label(ctx, mul(y1, -1.12), "зовнішня рамка", box, INK.outerFrame);
+    label(ctx, add(mul(z2, -0.62), y2, 0.62), "внутрішня рамка", box, INK.innerFrame);
   }
   function drawCompass(ctx, box, i) {
     var d = axisAt(i);
-    ctx.save(); ctx.fillStyle = "rgba(120,170,110,0.18)"; ctx.strokeStyle = "#6a8f5f"; ctx.lineWidth = 1.2;
+    ctx.save(); ctx.fillStyle = INK.horizon; ctx.strokeStyle = INK.horizonRim; ctx.lineWidth = 1.2;
     path(ctx, circle([0, 0, 0], [1, 0, 0], [0, 1, 0], 1.0, 72), box, true); ctx.fill(); ctx.stroke(); ctx.restore();
     for (var j = 0; j < 36; j++) {
       var a = j * Math.PI / 18, r0 = j % 9 === 0 ? 0.88 : 0.95;
-      line(ctx, [r0 * Math.sin(a), r0 * Math.cos(a), 0], [Math.sin(a), Math.cos(a), 0], box, "#6a8f5f", 1);
+      line(ctx, [r0 * Math.sin(a), r0 * Math.cos(a), 0], [Math.sin(a), Math.cos(a), 0], box, INK.horizonRim, 1);
     }
-    line(ctx, [0, -1.0, 0], [0, 1.0, 0], box, "#444", 1.5, [7, 4]);
-    label(ctx, [0, 1.22, 0], "Пн", box, "#222"); label(ctx, [0, -1.16, 0], "Пд", box, "#222");
-    label(ctx, [1.16, 0, 0], "Сх", box, "#222"); label(ctx, [-1.16, 0, 0], "Зх", box, "#222");
-    label(ctx, [0.06, -0.62, 0], "меридіан", box, "#444", "left");
-    line(ctx, [0, 0, 0], [0, 0, 0.7], box, "#999", 1, [3, 3]);
+    line(ctx, [0, -1.0, 0], [0, 1.0, 0], box, INK.meridian, 1.5, [7, 4]);
+    label(ctx, [0, 1.22, 0], "Пн", box, INK.textDark); label(ctx, [0, -1.16, 0], "Пд", box, INK.textDark);
+    label(ctx, [1.16, 0, 0], "Сх", box, INK.textDark); label(ctx, [-1.16, 0, 0], "Зх", box, INK.textDark);
+    label(ctx, [0.06, -0.62, 0], "меридіан", box, INK.textMeridian, "left");
+    line(ctx, [0, 0, 0], [0, 0, 0.7], box, INK.vertical, 1, [3, 3]);
     if (D.marker) {
       var mx = K[0] * D.marker[0], my = K[1] * D.marker[1];
-      dot(ctx, mul([Math.cos(my) * Math.sin(mx), Math.cos(my) * Math.cos(mx), Math.sin(my)], TIP), box, 4, "#444", true);
+      dot(ctx, mul([Math.cos(my) * Math.sin(mx), Math.cos(my) * Math.cos(mx), Math.sin(my)], TIP), box, 4, INK.equilibrium, true);
     }
-    line(ctx, mul(d, -TIP), [0, 0, 0], box, "#3d4f66", 5);
-    line(ctx, [0, 0, 0], mul(d, TIP), box, RED, 5);
-    dot(ctx, [0, 0, 0], box, 5, "#222");
+    line(ctx, mul(d, -TIP), [0, 0, 0], box, INK.south, 5);
+    line(ctx, [0, 0, 0], mul(d, TIP), box, INK.point, 5);
+    dot(ctx, [0, 0, 0], box, 5, INK.rod);
   }
   function wrap(ctx, text, width) {
     var lines = [""];
@@ -195,23 +209,23 @@ function (root) {
   function draw3d(i) {
     var ctx = cv3.getContext("2d"), box = sizes.b3;
     ctx.setTransform(sizes.dpr, 0, 0, sizes.dpr, 0, 0);
-    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, box.w, box.h);
+    ctx.fillStyle = INK.paper; ctx.fillRect(0, 0, box.w, box.h);
     if (D.kind !== "compass") {
       for (var j = 0; j < D.axes.length; j++) {
-        arrow(ctx, [0, 0, 0], mul(D.axes[j][0], 1.3), box, "#9a9a9a", 1);
-        label(ctx, mul(D.axes[j][0], 1.42), D.axes[j][1], box, "#555");
+        arrow(ctx, [0, 0, 0], mul(D.axes[j][0], 1.3), box, INK.axes, 1);
+        label(ctx, mul(D.axes[j][0], 1.42), D.axes[j][1], box, INK.textAxis);
       }
     }
     for (var k = 0; k < D.arrows.length; k++) {
-      arrow(ctx, [0, 0, 0], mul(D.arrows[k][0], 0.8), box, "#e66100", 2.5);
-      label(ctx, mul(D.arrows[k][0], 0.92), D.arrows[k][1], box, "#b34700");
+      arrow(ctx, [0, 0, 0], mul(D.arrows[k][0], 0.8), box, INK.moment, 2.5);
+      label(ctx, mul(D.arrows[k][0], 0.92), D.arrows[k][1], box, INK.textMoment);
     }
-    polyline(ctx, tips, N - 1, box, GHOST, 1.2);
+    polyline(ctx, tips, N - 1, box, INK.ghost, 1.2, GHOST_DASH);
     if (D.kind === "rotor") drawRotor(ctx, box, i); else if (D.kind === "gimbal") drawGimbal(ctx, box, i); else drawCompass(ctx, box, i);
-    polyline(ctx, tips, i, box, BLUE, 2);
-    dot(ctx, tips[i], box, 4.5, RED);
+    polyline(ctx, tips, i, box, INK.trace, 2);
+    dot(ctx, tips[i], box, 4.5, INK.point);
     // what the picture magnifies, at its foot (wrapped to the canvas)
-    ctx.save(); ctx.fillStyle = "#333"; ctx.font = "12px system-ui, sans-serif"; ctx.textBaseline = "bottom";
+    ctx.save(); ctx.fillStyle = INK.text; ctx.font = "12px system-ui, sans-serif"; ctx.textBaseline = "bottom";
     var lines = wrap(ctx, D.notes[0], box.w - 16);
     for (var m = 0; m < lines.length; m++) ctx.fillText(lines[m], 8, box.h - 6 - 15 * (lines.length - 1 - m));
     ctx.restore();
@@ -234,7 +248,7 @@ function (root) {
   function draw2d(i) {
     var ctx = cv2.getContext("2d"), w = sizes.b2.w, h = sizes.b2.h;
     ctx.setTransform(sizes.dpr, 0, 0, sizes.dpr, 0, 0);
-    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, w, h);
+    ctx.fillStyle = INK.paper; ctx.fillRect(0, 0, w, h);
     ctx.font = "12px system-ui, sans-serif";
     var title = wrap(ctx, "Слід вершини у справжніх кутах" + (D.equal ? "" : " (осі в різних масштабах)"), w - 12);
     var L = 58, R = 12, T = 12 + 15 * title.length, B = 44, pw = w - L - R, ph = h - T - B;
@@ -245,7 +259,7 @@ function (root) {
     }
     function px(x) { return L + (x - b[0]) * sx; }
     function py(y) { return T + (b[3] - y) * sy; }
-    ctx.font = "11px system-ui, sans-serif"; ctx.fillStyle = "#333"; ctx.strokeStyle = "#e4e4e4"; ctx.lineWidth = 1;
+    ctx.font = "11px system-ui, sans-serif"; ctx.fillStyle = INK.text; ctx.strokeStyle = INK.grid; ctx.lineWidth = 1;
     var stx = niceStep(b[1] - b[0], Math.max(2, Math.round(pw / 70))), sty = niceStep(b[3] - b[2], Math.max(2, Math.round(ph / 45)));
     var dx = Math.max(0, -Math.floor(Math.log10(stx) + 1e-9)), dy = Math.max(0, -Math.floor(Math.log10(sty) + 1e-9));
     ctx.textAlign = "center"; ctx.textBaseline = "top";
@@ -256,25 +270,26 @@ function (root) {
     for (var gy = Math.ceil(b[2] / sty) * sty; gy <= b[3]; gy += sty) {
       ctx.beginPath(); ctx.moveTo(L, py(gy)); ctx.lineTo(L + pw, py(gy)); ctx.stroke(); ctx.fillText(num(gy, dy), L - 4, py(gy));
     }
-    ctx.strokeStyle = "#9a9a9a";
+    ctx.strokeStyle = INK.zero;
     ctx.beginPath(); ctx.moveTo(px(0), T); ctx.lineTo(px(0), T + ph); ctx.moveTo(L, py(0)); ctx.lineTo(L + pw, py(0)); ctx.stroke();
-    ctx.strokeStyle = "#777"; ctx.strokeRect(L, T, pw, ph);
+    ctx.strokeStyle = INK.frame; ctx.strokeRect(L, T, pw, ph);
     ctx.save(); ctx.beginPath(); ctx.rect(L, T, pw, ph); ctx.clip();
-    function trace(upto, color, width) {
-      ctx.strokeStyle = color; ctx.lineWidth = width; ctx.lineJoin = "round"; ctx.beginPath();
+    function trace(upto, color, width, dash) {
+      ctx.strokeStyle = color; ctx.lineWidth = width; ctx.lineJoin = "round"; ctx.setLineDash(dash || []); ctx.beginPath();
       for (var j = 0; j <= upto; j++) { var u = px(X[j] * fx), v = py(Y[j] * fy); if (j === 0) ctx.moveTo(u, v); else ctx.lineTo(u, v); }
       ctx.stroke();
     }
-    trace(N - 1, GHOST, 1.2); trace(i, BLUE, 1.8);
-    ctx.beginPath(); ctx.arc(px(X[0] * fx), py(Y[0] * fy), 4, 0, 2 * Math.PI); ctx.strokeStyle = "#333"; ctx.lineWidth = 1.5; ctx.stroke();
+    trace(N - 1, INK.ghost, 1.2, GHOST_DASH); trace(i, INK.trace, 1.8);
+    ctx.setLineDash([]);
+    ctx.beginPath(); ctx.arc(px(X[0] * fx), py(Y[0] * fy), 4, 0, 2 * Math.PI); ctx.strokeStyle = INK.start; ctx.lineWidth = 1.5; ctx.stroke();
     if (D.marker) {
       var mx = px(D.marker[0] * fx), my = py(D.marker[1] * fy);
-      ctx.strokeStyle = "#333"; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(mx - 6, my); ctx.lineTo(mx + 6, my); ctx.moveTo(mx, my - 6); ctx.lineTo(mx, my + 6); ctx.stroke();
-      ctx.fillStyle = "#333"; ctx.textAlign = "left"; ctx.textBaseline = "bottom"; ctx.fillText(D.markerLabel, mx + 6, my - 3);
+      ctx.strokeStyle = INK.target; ctx.lineWidth = 2; ctx.beginPath(); ctx.moveTo(mx - 6, my); ctx.lineTo(mx + 6, my); ctx.moveTo(mx, my - 6); ctx.lineTo(mx, my + 6); ctx.stroke();
+      ctx.fillStyle = INK.text; ctx.textAlign = "left"; ctx.textBaseline = "bottom"; ctx.fillText(D.markerLabel, mx + 6, my - 3);
     }
-    ctx.beginPath(); ctx.arc(px(X[i] * fx), py(Y[i] * fy), 4.5, 0, 2 * Math.PI); ctx.fillStyle = RED; ctx.fill();
+    ctx.beginPath(); ctx.arc(px(X[i] * fx), py(Y[i] * fy), 4.5, 0, 2 * Math.PI); ctx.fillStyle = INK.point; ctx.fill();
     ctx.restore();
-    ctx.fillStyle = "#222"; ctx.font = "12px system-ui, sans-serif"; ctx.textAlign = "center"; ctx.textBaseline = "bottom";
+    ctx.fillStyle = INK.textDark; ctx.font = "12px system-ui, sans-serif"; ctx.textAlign = "center"; ctx.textBaseline = "bottom";
     ctx.fillText(D.xlabel + ", " + D.xunit[1], L + pw / 2, h - 4);
     ctx.textBaseline = "top"; ctx.textAlign = "left";
     for (var m = 0; m < title.length; m++) ctx.fillText(title[m], 6, 5 + 15 * m);

@@ -74,11 +74,12 @@ def settling_spiral() -> Figure:
 
 
 def draw_manoeuvre(ax, data) -> None:
-    """The azimuth's change through a manoeuvre (arcminutes against minutes), each compass's new equilibrium dotted."""
+    """The azimuth's change through a manoeuvre (arcminutes against minutes), each compass's new equilibrium a thin
+    line in its curve's colour and dash (apart from the other compasses' in grayscale too)."""
     styles = ("-", "--", "-.")
     for k, (label, t, alpha, new) in enumerate(data["curves"]):
         ax.plot(t, alpha, color=f"C{k}", ls=styles[k], label=label)
-        ax.axhline(new, color=f"C{k}", ls=":", lw=0.8)
+        ax.axhline(new, color=f"C{k}", ls=styles[k], lw=0.8)
     ax.set_xlabel("час, хв")
     ax.set_ylabel(f"зміна азимута {math_symbol('alpha')}, кутові хвилини")
     low = min(min(alpha) for _, _, alpha, _ in data["curves"])

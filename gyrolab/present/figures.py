@@ -55,6 +55,7 @@ from typing import Callable
 import matplotlib.style
 import numpy as np
 from IPython.display import Image
+from matplotlib import cycler
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.text import Text
 from matplotlib.ticker import Formatter, LogFormatter, ScalarFormatter
@@ -69,6 +70,7 @@ from gyrolab.core.notation.tex import superscript
 __all__ = [
     "DPI",
     "MIN_TEXT_PT",
+    "PALETTE",
     "figure_style",
     "math_symbol",
     "signed",
@@ -89,8 +91,23 @@ DPI = 2 * DISPLAY_DPI
 #: The smallest text of a figure, in points: 12,5 CSS px on a laptop, about 7,8 px in a phone's 358-px column for
 #: a figure 6,4 in wide (``tests/test_figure_texts.py`` measures every text of every figure).
 MIN_TEXT_PT = 10.0
+#: The colours C0…C9 of the book's figures: matplotlib's tab10 with the four too pale for WCAG 2.1's non-text contrast
+#: (1.4.11: 3:1 on white) darkened in their own hue -- orange #ff7f0e (2,5:1), pink #e377c2 (2,7:1), olive #bcbd22
+#: (2,0:1), cyan #17becf (2,3:1).  The orange is the animations' moment arrows' (tests/test_contrast.py).
+PALETTE = (
+    "#1f77b4",
+    "#e66100",
+    "#2ca02c",
+    "#d62728",
+    "#9467bd",
+    "#8c564b",
+    "#c2539f",
+    "#7f7f7f",
+    "#8f8f10",
+    "#10899a",
+)
 #: The book's figure style on top of matplotlib's default one: text sizes legible at the page's width (nothing
-#: below :data:`MIN_TEXT_PT`).  Read-only: a kept figure depends on it through gyrolab's code.
+#: below :data:`MIN_TEXT_PT`), and :data:`PALETTE`.  Read-only: a kept figure depends on it through gyrolab's code.
 STYLE = MappingProxyType(
     {
         "font.size": 11.0,
@@ -102,6 +119,7 @@ STYLE = MappingProxyType(
         "legend.fontsize": MIN_TEXT_PT,
         "legend.title_fontsize": MIN_TEXT_PT,
         "axes.unicode_minus": True,
+        "axes.prop_cycle": cycler(color=PALETTE),
     }
 )
 #: The keyword of the PNG chunk that holds a figure's texts.

@@ -208,6 +208,9 @@ def task_curves(task, solution) -> Figure:
 # --- chapter 2 ---------------------------------------------------------------------------------------
 #: Table 2.1: which axis of the initial frame is drawn vertical (variant 1: ξ, 2: η, 3: ζ).
 _VERTICAL_AXIS_OPTIONS = {1: "ξ", 2: "η", 3: "ζ"}
+#: The second intermediate frame K (dotted) and the rotations' angles (arcs): the orange 4,8:1 on white, and the purple
+#: L* 22 from the body frame's red and 24 from the base's black (tests/test_contrast.py: apart in grayscale).
+_FRAME_ORANGE, _ANGLE_PURPLE = "#c05000", "#4a1f86"
 
 
 def _label(latex_name: str) -> str:
@@ -230,8 +233,9 @@ def draw_rotation_frames(ax, frames, sequence, vertical: int, angles_deg, names=
         )
     # a cyclic permutation of (ξ, η, ζ) that puts the chosen axis up (keeps the picture right-handed)
     order = {3: (0, 1, 2), 2: (2, 0, 1), 1: (1, 2, 0)}[vertical]
-    # S, T, K, P: the two intermediate frames differ by line style, not only by hue (grayscale, colour-blind readers)
-    styles = [("black", 2.0, "-"), ("#006BA4", 1.2, "--"), ("#FF800E", 1.6, ":"), ("tab:red", 2.0, "-")]
+    # S, T, K, P: the two intermediate frames differ by line style, not only by hue (grayscale, colour-blind readers);
+    # every colour 3:1 on white at least, the axes' labels in it 4,5:1 (tests/test_contrast.py)
+    styles = [("black", 2.0, "-"), ("#006BA4", 1.2, "--"), (_FRAME_ORANGE, 1.6, ":"), ("tab:red", 2.0, "-")]
     for k, (A, (color, width, ls)) in enumerate(zip(frames, styles)):
         for j in range(3):
             v = A[:, j][list(order)]
@@ -245,12 +249,12 @@ def draw_rotation_frames(ax, frames, sequence, vertical: int, angles_deg, names=
         t = np.linspace(0, angle, 20)
         radius = 0.35 + 0.12 * k
         arc = radius * (np.outer(np.cos(t), p) + np.outer(np.sin(t), q))[:, list(order)]
-        ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color="tab:purple", lw=1.2)
+        ax.plot(arc[:, 0], arc[:, 1], arc[:, 2], color=_ANGLE_PURPLE, lw=1.2)
         mid = arc[len(t) // 2] * 1.15
         ax.text(
             *mid,
             _label(symbol_latex(sequence.angles[k].name)),
-            color="tab:purple",
+            color=_ANGLE_PURPLE,
             fontsize=MIN_TEXT_PT,
             ha="center",
             va="center",

@@ -186,7 +186,8 @@ def draw_gimbal_impact(ax, data, ratio: float) -> None:
     ):
         alpha, beta = data[axis]
         ax.plot(alpha, beta, color=f"C{k}", ls=("-", "--")[k], label=label)
-        ax.scatter([np.mean(alpha)], [np.mean(beta)], color=f"C{k}", marker="x")
+        # the two means differ by their cross as well as by hue (grayscale)
+        ax.scatter([np.mean(alpha)], [np.mean(beta)], color=f"C{k}", marker=("x", "+")[k], s=(36, 64)[k])
     ax.scatter([0], [0], color="k", s=12, label="до удару")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel(r"$\alpha \cdot H/S$")

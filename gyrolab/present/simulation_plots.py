@@ -56,6 +56,10 @@ ARCSEC = 180 / math.pi * 3600
 #: The rotor of task 2.12, variant 1 (J, J_e in kg·m²): the sliders' default.
 DEFAULT_ROTOR = (5e-4, 3e-4)
 
+#: The approximate theory under the full equations' line: a broad grey band, 3,4:1 on white as composed (WCAG 2.1,
+#: 1.4.11; it was 0.6 at alpha 0.6, 1,8:1), where the band crosses itself a shade darker.
+_APPROXIMATE_BAND = MappingProxyType({"color": "0.25", "lw": 3.5, "alpha": 0.6})
+
 
 def _apex(run, u, v):
     """Projections (arcsec) of the main axis on the fixed unit vectors u, v (given on ξ, η, ζ)."""
@@ -136,7 +140,7 @@ def _impulse_data(J, J_e, spin, impulse, duration=0.0, periods=2.0) -> dict:
 def draw_impulse_apex(ax, data: dict) -> None:
     """The apex after an impulse: the approximate circle (2.18), (2.19), the simulated kick and, if ``data`` has it, a
     pulse of some duration."""
-    ax.plot(*data["approximate"], color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.18), (2.19)")
+    ax.plot(*data["approximate"], **_APPROXIMATE_BAND, label="наближена теорія\n(2.18), (2.19)")
     ax.plot(*data["kick"]["apex"], color="C0", lw=1.0, label="повні рівняння:\nмиттєвий удар")
     if "pulse" in data:
         ax.plot(
@@ -180,7 +184,7 @@ def _step_data(J, J_e, spin, moment, periods=3.0) -> dict:
 
 def draw_step_apex(ax, data: dict) -> None:
     """The apex under a suddenly applied moment: the approximate cycloid (2.20), (2.21) and the simulation."""
-    ax.plot(*data["approximate"], color="0.6", lw=3.5, alpha=0.6, label="наближена теорія\n(2.20), (2.21)")
+    ax.plot(*data["approximate"], **_APPROXIMATE_BAND, label="наближена теорія\n(2.20), (2.21)")
     ax.plot(*data["step"]["apex"], color="C0", lw=1.0, label="повні рівняння")
 
 
