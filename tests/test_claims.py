@@ -100,6 +100,14 @@ def _doctored(real, **changes):
     return fake
 
 
+_REAL_BODY_RATES = cb._body_rates
+
+
+def _scaled_z(t, y, z):
+    """The coning body's rates with the z one 10 % larger: unequal amplitudes."""
+    return t, y, 1.1 * z
+
+
 def _within_the_curve(out, *args, **kwargs):
     """The compass's swing clipped to α₀e^{−ζω₀t}: a motion that never leaves the curve."""
     f, t = out["formulas"], np.array(out["t"])
@@ -441,6 +449,13 @@ PLANTED.update(
         ),
         "5-damping-error": (cb, "_latitudes", lambda: tuple((lat, -m, f) for lat, m, f in c2.__dict__["_real_lat"]())),
         "5-schuler-straight": (cb, "_manoeuvre", _doctored(cb._manoeuvre, largest=lambda out, *a: 0.3 * _step(out))),
+        "5-turn-equals-shift": (cb, "_manoeuvre", _doctored(cb._manoeuvre, largest=lambda out, *a: 0.3 * _step(out))),
+        "5-coning-body-rates": (cb, "_body_rates", lambda: _scaled_z(*_REAL_BODY_RATES())),
+        "5-coning-step-powers": (
+            cb,
+            "_coning",
+            _doctored(cb._coning, drift_two=lambda out, *a, **k: out["drift_one"] / 100),
+        ),
         "4-schuler-no-first-kind": (
             cb,
             "_manoeuvre",

@@ -266,6 +266,41 @@ def _coning_square() -> str:
     return f"doubling α multiplies the drift by {ratio:.5g}"
 
 
+def _body_rates() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The coning body's rates about y and z over one cone period, read off the true attitude itself (the body-frame
+    turn between successive attitudes, 4 000 steps), not the derived rates."""
+    c = B.CONING
+    alpha, Omega = math.radians(c["alpha_arcmin"] / 60), 2 * math.pi * c["f_con"]
+    t = np.linspace(0.0, 2 * math.pi / Omega, 4001)
+    attitude = B.coning_attitude(alpha, Omega, t)
+    rates = (attitude[:-1].inv() * attitude[1:]).as_rotvec() / np.diff(t)[:, None]
+    return (t[:-1] + t[1:]) / 2, rates[:, 1], rates[:, 2]
+
+
+def _coning_body_rates() -> str:
+    """ω_y and ω_z are harmonics of the cone's frequency with one amplitude, a quarter period apart."""
+    t, y, z = _body_rates()
+    Omega = 2 * math.pi * B.CONING["f_con"]
+    basis = np.column_stack([np.sin(Omega * t), np.cos(Omega * t)])
+    (ys, yc), (zs, zc) = (np.linalg.lstsq(basis, v, rcond=None)[0] for v in (y, z))
+    amplitude_y, amplitude_z = math.hypot(ys, yc), math.hypot(zs, zc)
+    shift = (math.atan2(yc, ys) - math.atan2(zc, zs)) % (2 * math.pi)
+    residual = max(float(np.max(np.abs(y - basis @ (ys, yc)))), float(np.max(np.abs(z - basis @ (zs, zc)))))
+    check(residual < 1e-3 * amplitude_y, f"the rates are not harmonics: residual {residual:.3g} rad/s")
+    check(abs(amplitude_y / amplitude_z - 1) < 1e-6, f"amplitudes {amplitude_y:.6g} and {amplitude_z:.6g} rad/s")
+    check(abs(abs(shift - math.pi) - math.pi / 2) < 1e-6, f"the rates are {math.degrees(shift):.4f}° apart")
+    return f"amplitudes {amplitude_y:.6g} and {amplitude_z:.6g} rad/s, {math.degrees(shift):.3f}° apart"
+
+
+def _coning_step_powers() -> str:
+    """Halving the step: the one-increment drift × 1/4 (h²), the two-increment drift × 1/16 (h⁴), for a small step."""
+    base, fine = _coning(), _coning(f_samp=2 * B.CONING["f_samp"])
+    one, two = fine["drift_one"] / base["drift_one"], fine["drift_two"] / base["drift_two"]
+    check(abs(one * 4 - 1) < 0.05, f"halving the step multiplies the one-increment drift by {one:.4g}, not 1/4")
+    check(abs(two * 16 - 1) < 0.05, f"halving the step multiplies the two-increment drift by {two:.4g}, not 1/16")
+    return f"halving h: ε₁ × {one:.4f} (h²: 0,25), ε₂ × {two:.4f} (h⁴: 0,0625)"
+
+
 CLAIMS = tuple(
     Claim(claim_id, "chapter5", words, check_)
     for claim_id, words, check_ in (
@@ -311,6 +346,17 @@ CLAIMS = tuple(
         ("5-coning-one-sample", "накопичує дрейф у той самий бік", _coning_one_sample),
         ("5-coning-two-sample", "зменшує дрейф на два порядки", _coning_two_sample),
         ("5-coning-square", "пропорційний квадрату кута конуса", _coning_square),
+        (
+            "5-coning-body-rates",
+            "Кутові швидкості навколо осей $y$ і $z$ — коливання однакової амплітуди, зсунуті на чверть періоду",
+            _coning_body_rates,
+        ),
+        (
+            "5-coning-step-powers",
+            "ще й квадрату кроку (один приріст) чи його четвертому степеню (два прирости)",
+            _coning_step_powers,
+        ),
+        ("5-turn-equals-shift", "поворот осі за маневр точно дорівнює зсуву рівноваги", schuler_no_first_kind),
         (
             "5-rate-gyro-settles",
             "гіротахометр виходить на сталий кут, а інтегрувальний гіроскоп — на сталу швидкість зміни кута",

@@ -273,12 +273,23 @@ def _approximation_order() -> str:
 
 
 def _errors_fall_squared() -> str:
+    """Both figures' errors grow as the square of the small parameter: after an impulse (Fig. 2.9, S/H) the errors of
+    λ and ϑₘ, under a sudden moment (Fig. 2.10, ω_pr/λ) those of ω_pr, λ and ϑₘ — each measured at the parameter and
+    at twice it."""
     slopes = []
     for key in ("lambda_error", "theta_m_error"):
         errors = [abs(_impulse_run(S)[key]) for S in (0.01, 0.02)]
         slopes.append(math.log(errors[1] / errors[0]) / math.log(2))
-    check(all(s > 1.9 for s in slopes), f"the errors grow as ϑ^{slopes}")
-    return f"errors of λ and ϑₘ grow as ϑ^{slopes[0]:.3f}, ϑ^{slopes[1]:.3f}"
+    J, J_e, spin = _ROTOR
+    H = J * spin
+    runs = [_step_run(moment=eps * H**2 / J_e) for eps in (0.01, 0.02)]  # ω_pr/λ = M·Jₑ/H²
+    for key in ("omega_pr_error", "lambda_error", "theta_m_error"):
+        slopes.append(math.log(abs(runs[1][key]) / abs(runs[0][key])) / math.log(2))
+    check(all(s > 1.9 for s in slopes), f"the errors grow as the parameter to the powers {slopes}")
+    return (
+        f"after an impulse the errors of λ and ϑₘ grow as ϑ^{slopes[0]:.3f}, ϑ^{slopes[1]:.3f}; under a sudden moment "
+        f"those of ω_pr, λ and ϑₘ as ε^{slopes[2]:.3f}, ε^{slopes[3]:.3f}, ε^{slopes[4]:.3f}"
+    )
 
 
 def _finite_pulse() -> str:
