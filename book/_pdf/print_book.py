@@ -42,7 +42,15 @@ from urllib.parse import urlparse
 
 import yaml
 from pypdf import PdfReader, PdfWriter
-from pypdf.generic import NameObject, TextStringObject
+from pypdf.generic import (
+    ArrayObject,
+    BooleanObject,
+    DictionaryObject,
+    IndirectObject,
+    NameObject,
+    NumberObject,
+    TextStringObject,
+)
 
 from gyrolab.core.folders import output_folder, system_message
 from gyrolab.core.notation.words import counted
@@ -224,9 +232,67 @@ def _print_url(context, url: str, path: pathlib.Path) -> str:
     page.emulate_media(media="print")
     page.evaluate(_PAPER_JS, MIN_TABLE_ZOOM)
     page.evaluate(_FIT_JS)
-    page.pdf(path=str(path), print_background=True, **PAPER)
+    page.pdf(path=str(path), print_background=True, tagged=True, **PAPER)  # tagged: the structure for screen readers
     page.close()
     return " ".join(title.replace("#", "").split())
+
+
+def _number_tree(tree) -> list:
+    """A PDF number tree's (key, value) pairs, its kids' too."""
+    tree = tree.get_object()
+    nums = tree.get("/Nums", [])
+    pairs = [(int(nums[i]), nums[i + 1]) for i in range(0, len(nums), 2)]
+    for kid in tree.get("/Kids", []):
+        pairs += _number_tree(kid)
+    return pairs
+
+
+class _Structure:
+    """The logical structure of the joined book (headings, paragraphs, lists, tables, figures with their alt text —
+    what a screen reader follows), grafted from each page's tagged PDF: one /Document element per page of the book
+    under the book's /StructTreeRoot, each page's parent-tree keys (its /StructParents and its links'
+    /StructParent) moved past the previous pages'.  The title, contents and page numbers are untagged."""
+
+    def __init__(self, writer: PdfWriter):
+        self.writer = writer
+        self.root = DictionaryObject({NameObject("/Type"): NameObject("/StructTreeRoot")})
+        self.root_ref = writer._add_object(self.root)
+        self.kids, self.nums, self.offset = ArrayObject(), ArrayObject(), 0
+
+    def graft(self, reader: PdfReader, pages) -> None:
+        tree = reader.trailer["/Root"].get("/StructTreeRoot")
+        if tree is None:
+            raise PrintError("Chromium printed a page without its structure (tagged PDF)")
+        tree = tree.get_object()
+        top = tree["/K"].get_object()
+        for element in top if isinstance(top, ArrayObject) else [tree["/K"]]:
+            copy = element.clone(self.writer)
+            copy.get_object()[NameObject("/P")] = self.root_ref
+            self.kids.append(copy if isinstance(copy, IndirectObject) else self.writer._add_object(copy))
+        for key, value in _number_tree(tree["/ParentTree"]):
+            self.nums += [NumberObject(key + self.offset), value.clone(self.writer)]
+        for page in pages:
+            if "/StructParents" in page:
+                page[NameObject("/StructParents")] = NumberObject(int(page["/StructParents"]) + self.offset)
+            for annotation in page.get("/Annots", None) or []:
+                annotation = annotation.get_object()
+                if "/StructParent" in annotation:
+                    key = int(annotation["/StructParent"]) + self.offset
+                    annotation[NameObject("/StructParent")] = NumberObject(key)
+        self.offset += int(tree.get("/ParentTreeNextKey", 0))
+
+    def close(self) -> None:
+        self.root[NameObject("/K")] = self.kids
+        self.root[NameObject("/ParentTree")] = self.writer._add_object(
+            DictionaryObject({NameObject("/Nums"): self.nums})
+        )
+        self.root[NameObject("/ParentTreeNextKey")] = NumberObject(self.offset)
+        self.writer._root_object[NameObject("/StructTreeRoot")] = self.root_ref
+        self.writer._root_object[NameObject("/MarkInfo")] = DictionaryObject(
+            {NameObject("/Marked"): BooleanObject(True)}
+        )
+        # what the pages' own trees held and the book's does not (each old root, its ID tree): not written
+        self.writer.compress_identical_objects(remove_duplicates=False, remove_unreferenced=True)
 
 
 def _print_html(context, text: str, path: pathlib.Path, *, paper=None) -> None:
@@ -334,10 +400,13 @@ def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = R
         for page in front_reader.pages:
             writer.add_page(page)
         starts = []
+        structure = _Structure(writer)
         for title, reader in parts:
             starts.append((title, len(writer.pages)))
             for page in reader.pages:
                 writer.add_page(page)
+            structure.graft(reader, writer.pages[starts[-1][1] :])
+        structure.close()
         for k in range(1, len(writer.pages)):  # every sheet but the title gets its number
             writer.pages[k].merge_page(number_reader.pages[k - 1])
         writer.add_outline_item(title="Зміст", page_number=1)

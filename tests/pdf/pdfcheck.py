@@ -149,3 +149,36 @@ def tiny_words(pages, smallest_pt: float) -> list[tuple[int, int]]:
         if n:
             found.append((k, n))
     return found
+
+
+def structure(reader) -> dict | None:
+    """A tagged PDF's logical structure as a screen reader follows it: how many elements of each type (``"/H1"``,
+    ``"/Table"`` …) and the alt text of every image (a /Figure with no /Figure inside; a <figure> with its caption is
+    one around it); None for an untagged PDF."""
+    from collections import Counter
+
+    root = reader.trailer["/Root"]
+    if "/StructTreeRoot" not in root or not root.get("/MarkInfo", {}).get("/Marked"):
+        return None
+    kinds, images = Counter(), []
+
+    def walk(element) -> bool:
+        """Counts ``element`` and what is under it; whether a /Figure is among them."""
+        element = element.get_object()
+        kind = element.get("/S")
+        kinds[kind] += 1
+        kids = element.get("/K")
+        kids = [] if kids is None else kids if isinstance(kids, list) else [kids]
+        figure_inside = False
+        for kid in kids:
+            kid = kid.get_object() if hasattr(kid, "get_object") else kid
+            if hasattr(kid, "get") and kid.get("/Type") not in ("/MCR", "/OBJR"):
+                figure_inside |= walk(kid)
+        if kind == "/Figure" and not figure_inside:
+            images.append(str(element.get("/Alt") or ""))
+        return figure_inside or kind == "/Figure"
+
+    top = root["/StructTreeRoot"].get_object()["/K"]
+    for element in top if isinstance(top, list) else [top]:
+        walk(element)
+    return {"kinds": kinds, "images": images}

@@ -29,6 +29,7 @@ from pdfcheck import (
     page_words,
     parted_lead_ins,
     stranded_headings,
+    structure,
 )  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -365,3 +366,22 @@ def test_the_paper_pass_prints_a_wide_table_in_parts_that_can_be_read(tmp_path):
     assert parts[0][2] == "Порівняння" and all(c == "Порівняння (продовження)" for _, _, c in parts[1:])
     text = normalised(" ".join(page_texts(pdf)))
     assert all(f"{k},125" in text for k in range(24)) and text.count("варіант") == len(parts), text
+
+
+def test_the_book_is_tagged_for_screen_readers(reader):
+    """Issue 30 item 5: the printed book keeps the pages' logical structure (Chromium's tagged PDF of each page,
+    grafted by print_book into one tree): a /Document per page of the book, its headings, tables and lists, and every
+    image's alt text; the language Ukrainian; an outline (test_contents_list_every_page_where_it_starts)."""
+    tagged = structure(reader)
+    assert tagged is not None, "the PDF is not tagged"
+    kinds, images = tagged["kinds"], tagged["images"]
+    pages = toc_pages(ROOT)
+    assert kinds["/Document"] == len(pages) and kinds["/H1"] == len(pages), kinds
+    assert kinds["/H2"] > 40 and kinds["/Table"] > 50 and kinds["/L"] > 0 and kinds["/P"] > 500, kinds
+    assert len(images) > 30 and [a for a in images if not a.strip()] == [], images
+    assert reader.trailer["/Root"]["/Lang"] == "uk"
+
+
+def test_an_untagged_pdf_is_found(tmp_path):
+    planted = _text_pdf(tmp_path / "untagged.pdf", b"no structure")
+    assert structure(PdfReader(planted)) is None
