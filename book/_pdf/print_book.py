@@ -14,8 +14,10 @@ Chromium cannot number pages across documents nor fill a table of contents with 
 ``target-counter`` is not supported), so the book is printed in two passes: each page of the table of
 contents first (every chapter starts on a new sheet because each is its own document), then the title and
 contents page from the page counts, then a transparent overlay of page numbers (also printed by Chromium)
-merged onto every page but the title.  The PDF gets an outline (bookmarks) of the chapters and
-``/Lang (uk)``.
+merged onto every page but the title.  The PDF gets an outline (bookmarks) of the chapters,
+``/Lang (uk)`` and the pages' logical structure for screen readers (each page printed tagged, the trees grafted
+into one: :class:`_Structure`).  On paper a lead-in stays with what it introduces and a table too wide to read
+is printed in parts (``_PAPER_JS``).
 
 Usage (``make pdf`` runs the first; the second prints what a teacher hands out and keeps)::
 
