@@ -27,8 +27,10 @@ HTML_BYTES_BEFORE = {
     "book/chapter4.html": 494_878,
     # added in issue 27 («Поза практикумом»): 191 730 as first built; + §5.4 and task 5.4 (coning, issue 27 item 5,
     # six variants pre-rendered): 235 355 as built, to the kB; + the players' table of their colours, measured by
-    # tests/test_contrast.py (issue 30, item 4: 840 bytes in each of the page's two players): 237 091 as built
-    "book/chapter5.html": 238_000,
+    # tests/test_contrast.py (issue 30, item 4: 840 bytes in each of the page's two players): 237 091 as built;
+    # + the second physics review's conditions (§5.1's extremes and curve, §5.2's period, §5.3's ramp lag; issue 27):
+    # 238 427 as built
+    "book/chapter5.html": 239_000,
     "book/formula_sheet.html": 35_231,  # 33 952 + the page's own «Зміст» (issue 28, item 4): 1 279 bytes of links
     "book/appendix_planets.html": 31_842,
     "book/errata.html": 53_051,
