@@ -248,6 +248,15 @@ def build_parser() -> argparse.ArgumentParser:
         "ймовірної помилки (об/хв замість рад/с, множник 2π, знак…); сторінка групи для викладача все одно "
         "рахує помилки",
     )
+    assign.add_argument(
+        "--fresh-variants",
+        dest="fresh",
+        action="store_true",
+        help="власні варіанти: у кожній задачі з числовими даними (2.8–2.13, 4.1, 4.9, 5.1–5.4) кожен студент "
+        "отримує дані, яких немає ні в кого з групи й ні в практикумі («ф7» — власний варіант студента №7), у "
+        "межах даних практикуму з запасом 20 %; задачі, варіанти яких — планети, тіла чи послідовності поворотів, "
+        "роздаються з практикуму, як завжди",
+    )
 
     student = commands.add_parser(
         "student-edition",
@@ -675,7 +684,7 @@ def _assign(args, out) -> None:
     group = read_group_list(args.group, args.sheet)
     students = group.students
     assignment = assign_variants(
-        students, tasks, args.seed, group=_group_name(args.group), mode=args.mode, hints=args.hints
+        students, tasks, args.seed, group=_group_name(args.group), mode=args.mode, hints=args.hints, fresh=args.fresh
     )
     progress = _progress_line if len(students) >= _PROGRESS_FROM else None
     write_assignment(assignment, args.out, overwrite=args.overwrite, progress=progress)
@@ -687,12 +696,21 @@ def _assign(args, out) -> None:
         f"grade). Задачі: {', '.join(t.id for t in assignment.tasks)}; зерно: {args.seed}"
         + ("; контрольна: без самоперевірки, відповіді — у клітинках відповідей" if args.mode == "test" else "")
         + ("" if args.hints else "; без підказок про помилки")
+        + (_fresh_summary(assignment) if args.fresh else "")
         + "."
         + f" Список групи прочитано як {group.form}.",
         file=out,
     )
     for note in group.notes:  # what was skipped, each with its line, and which column is the ID
         print(f"Список групи: {note}.", file=out)
+
+
+def _fresh_summary(assignment) -> str:
+    """«; власні варіанти — у задачах 2.12, 4.1» (or that no task has numeric data to draw)."""
+    drawn = [t for t in (assignment.fresh or {}) if assignment.fresh[t]]
+    if not drawn:
+        return "; власних варіантів немає: жодна з задач не має числових даних, які можна змінити"
+    return f"; власні варіанти — у {'задачі' if len(drawn) == 1 else 'задачах'} {', '.join(drawn)}"
 
 
 def _student_edition(args, out) -> None:

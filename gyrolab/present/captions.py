@@ -236,7 +236,8 @@ def variant_label(task: Task, variant: str) -> str:
     return plain_text(task.variant_labels.get(variant, variant))
 
 
-_NUMBERED = re.compile(r"(?P<number>\d+): (?P<rest>.+)", re.DOTALL)
+#: A label that starts with its variant's number («4: Земля, 90°») or a fresh variant's id («ф7: J = …»).
+_NUMBERED = re.compile(r"(?P<number>ф?\d+): (?P<rest>.+)", re.DOTALL)
 
 
 def variant_value(variant: str, label: str) -> str:
@@ -271,7 +272,8 @@ def variant_phrase(variant: str, label: str) -> str:
     value = variant_value(variant, label)
     if value == "єдиний":
         return "єдиний варіант"
-    return f"варіант {value}" if value.startswith(variant) and variant.isdigit() else f"варіант «{value}»"
+    numbered = variant.isdigit() or (variant[:1] == "ф" and variant[1:].isdigit())  # «ф7»: a fresh variant
+    return f"варіант {value}" if value.startswith(variant) and numbered else f"варіант «{value}»"
 
 
 def variant_title(task: Task, variant: str) -> str:

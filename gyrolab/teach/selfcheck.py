@@ -86,11 +86,13 @@ from gyrolab.teach.formats.practical import (
     NOTEBOOK_KEY,
     SubmissionError,
     answer_records,
+    check_fresh_variant,
     notebook_identity,
     read_notebook_json,
 )
 from gyrolab.teach.kernel_notebook import notebook_file
 from gyrolab.teach.typed.answers import task_of
+from gyrolab.teach.typed.fresh import FreshVariant, extend_task, is_fresh
 from gyrolab.teach.typed.judge import DEFAULT_SIGNIFICANT, CheckResult, check_significant, example_unit
 from gyrolab.teach.typed.key import AnswerKey
 from gyrolab.teach.typed.limits import too_long
@@ -138,6 +140,10 @@ class SelfCheck:
     hints : bool
         False: the verdict without the slip's sentence (:meth:`~gyrolab.teach.typed.judge.CheckResult.said`), where
         the teacher switched hints off (``assign --no-hints``).
+    fresh : dict, optional
+        The data of a fresh variant («ф7», ``assign --fresh-variants``), as the assignment record keeps them
+        (``{"base": "3", "data": {…}}``, :func:`~gyrolab.teach.formats.practical.check_fresh_variant`): the personal
+        notebook's cell carries them, and the box judges that variant from them, in the student's kernel.
     notebook : str or os.PathLike, optional
         With ``fixed``: the notebook file holding this cell, relative to the kernel's working folder; the
         answers its records hold for this task and variant are restored.
@@ -183,9 +189,19 @@ class SelfCheck:
         fixed: bool = False,
         notebook: str | os.PathLike | None = None,
         hints: bool = True,
+        fresh: dict | None = None,
     ):
         self.task = task_of(task)
-        self.key = AnswerKey()  # each variant solved once, each typed text judged once: a press re-solves nothing
+        if fresh is not None:  # a fresh variant of one's own: the book's task with it added, from the cell's data
+            if not fixed or not is_fresh(variant):
+                raise ValueError(
+                    "fresh= describes a fresh variant («ф7»): pass it with that variant and fixed=True, e.g. "
+                    f'self_check("{self.task.id}", variant="ф7", fixed=True, fresh={{"base": …, "data": …}})'
+                )
+            entry = check_fresh_variant(self.task.id, variant, fresh)
+            self.task = extend_task(self.task, [FreshVariant.from_record(variant, entry)])
+        # each variant solved once, each typed text judged once: a press re-solves nothing
+        self.key = AnswerKey(tasks=[self.task])
         if not isinstance(fixed, bool):
             raise TypeError(f"fixed must be True or False, got {type(fixed).__name__} {fixed!r:.80}")
         if fixed and variant is None:

@@ -10,7 +10,11 @@ nothing executed or unpickled.
   [{"number": 1, "id": "KV-01", "name": "…", "variants": {"1.1": "earth", …}}, …]}`` and, optionally, ``"group":
   "ЛА-31"`` (the group file's name; older records have none); ``id`` names the assignment (a digest of its seed and
   tasks), ``digest`` is one of the whole record; ``"hints": false`` where the teacher switched the slips' hints off
-  (``assign --no-hints``: the self-check and the feedback say the verdict only; absent means on).
+  (``assign --no-hints``: the self-check and the feedback say the verdict only; absent means on); ``"fresh": {"2.12":
+  {"ф7": {"base": "3", "data": {"J": {"value": 0.0004, "unit": "newton * meter * second ** 2", "shown": "kg*m^2",
+  "digits": 1}, …}}, …}, …}`` for ``assign --fresh-variants`` (each student's own variant «фk» of a task with numeric
+  data: the book variant it is built on and the data that replace the base's; ``grade`` solves it from here, never
+  from a notebook), which also makes the ``id`` another than the book variants' with the same seed.
 * A personal notebook's metadata (``nb.metadata["gyrolab"]``): ``{"format": 1, "kind": "personal",
   "assignment": <id>, "student": {"number": …, "id": …, "name": …}, "chapter": 2, "tasks": {"2.12": "3"}}``, and
   ``"mode": "test"`` for a test (:data:`MODES`; an assignment record of a test has ``"mode": "test"`` too, and its
@@ -72,6 +76,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import re
 import sys
 from importlib import resources
@@ -108,6 +113,7 @@ __all__ = [
     "assignment_id",
     "seal",
     "check_assignment",
+    "check_fresh_variant",
     "read_assignment",
     "notebook_identity",
     "notebook_mode",
@@ -175,6 +181,8 @@ def assignment_id(record: dict) -> str:
     fields = {k: record.get(k) for k in ("format", "seed", "tasks")}
     if record.get("mode", "practice") != "practice":  # a test is another assignment than practice with its seed
         fields["mode"] = record["mode"]
+    if "fresh" in record:  # fresh variants: another assignment than the book's variants with the same seed
+        fields["fresh"] = True
     return _digest_of(fields)
 
 
@@ -212,6 +220,76 @@ def _variants(value, what: str) -> dict:
     return value
 
 
+#: A fresh variant's id in a record: «ф» and the student's number (:mod:`gyrolab.teach.typed.fresh`).
+_FRESH_ID = re.compile(r"ф[1-9][0-9]{0,5}")
+#: A datum's symbol and a pint unit's name, as a fresh variant's data hold them.
+_SYMBOL = re.compile(r"[A-Za-z_][A-Za-z0-9_^']{0,39}")
+_UNIT = re.compile(r"[A-Za-z0-9_ */^().\-]{0,80}")
+
+
+def _fresh_datum(value, what: str) -> None:
+    if not isinstance(value, dict) or set(value) != {"value", "unit", "shown", "digits"}:
+        raise SubmissionError(f"{what}: має бути об’єкт з полями value, unit, shown і digits, а не {_kind(value)}")
+    number = value["value"]
+    if isinstance(number, bool) or not isinstance(number, (int, float)) or not math.isfinite(number):
+        raise SubmissionError(f"{what}: значення має бути скінченним числом, а не {_kind(number)} {str(number)[:40]!r}")
+    for field in ("unit", "shown"):
+        if not isinstance(value[field], str) or not _UNIT.fullmatch(value[field]):
+            raise SubmissionError(f"{what}: одиниця «{str(value[field])[:40]}» не назва одиниці")
+    digits = value["digits"]
+    if isinstance(digits, bool) or not isinstance(digits, int) or not 1 <= digits <= 15:
+        raise SubmissionError(f"{what}: кількість цифр має бути цілим числом від 1 до 15, а не {str(digits)[:20]!r}")
+
+
+def check_fresh_variant(task: str, variant, entry) -> dict:
+    """``entry`` if it describes the fresh variant ``variant`` of ``task`` as a record keeps it (``{"base": …,
+    "data": {symbol: {"value": …, "unit": …, "shown": …, "digits": …}}}``); else a :class:`SubmissionError` naming the
+    field.  The self-check checks the entry its cell carries the same way.
+
+    >>> datum = {"value": "1", "unit": "kg", "shown": "kg", "digits": 1}
+    >>> check_fresh_variant("2.12", "ф7", {"base": "3", "data": {"J": datum}})  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    gyrolab.teach.formats.practical.SubmissionError: власний варіант «ф7» задачі 2.12, величина J: значення має ...
+    """
+    what = f"власний варіант «{str(variant)[:20]}» задачі {task}"
+    if not isinstance(variant, str) or not _FRESH_ID.fullmatch(variant):
+        raise SubmissionError(f"{what}: його назва має бути «ф» і номер студента, як «ф7»")
+    if not isinstance(entry, dict) or set(entry) != {"base", "data"}:
+        raise SubmissionError(f"{what}: має бути об’єкт з полями base (варіант практикуму) і data (дані)")
+    _text(entry["base"], f"{what}: варіант практикуму, на якому його складено", 60)
+    data = entry["data"]
+    if not isinstance(data, dict) or not data or len(data) > 40:
+        raise SubmissionError(f"{what}: дані мають бути відповідністю «величина → значення» (до 40 величин)")
+    for symbol, value in data.items():
+        if not isinstance(symbol, str) or not _SYMBOL.fullmatch(symbol):
+            raise SubmissionError(f"{what}: «{str(symbol)[:40]}» не позначення величини")
+        _fresh_datum(value, f"{what}, величина {symbol}")
+    return entry
+
+
+def _check_fresh(record: dict) -> None:
+    """The fresh variants of a record (``"fresh"``): each one that a student has is described, and only those."""
+    fresh = record.get("fresh", {})
+    if not isinstance(fresh, dict) or not set(fresh) <= set(record["tasks"]):
+        raise SubmissionError(
+            "власні варіанти в записі завдання мають бути відповідністю «номер задачі → варіанти» "
+            "лише для задач завдання"
+        )
+    for task, variants in fresh.items():
+        if not isinstance(variants, dict) or not variants:
+            raise SubmissionError(f"власні варіанти задачі {task} у записі завдання пошкоджено")
+        for variant, entry in variants.items():
+            check_fresh_variant(task, variant, entry)
+    for s in record["students"]:
+        for task, variant in s["variants"].items():
+            if _FRESH_ID.fullmatch(variant) and variant not in fresh.get(task, {}):
+                raise SubmissionError(
+                    f"студентові №{s['number']} дано власний варіант «{variant}» задачі {task}, а в записі завдання "
+                    "немає його даних"
+                )
+
+
 def check_assignment(record) -> dict:
     """``record`` if it is a valid assignment record (format, tasks, students, and an ``id`` that is its digest).
 
@@ -244,6 +322,7 @@ def check_assignment(record) -> dict:
         )
     if "mode" in record and record["mode"] not in MODES:
         raise SubmissionError(f"режим завдання «{str(record['mode'])[:40]}» невідомий: має бути practice або test")
+    _check_fresh(record)
     if record.get("id") != assignment_id(record) or record.get("digest") != record_digest(record):
         raise SubmissionError("запис завдання змінено після того, як його записав assign (не збігається його дайджест)")
     return record

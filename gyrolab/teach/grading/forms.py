@@ -7,7 +7,6 @@ import io
 from pathlib import Path
 
 from gyrolab.core.folders import system_message
-from gyrolab.course.registry import get_task
 from gyrolab.present.captions import variant_label
 from gyrolab.teach.formats.group import ID_HEADERS, NAME_HEADERS
 from gyrolab.teach.formats.practical import MAX_TYPED
@@ -88,11 +87,13 @@ def read_form(
             problems.add(source, f"{where}: задачі «{shown(task, 20)}» у завданні немає — пропущено")
             continue
         variant = student["variants"][task]
-        if cell["variant"] and _variant_named(task, cell["variant"]) != variant:  # by its id or its label: «Нептун»
+        if (
+            cell["variant"] and _variant_named(key, task, cell["variant"]) != variant
+        ):  # by its id or its label: «Нептун»
             problems.add(
                 source,
                 f"{where}: варіант «{shown(cell['variant'], 20)}» задачі {task}, а студентові задано "
-                f"«{variant_label(get_task(task), variant)}» — не оцінено",
+                f"«{variant_label(key.task(task), variant)}» — не оцінено",
             )
             continue
         answer = key.find(task, variant, cell["quantity"])
@@ -105,9 +106,9 @@ def read_form(
     return found
 
 
-def _variant_named(task: str, text: str) -> str | None:
-    """The variant of ``task`` that ``text`` names, by its id or its label (``neptune``, «Нептун»), or None."""
+def _variant_named(key: AnswerKey, task: str, text: str) -> str | None:
+    """The variant of ``task`` that ``text`` names, by its id or its label (``neptune``, «Нептун», «ф7»), or None."""
     try:
-        return get_task(task).check_variant(text)
+        return key.task(task).check_variant(text)
     except (KeyError, ValueError):
         return None

@@ -69,10 +69,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from gyrolab.course.registry import get_task
+from gyrolab.core.task import Task
 from gyrolab.present.captions import variant_label
 from gyrolab.teach.formats.group import student_label
-from gyrolab.teach.formats.practical import check_assignment, read_assignment
+from gyrolab.teach.formats.practical import SubmissionError, check_assignment, read_assignment
 from gyrolab.teach.grading.archive import archive_entries, is_archive
 from gyrolab.teach.grading.duplicates import choose
 from gyrolab.teach.grading.files import Entry, folder_entries
@@ -82,10 +82,11 @@ from gyrolab.teach.grading.notebooks import Submission, read_notebook
 from gyrolab.teach.grading.owners import PathOwner, PathOwners, moodle_folder
 from gyrolab.teach.grading.text import shown
 from gyrolab.teach.handout.assign import find_task
+from gyrolab.teach.typed.fresh import FreshVariant, extend_task
 from gyrolab.teach.typed.key import AnswerKey, name_key, norm
 from gyrolab.teach.typed.verdict import Verdict
 
-__all__ = ["grade_submissions", "NOBODY"]
+__all__ = ["grade_submissions", "record_tasks", "NOBODY"]
 
 #: The teacher's ``--owner FILE=-``: the file is graded for nobody.
 NOBODY = "-"
@@ -127,21 +128,55 @@ def _task_grade(
     for source, names in unknown.items():
         listed = ", ".join(f"«{shown(n, 30)}»" for n in sorted(names)[:3]) + (" …" if len(names) > 3 else "")
         problems.add(source, f"відповіді до невідомих величин задачі {task_id} ({listed}) — пропущено")
-    task = get_task(task_id)
+    task = key.task(task_id)
     by_teacher = tuple(key.read_by_teacher(task_id, variant))
     return TaskGrade(task_id, task.title_uk, variant, variant_label(task, variant), tuple(verdicts), by_teacher)
 
 
-def _check_variants(record: dict) -> None:
-    """Every task of the record is a task of the course and every variant one of its variants (else ValueError)."""
-    tasks = {t: find_task(t) for t in record["tasks"]}
+def record_tasks(record: dict) -> list[Task]:
+    """The tasks of a checked record, each with the record's fresh variants of it (``assign --fresh-variants``: their
+    data are the teacher's record's, never a notebook's), every variant a student has checked: a variant its task does
+    not have, or a fresh variant whose data its task does not accept, is a ``SubmissionError`` naming it.
+
+    >>> record = {"tasks": ["2.12"], "fresh": {"2.12": {"ф1": {"base": "1", "data": {"n": {"value": -1.0,
+    ...           "unit": "revolutions_per_minute", "shown": "rpm", "digits": 1}}}}},
+    ...           "students": [{"number": 1, "variants": {"2.12": "ф1"}}]}
+    >>> record_tasks(record)
+    Traceback (most recent call last):
+    ...
+    gyrolab.teach.formats.practical.SubmissionError: у записі завдання власний варіант «ф1» задачі 2.12 має дані, яких \
+задача не допускає (величину поза її межами чи невідому величину): запис пошкоджено
+    """
+    tasks = []
+    for t in record["tasks"]:
+        task = find_task(t)
+        entries = record.get("fresh", {}).get(t, {})
+        for v, entry in entries.items():
+            fresh = FreshVariant.from_record(v, entry)
+            if fresh.base not in task.variants:
+                raise SubmissionError(
+                    f"у записі завдання власний варіант «{v}» задачі {t} складено на варіанті "
+                    f"«{shown(fresh.base, 40)}», а в задачі є лише варіанти {', '.join(task.variants)}"
+                )
+            try:
+                extend_task(task, [fresh]).solve(v)
+            except Exception:  # noqa: BLE001 - any failure of the recorded data (a unit, a domain, an invariant)
+                raise SubmissionError(
+                    f"у записі завдання власний варіант «{v}» задачі {t} має дані, яких задача не допускає (величину "
+                    "поза її межами чи невідому величину): запис пошкоджено"
+                ) from None
+        if entries:
+            task = extend_task(task, [FreshVariant.from_record(v, e) for v, e in entries.items()])
+        tasks.append(task)
+    by_id = {t.id: t for t in tasks}
     for s in record["students"]:
         for t, v in s["variants"].items():
-            if v not in tasks[t].variants:
+            if v not in by_id[t].variants:
                 raise ValueError(
                     f"у записі завдання студентові №{s['number']} дано варіант «{shown(v, 40)}» задачі {t}, а в неї є "
-                    f"лише варіанти {', '.join(tasks[t].variants)}"
+                    f"лише варіанти {', '.join(by_id[t].variants)}"
                 )
+    return tasks
 
 
 def _student_named(record: dict, text: str) -> dict | None:
@@ -301,13 +336,13 @@ def grade_submissions(submissions, assignment, answers=(), owners=(), *, teams: 
         If an answer form given in ``answers`` does not exist.
     """
     record = check_assignment(assignment) if isinstance(assignment, dict) else read_assignment(assignment)
-    _check_variants(record)
+    tasks = record_tasks(record)
     decided = _decisions(owners, record)
     extra = [Path(p) for p in answers]
     for p in extra:
         if not p.is_file():
             raise FileNotFoundError(f"немає форми відповідей (CSV) {shown(p, 200)}")
-    key, problems = AnswerKey(), Problems()
+    key, problems = AnswerKey(tasks=tasks), Problems()
     entries = _entries(submissions, problems)
     unknown = sorted(set(decided) - {where for e in entries for where in [e.source, *_prefixes(e)]})
     if unknown:

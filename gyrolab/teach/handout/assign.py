@@ -16,7 +16,10 @@ An :class:`~gyrolab.teach.typed.key.AnswerKey` is what they share: each (task, v
 many students have it.  :meth:`Assignment.record` is the teacher's record of the assignment in the format of
 :mod:`gyrolab.teach.formats.practical` (what ``grade`` reads back).  An assignment is handed out for practice (with
 the self-check, the default) or as a test (``mode="test"``: the personal notebooks have answer cells and no
-self-check, :mod:`gyrolab.teach.handout.personal`); the variants do not depend on the mode.
+self-check, :mod:`gyrolab.teach.handout.personal`); the variants do not depend on the mode.  With ``fresh=True``
+(``assign --fresh-variants``) a task with numeric data gives each student a variant of their own, built on the
+variant this rule gives them (:mod:`gyrolab.teach.handout.fresh`): :attr:`Assignment.tasks` are then the tasks with
+those variants added (:func:`gyrolab.teach.typed.fresh.extend_task`), and the record keeps each one's data.
 
 Examples
 --------
@@ -42,6 +45,8 @@ from gyrolab.core.task import Task
 from gyrolab.course.registry import all_tasks
 from gyrolab.teach.formats.group import EmptyGroupError, Student
 from gyrolab.teach.formats.practical import FORMAT, MODES, check_assignment, seal
+from gyrolab.teach.handout.fresh import fresh_variants, has_fresh
+from gyrolab.teach.typed.fresh import FreshVariant, extend_task
 
 __all__ = [
     "Assignment",
@@ -189,6 +194,9 @@ class Assignment:
     mode: str = "practice"
     #: False: the self-check and the feedback name no slip, only the verdict (``assign --no-hints``).
     hints: bool = True
+    #: ``assign --fresh-variants``: each task's fresh variants by id (:mod:`gyrolab.teach.handout.fresh`; a task
+    #: whose variants are the book's only has none); None for an assignment of the book's variants.
+    fresh: dict[str, dict[str, FreshVariant]] | None = None
 
     def task_index(self, task_id: str) -> int:
         for j, t in enumerate(self.tasks):
@@ -241,6 +249,10 @@ class Assignment:
             record["mode"] = self.mode
         if not self.hints:  # a record with hints is as it was before the switch existed
             record["hints"] = False
+        if self.fresh is not None:  # each fresh variant with its base and its data: grade solves it from here
+            record["fresh"] = {
+                t: {i: v.record() for i, v in variants.items()} for t, variants in self.fresh.items() if variants
+            }
         return check_assignment(seal(record))
 
 
@@ -255,7 +267,9 @@ def _resolve_tasks(tasks) -> tuple[Task, ...]:
     return resolved
 
 
-def assign_variants(students, tasks, seed, group: str = "", mode: str = "practice", hints: bool = True) -> Assignment:
+def assign_variants(
+    students, tasks, seed, group: str = "", mode: str = "practice", hints: bool = True, fresh: bool = False
+) -> Assignment:
     """Give each student one variant of each task (see the module docstring for the rule).
 
     Parameters
@@ -273,6 +287,10 @@ def assign_variants(students, tasks, seed, group: str = "", mode: str = "practic
     hints : bool
         False: the self-check and the feedback say the verdict only, never the slip
         (:mod:`gyrolab.teach.typed.slips`); the gradebook's group page still counts the slips for the teacher.
+    fresh : bool
+        True (``assign --fresh-variants``): for every task with numeric data to draw, each student gets a variant of
+        their own, «фk» for student k, built on the variant the balanced rule gives them
+        (:func:`gyrolab.teach.handout.fresh.fresh_variants`); the other tasks keep the book's variants.
 
     Raises
     ------
@@ -291,6 +309,19 @@ def assign_variants(students, tasks, seed, group: str = "", mode: str = "practic
     if not students:
         raise EmptyGroupError("у списку групи немає студентів")
     resolved = _resolve_tasks(tasks)
+    if not isinstance(fresh, bool):
+        raise TypeError(f"fresh must be True or False, got {type(fresh).__name__} {fresh!r:.80}")
     columns = [variant_column(t.variants, len(students), _task_rng(seed, t.id)) for t in resolved]
+    drawn: dict[str, dict[str, FreshVariant]] | None = None
+    if fresh:
+        drawn, extended = {}, []
+        for j, task in enumerate(resolved):
+            if has_fresh(task):
+                variants = fresh_variants(task, columns[j], seed)
+                drawn[task.id] = {v.id: v for v in variants}
+                columns[j] = [v.id for v in variants]
+                task = extend_task(task, variants)
+            extended.append(task)
+        resolved = tuple(extended)
     table = tuple(zip(*columns))
-    return Assignment(students, resolved, seed, table, str(group).strip()[:80], mode, hints)
+    return Assignment(students, resolved, seed, table, str(group).strip()[:80], mode, hints, drawn)

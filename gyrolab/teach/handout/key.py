@@ -109,7 +109,7 @@ def key_rows(assignment: Assignment, key: AnswerKey | None = None) -> list[KeyRo
     >>> [(r.answer.name, r.answer.printed_text) for r in key_rows(a)]  # doctest: +ELLIPSIS
     [('f', ...), ('theta_m', ...)]
     """
-    key = key or AnswerKey()
+    key = key or AnswerKey(tasks=assignment.tasks)
     rows = []
     for i, student in enumerate(assignment.students):
         for task, variant in assignment.pairs(i):
@@ -129,7 +129,7 @@ def key_csv(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[st
     A row is the student's cells and the answer's, each part formatted once: the answer's for
     each (task, variant), the student's for each student.
     """
-    key = key or AnswerKey()
+    key = key or AnswerKey(tasks=assignment.tasks)
     tails: dict[tuple[str, str], list[str]] = {}
     yield _csv_text([KEY_COLUMNS])
     for i, student in enumerate(assignment.students):
@@ -200,7 +200,7 @@ def _key_cells(a: Answer) -> str:
 
 def key_html(assignment: Assignment, key: AnswerKey | None = None) -> Iterator[str]:
     """The key as an HTML page: a table per task, a block of rows per student (a piece per block)."""
-    key = key or AnswerKey()
+    key = key or AnswerKey(tasks=assignment.tasks)
     head, tail = html_page_halves("Ключ відповідей")
     tasks = ", ".join(t.id for t in assignment.tasks)
     yield head

@@ -93,7 +93,8 @@ from gyrolab.teach.handout.assign import Assignment
 from gyrolab.teach.handout.guide import student_guide
 from gyrolab.teach.handout.sheets import given_quantity, to_find
 from gyrolab.teach.handout.statements import read_book, shipped
-from gyrolab.teach.passes.leaks import leaks, leaks_text
+from gyrolab.teach.passes.leaks import answer_strings, answers_strings, leaks, leaks_of, leaks_text
+from gyrolab.teach.typed.fresh import is_fresh
 from gyrolab.teach.typed.key import AnswerKey
 
 __all__ = ["PersonalNotebooks", "personal_notebook", "notebook_name"]
@@ -404,7 +405,7 @@ class PersonalNotebooks:
             raise ValueError(f"assignment_id must be the record's id (a string), got {assignment_id!r:.40}")
         self.assignment = assignment
         self.assignment_id = assignment_id
-        self.key = key or AnswerKey()
+        self.key = key or AnswerKey(tasks=assignment.tasks)
         self.book_dir = book_dir
         self._statements = statements
         self._blocks: dict[tuple[str, str], list[dict]] = {}
@@ -508,6 +509,7 @@ class PersonalNotebooks:
                 f"self_check({_python_string(task.id)}, variant={_python_string(variant)}, fixed=True, "
                 f"notebook={_python_string(notebook_name(task.chapter))}"
                 + ("" if self.hints else ", hints=False")
+                + self._fresh_argument(task, variant)
                 + ")"
             )
             cells.append(
@@ -528,6 +530,14 @@ class PersonalNotebooks:
                 )
             )
         return cells
+
+    def _fresh_argument(self, task: Task, variant: str) -> str:
+        """``, fresh={…}`` — the data of a fresh variant as its record keeps them, for the self-check to judge it in
+        the student's kernel (a Python literal: JSON's strings and numbers are Python's too) — or ``""``."""
+        fresh = (getattr(self.assignment, "fresh", None) or {}).get(task.id, {})
+        if variant not in fresh:
+            return ""
+        return ", fresh=" + json.dumps(fresh[variant].record(), ensure_ascii=False)
 
     def _answer_cells(self, task: Task, variant: str, typed: str) -> list[dict]:
         """A test's hint and answer cells of one task (one per checkable answer), or the hint that the teacher
@@ -721,22 +731,36 @@ class PersonalNotebooks:
         Every (task, variant) block is searched once with :func:`gyrolab.teach.passes.leaks.leaks`; a given-data
         cell may hold a number that is also an answer, since it holds nothing but the variant's data (1.1: the
         pendulum whose period is the low orbit's is as long as the planet's radius; 4.2: a ratio is the factor given).
+        A fresh variant's block is searched for the book's answers of its task and for its own (the self-check's
+        call, which carries its data, as the given-data cell does).
         """
         for task in self.assignment.tasks:
             variants = dict.fromkeys(row[self.assignment.task_index(task.id)] for row in self.assignment.table)
-            cells = [
-                nbformat.from_dict({**c, "id": f"c{k}"})
-                for k, c in enumerate(c for v in variants for c in self.block(task, v))
-            ]
-            found = [
-                (k, s)
-                for k, s in leaks(nbformat.v4.new_notebook(cells=cells), [task.id])
-                if cells[k].metadata.get(NOTEBOOK_KEY, {}).get("role") != "given"
-            ]
-            if found:
-                raise ValueError(
-                    f"у персональних блокнотах було б видно відповіді задачі {task.id} ({leaks_text(found)})"
-                )
+            book = [v for v in variants if not is_fresh(v)]
+            if book:
+                self._refuse_leaks(task, book, leaks, [task.id], ("given",))
+            own = [v for v in variants if is_fresh(v)]
+            if own:  # a fresh block: the book's answers of its task, and its own (each block searched once)
+                numbers, everything = answer_strings([task.id], words=False), answer_strings([task.id])
+                for v in own:
+                    answers = self.key.answers(task, v)
+                    found = lambda nb, _: leaks_of(  # noqa: E731 - the same search, with this variant's strings
+                        nb, numbers | answers_strings(answers, words=False), everything | answers_strings(answers)
+                    )
+                    self._refuse_leaks(task, [v], found, None, ("given", "check"))  # the check's call: its data
+
+    def _refuse_leaks(self, task: Task, variants, search, ids, data_roles) -> None:
+        cells = [
+            nbformat.from_dict({**c, "id": f"c{k}"})
+            for k, c in enumerate(c for v in variants for c in self.block(task, v))
+        ]
+        found = [
+            (k, s)
+            for k, s in search(nbformat.v4.new_notebook(cells=cells), ids)
+            if cells[k].metadata.get(NOTEBOOK_KEY, {}).get("role") not in data_roles
+        ]
+        if found:
+            raise ValueError(f"у персональних блокнотах було б видно відповіді задачі {task.id} ({leaks_text(found)})")
 
 
 def personal_notebook(assignment: Assignment, student: int, chapter: int, assignment_id: str | None = None, **kwargs):

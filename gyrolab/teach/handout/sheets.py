@@ -255,7 +255,7 @@ class Sheets:
 
     def __init__(self, assignment: Assignment, key: AnswerKey | None = None):
         self.assignment = assignment
-        self.key = key or AnswerKey()
+        self.key = key or AnswerKey(tasks=assignment.tasks)
         self._sections: dict[tuple[str, str], tuple[str, str]] = {}
 
     def _rendered(self, task: Task, variant: str) -> tuple[str, str]:

@@ -22,7 +22,7 @@ from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.typed.answers import solution_answers
 
-__all__ = ["leaks", "leaks_text"]
+__all__ = ["leaks", "leaks_of", "leaks_text", "answer_strings", "answers_strings"]
 
 
 def _number_forms(x: float) -> set[str]:
@@ -50,6 +50,21 @@ def _is_distinctive(text: str) -> bool:
     return len(digits) >= 3 or (not any(ch.isdigit() for ch in text) and len(text) >= 12)
 
 
+def answers_strings(answers, *, words: bool = True) -> set[str]:
+    """Every way these answers (:class:`~gyrolab.teach.typed.answers.Answer`) could be written (see
+    :func:`answer_strings`)."""
+    found: set[str] = set()
+    for a in answers:
+        if a.kind == "number":
+            value = magnitude_in(a.ours, a.unit) if a.unit else float(a.ours.magnitude)
+            found |= {a.ours_text, a.ours_text.replace(".", ",")} | _number_forms(value)
+        elif a.kind == "text" and words:
+            found.add(a.ours)
+        if a.printed is not None and (words or a.kind == "number"):
+            found |= {a.printed.text, a.printed.text.replace(".", ",")}
+    return {s for s in found if s and _is_distinctive(s)}
+
+
 def answer_strings(task_ids, *, words: bool = True) -> set[str]:
     """Every way an answer of these tasks could be written (see the module docstring); without ``words``, the
     numbers only (a word answer — «горизонтальний» — is also a word of the statements the edition keeps)."""
@@ -59,15 +74,8 @@ def answer_strings(task_ids, *, words: bool = True) -> set[str]:
         if not task.quantities:  # symbolic results only (DCMs, equations): protected by clearing every output
             continue
         for variant in task.variants:
-            for a in solution_answers(task, task.solve(variant)):
-                if a.kind == "number":
-                    value = magnitude_in(a.ours, a.unit) if a.unit else float(a.ours.magnitude)
-                    found |= {a.ours_text, a.ours_text.replace(".", ",")} | _number_forms(value)
-                elif a.kind == "text" and words:
-                    found.add(a.ours)
-                if a.printed is not None and (words or a.kind == "number"):
-                    found |= {a.printed.text, a.printed.text.replace(".", ",")}
-    return {s for s in found if s and _is_distinctive(s)}
+            found |= answers_strings(solution_answers(task, task.solve(variant)), words=words)
+    return found
 
 
 def _cell_texts(cell) -> list[str]:
@@ -89,15 +97,23 @@ def leaks_text(found: list[tuple[int, str]]) -> str:
     return shown + (" …" if len(found) > 5 else "")
 
 
-def leaks(nb, task_ids) -> list[tuple[int, str]]:
-    """``(cell index, answer text)`` for every answer of ``task_ids`` found in ``nb``'s sources or outputs — a word
-    answer in the outputs only: the prose the edition keeps may use the same word (task 2.10's statement is about a
-    «горизонтальний гіроскоп»; its answer, the moment's direction, is «горизонтальний» too).
+def leaks(nb, task_ids, answers=()) -> list[tuple[int, str]]:
+    """``(cell index, answer text)`` for every answer of ``task_ids`` (and every one of ``answers``, a fresh
+    variant's, :mod:`gyrolab.teach.typed.fresh`) found in ``nb``'s sources or outputs — a word answer in the outputs
+    only: the prose the edition keeps may use the same word (task 2.10's statement is about a «горизонтальний
+    гіроскоп»; its answer, the moment's direction, is «горизонтальний» too).
 
     A number counts only as a whole token (``2618`` is not found inside ``26180``).
     """
-    numbers = sorted(answer_strings(task_ids, words=False), key=len, reverse=True)
-    everything = sorted(answer_strings(task_ids), key=len, reverse=True)
+    numbers = answer_strings(task_ids, words=False) | answers_strings(answers, words=False)
+    everything = answer_strings(task_ids) | answers_strings(answers)
+    return leaks_of(nb, numbers, everything)
+
+
+def leaks_of(nb, numbers, everything) -> list[tuple[int, str]]:
+    """:func:`leaks` for strings already made: ``numbers`` searched in the sources, ``everything`` in the outputs."""
+    numbers = sorted(numbers, key=len, reverse=True)
+    everything = sorted(everything, key=len, reverse=True)
     found = []
     for k, cell in enumerate(nb.cells):
         texts = _cell_texts(cell)

@@ -26,7 +26,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from gyrolab.core.notation.tex import plain_text
-from gyrolab.core.task import Solution
+from gyrolab.core.task import Solution, Task
 from gyrolab.teach.typed.answers import Answer, solution_answers, task_of
 from gyrolab.teach.typed.judge import (
     DEFAULT_SIGNIFICANT,
@@ -87,15 +87,32 @@ def _lookup(answers: list[Answer]) -> dict[str, Answer]:
 class AnswerKey:
     """The answers of each (task, variant), solved once; each distinct typed text of an answer judged once.
 
-    A task is given as a :class:`~gyrolab.core.task.Task` or its number; a variant by its id.
+    A task is given as a :class:`~gyrolab.core.task.Task` or its number; a variant by its id.  ``tasks`` are the
+    tasks of an assignment with its fresh variants (:func:`gyrolab.teach.typed.fresh.extend_task`): a task of that
+    number, given by its number or as the book's task, is asked of them, so the key answers for «ф7» too.
+
+    >>> from gyrolab import get_task
+    >>> from gyrolab.teach.typed.fresh import Datum, FreshVariant, extend_task
+    >>> fresh = FreshVariant("ф2", "1", (Datum("n", 40000.0, "revolutions_per_minute", "rpm", 1),))
+    >>> key = AnswerKey(tasks=[extend_task(get_task("2.12"), [fresh])])
+    >>> key.task(get_task("2.12")).variants[-1], [a.ours_text for a in key.checkable("2.12", "ф2")]
+    ('ф2', ['1111', '9.848e-5'])
     """
 
-    def __init__(self):
+    def __init__(self, tasks=()):
         self._solved: dict[tuple[str, str], _Solved] = {}
         self._judged: dict[tuple[str, str, str, str, int], CheckResult] = {}
+        self._tasks = {t.id: t for t in tasks}
+
+    def task(self, task) -> Task:
+        """The task of that number this key answers for: the assignment's own (with its fresh variants), else the
+        book's (:func:`~gyrolab.teach.typed.answers.task_of` checks the number)."""
+        number = task.id if isinstance(task, Task) else str(task).strip()
+        own = self._tasks.get(number)
+        return own if own is not None else task_of(task)
 
     def _variant(self, task, variant) -> _Solved:
-        task = task_of(task)
+        task = self.task(task)
         variant = task.check_variant(variant)
         memo = (task.id, variant)
         if memo not in self._solved:
@@ -159,7 +176,7 @@ class AnswerKey:
         TypeError
             If ``quantity`` is not a string.
         """
-        task = task_of(task)
+        task = self.task(task)
         if not isinstance(quantity, str):
             raise TypeError(
                 f"the answer's name must be a string such as 'f' or 'dcm[1,2]' (checkable_answers lists them), "
@@ -182,7 +199,7 @@ class AnswerKey:
         self, task, variant, answer: Answer, typed: str, *, significant: int = DEFAULT_SIGNIFICANT
     ) -> CheckResult:
         """The verdict on ``typed`` for ``answer`` (:func:`~gyrolab.teach.typed.judge.judge_answer`), remembered."""
-        task = task_of(task)
+        task = self.task(task)
         variant = task.check_variant(variant)
         solved = self._variant(task, variant)
         if not isinstance(typed, str) or not isinstance(significant, int):  # the judge refuses them, with its message
