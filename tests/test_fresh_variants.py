@@ -15,10 +15,11 @@ from hypothesis import strategies as st
 from gyrolab.cli.commands import main
 from gyrolab.course.registry import all_tasks, get_task
 from gyrolab.teach.formats.group import parse_group
-from gyrolab.teach.formats.practical import ANSWERS_MIME, SubmissionError, check_assignment, seal
+from gyrolab.teach.formats.practical import ANSWERS_MIME, SubmissionError, check_assignment, read_assignment, seal
 from gyrolab.teach.grading.grade import grade_submissions, record_tasks
 from gyrolab.teach.grading.gradebook import write_gradebook
 from gyrolab.teach.handout.assign import assign_variants
+from gyrolab.teach.handout.folder import write_assignment
 from gyrolab.teach.handout.fresh import MARGIN, capacity, fresh_variants, has_fresh, task_orders, task_spans
 from gyrolab.teach.handout.personal import PersonalNotebooks
 from gyrolab.teach.passes.leaks import answers_strings
@@ -71,6 +72,9 @@ def _data(solution) -> tuple:
     st.one_of(st.integers(0, 10**9), st.text("абв0123xyz", min_size=1, max_size=8)),
 )
 def test_fresh_variants_are_distinct_reproducible_valid_and_within_range(task_id, n, seed):
+    """For any seed and any group of 1–60: distinct (from each other and from the book's), reproducible, within each
+    datum's stated range, on its step and in the book's order, every datum through its domain rule, the key's own
+    answers right and one digit off never."""
     task = get_task(task_id)
     bases = [task.variants[k % len(task.variants)] for k in range(n)]
     variants = fresh_variants(task, bases, seed)
@@ -102,6 +106,10 @@ def test_fresh_variants_are_distinct_reproducible_valid_and_within_range(task_id
             assert a.printed is None
             typed = f"{a.ours_text} {a.unit_text}".strip() if a.kind == "number" else a.ours_text
             assert key.judge(task_id, v.id, a, typed).status is Verdict.RIGHT, (v.id, a.name, typed)
+            if a.kind == "number" and a.ours.magnitude != 0:  # one digit off, at the precision the check requires
+                for up in (True, False):
+                    off = f"{_one_digit_off(reference(a, DEFAULT_SIGNIFICANT).text, up)} {a.unit_text}"
+                    assert key.judge(task_id, v.id, a, off).status is not Verdict.RIGHT, (v.id, a.name, off)
 
 
 def test_a_student_added_at_the_end_keeps_the_others_variants():
@@ -390,3 +398,26 @@ def test_fresh_data_are_shown_as_the_book_shows_its_data():
     for d in v.data:
         assert shown[d.symbol].digits == d.digits and shown[d.symbol].display_unit == d.shown
     assert shown["g_pl"].value == task.solve("5").given[-1].value  # the planet's gravity: the base's
+
+
+def test_a_test_of_fresh_variants_is_graded_from_its_answer_cells(tmp_path):
+    """``--mode test --fresh-variants``: the notebooks' answer cells, filled with the key's answers, get full marks."""
+    out = tmp_path / "КР"
+    write_assignment(assign_variants(group(3), ["2.12", "4.9"], 3, mode="test", fresh=True), out)
+    record = read_assignment(out)
+    key = AnswerKey(tasks=record_tasks(record))
+    subs = tmp_path / "subs"
+    for folder in sorted(p for p in (out / "для_студентів").iterdir() if p.is_dir()):
+        for path in folder.glob("*.ipynb"):
+            nb = nbformat.read(path, as_version=4)
+            for cell in nb.cells:
+                meta = cell.metadata.get(KEY, {})
+                if meta.get("role") == "answer":
+                    assert is_fresh(meta["variant"])
+                    cell.source = (
+                        f"{meta['prompt']} {_typed(key.answer(meta['task'], meta['variant'], meta['answer']))}"
+                    )
+            (subs / folder.name).mkdir(parents=True, exist_ok=True)
+            nbformat.write(nb, subs / folder.name / path.name)
+    book = grade_submissions(subs, record)
+    assert not book.problems and all(s.total == s.maximum > 0 for s in book.students)

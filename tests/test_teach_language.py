@@ -38,15 +38,16 @@ from gyrolab.cli.commands import main
 from gyrolab.core.notation.words import PHRASES, agreeing
 from gyrolab.teach.formats import spreadsheet
 from gyrolab.teach.formats.group import parse_group
-from gyrolab.teach.formats.practical import ANSWERS_MIME
+from gyrolab.teach.formats.practical import ANSWERS_MIME, read_assignment
 from gyrolab.teach.grading import gradebook
+from gyrolab.teach.grading.grade import record_tasks
 from gyrolab.teach.handout import key
 from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.teach.handout.folder import STUDENTS_FOLDER, write_assignment
 from gyrolab.teach.selfcheck import self_check
 from gyrolab.teach.typed import judge as answer_check
 from gyrolab.teach.typed import verdict as verdict_module
-from gyrolab.teach.typed.key import check_answer, checkable_answers
+from gyrolab.teach.typed.key import AnswerKey, check_answer, checkable_answers
 from gyrolab.teach.typed.slips import Slip
 from gyrolab.teach.typed.verdict import Verdict
 
@@ -517,13 +518,14 @@ def _graded(tmp_path, out):
     subs = tmp_path / "здані"
     subs.mkdir()
     nb = json.loads(next((out / STUDENTS_FOLDER).glob("01_*/chapter2.ipynb")).read_text(encoding="utf-8"))
+    answer_key = AnswerKey(tasks=record_tasks(read_assignment(out)))  # a fresh variant's answers too
     for cell in nb["cells"]:
         meta = cell["metadata"].get("gyrolab", {})
         if meta.get("role") == "check":
             answers = {
                 a.name: {"typed": typed, "status": "?"}
                 for a, typed in zip(
-                    checkable_answers(meta["task"], meta["variant"]), ["1111 Гц", "0,48 ″", "159", "abc"]
+                    answer_key.checkable(meta["task"], meta["variant"]), ["1111 Гц", "0,48 ″", "159", "abc"]
                 )
             }
             cell["outputs"] = [
@@ -548,11 +550,11 @@ def _graded(tmp_path, out):
     return graded
 
 
-def files_defects(tmp_path, capsys) -> dict[str, list]:
-    """The defects of every file ``assign`` and ``grade`` write, by file."""
+def files_defects(tmp_path, capsys, fresh: bool = False) -> dict[str, list]:
+    """The defects of every file ``assign`` (with fresh variants, ``fresh``) and ``grade`` write, by file."""
     group = parse_group("ПІБ\nКоваленко Олена Петрівна\nМельник Петро\nШевчук Ірина\n")  # no IDs: the gradebook says so
     out = tmp_path / "завдання"
-    write_assignment(assign_variants(group, TASKS, 1), out)
+    write_assignment(assign_variants(group, TASKS, 1, fresh=fresh), out)
     graded = _graded(tmp_path, out)
     capsys.readouterr()
     found: dict[str, list] = {}
@@ -589,6 +591,12 @@ def files_defects(tmp_path, capsys) -> dict[str, list]:
 
 def test_the_files_a_teacher_opens_are_ukrainian(tmp_path, capsys):
     assert files_defects(tmp_path, capsys) == {}
+
+
+def test_the_files_of_fresh_variants_are_ukrainian(tmp_path, capsys):
+    """``assign --fresh-variants``: the labels with their data («ф1 (J = 4·10⁻⁴ кг·м², …)»), the key without the
+    book's answer, the notebooks' self-check calls with their data, the gradebook of fresh variants."""
+    assert files_defects(tmp_path, capsys, fresh=True) == {}
 
 
 def test_a_planted_defect_in_the_files_is_found(tmp_path, capsys, monkeypatch):

@@ -741,13 +741,27 @@ class PersonalNotebooks:
                 self._refuse_leaks(task, book, leaks, [task.id], ("given",))
             own = [v for v in variants if is_fresh(v)]
             if own:  # a fresh block: the book's answers of its task, and its own (each block searched once)
-                numbers, everything = answer_strings([task.id], words=False), answer_strings([task.id])
+                book_strings = (answer_strings([task.id], words=False), answer_strings([task.id]))
                 for v in own:
-                    answers = self.key.answers(task, v)
-                    found = lambda nb, _: leaks_of(  # noqa: E731 - the same search, with this variant's strings
-                        nb, numbers | answers_strings(answers, words=False), everything | answers_strings(answers)
-                    )
-                    self._refuse_leaks(task, [v], found, None, ("given", "check"))  # the check's call: its data
+                    self._refuse_leaks(task, [v], self._fresh_search(book_strings, v, task), None, ("given", "check"))
+
+    def _fresh_search(self, book_strings, variant: str, task: Task):
+        """The leak search of a fresh variant's block: the book's strings in one pattern (kept for every block of the
+        task), the variant's own in another.  Its self-check's call carries its data, as the given-data cell does, and
+        its name — «ф417 (J = …)», the student's number and the data — is no answer either: neither is searched."""
+        answers = self.key.answers(task, variant)
+        own = (answers_strings(answers, words=False), answers_strings(answers))
+        shown = variant_value(variant, variant_label(task, variant))  # «ф417 (J = …)»: its id and data, no answer
+        names = re.compile(
+            "|".join(re.escape(n) for n in sorted({markdown_escape(shown), shown, variant}, key=len)[::-1])
+        )
+
+        def search(nb, _ids):
+            for cell in nb.cells:
+                cell.source = names.sub(" ", cell.source)
+            return leaks_of(nb, *book_strings) + leaks_of(nb, *own)
+
+        return search
 
     def _refuse_leaks(self, task: Task, variants, search, ids, data_roles) -> None:
         cells = [

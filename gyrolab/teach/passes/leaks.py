@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import re
+from functools import lru_cache
 
 from gyrolab.core.notation.numbers import reader_number, significant
 from gyrolab.core.units import magnitude_in
@@ -105,15 +106,10 @@ def leaks(nb, task_ids, answers=()) -> list[tuple[int, str]]:
 
     A number counts only as a whole token (``2618`` is not found inside ``26180``).
     """
-    numbers = answer_strings(task_ids, words=False) | answers_strings(answers, words=False)
-    everything = answer_strings(task_ids) | answers_strings(answers)
-    return leaks_of(nb, numbers, everything)
-
-
-def leaks_of(nb, numbers, everything) -> list[tuple[int, str]]:
-    """:func:`leaks` for strings already made: ``numbers`` searched in the sources, ``everything`` in the outputs."""
-    numbers = sorted(numbers, key=len, reverse=True)
-    everything = sorted(everything, key=len, reverse=True)
+    numbers = sorted(
+        answer_strings(task_ids, words=False) | answers_strings(answers, words=False), key=len, reverse=True
+    )
+    everything = sorted(answer_strings(task_ids) | answers_strings(answers), key=len, reverse=True)
     found = []
     for k, cell in enumerate(nb.cells):
         texts = _cell_texts(cell)
@@ -122,3 +118,29 @@ def leaks_of(nb, numbers, everything) -> list[tuple[int, str]]:
                 if re.search(rf"(?<![\d.,]){re.escape(s)}(?![\d])", text) and (k, s) not in found:
                     found.append((k, s))
     return found
+
+
+def leaks_of(nb, numbers, everything) -> list[tuple[int, str]]:
+    """Whether any of ``numbers`` shows in ``nb``'s sources or any of ``everything`` in its outputs, as :func:`leaks`
+    finds them (whole tokens), with one search of each text for all the strings at once: ``(cell index, answer text)``
+    for the first answer found at each place — every cell that shows one is named, not every answer it shows."""
+    numbers, everything = _pattern(frozenset(numbers)), _pattern(frozenset(everything))
+    found = []
+    for k, cell in enumerate(nb.cells):
+        texts = _cell_texts(cell)
+        for pattern, text in ((numbers, texts[0]), (everything, "\n".join(texts[1:]))):
+            if pattern is None:
+                continue
+            for match in pattern.finditer(text):
+                if (k, match.group(1)) not in found:
+                    found.append((k, match.group(1)))
+    return found
+
+
+@lru_cache(maxsize=64)
+def _pattern(strings: frozenset) -> re.Pattern | None:
+    """One pattern for every string, the longest first, each a whole token."""
+    if not strings:
+        return None
+    alternatives = "|".join(re.escape(s) for s in sorted(strings, key=lambda s: (-len(s), s)))
+    return re.compile(rf"(?<![\d.,])({alternatives})(?![\d])")

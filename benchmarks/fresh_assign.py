@@ -1,0 +1,81 @@
+"""``assign --fresh-variants`` for a large group: time and peak memory, as figures (not a timed test).
+
+    python benchmarks/fresh_assign.py                      # 10 000 students, 5 tasks (TASKS)
+    python benchmarks/fresh_assign.py --students 1000 --tasks 2.12,4.1
+
+Prints the seconds of each phase — drawing the fresh variants (each candidate solved and its key's answers judged,
+:mod:`gyrolab.teach.handout.fresh`), writing the folders (the key, the sheets, the personal notebooks: every fresh
+variant solved once more by the shared answer key, and its notebook block built and encoded, since no two students
+share one) — the whole, and the process's peak resident memory (the libraries included).  The targets of issue 29
+are 10 s and 500 MB for 10 000 students.  Runs with GYROLAB_CACHE=off (derivations, not reads of the cache).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("GYROLAB_CACHE", "off")
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from gyrolab.teach.formats.group import parse_group  # noqa: E402  (after the path and the cache switch)
+from gyrolab.teach.handout.assign import assign_variants  # noqa: E402
+from gyrolab.teach.handout.folder import write_assignment  # noqa: E402
+
+#: Five tasks, as the teacher benchmark's (benchmarks/timings.py), two of them (2.12, 4.9) with fresh variants: its 2.8
+#: is replaced by 4.9, since 2.8's spans hold a few thousand distinct data only — 10 000 students cannot each have
+#: one of their own, and ``assign`` says so (:func:`gyrolab.teach.handout.fresh.capacity`).
+TASKS = ("1.1", "2.2", "2.7", "2.12", "4.9")
+
+
+def _peak_rss_mb() -> float:
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return peak / (1 << 20) if sys.platform == "darwin" else peak / 1024
+
+
+def benchmark(n_students: int = 10_000, tasks=TASKS, seed: int = 0) -> dict:
+    """The figures of one run: ``draw_s``, ``write_s``, ``seconds`` (both), ``peak_rss_mb``, ``files``, ``fresh``
+    (how many fresh variants were drawn)."""
+    for task in assign_variants(parse_group("id\nS\n"), tasks, seed, fresh=True).tasks:  # the spans, derived once
+        task.solve(task.variants[0])
+    text = "id,name\n" + "".join(f"S{i:05d},Студентка-{i} Прізвище\n" for i in range(1, n_students + 1))
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        assignment = assign_variants(parse_group(text), tasks, seed, fresh=True)
+        draw_s = time.perf_counter() - start
+        written = write_assignment(assignment, Path(tmp) / "out")
+        seconds = time.perf_counter() - start
+    return {
+        "students": n_students,
+        "tasks": ",".join(tasks),
+        "fresh": sum(len(v) for v in (assignment.fresh or {}).values()),
+        "draw_s": draw_s,
+        "write_s": seconds - draw_s,
+        "seconds": seconds,
+        "peak_rss_mb": _peak_rss_mb(),
+        "files": len(written),
+        "targets": {"seconds": 10, "peak_rss_mb": 500},
+    }
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--students", type=int, default=10_000)
+    parser.add_argument("--tasks", default=",".join(TASKS))
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    r = benchmark(args.students, tuple(args.tasks.split(",")), args.seed)
+    print(
+        f"assign --fresh-variants, {r['students']:,} students × tasks {r['tasks']} ({r['fresh']:,} fresh variants): "
+        f"{r['seconds']:.1f} s (target ≤ 10 s) — drawing {r['draw_s']:.1f} s, writing {r['write_s']:.1f} s "
+        f"({r['files']:,} files); peak memory {r['peak_rss_mb']:.0f} MB (target ≤ 500 MB)"
+    )
+
+
+if __name__ == "__main__":
+    main()
