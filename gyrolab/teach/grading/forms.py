@@ -88,7 +88,7 @@ def read_form(
             continue
         variant = student["variants"][task]
         if (
-            cell["variant"] and _variant_named(key, task, cell["variant"]) != variant
+            cell["variant"] and _variant_named(task, cell["variant"], key) != variant
         ):  # by its id or its label: «Нептун»
             problems.add(
                 source,
@@ -106,9 +106,10 @@ def read_form(
     return found
 
 
-def _variant_named(key: AnswerKey, task: str, text: str) -> str | None:
-    """The variant of ``task`` that ``text`` names, by its id or its label (``neptune``, «Нептун», «ф7»), or None."""
+def _variant_named(task: str, text: str, key: AnswerKey | None = None) -> str | None:
+    """The variant of ``task`` that ``text`` names, by its id or its label (``neptune``, «Нептун»; «ф7», a fresh
+    variant of ``key``'s assignment), or None."""
     try:
-        return key.task(task).check_variant(text)
+        return (key or AnswerKey()).task(task).check_variant(text)
     except (KeyError, ValueError):
         return None

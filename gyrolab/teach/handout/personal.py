@@ -706,7 +706,8 @@ class PersonalNotebooks:
 
         The task blocks are the same for every student with the variant: each is validated against the notebook
         format and encoded once (:mod:`gyrolab.teach.formats.ipynb`), the student's title cell and metadata each
-        time — 10 000 notebooks are not deep-copied and encoded whole.
+        time — 10 000 notebooks are not deep-copied and encoded whole.  A fresh variant's block, one student's own,
+        is dropped once written (10 000 of them are not all kept).
         """
         pairs, shared, _, title, metadata = self._parts(student, chapter)
         cells = [cell_text(title)]
@@ -714,7 +715,17 @@ class PersonalNotebooks:
             cells.append(_SETUP_TEXT)
         for task, variant in pairs:
             cells.extend(self._block_text(task, variant, shared[task.id]))
+            if is_fresh(variant):  # one student's own: nobody else's notebook needs its block again
+                self._forget(task.id, variant, shared[task.id])
         return notebook_text(metadata, cells) + "\n"
+
+    def _forget(self, task_id: str, variant: str, shared: frozenset[str]) -> None:
+        """Drop the kept cells of a fresh variant's block, as this notebook and the leak check asked for it (built
+        again if asked again: the same bytes)."""
+        for kept in (self._blocks, self._block_texts):
+            for names in (shared, frozenset()):
+                kept.pop((task_id, variant, names), None)
+        self._given.pop((task_id, variant), None)
 
     def _block_text(self, task: Task, variant: str, shared: frozenset[str]) -> list[str]:
         """:meth:`block`'s cells, validated and encoded once."""
