@@ -421,3 +421,21 @@ def test_a_test_of_fresh_variants_is_graded_from_its_answer_cells(tmp_path):
             nbformat.write(nb, subs / folder.name / path.name)
     book = grade_submissions(subs, record)
     assert not book.problems and all(s.total == s.maximum > 0 for s in book.students)
+
+
+def test_an_answer_form_names_a_fresh_variant(fresh_assignment, tmp_path):
+    """A teacher's form (``grade --answers``) naming the fresh variant «ф2» is graded against it; naming another
+    student's «ф3» is reported and not graded."""
+    record = fresh_assignment.record()
+    key = AnswerKey(tasks=fresh_assignment.tasks)
+    (f,) = [a for a in key.checkable("2.12", "ф2") if a.name == "f"]
+    form = tmp_path / "форма.csv"
+    form.write_text(
+        f"id;task;quantity;answer;variant\nKV-00002;2.12;f;{_typed(f)};ф2\nKV-00002;4.1;omega_1;1 с⁻¹;ф3\n", "utf-8"
+    )
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    book = grade_submissions(subs, record, answers=[form])
+    (task,) = [t for t in book.students[1].tasks if t.task == "2.12"]
+    assert [v.status for v in task.verdicts if v.name == "f"] == [Verdict.RIGHT]
+    assert any("варіант «ф3» задачі 4.1" in p.reason for p in book.problems), book.problems
