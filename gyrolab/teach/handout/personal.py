@@ -93,7 +93,8 @@ from gyrolab.teach.handout.assign import Assignment
 from gyrolab.teach.handout.guide import student_guide
 from gyrolab.teach.handout.sheets import given_quantity, to_find
 from gyrolab.teach.handout.statements import read_book, shipped
-from gyrolab.teach.passes.leaks import leaks, leaks_text
+from gyrolab.teach.passes.leaks import answer_strings, answers_strings, leaks, leaks_of, leaks_text
+from gyrolab.teach.typed.fresh import is_fresh
 from gyrolab.teach.typed.key import AnswerKey
 
 __all__ = ["PersonalNotebooks", "personal_notebook", "notebook_name"]
@@ -404,7 +405,7 @@ class PersonalNotebooks:
             raise ValueError(f"assignment_id must be the record's id (a string), got {assignment_id!r:.40}")
         self.assignment = assignment
         self.assignment_id = assignment_id
-        self.key = key or AnswerKey()
+        self.key = key or AnswerKey(tasks=assignment.tasks)
         self.book_dir = book_dir
         self._statements = statements
         self._blocks: dict[tuple[str, str], list[dict]] = {}
@@ -508,6 +509,7 @@ class PersonalNotebooks:
                 f"self_check({_python_string(task.id)}, variant={_python_string(variant)}, fixed=True, "
                 f"notebook={_python_string(notebook_name(task.chapter))}"
                 + ("" if self.hints else ", hints=False")
+                + self._fresh_argument(task, variant)
                 + ")"
             )
             cells.append(
@@ -528,6 +530,14 @@ class PersonalNotebooks:
                 )
             )
         return cells
+
+    def _fresh_argument(self, task: Task, variant: str) -> str:
+        """``, fresh={…}`` — the data of a fresh variant as its record keeps them, for the self-check to judge it in
+        the student's kernel (a Python literal: JSON's strings and numbers are Python's too) — or ``""``."""
+        fresh = (getattr(self.assignment, "fresh", None) or {}).get(task.id, {})
+        if variant not in fresh:
+            return ""
+        return ", fresh=" + json.dumps(fresh[variant].record(), ensure_ascii=False)
 
     def _answer_cells(self, task: Task, variant: str, typed: str) -> list[dict]:
         """A test's hint and answer cells of one task (one per checkable answer), or the hint that the teacher
@@ -696,7 +706,8 @@ class PersonalNotebooks:
 
         The task blocks are the same for every student with the variant: each is validated against the notebook
         format and encoded once (:mod:`gyrolab.teach.formats.ipynb`), the student's title cell and metadata each
-        time — 10 000 notebooks are not deep-copied and encoded whole.
+        time — 10 000 notebooks are not deep-copied and encoded whole.  A fresh variant's block, one student's own,
+        is dropped once written (10 000 of them are not all kept).
         """
         pairs, shared, _, title, metadata = self._parts(student, chapter)
         cells = [cell_text(title)]
@@ -704,7 +715,17 @@ class PersonalNotebooks:
             cells.append(_SETUP_TEXT)
         for task, variant in pairs:
             cells.extend(self._block_text(task, variant, shared[task.id]))
+            if is_fresh(variant):  # one student's own: nobody else's notebook needs its block again
+                self._forget(task.id, variant, shared[task.id])
         return notebook_text(metadata, cells) + "\n"
+
+    def _forget(self, task_id: str, variant: str, shared: frozenset[str]) -> None:
+        """Drop the kept cells of a fresh variant's block, as this notebook and the leak check asked for it (built
+        again if asked again: the same bytes)."""
+        for kept in (self._blocks, self._block_texts):
+            for names in (shared, frozenset()):
+                kept.pop((task_id, variant, names), None)
+        self._given.pop((task_id, variant), None)
 
     def _block_text(self, task: Task, variant: str, shared: frozenset[str]) -> list[str]:
         """:meth:`block`'s cells, validated and encoded once."""
@@ -721,22 +742,50 @@ class PersonalNotebooks:
         Every (task, variant) block is searched once with :func:`gyrolab.teach.passes.leaks.leaks`; a given-data
         cell may hold a number that is also an answer, since it holds nothing but the variant's data (1.1: the
         pendulum whose period is the low orbit's is as long as the planet's radius; 4.2: a ratio is the factor given).
+        A fresh variant's block is searched for the book's answers of its task and for its own (the self-check's
+        call, which carries its data, as the given-data cell does).
         """
         for task in self.assignment.tasks:
             variants = dict.fromkeys(row[self.assignment.task_index(task.id)] for row in self.assignment.table)
-            cells = [
-                nbformat.from_dict({**c, "id": f"c{k}"})
-                for k, c in enumerate(c for v in variants for c in self.block(task, v))
-            ]
-            found = [
-                (k, s)
-                for k, s in leaks(nbformat.v4.new_notebook(cells=cells), [task.id])
-                if cells[k].metadata.get(NOTEBOOK_KEY, {}).get("role") != "given"
-            ]
-            if found:
-                raise ValueError(
-                    f"у персональних блокнотах було б видно відповіді задачі {task.id} ({leaks_text(found)})"
-                )
+            book = [v for v in variants if not is_fresh(v)]
+            if book:
+                self._refuse_leaks(task, book, leaks, [task.id], ("given",))
+            own = [v for v in variants if is_fresh(v)]
+            if own:  # a fresh block: the book's answers of its task, and its own (each block searched once)
+                book_strings = (answer_strings([task.id], words=False), answer_strings([task.id]))
+                for v in own:
+                    self._refuse_leaks(task, [v], self._fresh_search(book_strings, v, task), None, ("given", "check"))
+
+    def _fresh_search(self, book_strings, variant: str, task: Task):
+        """The leak search of a fresh variant's block: the book's strings in one pattern (kept for every block of the
+        task), the variant's own in another.  Its self-check's call carries its data, as the given-data cell does, and
+        its name — «ф417 (J = …)», the student's number and the data — is no answer either: neither is searched."""
+        answers = self.key.answers(task, variant)
+        own = (answers_strings(answers, words=False), answers_strings(answers))
+        shown = variant_value(variant, variant_label(task, variant))  # «ф417 (J = …)»: its id and data, no answer
+        names = re.compile(
+            "|".join(re.escape(n) for n in sorted({markdown_escape(shown), shown, variant}, key=len)[::-1])
+        )
+
+        def search(nb, _ids):
+            for cell in nb.cells:
+                cell.source = names.sub(" ", cell.source)
+            return leaks_of(nb, *book_strings) + leaks_of(nb, *own)
+
+        return search
+
+    def _refuse_leaks(self, task: Task, variants, search, ids, data_roles) -> None:
+        cells = [
+            nbformat.from_dict({**c, "id": f"c{k}"})
+            for k, c in enumerate(c for v in variants for c in self.block(task, v))
+        ]
+        found = [
+            (k, s)
+            for k, s in search(nbformat.v4.new_notebook(cells=cells), ids)
+            if cells[k].metadata.get(NOTEBOOK_KEY, {}).get("role") not in data_roles
+        ]
+        if found:
+            raise ValueError(f"у персональних блокнотах було б видно відповіді задачі {task.id} ({leaks_text(found)})")
 
 
 def personal_notebook(assignment: Assignment, student: int, chapter: int, assignment_id: str | None = None, **kwargs):

@@ -16,13 +16,14 @@ from __future__ import annotations
 
 import math
 import re
+from functools import lru_cache
 
 from gyrolab.core.notation.numbers import reader_number, significant
 from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.typed.answers import solution_answers
 
-__all__ = ["leaks", "leaks_text"]
+__all__ = ["leaks", "leaks_of", "leaks_text", "answer_strings", "answers_strings"]
 
 
 def _number_forms(x: float) -> set[str]:
@@ -50,6 +51,21 @@ def _is_distinctive(text: str) -> bool:
     return len(digits) >= 3 or (not any(ch.isdigit() for ch in text) and len(text) >= 12)
 
 
+def answers_strings(answers, *, words: bool = True) -> set[str]:
+    """Every way these answers (:class:`~gyrolab.teach.typed.answers.Answer`) could be written (see
+    :func:`answer_strings`)."""
+    found: set[str] = set()
+    for a in answers:
+        if a.kind == "number":
+            value = magnitude_in(a.ours, a.unit) if a.unit else float(a.ours.magnitude)
+            found |= {a.ours_text, a.ours_text.replace(".", ",")} | _number_forms(value)
+        elif a.kind == "text" and words:
+            found.add(a.ours)
+        if a.printed is not None and (words or a.kind == "number"):
+            found |= {a.printed.text, a.printed.text.replace(".", ",")}
+    return {s for s in found if s and _is_distinctive(s)}
+
+
 def answer_strings(task_ids, *, words: bool = True) -> set[str]:
     """Every way an answer of these tasks could be written (see the module docstring); without ``words``, the
     numbers only (a word answer — «горизонтальний» — is also a word of the statements the edition keeps)."""
@@ -59,15 +75,8 @@ def answer_strings(task_ids, *, words: bool = True) -> set[str]:
         if not task.quantities:  # symbolic results only (DCMs, equations): protected by clearing every output
             continue
         for variant in task.variants:
-            for a in solution_answers(task, task.solve(variant)):
-                if a.kind == "number":
-                    value = magnitude_in(a.ours, a.unit) if a.unit else float(a.ours.magnitude)
-                    found |= {a.ours_text, a.ours_text.replace(".", ",")} | _number_forms(value)
-                elif a.kind == "text" and words:
-                    found.add(a.ours)
-                if a.printed is not None and (words or a.kind == "number"):
-                    found |= {a.printed.text, a.printed.text.replace(".", ",")}
-    return {s for s in found if s and _is_distinctive(s)}
+            found |= answers_strings(solution_answers(task, task.solve(variant)), words=words)
+    return found
 
 
 def _cell_texts(cell) -> list[str]:
@@ -89,15 +98,18 @@ def leaks_text(found: list[tuple[int, str]]) -> str:
     return shown + (" …" if len(found) > 5 else "")
 
 
-def leaks(nb, task_ids) -> list[tuple[int, str]]:
-    """``(cell index, answer text)`` for every answer of ``task_ids`` found in ``nb``'s sources or outputs — a word
-    answer in the outputs only: the prose the edition keeps may use the same word (task 2.10's statement is about a
-    «горизонтальний гіроскоп»; its answer, the moment's direction, is «горизонтальний» too).
+def leaks(nb, task_ids, answers=()) -> list[tuple[int, str]]:
+    """``(cell index, answer text)`` for every answer of ``task_ids`` (and every one of ``answers``, a fresh
+    variant's, :mod:`gyrolab.teach.typed.fresh`) found in ``nb``'s sources or outputs — a word answer in the outputs
+    only: the prose the edition keeps may use the same word (task 2.10's statement is about a «горизонтальний
+    гіроскоп»; its answer, the moment's direction, is «горизонтальний» too).
 
     A number counts only as a whole token (``2618`` is not found inside ``26180``).
     """
-    numbers = sorted(answer_strings(task_ids, words=False), key=len, reverse=True)
-    everything = sorted(answer_strings(task_ids), key=len, reverse=True)
+    numbers = sorted(
+        answer_strings(task_ids, words=False) | answers_strings(answers, words=False), key=len, reverse=True
+    )
+    everything = sorted(answer_strings(task_ids) | answers_strings(answers), key=len, reverse=True)
     found = []
     for k, cell in enumerate(nb.cells):
         texts = _cell_texts(cell)
@@ -106,3 +118,29 @@ def leaks(nb, task_ids) -> list[tuple[int, str]]:
                 if re.search(rf"(?<![\d.,]){re.escape(s)}(?![\d])", text) and (k, s) not in found:
                     found.append((k, s))
     return found
+
+
+def leaks_of(nb, numbers, everything) -> list[tuple[int, str]]:
+    """Whether any of ``numbers`` shows in ``nb``'s sources or any of ``everything`` in its outputs, as :func:`leaks`
+    finds them (whole tokens), with one search of each text for all the strings at once: ``(cell index, answer text)``
+    for the first answer found at each place — every cell that shows one is named, not every answer it shows."""
+    numbers, everything = _pattern(frozenset(numbers)), _pattern(frozenset(everything))
+    found = []
+    for k, cell in enumerate(nb.cells):
+        texts = _cell_texts(cell)
+        for pattern, text in ((numbers, texts[0]), (everything, "\n".join(texts[1:]))):
+            if pattern is None:
+                continue
+            for match in pattern.finditer(text):
+                if (k, match.group(1)) not in found:
+                    found.append((k, match.group(1)))
+    return found
+
+
+@lru_cache(maxsize=64)
+def _pattern(strings: frozenset) -> re.Pattern | None:
+    """One pattern for every string, the longest first, each a whole token."""
+    if not strings:
+        return None
+    alternatives = "|".join(re.escape(s) for s in sorted(strings, key=lambda s: (-len(s), s)))
+    return re.compile(rf"(?<![\d.,])({alternatives})(?![\d])")
