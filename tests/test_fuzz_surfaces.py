@@ -950,3 +950,14 @@ def test_every_file_the_student_edition_writes_is_valid(tmp_path, capsys):
         nbformat.validate(nb)
         assert nb.nbformat == 4 and all(not cell.get("outputs") for cell in nb.cells)
         assert (out / name).stat().st_size == manifest["files"][name]["bytes"]
+
+
+def test_a_task_of_another_type_is_refused_by_its_type_before_any_fresh_variant_is_looked_up():
+    """The key of an assignment with fresh variants looked a task up by str(task): an object whose str() raises (as
+    hypothesis drew) escaped as its own error instead of a TypeError naming the type."""
+    from gyrolab.teach.typed.key import AnswerKey, check_answer
+
+    with pytest.raises(TypeError, match="a task number must be a string"):
+        check_answer(_Unprintable(), "1", "f", "1")
+    with pytest.raises(TypeError, match="a task number must be a string"):
+        AnswerKey().task(2.12)

@@ -160,11 +160,12 @@ def record_tasks(record: dict) -> list[Task]:
                 )
             try:
                 extend_task(task, [fresh]).solve(v)
-            except Exception:  # noqa: BLE001 - any failure of the recorded data (a unit, a domain, an invariant)
+            except (ValueError, TypeError, KeyError, ArithmeticError, RuntimeError) as exc:  # a unit, a domain,
+                # an invariant (InvariantError is a RuntimeError) of the recorded data
                 raise SubmissionError(
                     f"у записі завдання власний варіант «{v}» задачі {t} має дані, яких задача не допускає (величину "
                     "поза її межами чи невідому величину): запис пошкоджено"
-                ) from None
+                ) from exc
         if entries:
             task = extend_task(task, [FreshVariant.from_record(v, e) for v, e in entries.items()])
         tasks.append(task)

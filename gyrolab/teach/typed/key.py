@@ -107,8 +107,10 @@ class AnswerKey:
     def task(self, task) -> Task:
         """The task of that number this key answers for: the assignment's own (with its fresh variants), else the
         book's (:func:`~gyrolab.teach.typed.answers.task_of` checks the number)."""
-        number = task.id if isinstance(task, Task) else str(task).strip()
-        own = self._tasks.get(number)
+        if isinstance(task, Task):
+            own = self._tasks.get(task.id)
+        else:  # a number; anything else is refused by task_of, by its type (never turned into a string here)
+            own = self._tasks.get(task.strip()) if isinstance(task, str) else None
         return own if own is not None else task_of(task)
 
     def _variant(self, task, variant) -> _Solved:
