@@ -303,7 +303,13 @@ def test_a_group_works_on_the_hub_and_is_graded(hub):
                     work.locator(".cm-content").click()
                     page.keyboard.type("!python -m gyrolab cache")
                     page.keyboard.press("Shift+Enter")
-                    said = work.locator(".jp-OutputArea-output").inner_text(timeout=60000)
+                    output = work.locator(".jp-OutputArea-output")
+                    output.first.wait_for(timeout=60000)
+                    # the command's lines arrive as a stream: wait for its last one, not only its first
+                    page.wait_for_function(
+                        "(e) => /запис/.test(e.innerText)", arg=output.first.element_handle(), timeout=60000
+                    )
+                    said = output.first.inner_text()
                     assert f"Кеш виведень: {cache}" in said and "1 запис" in said, said
                 page.keyboard.press("Escape")
                 page.keyboard.press("Control+s")
