@@ -11,11 +11,12 @@ import nbformat
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from test_grade import answer_output, notebook
 
 from gyrolab.cli.commands import main
 from gyrolab.course.registry import all_tasks, get_task
 from gyrolab.teach.formats.group import parse_group
-from gyrolab.teach.formats.practical import ANSWERS_MIME, SubmissionError, check_assignment, read_assignment, seal
+from gyrolab.teach.formats.practical import SubmissionError, check_assignment, read_assignment, seal
 from gyrolab.teach.grading.grade import grade_submissions, record_tasks
 from gyrolab.teach.grading.gradebook import write_gradebook
 from gyrolab.teach.handout.assign import assign_variants
@@ -264,33 +265,10 @@ def _one_digit_off(text: str, up: bool = True) -> str:
 
 
 def _notebook(record, number, chapter, answers):
-    s = record["students"][number - 1]
-    tasks = {t: v for t, v in s["variants"].items() if get_task(t).chapter == chapter}
-    meta = {
-        "format": 1,
-        "kind": "personal",
-        "assignment": record["id"],
-        "student": {"number": number, "id": s["id"], "name": s["name"]},
-        "chapter": chapter,
-        "tasks": tasks,
-    }
-    cells = []
-    for task, typed in answers.items():
-        out = {
-            "output_type": "display_data",
-            "metadata": {},
-            "data": {
-                ANSWERS_MIME: {
-                    "format": 1,
-                    "task": task,
-                    "variant": tasks[task],
-                    "answers": {n: {"typed": t, "status": "right"} for n, t in typed.items()},
-                },
-                "text/plain": "Самоперевірка",
-            },
-        }
-        cells.append({"cell_type": "code", "metadata": {}, "execution_count": 1, "source": "", "outputs": [out]})
-    return {"nbformat": 4, "nbformat_minor": 5, "metadata": {KEY: meta}, "cells": cells}
+    """Student ``number``'s personal notebook of ``chapter`` with ``answers`` ({task: {name: typed}}) recorded right,
+    made by test_grade's own helpers."""
+    variants = record["students"][number - 1]["variants"]
+    return notebook(record, number, chapter, [answer_output(t, variants[t], typed) for t, typed in answers.items()])
 
 
 def _typed(a) -> str:
