@@ -13,8 +13,10 @@ browser and driver the browser tests use, and joined with pypdf.  Why not the al
 Chromium cannot number pages across documents nor fill a table of contents with page numbers (CSS
 ``target-counter`` is not supported), so the book is printed in two passes: each page of the table of
 contents first (every chapter starts on a new sheet because each is its own document), then the title and
-contents page from the page counts, then a transparent overlay of page numbers (also printed by Chromium)
-merged onto every page but the title.  The PDF gets an outline (bookmarks) of the chapters,
+contents sheets from the page counts, then a transparent overlay of page numbers (also printed by Chromium)
+merged onto every page but the title.  The contents and the PDF's outline (bookmarks) go down to the sections and
+the tasks (h1–h3): each heading's text as its page shows it, its sheet from the page's tagged structure (Chromium's
+own outline loses the spaces where a heading wraps and repeats a wrapped heading, so it is not used).  The PDF has
 ``/Lang (uk)`` and the pages' logical structure for screen readers (each page printed tagged, the trees grafted
 into one: :class:`_Structure`).  On paper a lead-in stays with what it introduces and a table too wide to read
 is printed in parts (``_PAPER_JS``).
@@ -225,7 +227,20 @@ def _local_only(route):
         route.abort()
 
 
-def _print_url(context, url: str, path: pathlib.Path) -> str:
+#: The headings a sheet prints (h1–h3 of the page's main text that are shown: a hidden variant's are not), each as
+#: ``[level, text]`` in the page's order, the permalink sign left out: the contents' and the bookmarks' entries.
+_HEADINGS_JS = """() => {
+    const main = document.querySelector('main') || document.body;
+    return [...main.querySelectorAll('h1, h2, h3')].filter(h => h.getClientRects().length > 0).map(h => {
+        const copy = h.cloneNode(true);
+        copy.querySelectorAll('.headerlink, .toc-backref').forEach(a => a.remove());
+        return [Number(h.tagName[1]), copy.textContent.replace(/\\s+/g, ' ').trim()];
+    });
+}"""
+
+
+def _print_url(context, url: str, path: pathlib.Path) -> tuple[str, list]:
+    """Print one page of the book to ``path``; its title and its printed headings (:data:`_HEADINGS_JS`)."""
     page = context.new_page()
     page.route("**/*", _local_only)
     page.goto(url, wait_until="load", timeout=60000)
@@ -234,9 +249,87 @@ def _print_url(context, url: str, path: pathlib.Path) -> str:
     page.emulate_media(media="print")
     page.evaluate(_PAPER_JS, MIN_TABLE_ZOOM)
     page.evaluate(_FIT_JS)
+    headings = page.evaluate(_HEADINGS_JS)
     page.pdf(path=str(path), print_background=True, tagged=True, **PAPER)  # tagged: the structure for screen readers
     page.close()
-    return " ".join(title.replace("#", "").split())
+    return " ".join(title.replace("#", "").split()), headings
+
+
+def _kids(element) -> list:
+    kids = element.raw_get("/K") if "/K" in element else None
+    kids = kids.get_object() if isinstance(kids, IndirectObject) else kids
+    return [] if kids is None else list(kids) if isinstance(kids, ArrayObject) else [kids]
+
+
+def _first_content(element, inherited=None):
+    """``(page reference, marked-content id)`` of a structure element's first content — a marked-content id on the
+    element's /Pg (or the /Pg it inherits), a marked-content reference, a kid element's — or None."""
+    page = element.raw_get("/Pg") if "/Pg" in element else inherited
+    for kid in _kids(element):
+        kid = kid.get_object() if isinstance(kid, IndirectObject) else kid
+        if isinstance(kid, int) and isinstance(page, IndirectObject):
+            return page, int(kid)
+        if isinstance(kid, DictionaryObject) and kid.get("/Type") == "/MCR":
+            return (kid.raw_get("/Pg") if "/Pg" in kid else page), int(kid["/MCID"])
+        if isinstance(kid, DictionaryObject) and kid.get("/Type") != "/OBJR":
+            found = _first_content(kid, page)
+            if found is not None:
+                return found
+    return None
+
+
+def _marked_text(page, mcid: int) -> str:
+    """The text a page shows inside its marked content ``mcid``."""
+    stack, shown = [], []
+    properties = page["/Resources"].get("/Properties", {}) if "/Resources" in page else {}
+
+    def before(operator, operands, *_):
+        if operator == b"BDC":
+            tag = operands[1]
+            tag = properties.get(tag, {}) if isinstance(tag, NameObject) else tag
+            stack.append(tag.get("/MCID") if isinstance(tag, DictionaryObject) else None)
+        elif operator == b"BMC":
+            stack.append(None)
+        elif operator == b"EMC" and stack:
+            stack.pop()
+
+    def text(shown_text, *_):
+        if mcid in stack:
+            shown.append(shown_text)
+
+    page.extract_text(visitor_operand_before=before, visitor_text=text)
+    return "".join(shown)
+
+
+def heading_sheets(reader: PdfReader) -> list[tuple[int, int]]:
+    """``(level, sheet index)`` of every heading H1–H3 of a tagged PDF's structure, in the structure's order (the
+    page's): Chromium tags each printed ``<hN>`` as /HN.  A heading that Chromium moved to the next sheet (to keep it
+    with what follows) is referenced on the sheet before, by a marked content that shows nothing there: it is on the
+    next sheet."""
+    pages = {page.indirect_reference.idnum: k for k, page in enumerate(reader.pages)}
+    tree = reader.trailer["/Root"].get("/StructTreeRoot")
+    if tree is None:
+        raise PrintError("Chromium printed a page without its structure (tagged PDF)")
+    found = []
+
+    def walk(element):
+        role = element.get("/S")
+        if role in ("/H1", "/H2", "/H3"):
+            content = _first_content(element)
+            if content is None:
+                raise PrintError(f"a heading {role[1:]} of the printed page has no text on any sheet")
+            sheet = pages[content[0].idnum]
+            if not _marked_text(reader.pages[sheet], content[1]).strip() and sheet + 1 < len(reader.pages):
+                sheet += 1
+            found.append((int(role[2]), sheet))
+            return
+        for kid in _kids(element):
+            kid = kid.get_object() if isinstance(kid, IndirectObject) else kid
+            if isinstance(kid, DictionaryObject) and kid.get("/Type") not in ("/MCR", "/OBJR"):
+                walk(kid)
+
+    walk(tree.get_object())
+    return found
 
 
 def _number_tree(tree) -> list:
@@ -313,7 +406,9 @@ _FRONT = """<!DOCTYPE html><html lang="uk"><head><meta charset="utf-8"><style>
   .title h1 {{ font-size: 26pt; margin: 0 0 12mm; }} .title p {{ font-size: 12pt; margin: 0 12mm; line-height: 1.5; }}
   h2 {{ font-size: 18pt; margin: 0 0 8mm; }}
   ol {{ list-style: none; padding: 0; font-size: 12pt; }}
-  li {{ display: flex; align-items: baseline; margin: 0 0 3mm; }}
+  li {{ display: flex; align-items: last baseline; margin: 0 0 1.6mm; break-inside: avoid; }}
+  li.level-1 {{ font-weight: bold; margin-top: 4mm; }} li.level-1:first-child {{ margin-top: 0; }}
+  li.level-2 {{ font-size: 10.5pt; padding-left: 6mm; }} li.level-3 {{ font-size: 9.5pt; padding-left: 12mm; }}
   li .name {{ flex: none; max-width: 85%; }} li .dots {{ flex: 1; border-bottom: 1px dotted #888; margin: 0 2mm; }}
   li .page {{ flex: none; }}
 </style></head><body>
@@ -323,10 +418,12 @@ _FRONT = """<!DOCTYPE html><html lang="uk"><head><meta charset="utf-8"><style>
 
 
 def _front_matter(title: str, author: str, entries) -> str:
+    """The title sheet and the contents: ``entries`` are ``(level, name, sheet number)`` — a page of the book (1),
+    its sections (2) and the tasks and topics within them (3)."""
     items = "".join(
-        f'<li><span class="name">{html.escape(name)}</span><span class="dots"></span><span '
+        f'<li class="level-{level}"><span class="name">{html.escape(name)}</span><span class="dots"></span><span '
         f'class="page">{number}</span></li>'
-        for name, number in entries
+        for level, name, number in entries
     )
     return _FRONT.format(title=html.escape(title), author=html.escape(author), entries=items)
 
@@ -341,6 +438,26 @@ def _numbers(count: int, first: int) -> str:
         ".sheet span { position: absolute; bottom: 9mm; left: 0; right: 0; text-align: center; }"
         "</style></head><body>" + sheets + "</body></html>"
     )
+
+
+def _sections(name: str, headings: list, reader: PdfReader) -> list[tuple[int, str, int]]:
+    """``(level, text, sheet index)`` of the sections (h2) and of the tasks and topics in them (h3) of one printed
+    page: their texts as the page shows them, their sheets from the PDF's structure — the same headings in the same
+    order, or the page cannot be listed (:class:`PrintError`)."""
+    sheets = heading_sheets(reader)
+    if [level for level, _ in headings] != [level for level, _ in sheets]:
+        raise PrintError(
+            f"{name}: the page shows headings of levels {[lv for lv, _ in headings]}, its PDF tags "
+            f"{[lv for lv, _ in sheets]}; the contents cannot say where each is"
+        )
+    listed = []
+    for (level, text), (_, sheet) in zip(headings, sheets):
+        shown = "".join(reader.pages[sheet].extract_text().split())
+        if "".join(text.split())[:24] not in shown:
+            raise PrintError(f"{name}: the heading «{text[:60]}» is not on sheet {sheet + 1} of its page, as tagged")
+        if level > 1:
+            listed.append((level, text, sheet))
+    return listed
 
 
 def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = ROOT) -> dict:
@@ -373,20 +490,26 @@ def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = R
             if not (built / f"{name}.html").is_file():
                 raise PrintError(f"the built book has no page {name}.html (is the build complete?)")
             path = tmp / f"{k:02d}.pdf"
-            title = _print_url(context, f"{base}/{name}.html", path)
+            title, headings = _print_url(context, f"{base}/{name}.html", path)
+            reader = PdfReader(path)
             # the root page's heading is the book's title, which the title sheet already shows
-            parts.append((INTRODUCTION if k == 0 else title, PdfReader(path)))
-        # the front matter: the title sheet, then the contents (one sheet; checked below)
+            parts.append((INTRODUCTION if k == 0 else title, _sections(name, headings, reader), reader))
+        # the front matter: the title sheet, then the contents, as many sheets as its entries take
         front_pages = 2
-        entries, number = [], front_pages + 1
-        for title, reader in parts:
-            entries.append((title, number))
-            number += len(reader.pages)
-        front = tmp / "front.pdf"
-        _print_html(context, _front_matter(config["title"], config.get("author", ""), entries), front)
-        front_reader = PdfReader(front)
-        if len(front_reader.pages) != front_pages:
-            raise PrintError(f"the title and contents took {len(front_reader.pages)} sheets, expected {front_pages}")
+        for _ in range(4):
+            entries, number = [], front_pages + 1
+            for title, sections, reader in parts:
+                entries.append((1, title, number))
+                entries += [(level, text, number + sheet) for level, text, sheet in sections]
+                number += len(reader.pages)
+            front = tmp / "front.pdf"
+            _print_html(context, _front_matter(config["title"], config.get("author", ""), entries), front)
+            front_reader = PdfReader(front)
+            if len(front_reader.pages) == front_pages:
+                break
+            front_pages = len(front_reader.pages)  # the numbers moved: print the contents again with them
+        else:
+            raise PrintError(f"the contents' sheet count does not settle (last {front_pages})")
         total = number - 1
         numbers = tmp / "numbers.pdf"
         _print_html(
@@ -403,7 +526,7 @@ def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = R
             writer.add_page(page)
         starts = []
         structure = _Structure(writer)
-        for title, reader in parts:
+        for title, sections, reader in parts:
             starts.append((title, len(writer.pages)))
             for page in reader.pages:
                 writer.add_page(page)
@@ -412,8 +535,14 @@ def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = R
         for k in range(1, len(writer.pages)):  # every sheet but the title gets its number
             writer.pages[k].merge_page(number_reader.pages[k - 1])
         writer.add_outline_item(title="Зміст", page_number=1)
-        for title, index in starts:
-            writer.add_outline_item(title=title, page_number=index)
+        for (title, index), (_, sections, _) in zip(starts, parts):
+            chapter = writer.add_outline_item(title=title, page_number=index, is_open=False)
+            section = chapter
+            for level, text, sheet in sections:
+                parent = chapter if level == 2 else section
+                item = writer.add_outline_item(title=text, page_number=index + sheet, parent=parent, is_open=False)
+                if level == 2:
+                    section = item
         writer.add_metadata(
             {
                 "/Title": config["title"],
@@ -427,7 +556,11 @@ def print_book(built: pathlib.Path, out: pathlib.Path, *, root: pathlib.Path = R
             writer.write(f)
         os.replace(partial, out)
     server.shutdown()
-    return {"pages": total, "chapters": [(t, i + 1) for t, i in starts]}
+    return {
+        "pages": total,
+        "chapters": [(t, i + 1) for t, i in starts],
+        "headings": sum(len(sections) for _, sections, _ in parts),
+    }
 
 
 #: What ``sheets`` prints from an ``assign`` folder, and the PDF each becomes: the students' sheets (one per

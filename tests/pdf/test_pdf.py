@@ -1,14 +1,15 @@
 """The printed book (make pdf) as a reader gets it: every page rendered by pdftoppm, its text by pdftotext.
 
 Run after ``make pdf``: ``python -m pytest tests/pdf --built-pdf _build/pdf/gyrolab.pdf``.  Checks: A4 sheets;
-no blank page; a contents page that lists every page of the book with the sheet it starts on, and each of
-those sheets opens with that page's title; page numbers on every sheet but the title; an outline of the
-chapters; the PDF says its language is Ukrainian; no raw LaTeX left in the text; the figures are there.
+no blank page; contents and bookmarks that list every page of the book, its sections and its tasks with the sheet
+each starts on (each page's sheet opening with its title, each heading printed on its sheet); page numbers on every
+sheet but the title; the PDF says its language is Ukrainian; no raw LaTeX left in the text; the figures are there.
 The checks themselves are shown to fail on planted PDFs (a blank sheet, raw TeX).
 """
 
 from __future__ import annotations
 
+import html
 import json
 import pathlib
 import re
@@ -42,6 +43,7 @@ from print_book import (  # noqa: E402
     PAPER,
     TEACHER_PRINTS,
     PrintError,
+    heading_sheets,
     print_sheets,
 )
 
@@ -119,27 +121,135 @@ def test_no_blank_page(pdf):
     assert blank_pages(images) == []
 
 
-def test_contents_list_every_page_where_it_starts(texts, reader):
-    contents = texts[1]
-    assert contents.split()[0] == "Зміст"
-    starts = {}
-    for line in contents.splitlines():
+def _plain(heading: str) -> str:
+    """A heading compared as printed: Markdown's escapes and emphasis marks and the star of a starred task left out."""
+    return " ".join(re.sub(r"[\\*_`]", "", heading).split())
+
+
+def _source_sections(page: str) -> list[tuple[int, str]]:
+    """``(level, text)`` of the sections (##, <h2>) and of the tasks and topics in them (###, <h3>) of a page, in the
+    order of its source: its Markdown, and the headings its stored outputs print (the formula sheet's sections, an
+    errata table's title)."""
+    md = ROOT / f"{page}.md"
+    if md.exists():
+        texts = [md.read_text(encoding="utf-8")]
+        cells = [{"cell_type": "markdown", "source": texts[0]}]
+    else:
+        cells = json.loads((ROOT / f"{page}.ipynb").read_text(encoding="utf-8"))["cells"]
+    found = []
+    for cell in cells:
+        if cell["cell_type"] == "markdown":
+            for line in "".join(cell["source"]).splitlines():
+                m = re.match(r"(#{2,3}) (.+)", line)
+                if m:
+                    found.append((len(m[1]), _plain(m[2])))
+        for output in cell.get("outputs", []):
+            data = output.get("data", {})
+            shown = next((data[m] for m in ("text/html", "text/markdown") if m in data), "")
+            shown = "".join(shown) if isinstance(shown, list) else shown
+            for level, inner in re.findall(r"<h([23])\b[^>]*>(.*?)</h\1>", shown, re.S):
+                found.append((int(level), _plain(html.unescape(re.sub(r"<[^>]+>", "", inner)))))
+    return found
+
+
+def _outline(reader) -> list[tuple[int, str, int]]:
+    """The PDF's bookmarks in order: ``(depth, title, sheet number)``, depth 0 for the pages of the book."""
+    flat = []
+
+    def walk(items, depth):
+        for item in items:
+            if isinstance(item, list):
+                walk(item, depth + 1)
+            else:
+                flat.append((depth, item.title, reader.get_destination_page_number(item) + 1))
+
+    walk(reader.outline, 0)
+    return flat
+
+
+def contents_entries(lines) -> list[tuple[str, int]]:
+    """The entries of the contents as pdftotext reads them: ``(name, sheet number)``; a name that wraps goes on in
+    the next line, which ends with the number.
+
+    >>> contents_entries(["Зміст", "Вступ 3", "Задача 2.13: вимушена прецесія і нутація після", "моменту 47", "2"])
+    [('Вступ', 3), ('Задача 2.13: вимушена прецесія і нутація після моменту', 47)]
+    """
+    entries, pending = [], []
+    for line in lines[1:]:
         found = re.match(r"\s*(\S.*?)\s+(\d+)\s*$", line)
         if found:
-            starts[len(starts)] = (found.group(1), int(found.group(2)))
+            entries.append((" ".join([*pending, found.group(1)]), int(found.group(2))))
+            pending = []
+        elif line.strip() and not line.strip().isdigit():  # a name that wraps (not the sheet's own number)
+            pending.append(line.strip())
+    return entries
+
+
+def misplaced_headings(texts: list[str], outline) -> list[tuple[str, int]]:
+    """The bookmarks below page level whose sheet does not print their heading: ``(title, sheet)``."""
+    return [
+        (title, sheet)
+        for depth, title, sheet in outline
+        if depth and _plain(title)[:40] not in _plain(texts[sheet - 1])
+    ]
+
+
+def test_contents_and_bookmarks_list_every_page_section_and_task_where_it_starts(texts, reader):
+    """Issue 28 item 2: the contents and the bookmarks go down to the sections (##) and the tasks and topics in them
+    (###), each with the sheet where its heading is printed; the pages of the book at the top, each sheet a page's
+    entry names opening with that page's title."""
+    outline = _outline(reader)
+    assert outline[0] == (0, "Зміст", 2)
     pages = toc_pages(ROOT)
-    numbers = [n for _, n in starts.values()]
-    assert len(numbers) == len(pages), contents
-    assert numbers == sorted(numbers) and numbers[0] == 3
+    tops = [(title, sheet) for depth, title, sheet in outline[1:] if depth == 0]
+    assert len(tops) == len(pages) and tops[0][0] == INTRODUCTION, tops
+    numbers = [sheet for _, sheet in tops]
+    assert numbers == sorted(numbers)
     for page, number in zip(pages[1:], numbers[1:]):
-        title = _source_title(page)
         # the sheet the contents name opens with that page's title (the heading may wrap over lines)
+        title = _source_title(page)
         assert normalised(texts[number - 1]).startswith(title[:40]), (page, number, texts[number - 1][:200])
-        assert title[:30] in normalised(contents), title
-    assert INTRODUCTION in contents
-    # and the outline (bookmarks) points at the same sheets
-    outline = [(item.title, reader.get_destination_page_number(item) + 1) for item in reader.outline]
-    assert [n for _, n in outline[1:]] == numbers
+    # below each page: its sections and their tasks, in the source's order and depth
+    below, page_no = {}, -1
+    for depth, title, sheet in outline[1:]:
+        if depth == 0:
+            page_no += 1
+            below[pages[page_no]] = []
+        else:
+            below[pages[page_no]].append((depth + 1, _plain(title)))
+    for page in pages:
+        assert below[page] == _source_sections(page), page
+    assert sum(map(len, below.values())) > 90
+    assert misplaced_headings(texts, outline) == []
+    # the contents: the same entries, with the same sheets, on the sheets before the first page of the book
+    contents = [line for text in texts[1 : numbers[0] - 1] for line in text.splitlines()]
+    assert contents[0].strip() == "Зміст"
+    listed = contents_entries(contents)
+    assert [(_plain(n), k) for n, k in listed] == [(_plain(t), k) for _, t, k in outline[1:]], listed
+
+
+def test_a_bookmark_on_the_wrong_sheet_is_found():
+    texts = ["", "Зміст", "Розділ 1\n1.1. Теорія", "Задача 1.2: маятник"]
+    right = [(0, "Розділ 1", 3), (1, "1.1. Теорія", 3), (2, "Задача 1.2: маятник", 4)]
+    assert misplaced_headings(texts, right) == []
+    assert misplaced_headings(texts, [*right[:2], (2, "Задача 1.2: маятник", 3)]) == [("Задача 1.2: маятник", 3)]
+
+
+def test_a_headings_sheet_is_read_from_the_pages_structure(tmp_path):
+    """print_book's heading_sheets: a section heading pushed to the second sheet by the text before it is found
+    there, a task heading after it too, and a heading of the first sheet on the first."""
+    from playwright.sync_api import sync_playwright
+
+    body = "<h1>Розділ 9</h1><h2>9.1. Теорія</h2><div style='height:1500px'>Текст.</div>"
+    body += "<h2>9.2. Задачі</h2><h3>Задача 9.1: дзиґа</h3><p>Умова.</p>"
+    path = tmp_path / "headings.pdf"
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        page = browser.new_page(viewport={"width": 657, "height": 1000})
+        page.set_content(f'<html lang="uk"><body><main>{body}</main></body></html>')
+        page.pdf(path=str(path), tagged=True, **PAPER)
+        browser.close()
+    assert heading_sheets(PdfReader(path)) == [(1, 0), (2, 0), (2, 1), (3, 1)]
 
 
 @pytest.fixture(scope="module")
