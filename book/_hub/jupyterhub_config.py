@@ -38,7 +38,7 @@ def single_user_environment(cache=None) -> dict:
 
 def configure(c, assignment=None, cache=None, homes=None) -> None:
     """Set the workbook's part of the configuration ``c`` (see the module docstring)."""
-    c.JupyterHub.template_paths = [str(ROOT / "book" / "_hub" / "templates")]  # the sign-in page in Ukrainian
+    c.JupyterHub.template_paths = [str(ROOT / "book" / "_hub" / "templates")]  # every hub page in Ukrainian
     c.Spawner.default_url = "/lab"
     c.Spawner.cmd = [sys.executable, "-m", "jupyterhub.singleuser"]  # the workbook's environment, not the PATH's
     # kernels over Unix sockets in the user's runtime folder (~/.local/share/jupyter/runtime): on one machine, many

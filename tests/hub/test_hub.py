@@ -181,11 +181,43 @@ def _log_in(context, base: str, login: str, password: str):
 
 #: Words of JupyterHub's own pages (6.1) that a student would meet in English if the workbook's templates were missing.
 HUB_ENGLISH = ("Home", "Token", "Logout", "Login", "Start", "Stop", "My Server", "Services", "Admin", "not running")
+#: Latin words a Ukrainian hub page may hold: names (of the software, a protocol, a time zone), the group list's
+#: column «ID» (the login) and the logins below.
+NAMES = {
+    "JupyterHub",
+    "JupyterLab",
+    "Jupyter",
+    "API",
+    "OAuth",
+    "UTC",
+    "HTTP",
+    "HTTPS",
+    "JavaScript",
+    "Prometheus",
+    "ID",
+    "kv",
+}
+#: The admin page's note names the React panel's English buttons, in «…» (book/_hub/templates/admin.html).
+ADMIN_BUTTONS = {"Start", "Stop", "Server", "Access", "Edit", "User", "Add", "Users", "Shutdown", "Hub"}
+
+
+def _english(html: str, allowed=frozenset()) -> list[str]:
+    """The English words a reader meets in the page ``html``: its text and the attributes shown on hover or read
+    aloud (title, aria-label, placeholder, alt, a button's value), without its scripts, the technical identifiers
+    (a token's scopes in <pre>, the hub's own folded message, addresses) and the names in :data:`NAMES`."""
+    html = re.sub(r"<(script|style|pre)\b.*?</\1>", " ", html, flags=re.S | re.I)
+    html = re.sub(r'<details class="small">.*?</details>', " ", html, flags=re.S)
+    shown = re.findall(r'\b(?:title|aria-label|placeholder|alt)="([^"]*)"', html)
+    shown += re.findall(r'<input[^>]*type="submit"[^>]*value="([^"]*)"', html)
+    text = " ".join([re.sub(r"<[^>]+>", " ", html), *shown])
+    text = re.sub(r"(https?:/)?/[\w./:!=%-]*|\{\{.*?\}\}", " ", text)
+    return [w for w in re.findall(r"[A-Za-z][A-Za-z’']+", text) if w not in NAMES | set(allowed)]
 
 
 def _the_hubs_own_pages_are_ukrainian(page, base: str) -> None:
-    """The hub's page for a student's server (its navigation bar, its buttons) and the page for a server that is not
-    running: Ukrainian words, the page's language Ukrainian (book/_hub/templates)."""
+    """The hub's page for a student's server (its navigation bar, its buttons), the token page (a token made and
+    listed), a page that is not there (404), and the page once the server is stopped: Ukrainian words, the page's
+    language Ukrainian (book/_hub/templates)."""
     page.goto(f"{base}/hub/home", timeout=60000)
     nav = page.locator("nav").inner_text()
     assert "Мій сервер" in nav and "Вийти" in nav, nav
@@ -194,29 +226,178 @@ def _the_hubs_own_pages_are_ukrainian(page, base: str) -> None:
     assert [w for w in HUB_ENGLISH if w in body] == [], body
     assert page.evaluate("document.documentElement.lang") == "uk"
     assert page.locator("#dark-theme-toggle").get_attribute("aria-label") == "Світла чи темна тема"
+    assert _english(page.content()) == [], page.content()
+
+    page.goto(f"{base}/hub/token", timeout=60000)
+    assert "Створити токен" in page.locator("#request-token-form").inner_text()
+    page.fill("#token-note", "для перевірки")
+    page.click("#request-token-form button[type=submit]")
+    page.locator("#token-result").wait_for(timeout=30000)
+    page.wait_for_function("() => document.querySelector('#token-result').textContent.length > 20", timeout=30000)
+    page.reload()
+    table = page.locator("#api-tokens-table").inner_text()
+    assert "для перевірки" in table and "Відкликати" in table and "UTC" in table, table
+    assert "сервер /user/" in page.locator("#oauth-tokens-table").inner_text()  # the hub's «Server at …», worded
+    assert _english(page.content()) == [], page.content()
+
+    response = page.goto(f"{base}/hub/немає-такої-сторінки", timeout=60000)
+    assert response.status == 404
+    assert "Помилка 404: Сторінку не знайдено" in page.locator("h1").inner_text()
+    assert _english(page.content()) == [], page.content()
+
+    page.goto(f"{base}/hub/home", timeout=60000)  # home.js relabels the button in English once the server stops
+    page.click("#stop")
+    page.wait_for_function("() => document.querySelector('#stop').offsetParent === null", timeout=120000)
+    assert page.locator("#start").inner_text().strip() == "Запустити мій сервер"
+    assert page.locator("#start").get_attribute("title") == "Запустити мій сервер"
+    assert _english(page.content()) == [], page.content()
 
 
-@pytest.mark.parametrize(
-    "template, context",
-    [
+def _token(note, scopes, *, expires=None):
+    from datetime import datetime
+
+    moment = datetime(2026, 12, 25, 14, 5)
+    return {
+        "note": note,
+        "scopes": scopes,
+        "last_activity": moment,
+        "created": moment,
+        "expires_at": expires,
+        "api_id": "a1",
+    }
+
+
+def _contexts():
+    """(template, context) for every page of JupyterHub 6.1 this workbook's hub can show, in its states."""
+    from datetime import datetime
+
+    client = {
+        "description": "Server at /user/kv-01/",
+        "tokens": [{"scopes": ["access:servers!server=kv-01/"]}],
+        "last_activity": None,
+        "created": datetime(2026, 12, 25, 9, 0),
+        "token_id": "o1",
+    }
+    tokens = [
+        _token("Server at /user/kv-01/", ["access:servers!server=kv-01/"]),
+        _token("для перевірки", ["inherit"], expires=datetime(2026, 12, 26, 14, 5)),
+        _token("Requested via api", []),
+    ]
+    scopes = [
+        {
+            "scope": "access:servers",
+            "description": "Access user servers via API or browser.",
+            "filter": "server kv-00/",
+        },
+        {"scope": "read:users:name", "description": "Read names of users.", "filter": "only you"},
+    ]
+    oauth_client = {"description": "Звіти кафедри", "redirect_uri": "/services/zvit/oauth_callback"}
+    return [
         ("not_running.html", {"failed": False}),
         ("not_running.html", {"failed": True, "failed_message": "немає пам’яті"}),
         ("not_running.html", {"failed": False, "implicit_spawn_seconds": 5}),
         ("home.html", {"default_server": {"active": False}}),
         ("home.html", {"default_server": {"active": True}}),
-    ],
-)
-def test_every_page_of_the_hub_a_student_meets_renders_in_ukrainian(template, context):
-    """Rendered as the hub renders them (its loader: the workbook's templates first, upstream's under «templates/»),
-    including the pages the hub test does not reach (a server that failed or stopped)."""
+        ("login.html", {"login_term_url": "/умови"}),
+        ("login.html", {"login_error": "Неправильний логін або пароль", "user": None}),
+        ("spawn_pending.html", {"progress_url": "/hub/api/users/kv-01/server/progress"}),
+        ("stop_pending.html", {}),
+        (
+            "token.html",
+            {
+                "api_tokens": tokens,
+                "oauth_clients": [client],
+                "token_expires_in_max_seconds": 0,
+                "token_expires_in_options_html": '<option value="">Never</option>',
+            },
+        ),
+        (
+            "token.html",
+            {
+                "api_tokens": [],
+                "oauth_clients": [],
+                "token_expires_in_max_seconds": 2 * 86400,
+                "token_expires_in_options_html": '<option value="">Max (48 hours)</option>',
+            },
+        ),
+        (
+            "token.html",
+            {
+                "api_tokens": [],
+                "oauth_clients": [],
+                "token_expires_in_max_seconds": 86400,
+                "token_expires_in_options_html": '<option value="86400">1 Day</option>',
+            },
+        ),
+        ("error.html", {"status_code": 403, "status_message": "Forbidden", "message": "Action is not authorized"}),
+        ("error.html", {"status_code": 500, "status_message": "Internal Server Error", "message": None}),
+        (
+            "error.html",
+            {
+                "status_code": 503,
+                "status_message": "Service Unavailable",
+                "message_html": "Your server appears to be down.",
+            },
+        ),
+        ("error.html", {"status_code": 418, "status_message": "I'm a Teapot"}),
+        ("404.html", {"status_code": 404, "status_message": "Not Found"}),
+        ("logout.html", {"user": None}),
+        (
+            "spawn.html",
+            {
+                "for_user": {"name": "kv-02"},
+                "error_message": "немає місця",
+                "spawner_options_form": '<label>Образ <select name="image"></select></label>',
+            },
+        ),
+        (
+            "oauth.html",
+            {
+                "oauth_client": oauth_client,
+                "allowed_scopes": ["access:servers!server=kv-00/"],
+                "scope_descriptions": scopes,
+            },
+        ),
+        (
+            "oauth.html",
+            {
+                "oauth_client": oauth_client,
+                "allowed_scopes": [],
+                "scope_descriptions": [{"scope": None, "description": "Identify", "filter": ""}],
+            },
+        ),
+        (
+            "accept-share.html",
+            {
+                "owner": {"name": "kv-00"},
+                "spawner": {"name": ""},
+                "spawner_ready": False,
+                "spawner_url": "/user/kv-00/",
+                "scope_descriptions": scopes,
+                "code": "c",
+                "next_url": "/user/kv-00/",
+            },
+        ),
+        ("admin.html", {"api_page_limit": 50, "server_version": "6.1.1", "parsed_scopes": {"admin-ui"}}),
+    ]
+
+
+def _hub_environment():
+    """Jinja as the hub sets it up (its loader: the workbook's templates first, upstream's under «templates/»)."""
     from jinja2 import ChoiceLoader, Environment, FileSystemLoader, PrefixLoader
     from jupyterhub._data import DATA_FILES_PATH  # where JupyterHub finds its own templates
 
     upstream = pathlib.Path(DATA_FILES_PATH) / "templates"
     ours = ROOT / "book" / "_hub" / "templates"
-    loader = ChoiceLoader([PrefixLoader({"templates": FileSystemLoader([upstream])}, "/"), FileSystemLoader([ours])])
-    env = Environment(loader=loader, autoescape=True)
-    page = env.get_template(template).render(
+    loader = ChoiceLoader(
+        [PrefixLoader({"templates": FileSystemLoader([upstream])}, "/"), FileSystemLoader([ours, upstream])]
+    )
+    return Environment(loader=loader, autoescape=True), upstream, ours
+
+
+def _render(template: str, context: dict) -> str:
+    env, _, _ = _hub_environment()
+    namespace = dict(
         static_url=lambda path, **_: f"/static/{path}",
         base_url="/hub/",
         user={"name": "kv-01", "json_escaped_name": "kv-01", "spawner": {"options_form": ""}},
@@ -227,11 +408,65 @@ def test_every_page_of_the_hub_a_student_meets_renders_in_ukrainian(template, co
         url="/user/kv-01/",
         spawn_url="/hub/spawn",
         server_name="",
-        **context,
+        xsrf="x",
     )
+    namespace.update(context)
+    return env.get_template(template).render(**namespace)
+
+
+@pytest.mark.parametrize("template, context", _contexts(), ids=lambda v: v if isinstance(v, str) else "")
+def test_every_page_of_the_hub_a_reader_meets_renders_in_ukrainian(template, context):
+    """Every page of the hub a student or the teacher can meet, rendered as the hub renders them — including those
+    the hub test does not reach (a server that failed, an error, the authorization and sharing pages): no English
+    word in its text or its labels, the page's language Ukrainian."""
+    page = _render(template, context)
+    allowed = ADMIN_BUTTONS if template == "admin.html" else ()
+    assert _english(page, allowed) == [], page
     text = re.sub(r"<script.*?</script>|<[^>]+>", " ", page, flags=re.S)
-    assert [w for w in HUB_ENGLISH if w in text] == [], text
-    assert "Вийти" in text and 'document.documentElement.lang = "uk"' in page
+    assert [w for w in HUB_ENGLISH if w in text and w not in allowed] == []
+    assert '<html lang="uk">' in page
+    if context.get("user", True) is not None:
+        assert "Вийти" in page or template in (
+            "login.html",
+            "error.html",
+            "404.html",
+            "oauth.html",
+            "accept-share.html",
+        )
+    for technical in (context.get("message"), context.get("message_html")):  # the hub's own English: folded
+        if technical:
+            assert re.search(r'<details class="small">.*' + re.escape(technical), page, flags=re.S), page
+
+
+def test_every_template_of_the_hub_has_its_ukrainian_page():
+    """Each of JupyterHub's page templates is overridden (a new one, after an upgrade, fails here until worded), and
+    the copied frame keeps upstream's blocks and ids, which other templates and the hub's scripts rely on."""
+    _, upstream, ours = _hub_environment()
+    assert sorted(p.name for p in upstream.glob("*.html")) == sorted(
+        p.name for p in ours.glob("*.html") if not p.name.startswith("_")
+    )
+    assert {template for template, _ in _contexts()} == {p.name for p in upstream.glob("*.html")} - {"page.html"}
+    blocks = re.compile(r"{%\s*block\s+(\w+)")
+    theirs, mine = (upstream / "page.html").read_text(), (ours / "page.html").read_text()
+    assert set(blocks.findall(theirs)) == set(blocks.findall(mine))
+    ids = set(re.findall(r'\bid="([\w-]+)"', theirs)) | {"error-dialog"}  # upstream's modal('Error') makes that id
+    assert ids <= set(re.findall(r'\bid="([\w-]+)"', mine)), ids - set(re.findall(r'\bid="([\w-]+)"', mine))
+
+
+def test_the_hubs_scripts_english_labels_are_worded_again():
+    """The English labels upstream's scripts set on the pages (home.js, once the server stops; the hub's progress
+    messages while it starts) are each given a Ukrainian word by the workbook's templates."""
+    from jupyterhub._data import DATA_FILES_PATH
+
+    home_js = (pathlib.Path(DATA_FILES_PATH) / "static" / "js" / "home.js").read_text()
+    stop = home_js[home_js.index('$("#stop").click') :]
+    labels = re.findall(r'\.(?:text|attr\("title",)\s*\(?\s*"([^"]+)"\)', stop[: stop.index("});\n  });") + 1])
+    assert labels, stop
+    home = (ROOT / "book" / "_hub" / "templates" / "home.html").read_text()
+    assert all(f'"{label}":' in home for label in labels), labels
+    pending = (ROOT / "book" / "_hub" / "templates" / "spawn_pending.html").read_text()
+    for message in ("Server requested", "Spawning server...", "Spawn cancelled", "Spawn failed", "Server ready at"):
+        assert message in pending
 
 
 def _right_text(record: dict, number: int) -> tuple[str, str]:
