@@ -128,7 +128,9 @@ async def api(client, url, token, method="GET", body=None):
 
 
 async def run_notebook(base, login, token, cells, t0_all):
-    """Execute ``cells`` in a new kernel of ``login``'s server; (first output, done) in seconds from ``t0_all``."""
+    """Execute ``cells`` in a new kernel of ``login``'s server: (first output, done) in seconds from ``t0_all``, the
+    kinds of the outputs that came after their cell's execute_reply, the longest wait from a reply to its idle, and
+    whether every output came late (a reader stopping at the reply would have seen none)."""
     from tornado.httpclient import AsyncHTTPClient, HTTPRequest
     from tornado.websocket import websocket_connect
 
@@ -139,7 +141,7 @@ async def run_notebook(base, login, token, cells, t0_all):
         HTTPRequest(ws_url, headers={"Authorization": f"token {token}"}, connect_timeout=600, request_timeout=600)
     )
     session = uuid.uuid4().hex
-    first, seen = None, set()
+    first, seen, late, lag, early = None, set(), [], 0.0, False
     for code in cells:
         msg_id = uuid.uuid4().hex
         ws.write_message(
@@ -168,7 +170,10 @@ async def run_notebook(base, login, token, cells, t0_all):
                 }
             )
         )
-        while True:
+        # a cell is done when both its execute_reply (shell) and its «status: idle» (iopub) have come: the two are
+        # separate channels, and under load the cell's outputs on iopub can arrive after its reply on shell
+        replied = idle = False
+        while not (replied and idle):
             raw = await asyncio.wait_for(ws.read_message(), timeout=900)
             if raw is None:
                 raise RuntimeError(f"{login}: the kernel's websocket closed")
@@ -179,17 +184,26 @@ async def run_notebook(base, login, token, cells, t0_all):
                 continue
             kind_ = msg["header"]["msg_type"]
             seen.add(kind_)
-            if kind_ in ("stream", "display_data", "execute_result") and first is None:
-                first = time.monotonic() - t0_all
+            if kind_ in ("stream", "display_data", "execute_result"):
+                if first is None:
+                    first = time.monotonic() - t0_all
+                if replied:
+                    late.append(kind_)  # an output a reader stopping at execute_reply would not see
+                else:
+                    early = True
             if kind_ == "error":
                 raise RuntimeError(f"{login}: {msg['content'].get('ename')}: {msg['content'].get('evalue')}")
             if kind_ == "execute_reply":
-                break
+                replied, replied_at = True, time.monotonic()
+            if kind_ == "status" and msg["content"].get("execution_state") == "idle":
+                idle = True
+                if replied:
+                    lag = max(lag, time.monotonic() - replied_at)
     done = time.monotonic() - t0_all
     ws.close()
     if first is None:
         print(f"{login}: no output from any cell (messages: {sorted(seen)})", file=sys.stderr)
-    return first, done
+    return first, done, late, lag, bool(late) and not early
 
 
 async def load(base, token, users, notebooks, marker):
@@ -307,6 +321,7 @@ c.Spawner.http_timeout = 1200
         shutil.rmtree(tmp, ignore_errors=True)
 
     silent = sum(r[0] is None for r in results)
+    late_only = sum(r[4] for r in results)
     firsts = sorted(r[0] for r in results if r[0] is not None) or [float("nan")]
     dones = sorted(r[1] for r in results)
     servers, kernels = after.get("server", []), after.get("kernel", [])
@@ -326,6 +341,11 @@ c.Spawner.http_timeout = 1200
         f"- time to first output (the self-check's widget), from the moment all {args.users} start: median "
         f"{statistics.median(firsts):.1f} s, 90th percentile {q(firsts, 0.9):.1f} s, slowest {firsts[-1]:.1f} s",
         f"- users whose notebook gave no output at all: {silent}",
+        f"- outputs that came after their cell's execute_reply (a reader stopping at the reply misses them): "
+        f"{sum(len(r[2]) for r in results)} ({', '.join(sorted(set(k for r in results for k in r[2]))) or 'none'}), "
+        f"in {sum(bool(r[2]) for r in results)} of {args.users} users, of whom {late_only} had no output before "
+        f"the reply; the longest wait from a cell's execute_reply to its «status: idle»: "
+        f"{max(r[3] for r in results):.2f} s",
         f"- whole notebook executed: median {statistics.median(dones):.1f} s, slowest {dones[-1]:.1f} s",
         f"- memory (VmRSS) per single-user server: median {statistics.median(servers):.0f} MB (idle, before the "
         f"kernels: {statistics.median(idle.get('server', [0])):.0f} MB); per kernel after the notebook: median "
