@@ -64,6 +64,31 @@ def test_the_footer_names_the_source_once_and_the_year(browser_context, book_url
         page.close()
 
 
+def test_the_icons_are_font_glyphs_without_the_icon_script(browser_context, book_url):
+    """Issue 28 item 5: the theme's fontawesome.js (1,49 MB, every icon as SVG) is not loaded; each icon of the
+    header, the sidebars and the colour-mode switch is drawn as a glyph of Font Awesome's webfont, which the theme's
+    stylesheet declares."""
+    page = _open(browser_context, f"{book_url}/book/chapter2.html")
+    try:
+        scripts = page.evaluate("[...document.scripts].map(s => s.src).filter(Boolean)")
+        assert scripts and not [s for s in scripts if "fontawesome" in s], scripts
+        page.evaluate("document.fonts.ready")
+        icons = page.evaluate(
+            """() => [...document.querySelectorAll('.fa-solid, .fas')].filter(e => e.getClientRects().length)
+            .map(e => [e.className, getComputedStyle(e, '::before').content, e.getBoundingClientRect().width])"""
+        )
+        assert len(icons) >= 5, icons
+        for name, glyph, width in icons:
+            assert len(glyph.strip('"')) == 1 and 0xF000 <= ord(glyph.strip('"')) <= 0xF8FF, (name, glyph)
+            assert width > 8, (name, width)  # drawn: the webfont has the glyph
+        assert page.evaluate("document.fonts.check('900 16px \"Font Awesome 6 Free\"')")
+        assert page.evaluate(
+            "[...document.fonts].some(f => f.family.includes('Font Awesome 6 Free') && f.status === 'loaded')"
+        )
+    finally:
+        page.close()
+
+
 def test_copy_buttons_speak_ukrainian(browser_context, book_url):
     """sphinx-copybutton has no Ukrainian: its tooltip, its icon's title and what it says after a copy come from
     the catalogue (book/_static/gyrolab.js).  The appendix prints text outputs, which carry the buttons (the chapters'
