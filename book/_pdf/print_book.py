@@ -202,6 +202,155 @@ _PAPER_JS = """(minZoom) => {
     }
 }"""
 
+#: Before the paper pass, a display formula too wide for the column is set again by MathJax in lines (TeX's aligned),
+#: from its own TeX, where it is an equation or a system of them — paper cannot scroll, and a formula scaled down to
+#: the column's width is printed too small to read:
+#:
+#: * a chain «x = formula = values = result»: each «=» begins a line;
+#: * vectors equated, «[a₁; a₂; a₃] = [b₁; b₂; b₃]» (chapter 3's equations of motion in projections): one equation a
+#:   row, «a₁ = b₁»; a symbol equal to a vector, «dK/dt = [v₁; v₂; v₃]»: «[dK/dt]₁ = v₁» …;
+#: * a system already aligned: its equations as they are; a left side too long (a sum) is broken as well, and each
+#:   right side follows on a line of its own;
+#: * and a line still too wide: broken before a «+» or «−» outside any brackets, the rest indented, as often as it
+#:   takes (measured on the typeset lines).
+#:
+#: What is still too wide after that (one product longer than the column) is scaled (``_FIT_JS``).
+_BREAK_JS = r"""async () => {
+    if (!(window.MathJax && MathJax.startup && MathJax.startup.document)) return 0;
+    const main = document.querySelector('main') || document.body;
+    const right = main.getBoundingClientRect().right;
+    const doc = MathJax.startup.document;
+    // the pieces of tex between the separators `at` finds outside braces and \left … \right
+    const split = (tex, at) => {
+        const parts = [];
+        let depth = 0, start = 0;
+        for (let i = 0; i < tex.length; i++) {
+            const c = tex[i];
+            if (c === '\\') {
+                const word = /^\\[a-zA-Z]+/.exec(tex.slice(i));
+                if (word && word[0] === '\\left') depth++;
+                else if (word && word[0] === '\\right') depth--;
+                else if (depth === 0 && tex[i + 1] === '\\' && at === 'row') {
+                    parts.push(tex.slice(start, i));
+                    start = i + 2;
+                }
+                i += word ? word[0].length - 1 : 1;
+                continue;
+            }
+            if (c === '{') depth++;
+            else if (c === '}') depth--;
+            else if (depth === 0 && at === '=' && c === '=') { parts.push(tex.slice(start, i)); start = i + 1; }
+            else if (depth === 0 && at === '&' && c === '&') { parts.push(tex.slice(start, i)); start = i + 1; }
+            else if (depth === 0 && at === '+' && (c === '+' || c === '-') && tex.slice(start, i).trim()) {
+                parts.push(tex.slice(start, i)); start = i;
+            }
+        }
+        parts.push(tex.slice(start));
+        return parts.map(p => p.trim());
+    };
+    const vector = (part) => {  // the rows of a column vector, or null
+        const m = /^\\left\[\\begin\{matrix\}([\s\S]*)\\end\{matrix\}\\right\]$/.exec(part);
+        if (!m || /\\begin\{matrix\}/.test(m[1])) return null;
+        const rows = split(m[1], 'row');
+        return rows.some(r => split(r, '&').length > 1) ? null : rows;
+    };
+    const equations = (tex) => {  // [lhs, [rhs, …]] of each equation of tex, or null
+        tex = tex.trim().replace(/^\\begin\{split\}([\s\S]*)\\end\{split\}$/, '$1').trim();
+        const aligned = /^\\begin\{aligned\}([\s\S]*)\\end\{aligned\}$/.exec(tex);
+        if (aligned) {
+            const rows = split(aligned[1], 'row').map(r => split(r.replace(/&=/g, '='), '='));
+            return rows.every(r => r.length >= 2 && r.every(p => p)) ? rows.map(r => [r[0], r.slice(1)]) : null;
+        }
+        if (/\\begin\{(?!matrix)|\\\\(?![^]*\\end\{matrix\})/.test(tex)) return null;
+        const parts = split(tex, '=');
+        if (parts.length < 2 || parts.some(p => !p)) return null;
+        const vectors = parts.map(vector);
+        const n = vectors[1] ? vectors[1].length : 0;
+        if (n > 1 && vectors.slice(1).every(v => v && v.length === n) && (!vectors[0] || vectors[0].length === n)) {
+            return [...Array(n).keys()].map(i => [
+                vectors[0] ? vectors[0][i] : `\\left[${parts[0]}\\right]_{${i + 1}}`,
+                vectors.slice(1).map(v => v[i]),
+            ]);
+        }
+        if (vectors.some(v => v)) return null;
+        return parts.length >= 3 ? [[parts[0], parts.slice(1)]] : null;
+    };
+    const set = (lines) => '\\begin{aligned}' + lines.map((line, n) => {
+        const chunks = [];
+        const size = line.terms.join(' ').length / line.groups;
+        let chunk = [];
+        for (const term of line.terms) {
+            if (chunk.length && chunks.length < line.groups - 1 && chunk.join(' ').length + term.length / 2 > size) {
+                chunks.push(chunk); chunk = [];
+            }
+            chunk.push(term);
+        }
+        chunks.push(chunk);
+        line.chunks = chunks.length;
+        const text = chunks.map((c, k) => (k ? '&\\quad {} ' : line.head) + c.join(' ')).join(' \\\\ ');
+        return n === 0 ? text : (line.equation ? ' \\\\[0.6em] ' : ' \\\\ ') + text;  // a gap between equations
+    }).join('') + '\\end{aligned}';
+    const width = (cell) => {
+        let left = Infinity, end = -Infinity;
+        for (const e of cell.querySelectorAll('*')) {
+            const r = e.getBoundingClientRect();
+            if (r.width > 0) { left = Math.min(left, r.left); end = Math.max(end, r.right); }
+        }
+        return end > left ? end - left : 0;
+    };
+    let broken = 0;
+    for (const e of [...main.querySelectorAll('mjx-container[display="true"]')]) {
+        if (e.getClientRects().length === 0) continue;  // not printed (a hidden variant)
+        const inner = e.querySelector(':scope > mjx-math') || e;
+        const room = Math.min(e.parentElement.getBoundingClientRect().right, right) - e.getBoundingClientRect().left;
+        const need = Math.max(inner.scrollWidth, inner.getBoundingClientRect().width);
+        if (!(room > 0 && need > room + 1)) continue;
+        const items = doc.getMathItemsWithin(e);
+        if (items.length !== 1) continue;
+        const found = equations(items[0].math);
+        if (!found) continue;
+        const lines = [];
+        for (const [lhs, rhs] of found) {
+            const first = lines.length;
+            if (lhs.length <= 80) {  // a short left side: the «=» aligned under each other
+                rhs.forEach((piece, k) => {
+                    lines.push({head: (k ? '' : lhs) + ' &= ', terms: split(piece, '+'), groups: 1});
+                });
+            } else {  // a long one (a sum): broken too, each right side after it on a line of its own
+                lines.push({head: '& ', terms: split(lhs, '+'), groups: 1});
+                rhs.forEach(piece => lines.push({head: '&\\quad = ', terms: split(piece, '+'), groups: 1}));
+            }
+            if (found.length > 1) lines[first].equation = true;
+        }
+        let node = e;
+        for (let pass = 0; pass < 6; pass++) {
+            const next = document.createElement('span');
+            next.textContent = '\\[' + set(lines) + '\\]';
+            MathJax.typesetClear([node]);
+            node.replaceWith(next);
+            node = next;
+            await MathJax.typesetPromise([node]);
+            const rows = [...node.querySelectorAll('mjx-mtr')];
+            const total = lines.reduce((n, l) => n + l.chunks, 0);
+            if (rows.length !== total) break;  // not laid out as asked: leave it to the scaling
+            const left = node.getBoundingClientRect().left;
+            let row = 0, again = false;
+            for (const line of lines) {
+                const wide = rows.slice(row, row + line.chunks).some(tr => {
+                    const cells = tr.querySelectorAll(':scope > mjx-mtd');
+                    const last = cells[cells.length - 1];
+                    return last.getBoundingClientRect().left + width(last) - left > room + 1;
+                });
+                row += line.chunks;
+                if (wide && line.groups < line.terms.length) { line.groups++; again = true; }
+            }
+            if (!again) break;
+        }
+        broken++;
+    }
+    return broken;
+}"""
+
 #: What does not fit the sheet's width is scaled down to fit (a scrolling box cannot scroll on paper):
 #: display formulas, tables, code and images wider than the column, and paragraphs and list items whose
 #: inline formulas run past its edge.
@@ -247,6 +396,7 @@ def _print_url(context, url: str, path: pathlib.Path) -> tuple[str, list]:
     page.evaluate(_READY_JS)
     title = page.evaluate("(document.querySelector('main h1') || {}).textContent || document.title")
     page.emulate_media(media="print")
+    page.evaluate(_BREAK_JS)
     page.evaluate(_PAPER_JS, MIN_TABLE_ZOOM)
     page.evaluate(_FIT_JS)
     headings = page.evaluate(_HEADINGS_JS)

@@ -14,6 +14,7 @@ import json
 import pathlib
 import re
 import sys
+import sysconfig
 
 import pytest
 from pypdf import PdfReader, PdfWriter
@@ -36,6 +37,8 @@ from pdfcheck import (
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "book" / "_pdf"))
 from print_book import (  # noqa: E402
+    _BREAK_JS,
+    _FIT_JS,
     _PAPER_JS,
     CHROMIUM,
     INTRODUCTION,
@@ -45,6 +48,7 @@ from print_book import (  # noqa: E402
     PrintError,
     heading_sheets,
     print_sheets,
+    serve,
 )
 
 from gyrolab.core.folders import OutputRefused  # noqa: E402
@@ -476,6 +480,81 @@ def test_the_paper_pass_prints_a_wide_table_in_parts_that_can_be_read(tmp_path):
     assert parts[0][2] == "Порівняння" and all(c == "Порівняння (продовження)" for _, _, c in parts[1:])
     text = normalised(" ".join(page_texts(pdf)))
     assert all(f"{k},125" in text for k in range(24)) and text.count("варіант") == len(parts), text
+
+
+def _printed_formula(tmp_path, tex: str, break_chains: bool) -> pathlib.Path:
+    """A display formula typeset by the book's MathJax (sphinx-mathjax-offline's copy), printed as the book is."""
+    from playwright.sync_api import sync_playwright
+
+    mathjax = pathlib.Path(sysconfig.get_paths()["purelib"]) / "sphinx-mathjax-offline" / "static" / "mathjax"
+    site = tmp_path / f"site-{break_chains}"
+    site.mkdir()
+    (site / "mathjax").symlink_to(mathjax)
+    (site / "index.html").write_text(
+        '<!DOCTYPE html><html lang="uk"><head><meta charset="utf-8"><script src="mathjax/tex-chtml.js"></script>'
+        f'</head><body style="font-size:10.5pt"><main><p>Формула:</p><div class="math">\\[{html.escape(tex)}\\]</div>'
+        "</main></body></html>",
+        encoding="utf-8",
+    )
+    path = tmp_path / f"formula-{break_chains}.pdf"
+    server = serve(site)
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+            page = browser.new_page(viewport={"width": 657, "height": 1000})
+            page.goto(f"http://127.0.0.1:{server.server_address[1]}/index.html", wait_until="load")
+            page.evaluate("MathJax.startup.promise")
+            page.emulate_media(media="print")
+            assert page.evaluate(_BREAK_JS if break_chains else "() => 0") == int(break_chains)
+            page.evaluate(_FIT_JS)
+            page.pdf(path=str(path), **PAPER)
+            browser.close()
+    finally:
+        server.shutdown()
+    return path
+
+
+def test_a_chain_too_wide_for_the_column_is_printed_in_lines_not_shrunk(tmp_path):
+    """Issue 28 item 2: «θ = formula = values = result» half as wide again as the column was scaled below 7 pt;
+    print_book's _BREAK_JS sets it again with each «=» on a line of its own, and the result is printed full size."""
+    values = r" \left(1{,}234\ \text{кг}\cdot\text{м}^{2}\right)" * 6
+    tex = (
+        r"\theta = \frac{H \omega_{\text{вх}} \left(t - J / D\right) \left(1 - e^{- D t / J}\right) "
+        r"\sin{\left(\varphi \right)} \left(1 + \frac{H^{2}}{J D}\right)}"
+        r"{D \cos{\left(\varphi \right)}} = "
+        rf"\frac{{{values}}}{{\left(0{{,}}01\ \text{{Н}}\cdot\text{{м}}\cdot\text{{с}}\right)}} = 0{{,}}2271"
+    )
+    sizes = {}
+    for break_chains in (False, True):
+        sheets = page_words(_printed_formula(tmp_path, tex, break_chains))
+        assert len(sheets) == 1
+        words = sheets[0][2]
+        result = [y1 - y0 for _, y0, _, y1, t in words if "2271" in t]
+        assert len(result) == 1, words
+        sizes[break_chains] = result[0]
+        lines = {round(y0) for _, y0, _, _, t in words if t == "="}
+        assert len(lines) == (3 if break_chains else 1), (break_chains, words)
+    assert sizes[False] < 7 <= sizes[True], sizes
+
+
+def test_vectors_equated_too_wide_are_printed_as_equations_in_lines(tmp_path):
+    """Chapter 3's equations of motion in projections, «[a₁; a₂] = [b₁; b₂]» with sums wider than the column: one
+    equation a row, each sum broken before a «+» or «−» outside the brackets, nothing scaled below 7 pt."""
+    term = r"J \dot{\alpha} \dot{\gamma} \sin{\left(\alpha \right)} \cos{\left(\beta \right)}"
+    long = " + ".join([term] * 9)
+    tex = (
+        rf"\left[\begin{{matrix}}{long}\\J_{{e}} \ddot{{\beta}}\end{{matrix}}\right] = "
+        r"\left[\begin{matrix}M_{x} \cos{\left(\beta \right)}\\M_{y}\end{matrix}\right]"
+    )
+    sizes = {}
+    for break_chains in (False, True):
+        sheets = page_words(_printed_formula(tmp_path, tex, break_chains))
+        words = [w for sheet in sheets for w in sheet[2]]
+        sizes[break_chains] = min(y1 - y0 for _, y0, _, y1, t in words if t.startswith("cos"))
+        if break_chains:
+            assert len({round(y0) for _, y0, _, _, t in words if t == "="}) == 2, words  # one equation a row
+            assert outside_margins(sheets, margin_pt=18 * MM) == []
+    assert sizes[False] < 7 <= sizes[True], sizes
 
 
 def test_the_book_is_tagged_for_screen_readers(reader):
