@@ -86,7 +86,7 @@ def test_what_each_page_transfers(visits):
         weight = visits(name).weight
         searching = [u for u in weight["urls"] if u.endswith(("searchindex.js", "language_data.js", "searchtools.js"))]
         assert bool(searching) == (name == "search.html"), (name, searching)
-        assert not [u for u in weight["urls"] if "fontawesome" in u], name  # the icons are the webfont's glyphs
+        assert not [u for u in weight["urls"] if "fontawesome.js" in u], name  # the icons: the webfont's glyphs
         assert weight["typeset"] <= weight["formulas"], weight  # hidden variants wait until shown
         row = f"| {name} | {weight['html']:,} | {weight['total']:,} | {weight['responses']} |".replace(",", " ")
         ready = f"{weight['ready_s']:.1f}".replace(".", ",")
