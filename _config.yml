@@ -75,6 +75,8 @@ sphinx:
     html_js_files: [gyrolab.js]   # the variant switches (gyrolab/present/switch.py)
     html_show_copyright: true
     mathjax3_config:
+      loader:                    # what _static/mathjax/startup.js loads (book/_ext/gyrolab_sphinx.py, MATHJAX_PATH)
+        load: [input/tex, output/chtml, a11y/assistive-mml]
       options:
         enableMenu: false        # MathJax's context menu speaks only English (myst-parser adds processHtmlClass here)
     nb_merge_streams: true

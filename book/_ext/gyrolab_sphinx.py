@@ -16,6 +16,8 @@
   variants' figures, which arrive as data URIs inside the switch's Markdown, are written as image files under
   ``_images/`` as myst-nb writes a cell's own images — loaded only when their variant is chosen (``loading="lazy"``
   on a hidden image), with the cell's alt text (``mystnb.image.alt``) as myst-nb gives it to an image output.
+* The icons' font is cut to the icons the book shows (:mod:`gyrolab_icons`).
+* MathJax is loaded as the components the book uses (:data:`MATHJAX_PATH`), without the context menu it switches off.
 * The book has a favicon (``book/_static/favicon.svg``: without one, every page's visit asked for a missing
   ``/favicon.ico``).
 * A downloaded notebook says how to run it: its copy under ``_sources/`` (the page's download button) opens with a
@@ -207,9 +209,21 @@ def _favicon(app, config) -> None:
         config.html_favicon = FAVICON
 
 
+#: The MathJax the pages load: the startup component, which loads what ``mathjax3_config``'s ``loader.load`` names
+#: (the TeX input, the CHTML output, the assistive MathML for screen readers) — not sphinx-mathjax-offline's
+#: ``tex-chtml.js``, 426 KB of which is the context menu the book switches off (``enableMenu: false``).
+MATHJAX_PATH = "mathjax/startup.js"
+
+
+def _mathjax_components(app, config):
+    """sphinx-mathjax-offline sets ``mathjax_path`` in its setup; the book's choice is set once every setup has run."""
+    config.mathjax_path = MATHJAX_PATH
+
+
 def setup(app):
     os.environ[STATIC_VARIANTS_ENV] = "all"
     app.connect("config-inited", _favicon)
+    app.connect("config-inited", _mathjax_components)
     app.connect("build-finished", _downloads_with_how_to_run)
     app.connect("build-finished", _pages_without_indentation)
     app.add_post_transform(SwitchImages)
@@ -217,4 +231,5 @@ def setup(app):
     app.connect("doctree-resolved", _drop_thebe_config, priority=900)  # after sphinx-thebe's own (500)
     app.setup_extension("gyrolab_locale")
     app.setup_extension("gyrolab_search")
+    app.setup_extension("gyrolab_icons")
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -66,8 +66,8 @@ def test_the_footer_names_the_source_once_and_the_year(browser_context, book_url
 
 def test_the_icons_are_font_glyphs_without_the_icon_script(browser_context, book_url):
     """Issue 28 item 5: the theme's fontawesome.js (1,49 MB, every icon as SVG) is not loaded; each icon of the
-    header, the sidebars and the colour-mode switch is drawn as a glyph of Font Awesome's webfont, which the theme's
-    stylesheet declares."""
+    header, the sidebars and the colour-mode switch is drawn as a glyph of Font Awesome's webfont, cut to the icons
+    the book shows."""
     page = _open(browser_context, f"{book_url}/book/chapter2.html")
     try:
         scripts = page.evaluate("[...document.scripts].map(s => s.src).filter(Boolean)")
@@ -81,10 +81,11 @@ def test_the_icons_are_font_glyphs_without_the_icon_script(browser_context, book
         for name, glyph, width in icons:
             assert len(glyph.strip('"')) == 1 and 0xF000 <= ord(glyph.strip('"')) <= 0xF8FF, (name, glyph)
             assert width > 8, (name, width)  # drawn: the webfont has the glyph
-        assert page.evaluate("document.fonts.check('900 16px \"Font Awesome 6 Free\"')")
-        assert page.evaluate(
-            "[...document.fonts].some(f => f.family.includes('Font Awesome 6 Free') && f.status === 'loaded')"
+        loaded = page.evaluate(
+            "[...document.fonts].filter(f => f.family.includes('Font Awesome') && f.status === 'loaded')"
+            ".map(f => f.weight)"
         )
+        assert loaded == ["900"], loaded  # one face: the book's cut of the solid icons (book/_ext/gyrolab_icons.py)
     finally:
         page.close()
 

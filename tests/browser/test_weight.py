@@ -86,7 +86,8 @@ def test_what_each_page_transfers(visits):
         weight = visits(name).weight
         searching = [u for u in weight["urls"] if u.endswith(("searchindex.js", "language_data.js", "searchtools.js"))]
         assert bool(searching) == (name == "search.html"), (name, searching)
-        assert not [u for u in weight["urls"] if "fontawesome.js" in u], name  # the icons: the webfont's glyphs
+        # the icons: glyphs of the book's cut of the solid webfont (3 KB), neither the theme's SVG script nor its font
+        assert not [u for u in weight["urls"] if "fontawesome.js" in u or "fa-solid-900" in u], name
         assert weight["typeset"] <= weight["formulas"], weight  # hidden variants wait until shown
         row = f"| {name} | {weight['html']:,} | {weight['total']:,} | {weight['responses']} |".replace(",", " ")
         ready = f"{weight['ready_s']:.1f}".replace(".", ",")
