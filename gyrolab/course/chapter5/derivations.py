@@ -84,8 +84,12 @@ def linear_compass() -> tuple:
     rates = []
     solved = sp.solve(plain, [ad, bd], dict=True)[0]
     for rate in (solved[ad], solved[bd]):
-        scaled = rate.subs(sp.tan(phi), sp.sin(phi) / sp.cos(phi)).xreplace(small) / lam
-        first = sp.series(scaled, lam, 0, 1).removeO()
+        scaled = rate.subs(sp.tan(phi), sp.sin(phi) / sp.cos(phi)).xreplace(small)
+        # every term is small: the rate vanishes at λ = 0, and its first order is the λ-derivative there (what
+        # sp.series(scaled / λ, λ, 0, 1) gives, term for term, in 0.01–0.02 s instead of 0.8–0.9 s a rate)
+        order_0 = scaled.subs(lam, 0)
+        check(order_0 == 0, f"the linear compass: a rate has a term of order 0, {order_0}")
+        first = sp.diff(scaled, lam).subs(lam, 0)
         rates.append(sp.expand(first.subs(names["V_E"], 0)))
     check(all(r.has(w) for r in rates), "the linear compass lost the planet's rate")
     return tuple(rates), (a, b, V, A)
@@ -175,7 +179,11 @@ def derive_settling_compass() -> Derivation:
     alpha_t = -db * (W + K) / wd * sp.exp(-sigma * tt) * sp.sin(wd * tt)
     beta_t = -sp.diff(alpha_t, tt) / (W + K)  # β follows from α̇ = −(W + K)β
     residual = sp.diff(beta_t, tt) - homogeneous[1, 0] * alpha_t - homogeneous[1, 1] * beta_t
-    check(sp.simplify(residual.rewrite(sp.exp)) == 0, "the free motion from (0, Δβ) does not satisfy the β equation")
+    residual = residual.rewrite(sp.exp)  # a rational function of exponentials: cancel proves it zero, else simplify
+    check(
+        sp.cancel(residual) == 0 or sp.simplify(residual) == 0,
+        "the free motion from (0, Δβ) does not satisfy the β equation",
+    )
     d.step(
         r"вільний рух з $(0, \Delta\beta)$ (задовольняє обидва рівняння)",
         sp.Eq(sp.Symbol(r"\alpha(t)"), alpha_t),
@@ -192,7 +200,8 @@ def derive_integrating_gyro() -> Derivation:
     H, J, D, c, w0, k = (names[n] for n in ("H", "J", "D", "c", "omega_in", "k_in"))
     lam = sp.Symbol("lambda")
     small = residual.subs(theta, lam * theta).doit()
-    linear = sp.expand(sp.series(small.subs({w0: lam * w0, k: lam * k}), lam, 0, 2).removeO().coeff(lam, 1))
+    # the λ¹ coefficient of the expansion about λ = 0: the λ-derivative there (as sp.series gives it, faster)
+    linear = sp.expand(sp.diff(small.subs({w0: lam * w0, k: lam * k}), lam).subs(lam, 0))
     d = Derivation("Інтегрувальний гіроскоп: рівняння поплавця та його розв’язки")
     d.step(
         r"рівняння поплавця, лінеаризоване (малі $\theta$ і $\omega$)",
