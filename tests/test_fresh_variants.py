@@ -367,6 +367,62 @@ def test_personal_notebooks_refuse_a_fresh_block_that_shows_its_answer(fresh_ass
         books.check_leaks()
 
 
+def test_personal_notebooks_refuse_a_fresh_block_that_shows_a_book_answer(fresh_assignment):
+    """The guard's shortcut (a fresh block's texts searched once per task for the book's answers) still finds a book
+    answer put into one fresh block, and names it as the search does."""
+    books = PersonalNotebooks(fresh_assignment, fresh_assignment.record()["id"])
+    task = fresh_assignment.tasks[fresh_assignment.task_index("2.12")]
+    book_answer = AnswerKey().checkable("2.12", "1")[0].ours_text
+    for variant in ("ф1", "ф2"):
+        books.block(task, variant)  # the same texts in both blocks: the second is the shortcut's, if any
+    block = books.block(task, "ф2")
+    block[0] = {**block[0], "source": block[0]["source"] + f"\n\nНапр., {book_answer}."}
+    with pytest.raises(ValueError, match=f"було б видно відповіді задачі 2.12 \\(клітинка 0: «{book_answer}»\\)"):
+        books.check_leaks()
+
+
+def test_the_leak_shortcut_clears_a_block_only_where_the_search_finds_nothing(fresh_assignment):
+    """:meth:`PersonalNotebooks._fresh_clean` says «clean» only of a block the exact search finds clean; a block with
+    its own answer or a book answer in a cell outside its data is sent to the search."""
+    books = PersonalNotebooks(fresh_assignment, fresh_assignment.record()["id"])
+    for task in fresh_assignment.tasks:
+        if not has_fresh(task):
+            continue
+        book_strings = (answers_strings(AnswerKey().checkable(task.id, "1"), words=False), set())
+        clean: set[str] = set()
+        for variant in fresh_assignment.fresh[task.id]:
+            assert books._fresh_clean(task, variant, book_strings, clean)
+            search = books._fresh_search(book_strings, variant, task)
+            cells = [nbformat.from_dict({**c, "id": f"c{k}"}) for k, c in enumerate(books.block(task, variant))]
+            found = search(nbformat.v4.new_notebook(cells=cells), None)
+            assert all(cells[k].metadata[KEY]["role"] in ("given", "check") for k, _ in found)
+        for leak in (books.key.checkable(task, "ф1")[0].ours_text, sorted(book_strings[0])[0]):
+            books = PersonalNotebooks(fresh_assignment, fresh_assignment.record()["id"])
+            block = books.block(task, "ф1")
+            block[2] = {**block[2], "source": block[2]["source"] + f" {leak}"}  # the work cell's hint
+            assert not books._fresh_clean(task, "ф1", book_strings, set())
+
+
+def test_the_answer_key_takes_the_fresh_variants_as_drawn(fresh_assignment, tmp_path, monkeypatch):
+    """Drawing solves each fresh variant and judges its answers; the assignment hands those solutions to its answer
+    key, so writing the key, the sheets and the notebooks solves no fresh variant again."""
+    a = fresh_assignment
+    solution, answers = a.solved["2.12", "ф3"]
+    key = AnswerKey(tasks=a.tasks, solved=a.solved)
+    assert key.solution("2.12", "ф3") is solution and key.answers("2.12", "ф3") is answers
+    assert a.solved.keys() == {(t, v) for t, variants in a.fresh.items() for v in variants}
+    solved = []
+    own = extend_task.__globals__["Task"].solve
+
+    def counted(task, variant, overrides=None):
+        solved.append((task.id, variant))
+        return own(task, variant, overrides)
+
+    monkeypatch.setattr(extend_task.__globals__["Task"], "solve", counted)
+    write_assignment(a, tmp_path / "out")
+    assert solved and not [s for s in solved if is_fresh(s[1])]
+
+
 def test_fresh_data_are_shown_as_the_book_shows_its_data():
     """A drawn datum is written with its own digits, in the unit the book's «Дано» uses."""
     task = get_task("4.1")

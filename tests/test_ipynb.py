@@ -13,7 +13,7 @@ import pytest
 
 from gyrolab import all_tasks
 from gyrolab.teach.formats.group import parse_group
-from gyrolab.teach.formats.ipynb import cell_text, notebook_text, valid_cells
+from gyrolab.teach.formats.ipynb import SCHEMA_METADATA, cell_text, cells_shape, notebook_text, valid_cells
 from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.teach.handout.personal import PersonalNotebooks
 
@@ -70,3 +70,33 @@ def test_a_wrong_indent_would_be_seen():
 def test_an_invalid_block_is_refused():
     with pytest.raises(nbformat.ValidationError):
         valid_cells([{"cell_type": "markdown", "id": "x", "metadata": {}, "source": "a", "outputs": []}])
+
+
+def test_cells_of_one_shape_are_what_the_schema_judges_alike():
+    """cells_shape keeps what nbformat 4.5's schema says anything of: a source is a string or a list of strings, and
+    nothing is asked of a cell metadata key other than SCHEMA_METADATA (the schema read here, so that an nbformat
+    whose schema says more fails this test)."""
+    import json
+    import pathlib
+
+    schema = json.loads((pathlib.Path(nbformat.__file__).parent / "v4" / "nbformat.v4.5.schema.json").read_text())
+    defs = schema["definitions"]
+    assert defs["misc"]["source"] == {
+        "description": "Contents of the cell, represented as an array of lines.",
+        "$ref": "#/definitions/misc/multiline_string",
+    }
+    assert defs["misc"]["multiline_string"] == {
+        "oneOf": [{"type": "string"}, {"type": "array", "items": {"type": "string"}}]
+    }
+    for kind in ("markdown_cell", "code_cell", "raw_cell"):
+        cell = defs[kind]["properties"]
+        assert cell["source"] == {"$ref": "#/definitions/misc/source"}
+        assert cell["metadata"]["additionalProperties"] is True
+        assert set(cell["metadata"]["properties"]) <= SCHEMA_METADATA
+    bad = {"cell_type": "markdown", "id": "x", "metadata": {"tags": "not a list", "gyrolab": {"v": 1}}, "source": "а"}
+    good = {**bad, "metadata": {"gyrolab": [1, "б"]}, "source": "інше"}
+    valid_cells([good])
+    with pytest.raises(nbformat.ValidationError):
+        valid_cells([bad])
+    assert cells_shape([good]) == cells_shape([{**good, "source": "", "metadata": {"gyrolab": None}}])
+    assert cells_shape([bad]) != cells_shape([good])

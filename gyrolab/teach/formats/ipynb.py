@@ -5,7 +5,8 @@ Thousands of personal notebooks share their task blocks: the same cells for ever
 every notebook whole; here a cell is encoded once (:func:`cell_text`) and a notebook's text is joined from its
 cells' texts and its metadata (:func:`notebook_text`), byte for byte what ``nbformat.writes`` writes for the same
 notebook (tests/test_ipynb.py compares them over every kind of personal notebook).  Validation is the caller's, once
-per distinct cell (:func:`valid_cells`), not once per notebook.
+per distinct cell (:func:`valid_cells`), not once per notebook — and, where only texts differ, once per shape
+(:func:`cells_shape`).
 
 Examples
 --------
@@ -22,7 +23,11 @@ import json
 
 import nbformat
 
-__all__ = ["cell_text", "notebook_text", "valid_cells"]
+__all__ = ["cell_text", "notebook_text", "valid_cells", "cells_shape"]
+
+#: The keys of a cell's metadata that the notebook format (nbformat 4.5's schema) says anything of; any other key may
+#: hold any value (the schema's ``additionalProperties: true``; tests/test_ipynb.py reads the schema for both).
+SCHEMA_METADATA = frozenset({"name", "tags", "jupyter", "execution", "collapsed", "scrolled", "format"})
 
 #: nbformat's own JSON layout (nbformat.v4.nbjson.JSONWriter.writes).
 _DUMPS = {"indent": 1, "sort_keys": True, "separators": (",", ": "), "ensure_ascii": False}
@@ -49,6 +54,13 @@ def cell_text(cell: dict) -> str:
        ]
       }
     """
+    source, metadata = cell.get("source"), cell.get("metadata")
+    if isinstance(source, str) and isinstance(metadata, dict) and not cell.get("outputs") and "attachments" not in cell:
+        # nothing but the source to split and the flag to drop: what nbformat's steps below do to such a cell
+        one = {**cell, "source": source.splitlines(True)}
+        if "trusted" in metadata:
+            one["metadata"] = {k: v for k, v in metadata.items() if k != "trusted"}
+        return _indented(json.dumps(one, **_DUMPS), 2)
     one = nbformat.from_dict({"cells": [copy.deepcopy(cell)], "metadata": {}})
     nbformat.v4.rwbase.split_lines(one)
     nbformat.v4.rwbase.strip_transient(one)
@@ -72,3 +84,26 @@ def notebook_text(metadata: dict, cells: list[str], nbformat_version: int = 4, n
 def valid_cells(cells: list[dict]) -> None:
     """Raise ``nbformat.ValidationError`` unless every cell is a valid nbformat 4.5 cell (checked in one notebook)."""
     nbformat.validate(nbformat.v4.new_notebook(cells=[nbformat.from_dict(c) for c in cells]))
+
+
+def cells_shape(cells: list[dict]) -> str:
+    """What :func:`valid_cells` can tell from ``cells``: each cell as it is, but a source that is one string is ``""``
+    (the schema asks of it only that it be a string) and the value of a metadata key the schema names nothing of
+    (:data:`SCHEMA_METADATA`) is ``null``.  Cells of one shape are valid or invalid together, so a caller that has
+    validated cells of a shape need not validate the next cells of that shape.
+
+    >>> a = {"cell_type": "markdown", "id": "x", "metadata": {"gyrolab": {"v": 1}}, "source": "а"}
+    >>> cells_shape([a]) == cells_shape([{**a, "source": "б", "metadata": {"gyrolab": {"v": 2}}}])
+    True
+    >>> cells_shape([a]) == cells_shape([{**a, "id": "y"}]), cells_shape([a]) == cells_shape([{**a, "source": ["а"]}])
+    (False, False)
+    """
+    shapes = []
+    for cell in cells:
+        shape = dict(cell)
+        if isinstance(shape.get("source"), str):
+            shape["source"] = ""
+        if isinstance(shape.get("metadata"), dict):
+            shape["metadata"] = {k: (v if k in SCHEMA_METADATA else None) for k, v in shape["metadata"].items()}
+        shapes.append(shape)
+    return json.dumps(shapes, sort_keys=True)

@@ -38,14 +38,14 @@ True
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from gyrolab.core.notation.tex import plain_text
 from gyrolab.core.task import Task
 from gyrolab.course.registry import all_tasks
 from gyrolab.teach.formats.group import EmptyGroupError, Student
 from gyrolab.teach.formats.practical import FORMAT, MODES, check_assignment, seal
-from gyrolab.teach.handout.fresh import fresh_variants, has_fresh
+from gyrolab.teach.handout.fresh import drawn_variants, has_fresh
 from gyrolab.teach.typed.fresh import FreshVariant, extend_task
 
 __all__ = [
@@ -197,6 +197,10 @@ class Assignment:
     #: ``assign --fresh-variants``: each task's fresh variants by id (:mod:`gyrolab.teach.handout.fresh`; a task
     #: whose variants are the book's only has none); None for an assignment of the book's variants.
     fresh: dict[str, dict[str, FreshVariant]] | None = None
+    #: The solution and the answers each fresh variant was checked with when drawn, by (task id, variant id): what
+    #: the assignment's answer key starts from (:class:`gyrolab.teach.typed.key.AnswerKey`), not solving them again.
+    #: Not part of the assignment (its record, its equality): the same variants solve to the same.
+    solved: dict = field(default=None, compare=False, repr=False)
 
     def task_index(self, task_id: str) -> int:
         for j, t in enumerate(self.tasks):
@@ -313,15 +317,19 @@ def assign_variants(
         raise TypeError(f"fresh must be True or False, got {type(fresh).__name__} {fresh!r:.80}")
     columns = [variant_column(t.variants, len(students), _task_rng(seed, t.id)) for t in resolved]
     drawn: dict[str, dict[str, FreshVariant]] | None = None
+    solved = None
     if fresh:
-        drawn, extended = {}, []
+        drawn, extended, solved = {}, [], {}
         for j, task in enumerate(resolved):
             if has_fresh(task):
-                variants = fresh_variants(task, columns[j], seed)
+                variants = []
+                for variant, solution, answers in drawn_variants(task, columns[j], seed):
+                    variants.append(variant)
+                    solved[task.id, variant.id] = (solution, answers)
                 drawn[task.id] = {v.id: v for v in variants}
                 columns[j] = [v.id for v in variants]
                 task = extend_task(task, variants)
             extended.append(task)
         resolved = tuple(extended)
     table = tuple(zip(*columns))
-    return Assignment(students, resolved, seed, table, str(group).strip()[:80], mode, hints, drawn)
+    return Assignment(students, resolved, seed, table, str(group).strip()[:80], mode, hints, drawn, solved)

@@ -128,7 +128,7 @@ def write_assignment(
         format (:class:`gyrolab.teach.formats.practical.SubmissionError`): nothing is written.
     """
     record = assignment.record()
-    key = AnswerKey(tasks=assignment.tasks)
+    key = AnswerKey(tasks=assignment.tasks, solved=assignment.solved)  # the fresh variants as drawn, not solved again
     sheets = Sheets(assignment, key)
     notebooks = PersonalNotebooks(assignment, record["id"], key, book_dir=book_dir)
     n = len(assignment.students)

@@ -51,14 +51,24 @@ from dataclasses import dataclass
 import numpy as np
 
 from gyrolab.core.invariants import InvariantError
-from gyrolab.core.task import Task
+from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import magnitude_in
-from gyrolab.teach.typed.answers import solution_answers
+from gyrolab.teach.typed.answers import Answer, solution_answers
 from gyrolab.teach.typed.fresh import Datum, FreshVariant, extend_task, fresh_id, is_fresh
 from gyrolab.teach.typed.judge import is_checkable, judge_answer
 from gyrolab.teach.typed.verdict import Verdict
 
-__all__ = ["MARGIN", "MAX_TRIES", "Span", "task_spans", "task_orders", "has_fresh", "fresh_variants", "capacity"]
+__all__ = [
+    "MARGIN",
+    "MAX_TRIES",
+    "Span",
+    "task_spans",
+    "task_orders",
+    "has_fresh",
+    "fresh_variants",
+    "drawn_variants",
+    "capacity",
+]
 
 #: How far a drawn value may lie beyond the book's own values of its datum: this share of their span, on each side.
 MARGIN = 0.2
@@ -228,8 +238,8 @@ def _data_key(solution) -> tuple:
 
 
 def _valid(task: Task, candidate: FreshVariant):
-    """The candidate's solution if it passes every check (module docstring), else None."""
-    extended = extend_task(task, [candidate])
+    """The candidate's solution and its answers if it passes every check (module docstring), else None."""
+    extended = extend_task(task, [candidate], labelled=False)  # solved and judged, never shown
     try:
         solution = extended.solve(candidate.id)
         answers = solution_answers(extended, solution)
@@ -245,12 +255,19 @@ def _valid(task: Task, candidate: FreshVariant):
         typed = f"{a.ours_text} {a.unit_text}".strip()
         if judge_answer(a, typed, others=answers).status is not Verdict.RIGHT:
             return None
-    return solution
+    return solution, answers
 
 
 def fresh_variants(task: Task, bases, seed) -> list[FreshVariant]:
     """A fresh variant of ``task`` for each student, in list order: student k (1-based) gets «фk», built on
-    ``bases[k - 1]`` (see the module docstring).
+    ``bases[k - 1]`` (see the module docstring and :func:`drawn_variants`)."""
+    return [variant for variant, _, _ in drawn_variants(task, bases, seed)]
+
+
+def drawn_variants(task: Task, bases, seed) -> list[tuple[FreshVariant, Solution, list[Answer]]]:
+    """Each student's fresh variant (:func:`fresh_variants`) with the solution and the answers it was checked with:
+    the assignment hands them to its answer key (:class:`gyrolab.teach.typed.key.AnswerKey`), which then need not
+    solve the variant again.
 
     Raises
     ------
@@ -276,14 +293,14 @@ def fresh_variants(task: Task, bases, seed) -> list[FreshVariant]:
             values = {d.symbol: d.value for d in candidate.data}
             if any(values[a] >= values[b] for a, b in orders if a in values and b in values):
                 continue
-            solution = _valid(task, candidate)
-            if solution is None:
+            checked = _valid(task, candidate)
+            if checked is None:
                 continue
-            key = _data_key(solution)
+            key = _data_key(checked[0])
             if key in taken:
                 continue
             taken.add(key)
-            out.append(candidate)
+            out.append((candidate, *checked))
             break
         else:
             raise ValueError(

@@ -69,6 +69,7 @@ True
 from __future__ import annotations
 
 import ast
+import functools
 import json
 import keyword
 import math
@@ -76,7 +77,9 @@ import re
 import unicodedata
 
 import nbformat
+import pint
 import sympy as sp
+from nbformat.notebooknode import NotebookNode
 
 from gyrolab.core.invariants import check
 from gyrolab.core.notation.numbers import reader_quantity
@@ -87,7 +90,7 @@ from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, RotationSequenc
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
 from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
-from gyrolab.teach.formats.ipynb import cell_text, notebook_text, valid_cells
+from gyrolab.teach.formats.ipynb import cell_text, cells_shape, notebook_text, valid_cells
 from gyrolab.teach.formats.practical import ANSWER_PLACEHOLDER, FORMAT, NOTEBOOK_KEY
 from gyrolab.teach.handout.assign import Assignment
 from gyrolab.teach.handout.guide import student_guide
@@ -117,6 +120,9 @@ _SETUP_CELL = nbformat.v4.new_code_cell(SETUP_SOURCE, id="setup", metadata={NOTE
 _SETUP_TEXT = cell_text(_SETUP_CELL)
 #: Names the preparation cell defines: no given datum may take them.
 _RESERVED = frozenset({"Q_", "self_check"})
+#: The roles of a fresh block's cells that hold its data (the given data, the self-check's call): not searched for
+#: leaks, since they hold nothing but the variant's data.
+FRESH_DATA = ("given", "check")
 _KERNELSPEC = {"display_name": "Python 3", "language": "python", "name": "python3"}
 
 
@@ -167,10 +173,17 @@ def _literal(x: float) -> str:
     return repr(x)
 
 
+@functools.lru_cache(maxsize=None)
+def _unit(text: str) -> pint.Unit:
+    """A unit's string read once: pint reads a compound one («kg*m^2») anew at each conversion, in tens of µs, and a
+    notebook's data are converted to the few units their task shows them in (``q.to(_unit(s))`` is ``q.to(s)``)."""
+    return ureg.Unit(text)
+
+
 def _datum(g: Given) -> dict:
     """One datum as the notebook writes it: name, symbol, the literal, its unit string ("" for a plain number)."""
     unit = g.display_unit or format(g.value.units, "~C")
-    q = g.value.to(unit) if unit not in ("", "dimensionless") else g.value.to("dimensionless")
+    q = g.value.to(_unit(unit)) if unit not in ("", "dimensionless") else g.value.to("dimensionless")
     check(
         q.magnitude is not None and not hasattr(q.magnitude, "__len__"), f"the given datum {g.symbol} is not one number"
     )
@@ -182,9 +195,7 @@ def _datum(g: Given) -> dict:
         literal = _literal(float(magnitude))
     unit = "" if plain else unit
     if unit:
-        check(
-            ureg.Quantity(1, unit).units == q.units, f"the unit {unit!r} of {g.symbol} does not read back as {q.units}"
-        )
+        check(_unit(unit) == q.units, f"the unit {unit!r} of {g.symbol} does not read back as {q.units}")
     return {
         "name": python_name(g.symbol),
         "symbol": g.symbol,
@@ -260,9 +271,12 @@ def given_words(solution: Solution) -> str | None:
     )
 
 
-def given_cell(solution: Solution, shared: frozenset[str] = frozenset()) -> tuple[str, list[dict]]:
+def given_cell(
+    solution: Solution, shared: frozenset[str] = frozenset(), data: list[dict] | None = None
+) -> tuple[str, list[dict]]:
     """The given-data cell's source and its data (``[{"name", "symbol", "value", "unit"}, …]``; ``unit`` is ``""``
-    for a plain number); the names in ``shared`` get the task's suffix (:func:`shared_names`).
+    for a plain number); the names in ``shared`` get the task's suffix (:func:`shared_names`).  ``data`` are the
+    solution's :func:`given_data`, when the caller has them already.
 
     >>> from gyrolab import get_task
     >>> source, data = given_cell(get_task("1.3").solve("solid_ball"))
@@ -276,7 +290,7 @@ def given_cell(solution: Solution, shared: frozenset[str] = frozenset()) -> tupl
     # R є й в іншій задачі цього блокнота з іншим значенням, тож тут — R_1_3.
     R_1_3 = Q_(0.05, "m")  # радіус кулі (колеса): 0,05\xa0м
     """
-    data = given_data(solution)
+    data = given_data(solution) if data is None else data
     unknown = shared - {d["name"] for d in data}
     check(not unknown, f"task {solution.task_id} has no given datum named {sorted(unknown)}")
     renamed = [d["name"] for d in data if d["name"] in shared]
@@ -298,9 +312,11 @@ def given_cell(solution: Solution, shared: frozenset[str] = frozenset()) -> tupl
     return "\n".join(lines), [{k: d[k] for k in ("name", "symbol", "value", "unit")} for d in data]
 
 
-def plain_given_cell(solution: Solution, shared: frozenset[str] = frozenset()) -> tuple[str, list[dict]]:
+def plain_given_cell(
+    solution: Solution, shared: frozenset[str] = frozenset(), data: list[dict] | None = None
+) -> tuple[str, list[dict]]:
     """The given-data cell of a test's notebook: each datum a plain number in the unit the comment names (nothing to
-    import), the names in ``shared`` suffixed as in :func:`given_cell`.
+    import), the names in ``shared`` suffixed as in :func:`given_cell` (``data``: as there).
 
     >>> from gyrolab import get_task
     >>> source, data = plain_given_cell(get_task("2.12").solve("3"))
@@ -308,7 +324,7 @@ def plain_given_cell(solution: Solution, shared: frozenset[str] = frozenset()) -
     # Дані вашого варіанта (задача 2.12): числа в одиницях, названих у коментарі (без бібліотек).
     n = 20000.0  # частота обертання ротора: 20 000 об/хв
     """
-    source, data = given_cell(solution, shared)
+    source, data = given_cell(solution, shared, data)
     label = (
         f"# Дані вашого варіанта (задача {solution.task_id}): числа в одиницях, названих у коментарі (без бібліотек)."
     )
@@ -328,9 +344,7 @@ def plain_given_cell(solution: Solution, shared: frozenset[str] = frozenset()) -
 
 def _hint_cell(text: str, task_id: str, role: str, meta: dict) -> dict:
     """A generated markdown cell of a task's block: its id and its role from ``role``."""
-    return nbformat.v4.new_markdown_cell(
-        text, id=_cell_id(task_id, role), metadata={NOTEBOOK_KEY: {"role": role, **meta}}
-    )
+    return _new_markdown(text, id=_cell_id(task_id, role), metadata={NOTEBOOK_KEY: {"role": role, **meta}})
 
 
 def _answer_prompt(task_id: str, caption: str) -> str:
@@ -350,6 +364,21 @@ def _python_string(text: str) -> str:
 
 def _cell_id(task_id: str, role: str) -> str:
     return f"{role}-{task_id.replace('.', '-')}"
+
+
+def _new_markdown(source: str, **fields) -> NotebookNode:
+    """The cell ``nbformat.v4.new_markdown_cell`` makes, without its validation of the one cell: a task block's cells
+    are validated together (:meth:`PersonalNotebooks.block`), against the same definitions."""
+    cell = NotebookNode(cell_type="markdown", source=source, metadata=NotebookNode())
+    cell.update(fields)
+    return cell
+
+
+def _new_code(source: str, **fields) -> NotebookNode:
+    """The cell ``nbformat.v4.new_code_cell`` makes, validated as :func:`_new_markdown`'s."""
+    cell = NotebookNode(cell_type="code", metadata=NotebookNode(), execution_count=None, source=source, outputs=[])
+    cell.update(fields)
+    return cell
 
 
 def _variant_words(task: Task, variant: str) -> str:
@@ -411,6 +440,7 @@ class PersonalNotebooks:
         self._blocks: dict[tuple[str, str], list[dict]] = {}
         self._block_texts: dict[tuple[str, str], list[str]] = {}  # the same blocks as .ipynb text (text())
         self._given: dict[tuple[str, str], list] = {}  # given_data of each (task, variant): the same for every student
+        self._valid_shapes: set[str] = set()  # the cells_shape of the blocks validated (formats.ipynb)
         self._book: dict | None = None
         self.hints = getattr(assignment, "hints", True)  # False: the self-check names no slip (assign --no-hints)
         self.mode = getattr(assignment, "mode", "practice")  # "test": answer cells, no self-check (module docstring)
@@ -430,23 +460,33 @@ class PersonalNotebooks:
 
     def block(self, task: Task, variant: str, shared: frozenset[str] = frozenset()) -> list[dict]:
         """The cells of one task for one variant (the same for every student with it), the data named ``shared``
-        suffixed by the task (:func:`shared_names`)."""
+        suffixed by the task (:func:`shared_names`); valid cells of the notebook format (checked once for the blocks
+        of one shape, :func:`~gyrolab.teach.formats.ipynb.cells_shape`: a fresh variant's block differs from the
+        others of its task in its texts only)."""
         key = (task.id, variant, shared)
         if key not in self._blocks:
-            self._blocks[key] = self._build_block(task, variant, shared)
+            cells = self._build_block(task, variant, shared)
+            shape = cells_shape(cells)  # a fresh block is its task's other blocks but for its texts: one shape
+            if shape not in self._valid_shapes:
+                valid_cells(cells)
+                self._valid_shapes.add(shape)
+            self._blocks[key] = cells
         return self._blocks[key]
 
     def _shared(self, pairs) -> dict[str, frozenset[str]]:
         """The data names of each (task, variant) of one notebook that another of its tasks gives another value."""
-        for t, v in pairs:
-            if (t.id, v) not in self._given:
-                self._given[t.id, v] = given_data(self.key.solution(t, v))
-        return shared_names({t.id: self._given[t.id, v] for t, v in pairs})
+        return shared_names({t.id: self._given_data(t, v) for t, v in pairs})
+
+    def _given_data(self, task: Task, variant: str) -> list[dict]:
+        """:func:`given_data` of the variant, made once for its notebooks' names and its given-data cell."""
+        if (task.id, variant) not in self._given:
+            self._given[task.id, variant] = given_data(self.key.solution(task, variant))
+        return self._given[task.id, variant]
 
     def _build_block(self, task: Task, variant: str, shared: frozenset[str]) -> list[dict]:
         solution, answers = self.key.solution(task, variant), self.key.answers(task, variant)
         meta = {"task": task.id, "variant": variant}
-        new_md, new_code = nbformat.v4.new_markdown_cell, nbformat.v4.new_code_cell
+        new_md, new_code = _new_markdown, _new_code
         parts = [f"## Задача {task.id}. {task.title_uk}"]
         statement = self.statement(task)
         if statement:
@@ -471,7 +511,8 @@ class PersonalNotebooks:
             new_md("\n\n".join(parts), id=_cell_id(task.id, "task"), metadata={NOTEBOOK_KEY: {"role": "task", **meta}})
         ]
         if solution.given:
-            source, data = (plain_given_cell if self.mode == "test" else given_cell)(solution, shared)
+            cell = plain_given_cell if self.mode == "test" else given_cell
+            source, data = cell(solution, shared, self._given_data(task, variant))
             cells.append(
                 new_code(
                     source,
@@ -543,7 +584,7 @@ class PersonalNotebooks:
         """A test's hint and answer cells of one task (one per checkable answer), or the hint that the teacher
         checks the task's solution."""
         meta = {"task": task.id, "variant": variant}
-        new_md = nbformat.v4.new_markdown_cell
+        new_md = _new_markdown
         if not typed:
             return [
                 _hint_cell(
@@ -728,12 +769,10 @@ class PersonalNotebooks:
         self._given.pop((task_id, variant), None)
 
     def _block_text(self, task: Task, variant: str, shared: frozenset[str]) -> list[str]:
-        """:meth:`block`'s cells, validated and encoded once."""
+        """:meth:`block`'s cells, encoded once."""
         key = (task.id, variant, shared)
         if key not in self._block_texts:
-            cells = self.block(task, variant, shared)
-            valid_cells(cells)
-            self._block_texts[key] = [cell_text(c) for c in cells]
+            self._block_texts[key] = [cell_text(c) for c in self.block(task, variant, shared)]
         return self._block_texts[key]
 
     def check_leaks(self) -> None:
@@ -743,7 +782,8 @@ class PersonalNotebooks:
         cell may hold a number that is also an answer, since it holds nothing but the variant's data (1.1: the
         pendulum whose period is the low orbit's is as long as the planet's radius; 4.2: a ratio is the factor given).
         A fresh variant's block is searched for the book's answers of its task and for its own (the self-check's
-        call, which carries its data, as the given-data cell does).
+        call, which carries its data, as the given-data cell does): :meth:`_fresh_clean` first, which finds nothing
+        only where that search would find nothing, and the search itself wherever it cannot tell.
         """
         for task in self.assignment.tasks:
             variants = dict.fromkeys(row[self.assignment.task_index(task.id)] for row in self.assignment.table)
@@ -753,8 +793,45 @@ class PersonalNotebooks:
             own = [v for v in variants if is_fresh(v)]
             if own:  # a fresh block: the book's answers of its task, and its own (each block searched once)
                 book_strings = (answer_strings([task.id], words=False), answer_strings([task.id]))
+                clean: set[str] = set()  # texts of this task's fresh blocks where no book answer shows
                 for v in own:
-                    self._refuse_leaks(task, [v], self._fresh_search(book_strings, v, task), None, ("given", "check"))
+                    if not self._fresh_clean(task, v, book_strings, clean):
+                        self._refuse_leaks(task, [v], self._fresh_search(book_strings, v, task), None, FRESH_DATA)
+
+    def _variant_names(self, task: Task, variant: str) -> re.Pattern:
+        """The fresh variant's name in its block — «ф417 (J = …)», the student's number and the data, markdown-escaped
+        or not — which is no answer, and is not searched."""
+        shown = variant_value(variant, variant_label(task, variant))  # «ф417 (J = …)»: its id and data, no answer
+        return re.compile(
+            "|".join(re.escape(n) for n in sorted({markdown_escape(shown), shown, variant}, key=len)[::-1])
+        )
+
+    def _fresh_clean(self, task: Task, variant: str, book_strings, clean: set[str]) -> bool:
+        """True only if :meth:`_fresh_search` would find nothing in the fresh variant's block outside its data: the
+        same texts (each cell's source without the variant's name; the data's cells are not looked at, and a generated
+        cell has no outputs, so the outputs' search finds nothing); a book answer searched as :meth:`_fresh_search`
+        searches it, once for each distinct text of the task's fresh blocks (``clean`` keeps those found without
+        one: most cells are the same in every fresh block, the variant's name aside); and none of the variant's own
+        answers a substring of one of them (a whole-token match is a substring first).  False sends the block to the
+        search itself, which then says what it finds, as before."""
+        cells = self.block(task, variant)
+        if any(c.get("outputs") for c in cells):
+            return False
+        names = self._variant_names(task, variant)
+        texts = [
+            names.sub(" ", c["source"])
+            for c in cells
+            if c.get("metadata", {}).get(NOTEBOOK_KEY, {}).get("role") not in FRESH_DATA
+        ]
+        own = answers_strings(self.key.answers(task, variant), words=False)
+        if any(s in t for t in texts for s in own):
+            return False
+        for t in texts:
+            if t not in clean:
+                if leaks_of(nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(t)]), *book_strings):
+                    return False
+                clean.add(t)
+        return True
 
     def _fresh_search(self, book_strings, variant: str, task: Task):
         """The leak search of a fresh variant's block: the book's strings in one pattern (kept for every block of the
@@ -762,10 +839,7 @@ class PersonalNotebooks:
         its name — «ф417 (J = …)», the student's number and the data — is no answer either: neither is searched."""
         answers = self.key.answers(task, variant)
         own = (answers_strings(answers, words=False), answers_strings(answers))
-        shown = variant_value(variant, variant_label(task, variant))  # «ф417 (J = …)»: its id and data, no answer
-        names = re.compile(
-            "|".join(re.escape(n) for n in sorted({markdown_escape(shown), shown, variant}, key=len)[::-1])
-        )
+        names = self._variant_names(task, variant)
 
         def search(nb, _ids):
             for cell in nb.cells:

@@ -151,9 +151,12 @@ def _fresh_solver(task: Task, fresh: Mapping[str, FreshVariant]):
     return solver
 
 
-def extend_task(task: Task, fresh: Iterable[FreshVariant]) -> Task:
+def extend_task(task: Task, fresh: Iterable[FreshVariant], labelled: bool = True) -> Task:
     """``task`` with the fresh variants added: their ids among its variants, their labels among its labels, and a
     solver that solves each on its base variant with its data (the book's variants solve as before).
+
+    ``labelled=False`` leaves the labels out (a fresh variant is then named by its id alone): for drawing, where a
+    candidate is only solved and judged, and its label — its data written out — would be made for nothing.
 
     Raises
     ------
@@ -176,6 +179,8 @@ def extend_task(task: Task, fresh: Iterable[FreshVariant]) -> Task:
     return dataclasses.replace(
         task,
         variants=task.variants + tuple(by_id),
-        variant_labels={**task.variant_labels, **{i: v.label() for i, v in by_id.items()}},
+        variant_labels={**task.variant_labels, **{i: v.label() for i, v in by_id.items()}}
+        if labelled
+        else task.variant_labels,
         solver=_fresh_solver(task, by_id),
     )

@@ -97,12 +97,17 @@ class AnswerKey:
     >>> key = AnswerKey(tasks=[extend_task(get_task("2.12"), [fresh])])
     >>> key.task(get_task("2.12")).variants[-1], [a.ours_text for a in key.checkable("2.12", "ф2")]
     ('ф2', ['1111', '9.848e-5'])
+
+    ``solved`` hands the key variants already solved — ``{(task id, variant): (solution, answers)}``, as drawing an
+    assignment's fresh variants solves them (:attr:`gyrolab.teach.handout.assign.Assignment.solved`) — taken as they
+    are instead of solving those variants again.
     """
 
-    def __init__(self, tasks=()):
+    def __init__(self, tasks=(), solved=None):
         self._solved: dict[tuple[str, str], _Solved] = {}
         self._judged: dict[tuple[str, str, str, str, int], CheckResult] = {}
         self._tasks = {t.id: t for t in tasks}
+        self._handed: dict[tuple[str, str], tuple[Solution, list[Answer]]] = dict(solved or {})
 
     def task(self, task) -> Task:
         """The task of that number this key answers for: the assignment's own (with its fresh variants), else the
@@ -118,8 +123,11 @@ class AnswerKey:
         variant = task.check_variant(variant)
         memo = (task.id, variant)
         if memo not in self._solved:
-            solution = task.solve(variant)
-            answers = solution_answers(task, solution)
+            if memo in self._handed:
+                solution, answers = self._handed.pop(memo)
+            else:
+                solution = task.solve(variant)
+                answers = solution_answers(task, solution)
             checkable = [a for a in answers if is_checkable(a)]
             self._solved[memo] = _Solved(solution, answers, checkable, answer_symbols(checkable), _lookup(checkable))
         return self._solved[memo]
