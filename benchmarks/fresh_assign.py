@@ -4,10 +4,15 @@
     python benchmarks/fresh_assign.py --students 1000 --tasks 2.12,4.1
 
 Prints the seconds of each phase — drawing the fresh variants (each candidate solved and its key's answers judged,
-:mod:`gyrolab.teach.handout.fresh`), writing the folders (the key, the sheets, the personal notebooks: every fresh
-variant solved once more by the shared answer key, and its notebook block built and encoded, since no two students
-share one) — the whole, and the process's peak resident memory (the libraries included).  The targets of issue 29
-are 10 s and 500 MB for 10 000 students.  Runs with GYROLAB_CACHE=off (derivations, not reads of the cache).
+:mod:`gyrolab.teach.handout.fresh`), writing the folders (the key, the sheets, the personal notebooks: each fresh
+variant's solution handed from drawing to the shared answer key, not solved again, and its sheet section and notebook
+block built, searched for leaks and encoded, since no two students share one) — the whole, and the process's peak
+resident memory (the libraries included).  The targets of issue 29 are 10 s and 500 MB for 10 000 students.  Runs
+with GYROLAB_CACHE=off (derivations, not reads of the cache).
+
+Measured (2 cores shared, load average 5–8, medians of 3 runs interleaved with the commit before, ad58ce7):
+1 000 students 34.7 s (drawing 12.9, writing 21.7), 269 MB, against 54.6 s (14.4, 41.6), 262 MB before; the
+process's CPU time 0.63 of before's.
 """
 
 from __future__ import annotations

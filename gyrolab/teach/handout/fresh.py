@@ -150,10 +150,12 @@ def _eligible(task: Task) -> bool:
     return len(book) >= 2 and all(v.isdigit() for v in book)
 
 
-_SPANS: dict[str, tuple[tuple[Span, ...], tuple[tuple[str, str], ...]]] = {}
+#: Of each task: its spans, its orders, and of each book variant the data key and the symbols of its data (what
+#: :func:`drawn_variants` asks of the book's variants, found as the spans are, from one solve of each).
+_SPANS: dict[str, tuple[tuple[Span, ...], tuple[tuple[str, str], ...], dict[str, tuple[tuple, frozenset]]]] = {}
 
 
-def _spans(task: Task) -> tuple[tuple[Span, ...], tuple[tuple[str, str], ...]]:
+def _spans(task: Task) -> tuple[tuple[Span, ...], tuple[tuple[str, str], ...], dict[str, tuple[tuple, frozenset]]]:
     if task.id not in _SPANS:
         _SPANS[task.id] = _derive_spans(task)
     return _SPANS[task.id]
@@ -171,14 +173,17 @@ def _orders(spans, rows: list[dict[str, float]]) -> tuple[tuple[str, str], ...]:
     return tuple(pairs)
 
 
-def _derive_spans(task: Task) -> tuple[tuple[Span, ...], tuple[tuple[str, str], ...]]:
+def _derive_spans(task: Task):
     values: dict[str, list[float]] = {}
     words: dict[str, set] = {}
     units: dict[str, tuple[str, str]] = {}
     rows: list[dict[str, float]] = []
+    book: dict[str, tuple[tuple, frozenset]] = {}
     for variant in _book_variants(task):
         rows.append({})
-        for g in task.solve(variant).given:
+        solution = task.solve(variant)
+        book[variant] = (_data_key(solution), frozenset(g.symbol for g in solution.given))
+        for g in solution.given:
             magnitude = g.value.magnitude
             if g.exact or np.shape(magnitude) != () or isinstance(magnitude, bool):
                 words.setdefault(g.symbol, set()).update({"", "exact"})  # never drawn
@@ -203,7 +208,7 @@ def _derive_spans(task: Task) -> tuple[tuple[Span, ...], tuple[tuple[str, str], 
         unit, shown = units[symbol]
         digits = max(_digits(v) for v in found)
         spans.append(Span(symbol, unit, shown, _clean(wide_low), _clean(wide_high), _step(found), (low, high), digits))
-    return tuple(spans), _orders(spans, rows)
+    return tuple(spans), _orders(spans, rows), book
 
 
 def task_spans(task: Task) -> tuple[Span, ...]:
@@ -279,14 +284,14 @@ def drawn_variants(task: Task, bases, seed) -> list[tuple[FreshVariant, Solution
     if not spans:
         raise ValueError(f"задача {task.id} не має числових даних, які можна змінити: її варіанти — лише з практикуму")
     bases = list(bases)
-    book = {v: task.solve(v) for v in _book_variants(task)}
-    taken = {_data_key(solution) for solution in book.values()}
+    book = _spans(task)[2]
+    taken = {key for key, _ in book.values()}
     out = []
     for number, base in enumerate(bases, start=1):
         if base not in book:
             raise ValueError(f"у задачі {task.id} немає варіанта «{str(base)[:40]}»")
         rng = random.Random(f"gyrolab-fresh/{seed}/{task.id}/{number}")
-        own = {g.symbol for g in book[base].given}
+        own = book[base][1]
         drawn = [s for s in spans if s.symbol in own]
         for _ in range(MAX_TRIES):
             candidate = FreshVariant(fresh_id(number), base, tuple(s.draw(rng) for s in drawn))

@@ -96,7 +96,7 @@ from gyrolab.teach.handout.assign import Assignment
 from gyrolab.teach.handout.guide import student_guide
 from gyrolab.teach.handout.sheets import given_quantity, to_find
 from gyrolab.teach.handout.statements import read_book, shipped
-from gyrolab.teach.passes.leaks import answer_strings, answers_strings, leaks, leaks_of, leaks_text
+from gyrolab.teach.passes.leaks import answer_string_sets, answers_strings, leaks, leaks_of, leaks_text
 from gyrolab.teach.typed.fresh import is_fresh
 from gyrolab.teach.typed.key import AnswerKey
 
@@ -792,7 +792,7 @@ class PersonalNotebooks:
                 self._refuse_leaks(task, book, leaks, [task.id], ("given",))
             own = [v for v in variants if is_fresh(v)]
             if own:  # a fresh block: the book's answers of its task, and its own (each block searched once)
-                book_strings = (answer_strings([task.id], words=False), answer_strings([task.id]))
+                book_strings = answer_string_sets([task.id])
                 clean: set[str] = set()  # texts of this task's fresh blocks where no book answer shows
                 for v in own:
                     if not self._fresh_clean(task, v, book_strings, clean):

@@ -23,7 +23,7 @@ from gyrolab.core.units import magnitude_in
 from gyrolab.course.registry import get_task
 from gyrolab.teach.typed.answers import solution_answers
 
-__all__ = ["leaks", "leaks_of", "leaks_text", "answer_strings", "answers_strings"]
+__all__ = ["leaks", "leaks_of", "leaks_text", "answer_strings", "answer_string_sets", "answers_strings"]
 
 
 def _number_forms(x: float) -> set[str]:
@@ -69,14 +69,22 @@ def answers_strings(answers, *, words: bool = True) -> set[str]:
 def answer_strings(task_ids, *, words: bool = True) -> set[str]:
     """Every way an answer of these tasks could be written (see the module docstring); without ``words``, the
     numbers only (a word answer — «горизонтальний» — is also a word of the statements the edition keeps)."""
-    found: set[str] = set()
+    return answer_string_sets(task_ids)[1 if words else 0]
+
+
+def answer_string_sets(task_ids) -> tuple[set[str], set[str]]:
+    """``(answer_strings(task_ids, words=False), answer_strings(task_ids))``, each variant solved once for both."""
+    numbers: set[str] = set()
+    everything: set[str] = set()
     for task_id in task_ids:
         task = get_task(task_id)
         if not task.quantities:  # symbolic results only (DCMs, equations): protected by clearing every output
             continue
         for variant in task.variants:
-            found |= answers_strings(solution_answers(task, task.solve(variant)), words=words)
-    return found
+            answers = solution_answers(task, task.solve(variant))
+            numbers |= answers_strings(answers, words=False)
+            everything |= answers_strings(answers)
+    return numbers, everything
 
 
 def _cell_texts(cell) -> list[str]:
@@ -106,10 +114,9 @@ def leaks(nb, task_ids, answers=()) -> list[tuple[int, str]]:
 
     A number counts only as a whole token (``2618`` is not found inside ``26180``).
     """
-    numbers = sorted(
-        answer_strings(task_ids, words=False) | answers_strings(answers, words=False), key=len, reverse=True
-    )
-    everything = sorted(answer_strings(task_ids) | answers_strings(answers), key=len, reverse=True)
+    book_numbers, book_everything = answer_string_sets(task_ids)
+    numbers = sorted(book_numbers | answers_strings(answers, words=False), key=len, reverse=True)
+    everything = sorted(book_everything | answers_strings(answers), key=len, reverse=True)
     found = []
     for k, cell in enumerate(nb.cells):
         texts = _cell_texts(cell)
