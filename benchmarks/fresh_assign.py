@@ -12,7 +12,9 @@ with GYROLAB_CACHE=off (derivations, not reads of the cache).
 
 Measured (2 cores shared, load average 5–8, medians of 3 runs interleaved with the commit before, ad58ce7):
 1 000 students 34.7 s (drawing 12.9, writing 21.7), 269 MB, against 54.6 s (14.4, 41.6), 262 MB before; the
-process's CPU time 0.63 of before's.
+process's CPU time 0.63 of before's.  10 000 students, one run at 1e74391 (load 2–6): 342.5 s (drawing 99.4, writing
+243.1), 1009 MB — the fresh blocks kept from the leak guard until written (~23 KB each) and the key's solutions
+(~9 KB each) are most of the memory.
 """
 
 from __future__ import annotations

@@ -67,6 +67,7 @@ class _Solved:
     checkable: list[Answer]
     symbols: set
     lookup: dict[str, Answer]
+    task: Task  # the task it was solved as (its variant's id checked against it)
 
 
 def _lookup(answers: list[Answer]) -> dict[str, Answer]:
@@ -120,6 +121,9 @@ class AnswerKey:
 
     def _variant(self, task, variant) -> _Solved:
         task = self.task(task)
+        known = self._solved.get((task.id, variant)) if isinstance(variant, str) else None
+        if known is not None and known.task is task:  # the id checked when it was solved: checked again, it is itself
+            return known  # (and the check is a search of the task's variants, 10 000 of them with fresh variants)
         variant = task.check_variant(variant)
         memo = (task.id, variant)
         if memo not in self._solved:
@@ -129,7 +133,9 @@ class AnswerKey:
                 solution = task.solve(variant)
                 answers = solution_answers(task, solution)
             checkable = [a for a in answers if is_checkable(a)]
-            self._solved[memo] = _Solved(solution, answers, checkable, answer_symbols(checkable), _lookup(checkable))
+            self._solved[memo] = _Solved(
+                solution, answers, checkable, answer_symbols(checkable), _lookup(checkable), task
+            )
         return self._solved[memo]
 
     def solution(self, task, variant: str) -> Solution:
