@@ -10,11 +10,11 @@ block built, searched for leaks and encoded, since no two students share one) �
 resident memory (the libraries included).  The targets of issue 29 are 10 s and 500 MB for 10 000 students.  Runs
 with GYROLAB_CACHE=off (derivations, not reads of the cache).
 
-Measured (2 cores shared, load average 5–8, medians of 3 runs interleaved with the commit before, ad58ce7):
-1 000 students 34.7 s (drawing 12.9, writing 21.7), 269 MB, against 54.6 s (14.4, 41.6), 262 MB before; the
-process's CPU time 0.63 of before's.  10 000 students, one run at 1e74391 (load 2–6): 342.5 s (drawing 99.4, writing
-243.1), 1009 MB — the fresh blocks kept from the leak guard until written (~23 KB each) and the key's solutions
-(~9 KB each) are most of the memory.
+Measured on 2 shared cores (load average 3–5), 1 000 students, medians of 3 runs interleaved with ad58ce7 by
+farm-bench: 21.7 s (drawing 7.6, writing 14.5), 269 MB at 8450c97 against 45.4 s (12.1, 33.2), 261 MB at ad58ce7; the
+whole process's CPU time 0.49 of ad58ce7's.  10 000 students, one run at 8450c97 (load 3.3): 219.0 s (drawing 80.0,
+writing 139.0), 1010 MB — the fresh blocks kept from the leak guard until written (~23 KB each, tracemalloc of 300
+students) and the key's solutions (~9 KB each) are most of the memory.
 """
 
 from __future__ import annotations
