@@ -4,10 +4,17 @@
     python benchmarks/fresh_assign.py --students 1000 --tasks 2.12,4.1
 
 Prints the seconds of each phase — drawing the fresh variants (each candidate solved and its key's answers judged,
-:mod:`gyrolab.teach.handout.fresh`), writing the folders (the key, the sheets, the personal notebooks: every fresh
-variant solved once more by the shared answer key, and its notebook block built and encoded, since no two students
-share one) — the whole, and the process's peak resident memory (the libraries included).  The targets of issue 29
-are 10 s and 500 MB for 10 000 students.  Runs with GYROLAB_CACHE=off (derivations, not reads of the cache).
+:mod:`gyrolab.teach.handout.fresh`), writing the folders (the key, the sheets, the personal notebooks: each fresh
+variant's solution handed from drawing to the shared answer key, not solved again, and its sheet section and notebook
+block built, searched for leaks and encoded, since no two students share one) — the whole, and the process's peak
+resident memory (the libraries included).  The targets of issue 29 are 10 s and 500 MB for 10 000 students.  Runs
+with GYROLAB_CACHE=off (derivations, not reads of the cache).
+
+Measured on 2 shared cores (load average 3–5), 1 000 students, medians of 3 runs interleaved with ad58ce7 by
+farm-bench: 21.7 s (drawing 7.6, writing 14.5), 269 MB at 8450c97 against 45.4 s (12.1, 33.2), 261 MB at ad58ce7; the
+whole process's CPU time 0.49 of ad58ce7's.  10 000 students, one run at 8450c97 (load 3.3): 219.0 s (drawing 80.0,
+writing 139.0), 1010 MB — the fresh blocks kept from the leak guard until written (~23 KB each, tracemalloc of 300
+students) and the key's solutions (~9 KB each) are most of the memory.
 """
 
 from __future__ import annotations

@@ -51,14 +51,24 @@ from dataclasses import dataclass
 import numpy as np
 
 from gyrolab.core.invariants import InvariantError
-from gyrolab.core.task import Task
+from gyrolab.core.task import Solution, Task
 from gyrolab.core.units import magnitude_in
-from gyrolab.teach.typed.answers import solution_answers
+from gyrolab.teach.typed.answers import Answer, solution_answers
 from gyrolab.teach.typed.fresh import Datum, FreshVariant, extend_task, fresh_id, is_fresh
 from gyrolab.teach.typed.judge import is_checkable, judge_answer
 from gyrolab.teach.typed.verdict import Verdict
 
-__all__ = ["MARGIN", "MAX_TRIES", "Span", "task_spans", "task_orders", "has_fresh", "fresh_variants", "capacity"]
+__all__ = [
+    "MARGIN",
+    "MAX_TRIES",
+    "Span",
+    "task_spans",
+    "task_orders",
+    "has_fresh",
+    "fresh_variants",
+    "drawn_variants",
+    "capacity",
+]
 
 #: How far a drawn value may lie beyond the book's own values of its datum: this share of their span, on each side.
 MARGIN = 0.2
@@ -140,10 +150,12 @@ def _eligible(task: Task) -> bool:
     return len(book) >= 2 and all(v.isdigit() for v in book)
 
 
-_SPANS: dict[str, tuple[tuple[Span, ...], tuple[tuple[str, str], ...]]] = {}
+#: Of each task: its spans, its orders, and of each book variant the data key and the symbols of its data (what
+#: :func:`drawn_variants` asks of the book's variants, found as the spans are, from one solve of each).
+_SPANS: dict[str, tuple[tuple[Span, ...], tuple[tuple[str, str], ...], dict[str, tuple[tuple, frozenset]]]] = {}
 
 
-def _spans(task: Task) -> tuple[tuple[Span, ...], tuple[tuple[str, str], ...]]:
+def _spans(task: Task) -> tuple[tuple[Span, ...], tuple[tuple[str, str], ...], dict[str, tuple[tuple, frozenset]]]:
     if task.id not in _SPANS:
         _SPANS[task.id] = _derive_spans(task)
     return _SPANS[task.id]
@@ -161,14 +173,17 @@ def _orders(spans, rows: list[dict[str, float]]) -> tuple[tuple[str, str], ...]:
     return tuple(pairs)
 
 
-def _derive_spans(task: Task) -> tuple[tuple[Span, ...], tuple[tuple[str, str], ...]]:
+def _derive_spans(task: Task):
     values: dict[str, list[float]] = {}
     words: dict[str, set] = {}
     units: dict[str, tuple[str, str]] = {}
     rows: list[dict[str, float]] = []
+    book: dict[str, tuple[tuple, frozenset]] = {}
     for variant in _book_variants(task):
         rows.append({})
-        for g in task.solve(variant).given:
+        solution = task.solve(variant)
+        book[variant] = (_data_key(solution), frozenset(g.symbol for g in solution.given))
+        for g in solution.given:
             magnitude = g.value.magnitude
             if g.exact or np.shape(magnitude) != () or isinstance(magnitude, bool):
                 words.setdefault(g.symbol, set()).update({"", "exact"})  # never drawn
@@ -193,7 +208,7 @@ def _derive_spans(task: Task) -> tuple[tuple[Span, ...], tuple[tuple[str, str], 
         unit, shown = units[symbol]
         digits = max(_digits(v) for v in found)
         spans.append(Span(symbol, unit, shown, _clean(wide_low), _clean(wide_high), _step(found), (low, high), digits))
-    return tuple(spans), _orders(spans, rows)
+    return tuple(spans), _orders(spans, rows), book
 
 
 def task_spans(task: Task) -> tuple[Span, ...]:
@@ -228,8 +243,8 @@ def _data_key(solution) -> tuple:
 
 
 def _valid(task: Task, candidate: FreshVariant):
-    """The candidate's solution if it passes every check (module docstring), else None."""
-    extended = extend_task(task, [candidate])
+    """The candidate's solution and its answers if it passes every check (module docstring), else None."""
+    extended = extend_task(task, [candidate], labelled=False)  # solved and judged, never shown
     try:
         solution = extended.solve(candidate.id)
         answers = solution_answers(extended, solution)
@@ -245,12 +260,19 @@ def _valid(task: Task, candidate: FreshVariant):
         typed = f"{a.ours_text} {a.unit_text}".strip()
         if judge_answer(a, typed, others=answers).status is not Verdict.RIGHT:
             return None
-    return solution
+    return solution, answers
 
 
 def fresh_variants(task: Task, bases, seed) -> list[FreshVariant]:
     """A fresh variant of ``task`` for each student, in list order: student k (1-based) gets «фk», built on
-    ``bases[k - 1]`` (see the module docstring).
+    ``bases[k - 1]`` (see the module docstring and :func:`drawn_variants`)."""
+    return [variant for variant, _, _ in drawn_variants(task, bases, seed)]
+
+
+def drawn_variants(task: Task, bases, seed) -> list[tuple[FreshVariant, Solution, list[Answer]]]:
+    """Each student's fresh variant (:func:`fresh_variants`) with the solution and the answers it was checked with:
+    the assignment hands them to its answer key (:class:`gyrolab.teach.typed.key.AnswerKey`), which then need not
+    solve the variant again.
 
     Raises
     ------
@@ -262,28 +284,28 @@ def fresh_variants(task: Task, bases, seed) -> list[FreshVariant]:
     if not spans:
         raise ValueError(f"задача {task.id} не має числових даних, які можна змінити: її варіанти — лише з практикуму")
     bases = list(bases)
-    book = {v: task.solve(v) for v in _book_variants(task)}
-    taken = {_data_key(solution) for solution in book.values()}
+    book = _spans(task)[2]
+    taken = {key for key, _ in book.values()}
     out = []
     for number, base in enumerate(bases, start=1):
         if base not in book:
             raise ValueError(f"у задачі {task.id} немає варіанта «{str(base)[:40]}»")
         rng = random.Random(f"gyrolab-fresh/{seed}/{task.id}/{number}")
-        own = {g.symbol for g in book[base].given}
+        own = book[base][1]
         drawn = [s for s in spans if s.symbol in own]
         for _ in range(MAX_TRIES):
             candidate = FreshVariant(fresh_id(number), base, tuple(s.draw(rng) for s in drawn))
             values = {d.symbol: d.value for d in candidate.data}
             if any(values[a] >= values[b] for a, b in orders if a in values and b in values):
                 continue
-            solution = _valid(task, candidate)
-            if solution is None:
+            checked = _valid(task, candidate)
+            if checked is None:
                 continue
-            key = _data_key(solution)
+            key = _data_key(checked[0])
             if key in taken:
                 continue
             taken.add(key)
-            out.append(candidate)
+            out.append((candidate, *checked))
             break
         else:
             raise ValueError(
