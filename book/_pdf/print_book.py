@@ -428,9 +428,9 @@ def _first_content(element, inherited=None):
     return None
 
 
-def _marked_text(page, mcid: int) -> str:
-    """The text a page shows inside its marked content ``mcid``."""
-    stack, shown = [], []
+def _marked_texts(page) -> dict[int, str]:
+    """The text a page shows inside each of its marked contents, by marked-content id (one pass over the page)."""
+    stack, shown = [], {}
     properties = page["/Resources"].get("/Properties", {}) if "/Resources" in page else {}
 
     def before(operator, operands, *_):
@@ -444,11 +444,20 @@ def _marked_text(page, mcid: int) -> str:
             stack.pop()
 
     def text(shown_text, *_):
-        if mcid in stack:
-            shown.append(shown_text)
+        for mcid in stack:
+            if mcid is not None:
+                shown[mcid] = shown.get(mcid, "") + shown_text
 
     page.extract_text(visitor_operand_before=before, visitor_text=text)
-    return "".join(shown)
+    return shown
+
+
+def _structure_tree(reader: PdfReader):
+    """A printed page's structure tree (Chromium prints each page tagged), or :class:`PrintError`."""
+    tree = reader.trailer["/Root"].get("/StructTreeRoot")
+    if tree is None:
+        raise PrintError("Chromium printed a page without its structure (tagged PDF)")
+    return tree.get_object()
 
 
 def heading_sheets(reader: PdfReader) -> list[tuple[int, int]]:
@@ -457,9 +466,7 @@ def heading_sheets(reader: PdfReader) -> list[tuple[int, int]]:
     with what follows) is referenced on the sheet before, by a marked content that shows nothing there: it is on the
     next sheet."""
     pages = {page.indirect_reference.idnum: k for k, page in enumerate(reader.pages)}
-    tree = reader.trailer["/Root"].get("/StructTreeRoot")
-    if tree is None:
-        raise PrintError("Chromium printed a page without its structure (tagged PDF)")
+    marked: dict[int, dict[int, str]] = {}  # each sheet's marked texts, read once
     found = []
 
     def walk(element):
@@ -469,7 +476,9 @@ def heading_sheets(reader: PdfReader) -> list[tuple[int, int]]:
             if content is None:
                 raise PrintError(f"a heading {role[1:]} of the printed page has no text on any sheet")
             sheet = pages[content[0].idnum]
-            if not _marked_text(reader.pages[sheet], content[1]).strip() and sheet + 1 < len(reader.pages):
+            if sheet not in marked:
+                marked[sheet] = _marked_texts(reader.pages[sheet])
+            if not marked[sheet].get(content[1], "").strip() and sheet + 1 < len(reader.pages):
                 sheet += 1
             found.append((int(role[2]), sheet))
             return
@@ -478,7 +487,7 @@ def heading_sheets(reader: PdfReader) -> list[tuple[int, int]]:
             if isinstance(kid, DictionaryObject) and kid.get("/Type") not in ("/MCR", "/OBJR"):
                 walk(kid)
 
-    walk(tree.get_object())
+    walk(_structure_tree(reader))
     return found
 
 
@@ -505,10 +514,7 @@ class _Structure:
         self.kids, self.nums, self.offset = ArrayObject(), ArrayObject(), 0
 
     def graft(self, reader: PdfReader, pages) -> None:
-        tree = reader.trailer["/Root"].get("/StructTreeRoot")
-        if tree is None:
-            raise PrintError("Chromium printed a page without its structure (tagged PDF)")
-        tree = tree.get_object()
+        tree = _structure_tree(reader)
         top = tree["/K"].get_object()
         for element in top if isinstance(top, ArrayObject) else [tree["/K"]]:
             copy = element.clone(self.writer)
@@ -600,10 +606,11 @@ def _sections(name: str, headings: list, reader: PdfReader) -> list[tuple[int, s
             f"{name}: the page shows headings of levels {[lv for lv, _ in headings]}, its PDF tags "
             f"{[lv for lv, _ in sheets]}; the contents cannot say where each is"
         )
-    listed = []
+    listed, shown = [], {}  # each sheet's text, without white space, read once
     for (level, text), (_, sheet) in zip(headings, sheets):
-        shown = "".join(reader.pages[sheet].extract_text().split())
-        if "".join(text.split())[:24] not in shown:
+        if sheet not in shown:
+            shown[sheet] = "".join(reader.pages[sheet].extract_text().split())
+        if "".join(text.split())[:24] not in shown[sheet]:
             raise PrintError(f"{name}: the heading «{text[:60]}» is not on sheet {sheet + 1} of its page, as tagged")
         if level > 1:
             listed.append((level, text, sheet))

@@ -61,36 +61,34 @@ A4 = (595.3, 841.9)  # points
 MM = 72 / 25.4  # points per millimetre
 
 
-def _source_title(page: str) -> str:
-    """The first heading of a page of the book, read from its source (not from the PDF under test)."""
+def _source_cells(page: str) -> list[dict]:
+    """A page of the book as its source holds it: a notebook's cells, or a Markdown page as one Markdown cell."""
     md = ROOT / f"{page}.md"
     if md.exists():
-        lines = md.read_text(encoding="utf-8").splitlines()
-    else:
-        nb = json.loads((ROOT / f"{page}.ipynb").read_text(encoding="utf-8"))
-        lines = [
-            line
-            for cell in nb["cells"]
-            if cell["cell_type"] == "markdown"
-            for line in "".join(cell["source"]).splitlines()
-        ]
-    heading = next(line for line in lines if line.startswith("# "))
+        return [{"cell_type": "markdown", "source": md.read_text(encoding="utf-8")}]
+    return json.loads((ROOT / f"{page}.ipynb").read_text(encoding="utf-8"))["cells"]
+
+
+def _markdown_lines(cells: list[dict]) -> list[str]:
+    return [line for c in cells if c["cell_type"] == "markdown" for line in "".join(c["source"]).splitlines()]
+
+
+def _source_title(page: str) -> str:
+    """The first heading of a page of the book, read from its source (not from the PDF under test)."""
+    heading = next(line for line in _markdown_lines(_source_cells(page)) if line.startswith("# "))
     return " ".join(re.sub(r"[*_`]", "", heading[2:]).split())
 
 
 def _source_headings() -> list[str]:
-    """Every heading (#–####) of the book's pages, from their sources, as printed (no inline formulas)."""
+    """Every heading (#–####) of the book's notebooks, from their sources, as printed (no inline formulas)."""
     found = []
     for page in toc_pages(ROOT):
-        path = ROOT / f"{page}.ipynb"
-        if not path.exists():
+        if not (ROOT / f"{page}.ipynb").exists():
             continue
-        for cell in json.loads(path.read_text(encoding="utf-8"))["cells"]:
-            if cell["cell_type"] == "markdown":
-                for line in "".join(cell["source"]).splitlines():
-                    m = re.match(r"#{1,4} (.+)", line)
-                    if m and "$" not in m[1]:
-                        found.append(" ".join(re.sub(r"[*_`]", "", m[1]).split()))
+        for line in _markdown_lines(_source_cells(page)):
+            m = re.match(r"#{1,4} (.+)", line)
+            if m and "$" not in m[1]:
+                found.append(" ".join(re.sub(r"[*_`]", "", m[1]).split()))
     return found
 
 
@@ -134,19 +132,12 @@ def _source_sections(page: str) -> list[tuple[int, str]]:
     """``(level, text)`` of the sections (##, <h2>) and of the tasks and topics in them (###, <h3>) of a page, in the
     order of its source: its Markdown, and the headings its stored outputs print (the formula sheet's sections, an
     errata table's title)."""
-    md = ROOT / f"{page}.md"
-    if md.exists():
-        texts = [md.read_text(encoding="utf-8")]
-        cells = [{"cell_type": "markdown", "source": texts[0]}]
-    else:
-        cells = json.loads((ROOT / f"{page}.ipynb").read_text(encoding="utf-8"))["cells"]
     found = []
-    for cell in cells:
-        if cell["cell_type"] == "markdown":
-            for line in "".join(cell["source"]).splitlines():
-                m = re.match(r"(#{2,3}) (.+)", line)
-                if m:
-                    found.append((len(m[1]), _plain(m[2])))
+    for cell in _source_cells(page):
+        for line in _markdown_lines([cell]):
+            m = re.match(r"(#{2,3}) (.+)", line)
+            if m:
+                found.append((len(m[1]), _plain(m[2])))
         for output in cell.get("outputs", []):
             data = output.get("data", {})
             shown = next((data[m] for m in ("text/html", "text/markdown") if m in data), "")
