@@ -12,6 +12,7 @@
 * :mod:`.check` — every printed answer against ours; :mod:`.errata` — errata as data;
 * :mod:`.cache` — the derivation cache on disk; :mod:`.invariants` — what gyrolab raises when its own invariant fails;
 * :mod:`.folders` — safe output folders: project folders refused, a manifest, written aside and swapped in.
+* :mod:`.jsontext` — JSON text in the indented layout of notebooks and manifests, as ``json.dumps`` writes it.
 
 May import: nothing else of gyrolab (numpy, sympy, pint, Babel only).
 """

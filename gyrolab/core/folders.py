@@ -71,6 +71,8 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path, PurePosixPath
 
+from gyrolab.core.jsontext import dumps_indented
+
 __all__ = [
     "OutputRefused",
     "OutputFolder",
@@ -276,10 +278,10 @@ def _manifest_what(folder: Path) -> str:
 
 
 def _check_relative(rel: str) -> str:
-    parts = PurePosixPath(rel).parts
+    """``rel`` if it names a file inside the folder: POSIX parts, none empty, ``.`` or ``..``, not ours."""
+    parts = rel.split("/") if isinstance(rel, str) else []
     if (
-        not isinstance(rel, str)
-        or not parts
+        not parts
         or rel.startswith("/")
         or "\\" in rel
         or ":" in parts[0]
@@ -507,9 +509,7 @@ class OutputFolder:
             "files": self._files,
         }
         try:
-            (self.staging / MANIFEST).write_text(
-                json.dumps(manifest, ensure_ascii=False, indent=1) + "\n", encoding="utf-8"
-            )
+            (self.staging / MANIFEST).write_text(dumps_indented(manifest) + "\n", encoding="utf-8")
             if self._old is None:
                 os.unlink(self.staging / STAGING_MARK)  # the target is the staging folder renamed: no mark in it
                 os.rename(self.staging, self.target)

@@ -624,6 +624,11 @@ def _refuse_damaged_utf8(data: bytes, exc: UnicodeDecodeError, source: str) -> N
         )
 
 
+def _xlsx_cell(cell) -> str:
+    """A workbook cell that is not text, as text (:func:`_xlsx_value`, with the cell's number format)."""
+    return _xlsx_value(cell.value, getattr(cell, "number_format", "General")).strip()
+
+
 def _xlsx_value(value, number_format: str = "General") -> str:
     """A workbook cell as text: a whole number without ``.0`` (an ID saved as a number) and with the leading zeros
     its format shows («000000» shows 21041 as 021041), a date as written.
@@ -682,7 +687,7 @@ def _xlsx_records(data: bytes, source: str, sheet) -> tuple[list, str]:
         for number, row in enumerate(ws.iter_rows(max_row=MAX_ROWS + 1, max_col=MAX_COLUMNS), 1):
             if number > MAX_ROWS:
                 raise GroupFileError(f"{source}: на аркуші понад {MAX_ROWS} рядків — це не список групи")
-            cells = [_xlsx_value(c.value, getattr(c, "number_format", "General")).strip() for c in row]
+            cells = [c.value.strip() if type(c.value) is str else _xlsx_cell(c) for c in row]
             records.append((number, cells))
         title = ws.title
     finally:

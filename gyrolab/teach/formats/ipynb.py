@@ -23,14 +23,18 @@ import json
 
 import nbformat
 
+from gyrolab.core.jsontext import dumps_indented
+
 __all__ = ["cell_text", "notebook_text", "valid_cells", "cells_shape"]
 
 #: The keys of a cell's metadata that the notebook format (nbformat 4.5's schema) says anything of; any other key may
 #: hold any value (the schema's ``additionalProperties: true``; tests/test_ipynb.py reads the schema for both).
 SCHEMA_METADATA = frozenset({"name", "tags", "jupyter", "execution", "collapsed", "scrolled", "format"})
 
-#: nbformat's own JSON layout (nbformat.v4.nbjson.JSONWriter.writes).
-_DUMPS = {"indent": 1, "sort_keys": True, "separators": (",", ": "), "ensure_ascii": False}
+
+def _dumps(value) -> str:
+    """nbformat's own JSON layout (nbformat.v4.nbjson.JSONWriter.writes: ``indent=1, sort_keys=True``)."""
+    return dumps_indented(value, sort_keys=True)
 
 
 def _indented(text: str, spaces: int) -> str:
@@ -60,11 +64,11 @@ def cell_text(cell: dict) -> str:
         one = {**cell, "source": source.splitlines(True)}
         if "trusted" in metadata:
             one["metadata"] = {k: v for k, v in metadata.items() if k != "trusted"}
-        return _indented(json.dumps(one, **_DUMPS), 2)
+        return _indented(_dumps(one), 2)
     one = nbformat.from_dict({"cells": [copy.deepcopy(cell)], "metadata": {}})
     nbformat.v4.rwbase.split_lines(one)
     nbformat.v4.rwbase.strip_transient(one)
-    return _indented(json.dumps(one.cells[0], **_DUMPS), 2)
+    return _indented(_dumps(one.cells[0]), 2)
 
 
 def notebook_text(metadata: dict, cells: list[str], nbformat_version: int = 4, nbformat_minor: int = 5) -> str:
@@ -76,7 +80,7 @@ def notebook_text(metadata: dict, cells: list[str], nbformat_version: int = 4, n
     body = ",\n  ".join(cells)
     listed = f"[\n  {body}\n ]" if cells else "[]"
     return (
-        f'{{\n "cells": {listed},\n "metadata": {_indented(json.dumps(meta, **_DUMPS), 1)},\n'
+        f'{{\n "cells": {listed},\n "metadata": {_indented(_dumps(meta), 1)},\n'
         f' "nbformat": {int(nbformat_version)},\n "nbformat_minor": {int(nbformat_minor)}\n}}'
     )
 

@@ -639,7 +639,7 @@ class PersonalNotebooks:
         s = self.assignment.students[student]
         name = notebook_name(chapter)
         tasks = "; ".join(f"задача {t.id} — {_variant_words(t, v)}" for t, v in pairs)
-        roles = {c.metadata.get(NOTEBOOK_KEY, {}).get("role") for c in blocks}
+        roles = {c["metadata"].get(NOTEBOOK_KEY, {}).get("role") for c in blocks}
         if self.mode == "test":
             return self._test_title_cell(s, chapter, tasks, roles)
         checks = "check" in roles
