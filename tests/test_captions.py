@@ -9,9 +9,9 @@ import pytest
 import sympy as sp
 
 from gyrolab import all_tasks, get_task
-from gyrolab.core.notation.tex import FORBIDDEN, html_text, plain_text
+from gyrolab.core.notation.tex import FORBIDDEN, SUBSCRIPT_CHARACTERS, html_text, plain_text
 from gyrolab.core.task import Solution, Task
-from gyrolab.present.captions import caption, element_label
+from gyrolab.present.captions import caption, element_label, variant_label
 from gyrolab.teach.formats.group import parse_group
 from gyrolab.teach.handout.assign import assign_variants
 from gyrolab.teach.handout.key import key_csv, key_html, key_rows
@@ -52,6 +52,22 @@ def test_every_caption_is_ukrainian_plain_text_without_internal_names(task_id, v
         visible = html.unescape(re.sub(r"</?su[bp]>", "", a.caption_html))
         assert not FORBIDDEN & set(visible) and "<" not in visible, (where, a.caption_html)
     assert len(set(captions)) == len(captions), f"{task_id} variant {variant}: captions repeat: {captions}"
+
+
+def test_no_variant_label_glues_a_subscript_unicode_cannot_write():
+    """A switch's option is plain text: a subscript without a Unicode form would be glued to its letter («вісь xc»
+    read as a name of two letters, the reader's review of 2.5), so a label says what the script meant instead."""
+    glued = [
+        (t.id, v, t.variant_labels[v])
+        for t in all_tasks()
+        for v in t.variants
+        if v in t.variant_labels
+        for script in re.findall(r"<sub>(.*?)</sub>", html_text(t.variant_labels[v]))
+        if not set(script) <= SUBSCRIPT_CHARACTERS
+    ]
+    assert glued == []
+    assert variant_label(get_task("2.5"), "1") == "1: вертикальна — вісь x основи"
+    assert get_task("2.6").check_variant("1: вертикальна вісь xc") == "1"  # the label shown before still names it
 
 
 # --------------------------------------------------------------------- the dropdown

@@ -309,8 +309,13 @@ TASKS = (
             id=task_id,
             title_uk=title_uk,
             variants=tuple(VERTICAL_C),
-            variant_labels={v: f"{v}: вертикальна вісь {plain_text(f'${n}$')}" for v, n in VERTICAL_C.items()},
-            former_labels={f"{v}: вертикально {n}": v for v, n in VERTICAL_C.items()},
+            # the base's axis by its letter and «основи», not «x_c»: a switch's option is plain text, and there
+            # «xc» reads as a name of two letters (Unicode has no subscript c)
+            variant_labels={v: f"{v}: вертикальна — вісь {n[0]} основи" for v, n in VERTICAL_C.items()},
+            former_labels={
+                **{f"{v}: вертикально {n}": v for v, n in VERTICAL_C.items()},
+                **{f"{v}: вертикальна вісь {plain_text(f'${n}$')}": v for v, n in VERTICAL_C.items()},
+            },
             solver=symbolic_solver(task_id, solver),
             quantities=quantities,
         )
