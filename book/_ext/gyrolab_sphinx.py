@@ -22,6 +22,10 @@
   ``/favicon.ico``).
 * A downloaded notebook says how to run it: its copy under ``_sources/`` (the page's download button) opens with a
   Markdown cell on getting gyrolab, the library its cells call (:func:`with_how_to_run`).
+* The motion players' code is shipped once a page: each player of a notebook's output carries the player's code
+  inline (gyrolab.present.animation, so that an output plays by itself in JupyterLab), 19 KB a copy; in the book
+  the copies are dropped and the page loads ``_static/gyrolab-player.js`` (deferred), which starts every player
+  on it (:func:`_shared_player`).
 * The pages' indentation is not shipped: the theme's templates indent every line of the frame (about 1,9 KB a page);
   when the build has finished, each page's lines lose their leading blanks and the empty lines go — outside
   ``<pre>``, ``<textarea>`` and ``<script>``, whose text is kept as written (:func:`without_indentation`).
@@ -86,6 +90,36 @@ def _drop_thebe_config(app, doctree, docname):
     for raw in list(doctree.findall(nodes.raw)):
         if any(marker in raw.astext() for marker in _THEBE_RAW):
             raw.parent.remove(raw)
+
+
+#: The player's file under ``_static`` (written at the build's end from gyrolab.present.animation.shared_player).
+PLAYER_FILE = "gyrolab-player.js"
+
+
+def _shared_player(app, doctree, docname):
+    """Each motion player's inline copy of the player's code dropped, the first replaced by the page's one deferred
+    ``<script src>`` of :data:`PLAYER_FILE`; a player whose inline code is not gyrolab's current one fails the build
+    (it would be left without its code)."""
+    from gyrolab.present.animation import player_call  # deferred: only a page with a player needs it
+
+    call, first = player_call(), True
+    for raw in list(doctree.findall(nodes.raw)):
+        text = raw.astext()
+        if 'class="gl-anim"' not in text:
+            continue
+        if call not in text:
+            raise ValueError(f"{docname}: a motion player without gyrolab's current player code (re-execute it)")
+        src = relative_uri(app.builder.get_target_uri(docname), f"_static/{PLAYER_FILE}")
+        shared = f'<script defer src="{src}"></script>' if first else ""
+        raw.replace_self(nodes.raw(raw.rawsource, text.replace(call, shared), format=raw.get("format", "html")))
+        first = False
+
+
+def _write_player(app, exception) -> None:
+    if exception is None and app.builder.format == "html":
+        from gyrolab.present.animation import shared_player  # deferred: as above
+
+        (pathlib.Path(app.outdir) / "_static" / PLAYER_FILE).write_text(shared_player(), encoding="utf-8")
 
 
 def _ancestor(node, test):
@@ -229,6 +263,8 @@ def setup(app):
     app.add_post_transform(SwitchImages)
     app.connect("html-page-context", _page_scripts, priority=900)
     app.connect("doctree-resolved", _drop_thebe_config, priority=900)  # after sphinx-thebe's own (500)
+    app.connect("doctree-resolved", _shared_player)
+    app.connect("build-finished", _write_player)
     app.setup_extension("gyrolab_locale")
     app.setup_extension("gyrolab_search")
     app.setup_extension("gyrolab_icons")

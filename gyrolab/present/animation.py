@@ -68,6 +68,8 @@ __all__ = [
     "gyropendulum_animation",
     "gimbal_animation",
     "gyrocompass_animation",
+    "player_call",
+    "shared_player",
 ]
 
 #: What the player can draw: a rotor on its main axis, the gimbal gyroscope's rings, a compass over the horizon.
@@ -89,6 +91,18 @@ def _read_player() -> str:
     source = files("gyrolab.present").joinpath("animation_player.js").read_text(encoding="utf-8")
     lines = (line.strip() for line in source.splitlines())
     return "\n".join(line for line in lines if line and not line.startswith("//"))
+
+
+def player_call() -> str:
+    """The script that starts a player from inside it (the player is its parent element): the player's code inline,
+    so that a notebook's output plays by itself, in JupyterLab as in a saved page."""
+    return f"<script>({_read_player().strip()})(document.currentScript.parentElement);</script>"
+
+
+def shared_player() -> str:
+    """The same code as one script for a whole page, which starts every player on it: the built book loads it once
+    a page (book/_ext/gyrolab_sphinx.py) instead of a copy inside each player (19 KB each)."""
+    return f'document.querySelectorAll("div.gl-anim").forEach(({_read_player().strip()}));\n'
 
 
 # --- checks of the arguments ----------------------------------------------------------------------------------
@@ -518,8 +532,7 @@ def _player_html(data: dict) -> str:
         '<p class="gl-anim-note gl-anim-nojs">Анімація потребує JavaScript: запустіть клітинку в JupyterLab '
         "або відкрийте вебверсію зошита.</p>"
         f'<script type="application/json" class="gl-anim-data">{data_json}</script>'
-        f"<script>({_read_player().strip()})(document.currentScript.parentElement);</script>"
-        "</div>"
+        f"{player_call()}</div>"
     )
 
 

@@ -202,3 +202,22 @@ def test_nothing_overflows_a_phone(chromium, page_url):
     page.screenshot(path=str(SHOTS / "animation_phone.png"), full_page=True)
     assert problems == {"errors": [], "external": []}
     context.close()
+
+
+@pytest.mark.parametrize("page_name, count", [("chapter2", 2), ("chapter4", 3), ("chapter5", 2)])
+def test_the_books_players_start_from_the_pages_one_shared_script(chromium, book_url, page_name, count):
+    """In the built book a player carries no code of its own: the page's _static/gyrolab-player.js starts each one
+    (the no-JavaScript note goes, the time is shown, a step moves only that player)."""
+    context, page, problems = _open(chromium, f"{book_url}/book/{page_name}.html", reduced_motion="reduce")
+    try:
+        assert page.locator(".gl-anim").count() == count
+        page.wait_for_function("() => document.querySelectorAll('.gl-anim-nojs').length === 0")
+        last = page.locator(".gl-anim").last
+        last.scroll_into_view_if_needed()
+        before = [page.locator(".gl-anim").nth(k).locator("input[type=range]").input_value() for k in range(count)]
+        last.locator('button[data-act="forward"]').click()
+        after = [page.locator(".gl-anim").nth(k).locator("input[type=range]").input_value() for k in range(count)]
+        assert after[:-1] == before[:-1] and int(after[-1]) == int(before[-1]) + 1, (before, after)
+        assert problems == {"errors": [], "external": []}
+    finally:
+        context.close()

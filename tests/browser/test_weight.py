@@ -8,6 +8,7 @@ Run after `jupyter-book build`: python -m pytest tests/browser --built-book _bui
 from __future__ import annotations
 
 import pathlib
+import re
 
 import pytest
 from pagecheck import dead_weight
@@ -37,6 +38,10 @@ HTML_BYTES_BEFORE = {
     "search.html": 14_322,
     "genindex.html": 13_667,
 }
+
+
+#: The most a page may transfer on a cold visit (issue 28, item 5), in bytes.
+TRANSFER_CEILING = 2_500_000
 
 
 @pytest.fixture(scope="module")
@@ -89,6 +94,9 @@ def test_what_each_page_transfers(visits):
         # the icons: glyphs of the book's cut of the solid webfont (3 KB), neither the theme's SVG script nor its font
         assert not [u for u in weight["urls"] if "fontawesome.js" in u or "fa-solid-900" in u], name
         assert weight["typeset"] <= weight["formulas"], weight  # hidden variants wait until shown
+        # issue 28, item 5: every page at most 2,5·10⁶ bytes on a cold visit (chapter 2 was 2 501 124 with a copy
+        # of the players' code inside each player)
+        assert weight["total"] <= TRANSFER_CEILING, (name, weight["total"])
         row = f"| {name} | {weight['html']:,} | {weight['total']:,} | {weight['responses']} |".replace(",", " ")
         ready = f"{weight['ready_s']:.1f}".replace(".", ",")
         typeset = f"{weight['typeset']:,} of {weight['formulas']:,}".replace(",", " ")
@@ -99,3 +107,23 @@ def test_what_each_page_transfers(visits):
         "|---|---:|---:|---:|---:|---:|\n" + "\n".join(rows) + "\n",
         encoding="utf-8",
     )
+
+
+def test_the_players_code_is_shipped_once_a_page(built):
+    """Each motion player of a notebook's output carries the player's code (19 KB); the book drops those copies and
+    loads _static/gyrolab-player.js once a page with a player (book/_ext/gyrolab_sphinx.py)."""
+    from gyrolab.present.animation import shared_player
+
+    marker = 'querySelector("script.gl-anim-data")'  # a line of the player's code
+    players = {}
+    for page in sorted(built.rglob("*.html")):
+        text = page.read_text(encoding="utf-8")
+        if 'class="gl-anim"' in text:
+            players[str(page.relative_to(built))] = (
+                text.count('class="gl-anim"'),
+                text.count(marker),
+                len(re.findall(r'<script defer src="(?:\.\./)*_static/gyrolab-player\.js"></script>', text)),
+            )
+    assert set(players) == {"book/chapter2.html", "book/chapter4.html", "book/chapter5.html"}, players
+    assert all(n >= 1 and inline == 0 and shared == 1 for n, inline, shared in players.values()), players
+    assert (built / "_static" / "gyrolab-player.js").read_text(encoding="utf-8") == shared_player()
