@@ -47,14 +47,20 @@
   // few pixels larger than what shows: without this, axe-core counts hundreds of unreachable scroll boxes).
   const WIDE = "span.math, mjx-container[display='true']";
   function markWideFormulas(root) {
+    // Reads and writes in separate passes: a write between two reads makes the browser lay the whole page out again
+    // for the second read, and chapter 2's 447 shown formulas once cost 447 layouts (3 s of the page's first view).
+    const boxes = [];
     for (const box of (root || document).querySelectorAll(WIDE)) {
       if (box.matches("span.math mjx-container")) continue; // the span around it is the box
       const math = box.querySelector("mjx-math");
       if (!math || !box.offsetParent) continue; // not typeset, or hidden (another variant): measured when shown
-      box.classList.remove("gl-fits");
-      const wide = math.getBoundingClientRect().width > box.clientWidth + 1;
-      box.classList.toggle("gl-fits", !wide);
-      if (wide) {
+      boxes.push([box, math]);
+    }
+    boxes.forEach(([box]) => box.classList.remove("gl-fits")); // measured as a scroll box, as it is when too wide
+    const wide = boxes.map(([box, math]) => math.getBoundingClientRect().width > box.clientWidth + 1);
+    boxes.forEach(([box], k) => {
+      box.classList.toggle("gl-fits", !wide[k]);
+      if (wide[k]) {
         box.tabIndex = 0;
         box.setAttribute("role", "group");
         box.setAttribute("aria-label", "формула ширша за сторінку: гортайте стрілками");
@@ -63,7 +69,7 @@
         box.removeAttribute("role");
         box.removeAttribute("aria-label");
       }
-    }
+    });
   }
   // The theme's buttons: the search button says «Пошук» but shows «Пошук Ctrl+K» (its name is then its text); the
   // colour-mode button's icons carry titles of their own («Світлі», «Темні») that axe-core reads as the button's text

@@ -11,7 +11,7 @@ import pathlib
 import re
 
 import pytest
-from pagecheck import dead_weight
+from pagecheck import dead_weight, typeset
 
 from gyrolab.present.booktoc import toc_pages
 
@@ -127,3 +127,22 @@ def test_the_players_code_is_shipped_once_a_page(built):
     assert set(players) == {"book/chapter2.html", "book/chapter4.html", "book/chapter5.html"}, players
     assert all(n >= 1 and inline == 0 and shared == 1 for n, inline, shared in players.values()), players
     assert (built / "_static" / "gyrolab-player.js").read_text(encoding="utf-8") == shared_player()
+
+
+@pytest.mark.parametrize("page_name", ["book/chapter2.html", "book/chapter3.html", "book/chapter4.html"])
+def test_a_pages_first_view_is_laid_out_a_few_times_not_once_a_formula(chromium, book_url, page_name):
+    """gyrolab.js measures which formulas are wider than their place: every read before any write, so the page is
+    laid out a few times, not once for each of its typeset formulas (chapter 2: 452 layouts before, 447 formulas;
+    Chromium's own count, Performance.getMetrics)."""
+    context = chromium.new_context(viewport={"width": 1366, "height": 768})
+    try:
+        page = context.new_page()
+        cdp = context.new_cdp_session(page)
+        cdp.send("Performance.enable")
+        page.goto(f"{book_url}/{page_name}", wait_until="load")
+        typeset(page)
+        formulas = page.evaluate("document.querySelectorAll('mjx-container').length")
+        layouts = {m["name"]: m["value"] for m in cdp.send("Performance.getMetrics")["metrics"]}["LayoutCount"]
+        assert formulas > 200 and layouts < 100, (formulas, layouts)
+    finally:
+        context.close()
