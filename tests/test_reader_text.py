@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import html
 import pathlib
 import re
 
@@ -196,3 +197,50 @@ def test_a_derivation_refuses_a_truth_value_as_its_formula():
     d.step("проєкції", sp.Eq(K, sp.Matrix([1, 2]), evaluate=False))
     assert r"\left[\begin{matrix}1\\2\end{matrix}\right]" in d._repr_markdown_()
     assert BOOLEAN_FORMULA.findall("ось $$ \\text{False} $$ і $\\mathrm{None}$") == ["\\text{False}", "\\mathrm{None}"]
+
+
+# --------------------------------------------------------------------- references to the practicum's tables
+
+#: A reference to a numbered table in the text («таблиці 2.2», «таблицею 2.1», «табл. 4.1», «таблиці 2.1/2.2»).
+TABLE_REFERENCE = re.compile(
+    r"(?<!\w)[тТ]абл(?:иц[яіеюь]|ицею|\.)\s*\d+\.\d+(?:\s*(?:,|і|та|–|—|/)\s*\d+\.\d+)*(?=(?P<after>[^\n]{0,40}))"
+)
+
+
+def unqualified_table_references(text: str) -> list[str]:
+    """References to a numbered table that do not say whose it is: the book numbers its own tables «Таблиця 2.3.»
+    (book/_ext/gyrolab_sphinx.py), so a table of the practicum or of the lecture notes is named so after its number."""
+    found = []
+    for m in TABLE_REFERENCE.finditer(text):
+        if not re.match(r"\s*(?:практикуму|опорного конспекту)", m["after"]):
+            found.append(" ".join(text[max(0, m.start() - 12) : m.end()].split()))
+    return found
+
+
+def _reader_texts():
+    """(where, text) of what the book's pages show: the prose, the figures' captions, the stored outputs' text, and
+    the data files whose text reaches a page (the errata's explanations)."""
+    for path in NOTEBOOKS:
+        nb = nbformat.read(path, as_version=4)
+        for k, cell in enumerate(nb.cells):
+            where = f"{path.stem}, cell {k}"
+            if cell.cell_type == "markdown":
+                yield where, cell.source
+            yield where, cell.metadata.get("mystnb", {}).get("figure", {}).get("caption", "")
+            for out in cell.get("outputs", []):
+                for mime in ("text/markdown", "text/html", "text/plain"):
+                    if mime in out.get("data", {}):
+                        yield where, html.unescape(re.sub(r"<[^>]+>", "", out["data"][mime]))
+    for path in sorted((ROOT / "gyrolab" / "data").glob("*.csv")):
+        yield path.name, path.read_text(encoding="utf-8")
+
+
+def test_every_reference_to_a_numbered_table_says_whose_it_is():
+    assert [(where, ref) for where, text in _reader_texts() for ref in unqualified_table_references(text)] == []
+
+
+def test_the_table_reference_check_can_fail():
+    text = (
+        "за таблицею 2.1 практикуму, у заголовку таблиці 2.10 (або ні); табл. 4.1 опорного конспекту, таблиці 2.1/2.2"
+    )
+    assert unqualified_table_references(text) == ["у заголовку таблиці 2.10", "конспекту, таблиці 2.1/2.2"]

@@ -26,6 +26,9 @@
   inline (gyrolab.present.animation, so that an output plays by itself in JupyterLab), 19 KB a copy; in the book
   the copies are dropped and the page loads ``_static/gyrolab-player.js`` (deferred), which starts every player
   on it (:func:`_shared_player`).
+* The book's own tables are numbered as its figures are: each table with a caption, in the page's order, gets
+  «Таблиця N.k.» before its caption (N the chapter's number, «Д» on the appendix; :func:`_number_tables`). A
+  table inside a variant switch would be numbered once for each variant, so one fails the build.
 * The pages' indentation is not shipped: the theme's templates indent every line of the frame (about 1,9 KB a page);
   when the build has finished, each page's lines lose their leading blanks and the empty lines go — outside
   ``<pre>``, ``<textarea>`` and ``<script>``, whose text is kept as written (:func:`without_indentation`).
@@ -120,6 +123,56 @@ def _write_player(app, exception) -> None:
         from gyrolab.present.animation import shared_player  # deferred: as above
 
         (pathlib.Path(app.outdir) / "_static" / PLAYER_FILE).write_text(shared_player(), encoding="utf-8")
+
+
+#: A page whose captioned tables are numbered, and the number's first part: ``book/chapter3`` → ``3``.
+_TABLE_PAGES = re.compile(r"book/chapter(?P<chapter>\d+)|book/(?P<appendix>appendix)_\w+")
+_CAPTION = re.compile(r"<caption\b[^>]*>")
+
+
+def table_prefix(docname: str) -> str | None:
+    """The first part of a table's number on the page ``docname`` (None: its tables are not numbered).
+
+    >>> table_prefix("book/chapter2"), table_prefix("book/appendix_planets"), table_prefix("book/errata")
+    ('2', 'Д', None)
+    """
+    found = _TABLE_PAGES.fullmatch(docname)
+    if found is None:
+        return None
+    return found["chapter"] or "Д"
+
+
+def _number_tables(app, doctree, docname):
+    """«Таблиця N.k.» before the caption of every captioned table of the page, in its order: the tables of the
+    outputs (raw HTML ``<caption>``) and of the prose (a docutils table's title)."""
+    prefix = table_prefix(docname)
+    if prefix is None:
+        return
+    count = 0
+
+    def number() -> str:
+        nonlocal count
+        count += 1
+        return f"Таблиця\u00a0{prefix}.{count}."
+
+    def in_switch(node) -> bool:
+        return (
+            _ancestor(node, lambda n: isinstance(n, nodes.Element) and "gl-variant" in n.get("classes", [])) is not None
+        )
+
+    for node in list(doctree.findall(lambda n: isinstance(n, (nodes.raw, nodes.table)))):
+        if isinstance(node, nodes.table):
+            titles = [c for c in node.children if isinstance(c, nodes.title)]
+            if titles:
+                titles[0].insert(0, nodes.inline("", number() + " ", classes=["gl-table-number"]))
+            continue
+        text = node.astext()
+        if "<caption" not in text:
+            continue
+        if "gl-variant" in text or in_switch(node):
+            raise ValueError(f"{docname}: a captioned table inside a variant switch would be numbered once a variant")
+        numbered = _CAPTION.sub(lambda m: f'{m.group(0)}<span class="gl-table-number">{number()}</span> ', text)
+        node.replace_self(nodes.raw(node.rawsource, numbered, format=node.get("format", "html")))
 
 
 def _ancestor(node, test):
@@ -264,6 +317,7 @@ def setup(app):
     app.connect("html-page-context", _page_scripts, priority=900)
     app.connect("doctree-resolved", _drop_thebe_config, priority=900)  # after sphinx-thebe's own (500)
     app.connect("doctree-resolved", _shared_player)
+    app.connect("doctree-resolved", _number_tables)
     app.connect("build-finished", _write_player)
     app.setup_extension("gyrolab_locale")
     app.setup_extension("gyrolab_search")

@@ -33,6 +33,31 @@ CONTENTS_JS = r"""() => {
 }"""
 
 
+#: The captions of the page's tables, in order, as the reader sees them (those of a variant switch's panels too).
+CAPTIONS_JS = r"""() => Array.from(document.querySelectorAll('article caption'))
+  .map(c => c.textContent.replace(/[ \t\n]+/g, ' ').trim())"""
+
+#: The pages whose tables are numbered (book/_ext/gyrolab_sphinx.py, table_prefix): each one's first part and how
+#: many captioned tables it has (chapter 3's one table, in its prose, has no caption).
+NUMBERED_TABLES = {
+    "book/chapter1": ("1", 5),
+    "book/chapter2": ("2", 6),
+    "book/chapter3": ("3", 0),
+    "book/chapter4": ("4", 4),
+    "book/chapter5": ("5", 4),
+    "book/appendix_planets": ("Д", 4),
+}
+
+
+def table_number_problems(captions: list[str], prefix: str) -> list[str]:
+    """What is wrong with the numbers of a page's tables: each caption «Таблиця P.k. …», k = 1, 2, … in order."""
+    return [
+        f"table {k}: {caption[:50]!r} should start «Таблиця {prefix}.{k}. »"
+        for k, caption in enumerate(captions, start=1)
+        if not caption.startswith(f"Таблиця\u00a0{prefix}.{k}. ")
+    ]
+
+
 def _open(context, url):
     """The page at ``url``, loaded, not typeset (:func:`pagecheck.untypeset`): headings and links are read."""
     page = context.new_page()
@@ -96,3 +121,20 @@ def test_the_checks_catch_a_jump_and_a_dangling_entry(browser_context, tmp_path_
     for url in serve_pages(tmp_path_factory, "navigation", FIXTURES):
         assert seen(browser_context, f"{url}/jump.html", JUMPS_JS) == ["h1 → h3: Закон прецесії"]
         assert seen(browser_context, f"{url}/dangling.html", CONTENTS_JS)["missing"] == ["#nowhere"]
+
+
+@pytest.mark.parametrize("page_name", sorted(NUMBERED_TABLES))
+def test_the_books_tables_are_numbered_in_order(browser_context, book_url, page_name):
+    """Issue 28, item 4: the book's own tables numbered as its figures are («Таблиця 2.3.»), in the page's order."""
+    prefix, count = NUMBERED_TABLES[page_name]
+    captions = seen(browser_context, f"{book_url}/{page_name}.html", CAPTIONS_JS)
+    assert len(captions) == count and table_number_problems(captions, prefix) == [], captions
+
+
+def test_every_chapter_and_the_appendix_are_checked_for_table_numbers():
+    assert set(NUMBERED_TABLES) == {p for p in toc_pages(ROOT) if p.startswith(("book/chapter", "book/appendix"))}
+
+
+def test_the_table_number_check_can_fail():
+    captions = ["Таблиця\u00a02.1. Задача 2.8", "Таблиця\u00a02.3. Задача 2.9", "Задача 2.10", "Таблиця 2.4. Пробіл"]
+    assert [p.split(":")[0] for p in table_number_problems(captions, "2")] == ["table 2", "table 3", "table 4"]
