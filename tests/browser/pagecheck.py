@@ -58,8 +58,9 @@ HIDDEN_VARIANT = "div.gl-switch div.gl-variant:not(.gl-variant-shown)"
 RAW_TEX = re.compile(r"\$\$|\\frac|\\begin\{|\\left\(|\\mathbf\{|\\omega|\\cdot")
 
 #: Formulas, tables, figures, code, the animations' canvases and the switches' selects that stick out of the window
-#: or are cut by an ancestor with ``overflow: hidden`` -- unless a scrolling ancestor that fits the window holds it
-#: (the reader can scroll there); a scrolling box wider than the window is judged in turn by its own ancestors.
+#: or are cut by an ancestor with ``overflow: hidden`` or ``content-visibility: auto`` (the book's sections contain
+#: their painting) -- unless a scrolling ancestor that fits the window holds it (the reader can scroll there); a
+#: scrolling box wider than the window is judged in turn by its own ancestors.
 CLIPPED_JS = r"""() => {
   const vw = window.innerWidth, out = [];
   const main = document.querySelector('main') || document.body;
@@ -73,7 +74,8 @@ CLIPPED_JS = r"""() => {
         // A box that scrolls shows all of its content -- if the box itself can be seen: judge the box next.
         if (ar.right <= vw + 1) { scrolls = true; break; }
         r = ar;
-      } else if ((s.overflowX === 'hidden' || s.overflowX === 'clip') && r.right > ar.right + 1) {
+      } else if ((s.overflowX === 'hidden' || s.overflowX === 'clip' || s.contentVisibility === 'auto')
+                 && r.right > ar.right + 1) {  // (content-visibility contains the section's painting: a clip)
         cutBy = a.tagName.toLowerCase() + '.' + a.className; break;
       }
       a = a.parentElement;
@@ -147,6 +149,17 @@ def watch(page, report: PageReport) -> None:
     page.on("pageerror", lambda e: report.console_errors.append(str(e)))
 
 
+#: The book's sections are laid out as the reader reaches them (book/_static/gyrolab.css, content-visibility: auto), and
+#: the browser's innerText leaves out the text of a section it has not laid out yet: a check that reads the text of a
+#: whole page has every section laid out first, as it is for a reader who has scrolled through the page.
+LAY_OUT_ALL_CSS = "article.bd-article section section { content-visibility: visible !important; }"
+
+
+def lay_out_all(page) -> None:
+    """Have the browser lay out every section of the loaded ``page`` (:data:`LAY_OUT_ALL_CSS`)."""
+    page.add_style_tag(content=LAY_OUT_ALL_CSS)
+
+
 def read_page(page, report: PageReport, screenshot: str | None = None, hidden_figures: bool = True) -> PageReport:
     """Fill ``report`` with what the reader gets on the loaded ``page``, once MathJax has finished.
 
@@ -184,6 +197,8 @@ def read_page(page, report: PageReport, screenshot: str | None = None, hidden_fi
         HIDDEN_VARIANT,
     )
     report.deferred_math, report.tex_errors, report.untypeset = deferred
+    report.clipped = page.evaluate(CLIPPED_JS)  # as the reader gets it: each section's painting contained
+    lay_out_all(page)
     report.text = page.evaluate(
         """(hiddenVariant) => { const main = (document.querySelector('main') || document.body).cloneNode(true);
                    main.querySelectorAll('div.cell_input, code, script, style, mjx-container, .MathJax')
@@ -206,7 +221,6 @@ def read_page(page, report: PageReport, screenshot: str | None = None, hidden_fi
     report.tables = page.evaluate("document.querySelectorAll('main table').length")
     report.math = page.evaluate("document.querySelectorAll('mjx-container').length")
     report.width = page.evaluate("window.innerWidth")
-    report.clipped = page.evaluate(CLIPPED_JS)
     if screenshot:
         page.screenshot(path=screenshot, full_page=True)
     return report

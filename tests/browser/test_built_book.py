@@ -13,6 +13,7 @@ import sys
 import pytest
 from matplotlib.figure import Figure
 from pagecheck import DESKTOP, inspect, typeset, untypeset
+from playwright.sync_api import expect
 
 from gyrolab.present.booktoc import toc_pages
 from gyrolab.present.figures import png_of
@@ -76,6 +77,11 @@ FIXTURES = {
     '<table><tr><td style="white-space:nowrap">дуже довгий рядок таблиці, що не влазить у 200 '
     "пікселів</td></tr></table>"
     "</div></main></body></html>",
+    # a section laid out only when the reader reaches it (the book's gyrolab.css) contains its painting: a table
+    # wider than the section is cut at its edge, well inside the window
+    "clipped_by_section.html": '<html lang="uk"><body><main><section style="width:200px;content-visibility:auto">'
+    '<table><tr><td style="white-space:nowrap">дуже довгий рядок таблиці, що не влазить у 200 '
+    "пікселів</td></tr></table></section></main></body></html>",
 }
 
 
@@ -103,6 +109,7 @@ def fixture_url(tmp_path_factory):
         ("external_request.html", "requests leaving localhost"),
         ("english.html", 'lang="en"'),
         ("clipped.html", "cut off at 1280 px"),
+        ("clipped_by_section.html", "cut off at 1280 px"),
     ],
 )
 def test_checks_catch_bad_pages(browser_context, fixture_url, name, expected):
@@ -414,8 +421,9 @@ def test_without_javascript_and_in_print_the_initial_variant_is_named(chromium, 
     page = context.new_page()
     page.goto(f"{book_url}/book/chapter1.html")
     switch = page.locator(".gl-switch").first
+    switch.scroll_into_view_if_needed()  # laid out once the reader comes near it (gyrolab.css), the next frame
     assert not switch.locator("select").is_visible()
-    assert switch.locator(".gl-switch-current").inner_text() == "Варіант: Земля"
+    expect(switch.locator(".gl-switch-current")).to_have_text("Варіант: Земля")
     assert switch.locator(".gl-variant").filter(has_text="Задача 1.1 — Земля").is_visible()
     assert not switch.locator(".gl-variant").filter(has_text="Задача 1.1 — Марс").is_visible()
     context.close()

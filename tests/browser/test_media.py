@@ -11,7 +11,7 @@ from __future__ import annotations
 import pathlib
 
 import pytest
-from pagecheck import interaction_sentences, untypeset
+from pagecheck import interaction_sentences, lay_out_all, untypeset
 
 from gyrolab.present.booktoc import toc_pages
 
@@ -19,7 +19,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def _main_text(page) -> str:
-    # what the reader sees (innerText: laid out, so what the medium's CSS hides is not there), without code inputs
+    # what the reader sees (innerText: laid out, so what the medium's CSS hides is not there), without code inputs,
+    # every section laid out (pagecheck.lay_out_all: as for a reader who has scrolled through the page)
+    lay_out_all(page)
     return page.evaluate("""() => { const style = document.createElement('style');
         style.textContent = 'div.cell_input, code { display: none !important; }';
         document.head.appendChild(style);

@@ -134,7 +134,8 @@ def test_a_wide_table_shows_it_continues_and_keeps_its_caption(phone, book_url):
     try:
         boxes = page.evaluate(WIDE_JS)
         assert boxes and all(b["shaded"] for b in boxes), boxes
-        assert any(b["caption"] and b["caption"].startswith("Задача 2.8") for b in boxes), boxes
+        # the book's own table, numbered (issue 28, item 4): «Таблиця 2.1. Задача 2.8: …»
+        assert any(re.match(r"Таблиця\s2\.\d+\.\sЗадача 2\.8", b["caption"] or "") for b in boxes), boxes
         box = page.locator(".gl-scrolls", has=page.locator("caption")).first
         caption = box.locator("xpath=preceding-sibling::p[1]")
         x = caption.bounding_box()["x"]

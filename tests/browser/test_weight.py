@@ -146,3 +146,37 @@ def test_a_pages_first_view_is_laid_out_a_few_times_not_once_a_formula(chromium,
         assert formulas > 200 and layouts < 100, (formulas, layouts)
     finally:
         context.close()
+
+
+#: Of a page's sections (h2 and below), how many the browser laid out, and how many it left out for now: a section's
+#: contents are skipped when checkVisibility, asked to count content-visibility, says its first child cannot be seen.
+LAID_OUT_JS = """() => {
+  const sections = [...document.querySelectorAll('article.bd-article section section')];
+  const skipped = sections.filter(s => s.firstElementChild
+      && !s.firstElementChild.checkVisibility({contentVisibilityAuto: true}));
+  return [sections.length, skipped.length, scrollY];
+}"""
+
+
+def test_a_long_page_lays_out_first_only_what_the_reader_sees(browser_context, book_url):
+    """Issue 28, item 5: chapter 2's first layout with its 447 typeset formulas took 1,1 s of the 3,0-3,7 s before
+    MathJax was done. The sections off the screen are left out of it (book/_static/gyrolab.css, content-visibility),
+    and laid out as the reader comes near them: at the top of the page most of chapter 2's sections wait; scrolled to
+    the end, the first ones wait instead. Planted: without the rule every section is laid out at once."""
+    page = browser_context.new_page()
+    try:
+        page.goto(f"{book_url}/book/chapter2.html", wait_until="load")
+        typeset(page)
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        sections, skipped, _ = page.evaluate(LAID_OUT_JS)
+        assert sections > 20 and skipped > sections // 2, (sections, skipped)
+        first_shown = page.evaluate(
+            "() => document.querySelector('article.bd-article section section > *')"
+            ".checkVisibility({contentVisibilityAuto: true})"
+        )
+        assert first_shown
+        page.add_style_tag(content="article.bd-article section section { content-visibility: visible !important; }")
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        assert page.evaluate(LAID_OUT_JS)[1] == 0  # planted: nothing waits
+    finally:
+        page.close()
