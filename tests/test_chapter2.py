@@ -118,3 +118,34 @@ def test_a_nutation_trace_is_a_step_or_an_impulse_not_both():
         nutation_apex_data(1e-3, 50.0, theta_impulse=1e-4)
     with pytest.raises(ValueError, match="nutation frequency must be positive, got -1"):
         nutation_apex_data(1e-3, -1.0)
+
+
+@pytest.mark.parametrize("sequence_name", ["EULER", "KRYLOV"])
+def test_the_spherical_methods_lines_are_its_formula_in_parts_that_wrap(sequence_name):
+    """Task 2.1's nine lines of the spherical method (DcmView): three inline formulas each (the triangle; its sides
+    and angle; the law of cosines), so that a line wraps between them on a phone and on paper, where one formula of
+    the whole line was shrunk to 3-4 pt; the parts,
+    joined as the display formula joins them, are that formula (spherical_cosine's), with nothing lost or added."""
+    import re
+
+    from gyrolab.mechanics import rotations
+    from gyrolab.present.kinematics_views import spherical_explanation, spherical_line
+
+    picture = rotations.SphericalPicture(getattr(rotations, sequence_name))
+    kinds = set()
+    for i in range(1, 4):
+        for j in range(1, 4):
+            line, display = spherical_line(picture, (0, i), (3, j)), spherical_explanation(picture, (0, i), (3, j))
+            formulas = re.findall(r"\$([^$]+)\$", line)
+            words = re.sub(r"\$[^$]+\$", "", line)
+            if "\\triangle" in display:
+                kinds.add("triangle")
+                assert len(formulas) == 3 and words == ", ; ", line
+                triangle, sides, law = formulas
+                assert display == rf"{triangle},\ {sides};\ {law}"
+            else:
+                kinds.add("one equation")
+                (formula,) = formulas
+                remark = re.fullmatch(r" \((.+)\)", words).group(1)
+                assert display == rf"{formula} \quad\text{{({remark})}}"
+    assert kinds == {"triangle", "one equation"}

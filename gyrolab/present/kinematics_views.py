@@ -84,7 +84,7 @@ class DcmView(TaskView):
         lines += ["*Спосіб сферичного трикутника* (2.10): кожен косинус окремо", ""]
         for i in range(3):
             for j in range(3):
-                lines.append(f"- ${spherical_explanation(picture, (0, i + 1), (3, j + 1))}$")
+                lines.append(f"- {spherical_line(picture, (0, i + 1), (3, j + 1))}")
         lines += ["", _dcm_verdict(self.solution.labels)]
         return "\n".join(lines)
 
@@ -294,28 +294,54 @@ def _point_verdict(direct: bool, parts: bool) -> str:
     )
 
 
-def spherical_explanation(picture: SphericalPicture, a, b) -> str:
-    """How the spherical method finds cos(a, b), in one line of LaTeX with Ukrainian words: the triangle, its sides
-    and angle, and the cosine (:meth:`~gyrolab.mechanics.rotations.SphericalPicture.explain` gives the parts)."""
+def spherical_steps(picture: SphericalPicture, a, b) -> tuple[str, list[str], str]:
+    """How the spherical method finds cos(a, b), in parts: the cosine's name, the formulas of its steps (the triangle,
+    its sides and angle, the law of cosines with the cosine found; or the one equation of an axis met twice or of two
+    axes in one plane) and a remark in words ("" or «та сама вісь» …), each formula LaTeX
+    (:meth:`~gyrolab.mechanics.rotations.SphericalPicture.explain` gives the parts)."""
     e = picture.explain(a, b)
     P = picture.names[a[0]][a[1] - 1] if isinstance(a, tuple) else picture.name(e["p"])
     Q = picture.names[b[0]][b[1] - 1] if isinstance(b, tuple) else picture.name(e["q"])
     head = rf"\cos({P},{Q})"
     if e["kind"] == "same":
-        return rf"{head} = 1 \quad\text{{(та сама вісь)}}"
+        return head, [rf"{head} = 1"], "та сама вісь"
     if e["kind"] == "frame":
-        return rf"{head} = 0 \quad\text{{(дві осі однієї системи)}}"
+        return head, [rf"{head} = 0"], "дві осі однієї системи"
     if e["kind"] == "plane":
-        return (
-            rf"{head} = \cos\left({expression_latex(e['arc'])}\right) = {expression_latex(sp.expand(e['cos']))} "
-            rf"\quad\text{{(обидві в площині повороту {e['plane']})}}"
-        )
+        cosine = rf"{head} = \cos\left({expression_latex(e['arc'])}\right) = {expression_latex(sp.expand(e['cos']))}"
+        return head, [cosine], f"обидві в площині повороту {e['plane']}"
     X = picture.name(e["x"])
     return (
-        rf"{head}:\ \triangle\, {P}\!-\!{X}\!-\!{Q},\ b = {expression_latex(e['b'])},\ c = "
-        rf"{expression_latex(e['c'])},\ \cos A = {expression_latex(e['cos_A'])};\ \cos b\cos c + \sin b \sin c \cos "
-        rf"A = {expression_latex(sp.expand(e['cos']))}"
+        head,
+        [
+            rf"\triangle\, {P}\!-\!{X}\!-\!{Q}",
+            rf"b = {expression_latex(e['b'])}",
+            rf"c = {expression_latex(e['c'])}",
+            rf"\cos A = {expression_latex(e['cos_A'])}",
+            rf"\cos b\cos c + \sin b \sin c \cos A = {expression_latex(sp.expand(e['cos']))}",
+        ],
+        "",
     )
+
+
+def spherical_explanation(picture: SphericalPicture, a, b) -> str:
+    """How the spherical method finds cos(a, b), in one line of LaTeX with Ukrainian words (a display formula:
+    :func:`spherical_steps` gives its parts)."""
+    head, steps, remark = spherical_steps(picture, a, b)
+    if remark:
+        return rf"{steps[0]} \quad\text{{({remark})}}"
+    return rf"{head}:\ {steps[0]},\ {steps[1]},\ {steps[2]},\ {steps[3]};\ {steps[4]}"
+
+
+def spherical_line(picture: SphericalPicture, a, b) -> str:
+    """How the spherical method finds cos(a, b), as a line of Markdown in three inline formulas (the triangle; its
+    sides and angle; the law of cosines with the cosine found), so that the line wraps between them on a phone and on
+    paper instead of scrolling or shrinking as one formula would (sheet 35 of the printed book set them at 3-4 pt)."""
+    head, steps, remark = spherical_steps(picture, a, b)
+    if remark:
+        return f"${steps[0]}$ ({remark})"
+    triangle, b_side, c_side, angle, law = steps
+    return rf"${head}:\ {triangle}$, ${b_side},\ {c_side},\ {angle}$; ${law}$"
 
 
 def spherical_cosine(picture: SphericalPicture, a, b) -> Rendering:
