@@ -206,7 +206,8 @@ _PAPER_JS = """(minZoom) => {
 #: from its own TeX, where it is an equation or a system of them — paper cannot scroll, and a formula scaled down to
 #: the column's width is printed too small to read:
 #:
-#: * a chain «x = formula = values = result»: each «=» begins a line;
+#: * a chain «x = formula = values = result»: each «=» begins a line; one equation too wide, «sum = sum»
+#:   (chapter 3's equations of motion), likewise, its sums broken as below;
 #: * vectors equated, «[a₁; a₂; a₃] = [b₁; b₂; b₃]» (chapter 3's equations of motion in projections): one equation a
 #:   row, «a₁ = b₁»; a symbol equal to a vector, «dK/dt = [v₁; v₂; v₃]»: «[dK/dt]₁ = v₁» …;
 #: * a system already aligned: its equations as they are; a left side too long (a sum) is broken as well, and each
@@ -255,6 +256,7 @@ _BREAK_JS = r"""async () => {
         return rows.some(r => split(r, '&').length > 1) ? null : rows;
     };
     const equations = (tex) => {  // [lhs, [rhs, …]] of each equation of tex, or null
+        if (/\\(tag|label)\b/.test(tex)) return null;  // a numbered formula cannot be set as an aligned block
         tex = tex.trim().replace(/^\\begin\{split\}([\s\S]*)\\end\{split\}$/, '$1').trim();
         const aligned = /^\\begin\{aligned\}([\s\S]*)\\end\{aligned\}$/.exec(tex);
         if (aligned) {
@@ -273,7 +275,7 @@ _BREAK_JS = r"""async () => {
             ]);
         }
         if (vectors.some(v => v)) return null;
-        return parts.length >= 3 ? [[parts[0], parts.slice(1)]] : null;
+        return [[parts[0], parts.slice(1)]];  // a chain, or one equation (its sums broken below)
     };
     const set = (lines) => '\\begin{aligned}' + lines.map((line, n) => {
         const chunks = [];

@@ -32,6 +32,7 @@ from pdfcheck import (
     parted_lead_ins,
     stranded_headings,
     structure,
+    tiny_words,
 )  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -272,6 +273,15 @@ def test_language_and_title(reader):
 def test_no_raw_latex(texts):
     leftovers = {k + 1: RAW_TEX.findall(t) for k, t in enumerate(texts) if RAW_TEX.search(t)}
     assert leftovers == {}
+
+
+def test_the_formulas_are_printed_as_text(texts):
+    """On screen MathJax draws SVG; the printer has each page set its formulas in CHTML instead (print_book's
+    PAPER_OUTPUT_JS, read by gyrolab.js), whose glyphs are text: a reader's search of the PDF finds a formula, as here
+    the law of cosines of §2.1. Chapter 2 printed with the screen's SVG has none of it (and 40 sheets, not 46: the
+    paper pass that sets wide formulas in lines reads CHTML's rows)."""
+    text = " ".join(" ".join(t.split()) for t in texts)
+    assert "cos a = cos b cos c + sin b sin c cos A" in text
 
 
 def test_figures_are_printed(reader):
@@ -546,6 +556,53 @@ def test_vectors_equated_too_wide_are_printed_as_equations_in_lines(tmp_path):
             assert len({round(y0) for _, y0, _, _, t in words if t == "="}) == 2, words  # one equation a row
             assert outside_margins(sheets, margin_pt=18 * MM) == []
     assert sizes[False] < 7 <= sizes[True], sizes
+
+
+#: Chapter 3's equation of motion for α (the gimbal, Lagrange's way): one «=», a left side wider than the column.
+GIMBAL_ALPHA = (
+    r"J \ddot{\gamma} \sin{\left(\beta \right)} + J \dot{\beta} \dot{\gamma} \cos{\left(\beta \right)} + "
+    r"\ddot{\alpha} \left(J + J_{1Z} + J_{2X} + \left(- J + J_{1X} - J_{1Z} + J_{e}\right) "
+    r"\cos^{2}{\left(\beta \right)}\right) + 2 \dot{\alpha} \dot{\beta} \left(J - J_{1X} + J_{1Z} - J_{e}\right) "
+    r"\sin{\left(\beta \right)} \cos{\left(\beta \right)} = M_{\text{st}} \sin{\left(\beta \right)} + N"
+)
+
+
+def test_one_equation_too_wide_is_printed_in_lines_not_shrunk(tmp_path):
+    """Chapter 3's equation of motion for α (the gimbal, Lagrange's way), one «=» with a left side wider than the
+    column: it was scaled to 4 pt (sheet 98 of the book). _BREAK_JS breaks its sum before a «+» outside the brackets
+    and sets «= M_st sin β + N» on a line of its own, at full size and inside the margins."""
+    tex = GIMBAL_ALPHA
+    sizes = {}
+    for break_chains in (False, True):
+        sheets = page_words(_printed_formula(tmp_path, tex, break_chains))
+        words = [w for sheet in sheets for w in sheet[2]]
+        sizes[break_chains] = min(y1 - y0 for _, y0, _, y1, t in words if t.startswith(("sin", "cos")))
+        if break_chains:
+            equals = [(x0, y0) for x0, y0, _, _, t in words if t == "="]
+            lines = {round(y0) for _, y0, _, _, t in words if t.strip()} - {
+                round(y0) for _, y0, _, _, t in words if t == "Формула:"
+            }
+            assert len(equals) == 1 and len(lines) >= 3, words  # the sum in lines, then «= …» on its own
+            assert outside_margins(sheets, margin_pt=18 * MM) == []
+    assert sizes[False] < 7 <= sizes[True], sizes
+
+
+#: No word's box (pdftotext's, in points) is lower than this unless it was shrunk to fit. The book's text at 10,5 pt
+#: gives 12,2 pt boxes and its formulas' glyphs 8,7 pt (MathJax's boxes are tight, about 0,83 of the size); a table
+#: at its 7 pt floor (MIN_TABLE_ZOOM) sets its formulas in 6,1 pt boxes and their indices in 4,3 pt ones.
+SHRUNK_PT = 4.0
+
+
+def test_nothing_is_shrunk_below_4_pt(words):
+    """Issue 28 item 2: sheets 35-41 (task 2.1's lines of the spherical method, one formula each) and 98-100 (chapter
+    3's equations of motion, one «=» each) were scaled to 3-4 pt: 105 words on 7 sheets. Each step of a line is now a
+    formula of its own, and an equation too wide is set in lines (print_book's _BREAK_JS)."""
+    assert tiny_words(words, SHRUNK_PT) == []
+
+
+def test_a_formula_shrunk_to_fit_is_found(tmp_path):
+    sheets = page_words(_printed_formula(tmp_path, GIMBAL_ALPHA, break_chains=False))
+    assert [sheet for sheet, _ in tiny_words(sheets, SHRUNK_PT)] == [1]  # the book's sheet 98, as it was
 
 
 def test_the_book_is_tagged_for_screen_readers(reader):
