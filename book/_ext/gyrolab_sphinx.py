@@ -63,10 +63,18 @@ _THEBE_SCRIPT_BODY = "const THEBE_JS_URL"
 _THEBE_RAW = ('type="text/x-thebe-config"', "<script>kernelName")
 
 
+#: sphinx-design's style and its tabs' script, which jupyter-book loads on every page (62 KB): a page keeps them only
+#: if it uses one of sphinx-design's components (an ``sd-`` class in its body); no page of the book does today.
+_DESIGN_FILES = ("sphinx-design.min.css", "design-tabs.js")
+_DESIGN_CLASS = re.compile(r'class="(?:[^"]*\s)?sd-')
+
+
 def _page_scripts(app, pagename, templatename, context, doctree):
-    """The page's scripts and styles without duplicates, without thebe and without the widgets' saved state."""
+    """The page's scripts and styles without duplicates, without thebe, without the widgets' saved state, and without
+    sphinx-design's where the page has none of its components."""
+    unused = _THEBE_FILES if _DESIGN_CLASS.search(context.get("body") or "") else _THEBE_FILES + _DESIGN_FILES
     context["css_files"] = [
-        c for c in context.get("css_files", []) if not str(getattr(c, "filename", c)).endswith(_THEBE_FILES)
+        c for c in context.get("css_files", []) if not str(getattr(c, "filename", c)).endswith(unused)
     ]
     scripts = context.get("script_files")
     if not scripts:
@@ -76,7 +84,7 @@ def _page_scripts(app, pagename, templatename, context, doctree):
         attributes = getattr(script, "attributes", {})
         if attributes.get("type") == WIDGET_STATE_MIMETYPE:
             continue
-        if str(getattr(script, "filename", "") or "").endswith(_THEBE_FILES) or attributes.get("body", "").startswith(
+        if str(getattr(script, "filename", "") or "").endswith(unused) or attributes.get("body", "").startswith(
             _THEBE_SCRIPT_BODY
         ):
             continue

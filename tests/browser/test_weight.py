@@ -94,6 +94,8 @@ def test_what_each_page_transfers(visits):
         # the icons: glyphs of the book's cut of the solid webfont (3 KB), neither the theme's SVG script nor its font
         assert not [u for u in weight["urls"] if "fontawesome.js" in u or "fa-solid-900" in u], name
         assert weight["typeset"] <= weight["formulas"], weight  # hidden variants wait until shown
+        # sphinx-design's style and script (62 KB), which no page's components use (gyrolab_sphinx, _page_scripts)
+        assert not [u for u in weight["urls"] if "sphinx-design" in u or "design-tabs" in u], name
         # issue 28, item 5: every page at most 2,5·10⁶ bytes on a cold visit (chapter 2 was 2 501 124 with a copy
         # of the players' code inside each player)
         assert weight["total"] <= TRANSFER_CEILING, (name, weight["total"])
