@@ -20,10 +20,13 @@ import re
 
 import nbformat
 import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.figure import Figure
+from matplotlib.legend import Legend
 from matplotlib.text import Text
 
 from gyrolab import get_task
+from gyrolab.course.confirmations import beyond as B
 from gyrolab.present import figures, plots, rendering, sensing_plots, simulation_plots
 from gyrolab.present.switch import STATIC_VARIANTS_ENV
 
@@ -84,6 +87,62 @@ def legibility_problems(fig) -> list[str]:
                 f"{t.get_text()!r}: {size:g} pt in a {width:g}-in figure is {phone:.1f} px on a phone, "
                 f"{laptop:.1f} px on a laptop"
             )
+    return found
+
+
+# --- nothing cut off or covered ----------------------------------------------------------------------------------
+class _NotingRenderer(RendererAgg):
+    """The Agg renderer, noting each Text it draws (a tick outside the view, or of an axis switched off, is not)."""
+
+    def __init__(self, width, height, dpi):
+        super().__init__(width, height, dpi)
+        self.drawn: list = []
+
+    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if mtext is not None:
+            self.drawn.append(mtext)
+        return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+
+
+class _NotingCanvas(FigureCanvasAgg):
+    def get_renderer(self):
+        w, h = self.get_width_height(physical=True)
+        if getattr(self, "_noting", None) != (w, h, self.figure.dpi):
+            self.renderer, self._noting = _NotingRenderer(w, h, self.figure.dpi), (w, h, self.figure.dpi)
+        return self.renderer
+
+
+def _in_3d(t) -> bool:
+    return t.axes is not None and getattr(t.axes, "name", "") == "3d"
+
+
+def layout_problems(fig) -> list[str]:
+    """Texts of ``fig`` cut by its edge, and a legend over an axis label or a tick label: drawn in the book's style
+    (as :func:`gyrolab.present.figures.png_of` draws it)."""
+    original = fig.canvas
+    with figures.figure_style():
+        canvas = _NotingCanvas(fig)
+        try:
+            canvas.draw()
+            renderer = canvas.renderer
+            # (mplot3d places its texts in 3D: their 2D boxes are not where they are drawn)
+            texts = [t for t in dict.fromkeys(renderer.drawn) if t.get_text().strip() and not _in_3d(t)]
+            boxes = {t: t.get_window_extent(renderer) for t in texts}
+            legends = [a for a in fig.findobj(Legend) if a.get_visible()]
+            legend_boxes = [(lg, lg.get_window_extent(renderer)) for lg in legends]
+        finally:
+            fig.set_canvas(original)
+    edge, found = fig.bbox, []
+    for t, box in [*boxes.items(), *legend_boxes]:
+        if box.x0 < edge.x0 - 1 or box.y0 < edge.y0 - 1 or box.x1 > edge.x1 + 1 or box.y1 > edge.y1 + 1:
+            found.append(f"{'the legend' if isinstance(t, Legend) else repr(t.get_text())} is cut by the figure's edge")
+    axis_texts = {
+        t for ax in fig.axes for t in (ax.xaxis.label, ax.yaxis.label, *ax.get_xticklabels(), *ax.get_yticklabels())
+    }
+    for legend, box in legend_boxes:
+        for t, text_box in boxes.items():
+            if t in axis_texts and box.overlaps(text_box):
+                found.append(f"the legend covers {t.get_text()!r}")
     return found
 
 
@@ -195,6 +254,36 @@ def test_every_text_of_every_figure_is_legible_on_a_phone_and_a_laptop():
         for p in legibility_problems(fig)
     ]
     assert found == []
+
+
+def test_no_text_of_any_figure_is_cut_off_or_covered_by_a_legend():
+    found = [
+        f"{chapter} {source[:40]!r}: {p}" for chapter, source, fig, _ in book_figures() for p in layout_problems(fig)
+    ]
+    assert found == []
+
+
+def test_a_legend_over_the_labels_and_past_the_edge_is_found():
+    """Chapter 5's manoeuvre as it was drawn: a legend of three columns, wider than the axes, in the axes' lower right
+    corner, past the figure's left edge and over the tick «−300» (and the y label, at the book's size); then a legend
+    over the y axis's label and ticks."""
+    fig = Figure(figsize=(6.4, 4.4))
+    fig.subplots_adjust(left=0.13, right=0.97, bottom=0.15, top=0.88)
+    ax = fig.add_subplot()
+    data = B.manoeuvre_data()
+    for k, (label, t, alpha, new) in enumerate(data["curves"]):
+        ax.plot(t, alpha, color=f"C{k}", label=label)
+    ax.set_ylabel("зміна азимута α, кутові хвилини")
+    low = min(min(alpha) for _, _, alpha, _ in data["curves"])
+    ax.set_ylim(1.45 * low, 0.2 * abs(low))
+    ax.legend(loc="lower right", fontsize=10, ncols=3)
+    figures.reader_ticks(fig)
+    as_it_was = layout_problems(fig)
+    assert "the legend is cut by the figure's edge" in as_it_was and "the legend covers '−300'" in as_it_was, as_it_was
+    ax.legend(loc="center right", bbox_to_anchor=(0.05, 0.5), fontsize=10)  # planted: over the y axis's labels
+    covered = layout_problems(fig)
+    assert "the legend covers 'зміна азимута α, кутові хвилини'" in covered, covered
+    assert any(p.startswith("the legend covers '−") for p in covered), covered  # a tick label
 
 
 def test_every_figure_is_sharp_at_twice_its_displayed_size():

@@ -82,15 +82,16 @@ def draw_manoeuvre(ax, data) -> None:
         ax.axhline(new, color=f"C{k}", ls=styles[k], lw=0.8)
     ax.set_xlabel("час, хв")
     ax.set_ylabel(f"зміна азимута {math_symbol('alpha')}, кутові хвилини")
-    low = min(min(alpha) for _, _, alpha, _ in data["curves"])
-    ax.set_ylim(1.45 * low, 0.2 * abs(low))  # room below the swing for the legend
-    ax.legend(loc="lower right", fontsize=10, ncols=3)
+    # the legend above the axes, in two columns: in three it was wider than the axes, past the figure's left edge and
+    # over the y axis's labels (tests/test_figure_texts.py, layout_problems)
+    ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), fontsize=10, ncols=2, frameon=False)
     ax.grid(alpha=0.3)
 
 
 def manoeuvre() -> Figure:
     """The page's figure: the north velocity rises by ΔV in a minute; three compasses."""
     fig, (ax,) = _figure(4.4)
+    fig.subplots_adjust(top=0.83)  # the legend's two rows above the axes
     draw_manoeuvre(ax, B.manoeuvre_data())
     return fig
 
