@@ -294,6 +294,77 @@
     }
   }
 
+  // The reader's place survives a reload and a way back. The sections below the screen are laid out only when the
+  // reader comes near them (gyrolab.css), so until then the height above a place is an estimate, and the browser's
+  // own restoring of the scroll offset would land pages away. The place is kept instead as the block at the top of
+  // the window (its path of children from <main>) and how far it was scrolled past; it is restored when the page is
+  // reloaded or come back to, and held there while the page settles, unless the reader moves meanwhile.
+  // (the window's top line, under the article's sticky header: what stays put, sticky or fixed, is no place)
+  const PLACE = "gyrolab-place " + location.pathname;
+  const TOP_LINE = 1;
+  function keepThePlace() {
+    const main = document.querySelector("main");
+    if (!main) return;
+    const line = TOP_LINE, path = [];
+    let node = main;
+    // (a formula is one block: what MathJax puts inside it is not there yet when the place is restored)
+    for (let depth = 0; depth < 16 && !node.matches(".math, mjx-container"); depth++) {
+      const children = Array.from(node.children);
+      const k = children.findIndex((c) => {
+        const r = c.getBoundingClientRect();
+        if (!(r.height > 0 && r.top <= line && r.bottom > line)) return false;
+        const position = getComputedStyle(c).position;
+        return position !== "sticky" && position !== "fixed";
+      });
+      if (k < 0) break;
+      path.push(k);
+      node = children[k];
+    }
+    try {
+      sessionStorage.setItem(PLACE, JSON.stringify({ path, past: line - node.getBoundingClientRect().top }));
+    } catch (e) {} // no storage (a private window, a full one): the browser's own restoring, as without this script
+  }
+  function goBackToThePlace() {
+    let place = null;
+    try {
+      place = JSON.parse(sessionStorage.getItem(PLACE) || "null");
+    } catch (e) {}
+    const main = document.querySelector("main");
+    if (!main || !place || !Array.isArray(place.path)) return null;
+    let node = main;
+    for (const k of place.path) {
+      if (!node.children[k]) break;
+      node = node.children[k];
+    }
+    window.scrollBy(0, node.getBoundingClientRect().top - TOP_LINE + (Number(place.past) || 0));
+    return node;
+  }
+  function placeKeeping() {
+    if (!("scrollRestoration" in history)) return;
+    history.scrollRestoration = "manual";
+    let saving = null;
+    window.addEventListener("scroll", () => {
+      clearTimeout(saving);
+      saving = setTimeout(keepThePlace, 200);
+    }, { passive: true });
+    window.addEventListener("pagehide", keepThePlace);
+    const navigation = performance.getEntriesByType && performance.getEntriesByType("navigation")[0];
+    if (!navigation || (navigation.type !== "reload" && navigation.type !== "back_forward")) return;
+    if (goBackToThePlace() === null) return;
+    let moved = false; // by the reader: a wheel, a key, a touch, a click
+    for (const type of ["wheel", "keydown", "touchstart", "pointerdown"])
+      window.addEventListener(type, () => { moved = true; }, { once: true, passive: true });
+    // held there while what is above changes its height (the formulas set and measured, the figures loaded, the
+    // sections near the window laid out): every frame for 2 s once MathJax is done, unless the reader moves
+    const hold = (until) => {
+      if (moved || performance.now() > until) return;
+      goBackToThePlace();
+      requestAnimationFrame(() => hold(until));
+    };
+    const typeset = window.MathJax && MathJax.startup && MathJax.startup.promise;
+    (typeset || Promise.resolve()).then(() => hold(performance.now() + 2000));
+  }
+
   function start() {
     searchWithoutTeX();
     labelThemeButtons();
@@ -314,6 +385,7 @@
     document.addEventListener("change", (e) => {
       if (e.target.matches && e.target.matches("select")) setTimeout(shadeScrollBoxes, 0); // another variant shown
     });
+    placeKeeping(); // last: the place is a path of children, through the links and boxes added above
   }
 
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);

@@ -6,8 +6,10 @@ Each check also runs on a fixture page with the defect planted, where it must re
 
 from __future__ import annotations
 
+import re
+
 import pytest
-from pagecheck import untypeset
+from pagecheck import typeset, untypeset
 from test_built_book import ROOT, serve_pages
 
 from gyrolab.present.booktoc import toc_pages
@@ -138,3 +140,68 @@ def test_every_chapter_and_the_appendix_are_checked_for_table_numbers():
 def test_the_table_number_check_can_fail():
     captions = ["Таблиця\u00a02.1. Задача 2.8", "Таблиця\u00a02.3. Задача 2.9", "Задача 2.10", "Таблиця 2.4. Пробіл"]
     assert [p.split(":")[0] for p in table_number_problems(captions, "2")] == ["table 2", "table 3", "table 4"]
+
+
+#: The first block the reader sees under the page's sticky header: its place among the page's blocks, and its text.
+AT_THE_TOP_JS = """() => {
+  const blocks = [...document.querySelectorAll('main h2, main h3, main p, main li')];
+  const k = blocks.findIndex(e => e.getBoundingClientRect().bottom > 60);
+  return k < 0 ? null : [k, blocks[k].textContent.trim().slice(0, 60)];
+}"""
+
+#: Whether the block ``k`` (of :data:`AT_THE_TOP_JS`) is on the screen.
+ON_SCREEN_JS = """(k) => {
+  const r = [...document.querySelectorAll('main h2, main h3, main p, main li')][k].getBoundingClientRect();
+  return r.bottom > 0 && r.top < innerHeight;
+}"""
+
+
+def _settled_top(page):
+    """:data:`AT_THE_TOP_JS` once the page has stopped moving (sections laid out, figures loaded: on a busy machine
+    this takes a while), read twice 300 ms apart."""
+    last = None
+    for _ in range(40):
+        now = page.evaluate("(js) => [scrollY, eval(js)()]", AT_THE_TOP_JS)
+        if now == last:
+            return now[1]
+        last = now
+        page.wait_for_timeout(300)
+    raise AssertionError(f"the page is still moving: {last}")
+
+
+def _reloaded_place(browser_context, url: str, planted: bool) -> tuple[str, bool]:
+    """The block at the top of chapter 2 scrolled to 60 % of its height, and whether it is on the screen after a
+    reload."""
+    page = browser_context.new_page()
+    try:
+        if planted:  # the script without its keeping of the place
+            page.route(
+                re.compile(r".*/_static/gyrolab\.js(\?.*)?$"),
+                lambda route: route.fulfill(
+                    response=route.fetch(), body=route.fetch().text().replace("placeKeeping(); //", "//")
+                ),
+            )
+        page.goto(url, wait_until="load")
+        typeset(page)
+        for _ in range(2):  # the sections passed are laid out on the way, and the page's height changes with them
+            page.evaluate("() => window.scrollTo(0, document.documentElement.scrollHeight * 0.6)")
+            page.wait_for_timeout(500)
+        k, text = _settled_top(page)
+        page.reload(wait_until="load")
+        typeset(page)
+        _settled_top(page)
+        return text, page.evaluate(ON_SCREEN_JS, k)
+    finally:
+        page.close()
+
+
+def test_a_reload_brings_the_reader_back_to_the_same_place(browser_context, book_url):
+    """The sections below the screen are laid out as the reader reaches them (gyrolab.css), so the height above a
+    place is an estimate after a reload, and the browser's own restoring of the scroll offset landed chapter 2 pages
+    away. gyrolab.js keeps the place as the block at the window's top and returns to it: that block is on the screen
+    again. Planted: without that, it is not."""
+    url = f"{book_url}/book/chapter2.html"
+    text, shown = _reloaded_place(browser_context, url, planted=False)
+    assert shown, text
+    text, shown = _reloaded_place(browser_context, url, planted=True)
+    assert not shown, text
