@@ -20,7 +20,6 @@ import re
 
 import nbformat
 import pytest
-from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
 from matplotlib.figure import Figure
 from matplotlib.legend import Legend
 from matplotlib.text import Text
@@ -91,27 +90,6 @@ def legibility_problems(fig) -> list[str]:
 
 
 # --- nothing cut off or covered ----------------------------------------------------------------------------------
-class _NotingRenderer(RendererAgg):
-    """The Agg renderer, noting each Text it draws (a tick outside the view, or of an axis switched off, is not)."""
-
-    def __init__(self, width, height, dpi):
-        super().__init__(width, height, dpi)
-        self.drawn: list = []
-
-    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
-        if mtext is not None:
-            self.drawn.append(mtext)
-        return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
-
-
-class _NotingCanvas(FigureCanvasAgg):
-    def get_renderer(self):
-        w, h = self.get_width_height(physical=True)
-        if getattr(self, "_noting", None) != (w, h, self.figure.dpi):
-            self.renderer, self._noting = _NotingRenderer(w, h, self.figure.dpi), (w, h, self.figure.dpi)
-        return self.renderer
-
-
 def _in_3d(t) -> bool:
     return t.axes is not None and getattr(t.axes, "name", "") == "3d"
 
@@ -121,12 +99,13 @@ def layout_problems(fig) -> list[str]:
     (as :func:`gyrolab.present.figures.png_of` draws it)."""
     original = fig.canvas
     with figures.figure_style():
-        canvas = _NotingCanvas(fig)
+        canvas = figures._RecordingCanvas(fig)  # notes each text it draws (not a tick outside the view)
         try:
             canvas.draw()
             renderer = canvas.renderer
+            drawn = [t for t in renderer.texts if isinstance(t, Text)]
             # (mplot3d places its texts in 3D: their 2D boxes are not where they are drawn)
-            texts = [t for t in dict.fromkeys(renderer.drawn) if t.get_text().strip() and not _in_3d(t)]
+            texts = [t for t in dict.fromkeys(drawn) if t.get_text().strip() and not _in_3d(t)]
             boxes = {t: t.get_window_extent(renderer) for t in texts}
             legends = [a for a in fig.findobj(Legend) if a.get_visible()]
             legend_boxes = [(lg, lg.get_window_extent(renderer)) for lg in legends]

@@ -305,14 +305,14 @@
   function keepThePlace() {
     const main = document.querySelector("main");
     if (!main) return;
-    const line = TOP_LINE, path = [];
+    const path = [];
     let node = main;
     // (a formula is one block: what MathJax puts inside it is not there yet when the place is restored)
     for (let depth = 0; depth < 16 && !node.matches(".math, mjx-container"); depth++) {
       const children = Array.from(node.children);
       const k = children.findIndex((c) => {
         const r = c.getBoundingClientRect();
-        if (!(r.height > 0 && r.top <= line && r.bottom > line)) return false;
+        if (!(r.height > 0 && r.top <= TOP_LINE && r.bottom > TOP_LINE)) return false;
         const position = getComputedStyle(c).position;
         return position !== "sticky" && position !== "fixed";
       });
@@ -321,23 +321,26 @@
       node = children[k];
     }
     try {
-      sessionStorage.setItem(PLACE, JSON.stringify({ path, past: line - node.getBoundingClientRect().top }));
+      sessionStorage.setItem(PLACE, JSON.stringify({ path, past: TOP_LINE - node.getBoundingClientRect().top }));
     } catch (e) {} // no storage (a private window, a full one): the browser's own restoring, as without this script
   }
-  function goBackToThePlace() {
-    let place = null;
+  function keptPlace() {
     try {
-      place = JSON.parse(sessionStorage.getItem(PLACE) || "null");
-    } catch (e) {}
+      const place = JSON.parse(sessionStorage.getItem(PLACE) || "null");
+      return place && Array.isArray(place.path) ? place : null;
+    } catch (e) {
+      return null;
+    }
+  }
+  function goBackTo(place) {
     const main = document.querySelector("main");
-    if (!main || !place || !Array.isArray(place.path)) return null;
+    if (!main) return;
     let node = main;
     for (const k of place.path) {
       if (!node.children[k]) break;
       node = node.children[k];
     }
     window.scrollBy(0, node.getBoundingClientRect().top - TOP_LINE + (Number(place.past) || 0));
-    return node;
   }
   function placeKeeping() {
     if (!("scrollRestoration" in history)) return;
@@ -350,7 +353,9 @@
     window.addEventListener("pagehide", keepThePlace);
     const navigation = performance.getEntriesByType && performance.getEntriesByType("navigation")[0];
     if (!navigation || (navigation.type !== "reload" && navigation.type !== "back_forward")) return;
-    if (goBackToThePlace() === null) return;
+    const place = keptPlace();
+    if (!place) return;
+    goBackTo(place);
     let moved = false; // by the reader: a wheel, a key, a touch, a click
     for (const type of ["wheel", "keydown", "touchstart", "pointerdown"])
       window.addEventListener(type, () => { moved = true; }, { once: true, passive: true });
@@ -358,7 +363,7 @@
     // sections near the window laid out): every frame for 2 s once MathJax is done, unless the reader moves
     const hold = (until) => {
       if (moved || performance.now() > until) return;
-      goBackToThePlace();
+      goBackTo(place);
       requestAnimationFrame(() => hold(until));
     };
     const typeset = window.MathJax && MathJax.startup && MathJax.startup.promise;

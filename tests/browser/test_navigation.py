@@ -6,11 +6,10 @@ Each check also runs on a fixture page with the defect planted, where it must re
 
 from __future__ import annotations
 
-import re
-
 import pytest
 from pagecheck import typeset, untypeset
 from test_built_book import ROOT, serve_pages
+from test_phone import _open as open_page
 
 from gyrolab.present.booktoc import toc_pages
 
@@ -142,11 +141,12 @@ def test_the_table_number_check_can_fail():
     assert [p.split(":")[0] for p in table_number_problems(captions, "2")] == ["table 2", "table 3", "table 4"]
 
 
-#: The first block the reader sees under the page's sticky header: its place among the page's blocks, and its text.
+#: The first block the reader sees under the page's sticky header (its place among the page's blocks, its text),
+#: and how far the page is scrolled.
 AT_THE_TOP_JS = """() => {
   const blocks = [...document.querySelectorAll('main h2, main h3, main p, main li')];
   const k = blocks.findIndex(e => e.getBoundingClientRect().bottom > 60);
-  return k < 0 ? null : [k, blocks[k].textContent.trim().slice(0, 60)];
+  return k < 0 ? null : [k, blocks[k].textContent.trim().slice(0, 60), scrollY];
 }"""
 
 #: Whether the block ``k`` (of :data:`AT_THE_TOP_JS`) is on the screen.
@@ -161,9 +161,9 @@ def _settled_top(page):
     this takes a while), read twice 300 ms apart."""
     last = None
     for _ in range(40):
-        now = page.evaluate("(js) => [scrollY, eval(js)()]", AT_THE_TOP_JS)
+        now = page.evaluate(AT_THE_TOP_JS)
         if now == last:
-            return now[1]
+            return now[:2]
         last = now
         page.wait_for_timeout(300)
     raise AssertionError(f"the page is still moving: {last}")
@@ -172,17 +172,10 @@ def _settled_top(page):
 def _reloaded_place(browser_context, url: str, planted: bool) -> tuple[str, bool]:
     """The block at the top of chapter 2 scrolled to 60 % of its height, and whether it is on the screen after a
     reload."""
-    page = browser_context.new_page()
+    # planted: the script without its keeping of the place
+    rewrite = (lambda js: js.replace("placeKeeping(); //", "//")) if planted else None
+    page = open_page(browser_context, url, script_rewrite=rewrite, formulas=True)
     try:
-        if planted:  # the script without its keeping of the place
-            page.route(
-                re.compile(r".*/_static/gyrolab\.js(\?.*)?$"),
-                lambda route: route.fulfill(
-                    response=route.fetch(), body=route.fetch().text().replace("placeKeeping(); //", "//")
-                ),
-            )
-        page.goto(url, wait_until="load")
-        typeset(page)
         for _ in range(2):  # the sections passed are laid out on the way, and the page's height changes with them
             page.evaluate("() => window.scrollTo(0, document.documentElement.scrollHeight * 0.6)")
             page.wait_for_timeout(500)

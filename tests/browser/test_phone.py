@@ -36,10 +36,12 @@ def _open(context, url, *, style=None, script_rewrite=None, formulas=False):
     if not formulas:
         untypeset(page)
     if script_rewrite:
-        page.route(
-            re.compile(r".*/_static/gyrolab\.js(\?.*)?$"),
-            lambda route: route.fulfill(response=route.fetch(), body=script_rewrite(route.fetch().text())),
-        )
+
+        def rewritten(route):
+            response = route.fetch()  # once: the same response, its text rewritten
+            route.fulfill(response=response, body=script_rewrite(response.text()))
+
+        page.route(re.compile(r".*/_static/gyrolab\.js(\?.*)?$"), rewritten)
     page.goto(url, wait_until="load")
     if formulas:
         typeset(page)

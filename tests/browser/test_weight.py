@@ -11,7 +11,7 @@ import pathlib
 import re
 
 import pytest
-from pagecheck import dead_weight, typeset
+from pagecheck import dead_weight, lay_out_all, typeset
 
 from gyrolab.present.booktoc import toc_pages
 
@@ -177,7 +177,7 @@ def test_a_long_page_lays_out_first_only_what_the_reader_sees(browser_context, b
             ".checkVisibility({contentVisibilityAuto: true})"
         )
         assert first_shown
-        page.add_style_tag(content="article.bd-article section section { content-visibility: visible !important; }")
+        lay_out_all(page)
         page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
         assert page.evaluate(LAID_OUT_JS)[1] == 0  # planted: nothing waits
     finally:
