@@ -12,6 +12,7 @@ import os
 import pathlib
 import re
 import threading
+import zipfile
 
 import openpyxl
 import pytest
@@ -382,6 +383,20 @@ def test_variants_xlsx_keeps_every_id_and_name_as_text(assigned):
     with open(out / TEACHER_FOLDER / "variants.csv", encoding="utf-8-sig", newline="") as f:
         table = [[spreadsheet_value(c) for c in r] for r in csv.reader(f, delimiter=";")]
     assert [[str(c.value) for c in row] for row in rows] == table  # the same table as the CSV
+
+
+def test_an_xlsx_workbook_has_its_header_bold_and_frozen_and_no_clock():
+    """What a teacher sees on opening variants.xlsx, kept across the change of writer (openpyxl → XlsxWriter): the
+    header bold and frozen above the rows, the body plain; and no time of writing anywhere in the file, so one
+    assignment gives the same bytes whenever it is written."""
+    data = xlsx_bytes([["ID", "задача 1.1"], ["0123", "ok"], [7, 2.5]], "варіанти")
+    sheet = openpyxl.load_workbook(io.BytesIO(data)).active
+    assert sheet.title == "варіанти" and sheet.freeze_panes == "A2"
+    assert [c.font.b for c in sheet[1]] == [True, True] and not any(c.font.b for c in sheet[2])
+    with zipfile.ZipFile(io.BytesIO(data)) as z:
+        assert {i.date_time for i in z.infolist()} == {(1980, 1, 1, 0, 0, 0)}
+        stamps = re.findall(r"<dcterms:\w+[^>]*>([^<]*)<", z.read("docProps/core.xml").decode())
+    assert stamps and set(stamps) == {"1980-01-01T00:00:00Z"}
 
 
 def test_xlsx_text_cells_never_become_formulas_or_errors():

@@ -430,8 +430,10 @@ class OutputFolder:
 
     def write(self, rel: str, text, encoding: str = "utf-8") -> Path:
         """Write ``text`` (a string, or an iterable of strings written one after another) into ``rel``."""
+        if isinstance(text, str):  # one piece: encoded at once (``assign`` writes 40 000 of them for 10 000)
+            return self.write_bytes(rel, text.encode(encoding))
         with self.open(rel, encoding) as f:
-            for piece in [text] if isinstance(text, str) else text:
+            for piece in text:
                 f.write(piece)
         return self.target / rel
 
@@ -440,7 +442,7 @@ class OutputFolder:
         if not isinstance(data, (bytes, bytearray)):
             raise TypeError(f"write_bytes takes bytes, got {type(data).__name__}")
         with self.open(rel) as f:
-            f.put(bytes(data))
+            f.put(data)
         return self.target / rel
 
     @property

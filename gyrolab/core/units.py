@@ -14,11 +14,37 @@ Examples
 
 from __future__ import annotations
 
+import functools
+
 import pint
 
 __all__ = ["ureg", "Q_", "as_quantity", "magnitude_in"]
 
-ureg = pint.UnitRegistry()
+
+class _Registry(pint.UnitRegistry):
+    """pint's registry, with a compound unit string («kg*m^2», «rad/s») parsed once, not at every use.
+
+    pint keeps what it parsed, but reads it back only for a string that is one unit's name (its issue #1097: a
+    context could define the unit later); so ``Q_(x, "kg*m^2")`` and ``q.to("rad/s")`` tokenize the string every
+    time — a third of the time of drawing a fresh variant.  gyrolab defines no unit and uses no context, so the
+    container a string parses to never changes: it is kept, for the last :data:`_PARSED` strings.
+    """
+
+    def _parse_units_as_container(self, input_string, as_delta=True, case_sensitive=True):
+        return _parsed(self, input_string, as_delta, case_sensitive)
+
+
+#: How many unit strings :class:`_Registry` keeps parsed (the course writes a few hundred; a student's typed units
+#: do not pass here, and could not grow it past this).
+_PARSED = 4096
+
+
+@functools.lru_cache(maxsize=_PARSED)
+def _parsed(registry, input_string, as_delta, case_sensitive):
+    return pint.UnitRegistry._parse_units_as_container(registry, input_string, as_delta, case_sensitive)
+
+
+ureg = _Registry()
 ureg.formatter.default_format = "~P"
 Q_ = ureg.Quantity
 

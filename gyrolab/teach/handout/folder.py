@@ -150,8 +150,7 @@ def write_assignment(
             all_sheets.write(tail)
         folder.write(f"{TEACHER_FOLDER}/key.csv", key_csv(assignment, key), encoding=ENCODING)
         folder.write(f"{TEACHER_FOLDER}/variants.csv", variants_csv(assignment), encoding=ENCODING)
-        # a workbook's bytes through the folder's text writer: Latin-1 maps each byte to one character and back
-        folder.write(f"{TEACHER_FOLDER}/variants.xlsx", variants_xlsx(assignment).decode("latin-1"), encoding="latin-1")
+        folder.write_bytes(f"{TEACHER_FOLDER}/variants.xlsx", variants_xlsx(assignment))
         folder.write(f"{TEACHER_FOLDER}/key.html", key_html(assignment, key))
         folder.write(f"{TEACHER_FOLDER}/{ASSIGNMENT_FILE}", json.dumps(record, ensure_ascii=False, indent=1) + "\n")
     return folder.written
