@@ -10,7 +10,9 @@ L = 0,2126 R + 0,7152 G + 0,0722 B; ratio (L₁ + 0,05)/(L₂ + 0,05)).
   the notebooks).  A mark is whatever an axes draws data with: its lines (curves and reference lines alike), its
   collections (scatter points, line and area collections), its patches (bars) and its annotations' arrows; its
   background is the axes' face over the figure's.  What is not data is not measured: grid, spines and ticks (the
-  tick labels carry the values), and texts (1.4.3's business, not 1.4.11's).
+  tick labels carry the values).
+* Figures' texts (1.4.3): every visible text -- titles, labels, tick labels, legends, annotations, labels written on
+  bars -- at 4,5:1 (3:1 if large) against what it is read on: its own box over the bar beneath over the axes.
 * Animations: every colour the player (gyrolab/present/animation_player.js) draws with is named in its ``INK`` table
   -- the test fails on a colour written anywhere else -- and :data:`PLAYER_INKS` here says how each is drawn: on the
   paper (the canvas's white), or also over the compass's horizon (a translucent green disc, composed over the paper).
@@ -37,8 +39,8 @@ from matplotlib.collections import Collection, LineCollection, PathCollection
 from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Patch
-from matplotlib.text import Annotation
+from matplotlib.patches import Patch, Rectangle
+from matplotlib.text import Annotation, Text
 from test_figure_texts import book_figures
 
 from gyrolab.present.figures import figure_style
@@ -220,6 +222,60 @@ def figure_problems(fig) -> list[str]:
     return out
 
 
+# --- texts (WCAG 2.1, 1.4.3) --------------------------------------------------------------------------------------
+#: Large text (18 pt, or 14 pt bold) needs 3:1 only (1.4.3).
+LARGE_TEXT_PT, LARGE_BOLD_TEXT_PT = 18.0, 14.0
+
+
+def _under_text(text: Text, background) -> tuple:
+    """What a figure's text is read against: the axes (or the figure) beneath it, the topmost bar whose rectangle
+    holds the text's anchor (a label written on a bar), and the text's own box over those."""
+    ax = text.axes
+    if ax is not None and text.get_transform() == ax.transData:
+        x, y = (float(v) for v in text.get_unitless_position())
+        bars = [
+            patch
+            for patch in ax.patches
+            if isinstance(patch, Rectangle)
+            and patch.get_visible()
+            and patch.get_x() <= x <= patch.get_x() + patch.get_width()
+            and patch.get_y() <= y <= patch.get_y() + patch.get_height()
+        ]
+        for patch in sorted(bars, key=lambda p: p.get_zorder()):
+            background = over(patch.get_facecolor(), background)
+    box = text.get_bbox_patch()
+    if box is not None and box.get_visible():
+        background = over(box.get_facecolor(), background)
+    return background
+
+
+def text_problems(fig) -> list[str]:
+    """Every visible text of ``fig`` (titles, labels, tick labels, legends, annotations, labels on bars) whose colour
+    has less than 4,5:1 (3:1 for large text) against what it is read on (:func:`_under_text`)."""
+    out = []
+    with figure_style():
+        page = over(to_rgba(fig.get_facecolor()), (1.0, 1.0, 1.0))
+        for text in fig.findobj(Text):
+            if not text.get_visible() or not text.get_text().strip():
+                continue
+            ax = text.axes
+            background = over(to_rgba(ax.get_facecolor()), page) if ax is not None else page
+            background = _under_text(text, background)
+            colour = over(to_rgba(text.get_color(), text.get_alpha()), background)
+            ratio = contrast_ratio(colour, background)
+            bold = text.get_fontweight() in ("bold", "heavy", "black") or (
+                isinstance(text.get_fontweight(), (int, float)) and text.get_fontweight() >= 700
+            )
+            large = text.get_fontsize() >= LARGE_TEXT_PT or (bold and text.get_fontsize() >= LARGE_BOLD_TEXT_PT)
+            minimum = MIN_CONTRAST if large else MIN_TEXT_CONTRAST
+            if ratio < minimum:
+                out.append(
+                    f"text {text.get_text()[:30]!r}: {_hex(colour)} has {ratio:.2f}:1 against {_hex(background)}, "
+                    f"below {minimum}:1"
+                )
+    return out
+
+
 # --- the book's figures --------------------------------------------------------------------------------------------
 def test_every_figure_draws_its_data_in_colours_of_3_to_1_apart_in_grayscale():
     found = {}
@@ -234,6 +290,34 @@ def test_the_figures_are_measured():
     kinds = {m.form[0] for _, _, fig, _ in book_figures() for ax in fig.axes for m in axes_marks(ax)}
     assert {"line", "points", "bar", "open points"} <= kinds, kinds
     assert len(book_figures()) > 100
+
+
+def test_every_text_of_every_figure_keeps_4_5_to_1_against_what_it_is_written_on():
+    """Noticed at stop 38 and left: chapter 1's shares «71 %», «29 %» are white on the bars, and on the orange bar
+    (#e66100) white has 3,46:1 only; they are legible because each sits in a dark box, which this measures."""
+    found, measured = {}, 0
+    for chapter, source, fig, _ in book_figures():
+        measured += sum(1 for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip())
+        for p in text_problems(fig):
+            found.setdefault(p, f"{chapter} {source[:50]!r}")
+    assert [f"{where}: {p}" for p, where in found.items()] == []
+    assert measured > 1000, measured  # the walk reads the book's texts
+
+
+def test_a_planted_pale_text_fails_and_its_box_mends_it():
+    fig = Figure()
+    ax = fig.add_subplot()
+    ax.barh([0], [0.5], color="#e66100")
+    ax.text(0.25, 0, "29 %", color="white", ha="center")  # white on the book's orange: 3,46:1
+    ax.set_title("назва", color="0.6")  # a grey title on white: 2,85:1 (large text would need 3:1)
+    problems = text_problems(fig)
+    assert any("'29 %': #ffffff has 3.46:1 against #e66100" in p for p in problems), problems
+    assert any("'назва'" in p and "2.85:1" in p for p in problems), problems
+    fig = Figure()
+    ax = fig.add_subplot()
+    ax.barh([0], [0.5], color="#e66100")
+    ax.text(0.25, 0, "29 %", color="white", bbox={"facecolor": "0.2", "edgecolor": "none", "alpha": 0.55})
+    assert text_problems(fig) == []
 
 
 def _planted_figure(colour: str, second: str = "C0", **second_style) -> Figure:
