@@ -9,7 +9,7 @@ violation, at the desktop width (1280 px); fixture pages show that each kind of 
 from __future__ import annotations
 
 import pytest
-from pagecheck import axe_violations, typeset
+from pagecheck import SHOW_BACK_TO_TOP_JS, axe_violations, typeset
 from test_built_book import ROOT, serve_pages
 
 from gyrolab.present.booktoc import toc_pages
@@ -29,6 +29,22 @@ def _open(context, url: str):
 @pytest.mark.parametrize("page_name", _pages())
 def test_no_serious_violation_of_wcag_21_aa(visits, page_name):
     assert axe_violations(visits(f"{page_name}.html").page) == []
+
+
+def test_the_back_to_top_button_once_shown_is_legible(phone_context, book_url):
+    """The theme's «Угору» button appears only as the reader scrolls back up, and only in windows under 1 200 px
+    (sphinx-book-theme hides it wider), so the page-wide check above never saw it: white on the theme's orange,
+    2,46:1 (noticed at stop 38).  Shown on a phone, in the window's right corner, it passes axe-core."""
+    page = _open(phone_context, f"{book_url}/book/errata.html")
+    try:
+        button = page.evaluate(SHOW_BACK_TO_TOP_JS)
+        assert button["shown"], button
+        left, _, width, _ = button["box"]
+        assert left + width > 0.75 * page.evaluate("innerWidth"), button  # in the corner, not mid-text
+        assert button["box"][3] >= 44, button  # a finger's target (issue 28)
+        assert axe_violations(page, include=["#pst-back-to-top"]) == []
+    finally:
+        page.close()
 
 
 # --- the check fails when it should: the kinds the book had (axe-core 4.14, December 2026) ------------------------

@@ -19,7 +19,7 @@ from __future__ import annotations
 import pathlib
 
 import pytest
-from pagecheck import CLIPPED_JS, typeset
+from pagecheck import CLIPPED_JS, SHOW_BACK_TO_TOP_JS, typeset
 
 from gyrolab.present.booktoc import toc_pages
 
@@ -112,3 +112,14 @@ def test_the_zoom_check_catches_a_planted_defect(zoomed, book_url, style, script
     finally:
         page.close()
     assert any(expected in p for p in problems), problems
+
+
+def test_at_200_percent_zoom_no_back_to_top_button_covers_the_text(zoomed, book_url):
+    """In a window 400 CSS px tall the theme's «Угору» button, 31 px tall, covered a line of text wherever the reader
+    scrolled back up (noticed at stop 38): at that height the book goes without it."""
+    page = open_zoomed(zoomed, f"{book_url}/book/errata.html")
+    try:
+        button = page.evaluate(SHOW_BACK_TO_TOP_JS)
+        assert button["scrollY"] > 0 and not button["shown"], button
+    finally:
+        page.close()
