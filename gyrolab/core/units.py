@@ -22,16 +22,24 @@ __all__ = ["ureg", "Q_", "as_quantity", "magnitude_in"]
 
 
 class _Registry(pint.UnitRegistry):
-    """pint's registry, with a compound unit string («kg*m^2», «rad/s») parsed once, not at every use.
+    """pint's registry, with a compound unit string («kg*m^2», «rad/s») and a scaled one («1e-4 kg*m^2», a table
+    column's unit) parsed once, not at every use.
 
     pint keeps what it parsed, but reads it back only for a string that is one unit's name (its issue #1097: a
     context could define the unit later); so ``Q_(x, "kg*m^2")`` and ``q.to("rad/s")`` tokenize the string every
-    time — a third of the time of drawing a fresh variant.  gyrolab defines no unit and uses no context, so the
-    container a string parses to never changes: it is kept, for the last :data:`_PARSED` strings.
+    time, and ``parse_expression`` evaluates its tree every time.  gyrolab defines no unit and uses no context, so
+    what a string parses to never changes: it is kept, for the last :data:`_PARSED` strings of each kind, and
+    ``parse_expression`` hands out a new quantity each call (never the kept one, which nobody can change).
     """
 
     def _parse_units_as_container(self, input_string, as_delta=True, case_sensitive=True):
         return _parsed(self, input_string, as_delta, case_sensitive)
+
+    def parse_expression(self, input_string, case_sensitive=None, **values):
+        if values or not isinstance(input_string, str):
+            return super().parse_expression(input_string, case_sensitive, **values)
+        magnitude, units = _expression(self, input_string, case_sensitive)
+        return magnitude if units is None else self.Quantity(magnitude, units)
 
 
 #: How many unit strings :class:`_Registry` keeps parsed (the course writes a few hundred; a student's typed units
@@ -42,6 +50,13 @@ _PARSED = 4096
 @functools.lru_cache(maxsize=_PARSED)
 def _parsed(registry, input_string, as_delta, case_sensitive):
     return pint.UnitRegistry._parse_units_as_container(registry, input_string, as_delta, case_sensitive)
+
+
+@functools.lru_cache(maxsize=_PARSED)
+def _expression(registry, input_string, case_sensitive):
+    """``(magnitude, units container)`` of a parsed expression, or ``(number, None)`` where it is a bare number."""
+    q = pint.UnitRegistry.parse_expression(registry, input_string, case_sensitive)
+    return (q.magnitude, q._units) if isinstance(q, pint.Quantity) else (q, None)
 
 
 ureg = _Registry()

@@ -30,6 +30,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass
 
@@ -229,6 +230,13 @@ def symbol(name: str) -> Symbol:
         raise ValueError("a symbol's name is empty")
     if name in SYMBOLS:
         return SYMBOLS[name]
+    return _typeset(name)
+
+
+@functools.lru_cache(maxsize=4096)
+def _typeset(name: str) -> Symbol:
+    """A symbol not in :data:`SYMBOLS`, from its name (kept: sympy's ``latex`` takes ~50 µs, and a group's sheets
+    and notebooks write the same few names thousands of times)."""
     found = _DOTTED.fullmatch(name)
     if found is not None:
         inner = symbol(found["base"])
