@@ -498,8 +498,9 @@ class OutputFolder:
 
     # ------------------------------------------------------------ the swap
 
-    def commit(self) -> list[Path]:
-        """Swap the staging folder in (see the module docstring); on any failure the target is as it was."""
+    def commit(self) -> None:
+        """Swap the staging folder in (see the module docstring); on any failure the target is as it was (the files
+        are :attr:`written`)."""
         if any(not meta for meta in self._files.values()):
             raise RuntimeError("a file is still being written")
         manifest = {
@@ -520,7 +521,6 @@ class OutputFolder:
         except BaseException:
             self.discard()
             raise
-        return self.written
 
     def _swap(self, old: dict[str, dict]) -> None:
         self._check_unchanged(old, deep=True)

@@ -20,12 +20,13 @@ from __future__ import annotations
 
 import copy
 import json
+from json.encoder import encode_basestring
 
 import nbformat
 
 from gyrolab.core.jsontext import dumps_indented
 
-__all__ = ["cell_text", "notebook_text", "valid_cells", "cells_shape"]
+__all__ = ["cell_text", "notebook_text", "metadata_text", "fill_text", "valid_cells", "cells_shape"]
 
 #: The keys of a cell's metadata that the notebook format (nbformat 4.5's schema) says anything of; any other key may
 #: hold any value (the schema's ``additionalProperties: true``; tests/test_ipynb.py reads the schema for both).
@@ -71,18 +72,48 @@ def cell_text(cell: dict) -> str:
     return _indented(_dumps(one.cells[0]), 2)
 
 
-def notebook_text(metadata: dict, cells: list[str], nbformat_version: int = 4, nbformat_minor: int = 5) -> str:
-    """The notebook's file text from its metadata and its cells' :func:`cell_text`, as ``nbformat.writes`` makes it.
+def metadata_text(metadata: dict) -> str:
+    """The notebook's metadata as it stands in its file (:func:`notebook_text`): the transient keys dropped, as
+    nbformat drops them, and indented as the value of ``"metadata"``."""
+    meta = {k: v for k, v in metadata.items() if k not in ("orig_nbformat", "orig_nbformat_minor", "signature")}
+    return _indented(_dumps(meta), 1)
+
+
+def notebook_text(metadata: dict | str, cells: list[str], nbformat_version: int = 4, nbformat_minor: int = 5) -> str:
+    """The notebook's file text from its metadata (a dict, or its :func:`metadata_text`) and its cells'
+    :func:`cell_text`, as ``nbformat.writes`` makes it.
 
     No trailing line break, as nbformat's; the metadata's transient keys are dropped as nbformat drops them.
     """
-    meta = {k: v for k, v in metadata.items() if k not in ("orig_nbformat", "orig_nbformat_minor", "signature")}
+    meta = metadata if isinstance(metadata, str) else metadata_text(metadata)
     body = ",\n  ".join(cells)
     listed = f"[\n  {body}\n ]" if cells else "[]"
     return (
-        f'{{\n "cells": {listed},\n "metadata": {_indented(_dumps(meta), 1)},\n'
+        f'{{\n "cells": {listed},\n "metadata": {meta},\n'
         f' "nbformat": {int(nbformat_version)},\n "nbformat_minor": {int(nbformat_minor)}\n}}'
     )
+
+
+def fill_text(template: str, holes: dict[str, object]) -> str:
+    """``template`` (JSON text of nbformat's layout) with each string value ``hole`` in it replaced by the value
+    ``holes[hole]`` encoded where the hole stood (indented to its line), as if that value had been encoded there.
+
+    For notebooks that differ in a few values only (a group's personal notebooks: the student, the variants), the
+    rest is encoded once.  Each hole must stand exactly once in ``template``, as a value (``ValueError`` else).
+
+    >>> t = _dumps({"a": {"who": "?who", "n": 1}})
+    >>> who = {"name": "Ївга", "id": "1"}
+    >>> fill_text(t, {"?who": who}) == _dumps({"a": {"who": who, "n": 1}})
+    True
+    """
+    for hole, value in holes.items():
+        encoded = encode_basestring(hole)
+        before, found, after = template.partition(encoded)
+        if not found or encoded in after:
+            raise ValueError(f"the hole {hole!r} is not in the template exactly once")
+        line = before[before.rfind("\n") + 1 :]
+        template = before + _indented(_dumps(value), len(line) - len(line.lstrip(" "))) + after
+    return template
 
 
 def valid_cells(cells: list[dict]) -> None:

@@ -90,7 +90,7 @@ from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, RotationSequenc
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
 from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
-from gyrolab.teach.formats.ipynb import cell_text, cells_shape, notebook_text, valid_cells
+from gyrolab.teach.formats.ipynb import cell_text, cells_shape, fill_text, metadata_text, notebook_text, valid_cells
 from gyrolab.teach.formats.practical import ANSWER_PLACEHOLDER, FORMAT, NOTEBOOK_KEY
 from gyrolab.teach.handout.assign import Assignment
 from gyrolab.teach.handout.guide import student_guide
@@ -231,6 +231,9 @@ def shared_names(data_by_task: dict[str, list[dict]]) -> dict[str, frozenset[str
     >>> shared_names({"4.1": [J1, g], "4.9": [J2, g]})
     {'4.1': frozenset({'J'}), '4.9': frozenset({'J'})}
     """
+    names = [d["name"] for data in data_by_task.values() for d in data]
+    if len(names) == len(set(names)):  # no name given twice (a one-task notebook, most others): nothing can clash
+        return {task_id: frozenset() for task_id in data_by_task}
     values: dict[str, set] = {}
     for data in data_by_task.values():
         for d in data:
@@ -381,6 +384,11 @@ def _new_code(source: str, **fields) -> NotebookNode:
     return cell
 
 
+#: Where a notebook's metadata template (:meth:`PersonalNotebooks._metadata_template`) takes the student and the
+#: variants: strings no metadata holds (a NUL starts each).
+_STUDENT_HOLE, _TASKS_HOLE = "\x00student", "\x00tasks"
+
+
 def _variant_words(task: Task, variant: str) -> str:
     """``варіант 3``, ``варіант 3 (ξ → η1 → ξ2)``, ``єдиний варіант``, ``варіант «суцільна куля»``."""
     return variant_phrase(variant, variant_label(task, variant))
@@ -440,6 +448,8 @@ class PersonalNotebooks:
         self._blocks: dict[tuple[str, str], list[dict]] = {}
         self._block_texts: dict[tuple[str, str], list[str]] = {}  # the same blocks as .ipynb text (text())
         self._given: dict[tuple[str, str], list] = {}  # given_data of each (task, variant): the same for every student
+        self._variant_words: dict[tuple[str, str], str] = {}  # how the title cells name each book variant
+        self._metadata_templates: dict[int, str] = {}  # of each chapter: the notebooks' metadata, student left out
         self._valid_shapes: set[str] = set()  # the cells_shape of the blocks validated (formats.ipynb)
         self._book: dict | None = None
         self.hints = getattr(assignment, "hints", True)  # False: the self-check names no slip (assign --no-hints)
@@ -619,6 +629,14 @@ class PersonalNotebooks:
             )
         return cells
 
+    def _words(self, task: Task, variant: str) -> str:
+        """:func:`_variant_words`, made once for each book variant (10 000 title cells name the same few)."""
+        if is_fresh(variant):  # one student's own: asked once
+            return _variant_words(task, variant)
+        if (task.id, variant) not in self._variant_words:
+            self._variant_words[task.id, variant] = _variant_words(task, variant)
+        return self._variant_words[task.id, variant]
+
     def _title(self, chapter: int) -> str:
         return self._book_text()["titles"].get(str(chapter), f"Розділ {chapter}")
 
@@ -638,7 +656,7 @@ class PersonalNotebooks:
         """The title cell over the notebook's task ``blocks`` (what the steps say depends on the cells they hold)."""
         s = self.assignment.students[student]
         name = notebook_name(chapter)
-        tasks = "; ".join(f"задача {t.id} — {_variant_words(t, v)}" for t, v in pairs)
+        tasks = "; ".join(f"задача {t.id} — {self._words(t, v)}" for t, v in pairs)
         roles = {c["metadata"].get(NOTEBOOK_KEY, {}).get("role") for c in blocks}
         if self.mode == "test":
             return self._test_title_cell(s, chapter, tasks, roles)
@@ -758,7 +776,18 @@ class PersonalNotebooks:
             cells.extend(self._block_text(task, variant, shared[task.id]))
             if is_fresh(variant):  # one student's own: nobody else's notebook needs its block again
                 self._forget(task.id, variant, shared[task.id])
-        return notebook_text(metadata, cells) + "\n"
+        identity = metadata[NOTEBOOK_KEY]
+        holes = {_STUDENT_HOLE: identity["student"], _TASKS_HOLE: identity["tasks"]}
+        return notebook_text(fill_text(self._metadata_template(metadata), holes), cells) + "\n"
+
+    def _metadata_template(self, metadata: dict) -> str:
+        """The notebooks' metadata text of one chapter with holes where the student and the variants go
+        (:func:`~gyrolab.teach.formats.ipynb.fill_text`): encoded once, not once per student."""
+        chapter = metadata[NOTEBOOK_KEY]["chapter"]
+        if chapter not in self._metadata_templates:
+            holed = {**metadata[NOTEBOOK_KEY], "student": _STUDENT_HOLE, "tasks": _TASKS_HOLE}
+            self._metadata_templates[chapter] = metadata_text({**metadata, NOTEBOOK_KEY: holed})
+        return self._metadata_templates[chapter]
 
     def _forget(self, task_id: str, variant: str, shared: frozenset[str]) -> None:
         """Drop the kept cells of a fresh variant's block, as this notebook and the leak check asked for it (built
