@@ -15,6 +15,10 @@ farm-bench: 21.7 s (drawing 7.6, writing 14.5), 269 MB at 8450c97 against 45.4 s
 whole process's CPU time 0.49 of ad58ce7's.  10 000 students, one run at 8450c97 (load 3.3): 219.0 s (drawing 80.0,
 writing 139.0), 1010 MB — the fresh blocks kept from the leak guard until written (~23 KB each, tracemalloc of 300
 students) and the key's solutions (~9 KB each) are most of the memory.
+
+At 1a60021 (unit strings and expressions parsed once, symbols typeset once): 500 students, 3 pairs by farm-bench
+against c5e8849, wall ratio 0.65 (drawing 4.0 → 1.8 s, writing 6.0 → 3.9 s); 10 000 students, one run on an idle
+machine: 110.9 s (drawing 38.7, writing 72.1), 952 MB.
 """
 
 from __future__ import annotations

@@ -25,6 +25,7 @@ from gyrolab.present.captions import variant_label, variant_value
 from gyrolab.teach.formats.documents import student_fields
 from gyrolab.teach.formats.group import EmptyGroupError, GroupFileError, Student, parse_group, read_group
 from gyrolab.teach.formats.spreadsheet import spreadsheet_value
+from gyrolab.teach.handout import folder as folder_module
 from gyrolab.teach.handout.assign import assign_variants, variant_column
 from gyrolab.teach.handout.folder import STUDENTS_FOLDER, TEACHER_FOLDER, write_assignment
 from gyrolab.teach.handout.key import KEY_COLUMNS, key_rows
@@ -720,3 +721,31 @@ def test_handing_out_and_grading_import_no_widget_library(module):
     )
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert proc.stdout.strip() == "[]"
+
+
+def test_writing_a_group_pauses_the_cycle_collector_and_gives_it_back(tmp_path, monkeypatch):
+    """write_assignment turns Python's cycle collector off while it writes (each full collection walked the whole
+    heap: ~1 s of 10 for 10 000 students) and gives back the state it found, after a refused target too."""
+    import gc
+
+    seen = []
+    real = folder_module.PersonalNotebooks.text
+
+    def text(self, *args):
+        seen.append(gc.isenabled())
+        return real(self, *args)
+
+    monkeypatch.setattr(folder_module.PersonalNotebooks, "text", text)
+    a = assign_variants(parse_group("ПІБ\nКоваль Анна\nМельник Петро\n"), ["1.1"], seed=3)
+    assert gc.isenabled()
+    write_assignment(a, tmp_path / "out")
+    assert seen == [False, False] and gc.isenabled()
+    with pytest.raises(FileExistsError):
+        write_assignment(a, tmp_path / "out")
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        write_assignment(a, tmp_path / "other")
+        assert not gc.isenabled()  # off before: still off
+    finally:
+        gc.enable()

@@ -26,7 +26,7 @@ import nbformat
 
 from gyrolab.core.jsontext import dumps_indented
 
-__all__ = ["cell_text", "notebook_text", "metadata_text", "fill_text", "valid_cells", "cells_shape"]
+__all__ = ["cell_text", "notebook_text", "metadata_text", "fill_text", "fill_lines", "valid_cells", "cells_shape"]
 
 #: The keys of a cell's metadata that the notebook format (nbformat 4.5's schema) says anything of; any other key may
 #: hold any value (the schema's ``additionalProperties: true``; tests/test_ipynb.py reads the schema for both).
@@ -114,6 +114,39 @@ def fill_text(template: str, holes: dict[str, object]) -> str:
         line = before[before.rfind("\n") + 1 :]
         template = before + _indented(_dumps(value), len(line) - len(line.lstrip(" "))) + after
     return template
+
+
+def fill_lines(text: str, holes: dict[str, str]) -> str:
+    r"""A :func:`cell_text` whose source holds each ``hole`` as a line of its own (ending with a line break), with
+    that line replaced by the lines of ``holes[hole]`` (text ending with a line break, or empty): what
+    :func:`cell_text` would make of the source with that text in place of the hole line.
+
+    Splitting into lines is splitting each part: the text before a hole ends with a line break, and so does the
+    hole's text.  ``ValueError`` if a hole is not in ``text`` exactly once as a line, or its text does not end so.
+
+    >>> cell = {"cell_type": "markdown", "id": "t", "metadata": {}, "source": "# Так\n?who\nкінець"}
+    >>> filled = fill_lines(cell_text(cell), {"?who\n": "**ПІБ:** Ївга\u2028Ко  \n"})
+    >>> filled == cell_text({**cell, "source": "# Так\n**ПІБ:** Ївга\u2028Ко  \nкінець"})
+    True
+    >>> fill_lines(cell_text(cell), {"?who\n": ""}) == cell_text({**cell, "source": "# Так\nкінець"})
+    True
+    """
+    for hole, lines in holes.items():
+        encoded = encode_basestring(hole)
+        before, found, after = text.partition(encoded)
+        pad = before[before.rfind("\n") + 1 :]
+        if not found or encoded in after or pad.strip() or not hole.endswith("\n") or "\n" in hole[:-1]:
+            raise ValueError(f"the hole {hole!r} is not a line of the cell exactly once")
+        if lines and not lines.endswith("\n"):
+            raise ValueError(f"a hole's text must end with a line break: {lines[-40:]!r}")
+        parts = lines.splitlines(True)
+        if parts:
+            text = before + (",\n" + pad).join(map(encode_basestring, parts)) + after
+        elif before.endswith(",\n" + pad):  # nothing in its place: the line goes, with the comma before it
+            text = before[: -len(",\n" + pad)] + after
+        else:  # the first line: the comma after it goes
+            text = before + after.removeprefix(",\n" + pad)
+    return text
 
 
 def valid_cells(cells: list[dict]) -> None:

@@ -49,7 +49,9 @@ Examples
 
 from __future__ import annotations
 
+import gc
 import json
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Callable
 
@@ -79,6 +81,20 @@ def sheet_file_stem(assignment: Assignment, student: int) -> str:
     """
     width = max(2, len(str(len(assignment.students))))
     return f"{student + 1:0{width}d}_{assignment.students[student].slug()}"
+
+
+@contextmanager
+def _cyclic_gc_paused():
+    """Python's cycle collector off for the block, as it was after.  Writing a group allocates hundreds of thousands
+    of strings and dicts, none in a cycle, and each full collection walks every object of the process (the solved
+    variants, sympy's caches): ~1 s of 10 for 10 000 students.  What the block frees, reference counting frees."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
 
 
 def write_assignment(
@@ -132,7 +148,8 @@ def write_assignment(
     sheets = Sheets(assignment, key)
     notebooks = PersonalNotebooks(assignment, record["id"], key, book_dir=book_dir)
     n = len(assignment.students)
-    with output_folder(out, overwrite=overwrite, what="assign") as folder:  # a refused target fails before any work
+    with output_folder(out, overwrite=overwrite, what="assign") as folder, _cyclic_gc_paused():
+        # a refused target fails before any work
         notebooks.check_leaks()
         head, tail = html_page_halves("Індивідуальні завдання")
         with folder.open(f"{STUDENTS_FOLDER}/sheets.html") as all_sheets:

@@ -90,7 +90,15 @@ from gyrolab.mechanics.rotations import AXIS_NAMES, FRAME_NAMES, RotationSequenc
 from gyrolab.present.captions import variant_label, variant_phrase, variant_value
 from gyrolab.present.kinematics_views import sequence_latex
 from gyrolab.teach.formats.documents import COURSE_UK, markdown_escape, student_fields
-from gyrolab.teach.formats.ipynb import cell_text, cells_shape, fill_text, metadata_text, notebook_text, valid_cells
+from gyrolab.teach.formats.ipynb import (
+    cell_text,
+    cells_shape,
+    fill_lines,
+    fill_text,
+    metadata_text,
+    notebook_text,
+    valid_cells,
+)
 from gyrolab.teach.formats.practical import ANSWER_PLACEHOLDER, FORMAT, NOTEBOOK_KEY
 from gyrolab.teach.handout.assign import Assignment
 from gyrolab.teach.handout.guide import student_guide
@@ -384,6 +392,19 @@ def _new_code(source: str, **fields) -> NotebookNode:
     return cell
 
 
+#: The title cell's line of the variants (its holed form in a title template is :data:`_TASKS_LINE`).
+_TASKS_LABEL = "**Задачі й варіанти:**"
+#: Where a title template (:meth:`PersonalNotebooks._title_text`) takes the student's lines and the variants' line:
+#: lines no title holds (a NUL starts each).
+_FIELDS_HOLE, _TASKS_HOLE = "\x00fields\n", "\x00tasks"
+_TASKS_LINE = f"{_TASKS_LABEL} {_TASKS_HOLE}\n"
+
+
+def _roles(blocks: list[dict]) -> set:
+    """The roles of a notebook's task cells (what its title's steps speak of)."""
+    return {c["metadata"].get(NOTEBOOK_KEY, {}).get("role") for c in blocks}
+
+
 #: Where a notebook's metadata template (:meth:`PersonalNotebooks._metadata_template`) takes the student and the
 #: variants: strings no metadata holds (a NUL starts each).
 _STUDENT_HOLE, _TASKS_HOLE = "\x00student", "\x00tasks"
@@ -450,6 +471,8 @@ class PersonalNotebooks:
         self._given: dict[tuple[str, str], list] = {}  # given_data of each (task, variant): the same for every student
         self._variant_words: dict[tuple[str, str], str] = {}  # how the title cells name each book variant
         self._metadata_templates: dict[int, str] = {}  # of each chapter: the notebooks' metadata, student left out
+        self._title_templates: dict[tuple, str] = {}  # of each chapter and roles: the title cell, student left out
+        self._block_roles: dict[tuple, frozenset] = {}  # the roles of each block's cells (what a title speaks of)
         self._valid_shapes: set[str] = set()  # the cells_shape of the blocks validated (formats.ipynb)
         self._book: dict | None = None
         self.hints = getattr(assignment, "hints", True)  # False: the self-check names no slip (assign --no-hints)
@@ -481,6 +504,7 @@ class PersonalNotebooks:
                 valid_cells(cells)
                 self._valid_shapes.add(shape)
             self._blocks[key] = cells
+            self._block_roles[key] = frozenset(_roles(cells))
         return self._blocks[key]
 
     def _shared(self, pairs) -> dict[str, frozenset[str]]:
@@ -654,12 +678,32 @@ class PersonalNotebooks:
 
     def _title_cell(self, student: int, chapter: int, pairs, blocks: list[dict]) -> dict:
         """The title cell over the notebook's task ``blocks`` (what the steps say depends on the cells they hold)."""
+        return self._title_of(self._fields(student), self._tasks_words(pairs), chapter, _roles(blocks))
+
+    def _fields(self, student: int) -> str:
+        """The title's lines naming the student: «**ПІБ:** …», «**ID:** …»."""
         s = self.assignment.students[student]
+        return "".join(f"**{field}:** {markdown_escape(value)}  \n" for field, value in student_fields(s.name, s.id))
+
+    def _tasks_words(self, pairs) -> str:
+        return "; ".join(f"задача {t.id} — {self._words(t, v)}" for t, v in pairs)
+
+    def _title_text(self, student: int, chapter: int, pairs, shared) -> str:
+        """:meth:`_title_cell` as ``.ipynb`` text: the cell of the chapter and the roles encoded once, with holes for
+        the student's lines and the variants' (:func:`~gyrolab.teach.formats.ipynb.fill_lines`)."""
+        roles = frozenset().union(*(self._block_roles[t.id, v, shared[t.id]] for t, v in pairs))
+        key = (chapter, roles)
+        if key not in self._title_templates:
+            self._title_templates[key] = cell_text(self._title_of(_FIELDS_HOLE, _TASKS_HOLE, chapter, roles))
+        holes = {_FIELDS_HOLE: self._fields(student), _TASKS_LINE: f"{_TASKS_LABEL} {self._tasks_words(pairs)}\n"}
+        return fill_lines(self._title_templates[key], holes)
+
+    def _title_of(self, fields: str, tasks: str, chapter: int, roles: set) -> dict:
+        """The title cell from the student's lines ``fields``, the variants' words ``tasks`` and the roles of the
+        notebook's cells."""
         name = notebook_name(chapter)
-        tasks = "; ".join(f"задача {t.id} — {self._words(t, v)}" for t, v in pairs)
-        roles = {c["metadata"].get(NOTEBOOK_KEY, {}).get("role") for c in blocks}
         if self.mode == "test":
-            return self._test_title_cell(s, chapter, tasks, roles)
+            return self._test_title_cell(fields, chapter, tasks, roles)
         checks = "check" in roles
         steps = ["Виконайте клітинку підготовки нижче (Shift+Enter), далі — клітинки по черзі згори вниз."]
         if "given" in roles:
@@ -682,15 +726,14 @@ class PersonalNotebooks:
         text = "\n\n".join(
             [
                 f"# Індивідуальне завдання. {self._title(chapter)}",
-                "".join(f"**{field}:** {markdown_escape(value)}  \n" for field, value in student_fields(s.name, s.id))
-                + f"Практикум «{COURSE_UK}»  \n**Задачі й варіанти:** {tasks}",
+                fields + f"Практикум «{COURSE_UK}»  \n{_TASKS_LABEL} {tasks}",
                 "**Що зробити**\n\n" + "\n".join(f"{k}. {step}" for k, step in enumerate(steps, start=1)),
                 student_guide(level=3),
             ]
         )
         return {"cell_type": "markdown", "id": "title", "metadata": {NOTEBOOK_KEY: {"role": "title"}}, "source": text}
 
-    def _test_title_cell(self, s, chapter: int, tasks: str, roles: set) -> dict:
+    def _test_title_cell(self, fields: str, chapter: int, tasks: str, roles: set) -> dict:
         """The title cell of a test's notebook: no preparation, no self-check, answers in the answer cells."""
         name = notebook_name(chapter)
         steps = []
@@ -712,8 +755,7 @@ class PersonalNotebooks:
         text = "\n\n".join(
             [
                 f"# Контрольна робота. {self._title(chapter)}",
-                "".join(f"**{field}:** {markdown_escape(value)}  \n" for field, value in student_fields(s.name, s.id))
-                + f"Практикум «{COURSE_UK}»  \n**Задачі й варіанти:** {tasks}",
+                fields + f"Практикум «{COURSE_UK}»  \n{_TASKS_LABEL} {tasks}",
                 "**Що зробити**\n\n" + "\n".join(f"{k}. {step}" for k, step in enumerate(steps, start=1)),
                 "Блокнот працює в будь-якому Jupyter (JupyterHub кафедри, Colab, власний комп’ютер): бібліотека "
                 "практикуму для нього не потрібна.",
@@ -723,8 +765,9 @@ class PersonalNotebooks:
 
     # ------------------------------------------------------------ the notebook
 
-    def _parts(self, student: int, chapter: int):
-        """What the student's notebook of ``chapter`` is made of: (pairs, shared names, title cell, metadata)."""
+    def _parts(self, student: int, chapter: int, title: bool = True):
+        """What the student's notebook of ``chapter`` is made of: (pairs, shared names, blocks, title cell, metadata);
+        without ``title``, no title cell (:meth:`text` encodes its own)."""
         pairs = self.tasks(student, chapter)
         if not pairs:
             raise ValueError(
@@ -744,6 +787,8 @@ class PersonalNotebooks:
         if self.mode != "practice":
             identity["mode"] = self.mode
         metadata = {"kernelspec": dict(_KERNELSPEC), "language_info": {"name": "python"}, NOTEBOOK_KEY: identity}
+        if not title:
+            return pairs, shared, blocks, metadata
         return pairs, shared, blocks, self._title_cell(student, chapter, pairs, blocks), metadata
 
     def notebook(self, student: int, chapter: int):
@@ -768,12 +813,13 @@ class PersonalNotebooks:
         time — 10 000 notebooks are not deep-copied and encoded whole.  A fresh variant's block, one student's own,
         is dropped once written (10 000 of them are not all kept).
         """
-        pairs, shared, _, title, metadata = self._parts(student, chapter)
-        cells = [cell_text(title)]
+        pairs, shared, _, metadata = self._parts(student, chapter, title=False)
+        blocks = [self._block_text(task, variant, shared[task.id]) for task, variant in pairs]
+        cells = [self._title_text(student, chapter, pairs, shared)]
         if self.mode != "test":
             cells.append(_SETUP_TEXT)
-        for task, variant in pairs:
-            cells.extend(self._block_text(task, variant, shared[task.id]))
+        for (task, variant), block in zip(pairs, blocks):
+            cells.extend(block)
             if is_fresh(variant):  # one student's own: nobody else's notebook needs its block again
                 self._forget(task.id, variant, shared[task.id])
         identity = metadata[NOTEBOOK_KEY]
@@ -792,7 +838,7 @@ class PersonalNotebooks:
     def _forget(self, task_id: str, variant: str, shared: frozenset[str]) -> None:
         """Drop the kept cells of a fresh variant's block, as this notebook and the leak check asked for it (built
         again if asked again: the same bytes)."""
-        for kept in (self._blocks, self._block_texts):
+        for kept in (self._blocks, self._block_texts, self._block_roles):
             for names in (shared, frozenset()):
                 kept.pop((task_id, variant, names), None)
         self._given.pop((task_id, variant), None)
