@@ -42,8 +42,8 @@ class _Registry(pint.UnitRegistry):
         return magnitude if units is None else self.Quantity(magnitude, units)
 
 
-#: How many unit strings :class:`_Registry` keeps parsed (the course writes a few hundred; a student's typed units
-#: do not pass here, and could not grow it past this).
+#: How many strings :class:`_Registry` keeps parsed, of each kind: the course writes a few hundred; a student's
+#: typed units (``parse_expression`` in gyrolab.teach.typed) pass here too, and cannot grow it past this.
 _PARSED = 4096
 
 

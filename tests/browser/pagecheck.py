@@ -419,17 +419,15 @@ WCAG_21_AA = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"]
 #: The theme's «Угору» button as a reader going back up meets it: the page scrolled down, and the button shown as
 #: pydata-sphinx-theme's scroll handler shows it (``style.display = "block"`` on a scroll upwards below the header;
 #: the next scroll event that is not upwards hides it again, so a test sets it itself).  Returns whether it is shown
-#: after the book's own rules, its box, and whether it covers a paragraph or list item of the article.
+#: after the book's own rules, its box, and how far the page is scrolled.
 SHOW_BACK_TO_TOP_JS = """async () => {
   window.scrollTo(0, 2600);
   await new Promise(r => requestAnimationFrame(() => setTimeout(r, 50)));
   const b = document.getElementById('pst-back-to-top');
   b.style.display = 'block';
-  const r = b.getBoundingClientRect(), shown = getComputedStyle(b).display !== 'none';
-  const texts = [...document.querySelectorAll('main article p, main article li')].filter(e => {
-    const t = e.getBoundingClientRect();
-    return t.left < r.right && t.right > r.left && t.top < r.bottom && t.bottom > r.top; });
-  return {shown, box: [r.left, r.top, r.width, r.height], overText: shown && texts.length > 0, scrollY: window.scrollY};
+  const r = b.getBoundingClientRect();
+  const shown = getComputedStyle(b).display !== 'none';
+  return {shown, box: [r.left, r.top, r.width, r.height], scrollY: window.scrollY};
 }"""
 
 

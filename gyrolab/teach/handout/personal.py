@@ -394,20 +394,18 @@ def _new_code(source: str, **fields) -> NotebookNode:
 
 #: The title cell's line of the variants (its holed form in a title template is :data:`_TASKS_LINE`).
 _TASKS_LABEL = "**Задачі й варіанти:**"
-#: Where a title template (:meth:`PersonalNotebooks._title_text`) takes the student's lines and the variants' line:
-#: lines no title holds (a NUL starts each).
-_FIELDS_HOLE, _TASKS_HOLE = "\x00fields\n", "\x00tasks"
+#: The holes of the templates (strings no notebook holds: a NUL starts each).  A title template
+#: (:meth:`PersonalNotebooks._title_text`) takes the student's lines at the line :data:`_FIELDS_HOLE` and the variants'
+#: words at :data:`_TASKS_HOLE`, which stands in the line :data:`_TASKS_LINE`; a metadata template
+#: (:meth:`PersonalNotebooks._metadata_template`) takes the student at :data:`_STUDENT_HOLE` and the variants at
+#: :data:`_TASKS_HOLE`.
+_FIELDS_HOLE, _TASKS_HOLE, _STUDENT_HOLE = "\x00fields\n", "\x00tasks", "\x00student"
 _TASKS_LINE = f"{_TASKS_LABEL} {_TASKS_HOLE}\n"
 
 
 def _roles(blocks: list[dict]) -> set:
     """The roles of a notebook's task cells (what its title's steps speak of)."""
     return {c["metadata"].get(NOTEBOOK_KEY, {}).get("role") for c in blocks}
-
-
-#: Where a notebook's metadata template (:meth:`PersonalNotebooks._metadata_template`) takes the student and the
-#: variants: strings no metadata holds (a NUL starts each).
-_STUDENT_HOLE, _TASKS_HOLE = "\x00student", "\x00tasks"
 
 
 def _variant_words(task: Task, variant: str) -> str:
@@ -765,9 +763,8 @@ class PersonalNotebooks:
 
     # ------------------------------------------------------------ the notebook
 
-    def _parts(self, student: int, chapter: int, title: bool = True):
-        """What the student's notebook of ``chapter`` is made of: (pairs, shared names, blocks, title cell, metadata);
-        without ``title``, no title cell (:meth:`text` encodes its own)."""
+    def _frame(self, student: int, chapter: int):
+        """What the student's notebook of ``chapter`` is made of besides its cells: (pairs, shared names, metadata)."""
         pairs = self.tasks(student, chapter)
         if not pairs:
             raise ValueError(
@@ -775,7 +772,6 @@ class PersonalNotebooks:
             )
         s = self.assignment.students[student]
         shared = self._shared(pairs)
-        blocks = [c for task, variant in pairs for c in self.block(task, variant, shared[task.id])]
         identity = {
             "format": FORMAT,
             "kind": "personal",
@@ -787,9 +783,7 @@ class PersonalNotebooks:
         if self.mode != "practice":
             identity["mode"] = self.mode
         metadata = {"kernelspec": dict(_KERNELSPEC), "language_info": {"name": "python"}, NOTEBOOK_KEY: identity}
-        if not title:
-            return pairs, shared, blocks, metadata
-        return pairs, shared, blocks, self._title_cell(student, chapter, pairs, blocks), metadata
+        return pairs, shared, metadata
 
     def notebook(self, student: int, chapter: int):
         """The personal notebook of student number ``student`` (0-based) for ``chapter`` (an ``nbformat`` node).
@@ -799,9 +793,10 @@ class PersonalNotebooks:
         ValueError
             If the student has no task in that chapter.
         """
-        _, _, blocks, title, metadata = self._parts(student, chapter)
+        pairs, shared, metadata = self._frame(student, chapter)
+        blocks = [c for task, variant in pairs for c in self.block(task, variant, shared[task.id])]
         setup = [] if self.mode == "test" else [_SETUP_CELL]  # a test imports nothing
-        cells = [title, *setup, *blocks]
+        cells = [self._title_cell(student, chapter, pairs, blocks), *setup, *blocks]
         return nbformat.from_dict({"nbformat": 4, "nbformat_minor": 5, "metadata": metadata, "cells": cells})
 
     def text(self, student: int, chapter: int) -> str:
@@ -809,11 +804,12 @@ class PersonalNotebooks:
         with a final line break.
 
         The task blocks are the same for every student with the variant: each is validated against the notebook
-        format and encoded once (:mod:`gyrolab.teach.formats.ipynb`), the student's title cell and metadata each
-        time — 10 000 notebooks are not deep-copied and encoded whole.  A fresh variant's block, one student's own,
+        format and encoded once (:mod:`gyrolab.teach.formats.ipynb`); so are the title cell and the metadata of each
+        chapter, with holes that take the student and the variants — 10 000 notebooks are not deep-copied and encoded
+        whole.  A fresh variant's block, one student's own,
         is dropped once written (10 000 of them are not all kept).
         """
-        pairs, shared, _, metadata = self._parts(student, chapter, title=False)
+        pairs, shared, metadata = self._frame(student, chapter)
         blocks = [self._block_text(task, variant, shared[task.id]) for task, variant in pairs]
         cells = [self._title_text(student, chapter, pairs, shared)]
         if self.mode != "test":
