@@ -76,7 +76,11 @@ sphinx:
     html_show_copyright: true
     mathjax3_config:
       loader:                    # what _static/mathjax/startup.js loads (book/_ext/gyrolab_sphinx.py, MATHJAX_PATH)
-        load: [input/tex, output/chtml, a11y/assistive-mml]
+        # [tex]/boldsymbol, which MathJax would fetch when it first meets \boldsymbol: loaded with it, so that
+        # typesetting never waits for a file (gyrolab.js typesets what is left at once before printing)
+        load: [input/tex, output/chtml, a11y/assistive-mml, "[tex]/boldsymbol"]
+      tex:
+        packages: {"[+]": [boldsymbol]}
       options:
         enableMenu: false        # MathJax's context menu speaks only English (myst-parser adds processHtmlClass here)
     nb_merge_streams: true

@@ -46,14 +46,17 @@
   // every other formula is no scroll box at all (MathJax's hidden copy for screen readers makes a box's scroll width a
   // few pixels larger than what shows: without this, axe-core counts hundreds of unreachable scroll boxes).
   const WIDE = "span.math, mjx-container[display='true']";
-  function markWideFormulas(root) {
+  function markWideFormulas(root, all, own) {
     // Reads and writes in separate passes: a write between two reads makes the browser lay the whole page out again
     // for the second read, and chapter 2's 447 shown formulas once cost 447 layouts (3 s of the page's first view).
+    // Only what the browser has laid out is read, unless ``all``: reading a box in a section it has left out for now
+    // (gyrolab.css, content-visibility) makes it lay that section out at once (chapter 2: ~1 s of its first view).
     const boxes = [];
     for (const box of (root || document).querySelectorAll(WIDE)) {
       if (box.matches("span.math mjx-container")) continue; // the span around it is the box
       const math = box.querySelector("mjx-math");
-      if (!math || !box.offsetParent) continue; // not typeset, or hidden (another variant): measured when shown
+      // not typeset, or hidden (another variant): measured when shown; not laid out yet: measured later (typesetting)
+      if (!math || !(all ? box.offsetParent : laidOut(box)) || (own && !own(box))) continue;
       boxes.push([box, math]);
     }
     boxes.forEach(([box]) => box.classList.remove("gl-fits")); // measured as a scroll box, as it is when too wide
@@ -71,6 +74,10 @@
       }
     });
   }
+  // Whether the browser has laid ``el`` out: false for a hidden variant's, and for what lies in a section left out
+  // for now (a browser that cannot say lays everything out: true).
+  const laidOut = (el) => !el.checkVisibility || el.checkVisibility({ contentVisibilityAuto: true });
+
   // The theme's buttons: the search button says «Пошук» but shows «Пошук Ctrl+K» (its name is then its text); the
   // colour-mode button's icons carry titles of their own («Світлі», «Темні») that axe-core reads as the button's text
   // beside its name «Кольори сторінки» (the icons are hidden from assistive technology and lose their titles; the
@@ -86,32 +93,85 @@
     });
   }
 
-  // MathJax typesets what the reader can see. A page's hidden variants hold most of its formulas (chapter 2: 915 of
-  // 1 359, chapter 3: 947 of 1 198), and typesetting them all kept a reader waiting seconds for nothing: a variant's
-  // formulas are typeset when it is first shown. MathJax.startup.promise keeps meaning "everything shown is typeset"
-  // (the print script and the tests wait on it): the first typesetting is MathJax's pageReady (configured here,
-  // before MathJax loads), each later one is chained on that promise, as MathJax's documentation advises.
+  // MathJax typesets what the reader can see, and first what is on the screen. A page's hidden variants hold most of
+  // its formulas (chapter 2: 1 203 of 1 698, chapter 3: 947 of 1 198): a variant's formulas are typeset when it is
+  // first shown. Of the others, the page's first view typesets those of the sections the browser has laid out
+  // (gyrolab.css, content-visibility: chapter 2, 29 of its 495), which took it 3,1-3,7 s to be ready when it typeset
+  // all 495 and 1,3-1,5 s now; then, while the browser is idle, the rest a section at a time (queue, below), the
+  // section the reader comes to first, a variant the reader chooses before that. Each section is measured once typeset
+  // (markWideFormulas, shadeScrollBoxes). MathJax.startup.promise keeps meaning "everything shown is typeset" (the
+  // print script and the tests wait on it): MathJax's pageReady (configured here, before MathJax loads) typesets the
+  // first view and chains the rest on that promise, as MathJax's documentation advises for every later typesetting.
   const HIDDEN = "div.gl-switch div.gl-variant:not(.gl-variant-shown)";
+  const SECTIONS = "article.bd-article section section"; // the sections the browser lays out as the reader comes near
   const shownMath = (root) => Array.from(root.querySelectorAll(".math")).filter((m) => !m.closest(HIDDEN));
+  const untypeset = (math) => !math.querySelector("mjx-container");
+  let typesetting = false; // MathJax's pageReady has begun
   function typesetWhatShows() {
     const config = window.MathJax;
     if (!config || typeof config !== "object" || config.startup && config.startup.pageReady) return;
     config.startup = Object.assign({}, config.startup, {
-      pageReady: () => MathJax.typesetPromise(shownMath(document)),
+      pageReady: () => {
+        typesetting = true;
+        const first = MathJax.typesetPromise(shownMath(document).filter(laidOut)).then(() => {
+          performance.mark("gyrolab: first view typeset");
+        });
+        typesetLater(Array.from(document.querySelectorAll(SECTIONS)), false, first);
+        return first;
+      },
     });
   }
   typesetWhatShows();
 
-  function typesetShown(root) {
+  // The roots (sections, switches) whose shown formulas wait to be typeset and measured, the reader's first; one
+  // root's at a time, then the browser's other work. ``drained``: the promise that the queue is empty, while it is not.
+  const queue = [];
+  let drained = null;
+  const whenIdle = window.requestIdleCallback
+    ? (f) => window.requestIdleCallback(f, { timeout: 200 })
+    : (f) => setTimeout(f, 0);
+  function typesetLater(roots, first, after) { // (after: what the queue waits for, MathJax.startup.promise unless given)
     const mj = window.MathJax;
-    // MathJax not started yet: its pageReady takes what shows by then
-    if (!mj || !mj.startup || !mj.startup.promise || !mj.typesetPromise) return Promise.resolve();
-    // (what is still TeX when its turn comes: a variant shown before, or at the page's start, is not typeset again)
-    mj.startup.promise = mj.startup.promise.then(() => {
-      const pending = shownMath(root).filter((m) => !m.querySelector("mjx-container"));
-      return pending.length ? mj.typesetPromise(pending) : undefined;
+    if (!mj || !mj.startup || !mj.startup.promise) return Promise.resolve(); // no MathJax: nothing to typeset
+    for (const root of roots) {
+      const k = queue.indexOf(root);
+      if (k >= 0) queue.splice(k, 1);
+    }
+    if (first) queue.unshift(...roots);
+    else queue.push(...roots);
+    if (!drained) {
+      drained = (after || mj.startup.promise).then(drain);
+      mj.startup.promise = drained;
+    }
+    return drained;
+  }
+  function drain() {
+    return new Promise((done, failed) => {
+      const next = () => {
+        const root = queue.shift();
+        if (!root) {
+          drained = null;
+          done();
+          return;
+        }
+        // a section's own formulas (those of a section inside it are that section's), a switch's all
+        const own = (m) => !root.matches(SECTIONS) || m.closest(SECTIONS) === root;
+        const pending = shownMath(root).filter((m) => own(m) && untypeset(m));
+        (pending.length ? MathJax.typesetPromise(pending) : Promise.resolve()).then(() => {
+          markWideFormulas(root, true, own);
+          shadeScrollBoxes(root, true, own);
+          whenIdle(next);
+        }, failed);
+      };
+      next();
     });
-    return mj.startup.promise;
+  }
+  // Printing cannot wait: what is still TeX is typeset at once (MathJax.typeset: the TeX extensions the book uses
+  // are loaded with MathJax, _config.yml, so that nothing is fetched meanwhile).
+  function typesetBeforePrinting() {
+    const pending = shownMath(document).filter(untypeset);
+    if (pending.length && window.MathJax && MathJax.typeset) MathJax.typeset(pending);
+    markWideFormulas(document, true);
   }
 
   function variantsOf(select) {
@@ -126,8 +186,8 @@
     variantsOf(select).forEach((el, i) => el.classList.toggle("gl-variant-shown", i === index));
     const current = control.querySelector(".gl-switch-current b");
     if (current) current.textContent = select.options[index].text;
-    const root = select.closest(".gl-switch");
-    typesetShown(root).then(() => markWideFormulas(root));
+    // (before MathJax's pageReady, it takes what shows by then)
+    if (typesetting) typesetLater([select.closest(".gl-switch")], true);
   }
 
   // The reader's variant follows the reader. Switches over the same set of variants (data-set: the same variants
@@ -240,12 +300,15 @@
   // output's): the box shows a shadow at the edge where more of it lies, and the table's caption stands above the box,
   // staying put while the table scrolls (the caption itself stays in the table for screen readers, unseen).
   const SCROLL_BOXES = "div.pst-scrollable-table-container, div.output.text_html";
-  function shadeScrollBoxes() {
-    for (const box of document.querySelectorAll(SCROLL_BOXES)) {
-      if (!box.querySelector("table") || !box.offsetParent) continue;
-      const wide = box.scrollWidth > box.clientWidth + 1;
-      box.classList.toggle("gl-scrolls", wide);
-      if (!wide) continue;
+  function shadeScrollBoxes(root, all, own) {
+    // (what is read, before what is written: as markWideFormulas, and only what is laid out unless ``all``)
+    const boxes = Array.from((root || document).querySelectorAll(SCROLL_BOXES)).filter(
+      (box) => box.querySelector("table") && (all ? box.offsetParent : laidOut(box)) && (!own || own(box))
+    );
+    const wide = boxes.map((box) => box.scrollWidth > box.clientWidth + 1);
+    boxes.forEach((box, k) => {
+      box.classList.toggle("gl-scrolls", wide[k]);
+      if (!wide[k]) return;
       const shade = () => {
         box.classList.toggle("gl-more-left", box.scrollLeft > 1);
         box.classList.toggle("gl-more-right", box.scrollLeft + box.clientWidth < box.scrollWidth - 1);
@@ -264,7 +327,7 @@
         }
       }
       shade();
-    }
+    });
   }
 
   // Every figure opens full size on a tap (or a click): the picture at its own pixels in a dialog that scrolls both
@@ -342,7 +405,7 @@
     }
     window.scrollBy(0, node.getBoundingClientRect().top - TOP_LINE + (Number(place.past) || 0));
   }
-  function placeKeeping() {
+  function placeKeeping(firstView) {
     if (!("scrollRestoration" in history)) return;
     history.scrollRestoration = "manual";
     let saving = null;
@@ -360,14 +423,14 @@
     for (const type of ["wheel", "keydown", "touchstart", "pointerdown"])
       window.addEventListener(type, () => { moved = true; }, { once: true, passive: true });
     // held there while what is above changes its height (the formulas set and measured, the figures loaded, the
-    // sections near the window laid out): every frame for 2 s once MathJax is done, unless the reader moves
+    // sections near the window laid out): every frame for 2 s once the first view is typeset, unless the reader
+    // moves (the sections typeset later are not laid out: their heights hold until the reader comes near)
     const hold = (until) => {
       if (moved || performance.now() > until) return;
       goBackTo(place);
       requestAnimationFrame(() => hold(until));
     };
-    const typeset = window.MathJax && MathJax.startup && MathJax.startup.promise;
-    (typeset || Promise.resolve()).then(() => hold(performance.now() + 2000));
+    (firstView || Promise.resolve()).then(() => hold(performance.now() + 2000));
   }
 
   function start() {
@@ -375,22 +438,35 @@
     labelThemeButtons();
     for (const button of document.querySelectorAll(".theme-switch-button"))
       new MutationObserver(labelThemeButtons).observe(button, { childList: true, subtree: true });
-    const typeset = window.MathJax && MathJax.startup && MathJax.startup.promise;
-    if (typeset) typeset.then(() => markWideFormulas());
+    // the first view measured once it is typeset; the rest as MathJax reaches it (drain), again after a resize;
+    // whoever waits for MathJax from now on (MathJax.startup.promise) waits for the rest too
+    const firstView = window.MathJax && MathJax.startup && MathJax.startup.promise;
+    if (firstView) {
+      firstView.then(() => { markWideFormulas(); shadeScrollBoxes(); });
+      MathJax.startup.promise = firstView.then(() => drained);
+    }
     let resized = null;
     window.addEventListener("resize", () => {
       clearTimeout(resized);
-      resized = setTimeout(() => markWideFormulas(), 200);
+      resized = setTimeout(() => {
+        markWideFormulas();
+        shadeScrollBoxes();
+        if (typesetting) typesetLater(Array.from(document.querySelectorAll(SECTIONS)), false);
+      }, 200);
     });
+    // the section the reader comes to is the next one typeset, if MathJax has not reached it yet
+    document.addEventListener("contentvisibilityautostatechange", (e) => {
+      if (!e.skipped && queue.includes(e.target)) typesetLater([e.target], true);
+    }, true);
+    window.addEventListener("beforeprint", typesetBeforePrinting);
     startSwitches();
     linksToTheTop();
     enlargeableFigures();
     shadeScrollBoxes();
-    window.addEventListener("resize", () => setTimeout(shadeScrollBoxes, 250));
     document.addEventListener("change", (e) => {
       if (e.target.matches && e.target.matches("select")) setTimeout(shadeScrollBoxes, 0); // another variant shown
     });
-    placeKeeping(); // last: the place is a path of children, through the links and boxes added above
+    placeKeeping(firstView); // last: the place is a path of children, through the links and boxes added above
   }
 
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);

@@ -46,6 +46,14 @@ def untypeset(target) -> None:
     )
 
 
+def strictly_replaced(text: str, old: str, new: str) -> str:
+    """``text`` with ``old`` replaced by ``new`` -- a planted defect: an error if ``old`` is not there (the code it
+    plants into has changed, and the planted check would pass for nothing)."""
+    if old not in text:
+        raise AssertionError(f"nothing to plant into: {old!r} is not in the script")
+    return text.replace(old, new)
+
+
 def typeset(page) -> None:
     """Wait until MathJax has typeset the loaded ``page`` (at once where the page has no MathJax)."""
     page.evaluate("() => window.MathJax && MathJax.startup ? MathJax.startup.promise : null")
@@ -371,6 +379,11 @@ def dead_weight(html_text: str) -> list[str]:
     return [marker for marker in DEAD_WEIGHT if marker in html_text]
 
 
+#: The mark book/_static/gyrolab.js sets on the page's clock when the formulas of its first view are typeset (those
+#: of the sections the browser has laid out; the rest follow, a section at a time, before MathJax.startup.promise).
+FIRST_VIEW_MARK = "gyrolab: first view typeset"
+
+
 def page_weight(page, url: str, timeout_ms: int = 60000) -> dict:
     """What loading ``url`` in ``page`` transfers, until the load event, MathJax's typesetting and a quiet network:
     the page's own HTML bytes, all bytes (every response body, the HTML included), the number of responses and the
@@ -389,10 +402,12 @@ def page_weight(page, url: str, timeout_ms: int = 60000) -> dict:
     page.on("response", done)
     page.goto(url, wait_until="load", timeout=timeout_ms)
     typeset(page)
-    # when the reader has the page ready (its clock: since the navigation began), and how many formulas it typeset
+    # when the reader has the page ready (its clock: since the navigation began), and how many formulas it typeset;
+    # when its first view was (what the browser had laid out: book/_static/gyrolab.js, FIRST_VIEW_MARK)
     ready = page.evaluate(
         "() => [performance.now(), document.querySelectorAll('mjx-container').length,"
-        " document.querySelectorAll('.math').length]"
+        " document.querySelectorAll('.math').length,"
+        f" (performance.getEntriesByName('{FIRST_VIEW_MARK}')[0] || {{startTime: null}}).startTime]"
     )
     page.wait_for_load_state("networkidle", timeout=timeout_ms)
     page.remove_listener("response", done)
@@ -405,6 +420,7 @@ def page_weight(page, url: str, timeout_ms: int = 60000) -> dict:
         "responses": len(sizes),
         "urls": sorted(sizes),
         "ready_s": ready[0] / 1000,
+        "first_view_s": None if ready[3] is None else ready[3] / 1000,
         "typeset": ready[1],
         "formulas": ready[2],
     }

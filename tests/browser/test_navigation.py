@@ -7,7 +7,7 @@ Each check also runs on a fixture page with the defect planted, where it must re
 from __future__ import annotations
 
 import pytest
-from pagecheck import typeset, untypeset
+from pagecheck import strictly_replaced, typeset, untypeset
 from test_built_book import ROOT, serve_pages
 from test_phone import _open as open_page
 
@@ -173,7 +173,7 @@ def _reloaded_place(browser_context, url: str, planted: bool) -> tuple[str, bool
     """The block at the top of chapter 2 scrolled to 60 % of its height, and whether it is on the screen after a
     reload."""
     # planted: the script without its keeping of the place
-    rewrite = (lambda js: js.replace("placeKeeping(); //", "//")) if planted else None
+    rewrite = (lambda js: strictly_replaced(js, "placeKeeping(firstView); //", "//")) if planted else None
     page = open_page(browser_context, url, script_rewrite=rewrite, formulas=True)
     try:
         for _ in range(2):  # the sections passed are laid out on the way, and the page's height changes with them

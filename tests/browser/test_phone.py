@@ -13,7 +13,7 @@ import re
 import urllib.request
 
 import pytest
-from pagecheck import typeset, untypeset
+from pagecheck import strictly_replaced, typeset, untypeset
 
 #: The pages with animations, and how many players each has.
 ANIMATED = {"book/chapter2": 2, "book/chapter4": 3}
@@ -117,7 +117,9 @@ def test_a_figure_opens_full_size_on_a_tap(phone, book_url):
     finally:
         page.close()
     planted = _open(  # planted: the script no longer makes figures open
-        phone, f"{book_url}/book/chapter2.html", script_rewrite=lambda js: js.replace("enlargeableFigures();", "")
+        phone,
+        f"{book_url}/book/chapter2.html",
+        script_rewrite=lambda js: strictly_replaced(js, "enlargeableFigures();", ""),
     )
     try:
         assert _tap_first_figure(planted)[1] is None
@@ -149,7 +151,9 @@ def test_a_wide_table_shows_it_continues_and_keeps_its_caption(phone, book_url):
     planted = _open(
         phone,
         f"{book_url}/book/chapter2.html",
-        script_rewrite=lambda js: js.replace("shadeScrollBoxes();", ""),
+        script_rewrite=lambda js: strictly_replaced(
+            js, "function shadeScrollBoxes(root, all, own) {", "function shadeScrollBoxes(root, all, own) { return;"
+        ),
         formulas=True,
     )
     try:

@@ -11,7 +11,7 @@ import pathlib
 import re
 
 import pytest
-from pagecheck import dead_weight, lay_out_all, typeset
+from pagecheck import FIRST_VIEW_MARK, HIDDEN_VARIANT, dead_weight, lay_out_all, typeset
 
 from gyrolab.present.booktoc import toc_pages
 
@@ -101,12 +101,14 @@ def test_what_each_page_transfers(visits):
         assert weight["total"] <= TRANSFER_CEILING, (name, weight["total"])
         row = f"| {name} | {weight['html']:,} | {weight['total']:,} | {weight['responses']} |".replace(",", " ")
         ready = f"{weight['ready_s']:.1f}".replace(".", ",")
+        first = "–" if weight["first_view_s"] is None else f"{weight['first_view_s']:.1f}".replace(".", ",")
         typeset = f"{weight['typeset']:,} of {weight['formulas']:,}".replace(",", " ")
-        rows.append(f"{row} {ready} | {typeset} |")
+        rows.append(f"{row} {first} | {ready} | {typeset} |")
     OUTPUT.mkdir(parents=True, exist_ok=True)
     (OUTPUT / "weight.md").write_text(
-        "| page | HTML, bytes | transferred, bytes | responses | MathJax done, s | formulas typeset |\n"
-        "|---|---:|---:|---:|---:|---:|\n" + "\n".join(rows) + "\n",
+        "| page | HTML, bytes | transferred, bytes | responses | first view typeset, s | MathJax done, s"
+        " | formulas typeset |\n"
+        "|---|---:|---:|---:|---:|---:|---:|\n" + "\n".join(rows) + "\n",
         encoding="utf-8",
     )
 
@@ -131,23 +133,119 @@ def test_the_players_code_is_shipped_once_a_page(built):
     assert (built / "_static" / "gyrolab-player.js").read_text(encoding="utf-8") == shared_player()
 
 
+#: Of a page's shown formulas (not in a hidden variant): how many, how many MathJax has not typeset yet, how many of
+#: those lie where the browser has laid the page out (what the reader sees, or is near), and how many typeset
+#: formulas are not measured yet (neither marked as fitting nor made a stop of the tab order: book/_static/gyrolab.js).
+TYPESET_STATE_JS = """() => {
+  const shown = [...document.querySelectorAll('.math')].filter(m => !m.closest('%s'));
+  const waiting = shown.filter(m => !m.querySelector('mjx-container'));
+  const boxes = [...document.querySelectorAll("span.math, mjx-container[display='true']")].filter(b =>
+      !b.matches('span.math mjx-container') && b.querySelector('mjx-math') && !b.closest('%s'));
+  return {shown: shown.length, waiting: waiting.length,
+          waiting_in_view: waiting.filter(m => m.checkVisibility({contentVisibilityAuto: true})).length,
+          unmeasured: boxes.filter(b => !b.classList.contains('gl-fits') && b.getAttribute('role') !== 'group').length};
+}""" % (HIDDEN_VARIANT, HIDDEN_VARIANT)
+
+#: Waits (on the page's own clock, every frame) for the mark of the first view's formulas typeset.
+FIRST_VIEW_JS = f"() => performance.getEntriesByName('{FIRST_VIEW_MARK}').length > 0"
+
+
+def _first_view(page, url: str) -> dict:
+    """Open ``url`` and return its :data:`TYPESET_STATE_JS` as soon as its first view is typeset."""
+    page.goto(url, wait_until="commit")
+    page.wait_for_function(FIRST_VIEW_JS, polling="raf", timeout=60000)
+    return page.evaluate(TYPESET_STATE_JS)
+
+
 @pytest.mark.parametrize("page_name", ["book/chapter2.html", "book/chapter3.html", "book/chapter4.html"])
 def test_a_pages_first_view_is_laid_out_a_few_times_not_once_a_formula(chromium, book_url, page_name):
     """gyrolab.js measures which formulas are wider than their place: every read before any write, so the page is
     laid out a few times, not once for each of its typeset formulas (chapter 2: 452 layouts before, 447 formulas;
-    Chromium's own count, Performance.getMetrics)."""
+    Chromium's own count, Performance.getMetrics): 26-53 by the first view's mark here, of which 22-39 before
+    MathJax begins (the page's own loading). The sections typeset later are measured one at a time."""
     context = chromium.new_context(viewport={"width": 1366, "height": 768})
     try:
         page = context.new_page()
         cdp = context.new_cdp_session(page)
         cdp.send("Performance.enable")
-        page.goto(f"{book_url}/{page_name}", wait_until="load")
-        typeset(page)
-        formulas = page.evaluate("document.querySelectorAll('mjx-container').length")
+        state = _first_view(page, f"{book_url}/{page_name}")
         layouts = {m["name"]: m["value"] for m in cdp.send("Performance.getMetrics")["metrics"]}["LayoutCount"]
-        assert formulas > 200 and layouts < 100, (formulas, layouts)
+        assert state["shown"] - state["waiting"] > 20 and layouts < 100, (state, layouts)
     finally:
         context.close()
+
+
+def test_the_first_view_is_typeset_first_and_the_rest_before_mathjax_is_done(browser_context, book_url):
+    """Issue 28, item 5 (chapter 2 ready in ≤ 3 s): the page was ready when MathJax had typeset all 495 formulas it
+    shows, 3,1-3,7 s here; the first view typesets those of the sections the browser has laid out, and the rest
+    follow a section at a time. MathJax.startup.promise still means that every shown formula is typeset and measured
+    (the print script and the tests wait on it). Planted: typesetting every shown formula at once leaves none waiting
+    at the mark (and measured all at once, the sections left out are laid out: the test above)."""
+    page = browser_context.new_page()
+    try:
+        first = _first_view(page, f"{book_url}/book/chapter2.html")
+        assert first["waiting_in_view"] == 0 and first["unmeasured"] == 0, first
+        assert first["waiting"] > first["shown"] // 2, first  # most of the page waits (447 of 495 at 1366×768)
+        typeset(page)
+        assert page.evaluate(TYPESET_STATE_JS) == dict(first, waiting=0, waiting_in_view=0), first
+    finally:
+        page.close()
+
+
+def test_the_section_the_reader_comes_to_is_typeset_next(browser_context, book_url):
+    """A reader who goes straight to the last quarter of chapter 2 does not wait for the sections between: a section the
+    browser lays out (contentvisibilityautostatechange) goes to the front of the queue. Planted: in page order, the
+    formulas above are all typeset before those at the end."""
+    page = browser_context.new_page()
+    try:
+        _first_view(page, f"{book_url}/book/chapter2.html")
+        page.evaluate("() => window.scrollTo(0, document.documentElement.scrollHeight * 0.75)")
+        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        # the shown formulas where the browser has now laid the page out (typeset already, or not yet), marked
+        near = page.evaluate(
+            """() => {
+              const near = [...document.querySelectorAll('.math')].filter(m => !m.closest('%s')
+                  && m.checkVisibility({contentVisibilityAuto: true}));
+              near.forEach(m => m.setAttribute('data-test-near', ''));
+              return near.length;
+            }"""
+            % HIDDEN_VARIANT
+        )
+        assert near > 0 and page.evaluate("scrollY") > 10000, near
+        page.wait_for_function(
+            "() => [...document.querySelectorAll('[data-test-near]')].every(m => m.querySelector('mjx-container'))",
+            polling="raf",
+        )
+        # how many shown formulas above them still wait
+        above = page.evaluate(
+            """() => {
+              const first = document.querySelector('[data-test-near]');
+              return [...document.querySelectorAll('.math')].filter(m => !m.closest('%s')
+                  && !m.querySelector('mjx-container')
+                  && (m.compareDocumentPosition(first) & Node.DOCUMENT_POSITION_FOLLOWING)).length;
+            }"""
+            % HIDDEN_VARIANT
+        )
+        assert above > 0, (near, above)  # in page order, none would (31 of them here)
+        typeset(page)
+        assert page.evaluate(TYPESET_STATE_JS)["waiting"] == 0
+    finally:
+        page.close()
+
+
+def test_printing_typesets_what_is_still_tex_at_once(browser_context, book_url):
+    """The browser prints right after the page's beforeprint, which cannot wait: what the queue has not reached is
+    typeset and measured in the event's handler (MathJax.typeset; no TeX extension is fetched meanwhile). Planted:
+    without the handler, the sections not laid out would print their TeX."""
+    page = browser_context.new_page()
+    try:
+        _first_view(page, f"{book_url}/book/chapter2.html")
+        state = page.evaluate(
+            "() => { window.dispatchEvent(new Event('beforeprint')); return (" + TYPESET_STATE_JS + ")(); }"
+        )
+        assert state["waiting"] == 0 and state["unmeasured"] == 0 and state["shown"] > 400, state
+    finally:
+        page.close()
 
 
 #: Of a page's sections (h2 and below), how many the browser laid out, and how many it left out for now: a section's
