@@ -96,9 +96,10 @@
   // MathJax typesets what the reader can see, and first what is on the screen. A page's hidden variants hold most of
   // its formulas (chapter 2: 1 203 of 1 698, chapter 3: 947 of 1 198): a variant's formulas are typeset when it is
   // first shown. Of the others, the page's first view typesets those of the sections the browser has laid out
-  // (gyrolab.css, content-visibility: chapter 2, 29 of its 495), which took it 3,1-3,7 s to be ready when it typeset
-  // all 495 and 1,3-1,5 s now; then, while the browser is idle, the rest a section at a time (queue, below), the
-  // section the reader comes to first, a variant the reader chooses before that. Each section is measured once typeset
+  // (gyrolab.css, content-visibility: chapter 2 at 1366×768, 48 of its 495): its `load` came 2,1-2,8 s after the
+  // navigation began when all 495 were typeset first, and 0,85-1,02 s now (README, Tests); then the rest, a few at a time
+  // (queue, below), the section the reader comes to first, a variant the reader chooses before that, and at once before
+  // printing (typesetBeforePrinting). Each section is measured once typeset
   // (markWideFormulas, shadeScrollBoxes). MathJax.startup.promise keeps meaning "everything shown is typeset" (the
   // print script and the tests wait on it): MathJax's pageReady (configured here, before MathJax loads) typesets the
   // first view and chains the rest on that promise, as MathJax's documentation advises for every later typesetting.
@@ -123,13 +124,13 @@
   }
   typesetWhatShows();
 
-  // The roots (sections, switches) whose shown formulas wait to be typeset and measured, the reader's first; one
-  // root's at a time, then the browser's other work. ``drained``: the promise that the queue is empty, while it is not.
+  // The roots (sections, switches) whose shown formulas wait to be typeset and measured, the reader's first; at most
+  // SLICE formulas at a time, then the browser's other work (the reader's input, a frame) before the next task. Not
+  // in the browser's idle periods (requestIdleCallback): a busy machine has few, and chapter 2's rest then took 11,7 s
+  // in CI instead of 6,1 s for all at once. ``drained``: the promise that the queue is empty, while it is not.
   const queue = [];
+  const SLICE = 24;
   let drained = null;
-  const whenIdle = window.requestIdleCallback
-    ? (f) => window.requestIdleCallback(f, { timeout: 200 })
-    : (f) => setTimeout(f, 0);
   function typesetLater(roots, first, after) { // (after: what the queue waits for, MathJax.startup.promise unless given)
     const mj = window.MathJax;
     if (!mj || !mj.startup || !mj.startup.promise) return Promise.resolve(); // no MathJax: nothing to typeset
@@ -157,10 +158,14 @@
         // a section's own formulas (those of a section inside it are that section's), a switch's all
         const own = (m) => !root.matches(SECTIONS) || m.closest(SECTIONS) === root;
         const pending = shownMath(root).filter((m) => own(m) && untypeset(m));
-        (pending.length ? MathJax.typesetPromise(pending) : Promise.resolve()).then(() => {
-          markWideFormulas(root, true, own);
-          shadeScrollBoxes(root, true, own);
-          whenIdle(next);
+        if (pending.length > SLICE) queue.unshift(root); // the rest of it next
+        const slice = pending.slice(0, SLICE);
+        (slice.length ? MathJax.typesetPromise(slice) : Promise.resolve()).then(() => {
+          if (pending.length <= SLICE) {
+            markWideFormulas(root, true, own);
+            shadeScrollBoxes(root, true, own);
+          }
+          setTimeout(next, 0);
         }, failed);
       };
       next();
