@@ -97,10 +97,10 @@
   // its formulas (chapter 2: 1 203 of 1 698, chapter 3: 947 of 1 198): a variant's formulas are typeset when it is
   // first shown. Of the others, the page's first view typesets those of the sections the browser has laid out
   // (gyrolab.css, content-visibility: chapter 2 at 1366×768, 48 of its 495): its `load` came 2,1-2,8 s after the
-  // navigation began when all 495 were typeset first, and 0,85-1,02 s now (README, Tests); then the rest, a few at a time
-  // (queue, below), the section the reader comes to first, a variant the reader chooses before that, and at once before
-  // printing (typesetBeforePrinting). Each section is measured once typeset
-  // (markWideFormulas, shadeScrollBoxes). MathJax.startup.promise keeps meaning "everything shown is typeset" (the
+  // navigation began when all 495 were typeset first, and 0,85-1,02 s now (README, Tests); then the rest, a few at a
+  // time (queue, below), the section the reader comes to first, a variant the reader chooses before that, and at once
+  // before printing (typesetBeforePrinting). Each section is measured once typeset (markWideFormulas,
+  // shadeScrollBoxes). MathJax.startup.promise keeps meaning "everything shown is typeset" (the
   // print script and the tests wait on it): MathJax's pageReady (configured here, before MathJax loads) typesets the
   // first view and chains the rest on that promise, as MathJax's documentation advises for every later typesetting.
   const HIDDEN = "div.gl-switch div.gl-variant:not(.gl-variant-shown)";
@@ -131,7 +131,8 @@
   const queue = [];
   const SLICE = 24;
   let drained = null;
-  function typesetLater(roots, first, after) { // (after: what the queue waits for, MathJax.startup.promise unless given)
+  // (after: what the queue waits for, MathJax.startup.promise unless given)
+  function typesetLater(roots, first, after) {
     const mj = window.MathJax;
     if (!mj || !mj.startup || !mj.startup.promise) return Promise.resolve(); // no MathJax: nothing to typeset
     for (const root of roots) {
@@ -410,7 +411,7 @@
     }
     window.scrollBy(0, node.getBoundingClientRect().top - TOP_LINE + (Number(place.past) || 0));
   }
-  function placeKeeping(firstView) {
+  function placeKeeping(typeset) {
     if (!("scrollRestoration" in history)) return;
     history.scrollRestoration = "manual";
     let saving = null;
@@ -428,14 +429,18 @@
     for (const type of ["wheel", "keydown", "touchstart", "pointerdown"])
       window.addEventListener(type, () => { moved = true; }, { once: true, passive: true });
     // held there while what is above changes its height (the formulas set and measured, the figures loaded, the
-    // sections near the window laid out): every frame for 2 s once the first view is typeset, unless the reader
-    // moves (the sections typeset later are not laid out: their heights hold until the reader comes near)
-    const hold = (until) => {
+    // sections near the window laid out): every frame from now until 2 s after MathJax is done (everything shown
+    // typeset and measured, which on a busy machine comes seconds after the first view), 30 s at most, unless the
+    // reader moves
+    const begun = performance.now();
+    let until = begun + 30000;
+    const hold = () => {
       if (moved || performance.now() > until) return;
       goBackTo(place);
-      requestAnimationFrame(() => hold(until));
+      requestAnimationFrame(hold);
     };
-    (firstView || Promise.resolve()).then(() => hold(performance.now() + 2000));
+    requestAnimationFrame(hold);
+    (typeset || Promise.resolve()).then(() => { until = Math.min(until, performance.now() + 2000); });
   }
 
   function start() {
@@ -471,7 +476,8 @@
     document.addEventListener("change", (e) => {
       if (e.target.matches && e.target.matches("select")) setTimeout(shadeScrollBoxes, 0); // another variant shown
     });
-    placeKeeping(firstView); // last: the place is a path of children, through the links and boxes added above
+    // last: the place is a path of children, through the links and boxes added above; held until MathJax is done
+    placeKeeping(window.MathJax && MathJax.startup && MathJax.startup.promise);
   }
 
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start);

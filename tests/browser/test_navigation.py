@@ -173,7 +173,15 @@ def _reloaded_place(browser_context, url: str, planted: bool) -> tuple[str, bool
     """The block at the top of chapter 2 scrolled to 60 % of its height, and whether it is on the screen after a
     reload."""
     # planted: the script without its keeping of the place
-    rewrite = (lambda js: strictly_replaced(js, "placeKeeping(firstView); //", "//")) if planted else None
+    rewrite = (
+        (
+            lambda js: strictly_replaced(
+                js, "placeKeeping(window.MathJax && MathJax.startup && MathJax.startup.promise);", ""
+            )
+        )
+        if planted
+        else None
+    )
     page = open_page(browser_context, url, script_rewrite=rewrite, formulas=True)
     try:
         for _ in range(2):  # the sections passed are laid out on the way, and the page's height changes with them
