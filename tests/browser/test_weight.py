@@ -193,40 +193,37 @@ def test_the_first_view_is_typeset_first_and_the_rest_before_mathjax_is_done(bro
 
 
 def test_the_section_the_reader_comes_to_is_typeset_next(browser_context, book_url):
-    """A reader who goes straight to the last quarter of chapter 2 does not wait for the sections between: a section the
-    browser lays out (contentvisibilityautostatechange) goes to the front of the queue. Planted: in page order, the
-    formulas above are all typeset before those at the end."""
+    """A reader who goes straight to a formula four fifths down chapter 2 does not wait for the sections between: the
+    section the browser lays out there (contentvisibilityautostatechange) goes to the front of the queue. Planted: in
+    page order, every formula above it is typeset before it."""
     page = browser_context.new_page()
     try:
         _first_view(page, f"{book_url}/book/chapter2.html")
-        page.evaluate("() => window.scrollTo(0, document.documentElement.scrollHeight * 0.75)")
-        page.evaluate("() => new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-        # the shown formulas where the browser has now laid the page out (typeset already, or not yet), marked
-        near = page.evaluate(
+        # the shown formula four fifths of the way down, scrolled to (the browser keeps it in the window while the
+        # sections around it are laid out: scroll anchoring)
+        typeset_already = page.evaluate(
             """() => {
-              const near = [...document.querySelectorAll('.math')].filter(m => !m.closest('%s')
-                  && m.checkVisibility({contentVisibilityAuto: true}));
-              near.forEach(m => m.setAttribute('data-test-near', ''));
-              return near.length;
+              const shown = [...document.querySelectorAll('.math')].filter(m => !m.closest('%s'));
+              const target = shown[Math.floor(shown.length * 0.8)];
+              target.setAttribute('data-test-target', '');
+              target.scrollIntoView({block: 'center'});
+              return !!target.querySelector('mjx-container');
             }"""
             % HIDDEN_VARIANT
         )
-        assert near > 0 and page.evaluate("scrollY") > 10000, near
-        page.wait_for_function(
-            "() => [...document.querySelectorAll('[data-test-near]')].every(m => m.querySelector('mjx-container'))",
-            polling="raf",
-        )
-        # how many shown formulas above them still wait
+        assert not typeset_already
+        page.wait_for_function("() => document.querySelector('[data-test-target] mjx-container')", polling="raf")
+        # how many shown formulas above it still wait
         above = page.evaluate(
             """() => {
-              const first = document.querySelector('[data-test-near]');
+              const target = document.querySelector('[data-test-target]');
               return [...document.querySelectorAll('.math')].filter(m => !m.closest('%s')
                   && !m.querySelector('mjx-container')
-                  && (m.compareDocumentPosition(first) & Node.DOCUMENT_POSITION_FOLLOWING)).length;
+                  && (m.compareDocumentPosition(target) & Node.DOCUMENT_POSITION_FOLLOWING)).length;
             }"""
             % HIDDEN_VARIANT
         )
-        assert above > 0, (near, above)  # in page order, none would (31 of them here)
+        assert above > 100, above  # in page order, none would (328-334 here, under load too)
         typeset(page)
         assert page.evaluate(TYPESET_STATE_JS)["waiting"] == 0
     finally:
