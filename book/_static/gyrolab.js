@@ -161,11 +161,12 @@
         const pending = shownMath(root).filter((m) => own(m) && untypeset(m));
         if (pending.length > SLICE) queue.unshift(root); // the rest of it next
         const slice = pending.slice(0, SLICE);
+        const sliced = new Set(slice);
         (slice.length ? MathJax.typesetPromise(slice) : Promise.resolve()).then(() => {
-          if (pending.length <= SLICE) {
-            markWideFormulas(root, true, own);
-            shadeScrollBoxes(root, true, own);
-          }
+          // what is typeset is measured at once (a switch's, or a resize's, all of the root's own); its tables once
+          // all their formulas are
+          markWideFormulas(root, true, slice.length ? (box) => sliced.has(box.closest(".math")) : own);
+          if (pending.length <= SLICE) shadeScrollBoxes(root, true, own);
           setTimeout(next, 0);
         }, failed);
       };

@@ -134,8 +134,9 @@ def test_the_players_code_is_shipped_once_a_page(built):
 
 
 #: Of a page's shown formulas (not in a hidden variant): how many, how many MathJax has not typeset yet, how many of
-#: those lie where the browser has laid the page out (what the reader sees, or is near), and how many typeset
-#: formulas are not measured yet (neither marked as fitting nor made a stop of the tab order: book/_static/gyrolab.js).
+#: those lie where the browser has laid the page out (what the reader sees, or is near), whether its first ten are
+#: typeset, and how many typeset formulas are not measured yet (neither marked as fitting nor made a stop of the tab
+#: order: book/_static/gyrolab.js).
 TYPESET_STATE_JS = """() => {
   const shown = [...document.querySelectorAll('.math')].filter(m => !m.closest('%s'));
   const waiting = shown.filter(m => !m.querySelector('mjx-container'));
@@ -143,6 +144,7 @@ TYPESET_STATE_JS = """() => {
       !b.matches('span.math mjx-container') && b.querySelector('mjx-math') && !b.closest('%s'));
   return {shown: shown.length, waiting: waiting.length,
           waiting_in_view: waiting.filter(m => m.checkVisibility({contentVisibilityAuto: true})).length,
+          top_typeset: shown.slice(0, 10).every(m => m.querySelector('mjx-container')),
           unmeasured: boxes.filter(b => !b.classList.contains('gl-fits') && b.getAttribute('role') !== 'group').length};
 }""" % (HIDDEN_VARIANT, HIDDEN_VARIANT)
 
@@ -184,8 +186,10 @@ def test_the_first_view_is_typeset_first_and_the_rest_before_mathjax_is_done(bro
     page = browser_context.new_page()
     try:
         first = _first_view(page, f"{book_url}/book/chapter2.html")
-        assert first["waiting_in_view"] == 0 and first["unmeasured"] == 0, first
-        assert first["waiting"] > first["shown"] // 2, first  # most of the page waits (447 of 495 at 1366×768)
+        # the page's first formulas, at its top, are typeset and measured, and so is every formula typeset by now;
+        # most of the page waits (447 of 495 at 1366×768)
+        assert first["top_typeset"] and first["unmeasured"] == 0, first
+        assert first["waiting"] > first["shown"] // 2, first
         typeset(page)
         assert page.evaluate(TYPESET_STATE_JS) == dict(first, waiting=0, waiting_in_view=0), first
     finally:

@@ -510,7 +510,10 @@ def test_a_group_works_on_the_hub_and_is_graded(hub):
                 page.locator(".jp-DirListing-item", has_text="chapter1.ipynb").dblclick()
                 page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=60000)
                 variant = variant_name(find_task("1.1"), student["variants"]["1.1"])
-                page.locator(".jp-Notebook .jp-Cell").first.locator(".jp-RenderedMarkdown").wait_for(timeout=60000)
+                # (JupyterLab attaches the rendered Markdown before it fills it: CI once read '' here)
+                page.locator(".jp-Notebook .jp-Cell").first.locator(".jp-RenderedMarkdown > *").first.wait_for(
+                    timeout=60000
+                )
                 heading = page.locator(".jp-Notebook .jp-Cell").first.inner_text()
                 assert student["name"] in heading and f"варіант «{variant}»" in heading, heading
                 page.wait_for_function(
