@@ -433,8 +433,7 @@
     // sections near the window laid out): every frame from now until 2 s after MathJax is done (everything shown
     // typeset and measured, which on a busy machine comes seconds after the first view), 30 s at most, unless the
     // reader moves
-    const begun = performance.now();
-    let until = begun + 30000;
+    let until = performance.now() + 30000;
     const hold = () => {
       if (moved || performance.now() > until) return;
       goBackTo(place);

@@ -137,8 +137,11 @@ def test_the_players_code_is_shipped_once_a_page(built):
 #: those lie where the browser has laid the page out (what the reader sees, or is near), whether its first ten are
 #: typeset, and how many typeset formulas are not measured yet (neither marked as fitting nor made a stop of the tab
 #: order: book/_static/gyrolab.js).
+#: A page's shown formulas, as a JavaScript expression: its ``.math`` elements outside a hidden variant.
+SHOWN_MATH_JS = f"[...document.querySelectorAll('.math')].filter(m => !m.closest('{HIDDEN_VARIANT}'))"
+
 TYPESET_STATE_JS = """() => {
-  const shown = [...document.querySelectorAll('.math')].filter(m => !m.closest('%s'));
+  const shown = %s;
   const waiting = shown.filter(m => !m.querySelector('mjx-container'));
   const boxes = [...document.querySelectorAll("span.math, mjx-container[display='true']")].filter(b =>
       !b.matches('span.math mjx-container') && b.querySelector('mjx-math') && !b.closest('%s'));
@@ -146,7 +149,7 @@ TYPESET_STATE_JS = """() => {
           waiting_in_view: waiting.filter(m => m.checkVisibility({contentVisibilityAuto: true})).length,
           top_typeset: shown.slice(0, 10).every(m => m.querySelector('mjx-container')),
           unmeasured: boxes.filter(b => !b.classList.contains('gl-fits') && b.getAttribute('role') !== 'group').length};
-}""" % (HIDDEN_VARIANT, HIDDEN_VARIANT)
+}""" % (SHOWN_MATH_JS, HIDDEN_VARIANT)
 
 #: Waits (on the page's own clock, every frame) for the mark of the first view's formulas typeset.
 FIRST_VIEW_JS = f"() => performance.getEntriesByName('{FIRST_VIEW_MARK}').length > 0"
@@ -207,13 +210,13 @@ def test_the_section_the_reader_comes_to_is_typeset_next(browser_context, book_u
         # sections around it are laid out: scroll anchoring)
         typeset_already = page.evaluate(
             """() => {
-              const shown = [...document.querySelectorAll('.math')].filter(m => !m.closest('%s'));
+              const shown = %s;
               const target = shown[Math.floor(shown.length * 0.8)];
               target.setAttribute('data-test-target', '');
               target.scrollIntoView({block: 'center'});
               return !!target.querySelector('mjx-container');
             }"""
-            % HIDDEN_VARIANT
+            % SHOWN_MATH_JS
         )
         assert not typeset_already
         page.wait_for_function("() => document.querySelector('[data-test-target] mjx-container')", polling="raf")
@@ -221,11 +224,10 @@ def test_the_section_the_reader_comes_to_is_typeset_next(browser_context, book_u
         above = page.evaluate(
             """() => {
               const target = document.querySelector('[data-test-target]');
-              return [...document.querySelectorAll('.math')].filter(m => !m.closest('%s')
-                  && !m.querySelector('mjx-container')
+              return %s.filter(m => !m.querySelector('mjx-container')
                   && (m.compareDocumentPosition(target) & Node.DOCUMENT_POSITION_FOLLOWING)).length;
             }"""
-            % HIDDEN_VARIANT
+            % SHOWN_MATH_JS
         )
         assert above > 100, above  # in page order, none would (328-334 here, under load too)
         typeset(page)
